@@ -1,0 +1,369 @@
+"""The kinds of check a claim can carry.
+
+Each check states how it shows what it shows (:class:`Method`):
+
+``exact symbolic``
+    a residual that SymPy reduces to the exact zero (never ``Expr.equals``,
+    which may decide by random numerical evaluation);
+``high-precision numeric``
+    a residual evaluated with mpmath at ``dps`` digits on ``n`` seeded random
+    points; the result reports ``n``, the precision and the worst residual.
+    It is evidence, not a proof, and is never reported as one;
+``counterexample``
+    a point at which a stated identity or inequality fails, evaluated exactly
+    (rational point) and at high precision.
+
+Every kind has a test feeding it a deliberately wrong formula and seeing it
+fail (``tests/test_checks.py``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import time
+from typing import Any, Callable
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+
+class Method(str, enum.Enum):
+    EXACT = "exact symbolic"
+    NUMERIC = "high-precision numeric"
+    COUNTEREXAMPLE = "counterexample"
+
+
+@dataclasses.dataclass
+class CheckResult:
+    name: str
+    method: Method
+    ok: bool
+    status: str  # "proved" | "confirmed numerically" | "refuted" | "FAILED" | "ERROR"
+    detail: str
+    seconds: float = 0.0
+    data: dict = dataclasses.field(default_factory=dict)
+
+    def as_dict(self):
+        d = dataclasses.asdict(self)
+        d["method"] = self.method.value
+        return d
+
+
+def _resolve(value):
+    return value() if callable(value) and not isinstance(value, sp.Basic) else value
+
+
+def _entries(expr):
+    expr = sp.sympify(expr) if not isinstance(expr, sp.MatrixBase) else expr
+    if isinstance(expr, sp.MatrixBase):
+        return list(expr)
+    return [expr]
+
+
+_STRATEGIES = (
+    ("as is", lambda e: e),
+    ("expand", sp.expand),
+    ("cancel", lambda e: sp.cancel(sp.together(e))),
+    ("trigsimp", lambda e: sp.trigsimp(sp.expand(e))),
+    ("simplify", sp.simplify),
+)
+
+
+def reduce_to_zero(expr, extra_strategies=()):
+    """Try to reduce ``expr`` to the exact zero.
+
+    Returns ``(True, strategy_name)`` or ``(False, remaining_expression)``.
+    Only structural zero counts: a strategy succeeds when its result *is*
+    ``sympy.S.Zero``.
+    """
+    e = sp.sympify(expr).doit()
+    last = e
+    for name, f in tuple(_STRATEGIES) + tuple(extra_strategies):
+        r = f(e)
+        if r == 0:
+            return True, name
+        last = r
+    return False, last
+
+
+class Check:
+    """Base class: subclasses implement :meth:`_run` returning ``(ok, status, detail, data)``."""
+
+    method: Method = Method.EXACT
+
+    def __init__(self, name: str, note: str = ""):
+        self.name = name
+        self.note = note
+
+    def run(self) -> CheckResult:
+        t0 = time.perf_counter()
+        try:
+            ok, status, detail, data = self._run()
+        except Exception as exc:  # a check that crashes has not shown anything
+            ok, status, detail, data = False, "ERROR", f"{type(exc).__name__}: {exc}", {}
+        return CheckResult(self.name, self.method, ok, status, detail,
+                           time.perf_counter() - t0, data)
+
+    def _run(self):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+
+class ExactZero(Check):
+    """The residual (an expression or a matrix, or a callable returning one)
+    reduces to the exact zero.  ``given`` is a list of ``(old, new)``
+    substitutions stating hypotheses (e.g. the IC vanishing on the leading
+    edge), applied before reducing and named in the report."""
+
+    method = Method.EXACT
+
+    def __init__(self, name, residual, given=(), note="", extra_strategies=()):
+        super().__init__(name, note)
+        self.residual = residual
+        self.given = tuple(given)
+        self.extra_strategies = tuple(extra_strategies)
+
+    def _run(self):
+        res = _resolve(self.residual)
+        used = set()
+        for i, e in enumerate(_entries(res)):
+            for old, new in self.given:
+                e = e.subs(old, new)
+            ok, how = reduce_to_zero(e, self.extra_strategies)
+            if not ok:
+                return (False, "FAILED",
+                        f"entry {i} of the residual does not reduce to 0: {sp.sstr(how)[:400]}",
+                        {"residual": sp.sstr(how)})
+            used.add(how)
+        hyp = ""
+        if self.given:
+            hyp = "; given " + ", ".join(f"{sp.sstr(o)} = {sp.sstr(n)}" for o, n in self.given)
+        return True, "proved", "residual reduces to 0 (" + ", ".join(sorted(used)) + ")" + hyp, {}
+
+
+class ExactEqual(ExactZero):
+    """``lhs - rhs`` reduces to the exact zero."""
+
+    def __init__(self, name, lhs, rhs, given=(), note="", extra_strategies=()):
+        super().__init__(name, lambda: _resolve(lhs) - _resolve(rhs), given, note,
+                         extra_strategies)
+
+
+class ExactLimit(Check):
+    """``limit(expr, var, point, dir) == expected`` exactly."""
+
+    method = Method.EXACT
+
+    def __init__(self, name, expr, var, point, expected, dir="+-", note=""):
+        super().__init__(name, note)
+        self.expr, self.var, self.point, self.expected, self.dir = expr, var, point, expected, dir
+
+    def _run(self):
+        expr = _resolve(self.expr)
+        expected = _resolve(self.expected)
+        if isinstance(expr, sp.MatrixBase):
+            lim = expr.applyfunc(lambda e: sp.limit(e, self.var, self.point, self.dir))
+        else:
+            lim = sp.limit(expr, self.var, self.point, self.dir)
+        for i, e in enumerate(_entries(lim - expected)):
+            ok, how = reduce_to_zero(e)
+            if not ok:
+                return (False, "FAILED",
+                        f"limit {self.var} -> {self.point}: entry {i} differs by {sp.sstr(how)[:300]}",
+                        {})
+        return True, "proved", f"limit {self.var} -> {self.point} equals the expected value", {}
+
+
+def _has_float(expr):
+    return any(isinstance(a, sp.Float) for a in sp.sympify(expr).atoms(sp.Number))
+
+
+def _evaluator(expr, symbols):
+    """An mpmath evaluator of ``expr`` keeping full precision.
+
+    ``lambdify`` would silently round SymPy Floats to double (SymPy issues
+    8818, 16464), so expressions holding Floats are evaluated by ``evalf``."""
+    if isinstance(expr, sp.MatrixBase):
+        entries = list(expr)
+    else:
+        entries = [sp.sympify(expr)]
+    if any(_has_float(e) for e in entries):
+        def ev(vals, dps):
+            subs = {s: sp.Float(mpmath.nstr(v, dps + 5), dps + 5) for s, v in zip(symbols, vals)}
+            return [mpmath.mpf(sp.N(e.subs(subs), dps)) for e in entries]
+        return ev
+    f = sp.lambdify(symbols, entries, modules="mpmath")
+
+    def ev(vals, dps):
+        return f(*vals)
+
+    return ev
+
+
+@dataclasses.dataclass
+class Domain:
+    """Where numeric checks sample: independent uniform ranges per symbol, an
+    optional constraint, and optional derived values (``derive(point)``
+    returning more symbol values, e.g. a point inside an ellipse)."""
+
+    ranges: dict
+    constraint: Callable[[dict], bool] | None = None
+    special: list = dataclasses.field(default_factory=list)  # points always included
+
+    def sample(self, n, seed):
+        rng = np.random.default_rng(seed)
+        pts = [dict(p) for p in self.special]
+        tries = 0
+        while len(pts) < n:
+            tries += 1
+            if tries > 1000 * n:
+                raise RuntimeError("domain constraint rejects almost every sample")
+            p = {}
+            for sym, rg in self.ranges.items():
+                if callable(rg):
+                    p[sym] = rg(rng, p)
+                else:
+                    lo, hi = rg
+                    p[sym] = float(rng.uniform(float(lo), float(hi)))
+            if self.constraint is None or self.constraint(p):
+                pts.append(p)
+        return pts
+
+
+class NumericZero(Check):
+    """The residual vanishes to ``tol`` at ``n`` seeded random points of
+    ``domain``, evaluated with mpmath at ``dps`` digits.  ``scale`` (optional
+    expression) makes the test relative: ``|residual| <= tol * max(1, |scale|)``."""
+
+    method = Method.NUMERIC
+
+    def __init__(self, name, residual, domain: Domain, n=48, dps=40, tol=None, seed=20220101,
+                 scale=None, note=""):
+        super().__init__(name, note)
+        if dps < 30:
+            raise ValueError("high-precision numeric checks use at least 30 digits")
+        self.residual, self.domain, self.n, self.dps = residual, domain, n, dps
+        self.tol = tol if tol is not None else mpmath.mpf(10) ** (-(dps - 12))
+        self.seed, self.scale = seed, scale
+
+    def _run(self):
+        res = _resolve(self.residual)
+        pts = self.domain.sample(self.n, self.seed)
+        syms = sorted(set().union(*[_free(e) for e in _entries(res)]), key=lambda z: z.name)
+        missing = [z for z in syms if z not in pts[0]]
+        if missing:
+            raise ValueError(f"domain does not cover {missing}")
+        ev = _evaluator(res, syms)
+        scale_ev = _evaluator(_resolve(self.scale), syms) if self.scale is not None else None
+        worst, worst_pt = mpmath.mpf(0), None
+        with mpmath.workdps(self.dps):
+            for p in pts:
+                vals = [mpmath.mpf(p[z]) for z in syms]
+                r = max(abs(mpmath.mpmathify(v)) for v in ev(vals, self.dps))
+                if scale_ev is not None:
+                    r = r / max(mpmath.mpf(1), max(abs(mpmath.mpmathify(v)) for v in scale_ev(vals, self.dps)))
+                if not mpmath.isfinite(r):
+                    return False, "FAILED", f"residual not finite at {p}", {}
+                if r > worst:
+                    worst, worst_pt = r, p
+        ok = worst <= self.tol
+        detail = (f"{len(pts)} seeded points (seed {self.seed}), {self.dps} digits: "
+                  f"worst residual {mpmath.nstr(worst, 3)} (tolerance {mpmath.nstr(self.tol, 2)})")
+        data = {"points": len(pts), "dps": self.dps, "worst": float(worst), "seed": self.seed}
+        if not ok:
+            detail += f" at {worst_pt}"
+        return ok, ("confirmed numerically" if ok else "FAILED"), detail, data
+
+
+def _free(e):
+    return {z for z in sp.sympify(e).free_symbols}
+
+
+class Counterexample(Check):
+    """Refutes the statement ``residual == 0`` (or ``residual <= 0`` with
+    ``inequality=True``) by exhibiting a point.
+
+    The point is given with exact (rational) coordinates; the residual is
+    evaluated exactly when SymPy can, and at ``dps`` digits in every case.
+    The check *passes* when the counterexample is confirmed (the statement is
+    false at the point)."""
+
+    method = Method.COUNTEREXAMPLE
+
+    def __init__(self, name, residual, point: dict, inequality=False, dps=40, tol=None, note=""):
+        super().__init__(name, note)
+        self.residual, self.point, self.inequality, self.dps = residual, point, inequality, dps
+        self.tol = tol if tol is not None else mpmath.mpf(10) ** (-(dps - 12))
+
+    def _run(self):
+        res = _resolve(self.residual)
+        point = {k: sp.nsimplify(v) for k, v in self.point.items()}
+        vals = []
+        for e in _entries(res):
+            ex = sp.sympify(e).subs(point)
+            v = sp.N(ex, self.dps)
+            vals.append(mpmath.mpf(str(v)) if v.is_real else mpmath.mpc(complex(v)))
+        if self.inequality:
+            worst = max(vals)
+            refuted = worst > self.tol
+            what = f"residual {mpmath.nstr(worst, 6)} > 0"
+        else:
+            worst = max(abs(v) for v in vals)
+            refuted = worst > self.tol
+            what = f"|residual| = {mpmath.nstr(worst, 6)} != 0"
+        pt = ", ".join(f"{k} = {v}" for k, v in point.items())
+        if refuted:
+            return True, "refuted", f"at {pt}: {what}", {"value": float(worst)}
+        return False, "FAILED", f"no counterexample at {pt}: residual {mpmath.nstr(worst, 3)}", {}
+
+
+class NumericCompare(Check):
+    """A closed form agrees with an independent computation (quadrature,
+    numerical integration of the characteristics, ...) at ``n`` seeded points
+    of ``domain``, both evaluated at ``dps`` digits.
+
+    ``reference(point)`` receives a ``{symbol: mpf}`` dict (inside
+    ``mpmath.workdps(dps)``) and returns the values in the order of the
+    closed form's entries.  With ``rel=True`` the error is normwise relative:
+    ``max|closed - ref| / max|ref|``."""
+
+    method = Method.NUMERIC
+
+    def __init__(self, name, closed, reference, domain: Domain, n=16, dps=30, tol=None, rel=False,
+                 seed=20220102, note=""):
+        super().__init__(name, note)
+        if dps < 30:
+            raise ValueError("high-precision numeric checks use at least 30 digits")
+        self.closed, self.reference, self.domain = closed, reference, domain
+        self.n, self.dps, self.rel, self.seed = n, dps, rel, seed
+        self.tol = tol if tol is not None else mpmath.mpf(10) ** (-(dps - 10))
+
+    def _run(self):
+        closed = _resolve(self.closed)
+        pts = self.domain.sample(self.n, self.seed)
+        syms = sorted(set().union(*[_free(e) for e in _entries(closed)]), key=lambda z: z.name)
+        ev = _evaluator(closed, syms)
+        worst, worst_pt = mpmath.mpf(0), None
+        with mpmath.workdps(self.dps):
+            for p in pts:
+                mp = {z: mpmath.mpf(v) for z, v in p.items()}
+                got = [mpmath.mpmathify(v) for v in ev([mp[z] for z in syms], self.dps)]
+                ref = [mpmath.mpmathify(v) for v in self.reference(mp)]
+                if len(got) != len(ref):
+                    raise ValueError("closed form and reference differ in length")
+                err = max(abs(g - r) for g, r in zip(got, ref))
+                if self.rel:
+                    err = err / max(max(abs(r) for r in ref), mpmath.mpf(10) ** (-self.dps))
+                if not mpmath.isfinite(err):
+                    return False, "FAILED", f"non-finite value at {p}", {}
+                if err > worst:
+                    worst, worst_pt = err, p
+        ok = worst <= self.tol
+        kind = "relative" if self.rel else "absolute"
+        detail = (f"{len(pts)} seeded points (seed {self.seed}), {self.dps} digits: worst {kind} "
+                  f"difference {mpmath.nstr(worst, 3)} (tolerance {mpmath.nstr(self.tol, 2)})")
+        if not ok:
+            detail += f" at {worst_pt}"
+        return ok, ("confirmed numerically" if ok else "FAILED"), detail, {
+            "points": len(pts), "dps": self.dps, "worst": float(worst), "seed": self.seed}

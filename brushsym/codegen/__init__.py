@@ -1,0 +1,1 @@
+"""Generation of numeric evaluators (NumPy and C99) from verified claims."""

@@ -1,0 +1,68 @@
+"""Specifications of generated kernels.
+
+A kernel is declared in a derivation module, next to the claim whose verified
+expression it evaluates (:meth:`brushsym.claims.Registry.kernel`).  The spec
+is pure data: the printers in :mod:`brushsym.codegen` turn it into NumPy and C.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import sympy as sp
+
+
+@dataclasses.dataclass
+class Arg:
+    """An input: every input is an array (NumPy, broadcast) / a pointer (C)."""
+
+    symbol: sp.Symbol
+    name: str
+    doc: str
+    unit: str
+
+
+@dataclasses.dataclass
+class Output:
+    name: str
+    expr: sp.Expr
+    doc: str
+    unit: str
+
+
+@dataclasses.dataclass
+class Callback:
+    """A user-supplied function (e.g. the initial condition) that the
+    expressions apply, as ``functions[i](*params)``.
+
+    NumPy: a Python callable ``f(*params) -> tuple(len(functions))`` of arrays.
+    C: a function pointer ``void f(double p0, ..., double *out, void *ctx)``.
+    """
+
+    name: str
+    functions: tuple
+    params: tuple
+    doc: str
+
+
+@dataclasses.dataclass
+class Condition:
+    """A condition every input point must satisfy, else the evaluator raises
+    (NumPy) / returns an error code (C) naming ``text`` and ``equation``.
+    ``expr`` is a SymPy relational (or And/Or of relationals) in the args and
+    callback applications."""
+
+    expr: sp.Basic
+    text: str
+    equation: str | None = None
+
+
+@dataclasses.dataclass
+class KernelSpec:
+    doc: str
+    args: list
+    outputs: list
+    conditions: list
+    callbacks: list = dataclasses.field(default_factory=list)
+    name: str | None = None
+    claim_id: str | None = None

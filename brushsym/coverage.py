@@ -1,0 +1,79 @@
+"""Which numbered equations (1)–(87) of the paper are covered, and by what.
+
+Every equation of the paper is listed with a few words on what it is; each is
+either covered by one or more claims, or recorded as a definition (with the
+function implementing it), or shown as not yet covered.
+"""
+
+from __future__ import annotations
+
+import re
+
+from .claims import REGISTRY
+
+#: The numbered equations of the paper, with a short description.
+EQUATIONS = {
+    1: "micro-sliding velocity", 2: "velocity field, spin and camber tensors",
+    3: "camber and turn spin", 4: "adhesion and sliding conditions", 5: "sliding direction",
+    6: "adhesion and sliding regions", 7: "constitutive law", 8: "stiffness matrix",
+    9: "leading, neutral and trailing edges", 10: "BC on the leading edge", 11: "IC",
+    12: "sliding-edge function", 13: "sliding edge", 14: "BC from adhesion to sliding",
+    15: "PDE of the exact theory", 16: "characteristic system", 17: "integral solution",
+    18: "transition matrices", 19: "noncharacteristic condition det J != 0",
+    20: "characteristics for constant slips", 21: "camber and turn rotation matrices",
+    22: "cambering centre", 23: "zeta tilde", 24: "turning centre", 25: "u tilde",
+    26: "characteristic circles, varsigma and s0", 27: "steady-state solution (exact theory)",
+    28: "Sigma and Psi", 29: "travelling-edge function", 30: "steady-state domain P-",
+    31: "transient solution, general slips", 32: "x0(x, s), general slips",
+    33: "transient solution, constant slips", 34: "x0(x, s), constant slips",
+    35: "transient domain P+", 36: "global solution", 37: "local coordinates (distance from entrance)",
+    38: "micro-sliding velocity, classic theory", 39: "PDE of the classic theory",
+    40: "BC, classic theory", 41: "IC, classic theory", 42: "steady-state and transient solutions, classic",
+    43: "sliding deflection", 44: "sliding solutions, pure lateral slip",
+    45: "global solution with limited friction", 46: "adhesion solution, pure lateral slip",
+    47: "adhesion and sliding sets", 48: "admissible IC", 49: "parabolic pressure",
+    50: "sliding solutions, pure spin", 51: "adhesion solution, pure spin",
+    52: "sliding solutions, lateral slip and spin", 53: "adhesion solution, lateral slip and spin",
+    54: "conditions y < R_gamma", 55: "rectangular patch", 56: "leading edges of the rectangle",
+    57: "subdomains P1, P2, P3", 58: "Gamma(x)", 59: "radii R0-R4", 60: "circles C0-C4",
+    61: "steady and transient subdomains", 62: "steady-state solutions on P1, P2, P3",
+    63: "Sigma_1, Sigma_2, Sigma_3", 64: "Psi_1, Psi_2, Psi_3", 65: "elliptical patch",
+    66: "leading and trailing edges of the ellipse", 67: "radii of the ellipse",
+    68: "circles C1, C2 of the ellipse", 69: "y0(rho(x)) for the ellipse",
+    70: "det J0 for the BC", 71: "det J0 as boundary flux", 72: "normal and edge velocity",
+    73: "unit normal", 74: "det J0 != 0 on the leading edge", 75: "det J0 for the IC",
+    76: "Lemma B.1", 77: "Lemma B.1, proof step", 78: "Lemma B.1, proof step",
+    79: "Lemma B.1, proof step", 80: "Lemma B.1, proof step", 81: "Lemma B.2",
+    82: "Lemma B.2, proof step", 83: "Lemma B.2, proof step", 84: "Lemma B.3, proof",
+    85: "Lemma B.4", 86: "Lemma B.6", 87: "Lemma B.7",
+}
+
+
+def _base(label: str) -> int:
+    m = re.match(r"(\d+)", label)
+    return int(m.group(1)) if m else -1
+
+
+def coverage():
+    """Rows ``(number, description, claims, definitions, state)`` for (1)–(87)."""
+    REGISTRY.load()
+    rows = []
+    for n, what in EQUATIONS.items():
+        claims = [c for c in REGISTRY.select() if any(_base(e) == n for e in c.equations)]
+        defs = [d for d in REGISTRY.definitions if any(_base(e) == n for e in d.equations)]
+        state = "claim" if claims else ("definition" if defs else "not yet covered")
+        rows.append((n, what, claims, defs, state))
+    return rows
+
+
+def format_coverage(rows=None) -> str:
+    rows = rows or coverage()
+    out = [f"{'eq':>4}  {'state':16}  description / covered by"]
+    for n, what, claims, defs, state in rows:
+        who = ", ".join(c.id for c in claims) or ", ".join(d.where for d in defs)
+        out.append(f"({n:>2})  {state:16}  {what}" + (f"  [{who}]" if who else ""))
+    n_claim = sum(r[4] == "claim" for r in rows)
+    n_def = sum(r[4] == "definition" for r in rows)
+    out.append(f"{n_claim} equations covered by claims, {n_def} definitions, "
+               f"{len(rows) - n_claim - n_def} not yet covered, of {len(rows)}")
+    return "\n".join(out)

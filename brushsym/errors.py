@@ -1,0 +1,34 @@
+"""Errors raised on bad input.
+
+Every error names the condition that was violated and, where the paper states
+it, the equation it comes from, e.g.::
+
+    InputError: condition a > 0 (semilength of the patch) violated, Eq. (55): a = -1.0
+"""
+
+
+class InputError(ValueError):
+    """Raised when an input violates a condition of the model or of the paper.
+
+    Attributes
+    ----------
+    condition:
+        The violated condition, in words and symbols.
+    equation:
+        The equation number of the paper the condition comes from, or ``None``.
+    """
+
+    def __init__(self, condition, equation=None, detail=""):
+        self.condition = condition
+        self.equation = equation
+        where = f", Eq. ({equation})" if equation else ""
+        msg = f"condition {condition} violated{where}"
+        if detail:
+            msg += f": {detail}"
+        super().__init__(msg)
+
+
+def require(ok, condition, equation=None, detail=""):
+    """Raise :class:`InputError` unless ``ok`` is true."""
+    if not ok:
+        raise InputError(condition, equation, detail)

@@ -1,0 +1,88 @@
+"""Sect. 2 — the tyre-road contact equations.
+
+The model objects of Sect. 2 live in :mod:`brushsym.model`; this module
+records which numbered equations they define and verifies the two facts of
+Sects. 2–4 that the rest of brushsym builds on: the rotation matrices (21)
+are the matrix exponentials of the camber and turn tensors, and the
+micro-sliding velocity (1) becomes (38) in the classic theory written in the
+local coordinates (37).
+"""
+
+import sympy as sp
+
+from brushsym import model as M
+from brushsym import symbols as S
+from brushsym.checks import ExactEqual
+from brushsym.claims import ClaimBody, claim, definition
+
+definition(["1"], section="2", title="Nondimensional micro-sliding velocity",
+           where="brushsym.model.micro_sliding_velocity",
+           obj=lambda: M.micro_sliding_velocity(sp.Matrix([sp.Function("u_x")(S.x, S.y, S.s),
+                                                            sp.Function("u_y")(S.x, S.y, S.s)])))
+definition(["2a"], section="2", title="Tangential velocity field of the bristles",
+           where="brushsym.model.velocity_field", obj=M.velocity_field)
+definition(["2b"], section="2", title="Spin tensor", where="brushsym.model.spin_tensor", obj=M.spin_tensor)
+definition(["2c"], section="2", title="Camber tensor", where="brushsym.model.camber_tensor",
+           obj=M.camber_tensor)
+definition(["3a", "3b"], section="2", title="Camber and turn spin (phi_gamma = chi_gamma phi, "
+                                            "phi_psi = chi_psi phi)", where="brushsym.symbols")
+definition(["4a", "4b"], section="2", title="Adhesion and sliding conditions (Amontons-Coulomb)",
+           where="brushsym.model.sliding_indicator")
+definition(["5"], section="2", title="Sliding direction", where="brushsym.model.micro_sliding_velocity")
+definition(["6a", "6b"], section="2", title="Adhesion and sliding regions",
+           where="brushsym.model.sliding_indicator")
+definition(["7"], section="2", title="Constitutive law q_t = K_t u_t", where="brushsym.model.shear_stress")
+definition(["8"], section="2", title="Tangential stiffness matrix", where="brushsym.model.stiffness_matrix",
+           obj=M.stiffness_matrix)
+definition(["9a", "9b", "9c"], section="2.1", title="Leading, neutral and trailing edges",
+           where="brushsym.derivations.sect4_1_classic.PATCHES (flux checks)")
+definition(["10"], section="2.1", title="BC: bristles enter undeformed",
+           where="brushsym.characteristics.TransportSystem.solve")
+definition(["11"], section="2.1", title="IC (as amended by the errata: u_t0 = 0 on L_0)",
+           where="brushsym.characteristics.TransportSystem.solve")
+definition(["12"], section="2.1", title="Implicit sliding-edge function",
+           where="brushsym.model.sliding_indicator")
+definition(["13"], section="2.1", title="Sliding edge", where="brushsym.model.sliding_indicator")
+definition(["14"], section="2.1", title="BC from adhesion to sliding", where="brushsym.model")
+definition(["15"], section="3", title="PDE of the exact theory (vanishing sliding in (1))",
+           where="brushsym.model.exact_pde_residual")
+
+
+def _rewrite_trig(e):
+    return sp.simplify(sp.expand(e.rewrite(sp.cos)))
+
+
+@claim("model.rotation_matrices", equations=["21a", "21b"], section="3.1",
+       title="Rotation matrices are matrix exponentials",
+       statement="R_phi_gamma(varsigma) = exp(A_phi_gamma varsigma) and "
+                 "R_phi_psi(varsigma) = exp(A_phi_psi varsigma), with A as in (2b), (2c).")
+def _rotations():
+    e_g = (M.camber_tensor() * S.varsigma).exp()
+    e_p = (M.turn_tensor() * S.varsigma).exp()
+    return ClaimBody(
+        paper=[M.rotation_camber(), M.rotation_turn()], derived=[e_g, e_p],
+        steps=[("exp(A_phi_gamma varsigma), by SymPy", e_g), ("exp(A_phi_psi varsigma)", e_p)],
+        checks=[ExactEqual("exp(A_phi_gamma varsigma) = (21a)", e_g, M.rotation_camber(),
+                           extra_strategies=[("rewrite cos", _rewrite_trig)]),
+                ExactEqual("exp(A_phi_psi varsigma) = (21b)", e_p, M.rotation_turn(),
+                           extra_strategies=[("rewrite cos", _rewrite_trig)])])
+
+
+@claim("classic.micro_sliding_local", equations=["38", "1", "37"], section="4.1",
+       title="Micro-sliding velocity of the classic theory in local coordinates",
+       statement="With v_t = -e_x and chi_psi = 0, Eq. (1) written in the coordinates (37) "
+                 "is Eq. (38).")
+def _micro_sliding_local():
+    xi, eta, s, x, y = S.xi, S.eta, S.s, S.x, S.y
+    Ux, Uy = sp.Function("u_x"), sp.Function("u_y")
+    xL = S.x_L
+    # u in patch coordinates, through the change of variables (37)
+    w = sp.Matrix([Ux(xL(y) - x, y, s), Uy(xL(y) - x, y, s)])
+    vs = M.micro_sliding_velocity(w, vbar=M.classic_velocity_field(), chi_psi=0)
+    derived = vs.subs({x: xL(eta) - xi, y: eta}, simultaneous=True).doit()
+    u = sp.Matrix([Ux(xi, eta, s), Uy(xi, eta, s)])
+    paper = (-S.sigma - M.spin_tensor() * sp.Matrix([xL(eta) - xi, eta]) + u.diff(s) + u.diff(xi))
+    return ClaimBody(paper=paper, derived=derived,
+                     steps=[("Eq. (1) with v_t = -e_x, chi_psi = 0, u = U(x_L(y) - x, y, s)", vs),
+                            ("in the local coordinates (37)", derived)],
+                     checks=[ExactEqual("(1) under (37) equals (38)", derived, paper)])

@@ -1,0 +1,487 @@
+"""Sect. 4.1 — the classic brush theory with vanishing sliding.
+
+In the classic theory the velocity field of the bristles is approximated by
+:math:`\\bar{\\boldsymbol v}_t \\simeq -\\hat{\\boldsymbol e}_x` and the turn spin is
+neglected (:math:`\\chi_\\psi \\to 0`).  In the local coordinates (37),
+:math:`\\xi = x_\\mathscr{L}(y) - x`, :math:`\\eta = y`, the micro-sliding velocity
+(1) becomes (38), and vanishing sliding gives the PDE (39)
+
+.. math::
+    \\frac{\\partial \\boldsymbol u_t}{\\partial s} + \\frac{\\partial \\boldsymbol u_t}{\\partial \\xi}
+    = \\boldsymbol\\sigma + \\mathbf A_\\varphi\\begin{bmatrix} x_\\mathscr{L}(\\eta) - \\xi \\\\ \\eta\\end{bmatrix},
+
+with the BC (40) :math:`\\boldsymbol u_t(0,\\eta,s) = \\boldsymbol 0` on the leading edge
+and the IC (41) :math:`\\boldsymbol u_t(\\boldsymbol\\xi, 0) = \\boldsymbol u_{t0}(\\boldsymbol\\xi)`.
+
+The derivation below integrates the characteristics of (39) with
+:func:`sympy.dsolve` — from the leading edge for the steady state, from the
+patch at :math:`s = 0` for the transient — inverts the characteristic map and
+compares the result with the paper's (42).  The leading edge
+:math:`x_\\mathscr{L}(\\eta)` and the IC :math:`\\boldsymbol u_{t0}` are arbitrary
+functions throughout; the rectangular (55) and elliptical (65) patches are
+then specialisations.
+"""
+
+from functools import cache
+
+import mpmath
+import sympy as sp
+
+from brushsym import model as M
+from brushsym import symbols as S
+from brushsym.characteristics import TransportSystem
+from brushsym.integrate import integrate_ellipse
+from brushsym.checks import Domain, ExactEqual, ExactZero, NumericCompare
+from brushsym.claims import ClaimBody, claim, definition, kernel
+from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
+
+xi, eta, s, x, y = S.xi, S.eta, S.s, S.x, S.y
+a, b, k, phi = S.a, S.b, S.k, S.phi
+sx, sy = S.sigma_x, S.sigma_y
+U0 = sp.Matrix([S.u_x0(xi - s, eta), S.u_y0(xi - s, eta)])
+
+definition(["37"], section="4", title="Local coordinates: distance from the entrance",
+           where="brushsym.derivations.sect4_1_classic.to_local",
+           obj=lambda: sp.Matrix([S.x_L(y) - x, y]))
+definition(["40"], section="4.1", title="BC of the classic theory: u_t(0, eta, s) = 0",
+           where="brushsym.derivations.sect4_1_classic.steady_state_derivation")
+definition(["41"], section="4.1", title="IC of the classic theory: u_t(xi, 0) = u_t0(xi)",
+           where="brushsym.derivations.sect4_1_classic.transient_derivation")
+definition(["55"], section="A.1", title="Rectangular contact patch |x| <= a, |y| <= b",
+           where="brushsym.derivations.sect4_1_classic.PATCHES['rectangle']")
+definition(["65"], section="A.2", title="Elliptical contact patch x^2/a^2 + y^2/b^2 <= 1",
+           where="brushsym.derivations.sect4_1_classic.PATCHES['ellipse']")
+definition(["66"], section="A.2", title="Leading and trailing edges of the ellipse",
+           where="brushsym.derivations.sect4_1_classic.PATCHES['ellipse']")
+
+
+# --------------------------------------------------------------------------
+# the paper's forms, as transcribed
+# --------------------------------------------------------------------------
+def paper_u_minus(xL=None):
+    """Eq. (42a): :math:`\\boldsymbol u_t^- = \\boldsymbol\\sigma\\xi + \\mathbf A_\\varphi \\xi [x_\\mathscr{L}(\\eta) - \\xi/2,\\ \\eta]^T`."""
+    xL = S.x_L(eta) if xL is None else xL
+    return S.sigma * xi + M.spin_tensor(phi) * xi * sp.Matrix([xL - xi / 2, eta])
+
+
+def paper_u_plus(xL=None):
+    """Eq. (42b): :math:`\\boldsymbol u_t^+ = \\boldsymbol\\sigma s + \\mathbf A_\\varphi s [x_\\mathscr{L}(\\eta) - \\xi + s/2,\\ \\eta]^T + \\boldsymbol u_{t0}(\\xi - s, \\eta)`."""
+    xL = S.x_L(eta) if xL is None else xL
+    return S.sigma * s + M.spin_tensor(phi) * s * sp.Matrix([xL - xi + s / 2, eta]) + U0
+
+
+def classic_system(xL=None):
+    """The transport system (39) in the local coordinates (xi, eta)."""
+    return TransportSystem(coords=(xi, eta), velocity=sp.Matrix([1, 0]), M=sp.zeros(2, 2),
+                           g=M.classic_rhs_xi(xL=xL))
+
+
+# --------------------------------------------------------------------------
+# derivations (cached: every consumer reads the same objects)
+# --------------------------------------------------------------------------
+@cache
+def steady_state_derivation():
+    """Characteristics from the leading edge, BC (40): xi(0) = 0, s(0) = rho_1, u = 0."""
+    system = classic_system()
+    sol = system.solve(x0=[0, S.rho2], s0=S.rho1, u0=[0, 0])
+    system.invert(sol, [S.rho1, S.rho2])
+    return sol
+
+
+@cache
+def transient_derivation():
+    """Characteristics from the patch at s = 0, IC (41): xi(0) = rho_1, s(0) = 0, u = u_t0(rho)."""
+    system = classic_system()
+    sol = system.solve(x0=[S.rho1, S.rho2], s0=0,
+                       u0=[S.u_x0(S.rho1, S.rho2), S.u_y0(S.rho1, S.rho2)])
+    system.invert(sol, [S.rho1, S.rho2])
+    return sol
+
+
+def _char_steps(sol, manifold):
+    odes, *_ = classic_system().characteristic_odes()
+    return [
+        ("Characteristic system of (39) (cf. 16)", odes),
+        (f"Data on the {manifold}", None),
+        ("Travelled distance along the characteristic", sp.Eq(sp.Symbol("s"), sol.s_of)),
+        ("Trajectory (xi, eta)", sol.x_of),
+        ("Deflection along the characteristic, by dsolve", sol.u_of),
+        ("Inverse of the characteristic map", sol.inverse),
+        ("Solution in (xi, s)", sol.u),
+    ]
+
+
+@claim("classic.steady_state", equations=["42a", "39", "40"], section="4.1",
+       title="Steady-state solution of the classic theory",
+       statement="Integrating the characteristics of (39) from the leading edge with the BC (40) "
+                 "gives the steady-state deflection (42a), for any leading edge x_L(eta).")
+def _steady_state():
+    sol = steady_state_derivation()
+    paper = paper_u_minus()
+    return ClaimBody(
+        paper=paper, derived=sol.u, steps=_char_steps(sol, "leading edge: xi = 0, s = rho_1, u = 0 (BC 40)"),
+        checks=[
+            ExactEqual("derived solution equals the paper's (42a)", sol.u, paper),
+            ExactZero("(42a) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(paper)),
+            ExactZero("(42a) satisfies the BC (40) at xi = 0", lambda: paper.subs(xi, 0)),
+            ExactZero("(42a) does not depend on s (steady state)", lambda: paper.diff(s)),
+        ])
+
+
+@claim("classic.transient", equations=["42b", "39", "41"], section="4.1",
+       title="Transient solution of the classic theory",
+       statement="Integrating the characteristics of (39) from the patch at s = 0 with the IC (41) "
+                 "gives the transient deflection (42b), for an arbitrary IC u_t0 and leading edge.")
+def _transient():
+    sol = transient_derivation()
+    paper = paper_u_plus()
+    return ClaimBody(
+        paper=paper, derived=sol.u, steps=_char_steps(sol, "patch at s = 0: xi = rho_1, s = 0, u = u_t0(rho) (IC 41)"),
+        checks=[
+            ExactEqual("derived solution equals the paper's (42b)", sol.u, paper),
+            ExactZero("(42b) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(paper)),
+            ExactZero("(42b) satisfies the IC (41) at s = 0",
+                      lambda: paper.subs(s, 0) - sp.Matrix([S.u_x0(xi, eta), S.u_y0(xi, eta)])),
+        ])
+
+
+@claim("classic.travelling_edge", equations=["42", "29", "30", "35", "36"], section="4.1",
+       title="Travelling edge and continuity of the global solution",
+       statement="The characteristic through (xi, s) starts on the leading edge iff xi < s, so the "
+                 "travelling edge is gamma_Sigma = xi - s = 0 (text after 42); on it u+ = u- exactly "
+                 "when the IC vanishes on the leading edge (errata to Eq. 11), which makes the global "
+                 "solution C0.")
+def _travelling_edge():
+    st = steady_state_derivation()
+    # the steady-state characteristic leaves the leading edge at s0 = rho_1 = s - xi (> 0 in P-)
+    s0 = st.inverse[S.rho1]
+    jump = paper_u_plus().subs(xi, s) - paper_u_minus().subs(xi, s)
+    return ClaimBody(
+        paper=sp.Eq(sp.Symbol("gamma_Sigma"), xi - s), derived=sp.Eq(sp.Symbol("gamma_Sigma"), -s0),
+        steps=[("Entry distance of the steady-state characteristic through (xi, s)",
+                sp.Eq(S.rho1, s0)),
+               ("Jump u+ - u- on xi = s", jump)],
+        extra={"jump": jump},
+        checks=[
+            ExactEqual("gamma_Sigma = -s_0(rho(xi, s)) equals xi - s (29)", -s0, xi - s),
+            ExactEqual("jump across xi = s equals the IC on the leading edge u_t0(0, eta)",
+                       jump, sp.Matrix([S.u_x0(0, eta), S.u_y0(0, eta)])),
+            ExactZero("u+ = u- on the travelling edge given u_t0 = 0 on L_0 (11)", jump,
+                      given=[(S.u_x0(0, eta), 0), (S.u_y0(0, eta), 0)]),
+        ])
+
+
+# --------------------------------------------------------------------------
+# the patches
+# --------------------------------------------------------------------------
+PATCHES = {
+    "rectangle": dict(
+        eq="55", leading="56a", xL=a, xT=-a,
+        inside=sp.And(sp.Abs(x) <= a, sp.Abs(y) <= b),
+        inside_text="point inside the rectangular patch |x| <= a, |y| <= b",
+        nu_leading=sp.Matrix([1, 0]), flux=sp.Integer(-1)),
+    "ellipse": dict(
+        eq="65", leading="66a", xL=a * sp.sqrt(1 - y ** 2 / b ** 2), xT=-a * sp.sqrt(1 - y ** 2 / b ** 2),
+        inside=(x ** 2 / a ** 2 + y ** 2 / b ** 2 <= 1),
+        inside_text="point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1",
+        nu_leading=sp.Matrix([x / a ** 2, y / b ** 2]),
+        # negative for |y| < b, zero at the neutral points (0, +-b)
+        flux=-sp.sqrt(1 - y ** 2 / b ** 2) / a),
+}
+
+
+def to_local(patch):
+    """Substitution (37) for a patch: xi = x_L(y) - x, eta = y."""
+    xL = PATCHES[patch]["xL"]
+    return {xi: xL - x, eta: y}
+
+
+@cache
+def patch_solution(patch):
+    """u-, u+ and the global solution (36) in patch coordinates (x, y, s).
+
+    The IC is written in patch coordinates, U0(x, y) = u_t0(xi(x, y), eta)."""
+    P = PATCHES[patch]
+    loc = to_local(patch)
+    u_minus = steady_state_derivation().u.subs(S.x_L(eta), P["xL"]).subs(loc, simultaneous=True)
+    # IC in patch coordinates: the bristle at (x, y) at distance s was at (x + s, y) at s = 0
+    U0x, U0y = sp.Function("U_x0", real=True), sp.Function("U_y0", real=True)
+    tr = transient_derivation().u.subs(S.x_L(eta), P["xL"])
+    tr = tr.subs({S.u_x0(xi - s, eta): U0x(x + s, y), S.u_y0(xi - s, eta): U0y(x + s, y)})
+    u_plus = tr.subs(loc, simultaneous=True)
+    xi_xy = P["xL"] - x
+    glob = sp.Matrix([sp.Piecewise((u_minus[i], xi_xy < s), (u_plus[i], True)) for i in range(2)])
+    return dict(u_minus=u_minus.applyfunc(sp.expand), u_plus=u_plus.applyfunc(sp.expand),
+                u=glob, xi=xi_xy, U0=(U0x, U0y))
+
+
+def _patch_claim(patch):
+    P = PATCHES[patch]
+
+    @claim(f"classic.{patch}.solution", equations=["42", P["eq"], P["leading"], "37", "1", "9"],
+           section="4.1", title=f"Classic solution on the {patch} patch",
+           statement=f"On the {patch} patch ({P['eq']}), (42) in patch coordinates solves the classic "
+                     f"PDE [(1) with v_t = -e_x, chi_psi = 0, vanishing sliding], vanishes on the "
+                     f"leading edge ({P['leading']}), which Definition 2.1 (9a) identifies, and meets the IC.")
+    def _body():
+        sol = patch_solution(patch)
+        um, up = sol["u_minus"], sol["u_plus"]
+        U0x, U0y = sol["U0"]
+        v = M.classic_velocity_field()
+        flux = (v.T * P["nu_leading"])[0]
+        on_leading = {x: P["xL"]}
+        return ClaimBody(
+            paper=paper_u_minus(P["xL"]).subs(to_local(patch), simultaneous=True), derived=um,
+            extra={"u_plus": up, "u": sol["u"]},
+            steps=[("Substitution (37)", sp.Eq(xi, sol["xi"])),
+                   ("Steady state u- in patch coordinates", um),
+                   ("Transient u+ in patch coordinates, IC U0(x, y)", up)],
+            checks=[
+                ExactEqual("u- equals (42a) under (37)", um,
+                           paper_u_minus(P["xL"]).subs(to_local(patch), simultaneous=True)),
+                ExactZero("u- solves the classic PDE in (x, y)", lambda: M.classic_pde_residual_x(um)),
+                ExactZero("u+ solves the classic PDE in (x, y)", lambda: M.classic_pde_residual_x(up)),
+                ExactZero(f"u- = 0 on the leading edge ({P['leading']})", lambda: um.subs(on_leading)),
+                ExactZero("u+ = U0 at s = 0 (IC 41)",
+                          lambda: up.subs(s, 0) - sp.Matrix([U0x(x, y), U0y(x, y)])),
+                ExactZero("u+ = u- on xi = s given U0 = 0 on the leading edge",
+                          lambda: (up - um).subs(x, P["xL"] - s),
+                          given=[(U0x(P["xL"], y), 0), (U0y(P["xL"], y), 0)]),
+                ExactEqual(f"bristle flux v_t . nu on {P['leading']} is {sp.sstr(P['flux'])} "
+                           f"(< 0: leading edge, 9a)", lambda: flux.subs(on_leading), P["flux"]),
+            ])
+
+    return _body
+
+
+for _p in PATCHES:
+    _patch_claim(_p)
+
+
+@claim("classic.extinction", equations=["42", "55", "65"], section="4.1",
+       title="The transient extinguishes at s = 2a",
+       statement="The transient region P+ = {xi >= s} empties at s = max over the patch of the "
+                 "trailing-edge distance xi_T(eta) = x_L - x_T, which is 2a for the rectangle and "
+                 "for the ellipse (text after Eq. 42).")
+def _extinction():
+    checks, derived = [], {}
+    for patch, P in PATCHES.items():
+        xiT = sp.simplify(P["xL"] - P["xT"])
+        # with y = b t the shape function xi_T / (2a) depends on t alone
+        tt = sp.Symbol("t", real=True)
+        shape = sp.simplify((xiT / (2 * a)).subs(y, b * tt))
+        smax = 2 * a * sp.maximum(shape, tt, sp.Interval(-1, 1))
+        derived[patch] = smax
+        checks.append(ExactEqual(f"{patch}: max_eta xi_T(eta) = 2a", smax, 2 * a))
+    # area of the transient region of the rectangle, and its zero at s = 2a
+    area_rect = sp.integrate(sp.integrate(1, (xi, s, 2 * a)), (eta, -b, b))
+    checks.append(ExactEqual("rectangle: |P+(s)| = 2b(2a - s) for s <= 2a", area_rect, 2 * b * (2 * a - s)))
+    # ellipse: P+ has points at eta iff xi_T(eta) > s, i.e. |eta| < b sqrt(1 - s^2/(4a^2))
+    xiT_e = 2 * a * sp.sqrt(1 - eta ** 2 / b ** 2)
+    roots = sp.solve(sp.Eq(xiT_e, s), eta)
+    checks.append(ExactEqual("ellipse: xi_T(eta) = s at eta = +-b sqrt(1 - s^2/(4a^2)), real iff s <= 2a",
+                             lambda: sp.Matrix(sorted(roots, key=sp.default_sort_key)),
+                             sp.Matrix(sorted([-b * sp.sqrt(4 * a ** 2 - s ** 2) / (2 * a),
+                                               b * sp.sqrt(4 * a ** 2 - s ** 2) / (2 * a)],
+                                              key=sp.default_sort_key))))
+    return ClaimBody(paper=2 * a, derived=sp.Matrix([derived["rectangle"], derived["ellipse"]]),
+                     steps=[("Trailing-edge distance, rectangle", sp.Eq(sp.Symbol("xi_T"), 2 * a)),
+                            ("Trailing-edge distance, ellipse", sp.Eq(sp.Symbol("xi_T"), xiT_e)),
+                            ("Area of P+ for the rectangle", area_rect)],
+                     checks=checks)
+
+
+# --------------------------------------------------------------------------
+# full-adhesion forces and moment
+# --------------------------------------------------------------------------
+def _integrate_patch(f, patch):
+    P = PATCHES[patch]
+    if patch == "ellipse":
+        return integrate_ellipse(f, x, y, a, b)
+    inner = sp.integrate(sp.expand(f), (x, P["xT"], P["xL"]))
+    return sp.simplify(sp.integrate(sp.expand(inner), (y, -b, b)))
+
+
+@cache
+def forces(patch):
+    """Fx, Fy, Mz of the full-adhesion steady state, q_t = k u_t^- (7, isotropic)."""
+    u = patch_solution(patch)["u_minus"]
+    q = k * u
+    return sp.Matrix([_integrate_patch(q[0], patch), _integrate_patch(q[1], patch),
+                      _integrate_patch(x * q[1] - y * q[0], patch)])
+
+
+#: classic results for the rectangular brush (e.g. Pacejka, Tire and Vehicle
+#: Dynamics, 3rd ed., Sect. 3.2.2, with c_p = 2 b k per unit length): cornering
+#: stiffness 2 c_p a^2, pneumatic trail a/3.
+LITERATURE = {
+    "rectangle": {"C_Fsy": 4 * k * a ** 2 * b, "trail": a / 3},
+}
+
+
+def _quad_forces(patch):
+    """Independent reference: mpmath Gauss-Legendre quadrature of k u_t^- from
+    (42a) itself over the patch, in coordinates that make the integrand smooth
+    (x = x_L(y) tau; y = b sin(theta) for the ellipse)."""
+
+    def ref(p):
+        A, B, K = p[a], p[b], p[k]
+        Sx, Sy, Ph = p[sx], p[sy], p[phi]
+
+        def density(tau, w):
+            if patch == "rectangle":
+                yy, xl, jac = B * w, A, B
+            else:
+                yy, xl, jac = B * mpmath.sin(w), A * mpmath.cos(w), B * mpmath.cos(w)
+            xx = xl * tau
+            X = xl - xx  # (37)
+            ux = Sx * X - Ph * X * yy  # (42a)
+            uy = Sy * X + Ph * X * (xl - X / 2)
+            return K * ux, K * uy, xx, yy, xl * jac
+
+        def integ(i):
+            def f(tau, w):
+                qx, qy, xx, yy, J = density(tau, w)
+                return J * (qx, qy, xx * qy - yy * qx)[i]
+            wr = [-1, 1] if patch == "rectangle" else [-mpmath.pi / 2, mpmath.pi / 2]
+            return mpmath.quad(f, [-1, 1], wr, method="gauss-legendre")
+
+        return [integ(0), integ(1), integ(2)]
+
+    return ref
+
+
+FORCE_DOMAIN = Domain({sx: (-0.2, 0.2), sy: (-0.2, 0.2), phi: (-5, 5), k: (1e6, 1e8),
+                       a: (0.02, 0.2), b: (0.02, 0.2)})
+
+
+def _forces_claim(patch):
+    P = PATCHES[patch]
+
+    @claim(f"classic.{patch}.forces", equations=[P["eq"], "42a", "7"], section="4.1",
+           title=f"Full-adhesion forces and moment, {patch}",
+           statement=f"Integrating q_t = k u_t^- over the {patch} patch gives Fx, Fy and "
+                     f"Mz = int(x q_y - y q_x) in closed form, linear in sigma_x, sigma_y, phi.")
+    def _body():
+        F = forces(patch)
+        stiff = stiffnesses(patch)
+        checks = [
+            ExactZero("Fx, Fy, Mz are linear in (sigma_x, sigma_y, phi)",
+                      lambda: sp.hessian(F[0] + 2 * F[1] + 3 * F[2], (sx, sy, phi))),
+            NumericCompare("closed form equals 2-D quadrature of (42a)", F, _quad_forces(patch),
+                           FORCE_DOMAIN, n=8, dps=30, rel=True),
+        ]
+        lit = LITERATURE.get(patch, {})
+        if "C_Fsy" in lit:
+            checks.append(ExactEqual("cornering stiffness equals the classic 2 c_p a^2",
+                                     stiff["C_Fsy"], lit["C_Fsy"]))
+            checks.append(ExactEqual("pneumatic trail -Mz/Fy (pure sigma_y) equals a/3",
+                                     -stiff["C_Msy"] / stiff["C_Fsy"], lit["trail"]))
+        return ClaimBody(paper=None, derived=F, extra={"stiffness": stiff}, checks=checks,
+                         steps=[("Fx = int k u_x dA", sp.Eq(sp.Symbol("F_x"), F[0])),
+                                ("Fy = int k u_y dA", sp.Eq(sp.Symbol("F_y"), F[1])),
+                                ("Mz = int (x q_y - y q_x) dA", sp.Eq(sp.Symbol("M_z"), F[2]))])
+
+    return _body
+
+
+@cache
+def stiffnesses(patch):
+    """Slip and spin stiffnesses: the derivatives of (Fx, Fy, Mz) at zero slip."""
+    F = forces(patch)
+    names = {"C_Fsx": (0, sx), "C_Fsy": (1, sy), "C_Fphi": (1, phi),
+             "C_Msy": (2, sy), "C_Mphi": (2, phi), "C_Msx": (2, sx)}
+    return {n: sp.simplify(F[i].diff(v)) for n, (i, v) in names.items()}
+
+
+for _p in PATCHES:
+    _forces_claim(_p)
+
+
+# --------------------------------------------------------------------------
+# kernels generated from the claims above
+# --------------------------------------------------------------------------
+def _args(with_s=False):
+    out = [Arg(x, "x", "longitudinal coordinate of the point", "m"),
+           Arg(y, "y", "lateral coordinate of the point", "m")]
+    if with_s:
+        out.append(Arg(s, "s", "travelled distance since the slip step", "m"))
+    out += [Arg(sx, "sigma_x", "theoretical longitudinal slip", "-"),
+            Arg(sy, "sigma_y", "theoretical lateral slip", "-"),
+            Arg(phi, "phi", "spin", "1/m"),
+            Arg(a, "a", "semilength of the patch", "m"),
+            Arg(b, "b", "semiwidth of the patch", "m")]
+    return out
+
+
+def _patch_conditions(patch, with_s=False):
+    P = PATCHES[patch]
+    c = [Condition(a > 0, "a > 0 (semilength of the patch)", P["eq"]),
+         Condition(b > 0, "b > 0 (semiwidth of the patch)", P["eq"]),
+         Condition(P["inside"], P["inside_text"], P["eq"])]
+    if with_s:
+        c.append(Condition(s >= 0, "s >= 0 (travelled distance)", "11"))
+    return c
+
+
+def _steady_kernel(patch):
+    @kernel(f"classic_u_steady_{patch}", claim=f"classic.{patch}.solution")
+    def _k():
+        u = patch_solution(patch)["u_minus"]
+        return KernelSpec(
+            doc=f"Steady-state bristle deflection u_t^- of the classic theory, Eq. (42a), on the "
+                f"{patch} patch (Eq. {PATCHES[patch]['eq']}), in patch coordinates.",
+            args=_args(), conditions=_patch_conditions(patch),
+            outputs=[Output("ux", u[0], "longitudinal deflection u_x^-", "m"),
+                     Output("uy", u[1], "lateral deflection u_y^-", "m")])
+
+
+def _global_kernel(patch):
+    @kernel(f"classic_u_{patch}", claim=f"classic.{patch}.solution")
+    def _k():
+        sol = patch_solution(patch)
+        U0x, U0y = sol["U0"]
+        P = PATCHES[patch]
+        conds = _patch_conditions(patch, with_s=True)
+        conds.append(Condition(
+            sp.And(sp.Abs(U0x(P["xL"], y)) <= 1e-9 * a, sp.Abs(U0y(P["xL"], y)) <= 1e-9 * a),
+            "initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a)", "11"))
+        return KernelSpec(
+            doc=f"Bristle deflection of the classic theory with vanishing sliding after a step "
+                f"in the slips at s = 0, Eqs. (36), (42), on the {patch} patch "
+                f"(Eq. {P['eq']}): u_t^- where xi = x_L(y) - x < s, u_t^+ elsewhere.",
+            args=_args(with_s=True), conditions=conds,
+            callbacks=[Callback("ic", (U0x, U0y), ("x", "y"),
+                                "initial deflection u_t0 at patch coordinates (x, y), in m; "
+                                "must vanish on the leading edge (Eq. 11)")],
+            outputs=[Output("ux", sol["u"][0], "longitudinal deflection u_x", "m"),
+                     Output("uy", sol["u"][1], "lateral deflection u_y", "m")])
+
+
+def _forces_kernel(patch):
+    @kernel(f"classic_forces_{patch}", claim=f"classic.{patch}.forces")
+    def _k():
+        F = forces(patch)
+        P = PATCHES[patch]
+        return KernelSpec(
+            doc=f"Full-adhesion steady-state forces and moment of the classic theory on the "
+                f"{patch} patch (Eq. {P['eq']}), isotropic stiffness k; Mz = int(x q_y - y q_x) dA "
+                f"about the contact centre.",
+            args=[Arg(sx, "sigma_x", "theoretical longitudinal slip", "-"),
+                  Arg(sy, "sigma_y", "theoretical lateral slip", "-"),
+                  Arg(phi, "phi", "spin", "1/m"),
+                  Arg(k, "k", "bristle stiffness per unit area", "N/m^3"),
+                  Arg(a, "a", "semilength of the patch", "m"),
+                  Arg(b, "b", "semiwidth of the patch", "m")],
+            conditions=[Condition(k > 0, "k > 0 (bristle stiffness, K_t positive definite)", "8"),
+                        Condition(a > 0, "a > 0 (semilength of the patch)", P["eq"]),
+                        Condition(b > 0, "b > 0 (semiwidth of the patch)", P["eq"])],
+            outputs=[Output("Fx", F[0], "longitudinal force", "N"),
+                     Output("Fy", F[1], "lateral force", "N"),
+                     Output("Mz", F[2], "self-aligning moment about the contact centre", "N m")])
+
+
+for _p in PATCHES:
+    _steady_kernel(_p)
+    _global_kernel(_p)
+    _forces_kernel(_p)
