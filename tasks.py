@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""The two commands a newcomer needs (see README.md).
+
+    python3 tasks.py main   set up, verify every claim, check the generated
+                            code, build the documentation
+    python3 tasks.py test   set up, run the whole test suite
+
+Set-up is included and idempotent: a virtual environment in .venv with the
+project installed in editable mode (reinstalled when pyproject.toml changes),
+and, for the tests, Debian's chromium (for the browser checks of the docs).
+Extra arguments after ``test`` are passed to pytest.
+"""
+
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent
+VENV = ROOT / ".venv"
+BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
+PY = BIN / "python"
+
+
+def run(*cmd, **kw):
+    print("+", " ".join(str(c) for c in cmd), flush=True)
+    return subprocess.run([str(c) for c in cmd], cwd=ROOT, **kw).returncode
+
+
+def setup():
+    if not PY.exists():
+        if run(sys.executable, "-m", "venv", VENV):
+            sys.exit("could not create the virtual environment")
+    stamp = VENV / ".brushsym-installed"
+    digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()
+    if not stamp.exists() or stamp.read_text() != digest:
+        if run(PY, "-m", "pip", "install", "--quiet", "--upgrade", "pip") or \
+                run(PY, "-m", "pip", "install", "--quiet", "-e", ".[dev]"):
+            sys.exit("installing brushsym and its dependencies failed")
+        stamp.write_text(digest)
+
+
+def ensure_chromium():
+    if shutil.which("chromium"):
+        return
+    if os.geteuid() != 0:
+        sys.exit("the browser tests need Debian's chromium: run 'sudo apt-get install chromium'")
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    if run("apt-get", "update", "-qq", env=env) or \
+            run("apt-get", "install", "-y", "-qq", "chromium", env=env):
+        sys.exit("installing chromium failed")
+
+
+def main_job():
+    setup()
+    (ROOT / "build").mkdir(exist_ok=True)
+    steps = [
+        ("verify every claim", [BIN / "brushsym", "verify", "--json", ROOT / "build" / "verify.json"]),
+        ("check the generated code is up to date", [BIN / "brushsym", "codegen", "--check"]),
+        ("build the documentation", [BIN / "sphinx-build", "-W", "--keep-going", "-q", "-b", "html",
+                                     ROOT / "docs", ROOT / "docs" / "_build" / "html"]),
+    ]
+    for what, cmd in steps:
+        print(f"== {what}", flush=True)
+        if run(*cmd):
+            sys.exit(f"failed: {what}")
+    print(f"\nAll claims verified, generated code up to date, documentation built.\n"
+          f"Open {ROOT / 'docs' / '_build' / 'html' / 'index.html'}")
+
+
+def test(args):
+    setup()
+    ensure_chromium()
+    sys.exit(run(PY, "-m", "pytest", *args))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2 or sys.argv[1] not in ("main", "test"):
+        sys.exit(__doc__)
+    if sys.argv[1] == "main":
+        main_job()
+    else:
+        test(sys.argv[2:])

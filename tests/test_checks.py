@@ -1,0 +1,141 @@
+"""Every kind of check must be able to fail: each is fed a correct and a
+deliberately wrong formula (flipped sign, wrong factor) and must tell them apart."""
+
+import mpmath
+import pytest
+import sympy as sp
+
+from brushsym import model as M
+from brushsym import symbols as S
+from brushsym.checks import (Counterexample, Domain, ExactEqual, ExactLimit, ExactZero, Method,
+                             NumericCompare, NumericZero, reduce_to_zero)
+from brushsym.derivations import sect4_1_classic as C
+
+xi, eta, s, phi = S.xi, S.eta, S.s, S.phi
+
+
+def wrong_u_minus_sign():
+    """(42a) with the sign of the spin term flipped."""
+    return S.sigma * xi - M.spin_tensor(phi) * xi * sp.Matrix([S.x_L(eta) - xi / 2, eta])
+
+
+def wrong_u_minus_factor():
+    """(42a) with xi/2 replaced by xi (a wrong factor)."""
+    return S.sigma * xi + M.spin_tensor(phi) * xi * sp.Matrix([S.x_L(eta) - xi, eta])
+
+
+def test_exact_equal_passes_on_the_paper_form():
+    r = ExactEqual("ok", C.steady_state_derivation().u, C.paper_u_minus()).run()
+    assert r.ok and r.status == "proved" and r.method is Method.EXACT
+
+
+@pytest.mark.parametrize("wrong", [wrong_u_minus_sign, wrong_u_minus_factor])
+def test_exact_equal_fails_on_a_wrong_formula(wrong):
+    r = ExactEqual("derived equals a wrong (42a)", C.steady_state_derivation().u, wrong()).run()
+    assert not r.ok and r.status == "FAILED"
+    assert "does not reduce to 0" in r.detail
+
+
+@pytest.mark.parametrize("wrong", [wrong_u_minus_sign, wrong_u_minus_factor])
+def test_pde_residual_check_fails_on_a_wrong_formula(wrong):
+    r = ExactZero("wrong (42a) in (39)", lambda: M.classic_pde_residual_xi(wrong())).run()
+    assert not r.ok
+
+
+def test_exact_zero_given_hypothesis_is_needed():
+    jump = C.paper_u_plus().subs(xi, s) - C.paper_u_minus().subs(xi, s)
+    assert not ExactZero("without the IC condition", jump).run().ok
+    given = [(S.u_x0(0, eta), 0), (S.u_y0(0, eta), 0)]
+    r = ExactZero("with it", jump, given=given).run()
+    assert r.ok and "given" in r.detail
+
+
+def test_exact_zero_does_not_decide_by_numerics():
+    # a tiny non-zero constant must not be taken for zero
+    ok, rest = reduce_to_zero(sp.Rational(1, 10 ** 40))
+    assert not ok
+
+
+def test_exact_limit_passes_and_fails():
+    z = sp.Symbol("z", real=True)
+    assert ExactLimit("sin z / z -> 1", sp.sin(z) / z, z, 0, 1).run().ok
+    r = ExactLimit("sin z / z -> 2 (wrong)", sp.sin(z) / z, z, 0, 2).run()
+    assert not r.ok and r.status == "FAILED"
+
+
+def _pde_numeric_domain():
+    return Domain({xi: (0, 0.3), eta: (-0.1, 0.1), S.sigma_x: (-1, 1), S.sigma_y: (-1, 1),
+                   phi: (-5, 5), S.a: (0.05, 0.2)})
+
+
+def _concrete(expr):
+    return expr.subs(S.x_L(eta), S.a).doit()
+
+
+def test_numeric_zero_passes_and_reports_points_and_worst():
+    res = _concrete(M.classic_pde_residual_xi(C.paper_u_minus(S.a)))
+    r = NumericZero("(42a) in (39)", res, _pde_numeric_domain(), n=20, dps=35).run()
+    assert r.ok and r.status == "confirmed numerically" and r.method is Method.NUMERIC
+    assert r.data["points"] == 20 and r.data["dps"] == 35 and "worst residual" in r.detail
+
+
+@pytest.mark.parametrize("wrong", [wrong_u_minus_sign, wrong_u_minus_factor])
+def test_numeric_zero_fails_on_a_wrong_formula(wrong):
+    res = _concrete(M.classic_pde_residual_xi(wrong().subs(S.x_L(eta), S.a)))
+    r = NumericZero("wrong (42a) in (39)", res, _pde_numeric_domain(), n=10, dps=35).run()
+    assert not r.ok and r.status == "FAILED"
+
+
+def test_numeric_checks_require_high_precision():
+    with pytest.raises(ValueError):
+        NumericZero("low precision", S.x, Domain({S.x: (0, 1)}), dps=15)
+
+
+def test_numeric_compare_fails_on_a_wrong_factor():
+    F = C.forces("rectangle")
+    ref = C._quad_forces("rectangle")
+    assert NumericCompare("right", F, ref, C.FORCE_DOMAIN, n=3, dps=30, rel=True).run().ok
+    wrong = sp.Matrix([F[0] * sp.Rational(3, 4), F[1], F[2]])
+    r = NumericCompare("wrong Fx", wrong, ref, C.FORCE_DOMAIN, n=3, dps=30, rel=True).run()
+    assert not r.ok and "worst relative difference" in r.detail
+
+
+def test_numeric_compare_fails_on_a_flipped_moment_sign():
+    F = C.forces("ellipse")
+    wrong = sp.Matrix([F[0], F[1], -F[2]])
+    r = NumericCompare("wrong Mz", wrong, C._quad_forces("ellipse"), C.FORCE_DOMAIN, n=2,
+                       dps=30, rel=True).run()
+    assert not r.ok
+
+
+def test_counterexample_confirms_a_false_identity_and_fails_on_a_true_one():
+    z = sp.Symbol("z", real=True)
+    false_identity = sp.sqrt(z ** 2) - z  # false for z < 0
+    r = Counterexample("sqrt(z^2) = z", false_identity, {z: -2}).run()
+    assert r.ok and r.status == "refuted" and r.method is Method.COUNTEREXAMPLE
+    r = Counterexample("sqrt(z^2) = z at z = 3 (no counterexample)", false_identity, {z: 3}).run()
+    assert not r.ok and r.status == "FAILED"
+
+
+def test_counterexample_inequality():
+    z = sp.Symbol("z", real=True)
+    # claim: z^2 - 1 <= 0 on the reals; refuted at z = 2, not at z = 1/2
+    assert Counterexample("z^2 <= 1", z ** 2 - 1, {z: 2}, inequality=True).run().ok
+    assert not Counterexample("z^2 <= 1", z ** 2 - 1, {z: sp.Rational(1, 2)},
+                              inequality=True).run().ok
+
+
+def test_a_crashing_check_is_an_error_not_a_pass():
+    def boom():
+        raise RuntimeError("derivation broke")
+
+    r = ExactZero("crash", boom).run()
+    assert not r.ok and r.status == "ERROR" and "derivation broke" in r.detail
+
+
+def test_domain_sampling_is_seeded_and_respects_constraints():
+    d = Domain({S.x: (-1, 1), S.y: (-1, 1)}, constraint=lambda p: p[S.x] ** 2 + p[S.y] ** 2 <= 1)
+    p1, p2 = d.sample(50, 7), d.sample(50, 7)
+    assert p1 == p2 and len(p1) == 50
+    assert all(p[S.x] ** 2 + p[S.y] ** 2 <= 1 for p in p1)
+    assert mpmath.mp.dps == 15  # checks restore the working precision

@@ -1,0 +1,110 @@
+"""The registry, `brushsym verify` and the coverage listing."""
+
+import json
+
+import pytest
+import sympy as sp
+
+from brushsym import cli
+from brushsym.checks import Counterexample, ExactEqual
+from brushsym.claims import REGISTRY, ClaimBody
+from brushsym.coverage import EQUATIONS, coverage
+from brushsym.verify import format_table, run_claims
+
+
+def test_every_registered_claim_passes():
+    results = run_claims()
+    assert results, "no claims registered"
+    failed = [(r.id, [(c.name, c.detail) for c in r.checks if not c.ok]) for r in results if not r.ok]
+    assert not failed, failed
+
+
+def test_sect_4_1_claims_are_exact_where_the_issue_says_verify():
+    results = {r.id: r for r in run_claims(["classic.*"])}
+    for cid in ["classic.steady_state", "classic.transient", "classic.travelling_edge",
+                "classic.rectangle.solution", "classic.ellipse.solution", "classic.extinction"]:
+        assert results[cid].method == "exact symbolic" and results[cid].status == "proved", cid
+
+
+def test_select_by_equation_number():
+    ids = {c.id for c in REGISTRY.select(["42a"])}
+    assert {"classic.steady_state", "classic.rectangle.forces"} <= ids
+    assert "classic.transient" not in ids
+    assert {c.id for c in REGISTRY.select(["(42)"])} >= {"classic.steady_state", "classic.transient"}
+
+
+@pytest.fixture
+def temporary_claims():
+    added = []
+
+    def add(cid, build, **kw):
+        REGISTRY.claim(cid, equations=["99"], section="test", title=cid, statement="test", **kw)(build)
+        added.append(cid)
+
+    yield add
+    for cid in added:
+        REGISTRY.claims.pop(cid)
+
+
+def test_verify_exits_nonzero_on_a_failing_claim(temporary_claims, capsys):
+    x = sp.Symbol("x")
+    temporary_claims("test.wrong", lambda: ClaimBody(checks=[ExactEqual("x = 2x", x, 2 * x)]))
+    assert cli.main(["verify", "--only", "test.wrong", "--quiet"]) == 1
+    out = capsys.readouterr()
+    assert "FAILED" in out.out and "x = 2x" in out.err
+
+
+def test_erratum_claim_needs_a_counterexample(temporary_claims):
+    x = sp.Symbol("x", real=True)
+    temporary_claims("test.erratum_without_evidence",
+                     lambda: ClaimBody(checks=[ExactEqual("x = x", x, x)]), erratum=True)
+    temporary_claims("test.erratum_with_evidence",
+                     lambda: ClaimBody(checks=[Counterexample("sqrt(x^2) = x", sp.sqrt(x ** 2) - x,
+                                                              {x: -1})]), erratum=True)
+    r1, r2 = run_claims(["test.erratum_*"])
+    assert not r1.ok
+    assert r2.ok and r2.status == "refuted (erratum)" and r2.method == "counterexample"
+
+
+def test_claim_without_checks_fails(temporary_claims):
+    temporary_claims("test.empty", lambda: ClaimBody(checks=[]))
+    (r,) = run_claims(["test.empty"])
+    assert not r.ok
+
+
+def test_verify_json_and_table(tmp_path, capsys):
+    path = tmp_path / "v.json"
+    assert cli.main(["verify", "--only", "classic.steady_state", "classic.transient",
+                     "--json", str(path)]) == 0
+    data = json.loads(path.read_text())
+    assert data["passed"] == 2 and data["failed"] == 0
+    c = data["claims"][0]
+    assert c["id"] == "classic.steady_state" and c["equations"][0] == "42a"
+    assert all({"name", "method", "status", "seconds", "detail"} <= set(k) for k in c["checks"])
+    out = capsys.readouterr()
+    assert "classic.steady_state" in out.out and "exact symbolic" in out.out
+    assert "[1/2]" in out.err  # progress display
+
+
+def test_verify_unknown_pattern_is_an_error(capsys):
+    assert cli.main(["verify", "--only", "no.such.claim"]) == 2
+
+
+def test_format_table_has_all_columns():
+    table = format_table(run_claims(["classic.steady_state"]))
+    assert table.splitlines()[0].split() == ["claim", "equations", "method", "status", "seconds"]
+
+
+def test_coverage_lists_every_equation():
+    rows = coverage()
+    assert [r[0] for r in rows] == list(range(1, 88)) == list(EQUATIONS)
+    state = {r[0]: r[4] for r in rows}
+    assert state[42] == "claim" and state[39] == "claim"
+    assert state[2] == "definition"
+    assert state[76] == "not yet covered"  # Lemma B.1: a later part of the work
+
+
+def test_coverage_cli(capsys):
+    assert cli.main(["verify", "--coverage"]) == 0
+    out = capsys.readouterr().out
+    assert "(42)" in out and "(87)" in out and "not yet covered" in out
