@@ -13,7 +13,8 @@ import sympy as sp
 from brushsym import model as M
 from brushsym import symbols as S
 from brushsym.checks import ExactEqual
-from brushsym.claims import ClaimBody, claim, definition
+from brushsym.claims import REGISTRY, ClaimBody, claim, definition, kernel
+from brushsym.codegen.spec import Arg, Condition, KernelSpec, Output
 
 definition(["1"], section="2", title="Nondimensional micro-sliding velocity",
            where="brushsym.model.micro_sliding_velocity",
@@ -86,3 +87,35 @@ def _micro_sliding_local():
                      steps=[("Eq. (1) with v_t = -e_x, chi_psi = 0, u = U(x_L(y) - x, y, s)", vs),
                             ("in the local coordinates (37)", derived)],
                      checks=[ExactEqual("(1) under (37) equals (38)", derived, paper)])
+
+
+@claim("model.sliding_indicator", equations=["12", "7", "4a", "4b"], section="2.1",
+       title="Sliding-edge function for an isotropic bristle",
+       statement="With K_t = k I (Sect. 4), gamma_S of (12) is k ||u_t|| - mu q_z; the bristle can "
+                 "adhere (4a) where gamma_S <= 0 and must slide (4b) where gamma_S > 0.")
+def _sliding_indicator():
+    ux, uy, qz = sp.symbols("u_x u_y q_z", real=True)
+    u = sp.Matrix([ux, uy])
+    derived = M.sliding_indicator(u, qz, K=M.stiffness_matrix(isotropic=True))
+    paper = S.k * sp.sqrt(ux ** 2 + uy ** 2) - S.mu * qz
+    return ClaimBody(paper=paper, derived=derived, extra={"symbols": (ux, uy, qz)},
+                     checks=[ExactEqual("||K u|| - mu q_z = k ||u|| - mu q_z for K = k I",
+                                        derived, paper)])
+
+
+@kernel("sliding_indicator", claim="model.sliding_indicator")
+def _sliding_indicator_kernel():
+    body = REGISTRY.get("model.sliding_indicator").body()
+    ux, uy, qz = body.extra["symbols"]
+    return KernelSpec(
+        doc="Sliding-edge function gamma_S = k ||u_t|| - mu q_z of Eq. (12) for an isotropic bristle "
+            "(K_t = k I): the bristle may adhere (Eq. 4a) where gamma_S <= 0.",
+        args=[Arg(ux, "ux", "longitudinal bristle deflection", "m"),
+              Arg(uy, "uy", "lateral bristle deflection", "m"),
+              Arg(qz, "qz", "vertical pressure", "N/m^2"),
+              Arg(S.k, "k", "bristle stiffness per unit area", "N/m^3"),
+              Arg(S.mu, "mu", "friction coefficient", "-")],
+        conditions=[Condition(S.k > 0, "k > 0 (bristle stiffness, K_t positive definite)", "8"),
+                    Condition(S.mu > 0, "mu > 0 (friction coefficient)", "4"),
+                    Condition(qz >= 0, "q_z >= 0 (contact pressure)", "4")],
+        outputs=[Output("gamma_S", body.derived, "sliding-edge function", "N/m^2")])

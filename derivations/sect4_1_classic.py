@@ -380,7 +380,9 @@ def _forces_claim(patch):
         return ClaimBody(paper=None, derived=F, extra={"stiffness": stiff}, checks=checks,
                          steps=[("Fx = int k u_x dA", sp.Eq(sp.Symbol("F_x"), F[0])),
                                 ("Fy = int k u_y dA", sp.Eq(sp.Symbol("F_y"), F[1])),
-                                ("Mz = int (x q_y - y q_x) dA", sp.Eq(sp.Symbol("M_z"), F[2]))])
+                                ("Mz = int (x q_y - y q_x) dA", sp.Eq(sp.Symbol("M_z"), F[2]))]
+                         + [(f"stiffness {name} = d{FORCE_OF[name][0]}/d{FORCE_OF[name][1]}",
+                             sp.Eq(sp.Symbol(name), val)) for name, val in stiff.items()])
 
     return _body
 
@@ -389,9 +391,14 @@ def _forces_claim(patch):
 def stiffnesses(patch):
     """Slip and spin stiffnesses: the derivatives of (Fx, Fy, Mz) at zero slip."""
     F = forces(patch)
-    names = {"C_Fsx": (0, sx), "C_Fsy": (1, sy), "C_Fphi": (1, phi),
-             "C_Msy": (2, sy), "C_Mphi": (2, phi), "C_Msx": (2, sx)}
-    return {n: sp.simplify(F[i].diff(v)) for n, (i, v) in names.items()}
+    comp = {"F_x": 0, "F_y": 1, "M_z": 2}
+    return {n: sp.simplify(F[comp[f]].diff(v)) for n, (f, v) in STIFFNESSES.items()}
+
+
+#: the stiffnesses reported: name -> (force, slip)
+STIFFNESSES = {"C_Fsx": ("F_x", sx), "C_Fsy": ("F_y", sy), "C_Fphi": ("F_y", phi),
+               "C_Msy": ("M_z", sy), "C_Mphi": ("M_z", phi), "C_Msx": ("M_z", sx)}
+FORCE_OF = {n: (f, sp.sstr(v)) for n, (f, v) in STIFFNESSES.items()}
 
 
 for _p in PATCHES:
