@@ -42,7 +42,7 @@ def integrate_ellipse(f, x, y, a, b):
     """Exact integral of ``f(x, y)`` over the ellipse x^2/a^2 + y^2/b^2 <= 1
     (Eq. 65), for ``f`` polynomial in x, y and sqrt(1 - y^2/b^2).
 
-    With y = b t the patch is |x| <= a r, r = sqrt(1 - t^2): the x integral is
+    With y = b t the patch is ``|x| <= a r``, ``r = sqrt(1 - t^2)``: the x integral is
     polynomial, the t integral a sum of Beta integrals."""
     t = sp.Dummy("t", real=True)
     r = sp.Dummy("r", positive=True)

@@ -115,7 +115,7 @@ def _sliding_indicator_kernel():
               Arg(qz, "qz", "vertical pressure", "N/m^2"),
               Arg(S.k, "k", "bristle stiffness per unit area", "N/m^3"),
               Arg(S.mu, "mu", "friction coefficient", "-")],
-        conditions=[Condition(S.k > 0, "k > 0 (bristle stiffness, K_t positive definite)", "8"),
-                    Condition(S.mu > 0, "mu > 0 (friction coefficient)", "4"),
+        conditions=[Condition(sp.Gt(S.k, 0, evaluate=False), "k > 0 (bristle stiffness, K_t positive definite)", "8"),
+                    Condition(sp.Gt(S.mu, 0, evaluate=False), "mu > 0 (friction coefficient)", "4"),
                     Condition(qz >= 0, "q_z >= 0 (contact pressure)", "4")],
         outputs=[Output("gamma_S", body.derived, "sliding-edge function", "N/m^2")])

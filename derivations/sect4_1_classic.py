@@ -182,8 +182,9 @@ PATCHES = {
         nu_leading=sp.Matrix([1, 0]), flux=sp.Integer(-1)),
     "ellipse": dict(
         eq="65", leading="66a", xL=a * sp.sqrt(1 - y ** 2 / b ** 2), xT=-a * sp.sqrt(1 - y ** 2 / b ** 2),
-        inside=(x ** 2 / a ** 2 + y ** 2 / b ** 2 <= 1),
-        inside_text="point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1",
+        # a relative tolerance of 1e-12 admits boundary points computed in floating point
+        inside=(x ** 2 / a ** 2 + y ** 2 / b ** 2 <= 1 + sp.Float("1e-12")),
+        inside_text="point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)",
         nu_leading=sp.Matrix([x / a ** 2, y / b ** 2]),
         # negative for |y| < b, zero at the neutral points (0, +-b)
         flux=-sp.sqrt(1 - y ** 2 / b ** 2) / a),
@@ -423,11 +424,11 @@ def _args(with_s=False):
 
 def _patch_conditions(patch, with_s=False):
     P = PATCHES[patch]
-    c = [Condition(a > 0, "a > 0 (semilength of the patch)", P["eq"]),
-         Condition(b > 0, "b > 0 (semiwidth of the patch)", P["eq"]),
+    c = [Condition(sp.Gt(a, 0, evaluate=False), "a > 0 (semilength of the patch)", P["eq"]),
+         Condition(sp.Gt(b, 0, evaluate=False), "b > 0 (semiwidth of the patch)", P["eq"]),
          Condition(P["inside"], P["inside_text"], P["eq"])]
     if with_s:
-        c.append(Condition(s >= 0, "s >= 0 (travelled distance)", "11"))
+        c.append(Condition(sp.Ge(s, 0, evaluate=False), "s >= 0 (travelled distance)", "11"))
     return c
 
 
@@ -480,9 +481,9 @@ def _forces_kernel(patch):
                   Arg(k, "k", "bristle stiffness per unit area", "N/m^3"),
                   Arg(a, "a", "semilength of the patch", "m"),
                   Arg(b, "b", "semiwidth of the patch", "m")],
-            conditions=[Condition(k > 0, "k > 0 (bristle stiffness, K_t positive definite)", "8"),
-                        Condition(a > 0, "a > 0 (semilength of the patch)", P["eq"]),
-                        Condition(b > 0, "b > 0 (semiwidth of the patch)", P["eq"])],
+            conditions=[Condition(sp.Gt(k, 0, evaluate=False), "k > 0 (bristle stiffness, K_t positive definite)", "8"),
+                        Condition(sp.Gt(a, 0, evaluate=False), "a > 0 (semilength of the patch)", P["eq"]),
+                        Condition(sp.Gt(b, 0, evaluate=False), "b > 0 (semiwidth of the patch)", P["eq"])],
             outputs=[Output("Fx", F[0], "longitudinal force", "N"),
                      Output("Fy", F[1], "lateral force", "N"),
                      Output("Mz", F[2], "self-aligning moment about the contact centre", "N m")])

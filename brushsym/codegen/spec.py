@@ -50,7 +50,10 @@ class Condition:
     """A condition every input point must satisfy, else the evaluator raises
     (NumPy) / returns an error code (C) naming ``text`` and ``equation``.
     ``expr`` is a SymPy relational (or And/Or of relationals) in the args and
-    callback applications."""
+    callback applications.  Relations on symbols whose assumptions decide them
+    (``a > 0`` for a positive ``a``) must be written unevaluated,
+    ``sympy.Gt(a, 0, evaluate=False)``: the generator refuses a condition that
+    has already become ``True``."""
 
     expr: sp.Basic
     text: str

@@ -1,0 +1,434 @@
+"""The C99 backend: ``brushsym_numeric.h`` and ``brushsym_numeric.c``.
+
+Each kernel becomes::
+
+    int brushsym_<name>(size_t n, const double *arg1, ..., const double *argN,
+                        brushsym_callback<P> cb, void *cb_ctx, ...,
+                        double *out1, ..., brushsym_error *err);
+
+All inputs are arrays of ``n`` doubles.  The function checks, in this order
+and each over all the points (so the reported point is the same as the NumPy
+evaluator's): the pointers, every argument finite, each condition of the
+spec; then evaluates the outputs point by point (``Piecewise`` as
+``if``/``else``, callbacks called inside the branch that uses them), checking
+that callback values and outputs are finite.  (A first fused pass checks at
+once everything that calls no callback; only when it fails do the per-check
+loops run, to report the first failure in the documented order.)  It returns ``BRUSHSYM_OK`` (0)
+or a nonzero code, and fills ``*err`` (if not ``NULL``) with the code, the
+index of the offending point and a static message naming the condition and
+its equation, worded as :class:`brushsym.errors.InputError`.
+
+Only ``<math.h>`` and ``<stddef.h>`` are used (link with ``-lm``); ``pi`` is
+the literal ``BRUSHSYM_PI`` (``M_PI`` is not C99).  Do not compile with
+``-ffast-math``: it removes the finiteness checks.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+
+from brushsym.errors import InputError
+
+from .ir import Block, Branch, Call, GeneratorError, Kernel, Temp
+from .numpy_printer import _callback_text, _output_text
+from .printing import PrinterMixin, float_literal
+
+STATUS = [
+    ("BRUSHSYM_OK", 0, "success"),
+    ("BRUSHSYM_E_NONFINITE_INPUT", 1, "an argument is NaN or infinite"),
+    ("BRUSHSYM_E_CONDITION", 2, "an argument violates a condition of the model or of the paper"),
+    ("BRUSHSYM_E_CALLBACK", 3, "a callback returned a NaN or infinite value"),
+    ("BRUSHSYM_E_NONFINITE_OUTPUT", 4, "an output is NaN or infinite"),
+    ("BRUSHSYM_E_NULL", 5, "a NULL pointer was passed for an array or a callback"),
+]
+PI_LITERAL = "3.14159265358979323846264338327950288"
+
+
+class BrushsymCPrinter(PrinterMixin, C99CodePrinter):
+    """C99 printer: expanded small powers, full-precision literals, ``BRUSHSYM_PI``,
+    callback results printed as array elements."""
+
+    _one = "1.0"
+    _sqrt = "sqrt"
+    _and, _or, _not = "&&", "||", "!"
+    _true, _false = "1", "0"
+
+    def __init__(self, names=None):
+        super().__init__({"strict": True})
+        self.names = names or {}
+
+    def _pow_fallback(self, expr):
+        return C99CodePrinter._print_Pow(self, expr)
+
+    def _print_Symbol(self, expr):
+        return self.names.get(expr, expr.name)
+
+    def _print_Pi(self, expr):
+        return "BRUSHSYM_PI"
+
+    def _print_Exp1(self, expr):
+        return float_literal(sp.E.evalf(30))
+
+    def _print_NumberSymbol(self, expr):
+        return float_literal(expr.evalf(30))
+
+    def _print_Integer(self, expr):
+        if abs(int(expr)) < 2 ** 31:
+            return str(int(expr))
+        if float(int(expr)) != int(expr):
+            raise GeneratorError(f"integer {expr} is not exactly representable as a double")
+        return float_literal(int(expr))
+
+    def _print_Rational(self, expr):
+        return f"{self._print_Integer(sp.Integer(expr.p))}.0/{self._print_Integer(sp.Integer(expr.q))}.0" \
+            if abs(expr.p) < 2 ** 31 and expr.q < 2 ** 31 else float_literal(expr)
+
+    def _print_Relational(self, expr):
+        return PrinterMixin._print_Relational(self, expr)
+
+
+def c_string(text: str) -> str:
+    """A C string literal (non-ASCII as octal escapes of the UTF-8 bytes)."""
+    out = []
+    for byte in text.encode("utf-8"):
+        ch = chr(byte)
+        if ch in '"\\':
+            out.append("\\" + ch)
+        elif 32 <= byte < 127 and ch != "?":  # '?' avoids trigraphs
+            out.append(ch)
+        else:
+            out.append(f"\\{byte:03o}")
+    return '"' + "".join(out) + '"'
+
+
+def message(condition, equation=None) -> str:
+    """The error message, worded exactly as InputError's (without the detail)."""
+    return str(InputError(condition, equation))
+
+
+def _comment(text):
+    return text.replace("*/", "* /")
+
+
+def _wrap(text, prefix, width=96, hang=0):
+    import textwrap
+
+    return textwrap.fill(text, width=width, initial_indent=prefix,
+                         subsequent_indent=prefix + " " * hang,
+                         break_long_words=False, break_on_hyphens=False).split("\n")
+
+
+def _params_lines(head, params, tail, ind="", width=99, sep=","):
+    lines, cur = [], ind + head
+    pad = " " * len(cur)
+    for i, p in enumerate(params):
+        piece = p + (sep if i < len(params) - 1 else tail)
+        if len(cur) + 1 + len(piece) > width and not cur.endswith("("):
+            lines.append(cur.rstrip())
+            cur = pad + piece
+        else:
+            cur += ("" if cur.endswith("(") else " ") + piece
+    lines.append(cur)
+    return lines
+
+
+class CKernelPrinter:
+    def __init__(self, k: Kernel):
+        self.k = k
+        names = {}
+        for app in k.apps:
+            for j, r in enumerate(app.results):
+                names[r] = f"{app.name}[{j}]"
+        self.printer = BrushsymCPrinter(names)
+        self.functions = []  # static helpers, in order
+
+    def cx(self, expr):
+        return self.printer.doprint(expr)
+
+    def cb_type(self, cb):
+        return f"brushsym_callback{len(cb.params)}"
+
+    def cb_params(self, cb_indices):
+        out = []
+        for i in cb_indices:
+            cb = self.k.callbacks[i]
+            out += [f"{self.cb_type(cb)} {cb.name}", f"void *{cb.name}_ctx"]
+        return out
+
+    def cb_args(self, cb_indices):
+        out = []
+        for i in cb_indices:
+            cb = self.k.callbacks[i]
+            out += [cb.name, f"{cb.name}_ctx"]
+        return out
+
+    # -- statements ----------------------------------------------------------
+    def stmts(self, blk: Block, dests, ind):
+        L = []
+        for st in blk.stmts:
+            if isinstance(st, Temp):
+                L.append(f"{ind}const double {st.symbol.name} = {self.cx(st.expr)};")
+            elif isinstance(st, Call):
+                app, cb = st.app, st.app.callback
+                nres = len(app.results)
+                L.append(f"{ind}double {app.name}[{nres}];")
+                args = [self.cx(a) for a in app.args] + [app.name, f"{cb.name}_ctx"]
+                L += _params_lines(f"{cb.name}(", args, ");", ind)
+                fin = " && ".join(f"isfinite({app.name}[{j}])" for j in range(nres))
+                L.append(f"{ind}if (!({fin})) {{")
+                L.append(f"{ind}    *msg = {c_string(message(_callback_text(cb)))};")
+                L.append(f"{ind}    return BRUSHSYM_E_CALLBACK;")
+                L.append(f"{ind}}}")
+            elif isinstance(st, Branch):
+                sub = [dests[s] for s in st.slots]
+                L.append(f"{ind}if ({self.cx(st.cond)}) {{")
+                L += self.stmts(st.then, sub, ind + "    ")
+                L += self.results(st.then, sub, ind + "    ")
+                L.append(f"{ind}}} else {{")
+                L += self.stmts(st.other, sub, ind + "    ")
+                L += self.results(st.other, sub, ind + "    ")
+                L.append(f"{ind}}}")
+            else:
+                raise TypeError(st)
+        return L
+
+    def results(self, blk, dests, ind):
+        return [f"{ind}{dests[i]} = {self.cx(r)};" for i, r in enumerate(blk.results)
+                if r is not None]
+
+    # -- static helpers ---------------------------------------------------------
+    def check_function(self, c):
+        k = self.k
+        name = f"{k.name}_check{c.index}_"
+        blk = c.block
+        if blk.has_branch:
+            raise GeneratorError(f"{k.name}: condition {c.text!r} contains a Piecewise")
+        calls = bool(blk.calls())
+        params = [f"double {p.name}" for p in blk.params] + self.cb_params(blk.callbacks)
+        eq = f", Eq. ({c.equation})" if c.equation else ""
+        L = [f"/* {_comment(c.text)}{eq} */"]
+        if calls:
+            params.append("const char **msg")
+            L += _params_lines(f"static int {name}(", params, ")")
+            L.append("{")
+            L += self.stmts(blk, [], "    ")
+            L.append(f"    if (!({self.cx(blk.results[0])})) {{")
+            L.append(f"        *msg = {c_string(message(c.text, c.equation))};")
+            L.append("        return BRUSHSYM_E_CONDITION;")
+            L.append("    }")
+            L.append("    return BRUSHSYM_OK;")
+        else:
+            L += _params_lines(f"static int {name}(", params or ["void"], ")")
+            L.append("{")
+            L += self.stmts(blk, [], "    ")
+            L.append(f"    return {self.cx(blk.results[0])};")
+        L.append("}")
+        self.functions.append("\n".join(L))
+        return name, blk, calls
+
+    def point_function(self, blk):
+        k = self.k
+        name = f"{k.name}_point_"
+        calls = bool(blk.calls())
+        params = [f"double {p.name}" for p in blk.params] + self.cb_params(blk.callbacks)
+        params += [f"double *{o.name}" for o in k.outputs]
+        if calls:
+            params.append("const char **msg")
+        L = [f"/* {k.name} at one point */"]
+        L += _params_lines(f"static {'int' if calls else 'void'} {name}(", params, ")")
+        L.append("{")
+        dests = [f"*{o.name}" for o in k.outputs]
+        L += self.stmts(blk, dests, "    ")
+        L += self.results(blk, dests, "    ")
+        if calls:
+            L.append("    return BRUSHSYM_OK;")
+        L.append("}")
+        self.functions.append("\n".join(L))
+        return name, calls
+
+    # -- the public function ----------------------------------------------------
+    def signature(self, ind=""):
+        k = self.k
+        params = ["size_t n"] + [f"const double *{a.name}" for a in k.args]
+        params += self.cb_params(range(len(k.callbacks)))
+        params += [f"double *{o.name}" for o in k.outputs] + ["brushsym_error *err"]
+        return _params_lines(f"int brushsym_{k.name}(", params, ")", ind)
+
+    def doc(self):
+        k = self.k
+        L = ["/**"]
+        L += _wrap(f"@brief {k.spec.doc}", " * ")
+        L.append(" *")
+        src = f"Generated from claim {k.claim_id}" + (f" ({k.module})" if k.module else "")
+        L += _wrap(src + "; same as the NumPy function " f"brushsym_numeric.{k.name}.", " * ")
+        L.append(" *")
+        L.append(" * @param n        number of points (length of every array)")
+        for a in k.args:
+            L += _wrap(f"@param {a.name:<8} [n] {a.doc} [{a.unit}]", " * ", hang=16)
+        for i, cb in enumerate(k.callbacks):
+            funcs = ", ".join(f"out[{j}] = {f.__name__}" for j, f in enumerate(cb.functions))
+            params = ", ".join(cb.params)
+            apps = ", ".join(app.text for app in k.apps if app.cb_index == i)
+            L += _wrap(f"@param {cb.name:<8} callback: {cb.doc}; called as {cb.name}({params}, out, "
+                       f"{cb.name}_ctx), writing {funcs}; must not be NULL.  Applications, each "
+                       f"called once per point where it is needed: {apps}", " * ", hang=16)
+            L += _wrap(f"@param {cb.name + '_ctx':<8} user pointer passed to {cb.name}", " * ",
+                       hang=16)
+        for o in k.outputs:
+            L += _wrap(f"@param {o.name:<8} [n] output: {o.doc} [{o.unit}]", " * ", hang=16)
+        L.append(" * @param err      on failure: code, index of the offending point and message (may be NULL)")
+        L.append(" * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the")
+        L.append(" *         outputs are unspecified.")
+        L.append(" *")
+        L.append(" * Checked in this order, each over all the points (the first offending point is reported):")
+        L.append(" *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);")
+        L.append(" *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);")
+        for c in k.checks:
+            eq = f", Eq. ({c.equation})" if c.equation else ""
+            L += _wrap(f" - {_comment(c.text)}{eq} (BRUSHSYM_E_CONDITION);", " * ", hang=3)
+        if k.callbacks:
+            L.append(" *  - the callback values are finite (BRUSHSYM_E_CALLBACK);")
+        L.append(" *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).")
+        L.append(" */")
+        return L
+
+    def render(self):
+        k = self.k
+        checks = [self.check_function(c) for c in k.checks]
+        out_block = k.lower_outputs({})
+        point, point_calls = self.point_function(out_block)
+        L = [f"/* {k.name}: see brushsym_numeric.h */"]
+        L += self.signature()
+        L.append("{")
+        L.append("    size_t i;")
+        L.append("    int slow;")
+        if point_calls or any(calls for _, _, calls in checks):
+            L.append("    int rc;")
+            L.append('    const char *msg = "";')
+        L.append("    if (err) {")
+        L.append("        err->code = BRUSHSYM_OK;")
+        L.append("        err->index = 0;")
+        L.append('        err->message = "";')
+        L.append("    }")
+        ptrs = [a.name for a in k.args] + [o.name for o in k.outputs]
+        L += _params_lines("    if (n > 0 && (", [f"!{p}" for p in ptrs], "))", sep=" ||")
+        L.append(f"        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "
+                 f"{c_string('null pointer passed for an array')});")
+        for cb in k.callbacks:
+            L.append(f"    if (!{cb.name})")
+            L.append(f"        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "
+                     f"{c_string(f'null pointer passed for the callback {cb.name}')});")
+        pure = [(c, f, blk) for c, (f, blk, calls) in zip(k.checks, checks) if not calls]
+        fused = [f"isfinite({a.name}[i])" for a in k.args]
+        fused += [f"{f}({', '.join(f'{p.name}[i]' for p in blk.params)})" for _, f, blk in pure]
+        L.append("    /* one pass over the points checks everything that calls no callback; when")
+        L.append("       it fails, the loops below find the first failure in the documented order */")
+        L.append("    for (i = 0; i < n; ++i)")
+        L += _params_lines("        if (!(", fused, "))", sep=" &&")
+        L.append("            break;")
+        L.append("    slow = i < n;")
+        L.append("    /* every argument is finite */")
+        L.append("    if (slow) {")
+        for a in k.args:
+            L.append(f"        if ((i = brushsym_nonfinite_(n, {a.name})) < n)")
+            L.append(f"            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,")
+            L.append(f"                                  {c_string(message(f'{a.name} finite'))});")
+        L.append("    }")
+        for c, (fname, blk, calls) in zip(k.checks, checks):
+            eq = f", Eq. ({c.equation})" if c.equation else ""
+            L.append(f"    /* {_comment(c.text)}{eq} */")
+            args = [f"{p.name}[i]" for p in blk.params] + self.cb_args(blk.callbacks)
+            if calls:
+                L.append("    for (i = 0; i < n; ++i) {")
+                L += _params_lines(f"rc = {fname}(", args + ["&msg"], ");", "        ")
+                L.append("        if (rc)")
+                L.append("            return brushsym_fail_(err, rc, i, msg);")
+            else:
+                L.append("    for (i = 0; slow && i < n; ++i) {")
+                L += _params_lines(f"if (!{fname}(", args, "))", "        ")
+                L.append("            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,")
+                L.append(f"                                  {c_string(message(c.text, c.equation))});")
+            L.append("    }")
+        L.append("    /* outputs */")
+        L.append("    for (i = 0; i < n; ++i) {")
+        args = [f"{p.name}[i]" for p in out_block.params] + self.cb_args(out_block.callbacks)
+        args += [f"&{o.name}[i]" for o in k.outputs]
+        if point_calls:
+            L += _params_lines(f"rc = {point}(", args + ["&msg"], ");", "        ")
+            L.append("        if (rc)")
+            L.append("            return brushsym_fail_(err, rc, i, msg);")
+        else:
+            L += _params_lines(f"{point}(", args, ");", "        ")
+        for o in k.outputs:
+            L.append(f"        if (!isfinite({o.name}[i]))")
+            L.append(f"            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,")
+            L.append(f"                                  {c_string(message(_output_text(o)))});")
+        L.append("    }")
+        L.append("    return BRUSHSYM_OK;")
+        L.append("}")
+        return "\n\n".join(self.functions + ["\n".join(L)])
+
+
+C_SUPPORT = r'''
+static int brushsym_fail_(brushsym_error *err, int code, size_t index, const char *message)
+{
+    if (err) {
+        err->code = code;
+        err->index = index;
+        err->message = message;
+    }
+    return code;
+}
+
+/* index of the first NaN or infinite value of v[0..n-1], or n */
+static size_t brushsym_nonfinite_(size_t n, const double *v)
+{
+    size_t i;
+    for (i = 0; i < n; ++i)
+        if (!isfinite(v[i]))
+            break;
+    return i;
+}
+'''
+
+
+def render_library(kernels, header: str, hname: str):
+    """(header text, source text) of the C library."""
+    guard = hname.upper().replace(".", "_")
+    nparams = sorted({len(cb.params) for k in kernels for cb in k.callbacks})
+    H = [header.rstrip("\n"), "", f"#ifndef {guard}", f"#define {guard}", "",
+         "#include <stddef.h>", "", "#ifdef __cplusplus", 'extern "C" {', "#endif", "",
+         "/** Status codes returned by every function (0: success). */", "enum brushsym_status {"]
+    for i, (name, code, text) in enumerate(STATUS):
+        H.append(f"    {name} = {code}{',' if i < len(STATUS) - 1 else ''} /**< {text} */")
+    H += ["};", "",
+          "/** Details of a failure, filled by every function when its err argument is not NULL. */",
+          "typedef struct brushsym_error {",
+          "    int code;            /**< a brushsym_status code */",
+          "    size_t index;        /**< index of the offending point */",
+          "    const char *message; /**< static string naming the condition and its equation */",
+          "} brushsym_error;", "",
+          "/** A static description of a status code (\"unknown status code\" otherwise). */",
+          "const char *brushsym_strerror(int code);", ""]
+    for p in nparams:
+        ps = ", ".join(f"double p{j}" for j in range(p))
+        H += ["/**"] + _wrap(f"A user function of {p} parameter{'s' if p > 1 else ''}, writing its "
+                             f"results to out[] (as many as the kernel documents); ctx is the "
+                             f"user pointer given with it.", " * ") + [" */",
+              f"typedef void (*brushsym_callback{p})({ps}, double *out, void *ctx);", ""]
+    C = [header.rstrip("\n"), "", f'#include "{hname}"', "", "#include <math.h>",
+         "#include <stddef.h>", "", f"#define BRUSHSYM_PI {PI_LITERAL}", C_SUPPORT.strip("\n"), "",
+         "const char *brushsym_strerror(int code)", "{", "    switch (code) {"]
+    for name, code, text in STATUS:
+        C += [f"    case {name}:", f"        return {c_string(text)};"]
+    C += ["    default:", '        return "unknown status code";', "    }", "}"]
+    for k in kernels:
+        kp = CKernelPrinter(k)
+        body = kp.render()
+        H += kp.doc()
+        H += [ln if i < len(kp.signature()) - 1 else ln + ";" for i, ln in enumerate(kp.signature())]
+        H.append("")
+        C += ["", "/* " + "-" * 72 + " */", f"/* {k.name} */", "/* " + "-" * 72 + " */", "", body]
+    H += ["#ifdef __cplusplus", "}", "#endif", "", f"#endif /* {guard} */"]
+    return "\n".join(H) + "\n", "\n".join(C) + "\n"

@@ -1,0 +1,148 @@
+"""Compile the generated C library and call it from Python with :mod:`ctypes`.
+
+Used by the tests and the benchmarks; also a worked example of the C API::
+
+    from brushsym.codegen.cbuild import compile_library, CLibrary
+    lib = CLibrary(compile_library(tmpdir))
+    ux, uy = lib.call("classic_u_steady_rectangle", x, y, sx, sy, phi, a, b)
+    ic = lib.callback(lambda x, y: (0.0, 0.0))          # a ctypes callback
+    ux, uy = lib.call("classic_u_rectangle", x, y, s, sx, sy, phi, a, b, callbacks=[ic])
+
+Errors come back as :class:`CError` (code, index, message).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+
+#: the flags the generated code must compile cleanly with
+STRICT_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic")
+
+
+def source_dir() -> Path:
+    """Folder of ``brushsym_numeric.c`` / ``.h`` (the ``brushsym.numeric`` package)."""
+    import brushsym.numeric
+
+    return Path(brushsym.numeric.__file__).resolve().parent
+
+
+def compile_library(dest_dir, *, cc=None, opt="-O2", srcdir=None, extra=()) -> Path:
+    """Build ``libbrushsym_numeric.so`` in ``dest_dir`` (strict C99 flags, ``-lm``)."""
+    cc = cc or shutil.which("gcc") or shutil.which("cc")
+    if not cc:
+        raise RuntimeError("no C compiler (gcc or cc) found")
+    src = Path(srcdir or source_dir()) / "brushsym_numeric.c"
+    out = Path(dest_dir) / "libbrushsym_numeric.so"
+    cmd = [cc, *STRICT_FLAGS, opt, "-fPIC", "-shared", "-o", str(out), str(src), "-lm", *extra]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stderr}")
+    return out
+
+
+def compile_snippet(code: str, dest_dir, name="snippet", *, cc=None, opt="-O2") -> ctypes.CDLL:
+    """Compile a small C source (e.g. a callback) into a shared object and load it."""
+    cc = cc or shutil.which("gcc") or shutil.which("cc")
+    src = Path(dest_dir) / f"{name}.c"
+    out = Path(dest_dir) / f"lib{name}.so"
+    src.write_text(code)
+    cmd = [cc, *STRICT_FLAGS, opt, "-fPIC", "-shared", "-o", str(out), str(src), "-lm"]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stderr}")
+    return ctypes.CDLL(str(out))
+
+
+class BrushsymError(ctypes.Structure):
+    _fields_ = [("code", ctypes.c_int), ("index", ctypes.c_size_t), ("message", ctypes.c_char_p)]
+
+
+class CError(Exception):
+    """A nonzero status of a C function."""
+
+    def __init__(self, code, index, message, strerror=""):
+        self.code, self.index, self.message = code, index, message
+        super().__init__(f"[{code}: {strerror}] at index {index}: {message}")
+
+
+_DP = ctypes.POINTER(ctypes.c_double)
+
+
+def callback_type(nparams):
+    """``typedef void (*brushsym_callback<P>)(double, ..., double *out, void *ctx)``."""
+    return ctypes.CFUNCTYPE(None, *([ctypes.c_double] * nparams), _DP, ctypes.c_void_p)
+
+
+class CLibrary:
+    """The loaded library, with the signatures of :data:`KERNELS` set."""
+
+    def __init__(self, path, kernels=None):
+        if kernels is None:
+            from brushsym.numeric.brushsym_numeric import KERNELS as kernels
+        self.kernels = kernels
+        self.lib = ctypes.CDLL(str(path))
+        self.lib.brushsym_strerror.restype = ctypes.c_char_p
+        self.lib.brushsym_strerror.argtypes = [ctypes.c_int]
+        self._keep = []
+        for name, meta in kernels.items():
+            fn = getattr(self.lib, f"brushsym_{name}")
+            argtypes = [ctypes.c_size_t] + [_DP] * len(meta["args"])
+            for _, nparams, _ in meta["callbacks"]:
+                argtypes += [callback_type(nparams), ctypes.c_void_p]
+            argtypes += [_DP] * len(meta["outputs"]) + [ctypes.POINTER(BrushsymError)]
+            fn.argtypes = argtypes
+            fn.restype = ctypes.c_int
+
+    def strerror(self, code):
+        return self.lib.brushsym_strerror(code).decode()
+
+    def callback(self, fn, nparams=2, nresults=2):
+        """A C callback calling the Python ``fn(*params) -> sequence of nresults floats``."""
+
+        def tramp(*args):
+            *params, out, _ctx = args
+            res = fn(*params)
+            for j in range(nresults):
+                out[j] = res[j]
+
+        cb = callback_type(nparams)(tramp)
+        self._keep.append(cb)
+        return cb
+
+    def call(self, name, *args, callbacks=(), contexts=None, raw=False):
+        """Evaluate kernel ``name`` on the broadcast arguments (flattened).
+
+        ``callbacks``: ctypes function pointers (see :meth:`callback`, or a C
+        function cast with ``ctypes.cast(lib.f, callback_type(2))``);
+        ``contexts``: their ``void *ctx`` (default NULL).  Returns the tuple of
+        output arrays (shape of the broadcast inputs), or raises CError; with
+        ``raw=True`` returns ``(status, error, outputs)`` instead."""
+        meta = self.kernels[name]
+        if len(args) != len(meta["args"]):
+            raise TypeError(f"{name} takes {len(meta['args'])} arguments")
+        arrays = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64) for a in args))
+        shape = arrays[0].shape
+        flat = [np.ascontiguousarray(a.ravel()) for a in arrays]
+        n = flat[0].size if flat else 0
+        outs = [np.empty(n) for _ in meta["outputs"]]
+        cargs = [n] + [a.ctypes.data_as(_DP) for a in flat]
+        contexts = list(contexts or [None] * len(meta["callbacks"]))
+        if len(callbacks) != len(meta["callbacks"]):
+            raise TypeError(f"{name} takes {len(meta['callbacks'])} callbacks")
+        for cb, ctx in zip(callbacks, contexts):
+            cargs += [cb, ctx]
+        cargs += [o.ctypes.data_as(_DP) for o in outs]
+        err = BrushsymError()
+        cargs.append(ctypes.byref(err))
+        rc = getattr(self.lib, f"brushsym_{name}")(*cargs)
+        outs = tuple(o.reshape(shape) for o in outs)
+        if raw:
+            return rc, err, outs
+        if rc != 0:
+            raise CError(rc, err.index, (err.message or b"").decode(), self.strerror(rc))
+        return outs

@@ -1,0 +1,427 @@
+"""Backend-neutral lowering of a :class:`~brushsym.codegen.spec.KernelSpec`.
+
+The NumPy and C printers share this intermediate representation, so that
+both backends evaluate exactly the same expressions, in the same order, with
+the same temporaries:
+
+* the argument symbols are replaced by plain (assumption-free) symbols named
+  after the arguments, since the generated code takes any double;
+* every distinct application ``f(e1, ..., ek)`` of a callback function is an
+  :class:`App`; its value is a result symbol (``_ic0_0``, ``_ic0_1``, ...);
+* every condition and the outputs become :class:`Block` objects: a list of
+  statements (:class:`Temp` from :func:`sympy.cse`, :class:`Call` of a
+  callback, :class:`Branch` of a ``Piecewise``) and the result expressions.
+
+``Piecewise`` expressions are folded to the top (:func:`sympy.piecewise_fold`)
+and split into a two-way :class:`Branch` per condition: the first branch is
+evaluated where its condition holds, the rest (recursively) on the remaining
+points only.  Outputs sharing the same first condition share the branch.
+Callback applications appearing in a branch are evaluated inside it, so on
+its points only; applications appearing in conditions, or already computed
+in an enclosing scope, are computed once and passed down.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import keyword
+
+import sympy as sp
+from sympy.core.function import AppliedUndef
+
+from .spec import Condition, KernelSpec
+
+
+class GeneratorError(Exception):
+    """The spec cannot be turned into code (bad names, unknown symbols, ...)."""
+
+
+# names the generated code uses itself (C wrapper locals, Python helpers)
+RESERVED = {"n", "i", "rc", "msg", "err", "numpy", "math", "InputError"}
+C_KEYWORDS = set("""auto break case char const continue default do double else enum extern
+float for goto if inline int long register restrict return short signed sizeof static struct
+switch typedef union unsigned void volatile while _Bool _Complex _Imaginary""".split())
+
+
+@dataclasses.dataclass
+class App:
+    """A distinct application of a callback: ``callback(*args)``."""
+
+    number: int  # kernel-wide, names the results: _<callback><number>_<j>
+    cb_index: int
+    callback: object  # spec.Callback
+    args: tuple  # expressions (plain symbols; inner applications replaced)
+    results: tuple  # one symbol per function of the callback
+    text: str  # e.g. "ic(s + x, y)"
+    func_texts: tuple  # e.g. ("U_x0(s + x, y)", "U_y0(s + x, y)")
+
+    @property
+    def name(self):
+        return f"_{self.callback.name}{self.number}"
+
+
+@dataclasses.dataclass
+class Temp:
+    symbol: sp.Symbol
+    expr: sp.Basic
+
+
+@dataclasses.dataclass
+class Call:
+    app: App
+
+
+@dataclasses.dataclass
+class Branch:
+    """``slots`` of the enclosing block take ``then.results`` where ``cond``
+    holds and ``other.results`` elsewhere."""
+
+    number: int  # kernel-wide (names the mask _m<number>)
+    cond: sp.Basic
+    text: str  # the condition as written in the spec
+    then: "Block"
+    other: "Block"
+    slots: list
+
+
+@dataclasses.dataclass
+class Block:
+    number: int  # kernel-wide (names the Python helper)
+    stmts: list
+    results: list  # per slot: an expression, or None when a Branch fills it
+    params: list = dataclasses.field(default_factory=list)  # symbols used from outside
+    callbacks: list = dataclasses.field(default_factory=list)  # cb indices called inside
+
+    @property
+    def has_branch(self):
+        return any(isinstance(s, Branch) for s in self.stmts)
+
+    def calls(self):
+        """Every application called in this block or below."""
+        out = []
+        for st in self.stmts:
+            if isinstance(st, Call):
+                out.append(st.app)
+            elif isinstance(st, Branch):
+                out += st.then.calls() + st.other.calls()
+        return out
+
+
+@dataclasses.dataclass
+class Check:
+    """A validated condition: ``block.results[0]`` must be true everywhere."""
+
+    index: int
+    text: str
+    equation: str | None
+    block: Block
+    values: list  # (label, symbol) shown in error messages
+    implied: bool = False  # added from a symbol assumption
+
+
+@dataclasses.dataclass
+class ArgInfo:
+    symbol: sp.Symbol  # plain symbol named after the argument
+    name: str
+    doc: str
+    unit: str
+    original: sp.Symbol
+
+
+@dataclasses.dataclass
+class OutInfo:
+    name: str
+    doc: str
+    unit: str
+    expr: sp.Basic  # plain symbols, Piecewise folded, callbacks as applications
+
+
+@dataclasses.dataclass
+class Kernel:
+    spec: KernelSpec
+    name: str
+    claim_id: str | None
+    module: str | None
+    args: list
+    outputs: list
+    callbacks: list  # spec.Callback
+    checks: list  # Check, in order
+    apps: list  # every App, kernel-wide
+
+    def lower_outputs(self, available):
+        """The outputs as a Block; ``available`` maps application keys already
+        computed in the enclosing scope to their App (NumPy: those computed by
+        the checks; C: none, the checks run in separate loops)."""
+        low = self._lowerer
+        low.ntemp, low.nblock, low.nbranch = self._counters  # same names in both backends
+        return low.block([o.expr for o in self.outputs], dict(available))
+
+    def check_apps(self):
+        """Apps computed by the checks, in order (key -> App)."""
+        out = {}
+        for c in self.checks:
+            for app in c.block.calls():
+                out[_key(app)] = app
+        return out
+
+
+def _key(app):
+    return (app.cb_index, app.args)
+
+
+def is_true(expr):
+    return expr is True or expr == sp.true
+
+
+class _Lowerer:
+    def __init__(self, kernel: Kernel, funcs):
+        self.k = kernel
+        self.funcs = funcs  # undefined function class -> (cb_index, j)
+        self.apps = {}  # key -> App
+        self.ntemp = 0
+        self.nblock = 0
+        self.nbranch = 0
+        self.argsyms = [a.symbol for a in kernel.args]
+
+    # -- callback applications ------------------------------------------------
+    def replace_apps(self, expr, local, available):
+        """Replace callback applications (innermost first) by result symbols;
+        applications not in ``available`` are appended to ``local``."""
+        if isinstance(expr, AppliedUndef) and expr.func in self.funcs:
+            args = tuple(self.replace_apps(a, local, available) for a in expr.args)
+            cbi, j = self.funcs[expr.func]
+            cb = self.k.callbacks[cbi]
+            if len(args) != len(cb.params):
+                raise GeneratorError(f"{self.k.name}: {expr} applies callback {cb.name!r} to "
+                                     f"{len(args)} arguments, it takes {len(cb.params)}")
+            key = (cbi, args)
+            app = self.apps.get(key)
+            if app is None:
+                number = len([a for a in self.apps.values() if a.cb_index == cbi])
+                name = f"_{cb.name}{number}"
+                results = tuple(sp.Symbol(f"{name}_{i}") for i in range(len(cb.functions)))
+                argtext = ", ".join(sp.sstr(a) for a in args)
+                app = App(number, cbi, cb, args, results, f"{cb.name}({argtext})",
+                          tuple(f"{f.__name__}({argtext})" for f in cb.functions))
+                self.apps[key] = app
+                self.k.apps.append(app)
+            if key not in available and all(_key(a) != key for a in local):
+                local.append(app)
+            return app.results[j]
+        if isinstance(expr, AppliedUndef):
+            raise GeneratorError(f"{self.k.name}: {expr} applies an undefined function that is "
+                                 f"not a callback of the kernel")
+        if not expr.args:
+            return expr
+        new = [self.replace_apps(a, local, available) for a in expr.args]
+        if all(n is o for n, o in zip(new, expr.args)):
+            return expr
+        return expr.func(*new)
+
+    # -- common subexpressions and scheduling ---------------------------------
+    def cse(self, exprs):
+        if not exprs:
+            return [], []
+        gen = sp.numbered_symbols("_t", start=self.ntemp)
+        repl, reduced = sp.cse(list(exprs), symbols=gen, order="canonical")
+        for sym, _ in repl:
+            self.ntemp = max(self.ntemp, int(sym.name[2:]) + 1)
+        return repl, reduced
+
+    def block(self, targets, available):
+        """Lower ``targets`` (expressions of the args) evaluated on one point set."""
+        number = self.nblock
+        self.nblock += 1
+        direct, groups = {}, {}
+        for i, t in enumerate(targets):
+            t = sp.piecewise_fold(t) if t.has(sp.Piecewise) else t
+            if isinstance(t, sp.Piecewise):
+                e0, c0 = t.args[0]
+                rest = t.args[1:]
+                if not rest:
+                    other = sp.nan  # undefined outside: caught by the finiteness checks
+                else:
+                    other = sp.Piecewise(*rest) if not is_true(rest[0].cond) else rest[0].expr
+                groups.setdefault(c0, []).append((i, e0, other))
+            else:
+                direct[i] = t
+        local = []
+        d_red = {i: self.replace_apps(e, local, available) for i, e in direct.items()}
+        conds = list(groups)
+        c_red = [self.replace_apps(c, local, available) for c in conds]
+        # applications first (their arguments), then conditions, then direct results
+        app_args = [a for app in local for a in app.args]
+        items = app_args + c_red + [d_red[i] for i in sorted(d_red)]
+        repl, reduced = self.cse(items)
+        na, nc = len(app_args), len(c_red)
+        red_app_args, red_conds, red_direct = reduced[:na], reduced[na:na + nc], reduced[na + nc:]
+        temps = dict(repl)
+        order = {sym: i for i, (sym, _) in enumerate(repl)}
+        app_of = {}
+        pos = 0
+        local_args = {}
+        for app in local:
+            local_args[app.name] = red_app_args[pos:pos + len(app.args)]
+            pos += len(app.args)
+            for r in app.results:
+                app_of[r] = app
+        stmts, done = [], set()
+
+        def need(expr):
+            syms = sorted(expr.free_symbols, key=lambda s: (order.get(s, -1), s.name))
+            for sym in syms:
+                if sym in done:
+                    continue
+                if sym in temps:
+                    need(temps[sym])
+                    done.add(sym)
+                    stmts.append(Temp(sym, temps[sym]))
+                elif sym in app_of:
+                    app = app_of[sym]
+                    for a in local_args[app.name]:
+                        need(a)
+                    for r in app.results:
+                        done.add(r)
+                    stmts.append(Call(dataclasses.replace(app, args=tuple(local_args[app.name]))))
+
+        # every application of this level is called even if cse made its use disappear
+        for app in local:
+            need(app.results[0])
+        here = dict(available)
+        for app in local:
+            here[_key(app)] = app
+        results = [None] * len(targets)
+        for c, cr in zip(conds, red_conds):
+            need(cr)
+            members = groups[c]
+            num = self.nbranch
+            self.nbranch += 1
+            then = self.block([e for _, e, _ in members], here)
+            other = self.block([o for _, _, o in members], here)
+            stmts.append(Branch(num, cr, sp.sstr(c), then, other, [i for i, _, _ in members]))
+        for i, r in zip(sorted(d_red), red_direct):
+            need(r)
+            results[i] = r
+        blk = Block(number, stmts, results)
+        # parameters: symbols used here or below and not defined here
+        defined, used = set(), set()
+        cbs = set()
+        for st in stmts:
+            if isinstance(st, Temp):
+                used |= st.expr.free_symbols
+                defined.add(st.symbol)
+            elif isinstance(st, Call):
+                for a in st.app.args:
+                    used |= a.free_symbols
+                defined |= set(st.app.results)
+                cbs.add(st.app.cb_index)
+            else:
+                used |= st.cond.free_symbols
+                used |= set(st.then.params) | set(st.other.params)
+                cbs |= set(st.then.callbacks) | set(st.other.callbacks)
+        for r in results:
+            if r is not None:
+                used |= r.free_symbols
+        free = used - defined
+        argset = {s: i for i, s in enumerate(self.argsyms)}
+        appsyms = {r: (a.number, a.cb_index, j) for a in self.apps.values()
+                   for j, r in enumerate(a.results)}
+        unknown = [s for s in free if s not in argset and s not in appsyms]
+        if unknown:
+            raise GeneratorError(f"{self.k.name}: symbols {sorted(map(str, unknown))} are not "
+                                 f"arguments of the kernel")
+        blk.params = sorted(free, key=lambda s: (0, argset[s]) if s in argset
+                            else (1,) + appsyms[s][1::-1] + (appsyms[s][2],))
+        blk.callbacks = sorted(cbs)
+        return blk
+
+
+def lower(spec: KernelSpec, module=None) -> Kernel:
+    """Lower a spec: check names, map symbols, build the checks."""
+    name = spec.name
+    if not name or not name.isidentifier() or keyword.iskeyword(name):
+        raise GeneratorError(f"bad kernel name {name!r}")
+    names = [a.name for a in spec.args] + [o.name for o in spec.outputs]
+    names += [c.name for c in spec.callbacks] + [f"{c.name}_ctx" for c in spec.callbacks]
+    for nm in names:
+        if (not nm.isidentifier() or keyword.iskeyword(nm) or nm.startswith("_")
+                or nm in RESERVED or nm in C_KEYWORDS):
+            raise GeneratorError(f"{name}: {nm!r} cannot name an argument, output or callback")
+    dup = {nm for nm in names if names.count(nm) > 1}
+    if dup:
+        raise GeneratorError(f"{name}: names {sorted(dup)} are used twice")
+    args = [ArgInfo(sp.Symbol(a.name), a.name, a.doc, a.unit, a.symbol) for a in spec.args]
+    symmap = {a.original: a.symbol for a in args}
+    if len(symmap) != len(args):
+        raise GeneratorError(f"{name}: two arguments share a symbol")
+    funcs = {}
+    for i, cb in enumerate(spec.callbacks):
+        for j, f in enumerate(cb.functions):
+            funcs[f] = (i, j)
+
+    def plain(e):
+        return sp.sympify(e).xreplace(symmap)
+
+    outputs = []
+    for o in spec.outputs:
+        if not o.name.isidentifier():
+            raise GeneratorError(f"{name}: bad output name {o.name!r}")
+        outputs.append(OutInfo(o.name, o.doc, o.unit, plain(o.expr)))
+    k = Kernel(spec, name, spec.claim_id, module, args, outputs, list(spec.callbacks), [], [])
+    low = _Lowerer(k, funcs)
+    k._lowerer = low
+    # conditions: the spec's, in order, preceded by those the assumptions of the
+    # argument symbols imply and the spec does not state
+    conds = []
+    for c in spec.conditions:
+        e = c.expr
+        if is_true(e) or e is False or e == sp.false:
+            raise GeneratorError(
+                f"{name}: condition {c.text!r} evaluated to {e} (from the symbols' assumptions); "
+                f"write it unevaluated, e.g. sympy.Gt(a, 0, evaluate=False), so that the "
+                f"generated code checks it")
+        e = plain(e)
+        conds.append((e, c.text, c.equation, False))
+    stated = {e for e, *_ in conds}
+    implied = []
+    for a in args:
+        sym = a.symbol
+        if a.original.is_positive:
+            rel, txt = sp.Gt(sym, 0, evaluate=False), f"{a.name} > 0"
+        elif a.original.is_nonnegative:
+            rel, txt = sp.Ge(sym, 0, evaluate=False), f"{a.name} >= 0"
+        else:
+            continue
+        covered = any(_implies_sign(e, sym, a.original) for e in stated)
+        if not covered:
+            implied.append((rel, f"{txt} ({a.doc}; assumed by the derivation)", None, True))
+    available = {}
+    for idx, (e, text, eq, imp) in enumerate(implied + conds):
+        blk = low.block([e], available)
+        for app in blk.calls():
+            available[_key(app)] = app
+        values = [(s.name, s) for s in sorted(
+            (e.free_symbols & set(symmap.values())), key=[a.symbol for a in args].index)]
+        k.checks.append(Check(idx, text, eq, blk, values, imp))
+    k._counters = (low.ntemp, low.nblock, low.nbranch)
+    return k
+
+
+def _implies_sign(e, sym, original):
+    """Whether condition ``e`` states the sign of ``sym`` (``sym > 0``, ``sym >= 0``...)."""
+    rels = e.args if isinstance(e, sp.And) else (e,)
+    for r in rels:
+        if isinstance(r, sp.core.relational.Relational):
+            lhs, rhs = r.lhs, r.rhs
+            if isinstance(r, (sp.StrictGreaterThan, sp.GreaterThan)) and lhs == sym and rhs == 0:
+                if isinstance(r, sp.StrictGreaterThan) or not original.is_positive:
+                    return True
+            if isinstance(r, (sp.StrictLessThan, sp.LessThan)) and rhs == sym and lhs == 0:
+                if isinstance(r, sp.StrictLessThan) or not original.is_positive:
+                    return True
+    return False
+
+
+def app_values(app):
+    """(label, symbol) pairs describing an application's results in messages."""
+    return list(zip(app.func_texts, app.results))

@@ -1,0 +1,482 @@
+"""The NumPy backend: one module of vectorised evaluators.
+
+Each kernel becomes a function ``name(arg1, ..., argN, callback1, ...)``:
+the arguments are broadcast together (float64), validated (finite, then the
+spec's conditions in order), the outputs are computed and checked finite, and
+returned as a named tuple.  ``Piecewise`` outputs are evaluated with masks,
+each branch in a helper function called on its points only (so a branch is
+never evaluated where it does not apply, and callbacks are only called where
+their values are used).
+
+The generated module needs NumPy only; it raises
+:class:`brushsym.errors.InputError` when brushsym is importable and an
+identical local class otherwise.
+"""
+
+from __future__ import annotations
+
+from sympy.printing.numpy import NumPyPrinter
+
+from .ir import Block, Branch, Call, GeneratorError, Kernel, Temp
+from .printing import PrinterMixin
+
+
+class BrushsymNumPyPrinter(PrinterMixin, NumPyPrinter):
+    """NumPy printer with expanded small powers, full-precision floats and
+    infix boolean operators (``&``, ``|``, ``~``) on arrays."""
+
+    _one = "1"
+    _sqrt = "numpy.sqrt"
+    _true, _false = "True", "False"
+
+    def __init__(self, settings=None):
+        super().__init__(settings or {})
+
+    def _pow_fallback(self, expr):
+        return self._hprint_Pow(expr, rational=False, sqrt="numpy.sqrt")
+
+    def _print_Abs(self, expr):
+        return f"numpy.abs({self._print(expr.args[0])})"
+
+    def _print_Rational(self, expr):
+        return f"{expr.p}/{expr.q}"
+
+
+_printer = BrushsymNumPyPrinter()
+
+
+def pyexpr(expr) -> str:
+    return _printer.doprint(expr)
+
+
+RUNTIME = r'''
+import collections
+
+import numpy
+
+try:
+    from brushsym.errors import InputError
+except ImportError:  # this file copied alone: an identical exception
+    class InputError(ValueError):
+        """Raised when an input violates a condition of the model or of the paper."""
+
+        def __init__(self, condition, equation=None, detail=""):
+            self.condition = condition
+            self.equation = equation
+            where = f", Eq. ({equation})" if equation else ""
+            msg = f"condition {condition} violated{where}"
+            if detail:
+                msg += f": {detail}"
+            super().__init__(msg)
+
+
+# ---------------------------------------------------------------------------
+# runtime support
+# ---------------------------------------------------------------------------
+class _Points:
+    """The points of ``parent`` (a shape, or another _Points) where ``mask`` holds."""
+
+    __slots__ = ("parent", "mask")
+
+    def __init__(self, parent, mask):
+        self.parent = parent
+        self.mask = mask
+
+
+def _level_shape(at):
+    return at if isinstance(at, tuple) else (int(numpy.count_nonzero(at.mask)),)
+
+
+def _position(at, j):
+    """Index, in the broadcast inputs, of point ``j`` (flat) of the point set ``at``."""
+    while isinstance(at, _Points):
+        j = int(numpy.flatnonzero(at.mask)[j])
+        at = at.parent
+    idx = tuple(int(i) for i in numpy.unravel_index(j, at)) if at else ()
+    return idx[0] if len(idx) == 1 else idx
+
+
+def _fmt(v):
+    return repr(float(v))
+
+
+def _first_bad(ok, at):
+    shape = _level_shape(at)
+    bad = ~numpy.broadcast_to(ok, shape)
+    nbad = int(numpy.count_nonzero(bad))
+    j = int(numpy.flatnonzero(bad)[0])
+    return shape, j, nbad
+
+
+def _values(shape, j, values):
+    return ", ".join(f"{label} = {_fmt(numpy.broadcast_to(v, shape).flat[j])}"
+                     for label, v in values)
+
+
+def _prepare(names, values):
+    """Broadcast shape and float64 arrays of the arguments; each must be finite."""
+    arrays = []
+    for name, v in zip(names, values):
+        if numpy.iscomplexobj(v):
+            raise TypeError(f"argument {name} is complex")
+        arrays.append(numpy.asarray(v, dtype=numpy.float64))
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays))
+    except ValueError:
+        shapes = ", ".join(f"{n}: {a.shape}" for n, a in zip(names, arrays))
+        raise InputError("arguments broadcastable together", None, shapes) from None
+    for name, a in zip(names, arrays):
+        ok = numpy.isfinite(a)
+        if not ok.all():
+            shape_, j, nbad = _first_bad(ok, shape)
+            raise InputError(f"{name} finite", None,
+                             f"{nbad} of {max(1, int(numpy.prod(shape)))} points, the first at "
+                             f"index {_position(shape, j)}: {_values(shape_, j, ((name, a),))}")
+    return shape, arrays
+
+
+def _callable(fn, name):
+    if not callable(fn):
+        raise TypeError(f"callback {name} must be callable, got {type(fn).__name__}")
+
+
+def _check(ok, condition, equation, at, *values):
+    """Raise InputError unless ``ok`` holds at every point."""
+    if numpy.all(ok):
+        return
+    shape, j, nbad = _first_bad(ok, at)
+    raise InputError(condition, equation,
+                     f"{nbad} of {max(1, int(numpy.prod(shape)))} points, the first at index "
+                     f"{_position(at, j)}: {_values(shape, j, values)}")
+
+
+def _call(fn, name, text, labels, params, args, at):
+    """Call a callback once on the points ``at``; its results must be finite."""
+    args = numpy.broadcast_arrays(*(numpy.asarray(a, dtype=numpy.float64) for a in args))
+    shape = args[0].shape
+    res = fn(*args)
+    try:
+        res = tuple(res)
+    except TypeError:
+        raise TypeError(f"callback {text} must return a sequence of {len(labels)} arrays") from None
+    if len(res) != len(labels):
+        raise TypeError(f"callback {text} returned {len(res)} values, expected {len(labels)} "
+                        f"({', '.join(labels)})")
+    out = []
+    for label, r in zip(labels, res):
+        if numpy.iscomplexobj(r):
+            raise TypeError(f"callback {text} returned a complex {label}")
+        r = numpy.asarray(r, dtype=numpy.float64)
+        if numpy.broadcast_shapes(r.shape, shape) != shape:
+            raise ValueError(f"callback {text} returned {label} of shape {r.shape}, "
+                             f"expected {shape}")
+        out.append(r)
+    for label, r in zip(labels, out):
+        ok = numpy.isfinite(r)
+        if not ok.all():
+            lshape = _level_shape(at)
+            bad = ~numpy.broadcast_to(ok, numpy.broadcast_shapes(shape, lshape))
+            bad = numpy.broadcast_to(bad, lshape)
+            j = int(numpy.flatnonzero(bad)[0])
+            vals = ((label, r),) + tuple(zip(params, args))
+            raise InputError(f"finite values of the callback {name}", None,
+                             f"{int(numpy.count_nonzero(bad))} of {max(1, int(numpy.prod(lshape)))} "
+                             f"points, the first at index {_position(at, j)}: "
+                             f"{_values(lshape, j, vals)}")
+    return out
+
+
+def _take(mask, *values):
+    """The ``values`` on the points where ``mask`` holds (scalars stay scalars)."""
+    return [v if v.ndim == 0 else numpy.broadcast_to(v, mask.shape)[mask] for v in values]
+
+
+def _fit(v, shape):
+    """A fresh float64 array of ``shape`` holding the computed ``v``."""
+    v = numpy.asarray(v, dtype=numpy.float64)
+    return v if v.shape == shape and v.flags.writeable else numpy.array(numpy.broadcast_to(v, shape))
+
+
+def _copy(v, shape):
+    """A copy of ``v`` (an argument or a callback result) broadcast to ``shape``."""
+    return numpy.array(numpy.broadcast_to(numpy.asarray(v, dtype=numpy.float64), shape))
+
+
+def _finish(shape, texts, outputs, names, inputs):
+    """Every output must be finite; 0-d results become scalars."""
+    inputs = tuple(zip(names, inputs))
+    for text, v in zip(texts, outputs):
+        ok = numpy.isfinite(v)
+        if not ok.all():
+            _, j, nbad = _first_bad(ok, shape)
+            raise InputError(text, None,
+                             f"{nbad} of {max(1, int(numpy.prod(shape)))} points, the first at "
+                             f"index {_position(shape, j)}: "
+                             f"{_values(shape, j, (('value', v),) + tuple(inputs))}")
+    return tuple(v[()] if v.ndim == 0 else v for v in outputs)
+'''
+
+
+def call_lines(ind, head, items, tail=")", width=99):
+    """``head`` + items joined by ", " + ``tail``, broken (aligned after ``head``)
+    so that lines stay within ``width`` where the items allow it."""
+    lines, cur = [], ind + head
+    pad = " " * len(cur)
+    for i, it in enumerate(items):
+        piece = it + ("," if i < len(items) - 1 else tail)
+        if cur.strip() and len(cur) + 1 + len(piece) > width and cur != ind + head:
+            lines.append(cur.rstrip())
+            cur = pad + piece
+        else:
+            cur += ("" if cur.endswith(("(", "[")) or cur == ind + head else " ") + piece
+    lines.append(cur)
+    return lines
+
+
+def _tuple(items):
+    return "(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")"
+
+
+def _result_class(k: Kernel):
+    return "".join(p.capitalize() for p in k.name.split("_")) + "Result"
+
+
+def _wrap(text, indent, width=92):
+    import textwrap
+
+    return textwrap.fill(text, width=width, initial_indent=indent, subsequent_indent=indent,
+                         break_long_words=False, break_on_hyphens=False)
+
+
+def _hang(text, width=92):
+    import textwrap
+
+    return textwrap.fill(text, width=width, subsequent_indent="   ", break_long_words=False,
+                         break_on_hyphens=False)
+
+
+def _output_text(o):
+    return f"finite output {o.name} ({o.doc}, {o.unit})"
+
+
+def _callback_text(cb):
+    return f"finite values of the callback {cb.name}"
+
+
+def _docstring(k: Kernel, out_block: Block) -> str:
+    spec = k.spec
+    L = []
+    L.append(_wrap(spec.doc, ""))
+    L.append("")
+    src = f"Generated from claim ``{k.claim_id}``" + (f" (``{k.module}``)" if k.module else "")
+    L.append(_wrap(src + " by ``brushsym codegen``.", ""))
+    L.append("")
+    L.append("Parameters")
+    L.append("----------")
+    for a in k.args:
+        L.append(f"{a.name} : array_like")
+        L.append(_wrap(f"{a.doc} [{a.unit}]", "    "))
+    for i, cb in enumerate(k.callbacks):
+        params = ", ".join(cb.params)
+        funcs = ", ".join(f.__name__ for f in cb.functions)
+        apps = ", ".join(f"``{app.text}``" for app in k.apps if app.cb_index == i)
+        L.append(f"{cb.name} : callable")
+        L.append(_wrap(f"``{cb.name}({params}) -> ({funcs})``: {cb.doc}. Called once per distinct "
+                       f"argument tuple ({apps}), on the points that need it, with float64 "
+                       f"arrays of equal shape; returns {len(cb.functions)} array_like "
+                       f"broadcastable to that shape, finite.", "    "))
+    L.append("")
+    L.append("Returns")
+    L.append("-------")
+    L.append(f"{_result_class(k)}")
+    L.append(_wrap("Named tuple of float64 arrays of the broadcast shape of the arguments "
+                   "(scalars when all arguments are scalars):", "    "))
+    for o in k.outputs:
+        L.append(_wrap(f"``{o.name}``: {o.doc} [{o.unit}]", "        "))
+    L.append("")
+    L.append("Raises")
+    L.append("------")
+    L.append("InputError")
+    L.append(_wrap("Naming the violated condition, its equation in the paper and the first "
+                   "offending point, when a condition below fails.", "    "))
+    L.append("")
+    L.append("Notes")
+    L.append("-----")
+    L.append("Conditions, checked in this order on every point:")
+    L.append("")
+    L.append("1. every argument is finite;")
+    for i, c in enumerate(k.checks, start=2):
+        eq = f", Eq. ({c.equation})" if c.equation else ""
+        L.append(_hang(f"{i}. {c.text}{eq};"))
+    n = len(k.checks) + 2
+    if k.callbacks:
+        L.append(f"{n}. the callback values are finite;")
+        n += 1
+    L.append(f"{n}. the outputs are finite.")
+    branches = [st for st in out_block.stmts if isinstance(st, Branch)]
+    if branches:
+        L.append("")
+        for br in branches:
+            names = ", ".join(k.outputs[s].name for s in br.slots)
+            verb = "are" if len(br.slots) > 1 else "is"
+            L.append(_wrap(f"{names} {verb} piecewise: one expression where ``{br.text}``, "
+                           f"another elsewhere; each is evaluated only on its points.", ""))
+    return "\n".join(L)
+
+
+class NumPyKernelPrinter:
+    def __init__(self, k: Kernel):
+        self.k = k
+        self.helpers = []  # rendered helper functions
+        self.appsyms = {r: (app, j) for app in k.apps for j, r in enumerate(app.results)}
+
+    # -- pieces -----------------------------------------------------------------
+    def _label(self, sym):
+        if sym in self.appsyms:
+            app, j = self.appsyms[sym]
+            return app.func_texts[j]
+        return sym.name
+
+    def _stmt_lines(self, st, at, shape, dests, ind):
+        k = self.k
+        if isinstance(st, Temp):
+            return [f"{ind}{st.symbol.name} = {pyexpr(st.expr)}"]
+        if isinstance(st, Call):
+            app = st.app
+            cb = app.callback
+            res = ", ".join(r.name for r in app.results) + ("," if len(app.results) == 1 else "")
+            items = [cb.name, repr(cb.name), repr(app.text),
+                     _tuple([repr(t) for t in app.func_texts]),
+                     _tuple([repr(p) for p in cb.params]),
+                     _tuple([pyexpr(a) for a in app.args]), at]
+            return call_lines(ind, f"{res} = _call(", items)
+        if isinstance(st, Branch):
+            m = f"_m{st.number}"
+            lines = [f"{ind}{m} = numpy.broadcast_to({pyexpr(st.cond)}, {shape})"]
+            for s in st.slots:
+                lines.append(f"{ind}{dests[s]} = numpy.empty({shape})")
+            for which, blk, mask in (("then", st.then, m), ("else", st.other, f"~{m}")):
+                mv = m if which == "then" else f"_not{m}"
+                if which == "else":
+                    lines.append(f"{ind}{mv} = ~{m}")
+                helper = self._helper(blk, st, which)
+                params = [f"*_take({mv}, {', '.join(p.name for p in blk.params)})"] if blk.params else []
+                params += [k.callbacks[c].name for c in blk.callbacks]
+                if blk.calls() or blk.has_branch:
+                    params.append(f"_Points({at}, {mv})")
+                lhs = ", ".join(f"{dests[s]}[{mv}]" for s in st.slots)
+                if len(st.slots) == 1:
+                    lhs += ","
+                lines.append(f"{ind}if {mv}.any():")
+                lines += call_lines(ind + "    ", f"{lhs} = {helper}(", params)
+            return lines
+        raise TypeError(st)
+
+    def _helper(self, blk: Block, br: Branch, which):
+        k = self.k
+        name = f"_{k.name}_b{blk.number}"
+        params = [p.name for p in blk.params] + [k.callbacks[c].name for c in blk.callbacks]
+        needs_at = bool(blk.calls() or blk.has_branch)
+        if needs_at:
+            params.append("_at")
+        where = f"``{br.text}`` holds" if which == "then" else f"``{br.text}`` does not hold"
+        lines = call_lines("", f"def {name}(", params, tail="):") + [
+                 f'    """{k.name}: the branch where {where}."""']
+        if blk.has_branch:
+            lines.append("    _shape = _level_shape(_at)")
+        dests = {i: f"_r{blk.number}_{i}" for i in range(len(blk.results))}
+        for st in blk.stmts:
+            lines += self._stmt_lines(st, "_at", "_shape", dests, "    ")
+        rets = [dests[i] if r is None else pyexpr(r) for i, r in enumerate(blk.results)]
+        lines += call_lines("    ", "return (", rets, tail=",)" if len(rets) == 1 else ")")
+        self.helpers.append("\n".join(lines))
+        return name
+
+    # -- the kernel ----------------------------------------------------------
+    def render(self):
+        k = self.k
+        for c in k.checks:
+            if c.block.has_branch:
+                raise GeneratorError(f"{k.name}: condition {c.text!r} contains a Piecewise")
+        out_block = k.lower_outputs(k.check_apps())
+        params = [a.name for a in k.args] + [cb.name for cb in k.callbacks]
+        L = call_lines("", f"def {k.name}(", params, tail="):")
+        doc = _docstring(k, out_block)
+        L.append('    """' + doc.replace("\\", "\\\\").replace("\n", "\n    ").replace("\n    \n", "\n\n")
+                 + '\n    """')
+        anames = [a.name for a in k.args]
+        L += call_lines("    ", f"_shape, {_tuple(anames)} = _prepare(",
+                        [f"_{k.name}_args", _tuple(anames)])
+        for cb in k.callbacks:
+            L.append(f"    _callable({cb.name}, {cb.name!r})")
+        for c in k.checks:
+            eq = f", Eq. ({c.equation})" if c.equation else ""
+            L.append(f"    # {c.text}{eq}")
+            for st in c.block.stmts:
+                L += self._stmt_lines(st, "_shape", "_shape", {}, "    ")
+            vals = [(nm, s.name) for nm, s in c.values]
+            vals += [(self._label(p), p.name) for p in c.block.params if p in self.appsyms]
+            for app in c.block.calls():
+                vals += [(t, r.name) for t, r in zip(app.func_texts, app.results)]
+            L += call_lines("    ", "_check(", [pyexpr(c.block.results[0]), repr(c.text),
+                                                  repr(c.equation), "_shape",
+                                                  *[f"({lab!r}, {nm})" for lab, nm in vals]])
+        L.append("    # outputs")
+        dests = {i: o.name for i, o in enumerate(k.outputs)}
+        for st in out_block.stmts:
+            L += self._stmt_lines(st, "_shape", "_shape", dests, "    ")
+        for i, r in enumerate(out_block.results):
+            if r is None:
+                continue
+            o = k.outputs[i]
+            fresh = not (r.is_Symbol and not r.name.startswith("_t")) and not r.is_Number
+            L.append(f"    {o.name} = {'_fit' if fresh else '_copy'}({pyexpr(r)}, _shape)")
+        L += call_lines("    ", f"return {_result_class(k)}(*_finish(",
+                        ["_shape", f"_{k.name}_outputs", _tuple([o.name for o in k.outputs]),
+                         f"_{k.name}_args", _tuple(anames)], tail="))")
+        main = "\n".join(L)
+        res = _tuple([repr(o.name) for o in k.outputs])
+        head = "\n".join(
+            [f"{_result_class(k)} = collections.namedtuple({_result_class(k)!r}, {res})",
+             f"_{k.name}_args = {_tuple([repr(a.name) for a in k.args])}",
+             f"_{k.name}_outputs = ("]
+            + [f"    {_output_text(o)!r}," for o in k.outputs] + [")"])
+        return "\n\n\n".join([head] + self.helpers + [main])
+
+
+def _metadata(kernels):
+    L = ["#: Signature of each kernel: argument, output and callback names (callback:",
+         "#: name, number of parameters, number of results), and the claim it comes from.",
+         "KERNELS = {"]
+    for k in kernels:
+        L.append(f"    {k.name!r}: {{")
+        L.append(f"        'args': ({', '.join(repr(a.name) for a in k.args)},),")
+        L.append(f"        'outputs': ({', '.join(repr(o.name) for o in k.outputs)},),")
+        cbs = ", ".join(f"({cb.name!r}, {len(cb.params)}, {len(cb.functions)})" for cb in k.callbacks)
+        L.append(f"        'callbacks': ({cbs}{',' if len(k.callbacks) == 1 else ''}),")
+        L.append(f"        'claim': {k.claim_id!r},")
+        L.append(f"        'module': {k.module!r},")
+        L.append("    },")
+    L.append("}")
+    return "\n".join(L)
+
+
+def render_module(kernels, header: str) -> str:
+    """The whole generated NumPy module, as a string."""
+    names = [k.name for k in kernels]
+    doc = ['"""NumPy evaluators of the verified closed forms of brushsym.', "",
+           "Generated by ``brushsym codegen`` from the kernel specs of the claims; see",
+           ":mod:`brushsym.evaluators` for the public access and the C library",
+           "``brushsym_numeric.c`` / ``.h`` next to this file for the same functions in C99.",
+           "", "Kernels:", ""]
+    for k in kernels:
+        doc.append(f"* :func:`{k.name}` (claim ``{k.claim_id}``)")
+    doc.append('"""')
+    parts = [header.rstrip("\n"), "\n".join(doc), RUNTIME.strip("\n"),
+             "__all__ = [\n" + "".join(f"    {n!r},\n" for n in names + [_result_class(k) for k in kernels]
+                                      + ["InputError", "KERNELS"]) + "]",
+             _metadata(kernels)]
+    for k in kernels:
+        parts.append("# " + "-" * 75 + f"\n# {k.name}\n# " + "-" * 75)
+        parts.append(NumPyKernelPrinter(k).render())
+    return "\n\n\n".join(parts) + "\n"

@@ -1,0 +1,23 @@
+"""Numerical solvers that do not use the closed forms of the paper.
+
+* :mod:`brushsym.solvers.characteristics` integrates the characteristic ODEs
+  (16) of the transport PDEs (15) and (39) backward to the leading edge or to
+  the initial condition and forward again (exact and classic theory).
+* :mod:`brushsym.solvers.bristles` follows the bristles one by one through
+  the patch (Lagrangian simulation of the classic theory along a line
+  y = const).
+
+They are used to validate the derivations and the generated evaluators.
+"""
+
+from .characteristics import (  # noqa: F401
+    CharacteristicResult,
+    EllipsePatch,
+    RectanglePatch,
+    TransportModel,
+    classic_u,
+    classic_u_steady,
+    make_patch,
+    solve,
+    steady_state,
+)

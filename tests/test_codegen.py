@@ -1,0 +1,488 @@
+"""The generated NumPy evaluators (``brushsym codegen``).
+
+* the committed files under numeric/ are up to date, and ``--check`` notices
+  a modified or missing file;
+* every classic kernel agrees with its SymPy expression evaluated at 50 digits,
+  on seeded random points inside the patch, on both sides of the travelling
+  edge, with a non-trivial initial condition;
+* bad inputs raise InputError naming the condition, its equation and the
+  first offending point; no NaN is returned silently;
+* Piecewise branches and callbacks are evaluated only where they apply;
+* the generator is general: a synthetic spec (nested Piecewise, atan2,
+  trigonometric functions, a callback in a branch condition) gives the
+  same values as its SymPy expression.
+
+Shared data (points, initial conditions, bad inputs) is also used by
+test_codegen_c.py.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+import warnings
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from brushsym import symbols as S
+from brushsym.claims import REGISTRY
+from brushsym.codegen import generate
+from brushsym.codegen.reference import reference_values
+from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
+from brushsym.errors import InputError
+from brushsym.numeric import brushsym_numeric as bn
+
+REL_TOL = 1e-13  # normwise, NumPy (double) vs 50-digit reference
+SEED = 20220165
+
+CLASSIC = ["classic_u_steady_rectangle", "classic_u_steady_ellipse", "classic_u_rectangle",
+           "classic_u_ellipse", "classic_forces_rectangle", "classic_forces_ellipse"]
+
+
+@pytest.fixture(scope="module")
+def specs():
+    return {s.name: s for s in REGISTRY.kernel_specs()}
+
+
+# ---------------------------------------------------------------------------
+# points, initial conditions
+# ---------------------------------------------------------------------------
+C1, C2 = 0.0125, -0.0075  # initial-condition amplitudes (m per m)
+
+
+def patch_of(name):
+    return "ellipse" if name.endswith("ellipse") else "rectangle"
+
+
+def x_leading(patch, y, a, b):
+    return a * np.sqrt(1 - (y * y) / (b * b)) if patch == "ellipse" else a + 0 * y
+
+
+def ic_numpy(patch, a, b):
+    """Initial deflection vanishing on the leading edge of the patch, for arrays."""
+    if patch == "rectangle":
+        return lambda X, Y: (C1 * (a - X) * (1 + Y / b), C2 * (a - X) * (X + Y))
+    return lambda X, Y: (C1 * (a * np.sqrt(1 - (Y * Y) / (b * b)) - X) * (1 + Y / b),
+                         C2 * (a * np.sqrt(1 - (Y * Y) / (b * b)) - X) * (X + Y))
+
+
+def ic_scalar(patch, a, b):
+    """The same, for floats (C callbacks)."""
+    import math
+
+    if patch == "rectangle":
+        return lambda X, Y: (C1 * (a - X) * (1 + Y / b), C2 * (a - X) * (X + Y))
+    return lambda X, Y: (C1 * (a * math.sqrt(1 - (Y * Y) / (b * b)) - X) * (1 + Y / b),
+                         C2 * (a * math.sqrt(1 - (Y * Y) / (b * b)) - X) * (X + Y))
+
+
+def ic_sympy(patch, a, b):
+    """The same as exact SymPy expressions (a, b: the doubles, as rationals)."""
+    a, b = sp.Rational(a), sp.Rational(b)
+    c1, c2 = sp.Rational(C1), sp.Rational(C2)
+    if patch == "rectangle":
+        xl = lambda Y: a  # noqa: E731
+    else:
+        xl = lambda Y: a * sp.sqrt(1 - Y ** 2 / b ** 2)  # noqa: E731
+    return lambda X, Y: (c1 * (xl(Y) - X) * (1 + Y / b), c2 * (xl(Y) - X) * (X + Y))
+
+
+def sample(name, rng, n):
+    """Seeded random inputs of kernel ``name``: points strictly inside the patch,
+    s spread so that both sides of the travelling edge xi = s are hit; the
+    patch semi-axes are scalars (the initial condition depends on them)."""
+    patch = patch_of(name)
+    a, b = float(rng.uniform(0.05, 0.15)), float(rng.uniform(0.03, 0.10))
+    v = dict(sigma_x=rng.uniform(-0.3, 0.3, n), sigma_y=rng.uniform(-0.3, 0.3, n),
+             phi=rng.uniform(-8, 8, n), a=a, b=b)
+    if "forces" in name:
+        v.update(k=rng.uniform(1e6, 1e8, n), a=rng.uniform(0.05, 0.15, n),
+                 b=rng.uniform(0.03, 0.10, n))
+        return v
+    if patch == "rectangle":
+        v["x"], v["y"] = a * rng.uniform(-0.999, 0.999, n), b * rng.uniform(-0.999, 0.999, n)
+    else:
+        r, t = 0.999 * np.sqrt(rng.uniform(0, 1, n)), rng.uniform(0, 2 * np.pi, n)
+        v["x"], v["y"] = a * r * np.cos(t), b * r * np.sin(t)
+    if name.startswith("classic_u_") and "steady" not in name:
+        xi = x_leading(patch, v["y"], a, b) - v["x"]
+        v["s"] = np.where(np.arange(n) % 2 == 0, xi * rng.uniform(0.0, 0.95, n),
+                          xi + rng.uniform(0.01, 1.5, n) * a)
+        assert np.any(xi < v["s"]) and np.any(xi >= v["s"])
+    return v
+
+
+def call_args(spec, values):
+    return [values[a.name] for a in spec.args]
+
+
+def numpy_call(spec, values, ic=None):
+    fn = getattr(bn, spec.name)
+    cbs = [ic] if spec.callbacks else []
+    return np.array(fn(*call_args(spec, values), *cbs))
+
+
+def normwise_error(num, ref):
+    num, ref = np.atleast_2d(num), np.atleast_2d(ref)
+    return max(np.linalg.norm(u - r) / np.linalg.norm(r) for u, r in zip(num, ref))
+
+
+# ---------------------------------------------------------------------------
+# the committed files
+# ---------------------------------------------------------------------------
+def test_committed_files_are_up_to_date(capsys):
+    assert generate.main(check=True) == 0, capsys.readouterr().err
+
+
+def test_check_detects_modified_and_missing_files(tmp_path, capsys):
+    kernels = generate.load_kernels()
+    assert generate.main(check=False, outdir=str(tmp_path), kernels=kernels) == 0
+    assert generate.main(check=True, outdir=str(tmp_path), kernels=kernels) == 0
+    py = tmp_path / generate.PY_MODULE
+    py.write_text(py.read_text() + "# edited\n")
+    capsys.readouterr()
+    assert generate.main(check=True, outdir=str(tmp_path), kernels=kernels) == 1
+    assert generate.PY_MODULE in capsys.readouterr().err
+    assert generate.main(check=False, outdir=str(tmp_path), kernels=kernels) == 0
+    (tmp_path / generate.C_HEADER).unlink()
+    assert generate.main(check=True, outdir=str(tmp_path), kernels=kernels) == 1
+    err = capsys.readouterr().err
+    assert generate.C_HEADER in err and "missing" in err
+    assert generate.compare(generate.render_all(kernels), tmp_path) == [
+        f"{generate.C_HEADER} (missing)"]
+
+
+def test_generation_is_byte_stable_and_headed():
+    kernels = generate.load_kernels()
+    first, second = generate.render_all(kernels), generate.render_all(generate.load_kernels())
+    assert first == second
+    assert set(first) == {"__init__.py", "brushsym_numeric.py", "brushsym_numeric.h",
+                          "brushsym_numeric.c"}
+    for name, text in first.items():
+        head = "\n".join(text.splitlines()[:5 + len(kernels)])
+        assert "DO NOT EDIT" in head and "brushsym codegen" in head
+        assert f"SymPy {sp.__version__}" in head
+        for k in kernels:
+            assert k.name in head and k.claim_id in head and k.module in head
+
+
+# ---------------------------------------------------------------------------
+# values
+# ---------------------------------------------------------------------------
+@pytest.mark.parametrize("name", CLASSIC)
+def test_numpy_matches_sympy_at_50_digits(specs, name):
+    spec = specs[name]
+    rng = np.random.default_rng([SEED, CLASSIC.index(name)])
+    for _ in range(2):
+        v = sample(name, rng, 24)
+        patch = patch_of(name)
+        cbs = {"ic": ic_sympy(patch, v["a"], v["b"])} if spec.callbacks else {}
+        ref = reference_values(spec, v, cbs, dps=50)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            num = numpy_call(spec, v, ic_numpy(patch, v["a"], v["b"]))
+        assert num.shape == ref.shape
+        assert normwise_error(num, ref) < REL_TOL
+
+
+def test_transient_is_continuous_across_the_travelling_edge(specs):
+    """Just either side of xi = s the two branches give the same values."""
+    rng = np.random.default_rng(SEED)
+    for name in ("classic_u_rectangle", "classic_u_ellipse"):
+        patch = patch_of(name)
+        a, b = 0.08, 0.05
+        y = b * rng.uniform(-0.9, 0.9, 50)
+        xl = x_leading(patch, y, a, b)
+        s = rng.uniform(0.1, 0.9, 50) * (xl + x_leading(patch, y, a, b))  # 0 < s < xi_T
+        x = xl - s
+        ic = ic_numpy(patch, a, b)
+        common = (0.1, -0.05, 3.0, a, b)
+        before = np.array(getattr(bn, name)(x, y, s * (1 + 1e-12), *common, ic))
+        after = np.array(getattr(bn, name)(x, y, s * (1 - 1e-12), *common, ic))
+        assert np.max(np.abs(before - after)) < 1e-13
+
+
+def test_callback_is_called_once_per_application_and_only_where_needed(specs):
+    rng = np.random.default_rng(SEED + 1)
+    spec = specs["classic_u_rectangle"]
+    v = sample("classic_u_rectangle", rng, 40)
+    calls = []
+    ic0 = ic_numpy("rectangle", v["a"], v["b"])
+
+    def ic(X, Y):
+        calls.append((X.copy(), Y.copy()))
+        return ic0(X, Y)
+
+    numpy_call(spec, v, ic)
+    assert len(calls) == 2
+    (X0, _), (X1, Y1) = calls
+    assert np.all(X0 == v["a"])  # the leading-edge check: U0(a, y)
+    transient = (v["a"] - v["x"]) >= v["s"]
+    assert X1.shape == (transient.sum(),)  # the transient branch only
+    np.testing.assert_array_equal(X1, (v["s"] + v["x"])[transient])
+    np.testing.assert_array_equal(Y1, v["y"][transient])
+
+
+def test_broadcasting_shapes_and_scalars():
+    x = np.linspace(-0.09, 0.09, 7)[:, None]
+    y = np.linspace(-0.04, 0.04, 5)[None, :]
+    ux, uy = bn.classic_u_steady_rectangle(x, y, 0.1, -0.05, 2.0, 0.1, 0.05)
+    assert ux.shape == uy.shape == (7, 5) and ux.dtype == np.float64
+    r = bn.classic_u_steady_rectangle(0.01, 0.02, 0.1, -0.05, 2.0, 0.1, 0.05)
+    assert isinstance(r.ux, float) and np.isfinite(r.uy)
+    assert r._fields == ("ux", "uy")
+    F = bn.classic_forces_rectangle(0.1, 0.0, 0.0, 1e7, 0.1, 0.05)
+    assert F.Fx == pytest.approx(4 * 0.1 ** 2 * 0.05 * 1e7 * 0.1, rel=1e-15)
+    ic = ic_numpy("rectangle", 0.1, 0.05)
+    ux, uy = bn.classic_u_rectangle(x, y, np.linspace(0, 0.3, 3)[:, None, None],
+                                    0.1, -0.05, 2.0, 0.1, 0.05, ic)
+    assert ux.shape == (3, 7, 5)
+
+
+def test_outputs_are_fresh_arrays():
+    x = np.array([0.01, 0.02])
+    r = bn.classic_u_steady_rectangle(x, 0.0, 0.1, 0.0, 0.0, 0.1, 0.05)
+    r.ux[:] = 1.0
+    assert x[0] == 0.01
+
+
+# ---------------------------------------------------------------------------
+# bad inputs
+# ---------------------------------------------------------------------------
+BAD_INDEX = 3
+
+
+def _base(name, n=8):
+    """Valid inputs of ``name`` (arrays of n points) and a valid IC; point 3 is
+    in the transient region of the global kernels."""
+    patch = patch_of(name)
+    a, b = 0.1, 0.05
+    y = np.linspace(-0.03, 0.03, n)
+    x = np.linspace(-0.05, 0.05, n)
+    v = dict(x=x, y=y, sigma_x=np.full(n, 0.1), sigma_y=np.full(n, -0.05), phi=np.full(n, 2.0),
+             a=np.full(n, a), b=np.full(n, b), k=np.full(n, 1e7), s=np.full(n, 0.02),
+             ux=np.linspace(-1e-3, 1e-3, n), uy=np.full(n, 2e-4), qz=np.full(n, 2e5),
+             mu=np.full(n, 0.9))
+    return v, ic_numpy(patch, a, b)
+
+
+def _nan_at_point3(name):
+    v, ic = _base(name)
+    X3 = v["s"][BAD_INDEX] + v["x"][BAD_INDEX]
+
+    def bad(X, Y):
+        ux0, uy0 = ic(X, Y)
+        return np.where(X == X3, np.nan, ux0), uy0
+    return bad
+
+
+def _ic_not_vanishing(name):
+    _, ic = _base(name)
+    return lambda X, Y: (ic(X, Y)[0] + np.where(Y == Y3, 1e-4, 0.0), ic(X, Y)[1])
+
+
+Y3 = np.linspace(-0.03, 0.03, 8)[BAD_INDEX]
+
+#: (kernel, argument changes at point 3, callback or None, condition text, equation)
+BAD = [
+    ("classic_u_steady_rectangle", {"a": 0.0}, None, "a > 0 (semilength of the patch)", "55"),
+    ("classic_u_steady_rectangle", {"a": -0.1}, None, "a > 0 (semilength of the patch)", "55"),
+    ("classic_u_rectangle", {"b": 0.0}, None, "b > 0 (semiwidth of the patch)", "55"),
+    ("classic_u_steady_ellipse", {"a": -0.1}, None, "a > 0 (semilength of the patch)", "65"),
+    ("classic_u_ellipse", {"b": -1e-3}, None, "b > 0 (semiwidth of the patch)", "65"),
+    ("classic_forces_rectangle", {"k": 0.0}, None, "k > 0 (bristle stiffness", "8"),
+    ("classic_forces_ellipse", {"k": -1e7}, None, "k > 0 (bristle stiffness", "8"),
+    ("classic_forces_ellipse", {"b": 0.0}, None, "b > 0 (semiwidth of the patch)", "65"),
+    ("classic_u_steady_rectangle", {"x": 0.1000001}, None,
+     "point inside the rectangular patch |x| <= a, |y| <= b", "55"),
+    ("classic_u_rectangle", {"y": -0.06}, None,
+     "point inside the rectangular patch |x| <= a, |y| <= b", "55"),
+    ("classic_u_steady_ellipse", {"x": 0.09, "y": 0.03}, None,
+     "point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1", "65"),
+    ("classic_u_ellipse", {"x": -0.1, "y": 1e-3}, None,
+     "point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1", "65"),
+    ("classic_u_rectangle", {"s": -1e-9}, None, "s >= 0 (travelled distance)", "11"),
+    ("classic_u_ellipse", {"s": -0.5}, None, "s >= 0 (travelled distance)", "11"),
+    ("classic_u_steady_rectangle", {"x": np.nan}, None, "x finite", None),
+    ("classic_u_rectangle", {"phi": np.inf}, None, "phi finite", None),
+    ("classic_u_ellipse", {"s": -np.inf}, None, "s finite", None),
+    ("classic_forces_rectangle", {"sigma_y": np.nan}, None, "sigma_y finite", None),
+    ("sliding_indicator", {"mu": 0.0}, None, "mu > 0 (friction coefficient)", "4"),
+    ("sliding_indicator", {"mu": -1.0}, None, "mu > 0 (friction coefficient)", "4"),
+    ("sliding_indicator", {"k": 0.0}, None, "k > 0 (bristle stiffness", "8"),
+    ("sliding_indicator", {"qz": -1.0}, None, "q_z >= 0 (contact pressure)", "4"),
+    ("sliding_indicator", {"uy": np.nan}, None, "uy finite", None),
+    ("classic_u_rectangle", {}, "not_vanishing",
+     "initial condition u_t0 = 0 on the leading edge", "11"),
+    ("classic_u_ellipse", {}, "not_vanishing",
+     "initial condition u_t0 = 0 on the leading edge", "11"),
+    ("classic_u_rectangle", {}, "nan", "finite values of the callback ic", None),
+    ("classic_u_ellipse", {}, "nan", "finite values of the callback ic", None),
+]
+
+
+def bad_case(specs, case):
+    """(spec, argument list, NumPy callback, condition, equation) of a BAD entry."""
+    name, changes, cb, text, eq = case
+    spec = specs[name]
+    v, ic = _base(name)
+    for key, val in changes.items():
+        v[key] = v[key].copy()
+        v[key][BAD_INDEX] = val
+    if cb == "nan":
+        ic = _nan_at_point3(name)
+    elif cb == "not_vanishing":
+        ic = _ic_not_vanishing(name)
+    return spec, call_args(spec, v), ic, text, eq
+
+
+def _ids(case):
+    return f"{case[0]}-{case[3].split(' (')[0]}-{','.join(case[1]) or case[2]}"
+
+
+@pytest.mark.parametrize("case", BAD, ids=[_ids(c) for c in BAD])
+def test_bad_input_raises_input_error(specs, case):
+    spec, args, ic, text, eq = bad_case(specs, case)
+    fn = getattr(bn, spec.name)
+    cbs = [ic] if spec.callbacks else []
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(InputError) as exc:
+            fn(*args, *cbs)
+    msg = str(exc.value)
+    assert msg.startswith(f"condition {text}"), msg
+    assert (f"Eq. ({eq})" in msg) if eq else ("Eq." not in msg), msg
+    assert exc.value.equation == eq
+    assert f"the first at index {BAD_INDEX}:" in msg, msg
+    # the message lists the offending values
+    assert " = " in msg.split("index")[-1]
+
+
+def test_first_violated_condition_in_order_is_reported():
+    # a <= 0 and a point outside: the condition on a comes first
+    with pytest.raises(InputError, match=r"a > 0"):
+        bn.classic_u_steady_rectangle([0.5, 0.0], 0.0, 0.1, 0.0, 0.0, [0.1, -0.1], 0.05)
+    # NaN and a <= 0: finiteness comes first
+    with pytest.raises(InputError, match=r"condition b finite"):
+        bn.classic_u_steady_rectangle(0.0, 0.0, 0.1, 0.0, 0.0, -0.1, np.nan)
+
+
+def test_no_silent_nan_on_overflow():
+    with np.errstate(over="ignore"):
+        with pytest.raises(InputError, match=r"finite output Fy"):
+            bn.classic_forces_rectangle(0.0, 1e300, 0.0, 1e300, 1.0, 1.0)
+
+
+def test_callback_misuse_is_reported():
+    v, ic = _base("classic_u_rectangle")
+    spec_args = [v[n] for n in ("x", "y", "s", "sigma_x", "sigma_y", "phi", "a", "b")]
+    with pytest.raises(TypeError, match="callable"):
+        bn.classic_u_rectangle(*spec_args, None)
+    with pytest.raises(TypeError, match="returned 1 values"):
+        bn.classic_u_rectangle(*spec_args, lambda X, Y: (0 * X,))
+    with pytest.raises(TypeError):
+        bn.classic_u_rectangle(*spec_args)  # the callback is required
+    assert np.isfinite(bn.classic_u_rectangle(*spec_args, ic).ux).all()
+
+
+def test_generated_module_works_copied_alone(tmp_path):
+    """Without brushsym importable the module defines an identical InputError."""
+    import shutil
+    import subprocess
+
+    shutil.copy(bn.__file__, tmp_path / "standalone.py")
+    code = ("import sys; sys.modules['brushsym'] = None\n"
+            "import standalone as m\n"
+            "assert m.InputError.__module__ == 'standalone'\n"
+            "print(m.classic_u_steady_rectangle(0.0, 0.0, 0.1, 0.0, 0.0, 0.1, 0.05).ux)\n"
+            "try:\n"
+            "    m.classic_u_steady_rectangle(0.0, 0.0, 0.1, 0.0, 0.0, -0.1, 0.05)\n"
+            "except ValueError as e:\n"
+            "    print(e)\n")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True,
+                          text=True)
+    assert proc.returncode == 0, proc.stderr
+    value, msg = proc.stdout.splitlines()
+    assert float(value) == pytest.approx(0.01)
+    assert msg.startswith("condition a > 0 (semilength of the patch) violated, Eq. (55): ")
+
+
+# ---------------------------------------------------------------------------
+# generality: a synthetic spec
+# ---------------------------------------------------------------------------
+def synthetic_spec():
+    """Nested Piecewise (3 branches), trigonometric functions, atan2, a large
+    power, pi, a callback used in a branch condition and inside a branch, an
+    output that is an argument and a constant branch."""
+    x, y = S.x, S.y
+    a = S.a
+    F = sp.Function("F", real=True)
+    G = sp.Function("G", real=True)
+    u = sp.Piecewise((sp.sin(x) * sp.cos(y) / a ** 3 + sp.atan2(y, x + 2 * a), x < -a / 3),
+                     (sp.sqrt(a ** 2 - x ** 2) * F(x, y) ** 2, F(x + a, y) < 1),
+                     (sp.Rational(7, 3) + sp.pi * G(x, y) * x ** 5, True))
+    w = sp.exp(-x ** 2 / a ** 2) + sp.Abs(y) ** sp.Rational(3, 2)
+    return KernelSpec(
+        doc="A synthetic kernel exercising the generator.",
+        args=[Arg(x, "x", "abscissa", "m"), Arg(y, "y", "ordinate", "m"),
+              Arg(a, "a", "half width", "m")],
+        outputs=[Output("u", u, "piecewise output", "-"), Output("w", w, "smooth output", "-"),
+                 Output("yy", y, "copy of y", "m")],
+        conditions=[Condition(sp.Gt(a, 0, evaluate=False), "a > 0 (half width)", "1"),
+                    Condition(sp.Abs(x) <= a, "|x| <= a (inside)", "2"),
+                    Condition(y > -1, "y > -1", None)],
+        callbacks=[Callback("cb", (F, G), ("x", "y"), "two user functions")],
+        name="synthetic", claim_id="test.synthetic")
+
+
+def import_generated(tmp_path, kernels, modname):
+    from brushsym.codegen import numpy_printer
+
+    path = tmp_path / f"{modname}.py"
+    path.write_text(numpy_printer.render_module(kernels, generate.header(kernels, "test", "py")))
+    spec = importlib.util.spec_from_file_location(modname, path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[modname] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def synthetic_values(rng, n=60):
+    a = 0.7
+    return dict(x=a * rng.uniform(-1, 1, n), y=rng.uniform(-0.9, 1.5, n), a=np.full(n, a))
+
+
+SYN_F = (lambda X, Y: 0.5 + np.sin(3 * X) * Y, lambda X, Y: X - Y * Y)
+SYN_F_SYMPY = lambda X, Y: (sp.Rational(1, 2) + sp.sin(3 * X) * Y, X - Y ** 2)  # noqa: E731
+
+
+def test_synthetic_spec(tmp_path):
+    spec = synthetic_spec()
+    from brushsym.codegen.ir import lower
+
+    mod = import_generated(tmp_path, [lower(spec, module="tests.test_codegen")], "syn_numeric")
+    rng = np.random.default_rng(SEED + 7)
+    v = synthetic_values(rng)
+    calls = []
+
+    def cb(X, Y):
+        calls.append(X.size)
+        return SYN_F[0](X, Y), SYN_F[1](X, Y)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        num = np.array(mod.synthetic(v["x"], v["y"], v["a"], cb))
+    ref = reference_values(spec, v, {"cb": SYN_F_SYMPY})
+    assert normwise_error(num, ref) < REL_TOL
+    # the three branches are all exercised
+    first = v["x"] < -v["a"] / 3
+    second = ~first & (SYN_F[0](v["x"] + v["a"], v["y"]) < 1)
+    assert first.any() and second.any() and (~first & ~second).any()
+    # cb(x + a, y) on the points past the first branch, cb(x, y) on the second and third
+    assert sorted(calls) == sorted([(~first).sum(), second.sum(), (~first & ~second).sum()])
+    with pytest.raises(InputError, match=r"condition \|x\| <= a \(inside\) violated, Eq. \(2\)"):
+        mod.synthetic(1.0, 0.0, 0.7, cb)
+    with pytest.raises(InputError, match=r"condition y > -1 violated: "):
+        mod.synthetic(0.0, -2.0, 0.7, cb)

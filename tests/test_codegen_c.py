@@ -1,0 +1,188 @@
+"""The generated C99 library: it compiles cleanly (gcc -std=c99 -Wall -Wextra
+-Werror -pedantic), and through ctypes it gives the NumPy evaluator's values
+(to ~1e-14) and the 50-digit SymPy values, and the same errors (code, index of
+the offending point, message naming the condition and its equation)."""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from test_codegen import (BAD, BAD_INDEX, CLASSIC, REL_TOL, SEED, SYN_F, SYN_F_SYMPY, _ids,
+                          bad_case, call_args, ic_numpy, ic_scalar, ic_sympy, import_generated,
+                          normwise_error, numpy_call, patch_of, sample, synthetic_spec,
+                          synthetic_values)
+
+from brushsym.claims import REGISTRY
+from brushsym.codegen import c_printer, generate
+from brushsym.codegen.cbuild import (STRICT_FLAGS, CError, CLibrary, callback_type,
+                                     compile_library, compile_snippet, source_dir)
+from brushsym.codegen.reference import reference_values
+from brushsym.errors import InputError
+from brushsym.numeric import brushsym_numeric as bn
+
+GCC = shutil.which("gcc")
+pytestmark = pytest.mark.skipif(GCC is None, reason="gcc not available")
+C_VS_NUMPY = 1e-14
+
+
+@pytest.fixture(scope="module")
+def specs():
+    return {s.name: s for s in REGISTRY.kernel_specs()}
+
+
+@pytest.fixture(scope="module")
+def lib(tmp_path_factory):
+    return CLibrary(compile_library(tmp_path_factory.mktemp("clib")))
+
+
+def c_ic(lib, patch, a, b, nan_at=None):
+    f = ic_scalar(patch, a, b)
+    if nan_at is not None:
+        g = f
+        f = lambda X, Y: (math.nan, 0.0) if X == nan_at else g(X, Y)  # noqa: E731
+    return lib.callback(f)
+
+
+@pytest.mark.parametrize("opt", ["-O0", "-O2"])
+def test_compiles_cleanly(tmp_path, opt):
+    for name in ("brushsym_numeric.c",):
+        cmd = [GCC, *STRICT_FLAGS, opt, "-c", str(source_dir() / name), "-o",
+               str(tmp_path / "x.o")]
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        assert proc.returncode == 0 and not proc.stderr, proc.stderr
+    # the header alone is valid C99 (and C++-safe)
+    (tmp_path / "h.c").write_text('#include "brushsym_numeric.h"\nint brushsym_dummy_;\n')
+    proc = subprocess.run([GCC, *STRICT_FLAGS, "-I", str(source_dir()), "-c", str(tmp_path / "h.c"),
+                           "-o", str(tmp_path / "h.o")], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    # libm only: no other undefined symbol than those of libc/libm
+    so = compile_library(tmp_path)
+    nm = shutil.which("nm")
+    if nm:
+        out = subprocess.run([nm, "-D", "--undefined-only", str(so)], capture_output=True,
+                             text=True).stdout
+        undefined = {ln.split()[-1].split("@")[0] for ln in out.splitlines() if ln.strip()}
+        allowed = {"sqrt", "fabs", "pow", "exp", "atan2", "sin", "cos", "atan", "log",
+                   "__cxa_finalize", "_ITM_registerTMCloneTable", "_ITM_deregisterTMCloneTable",
+                   "__gmon_start__"}
+        assert undefined <= allowed, undefined - allowed
+
+
+@pytest.mark.parametrize("name", CLASSIC)
+def test_c_matches_numpy_and_sympy(lib, specs, name):
+    spec = specs[name]
+    rng = np.random.default_rng([SEED, 100 + CLASSIC.index(name)])
+    v = sample(name, rng, 40)
+    patch = patch_of(name)
+    cbs = [c_ic(lib, patch, v["a"], v["b"])] if spec.callbacks else []
+    c = np.array(lib.call(name, *call_args(spec, v), callbacks=cbs))
+    num = numpy_call(spec, v, ic_numpy(patch, v["a"], v["b"]))
+    assert normwise_error(c, num) < C_VS_NUMPY
+    ref = reference_values(spec, v, {"ic": ic_sympy(patch, v["a"], v["b"])} if cbs else {})
+    assert normwise_error(c, ref) < REL_TOL
+
+
+def test_c_callback_compiled_from_c(tmp_path, lib, specs):
+    """A callback written in C, with its parameters passed through ctx."""
+    so = compile_snippet(r"""
+void ic_rect(double x, double y, double *out, void *ctx)
+{
+    const double *c = (const double *)ctx; /* a, b, C1, C2 */
+    out[0] = c[2] * (c[0] - x) * (1 + y / c[1]);
+    out[1] = c[3] * (c[0] - x) * (x + y);
+}
+""", tmp_path, "icrect")
+    from test_codegen import C1, C2
+
+    rng = np.random.default_rng(SEED + 3)
+    v = sample("classic_u_rectangle", rng, 64)
+    params = (ctypes.c_double * 4)(v["a"], v["b"], C1, C2)
+    cb = ctypes.cast(so.ic_rect, callback_type(2))
+    spec = specs["classic_u_rectangle"]
+    c = np.array(lib.call("classic_u_rectangle", *call_args(spec, v), callbacks=[cb],
+                          contexts=[ctypes.cast(params, ctypes.c_void_p)]))
+    num = numpy_call(spec, v, ic_numpy("rectangle", v["a"], v["b"]))
+    assert normwise_error(c, num) < C_VS_NUMPY
+
+
+def test_strerror_and_null_pointers(lib):
+    assert lib.strerror(0) == "success"
+    assert "condition" in lib.strerror(2)
+    assert lib.strerror(12345) == "unknown status code"
+    f = lib.lib.brushsym_classic_u_steady_rectangle
+    err = __import__("brushsym.codegen.cbuild", fromlist=["BrushsymError"]).BrushsymError()
+    out = (ctypes.c_double * 1)()
+    rc = f(1, None, None, None, None, None, None, None, out, out, ctypes.byref(err))
+    assert rc == 5 and err.code == 5 and b"null pointer" in err.message
+    # n = 0: nothing to do, pointers unused
+    assert f(0, *([None] * 9), ctypes.byref(err)) == 0 and err.code == 0
+    rc, err, _ = lib.call("classic_u_rectangle", 0.0, 0.0, 0.01, 0.1, 0.0, 0.0, 0.1, 0.05,
+                          callbacks=[callback_type(2)()], raw=True)
+    assert rc == 5 and b"callback ic" in err.message
+
+
+def _c_bad_callback(lib, name, cb):
+    from test_codegen import _base
+
+    v, _ = _base(name)
+    patch = patch_of(name)
+    if cb == "nan":
+        return c_ic(lib, patch, 0.1, 0.05, nan_at=v["s"][BAD_INDEX] + v["x"][BAD_INDEX])
+    if cb == "not_vanishing":
+        from test_codegen import Y3
+
+        f = ic_scalar(patch, 0.1, 0.05)
+        return lib.callback(lambda X, Y: (f(X, Y)[0] + (1e-4 if Y == Y3 else 0.0), f(X, Y)[1]))
+    return c_ic(lib, patch, 0.1, 0.05)
+
+
+@pytest.mark.parametrize("case", BAD, ids=[_ids(c) for c in BAD])
+def test_bad_input_gives_code_index_and_message(lib, specs, case):
+    spec, args, ic, text, eq = bad_case(specs, case)
+    cbs = [_c_bad_callback(lib, spec.name, case[2])] if spec.callbacks else []
+    rc, err, _ = lib.call(spec.name, *args, callbacks=cbs, raw=True)
+    assert rc != 0 and err.code == rc
+    assert err.index == BAD_INDEX
+    msg = err.message.decode()
+    where = f", Eq. ({eq})" if eq else ""
+    assert msg.startswith(f"condition {text}") and msg.endswith(f"violated{where}"), msg
+    # the same message as the NumPy evaluator's, without the detail
+    with pytest.raises(InputError) as exc:
+        getattr(bn, spec.name)(*args, *([ic] if spec.callbacks else []))
+    assert str(exc.value).startswith(msg + ": ")
+    expected = (3 if case[2] == "nan"  # BRUSHSYM_E_CALLBACK
+                else 1 if text.endswith(" finite")  # BRUSHSYM_E_NONFINITE_INPUT
+                else 2)  # BRUSHSYM_E_CONDITION
+    assert rc == expected
+    with pytest.raises(CError):
+        lib.call(spec.name, *args, callbacks=cbs)
+
+
+def test_nonfinite_output_is_an_error(lib):
+    rc, err, _ = lib.call("classic_forces_rectangle", 0.0, 1e300, 0.0, 1e300, 1.0, 1.0, raw=True)
+    assert rc == 4 and b"finite output Fy" in err.message
+
+
+def test_synthetic_spec_in_c(tmp_path):
+    from brushsym.codegen.ir import lower
+
+    k = lower(synthetic_spec(), module="tests.test_codegen")
+    mod = import_generated(tmp_path, [k], "syn_numeric_c")
+    h, c = c_printer.render_library([k], generate.header([k], "test", "c"), "brushsym_numeric.h")
+    (tmp_path / "brushsym_numeric.h").write_text(h)
+    (tmp_path / "brushsym_numeric.c").write_text(c)
+    lib = CLibrary(compile_library(tmp_path, srcdir=tmp_path), kernels=mod.KERNELS)
+    v = synthetic_values(np.random.default_rng(SEED + 8))
+    cb = lib.callback(lambda X, Y: (0.5 + math.sin(3 * X) * Y, X - Y * Y))
+    out = np.array(lib.call("synthetic", v["x"], v["y"], v["a"], callbacks=[cb]))
+    num = np.array(mod.synthetic(v["x"], v["y"], v["a"], lambda X, Y: (SYN_F[0](X, Y),
+                                                                      SYN_F[1](X, Y))))
+    assert normwise_error(out, num) < C_VS_NUMPY
+    ref = reference_values(synthetic_spec(), v, {"cb": SYN_F_SYMPY})
+    assert normwise_error(out, ref) < REL_TOL
