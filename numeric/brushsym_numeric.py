@@ -311,9 +311,10 @@ def classic_forces_ellipse(sigma_x, sigma_y, phi, k, a, b):
     ClassicForcesEllipseResult
         Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
         arguments are scalars):
-            ``Fx``: longitudinal force [N]
-            ``Fy``: lateral force [N]
-            ``Mz``: self-aligning moment about the contact centre [N m]
+
+        * ``Fx``: longitudinal force [N]
+        * ``Fy``: lateral force [N]
+        * ``Mz``: self-aligning moment about the contact centre [N m]
 
     Raises
     ------
@@ -326,9 +327,9 @@ def classic_forces_ellipse(sigma_x, sigma_y, phi, k, a, b):
     Conditions, checked in this order on every point:
 
     1. every argument is finite;
-    2. k > 0 (bristle stiffness, K_t positive definite), Eq. (8);
-    3. a > 0 (semilength of the patch), Eq. (65);
-    4. b > 0 (semiwidth of the patch), Eq. (65);
+    2. ``k > 0 (bristle stiffness, K_t positive definite)``, Eq. (8);
+    3. ``a > 0 (semilength of the patch)``, Eq. (65);
+    4. ``b > 0 (semiwidth of the patch)``, Eq. (65);
     5. the outputs are finite.
     """
     _shape, (sigma_x, sigma_y, phi, k, a, b) = _prepare(_classic_forces_ellipse_args,
@@ -391,9 +392,10 @@ def classic_forces_rectangle(sigma_x, sigma_y, phi, k, a, b):
     ClassicForcesRectangleResult
         Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
         arguments are scalars):
-            ``Fx``: longitudinal force [N]
-            ``Fy``: lateral force [N]
-            ``Mz``: self-aligning moment about the contact centre [N m]
+
+        * ``Fx``: longitudinal force [N]
+        * ``Fy``: lateral force [N]
+        * ``Mz``: self-aligning moment about the contact centre [N m]
 
     Raises
     ------
@@ -406,9 +408,9 @@ def classic_forces_rectangle(sigma_x, sigma_y, phi, k, a, b):
     Conditions, checked in this order on every point:
 
     1. every argument is finite;
-    2. k > 0 (bristle stiffness, K_t positive definite), Eq. (8);
-    3. a > 0 (semilength of the patch), Eq. (55);
-    4. b > 0 (semiwidth of the patch), Eq. (55);
+    2. ``k > 0 (bristle stiffness, K_t positive definite)``, Eq. (8);
+    3. ``a > 0 (semilength of the patch)``, Eq. (55);
+    4. ``b > 0 (semiwidth of the patch)``, Eq. (55);
     5. the outputs are finite.
     """
     _shape, (sigma_x, sigma_y, phi, k, a, b) = _prepare(_classic_forces_rectangle_args,
@@ -498,8 +500,9 @@ def classic_u_ellipse(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
     ClassicUEllipseResult
         Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
         arguments are scalars):
-            ``ux``: longitudinal deflection u_x [m]
-            ``uy``: lateral deflection u_y [m]
+
+        * ``ux``: longitudinal deflection u_x [m]
+        * ``uy``: lateral deflection u_y [m]
 
     Raises
     ------
@@ -512,11 +515,11 @@ def classic_u_ellipse(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
     Conditions, checked in this order on every point:
 
     1. every argument is finite;
-    2. a > 0 (semilength of the patch), Eq. (65);
-    3. b > 0 (semiwidth of the patch), Eq. (65);
-    4. point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65);
-    5. s >= 0 (travelled distance), Eq. (11);
-    6. initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a), Eq. (11);
+    2. ``a > 0 (semilength of the patch)``, Eq. (65);
+    3. ``b > 0 (semiwidth of the patch)``, Eq. (65);
+    4. ``point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq. (65);
+    5. ``s >= 0 (travelled distance)``, Eq. (11);
+    6. ``initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a)``, Eq. (11);
     7. the callback values are finite;
     8. the outputs are finite.
 
@@ -625,8 +628,9 @@ def classic_u_rectangle(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
     ClassicURectangleResult
         Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
         arguments are scalars):
-            ``ux``: longitudinal deflection u_x [m]
-            ``uy``: lateral deflection u_y [m]
+
+        * ``ux``: longitudinal deflection u_x [m]
+        * ``uy``: lateral deflection u_y [m]
 
     Raises
     ------
@@ -639,11 +643,11 @@ def classic_u_rectangle(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
     Conditions, checked in this order on every point:
 
     1. every argument is finite;
-    2. a > 0 (semilength of the patch), Eq. (55);
-    3. b > 0 (semiwidth of the patch), Eq. (55);
-    4. point inside the rectangular patch |x| <= a, |y| <= b, Eq. (55);
-    5. s >= 0 (travelled distance), Eq. (11);
-    6. initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a), Eq. (11);
+    2. ``a > 0 (semilength of the patch)``, Eq. (55);
+    3. ``b > 0 (semiwidth of the patch)``, Eq. (55);
+    4. ``point inside the rectangular patch |x| <= a, |y| <= b``, Eq. (55);
+    5. ``s >= 0 (travelled distance)``, Eq. (11);
+    6. ``initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a)``, Eq. (11);
     7. the callback values are finite;
     8. the outputs are finite.
 
@@ -727,8 +731,9 @@ def classic_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, a, b):
     ClassicUSteadyEllipseResult
         Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
         arguments are scalars):
-            ``ux``: longitudinal deflection u_x^- [m]
-            ``uy``: lateral deflection u_y^- [m]
+
+        * ``ux``: longitudinal deflection u_x^- [m]
+        * ``uy``: lateral deflection u_y^- [m]
 
     Raises
     ------
@@ -741,9 +746,9 @@ def classic_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, a, b):
     Conditions, checked in this order on every point:
 
     1. every argument is finite;
-    2. a > 0 (semilength of the patch), Eq. (65);
-    3. b > 0 (semiwidth of the patch), Eq. (65);
-    4. point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65);
+    2. ``a > 0 (semilength of the patch)``, Eq. (65);
+    3. ``b > 0 (semiwidth of the patch)``, Eq. (65);
+    4. ``point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq. (65);
     5. the outputs are finite.
     """
     _shape, (x, y, sigma_x, sigma_y, phi, a, b) = _prepare(_classic_u_steady_ellipse_args,
@@ -810,8 +815,9 @@ def classic_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, a, b):
     ClassicUSteadyRectangleResult
         Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
         arguments are scalars):
-            ``ux``: longitudinal deflection u_x^- [m]
-            ``uy``: lateral deflection u_y^- [m]
+
+        * ``ux``: longitudinal deflection u_x^- [m]
+        * ``uy``: lateral deflection u_y^- [m]
 
     Raises
     ------
@@ -824,9 +830,9 @@ def classic_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, a, b):
     Conditions, checked in this order on every point:
 
     1. every argument is finite;
-    2. a > 0 (semilength of the patch), Eq. (55);
-    3. b > 0 (semiwidth of the patch), Eq. (55);
-    4. point inside the rectangular patch |x| <= a, |y| <= b, Eq. (55);
+    2. ``a > 0 (semilength of the patch)``, Eq. (55);
+    3. ``b > 0 (semiwidth of the patch)``, Eq. (55);
+    4. ``point inside the rectangular patch |x| <= a, |y| <= b``, Eq. (55);
     5. the outputs are finite.
     """
     _shape, (x, y, sigma_x, sigma_y, phi, a, b) = _prepare(_classic_u_steady_rectangle_args,
@@ -885,7 +891,8 @@ def sliding_indicator(ux, uy, qz, k, mu):
     SlidingIndicatorResult
         Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
         arguments are scalars):
-            ``gamma_S``: sliding-edge function [N/m^2]
+
+        * ``gamma_S``: sliding-edge function [N/m^2]
 
     Raises
     ------
@@ -898,9 +905,9 @@ def sliding_indicator(ux, uy, qz, k, mu):
     Conditions, checked in this order on every point:
 
     1. every argument is finite;
-    2. k > 0 (bristle stiffness, K_t positive definite), Eq. (8);
-    3. mu > 0 (friction coefficient), Eq. (4);
-    4. q_z >= 0 (contact pressure), Eq. (4);
+    2. ``k > 0 (bristle stiffness, K_t positive definite)``, Eq. (8);
+    3. ``mu > 0 (friction coefficient)``, Eq. (4);
+    4. ``q_z >= 0 (contact pressure)``, Eq. (4);
     5. the outputs are finite.
     """
     _shape, (ux, uy, qz, k, mu) = _prepare(_sliding_indicator_args, (ux, uy, qz, k, mu))

@@ -122,10 +122,37 @@ def write(files: dict, outdir) -> list:
     return changed
 
 
+def unverified(kernels) -> list:
+    """``(kernel, claim, status)`` for every kernel whose claim does not pass
+    ``brushsym verify``: code is generated only from verified expressions."""
+    from brushsym.claims import REGISTRY
+    from brushsym.verify import result_for
+
+    bad = []
+    for k in kernels:
+        if k.claim_id not in REGISTRY.claims:
+            bad.append((k.name, k.claim_id, "no such claim"))
+            continue
+        r = result_for(k.claim_id)
+        if not r.ok:
+            bad.append((k.name, k.claim_id, r.status))
+    return bad
+
+
 def main(check: bool = False, outdir: str | None = None, kernels=None) -> int:
-    """Generate (or with ``check`` compare) the files in ``outdir``; exit code."""
+    """Generate (or with ``check`` compare) the files in ``outdir``; exit code.
+
+    Generation first runs the claims the kernels come from and refuses to
+    write anything if one of them fails."""
     outdir = Path(outdir) if outdir else default_outdir()
     kernels = load_kernels() if kernels is None else kernels
+    if not check:
+        bad = unverified(kernels)
+        if bad:
+            print("refusing to generate code from unverified claims:", file=sys.stderr)
+            for name, cid, status in bad:
+                print(f"  kernel {name}: claim {cid}: {status}", file=sys.stderr)
+            return 1
     files = render_all(kernels)
     if check:
         stale = compare(files, outdir)

@@ -255,6 +255,20 @@ def _hang(text, width=92):
                          break_on_hyphens=False)
 
 
+def _bullet(text, indent, width=92):
+    import textwrap
+
+    return textwrap.fill(text, width=width, initial_indent=indent + "* ",
+                         subsequent_indent=indent + "  ", break_long_words=False,
+                         break_on_hyphens=False)
+
+
+def _literal(text):
+    """Condition texts hold ``|x|`` and the like, which reST would read as
+    substitutions: print them as inline literals."""
+    return f"``{text}``"
+
+
 def _output_text(o):
     return f"finite output {o.name} ({o.doc}, {o.unit})"
 
@@ -291,8 +305,9 @@ def _docstring(k: Kernel, out_block: Block) -> str:
     L.append(f"{_result_class(k)}")
     L.append(_wrap("Named tuple of float64 arrays of the broadcast shape of the arguments "
                    "(scalars when all arguments are scalars):", "    "))
+    L.append("")
     for o in k.outputs:
-        L.append(_wrap(f"``{o.name}``: {o.doc} [{o.unit}]", "        "))
+        L.append(_bullet(f"``{o.name}``: {o.doc} [{o.unit}]", "    "))
     L.append("")
     L.append("Raises")
     L.append("------")
@@ -307,7 +322,7 @@ def _docstring(k: Kernel, out_block: Block) -> str:
     L.append("1. every argument is finite;")
     for i, c in enumerate(k.checks, start=2):
         eq = f", Eq. ({c.equation})" if c.equation else ""
-        L.append(_hang(f"{i}. {c.text}{eq};"))
+        L.append(_hang(f"{i}. {_literal(c.text)}{eq};"))
     n = len(k.checks) + 2
     if k.callbacks:
         L.append(f"{n}. the callback values are finite;")
