@@ -58,6 +58,9 @@ class Claim:
     #: the errata page.
     erratum: bool = False
     erratum_text: str = ""
+    #: the paper's equation as printed (LaTeX copied from the paper), shown in
+    #: the documentation beside its SymPy transcription ``body().paper``
+    paper_tex: str = ""
     order: int = 0
 
     _body: ClaimBody | None = dataclasses.field(default=None, repr=False)
@@ -105,7 +108,7 @@ class Registry:
 
     # -- registration ---------------------------------------------------------
     def claim(self, id, *, equations, section, title, statement, erratum=False,
-              erratum_text=""):
+              erratum_text="", paper_tex=""):
         """Decorator registering a claim whose body is built by the function."""
 
         def deco(fn):
@@ -114,7 +117,8 @@ class Registry:
             self.claims[id] = Claim(
                 id=id, equations=tuple(str(e) for e in equations), section=section,
                 title=title, statement=statement, build=fn, module=fn.__module__,
-                erratum=erratum, erratum_text=erratum_text, order=len(self.claims))
+                erratum=erratum, erratum_text=erratum_text, paper_tex=paper_tex,
+                order=len(self.claims))
             return fn
 
         return deco

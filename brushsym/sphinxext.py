@@ -348,7 +348,14 @@ class SectionDirective(BrushsymDirective):
             section += self._checks_table(result)
             return section
 
-        rubric = f"Paper's form (Eq. ({claim.equations[0]}))"
+        if claim.paper_tex:
+            rubric = f"The paper's equation, as printed (Eq. ({claim.equations[0]}))"
+            section += nodes.rubric(rubric, rubric, classes=["brushsym-paper"])
+            section += nodes.math_block(claim.paper_tex, claim.paper_tex, nowrap=False,
+                                        number=None, label=None, docname=docname)
+            rubric = "The paper's form, transcribed into SymPy"
+        else:
+            rubric = f"Paper's form (Eq. ({claim.equations[0]}))"
         section += nodes.rubric(rubric, rubric, classes=["brushsym-paper"])
         paper = math_nodes(body.paper, docname)
         if paper:

@@ -56,7 +56,14 @@ def _rewrite_trig(e):
 @claim("model.rotation_matrices", equations=["21a", "21b"], section="3.1",
        title="Rotation matrices are matrix exponentials",
        statement="R_phi_gamma(varsigma) = exp(A_phi_gamma varsigma) and "
-                 "R_phi_psi(varsigma) = exp(A_phi_psi varsigma), with A as in (2b), (2c).")
+                 "R_phi_psi(varsigma) = exp(A_phi_psi varsigma), with A as in (2b), (2c).",
+       paper_tex=r"\mathbf{R}_{\varphi_{\gamma}}(\varsigma) \triangleq e^{\mathbf{A}_{\varphi_{\gamma}}"
+                 r"\varsigma} = \begin{bmatrix} \cos(\varphi_{\gamma}\varsigma) & \sin(\varphi_{\gamma}"
+                 r"\varsigma) \\ -\sin(\varphi_{\gamma}\varsigma) & \cos(\varphi_{\gamma}\varsigma) "
+                 r"\end{bmatrix}, \qquad \mathbf{R}_{\varphi_{\psi}}(\varsigma) \triangleq "
+                 r"e^{\mathbf{A}_{\varphi_{\psi}}\varsigma} = \begin{bmatrix} \cos(\varphi_{\psi}\varsigma)"
+                 r" & -\sin(\varphi_{\psi}\varsigma) \\ \sin(\varphi_{\psi}\varsigma) & "
+                 r"\cos(\varphi_{\psi}\varsigma) \end{bmatrix}")
 def _rotations():
     e_g = (M.camber_tensor() * S.varsigma).exp()
     e_p = (M.turn_tensor() * S.varsigma).exp()
@@ -72,7 +79,12 @@ def _rotations():
 @claim("classic.micro_sliding_local", equations=["38", "1", "37"], section="4.1",
        title="Micro-sliding velocity of the classic theory in local coordinates",
        statement="With v_t = -e_x and chi_psi = 0, Eq. (1) written in the coordinates (37) "
-                 "is Eq. (38).")
+                 "is Eq. (38).",
+       paper_tex=r"\bar{\boldsymbol{v}}_{\mathrm{s}}(\boldsymbol{\xi},s) = -\boldsymbol{\sigma}(s) - "
+                 r"\mathbf{A}_{\varphi}(s) \begin{bmatrix} x_{\mathscr{L}}(\eta) - \xi \\ \eta "
+                 r"\end{bmatrix} + \frac{\partial \boldsymbol{u}_{\boldsymbol{t}}(\boldsymbol{\xi},s)}"
+                 r"{\partial s} + \frac{\partial \boldsymbol{u}_{\boldsymbol{t}}(\boldsymbol{\xi},s)}"
+                 r"{\partial \xi}")
 def _micro_sliding_local():
     xi, eta, s, x, y = S.xi, S.eta, S.s, S.x, S.y
     Ux, Uy = sp.Function("u_x"), sp.Function("u_y")

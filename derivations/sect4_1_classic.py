@@ -31,8 +31,8 @@ from brushsym import model as M
 from brushsym import symbols as S
 from brushsym.characteristics import TransportSystem
 from brushsym.integrate import integrate_ellipse
-from brushsym.checks import Domain, ExactEqual, ExactZero, NumericCompare
-from brushsym.claims import ClaimBody, claim, definition, kernel
+from brushsym.checks import Counterexample, Domain, ExactEqual, ExactZero, NumericCompare
+from brushsym.claims import REGISTRY, ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
 
 xi, eta, s, x, y = S.xi, S.eta, S.s, S.x, S.y
@@ -114,7 +114,10 @@ def _char_steps(sol, manifold):
 @claim("classic.steady_state", equations=["42a", "39", "40"], section="4.1",
        title="Steady-state solution of the classic theory",
        statement="Integrating the characteristics of (39) from the leading edge with the BC (40) "
-                 "gives the steady-state deflection (42a), for any leading edge x_L(eta).")
+                 "gives the steady-state deflection (42a), for any leading edge x_L(eta).",
+       paper_tex=r"\boldsymbol{u}_{\boldsymbol{t}}^{-}(\boldsymbol{\xi}) = \boldsymbol{\sigma}\xi "
+                 r"+ \mathbf{A}_{\varphi}\xi \begin{bmatrix} x_{\mathscr{L}}(\eta) - \xi/2 \\ \eta "
+                 r"\end{bmatrix}, \qquad (\boldsymbol{\xi}, s) \in \mathscr{P}^{-} \times \mathbb{R}_{\geq 0}")
 def _steady_state():
     sol = steady_state_derivation()
     paper = paper_u_minus()
@@ -131,7 +134,11 @@ def _steady_state():
 @claim("classic.transient", equations=["42b", "39", "41"], section="4.1",
        title="Transient solution of the classic theory",
        statement="Integrating the characteristics of (39) from the patch at s = 0 with the IC (41) "
-                 "gives the transient deflection (42b), for an arbitrary IC u_t0 and leading edge.")
+                 "gives the transient deflection (42b), for an arbitrary IC u_t0 and leading edge.",
+       paper_tex=r"\boldsymbol{u}_{\boldsymbol{t}}^{+}(\boldsymbol{\xi},s) = \boldsymbol{\sigma}s "
+                 r"+ \mathbf{A}_{\varphi}s \begin{bmatrix} x_{\mathscr{L}}(\eta) - \xi + s/2 \\ \eta "
+                 r"\end{bmatrix} + \boldsymbol{u}_{\boldsymbol{t}0}(\xi - s, \eta), \qquad "
+                 r"(\boldsymbol{\xi}, s) \in \mathscr{P}^{+} \times \mathbb{R}_{\geq 0}")
 def _transient():
     sol = transient_derivation()
     paper = paper_u_plus()
@@ -150,7 +157,8 @@ def _transient():
        statement="The characteristic through (xi, s) starts on the leading edge iff xi < s, so the "
                  "travelling edge is gamma_Sigma = xi - s = 0 (text after 42); on it u+ = u- exactly "
                  "when the IC vanishes on the leading edge (errata to Eq. 11), which makes the global "
-                 "solution C0.")
+                 "solution C0.",
+       paper_tex=r"\gamma_{\Sigma}(\boldsymbol{\xi}, s) \triangleq \xi - s = 0")
 def _travelling_edge():
     st = steady_state_derivation()
     # the steady-state characteristic leaves the leading edge at s0 = rho_1 = s - xi (> 0 in P-)
@@ -169,6 +177,31 @@ def _travelling_edge():
             ExactZero("u+ = u- on the travelling edge given u_t0 = 0 on L_0 (11)", jump,
                       given=[(S.u_x0(0, eta), 0), (S.u_y0(0, eta), 0)]),
         ])
+
+
+@claim("classic.ic_on_leading_edge", equations=["11", "42", "36"], section="2.1",
+       title="The IC must vanish on the leading edge (errata to Eq. 11)",
+       statement="As first published, the IC (11) asked only u_t0 in C1; then the global solution "
+                 "(36) built from (42) is not C0 as Sect. 4.1 states: it jumps by u_t0(0, eta) across "
+                 "the travelling edge. The errata's added condition u_t0 = 0 on L_0 is necessary.",
+       erratum=True,
+       erratum_text="The original IC (11) lacked the condition u_t0 = 0 on the leading edge L_0. "
+                    "Without it the claim of Sect. 4.1 that the global solution (42) is C0 fails: "
+                    "for the admissible C1 initial condition u_t0 = (0, 10^-3 (1 + eta)) m the "
+                    "solution jumps by 10^-3 m across the travelling edge xi = s. The errata's "
+                    "amendment of (11) restores continuity (claim classic.travelling_edge).")
+def _ic_on_leading_edge():
+    jump = REGISTRY.get("classic.travelling_edge").body().extra["jump"]
+    p, q = sp.symbols("p q", real=True)
+    ic = {S.u_x0: sp.Lambda((p, q), 0), S.u_y0: sp.Lambda((p, q), sp.Rational(1, 1000) * (1 + q))}
+    concrete = jump.replace(S.u_x0, ic[S.u_x0]).replace(S.u_y0, ic[S.u_y0])
+    return ClaimBody(
+        paper=sp.Eq(sp.Symbol("u_t0"), sp.Matrix([0, sp.Rational(1, 1000) * (1 + eta)])),
+        derived=concrete,
+        steps=[("Jump of (42) across xi = s for an arbitrary IC", jump),
+               ("for u_t0 = (0, 10^-3 (1 + eta))", concrete)],
+        checks=[Counterexample("(42) is continuous across xi = s without u_t0 = 0 on L_0",
+                               concrete, {eta: 0, s: sp.Rational(1, 20)})])
 
 
 # --------------------------------------------------------------------------
@@ -263,7 +296,8 @@ for _p in PATCHES:
        title="The transient extinguishes at s = 2a",
        statement="The transient region P+ = {xi >= s} empties at s = max over the patch of the "
                  "trailing-edge distance xi_T(eta) = x_L - x_T, which is 2a for the rectangle and "
-                 "for the ellipse (text after Eq. 42).")
+                 "for the ellipse (text after Eq. 42).",
+       paper_tex=r"\text{the transient extinguishes after } s = 2a")
 def _extinction():
     checks, derived = [], {}
     for patch, P in PATCHES.items():

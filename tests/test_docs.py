@@ -105,9 +105,10 @@ def test_steady_state_shows_the_papers_and_the_derived_equation(docs_build):
     paper_tex = sp.latex(body.paper, mat_str="bmatrix", mat_delim="")
     derived_tex = sp.latex(body.derived, mat_str="bmatrix", mat_delim="")
     assert paper_tex != derived_tex  # the two forms differ textually: both must be shown
-    i_paper = frag.find("Paper’s form (Eq. (42a))")
-    if i_paper < 0:
-        i_paper = frag.find("Paper's form (Eq. (42a))")
+    i_printed = frag.replace("’", "'").find("The paper's equation, as printed (Eq. (42a))")
+    assert i_printed >= 0, "the paper's equation as printed is missing"
+    i_paper = frag.replace("’", "'").find("The paper's form, transcribed into SymPy")
+    assert i_printed < i_paper
     i_derived = frag.find("Derived by brushsym")
     assert 0 <= i_paper < i_derived, "rubrics missing or out of order"
     maths_paper = [_strip(t) for t in _math_texts(frag[i_paper:i_derived])]
@@ -364,7 +365,10 @@ if "scratch.wrong" not in REGISTRY.claims:
 
 
 def test_a_failing_claim_fails_the_build_and_is_shown_in_red(tmp_path):
-    src = scratch_project(tmp_path, ".. brushsym-section:: sect2_model\n\n.. brushsym-errata::\n")
+    # the errata list links every erratum claim of the registry: show their sections too
+    src = scratch_project(tmp_path, ".. brushsym-section:: sect2_model\n\n"
+                                    ".. brushsym-section:: sect4_1_classic\n\n"
+                                    ".. brushsym-errata::\n")
     (src / "conf.py").write_text((src / "conf.py").read_text() + SCRATCH_CLAIMS)
     proc, _ = sphinx_build(src, tmp_path / "out")
     assert proc.returncode != 0
