@@ -299,23 +299,34 @@ class Counterexample(Check):
     def _run(self):
         res = _resolve(self.residual)
         point = {k: sp.nsimplify(v) for k, v in self.point.items()}
-        vals = []
-        for e in _entries(res):
-            ex = sp.sympify(e).subs(point)
-            v = sp.N(ex, self.dps)
-            vals.append(mpmath.mpf(str(v)) if v.is_real else mpmath.mpc(complex(v)))
-        if self.inequality:
-            worst = max(vals)
-            refuted = worst > self.tol
-            what = f"residual {mpmath.nstr(worst, 6)} > 0"
-        else:
-            worst = max(abs(v) for v in vals)
-            refuted = worst > self.tol
-            what = f"|residual| = {mpmath.nstr(worst, 6)} != 0"
         pt = ", ".join(f"{k} = {v}" for k, v in point.items())
-        if refuted:
-            return True, "refuted", f"at {pt}: {what}", {"value": float(worst)}
-        return False, "FAILED", f"no counterexample at {pt}: residual {mpmath.nstr(worst, 3)}", {}
+        best, best_exact, exact_all = None, None, True
+        for e in _entries(res):
+            ex = sp.simplify(sp.sympify(e).subs(point).doit())
+            if ex.free_symbols or ex.atoms(sp.core.function.AppliedUndef):
+                raise ValueError(f"the point does not fix every symbol: {sp.sstr(ex)}")
+            v = sp.N(ex, self.dps)
+            if not v.is_real:
+                raise ValueError(f"residual {sp.sstr(ex)} is not real at the point")
+            val = mpmath.mpf(str(v))
+            # exact decision where SymPy can decide the sign; else high precision
+            if self.inequality:
+                decided = (ex > 0) if ex.is_comparable else None
+                refutes = bool(decided) if decided in (sp.true, sp.false) else val > self.tol
+                score = val
+            else:
+                refutes = (ex.is_zero is False) if ex.is_zero is not None else abs(val) > self.tol
+                score = abs(val)
+            exact_all &= (ex.is_zero is not None) if not self.inequality else ex.is_comparable
+            if refutes and (best is None or score > best):
+                best, best_exact = score, ex
+        if best is not None:
+            how = "exactly" if exact_all else f"at {self.dps} digits"
+            rel = "> 0" if self.inequality else "!= 0"
+            return True, "refuted", (f"at {pt}: residual = {sp.sstr(best_exact)} "
+                                     f"= {mpmath.nstr(best, 6)} {rel} (decided {how})"), {
+                "value": float(best)}
+        return False, "FAILED", f"no counterexample at {pt}: the statement holds there", {}
 
 
 class NumericCompare(Check):

@@ -43,8 +43,10 @@ def summarize(claim: Claim, results: list[CheckResult], seconds: float) -> Claim
     """Combine check results into the claim's status.
 
     A claim is *verified* when every check passes.  Its method is the weakest
-    one used (exact < numeric); a claim holding a counterexample is an
-    erratum, reported as *refuted*."""
+    one used (exact < numeric).  A claim shown by a counterexample is either an
+    erratum (the paper's statement is *refuted*) or a necessity statement of
+    brushsym's own ("this hypothesis cannot be dropped"), which the exactly
+    evaluated counterexample proves."""
     ok = bool(results) and all(r.ok for r in results)
     methods = sorted({r.method for r in results}, key=_METHOD_RANK.get)
     if any(r.method == Method.COUNTEREXAMPLE for r in results):
@@ -59,6 +61,8 @@ def summarize(claim: Claim, results: list[CheckResult], seconds: float) -> Claim
         status = "FAILED"
     elif claim.erratum:
         status = "refuted (erratum)"
+    elif method == Method.COUNTEREXAMPLE.value:
+        status = "proved by counterexample"
     elif method == Method.EXACT.value:
         status = "proved"
     else:

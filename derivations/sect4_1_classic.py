@@ -179,17 +179,12 @@ def _travelling_edge():
         ])
 
 
-@claim("classic.ic_on_leading_edge", equations=["11", "42", "36"], section="2.1",
-       title="The IC must vanish on the leading edge (errata to Eq. 11)",
-       statement="As first published, the IC (11) asked only u_t0 in C1; then the global solution "
-                 "(36) built from (42) is not C0 as Sect. 4.1 states: it jumps by u_t0(0, eta) across "
-                 "the travelling edge. The errata's added condition u_t0 = 0 on L_0 is necessary.",
-       erratum=True,
-       erratum_text="The original IC (11) lacked the condition u_t0 = 0 on the leading edge L_0. "
-                    "Without it the claim of Sect. 4.1 that the global solution (42) is C0 fails: "
-                    "for the admissible C1 initial condition u_t0 = (0, 10^-3 (1 + eta)) m the "
-                    "solution jumps by 10^-3 m across the travelling edge xi = s. The errata's "
-                    "amendment of (11) restores continuity (claim classic.travelling_edge).")
+@claim("classic.ic_on_leading_edge", equations=["11", "42", "36"], section="4.1",
+       title="The IC must vanish on the leading edge",
+       statement="The condition u_t0 = 0 on the leading edge L_0 of the IC (11), as stated in the "
+                 "errata, cannot be dropped: for an IC in C1 that does not vanish there, the global "
+                 "solution (36) built from (42) is not C0 as Sect. 4.1 states, but jumps by "
+                 "u_t0(0, eta) across the travelling edge xi = s.")
 def _ic_on_leading_edge():
     jump = REGISTRY.get("classic.travelling_edge").body().extra["jump"]
     p, q = sp.symbols("p q", real=True)
@@ -200,8 +195,10 @@ def _ic_on_leading_edge():
         derived=concrete,
         steps=[("Jump of (42) across xi = s for an arbitrary IC", jump),
                ("for u_t0 = (0, 10^-3 (1 + eta))", concrete)],
-        checks=[Counterexample("(42) is continuous across xi = s without u_t0 = 0 on L_0",
-                               concrete, {eta: 0, s: sp.Rational(1, 20)})])
+        checks=[Counterexample("(42) continuous across xi = s for an IC not vanishing on L_0",
+                               concrete, {eta: 0, s: sp.Rational(1, 20)},
+                               note="the continuity claim fails without the condition, so the "
+                                    "condition is necessary")])
 
 
 # --------------------------------------------------------------------------

@@ -139,3 +139,19 @@ def test_domain_sampling_is_seeded_and_respects_constraints():
     assert p1 == p2 and len(p1) == 50
     assert all(p[S.x] ** 2 + p[S.y] ** 2 <= 1 for p in p1)
     assert mpmath.mp.dps == 15  # checks restore the working precision
+
+
+def test_counterexample_is_decided_exactly_not_by_rounding():
+    z = sp.Symbol("z", positive=True)
+    # sqrt(z)^2 - z is exactly 0: no counterexample, whatever the rounding of sqrt(2)
+    r = Counterexample("sqrt(z)^2 = z", sp.sqrt(z) ** 2 - z, {z: 2}).run()
+    assert not r.ok
+    # a residual of 10^-45 is tiny but exactly non-zero: an exact counterexample
+    r = Counterexample("z = z + 10^-45", sp.Rational(1, 10 ** 45) + 0 * z, {z: 1}).run()
+    assert r.ok and "decided exactly" in r.detail
+
+
+def test_counterexample_needs_every_symbol_fixed():
+    z, w = sp.symbols("z w", real=True)
+    r = Counterexample("z = w", z - w, {z: 1}).run()
+    assert r.status == "ERROR"

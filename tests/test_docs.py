@@ -365,10 +365,7 @@ if "scratch.wrong" not in REGISTRY.claims:
 
 
 def test_a_failing_claim_fails_the_build_and_is_shown_in_red(tmp_path):
-    # the errata list links every erratum claim of the registry: show their sections too
-    src = scratch_project(tmp_path, ".. brushsym-section:: sect2_model\n\n"
-                                    ".. brushsym-section:: sect4_1_classic\n\n"
-                                    ".. brushsym-errata::\n")
+    src = scratch_project(tmp_path, ".. brushsym-section:: sect2_model\n\n.. brushsym-errata::\n")
     (src / "conf.py").write_text((src / "conf.py").read_text() + SCRATCH_CLAIMS)
     proc, _ = sphinx_build(src, tmp_path / "out")
     assert proc.returncode != 0
@@ -384,4 +381,4 @@ def test_a_failing_claim_fails_the_build_and_is_shown_in_red(tmp_path):
     assert '<span class="bs-status bs-status-claim bs-erratum">refuted (erratum)</span>' in doc
     errata = text_of(doc[doc.index("record a discrepancy"):])
     assert "The paper's x^2 = x holds only at x = 0 and x = 1." in errata
-    assert "x^2 = x fails at x = 2" in errata and "at x = 2: |residual| = 2.0 != 0" in errata
+    assert "x^2 = x fails at x = 2" in errata and "at x = 2: residual = 2 = 2.0 != 0 (decided exactly)" in errata

@@ -108,3 +108,9 @@ def test_coverage_cli(capsys):
     assert cli.main(["verify", "--coverage"]) == 0
     out = capsys.readouterr().out
     assert "(42)" in out and "(87)" in out and "not yet covered" in out
+
+
+def test_necessity_claim_shown_by_counterexample_is_proved_not_erratum():
+    (r,) = run_claims(["classic.ic_on_leading_edge"])
+    assert r.ok and not r.erratum
+    assert r.status == "proved by counterexample" and r.method == "counterexample"
