@@ -175,6 +175,31 @@ class ExactLimit(Check):
         return True, "proved", f"limit {self.var} -> {self.point} equals the expected value", {}
 
 
+class ExactSign(Check):
+    """SymPy's assumptions decide the sign of every entry of ``expr``:
+    ``expr.is_<sign>`` is ``True`` for ``sign`` in ``positive``, ``negative``,
+    ``nonnegative``, ``nonpositive``, ``zero``, ``nonzero``.  Undecided counts as
+    failed: only a decision is a proof."""
+
+    method = Method.EXACT
+    SIGNS = ("positive", "negative", "nonnegative", "nonpositive", "zero", "nonzero")
+
+    def __init__(self, name, expr, sign, note=""):
+        super().__init__(name, note)
+        if sign not in self.SIGNS:
+            raise ValueError(f"sign must be one of {self.SIGNS}")
+        self.expr, self.sign = expr, sign
+
+    def _run(self):
+        for i, e in enumerate(_entries(_resolve(self.expr))):
+            e = sp.simplify(sp.sympify(e).doit())
+            decided = getattr(e, f"is_{self.sign}")
+            if decided is not True:
+                what = "undecided" if decided is None else "false"
+                return (False, "FAILED", f"entry {i}: {sp.sstr(e)[:300]} is {self.sign}: {what}", {})
+        return True, "proved", f"{self.sign}, decided by SymPy's assumptions", {}
+
+
 def _has_float(expr):
     return any(isinstance(a, sp.Float) for a in sp.sympify(expr).atoms(sp.Number))
 
@@ -298,7 +323,9 @@ class Counterexample(Check):
 
     def _run(self):
         res = _resolve(self.residual)
-        point = {k: sp.nsimplify(v) for k, v in self.point.items()}
+        # floats are taken at their exact binary value (nsimplify would guess surds)
+        point = {k: sp.Rational(v) if isinstance(v, float) else sp.sympify(v)
+                 for k, v in self.point.items()}
         pt = ", ".join(f"{k} = {v}" for k, v in point.items())
         best, best_exact, exact_all = None, None, True
         for e in _entries(res):
@@ -321,11 +348,16 @@ class Counterexample(Check):
             if refutes and (best is None or score > best):
                 best, best_exact = score, ex
         if best is not None:
-            how = "exactly" if exact_all else f"at {self.dps} digits"
+            if not exact_all:
+                how = f"at {self.dps} digits"
+            elif self.inequality:
+                how = "by SymPy's error-controlled sign evaluation"
+            else:
+                how = "exactly"
             rel = "> 0" if self.inequality else "!= 0"
             return True, "refuted", (f"at {pt}: residual = {sp.sstr(best_exact)} "
                                      f"= {mpmath.nstr(best, 6)} {rel} (decided {how})"), {
-                "value": float(best)}
+                "value": float(best), "exact": exact_all}
         return False, "FAILED", f"no counterexample at {pt}: the statement holds there", {}
 
 

@@ -49,19 +49,53 @@ EQUATIONS = {
 }
 
 
+#: Sub-labels of the equations numbered with letters in the paper.
+SUBLABELS = {
+    2: "abc", 3: "ab", 4: "ab", 6: "ab", 9: "abc", 16: "abc", 17: "abc", 18: "ab", 20: "abc",
+    21: "ab", 26: "abc", 28: "ab", 42: "ab", 44: "ab", 47: "ab", 50: "ab", 52: "ab", 54: "ab",
+    56: "abc", 57: "abc", 60: "abcde", 61: "abc", 62: "abc", 63: "abc", 64: "abcdef", 66: "ab",
+    68: "ab", 76: "abcd", 81: "abcd", 85: "ab", 86: "abcd", 87: "abcd",
+}
+
+
+def _covered(n, labels):
+    """``"full"``, ``"partial"`` or ``None``: how the cited ``labels`` cover equation ``n``
+    (citing ``42`` covers all of (42a), (42b); citing only ``56a`` covers (56) in part)."""
+    mine = {lab for lab in labels if _base(lab) == n}
+    if not mine:
+        return None
+    if str(n) in mine or n not in SUBLABELS:
+        return "full"
+    return "full" if {f"{n}{c}" for c in SUBLABELS[n]} <= mine else "partial"
+
+
 def _base(label: str) -> int:
     m = re.match(r"(\d+)", label)
     return int(m.group(1)) if m else -1
 
 
 def coverage():
-    """Rows ``(number, description, claims, definitions, state)`` for (1)–(87)."""
+    """Rows ``(number, description, claims, definitions, state)`` for (1)–(87).
+
+    ``state`` is ``claim`` (claims cover the equation, all its sub-equations),
+    ``partial claim`` (claims cover some of its sub-equations), ``definition``,
+    ``partial definition`` or ``not yet covered``."""
     REGISTRY.load()
     rows = []
+    all_claims = REGISTRY.select()
     for n, what in EQUATIONS.items():
-        claims = [c for c in REGISTRY.select() if any(_base(e) == n for e in c.equations)]
+        claims = [c for c in all_claims if any(_base(e) == n for e in c.equations)]
         defs = [d for d in REGISTRY.definitions if any(_base(e) == n for e in d.equations)]
-        state = "claim" if claims else ("definition" if defs else "not yet covered")
+        by_claims = _covered(n, [e for c in claims for e in c.equations])
+        by_defs = _covered(n, [e for d in defs for e in d.equations])
+        if by_claims == "full":
+            state = "claim"
+        elif by_claims == "partial":
+            state = "partial claim"
+        elif by_defs:
+            state = "definition" if by_defs == "full" else "partial definition"
+        else:
+            state = "not yet covered"
         rows.append((n, what, claims, defs, state))
     return rows
 
@@ -72,8 +106,9 @@ def format_coverage(rows=None) -> str:
     for n, what, claims, defs, state in rows:
         who = ", ".join(c.id for c in claims) or ", ".join(d.where for d in defs)
         out.append(f"({n:>2})  {state:16}  {what}" + (f"  [{who}]" if who else ""))
-    n_claim = sum(r[4] == "claim" for r in rows)
-    n_def = sum(r[4] == "definition" for r in rows)
-    out.append(f"{n_claim} equations covered by claims, {n_def} definitions, "
-               f"{len(rows) - n_claim - n_def} not yet covered, of {len(rows)}")
+    count = {st: sum(r[4] == st for r in rows) for st in
+             ("claim", "partial claim", "definition", "partial definition", "not yet covered")}
+    out.append(f"{count['claim']} equations covered by claims, {count['partial claim']} in part, "
+               f"{count['definition']} definitions ({count['partial definition']} in part), "
+               f"{count['not yet covered']} not yet covered, of {len(rows)}")
     return "\n".join(out)

@@ -121,9 +121,7 @@ def classic_pde_residual_xi(u, xi=S.xi, eta=S.eta, s=S.s, sigma=S.sigma, phi=S.p
     .. math:: \\partial_s\\boldsymbol u_t + \\partial_\\xi \\boldsymbol u_t - \\boldsymbol\\sigma
         - \\mathbf A_\\varphi [x_\\mathscr{L}(\\eta)-\\xi,\\ \\eta]^\\mathrm{T}.
     """
-    if xL is None:
-        xL = S.x_L(eta)
-    return u.diff(s) + u.diff(xi) - sigma - spin_tensor(phi) * sp.Matrix([xL - xi, eta])
+    return u.diff(s) + u.diff(xi) - classic_rhs_xi(xi, eta, sigma, phi, xL)
 
 
 def classic_rhs_xi(xi=S.xi, eta=S.eta, sigma=S.sigma, phi=S.phi, xL=None):

@@ -62,7 +62,8 @@ def summarize(claim: Claim, results: list[CheckResult], seconds: float) -> Claim
     elif claim.erratum:
         status = "refuted (erratum)"
     elif method == Method.COUNTEREXAMPLE.value:
-        status = "proved by counterexample"
+        exact = all(r.method != Method.NUMERIC and r.data.get("exact", True) for r in results)
+        status = "proved by counterexample" if exact else "confirmed numerically"
     elif method == Method.EXACT.value:
         status = "proved"
     else:
@@ -113,7 +114,7 @@ def run_claims(patterns=None, progress=None, cache=False):
 
 def result_for(claim_id) -> ClaimResult:
     """The result of one claim, computed once per process."""
-    return run_claims([claim_id], cache=True)[0] if claim_id not in _CACHE else _CACHE[claim_id]
+    return _CACHE[claim_id] if claim_id in _CACHE else run_claims([claim_id], cache=True)[0]
 
 
 def format_table(results) -> str:

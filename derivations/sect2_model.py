@@ -39,7 +39,7 @@ definition(["9a", "9b", "9c"], section="2.1", title="Leading, neutral and traili
            where="brushsym.derivations.sect4_1_classic.PATCHES (flux checks)")
 definition(["10"], section="2.1", title="BC: bristles enter undeformed",
            where="brushsym.characteristics.TransportSystem.solve")
-definition(["11"], section="2.1", title="IC (as amended by the errata: u_t0 = 0 on L_0)",
+definition(["11"], section="2.1", title="IC: u_t(x, 0) = u_t0(x), with u_t0 = 0 on the initial leading edge L_0",
            where="brushsym.characteristics.TransportSystem.solve")
 definition(["12"], section="2.1", title="Implicit sliding-edge function",
            where="brushsym.model.sliding_indicator")
@@ -98,13 +98,16 @@ def _micro_sliding_local():
     return ClaimBody(paper=paper, derived=derived,
                      steps=[("Eq. (1) with v_t = -e_x, chi_psi = 0, u = U(x_L(y) - x, y, s)", vs),
                             ("in the local coordinates (37)", derived)],
-                     checks=[ExactEqual("(1) under (37) equals (38)", derived, paper)])
+                     checks=[ExactEqual("(1) under (37) equals (38)", derived, paper),
+                             ExactEqual("(38) with v_s = 0 is the PDE (39) used by the derivations "
+                                        "(brushsym.model.classic_rhs_xi)", derived,
+                                        u.diff(s) + u.diff(xi) - M.classic_rhs_xi())])
 
 
 @claim("model.sliding_indicator", equations=["12", "7", "4a", "4b"], section="2.1",
        title="Sliding-edge function for an isotropic bristle",
-       statement="With K_t = k I (Sect. 4), gamma_S of (12) is k ||u_t|| - mu q_z; the bristle can "
-                 "adhere (4a) where gamma_S <= 0 and must slide (4b) where gamma_S > 0.")
+       statement="With K_t = k I (Sect. 4), gamma_S of (12) is k ||u_t|| - mu q_z, so the "
+                 "friction bound of (4a) reads gamma_S <= 0.")
 def _sliding_indicator():
     ux, uy, qz = sp.symbols("u_x u_y q_z", real=True)
     u = sp.Matrix([ux, uy])

@@ -31,7 +31,7 @@ from brushsym import model as M
 from brushsym import symbols as S
 from brushsym.characteristics import TransportSystem
 from brushsym.integrate import integrate_ellipse
-from brushsym.checks import Counterexample, Domain, ExactEqual, ExactZero, NumericCompare
+from brushsym.checks import Counterexample, Domain, ExactEqual, ExactSign, ExactZero, NumericCompare
 from brushsym.claims import REGISTRY, ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
 
@@ -127,7 +127,6 @@ def _steady_state():
             ExactEqual("derived solution equals the paper's (42a)", sol.u, paper),
             ExactZero("(42a) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(paper)),
             ExactZero("(42a) satisfies the BC (40) at xi = 0", lambda: paper.subs(xi, 0)),
-            ExactZero("(42a) does not depend on s (steady state)", lambda: paper.diff(s)),
         ])
 
 
@@ -152,12 +151,12 @@ def _transient():
         ])
 
 
-@claim("classic.travelling_edge", equations=["42", "29", "30", "35", "36"], section="4.1",
+@claim("classic.travelling_edge", equations=["42"], section="4.1",
        title="Travelling edge and continuity of the global solution",
        statement="The characteristic through (xi, s) starts on the leading edge iff xi < s, so the "
-                 "travelling edge is gamma_Sigma = xi - s = 0 (text after 42); on it u+ = u- exactly "
-                 "when the IC vanishes on the leading edge (errata to Eq. 11), which makes the global "
-                 "solution C0.",
+                 "travelling edge is gamma_Sigma = xi - s = 0 (text after 42, the classic form of "
+                 "29); on it u+ - u- = u_t0(0, eta), which vanishes because the IC (11) vanishes on "
+                 "the leading edge: the global solution (the classic form of 36) is C0.",
        paper_tex=r"\gamma_{\Sigma}(\boldsymbol{\xi}, s) \triangleq \xi - s = 0")
 def _travelling_edge():
     st = steady_state_derivation()
@@ -179,20 +178,18 @@ def _travelling_edge():
         ])
 
 
-@claim("classic.ic_on_leading_edge", equations=["11", "42", "36"], section="4.1",
+@claim("classic.ic_on_leading_edge", equations=["11", "42"], section="4.1",
        title="The IC must vanish on the leading edge",
-       statement="The condition u_t0 = 0 on the leading edge L_0 of the IC (11), as stated in the "
-                 "errata, cannot be dropped: for an IC in C1 that does not vanish there, the global "
-                 "solution (36) built from (42) is not C0 as Sect. 4.1 states, but jumps by "
-                 "u_t0(0, eta) across the travelling edge xi = s.")
+       statement="The condition u_t0 = 0 on the leading edge L_0 in the IC (11) cannot be dropped: "
+                 "there is a C1 initial condition not vanishing there for which the global solution "
+                 "built from (42) is not C0, as it jumps across the travelling edge xi = s.")
 def _ic_on_leading_edge():
     jump = REGISTRY.get("classic.travelling_edge").body().extra["jump"]
     p, q = sp.symbols("p q", real=True)
     ic = {S.u_x0: sp.Lambda((p, q), 0), S.u_y0: sp.Lambda((p, q), sp.Rational(1, 1000) * (1 + q))}
     concrete = jump.replace(S.u_x0, ic[S.u_x0]).replace(S.u_y0, ic[S.u_y0])
     return ClaimBody(
-        paper=sp.Eq(sp.Symbol("u_t0"), sp.Matrix([0, sp.Rational(1, 1000) * (1 + eta)])),
-        derived=concrete,
+        paper=None, derived=concrete,
         steps=[("Jump of (42) across xi = s for an arbitrary IC", jump),
                ("for u_t0 = (0, 10^-3 (1 + eta))", concrete)],
         checks=[Counterexample("(42) continuous across xi = s for an IC not vanishing on L_0",
@@ -209,15 +206,21 @@ PATCHES = {
         eq="55", leading="56a", xL=a, xT=-a,
         inside=sp.And(sp.Abs(x) <= a, sp.Abs(y) <= b),
         inside_text="point inside the rectangular patch |x| <= a, |y| <= b",
-        nu_leading=sp.Matrix([1, 0]), flux=sp.Integer(-1)),
+        # the straight edge x = a: boundary function, outward normal its gradient;
+        # the edge x = -a is its mirror image (trailing)
+        boundary=x - a, rear_boundary=-x - a, leading_point={x: a}, trailing_point={x: -a}),
     "ellipse": dict(
         eq="65", leading="66a", xL=a * sp.sqrt(1 - y ** 2 / b ** 2), xT=-a * sp.sqrt(1 - y ** 2 / b ** 2),
-        # a relative tolerance of 1e-12 admits boundary points computed in floating point
-        inside=(x ** 2 / a ** 2 + y ** 2 / b ** 2 <= 1 + sp.Float("1e-12")),
-        inside_text="point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)",
-        nu_leading=sp.Matrix([x / a ** 2, y / b ** 2]),
-        # negative for |y| < b, zero at the neutral points (0, +-b)
-        flux=-sp.sqrt(1 - y ** 2 / b ** 2) / a),
+        # |y| <= b keeps x_L real; a relative tolerance of 1e-12 admits boundary points
+        # computed in floating point
+        inside=sp.And(sp.Abs(y) <= b, x ** 2 / a ** 2 + y ** 2 / b ** 2 <= 1 + sp.Float("1e-12")),
+        inside_text="point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)",
+        # boundary points (a w, +-b sqrt(1 - w^2)) with w >= 0 (front half) and their
+        # mirror images (-a w, ...): w = 0 at the points (0, +-b)
+        boundary=x ** 2 / a ** 2 + y ** 2 / b ** 2 - 1,
+        rear_boundary=x ** 2 / a ** 2 + y ** 2 / b ** 2 - 1,
+        leading_point={x: a * sp.Symbol("w", nonnegative=True)},
+        trailing_point={x: -a * sp.Symbol("w", nonnegative=True)}),
 }
 
 
@@ -241,26 +244,34 @@ def patch_solution(patch):
     tr = tr.subs({S.u_x0(xi - s, eta): U0x(x + s, y), S.u_y0(xi - s, eta): U0y(x + s, y)})
     u_plus = tr.subs(loc, simultaneous=True)
     xi_xy = P["xL"] - x
+    u_minus, u_plus = u_minus.applyfunc(sp.expand), u_plus.applyfunc(sp.expand)
     glob = sp.Matrix([sp.Piecewise((u_minus[i], xi_xy < s), (u_plus[i], True)) for i in range(2)])
-    return dict(u_minus=u_minus.applyfunc(sp.expand), u_plus=u_plus.applyfunc(sp.expand),
-                u=glob, xi=xi_xy, U0=(U0x, U0y))
+    return dict(u_minus=u_minus, u_plus=u_plus, u=glob, xi=xi_xy, U0=(U0x, U0y))
 
 
 def _patch_claim(patch):
     P = PATCHES[patch]
 
-    @claim(f"classic.{patch}.solution", equations=["42", P["eq"], P["leading"], "37", "1", "9"],
+    @claim(f"classic.{patch}.solution", equations=["42", P["eq"], P["leading"], "37", "9"],
            section="4.1", title=f"Classic solution on the {patch} patch",
-           statement=f"On the {patch} patch ({P['eq']}), (42) in patch coordinates solves the classic "
-                     f"PDE [(1) with v_t = -e_x, chi_psi = 0, vanishing sliding], vanishes on the "
-                     f"leading edge ({P['leading']}), which Definition 2.1 (9a) identifies, and meets the IC.")
+           statement=f"On the {patch} patch ({P['eq']}), Definition 2.1 (9) makes the front boundary "
+                     f"({P['leading']}) the leading edge of the classic velocity field; (42) in patch "
+                     f"coordinates solves the classic PDE [(1) with v_t = -e_x, chi_psi = 0, vanishing "
+                     f"sliding], vanishes there and meets the IC; the global solution takes u- where "
+                     f"xi < s and u+ elsewhere.")
     def _body():
         sol = patch_solution(patch)
         um, up = sol["u_minus"], sol["u_plus"]
         U0x, U0y = sol["U0"]
         v = M.classic_velocity_field()
-        flux = (v.T * P["nu_leading"])[0]
+        # outward normal from the boundary function; flux of the bristles (9)
+        def flux_of(F):
+            return (v.T * sp.Matrix([F.diff(x), F.diff(y)]))[0]
+
+        flux, rear_flux = flux_of(P["boundary"]), flux_of(P["rear_boundary"])
         on_leading = {x: P["xL"]}
+        glob, xi_xy = sol["u"], sol["xi"]
+        eps = sp.Symbol("epsilon", positive=True)
         return ClaimBody(
             paper=paper_u_minus(P["xL"]).subs(to_local(patch), simultaneous=True), derived=um,
             extra={"u_plus": up, "u": sol["u"]},
@@ -278,8 +289,15 @@ def _patch_claim(patch):
                 ExactZero("u+ = u- on xi = s given U0 = 0 on the leading edge",
                           lambda: (up - um).subs(x, P["xL"] - s),
                           given=[(U0x(P["xL"], y), 0), (U0y(P["xL"], y), 0)]),
-                ExactEqual(f"bristle flux v_t . nu on {P['leading']} is {sp.sstr(P['flux'])} "
-                           f"(< 0: leading edge, 9a)", lambda: flux.subs(on_leading), P["flux"]),
+                ExactSign(f"bristle flux v_t . grad(boundary) <= 0 on the front boundary: leading "
+                          f"edge (9a), neutral where it vanishes (9b)",
+                          lambda: flux.subs(P["leading_point"]), "nonpositive"),
+                ExactSign("bristle flux >= 0 on the rear boundary: trailing edge (9c)",
+                          lambda: rear_flux.subs(P["trailing_point"]), "nonnegative"),
+                ExactEqual("global solution is u- just behind the travelling edge (xi < s)",
+                           lambda: glob.subs(s, xi_xy + eps), um),
+                ExactEqual("global solution is u+ just ahead of it (xi > s)",
+                           lambda: glob.subs(s, xi_xy - eps), lambda: up.subs(s, xi_xy - eps)),
             ])
 
     return _body
@@ -297,29 +315,28 @@ for _p in PATCHES:
        paper_tex=r"\text{the transient extinguishes after } s = 2a")
 def _extinction():
     checks, derived = [], {}
+    tt = sp.Symbol("t", real=True)
     for patch, P in PATCHES.items():
         xiT = sp.simplify(P["xL"] - P["xT"])
         # with y = b t the shape function xi_T / (2a) depends on t alone
-        tt = sp.Symbol("t", real=True)
         shape = sp.simplify((xiT / (2 * a)).subs(y, b * tt))
         smax = 2 * a * sp.maximum(shape, tt, sp.Interval(-1, 1))
         derived[patch] = smax
-        checks.append(ExactEqual(f"{patch}: max_eta xi_T(eta) = 2a", smax, 2 * a))
-    # area of the transient region of the rectangle, and its zero at s = 2a
-    area_rect = sp.integrate(sp.integrate(1, (xi, s, 2 * a)), (eta, -b, b))
-    checks.append(ExactEqual("rectangle: |P+(s)| = 2b(2a - s) for s <= 2a", area_rect, 2 * b * (2 * a - s)))
-    # ellipse: P+ has points at eta iff xi_T(eta) > s, i.e. |eta| < b sqrt(1 - s^2/(4a^2))
-    xiT_e = 2 * a * sp.sqrt(1 - eta ** 2 / b ** 2)
-    roots = sp.solve(sp.Eq(xiT_e, s), eta)
-    checks.append(ExactEqual("ellipse: xi_T(eta) = s at eta = +-b sqrt(1 - s^2/(4a^2)), real iff s <= 2a",
-                             lambda: sp.Matrix(sorted(roots, key=sp.default_sort_key)),
-                             sp.Matrix(sorted([-b * sp.sqrt(4 * a ** 2 - s ** 2) / (2 * a),
-                                               b * sp.sqrt(4 * a ** 2 - s ** 2) / (2 * a)],
-                                              key=sp.default_sort_key))))
+        checks.append(ExactEqual(f"{patch}: max over the patch of xi_T(eta) = 2a", smax, 2 * a))
+    # rectangle: past s = 2a the global solution is the steady state at every point of
+    # the patch, x = x_T + w (w >= 0), s = 2a + eps (eps > 0).  (For the ellipse the
+    # same follows from xi <= xi_T(eta) <= max xi_T = 2a, the check above.)
+    w, eps = sp.Symbol("w", nonnegative=True), sp.Symbol("epsilon", positive=True)
+    sol = patch_solution("rectangle")
+    pt = {x: PATCHES["rectangle"]["xT"] + w, s: 2 * a + eps}
+    checks.append(ExactEqual("rectangle: for s > 2a the global solution (36) is u- on the whole patch",
+                             lambda: sol["u"].subs(pt, simultaneous=True),
+                             lambda: sol["u_minus"].subs(pt, simultaneous=True)))
     return ClaimBody(paper=2 * a, derived=sp.Matrix([derived["rectangle"], derived["ellipse"]]),
-                     steps=[("Trailing-edge distance, rectangle", sp.Eq(sp.Symbol("xi_T"), 2 * a)),
-                            ("Trailing-edge distance, ellipse", sp.Eq(sp.Symbol("xi_T"), xiT_e)),
-                            ("Area of P+ for the rectangle", area_rect)],
+                     steps=[(f"Trailing-edge distance xi_T = x_L - x_T, {patch}",
+                             sp.Eq(sp.Symbol("xi_T"), sp.simplify(P["xL"] - P["xT"])))
+                            for patch, P in PATCHES.items()]
+                     + [("Maximum over the patch", sp.Matrix([derived["rectangle"], derived["ellipse"]]))],
                      checks=checks)
 
 
@@ -398,8 +415,10 @@ def _forces_claim(patch):
         F = forces(patch)
         stiff = stiffnesses(patch)
         checks = [
-            ExactZero("Fx, Fy, Mz are linear in (sigma_x, sigma_y, phi)",
-                      lambda: sp.hessian(F[0] + 2 * F[1] + 3 * F[2], (sx, sy, phi))),
+            ExactZero("Fx, Fy, Mz are linear in (sigma_x, sigma_y, phi): zero Hessians",
+                      lambda: sp.Matrix.vstack(*[sp.hessian(f, (sx, sy, phi)) for f in F])),
+            ExactZero("Fx, Fy, Mz vanish at zero slip and spin",
+                      lambda: F.subs({sx: 0, sy: 0, phi: 0})),
             NumericCompare("closed form equals 2-D quadrature of (42a)", F, _quad_forces(patch),
                            FORCE_DOMAIN, n=8, dps=30, rel=True),
         ]

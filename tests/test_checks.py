@@ -7,7 +7,7 @@ import sympy as sp
 
 from brushsym import model as M
 from brushsym import symbols as S
-from brushsym.checks import (Counterexample, Domain, ExactEqual, ExactLimit, ExactZero, Method,
+from brushsym.checks import (Counterexample, Domain, ExactEqual, ExactLimit, ExactSign, ExactZero, Method,
                              NumericCompare, NumericZero, reduce_to_zero)
 from brushsym.derivations import sect4_1_classic as C
 
@@ -138,7 +138,12 @@ def test_domain_sampling_is_seeded_and_respects_constraints():
     p1, p2 = d.sample(50, 7), d.sample(50, 7)
     assert p1 == p2 and len(p1) == 50
     assert all(p[S.x] ** 2 + p[S.y] ** 2 <= 1 for p in p1)
-    assert mpmath.mp.dps == 15  # checks restore the working precision
+
+
+def test_numeric_checks_restore_the_working_precision():
+    before = mpmath.mp.dps
+    NumericZero("x - x", S.x - S.x, Domain({S.x: (0, 1)}), n=2, dps=40).run()
+    assert mpmath.mp.dps == before
 
 
 def test_counterexample_is_decided_exactly_not_by_rounding():
@@ -155,3 +160,23 @@ def test_counterexample_needs_every_symbol_fixed():
     z, w = sp.symbols("z w", real=True)
     r = Counterexample("z = w", z - w, {z: 1}).run()
     assert r.status == "ERROR"
+
+
+def test_exact_sign_passes_and_fails():
+    w = sp.Symbol("w", nonnegative=True)
+    a = S.a
+    assert ExactSign("-2w/a <= 0", -2 * w / a, "nonpositive").run().ok
+    r = ExactSign("2w/a <= 0 (wrong sign)", 2 * w / a + 1, "nonpositive").run()
+    assert not r.ok and "false" in r.detail
+    z = sp.Symbol("z", real=True)
+    r = ExactSign("z <= 0 (undecided)", z, "nonpositive").run()
+    assert not r.ok and "undecided" in r.detail
+
+
+def test_global_solution_check_catches_swapped_branches():
+    sol = C.patch_solution("rectangle")
+    um, up, xi_xy = sol["u_minus"], sol["u_plus"], sol["xi"]
+    eps = sp.Symbol("epsilon", positive=True)
+    swapped = sp.Matrix([sp.Piecewise((up[i], xi_xy < s), (um[i], True)) for i in range(2)])
+    assert ExactEqual("right", sol["u"].subs(s, xi_xy + eps), um).run().ok
+    assert not ExactEqual("swapped", swapped.subs(s, xi_xy + eps), um).run().ok

@@ -31,11 +31,16 @@ def test_transition_matrix_reduces_to_rotation_for_constant_spin():
     assert sp.simplify(Phi - M.rotation_camber()) == sp.zeros(2)
 
 
-def test_micro_sliding_velocity_vanishes_for_rigid_translation_without_slip():
-    # a deflection field that is constant in x and s with no slip: v_s = -A_phi x only
-    u = sp.Matrix([0, 0])
-    vs = M.micro_sliding_velocity(u, sigma=sp.zeros(2, 1), phi=0)
-    assert vs == sp.zeros(2, 1)
+def test_micro_sliding_velocity_of_undeformed_bristles_is_the_rigid_slip():
+    # u = 0: v_s = -sigma - A_phi x, Eq. (1)
+    vs = M.micro_sliding_velocity(sp.zeros(2, 1))
+    xv = sp.Matrix([S.x, S.y])
+    assert sp.expand(vs - (-S.sigma - M.spin_tensor() * xv)) == sp.zeros(2, 1)
+    # u_y = c (a - x) solves the classic PDE for sigma_y = c, phi = 0, and not for -c
+    c = sp.Symbol("c", real=True)
+    u = sp.Matrix([0, c * (S.a - S.x)])
+    assert M.classic_pde_residual_x(u, sigma=sp.Matrix([0, c]), phi=0) == sp.zeros(2, 1)
+    assert M.classic_pde_residual_x(u, sigma=sp.Matrix([0, -c]), phi=0) != sp.zeros(2, 1)
 
 
 def test_transport_system_solution_satisfies_its_pde():

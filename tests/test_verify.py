@@ -101,7 +101,17 @@ def test_coverage_lists_every_equation():
     state = {r[0]: r[4] for r in rows}
     assert state[42] == "claim" and state[39] == "claim"
     assert state[2] == "definition"
-    assert state[76] == "not yet covered"  # Lemma B.1: a later part of the work
+    for n, _, claims, defs, st in rows:  # the state follows from what cites the equation
+        assert (st in ("claim", "partial claim")) == bool(claims), n
+        assert (st == "not yet covered") == (not claims and not defs), n
+
+
+def test_coverage_counts_sub_equations():
+    from brushsym.coverage import _covered
+    assert _covered(56, ["56a"]) == "partial"
+    assert _covered(56, ["56a", "56b", "56c"]) == "full"
+    assert _covered(42, ["42"]) == "full" and _covered(42, ["42a", "42b"]) == "full"
+    assert _covered(55, ["55"]) == "full" and _covered(55, ["56a"]) is None
 
 
 def test_coverage_cli(capsys):

@@ -554,7 +554,7 @@ def solve(x, y, s, patch, model, ic=None, *, method="DOP853", rtol=1e-11, atol=1
         ``ic(x, y) -> (ux0, uy0)``, vectorised, the initial deflection
         :math:`\boldsymbol u_{t0}` at patch coordinates (11), m.  ``None`` means
         :math:`\boldsymbol u_{t0} = \boldsymbol 0`.  It should vanish on the
-        leading edge (errata to Eq. 11) for a continuous solution; the solver
+        leading edge (as Eq. 11 requires) for a continuous solution; the solver
         does not require it.
     method : str
         ``"rk4"`` for the fixed-step scheme with step ``h``, otherwise a
