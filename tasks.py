@@ -7,7 +7,8 @@
 
 Set-up is included and idempotent: a virtual environment in .venv with the
 project installed in editable mode (reinstalled when pyproject.toml changes),
-and, for the tests, Debian's chromium (for the browser checks of the docs).
+and, for the tests, gcc and Debian's chromium (for the generated C and the
+browser checks of the docs), installed with apt-get when missing.
 Extra arguments after ``test`` are passed to pytest.
 """
 
@@ -29,10 +30,24 @@ def run(*cmd, **kw):
     return subprocess.run([str(c) for c in cmd], cwd=ROOT, **kw).returncode
 
 
+def apt_install(*packages):
+    """Install Debian packages (as root), or say which command would."""
+    if os.geteuid() != 0:
+        sys.exit(f"missing system packages: run 'sudo apt-get install {' '.join(packages)}'")
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    if run("apt-get", "update", "-qq", env=env) or \
+            run("apt-get", "install", "-y", "-qq", *packages, env=env):
+        sys.exit(f"installing {' '.join(packages)} failed")
+
+
 def setup():
     if not PY.exists():
         if run(sys.executable, "-m", "venv", VENV):
-            sys.exit("could not create the virtual environment")
+            # Debian and Ubuntu ship venv's pip bootstrap separately
+            shutil.rmtree(VENV, ignore_errors=True)
+            apt_install("python3-venv")
+            if run(sys.executable, "-m", "venv", VENV):
+                sys.exit("could not create the virtual environment")
     stamp = VENV / ".brushsym-installed"
     digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()
     if not stamp.exists() or stamp.read_text() != digest:
@@ -42,15 +57,16 @@ def setup():
         stamp.write_text(digest)
 
 
-def ensure_chromium():
-    if shutil.which("chromium"):
-        return
-    if os.geteuid() != 0:
-        sys.exit("the browser tests need Debian's chromium: run 'sudo apt-get install chromium'")
-    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
-    if run("apt-get", "update", "-qq", env=env) or \
-            run("apt-get", "install", "-y", "-qq", "chromium", env=env):
-        sys.exit("installing chromium failed")
+def ensure_test_tools():
+    """gcc (the generated C is compiled by the tests) and Debian's chromium
+    (the browser checks of the documentation)."""
+    missing = []
+    if not shutil.which("gcc"):
+        missing += ["gcc", "libc6-dev"]
+    if not shutil.which("chromium"):
+        missing.append("chromium")
+    if missing:
+        apt_install(*missing)
 
 
 def main_job():
@@ -72,7 +88,7 @@ def main_job():
 
 def test(args):
     setup()
-    ensure_chromium()
+    ensure_test_tools()
     sys.exit(run(PY, "-m", "pytest", *args))
 
 
