@@ -16,7 +16,6 @@ xi, eta = sp.symbols("xi eta", real=True)  # Eq. (37): xi = x_L(y) - x, eta = y
 
 # --- characteristic coordinates (Sect. 3) -----------------------------------
 varsigma = sp.Symbol("varsigma", real=True)
-varsigma_p = sp.Symbol("varsigma'", real=True)  # integration variable
 rho1, rho2 = sp.symbols("rho_1 rho_2", real=True)
 
 # --- slips and spins (Sect. 2) ----------------------------------------------
@@ -45,12 +44,3 @@ q_z = sp.Function("q_z", real=True)
 
 sigma = sp.Matrix([sigma_x, sigma_y])
 
-
-def matrix_symbol_name(sym):
-    """Plain-text name of a symbol (for generated code and tables)."""
-    return {
-        "varphi": "phi",
-        "varphi_gamma": "phi_gamma",
-        "varphi_psi": "phi_psi",
-        "varsigma": "varsigma",
-    }.get(sym.name, sym.name)
