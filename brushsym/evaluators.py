@@ -38,8 +38,11 @@ KERNELS = _generated.KERNELS
 
 
 def c_source_dir() -> Path:
-    """Folder holding the generated ``brushsym_numeric.h`` and ``brushsym_numeric.c``."""
-    return Path(_generated.__file__).resolve().parent
+    """Folder holding the generated ``brushsym_numeric.h`` and ``brushsym_numeric.c``
+    (:func:`brushsym.codegen.cbuild.source_dir`)."""
+    from brushsym.codegen.cbuild import source_dir
+
+    return source_dir()
 
 
 __all__ = list(_generated.__all__) + ["c_source_dir"]

@@ -26,12 +26,18 @@ Directives
     describing its validation; shows the image, the caption (the directive's
     content) and that text.  A missing module or function fails the build.
 ``.. brushsym-verification-summary::``
-    Every claim with its status, method and time in this build.
+    Every claim with its status, method and time in this build (no build
+    date: rebuilding the same sources gives the same page but for the
+    measured durations).
 ``.. brushsym-kernels::``
-    The generated evaluators registered next to the claims.
+    The generated evaluators registered next to the claims, each with the
+    status in this build of the claim it is generated from.
 ``.. brushsym-numeric-api::``
     Autodoc of ``brushsym.numeric.brushsym_numeric`` and the generated C
-    headers, when they have been generated.
+    headers, when they have been generated.  The committed files are compared
+    with what ``brushsym codegen`` would write now
+    (:func:`brushsym.codegen.generate.render_all`): stale or missing files are
+    named in a build warning (fatal with ``-W``) and on the page.
 
 Configuration
 -------------
@@ -46,7 +52,6 @@ Configuration
 
 from __future__ import annotations
 
-import datetime
 import importlib
 import importlib.util
 import inspect
@@ -416,7 +421,9 @@ class SectionDirective(BrushsymDirective):
 # ---------------------------------------------------------------------------
 # brushsym-coverage
 # ---------------------------------------------------------------------------
-STATE_CLASS = {"claim": "bs-covered", "definition": "bs-definition", "not yet covered": "bs-uncovered"}
+STATE_CLASS = {"claim": "bs-covered", "partial claim": "bs-partial-claim",
+               "definition": "bs-definition", "partial definition": "bs-partial-definition",
+               "not yet covered": "bs-uncovered"}
 
 
 class CoverageDirective(BrushsymDirective):
@@ -442,12 +449,13 @@ class CoverageDirective(BrushsymDirective):
             table_rows.append([nodes.inline(f"({n})", f"({n})", classes=["bs-eqno"]), what,
                                nodes.inline(state, state, classes=["bs-state", STATE_CLASS[state]]),
                                who or ""])
-        n_claim = sum(r[4] == "claim" for r in rows)
-        n_def = sum(r[4] == "definition" for r in rows)
-        n_none = len(rows) - n_claim - n_def
+        count = {state: sum(r[4] == state for r in rows) for state in STATE_CLASS}
         summary = nodes.paragraph(classes=["brushsym-coverage-summary"])
-        summary += nodes.Text(f"Of the {len(rows)} numbered equations, {n_claim} are covered by claims, "
-                              f"{n_def} are recorded as definitions and {n_none} are not yet covered.")
+        summary += nodes.Text(f"Of the {len(rows)} numbered equations, {count['claim']} are covered by "
+                              f"claims ({count['partial claim']} more in part), "
+                              f"{count['definition']} are recorded as definitions "
+                              f"({count['partial definition']} more in part) and "
+                              f"{count['not yet covered']} are not yet covered.")
         table = make_table(["Eq.", "what", "state", "covered by"], table_rows,
                            widths=[6, 31, 15, 48], classes=["brushsym-coverage"])
         return [summary, table]
@@ -627,9 +635,8 @@ class SummaryDirective(BrushsymDirective):
             rows.append([claim_ref(c.id), _equations(c.equations), c.title,
                          status_node(r.status, r.ok, c.erratum, kind="claim"), r.method,
                          f"{r.seconds:.2f}"])
-        now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
         text = (f"{len(claims)} claims, {passed} passed, {len(claims) - passed} failed; "
-                f"{total:.1f} s of checks, run during this build ({now}, SymPy {sympy.__version__}, "
+                f"{total:.1f} s of checks, run during this build (SymPy {sympy.__version__}, "
                 f"mpmath {mpmath.__version__}).")
         summary = nodes.paragraph(text, text, classes=["brushsym-summary"])
         table = make_table(["claim", "equations", "title", "status", "method", "seconds"], rows,
@@ -643,7 +650,8 @@ class SummaryDirective(BrushsymDirective):
 class KernelsDirective(BrushsymDirective):
     def run(self):
         self.note_dynamic()
-        specs = _registry().kernel_specs()
+        registry = _registry()
+        specs = registry.kernel_specs()
         out = []
         for spec in specs:
             sec_id = nodes.make_id(f"kernel-{spec.name}")
@@ -653,6 +661,20 @@ class KernelsDirective(BrushsymDirective):
             p = nodes.paragraph()
             p += nodes.Text(spec.doc + " Generated from claim ")
             p += claim_ref(spec.claim_id)
+            p += nodes.Text(", whose status in this build is ")
+            if spec.claim_id in registry.claims:
+                result = _result(spec.claim_id)
+                erratum = registry.claims[spec.claim_id].erratum
+                p += status_node(result.status, result.ok, erratum, kind="kernel-claim")
+                if not result.ok and self.config.brushsym_claim_failure == "warning":
+                    logger.warning("brushsym-kernels: kernel %s is generated from claim %s, which "
+                                   "%s in this build", spec.name, spec.claim_id, result.status,
+                                   location=self.get_location(), type="brushsym", subtype="kernel")
+            else:
+                p += status_node("no such claim", False, kind="kernel-claim")
+                logger.warning("brushsym-kernels: kernel %s names the claim %s, which is not "
+                               "registered", spec.name, spec.claim_id,
+                               location=self.get_location(), type="brushsym", subtype="kernel")
             p += nodes.Text(".")
             section += p
             args = [[nodes.literal(a.name, a.name), a.unit, a.doc] for a in spec.args]
@@ -678,6 +700,26 @@ class KernelsDirective(BrushsymDirective):
 NUMERIC_MODULE = "brushsym.numeric.brushsym_numeric"
 
 
+def numeric_dir() -> Path | None:
+    """The folder of the ``brushsym.numeric`` package (the committed ``numeric/``), or None."""
+    try:
+        pkg = importlib.util.find_spec("brushsym.numeric")
+    except ModuleNotFoundError:
+        return None
+    if pkg is None or not pkg.submodule_search_locations:
+        return None
+    return Path(list(pkg.submodule_search_locations)[0])
+
+
+def stale_generated_files(directory) -> list[str]:
+    """The generated files of ``directory`` that differ from, or are missing
+    next to, what ``brushsym codegen`` writes from the current registry
+    (``"name (differs)"``, ``"name (missing)"``)."""
+    from brushsym.codegen import generate
+
+    return generate.compare(generate.render_all(), directory)
+
+
 class NumericApiDirective(BrushsymDirective):
     def run(self):
         self.note_dynamic()
@@ -686,6 +728,9 @@ class NumericApiDirective(BrushsymDirective):
         except ModuleNotFoundError:
             spec = None
         out: list[nodes.Node] = []
+        folder = numeric_dir()
+        if spec is not None and folder is not None:
+            out.append(self._freshness(folder))
         if spec is None:
             text = (f"The generated module {NUMERIC_MODULE} is not present in this checkout: "
                     f"run 'brushsym codegen' to generate it.")
@@ -710,11 +755,7 @@ class NumericApiDirective(BrushsymDirective):
             container.document = self.state.document
             nested_parse_with_titles(self.state, lines, container)
             out.extend(container.children)
-        pkg = importlib.util.find_spec("brushsym.numeric")
-        headers = []
-        if pkg is not None and pkg.submodule_search_locations:
-            for loc in pkg.submodule_search_locations:
-                headers.extend(sorted(Path(loc).glob("*.h")))
+        headers = sorted(folder.glob("*.h")) if folder is not None else []
         for h in headers:
             self.env.note_dependency(str(h))
             title = f"C header {h.name}"
@@ -726,6 +767,28 @@ class NumericApiDirective(BrushsymDirective):
             text = "No generated C header is present in this checkout: run 'brushsym codegen'."
             out.append(nodes.paragraph(text, text, classes=["brushsym-not-generated"]))
         return out
+
+    def _freshness(self, folder):
+        """A paragraph saying whether the committed files are what ``brushsym codegen``
+        writes now; a build warning naming the stale ones otherwise."""
+        for f in sorted(folder.iterdir()):
+            if f.suffix in (".py", ".c", ".h"):
+                self.env.note_dependency(str(f))
+        try:
+            stale = stale_generated_files(folder)
+        except Exception as exc:  # a kernel that cannot be lowered or printed
+            stale = [f"all (the generator failed: {type(exc).__name__}: {exc})"]
+        if stale:
+            logger.warning("brushsym-numeric-api: the generated files in %s are stale: %s; run "
+                           "'brushsym codegen'", folder, ", ".join(stale),
+                           location=self.get_location(), type="brushsym", subtype="stale")
+            text = (f"The committed generated files are stale: {', '.join(stale)}. They are not "
+                    f"what 'brushsym codegen' writes from the claims and kernels of this build; "
+                    f"the documentation below describes the committed files.")
+            return nodes.paragraph(text, text, classes=["brushsym-stale", FAIL])
+        text = ("The committed generated files are up to date: they are exactly what "
+                "'brushsym codegen' writes from the claims and kernels of this build.")
+        return nodes.paragraph(text, text, classes=["brushsym-up-to-date", PASS])
 
 
 # ---------------------------------------------------------------------------

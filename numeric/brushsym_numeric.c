@@ -17,6 +17,10 @@
 #include <math.h>
 #include <stddef.h>
 
+#ifndef NAN
+#error "brushsym_numeric.c needs the C99 NAN of <math.h> (quiet NaNs)"
+#endif
+
 #define BRUSHSYM_PI 3.14159265358979323846264338327950288
 static int brushsym_fail_(brushsym_error *err, int code, size_t index, const char *message)
 {
@@ -26,16 +30,6 @@ static int brushsym_fail_(brushsym_error *err, int code, size_t index, const cha
         err->message = message;
     }
     return code;
-}
-
-/* index of the first NaN or infinite value of v[0..n-1], or n */
-static size_t brushsym_nonfinite_(size_t n, const double *v)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        if (!isfinite(v[i]))
-            break;
-    return i;
 }
 
 const char *brushsym_strerror(int code)
@@ -91,6 +85,45 @@ static void classic_forces_ellipse_point_(double sigma_x, double sigma_y, double
     *Mz = (1.0/60.0)*_t0*(-15*_t1*sigma_y + 32*b*b*phi);
 }
 
+/* classic_forces_ellipse: the message of each test of classic_forces_ellipse_tests0_, in order */
+static const char *const classic_forces_ellipse_tests0_message[] = {
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition k finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition k > 0 (bristle stiffness, K_t positive definite) violated, Eq. (8)",
+    "condition a > 0 (semilength of the patch) violated, Eq. (65)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (65)"
+};
+
+/* classic_forces_ellipse at one point, every argument finite and 3 conditions calling no
+   callback: the number (1-based) of the first failing test, or 0 */
+static int classic_forces_ellipse_tests0_(double sigma_x, double sigma_y, double phi, double k,
+                                          double a, double b)
+{
+    if (!isfinite(sigma_x))
+        return 1;
+    if (!isfinite(sigma_y))
+        return 2;
+    if (!isfinite(phi))
+        return 3;
+    if (!isfinite(k))
+        return 4;
+    if (!isfinite(a))
+        return 5;
+    if (!isfinite(b))
+        return 6;
+    if (!classic_forces_ellipse_check0_(k))
+        return 7;
+    if (!classic_forces_ellipse_check1_(a))
+        return 8;
+    if (!classic_forces_ellipse_check2_(b))
+        return 9;
+    return 0;
+}
+
 /* classic_forces_ellipse: see brushsym_numeric.h */
 int brushsym_classic_forces_ellipse(size_t n, const double *sigma_x, const double *sigma_y,
                                     const double *phi, const double *k, const double *a,
@@ -98,7 +131,8 @@ int brushsym_classic_forces_ellipse(size_t n, const double *sigma_x, const doubl
                                     brushsym_error *err)
 {
     size_t i;
-    int slow;
+    size_t at = 0;
+    int bad;
     if (err) {
         err->code = BRUSHSYM_OK;
         err->index = 0;
@@ -106,53 +140,23 @@ int brushsym_classic_forces_ellipse(size_t n, const double *sigma_x, const doubl
     }
     if (n > 0 && (!sigma_x || !sigma_y || !phi || !k || !a || !b || !Fx || !Fy || !Mz))
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
-    /* one pass over the points checks everything that calls no callback; when
-       it fails, the loops below find the first failure in the documented order */
-    for (i = 0; i < n; ++i)
-        if (!(isfinite(sigma_x[i]) && isfinite(sigma_y[i]) && isfinite(phi[i]) && isfinite(k[i]) &&
-              isfinite(a[i]) && isfinite(b[i]) && classic_forces_ellipse_check0_(k[i]) &&
-              classic_forces_ellipse_check1_(a[i]) && classic_forces_ellipse_check2_(b[i])))
-            break;
-    slow = i < n;
-    /* every argument is finite */
-    if (slow) {
-        if ((i = brushsym_nonfinite_(n, sigma_x)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_x finite violated");
-        if ((i = brushsym_nonfinite_(n, sigma_y)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_y finite violated");
-        if ((i = brushsym_nonfinite_(n, phi)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition phi finite violated");
-        if ((i = brushsym_nonfinite_(n, k)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition k finite violated");
-        if ((i = brushsym_nonfinite_(n, a)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition a finite violated");
-        if ((i = brushsym_nonfinite_(n, b)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition b finite violated");
+    /* every argument finite and 3 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = classic_forces_ellipse_tests0_(sigma_x[i], sigma_y[i], phi[i], k[i], a[i],
+                                                     b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
     }
-    /* k > 0 (bristle stiffness, K_t positive definite), Eq. (8) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_forces_ellipse_check0_(k[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition k > 0 (bristle stiffness, K_t positive definite) violated, Eq. (8)");
-    }
-    /* a > 0 (semilength of the patch), Eq. (65) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_forces_ellipse_check1_(a[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition a > 0 (semilength of the patch) violated, Eq. (65)");
-    }
-    /* b > 0 (semiwidth of the patch), Eq. (65) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_forces_ellipse_check2_(b[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition b > 0 (semiwidth of the patch) violated, Eq. (65)");
-    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 6 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              classic_forces_ellipse_tests0_message[bad - 1]);
     /* outputs */
     for (i = 0; i < n; ++i) {
         classic_forces_ellipse_point_(sigma_x[i], sigma_y[i], phi[i], k[i], a[i], b[i], &Fx[i],
@@ -203,6 +207,45 @@ static void classic_forces_rectangle_point_(double sigma_x, double sigma_y, doub
     *Mz = _t1*(-a*sigma_y + b*b*phi);
 }
 
+/* classic_forces_rectangle: the message of each test of classic_forces_rectangle_tests0_, in order */
+static const char *const classic_forces_rectangle_tests0_message[] = {
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition k finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition k > 0 (bristle stiffness, K_t positive definite) violated, Eq. (8)",
+    "condition a > 0 (semilength of the patch) violated, Eq. (55)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (55)"
+};
+
+/* classic_forces_rectangle at one point, every argument finite and 3 conditions calling no
+   callback: the number (1-based) of the first failing test, or 0 */
+static int classic_forces_rectangle_tests0_(double sigma_x, double sigma_y, double phi, double k,
+                                            double a, double b)
+{
+    if (!isfinite(sigma_x))
+        return 1;
+    if (!isfinite(sigma_y))
+        return 2;
+    if (!isfinite(phi))
+        return 3;
+    if (!isfinite(k))
+        return 4;
+    if (!isfinite(a))
+        return 5;
+    if (!isfinite(b))
+        return 6;
+    if (!classic_forces_rectangle_check0_(k))
+        return 7;
+    if (!classic_forces_rectangle_check1_(a))
+        return 8;
+    if (!classic_forces_rectangle_check2_(b))
+        return 9;
+    return 0;
+}
+
 /* classic_forces_rectangle: see brushsym_numeric.h */
 int brushsym_classic_forces_rectangle(size_t n, const double *sigma_x, const double *sigma_y,
                                       const double *phi, const double *k, const double *a,
@@ -210,7 +253,8 @@ int brushsym_classic_forces_rectangle(size_t n, const double *sigma_x, const dou
                                       brushsym_error *err)
 {
     size_t i;
-    int slow;
+    size_t at = 0;
+    int bad;
     if (err) {
         err->code = BRUSHSYM_OK;
         err->index = 0;
@@ -218,53 +262,23 @@ int brushsym_classic_forces_rectangle(size_t n, const double *sigma_x, const dou
     }
     if (n > 0 && (!sigma_x || !sigma_y || !phi || !k || !a || !b || !Fx || !Fy || !Mz))
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
-    /* one pass over the points checks everything that calls no callback; when
-       it fails, the loops below find the first failure in the documented order */
-    for (i = 0; i < n; ++i)
-        if (!(isfinite(sigma_x[i]) && isfinite(sigma_y[i]) && isfinite(phi[i]) && isfinite(k[i]) &&
-              isfinite(a[i]) && isfinite(b[i]) && classic_forces_rectangle_check0_(k[i]) &&
-              classic_forces_rectangle_check1_(a[i]) && classic_forces_rectangle_check2_(b[i])))
-            break;
-    slow = i < n;
-    /* every argument is finite */
-    if (slow) {
-        if ((i = brushsym_nonfinite_(n, sigma_x)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_x finite violated");
-        if ((i = brushsym_nonfinite_(n, sigma_y)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_y finite violated");
-        if ((i = brushsym_nonfinite_(n, phi)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition phi finite violated");
-        if ((i = brushsym_nonfinite_(n, k)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition k finite violated");
-        if ((i = brushsym_nonfinite_(n, a)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition a finite violated");
-        if ((i = brushsym_nonfinite_(n, b)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition b finite violated");
+    /* every argument finite and 3 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = classic_forces_rectangle_tests0_(sigma_x[i], sigma_y[i], phi[i], k[i], a[i],
+                                                       b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
     }
-    /* k > 0 (bristle stiffness, K_t positive definite), Eq. (8) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_forces_rectangle_check0_(k[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition k > 0 (bristle stiffness, K_t positive definite) violated, Eq. (8)");
-    }
-    /* a > 0 (semilength of the patch), Eq. (55) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_forces_rectangle_check1_(a[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition a > 0 (semilength of the patch) violated, Eq. (55)");
-    }
-    /* b > 0 (semiwidth of the patch), Eq. (55) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_forces_rectangle_check2_(b[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition b > 0 (semiwidth of the patch) violated, Eq. (55)");
-    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 6 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              classic_forces_rectangle_tests0_message[bad - 1]);
     /* outputs */
     for (i = 0; i < n; ++i) {
         classic_forces_rectangle_point_(sigma_x[i], sigma_y[i], phi[i], k[i], a[i], b[i], &Fx[i],
@@ -298,10 +312,10 @@ static int classic_u_ellipse_check1_(double b)
     return b > 0;
 }
 
-/* point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
+/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
 static int classic_u_ellipse_check2_(double x, double y, double a, double b)
 {
-    return y*y/(b*b) + x*x/(a*a) <= 1.000000000001;
+    return (fabs(y) <= b) && (y*y/(b*b) + x*x/(a*a) <= 1.000000000001);
 }
 
 /* s >= 0 (travelled distance), Eq. (11) */
@@ -314,7 +328,7 @@ static int classic_u_ellipse_check3_(double s)
 static int classic_u_ellipse_check4_(double y, double a, double b, brushsym_callback2 ic,
                                      void *ic_ctx, const char **msg)
 {
-    double _ic0[2];
+    double _ic0[2] = {NAN, NAN};
     ic(a*sqrt(1 - (y*y)/(b*b)), y, _ic0, ic_ctx);
     if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
         *msg = "condition finite values of the callback ic violated";
@@ -334,24 +348,72 @@ static int classic_u_ellipse_point_(double x, double y, double s, double sigma_x
                                     void *ic_ctx, double *ux, double *uy, const char **msg)
 {
     if (s > a*sqrt(1 - (y*y)/(b*b)) - x) {
-        const double _t1 = a*sqrt(1 - (y*y)/(b*b));
-        const double _t2 = _t1 - x;
-        const double _t3 = _t2*phi;
-        *ux = _t2*sigma_x - _t3*y;
-        *uy = _t1*_t3 - (1.0/2.0)*_t2*_t2*phi + _t2*sigma_y;
+        const double _t1 = y*y/(b*b);
+        const double _t2 = sqrt(1 - _t1);
+        const double _t3 = a*a;
+        const double _t4 = (1.0/2.0)*phi;
+        *ux = -_t2*a*phi*y + _t2*a*sigma_x + phi*x*y - sigma_x*x;
+        *uy = -_t1*_t3*_t4 + _t2*a*sigma_y + (1.0/2.0)*_t3*phi - _t4*x*x - sigma_y*x;
     } else {
-        double _ic1[2];
+        double _ic1[2] = {NAN, NAN};
         ic(s + x, y, _ic1, ic_ctx);
         if (!(isfinite(_ic1[0]) && isfinite(_ic1[1]))) {
             *msg = "condition finite values of the callback ic violated";
             return BRUSHSYM_E_CALLBACK;
         }
-        const double _t4 = phi*s;
-        const double _t5 = a*sqrt(1 - (y*y)/(b*b));
-        *ux = _ic1[0] - _t4*y + s*sigma_x;
-        *uy = _ic1[1] + _t4*_t5 - _t4*(_t5 - x) + (1.0/2.0)*phi*s*s + s*sigma_y;
+        const double _t5 = phi*s;
+        *ux = _ic1[0] - _t5*y + s*sigma_x;
+        *uy = _ic1[1] + _t5*x + (1.0/2.0)*phi*s*s + s*sigma_y;
     }
     return BRUSHSYM_OK;
+}
+
+/* classic_u_ellipse: the message of each test of classic_u_ellipse_tests0_, in order */
+static const char *const classic_u_ellipse_tests0_message[] = {
+    "condition x finite violated",
+    "condition y finite violated",
+    "condition s finite violated",
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (65)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
+    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12) violated, Eq. (65)",
+    "condition s >= 0 (travelled distance) violated, Eq. (11)"
+};
+
+/* classic_u_ellipse at one point, every argument finite and 4 conditions calling no callback:
+   the number (1-based) of the first failing test, or 0 */
+static int classic_u_ellipse_tests0_(double x, double y, double s, double sigma_x, double sigma_y,
+                                     double phi, double a, double b)
+{
+    if (!isfinite(x))
+        return 1;
+    if (!isfinite(y))
+        return 2;
+    if (!isfinite(s))
+        return 3;
+    if (!isfinite(sigma_x))
+        return 4;
+    if (!isfinite(sigma_y))
+        return 5;
+    if (!isfinite(phi))
+        return 6;
+    if (!isfinite(a))
+        return 7;
+    if (!isfinite(b))
+        return 8;
+    if (!classic_u_ellipse_check0_(a))
+        return 9;
+    if (!classic_u_ellipse_check1_(b))
+        return 10;
+    if (!classic_u_ellipse_check2_(x, y, a, b))
+        return 11;
+    if (!classic_u_ellipse_check3_(s))
+        return 12;
+    return 0;
 }
 
 /* classic_u_ellipse: see brushsym_numeric.h */
@@ -361,7 +423,8 @@ int brushsym_classic_u_ellipse(size_t n, const double *x, const double *y, const
                                void *ic_ctx, double *ux, double *uy, brushsym_error *err)
 {
     size_t i;
-    int slow;
+    size_t at = 0;
+    int bad;
     int rc;
     const char *msg = "";
     if (err) {
@@ -373,67 +436,23 @@ int brushsym_classic_u_ellipse(size_t n, const double *x, const double *y, const
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     if (!ic)
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for the callback ic");
-    /* one pass over the points checks everything that calls no callback; when
-       it fails, the loops below find the first failure in the documented order */
-    for (i = 0; i < n; ++i)
-        if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(s[i]) && isfinite(sigma_x[i]) &&
-              isfinite(sigma_y[i]) && isfinite(phi[i]) && isfinite(a[i]) && isfinite(b[i]) &&
-              classic_u_ellipse_check0_(a[i]) && classic_u_ellipse_check1_(b[i]) &&
-              classic_u_ellipse_check2_(x[i], y[i], a[i], b[i]) &&
-              classic_u_ellipse_check3_(s[i])))
-            break;
-    slow = i < n;
-    /* every argument is finite */
-    if (slow) {
-        if ((i = brushsym_nonfinite_(n, x)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition x finite violated");
-        if ((i = brushsym_nonfinite_(n, y)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition y finite violated");
-        if ((i = brushsym_nonfinite_(n, s)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition s finite violated");
-        if ((i = brushsym_nonfinite_(n, sigma_x)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_x finite violated");
-        if ((i = brushsym_nonfinite_(n, sigma_y)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_y finite violated");
-        if ((i = brushsym_nonfinite_(n, phi)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition phi finite violated");
-        if ((i = brushsym_nonfinite_(n, a)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition a finite violated");
-        if ((i = brushsym_nonfinite_(n, b)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition b finite violated");
+    /* every argument finite and 4 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = classic_u_ellipse_tests0_(x[i], y[i], s[i], sigma_x[i], sigma_y[i], phi[i],
+                                                a[i], b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
     }
-    /* a > 0 (semilength of the patch), Eq. (65) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_ellipse_check0_(a[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition a > 0 (semilength of the patch) violated, Eq. (65)");
-    }
-    /* b > 0 (semiwidth of the patch), Eq. (65) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_ellipse_check1_(b[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition b > 0 (semiwidth of the patch) violated, Eq. (65)");
-    }
-    /* point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_ellipse_check2_(x[i], y[i], a[i], b[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12) violated, Eq. (65)");
-    }
-    /* s >= 0 (travelled distance), Eq. (11) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_ellipse_check3_(s[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition s >= 0 (travelled distance) violated, Eq. (11)");
-    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 8 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              classic_u_ellipse_tests0_message[bad - 1]);
     /* initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a), Eq. (11) */
     for (i = 0; i < n; ++i) {
         rc = classic_u_ellipse_check4_(y[i], a[i], b[i], ic, ic_ctx, &msg);
@@ -488,7 +507,7 @@ static int classic_u_rectangle_check3_(double s)
 static int classic_u_rectangle_check4_(double y, double a, brushsym_callback2 ic, void *ic_ctx,
                                        const char **msg)
 {
-    double _ic0[2];
+    double _ic0[2] = {NAN, NAN};
     ic(a, y, _ic0, ic_ctx);
     if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
         *msg = "condition finite values of the callback ic violated";
@@ -508,22 +527,69 @@ static int classic_u_rectangle_point_(double x, double y, double s, double sigma
                                       double *ux, double *uy, const char **msg)
 {
     if (s > a - x) {
-        const double _t1 = a - x;
-        const double _t2 = _t1*phi;
-        *ux = _t1*sigma_x - _t2*y;
-        *uy = -(1.0/2.0)*_t1*_t1*phi + _t1*sigma_y + _t2*a;
+        const double _t1 = (1.0/2.0)*phi;
+        *ux = -a*phi*y + a*sigma_x + phi*x*y - sigma_x*x;
+        *uy = _t1*a*a - _t1*x*x + a*sigma_y - sigma_y*x;
     } else {
-        double _ic1[2];
+        double _ic1[2] = {NAN, NAN};
         ic(s + x, y, _ic1, ic_ctx);
         if (!(isfinite(_ic1[0]) && isfinite(_ic1[1]))) {
             *msg = "condition finite values of the callback ic violated";
             return BRUSHSYM_E_CALLBACK;
         }
-        const double _t3 = phi*s;
-        *ux = _ic1[0] - _t3*y + s*sigma_x;
-        *uy = _ic1[1] + _t3*a - _t3*(a - x) + (1.0/2.0)*phi*s*s + s*sigma_y;
+        const double _t2 = phi*s;
+        *ux = _ic1[0] - _t2*y + s*sigma_x;
+        *uy = _ic1[1] + _t2*x + (1.0/2.0)*phi*s*s + s*sigma_y;
     }
     return BRUSHSYM_OK;
+}
+
+/* classic_u_rectangle: the message of each test of classic_u_rectangle_tests0_, in order */
+static const char *const classic_u_rectangle_tests0_message[] = {
+    "condition x finite violated",
+    "condition y finite violated",
+    "condition s finite violated",
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (55)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (55)",
+    "condition point inside the rectangular patch |x| <= a, |y| <= b violated, Eq. (55)",
+    "condition s >= 0 (travelled distance) violated, Eq. (11)"
+};
+
+/* classic_u_rectangle at one point, every argument finite and 4 conditions calling no callback:
+   the number (1-based) of the first failing test, or 0 */
+static int classic_u_rectangle_tests0_(double x, double y, double s, double sigma_x,
+                                       double sigma_y, double phi, double a, double b)
+{
+    if (!isfinite(x))
+        return 1;
+    if (!isfinite(y))
+        return 2;
+    if (!isfinite(s))
+        return 3;
+    if (!isfinite(sigma_x))
+        return 4;
+    if (!isfinite(sigma_y))
+        return 5;
+    if (!isfinite(phi))
+        return 6;
+    if (!isfinite(a))
+        return 7;
+    if (!isfinite(b))
+        return 8;
+    if (!classic_u_rectangle_check0_(a))
+        return 9;
+    if (!classic_u_rectangle_check1_(b))
+        return 10;
+    if (!classic_u_rectangle_check2_(x, y, a, b))
+        return 11;
+    if (!classic_u_rectangle_check3_(s))
+        return 12;
+    return 0;
 }
 
 /* classic_u_rectangle: see brushsym_numeric.h */
@@ -533,7 +599,8 @@ int brushsym_classic_u_rectangle(size_t n, const double *x, const double *y, con
                                  void *ic_ctx, double *ux, double *uy, brushsym_error *err)
 {
     size_t i;
-    int slow;
+    size_t at = 0;
+    int bad;
     int rc;
     const char *msg = "";
     if (err) {
@@ -545,67 +612,23 @@ int brushsym_classic_u_rectangle(size_t n, const double *x, const double *y, con
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     if (!ic)
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for the callback ic");
-    /* one pass over the points checks everything that calls no callback; when
-       it fails, the loops below find the first failure in the documented order */
-    for (i = 0; i < n; ++i)
-        if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(s[i]) && isfinite(sigma_x[i]) &&
-              isfinite(sigma_y[i]) && isfinite(phi[i]) && isfinite(a[i]) && isfinite(b[i]) &&
-              classic_u_rectangle_check0_(a[i]) && classic_u_rectangle_check1_(b[i]) &&
-              classic_u_rectangle_check2_(x[i], y[i], a[i], b[i]) &&
-              classic_u_rectangle_check3_(s[i])))
-            break;
-    slow = i < n;
-    /* every argument is finite */
-    if (slow) {
-        if ((i = brushsym_nonfinite_(n, x)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition x finite violated");
-        if ((i = brushsym_nonfinite_(n, y)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition y finite violated");
-        if ((i = brushsym_nonfinite_(n, s)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition s finite violated");
-        if ((i = brushsym_nonfinite_(n, sigma_x)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_x finite violated");
-        if ((i = brushsym_nonfinite_(n, sigma_y)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_y finite violated");
-        if ((i = brushsym_nonfinite_(n, phi)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition phi finite violated");
-        if ((i = brushsym_nonfinite_(n, a)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition a finite violated");
-        if ((i = brushsym_nonfinite_(n, b)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition b finite violated");
+    /* every argument finite and 4 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = classic_u_rectangle_tests0_(x[i], y[i], s[i], sigma_x[i], sigma_y[i], phi[i],
+                                                  a[i], b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
     }
-    /* a > 0 (semilength of the patch), Eq. (55) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_rectangle_check0_(a[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition a > 0 (semilength of the patch) violated, Eq. (55)");
-    }
-    /* b > 0 (semiwidth of the patch), Eq. (55) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_rectangle_check1_(b[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition b > 0 (semiwidth of the patch) violated, Eq. (55)");
-    }
-    /* point inside the rectangular patch |x| <= a, |y| <= b, Eq. (55) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_rectangle_check2_(x[i], y[i], a[i], b[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition point inside the rectangular patch |x| <= a, |y| <= b violated, Eq. (55)");
-    }
-    /* s >= 0 (travelled distance), Eq. (11) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_rectangle_check3_(s[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition s >= 0 (travelled distance) violated, Eq. (11)");
-    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 8 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              classic_u_rectangle_tests0_message[bad - 1]);
     /* initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a), Eq. (11) */
     for (i = 0; i < n; ++i) {
         rc = classic_u_rectangle_check4_(y[i], a[i], ic, ic_ctx, &msg);
@@ -644,10 +667,10 @@ static int classic_u_steady_ellipse_check1_(double b)
     return b > 0;
 }
 
-/* point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
+/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
 static int classic_u_steady_ellipse_check2_(double x, double y, double a, double b)
 {
-    return y*y/(b*b) + x*x/(a*a) <= 1.000000000001;
+    return (fabs(y) <= b) && (y*y/(b*b) + x*x/(a*a) <= 1.000000000001);
 }
 
 /* classic_u_steady_ellipse at one point */
@@ -662,6 +685,48 @@ static void classic_u_steady_ellipse_point_(double x, double y, double sigma_x, 
     *uy = -_t0*_t2*_t3 + _t1*a*sigma_y + (1.0/2.0)*_t2*phi - _t3*x*x - sigma_y*x;
 }
 
+/* classic_u_steady_ellipse: the message of each test of classic_u_steady_ellipse_tests0_, in order */
+static const char *const classic_u_steady_ellipse_tests0_message[] = {
+    "condition x finite violated",
+    "condition y finite violated",
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (65)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
+    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12) violated, Eq. (65)"
+};
+
+/* classic_u_steady_ellipse at one point, every argument finite and 3 conditions calling no
+   callback: the number (1-based) of the first failing test, or 0 */
+static int classic_u_steady_ellipse_tests0_(double x, double y, double sigma_x, double sigma_y,
+                                            double phi, double a, double b)
+{
+    if (!isfinite(x))
+        return 1;
+    if (!isfinite(y))
+        return 2;
+    if (!isfinite(sigma_x))
+        return 3;
+    if (!isfinite(sigma_y))
+        return 4;
+    if (!isfinite(phi))
+        return 5;
+    if (!isfinite(a))
+        return 6;
+    if (!isfinite(b))
+        return 7;
+    if (!classic_u_steady_ellipse_check0_(a))
+        return 8;
+    if (!classic_u_steady_ellipse_check1_(b))
+        return 9;
+    if (!classic_u_steady_ellipse_check2_(x, y, a, b))
+        return 10;
+    return 0;
+}
+
 /* classic_u_steady_ellipse: see brushsym_numeric.h */
 int brushsym_classic_u_steady_ellipse(size_t n, const double *x, const double *y,
                                       const double *sigma_x, const double *sigma_y,
@@ -669,7 +734,8 @@ int brushsym_classic_u_steady_ellipse(size_t n, const double *x, const double *y
                                       double *ux, double *uy, brushsym_error *err)
 {
     size_t i;
-    int slow;
+    size_t at = 0;
+    int bad;
     if (err) {
         err->code = BRUSHSYM_OK;
         err->index = 0;
@@ -677,57 +743,23 @@ int brushsym_classic_u_steady_ellipse(size_t n, const double *x, const double *y
     }
     if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !a || !b || !ux || !uy))
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
-    /* one pass over the points checks everything that calls no callback; when
-       it fails, the loops below find the first failure in the documented order */
-    for (i = 0; i < n; ++i)
-        if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(sigma_x[i]) && isfinite(sigma_y[i]) &&
-              isfinite(phi[i]) && isfinite(a[i]) && isfinite(b[i]) &&
-              classic_u_steady_ellipse_check0_(a[i]) && classic_u_steady_ellipse_check1_(b[i]) &&
-              classic_u_steady_ellipse_check2_(x[i], y[i], a[i], b[i])))
-            break;
-    slow = i < n;
-    /* every argument is finite */
-    if (slow) {
-        if ((i = brushsym_nonfinite_(n, x)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition x finite violated");
-        if ((i = brushsym_nonfinite_(n, y)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition y finite violated");
-        if ((i = brushsym_nonfinite_(n, sigma_x)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_x finite violated");
-        if ((i = brushsym_nonfinite_(n, sigma_y)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_y finite violated");
-        if ((i = brushsym_nonfinite_(n, phi)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition phi finite violated");
-        if ((i = brushsym_nonfinite_(n, a)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition a finite violated");
-        if ((i = brushsym_nonfinite_(n, b)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition b finite violated");
+    /* every argument finite and 3 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = classic_u_steady_ellipse_tests0_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i],
+                                                       a[i], b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
     }
-    /* a > 0 (semilength of the patch), Eq. (65) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_steady_ellipse_check0_(a[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition a > 0 (semilength of the patch) violated, Eq. (65)");
-    }
-    /* b > 0 (semiwidth of the patch), Eq. (65) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_steady_ellipse_check1_(b[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition b > 0 (semiwidth of the patch) violated, Eq. (65)");
-    }
-    /* point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_steady_ellipse_check2_(x[i], y[i], a[i], b[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12) violated, Eq. (65)");
-    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 7 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              classic_u_steady_ellipse_tests0_message[bad - 1]);
     /* outputs */
     for (i = 0; i < n; ++i) {
         classic_u_steady_ellipse_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], a[i], b[i],
@@ -773,6 +805,48 @@ static void classic_u_steady_rectangle_point_(double x, double y, double sigma_x
     *uy = _t0*a*a - _t0*x*x + a*sigma_y - sigma_y*x;
 }
 
+/* classic_u_steady_rectangle: the message of each test of classic_u_steady_rectangle_tests0_, in order */
+static const char *const classic_u_steady_rectangle_tests0_message[] = {
+    "condition x finite violated",
+    "condition y finite violated",
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (55)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (55)",
+    "condition point inside the rectangular patch |x| <= a, |y| <= b violated, Eq. (55)"
+};
+
+/* classic_u_steady_rectangle at one point, every argument finite and 3 conditions calling no
+   callback: the number (1-based) of the first failing test, or 0 */
+static int classic_u_steady_rectangle_tests0_(double x, double y, double sigma_x, double sigma_y,
+                                              double phi, double a, double b)
+{
+    if (!isfinite(x))
+        return 1;
+    if (!isfinite(y))
+        return 2;
+    if (!isfinite(sigma_x))
+        return 3;
+    if (!isfinite(sigma_y))
+        return 4;
+    if (!isfinite(phi))
+        return 5;
+    if (!isfinite(a))
+        return 6;
+    if (!isfinite(b))
+        return 7;
+    if (!classic_u_steady_rectangle_check0_(a))
+        return 8;
+    if (!classic_u_steady_rectangle_check1_(b))
+        return 9;
+    if (!classic_u_steady_rectangle_check2_(x, y, a, b))
+        return 10;
+    return 0;
+}
+
 /* classic_u_steady_rectangle: see brushsym_numeric.h */
 int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double *y,
                                         const double *sigma_x, const double *sigma_y,
@@ -780,7 +854,8 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
                                         double *ux, double *uy, brushsym_error *err)
 {
     size_t i;
-    int slow;
+    size_t at = 0;
+    int bad;
     if (err) {
         err->code = BRUSHSYM_OK;
         err->index = 0;
@@ -788,58 +863,23 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
     }
     if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !a || !b || !ux || !uy))
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
-    /* one pass over the points checks everything that calls no callback; when
-       it fails, the loops below find the first failure in the documented order */
-    for (i = 0; i < n; ++i)
-        if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(sigma_x[i]) && isfinite(sigma_y[i]) &&
-              isfinite(phi[i]) && isfinite(a[i]) && isfinite(b[i]) &&
-              classic_u_steady_rectangle_check0_(a[i]) &&
-              classic_u_steady_rectangle_check1_(b[i]) &&
-              classic_u_steady_rectangle_check2_(x[i], y[i], a[i], b[i])))
-            break;
-    slow = i < n;
-    /* every argument is finite */
-    if (slow) {
-        if ((i = brushsym_nonfinite_(n, x)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition x finite violated");
-        if ((i = brushsym_nonfinite_(n, y)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition y finite violated");
-        if ((i = brushsym_nonfinite_(n, sigma_x)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_x finite violated");
-        if ((i = brushsym_nonfinite_(n, sigma_y)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition sigma_y finite violated");
-        if ((i = brushsym_nonfinite_(n, phi)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition phi finite violated");
-        if ((i = brushsym_nonfinite_(n, a)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition a finite violated");
-        if ((i = brushsym_nonfinite_(n, b)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition b finite violated");
+    /* every argument finite and 3 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = classic_u_steady_rectangle_tests0_(x[i], y[i], sigma_x[i], sigma_y[i],
+                                                         phi[i], a[i], b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
     }
-    /* a > 0 (semilength of the patch), Eq. (55) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_steady_rectangle_check0_(a[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition a > 0 (semilength of the patch) violated, Eq. (55)");
-    }
-    /* b > 0 (semiwidth of the patch), Eq. (55) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_steady_rectangle_check1_(b[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition b > 0 (semiwidth of the patch) violated, Eq. (55)");
-    }
-    /* point inside the rectangular patch |x| <= a, |y| <= b, Eq. (55) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!classic_u_steady_rectangle_check2_(x[i], y[i], a[i], b[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition point inside the rectangular patch |x| <= a, |y| <= b violated, Eq. (55)");
-    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 7 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              classic_u_steady_rectangle_tests0_message[bad - 1]);
     /* outputs */
     for (i = 0; i < n; ++i) {
         classic_u_steady_rectangle_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], a[i], &ux[i],
@@ -880,8 +920,42 @@ static int sliding_indicator_check2_(double qz)
 static void sliding_indicator_point_(double ux, double uy, double qz, double k, double mu,
                                      double *gamma_S)
 {
-    const double _t0 = k*k;
-    *gamma_S = -mu*qz + sqrt(_t0*ux*ux + _t0*uy*uy);
+    *gamma_S = -mu*qz + hypot(k*ux, k*uy);
+}
+
+/* sliding_indicator: the message of each test of sliding_indicator_tests0_, in order */
+static const char *const sliding_indicator_tests0_message[] = {
+    "condition ux finite violated",
+    "condition uy finite violated",
+    "condition qz finite violated",
+    "condition k finite violated",
+    "condition mu finite violated",
+    "condition k > 0 (bristle stiffness, K_t positive definite) violated, Eq. (8)",
+    "condition mu > 0 (friction coefficient) violated, Eq. (4)",
+    "condition q_z >= 0 (contact pressure) violated, Eq. (4)"
+};
+
+/* sliding_indicator at one point, every argument finite and 3 conditions calling no callback:
+   the number (1-based) of the first failing test, or 0 */
+static int sliding_indicator_tests0_(double ux, double uy, double qz, double k, double mu)
+{
+    if (!isfinite(ux))
+        return 1;
+    if (!isfinite(uy))
+        return 2;
+    if (!isfinite(qz))
+        return 3;
+    if (!isfinite(k))
+        return 4;
+    if (!isfinite(mu))
+        return 5;
+    if (!sliding_indicator_check0_(k))
+        return 6;
+    if (!sliding_indicator_check1_(mu))
+        return 7;
+    if (!sliding_indicator_check2_(qz))
+        return 8;
+    return 0;
 }
 
 /* sliding_indicator: see brushsym_numeric.h */
@@ -890,7 +964,8 @@ int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, con
                                brushsym_error *err)
 {
     size_t i;
-    int slow;
+    size_t at = 0;
+    int bad;
     if (err) {
         err->code = BRUSHSYM_OK;
         err->index = 0;
@@ -898,50 +973,22 @@ int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, con
     }
     if (n > 0 && (!ux || !uy || !qz || !k || !mu || !gamma_S))
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
-    /* one pass over the points checks everything that calls no callback; when
-       it fails, the loops below find the first failure in the documented order */
-    for (i = 0; i < n; ++i)
-        if (!(isfinite(ux[i]) && isfinite(uy[i]) && isfinite(qz[i]) && isfinite(k[i]) &&
-              isfinite(mu[i]) && sliding_indicator_check0_(k[i]) &&
-              sliding_indicator_check1_(mu[i]) && sliding_indicator_check2_(qz[i])))
-            break;
-    slow = i < n;
-    /* every argument is finite */
-    if (slow) {
-        if ((i = brushsym_nonfinite_(n, ux)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition ux finite violated");
-        if ((i = brushsym_nonfinite_(n, uy)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition uy finite violated");
-        if ((i = brushsym_nonfinite_(n, qz)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition qz finite violated");
-        if ((i = brushsym_nonfinite_(n, k)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition k finite violated");
-        if ((i = brushsym_nonfinite_(n, mu)) < n)
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,
-                                  "condition mu finite violated");
+    /* every argument finite and 3 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = sliding_indicator_tests0_(ux[i], uy[i], qz[i], k[i], mu[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
     }
-    /* k > 0 (bristle stiffness, K_t positive definite), Eq. (8) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!sliding_indicator_check0_(k[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition k > 0 (bristle stiffness, K_t positive definite) violated, Eq. (8)");
-    }
-    /* mu > 0 (friction coefficient), Eq. (4) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!sliding_indicator_check1_(mu[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition mu > 0 (friction coefficient) violated, Eq. (4)");
-    }
-    /* q_z >= 0 (contact pressure), Eq. (4) */
-    for (i = 0; slow && i < n; ++i) {
-        if (!sliding_indicator_check2_(qz[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,
-                                  "condition q_z >= 0 (contact pressure) violated, Eq. (4)");
-    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 5 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              sliding_indicator_tests0_message[bad - 1]);
     /* outputs */
     for (i = 0; i < n; ++i) {
         sliding_indicator_point_(ux[i], uy[i], qz[i], k[i], mu[i], &gamma_S[i]);

@@ -43,7 +43,8 @@ const char *brushsym_strerror(int code);
 
 /**
  * A user function of 2 parameters, writing its results to out[] (as many as the kernel
- * documents); ctx is the user pointer given with it.
+ * documents; out[] holds NaN on entry, and every value must be written and finite); ctx is the
+ * user pointer given with it.
  */
 typedef void (*brushsym_callback2)(double p0, double p1, double *out, void *ctx);
 
@@ -134,8 +135,10 @@ int brushsym_classic_forces_rectangle(size_t n, const double *sigma_x, const dou
  * @param b        [n] semiwidth of the patch [m]
  * @param ic       callback: initial deflection u_t0 at patch coordinates (x, y), in m; must
  *                 vanish on the leading edge (Eq. 11); called as ic(x, y, out, ic_ctx), writing
- *                 out[0] = U_x0, out[1] = U_y0; must not be NULL.  Applications, each called
- *                 once per point where it is needed: ic(a*sqrt(1 - y**2/b**2), y), ic(s + x, y)
+ *                 out[0] = U_x0, out[1] = U_y0 (out[] holds NaN on entry: a value left
+ *                 unwritten is reported as BRUSHSYM_E_CALLBACK); must not be NULL.
+ *                 Applications, each called once per point where it is needed: ic(a*sqrt(1 -
+ *                 y**2/b**2), y), ic(s + x, y)
  * @param ic_ctx   user pointer passed to ic
  * @param ux       [n] output: longitudinal deflection u_x [m]
  * @param uy       [n] output: lateral deflection u_y [m]
@@ -148,7 +151,7 @@ int brushsym_classic_forces_rectangle(size_t n, const double *sigma_x, const dou
  *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
  *  - a > 0 (semilength of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
- *  - point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+ *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
  *    (BRUSHSYM_E_CONDITION);
  *  - s >= 0 (travelled distance), Eq. (11) (BRUSHSYM_E_CONDITION);
  *  - initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a), Eq. (11)
@@ -180,8 +183,10 @@ int brushsym_classic_u_ellipse(size_t n, const double *x, const double *y, const
  * @param b        [n] semiwidth of the patch [m]
  * @param ic       callback: initial deflection u_t0 at patch coordinates (x, y), in m; must
  *                 vanish on the leading edge (Eq. 11); called as ic(x, y, out, ic_ctx), writing
- *                 out[0] = U_x0, out[1] = U_y0; must not be NULL.  Applications, each called
- *                 once per point where it is needed: ic(a, y), ic(s + x, y)
+ *                 out[0] = U_x0, out[1] = U_y0 (out[] holds NaN on entry: a value left
+ *                 unwritten is reported as BRUSHSYM_E_CALLBACK); must not be NULL.
+ *                 Applications, each called once per point where it is needed: ic(a, y), ic(s +
+ *                 x, y)
  * @param ic_ctx   user pointer passed to ic
  * @param ux       [n] output: longitudinal deflection u_x [m]
  * @param uy       [n] output: lateral deflection u_y [m]
@@ -232,7 +237,7 @@ int brushsym_classic_u_rectangle(size_t n, const double *x, const double *y, con
  *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
  *  - a > 0 (semilength of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
- *  - point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+ *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
  *    (BRUSHSYM_E_CONDITION);
  *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
  */

@@ -30,6 +30,7 @@ Kernels:
 
 
 import collections
+import numbers
 
 import numpy
 
@@ -92,13 +93,32 @@ def _values(shape, j, values):
                      for label, v in values)
 
 
+def _is_real_number(e):
+    return isinstance(e, numbers.Real) and not isinstance(e, (bool, numpy.bool_))
+
+
+def _real_array(v, what):
+    """``v`` as a float64 array: ``v`` must hold real numbers (int, float, or an
+    object array of numbers.Real); strings, bools, complex numbers and other
+    objects raise TypeError naming ``what``."""
+    a = numpy.asarray(v)
+    kind = a.dtype.kind
+    if kind == "O" and all(_is_real_number(e) for e in a.flat):
+        kind = "f"
+    if kind not in "fiu":
+        got = ("complex" if kind == "c" else "boolean" if kind == "b"
+               else "string" if kind in "US" else f"{a.dtype}")
+        example = next(iter(a.flat), None) if kind == "O" else None
+        if example is not None:
+            got += f" ({type(example).__name__})"
+        raise TypeError(f"{what} must be real numbers (int or float), got {type(v).__name__} "
+                        f"of {got} values")
+    return numpy.asarray(a, dtype=numpy.float64)
+
+
 def _prepare(names, values):
-    """Broadcast shape and float64 arrays of the arguments; each must be finite."""
-    arrays = []
-    for name, v in zip(names, values):
-        if numpy.iscomplexobj(v):
-            raise TypeError(f"argument {name} is complex")
-        arrays.append(numpy.asarray(v, dtype=numpy.float64))
+    """Broadcast shape and float64 arrays of the arguments; each must be real and finite."""
+    arrays = [_real_array(v, f"argument {name}") for name, v in zip(names, values)]
     try:
         shape = numpy.broadcast_shapes(*(a.shape for a in arrays))
     except ValueError:
@@ -129,11 +149,14 @@ def _check(ok, condition, equation, at, *values):
                      f"{_position(at, j)}: {_values(shape, j, values)}")
 
 
-def _call(fn, name, text, labels, params, args, at):
-    """Call a callback once on the points ``at``; its results must be finite."""
+def _call(fn, name, text, labels, argtexts, args, at):
+    """Call a callback once on the points ``at``; its results must be finite.
+
+    The callback gets fresh copies of its arguments, so that one modifying them
+    in place changes neither the kernel's arrays nor the caller's."""
     args = numpy.broadcast_arrays(*(numpy.asarray(a, dtype=numpy.float64) for a in args))
     shape = args[0].shape
-    res = fn(*args)
+    res = fn(*(numpy.array(a) for a in args))
     try:
         res = tuple(res)
     except TypeError:
@@ -143,9 +166,7 @@ def _call(fn, name, text, labels, params, args, at):
                         f"({', '.join(labels)})")
     out = []
     for label, r in zip(labels, res):
-        if numpy.iscomplexobj(r):
-            raise TypeError(f"callback {text} returned a complex {label}")
-        r = numpy.asarray(r, dtype=numpy.float64)
+        r = _real_array(r, f"the value {label} returned by the callback {text}")
         if numpy.broadcast_shapes(r.shape, shape) != shape:
             raise ValueError(f"callback {text} returned {label} of shape {r.shape}, "
                              f"expected {shape}")
@@ -157,7 +178,8 @@ def _call(fn, name, text, labels, params, args, at):
             bad = ~numpy.broadcast_to(ok, numpy.broadcast_shapes(shape, lshape))
             bad = numpy.broadcast_to(bad, lshape)
             j = int(numpy.flatnonzero(bad)[0])
-            vals = ((label, r),) + tuple(zip(params, args))
+            # the arguments labelled in the kernel's names (s + x), not the callback's
+            vals = ((label, r),) + tuple(zip(argtexts, args))
             raise InputError(f"finite values of the callback {name}", None,
                              f"{int(numpy.count_nonzero(bad))} of {max(1, int(numpy.prod(lshape)))} "
                              f"points, the first at index {_position(at, j)}: "
@@ -447,20 +469,20 @@ _classic_u_ellipse_outputs = (
 
 def _classic_u_ellipse_b6(x, y, sigma_x, sigma_y, phi, a, b):
     """classic_u_ellipse: the branch where ``s > a*sqrt(1 - y**2/b**2) - x`` holds."""
-    _t1 = a*numpy.sqrt(1 - (y*y)/(b*b))
-    _t2 = _t1 - x
-    _t3 = _t2*phi
-    return (_t2*sigma_x - _t3*y, _t1*_t3 - (1/2)*_t2*_t2*phi + _t2*sigma_y)
+    _t1 = y*y/(b*b)
+    _t2 = numpy.sqrt(1 - _t1)
+    _t3 = a*a
+    _t4 = (1/2)*phi
+    return (-_t2*a*phi*y + _t2*a*sigma_x + phi*x*y - sigma_x*x,
+            -_t1*_t3*_t4 + _t2*a*sigma_y + (1/2)*_t3*phi - _t4*x*x - sigma_y*x)
 
 
-def _classic_u_ellipse_b7(x, y, s, sigma_x, sigma_y, phi, a, b, ic, _at):
+def _classic_u_ellipse_b7(x, y, s, sigma_x, sigma_y, phi, ic, _at):
     """classic_u_ellipse: the branch where ``s > a*sqrt(1 - y**2/b**2) - x`` does not hold."""
     _ic1_0, _ic1_1 = _call(ic, 'ic', 'ic(s + x, y)', ('U_x0(s + x, y)', 'U_y0(s + x, y)'),
-                           ('x', 'y'), (s + x, y), _at)
-    _t4 = phi*s
-    _t5 = a*numpy.sqrt(1 - (y*y)/(b*b))
-    return (_ic1_0 - _t4*y + s*sigma_x,
-            _ic1_1 + _t4*_t5 - _t4*(_t5 - x) + (1/2)*phi*s*s + s*sigma_y)
+                           ('s + x', 'y'), (s + x, y), _at)
+    _t5 = phi*s
+    return (_ic1_0 - _t5*y + s*sigma_x, _ic1_1 + _t5*x + (1/2)*phi*s*s + s*sigma_y)
 
 
 def classic_u_ellipse(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
@@ -493,7 +515,8 @@ def classic_u_ellipse(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
         ``ic(x, y) -> (U_x0, U_y0)``: initial deflection u_t0 at patch coordinates (x, y), in m;
         must vanish on the leading edge (Eq. 11). Called once per distinct argument tuple
         (``ic(a*sqrt(1 - y**2/b**2), y)``, ``ic(s + x, y)``), on the points that need it, with
-        float64 arrays of equal shape; returns 2 array_like broadcastable to that shape, finite.
+        float64 arrays of equal shape (fresh copies: the callback may modify them); returns 2
+        array_like broadcastable to that shape, finite.
 
     Returns
     -------
@@ -517,7 +540,8 @@ def classic_u_ellipse(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
     1. every argument is finite;
     2. ``a > 0 (semilength of the patch)``, Eq. (65);
     3. ``b > 0 (semiwidth of the patch)``, Eq. (65);
-    4. ``point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq. (65);
+    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq.
+       (65);
     5. ``s >= 0 (travelled distance)``, Eq. (11);
     6. ``initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a)``, Eq. (11);
     7. the callback values are finite;
@@ -533,16 +557,17 @@ def classic_u_ellipse(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
     _check(a > 0, 'a > 0 (semilength of the patch)', '65', _shape, ('a', a))
     # b > 0 (semiwidth of the patch), Eq. (65)
     _check(b > 0, 'b > 0 (semiwidth of the patch)', '65', _shape, ('b', b))
-    # point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
-    _check(y*y/(b*b) + x*x/(a*a) <= 1.000000000001,
-           'point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65', _shape,
-           ('x', x), ('y', y), ('a', a), ('b', b))
+    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+    _check((numpy.abs(y) <= b) & (y*y/(b*b) + x*x/(a*a) <= 1.000000000001),
+           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65',
+           _shape, ('x', x), ('y', y), ('a', a), ('b', b))
     # s >= 0 (travelled distance), Eq. (11)
     _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
     # initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a), Eq. (11)
     _ic0_0, _ic0_1 = _call(ic, 'ic', 'ic(a*sqrt(1 - y**2/b**2), y)',
                            ('U_x0(a*sqrt(1 - y**2/b**2), y)', 'U_y0(a*sqrt(1 - y**2/b**2), y)'),
-                           ('x', 'y'), (a*numpy.sqrt(1 - (y*y)/(b*b)), y), _shape)
+                           ('a*sqrt(1 - y**2/b**2)', 'y'), (a*numpy.sqrt(1 - (y*y)/(b*b)), y),
+                           _shape)
     _t0 = 1e-09*a
     _check((numpy.abs(_ic0_0) <= _t0) & (numpy.abs(_ic0_1) <= _t0),
            'initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a)', '11', _shape,
@@ -556,7 +581,7 @@ def classic_u_ellipse(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
         ux[_m0], uy[_m0] = _classic_u_ellipse_b6(*_take(_m0, x, y, sigma_x, sigma_y, phi, a, b))
     _not_m0 = ~_m0
     if _not_m0.any():
-        ux[_not_m0], uy[_not_m0] = _classic_u_ellipse_b7(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, a, b),
+        ux[_not_m0], uy[_not_m0] = _classic_u_ellipse_b7(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi),
                                                          ic, _Points(_shape, _not_m0))
     return ClassicUEllipseResult(*_finish(_shape, _classic_u_ellipse_outputs, (ux, uy),
                                           _classic_u_ellipse_args,
@@ -578,17 +603,16 @@ _classic_u_rectangle_outputs = (
 
 def _classic_u_rectangle_b6(x, y, sigma_x, sigma_y, phi, a):
     """classic_u_rectangle: the branch where ``s > a - x`` holds."""
-    _t1 = a - x
-    _t2 = _t1*phi
-    return (_t1*sigma_x - _t2*y, -(1/2)*_t1*_t1*phi + _t1*sigma_y + _t2*a)
+    _t1 = (1/2)*phi
+    return (-a*phi*y + a*sigma_x + phi*x*y - sigma_x*x, _t1*a*a - _t1*x*x + a*sigma_y - sigma_y*x)
 
 
-def _classic_u_rectangle_b7(x, y, s, sigma_x, sigma_y, phi, a, ic, _at):
+def _classic_u_rectangle_b7(x, y, s, sigma_x, sigma_y, phi, ic, _at):
     """classic_u_rectangle: the branch where ``s > a - x`` does not hold."""
     _ic1_0, _ic1_1 = _call(ic, 'ic', 'ic(s + x, y)', ('U_x0(s + x, y)', 'U_y0(s + x, y)'),
-                           ('x', 'y'), (s + x, y), _at)
-    _t3 = phi*s
-    return (_ic1_0 - _t3*y + s*sigma_x, _ic1_1 + _t3*a - _t3*(a - x) + (1/2)*phi*s*s + s*sigma_y)
+                           ('s + x', 'y'), (s + x, y), _at)
+    _t2 = phi*s
+    return (_ic1_0 - _t2*y + s*sigma_x, _ic1_1 + _t2*x + (1/2)*phi*s*s + s*sigma_y)
 
 
 def classic_u_rectangle(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
@@ -621,7 +645,8 @@ def classic_u_rectangle(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
         ``ic(x, y) -> (U_x0, U_y0)``: initial deflection u_t0 at patch coordinates (x, y), in m;
         must vanish on the leading edge (Eq. 11). Called once per distinct argument tuple
         (``ic(a, y)``, ``ic(s + x, y)``), on the points that need it, with float64 arrays of
-        equal shape; returns 2 array_like broadcastable to that shape, finite.
+        equal shape (fresh copies: the callback may modify them); returns 2 array_like
+        broadcastable to that shape, finite.
 
     Returns
     -------
@@ -668,7 +693,7 @@ def classic_u_rectangle(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
     # s >= 0 (travelled distance), Eq. (11)
     _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
     # initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a), Eq. (11)
-    _ic0_0, _ic0_1 = _call(ic, 'ic', 'ic(a, y)', ('U_x0(a, y)', 'U_y0(a, y)'), ('x', 'y'), (a, y),
+    _ic0_0, _ic0_1 = _call(ic, 'ic', 'ic(a, y)', ('U_x0(a, y)', 'U_y0(a, y)'), ('a', 'y'), (a, y),
                            _shape)
     _t0 = 1e-09*a
     _check((numpy.abs(_ic0_0) <= _t0) & (numpy.abs(_ic0_1) <= _t0),
@@ -682,7 +707,7 @@ def classic_u_rectangle(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
         ux[_m0], uy[_m0] = _classic_u_rectangle_b6(*_take(_m0, x, y, sigma_x, sigma_y, phi, a))
     _not_m0 = ~_m0
     if _not_m0.any():
-        ux[_not_m0], uy[_not_m0] = _classic_u_rectangle_b7(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, a),
+        ux[_not_m0], uy[_not_m0] = _classic_u_rectangle_b7(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi),
                                                            ic, _Points(_shape, _not_m0))
     return ClassicURectangleResult(*_finish(_shape, _classic_u_rectangle_outputs, (ux, uy),
                                             _classic_u_rectangle_args,
@@ -748,7 +773,8 @@ def classic_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, a, b):
     1. every argument is finite;
     2. ``a > 0 (semilength of the patch)``, Eq. (65);
     3. ``b > 0 (semiwidth of the patch)``, Eq. (65);
-    4. ``point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq. (65);
+    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq.
+       (65);
     5. the outputs are finite.
     """
     _shape, (x, y, sigma_x, sigma_y, phi, a, b) = _prepare(_classic_u_steady_ellipse_args,
@@ -757,10 +783,10 @@ def classic_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, a, b):
     _check(a > 0, 'a > 0 (semilength of the patch)', '65', _shape, ('a', a))
     # b > 0 (semiwidth of the patch), Eq. (65)
     _check(b > 0, 'b > 0 (semiwidth of the patch)', '65', _shape, ('b', b))
-    # point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
-    _check(y*y/(b*b) + x*x/(a*a) <= 1.000000000001,
-           'point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65', _shape,
-           ('x', x), ('y', y), ('a', a), ('b', b))
+    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+    _check((numpy.abs(y) <= b) & (y*y/(b*b) + x*x/(a*a) <= 1.000000000001),
+           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65',
+           _shape, ('x', x), ('y', y), ('a', a), ('b', b))
     # outputs
     _t0 = y*y/(b*b)
     _t1 = numpy.sqrt(1 - _t0)
@@ -918,7 +944,6 @@ def sliding_indicator(ux, uy, qz, k, mu):
     # q_z >= 0 (contact pressure), Eq. (4)
     _check(qz >= 0, 'q_z >= 0 (contact pressure)', '4', _shape, ('qz', qz))
     # outputs
-    _t0 = k*k
-    gamma_S = _fit(-mu*qz + numpy.sqrt(_t0*ux*ux + _t0*uy*uy), _shape)
+    gamma_S = _fit(-mu*qz + numpy.hypot(k*ux, k*uy), _shape)
     return SlidingIndicatorResult(*_finish(_shape, _sliding_indicator_outputs, (gamma_S,),
                                            _sliding_indicator_args, (ux, uy, qz, k, mu)))

@@ -8,6 +8,10 @@
 * bad inputs raise InputError naming the condition, its equation and the
   first offending point; no NaN is returned silently;
 * Piecewise branches and callbacks are evaluated only where they apply;
+  callbacks get copies of their arguments; non-numeric arguments are refused;
+* square roots of sums of squares are printed as hypot (no overflow of the
+  squares);
+* the documentation's numeric-api directive warns about stale generated files;
 * the generator is general: a synthetic spec (nested Piecewise, atan2,
   trigonometric functions, a callback in a branch condition) gives the
   same values as its SymPy expression.
@@ -300,9 +304,9 @@ BAD = [
     ("classic_u_rectangle", {"y": -0.06}, None,
      "point inside the rectangular patch |x| <= a, |y| <= b", "55"),
     ("classic_u_steady_ellipse", {"x": 0.09, "y": 0.03}, None,
-     "point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1", "65"),
+     "point inside the elliptical patch", "65"),
     ("classic_u_ellipse", {"x": -0.1, "y": 1e-3}, None,
-     "point inside the elliptical patch x^2/a^2 + y^2/b^2 <= 1", "65"),
+     "point inside the elliptical patch", "65"),
     ("classic_u_rectangle", {"s": -1e-9}, None, "s >= 0 (travelled distance)", "11"),
     ("classic_u_ellipse", {"s": -0.5}, None, "s >= 0 (travelled distance)", "11"),
     ("classic_u_steady_rectangle", {"x": np.nan}, None, "x finite", None),
@@ -387,6 +391,118 @@ def test_callback_misuse_is_reported():
     assert np.isfinite(bn.classic_u_rectangle(*spec_args, ic).ux).all()
 
 
+@pytest.mark.parametrize("name", ["classic_u_rectangle", "classic_u_ellipse"])
+def test_callback_modifying_its_arguments_changes_nothing(specs, name):
+    """The callback gets copies: writing into them corrupts neither the caller's
+    arrays nor the kernel's values."""
+    spec = specs[name]
+    v, ic = _base(name)
+    args = call_args(spec, v)
+    before = [a.copy() for a in args]
+    expected = np.array(getattr(bn, name)(*args, ic))
+    seen = []
+
+    def in_place(X, Y):
+        res = ic(X, Y)
+        seen.append(X.flags.writeable and Y.flags.writeable)
+        X += 1.0
+        Y[...] = np.nan
+        return res
+
+    got = np.array(getattr(bn, name)(*args, in_place))
+    assert seen and all(seen)
+    for a, b in zip(args, before):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(got, expected)
+    assert "fresh copies: the callback may modify them" in getattr(bn, name).__doc__
+
+
+def test_callback_error_labels_the_arguments_in_the_kernels_names():
+    """The values shown are those of the application ic(s + x, y): labelled
+    ``s + x`` and ``y``, not with the callback's own parameter names."""
+    name = "classic_u_rectangle"
+    v, _ = _base(name)
+    args = [v[n] for n in ("x", "y", "s", "sigma_x", "sigma_y", "phi", "a", "b")]
+    with pytest.raises(InputError) as exc:
+        bn.classic_u_rectangle(*args, _nan_at_point3(name))
+    msg = str(exc.value)
+    X3, Y3_ = float(v["s"][BAD_INDEX] + v["x"][BAD_INDEX]), float(v["y"][BAD_INDEX])
+    assert msg.endswith(f"the first at index {BAD_INDEX}: U_x0(s + x, y) = nan, "
+                        f"s + x = {X3!r}, y = {Y3_!r}"), msg
+
+
+@pytest.mark.parametrize("bad", ["0.01", b"0.01", True, np.bool_(False), np.array([True, False]),
+                                 None, object(), ["0.1", "0.2"], 1 + 2j,
+                                 np.array([0.1, None], dtype=object)],
+                         ids=["str", "bytes", "bool", "numpy-bool", "bool-array", "None",
+                              "object", "str-list", "complex", "object-array"])
+def test_non_numeric_arguments_are_refused(bad):
+    with pytest.raises(TypeError, match=r"^argument a must be real numbers"):
+        bn.classic_u_steady_rectangle(0.0, 0.0, 0.1, 0.0, 0.0, bad, 0.05)
+
+
+def test_real_numbers_of_any_type_are_accepted():
+    from fractions import Fraction
+
+    ref = bn.classic_u_steady_rectangle(0.01, 0.02, 0.1, -0.05, 2.0, 0.125, 1.0)
+    for a in (np.float32(0.125), Fraction(1, 8), sp.Rational(1, 8), sp.Float(0.125),
+              np.array([Fraction(1, 8)], dtype=object)):
+        for b in (1, np.int64(1), np.uint8(1)):
+            r = bn.classic_u_steady_rectangle(0.01, 0.02, 0.1, -0.05, 2.0, a, b)
+            assert np.all(np.asarray(r) == np.asarray(ref).reshape(np.asarray(r).shape)), (a, b)
+
+
+def test_callback_values_must_be_real_numbers():
+    v, ic = _base("classic_u_rectangle")
+    args = [v[n] for n in ("x", "y", "s", "sigma_x", "sigma_y", "phi", "a", "b")]
+    with pytest.raises(TypeError, match=r"U_x0\(a, y\) returned by the callback ic\(a, y\) "
+                                        r"must be real numbers"):
+        bn.classic_u_rectangle(*args, lambda X, Y: (X > 1, 0 * Y))
+
+
+def test_square_roots_of_sums_of_squares_are_printed_as_hypot():
+    from brushsym.codegen.c_printer import BrushsymCPrinter
+    from brushsym.codegen.numpy_printer import pyexpr
+    from brushsym.codegen.printing import Hypot, rewrite_hypot
+
+    x, y, z, k = sp.symbols("x y z k")
+    cx = BrushsymCPrinter().doprint
+
+    def back(e):
+        return e.replace(Hypot, lambda p, q: sp.sqrt(p ** 2 + q ** 2))
+
+    for e in (sp.sqrt(k ** 2 * x ** 2 + k ** 2 * y ** 2), sp.sqrt(x ** 2 + 4 * y ** 2),
+              1 / sp.sqrt((x + y) ** 2 + z ** 2 / 9), (x ** 2 + y ** 2 + z ** 2) ** sp.Rational(3, 2),
+              sp.sin(sp.sqrt(x ** 4 + y ** -2)) + 1):
+        r = rewrite_hypot(e)
+        assert r.has(Hypot) and not any(p.exp.q == 2 for p in r.atoms(sp.Pow)), (e, r)
+        assert back(r) == e, (e, r)
+    # not sums of squares: unchanged
+    for e in (sp.sqrt(1 - y ** 2), sp.sqrt(x ** 2 - y ** 2), sp.sqrt(x ** 3 + y ** 2),
+              sp.sqrt(x ** 2 + y), sp.sqrt(x ** 2), sp.sqrt(x ** 2 + y ** 2) ** 2):
+        assert rewrite_hypot(e) == e, e
+    h = rewrite_hypot(sp.sqrt(k ** 2 * x ** 2 + k ** 2 * y ** 2))
+    assert pyexpr(h) == "numpy.hypot(k*x, k*y)" and cx(h) == "hypot(k*x, k*y)"
+    assert pyexpr(1 / h) == "1/numpy.hypot(k*x, k*y)" and cx(1 / h) == "1.0/hypot(k*x, k*y)"
+    assert cx(rewrite_hypot((x ** 2 + y ** 2) ** sp.Rational(-3, 2))) == \
+        "1.0/(hypot(x, y)*hypot(x, y)*hypot(x, y))"
+    assert sp.sstr(h) == "sqrt(k**2*x**2 + k**2*y**2)"  # texts of conditions read as written
+
+
+def test_sliding_indicator_does_not_overflow_where_the_result_is_finite():
+    """gamma_S = k ||u|| - mu q_z with |k u| ~ 1e200 (k^2 u^2 would overflow) or
+    ~ 1e-260 (would underflow to 0)."""
+    ux = np.array([1e100, 3e100, -1e-160, 0.0])
+    uy = np.array([-1e100, 4e100, 0.0, 2e100])
+    k = np.array([1e100, 1e100, 1e-100, 1e100])
+    expected = np.array([np.sqrt(2) * 1e200, 5e200, 1e-260, 2e200])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        g = bn.sliding_indicator(ux, uy, 0.0, k, 0.5).gamma_S
+    np.testing.assert_allclose(g, expected, rtol=4e-16, atol=0)
+    assert "numpy.hypot(" in open(bn.__file__).read()
+
+
 def test_generated_module_works_copied_alone(tmp_path):
     """Without brushsym importable the module defines an identical InputError."""
     import shutil
@@ -424,12 +540,14 @@ def synthetic_spec():
                      (sp.sqrt(a ** 2 - x ** 2) * F(x, y) ** 2, F(x + a, y) < 1),
                      (sp.Rational(7, 3) + sp.pi * G(x, y) * x ** 5, True))
     w = sp.exp(-x ** 2 / a ** 2) + sp.Abs(y) ** sp.Rational(3, 2)
+    # sums of squares under roots: printed as (nested) hypot
+    h = sp.sqrt(a ** 2 * x ** 2 + 4 * y ** 2) + (x ** 2 + y ** 2 + a ** 2) ** sp.Rational(-3, 2)
     return KernelSpec(
         doc="A synthetic kernel exercising the generator.",
         args=[Arg(x, "x", "abscissa", "m"), Arg(y, "y", "ordinate", "m"),
               Arg(a, "a", "half width", "m")],
         outputs=[Output("u", u, "piecewise output", "-"), Output("w", w, "smooth output", "-"),
-                 Output("yy", y, "copy of y", "m")],
+                 Output("yy", y, "copy of y", "m"), Output("h", h, "hypot output", "-")],
         conditions=[Condition(sp.Gt(a, 0, evaluate=False), "a > 0 (half width)", "1"),
                     Condition(sp.Abs(x) <= a, "|x| <= a (inside)", "2"),
                     Condition(y > -1, "y > -1", None)],
@@ -486,3 +604,75 @@ def test_synthetic_spec(tmp_path):
         mod.synthetic(1.0, 0.0, 0.7, cb)
     with pytest.raises(InputError, match=r"condition y > -1 violated: "):
         mod.synthetic(0.0, -2.0, 0.7, cb)
+
+
+# ---------------------------------------------------------------------------
+# the documentation of the generated code (brushsym.sphinxext)
+# ---------------------------------------------------------------------------
+def test_stale_generated_files_are_named(tmp_path):
+    from brushsym.sphinxext import stale_generated_files
+
+    files = generate.render_all()
+    generate.write(files, tmp_path)
+    assert stale_generated_files(tmp_path) == []
+    (tmp_path / generate.C_SOURCE).write_text(files[generate.C_SOURCE] + "/* edited */\n")
+    (tmp_path / generate.C_HEADER).unlink()
+    assert sorted(stale_generated_files(tmp_path)) == [f"{generate.C_SOURCE} (differs)",
+                                                       f"{generate.C_HEADER} (missing)"]
+
+
+SPHINX_CONF = """
+extensions = ["sphinx.ext.autodoc", "sphinx.ext.napoleon", "brushsym.sphinxext"]
+napoleon_google_docstring = False
+brushsym_require_all_claims = False
+suppress_warnings = ["ref.ref"]  # the claims' sections, linked to, are not on the page
+exclude_patterns = ["_build"]
+"""
+
+#: appended to SPHINX_CONF: brushsym codegen would now write another header
+STALE_HEADER = """
+import brushsym.codegen.generate as _generate
+
+_render_all = _generate.render_all
+
+
+def _newer_render_all(kernels=None):
+    files = _render_all(kernels)
+    files["brushsym_numeric.h"] += "/* a newer header */\\n"
+    return files
+
+
+_generate.render_all = _newer_render_all
+"""
+
+
+def _scratch_docs(tmp_path, body, conf=SPHINX_CONF):
+    from conftest import sphinx_build
+
+    src = tmp_path / "src"
+    src.mkdir(exist_ok=True)
+    (src / "conf.py").write_text(conf)
+    (src / "index.rst").write_text("Scratch\n=======\n\n" + body)
+    proc, _ = sphinx_build(src, tmp_path / "out")
+    html = tmp_path / "out" / "index.html"
+    return proc, html.read_text(encoding="utf-8") if html.is_file() else ""
+
+
+def test_docs_show_kernel_claims_and_no_build_timestamp(tmp_path, specs):
+    import re
+
+    proc, doc = _scratch_docs(tmp_path, ".. brushsym-kernels::\n\n.. brushsym-numeric-api::\n\n"
+                                        ".. brushsym-verification-summary::\n")
+    assert proc.returncode == 0, proc.stderr
+    assert "The committed generated files are up to date" in doc
+    statuses = re.findall(r'<span class="bs-status bs-status-kernel-claim ([\w-]+)">([^<]*)</span>',
+                          doc)
+    assert len(statuses) == len(specs) and all(cls == "bs-pass" for cls, _ in statuses), statuses
+    assert not re.search(r"\d{4}-\d\d-\d\d \d\d:\d\d", doc), "a timestamp is in the page"
+
+
+def test_docs_build_fails_on_stale_generated_files(tmp_path):
+    proc, doc = _scratch_docs(tmp_path, ".. brushsym-numeric-api::\n", SPHINX_CONF + STALE_HEADER)
+    assert proc.returncode != 0
+    assert "stale" in proc.stderr and f"{generate.C_HEADER} (differs)" in proc.stderr, proc.stderr
+    assert generate.C_SOURCE not in proc.stderr.split("stale", 1)[1].split("\n")[0]

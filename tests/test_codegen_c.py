@@ -1,7 +1,9 @@
 """The generated C99 library: it compiles cleanly (gcc -std=c99 -Wall -Wextra
 -Werror -pedantic), and through ctypes it gives the NumPy evaluator's values
 (to ~1e-14) and the 50-digit SymPy values, and the same errors (code, index of
-the offending point, message naming the condition and its equation)."""
+the offending point, message naming the condition and its equation).  A callback
+that leaves a value unwritten, or a Python callback that raises, is an error,
+not a silently wrong result."""
 
 from __future__ import annotations
 
@@ -68,7 +70,7 @@ def test_compiles_cleanly(tmp_path, opt):
         out = subprocess.run([nm, "-D", "--undefined-only", str(so)], capture_output=True,
                              text=True).stdout
         undefined = {ln.split()[-1].split("@")[0] for ln in out.splitlines() if ln.strip()}
-        allowed = {"sqrt", "fabs", "pow", "exp", "atan2", "sin", "cos", "atan", "log",
+        allowed = {"sqrt", "hypot", "fabs", "pow", "exp", "atan2", "sin", "cos", "atan", "log",
                    "__cxa_finalize", "_ITM_registerTMCloneTable", "_ITM_deregisterTMCloneTable",
                    "__gmon_start__"}
         assert undefined <= allowed, undefined - allowed
@@ -186,3 +188,97 @@ def test_synthetic_spec_in_c(tmp_path):
     assert normwise_error(out, num) < C_VS_NUMPY
     ref = reference_values(synthetic_spec(), v, {"cb": SYN_F_SYMPY})
     assert normwise_error(out, ref) < REL_TOL
+
+
+CALLBACK_KERNELS = ["classic_u_rectangle", "classic_u_ellipse"]
+CALLBACK_MESSAGE = "condition finite values of the callback ic violated"
+
+
+def _valid_args(specs, name):
+    from test_codegen import _base
+
+    v, _ = _base(name)
+    return v, call_args(specs[name], v)
+
+
+@pytest.mark.parametrize("name", CALLBACK_KERNELS)
+def test_c_callback_that_does_not_write_its_results_is_an_error(tmp_path, lib, specs, name):
+    """out[] starts as NaN: a value the callback leaves unwritten is not finite."""
+    so = compile_snippet(r"""
+void ic_writes_nothing(double x, double y, double *out, void *ctx)
+{
+    (void)x; (void)y; (void)out; (void)ctx;
+}
+
+void ic_writes_out0(double x, double y, double *out, void *ctx)
+{
+    (void)y; (void)ctx;
+    out[0] = 0.0 * x;
+}
+""", tmp_path, "icforget")
+    _, args = _valid_args(specs, name)
+    for fn in (so.ic_writes_nothing, so.ic_writes_out0):
+        cb = ctypes.cast(fn, callback_type(2))
+        # dirty the stack with finite values first (what an uninitialised out[] would read)
+        lib.call(name, *args, callbacks=[c_ic(lib, patch_of(name), 0.1, 0.05)])
+        rc, err, _ = lib.call(name, *args, callbacks=[cb], raw=True)
+        assert rc == 3 and err.code == 3 and err.index == 0, (rc, err.index)
+        assert err.message.decode() == CALLBACK_MESSAGE
+
+
+@pytest.mark.parametrize("name", CALLBACK_KERNELS)
+def test_python_callback_that_raises_is_an_error(lib, specs, name):
+    class NoIC(Exception):
+        pass
+
+    v, args = _valid_args(specs, name)
+    good = ic_scalar(patch_of(name), 0.1, 0.05)
+    X3 = v["s"][BAD_INDEX] + v["x"][BAD_INDEX]
+
+    def raises_everywhere(X, Y):
+        raise NoIC("no initial condition here")
+
+    def raises_at_point3(X, Y):  # in the transient branch only: ic(s + x, y) at point 3
+        if X == X3:
+            raise NoIC(f"no initial condition at x = {X}")
+        return good(X, Y)
+
+    for fn, index in ((raises_everywhere, 0), (raises_at_point3, BAD_INDEX)):
+        cb = lib.callback(fn)
+        rc, err, _ = lib.call(name, *args, callbacks=[cb], raw=True)
+        assert rc == 3 and err.index == index and err.message.decode() == CALLBACK_MESSAGE
+        assert isinstance(err.callback_exception, NoIC)
+        with pytest.raises(CError) as exc:
+            lib.call(name, *args, callbacks=[cb])
+        assert exc.value.code == 3 and exc.value.index == index
+        assert isinstance(exc.value.__cause__, NoIC)
+    # a wrong number of results is an error too
+    rc, err, _ = lib.call(name, *args, callbacks=[lib.callback(lambda X, Y: (0.0,))], raw=True)
+    assert rc == 3 and isinstance(err.callback_exception, IndexError)
+    # the exceptions of one call are not reported by the next
+    cb = lib.callback(lambda X, Y: good(X, Y) if X != X3 else 1 / 0)
+    assert lib.call(name, *args, callbacks=[cb], raw=True)[0] == 3
+    X3 = np.nan  # now never raises
+    rc, err, _ = lib.call(name, *args, callbacks=[cb], raw=True)
+    assert rc == 0 and err.callback_exception is None
+    # KeyboardInterrupt (or SystemExit) is re-raised as it is
+
+    def interrupted(X, Y):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        lib.call(name, *args, callbacks=[lib.callback(interrupted)], raw=True)
+
+
+def test_c_sliding_indicator_does_not_overflow_where_the_result_is_finite(lib):
+    ux = np.array([1e100, 3e100, -1e-160, 0.0])
+    uy = np.array([-1e100, 4e100, 0.0, 2e100])
+    k = np.array([1e100, 1e100, 1e-100, 1e100])
+    (g,) = lib.call("sliding_indicator", ux, uy, 0.0, k, 0.5)
+    np.testing.assert_allclose(g, [np.sqrt(2) * 1e200, 5e200, 1e-260, 2e200], rtol=4e-16, atol=0)
+    assert "hypot(" in (source_dir() / "brushsym_numeric.c").read_text()
+
+
+def test_ctypes_wrapper_refuses_non_numeric_arguments(lib):
+    with pytest.raises(TypeError, match="argument a must be real numbers"):
+        lib.call("classic_u_steady_rectangle", 0.0, 0.0, 0.1, 0.0, 0.0, "0.1", 0.05)

@@ -11,12 +11,23 @@ and each over all the points (so the reported point is the same as the NumPy
 evaluator's): the pointers, every argument finite, each condition of the
 spec; then evaluates the outputs point by point (``Piecewise`` as
 ``if``/``else``, callbacks called inside the branch that uses them), checking
-that callback values and outputs are finite.  (A first fused pass checks at
-once everything that calls no callback; only when it fails do the per-check
-loops run, to report the first failure in the documented order.)  It returns ``BRUSHSYM_OK`` (0)
-or a nonzero code, and fills ``*err`` (if not ``NULL``) with the code, the
-index of the offending point and a static message naming the condition and
-its equation, worded as :class:`brushsym.errors.InputError`.
+that callback values and outputs are finite.  Each callback's result array is
+set to ``NAN`` before the call, so a value the callback does not write is
+reported as non-finite rather than read from stale memory.
+
+The finiteness of the arguments and each run of consecutive conditions that
+call no callback are checked in a single pass: a static function gives, for
+one point, the number of the first of these tests failing there (in the
+documented order); the least such number over all the points is the first
+test that fails somewhere, and the first point where it is reached is the
+first point where that test fails, as the NumPy evaluator, which checks one
+condition at a time over all the points, reports it.  A condition calling a
+callback has a loop of its own, in its place in the order.
+
+The function returns ``BRUSHSYM_OK`` (0) or a nonzero code, and fills
+``*err`` (if not ``NULL``) with the code, the index of the offending point and
+a static message naming the condition and its equation, worded as
+:class:`brushsym.errors.InputError`.
 
 Only ``<math.h>`` and ``<stddef.h>`` are used (link with ``-lm``); ``pi`` is
 the literal ``BRUSHSYM_PI`` (``M_PI`` is not C99).  Do not compile with
@@ -32,7 +43,7 @@ from brushsym.errors import InputError
 
 from .ir import Block, Branch, Call, GeneratorError, Kernel, Temp
 from .numpy_printer import _callback_text, _output_text
-from .printing import PrinterMixin, float_literal
+from .printing import PrinterMixin, float_literal, wrap
 
 STATUS = [
     ("BRUSHSYM_OK", 0, "success"),
@@ -111,12 +122,10 @@ def _comment(text):
     return text.replace("*/", "* /")
 
 
-def _wrap(text, prefix, width=96, hang=0):
-    import textwrap
-
-    return textwrap.fill(text, width=width, initial_indent=prefix,
-                         subsequent_indent=prefix + " " * hang,
-                         break_long_words=False, break_on_hyphens=False).split("\n")
+def _wrap(text, prefix, hang=0):
+    """Comment lines of ``text``, each starting with ``prefix`` (continuation
+    lines indented ``hang`` more)."""
+    return wrap(text, prefix, prefix + " " * hang, width=96)
 
 
 def _params_lines(head, params, tail, ind="", width=99, sep=","):
@@ -172,7 +181,9 @@ class CKernelPrinter:
             elif isinstance(st, Call):
                 app, cb = st.app, st.app.callback
                 nres = len(app.results)
-                L.append(f"{ind}double {app.name}[{nres}];")
+                # NaN until the callback writes them: a callback that leaves a value unset
+                # fails the finiteness check below instead of passing stale memory on
+                L.append(f"{ind}double {app.name}[{nres}] = {{{', '.join(['NAN'] * nres)}}};")
                 args = [self.cx(a) for a in app.args] + [app.name, f"{cb.name}_ctx"]
                 L += _params_lines(f"{cb.name}(", args, ");", ind)
                 fin = " && ".join(f"isfinite({app.name}[{j}])" for j in range(nres))
@@ -227,6 +238,48 @@ class CKernelPrinter:
         self.functions.append("\n".join(L))
         return name, blk, calls
 
+    def tests_function(self, number, tests):
+        """A static function returning, for one point, the number (1-based, in the
+        documented order) of the first of ``tests`` that fails, 0 if none, and
+        the table of the messages of the tests.  ``tests``: (C test on the
+        parameters, status code, message, symbols used), the finiteness tests
+        first.  Returns (function name, parameters, description, C expression of
+        the status code of test ``bad``)."""
+        k = self.k
+        name = f"{k.name}_tests{number}_"
+        used = set().union(*(set(syms) for *_, syms in tests))
+        params = [a.symbol for a in k.args if a.symbol in used]
+        nfinite = sum(t[1] == "BRUSHSYM_E_NONFINITE_INPUT" for t in tests)
+        conds = len(tests) - nfinite
+        parts = (["every argument finite"] if nfinite else []) + (
+            [f"{conds} condition{'s' if conds > 1 else ''} calling no callback"] if conds else [])
+        texts = " and ".join(parts)
+        if not nfinite:
+            code = "BRUSHSYM_E_CONDITION"
+        elif not conds:
+            code = "BRUSHSYM_E_NONFINITE_INPUT"
+        else:
+            code = f"bad <= {nfinite} ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION"
+        L = [f"/* {k.name}: the message of each test of {name}, in order */",
+             f"static const char *const {name}message[] = {{"]
+        for j, t in enumerate(tests):
+            L.append(f"    {c_string(t[2])}{',' if j < len(tests) - 1 else ''}")
+        L.append("};")
+        L.append("")
+        L += wrap(f"{k.name} at one point, {texts}: the number (1-based) of the first failing "
+                  f"test, or 0", "/* ", "   ", width=96)
+        L[-1] += " */"
+        L += _params_lines(f"static int {name}(", [f"double {p.name}" for p in params] or ["void"],
+                           ")")
+        L.append("{")
+        for j, t in enumerate(tests, start=1):
+            L.append(f"    if (!{t[0]})")
+            L.append(f"        return {j};")
+        L.append("    return 0;")
+        L.append("}")
+        self.functions.append("\n".join(L))
+        return name, params, texts, code
+
     def point_function(self, blk):
         k = self.k
         name = f"{k.name}_point_"
@@ -271,8 +324,10 @@ class CKernelPrinter:
             params = ", ".join(cb.params)
             apps = ", ".join(app.text for app in k.apps if app.cb_index == i)
             L += _wrap(f"@param {cb.name:<8} callback: {cb.doc}; called as {cb.name}({params}, out, "
-                       f"{cb.name}_ctx), writing {funcs}; must not be NULL.  Applications, each "
-                       f"called once per point where it is needed: {apps}", " * ", hang=16)
+                       f"{cb.name}_ctx), writing {funcs} (out[] holds NaN on entry: a value "
+                       f"left unwritten is reported as BRUSHSYM_E_CALLBACK); must not be NULL.  "
+                       f"Applications, each called once per point where it is needed: {apps}",
+                       " * ", hang=16)
             L += _wrap(f"@param {cb.name + '_ctx':<8} user pointer passed to {cb.name}", " * ",
                        hang=16)
         for o in k.outputs:
@@ -302,7 +357,7 @@ class CKernelPrinter:
         L += self.signature()
         L.append("{")
         L.append("    size_t i;")
-        L.append("    int slow;")
+        decl = len(L)
         if point_calls or any(calls for _, _, calls in checks):
             L.append("    int rc;")
             L.append('    const char *msg = "";')
@@ -319,37 +374,59 @@ class CKernelPrinter:
             L.append(f"    if (!{cb.name})")
             L.append(f"        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "
                      f"{c_string(f'null pointer passed for the callback {cb.name}')});")
-        pure = [(c, f, blk) for c, (f, blk, calls) in zip(k.checks, checks) if not calls]
-        fused = [f"isfinite({a.name}[i])" for a in k.args]
-        fused += [f"{f}({', '.join(f'{p.name}[i]' for p in blk.params)})" for _, f, blk in pure]
-        L.append("    /* one pass over the points checks everything that calls no callback; when")
-        L.append("       it fails, the loops below find the first failure in the documented order */")
-        L.append("    for (i = 0; i < n; ++i)")
-        L += _params_lines("        if (!(", fused, "))", sep=" &&")
-        L.append("            break;")
-        L.append("    slow = i < n;")
-        L.append("    /* every argument is finite */")
-        L.append("    if (slow) {")
-        for a in k.args:
-            L.append(f"        if ((i = brushsym_nonfinite_(n, {a.name})) < n)")
-            L.append(f"            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_INPUT, i,")
-            L.append(f"                                  {c_string(message(f'{a.name} finite'))});")
-        L.append("    }")
+        # the tests in the documented order: every argument finite, then the conditions; those
+        # calling no callback are grouped in runs, each checked in one pass over the points
+        argsyms = {a.symbol for a in k.args}
+        run = [(f"isfinite({a.name})", "BRUSHSYM_E_NONFINITE_INPUT", message(f"{a.name} finite"),
+                [a.symbol]) for a in k.args]
+        steps = []
         for c, (fname, blk, calls) in zip(k.checks, checks):
-            eq = f", Eq. ({c.equation})" if c.equation else ""
-            L.append(f"    /* {_comment(c.text)}{eq} */")
-            args = [f"{p.name}[i]" for p in blk.params] + self.cb_args(blk.callbacks)
+            if any(p not in argsyms for p in blk.params):
+                raise GeneratorError(f"{k.name}: condition {c.text!r} uses callback values computed "
+                                     f"by an earlier condition, which the C backend cannot share")
             if calls:
+                if run:
+                    steps.append(("run", self.tests_function(len(steps), run)))
+                    run = []
+                steps.append(("calls", (c, fname, blk)))
+            else:
+                test = f"{fname}({', '.join(p.name for p in blk.params)})"
+                run.append((test, "BRUSHSYM_E_CONDITION", message(c.text, c.equation), blk.params))
+        if run:
+            steps.append(("run", self.tests_function(len(steps), run)))
+        if any(kind == "run" for kind, _ in steps):
+            L[decl:decl] = ["    size_t at = 0;", "    int bad;"]
+        for kind, step in steps:
+            if kind == "run":
+                fname, params, texts, code = step
+                L += wrap(f"{texts}, in this order, in one pass: the first test failing at some "
+                          f"point (the least of the first failing tests of the points), at the "
+                          f"first point where it fails", "    /* ", "       ", width=96)
+                L[-1] += " */"
+                L.append("    bad = 0;")
+                L.append("    for (i = 0; i < n; ++i) {")
+                L += _params_lines(f"const int t = {fname}(", [f"{p.name}[i]" for p in params],
+                                   ");", "        ")
+                L.append("        if (t && (!bad || t < bad)) {")
+                L.append("            bad = t;")
+                L.append("            at = i;")
+                L.append("            if (t == 1)")
+                L.append("                break;")
+                L.append("        }")
+                L.append("    }")
+                L.append("    if (bad)")
+                L.append(f"        return brushsym_fail_(err, {code}, at,")
+                L.append(f"                              {fname}message[bad - 1]);")
+            else:
+                c, fname, blk = step
+                eq = f", Eq. ({c.equation})" if c.equation else ""
+                L.append(f"    /* {_comment(c.text)}{eq} */")
+                args = [f"{p.name}[i]" for p in blk.params] + self.cb_args(blk.callbacks)
                 L.append("    for (i = 0; i < n; ++i) {")
                 L += _params_lines(f"rc = {fname}(", args + ["&msg"], ");", "        ")
                 L.append("        if (rc)")
                 L.append("            return brushsym_fail_(err, rc, i, msg);")
-            else:
-                L.append("    for (i = 0; slow && i < n; ++i) {")
-                L += _params_lines(f"if (!{fname}(", args, "))", "        ")
-                L.append("            return brushsym_fail_(err, BRUSHSYM_E_CONDITION, i,")
-                L.append(f"                                  {c_string(message(c.text, c.equation))});")
-            L.append("    }")
+                L.append("    }")
         L.append("    /* outputs */")
         L.append("    for (i = 0; i < n; ++i) {")
         args = [f"{p.name}[i]" for p in out_block.params] + self.cb_args(out_block.callbacks)
@@ -381,15 +458,6 @@ static int brushsym_fail_(brushsym_error *err, int code, size_t index, const cha
     return code;
 }
 
-/* index of the first NaN or infinite value of v[0..n-1], or n */
-static size_t brushsym_nonfinite_(size_t n, const double *v)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        if (!isfinite(v[i]))
-            break;
-    return i;
-}
 '''
 
 
@@ -414,11 +482,13 @@ def render_library(kernels, header: str, hname: str):
     for p in nparams:
         ps = ", ".join(f"double p{j}" for j in range(p))
         H += ["/**"] + _wrap(f"A user function of {p} parameter{'s' if p > 1 else ''}, writing its "
-                             f"results to out[] (as many as the kernel documents); ctx is the "
-                             f"user pointer given with it.", " * ") + [" */",
+                             f"results to out[] (as many as the kernel documents; out[] holds NaN "
+                             f"on entry, and every value must be written and finite); ctx is "
+                             f"the user pointer given with it.", " * ") + [" */",
               f"typedef void (*brushsym_callback{p})({ps}, double *out, void *ctx);", ""]
     C = [header.rstrip("\n"), "", f'#include "{hname}"', "", "#include <math.h>",
-         "#include <stddef.h>", "", f"#define BRUSHSYM_PI {PI_LITERAL}", C_SUPPORT.strip("\n"), "",
+         "#include <stddef.h>", "", "#ifndef NAN", '#error "brushsym_numeric.c needs the C99 NAN of <math.h> (quiet NaNs)"',
+         "#endif", "", f"#define BRUSHSYM_PI {PI_LITERAL}", C_SUPPORT.strip("\n"), "",
          "const char *brushsym_strerror(int code)", "{", "    switch (code) {"]
     for name, code, text in STATUS:
         C += [f"    case {name}:", f"        return {c_string(text)};"]

@@ -8,12 +8,15 @@ Used by the tests and the benchmarks; also a worked example of the C API::
     ic = lib.callback(lambda x, y: (0.0, 0.0))          # a ctypes callback
     ux, uy = lib.call("classic_u_rectangle", x, y, s, sx, sy, phi, a, b, callbacks=[ic])
 
-Errors come back as :class:`CError` (code, index, message).
+Errors come back as :class:`CError` (code, index, message); an exception
+raised by a Python callback makes the kernel fail (its values become NaN) and
+is chained to the CError.
 """
 
 from __future__ import annotations
 
 import ctypes
+import math
 import shutil
 import subprocess
 from pathlib import Path
@@ -102,15 +105,30 @@ class CLibrary:
         return self.lib.brushsym_strerror(code).decode()
 
     def callback(self, fn, nparams=2, nresults=2):
-        """A C callback calling the Python ``fn(*params) -> sequence of nresults floats``."""
+        """A C callback calling the Python ``fn(*params) -> sequence of nresults floats``.
+
+        An exception cannot propagate through the C frames (ctypes would print
+        and drop it): if ``fn`` raises, or returns something that is not a
+        sequence of ``nresults`` numbers, the trampoline writes NaN to every
+        ``out[j]``, so the kernel fails with ``BRUSHSYM_E_CALLBACK`` (callback
+        values not finite), and keeps the exception; :meth:`call` raises
+        :class:`CError` from it (``raw=True``: it is ``err.callback_exception``).
+        """
+        errors = []
 
         def tramp(*args):
             *params, out, _ctx = args
-            res = fn(*params)
-            for j in range(nresults):
-                out[j] = res[j]
+            try:
+                res = fn(*params)
+                for j in range(nresults):
+                    out[j] = res[j]
+            except BaseException as exc:  # kept: call() raises from it
+                errors.append(exc)
+                for j in range(nresults):
+                    out[j] = math.nan
 
         cb = callback_type(nparams)(tramp)
+        cb.errors = errors  # the exceptions fn raised during the current call()
         self._keep.append(cb)
         return cb
 
@@ -120,11 +138,17 @@ class CLibrary:
         ``callbacks``: ctypes function pointers (see :meth:`callback`, or a C
         function cast with ``ctypes.cast(lib.f, callback_type(2))``);
         ``contexts``: their ``void *ctx`` (default NULL).  Returns the tuple of
-        output arrays (shape of the broadcast inputs), or raises CError; with
-        ``raw=True`` returns ``(status, error, outputs)`` instead."""
+        output arrays (shape of the broadcast inputs), or raises CError (from
+        the exception of a Python callback, if one raised); with ``raw=True``
+        returns ``(status, error, outputs)`` instead, ``error.callback_exception``
+        being that exception or None."""
         meta = self.kernels[name]
         if len(args) != len(meta["args"]):
             raise TypeError(f"{name} takes {len(meta['args'])} arguments")
+        for argname, a in zip(meta["args"], args):
+            if np.asarray(a).dtype.kind not in "fiu":
+                raise TypeError(f"argument {argname} must be real numbers, got "
+                                f"{type(a).__name__} of dtype {np.asarray(a).dtype}")
         arrays = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64) for a in args))
         shape = arrays[0].shape
         flat = [np.ascontiguousarray(a.ravel()) for a in arrays]
@@ -139,10 +163,17 @@ class CLibrary:
         cargs += [o.ctypes.data_as(_DP) for o in outs]
         err = BrushsymError()
         cargs.append(ctypes.byref(err))
+        for cb in callbacks:
+            getattr(cb, "errors", []).clear()
         rc = getattr(self.lib, f"brushsym_{name}")(*cargs)
+        raised = [e for cb in callbacks for e in getattr(cb, "errors", [])]
+        err.callback_exception = raised[0] if raised else None
         outs = tuple(o.reshape(shape) for o in outs)
+        if raised and (not isinstance(raised[0], Exception) or rc == 0):
+            raise raised[0]  # KeyboardInterrupt, SystemExit, ...
         if raw:
             return rc, err, outs
         if rc != 0:
-            raise CError(rc, err.index, (err.message or b"").decode(), self.strerror(rc))
+            raise CError(rc, err.index, (err.message or b"").decode(),
+                         self.strerror(rc)) from err.callback_exception
         return outs

@@ -6,6 +6,9 @@ the same temporaries:
 
 * the argument symbols are replaced by plain (assumption-free) symbols named
   after the arguments, since the generated code takes any double;
+* square roots of sums of squares become :class:`~brushsym.codegen.printing.Hypot`
+  (:func:`~brushsym.codegen.printing.rewrite_hypot`), before :func:`sympy.cse`
+  could split the squares into temporaries;
 * every distinct application ``f(e1, ..., ek)`` of a callback function is an
   :class:`App`; its value is a result symbol (``_ic0_0``, ``_ic0_1``, ...);
 * every condition and the outputs become :class:`Block` objects: a list of
@@ -29,6 +32,7 @@ import keyword
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
+from .printing import rewrite_hypot
 from .spec import Condition, KernelSpec
 
 
@@ -54,6 +58,7 @@ class App:
     results: tuple  # one symbol per function of the callback
     text: str  # e.g. "ic(s + x, y)"
     func_texts: tuple  # e.g. ("U_x0(s + x, y)", "U_y0(s + x, y)")
+    arg_texts: tuple = ()  # e.g. ("s + x", "y"): the arguments, in the kernel's names
 
     @property
     def name(self):
@@ -200,9 +205,11 @@ class _Lowerer:
                 number = len([a for a in self.apps.values() if a.cb_index == cbi])
                 name = f"_{cb.name}{number}"
                 results = tuple(sp.Symbol(f"{name}_{i}") for i in range(len(cb.functions)))
-                argtext = ", ".join(sp.sstr(a) for a in args)
+                # texts from the arguments as written (inner applications included)
+                arg_texts = tuple(sp.sstr(a) for a in expr.args)
+                argtext = ", ".join(arg_texts)
                 app = App(number, cbi, cb, args, results, f"{cb.name}({argtext})",
-                          tuple(f"{f.__name__}({argtext})" for f in cb.functions))
+                          tuple(f"{f.__name__}({argtext})" for f in cb.functions), arg_texts)
                 self.apps[key] = app
                 self.k.apps.append(app)
             if key not in available and all(_key(a) != key for a in local):
@@ -360,7 +367,7 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
             funcs[f] = (i, j)
 
     def plain(e):
-        return sp.sympify(e).xreplace(symmap)
+        return rewrite_hypot(sp.sympify(e).xreplace(symmap))
 
     outputs = []
     for o in spec.outputs:

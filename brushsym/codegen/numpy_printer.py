@@ -1,12 +1,17 @@
 """The NumPy backend: one module of vectorised evaluators.
 
 Each kernel becomes a function ``name(arg1, ..., argN, callback1, ...)``:
-the arguments are broadcast together (float64), validated (finite, then the
-spec's conditions in order), the outputs are computed and checked finite, and
-returned as a named tuple.  ``Piecewise`` outputs are evaluated with masks,
-each branch in a helper function called on its points only (so a branch is
-never evaluated where it does not apply, and callbacks are only called where
-their values are used).
+the arguments must hold real numbers (strings, booleans, complex numbers and
+other objects raise TypeError naming the argument); they are broadcast
+together (float64), validated (finite, then the spec's conditions in order),
+the outputs are computed and checked finite, and returned as a named tuple.
+``Piecewise`` outputs are evaluated with masks, each branch in a helper
+function called on its points only (so a branch is never evaluated where it
+does not apply, and callbacks are only called where their values are used).
+A callback receives fresh copies of its arguments, which it may modify
+without affecting the kernel or the caller; an error about its values labels
+its arguments with the application's expressions (``s + x``), not with the
+callback's own parameter names.
 
 The generated module needs NumPy only; it raises
 :class:`brushsym.errors.InputError` when brushsym is importable and an
@@ -18,7 +23,7 @@ from __future__ import annotations
 from sympy.printing.numpy import NumPyPrinter
 
 from .ir import Block, Branch, Call, GeneratorError, Kernel, Temp
-from .printing import PrinterMixin
+from .printing import PrinterMixin, wrap
 
 
 class BrushsymNumPyPrinter(PrinterMixin, NumPyPrinter):
@@ -27,6 +32,7 @@ class BrushsymNumPyPrinter(PrinterMixin, NumPyPrinter):
 
     _one = "1"
     _sqrt = "numpy.sqrt"
+    _hypot = "numpy.hypot"
     _true, _false = "True", "False"
 
     def __init__(self, settings=None):
@@ -51,6 +57,7 @@ def pyexpr(expr) -> str:
 
 RUNTIME = r'''
 import collections
+import numbers
 
 import numpy
 
@@ -113,13 +120,32 @@ def _values(shape, j, values):
                      for label, v in values)
 
 
+def _is_real_number(e):
+    return isinstance(e, numbers.Real) and not isinstance(e, (bool, numpy.bool_))
+
+
+def _real_array(v, what):
+    """``v`` as a float64 array: ``v`` must hold real numbers (int, float, or an
+    object array of numbers.Real); strings, bools, complex numbers and other
+    objects raise TypeError naming ``what``."""
+    a = numpy.asarray(v)
+    kind = a.dtype.kind
+    if kind == "O" and all(_is_real_number(e) for e in a.flat):
+        kind = "f"
+    if kind not in "fiu":
+        got = ("complex" if kind == "c" else "boolean" if kind == "b"
+               else "string" if kind in "US" else f"{a.dtype}")
+        example = next(iter(a.flat), None) if kind == "O" else None
+        if example is not None:
+            got += f" ({type(example).__name__})"
+        raise TypeError(f"{what} must be real numbers (int or float), got {type(v).__name__} "
+                        f"of {got} values")
+    return numpy.asarray(a, dtype=numpy.float64)
+
+
 def _prepare(names, values):
-    """Broadcast shape and float64 arrays of the arguments; each must be finite."""
-    arrays = []
-    for name, v in zip(names, values):
-        if numpy.iscomplexobj(v):
-            raise TypeError(f"argument {name} is complex")
-        arrays.append(numpy.asarray(v, dtype=numpy.float64))
+    """Broadcast shape and float64 arrays of the arguments; each must be real and finite."""
+    arrays = [_real_array(v, f"argument {name}") for name, v in zip(names, values)]
     try:
         shape = numpy.broadcast_shapes(*(a.shape for a in arrays))
     except ValueError:
@@ -150,11 +176,14 @@ def _check(ok, condition, equation, at, *values):
                      f"{_position(at, j)}: {_values(shape, j, values)}")
 
 
-def _call(fn, name, text, labels, params, args, at):
-    """Call a callback once on the points ``at``; its results must be finite."""
+def _call(fn, name, text, labels, argtexts, args, at):
+    """Call a callback once on the points ``at``; its results must be finite.
+
+    The callback gets fresh copies of its arguments, so that one modifying them
+    in place changes neither the kernel's arrays nor the caller's."""
     args = numpy.broadcast_arrays(*(numpy.asarray(a, dtype=numpy.float64) for a in args))
     shape = args[0].shape
-    res = fn(*args)
+    res = fn(*(numpy.array(a) for a in args))
     try:
         res = tuple(res)
     except TypeError:
@@ -164,9 +193,7 @@ def _call(fn, name, text, labels, params, args, at):
                         f"({', '.join(labels)})")
     out = []
     for label, r in zip(labels, res):
-        if numpy.iscomplexobj(r):
-            raise TypeError(f"callback {text} returned a complex {label}")
-        r = numpy.asarray(r, dtype=numpy.float64)
+        r = _real_array(r, f"the value {label} returned by the callback {text}")
         if numpy.broadcast_shapes(r.shape, shape) != shape:
             raise ValueError(f"callback {text} returned {label} of shape {r.shape}, "
                              f"expected {shape}")
@@ -178,7 +205,8 @@ def _call(fn, name, text, labels, params, args, at):
             bad = ~numpy.broadcast_to(ok, numpy.broadcast_shapes(shape, lshape))
             bad = numpy.broadcast_to(bad, lshape)
             j = int(numpy.flatnonzero(bad)[0])
-            vals = ((label, r),) + tuple(zip(params, args))
+            # the arguments labelled in the kernel's names (s + x), not the callback's
+            vals = ((label, r),) + tuple(zip(argtexts, args))
             raise InputError(f"finite values of the callback {name}", None,
                              f"{int(numpy.count_nonzero(bad))} of {max(1, int(numpy.prod(lshape)))} "
                              f"points, the first at index {_position(at, j)}: "
@@ -241,28 +269,6 @@ def _result_class(k: Kernel):
     return "".join(p.capitalize() for p in k.name.split("_")) + "Result"
 
 
-def _wrap(text, indent, width=92):
-    import textwrap
-
-    return textwrap.fill(text, width=width, initial_indent=indent, subsequent_indent=indent,
-                         break_long_words=False, break_on_hyphens=False)
-
-
-def _hang(text, width=92):
-    import textwrap
-
-    return textwrap.fill(text, width=width, subsequent_indent="   ", break_long_words=False,
-                         break_on_hyphens=False)
-
-
-def _bullet(text, indent, width=92):
-    import textwrap
-
-    return textwrap.fill(text, width=width, initial_indent=indent + "* ",
-                         subsequent_indent=indent + "  ", break_long_words=False,
-                         break_on_hyphens=False)
-
-
 def _literal(text):
     """Condition texts hold ``|x|`` and the like, which reST would read as
     substitutions: print them as inline literals."""
@@ -280,40 +286,41 @@ def _callback_text(cb):
 def _docstring(k: Kernel, out_block: Block) -> str:
     spec = k.spec
     L = []
-    L.append(_wrap(spec.doc, ""))
+    L += wrap(spec.doc, "")
     L.append("")
     src = f"Generated from claim ``{k.claim_id}``" + (f" (``{k.module}``)" if k.module else "")
-    L.append(_wrap(src + " by ``brushsym codegen``.", ""))
+    L += wrap(src + " by ``brushsym codegen``.", "")
     L.append("")
     L.append("Parameters")
     L.append("----------")
     for a in k.args:
         L.append(f"{a.name} : array_like")
-        L.append(_wrap(f"{a.doc} [{a.unit}]", "    "))
+        L += wrap(f"{a.doc} [{a.unit}]", "    ")
     for i, cb in enumerate(k.callbacks):
         params = ", ".join(cb.params)
         funcs = ", ".join(f.__name__ for f in cb.functions)
         apps = ", ".join(f"``{app.text}``" for app in k.apps if app.cb_index == i)
         L.append(f"{cb.name} : callable")
-        L.append(_wrap(f"``{cb.name}({params}) -> ({funcs})``: {cb.doc}. Called once per distinct "
-                       f"argument tuple ({apps}), on the points that need it, with float64 "
-                       f"arrays of equal shape; returns {len(cb.functions)} array_like "
-                       f"broadcastable to that shape, finite.", "    "))
+        L += wrap(f"``{cb.name}({params}) -> ({funcs})``: {cb.doc}. Called once per distinct "
+                  f"argument tuple ({apps}), on the points that need it, with float64 "
+                  f"arrays of equal shape (fresh copies: the callback may modify them); "
+                  f"returns {len(cb.functions)} array_like broadcastable to that shape, "
+                  f"finite.", "    ")
     L.append("")
     L.append("Returns")
     L.append("-------")
     L.append(f"{_result_class(k)}")
-    L.append(_wrap("Named tuple of float64 arrays of the broadcast shape of the arguments "
-                   "(scalars when all arguments are scalars):", "    "))
+    L += wrap("Named tuple of float64 arrays of the broadcast shape of the arguments "
+              "(scalars when all arguments are scalars):", "    ")
     L.append("")
     for o in k.outputs:
-        L.append(_bullet(f"``{o.name}``: {o.doc} [{o.unit}]", "    "))
+        L += wrap(f"``{o.name}``: {o.doc} [{o.unit}]", "    * ", "      ")
     L.append("")
     L.append("Raises")
     L.append("------")
     L.append("InputError")
-    L.append(_wrap("Naming the violated condition, its equation in the paper and the first "
-                   "offending point, when a condition below fails.", "    "))
+    L += wrap("Naming the violated condition, its equation in the paper and the first "
+              "offending point, when a condition below fails.", "    ")
     L.append("")
     L.append("Notes")
     L.append("-----")
@@ -322,7 +329,7 @@ def _docstring(k: Kernel, out_block: Block) -> str:
     L.append("1. every argument is finite;")
     for i, c in enumerate(k.checks, start=2):
         eq = f", Eq. ({c.equation})" if c.equation else ""
-        L.append(_hang(f"{i}. {_literal(c.text)}{eq};"))
+        L += wrap(f"{i}. {_literal(c.text)}{eq};", "", "   ")
     n = len(k.checks) + 2
     if k.callbacks:
         L.append(f"{n}. the callback values are finite;")
@@ -334,8 +341,8 @@ def _docstring(k: Kernel, out_block: Block) -> str:
         for br in branches:
             names = ", ".join(k.outputs[s].name for s in br.slots)
             verb = "are" if len(br.slots) > 1 else "is"
-            L.append(_wrap(f"{names} {verb} piecewise: one expression where ``{br.text}``, "
-                           f"another elsewhere; each is evaluated only on its points.", ""))
+            L += wrap(f"{names} {verb} piecewise: one expression where ``{br.text}``, "
+                      f"another elsewhere; each is evaluated only on its points.", "")
     return "\n".join(L)
 
 
@@ -362,7 +369,7 @@ class NumPyKernelPrinter:
             res = ", ".join(r.name for r in app.results) + ("," if len(app.results) == 1 else "")
             items = [cb.name, repr(cb.name), repr(app.text),
                      _tuple([repr(t) for t in app.func_texts]),
-                     _tuple([repr(p) for p in cb.params]),
+                     _tuple([repr(t) for t in app.arg_texts]),
                      _tuple([pyexpr(a) for a in app.args]), at]
             return call_lines(ind, f"{res} = _call(", items)
         if isinstance(st, Branch):

@@ -2,13 +2,22 @@
 
 * small integer powers are expanded into products (``x**2 -> x*x``,
   ``x**-2 -> 1/(x*x)``), square roots printed as ``sqrt``;
+* the square root of a sum of squares, ``sqrt(A**2 + B**2)``, is rewritten
+  (:func:`rewrite_hypot`, applied by :func:`brushsym.codegen.ir.lower` before
+  the common subexpressions are extracted) as :class:`Hypot` and printed as
+  ``hypot(A, B)`` (C99 ``hypot``, ``numpy.hypot``), which neither overflows
+  nor underflows when ``A**2`` does;
 * floating-point numbers are printed with the shortest representation that
   reads back as the same double (``repr``: at most 17 significant digits, so
   no digit of the double is lost);
 * relationals and logical connectives are printed infix, parenthesized.
+
+:func:`wrap` is the text wrapper of both printers' comments and docstrings.
 """
 
 from __future__ import annotations
+
+import textwrap
 
 import sympy as sp
 from sympy import Mul, Pow, S
@@ -34,11 +43,81 @@ def expanded_power(expr):
     return None
 
 
+def wrap(text, first="", rest=None, width=92) -> list:
+    """``text`` filled to ``width`` columns, as a list of lines: the first line
+    starts with ``first``, the others with ``rest`` (default: ``first``); words
+    (and hyphenated words) are never broken."""
+    return textwrap.fill(text, width=width, initial_indent=first,
+                         subsequent_indent=first if rest is None else rest,
+                         break_long_words=False, break_on_hyphens=False).split("\n")
+
+
+# ---------------------------------------------------------------------------
+# sqrt(A**2 + B**2) -> hypot(A, B)
+# ---------------------------------------------------------------------------
+class Hypot(sp.Function):
+    """``Hypot(a, b) = sqrt(a**2 + b**2)`` for real ``a``, ``b``, computed without
+    overflow or underflow of the squares (C99 ``hypot``, ``numpy.hypot``)."""
+
+    nargs = 2
+
+    def as_sqrt(self):
+        a, b = self.args
+        return sp.sqrt(a ** 2 + b ** 2)
+
+    def _eval_evalf(self, prec):
+        return self.as_sqrt()._eval_evalf(prec)
+
+    def _eval_rewrite_as_sqrt(self, a, b, **kwargs):
+        return sp.sqrt(a ** 2 + b ** 2)
+
+    def _sympystr(self, printer):
+        # texts of conditions and callback applications read as the spec writes them
+        return printer._print(self.as_sqrt())
+
+
+def square_root(term):
+    """An expression ``r`` with ``r**2 == term`` for real values of the symbols,
+    when ``term`` is visibly a square (a nonnegative number times even powers),
+    else None.  The sign of ``r`` is arbitrary (``hypot`` ignores it)."""
+    if term.is_Number:
+        return sp.sqrt(term) if term.is_nonnegative else None
+    if isinstance(term, sp.Pow) and term.exp.is_Integer and int(term.exp) % 2 == 0:
+        return term.base ** (int(term.exp) // 2)
+    if isinstance(term, sp.Mul):
+        roots = [square_root(f) for f in term.args]
+        return None if any(r is None for r in roots) else sp.Mul(*roots)
+    return None
+
+
+def rewrite_hypot(expr):
+    """``expr`` with every ``(A1**2 + ... + Am**2)**(n/2)`` (m >= 2, n odd; each
+    term a square as seen by :func:`square_root`, e.g. ``k**2*ux**2``) replaced
+    by ``Hypot(...Hypot(A1, A2)..., Am)**n``.  Valid for real values (the
+    generated code only sees doubles); the printers print ``Hypot`` as ``hypot``.
+    """
+    if not isinstance(expr, sp.Basic) or not expr.args:
+        return expr
+    new = [rewrite_hypot(a) for a in expr.args]
+    if any(n is not o for n, o in zip(new, expr.args)):
+        expr = expr.func(*new)
+    if (isinstance(expr, sp.Pow) and isinstance(expr.base, sp.Add) and expr.exp.is_Rational
+            and expr.exp.q == 2):
+        roots = [square_root(t) for t in expr.base.args]
+        if all(r is not None for r in roots):
+            h = roots[0]
+            for r in roots[1:]:
+                h = Hypot(h, r)
+            return h ** (2 * expr.exp)
+    return expr
+
+
 class PrinterMixin:
     """Overrides for :class:`sympy.printing.codeprinter.CodePrinter` subclasses."""
 
     _one = "1"  # the literal one in 1/x
     _sqrt = "sqrt"
+    _hypot = "hypot"
     _pow_fallback = None  # callable(base_str, exp_str) -> str
 
     def _precedence(self, item):
@@ -106,6 +185,10 @@ class PrinterMixin:
         if exp == -sp.S.Half:
             return f"{self._one}/{self._sqrt}({self._print(base)})"
         return self._pow_fallback(expr)
+
+    def _print_Hypot(self, expr):
+        a, b = expr.args
+        return f"{self._hypot}({self._print(a)}, {self._print(b)})"
 
     def _print_Float(self, expr):
         return float_literal(expr)
