@@ -29,7 +29,14 @@ from brushsym.errors import InputError
 from brushsym.numeric import brushsym_numeric as bn
 
 GCC = shutil.which("gcc")
-pytestmark = pytest.mark.skipif(GCC is None, reason="gcc not available")
+
+
+@pytest.fixture(autouse=True)
+def _gcc_is_required():
+    """The generated C is part of the product: no compiler is a failure, not a skip."""
+    if GCC is None:
+        pytest.fail("gcc not found: install it ('apt-get install gcc libc6-dev'; "
+                    "python3 tasks.py test does so)")
 C_VS_NUMPY = 1e-14
 
 

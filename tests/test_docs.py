@@ -12,6 +12,8 @@ import textwrap
 from pathlib import Path
 
 import pytest
+
+pytestmark = pytest.mark.slow  # builds the documentation
 import sympy as sp
 
 from brushsym.claims import REGISTRY
@@ -303,7 +305,7 @@ def _numeric_dir():
     import importlib.util
 
     if importlib.util.find_spec("brushsym.numeric.brushsym_numeric") is None:
-        pytest.skip("brushsym.numeric.brushsym_numeric has not been generated (brushsym codegen)")
+        pytest.fail("brushsym.numeric.brushsym_numeric has not been generated (brushsym codegen)")
     import brushsym.numeric
 
     return Path(list(brushsym.numeric.__path__)[0])

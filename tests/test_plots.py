@@ -5,10 +5,7 @@ import re
 
 import pytest
 
-pytest.importorskip("matplotlib")
-pytest.importorskip("brushsym.numeric.brushsym_numeric")
-
-from brushsym import plots  # noqa: E402
+from brushsym import plots
 
 TOL = 1e-8  # m
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
