@@ -104,7 +104,7 @@ def _micro_sliding_local():
                                         u.diff(s) + u.diff(xi) - M.classic_rhs_xi())])
 
 
-@claim("model.sliding_indicator", equations=["12", "7", "4a", "4b"], section="2.1",
+@claim("model.sliding_indicator", equations=["12", "7"], section="2.1",
        title="Sliding-edge function for an isotropic bristle",
        statement="With K_t = k I (Sect. 4), gamma_S of (12) is k ||u_t|| - mu q_z, so the "
                  "friction bound of (4a) reads gamma_S <= 0.")
