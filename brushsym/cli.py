@@ -49,7 +49,7 @@ def _coverage(args):
 
 
 def build_parser():
-    p = argparse.ArgumentParser(prog="brushsym", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="brushsym", description="Verify the claims of Romano et al. (2022), generate their evaluators, list the coverage of the paper.")
     sub = p.add_subparsers(dest="cmd", required=True)
     v = sub.add_parser("verify", help="run the claims")
     v.add_argument("--only", nargs="+", metavar="PATTERN",
