@@ -190,13 +190,35 @@ class ExactSign(Check):
             raise ValueError(f"sign must be one of {self.SIGNS}")
         self.expr, self.sign = expr, sign
 
+    #: sign of a quotient from the signs of numerator n and denominator d
+    _QUOTIENT = {"positive": (("positive", "positive"), ("negative", "negative")),
+                 "negative": (("negative", "positive"), ("positive", "negative")),
+                 "nonnegative": (("nonnegative", "positive"), ("nonpositive", "negative")),
+                 "nonpositive": (("nonpositive", "positive"), ("nonnegative", "negative"))}
+
+    def _decide(self, e):
+        """``True``/``False``/``None``: the sign of ``e`` as written, simplified,
+        expanded, or from the expanded numerator and denominator."""
+        e = sp.sympify(e).doit()
+        undecided = None
+        for form in (e, sp.simplify(e), sp.expand(e)):
+            v = getattr(form, f"is_{self.sign}")
+            if v is not None:
+                return v, form
+        n, d = sp.fraction(sp.together(e))
+        n, d = sp.expand(n), sp.expand(d)
+        for sn, sd in self._QUOTIENT.get(self.sign, ()):
+            if getattr(n, f"is_{sn}") is True and getattr(d, f"is_{sd}") is True:
+                return True, n / d
+        return undecided, e
+
     def _run(self):
         for i, e in enumerate(_entries(_resolve(self.expr))):
-            e = sp.simplify(sp.sympify(e).doit())
-            decided = getattr(e, f"is_{self.sign}")
+            decided, form = self._decide(e)
             if decided is not True:
                 what = "undecided" if decided is None else "false"
-                return (False, "FAILED", f"entry {i}: {sp.sstr(e)[:300]} is {self.sign}: {what}", {})
+                return (False, "FAILED", f"entry {i}: {sp.sstr(form)[:300]} is {self.sign}: {what}",
+                        {})
         return True, "proved", f"{self.sign}, decided by SymPy's assumptions", {}
 
 

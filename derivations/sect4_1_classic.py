@@ -323,10 +323,23 @@ def _extinction():
         smax = 2 * a * sp.maximum(shape, tt, sp.Interval(-1, 1))
         derived[patch] = smax
         checks.append(ExactEqual(f"{patch}: max over the patch of xi_T(eta) = 2a", smax, 2 * a))
-    # rectangle: past s = 2a the global solution is the steady state at every point of
-    # the patch, x = x_T + w (w >= 0), s = 2a + eps (eps > 0).  (For the ellipse the
-    # same follows from xi <= xi_T(eta) <= max xi_T = 2a, the check above.)
+    # past s = 2a every point of the patch, x = x_T(y) + w (w >= 0), is behind the
+    # travelling edge: xi - s < 0 at s = 2a + eps (eps > 0), so the global solution,
+    # which is u- behind the edge (claims classic.<patch>.solution), is the steady state.
+    # The ellipse is covered by y = b sqrt(1 - 1/(1 + d)^2), d >= 0, i.e. x_L = a/(1 + d).
     w, eps = sp.Symbol("w", nonnegative=True), sp.Symbol("epsilon", positive=True)
+    d = sp.Symbol("d", nonnegative=True)
+    for patch, P in PATCHES.items():
+        sol = patch_solution(patch)
+        ys = {y: b * sp.sqrt(1 - 1 / (1 + d) ** 2)} if patch == "ellipse" else {}
+        pt = {x: P["xT"].subs(ys) + w, s: 2 * a + eps}
+        checks.append(ExactSign(f"{patch}: for s > 2a every point is behind the travelling edge, "
+                                f"xi - s < 0", lambda sol=sol, ys=ys, pt=pt:
+                                (sol["xi"] - s).subs(ys).subs(pt, simultaneous=True), "negative"))
+        rear = {x: P["xT"].subs(y, 0), y: 0, s: 2 * a - eps}
+        checks.append(ExactSign(f"{patch}: for s < 2a the rear point (x_T(0), 0) is still in the "
+                                f"transient region, xi - s > 0", lambda sol=sol, rear=rear:
+                                (sol["xi"] - s).subs(rear, simultaneous=True), "positive"))
     sol = patch_solution("rectangle")
     pt = {x: PATCHES["rectangle"]["xT"] + w, s: 2 * a + eps}
     checks.append(ExactEqual("rectangle: for s > 2a the global solution (36) is u- on the whole patch",

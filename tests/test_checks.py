@@ -180,3 +180,12 @@ def test_global_solution_check_catches_swapped_branches():
     swapped = sp.Matrix([sp.Piecewise((up[i], xi_xy < s), (um[i], True)) for i in range(2)])
     assert ExactEqual("right", sol["u"].subs(s, xi_xy + eps), um).run().ok
     assert not ExactEqual("swapped", swapped.subs(s, xi_xy + eps), um).run().ok
+
+
+def test_exact_sign_of_a_quotient_and_its_wrong_sign():
+    d, w = sp.symbols("d w", nonnegative=True)
+    eps = sp.Symbol("epsilon", positive=True)
+    e = (2 * S.a - (d + 1) * (2 * S.a + eps + w)) / (d + 1)  # negative, but not as written
+    assert ExactSign("negative", e, "negative").run().ok
+    assert not ExactSign("positive (wrong)", e, "positive").run().ok
+    assert not ExactSign("nonnegative (wrong)", e, "nonnegative").run().ok
