@@ -200,7 +200,6 @@ class ExactSign(Check):
         """``True``/``False``/``None``: the sign of ``e`` as written, simplified,
         expanded, or from the expanded numerator and denominator."""
         e = sp.sympify(e).doit()
-        undecided = None
         for form in (e, sp.simplify(e), sp.expand(e)):
             v = getattr(form, f"is_{self.sign}")
             if v is not None:
@@ -210,7 +209,7 @@ class ExactSign(Check):
         for sn, sd in self._QUOTIENT.get(self.sign, ()):
             if getattr(n, f"is_{sn}") is True and getattr(d, f"is_{sd}") is True:
                 return True, n / d
-        return undecided, e
+        return None, e
 
     def _run(self):
         for i, e in enumerate(_entries(_resolve(self.expr))):
@@ -250,29 +249,21 @@ def _evaluator(expr, symbols):
 
 @dataclasses.dataclass
 class Domain:
-    """Where numeric checks sample: independent uniform ranges per symbol, an
-    optional constraint, and optional derived values (``derive(point)``
-    returning more symbol values, e.g. a point inside an ellipse)."""
+    """Where numeric checks sample: an independent uniform range ``(lo, hi)``
+    per symbol, and an optional ``constraint(point) -> bool`` (rejection
+    sampling, e.g. for a point inside an ellipse)."""
 
     ranges: dict
     constraint: Callable[[dict], bool] | None = None
-    special: list = dataclasses.field(default_factory=list)  # points always included
 
     def sample(self, n, seed):
         rng = np.random.default_rng(seed)
-        pts = [dict(p) for p in self.special]
-        tries = 0
+        pts, tries = [], 0
         while len(pts) < n:
             tries += 1
             if tries > 1000 * n:
                 raise RuntimeError("domain constraint rejects almost every sample")
-            p = {}
-            for sym, rg in self.ranges.items():
-                if callable(rg):
-                    p[sym] = rg(rng, p)
-                else:
-                    lo, hi = rg
-                    p[sym] = float(rng.uniform(float(lo), float(hi)))
+            p = {sym: float(rng.uniform(float(lo), float(hi))) for sym, (lo, hi) in self.ranges.items()}
             if self.constraint is None or self.constraint(p):
                 pts.append(p)
         return pts
