@@ -71,16 +71,21 @@ _STRATEGIES = (
 )
 
 
-def reduce_to_zero(expr, extra_strategies=()):
+def reduce_to_zero(expr, extra_strategies=(), strategies=None, doit=True):
     """Try to reduce ``expr`` to the exact zero.
 
     Returns ``(True, strategy_name)`` or ``(False, remaining_expression)``.
     Only structural zero counts: a strategy succeeds when its result *is*
-    ``sympy.S.Zero``.
+    ``sympy.S.Zero``.  ``strategies`` replaces the default list (name,
+    function) pairs; ``extra_strategies`` are tried after them.  ``doit=False``
+    keeps unevaluated integrals as they are (SymPy would otherwise try to
+    integrate integrands holding arbitrary functions).
     """
-    e = sp.sympify(expr).doit()
+    e = sp.sympify(expr)
+    e = e.doit() if doit else e
     last = e
-    for name, f in tuple(_STRATEGIES) + tuple(extra_strategies):
+    base = _STRATEGIES if strategies is None else strategies
+    for name, f in tuple(base) + tuple(extra_strategies):
         r = f(e)
         if r == 0:
             return True, name
@@ -118,11 +123,14 @@ class ExactZero(Check):
 
     method = Method.EXACT
 
-    def __init__(self, name, residual, given=(), note="", extra_strategies=()):
+    def __init__(self, name, residual, given=(), note="", extra_strategies=(), strategies=None,
+                 doit=True):
         super().__init__(name, note)
         self.residual = residual
         self.given = tuple(given)
         self.extra_strategies = tuple(extra_strategies)
+        self.strategies = strategies
+        self.doit = doit
 
     def _run(self):
         res = _resolve(self.residual)
@@ -130,7 +138,7 @@ class ExactZero(Check):
         for i, e in enumerate(_entries(res)):
             for old, new in self.given:
                 e = e.subs(old, new)
-            ok, how = reduce_to_zero(e, self.extra_strategies)
+            ok, how = reduce_to_zero(e, self.extra_strategies, self.strategies, self.doit)
             if not ok:
                 return (False, "FAILED",
                         f"entry {i} of the residual does not reduce to 0: {sp.sstr(how)[:400]}",
@@ -145,9 +153,9 @@ class ExactZero(Check):
 class ExactEqual(ExactZero):
     """``lhs - rhs`` reduces to the exact zero."""
 
-    def __init__(self, name, lhs, rhs, given=(), note="", extra_strategies=()):
+    def __init__(self, name, lhs, rhs, given=(), note="", extra_strategies=(), strategies=None):
         super().__init__(name, lambda: _resolve(lhs) - _resolve(rhs), given, note,
-                         extra_strategies)
+                         extra_strategies, strategies)
 
 
 class ExactLimit(Check):
