@@ -1,0 +1,362 @@
+"""Appendix A — steady state of the exact theory on the rectangle and the ellipse.
+
+The steady-state deflection (27) needs the entry point x_0(rho_2(x)) of the
+characteristic through x: the intersection of its circle (26a) about the
+cambering centre with the leading edge.  Under the conditions (54a)/(54b)
+(every point of the patch on the same side of the centre, i.e.
+b |phi_gamma| < 1) the circles are graphs over x and the bristles travel in
+-x.
+
+*Rectangle* (55).  Three straight leading edges (56): the front edge x = a and
+the halves of the lateral edges that the circles cross inwards.  Intersecting
+the circle with each edge and keeping the root on the patch side gives
+Sigma_i, Psi_i and hence (62)-(64); the regions (57) are the sets of points
+whose characteristic enters through each edge.
+
+*Ellipse* (65).  The circle and the ellipse meet where a quadratic in y_0
+vanishes; the root on the patch side is (69).  The leading edge is the whole
+front half (neutral points (0, +-b) only) iff a^2 <= b(b + 1/|phi_gamma|)
+(Sect. 3.3).
+
+Checks are made for both signs of phi_gamma: phi_gamma = sgn g with g > 0 and
+the points written so that (54) holds, y sgn = 1/g - d with d > 0.
+"""
+
+from functools import cache
+
+import sympy as sp
+
+from brushsym import model as M
+from brushsym import symbols as S
+from brushsym.checks import Counterexample, ExactEqual, ExactSign, ExactZero
+from brushsym.claims import ClaimBody, claim, definition
+from brushsym.derivations.sect3_exact import Gamma, sigma_paper, u_tilde
+
+x, y = S.x, S.y
+a, b = S.a, S.b
+pg, pp = S.phi_gamma, S.phi_psi
+sx, sy = S.sigma_x, S.sigma_y
+X = sp.Matrix([x, y])
+g = sp.Symbol("g", positive=True)  # |phi_gamma|
+d = sp.Symbol("d", positive=True)  # 1/g - y sgn: distance of the point from the centre line, > 0 by (54)
+y0s = sp.Symbol("y_0", real=True)
+x0s = sp.Symbol("x_0", real=True)
+SIGNS = (1, -1)
+
+definition(["54a", "54b"], section="A", title="Every point of the patch on the near side of the "
+           "cambering centre: y sgn(phi_gamma) < 1/|phi_gamma|",
+           where="brushsym.derivations.appA_exact_patches (checks for both signs)")
+definition(["58"], section="A.1", title="Gamma(x) = x^2 + (y - 1/phi_gamma)^2",
+           where="brushsym.derivations.sect3_exact.Gamma", obj=Gamma)
+definition(["60a", "60b", "60c", "60d", "60e"], section="A.1", title="Circles C0-C4",
+           where="brushsym.derivations.appA_exact_patches.paper_rectangle")
+definition(["61a", "61b", "61c"], section="A.1", title="Steady and transient parts of P1, P2, P3",
+           where="brushsym.derivations.sect3_exact (travelling edge, (29)-(30))")
+definition(["67"], section="A.2", title="Radii R1, R2 of the ellipse",
+           where="brushsym.derivations.appA_exact_patches.paper_ellipse")
+definition(["68a", "68b"], section="A.2", title="Circles C1, C2 tangent to the ellipse at the neutral points",
+           where="brushsym.derivations.appA_exact_patches.paper_ellipse")
+
+
+# --------------------------------------------------------------------------
+# the paper's forms, as transcribed
+# --------------------------------------------------------------------------
+def paper_rectangle(sgn=None):
+    """(59), (63), (64), (62): radii, Sigma_i, Psi_i and u_i^- (sgn = sgn phi_gamma)."""
+    sgn = sp.sign(pg) if sgn is None else sgn
+    G = Gamma()
+    R0 = a
+    R1 = b * sgn - 1 / pg
+    R2 = sp.sqrt(R1 ** 2 + R0 ** 2)
+    R3 = b * sgn + 1 / pg
+    R4 = sp.sqrt(R3 ** 2 + R0 ** 2)
+    th = sp.atan(x / (y - 1 / pg))
+    Sig = [(th + sp.atan(R0 / sp.sqrt(G - R0 ** 2)) * sgn) / pg,
+           (th - sp.atan(sp.sqrt(G - R1 ** 2) / R1)) / pg,
+           (th - sp.atan(sp.sqrt(G - R3 ** 2) / R3)) / pg]
+    Psi = [sp.Matrix([sy / pp + a, (1 - sx) / pp - sp.sqrt(G - R0 ** 2) * sgn + 1 / pg]),
+           sp.Matrix([sy / pp + sp.sqrt(G - R1 ** 2), (1 - sx) / pp + b * sgn]),
+           sp.Matrix([sy / pp - sp.sqrt(G - R3 ** 2), (1 - sx) / pp - b * sgn])]
+    u = [M.rotation_turn(Sig[i], pp) * Psi[i] + u_tilde(X) for i in range(3)]
+    return dict(R=(R0, R1, R2, R3, R4), Sigma=Sig, Psi=Psi, u=u, Gamma=G)
+
+
+def paper_ellipse(sgn=None):
+    """(67), (69) and the resulting u^- of (27)."""
+    sgn = sp.sign(pg) if sgn is None else sgn
+    G = Gamma()
+    c = 1 - a ** 2 / b ** 2
+    y0 = (1 / pg - sp.sqrt(1 / pg ** 2 - c * (1 / pg ** 2 + a ** 2 - G)) * sgn) / c
+    x0 = a * sp.sqrt(1 - y0 ** 2 / b ** 2)
+    entry = sp.Matrix([x0, y0])
+    Sig = sigma_paper(X, entry)
+    return dict(R=(b * sgn - 1 / pg, b * sgn + 1 / pg), y0=y0, x0=x0, Sigma=Sig,
+                Psi=-u_tilde(entry), u=M.rotation_turn(Sig, pp) * (-u_tilde(entry)) + u_tilde(X))
+
+
+hb = sp.Symbol("h_b", positive=True)  # 1/|phi_gamma| - b > 0: (54) on the whole patch
+
+
+def on_side(expr, sgn):
+    """``expr`` with phi_gamma = sgn g and y = sgn (1/g - d): a point satisfying (54)."""
+    return sp.sympify(expr).subs(y, sgn * (1 / g - d)).subs(pg, sgn * g)
+
+
+# --------------------------------------------------------------------------
+# derivation of the entry points
+# --------------------------------------------------------------------------
+@cache
+def rectangle_entries(sgn):
+    """Entry points on the three leading edges (56), from Gamma(x_0) = Gamma(x)."""
+    G = Gamma()
+    out = []
+    # the two roots differ by the sign of one square root: tell them apart by that sign
+    def sign_at(e):
+        e = sp.expand(on_side(e, sgn))
+        return -1 if e.could_extract_minus_sign() else 1
+
+    # L1: x_0 = a; two roots y_0 = 1/phi_gamma +- sqrt(Gamma - a^2): keep the near side (54)
+    roots = sp.solve(sp.Eq(Gamma(sp.Matrix([a, y0s])), G), y0s)
+    keep = [r for r in roots if sign_at((r - 1 / pg) * sgn) < 0]
+    out.append(dict(edge="56a", entry=sp.Matrix([a, keep[0]]), roots=roots))
+    # L2: y_0 = b sgn, x_0 in (0, a): the positive root;  L3: y_0 = -b sgn, x_0 in (-a, 0)
+    for edge, yb, want in (("56b", b * sgn, 1), ("56c", -b * sgn, -1)):
+        roots = sp.solve(sp.Eq(Gamma(sp.Matrix([x0s, yb])), G), x0s)
+        r = [q for q in roots if sign_at(q) == want]
+        out.append(dict(edge=edge, entry=sp.Matrix([r[0], yb]), roots=roots))
+    return out
+
+
+def _derived_rectangle(sgn):
+    ent = rectangle_entries(sgn)
+    Sig = [sigma_paper(X, e["entry"]).subs(pg, pg) for e in ent]
+    Psi = [-u_tilde(e["entry"]) for e in ent]
+    return Sig, Psi, ent
+
+
+@claim("exact.rectangle.solution", equations=["56a", "56b", "56c", "59", "62a", "62b", "62c", "63a", "63b",
+                                              "63c", "64a", "64b", "64c", "64d", "64e", "64f", "54a", "54b"],
+       section="A.1", title="Steady state of the exact theory on the rectangle",
+       statement="Intersecting the circle (26a) through x with each leading edge (56) and keeping the root "
+                 "on the patch side of the cambering centre (54) gives the entry points; (28) then gives "
+                 "Sigma_i (63) and Psi_i (64), for both signs of phi_gamma. Each entry point is constant "
+                 "along the characteristics (a function of Gamma alone), so each u_i^- (62) solves (15) "
+                 "(claim exact.steady_state) and vanishes on its own edge.",
+       paper_tex=r"\Sigma_1(\boldsymbol{x}) \triangleq \frac{1}{\varphi_{\gamma}} \left[\arctan\left("
+                 r"\frac{x}{y - 1/\varphi_{\gamma}}\right) + \arctan\left(\frac{R_0}{\sqrt{\Gamma(\boldsymbol"
+                 r"{x}) - R_0^2}}\right) \operatorname{sgn} \varphi_{\gamma} \right], \ \ldots, \quad "
+                 r"\Psi_{1y}(\boldsymbol{x}) \triangleq \frac{1}{\varphi_{\psi}}(1 - \sigma_{x}) - "
+                 r"\sqrt{\Gamma(\boldsymbol{x}) - R_{0}^{2}} \operatorname{sgn} \varphi_{\gamma} + "
+                 r"\frac{1}{\varphi_{\gamma}}, \ \ldots")
+def _rect_solution():
+    checks, steps = [], []
+    v = M.velocity_field(X, pg)
+    for sgn in SIGNS:
+        Sig, Psi, ent = _derived_rectangle(sgn)
+        P = paper_rectangle(sgn)
+        lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
+        for i in range(3):
+            checks.append(ExactEqual(f"{lab}: derived Sigma_{i + 1} equals (63{'abc'[i]})",
+                                     on_side(Sig[i], sgn), on_side(P["Sigma"][i], sgn)))
+            checks.append(ExactEqual(f"{lab}: derived Psi_{i + 1} equals (64)", on_side(Psi[i], sgn),
+                                     on_side(P["Psi"][i], sgn)))
+            e = ent[i]["entry"]
+            checks.append(ExactZero(f"{lab}: entry point of u_{i + 1} is transported (v . grad x_0 = 0)",
+                                    (e.diff(x) * v[0] + e.diff(y) * v[1]).applyfunc(sp.simplify)))
+        # each solution vanishes on its own edge (56)
+        checks.append(ExactZero(f"{lab}: Sigma_1 = 0 and Psi_1 = -tilde u on x = a (56a)",
+                                lambda P=P, sgn=sgn: on_side(sp.Matrix([P["Sigma"][0], *(P["u"][0])]).subs(x, a),
+                                                             sgn)))
+        checks.append(ExactZero(f"{lab}: u_2 = 0 on y = b sgn (56b), 0 < x < a",
+                                lambda P=P, sgn=sgn: P["u"][1].subs(y, b * sgn).subs(pg, sgn * g).subs(
+                                    x, sp.Symbol("xp", positive=True))))
+        checks.append(ExactZero(f"{lab}: u_3 = 0 on y = -b sgn (56c), -a < x < 0",
+                                lambda P=P, sgn=sgn: P["u"][2].subs(y, -b * sgn).subs(pg, sgn * g).subs(
+                                    x, -sp.Symbol("xp", positive=True))))
+        steps += [(f"{lab}: entry point on ({e['edge']})", e["entry"]) for e in ent]
+    R0, R1, R2, R3, R4 = paper_rectangle()["R"]
+    return ClaimBody(paper=sp.Matrix(paper_rectangle()["Sigma"]), derived=None, steps=steps, checks=checks,
+                     notes="On L2 the entry abscissa is sqrt(Gamma - R1^2) in (0, a), i.e. "
+                           "R1^2 < Gamma < R1^2 + R0^2 = R2^2 (57b); on L3 it is -sqrt(Gamma - R3^2) in "
+                           "(-a, 0), i.e. R3^2 < Gamma < R4^2 (57c).")
+
+
+@claim("exact.rectangle.regions", equations=["57a", "57b", "57c", "59"], section="A.1",
+       title="The regions P1, P2, P3 of the rectangle",
+       statement="A point enters through L2 iff its entry abscissa sqrt(Gamma - R1^2) lies in (0, a), i.e. "
+                 "R1^2 < Gamma < R2^2, and through L3 iff R3^2 < Gamma < R4^2 and x < 0 (57), with the radii "
+                 "(59).",
+       paper_tex=r"\mathscr{P}_2 \triangleq \left\{ \boldsymbol{x} \in \mathscr{P} \mid R_1^2 < \Gamma("
+                 r"\boldsymbol{x}) < R_2^2 \right\}, \quad \mathscr{P}_3 \triangleq \Big\{ \boldsymbol{x} "
+                 r"\in \mathscr{P} \ \Big| \ R_3^2 < \Gamma(\boldsymbol{x}) < R_4^2, \ x < 0 \Big\}")
+def _rect_regions():
+    checks = []
+    for sgn in SIGNS:
+        P = paper_rectangle(sgn)
+        R0, R1, R2, R3, R4 = P["R"]
+        lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
+        for edge_y, Rr, Rhi, name in ((b * sgn, R1, R2, "L2"), (-b * sgn, R3, R4, "L3")):
+            for xe, bound in ((0, Rr), (a, Rhi)):
+                checks.append(ExactEqual(f"{lab}: Gamma at the end x_0 = {xe} of {name} equals the radius "
+                                         f"{'R1' if bound is R1 else 'R2' if bound is R2 else 'R3' if bound is R3 else 'R4'}^2 (59)",
+                                         Gamma(sp.Matrix([xe if name == 'L2' else -xe, edge_y])), bound ** 2))
+    return ClaimBody(paper=None, derived=None, checks=checks)
+
+
+@claim("exact.rectangle.overlap", equations=["57b", "57c"], section="A.1",
+       title="P2 and P3 overlap when a^2 > 4b/|phi_gamma|",
+       statement="The sets (57b) and (57c) are not disjoint when a^2 > 4b/|phi_gamma| (possible for "
+                 "a > 2b, since b|phi_gamma| < 1): at a point of both, (62b) and (62c) differ, and the "
+                 "characteristic through it enters through L3, so (62c) holds there and P2 must exclude P3.",
+       erratum=True,
+       erratum_text="(57b) and (57c) overlap when a^2 > 4b/|phi_gamma|: on the overlap the solution is "
+                    "(62c), so P2 should read {R1^2 < Gamma < R2^2} minus P3. This does not occur for the "
+                    "patches of Figs. 1 and 2 (a = 0.075 m, b = 0.05 m), where 4b/|phi_gamma| >= 4b^2 > a^2.")
+def _rect_overlap():
+    pt = {a: sp.Rational(1, 5), b: sp.Rational(1, 20), pg: 10, pp: sp.Rational(10, 9) * 0 + sp.Rational(10, 9),
+          sx: sp.Rational(1, 10), sy: sp.Rational(1, 20), x: -sp.Rational(1, 10), y: -sp.Rational(9, 200)}
+    P = paper_rectangle(1)
+    R0, R1, R2, R3, R4 = P["R"]
+    G = P["Gamma"]
+    return ClaimBody(
+        paper=None, derived=None,
+        steps=[("point", sp.Matrix([pt[x], pt[y]])), ("Gamma - R3^2, R2^2 - Gamma", sp.Matrix(
+            [(G - R3 ** 2).subs(pt), (R2 ** 2 - G).subs(pt)]))],
+        notes="The independent integration of the characteristics (claim exact.rectangle.validation) "
+              "confirms (62c) at this point.",
+        checks=[
+            ExactSign("the point is in (57c): Gamma > R3^2", lambda: (G - R3 ** 2).subs(pt), "positive"),
+            ExactSign("and in (57b): Gamma < R2^2", lambda: (R2 ** 2 - G).subs(pt), "positive"),
+            Counterexample("(62b) and (62c) agree on P2 and P3", lambda: P["u"][1] - P["u"][2], pt),
+            ExactEqual("P2 and P3 can overlap iff R3^2 < R2^2, i.e. a^2 > 4b/phi_gamma (phi_gamma > 0)",
+                       lambda: sp.expand(R2 ** 2 - R3 ** 2), a ** 2 - 4 * b / pg),
+        ])
+
+
+@claim("exact.rectangle.continuity", equations=["60c", "60d", "62a", "62b", "62c"], section="A.1",
+       title="Continuous across C2, discontinuous across C3",
+       statement="On C2 (Gamma = R2^2) both (62a) and (62b) have the corner (a, b sgn phi_gamma) as entry "
+                 "point, so the solution is continuous between P1 and P2; across C3 (Gamma = R3^2, x < 0) "
+                 "(62b) and (62c) differ: the steady state is not C0 on the rectangle (Appendix A.1).",
+       paper_tex=r"\text{the continuity of the solution is not preserved on } \mathcal{C}_3(\boldsymbol{x})")
+def _rect_continuity():
+    checks = []
+    for sgn in SIGNS:
+        P = paper_rectangle(sgn)
+        ent = rectangle_entries(sgn)
+        R0, R1, R2, R3, R4 = P["R"]
+        lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
+        # on C2: Gamma = R2^2
+        onC2 = lambda e, R1=R1: e.subs(x ** 2, R1 ** 2 + a ** 2 - (y - 1 / pg) ** 2)  # noqa: E731
+        checks.append(ExactZero(f"{lab}: on C2 the entry point of (62a) is the corner (a, b sgn)",
+                                lambda ent=ent, sgn=sgn, onC2=onC2:
+                                on_side(onC2(sp.expand(ent[0]["entry"] - sp.Matrix([a, b * sgn]))), sgn).subs(
+                                    d, 1 / g - b).subs(g, 1 / (b + hb))))
+        checks.append(ExactZero(f"{lab}: on C2 the entry point of (62b) is the corner (a, b sgn)",
+                                lambda ent=ent, sgn=sgn, onC2=onC2:
+                                on_side(onC2(sp.expand(ent[1]["entry"] - sp.Matrix([a, b * sgn]))), sgn)))
+    pt = {a: sp.Rational(3, 40), b: sp.Rational(1, 20), pg: 3, pp: sp.Rational(1, 3),
+          sx: sp.Rational(1, 10), sy: sp.Rational(1, 20), x: -sp.Rational(1, 50)}
+    P = paper_rectangle(1)
+    R3 = P["R"][3]
+    yC3 = 1 / pg - sp.sqrt(R3 ** 2 - x ** 2)  # the point of C3 with abscissa x
+    jump = (P["u"][1] - P["u"][2]).subs(y, yC3)
+    checks.append(Counterexample("(62b) = (62c) on C3 (continuity across C3)", jump, pt,
+                                 note="the paper's statement that continuity is lost on C3 holds"))
+    return ClaimBody(paper=None, derived=jump, checks=checks)
+
+
+# --------------------------------------------------------------------------
+# ellipse
+# --------------------------------------------------------------------------
+@cache
+def ellipse_entry(sgn):
+    """Roots y_0 of Gamma(x_L(y_0), y_0) = Gamma(x) (66a)."""
+    q = Gamma(sp.Matrix([sp.sqrt(a ** 2 * (1 - y0s ** 2 / b ** 2)), y0s])) - Gamma()
+    roots = sp.solve(q, y0s)
+    return roots, q
+
+
+def ellipse_y0_stable():
+    """(69) without cancellation or 0/0 at phi_gamma = 0 or a = b:
+    y_0 = C / (1 + sqrt(1 - (1 - a^2/b^2) phi_gamma C)),
+    C = 2y + phi_gamma (a^2 - x^2 - y^2)."""
+    c = 1 - a ** 2 / b ** 2
+    C = 2 * y + pg * (a ** 2 - x ** 2 - y ** 2)
+    return C / (1 + sp.sqrt(1 - c * pg * C))
+
+
+def ellipse_flux():
+    """v_t . grad(x^2/a^2 + y^2/b^2 - 1) on the boundary, as (2x/a^2) times a bracket."""
+    v = M.velocity_field(X, pg)
+    F = x ** 2 / a ** 2 + y ** 2 / b ** 2 - 1
+    return (v[0] * F.diff(x) + v[1] * F.diff(y))
+
+
+@claim("exact.ellipse.solution", equations=["65", "66a", "67", "69", "54a", "54b"], section="A.2",
+       title="Entry point on the ellipse",
+       statement="Intersecting the circle (26a) through x with the leading edge (66a) gives a quadratic in "
+                 "y_0 whose root on the patch side is (69), for both signs of phi_gamma; written as "
+                 "y_0 = C/(1 + sqrt(1 - (1 - a^2/b^2) phi_gamma C)), C = 2y + phi_gamma(a^2 - x^2 - y^2), it "
+                 "has no 0/0 at a = b and tends to y as phi_gamma -> 0.",
+       paper_tex=r"y_0(\boldsymbol{\rho}(\boldsymbol{x})) = \frac{\frac{1}{\varphi_{\gamma}} - \sqrt{"
+                 r"\frac{1}{\varphi_{\gamma}^2} - \left(1 - \frac{a^2}{b^2}\right)\left(\frac{1}{"
+                 r"\varphi_{\gamma}^2} + a^2 - \Gamma(\boldsymbol{x})\right)}\operatorname{sgn}\varphi_{"
+                 r"\gamma}}{\left(1 - \frac{a^2}{b^2}\right)}")
+def _ellipse_solution():
+    checks = []
+    stable = ellipse_y0_stable()
+    for sgn in SIGNS:
+        roots, q = ellipse_entry(sgn)
+        P = paper_ellipse(sgn)
+        lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
+        checks.append(ExactZero(f"{lab}: (69) is a root of the intersection condition",
+                                lambda q=q, P=P: sp.expand(q.subs(y0s, P["y0"]))))
+        checks.append(ExactZero(f"{lab}: the stable form equals (69)",
+                                lambda P=P, sgn=sgn: on_side(sp.radsimp(sp.together(stable - P["y0"])), sgn),
+                                extra_strategies=(("rationalised", lambda e: sp.simplify(sp.radsimp(e))),)))
+    checks.append(ExactEqual("the stable form tends to y as phi_gamma -> 0",
+                             lambda: stable.subs(pg, 0), y))
+    checks.append(ExactEqual("the stable form at a = b (circular patch) is finite: C/2",
+                             lambda: stable.subs(a, b), (2 * y + pg * (b ** 2 - x ** 2 - y ** 2)) / 2))
+    return ClaimBody(paper=paper_ellipse()["y0"], derived=stable, checks=checks,
+                     steps=[("intersection condition Gamma(x_L(y_0), y_0) - Gamma(x)", ellipse_entry(1)[1]),
+                            ("its roots", sp.Matrix(ellipse_entry(1)[0]))])
+
+
+@claim("exact.ellipse.condition", equations=["65", "9a", "9b", "9c"], section="3.3",
+       title="When the front half of the ellipse is the whole leading edge",
+       statement="On the ellipse the bristle flux (9) is (2x/a^2)(-1 + phi_gamma y (1 - a^2/b^2)). If "
+                 "a^2 <= b(b + 1/|phi_gamma|) (and b|phi_gamma| < 1) the bracket is negative on the whole "
+                 "boundary, so the leading edge is the front half with the neutral points (0, +-b) only and "
+                 "one steady-state solution holds on the whole patch (Sect. 3.3). If the condition fails, "
+                 "part of the front half (near y = -b sgn phi_gamma) is a trailing edge and part of the rear "
+                 "half is leading: bristles enter there and (69) no longer describes the whole patch.",
+       paper_tex=r"a^2 \leq b(b+1/|\varphi_{\gamma}|)")
+def _ellipse_condition():
+    flux = ellipse_flux()
+    bracket = sp.Symbol("B")
+    br = -1 + pg * y * (1 - a ** 2 / b ** 2)
+    t = sp.Symbol("t", positive=True)  # a^2 = t b (b + 1/g), 0 < t <= 1
+    h = sp.Symbol("h", nonnegative=True)
+    k_ = sp.Symbol("k", positive=True)  # g b = 1/(1 + k) < 1
+    cond = {a: sp.sqrt(b * (b + 1 / g) / (1 + h))}
+    gb = {g: 1 / (b * (1 + k_))}
+    checks = [
+        ExactZero("flux = (2x/a^2)(-1 + phi_gamma y (1 - a^2/b^2))", sp.expand(flux - 2 * x / a ** 2 * br)),
+        # the bracket is linear in y: its maximum over |y| <= b is -1 + g b |1 - a^2/b^2|
+        ExactSign("a <= b: -1 + g b (1 - a^2/b^2) < 0 since g b < 1",
+                  lambda: (-1 + g * b * (1 - a ** 2 / b ** 2)).subs(a, b / sp.sqrt(1 + h)).subs(gb), "negative"),
+        ExactSign("a > b and a^2 <= b(b + 1/g): -1 + g b (a^2/b^2 - 1) <= 0",
+                  lambda: sp.expand((-1 + g * b * (a ** 2 / b ** 2 - 1)).subs(cond)), "nonpositive"),
+    ]
+    # a failing case: a = 3/20, b = 1/20, phi_gamma = 10 (b phi_gamma = 1/2 < 1): a^2 > b(b + 1/phi_gamma)
+    pt = {a: sp.Rational(3, 20), b: sp.Rational(1, 20), pg: 10, x: sp.Rational(9, 100), y: -sp.Rational(1, 25)}
+    checks.append(ExactSign("the example violates a^2 <= b(b + 1/phi_gamma)",
+                            lambda: (a ** 2 - b * (b + 1 / pg)).subs(pt), "positive"))
+    checks.append(ExactZero("its point (9/100, -1/25) is on the front half of the boundary",
+                            lambda: (x ** 2 / a ** 2 + y ** 2 / b ** 2 - 1).subs(pt)))
+    checks.append(Counterexample("the front half is leading (flux <= 0) when the condition fails",
+                                 lambda: flux, pt, inequality=True,
+                                 note="the flux is positive there: a trailing part of the front half"))
+    return ClaimBody(paper=sp.Le(a ** 2, b * (b + 1 / sp.Abs(pg))), derived=sp.Eq(bracket, br), checks=checks)
