@@ -360,3 +360,67 @@ def _ellipse_condition():
                                  lambda: flux, pt, inequality=True,
                                  note="the flux is positive there: a trailing part of the front half"))
     return ClaimBody(paper=sp.Le(a ** 2, b * (b + 1 / sp.Abs(pg))), derived=sp.Eq(bracket, br), checks=checks)
+
+
+# --------------------------------------------------------------------------
+# the steady state in a form regular at phi -> 0, chi_psi = 0, chi_gamma = 0
+# --------------------------------------------------------------------------
+# With g = |phi_gamma| and g w = phi_gamma y (w = y sgn phi_gamma, the lateral coordinate towards the
+# cambering centre), the arc of the circle from the entry point (x_0, w_0) to x subtends the angle
+# g Sigma = atan2(g N, D), N = (x_0 - x)(1 - g w) + g x (w_0 - w), D = (1 - g w)(1 - g w_0) + g^2 x x_0
+# (the arctan difference of (28a) written as one atan2; exact claim in the tests of the kernels).
+# Every difference x_0 - x, w_0 - w is written as a product with the distance from the edge, so the
+# result keeps its relative accuracy near the leading edge and as g -> 0.
+def _atan_ratio(gg, N, D, atan2c=None):
+    if atan2c is not None:
+        return atan2c(gg, N, D)
+    return sp.atan2(gg * N, D) / gg
+
+
+def rectangle_regular(atan2c=None):
+    """Sigma on the rectangle, region by region (Piecewise: P3, then P2, else P1)."""
+    G_ = sp.Abs(pg)
+    GW = pg * y  # g w
+    GB = G_ * b  # g b
+    q = 1 - GW
+    # P1: entry (a, w_0) on x = a (56a); 1 - g w_0 = sqrt(Q)
+    Q = q ** 2 - pg ** 2 * (a - x) * (a + x)
+    rq = sp.sqrt(Q)
+    N1 = (a - x) * (q + pg ** 2 * x * (a + x) / (q + rq))
+    D1 = q * rq + pg ** 2 * a * x
+    # P2: entry (x_0, b) on the edge towards the centre (56b)
+    A2 = (GB - GW) * (2 - GW - GB)  # g^2 (x_0^2 - x^2)
+    x02 = sp.sqrt(x ** 2 + A2 / pg ** 2)
+    dx2 = sp.Piecewise((A2 / (pg ** 2 * (x02 + x)), x > 0), (x02 - x, True))
+    N2 = dx2 * q + x * (GB - GW)
+    D2 = q * (1 - GB) + pg ** 2 * x * x02
+    # P3: entry (x_0, -b) on the far edge (56c), x < 0
+    A3 = (GW + GB) * (2 + GB - GW)  # g^2 (x^2 - x_0^2)
+    x03 = -sp.sqrt(x ** 2 - A3 / pg ** 2)
+    dx3 = A3 / (pg ** 2 * (-x - x03))
+    N3 = dx3 * q - x * (GW + GB)
+    D3 = q * (1 + GB) + pg ** 2 * x * x03
+    in3 = sp.And(x < 0, pg ** 2 * x ** 2 > A3)
+    in2 = A2 < pg ** 2 * (a - x) * (a + x)
+    Sig = sp.Piecewise((_atan_ratio(G_, N3, D3, atan2c), in3), (_atan_ratio(G_, N2, D2, atan2c), in2),
+                       (_atan_ratio(G_, N1, D1, atan2c), True))
+    return dict(Sigma=Sig, regions=(in3, in2), parts=((N1, D1), (N2, D2), (N3, D3)))
+
+
+def ellipse_regular(atan2c=None, depth=None):
+    """Sigma on the ellipse from the stable root of (69), with the depth
+    e = 1 - x^2/a^2 - y^2/b^2 of the point in the patch as the small factor."""
+    G_ = sp.Abs(pg)
+    GW = pg * y
+    q = 1 - GW
+    c = 1 - a ** 2 / b ** 2
+    e = depth(x, y, a, b) if depth is not None else 1 - x ** 2 / a ** 2 - y ** 2 / b ** 2
+    gC = 2 * GW + pg ** 2 * (a ** 2 - x ** 2 - y ** 2)
+    GW0 = gC / (1 + sp.sqrt(1 - c * gC))  # g w_0, the stable (69)
+    gdw = pg ** 2 * a ** 2 * e / (2 - c * (GW0 + GW))  # g (w_0 - w)
+    A0 = a ** 2 * e * (2 - (GW0 + GW)) / (2 - c * (GW0 + GW))  # x_0^2 - x^2
+    x0 = sp.sqrt(x ** 2 + A0)
+    dx = sp.Piecewise((A0 / (x0 + x), x > 0), (x0 - x, True))
+    N = dx * q + x * gdw
+    D = q * (1 - GW0) + pg ** 2 * x * x0
+    return dict(Sigma=_atan_ratio(G_, N, D, atan2c), parts=(N, D), x0=x0, gw0=GW0)
