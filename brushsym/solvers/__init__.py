@@ -3,6 +3,9 @@
 * :mod:`brushsym.solvers.characteristics` integrates the characteristic ODEs
   (16) of the transport PDEs (15) and (39) backward to the leading edge or to
   the initial condition and forward again (exact and classic theory).
+* :mod:`brushsym.solvers.mp_reference` integrates the same characteristics of
+  the exact theory with constant slips in arbitrary precision (mpmath, 30
+  digits by default): the reference of the high-precision numeric checks.
 * :mod:`brushsym.solvers.bristles` follows the bristles one by one through
   the patch (Lagrangian simulation of the classic theory along a line
   y = const).
