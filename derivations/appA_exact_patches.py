@@ -424,3 +424,200 @@ def ellipse_regular(atan2c=None, depth=None):
     N = dx * q + x * gdw
     D = q * (1 - GW0) + pg ** 2 * x * x0
     return dict(Sigma=_atan_ratio(G_, N, D, atan2c), parts=(N, D), x0=x0, gw0=GW0)
+
+
+# --------------------------------------------------------------------------
+# claims on the regular form, and the kernels generated from it
+# --------------------------------------------------------------------------
+from brushsym import special as SF  # noqa: E402
+from brushsym.checks import Domain, NumericCompare, NumericZero  # noqa: E402
+from brushsym.claims import kernel  # noqa: E402
+from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output  # noqa: E402
+from brushsym.derivations.sect3_exact import regular_K, regular_x0  # noqa: E402
+
+cg, phi_ = S.chi_gamma, S.phi
+PATCH_EQ = {"rectangle": "55", "ellipse": "65"}
+
+
+def _ediv_special(p, q):
+    return SF.EdivRe(p, q), SF.EdivIm(p, q)
+
+
+def regular_solution(patch, special=True, params="paper"):
+    """u^- = Sigma K(x, Sigma) on a patch.  ``special``: written with the functions of
+    :mod:`brushsym.special` (as generated) or with their closed forms; ``params``:
+    ``"paper"`` in (phi, chi_gamma) as the paper, ``"spins"`` in (phi_gamma, phi_psi)."""
+    at = SF.Atan2c if special else None
+    if patch == "rectangle":
+        Sig = rectangle_regular(atan2c=at)["Sigma"]
+    else:
+        Sig = ellipse_regular(atan2c=at, depth=SF.EllipseDepth if special else None)["Sigma"]
+    kw = dict(ediv=_ediv_special, sinc=SF.Sinc) if special else {}
+    if params == "paper":
+        Sig = Sig.subs(pg, cg * phi_)
+        K = regular_K(Sig, phi=phi_, phi_psi=(1 - cg) * phi_, **kw)
+    else:
+        K = regular_K(Sig, **kw)
+    return Sig, Sig * K
+
+
+def paper_solution(patch):
+    """The paper's steady state on the patch, in (phi_gamma, phi_psi): the Piecewise of
+    (62) over the regions (57) for the rectangle, (27) with (69) for the ellipse."""
+    if patch == "ellipse":
+        return paper_ellipse()["u"]
+    P = paper_rectangle()
+    R0, R1, R2, R3, R4 = P["R"]
+    G = P["Gamma"]
+    in3 = sp.And(x < 0, G > R3 ** 2, G < R4 ** 2)
+    in2 = sp.And(G > R1 ** 2, G < R2 ** 2)
+    return sp.Matrix([sp.Piecewise((P["u"][2][i], in3), (P["u"][1][i], in2), (P["u"][0][i], True))
+                      for i in range(2)])
+
+
+def _inside(patch, p):
+    A, B, X_, Y_ = p[a], p[b], p[x], p[y]
+    if patch == "rectangle":
+        return abs(X_) <= A and abs(Y_) <= B
+    return (X_ / A) ** 2 + (Y_ / B) ** 2 <= 1
+
+
+def _domain(patch, spins):
+    """Seeded points: patch points, slips, spins with b |phi_gamma| < 1 and, for the paper's
+    regions to be unambiguous, a^2 <= 4 b/|phi_gamma|; for the ellipse a^2 <= b(b + 1/|phi_gamma|)."""
+    def ok(p):
+        A, B, G_ = p[a], p[b], abs(p[pg])
+        if not _inside(patch, p) or B * G_ >= 0.98 or G_ < 1e-3 or abs(p[pp]) < 1e-3:
+            return False
+        if patch == "rectangle":
+            return A * A * G_ <= 4 * B
+        return A * A <= B * (B + 1 / G_)
+
+    return Domain({x: (-0.2, 0.2), y: (-0.1, 0.1), a: (0.04, 0.2), b: (0.03, 0.1),
+                   pg: (-spins, spins), pp: (-spins, spins), sx: (-0.3, 0.3), sy: (-0.3, 0.3)}, ok)
+
+
+def _mp_reference(patch):
+    """The independent reference: integration of the characteristic ODEs at 30 digits."""
+    from brushsym.solvers.mp_reference import MPReference
+
+    def ref(p):
+        phi_v = p[pg] + p[pp]
+        r = MPReference(patch, p[a], p[b], sigma_x=p[sx], sigma_y=p[sy], phi=phi_v,
+                        chi_gamma=p[pg] / phi_v, dps=30).solve(p[x], p[y])
+        return [r.ux, r.uy]
+
+    return ref
+
+
+def _regular_claim(patch):
+    eq = PATCH_EQ[patch]
+    eqs = ["62a", "62b", "62c", "63a", "63b", "63c", "64a", "64b", "64c", "64d", "64e", "64f", "57a", "57b",
+           "57c"] if patch == "rectangle" else ["69", "27", "28a"]
+
+    @claim(f"exact.{patch}.regular", equations=eqs + [eq], section="A.1" if patch == "rectangle" else "A.2",
+           title=f"The {patch}'s steady state in regular form, validated by integrating the characteristics",
+           statement=f"On the {patch} (Eq. {eq}), Sigma written as atan2(g N, D)/g with cancellation-free N "
+                     f"and D, and u^- = Sigma K(x, Sigma) (claim exact.regular_form), equal the paper's "
+                     f"steady state; both agree with the independent integration of the characteristic "
+                     f"ODEs (16) back to the leading edge and forward again, for both signs of phi_gamma.")
+    def _body():
+        Sig, u = regular_solution(patch, special=True, params="spins")
+        Sig_c, u_c = regular_solution(patch, special=False, params="spins")
+        paper = paper_solution(patch)
+        checks = [
+            ExactZero("the special functions' closed forms give the regular form",
+                      lambda: SF.expand_special(u) - u_c.replace(sp.sinc, lambda z: sp.sin(z) / z),
+                      strategies=(("as is", lambda e: e),)),
+            NumericZero("regular form - paper's form (40 digits)", lambda: u - paper,
+                        _domain(patch, 15), n=64, dps=40, tol=sp.Float("1e-25"),
+                        scale=sp.sqrt(sx ** 2 + sy ** 2) * a + (pg.__abs__() + pp.__abs__()) * a ** 2),
+            NumericCompare("regular form vs the characteristic ODEs integrated at 30 digits", u,
+                           _mp_reference(patch), _domain(patch, 12), n=12, dps=30, rel=True,
+                           tol=sp.Float("1e-20")),
+        ]
+        return ClaimBody(paper=paper, derived=u, extra={"Sigma": Sig}, checks=checks,
+                         steps=[("Sigma, regular", Sig)])
+
+    return _body
+
+
+for _p in PATCH_EQ:
+    _regular_claim(_p)
+
+
+def _exact_args(with_s=False):
+    out = [Arg(x, "x", "longitudinal coordinate of the point", "m"),
+           Arg(y, "y", "lateral coordinate of the point", "m")]
+    if with_s:
+        out.append(Arg(S.s, "s", "travelled distance since the slip step", "m"))
+    out += [Arg(sx, "sigma_x", "theoretical longitudinal slip", "-"),
+            Arg(sy, "sigma_y", "theoretical lateral slip", "-"),
+            Arg(phi_, "phi", "spin phi = phi_gamma + phi_psi", "1/m"),
+            Arg(cg, "chi_gamma", "camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma)", "-"),
+            Arg(a, "a", "semilength of the patch", "m"),
+            Arg(b, "b", "semiwidth of the patch", "m")]
+    return out
+
+
+def _exact_conditions(patch, with_s=False):
+    from brushsym.derivations.sect4_1_classic import PATCHES
+    P = PATCHES[patch]
+    c = [Condition(sp.Gt(a, 0, evaluate=False), "a > 0 (semilength of the patch)", P["eq"]),
+         Condition(sp.Gt(b, 0, evaluate=False), "b > 0 (semiwidth of the patch)", P["eq"]),
+         Condition(P["inside"], P["inside_text"], P["eq"]),
+         Condition(sp.Lt(b * sp.Abs(cg * phi_), 1),
+                   "b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering "
+                   "centre, y sgn(phi_gamma) < 1/|phi_gamma|", "54a/54b")]
+    if patch == "ellipse":
+        c.append(Condition(sp.Le(sp.Abs(cg * phi_) * (a ** 2 - b ** 2), b),
+                           "a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge "
+                           "(Sect. 3.3)", "69"))
+    if with_s:
+        c.append(Condition(sp.Ge(S.s, 0, evaluate=False), "s >= 0 (travelled distance)", "11"))
+    return c
+
+
+def _steady_kernel(patch):
+    @kernel(f"exact_u_steady_{patch}", claim=f"exact.{patch}.regular")
+    def _k():
+        Sig, u = regular_solution(patch, special=True, params="paper")
+        return KernelSpec(
+            doc=f"Steady-state bristle deflection u_t^- of the exact theory (Sect. 3, Eq. 27) on the "
+                f"{patch} patch (Eq. {PATCH_EQ[patch]}), vanishing sliding, and the distance Sigma(x) "
+                f"travelled by the bristle since it entered the patch (Eq. 28a). Accurate at zero spin, "
+                f"chi_gamma = 0 and chi_gamma = 1.",
+            args=_exact_args(), conditions=_exact_conditions(patch),
+            outputs=[Output("ux", u[0], "longitudinal deflection u_x^-", "m"),
+                     Output("uy", u[1], "lateral deflection u_y^-", "m"),
+                     Output("Sigma", Sig, "distance travelled since the leading edge, Sigma(x)", "m")])
+
+
+def _global_kernel(patch):
+    @kernel(f"exact_u_{patch}", claim=f"exact.{patch}.regular")
+    def _k():
+        Sig, _ = regular_solution(patch, special=True, params="paper")
+        s = S.s
+        U0x, U0y = sp.Function("U_x0", real=True), sp.Function("U_y0", real=True)
+        kw = dict(ediv=_ediv_special, sinc=SF.Sinc, phi=phi_, phi_psi=(1 - cg) * phi_)
+        x0 = regular_x0(s, sinc=SF.Sinc, phi_gamma=cg * phi_)
+        steady = Sig * regular_K(Sig, **kw)
+        trans = (M.rotation_turn(s, (1 - cg) * phi_) * sp.Matrix([U0x(x0[0], x0[1]), U0y(x0[0], x0[1])])
+                 + s * regular_K(s, **kw))
+        u = [sp.Piecewise((steady[i], Sig <= s), (trans[i], True)) for i in range(2)]
+        return KernelSpec(
+            doc=f"Bristle deflection of the exact theory with vanishing sliding after a step in the slips "
+                f"at s = 0, Eqs. (36), (27), (33), on the {patch} patch (Eq. {PATCH_EQ[patch]}): u_t^- "
+                f"where Sigma(x) <= s, u_t^+ elsewhere. The initial condition must vanish on the leading "
+                f"edge (Eq. 11) for the result to be continuous across the travelling edge.",
+            args=_exact_args(with_s=True), conditions=_exact_conditions(patch, with_s=True),
+            callbacks=[Callback("ic", (U0x, U0y), ("x", "y"),
+                                "initial deflection u_t0 at patch coordinates (x, y), in m")],
+            outputs=[Output("ux", u[0], "longitudinal deflection u_x", "m"),
+                     Output("uy", u[1], "lateral deflection u_y", "m"),
+                     Output("Sigma", Sig, "distance travelled since the leading edge, Sigma(x)", "m")])
+
+
+for _p in PATCH_EQ:
+    _steady_kernel(_p)
+    _global_kernel(_p)

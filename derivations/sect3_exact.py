@@ -555,7 +555,7 @@ def Ediv_closed(p, q):
     return (E_closed(p) - E_closed(q)) / (p - q)
 
 
-def regular_K(dist, v=X, ediv=None, sinc=sp.sinc):
+def regular_K(dist, v=X, ediv=None, sinc=sp.sinc, phi=None, phi_psi=None):
     """K(x, d) with u = d K(x, d): the deflection accumulated over a distance
     ``dist`` along the characteristic ending at ``v`` from zero deflection,
 
@@ -565,9 +565,11 @@ def regular_K(dist, v=X, ediv=None, sinc=sp.sinc):
         + \\varphi\\, d\\, [\\operatorname{Re} D, \\operatorname{Im} D]^\\mathrm{T},
 
     with p = phi d, q = phi_psi d, J the rotation by pi/2 and D = Ediv(p, q).
-    ``ediv(p, q)`` returns (Re D, Im D); by default from the closed form."""
-    phi = pg + pp
-    p, q = phi * dist, pp * dist
+    ``ediv(p, q)`` returns (Re D, Im D); by default from the closed form.  ``phi`` and
+    ``phi_psi`` default to phi_gamma + phi_psi and phi_psi."""
+    phi = pg + pp if phi is None else phi
+    phi_psi = pp if phi_psi is None else phi_psi
+    p, q = phi * dist, phi_psi * dist
     if ediv is None:
         D = Ediv_closed(p, q)
         Dc = D.subs(sp.I, -sp.I)
@@ -580,10 +582,10 @@ def regular_K(dist, v=X, ediv=None, sinc=sp.sinc):
             + phi * dist * sp.Matrix([re_d, im_d]))
 
 
-def regular_x0(dist, v=X, sinc=sp.sinc):
+def regular_x0(dist, v=X, sinc=sp.sinc, phi_gamma=None):
     """(34) without 1/phi_gamma: x_0 = R(alpha) x + d sinc(alpha/2) [cos(alpha/2), sin(alpha/2)],
     alpha = phi_gamma d, R(alpha) the rotation by +alpha."""
-    al = pg * dist
+    al = (pg if phi_gamma is None else phi_gamma) * dist
     c, sn = sp.cos, sp.sin
     return (sp.Matrix([[c(al), -sn(al)], [sn(al), c(al)]]) * v
             + dist * sinc(al / 2) * sp.Matrix([c(al / 2), sn(al / 2)]))
