@@ -28,6 +28,8 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from brushsym import special
+
 
 class Method(str, enum.Enum):
     EXACT = "exact symbolic"
@@ -237,7 +239,11 @@ def _evaluator(expr, symbols):
     """An mpmath evaluator of ``expr`` keeping full precision.
 
     ``lambdify`` would silently round SymPy Floats to double (SymPy issues
-    8818, 16464), so expressions holding Floats are evaluated by ``evalf``."""
+    8818, 16464), so expressions holding Floats are evaluated by ``evalf``.
+    The special functions of :mod:`brushsym.special` evaluate through their
+    mpmath implementations in both cases (``evalf``; the namespace
+    :data:`~brushsym.special.MPMATH_NAMESPACE` of ``lambdify``), at the
+    working precision, removable singularities included."""
     if isinstance(expr, sp.MatrixBase):
         entries = list(expr)
     else:
@@ -247,7 +253,7 @@ def _evaluator(expr, symbols):
             subs = {s: sp.Float(mpmath.nstr(v, dps + 5), dps + 5) for s, v in zip(symbols, vals)}
             return [mpmath.mpf(sp.N(e.subs(subs), dps)) for e in entries]
         return ev
-    f = sp.lambdify(symbols, entries, modules="mpmath")
+    f = sp.lambdify(symbols, entries, modules=[special.MPMATH_NAMESPACE, "mpmath"])
 
     def ev(vals, dps):
         return f(*vals)

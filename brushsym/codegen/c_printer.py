@@ -29,9 +29,19 @@ The function returns ``BRUSHSYM_OK`` (0) or a nonzero code, and fills
 a static message naming the condition and its equation, worded as
 :class:`brushsym.errors.InputError`.
 
-Only ``<math.h>`` and ``<stddef.h>`` are used (link with ``-lm``); ``pi`` is
-the literal ``BRUSHSYM_PI`` (``M_PI`` is not C99).  Do not compile with
-``-ffast-math``: it removes the finiteness checks.
+The special functions of :mod:`brushsym.special`, ``Min``, ``Max`` and
+``sign`` are ``static inline`` helpers (:mod:`brushsym.codegen.helpers`),
+written only when a kernel uses them.  ``Ediv`` is a C99 ``double _Complex``
+(``<complex.h>``, included only then): its temporaries are declared
+``double _Complex`` and the kernels take ``creal``/``cimag`` of them (the
+complex type, rather than a struct of two doubles, lets SymPy's complex
+arithmetic print as written; the helper itself computes in real arithmetic
+and returns once per point).
+
+Only ``<math.h>`` and ``<stddef.h>`` are used (link with ``-lm``), and
+``<complex.h>`` for ``Ediv``; ``pi`` is the literal ``BRUSHSYM_PI`` (``M_PI``
+is not C99).  Do not compile with ``-ffast-math``: it removes the finiteness
+checks (and breaks the error-free transformations of the helpers).
 """
 
 from __future__ import annotations
@@ -41,9 +51,10 @@ from sympy.printing.c import C99CodePrinter
 
 from brushsym.errors import InputError
 
+from . import helpers
 from .ir import Block, Branch, Call, GeneratorError, Kernel, Temp
 from .numpy_printer import _callback_text, _output_text
-from .printing import PrinterMixin, float_literal, wrap
+from .printing import PrinterMixin, float_literal, is_complex, wrap
 
 STATUS = [
     ("BRUSHSYM_OK", 0, "success"),
@@ -64,10 +75,42 @@ class BrushsymCPrinter(PrinterMixin, C99CodePrinter):
     _sqrt = "sqrt"
     _and, _or, _not = "&&", "||", "!"
     _true, _false = "1", "0"
+    _helper_names = helpers.C_NAMES
 
     def __init__(self, names=None):
         super().__init__({"strict": True})
         self.names = names or {}
+        self.complex_symbols = set()  # the complex temporaries printed so far
+
+    def _complex(self, expr):
+        return is_complex(expr, self.complex_symbols)
+
+    def _print_re(self, expr):
+        arg = expr.args[0]
+        return f"creal({self._print(arg)})" if self._complex(arg) else self._print(arg)
+
+    def _print_im(self, expr):
+        return f"cimag({self._print(expr.args[0])})" if self._complex(expr.args[0]) else "0.0"
+
+    def _print_Abs(self, expr):
+        arg = expr.args[0]
+        return f"{'cabs' if self._complex(arg) else 'fabs'}({self._print(arg)})"
+
+    def _print_conjugate(self, expr):
+        arg = expr.args[0]
+        return f"conj({self._print(arg)})" if self._complex(arg) else self._print(arg)
+
+    def _print_ImaginaryUnit(self, expr):
+        return "I"
+
+    def _print_Min(self, expr):
+        return self._nested(helpers.C_NAMES[sp.Min], expr.args)
+
+    def _print_Max(self, expr):
+        return self._nested(helpers.C_NAMES[sp.Max], expr.args)
+
+    def _print_sign(self, expr):
+        return f"{helpers.C_NAMES[sp.sign]}({self._print(expr.args[0])})"
 
     def _pow_fallback(self, expr):
         return C99CodePrinter._print_Pow(self, expr)
@@ -177,7 +220,11 @@ class CKernelPrinter:
         L = []
         for st in blk.stmts:
             if isinstance(st, Temp):
-                L.append(f"{ind}const double {st.symbol.name} = {self.cx(st.expr)};")
+                kind = "double"
+                if is_complex(st.expr, self.printer.complex_symbols):
+                    kind = "double _Complex"
+                    self.printer.complex_symbols.add(st.symbol)
+                L.append(f"{ind}const {kind} {st.symbol.name} = {self.cx(st.expr)};")
             elif isinstance(st, Call):
                 app, cb = st.app, st.app.callback
                 nres = len(app.results)
@@ -486,10 +533,17 @@ def render_library(kernels, header: str, hname: str):
                              f"on entry, and every value must be written and finite); ctx is "
                              f"the user pointer given with it.", " * ") + [" */",
               f"typedef void (*brushsym_callback{p})({ps}, double *out, void *ctx);", ""]
-    C = [header.rstrip("\n"), "", f'#include "{hname}"', "", "#include <math.h>",
-         "#include <stddef.h>", "", "#ifndef NAN", '#error "brushsym_numeric.c needs the C99 NAN of <math.h> (quiet NaNs)"',
-         "#endif", "", f"#define BRUSHSYM_PI {PI_LITERAL}", C_SUPPORT.strip("\n"), "",
-         "const char *brushsym_strerror(int code)", "{", "    switch (code) {"]
+    used = helpers.used_helpers([e for k in kernels for e in k.exprs])
+    includes = ["#include <math.h>", "#include <stddef.h>"]
+    if helpers.needs_complex_h(used):
+        includes.insert(0, "#include <complex.h>")
+    C = [header.rstrip("\n"), "", f'#include "{hname}"', "", *includes,
+         "", "#ifndef NAN", '#error "brushsym_numeric.c needs the C99 NAN of <math.h> (quiet NaNs)"',
+         "#endif", "", f"#define BRUSHSYM_PI {PI_LITERAL}", C_SUPPORT.strip("\n"), ""]
+    if used:
+        C += ["/* " + "-" * 72 + " */", "/* special functions (brushsym.special) */",
+              "/* " + "-" * 72 + " */", "", helpers.c_source(used), ""]
+    C += ["const char *brushsym_strerror(int code)", "{", "    switch (code) {"]
     for name, code, text in STATUS:
         C += [f"    case {name}:", f"        return {c_string(text)};"]
     C += ["    default:", '        return "unknown status code";', "    }", "}"]

@@ -8,7 +8,13 @@ the same temporaries:
   after the arguments, since the generated code takes any double;
 * square roots of sums of squares become :class:`~brushsym.codegen.printing.Hypot`
   (:func:`~brushsym.codegen.printing.rewrite_hypot`), before :func:`sympy.cse`
-  could split the squares into temporaries;
+  could split the squares into temporaries; ``sympy.sinc`` becomes
+  :class:`brushsym.special.Sinc`;
+* the outputs and conditions must be real: a complex value (of
+  :class:`brushsym.special.Ediv`) may only be combined by the operations of
+  :func:`~brushsym.codegen.printing.complex_misuse` and must end under ``re``,
+  ``im`` or ``Abs``; :func:`sympy.cse` then keeps an application of ``Ediv``
+  used twice (``re`` and ``im`` of it) as one complex temporary;
 * every distinct application ``f(e1, ..., ek)`` of a callback function is an
   :class:`App`; its value is a result symbol (``_ic0_0``, ``_ic0_1``, ...);
 * every condition and the outputs become :class:`Block` objects: a list of
@@ -32,7 +38,9 @@ import keyword
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-from .printing import rewrite_hypot
+from brushsym import special
+
+from .printing import complex_misuse, is_complex, rewrite_hypot
 from .spec import Condition, KernelSpec
 
 
@@ -44,7 +52,8 @@ class GeneratorError(Exception):
 RESERVED = {"n", "i", "rc", "msg", "err", "numpy", "math", "InputError"}
 C_KEYWORDS = set("""auto break case char const continue default do double else enum extern
 float for goto if inline int long register restrict return short signed sizeof static struct
-switch typedef union unsigned void volatile while _Bool _Complex _Imaginary""".split())
+switch typedef union unsigned void volatile while _Bool _Complex _Imaginary
+I complex imaginary""".split())  # and the macros of <complex.h>
 
 
 @dataclasses.dataclass
@@ -152,6 +161,7 @@ class Kernel:
     callbacks: list  # spec.Callback
     checks: list  # Check, in order
     apps: list  # every App, kernel-wide
+    exprs: list = dataclasses.field(default_factory=list)  # outputs and conditions, as lowered
 
     def lower_outputs(self, available):
         """The outputs as a Block; ``available`` maps application keys already
@@ -366,14 +376,27 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
         for j, f in enumerate(cb.functions):
             funcs[f] = (i, j)
 
-    def plain(e):
-        return rewrite_hypot(sp.sympify(e).xreplace(symmap))
+    def plain(e, what):
+        e = sp.sympify(e).xreplace(symmap)
+        if e.has(sp.sinc):
+            e = e.replace(sp.sinc, special.Sinc)
+        e = rewrite_hypot(e)
+        bad = complex_misuse(e)
+        if bad is not None:
+            raise GeneratorError(f"{name}: {what} applies {type(bad).__name__} to a complex value "
+                                 f"in {sp.sstr(bad)}; complex values (of Ediv) may only be added, "
+                                 f"multiplied, raised to integer powers and taken re, im, Abs or "
+                                 f"conjugate of")
+        if is_complex(e):
+            raise GeneratorError(f"{name}: {what} is complex-valued; take sympy.re or sympy.im "
+                                 f"of the Ediv applications")
+        return e
 
     outputs = []
     for o in spec.outputs:
         if not o.name.isidentifier():
             raise GeneratorError(f"{name}: bad output name {o.name!r}")
-        outputs.append(OutInfo(o.name, o.doc, o.unit, plain(o.expr)))
+        outputs.append(OutInfo(o.name, o.doc, o.unit, plain(o.expr, f"output {o.name}")))
     k = Kernel(spec, name, spec.claim_id, module, args, outputs, list(spec.callbacks), [], [])
     low = _Lowerer(k, funcs)
     k._lowerer = low
@@ -387,7 +410,7 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
                 f"{name}: condition {c.text!r} evaluated to {e} (from the symbols' assumptions); "
                 f"write it unevaluated, e.g. sympy.Gt(a, 0, evaluate=False), so that the "
                 f"generated code checks it")
-        e = plain(e)
+        e = plain(e, f"condition {c.text!r}")
         conds.append((e, c.text, c.equation, False))
     stated = {e for e, *_ in conds}
     implied = []
@@ -402,6 +425,7 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
         covered = any(_implies_sign(e, sym, a.original) for e in stated)
         if not covered:
             implied.append((rel, f"{txt} ({a.doc}; assumed by the derivation)", None, True))
+    k.exprs = [o.expr for o in outputs] + [e for e, *_ in implied + conds]
     available = {}
     for idx, (e, text, eq, imp) in enumerate(implied + conds):
         blk = low.block([e], available)

@@ -13,6 +13,12 @@ without affecting the kernel or the caller; an error about its values labels
 its arguments with the application's expressions (``s + x``), not with the
 callback's own parameter names.
 
+The special functions of :mod:`brushsym.special` are module-level helper
+functions (:mod:`brushsym.codegen.helpers`), written only when a kernel uses
+them; ``Ediv`` gives complex128 arrays, of which the kernels take
+``numpy.real``/``numpy.imag``.  ``Min``/``Max`` are nested
+``numpy.minimum``/``numpy.maximum`` (NaN if an argument is NaN).
+
 The generated module needs NumPy only; it raises
 :class:`brushsym.errors.InputError` when brushsym is importable and an
 identical local class otherwise.
@@ -22,6 +28,7 @@ from __future__ import annotations
 
 from sympy.printing.numpy import NumPyPrinter
 
+from . import helpers
 from .ir import Block, Branch, Call, GeneratorError, Kernel, Temp
 from .printing import PrinterMixin, wrap
 
@@ -34,9 +41,16 @@ class BrushsymNumPyPrinter(PrinterMixin, NumPyPrinter):
     _sqrt = "numpy.sqrt"
     _hypot = "numpy.hypot"
     _true, _false = "True", "False"
+    _helper_names = helpers.NUMPY_NAMES
 
     def __init__(self, settings=None):
         super().__init__(settings or {})
+
+    def _print_Min(self, expr):
+        return self._nested("numpy.minimum", expr.args)
+
+    def _print_Max(self, expr):
+        return self._nested("numpy.maximum", expr.args)
 
     def _pow_fallback(self, expr):
         return self._hprint_Pow(expr, rational=False, sqrt="numpy.sqrt")
@@ -494,10 +508,15 @@ def render_module(kernels, header: str) -> str:
     for k in kernels:
         doc.append(f"* :func:`{k.name}` (claim ``{k.claim_id}``)")
     doc.append('"""')
-    parts = [header.rstrip("\n"), "\n".join(doc), RUNTIME.strip("\n"),
-             "__all__ = [\n" + "".join(f"    {n!r},\n" for n in names + [_result_class(k) for k in kernels]
-                                      + ["InputError", "KERNELS"]) + "]",
-             _metadata(kernels)]
+    used = helpers.used_helpers([e for k in kernels for e in k.exprs])
+    support = helpers.numpy_source(used)
+    parts = [header.rstrip("\n"), "\n".join(doc), RUNTIME.strip("\n")]
+    if support:
+        parts.append("# " + "-" * 75 + "\n# special functions (brushsym.special)\n# " + "-" * 75)
+        parts.append(support)
+    parts += ["__all__ = [\n" + "".join(f"    {n!r},\n" for n in names + [_result_class(k) for k in kernels]
+                                        + ["InputError", "KERNELS"]) + "]",
+              _metadata(kernels)]
     for k in kernels:
         parts.append("# " + "-" * 75 + f"\n# {k.name}\n# " + "-" * 75)
         parts.append(NumPyKernelPrinter(k).render())

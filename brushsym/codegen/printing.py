@@ -10,7 +10,13 @@
 * floating-point numbers are printed with the shortest representation that
   reads back as the same double (``repr``: at most 17 significant digits, so
   no digit of the double is lost);
-* relationals and logical connectives are printed infix, parenthesized.
+* relationals and logical connectives are printed infix, parenthesized;
+* the special functions of :mod:`brushsym.special` are printed as calls of
+  the helpers of :mod:`brushsym.codegen.helpers`; their values are real,
+  except those of :class:`~brushsym.special.Ediv`, which are complex
+  (:func:`is_complex`): complex values may only be added, multiplied, raised
+  to integer powers and taken ``re``, ``im``, ``Abs`` or ``conjugate`` of
+  (:func:`complex_misuse`), and outputs and conditions must be real.
 
 :func:`wrap` is the text wrapper of both printers' comments and docstrings.
 """
@@ -23,6 +29,8 @@ import sympy as sp
 from sympy import Mul, Pow, S
 from sympy.core.mul import _keep_coeff
 from sympy.printing.precedence import PRECEDENCE, precedence
+
+from brushsym import special
 
 #: largest |n| for which x**n is printed as a product
 MAX_EXPANDED_POWER = 4
@@ -112,6 +120,47 @@ def rewrite_hypot(expr):
     return expr
 
 
+# ---------------------------------------------------------------------------
+# complex values
+# ---------------------------------------------------------------------------
+#: expression types whose value is complex in the generated code
+COMPLEX_VALUED = (special.Ediv,)
+#: the operations the generated code applies to complex operands (and Pow with an
+#: integer exponent)
+COMPLEX_OPERATIONS = (sp.Add, sp.Mul, sp.re, sp.im, sp.Abs, sp.conjugate)
+
+
+def is_complex(expr, complex_symbols=frozenset()) -> bool:
+    """Whether ``expr`` has a complex value in the generated code: it applies
+    :data:`COMPLEX_VALUED` functions or ``I`` outside ``re``, ``im``, ``Abs``,
+    or uses one of ``complex_symbols`` (complex temporaries).  The symbols of the
+    kernel (its arguments, callback results) are real."""
+    if isinstance(expr, sp.Symbol):
+        return expr in complex_symbols
+    if expr is sp.I or isinstance(expr, COMPLEX_VALUED):
+        return True
+    if isinstance(expr, (sp.re, sp.im, sp.Abs, sp.logic.boolalg.Boolean)) or not expr.args:
+        return False
+    return any(is_complex(a, complex_symbols) for a in expr.args)
+
+
+def complex_misuse(expr):
+    """The first subexpression of ``expr`` that applies to a complex value an
+    operation the generated code does not support (see :data:`COMPLEX_OPERATIONS`;
+    the special functions take real arguments), or None."""
+    if not expr.has(sp.I, *COMPLEX_VALUED):
+        return None
+    for node in sp.preorder_traversal(expr):
+        if not node.args or not any(is_complex(a) for a in node.args):
+            continue
+        if isinstance(node, COMPLEX_OPERATIONS):
+            continue
+        if isinstance(node, sp.Pow) and node.exp.is_Integer:
+            continue
+        return node
+    return None
+
+
 class PrinterMixin:
     """Overrides for :class:`sympy.printing.codeprinter.CodePrinter` subclasses."""
 
@@ -189,6 +238,22 @@ class PrinterMixin:
     def _print_Hypot(self, expr):
         a, b = expr.args
         return f"{self._hypot}({self._print(a)}, {self._print(b)})"
+
+    #: special function class -> name of its helper in the generated code
+    _helper_names = {}
+
+    def _print_helper_call(self, expr):
+        args = ", ".join(self._print(a) for a in expr.args)
+        return f"{self._helper_names[type(expr)]}({args})"
+
+    _print_Sinc = _print_Atan2c = _print_Ediv = _print_EllipseDepth = _print_helper_call
+
+    def _nested(self, name, args):
+        """``name(a0, name(a1, ...))``: a binary function applied to several arguments."""
+        text = self._print(args[-1])
+        for a in reversed(args[:-1]):
+            text = f"{name}({self._print(a)}, {text})"
+        return text
 
     def _print_Float(self, expr):
         return float_literal(expr)
