@@ -64,14 +64,14 @@ import sympy as sp
 # ---------------------------------------------------------------------------
 # parameters of the double-precision algorithms (exact, shared with the tests)
 # ---------------------------------------------------------------------------
-#: Ediv: the power series is used where max(|p|, |q|) < EDIV_SERIES_RADIUS
+#: Ediv: the power series is used where ``max(|p|, |q|) < EDIV_SERIES_RADIUS``
 EDIV_SERIES_RADIUS = 2
-#: Ediv: terms of the series, n = 1 .. EDIV_SERIES_TERMS (the first omitted term
-#: is below 1.1e-18 on the disk of radius 2, where |Ediv| >= 0.35)
+#: Ediv: terms of the series, ``n = 1 .. EDIV_SERIES_TERMS`` (the first omitted term
+#: is below 1.1e-18 on the disk of radius 2, where ``|Ediv| >= 0.35``)
 EDIV_SERIES_TERMS = 24
-#: Atan2c: atan(t)/t by its series where |t| = |p*n/d| <= ATAN2C_SERIES_BOUND
+#: Atan2c: ``atan(t)/t`` by its series where ``|t| = |p*n/d| <= ATAN2C_SERIES_BOUND``
 ATAN2C_SERIES_BOUND = sp.Rational(1, 10000)
-#: Atan2c: coefficients of atan(t)/t = 1 - t**2/3 + t**4/5 - t**6/7 + O(t**8)
+#: Atan2c: coefficients of ``atan(t)/t = 1 - t**2/3 + t**4/5 - t**6/7 + O(t**8)``
 ATAN_SERIES = (sp.Integer(1), sp.Rational(-1, 3), sp.Rational(1, 5), sp.Rational(-1, 7))
 
 

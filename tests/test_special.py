@@ -542,7 +542,7 @@ def _one_output(expr, name="bad"):
                       claim_id="test.bad")
 
 
-def test_complex_values_are_refused_where_the_code_cannot_hold_them():
+def test_complex_values_are_refused_where_the_code_cannot_hold_them(tmp_path):
     with pytest.raises(GeneratorError, match="complex-valued; take sympy.re"):
         lower(_one_output(Ediv(p, q) + 1))
     with pytest.raises(GeneratorError, match="applies atan to a complex value"):
@@ -552,10 +552,21 @@ def test_complex_values_are_refused_where_the_code_cannot_hold_them():
     with pytest.raises(GeneratorError, match="applies Sinc to a complex value"):
         lower(_one_output(Sinc(sp.re(Ediv(p, q)) + sp.I)))
     # re/im/Abs of products and powers are fine; the C temporaries are complex
-    k = lower(_one_output(sp.re(Ediv(p, q) ** 2) + sp.Abs(Ediv(p, q)) * sp.im(Ediv(p, q)), "ok"))
-    _, c = c_printer.render_library([k], generate.header([k], "t", "c"), "brushsym_numeric.h")
+    k = lower(_one_output(sp.re(Ediv(p, q) ** 2) + sp.Abs(Ediv(p, q)) * sp.im(Ediv(p, q))
+                          + sp.im(sp.I * Ediv(p, q) ** 7 / (1 + Ediv(q, q))), "ok"))
+    mod = import_generated(tmp_path, [k], "complex_numeric")
+    h, c = c_printer.render_library([k], generate.header([k], "t", "c"), "brushsym_numeric.h")
     assert "const double _Complex _t0 = brushsym_ediv_(p, q);" in c
-    assert "#include <complex.h>" in c and "cabs(_t0)" in c
+    assert "#include <complex.h>" in c and "cabs(_t0)" in c and "cpow(_t0, 7)" in c
+    (tmp_path / "brushsym_numeric.h").write_text(h)
+    (tmp_path / "brushsym_numeric.c").write_text(c)
+    lib = CLibrary(compile_library(tmp_path, srcdir=tmp_path), kernels=mod.KERNELS)
+    pv, qv = np.linspace(-5, 5, 23), np.linspace(3, -2, 23)
+    e = np.array([complex(special.mp_ediv(s, t)) for s, t in zip(pv, qv)])
+    e0 = np.array([complex(special.mp_ediv(t, t)) for t in qv])
+    want = (e ** 2).real + np.abs(e) * e.imag + (1j * e ** 7 / (1 + e0)).imag
+    for got in (mod.ok(pv, qv).out, lib.call("ok", pv, qv)[0]):
+        np.testing.assert_allclose(got, want, rtol=1e-13, atol=1e-15)
 
 
 def test_helpers_are_written_only_when_used(generated):
@@ -565,6 +576,9 @@ def test_helpers_are_written_only_when_used(generated):
     k, mod, src = generated
     c = (src / "brushsym_numeric.c").read_text()
     assert c.count("static inline double _Complex brushsym_ediv_(") == 1
+    # one Ediv per point, held in one complex temporary, of which re and im are taken
+    assert c.count("brushsym_ediv_(p2, q)") == 1 and "creal(_t" in c and "cimag(_t" in c
+    assert open(mod.__file__).read().count("_brushsym_ediv(p2, q)") == 1
     assert helpers.used_helpers(k.exprs) == ["sinc", "atan2c", "ediv_series", "ediv",
                                              "double_double", "ellipse_depth"]
     # the NumPy module needs numpy only

@@ -113,6 +113,8 @@ class BrushsymCPrinter(PrinterMixin, C99CodePrinter):
         return f"{helpers.C_NAMES[sp.sign]}({self._print(expr.args[0])})"
 
     def _pow_fallback(self, expr):
+        if self._complex(expr.base):  # an integer power (complex_misuse refuses others)
+            return f"cpow({self._print(expr.base)}, {self._print(expr.exp)})"
         return C99CodePrinter._print_Pow(self, expr)
 
     def _print_Symbol(self, expr):
