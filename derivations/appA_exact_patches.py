@@ -391,8 +391,8 @@ def rectangle_regular(atan2c=None):
     # P2: entry (x_0, b) on the edge towards the centre (56b)
     A2 = (GB - GW) * (2 - GW - GB)  # g^2 (x_0^2 - x^2)
     x02 = sp.sqrt(x ** 2 + A2 / pg ** 2)
-    dx2 = sp.Piecewise((A2 / (pg ** 2 * (x02 + x)), x > 0), (x02 - x, True))
-    N2 = dx2 * q + x * (GB - GW)
+    dx2p, dx2n = A2 / (pg ** 2 * (x02 + x)), x02 - x  # x > 0: no cancellation; x <= 0: none either
+    N2p, N2n = dx2p * q + x * (GB - GW), dx2n * q + x * (GB - GW)
     D2 = q * (1 - GB) + pg ** 2 * x * x02
     # P3: entry (x_0, -b) on the far edge (56c), x < 0
     A3 = (GW + GB) * (2 + GB - GW)  # g^2 (x^2 - x_0^2)
@@ -402,9 +402,11 @@ def rectangle_regular(atan2c=None):
     D3 = q * (1 + GB) + pg ** 2 * x * x03
     in3 = sp.And(x < 0, pg ** 2 * x ** 2 > A3)
     in2 = A2 < pg ** 2 * (a - x) * (a + x)
-    Sig = sp.Piecewise((_atan_ratio(G_, N3, D3, atan2c), in3), (_atan_ratio(G_, N2, D2, atan2c), in2),
-                       (_atan_ratio(G_, N1, D1, atan2c), True))
-    return dict(Sigma=Sig, regions=(in3, in2), parts=((N1, D1), (N2, D2), (N3, D3)))
+    branches = [(_atan_ratio(G_, N3, D3, atan2c), in3),
+                (_atan_ratio(G_, N2p, D2, atan2c), sp.And(in2, x > 0)),
+                (_atan_ratio(G_, N2n, D2, atan2c), in2),
+                (_atan_ratio(G_, N1, D1, atan2c), True)]
+    return dict(Sigma=sp.Piecewise(*branches), branches=branches, regions=(in3, in2))
 
 
 def ellipse_regular(atan2c=None, depth=None):
@@ -420,10 +422,10 @@ def ellipse_regular(atan2c=None, depth=None):
     gdw = pg ** 2 * a ** 2 * e / (2 - c * (GW0 + GW))  # g (w_0 - w)
     A0 = a ** 2 * e * (2 - (GW0 + GW)) / (2 - c * (GW0 + GW))  # x_0^2 - x^2
     x0 = sp.sqrt(x ** 2 + A0)
-    dx = sp.Piecewise((A0 / (x0 + x), x > 0), (x0 - x, True))
-    N = dx * q + x * gdw
     D = q * (1 - GW0) + pg ** 2 * x * x0
-    return dict(Sigma=_atan_ratio(G_, N, D, atan2c), parts=(N, D), x0=x0, gw0=GW0)
+    branches = [(_atan_ratio(G_, (A0 / (x0 + x)) * q + x * gdw, D, atan2c), x > 0),
+                (_atan_ratio(G_, (x0 - x) * q + x * gdw, D, atan2c), True)]
+    return dict(Sigma=sp.Piecewise(*branches), branches=branches, x0=x0, gw0=GW0)
 
 
 # --------------------------------------------------------------------------
@@ -433,32 +435,51 @@ from brushsym import special as SF  # noqa: E402
 from brushsym.checks import Domain, NumericCompare, NumericZero  # noqa: E402
 from brushsym.claims import kernel  # noqa: E402
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output  # noqa: E402
-from brushsym.derivations.sect3_exact import regular_K, regular_x0  # noqa: E402
+from brushsym.derivations.sect3_exact import Ediv_closed, regular_K, regular_x0  # noqa: E402
 
 cg, phi_ = S.chi_gamma, S.phi
 PATCH_EQ = {"rectangle": "55", "ellipse": "65"}
 
 
 def _ediv_special(p, q):
-    return SF.EdivRe(p, q), SF.EdivIm(p, q)
+    D = SF.Ediv(p, q)
+    return sp.re(D), sp.im(D)
 
 
-def regular_solution(patch, special=True, params="paper"):
+def _sin_over(z):
+    return sp.sin(z) / z
+
+
+def regular_solution(patch, special=True, params="paper", keep_ediv=False):
     """u^- = Sigma K(x, Sigma) on a patch.  ``special``: written with the functions of
     :mod:`brushsym.special` (as generated) or with their closed forms; ``params``:
     ``"paper"`` in (phi, chi_gamma) as the paper, ``"spins"`` in (phi_gamma, phi_psi)."""
+    branches = regular_branches(patch, special, params, keep_ediv)
+    Sig = sp.Piecewise(*[(sg, c) for sg, _, c in branches])
+    u = sp.Matrix([sp.Piecewise(*[(ub[i], c) for _, ub, c in branches]) for i in range(2)])
+    return Sig, u
+
+
+def regular_branches(patch, special=True, params="paper", keep_ediv=False):
+    """[(Sigma_i, u_i, condition_i)]: the regular steady state branch by branch (a Piecewise
+    at the top, so that each output of a kernel is one branch per region)."""
     at = SF.Atan2c if special else None
     if patch == "rectangle":
-        Sig = rectangle_regular(atan2c=at)["Sigma"]
+        br = rectangle_regular(atan2c=at)["branches"]
     else:
-        Sig = ellipse_regular(atan2c=at, depth=SF.EllipseDepth if special else None)["Sigma"]
+        br = ellipse_regular(atan2c=at, depth=SF.EllipseDepth if special else None)["branches"]
     kw = dict(ediv=_ediv_special, sinc=SF.Sinc) if special else {}
-    if params == "paper":
-        Sig = Sig.subs(pg, cg * phi_)
-        K = regular_K(Sig, phi=phi_, phi_psi=(1 - cg) * phi_, **kw)
-    else:
-        K = regular_K(Sig, **kw)
-    return Sig, Sig * K
+    if keep_ediv:  # closed forms for all but Ediv (which has its own tests)
+        kw = dict(ediv=_ediv_special, sinc=_sin_over)
+    out = []
+    for Sig, cond in br:
+        if params == "paper":
+            Sig, cond = Sig.subs(pg, cg * phi_), sp.sympify(cond).subs(pg, cg * phi_)
+            K = regular_K(Sig, phi=phi_, phi_psi=(1 - cg) * phi_, **kw)
+        else:
+            K = regular_K(Sig, **kw)
+        out.append((Sig, Sig * K, cond))
+    return out
 
 
 def paper_solution(patch):
@@ -523,12 +544,19 @@ def _regular_claim(patch):
                      f"ODEs (16) back to the leading edge and forward again, for both signs of phi_gamma.")
     def _body():
         Sig, u = regular_solution(patch, special=True, params="spins")
-        Sig_c, u_c = regular_solution(patch, special=False, params="spins")
+        _, u_c = regular_solution(patch, special=False, params="spins", keep_ediv=True)
         paper = paper_solution(patch)
+        dp, dq = sp.symbols("p q", real=True)
+
+        def partial_expand(e):
+            return e.replace(lambda f: isinstance(f, (SF.Sinc, SF.Atan2c, SF.EllipseDepth)),
+                             lambda f: f._elementary(*f.args))
+
         checks = [
-            ExactZero("the special functions' closed forms give the regular form",
-                      lambda: SF.expand_special(u) - u_c.replace(sp.sinc, lambda z: sp.sin(z) / z),
-                      strategies=(("as is", lambda e: e),)),
+            ExactZero("Sinc, Atan2c, EllipseDepth replaced by their definitions give the regular form",
+                      lambda: partial_expand(u) - u_c, strategies=(("as is", lambda e: e),)),
+            ExactZero("Ediv(p, q) is the divided difference of E used by claim exact.regular_form",
+                      lambda: sp.simplify(SF.expand_special(SF.Ediv(dp, dq)) - Ediv_closed(dp, dq))),
             NumericZero("regular form - paper's form (40 digits)", lambda: u - paper,
                         _domain(patch, 15), n=64, dps=40, tol=sp.Float("1e-25"),
                         scale=sp.sqrt(sx ** 2 + sy ** 2) * a + (pg.__abs__() + pp.__abs__()) * a ** 2),
@@ -596,15 +624,16 @@ def _steady_kernel(patch):
 def _global_kernel(patch):
     @kernel(f"exact_u_{patch}", claim=f"exact.{patch}.regular")
     def _k():
-        Sig, _ = regular_solution(patch, special=True, params="paper")
+        branches = regular_branches(patch, special=True, params="paper")
+        Sig = sp.Piecewise(*[(sg, c) for sg, _, c in branches])
         s = S.s
         U0x, U0y = sp.Function("U_x0", real=True), sp.Function("U_y0", real=True)
         kw = dict(ediv=_ediv_special, sinc=SF.Sinc, phi=phi_, phi_psi=(1 - cg) * phi_)
         x0 = regular_x0(s, sinc=SF.Sinc, phi_gamma=cg * phi_)
-        steady = Sig * regular_K(Sig, **kw)
         trans = (M.rotation_turn(s, (1 - cg) * phi_) * sp.Matrix([U0x(x0[0], x0[1]), U0y(x0[0], x0[1])])
                  + s * regular_K(s, **kw))
-        u = [sp.Piecewise((steady[i], Sig <= s), (trans[i], True)) for i in range(2)]
+        u = [sp.Piecewise(*[(sp.Piecewise((ub[i], sg <= s), (trans[i], True)), c) for sg, ub, c in branches])
+             for i in range(2)]
         return KernelSpec(
             doc=f"Bristle deflection of the exact theory with vanishing sliding after a step in the slips "
                 f"at s = 0, Eqs. (36), (27), (33), on the {patch} patch (Eq. {PATCH_EQ[patch]}): u_t^- "

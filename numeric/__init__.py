@@ -8,6 +8,10 @@
 #   classic_u_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
 #   classic_u_steady_ellipse: classic.ellipse.solution (brushsym.derivations.sect4_1_classic)
 #   classic_u_steady_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
+#   exact_u_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
+#   exact_u_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
+#   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
+#   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
 #   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
 """Generated evaluators of brushsym: the NumPy module :mod:`brushsym.numeric.brushsym_numeric`
 and the C99 library ``brushsym_numeric.h`` / ``brushsym_numeric.c``.

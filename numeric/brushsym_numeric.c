@@ -9,11 +9,16 @@
  *   classic_u_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_ellipse: classic.ellipse.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
+ *   exact_u_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
+ *   exact_u_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
+ *   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
+ *   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
  *   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
  */
 
 #include "brushsym_numeric.h"
 
+#include <complex.h>
 #include <math.h>
 #include <stddef.h>
 
@@ -30,6 +35,188 @@ static int brushsym_fail_(brushsym_error *err, int code, size_t index, const cha
         err->message = message;
     }
     return code;
+}
+
+/* ------------------------------------------------------------------------ */
+/* special functions (brushsym.special) */
+/* ------------------------------------------------------------------------ */
+
+/* sin(z)/z, 1 at z = 0 (brushsym.special.Sinc) */
+static inline double brushsym_sinc_(double z)
+{
+    return z != 0.0 ? sin(z) / z : 1.0;
+}
+
+/* atan2(p*n, d)/p, n/d at p = 0 for d > 0 (brushsym.special.Atan2c): the series of
+   atan(t)/t, t = p*n/d, where d > 0 and |t| <= 0.0001, else atan2(n, d/|p|)/|p|,
+   which does not underflow where p*n would */
+static inline double brushsym_atan2c_(double p, double n, double d)
+{
+    const double r = n / d, t = p * r;
+    if (d > 0.0 && fabs(t) <= 0.0001) {
+        const double t2 = t * t;
+        return r * (1.0 + t2 * (-0.3333333333333333 + t2 * (0.2 + t2 * (-0.14285714285714285))));
+    }
+    return atan2(n, d / fabs(p)) / fabs(p);
+}
+
+/* Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],
+   Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference,
+   by synthetic division and Horner's scheme) */
+static inline void brushsym_ediv_series_(double p, double q, double *re, double *im)
+{
+    const double u = p * p, v = q * q, s = p + q;
+    double ab = 6.446950284384474e-26, ad = ab;
+    double bb = -1.6117375710961184e-24, bd = bb, bv = bb;
+    ab = -3.868170170630684e-23 + u * ab;
+    ad = ab + v * ad;
+    ab = 1.9572941063391263e-20 + u * ab;
+    ad = ab + v * ad;
+    ab = -8.22063524662433e-18 + u * ab;
+    ad = ab + v * ad;
+    ab = 2.8114572543455206e-15 + u * ab;
+    ad = ab + v * ad;
+    ab = -7.647163731819816e-13 + u * ab;
+    ad = ab + v * ad;
+    ab = 1.6059043836821613e-10 + u * ab;
+    ad = ab + v * ad;
+    ab = -2.505210838544172e-08 + u * ab;
+    ad = ab + v * ad;
+    ab = 2.7557319223985893e-06 + u * ab;
+    ad = ab + v * ad;
+    ab = -0.0001984126984126984 + u * ab;
+    ad = ab + v * ad;
+    ab = 0.008333333333333333 + u * ab;
+    ad = ab + v * ad;
+    ab = -0.16666666666666666 + u * ab;
+    ad = ab + v * ad;
+    bb = 8.896791392450574e-22 + u * bb;
+    bd = bb + v * bd;
+    bb = -4.110317623312165e-19 + u * bb;
+    bd = bb + v * bd;
+    bb = 1.5619206968586225e-16 + u * bb;
+    bd = bb + v * bd;
+    bb = -4.779477332387385e-14 + u * bb;
+    bd = bb + v * bd;
+    bb = 1.1470745597729725e-11 + u * bb;
+    bd = bb + v * bd;
+    bb = -2.08767569878681e-09 + u * bb;
+    bd = bb + v * bd;
+    bb = 2.755731922398589e-07 + u * bb;
+    bd = bb + v * bd;
+    bb = -2.48015873015873e-05 + u * bb;
+    bd = bb + v * bd;
+    bb = 0.001388888888888889 + u * bb;
+    bd = bb + v * bd;
+    bb = -0.041666666666666664 + u * bb;
+    bd = bb + v * bd;
+    bv = 8.896791392450574e-22 + v * bv;
+    bv = -4.110317623312165e-19 + v * bv;
+    bv = 1.5619206968586225e-16 + v * bv;
+    bv = -4.779477332387385e-14 + v * bv;
+    bv = 1.1470745597729725e-11 + v * bv;
+    bv = -2.08767569878681e-09 + v * bv;
+    bv = 2.755731922398589e-07 + v * bv;
+    bv = -2.48015873015873e-05 + v * bv;
+    bv = 0.001388888888888889 + v * bv;
+    bv = -0.041666666666666664 + v * bv;
+    bv = 0.5 + v * bv;
+    *re = s * ad;
+    *im = bv + p * s * bd;
+}
+
+/* Ediv(p, q) = (E(p) - E(q))/(p - q), E(z) = (exp(i z) - 1)/(i z), E'(p) at p = q
+   (brushsym.special.Ediv).  With |P| >= |Q|: the series for |P| < 2; else
+   (exp(i r) E(delta) - E(r))/P with r = Q, delta = P - r (its rounding error added to
+   first order), or for Q near -P the reflection (delta Ediv(P, r) + 2 i Im E(r))/(P - Q)
+   with r = -Q, delta = P + Q (exact) */
+static inline double _Complex brushsym_ediv_(double p, double q)
+{
+    const int swap = fabs(q) > fabs(p) || (fabs(q) == fabs(p) && q > p);
+    const double P = swap ? q : p, Q = swap ? p : q;
+    double re, im;
+    if (!(fabs(P) >= 2.0)) {
+        brushsym_ediv_series_(P, Q, &re, &im);
+    } else {
+        const int reflect = (P < 0.0) != (Q < 0.0) && Q != 0.0 && 2.0 * fabs(Q) >= fabs(P);
+        const double r = reflect ? -Q : Q;
+        const double d = P - r, t = d - P, dlo = (P - (d - t)) + (-r - t);
+        const double hr = 0.5 * r, cr = cos(hr), sr = sin(hr);
+        const double gr = r != 0.0 ? sr / hr : 1.0;
+        const double er_re = cr * cr - sr * sr, er_im = 2.0 * cr * sr;
+        const double Er_re = cr * gr, Er_im = sr * gr;
+        const double hd = 0.5 * d, cd = cos(hd), sd = sin(hd);
+        const double gd = d != 0.0 ? sd / hd : 1.0;
+        const double f = d != 0.0 ? dlo / d : 0.0;
+        const double Ed0_re = cd * gd, Ed0_im = sd * gd;
+        const double Ed_re = Ed0_re + f * (1.0 - d * Ed0_im - Ed0_re);
+        const double Ed_im = Ed0_im + f * (d * Ed0_re - Ed0_im);
+        const double W_re = er_re * Ed_re - er_im * Ed_im - Er_re;
+        const double W_im = er_re * Ed_im + er_im * Ed_re - Er_im;
+        if (reflect) {
+            const double g = d / P, h = P - Q;
+            re = (g * W_re) / h;
+            im = (g * W_im + 2.0 * Er_im) / h;
+        } else {
+            re = W_re / P;
+            im = W_im / P;
+        }
+    }
+    return re + im * I;
+}
+
+/* p = a*b rounded, *err = a*b - p exactly (TwoProduct: fma where it is a hardware
+   instruction, else Dekker's product with Veltkamp's splitting, |a|, |b| < 2^995) */
+static inline double brushsym_two_prod_(double a, double b, double *err)
+{
+    const double p = a * b;
+#ifdef FP_FAST_FMA
+    *err = fma(a, b, -p);
+#else
+    const double sa = 134217729.0 * a, sb = 134217729.0 * b;
+    const double ah = sa - (sa - a), bh = sb - (sb - b);
+    const double al = a - ah, bl = b - bh;
+    *err = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+#endif
+    return p;
+}
+
+/* (a*b)^2 as hi + *lo, with a relative error of a few 2^-106 */
+static inline double brushsym_dd_square_(double a, double b, double *lo)
+{
+    double l, e;
+    const double h = brushsym_two_prod_(a, b, &l);
+    const double hh = brushsym_two_prod_(h, h, &e);
+    *lo = e + l * (2.0 * h + l);
+    return hh;
+}
+
+/* 1 - x^2/a^2 - y^2/b^2 (brushsym.special.EllipseDepth) with a small relative error
+   near the ellipse: (a2 b2 - b2 x2 - a2 y2)/(a2 b2) with the squares and their sum in
+   double-double, the arguments scaled by powers of 2 (exactly) when they are large or
+   small */
+static inline double brushsym_ellipse_depth_(double x, double y, double a, double b)
+{
+    double l1, l2, l3;
+    if (!(a >= 1e-60 && a <= 1e60 && b >= 1e-60 && b <= 1e60 && fabs(x) <= 1e60
+          && fabs(y) <= 1e60)) {
+        int ea, eb;
+        (void)frexp(a, &ea);
+        (void)frexp(b, &eb);
+        x = ldexp(x, -ea);
+        a = ldexp(a, -ea);
+        y = ldexp(y, -eb);
+        b = ldexp(b, -eb);
+    }
+    {
+        const double h1 = brushsym_dd_square_(a, b, &l1);
+        const double h2 = brushsym_dd_square_(b, x, &l2);
+        const double h3 = brushsym_dd_square_(a, y, &l3);
+        const double s1 = h1 - h2, t1 = s1 - h1, e1 = (h1 - (s1 - t1)) + (-h2 - t1);
+        const double s2 = s1 - h3, t2 = s2 - s1, e2 = (s1 - (s2 - t2)) + (-h3 - t2);
+        const double quot = (s2 + ((e1 + e2) + ((l1 - l2) - l3))) / h1;
+        return quot - quot * (l1 / h1);
+    }
 }
 
 const char *brushsym_strerror(int code)
@@ -890,6 +1077,1297 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
         if (!isfinite(uy[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
                                   "condition finite output uy (lateral deflection u_y^-, m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* exact_u_ellipse */
+/* ------------------------------------------------------------------------ */
+
+/* a > 0 (semilength of the patch), Eq. (65) */
+static int exact_u_ellipse_check0_(double a)
+{
+    return a > 0;
+}
+
+/* b > 0 (semiwidth of the patch), Eq. (65) */
+static int exact_u_ellipse_check1_(double b)
+{
+    return b > 0;
+}
+
+/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
+static int exact_u_ellipse_check2_(double x, double y, double a, double b)
+{
+    return (fabs(y) <= b) && (y*y/(b*b) + x*x/(a*a) <= 1.000000000001);
+}
+
+/* b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) */
+static int exact_u_ellipse_check3_(double phi, double chi_gamma, double b)
+{
+    return b*fabs(chi_gamma*phi) < 1;
+}
+
+/* a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69) */
+static int exact_u_ellipse_check4_(double phi, double chi_gamma, double a, double b)
+{
+    return (a*a - (b*b))*fabs(chi_gamma*phi) <= b;
+}
+
+/* s >= 0 (travelled distance), Eq. (11) */
+static int exact_u_ellipse_check5_(double s)
+{
+    return s >= 0;
+}
+
+/* exact_u_ellipse at one point */
+static int exact_u_ellipse_point_(double x, double y, double s, double sigma_x, double sigma_y,
+                                  double phi, double chi_gamma, double a, double b,
+                                  brushsym_callback2 ic, void *ic_ctx, double *ux, double *uy,
+                                  double *Sigma, const char **msg)
+{
+    const double _t0 = x > 0;
+    const double _t1 = chi_gamma*phi;
+    const double _t2 = a*a;
+    const double _t3 = -_t2/(b*b) + 1;
+    const double _t4 = _t1*y;
+    const double _t5 = x*x;
+    const double _t6 = chi_gamma*chi_gamma*phi*phi;
+    const double _t7 = 2*_t4 + _t6*(_t2 - _t5 - (y*y));
+    const double _t8 = _t7/(sqrt(-_t3*_t7 + 1) + 1);
+    const double _t9 = _t4 + _t8;
+    const double _t10 = _t2*brushsym_ellipse_depth_(x, y, a, b)/(-_t3*_t9 + 2);
+    const double _t11 = _t6*x;
+    const double _t12 = 1 - _t4;
+    const double _t13 = _t10*(2 - _t9);
+    const double _t14 = sqrt(_t13 + _t5);
+    if (_t0 && (s >= brushsym_atan2c_(fabs(_t1), _t10*_t11 + _t12*_t13/(_t14 + x), _t11*_t14 + _t12*(1 - _t8)))) {
+        const double _t15 = chi_gamma*phi;
+        const double _t16 = a*a;
+        const double _t17 = -_t16/(b*b) + 1;
+        const double _t18 = _t15*y;
+        const double _t19 = x*x;
+        const double _t20 = chi_gamma*chi_gamma*phi*phi;
+        const double _t21 = 2*_t18 + _t20*(_t16 - _t19 - (y*y));
+        const double _t22 = _t21/(sqrt(-_t17*_t21 + 1) + 1);
+        const double _t23 = _t18 + _t22;
+        const double _t24 = _t16*brushsym_ellipse_depth_(x, y, a, b)/(-_t17*_t23 + 2);
+        const double _t25 = _t20*x;
+        const double _t26 = 1 - _t18;
+        const double _t27 = _t24*(2 - _t23);
+        const double _t28 = sqrt(_t19 + _t27);
+        const double _t29 = brushsym_atan2c_(fabs(_t15), _t24*_t25 + _t26*_t27/(_t28 + x), _t25*_t28 + _t26*(1 - _t22));
+        const double _t30 = _t29*phi;
+        const double _t31 = 1 - chi_gamma;
+        const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
+        const double _t33 = (1.0/2.0)*_t30;
+        const double _t34 = sin(_t33);
+        const double _t35 = cos(_t33);
+        const double _t36 = phi*brushsym_sinc_(_t33);
+        const double _t37 = _t31*_t33;
+        const double _t38 = brushsym_sinc_(_t37);
+        const double _t39 = cos(_t37);
+        const double _t40 = sin(_t37);
+        *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y));
+        *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x));
+    } else {
+        if (x > 0) {
+            const double _t41 = phi*s;
+            const double _t42 = _t41*chi_gamma;
+            const double _t43 = cos(_t42);
+            const double _t44 = sin(_t42);
+            const double _t45 = (1.0/2.0)*_t42;
+            const double _t46 = s*brushsym_sinc_(_t45);
+            double _ic0[2] = {NAN, NAN};
+            ic(_t43*x - _t44*y + _t46*cos(_t45), _t43*y + _t44*x + _t46*sin(_t45), _ic0, ic_ctx);
+            if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                *msg = "condition finite values of the callback ic violated";
+                return BRUSHSYM_E_CALLBACK;
+            }
+            const double _t47 = _t41*(1 - chi_gamma);
+            const double _t48 = cos(_t47);
+            const double _t49 = sin(_t47);
+            const double _Complex _t50 = brushsym_ediv_(_t41, _t47);
+            const double _t51 = (1.0/2.0)*_t41;
+            const double _t52 = sin(_t51);
+            const double _t53 = cos(_t51);
+            const double _t54 = phi*brushsym_sinc_(_t51);
+            const double _t55 = (1.0/2.0)*_t47;
+            const double _t56 = brushsym_sinc_(_t55);
+            const double _t57 = cos(_t55);
+            const double _t58 = sin(_t55);
+            *ux = _ic0[0]*_t48 - _ic0[1]*_t49 + s*(_t41*creal(_t50) + _t54*(-_t52*x - _t53*y) + _t56*(_t57*sigma_x - _t58*sigma_y));
+            *uy = _ic0[0]*_t49 + _ic0[1]*_t48 + s*(_t41*cimag(_t50) + _t54*(-_t52*y + _t53*x) + _t56*(_t57*sigma_y + _t58*sigma_x));
+        } else {
+            const double _t59 = chi_gamma*phi;
+            const double _t60 = a*a;
+            const double _t61 = -_t60/(b*b) + 1;
+            const double _t62 = _t59*y;
+            const double _t63 = x*x;
+            const double _t64 = chi_gamma*chi_gamma*phi*phi;
+            const double _t65 = 2*_t62 + _t64*(_t60 - _t63 - (y*y));
+            const double _t66 = _t65/(sqrt(-_t61*_t65 + 1) + 1);
+            const double _t67 = _t62 + _t66;
+            const double _t68 = _t60*brushsym_ellipse_depth_(x, y, a, b)/(-_t61*_t67 + 2);
+            const double _t69 = _t64*x;
+            const double _t70 = 1 - _t62;
+            const double _t71 = sqrt(_t63 + _t68*(2 - _t67));
+            if (s >= brushsym_atan2c_(fabs(_t59), _t68*_t69 + _t70*(_t71 - x), _t69*_t71 + _t70*(1 - _t66))) {
+                const double _t72 = chi_gamma*phi;
+                const double _t73 = a*a;
+                const double _t74 = -_t73/(b*b) + 1;
+                const double _t75 = _t72*y;
+                const double _t76 = x*x;
+                const double _t77 = chi_gamma*chi_gamma*phi*phi;
+                const double _t78 = 2*_t75 + _t77*(_t73 - _t76 - (y*y));
+                const double _t79 = _t78/(sqrt(-_t74*_t78 + 1) + 1);
+                const double _t80 = _t75 + _t79;
+                const double _t81 = _t73*brushsym_ellipse_depth_(x, y, a, b)/(-_t74*_t80 + 2);
+                const double _t82 = _t77*x;
+                const double _t83 = 1 - _t75;
+                const double _t84 = sqrt(_t76 + _t81*(2 - _t80));
+                const double _t85 = brushsym_atan2c_(fabs(_t72), _t81*_t82 + _t83*(_t84 - x), _t82*_t84 + _t83*(1 - _t79));
+                const double _t86 = _t85*phi;
+                const double _t87 = 1 - chi_gamma;
+                const double _Complex _t88 = brushsym_ediv_(_t86, _t86*_t87);
+                const double _t89 = (1.0/2.0)*_t86;
+                const double _t90 = sin(_t89);
+                const double _t91 = cos(_t89);
+                const double _t92 = phi*brushsym_sinc_(_t89);
+                const double _t93 = _t87*_t89;
+                const double _t94 = brushsym_sinc_(_t93);
+                const double _t95 = cos(_t93);
+                const double _t96 = sin(_t93);
+                *ux = _t85*(_t86*creal(_t88) + _t92*(-_t90*x - _t91*y) + _t94*(_t95*sigma_x - _t96*sigma_y));
+                *uy = _t85*(_t86*cimag(_t88) + _t92*(-_t90*y + _t91*x) + _t94*(_t95*sigma_y + _t96*sigma_x));
+            } else {
+                const double _t97 = phi*s;
+                const double _t98 = _t97*chi_gamma;
+                const double _t99 = cos(_t98);
+                const double _t100 = sin(_t98);
+                const double _t101 = (1.0/2.0)*_t98;
+                const double _t102 = s*brushsym_sinc_(_t101);
+                double _ic0[2] = {NAN, NAN};
+                ic(-_t100*y + _t102*cos(_t101) + _t99*x, _t100*x + _t102*sin(_t101) + _t99*y, _ic0,
+                   ic_ctx);
+                if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                    *msg = "condition finite values of the callback ic violated";
+                    return BRUSHSYM_E_CALLBACK;
+                }
+                const double _t103 = _t97*(1 - chi_gamma);
+                const double _t104 = cos(_t103);
+                const double _t105 = sin(_t103);
+                const double _Complex _t106 = brushsym_ediv_(_t103, _t97);
+                const double _t107 = (1.0/2.0)*_t97;
+                const double _t108 = sin(_t107);
+                const double _t109 = cos(_t107);
+                const double _t110 = phi*brushsym_sinc_(_t107);
+                const double _t111 = (1.0/2.0)*_t103;
+                const double _t112 = brushsym_sinc_(_t111);
+                const double _t113 = cos(_t111);
+                const double _t114 = sin(_t111);
+                *ux = _ic0[0]*_t104 - _ic0[1]*_t105 + s*(_t110*(-_t108*x - _t109*y) + _t112*(_t113*sigma_x - _t114*sigma_y) + _t97*creal(_t106));
+                *uy = _ic0[0]*_t105 + _ic0[1]*_t104 + s*(_t110*(-_t108*y + _t109*x) + _t112*(_t113*sigma_y + _t114*sigma_x) + _t97*cimag(_t106));
+            }
+        }
+    }
+    if (_t0) {
+        const double _t115 = chi_gamma*phi;
+        const double _t116 = a*a;
+        const double _t117 = -_t116/(b*b) + 1;
+        const double _t118 = _t115*y;
+        const double _t119 = x*x;
+        const double _t120 = chi_gamma*chi_gamma*phi*phi;
+        const double _t121 = 2*_t118 + _t120*(_t116 - _t119 - (y*y));
+        const double _t122 = _t121/(sqrt(-_t117*_t121 + 1) + 1);
+        const double _t123 = _t118 + _t122;
+        const double _t124 = _t116*brushsym_ellipse_depth_(x, y, a, b)/(-_t117*_t123 + 2);
+        const double _t125 = _t120*x;
+        const double _t126 = 1 - _t118;
+        const double _t127 = _t124*(2 - _t123);
+        const double _t128 = sqrt(_t119 + _t127);
+        *Sigma = brushsym_atan2c_(fabs(_t115), _t124*_t125 + _t126*_t127/(_t128 + x), _t125*_t128 + _t126*(1 - _t122));
+    } else {
+        const double _t129 = chi_gamma*phi;
+        const double _t130 = a*a;
+        const double _t131 = -_t130/(b*b) + 1;
+        const double _t132 = _t129*y;
+        const double _t133 = x*x;
+        const double _t134 = chi_gamma*chi_gamma*phi*phi;
+        const double _t135 = 2*_t132 + _t134*(_t130 - _t133 - (y*y));
+        const double _t136 = _t135/(sqrt(-_t131*_t135 + 1) + 1);
+        const double _t137 = _t132 + _t136;
+        const double _t138 = _t130*brushsym_ellipse_depth_(x, y, a, b)/(-_t131*_t137 + 2);
+        const double _t139 = _t134*x;
+        const double _t140 = 1 - _t132;
+        const double _t141 = sqrt(_t133 + _t138*(2 - _t137));
+        *Sigma = brushsym_atan2c_(fabs(_t129), _t138*_t139 + _t140*(_t141 - x), _t139*_t141 + _t140*(1 - _t136));
+    }
+    return BRUSHSYM_OK;
+}
+
+/* exact_u_ellipse: the message of each test of exact_u_ellipse_tests0_, in order */
+static const char *const exact_u_ellipse_tests0_message[] = {
+    "condition x finite violated",
+    "condition y finite violated",
+    "condition s finite violated",
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition chi_gamma finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (65)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
+    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12) violated, Eq. (65)",
+    "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)",
+    "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3) violated, Eq. (69)",
+    "condition s >= 0 (travelled distance) violated, Eq. (11)"
+};
+
+/* exact_u_ellipse at one point, every argument finite and 6 conditions calling no callback: the
+   number (1-based) of the first failing test, or 0 */
+static int exact_u_ellipse_tests0_(double x, double y, double s, double sigma_x, double sigma_y,
+                                   double phi, double chi_gamma, double a, double b)
+{
+    if (!isfinite(x))
+        return 1;
+    if (!isfinite(y))
+        return 2;
+    if (!isfinite(s))
+        return 3;
+    if (!isfinite(sigma_x))
+        return 4;
+    if (!isfinite(sigma_y))
+        return 5;
+    if (!isfinite(phi))
+        return 6;
+    if (!isfinite(chi_gamma))
+        return 7;
+    if (!isfinite(a))
+        return 8;
+    if (!isfinite(b))
+        return 9;
+    if (!exact_u_ellipse_check0_(a))
+        return 10;
+    if (!exact_u_ellipse_check1_(b))
+        return 11;
+    if (!exact_u_ellipse_check2_(x, y, a, b))
+        return 12;
+    if (!exact_u_ellipse_check3_(phi, chi_gamma, b))
+        return 13;
+    if (!exact_u_ellipse_check4_(phi, chi_gamma, a, b))
+        return 14;
+    if (!exact_u_ellipse_check5_(s))
+        return 15;
+    return 0;
+}
+
+/* exact_u_ellipse: see brushsym_numeric.h */
+int brushsym_exact_u_ellipse(size_t n, const double *x, const double *y, const double *s,
+                             const double *sigma_x, const double *sigma_y, const double *phi,
+                             const double *chi_gamma, const double *a, const double *b,
+                             brushsym_callback2 ic, void *ic_ctx, double *ux, double *uy,
+                             double *Sigma, brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    int rc;
+    const char *msg = "";
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!x || !y || !s || !sigma_x || !sigma_y || !phi || !chi_gamma || !a || !b ||
+                  !ux || !uy || !Sigma))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    if (!ic)
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for the callback ic");
+    /* every argument finite and 6 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = exact_u_ellipse_tests0_(x[i], y[i], s[i], sigma_x[i], sigma_y[i], phi[i],
+                                              chi_gamma[i], a[i], b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 9 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              exact_u_ellipse_tests0_message[bad - 1]);
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        rc = exact_u_ellipse_point_(x[i], y[i], s[i], sigma_x[i], sigma_y[i], phi[i], chi_gamma[i],
+                                    a[i], b[i], ic, ic_ctx, &ux[i], &uy[i], &Sigma[i], &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+        if (!isfinite(ux[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output ux (longitudinal deflection u_x, m) violated");
+        if (!isfinite(uy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output uy (lateral deflection u_y, m) violated");
+        if (!isfinite(Sigma[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Sigma (distance travelled since the leading edge, Sigma(x), m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* exact_u_rectangle */
+/* ------------------------------------------------------------------------ */
+
+/* a > 0 (semilength of the patch), Eq. (55) */
+static int exact_u_rectangle_check0_(double a)
+{
+    return a > 0;
+}
+
+/* b > 0 (semiwidth of the patch), Eq. (55) */
+static int exact_u_rectangle_check1_(double b)
+{
+    return b > 0;
+}
+
+/* point inside the rectangular patch |x| <= a, |y| <= b, Eq. (55) */
+static int exact_u_rectangle_check2_(double x, double y, double a, double b)
+{
+    return (fabs(x) <= a) && (fabs(y) <= b);
+}
+
+/* b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) */
+static int exact_u_rectangle_check3_(double phi, double chi_gamma, double b)
+{
+    return b*fabs(chi_gamma*phi) < 1;
+}
+
+/* s >= 0 (travelled distance), Eq. (11) */
+static int exact_u_rectangle_check4_(double s)
+{
+    return s >= 0;
+}
+
+/* exact_u_rectangle at one point */
+static int exact_u_rectangle_point_(double x, double y, double s, double sigma_x, double sigma_y,
+                                    double phi, double chi_gamma, double a, double b,
+                                    brushsym_callback2 ic, void *ic_ctx, double *ux, double *uy,
+                                    double *Sigma, const char **msg)
+{
+    const double _t0 = x < 0;
+    const double _t2 = chi_gamma*chi_gamma;
+    const double _t3 = phi*phi;
+    const double _t4 = _t2*_t3;
+    const double _t5 = chi_gamma*phi;
+    const double _t7 = fabs(_t5);
+    const double _t8 = _t7*b;
+    const double _t6 = _t5*y;
+    const double _t9 = _t6 + _t8;
+    const double _t10 = -_t6 + _t8 + 2;
+    const double _t1 = x*x;
+    const double _t11 = _t10*_t9;
+    const double _t12 = _t1*_t4 > _t11;
+    const double _t13 = 1.0/_t2;
+    const double _t14 = 1.0/_t3;
+    const double _t15 = 1 - _t6;
+    const double _t16 = sqrt(_t1 - _t11*_t13*_t14);
+    if (_t0 && _t12 && (s >= brushsym_atan2c_(_t7, _t10*_t13*_t14*_t15*_t9/(_t16 - x) - _t9*x, _t15*(_t8 + 1) - _t16*_t4*x))) {
+        const double _t17 = chi_gamma*phi;
+        const double _t18 = fabs(_t17);
+        const double _t20 = _t18*b;
+        const double _t19 = _t17*y;
+        const double _t21 = _t19 + _t20;
+        const double _t22 = chi_gamma*chi_gamma;
+        const double _t23 = 1.0/_t22;
+        const double _t24 = phi*phi;
+        const double _t25 = 1.0/_t24;
+        const double _t26 = 1 - _t19;
+        const double _t27 = -_t19 + _t20 + 2;
+        const double _t28 = sqrt(-_t21*_t23*_t25*_t27 + x*x);
+        const double _t29 = brushsym_atan2c_(_t18, _t21*_t23*_t25*_t26*_t27/(_t28 - x) - _t21*x, -_t22*_t24*_t28*x + _t26*(_t20 + 1));
+        const double _t30 = _t29*phi;
+        const double _t31 = 1 - chi_gamma;
+        const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
+        const double _t33 = (1.0/2.0)*_t30;
+        const double _t34 = sin(_t33);
+        const double _t35 = cos(_t33);
+        const double _t36 = phi*brushsym_sinc_(_t33);
+        const double _t37 = _t31*_t33;
+        const double _t38 = brushsym_sinc_(_t37);
+        const double _t39 = cos(_t37);
+        const double _t40 = sin(_t37);
+        *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y));
+        *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x));
+    } else {
+        const double _t41 = chi_gamma*phi;
+        const double _t42 = _t41*y;
+        const double _t43 = b*fabs(_t41);
+        if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > (_t42 + _t43)*(-_t42 + _t43 + 2))) {
+            const double _t44 = phi*s;
+            const double _t45 = _t44*chi_gamma;
+            const double _t46 = cos(_t45);
+            const double _t47 = sin(_t45);
+            const double _t48 = (1.0/2.0)*_t45;
+            const double _t49 = s*brushsym_sinc_(_t48);
+            double _ic0[2] = {NAN, NAN};
+            ic(_t46*x - _t47*y + _t49*cos(_t48), _t46*y + _t47*x + _t49*sin(_t48), _ic0, ic_ctx);
+            if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                *msg = "condition finite values of the callback ic violated";
+                return BRUSHSYM_E_CALLBACK;
+            }
+            const double _t50 = _t44*(1 - chi_gamma);
+            const double _t51 = cos(_t50);
+            const double _t52 = sin(_t50);
+            const double _Complex _t53 = brushsym_ediv_(_t44, _t50);
+            const double _t54 = (1.0/2.0)*_t44;
+            const double _t55 = sin(_t54);
+            const double _t56 = cos(_t54);
+            const double _t57 = phi*brushsym_sinc_(_t54);
+            const double _t58 = (1.0/2.0)*_t50;
+            const double _t59 = brushsym_sinc_(_t58);
+            const double _t60 = cos(_t58);
+            const double _t61 = sin(_t58);
+            *ux = _ic0[0]*_t51 - _ic0[1]*_t52 + s*(_t44*creal(_t53) + _t57*(-_t55*x - _t56*y) + _t59*(_t60*sigma_x - _t61*sigma_y));
+            *uy = _ic0[0]*_t52 + _ic0[1]*_t51 + s*(_t44*cimag(_t53) + _t57*(-_t55*y + _t56*x) + _t59*(_t60*sigma_y + _t61*sigma_x));
+        } else {
+            const double _t62 = chi_gamma*chi_gamma;
+            const double _t63 = phi*phi;
+            const double _t64 = _t62*_t63;
+            const double _t65 = chi_gamma*phi;
+            const double _t67 = fabs(_t65);
+            const double _t68 = _t67*b;
+            const double _t66 = _t65*y;
+            const double _t69 = -_t66 + _t68;
+            const double _t70 = _t69*(-_t66 - _t68 + 2);
+            const double _t71 = 1 - _t66;
+            const double _t72 = _t70/(_t62*_t63);
+            const double _t73 = sqrt(_t72 + x*x);
+            if ((x > 0) && (_t64*(a - x)*(a + x) > _t70) && (s >= brushsym_atan2c_(_t67, _t69*x + _t71*_t72/(_t73 + x), _t64*_t73*x + _t71*(1 - _t68)))) {
+                const double _t74 = chi_gamma*phi;
+                const double _t75 = fabs(_t74);
+                const double _t77 = _t75*b;
+                const double _t76 = _t74*y;
+                const double _t78 = -_t76 + _t77;
+                const double _t79 = 1 - _t76;
+                const double _t80 = chi_gamma*chi_gamma;
+                const double _t81 = phi*phi;
+                const double _t82 = _t78*(-_t76 - _t77 + 2)/(_t80*_t81);
+                const double _t83 = sqrt(_t82 + x*x);
+                const double _t84 = brushsym_atan2c_(_t75, _t78*x + _t79*_t82/(_t83 + x), _t79*(1 - _t77) + _t80*_t81*_t83*x);
+                const double _t85 = _t84*phi;
+                const double _t86 = 1 - chi_gamma;
+                const double _Complex _t87 = brushsym_ediv_(_t85, _t85*_t86);
+                const double _t88 = (1.0/2.0)*_t85;
+                const double _t89 = sin(_t88);
+                const double _t90 = cos(_t88);
+                const double _t91 = phi*brushsym_sinc_(_t88);
+                const double _t92 = _t86*_t88;
+                const double _t93 = brushsym_sinc_(_t92);
+                const double _t94 = cos(_t92);
+                const double _t95 = sin(_t92);
+                *ux = _t84*(_t85*creal(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y));
+                *uy = _t84*(_t85*cimag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x));
+            } else {
+                const double _t96 = chi_gamma*phi;
+                const double _t97 = _t96*y;
+                const double _t98 = b*fabs(_t96);
+                if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t97 + _t98)*(-_t97 - _t98 + 2))) {
+                    const double _t99 = phi*s;
+                    const double _t100 = _t99*chi_gamma;
+                    const double _t101 = cos(_t100);
+                    const double _t102 = sin(_t100);
+                    const double _t103 = (1.0/2.0)*_t100;
+                    const double _t104 = s*brushsym_sinc_(_t103);
+                    double _ic0[2] = {NAN, NAN};
+                    ic(_t101*x - _t102*y + _t104*cos(_t103), _t101*y + _t102*x + _t104*sin(_t103),
+                       _ic0, ic_ctx);
+                    if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                        *msg = "condition finite values of the callback ic violated";
+                        return BRUSHSYM_E_CALLBACK;
+                    }
+                    const double _t105 = _t99*(1 - chi_gamma);
+                    const double _t106 = cos(_t105);
+                    const double _t107 = sin(_t105);
+                    const double _Complex _t108 = brushsym_ediv_(_t105, _t99);
+                    const double _t109 = (1.0/2.0)*_t99;
+                    const double _t110 = sin(_t109);
+                    const double _t111 = cos(_t109);
+                    const double _t112 = phi*brushsym_sinc_(_t109);
+                    const double _t113 = (1.0/2.0)*_t105;
+                    const double _t114 = brushsym_sinc_(_t113);
+                    const double _t115 = cos(_t113);
+                    const double _t116 = sin(_t113);
+                    *ux = _ic0[0]*_t106 - _ic0[1]*_t107 + s*(_t112*(-_t110*x - _t111*y) + _t114*(_t115*sigma_x - _t116*sigma_y) + _t99*creal(_t108));
+                    *uy = _ic0[0]*_t107 + _ic0[1]*_t106 + s*(_t112*(-_t110*y + _t111*x) + _t114*(_t115*sigma_y + _t116*sigma_x) + _t99*cimag(_t108));
+                } else {
+                    const double _t117 = chi_gamma*chi_gamma;
+                    const double _t118 = phi*phi;
+                    const double _t119 = _t117*_t118;
+                    const double _t120 = chi_gamma*phi;
+                    const double _t122 = fabs(_t120);
+                    const double _t123 = _t122*b;
+                    const double _t121 = _t120*y;
+                    const double _t124 = -_t121 + _t123;
+                    const double _t125 = _t124*(-_t121 - _t123 + 2);
+                    const double _t126 = 1 - _t121;
+                    const double _t127 = sqrt(x*x + _t125/(_t117*_t118));
+                    if ((_t119*(a - x)*(a + x) > _t125) && (s >= brushsym_atan2c_(_t122, _t124*x + _t126*(_t127 - x), _t119*_t127*x + _t126*(1 - _t123)))) {
+                        const double _t128 = chi_gamma*phi;
+                        const double _t129 = fabs(_t128);
+                        const double _t131 = _t129*b;
+                        const double _t130 = _t128*y;
+                        const double _t132 = -_t130 + _t131;
+                        const double _t133 = 1 - _t130;
+                        const double _t134 = chi_gamma*chi_gamma;
+                        const double _t135 = phi*phi;
+                        const double _t136 = sqrt(_t132*(-_t130 - _t131 + 2)/(_t134*_t135) + x*x);
+                        const double _t137 = brushsym_atan2c_(_t129, _t132*x + _t133*(_t136 - x), _t133*(1 - _t131) + _t134*_t135*_t136*x);
+                        const double _t138 = _t137*phi;
+                        const double _t139 = 1 - chi_gamma;
+                        const double _Complex _t140 = brushsym_ediv_(_t138, _t138*_t139);
+                        const double _t141 = (1.0/2.0)*_t138;
+                        const double _t142 = sin(_t141);
+                        const double _t143 = cos(_t141);
+                        const double _t144 = phi*brushsym_sinc_(_t141);
+                        const double _t145 = _t139*_t141;
+                        const double _t146 = brushsym_sinc_(_t145);
+                        const double _t147 = cos(_t145);
+                        const double _t148 = sin(_t145);
+                        *ux = _t137*(_t138*creal(_t140) + _t144*(-_t142*x - _t143*y) + _t146*(_t147*sigma_x - _t148*sigma_y));
+                        *uy = _t137*(_t138*cimag(_t140) + _t144*(-_t142*y + _t143*x) + _t146*(_t147*sigma_y + _t148*sigma_x));
+                    } else {
+                        const double _t149 = chi_gamma*phi;
+                        const double _t150 = _t149*y;
+                        const double _t151 = b*fabs(_t149);
+                        if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t150 + _t151)*(-_t150 - _t151 + 2)) {
+                            const double _t152 = phi*s;
+                            const double _t153 = _t152*chi_gamma;
+                            const double _t154 = cos(_t153);
+                            const double _t155 = sin(_t153);
+                            const double _t156 = (1.0/2.0)*_t153;
+                            const double _t157 = s*brushsym_sinc_(_t156);
+                            double _ic0[2] = {NAN, NAN};
+                            ic(_t154*x - _t155*y + _t157*cos(_t156),
+                               _t154*y + _t155*x + _t157*sin(_t156), _ic0, ic_ctx);
+                            if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                                *msg = "condition finite values of the callback ic violated";
+                                return BRUSHSYM_E_CALLBACK;
+                            }
+                            const double _t158 = _t152*(1 - chi_gamma);
+                            const double _t159 = cos(_t158);
+                            const double _t160 = sin(_t158);
+                            const double _Complex _t161 = brushsym_ediv_(_t152, _t158);
+                            const double _t162 = (1.0/2.0)*_t152;
+                            const double _t163 = sin(_t162);
+                            const double _t164 = cos(_t162);
+                            const double _t165 = phi*brushsym_sinc_(_t162);
+                            const double _t166 = (1.0/2.0)*_t158;
+                            const double _t167 = brushsym_sinc_(_t166);
+                            const double _t168 = cos(_t166);
+                            const double _t169 = sin(_t166);
+                            *ux = _ic0[0]*_t159 - _ic0[1]*_t160 + s*(_t152*creal(_t161) + _t165*(-_t163*x - _t164*y) + _t167*(_t168*sigma_x - _t169*sigma_y));
+                            *uy = _ic0[0]*_t160 + _ic0[1]*_t159 + s*(_t152*cimag(_t161) + _t165*(-_t163*y + _t164*x) + _t167*(_t168*sigma_y + _t169*sigma_x));
+                        } else {
+                            const double _t170 = chi_gamma*phi;
+                            const double _t171 = a - x;
+                            const double _t172 = _t170*y;
+                            const double _t173 = 1 - _t172;
+                            const double _t174 = chi_gamma*chi_gamma*phi*phi;
+                            const double _t175 = _t174*(a + x);
+                            const double _t176 = sqrt(-_t171*_t175 + _t173*_t173);
+                            const double _t177 = 1 - _t172;
+                            if (s >= brushsym_atan2c_(fabs(_t170), _t171*(_t175*x/(_t176 + _t177) + _t177), _t173*_t176 + _t174*a*x)) {
+                                const double _t178 = chi_gamma*phi;
+                                const double _t179 = a - x;
+                                const double _t180 = _t178*y;
+                                const double _t181 = 1 - _t180;
+                                const double _t182 = chi_gamma*chi_gamma*phi*phi;
+                                const double _t183 = _t182*(a + x);
+                                const double _t184 = sqrt(-_t179*_t183 + _t181*_t181);
+                                const double _t185 = 1 - _t180;
+                                const double _t186 = brushsym_atan2c_(fabs(_t178), _t179*(_t183*x/(_t184 + _t185) + _t185), _t181*_t184 + _t182*a*x);
+                                const double _t187 = _t186*phi;
+                                const double _t188 = 1 - chi_gamma;
+                                const double _Complex _t189 = brushsym_ediv_(_t187, _t187*_t188);
+                                const double _t190 = (1.0/2.0)*_t187;
+                                const double _t191 = sin(_t190);
+                                const double _t192 = cos(_t190);
+                                const double _t193 = phi*brushsym_sinc_(_t190);
+                                const double _t194 = _t188*_t190;
+                                const double _t195 = brushsym_sinc_(_t194);
+                                const double _t196 = cos(_t194);
+                                const double _t197 = sin(_t194);
+                                *ux = _t186*(_t187*creal(_t189) + _t193*(-_t191*x - _t192*y) + _t195*(_t196*sigma_x - _t197*sigma_y));
+                                *uy = _t186*(_t187*cimag(_t189) + _t193*(-_t191*y + _t192*x) + _t195*(_t196*sigma_y + _t197*sigma_x));
+                            } else {
+                                const double _t198 = phi*s;
+                                const double _t199 = _t198*chi_gamma;
+                                const double _t200 = cos(_t199);
+                                const double _t201 = sin(_t199);
+                                const double _t202 = (1.0/2.0)*_t199;
+                                const double _t203 = s*brushsym_sinc_(_t202);
+                                double _ic0[2] = {NAN, NAN};
+                                ic(_t200*x - _t201*y + _t203*cos(_t202),
+                                   _t200*y + _t201*x + _t203*sin(_t202), _ic0, ic_ctx);
+                                if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                                    *msg = "condition finite values of the callback ic violated";
+                                    return BRUSHSYM_E_CALLBACK;
+                                }
+                                const double _t204 = _t198*(1 - chi_gamma);
+                                const double _t205 = cos(_t204);
+                                const double _t206 = sin(_t204);
+                                const double _Complex _t207 = brushsym_ediv_(_t198, _t204);
+                                const double _t208 = (1.0/2.0)*_t198;
+                                const double _t209 = sin(_t208);
+                                const double _t210 = cos(_t208);
+                                const double _t211 = phi*brushsym_sinc_(_t208);
+                                const double _t212 = (1.0/2.0)*_t204;
+                                const double _t213 = brushsym_sinc_(_t212);
+                                const double _t214 = cos(_t212);
+                                const double _t215 = sin(_t212);
+                                *ux = _ic0[0]*_t205 - _ic0[1]*_t206 + s*(_t198*creal(_t207) + _t211*(-_t209*x - _t210*y) + _t213*(_t214*sigma_x - _t215*sigma_y));
+                                *uy = _ic0[0]*_t206 + _ic0[1]*_t205 + s*(_t198*cimag(_t207) + _t211*(-_t209*y + _t210*x) + _t213*(_t214*sigma_y + _t215*sigma_x));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    if (_t0 && _t12) {
+        const double _t216 = chi_gamma*phi;
+        const double _t217 = fabs(_t216);
+        const double _t219 = _t217*b;
+        const double _t218 = _t216*y;
+        const double _t220 = _t218 + _t219;
+        const double _t221 = chi_gamma*chi_gamma;
+        const double _t222 = 1.0/_t221;
+        const double _t223 = phi*phi;
+        const double _t224 = 1.0/_t223;
+        const double _t225 = 1 - _t218;
+        const double _t226 = -_t218 + _t219 + 2;
+        const double _t227 = sqrt(-_t220*_t222*_t224*_t226 + x*x);
+        *Sigma = brushsym_atan2c_(_t217, _t220*_t222*_t224*_t225*_t226/(_t227 - x) - _t220*x, -_t221*_t223*_t227*x + _t225*(_t219 + 1));
+    } else {
+        const double _t228 = chi_gamma*phi;
+        const double _t229 = _t228*y;
+        const double _t230 = b*fabs(_t228);
+        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t229 + _t230)*(-_t229 - _t230 + 2))) {
+            const double _t231 = chi_gamma*phi;
+            const double _t232 = fabs(_t231);
+            const double _t234 = _t232*b;
+            const double _t233 = _t231*y;
+            const double _t235 = -_t233 + _t234;
+            const double _t236 = 1 - _t233;
+            const double _t237 = chi_gamma*chi_gamma;
+            const double _t238 = phi*phi;
+            const double _t239 = _t235*(-_t233 - _t234 + 2)/(_t237*_t238);
+            const double _t240 = sqrt(_t239 + x*x);
+            *Sigma = brushsym_atan2c_(_t232, _t235*x + _t236*_t239/(_t240 + x), _t236*(1 - _t234) + _t237*_t238*_t240*x);
+        } else {
+            const double _t241 = chi_gamma*phi;
+            const double _t242 = _t241*y;
+            const double _t243 = b*fabs(_t241);
+            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t242 + _t243)*(-_t242 - _t243 + 2)) {
+                const double _t244 = chi_gamma*phi;
+                const double _t245 = fabs(_t244);
+                const double _t247 = _t245*b;
+                const double _t246 = _t244*y;
+                const double _t248 = -_t246 + _t247;
+                const double _t249 = 1 - _t246;
+                const double _t250 = chi_gamma*chi_gamma;
+                const double _t251 = phi*phi;
+                const double _t252 = sqrt(_t248*(-_t246 - _t247 + 2)/(_t250*_t251) + x*x);
+                *Sigma = brushsym_atan2c_(_t245, _t248*x + _t249*(_t252 - x), _t249*(1 - _t247) + _t250*_t251*_t252*x);
+            } else {
+                const double _t253 = chi_gamma*phi;
+                const double _t254 = a - x;
+                const double _t255 = _t253*y;
+                const double _t256 = 1 - _t255;
+                const double _t257 = chi_gamma*chi_gamma*phi*phi;
+                const double _t258 = _t257*(a + x);
+                const double _t259 = sqrt(-_t254*_t258 + _t256*_t256);
+                const double _t260 = 1 - _t255;
+                *Sigma = brushsym_atan2c_(fabs(_t253), _t254*(_t258*x/(_t259 + _t260) + _t260), _t256*_t259 + _t257*a*x);
+            }
+        }
+    }
+    return BRUSHSYM_OK;
+}
+
+/* exact_u_rectangle: the message of each test of exact_u_rectangle_tests0_, in order */
+static const char *const exact_u_rectangle_tests0_message[] = {
+    "condition x finite violated",
+    "condition y finite violated",
+    "condition s finite violated",
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition chi_gamma finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (55)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (55)",
+    "condition point inside the rectangular patch |x| <= a, |y| <= b violated, Eq. (55)",
+    "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)",
+    "condition s >= 0 (travelled distance) violated, Eq. (11)"
+};
+
+/* exact_u_rectangle at one point, every argument finite and 5 conditions calling no callback:
+   the number (1-based) of the first failing test, or 0 */
+static int exact_u_rectangle_tests0_(double x, double y, double s, double sigma_x, double sigma_y,
+                                     double phi, double chi_gamma, double a, double b)
+{
+    if (!isfinite(x))
+        return 1;
+    if (!isfinite(y))
+        return 2;
+    if (!isfinite(s))
+        return 3;
+    if (!isfinite(sigma_x))
+        return 4;
+    if (!isfinite(sigma_y))
+        return 5;
+    if (!isfinite(phi))
+        return 6;
+    if (!isfinite(chi_gamma))
+        return 7;
+    if (!isfinite(a))
+        return 8;
+    if (!isfinite(b))
+        return 9;
+    if (!exact_u_rectangle_check0_(a))
+        return 10;
+    if (!exact_u_rectangle_check1_(b))
+        return 11;
+    if (!exact_u_rectangle_check2_(x, y, a, b))
+        return 12;
+    if (!exact_u_rectangle_check3_(phi, chi_gamma, b))
+        return 13;
+    if (!exact_u_rectangle_check4_(s))
+        return 14;
+    return 0;
+}
+
+/* exact_u_rectangle: see brushsym_numeric.h */
+int brushsym_exact_u_rectangle(size_t n, const double *x, const double *y, const double *s,
+                               const double *sigma_x, const double *sigma_y, const double *phi,
+                               const double *chi_gamma, const double *a, const double *b,
+                               brushsym_callback2 ic, void *ic_ctx, double *ux, double *uy,
+                               double *Sigma, brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    int rc;
+    const char *msg = "";
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!x || !y || !s || !sigma_x || !sigma_y || !phi || !chi_gamma || !a || !b ||
+                  !ux || !uy || !Sigma))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    if (!ic)
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for the callback ic");
+    /* every argument finite and 5 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = exact_u_rectangle_tests0_(x[i], y[i], s[i], sigma_x[i], sigma_y[i], phi[i],
+                                                chi_gamma[i], a[i], b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 9 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              exact_u_rectangle_tests0_message[bad - 1]);
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        rc = exact_u_rectangle_point_(x[i], y[i], s[i], sigma_x[i], sigma_y[i], phi[i],
+                                      chi_gamma[i], a[i], b[i], ic, ic_ctx, &ux[i], &uy[i],
+                                      &Sigma[i], &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+        if (!isfinite(ux[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output ux (longitudinal deflection u_x, m) violated");
+        if (!isfinite(uy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output uy (lateral deflection u_y, m) violated");
+        if (!isfinite(Sigma[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Sigma (distance travelled since the leading edge, Sigma(x), m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* exact_u_steady_ellipse */
+/* ------------------------------------------------------------------------ */
+
+/* a > 0 (semilength of the patch), Eq. (65) */
+static int exact_u_steady_ellipse_check0_(double a)
+{
+    return a > 0;
+}
+
+/* b > 0 (semiwidth of the patch), Eq. (65) */
+static int exact_u_steady_ellipse_check1_(double b)
+{
+    return b > 0;
+}
+
+/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
+static int exact_u_steady_ellipse_check2_(double x, double y, double a, double b)
+{
+    return (fabs(y) <= b) && (y*y/(b*b) + x*x/(a*a) <= 1.000000000001);
+}
+
+/* b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) */
+static int exact_u_steady_ellipse_check3_(double phi, double chi_gamma, double b)
+{
+    return b*fabs(chi_gamma*phi) < 1;
+}
+
+/* a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69) */
+static int exact_u_steady_ellipse_check4_(double phi, double chi_gamma, double a, double b)
+{
+    return (a*a - (b*b))*fabs(chi_gamma*phi) <= b;
+}
+
+/* exact_u_steady_ellipse at one point */
+static void exact_u_steady_ellipse_point_(double x, double y, double sigma_x, double sigma_y,
+                                          double phi, double chi_gamma, double a, double b,
+                                          double *ux, double *uy, double *Sigma)
+{
+    if (x > 0) {
+        const double _t0 = chi_gamma*phi;
+        const double _t1 = a*a;
+        const double _t2 = -_t1/(b*b) + 1;
+        const double _t3 = _t0*y;
+        const double _t4 = x*x;
+        const double _t5 = chi_gamma*chi_gamma*phi*phi;
+        const double _t6 = 2*_t3 + _t5*(_t1 - _t4 - (y*y));
+        const double _t7 = _t6/(sqrt(-_t2*_t6 + 1) + 1);
+        const double _t8 = _t3 + _t7;
+        const double _t9 = _t1*brushsym_ellipse_depth_(x, y, a, b)/(-_t2*_t8 + 2);
+        const double _t10 = _t5*x;
+        const double _t11 = 1 - _t3;
+        const double _t12 = _t9*(2 - _t8);
+        const double _t13 = sqrt(_t12 + _t4);
+        const double _t14 = brushsym_atan2c_(fabs(_t0), _t10*_t9 + _t11*_t12/(_t13 + x), _t10*_t13 + _t11*(1 - _t7));
+        const double _t15 = _t14*phi;
+        const double _t16 = 1 - chi_gamma;
+        const double _Complex _t17 = brushsym_ediv_(_t15, _t15*_t16);
+        const double _t18 = (1.0/2.0)*_t15;
+        const double _t19 = sin(_t18);
+        const double _t20 = cos(_t18);
+        const double _t21 = phi*brushsym_sinc_(_t18);
+        const double _t22 = _t16*_t18;
+        const double _t23 = brushsym_sinc_(_t22);
+        const double _t24 = cos(_t22);
+        const double _t25 = sin(_t22);
+        *ux = _t14*(_t15*creal(_t17) + _t21*(-_t19*x - _t20*y) + _t23*(_t24*sigma_x - _t25*sigma_y));
+        *uy = _t14*(_t15*cimag(_t17) + _t21*(-_t19*y + _t20*x) + _t23*(_t24*sigma_y + _t25*sigma_x));
+        *Sigma = _t14;
+    } else {
+        const double _t26 = chi_gamma*phi;
+        const double _t27 = a*a;
+        const double _t28 = -_t27/(b*b) + 1;
+        const double _t29 = _t26*y;
+        const double _t30 = x*x;
+        const double _t31 = chi_gamma*chi_gamma*phi*phi;
+        const double _t32 = 2*_t29 + _t31*(_t27 - _t30 - (y*y));
+        const double _t33 = _t32/(sqrt(-_t28*_t32 + 1) + 1);
+        const double _t34 = _t29 + _t33;
+        const double _t35 = _t27*brushsym_ellipse_depth_(x, y, a, b)/(-_t28*_t34 + 2);
+        const double _t36 = _t31*x;
+        const double _t37 = 1 - _t29;
+        const double _t38 = sqrt(_t30 + _t35*(2 - _t34));
+        const double _t39 = brushsym_atan2c_(fabs(_t26), _t35*_t36 + _t37*(_t38 - x), _t36*_t38 + _t37*(1 - _t33));
+        const double _t40 = _t39*phi;
+        const double _t41 = 1 - chi_gamma;
+        const double _Complex _t42 = brushsym_ediv_(_t40, _t40*_t41);
+        const double _t43 = (1.0/2.0)*_t40;
+        const double _t44 = sin(_t43);
+        const double _t45 = cos(_t43);
+        const double _t46 = phi*brushsym_sinc_(_t43);
+        const double _t47 = _t41*_t43;
+        const double _t48 = brushsym_sinc_(_t47);
+        const double _t49 = cos(_t47);
+        const double _t50 = sin(_t47);
+        *ux = _t39*(_t40*creal(_t42) + _t46*(-_t44*x - _t45*y) + _t48*(_t49*sigma_x - _t50*sigma_y));
+        *uy = _t39*(_t40*cimag(_t42) + _t46*(-_t44*y + _t45*x) + _t48*(_t49*sigma_y + _t50*sigma_x));
+        *Sigma = _t39;
+    }
+}
+
+/* exact_u_steady_ellipse: the message of each test of exact_u_steady_ellipse_tests0_, in order */
+static const char *const exact_u_steady_ellipse_tests0_message[] = {
+    "condition x finite violated",
+    "condition y finite violated",
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition chi_gamma finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (65)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
+    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12) violated, Eq. (65)",
+    "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)",
+    "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3) violated, Eq. (69)"
+};
+
+/* exact_u_steady_ellipse at one point, every argument finite and 5 conditions calling no
+   callback: the number (1-based) of the first failing test, or 0 */
+static int exact_u_steady_ellipse_tests0_(double x, double y, double sigma_x, double sigma_y,
+                                          double phi, double chi_gamma, double a, double b)
+{
+    if (!isfinite(x))
+        return 1;
+    if (!isfinite(y))
+        return 2;
+    if (!isfinite(sigma_x))
+        return 3;
+    if (!isfinite(sigma_y))
+        return 4;
+    if (!isfinite(phi))
+        return 5;
+    if (!isfinite(chi_gamma))
+        return 6;
+    if (!isfinite(a))
+        return 7;
+    if (!isfinite(b))
+        return 8;
+    if (!exact_u_steady_ellipse_check0_(a))
+        return 9;
+    if (!exact_u_steady_ellipse_check1_(b))
+        return 10;
+    if (!exact_u_steady_ellipse_check2_(x, y, a, b))
+        return 11;
+    if (!exact_u_steady_ellipse_check3_(phi, chi_gamma, b))
+        return 12;
+    if (!exact_u_steady_ellipse_check4_(phi, chi_gamma, a, b))
+        return 13;
+    return 0;
+}
+
+/* exact_u_steady_ellipse: see brushsym_numeric.h */
+int brushsym_exact_u_steady_ellipse(size_t n, const double *x, const double *y,
+                                    const double *sigma_x, const double *sigma_y,
+                                    const double *phi, const double *chi_gamma, const double *a,
+                                    const double *b, double *ux, double *uy, double *Sigma,
+                                    brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !chi_gamma || !a || !b || !ux ||
+                  !uy || !Sigma))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* every argument finite and 5 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = exact_u_steady_ellipse_tests0_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i],
+                                                     chi_gamma[i], a[i], b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 8 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              exact_u_steady_ellipse_tests0_message[bad - 1]);
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        exact_u_steady_ellipse_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], chi_gamma[i],
+                                      a[i], b[i], &ux[i], &uy[i], &Sigma[i]);
+        if (!isfinite(ux[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output ux (longitudinal deflection u_x^-, m) violated");
+        if (!isfinite(uy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output uy (lateral deflection u_y^-, m) violated");
+        if (!isfinite(Sigma[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Sigma (distance travelled since the leading edge, Sigma(x), m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* exact_u_steady_rectangle */
+/* ------------------------------------------------------------------------ */
+
+/* a > 0 (semilength of the patch), Eq. (55) */
+static int exact_u_steady_rectangle_check0_(double a)
+{
+    return a > 0;
+}
+
+/* b > 0 (semiwidth of the patch), Eq. (55) */
+static int exact_u_steady_rectangle_check1_(double b)
+{
+    return b > 0;
+}
+
+/* point inside the rectangular patch |x| <= a, |y| <= b, Eq. (55) */
+static int exact_u_steady_rectangle_check2_(double x, double y, double a, double b)
+{
+    return (fabs(x) <= a) && (fabs(y) <= b);
+}
+
+/* b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) */
+static int exact_u_steady_rectangle_check3_(double phi, double chi_gamma, double b)
+{
+    return b*fabs(chi_gamma*phi) < 1;
+}
+
+/* exact_u_steady_rectangle at one point */
+static void exact_u_steady_rectangle_point_(double x, double y, double sigma_x, double sigma_y,
+                                            double phi, double chi_gamma, double a, double b,
+                                            double *ux, double *uy, double *Sigma)
+{
+    const double _t0 = chi_gamma*phi;
+    const double _t1 = _t0*y;
+    const double _t2 = b*fabs(_t0);
+    if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > (_t1 + _t2)*(-_t1 + _t2 + 2))) {
+        const double _t3 = chi_gamma*phi;
+        const double _t4 = fabs(_t3);
+        const double _t6 = _t4*b;
+        const double _t5 = _t3*y;
+        const double _t7 = _t5 + _t6;
+        const double _t8 = chi_gamma*chi_gamma;
+        const double _t9 = 1.0/_t8;
+        const double _t10 = phi*phi;
+        const double _t11 = 1.0/_t10;
+        const double _t12 = 1 - _t5;
+        const double _t13 = -_t5 + _t6 + 2;
+        const double _t14 = sqrt(-_t11*_t13*_t7*_t9 + x*x);
+        const double _t15 = brushsym_atan2c_(_t4, _t11*_t12*_t13*_t7*_t9/(_t14 - x) - _t7*x, -_t10*_t14*_t8*x + _t12*(_t6 + 1));
+        const double _t16 = _t15*phi;
+        const double _t17 = 1 - chi_gamma;
+        const double _Complex _t18 = brushsym_ediv_(_t16, _t16*_t17);
+        const double _t19 = (1.0/2.0)*_t16;
+        const double _t20 = sin(_t19);
+        const double _t21 = cos(_t19);
+        const double _t22 = phi*brushsym_sinc_(_t19);
+        const double _t23 = _t17*_t19;
+        const double _t24 = brushsym_sinc_(_t23);
+        const double _t25 = cos(_t23);
+        const double _t26 = sin(_t23);
+        *ux = _t15*(_t16*creal(_t18) + _t22*(-_t20*x - _t21*y) + _t24*(_t25*sigma_x - _t26*sigma_y));
+        *uy = _t15*(_t16*cimag(_t18) + _t22*(-_t20*y + _t21*x) + _t24*(_t25*sigma_y + _t26*sigma_x));
+        *Sigma = _t15;
+    } else {
+        const double _t27 = chi_gamma*phi;
+        const double _t28 = _t27*y;
+        const double _t29 = b*fabs(_t27);
+        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t28 + _t29)*(-_t28 - _t29 + 2))) {
+            const double _t30 = chi_gamma*phi;
+            const double _t31 = fabs(_t30);
+            const double _t33 = _t31*b;
+            const double _t32 = _t30*y;
+            const double _t34 = -_t32 + _t33;
+            const double _t35 = 1 - _t32;
+            const double _t36 = chi_gamma*chi_gamma;
+            const double _t37 = phi*phi;
+            const double _t38 = _t34*(-_t32 - _t33 + 2)/(_t36*_t37);
+            const double _t39 = sqrt(_t38 + x*x);
+            const double _t40 = brushsym_atan2c_(_t31, _t34*x + _t35*_t38/(_t39 + x), _t35*(1 - _t33) + _t36*_t37*_t39*x);
+            const double _t41 = _t40*phi;
+            const double _t42 = 1 - chi_gamma;
+            const double _Complex _t43 = brushsym_ediv_(_t41, _t41*_t42);
+            const double _t44 = (1.0/2.0)*_t41;
+            const double _t45 = sin(_t44);
+            const double _t46 = cos(_t44);
+            const double _t47 = phi*brushsym_sinc_(_t44);
+            const double _t48 = _t42*_t44;
+            const double _t49 = brushsym_sinc_(_t48);
+            const double _t50 = cos(_t48);
+            const double _t51 = sin(_t48);
+            *ux = _t40*(_t41*creal(_t43) + _t47*(-_t45*x - _t46*y) + _t49*(_t50*sigma_x - _t51*sigma_y));
+            *uy = _t40*(_t41*cimag(_t43) + _t47*(-_t45*y + _t46*x) + _t49*(_t50*sigma_y + _t51*sigma_x));
+            *Sigma = _t40;
+        } else {
+            const double _t52 = chi_gamma*phi;
+            const double _t53 = _t52*y;
+            const double _t54 = b*fabs(_t52);
+            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t53 + _t54)*(-_t53 - _t54 + 2)) {
+                const double _t55 = chi_gamma*phi;
+                const double _t56 = fabs(_t55);
+                const double _t58 = _t56*b;
+                const double _t57 = _t55*y;
+                const double _t59 = -_t57 + _t58;
+                const double _t60 = 1 - _t57;
+                const double _t61 = chi_gamma*chi_gamma;
+                const double _t62 = phi*phi;
+                const double _t63 = sqrt(_t59*(-_t57 - _t58 + 2)/(_t61*_t62) + x*x);
+                const double _t64 = brushsym_atan2c_(_t56, _t59*x + _t60*(_t63 - x), _t60*(1 - _t58) + _t61*_t62*_t63*x);
+                const double _t65 = _t64*phi;
+                const double _t66 = 1 - chi_gamma;
+                const double _Complex _t67 = brushsym_ediv_(_t65, _t65*_t66);
+                const double _t68 = (1.0/2.0)*_t65;
+                const double _t69 = sin(_t68);
+                const double _t70 = cos(_t68);
+                const double _t71 = phi*brushsym_sinc_(_t68);
+                const double _t72 = _t66*_t68;
+                const double _t73 = brushsym_sinc_(_t72);
+                const double _t74 = cos(_t72);
+                const double _t75 = sin(_t72);
+                *ux = _t64*(_t65*creal(_t67) + _t71*(-_t69*x - _t70*y) + _t73*(_t74*sigma_x - _t75*sigma_y));
+                *uy = _t64*(_t65*cimag(_t67) + _t71*(-_t69*y + _t70*x) + _t73*(_t74*sigma_y + _t75*sigma_x));
+                *Sigma = _t64;
+            } else {
+                const double _t76 = chi_gamma*phi;
+                const double _t77 = a - x;
+                const double _t78 = _t76*y;
+                const double _t79 = 1 - _t78;
+                const double _t80 = chi_gamma*chi_gamma*phi*phi;
+                const double _t81 = _t80*(a + x);
+                const double _t82 = sqrt(-_t77*_t81 + _t79*_t79);
+                const double _t83 = 1 - _t78;
+                const double _t84 = brushsym_atan2c_(fabs(_t76), _t77*(_t81*x/(_t82 + _t83) + _t83), _t79*_t82 + _t80*a*x);
+                const double _t85 = _t84*phi;
+                const double _t86 = 1 - chi_gamma;
+                const double _Complex _t87 = brushsym_ediv_(_t85, _t85*_t86);
+                const double _t88 = (1.0/2.0)*_t85;
+                const double _t89 = sin(_t88);
+                const double _t90 = cos(_t88);
+                const double _t91 = phi*brushsym_sinc_(_t88);
+                const double _t92 = _t86*_t88;
+                const double _t93 = brushsym_sinc_(_t92);
+                const double _t94 = cos(_t92);
+                const double _t95 = sin(_t92);
+                *ux = _t84*(_t85*creal(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y));
+                *uy = _t84*(_t85*cimag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x));
+                *Sigma = _t84;
+            }
+        }
+    }
+}
+
+/* exact_u_steady_rectangle: the message of each test of exact_u_steady_rectangle_tests0_, in order */
+static const char *const exact_u_steady_rectangle_tests0_message[] = {
+    "condition x finite violated",
+    "condition y finite violated",
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition chi_gamma finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (55)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (55)",
+    "condition point inside the rectangular patch |x| <= a, |y| <= b violated, Eq. (55)",
+    "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)"
+};
+
+/* exact_u_steady_rectangle at one point, every argument finite and 4 conditions calling no
+   callback: the number (1-based) of the first failing test, or 0 */
+static int exact_u_steady_rectangle_tests0_(double x, double y, double sigma_x, double sigma_y,
+                                            double phi, double chi_gamma, double a, double b)
+{
+    if (!isfinite(x))
+        return 1;
+    if (!isfinite(y))
+        return 2;
+    if (!isfinite(sigma_x))
+        return 3;
+    if (!isfinite(sigma_y))
+        return 4;
+    if (!isfinite(phi))
+        return 5;
+    if (!isfinite(chi_gamma))
+        return 6;
+    if (!isfinite(a))
+        return 7;
+    if (!isfinite(b))
+        return 8;
+    if (!exact_u_steady_rectangle_check0_(a))
+        return 9;
+    if (!exact_u_steady_rectangle_check1_(b))
+        return 10;
+    if (!exact_u_steady_rectangle_check2_(x, y, a, b))
+        return 11;
+    if (!exact_u_steady_rectangle_check3_(phi, chi_gamma, b))
+        return 12;
+    return 0;
+}
+
+/* exact_u_steady_rectangle: see brushsym_numeric.h */
+int brushsym_exact_u_steady_rectangle(size_t n, const double *x, const double *y,
+                                      const double *sigma_x, const double *sigma_y,
+                                      const double *phi, const double *chi_gamma, const double *a,
+                                      const double *b, double *ux, double *uy, double *Sigma,
+                                      brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !chi_gamma || !a || !b || !ux ||
+                  !uy || !Sigma))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* every argument finite and 4 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = exact_u_steady_rectangle_tests0_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i],
+                                                       chi_gamma[i], a[i], b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 8 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              exact_u_steady_rectangle_tests0_message[bad - 1]);
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        exact_u_steady_rectangle_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], chi_gamma[i],
+                                        a[i], b[i], &ux[i], &uy[i], &Sigma[i]);
+        if (!isfinite(ux[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output ux (longitudinal deflection u_x^-, m) violated");
+        if (!isfinite(uy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output uy (lateral deflection u_y^-, m) violated");
+        if (!isfinite(Sigma[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Sigma (distance travelled since the leading edge, Sigma(x), m) violated");
     }
     return BRUSHSYM_OK;
 }

@@ -9,6 +9,10 @@
  *   classic_u_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_ellipse: classic.ellipse.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
+ *   exact_u_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
+ *   exact_u_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
+ *   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
+ *   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
  *   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
  */
 
@@ -279,6 +283,199 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
                                         const double *sigma_x, const double *sigma_y,
                                         const double *phi, const double *a, const double *b,
                                         double *ux, double *uy, brushsym_error *err);
+
+/**
+ * @brief Bristle deflection of the exact theory with vanishing sliding after a step in the
+ * slips at s = 0, Eqs. (36), (27), (33), on the ellipse patch (Eq. 65): u_t^- where Sigma(x) <=
+ * s, u_t^+ elsewhere. The initial condition must vanish on the leading edge (Eq. 11) for the
+ * result to be continuous across the travelling edge.
+ *
+ * Generated from claim exact.ellipse.regular (brushsym.derivations.appA_exact_patches); same as
+ * the NumPy function brushsym_numeric.exact_u_ellipse.
+ *
+ * @param n        number of points (length of every array)
+ * @param x        [n] longitudinal coordinate of the point [m]
+ * @param y        [n] lateral coordinate of the point [m]
+ * @param s        [n] travelled distance since the slip step [m]
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param ic       callback: initial deflection u_t0 at patch coordinates (x, y), in m; called
+ *                 as ic(x, y, out, ic_ctx), writing out[0] = U_x0, out[1] = U_y0 (out[] holds
+ *                 NaN on entry: a value left unwritten is reported as BRUSHSYM_E_CALLBACK);
+ *                 must not be NULL.  Applications, each called once per point where it is
+ *                 needed: ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) +
+ *                 x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s),
+ *                 s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) +
+ *                 y*cos(chi_gamma*phi*s))
+ * @param ic_ctx   user pointer passed to ic
+ * @param ux       [n] output: longitudinal deflection u_x [m]
+ * @param uy       [n] output: lateral deflection u_y [m]
+ * @param Sigma    [n] output: distance travelled since the leading edge, Sigma(x) [m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - a > 0 (semilength of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
+ *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
+ *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+ *    (BRUSHSYM_E_CONDITION);
+ *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
+ *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
+ *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq.
+ *    (69) (BRUSHSYM_E_CONDITION);
+ *  - s >= 0 (travelled distance), Eq. (11) (BRUSHSYM_E_CONDITION);
+ *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_exact_u_ellipse(size_t n, const double *x, const double *y, const double *s,
+                             const double *sigma_x, const double *sigma_y, const double *phi,
+                             const double *chi_gamma, const double *a, const double *b,
+                             brushsym_callback2 ic, void *ic_ctx, double *ux, double *uy,
+                             double *Sigma, brushsym_error *err);
+
+/**
+ * @brief Bristle deflection of the exact theory with vanishing sliding after a step in the
+ * slips at s = 0, Eqs. (36), (27), (33), on the rectangle patch (Eq. 55): u_t^- where Sigma(x)
+ * <= s, u_t^+ elsewhere. The initial condition must vanish on the leading edge (Eq. 11) for the
+ * result to be continuous across the travelling edge.
+ *
+ * Generated from claim exact.rectangle.regular (brushsym.derivations.appA_exact_patches); same
+ * as the NumPy function brushsym_numeric.exact_u_rectangle.
+ *
+ * @param n        number of points (length of every array)
+ * @param x        [n] longitudinal coordinate of the point [m]
+ * @param y        [n] lateral coordinate of the point [m]
+ * @param s        [n] travelled distance since the slip step [m]
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param ic       callback: initial deflection u_t0 at patch coordinates (x, y), in m; called
+ *                 as ic(x, y, out, ic_ctx), writing out[0] = U_x0, out[1] = U_y0 (out[] holds
+ *                 NaN on entry: a value left unwritten is reported as BRUSHSYM_E_CALLBACK);
+ *                 must not be NULL.  Applications, each called once per point where it is
+ *                 needed: ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) +
+ *                 x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s),
+ *                 s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) +
+ *                 y*cos(chi_gamma*phi*s))
+ * @param ic_ctx   user pointer passed to ic
+ * @param ux       [n] output: longitudinal deflection u_x [m]
+ * @param uy       [n] output: lateral deflection u_y [m]
+ * @param Sigma    [n] output: distance travelled since the leading edge, Sigma(x) [m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - a > 0 (semilength of the patch), Eq. (55) (BRUSHSYM_E_CONDITION);
+ *  - b > 0 (semiwidth of the patch), Eq. (55) (BRUSHSYM_E_CONDITION);
+ *  - point inside the rectangular patch |x| <= a, |y| <= b, Eq. (55) (BRUSHSYM_E_CONDITION);
+ *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
+ *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
+ *  - s >= 0 (travelled distance), Eq. (11) (BRUSHSYM_E_CONDITION);
+ *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_exact_u_rectangle(size_t n, const double *x, const double *y, const double *s,
+                               const double *sigma_x, const double *sigma_y, const double *phi,
+                               const double *chi_gamma, const double *a, const double *b,
+                               brushsym_callback2 ic, void *ic_ctx, double *ux, double *uy,
+                               double *Sigma, brushsym_error *err);
+
+/**
+ * @brief Steady-state bristle deflection u_t^- of the exact theory (Sect. 3, Eq. 27) on the
+ * ellipse patch (Eq. 65), vanishing sliding, and the distance Sigma(x) travelled by the bristle
+ * since it entered the patch (Eq. 28a). Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1.
+ *
+ * Generated from claim exact.ellipse.regular (brushsym.derivations.appA_exact_patches); same as
+ * the NumPy function brushsym_numeric.exact_u_steady_ellipse.
+ *
+ * @param n        number of points (length of every array)
+ * @param x        [n] longitudinal coordinate of the point [m]
+ * @param y        [n] lateral coordinate of the point [m]
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param ux       [n] output: longitudinal deflection u_x^- [m]
+ * @param uy       [n] output: lateral deflection u_y^- [m]
+ * @param Sigma    [n] output: distance travelled since the leading edge, Sigma(x) [m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - a > 0 (semilength of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
+ *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
+ *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+ *    (BRUSHSYM_E_CONDITION);
+ *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
+ *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
+ *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq.
+ *    (69) (BRUSHSYM_E_CONDITION);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_exact_u_steady_ellipse(size_t n, const double *x, const double *y,
+                                    const double *sigma_x, const double *sigma_y,
+                                    const double *phi, const double *chi_gamma, const double *a,
+                                    const double *b, double *ux, double *uy, double *Sigma,
+                                    brushsym_error *err);
+
+/**
+ * @brief Steady-state bristle deflection u_t^- of the exact theory (Sect. 3, Eq. 27) on the
+ * rectangle patch (Eq. 55), vanishing sliding, and the distance Sigma(x) travelled by the
+ * bristle since it entered the patch (Eq. 28a). Accurate at zero spin, chi_gamma = 0 and
+ * chi_gamma = 1.
+ *
+ * Generated from claim exact.rectangle.regular (brushsym.derivations.appA_exact_patches); same
+ * as the NumPy function brushsym_numeric.exact_u_steady_rectangle.
+ *
+ * @param n        number of points (length of every array)
+ * @param x        [n] longitudinal coordinate of the point [m]
+ * @param y        [n] lateral coordinate of the point [m]
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param ux       [n] output: longitudinal deflection u_x^- [m]
+ * @param uy       [n] output: lateral deflection u_y^- [m]
+ * @param Sigma    [n] output: distance travelled since the leading edge, Sigma(x) [m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - a > 0 (semilength of the patch), Eq. (55) (BRUSHSYM_E_CONDITION);
+ *  - b > 0 (semiwidth of the patch), Eq. (55) (BRUSHSYM_E_CONDITION);
+ *  - point inside the rectangular patch |x| <= a, |y| <= b, Eq. (55) (BRUSHSYM_E_CONDITION);
+ *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
+ *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_exact_u_steady_rectangle(size_t n, const double *x, const double *y,
+                                      const double *sigma_x, const double *sigma_y,
+                                      const double *phi, const double *chi_gamma, const double *a,
+                                      const double *b, double *ux, double *uy, double *Sigma,
+                                      brushsym_error *err);
 
 /**
  * @brief Sliding-edge function gamma_S = k ||u_t|| - mu q_z of Eq. (12) for an isotropic

@@ -8,6 +8,10 @@
 #   classic_u_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
 #   classic_u_steady_ellipse: classic.ellipse.solution (brushsym.derivations.sect4_1_classic)
 #   classic_u_steady_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
+#   exact_u_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
+#   exact_u_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
+#   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
+#   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
 #   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
 
 
@@ -25,6 +29,10 @@ Kernels:
 * :func:`classic_u_rectangle` (claim ``classic.rectangle.solution``)
 * :func:`classic_u_steady_ellipse` (claim ``classic.ellipse.solution``)
 * :func:`classic_u_steady_rectangle` (claim ``classic.rectangle.solution``)
+* :func:`exact_u_ellipse` (claim ``exact.ellipse.regular``)
+* :func:`exact_u_rectangle` (claim ``exact.rectangle.regular``)
+* :func:`exact_u_steady_ellipse` (claim ``exact.ellipse.regular``)
+* :func:`exact_u_steady_rectangle` (claim ``exact.rectangle.regular``)
 * :func:`sliding_indicator` (claim ``model.sliding_indicator``)
 """
 
@@ -217,6 +225,150 @@ def _finish(shape, texts, outputs, names, inputs):
     return tuple(v[()] if v.ndim == 0 else v for v in outputs)
 
 
+# ---------------------------------------------------------------------------
+# special functions (brushsym.special)
+# ---------------------------------------------------------------------------
+
+
+def _brushsym_sinc(z):
+    """sin(z)/z, 1 at z = 0 (brushsym.special.Sinc)."""
+    z = numpy.asarray(z, dtype=numpy.float64)
+    nonzero = z != 0
+    zs = numpy.where(nonzero, z, 1.0)
+    return numpy.where(nonzero, numpy.sin(zs) / zs, 1.0)
+
+
+def _brushsym_atan2c(p, n, d):
+    """atan2(p*n, d)/p, n/d at p = 0 for d > 0 (brushsym.special.Atan2c): the
+    series of atan(t)/t, t = p*n/d, where d > 0 and |t| <= 0.0001, else
+    atan2(n, d/|p|)/|p|, which does not underflow where p*n would."""
+    p, n, d = (numpy.asarray(v, dtype=numpy.float64) for v in (p, n, d))
+    with numpy.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        r = n / d
+        t = p * r
+        t2 = t * t
+        series = r * (1.0 + t2 * (-0.3333333333333333 + t2 * (0.2 + t2 * (-0.14285714285714285))))
+        ap = numpy.abs(p)
+        general = numpy.arctan2(n, d / ap) / ap
+    return numpy.where((d > 0) & (numpy.abs(t) <= 0.0001), series, general)
+
+
+#: Ediv's series: alpha_1 .. alpha_12, beta_0 .. beta_11 (brushsym.special)
+_BRUSHSYM_EDIV_ALPHA = (
+    -0.16666666666666666, 0.008333333333333333, -0.0001984126984126984, 2.7557319223985893e-06,
+    -2.505210838544172e-08, 1.6059043836821613e-10, -7.647163731819816e-13, 2.8114572543455206e-15,
+    -8.22063524662433e-18, 1.9572941063391263e-20, -3.868170170630684e-23, 6.446950284384474e-26,
+)
+_BRUSHSYM_EDIV_BETA = (
+    0.5, -0.041666666666666664, 0.001388888888888889, -2.48015873015873e-05,
+    2.755731922398589e-07, -2.08767569878681e-09, 1.1470745597729725e-11, -4.779477332387385e-14,
+    1.5619206968586225e-16, -4.110317623312165e-19, 8.896791392450574e-22, -1.6117375710961184e-24,
+)
+
+
+def _brushsym_ediv_series(p, q):
+    """Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],
+    Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference)."""
+    u, v, s = p * p, q * q, p + q
+    ab = ad = _BRUSHSYM_EDIV_ALPHA[-1]
+    for c in _BRUSHSYM_EDIV_ALPHA[-2::-1]:
+        ab = c + u * ab
+        ad = ab + v * ad
+    bb = bd = bv = _BRUSHSYM_EDIV_BETA[-1]
+    for c in _BRUSHSYM_EDIV_BETA[-2:0:-1]:
+        bb = c + u * bb
+        bd = bb + v * bd
+    for c in _BRUSHSYM_EDIV_BETA[-2::-1]:
+        bv = c + v * bv
+    return s * ad, bv + p * s * bd
+
+
+def _brushsym_ediv_far(P, Q):
+    """Ediv(P, Q) for |P| >= max(2, |Q|): (exp(i r) E(delta) - E(r))/P with r = Q,
+    delta = P - r (its rounding error added to first order), or for Q near -P the
+    reflection (delta Ediv(P, r) + 2 i Im E(r))/(P - Q) with r = -Q, delta = P + Q."""
+    reflect = ((P < 0) != (Q < 0)) & (Q != 0) & (2.0 * numpy.abs(Q) >= numpy.abs(P))
+    r = numpy.where(reflect, -Q, Q)
+    d = P - r
+    t = d - P
+    dlo = (P - (d - t)) + (-r - t)
+    hr = 0.5 * r
+    cr, sr = numpy.cos(hr), numpy.sin(hr)
+    nzr = r != 0
+    gr = numpy.where(nzr, sr / numpy.where(nzr, hr, 1.0), 1.0)
+    er_re, er_im = cr * cr - sr * sr, 2.0 * cr * sr
+    Er_re, Er_im = cr * gr, sr * gr
+    hd = 0.5 * d
+    cd, sd = numpy.cos(hd), numpy.sin(hd)
+    nzd = d != 0
+    gd = numpy.where(nzd, sd / numpy.where(nzd, hd, 1.0), 1.0)
+    Ed_re, Ed_im = cd * gd, sd * gd
+    f = numpy.where(nzd, dlo / numpy.where(nzd, d, 1.0), 0.0)
+    Ed_re, Ed_im = Ed_re + f * (1.0 - d * Ed_im - Ed_re), Ed_im + f * (d * Ed_re - Ed_im)
+    W_re = er_re * Ed_re - er_im * Ed_im - Er_re
+    W_im = er_re * Ed_im + er_im * Ed_re - Er_im
+    g, h = d / P, numpy.where(reflect, P - Q, 1.0)
+    return (numpy.where(reflect, (g * W_re) / h, W_re / P),
+            numpy.where(reflect, (g * W_im + 2.0 * Er_im) / h, W_im / P))
+
+
+def _brushsym_ediv(p, q):
+    """The divided difference (E(p) - E(q))/(p - q) of E(z) = (exp(i z) - 1)/(i z),
+    E'(p) at p = q (brushsym.special.Ediv), as a complex128 array."""
+    p, q = numpy.broadcast_arrays(numpy.asarray(p, dtype=numpy.float64),
+                                  numpy.asarray(q, dtype=numpy.float64))
+    shape = p.shape
+    p, q = p.ravel(), q.ravel()
+    swap = (numpy.abs(q) > numpy.abs(p)) | ((numpy.abs(q) == numpy.abs(p)) & (q > p))
+    P, Q = numpy.where(swap, q, p), numpy.where(swap, p, q)
+    out = numpy.empty(p.shape, dtype=numpy.complex128)
+    series = ~(numpy.abs(P) >= 2.0)
+    for mask, fn in ((series, _brushsym_ediv_series), (~series, _brushsym_ediv_far)):
+        if mask.any():
+            out.real[mask], out.imag[mask] = fn(P[mask], Q[mask])
+    return out.reshape(shape)
+
+
+def _brushsym_two_prod(a, b):
+    """(p, e) with p + e = a*b exactly (Dekker's product, Veltkamp's splitting: NumPy has
+    no fma); |a|, |b| < 2**995."""
+    p = a * b
+    sa, sb = 134217729.0 * a, 134217729.0 * b
+    ah, bh = sa - (sa - a), sb - (sb - b)
+    al, bl = a - ah, b - bh
+    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
+
+
+def _brushsym_dd_square(a, b):
+    """(a*b)**2 as hi + lo, with a relative error of a few 2**-106."""
+    h, l = _brushsym_two_prod(a, b)
+    hh, e = _brushsym_two_prod(h, h)
+    return hh, e + l * (2.0 * h + l)
+
+
+def _brushsym_ellipse_depth(x, y, a, b):
+    """1 - x**2/a**2 - y**2/b**2 (brushsym.special.EllipseDepth) with a small relative
+    error near the ellipse: (a2 b2 - b2 x2 - a2 y2)/(a2 b2) with the squares and
+    their sum in double-double, the arguments scaled by powers of 2 (exactly)."""
+    x, y, a, b = numpy.broadcast_arrays(*(numpy.asarray(v, dtype=numpy.float64)
+                                          for v in (x, y, a, b)))
+    ea, eb = numpy.frexp(a)[1], numpy.frexp(b)[1]
+    x, a = numpy.ldexp(x, -ea), numpy.ldexp(a, -ea)
+    y, b = numpy.ldexp(y, -eb), numpy.ldexp(b, -eb)
+    h1, l1 = _brushsym_dd_square(a, b)
+    h2, l2 = _brushsym_dd_square(b, x)
+    h3, l3 = _brushsym_dd_square(a, y)
+    s1 = h1 - h2
+    t = s1 - h1
+    e1 = (h1 - (s1 - t)) + (-h2 - t)
+    s2 = s1 - h3
+    t = s2 - s1
+    e2 = (s1 - (s2 - t)) + (-h3 - t)
+    with numpy.errstate(divide="ignore", invalid="ignore"):
+        quot = (s2 + ((e1 + e2) + ((l1 - l2) - l3))) / h1
+        return quot - quot * (l1 / h1)
+
+
 __all__ = [
     'classic_forces_ellipse',
     'classic_forces_rectangle',
@@ -224,6 +376,10 @@ __all__ = [
     'classic_u_rectangle',
     'classic_u_steady_ellipse',
     'classic_u_steady_rectangle',
+    'exact_u_ellipse',
+    'exact_u_rectangle',
+    'exact_u_steady_ellipse',
+    'exact_u_steady_rectangle',
     'sliding_indicator',
     'ClassicForcesEllipseResult',
     'ClassicForcesRectangleResult',
@@ -231,6 +387,10 @@ __all__ = [
     'ClassicURectangleResult',
     'ClassicUSteadyEllipseResult',
     'ClassicUSteadyRectangleResult',
+    'ExactUEllipseResult',
+    'ExactURectangleResult',
+    'ExactUSteadyEllipseResult',
+    'ExactUSteadyRectangleResult',
     'SlidingIndicatorResult',
     'InputError',
     'KERNELS',
@@ -281,6 +441,34 @@ KERNELS = {
         'callbacks': (),
         'claim': 'classic.rectangle.solution',
         'module': 'brushsym.derivations.sect4_1_classic',
+    },
+    'exact_u_ellipse': {
+        'args': ('x', 'y', 's', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'a', 'b',),
+        'outputs': ('ux', 'uy', 'Sigma',),
+        'callbacks': (('ic', 2, 2),),
+        'claim': 'exact.ellipse.regular',
+        'module': 'brushsym.derivations.appA_exact_patches',
+    },
+    'exact_u_rectangle': {
+        'args': ('x', 'y', 's', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'a', 'b',),
+        'outputs': ('ux', 'uy', 'Sigma',),
+        'callbacks': (('ic', 2, 2),),
+        'claim': 'exact.rectangle.regular',
+        'module': 'brushsym.derivations.appA_exact_patches',
+    },
+    'exact_u_steady_ellipse': {
+        'args': ('x', 'y', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'a', 'b',),
+        'outputs': ('ux', 'uy', 'Sigma',),
+        'callbacks': (),
+        'claim': 'exact.ellipse.regular',
+        'module': 'brushsym.derivations.appA_exact_patches',
+    },
+    'exact_u_steady_rectangle': {
+        'args': ('x', 'y', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'a', 'b',),
+        'outputs': ('ux', 'uy', 'Sigma',),
+        'callbacks': (),
+        'claim': 'exact.rectangle.regular',
+        'module': 'brushsym.derivations.appA_exact_patches',
     },
     'sliding_indicator': {
         'args': ('ux', 'uy', 'qz', 'k', 'mu',),
@@ -878,6 +1066,1419 @@ def classic_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, a, b):
     return ClassicUSteadyRectangleResult(*_finish(_shape, _classic_u_steady_rectangle_outputs,
                                                   (ux, uy), _classic_u_steady_rectangle_args,
                                                   (x, y, sigma_x, sigma_y, phi, a, b)))
+
+
+# ---------------------------------------------------------------------------
+# exact_u_ellipse
+# ---------------------------------------------------------------------------
+
+
+ExactUEllipseResult = collections.namedtuple('ExactUEllipseResult', ('ux', 'uy', 'Sigma'))
+_exact_u_ellipse_args = ('x', 'y', 's', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'a', 'b')
+_exact_u_ellipse_outputs = (
+    'finite output ux (longitudinal deflection u_x, m)',
+    'finite output uy (lateral deflection u_y, m)',
+    'finite output Sigma (distance travelled since the leading edge, Sigma(x), m)',
+)
+
+
+def _exact_u_ellipse_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """exact_u_ellipse: the branch where ``(x > 0) & (s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
+    _t15 = chi_gamma*phi
+    _t16 = a*a
+    _t17 = -_t16/(b*b) + 1
+    _t18 = _t15*y
+    _t19 = x*x
+    _t20 = chi_gamma*chi_gamma*phi*phi
+    _t21 = 2*_t18 + _t20*(_t16 - _t19 - (y*y))
+    _t22 = _t21/(numpy.sqrt(-_t17*_t21 + 1) + 1)
+    _t23 = _t18 + _t22
+    _t24 = _t16*_brushsym_ellipse_depth(x, y, a, b)/(-_t17*_t23 + 2)
+    _t25 = _t20*x
+    _t26 = 1 - _t18
+    _t27 = _t24*(2 - _t23)
+    _t28 = numpy.sqrt(_t19 + _t27)
+    _t29 = _brushsym_atan2c(numpy.abs(_t15), _t24*_t25 + _t26*_t27/(_t28 + x), _t25*_t28 + _t26*(1 - _t22))
+    _t30 = _t29*phi
+    _t31 = 1 - chi_gamma
+    _t32 = _brushsym_ediv(_t30, _t30*_t31)
+    _t33 = (1/2)*_t30
+    _t34 = numpy.sin(_t33)
+    _t35 = numpy.cos(_t33)
+    _t36 = phi*_brushsym_sinc(_t33)
+    _t37 = _t31*_t33
+    _t38 = _brushsym_sinc(_t37)
+    _t39 = numpy.cos(_t37)
+    _t40 = numpy.sin(_t37)
+    return (_t29*(_t30*numpy.real(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y)),
+            _t29*(_t30*numpy.imag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x)))
+
+
+def _exact_u_ellipse_b9(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
+    """exact_u_ellipse: the branch where ``x > 0`` holds."""
+    _t41 = phi*s
+    _t42 = _t41*chi_gamma
+    _t43 = numpy.cos(_t42)
+    _t44 = numpy.sin(_t42)
+    _t45 = (1/2)*_t42
+    _t46 = s*_brushsym_sinc(_t45)
+    _ic0_0, _ic0_1 = _call(ic, 'ic',
+                           'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
+                           ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
+                           ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
+                           (_t43*x - _t44*y + _t46*numpy.cos(_t45), _t43*y + _t44*x + _t46*numpy.sin(_t45)),
+                           _at)
+    _t47 = _t41*(1 - chi_gamma)
+    _t48 = numpy.cos(_t47)
+    _t49 = numpy.sin(_t47)
+    _t50 = _brushsym_ediv(_t41, _t47)
+    _t51 = (1/2)*_t41
+    _t52 = numpy.sin(_t51)
+    _t53 = numpy.cos(_t51)
+    _t54 = phi*_brushsym_sinc(_t51)
+    _t55 = (1/2)*_t47
+    _t56 = _brushsym_sinc(_t55)
+    _t57 = numpy.cos(_t55)
+    _t58 = numpy.sin(_t55)
+    return (_ic0_0*_t48 - _ic0_1*_t49 + s*(_t41*numpy.real(_t50) + _t54*(-_t52*x - _t53*y) + _t56*(_t57*sigma_x - _t58*sigma_y)),
+            _ic0_0*_t49 + _ic0_1*_t48 + s*(_t41*numpy.imag(_t50) + _t54*(-_t52*y + _t53*x) + _t56*(_t57*sigma_y + _t58*sigma_x)))
+
+
+def _exact_u_ellipse_b11(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + (-x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
+    _t72 = chi_gamma*phi
+    _t73 = a*a
+    _t74 = -_t73/(b*b) + 1
+    _t75 = _t72*y
+    _t76 = x*x
+    _t77 = chi_gamma*chi_gamma*phi*phi
+    _t78 = 2*_t75 + _t77*(_t73 - _t76 - (y*y))
+    _t79 = _t78/(numpy.sqrt(-_t74*_t78 + 1) + 1)
+    _t80 = _t75 + _t79
+    _t81 = _t73*_brushsym_ellipse_depth(x, y, a, b)/(-_t74*_t80 + 2)
+    _t82 = _t77*x
+    _t83 = 1 - _t75
+    _t84 = numpy.sqrt(_t76 + _t81*(2 - _t80))
+    _t85 = _brushsym_atan2c(numpy.abs(_t72), _t81*_t82 + _t83*(_t84 - x), _t82*_t84 + _t83*(1 - _t79))
+    _t86 = _t85*phi
+    _t87 = 1 - chi_gamma
+    _t88 = _brushsym_ediv(_t86, _t86*_t87)
+    _t89 = (1/2)*_t86
+    _t90 = numpy.sin(_t89)
+    _t91 = numpy.cos(_t89)
+    _t92 = phi*_brushsym_sinc(_t89)
+    _t93 = _t87*_t89
+    _t94 = _brushsym_sinc(_t93)
+    _t95 = numpy.cos(_t93)
+    _t96 = numpy.sin(_t93)
+    return (_t85*(_t86*numpy.real(_t88) + _t92*(-_t90*x - _t91*y) + _t94*(_t95*sigma_x - _t96*sigma_y)),
+            _t85*(_t86*numpy.imag(_t88) + _t92*(-_t90*y + _t91*x) + _t94*(_t95*sigma_y + _t96*sigma_x)))
+
+
+def _exact_u_ellipse_b12(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
+    """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + (-x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
+    _t97 = phi*s
+    _t98 = _t97*chi_gamma
+    _t99 = numpy.cos(_t98)
+    _t100 = numpy.sin(_t98)
+    _t101 = (1/2)*_t98
+    _t102 = s*_brushsym_sinc(_t101)
+    _ic0_0, _ic0_1 = _call(ic, 'ic',
+                           'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
+                           ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
+                           ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
+                           (-_t100*y + _t102*numpy.cos(_t101) + _t99*x, _t100*x + _t102*numpy.sin(_t101) + _t99*y),
+                           _at)
+    _t103 = _t97*(1 - chi_gamma)
+    _t104 = numpy.cos(_t103)
+    _t105 = numpy.sin(_t103)
+    _t106 = _brushsym_ediv(_t103, _t97)
+    _t107 = (1/2)*_t97
+    _t108 = numpy.sin(_t107)
+    _t109 = numpy.cos(_t107)
+    _t110 = phi*_brushsym_sinc(_t107)
+    _t111 = (1/2)*_t103
+    _t112 = _brushsym_sinc(_t111)
+    _t113 = numpy.cos(_t111)
+    _t114 = numpy.sin(_t111)
+    return (_ic0_0*_t104 - _ic0_1*_t105 + s*(_t110*(-_t108*x - _t109*y) + _t112*(_t113*sigma_x - _t114*sigma_y) + _t97*numpy.real(_t106)),
+            _ic0_0*_t105 + _ic0_1*_t104 + s*(_t110*(-_t108*y + _t109*x) + _t112*(_t113*sigma_y + _t114*sigma_x) + _t97*numpy.imag(_t106)))
+
+
+def _exact_u_ellipse_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
+    """exact_u_ellipse: the branch where ``x > 0`` does not hold."""
+    _shape = _level_shape(_at)
+    _t59 = chi_gamma*phi
+    _t60 = a*a
+    _t61 = -_t60/(b*b) + 1
+    _t62 = _t59*y
+    _t63 = x*x
+    _t64 = chi_gamma*chi_gamma*phi*phi
+    _t65 = 2*_t62 + _t64*(_t60 - _t63 - (y*y))
+    _t66 = _t65/(numpy.sqrt(-_t61*_t65 + 1) + 1)
+    _t67 = _t62 + _t66
+    _t68 = _t60*_brushsym_ellipse_depth(x, y, a, b)/(-_t61*_t67 + 2)
+    _t69 = _t64*x
+    _t70 = 1 - _t62
+    _t71 = numpy.sqrt(_t63 + _t68*(2 - _t67))
+    _m2 = numpy.broadcast_to(s >= _brushsym_atan2c(numpy.abs(_t59), _t68*_t69 + _t70*(_t71 - x), _t69*_t71 + _t70*(1 - _t66)), _shape)
+    _r10_0 = numpy.empty(_shape)
+    _r10_1 = numpy.empty(_shape)
+    if _m2.any():
+        _r10_0[_m2], _r10_1[_m2] = _exact_u_ellipse_b11(*_take(_m2, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    _not_m2 = ~_m2
+    if _not_m2.any():
+        _r10_0[_not_m2], _r10_1[_not_m2] = _exact_u_ellipse_b12(*_take(_not_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                                ic, _Points(_at, _not_m2))
+    return (_r10_0, _r10_1)
+
+
+def _exact_u_ellipse_b8(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
+    """exact_u_ellipse: the branch where ``(x > 0) & (s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
+    _shape = _level_shape(_at)
+    _m1 = numpy.broadcast_to(x > 0, _shape)
+    _r8_0 = numpy.empty(_shape)
+    _r8_1 = numpy.empty(_shape)
+    if _m1.any():
+        _r8_0[_m1], _r8_1[_m1] = _exact_u_ellipse_b9(*_take(_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                     ic, _Points(_at, _m1))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r8_0[_not_m1], _r8_1[_not_m1] = _exact_u_ellipse_b10(*_take(_not_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                              ic, _Points(_at, _not_m1))
+    return (_r8_0, _r8_1)
+
+
+def _exact_u_ellipse_b13(x, y, phi, chi_gamma, a, b):
+    """exact_u_ellipse: the branch where ``x > 0`` holds."""
+    _t115 = chi_gamma*phi
+    _t116 = a*a
+    _t117 = -_t116/(b*b) + 1
+    _t118 = _t115*y
+    _t119 = x*x
+    _t120 = chi_gamma*chi_gamma*phi*phi
+    _t121 = 2*_t118 + _t120*(_t116 - _t119 - (y*y))
+    _t122 = _t121/(numpy.sqrt(-_t117*_t121 + 1) + 1)
+    _t123 = _t118 + _t122
+    _t124 = _t116*_brushsym_ellipse_depth(x, y, a, b)/(-_t117*_t123 + 2)
+    _t125 = _t120*x
+    _t126 = 1 - _t118
+    _t127 = _t124*(2 - _t123)
+    _t128 = numpy.sqrt(_t119 + _t127)
+    return (_brushsym_atan2c(numpy.abs(_t115), _t124*_t125 + _t126*_t127/(_t128 + x), _t125*_t128 + _t126*(1 - _t122)),)
+
+
+def _exact_u_ellipse_b14(x, y, phi, chi_gamma, a, b):
+    """exact_u_ellipse: the branch where ``x > 0`` does not hold."""
+    _t129 = chi_gamma*phi
+    _t130 = a*a
+    _t131 = -_t130/(b*b) + 1
+    _t132 = _t129*y
+    _t133 = x*x
+    _t134 = chi_gamma*chi_gamma*phi*phi
+    _t135 = 2*_t132 + _t134*(_t130 - _t133 - (y*y))
+    _t136 = _t135/(numpy.sqrt(-_t131*_t135 + 1) + 1)
+    _t137 = _t132 + _t136
+    _t138 = _t130*_brushsym_ellipse_depth(x, y, a, b)/(-_t131*_t137 + 2)
+    _t139 = _t134*x
+    _t140 = 1 - _t132
+    _t141 = numpy.sqrt(_t133 + _t138*(2 - _t137))
+    return (_brushsym_atan2c(numpy.abs(_t129), _t138*_t139 + _t140*(_t141 - x), _t139*_t141 + _t140*(1 - _t136)),)
+
+
+def exact_u_ellipse(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
+    """Bristle deflection of the exact theory with vanishing sliding after a step in the slips at s
+    = 0, Eqs. (36), (27), (33), on the ellipse patch (Eq. 65): u_t^- where Sigma(x) <= s, u_t^+
+    elsewhere. The initial condition must vanish on the leading edge (Eq. 11) for the result to
+    be continuous across the travelling edge.
+
+    Generated from claim ``exact.ellipse.regular`` (``brushsym.derivations.appA_exact_patches``)
+    by ``brushsym codegen``.
+
+    Parameters
+    ----------
+    x : array_like
+        longitudinal coordinate of the point [m]
+    y : array_like
+        lateral coordinate of the point [m]
+    s : array_like
+        travelled distance since the slip step [m]
+    sigma_x : array_like
+        theoretical longitudinal slip [-]
+    sigma_y : array_like
+        theoretical lateral slip [-]
+    phi : array_like
+        spin phi = phi_gamma + phi_psi [1/m]
+    chi_gamma : array_like
+        camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+    a : array_like
+        semilength of the patch [m]
+    b : array_like
+        semiwidth of the patch [m]
+    ic : callable
+        ``ic(x, y) -> (U_x0, U_y0)``: initial deflection u_t0 at patch coordinates (x, y), in m.
+        Called once per distinct argument tuple
+        (``ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) -
+        y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) +
+        x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))``), on the points that need it, with
+        float64 arrays of equal shape (fresh copies: the callback may modify them); returns 2
+        array_like broadcastable to that shape, finite.
+
+    Returns
+    -------
+    ExactUEllipseResult
+        Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
+        arguments are scalars):
+
+        * ``ux``: longitudinal deflection u_x [m]
+        * ``uy``: lateral deflection u_y [m]
+        * ``Sigma``: distance travelled since the leading edge, Sigma(x) [m]
+
+    Raises
+    ------
+    InputError
+        Naming the violated condition, its equation in the paper and the first offending point,
+        when a condition below fails.
+
+    Notes
+    -----
+    Conditions, checked in this order on every point:
+
+    1. every argument is finite;
+    2. ``a > 0 (semilength of the patch)``, Eq. (65);
+    3. ``b > 0 (semiwidth of the patch)``, Eq. (65);
+    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq.
+       (65);
+    5. ``b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering
+       centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
+    6. ``a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)``,
+       Eq. (69);
+    7. ``s >= 0 (travelled distance)``, Eq. (11);
+    8. the callback values are finite;
+    9. the outputs are finite.
+
+    ux, uy are piecewise: one expression where ``(x > 0) & (s >= Atan2c(Abs(chi_gamma*phi),
+    a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y +
+    (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 +
+    1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) +
+    a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
+    2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
+    2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y
+    - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 +
+    1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) +
+    2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2
+    - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 -
+    x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 +
+    1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
+    2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
+    2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y -
+    (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 +
+    1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) +
+    2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2
+    - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 -
+    x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 -
+    x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2
+    - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1)))``, another elsewhere;
+    each is evaluated only on its points.
+    Sigma is piecewise: one expression where ``x > 0``, another elsewhere; each is evaluated
+    only on its points.
+    """
+    _shape, (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_ellipse_args,
+                                                                         (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    _callable(ic, 'ic')
+    # a > 0 (semilength of the patch), Eq. (65)
+    _check(a > 0, 'a > 0 (semilength of the patch)', '65', _shape, ('a', a))
+    # b > 0 (semiwidth of the patch), Eq. (65)
+    _check(b > 0, 'b > 0 (semiwidth of the patch)', '65', _shape, ('b', b))
+    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+    _check((numpy.abs(y) <= b) & (y*y/(b*b) + x*x/(a*a) <= 1.000000000001),
+           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65',
+           _shape, ('x', x), ('y', y), ('a', a), ('b', b))
+    # b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b)
+    _check(b*numpy.abs(chi_gamma*phi) < 1,
+           'b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|',
+           '54a/54b', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('b', b))
+    # a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69)
+    _check((a*a - (b*b))*numpy.abs(chi_gamma*phi) <= b,
+           'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)',
+           '69', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
+    # s >= 0 (travelled distance), Eq. (11)
+    _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
+    # outputs
+    _t0 = x > 0
+    _t1 = chi_gamma*phi
+    _t2 = a*a
+    _t3 = -_t2/(b*b) + 1
+    _t4 = _t1*y
+    _t5 = x*x
+    _t6 = chi_gamma*chi_gamma*phi*phi
+    _t7 = 2*_t4 + _t6*(_t2 - _t5 - (y*y))
+    _t8 = _t7/(numpy.sqrt(-_t3*_t7 + 1) + 1)
+    _t9 = _t4 + _t8
+    _t10 = _t2*_brushsym_ellipse_depth(x, y, a, b)/(-_t3*_t9 + 2)
+    _t11 = _t6*x
+    _t12 = 1 - _t4
+    _t13 = _t10*(2 - _t9)
+    _t14 = numpy.sqrt(_t13 + _t5)
+    _m0 = numpy.broadcast_to(_t0 & (s >= _brushsym_atan2c(numpy.abs(_t1), _t10*_t11 + _t12*_t13/(_t14 + x), _t11*_t14 + _t12*(1 - _t8))), _shape)
+    ux = numpy.empty(_shape)
+    uy = numpy.empty(_shape)
+    if _m0.any():
+        ux[_m0], uy[_m0] = _exact_u_ellipse_b7(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        ux[_not_m0], uy[_not_m0] = _exact_u_ellipse_b8(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                       ic, _Points(_shape, _not_m0))
+    _m3 = numpy.broadcast_to(_t0, _shape)
+    Sigma = numpy.empty(_shape)
+    if _m3.any():
+        Sigma[_m3], = _exact_u_ellipse_b13(*_take(_m3, x, y, phi, chi_gamma, a, b))
+    _not_m3 = ~_m3
+    if _not_m3.any():
+        Sigma[_not_m3], = _exact_u_ellipse_b14(*_take(_not_m3, x, y, phi, chi_gamma, a, b))
+    return ExactUEllipseResult(*_finish(_shape, _exact_u_ellipse_outputs, (ux, uy, Sigma),
+                                        _exact_u_ellipse_args,
+                                        (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b)))
+
+
+# ---------------------------------------------------------------------------
+# exact_u_rectangle
+# ---------------------------------------------------------------------------
+
+
+ExactURectangleResult = collections.namedtuple('ExactURectangleResult', ('ux', 'uy', 'Sigma'))
+_exact_u_rectangle_args = ('x', 'y', 's', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'a', 'b')
+_exact_u_rectangle_outputs = (
+    'finite output ux (longitudinal deflection u_x, m)',
+    'finite output uy (lateral deflection u_y, m)',
+    'finite output Sigma (distance travelled since the leading edge, Sigma(x), m)',
+)
+
+
+def _exact_u_rectangle_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
+    _t17 = chi_gamma*phi
+    _t18 = numpy.abs(_t17)
+    _t20 = _t18*b
+    _t19 = _t17*y
+    _t21 = _t19 + _t20
+    _t22 = chi_gamma*chi_gamma
+    _t23 = 1/_t22
+    _t24 = phi*phi
+    _t25 = 1/_t24
+    _t26 = 1 - _t19
+    _t27 = -_t19 + _t20 + 2
+    _t28 = numpy.sqrt(-_t21*_t23*_t25*_t27 + x*x)
+    _t29 = _brushsym_atan2c(_t18, _t21*_t23*_t25*_t26*_t27/(_t28 - x) - _t21*x, -_t22*_t24*_t28*x + _t26*(_t20 + 1))
+    _t30 = _t29*phi
+    _t31 = 1 - chi_gamma
+    _t32 = _brushsym_ediv(_t30, _t30*_t31)
+    _t33 = (1/2)*_t30
+    _t34 = numpy.sin(_t33)
+    _t35 = numpy.cos(_t33)
+    _t36 = phi*_brushsym_sinc(_t33)
+    _t37 = _t31*_t33
+    _t38 = _brushsym_sinc(_t37)
+    _t39 = numpy.cos(_t37)
+    _t40 = numpy.sin(_t37)
+    return (_t29*(_t30*numpy.real(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y)),
+            _t29*(_t30*numpy.imag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x)))
+
+
+def _exact_u_rectangle_b8(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
+    _t44 = phi*s
+    _t45 = _t44*chi_gamma
+    _t46 = numpy.cos(_t45)
+    _t47 = numpy.sin(_t45)
+    _t48 = (1/2)*_t45
+    _t49 = s*_brushsym_sinc(_t48)
+    _ic0_0, _ic0_1 = _call(ic, 'ic',
+                           'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
+                           ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
+                           ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
+                           (_t46*x - _t47*y + _t49*numpy.cos(_t48), _t46*y + _t47*x + _t49*numpy.sin(_t48)),
+                           _at)
+    _t50 = _t44*(1 - chi_gamma)
+    _t51 = numpy.cos(_t50)
+    _t52 = numpy.sin(_t50)
+    _t53 = _brushsym_ediv(_t44, _t50)
+    _t54 = (1/2)*_t44
+    _t55 = numpy.sin(_t54)
+    _t56 = numpy.cos(_t54)
+    _t57 = phi*_brushsym_sinc(_t54)
+    _t58 = (1/2)*_t50
+    _t59 = _brushsym_sinc(_t58)
+    _t60 = numpy.cos(_t58)
+    _t61 = numpy.sin(_t58)
+    return (_ic0_0*_t51 - _ic0_1*_t52 + s*(_t44*numpy.real(_t53) + _t57*(-_t55*x - _t56*y) + _t59*(_t60*sigma_x - _t61*sigma_y)),
+            _ic0_0*_t52 + _ic0_1*_t51 + s*(_t44*numpy.imag(_t53) + _t57*(-_t55*y + _t56*x) + _t59*(_t60*sigma_y + _t61*sigma_x)))
+
+
+def _exact_u_rectangle_b10(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
+    _t74 = chi_gamma*phi
+    _t75 = numpy.abs(_t74)
+    _t77 = _t75*b
+    _t76 = _t74*y
+    _t78 = -_t76 + _t77
+    _t79 = 1 - _t76
+    _t80 = chi_gamma*chi_gamma
+    _t81 = phi*phi
+    _t82 = _t78*(-_t76 - _t77 + 2)/(_t80*_t81)
+    _t83 = numpy.sqrt(_t82 + x*x)
+    _t84 = _brushsym_atan2c(_t75, _t78*x + _t79*_t82/(_t83 + x), _t79*(1 - _t77) + _t80*_t81*_t83*x)
+    _t85 = _t84*phi
+    _t86 = 1 - chi_gamma
+    _t87 = _brushsym_ediv(_t85, _t85*_t86)
+    _t88 = (1/2)*_t85
+    _t89 = numpy.sin(_t88)
+    _t90 = numpy.cos(_t88)
+    _t91 = phi*_brushsym_sinc(_t88)
+    _t92 = _t86*_t88
+    _t93 = _brushsym_sinc(_t92)
+    _t94 = numpy.cos(_t92)
+    _t95 = numpy.sin(_t92)
+    return (_t84*(_t85*numpy.real(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y)),
+            _t84*(_t85*numpy.imag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x)))
+
+
+def _exact_u_rectangle_b12(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
+    _t99 = phi*s
+    _t100 = _t99*chi_gamma
+    _t101 = numpy.cos(_t100)
+    _t102 = numpy.sin(_t100)
+    _t103 = (1/2)*_t100
+    _t104 = s*_brushsym_sinc(_t103)
+    _ic0_0, _ic0_1 = _call(ic, 'ic',
+                           'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
+                           ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
+                           ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
+                           (_t101*x - _t102*y + _t104*numpy.cos(_t103), _t101*y + _t102*x + _t104*numpy.sin(_t103)),
+                           _at)
+    _t105 = _t99*(1 - chi_gamma)
+    _t106 = numpy.cos(_t105)
+    _t107 = numpy.sin(_t105)
+    _t108 = _brushsym_ediv(_t105, _t99)
+    _t109 = (1/2)*_t99
+    _t110 = numpy.sin(_t109)
+    _t111 = numpy.cos(_t109)
+    _t112 = phi*_brushsym_sinc(_t109)
+    _t113 = (1/2)*_t105
+    _t114 = _brushsym_sinc(_t113)
+    _t115 = numpy.cos(_t113)
+    _t116 = numpy.sin(_t113)
+    return (_ic0_0*_t106 - _ic0_1*_t107 + s*(_t112*(-_t110*x - _t111*y) + _t114*(_t115*sigma_x - _t116*sigma_y) + _t99*numpy.real(_t108)),
+            _ic0_0*_t107 + _ic0_1*_t106 + s*(_t112*(-_t110*y + _t111*x) + _t114*(_t115*sigma_y + _t116*sigma_x) + _t99*numpy.imag(_t108)))
+
+
+def _exact_u_rectangle_b14(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``(chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (-x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
+    _t128 = chi_gamma*phi
+    _t129 = numpy.abs(_t128)
+    _t131 = _t129*b
+    _t130 = _t128*y
+    _t132 = -_t130 + _t131
+    _t133 = 1 - _t130
+    _t134 = chi_gamma*chi_gamma
+    _t135 = phi*phi
+    _t136 = numpy.sqrt(_t132*(-_t130 - _t131 + 2)/(_t134*_t135) + x*x)
+    _t137 = _brushsym_atan2c(_t129, _t132*x + _t133*(_t136 - x), _t133*(1 - _t131) + _t134*_t135*_t136*x)
+    _t138 = _t137*phi
+    _t139 = 1 - chi_gamma
+    _t140 = _brushsym_ediv(_t138, _t138*_t139)
+    _t141 = (1/2)*_t138
+    _t142 = numpy.sin(_t141)
+    _t143 = numpy.cos(_t141)
+    _t144 = phi*_brushsym_sinc(_t141)
+    _t145 = _t139*_t141
+    _t146 = _brushsym_sinc(_t145)
+    _t147 = numpy.cos(_t145)
+    _t148 = numpy.sin(_t145)
+    return (_t137*(_t138*numpy.real(_t140) + _t144*(-_t142*x - _t143*y) + _t146*(_t147*sigma_x - _t148*sigma_y)),
+            _t137*(_t138*numpy.imag(_t140) + _t144*(-_t142*y + _t143*x) + _t146*(_t147*sigma_y + _t148*sigma_x)))
+
+
+def _exact_u_rectangle_b16(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
+    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
+    _t152 = phi*s
+    _t153 = _t152*chi_gamma
+    _t154 = numpy.cos(_t153)
+    _t155 = numpy.sin(_t153)
+    _t156 = (1/2)*_t153
+    _t157 = s*_brushsym_sinc(_t156)
+    _ic0_0, _ic0_1 = _call(ic, 'ic',
+                           'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
+                           ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
+                           ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
+                           (_t154*x - _t155*y + _t157*numpy.cos(_t156), _t154*y + _t155*x + _t157*numpy.sin(_t156)),
+                           _at)
+    _t158 = _t152*(1 - chi_gamma)
+    _t159 = numpy.cos(_t158)
+    _t160 = numpy.sin(_t158)
+    _t161 = _brushsym_ediv(_t152, _t158)
+    _t162 = (1/2)*_t152
+    _t163 = numpy.sin(_t162)
+    _t164 = numpy.cos(_t162)
+    _t165 = phi*_brushsym_sinc(_t162)
+    _t166 = (1/2)*_t158
+    _t167 = _brushsym_sinc(_t166)
+    _t168 = numpy.cos(_t166)
+    _t169 = numpy.sin(_t166)
+    return (_ic0_0*_t159 - _ic0_1*_t160 + s*(_t152*numpy.real(_t161) + _t165*(-_t163*x - _t164*y) + _t167*(_t168*sigma_x - _t169*sigma_y)),
+            _ic0_0*_t160 + _ic0_1*_t159 + s*(_t152*numpy.imag(_t161) + _t165*(-_t163*y + _t164*x) + _t167*(_t168*sigma_y + _t169*sigma_x)))
+
+
+def _exact_u_rectangle_b18(x, y, sigma_x, sigma_y, phi, chi_gamma, a):
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), (a - x)*(chi_gamma**2*phi**2*x*(a + x)/(-chi_gamma*phi*y + sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2) + 1) - chi_gamma*phi*y + 1), a*chi_gamma**2*phi**2*x + (-chi_gamma*phi*y + 1)*sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2))`` holds."""
+    _t178 = chi_gamma*phi
+    _t179 = a - x
+    _t180 = _t178*y
+    _t181 = 1 - _t180
+    _t182 = chi_gamma*chi_gamma*phi*phi
+    _t183 = _t182*(a + x)
+    _t184 = numpy.sqrt(-_t179*_t183 + _t181*_t181)
+    _t185 = 1 - _t180
+    _t186 = _brushsym_atan2c(numpy.abs(_t178), _t179*(_t183*x/(_t184 + _t185) + _t185), _t181*_t184 + _t182*a*x)
+    _t187 = _t186*phi
+    _t188 = 1 - chi_gamma
+    _t189 = _brushsym_ediv(_t187, _t187*_t188)
+    _t190 = (1/2)*_t187
+    _t191 = numpy.sin(_t190)
+    _t192 = numpy.cos(_t190)
+    _t193 = phi*_brushsym_sinc(_t190)
+    _t194 = _t188*_t190
+    _t195 = _brushsym_sinc(_t194)
+    _t196 = numpy.cos(_t194)
+    _t197 = numpy.sin(_t194)
+    return (_t186*(_t187*numpy.real(_t189) + _t193*(-_t191*x - _t192*y) + _t195*(_t196*sigma_x - _t197*sigma_y)),
+            _t186*(_t187*numpy.imag(_t189) + _t193*(-_t191*y + _t192*x) + _t195*(_t196*sigma_y + _t197*sigma_x)))
+
+
+def _exact_u_rectangle_b19(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), (a - x)*(chi_gamma**2*phi**2*x*(a + x)/(-chi_gamma*phi*y + sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2) + 1) - chi_gamma*phi*y + 1), a*chi_gamma**2*phi**2*x + (-chi_gamma*phi*y + 1)*sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2))`` does not hold."""
+    _t198 = phi*s
+    _t199 = _t198*chi_gamma
+    _t200 = numpy.cos(_t199)
+    _t201 = numpy.sin(_t199)
+    _t202 = (1/2)*_t199
+    _t203 = s*_brushsym_sinc(_t202)
+    _ic0_0, _ic0_1 = _call(ic, 'ic',
+                           'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
+                           ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
+                           ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
+                           (_t200*x - _t201*y + _t203*numpy.cos(_t202), _t200*y + _t201*x + _t203*numpy.sin(_t202)),
+                           _at)
+    _t204 = _t198*(1 - chi_gamma)
+    _t205 = numpy.cos(_t204)
+    _t206 = numpy.sin(_t204)
+    _t207 = _brushsym_ediv(_t198, _t204)
+    _t208 = (1/2)*_t198
+    _t209 = numpy.sin(_t208)
+    _t210 = numpy.cos(_t208)
+    _t211 = phi*_brushsym_sinc(_t208)
+    _t212 = (1/2)*_t204
+    _t213 = _brushsym_sinc(_t212)
+    _t214 = numpy.cos(_t212)
+    _t215 = numpy.sin(_t212)
+    return (_ic0_0*_t205 - _ic0_1*_t206 + s*(_t198*numpy.real(_t207) + _t211*(-_t209*x - _t210*y) + _t213*(_t214*sigma_x - _t215*sigma_y)),
+            _ic0_0*_t206 + _ic0_1*_t205 + s*(_t198*numpy.imag(_t207) + _t211*(-_t209*y + _t210*x) + _t213*(_t214*sigma_y + _t215*sigma_x)))
+
+
+def _exact_u_rectangle_b17(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, ic, _at):
+    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` does not hold."""
+    _shape = _level_shape(_at)
+    _t170 = chi_gamma*phi
+    _t171 = a - x
+    _t172 = _t170*y
+    _t173 = 1 - _t172
+    _t174 = chi_gamma*chi_gamma*phi*phi
+    _t175 = _t174*(a + x)
+    _t176 = numpy.sqrt(-_t171*_t175 + _t173*_t173)
+    _t177 = 1 - _t172
+    _m6 = numpy.broadcast_to(s >= _brushsym_atan2c(numpy.abs(_t170), _t171*(_t175*x/(_t176 + _t177) + _t177), _t173*_t176 + _t174*a*x), _shape)
+    _r17_0 = numpy.empty(_shape)
+    _r17_1 = numpy.empty(_shape)
+    if _m6.any():
+        _r17_0[_m6], _r17_1[_m6] = _exact_u_rectangle_b18(*_take(_m6, x, y, sigma_x, sigma_y, phi, chi_gamma, a))
+    _not_m6 = ~_m6
+    if _not_m6.any():
+        _r17_0[_not_m6], _r17_1[_not_m6] = _exact_u_rectangle_b19(*_take(_not_m6, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                                  ic, _Points(_at, _not_m6))
+    return (_r17_0, _r17_1)
+
+
+def _exact_u_rectangle_b15(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
+    """exact_u_rectangle: the branch where ``(chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (-x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t149 = chi_gamma*phi
+    _t150 = _t149*y
+    _t151 = b*numpy.abs(_t149)
+    _m5 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t150 + _t151)*(-_t150 - _t151 + 2), _shape)
+    _r15_0 = numpy.empty(_shape)
+    _r15_1 = numpy.empty(_shape)
+    if _m5.any():
+        _r15_0[_m5], _r15_1[_m5] = _exact_u_rectangle_b16(*_take(_m5, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                          ic, _Points(_at, _m5))
+    _not_m5 = ~_m5
+    if _not_m5.any():
+        _r15_0[_not_m5], _r15_1[_not_m5] = _exact_u_rectangle_b17(*_take(_not_m5, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a),
+                                                                  ic, _Points(_at, _not_m5))
+    return (_r15_0, _r15_1)
+
+
+def _exact_u_rectangle_b13(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t117 = chi_gamma*chi_gamma
+    _t118 = phi*phi
+    _t119 = _t117*_t118
+    _t120 = chi_gamma*phi
+    _t122 = numpy.abs(_t120)
+    _t123 = _t122*b
+    _t121 = _t120*y
+    _t124 = -_t121 + _t123
+    _t125 = _t124*(-_t121 - _t123 + 2)
+    _t126 = 1 - _t121
+    _t127 = numpy.sqrt(x*x + _t125/(_t117*_t118))
+    _m4 = numpy.broadcast_to((_t119*(a - x)*(a + x) > _t125) & (s >= _brushsym_atan2c(_t122, _t124*x + _t126*(_t127 - x), _t119*_t127*x + _t126*(1 - _t123))), _shape)
+    _r13_0 = numpy.empty(_shape)
+    _r13_1 = numpy.empty(_shape)
+    if _m4.any():
+        _r13_0[_m4], _r13_1[_m4] = _exact_u_rectangle_b14(*_take(_m4, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m4 = ~_m4
+    if _not_m4.any():
+        _r13_0[_not_m4], _r13_1[_not_m4] = _exact_u_rectangle_b15(*_take(_not_m4, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                  ic, _Points(_at, _not_m4))
+    return (_r13_0, _r13_1)
+
+
+def _exact_u_rectangle_b11(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t96 = chi_gamma*phi
+    _t97 = _t96*y
+    _t98 = b*numpy.abs(_t96)
+    _m3 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t97 + _t98)*(-_t97 - _t98 + 2)), _shape)
+    _r11_0 = numpy.empty(_shape)
+    _r11_1 = numpy.empty(_shape)
+    if _m3.any():
+        _r11_0[_m3], _r11_1[_m3] = _exact_u_rectangle_b12(*_take(_m3, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                          ic, _Points(_at, _m3))
+    _not_m3 = ~_m3
+    if _not_m3.any():
+        _r11_0[_not_m3], _r11_1[_not_m3] = _exact_u_rectangle_b13(*_take(_not_m3, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                  ic, _Points(_at, _not_m3))
+    return (_r11_0, _r11_1)
+
+
+def _exact_u_rectangle_b9(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t62 = chi_gamma*chi_gamma
+    _t63 = phi*phi
+    _t64 = _t62*_t63
+    _t65 = chi_gamma*phi
+    _t67 = numpy.abs(_t65)
+    _t68 = _t67*b
+    _t66 = _t65*y
+    _t69 = -_t66 + _t68
+    _t70 = _t69*(-_t66 - _t68 + 2)
+    _t71 = 1 - _t66
+    _t72 = _t70/(_t62*_t63)
+    _t73 = numpy.sqrt(_t72 + x*x)
+    _m2 = numpy.broadcast_to((x > 0) & (_t64*(a - x)*(a + x) > _t70) & (s >= _brushsym_atan2c(_t67, _t69*x + _t71*_t72/(_t73 + x), _t64*_t73*x + _t71*(1 - _t68))), _shape)
+    _r9_0 = numpy.empty(_shape)
+    _r9_1 = numpy.empty(_shape)
+    if _m2.any():
+        _r9_0[_m2], _r9_1[_m2] = _exact_u_rectangle_b10(*_take(_m2, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m2 = ~_m2
+    if _not_m2.any():
+        _r9_0[_not_m2], _r9_1[_not_m2] = _exact_u_rectangle_b11(*_take(_not_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                ic, _Points(_at, _not_m2))
+    return (_r9_0, _r9_1)
+
+
+def _exact_u_rectangle_b7(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t41 = chi_gamma*phi
+    _t42 = _t41*y
+    _t43 = b*numpy.abs(_t41)
+    _m1 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > (_t42 + _t43)*(-_t42 + _t43 + 2)), _shape)
+    _r7_0 = numpy.empty(_shape)
+    _r7_1 = numpy.empty(_shape)
+    if _m1.any():
+        _r7_0[_m1], _r7_1[_m1] = _exact_u_rectangle_b8(*_take(_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                       ic, _Points(_at, _m1))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r7_0[_not_m1], _r7_1[_not_m1] = _exact_u_rectangle_b9(*_take(_not_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                               ic, _Points(_at, _not_m1))
+    return (_r7_0, _r7_1)
+
+
+def _exact_u_rectangle_b20(x, y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
+    _t216 = chi_gamma*phi
+    _t217 = numpy.abs(_t216)
+    _t219 = _t217*b
+    _t218 = _t216*y
+    _t220 = _t218 + _t219
+    _t221 = chi_gamma*chi_gamma
+    _t222 = 1/_t221
+    _t223 = phi*phi
+    _t224 = 1/_t223
+    _t225 = 1 - _t218
+    _t226 = -_t218 + _t219 + 2
+    _t227 = numpy.sqrt(-_t220*_t222*_t224*_t226 + x*x)
+    return (_brushsym_atan2c(_t217, _t220*_t222*_t224*_t225*_t226/(_t227 - x) - _t220*x, -_t221*_t223*_t227*x + _t225*(_t219 + 1)),)
+
+
+def _exact_u_rectangle_b22(x, y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
+    _t231 = chi_gamma*phi
+    _t232 = numpy.abs(_t231)
+    _t234 = _t232*b
+    _t233 = _t231*y
+    _t235 = -_t233 + _t234
+    _t236 = 1 - _t233
+    _t237 = chi_gamma*chi_gamma
+    _t238 = phi*phi
+    _t239 = _t235*(-_t233 - _t234 + 2)/(_t237*_t238)
+    _t240 = numpy.sqrt(_t239 + x*x)
+    return (_brushsym_atan2c(_t232, _t235*x + _t236*_t239/(_t240 + x), _t236*(1 - _t234) + _t237*_t238*_t240*x),)
+
+
+def _exact_u_rectangle_b24(x, y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
+    _t244 = chi_gamma*phi
+    _t245 = numpy.abs(_t244)
+    _t247 = _t245*b
+    _t246 = _t244*y
+    _t248 = -_t246 + _t247
+    _t249 = 1 - _t246
+    _t250 = chi_gamma*chi_gamma
+    _t251 = phi*phi
+    _t252 = numpy.sqrt(_t248*(-_t246 - _t247 + 2)/(_t250*_t251) + x*x)
+    return (_brushsym_atan2c(_t245, _t248*x + _t249*(_t252 - x), _t249*(1 - _t247) + _t250*_t251*_t252*x),)
+
+
+def _exact_u_rectangle_b25(x, y, phi, chi_gamma, a):
+    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` does not hold."""
+    _t253 = chi_gamma*phi
+    _t254 = a - x
+    _t255 = _t253*y
+    _t256 = 1 - _t255
+    _t257 = chi_gamma*chi_gamma*phi*phi
+    _t258 = _t257*(a + x)
+    _t259 = numpy.sqrt(-_t254*_t258 + _t256*_t256)
+    _t260 = 1 - _t255
+    return (_brushsym_atan2c(numpy.abs(_t253), _t254*(_t258*x/(_t259 + _t260) + _t260), _t256*_t259 + _t257*a*x),)
+
+
+def _exact_u_rectangle_b23(x, y, phi, chi_gamma, a, b, _at):
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t241 = chi_gamma*phi
+    _t242 = _t241*y
+    _t243 = b*numpy.abs(_t241)
+    _m9 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t242 + _t243)*(-_t242 - _t243 + 2), _shape)
+    _r23_0 = numpy.empty(_shape)
+    if _m9.any():
+        _r23_0[_m9], = _exact_u_rectangle_b24(*_take(_m9, x, y, phi, chi_gamma, b))
+    _not_m9 = ~_m9
+    if _not_m9.any():
+        _r23_0[_not_m9], = _exact_u_rectangle_b25(*_take(_not_m9, x, y, phi, chi_gamma, a))
+    return (_r23_0,)
+
+
+def _exact_u_rectangle_b21(x, y, phi, chi_gamma, a, b, _at):
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t228 = chi_gamma*phi
+    _t229 = _t228*y
+    _t230 = b*numpy.abs(_t228)
+    _m8 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t229 + _t230)*(-_t229 - _t230 + 2)), _shape)
+    _r21_0 = numpy.empty(_shape)
+    if _m8.any():
+        _r21_0[_m8], = _exact_u_rectangle_b22(*_take(_m8, x, y, phi, chi_gamma, b))
+    _not_m8 = ~_m8
+    if _not_m8.any():
+        _r21_0[_not_m8], = _exact_u_rectangle_b23(*_take(_not_m8, x, y, phi, chi_gamma, a, b),
+                                                  _Points(_at, _not_m8))
+    return (_r21_0,)
+
+
+def exact_u_rectangle(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
+    """Bristle deflection of the exact theory with vanishing sliding after a step in the slips at s
+    = 0, Eqs. (36), (27), (33), on the rectangle patch (Eq. 55): u_t^- where Sigma(x) <= s,
+    u_t^+ elsewhere. The initial condition must vanish on the leading edge (Eq. 11) for the
+    result to be continuous across the travelling edge.
+
+    Generated from claim ``exact.rectangle.regular``
+    (``brushsym.derivations.appA_exact_patches``) by ``brushsym codegen``.
+
+    Parameters
+    ----------
+    x : array_like
+        longitudinal coordinate of the point [m]
+    y : array_like
+        lateral coordinate of the point [m]
+    s : array_like
+        travelled distance since the slip step [m]
+    sigma_x : array_like
+        theoretical longitudinal slip [-]
+    sigma_y : array_like
+        theoretical lateral slip [-]
+    phi : array_like
+        spin phi = phi_gamma + phi_psi [1/m]
+    chi_gamma : array_like
+        camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+    a : array_like
+        semilength of the patch [m]
+    b : array_like
+        semiwidth of the patch [m]
+    ic : callable
+        ``ic(x, y) -> (U_x0, U_y0)``: initial deflection u_t0 at patch coordinates (x, y), in m.
+        Called once per distinct argument tuple
+        (``ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) -
+        y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) +
+        x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))``), on the points that need it, with
+        float64 arrays of equal shape (fresh copies: the callback may modify them); returns 2
+        array_like broadcastable to that shape, finite.
+
+    Returns
+    -------
+    ExactURectangleResult
+        Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
+        arguments are scalars):
+
+        * ``ux``: longitudinal deflection u_x [m]
+        * ``uy``: lateral deflection u_y [m]
+        * ``Sigma``: distance travelled since the leading edge, Sigma(x) [m]
+
+    Raises
+    ------
+    InputError
+        Naming the violated condition, its equation in the paper and the first offending point,
+        when a condition below fails.
+
+    Notes
+    -----
+    Conditions, checked in this order on every point:
+
+    1. every argument is finite;
+    2. ``a > 0 (semilength of the patch)``, Eq. (55);
+    3. ``b > 0 (semiwidth of the patch)``, Eq. (55);
+    4. ``point inside the rectangular patch |x| <= a, |y| <= b``, Eq. (55);
+    5. ``b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering
+       centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
+    6. ``s >= 0 (travelled distance)``, Eq. (11);
+    7. the callback values are finite;
+    8. the outputs are finite.
+
+    ux, uy are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
+    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s
+    >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) +
+    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) -
+    chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) +
+    chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))),
+    -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) +
+    chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) +
+    (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))``, another elsewhere; each is evaluated
+    only on its points.
+    Sigma is piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
+    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))``,
+    another elsewhere; each is evaluated only on its points.
+    """
+    _shape, (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_rectangle_args,
+                                                                         (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    _callable(ic, 'ic')
+    # a > 0 (semilength of the patch), Eq. (55)
+    _check(a > 0, 'a > 0 (semilength of the patch)', '55', _shape, ('a', a))
+    # b > 0 (semiwidth of the patch), Eq. (55)
+    _check(b > 0, 'b > 0 (semiwidth of the patch)', '55', _shape, ('b', b))
+    # point inside the rectangular patch |x| <= a, |y| <= b, Eq. (55)
+    _check((numpy.abs(x) <= a) & (numpy.abs(y) <= b),
+           'point inside the rectangular patch |x| <= a, |y| <= b', '55', _shape, ('x', x),
+           ('y', y), ('a', a), ('b', b))
+    # b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b)
+    _check(b*numpy.abs(chi_gamma*phi) < 1,
+           'b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|',
+           '54a/54b', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('b', b))
+    # s >= 0 (travelled distance), Eq. (11)
+    _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
+    # outputs
+    _t0 = x < 0
+    _t2 = chi_gamma*chi_gamma
+    _t3 = phi*phi
+    _t4 = _t2*_t3
+    _t5 = chi_gamma*phi
+    _t7 = numpy.abs(_t5)
+    _t8 = _t7*b
+    _t6 = _t5*y
+    _t9 = _t6 + _t8
+    _t10 = -_t6 + _t8 + 2
+    _t1 = x*x
+    _t11 = _t10*_t9
+    _t12 = _t1*_t4 > _t11
+    _t13 = 1/_t2
+    _t14 = 1/_t3
+    _t15 = 1 - _t6
+    _t16 = numpy.sqrt(_t1 - _t11*_t13*_t14)
+    _m0 = numpy.broadcast_to(_t0 & _t12 & (s >= _brushsym_atan2c(_t7, _t10*_t13*_t14*_t15*_t9/(_t16 - x) - _t9*x, _t15*(_t8 + 1) - _t16*_t4*x)), _shape)
+    ux = numpy.empty(_shape)
+    uy = numpy.empty(_shape)
+    if _m0.any():
+        ux[_m0], uy[_m0] = _exact_u_rectangle_b6(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        ux[_not_m0], uy[_not_m0] = _exact_u_rectangle_b7(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                         ic, _Points(_shape, _not_m0))
+    _m7 = numpy.broadcast_to(_t0 & _t12, _shape)
+    Sigma = numpy.empty(_shape)
+    if _m7.any():
+        Sigma[_m7], = _exact_u_rectangle_b20(*_take(_m7, x, y, phi, chi_gamma, b))
+    _not_m7 = ~_m7
+    if _not_m7.any():
+        Sigma[_not_m7], = _exact_u_rectangle_b21(*_take(_not_m7, x, y, phi, chi_gamma, a, b),
+                                                 _Points(_shape, _not_m7))
+    return ExactURectangleResult(*_finish(_shape, _exact_u_rectangle_outputs, (ux, uy, Sigma),
+                                          _exact_u_rectangle_args,
+                                          (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b)))
+
+
+# ---------------------------------------------------------------------------
+# exact_u_steady_ellipse
+# ---------------------------------------------------------------------------
+
+
+ExactUSteadyEllipseResult = collections.namedtuple('ExactUSteadyEllipseResult', ('ux', 'uy', 'Sigma'))
+_exact_u_steady_ellipse_args = ('x', 'y', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'a', 'b')
+_exact_u_steady_ellipse_outputs = (
+    'finite output ux (longitudinal deflection u_x^-, m)',
+    'finite output uy (lateral deflection u_y^-, m)',
+    'finite output Sigma (distance travelled since the leading edge, Sigma(x), m)',
+)
+
+
+def _exact_u_steady_ellipse_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """exact_u_steady_ellipse: the branch where ``x > 0`` holds."""
+    _t0 = chi_gamma*phi
+    _t1 = a*a
+    _t2 = -_t1/(b*b) + 1
+    _t3 = _t0*y
+    _t4 = x*x
+    _t5 = chi_gamma*chi_gamma*phi*phi
+    _t6 = 2*_t3 + _t5*(_t1 - _t4 - (y*y))
+    _t7 = _t6/(numpy.sqrt(-_t2*_t6 + 1) + 1)
+    _t8 = _t3 + _t7
+    _t9 = _t1*_brushsym_ellipse_depth(x, y, a, b)/(-_t2*_t8 + 2)
+    _t10 = _t5*x
+    _t11 = 1 - _t3
+    _t12 = _t9*(2 - _t8)
+    _t13 = numpy.sqrt(_t12 + _t4)
+    _t14 = _brushsym_atan2c(numpy.abs(_t0), _t10*_t9 + _t11*_t12/(_t13 + x), _t10*_t13 + _t11*(1 - _t7))
+    _t15 = _t14*phi
+    _t16 = 1 - chi_gamma
+    _t17 = _brushsym_ediv(_t15, _t15*_t16)
+    _t18 = (1/2)*_t15
+    _t19 = numpy.sin(_t18)
+    _t20 = numpy.cos(_t18)
+    _t21 = phi*_brushsym_sinc(_t18)
+    _t22 = _t16*_t18
+    _t23 = _brushsym_sinc(_t22)
+    _t24 = numpy.cos(_t22)
+    _t25 = numpy.sin(_t22)
+    return (_t14*(_t15*numpy.real(_t17) + _t21*(-_t19*x - _t20*y) + _t23*(_t24*sigma_x - _t25*sigma_y)),
+            _t14*(_t15*numpy.imag(_t17) + _t21*(-_t19*y + _t20*x) + _t23*(_t24*sigma_y + _t25*sigma_x)),
+            _t14)
+
+
+def _exact_u_steady_ellipse_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """exact_u_steady_ellipse: the branch where ``x > 0`` does not hold."""
+    _t26 = chi_gamma*phi
+    _t27 = a*a
+    _t28 = -_t27/(b*b) + 1
+    _t29 = _t26*y
+    _t30 = x*x
+    _t31 = chi_gamma*chi_gamma*phi*phi
+    _t32 = 2*_t29 + _t31*(_t27 - _t30 - (y*y))
+    _t33 = _t32/(numpy.sqrt(-_t28*_t32 + 1) + 1)
+    _t34 = _t29 + _t33
+    _t35 = _t27*_brushsym_ellipse_depth(x, y, a, b)/(-_t28*_t34 + 2)
+    _t36 = _t31*x
+    _t37 = 1 - _t29
+    _t38 = numpy.sqrt(_t30 + _t35*(2 - _t34))
+    _t39 = _brushsym_atan2c(numpy.abs(_t26), _t35*_t36 + _t37*(_t38 - x), _t36*_t38 + _t37*(1 - _t33))
+    _t40 = _t39*phi
+    _t41 = 1 - chi_gamma
+    _t42 = _brushsym_ediv(_t40, _t40*_t41)
+    _t43 = (1/2)*_t40
+    _t44 = numpy.sin(_t43)
+    _t45 = numpy.cos(_t43)
+    _t46 = phi*_brushsym_sinc(_t43)
+    _t47 = _t41*_t43
+    _t48 = _brushsym_sinc(_t47)
+    _t49 = numpy.cos(_t47)
+    _t50 = numpy.sin(_t47)
+    return (_t39*(_t40*numpy.real(_t42) + _t46*(-_t44*x - _t45*y) + _t48*(_t49*sigma_x - _t50*sigma_y)),
+            _t39*(_t40*numpy.imag(_t42) + _t46*(-_t44*y + _t45*x) + _t48*(_t49*sigma_y + _t50*sigma_x)),
+            _t39)
+
+
+def exact_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """Steady-state bristle deflection u_t^- of the exact theory (Sect. 3, Eq. 27) on the ellipse
+    patch (Eq. 65), vanishing sliding, and the distance Sigma(x) travelled by the bristle since
+    it entered the patch (Eq. 28a). Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1.
+
+    Generated from claim ``exact.ellipse.regular`` (``brushsym.derivations.appA_exact_patches``)
+    by ``brushsym codegen``.
+
+    Parameters
+    ----------
+    x : array_like
+        longitudinal coordinate of the point [m]
+    y : array_like
+        lateral coordinate of the point [m]
+    sigma_x : array_like
+        theoretical longitudinal slip [-]
+    sigma_y : array_like
+        theoretical lateral slip [-]
+    phi : array_like
+        spin phi = phi_gamma + phi_psi [1/m]
+    chi_gamma : array_like
+        camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+    a : array_like
+        semilength of the patch [m]
+    b : array_like
+        semiwidth of the patch [m]
+
+    Returns
+    -------
+    ExactUSteadyEllipseResult
+        Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
+        arguments are scalars):
+
+        * ``ux``: longitudinal deflection u_x^- [m]
+        * ``uy``: lateral deflection u_y^- [m]
+        * ``Sigma``: distance travelled since the leading edge, Sigma(x) [m]
+
+    Raises
+    ------
+    InputError
+        Naming the violated condition, its equation in the paper and the first offending point,
+        when a condition below fails.
+
+    Notes
+    -----
+    Conditions, checked in this order on every point:
+
+    1. every argument is finite;
+    2. ``a > 0 (semilength of the patch)``, Eq. (65);
+    3. ``b > 0 (semiwidth of the patch)``, Eq. (65);
+    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq.
+       (65);
+    5. ``b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering
+       centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
+    6. ``a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)``,
+       Eq. (69);
+    7. the outputs are finite.
+
+    ux, uy, Sigma are piecewise: one expression where ``x > 0``, another elsewhere; each is
+    evaluated only on its points.
+    """
+    _shape, (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_steady_ellipse_args,
+                                                                      (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    # a > 0 (semilength of the patch), Eq. (65)
+    _check(a > 0, 'a > 0 (semilength of the patch)', '65', _shape, ('a', a))
+    # b > 0 (semiwidth of the patch), Eq. (65)
+    _check(b > 0, 'b > 0 (semiwidth of the patch)', '65', _shape, ('b', b))
+    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+    _check((numpy.abs(y) <= b) & (y*y/(b*b) + x*x/(a*a) <= 1.000000000001),
+           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65',
+           _shape, ('x', x), ('y', y), ('a', a), ('b', b))
+    # b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b)
+    _check(b*numpy.abs(chi_gamma*phi) < 1,
+           'b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|',
+           '54a/54b', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('b', b))
+    # a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69)
+    _check((a*a - (b*b))*numpy.abs(chi_gamma*phi) <= b,
+           'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)',
+           '69', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
+    # outputs
+    _m0 = numpy.broadcast_to(x > 0, _shape)
+    ux = numpy.empty(_shape)
+    uy = numpy.empty(_shape)
+    Sigma = numpy.empty(_shape)
+    if _m0.any():
+        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_steady_ellipse_b6(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_steady_ellipse_b7(*_take(_not_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    return ExactUSteadyEllipseResult(*_finish(_shape, _exact_u_steady_ellipse_outputs,
+                                              (ux, uy, Sigma), _exact_u_steady_ellipse_args,
+                                              (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b)))
+
+
+# ---------------------------------------------------------------------------
+# exact_u_steady_rectangle
+# ---------------------------------------------------------------------------
+
+
+ExactUSteadyRectangleResult = collections.namedtuple('ExactUSteadyRectangleResult', ('ux', 'uy', 'Sigma'))
+_exact_u_steady_rectangle_args = ('x', 'y', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'a', 'b')
+_exact_u_steady_rectangle_outputs = (
+    'finite output ux (longitudinal deflection u_x^-, m)',
+    'finite output uy (lateral deflection u_y^-, m)',
+    'finite output Sigma (distance travelled since the leading edge, Sigma(x), m)',
+)
+
+
+def _exact_u_steady_rectangle_b5(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
+    _t3 = chi_gamma*phi
+    _t4 = numpy.abs(_t3)
+    _t6 = _t4*b
+    _t5 = _t3*y
+    _t7 = _t5 + _t6
+    _t8 = chi_gamma*chi_gamma
+    _t9 = 1/_t8
+    _t10 = phi*phi
+    _t11 = 1/_t10
+    _t12 = 1 - _t5
+    _t13 = -_t5 + _t6 + 2
+    _t14 = numpy.sqrt(-_t11*_t13*_t7*_t9 + x*x)
+    _t15 = _brushsym_atan2c(_t4, _t11*_t12*_t13*_t7*_t9/(_t14 - x) - _t7*x, -_t10*_t14*_t8*x + _t12*(_t6 + 1))
+    _t16 = _t15*phi
+    _t17 = 1 - chi_gamma
+    _t18 = _brushsym_ediv(_t16, _t16*_t17)
+    _t19 = (1/2)*_t16
+    _t20 = numpy.sin(_t19)
+    _t21 = numpy.cos(_t19)
+    _t22 = phi*_brushsym_sinc(_t19)
+    _t23 = _t17*_t19
+    _t24 = _brushsym_sinc(_t23)
+    _t25 = numpy.cos(_t23)
+    _t26 = numpy.sin(_t23)
+    return (_t15*(_t16*numpy.real(_t18) + _t22*(-_t20*x - _t21*y) + _t24*(_t25*sigma_x - _t26*sigma_y)),
+            _t15*(_t16*numpy.imag(_t18) + _t22*(-_t20*y + _t21*x) + _t24*(_t25*sigma_y + _t26*sigma_x)),
+            _t15)
+
+
+def _exact_u_steady_rectangle_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
+    _t30 = chi_gamma*phi
+    _t31 = numpy.abs(_t30)
+    _t33 = _t31*b
+    _t32 = _t30*y
+    _t34 = -_t32 + _t33
+    _t35 = 1 - _t32
+    _t36 = chi_gamma*chi_gamma
+    _t37 = phi*phi
+    _t38 = _t34*(-_t32 - _t33 + 2)/(_t36*_t37)
+    _t39 = numpy.sqrt(_t38 + x*x)
+    _t40 = _brushsym_atan2c(_t31, _t34*x + _t35*_t38/(_t39 + x), _t35*(1 - _t33) + _t36*_t37*_t39*x)
+    _t41 = _t40*phi
+    _t42 = 1 - chi_gamma
+    _t43 = _brushsym_ediv(_t41, _t41*_t42)
+    _t44 = (1/2)*_t41
+    _t45 = numpy.sin(_t44)
+    _t46 = numpy.cos(_t44)
+    _t47 = phi*_brushsym_sinc(_t44)
+    _t48 = _t42*_t44
+    _t49 = _brushsym_sinc(_t48)
+    _t50 = numpy.cos(_t48)
+    _t51 = numpy.sin(_t48)
+    return (_t40*(_t41*numpy.real(_t43) + _t47*(-_t45*x - _t46*y) + _t49*(_t50*sigma_x - _t51*sigma_y)),
+            _t40*(_t41*numpy.imag(_t43) + _t47*(-_t45*y + _t46*x) + _t49*(_t50*sigma_y + _t51*sigma_x)),
+            _t40)
+
+
+def _exact_u_steady_rectangle_b9(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
+    _t55 = chi_gamma*phi
+    _t56 = numpy.abs(_t55)
+    _t58 = _t56*b
+    _t57 = _t55*y
+    _t59 = -_t57 + _t58
+    _t60 = 1 - _t57
+    _t61 = chi_gamma*chi_gamma
+    _t62 = phi*phi
+    _t63 = numpy.sqrt(_t59*(-_t57 - _t58 + 2)/(_t61*_t62) + x*x)
+    _t64 = _brushsym_atan2c(_t56, _t59*x + _t60*(_t63 - x), _t60*(1 - _t58) + _t61*_t62*_t63*x)
+    _t65 = _t64*phi
+    _t66 = 1 - chi_gamma
+    _t67 = _brushsym_ediv(_t65, _t65*_t66)
+    _t68 = (1/2)*_t65
+    _t69 = numpy.sin(_t68)
+    _t70 = numpy.cos(_t68)
+    _t71 = phi*_brushsym_sinc(_t68)
+    _t72 = _t66*_t68
+    _t73 = _brushsym_sinc(_t72)
+    _t74 = numpy.cos(_t72)
+    _t75 = numpy.sin(_t72)
+    return (_t64*(_t65*numpy.real(_t67) + _t71*(-_t69*x - _t70*y) + _t73*(_t74*sigma_x - _t75*sigma_y)),
+            _t64*(_t65*numpy.imag(_t67) + _t71*(-_t69*y + _t70*x) + _t73*(_t74*sigma_y + _t75*sigma_x)),
+            _t64)
+
+
+def _exact_u_steady_rectangle_b10(x, y, sigma_x, sigma_y, phi, chi_gamma, a):
+    """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` does not hold."""
+    _t76 = chi_gamma*phi
+    _t77 = a - x
+    _t78 = _t76*y
+    _t79 = 1 - _t78
+    _t80 = chi_gamma*chi_gamma*phi*phi
+    _t81 = _t80*(a + x)
+    _t82 = numpy.sqrt(-_t77*_t81 + _t79*_t79)
+    _t83 = 1 - _t78
+    _t84 = _brushsym_atan2c(numpy.abs(_t76), _t77*(_t81*x/(_t82 + _t83) + _t83), _t79*_t82 + _t80*a*x)
+    _t85 = _t84*phi
+    _t86 = 1 - chi_gamma
+    _t87 = _brushsym_ediv(_t85, _t85*_t86)
+    _t88 = (1/2)*_t85
+    _t89 = numpy.sin(_t88)
+    _t90 = numpy.cos(_t88)
+    _t91 = phi*_brushsym_sinc(_t88)
+    _t92 = _t86*_t88
+    _t93 = _brushsym_sinc(_t92)
+    _t94 = numpy.cos(_t92)
+    _t95 = numpy.sin(_t92)
+    return (_t84*(_t85*numpy.real(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y)),
+            _t84*(_t85*numpy.imag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x)),
+            _t84)
+
+
+def _exact_u_steady_rectangle_b8(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b, _at):
+    """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t52 = chi_gamma*phi
+    _t53 = _t52*y
+    _t54 = b*numpy.abs(_t52)
+    _m2 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t53 + _t54)*(-_t53 - _t54 + 2), _shape)
+    _r8_0 = numpy.empty(_shape)
+    _r8_1 = numpy.empty(_shape)
+    _r8_2 = numpy.empty(_shape)
+    if _m2.any():
+        _r8_0[_m2], _r8_1[_m2], _r8_2[_m2] = _exact_u_steady_rectangle_b9(*_take(_m2, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m2 = ~_m2
+    if _not_m2.any():
+        _r8_0[_not_m2], _r8_1[_not_m2], _r8_2[_not_m2] = _exact_u_steady_rectangle_b10(*_take(_not_m2, x, y, sigma_x, sigma_y, phi, chi_gamma, a))
+    return (_r8_0, _r8_1, _r8_2)
+
+
+def _exact_u_steady_rectangle_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b, _at):
+    """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t27 = chi_gamma*phi
+    _t28 = _t27*y
+    _t29 = b*numpy.abs(_t27)
+    _m1 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t28 + _t29)*(-_t28 - _t29 + 2)), _shape)
+    _r6_0 = numpy.empty(_shape)
+    _r6_1 = numpy.empty(_shape)
+    _r6_2 = numpy.empty(_shape)
+    if _m1.any():
+        _r6_0[_m1], _r6_1[_m1], _r6_2[_m1] = _exact_u_steady_rectangle_b7(*_take(_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r6_0[_not_m1], _r6_1[_not_m1], _r6_2[_not_m1] = _exact_u_steady_rectangle_b8(*_take(_not_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                                      _Points(_at, _not_m1))
+    return (_r6_0, _r6_1, _r6_2)
+
+
+def exact_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """Steady-state bristle deflection u_t^- of the exact theory (Sect. 3, Eq. 27) on the rectangle
+    patch (Eq. 55), vanishing sliding, and the distance Sigma(x) travelled by the bristle since
+    it entered the patch (Eq. 28a). Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1.
+
+    Generated from claim ``exact.rectangle.regular``
+    (``brushsym.derivations.appA_exact_patches``) by ``brushsym codegen``.
+
+    Parameters
+    ----------
+    x : array_like
+        longitudinal coordinate of the point [m]
+    y : array_like
+        lateral coordinate of the point [m]
+    sigma_x : array_like
+        theoretical longitudinal slip [-]
+    sigma_y : array_like
+        theoretical lateral slip [-]
+    phi : array_like
+        spin phi = phi_gamma + phi_psi [1/m]
+    chi_gamma : array_like
+        camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+    a : array_like
+        semilength of the patch [m]
+    b : array_like
+        semiwidth of the patch [m]
+
+    Returns
+    -------
+    ExactUSteadyRectangleResult
+        Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
+        arguments are scalars):
+
+        * ``ux``: longitudinal deflection u_x^- [m]
+        * ``uy``: lateral deflection u_y^- [m]
+        * ``Sigma``: distance travelled since the leading edge, Sigma(x) [m]
+
+    Raises
+    ------
+    InputError
+        Naming the violated condition, its equation in the paper and the first offending point,
+        when a condition below fails.
+
+    Notes
+    -----
+    Conditions, checked in this order on every point:
+
+    1. every argument is finite;
+    2. ``a > 0 (semilength of the patch)``, Eq. (55);
+    3. ``b > 0 (semiwidth of the patch)``, Eq. (55);
+    4. ``point inside the rectangular patch |x| <= a, |y| <= b``, Eq. (55);
+    5. ``b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering
+       centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
+    6. the outputs are finite.
+
+    ux, uy, Sigma are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
+    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))``,
+    another elsewhere; each is evaluated only on its points.
+    """
+    _shape, (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_steady_rectangle_args,
+                                                                      (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    # a > 0 (semilength of the patch), Eq. (55)
+    _check(a > 0, 'a > 0 (semilength of the patch)', '55', _shape, ('a', a))
+    # b > 0 (semiwidth of the patch), Eq. (55)
+    _check(b > 0, 'b > 0 (semiwidth of the patch)', '55', _shape, ('b', b))
+    # point inside the rectangular patch |x| <= a, |y| <= b, Eq. (55)
+    _check((numpy.abs(x) <= a) & (numpy.abs(y) <= b),
+           'point inside the rectangular patch |x| <= a, |y| <= b', '55', _shape, ('x', x),
+           ('y', y), ('a', a), ('b', b))
+    # b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b)
+    _check(b*numpy.abs(chi_gamma*phi) < 1,
+           'b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|',
+           '54a/54b', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('b', b))
+    # outputs
+    _t0 = chi_gamma*phi
+    _t1 = _t0*y
+    _t2 = b*numpy.abs(_t0)
+    _m0 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > (_t1 + _t2)*(-_t1 + _t2 + 2)), _shape)
+    ux = numpy.empty(_shape)
+    uy = numpy.empty(_shape)
+    Sigma = numpy.empty(_shape)
+    if _m0.any():
+        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_steady_rectangle_b5(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_steady_rectangle_b6(*_take(_not_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                                _Points(_shape, _not_m0))
+    return ExactUSteadyRectangleResult(*_finish(_shape, _exact_u_steady_rectangle_outputs,
+                                                (ux, uy, Sigma), _exact_u_steady_rectangle_args,
+                                                (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b)))
 
 
 # ---------------------------------------------------------------------------
