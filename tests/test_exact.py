@@ -1,0 +1,167 @@
+"""The exact theory (Sect. 3, App. A): checks that can fail, generated evaluators against mpmath
+at 50 digits and against the independent integration of the characteristics, bad input."""
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from brushsym import model as M
+from brushsym import symbols as S
+from brushsym.calculus import merge_integrals, trig_reduce
+from brushsym.checks import ExactZero
+from brushsym.claims import REGISTRY
+from brushsym.errors import InputError
+from brushsym.numeric import brushsym_numeric as bn
+from brushsym.solvers.mp_reference import MPReference
+from brushsym.special import MPMATH_NAMESPACE
+
+REGISTRY.load()
+import brushsym.derivations.appA_exact_patches as A  # noqa: E402
+import brushsym.derivations.sect3_exact as E  # noqa: E402
+
+SYMS = [S.x, S.y, S.sigma_x, S.sigma_y, S.phi, S.chi_gamma, S.a, S.b]
+
+
+@pytest.fixture(scope="module")
+def clib(tmp_path_factory):
+    from brushsym.codegen.cbuild import CLibrary, compile_library
+    return CLibrary(compile_library(tmp_path_factory.mktemp("clib_exact")))
+
+
+def test_trig_reduce_decides():
+    t, u = sp.symbols("t u", real=True)
+    assert trig_reduce(sp.sin(t + u) - sp.sin(t) * sp.cos(u) - sp.cos(t) * sp.sin(u)) == 0
+    assert trig_reduce(sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1) == 0
+    assert trig_reduce(sp.sin(t + u) - sp.sin(t) * sp.cos(u)) != 0
+    f = sp.Function("f")
+    assert trig_reduce(f(sp.cos(t) ** 2) - f(1 - sp.sin(t) ** 2)) == 0
+
+
+def test_integral_solution_check_fails_on_a_wrong_formula():
+    """(17c) with the sign of the source flipped must not pass."""
+    xs, zs, traj = E.integral_solution()
+    s_of = S.varsigma + E.s0
+    wrong = (M.turn_tensor(E._phipsi_f(s_of)) * zs - sp.Matrix([E.sx_f(s_of), E.sy_f(s_of)])
+             + M.spin_tensor(E.phi_f(s_of)) * traj.subs(E._t, S.varsigma))
+    merge = (("merge", lambda e: merge_integrals(e, simplify_integrand=trig_reduce)),)
+    r = ExactZero("wrong", lambda: zs.diff(S.varsigma) - wrong, strategies=merge, doit=False).run()
+    assert not r.ok
+
+
+def test_transient_pde_check_fails_on_a_wrong_formula():
+    wrong = E.u_plus_paper() + sp.Matrix([S.s * S.x, 0])
+    r = ExactZero("wrong", lambda: E.exact_residual(wrong),
+                  strategies=(("trig", trig_reduce),)).run()
+    assert not r.ok
+
+
+def _sample(patch, n, seed):
+    rng = np.random.default_rng(seed)
+    a, b = rng.uniform(0.04, 0.2, n), rng.uniform(0.03, 0.1, n)
+    r, th = np.sqrt(rng.uniform(0, 1, n)), rng.uniform(0, 2 * np.pi, n)
+    if patch == "ellipse":
+        t, w = r * np.cos(th), r * np.sin(th)
+    else:
+        t, w = rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)
+    sx, sy = rng.uniform(-0.3, 0.3, n), rng.uniform(-0.3, 0.3, n)
+    phi, cg = rng.uniform(-20, 20, n), rng.uniform(0, 1, n)
+    k = rng.integers(0, 6, n)
+    phi[k == 0] = 0.0
+    cg[k == 1] = 0.0
+    cg[k == 2] = 1.0
+    phi[k == 3] *= 1e-9
+    g = np.abs(cg * phi)
+    bad = b * g >= 0.99
+    phi[bad] *= 0.9 / (b[bad] * g[bad])
+    if patch == "ellipse":
+        g = np.abs(cg * phi)
+        bad = g * (a * a - b * b) > b
+        a[bad] = np.sqrt(b[bad] * (b[bad] + 1 / g[bad])) * 0.999
+    return t * a, w * b, sx, sy, phi, cg, a, b
+
+
+@pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
+def test_generated_steady_state_against_mpmath_50_digits(patch, clib):
+    """Normwise error <= 1e-12 (NumPy and C) at seeded points including zero and tiny spins,
+    chi_gamma = 0 and 1; no NaN or Inf (the full 10^5-point run: benchmarks/exact_accuracy.py)."""
+    args = _sample(patch, 600, 11)
+    got = getattr(bn, f"exact_u_steady_{patch}")(*args)
+    cgot = clib.call(f"exact_u_steady_{patch}", *args)
+    _, u = A.regular_solution(patch, special=True, params="paper")
+    f = sp.lambdify(SYMS, [u[0], u[1]], modules=[MPMATH_NAMESPACE, "mpmath"])
+    worst = 0.0
+    with mpmath.workdps(50):
+        for i in range(len(args[0])):
+            ref = np.array([float(v) for v in f(*[mpmath.mpf(float(c[i])) for c in args])])
+            for ux, uy in ((got.ux[i], got.uy[i]), (cgot[0][i], cgot[1][i])):
+                assert np.isfinite(ux) and np.isfinite(uy)
+                worst = max(worst, np.hypot(ux - ref[0], uy - ref[1]) / max(np.hypot(*ref), 1e-300))
+    assert worst <= 1e-12, worst
+
+
+@pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
+@pytest.mark.parametrize("phi,chi", [(3.33, 0.9), (-8.0, 0.6), (12.0, 1.0), (-15.0, 0.0), (0.0, 0.5)])
+def test_generated_steady_state_against_the_characteristic_odes(patch, phi, chi):
+    a, b = 0.075, 0.05
+    rng = np.random.default_rng(5)
+    ref = MPReference(patch, a, b, sigma_x=0.05, sigma_y=-0.04, phi=phi, chi_gamma=chi, dps=20)
+    for _ in range(6):
+        t, w = rng.uniform(-0.95, 0.95, 2)
+        if patch == "ellipse" and t * t + w * w > 0.9:
+            t, w = t / 2, w / 2
+        r = ref.solve(t * a, w * b)
+        got = getattr(bn, f"exact_u_steady_{patch}")(t * a, w * b, 0.05, -0.04, phi, chi, a, b)
+        assert abs(got.ux - float(r.ux)) + abs(got.uy - float(r.uy)) <= 1e-12
+        assert abs(got.Sigma - float(r.Sigma)) <= 1e-12
+
+
+def test_overlap_of_P2_and_P3_resolved_as_P3():
+    """The erratum's point: the evaluator takes the entry through L3, as the ODEs do."""
+    a, b, phi, chi = 0.2, 0.05, 10 / 0.9, 0.9
+    r = MPReference("rectangle", a, b, sigma_x=0.1, sigma_y=0.05, phi=phi, chi_gamma=chi, dps=20).solve(
+        -0.1, -0.045)
+    got = bn.exact_u_steady_rectangle(-0.1, -0.045, 0.1, 0.05, phi, chi, a, b)
+    assert abs(got.ux - float(r.ux)) + abs(got.uy - float(r.uy)) <= 1e-12
+
+
+def test_limits_are_continuous():
+    """phi -> 0, chi_gamma -> 0 and -> 1: the evaluator is continuous (no 0/0)."""
+    args = (0.03, 0.01, 0.05, -0.04)
+    for phi, chi in ((1e-12, 0.7), (3.0, 1e-13), (3.0, 1 - 1e-13)):
+        u0 = bn.exact_u_steady_rectangle(*args, 0.0 if phi < 1e-9 else phi, round(chi), 0.075, 0.05) \
+            if phi >= 1e-9 else bn.exact_u_steady_rectangle(*args, 0.0, chi, 0.075, 0.05)
+        u1 = bn.exact_u_steady_rectangle(*args, phi, chi, 0.075, 0.05)
+        assert abs(u1.ux - u0.ux) + abs(u1.uy - u0.uy) < 1e-11
+
+
+def test_global_solution_initial_condition_and_steady_state():
+    a, b = 0.075, 0.05
+    x, y = np.array([0.02, -0.06, 0.07]), np.array([0.01, -0.03, 0.04])
+
+    def ic(X, Y):
+        return 1e-3 * (a - X) * (1 + Y), 0 * X
+
+    at0 = bn.exact_u_rectangle(x, y, 0.0, 0.05, -0.04, 3.33, 0.9, a, b, ic)
+    np.testing.assert_allclose(at0.ux, 1e-3 * (a - x) * (1 + y), rtol=1e-14)
+    late = bn.exact_u_rectangle(x, y, 10 * a, 0.05, -0.04, 3.33, 0.9, a, b, ic)
+    st = bn.exact_u_steady_rectangle(x, y, 0.05, -0.04, 3.33, 0.9, a, b)
+    np.testing.assert_allclose(late.ux, st.ux, rtol=1e-14)
+    # transient against the ODEs with the IC
+    s = 0.05
+    mid = bn.exact_u_rectangle(x, y, s, 0.05, -0.04, 3.33, 0.9, a, b, ic)
+    ref = MPReference("rectangle", a, b, sigma_x=0.05, sigma_y=-0.04, phi=3.33, chi_gamma=0.9, dps=20)
+    for i in range(3):
+        r = ref.solve(x[i], y[i], s, ic=lambda X, Y: (mpmath.mpf("1e-3") * (a - X) * (1 + Y), mpmath.mpf(0)))
+        assert abs(mid.ux[i] - float(r.ux)) + abs(mid.uy[i] - float(r.uy)) <= 1e-12
+
+
+def test_bad_input_names_the_condition(clib):
+    with pytest.raises(InputError, match="54a/54b"):
+        bn.exact_u_steady_rectangle(0.0, 0.0, 0.0, 0.0, 30.0, 1.0, 0.075, 0.05)  # b phi_gamma = 1.5
+    with pytest.raises(InputError, match="Sect. 3.3"):
+        bn.exact_u_steady_ellipse(0.0, 0.0, 0.0, 0.0, 15.0, 1.0, 0.15, 0.05)  # a^2 > b(b + 1/phi_gamma)
+    with pytest.raises(InputError, match="inside the rectangular patch"):
+        bn.exact_u_steady_rectangle(0.08, 0.0, 0.0, 0.0, 3.0, 1.0, 0.075, 0.05)
+    rc, err, _ = clib.call("exact_u_steady_rectangle", 0.0, 0.0, 0.0, 0.0, 30.0, 1.0, 0.075, 0.05, raw=True)
+    assert rc != 0 and b"54a/54b" in err.message
