@@ -4,7 +4,7 @@ The steady-state deflection (27) needs the entry point x_0(rho_2(x)) of the
 characteristic through x: the intersection of its circle (26a) about the
 cambering centre with the leading edge.  Under the conditions (54a)/(54b)
 (every point of the patch on the same side of the centre, i.e.
-b |phi_gamma| < 1) the circles are graphs over x and the bristles travel in
+b abs(phi_gamma) < 1) the circles are graphs over x and the bristles travel in
 -x.
 
 *Rectangle* (55).  Three straight leading edges (56): the front edge x = a and
@@ -15,7 +15,7 @@ whose characteristic enters through each edge.
 
 *Ellipse* (65).  The circle and the ellipse meet where a quadratic in y_0
 vanishes; the root on the patch side is (69).  The leading edge is the whole
-front half (neutral points (0, +-b) only) iff a^2 <= b(b + 1/|phi_gamma|)
+front half (neutral points (0, +-b) only) iff a^2 <= b(b + 1/abs(phi_gamma))
 (Sect. 3.3).
 
 Checks are made for both signs of phi_gamma: phi_gamma = sgn g with g > 0 and

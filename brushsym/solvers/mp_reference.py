@@ -440,7 +440,7 @@ class MPReference:
 
     Raises
     ------
-    InputError
+    brushsym.errors.InputError
         For a or b not positive (55)/(65), non-finite inputs, or
         :math:`b|\varphi_\gamma| \ge 1` (the trajectories are not graphs over
         :math:`x` on the patch, (54a)/(54b)).
