@@ -24,7 +24,10 @@ Directives
     Calls ``brushsym.plots.NAME(path)`` (the module is the config value
     ``brushsym_plots_module``), which writes a PNG and returns a text
     describing its validation; shows the image, the caption (the directive's
-    content) and that text.  A missing module or function fails the build.
+    content) and that text.  A dotted ``NAME`` such as
+    ``brushsym.plots_exact.figure_exact_circles`` names the module itself
+    (everything before the last dot).  A missing module or function fails the
+    build.
 ``.. brushsym-verification-summary::``
     Every claim with its status, method and time in this build (no build
     date: rebuilding the same sources gives the same page but for the
@@ -559,7 +562,10 @@ class FigureDirective(BrushsymDirective):
     def run(self):
         self.note_dynamic()
         name = self.arguments[0].strip()
-        modname = self.config.brushsym_plots_module
+        if "." in name:  # module.function
+            modname, func = name.rsplit(".", 1)
+        else:
+            modname, func = self.config.brushsym_plots_module, name
         where = self.get_location()
         os.environ.setdefault("MPLBACKEND", "Agg")
         try:
@@ -567,10 +573,10 @@ class FigureDirective(BrushsymDirective):
         except Exception as exc:
             fail(f"brushsym-figure {name}: cannot import the figure module {modname} "
                  f"({type(exc).__name__}: {exc}). The figures are computed at build time by "
-                 f"{modname}.{name}(path); the documentation does not build without them.", where, exc)
-        fn = getattr(module, name, None)
+                 f"{modname}.{func}(path); the documentation does not build without them.", where, exc)
+        fn = getattr(module, func, None)
         if not callable(fn):
-            fail(f"brushsym-figure {name}: {modname} has no function {name}", where)
+            fail(f"brushsym-figure {name}: {modname} has no function {func}", where)
         outdir = Path(self.env.doctreedir) / "brushsym-figures"
         outdir.mkdir(parents=True, exist_ok=True)
         png = outdir / f"{name}.png"
@@ -579,15 +585,15 @@ class FigureDirective(BrushsymDirective):
         try:
             text = fn(str(png))
         except Exception as exc:
-            fail(f"brushsym-figure {name}: {modname}.{name} raised {type(exc).__name__}: {exc}",
+            fail(f"brushsym-figure {name}: {modname}.{func} raised {type(exc).__name__}: {exc}",
                  where, exc)
         if not png.is_file() or png.stat().st_size == 0:
-            fail(f"brushsym-figure {name}: {modname}.{name} wrote no image to {png}", where)
+            fail(f"brushsym-figure {name}: {modname}.{func} wrote no image to {png}", where)
         with open(png, "rb") as f:
             if f.read(8) != b"\x89PNG\r\n\x1a\n":
                 fail(f"brushsym-figure {name}: {png} is not a PNG file", where)
         if not isinstance(text, str) or not text.strip():
-            fail(f"brushsym-figure {name}: {modname}.{name} must return a text describing the "
+            fail(f"brushsym-figure {name}: {modname}.{func} must return a text describing the "
                  f"validation, got {text!r}", where)
 
         uri = "/" + os.path.relpath(png, self.env.srcdir).replace(os.sep, "/")
@@ -602,7 +608,7 @@ class FigureDirective(BrushsymDirective):
             first, rest = parsed[0], parsed[1:]
             figure += nodes.caption(first.rawsource, "", *first.children)
         else:
-            cap = f"Computed by {modname}.{name} during this build."
+            cap = f"Computed by {modname}.{func} during this build."
             figure += nodes.caption(cap, cap)
             rest = parsed
         legend = nodes.legend()

@@ -256,12 +256,29 @@ def test_figure_directive_with_a_temporary_plot_function(tmp_path):
     ("no_such_function", "scratch_plots has no function no_such_function"),
     ("writes_nothing", "wrote no image"),
     ("returns_nothing", "must return a text describing the validation"),
+    ("scratch_plots.no_such_function", "scratch_plots has no function no_such_function"),
+    ("scratch_plots_missing.good", "cannot import the figure module scratch_plots_missing"),
 ])
 def test_figure_directive_fails_the_build(tmp_path, name, message):
     src = scratch_project(tmp_path, f".. brushsym-figure:: {name}\n")
     proc, _ = sphinx_build(src, tmp_path / "out")
     assert proc.returncode != 0
     assert message in proc.stderr, proc.stderr
+
+
+def test_figure_directive_with_a_dotted_name_imports_that_module(tmp_path):
+    src = scratch_project(tmp_path, """
+        .. brushsym-figure:: scratch_plots.good
+
+           A caption.
+        """)
+    # the configured module does not exist: a dotted name does not use it
+    (src / "conf.py").write_text((src / "conf.py").read_text().replace(
+        '"scratch_plots"', '"scratch_plots_missing"'))
+    proc, _ = sphinx_build(src, tmp_path / "out")
+    assert proc.returncode == 0, proc.stderr
+    doc = (tmp_path / "out" / "index.html").read_text()
+    assert 'src="_images/scratch_plots.good.png"' in doc and "max difference 1.0e-15" in doc
 
 
 def test_figure_directive_fails_without_the_plots_module(tmp_path):
