@@ -25,6 +25,10 @@ from conftest import sphinx_build
 
 PAGES = ["index", "methods", "sect2", "sect4_1", "coverage", "errata", "numeric", "api"]
 FIGURES = ["figure_transient_lateral_slip", "figure_transient_spin"]
+EXACT_FIGURES = {"sect3": ["brushsym.plots_exact.figure_exact_circles",
+                           "brushsym.plots_exact.figure_exact_travelling_edge"],
+                 "appA": ["brushsym.plots_exact.figure_exact_regions",
+                          "brushsym.plots_exact.figure_exact_steady_field"]}
 
 
 def page(build, name):
@@ -148,6 +152,19 @@ def test_figures_are_built(docs_build):
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000, name
         assert f'src="_images/{name}.png"' in doc
     assert text_of(doc).count("Validation (this build):") == len(FIGURES)
+
+
+def test_exact_figures_are_built(docs_build):
+    for name, figures in EXACT_FIGURES.items():
+        doc = page(docs_build, name)
+        for fig in figures:
+            png = docs_build.outdir / "_images" / f"{fig}.png"
+            assert png.is_file(), png
+            assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+            assert f'src="_images/{fig}.png"' in doc
+        text = text_of(doc)
+        assert text.count("Validation (this build):") == len(figures)
+        assert text.count("largest difference between closed form and independent computation") >= 1
 
 
 def test_errata_and_summary_report_this_builds_results(docs_build, results):
