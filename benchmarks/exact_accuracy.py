@@ -21,7 +21,6 @@ NumPy >= 3x lambdify).  It only prints; nothing is asserted.
 from __future__ import annotations
 
 import argparse
-import ctypes
 import tempfile
 import time
 import warnings
@@ -40,31 +39,8 @@ SYMS = [S.x, S.y, S.sigma_x, S.sigma_y, S.phi, S.chi_gamma, S.a, S.b]
 
 
 def sample(patch, n, seed=20221213):
-    rng = np.random.default_rng(seed)
-    a = rng.uniform(0.04, 0.2, n)
-    b = rng.uniform(0.03, 0.1, n)
-    t, w = rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)
-    if patch == "ellipse":
-        r = np.sqrt(rng.uniform(0, 1, n))
-        th = rng.uniform(0, 2 * np.pi, n)
-        t, w = r * np.cos(th), r * np.sin(th)
-    x, y = t * a, w * b
-    sx, sy = rng.uniform(-0.3, 0.3, n), rng.uniform(-0.3, 0.3, n)
-    phi, cg = rng.uniform(-20, 20, n), rng.uniform(0, 1, n)
-    k = rng.integers(0, 6, n)
-    phi[k == 0] = 0.0
-    cg[k == 1] = 0.0
-    cg[k == 2] = 1.0
-    phi[k == 3] *= 1e-9
-    g = np.abs(cg * phi)
-    bad = b * g >= 0.99
-    phi[bad] *= 0.9 / (b[bad] * g[bad])
-    if patch == "ellipse":  # a^2 <= b (b + 1/|phi_gamma|) (Sect. 3.3)
-        g = np.abs(cg * phi)
-        bad = g * (a * a - b * b) > b
-        a[bad] = np.sqrt(b[bad] * (b[bad] + 1 / g[bad])) * 0.999
-        x[bad] = t[bad] * a[bad]
-    return x, y, sx, sy, phi, cg, a, b
+    from brushsym.derivations.appA_exact_patches import physical_sample
+    return physical_sample(patch, n, seed)
 
 
 def reference(patch):

@@ -84,32 +84,6 @@ def integrals_to_antiderivative(expr, func, antiderivative):
     return expr.replace(lambda e: isinstance(e, sp.Integral), repl)
 
 
-def derivative_of_antiderivative(expr, func, antiderivative):
-    """``expr`` with every first derivative of the antiderivative ``G`` replaced
-    by ``func`` (``G' = func``), also where SymPy writes it as ``Subs``."""
-
-    def is_dG(e):
-        return (isinstance(e, sp.Derivative) and len(e.variable_count) == 1
-                and e.variable_count[0][1] == 1
-                and isinstance(e.expr, sp.core.function.AppliedUndef)
-                and e.expr.func == antiderivative)
-
-    def repl_subs(e):
-        if isinstance(e, sp.Subs) and is_dG(e.expr) and e.expr.expr.args[0] == e.variables[0]:
-            return func(e.point[0])
-        return e
-
-    def repl_der(e):
-        arg, var = e.expr.args[0], e.variable_count[0][0]
-        slope = sp.diff(arg, var)
-        if sp.diff(slope, var) == 0:
-            return slope * func(arg)
-        return e
-
-    expr = expr.replace(lambda e: isinstance(e, sp.Subs), repl_subs)
-    return expr.replace(is_dG, repl_der)
-
-
 def _is_opaque(e):
     return isinstance(e, (sp.core.function.AppliedUndef, sp.Subs, sp.Derivative))
 

@@ -27,10 +27,15 @@ from functools import cache
 import sympy as sp
 
 from brushsym import model as M
+from brushsym import special as SF
 from brushsym import symbols as S
-from brushsym.checks import Counterexample, ExactEqual, ExactSign, ExactZero
-from brushsym.claims import ClaimBody, claim, definition
-from brushsym.derivations.sect3_exact import Gamma, sigma_paper, u_tilde
+from brushsym.checks import (Counterexample, Domain, ExactEqual, ExactSign, ExactZero, NumericCompare,
+                             NumericZero)
+from brushsym.claims import ClaimBody, claim, definition, kernel
+from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
+from brushsym.derivations.sect3_exact import (Ediv_closed, Gamma, regular_K, regular_x0, sigma_paper,
+                                              u_tilde)
+from brushsym.derivations.sect4_1_classic import _args, _patch_conditions
 
 x, y = S.x, S.y
 a, b = S.a, S.b
@@ -129,7 +134,7 @@ def rectangle_entries(sgn):
 
 def _derived_rectangle(sgn):
     ent = rectangle_entries(sgn)
-    Sig = [sigma_paper(X, e["entry"]).subs(pg, pg) for e in ent]
+    Sig = [sigma_paper(X, e["entry"]) for e in ent]
     Psi = [-u_tilde(e["entry"]) for e in ent]
     return Sig, Psi, ent
 
@@ -213,7 +218,7 @@ def _rect_regions():
                     "(62c), so P2 should read {R1^2 < Gamma < R2^2} minus P3. This does not occur for the "
                     "patches of Figs. 1 and 2 (a = 0.075 m, b = 0.05 m), where 4b/|phi_gamma| >= 4b^2 > a^2.")
 def _rect_overlap():
-    pt = {a: sp.Rational(1, 5), b: sp.Rational(1, 20), pg: 10, pp: sp.Rational(10, 9) * 0 + sp.Rational(10, 9),
+    pt = {a: sp.Rational(1, 5), b: sp.Rational(1, 20), pg: 10, pp: sp.Rational(10, 9),
           sx: sp.Rational(1, 10), sy: sp.Rational(1, 20), x: -sp.Rational(1, 10), y: -sp.Rational(9, 200)}
     P = paper_rectangle(1)
     R0, R1, R2, R3, R4 = P["R"]
@@ -270,8 +275,9 @@ def _rect_continuity():
 # ellipse
 # --------------------------------------------------------------------------
 @cache
-def ellipse_entry(sgn):
-    """Roots y_0 of Gamma(x_L(y_0), y_0) = Gamma(x) (66a)."""
+def ellipse_entry():
+    """Roots y_0 of Gamma(x_L(y_0), y_0) = Gamma(x) (66a) (the same quadratic for both signs of
+    phi_gamma)."""
     q = Gamma(sp.Matrix([sp.sqrt(a ** 2 * (1 - y0s ** 2 / b ** 2)), y0s])) - Gamma()
     roots = sp.solve(q, y0s)
     return roots, q
@@ -307,7 +313,7 @@ def _ellipse_solution():
     checks = []
     stable = ellipse_y0_stable()
     for sgn in SIGNS:
-        roots, q = ellipse_entry(sgn)
+        roots, q = ellipse_entry()
         P = paper_ellipse(sgn)
         lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
         checks.append(ExactZero(f"{lab}: (69) is a root of the intersection condition",
@@ -320,8 +326,8 @@ def _ellipse_solution():
     checks.append(ExactEqual("the stable form at a = b (circular patch) is finite: C/2",
                              lambda: stable.subs(a, b), (2 * y + pg * (b ** 2 - x ** 2 - y ** 2)) / 2))
     return ClaimBody(paper=paper_ellipse()["y0"], derived=stable, checks=checks,
-                     steps=[("intersection condition Gamma(x_L(y_0), y_0) - Gamma(x)", ellipse_entry(1)[1]),
-                            ("its roots", sp.Matrix(ellipse_entry(1)[0]))])
+                     steps=[("intersection condition Gamma(x_L(y_0), y_0) - Gamma(x)", ellipse_entry()[1]),
+                            ("its roots", sp.Matrix(ellipse_entry()[0]))])
 
 
 @claim("exact.ellipse.condition", equations=["65", "9a", "9b", "9c"], section="3.3",
@@ -337,8 +343,7 @@ def _ellipse_condition():
     flux = ellipse_flux()
     bracket = sp.Symbol("B")
     br = -1 + pg * y * (1 - a ** 2 / b ** 2)
-    t = sp.Symbol("t", positive=True)  # a^2 = t b (b + 1/g), 0 < t <= 1
-    h = sp.Symbol("h", nonnegative=True)
+    h = sp.Symbol("h", nonnegative=True)  # a^2 = b (b + 1/g)/(1 + h): the condition holds
     k_ = sp.Symbol("k", positive=True)  # g b = 1/(1 + k) < 1
     cond = {a: sp.sqrt(b * (b + 1 / g) / (1 + h))}
     gb = {g: 1 / (b * (1 + k_))}
@@ -406,7 +411,7 @@ def rectangle_regular(atan2c=None):
                 (_atan_ratio(G_, N2p, D2, atan2c), sp.And(in2, x > 0)),
                 (_atan_ratio(G_, N2n, D2, atan2c), in2),
                 (_atan_ratio(G_, N1, D1, atan2c), True)]
-    return dict(Sigma=sp.Piecewise(*branches), branches=branches, regions=(in3, in2))
+    return dict(Sigma=sp.Piecewise(*branches), branches=branches)
 
 
 def ellipse_regular(atan2c=None, depth=None):
@@ -431,11 +436,6 @@ def ellipse_regular(atan2c=None, depth=None):
 # --------------------------------------------------------------------------
 # claims on the regular form, and the kernels generated from it
 # --------------------------------------------------------------------------
-from brushsym import special as SF  # noqa: E402
-from brushsym.checks import Domain, NumericCompare, NumericZero  # noqa: E402
-from brushsym.claims import kernel  # noqa: E402
-from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output  # noqa: E402
-from brushsym.derivations.sect3_exact import Ediv_closed, regular_K, regular_x0  # noqa: E402
 
 cg, phi_ = S.chi_gamma, S.phi
 PATCH_EQ = {"rectangle": "55", "ellipse": "65"}
@@ -575,35 +575,58 @@ for _p in PATCH_EQ:
 
 
 def _exact_args(with_s=False):
-    out = [Arg(x, "x", "longitudinal coordinate of the point", "m"),
-           Arg(y, "y", "lateral coordinate of the point", "m")]
-    if with_s:
-        out.append(Arg(S.s, "s", "travelled distance since the slip step", "m"))
-    out += [Arg(sx, "sigma_x", "theoretical longitudinal slip", "-"),
-            Arg(sy, "sigma_y", "theoretical lateral slip", "-"),
-            Arg(phi_, "phi", "spin phi = phi_gamma + phi_psi", "1/m"),
-            Arg(cg, "chi_gamma", "camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma)", "-"),
-            Arg(a, "a", "semilength of the patch", "m"),
-            Arg(b, "b", "semiwidth of the patch", "m")]
+    """The arguments of the classic kernels (Sect. 4.1) and the camber ratio after the spin."""
+    out = _args(with_s)
+    i = [o.name for o in out].index("phi") + 1
+    out[i - 1] = Arg(phi_, "phi", "spin phi = phi_gamma + phi_psi", "1/m")
+    out.insert(i, Arg(cg, "chi_gamma", "camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma)", "-"))
     return out
 
 
 def _exact_conditions(patch, with_s=False):
-    from brushsym.derivations.sect4_1_classic import PATCHES
-    P = PATCHES[patch]
-    c = [Condition(sp.Gt(a, 0, evaluate=False), "a > 0 (semilength of the patch)", P["eq"]),
-         Condition(sp.Gt(b, 0, evaluate=False), "b > 0 (semiwidth of the patch)", P["eq"]),
-         Condition(P["inside"], P["inside_text"], P["eq"]),
-         Condition(sp.Lt(b * sp.Abs(cg * phi_), 1),
-                   "b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering "
-                   "centre, y sgn(phi_gamma) < 1/|phi_gamma|", "54a/54b")]
+    """The conditions of the classic kernels (patch, s >= 0) and those of the exact theory."""
+    c = _patch_conditions(patch)
+    c.append(Condition(sp.Lt(b * sp.Abs(cg * phi_), 1),
+                       "b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering "
+                       "centre, y sgn(phi_gamma) < 1/|phi_gamma|", "54a/54b"))
     if patch == "ellipse":
         c.append(Condition(sp.Le(sp.Abs(cg * phi_) * (a ** 2 - b ** 2), b),
                            "a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge "
                            "(Sect. 3.3)", "69"))
     if with_s:
-        c.append(Condition(sp.Ge(S.s, 0, evaluate=False), "s >= 0 (travelled distance)", "11"))
+        c += _patch_conditions(patch, with_s=True)[len(_patch_conditions(patch)):]
     return c
+
+
+def physical_sample(patch, n, seed):
+    """``n`` seeded inputs (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b) of the steady-state kernels
+    over their whole domain: points of the patch, slips in [-0.3, 0.3], spins in [-20, 20] 1/m and
+    chi_gamma in [0, 1], one point in six each with phi = 0, chi_gamma = 0, chi_gamma = 1 and
+    phi ~ 1e-9; spins scaled so that b |phi_gamma| < 0.99 (54), and for the ellipse a reduced
+    so that a^2 <= b (b + 1/|phi_gamma|) (Sect. 3.3)."""
+    import numpy as np
+    rng = np.random.default_rng(seed)
+    a_, b_ = rng.uniform(0.04, 0.2, n), rng.uniform(0.03, 0.1, n)
+    if patch == "ellipse":
+        r, th = np.sqrt(rng.uniform(0, 1, n)), rng.uniform(0, 2 * np.pi, n)
+        t, w = r * np.cos(th), r * np.sin(th)
+    else:
+        t, w = rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)
+    sx_, sy_ = rng.uniform(-0.3, 0.3, n), rng.uniform(-0.3, 0.3, n)
+    phi_v, cg_v = rng.uniform(-20, 20, n), rng.uniform(0, 1, n)
+    k_ = rng.integers(0, 6, n)
+    phi_v[k_ == 0] = 0.0
+    cg_v[k_ == 1] = 0.0
+    cg_v[k_ == 2] = 1.0
+    phi_v[k_ == 3] *= 1e-9
+    g_ = np.abs(cg_v * phi_v)
+    bad = b_ * g_ >= 0.99
+    phi_v[bad] *= 0.9 / (b_[bad] * g_[bad])
+    if patch == "ellipse":
+        g_ = np.abs(cg_v * phi_v)
+        bad = g_ * (a_ * a_ - b_ * b_) > b_
+        a_[bad] = np.sqrt(b_[bad] * (b_[bad] + 1 / g_[bad])) * 0.999
+    return t * a_, w * b_, sx_, sy_, phi_v, cg_v, a_, b_
 
 
 def _steady_kernel(patch):

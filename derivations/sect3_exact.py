@@ -469,7 +469,6 @@ def _transient():
     inv = sp.solve(eqs, [S.rho1, S.rho2], dict=True)[0]
     derived_x0 = rho.subs(inv).applyfunc(sp.simplify)
     x0 = x0_transient()
-    u0 = sp.Matrix([U0x(x0[0], x0[1]), U0y(x0[0], x0[1])])
     u0d = sp.Matrix([U0x(derived_x0[0], derived_x0[1]), U0y(derived_x0[0], derived_x0[1])])
     derived = zeta_char(u0d, derived_x0, s, end=X)
     paper = u_plus_paper()

@@ -56,36 +56,11 @@ def test_transient_pde_check_fails_on_a_wrong_formula():
     assert not r.ok
 
 
-def _sample(patch, n, seed):
-    rng = np.random.default_rng(seed)
-    a, b = rng.uniform(0.04, 0.2, n), rng.uniform(0.03, 0.1, n)
-    r, th = np.sqrt(rng.uniform(0, 1, n)), rng.uniform(0, 2 * np.pi, n)
-    if patch == "ellipse":
-        t, w = r * np.cos(th), r * np.sin(th)
-    else:
-        t, w = rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)
-    sx, sy = rng.uniform(-0.3, 0.3, n), rng.uniform(-0.3, 0.3, n)
-    phi, cg = rng.uniform(-20, 20, n), rng.uniform(0, 1, n)
-    k = rng.integers(0, 6, n)
-    phi[k == 0] = 0.0
-    cg[k == 1] = 0.0
-    cg[k == 2] = 1.0
-    phi[k == 3] *= 1e-9
-    g = np.abs(cg * phi)
-    bad = b * g >= 0.99
-    phi[bad] *= 0.9 / (b[bad] * g[bad])
-    if patch == "ellipse":
-        g = np.abs(cg * phi)
-        bad = g * (a * a - b * b) > b
-        a[bad] = np.sqrt(b[bad] * (b[bad] + 1 / g[bad])) * 0.999
-    return t * a, w * b, sx, sy, phi, cg, a, b
-
-
 @pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
 def test_generated_steady_state_against_mpmath_50_digits(patch, clib):
     """Normwise error <= 1e-12 (NumPy and C) at seeded points including zero and tiny spins,
     chi_gamma = 0 and 1; no NaN or Inf (the full 10^5-point run: benchmarks/exact_accuracy.py)."""
-    args = _sample(patch, 600, 11)
+    args = A.physical_sample(patch, 600, 11)
     got = getattr(bn, f"exact_u_steady_{patch}")(*args)
     cgot = clib.call(f"exact_u_steady_{patch}", *args)
     _, u = A.regular_solution(patch, special=True, params="paper")
@@ -126,12 +101,12 @@ def test_overlap_of_P2_and_P3_resolved_as_P3():
 
 
 def test_limits_are_continuous():
-    """phi -> 0, chi_gamma -> 0 and -> 1: the evaluator is continuous (no 0/0)."""
+    """phi -> 0, chi_gamma -> 0 and -> 1: the evaluator is continuous there (no 0/0)."""
     args = (0.03, 0.01, 0.05, -0.04)
-    for phi, chi in ((1e-12, 0.7), (3.0, 1e-13), (3.0, 1 - 1e-13)):
-        u0 = bn.exact_u_steady_rectangle(*args, 0.0 if phi < 1e-9 else phi, round(chi), 0.075, 0.05) \
-            if phi >= 1e-9 else bn.exact_u_steady_rectangle(*args, 0.0, chi, 0.075, 0.05)
+    for (phi, chi), (phi0, chi0) in (((1e-12, 0.7), (0.0, 0.7)), ((3.0, 1e-13), (3.0, 0.0)),
+                                     ((3.0, 1 - 1e-13), (3.0, 1.0))):
         u1 = bn.exact_u_steady_rectangle(*args, phi, chi, 0.075, 0.05)
+        u0 = bn.exact_u_steady_rectangle(*args, phi0, chi0, 0.075, 0.05)
         assert abs(u1.ux - u0.ux) + abs(u1.uy - u0.uy) < 1e-11
 
 
