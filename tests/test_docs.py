@@ -23,7 +23,7 @@ from brushsym.verify import run_claims
 from conftest import DOCS as DOCS_SRC
 from conftest import sphinx_build
 
-PAGES = ["index", "methods", "sect2", "sect4_1", "coverage", "errata", "numeric", "api"]
+PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "coverage", "errata", "numeric", "api"]
 FIGURES = ["figure_transient_lateral_slip", "figure_transient_spin"]
 EXACT_FIGURES = {"sect3": ["brushsym.plots_exact.figure_exact_circles",
                            "brushsym.plots_exact.figure_exact_travelling_edge"],
@@ -88,7 +88,8 @@ def test_each_claim_is_on_the_page_of_its_section(docs_build):
     for c in REGISTRY.select():
         name, _ = claim_fragment(docs_build, c.id)
         module = c.module.rsplit(".", 1)[-1]
-        assert name == {"sect2_model": "sect2", "sect4_1_classic": "sect4_1"}.get(module, name), c.id
+        assert name == {"sect2_model": "sect2", "sect3_exact": "sect3", "appA_exact_patches": "appA",
+                        "sect4_1_classic": "sect4_1"}.get(module, name), c.id
 
 
 def _math_texts(frag):
@@ -138,7 +139,7 @@ def test_coverage_lists_equations_1_to_87(docs_build):
     # claims are linked to their anchors
     for n, _, claims, _, _ in rows:
         for c in claims:
-            assert re.search(rf'href="sect[\w.]*\.html#claim-{re.escape(c.id)}"', doc), (n, c.id)
+            assert re.search(rf'href="(sect[\w.]*|appA)\.html#claim-{re.escape(c.id)}"', doc), (n, c.id)
     n_claim = sum(r[4] == "claim" for r in rows)
     assert f"{n_claim} are covered by claims" in text_of(doc)
 
@@ -401,7 +402,9 @@ if "scratch.wrong" not in REGISTRY.claims:
 
 
 def test_a_failing_claim_fails_the_build_and_is_shown_in_red(tmp_path):
-    src = scratch_project(tmp_path, ".. brushsym-section:: sect2_model\n\n.. brushsym-errata::\n")
+    # the errata list links every erratum claim, so their pages are part of the project
+    src = scratch_project(tmp_path, ".. brushsym-section:: sect2_model\n\n"
+                                    ".. brushsym-section:: appA_exact_patches\n\n.. brushsym-errata::\n")
     (src / "conf.py").write_text((src / "conf.py").read_text() + SCRATCH_CLAIMS)
     proc, _ = sphinx_build(src, tmp_path / "out")
     assert proc.returncode != 0

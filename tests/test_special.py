@@ -570,9 +570,15 @@ def test_complex_values_are_refused_where_the_code_cannot_hold_them(tmp_path):
 
 
 def test_helpers_are_written_only_when_used(generated):
-    files = generate.render_all()
-    for text in files.values():
+    # the project's kernels that use no Ediv get no Ediv helper and no <complex.h>; those that do,
+    # get them
+    kernels = generate.load_kernels()
+    plain = [kk for kk in kernels if "ediv" not in helpers.used_helpers(kk.exprs)]
+    assert plain and len(plain) < len(kernels)
+    for text in generate.render_all(plain).values():
         assert "brushsym_ediv" not in text and "complex.h" not in text
+    c_all = generate.render_all(kernels)["brushsym_numeric.c"]
+    assert "brushsym_ediv" in c_all and "complex.h" in c_all
     k, mod, src = generated
     c = (src / "brushsym_numeric.c").read_text()
     assert c.count("static inline double _Complex brushsym_ediv_(") == 1
