@@ -2,7 +2,9 @@
 
 ``brushsym verify``   run the claims, print a table, optionally write JSON;
 ``brushsym codegen``  (re)generate the NumPy and C evaluators under numeric/;
-``brushsym coverage`` list the paper's equations with what covers them.
+``brushsym coverage`` list the paper's equations with what covers them;
+``brushsym forces``   steady-state forces and moment with limited friction;
+``brushsym figures``  regenerate every figure of the documentation into a folder.
 """
 
 from __future__ import annotations
@@ -48,6 +50,48 @@ def _coverage(args):
     return 0
 
 
+def _forces(args):
+    import json
+
+    import numpy as np
+
+    from .errors import InputError
+    from .friction import steady_state
+
+    k = args.k if args.kxy is None and args.kyy is None else np.array(
+        [[args.k, args.kxy or 0.0], [args.kxy or 0.0, args.kyy if args.kyy is not None else args.k]])
+    try:
+        r = steady_state(args.theory, args.patch, args.sigma_x, args.sigma_y, args.phi, args.chi_gamma,
+                         mu=args.mu, k=k, Fz=args.Fz, a=args.a, b=args.b, pressure=args.pressure,
+                         **({"n": args.steps} if args.steps else {}), **({"m": args.lines} if args.lines else {}))
+    except InputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    out = {"theory": args.theory, "patch": args.patch, "pressure": args.pressure,
+           "sigma_x": args.sigma_x, "sigma_y": args.sigma_y, "phi": args.phi, "chi_gamma": args.chi_gamma,
+           "mu": args.mu, "k": args.k, "Fz": args.Fz, "a": args.a, "b": args.b,
+           "Fx": float(r.Fx), "Fy": float(r.Fy), "Mz": float(r.Mz),
+           "sliding_fraction": float(np.sum(r.grid.w * r.sliding[0]) / r.grid.area)}
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        print(f"{args.theory} theory, {args.patch}, pressure {args.pressure}: "
+              f"sigma_x = {args.sigma_x:g}, sigma_y = {args.sigma_y:g}, phi = {args.phi:g} 1/m, "
+              f"chi_gamma = {args.chi_gamma:g}, mu = {args.mu:g}")
+        print(f"Fx = {out['Fx']:.6g} N")
+        print(f"Fy = {out['Fy']:.6g} N")
+        print(f"Mz = {out['Mz']:.6g} N m")
+        print(f"sliding area fraction = {out['sliding_fraction']:.4f}")
+    return 0
+
+
+def _figures(args):
+    from .figures import regenerate
+
+    failed = regenerate(args.outdir, only=args.only, progress=not args.quiet)
+    return 1 if failed else 0
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="brushsym", description="Verify the claims of Romano et al. (2022), generate their evaluators, list the coverage of the paper.")
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -66,6 +110,31 @@ def build_parser():
     c.set_defaults(fn=_codegen)
     cv = sub.add_parser("coverage", help="equations (1)-(87) and what covers them")
     cv.set_defaults(fn=_coverage)
+    f = sub.add_parser("forces", help="steady-state forces and moment with limited friction (Figs. 1-2)")
+    f.add_argument("--theory", choices=("classic", "exact"), default="classic")
+    f.add_argument("--patch", choices=("rectangle", "ellipse"), default="rectangle")
+    f.add_argument("--pressure", choices=("parabolic", "biparabolic", "paraboloid"), default="parabolic",
+                   help="parabolic in x (Eq. 49 on every line), bi-parabolic, elliptical paraboloid (ellipse)")
+    f.add_argument("--sigma-x", type=float, default=0.0, help="longitudinal slip (-)")
+    f.add_argument("--sigma-y", type=float, default=0.0, help="lateral slip (-)")
+    f.add_argument("--phi", type=float, default=0.0, help="spin (1/m)")
+    f.add_argument("--chi-gamma", type=float, default=1.0, help="camber ratio (-), exact theory")
+    f.add_argument("--mu", type=float, default=1.0, help="friction coefficient (-)")
+    f.add_argument("--k", type=float, default=4.52e7, help="bristle stiffness k_xx (N/m^3)")
+    f.add_argument("--kyy", type=float, default=None, help="k_yy (N/m^3), default k")
+    f.add_argument("--kxy", type=float, default=None, help="k_xy = k_yx (N/m^3), default 0")
+    f.add_argument("--Fz", type=float, default=3000.0, help="vertical load (N)")
+    f.add_argument("--a", type=float, default=0.075, help="semilength of the patch (m)")
+    f.add_argument("--b", type=float, default=0.05, help="semiwidth of the patch (m)")
+    f.add_argument("--steps", type=int, default=None, help="steps along each characteristic (even)")
+    f.add_argument("--lines", type=int, default=None, help="number of characteristics")
+    f.add_argument("--json", action="store_true", help="print JSON")
+    f.set_defaults(fn=_forces)
+    g = sub.add_parser("figures", help="regenerate every figure of the documentation into a folder")
+    g.add_argument("outdir", help="output folder (created)")
+    g.add_argument("--only", nargs="+", metavar="PATTERN", help="figure names (glob patterns)")
+    g.add_argument("--quiet", action="store_true", help="no progress display")
+    g.set_defaults(fn=_figures)
     return p
 
 
