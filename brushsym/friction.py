@@ -87,6 +87,7 @@ __all__ = [
     "make_pressure",
     "Characteristics",
     "characteristics",
+    "line",
     "SteadyResult",
     "steady_state",
     "steady_forces",
@@ -375,6 +376,21 @@ def _arcs(patch, a, b, phi_gamma, n, m):
     h = length / n
     w = (wd0 * (R + d0) / R)[:, None] * h[:, None] * _trapezoid(n)[None, :]  # |phi_g| r dr dvarsigma
     return x, y, w, h
+
+
+def line(patch, a, b, eta, n=DEFAULT_STEPS):
+    """The single straight characteristic y = ``eta`` (classic theory), weights per unit width
+    (so that the forces of :func:`steady_state` on it are line forces, N/m)."""
+    require(patch in _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)", None, f"patch = {patch!r}")
+    require(int(n) >= 2 and int(n) % 2 == 0, "steps n >= 2 and even", None, f"n = {n!r}")
+    require(abs(eta) < b, "line y = eta crosses the patch, |eta| < b", _PATCH_EQ[patch], f"eta = {eta!r}")
+    n = int(n)
+    xl = float(_line_halflength(patch, a, b, np.array([eta]))[0])
+    h = np.array([2.0 * xl / n])
+    x = (xl - h[0] * np.arange(n + 1))[None, :]
+    y = np.full_like(x, float(eta))
+    w = h[:, None] * _trapezoid(n)[None, :]
+    return Characteristics(x, y, w, h, "classic", patch, float(a), float(b), 0.0)
 
 
 def characteristics(theory, patch, a, b, phi_gamma=0.0, n=DEFAULT_STEPS, m=None):

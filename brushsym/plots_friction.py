@@ -1,0 +1,369 @@
+r"""Figures of the steady state with limited friction (Figs. 1-2 of the paper and their validation).
+
+Every force shown comes from :func:`brushsym.friction.steady_state`; each
+figure function writes a PNG and returns a paragraph with the parameters and
+the validation numbers of that very computation.  Matplotlib is used through
+:class:`matplotlib.figure.Figure` and the Agg canvas only.
+"""
+
+from __future__ import annotations
+
+import importlib
+import time
+
+import numpy as np
+
+from . import friction as fr
+
+__all__ = [
+    "PAPER", "SIGMA_Y_FAMILY", "SIGMA_X_RANGE", "PRESSURE_OF_PATCH",
+    "gough_family", "figure_friction_gough_rectangle", "figure_friction_gough_ellipse",
+    "figure_friction_validation", "figure_friction_convergence", "convergence_study",
+]
+
+#: parameters of Figs. 1-2 (Sect. 3.3): spin, camber ratio, load, semiaxes, friction, stiffness
+PAPER = dict(phi=3.33, chi_gamma=0.9, Fz=3000.0, a=0.075, b=0.05, mu=1.0, k=4.52e7)
+#: lateral slips of the families (the paper does not list them)
+SIGMA_Y_FAMILY = (0.01, 0.03, 0.06, 0.12)
+#: longitudinal slip range of the families
+SIGMA_X_RANGE = (-0.3, 0.3)
+#: pressure used for each patch (see the docs page for why)
+PRESSURE_OF_PATCH = {"rectangle": "parabolic", "ellipse": "paraboloid"}
+_COLOURS = ["#1f4fbf", "#d1495b", "#2a9d5c", "#7b3fa0", "#e07b00"]
+_DPI = 110
+
+
+def _nx():
+    return 61
+
+
+def gough_family(theory, patch, sigma_y=SIGMA_Y_FAMILY, sigma_x=None, **over):
+    """Forces and moment of a Gough family: arrays of shape ``(len(sigma_y), len(sigma_x))``."""
+    p = dict(PAPER, **over)
+    sx = np.linspace(*SIGMA_X_RANGE, _nx()) if sigma_x is None else np.asarray(sigma_x, float)
+    SX, SY = np.meshgrid(sx, np.asarray(sigma_y, float))
+    r = fr.steady_state(theory, patch, SX, SY, p["phi"], p["chi_gamma"], mu=p["mu"], k=p["k"], Fz=p["Fz"],
+                        a=p["a"], b=p["b"], pressure=over.get("pressure", PRESSURE_OF_PATCH[patch]))
+    return sx, r.Fx, r.Fy, r.Mz
+
+
+def _gough(path, patch, fig_no):
+    from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
+
+    t0 = time.perf_counter()
+    sx, cFx, cFy, cMz = gough_family("classic", patch)
+    _, eFx, eFy, eMz = gough_family("exact", patch)
+    elapsed = time.perf_counter() - t0
+    fig = Figure(figsize=(10.5, 4.4))
+    ax1, ax2 = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
+    for i, sy in enumerate(SIGMA_Y_FAMILY):
+        col = _COLOURS[i]
+        ax1.plot(cFx[i], cFy[i], "-", color=col, lw=1.6)
+        ax1.plot(eFx[i], eFy[i], "--", color=col, lw=1.6)
+        ax2.plot(sx, cMz[i], "-", color=col, lw=1.6)
+        ax2.plot(sx, eMz[i], "--", color=col, lw=1.6)
+    handles = [Line2D([], [], color=_COLOURS[i], lw=1.6, label=rf"$\sigma_y = {sy:g}$")
+               for i, sy in enumerate(SIGMA_Y_FAMILY)]
+    handles += [Line2D([], [], color="0.3", lw=1.6, label="classic (Sect. 4)"),
+                Line2D([], [], color="0.3", lw=1.6, ls="--", label="exact (Sect. 3)")]
+    p = PAPER
+    ax1.set_xlabel(r"$F_x$ (N)")
+    ax1.set_ylabel(r"$F_y$ (N)")
+    ax1.set_title(f"(a) lateral against longitudinal force, {patch}", fontsize=10)
+    ax2.set_xlabel(r"$\sigma_x$ (-)")
+    ax2.set_ylabel(r"$M_z$ (N m)")
+    ax2.set_title(r"(b) self-aligning moment against $\sigma_x$", fontsize=10)
+    for ax in (ax1, ax2):
+        ax.grid(True, color="0.9", lw=0.6)
+        ax.axhline(0, color="0.6", lw=0.6)
+    ax1.set_aspect("equal", adjustable="datalim")
+    ax2.legend(handles=handles, fontsize=8, loc="best", framealpha=0.9)
+    fig.suptitle(rf"Fig. {fig_no}: $\varphi$ = {p['phi']} 1/m, $\chi_\gamma$ = {p['chi_gamma']}, "
+                 rf"$F_z$ = {p['Fz']:g} N, a = {p['a']} m, b = {p['b']} m, $\mu$ = {p['mu']:g}, "
+                 rf"k = {p['k']:.3g} N/m$^3$, pressure {PRESSURE_OF_PATCH[patch]}", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=_DPI)
+
+    dF = np.hypot(eFx - cFx, eFy - cFy)
+    i, j = np.unravel_index(np.argmax(dF), dF.shape)
+    dM = np.abs(eMz - cMz)
+    im, jm = np.unravel_index(np.argmax(dM), dM.shape)
+    rel_by_sy = [float(np.max(dF[r]) / p["Fz"]) for r in range(len(SIGMA_Y_FAMILY))]
+    return (f"{patch}, pressure {PRESSURE_OF_PATCH[patch]}, sigma_y in {SIGMA_Y_FAMILY}, sigma_x from "
+            f"{SIGMA_X_RANGE[0]} to {SIGMA_X_RANGE[1]} ({sx.size} points): classic and exact families computed in "
+            f"{elapsed:.2f} s. Largest difference of the force vector exact - classic: {dF[i, j]:.1f} N "
+            f"({100 * dF[i, j] / p['Fz']:.1f} % of Fz) at sigma_y = {SIGMA_Y_FAMILY[i]}, sigma_x = {sx[j]:.3f}; "
+            f"per sigma_y (max over sigma_x, % of Fz): "
+            + ", ".join(f"{sy:g}: {100 * v:.1f}" for sy, v in zip(SIGMA_Y_FAMILY, rel_by_sy))
+            + f". Largest moment difference: {dM[im, jm]:.2f} N m at sigma_y = {SIGMA_Y_FAMILY[im]}, "
+            f"sigma_x = {sx[jm]:.3f} (classic Mz ranges over [{cMz.min():.1f}, {cMz.max():.1f}] N m).")
+
+
+def figure_friction_gough_rectangle(path):
+    """Fig. 1: Gough plot and self-aligning moment, classic (solid) and exact (dashed), rectangle."""
+    return _gough(path, "rectangle", 1)
+
+
+def figure_friction_gough_ellipse(path):
+    """Fig. 2: Gough plot and self-aligning moment, classic (solid) and exact (dashed), ellipse."""
+    return _gough(path, "ellipse", 2)
+
+
+# ---------------------------------------------------------------------------
+# validation
+# ---------------------------------------------------------------------------
+def brush_closed_form(sigma_x, sigma_y, mu, k, Fz, a, b):
+    r"""Classic brush model, parabolic pressure (49) on the rectangle, translational slip only.
+
+    :math:`\lambda = \min(\theta\sigma, 1)`, :math:`\theta = 4ka^2b/(3\mu F_z)`,
+    :math:`\boldsymbol F = \mu F_z(3\lambda - 3\lambda^2 + \lambda^3)\,\boldsymbol\sigma/\sigma`,
+    :math:`M_z = -\mu F_z a\lambda(1-\lambda)^3\,\sigma_y/\sigma` (Pacejka, *Tire and Vehicle
+    Dynamics*, 3rd ed., Sect. 3.2, with :math:`c_p = 2bk`); derived in
+    :mod:`brushsym.derivations.sect3_friction`.
+    """
+    sx, sy = np.broadcast_arrays(np.asarray(sigma_x, float), np.asarray(sigma_y, float))
+    sg = np.hypot(sx, sy)
+    lam = np.minimum(4 * k * a * a * b / (3 * mu * Fz) * sg, 1.0)
+    F = mu * Fz * (3 * lam - 3 * lam ** 2 + lam ** 3)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ex, ey = np.where(sg > 0, sx / sg, 0.0), np.where(sg > 0, sy / sg, 0.0)
+    return F * ex, F * ey, -mu * Fz * a * lam * (1 - lam) ** 3 * ey
+
+
+def _line_check(eta=0.02, cases=((0.05, 0.03, 3.33), (0.0, 0.0, 3.33), (-0.1, 0.05, -2.0))):
+    """Steady solver on one line against the transient bristle simulation with a friction clip."""
+    from .solvers.bristles import simulate_line
+
+    p = PAPER
+    a, b, k, mu = p["a"], p["b"], p["k"], p["mu"]
+    pr = fr.make_pressure("parabolic", "rectangle", a, b, p["Fz"])
+    g = fr.line("rectangle", a, b, eta, n=400)
+    worst, out = 0.0, []
+    for sx, sy, ph in cases:
+        r = fr.steady_state("classic", "rectangle", sx, sy, ph, mu=mu, k=k, Fz=p["Fz"], a=a, b=b, pressure=pr,
+                            grid=g)
+
+        def clip(x, e, ux, uy, s):
+            bnd = mu * pr(x, np.full_like(x, e)) / k
+            nrm = np.hypot(ux, uy)
+            f = np.where(nrm > bnd, bnd / np.where(nrm > 0, nrm, 1.0), 1.0)
+            return ux * f, uy * f
+
+        sn = simulate_line("rectangle", eta, sx, sy, ph, 2 * a / 4000, [3 * a], a=a, b=b, constraint=clip)[0]
+        ux, uy = sn.at(g.x[0])
+        d = max(np.max(np.abs(ux - r.ux[0, 0])), np.max(np.abs(uy - r.uy[0, 0])))
+        worst = max(worst, d / np.max(np.hypot(r.ux, r.uy)))
+        out.append((sx, sy, ph, g.x[0], r.ux[0, 0], r.uy[0, 0], sn))
+    return worst, out
+
+
+def figure_friction_validation(path):
+    """Validation of the limited-friction solver: full adhesion, closed-form brush results, bristle
+    simulation, full sliding, exact tending to classic."""
+    from matplotlib.figure import Figure
+
+    p = PAPER
+    a, b, k, Fz, mu = p["a"], p["b"], p["k"], p["Fz"], p["mu"]
+    gen = importlib.import_module("brushsym.numeric.brushsym_numeric")
+    fig = Figure(figsize=(11, 8.2))
+    axs = [fig.add_subplot(2, 3, i) for i in range(1, 7)]
+    texts = []
+
+    # (a) mu -> infinity against the closed forms (65)/(55)
+    sy = np.linspace(-0.02, 0.02, 21)
+    worst_a = 0.0
+    for patch, col in (("rectangle", _COLOURS[0]), ("ellipse", _COLOURS[1])):
+        cf = getattr(gen, f"classic_forces_{patch}")(0.01 + 0 * sy, sy, p["phi"], k, a, b)
+        r = fr.steady_state("classic", patch, 0.01, sy, p["phi"], mu=np.inf, k=k, Fz=Fz, a=a, b=b,
+                            pressure=PRESSURE_OF_PATCH[patch])
+        axs[0].plot(sy, cf.Fy, "-", color=col, label=f"closed form, {patch}")
+        axs[0].plot(sy, r.Fy, "o", mfc="none", color=col, ms=4, label=f"solver mu = inf, {patch}")
+        worst_a = max(worst_a, max(np.max(np.abs(r.Fx - cf.Fx)), np.max(np.abs(r.Fy - cf.Fy))) /
+                      np.max(np.abs(cf.Fy)))
+    worst_u = 0.0
+    for patch in ("rectangle", "ellipse"):
+        for ph in (p["phi"], -p["phi"]):
+            r = fr.steady_state("exact", patch, 0.02, 0.03, ph, p["chi_gamma"], mu=np.inf, k=k, Fz=Fz, a=a, b=b,
+                                pressure=PRESSURE_OF_PATCH[patch])
+            g = r.grid
+            ex = getattr(gen, f"exact_u_steady_{patch}")(g.x * (1 - 1e-12), g.y * (1 - 1e-12), 0.02, 0.03, ph,
+                                                         p["chi_gamma"], a, b)
+            worst_u = max(worst_u, max(np.max(np.abs(ex.ux - r.ux[0])), np.max(np.abs(ex.uy - r.uy[0])))
+                          / np.max(np.hypot(ex.ux, ex.uy)))
+    axs[0].set_title(r"(a) full adhesion $\mu\to\infty$: $F_y$, $\sigma_x$ = 0.01", fontsize=9)
+    axs[0].set_xlabel(r"$\sigma_y$")
+    axs[0].set_ylabel(r"$F_y$ (N)")
+    axs[0].legend(fontsize=7)
+    texts.append(f"(a) mu = inf against the closed-form classic forces (55)/(65) at phi = {p['phi']}: largest "
+                 f"force difference {worst_a:.2e} of max|Fy|; exact theory, deflection at every node against "
+                 f"the generated evaluators exact_u_steady_* (27): largest difference {worst_u:.2e} of max|u|")
+
+    # (b) pure lateral slip, rectangle, parabolic pressure: closed-form brush model
+    sg = np.linspace(0, 0.25, 26)
+    r = fr.steady_state("classic", "rectangle", 0 * sg, sg, 0.0, mu=mu, k=k, Fz=Fz, a=a, b=b, pressure="parabolic")
+    cx, cy, cm = brush_closed_form(0 * sg, sg, mu, k, Fz, a, b)
+    sgf = np.linspace(0, 0.25, 200)
+    fx, fy, fm = brush_closed_form(0 * sgf, sgf, mu, k, Fz, a, b)
+    axs[1].plot(sgf, fy / Fz, "-", color=_COLOURS[0], label=r"$F_y/F_z$ closed form")
+    axs[1].plot(sg, r.Fy / Fz, "o", mfc="none", color=_COLOURS[0], ms=4, label="solver")
+    ax1b = axs[1].twinx()
+    ax1b.plot(sgf, fm, "-", color=_COLOURS[1])
+    ax1b.plot(sg, r.Mz, "s", mfc="none", color=_COLOURS[1], ms=4)
+    ax1b.set_ylabel(r"$M_z$ (N m)", color=_COLOURS[1])
+    axs[1].set_title("(b) pure lateral slip, closed-form brush model", fontsize=9)
+    axs[1].set_xlabel(r"$\sigma_y$")
+    axs[1].set_ylabel(r"$F_y/(\mu F_z)$")
+    axs[1].legend(fontsize=7, loc="center right")
+    eb = max(np.max(np.abs(r.Fy - cy)) / Fz, np.max(np.abs(r.Fx - cx)) / Fz)
+    em = np.max(np.abs(r.Mz - cm)) / np.max(np.abs(cm))
+
+    # (c) combined translational slip
+    ang = np.linspace(0, 2 * np.pi, 37)
+    ec = 0.0
+    for i, s0 in enumerate((0.03, 0.08, 0.15)):
+        sx, sy = s0 * np.cos(ang), s0 * np.sin(ang)
+        r = fr.steady_state("classic", "rectangle", sx, sy, 0.0, mu=mu, k=k, Fz=Fz, a=a, b=b, pressure="parabolic")
+        cx, cy, cm = brush_closed_form(sx, sy, mu, k, Fz, a, b)
+        axs[2].plot(cx, cy, "-", color=_COLOURS[i], label=rf"$\sigma$ = {s0}")
+        axs[2].plot(r.Fx, r.Fy, "o", mfc="none", color=_COLOURS[i], ms=3.5)
+        ec = max(ec, np.max(np.hypot(r.Fx - cx, r.Fy - cy)) / Fz)
+    axs[2].set_aspect("equal", adjustable="datalim")
+    axs[2].set_title("(c) combined slip: lines closed form, markers solver", fontsize=9)
+    axs[2].set_xlabel(r"$F_x$ (N)")
+    axs[2].set_ylabel(r"$F_y$ (N)")
+    axs[2].legend(fontsize=7)
+    texts.append(f"(b) pure lateral slip, parabolic pressure (49) on the rectangle, against the closed-form brush "
+                 f"model F = mu Fz (3L - 3L^2 + L^3), Mz = -mu Fz a L (1 - L)^3, L = min(theta sigma, 1), "
+                 f"theta = 4 k a^2 b/(3 mu Fz): largest force difference {eb:.2e} Fz, moment {em:.2e} of max|Mz|; "
+                 f"(c) combined slip on three circles of |sigma|: largest difference of the force vector {ec:.2e} Fz")
+
+    # (d) bristle simulation on a line, with spin: the sliding direction is not the slip direction
+    worst_l, cases = _line_check()
+    for i, (sx, sy, ph, xs, ux, uy, sn) in enumerate(cases):
+        col = _COLOURS[i]
+        axs[3].plot((a - xs) / (2 * a), 1e3 * uy, "-", color=col, label=rf"$\sigma$=({sx:g},{sy:g}), $\varphi$={ph:g}")
+        axs[3].plot((a - xs) / (2 * a), 1e3 * ux, ":", color=col)
+        sel = slice(None, None, 300)
+        axs[3].plot(sn.xi[sel] / (2 * a), 1e3 * sn.uy[sel], "o", mfc="none", color=col, ms=3.5)
+        axs[3].plot(sn.xi[sel] / (2 * a), 1e3 * sn.ux[sel], "x", color=col, ms=3.5)
+    axs[3].set_title(r"(d) line $y$ = 0.02 m: steady solver (lines) vs bristle sim.", fontsize=9)
+    axs[3].set_xlabel(r"$\xi/(2a)$")
+    axs[3].set_ylabel(r"$u_y$ solid/o, $u_x$ dotted/x (mm)")
+    axs[3].legend(fontsize=6.5)
+    texts.append(f"(d) deflection on the line y = 0.02 m of the rectangle against the transient bristle-by-bristle "
+                 f"simulation (brushsym.solvers.bristles, explicit step and friction clip, 4000 bristles, after "
+                 f"s = 3a), three cases with spin: largest difference {worst_l:.2e} of max|u|")
+
+    # (e) full sliding: |F| -> mu Fz along the slip
+    big = np.geomspace(0.05, 20, 30)
+    angle = np.deg2rad(35.0)
+    edir = 0.0
+    for i, (th, patch) in enumerate((("classic", "rectangle"), ("exact", "rectangle"), ("classic", "ellipse"),
+                                     ("exact", "ellipse"))):
+        r = fr.steady_state(th, patch, big * np.cos(angle), big * np.sin(angle), p["phi"], p["chi_gamma"], mu=mu,
+                            k=k, Fz=Fz, a=a, b=b, pressure=PRESSURE_OF_PATCH[patch])
+        F = np.hypot(r.Fx, r.Fy)
+        dev = np.abs(np.arctan2(r.Fy, r.Fx) - angle)
+        axs[4].semilogx(big, F / (mu * Fz), "-" if th == "classic" else "--", color=_COLOURS[i],
+                        label=f"{th}, {patch}")
+        edir = max(edir, float(dev[-1]))
+        if i == 0:
+            e_last = abs(F[-1] / (mu * Fz) - 1)
+        e_last = max(e_last, abs(F[-1] / (mu * Fz) - 1))
+    axs[4].axhline(1.0, color="0.5", lw=0.8)
+    axs[4].set_title(r"(e) full sliding: $|F|/(\mu F_z)$, slip at 35 deg, $\varphi$ = 3.33", fontsize=9)
+    axs[4].set_xlabel(r"$|\sigma|$")
+    axs[4].legend(fontsize=7)
+    texts.append(f"(e) large slip (|sigma| = {big[-1]:g}, direction 35 deg, phi = {p['phi']}): | |F|/(mu Fz) - 1 | "
+                 f"<= {e_last:.2e}, angle between force and slip <= {np.rad2deg(edir):.3f} deg")
+
+    # (f) exact -> classic as phi -> 0 (phi_gamma = chi_gamma phi -> 0, chi_psi phi -> 0)
+    phis = np.geomspace(1e-3, 3.33, 12)
+    diffs = {}
+    for patch in ("rectangle", "ellipse"):
+        d = []
+        for ph in phis:
+            c = fr.steady_state("classic", patch, 0.05, 0.05, ph, mu=mu, k=k, Fz=Fz, a=a, b=b,
+                                pressure=PRESSURE_OF_PATCH[patch])
+            e = fr.steady_state("exact", patch, 0.05, 0.05, ph, p["chi_gamma"], mu=mu, k=k, Fz=Fz, a=a, b=b,
+                                pressure=PRESSURE_OF_PATCH[patch])
+            d.append(float(np.hypot(e.Fx - c.Fx, e.Fy - c.Fy)[()]) / Fz)
+        diffs[patch] = np.array(d)
+        axs[5].loglog(phis, diffs[patch], "o-", ms=3.5, label=patch)
+    slopes = {pt: float(np.polyfit(np.log(phis[:6]), np.log(diffs[pt][:6]), 1)[0]) for pt in diffs}
+    axs[5].set_title(r"(f) |exact - classic| / $F_z$ against $\varphi$ ($\chi_\gamma$ = 0.9)", fontsize=9)
+    axs[5].set_xlabel(r"$\varphi$ (1/m)")
+    axs[5].legend(fontsize=7)
+    texts.append("(f) sigma = (0.05, 0.05), chi_gamma = 0.9: |F_exact - F_classic|/Fz at phi = 1e-3 is "
+                 + ", ".join(f"{pt} {diffs[pt][0]:.1e}" for pt in diffs)
+                 + "; observed order in phi over the six smallest spins "
+                 + ", ".join(f"{pt} {slopes[pt]:.2f}" for pt in slopes))
+    for ax in axs:
+        ax.grid(True, color="0.9", lw=0.6)
+        ax.tick_params(labelsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=_DPI)
+    return "; ".join(texts) + "."
+
+
+# ---------------------------------------------------------------------------
+# convergence
+# ---------------------------------------------------------------------------
+_CONV_POINTS = dict(sigma_x=np.array([-0.2, -0.05, 0.0, 0.05, 0.2]), sigma_y=0.05)
+
+
+def convergence_study(theory, patch, steps=(20, 40, 80, 160, 320), lines=None, ref=(1280, 192)):
+    """Error of the forces (max over a few operating points of Figs. 1-2, relative to Fz) against a
+    refined solution, refining the steps n at the reference m and the characteristics m at the
+    reference n; returns ``(steps, err_n, lines, err_m, order_n, order_m)``."""
+    p = PAPER
+    pr = PRESSURE_OF_PATCH[patch]
+    kw = dict(mu=p["mu"], k=p["k"], Fz=p["Fz"], a=p["a"], b=p["b"], pressure=pr)
+    sx, sy = _CONV_POINTS["sigma_x"], _CONV_POINTS["sigma_y"]
+    args = (theory, patch, sx, sy, p["phi"], p["chi_gamma"])
+    R = fr.steady_state(*args, n=ref[0], m=ref[1], **kw)
+
+    def err(r):
+        return max(np.max(np.abs(r.Fx - R.Fx)), np.max(np.abs(r.Fy - R.Fy))) / p["Fz"]
+
+    lines = lines or (6, 12, 24, 48, 96)
+    en = np.array([err(fr.steady_state(*args, n=n, m=ref[1], **kw)) for n in steps])
+    em = np.array([err(fr.steady_state(*args, n=ref[0], m=m, **kw)) for m in lines])
+    on = -np.polyfit(np.log(steps), np.log(en), 1)[0]
+    om = -np.polyfit(np.log(lines), np.log(em), 1)[0]
+    return np.array(steps), en, np.array(lines), em, on, om
+
+
+def figure_friction_convergence(path):
+    """Convergence of the forces with the steps along the characteristics and with their number."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(10, 4.2))
+    ax1, ax2 = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
+    texts = []
+    for i, (th, patch) in enumerate((("classic", "rectangle"), ("classic", "ellipse"), ("exact", "rectangle"),
+                                     ("exact", "ellipse"))):
+        n, en, m, em, on, om = convergence_study(th, patch)
+        ls = "-" if th == "classic" else "--"
+        ax1.loglog(n, en, "o" + ls, color=_COLOURS[i], ms=4, label=f"{th}, {patch}: order {on:.2f}")
+        ax2.loglog(m, em, "o" + ls, color=_COLOURS[i], ms=4, label=f"{th}, {patch}: order {om:.2f}")
+        d = fr.steady_state(th, patch, _CONV_POINTS["sigma_x"], _CONV_POINTS["sigma_y"], PAPER["phi"],
+                            PAPER["chi_gamma"], mu=PAPER["mu"], k=PAPER["k"], Fz=PAPER["Fz"], a=PAPER["a"],
+                            b=PAPER["b"], pressure=PRESSURE_OF_PATCH[patch])
+        R = fr.steady_state(th, patch, _CONV_POINTS["sigma_x"], _CONV_POINTS["sigma_y"], PAPER["phi"],
+                            PAPER["chi_gamma"], mu=PAPER["mu"], k=PAPER["k"], Fz=PAPER["Fz"], a=PAPER["a"],
+                            b=PAPER["b"], pressure=PRESSURE_OF_PATCH[patch], n=1280, m=192)
+        e_def = max(np.max(np.abs(d.Fx - R.Fx)), np.max(np.abs(d.Fy - R.Fy))) / PAPER["Fz"]
+        texts.append(f"{th}/{patch}: observed order {on:.2f} in n, {om:.2f} in m, default settings "
+                     f"(n = {fr.DEFAULT_STEPS}, m = {fr.DEFAULT_LINES[(th, patch)]}) error {100 * e_def:.3f} % of Fz")
+    for ax, lab in ((ax1, "steps n along each characteristic (m = 192)"), (ax2, "characteristics m (n = 1280)")):
+        ax.set_xlabel(lab)
+        ax.set_ylabel(r"max error of $F_x, F_y$ / $F_z$")
+        ax.axhline(1e-3, color="0.5", lw=0.8, ls=":")
+        ax.grid(True, which="both", color="0.92", lw=0.5)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=_DPI)
+    return ("Reference n = 1280, m = 192; operating points sigma_x in {-0.2, -0.05, 0, 0.05, 0.2}, sigma_y = 0.05, "
+            "parameters of Figs. 1-2. " + "; ".join(texts) + ".")
