@@ -1,0 +1,90 @@
+"""The ``brushsym forces`` and ``brushsym figures`` commands."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from brushsym import cli
+from brushsym import figures as F
+from brushsym import friction as fr
+
+
+def run(capsys, *argv):
+    rc = cli.main(list(argv))
+    out = capsys.readouterr()
+    return rc, out.out, out.err
+
+
+def test_forces_json_equals_api(capsys):
+    rc, out, _ = run(capsys, "forces", "--theory", "exact", "--patch", "ellipse", "--pressure", "paraboloid",
+                     "--sigma-x", "0.05", "--sigma-y", "0.03", "--phi", "3.33", "--chi-gamma", "0.9", "--json")
+    assert rc == 0
+    d = json.loads(out)
+    r = fr.steady_state("exact", "ellipse", 0.05, 0.03, 3.33, 0.9, mu=1.0, k=4.52e7, Fz=3000.0, a=0.075, b=0.05,
+                        pressure="paraboloid")
+    assert d["Fx"] == pytest.approx(float(r.Fx), rel=1e-12)
+    assert d["Fy"] == pytest.approx(float(r.Fy), rel=1e-12)
+    assert d["Mz"] == pytest.approx(float(r.Mz), rel=1e-12)
+    assert 0 < d["sliding_fraction"] < 1
+
+
+def test_forces_text_and_large_slip(capsys):
+    rc, out, _ = run(capsys, "forces", "--sigma-x", "50", "--mu", "0.8")
+    assert rc == 0
+    fx = float(out.split("Fx = ")[1].split()[0])
+    assert fx == pytest.approx(0.8 * 3000.0, rel=1e-3)
+    assert "Mz = " in out
+
+
+def test_forces_anisotropic(capsys):
+    rc, out, _ = run(capsys, "forces", "--sigma-y", "0.05", "--kyy", "2e7", "--json")
+    assert rc == 0
+    d = json.loads(out)
+    r = fr.steady_state("classic", "rectangle", 0.0, 0.05, 0.0, mu=1.0, k=np.diag([4.52e7, 2e7]), Fz=3000.0,
+                        a=0.075, b=0.05)
+    assert d["Fy"] == pytest.approx(float(r.Fy), rel=1e-12)
+
+
+@pytest.mark.parametrize("argv,msg", [
+    (("--mu", "0"), "mu > 0"),
+    (("--mu", "-2"), "mu > 0"),
+    (("--sigma-x", "nan"), "sigma_x is finite"),
+    (("--phi", "inf"), "phi is finite"),
+    (("--kxy", "5e7"), "positive definite"),
+    (("--pressure", "paraboloid"), "zero on the boundary"),
+])
+def test_forces_bad_input(capsys, argv, msg):
+    rc, out, err = run(capsys, "forces", *argv)
+    assert rc == 2
+    assert msg in err and out == ""
+
+
+def test_figure_names_scan_the_docs():
+    names = [t[0] for t in F.figure_names()]
+    assert "brushsym.plots_friction.figure_friction_gough_rectangle" in names
+    assert "figure_transient_spin" in names  # bare names resolve to the configured module
+    mods = {t[0]: t[1] for t in F.figure_names()}
+    assert mods["figure_transient_spin"] == "brushsym.plots"
+
+
+def test_figures_command_writes_pngs_with_progress(tmp_path):
+    out = subprocess.run([sys.executable, "-m", "brushsym", "figures", str(tmp_path), "--only",
+                          "*gough_ellipse", "figure_transient_spin"], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert "[1/2]" in out.stdout and "[2/2]" in out.stdout and "2 of 2 figures" in out.stdout
+    for name in ("brushsym.plots_friction.figure_friction_gough_ellipse", "figure_transient_spin"):
+        png = tmp_path / f"{name}.png"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert (tmp_path / f"{name}.txt").read_text().strip()
+
+
+def test_figures_reports_failure(tmp_path, capsys):
+    docs = tmp_path / "docs"
+    docs.mkdir()
+    (docs / "p.rst").write_text(".. brushsym-figure:: brushsym.plots_friction.no_such_figure\n")
+    failed = F.regenerate(tmp_path / "out", docs=docs)
+    assert failed == ["brushsym.plots_friction.no_such_figure"]
+    assert "FAILED" in capsys.readouterr().out

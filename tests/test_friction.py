@@ -1,0 +1,199 @@
+"""Steady state with limited friction (brushsym.friction): full adhesion against the generated
+closed forms, the closed-form brush model with parabolic pressure, full sliding, the sliding
+direction against an independent bristle simulation, the exact theory tending to the classic one,
+re-adhesion, bad input."""
+
+import math
+
+import numpy as np
+import pytest
+
+from brushsym import friction as fr
+from brushsym.errors import InputError
+from brushsym.numeric import brushsym_numeric as bn
+from brushsym.plots_friction import PAPER, _line_check, brush_closed_form
+
+A, B, K, FZ, MU = PAPER["a"], PAPER["b"], PAPER["k"], PAPER["Fz"], PAPER["mu"]
+KW = dict(k=K, Fz=FZ, a=A, b=B)
+
+
+@pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
+@pytest.mark.parametrize("theory,pg", [("classic", 0.0), ("exact", 3.0), ("exact", -3.0)])
+def test_quadrature_area(theory, patch, pg):
+    g = fr.characteristics(theory, patch, A, B, pg)
+    area = 4 * A * B if patch == "rectangle" else math.pi * A * B
+    assert g.area == pytest.approx(area, rel=1e-10)
+
+
+@pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
+def test_full_adhesion_classic_equals_closed_form(patch):
+    rng = np.random.default_rng(5)
+    sx, sy, ph = rng.uniform(-0.05, 0.05, 6), rng.uniform(-0.05, 0.05, 6), rng.uniform(-4, 4, 6)
+    r = fr.steady_state("classic", patch, sx, sy, ph, mu=np.inf, pressure="biparabolic", **KW)
+    cf = getattr(bn, f"classic_forces_{patch}")(sx, sy, ph, K, A, B)
+    scale = np.max(np.abs(cf.Fy)) + np.max(np.abs(cf.Fx))
+    for got, want in ((r.Fx, cf.Fx), (r.Fy, cf.Fy)):
+        assert np.max(np.abs(got - want)) < 1e-9 * scale
+    assert np.max(np.abs(r.Mz - cf.Mz)) < 1e-9 * scale * A
+    assert not r.sliding.any()
+
+
+@pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
+@pytest.mark.parametrize("phi", [3.33, -3.33])
+def test_full_adhesion_exact_equals_generated_field(patch, phi):
+    r = fr.steady_state("exact", patch, 0.02, -0.03, phi, 0.9, mu=np.inf, **KW)
+    g = r.grid
+    ex = getattr(bn, f"exact_u_steady_{patch}")(g.x * (1 - 1e-12), g.y * (1 - 1e-12), 0.02, -0.03, phi, 0.9, A, B)
+    scale = np.max(np.hypot(ex.ux, ex.uy))
+    assert np.max(np.abs(ex.ux - r.ux[0])) < 1e-4 * scale
+    assert np.max(np.abs(ex.uy - r.uy[0])) < 1e-4 * scale
+
+
+def test_pure_and_combined_slip_equal_brush_closed_form():
+    rng = np.random.default_rng(7)
+    s = rng.uniform(0, 0.3, 12)
+    ang = rng.uniform(0, 2 * np.pi, 12)
+    sx, sy = s * np.cos(ang), s * np.sin(ang)
+    r = fr.steady_state("classic", "rectangle", sx, sy, 0.0, mu=MU, pressure="parabolic", **KW)
+    cx, cy, cm = brush_closed_form(sx, sy, MU, K, FZ, A, B)
+    assert np.max(np.hypot(r.Fx - cx, r.Fy - cy)) < 1e-3 * FZ
+    # the moment of pure lateral slip
+    sy = np.array([0.02, 0.06, 0.1, 0.15])
+    r = fr.steady_state("classic", "rectangle", 0.0, sy, 0.0, mu=MU, pressure="parabolic", **KW)
+    _, _, cm = brush_closed_form(0 * sy, sy, MU, K, FZ, A, B)
+    assert np.max(np.abs(r.Mz - cm)) < 2e-3 * np.max(np.abs(cm))
+
+
+def test_brush_closed_form_fails_with_wrong_constant():
+    # the same comparison with theta off by 10 % must fail: the test above can be false
+    sy = np.array([0.05, 0.1])
+    r = fr.steady_state("classic", "rectangle", 0.0, sy, 0.0, mu=MU, pressure="parabolic", **KW)
+    _, cy, _ = brush_closed_form(0 * sy, sy, MU, 1.1 * K, FZ, A, B)
+    assert np.max(np.abs(r.Fy - cy)) > 1e-2 * FZ
+
+
+@pytest.mark.parametrize("theory,patch", [("classic", "rectangle"), ("exact", "rectangle"),
+                                          ("classic", "ellipse"), ("exact", "ellipse")])
+def test_full_sliding_along_the_slip(theory, patch):
+    pr = "parabolic" if patch == "rectangle" else "paraboloid"
+    ang = np.deg2rad([20.0, 135.0, -80.0])
+    s = 30.0
+    r = fr.steady_state(theory, patch, s * np.cos(ang), s * np.sin(ang), 3.33, 0.9, mu=MU, pressure=pr, **KW)
+    F = np.hypot(r.Fx, r.Fy)
+    assert np.all(np.abs(F / (MU * FZ) - 1) < 1e-3)
+    assert np.all(np.abs(np.angle(np.exp(1j * (np.arctan2(r.Fy, r.Fx) - ang)))) < 1e-3)
+    assert r.sliding[:, :, 1:-1].mean() > 0.99
+
+
+def test_sliding_direction_against_bristle_simulation():
+    worst, _ = _line_check(cases=((0.05, 0.03, 3.33), (-0.1, 0.05, -2.0)))
+    assert worst < 1e-3
+
+
+def test_spin_sliding_direction_is_not_the_slip_direction():
+    # pure spin above the critical spin: sliding force not along sigma (sigma = 0) and Fx != 0
+    r = fr.steady_state("classic", "rectangle", 0.0, 0.0, 3.33, mu=MU, pressure="parabolic", **KW)
+    assert r.sliding.any()
+    assert abs(r.Fy) > 100.0
+
+
+def test_subcritical_pure_spin_adheres_on_the_centre_line():
+    # thin tyre (Sect. 4.2.2): |phi| <= phi_cr = 2 mu q*/(k a^2) gives full adhesion on y = 0;
+    # above it the front half slides, the rear half re-adheres, and the bristle slides again, with
+    # the opposite sign (50b), past xi - a = a sqrt(2 phi_cr/(phi + phi_cr)) (this adhesion solution
+    # from u_y(a) = mu q*/k leaves the negative bound there)
+    q = 3 * FZ / (8 * A * B)
+    phi_cr = 2 * MU * q / (K * A * A)
+    g = fr.line("rectangle", A, B, 0.0, n=400)
+    r = fr.steady_state("classic", "rectangle", 0.0, 0.0, 0.9 * phi_cr, mu=MU, grid=g, **KW)
+    assert not r.sliding[0, 0, 1:-1].any()
+    r = fr.steady_state("classic", "rectangle", 0.0, 0.0, 1.3 * phi_cr, mu=MU, grid=g, **KW)
+    xi = A - g.x[0]
+    sl = r.sliding[0, 0]
+    assert sl[(xi > 0.02 * A) & (xi < 0.98 * A)].all()
+    t = A * math.sqrt(2 * phi_cr / (2.3 * phi_cr))
+    assert not sl[(xi > 1.02 * A) & (xi < A + t - 0.02 * A)].any()  # re-adhesion
+    back = (xi > A + t + 0.02 * A) & (xi < 1.99 * A)
+    assert sl[back].all() and np.all(r.uy[0, 0][back] < 0)
+
+
+def test_exact_tends_to_classic():
+    d = []
+    for ph in (1e-2, 1e-3):
+        c = fr.steady_state("classic", "rectangle", 0.05, 0.05, ph, mu=MU, **KW)
+        e = fr.steady_state("exact", "rectangle", 0.05, 0.05, ph, 0.9, mu=MU, **KW)
+        d.append(float(np.hypot(e.Fx - c.Fx, e.Fy - c.Fy)))
+    assert d[1] < 1e-4 * FZ and d[1] < 0.2 * d[0]
+
+
+def test_anisotropic_stiffness_matches_isotropic_limit_and_differs_otherwise():
+    r1 = fr.steady_state("classic", "rectangle", 0.05, 0.1, 2.0, mu=MU, **KW)
+    Kiso = np.array([[K, 0.0], [0.0, K * (1 + 1e-12)]])
+    r2 = fr.steady_state("classic", "rectangle", 0.05, 0.1, 2.0, mu=MU, k=Kiso, Fz=FZ, a=A, b=B)
+    assert abs(r1.Fx - r2.Fx) < 1e-6 * FZ and abs(r1.Fy - r2.Fy) < 1e-6 * FZ
+    r3 = fr.steady_state("classic", "rectangle", 0.05, 0.1, 2.0, mu=MU, k=np.diag([2 * K, K]), Fz=FZ, a=A, b=B)
+    assert abs(r3.Fx - r1.Fx) > 10.0
+    # on the bound everywhere the bristle slides
+    sl = r3.sliding[0]
+    q = np.hypot(r3.qx[0][sl], r3.qy[0][sl])
+    assert np.allclose(q, MU * r3.qz[sl], rtol=1e-9, atol=1e-6)
+
+
+def test_custom_pressure_is_normalised():
+    def bump(x, y):
+        return (1 - (x / A) ** 2) ** 2 * (1 - (y / B) ** 2)
+
+    r = fr.steady_state("classic", "rectangle", 5.0, 0.0, 0.0, mu=MU, pressure=bump, **KW)
+    assert r.Fx == pytest.approx(MU * FZ, rel=1e-3)
+
+
+def test_vectorised_equals_one_by_one():
+    sx = np.array([-0.1, 0.0, 0.07])
+    r = fr.steady_state("exact", "ellipse", sx, 0.03, 3.33, 0.9, mu=MU, pressure="paraboloid", **KW)
+    for i, v in enumerate(sx):
+        one = fr.steady_state("exact", "ellipse", v, 0.03, 3.33, 0.9, mu=MU, pressure="paraboloid", **KW)
+        assert one.Fy == pytest.approx(r.Fy[i], rel=1e-12)
+
+
+# bad input ---------------------------------------------------------------------------------
+@pytest.mark.parametrize("mu", [0.0, -1.0, float("nan")])
+def test_bad_mu(mu):
+    with pytest.raises(InputError, match="mu > 0"):
+        fr.steady_state("classic", "rectangle", 0.1, 0.0, 0.0, mu=mu, **KW)
+
+
+@pytest.mark.parametrize("k", [np.array([[1e7, 2e7], [2e7, 1e7]]), -1e7, np.array([[0.0, 0.0], [0.0, 1e7]])])
+def test_bad_stiffness(k):
+    with pytest.raises(InputError, match="positive definite"):
+        fr.steady_state("classic", "rectangle", 0.1, 0.0, 0.0, mu=MU, k=k, Fz=FZ, a=A, b=B)
+
+
+@pytest.mark.parametrize("name,value", [("sigma_x", np.nan), ("sigma_y", np.inf), ("phi", -np.inf),
+                                        ("chi_gamma", np.nan)])
+def test_bad_slips(name, value):
+    args = dict(sigma_x=0.1, sigma_y=0.0, phi=1.0, chi_gamma=0.9)
+    args[name] = [0.0, value]
+    with pytest.raises(InputError, match=f"{name} is finite"):
+        fr.steady_state("exact", "rectangle", mu=MU, **args, **KW)
+
+
+def test_bad_pressures():
+    with pytest.raises(InputError, match="q_z >= 0"):
+        fr.steady_state("classic", "rectangle", 0.1, 0, 0, mu=MU, pressure=lambda x, y: (x / A) ** 2 - 0.5 + 0 * y,
+                        **KW)
+    with pytest.raises(InputError, match="q_z = 0 on the boundary"):
+        fr.steady_state("classic", "ellipse", 0.1, 0, 0, mu=MU, pressure=lambda x, y: 1.0 + 0 * x * y, **KW)
+    with pytest.raises(InputError, match="zero on the boundary"):
+        fr.steady_state("classic", "rectangle", 0.1, 0, 0, mu=MU, pressure="paraboloid", **KW)
+    with pytest.raises(InputError, match="pressure is"):
+        fr.steady_state("classic", "rectangle", 0.1, 0, 0, mu=MU, pressure="flat", **KW)
+
+
+def test_bad_geometry_of_the_exact_theory():
+    with pytest.raises(InputError, match="cambering centre"):
+        fr.steady_state("exact", "rectangle", 0.1, 0, 30.0, 0.9, mu=MU, **KW)
+    with pytest.raises(InputError, match=r"a\^2 <= b"):
+        fr.steady_state("exact", "ellipse", 0.1, 0, 12.0, 0.9, mu=MU, k=K, Fz=FZ, a=0.2, b=0.05,
+                        pressure="paraboloid")
+    with pytest.raises(InputError, match="phi_gamma = chi_gamma phi equal"):
+        fr.steady_state("exact", "rectangle", 0.1, 0, [1.0, 2.0], 0.9, mu=MU, **KW)
