@@ -96,12 +96,12 @@ __all__ = [
 ]
 
 #: default number of steps along each characteristic
-DEFAULT_STEPS = 160
+DEFAULT_STEPS = 128
 #: default number of characteristics (Gauss nodes across the patch, all panels together) per
 #: theory and patch: the exact theory on the rectangle has three panels in the radius and a kink of
 #: the line force inside them (sliding onset), so it needs more
-DEFAULT_LINES = {("classic", "rectangle"): 24, ("classic", "ellipse"): 24,
-                 ("exact", "rectangle"): 48, ("exact", "ellipse"): 24}
+DEFAULT_LINES = {("classic", "rectangle"): 16, ("classic", "ellipse"): 16,
+                 ("exact", "rectangle"): 64, ("exact", "ellipse"): 16}
 
 _PATCH_EQ = {"rectangle": "55", "ellipse": "65"}
 

@@ -1,0 +1,67 @@
+"""Speed of the steady state with limited friction (brushsym.friction).
+
+Prints, for each theory and patch, the time per operating point at the default settings (a Gough
+family of 4 x 61 points, parameters of Figs. 1-2) with the error of that run against a refined
+solution (n = 1280, m = 192), the time to regenerate Figs. 1-2 (computation and drawing), and the
+ratio to a baseline measured in the same process: one numpy matrix product 200 x 200.
+Targets: <= 1 ms/point classic, <= 5 ms/point exact, both figures <= 10 s.
+"""
+
+import os
+import tempfile
+import time
+
+import numpy as np
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+from brushsym import friction as fr  # noqa: E402
+from brushsym import plots_friction as pf  # noqa: E402
+
+
+def best(fn, repeat=3):
+    t = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        t.append(time.perf_counter() - t0)
+    return min(t)
+
+
+def main():
+    A = np.random.default_rng(0).standard_normal((200, 200))
+    base = best(lambda: [A @ A for _ in range(10)]) / 10
+    print(f"baseline: 200x200 matrix product {1e3 * base:.3f} ms")
+    p = pf.PAPER
+    sx = np.linspace(*pf.SIGMA_X_RANGE, 61)
+    SX, SY = np.meshgrid(sx, pf.SIGMA_Y_FAMILY)
+    npts = SX.size
+    print(f"{'theory':8s} {'patch':10s} {'ms/point':>9s} {'target':>7s} {'max err F/Fz':>13s} {'ratio':>8s}")
+    for th, patch in (("classic", "rectangle"), ("classic", "ellipse"), ("exact", "rectangle"), ("exact", "ellipse")):
+        kw = dict(mu=p["mu"], k=p["k"], Fz=p["Fz"], a=p["a"], b=p["b"], pressure=pf.PRESSURE_OF_PATCH[patch])
+        args = (th, patch, SX, SY, p["phi"], p["chi_gamma"])
+        t = best(lambda: fr.steady_state(*args, **kw))
+        r = fr.steady_state(*args, **kw)
+        R = fr.steady_state(*args, n=1280, m=192, **kw)
+        err = max(np.max(np.abs(r.Fx - R.Fx)), np.max(np.abs(r.Fy - R.Fy))) / p["Fz"]
+        target = 1.0 if th == "classic" else 5.0
+        print(f"{th:8s} {patch:10s} {1e3 * t / npts:9.3f} {target:7.1f} {err:13.2e} {t / npts / base:8.1f}")
+    with tempfile.TemporaryDirectory() as d:
+        t0 = time.perf_counter()
+        pf.figure_friction_gough_rectangle(os.path.join(d, "f1.png"))
+        t1 = time.perf_counter()
+        pf.figure_friction_gough_ellipse(os.path.join(d, "f2.png"))
+        t2 = time.perf_counter()
+    print(f"Fig. 1 {t1 - t0:.2f} s, Fig. 2 {t2 - t1:.2f} s, both {t2 - t0:.2f} s (target 10 s), "
+          f"ratio {(t2 - t0) / base:.0f}")
+    if os.environ.get('BENCH_FRICTION_QUICK'):
+        return
+    # convergence orders (also shown on the docs page)
+    for th, patch in (("classic", "rectangle"), ("exact", "rectangle"), ("classic", "ellipse"), ("exact", "ellipse")):
+        n, en, m, em, on, om = pf.convergence_study(th, patch)
+        print(f"convergence {th}/{patch}: steps {n.tolist()} err {[f'{e:.1e}' for e in en]} order {on:.2f}; "
+              f"lines {m.tolist()} err {[f'{e:.1e}' for e in em]} order {om:.2f}")
+
+
+if __name__ == "__main__":
+    main()
