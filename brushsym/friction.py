@@ -161,8 +161,9 @@ def make_pressure(pressure, patch, a, b, Fz):
         ``"parabolic"``: parabolic in x along each line y = const, as Eq. (49):
         :math:`q_z = q_z^*(1 - x^2/x_\mathscr{L}(y)^2)`; ``"biparabolic"``: that times
         :math:`(1 - y^2/b^2)`; ``"paraboloid"`` (ellipse only): the elliptical paraboloid
-        :math:`q_z^*(1 - x^2/a^2 - y^2/b^2)`.  A callable ``q(x, y)`` (vectorised, zero on the
-        boundary, non-negative) is scaled so that its integral over the patch is ``Fz``.
+        :math:`q_z^*(1 - x^2/a^2 - y^2/b^2)`.  A callable ``q(x, y)`` (vectorised, non-negative,
+        zero where the lines y = const end, :math:`x = \pm x_\mathscr{L}(y)`, as Assumption 4.2
+        requires) is scaled so that its integral over the patch is ``Fz``.
     patch : {"rectangle", "ellipse"}
     a, b, Fz : float
         Semiaxes (m) and vertical load (N).
@@ -213,7 +214,8 @@ def make_pressure(pressure, patch, a, b, Fz):
 
 
 def _check_pressure_shape(fn, patch, a, b):
-    """A user pressure must be finite, non-negative inside and zero on the boundary (Assumption 4.2)."""
+    """A user pressure must be finite, non-negative inside and zero on the boundary where the lines
+    y = const end (Assumption 4.2)."""
     t = np.linspace(-1.0, 1.0, 41)
     X, Y = np.meshgrid(a * t, b * t, indexing="ij")
     if patch == "ellipse":
@@ -224,17 +226,16 @@ def _check_pressure_shape(fn, patch, a, b):
     bad = q < 0
     require(not np.any(bad), "pressure q_z >= 0 on the patch (Assumption 4.2)", None,
             f"q_z({X[bad].flat[0]:.6g}, {Y[bad].flat[0]:.6g}) = {q[bad].flat[0]:.6g}" if np.any(bad) else "")
-    th = np.linspace(0.0, 2.0 * np.pi, 200, endpoint=False)
-    if patch == "ellipse":
-        bx, by = a * np.cos(th), b * np.sin(th)
-    else:
-        s = np.linspace(-1.0, 1.0, 51)
-        bx = np.concatenate([a * s, a * s, np.full_like(s, a), np.full_like(s, -a)])
-        by = np.concatenate([np.full_like(s, b), np.full_like(s, -b), b * s, b * s])
+    # Assumption 4.2: zero where every line y = const meets the boundary, x = +-x_L(y)
+    # (the edges x = +-a of the rectangle, the whole boundary of the ellipse)
+    yb = b * np.linspace(-1.0, 1.0, 101)
+    xb = _line_halflength(patch, a, b, yb)
+    bx, by = np.concatenate([xb, -xb]), np.concatenate([yb, yb])
     qb = np.asarray(fn(bx, by), float)
     qin = np.max(np.abs(q)) if q.size else 0.0
     off = np.abs(qb) > 1e-9 * max(qin, 1e-300)
-    require(not np.any(off), "pressure q_z = 0 on the boundary of the patch (Assumption 4.2)",
+    require(not np.any(off), "pressure q_z = 0 on the boundary of the patch where the lines y = const end, "
+            "x = +-x_L(y) (Assumption 4.2)",
             _PATCH_EQ[patch],
             f"q_z({bx[off][0]:.6g}, {by[off][0]:.6g}) = {qb[off][0]:.6g}" if np.any(off) else "")
 

@@ -183,8 +183,16 @@ def test_bad_pressures():
                         **KW)
     with pytest.raises(InputError, match="q_z = 0 on the boundary"):
         fr.steady_state("classic", "ellipse", 0.1, 0, 0, mu=MU, pressure=lambda x, y: 1.0 + 0 * x * y, **KW)
+    with pytest.raises(InputError, match="q_z = 0 on the boundary"):
+        fr.steady_state("classic", "rectangle", 0.1, 0, 0, mu=MU, pressure=lambda x, y: 1.1 - (x / A) ** 2 + 0 * y,
+                        **KW)
     with pytest.raises(InputError, match="zero on the boundary"):
         fr.steady_state("classic", "rectangle", 0.1, 0, 0, mu=MU, pressure="paraboloid", **KW)
+    # parabolic in x (49) as a callable: zero at x = +-a, not on y = +-b, which Assumption 4.2 allows
+    r = fr.steady_state("classic", "rectangle", 0.1, 0.02, 1.0, mu=MU, pressure=lambda x, y: 1 - (x / A) ** 2 + 0 * y,
+                        **KW)
+    r2 = fr.steady_state("classic", "rectangle", 0.1, 0.02, 1.0, mu=MU, pressure="parabolic", **KW)
+    assert r.Fx == pytest.approx(r2.Fx, rel=1e-9) and r.Mz == pytest.approx(r2.Mz, rel=1e-9)
     with pytest.raises(InputError, match="pressure is"):
         fr.steady_state("classic", "rectangle", 0.1, 0, 0, mu=MU, pressure="flat", **KW)
 
