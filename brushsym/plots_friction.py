@@ -131,7 +131,7 @@ def brush_closed_form(sigma_x, sigma_y, mu, k, Fz, a, b):
     return F * ex, F * ey, -mu * Fz * a * lam * (1 - lam) ** 3 * ey
 
 
-def _line_check(eta=0.02, cases=((0.05, 0.03, 3.33), (0.0, 0.0, 3.33), (-0.1, 0.05, -2.0))):
+def _line_check(eta=0.02, NB=2000, cases=((0.05, 0.03, 3.33), (0.0, 0.0, 3.33), (-0.1, 0.05, -2.0))):
     """Steady solver on one line against the transient bristle simulation with a friction clip."""
     from .solvers.bristles import simulate_line
 
@@ -150,12 +150,42 @@ def _line_check(eta=0.02, cases=((0.05, 0.03, 3.33), (0.0, 0.0, 3.33), (-0.1, 0.
             f = np.where(nrm > bnd, bnd / np.where(nrm > 0, nrm, 1.0), 1.0)
             return ux * f, uy * f
 
-        sn = simulate_line("rectangle", eta, sx, sy, ph, 2 * a / 4000, [3 * a], a=a, b=b, constraint=clip)[0]
+        # steady once every bristle has entered after the start: s > 2a (Sect. 4.1)
+        sn = simulate_line("rectangle", eta, sx, sy, ph, 2 * a / NB, [2.02 * a], a=a, b=b, constraint=clip)[0]
         ux, uy = sn.at(g.x[0])
         d = max(np.max(np.abs(ux - r.ux[0, 0])), np.max(np.abs(uy - r.uy[0, 0])))
         worst = max(worst, d / np.max(np.hypot(r.ux, r.uy)))
         out.append((sx, sy, ph, g.x[0], r.ux[0, 0], r.uy[0, 0], sn))
     return worst, out
+
+
+def _arc_check(patch, cases=((0.05, 0.03, 3.33), (0.0, 0.0, -3.33)), n=512, every=4):
+    """Exact theory: the solver on the longer characteristics against the adaptive integration of
+    the continuous law (:mod:`brushsym.solvers.friction_ivp`); returns the worst relative difference
+    and one profile for plotting."""
+    import warnings
+
+    from .solvers.friction_ivp import characteristic_ivp
+
+    p = PAPER
+    a, b, k, mu, cg = p["a"], p["b"], p["k"], p["mu"], p["chi_gamma"]
+    pr = fr.make_pressure(PRESSURE_OF_PATCH[patch], patch, a, b, p["Fz"])
+    worst, prof = 0.0, None
+    for sx, sy, ph in cases:
+        r = fr.steady_state("exact", patch, sx, sy, ph, cg, mu=mu, k=k, Fz=p["Fz"], a=a, b=b, pressure=pr, n=n)
+        g = r.grid
+        lengths = g.h * n
+        scale = np.max(np.hypot(r.ux, r.uy))
+        for i in np.nonzero(lengths > 0.5 * lengths.max())[0][::every]:
+            s = g.h[i] * np.arange(n + 1)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)
+                ux, uy = characteristic_ivp(g.x[i, 0], g.y[i, 0], lengths[i], sigma_x=sx, sigma_y=sy, phi=ph,
+                                            phi_gamma=cg * ph, chi_psi=1 - cg, mu=mu, k=k, pressure=pr, s_eval=s)
+            worst = max(worst, max(np.max(np.abs(ux - r.ux[0, i])), np.max(np.abs(uy - r.uy[0, i]))) / scale)
+            if prof is None:
+                prof = (sx, sy, ph, s, r.ux[0, i], r.uy[0, i], ux, uy, r.sliding[0, i])
+    return worst, prof
 
 
 def figure_friction_validation(path):
@@ -166,8 +196,8 @@ def figure_friction_validation(path):
     p = PAPER
     a, b, k, Fz, mu = p["a"], p["b"], p["k"], p["Fz"], p["mu"]
     gen = importlib.import_module("brushsym.numeric.brushsym_numeric")
-    fig = Figure(figsize=(11, 8.2))
-    axs = [fig.add_subplot(2, 3, i) for i in range(1, 7)]
+    fig = Figure(figsize=(11, 11.5))
+    axs = [fig.add_subplot(3, 3, i) for i in range(1, 8)]
     texts = []
 
     # (a) mu -> infinity against the closed forms (65)/(55)
@@ -229,7 +259,7 @@ def figure_friction_validation(path):
         axs[2].plot(r.Fx, r.Fy, "o", mfc="none", color=_COLOURS[i], ms=3.5)
         ec = max(ec, np.max(np.hypot(r.Fx - cx, r.Fy - cy)) / Fz)
     axs[2].set_aspect("equal", adjustable="datalim")
-    axs[2].set_title("(c) combined slip: lines closed form, markers solver", fontsize=9)
+    axs[2].set_title("(c) combined slip: closed form vs solver", fontsize=9)
     axs[2].set_xlabel(r"$F_x$ (N)")
     axs[2].set_ylabel(r"$F_y$ (N)")
     axs[2].legend(fontsize=7)
@@ -252,8 +282,8 @@ def figure_friction_validation(path):
     axs[3].set_ylabel(r"$u_y$ solid/o, $u_x$ dotted/x (mm)")
     axs[3].legend(fontsize=6.5)
     texts.append(f"(d) deflection on the line y = 0.02 m of the rectangle against the transient bristle-by-bristle "
-                 f"simulation (brushsym.solvers.bristles, explicit step and friction clip, 4000 bristles, after "
-                 f"s = 3a), three cases with spin: largest difference {worst_l:.2e} of max|u|")
+                 f"simulation (brushsym.solvers.bristles, explicit step and friction clip, 2000 bristles, after "
+                 f"s = 2.02a, once every bristle has entered after the start), three cases with spin: largest difference {worst_l:.2e} of max|u|")
 
     # (e) full sliding: |F| -> mu Fz along the slip
     big = np.geomspace(0.05, 20, 30)
@@ -285,20 +315,40 @@ def figure_friction_validation(path):
         d = []
         for ph in phis:
             c = fr.steady_state("classic", patch, 0.05, 0.05, ph, mu=mu, k=k, Fz=Fz, a=a, b=b,
-                                pressure=PRESSURE_OF_PATCH[patch])
+                                pressure=PRESSURE_OF_PATCH[patch], n=256, m=64)
             e = fr.steady_state("exact", patch, 0.05, 0.05, ph, p["chi_gamma"], mu=mu, k=k, Fz=Fz, a=a, b=b,
-                                pressure=PRESSURE_OF_PATCH[patch])
+                                pressure=PRESSURE_OF_PATCH[patch], n=256, m=64)
             d.append(float(np.hypot(e.Fx - c.Fx, e.Fy - c.Fy)[()]) / Fz)
         diffs[patch] = np.array(d)
         axs[5].loglog(phis, diffs[patch], "o-", ms=3.5, label=patch)
-    slopes = {pt: float(np.polyfit(np.log(phis[:6]), np.log(diffs[pt][:6]), 1)[0]) for pt in diffs}
+    slopes = {pt: float(np.polyfit(np.log(phis[3:9]), np.log(diffs[pt][3:9]), 1)[0]) for pt in diffs}
     axs[5].set_title(r"(f) |exact - classic| / $F_z$ against $\varphi$ ($\chi_\gamma$ = 0.9)", fontsize=9)
     axs[5].set_xlabel(r"$\varphi$ (1/m)")
     axs[5].legend(fontsize=7)
     texts.append("(f) sigma = (0.05, 0.05), chi_gamma = 0.9: |F_exact - F_classic|/Fz at phi = 1e-3 is "
                  + ", ".join(f"{pt} {diffs[pt][0]:.1e}" for pt in diffs)
-                 + "; observed order in phi over the six smallest spins "
+                 + f" (n = 256, m = 64: the floor is the difference of the two grids); observed order in phi "
+                 f"for phi from {phis[3]:.3g} to {phis[8]:.3g} 1/m: "
                  + ", ".join(f"{pt} {slopes[pt]:.2f}" for pt in slopes))
+    # (g) exact theory with friction: one characteristic against adaptive integration of the law
+    wr, prof = _arc_check("rectangle", cases=((0.05, 0.03, 3.33),), every=10)
+    we, _ = _arc_check("ellipse", cases=((0.0, 0.0, -3.33),), every=8)
+    sx, sy, ph, s, ux, uy, vx, vy, sl = prof
+    L = s[-1]
+    axs[6].plot(s / L, 1e3 * ux, "-", color=_COLOURS[0], label=r"$u_x$ solver")
+    axs[6].plot(s / L, 1e3 * uy, "-", color=_COLOURS[1], label=r"$u_y$ solver")
+    axs[6].plot(s[::32] / L, 1e3 * vx[::32], "o", mfc="none", color=_COLOURS[0], ms=4, label="adaptive ODE (Radau)")
+    axs[6].plot(s[::32] / L, 1e3 * vy[::32], "o", mfc="none", color=_COLOURS[1], ms=4)
+    axs[6].fill_between(s / L, 0, 1, where=sl, color="0.85", transform=axs[6].get_xaxis_transform(),
+                        label="sliding (solver)")
+    axs[6].set_title(rf"(g) exact, one arc, $\sigma$=({sx:g},{sy:g}), $\varphi$={ph:g}", fontsize=9)
+    axs[6].set_xlabel(r"$\varsigma$ / arc length")
+    axs[6].set_ylabel("deflection (mm)")
+    axs[6].legend(fontsize=6.5)
+    texts.append(f"(g) exact theory with friction: some of the longer characteristics against an adaptive "
+                 f"integration (scipy Radau/DOP853, rtol 1e-10, switches by event location) of the continuous "
+                 f"law of claim friction.sliding_law, n = 512: largest difference {wr:.2e} of max|u| on the "
+                 f"rectangle (sigma = (0.05, 0.03), phi = 3.33), {we:.2e} on the ellipse (pure spin -3.33)")
     for ax in axs:
         ax.grid(True, color="0.9", lw=0.6)
         ax.tick_params(labelsize=7)

@@ -90,6 +90,15 @@ def test_sliding_direction_against_bristle_simulation():
     assert worst < 1e-3
 
 
+@pytest.mark.parametrize("patch,case", [("rectangle", (0.05, 0.03, 3.33)), ("ellipse", (0.0, 0.0, -3.33))])
+def test_exact_theory_against_adaptive_integration_of_the_law(patch, case):
+    from brushsym.plots_friction import _arc_check
+
+    worst, prof = _arc_check(patch, cases=(case,), n=256, every=20)
+    assert worst < 1e-3
+    assert prof[-1].any() and not prof[-1].all()  # the compared arc has adhesion and sliding
+
+
 def test_spin_sliding_direction_is_not_the_slip_direction():
     # pure spin above the critical spin: sliding force not along sigma (sigma = 0) and Fx != 0
     r = fr.steady_state("classic", "rectangle", 0.0, 0.0, 3.33, mu=MU, pressure="parabolic", **KW)
