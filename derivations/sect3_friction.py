@@ -10,6 +10,7 @@ result used to validate the solver (Pacejka, *Tire and Vehicle Dynamics*, 3rd ed
 import sympy as sp
 
 from brushsym import symbols as S
+from brushsym.calculus import trig_reduce
 from brushsym.checks import ExactEqual
 from brushsym.claims import ClaimBody, claim
 
@@ -19,6 +20,10 @@ qz = sp.Function("q_z", positive=True)(vs)  # pressure along the characteristic
 lam = sp.Symbol("lambda", real=True)  # micro-sliding speed |v_s|
 fx, fy = sp.symbols("f_x f_y", real=True)  # sigma + A_phi (x + chi_psi u_t) at the point
 kxx, kxy, kyy = sp.symbols("k_xx k_xy k_yy", real=True)
+
+
+#: polynomial identities in cos(theta), sin(theta): reduce modulo cos^2 + sin^2 = 1
+_TRIG = (("expand", sp.expand), ("trig_reduce", trig_reduce))
 
 
 def _sdir():
@@ -44,7 +49,10 @@ def _sliding_law():
     dw = w.diff(vs).subs(sp.Derivative(theta, vs), th1)
     # sliding law from (1), (5): du/dvarsigma = f - lambda s, i.e. K^-1 dw = f - lambda s
     eqs = list(dw - K * (f - lam * s))
-    sol = sp.solve(eqs, [th1, lam], dict=True)[0]
+    Mx, rhs = sp.linear_eq_to_matrix(eqs, [th1, lam])
+    det = sp.factor(trig_reduce(Mx.det()))
+    adj = Mx.adjugate()
+    sol = {th1: (adj.row(0) * rhs)[0] / det, lam: (adj.row(1) * rhs)[0] / det}
     lam_formula = ((s.T * K * f)[0] - S.mu * qz.diff(vs)) / (s.T * K * s)[0]
     th_formula = (sp_.T * (K * f - lam_formula * K * s))[0] / (S.mu * qz)
     # adhesion rate at the same state: du = f, so d/dvarsigma |K u|^2 - mu^2 q_z^2
@@ -59,12 +67,16 @@ def _sliding_law():
     return ClaimBody(
         paper=None, derived=[sol[lam], sol[th1]],
         steps=[("K u on the bound (4b), s = (cos theta, sin theta)", w),
+               ("determinant of the linear system for (theta', lambda): -mu q_z (s.K s)", det),
                ("d(K u)/dvarsigma", dw),
                ("(1), (5): K^-1 d(K u)/dvarsigma = f - lambda s, solved for lambda", sol[lam]),
                ("and for theta'", sp.simplify(sol[th1])),
                ("adhesion rate of |K u|^2 - mu^2 q_z^2 at the bound", g_adh)],
-        checks=[ExactEqual("lambda = (s.K f - mu q_z')/(s.K s)", sol[lam], lam_formula),
-                ExactEqual("theta' = s_perp.(K f - lambda K s)/(mu q_z)", sol[th1], th_formula),
+        checks=[ExactEqual("determinant = -mu q_z (s.K s), nonzero on the bound", det,
+                           -S.mu * qz * (s.T * K * s)[0]),
+                ExactEqual("lambda = (s.K f - mu q_z')/(s.K s)", sol[lam], lam_formula, strategies=_TRIG),
+                ExactEqual("theta' = s_perp.(K f - lambda K s)/(mu q_z)", sol[th1], th_formula,
+                           strategies=_TRIG),
                 ExactEqual("adhesion rate of the bound function = 2 mu q_z (s.K s) lambda", g_adh, g_sign),
                 ExactEqual("isotropic K: theta' = k s_perp.f/(mu q_z)", th_iso, th_iso_paper),
                 ExactEqual("k_xx (c, d).K(c, d) = (k_xx c + k_xy d)^2 + det(K) d^2: positive for K positive "

@@ -214,3 +214,25 @@ def test_bad_geometry_of_the_exact_theory():
                         pressure="paraboloid")
     with pytest.raises(InputError, match="phi_gamma = chi_gamma phi equal"):
         fr.steady_state("exact", "rectangle", 0.1, 0, [1.0, 2.0], 0.9, mu=MU, **KW)
+
+
+# claims of derivations/sect3_friction.py ----------------------------------------------------
+def test_friction_claims_pass_and_a_wrong_law_fails():
+    import sympy as sp
+
+    from brushsym.checks import ExactEqual
+    from brushsym.claims import REGISTRY
+
+    REGISTRY.load()
+    import brushsym.derivations.sect3_friction as D
+
+    for cid in ("friction.sliding_law", "friction.brush_parabolic"):
+        body = REGISTRY.get(cid).build()
+        assert all(ch.run().ok for ch in body.checks), cid
+    body = REGISTRY.get("friction.sliding_law").build()
+    lam_derived = body.derived[0]
+    s = sp.Matrix([sp.cos(D.theta), sp.sin(D.theta)])
+    K = sp.Matrix([[D.kxx, D.kxy], [D.kxy, D.kyy]])
+    f = sp.Matrix([D.fx, D.fy])
+    wrong = (s.T * K * f)[0] / (s.T * K * s)[0]  # slip-parallel thinking: forgets the rise of the bound
+    assert not ExactEqual("wrong lambda", lam_derived, wrong, strategies=D._TRIG).run().ok
