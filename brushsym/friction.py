@@ -498,57 +498,69 @@ def _march(grid, sx, sy, ph, chi_psi, mu, K, qz):
     iso = K[0, 1] == 0.0 and K[1, 0] == 0.0 and K[0, 0] == K[1, 1]
     kiso = K[0, 0]
     Kinv = np.linalg.inv(K)
-    ux = np.zeros((p, mdim, n1))
-    uy = np.zeros((p, mdim, n1))
-    sl = np.zeros((p, mdim, n1), dtype=bool)
+    coupled = bool(np.any(chi_psi * ph != 0))  # turning coupling chi_psi A_phi u (exact theory)
+    # node-major storage: one contiguous (p, m) slab per step
+    ux = np.zeros((n1, p, mdim))
+    uy = np.zeros((n1, p, mdim))
+    sl = np.zeros((n1, p, mdim), dtype=bool)
     S = sx[:, None]
     Sy = sy[:, None]
     P = ph[:, None]
     chp = chi_psi[:, None]
     h = grid.h[None, :]
-    bound = mu[:, None, None] * qz[None, :, :]  # mu q_z at the nodes
+    XT = np.ascontiguousarray(grid.x.T)
+    YT = np.ascontiguousarray(grid.y.T)
+    bound = np.ascontiguousarray((mu * qz).T)  # mu q_z at the nodes, (n + 1, m)
     u0x = np.zeros((p, mdim))
     u0y = np.zeros((p, mdim))
     u1x, u1y = u0x, u0y
+    c23 = (2.0 / 3.0) * h
     for j in range(1, n1):
-        xj, yj = grid.x[None, :, j], grid.y[None, :, j]
-        gx = S - P * yj
-        gy = Sy + P * xj
+        gx = S - P * YT[j]
+        gy = Sy + P * XT[j]
         if j == 1:  # trapezoidal start from u = 0 on the leading edge (exact for quadratic u)
             c = 0.5 * h
-            x0, y0 = grid.x[None, :, 0], grid.y[None, :, 0]
-            Tx = c * (gx + S - P * y0)
-            Ty = c * (gy + Sy + P * x0)
+            Tx = c * (gx + S - P * YT[0])
+            Ty = c * (gy + Sy + P * XT[0])
         else:
-            c = (2.0 / 3.0) * h
+            c = c23
             Tx = (4.0 / 3.0) * u1x - (1.0 / 3.0) * u0x + c * gx
             Ty = (4.0 / 3.0) * u1y - (1.0 / 3.0) * u0y + c * gy
-        e = c * chp * P  # (I - e J) u = T, J = [[0, -1], [1, 0]]
-        den = 1.0 + e * e
-        vx = (Tx - e * Ty) / den
-        vy = (Ty + e * Tx) / den
-        mq = bound[:, :, j]
+        mq = bound[j]
+        if coupled:
+            e = c * chp * P  # (I - e J) u = T, J = [[0, -1], [1, 0]]
+            den = 1.0 + e * e
+            vx = (Tx - e * Ty) / den
+            vy = (Ty + e * Tx) / den
+        else:
+            e = None
+            vx, vy = Tx, Ty
         if iso:
             over = kiso * kiso * (vx * vx + vy * vy) > mq * mq
             if np.any(over):
                 rho = mq / kiso  # |u| on the bound
-                beta = -rho * e
                 TT = Tx * Tx + Ty * Ty
-                alpha = np.sqrt(np.clip(TT - beta * beta, 0.0, None))
-                with np.errstate(invalid="ignore", divide="ignore"):
-                    shx = (alpha * Tx + beta * Ty) / TT
-                    shy = (alpha * Ty - beta * Tx) / TT
-                shx = np.where(TT > 0, shx, 0.0)
-                shy = np.where(TT > 0, shy, 0.0)
-                vx = np.where(over, rho * shx, vx)
-                vy = np.where(over, rho * shy, vy)
+                if coupled:
+                    beta = -rho * e
+                    alpha = np.sqrt(np.clip(TT - beta * beta, 0.0, None))
+                    with np.errstate(invalid="ignore", divide="ignore"):
+                        shx = (alpha * Tx + beta * Ty) / TT
+                        shy = (alpha * Ty - beta * Tx) / TT
+                    shx = np.where(TT > 0, shx, 0.0)
+                    shy = np.where(TT > 0, shy, 0.0)
+                    vx = np.where(over, rho * shx, vx)
+                    vy = np.where(over, rho * shy, vy)
+                else:  # radial return: s = T/|T|
+                    fac = np.where(over, rho / np.sqrt(np.where(over, TT, 1.0)), 1.0)
+                    vx = vx * fac
+                    vy = vy * fac
         else:
             over = (K[0, 0] * vx + K[0, 1] * vy) ** 2 + (K[1, 0] * vx + K[1, 1] * vy) ** 2 > mq * mq
             if np.any(over):
                 idx = np.nonzero(over)
-                ee = np.broadcast_to(e, over.shape)[idx]
+                ee = np.broadcast_to(e if coupled else 0.0, over.shape)[idx]
                 cc = np.broadcast_to(c, over.shape)[idx]
-                mqs = mq[idx]
+                mqs = np.broadcast_to(mq, over.shape)[idx]
                 pos = mqs > 0
                 shx, shy = np.zeros_like(mqs), np.zeros_like(mqs)
                 if np.any(pos):
@@ -561,11 +573,11 @@ def _march(grid, sx, sy, ph, chi_psi, mu, K, qz):
                 vy = vy.copy()
                 vx[idx] = wx
                 vy[idx] = wy
-        ux[:, :, j] = vx
-        uy[:, :, j] = vy
-        sl[:, :, j] = over
+        ux[j] = vx
+        uy[j] = vy
+        sl[j] = over
         u0x, u0y, u1x, u1y = u1x, u1y, vx, vy
-    return ux, uy, sl
+    return ux.transpose(1, 2, 0), uy.transpose(1, 2, 0), sl.transpose(1, 2, 0)
 
 
 def _as_points(**kw):
@@ -635,12 +647,11 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
         grid = characteristics(theory, patch, a, b, pg, n, m)
     qz = np.asarray(pr(grid.x, grid.y), float)
     require(np.all(np.isfinite(qz)) and np.all(qz >= 0), "pressure q_z >= 0 and finite at the nodes", None)
-    muv = np.full_like(sx, mu)
     if math.isinf(mu):
         qz_eff = np.where(qz > 0, qz, 1.0)  # mu q_z = inf: no bound anywhere
     else:
         qz_eff = qz
-    ux, uy, sl = _march(grid, sx, sy, ph, chi_psi, muv, K, qz_eff)
+    ux, uy, sl = _march(grid, sx, sy, ph, chi_psi, mu, K, qz_eff)
     qx = K[0, 0] * ux + K[0, 1] * uy
     qy = K[1, 0] * ux + K[1, 1] * uy
     W = grid.w[None]
