@@ -16,7 +16,7 @@ import numpy as np
 from . import friction as fr
 
 __all__ = [
-    "PAPER", "SIGMA_Y_FAMILY", "SIGMA_X_RANGE", "PRESSURE_OF_PATCH",
+    "PAPER", "SIGMA_Y_FAMILY", "SIGMA_X_RANGE", "PRESSURE_OF_PATCH", "FIGURE_LINES",
     "gough_family", "figure_friction_gough_rectangle", "figure_friction_gough_ellipse",
     "figure_friction_validation", "figure_friction_convergence", "convergence_study",
 ]
@@ -29,6 +29,10 @@ SIGMA_Y_FAMILY = (0.01, 0.03, 0.06, 0.12)
 SIGMA_X_RANGE = (-0.3, 0.3)
 #: pressure used for each patch (see the docs page for why)
 PRESSURE_OF_PATCH = {"rectangle": "parabolic", "ellipse": "paraboloid"}
+#: characteristics used for the figures: more than the defaults, whose error in Mz (about 0.1 N m,
+#: 0.3 %) would show as wiggles in the moment curves; with these it is below 0.05 N m
+FIGURE_LINES = {("classic", "rectangle"): 48, ("classic", "ellipse"): 48,
+                ("exact", "rectangle"): 128, ("exact", "ellipse"): 48}
 _COLOURS = ["#1f4fbf", "#d1495b", "#2a9d5c", "#7b3fa0", "#e07b00"]
 _DPI = 110
 
@@ -43,7 +47,8 @@ def gough_family(theory, patch, sigma_y=SIGMA_Y_FAMILY, sigma_x=None, **over):
     sx = np.linspace(*SIGMA_X_RANGE, _nx()) if sigma_x is None else np.asarray(sigma_x, float)
     SX, SY = np.meshgrid(sx, np.asarray(sigma_y, float))
     r = fr.steady_state(theory, patch, SX, SY, p["phi"], p["chi_gamma"], mu=p["mu"], k=p["k"], Fz=p["Fz"],
-                        a=p["a"], b=p["b"], pressure=over.get("pressure", PRESSURE_OF_PATCH[patch]))
+                        a=p["a"], b=p["b"], pressure=over.get("pressure", PRESSURE_OF_PATCH[patch]),
+                        m=over.get("m", FIGURE_LINES[(theory, patch)]))
     return sx, r.Fx, r.Fy, r.Mz
 
 
@@ -82,7 +87,7 @@ def _gough(path, patch, fig_no):
     fig.suptitle(rf"Fig. {fig_no}: $\varphi$ = {p['phi']} 1/m, $\chi_\gamma$ = {p['chi_gamma']}, "
                  rf"$F_z$ = {p['Fz']:g} N, a = {p['a']} m, b = {p['b']} m, $\mu$ = {p['mu']:g}, "
                  rf"k = {p['k']:.3g} N/m$^3$, pressure {PRESSURE_OF_PATCH[patch]}", fontsize=9)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.08, right=0.985, bottom=0.12, top=0.86, wspace=0.22)  # no tight_layout pass
     fig.savefig(path, dpi=_DPI)
 
     dF = np.hypot(eFx - cFx, eFy - cFy)
