@@ -9,6 +9,9 @@
 * :mod:`brushsym.solvers.bristles` follows the bristles one by one through
   the patch (Lagrangian simulation of the classic theory along a line
   y = const).
+* :mod:`brushsym.solvers.friction_ivp` integrates one characteristic with
+  limited friction adaptively (the continuous sliding law), to check
+  :mod:`brushsym.friction`.
 
 They are used to validate the derivations and the generated evaluators.
 """
