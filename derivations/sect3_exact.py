@@ -52,7 +52,7 @@ zeta0 = sp.Matrix(sp.symbols("zeta_x0 zeta_y0", real=True))
 definition(["16a", "16b", "16c"], section="3", title="Characteristic system of (15)",
            where="brushsym.derivations.sect3_exact.characteristic_system")
 definition(["19"], section="3", title="Noncharacteristic condition det J(rho, 0) != 0, inf",
-           where="brushsym.derivations.sect3_exact (Prop. B.1 below)")
+           where="brushsym.derivations.appB_noncharacteristic")
 
 
 def exact_residual(u, phi_gamma=pg, phi_psi=pp, sigma=S.sigma):
