@@ -53,8 +53,9 @@ from brushsym import model as M
 from brushsym import symbols as S
 from brushsym.checks import Counterexample, Domain, ExactEqual, ExactSign, ExactZero, NumericCompare
 from brushsym.claims import ClaimBody, claim
+from brushsym.errors import require
 from brushsym.derivations import sect3_exact as E
-from brushsym.derivations.appA_exact_patches import SIGNS, d, ellipse_flux, g, hb, on_side
+from brushsym.derivations.appA_exact_patches import SIGNS, ellipse_flux, g, hb, on_side
 
 r1, r2, vs = S.rho1, S.rho2, S.varsigma
 x, y, s = S.x, S.y, S.s
@@ -605,11 +606,11 @@ def _det_evaluators():
     return out
 
 
-def mp_area_factor(patch, A_, B_, G_, px, py, h=None):
+def mp_area_factor(patch, A_, B_, G_, px, py, h=None, det_J0=None):
     """det d(rho_2, Sigma)/d(x, y) x det J_0(rho_2) at (px, py): the first factor by central
     differences of the entry point and entry distance found by the independent solver
     :class:`~brushsym.solvers.mp_reference.MPReference`; 1 if |det J_0| d rho_2 d varsigma is the
-    area element."""
+    area element.  ``det_J0(edge, x_0, y_0)`` replaces the closed form of det J_0 (tests)."""
     from brushsym.solvers.mp_reference import MPReference
 
     ref = MPReference(patch, A_, B_, phi=G_, chi_gamma=1, dps=max(30, mpmath.mp.dps))
@@ -625,12 +626,19 @@ def mp_area_factor(patch, A_, B_, G_, px, py, h=None):
     c = chart(px, py)
     rp, rm = chart(px + h, py), chart(px - h, py)
     up, um = chart(px, py + h), chart(px, py - h)
-    if patch == "rectangle" and len({q[2].edge for q in (c, rp, rm, up, um)}) != 1:
-        raise ValueError("the difference stencil straddles two regions")
+    edges = {q[2].edge for q in (c, rp, rm, up, um)}
+    require(all(q[2].from_leading_edge for q in (c, rp, rm, up, um)) and len(edges) == 1,
+            "the difference stencil lies in the steady-state part of one region (57) of the patch, "
+            "entered through one leading edge", "57", f"edges crossed: {sorted(map(str, edges))}")
     drx, dsx = (rp[0] - rm[0]) / (2 * h), (rp[1] - rm[1]) / (2 * h)
     dry, dsy = (up[0] - um[0]) / (2 * h), (up[1] - um[1]) / (2 * h)
     r = c[2]
-    det0 = ev["ellipse"][0](c[0], A_, B_, G_) if patch == "ellipse" else ev[r.edge][0](r.x0, r.y0, A_, B_, G_)
+    if det_J0 is not None:
+        det0 = det_J0(r.edge, r.x0, r.y0)
+    elif patch == "ellipse":
+        det0 = ev["ellipse"][0](c[0], A_, B_, G_)
+    else:
+        det0 = ev[r.edge][0](r.x0, r.y0, A_, B_, G_)
     return (drx * dsy - dry * dsx) * det0
 
 
