@@ -162,7 +162,7 @@ _PAPER_TEX_BC = (r"\det \mathbf{J}_{0}(\boldsymbol{\rho}) = \begin{vmatrix} \fra
                  r"\partial \rho_{1}} & \frac{\partial y_{0}}{\partial \rho_{1}} \end{bmatrix}^{\mathrm{T}}")
 
 
-@claim("noncharacteristic.jacobian_bc", equations=["19", "70", "71", "72a", "73", "74", "17a", "17b"],
+@claim("noncharacteristic.jacobian_bc", equations=["70", "71", "72a", "73", "74", "19", "17a", "17b"],
        section="B.1", title="The Jacobian determinant of the BC is the bristle flux through the leading edge",
        statement="For a data curve x_0(rho), s_0 = rho_1 given by arbitrary functions and an arbitrary "
                  "velocity field v_t(x, s), any C^2 solution of (16a)-(16b) has det J(rho, 0) = (70) = "
@@ -208,6 +208,10 @@ def _jacobian_bc():
                       lambda: det - (((v - v_L()).T * nu)[0] / norm) * norm),
             ExactEqual("only the normal velocity of the edge enters: v_L + lambda d x_0/d rho_2 gives the "
                        "same det J_0", shifted, det),
+            ExactZero("det J_0 != infinity: ||v_t - v_L||^2 ||nu_L||^2 - det J_0^2 = (cross product)^2 >= 0 "
+                      "(Lagrange's identity), so |det J_0| <= ||v_t - v_L|| ||nu_L||",
+                      lambda: sp.expand(((v - v_L()).T * (v - v_L()))[0] * (nu.T * nu)[0] - det ** 2
+                                        - ((v - v_L())[0] * nu[1] - (v - v_L())[1] * nu[0]) ** 2)),
         ])
 
 
@@ -331,7 +335,7 @@ def _edges():
     circ = sp.Matrix([R * sp.cos(r2), R * sp.sin(r2)])
     tc = circ.diff(r2)
     return ClaimBody(
-        paper=None, derived=sp.Eq(sp.Symbol(r"\det J_0"), -norm * rel_flux),
+        paper=sp.Lt(rel_flux, 0), derived=sp.Eq(sp.Symbol(r"\det J_0"), -norm * rel_flux),
         steps=[("outward unit normal of a counter-clockwise parametrisation", n_out)],
         checks=[
             ExactZero("det J_0 = -||d x_0/d rho_2|| [v_t - v_dP] . hat nu_dP",
@@ -353,7 +357,7 @@ def _fd_compare(name, closed, boundary_of, ranges, constraint=None, n=3, seed=20
                           tol=sp.Float("1e-18"), rel=False, seed=seed)
 
 
-@claim("noncharacteristic.exact_rectangle", equations=["9a", "9b", "9c", "55", "56a", "56b", "56c", "70",
+@claim("noncharacteristic.exact_rectangle", equations=["56a", "56b", "56c", "9a", "9b", "9c", "55", "70",
                                                        "71", "74", "54a", "54b"], section="B.1",
        title="det J_0 along the boundary of the rectangle, exact theory",
        statement="With the field (2a) and unit-speed counter-clockwise sides, det J_0 = 1 - phi_gamma y on "
@@ -422,7 +426,9 @@ def _exact_rectangle():
             closed, lambda p, name=name: _rect_boundary_mp(name, p[a], p[b]),
             {r2: (-0.05, 0.05), a: (0.06, 0.1), b: (0.05, 0.08), pg: (-30.0, 30.0)},
             n=3, seed=20260101 + len(checks)))
-    return ClaimBody(paper=None, derived=sp.Matrix([dets[k] for k in sides]), steps=steps, checks=checks,
+    sg = sp.sign(pg)
+    paper = sp.Matrix([sp.Eq(x, a), sp.Eq(y, b * sg), sp.Eq(y, -b * sg)])  # (56a)-(56c)
+    return ClaimBody(paper=paper, derived=sp.Matrix([dets[k] for k in sides]), steps=steps, checks=checks,
                      notes="The corners have no normal; there (9) does not apply (footnote 9). "
                            "The numeric comparison samples b |phi_gamma| up to 2.4 and both signs.")
 
@@ -431,7 +437,7 @@ def _ellipse_front_bracket():
     return b + pg * (a ** 2 - b ** 2) * sp.Symbol("t", real=True)
 
 
-@claim("noncharacteristic.exact_ellipse", equations=["9a", "9b", "9c", "65", "66a", "66b", "70", "71", "74"],
+@claim("noncharacteristic.exact_ellipse", equations=["66a", "66b", "9a", "9b", "9c", "65", "70", "71", "74"],
        section="B.1", title="det J_0 along the boundary of the ellipse, exact theory",
        statement="With the field (2a) and x_0 = (a cos theta, b sin theta), det J_0 = cos theta (b + "
                  "phi_gamma (a^2 - b^2) sin theta) = -(ab/2) v_t . grad(x^2/a^2 + y^2/b^2). If "
@@ -490,11 +496,12 @@ def _exact_ellipse():
         "det J_0(theta) vs finite differences of the integrated characteristic map (varsigma = a/3)",
         det.subs(theta, r2), lambda p: (lambda r, A_=p[a], B_=p[b]: (A_ * mpmath.cos(r), B_ * mpmath.sin(r))),
         {r2: (-3.14, 3.14), a: (0.05, 0.12), b: (0.04, 0.08), pg: (-20.0, 20.0)}, n=6, seed=20260111))
-    return ClaimBody(paper=None, derived=det, checks=checks,
+    paper = sp.Matrix([sp.Eq(x, a * sp.sqrt(1 - y ** 2 / b ** 2)), sp.Eq(x, -a * sp.sqrt(1 - y ** 2 / b ** 2))])
+    return ClaimBody(paper=paper, derived=det, checks=checks,
                      steps=[("det J_0(theta)", det), ("bracket in t = sin theta", br)])
 
 
-@claim("noncharacteristic.classic", equations=["9a", "9b", "9c", "37", "40", "70", "71", "55", "65"],
+@claim("noncharacteristic.classic", equations=["37", "9a", "9b", "9c", "40", "70", "71", "55", "65"],
        section="B.1", title="det J_0 for the classic velocity field -e_x",
        statement="With v_t = -e_x (Sect. 4.1) and a leading edge x = x_L(y) parametrised by rho_2 = y, "
                  "det J_0 = 1 for every x_L: the characteristic coordinates (rho_2, varsigma) are the local "
@@ -502,7 +509,8 @@ def _exact_ellipse():
                  "x = a (leading), 0 on the whole lateral sides (neutral: the characteristics run along "
                  "them) and -1 on x = -a (trailing); on the ellipse det J_0 = b cos theta. The patch area "
                  "is recovered as the integral of det J_0 times the residence time over the leading edge.",
-       paper_tex=r"\boldsymbol{\xi} = x_{\mathscr{L}}(y) - x, \quad \eta = y")
+       paper_tex=r"\boldsymbol{\xi} = \begin{bmatrix} \xi \\ \eta \\ \zeta \end{bmatrix} \triangleq "
+                 r"\begin{bmatrix} x_{\mathscr{L}}(y) - x \\ y \\ z \end{bmatrix}")
 def _classic():
     xL = S.x_L
     xB = sp.Matrix([xL(r2), r2])
@@ -514,7 +522,7 @@ def _classic():
     xi, eta = xL(xs[1]) - xs[0], xs[1]
     T_ell = 2 * a * sp.sqrt(1 - r2 ** 2 / b ** 2)  # from x_L to x_T = -x_L (66)
     return ClaimBody(
-        paper=None, derived=det,
+        paper=sp.Matrix([xL(y) - x, y]), derived=det,
         steps=[("det J_0 on x = x_L(y)", det), ("det J_0 on the sides x = a, y = b, x = -a, y = -b",
                                                  sp.Matrix([rect[k] for k in rect])),
                ("det J_0 on the ellipse", ell)],
@@ -670,8 +678,7 @@ def characteristic_integrals(A_, B_, G_):
                  "coordinates (rho_2, varsigma), rho_1 = s - varsigma, have Jacobian det J, hence "
                  "dx dy = |det J_0(rho_2)| d rho_2 d varsigma on the part of the patch reached from the "
                  "leading edge: a force int_P f dA is int_L int_0^T f det J_0 d varsigma d rho_2 with T the "
-                 "residence time.",
-       paper_tex=r"\det \mathbf{J}(\boldsymbol{\rho}, \varsigma) = \det \mathbf{J}(\boldsymbol{\rho}, 0)")
+                 "residence time.")
 def _area_element():
     x20 = E.x_char(sp.Matrix([sp.Function("x_0", real=True)(r2), sp.Function("y_0", real=True)(r2)]), vs)
     Jc = jacobian(x20, vs + r1)
