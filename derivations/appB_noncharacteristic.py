@@ -231,7 +231,7 @@ def _jacobian_ic():
     J17 = jacobian(x17, vs)
     x0_34 = E.x0_transient()
     return ClaimBody(
-        paper=sp.Eq(paper_J0_ic().det(), 1), derived=J0d,
+        paper=paper_J0_ic(), derived=J0d,
         steps=[("J(rho, 0) for the IC", J0d), ("J(rho, varsigma) from (17b), field (2a) with phi_gamma(s)", J17)],
         checks=[
             ExactEqual("derived J(rho, 0) equals the matrix of (75)", J0d, paper_J0_ic()),
@@ -427,7 +427,7 @@ def _exact_rectangle():
             {r2: (-0.05, 0.05), a: (0.06, 0.1), b: (0.05, 0.08), pg: (-30.0, 30.0)},
             n=3, seed=20260101 + len(checks)))
     sg = sp.sign(pg)
-    paper = sp.Matrix([sp.Eq(x, a), sp.Eq(y, b * sg), sp.Eq(y, -b * sg)])  # (56a)-(56c)
+    paper = [sp.Eq(x, a), sp.Eq(y, b * sg), sp.Eq(y, -b * sg)]  # (56a)-(56c)
     return ClaimBody(paper=paper, derived=sp.Matrix([dets[k] for k in sides]), steps=steps, checks=checks,
                      notes="The corners have no normal; there (9) does not apply (footnote 9). "
                            "The numeric comparison samples b |phi_gamma| up to 2.4 and both signs.")
@@ -496,7 +496,7 @@ def _exact_ellipse():
         "det J_0(theta) vs finite differences of the integrated characteristic map (varsigma = a/3)",
         det.subs(theta, r2), lambda p: (lambda r, A_=p[a], B_=p[b]: (A_ * mpmath.cos(r), B_ * mpmath.sin(r))),
         {r2: (-3.14, 3.14), a: (0.05, 0.12), b: (0.04, 0.08), pg: (-20.0, 20.0)}, n=6, seed=20260111))
-    paper = sp.Matrix([sp.Eq(x, a * sp.sqrt(1 - y ** 2 / b ** 2)), sp.Eq(x, -a * sp.sqrt(1 - y ** 2 / b ** 2))])
+    paper = [sp.Eq(x, a * sp.sqrt(1 - y ** 2 / b ** 2)), sp.Eq(x, -a * sp.sqrt(1 - y ** 2 / b ** 2))]
     return ClaimBody(paper=paper, derived=det, checks=checks,
                      steps=[("det J_0(theta)", det), ("bracket in t = sin theta", br)])
 
