@@ -650,24 +650,63 @@ def mp_area_factor(patch, A_, B_, G_, px, py, h=None, det_J0=None):
     return (drx * dsy - dry * dsx) * det0
 
 
-def characteristic_integrals(A_, B_, G_):
-    """Area and second moment int x^2 dA of the ellipse written in characteristic coordinates,
-    int_{-pi/2}^{pi/2} det J_0(theta) int_0^T(theta) f(x(theta, varsigma)) d varsigma d theta, with the
-    trajectory (20b) and the residence time T = 2 atan2(phi_gamma x_0, 1 - phi_gamma y_0)/phi_gamma
-    (the exit is the mirror image (-x_0, y_0) of the entry point)."""
-    det0 = _det_evaluators()["ellipse"][0]
+def _x2_along(x0_, y0_, T, G_):
+    """int_0^T x(varsigma)^2 d varsigma along (20b) from (x0_, y0_): x = cos(G s) x_0 + sin(G s)(y_0 - 1/G)."""
+    W = y0_ - 1 / G_
+    s2 = mpmath.sin(2 * G_ * T) / (4 * G_)
+    return x0_ ** 2 * (T / 2 + s2) + 2 * x0_ * W * mpmath.sin(G_ * T) ** 2 / (2 * G_) + W ** 2 * (T / 2 - s2)
 
-    def inner(th, moment):
-        x0_, y0_ = A_ * mpmath.cos(th), B_ * mpmath.sin(th)
-        T = 2 * mpmath.atan2(G_ * x0_, 1 - G_ * y0_) / G_
-        if not moment:
-            return T
-        W = y0_ - 1 / G_
-        s2 = mpmath.sin(2 * G_ * T) / (4 * G_)
-        return x0_ ** 2 * (T / 2 + s2) + 2 * x0_ * W * mpmath.sin(G_ * T) ** 2 / (2 * G_) + W ** 2 * (T / 2 - s2)
 
-    lo, hi = -mpmath.pi / 2, mpmath.pi / 2
-    return [mpmath.quad(lambda th: det0(th, A_, B_, G_) * inner(th, m), [lo, 0, hi]) for m in (False, True)]
+def _rectangle_exit_time(xe, ye, A_, B_, G_):
+    """Residence time of the characteristic entering the rectangle at (xe, ye), phi_gamma = G_ > 0 with
+    b G_ < 1: along the circle y = 1/G - sqrt(Gamma - x^2) the bristle moves towards -x and leaves
+    through y = -b (x > 0) if the circle dips below the patch before x = 0, else through y = b or
+    x = -a, whichever it meets first; the time is the difference of the angles about the centre (26b)."""
+    R1s, R3s = (1 / G_ - B_) ** 2, (1 / G_ + B_) ** 2
+    Gam = xe ** 2 + (ye - 1 / G_) ** 2
+    if xe > 0 and Gam > R3s and xe ** 2 > Gam - R3s:
+        xo, yo = mpmath.sqrt(Gam - R3s), -B_
+    elif Gam - R1s < A_ ** 2:
+        xo, yo = -mpmath.sqrt(Gam - R1s), B_
+    else:
+        xo, yo = -A_, 1 / G_ - mpmath.sqrt(max(Gam - A_ ** 2, 0))
+    return (mpmath.atan(xo / (yo - 1 / G_)) - mpmath.atan(xe / (ye - 1 / G_))) / G_
+
+
+def characteristic_integrals(patch, A_, B_, G_):
+    """Area and second moment int x^2 dA of the patch written in characteristic coordinates,
+    sum over the leading edges of int det J_0(rho_2) int_0^T(rho_2) f(x(rho_2, varsigma)) d varsigma
+    d rho_2, with the trajectory (20b) and the residence time T, for phi_gamma = G_ > 0 (the case
+    phi_gamma < 0 is the mirror image in y).  Ellipse: the exit is the mirror image (-x_0, y_0) of
+    the entry point, T = 2 atan2(phi_gamma x_0, 1 - phi_gamma y_0)/phi_gamma (a^2 <= b(b + 1/phi_gamma)).
+    Rectangle: the three leading edges (56), T from :func:`_rectangle_exit_time`, split where the
+    exit edge changes."""
+    out = []
+    if patch == "ellipse":
+        det0 = _det_evaluators()["ellipse"][0]
+        for moment in (False, True):
+            def f(th, moment=moment):
+                x0_, y0_ = A_ * mpmath.cos(th), B_ * mpmath.sin(th)
+                T = 2 * mpmath.atan2(G_ * x0_, 1 - G_ * y0_) / G_
+                return det0(th, A_, B_, G_) * (_x2_along(x0_, y0_, T, G_) if moment else T)
+            out.append(mpmath.quad(f, [-mpmath.pi / 2, 0, mpmath.pi / 2]))
+        return out
+    R3s = (1 / G_ + B_) ** 2
+
+    def pieces(lo, hi, brk):
+        return [lo] + sorted(p for p in brk if lo < p < hi) + [hi]
+
+    brk1 = [1 / G_ - mpmath.sqrt(R3s - A_ ** 2)] if R3s > A_ ** 2 else []
+    brk3 = [-mpmath.sqrt(A_ ** 2 - 4 * B_ / G_)] if A_ ** 2 > 4 * B_ / G_ else []
+    for moment in (False, True):
+        def f(xe, ye, moment=moment):
+            T = _rectangle_exit_time(xe, ye, A_, B_, G_)
+            return _x2_along(xe, ye, T, G_) if moment else T
+        # det J_0 per unit length: 1 - G y on x = a, G x on y = b, -G x on y = -b
+        out.append(mpmath.quad(lambda yy: (1 - G_ * yy) * f(A_, yy), pieces(-B_, B_, brk1))
+                   + mpmath.quad(lambda xx: G_ * xx * f(xx, B_), pieces(0, A_, [2 * mpmath.sqrt(B_ / G_)]))
+                   + mpmath.quad(lambda xx: -G_ * xx * f(xx, -B_), pieces(-A_, 0, brk3)))
+    return out
 
 
 @claim("noncharacteristic.area_element", equations=["19", "16a", "16b", "17a", "2a", "20b"], section="B.1",
@@ -688,9 +727,10 @@ def _area_element():
         paper=None, derived=None,
         steps=[("J(rho, varsigma) from (20b), x_0 = x_B(rho_2), s_0 = rho_1", Jc)],
         notes="The numeric area factor samples points of the steady-state part of each patch away from the "
-              "circles (60), (68) where the entry edge changes; the area integrals use the ellipse "
-              "with a^2 <= b(b + 1/|phi_gamma|), whose characteristics cross it from the front half to "
-              "the rear half.",
+              "circles (60) where the entry edge changes; the area integrals use the ellipse with "
+              "a^2 <= b(b + 1/|phi_gamma|), whose characteristics cross it from the front half to the rear "
+              "half, and rectangles with and without the overlap a^2 > 4b/phi_gamma of (57b), (57c); "
+              "phi_gamma > 0 (phi_gamma < 0 is the mirror image).",
         checks=[
             ExactZero("Liouville: d det J/d varsigma = (div v_t) det J, arbitrary field and data",
                       liouville_residual),
@@ -707,8 +747,15 @@ def _area_element():
               for patch in ("rectangle", "ellipse")],
             NumericCompare("ellipse: area pi a b and int x^2 dA = pi a^3 b/4 from the characteristic coordinates",
                            sp.Matrix([sp.pi * a * b, sp.pi * a ** 3 * b / 4]),
-                           lambda p: characteristic_integrals(p[a], p[b], p[pg]),
+                           lambda p: characteristic_integrals("ellipse", p[a], p[b], p[pg]),
                            Domain({a: (0.05, 0.1), b: (0.04, 0.07), pg: (1.0, 12.0)},
                                   lambda p: p[pg] * (p[a] ** 2 - p[b] ** 2) <= p[b] and p[b] * p[pg] < 0.9),
                            n=3, dps=30, tol=sp.Float("1e-25"), seed=20260131),
+            NumericCompare("rectangle: area 4ab and int x^2 dA = 4a^3 b/3 from the characteristic coordinates "
+                           "over the three leading edges (56)",
+                           sp.Matrix([4 * a * b, 4 * a ** 3 * b / 3]),
+                           lambda p: characteristic_integrals("rectangle", p[a], p[b], p[pg]),
+                           Domain({a: (0.05, 0.2), b: (0.03, 0.08), pg: (1.0, 15.0)},
+                                  lambda p: p[b] * p[pg] < 0.9),
+                           n=4, dps=30, tol=sp.Float("1e-25"), seed=20260141),
         ])

@@ -187,7 +187,7 @@ def test_area_factor_refuses_a_stencil_across_two_regions():
 def test_characteristic_integrals_recover_area_and_moment():
     with mpmath.workdps(30):
         A_, B_, G_ = mpmath.mpf("0.075"), mpmath.mpf("0.05"), mpmath.mpf(3)
-        area, mom = N.characteristic_integrals(A_, B_, G_)
+        area, mom = N.characteristic_integrals("ellipse", A_, B_, G_)
         assert abs(area - mpmath.pi * A_ * B_) < 1e-28
         assert abs(mom - mpmath.pi * A_ ** 3 * B_ / 4) < 1e-30
         assert abs(mom - mpmath.pi * A_ * B_ ** 3 / 4) > 1e-6  # not the other moment
@@ -232,3 +232,31 @@ def test_claims_pass():
         assert r.ok, (r.id, [(c.name, c.detail) for c in r.checks if not c.ok])
     erratum = [r for r in results if REGISTRY.get(r.id).erratum]
     assert not erratum
+
+
+@pytest.mark.parametrize("A_, B_, G_", [("0.075", "0.05", "3"), ("0.2", "0.05", "10")])
+def test_rectangle_characteristic_integrals(A_, B_, G_):
+    """(0.2, 0.05, 10) has a^2 > 4b/phi_gamma: some characteristics entering through y = b leave
+    through y = -b."""
+    with mpmath.workdps(30):
+        A_, B_, G_ = map(mpmath.mpf, (A_, B_, G_))
+        area, mom = N.characteristic_integrals("rectangle", A_, B_, G_)
+        assert abs(area - 4 * A_ * B_) < 1e-27 and abs(mom - 4 * A_ ** 3 * B_ / 3) < 1e-28
+
+
+def test_rectangle_characteristic_integrals_with_a_wrong_exit(monkeypatch):
+    """Taking the mirror image (-x_0, b) as the exit of every characteristic entering through y = b
+    ignores those that dip below the patch: the area is then wrong."""
+    exit_time = N._rectangle_exit_time
+
+    def mirror_exit(xe, ye, A_, B_, G_):
+        if ye == B_ and xe > 0:
+            return 2 * mpmath.atan(xe / (1 / G_ - B_)) / G_
+        return exit_time(xe, ye, A_, B_, G_)
+
+    monkeypatch.setattr(N, "_rectangle_exit_time", mirror_exit)
+    with mpmath.workdps(30):
+        A_, B_, G_ = mpmath.mpf("0.2"), mpmath.mpf("0.05"), mpmath.mpf(10)
+        assert abs(N.characteristic_integrals("rectangle", A_, B_, G_)[0] - 4 * A_ * B_) > 1e-6
+        A_, G_ = mpmath.mpf("0.075"), mpmath.mpf(3)  # no dip: the mirror image is the exit
+        assert abs(N.characteristic_integrals("rectangle", A_, B_, G_)[0] - 4 * A_ * B_) < 1e-27
