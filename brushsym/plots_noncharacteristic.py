@@ -32,12 +32,15 @@ from .solvers.characteristics import TransportModel
 __all__ = ["A", "B", "SPINS_RECTANGLE", "SPINS_ELLIPSE", "FD_STEP", "boundary_det", "fd_boundary_det",
            "figure_noncharacteristic_boundary"]
 
-#: semiaxes of both patches, m (Figs. 1-2 of the paper)
-A, B = 0.075, 0.05
+#: semilength of both patches, m (Figs. 1-2 of the paper)
+A = 0.075
+#: semiwidth of both patches, m
+B = 0.05
 #: camber spins of the rectangle's panels, 1/m: the classic field, Figs. 1-2 (0.9 x 3.33), and
-#: b |phi_gamma| = 1.5 > 1, where the front and rear sides change classification
+#: :math:`b|\varphi_\gamma| = 1.5 > 1`, where the front and rear sides change classification
 SPINS_RECTANGLE = (0.0, 2.997, 30.0)
-#: camber spins of the ellipse's panels, 1/m: the last one violates a^2 <= b (b + 1/|phi_gamma|)
+#: camber spins of the ellipse's panels, 1/m: the last one violates
+#: :math:`a^2 \le b(b + 1/|\varphi_\gamma|)`
 SPINS_ELLIPSE = (0.0, 2.997, 18.0)
 #: step of the central differences, in units of a
 FD_STEP = 1e-4
