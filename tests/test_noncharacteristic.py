@@ -196,6 +196,7 @@ def test_characteristic_integrals_recover_area_and_moment():
 # --------------------------------------------------------------------------
 # figure
 # --------------------------------------------------------------------------
+@pytest.mark.slow  # draws six panels (about 8 s)
 def test_figure_boundary(tmp_path):
     path = tmp_path / "nc.png"
     text = P.figure_noncharacteristic_boundary(path, n_markers=16)
