@@ -13,6 +13,11 @@ Each check states how it shows what it shows (:class:`Method`):
     a point at which a stated identity or inequality fails, evaluated exactly
     (rational point) and at high precision.
 
+Inequalities that follow from hypotheses are shown by a *certificate*
+(:class:`Certificate`, exact symbolic): the gap of the conclusion equals a
+combination of the hypotheses with multipliers whose signs SymPy decides,
+plus a remainder of decided sign, identically.
+
 Every kind has a test feeding it a deliberately wrong formula and seeing it
 fail (``tests/test_checks.py``).
 """
@@ -229,6 +234,99 @@ class ExactSign(Check):
                 return (False, "FAILED", f"entry {i}: {sp.sstr(form)[:300]} is {self.sign}: {what}",
                         {})
         return True, "proved", f"{self.sign}, decided by SymPy's assumptions", {}
+
+
+def decide_sign(e, sign):
+    """``(True/False/None, form)``: the sign of ``e`` decided by SymPy's assumptions
+    as written, simplified, expanded, or from its expanded numerator and denominator
+    (the decision procedure of :class:`ExactSign`)."""
+    return ExactSign("", 0, sign)._decide(e)
+
+
+@dataclasses.dataclass
+class Hypothesis:
+    """A hypothesis ``expr > 0`` (``strict``) or ``expr >= 0`` of a :class:`Certificate`."""
+
+    label: str
+    expr: Any
+    strict: bool = False
+
+    def text(self):
+        return f"{sp.sstr(self.expr)} {'>' if self.strict else '>='} 0"
+
+
+class Certificate(Check):
+    """An implication by a linear certificate (exact symbolic).
+
+    The conclusion ``gap > 0`` (``strict=True``) or ``gap >= 0`` follows from the
+    hypotheses ``h_i > 0`` / ``h_i >= 0`` (:class:`Hypothesis`) because
+
+    .. math:: \\text{gap} = \\sum_i \\lambda_i h_i + r
+
+    holds identically (the difference reduces to the exact zero), every
+    multiplier :math:`\\lambda_i` is decided ``nonnegative`` by SymPy's
+    assumptions, and the remainder :math:`r` (computed, not given) is decided
+    ``nonnegative``.  The conclusion is strict when :math:`r` is decided
+    ``positive`` or a strict hypothesis has a multiplier decided ``positive``.
+    ``given`` substitutions (e.g. :math:`q_z(0) = 0`) are applied to the gap,
+    the hypotheses and the multipliers first and are named in the report.
+    Undecided signs fail: only a decision is a proof.
+    """
+
+    method = Method.EXACT
+
+    def __init__(self, name, gap, hypotheses, multipliers, strict=True, given=(), note=""):
+        super().__init__(name, note)
+        self.gap, self.hypotheses, self.multipliers = gap, list(hypotheses), dict(multipliers)
+        self.strict, self.given = strict, tuple(given)
+
+    def _sub(self, e):
+        e = sp.sympify(_resolve(e))
+        for old, new in self.given:
+            e = e.subs(old, new)
+        return e
+
+    def _run(self):
+        hyps = {h.label: h for h in self.hypotheses}
+        unknown = set(self.multipliers) - set(hyps)
+        if unknown:
+            raise ValueError(f"multipliers for unknown hypotheses {sorted(unknown)}")
+        gap = self._sub(self.gap)
+        combo = sum((self._sub(lam) * self._sub(hyps[lab].expr) for lab, lam in self.multipliers.items()),
+                    sp.S.Zero)
+        r = sp.expand(gap - combo)
+        if r != 0:
+            r = sp.factor(sp.cancel(sp.together(r)))
+        parts, strict_by = [], None
+        for lab, lam in self.multipliers.items():
+            lam = self._sub(lam)
+            ok, form = decide_sign(lam, "nonnegative")
+            if ok is not True:
+                what = "undecided" if ok is None else "false"
+                return (False, "FAILED", f"multiplier of {lab!r}: {sp.sstr(form)[:200]} >= 0 is {what}",
+                        {})
+            if hyps[lab].strict and strict_by is None and decide_sign(lam, "positive")[0] is True:
+                strict_by = f"hypothesis {lab!r} with positive multiplier"
+            parts.append(f"({sp.sstr(lam)})*[{lab}]")
+        if r != 0:
+            ok, form = decide_sign(r, "nonnegative")
+            if ok is not True:
+                what = "undecided" if ok is None else "false"
+                return (False, "FAILED", f"remainder {sp.sstr(form)[:300]} >= 0 is {what}",
+                        {"remainder": sp.sstr(r)})
+            if strict_by is None and decide_sign(r, "positive")[0] is True:
+                strict_by = "positive remainder"
+            parts.append(f"remainder {sp.sstr(r)}")
+        if self.strict and strict_by is None:
+            return (False, "FAILED", "the certificate proves gap >= 0 but not gap > 0: no strict "
+                    "hypothesis with a positive multiplier and no positive remainder", {})
+        rel = "> 0" if self.strict else ">= 0"
+        detail = f"gap {rel}: gap = " + " + ".join(parts or ["0"]) + " identically; signs decided by SymPy's assumptions"
+        if self.strict:
+            detail += f"; strict by {strict_by}"
+        if self.given:
+            detail += "; given " + ", ".join(f"{sp.sstr(o)} = {sp.sstr(n)}" for o, n in self.given)
+        return True, "proved", detail, {"remainder": sp.sstr(r)}
 
 
 def _has_float(expr):
