@@ -432,7 +432,8 @@ def _free(e):
 
 class Counterexample(Check):
     """Refutes the statement ``residual == 0`` (or ``residual <= 0`` with
-    ``inequality=True``) by exhibiting a point.
+    ``inequality=True``, or the strict ``residual < 0`` with
+    ``inequality="strict"``, refuted by ``residual >= 0``) by exhibiting a point.
 
     The point is given with exact (rational) coordinates; the residual is
     evaluated exactly when SymPy can, and at ``dps`` digits in every case.
@@ -462,7 +463,11 @@ class Counterexample(Check):
                 raise ValueError(f"residual {sp.sstr(ex)} is not real at the point")
             val = mpmath.mpf(str(v))
             # exact decision where SymPy can decide the sign; else high precision
-            if self.inequality:
+            if self.inequality == "strict":
+                decided = (ex >= 0) if ex.is_comparable else None
+                refutes = bool(decided) if decided in (sp.true, sp.false) else val > self.tol
+                score = val
+            elif self.inequality:
                 decided = (ex > 0) if ex.is_comparable else None
                 refutes = bool(decided) if decided in (sp.true, sp.false) else val > self.tol
                 score = val
@@ -479,7 +484,7 @@ class Counterexample(Check):
                 how = "by SymPy's error-controlled sign evaluation"
             else:
                 how = "exactly"
-            rel = "> 0" if self.inequality else "!= 0"
+            rel = ">= 0" if self.inequality == "strict" else "> 0" if self.inequality else "!= 0"
             return True, "refuted", (f"at {pt}: residual = {sp.sstr(best_exact)} "
                                      f"= {mpmath.nstr(best, 6)} {rel} (decided {how})"), {
                 "value": float(best), "exact": exact_all}

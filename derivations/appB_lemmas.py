@@ -1,0 +1,831 @@
+r"""Appendix B.2-B.4 — the lemmata of the transient sliding solutions.
+
+Lemmata B.1-B.7 state where the adhesion shear stress
+:math:`q_y^{(a)} = k u_y^{(a)}` of the full-adhesion solutions (46), (51), (53)
+may exceed the friction bounds :math:`\pm\mu q_z(\xi)`, and that a bristle which
+reaches a bound keeps sliding until it leaves the patch.  They make the sliding
+solutions (44), (50), (52) and the sets (47) well posed.  brushsym checks every
+step of every proof, including those of B.4-B.7 that the paper omits.
+
+**How an inequality is proved.** Every step "A ≤ B" or "A < B" is shown by a
+*certificate* (:class:`brushsym.checks.Certificate`): the gap :math:`B - A` is
+written as :math:`\sum_i \lambda_i h_i + r`, where the :math:`h_i \ge 0` (or
+:math:`> 0`) are the hypotheses of the step, the identity holds exactly, and the
+signs of the multipliers :math:`\lambda_i` and of the remainder :math:`r` are
+decided by SymPy's assumptions.  Where a sign depends on where :math:`\xi` lies,
+the interval is written with non-negative slack variables (for
+:math:`s \le \xi \le a`: :math:`\xi = s + v`, :math:`a = s + v + w`,
+:math:`v, w \ge 0`), so that the decision covers the whole interval.  Each
+lemma is proved case by case, on the steady-state part :math:`\xi < s` and on the
+transient part :math:`\xi \ge s` of the solution, for both signs of the slip.
+
+**Concavity (B.1, B.2) as the tangent-line inequality.** For a general pressure
+:math:`q_z(\xi)` (one :math:`\eta` at a time), Assumption 4.2 enters only through
+
+.. math::
+    T(x, y) \triangleq q_z(x) + q_z'(x)(y - x) - q_z(y) > 0 \quad (y \neq x),
+    \qquad q_z(0) = q_z(\xi_\mathscr{T}) = 0,
+
+the tangent-line inequality of a strictly concave :math:`C^1` function (:math:`\ge 0`
+for a concave one, Remark B.1).  The proofs use it at the three points
+:math:`y = 0`, :math:`y = \xi - s` and :math:`y = \xi + \delta s`.  The pressure
+:math:`q_z` and the initial condition :math:`u_{y0}` remain arbitrary functions.
+
+**The parabola (B.3-B.7).** With (49), :math:`q_z = q_z^*\xi(2a-\xi)/a^2`, and the
+critical spin :math:`\varphi^\mathrm{cr} = 2\mu q_z^*/(k a^2)` (text before Eq. 50),
+the friction bound and the adhesion solution are polynomials and every step is
+a polynomial identity with multipliers of decided sign.
+
+**What does not hold as stated.** Lemma B.2 fails on the leading edge
+:math:`\xi = 0`, where :math:`q_y^{(a)} = \mu q_z = 0` satisfies its hypothesis
+trivially; Lemmata B.2 and B.7 do not restate the admissibility (48) of the
+initial condition, which their proofs use through B.1 and B.6, and fail without
+it; the last sentence of Remark B.2 holds only in the non-strict form of Remark
+B.1.  Each is an erratum claim below with an exact counterexample (see
+:doc:`errata`).  Under the extra hypotheses the lemmata are proved.
+"""
+
+from functools import cache
+
+import sympy as sp
+
+from brushsym import symbols as S
+from brushsym.checks import Certificate, Counterexample, ExactEqual, ExactLimit, ExactSign, ExactZero, Hypothesis
+from brushsym.claims import ClaimBody, claim
+from brushsym.pressure import Pressure
+
+# ξ > 0 and s > 0: Lemmata B.1-B.7 hold for (ξ, s) ∈ (0, ξ_T] × R_{>0}
+xi = sp.Symbol("xi", positive=True)
+s = sp.Symbol("s", positive=True)
+ds = sp.Symbol("delta_s", positive=True)  # the increment δs of the travelled distance
+v, w = sp.symbols("v w", nonnegative=True)  # slack variables of the intervals
+k, mu, a, qs = S.k, S.mu, S.a, S.qz_star
+phi = S.phi
+q = S.q_z  # the restriction q_z^(η)(ξ) for one fixed η: an arbitrary function
+u0 = S.u_y0  # the initial condition u_y0 (one fixed η): an arbitrary function
+sig_p = sp.Symbol("sigma_y", positive=True)  # σ_y > 0
+sig_n = sp.Symbol("sigma_y", negative=True)  # σ_y < 0
+sig_0 = sp.Symbol("sigma_y", nonnegative=True)  # σ_y ≥ 0 (Lemmata B.1, B.2)
+
+
+def _lt(lhs, rhs):
+    return sp.StrictLessThan(lhs, rhs, evaluate=False)
+
+
+def _le(lhs, rhs):
+    return sp.LessThan(lhs, rhs, evaluate=False)
+
+
+def _gt(lhs, rhs):
+    return sp.StrictGreaterThan(lhs, rhs, evaluate=False)
+
+
+def _ge(lhs, rhs):
+    return sp.GreaterThan(lhs, rhs, evaluate=False)
+
+
+# --------------------------------------------------------------------------
+# a general pressure: Assumption 4.2 as the tangent-line inequality
+# --------------------------------------------------------------------------
+def dq(x):
+    """q_z'(x) for an argument x (a symbol or an expression)."""
+    t = sp.Dummy("t")
+    return sp.Subs(sp.Derivative(q(t), t), t, x) if x != xi else sp.Derivative(q(xi), xi)
+
+
+def tangent(x, y):
+    """T(x, y) = q_z(x) + q_z'(x)(y - x) - q_z(y): > 0 for y != x under strict concavity."""
+    return q(x) + dq(x) * (y - x) - q(y)
+
+
+#: Assumption 4.2: q_z = 0 on the boundary (the leading edge xi = 0 is the one the proofs use)
+BOUNDARY = [(q(0), 0)]
+
+
+def qy_lateral(sig, region, at=None):
+    """q_y^(a) = k u_y^(a) of (46) on the steady part (xi < s) or the transient part (xi >= s);
+    ``at = (X, Sd)`` evaluates at (X, Sd), the bristle that is at xi at s being at xi + δs at s + δs."""
+    X, Sd = at if at is not None else (xi, s)
+    if region == "steady":
+        return k * sig * X
+    return k * sig * Sd + k * u0(X - Sd)
+
+
+def _tangent_hyps(strict):
+    return {"T(xi, 0)": Hypothesis("T(xi, 0)", tangent(xi, 0), strict),
+            "T(xi, xi - s)": Hypothesis("T(xi, xi - s)", tangent(xi, xi - s), strict),
+            "T(xi, xi + delta_s)": Hypothesis("T(xi, xi + delta_s)", tangent(xi, xi + ds), strict)}
+
+
+#: the four implications of (76): (label, sign of sigma_y, bound, condition on the slope)
+B1_CASES = [("76a", 1, "upper", "slope"), ("76b", 1, "lower", "minus slope"),
+            ("76c", -1, "lower", "slope"), ("76d", -1, "upper", "minus slope")]
+
+
+def _b1_condition(kappa, which):
+    """(76): k|sigma_y| <= mu q_z'(xi) ('slope') or k|sigma_y| >= -mu q_z'(xi) ('minus slope'), as h >= 0."""
+    return mu * dq(xi) - kappa if which == "slope" else kappa + mu * dq(xi)
+
+
+def _gap(qy, bound, X=xi):
+    """Gap of the friction bound: mu q_z - q_y ('upper', q_y < mu q_z) or mu q_z + q_y ('lower')."""
+    return mu * q(X) - qy if bound == "upper" else mu * q(X) + qy
+
+
+def _ic_hyp(bound, X, qz_of=None, strict=False):
+    """(48) at X, on the side the bound needs: mu q_z(X) -+ k u_y0(X) >= 0."""
+    Q = q(X) if qz_of is None else qz_of(X)
+    sgn = 1 if bound == "upper" else -1
+    return Hypothesis("IC (48)", mu * Q - sgn * k * u0(X), strict)
+
+
+def lemma_b1_checks(strict=True):
+    """The certificates of (77)-(80) for the four implications (76), both parts of the solution."""
+    T = _tangent_hyps(strict)
+    checks, steps = [], []
+    for lab, sg, bound, which in B1_CASES:
+        sig = sig_0 if sg > 0 else sig_n
+        kappa = k * sp.Abs(sig)
+        cond = Hypothesis(f"condition of ({lab})", _b1_condition(kappa, which))
+        rel = ("<" if strict else "<=") if bound == "upper" else (">" if strict else ">=")
+        eqs = ("77", "78") if which == "slope" else ("79", "80")
+        # steady part, xi < s: (77)/(79)
+        qy = qy_lateral(sig, "steady")
+        bnd = mu * q(xi) if bound == "upper" else -mu * q(xi)
+        f = sg if which == "slope" else -sg  # the slope bound: k|sigma_y| xi <= +-mu q_z'(xi) xi
+        mid = f * mu * dq(xi) * xi
+        sgn = 1 if bound == "upper" else -1
+        checks.append(Certificate(
+            f"({lab}), xi in (0, s), ({eqs[0]}) step 1: q_y = {'' if sg > 0 else '-'}k|sigma_y| xi "
+            f"{'<=' if bound == 'upper' else '>='} {'' if f > 0 else '-'}mu q_z'(xi) xi, by the condition",
+            sgn * (mid - qy), [cond], {cond.label: xi}, strict=False))
+        checks.append(Certificate(
+            f"({lab}), xi in (0, s), ({eqs[0]}) step 2: {'' if f > 0 else '-'}mu q_z'(xi) xi {rel} "
+            f"{'' if bound == 'upper' else '-'}mu q_z(xi), by T(xi, 0) and q_z(0) = 0",
+            sgn * (bnd - mid), [T["T(xi, 0)"]], {"T(xi, 0)": mu}, strict=strict, given=BOUNDARY))
+        checks.append(Certificate(
+            f"({lab}), xi in (0, s): q_y {rel} {'' if bound == 'upper' else '-'}mu q_z (chain of ({eqs[0]}))",
+            _gap(qy, bound), [cond, T["T(xi, 0)"]], {cond.label: xi, "T(xi, 0)": mu}, strict=strict,
+            given=BOUNDARY))
+        steps.append((f"({lab}), steady part xi < s ({eqs[0]})",
+                      [_le(qy, mid) if bound == "upper" else _ge(qy, mid),
+                       (_lt if strict else _le)(mid, bnd) if bound == "upper" else (_gt if strict else _ge)(mid, bnd)]))
+        # transient part, s <= xi: (78)/(80)
+        qy = qy_lateral(sig, "transient")
+        ic = _ic_hyp(bound, xi - s)
+        mid = f * mu * dq(xi) * s + sgn * mu * q(xi - s)
+        checks.append(Certificate(
+            f"({lab}), xi in [s, xi_T], ({eqs[1]}) step 1: by the condition and the IC (48)",
+            sgn * (mid - qy), [cond, ic], {cond.label: s, ic.label: 1}, strict=False))
+        checks.append(Certificate(
+            f"({lab}), xi in [s, xi_T], ({eqs[1]}) step 2: by T(xi, xi - s)",
+            sgn * (bnd - mid), [T["T(xi, xi - s)"]], {"T(xi, xi - s)": mu}, strict=strict))
+        checks.append(Certificate(
+            f"({lab}), xi in [s, xi_T]: q_y {rel} {'' if bound == 'upper' else '-'}mu q_z (chain of ({eqs[1]}))",
+            _gap(qy, bound), [cond, ic, T["T(xi, xi - s)"]],
+            {cond.label: s, ic.label: 1, "T(xi, xi - s)": mu}, strict=strict))
+        steps.append((f"({lab}), transient part xi >= s ({eqs[1]})",
+                      [_le(qy, mid) if bound == "upper" else _ge(qy, mid),
+                       (_lt if strict else _le)(mid, bnd) if bound == "upper" else (_gt if strict else _ge)(mid, bnd)]))
+    return checks, steps
+
+
+def _paper_76():
+    kap = k * sp.Abs(S.sigma_y)
+    qy = sp.Symbol("q_y^{(a)}")
+    return [sp.Implies(_le(kap, mu * dq(xi)), _lt(qy, mu * q(xi))),
+            sp.Implies(_ge(kap, -mu * dq(xi)), _gt(qy, -mu * q(xi))),
+            sp.Implies(_le(kap, mu * dq(xi)), _gt(qy, -mu * q(xi))),
+            sp.Implies(_ge(kap, -mu * dq(xi)), _lt(qy, mu * q(xi)))]
+
+
+@claim("lemma.B1", equations=["76", "77", "78", "79", "80"], section="B.2",
+       title="Lemma B.1: where the adhesion stress of pure lateral slip may exceed the bounds",
+       statement="For a pressure satisfying Assumption 4.2 (encoded as the tangent-line inequality "
+                 "T(x, y) > 0 and q_z(0) = 0) and an admissible IC (48), the adhesion stress q_y of (46) "
+                 "stays strictly inside the concordant bound where k|sigma_y| <= mu dq_z/dxi and inside the "
+                 "discordant bound where k|sigma_y| >= -mu dq_z/dxi, for every xi in (0, xi_T] and s > 0, "
+                 "both signs of sigma_y (76a)-(76d): every step of (77)-(80) holds, with q_z and u_y0 "
+                 "arbitrary functions.",
+       paper_tex=r"\sigma_y \ge 0 \implies q_y^{(a)}(\boldsymbol{\xi}, s) < \mu q_z(\boldsymbol{\xi}), \quad "
+                 r"k |\sigma_y| \le \mu \frac{\partial q_z(\boldsymbol{\xi})}{\partial \xi} \qquad (76a)")
+def _lemma_b1():
+    checks, steps = lemma_b1_checks(strict=True)
+    # the parabola (49) satisfies the encoding: T(x, y) = q_z^* (y - x)^2 / a^2 > 0 for y != x
+    X, Y = sp.symbols("x y", real=True)
+    par = qs * X * (2 * a - X) / a ** 2
+    T_par = par + par.diff(X) * (Y - X) - par.subs(X, Y)
+    checks.append(ExactEqual("the parabola (49) satisfies the tangent-line inequality: "
+                             "T(x, y) = q_z^* (y - x)^2 / a^2", T_par, qs * (Y - X) ** 2 / a ** 2))
+    return ClaimBody(
+        paper=_paper_76(),
+        derived=[sp.Eq(sp.Symbol("T(x, y)"), tangent(X, Y))],
+        steps=[("Assumption 4.2 encoded: T(x, y) > 0 for y != x; q_z(0) = 0", sp.Eq(sp.Symbol("T(x, y)"),
+                                                                                 tangent(X, Y))),
+               ("Adhesion stress (46): steady part, transient part",
+                [sp.Eq(sp.Symbol("q_y^-"), qy_lateral(S.sigma_y, "steady")),
+                 sp.Eq(sp.Symbol("q_y^+"), qy_lateral(S.sigma_y, "transient"))])] + steps,
+        notes="sigma_y >= 0 in (76a), (76b) and sigma_y < 0 in (76c), (76d); k|sigma_y| is written with "
+              "the sign of the symbol. Each step names the hypotheses its certificate combines.",
+        checks=checks)
+
+
+@claim("lemma.B1.concavity", equations=["76", "47"], section="B.2",
+       title="Lemma B.1 needs the concavity of Assumption 4.2",
+       statement="For the non-concave pressure q_z = 4 q_z^* xi^2 (L - xi)/L^3 (zero at both ends, "
+                 "positive inside), the implication (76a) fails: with k sigma_y = mu dq_z/dxi at xi = L/4 the "
+                 "steady-state stress exceeds the bound, q_y > mu q_z. The Assumption 4.2 validator "
+                 "(brushsym.pressure.Pressure) rejects this pressure, naming the condition.")
+def _lemma_b1_concavity():
+    L = sp.Symbol("L", positive=True)
+    X = sp.Symbol("xi", positive=True)
+    qq = 4 * qs * X ** 2 * (L - X) / L ** 3
+    kap = mu * qq.diff(X)  # the condition of (76a) with equality
+    resid = kap * X - mu * qq  # q_y - mu q_z on the steady part; (76a) says < 0
+    pt = {X: sp.Rational(1, 4), L: 1, mu: 1, qs: 1}
+
+    def validator_rejects():
+        from brushsym.errors import InputError
+        try:
+            Pressure(qq.subs({L: 1, qs: 1}), 1, var=X).check()
+        except InputError as exc:
+            return 0 if ("strictly concave" in str(exc) and "Assumption 4.2" in str(exc)) else 1
+        return 1
+
+    return ClaimBody(
+        paper=None, derived=sp.Eq(sp.Symbol("q_y - mu q_z"), sp.factor(resid)),
+        steps=[("pressure", sp.Eq(q(X), qq)), ("second derivative", sp.Eq(sp.Symbol("q_z''"), sp.factor(qq.diff(X, 2)))),
+               ("q_y - mu q_z at k sigma_y = mu q_z'(xi), steady part", sp.factor(resid))],
+        checks=[
+            ExactSign("the pressure is convex near the leading edge: q_z''(L/4) > 0",
+                      lambda: qq.diff(X, 2).subs(X, L / 4), "positive"),
+            Counterexample("(76a) for the non-concave pressure: q_y - mu q_z < 0", resid, pt,
+                           inequality=True, note="the concavity hypothesis cannot be dropped"),
+            ExactZero("the Assumption 4.2 validator rejects it, naming strict concavity and Assumption 4.2",
+                      lambda: sp.Integer(validator_rejects())),
+        ])
+
+
+# --------------------------------------------------------------------------
+# Lemma B.2 and Remark B.1
+# --------------------------------------------------------------------------
+#: the four implications of (81): (label, sign of sigma_y, bound reached at (xi, s))
+B2_CASES = [("81a", 1, "upper"), ("81b", 1, "lower"), ("81c", -1, "upper"), ("81d", -1, "lower")]
+
+
+def lemma_b2_checks(strict=True):
+    """(82), (83) for the four implications (81), both parts of the solution, for xi > 0 under (48)."""
+    T = _tangent_hyps(strict)["T(xi, xi + delta_s)"]
+    checks, steps = [], []
+    for lab, sg, bound in B2_CASES:
+        sig = sig_0 if sg > 0 else sig_n
+        kappa = k * sp.Abs(sig)
+        concordant = (sg > 0) == (bound == "upper")
+        src = ("76a" if sg > 0 else "76d") if concordant else ("76b" if sg > 0 else "76c")
+        # by Lemma B.1 (contrapositive, xi > 0): reaching the bound needs the opposite of its condition
+        # (strict: k|sigma| > mu q' resp. k|sigma| < -mu q'; non-strict concavity: >=, <=, see remark.B1)
+        b1 = Hypothesis(f"contrapositive of ({src})",
+                        kappa - mu * dq(xi) if concordant else -(kappa + mu * dq(xi)), strict)
+        sgn = 1 if bound == "upper" else -1
+        for region in ("steady", "transient"):
+            now = qy_lateral(sig, region)
+            later = qy_lateral(sig, region, at=(xi + ds, s + ds))
+            start = Hypothesis(f"q_y(xi, s) {'>=' if bound == 'upper' else '<='} "
+                               f"{'' if bound == 'upper' else '-'}mu q_z(xi)", sgn * now - mu * q(xi))
+            checks.append(ExactEqual(f"({lab}), {region} part: q_y(xi + delta_s, s + delta_s) = q_y(xi, s) "
+                                     f"+ k sigma_y delta_s", later, now + k * sig * ds))
+            eq = "82" if bound == "upper" else "83"
+            rel = (">" if strict else ">=") if bound == "upper" else ("<" if strict else "<=")
+            checks.append(Certificate(
+                f"({lab}), {region} part ({eq}): q_y(xi + delta_s, s + delta_s) "
+                f"{rel} {'' if bound == 'upper' else '-'}mu q_z(xi + delta_s), "
+                f"by the start, Lemma B.1 and T(xi, xi + delta_s)",
+                sgn * later - mu * q(xi + ds), [start, b1, T],
+                {start.label: 1, b1.label: ds, T.label: mu}, strict=strict))
+        mid = sgn * mu * dq(xi) * ds + sgn * mu * q(xi)
+        steps.append((f"({lab}) ({'82' if bound == 'upper' else '83'}), by {b1.label}: "
+                      f"{b1.text()}",
+                      [sp.Eq(sp.Symbol("q_y(xi + delta_s, s + delta_s)"),
+                             sp.Symbol("q_y(xi, s)") + k * sig * ds),
+                       (_gt if bound == "upper" else _lt)(sp.Symbol("q_y(xi + delta_s, s + delta_s)"), mid),
+                       (_gt if bound == "upper" else _lt)(mid, sgn * mu * q(xi + ds))]))
+    return checks, steps
+
+
+def _paper_81():
+    qy, qyd = sp.Symbol("q_y^{(a)}(xi, s)"), sp.Symbol("q_y^{(a)}(xi + delta_s, s + delta_s)")
+    return [sp.Implies(_ge(qy, mu * q(xi)), _gt(qyd, mu * q(xi + ds))),
+            sp.Implies(_le(qy, -mu * q(xi)), _lt(qyd, -mu * q(xi + ds)))]
+
+
+@claim("lemma.B2", equations=["81", "82", "83"], section="B.2",
+       title="Lemma B.2: a sliding bristle keeps sliding (pure lateral slip)",
+       statement="Under Assumption 4.2 and an admissible IC (48), for xi in (0, xi_T], s > 0 and "
+                 "delta_s > 0: if the adhesion stress of (46) has reached a friction bound at (xi, s), it is "
+                 "strictly beyond it at (xi + delta_s, s + delta_s), both bounds and both signs of sigma_y "
+                 "(81a)-(81d). Along the bristle q_y grows by k sigma_y delta_s, and (82), (83) follow from "
+                 "Lemma B.1 and the tangent-line inequality. The lemma as printed (xi = 0 allowed, (48) "
+                 "not restated) is refuted in claim lemma.B2.hypotheses.",
+       paper_tex=r"\sigma_y \ge 0,\ q_y^{(a)}(\boldsymbol{\xi}, s) \ge \mu q_z(\boldsymbol{\xi}) \implies "
+                 r"q_y^{(a)}(\xi + \delta s, \eta, s + \delta s) > \mu q_z(\xi + \delta s, \eta) \qquad (81a)")
+def _lemma_b2():
+    checks, steps = lemma_b2_checks(strict=True)
+    return ClaimBody(paper=_paper_81(), derived=None, steps=steps, checks=checks,
+                     notes="The contrapositive of Lemma B.1 is used where the paper writes 'owing to (76a)' "
+                           "('(76b)'): it holds for xi > 0 and needs the admissible IC (48), which B.1 assumes.")
+
+
+def _parabola(X):
+    return qs * X * (2 * a - X) / a ** 2
+
+
+@claim("lemma.B2.hypotheses", equations=["81"], section="B.2",
+       title="Lemma B.2 needs xi > 0 and the admissible IC (48)",
+       statement="As printed, Lemma B.2 allows xi = 0 and does not assume (48). On the leading edge "
+                 "q_y(0, s) = mu q_z(0) = 0 satisfies both hypotheses of (81a), (81b), and for the parabola (49) "
+                 "(81a) fails for k sigma_y < 2 mu q_z^*/a - mu q_z^* delta_s/a^2 while (81b) fails for every "
+                 "sigma_y >= 0. Inside the patch, an IC violating (48) puts q_y(xi, s) on the bound where "
+                 "k|sigma_y| < mu dq_z/dxi, and (81a) fails again.",
+       erratum=True,
+       erratum_text="Lemma B.2 (and the non-strict (81) of Remark B.1) holds for xi in (0, xi_T] and an initial "
+                    "condition satisfying (48), as its proof (through Lemma B.1) requires; as printed it allows "
+                    "xi = 0, where q_y = mu q_z = 0 satisfies the hypotheses of (81a) and (81b) trivially and "
+                    "the conclusions fail, and it does not restate (48), without which (81a) fails inside the "
+                    "patch. Sect. 4.2 requires (48) of every IC with limited friction, so the second condition "
+                    "is a standing assumption made explicit.")
+def _lemma_b2_hypotheses():
+    par = _parabola
+    # xi = 0: steady part, q_y(delta_s, s + delta_s) = k sigma delta_s
+    later0 = k * sig_0 * ds
+    p0 = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, qs: 1, a: 1, ds: sp.Rational(1, 10)}
+    # inside, with an IC violating (48): transient part, q_y(xi, s) = mu q_z(xi) exactly,
+    # u_y0(xi - s) = (mu q_z(xi) - k sigma s)/k
+    X0 = xi - s
+    u_bad = (mu * par(xi) - k * sig_0 * s) / k
+    later = k * sig_0 * (s + ds) + k * u_bad
+    p1 = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, qs: 1, a: 1, xi: sp.Rational(1, 5), s: sp.Rational(1, 10),
+          ds: sp.Rational(1, 10)}
+    return ClaimBody(
+        paper=_paper_81(), derived=None,
+        steps=[("on the leading edge: q_y(0, s) = k sigma_y 0 = 0 = mu q_z(0)", sp.Eq(qy_lateral(sig_0, "steady").subs(xi, 0), 0)),
+               ("after delta_s: q_y(delta_s, s + delta_s) - mu q_z(delta_s) (parabola 49)",
+                sp.factor(later0 - mu * par(ds))),
+               ("inside: IC with q_y(xi, s) = mu q_z(xi), i.e. k u_y0(xi - s) = mu q_z(xi) - k sigma_y s", sp.Eq(k * u0(X0), k * u_bad)),
+               ("(48) fails for it: k u_y0(xi - s) - mu q_z(xi - s)", sp.factor(k * u_bad - mu * par(X0)))],
+        checks=[
+            ExactZero("on the leading edge q_y(0, s) - mu q_z(0) = 0: the hypothesis of (81a) and (81b) holds",
+                      lambda: qy_lateral(sig_0, "steady").subs(xi, 0) - mu * par(sp.S.Zero)),
+            Counterexample("(81a) at xi = 0: q_y(delta_s, s + delta_s) - mu q_z(delta_s) > 0",
+                           -(later0 - mu * par(ds)), p0, inequality=True),
+            Counterexample("(81b) at xi = 0: q_y(delta_s, s + delta_s) + mu q_z(delta_s) < 0",
+                           later0 + mu * par(ds), p0, inequality=True),
+            ExactSign("(81b) at xi = 0 fails for every sigma_y >= 0: q_y(delta_s, s + delta_s) + mu q_z(delta_s) > 0",
+                      lambda: (later0 + mu * par(ds)).subs(a, ds + w), "positive"),
+            ExactSign("the IC of the second counterexample violates (48) at xi - s = 1/10",
+                      lambda: (k * u_bad - mu * par(X0)).subs(p1), "positive"),
+            Counterexample("(81a) inside the patch without (48): q_y(xi + delta_s, s + delta_s) - mu q_z(xi + delta_s) > 0",
+                           -(later - mu * par(xi + ds)), p1, inequality=True),
+        ])
+
+
+@claim("remark.B1", equations=["76", "81"], section="B.2",
+       title="Remark B.1: concave, not strictly concave pressure",
+       statement="If q_z is only concave (T(x, y) >= 0), the implications (76) hold with non-strict "
+                 "conclusions for every (xi, s) in P x R>0 (at xi = 0 both sides vanish), and so do (81) for "
+                 "xi > 0 under (48): the contrapositive of (76) stays strict there, because the condition "
+                 "enters (77)-(80) with the positive multipliers xi and s.")
+def _remark_b1():
+    checks, steps = lemma_b1_checks(strict=False)
+    c2, st2 = lemma_b2_checks(strict=False)
+    # the contrapositive used by (81) under mere concavity: a strict condition gives a strict (76)
+    T = _tangent_hyps(False)
+    for lab, sg, bound, which in B1_CASES:
+        sig = sig_0 if sg > 0 else sig_n
+        kappa = k * sp.Abs(sig)
+        cond = Hypothesis(f"strict condition of ({lab})", _b1_condition(kappa, which), strict=True)
+        ic = _ic_hyp(bound, xi - s)
+        checks.append(Certificate(f"({lab}) with a strict condition stays strict, xi in (0, s), concave q_z",
+                                  _gap(qy_lateral(sig, "steady"), bound), [cond, T["T(xi, 0)"]],
+                                  {cond.label: xi, "T(xi, 0)": mu}, strict=True, given=BOUNDARY))
+        checks.append(Certificate(f"({lab}) with a strict condition stays strict, xi in [s, xi_T], concave q_z",
+                                  _gap(qy_lateral(sig, "transient"), bound), [cond, ic, T["T(xi, xi - s)"]],
+                                  {cond.label: s, ic.label: 1, "T(xi, xi - s)": mu}, strict=True))
+    for sig in (sig_0, sig_n):
+        checks.append(ExactZero(f"at xi = 0 (sigma_y {'>= 0' if sig is sig_0 else '< 0'}): q_y = mu q_z = 0, "
+                                f"the non-strict (76) hold with equality",
+                                lambda sig=sig: qy_lateral(sig, "steady").subs(xi, 0) - mu * q(0), given=BOUNDARY))
+    return ClaimBody(paper=None, derived=None, steps=steps + st2, checks=checks + c2)
+
+
+def _semicircle(X):
+    """A pressure C^1 only in the interior: q_z = q_z^* sqrt(xi (2a - xi))/a (a semi-ellipse)."""
+    return qs * sp.sqrt(X * (2 * a - X)) / a
+
+
+@claim("remark.B2", equations=["76"], section="B.2",
+       title="Remark B.2: pressure C^1 only in the interior",
+       statement="For a pressure C^1 only in the interior, e.g. q_z = q_z^* sqrt(xi (2a - xi))/a, the "
+                 "conditions of (76) are not defined on the boundary (dq_z/dxi is unbounded there), while the "
+                 "proof of Lemma B.1 only uses the tangent line at the interior point xi, which this pressure "
+                 "satisfies strictly: Lemma B.1 holds on the interior. The Assumption 4.2 validator rejects it "
+                 "as C^1 on the closed interval and accepts it on the interior only.")
+def _remark_b2():
+    X, Y = sp.symbols("x y", real=True)
+    U, V = sp.symbols("u v", real=True)  # u = x - a, v = y - a, |u|, |v| <= a
+    fx, fy = sp.sqrt(a ** 2 - U ** 2), sp.sqrt(a ** 2 - V ** 2)
+    # f T(x, y) = a^2 - u v - f(x) f(y) for f = sqrt(a^2 - (xi - a)^2) (q_z = q_z^* f / a):
+    fT = fx ** 2 + fx * (-U / fx) * (V - U) - fx * fy
+
+    def validator(closed):
+        from brushsym.errors import InputError
+        P = Pressure(_semicircle(X).subs({a: 1, qs: 1}), 2, var=X)
+        try:
+            P.check(closed_c1=closed, n=401)
+        except InputError as exc:
+            return "rejected: " + str(exc)
+        return "accepted"
+
+    return ClaimBody(
+        paper=None, derived=sp.Eq(sp.Symbol("q_z"), _semicircle(xi)),
+        steps=[("f T(x, y) with f = sqrt(a^2 - u^2), u = x - a, v = y - a", sp.Eq(sp.Symbol("f(x) T(x, y)"), sp.expand(fT))),
+               ("(a^2 - u v)^2 - f(x)^2 f(y)^2", sp.factor(sp.expand((a ** 2 - U * V) ** 2 - fx ** 2 * fy ** 2)))],
+        checks=[
+            ExactLimit("dq_z/dxi is unbounded at the leading edge: 1/(dq_z/dxi) -> 0 as xi -> 0+",
+                       lambda: 1 / _semicircle(xi).diff(xi), xi, 0, 0, dir="+"),
+            ExactSign("dq_z/dxi > 0 on the front half (a = xi + w, w > 0)",
+                      lambda: _semicircle(xi).diff(xi).subs(a, xi + sp.Symbol("w", positive=True)), "positive"),
+            ExactEqual("f(x) T(x, y) = a^2 - u v - f(x) f(y)", lambda: sp.expand(fT), a ** 2 - U * V - fx * fy),
+            ExactEqual("(a^2 - u v)^2 - (a^2 - u^2)(a^2 - v^2) = a^2 (u - v)^2: positive for y != x",
+                       lambda: sp.expand((a ** 2 - U * V) ** 2 - fx ** 2 * fy ** 2), a ** 2 * (U - V) ** 2),
+            ExactEqual("2(a^2 - u v) = (a^2 - u^2) + (a^2 - v^2) + (u - v)^2 >= 0, so f T >= 0 follows from the square",
+                       2 * (a ** 2 - U * V), (a ** 2 - U ** 2) + (a ** 2 - V ** 2) + (U - V) ** 2),
+            ExactZero("the validator rejects it as C^1 on the closed interval (Assumption 4.2)",
+                      lambda: sp.Integer(0 if validator(True).startswith("rejected") and "C^1" in validator(True) else 1)),
+            ExactZero("and accepts it with C^1 required in the interior only (Remark B.2)",
+                      lambda: sp.Integer(0 if validator(False) == "accepted" else 1)),
+        ])
+
+
+@claim("remark.B2.nonstrict", equations=["76"], section="B.2",
+       title="Remark B.2 for a concave, not strictly concave pressure",
+       statement="The last sentence of Remark B.2 extends 'Lemma B.1 holds in the interior' to a concave, "
+                 "not strictly concave pressure. For the trapezoid q_z = min(c xi, h, c(xi_T - xi)) the strict "
+                 "(76a) fails at interior points of the ramp: with k sigma_y = mu c, q_y = mu q_z for "
+                 "0 < xi < min(s, h/c). What holds is the non-strict form of Remark B.1, on all of (0, xi_T].",
+       erratum=True,
+       erratum_text="Remark B.2, last sentence: for a concave but not strictly concave pressure Lemma B.1 does "
+                    "not hold in the interior as stated (strictly); the trapezoid pressure with k sigma_y = mu c "
+                    "has q_y = mu q_z at interior points of its ramp. The non-strict implications of Remark B.1 "
+                    "hold, and on the whole of (0, xi_T], not only in the interior.")
+def _remark_b2_nonstrict():
+    c, h = sp.symbols("c h", positive=True)
+    ramp = c * xi  # the trapezoid on its first ramp 0 <= xi <= h/c
+    qy = k * sig_0 * xi
+    resid = qy - mu * ramp  # (76a) strict says < 0
+    pt = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, c: sp.Rational(1, 10), xi: sp.Rational(1, 20)}
+    return ClaimBody(
+        paper=None, derived=sp.Eq(sp.Symbol("q_y - mu q_z"), resid.subs(sig_0, mu * c / k)),
+        steps=[("trapezoid on its ramp", sp.Eq(q(xi), ramp)),
+               ("condition of (76a) with equality", sp.Eq(k * sig_0, mu * c))],
+        checks=[
+            ExactZero("with k sigma_y = mu c: q_y - mu q_z = 0 on the ramp (xi < s)", lambda: resid.subs(sig_0, mu * c / k)),
+            Counterexample("(76a) strictly, q_y - mu q_z < 0, at an interior point of the ramp", resid, pt,
+                           inequality="strict"),
+        ])
+
+
+# --------------------------------------------------------------------------
+# the parabola (49): Lemmata B.3-B.7
+# --------------------------------------------------------------------------
+def qz_par(X):
+    """(49)."""
+    return _parabola(X)
+
+
+#: critical spin (text before Eq. 50)
+PHI_CR = 2 * mu * qs / (k * a ** 2)
+phicr = sp.Symbol("varphi^cr", positive=True)
+
+
+def qy_combined(sig, region, at=None):
+    """q_y^(a) = k u_y^(a) of (53) ((51) for sigma_y = 0)."""
+    X, Sd = at if at is not None else (xi, s)
+    if region == "steady":
+        return k * (sig * X + phi * X * (2 * a - X) / 2)
+    return k * (sig * Sd + phi * Sd * (2 * a - 2 * X + Sd) / 2 + u0(X - Sd))
+
+
+def _par_ic(bound, X, strict=False):
+    return _ic_hyp(bound, X, qz_of=qz_par, strict=strict)
+
+
+def _crit(sign, strict):
+    """|phi| <= phi_cr (|phi| < phi_cr when strict) as phi_cr - phi >= 0 (sign=+1), phi_cr + phi >= 0."""
+    return Hypothesis(f"phi_cr {'-' if sign > 0 else '+'} phi {'>' if strict else '>='} 0",
+                      PHI_CR - sign * phi, strict)
+
+
+@claim("lemma.B3", equations=["84", "49", "51"], section="B.3",
+       title="Lemma B.3: no sliding in the front half under non-supercritical spin",
+       statement="For the parabola (49), sigma = 0, |phi| <= phi_cr and an admissible IC, "
+                 "|q_y| <= mu q_z on [0, a] for every s > 0; strictly on (0, a] when |phi| < phi_cr. The chain "
+                 "(84) holds step by step: the sign of s(2a - 2xi + s) on [s, a], the bound |phi| <= phi_cr, the "
+                 "IC and the polynomial identity mu q_z^*/a^2 s(2a - 2xi + s) + mu q_z(xi - s) = mu q_z(xi).",
+       paper_tex=r"\left| q_{y}^{(a)}(\xi,s) \right| \leq \frac{1}{2} k |\varphi| \, s(2a - 2\xi + s) + "
+                 r"k |u_{y0}(\xi - s)| \leq \mu \frac{q_{z}^{*}}{a^{2}} s(2a - 2\xi + s) + \mu q_{z}(\xi - s) "
+                 r"= \mu q_{z}(\xi)")
+def _lemma_b3():
+    checks = []
+    # steady part xi < s: q_y = (k phi / 2) xi (2a - xi) = (phi / phi_cr) mu q_z
+    interval_steady = {a: xi + w}  # xi <= a
+    interval_tr = {xi: s + v, a: s + v + w}  # s <= xi <= a
+    D = s * (2 * a - 2 * xi + s)
+    checks.append(ExactEqual("steady part: q_y = (phi/phi_cr) mu q_z(xi)",
+                             qy_combined(0, "steady"), phi / PHI_CR * mu * qz_par(xi)))
+    checks.append(ExactSign("(84) step 1: s(2a - 2xi + s) > 0 on s <= xi <= a (xi = s + v, a = s + v + w)",
+                            lambda: D.subs(interval_tr, simultaneous=True), "positive"))
+    Ab = Hypothesis("|phi| <= phi_cr", PHI_CR - sp.Abs(phi))
+    ic_abs = Hypothesis("IC (48): |q_y0| <= mu q_z", mu * qz_par(xi - s) - k * sp.Abs(u0(xi - s)))
+    checks.append(Certificate("(84) step 3: (k|phi|/2) s(2a - 2xi + s) + k|u_y0| <= mu q_z^*/a^2 s(2a - 2xi + s) "
+                              "+ mu q_z(xi - s), by |phi| <= phi_cr and (48)",
+                              (mu * qs / a ** 2 * D + mu * qz_par(xi - s)) - (k * sp.Abs(phi) / 2 * D
+                                                                              + k * sp.Abs(u0(xi - s))),
+                              [Ab, ic_abs], {Ab.label: k * D / 2, ic_abs.label: 1},
+                              strict=False, given=list(interval_tr.items())))
+    checks.append(ExactEqual("(84) step 4, the polynomial identity: mu q_z^*/a^2 s(2a - 2xi + s) + mu q_z(xi - s) "
+                             "= mu q_z(xi)", mu * qs / a ** 2 * D + mu * qz_par(xi - s), mu * qz_par(xi)))
+    for strict in (False, True):
+        tag = "|phi| < phi_cr, strict" if strict else "|phi| <= phi_cr"
+        for bound, sg in (("upper", 1), ("lower", -1)):
+            cr = _crit(sg, strict)
+            rel = ("<" if strict else "<=") if bound == "upper" else (">" if strict else ">=")
+            pm = "" if bound == "upper" else "-"
+            checks.append(Certificate(
+                f"{tag}, steady part 0 < xi < s, xi <= a: q_y {rel} {pm}mu q_z",
+                _gap(qy_combined(0, "steady"), bound, xi).subs(q(xi), qz_par(xi)),
+                [cr], {cr.label: (k * xi * (2 * a - xi) / 2).subs(interval_steady)}, strict=strict,
+                given=[(a, xi + w)]))
+            ic = _par_ic(bound, xi - s)
+            checks.append(Certificate(
+                f"{tag}, transient part s <= xi <= a: q_y {rel} {pm}mu q_z (84)",
+                _gap(qy_combined(0, "transient"), bound, xi).subs(q(xi), qz_par(xi)),
+                [cr, ic], {cr.label: (k * D / 2), ic.label: 1}, strict=strict,
+                given=list(interval_tr.items())))
+    qy = sp.Symbol("q_y^{(a)}")
+    return ClaimBody(
+        paper=[_le(sp.Abs(qy), mu * q(xi))],
+        derived=sp.Eq(mu * qs / a ** 2 * D + mu * qz_par(xi - s), mu * qz_par(xi)),
+        steps=[("pressure (49) and critical spin", [sp.Eq(q(xi), qz_par(xi)), sp.Eq(phicr, PHI_CR)]),
+               ("adhesion stress (51), steady and transient parts",
+                [sp.Eq(sp.Symbol("q_y^-"), qy_combined(0, "steady")),
+                 sp.Eq(sp.Symbol("q_y^+"), qy_combined(0, "transient"))]),
+               ("the interval s <= xi <= a written with slack variables v, w >= 0",
+                [sp.Eq(xi, s + v), sp.Eq(a, s + v + w)]),
+               ("then 2a - 2xi + s", sp.expand((2 * a - 2 * xi + s).subs(interval_tr, simultaneous=True)))],
+        notes="The triangle inequality of step 1 needs s(2a - 2xi + s) >= 0, i.e. xi <= a + s/2: this is "
+              "where xi <= a enters (claim lemma.B3.sharp shows the bound failing past a + s/2). The two "
+              "signs of q_y are certified separately, which is the triangle inequality made explicit.",
+        checks=checks)
+
+
+@claim("lemma.B3.sharp", equations=["84", "50"], section="B.3",
+       title="Beyond xi = a + s/2 the bound of Lemma B.3 fails, also at critical spin",
+       statement="With the admissible IC q_y0 = -mu q_z sgn(phi) (the discordant bound), "
+                 "q_y + mu q_z sgn(phi) = k (|phi| + phi_cr) s (2a - 2xi + s) sgn(phi)/2 on the transient part, "
+                 "which has the discordant sign for xi > a + s/2, for every |phi| <= phi_cr: the restriction of "
+                 "Lemma B.3 to the front half cannot be dropped, and at phi = phi_cr it is the discordant bound "
+                 "that is exceeded, as (50b) and Lemma B.4 say.")
+def _lemma_b3_sharp():
+    ph = sp.Symbol("varphi", positive=True)
+    worst = k * (ph * s * (2 * a - 2 * xi + s) / 2) - mu * qz_par(xi - s)  # IC at the discordant bound
+    sum_ = sp.factor(sp.expand(worst + mu * qz_par(xi)))
+    pt = {k: 2, mu: 1, qs: 1, a: 1, ph: 1, s: sp.Rational(1, 2), xi: sp.Rational(3, 2)}  # phi = phi_cr = 1
+    return ClaimBody(
+        paper=None, derived=sp.Eq(sp.Symbol("q_y + mu q_z"), sum_),
+        steps=[("IC at the discordant bound, phi > 0", sp.Eq(k * u0(xi - s), -mu * qz_par(xi - s)))],
+        checks=[
+            ExactEqual("q_y + mu q_z = k (phi + phi_cr) s (2a - 2xi + s)/2", worst + mu * qz_par(xi),
+                       k * (ph + PHI_CR) * s * (2 * a - 2 * xi + s) / 2),
+            ExactSign("negative for xi = a + s/2 + v, v > 0", lambda: (worst + mu * qz_par(xi)).subs(
+                xi, a + s / 2 + sp.Symbol("v", positive=True)), "negative"),
+            ExactZero("the point is at critical spin: phi = phi_cr", lambda: (ph - PHI_CR).subs(pt)),
+            Counterexample("|q_y| <= mu q_z at xi = 3a/2, s = a/2, phi = phi_cr: -(q_y + mu q_z) <= 0",
+                           -(worst + mu * qz_par(xi)), pt, inequality=True,
+                           note="the discordant bound is exceeded past a + s/2"),
+        ])
+
+
+@claim("lemma.B4", equations=["85"], section="B.3",
+       title="Lemma B.4: at critical spin only the discordant bound can be exceeded",
+       statement="For the parabola (49), sigma = 0, phi = +-phi_cr and an admissible IC: q_y <= mu q_z for "
+                 "phi = phi_cr (85a) and q_y >= -mu q_z for phi = -phi_cr (85b), for every xi in [0, 2a] and "
+                 "s > 0 (the paper omits the proof). On the steady part q_y = +-mu q_z exactly; on the transient "
+                 "part mu q_z - q_y = mu q_z(xi - s) - k u_y0(xi - s) by the identity of (84), with no condition "
+                 "on xi.",
+       paper_tex=r"\varphi = \varphi^{\rm cr} \implies q_y^{\rm (a)}(\xi, s) \le \mu q_z(\xi), \qquad "
+                 r"\varphi = -\varphi^{\rm cr} \implies q_y^{\rm (a)}(\xi, s) \ge -\mu q_z(\xi)")
+def _lemma_b4():
+    checks = []
+    for lab, sg, bound in (("85a", 1, "upper"), ("85b", -1, "lower")):
+        at = {phi: sg * PHI_CR}
+        checks.append(ExactZero(f"({lab}) steady part: q_y = {'' if sg > 0 else '-'}mu q_z exactly (equality)",
+                                lambda at=at, bound=bound: _gap(qy_combined(0, "steady"), bound).subs(
+                                    q(xi), qz_par(xi)).subs(at)))
+        ic = _par_ic(bound, xi - s)
+        checks.append(Certificate(f"({lab}) transient part, any xi in [s, 2a]: the gap is the IC margin (48)",
+                                  _gap(qy_combined(0, "transient"), bound).subs(q(xi), qz_par(xi)),
+                                  [ic], {ic.label: 1}, strict=False, given=list(at.items())))
+    qy = sp.Symbol("q_y^{(a)}")
+    return ClaimBody(paper=[sp.Implies(sp.Eq(phi, phicr), _le(qy, mu * q(xi))),
+                            sp.Implies(sp.Eq(phi, -phicr), _ge(qy, -mu * q(xi)))],
+                     derived=sp.Eq(mu * qz_par(xi) - qy_combined(0, "transient").subs(phi, PHI_CR),
+                                   sp.expand(mu * qz_par(xi) - qy_combined(0, "transient").subs(phi, PHI_CR))),
+                     notes="The paper's range '(xi, s) in [s, 2a] x R>0' is the transient part; the steady "
+                           "part is covered too. The inequalities cannot be strict: equality on the steady part.",
+                     checks=checks)
+
+
+def _bristle_step(sig, region):
+    """q_y at (xi + ds, s + ds) minus q_y at (xi, s), from (53)."""
+    return sp.expand(qy_combined(sig, region, at=(xi + ds, s + ds)) - qy_combined(sig, region))
+
+
+@claim("lemma.B5", equations=["50", "51"], section="B.3",
+       title="Lemma B.5: a sliding bristle keeps sliding (pure spin)",
+       statement="For the parabola (49), sigma = 0 and |phi| <= phi_cr: if |q_y(xi, s)| >= mu q_z(xi) at "
+                 "xi in [a, 2a], then |q_y(xi + delta_s, s + delta_s)| >= mu q_z(xi + delta_s); strictly when "
+                 "|phi| < phi_cr (the paper omits the proof). Along the bristle q_y changes by "
+                 "(k phi/2) delta_s (2a - 2xi - delta_s) and the bound by (k phi_cr/2) delta_s (2a - 2xi - delta_s), "
+                 "a negative factor for xi >= a; no condition on the IC is needed.")
+def _lemma_b5():
+    checks = []
+    Dm = ds * (2 * xi + ds - 2 * a)  # = -delta_s (2a - 2xi - delta_s) >= 0 for xi >= a
+    for region in ("steady", "transient"):
+        checks.append(ExactEqual(f"{region} part: q_y(xi + delta_s, s + delta_s) - q_y(xi, s) = "
+                                 f"(k phi/2) delta_s (2a - 2xi - delta_s)", _bristle_step(0, region),
+                                 k * phi / 2 * ds * (2 * a - 2 * xi - ds)))
+    checks.append(ExactEqual("mu q_z(xi + delta_s) - mu q_z(xi) = (k phi_cr/2) delta_s (2a - 2xi - delta_s)",
+                             mu * qz_par(xi + ds) - mu * qz_par(xi), k * PHI_CR / 2 * ds * (2 * a - 2 * xi - ds)))
+    checks.append(ExactSign("q_z >= 0 on [0, 2a] (with 2a = xi + w, w >= 0), so |q_y| >= mu q_z splits into "
+                            "q_y >= mu q_z or q_y <= -mu q_z",
+                            lambda: qz_par(xi).subs(a, (xi + w) / 2), "nonnegative"))
+    for strict in (False, True):
+        tag = "|phi| < phi_cr, strict" if strict else "|phi| <= phi_cr"
+        for bound, sg in (("upper", 1), ("lower", -1)):
+            cr = _crit(sg, strict)
+            for region in ("steady", "transient"):
+                now = qy_combined(0, region)
+                later = qy_combined(0, region, at=(xi + ds, s + ds))
+                start = Hypothesis(f"q_y(xi, s) {'>=' if sg > 0 else '<='} {'' if sg > 0 else '-'}mu q_z(xi)",
+                                   sg * now - mu * qz_par(xi))
+                checks.append(Certificate(
+                    f"{tag}, {region} part, xi = a + v >= a: {'q_y >= mu q_z' if sg > 0 else 'q_y <= -mu q_z'} "
+                    f"at (xi, s) gives it {'strictly ' if strict else ''}at (xi + delta_s, s + delta_s)",
+                    sg * later - mu * qz_par(xi + ds), [start, cr],
+                    {start.label: 1, cr.label: (k * Dm / 2).subs(xi, a + v)}, strict=strict,
+                    given=[(xi, a + v)]))
+    return ClaimBody(paper=None, derived=sp.Eq(sp.Symbol("Delta q_y"), k * phi / 2 * ds * (2 * a - 2 * xi - ds)),
+                     steps=[("bristle at xi >= a: xi = a + v, v >= 0", sp.Eq(xi, a + v)),
+                            ("then -(2a - 2xi - delta_s) delta_s", sp.expand(Dm.subs(xi, a + v)))],
+                     notes="The statement has no equation number; it is keyed by the solutions (50), (51) it "
+                           "concerns.",
+                     checks=checks)
+
+
+@claim("lemma.B5.front_half", equations=["50", "51"], section="B.3",
+       title="Lemma B.5 needs xi >= a",
+       statement="In the front half the conclusion of Lemma B.5 fails: on the leading edge q_y = mu q_z = 0 meets "
+                 "the hypothesis |q_y| >= mu q_z, and one step later |q_y| = (|phi|/phi_cr) mu q_z < mu q_z for "
+                 "|phi| < phi_cr.")
+def _lemma_b5_front():
+    pt = {k: 2, mu: 1, qs: 1, a: 1, phi: sp.Rational(1, 2), s: 1, ds: sp.Rational(1, 10), xi: 0}
+    later0 = qy_combined(0, "steady", at=(xi + ds, s + ds))
+    return ClaimBody(
+        paper=None, derived=sp.Eq(sp.Symbol("q_y(delta_s, s + delta_s)"), sp.factor(later0.subs(xi, 0))),
+        checks=[ExactZero("on the leading edge q_y(0, s) = mu q_z(0) = 0", lambda: qy_combined(0, "steady").subs(xi, 0)),
+                Counterexample("from xi = 0, |q_y(delta_s, s + delta_s)| >= mu q_z(delta_s): "
+                               "mu q_z(delta_s) - q_y(delta_s, s + delta_s) > 0 at phi = phi_cr/2",
+                               -(later0 - mu * qz_par(xi + ds)), pt, inequality=True,
+                               note="the restriction of Lemma B.5 to xi >= a cannot be dropped")])
+
+
+#: (86): (label, sign of sigma_y, bound, the condition as h >= 0, the paper's condition (|sigma| ... ))
+def _b6_cases():
+    out = []
+    for sig, sg in ((sig_p, 1), (sig_n, -1)):
+        sgnphi = sp.Abs(phi) * sp.sign(sig * phi)
+        conc = (PHI_CR - sgnphi) * (a - xi) - sp.Abs(sig)  # |sigma| <= (phi_cr - |phi| sgn(sigma phi))(a - xi)
+        disc = sp.Abs(sig) - (PHI_CR + sgnphi) * (xi - a)  # |sigma| >= (phi_cr + |phi| sgn(sigma phi))(xi - a)
+        if sg > 0:
+            out += [("86a", sig, "upper", conc, (PHI_CR - phi) * (a - xi) - sig, 1),
+                    ("86b", sig, "lower", disc, sig - (PHI_CR + phi) * (xi - a), -1)]
+        else:
+            out += [("86c", sig, "lower", conc, (PHI_CR + phi) * (a - xi) + sig, -1),
+                    ("86d", sig, "upper", disc, -sig - (PHI_CR - phi) * (xi - a), 1)]
+    return out
+
+
+@claim("lemma.B6", equations=["86"], section="B.4",
+       title="Lemma B.6: where the stress of lateral slip and spin may exceed the bounds",
+       statement="For the parabola (49), sigma_y != 0, |phi| < phi_cr and an admissible IC, the adhesion "
+                 "stress (53) is strictly inside the concordant bound where |sigma_y| <= (phi_cr - |phi| "
+                 "sgn(sigma_y phi))(a - xi) and strictly inside the discordant bound where |sigma_y| >= (phi_cr "
+                 "+ |phi| sgn(sigma_y phi))(xi - a), for every (xi, s) in (0, 2a] x R>0 (86a)-(86d) (the paper "
+                 "omits the proof). The gap is k xi (condition) + (k/2) xi^2 (phi_cr -+ phi) on the steady part "
+                 "and k s (condition) + (k/2) s^2 (phi_cr -+ phi) + (IC margin) on the transient part.",
+       paper_tex=r"\sigma_y > 0 \implies q_y^{(a)}(\xi, s) < \mu q_z(\xi), \quad \left| \sigma_y \right| \le "
+                 r"\left(\varphi^{cr} - |\varphi| \operatorname{sgn}(\sigma_y \varphi) \right) (a - \xi) \qquad (86a)")
+def _lemma_b6():
+    checks, steps = [], []
+    for lab, sig, bound, paper_cond, cond_expr, csign in _b6_cases():
+        checks.append(ExactEqual(f"({lab}): the paper's condition, for sigma_y {'> 0' if sig is sig_p else '< 0'}",
+                                 lambda pc=paper_cond: sp.simplify(pc), cond_expr))
+        cond = Hypothesis(f"condition of ({lab})", cond_expr)
+        # concordant bound (same sign as sigma): phi_cr - sgn(sigma) phi; discordant: phi_cr + sgn(sigma) phi
+        sgs = 1 if sig is sig_p else -1
+        concordant = (bound == "upper") == (sgs > 0)
+        cr = _crit(sgs if concordant else -sgs, True)
+        for region, mult in (("steady", xi), ("transient", s)):
+            gap = _gap(qy_combined(sig, region), bound).subs(q(xi), qz_par(xi))
+            hyps, mults = [cond, cr], {cond.label: k * mult, cr.label: k * mult ** 2 / 2}
+            if region == "transient":
+                ic = _par_ic(bound, xi - s)
+                hyps.append(ic)
+                mults[ic.label] = 1
+            checks.append(Certificate(
+                f"({lab}), {region} part: q_y {'<' if bound == 'upper' else '>'} "
+                f"{'' if bound == 'upper' else '-'}mu q_z", gap, hyps, mults, strict=True))
+        steps.append((f"({lab}), sigma_y {'> 0' if sig is sig_p else '< 0'}: condition as h >= 0",
+                      _ge(cond_expr.subs(PHI_CR, phicr), 0)))
+    return ClaimBody(paper=None, derived=None, steps=steps, checks=checks,
+                     notes="phi_cr = 2 mu q_z^*/(k a^2) is substituted throughout; the multipliers k xi, k s, "
+                           "k xi^2/2, k s^2/2 are positive for xi, s > 0, so no restriction on xi in (0, 2a] "
+                           "is needed beyond the condition itself.")
+
+
+def _b7_cases():
+    """(87): (label, sigma, bound reached, the contrapositive of (86) it needs as h > 0, crit sign)."""
+    return [("87a", sig_p, "upper", "86a", sig_p - (PHI_CR - phi) * (a - xi), 1),
+            ("87b", sig_p, "lower", "86b", (PHI_CR + phi) * (xi - a) - sig_p, -1),
+            ("87c", sig_n, "upper", "86d", sig_n + (PHI_CR - phi) * (xi - a), 1),
+            ("87d", sig_n, "lower", "86c", -sig_n - (PHI_CR + phi) * (a - xi), -1)]
+
+
+@claim("lemma.B7", equations=["87"], section="B.4",
+       title="Lemma B.7: a sliding bristle keeps sliding (lateral slip and spin)",
+       statement="For the parabola (49), sigma_y != 0, |phi| < phi_cr and an admissible IC (48), for (xi, s) "
+                 "in (0, 2a] x R>0 and delta_s > 0: a bound reached at (xi, s) is strictly exceeded at "
+                 "(xi + delta_s, s + delta_s) (87a)-(87d) (the paper omits the proof). Along the bristle q_y "
+                 "changes by k sigma_y delta_s + (k phi/2) delta_s (2a - 2xi - delta_s); the contrapositive of "
+                 "Lemma B.6 and |phi| < phi_cr close each case. The IC condition (48), used through B.6, is not "
+                 "restated by the paper (claim lemma.B7.ic).")
+def _lemma_b7():
+    checks = []
+    for region in ("steady", "transient"):
+        checks.append(ExactEqual(f"{region} part: q_y(xi + delta_s, s + delta_s) - q_y(xi, s) = k sigma_y delta_s "
+                                 f"+ (k phi/2) delta_s (2a - 2xi - delta_s)", _bristle_step(S.sigma_y, region),
+                                 k * S.sigma_y * ds + k * phi / 2 * ds * (2 * a - 2 * xi - ds)))
+    for lab, sig, bound, src, b6, crs in _b7_cases():
+        sg = 1 if bound == "upper" else -1
+        h6 = Hypothesis(f"contrapositive of ({src})", b6, strict=True)
+        cr = _crit(crs, True)
+        for region in ("steady", "transient"):
+            now = qy_combined(sig, region)
+            later = qy_combined(sig, region, at=(xi + ds, s + ds))
+            start = Hypothesis(f"q_y(xi, s) {'>=' if sg > 0 else '<='} {'' if sg > 0 else '-'}mu q_z(xi)",
+                               sg * now - mu * qz_par(xi))
+            checks.append(Certificate(
+                f"({lab}), {region} part: q_y(xi + delta_s, s + delta_s) {'>' if sg > 0 else '<'} "
+                f"{'' if sg > 0 else '-'}mu q_z(xi + delta_s), by the start, ({src}) and |phi| < phi_cr",
+                sg * later - mu * qz_par(xi + ds), [start, h6, cr],
+                {start.label: 1, h6.label: k * ds, cr.label: k * ds ** 2 / 2}, strict=True))
+    return ClaimBody(paper=None, derived=None, checks=checks,
+                     steps=[(f"({lab}): by the contrapositive of ({src}), valid for xi in (0, 2a] under (48)",
+                             _gt(b6.subs(PHI_CR, phicr), 0)) for lab, sig, bound, src, b6, crs in _b7_cases()])
+
+
+@claim("lemma.B7.ic", equations=["87"], section="B.4",
+       title="Lemma B.7 needs the admissible IC (48)",
+       statement="Lemma B.7 as printed does not assume (48). With an IC violating it, q_y(xi, s) = mu q_z(xi) at a "
+                 "point where |sigma_y| < (phi_cr - |phi| sgn(sigma_y phi))(a - xi), and (87a) fails: the bristle "
+                 "falls back inside the bound.",
+       erratum=True,
+       erratum_text="Lemma B.7 holds under the admissible IC (48), which its proof needs through Lemma B.6; as "
+                    "printed it omits the condition, and an IC violating (48) refutes (87a). Sect. 4.2 requires (48) "
+                    "of every IC with limited friction, so this is a standing assumption made explicit.")
+def _lemma_b7_ic():
+    # phi_cr = 1 (k = 2, mu = q* = a = 1), phi = 0, sigma = 1/10, s = 1/10, xi = 1/5: u_y0 puts q_y on the bound
+    u_bad = (mu * qz_par(xi) - k * (sig_p * s + phi * s * (2 * a - 2 * xi + s) / 2)) / k
+    later = k * (sig_p * (s + ds) + phi * (s + ds) * (2 * a - 2 * xi + s + ds) / 2 + u_bad)
+    pt = {k: 2, mu: 1, qs: 1, a: 1, phi: 0, sig_p: sp.Rational(1, 10), s: sp.Rational(1, 10),
+          xi: sp.Rational(1, 5), ds: sp.Rational(1, 10)}
+    return ClaimBody(
+        paper=None, derived=sp.Eq(k * u0(xi - s), k * u_bad),
+        checks=[
+            ExactSign("the IC violates (48): k u_y0(xi - s) - mu q_z(xi - s) > 0",
+                      lambda: (k * u_bad - mu * qz_par(xi - s)).subs(pt), "positive"),
+            ExactSign("the condition of (86a) holds there, (phi_cr - phi)(a - xi) - sigma_y > 0",
+                      lambda: ((PHI_CR - phi) * (a - xi) - sig_p).subs(pt), "positive"),
+            Counterexample("(87a): q_y(xi + delta_s, s + delta_s) - mu q_z(xi + delta_s) > 0",
+                           -(later - mu * qz_par(xi + ds)), pt, inequality=True),
+        ])
