@@ -66,6 +66,9 @@ u0 = S.u_y0  # the initial condition u_y0 (one fixed η): an arbitrary function
 sig_p = sp.Symbol("sigma_y", positive=True)  # σ_y > 0
 sig_n = sp.Symbol("sigma_y", negative=True)  # σ_y < 0
 sig_0 = sp.Symbol("sigma_y", nonnegative=True)  # σ_y ≥ 0 (Lemmata B.1, B.2)
+#: for display: the adhesion stress q_y^(a)(xi, s), the tangent-line gap T(x, y)
+QY = sp.Function("q_y^{(a)}")
+TF = sp.Function("T")
 
 
 def _lt(lhs, rhs):
@@ -192,7 +195,7 @@ def lemma_b1_checks(strict=True):
 
 def _paper_76():
     kap = k * sp.Abs(S.sigma_y)
-    qy = sp.Symbol("q_y^{(a)}")
+    qy = QY(xi, s)
     return [sp.Implies(_le(kap, mu * dq(xi)), _lt(qy, mu * q(xi))),
             sp.Implies(_ge(kap, -mu * dq(xi)), _gt(qy, -mu * q(xi))),
             sp.Implies(_le(kap, mu * dq(xi)), _gt(qy, -mu * q(xi))),
@@ -219,8 +222,8 @@ def _lemma_b1():
                              "T(x, y) = q_z^* (y - x)^2 / a^2", T_par, qs * (Y - X) ** 2 / a ** 2))
     return ClaimBody(
         paper=_paper_76(),
-        derived=[sp.Eq(sp.Symbol("T(x, y)"), tangent(X, Y))],
-        steps=[("Assumption 4.2 encoded: T(x, y) > 0 for y != x; q_z(0) = 0", sp.Eq(sp.Symbol("T(x, y)"),
+        derived=[sp.Eq(TF(X, Y), tangent(X, Y))],
+        steps=[("Assumption 4.2 encoded: T(x, y) > 0 for y != x; q_z(0) = 0", sp.Eq(TF(X, Y),
                                                                                  tangent(X, Y))),
                ("Adhesion stress (46): steady part, transient part",
                 [sp.Eq(sp.Symbol("q_y^-"), qy_lateral(S.sigma_y, "steady")),
@@ -253,8 +256,8 @@ def _lemma_b1_concavity():
         return 1
 
     return ClaimBody(
-        paper=None, derived=sp.Eq(sp.Symbol("q_y - mu q_z"), sp.factor(resid)),
-        steps=[("pressure", sp.Eq(q(X), qq)), ("second derivative", sp.Eq(sp.Symbol("q_z''"), sp.factor(qq.diff(X, 2)))),
+        paper=None, derived=sp.Eq((QY(X, s) - mu * q(X)), sp.factor(resid)),
+        steps=[("pressure", sp.Eq(q(X), qq)), ("second derivative", sp.Eq(sp.Derivative(q(X), X, 2), sp.factor(qq.diff(X, 2)))),
                ("q_y - mu q_z at k sigma_y = mu q_z'(xi), steady part", sp.factor(resid))],
         checks=[
             ExactSign("the pressure is convex near the leading edge: q_z''(L/4) > 0",
@@ -305,15 +308,15 @@ def lemma_b2_checks(strict=True):
         mid = sgn * mu * dq(xi) * ds + sgn * mu * q(xi)
         steps.append((f"({lab}) ({'82' if bound == 'upper' else '83'}), by {b1.label}: "
                       f"{b1.text()}",
-                      [sp.Eq(sp.Symbol("q_y(xi + delta_s, s + delta_s)"),
-                             sp.Symbol("q_y(xi, s)") + k * sig * ds),
-                       (_gt if bound == "upper" else _lt)(sp.Symbol("q_y(xi + delta_s, s + delta_s)"), mid),
+                      [sp.Eq(QY(xi + ds, s + ds),
+                             QY(xi, s) + k * sig * ds),
+                       (_gt if bound == "upper" else _lt)(QY(xi + ds, s + ds), mid),
                        (_gt if bound == "upper" else _lt)(mid, sgn * mu * q(xi + ds))]))
     return checks, steps
 
 
 def _paper_81():
-    qy, qyd = sp.Symbol("q_y^{(a)}(xi, s)"), sp.Symbol("q_y^{(a)}(xi + delta_s, s + delta_s)")
+    qy, qyd = QY(xi, s), QY(xi + ds, s + ds)
     return [sp.Implies(_ge(qy, mu * q(xi)), _gt(qyd, mu * q(xi + ds))),
             sp.Implies(_le(qy, -mu * q(xi)), _lt(qyd, -mu * q(xi + ds)))]
 
@@ -446,8 +449,8 @@ def _remark_b2():
         return "accepted"
 
     return ClaimBody(
-        paper=None, derived=sp.Eq(sp.Symbol("q_z"), _semicircle(xi)),
-        steps=[("f T(x, y) with f = sqrt(a^2 - u^2), u = x - a, v = y - a", sp.Eq(sp.Symbol("f(x) T(x, y)"), sp.expand(fT))),
+        paper=None, derived=sp.Eq(q(xi), _semicircle(xi)),
+        steps=[("f T(x, y) with f = sqrt(a^2 - u^2), u = x - a, v = y - a", sp.Eq(sp.Function("f")(X) * TF(X, Y), sp.expand(fT))),
                ("(a^2 - u v)^2 - f(x)^2 f(y)^2", sp.factor(sp.expand((a ** 2 - U * V) ** 2 - fx ** 2 * fy ** 2)))],
         checks=[
             ExactLimit("dq_z/dxi is unbounded at the leading edge: 1/(dq_z/dxi) -> 0 as xi -> 0+",
@@ -484,7 +487,7 @@ def _remark_b2_nonstrict():
     resid = qy - mu * ramp  # (76a) strict says < 0
     pt = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, c: sp.Rational(1, 10), xi: sp.Rational(1, 20)}
     return ClaimBody(
-        paper=None, derived=sp.Eq(sp.Symbol("q_y - mu q_z"), resid.subs(sig_0, mu * c / k)),
+        paper=None, derived=sp.Eq((QY(xi, s) - mu * q(xi)), resid.subs(sig_0, mu * c / k)),
         steps=[("trapezoid on its ramp", sp.Eq(q(xi), ramp)),
                ("condition of (76a) with equality", sp.Eq(k * sig_0, mu * c))],
         checks=[
@@ -571,7 +574,7 @@ def _lemma_b3():
                 _gap(qy_combined(0, "transient"), bound, xi).subs(q(xi), qz_par(xi)),
                 [cr, ic], {cr.label: (k * D / 2), ic.label: 1}, strict=strict,
                 given=list(interval_tr.items())))
-    qy = sp.Symbol("q_y^{(a)}")
+    qy = QY(xi, s)
     return ClaimBody(
         paper=[_le(sp.Abs(qy), mu * q(xi))],
         derived=sp.Eq(mu * qs / a ** 2 * D + mu * qz_par(xi - s), mu * qz_par(xi)),
@@ -601,7 +604,7 @@ def _lemma_b3_sharp():
     sum_ = sp.factor(sp.expand(worst + mu * qz_par(xi)))
     pt = {k: 2, mu: 1, qs: 1, a: 1, ph: 1, s: sp.Rational(1, 2), xi: sp.Rational(3, 2)}  # phi = phi_cr = 1
     return ClaimBody(
-        paper=None, derived=sp.Eq(sp.Symbol("q_y + mu q_z"), sum_),
+        paper=None, derived=sp.Eq((QY(xi, s) + mu * q(xi)), sum_),
         steps=[("IC at the discordant bound, phi > 0", sp.Eq(k * u0(xi - s), -mu * qz_par(xi - s)))],
         checks=[
             ExactEqual("q_y + mu q_z = k (phi + phi_cr) s (2a - 2xi + s)/2", worst + mu * qz_par(xi),
@@ -635,7 +638,7 @@ def _lemma_b4():
         checks.append(Certificate(f"({lab}) transient part, any xi in [s, 2a]: the gap is the IC margin (48)",
                                   _gap(qy_combined(0, "transient"), bound).subs(q(xi), qz_par(xi)),
                                   [ic], {ic.label: 1}, strict=False, given=list(at.items())))
-    qy = sp.Symbol("q_y^{(a)}")
+    qy = QY(xi, s)
     return ClaimBody(paper=[sp.Implies(sp.Eq(phi, phicr), _le(qy, mu * q(xi))),
                             sp.Implies(sp.Eq(phi, -phicr), _ge(qy, -mu * q(xi)))],
                      derived=sp.Eq(mu * qz_par(xi) - qy_combined(0, "transient").subs(phi, PHI_CR),
@@ -684,7 +687,7 @@ def _lemma_b5():
                     sg * later - mu * qz_par(xi + ds), [start, cr],
                     {start.label: 1, cr.label: (k * Dm / 2).subs(xi, a + v)}, strict=strict,
                     given=[(xi, a + v)]))
-    return ClaimBody(paper=None, derived=sp.Eq(sp.Symbol("Delta q_y"), k * phi / 2 * ds * (2 * a - 2 * xi - ds)),
+    return ClaimBody(paper=None, derived=sp.Eq((QY(xi + ds, s + ds) - QY(xi, s)), k * phi / 2 * ds * (2 * a - 2 * xi - ds)),
                      steps=[("bristle at xi >= a: xi = a + v, v >= 0", sp.Eq(xi, a + v)),
                             ("then -(2a - 2xi - delta_s) delta_s", sp.expand(Dm.subs(xi, a + v)))],
                      notes="The statement has no equation number; it is keyed by the solutions (50), (51) it "
@@ -701,7 +704,7 @@ def _lemma_b5_front():
     pt = {k: 2, mu: 1, qs: 1, a: 1, phi: sp.Rational(1, 2), s: 1, ds: sp.Rational(1, 10), xi: 0}
     later0 = qy_combined(0, "steady", at=(xi + ds, s + ds))
     return ClaimBody(
-        paper=None, derived=sp.Eq(sp.Symbol("q_y(delta_s, s + delta_s)"), sp.factor(later0.subs(xi, 0))),
+        paper=None, derived=sp.Eq(QY(ds, s + ds), sp.factor(later0.subs(xi, 0))),
         checks=[ExactZero("on the leading edge q_y(0, s) = mu q_z(0) = 0", lambda: qy_combined(0, "steady").subs(xi, 0)),
                 Counterexample("from xi = 0, |q_y(delta_s, s + delta_s)| >= mu q_z(delta_s): "
                                "mu q_z(delta_s) - q_y(delta_s, s + delta_s) > 0 at phi = phi_cr/2",

@@ -23,7 +23,7 @@ from brushsym.verify import run_claims
 from conftest import DOCS as DOCS_SRC
 from conftest import sphinx_build
 
-PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "coverage", "errata", "numeric", "api"]
+PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "appB_lemmas", "coverage", "errata", "numeric", "api"]
 FIGURES = ["figure_transient_lateral_slip", "figure_transient_spin"]
 EXACT_FIGURES = {"sect3": ["brushsym.plots_exact.figure_exact_circles",
                            "brushsym.plots_exact.figure_exact_travelling_edge"],
@@ -89,7 +89,7 @@ def test_each_claim_is_on_the_page_of_its_section(docs_build):
         name, _ = claim_fragment(docs_build, c.id)
         module = c.module.rsplit(".", 1)[-1]
         assert name == {"sect2_model": "sect2", "sect3_exact": "sect3", "appA_exact_patches": "appA",
-                        "sect4_1_classic": "sect4_1"}.get(module, name), c.id
+                        "sect4_1_classic": "sect4_1", "appB_lemmas": "appB_lemmas"}.get(module, name), c.id
 
 
 def _math_texts(frag):
@@ -139,7 +139,7 @@ def test_coverage_lists_equations_1_to_87(docs_build):
     # claims are linked to their anchors
     for n, _, claims, _, _ in rows:
         for c in claims:
-            assert re.search(rf'href="(sect[\w.]*|appA)\.html#claim-{re.escape(c.id)}"', doc), (n, c.id)
+            assert re.search(rf'href="(sect[\w.]*|appA|appB_lemmas)\.html#claim-{re.escape(c.id)}"', doc), (n, c.id)
     n_claim = sum(r[4] == "claim" for r in rows)
     assert f"{n_claim} are covered by claims" in text_of(doc)
 
