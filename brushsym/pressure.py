@@ -35,7 +35,6 @@ The parabola (49) is :meth:`Pressure.parabola`.
 from __future__ import annotations
 
 import dataclasses
-from typing import Callable
 
 import mpmath
 import numpy as np

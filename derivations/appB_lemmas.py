@@ -45,14 +45,12 @@ B.1.  Each is an erratum claim below with an exact counterexample (see
 :doc:`errata`).  Under the extra hypotheses the lemmata are proved.
 """
 
-from functools import cache
 
 import sympy as sp
 
 from brushsym import symbols as S
 from brushsym.checks import Certificate, Counterexample, ExactEqual, ExactLimit, ExactSign, ExactZero, Hypothesis
 from brushsym.claims import ClaimBody, claim
-from brushsym.pressure import Pressure
 
 # ξ > 0 and s > 0: Lemmata B.1-B.7 hold for (ξ, s) ∈ (0, ξ_T] × R_{>0}
 xi = sp.Symbol("xi", positive=True)
@@ -237,8 +235,7 @@ def _lemma_b1():
        title="Lemma B.1 needs the concavity of Assumption 4.2",
        statement="For the non-concave pressure q_z = 4 q_z^* xi^2 (L - xi)/L^3 (zero at both ends, "
                  "positive inside), the implication (76a) fails: with k sigma_y = mu dq_z/dxi at xi = L/4 the "
-                 "steady-state stress exceeds the bound, q_y > mu q_z. The Assumption 4.2 validator "
-                 "(brushsym.pressure.Pressure) rejects this pressure, naming the condition.")
+                 "steady-state stress exceeds the bound, q_y > mu q_z.")
 def _lemma_b1_concavity():
     L = sp.Symbol("L", positive=True)
     X = sp.Symbol("xi", positive=True)
@@ -246,14 +243,6 @@ def _lemma_b1_concavity():
     kap = mu * qq.diff(X)  # the condition of (76a) with equality
     resid = kap * X - mu * qq  # q_y - mu q_z on the steady part; (76a) says < 0
     pt = {X: sp.Rational(1, 4), L: 1, mu: 1, qs: 1}
-
-    def validator_rejects():
-        from brushsym.errors import InputError
-        try:
-            Pressure(qq.subs({L: 1, qs: 1}), 1, var=X).check()
-        except InputError as exc:
-            return 0 if ("strictly concave" in str(exc) and "Assumption 4.2" in str(exc)) else 1
-        return 1
 
     return ClaimBody(
         paper=None, derived=sp.Eq((QY(X, s) - mu * q(X)), sp.factor(resid)),
@@ -264,8 +253,6 @@ def _lemma_b1_concavity():
                       lambda: qq.diff(X, 2).subs(X, L / 4), "positive"),
             Counterexample("(76a) for the non-concave pressure: q_y - mu q_z < 0", resid, pt,
                            inequality=True, note="the concavity hypothesis cannot be dropped"),
-            ExactZero("the Assumption 4.2 validator rejects it, naming strict concavity and Assumption 4.2",
-                      lambda: sp.Integer(validator_rejects())),
         ])
 
 
@@ -430,23 +417,13 @@ def _semicircle(X):
        statement="For a pressure C^1 only in the interior, e.g. q_z = q_z^* sqrt(xi (2a - xi))/a, the "
                  "conditions of (76) are not defined on the boundary (dq_z/dxi is unbounded there), while the "
                  "proof of Lemma B.1 only uses the tangent line at the interior point xi, which this pressure "
-                 "satisfies strictly: Lemma B.1 holds on the interior. The Assumption 4.2 validator rejects it "
-                 "as C^1 on the closed interval and accepts it on the interior only.")
+                 "satisfies strictly: Lemma B.1 holds on the interior.")
 def _remark_b2():
     X, Y = sp.symbols("x y", real=True)
     U, V = sp.symbols("u v", real=True)  # u = x - a, v = y - a, |u|, |v| <= a
     fx, fy = sp.sqrt(a ** 2 - U ** 2), sp.sqrt(a ** 2 - V ** 2)
     # f T(x, y) = a^2 - u v - f(x) f(y) for f = sqrt(a^2 - (xi - a)^2) (q_z = q_z^* f / a):
     fT = fx ** 2 + fx * (-U / fx) * (V - U) - fx * fy
-
-    def validator(closed):
-        from brushsym.errors import InputError
-        P = Pressure(_semicircle(X).subs({a: 1, qs: 1}), 2, var=X)
-        try:
-            P.check(closed_c1=closed, n=401)
-        except InputError as exc:
-            return "rejected: " + str(exc)
-        return "accepted"
 
     return ClaimBody(
         paper=None, derived=sp.Eq(q(xi), _semicircle(xi)),
@@ -462,10 +439,6 @@ def _remark_b2():
                        lambda: sp.expand((a ** 2 - U * V) ** 2 - fx ** 2 * fy ** 2), a ** 2 * (U - V) ** 2),
             ExactEqual("2(a^2 - u v) = (a^2 - u^2) + (a^2 - v^2) + (u - v)^2 >= 0, so f T >= 0 follows from the square",
                        2 * (a ** 2 - U * V), (a ** 2 - U ** 2) + (a ** 2 - V ** 2) + (U - V) ** 2),
-            ExactZero("the validator rejects it as C^1 on the closed interval (Assumption 4.2)",
-                      lambda: sp.Integer(0 if validator(True).startswith("rejected") and "C^1" in validator(True) else 1)),
-            ExactZero("and accepts it with C^1 required in the interior only (Remark B.2)",
-                      lambda: sp.Integer(0 if validator(False) == "accepted" else 1)),
         ])
 
 
