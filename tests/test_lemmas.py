@@ -306,3 +306,27 @@ def test_worst_onset_tends_to_the_lemma_bound():
     xb = P.A - P.SIGMA_Y / (P.PHI_CR - P.PHI)
     near = P.worst_onset_numeric(1e-4, 1)
     assert xb <= near <= xb + 1e-4  # the bound of Lemma B.6 is sharp as s -> 0+
+
+
+@settings(max_examples=30, deadline=None)
+@given(c=st.lists(st.floats(0, 1), min_size=3, max_size=3), sig=st.floats(-2, 2).filter(lambda t: abs(t) > 1e-3),
+       r1=st.floats(-1, 1), r2=st.floats(-1, 1), xi_=st.floats(1e-3, 1.0), s_=st.floats(1e-3, 1.5))
+def test_lemma_b1_on_random_strictly_concave_pressures(c, sig, r1, r2, xi_, s_):
+    """q_z = xi (1 - xi)(c0 + c1 xi + c2 (1 - xi)) + ... accepted by the validator; k = mu = 1; a
+    random admissible IC q_y0 = q_z r, |r| <= 1; (76) checked numerically at (xi, s)."""
+    X = S.xi
+    c0, c1, c2 = (sp.Rational(round(v * 100), 100) for v in c)
+    expr = X * (1 - X) * (1 + c0 + c1 * X ** 2 + c2 * (1 - X) ** 2)
+    try:
+        Pressure(expr, 1).check()
+    except InputError:
+        return  # not strictly concave: outside the lemma's hypotheses
+    f = sp.lambdify(X, expr)
+    fp = sp.lambdify(X, expr.diff(X))
+    r = lambda t: (r1 * np.cos(4 * t) + r2 * np.sin(7 * t)) / 2  # noqa: E731
+    qy = sig * xi_ if xi_ < s_ else sig * s_ + f(xi_ - s_) * r(xi_ - s_)
+    kap, slope, bound = abs(sig), fp(xi_), f(xi_)
+    if kap <= slope:  # (76a)/(76c)
+        assert (qy < bound) if sig > 0 else (qy > -bound)
+    if kap >= -slope:  # (76b)/(76d)
+        assert (qy > -bound) if sig > 0 else (qy < bound)
