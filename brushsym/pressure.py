@@ -258,12 +258,17 @@ class Pressure:
             for t, q in zip(grid, vals):
                 if q < -tol * scale:
                     self._fail(_NONNEG, equation, f"{self.name}({mpmath.nstr(t, 8)}) = {mpmath.nstr(q, 8)} < 0")
+            flat = None  # strictness: q_z'' may vanish at isolated points, not on two neighbours
             for t in grid:
                 c = mpmath.mpmathify(f2(t))
                 bad = (c > 0) if strict else (c > tol * scale / Lm ** 2)
                 if not mpmath.isfinite(c) or bad:
                     self._fail(concave, equation, f"q_z''({mpmath.nstr(t, 8)}) = {mpmath.nstr(c, 8)} > 0 "
                                                   f"at xi = {mpmath.nstr(t, 8)}")
+                if strict and c == 0 and flat is not None:
+                    self._fail(concave, equation, f"q_z'' = 0 at xi = {mpmath.nstr(flat, 8)} and "
+                                                  f"{mpmath.nstr(t, 8)}: linear between them")
+                flat = t if c == 0 else None
         rows.append((_NONNEG, "numeric", f"{n} interior grid points at {dps} digits (evidence, not a proof)"))
         rows.append((concave, "numeric", f"q_z'' (symbolic) at {n} interior grid points at {dps} digits "
                                          f"(evidence, not a proof)"))

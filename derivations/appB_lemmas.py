@@ -516,6 +516,8 @@ def _lemma_b3():
     interval_steady = {a: xi + w}  # xi <= a
     interval_tr = {xi: s + v, a: s + v + w}  # s <= xi <= a
     D = s * (2 * a - 2 * xi + s)
+    checks.append(ExactZero("xi = 0: q_y = mu q_z = 0, the non-strict bound holds with equality",
+                            lambda: sp.Matrix([qy_combined(0, "steady").subs(xi, 0), qz_par(sp.S.Zero)])))
     checks.append(ExactEqual("steady part: q_y = (phi/phi_cr) mu q_z(xi)",
                              qy_combined(0, "steady"), phi / PHI_CR * mu * qz_par(xi)))
     checks.append(ExactSign("(84) step 1: s(2a - 2xi + s) > 0 on s <= xi <= a (xi = s + v, a = s + v + w)",

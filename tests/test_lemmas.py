@@ -263,6 +263,12 @@ def test_validator_strict_and_non_strict_concavity():
         Pressure(trapezoid, 1).check()
     rep = Pressure(trapezoid, 1).check(strict=False)
     assert "Remark B.1" in str(rep)
+    ramp = sp.Piecewise((S.xi, S.xi < sp.Rational(3, 10)), (sp.Rational(3, 10), S.xi < sp.Rational(7, 10)),
+                        (1 - S.xi, True))
+    with pytest.raises(InputError, match="linear between them"):
+        Pressure(ramp, 1).check(closed_c1=False, n=101)
+    rep = Pressure(sp.sin(sp.pi * S.xi), 1).check(n=101)
+    assert not rep.exact and "30 digits" in str(rep)
 
 
 def test_validator_c1_on_the_closed_interval():
