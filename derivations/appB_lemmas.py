@@ -320,7 +320,8 @@ def _paper_81():
                  r"q_y^{(a)}(\xi + \delta s, \eta, s + \delta s) > \mu q_z(\xi + \delta s, \eta) \qquad (81a)")
 def _lemma_b2():
     checks, steps = lemma_b2_checks(strict=True)
-    return ClaimBody(paper=_paper_81(), derived=None, steps=steps, checks=checks,
+    return ClaimBody(paper=_paper_81(), derived=sp.Eq(QY(xi + ds, s + ds) - QY(xi, s), k * S.sigma_y * ds),
+                     steps=steps, checks=checks,
                      notes="The contrapositive of Lemma B.1 is used where the paper writes 'owing to (76a)' "
                            "('(76b)'): it holds for xi > 0 and needs the admissible IC (48), which B.1 assumes.")
 
@@ -404,7 +405,8 @@ def _remark_b1():
         checks.append(ExactZero(f"at xi = 0 (sigma_y {'>= 0' if sig is sig_0 else '< 0'}): q_y = mu q_z = 0, "
                                 f"the non-strict (76) hold with equality",
                                 lambda sig=sig: qy_lateral(sig, "steady").subs(xi, 0) - mu * q(0), given=BOUNDARY))
-    return ClaimBody(paper=None, derived=None, steps=steps + st2, checks=checks + c2)
+    X, Y = sp.symbols("x y", real=True)
+    return ClaimBody(paper=None, derived=_ge(TF(X, Y), 0), steps=steps + st2, checks=checks + c2)
 
 
 def _semicircle(X):
@@ -735,8 +737,13 @@ def _lemma_b6():
                 f"{'' if bound == 'upper' else '-'}mu q_z", gap, hyps, mults, strict=True))
         steps.append((f"({lab}), sigma_y {'> 0' if sig is sig_p else '< 0'}: condition as h >= 0",
                       _ge(cond_expr.subs(PHI_CR, phicr), 0)))
-    return ClaimBody(paper=None, derived=None, steps=steps, checks=checks,
-                     notes="phi_cr = 2 mu q_z^*/(k a^2) is substituted throughout; the multipliers k xi, k s, "
+    sp_ = sp.Symbol("sigma_y", positive=True)
+    gap86a = k * xi * ((phicr - phi) * (a - xi) - sp_) + k * xi ** 2 * (phicr - phi) / 2
+    checks.append(ExactEqual("the gap of (86a) on the steady part, as shown", mu * qz_par(xi)
+                             - qy_combined(sp_, "steady"), gap86a.subs(phicr, PHI_CR)))
+    return ClaimBody(paper=None, derived=sp.Eq(mu * q(xi) - QY(xi, s), gap86a), steps=steps, checks=checks,
+                     notes="The derived form is the gap of (86a) on the steady part. "
+                           "phi_cr = 2 mu q_z^*/(k a^2) is substituted throughout; the multipliers k xi, k s, "
                            "k xi^2/2, k s^2/2 are positive for xi, s > 0, so no restriction on xi in (0, 2a] "
                            "is needed beyond the condition itself.")
 
@@ -777,7 +784,9 @@ def _lemma_b7():
                 f"{'' if sg > 0 else '-'}mu q_z(xi + delta_s), by the start, ({src}) and |phi| < phi_cr",
                 sg * later - mu * qz_par(xi + ds), [start, h6, cr],
                 {start.label: 1, h6.label: k * ds, cr.label: k * ds ** 2 / 2}, strict=True))
-    return ClaimBody(paper=None, derived=None, checks=checks,
+    return ClaimBody(paper=None, checks=checks,
+                     derived=sp.Eq(QY(xi + ds, s + ds) - QY(xi, s),
+                                   k * S.sigma_y * ds + k * phi / 2 * ds * (2 * a - 2 * xi - ds)),
                      steps=[(f"({lab}): by the contrapositive of ({src}), valid for xi in (0, 2a] under (48)",
                              _gt(b6.subs(PHI_CR, phicr), 0)) for lab, sig, bound, src, b6, crs in _b7_cases()])
 
