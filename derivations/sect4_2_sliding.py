@@ -732,3 +732,31 @@ def _sliding_kernel(case):
 
 for _c in ("lateral", "spin", "combined"):
     _sliding_kernel(_c)
+
+
+def closed_form_numpy(case, ic, qz_fn=None):
+    """NumPy function ``f(xi, s, sigma_y, phi, a, k, mu, qz_star)`` of the global solution (45)
+    of ``case``, lambdified from :func:`global_solution`, with the IC ``ic(xi)`` and, for pure
+    lateral slip, any pressure ``qz_fn(xi)`` (default: the parabola 49).  For the generated
+    evaluators with the parabola see ``brushsym.numeric.brushsym_numeric.sliding_u_<case>``;
+    this one serves the general pressures of pure lateral slip (tests, figures)."""
+    import numpy as np
+
+    u, _, _ = global_solution(case)
+    names = {"u_y0": lambda z: np.asarray(ic(np.asarray(z, float)), float)}
+    if case == "lateral":
+        u = u.subs(S.u_y0(xi - s, eta), u0(xi - s))
+        if qz_fn is None:
+            u = u.subs(qz(xi, eta), parabola())
+        else:
+            u = u.subs(qz(xi, eta), sp.Function("qz_user")(xi))
+            names["qz_user"] = lambda z: np.asarray(qz_fn(np.asarray(z, float)), float)
+    f = sp.lambdify([xi, s, sy, phi, a, k, mu, qs], u, modules=[names, "numpy"])
+
+    def ev(xi_, s_, sigma_y=0.0, phi_=0.0, a_=1.0, k_=1.0, mu_=1.0, qz_star=1.0):
+        xi_ = np.asarray(xi_, float)
+        # the IC is only used ahead of the travelling edge; elsewhere evaluate it at 0
+        with np.errstate(all="ignore"):
+            return np.broadcast_to(f(xi_, s_, sigma_y, phi_, a_, k_, mu_, qz_star), xi_.shape)
+
+    return ev

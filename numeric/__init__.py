@@ -13,6 +13,9 @@
 #   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
 #   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
 #   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
+#   sliding_u_combined: sliding.combined_global (brushsym.derivations.sect4_2_sliding)
+#   sliding_u_lateral: sliding.lateral_global (brushsym.derivations.sect4_2_sliding)
+#   sliding_u_spin: sliding.spin_global (brushsym.derivations.sect4_2_sliding)
 """Generated evaluators of brushsym: the NumPy module :mod:`brushsym.numeric.brushsym_numeric`
 and the C99 library ``brushsym_numeric.h`` / ``brushsym_numeric.c``.
 

@@ -14,6 +14,9 @@
  *   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
  *   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
+ *   sliding_u_combined: sliding.combined_global (brushsym.derivations.sect4_2_sliding)
+ *   sliding_u_lateral: sliding.lateral_global (brushsym.derivations.sect4_2_sliding)
+ *   sliding_u_spin: sliding.spin_global (brushsym.derivations.sect4_2_sliding)
  */
 
 #include "brushsym_numeric.h"
@@ -219,6 +222,17 @@ static inline double brushsym_ellipse_depth_(double x, double y, double a, doubl
     }
 }
 
+/* the lesser / greater of a and b, NaN if either is NaN (as numpy.minimum, numpy.maximum) */
+static inline double brushsym_min_(double a, double b)
+{
+    return (a < b || isnan(a)) ? a : b;
+}
+
+static inline double brushsym_max_(double a, double b)
+{
+    return (a > b || isnan(a)) ? a : b;
+}
+
 const char *brushsym_strerror(int code)
 {
     switch (code) {
@@ -237,6 +251,29 @@ const char *brushsym_strerror(int code)
     default:
         return "unknown status code";
     }
+}
+
+void brushsym_table1_eval(double p0, double *out, void *ctx)
+{
+    const brushsym_table1 *t = (const brushsym_table1 *)ctx;
+    double u, w;
+    size_t i;
+    if (!t || !t->values || t->n < 2 || !(t->dx > 0) || !isfinite(p0))
+        return;
+    u = (p0 - t->x0) / t->dx;
+    if (!(u >= -1e-12 * (double)(t->n - 1) && u <= (1 + 1e-12) * (double)(t->n - 1)))
+        return;
+    if (u <= 0) {
+        out[0] = t->values[0];
+        return;
+    }
+    i = (size_t)u;
+    if (i >= t->n - 1)
+        i = t->n - 2;
+    w = u - (double)i;
+    if (w > 1)
+        w = 1;
+    out[0] = (1 - w) * t->values[i] + w * t->values[i + 1];
 }
 
 /* ------------------------------------------------------------------------ */
@@ -2473,6 +2510,636 @@ int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, con
         if (!isfinite(gamma_S[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
                                   "condition finite output gamma_S (sliding-edge function, N/m^2) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* sliding_u_combined */
+/* ------------------------------------------------------------------------ */
+
+/* a > 0 (semilength of the patch), Eq. (49) */
+static int sliding_u_combined_check0_(double a)
+{
+    return a > 0;
+}
+
+/* k > 0 (bristle stiffness), Eq. (8) */
+static int sliding_u_combined_check1_(double k)
+{
+    return k > 0;
+}
+
+/* mu > 0 (friction coefficient), Eq. (4) */
+static int sliding_u_combined_check2_(double mu)
+{
+    return mu > 0;
+}
+
+/* q_z^* > 0 (maximum pressure), Eq. (49) */
+static int sliding_u_combined_check3_(double qz_star)
+{
+    return qz_star > 0;
+}
+
+/* 0 <= xi <= 2a (point of the patch), Eq. (49) */
+static int sliding_u_combined_check4_(double xi, double a)
+{
+    return (xi >= 0) && (xi <= 2*a);
+}
+
+/* s >= 0 (travelled distance), Eq. (41) */
+static int sliding_u_combined_check5_(double s)
+{
+    return s >= 0;
+}
+
+/* subcritical spin |phi| < phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.6-B.7), Eq. (52) */
+static int sliding_u_combined_check6_(double phi, double a, double k, double mu, double qz_star)
+{
+    return fabs(phi) < 2*mu*qz_star/(a*a*k);
+}
+
+/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+static int sliding_u_combined_check7_(double xi, double s, double a, double k, double mu,
+                                      double qz_star, brushsym_callback1 ic, void *ic_ctx,
+                                      const char **msg)
+{
+    const double _t0 = brushsym_max_(0, -s + xi);
+    double _ic0[1] = {NAN};
+    ic(_t0, _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t1 = mu*qz_star;
+    if (!(k*fabs(_ic0[0]) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1)) {
+        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative) violated, Eq. (48)";
+        return BRUSHSYM_E_CONDITION;
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_combined at one point */
+static int sliding_u_combined_point_(double xi, double s, double sigma_y, double phi, double a,
+                                     double k, double mu, double qz_star, brushsym_callback1 ic,
+                                     void *ic_ctx, double *uy, const char **msg)
+{
+    const double _t2 = -xi;
+    double _ic0[1] = {NAN};
+    ic(brushsym_max_(0, -_t2 - s), _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t3 = s > xi;
+    const double _t4 = 2*a;
+    const double _t5 = _t2 + _t4;
+    const double _t6 = _t5*mu*qz_star*xi/(a*a);
+    if (_t3 && ((s <= xi) || (_t6 >= (1.0/2.0)*k*fabs(xi*(_t5*phi + 2*sigma_y)))) && (_t3 || (_t6 >= k*fabs(_ic0[0] + (1.0/2.0)*phi*s*(_t4 + s - 2*xi) + s*sigma_y)))) {
+        *uy = (1.0/2.0)*phi*xi*(2*a - xi) + sigma_y*xi;
+    } else {
+        const double _t7 = 2*a;
+        const double _t8 = _t7 - xi;
+        const double _t9 = _t8*mu*qz_star*xi/(a*a);
+        if (((s <= xi) || (_t9 >= (1.0/2.0)*k*fabs(xi*(_t8*phi + 2*sigma_y)))) && ((s > xi) || (_t9 >= k*fabs(_ic0[0] + (1.0/2.0)*phi*s*(_t7 + s - 2*xi) + s*sigma_y)))) {
+            *uy = _ic0[0] + (1.0/2.0)*phi*s*(2*a + s - 2*xi) + s*sigma_y;
+        } else {
+            const double _t10 = 2*a;
+            if (((s <= xi) || (xi*(phi*(_t10 - xi) + 2*sigma_y) > 0)) && ((s > xi) || (_ic0[0] + (1.0/2.0)*phi*s*(_t10 + s - 2*xi) + s*sigma_y > 0))) {
+                *uy = mu*qz_star*xi*(2*a - xi)/(a*a*k);
+            } else {
+                *uy = -mu*qz_star*xi*(2*a - xi)/(a*a*k);
+            }
+        }
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_combined: the message of each test of sliding_u_combined_tests0_, in order */
+static const char *const sliding_u_combined_tests0_message[] = {
+    "condition xi finite violated",
+    "condition s finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition a finite violated",
+    "condition k finite violated",
+    "condition mu finite violated",
+    "condition qz_star finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (49)",
+    "condition k > 0 (bristle stiffness) violated, Eq. (8)",
+    "condition mu > 0 (friction coefficient) violated, Eq. (4)",
+    "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch) violated, Eq. (49)",
+    "condition s >= 0 (travelled distance) violated, Eq. (41)",
+    "condition subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7) violated, Eq. (52)"
+};
+
+/* sliding_u_combined at one point, every argument finite and 7 conditions calling no callback:
+   the number (1-based) of the first failing test, or 0 */
+static int sliding_u_combined_tests0_(double xi, double s, double sigma_y, double phi, double a,
+                                      double k, double mu, double qz_star)
+{
+    if (!isfinite(xi))
+        return 1;
+    if (!isfinite(s))
+        return 2;
+    if (!isfinite(sigma_y))
+        return 3;
+    if (!isfinite(phi))
+        return 4;
+    if (!isfinite(a))
+        return 5;
+    if (!isfinite(k))
+        return 6;
+    if (!isfinite(mu))
+        return 7;
+    if (!isfinite(qz_star))
+        return 8;
+    if (!sliding_u_combined_check0_(a))
+        return 9;
+    if (!sliding_u_combined_check1_(k))
+        return 10;
+    if (!sliding_u_combined_check2_(mu))
+        return 11;
+    if (!sliding_u_combined_check3_(qz_star))
+        return 12;
+    if (!sliding_u_combined_check4_(xi, a))
+        return 13;
+    if (!sliding_u_combined_check5_(s))
+        return 14;
+    if (!sliding_u_combined_check6_(phi, a, k, mu, qz_star))
+        return 15;
+    return 0;
+}
+
+/* sliding_u_combined: see brushsym_numeric.h */
+int brushsym_sliding_u_combined(size_t n, const double *xi, const double *s, const double *sigma_y,
+                                const double *phi, const double *a, const double *k,
+                                const double *mu, const double *qz_star, brushsym_callback1 ic,
+                                void *ic_ctx, double *uy, brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    int rc;
+    const char *msg = "";
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!xi || !s || !sigma_y || !phi || !a || !k || !mu || !qz_star || !uy))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    if (!ic)
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for the callback ic");
+    /* every argument finite and 7 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = sliding_u_combined_tests0_(xi[i], s[i], sigma_y[i], phi[i], a[i], k[i],
+                                                 mu[i], qz_star[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 8 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              sliding_u_combined_tests0_message[bad - 1]);
+    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_combined_check7_(xi[i], s[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx,
+                                        &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+    }
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_combined_point_(xi[i], s[i], sigma_y[i], phi[i], a[i], k[i], mu[i],
+                                       qz_star[i], ic, ic_ctx, &uy[i], &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+        if (!isfinite(uy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output uy (lateral deflection u_y, m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* sliding_u_lateral */
+/* ------------------------------------------------------------------------ */
+
+/* a > 0 (semilength of the patch), Eq. (49) */
+static int sliding_u_lateral_check0_(double a)
+{
+    return a > 0;
+}
+
+/* k > 0 (bristle stiffness), Eq. (8) */
+static int sliding_u_lateral_check1_(double k)
+{
+    return k > 0;
+}
+
+/* mu > 0 (friction coefficient), Eq. (4) */
+static int sliding_u_lateral_check2_(double mu)
+{
+    return mu > 0;
+}
+
+/* q_z^* > 0 (maximum pressure), Eq. (49) */
+static int sliding_u_lateral_check3_(double qz_star)
+{
+    return qz_star > 0;
+}
+
+/* 0 <= xi <= 2a (point of the patch), Eq. (49) */
+static int sliding_u_lateral_check4_(double xi, double a)
+{
+    return (xi >= 0) && (xi <= 2*a);
+}
+
+/* s >= 0 (travelled distance), Eq. (41) */
+static int sliding_u_lateral_check5_(double s)
+{
+    return s >= 0;
+}
+
+/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+static int sliding_u_lateral_check6_(double xi, double s, double a, double k, double mu,
+                                     double qz_star, brushsym_callback1 ic, void *ic_ctx,
+                                     const char **msg)
+{
+    const double _t0 = brushsym_max_(0, -s + xi);
+    double _ic0[1] = {NAN};
+    ic(_t0, _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t1 = mu*qz_star;
+    if (!(k*fabs(_ic0[0]) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1)) {
+        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative) violated, Eq. (48)";
+        return BRUSHSYM_E_CONDITION;
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_lateral at one point */
+static int sliding_u_lateral_point_(double xi, double s, double sigma_y, double a, double k,
+                                    double mu, double qz_star, brushsym_callback1 ic, void *ic_ctx,
+                                    double *uy, const char **msg)
+{
+    const double _t2 = -xi;
+    double _ic0[1] = {NAN};
+    ic(brushsym_max_(0, -_t2 - s), _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t3 = s > xi;
+    const double _t4 = mu*qz_star*xi*(_t2 + 2*a)/(a*a);
+    if (_t3 && (_t3 || (_t4 >= k*fabs(_ic0[0] + s*sigma_y))) && ((s <= xi) || (k*fabs(sigma_y*xi) <= _t4))) {
+        *uy = sigma_y*xi;
+    } else {
+        const double _t5 = mu*qz_star*xi*(2*a - xi)/(a*a);
+        if (((s <= xi) || (k*fabs(sigma_y*xi) <= _t5)) && ((s > xi) || (_t5 >= k*fabs(_ic0[0] + s*sigma_y)))) {
+            *uy = _ic0[0] + s*sigma_y;
+        } else {
+            if (((s <= xi) || (sigma_y*xi > 0)) && ((s > xi) || (_ic0[0] + s*sigma_y > 0))) {
+                *uy = mu*qz_star*xi*(2*a - xi)/(a*a*k);
+            } else {
+                *uy = -mu*qz_star*xi*(2*a - xi)/(a*a*k);
+            }
+        }
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_lateral: the message of each test of sliding_u_lateral_tests0_, in order */
+static const char *const sliding_u_lateral_tests0_message[] = {
+    "condition xi finite violated",
+    "condition s finite violated",
+    "condition sigma_y finite violated",
+    "condition a finite violated",
+    "condition k finite violated",
+    "condition mu finite violated",
+    "condition qz_star finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (49)",
+    "condition k > 0 (bristle stiffness) violated, Eq. (8)",
+    "condition mu > 0 (friction coefficient) violated, Eq. (4)",
+    "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch) violated, Eq. (49)",
+    "condition s >= 0 (travelled distance) violated, Eq. (41)"
+};
+
+/* sliding_u_lateral at one point, every argument finite and 6 conditions calling no callback:
+   the number (1-based) of the first failing test, or 0 */
+static int sliding_u_lateral_tests0_(double xi, double s, double sigma_y, double a, double k,
+                                     double mu, double qz_star)
+{
+    if (!isfinite(xi))
+        return 1;
+    if (!isfinite(s))
+        return 2;
+    if (!isfinite(sigma_y))
+        return 3;
+    if (!isfinite(a))
+        return 4;
+    if (!isfinite(k))
+        return 5;
+    if (!isfinite(mu))
+        return 6;
+    if (!isfinite(qz_star))
+        return 7;
+    if (!sliding_u_lateral_check0_(a))
+        return 8;
+    if (!sliding_u_lateral_check1_(k))
+        return 9;
+    if (!sliding_u_lateral_check2_(mu))
+        return 10;
+    if (!sliding_u_lateral_check3_(qz_star))
+        return 11;
+    if (!sliding_u_lateral_check4_(xi, a))
+        return 12;
+    if (!sliding_u_lateral_check5_(s))
+        return 13;
+    return 0;
+}
+
+/* sliding_u_lateral: see brushsym_numeric.h */
+int brushsym_sliding_u_lateral(size_t n, const double *xi, const double *s, const double *sigma_y,
+                               const double *a, const double *k, const double *mu,
+                               const double *qz_star, brushsym_callback1 ic, void *ic_ctx,
+                               double *uy, brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    int rc;
+    const char *msg = "";
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!xi || !s || !sigma_y || !a || !k || !mu || !qz_star || !uy))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    if (!ic)
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for the callback ic");
+    /* every argument finite and 6 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = sliding_u_lateral_tests0_(xi[i], s[i], sigma_y[i], a[i], k[i], mu[i],
+                                                qz_star[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 7 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              sliding_u_lateral_tests0_message[bad - 1]);
+    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_lateral_check6_(xi[i], s[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx,
+                                       &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+    }
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_lateral_point_(xi[i], s[i], sigma_y[i], a[i], k[i], mu[i], qz_star[i], ic,
+                                      ic_ctx, &uy[i], &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+        if (!isfinite(uy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output uy (lateral deflection u_y, m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* sliding_u_spin */
+/* ------------------------------------------------------------------------ */
+
+/* a > 0 (semilength of the patch), Eq. (49) */
+static int sliding_u_spin_check0_(double a)
+{
+    return a > 0;
+}
+
+/* k > 0 (bristle stiffness), Eq. (8) */
+static int sliding_u_spin_check1_(double k)
+{
+    return k > 0;
+}
+
+/* mu > 0 (friction coefficient), Eq. (4) */
+static int sliding_u_spin_check2_(double mu)
+{
+    return mu > 0;
+}
+
+/* q_z^* > 0 (maximum pressure), Eq. (49) */
+static int sliding_u_spin_check3_(double qz_star)
+{
+    return qz_star > 0;
+}
+
+/* 0 <= xi <= 2a (point of the patch), Eq. (49) */
+static int sliding_u_spin_check4_(double xi, double a)
+{
+    return (xi >= 0) && (xi <= 2*a);
+}
+
+/* s >= 0 (travelled distance), Eq. (41) */
+static int sliding_u_spin_check5_(double s)
+{
+    return s >= 0;
+}
+
+/* non-supercritical spin |phi| <= phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.3-B.5), Eq. (50) */
+static int sliding_u_spin_check6_(double phi, double a, double k, double mu, double qz_star)
+{
+    return fabs(phi) <= 2.000000000002*mu*qz_star/(a*a*k);
+}
+
+/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+static int sliding_u_spin_check7_(double xi, double s, double a, double k, double mu,
+                                  double qz_star, brushsym_callback1 ic, void *ic_ctx,
+                                  const char **msg)
+{
+    const double _t0 = brushsym_max_(0, -s + xi);
+    double _ic0[1] = {NAN};
+    ic(_t0, _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t1 = mu*qz_star;
+    if (!(k*fabs(_ic0[0]) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1)) {
+        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative) violated, Eq. (48)";
+        return BRUSHSYM_E_CONDITION;
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_spin at one point */
+static int sliding_u_spin_point_(double xi, double s, double phi, double a, double k, double mu,
+                                 double qz_star, brushsym_callback1 ic, void *ic_ctx, double *uy,
+                                 const char **msg)
+{
+    const double _t2 = -xi;
+    double _ic0[1] = {NAN};
+    ic(brushsym_max_(0, -_t2 - s), _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t3 = s > xi;
+    const double _t4 = 2*a;
+    const double _t5 = _t2 + _t4;
+    const double _t6 = _t5*xi;
+    const double _t7 = 2*xi;
+    const double _t8 = mu*qz_star/(a*a);
+    if (_t3 && ((s <= xi) || (k*fabs(_t6*phi) <= _t5*_t7*_t8)) && (_t3 || (_t6*_t8 >= k*fabs(_ic0[0] + (1.0/2.0)*phi*s*(_t4 - _t7 + s))))) {
+        *uy = (1.0/2.0)*phi*xi*(2*a - xi);
+    } else {
+        const double _t9 = 2*a;
+        const double _t10 = _t9 - xi;
+        const double _t11 = _t10*xi;
+        const double _t12 = 2*xi;
+        const double _t13 = mu*qz_star/(a*a);
+        if (((s <= xi) || (k*fabs(_t11*phi) <= _t10*_t12*_t13)) && ((s > xi) || (_t11*_t13 >= k*fabs(_ic0[0] + (1.0/2.0)*phi*s*(-_t12 + _t9 + s))))) {
+            *uy = _ic0[0] + (1.0/2.0)*phi*s*(2*a + s - 2*xi);
+        } else {
+            const double _t14 = 2*a;
+            if (((s <= xi) || (phi*xi*(_t14 - xi) > 0)) && ((s > xi) || (_ic0[0] + (1.0/2.0)*phi*s*(_t14 + s - 2*xi) > 0))) {
+                *uy = mu*qz_star*xi*(2*a - xi)/(a*a*k);
+            } else {
+                *uy = -mu*qz_star*xi*(2*a - xi)/(a*a*k);
+            }
+        }
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_spin: the message of each test of sliding_u_spin_tests0_, in order */
+static const char *const sliding_u_spin_tests0_message[] = {
+    "condition xi finite violated",
+    "condition s finite violated",
+    "condition phi finite violated",
+    "condition a finite violated",
+    "condition k finite violated",
+    "condition mu finite violated",
+    "condition qz_star finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (49)",
+    "condition k > 0 (bristle stiffness) violated, Eq. (8)",
+    "condition mu > 0 (friction coefficient) violated, Eq. (4)",
+    "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch) violated, Eq. (49)",
+    "condition s >= 0 (travelled distance) violated, Eq. (41)",
+    "condition non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5) violated, Eq. (50)"
+};
+
+/* sliding_u_spin at one point, every argument finite and 7 conditions calling no callback: the
+   number (1-based) of the first failing test, or 0 */
+static int sliding_u_spin_tests0_(double xi, double s, double phi, double a, double k, double mu,
+                                  double qz_star)
+{
+    if (!isfinite(xi))
+        return 1;
+    if (!isfinite(s))
+        return 2;
+    if (!isfinite(phi))
+        return 3;
+    if (!isfinite(a))
+        return 4;
+    if (!isfinite(k))
+        return 5;
+    if (!isfinite(mu))
+        return 6;
+    if (!isfinite(qz_star))
+        return 7;
+    if (!sliding_u_spin_check0_(a))
+        return 8;
+    if (!sliding_u_spin_check1_(k))
+        return 9;
+    if (!sliding_u_spin_check2_(mu))
+        return 10;
+    if (!sliding_u_spin_check3_(qz_star))
+        return 11;
+    if (!sliding_u_spin_check4_(xi, a))
+        return 12;
+    if (!sliding_u_spin_check5_(s))
+        return 13;
+    if (!sliding_u_spin_check6_(phi, a, k, mu, qz_star))
+        return 14;
+    return 0;
+}
+
+/* sliding_u_spin: see brushsym_numeric.h */
+int brushsym_sliding_u_spin(size_t n, const double *xi, const double *s, const double *phi,
+                            const double *a, const double *k, const double *mu,
+                            const double *qz_star, brushsym_callback1 ic, void *ic_ctx, double *uy,
+                            brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    int rc;
+    const char *msg = "";
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!xi || !s || !phi || !a || !k || !mu || !qz_star || !uy))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    if (!ic)
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for the callback ic");
+    /* every argument finite and 7 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = sliding_u_spin_tests0_(xi[i], s[i], phi[i], a[i], k[i], mu[i], qz_star[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 7 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              sliding_u_spin_tests0_message[bad - 1]);
+    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_spin_check7_(xi[i], s[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx, &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+    }
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_spin_point_(xi[i], s[i], phi[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx,
+                                   &uy[i], &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+        if (!isfinite(uy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output uy (lateral deflection u_y, m) violated");
     }
     return BRUSHSYM_OK;
 }

@@ -13,6 +13,9 @@
 #   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
 #   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
 #   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
+#   sliding_u_combined: sliding.combined_global (brushsym.derivations.sect4_2_sliding)
+#   sliding_u_lateral: sliding.lateral_global (brushsym.derivations.sect4_2_sliding)
+#   sliding_u_spin: sliding.spin_global (brushsym.derivations.sect4_2_sliding)
 
 
 """NumPy evaluators of the verified closed forms of brushsym.
@@ -34,6 +37,9 @@ Kernels:
 * :func:`exact_u_steady_ellipse` (claim ``exact.ellipse.regular``)
 * :func:`exact_u_steady_rectangle` (claim ``exact.rectangle.regular``)
 * :func:`sliding_indicator` (claim ``model.sliding_indicator``)
+* :func:`sliding_u_combined` (claim ``sliding.combined_global``)
+* :func:`sliding_u_lateral` (claim ``sliding.lateral_global``)
+* :func:`sliding_u_spin` (claim ``sliding.spin_global``)
 """
 
 
@@ -381,6 +387,9 @@ __all__ = [
     'exact_u_steady_ellipse',
     'exact_u_steady_rectangle',
     'sliding_indicator',
+    'sliding_u_combined',
+    'sliding_u_lateral',
+    'sliding_u_spin',
     'ClassicForcesEllipseResult',
     'ClassicForcesRectangleResult',
     'ClassicUEllipseResult',
@@ -392,6 +401,9 @@ __all__ = [
     'ExactUSteadyEllipseResult',
     'ExactUSteadyRectangleResult',
     'SlidingIndicatorResult',
+    'SlidingUCombinedResult',
+    'SlidingULateralResult',
+    'SlidingUSpinResult',
     'InputError',
     'KERNELS',
 ]
@@ -476,6 +488,27 @@ KERNELS = {
         'callbacks': (),
         'claim': 'model.sliding_indicator',
         'module': 'brushsym.derivations.sect2_model',
+    },
+    'sliding_u_combined': {
+        'args': ('xi', 's', 'sigma_y', 'phi', 'a', 'k', 'mu', 'qz_star',),
+        'outputs': ('uy',),
+        'callbacks': (('ic', 1, 1),),
+        'claim': 'sliding.combined_global',
+        'module': 'brushsym.derivations.sect4_2_sliding',
+    },
+    'sliding_u_lateral': {
+        'args': ('xi', 's', 'sigma_y', 'a', 'k', 'mu', 'qz_star',),
+        'outputs': ('uy',),
+        'callbacks': (('ic', 1, 1),),
+        'claim': 'sliding.lateral_global',
+        'module': 'brushsym.derivations.sect4_2_sliding',
+    },
+    'sliding_u_spin': {
+        'args': ('xi', 's', 'phi', 'a', 'k', 'mu', 'qz_star',),
+        'outputs': ('uy',),
+        'callbacks': (('ic', 1, 1),),
+        'claim': 'sliding.spin_global',
+        'module': 'brushsym.derivations.sect4_2_sliding',
     },
 }
 
@@ -2548,3 +2581,539 @@ def sliding_indicator(ux, uy, qz, k, mu):
     gamma_S = _fit(-mu*qz + numpy.hypot(k*ux, k*uy), _shape)
     return SlidingIndicatorResult(*_finish(_shape, _sliding_indicator_outputs, (gamma_S,),
                                            _sliding_indicator_args, (ux, uy, qz, k, mu)))
+
+
+# ---------------------------------------------------------------------------
+# sliding_u_combined
+# ---------------------------------------------------------------------------
+
+
+SlidingUCombinedResult = collections.namedtuple('SlidingUCombinedResult', ('uy',))
+_sliding_u_combined_args = ('xi', 's', 'sigma_y', 'phi', 'a', 'k', 'mu', 'qz_star')
+_sliding_u_combined_outputs = (
+    'finite output uy (lateral deflection u_y, m)',
+)
+
+
+def _sliding_u_combined_b9(xi, sigma_y, phi, a):
+    """sliding_u_combined: the branch where ``(s > xi) & ((s <= xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(xi*(phi*(2*a - xi) + 2*sigma_y))/2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)))))`` holds."""
+    return ((1/2)*phi*xi*(2*a - xi) + sigma_y*xi,)
+
+
+def _sliding_u_combined_b11(xi, s, sigma_y, phi, a, _ic0_0):
+    """sliding_u_combined: the branch where ``((s <= xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(xi*(phi*(2*a - xi) + 2*sigma_y))/2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)))))`` holds."""
+    return (_ic0_0 + (1/2)*phi*s*(2*a + s - 2*xi) + s*sigma_y,)
+
+
+def _sliding_u_combined_b13(xi, a, k, mu, qz_star):
+    """sliding_u_combined: the branch where ``((s <= xi) | (xi*(phi*(2*a - xi) + 2*sigma_y) > 0)) & ((s > xi) | (phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)) > 0))`` holds."""
+    return (mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_combined_b14(xi, a, k, mu, qz_star):
+    """sliding_u_combined: the branch where ``((s <= xi) | (xi*(phi*(2*a - xi) + 2*sigma_y) > 0)) & ((s > xi) | (phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)) > 0))`` does not hold."""
+    return (-mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_combined_b12(xi, s, sigma_y, phi, a, k, mu, qz_star, _ic0_0, _at):
+    """sliding_u_combined: the branch where ``((s <= xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(xi*(phi*(2*a - xi) + 2*sigma_y))/2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)))))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t10 = 2*a
+    _m2 = numpy.broadcast_to(((s <= xi) | (xi*(phi*(_t10 - xi) + 2*sigma_y) > 0)) & ((s > xi) | (_ic0_0 + (1/2)*phi*s*(_t10 + s - 2*xi) + s*sigma_y > 0)), _shape)
+    _r12_0 = numpy.empty(_shape)
+    if _m2.any():
+        _r12_0[_m2], = _sliding_u_combined_b13(*_take(_m2, xi, a, k, mu, qz_star))
+    _not_m2 = ~_m2
+    if _not_m2.any():
+        _r12_0[_not_m2], = _sliding_u_combined_b14(*_take(_not_m2, xi, a, k, mu, qz_star))
+    return (_r12_0,)
+
+
+def _sliding_u_combined_b10(xi, s, sigma_y, phi, a, k, mu, qz_star, _ic0_0, _at):
+    """sliding_u_combined: the branch where ``(s > xi) & ((s <= xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(xi*(phi*(2*a - xi) + 2*sigma_y))/2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)))))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t7 = 2*a
+    _t8 = _t7 - xi
+    _t9 = _t8*mu*qz_star*xi/(a*a)
+    _m1 = numpy.broadcast_to(((s <= xi) | (_t9 >= (1/2)*k*numpy.abs(xi*(_t8*phi + 2*sigma_y)))) & ((s > xi) | (_t9 >= k*numpy.abs(_ic0_0 + (1/2)*phi*s*(_t7 + s - 2*xi) + s*sigma_y))), _shape)
+    _r10_0 = numpy.empty(_shape)
+    if _m1.any():
+        _r10_0[_m1], = _sliding_u_combined_b11(*_take(_m1, xi, s, sigma_y, phi, a, _ic0_0))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r10_0[_not_m1], = _sliding_u_combined_b12(*_take(_not_m1, xi, s, sigma_y, phi, a, k, mu, qz_star, _ic0_0),
+                                                   _Points(_at, _not_m1))
+    return (_r10_0,)
+
+
+def sliding_u_combined(xi, s, sigma_y, phi, a, k, mu, qz_star, ic):
+    """Lateral bristle deflection u_y of the classic theory with limited friction after a step to
+    combined lateral slip and spin at s = 0, Eqs. (45), (47), (52), (53), on the thin tyre with
+    the parabolic pressure (49), starting from the admissible initial condition u_y0 (Eq. 48).
+
+    Generated from claim ``sliding.combined_global`` (``brushsym.derivations.sect4_2_sliding``)
+    by ``brushsym codegen``.
+
+    Parameters
+    ----------
+    xi : array_like
+        distance from the leading edge (Eq. 37) [m]
+    s : array_like
+        travelled distance since the slip step [m]
+    sigma_y : array_like
+        theoretical lateral slip [-]
+    phi : array_like
+        spin [1/m]
+    a : array_like
+        semilength of the patch [m]
+    k : array_like
+        bristle stiffness per unit area [N/m^3]
+    mu : array_like
+        friction coefficient [-]
+    qz_star : array_like
+        maximum pressure q_z^* of the parabola (49) [N/m^2]
+    ic : callable
+        ``ic(xi) -> (U_y0)``: initial lateral deflection u_y0 at distance xi from the leading
+        edge, in m; called at max(xi - s, 0) and must satisfy k |u_y0| <= mu q_z (Eq. 48), hence
+        vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s + xi))``), on
+        the points that need it, with float64 arrays of equal shape (fresh copies: the callback
+        may modify them); returns 1 array_like broadcastable to that shape, finite.
+
+    Returns
+    -------
+    SlidingUCombinedResult
+        Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
+        arguments are scalars):
+
+        * ``uy``: lateral deflection u_y [m]
+
+    Raises
+    ------
+    InputError
+        Naming the violated condition, its equation in the paper and the first offending point,
+        when a condition below fails.
+
+    Notes
+    -----
+    Conditions, checked in this order on every point:
+
+    1. every argument is finite;
+    2. ``a > 0 (semilength of the patch)``, Eq. (49);
+    3. ``k > 0 (bristle stiffness)``, Eq. (8);
+    4. ``mu > 0 (friction coefficient)``, Eq. (4);
+    5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch)``, Eq. (49);
+    7. ``s >= 0 (travelled distance)``, Eq. (41);
+    8. ``subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7)``, Eq. (52);
+    9. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
+       Eq. (48);
+    10. the callback values are finite;
+    11. the outputs are finite.
+
+    uy is piecewise: one expression where ``(s > xi) & ((s <= xi) | (mu*qz_star*xi*(2*a -
+    xi)/a**2 >= k*Abs(xi*(phi*(2*a - xi) + 2*sigma_y))/2)) & ((s > xi) | (mu*qz_star*xi*(2*a -
+    xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)))))``, another
+    elsewhere; each is evaluated only on its points.
+    """
+    _shape, (xi, s, sigma_y, phi, a, k, mu, qz_star) = _prepare(_sliding_u_combined_args,
+                                                                (xi, s, sigma_y, phi, a, k, mu, qz_star))
+    _callable(ic, 'ic')
+    # a > 0 (semilength of the patch), Eq. (49)
+    _check(a > 0, 'a > 0 (semilength of the patch)', '49', _shape, ('a', a))
+    # k > 0 (bristle stiffness), Eq. (8)
+    _check(k > 0, 'k > 0 (bristle stiffness)', '8', _shape, ('k', k))
+    # mu > 0 (friction coefficient), Eq. (4)
+    _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
+    # q_z^* > 0 (maximum pressure), Eq. (49)
+    _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
+    # 0 <= xi <= 2a (point of the patch), Eq. (49)
+    _check((xi >= 0) & (xi <= 2*a), '0 <= xi <= 2a (point of the patch)', '49', _shape, ('xi', xi),
+           ('a', a))
+    # s >= 0 (travelled distance), Eq. (41)
+    _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
+    # subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7), Eq. (52)
+    _check(numpy.abs(phi) < 2*mu*qz_star/(a*a*k),
+           'subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7)', '52', _shape,
+           ('phi', phi), ('a', a), ('k', k), ('mu', mu), ('qz_star', qz_star))
+    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48)
+    _t0 = numpy.maximum(0, -s + xi)
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (_t0,), _shape)
+    _t1 = mu*qz_star
+    _check(k*numpy.abs(_ic0_0) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1,
+           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)',
+           '48', _shape, ('xi', xi), ('s', s), ('a', a), ('k', k), ('mu', mu),
+           ('qz_star', qz_star), ('U_y0(Max(0, -s + xi))', _ic0_0))
+    # outputs
+    _t2 = -xi
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (numpy.maximum(0, -_t2 - s),), _shape)
+    _t3 = s > xi
+    _t4 = 2*a
+    _t5 = _t2 + _t4
+    _t6 = _t5*mu*qz_star*xi/(a*a)
+    _m0 = numpy.broadcast_to(_t3 & ((s <= xi) | (_t6 >= (1/2)*k*numpy.abs(xi*(_t5*phi + 2*sigma_y)))) & (_t3 | (_t6 >= k*numpy.abs(_ic0_0 + (1/2)*phi*s*(_t4 + s - 2*xi) + s*sigma_y))), _shape)
+    uy = numpy.empty(_shape)
+    if _m0.any():
+        uy[_m0], = _sliding_u_combined_b9(*_take(_m0, xi, sigma_y, phi, a))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        uy[_not_m0], = _sliding_u_combined_b10(*_take(_not_m0, xi, s, sigma_y, phi, a, k, mu, qz_star, _ic0_0),
+                                               _Points(_shape, _not_m0))
+    return SlidingUCombinedResult(*_finish(_shape, _sliding_u_combined_outputs, (uy,),
+                                           _sliding_u_combined_args,
+                                           (xi, s, sigma_y, phi, a, k, mu, qz_star)))
+
+
+# ---------------------------------------------------------------------------
+# sliding_u_lateral
+# ---------------------------------------------------------------------------
+
+
+SlidingULateralResult = collections.namedtuple('SlidingULateralResult', ('uy',))
+_sliding_u_lateral_args = ('xi', 's', 'sigma_y', 'a', 'k', 'mu', 'qz_star')
+_sliding_u_lateral_outputs = (
+    'finite output uy (lateral deflection u_y, m)',
+)
+
+
+def _sliding_u_lateral_b8(xi, sigma_y):
+    """sliding_u_lateral: the branch where ``(s > xi) & ((s <= xi) | (k*Abs(sigma_y*xi) <= mu*qz_star*xi*(2*a - xi)/a**2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(s*sigma_y + U_y0(Max(0, -s + xi)))))`` holds."""
+    return (sigma_y*xi,)
+
+
+def _sliding_u_lateral_b10(s, sigma_y, _ic0_0):
+    """sliding_u_lateral: the branch where ``((s <= xi) | (k*Abs(sigma_y*xi) <= mu*qz_star*xi*(2*a - xi)/a**2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(s*sigma_y + U_y0(Max(0, -s + xi)))))`` holds."""
+    return (_ic0_0 + s*sigma_y,)
+
+
+def _sliding_u_lateral_b12(xi, a, k, mu, qz_star):
+    """sliding_u_lateral: the branch where ``((s <= xi) | (sigma_y*xi > 0)) & ((s > xi) | (s*sigma_y + U_y0(Max(0, -s + xi)) > 0))`` holds."""
+    return (mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_lateral_b13(xi, a, k, mu, qz_star):
+    """sliding_u_lateral: the branch where ``((s <= xi) | (sigma_y*xi > 0)) & ((s > xi) | (s*sigma_y + U_y0(Max(0, -s + xi)) > 0))`` does not hold."""
+    return (-mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_lateral_b11(xi, s, sigma_y, a, k, mu, qz_star, _ic0_0, _at):
+    """sliding_u_lateral: the branch where ``((s <= xi) | (k*Abs(sigma_y*xi) <= mu*qz_star*xi*(2*a - xi)/a**2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(s*sigma_y + U_y0(Max(0, -s + xi)))))`` does not hold."""
+    _shape = _level_shape(_at)
+    _m2 = numpy.broadcast_to(((s <= xi) | (sigma_y*xi > 0)) & ((s > xi) | (_ic0_0 + s*sigma_y > 0)), _shape)
+    _r11_0 = numpy.empty(_shape)
+    if _m2.any():
+        _r11_0[_m2], = _sliding_u_lateral_b12(*_take(_m2, xi, a, k, mu, qz_star))
+    _not_m2 = ~_m2
+    if _not_m2.any():
+        _r11_0[_not_m2], = _sliding_u_lateral_b13(*_take(_not_m2, xi, a, k, mu, qz_star))
+    return (_r11_0,)
+
+
+def _sliding_u_lateral_b9(xi, s, sigma_y, a, k, mu, qz_star, _ic0_0, _at):
+    """sliding_u_lateral: the branch where ``(s > xi) & ((s <= xi) | (k*Abs(sigma_y*xi) <= mu*qz_star*xi*(2*a - xi)/a**2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(s*sigma_y + U_y0(Max(0, -s + xi)))))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t5 = mu*qz_star*xi*(2*a - xi)/(a*a)
+    _m1 = numpy.broadcast_to(((s <= xi) | (k*numpy.abs(sigma_y*xi) <= _t5)) & ((s > xi) | (_t5 >= k*numpy.abs(_ic0_0 + s*sigma_y))), _shape)
+    _r9_0 = numpy.empty(_shape)
+    if _m1.any():
+        _r9_0[_m1], = _sliding_u_lateral_b10(*_take(_m1, s, sigma_y, _ic0_0))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r9_0[_not_m1], = _sliding_u_lateral_b11(*_take(_not_m1, xi, s, sigma_y, a, k, mu, qz_star, _ic0_0),
+                                                 _Points(_at, _not_m1))
+    return (_r9_0,)
+
+
+def sliding_u_lateral(xi, s, sigma_y, a, k, mu, qz_star, ic):
+    """Lateral bristle deflection u_y of the classic theory with limited friction after a step to
+    pure lateral slip at s = 0, Eqs. (45)-(47), (44), (46), on the thin tyre with the parabolic
+    pressure (49), starting from the admissible initial condition u_y0 (Eq. 48).
+
+    Generated from claim ``sliding.lateral_global`` (``brushsym.derivations.sect4_2_sliding``)
+    by ``brushsym codegen``.
+
+    Parameters
+    ----------
+    xi : array_like
+        distance from the leading edge (Eq. 37) [m]
+    s : array_like
+        travelled distance since the slip step [m]
+    sigma_y : array_like
+        theoretical lateral slip [-]
+    a : array_like
+        semilength of the patch [m]
+    k : array_like
+        bristle stiffness per unit area [N/m^3]
+    mu : array_like
+        friction coefficient [-]
+    qz_star : array_like
+        maximum pressure q_z^* of the parabola (49) [N/m^2]
+    ic : callable
+        ``ic(xi) -> (U_y0)``: initial lateral deflection u_y0 at distance xi from the leading
+        edge, in m; called at max(xi - s, 0) and must satisfy k |u_y0| <= mu q_z (Eq. 48), hence
+        vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s + xi))``), on
+        the points that need it, with float64 arrays of equal shape (fresh copies: the callback
+        may modify them); returns 1 array_like broadcastable to that shape, finite.
+
+    Returns
+    -------
+    SlidingULateralResult
+        Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
+        arguments are scalars):
+
+        * ``uy``: lateral deflection u_y [m]
+
+    Raises
+    ------
+    InputError
+        Naming the violated condition, its equation in the paper and the first offending point,
+        when a condition below fails.
+
+    Notes
+    -----
+    Conditions, checked in this order on every point:
+
+    1. every argument is finite;
+    2. ``a > 0 (semilength of the patch)``, Eq. (49);
+    3. ``k > 0 (bristle stiffness)``, Eq. (8);
+    4. ``mu > 0 (friction coefficient)``, Eq. (4);
+    5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch)``, Eq. (49);
+    7. ``s >= 0 (travelled distance)``, Eq. (41);
+    8. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
+       Eq. (48);
+    9. the callback values are finite;
+    10. the outputs are finite.
+
+    uy is piecewise: one expression where ``(s > xi) & ((s <= xi) | (k*Abs(sigma_y*xi) <=
+    mu*qz_star*xi*(2*a - xi)/a**2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >=
+    k*Abs(s*sigma_y + U_y0(Max(0, -s + xi)))))``, another elsewhere; each is evaluated only on
+    its points.
+    """
+    _shape, (xi, s, sigma_y, a, k, mu, qz_star) = _prepare(_sliding_u_lateral_args,
+                                                           (xi, s, sigma_y, a, k, mu, qz_star))
+    _callable(ic, 'ic')
+    # a > 0 (semilength of the patch), Eq. (49)
+    _check(a > 0, 'a > 0 (semilength of the patch)', '49', _shape, ('a', a))
+    # k > 0 (bristle stiffness), Eq. (8)
+    _check(k > 0, 'k > 0 (bristle stiffness)', '8', _shape, ('k', k))
+    # mu > 0 (friction coefficient), Eq. (4)
+    _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
+    # q_z^* > 0 (maximum pressure), Eq. (49)
+    _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
+    # 0 <= xi <= 2a (point of the patch), Eq. (49)
+    _check((xi >= 0) & (xi <= 2*a), '0 <= xi <= 2a (point of the patch)', '49', _shape, ('xi', xi),
+           ('a', a))
+    # s >= 0 (travelled distance), Eq. (41)
+    _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
+    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48)
+    _t0 = numpy.maximum(0, -s + xi)
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (_t0,), _shape)
+    _t1 = mu*qz_star
+    _check(k*numpy.abs(_ic0_0) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1,
+           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)',
+           '48', _shape, ('xi', xi), ('s', s), ('a', a), ('k', k), ('mu', mu),
+           ('qz_star', qz_star), ('U_y0(Max(0, -s + xi))', _ic0_0))
+    # outputs
+    _t2 = -xi
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (numpy.maximum(0, -_t2 - s),), _shape)
+    _t3 = s > xi
+    _t4 = mu*qz_star*xi*(_t2 + 2*a)/(a*a)
+    _m0 = numpy.broadcast_to(_t3 & (_t3 | (_t4 >= k*numpy.abs(_ic0_0 + s*sigma_y))) & ((s <= xi) | (k*numpy.abs(sigma_y*xi) <= _t4)), _shape)
+    uy = numpy.empty(_shape)
+    if _m0.any():
+        uy[_m0], = _sliding_u_lateral_b8(*_take(_m0, xi, sigma_y))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        uy[_not_m0], = _sliding_u_lateral_b9(*_take(_not_m0, xi, s, sigma_y, a, k, mu, qz_star, _ic0_0),
+                                             _Points(_shape, _not_m0))
+    return SlidingULateralResult(*_finish(_shape, _sliding_u_lateral_outputs, (uy,),
+                                          _sliding_u_lateral_args,
+                                          (xi, s, sigma_y, a, k, mu, qz_star)))
+
+
+# ---------------------------------------------------------------------------
+# sliding_u_spin
+# ---------------------------------------------------------------------------
+
+
+SlidingUSpinResult = collections.namedtuple('SlidingUSpinResult', ('uy',))
+_sliding_u_spin_args = ('xi', 's', 'phi', 'a', 'k', 'mu', 'qz_star')
+_sliding_u_spin_outputs = (
+    'finite output uy (lateral deflection u_y, m)',
+)
+
+
+def _sliding_u_spin_b9(xi, phi, a):
+    """sliding_u_spin: the branch where ``(s > xi) & ((s <= xi) | (k*Abs(phi*xi*(2*a - xi)) <= 2*mu*qz_star*xi*(2*a - xi)/a**2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)))))`` holds."""
+    return ((1/2)*phi*xi*(2*a - xi),)
+
+
+def _sliding_u_spin_b11(xi, s, phi, a, _ic0_0):
+    """sliding_u_spin: the branch where ``((s <= xi) | (k*Abs(phi*xi*(2*a - xi)) <= 2*mu*qz_star*xi*(2*a - xi)/a**2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)))))`` holds."""
+    return (_ic0_0 + (1/2)*phi*s*(2*a + s - 2*xi),)
+
+
+def _sliding_u_spin_b13(xi, a, k, mu, qz_star):
+    """sliding_u_spin: the branch where ``((s <= xi) | (phi*xi*(2*a - xi) > 0)) & ((s > xi) | (phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)) > 0))`` holds."""
+    return (mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_spin_b14(xi, a, k, mu, qz_star):
+    """sliding_u_spin: the branch where ``((s <= xi) | (phi*xi*(2*a - xi) > 0)) & ((s > xi) | (phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)) > 0))`` does not hold."""
+    return (-mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_spin_b12(xi, s, phi, a, k, mu, qz_star, _ic0_0, _at):
+    """sliding_u_spin: the branch where ``((s <= xi) | (k*Abs(phi*xi*(2*a - xi)) <= 2*mu*qz_star*xi*(2*a - xi)/a**2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)))))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t14 = 2*a
+    _m2 = numpy.broadcast_to(((s <= xi) | (phi*xi*(_t14 - xi) > 0)) & ((s > xi) | (_ic0_0 + (1/2)*phi*s*(_t14 + s - 2*xi) > 0)), _shape)
+    _r12_0 = numpy.empty(_shape)
+    if _m2.any():
+        _r12_0[_m2], = _sliding_u_spin_b13(*_take(_m2, xi, a, k, mu, qz_star))
+    _not_m2 = ~_m2
+    if _not_m2.any():
+        _r12_0[_not_m2], = _sliding_u_spin_b14(*_take(_not_m2, xi, a, k, mu, qz_star))
+    return (_r12_0,)
+
+
+def _sliding_u_spin_b10(xi, s, phi, a, k, mu, qz_star, _ic0_0, _at):
+    """sliding_u_spin: the branch where ``(s > xi) & ((s <= xi) | (k*Abs(phi*xi*(2*a - xi)) <= 2*mu*qz_star*xi*(2*a - xi)/a**2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)))))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t9 = 2*a
+    _t10 = _t9 - xi
+    _t11 = _t10*xi
+    _t12 = 2*xi
+    _t13 = mu*qz_star/(a*a)
+    _m1 = numpy.broadcast_to(((s <= xi) | (k*numpy.abs(_t11*phi) <= _t10*_t12*_t13)) & ((s > xi) | (_t11*_t13 >= k*numpy.abs(_ic0_0 + (1/2)*phi*s*(-_t12 + _t9 + s)))), _shape)
+    _r10_0 = numpy.empty(_shape)
+    if _m1.any():
+        _r10_0[_m1], = _sliding_u_spin_b11(*_take(_m1, xi, s, phi, a, _ic0_0))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r10_0[_not_m1], = _sliding_u_spin_b12(*_take(_not_m1, xi, s, phi, a, k, mu, qz_star, _ic0_0),
+                                               _Points(_at, _not_m1))
+    return (_r10_0,)
+
+
+def sliding_u_spin(xi, s, phi, a, k, mu, qz_star, ic):
+    """Lateral bristle deflection u_y of the classic theory with limited friction after a step to
+    pure spin at s = 0, Eqs. (45), (47), (50), (51), on the thin tyre with the parabolic
+    pressure (49), starting from the admissible initial condition u_y0 (Eq. 48).
+
+    Generated from claim ``sliding.spin_global`` (``brushsym.derivations.sect4_2_sliding``) by
+    ``brushsym codegen``.
+
+    Parameters
+    ----------
+    xi : array_like
+        distance from the leading edge (Eq. 37) [m]
+    s : array_like
+        travelled distance since the slip step [m]
+    phi : array_like
+        spin [1/m]
+    a : array_like
+        semilength of the patch [m]
+    k : array_like
+        bristle stiffness per unit area [N/m^3]
+    mu : array_like
+        friction coefficient [-]
+    qz_star : array_like
+        maximum pressure q_z^* of the parabola (49) [N/m^2]
+    ic : callable
+        ``ic(xi) -> (U_y0)``: initial lateral deflection u_y0 at distance xi from the leading
+        edge, in m; called at max(xi - s, 0) and must satisfy k |u_y0| <= mu q_z (Eq. 48), hence
+        vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s + xi))``), on
+        the points that need it, with float64 arrays of equal shape (fresh copies: the callback
+        may modify them); returns 1 array_like broadcastable to that shape, finite.
+
+    Returns
+    -------
+    SlidingUSpinResult
+        Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
+        arguments are scalars):
+
+        * ``uy``: lateral deflection u_y [m]
+
+    Raises
+    ------
+    InputError
+        Naming the violated condition, its equation in the paper and the first offending point,
+        when a condition below fails.
+
+    Notes
+    -----
+    Conditions, checked in this order on every point:
+
+    1. every argument is finite;
+    2. ``a > 0 (semilength of the patch)``, Eq. (49);
+    3. ``k > 0 (bristle stiffness)``, Eq. (8);
+    4. ``mu > 0 (friction coefficient)``, Eq. (4);
+    5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch)``, Eq. (49);
+    7. ``s >= 0 (travelled distance)``, Eq. (41);
+    8. ``non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5)``, Eq.
+       (50);
+    9. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
+       Eq. (48);
+    10. the callback values are finite;
+    11. the outputs are finite.
+
+    uy is piecewise: one expression where ``(s > xi) & ((s <= xi) | (k*Abs(phi*xi*(2*a - xi)) <=
+    2*mu*qz_star*xi*(2*a - xi)/a**2)) & ((s > xi) | (mu*qz_star*xi*(2*a - xi)/a**2 >=
+    k*Abs(phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)))))``, another elsewhere; each is
+    evaluated only on its points.
+    """
+    _shape, (xi, s, phi, a, k, mu, qz_star) = _prepare(_sliding_u_spin_args,
+                                                       (xi, s, phi, a, k, mu, qz_star))
+    _callable(ic, 'ic')
+    # a > 0 (semilength of the patch), Eq. (49)
+    _check(a > 0, 'a > 0 (semilength of the patch)', '49', _shape, ('a', a))
+    # k > 0 (bristle stiffness), Eq. (8)
+    _check(k > 0, 'k > 0 (bristle stiffness)', '8', _shape, ('k', k))
+    # mu > 0 (friction coefficient), Eq. (4)
+    _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
+    # q_z^* > 0 (maximum pressure), Eq. (49)
+    _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
+    # 0 <= xi <= 2a (point of the patch), Eq. (49)
+    _check((xi >= 0) & (xi <= 2*a), '0 <= xi <= 2a (point of the patch)', '49', _shape, ('xi', xi),
+           ('a', a))
+    # s >= 0 (travelled distance), Eq. (41)
+    _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
+    # non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5), Eq. (50)
+    _check(numpy.abs(phi) <= 2.000000000002*mu*qz_star/(a*a*k),
+           'non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5)', '50',
+           _shape, ('phi', phi), ('a', a), ('k', k), ('mu', mu), ('qz_star', qz_star))
+    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48)
+    _t0 = numpy.maximum(0, -s + xi)
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (_t0,), _shape)
+    _t1 = mu*qz_star
+    _check(k*numpy.abs(_ic0_0) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1,
+           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)',
+           '48', _shape, ('xi', xi), ('s', s), ('a', a), ('k', k), ('mu', mu),
+           ('qz_star', qz_star), ('U_y0(Max(0, -s + xi))', _ic0_0))
+    # outputs
+    _t2 = -xi
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (numpy.maximum(0, -_t2 - s),), _shape)
+    _t3 = s > xi
+    _t4 = 2*a
+    _t5 = _t2 + _t4
+    _t6 = _t5*xi
+    _t7 = 2*xi
+    _t8 = mu*qz_star/(a*a)
+    _m0 = numpy.broadcast_to(_t3 & ((s <= xi) | (k*numpy.abs(_t6*phi) <= _t5*_t7*_t8)) & (_t3 | (_t6*_t8 >= k*numpy.abs(_ic0_0 + (1/2)*phi*s*(_t4 - _t7 + s)))), _shape)
+    uy = numpy.empty(_shape)
+    if _m0.any():
+        uy[_m0], = _sliding_u_spin_b9(*_take(_m0, xi, phi, a))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        uy[_not_m0], = _sliding_u_spin_b10(*_take(_not_m0, xi, s, phi, a, k, mu, qz_star, _ic0_0),
+                                           _Points(_shape, _not_m0))
+    return SlidingUSpinResult(*_finish(_shape, _sliding_u_spin_outputs, (uy,),
+                                       _sliding_u_spin_args, (xi, s, phi, a, k, mu, qz_star)))

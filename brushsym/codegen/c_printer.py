@@ -510,6 +510,55 @@ static int brushsym_fail_(brushsym_error *err, int code, size_t index, const cha
 '''
 
 
+#: a tabulated callback of one parameter (e.g. an initial condition given on a grid):
+#: declared in the header and defined in the source when a kernel takes a 1-parameter callback
+TABLE1_DECL = [
+    "/**",
+    " * A function of one parameter tabulated on the uniform grid x0 + i dx, i = 0, ..., n - 1",
+    " * (n >= 2, dx > 0), for brushsym_table1_eval.",
+    " */",
+    "typedef struct brushsym_table1 {",
+    "    double x0;            /**< first node */",
+    "    double dx;            /**< spacing of the nodes (> 0) */",
+    "    size_t n;             /**< number of nodes (>= 2) */",
+    "    const double *values; /**< [n] values at the nodes */",
+    "} brushsym_table1;",
+    "",
+    "/**",
+    " * A brushsym_callback1 interpolating the table ctx (a const brushsym_table1 *) linearly: out[0]",
+    " * = the interpolated value at p0. Outside [x0, x0 + (n - 1) dx] (to 1e-12 of its length), for",
+    " * a malformed table or a NULL ctx it leaves out[0] = NaN, which the kernel reports as",
+    " * BRUSHSYM_E_CALLBACK.",
+    " */",
+    "void brushsym_table1_eval(double p0, double *out, void *ctx);",
+    "",
+]
+TABLE1_SOURCE = [
+    "void brushsym_table1_eval(double p0, double *out, void *ctx)",
+    "{",
+    "    const brushsym_table1 *t = (const brushsym_table1 *)ctx;",
+    "    double u, w;",
+    "    size_t i;",
+    "    if (!t || !t->values || t->n < 2 || !(t->dx > 0) || !isfinite(p0))",
+    "        return;",
+    "    u = (p0 - t->x0) / t->dx;",
+    "    if (!(u >= -1e-12 * (double)(t->n - 1) && u <= (1 + 1e-12) * (double)(t->n - 1)))",
+    "        return;",
+    "    if (u <= 0) {",
+    "        out[0] = t->values[0];",
+    "        return;",
+    "    }",
+    "    i = (size_t)u;",
+    "    if (i >= t->n - 1)",
+    "        i = t->n - 2;",
+    "    w = u - (double)i;",
+    "    if (w > 1)",
+    "        w = 1;",
+    "    out[0] = (1 - w) * t->values[i] + w * t->values[i + 1];",
+    "}",
+]
+
+
 def render_library(kernels, header: str, hname: str):
     """(header text, source text) of the C library."""
     guard = hname.upper().replace(".", "_")
@@ -535,6 +584,8 @@ def render_library(kernels, header: str, hname: str):
                              f"on entry, and every value must be written and finite); ctx is "
                              f"the user pointer given with it.", " * ") + [" */",
               f"typedef void (*brushsym_callback{p})({ps}, double *out, void *ctx);", ""]
+    if 1 in nparams:
+        H += TABLE1_DECL
     used = helpers.used_helpers([e for k in kernels for e in k.exprs])
     includes = ["#include <math.h>", "#include <stddef.h>"]
     if helpers.needs_complex_h(used):
@@ -549,6 +600,8 @@ def render_library(kernels, header: str, hname: str):
     for name, code, text in STATUS:
         C += [f"    case {name}:", f"        return {c_string(text)};"]
     C += ["    default:", '        return "unknown status code";', "    }", "}"]
+    if 1 in nparams:
+        C += [""] + TABLE1_SOURCE
     for k in kernels:
         kp = CKernelPrinter(k)
         body = kp.render()

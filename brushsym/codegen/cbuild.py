@@ -76,6 +76,13 @@ class CError(Exception):
 _DP = ctypes.POINTER(ctypes.c_double)
 
 
+class BrushsymTable1(ctypes.Structure):
+    """``brushsym_table1``: a function of one parameter tabulated on a uniform grid."""
+
+    _fields_ = [("x0", ctypes.c_double), ("dx", ctypes.c_double), ("n", ctypes.c_size_t),
+                ("values", _DP)]
+
+
 def callback_type(nparams):
     """``typedef void (*brushsym_callback<P>)(double, ..., double *out, void *ctx)``."""
     return ctypes.CFUNCTYPE(None, *([ctypes.c_double] * nparams), _DP, ctypes.c_void_p)
@@ -131,6 +138,16 @@ class CLibrary:
         cb.errors = errors  # the exceptions fn raised during the current call()
         self._keep.append(cb)
         return cb
+
+    def table1(self, values, x0, dx):
+        """``(callback, ctx)`` interpolating ``values`` given at ``x0 + i dx`` linearly in C
+        (``brushsym_table1_eval``), to pass as a 1-parameter callback of :meth:`call`."""
+        vals = np.ascontiguousarray(np.asarray(values, dtype=np.float64).ravel())
+        tab = BrushsymTable1(float(x0), float(dx), vals.size, vals.ctypes.data_as(_DP))
+        tab._values = vals  # keep the array alive with the table
+        self._keep.append(tab)
+        fn = ctypes.cast(self.lib.brushsym_table1_eval, callback_type(1))
+        return fn, ctypes.cast(ctypes.pointer(tab), ctypes.c_void_p)
 
     def call(self, name, *args, callbacks=(), contexts=None, raw=False):
         """Evaluate kernel ``name`` on the broadcast arguments (flattened).

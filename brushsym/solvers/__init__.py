@@ -8,7 +8,9 @@
   digits by default): the reference of the high-precision numeric checks.
 * :mod:`brushsym.solvers.bristles` follows the bristles one by one through
   the patch (Lagrangian simulation of the classic theory along a line
-  y = const).
+  y = const); :mod:`brushsym.solvers.sliding` adds the friction limit (4),
+  projecting each deflection onto the friction disc after every step
+  (Moreau's catching-up scheme), for the transient sliding problems of Sect. 4.2.
 
 They are used to validate the derivations and the generated evaluators.
 """

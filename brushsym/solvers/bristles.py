@@ -19,9 +19,10 @@ new undeformed bristle enters at the leading edge (BC 40).  The bristles
 therefore always sit on the grid :math:`\xi_j = j\Delta s`, and for constant
 inputs the simulation reproduces (42) there up to rounding.
 
-The ``constraint`` hook is applied to the deflections after every step; it is
-the place where a friction limit (43) will be enforced later.  No such
-constraint is part of this module yet.
+The ``constraint`` hook is applied to the deflections after every step; the
+friction limit (4a)/(43) of Sect. 4.2 is such a constraint
+(:func:`brushsym.solvers.sliding.friction_limit`, used by
+:func:`brushsym.solvers.sliding.simulate_thin_tyre`).
 """
 
 from __future__ import annotations
