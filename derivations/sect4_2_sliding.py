@@ -702,8 +702,8 @@ def _sliding_kernel(case):
                  Condition(sp.Gt(k, 0, evaluate=False), "k > 0 (bristle stiffness)", "8"),
                  Condition(sp.Gt(mu, 0, evaluate=False), "mu > 0 (friction coefficient)", "4"),
                  Condition(sp.Gt(qs, 0, evaluate=False), "q_z^* > 0 (maximum pressure)", "49"),
-                 Condition(sp.And(sp.Ge(xi, 0), sp.Le(xi, 2 * a)),
-                           "0 <= xi <= 2a (point of the patch)", "49"),
+                 Condition(sp.And(sp.Ge(xi, 0), sp.Le(xi, 2 * a * (1 + sp.Float("1e-12")))),
+                           "0 <= xi <= 2a (point of the patch, to 1e-12)", "49"),
                  Condition(sp.Ge(s, 0, evaluate=False), "s >= 0 (travelled distance)", "41")]
         pc = phi_cr()
         if case == "spin":
@@ -734,29 +734,41 @@ for _c in ("lateral", "spin", "combined"):
     _sliding_kernel(_c)
 
 
+@cache
+def _lambdified(case, general_pressure):
+    """The global solution (45) of ``case`` lambdified once, with the IC (and for pure lateral
+    slip with ``general_pressure`` the pressure) as function arguments."""
+    u, _, _ = global_solution(case)
+    ICf, Qf = sp.Function("ic_user"), sp.Function("qz_user")
+    if case == "lateral":
+        u = u.subs(S.u_y0(xi - s, eta), ICf(xi - s))
+        u = u.subs(qz(xi, eta), Qf(xi) if general_pressure else parabola())
+    else:
+        u = u.subs(u0(xi - s), ICf(xi - s))
+    return sp.lambdify([ICf, Qf, xi, s, sy, phi, a, k, mu, qs], u, modules="numpy")
+
+
 def closed_form_numpy(case, ic, qz_fn=None):
     """NumPy function ``f(xi, s, sigma_y, phi, a, k, mu, qz_star)`` of the global solution (45)
     of ``case``, lambdified from :func:`global_solution`, with the IC ``ic(xi)`` and, for pure
     lateral slip, any pressure ``qz_fn(xi)`` (default: the parabola 49).  For the generated
     evaluators with the parabola see ``brushsym.numeric.brushsym_numeric.sliding_u_<case>``;
-    this one serves the general pressures of pure lateral slip (tests, figures)."""
+    this one serves the general pressures of pure lateral slip and the evaluation outside the
+    lemmas' hypotheses (tests, figures): it checks nothing."""
     import numpy as np
 
-    u, _, _ = global_solution(case)
-    names = {"u_y0": lambda z: np.asarray(ic(np.asarray(z, float)), float)}
-    if case == "lateral":
-        u = u.subs(S.u_y0(xi - s, eta), u0(xi - s))
-        if qz_fn is None:
-            u = u.subs(qz(xi, eta), parabola())
-        else:
-            u = u.subs(qz(xi, eta), sp.Function("qz_user")(xi))
-            names["qz_user"] = lambda z: np.asarray(qz_fn(np.asarray(z, float)), float)
-    f = sp.lambdify([xi, s, sy, phi, a, k, mu, qs], u, modules=[names, "numpy"])
+    f = _lambdified(case, qz_fn is not None and case == "lateral")
+
+    def icw(z):
+        return np.asarray(ic(np.asarray(z, float)), float)
+
+    def qw(z):
+        return np.asarray(qz_fn(np.asarray(z, float)), float)
 
     def ev(xi_, s_, sigma_y=0.0, phi_=0.0, a_=1.0, k_=1.0, mu_=1.0, qz_star=1.0):
         xi_ = np.asarray(xi_, float)
-        # the IC is only used ahead of the travelling edge; elsewhere evaluate it at 0
+        # numpy.select evaluates every branch (the IC also behind the travelling edge)
         with np.errstate(all="ignore"):
-            return np.broadcast_to(f(xi_, s_, sigma_y, phi_, a_, k_, mu_, qz_star), xi_.shape)
+            return np.broadcast_to(f(icw, qw, xi_, s_, sigma_y, phi_, a_, k_, mu_, qz_star), xi_.shape)
 
     return ev

@@ -2542,10 +2542,10 @@ static int sliding_u_combined_check3_(double qz_star)
     return qz_star > 0;
 }
 
-/* 0 <= xi <= 2a (point of the patch), Eq. (49) */
+/* 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) */
 static int sliding_u_combined_check4_(double xi, double a)
 {
-    return (xi >= 0) && (xi <= 2*a);
+    return (xi >= 0) && (xi <= 2.000000000002*a);
 }
 
 /* s >= 0 (travelled distance), Eq. (41) */
@@ -2630,7 +2630,7 @@ static const char *const sliding_u_combined_tests0_message[] = {
     "condition k > 0 (bristle stiffness) violated, Eq. (8)",
     "condition mu > 0 (friction coefficient) violated, Eq. (4)",
     "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
-    "condition 0 <= xi <= 2a (point of the patch) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch, to 1e-12) violated, Eq. (49)",
     "condition s >= 0 (travelled distance) violated, Eq. (41)",
     "condition subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7) violated, Eq. (52)"
 };
@@ -2758,10 +2758,10 @@ static int sliding_u_lateral_check3_(double qz_star)
     return qz_star > 0;
 }
 
-/* 0 <= xi <= 2a (point of the patch), Eq. (49) */
+/* 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) */
 static int sliding_u_lateral_check4_(double xi, double a)
 {
-    return (xi >= 0) && (xi <= 2*a);
+    return (xi >= 0) && (xi <= 2.000000000002*a);
 }
 
 /* s >= 0 (travelled distance), Eq. (41) */
@@ -2834,7 +2834,7 @@ static const char *const sliding_u_lateral_tests0_message[] = {
     "condition k > 0 (bristle stiffness) violated, Eq. (8)",
     "condition mu > 0 (friction coefficient) violated, Eq. (4)",
     "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
-    "condition 0 <= xi <= 2a (point of the patch) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch, to 1e-12) violated, Eq. (49)",
     "condition s >= 0 (travelled distance) violated, Eq. (41)"
 };
 
@@ -2957,10 +2957,10 @@ static int sliding_u_spin_check3_(double qz_star)
     return qz_star > 0;
 }
 
-/* 0 <= xi <= 2a (point of the patch), Eq. (49) */
+/* 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) */
 static int sliding_u_spin_check4_(double xi, double a)
 {
-    return (xi >= 0) && (xi <= 2*a);
+    return (xi >= 0) && (xi <= 2.000000000002*a);
 }
 
 /* s >= 0 (travelled distance), Eq. (41) */
@@ -3048,7 +3048,7 @@ static const char *const sliding_u_spin_tests0_message[] = {
     "condition k > 0 (bristle stiffness) violated, Eq. (8)",
     "condition mu > 0 (friction coefficient) violated, Eq. (4)",
     "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
-    "condition 0 <= xi <= 2a (point of the patch) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch, to 1e-12) violated, Eq. (49)",
     "condition s >= 0 (travelled distance) violated, Eq. (41)",
     "condition non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5) violated, Eq. (50)"
 };

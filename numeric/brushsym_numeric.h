@@ -573,7 +573,7 @@ int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, con
  *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
  *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
  *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - 0 <= xi <= 2a (point of the patch), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
  *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
  *  - subcritical spin |phi| < phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.6-B.7), Eq. (52)
  *    (BRUSHSYM_E_CONDITION);
@@ -622,7 +622,7 @@ int brushsym_sliding_u_combined(size_t n, const double *xi, const double *s, con
  *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
  *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
  *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - 0 <= xi <= 2a (point of the patch), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
  *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
  *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq.
  *    (48) (BRUSHSYM_E_CONDITION);
@@ -669,7 +669,7 @@ int brushsym_sliding_u_lateral(size_t n, const double *xi, const double *s, cons
  *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
  *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
  *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - 0 <= xi <= 2a (point of the patch), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
  *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
  *  - non-supercritical spin |phi| <= phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.3-B.5), Eq. (50)
  *    (BRUSHSYM_E_CONDITION);

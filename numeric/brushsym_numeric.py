@@ -2702,7 +2702,7 @@ def sliding_u_combined(xi, s, sigma_y, phi, a, k, mu, qz_star, ic):
     3. ``k > 0 (bristle stiffness)``, Eq. (8);
     4. ``mu > 0 (friction coefficient)``, Eq. (4);
     5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
-    6. ``0 <= xi <= 2a (point of the patch)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch, to 1e-12)``, Eq. (49);
     7. ``s >= 0 (travelled distance)``, Eq. (41);
     8. ``subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7)``, Eq. (52);
     9. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
@@ -2726,9 +2726,9 @@ def sliding_u_combined(xi, s, sigma_y, phi, a, k, mu, qz_star, ic):
     _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
     # q_z^* > 0 (maximum pressure), Eq. (49)
     _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
-    # 0 <= xi <= 2a (point of the patch), Eq. (49)
-    _check((xi >= 0) & (xi <= 2*a), '0 <= xi <= 2a (point of the patch)', '49', _shape, ('xi', xi),
-           ('a', a))
+    # 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49)
+    _check((xi >= 0) & (xi <= 2.000000000002*a), '0 <= xi <= 2a (point of the patch, to 1e-12)',
+           '49', _shape, ('xi', xi), ('a', a))
     # s >= 0 (travelled distance), Eq. (41)
     _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
     # subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7), Eq. (52)
@@ -2879,7 +2879,7 @@ def sliding_u_lateral(xi, s, sigma_y, a, k, mu, qz_star, ic):
     3. ``k > 0 (bristle stiffness)``, Eq. (8);
     4. ``mu > 0 (friction coefficient)``, Eq. (4);
     5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
-    6. ``0 <= xi <= 2a (point of the patch)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch, to 1e-12)``, Eq. (49);
     7. ``s >= 0 (travelled distance)``, Eq. (41);
     8. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
        Eq. (48);
@@ -2902,9 +2902,9 @@ def sliding_u_lateral(xi, s, sigma_y, a, k, mu, qz_star, ic):
     _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
     # q_z^* > 0 (maximum pressure), Eq. (49)
     _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
-    # 0 <= xi <= 2a (point of the patch), Eq. (49)
-    _check((xi >= 0) & (xi <= 2*a), '0 <= xi <= 2a (point of the patch)', '49', _shape, ('xi', xi),
-           ('a', a))
+    # 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49)
+    _check((xi >= 0) & (xi <= 2.000000000002*a), '0 <= xi <= 2a (point of the patch, to 1e-12)',
+           '49', _shape, ('xi', xi), ('a', a))
     # s >= 0 (travelled distance), Eq. (41)
     _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
     # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48)
@@ -3054,7 +3054,7 @@ def sliding_u_spin(xi, s, phi, a, k, mu, qz_star, ic):
     3. ``k > 0 (bristle stiffness)``, Eq. (8);
     4. ``mu > 0 (friction coefficient)``, Eq. (4);
     5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
-    6. ``0 <= xi <= 2a (point of the patch)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch, to 1e-12)``, Eq. (49);
     7. ``s >= 0 (travelled distance)``, Eq. (41);
     8. ``non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5)``, Eq.
        (50);
@@ -3079,9 +3079,9 @@ def sliding_u_spin(xi, s, phi, a, k, mu, qz_star, ic):
     _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
     # q_z^* > 0 (maximum pressure), Eq. (49)
     _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
-    # 0 <= xi <= 2a (point of the patch), Eq. (49)
-    _check((xi >= 0) & (xi <= 2*a), '0 <= xi <= 2a (point of the patch)', '49', _shape, ('xi', xi),
-           ('a', a))
+    # 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49)
+    _check((xi >= 0) & (xi <= 2.000000000002*a), '0 <= xi <= 2a (point of the patch, to 1e-12)',
+           '49', _shape, ('xi', xi), ('a', a))
     # s >= 0 (travelled distance), Eq. (41)
     _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
     # non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5), Eq. (50)
