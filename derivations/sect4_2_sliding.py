@@ -726,7 +726,7 @@ def _sliding_kernel(case):
             callbacks=[Callback("ic", (U0,), ("xi",),
                                 "initial lateral deflection u_y0 at distance xi from the leading "
                                 "edge, in m; called at max(xi - s, 0) and must satisfy "
-                                "k |u_y0| <= mu q_z (Eq. 48), hence vanish at xi = 0")],
+                                "k abs(u_y0) <= mu q_z (Eq. 48), hence vanish at xi = 0")],
             outputs=[Output("uy", u, "lateral deflection u_y", "m")])
 
 

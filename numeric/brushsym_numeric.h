@@ -555,11 +555,11 @@ int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, con
  * @param mu       [n] friction coefficient [-]
  * @param qz_star  [n] maximum pressure q_z^* of the parabola (49) [N/m^2]
  * @param ic       callback: initial lateral deflection u_y0 at distance xi from the leading
- *                 edge, in m; called at max(xi - s, 0) and must satisfy k |u_y0| <= mu q_z (Eq.
- *                 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing out[0] =
- *                 U_y0 (out[] holds NaN on entry: a value left unwritten is reported as
- *                 BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once per
- *                 point where it is needed: ic(Max(0, -s + xi))
+ *                 edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z
+ *                 (Eq. 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing
+ *                 out[0] = U_y0 (out[] holds NaN on entry: a value left unwritten is reported
+ *                 as BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once
+ *                 per point where it is needed: ic(Max(0, -s + xi))
  * @param ic_ctx   user pointer passed to ic
  * @param uy       [n] output: lateral deflection u_y [m]
  * @param err      on failure: code, index of the offending point and message (may be NULL)
@@ -604,11 +604,11 @@ int brushsym_sliding_u_combined(size_t n, const double *xi, const double *s, con
  * @param mu       [n] friction coefficient [-]
  * @param qz_star  [n] maximum pressure q_z^* of the parabola (49) [N/m^2]
  * @param ic       callback: initial lateral deflection u_y0 at distance xi from the leading
- *                 edge, in m; called at max(xi - s, 0) and must satisfy k |u_y0| <= mu q_z (Eq.
- *                 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing out[0] =
- *                 U_y0 (out[] holds NaN on entry: a value left unwritten is reported as
- *                 BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once per
- *                 point where it is needed: ic(Max(0, -s + xi))
+ *                 edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z
+ *                 (Eq. 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing
+ *                 out[0] = U_y0 (out[] holds NaN on entry: a value left unwritten is reported
+ *                 as BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once
+ *                 per point where it is needed: ic(Max(0, -s + xi))
  * @param ic_ctx   user pointer passed to ic
  * @param uy       [n] output: lateral deflection u_y [m]
  * @param err      on failure: code, index of the offending point and message (may be NULL)
@@ -651,11 +651,11 @@ int brushsym_sliding_u_lateral(size_t n, const double *xi, const double *s, cons
  * @param mu       [n] friction coefficient [-]
  * @param qz_star  [n] maximum pressure q_z^* of the parabola (49) [N/m^2]
  * @param ic       callback: initial lateral deflection u_y0 at distance xi from the leading
- *                 edge, in m; called at max(xi - s, 0) and must satisfy k |u_y0| <= mu q_z (Eq.
- *                 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing out[0] =
- *                 U_y0 (out[] holds NaN on entry: a value left unwritten is reported as
- *                 BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once per
- *                 point where it is needed: ic(Max(0, -s + xi))
+ *                 edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z
+ *                 (Eq. 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing
+ *                 out[0] = U_y0 (out[] holds NaN on entry: a value left unwritten is reported
+ *                 as BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once
+ *                 per point where it is needed: ic(Max(0, -s + xi))
  * @param ic_ctx   user pointer passed to ic
  * @param uy       [n] output: lateral deflection u_y [m]
  * @param err      on failure: code, index of the offending point and message (may be NULL)

@@ -2674,10 +2674,10 @@ def sliding_u_combined(xi, s, sigma_y, phi, a, k, mu, qz_star, ic):
         maximum pressure q_z^* of the parabola (49) [N/m^2]
     ic : callable
         ``ic(xi) -> (U_y0)``: initial lateral deflection u_y0 at distance xi from the leading
-        edge, in m; called at max(xi - s, 0) and must satisfy k |u_y0| <= mu q_z (Eq. 48), hence
-        vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s + xi))``), on
-        the points that need it, with float64 arrays of equal shape (fresh copies: the callback
-        may modify them); returns 1 array_like broadcastable to that shape, finite.
+        edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z (Eq. 48),
+        hence vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s +
+        xi))``), on the points that need it, with float64 arrays of equal shape (fresh copies:
+        the callback may modify them); returns 1 array_like broadcastable to that shape, finite.
 
     Returns
     -------
@@ -2851,10 +2851,10 @@ def sliding_u_lateral(xi, s, sigma_y, a, k, mu, qz_star, ic):
         maximum pressure q_z^* of the parabola (49) [N/m^2]
     ic : callable
         ``ic(xi) -> (U_y0)``: initial lateral deflection u_y0 at distance xi from the leading
-        edge, in m; called at max(xi - s, 0) and must satisfy k |u_y0| <= mu q_z (Eq. 48), hence
-        vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s + xi))``), on
-        the points that need it, with float64 arrays of equal shape (fresh copies: the callback
-        may modify them); returns 1 array_like broadcastable to that shape, finite.
+        edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z (Eq. 48),
+        hence vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s +
+        xi))``), on the points that need it, with float64 arrays of equal shape (fresh copies:
+        the callback may modify them); returns 1 array_like broadcastable to that shape, finite.
 
     Returns
     -------
@@ -3026,10 +3026,10 @@ def sliding_u_spin(xi, s, phi, a, k, mu, qz_star, ic):
         maximum pressure q_z^* of the parabola (49) [N/m^2]
     ic : callable
         ``ic(xi) -> (U_y0)``: initial lateral deflection u_y0 at distance xi from the leading
-        edge, in m; called at max(xi - s, 0) and must satisfy k |u_y0| <= mu q_z (Eq. 48), hence
-        vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s + xi))``), on
-        the points that need it, with float64 arrays of equal shape (fresh copies: the callback
-        may modify them); returns 1 array_like broadcastable to that shape, finite.
+        edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z (Eq. 48),
+        hence vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s +
+        xi))``), on the points that need it, with float64 arrays of equal shape (fresh copies:
+        the callback may modify them); returns 1 array_like broadcastable to that shape, finite.
 
     Returns
     -------

@@ -23,7 +23,8 @@ from brushsym.verify import run_claims
 from conftest import DOCS as DOCS_SRC
 from conftest import sphinx_build
 
-PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "coverage", "errata", "numeric", "api"]
+PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect4_2", "coverage", "errata",
+         "numeric", "api"]
 FIGURES = ["figure_transient_lateral_slip", "figure_transient_spin"]
 EXACT_FIGURES = {"sect3": ["brushsym.plots_exact.figure_exact_circles",
                            "brushsym.plots_exact.figure_exact_travelling_edge"],
@@ -89,7 +90,7 @@ def test_each_claim_is_on_the_page_of_its_section(docs_build):
         name, _ = claim_fragment(docs_build, c.id)
         module = c.module.rsplit(".", 1)[-1]
         assert name == {"sect2_model": "sect2", "sect3_exact": "sect3", "appA_exact_patches": "appA",
-                        "sect4_1_classic": "sect4_1"}.get(module, name), c.id
+                        "sect4_1_classic": "sect4_1", "sect4_2_sliding": "sect4_2"}.get(module, name), c.id
 
 
 def _math_texts(frag):
@@ -166,6 +167,15 @@ def test_exact_figures_are_built(docs_build):
         text = text_of(doc)
         assert text.count("Validation (this build):") == len(figures)
         assert text.count("largest difference between closed form and independent computation") >= 1
+
+
+def test_sliding_figures_are_built(docs_build):
+    doc = page(docs_build, "sect4_2")
+    for name in ["figure_sliding_fig3", "figure_sliding_fig4", "figure_sliding_fig5",
+                 "figure_sliding_hypotheses"]:
+        assert f"brushsym.plots_sliding.{name}.png" in doc, name
+    text = text_of(doc)
+    assert "B at xi/(2a) =" in text and "largest difference between closed form and simulation" in text
 
 
 def test_errata_and_summary_report_this_builds_results(docs_build, results):
