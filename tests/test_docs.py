@@ -23,8 +23,8 @@ from brushsym.verify import run_claims
 from conftest import DOCS as DOCS_SRC
 from conftest import sphinx_build
 
-PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect4_2", "appB_noncharacteristic",
-         "appB_lemmas", "coverage", "errata", "numeric", "api"]
+PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect4_2", "sect_friction",
+         "appB_noncharacteristic", "appB_lemmas", "coverage", "errata", "numeric", "api"]
 FIGURES = ["figure_transient_lateral_slip", "figure_transient_spin"]
 EXACT_FIGURES = {"sect3": ["brushsym.plots_exact.figure_exact_circles",
                            "brushsym.plots_exact.figure_exact_travelling_edge"],
@@ -92,6 +92,7 @@ def test_each_claim_is_on_the_page_of_its_section(docs_build):
         module = c.module.rsplit(".", 1)[-1]
         assert name == {"sect2_model": "sect2", "sect3_exact": "sect3", "appA_exact_patches": "appA",
                         "appB_noncharacteristic": "appB_noncharacteristic", "sect4_2_sliding": "sect4_2",
+                        "sect3_friction": "sect_friction",
                         "sect4_1_classic": "sect4_1", "appB_lemmas": "appB_lemmas"}.get(module, name), c.id
 
 
