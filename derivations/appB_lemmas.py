@@ -41,8 +41,8 @@ a polynomial identity with multipliers of decided sign.
 trivially; Lemmata B.2 and B.7 do not restate the admissibility (48) of the
 initial condition, which their proofs use through B.1 and B.6, and fail without
 it; the last sentence of Remark B.2 holds only in the non-strict form of Remark
-B.1.  Each is an erratum claim below with an exact counterexample (see
-:doc:`errata`).  Under the extra hypotheses the lemmata are proved.
+B.1.  Each is an erratum claim below with an exact counterexample, listed
+with the other errata.  Under the extra hypotheses the lemmata are proved.
 """
 
 
