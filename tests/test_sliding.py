@@ -196,6 +196,14 @@ def test_table_outside_its_range_is_a_callback_error(clib):
     assert abs(out[()] - 0.5e-5) < 1e-20
 
 
+def test_malformed_table_is_a_callback_error(clib):
+    for values, dx in (([1e-6], A), ([0.0, 1e-6], 0.0), ([0.0, 1e-6], -A)):
+        cb, ctx = clib.table1(values, 0.0, dx)
+        with pytest.raises(CError, match="callback"):
+            clib.call("sliding_u_lateral", 0.5 * A, 0.0, 0.01, A, K, MU, QS, callbacks=[cb],
+                      contexts=[ctx])
+
+
 # ------------------------------------------------------------------------- bad input
 def test_inadmissible_ic_is_refused():
     bad = _ic(1.5, 0.0)  # |k u0| = 1.5 mu q_z violates (48)

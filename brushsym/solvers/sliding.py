@@ -99,7 +99,8 @@ def simulate_thin_tyre(sigma_y, phi, qz, mu, k, a, ds, s_snapshots, ic=None):
         Travelled distances recorded (rounded to multiples of ``ds``).
     ic : callable, optional
         ``ic(xi) -> uy0``, the initial lateral deflection (41); ``None``: undeformed.
-        It must satisfy the friction limit (48).
+        It must satisfy the friction limit (48); this is checked at 257 equally spaced points
+        (:class:`~brushsym.errors.InputError` naming Eq. 48 otherwise).
 
     Returns
     -------
