@@ -416,9 +416,10 @@ if "scratch.wrong" not in REGISTRY.claims:
 
 def test_a_failing_claim_fails_the_build_and_is_shown_in_red(tmp_path):
     # the errata list links every erratum claim, so their pages are part of the project
-    src = scratch_project(tmp_path, ".. brushsym-section:: sect2_model\n\n"
-                                    ".. brushsym-section:: appA_exact_patches\n\n"
-                                    ".. brushsym-section:: appB_lemmas\n\n.. brushsym-errata::\n")
+    modules = ["sect2_model"] + sorted({c.module.rsplit(".", 1)[-1] for c in REGISTRY.select()
+                                        if c.erratum} - {"sect2_model"})
+    src = scratch_project(tmp_path, "".join(f".. brushsym-section:: {m}\n\n" for m in modules)
+                          + ".. brushsym-errata::\n")
     (src / "conf.py").write_text((src / "conf.py").read_text() + SCRATCH_CLAIMS)
     proc, _ = sphinx_build(src, tmp_path / "out")
     assert proc.returncode != 0
