@@ -337,10 +337,13 @@ def global_solution(case, q=None):
     return global_form(ua, q), ua, q
 
 
-def _sign_case_checks(slip_syms):
+def _sign_case_checks(slip_syms, paper_form=None):
     """Exact case analysis: global_form(w, q) equals paper_global_form(w, q, slip) for a
-    sliding value w = +-(B + t) (t > 0, B = mu q/k) and either sign of the slip; on the
-    adhesion side both take the same first branch (the same expression)."""
+    sliding value w = +-(B + t) (t > 0, B = mu q/k) and either sign of the slip; inside the
+    adhesion region, w = +-t with mu q_z = k (t + r) (t, r > 0, so 0 < k|w| < mu q_z), both
+    whole forms reduce to the adhesion value w.  ``paper_form`` replaces the printed form
+    (a test passes a wrong one)."""
+    paper_form = paper_global_form if paper_form is None else paper_form
     q = sp.Symbol("q", positive=True)
     B = mu * q / k
     checks = []
@@ -351,10 +354,18 @@ def _sign_case_checks(slip_syms):
             checks.append(ExactEqual(
                 f"(47b) with the sign rule of {slip_syms}: slip {'>' if sg > 0 else '<'} 0, "
                 f"u^(a) {'>' if side > 0 else '<'} {'+' if side > 0 else '-'}mu q_z/k: bound "
-                f"with the sign of u^(a)", global_form(w, q), paper_global_form(w, q, slip)))
-    w = sp.Symbol("w", real=True)
-    checks.append(ExactEqual("(47a): both forms are u^(a) where k|u^(a)| <= mu q_z (same first branch)",
-                             global_form(w, q).args[0].expr, paper_global_form(w, q, p_pos).args[0].expr))
+                f"with the sign of u^(a)", global_form(w, q), paper_form(w, q, slip)))
+    # (47a): q = k (t + r) / mu puts w = +-t strictly inside the bound, and SymPy decides the region
+    q_in = k * (t_pos + m_pos) / mu
+    for side in (1, -1):
+        w = side * t_pos
+        sd = '+' if side > 0 else '-'
+        checks.append(ExactEqual(f"(47a), u^(a) = {sd}t with k t < mu q_z: (45) with (47) is the "
+                                 f"adhesion value u^(a)", global_form(w, q_in), w))
+        for sg in (1, -1):
+            checks.append(ExactEqual(
+                f"(47a), slip {'>' if sg > 0 else '<'} 0, u^(a) = {sd}t with k t < mu q_z: the printed "
+                f"form is the adhesion value u^(a)", paper_form(w, q_in, sg * p_pos), w))
     checks.append(ExactEqual("C0 across the sliding edge k u^(a) = mu q_z: adhesion = sliding",
                              global_form(B, q), B))
     checks.append(ExactEqual("C0 across the sliding edge k u^(a) = -mu q_z",

@@ -79,6 +79,28 @@ def test_sign_check_fails_on_a_wrong_statement():
                          "nonnegative").run().ok
 
 
+def test_adhesion_region_check_fails_on_a_wrong_printed_form():
+    """The (47a) checks of the global claims compare whole piecewise forms inside the bound: a
+    form with the wrong region (k|u| <= mu q_z / 2) or the wrong adhesion branch (2 u) fails."""
+    k, mu = S.k, S.mu
+
+    def narrow(ua, q, slip):
+        return sp.Piecewise((ua, k * sp.Abs(ua) <= mu * q / 2), (mu / k * q * sp.sign(slip), slip * ua >= 0),
+                            (-mu / k * q * sp.sign(slip), True))
+
+    def doubled(ua, q, slip):
+        return sp.Piecewise((2 * ua, k * sp.Abs(ua) <= mu * q), (mu / k * q * sp.sign(slip), slip * ua >= 0),
+                            (-mu / k * q * sp.sign(slip), True))
+
+    def region(checks):
+        return [c.run().ok for c in checks if c.name.startswith("(47a)") and "printed" in c.name]
+
+    right = region(D._sign_case_checks("sigma_y"))
+    assert len(right) == 4 and all(right)
+    for wrong in (narrow, doubled):
+        assert not any(region(D._sign_case_checks("sigma_y", wrong)))
+
+
 def test_counterexample_check_fails_where_the_statement_holds():
     """The elliptical paraboloid at k = 4.522e7 does round to 4.00: no counterexample there."""
     c = D.pressure_candidates()["ellipse, elliptical paraboloid"]
