@@ -263,19 +263,28 @@ def _lemma_b1_concavity():
 B2_CASES = [("81a", 1, "upper"), ("81b", 1, "lower"), ("81c", -1, "upper"), ("81d", -1, "lower")]
 
 
+def b1_sliding_condition(sig, bound):
+    """What the contrapositive of Lemma B.1 gives where q_y^(a) of (46) has reached ``bound``
+    ('upper': q_y >= mu q_z, 'lower': q_y <= -mu q_z) at xi > 0, as ``h`` with h > 0 (h >= 0 for a
+    concave pressure, Remark B.1): k|sigma_y| - mu q_z'(xi) on the bound concordant with the slip
+    (contrapositive of (76a)/(76d)), -(k|sigma_y| + mu q_z'(xi)) on the discordant one ((76b)/(76c)).
+    The sign of ``sig`` (a symbol with a sign assumption) chooses the case."""
+    kappa = k * sp.Abs(sig)
+    concordant = bool(sig.is_nonnegative) == (bound == "upper")
+    return kappa - mu * dq(xi) if concordant else -(kappa + mu * dq(xi))
+
+
 def lemma_b2_checks(strict=True):
     """(82), (83) for the four implications (81), both parts of the solution, for xi > 0 under (48)."""
     T = _tangent_hyps(strict)["T(xi, xi + delta_s)"]
     checks, steps = [], []
     for lab, sg, bound in B2_CASES:
         sig = sig_0 if sg > 0 else sig_n
-        kappa = k * sp.Abs(sig)
         concordant = (sg > 0) == (bound == "upper")
         src = ("76a" if sg > 0 else "76d") if concordant else ("76b" if sg > 0 else "76c")
         # by Lemma B.1 (contrapositive, xi > 0): reaching the bound needs the opposite of its condition
         # (strict: k|sigma| > mu q' resp. k|sigma| < -mu q'; non-strict concavity: >=, <=, see remark.B1)
-        b1 = Hypothesis(f"contrapositive of ({src})",
-                        kappa - mu * dq(xi) if concordant else -(kappa + mu * dq(xi)), strict)
+        b1 = Hypothesis(f"contrapositive of ({src})", b1_sliding_condition(sig, bound), strict)
         sgn = 1 if bound == "upper" else -1
         for region in ("steady", "transient"):
             now = qy_lateral(sig, region)

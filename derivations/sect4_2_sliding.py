@@ -413,14 +413,15 @@ _global_claim("combined", ["45", "53", "47a", "47b", "52a", "52b"], "4.2.3",
 
 @claim("sliding.lateral_sets", equations=["47a", "47b", "6a", "6b", "48"], section="4.2.1",
        title="The regions (47) are the adhesion and sliding regions (6)",
-       statement="With the global solution (45) and an admissible IC (48): on (47a) the deflection is "
-                 "the adhesion solution, so v_s = 0 by (38) and q_y = k u_y^(a) respects the bound: "
-                 "(4a) holds; on (47b) the deflection is the friction bound (43) and v_s is the "
-                 "sliding velocity of the claim sliding.pure_lateral, nonzero with the direction of "
-                 "(43) where the condition of (44) holds, which Lemma B.1 guarantees wherever "
-                 "k|u_y^(a)| > mu q_z: (4b) holds. Lemma B.2 (a sliding bristle keeps sliding) makes "
-                 "the adhesion value correct on (47a): no bristle there has slid before. Hence (47) "
-                 "= (6).",
+       statement="With the global solution (45) and an admissible IC (48), checked here: on (47a) the "
+                 "adhesion solution has v_s = 0 by (38) (4a); on (47b) the friction bound (43) slides "
+                 "laterally with the v_s of the claim sliding.pure_lateral, and the condition that the "
+                 "contrapositive of Lemma B.1 gives where the adhesion stress has reached a bound (the "
+                 "hypothesis of the B.2 certificates) is exactly the sliding condition of (44) for that "
+                 "branch (4b); at s = 0 the adhesion solution is the IC, inside (47a) by (48). Carried "
+                 "by the claims lemma.B1 (the bound is exceeded only where (44) holds) and lemma.B2 "
+                 "(a sliding bristle keeps sliding, so no bristle of (47a) has slid before), for xi > 0 "
+                 "and a strictly concave pressure (Assumption 4.2): with them (47) = (6).",
        paper_tex=r"\mathscr{P}^{(\mathrm{a})} \triangleq \left\{ \boldsymbol{\xi} \in \mathscr{P} "
                  r"\mid k \big| u_y^{(\mathrm{a})}(\boldsymbol{\xi}, s) \big| \le \mu q_z"
                  r"(\boldsymbol{\xi}) \right\}, \quad \mathscr{P}^{(\mathrm{s})} \triangleq \left\{ "
@@ -443,7 +444,21 @@ def _lateral_sets():
         checks.append(ExactEqual(
             f"on (47b), branch {eps:+d}: v_sy = -sigma_y {'+' if eps > 0 else '-'} (mu/k) sgn(sigma_y) "
             f"dq_z/dxi", vs[1], -sy + eps * sp.sign(sy) * mu / k * q.diff(xi)))
-    # Lemma B.1 and (48) are the hypotheses: (48) is where the IC starts inside (47a)
+    # the link to Appendix B: on (47b) the contrapositive of Lemma B.1 (claim lemma.B1) gives the
+    # sliding condition of (44) for the branch with the sign of u^(a)
+    from brushsym.derivations import appB_lemmas as L
+    to_here = {L.xi: xi}
+    for eps in EPS:
+        for sg in (1, -1):
+            sig = L.sig_0 if sg > 0 else L.sig_n
+            bound = "upper" if eps * sg > 0 else "lower"
+            h = L.b1_sliding_condition(sig, bound).subs(to_here).subs(L.q(xi), qz(xi, eta))
+            h = h.subs(sig, sg * p_pos)
+            checks.append(ExactEqual(
+                f"on (47b), sigma_y {'>' if sg > 0 else '<'} 0, {bound} bound reached: the condition "
+                f"Lemma B.1 gives there is the sliding condition of (44{'a' if eps > 0 else 'b'})",
+                h, paper_margin("lateral", eps, sg)))
+    # (48) is where the IC starts inside (47a)
     checks.append(ExactEqual("at s = 0 the adhesion solution is the IC: (48) puts every point in (47a)",
                              pp.subs(s, 0), S.u_y0(xi, eta)))
     return ClaimBody(paper=None, derived=None,

@@ -375,3 +375,13 @@ def test_non_concave_pressure_breaks_the_closed_form():
     assert np.max(np.abs(cf - sn.uy)) / UB > 0.05
     # and the same slip with the concave parabola agrees
     assert _sim_vs_closed("lateral", sy, 0.0, lambda z: 0 * z, 100, [2.5 * A], qz_fn=Q) < 1e-9
+
+
+def test_lemma_b1_link_fails_on_the_wrong_branch():
+    """sliding.lateral_sets identifies the condition of Lemma B.1 on a reached bound with the sliding
+    condition of (44) for that branch: against the other branch's condition the check fails."""
+    from brushsym.derivations import appB_lemmas as L
+    h = L.b1_sliding_condition(L.sig_0, "upper").subs(L.xi, S.xi).subs(L.q(S.xi), S.q_z(S.xi, S.eta))
+    h = h.subs(L.sig_0, D.p_pos)
+    assert ExactEqual("right", h, D.paper_margin("lateral", 1, 1)).run().ok
+    assert not ExactEqual("wrong", h, D.paper_margin("lateral", -1, 1)).run().ok
