@@ -1,6 +1,7 @@
 """The bristle-by-bristle simulator with limited friction (brushsym.solvers.sliding): the friction
-limit, its limits, its convergence order against an exact solution with re-adhesion and against
-itself with a time-varying slip, bad input."""
+limit, its limits, its accuracy as stated in its module docstring (exact on the grid without
+re-adhesion, second order on the grid with re-adhesion against an exact solution and with a
+time-varying slip against itself, first order when interpolated across a kink), bad input."""
 
 import numpy as np
 import pytest
@@ -83,6 +84,29 @@ def test_convergence_order_time_varying_slip():
             (simulate_thin_tyre(sig, 0.3 * PCR, Q, MU, K, A, 2 * A / n, [A], ic)[0] for n in ns)]
     slope = np.polyfit(np.log(2 * A / np.asarray(ns, float)), np.log(errs), 1)[0]
     assert 1.8 < slope < 2.2, (slope, errs)
+
+
+def test_exact_on_the_grid_first_order_between_across_the_sliding_edge():
+    """Steady lateral slip (no re-adhesion): the bristle values are the closed form min(sigma xi,
+    mu q_z/k) to rounding; the linear interpolation ``at`` across the sliding edge, where the slope
+    jumps, converges at first order (the slip puts the edge mid-way between two bristles, where the
+    interpolation error is largest, J h / 4 for a slope jump J)."""
+    ns = [50, 100, 200, 400]
+    errs = []
+    for n in ns:
+        h = 2 * A / n
+        edge = (round(0.7 * n) + 0.5) * h
+        sig = QS * (2 * A - edge) / (K * A * A)  # sigma xi meets the bound at xi = edge
+
+        def exact(z):
+            return np.minimum(sig * z, bound(z))
+        st = simulate_thin_tyre(sig, 0.0, Q, MU, K, A, h, [3 * A])[0]
+        assert np.max(np.abs(st.uy - exact(st.xi))) <= 1e-12 * bound(A)
+        z = np.linspace(edge - h / 2, edge + h / 2, 2001)
+        jump = sig - MU * QS * (2 * A - 2 * edge) / (K * A * A)  # the slope jumps by J at the edge
+        errs.append(np.max(np.abs(st.at(z) - exact(z))) / jump)
+    slope = np.polyfit(np.log(2 * A / np.asarray(ns, float)), np.log(errs), 1)[0]
+    assert 0.9 < slope < 1.1, (slope, errs)
 
 
 def test_sliding_flags_and_the_bound():

@@ -20,8 +20,20 @@ the bound would leave behind re-adheres.  Nothing here uses the closed forms of
 Sect. 4.2 or their lemmas: it is the reference they are checked against, for any
 pressure, concave or not, and any spin, critical or not.
 
-The scheme is first-order accurate in the step in general; the measured order on
-the cases of Sect. 4.2 is reported by the tests (``tests/test_sliding_sim.py``).
+**Accuracy** (the one statement of it; the tests in ``tests/test_sliding.py`` and
+``tests/test_sliding_sim.py`` measure each case):
+
+* *Exact on the grid* (to rounding): the bristle values when no bristle re-adheres and the
+  slips are constant, the cases of the closed forms (45) inside the hypotheses of their lemmata.
+  The adhesion increment over a step is integrated exactly and, a sliding bristle staying on
+  the bound (Lemmata B.2, B.5, B.7), each projection returns the closed form's value.
+* *Second order* in the step: the bristle values on the grid with re-adhesion between grid
+  points (the supercritical steady state against its exact solution) or with a slip varying in
+  time (self-convergence), measured slopes 1.8-2.2.  The catching-up scheme itself guarantees
+  only first order in general; second is what these cases measure.
+* *First order*: the output between bristles, ``ThinTyreSnapshot.at`` (linear
+  interpolation), across a kink of the deflection (a sliding edge, where the slope jumps);
+  second order on smooth stretches.
 """
 
 from __future__ import annotations
