@@ -609,8 +609,10 @@ def pressure_candidates():
                  "neither do the mean pressures (1.57, 2.00) nor a Hertzian pressure (3.00) give it.",
        erratum=True,
        erratum_text="phi_cr = 4.00 1/m (Sect. 3.3, discussion of Fig. 1) is not the critical spin of the "
-                    "rectangular patch of Fig. 1 for a parabolic pressure (2.36 1/m parabolic in x, "
-                    "3.54 1/m bi-parabolic). It is that of the elliptical paraboloid on the ellipse of "
+                    "rectangular patch of Fig. 1 for any pressure tried: the paper does not state the "
+                    "pressure of Fig. 1, and neither a parabolic one (2.36 1/m parabolic in x, 3.54 1/m "
+                    "bi-parabolic) nor the mean pressure taken as peak (1.57 1/m) gives 4.00 on the "
+                    "rectangle, nor does a Hertzian pressure (3.00 1/m, on the ellipse). It is that of the elliptical paraboloid on the ellipse of "
                     "Fig. 2, q_z^* = 2 F_z/(pi a b): 4.006 1/m at k = 4.52e7, 4.00 within the rounding of "
                     "the printed k (claim sliding.critical_spin_source).")
 def _critical_spin_value():
@@ -634,7 +636,9 @@ def _critical_spin_value():
         checks=checks)
 
 
-K_LO = sp.Rational(45215, 10000) * 10 ** 7  # the largest k rounding to 4.52e7 is below 4.525e7
+# a k inside the rounding interval [4.515e7, 4.525e7) of the printed k at which phi_cr is already
+# below 4.005: phi_cr decreases with k, so it rounds to 4.00 for every k in [K_LO, 4.525e7)
+K_LO = sp.Rational(45215, 10000) * 10 ** 7
 
 
 @claim("sliding.critical_spin_source", equations=["49"], section="3.3",

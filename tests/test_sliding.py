@@ -115,6 +115,10 @@ def test_critical_spin_values():
     assert abs(vals["rectangle, parabolic in x, uniform in y"] - 2.3599) < 1e-4
     assert abs(vals["rectangle, bi-parabolic"] - 3.5398) < 1e-4
     assert abs(vals["ellipse, elliptical paraboloid"] - 4.00626) < 1e-5
+    assert abs(vals["rectangle, uniform (mean pressure taken as peak)"] - 1.5733) < 1e-4
+    assert abs(vals["ellipse, Hertzian (semi-ellipsoid)"] - 3.0047) < 1e-4
+    # the candidates the erratum names: none on the rectangle rounds to 4.00
+    assert all(abs(v - 4) > 0.005 for n, v in vals.items() if n.startswith("rectangle"))
     assert abs(PCR - vals["rectangle, parabolic in x, uniform in y"]) < 1e-12  # q* = 3e5 = 3Fz/(8ab)
 
 
