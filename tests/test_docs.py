@@ -367,14 +367,18 @@ def test_python_example_of_the_numeric_page_runs():
     assert "Eq. (55)" in proc.stdout, proc.stdout
 
 
-def test_c_example_of_the_numeric_page_compiles_and_runs(tmp_path):
+@pytest.mark.parametrize("which", [0, 1], ids=["classic_u_rectangle", "sliding_table1"])
+def test_c_example_of_the_numeric_page_compiles_and_runs(tmp_path, which):
+    """Each C example of docs/numeric.rst (the kernel call, the tabulated initial condition)."""
     numeric = _numeric_dir()
     cc = shutil.which("cc") or shutil.which("gcc")
     if cc is None:
         pytest.fail("no C compiler (cc) to build the C example of docs/numeric.rst")
     sources = sorted(numeric.glob("*.c"))
     assert sources, "no generated C source"
-    (code,) = code_blocks("numeric.rst", "c")
+    blocks = code_blocks("numeric.rst", "c")
+    assert len(blocks) == 2, "docs/numeric.rst has two C examples"
+    code = blocks[which]
     (tmp_path / "example.c").write_text(code)
     exe = tmp_path / "example"
     proc = subprocess.run([cc, "-std=c99", "-O2", "-Wall", "-I", str(numeric), str(tmp_path / "example.c"),
@@ -383,6 +387,16 @@ def test_c_example_of_the_numeric_page_compiles_and_runs(tmp_path):
     run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=60)
     assert run.returncode == 0, run.stderr
     assert run.stdout.count("u_y =") == 3, run.stdout
+    if which == 1:  # the tabulated IC: as the NumPy evaluator with the IC as a function
+        import numpy as np
+
+        from brushsym.numeric import brushsym_numeric as bn
+        got = [float(line.split("u_y =")[1].split()[0]) for line in run.stdout.splitlines()]
+        A, K, QS = 0.075, 4.52e7, 3e5
+        ref = bn.sliding_u_lateral(np.array([0.03, 0.075, 0.12]), 0.05, 0.01, A, K, 1.0, QS,
+                                   lambda z: (0.5 / K * QS * z * (2 * A - z) / A ** 2,))
+        ref = np.asarray(ref[0] if isinstance(ref, tuple) else ref)
+        assert np.allclose(got, ref, rtol=1e-5, atol=0) and np.all(np.abs(ref) > 0), (got, ref)
 
 
 SCRATCH_CLAIMS = """
