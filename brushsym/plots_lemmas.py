@@ -168,7 +168,8 @@ def figure_lemma_b6_onset(path, sigma=SIGMA_Y, phi=PHI, n_s=24):
         elif both.any():
             diffs.append(float(np.max(np.abs(num[both] - closed[both]))))
     return (f"Parabolic pressure (49) with a = {a} m, k = {K:g} N/m^3, mu = {MU:g}, q_z^* = {QZ_STAR:g} N/m^2 "
-            f"(phi_cr = {PHI_CR:g} 1/m); sigma_y = {sigma:g}, phi = {phi:g} 1/m. Onset of sliding for the most "
+            f"(phi_cr = 2 mu q_z^*/(k a^2) = {PHI_CR:g} 1/m, the value quoted in Sect. 3.3; the Sect. 4.2 "
+            f"figures use q_z^* = 3e5 N/m^2, phi_cr = 2.36 1/m); sigma_y = {sigma:g}, phi = {phi:g} 1/m. Onset of sliding for the most "
             f"adverse admissible initial condition, q_y0 = +mu q_z (concordant) and -mu q_z (discordant), at "
             f"{n_s} travelled distances s in (0, 2a]: located on the stress of each bristle integrated from its "
             f"entry (solve_ivp, DOP853, tolerance 1e-12; {counts[1]} concordant and {counts[-1]} discordant "

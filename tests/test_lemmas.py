@@ -304,6 +304,20 @@ def test_figure_lemma_b6_onset(tmp_path):
     assert m and float(m.group(1)) < 1e-10, text
     margins = re.search(r"margin onset - bound is ([0-9.eE+-]+) m \(concordant\) and ([0-9.eE+-]+) m", text)
     assert margins and all(float(g) >= 0 for g in margins.groups()), text
+    assert f"q_z^* = {plots_lemmas.QZ_STAR:g} N/m^2" in text and "q_z^* = 3e5" in text, text
+
+
+def test_figure_parameters_are_stated():
+    """phi_cr = 4 1/m of the B.6 figure comes from q_z^* = 5.085e5 Pa; the figure text and the
+    caption of docs/appB_lemmas.rst state it (the Sect. 4.2 figures use 3e5 Pa)."""
+    from pathlib import Path
+
+    from brushsym import plots_lemmas as P
+
+    assert abs(2 * P.MU * P.QZ_STAR / (P.K * P.A ** 2) - P.PHI_CR) < 1e-12
+    assert abs(P.QZ_STAR - 5.085e5) < 1e-6
+    rst = (Path(__file__).resolve().parents[1] / "docs" / "appB_lemmas.rst").read_text(encoding="utf-8")
+    assert r"q_z^* = 5.085\cdot 10^5" in rst and r"q_z^* = 3\cdot 10^5" in rst
 
 
 def test_worst_onset_tends_to_the_lemma_bound():
