@@ -3,7 +3,7 @@ accuracy.
 
 Run from the repository root::
 
-    .venv/bin/python benchmarks/bench_sliding.py [--points N] [--repeat R] [--tol T]
+    .venv/bin/python benchmarks/bench_sliding.py [--points N] [--repeat R] [--tol T] [--ref-points M]
 
 The task: the lateral deflection u_y of the thin tyre (parabola 49, the parameters of
 brushsym.plots_sliding) at N random points xi of the patch at one travelled distance s = 2a/3,
