@@ -214,12 +214,19 @@ def status_node(text, ok, erratum=False, kind="check") -> nodes.inline:
 
 
 def claim_label(claim_id: str) -> str:
+    """The claim's HTML anchor ``claim-<id>`` (case kept)."""
     return f"claim-{claim_id}"
+
+
+def claim_target(claim_id: str) -> str:
+    """The claim's reference label: lower case, as the ``:ref:`` role looks it up, so that
+    ``:ref:`claim-lemma.B1``` resolves."""
+    return claim_label(claim_id).lower()
 
 
 def claim_ref(claim_id: str) -> addnodes.pending_xref:
     """A link to the claim's anchor (a ``std:ref`` to its label)."""
-    ref = addnodes.pending_xref("", refdomain="std", reftype="ref", reftarget=claim_label(claim_id),
+    ref = addnodes.pending_xref("", refdomain="std", reftype="ref", reftarget=claim_target(claim_id),
                                 refexplicit=True, refwarn=True)
     ref += nodes.literal(claim_id, claim_id)
     return ref
@@ -326,7 +333,7 @@ class SectionDirective(BrushsymDirective):
         seen[claim.id] = docname
 
         label = claim_label(claim.id)
-        section = nodes.section(ids=[label], names=[label],
+        section = nodes.section(ids=[label], names=[claim_target(claim.id)],
                                 classes=["brushsym-claim", status_class(result.ok, claim.erratum)])
         section["support_smartquotes"] = False  # titles, statements, names shown verbatim
         title_text = f"{claim.title} — {_equations(claim.equations)}"

@@ -46,7 +46,9 @@ def summarize(claim: Claim, results: list[CheckResult], seconds: float) -> Claim
     one used (exact < numeric).  A claim shown by a counterexample is either an
     erratum (the paper's statement is *refuted*) or a necessity statement of
     brushsym's own ("this hypothesis cannot be dropped"), which the exactly
-    evaluated counterexample proves."""
+    evaluated counterexample proves: *proved by counterexample* when every check
+    is one, *proved, with counterexamples* when exact proofs of the statement
+    stand beside them."""
     ok = bool(results) and all(r.ok for r in results)
     methods = sorted({r.method for r in results}, key=_METHOD_RANK.get)
     if any(r.method == Method.COUNTEREXAMPLE for r in results):
@@ -63,7 +65,12 @@ def summarize(claim: Claim, results: list[CheckResult], seconds: float) -> Claim
         status = "refuted (erratum)"
     elif method == Method.COUNTEREXAMPLE.value:
         exact = all(r.method != Method.NUMERIC and r.data.get("exact", True) for r in results)
-        status = "proved by counterexample" if exact else "confirmed numerically"
+        if not exact:
+            status = "confirmed numerically"
+        elif all(r.method == Method.COUNTEREXAMPLE for r in results):
+            status = "proved by counterexample"
+        else:  # exact proofs, and counterexamples for the hypotheses that cannot be dropped
+            status = "proved, with counterexamples"
     elif method == Method.EXACT.value:
         status = "proved"
     else:

@@ -110,7 +110,7 @@ def test_every_lemma_is_proved_exactly(results):
 
 def test_necessity_claims_and_errata(results):
     for cid in NECESSITY:
-        assert results[cid].status == "proved by counterexample", cid
+        assert results[cid].status in ("proved by counterexample", "proved, with counterexamples"), cid
     for cid in ERRATA:
         assert REGISTRY.get(cid).erratum and results[cid].status == "refuted (erratum)", cid
 

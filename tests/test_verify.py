@@ -124,3 +124,25 @@ def test_necessity_claim_shown_by_counterexample_is_proved_not_erratum():
     (r,) = run_claims(["classic.ic_on_leading_edge"])
     assert r.ok and not r.erratum
     assert r.status == "proved by counterexample" and r.method == "counterexample"
+
+
+def test_status_names_exact_proofs_beside_counterexamples():
+    x = sp.Symbol("x")
+    bodies = {
+        "mixed": [ExactEqual("square", x**2 - 2 * x + 1, (x - 1)**2), Counterexample("x^2 = x", x**2 - x, {x: 2})],
+        "only": [Counterexample("x^2 = x", x**2 - x, {x: 2})],
+        # a wrong exact proof beside a good counterexample
+        "wrong": [ExactEqual("square", x**2 - 2 * x, (x - 1)**2), Counterexample("x^2 = x", x**2 - x, {x: 2})],
+    }
+    ids = [f"scratch.necessity_{name}" for name in bodies]
+    try:
+        for cid, checks in zip(ids, bodies.values()):
+            REGISTRY.claim(cid, equations=["97"], section="9", title=cid,
+                           statement="a necessity statement")(lambda checks=checks: ClaimBody(checks=checks))
+        mixed, only, wrong = run_claims(ids)
+        assert mixed.ok and mixed.status == "proved, with counterexamples"
+        assert only.ok and only.status == "proved by counterexample"
+        assert not wrong.ok and wrong.status == "FAILED"
+    finally:
+        for cid in ids:
+            REGISTRY.claims.pop(cid, None)
