@@ -1127,52 +1127,52 @@ static int exact_u_ellipse_point_(double x, double y, double s, double sigma_x, 
                                   brushsym_callback2 ic, void *ic_ctx, double *ux, double *uy,
                                   double *Sigma, const char **msg)
 {
-    const double _t0 = x > 0;
-    const double _t1 = chi_gamma*phi;
-    const double _t2 = a*a;
-    const double _t3 = -_t2/(b*b) + 1;
-    const double _t4 = _t1*y;
-    const double _t5 = x*x;
-    const double _t6 = chi_gamma*chi_gamma*phi*phi;
-    const double _t7 = 2*_t4 + _t6*(_t2 - _t5 - (y*y));
-    const double _t8 = _t7/(sqrt(-_t3*_t7 + 1) + 1);
-    const double _t9 = _t4 + _t8;
-    const double _t10 = _t2*brushsym_ellipse_depth_(x, y, a, b)/(-_t3*_t9 + 2);
-    const double _t11 = _t6*x;
-    const double _t12 = 1 - _t4;
-    const double _t13 = _t10*(2 - _t9);
-    const double _t14 = sqrt(_t13 + _t5);
-    if (_t0 && (s >= brushsym_atan2c_(fabs(_t1), _t10*_t11 + _t12*_t13/(_t14 + x), _t11*_t14 + _t12*(1 - _t8)))) {
-        const double _t15 = chi_gamma*phi;
-        const double _t16 = a*a;
-        const double _t17 = -_t16/(b*b) + 1;
-        const double _t18 = _t15*y;
-        const double _t19 = x*x;
-        const double _t20 = chi_gamma*chi_gamma*phi*phi;
-        const double _t21 = 2*_t18 + _t20*(_t16 - _t19 - (y*y));
-        const double _t22 = _t21/(sqrt(-_t17*_t21 + 1) + 1);
-        const double _t23 = _t18 + _t22;
-        const double _t24 = _t16*brushsym_ellipse_depth_(x, y, a, b)/(-_t17*_t23 + 2);
-        const double _t25 = _t20*x;
-        const double _t26 = 1 - _t18;
-        const double _t27 = _t24*(2 - _t23);
-        const double _t28 = sqrt(_t19 + _t27);
-        const double _t29 = brushsym_atan2c_(fabs(_t15), _t24*_t25 + _t26*_t27/(_t28 + x), _t25*_t28 + _t26*(1 - _t22));
-        const double _t30 = _t29*phi;
-        const double _t31 = 1 - chi_gamma;
-        const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
-        const double _t33 = (1.0/2.0)*_t30;
-        const double _t34 = sin(_t33);
-        const double _t35 = cos(_t33);
-        const double _t36 = phi*brushsym_sinc_(_t33);
-        const double _t37 = _t31*_t33;
-        const double _t38 = brushsym_sinc_(_t37);
-        const double _t39 = cos(_t37);
-        const double _t40 = sin(_t37);
-        *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y));
-        *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x));
-    } else {
-        if (x > 0) {
+    if (x > 0) {
+        const double _t0 = chi_gamma*phi;
+        const double _t1 = a*a;
+        const double _t2 = -_t1/(b*b) + 1;
+        const double _t3 = _t0*y;
+        const double _t4 = x*x;
+        const double _t5 = chi_gamma*chi_gamma*phi*phi;
+        const double _t6 = 2*_t3 + _t5*(_t1 - _t4 - (y*y));
+        const double _t7 = _t6/(sqrt(-_t2*_t6 + 1) + 1);
+        const double _t8 = _t3 + _t7;
+        const double _t9 = _t1*brushsym_ellipse_depth_(x, y, a, b)/(-_t2*_t8 + 2);
+        const double _t10 = _t5*x;
+        const double _t11 = 1 - _t3;
+        const double _t12 = _t9*(2 - _t8);
+        const double _t13 = sqrt(_t12 + _t4);
+        const double _t14 = brushsym_atan2c_(fabs(_t0), _t10*_t9 + _t11*_t12/(_t13 + x), _t10*_t13 + _t11*(1 - _t7));
+        if (s >= _t14) {
+            const double _t15 = chi_gamma*phi;
+            const double _t16 = a*a;
+            const double _t17 = -_t16/(b*b) + 1;
+            const double _t18 = _t15*y;
+            const double _t19 = x*x;
+            const double _t20 = chi_gamma*chi_gamma*phi*phi;
+            const double _t21 = 2*_t18 + _t20*(_t16 - _t19 - (y*y));
+            const double _t22 = _t21/(sqrt(-_t17*_t21 + 1) + 1);
+            const double _t23 = _t18 + _t22;
+            const double _t24 = _t16*brushsym_ellipse_depth_(x, y, a, b)/(-_t17*_t23 + 2);
+            const double _t25 = _t20*x;
+            const double _t26 = 1 - _t18;
+            const double _t27 = _t24*(2 - _t23);
+            const double _t28 = sqrt(_t19 + _t27);
+            const double _t29 = brushsym_atan2c_(fabs(_t15), _t24*_t25 + _t26*_t27/(_t28 + x), _t25*_t28 + _t26*(1 - _t22));
+            const double _t30 = _t29*phi;
+            const double _t31 = 1 - chi_gamma;
+            const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
+            const double _t33 = (1.0/2.0)*_t30;
+            const double _t34 = sin(_t33);
+            const double _t35 = cos(_t33);
+            const double _t36 = phi*brushsym_sinc_(_t33);
+            const double _t37 = _t31*_t33;
+            const double _t38 = brushsym_sinc_(_t37);
+            const double _t39 = cos(_t37);
+            const double _t40 = sin(_t37);
+            *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y));
+            *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x));
+        } else {
             const double _t41 = phi*s;
             const double _t42 = _t41*chi_gamma;
             const double _t43 = cos(_t42);
@@ -1199,110 +1199,81 @@ static int exact_u_ellipse_point_(double x, double y, double s, double sigma_x, 
             const double _t58 = sin(_t55);
             *ux = _ic0[0]*_t48 - _ic0[1]*_t49 + s*(_t41*creal(_t50) + _t54*(-_t52*x - _t53*y) + _t56*(_t57*sigma_x - _t58*sigma_y));
             *uy = _ic0[0]*_t49 + _ic0[1]*_t48 + s*(_t41*cimag(_t50) + _t54*(-_t52*y + _t53*x) + _t56*(_t57*sigma_y + _t58*sigma_x));
-        } else {
-            const double _t59 = chi_gamma*phi;
-            const double _t60 = a*a;
-            const double _t61 = -_t60/(b*b) + 1;
-            const double _t62 = _t59*y;
-            const double _t63 = x*x;
-            const double _t64 = chi_gamma*chi_gamma*phi*phi;
-            const double _t65 = 2*_t62 + _t64*(_t60 - _t63 - (y*y));
-            const double _t66 = _t65/(sqrt(-_t61*_t65 + 1) + 1);
-            const double _t67 = _t62 + _t66;
-            const double _t68 = _t60*brushsym_ellipse_depth_(x, y, a, b)/(-_t61*_t67 + 2);
-            const double _t69 = _t64*x;
-            const double _t70 = 1 - _t62;
-            const double _t71 = sqrt(_t63 + _t68*(2 - _t67));
-            if (s >= brushsym_atan2c_(fabs(_t59), _t68*_t69 + _t70*(_t71 - x), _t69*_t71 + _t70*(1 - _t66))) {
-                const double _t72 = chi_gamma*phi;
-                const double _t73 = a*a;
-                const double _t74 = -_t73/(b*b) + 1;
-                const double _t75 = _t72*y;
-                const double _t76 = x*x;
-                const double _t77 = chi_gamma*chi_gamma*phi*phi;
-                const double _t78 = 2*_t75 + _t77*(_t73 - _t76 - (y*y));
-                const double _t79 = _t78/(sqrt(-_t74*_t78 + 1) + 1);
-                const double _t80 = _t75 + _t79;
-                const double _t81 = _t73*brushsym_ellipse_depth_(x, y, a, b)/(-_t74*_t80 + 2);
-                const double _t82 = _t77*x;
-                const double _t83 = 1 - _t75;
-                const double _t84 = sqrt(_t76 + _t81*(2 - _t80));
-                const double _t85 = brushsym_atan2c_(fabs(_t72), _t81*_t82 + _t83*(_t84 - x), _t82*_t84 + _t83*(1 - _t79));
-                const double _t86 = _t85*phi;
-                const double _t87 = 1 - chi_gamma;
-                const double _Complex _t88 = brushsym_ediv_(_t86, _t86*_t87);
-                const double _t89 = (1.0/2.0)*_t86;
-                const double _t90 = sin(_t89);
-                const double _t91 = cos(_t89);
-                const double _t92 = phi*brushsym_sinc_(_t89);
-                const double _t93 = _t87*_t89;
-                const double _t94 = brushsym_sinc_(_t93);
-                const double _t95 = cos(_t93);
-                const double _t96 = sin(_t93);
-                *ux = _t85*(_t86*creal(_t88) + _t92*(-_t90*x - _t91*y) + _t94*(_t95*sigma_x - _t96*sigma_y));
-                *uy = _t85*(_t86*cimag(_t88) + _t92*(-_t90*y + _t91*x) + _t94*(_t95*sigma_y + _t96*sigma_x));
-            } else {
-                const double _t97 = phi*s;
-                const double _t98 = _t97*chi_gamma;
-                const double _t99 = cos(_t98);
-                const double _t100 = sin(_t98);
-                const double _t101 = (1.0/2.0)*_t98;
-                const double _t102 = s*brushsym_sinc_(_t101);
-                double _ic0[2] = {NAN, NAN};
-                ic(-_t100*y + _t102*cos(_t101) + _t99*x, _t100*x + _t102*sin(_t101) + _t99*y, _ic0,
-                   ic_ctx);
-                if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
-                    *msg = "condition finite values of the callback ic violated";
-                    return BRUSHSYM_E_CALLBACK;
-                }
-                const double _t103 = _t97*(1 - chi_gamma);
-                const double _t104 = cos(_t103);
-                const double _t105 = sin(_t103);
-                const double _Complex _t106 = brushsym_ediv_(_t103, _t97);
-                const double _t107 = (1.0/2.0)*_t97;
-                const double _t108 = sin(_t107);
-                const double _t109 = cos(_t107);
-                const double _t110 = phi*brushsym_sinc_(_t107);
-                const double _t111 = (1.0/2.0)*_t103;
-                const double _t112 = brushsym_sinc_(_t111);
-                const double _t113 = cos(_t111);
-                const double _t114 = sin(_t111);
-                *ux = _ic0[0]*_t104 - _ic0[1]*_t105 + s*(_t110*(-_t108*x - _t109*y) + _t112*(_t113*sigma_x - _t114*sigma_y) + _t97*creal(_t106));
-                *uy = _ic0[0]*_t105 + _ic0[1]*_t104 + s*(_t110*(-_t108*y + _t109*x) + _t112*(_t113*sigma_y + _t114*sigma_x) + _t97*cimag(_t106));
-            }
         }
-    }
-    if (_t0) {
-        const double _t115 = chi_gamma*phi;
-        const double _t116 = a*a;
-        const double _t117 = -_t116/(b*b) + 1;
-        const double _t118 = _t115*y;
-        const double _t119 = x*x;
-        const double _t120 = chi_gamma*chi_gamma*phi*phi;
-        const double _t121 = 2*_t118 + _t120*(_t116 - _t119 - (y*y));
-        const double _t122 = _t121/(sqrt(-_t117*_t121 + 1) + 1);
-        const double _t123 = _t118 + _t122;
-        const double _t124 = _t116*brushsym_ellipse_depth_(x, y, a, b)/(-_t117*_t123 + 2);
-        const double _t125 = _t120*x;
-        const double _t126 = 1 - _t118;
-        const double _t127 = _t124*(2 - _t123);
-        const double _t128 = sqrt(_t119 + _t127);
-        *Sigma = brushsym_atan2c_(fabs(_t115), _t124*_t125 + _t126*_t127/(_t128 + x), _t125*_t128 + _t126*(1 - _t122));
+        *Sigma = _t14;
     } else {
-        const double _t129 = chi_gamma*phi;
-        const double _t130 = a*a;
-        const double _t131 = -_t130/(b*b) + 1;
-        const double _t132 = _t129*y;
-        const double _t133 = x*x;
-        const double _t134 = chi_gamma*chi_gamma*phi*phi;
-        const double _t135 = 2*_t132 + _t134*(_t130 - _t133 - (y*y));
-        const double _t136 = _t135/(sqrt(-_t131*_t135 + 1) + 1);
-        const double _t137 = _t132 + _t136;
-        const double _t138 = _t130*brushsym_ellipse_depth_(x, y, a, b)/(-_t131*_t137 + 2);
-        const double _t139 = _t134*x;
-        const double _t140 = 1 - _t132;
-        const double _t141 = sqrt(_t133 + _t138*(2 - _t137));
-        *Sigma = brushsym_atan2c_(fabs(_t129), _t138*_t139 + _t140*(_t141 - x), _t139*_t141 + _t140*(1 - _t136));
+        const double _t59 = chi_gamma*phi;
+        const double _t60 = a*a;
+        const double _t61 = -_t60/(b*b) + 1;
+        const double _t62 = _t59*y;
+        const double _t63 = x*x;
+        const double _t64 = chi_gamma*chi_gamma*phi*phi;
+        const double _t65 = 2*_t62 + _t64*(_t60 - _t63 - (y*y));
+        const double _t66 = _t65/(sqrt(-_t61*_t65 + 1) + 1);
+        const double _t67 = _t62 + _t66;
+        const double _t68 = _t60*brushsym_ellipse_depth_(x, y, a, b)/(-_t61*_t67 + 2);
+        const double _t69 = _t64*x;
+        const double _t70 = 1 - _t62;
+        const double _t71 = sqrt(_t63 + _t68*(2 - _t67));
+        const double _t72 = brushsym_atan2c_(fabs(_t59), _t68*_t69 + _t70*(_t71 - x), _t69*_t71 + _t70*(1 - _t66));
+        if (s >= _t72) {
+            const double _t73 = chi_gamma*phi;
+            const double _t74 = a*a;
+            const double _t75 = -_t74/(b*b) + 1;
+            const double _t76 = _t73*y;
+            const double _t77 = x*x;
+            const double _t78 = chi_gamma*chi_gamma*phi*phi;
+            const double _t79 = 2*_t76 + _t78*(_t74 - _t77 - (y*y));
+            const double _t80 = _t79/(sqrt(-_t75*_t79 + 1) + 1);
+            const double _t81 = _t76 + _t80;
+            const double _t82 = _t74*brushsym_ellipse_depth_(x, y, a, b)/(-_t75*_t81 + 2);
+            const double _t83 = _t78*x;
+            const double _t84 = 1 - _t76;
+            const double _t85 = sqrt(_t77 + _t82*(2 - _t81));
+            const double _t86 = brushsym_atan2c_(fabs(_t73), _t82*_t83 + _t84*(_t85 - x), _t83*_t85 + _t84*(1 - _t80));
+            const double _t87 = _t86*phi;
+            const double _t88 = 1 - chi_gamma;
+            const double _Complex _t89 = brushsym_ediv_(_t87, _t87*_t88);
+            const double _t90 = (1.0/2.0)*_t87;
+            const double _t91 = sin(_t90);
+            const double _t92 = cos(_t90);
+            const double _t93 = phi*brushsym_sinc_(_t90);
+            const double _t94 = _t88*_t90;
+            const double _t95 = brushsym_sinc_(_t94);
+            const double _t96 = cos(_t94);
+            const double _t97 = sin(_t94);
+            *ux = _t86*(_t87*creal(_t89) + _t93*(-_t91*x - _t92*y) + _t95*(_t96*sigma_x - _t97*sigma_y));
+            *uy = _t86*(_t87*cimag(_t89) + _t93*(-_t91*y + _t92*x) + _t95*(_t96*sigma_y + _t97*sigma_x));
+        } else {
+            const double _t98 = phi*s;
+            const double _t99 = _t98*chi_gamma;
+            const double _t100 = cos(_t99);
+            const double _t101 = sin(_t99);
+            const double _t102 = (1.0/2.0)*_t99;
+            const double _t103 = s*brushsym_sinc_(_t102);
+            double _ic0[2] = {NAN, NAN};
+            ic(_t100*x - _t101*y + _t103*cos(_t102), _t100*y + _t101*x + _t103*sin(_t102), _ic0,
+               ic_ctx);
+            if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                *msg = "condition finite values of the callback ic violated";
+                return BRUSHSYM_E_CALLBACK;
+            }
+            const double _t104 = _t98*(1 - chi_gamma);
+            const double _t105 = cos(_t104);
+            const double _t106 = sin(_t104);
+            const double _Complex _t107 = brushsym_ediv_(_t104, _t98);
+            const double _t108 = (1.0/2.0)*_t98;
+            const double _t109 = sin(_t108);
+            const double _t110 = cos(_t108);
+            const double _t111 = phi*brushsym_sinc_(_t108);
+            const double _t112 = (1.0/2.0)*_t104;
+            const double _t113 = brushsym_sinc_(_t112);
+            const double _t114 = cos(_t112);
+            const double _t115 = sin(_t112);
+            *ux = _ic0[0]*_t105 - _ic0[1]*_t106 + s*(_t111*(-_t109*x - _t110*y) + _t113*(_t114*sigma_x - _t115*sigma_y) + _t98*creal(_t107));
+            *uy = _ic0[0]*_t106 + _ic0[1]*_t105 + s*(_t111*(-_t109*y + _t110*x) + _t113*(_t114*sigma_y + _t115*sigma_x) + _t98*cimag(_t107));
+        }
+        *Sigma = _t72;
     }
     return BRUSHSYM_OK;
 }
@@ -1462,341 +1433,282 @@ static int exact_u_rectangle_point_(double x, double y, double s, double sigma_x
                                     brushsym_callback2 ic, void *ic_ctx, double *ux, double *uy,
                                     double *Sigma, const char **msg)
 {
-    const double _t0 = x < 0;
-    const double _t2 = chi_gamma*chi_gamma;
-    const double _t3 = phi*phi;
-    const double _t4 = _t2*_t3;
-    const double _t5 = chi_gamma*phi;
-    const double _t7 = fabs(_t5);
-    const double _t8 = _t7*b;
-    const double _t6 = _t5*y;
-    const double _t9 = _t6 + _t8;
-    const double _t10 = -_t6 + _t8 + 2;
-    const double _t1 = x*x;
-    const double _t11 = _t10*_t9;
-    const double _t12 = _t1*_t4 > _t11;
-    const double _t13 = 1.0/_t2;
-    const double _t14 = 1.0/_t3;
-    const double _t15 = 1 - _t6;
-    const double _t16 = sqrt(_t1 - _t11*_t13*_t14);
-    if (_t0 && _t12 && (s >= brushsym_atan2c_(_t7, _t10*_t13*_t14*_t15*_t9/(_t16 - x) - _t9*x, _t15*(_t8 + 1) - _t16*_t4*x))) {
-        const double _t17 = chi_gamma*phi;
-        const double _t18 = fabs(_t17);
-        const double _t20 = _t18*b;
-        const double _t19 = _t17*y;
-        const double _t21 = _t19 + _t20;
-        const double _t22 = chi_gamma*chi_gamma;
-        const double _t23 = 1.0/_t22;
-        const double _t24 = phi*phi;
-        const double _t25 = 1.0/_t24;
-        const double _t26 = 1 - _t19;
-        const double _t27 = -_t19 + _t20 + 2;
-        const double _t28 = sqrt(-_t21*_t23*_t25*_t27 + x*x);
-        const double _t29 = brushsym_atan2c_(_t18, _t21*_t23*_t25*_t26*_t27/(_t28 - x) - _t21*x, -_t22*_t24*_t28*x + _t26*(_t20 + 1));
-        const double _t30 = _t29*phi;
-        const double _t31 = 1 - chi_gamma;
-        const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
-        const double _t33 = (1.0/2.0)*_t30;
-        const double _t34 = sin(_t33);
-        const double _t35 = cos(_t33);
-        const double _t36 = phi*brushsym_sinc_(_t33);
-        const double _t37 = _t31*_t33;
-        const double _t38 = brushsym_sinc_(_t37);
-        const double _t39 = cos(_t37);
-        const double _t40 = sin(_t37);
-        *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y));
-        *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x));
-    } else {
-        const double _t41 = chi_gamma*phi;
-        const double _t42 = _t41*y;
-        const double _t43 = b*fabs(_t41);
-        if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > (_t42 + _t43)*(-_t42 + _t43 + 2))) {
-            const double _t44 = phi*s;
-            const double _t45 = _t44*chi_gamma;
-            const double _t46 = cos(_t45);
-            const double _t47 = sin(_t45);
-            const double _t48 = (1.0/2.0)*_t45;
-            const double _t49 = s*brushsym_sinc_(_t48);
+    const double _t0 = chi_gamma*phi;
+    const double _t1 = _t0*y;
+    const double _t2 = b*fabs(_t0);
+    if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > (_t1 + _t2)*(-_t1 + _t2 + 2))) {
+        const double _t3 = chi_gamma*phi;
+        const double _t4 = fabs(_t3);
+        const double _t6 = _t4*b;
+        const double _t5 = _t3*y;
+        const double _t7 = _t5 + _t6;
+        const double _t8 = chi_gamma*chi_gamma;
+        const double _t9 = 1.0/_t8;
+        const double _t10 = phi*phi;
+        const double _t11 = 1.0/_t10;
+        const double _t12 = 1 - _t5;
+        const double _t13 = -_t5 + _t6 + 2;
+        const double _t14 = sqrt(-_t11*_t13*_t7*_t9 + x*x);
+        const double _t15 = brushsym_atan2c_(_t4, _t11*_t12*_t13*_t7*_t9/(_t14 - x) - _t7*x, -_t10*_t14*_t8*x + _t12*(_t6 + 1));
+        if (s >= _t15) {
+            const double _t16 = chi_gamma*phi;
+            const double _t17 = fabs(_t16);
+            const double _t19 = _t17*b;
+            const double _t18 = _t16*y;
+            const double _t20 = _t18 + _t19;
+            const double _t21 = chi_gamma*chi_gamma;
+            const double _t22 = 1.0/_t21;
+            const double _t23 = phi*phi;
+            const double _t24 = 1.0/_t23;
+            const double _t25 = 1 - _t18;
+            const double _t26 = -_t18 + _t19 + 2;
+            const double _t27 = sqrt(-_t20*_t22*_t24*_t26 + x*x);
+            const double _t28 = brushsym_atan2c_(_t17, _t20*_t22*_t24*_t25*_t26/(_t27 - x) - _t20*x, -_t21*_t23*_t27*x + _t25*(_t19 + 1));
+            const double _t29 = _t28*phi;
+            const double _t30 = 1 - chi_gamma;
+            const double _Complex _t31 = brushsym_ediv_(_t29, _t29*_t30);
+            const double _t32 = (1.0/2.0)*_t29;
+            const double _t33 = sin(_t32);
+            const double _t34 = cos(_t32);
+            const double _t35 = phi*brushsym_sinc_(_t32);
+            const double _t36 = _t30*_t32;
+            const double _t37 = brushsym_sinc_(_t36);
+            const double _t38 = cos(_t36);
+            const double _t39 = sin(_t36);
+            *ux = _t28*(_t29*creal(_t31) + _t35*(-_t33*x - _t34*y) + _t37*(_t38*sigma_x - _t39*sigma_y));
+            *uy = _t28*(_t29*cimag(_t31) + _t35*(-_t33*y + _t34*x) + _t37*(_t38*sigma_y + _t39*sigma_x));
+        } else {
+            const double _t40 = phi*s;
+            const double _t41 = _t40*chi_gamma;
+            const double _t42 = cos(_t41);
+            const double _t43 = sin(_t41);
+            const double _t44 = (1.0/2.0)*_t41;
+            const double _t45 = s*brushsym_sinc_(_t44);
             double _ic0[2] = {NAN, NAN};
-            ic(_t46*x - _t47*y + _t49*cos(_t48), _t46*y + _t47*x + _t49*sin(_t48), _ic0, ic_ctx);
+            ic(_t42*x - _t43*y + _t45*cos(_t44), _t42*y + _t43*x + _t45*sin(_t44), _ic0, ic_ctx);
             if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                 *msg = "condition finite values of the callback ic violated";
                 return BRUSHSYM_E_CALLBACK;
             }
-            const double _t50 = _t44*(1 - chi_gamma);
-            const double _t51 = cos(_t50);
-            const double _t52 = sin(_t50);
-            const double _Complex _t53 = brushsym_ediv_(_t44, _t50);
-            const double _t54 = (1.0/2.0)*_t44;
-            const double _t55 = sin(_t54);
+            const double _t46 = _t40*(1 - chi_gamma);
+            const double _t47 = cos(_t46);
+            const double _t48 = sin(_t46);
+            const double _Complex _t49 = brushsym_ediv_(_t40, _t46);
+            const double _t50 = (1.0/2.0)*_t40;
+            const double _t51 = sin(_t50);
+            const double _t52 = cos(_t50);
+            const double _t53 = phi*brushsym_sinc_(_t50);
+            const double _t54 = (1.0/2.0)*_t46;
+            const double _t55 = brushsym_sinc_(_t54);
             const double _t56 = cos(_t54);
-            const double _t57 = phi*brushsym_sinc_(_t54);
-            const double _t58 = (1.0/2.0)*_t50;
-            const double _t59 = brushsym_sinc_(_t58);
-            const double _t60 = cos(_t58);
-            const double _t61 = sin(_t58);
-            *ux = _ic0[0]*_t51 - _ic0[1]*_t52 + s*(_t44*creal(_t53) + _t57*(-_t55*x - _t56*y) + _t59*(_t60*sigma_x - _t61*sigma_y));
-            *uy = _ic0[0]*_t52 + _ic0[1]*_t51 + s*(_t44*cimag(_t53) + _t57*(-_t55*y + _t56*x) + _t59*(_t60*sigma_y + _t61*sigma_x));
-        } else {
-            const double _t62 = chi_gamma*chi_gamma;
-            const double _t63 = phi*phi;
-            const double _t64 = _t62*_t63;
-            const double _t65 = chi_gamma*phi;
-            const double _t67 = fabs(_t65);
-            const double _t68 = _t67*b;
-            const double _t66 = _t65*y;
-            const double _t69 = -_t66 + _t68;
-            const double _t70 = _t69*(-_t66 - _t68 + 2);
-            const double _t71 = 1 - _t66;
-            const double _t72 = _t70/(_t62*_t63);
-            const double _t73 = sqrt(_t72 + x*x);
-            if ((x > 0) && (_t64*(a - x)*(a + x) > _t70) && (s >= brushsym_atan2c_(_t67, _t69*x + _t71*_t72/(_t73 + x), _t64*_t73*x + _t71*(1 - _t68)))) {
-                const double _t74 = chi_gamma*phi;
-                const double _t75 = fabs(_t74);
-                const double _t77 = _t75*b;
-                const double _t76 = _t74*y;
-                const double _t78 = -_t76 + _t77;
-                const double _t79 = 1 - _t76;
-                const double _t80 = chi_gamma*chi_gamma;
-                const double _t81 = phi*phi;
-                const double _t82 = _t78*(-_t76 - _t77 + 2)/(_t80*_t81);
-                const double _t83 = sqrt(_t82 + x*x);
-                const double _t84 = brushsym_atan2c_(_t75, _t78*x + _t79*_t82/(_t83 + x), _t79*(1 - _t77) + _t80*_t81*_t83*x);
-                const double _t85 = _t84*phi;
-                const double _t86 = 1 - chi_gamma;
-                const double _Complex _t87 = brushsym_ediv_(_t85, _t85*_t86);
-                const double _t88 = (1.0/2.0)*_t85;
-                const double _t89 = sin(_t88);
-                const double _t90 = cos(_t88);
-                const double _t91 = phi*brushsym_sinc_(_t88);
-                const double _t92 = _t86*_t88;
-                const double _t93 = brushsym_sinc_(_t92);
-                const double _t94 = cos(_t92);
-                const double _t95 = sin(_t92);
-                *ux = _t84*(_t85*creal(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y));
-                *uy = _t84*(_t85*cimag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x));
+            const double _t57 = sin(_t54);
+            *ux = _ic0[0]*_t47 - _ic0[1]*_t48 + s*(_t40*creal(_t49) + _t53*(-_t51*x - _t52*y) + _t55*(_t56*sigma_x - _t57*sigma_y));
+            *uy = _ic0[0]*_t48 + _ic0[1]*_t47 + s*(_t40*cimag(_t49) + _t53*(-_t51*y + _t52*x) + _t55*(_t56*sigma_y + _t57*sigma_x));
+        }
+        *Sigma = _t15;
+    } else {
+        const double _t58 = chi_gamma*phi;
+        const double _t59 = _t58*y;
+        const double _t60 = b*fabs(_t58);
+        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t59 + _t60)*(-_t59 - _t60 + 2))) {
+            const double _t61 = chi_gamma*phi;
+            const double _t62 = fabs(_t61);
+            const double _t64 = _t62*b;
+            const double _t63 = _t61*y;
+            const double _t65 = -_t63 + _t64;
+            const double _t66 = 1 - _t63;
+            const double _t67 = chi_gamma*chi_gamma;
+            const double _t68 = phi*phi;
+            const double _t69 = _t65*(-_t63 - _t64 + 2)/(_t67*_t68);
+            const double _t70 = sqrt(_t69 + x*x);
+            const double _t71 = brushsym_atan2c_(_t62, _t65*x + _t66*_t69/(_t70 + x), _t66*(1 - _t64) + _t67*_t68*_t70*x);
+            if (s >= _t71) {
+                const double _t72 = chi_gamma*phi;
+                const double _t73 = fabs(_t72);
+                const double _t75 = _t73*b;
+                const double _t74 = _t72*y;
+                const double _t76 = -_t74 + _t75;
+                const double _t77 = 1 - _t74;
+                const double _t78 = chi_gamma*chi_gamma;
+                const double _t79 = phi*phi;
+                const double _t80 = _t76*(-_t74 - _t75 + 2)/(_t78*_t79);
+                const double _t81 = sqrt(_t80 + x*x);
+                const double _t82 = brushsym_atan2c_(_t73, _t76*x + _t77*_t80/(_t81 + x), _t77*(1 - _t75) + _t78*_t79*_t81*x);
+                const double _t83 = _t82*phi;
+                const double _t84 = 1 - chi_gamma;
+                const double _Complex _t85 = brushsym_ediv_(_t83, _t83*_t84);
+                const double _t86 = (1.0/2.0)*_t83;
+                const double _t87 = sin(_t86);
+                const double _t88 = cos(_t86);
+                const double _t89 = phi*brushsym_sinc_(_t86);
+                const double _t90 = _t84*_t86;
+                const double _t91 = brushsym_sinc_(_t90);
+                const double _t92 = cos(_t90);
+                const double _t93 = sin(_t90);
+                *ux = _t82*(_t83*creal(_t85) + _t89*(-_t87*x - _t88*y) + _t91*(_t92*sigma_x - _t93*sigma_y));
+                *uy = _t82*(_t83*cimag(_t85) + _t89*(-_t87*y + _t88*x) + _t91*(_t92*sigma_y + _t93*sigma_x));
             } else {
-                const double _t96 = chi_gamma*phi;
-                const double _t97 = _t96*y;
-                const double _t98 = b*fabs(_t96);
-                if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t97 + _t98)*(-_t97 - _t98 + 2))) {
-                    const double _t99 = phi*s;
-                    const double _t100 = _t99*chi_gamma;
-                    const double _t101 = cos(_t100);
-                    const double _t102 = sin(_t100);
-                    const double _t103 = (1.0/2.0)*_t100;
-                    const double _t104 = s*brushsym_sinc_(_t103);
+                const double _t94 = phi*s;
+                const double _t95 = _t94*chi_gamma;
+                const double _t96 = cos(_t95);
+                const double _t97 = sin(_t95);
+                const double _t98 = (1.0/2.0)*_t95;
+                const double _t99 = s*brushsym_sinc_(_t98);
+                double _ic0[2] = {NAN, NAN};
+                ic(_t96*x - _t97*y + _t99*cos(_t98), _t96*y + _t97*x + _t99*sin(_t98), _ic0,
+                   ic_ctx);
+                if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                    *msg = "condition finite values of the callback ic violated";
+                    return BRUSHSYM_E_CALLBACK;
+                }
+                const double _t100 = _t94*(1 - chi_gamma);
+                const double _t101 = cos(_t100);
+                const double _t102 = sin(_t100);
+                const double _Complex _t103 = brushsym_ediv_(_t100, _t94);
+                const double _t104 = (1.0/2.0)*_t94;
+                const double _t105 = sin(_t104);
+                const double _t106 = cos(_t104);
+                const double _t107 = phi*brushsym_sinc_(_t104);
+                const double _t108 = (1.0/2.0)*_t100;
+                const double _t109 = brushsym_sinc_(_t108);
+                const double _t110 = cos(_t108);
+                const double _t111 = sin(_t108);
+                *ux = _ic0[0]*_t101 - _ic0[1]*_t102 + s*(_t107*(-_t105*x - _t106*y) + _t109*(_t110*sigma_x - _t111*sigma_y) + _t94*creal(_t103));
+                *uy = _ic0[0]*_t102 + _ic0[1]*_t101 + s*(_t107*(-_t105*y + _t106*x) + _t109*(_t110*sigma_y + _t111*sigma_x) + _t94*cimag(_t103));
+            }
+            *Sigma = _t71;
+        } else {
+            const double _t112 = chi_gamma*phi;
+            const double _t113 = _t112*y;
+            const double _t114 = b*fabs(_t112);
+            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t113 + _t114)*(-_t113 - _t114 + 2)) {
+                const double _t115 = chi_gamma*phi;
+                const double _t116 = fabs(_t115);
+                const double _t118 = _t116*b;
+                const double _t117 = _t115*y;
+                const double _t119 = -_t117 + _t118;
+                const double _t120 = 1 - _t117;
+                const double _t121 = chi_gamma*chi_gamma;
+                const double _t122 = phi*phi;
+                const double _t123 = sqrt(_t119*(-_t117 - _t118 + 2)/(_t121*_t122) + x*x);
+                const double _t124 = brushsym_atan2c_(_t116, _t119*x + _t120*(_t123 - x), _t120*(1 - _t118) + _t121*_t122*_t123*x);
+                if (s >= _t124) {
+                    const double _t125 = chi_gamma*phi;
+                    const double _t126 = fabs(_t125);
+                    const double _t128 = _t126*b;
+                    const double _t127 = _t125*y;
+                    const double _t129 = -_t127 + _t128;
+                    const double _t130 = 1 - _t127;
+                    const double _t131 = chi_gamma*chi_gamma;
+                    const double _t132 = phi*phi;
+                    const double _t133 = sqrt(_t129*(-_t127 - _t128 + 2)/(_t131*_t132) + x*x);
+                    const double _t134 = brushsym_atan2c_(_t126, _t129*x + _t130*(_t133 - x), _t130*(1 - _t128) + _t131*_t132*_t133*x);
+                    const double _t135 = _t134*phi;
+                    const double _t136 = 1 - chi_gamma;
+                    const double _Complex _t137 = brushsym_ediv_(_t135, _t135*_t136);
+                    const double _t138 = (1.0/2.0)*_t135;
+                    const double _t139 = sin(_t138);
+                    const double _t140 = cos(_t138);
+                    const double _t141 = phi*brushsym_sinc_(_t138);
+                    const double _t142 = _t136*_t138;
+                    const double _t143 = brushsym_sinc_(_t142);
+                    const double _t144 = cos(_t142);
+                    const double _t145 = sin(_t142);
+                    *ux = _t134*(_t135*creal(_t137) + _t141*(-_t139*x - _t140*y) + _t143*(_t144*sigma_x - _t145*sigma_y));
+                    *uy = _t134*(_t135*cimag(_t137) + _t141*(-_t139*y + _t140*x) + _t143*(_t144*sigma_y + _t145*sigma_x));
+                } else {
+                    const double _t146 = phi*s;
+                    const double _t147 = _t146*chi_gamma;
+                    const double _t148 = cos(_t147);
+                    const double _t149 = sin(_t147);
+                    const double _t150 = (1.0/2.0)*_t147;
+                    const double _t151 = s*brushsym_sinc_(_t150);
                     double _ic0[2] = {NAN, NAN};
-                    ic(_t101*x - _t102*y + _t104*cos(_t103), _t101*y + _t102*x + _t104*sin(_t103),
+                    ic(_t148*x - _t149*y + _t151*cos(_t150), _t148*y + _t149*x + _t151*sin(_t150),
                        _ic0, ic_ctx);
                     if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                         *msg = "condition finite values of the callback ic violated";
                         return BRUSHSYM_E_CALLBACK;
                     }
-                    const double _t105 = _t99*(1 - chi_gamma);
-                    const double _t106 = cos(_t105);
-                    const double _t107 = sin(_t105);
-                    const double _Complex _t108 = brushsym_ediv_(_t105, _t99);
-                    const double _t109 = (1.0/2.0)*_t99;
-                    const double _t110 = sin(_t109);
-                    const double _t111 = cos(_t109);
-                    const double _t112 = phi*brushsym_sinc_(_t109);
-                    const double _t113 = (1.0/2.0)*_t105;
-                    const double _t114 = brushsym_sinc_(_t113);
-                    const double _t115 = cos(_t113);
-                    const double _t116 = sin(_t113);
-                    *ux = _ic0[0]*_t106 - _ic0[1]*_t107 + s*(_t112*(-_t110*x - _t111*y) + _t114*(_t115*sigma_x - _t116*sigma_y) + _t99*creal(_t108));
-                    *uy = _ic0[0]*_t107 + _ic0[1]*_t106 + s*(_t112*(-_t110*y + _t111*x) + _t114*(_t115*sigma_y + _t116*sigma_x) + _t99*cimag(_t108));
-                } else {
-                    const double _t117 = chi_gamma*chi_gamma;
-                    const double _t118 = phi*phi;
-                    const double _t119 = _t117*_t118;
-                    const double _t120 = chi_gamma*phi;
-                    const double _t122 = fabs(_t120);
-                    const double _t123 = _t122*b;
-                    const double _t121 = _t120*y;
-                    const double _t124 = -_t121 + _t123;
-                    const double _t125 = _t124*(-_t121 - _t123 + 2);
-                    const double _t126 = 1 - _t121;
-                    const double _t127 = sqrt(x*x + _t125/(_t117*_t118));
-                    if ((_t119*(a - x)*(a + x) > _t125) && (s >= brushsym_atan2c_(_t122, _t124*x + _t126*(_t127 - x), _t119*_t127*x + _t126*(1 - _t123)))) {
-                        const double _t128 = chi_gamma*phi;
-                        const double _t129 = fabs(_t128);
-                        const double _t131 = _t129*b;
-                        const double _t130 = _t128*y;
-                        const double _t132 = -_t130 + _t131;
-                        const double _t133 = 1 - _t130;
-                        const double _t134 = chi_gamma*chi_gamma;
-                        const double _t135 = phi*phi;
-                        const double _t136 = sqrt(_t132*(-_t130 - _t131 + 2)/(_t134*_t135) + x*x);
-                        const double _t137 = brushsym_atan2c_(_t129, _t132*x + _t133*(_t136 - x), _t133*(1 - _t131) + _t134*_t135*_t136*x);
-                        const double _t138 = _t137*phi;
-                        const double _t139 = 1 - chi_gamma;
-                        const double _Complex _t140 = brushsym_ediv_(_t138, _t138*_t139);
-                        const double _t141 = (1.0/2.0)*_t138;
-                        const double _t142 = sin(_t141);
-                        const double _t143 = cos(_t141);
-                        const double _t144 = phi*brushsym_sinc_(_t141);
-                        const double _t145 = _t139*_t141;
-                        const double _t146 = brushsym_sinc_(_t145);
-                        const double _t147 = cos(_t145);
-                        const double _t148 = sin(_t145);
-                        *ux = _t137*(_t138*creal(_t140) + _t144*(-_t142*x - _t143*y) + _t146*(_t147*sigma_x - _t148*sigma_y));
-                        *uy = _t137*(_t138*cimag(_t140) + _t144*(-_t142*y + _t143*x) + _t146*(_t147*sigma_y + _t148*sigma_x));
-                    } else {
-                        const double _t149 = chi_gamma*phi;
-                        const double _t150 = _t149*y;
-                        const double _t151 = b*fabs(_t149);
-                        if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t150 + _t151)*(-_t150 - _t151 + 2)) {
-                            const double _t152 = phi*s;
-                            const double _t153 = _t152*chi_gamma;
-                            const double _t154 = cos(_t153);
-                            const double _t155 = sin(_t153);
-                            const double _t156 = (1.0/2.0)*_t153;
-                            const double _t157 = s*brushsym_sinc_(_t156);
-                            double _ic0[2] = {NAN, NAN};
-                            ic(_t154*x - _t155*y + _t157*cos(_t156),
-                               _t154*y + _t155*x + _t157*sin(_t156), _ic0, ic_ctx);
-                            if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
-                                *msg = "condition finite values of the callback ic violated";
-                                return BRUSHSYM_E_CALLBACK;
-                            }
-                            const double _t158 = _t152*(1 - chi_gamma);
-                            const double _t159 = cos(_t158);
-                            const double _t160 = sin(_t158);
-                            const double _Complex _t161 = brushsym_ediv_(_t152, _t158);
-                            const double _t162 = (1.0/2.0)*_t152;
-                            const double _t163 = sin(_t162);
-                            const double _t164 = cos(_t162);
-                            const double _t165 = phi*brushsym_sinc_(_t162);
-                            const double _t166 = (1.0/2.0)*_t158;
-                            const double _t167 = brushsym_sinc_(_t166);
-                            const double _t168 = cos(_t166);
-                            const double _t169 = sin(_t166);
-                            *ux = _ic0[0]*_t159 - _ic0[1]*_t160 + s*(_t152*creal(_t161) + _t165*(-_t163*x - _t164*y) + _t167*(_t168*sigma_x - _t169*sigma_y));
-                            *uy = _ic0[0]*_t160 + _ic0[1]*_t159 + s*(_t152*cimag(_t161) + _t165*(-_t163*y + _t164*x) + _t167*(_t168*sigma_y + _t169*sigma_x));
-                        } else {
-                            const double _t170 = chi_gamma*phi;
-                            const double _t171 = a - x;
-                            const double _t172 = _t170*y;
-                            const double _t173 = 1 - _t172;
-                            const double _t174 = chi_gamma*chi_gamma*phi*phi;
-                            const double _t175 = _t174*(a + x);
-                            const double _t176 = sqrt(-_t171*_t175 + _t173*_t173);
-                            const double _t177 = 1 - _t172;
-                            if (s >= brushsym_atan2c_(fabs(_t170), _t171*(_t175*x/(_t176 + _t177) + _t177), _t173*_t176 + _t174*a*x)) {
-                                const double _t178 = chi_gamma*phi;
-                                const double _t179 = a - x;
-                                const double _t180 = _t178*y;
-                                const double _t181 = 1 - _t180;
-                                const double _t182 = chi_gamma*chi_gamma*phi*phi;
-                                const double _t183 = _t182*(a + x);
-                                const double _t184 = sqrt(-_t179*_t183 + _t181*_t181);
-                                const double _t185 = 1 - _t180;
-                                const double _t186 = brushsym_atan2c_(fabs(_t178), _t179*(_t183*x/(_t184 + _t185) + _t185), _t181*_t184 + _t182*a*x);
-                                const double _t187 = _t186*phi;
-                                const double _t188 = 1 - chi_gamma;
-                                const double _Complex _t189 = brushsym_ediv_(_t187, _t187*_t188);
-                                const double _t190 = (1.0/2.0)*_t187;
-                                const double _t191 = sin(_t190);
-                                const double _t192 = cos(_t190);
-                                const double _t193 = phi*brushsym_sinc_(_t190);
-                                const double _t194 = _t188*_t190;
-                                const double _t195 = brushsym_sinc_(_t194);
-                                const double _t196 = cos(_t194);
-                                const double _t197 = sin(_t194);
-                                *ux = _t186*(_t187*creal(_t189) + _t193*(-_t191*x - _t192*y) + _t195*(_t196*sigma_x - _t197*sigma_y));
-                                *uy = _t186*(_t187*cimag(_t189) + _t193*(-_t191*y + _t192*x) + _t195*(_t196*sigma_y + _t197*sigma_x));
-                            } else {
-                                const double _t198 = phi*s;
-                                const double _t199 = _t198*chi_gamma;
-                                const double _t200 = cos(_t199);
-                                const double _t201 = sin(_t199);
-                                const double _t202 = (1.0/2.0)*_t199;
-                                const double _t203 = s*brushsym_sinc_(_t202);
-                                double _ic0[2] = {NAN, NAN};
-                                ic(_t200*x - _t201*y + _t203*cos(_t202),
-                                   _t200*y + _t201*x + _t203*sin(_t202), _ic0, ic_ctx);
-                                if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
-                                    *msg = "condition finite values of the callback ic violated";
-                                    return BRUSHSYM_E_CALLBACK;
-                                }
-                                const double _t204 = _t198*(1 - chi_gamma);
-                                const double _t205 = cos(_t204);
-                                const double _t206 = sin(_t204);
-                                const double _Complex _t207 = brushsym_ediv_(_t198, _t204);
-                                const double _t208 = (1.0/2.0)*_t198;
-                                const double _t209 = sin(_t208);
-                                const double _t210 = cos(_t208);
-                                const double _t211 = phi*brushsym_sinc_(_t208);
-                                const double _t212 = (1.0/2.0)*_t204;
-                                const double _t213 = brushsym_sinc_(_t212);
-                                const double _t214 = cos(_t212);
-                                const double _t215 = sin(_t212);
-                                *ux = _ic0[0]*_t205 - _ic0[1]*_t206 + s*(_t198*creal(_t207) + _t211*(-_t209*x - _t210*y) + _t213*(_t214*sigma_x - _t215*sigma_y));
-                                *uy = _ic0[0]*_t206 + _ic0[1]*_t205 + s*(_t198*cimag(_t207) + _t211*(-_t209*y + _t210*x) + _t213*(_t214*sigma_y + _t215*sigma_x));
-                            }
-                        }
-                    }
+                    const double _t152 = _t146*(1 - chi_gamma);
+                    const double _t153 = cos(_t152);
+                    const double _t154 = sin(_t152);
+                    const double _Complex _t155 = brushsym_ediv_(_t146, _t152);
+                    const double _t156 = (1.0/2.0)*_t146;
+                    const double _t157 = sin(_t156);
+                    const double _t158 = cos(_t156);
+                    const double _t159 = phi*brushsym_sinc_(_t156);
+                    const double _t160 = (1.0/2.0)*_t152;
+                    const double _t161 = brushsym_sinc_(_t160);
+                    const double _t162 = cos(_t160);
+                    const double _t163 = sin(_t160);
+                    *ux = _ic0[0]*_t153 - _ic0[1]*_t154 + s*(_t146*creal(_t155) + _t159*(-_t157*x - _t158*y) + _t161*(_t162*sigma_x - _t163*sigma_y));
+                    *uy = _ic0[0]*_t154 + _ic0[1]*_t153 + s*(_t146*cimag(_t155) + _t159*(-_t157*y + _t158*x) + _t161*(_t162*sigma_y + _t163*sigma_x));
                 }
-            }
-        }
-    }
-    if (_t0 && _t12) {
-        const double _t216 = chi_gamma*phi;
-        const double _t217 = fabs(_t216);
-        const double _t219 = _t217*b;
-        const double _t218 = _t216*y;
-        const double _t220 = _t218 + _t219;
-        const double _t221 = chi_gamma*chi_gamma;
-        const double _t222 = 1.0/_t221;
-        const double _t223 = phi*phi;
-        const double _t224 = 1.0/_t223;
-        const double _t225 = 1 - _t218;
-        const double _t226 = -_t218 + _t219 + 2;
-        const double _t227 = sqrt(-_t220*_t222*_t224*_t226 + x*x);
-        *Sigma = brushsym_atan2c_(_t217, _t220*_t222*_t224*_t225*_t226/(_t227 - x) - _t220*x, -_t221*_t223*_t227*x + _t225*(_t219 + 1));
-    } else {
-        const double _t228 = chi_gamma*phi;
-        const double _t229 = _t228*y;
-        const double _t230 = b*fabs(_t228);
-        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t229 + _t230)*(-_t229 - _t230 + 2))) {
-            const double _t231 = chi_gamma*phi;
-            const double _t232 = fabs(_t231);
-            const double _t234 = _t232*b;
-            const double _t233 = _t231*y;
-            const double _t235 = -_t233 + _t234;
-            const double _t236 = 1 - _t233;
-            const double _t237 = chi_gamma*chi_gamma;
-            const double _t238 = phi*phi;
-            const double _t239 = _t235*(-_t233 - _t234 + 2)/(_t237*_t238);
-            const double _t240 = sqrt(_t239 + x*x);
-            *Sigma = brushsym_atan2c_(_t232, _t235*x + _t236*_t239/(_t240 + x), _t236*(1 - _t234) + _t237*_t238*_t240*x);
-        } else {
-            const double _t241 = chi_gamma*phi;
-            const double _t242 = _t241*y;
-            const double _t243 = b*fabs(_t241);
-            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t242 + _t243)*(-_t242 - _t243 + 2)) {
-                const double _t244 = chi_gamma*phi;
-                const double _t245 = fabs(_t244);
-                const double _t247 = _t245*b;
-                const double _t246 = _t244*y;
-                const double _t248 = -_t246 + _t247;
-                const double _t249 = 1 - _t246;
-                const double _t250 = chi_gamma*chi_gamma;
-                const double _t251 = phi*phi;
-                const double _t252 = sqrt(_t248*(-_t246 - _t247 + 2)/(_t250*_t251) + x*x);
-                *Sigma = brushsym_atan2c_(_t245, _t248*x + _t249*(_t252 - x), _t249*(1 - _t247) + _t250*_t251*_t252*x);
+                *Sigma = _t124;
             } else {
-                const double _t253 = chi_gamma*phi;
-                const double _t254 = a - x;
-                const double _t255 = _t253*y;
-                const double _t256 = 1 - _t255;
-                const double _t257 = chi_gamma*chi_gamma*phi*phi;
-                const double _t258 = _t257*(a + x);
-                const double _t259 = sqrt(-_t254*_t258 + _t256*_t256);
-                const double _t260 = 1 - _t255;
-                *Sigma = brushsym_atan2c_(fabs(_t253), _t254*(_t258*x/(_t259 + _t260) + _t260), _t256*_t259 + _t257*a*x);
+                const double _t164 = chi_gamma*phi;
+                const double _t165 = a - x;
+                const double _t166 = _t164*y;
+                const double _t167 = 1 - _t166;
+                const double _t168 = chi_gamma*chi_gamma*phi*phi;
+                const double _t169 = _t168*(a + x);
+                const double _t170 = sqrt(-_t165*_t169 + _t167*_t167);
+                const double _t171 = 1 - _t166;
+                const double _t172 = brushsym_atan2c_(fabs(_t164), _t165*(_t169*x/(_t170 + _t171) + _t171), _t167*_t170 + _t168*a*x);
+                if (s >= _t172) {
+                    const double _t173 = chi_gamma*phi;
+                    const double _t174 = a - x;
+                    const double _t175 = _t173*y;
+                    const double _t176 = 1 - _t175;
+                    const double _t177 = chi_gamma*chi_gamma*phi*phi;
+                    const double _t178 = _t177*(a + x);
+                    const double _t179 = sqrt(-_t174*_t178 + _t176*_t176);
+                    const double _t180 = 1 - _t175;
+                    const double _t181 = brushsym_atan2c_(fabs(_t173), _t174*(_t178*x/(_t179 + _t180) + _t180), _t176*_t179 + _t177*a*x);
+                    const double _t182 = _t181*phi;
+                    const double _t183 = 1 - chi_gamma;
+                    const double _Complex _t184 = brushsym_ediv_(_t182, _t182*_t183);
+                    const double _t185 = (1.0/2.0)*_t182;
+                    const double _t186 = sin(_t185);
+                    const double _t187 = cos(_t185);
+                    const double _t188 = phi*brushsym_sinc_(_t185);
+                    const double _t189 = _t183*_t185;
+                    const double _t190 = brushsym_sinc_(_t189);
+                    const double _t191 = cos(_t189);
+                    const double _t192 = sin(_t189);
+                    *ux = _t181*(_t182*creal(_t184) + _t188*(-_t186*x - _t187*y) + _t190*(_t191*sigma_x - _t192*sigma_y));
+                    *uy = _t181*(_t182*cimag(_t184) + _t188*(-_t186*y + _t187*x) + _t190*(_t191*sigma_y + _t192*sigma_x));
+                } else {
+                    const double _t193 = phi*s;
+                    const double _t194 = _t193*chi_gamma;
+                    const double _t195 = cos(_t194);
+                    const double _t196 = sin(_t194);
+                    const double _t197 = (1.0/2.0)*_t194;
+                    const double _t198 = s*brushsym_sinc_(_t197);
+                    double _ic0[2] = {NAN, NAN};
+                    ic(_t195*x - _t196*y + _t198*cos(_t197), _t195*y + _t196*x + _t198*sin(_t197),
+                       _ic0, ic_ctx);
+                    if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                        *msg = "condition finite values of the callback ic violated";
+                        return BRUSHSYM_E_CALLBACK;
+                    }
+                    const double _t199 = _t193*(1 - chi_gamma);
+                    const double _t200 = cos(_t199);
+                    const double _t201 = sin(_t199);
+                    const double _Complex _t202 = brushsym_ediv_(_t193, _t199);
+                    const double _t203 = (1.0/2.0)*_t193;
+                    const double _t204 = sin(_t203);
+                    const double _t205 = cos(_t203);
+                    const double _t206 = phi*brushsym_sinc_(_t203);
+                    const double _t207 = (1.0/2.0)*_t199;
+                    const double _t208 = brushsym_sinc_(_t207);
+                    const double _t209 = cos(_t207);
+                    const double _t210 = sin(_t207);
+                    *ux = _ic0[0]*_t200 - _ic0[1]*_t201 + s*(_t193*creal(_t202) + _t206*(-_t204*x - _t205*y) + _t208*(_t209*sigma_x - _t210*sigma_y));
+                    *uy = _ic0[0]*_t201 + _ic0[1]*_t200 + s*(_t193*cimag(_t202) + _t206*(-_t204*y + _t205*x) + _t208*(_t209*sigma_y + _t210*sigma_x));
+                }
+                *Sigma = _t172;
             }
         }
     }

@@ -1082,8 +1082,8 @@ _exact_u_ellipse_outputs = (
 )
 
 
-def _exact_u_ellipse_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
-    """exact_u_ellipse: the branch where ``(x > 0) & (s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
+def _exact_u_ellipse_b8(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
     _t15 = chi_gamma*phi
     _t16 = a*a
     _t17 = -_t16/(b*b) + 1
@@ -1115,7 +1115,7 @@ def _exact_u_ellipse_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
 
 
 def _exact_u_ellipse_b9(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_ellipse: the branch where ``x > 0`` holds."""
+    """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
     _t41 = phi*s
     _t42 = _t41*chi_gamma
     _t43 = numpy.cos(_t42)
@@ -1144,65 +1144,95 @@ def _exact_u_ellipse_b9(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
             _ic0_0*_t49 + _ic0_1*_t48 + s*(_t41*numpy.imag(_t50) + _t54*(-_t52*y + _t53*x) + _t56*(_t57*sigma_y + _t58*sigma_x)))
 
 
+def _exact_u_ellipse_b7(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
+    """exact_u_ellipse: the branch where ``x > 0`` holds."""
+    _shape = _level_shape(_at)
+    _t0 = chi_gamma*phi
+    _t1 = a*a
+    _t2 = -_t1/(b*b) + 1
+    _t3 = _t0*y
+    _t4 = x*x
+    _t5 = chi_gamma*chi_gamma*phi*phi
+    _t6 = 2*_t3 + _t5*(_t1 - _t4 - (y*y))
+    _t7 = _t6/(numpy.sqrt(-_t2*_t6 + 1) + 1)
+    _t8 = _t3 + _t7
+    _t9 = _t1*_brushsym_ellipse_depth(x, y, a, b)/(-_t2*_t8 + 2)
+    _t10 = _t5*x
+    _t11 = 1 - _t3
+    _t12 = _t9*(2 - _t8)
+    _t13 = numpy.sqrt(_t12 + _t4)
+    _t14 = _brushsym_atan2c(numpy.abs(_t0), _t10*_t9 + _t11*_t12/(_t13 + x), _t10*_t13 + _t11*(1 - _t7))
+    _m1 = numpy.broadcast_to(s >= _t14, _shape)
+    _r7_0 = numpy.empty(_shape)
+    _r7_1 = numpy.empty(_shape)
+    if _m1.any():
+        _r7_0[_m1], _r7_1[_m1] = _exact_u_ellipse_b8(*_take(_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r7_0[_not_m1], _r7_1[_not_m1] = _exact_u_ellipse_b9(*_take(_not_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                             ic, _Points(_at, _not_m1))
+    return (_r7_0, _r7_1, _t14)
+
+
 def _exact_u_ellipse_b11(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
     """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + (-x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
-    _t72 = chi_gamma*phi
-    _t73 = a*a
-    _t74 = -_t73/(b*b) + 1
-    _t75 = _t72*y
-    _t76 = x*x
-    _t77 = chi_gamma*chi_gamma*phi*phi
-    _t78 = 2*_t75 + _t77*(_t73 - _t76 - (y*y))
-    _t79 = _t78/(numpy.sqrt(-_t74*_t78 + 1) + 1)
-    _t80 = _t75 + _t79
-    _t81 = _t73*_brushsym_ellipse_depth(x, y, a, b)/(-_t74*_t80 + 2)
-    _t82 = _t77*x
-    _t83 = 1 - _t75
-    _t84 = numpy.sqrt(_t76 + _t81*(2 - _t80))
-    _t85 = _brushsym_atan2c(numpy.abs(_t72), _t81*_t82 + _t83*(_t84 - x), _t82*_t84 + _t83*(1 - _t79))
-    _t86 = _t85*phi
-    _t87 = 1 - chi_gamma
-    _t88 = _brushsym_ediv(_t86, _t86*_t87)
-    _t89 = (1/2)*_t86
-    _t90 = numpy.sin(_t89)
-    _t91 = numpy.cos(_t89)
-    _t92 = phi*_brushsym_sinc(_t89)
-    _t93 = _t87*_t89
-    _t94 = _brushsym_sinc(_t93)
-    _t95 = numpy.cos(_t93)
-    _t96 = numpy.sin(_t93)
-    return (_t85*(_t86*numpy.real(_t88) + _t92*(-_t90*x - _t91*y) + _t94*(_t95*sigma_x - _t96*sigma_y)),
-            _t85*(_t86*numpy.imag(_t88) + _t92*(-_t90*y + _t91*x) + _t94*(_t95*sigma_y + _t96*sigma_x)))
+    _t73 = chi_gamma*phi
+    _t74 = a*a
+    _t75 = -_t74/(b*b) + 1
+    _t76 = _t73*y
+    _t77 = x*x
+    _t78 = chi_gamma*chi_gamma*phi*phi
+    _t79 = 2*_t76 + _t78*(_t74 - _t77 - (y*y))
+    _t80 = _t79/(numpy.sqrt(-_t75*_t79 + 1) + 1)
+    _t81 = _t76 + _t80
+    _t82 = _t74*_brushsym_ellipse_depth(x, y, a, b)/(-_t75*_t81 + 2)
+    _t83 = _t78*x
+    _t84 = 1 - _t76
+    _t85 = numpy.sqrt(_t77 + _t82*(2 - _t81))
+    _t86 = _brushsym_atan2c(numpy.abs(_t73), _t82*_t83 + _t84*(_t85 - x), _t83*_t85 + _t84*(1 - _t80))
+    _t87 = _t86*phi
+    _t88 = 1 - chi_gamma
+    _t89 = _brushsym_ediv(_t87, _t87*_t88)
+    _t90 = (1/2)*_t87
+    _t91 = numpy.sin(_t90)
+    _t92 = numpy.cos(_t90)
+    _t93 = phi*_brushsym_sinc(_t90)
+    _t94 = _t88*_t90
+    _t95 = _brushsym_sinc(_t94)
+    _t96 = numpy.cos(_t94)
+    _t97 = numpy.sin(_t94)
+    return (_t86*(_t87*numpy.real(_t89) + _t93*(-_t91*x - _t92*y) + _t95*(_t96*sigma_x - _t97*sigma_y)),
+            _t86*(_t87*numpy.imag(_t89) + _t93*(-_t91*y + _t92*x) + _t95*(_t96*sigma_y + _t97*sigma_x)))
 
 
 def _exact_u_ellipse_b12(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
     """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + (-x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
-    _t97 = phi*s
-    _t98 = _t97*chi_gamma
-    _t99 = numpy.cos(_t98)
-    _t100 = numpy.sin(_t98)
-    _t101 = (1/2)*_t98
-    _t102 = s*_brushsym_sinc(_t101)
+    _t98 = phi*s
+    _t99 = _t98*chi_gamma
+    _t100 = numpy.cos(_t99)
+    _t101 = numpy.sin(_t99)
+    _t102 = (1/2)*_t99
+    _t103 = s*_brushsym_sinc(_t102)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (-_t100*y + _t102*numpy.cos(_t101) + _t99*x, _t100*x + _t102*numpy.sin(_t101) + _t99*y),
+                           (_t100*x - _t101*y + _t103*numpy.cos(_t102), _t100*y + _t101*x + _t103*numpy.sin(_t102)),
                            _at)
-    _t103 = _t97*(1 - chi_gamma)
-    _t104 = numpy.cos(_t103)
-    _t105 = numpy.sin(_t103)
-    _t106 = _brushsym_ediv(_t103, _t97)
-    _t107 = (1/2)*_t97
-    _t108 = numpy.sin(_t107)
-    _t109 = numpy.cos(_t107)
-    _t110 = phi*_brushsym_sinc(_t107)
-    _t111 = (1/2)*_t103
-    _t112 = _brushsym_sinc(_t111)
-    _t113 = numpy.cos(_t111)
-    _t114 = numpy.sin(_t111)
-    return (_ic0_0*_t104 - _ic0_1*_t105 + s*(_t110*(-_t108*x - _t109*y) + _t112*(_t113*sigma_x - _t114*sigma_y) + _t97*numpy.real(_t106)),
-            _ic0_0*_t105 + _ic0_1*_t104 + s*(_t110*(-_t108*y + _t109*x) + _t112*(_t113*sigma_y + _t114*sigma_x) + _t97*numpy.imag(_t106)))
+    _t104 = _t98*(1 - chi_gamma)
+    _t105 = numpy.cos(_t104)
+    _t106 = numpy.sin(_t104)
+    _t107 = _brushsym_ediv(_t104, _t98)
+    _t108 = (1/2)*_t98
+    _t109 = numpy.sin(_t108)
+    _t110 = numpy.cos(_t108)
+    _t111 = phi*_brushsym_sinc(_t108)
+    _t112 = (1/2)*_t104
+    _t113 = _brushsym_sinc(_t112)
+    _t114 = numpy.cos(_t112)
+    _t115 = numpy.sin(_t112)
+    return (_ic0_0*_t105 - _ic0_1*_t106 + s*(_t111*(-_t109*x - _t110*y) + _t113*(_t114*sigma_x - _t115*sigma_y) + _t98*numpy.real(_t107)),
+            _ic0_0*_t106 + _ic0_1*_t105 + s*(_t111*(-_t109*y + _t110*x) + _t113*(_t114*sigma_y + _t115*sigma_x) + _t98*numpy.imag(_t107)))
 
 
 def _exact_u_ellipse_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
@@ -1221,7 +1251,8 @@ def _exact_u_ellipse_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _a
     _t69 = _t64*x
     _t70 = 1 - _t62
     _t71 = numpy.sqrt(_t63 + _t68*(2 - _t67))
-    _m2 = numpy.broadcast_to(s >= _brushsym_atan2c(numpy.abs(_t59), _t68*_t69 + _t70*(_t71 - x), _t69*_t71 + _t70*(1 - _t66)), _shape)
+    _t72 = _brushsym_atan2c(numpy.abs(_t59), _t68*_t69 + _t70*(_t71 - x), _t69*_t71 + _t70*(1 - _t66))
+    _m2 = numpy.broadcast_to(s >= _t72, _shape)
     _r10_0 = numpy.empty(_shape)
     _r10_1 = numpy.empty(_shape)
     if _m2.any():
@@ -1230,60 +1261,7 @@ def _exact_u_ellipse_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _a
     if _not_m2.any():
         _r10_0[_not_m2], _r10_1[_not_m2] = _exact_u_ellipse_b12(*_take(_not_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
                                                                 ic, _Points(_at, _not_m2))
-    return (_r10_0, _r10_1)
-
-
-def _exact_u_ellipse_b8(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_ellipse: the branch where ``(x > 0) & (s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
-    _shape = _level_shape(_at)
-    _m1 = numpy.broadcast_to(x > 0, _shape)
-    _r8_0 = numpy.empty(_shape)
-    _r8_1 = numpy.empty(_shape)
-    if _m1.any():
-        _r8_0[_m1], _r8_1[_m1] = _exact_u_ellipse_b9(*_take(_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
-                                                     ic, _Points(_at, _m1))
-    _not_m1 = ~_m1
-    if _not_m1.any():
-        _r8_0[_not_m1], _r8_1[_not_m1] = _exact_u_ellipse_b10(*_take(_not_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                              ic, _Points(_at, _not_m1))
-    return (_r8_0, _r8_1)
-
-
-def _exact_u_ellipse_b13(x, y, phi, chi_gamma, a, b):
-    """exact_u_ellipse: the branch where ``x > 0`` holds."""
-    _t115 = chi_gamma*phi
-    _t116 = a*a
-    _t117 = -_t116/(b*b) + 1
-    _t118 = _t115*y
-    _t119 = x*x
-    _t120 = chi_gamma*chi_gamma*phi*phi
-    _t121 = 2*_t118 + _t120*(_t116 - _t119 - (y*y))
-    _t122 = _t121/(numpy.sqrt(-_t117*_t121 + 1) + 1)
-    _t123 = _t118 + _t122
-    _t124 = _t116*_brushsym_ellipse_depth(x, y, a, b)/(-_t117*_t123 + 2)
-    _t125 = _t120*x
-    _t126 = 1 - _t118
-    _t127 = _t124*(2 - _t123)
-    _t128 = numpy.sqrt(_t119 + _t127)
-    return (_brushsym_atan2c(numpy.abs(_t115), _t124*_t125 + _t126*_t127/(_t128 + x), _t125*_t128 + _t126*(1 - _t122)),)
-
-
-def _exact_u_ellipse_b14(x, y, phi, chi_gamma, a, b):
-    """exact_u_ellipse: the branch where ``x > 0`` does not hold."""
-    _t129 = chi_gamma*phi
-    _t130 = a*a
-    _t131 = -_t130/(b*b) + 1
-    _t132 = _t129*y
-    _t133 = x*x
-    _t134 = chi_gamma*chi_gamma*phi*phi
-    _t135 = 2*_t132 + _t134*(_t130 - _t133 - (y*y))
-    _t136 = _t135/(numpy.sqrt(-_t131*_t135 + 1) + 1)
-    _t137 = _t132 + _t136
-    _t138 = _t130*_brushsym_ellipse_depth(x, y, a, b)/(-_t131*_t137 + 2)
-    _t139 = _t134*x
-    _t140 = 1 - _t132
-    _t141 = numpy.sqrt(_t133 + _t138*(2 - _t137))
-    return (_brushsym_atan2c(numpy.abs(_t129), _t138*_t139 + _t140*(_t141 - x), _t139*_t141 + _t140*(1 - _t136)),)
+    return (_r10_0, _r10_1, _t72)
 
 
 def exact_u_ellipse(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
@@ -1357,31 +1335,8 @@ def exact_u_ellipse(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     8. the callback values are finite;
     9. the outputs are finite.
 
-    ux, uy are piecewise: one expression where ``(x > 0) & (s >= Atan2c(Abs(chi_gamma*phi),
-    a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y +
-    (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 +
-    1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) +
-    a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
-    2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
-    2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y
-    - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 +
-    1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) +
-    2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2
-    - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 -
-    x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 +
-    1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
-    2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
-    2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y -
-    (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 +
-    1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) +
-    2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2
-    - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 -
-    x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 -
-    x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2
-    - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1)))``, another elsewhere;
-    each is evaluated only on its points.
-    Sigma is piecewise: one expression where ``x > 0``, another elsewhere; each is evaluated
-    only on its points.
+    ux, uy, Sigma are piecewise: one expression where ``x > 0``, another elsewhere; each is
+    evaluated only on its points.
     """
     _shape, (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_ellipse_args,
                                                                          (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b))
@@ -1405,37 +1360,18 @@ def exact_u_ellipse(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     # s >= 0 (travelled distance), Eq. (11)
     _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
     # outputs
-    _t0 = x > 0
-    _t1 = chi_gamma*phi
-    _t2 = a*a
-    _t3 = -_t2/(b*b) + 1
-    _t4 = _t1*y
-    _t5 = x*x
-    _t6 = chi_gamma*chi_gamma*phi*phi
-    _t7 = 2*_t4 + _t6*(_t2 - _t5 - (y*y))
-    _t8 = _t7/(numpy.sqrt(-_t3*_t7 + 1) + 1)
-    _t9 = _t4 + _t8
-    _t10 = _t2*_brushsym_ellipse_depth(x, y, a, b)/(-_t3*_t9 + 2)
-    _t11 = _t6*x
-    _t12 = 1 - _t4
-    _t13 = _t10*(2 - _t9)
-    _t14 = numpy.sqrt(_t13 + _t5)
-    _m0 = numpy.broadcast_to(_t0 & (s >= _brushsym_atan2c(numpy.abs(_t1), _t10*_t11 + _t12*_t13/(_t14 + x), _t11*_t14 + _t12*(1 - _t8))), _shape)
+    _m0 = numpy.broadcast_to(x > 0, _shape)
     ux = numpy.empty(_shape)
     uy = numpy.empty(_shape)
+    Sigma = numpy.empty(_shape)
     if _m0.any():
-        ux[_m0], uy[_m0] = _exact_u_ellipse_b7(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_ellipse_b7(*_take(_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                           ic, _Points(_shape, _m0))
     _not_m0 = ~_m0
     if _not_m0.any():
-        ux[_not_m0], uy[_not_m0] = _exact_u_ellipse_b8(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                       ic, _Points(_shape, _not_m0))
-    _m3 = numpy.broadcast_to(_t0, _shape)
-    Sigma = numpy.empty(_shape)
-    if _m3.any():
-        Sigma[_m3], = _exact_u_ellipse_b13(*_take(_m3, x, y, phi, chi_gamma, a, b))
-    _not_m3 = ~_m3
-    if _not_m3.any():
-        Sigma[_not_m3], = _exact_u_ellipse_b14(*_take(_not_m3, x, y, phi, chi_gamma, a, b))
+        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_ellipse_b10(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                        ic,
+                                                                        _Points(_shape, _not_m0))
     return ExactUEllipseResult(*_finish(_shape, _exact_u_ellipse_outputs, (ux, uy, Sigma),
                                         _exact_u_ellipse_args,
                                         (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b)))
@@ -1455,249 +1391,329 @@ _exact_u_rectangle_outputs = (
 )
 
 
-def _exact_u_rectangle_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
-    _t17 = chi_gamma*phi
-    _t18 = numpy.abs(_t17)
-    _t20 = _t18*b
-    _t19 = _t17*y
-    _t21 = _t19 + _t20
-    _t22 = chi_gamma*chi_gamma
-    _t23 = 1/_t22
-    _t24 = phi*phi
-    _t25 = 1/_t24
-    _t26 = 1 - _t19
-    _t27 = -_t19 + _t20 + 2
-    _t28 = numpy.sqrt(-_t21*_t23*_t25*_t27 + x*x)
-    _t29 = _brushsym_atan2c(_t18, _t21*_t23*_t25*_t26*_t27/(_t28 - x) - _t21*x, -_t22*_t24*_t28*x + _t26*(_t20 + 1))
-    _t30 = _t29*phi
-    _t31 = 1 - chi_gamma
-    _t32 = _brushsym_ediv(_t30, _t30*_t31)
-    _t33 = (1/2)*_t30
-    _t34 = numpy.sin(_t33)
-    _t35 = numpy.cos(_t33)
-    _t36 = phi*_brushsym_sinc(_t33)
-    _t37 = _t31*_t33
-    _t38 = _brushsym_sinc(_t37)
-    _t39 = numpy.cos(_t37)
-    _t40 = numpy.sin(_t37)
-    return (_t29*(_t30*numpy.real(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y)),
-            _t29*(_t30*numpy.imag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x)))
+def _exact_u_rectangle_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
+    _t16 = chi_gamma*phi
+    _t17 = numpy.abs(_t16)
+    _t19 = _t17*b
+    _t18 = _t16*y
+    _t20 = _t18 + _t19
+    _t21 = chi_gamma*chi_gamma
+    _t22 = 1/_t21
+    _t23 = phi*phi
+    _t24 = 1/_t23
+    _t25 = 1 - _t18
+    _t26 = -_t18 + _t19 + 2
+    _t27 = numpy.sqrt(-_t20*_t22*_t24*_t26 + x*x)
+    _t28 = _brushsym_atan2c(_t17, _t20*_t22*_t24*_t25*_t26/(_t27 - x) - _t20*x, -_t21*_t23*_t27*x + _t25*(_t19 + 1))
+    _t29 = _t28*phi
+    _t30 = 1 - chi_gamma
+    _t31 = _brushsym_ediv(_t29, _t29*_t30)
+    _t32 = (1/2)*_t29
+    _t33 = numpy.sin(_t32)
+    _t34 = numpy.cos(_t32)
+    _t35 = phi*_brushsym_sinc(_t32)
+    _t36 = _t30*_t32
+    _t37 = _brushsym_sinc(_t36)
+    _t38 = numpy.cos(_t36)
+    _t39 = numpy.sin(_t36)
+    return (_t28*(_t29*numpy.real(_t31) + _t35*(-_t33*x - _t34*y) + _t37*(_t38*sigma_x - _t39*sigma_y)),
+            _t28*(_t29*numpy.imag(_t31) + _t35*(-_t33*y + _t34*x) + _t37*(_t38*sigma_y + _t39*sigma_x)))
 
 
 def _exact_u_rectangle_b8(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t44 = phi*s
-    _t45 = _t44*chi_gamma
-    _t46 = numpy.cos(_t45)
-    _t47 = numpy.sin(_t45)
-    _t48 = (1/2)*_t45
-    _t49 = s*_brushsym_sinc(_t48)
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
+    _t40 = phi*s
+    _t41 = _t40*chi_gamma
+    _t42 = numpy.cos(_t41)
+    _t43 = numpy.sin(_t41)
+    _t44 = (1/2)*_t41
+    _t45 = s*_brushsym_sinc(_t44)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t46*x - _t47*y + _t49*numpy.cos(_t48), _t46*y + _t47*x + _t49*numpy.sin(_t48)),
+                           (_t42*x - _t43*y + _t45*numpy.cos(_t44), _t42*y + _t43*x + _t45*numpy.sin(_t44)),
                            _at)
-    _t50 = _t44*(1 - chi_gamma)
-    _t51 = numpy.cos(_t50)
-    _t52 = numpy.sin(_t50)
-    _t53 = _brushsym_ediv(_t44, _t50)
-    _t54 = (1/2)*_t44
-    _t55 = numpy.sin(_t54)
+    _t46 = _t40*(1 - chi_gamma)
+    _t47 = numpy.cos(_t46)
+    _t48 = numpy.sin(_t46)
+    _t49 = _brushsym_ediv(_t40, _t46)
+    _t50 = (1/2)*_t40
+    _t51 = numpy.sin(_t50)
+    _t52 = numpy.cos(_t50)
+    _t53 = phi*_brushsym_sinc(_t50)
+    _t54 = (1/2)*_t46
+    _t55 = _brushsym_sinc(_t54)
     _t56 = numpy.cos(_t54)
-    _t57 = phi*_brushsym_sinc(_t54)
-    _t58 = (1/2)*_t50
-    _t59 = _brushsym_sinc(_t58)
-    _t60 = numpy.cos(_t58)
-    _t61 = numpy.sin(_t58)
-    return (_ic0_0*_t51 - _ic0_1*_t52 + s*(_t44*numpy.real(_t53) + _t57*(-_t55*x - _t56*y) + _t59*(_t60*sigma_x - _t61*sigma_y)),
-            _ic0_0*_t52 + _ic0_1*_t51 + s*(_t44*numpy.imag(_t53) + _t57*(-_t55*y + _t56*x) + _t59*(_t60*sigma_y + _t61*sigma_x)))
+    _t57 = numpy.sin(_t54)
+    return (_ic0_0*_t47 - _ic0_1*_t48 + s*(_t40*numpy.real(_t49) + _t53*(-_t51*x - _t52*y) + _t55*(_t56*sigma_x - _t57*sigma_y)),
+            _ic0_0*_t48 + _ic0_1*_t47 + s*(_t40*numpy.imag(_t49) + _t53*(-_t51*y + _t52*x) + _t55*(_t56*sigma_y + _t57*sigma_x)))
 
 
-def _exact_u_rectangle_b10(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
-    _t74 = chi_gamma*phi
-    _t75 = numpy.abs(_t74)
-    _t77 = _t75*b
-    _t76 = _t74*y
-    _t78 = -_t76 + _t77
-    _t79 = 1 - _t76
-    _t80 = chi_gamma*chi_gamma
-    _t81 = phi*phi
-    _t82 = _t78*(-_t76 - _t77 + 2)/(_t80*_t81)
-    _t83 = numpy.sqrt(_t82 + x*x)
-    _t84 = _brushsym_atan2c(_t75, _t78*x + _t79*_t82/(_t83 + x), _t79*(1 - _t77) + _t80*_t81*_t83*x)
-    _t85 = _t84*phi
-    _t86 = 1 - chi_gamma
-    _t87 = _brushsym_ediv(_t85, _t85*_t86)
-    _t88 = (1/2)*_t85
-    _t89 = numpy.sin(_t88)
-    _t90 = numpy.cos(_t88)
-    _t91 = phi*_brushsym_sinc(_t88)
-    _t92 = _t86*_t88
-    _t93 = _brushsym_sinc(_t92)
-    _t94 = numpy.cos(_t92)
-    _t95 = numpy.sin(_t92)
-    return (_t84*(_t85*numpy.real(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y)),
-            _t84*(_t85*numpy.imag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x)))
+def _exact_u_rectangle_b6(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at):
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
+    _shape = _level_shape(_at)
+    _t3 = chi_gamma*phi
+    _t4 = numpy.abs(_t3)
+    _t6 = _t4*b
+    _t5 = _t3*y
+    _t7 = _t5 + _t6
+    _t8 = chi_gamma*chi_gamma
+    _t9 = 1/_t8
+    _t10 = phi*phi
+    _t11 = 1/_t10
+    _t12 = 1 - _t5
+    _t13 = -_t5 + _t6 + 2
+    _t14 = numpy.sqrt(-_t11*_t13*_t7*_t9 + x*x)
+    _t15 = _brushsym_atan2c(_t4, _t11*_t12*_t13*_t7*_t9/(_t14 - x) - _t7*x, -_t10*_t14*_t8*x + _t12*(_t6 + 1))
+    _m1 = numpy.broadcast_to(s >= _t15, _shape)
+    _r6_0 = numpy.empty(_shape)
+    _r6_1 = numpy.empty(_shape)
+    if _m1.any():
+        _r6_0[_m1], _r6_1[_m1] = _exact_u_rectangle_b7(*_take(_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r6_0[_not_m1], _r6_1[_not_m1] = _exact_u_rectangle_b8(*_take(_not_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                               ic, _Points(_at, _not_m1))
+    return (_r6_0, _r6_1, _t15)
+
+
+def _exact_u_rectangle_b11(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
+    _t72 = chi_gamma*phi
+    _t73 = numpy.abs(_t72)
+    _t75 = _t73*b
+    _t74 = _t72*y
+    _t76 = -_t74 + _t75
+    _t77 = 1 - _t74
+    _t78 = chi_gamma*chi_gamma
+    _t79 = phi*phi
+    _t80 = _t76*(-_t74 - _t75 + 2)/(_t78*_t79)
+    _t81 = numpy.sqrt(_t80 + x*x)
+    _t82 = _brushsym_atan2c(_t73, _t76*x + _t77*_t80/(_t81 + x), _t77*(1 - _t75) + _t78*_t79*_t81*x)
+    _t83 = _t82*phi
+    _t84 = 1 - chi_gamma
+    _t85 = _brushsym_ediv(_t83, _t83*_t84)
+    _t86 = (1/2)*_t83
+    _t87 = numpy.sin(_t86)
+    _t88 = numpy.cos(_t86)
+    _t89 = phi*_brushsym_sinc(_t86)
+    _t90 = _t84*_t86
+    _t91 = _brushsym_sinc(_t90)
+    _t92 = numpy.cos(_t90)
+    _t93 = numpy.sin(_t90)
+    return (_t82*(_t83*numpy.real(_t85) + _t89*(-_t87*x - _t88*y) + _t91*(_t92*sigma_x - _t93*sigma_y)),
+            _t82*(_t83*numpy.imag(_t85) + _t89*(-_t87*y + _t88*x) + _t91*(_t92*sigma_y + _t93*sigma_x)))
 
 
 def _exact_u_rectangle_b12(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t99 = phi*s
-    _t100 = _t99*chi_gamma
-    _t101 = numpy.cos(_t100)
-    _t102 = numpy.sin(_t100)
-    _t103 = (1/2)*_t100
-    _t104 = s*_brushsym_sinc(_t103)
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
+    _t94 = phi*s
+    _t95 = _t94*chi_gamma
+    _t96 = numpy.cos(_t95)
+    _t97 = numpy.sin(_t95)
+    _t98 = (1/2)*_t95
+    _t99 = s*_brushsym_sinc(_t98)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t101*x - _t102*y + _t104*numpy.cos(_t103), _t101*y + _t102*x + _t104*numpy.sin(_t103)),
+                           (_t96*x - _t97*y + _t99*numpy.cos(_t98), _t96*y + _t97*x + _t99*numpy.sin(_t98)),
                            _at)
-    _t105 = _t99*(1 - chi_gamma)
-    _t106 = numpy.cos(_t105)
-    _t107 = numpy.sin(_t105)
-    _t108 = _brushsym_ediv(_t105, _t99)
-    _t109 = (1/2)*_t99
-    _t110 = numpy.sin(_t109)
-    _t111 = numpy.cos(_t109)
-    _t112 = phi*_brushsym_sinc(_t109)
-    _t113 = (1/2)*_t105
-    _t114 = _brushsym_sinc(_t113)
-    _t115 = numpy.cos(_t113)
-    _t116 = numpy.sin(_t113)
-    return (_ic0_0*_t106 - _ic0_1*_t107 + s*(_t112*(-_t110*x - _t111*y) + _t114*(_t115*sigma_x - _t116*sigma_y) + _t99*numpy.real(_t108)),
-            _ic0_0*_t107 + _ic0_1*_t106 + s*(_t112*(-_t110*y + _t111*x) + _t114*(_t115*sigma_y + _t116*sigma_x) + _t99*numpy.imag(_t108)))
+    _t100 = _t94*(1 - chi_gamma)
+    _t101 = numpy.cos(_t100)
+    _t102 = numpy.sin(_t100)
+    _t103 = _brushsym_ediv(_t100, _t94)
+    _t104 = (1/2)*_t94
+    _t105 = numpy.sin(_t104)
+    _t106 = numpy.cos(_t104)
+    _t107 = phi*_brushsym_sinc(_t104)
+    _t108 = (1/2)*_t100
+    _t109 = _brushsym_sinc(_t108)
+    _t110 = numpy.cos(_t108)
+    _t111 = numpy.sin(_t108)
+    return (_ic0_0*_t101 - _ic0_1*_t102 + s*(_t107*(-_t105*x - _t106*y) + _t109*(_t110*sigma_x - _t111*sigma_y) + _t94*numpy.real(_t103)),
+            _ic0_0*_t102 + _ic0_1*_t101 + s*(_t107*(-_t105*y + _t106*x) + _t109*(_t110*sigma_y + _t111*sigma_x) + _t94*numpy.imag(_t103)))
 
 
-def _exact_u_rectangle_b14(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``(chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (-x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
-    _t128 = chi_gamma*phi
-    _t129 = numpy.abs(_t128)
-    _t131 = _t129*b
-    _t130 = _t128*y
-    _t132 = -_t130 + _t131
-    _t133 = 1 - _t130
-    _t134 = chi_gamma*chi_gamma
-    _t135 = phi*phi
-    _t136 = numpy.sqrt(_t132*(-_t130 - _t131 + 2)/(_t134*_t135) + x*x)
-    _t137 = _brushsym_atan2c(_t129, _t132*x + _t133*(_t136 - x), _t133*(1 - _t131) + _t134*_t135*_t136*x)
-    _t138 = _t137*phi
-    _t139 = 1 - chi_gamma
-    _t140 = _brushsym_ediv(_t138, _t138*_t139)
-    _t141 = (1/2)*_t138
-    _t142 = numpy.sin(_t141)
-    _t143 = numpy.cos(_t141)
-    _t144 = phi*_brushsym_sinc(_t141)
-    _t145 = _t139*_t141
-    _t146 = _brushsym_sinc(_t145)
-    _t147 = numpy.cos(_t145)
-    _t148 = numpy.sin(_t145)
-    return (_t137*(_t138*numpy.real(_t140) + _t144*(-_t142*x - _t143*y) + _t146*(_t147*sigma_x - _t148*sigma_y)),
-            _t137*(_t138*numpy.imag(_t140) + _t144*(-_t142*y + _t143*x) + _t146*(_t147*sigma_y + _t148*sigma_x)))
+def _exact_u_rectangle_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at):
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
+    _shape = _level_shape(_at)
+    _t61 = chi_gamma*phi
+    _t62 = numpy.abs(_t61)
+    _t64 = _t62*b
+    _t63 = _t61*y
+    _t65 = -_t63 + _t64
+    _t66 = 1 - _t63
+    _t67 = chi_gamma*chi_gamma
+    _t68 = phi*phi
+    _t69 = _t65*(-_t63 - _t64 + 2)/(_t67*_t68)
+    _t70 = numpy.sqrt(_t69 + x*x)
+    _t71 = _brushsym_atan2c(_t62, _t65*x + _t66*_t69/(_t70 + x), _t66*(1 - _t64) + _t67*_t68*_t70*x)
+    _m3 = numpy.broadcast_to(s >= _t71, _shape)
+    _r10_0 = numpy.empty(_shape)
+    _r10_1 = numpy.empty(_shape)
+    if _m3.any():
+        _r10_0[_m3], _r10_1[_m3] = _exact_u_rectangle_b11(*_take(_m3, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m3 = ~_m3
+    if _not_m3.any():
+        _r10_0[_not_m3], _r10_1[_not_m3] = _exact_u_rectangle_b12(*_take(_not_m3, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                                  ic, _Points(_at, _not_m3))
+    return (_r10_0, _r10_1, _t71)
+
+
+def _exact_u_rectangle_b15(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (-x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
+    _t125 = chi_gamma*phi
+    _t126 = numpy.abs(_t125)
+    _t128 = _t126*b
+    _t127 = _t125*y
+    _t129 = -_t127 + _t128
+    _t130 = 1 - _t127
+    _t131 = chi_gamma*chi_gamma
+    _t132 = phi*phi
+    _t133 = numpy.sqrt(_t129*(-_t127 - _t128 + 2)/(_t131*_t132) + x*x)
+    _t134 = _brushsym_atan2c(_t126, _t129*x + _t130*(_t133 - x), _t130*(1 - _t128) + _t131*_t132*_t133*x)
+    _t135 = _t134*phi
+    _t136 = 1 - chi_gamma
+    _t137 = _brushsym_ediv(_t135, _t135*_t136)
+    _t138 = (1/2)*_t135
+    _t139 = numpy.sin(_t138)
+    _t140 = numpy.cos(_t138)
+    _t141 = phi*_brushsym_sinc(_t138)
+    _t142 = _t136*_t138
+    _t143 = _brushsym_sinc(_t142)
+    _t144 = numpy.cos(_t142)
+    _t145 = numpy.sin(_t142)
+    return (_t134*(_t135*numpy.real(_t137) + _t141*(-_t139*x - _t140*y) + _t143*(_t144*sigma_x - _t145*sigma_y)),
+            _t134*(_t135*numpy.imag(_t137) + _t141*(-_t139*y + _t140*x) + _t143*(_t144*sigma_y + _t145*sigma_x)))
 
 
 def _exact_u_rectangle_b16(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
-    _t152 = phi*s
-    _t153 = _t152*chi_gamma
-    _t154 = numpy.cos(_t153)
-    _t155 = numpy.sin(_t153)
-    _t156 = (1/2)*_t153
-    _t157 = s*_brushsym_sinc(_t156)
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (-x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
+    _t146 = phi*s
+    _t147 = _t146*chi_gamma
+    _t148 = numpy.cos(_t147)
+    _t149 = numpy.sin(_t147)
+    _t150 = (1/2)*_t147
+    _t151 = s*_brushsym_sinc(_t150)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t154*x - _t155*y + _t157*numpy.cos(_t156), _t154*y + _t155*x + _t157*numpy.sin(_t156)),
+                           (_t148*x - _t149*y + _t151*numpy.cos(_t150), _t148*y + _t149*x + _t151*numpy.sin(_t150)),
                            _at)
-    _t158 = _t152*(1 - chi_gamma)
-    _t159 = numpy.cos(_t158)
-    _t160 = numpy.sin(_t158)
-    _t161 = _brushsym_ediv(_t152, _t158)
-    _t162 = (1/2)*_t152
-    _t163 = numpy.sin(_t162)
-    _t164 = numpy.cos(_t162)
-    _t165 = phi*_brushsym_sinc(_t162)
-    _t166 = (1/2)*_t158
-    _t167 = _brushsym_sinc(_t166)
-    _t168 = numpy.cos(_t166)
-    _t169 = numpy.sin(_t166)
-    return (_ic0_0*_t159 - _ic0_1*_t160 + s*(_t152*numpy.real(_t161) + _t165*(-_t163*x - _t164*y) + _t167*(_t168*sigma_x - _t169*sigma_y)),
-            _ic0_0*_t160 + _ic0_1*_t159 + s*(_t152*numpy.imag(_t161) + _t165*(-_t163*y + _t164*x) + _t167*(_t168*sigma_y + _t169*sigma_x)))
+    _t152 = _t146*(1 - chi_gamma)
+    _t153 = numpy.cos(_t152)
+    _t154 = numpy.sin(_t152)
+    _t155 = _brushsym_ediv(_t146, _t152)
+    _t156 = (1/2)*_t146
+    _t157 = numpy.sin(_t156)
+    _t158 = numpy.cos(_t156)
+    _t159 = phi*_brushsym_sinc(_t156)
+    _t160 = (1/2)*_t152
+    _t161 = _brushsym_sinc(_t160)
+    _t162 = numpy.cos(_t160)
+    _t163 = numpy.sin(_t160)
+    return (_ic0_0*_t153 - _ic0_1*_t154 + s*(_t146*numpy.real(_t155) + _t159*(-_t157*x - _t158*y) + _t161*(_t162*sigma_x - _t163*sigma_y)),
+            _ic0_0*_t154 + _ic0_1*_t153 + s*(_t146*numpy.imag(_t155) + _t159*(-_t157*y + _t158*x) + _t161*(_t162*sigma_y + _t163*sigma_x)))
+
+
+def _exact_u_rectangle_b14(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at):
+    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
+    _shape = _level_shape(_at)
+    _t115 = chi_gamma*phi
+    _t116 = numpy.abs(_t115)
+    _t118 = _t116*b
+    _t117 = _t115*y
+    _t119 = -_t117 + _t118
+    _t120 = 1 - _t117
+    _t121 = chi_gamma*chi_gamma
+    _t122 = phi*phi
+    _t123 = numpy.sqrt(_t119*(-_t117 - _t118 + 2)/(_t121*_t122) + x*x)
+    _t124 = _brushsym_atan2c(_t116, _t119*x + _t120*(_t123 - x), _t120*(1 - _t118) + _t121*_t122*_t123*x)
+    _m5 = numpy.broadcast_to(s >= _t124, _shape)
+    _r14_0 = numpy.empty(_shape)
+    _r14_1 = numpy.empty(_shape)
+    if _m5.any():
+        _r14_0[_m5], _r14_1[_m5] = _exact_u_rectangle_b15(*_take(_m5, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m5 = ~_m5
+    if _not_m5.any():
+        _r14_0[_not_m5], _r14_1[_not_m5] = _exact_u_rectangle_b16(*_take(_not_m5, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                                  ic, _Points(_at, _not_m5))
+    return (_r14_0, _r14_1, _t124)
 
 
 def _exact_u_rectangle_b18(x, y, sigma_x, sigma_y, phi, chi_gamma, a):
     """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), (a - x)*(chi_gamma**2*phi**2*x*(a + x)/(-chi_gamma*phi*y + sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2) + 1) - chi_gamma*phi*y + 1), a*chi_gamma**2*phi**2*x + (-chi_gamma*phi*y + 1)*sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2))`` holds."""
-    _t178 = chi_gamma*phi
-    _t179 = a - x
-    _t180 = _t178*y
-    _t181 = 1 - _t180
-    _t182 = chi_gamma*chi_gamma*phi*phi
-    _t183 = _t182*(a + x)
-    _t184 = numpy.sqrt(-_t179*_t183 + _t181*_t181)
-    _t185 = 1 - _t180
-    _t186 = _brushsym_atan2c(numpy.abs(_t178), _t179*(_t183*x/(_t184 + _t185) + _t185), _t181*_t184 + _t182*a*x)
-    _t187 = _t186*phi
-    _t188 = 1 - chi_gamma
-    _t189 = _brushsym_ediv(_t187, _t187*_t188)
-    _t190 = (1/2)*_t187
-    _t191 = numpy.sin(_t190)
-    _t192 = numpy.cos(_t190)
-    _t193 = phi*_brushsym_sinc(_t190)
-    _t194 = _t188*_t190
-    _t195 = _brushsym_sinc(_t194)
-    _t196 = numpy.cos(_t194)
-    _t197 = numpy.sin(_t194)
-    return (_t186*(_t187*numpy.real(_t189) + _t193*(-_t191*x - _t192*y) + _t195*(_t196*sigma_x - _t197*sigma_y)),
-            _t186*(_t187*numpy.imag(_t189) + _t193*(-_t191*y + _t192*x) + _t195*(_t196*sigma_y + _t197*sigma_x)))
+    _t173 = chi_gamma*phi
+    _t174 = a - x
+    _t175 = _t173*y
+    _t176 = 1 - _t175
+    _t177 = chi_gamma*chi_gamma*phi*phi
+    _t178 = _t177*(a + x)
+    _t179 = numpy.sqrt(-_t174*_t178 + _t176*_t176)
+    _t180 = 1 - _t175
+    _t181 = _brushsym_atan2c(numpy.abs(_t173), _t174*(_t178*x/(_t179 + _t180) + _t180), _t176*_t179 + _t177*a*x)
+    _t182 = _t181*phi
+    _t183 = 1 - chi_gamma
+    _t184 = _brushsym_ediv(_t182, _t182*_t183)
+    _t185 = (1/2)*_t182
+    _t186 = numpy.sin(_t185)
+    _t187 = numpy.cos(_t185)
+    _t188 = phi*_brushsym_sinc(_t185)
+    _t189 = _t183*_t185
+    _t190 = _brushsym_sinc(_t189)
+    _t191 = numpy.cos(_t189)
+    _t192 = numpy.sin(_t189)
+    return (_t181*(_t182*numpy.real(_t184) + _t188*(-_t186*x - _t187*y) + _t190*(_t191*sigma_x - _t192*sigma_y)),
+            _t181*(_t182*numpy.imag(_t184) + _t188*(-_t186*y + _t187*x) + _t190*(_t191*sigma_y + _t192*sigma_x)))
 
 
 def _exact_u_rectangle_b19(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
     """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), (a - x)*(chi_gamma**2*phi**2*x*(a + x)/(-chi_gamma*phi*y + sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2) + 1) - chi_gamma*phi*y + 1), a*chi_gamma**2*phi**2*x + (-chi_gamma*phi*y + 1)*sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2))`` does not hold."""
-    _t198 = phi*s
-    _t199 = _t198*chi_gamma
-    _t200 = numpy.cos(_t199)
-    _t201 = numpy.sin(_t199)
-    _t202 = (1/2)*_t199
-    _t203 = s*_brushsym_sinc(_t202)
+    _t193 = phi*s
+    _t194 = _t193*chi_gamma
+    _t195 = numpy.cos(_t194)
+    _t196 = numpy.sin(_t194)
+    _t197 = (1/2)*_t194
+    _t198 = s*_brushsym_sinc(_t197)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t200*x - _t201*y + _t203*numpy.cos(_t202), _t200*y + _t201*x + _t203*numpy.sin(_t202)),
+                           (_t195*x - _t196*y + _t198*numpy.cos(_t197), _t195*y + _t196*x + _t198*numpy.sin(_t197)),
                            _at)
-    _t204 = _t198*(1 - chi_gamma)
-    _t205 = numpy.cos(_t204)
-    _t206 = numpy.sin(_t204)
-    _t207 = _brushsym_ediv(_t198, _t204)
-    _t208 = (1/2)*_t198
-    _t209 = numpy.sin(_t208)
-    _t210 = numpy.cos(_t208)
-    _t211 = phi*_brushsym_sinc(_t208)
-    _t212 = (1/2)*_t204
-    _t213 = _brushsym_sinc(_t212)
-    _t214 = numpy.cos(_t212)
-    _t215 = numpy.sin(_t212)
-    return (_ic0_0*_t205 - _ic0_1*_t206 + s*(_t198*numpy.real(_t207) + _t211*(-_t209*x - _t210*y) + _t213*(_t214*sigma_x - _t215*sigma_y)),
-            _ic0_0*_t206 + _ic0_1*_t205 + s*(_t198*numpy.imag(_t207) + _t211*(-_t209*y + _t210*x) + _t213*(_t214*sigma_y + _t215*sigma_x)))
+    _t199 = _t193*(1 - chi_gamma)
+    _t200 = numpy.cos(_t199)
+    _t201 = numpy.sin(_t199)
+    _t202 = _brushsym_ediv(_t193, _t199)
+    _t203 = (1/2)*_t193
+    _t204 = numpy.sin(_t203)
+    _t205 = numpy.cos(_t203)
+    _t206 = phi*_brushsym_sinc(_t203)
+    _t207 = (1/2)*_t199
+    _t208 = _brushsym_sinc(_t207)
+    _t209 = numpy.cos(_t207)
+    _t210 = numpy.sin(_t207)
+    return (_ic0_0*_t200 - _ic0_1*_t201 + s*(_t193*numpy.real(_t202) + _t206*(-_t204*x - _t205*y) + _t208*(_t209*sigma_x - _t210*sigma_y)),
+            _ic0_0*_t201 + _ic0_1*_t200 + s*(_t193*numpy.imag(_t202) + _t206*(-_t204*y + _t205*x) + _t208*(_t209*sigma_y + _t210*sigma_x)))
 
 
 def _exact_u_rectangle_b17(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, ic, _at):
     """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` does not hold."""
     _shape = _level_shape(_at)
-    _t170 = chi_gamma*phi
-    _t171 = a - x
-    _t172 = _t170*y
-    _t173 = 1 - _t172
-    _t174 = chi_gamma*chi_gamma*phi*phi
-    _t175 = _t174*(a + x)
-    _t176 = numpy.sqrt(-_t171*_t175 + _t173*_t173)
-    _t177 = 1 - _t172
-    _m6 = numpy.broadcast_to(s >= _brushsym_atan2c(numpy.abs(_t170), _t171*(_t175*x/(_t176 + _t177) + _t177), _t173*_t176 + _t174*a*x), _shape)
+    _t164 = chi_gamma*phi
+    _t165 = a - x
+    _t166 = _t164*y
+    _t167 = 1 - _t166
+    _t168 = chi_gamma*chi_gamma*phi*phi
+    _t169 = _t168*(a + x)
+    _t170 = numpy.sqrt(-_t165*_t169 + _t167*_t167)
+    _t171 = 1 - _t166
+    _t172 = _brushsym_atan2c(numpy.abs(_t164), _t165*(_t169*x/(_t170 + _t171) + _t171), _t167*_t170 + _t168*a*x)
+    _m6 = numpy.broadcast_to(s >= _t172, _shape)
     _r17_0 = numpy.empty(_shape)
     _r17_1 = numpy.empty(_shape)
     if _m6.any():
@@ -1706,209 +1722,49 @@ def _exact_u_rectangle_b17(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, ic, _at
     if _not_m6.any():
         _r17_0[_not_m6], _r17_1[_not_m6] = _exact_u_rectangle_b19(*_take(_not_m6, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
                                                                   ic, _Points(_at, _not_m6))
-    return (_r17_0, _r17_1)
-
-
-def _exact_u_rectangle_b15(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (-x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
-    _shape = _level_shape(_at)
-    _t149 = chi_gamma*phi
-    _t150 = _t149*y
-    _t151 = b*numpy.abs(_t149)
-    _m5 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t150 + _t151)*(-_t150 - _t151 + 2), _shape)
-    _r15_0 = numpy.empty(_shape)
-    _r15_1 = numpy.empty(_shape)
-    if _m5.any():
-        _r15_0[_m5], _r15_1[_m5] = _exact_u_rectangle_b16(*_take(_m5, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
-                                                          ic, _Points(_at, _m5))
-    _not_m5 = ~_m5
-    if _not_m5.any():
-        _r15_0[_not_m5], _r15_1[_not_m5] = _exact_u_rectangle_b17(*_take(_not_m5, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a),
-                                                                  ic, _Points(_at, _not_m5))
-    return (_r15_0, _r15_1)
+    return (_r17_0, _r17_1, _t172)
 
 
 def _exact_u_rectangle_b13(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
     """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
     _shape = _level_shape(_at)
-    _t117 = chi_gamma*chi_gamma
-    _t118 = phi*phi
-    _t119 = _t117*_t118
-    _t120 = chi_gamma*phi
-    _t122 = numpy.abs(_t120)
-    _t123 = _t122*b
-    _t121 = _t120*y
-    _t124 = -_t121 + _t123
-    _t125 = _t124*(-_t121 - _t123 + 2)
-    _t126 = 1 - _t121
-    _t127 = numpy.sqrt(x*x + _t125/(_t117*_t118))
-    _m4 = numpy.broadcast_to((_t119*(a - x)*(a + x) > _t125) & (s >= _brushsym_atan2c(_t122, _t124*x + _t126*(_t127 - x), _t119*_t127*x + _t126*(1 - _t123))), _shape)
+    _t112 = chi_gamma*phi
+    _t113 = _t112*y
+    _t114 = b*numpy.abs(_t112)
+    _m4 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t113 + _t114)*(-_t113 - _t114 + 2), _shape)
     _r13_0 = numpy.empty(_shape)
     _r13_1 = numpy.empty(_shape)
+    _r13_2 = numpy.empty(_shape)
     if _m4.any():
-        _r13_0[_m4], _r13_1[_m4] = _exact_u_rectangle_b14(*_take(_m4, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        _r13_0[_m4], _r13_1[_m4], _r13_2[_m4] = _exact_u_rectangle_b14(*_take(_m4, x, y, s, sigma_x, sigma_y, phi, chi_gamma, b),
+                                                                       ic, _Points(_at, _m4))
     _not_m4 = ~_m4
     if _not_m4.any():
-        _r13_0[_not_m4], _r13_1[_not_m4] = _exact_u_rectangle_b15(*_take(_not_m4, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                  ic, _Points(_at, _not_m4))
-    return (_r13_0, _r13_1)
-
-
-def _exact_u_rectangle_b11(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
-    _shape = _level_shape(_at)
-    _t96 = chi_gamma*phi
-    _t97 = _t96*y
-    _t98 = b*numpy.abs(_t96)
-    _m3 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t97 + _t98)*(-_t97 - _t98 + 2)), _shape)
-    _r11_0 = numpy.empty(_shape)
-    _r11_1 = numpy.empty(_shape)
-    if _m3.any():
-        _r11_0[_m3], _r11_1[_m3] = _exact_u_rectangle_b12(*_take(_m3, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
-                                                          ic, _Points(_at, _m3))
-    _not_m3 = ~_m3
-    if _not_m3.any():
-        _r11_0[_not_m3], _r11_1[_not_m3] = _exact_u_rectangle_b13(*_take(_not_m3, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                  ic, _Points(_at, _not_m3))
-    return (_r11_0, _r11_1)
+        _r13_0[_not_m4], _r13_1[_not_m4], _r13_2[_not_m4] = _exact_u_rectangle_b17(*_take(_not_m4, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a),
+                                                                                   ic,
+                                                                                   _Points(_at, _not_m4))
+    return (_r13_0, _r13_1, _r13_2)
 
 
 def _exact_u_rectangle_b9(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
     """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
     _shape = _level_shape(_at)
-    _t62 = chi_gamma*chi_gamma
-    _t63 = phi*phi
-    _t64 = _t62*_t63
-    _t65 = chi_gamma*phi
-    _t67 = numpy.abs(_t65)
-    _t68 = _t67*b
-    _t66 = _t65*y
-    _t69 = -_t66 + _t68
-    _t70 = _t69*(-_t66 - _t68 + 2)
-    _t71 = 1 - _t66
-    _t72 = _t70/(_t62*_t63)
-    _t73 = numpy.sqrt(_t72 + x*x)
-    _m2 = numpy.broadcast_to((x > 0) & (_t64*(a - x)*(a + x) > _t70) & (s >= _brushsym_atan2c(_t67, _t69*x + _t71*_t72/(_t73 + x), _t64*_t73*x + _t71*(1 - _t68))), _shape)
+    _t58 = chi_gamma*phi
+    _t59 = _t58*y
+    _t60 = b*numpy.abs(_t58)
+    _m2 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t59 + _t60)*(-_t59 - _t60 + 2)), _shape)
     _r9_0 = numpy.empty(_shape)
     _r9_1 = numpy.empty(_shape)
+    _r9_2 = numpy.empty(_shape)
     if _m2.any():
-        _r9_0[_m2], _r9_1[_m2] = _exact_u_rectangle_b10(*_take(_m2, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        _r9_0[_m2], _r9_1[_m2], _r9_2[_m2] = _exact_u_rectangle_b10(*_take(_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma, b),
+                                                                    ic, _Points(_at, _m2))
     _not_m2 = ~_m2
     if _not_m2.any():
-        _r9_0[_not_m2], _r9_1[_not_m2] = _exact_u_rectangle_b11(*_take(_not_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                ic, _Points(_at, _not_m2))
-    return (_r9_0, _r9_1)
-
-
-def _exact_u_rectangle_b7(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
-    _shape = _level_shape(_at)
-    _t41 = chi_gamma*phi
-    _t42 = _t41*y
-    _t43 = b*numpy.abs(_t41)
-    _m1 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > (_t42 + _t43)*(-_t42 + _t43 + 2)), _shape)
-    _r7_0 = numpy.empty(_shape)
-    _r7_1 = numpy.empty(_shape)
-    if _m1.any():
-        _r7_0[_m1], _r7_1[_m1] = _exact_u_rectangle_b8(*_take(_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
-                                                       ic, _Points(_at, _m1))
-    _not_m1 = ~_m1
-    if _not_m1.any():
-        _r7_0[_not_m1], _r7_1[_not_m1] = _exact_u_rectangle_b9(*_take(_not_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                               ic, _Points(_at, _not_m1))
-    return (_r7_0, _r7_1)
-
-
-def _exact_u_rectangle_b20(x, y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t216 = chi_gamma*phi
-    _t217 = numpy.abs(_t216)
-    _t219 = _t217*b
-    _t218 = _t216*y
-    _t220 = _t218 + _t219
-    _t221 = chi_gamma*chi_gamma
-    _t222 = 1/_t221
-    _t223 = phi*phi
-    _t224 = 1/_t223
-    _t225 = 1 - _t218
-    _t226 = -_t218 + _t219 + 2
-    _t227 = numpy.sqrt(-_t220*_t222*_t224*_t226 + x*x)
-    return (_brushsym_atan2c(_t217, _t220*_t222*_t224*_t225*_t226/(_t227 - x) - _t220*x, -_t221*_t223*_t227*x + _t225*(_t219 + 1)),)
-
-
-def _exact_u_rectangle_b22(x, y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t231 = chi_gamma*phi
-    _t232 = numpy.abs(_t231)
-    _t234 = _t232*b
-    _t233 = _t231*y
-    _t235 = -_t233 + _t234
-    _t236 = 1 - _t233
-    _t237 = chi_gamma*chi_gamma
-    _t238 = phi*phi
-    _t239 = _t235*(-_t233 - _t234 + 2)/(_t237*_t238)
-    _t240 = numpy.sqrt(_t239 + x*x)
-    return (_brushsym_atan2c(_t232, _t235*x + _t236*_t239/(_t240 + x), _t236*(1 - _t234) + _t237*_t238*_t240*x),)
-
-
-def _exact_u_rectangle_b24(x, y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
-    _t244 = chi_gamma*phi
-    _t245 = numpy.abs(_t244)
-    _t247 = _t245*b
-    _t246 = _t244*y
-    _t248 = -_t246 + _t247
-    _t249 = 1 - _t246
-    _t250 = chi_gamma*chi_gamma
-    _t251 = phi*phi
-    _t252 = numpy.sqrt(_t248*(-_t246 - _t247 + 2)/(_t250*_t251) + x*x)
-    return (_brushsym_atan2c(_t245, _t248*x + _t249*(_t252 - x), _t249*(1 - _t247) + _t250*_t251*_t252*x),)
-
-
-def _exact_u_rectangle_b25(x, y, phi, chi_gamma, a):
-    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` does not hold."""
-    _t253 = chi_gamma*phi
-    _t254 = a - x
-    _t255 = _t253*y
-    _t256 = 1 - _t255
-    _t257 = chi_gamma*chi_gamma*phi*phi
-    _t258 = _t257*(a + x)
-    _t259 = numpy.sqrt(-_t254*_t258 + _t256*_t256)
-    _t260 = 1 - _t255
-    return (_brushsym_atan2c(numpy.abs(_t253), _t254*(_t258*x/(_t259 + _t260) + _t260), _t256*_t259 + _t257*a*x),)
-
-
-def _exact_u_rectangle_b23(x, y, phi, chi_gamma, a, b, _at):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
-    _shape = _level_shape(_at)
-    _t241 = chi_gamma*phi
-    _t242 = _t241*y
-    _t243 = b*numpy.abs(_t241)
-    _m9 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t242 + _t243)*(-_t242 - _t243 + 2), _shape)
-    _r23_0 = numpy.empty(_shape)
-    if _m9.any():
-        _r23_0[_m9], = _exact_u_rectangle_b24(*_take(_m9, x, y, phi, chi_gamma, b))
-    _not_m9 = ~_m9
-    if _not_m9.any():
-        _r23_0[_not_m9], = _exact_u_rectangle_b25(*_take(_not_m9, x, y, phi, chi_gamma, a))
-    return (_r23_0,)
-
-
-def _exact_u_rectangle_b21(x, y, phi, chi_gamma, a, b, _at):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
-    _shape = _level_shape(_at)
-    _t228 = chi_gamma*phi
-    _t229 = _t228*y
-    _t230 = b*numpy.abs(_t228)
-    _m8 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t229 + _t230)*(-_t229 - _t230 + 2)), _shape)
-    _r21_0 = numpy.empty(_shape)
-    if _m8.any():
-        _r21_0[_m8], = _exact_u_rectangle_b22(*_take(_m8, x, y, phi, chi_gamma, b))
-    _not_m8 = ~_m8
-    if _not_m8.any():
-        _r21_0[_not_m8], = _exact_u_rectangle_b23(*_take(_not_m8, x, y, phi, chi_gamma, a, b),
-                                                  _Points(_at, _not_m8))
-    return (_r21_0,)
+        _r9_0[_not_m2], _r9_1[_not_m2], _r9_2[_not_m2] = _exact_u_rectangle_b13(*_take(_not_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                                ic,
+                                                                                _Points(_at, _not_m2))
+    return (_r9_0, _r9_1, _r9_2)
 
 
 def exact_u_rectangle(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
@@ -1979,17 +1835,7 @@ def exact_u_rectangle(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     7. the callback values are finite;
     8. the outputs are finite.
 
-    ux, uy are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
-    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s
-    >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) +
-    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) -
-    chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) +
-    chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))),
-    -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) +
-    chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) +
-    (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))``, another elsewhere; each is evaluated
-    only on its points.
-    Sigma is piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
+    ux, uy, Sigma are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
     (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))``,
     another elsewhere; each is evaluated only on its points.
     """
@@ -2011,40 +1857,21 @@ def exact_u_rectangle(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     # s >= 0 (travelled distance), Eq. (11)
     _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
     # outputs
-    _t0 = x < 0
-    _t2 = chi_gamma*chi_gamma
-    _t3 = phi*phi
-    _t4 = _t2*_t3
-    _t5 = chi_gamma*phi
-    _t7 = numpy.abs(_t5)
-    _t8 = _t7*b
-    _t6 = _t5*y
-    _t9 = _t6 + _t8
-    _t10 = -_t6 + _t8 + 2
-    _t1 = x*x
-    _t11 = _t10*_t9
-    _t12 = _t1*_t4 > _t11
-    _t13 = 1/_t2
-    _t14 = 1/_t3
-    _t15 = 1 - _t6
-    _t16 = numpy.sqrt(_t1 - _t11*_t13*_t14)
-    _m0 = numpy.broadcast_to(_t0 & _t12 & (s >= _brushsym_atan2c(_t7, _t10*_t13*_t14*_t15*_t9/(_t16 - x) - _t9*x, _t15*(_t8 + 1) - _t16*_t4*x)), _shape)
+    _t0 = chi_gamma*phi
+    _t1 = _t0*y
+    _t2 = b*numpy.abs(_t0)
+    _m0 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > (_t1 + _t2)*(-_t1 + _t2 + 2)), _shape)
     ux = numpy.empty(_shape)
     uy = numpy.empty(_shape)
+    Sigma = numpy.empty(_shape)
     if _m0.any():
-        ux[_m0], uy[_m0] = _exact_u_rectangle_b6(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_rectangle_b6(*_take(_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, b),
+                                                             ic, _Points(_shape, _m0))
     _not_m0 = ~_m0
     if _not_m0.any():
-        ux[_not_m0], uy[_not_m0] = _exact_u_rectangle_b7(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                         ic, _Points(_shape, _not_m0))
-    _m7 = numpy.broadcast_to(_t0 & _t12, _shape)
-    Sigma = numpy.empty(_shape)
-    if _m7.any():
-        Sigma[_m7], = _exact_u_rectangle_b20(*_take(_m7, x, y, phi, chi_gamma, b))
-    _not_m7 = ~_m7
-    if _not_m7.any():
-        Sigma[_not_m7], = _exact_u_rectangle_b21(*_take(_not_m7, x, y, phi, chi_gamma, a, b),
-                                                 _Points(_shape, _not_m7))
+        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_rectangle_b9(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                         ic,
+                                                                         _Points(_shape, _not_m0))
     return ExactURectangleResult(*_finish(_shape, _exact_u_rectangle_outputs, (ux, uy, Sigma),
                                           _exact_u_rectangle_args,
                                           (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b)))

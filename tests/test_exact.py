@@ -140,3 +140,39 @@ def test_bad_input_names_the_condition(clib):
         bn.exact_u_steady_rectangle(0.08, 0.0, 0.0, 0.0, 3.0, 1.0, 0.075, 0.05)
     rc, err, _ = clib.call("exact_u_steady_rectangle", 0.0, 0.0, 0.0, 0.0, 30.0, 1.0, 0.075, 0.05, raw=True)
     assert rc != 0 and b"54a/54b" in err.message
+
+
+@pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
+def test_global_solution_raises_no_floating_point_warning(patch, clib):
+    """The global kernels on seeded points of the whole domain (zero and tiny spins, chi_gamma = 0
+    and 1, both sides of the travelling edge) with every warning an error: no condition of a region
+    is evaluated where it is undefined; NumPy and C agree."""
+    import warnings
+
+    x, y, sx, sy, phi, cg, a, b = A.physical_sample(patch, 400, 23)
+    s = np.random.default_rng(3).uniform(0, 2.2 * a)
+
+    def ic(X, Y):  # vanishes on the leading edge x = a of the rectangle, small elsewhere
+        return 1e-3 * (a[0] - X) * (1 + Y), 2e-4 * (a[0] - X)
+
+    if patch == "ellipse":
+        def ic(X, Y):  # noqa: F811  zero on the ellipse's front half
+            return 0 * X, 0 * Y
+    a_ = np.full_like(a, a[0])
+    b_ = np.full_like(b, b[0])
+    scale = a_ / a
+    args = (x * scale, y * b_ / b, s, sx, sy, phi, cg, a_, b_)
+    ok = b_ * np.abs(cg * phi) < 0.99
+    if patch == "ellipse":
+        ok &= np.abs(cg * phi) * (a_ ** 2 - b_ ** 2) <= b_
+    args = tuple(v[ok] for v in args)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        got = getattr(bn, f"exact_u_{patch}")(*args, ic)
+    assert np.all(np.isfinite(got.ux)) and np.all(np.isfinite(got.uy))
+    assert 0 < np.count_nonzero(got.Sigma <= args[2]) < len(args[2])  # both sides of the edge
+    cb = clib.callback(lambda X, Y: tuple(float(v) for v in ic(np.float64(X), np.float64(Y))))
+    cux, cuy, cS = clib.call(f"exact_u_{patch}", *args, callbacks=[cb])
+    scale_u = np.max(np.hypot(got.ux, got.uy))
+    assert np.max(np.hypot(cux - got.ux, cuy - got.uy)) <= 1e-13 * scale_u
+    np.testing.assert_allclose(cS, got.Sigma, rtol=1e-13, atol=1e-18)

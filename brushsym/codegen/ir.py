@@ -24,7 +24,11 @@ the same temporaries:
 ``Piecewise`` expressions are folded to the top (:func:`sympy.piecewise_fold`)
 and split into a two-way :class:`Branch` per condition: the first branch is
 evaluated where its condition holds, the rest (recursively) on the remaining
-points only.  Outputs sharing the same first condition share the branch.
+points only.  An expression that already is a ``Piecewise`` is not folded
+further: a ``Piecewise`` inside one of its branches becomes a branch nested in
+that branch, so that its conditions are evaluated on the points of the
+enclosing branch only (folding would join them to the enclosing condition, to
+be evaluated, by NumPy, on every point, also where they are undefined).  Outputs sharing the same first condition share the branch.
 Callback applications appearing in a branch are evaluated inside it, so on
 its points only; applications appearing in conditions, or already computed
 in an enclosing scope, are computed once and passed down.
@@ -251,7 +255,8 @@ class _Lowerer:
         self.nblock += 1
         direct, groups = {}, {}
         for i, t in enumerate(targets):
-            t = sp.piecewise_fold(t) if t.has(sp.Piecewise) else t
+            if t.has(sp.Piecewise) and not isinstance(t, sp.Piecewise):
+                t = sp.piecewise_fold(t)
             if isinstance(t, sp.Piecewise):
                 e0, c0 = t.args[0]
                 rest = t.args[1:]
