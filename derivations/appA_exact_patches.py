@@ -375,7 +375,8 @@ def _ellipse_condition():
 # g Sigma = atan2(g N, D), N = (x_0 - x)(1 - g w) + g x (w_0 - w), D = (1 - g w)(1 - g w_0) + g^2 x x_0
 # (the arctan difference of (28a) written as one atan2; exact claim in the tests of the kernels).
 # Every difference x_0 - x, w_0 - w is written as a product with the distance from the edge, so the
-# result keeps its relative accuracy near the leading edge and as g -> 0.
+# result keeps its relative accuracy near the leading edge and as g -> 0; the distances from the
+# lateral edges, b -+ w, are differences of the inputs (w = y sgn phi_gamma), formed before any product.
 def _atan_ratio(gg, N, D, atan2c=None):
     if atan2c is not None:
         return atan2c(gg, N, D)
@@ -387,6 +388,10 @@ def rectangle_regular(atan2c=None):
     G_ = sp.Abs(pg)
     GW = pg * y  # g w
     GB = G_ * b  # g b
+    W = sp.sign(pg) * y  # w
+    # g (b - w) and g (b + w), the distances from the edges y = +-b sgn written as differences of the
+    # inputs (b - w rounded once, exactly near the edge): g b - g w would lose their digits there
+    GBmW, GBpW = G_ * (b - W), G_ * (b + W)
     q = 1 - GW
     # P1: entry (a, w_0) on x = a (56a); 1 - g w_0 = sqrt(Q)
     Q = q ** 2 - pg ** 2 * (a - x) * (a + x)
@@ -394,16 +399,16 @@ def rectangle_regular(atan2c=None):
     N1 = (a - x) * (q + pg ** 2 * x * (a + x) / (q + rq))
     D1 = q * rq + pg ** 2 * a * x
     # P2: entry (x_0, b) on the edge towards the centre (56b)
-    A2 = (GB - GW) * (2 - GW - GB)  # g^2 (x_0^2 - x^2)
+    A2 = GBmW * (2 - GW - GB)  # g^2 (x_0^2 - x^2)
     x02 = sp.sqrt(x ** 2 + A2 / pg ** 2)
     dx2p, dx2n = A2 / (pg ** 2 * (x02 + x)), x02 - x  # x > 0: no cancellation; x <= 0: none either
-    N2p, N2n = dx2p * q + x * (GB - GW), dx2n * q + x * (GB - GW)
+    N2p, N2n = dx2p * q + x * GBmW, dx2n * q + x * GBmW
     D2 = q * (1 - GB) + pg ** 2 * x * x02
     # P3: entry (x_0, -b) on the far edge (56c), x < 0
-    A3 = (GW + GB) * (2 + GB - GW)  # g^2 (x^2 - x_0^2)
+    A3 = GBpW * (2 + GB - GW)  # g^2 (x^2 - x_0^2)
     x03 = -sp.sqrt(x ** 2 - A3 / pg ** 2)
     dx3 = A3 / (pg ** 2 * (-x - x03))
-    N3 = dx3 * q - x * (GW + GB)
+    N3 = dx3 * q - x * GBpW
     D3 = q * (1 + GB) + pg ** 2 * x * x03
     in3 = sp.And(x < 0, pg ** 2 * x ** 2 > A3)
     in2 = A2 < pg ** 2 * (a - x) * (a + x)

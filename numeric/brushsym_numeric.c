@@ -41,10 +41,11 @@ static int brushsym_fail_(brushsym_error *err, int code, size_t index, const cha
 /* special functions (brushsym.special) */
 /* ------------------------------------------------------------------------ */
 
-/* sin(z)/z, 1 at z = 0 (brushsym.special.Sinc) */
-static inline double brushsym_sinc_(double z)
+/* s/z, 1 at z = 0, with s = sin(z): Sinc(z) from a sine the kernel computes anyway
+   (brushsym.special.Sinc, as lowered by brushsym.codegen.printing.rewrite_sinc) */
+static inline double brushsym_sin_over_(double z, double s)
 {
-    return z != 0.0 ? sin(z) / z : 1.0;
+    return z != 0.0 ? s / z : 1.0;
 }
 
 /* atan2(p*n, d)/p, n/d at p = 0 for d > 0 (brushsym.special.Atan2c): the series of
@@ -61,68 +62,77 @@ static inline double brushsym_atan2c_(double p, double n, double d)
 }
 
 /* Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],
-   Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference,
-   by synthetic division and Horner's scheme) */
+   Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference),
+   each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):
+   F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v
+   (synthetic division and Horner's scheme) */
 static inline void brushsym_ediv_series_(double p, double q, double *re, double *im)
 {
     const double u = p * p, v = q * q, s = p + q;
-    double ab = 6.446950284384474e-26, ad = ab;
-    double bb = -1.6117375710961184e-24, bd = bb, bv = bb;
-    ab = -3.868170170630684e-23 + u * ab;
-    ad = ab + v * ad;
-    ab = 1.9572941063391263e-20 + u * ab;
-    ad = ab + v * ad;
-    ab = -8.22063524662433e-18 + u * ab;
-    ad = ab + v * ad;
-    ab = 2.8114572543455206e-15 + u * ab;
-    ad = ab + v * ad;
-    ab = -7.647163731819816e-13 + u * ab;
-    ad = ab + v * ad;
-    ab = 1.6059043836821613e-10 + u * ab;
-    ad = ab + v * ad;
-    ab = -2.505210838544172e-08 + u * ab;
-    ad = ab + v * ad;
-    ab = 2.7557319223985893e-06 + u * ab;
-    ad = ab + v * ad;
-    ab = -0.0001984126984126984 + u * ab;
-    ad = ab + v * ad;
-    ab = 0.008333333333333333 + u * ab;
-    ad = ab + v * ad;
-    ab = -0.16666666666666666 + u * ab;
-    ad = ab + v * ad;
-    bb = 8.896791392450574e-22 + u * bb;
-    bd = bb + v * bd;
-    bb = -4.110317623312165e-19 + u * bb;
-    bd = bb + v * bd;
-    bb = 1.5619206968586225e-16 + u * bb;
-    bd = bb + v * bd;
-    bb = -4.779477332387385e-14 + u * bb;
-    bd = bb + v * bd;
-    bb = 1.1470745597729725e-11 + u * bb;
-    bd = bb + v * bd;
-    bb = -2.08767569878681e-09 + u * bb;
-    bd = bb + v * bd;
-    bb = 2.755731922398589e-07 + u * bb;
-    bd = bb + v * bd;
-    bb = -2.48015873015873e-05 + u * bb;
-    bd = bb + v * bd;
-    bb = 0.001388888888888889 + u * bb;
-    bd = bb + v * bd;
-    bb = -0.041666666666666664 + u * bb;
-    bd = bb + v * bd;
-    bv = 8.896791392450574e-22 + v * bv;
-    bv = -4.110317623312165e-19 + v * bv;
-    bv = 1.5619206968586225e-16 + v * bv;
-    bv = -4.779477332387385e-14 + v * bv;
-    bv = 1.1470745597729725e-11 + v * bv;
-    bv = -2.08767569878681e-09 + v * bv;
-    bv = 2.755731922398589e-07 + v * bv;
-    bv = -2.48015873015873e-05 + v * bv;
-    bv = 0.001388888888888889 + v * bv;
-    bv = -0.041666666666666664 + v * bv;
-    bv = 0.5 + v * bv;
-    *re = s * ad;
-    *im = bv + p * s * bd;
+    const double U = u * u, V = v * v, w = u + v;
+    double aeb = 6.446950284384474e-26, aed = aeb;
+    aeb = 1.9572941063391263e-20 + U * aeb;
+    aed = aeb + V * aed;
+    aeb = 2.8114572543455206e-15 + U * aeb;
+    aed = aeb + V * aed;
+    aeb = 1.6059043836821613e-10 + U * aeb;
+    aed = aeb + V * aed;
+    aeb = 2.7557319223985893e-06 + U * aeb;
+    aed = aeb + V * aed;
+    aeb = 0.008333333333333333 + U * aeb;
+    aed = aeb + V * aed;
+    double aob = -3.868170170630684e-23, aod = aob;
+    aob = -8.22063524662433e-18 + U * aob;
+    aod = aob + V * aod;
+    aob = -7.647163731819816e-13 + U * aob;
+    aod = aob + V * aod;
+    aob = -2.505210838544172e-08 + U * aob;
+    aod = aob + V * aod;
+    aob = -0.0001984126984126984 + U * aob;
+    aod = aob + V * aod;
+    double beb = 8.896791392450574e-22, bed = beb;
+    beb = 1.5619206968586225e-16 + U * beb;
+    bed = beb + V * bed;
+    beb = 1.1470745597729725e-11 + U * beb;
+    bed = beb + V * bed;
+    beb = 2.755731922398589e-07 + U * beb;
+    bed = beb + V * bed;
+    beb = 0.001388888888888889 + U * beb;
+    bed = beb + V * bed;
+    double bob = -1.6117375710961184e-24, bod = bob;
+    bob = -4.110317623312165e-19 + U * bob;
+    bod = bob + V * bod;
+    bob = -4.779477332387385e-14 + U * bob;
+    bod = bob + V * bod;
+    bob = -2.08767569878681e-09 + U * bob;
+    bod = bob + V * bod;
+    bob = -2.48015873015873e-05 + U * bob;
+    bod = bob + V * bod;
+    double aov = -3.868170170630684e-23;
+    aov = -8.22063524662433e-18 + V * aov;
+    aov = -7.647163731819816e-13 + V * aov;
+    aov = -2.505210838544172e-08 + V * aov;
+    aov = -0.0001984126984126984 + V * aov;
+    aov = -0.16666666666666666 + V * aov;
+    double bov = -1.6117375710961184e-24;
+    bov = -4.110317623312165e-19 + V * bov;
+    bov = -4.779477332387385e-14 + V * bov;
+    bov = -2.08767569878681e-09 + V * bov;
+    bov = -2.48015873015873e-05 + V * bov;
+    bov = -0.041666666666666664 + V * bov;
+    double bev = 8.896791392450574e-22;
+    bev = 1.5619206968586225e-16 + V * bev;
+    bev = 1.1470745597729725e-11 + V * bev;
+    bev = 2.755731922398589e-07 + V * bev;
+    bev = 0.001388888888888889 + V * bev;
+    bev = 0.5 + V * bev;
+    {
+        const double ad = w * (aed + u * aod) + aov;
+        const double bd = w * (bed + u * bod) + bov;
+        const double bv = bev + v * bov;
+        *re = s * ad;
+        *im = bv + p * s * bd;
+    }
 }
 
 /* Ediv(p, q) = (E(p) - E(q))/(p - q), E(z) = (exp(i z) - 1)/(i z), E'(p) at p = q
@@ -217,6 +227,12 @@ static inline double brushsym_ellipse_depth_(double x, double y, double a, doubl
         const double quot = (s2 + ((e1 + e2) + ((l1 - l2) - l3))) / h1;
         return quot - quot * (l1 / h1);
     }
+}
+
+/* the sign of x as a double: -1, 0 (x itself), 1, NaN for NaN (as numpy.sign) */
+static inline double brushsym_sign_(double x)
+{
+    return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : x);
 }
 
 const char *brushsym_strerror(int code)
@@ -1165,115 +1181,117 @@ static int exact_u_ellipse_point_(double x, double y, double s, double sigma_x, 
             const double _t33 = (1.0/2.0)*_t30;
             const double _t34 = sin(_t33);
             const double _t35 = cos(_t33);
-            const double _t36 = phi*brushsym_sinc_(_t33);
+            const double _t36 = phi*brushsym_sin_over_(_t33, _t34);
             const double _t37 = _t31*_t33;
-            const double _t38 = brushsym_sinc_(_t37);
-            const double _t39 = cos(_t37);
-            const double _t40 = sin(_t37);
-            *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y));
-            *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x));
+            const double _t38 = sin(_t37);
+            const double _t39 = brushsym_sin_over_(_t37, _t38);
+            const double _t40 = cos(_t37);
+            *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t39*(-_t38*sigma_y + _t40*sigma_x));
+            *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t39*(_t38*sigma_x + _t40*sigma_y));
         } else {
             const double _t41 = phi*s;
             const double _t42 = _t41*chi_gamma;
             const double _t43 = cos(_t42);
             const double _t44 = sin(_t42);
             const double _t45 = (1.0/2.0)*_t42;
-            const double _t46 = s*brushsym_sinc_(_t45);
+            const double _t46 = sin(_t45);
+            const double _t47 = s*brushsym_sin_over_(_t45, _t46);
             double _ic0[2] = {NAN, NAN};
-            ic(_t43*x - _t44*y + _t46*cos(_t45), _t43*y + _t44*x + _t46*sin(_t45), _ic0, ic_ctx);
+            ic(_t43*x - _t44*y + _t47*cos(_t45), _t43*y + _t44*x + _t46*_t47, _ic0, ic_ctx);
             if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                 *msg = "condition finite values of the callback ic violated";
                 return BRUSHSYM_E_CALLBACK;
             }
-            const double _t47 = _t41*(1 - chi_gamma);
-            const double _t48 = cos(_t47);
-            const double _t49 = sin(_t47);
-            const double _Complex _t50 = brushsym_ediv_(_t41, _t47);
-            const double _t51 = (1.0/2.0)*_t41;
-            const double _t52 = sin(_t51);
-            const double _t53 = cos(_t51);
-            const double _t54 = phi*brushsym_sinc_(_t51);
-            const double _t55 = (1.0/2.0)*_t47;
-            const double _t56 = brushsym_sinc_(_t55);
-            const double _t57 = cos(_t55);
-            const double _t58 = sin(_t55);
-            *ux = _ic0[0]*_t48 - _ic0[1]*_t49 + s*(_t41*creal(_t50) + _t54*(-_t52*x - _t53*y) + _t56*(_t57*sigma_x - _t58*sigma_y));
-            *uy = _ic0[0]*_t49 + _ic0[1]*_t48 + s*(_t41*cimag(_t50) + _t54*(-_t52*y + _t53*x) + _t56*(_t57*sigma_y + _t58*sigma_x));
+            const double _t48 = _t41*(1 - chi_gamma);
+            const double _t49 = cos(_t48);
+            const double _t50 = sin(_t48);
+            const double _Complex _t51 = brushsym_ediv_(_t41, _t48);
+            const double _t52 = (1.0/2.0)*_t41;
+            const double _t53 = sin(_t52);
+            const double _t54 = cos(_t52);
+            const double _t55 = phi*brushsym_sin_over_(_t52, _t53);
+            const double _t56 = (1.0/2.0)*_t48;
+            const double _t57 = sin(_t56);
+            const double _t58 = brushsym_sin_over_(_t56, _t57);
+            const double _t59 = cos(_t56);
+            *ux = _ic0[0]*_t49 - _ic0[1]*_t50 + s*(_t41*creal(_t51) + _t55*(-_t53*x - _t54*y) + _t58*(-_t57*sigma_y + _t59*sigma_x));
+            *uy = _ic0[0]*_t50 + _ic0[1]*_t49 + s*(_t41*cimag(_t51) + _t55*(-_t53*y + _t54*x) + _t58*(_t57*sigma_x + _t59*sigma_y));
         }
         *Sigma = _t14;
     } else {
-        const double _t59 = chi_gamma*phi;
-        const double _t60 = a*a;
-        const double _t61 = -_t60/(b*b) + 1;
-        const double _t62 = _t59*y;
-        const double _t63 = x*x;
-        const double _t64 = chi_gamma*chi_gamma*phi*phi;
-        const double _t65 = 2*_t62 + _t64*(_t60 - _t63 - (y*y));
-        const double _t66 = _t65/(sqrt(-_t61*_t65 + 1) + 1);
-        const double _t67 = _t62 + _t66;
-        const double _t68 = _t60*brushsym_ellipse_depth_(x, y, a, b)/(-_t61*_t67 + 2);
-        const double _t69 = _t64*x;
-        const double _t70 = 1 - _t62;
-        const double _t71 = sqrt(_t63 + _t68*(2 - _t67));
-        const double _t72 = brushsym_atan2c_(fabs(_t59), _t68*_t69 + _t70*(_t71 - x), _t69*_t71 + _t70*(1 - _t66));
-        if (s >= _t72) {
-            const double _t73 = chi_gamma*phi;
-            const double _t74 = a*a;
-            const double _t75 = -_t74/(b*b) + 1;
-            const double _t76 = _t73*y;
-            const double _t77 = x*x;
-            const double _t78 = chi_gamma*chi_gamma*phi*phi;
-            const double _t79 = 2*_t76 + _t78*(_t74 - _t77 - (y*y));
-            const double _t80 = _t79/(sqrt(-_t75*_t79 + 1) + 1);
-            const double _t81 = _t76 + _t80;
-            const double _t82 = _t74*brushsym_ellipse_depth_(x, y, a, b)/(-_t75*_t81 + 2);
-            const double _t83 = _t78*x;
-            const double _t84 = 1 - _t76;
-            const double _t85 = sqrt(_t77 + _t82*(2 - _t81));
-            const double _t86 = brushsym_atan2c_(fabs(_t73), _t82*_t83 + _t84*(_t85 - x), _t83*_t85 + _t84*(1 - _t80));
-            const double _t87 = _t86*phi;
-            const double _t88 = 1 - chi_gamma;
-            const double _Complex _t89 = brushsym_ediv_(_t87, _t87*_t88);
-            const double _t90 = (1.0/2.0)*_t87;
-            const double _t91 = sin(_t90);
-            const double _t92 = cos(_t90);
-            const double _t93 = phi*brushsym_sinc_(_t90);
-            const double _t94 = _t88*_t90;
-            const double _t95 = brushsym_sinc_(_t94);
-            const double _t96 = cos(_t94);
-            const double _t97 = sin(_t94);
-            *ux = _t86*(_t87*creal(_t89) + _t93*(-_t91*x - _t92*y) + _t95*(_t96*sigma_x - _t97*sigma_y));
-            *uy = _t86*(_t87*cimag(_t89) + _t93*(-_t91*y + _t92*x) + _t95*(_t96*sigma_y + _t97*sigma_x));
+        const double _t60 = chi_gamma*phi;
+        const double _t61 = a*a;
+        const double _t62 = -_t61/(b*b) + 1;
+        const double _t63 = _t60*y;
+        const double _t64 = x*x;
+        const double _t65 = chi_gamma*chi_gamma*phi*phi;
+        const double _t66 = 2*_t63 + _t65*(_t61 - _t64 - (y*y));
+        const double _t67 = _t66/(sqrt(-_t62*_t66 + 1) + 1);
+        const double _t68 = _t63 + _t67;
+        const double _t69 = _t61*brushsym_ellipse_depth_(x, y, a, b)/(-_t62*_t68 + 2);
+        const double _t70 = _t65*x;
+        const double _t71 = 1 - _t63;
+        const double _t72 = sqrt(_t64 + _t69*(2 - _t68));
+        const double _t73 = brushsym_atan2c_(fabs(_t60), _t69*_t70 + _t71*(_t72 - x), _t70*_t72 + _t71*(1 - _t67));
+        if (s >= _t73) {
+            const double _t74 = chi_gamma*phi;
+            const double _t75 = a*a;
+            const double _t76 = -_t75/(b*b) + 1;
+            const double _t77 = _t74*y;
+            const double _t78 = x*x;
+            const double _t79 = chi_gamma*chi_gamma*phi*phi;
+            const double _t80 = 2*_t77 + _t79*(_t75 - _t78 - (y*y));
+            const double _t81 = _t80/(sqrt(-_t76*_t80 + 1) + 1);
+            const double _t82 = _t77 + _t81;
+            const double _t83 = _t75*brushsym_ellipse_depth_(x, y, a, b)/(-_t76*_t82 + 2);
+            const double _t84 = _t79*x;
+            const double _t85 = 1 - _t77;
+            const double _t86 = sqrt(_t78 + _t83*(2 - _t82));
+            const double _t87 = brushsym_atan2c_(fabs(_t74), _t83*_t84 + _t85*(_t86 - x), _t84*_t86 + _t85*(1 - _t81));
+            const double _t88 = _t87*phi;
+            const double _t89 = 1 - chi_gamma;
+            const double _Complex _t90 = brushsym_ediv_(_t88, _t88*_t89);
+            const double _t91 = (1.0/2.0)*_t88;
+            const double _t92 = sin(_t91);
+            const double _t93 = cos(_t91);
+            const double _t94 = phi*brushsym_sin_over_(_t91, _t92);
+            const double _t95 = _t89*_t91;
+            const double _t96 = sin(_t95);
+            const double _t97 = brushsym_sin_over_(_t95, _t96);
+            const double _t98 = cos(_t95);
+            *ux = _t87*(_t88*creal(_t90) + _t94*(-_t92*x - _t93*y) + _t97*(-_t96*sigma_y + _t98*sigma_x));
+            *uy = _t87*(_t88*cimag(_t90) + _t94*(-_t92*y + _t93*x) + _t97*(_t96*sigma_x + _t98*sigma_y));
         } else {
-            const double _t98 = phi*s;
-            const double _t99 = _t98*chi_gamma;
-            const double _t100 = cos(_t99);
-            const double _t101 = sin(_t99);
-            const double _t102 = (1.0/2.0)*_t99;
-            const double _t103 = s*brushsym_sinc_(_t102);
+            const double _t99 = phi*s;
+            const double _t100 = _t99*chi_gamma;
+            const double _t101 = cos(_t100);
+            const double _t102 = sin(_t100);
+            const double _t103 = (1.0/2.0)*_t100;
+            const double _t104 = sin(_t103);
+            const double _t105 = s*brushsym_sin_over_(_t103, _t104);
             double _ic0[2] = {NAN, NAN};
-            ic(_t100*x - _t101*y + _t103*cos(_t102), _t100*y + _t101*x + _t103*sin(_t102), _ic0,
+            ic(_t101*x - _t102*y + _t105*cos(_t103), _t101*y + _t102*x + _t104*_t105, _ic0,
                ic_ctx);
             if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                 *msg = "condition finite values of the callback ic violated";
                 return BRUSHSYM_E_CALLBACK;
             }
-            const double _t104 = _t98*(1 - chi_gamma);
-            const double _t105 = cos(_t104);
-            const double _t106 = sin(_t104);
-            const double _Complex _t107 = brushsym_ediv_(_t104, _t98);
-            const double _t108 = (1.0/2.0)*_t98;
-            const double _t109 = sin(_t108);
-            const double _t110 = cos(_t108);
-            const double _t111 = phi*brushsym_sinc_(_t108);
-            const double _t112 = (1.0/2.0)*_t104;
-            const double _t113 = brushsym_sinc_(_t112);
-            const double _t114 = cos(_t112);
-            const double _t115 = sin(_t112);
-            *ux = _ic0[0]*_t105 - _ic0[1]*_t106 + s*(_t111*(-_t109*x - _t110*y) + _t113*(_t114*sigma_x - _t115*sigma_y) + _t98*creal(_t107));
-            *uy = _ic0[0]*_t106 + _ic0[1]*_t105 + s*(_t111*(-_t109*y + _t110*x) + _t113*(_t114*sigma_y + _t115*sigma_x) + _t98*cimag(_t107));
+            const double _t106 = _t99*(1 - chi_gamma);
+            const double _t107 = cos(_t106);
+            const double _t108 = sin(_t106);
+            const double _Complex _t109 = brushsym_ediv_(_t106, _t99);
+            const double _t110 = (1.0/2.0)*_t99;
+            const double _t111 = sin(_t110);
+            const double _t112 = cos(_t110);
+            const double _t113 = phi*brushsym_sin_over_(_t110, _t111);
+            const double _t114 = (1.0/2.0)*_t106;
+            const double _t115 = sin(_t114);
+            const double _t116 = brushsym_sin_over_(_t114, _t115);
+            const double _t117 = cos(_t114);
+            *ux = _ic0[0]*_t107 - _ic0[1]*_t108 + s*(_t113*(-_t111*x - _t112*y) + _t116*(-_t115*sigma_y + _t117*sigma_x) + _t99*creal(_t109));
+            *uy = _ic0[0]*_t108 + _ic0[1]*_t107 + s*(_t113*(-_t111*y + _t112*x) + _t116*(_t115*sigma_x + _t117*sigma_y) + _t99*cimag(_t109));
         }
-        *Sigma = _t72;
+        *Sigma = _t73;
     }
     return BRUSHSYM_OK;
 }
@@ -1434,281 +1452,283 @@ static int exact_u_rectangle_point_(double x, double y, double s, double sigma_x
                                     double *Sigma, const char **msg)
 {
     const double _t0 = chi_gamma*phi;
-    const double _t1 = _t0*y;
-    const double _t2 = b*fabs(_t0);
-    if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > (_t1 + _t2)*(-_t1 + _t2 + 2))) {
-        const double _t3 = chi_gamma*phi;
-        const double _t4 = fabs(_t3);
-        const double _t6 = _t4*b;
-        const double _t5 = _t3*y;
-        const double _t7 = _t5 + _t6;
-        const double _t8 = chi_gamma*chi_gamma;
+    const double _t1 = fabs(_t0);
+    if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > _t1*(b + y*brushsym_sign_(_t0))*(-_t0*y + _t1*b + 2))) {
+        const double _t2 = chi_gamma*phi;
+        const double _t3 = fabs(_t2);
+        const double _t4 = b + y*brushsym_sign_(_t2);
+        const double _t5 = _t3*_t4;
+        const double _t6 = chi_gamma*chi_gamma;
+        const double _t7 = 1.0/_t6;
+        const double _t8 = phi*phi;
         const double _t9 = 1.0/_t8;
-        const double _t10 = phi*phi;
-        const double _t11 = 1.0/_t10;
-        const double _t12 = 1 - _t5;
-        const double _t13 = -_t5 + _t6 + 2;
-        const double _t14 = sqrt(-_t11*_t13*_t7*_t9 + x*x);
-        const double _t15 = brushsym_atan2c_(_t4, _t11*_t12*_t13*_t7*_t9/(_t14 - x) - _t7*x, -_t10*_t14*_t8*x + _t12*(_t6 + 1));
+        const double _t10 = _t2*y;
+        const double _t11 = 1 - _t10;
+        const double _t12 = _t3*b;
+        const double _t13 = -_t10 + _t12 + 2;
+        const double _t14 = sqrt(-_t13*_t5*_t7*_t9 + x*x);
+        const double _t15 = brushsym_atan2c_(_t3, _t11*_t13*_t3*_t4*_t7*_t9/(_t14 - x) - _t5*x, _t11*(_t12 + 1) - _t14*_t6*_t8*x);
         if (s >= _t15) {
             const double _t16 = chi_gamma*phi;
             const double _t17 = fabs(_t16);
-            const double _t19 = _t17*b;
-            const double _t18 = _t16*y;
-            const double _t20 = _t18 + _t19;
-            const double _t21 = chi_gamma*chi_gamma;
-            const double _t22 = 1.0/_t21;
-            const double _t23 = phi*phi;
-            const double _t24 = 1.0/_t23;
-            const double _t25 = 1 - _t18;
-            const double _t26 = -_t18 + _t19 + 2;
-            const double _t27 = sqrt(-_t20*_t22*_t24*_t26 + x*x);
-            const double _t28 = brushsym_atan2c_(_t17, _t20*_t22*_t24*_t25*_t26/(_t27 - x) - _t20*x, -_t21*_t23*_t27*x + _t25*(_t19 + 1));
-            const double _t29 = _t28*phi;
-            const double _t30 = 1 - chi_gamma;
-            const double _Complex _t31 = brushsym_ediv_(_t29, _t29*_t30);
-            const double _t32 = (1.0/2.0)*_t29;
-            const double _t33 = sin(_t32);
-            const double _t34 = cos(_t32);
-            const double _t35 = phi*brushsym_sinc_(_t32);
-            const double _t36 = _t30*_t32;
-            const double _t37 = brushsym_sinc_(_t36);
-            const double _t38 = cos(_t36);
-            const double _t39 = sin(_t36);
-            *ux = _t28*(_t29*creal(_t31) + _t35*(-_t33*x - _t34*y) + _t37*(_t38*sigma_x - _t39*sigma_y));
-            *uy = _t28*(_t29*cimag(_t31) + _t35*(-_t33*y + _t34*x) + _t37*(_t38*sigma_y + _t39*sigma_x));
+            const double _t18 = b + y*brushsym_sign_(_t16);
+            const double _t19 = _t17*_t18;
+            const double _t20 = chi_gamma*chi_gamma;
+            const double _t21 = 1.0/_t20;
+            const double _t22 = phi*phi;
+            const double _t23 = 1.0/_t22;
+            const double _t24 = _t16*y;
+            const double _t25 = 1 - _t24;
+            const double _t26 = _t17*b;
+            const double _t27 = -_t24 + _t26 + 2;
+            const double _t28 = sqrt(-_t19*_t21*_t23*_t27 + x*x);
+            const double _t29 = brushsym_atan2c_(_t17, _t17*_t18*_t21*_t23*_t25*_t27/(_t28 - x) - _t19*x, -_t20*_t22*_t28*x + _t25*(_t26 + 1));
+            const double _t30 = _t29*phi;
+            const double _t31 = 1 - chi_gamma;
+            const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
+            const double _t33 = (1.0/2.0)*_t30;
+            const double _t34 = sin(_t33);
+            const double _t35 = cos(_t33);
+            const double _t36 = phi*brushsym_sin_over_(_t33, _t34);
+            const double _t37 = _t31*_t33;
+            const double _t38 = sin(_t37);
+            const double _t39 = brushsym_sin_over_(_t37, _t38);
+            const double _t40 = cos(_t37);
+            *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t39*(-_t38*sigma_y + _t40*sigma_x));
+            *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t39*(_t38*sigma_x + _t40*sigma_y));
         } else {
-            const double _t40 = phi*s;
-            const double _t41 = _t40*chi_gamma;
-            const double _t42 = cos(_t41);
-            const double _t43 = sin(_t41);
-            const double _t44 = (1.0/2.0)*_t41;
-            const double _t45 = s*brushsym_sinc_(_t44);
+            const double _t41 = phi*s;
+            const double _t42 = _t41*chi_gamma;
+            const double _t43 = cos(_t42);
+            const double _t44 = sin(_t42);
+            const double _t45 = (1.0/2.0)*_t42;
+            const double _t46 = sin(_t45);
+            const double _t47 = s*brushsym_sin_over_(_t45, _t46);
             double _ic0[2] = {NAN, NAN};
-            ic(_t42*x - _t43*y + _t45*cos(_t44), _t42*y + _t43*x + _t45*sin(_t44), _ic0, ic_ctx);
+            ic(_t43*x - _t44*y + _t47*cos(_t45), _t43*y + _t44*x + _t46*_t47, _ic0, ic_ctx);
             if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                 *msg = "condition finite values of the callback ic violated";
                 return BRUSHSYM_E_CALLBACK;
             }
-            const double _t46 = _t40*(1 - chi_gamma);
-            const double _t47 = cos(_t46);
-            const double _t48 = sin(_t46);
-            const double _Complex _t49 = brushsym_ediv_(_t40, _t46);
-            const double _t50 = (1.0/2.0)*_t40;
-            const double _t51 = sin(_t50);
-            const double _t52 = cos(_t50);
-            const double _t53 = phi*brushsym_sinc_(_t50);
-            const double _t54 = (1.0/2.0)*_t46;
-            const double _t55 = brushsym_sinc_(_t54);
-            const double _t56 = cos(_t54);
-            const double _t57 = sin(_t54);
-            *ux = _ic0[0]*_t47 - _ic0[1]*_t48 + s*(_t40*creal(_t49) + _t53*(-_t51*x - _t52*y) + _t55*(_t56*sigma_x - _t57*sigma_y));
-            *uy = _ic0[0]*_t48 + _ic0[1]*_t47 + s*(_t40*cimag(_t49) + _t53*(-_t51*y + _t52*x) + _t55*(_t56*sigma_y + _t57*sigma_x));
+            const double _t48 = _t41*(1 - chi_gamma);
+            const double _t49 = cos(_t48);
+            const double _t50 = sin(_t48);
+            const double _Complex _t51 = brushsym_ediv_(_t41, _t48);
+            const double _t52 = (1.0/2.0)*_t41;
+            const double _t53 = sin(_t52);
+            const double _t54 = cos(_t52);
+            const double _t55 = phi*brushsym_sin_over_(_t52, _t53);
+            const double _t56 = (1.0/2.0)*_t48;
+            const double _t57 = sin(_t56);
+            const double _t58 = brushsym_sin_over_(_t56, _t57);
+            const double _t59 = cos(_t56);
+            *ux = _ic0[0]*_t49 - _ic0[1]*_t50 + s*(_t41*creal(_t51) + _t55*(-_t53*x - _t54*y) + _t58*(-_t57*sigma_y + _t59*sigma_x));
+            *uy = _ic0[0]*_t50 + _ic0[1]*_t49 + s*(_t41*cimag(_t51) + _t55*(-_t53*y + _t54*x) + _t58*(_t57*sigma_x + _t59*sigma_y));
         }
         *Sigma = _t15;
     } else {
-        const double _t58 = chi_gamma*phi;
-        const double _t59 = _t58*y;
-        const double _t60 = b*fabs(_t58);
-        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t59 + _t60)*(-_t59 - _t60 + 2))) {
-            const double _t61 = chi_gamma*phi;
-            const double _t62 = fabs(_t61);
-            const double _t64 = _t62*b;
-            const double _t63 = _t61*y;
-            const double _t65 = -_t63 + _t64;
-            const double _t66 = 1 - _t63;
+        const double _t60 = chi_gamma*phi;
+        const double _t61 = fabs(_t60);
+        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t61*(b - y*brushsym_sign_(_t60))*(-_t60*y - _t61*b + 2))) {
+            const double _t62 = chi_gamma*phi;
+            const double _t63 = fabs(_t62);
+            const double _t64 = _t63*(b - y*brushsym_sign_(_t62));
+            const double _t65 = _t62*y;
+            const double _t66 = 1 - _t65;
             const double _t67 = chi_gamma*chi_gamma;
             const double _t68 = phi*phi;
-            const double _t69 = _t65*(-_t63 - _t64 + 2)/(_t67*_t68);
-            const double _t70 = sqrt(_t69 + x*x);
-            const double _t71 = brushsym_atan2c_(_t62, _t65*x + _t66*_t69/(_t70 + x), _t66*(1 - _t64) + _t67*_t68*_t70*x);
-            if (s >= _t71) {
-                const double _t72 = chi_gamma*phi;
-                const double _t73 = fabs(_t72);
-                const double _t75 = _t73*b;
-                const double _t74 = _t72*y;
-                const double _t76 = -_t74 + _t75;
-                const double _t77 = 1 - _t74;
+            const double _t69 = _t63*b;
+            const double _t70 = _t64*(-_t65 - _t69 + 2)/(_t67*_t68);
+            const double _t71 = sqrt(_t70 + x*x);
+            const double _t72 = brushsym_atan2c_(_t63, _t64*x + _t66*_t70/(_t71 + x), _t66*(1 - _t69) + _t67*_t68*_t71*x);
+            if (s >= _t72) {
+                const double _t73 = chi_gamma*phi;
+                const double _t74 = fabs(_t73);
+                const double _t75 = _t74*(b - y*brushsym_sign_(_t73));
+                const double _t76 = _t73*y;
+                const double _t77 = 1 - _t76;
                 const double _t78 = chi_gamma*chi_gamma;
                 const double _t79 = phi*phi;
-                const double _t80 = _t76*(-_t74 - _t75 + 2)/(_t78*_t79);
-                const double _t81 = sqrt(_t80 + x*x);
-                const double _t82 = brushsym_atan2c_(_t73, _t76*x + _t77*_t80/(_t81 + x), _t77*(1 - _t75) + _t78*_t79*_t81*x);
-                const double _t83 = _t82*phi;
-                const double _t84 = 1 - chi_gamma;
-                const double _Complex _t85 = brushsym_ediv_(_t83, _t83*_t84);
-                const double _t86 = (1.0/2.0)*_t83;
-                const double _t87 = sin(_t86);
-                const double _t88 = cos(_t86);
-                const double _t89 = phi*brushsym_sinc_(_t86);
-                const double _t90 = _t84*_t86;
-                const double _t91 = brushsym_sinc_(_t90);
-                const double _t92 = cos(_t90);
-                const double _t93 = sin(_t90);
-                *ux = _t82*(_t83*creal(_t85) + _t89*(-_t87*x - _t88*y) + _t91*(_t92*sigma_x - _t93*sigma_y));
-                *uy = _t82*(_t83*cimag(_t85) + _t89*(-_t87*y + _t88*x) + _t91*(_t92*sigma_y + _t93*sigma_x));
+                const double _t80 = _t74*b;
+                const double _t81 = _t75*(-_t76 - _t80 + 2)/(_t78*_t79);
+                const double _t82 = sqrt(_t81 + x*x);
+                const double _t83 = brushsym_atan2c_(_t74, _t75*x + _t77*_t81/(_t82 + x), _t77*(1 - _t80) + _t78*_t79*_t82*x);
+                const double _t84 = _t83*phi;
+                const double _t85 = 1 - chi_gamma;
+                const double _Complex _t86 = brushsym_ediv_(_t84, _t84*_t85);
+                const double _t87 = (1.0/2.0)*_t84;
+                const double _t88 = sin(_t87);
+                const double _t89 = cos(_t87);
+                const double _t90 = phi*brushsym_sin_over_(_t87, _t88);
+                const double _t91 = _t85*_t87;
+                const double _t92 = sin(_t91);
+                const double _t93 = brushsym_sin_over_(_t91, _t92);
+                const double _t94 = cos(_t91);
+                *ux = _t83*(_t84*creal(_t86) + _t90*(-_t88*x - _t89*y) + _t93*(-_t92*sigma_y + _t94*sigma_x));
+                *uy = _t83*(_t84*cimag(_t86) + _t90*(-_t88*y + _t89*x) + _t93*(_t92*sigma_x + _t94*sigma_y));
             } else {
-                const double _t94 = phi*s;
-                const double _t95 = _t94*chi_gamma;
-                const double _t96 = cos(_t95);
-                const double _t97 = sin(_t95);
-                const double _t98 = (1.0/2.0)*_t95;
-                const double _t99 = s*brushsym_sinc_(_t98);
+                const double _t95 = phi*s;
+                const double _t96 = _t95*chi_gamma;
+                const double _t97 = cos(_t96);
+                const double _t98 = sin(_t96);
+                const double _t99 = (1.0/2.0)*_t96;
+                const double _t100 = sin(_t99);
+                const double _t101 = s*brushsym_sin_over_(_t99, _t100);
                 double _ic0[2] = {NAN, NAN};
-                ic(_t96*x - _t97*y + _t99*cos(_t98), _t96*y + _t97*x + _t99*sin(_t98), _ic0,
-                   ic_ctx);
+                ic(_t101*cos(_t99) + _t97*x - _t98*y, _t100*_t101 + _t97*y + _t98*x, _ic0, ic_ctx);
                 if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                     *msg = "condition finite values of the callback ic violated";
                     return BRUSHSYM_E_CALLBACK;
                 }
-                const double _t100 = _t94*(1 - chi_gamma);
-                const double _t101 = cos(_t100);
-                const double _t102 = sin(_t100);
-                const double _Complex _t103 = brushsym_ediv_(_t100, _t94);
-                const double _t104 = (1.0/2.0)*_t94;
-                const double _t105 = sin(_t104);
-                const double _t106 = cos(_t104);
-                const double _t107 = phi*brushsym_sinc_(_t104);
-                const double _t108 = (1.0/2.0)*_t100;
-                const double _t109 = brushsym_sinc_(_t108);
-                const double _t110 = cos(_t108);
-                const double _t111 = sin(_t108);
-                *ux = _ic0[0]*_t101 - _ic0[1]*_t102 + s*(_t107*(-_t105*x - _t106*y) + _t109*(_t110*sigma_x - _t111*sigma_y) + _t94*creal(_t103));
-                *uy = _ic0[0]*_t102 + _ic0[1]*_t101 + s*(_t107*(-_t105*y + _t106*x) + _t109*(_t110*sigma_y + _t111*sigma_x) + _t94*cimag(_t103));
+                const double _t102 = _t95*(1 - chi_gamma);
+                const double _t103 = cos(_t102);
+                const double _t104 = sin(_t102);
+                const double _Complex _t105 = brushsym_ediv_(_t102, _t95);
+                const double _t106 = (1.0/2.0)*_t95;
+                const double _t107 = sin(_t106);
+                const double _t108 = cos(_t106);
+                const double _t109 = phi*brushsym_sin_over_(_t106, _t107);
+                const double _t110 = (1.0/2.0)*_t102;
+                const double _t111 = sin(_t110);
+                const double _t112 = brushsym_sin_over_(_t110, _t111);
+                const double _t113 = cos(_t110);
+                *ux = _ic0[0]*_t103 - _ic0[1]*_t104 + s*(_t109*(-_t107*x - _t108*y) + _t112*(-_t111*sigma_y + _t113*sigma_x) + _t95*creal(_t105));
+                *uy = _ic0[0]*_t104 + _ic0[1]*_t103 + s*(_t109*(-_t107*y + _t108*x) + _t112*(_t111*sigma_x + _t113*sigma_y) + _t95*cimag(_t105));
             }
-            *Sigma = _t71;
+            *Sigma = _t72;
         } else {
-            const double _t112 = chi_gamma*phi;
-            const double _t113 = _t112*y;
-            const double _t114 = b*fabs(_t112);
-            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t113 + _t114)*(-_t113 - _t114 + 2)) {
-                const double _t115 = chi_gamma*phi;
-                const double _t116 = fabs(_t115);
-                const double _t118 = _t116*b;
-                const double _t117 = _t115*y;
-                const double _t119 = -_t117 + _t118;
-                const double _t120 = 1 - _t117;
+            const double _t114 = chi_gamma*phi;
+            const double _t115 = fabs(_t114);
+            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t115*(b - y*brushsym_sign_(_t114))*(-_t114*y - _t115*b + 2)) {
+                const double _t116 = chi_gamma*phi;
+                const double _t117 = fabs(_t116);
+                const double _t118 = _t117*(b - y*brushsym_sign_(_t116));
+                const double _t119 = _t116*y;
+                const double _t120 = 1 - _t119;
                 const double _t121 = chi_gamma*chi_gamma;
                 const double _t122 = phi*phi;
-                const double _t123 = sqrt(_t119*(-_t117 - _t118 + 2)/(_t121*_t122) + x*x);
-                const double _t124 = brushsym_atan2c_(_t116, _t119*x + _t120*(_t123 - x), _t120*(1 - _t118) + _t121*_t122*_t123*x);
-                if (s >= _t124) {
-                    const double _t125 = chi_gamma*phi;
-                    const double _t126 = fabs(_t125);
-                    const double _t128 = _t126*b;
-                    const double _t127 = _t125*y;
-                    const double _t129 = -_t127 + _t128;
-                    const double _t130 = 1 - _t127;
+                const double _t123 = _t117*b;
+                const double _t124 = sqrt(_t118*(-_t119 - _t123 + 2)/(_t121*_t122) + x*x);
+                const double _t125 = brushsym_atan2c_(_t117, _t118*x + _t120*(_t124 - x), _t120*(1 - _t123) + _t121*_t122*_t124*x);
+                if (s >= _t125) {
+                    const double _t126 = chi_gamma*phi;
+                    const double _t127 = fabs(_t126);
+                    const double _t128 = _t127*(b - y*brushsym_sign_(_t126));
+                    const double _t129 = _t126*y;
+                    const double _t130 = 1 - _t129;
                     const double _t131 = chi_gamma*chi_gamma;
                     const double _t132 = phi*phi;
-                    const double _t133 = sqrt(_t129*(-_t127 - _t128 + 2)/(_t131*_t132) + x*x);
-                    const double _t134 = brushsym_atan2c_(_t126, _t129*x + _t130*(_t133 - x), _t130*(1 - _t128) + _t131*_t132*_t133*x);
-                    const double _t135 = _t134*phi;
-                    const double _t136 = 1 - chi_gamma;
-                    const double _Complex _t137 = brushsym_ediv_(_t135, _t135*_t136);
-                    const double _t138 = (1.0/2.0)*_t135;
-                    const double _t139 = sin(_t138);
-                    const double _t140 = cos(_t138);
-                    const double _t141 = phi*brushsym_sinc_(_t138);
-                    const double _t142 = _t136*_t138;
-                    const double _t143 = brushsym_sinc_(_t142);
-                    const double _t144 = cos(_t142);
-                    const double _t145 = sin(_t142);
-                    *ux = _t134*(_t135*creal(_t137) + _t141*(-_t139*x - _t140*y) + _t143*(_t144*sigma_x - _t145*sigma_y));
-                    *uy = _t134*(_t135*cimag(_t137) + _t141*(-_t139*y + _t140*x) + _t143*(_t144*sigma_y + _t145*sigma_x));
+                    const double _t133 = _t127*b;
+                    const double _t134 = sqrt(_t128*(-_t129 - _t133 + 2)/(_t131*_t132) + x*x);
+                    const double _t135 = brushsym_atan2c_(_t127, _t128*x + _t130*(_t134 - x), _t130*(1 - _t133) + _t131*_t132*_t134*x);
+                    const double _t136 = _t135*phi;
+                    const double _t137 = 1 - chi_gamma;
+                    const double _Complex _t138 = brushsym_ediv_(_t136, _t136*_t137);
+                    const double _t139 = (1.0/2.0)*_t136;
+                    const double _t140 = sin(_t139);
+                    const double _t141 = cos(_t139);
+                    const double _t142 = phi*brushsym_sin_over_(_t139, _t140);
+                    const double _t143 = _t137*_t139;
+                    const double _t144 = sin(_t143);
+                    const double _t145 = brushsym_sin_over_(_t143, _t144);
+                    const double _t146 = cos(_t143);
+                    *ux = _t135*(_t136*creal(_t138) + _t142*(-_t140*x - _t141*y) + _t145*(-_t144*sigma_y + _t146*sigma_x));
+                    *uy = _t135*(_t136*cimag(_t138) + _t142*(-_t140*y + _t141*x) + _t145*(_t144*sigma_x + _t146*sigma_y));
                 } else {
-                    const double _t146 = phi*s;
-                    const double _t147 = _t146*chi_gamma;
-                    const double _t148 = cos(_t147);
-                    const double _t149 = sin(_t147);
-                    const double _t150 = (1.0/2.0)*_t147;
-                    const double _t151 = s*brushsym_sinc_(_t150);
+                    const double _t147 = phi*s;
+                    const double _t148 = _t147*chi_gamma;
+                    const double _t149 = cos(_t148);
+                    const double _t150 = sin(_t148);
+                    const double _t151 = (1.0/2.0)*_t148;
+                    const double _t152 = sin(_t151);
+                    const double _t153 = s*brushsym_sin_over_(_t151, _t152);
                     double _ic0[2] = {NAN, NAN};
-                    ic(_t148*x - _t149*y + _t151*cos(_t150), _t148*y + _t149*x + _t151*sin(_t150),
-                       _ic0, ic_ctx);
+                    ic(_t149*x - _t150*y + _t153*cos(_t151), _t149*y + _t150*x + _t152*_t153, _ic0,
+                       ic_ctx);
                     if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                         *msg = "condition finite values of the callback ic violated";
                         return BRUSHSYM_E_CALLBACK;
                     }
-                    const double _t152 = _t146*(1 - chi_gamma);
-                    const double _t153 = cos(_t152);
-                    const double _t154 = sin(_t152);
-                    const double _Complex _t155 = brushsym_ediv_(_t146, _t152);
-                    const double _t156 = (1.0/2.0)*_t146;
-                    const double _t157 = sin(_t156);
-                    const double _t158 = cos(_t156);
-                    const double _t159 = phi*brushsym_sinc_(_t156);
-                    const double _t160 = (1.0/2.0)*_t152;
-                    const double _t161 = brushsym_sinc_(_t160);
-                    const double _t162 = cos(_t160);
-                    const double _t163 = sin(_t160);
-                    *ux = _ic0[0]*_t153 - _ic0[1]*_t154 + s*(_t146*creal(_t155) + _t159*(-_t157*x - _t158*y) + _t161*(_t162*sigma_x - _t163*sigma_y));
-                    *uy = _ic0[0]*_t154 + _ic0[1]*_t153 + s*(_t146*cimag(_t155) + _t159*(-_t157*y + _t158*x) + _t161*(_t162*sigma_y + _t163*sigma_x));
+                    const double _t154 = _t147*(1 - chi_gamma);
+                    const double _t155 = cos(_t154);
+                    const double _t156 = sin(_t154);
+                    const double _Complex _t157 = brushsym_ediv_(_t147, _t154);
+                    const double _t158 = (1.0/2.0)*_t147;
+                    const double _t159 = sin(_t158);
+                    const double _t160 = cos(_t158);
+                    const double _t161 = phi*brushsym_sin_over_(_t158, _t159);
+                    const double _t162 = (1.0/2.0)*_t154;
+                    const double _t163 = sin(_t162);
+                    const double _t164 = brushsym_sin_over_(_t162, _t163);
+                    const double _t165 = cos(_t162);
+                    *ux = _ic0[0]*_t155 - _ic0[1]*_t156 + s*(_t147*creal(_t157) + _t161*(-_t159*x - _t160*y) + _t164*(-_t163*sigma_y + _t165*sigma_x));
+                    *uy = _ic0[0]*_t156 + _ic0[1]*_t155 + s*(_t147*cimag(_t157) + _t161*(-_t159*y + _t160*x) + _t164*(_t163*sigma_x + _t165*sigma_y));
                 }
-                *Sigma = _t124;
+                *Sigma = _t125;
             } else {
-                const double _t164 = chi_gamma*phi;
-                const double _t165 = a - x;
-                const double _t166 = _t164*y;
-                const double _t167 = 1 - _t166;
-                const double _t168 = chi_gamma*chi_gamma*phi*phi;
-                const double _t169 = _t168*(a + x);
-                const double _t170 = sqrt(-_t165*_t169 + _t167*_t167);
-                const double _t171 = 1 - _t166;
-                const double _t172 = brushsym_atan2c_(fabs(_t164), _t165*(_t169*x/(_t170 + _t171) + _t171), _t167*_t170 + _t168*a*x);
-                if (s >= _t172) {
-                    const double _t173 = chi_gamma*phi;
-                    const double _t174 = a - x;
-                    const double _t175 = _t173*y;
-                    const double _t176 = 1 - _t175;
-                    const double _t177 = chi_gamma*chi_gamma*phi*phi;
-                    const double _t178 = _t177*(a + x);
-                    const double _t179 = sqrt(-_t174*_t178 + _t176*_t176);
-                    const double _t180 = 1 - _t175;
-                    const double _t181 = brushsym_atan2c_(fabs(_t173), _t174*(_t178*x/(_t179 + _t180) + _t180), _t176*_t179 + _t177*a*x);
-                    const double _t182 = _t181*phi;
-                    const double _t183 = 1 - chi_gamma;
-                    const double _Complex _t184 = brushsym_ediv_(_t182, _t182*_t183);
-                    const double _t185 = (1.0/2.0)*_t182;
-                    const double _t186 = sin(_t185);
-                    const double _t187 = cos(_t185);
-                    const double _t188 = phi*brushsym_sinc_(_t185);
-                    const double _t189 = _t183*_t185;
-                    const double _t190 = brushsym_sinc_(_t189);
-                    const double _t191 = cos(_t189);
-                    const double _t192 = sin(_t189);
-                    *ux = _t181*(_t182*creal(_t184) + _t188*(-_t186*x - _t187*y) + _t190*(_t191*sigma_x - _t192*sigma_y));
-                    *uy = _t181*(_t182*cimag(_t184) + _t188*(-_t186*y + _t187*x) + _t190*(_t191*sigma_y + _t192*sigma_x));
+                const double _t166 = chi_gamma*phi;
+                const double _t167 = a - x;
+                const double _t168 = _t166*y;
+                const double _t169 = 1 - _t168;
+                const double _t170 = chi_gamma*chi_gamma*phi*phi;
+                const double _t171 = _t170*(a + x);
+                const double _t172 = sqrt(-_t167*_t171 + _t169*_t169);
+                const double _t173 = 1 - _t168;
+                const double _t174 = brushsym_atan2c_(fabs(_t166), _t167*(_t171*x/(_t172 + _t173) + _t173), _t169*_t172 + _t170*a*x);
+                if (s >= _t174) {
+                    const double _t175 = chi_gamma*phi;
+                    const double _t176 = a - x;
+                    const double _t177 = _t175*y;
+                    const double _t178 = 1 - _t177;
+                    const double _t179 = chi_gamma*chi_gamma*phi*phi;
+                    const double _t180 = _t179*(a + x);
+                    const double _t181 = sqrt(-_t176*_t180 + _t178*_t178);
+                    const double _t182 = 1 - _t177;
+                    const double _t183 = brushsym_atan2c_(fabs(_t175), _t176*(_t180*x/(_t181 + _t182) + _t182), _t178*_t181 + _t179*a*x);
+                    const double _t184 = _t183*phi;
+                    const double _t185 = 1 - chi_gamma;
+                    const double _Complex _t186 = brushsym_ediv_(_t184, _t184*_t185);
+                    const double _t187 = (1.0/2.0)*_t184;
+                    const double _t188 = sin(_t187);
+                    const double _t189 = cos(_t187);
+                    const double _t190 = phi*brushsym_sin_over_(_t187, _t188);
+                    const double _t191 = _t185*_t187;
+                    const double _t192 = sin(_t191);
+                    const double _t193 = brushsym_sin_over_(_t191, _t192);
+                    const double _t194 = cos(_t191);
+                    *ux = _t183*(_t184*creal(_t186) + _t190*(-_t188*x - _t189*y) + _t193*(-_t192*sigma_y + _t194*sigma_x));
+                    *uy = _t183*(_t184*cimag(_t186) + _t190*(-_t188*y + _t189*x) + _t193*(_t192*sigma_x + _t194*sigma_y));
                 } else {
-                    const double _t193 = phi*s;
-                    const double _t194 = _t193*chi_gamma;
-                    const double _t195 = cos(_t194);
-                    const double _t196 = sin(_t194);
-                    const double _t197 = (1.0/2.0)*_t194;
-                    const double _t198 = s*brushsym_sinc_(_t197);
+                    const double _t195 = phi*s;
+                    const double _t196 = _t195*chi_gamma;
+                    const double _t197 = cos(_t196);
+                    const double _t198 = sin(_t196);
+                    const double _t199 = (1.0/2.0)*_t196;
+                    const double _t200 = sin(_t199);
+                    const double _t201 = s*brushsym_sin_over_(_t199, _t200);
                     double _ic0[2] = {NAN, NAN};
-                    ic(_t195*x - _t196*y + _t198*cos(_t197), _t195*y + _t196*x + _t198*sin(_t197),
-                       _ic0, ic_ctx);
+                    ic(_t197*x - _t198*y + _t201*cos(_t199), _t197*y + _t198*x + _t200*_t201, _ic0,
+                       ic_ctx);
                     if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                         *msg = "condition finite values of the callback ic violated";
                         return BRUSHSYM_E_CALLBACK;
                     }
-                    const double _t199 = _t193*(1 - chi_gamma);
-                    const double _t200 = cos(_t199);
-                    const double _t201 = sin(_t199);
-                    const double _Complex _t202 = brushsym_ediv_(_t193, _t199);
-                    const double _t203 = (1.0/2.0)*_t193;
-                    const double _t204 = sin(_t203);
-                    const double _t205 = cos(_t203);
-                    const double _t206 = phi*brushsym_sinc_(_t203);
-                    const double _t207 = (1.0/2.0)*_t199;
-                    const double _t208 = brushsym_sinc_(_t207);
-                    const double _t209 = cos(_t207);
-                    const double _t210 = sin(_t207);
-                    *ux = _ic0[0]*_t200 - _ic0[1]*_t201 + s*(_t193*creal(_t202) + _t206*(-_t204*x - _t205*y) + _t208*(_t209*sigma_x - _t210*sigma_y));
-                    *uy = _ic0[0]*_t201 + _ic0[1]*_t200 + s*(_t193*cimag(_t202) + _t206*(-_t204*y + _t205*x) + _t208*(_t209*sigma_y + _t210*sigma_x));
+                    const double _t202 = _t195*(1 - chi_gamma);
+                    const double _t203 = cos(_t202);
+                    const double _t204 = sin(_t202);
+                    const double _Complex _t205 = brushsym_ediv_(_t195, _t202);
+                    const double _t206 = (1.0/2.0)*_t195;
+                    const double _t207 = sin(_t206);
+                    const double _t208 = cos(_t206);
+                    const double _t209 = phi*brushsym_sin_over_(_t206, _t207);
+                    const double _t210 = (1.0/2.0)*_t202;
+                    const double _t211 = sin(_t210);
+                    const double _t212 = brushsym_sin_over_(_t210, _t211);
+                    const double _t213 = cos(_t210);
+                    *ux = _ic0[0]*_t203 - _ic0[1]*_t204 + s*(_t195*creal(_t205) + _t209*(-_t207*x - _t208*y) + _t212*(-_t211*sigma_y + _t213*sigma_x));
+                    *uy = _ic0[0]*_t204 + _ic0[1]*_t203 + s*(_t195*cimag(_t205) + _t209*(-_t207*y + _t208*x) + _t212*(_t211*sigma_x + _t213*sigma_y));
                 }
-                *Sigma = _t172;
+                *Sigma = _t174;
             }
         }
     }
@@ -1889,13 +1909,13 @@ static void exact_u_steady_ellipse_point_(double x, double y, double sigma_x, do
         const double _t18 = (1.0/2.0)*_t15;
         const double _t19 = sin(_t18);
         const double _t20 = cos(_t18);
-        const double _t21 = phi*brushsym_sinc_(_t18);
+        const double _t21 = phi*brushsym_sin_over_(_t18, _t19);
         const double _t22 = _t16*_t18;
-        const double _t23 = brushsym_sinc_(_t22);
-        const double _t24 = cos(_t22);
-        const double _t25 = sin(_t22);
-        *ux = _t14*(_t15*creal(_t17) + _t21*(-_t19*x - _t20*y) + _t23*(_t24*sigma_x - _t25*sigma_y));
-        *uy = _t14*(_t15*cimag(_t17) + _t21*(-_t19*y + _t20*x) + _t23*(_t24*sigma_y + _t25*sigma_x));
+        const double _t23 = sin(_t22);
+        const double _t24 = brushsym_sin_over_(_t22, _t23);
+        const double _t25 = cos(_t22);
+        *ux = _t14*(_t15*creal(_t17) + _t21*(-_t19*x - _t20*y) + _t24*(-_t23*sigma_y + _t25*sigma_x));
+        *uy = _t14*(_t15*cimag(_t17) + _t21*(-_t19*y + _t20*x) + _t24*(_t23*sigma_x + _t25*sigma_y));
         *Sigma = _t14;
     } else {
         const double _t26 = chi_gamma*phi;
@@ -1918,13 +1938,13 @@ static void exact_u_steady_ellipse_point_(double x, double y, double sigma_x, do
         const double _t43 = (1.0/2.0)*_t40;
         const double _t44 = sin(_t43);
         const double _t45 = cos(_t43);
-        const double _t46 = phi*brushsym_sinc_(_t43);
+        const double _t46 = phi*brushsym_sin_over_(_t43, _t44);
         const double _t47 = _t41*_t43;
-        const double _t48 = brushsym_sinc_(_t47);
-        const double _t49 = cos(_t47);
-        const double _t50 = sin(_t47);
-        *ux = _t39*(_t40*creal(_t42) + _t46*(-_t44*x - _t45*y) + _t48*(_t49*sigma_x - _t50*sigma_y));
-        *uy = _t39*(_t40*cimag(_t42) + _t46*(-_t44*y + _t45*x) + _t48*(_t49*sigma_y + _t50*sigma_x));
+        const double _t48 = sin(_t47);
+        const double _t49 = brushsym_sin_over_(_t47, _t48);
+        const double _t50 = cos(_t47);
+        *ux = _t39*(_t40*creal(_t42) + _t46*(-_t44*x - _t45*y) + _t49*(-_t48*sigma_y + _t50*sigma_x));
+        *uy = _t39*(_t40*cimag(_t42) + _t46*(-_t44*y + _t45*x) + _t49*(_t48*sigma_x + _t50*sigma_y));
         *Sigma = _t39;
     }
 }
@@ -2066,119 +2086,117 @@ static void exact_u_steady_rectangle_point_(double x, double y, double sigma_x, 
                                             double *ux, double *uy, double *Sigma)
 {
     const double _t0 = chi_gamma*phi;
-    const double _t1 = _t0*y;
-    const double _t2 = b*fabs(_t0);
-    if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > (_t1 + _t2)*(-_t1 + _t2 + 2))) {
-        const double _t3 = chi_gamma*phi;
-        const double _t4 = fabs(_t3);
-        const double _t6 = _t4*b;
-        const double _t5 = _t3*y;
-        const double _t7 = _t5 + _t6;
-        const double _t8 = chi_gamma*chi_gamma;
+    const double _t1 = fabs(_t0);
+    if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > _t1*(b + y*brushsym_sign_(_t0))*(-_t0*y + _t1*b + 2))) {
+        const double _t2 = chi_gamma*phi;
+        const double _t3 = fabs(_t2);
+        const double _t4 = b + y*brushsym_sign_(_t2);
+        const double _t5 = _t3*_t4;
+        const double _t6 = chi_gamma*chi_gamma;
+        const double _t7 = 1.0/_t6;
+        const double _t8 = phi*phi;
         const double _t9 = 1.0/_t8;
-        const double _t10 = phi*phi;
-        const double _t11 = 1.0/_t10;
-        const double _t12 = 1 - _t5;
-        const double _t13 = -_t5 + _t6 + 2;
-        const double _t14 = sqrt(-_t11*_t13*_t7*_t9 + x*x);
-        const double _t15 = brushsym_atan2c_(_t4, _t11*_t12*_t13*_t7*_t9/(_t14 - x) - _t7*x, -_t10*_t14*_t8*x + _t12*(_t6 + 1));
+        const double _t10 = _t2*y;
+        const double _t11 = 1 - _t10;
+        const double _t12 = _t3*b;
+        const double _t13 = -_t10 + _t12 + 2;
+        const double _t14 = sqrt(-_t13*_t5*_t7*_t9 + x*x);
+        const double _t15 = brushsym_atan2c_(_t3, _t11*_t13*_t3*_t4*_t7*_t9/(_t14 - x) - _t5*x, _t11*(_t12 + 1) - _t14*_t6*_t8*x);
         const double _t16 = _t15*phi;
         const double _t17 = 1 - chi_gamma;
         const double _Complex _t18 = brushsym_ediv_(_t16, _t16*_t17);
         const double _t19 = (1.0/2.0)*_t16;
         const double _t20 = sin(_t19);
         const double _t21 = cos(_t19);
-        const double _t22 = phi*brushsym_sinc_(_t19);
+        const double _t22 = phi*brushsym_sin_over_(_t19, _t20);
         const double _t23 = _t17*_t19;
-        const double _t24 = brushsym_sinc_(_t23);
-        const double _t25 = cos(_t23);
-        const double _t26 = sin(_t23);
-        *ux = _t15*(_t16*creal(_t18) + _t22*(-_t20*x - _t21*y) + _t24*(_t25*sigma_x - _t26*sigma_y));
-        *uy = _t15*(_t16*cimag(_t18) + _t22*(-_t20*y + _t21*x) + _t24*(_t25*sigma_y + _t26*sigma_x));
+        const double _t24 = sin(_t23);
+        const double _t25 = brushsym_sin_over_(_t23, _t24);
+        const double _t26 = cos(_t23);
+        *ux = _t15*(_t16*creal(_t18) + _t22*(-_t20*x - _t21*y) + _t25*(-_t24*sigma_y + _t26*sigma_x));
+        *uy = _t15*(_t16*cimag(_t18) + _t22*(-_t20*y + _t21*x) + _t25*(_t24*sigma_x + _t26*sigma_y));
         *Sigma = _t15;
     } else {
         const double _t27 = chi_gamma*phi;
-        const double _t28 = _t27*y;
-        const double _t29 = b*fabs(_t27);
-        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t28 + _t29)*(-_t28 - _t29 + 2))) {
-            const double _t30 = chi_gamma*phi;
-            const double _t31 = fabs(_t30);
-            const double _t33 = _t31*b;
-            const double _t32 = _t30*y;
-            const double _t34 = -_t32 + _t33;
-            const double _t35 = 1 - _t32;
-            const double _t36 = chi_gamma*chi_gamma;
-            const double _t37 = phi*phi;
-            const double _t38 = _t34*(-_t32 - _t33 + 2)/(_t36*_t37);
-            const double _t39 = sqrt(_t38 + x*x);
-            const double _t40 = brushsym_atan2c_(_t31, _t34*x + _t35*_t38/(_t39 + x), _t35*(1 - _t33) + _t36*_t37*_t39*x);
-            const double _t41 = _t40*phi;
-            const double _t42 = 1 - chi_gamma;
-            const double _Complex _t43 = brushsym_ediv_(_t41, _t41*_t42);
-            const double _t44 = (1.0/2.0)*_t41;
-            const double _t45 = sin(_t44);
-            const double _t46 = cos(_t44);
-            const double _t47 = phi*brushsym_sinc_(_t44);
-            const double _t48 = _t42*_t44;
-            const double _t49 = brushsym_sinc_(_t48);
-            const double _t50 = cos(_t48);
-            const double _t51 = sin(_t48);
-            *ux = _t40*(_t41*creal(_t43) + _t47*(-_t45*x - _t46*y) + _t49*(_t50*sigma_x - _t51*sigma_y));
-            *uy = _t40*(_t41*cimag(_t43) + _t47*(-_t45*y + _t46*x) + _t49*(_t50*sigma_y + _t51*sigma_x));
-            *Sigma = _t40;
+        const double _t28 = fabs(_t27);
+        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t28*(b - y*brushsym_sign_(_t27))*(-_t27*y - _t28*b + 2))) {
+            const double _t29 = chi_gamma*phi;
+            const double _t30 = fabs(_t29);
+            const double _t31 = _t30*(b - y*brushsym_sign_(_t29));
+            const double _t32 = _t29*y;
+            const double _t33 = 1 - _t32;
+            const double _t34 = chi_gamma*chi_gamma;
+            const double _t35 = phi*phi;
+            const double _t36 = _t30*b;
+            const double _t37 = _t31*(-_t32 - _t36 + 2)/(_t34*_t35);
+            const double _t38 = sqrt(_t37 + x*x);
+            const double _t39 = brushsym_atan2c_(_t30, _t31*x + _t33*_t37/(_t38 + x), _t33*(1 - _t36) + _t34*_t35*_t38*x);
+            const double _t40 = _t39*phi;
+            const double _t41 = 1 - chi_gamma;
+            const double _Complex _t42 = brushsym_ediv_(_t40, _t40*_t41);
+            const double _t43 = (1.0/2.0)*_t40;
+            const double _t44 = sin(_t43);
+            const double _t45 = cos(_t43);
+            const double _t46 = phi*brushsym_sin_over_(_t43, _t44);
+            const double _t47 = _t41*_t43;
+            const double _t48 = sin(_t47);
+            const double _t49 = brushsym_sin_over_(_t47, _t48);
+            const double _t50 = cos(_t47);
+            *ux = _t39*(_t40*creal(_t42) + _t46*(-_t44*x - _t45*y) + _t49*(-_t48*sigma_y + _t50*sigma_x));
+            *uy = _t39*(_t40*cimag(_t42) + _t46*(-_t44*y + _t45*x) + _t49*(_t48*sigma_x + _t50*sigma_y));
+            *Sigma = _t39;
         } else {
-            const double _t52 = chi_gamma*phi;
-            const double _t53 = _t52*y;
-            const double _t54 = b*fabs(_t52);
-            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t53 + _t54)*(-_t53 - _t54 + 2)) {
-                const double _t55 = chi_gamma*phi;
-                const double _t56 = fabs(_t55);
-                const double _t58 = _t56*b;
-                const double _t57 = _t55*y;
-                const double _t59 = -_t57 + _t58;
-                const double _t60 = 1 - _t57;
-                const double _t61 = chi_gamma*chi_gamma;
-                const double _t62 = phi*phi;
-                const double _t63 = sqrt(_t59*(-_t57 - _t58 + 2)/(_t61*_t62) + x*x);
-                const double _t64 = brushsym_atan2c_(_t56, _t59*x + _t60*(_t63 - x), _t60*(1 - _t58) + _t61*_t62*_t63*x);
-                const double _t65 = _t64*phi;
-                const double _t66 = 1 - chi_gamma;
-                const double _Complex _t67 = brushsym_ediv_(_t65, _t65*_t66);
-                const double _t68 = (1.0/2.0)*_t65;
-                const double _t69 = sin(_t68);
-                const double _t70 = cos(_t68);
-                const double _t71 = phi*brushsym_sinc_(_t68);
-                const double _t72 = _t66*_t68;
-                const double _t73 = brushsym_sinc_(_t72);
-                const double _t74 = cos(_t72);
-                const double _t75 = sin(_t72);
-                *ux = _t64*(_t65*creal(_t67) + _t71*(-_t69*x - _t70*y) + _t73*(_t74*sigma_x - _t75*sigma_y));
-                *uy = _t64*(_t65*cimag(_t67) + _t71*(-_t69*y + _t70*x) + _t73*(_t74*sigma_y + _t75*sigma_x));
-                *Sigma = _t64;
+            const double _t51 = chi_gamma*phi;
+            const double _t52 = fabs(_t51);
+            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t52*(b - y*brushsym_sign_(_t51))*(-_t51*y - _t52*b + 2)) {
+                const double _t53 = chi_gamma*phi;
+                const double _t54 = fabs(_t53);
+                const double _t55 = _t54*(b - y*brushsym_sign_(_t53));
+                const double _t56 = _t53*y;
+                const double _t57 = 1 - _t56;
+                const double _t58 = chi_gamma*chi_gamma;
+                const double _t59 = phi*phi;
+                const double _t60 = _t54*b;
+                const double _t61 = sqrt(_t55*(-_t56 - _t60 + 2)/(_t58*_t59) + x*x);
+                const double _t62 = brushsym_atan2c_(_t54, _t55*x + _t57*(_t61 - x), _t57*(1 - _t60) + _t58*_t59*_t61*x);
+                const double _t63 = _t62*phi;
+                const double _t64 = 1 - chi_gamma;
+                const double _Complex _t65 = brushsym_ediv_(_t63, _t63*_t64);
+                const double _t66 = (1.0/2.0)*_t63;
+                const double _t67 = sin(_t66);
+                const double _t68 = cos(_t66);
+                const double _t69 = phi*brushsym_sin_over_(_t66, _t67);
+                const double _t70 = _t64*_t66;
+                const double _t71 = sin(_t70);
+                const double _t72 = brushsym_sin_over_(_t70, _t71);
+                const double _t73 = cos(_t70);
+                *ux = _t62*(_t63*creal(_t65) + _t69*(-_t67*x - _t68*y) + _t72*(-_t71*sigma_y + _t73*sigma_x));
+                *uy = _t62*(_t63*cimag(_t65) + _t69*(-_t67*y + _t68*x) + _t72*(_t71*sigma_x + _t73*sigma_y));
+                *Sigma = _t62;
             } else {
-                const double _t76 = chi_gamma*phi;
-                const double _t77 = a - x;
-                const double _t78 = _t76*y;
-                const double _t79 = 1 - _t78;
-                const double _t80 = chi_gamma*chi_gamma*phi*phi;
-                const double _t81 = _t80*(a + x);
-                const double _t82 = sqrt(-_t77*_t81 + _t79*_t79);
-                const double _t83 = 1 - _t78;
-                const double _t84 = brushsym_atan2c_(fabs(_t76), _t77*(_t81*x/(_t82 + _t83) + _t83), _t79*_t82 + _t80*a*x);
-                const double _t85 = _t84*phi;
-                const double _t86 = 1 - chi_gamma;
-                const double _Complex _t87 = brushsym_ediv_(_t85, _t85*_t86);
-                const double _t88 = (1.0/2.0)*_t85;
-                const double _t89 = sin(_t88);
-                const double _t90 = cos(_t88);
-                const double _t91 = phi*brushsym_sinc_(_t88);
-                const double _t92 = _t86*_t88;
-                const double _t93 = brushsym_sinc_(_t92);
-                const double _t94 = cos(_t92);
-                const double _t95 = sin(_t92);
-                *ux = _t84*(_t85*creal(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y));
-                *uy = _t84*(_t85*cimag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x));
-                *Sigma = _t84;
+                const double _t74 = chi_gamma*phi;
+                const double _t75 = a - x;
+                const double _t76 = _t74*y;
+                const double _t77 = 1 - _t76;
+                const double _t78 = chi_gamma*chi_gamma*phi*phi;
+                const double _t79 = _t78*(a + x);
+                const double _t80 = sqrt(-_t75*_t79 + _t77*_t77);
+                const double _t81 = 1 - _t76;
+                const double _t82 = brushsym_atan2c_(fabs(_t74), _t75*(_t79*x/(_t80 + _t81) + _t81), _t77*_t80 + _t78*a*x);
+                const double _t83 = _t82*phi;
+                const double _t84 = 1 - chi_gamma;
+                const double _Complex _t85 = brushsym_ediv_(_t83, _t83*_t84);
+                const double _t86 = (1.0/2.0)*_t83;
+                const double _t87 = sin(_t86);
+                const double _t88 = cos(_t86);
+                const double _t89 = phi*brushsym_sin_over_(_t86, _t87);
+                const double _t90 = _t84*_t86;
+                const double _t91 = sin(_t90);
+                const double _t92 = brushsym_sin_over_(_t90, _t91);
+                const double _t93 = cos(_t90);
+                *ux = _t82*(_t83*creal(_t85) + _t89*(-_t87*x - _t88*y) + _t92*(-_t91*sigma_y + _t93*sigma_x));
+                *uy = _t82*(_t83*cimag(_t85) + _t89*(-_t87*y + _t88*x) + _t92*(_t91*sigma_x + _t93*sigma_y));
+                *Sigma = _t82;
             }
         }
     }

@@ -195,6 +195,32 @@ def _call(fn, name, text, labels, argtexts, args, at):
     return out
 
 
+#: points per block of the evaluation of a kernel without callbacks: the temporaries of a
+#: block stay in the processor's cache
+_CHUNK = 16384
+
+
+def _chunked(fn, shape, args):
+    """``fn(shape, *args)`` (the outputs, a tuple of arrays of ``shape``), evaluated on
+    blocks of at most _CHUNK points of the flattened broadcast arguments (0-d arguments
+    stay 0-d); elementwise, so the result is that of one evaluation on every point."""
+    size = 1
+    for d in shape:
+        size *= d
+    if size <= _CHUNK:
+        return fn(shape, *args)
+    flat = [a if a.ndim == 0 else numpy.broadcast_to(a, shape).reshape(-1) for a in args]
+    outs = None
+    for i in range(0, size, _CHUNK):
+        j = min(size, i + _CHUNK)
+        res = fn((j - i,), *[a if a.ndim == 0 else a[i:j] for a in flat])
+        if outs is None:
+            outs = [numpy.empty(size) for _ in res]
+        for o, r in zip(outs, res):
+            o[i:j] = r
+    return tuple(o.reshape(shape) for o in outs)
+
+
 def _take(mask, *values):
     """The ``values`` on the points where ``mask`` holds (scalars stay scalars)."""
     return [v if v.ndim == 0 else numpy.broadcast_to(v, mask.shape)[mask] for v in values]
@@ -230,12 +256,12 @@ def _finish(shape, texts, outputs, names, inputs):
 # ---------------------------------------------------------------------------
 
 
-def _brushsym_sinc(z):
-    """sin(z)/z, 1 at z = 0 (brushsym.special.Sinc)."""
+def _brushsym_sin_over(z, s):
+    """s/z, 1 at z = 0, with s = sin(z): Sinc(z) from a sine the kernel computes anyway
+    (brushsym.special.Sinc, as lowered by brushsym.codegen.printing.rewrite_sinc)."""
     z = numpy.asarray(z, dtype=numpy.float64)
     nonzero = z != 0
-    zs = numpy.where(nonzero, z, 1.0)
-    return numpy.where(nonzero, numpy.sin(zs) / zs, 1.0)
+    return numpy.where(nonzero, s / numpy.where(nonzero, z, 1.0), 1.0)
 
 
 def _brushsym_atan2c(p, n, d):
@@ -268,18 +294,70 @@ _BRUSHSYM_EDIV_BETA = (
 
 def _brushsym_ediv_series(p, q):
     """Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],
-    Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference)."""
+    Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference),
+    each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):
+    F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v."""
     u, v, s = p * p, q * q, p + q
-    ab = ad = _BRUSHSYM_EDIV_ALPHA[-1]
-    for c in _BRUSHSYM_EDIV_ALPHA[-2::-1]:
-        ab = c + u * ab
-        ad = ab + v * ad
-    bb = bd = bv = _BRUSHSYM_EDIV_BETA[-1]
-    for c in _BRUSHSYM_EDIV_BETA[-2:0:-1]:
-        bb = c + u * bb
-        bd = bb + v * bd
-    for c in _BRUSHSYM_EDIV_BETA[-2::-1]:
-        bv = c + v * bv
+    U, V, w = u * u, v * v, u + v
+    aeb = aed = 6.446950284384474e-26
+    aeb = 1.9572941063391263e-20 + U * aeb
+    aed = aeb + V * aed
+    aeb = 2.8114572543455206e-15 + U * aeb
+    aed = aeb + V * aed
+    aeb = 1.6059043836821613e-10 + U * aeb
+    aed = aeb + V * aed
+    aeb = 2.7557319223985893e-06 + U * aeb
+    aed = aeb + V * aed
+    aeb = 0.008333333333333333 + U * aeb
+    aed = aeb + V * aed
+    aob = aod = -3.868170170630684e-23
+    aob = -8.22063524662433e-18 + U * aob
+    aod = aob + V * aod
+    aob = -7.647163731819816e-13 + U * aob
+    aod = aob + V * aod
+    aob = -2.505210838544172e-08 + U * aob
+    aod = aob + V * aod
+    aob = -0.0001984126984126984 + U * aob
+    aod = aob + V * aod
+    beb = bed = 8.896791392450574e-22
+    beb = 1.5619206968586225e-16 + U * beb
+    bed = beb + V * bed
+    beb = 1.1470745597729725e-11 + U * beb
+    bed = beb + V * bed
+    beb = 2.755731922398589e-07 + U * beb
+    bed = beb + V * bed
+    beb = 0.001388888888888889 + U * beb
+    bed = beb + V * bed
+    bob = bod = -1.6117375710961184e-24
+    bob = -4.110317623312165e-19 + U * bob
+    bod = bob + V * bod
+    bob = -4.779477332387385e-14 + U * bob
+    bod = bob + V * bod
+    bob = -2.08767569878681e-09 + U * bob
+    bod = bob + V * bod
+    bob = -2.48015873015873e-05 + U * bob
+    bod = bob + V * bod
+    aov = -3.868170170630684e-23
+    aov = -8.22063524662433e-18 + V * aov
+    aov = -7.647163731819816e-13 + V * aov
+    aov = -2.505210838544172e-08 + V * aov
+    aov = -0.0001984126984126984 + V * aov
+    aov = -0.16666666666666666 + V * aov
+    bov = -1.6117375710961184e-24
+    bov = -4.110317623312165e-19 + V * bov
+    bov = -4.779477332387385e-14 + V * bov
+    bov = -2.08767569878681e-09 + V * bov
+    bov = -2.48015873015873e-05 + V * bov
+    bov = -0.041666666666666664 + V * bov
+    bev = 8.896791392450574e-22
+    bev = 1.5619206968586225e-16 + V * bev
+    bev = 1.1470745597729725e-11 + V * bev
+    bev = 2.755731922398589e-07 + V * bev
+    bev = 0.001388888888888889 + V * bev
+    bev = 0.5 + V * bev
+    ad = w * (aed + u * aod) + aov
+    bd = w * (bed + u * bod) + bov
+    bv = bev + v * bov
     return s * ad, bv + p * s * bd
 
 
@@ -494,6 +572,16 @@ _classic_forces_ellipse_outputs = (
 )
 
 
+def _classic_forces_ellipse_eval(_shape, sigma_x, sigma_y, phi, k, a, b):
+    """classic_forces_ellipse: the outputs on points that passed the checks."""
+    _t0 = a*a*b*k
+    _t1 = numpy.pi*a
+    Fx = _fit((8/3)*_t0*sigma_x, _shape)
+    Fy = _fit((1/12)*_t0*(3*_t1*phi + 32*sigma_y), _shape)
+    Mz = _fit((1/60)*_t0*(-15*_t1*sigma_y + 32*b*b*phi), _shape)
+    return (Fx, Fy, Mz)
+
+
 def classic_forces_ellipse(sigma_x, sigma_y, phi, k, a, b):
     """Full-adhesion steady-state forces and moment of the classic theory on the ellipse patch (Eq.
     65), isotropic stiffness k; Mz = int(x q_y - y q_x) dA about the contact centre.
@@ -551,11 +639,7 @@ def classic_forces_ellipse(sigma_x, sigma_y, phi, k, a, b):
     # b > 0 (semiwidth of the patch), Eq. (65)
     _check(b > 0, 'b > 0 (semiwidth of the patch)', '65', _shape, ('b', b))
     # outputs
-    _t0 = a*a*b*k
-    _t1 = numpy.pi*a
-    Fx = _fit((8/3)*_t0*sigma_x, _shape)
-    Fy = _fit((1/12)*_t0*(3*_t1*phi + 32*sigma_y), _shape)
-    Mz = _fit((1/60)*_t0*(-15*_t1*sigma_y + 32*b*b*phi), _shape)
+    Fx, Fy, Mz = _chunked(_classic_forces_ellipse_eval, _shape, (sigma_x, sigma_y, phi, k, a, b))
     return ClassicForcesEllipseResult(*_finish(_shape, _classic_forces_ellipse_outputs,
                                                (Fx, Fy, Mz), _classic_forces_ellipse_args,
                                                (sigma_x, sigma_y, phi, k, a, b)))
@@ -573,6 +657,16 @@ _classic_forces_rectangle_outputs = (
     'finite output Fy (lateral force, N)',
     'finite output Mz (self-aligning moment about the contact centre, N m)',
 )
+
+
+def _classic_forces_rectangle_eval(_shape, sigma_x, sigma_y, phi, k, a, b):
+    """classic_forces_rectangle: the outputs on points that passed the checks."""
+    _t0 = a*a*b*k
+    _t1 = (4/3)*_t0
+    Fx = _fit(4*_t0*sigma_x, _shape)
+    Fy = _fit(_t1*(a*phi + 3*sigma_y), _shape)
+    Mz = _fit(_t1*(-a*sigma_y + b*b*phi), _shape)
+    return (Fx, Fy, Mz)
 
 
 def classic_forces_rectangle(sigma_x, sigma_y, phi, k, a, b):
@@ -632,11 +726,7 @@ def classic_forces_rectangle(sigma_x, sigma_y, phi, k, a, b):
     # b > 0 (semiwidth of the patch), Eq. (55)
     _check(b > 0, 'b > 0 (semiwidth of the patch)', '55', _shape, ('b', b))
     # outputs
-    _t0 = a*a*b*k
-    _t1 = (4/3)*_t0
-    Fx = _fit(4*_t0*sigma_x, _shape)
-    Fy = _fit(_t1*(a*phi + 3*sigma_y), _shape)
-    Mz = _fit(_t1*(-a*sigma_y + b*b*phi), _shape)
+    Fx, Fy, Mz = _chunked(_classic_forces_rectangle_eval, _shape, (sigma_x, sigma_y, phi, k, a, b))
     return ClassicForcesRectangleResult(*_finish(_shape, _classic_forces_rectangle_outputs,
                                                  (Fx, Fy, Mz), _classic_forces_rectangle_args,
                                                  (sigma_x, sigma_y, phi, k, a, b)))
@@ -915,6 +1005,17 @@ _classic_u_steady_ellipse_outputs = (
 )
 
 
+def _classic_u_steady_ellipse_eval(_shape, x, y, sigma_x, sigma_y, phi, a, b):
+    """classic_u_steady_ellipse: the outputs on points that passed the checks."""
+    _t0 = y*y/(b*b)
+    _t1 = numpy.sqrt(1 - _t0)
+    _t2 = a*a
+    _t3 = (1/2)*phi
+    ux = _fit(-_t1*a*phi*y + _t1*a*sigma_x + phi*x*y - sigma_x*x, _shape)
+    uy = _fit(-_t0*_t2*_t3 + _t1*a*sigma_y + (1/2)*_t2*phi - _t3*x*x - sigma_y*x, _shape)
+    return (ux, uy)
+
+
 def classic_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, a, b):
     """Steady-state bristle deflection u_t^- of the classic theory, Eq. (42a), on the ellipse patch
     (Eq. 65), in patch coordinates.
@@ -976,12 +1077,7 @@ def classic_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, a, b):
            'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65',
            _shape, ('x', x), ('y', y), ('a', a), ('b', b))
     # outputs
-    _t0 = y*y/(b*b)
-    _t1 = numpy.sqrt(1 - _t0)
-    _t2 = a*a
-    _t3 = (1/2)*phi
-    ux = _fit(-_t1*a*phi*y + _t1*a*sigma_x + phi*x*y - sigma_x*x, _shape)
-    uy = _fit(-_t0*_t2*_t3 + _t1*a*sigma_y + (1/2)*_t2*phi - _t3*x*x - sigma_y*x, _shape)
+    ux, uy = _chunked(_classic_u_steady_ellipse_eval, _shape, (x, y, sigma_x, sigma_y, phi, a, b))
     return ClassicUSteadyEllipseResult(*_finish(_shape, _classic_u_steady_ellipse_outputs,
                                                 (ux, uy), _classic_u_steady_ellipse_args,
                                                 (x, y, sigma_x, sigma_y, phi, a, b)))
@@ -998,6 +1094,14 @@ _classic_u_steady_rectangle_outputs = (
     'finite output ux (longitudinal deflection u_x^-, m)',
     'finite output uy (lateral deflection u_y^-, m)',
 )
+
+
+def _classic_u_steady_rectangle_eval(_shape, x, y, sigma_x, sigma_y, phi, a, b):
+    """classic_u_steady_rectangle: the outputs on points that passed the checks."""
+    _t0 = (1/2)*phi
+    ux = _fit(-a*phi*y + a*sigma_x + phi*x*y - sigma_x*x, _shape)
+    uy = _fit(_t0*a*a - _t0*x*x + a*sigma_y - sigma_y*x, _shape)
+    return (ux, uy)
 
 
 def classic_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, a, b):
@@ -1060,9 +1164,8 @@ def classic_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, a, b):
            'point inside the rectangular patch |x| <= a, |y| <= b', '55', _shape, ('x', x),
            ('y', y), ('a', a), ('b', b))
     # outputs
-    _t0 = (1/2)*phi
-    ux = _fit(-a*phi*y + a*sigma_x + phi*x*y - sigma_x*x, _shape)
-    uy = _fit(_t0*a*a - _t0*x*x + a*sigma_y - sigma_y*x, _shape)
+    ux, uy = _chunked(_classic_u_steady_rectangle_eval, _shape,
+                      (x, y, sigma_x, sigma_y, phi, a, b))
     return ClassicUSteadyRectangleResult(*_finish(_shape, _classic_u_steady_rectangle_outputs,
                                                   (ux, uy), _classic_u_steady_rectangle_args,
                                                   (x, y, sigma_x, sigma_y, phi, a, b)))
@@ -1105,13 +1208,13 @@ def _exact_u_ellipse_b8(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
     _t33 = (1/2)*_t30
     _t34 = numpy.sin(_t33)
     _t35 = numpy.cos(_t33)
-    _t36 = phi*_brushsym_sinc(_t33)
+    _t36 = phi*_brushsym_sin_over(_t33, _t34)
     _t37 = _t31*_t33
-    _t38 = _brushsym_sinc(_t37)
-    _t39 = numpy.cos(_t37)
-    _t40 = numpy.sin(_t37)
-    return (_t29*(_t30*numpy.real(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y)),
-            _t29*(_t30*numpy.imag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x)))
+    _t38 = numpy.sin(_t37)
+    _t39 = _brushsym_sin_over(_t37, _t38)
+    _t40 = numpy.cos(_t37)
+    return (_t29*(_t30*numpy.real(_t32) + _t36*(-_t34*x - _t35*y) + _t39*(-_t38*sigma_y + _t40*sigma_x)),
+            _t29*(_t30*numpy.imag(_t32) + _t36*(-_t34*y + _t35*x) + _t39*(_t38*sigma_x + _t40*sigma_y)))
 
 
 def _exact_u_ellipse_b9(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
@@ -1121,27 +1224,28 @@ def _exact_u_ellipse_b9(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
     _t43 = numpy.cos(_t42)
     _t44 = numpy.sin(_t42)
     _t45 = (1/2)*_t42
-    _t46 = s*_brushsym_sinc(_t45)
+    _t46 = numpy.sin(_t45)
+    _t47 = s*_brushsym_sin_over(_t45, _t46)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t43*x - _t44*y + _t46*numpy.cos(_t45), _t43*y + _t44*x + _t46*numpy.sin(_t45)),
+                           (_t43*x - _t44*y + _t47*numpy.cos(_t45), _t43*y + _t44*x + _t46*_t47),
                            _at)
-    _t47 = _t41*(1 - chi_gamma)
-    _t48 = numpy.cos(_t47)
-    _t49 = numpy.sin(_t47)
-    _t50 = _brushsym_ediv(_t41, _t47)
-    _t51 = (1/2)*_t41
-    _t52 = numpy.sin(_t51)
-    _t53 = numpy.cos(_t51)
-    _t54 = phi*_brushsym_sinc(_t51)
-    _t55 = (1/2)*_t47
-    _t56 = _brushsym_sinc(_t55)
-    _t57 = numpy.cos(_t55)
-    _t58 = numpy.sin(_t55)
-    return (_ic0_0*_t48 - _ic0_1*_t49 + s*(_t41*numpy.real(_t50) + _t54*(-_t52*x - _t53*y) + _t56*(_t57*sigma_x - _t58*sigma_y)),
-            _ic0_0*_t49 + _ic0_1*_t48 + s*(_t41*numpy.imag(_t50) + _t54*(-_t52*y + _t53*x) + _t56*(_t57*sigma_y + _t58*sigma_x)))
+    _t48 = _t41*(1 - chi_gamma)
+    _t49 = numpy.cos(_t48)
+    _t50 = numpy.sin(_t48)
+    _t51 = _brushsym_ediv(_t41, _t48)
+    _t52 = (1/2)*_t41
+    _t53 = numpy.sin(_t52)
+    _t54 = numpy.cos(_t52)
+    _t55 = phi*_brushsym_sin_over(_t52, _t53)
+    _t56 = (1/2)*_t48
+    _t57 = numpy.sin(_t56)
+    _t58 = _brushsym_sin_over(_t56, _t57)
+    _t59 = numpy.cos(_t56)
+    return (_ic0_0*_t49 - _ic0_1*_t50 + s*(_t41*numpy.real(_t51) + _t55*(-_t53*x - _t54*y) + _t58*(-_t57*sigma_y + _t59*sigma_x)),
+            _ic0_0*_t50 + _ic0_1*_t49 + s*(_t41*numpy.imag(_t51) + _t55*(-_t53*y + _t54*x) + _t58*(_t57*sigma_x + _t59*sigma_y)))
 
 
 def _exact_u_ellipse_b7(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
@@ -1176,83 +1280,84 @@ def _exact_u_ellipse_b7(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at
 
 def _exact_u_ellipse_b11(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
     """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + (-x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
-    _t73 = chi_gamma*phi
-    _t74 = a*a
-    _t75 = -_t74/(b*b) + 1
-    _t76 = _t73*y
-    _t77 = x*x
-    _t78 = chi_gamma*chi_gamma*phi*phi
-    _t79 = 2*_t76 + _t78*(_t74 - _t77 - (y*y))
-    _t80 = _t79/(numpy.sqrt(-_t75*_t79 + 1) + 1)
-    _t81 = _t76 + _t80
-    _t82 = _t74*_brushsym_ellipse_depth(x, y, a, b)/(-_t75*_t81 + 2)
-    _t83 = _t78*x
-    _t84 = 1 - _t76
-    _t85 = numpy.sqrt(_t77 + _t82*(2 - _t81))
-    _t86 = _brushsym_atan2c(numpy.abs(_t73), _t82*_t83 + _t84*(_t85 - x), _t83*_t85 + _t84*(1 - _t80))
-    _t87 = _t86*phi
-    _t88 = 1 - chi_gamma
-    _t89 = _brushsym_ediv(_t87, _t87*_t88)
-    _t90 = (1/2)*_t87
-    _t91 = numpy.sin(_t90)
-    _t92 = numpy.cos(_t90)
-    _t93 = phi*_brushsym_sinc(_t90)
-    _t94 = _t88*_t90
-    _t95 = _brushsym_sinc(_t94)
-    _t96 = numpy.cos(_t94)
-    _t97 = numpy.sin(_t94)
-    return (_t86*(_t87*numpy.real(_t89) + _t93*(-_t91*x - _t92*y) + _t95*(_t96*sigma_x - _t97*sigma_y)),
-            _t86*(_t87*numpy.imag(_t89) + _t93*(-_t91*y + _t92*x) + _t95*(_t96*sigma_y + _t97*sigma_x)))
+    _t74 = chi_gamma*phi
+    _t75 = a*a
+    _t76 = -_t75/(b*b) + 1
+    _t77 = _t74*y
+    _t78 = x*x
+    _t79 = chi_gamma*chi_gamma*phi*phi
+    _t80 = 2*_t77 + _t79*(_t75 - _t78 - (y*y))
+    _t81 = _t80/(numpy.sqrt(-_t76*_t80 + 1) + 1)
+    _t82 = _t77 + _t81
+    _t83 = _t75*_brushsym_ellipse_depth(x, y, a, b)/(-_t76*_t82 + 2)
+    _t84 = _t79*x
+    _t85 = 1 - _t77
+    _t86 = numpy.sqrt(_t78 + _t83*(2 - _t82))
+    _t87 = _brushsym_atan2c(numpy.abs(_t74), _t83*_t84 + _t85*(_t86 - x), _t84*_t86 + _t85*(1 - _t81))
+    _t88 = _t87*phi
+    _t89 = 1 - chi_gamma
+    _t90 = _brushsym_ediv(_t88, _t88*_t89)
+    _t91 = (1/2)*_t88
+    _t92 = numpy.sin(_t91)
+    _t93 = numpy.cos(_t91)
+    _t94 = phi*_brushsym_sin_over(_t91, _t92)
+    _t95 = _t89*_t91
+    _t96 = numpy.sin(_t95)
+    _t97 = _brushsym_sin_over(_t95, _t96)
+    _t98 = numpy.cos(_t95)
+    return (_t87*(_t88*numpy.real(_t90) + _t94*(-_t92*x - _t93*y) + _t97*(-_t96*sigma_y + _t98*sigma_x)),
+            _t87*(_t88*numpy.imag(_t90) + _t94*(-_t92*y + _t93*x) + _t97*(_t96*sigma_x + _t98*sigma_y)))
 
 
 def _exact_u_ellipse_b12(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
     """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + (-x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
-    _t98 = phi*s
-    _t99 = _t98*chi_gamma
-    _t100 = numpy.cos(_t99)
-    _t101 = numpy.sin(_t99)
-    _t102 = (1/2)*_t99
-    _t103 = s*_brushsym_sinc(_t102)
+    _t99 = phi*s
+    _t100 = _t99*chi_gamma
+    _t101 = numpy.cos(_t100)
+    _t102 = numpy.sin(_t100)
+    _t103 = (1/2)*_t100
+    _t104 = numpy.sin(_t103)
+    _t105 = s*_brushsym_sin_over(_t103, _t104)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t100*x - _t101*y + _t103*numpy.cos(_t102), _t100*y + _t101*x + _t103*numpy.sin(_t102)),
+                           (_t101*x - _t102*y + _t105*numpy.cos(_t103), _t101*y + _t102*x + _t104*_t105),
                            _at)
-    _t104 = _t98*(1 - chi_gamma)
-    _t105 = numpy.cos(_t104)
-    _t106 = numpy.sin(_t104)
-    _t107 = _brushsym_ediv(_t104, _t98)
-    _t108 = (1/2)*_t98
-    _t109 = numpy.sin(_t108)
-    _t110 = numpy.cos(_t108)
-    _t111 = phi*_brushsym_sinc(_t108)
-    _t112 = (1/2)*_t104
-    _t113 = _brushsym_sinc(_t112)
-    _t114 = numpy.cos(_t112)
-    _t115 = numpy.sin(_t112)
-    return (_ic0_0*_t105 - _ic0_1*_t106 + s*(_t111*(-_t109*x - _t110*y) + _t113*(_t114*sigma_x - _t115*sigma_y) + _t98*numpy.real(_t107)),
-            _ic0_0*_t106 + _ic0_1*_t105 + s*(_t111*(-_t109*y + _t110*x) + _t113*(_t114*sigma_y + _t115*sigma_x) + _t98*numpy.imag(_t107)))
+    _t106 = _t99*(1 - chi_gamma)
+    _t107 = numpy.cos(_t106)
+    _t108 = numpy.sin(_t106)
+    _t109 = _brushsym_ediv(_t106, _t99)
+    _t110 = (1/2)*_t99
+    _t111 = numpy.sin(_t110)
+    _t112 = numpy.cos(_t110)
+    _t113 = phi*_brushsym_sin_over(_t110, _t111)
+    _t114 = (1/2)*_t106
+    _t115 = numpy.sin(_t114)
+    _t116 = _brushsym_sin_over(_t114, _t115)
+    _t117 = numpy.cos(_t114)
+    return (_ic0_0*_t107 - _ic0_1*_t108 + s*(_t113*(-_t111*x - _t112*y) + _t116*(-_t115*sigma_y + _t117*sigma_x) + _t99*numpy.real(_t109)),
+            _ic0_0*_t108 + _ic0_1*_t107 + s*(_t113*(-_t111*y + _t112*x) + _t116*(_t115*sigma_x + _t117*sigma_y) + _t99*numpy.imag(_t109)))
 
 
 def _exact_u_ellipse_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
     """exact_u_ellipse: the branch where ``x > 0`` does not hold."""
     _shape = _level_shape(_at)
-    _t59 = chi_gamma*phi
-    _t60 = a*a
-    _t61 = -_t60/(b*b) + 1
-    _t62 = _t59*y
-    _t63 = x*x
-    _t64 = chi_gamma*chi_gamma*phi*phi
-    _t65 = 2*_t62 + _t64*(_t60 - _t63 - (y*y))
-    _t66 = _t65/(numpy.sqrt(-_t61*_t65 + 1) + 1)
-    _t67 = _t62 + _t66
-    _t68 = _t60*_brushsym_ellipse_depth(x, y, a, b)/(-_t61*_t67 + 2)
-    _t69 = _t64*x
-    _t70 = 1 - _t62
-    _t71 = numpy.sqrt(_t63 + _t68*(2 - _t67))
-    _t72 = _brushsym_atan2c(numpy.abs(_t59), _t68*_t69 + _t70*(_t71 - x), _t69*_t71 + _t70*(1 - _t66))
-    _m2 = numpy.broadcast_to(s >= _t72, _shape)
+    _t60 = chi_gamma*phi
+    _t61 = a*a
+    _t62 = -_t61/(b*b) + 1
+    _t63 = _t60*y
+    _t64 = x*x
+    _t65 = chi_gamma*chi_gamma*phi*phi
+    _t66 = 2*_t63 + _t65*(_t61 - _t64 - (y*y))
+    _t67 = _t66/(numpy.sqrt(-_t62*_t66 + 1) + 1)
+    _t68 = _t63 + _t67
+    _t69 = _t61*_brushsym_ellipse_depth(x, y, a, b)/(-_t62*_t68 + 2)
+    _t70 = _t65*x
+    _t71 = 1 - _t63
+    _t72 = numpy.sqrt(_t64 + _t69*(2 - _t68))
+    _t73 = _brushsym_atan2c(numpy.abs(_t60), _t69*_t70 + _t71*(_t72 - x), _t70*_t72 + _t71*(1 - _t67))
+    _m2 = numpy.broadcast_to(s >= _t73, _shape)
     _r10_0 = numpy.empty(_shape)
     _r10_1 = numpy.empty(_shape)
     if _m2.any():
@@ -1261,7 +1366,7 @@ def _exact_u_ellipse_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _a
     if _not_m2.any():
         _r10_0[_not_m2], _r10_1[_not_m2] = _exact_u_ellipse_b12(*_take(_not_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
                                                                 ic, _Points(_at, _not_m2))
-    return (_r10_0, _r10_1, _t72)
+    return (_r10_0, _r10_1, _t73)
 
 
 def exact_u_ellipse(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
@@ -1392,81 +1497,84 @@ _exact_u_rectangle_outputs = (
 
 
 def _exact_u_rectangle_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), -x*(b + y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (b + y*sign(chi_gamma*phi))*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
     _t16 = chi_gamma*phi
     _t17 = numpy.abs(_t16)
-    _t19 = _t17*b
-    _t18 = _t16*y
-    _t20 = _t18 + _t19
-    _t21 = chi_gamma*chi_gamma
-    _t22 = 1/_t21
-    _t23 = phi*phi
-    _t24 = 1/_t23
-    _t25 = 1 - _t18
-    _t26 = -_t18 + _t19 + 2
-    _t27 = numpy.sqrt(-_t20*_t22*_t24*_t26 + x*x)
-    _t28 = _brushsym_atan2c(_t17, _t20*_t22*_t24*_t25*_t26/(_t27 - x) - _t20*x, -_t21*_t23*_t27*x + _t25*(_t19 + 1))
-    _t29 = _t28*phi
-    _t30 = 1 - chi_gamma
-    _t31 = _brushsym_ediv(_t29, _t29*_t30)
-    _t32 = (1/2)*_t29
-    _t33 = numpy.sin(_t32)
-    _t34 = numpy.cos(_t32)
-    _t35 = phi*_brushsym_sinc(_t32)
-    _t36 = _t30*_t32
-    _t37 = _brushsym_sinc(_t36)
-    _t38 = numpy.cos(_t36)
-    _t39 = numpy.sin(_t36)
-    return (_t28*(_t29*numpy.real(_t31) + _t35*(-_t33*x - _t34*y) + _t37*(_t38*sigma_x - _t39*sigma_y)),
-            _t28*(_t29*numpy.imag(_t31) + _t35*(-_t33*y + _t34*x) + _t37*(_t38*sigma_y + _t39*sigma_x)))
+    _t18 = b + y*numpy.sign(_t16)
+    _t19 = _t17*_t18
+    _t20 = chi_gamma*chi_gamma
+    _t21 = 1/_t20
+    _t22 = phi*phi
+    _t23 = 1/_t22
+    _t24 = _t16*y
+    _t25 = 1 - _t24
+    _t26 = _t17*b
+    _t27 = -_t24 + _t26 + 2
+    _t28 = numpy.sqrt(-_t19*_t21*_t23*_t27 + x*x)
+    _t29 = _brushsym_atan2c(_t17, _t17*_t18*_t21*_t23*_t25*_t27/(_t28 - x) - _t19*x, -_t20*_t22*_t28*x + _t25*(_t26 + 1))
+    _t30 = _t29*phi
+    _t31 = 1 - chi_gamma
+    _t32 = _brushsym_ediv(_t30, _t30*_t31)
+    _t33 = (1/2)*_t30
+    _t34 = numpy.sin(_t33)
+    _t35 = numpy.cos(_t33)
+    _t36 = phi*_brushsym_sin_over(_t33, _t34)
+    _t37 = _t31*_t33
+    _t38 = numpy.sin(_t37)
+    _t39 = _brushsym_sin_over(_t37, _t38)
+    _t40 = numpy.cos(_t37)
+    return (_t29*(_t30*numpy.real(_t32) + _t36*(-_t34*x - _t35*y) + _t39*(-_t38*sigma_y + _t40*sigma_x)),
+            _t29*(_t30*numpy.imag(_t32) + _t36*(-_t34*y + _t35*x) + _t39*(_t38*sigma_x + _t40*sigma_y)))
 
 
 def _exact_u_rectangle_b8(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
-    _t40 = phi*s
-    _t41 = _t40*chi_gamma
-    _t42 = numpy.cos(_t41)
-    _t43 = numpy.sin(_t41)
-    _t44 = (1/2)*_t41
-    _t45 = s*_brushsym_sinc(_t44)
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), -x*(b + y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (b + y*sign(chi_gamma*phi))*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
+    _t41 = phi*s
+    _t42 = _t41*chi_gamma
+    _t43 = numpy.cos(_t42)
+    _t44 = numpy.sin(_t42)
+    _t45 = (1/2)*_t42
+    _t46 = numpy.sin(_t45)
+    _t47 = s*_brushsym_sin_over(_t45, _t46)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t42*x - _t43*y + _t45*numpy.cos(_t44), _t42*y + _t43*x + _t45*numpy.sin(_t44)),
+                           (_t43*x - _t44*y + _t47*numpy.cos(_t45), _t43*y + _t44*x + _t46*_t47),
                            _at)
-    _t46 = _t40*(1 - chi_gamma)
-    _t47 = numpy.cos(_t46)
-    _t48 = numpy.sin(_t46)
-    _t49 = _brushsym_ediv(_t40, _t46)
-    _t50 = (1/2)*_t40
-    _t51 = numpy.sin(_t50)
-    _t52 = numpy.cos(_t50)
-    _t53 = phi*_brushsym_sinc(_t50)
-    _t54 = (1/2)*_t46
-    _t55 = _brushsym_sinc(_t54)
-    _t56 = numpy.cos(_t54)
-    _t57 = numpy.sin(_t54)
-    return (_ic0_0*_t47 - _ic0_1*_t48 + s*(_t40*numpy.real(_t49) + _t53*(-_t51*x - _t52*y) + _t55*(_t56*sigma_x - _t57*sigma_y)),
-            _ic0_0*_t48 + _ic0_1*_t47 + s*(_t40*numpy.imag(_t49) + _t53*(-_t51*y + _t52*x) + _t55*(_t56*sigma_y + _t57*sigma_x)))
+    _t48 = _t41*(1 - chi_gamma)
+    _t49 = numpy.cos(_t48)
+    _t50 = numpy.sin(_t48)
+    _t51 = _brushsym_ediv(_t41, _t48)
+    _t52 = (1/2)*_t41
+    _t53 = numpy.sin(_t52)
+    _t54 = numpy.cos(_t52)
+    _t55 = phi*_brushsym_sin_over(_t52, _t53)
+    _t56 = (1/2)*_t48
+    _t57 = numpy.sin(_t56)
+    _t58 = _brushsym_sin_over(_t56, _t57)
+    _t59 = numpy.cos(_t56)
+    return (_ic0_0*_t49 - _ic0_1*_t50 + s*(_t41*numpy.real(_t51) + _t55*(-_t53*x - _t54*y) + _t58*(-_t57*sigma_y + _t59*sigma_x)),
+            _ic0_0*_t50 + _ic0_1*_t49 + s*(_t41*numpy.imag(_t51) + _t55*(-_t53*y + _t54*x) + _t58*(_t57*sigma_x + _t59*sigma_y)))
 
 
 def _exact_u_rectangle_b6(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` holds."""
     _shape = _level_shape(_at)
-    _t3 = chi_gamma*phi
-    _t4 = numpy.abs(_t3)
-    _t6 = _t4*b
-    _t5 = _t3*y
-    _t7 = _t5 + _t6
-    _t8 = chi_gamma*chi_gamma
+    _t2 = chi_gamma*phi
+    _t3 = numpy.abs(_t2)
+    _t4 = b + y*numpy.sign(_t2)
+    _t5 = _t3*_t4
+    _t6 = chi_gamma*chi_gamma
+    _t7 = 1/_t6
+    _t8 = phi*phi
     _t9 = 1/_t8
-    _t10 = phi*phi
-    _t11 = 1/_t10
-    _t12 = 1 - _t5
-    _t13 = -_t5 + _t6 + 2
-    _t14 = numpy.sqrt(-_t11*_t13*_t7*_t9 + x*x)
-    _t15 = _brushsym_atan2c(_t4, _t11*_t12*_t13*_t7*_t9/(_t14 - x) - _t7*x, -_t10*_t14*_t8*x + _t12*(_t6 + 1))
+    _t10 = _t2*y
+    _t11 = 1 - _t10
+    _t12 = _t3*b
+    _t13 = -_t10 + _t12 + 2
+    _t14 = numpy.sqrt(-_t13*_t5*_t7*_t9 + x*x)
+    _t15 = _brushsym_atan2c(_t3, _t11*_t13*_t3*_t4*_t7*_t9/(_t14 - x) - _t5*x, _t11*(_t12 + 1) - _t14*_t6*_t8*x)
     _m1 = numpy.broadcast_to(s >= _t15, _shape)
     _r6_0 = numpy.empty(_shape)
     _r6_1 = numpy.empty(_shape)
@@ -1480,78 +1588,79 @@ def _exact_u_rectangle_b6(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at)
 
 
 def _exact_u_rectangle_b11(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
-    _t72 = chi_gamma*phi
-    _t73 = numpy.abs(_t72)
-    _t75 = _t73*b
-    _t74 = _t72*y
-    _t76 = -_t74 + _t75
-    _t77 = 1 - _t74
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b - y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (b - y*sign(chi_gamma*phi))*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
+    _t73 = chi_gamma*phi
+    _t74 = numpy.abs(_t73)
+    _t75 = _t74*(b - y*numpy.sign(_t73))
+    _t76 = _t73*y
+    _t77 = 1 - _t76
     _t78 = chi_gamma*chi_gamma
     _t79 = phi*phi
-    _t80 = _t76*(-_t74 - _t75 + 2)/(_t78*_t79)
-    _t81 = numpy.sqrt(_t80 + x*x)
-    _t82 = _brushsym_atan2c(_t73, _t76*x + _t77*_t80/(_t81 + x), _t77*(1 - _t75) + _t78*_t79*_t81*x)
-    _t83 = _t82*phi
-    _t84 = 1 - chi_gamma
-    _t85 = _brushsym_ediv(_t83, _t83*_t84)
-    _t86 = (1/2)*_t83
-    _t87 = numpy.sin(_t86)
-    _t88 = numpy.cos(_t86)
-    _t89 = phi*_brushsym_sinc(_t86)
-    _t90 = _t84*_t86
-    _t91 = _brushsym_sinc(_t90)
-    _t92 = numpy.cos(_t90)
-    _t93 = numpy.sin(_t90)
-    return (_t82*(_t83*numpy.real(_t85) + _t89*(-_t87*x - _t88*y) + _t91*(_t92*sigma_x - _t93*sigma_y)),
-            _t82*(_t83*numpy.imag(_t85) + _t89*(-_t87*y + _t88*x) + _t91*(_t92*sigma_y + _t93*sigma_x)))
+    _t80 = _t74*b
+    _t81 = _t75*(-_t76 - _t80 + 2)/(_t78*_t79)
+    _t82 = numpy.sqrt(_t81 + x*x)
+    _t83 = _brushsym_atan2c(_t74, _t75*x + _t77*_t81/(_t82 + x), _t77*(1 - _t80) + _t78*_t79*_t82*x)
+    _t84 = _t83*phi
+    _t85 = 1 - chi_gamma
+    _t86 = _brushsym_ediv(_t84, _t84*_t85)
+    _t87 = (1/2)*_t84
+    _t88 = numpy.sin(_t87)
+    _t89 = numpy.cos(_t87)
+    _t90 = phi*_brushsym_sin_over(_t87, _t88)
+    _t91 = _t85*_t87
+    _t92 = numpy.sin(_t91)
+    _t93 = _brushsym_sin_over(_t91, _t92)
+    _t94 = numpy.cos(_t91)
+    return (_t83*(_t84*numpy.real(_t86) + _t90*(-_t88*x - _t89*y) + _t93*(-_t92*sigma_y + _t94*sigma_x)),
+            _t83*(_t84*numpy.imag(_t86) + _t90*(-_t88*y + _t89*x) + _t93*(_t92*sigma_x + _t94*sigma_y)))
 
 
 def _exact_u_rectangle_b12(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
-    _t94 = phi*s
-    _t95 = _t94*chi_gamma
-    _t96 = numpy.cos(_t95)
-    _t97 = numpy.sin(_t95)
-    _t98 = (1/2)*_t95
-    _t99 = s*_brushsym_sinc(_t98)
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b - y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (b - y*sign(chi_gamma*phi))*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
+    _t95 = phi*s
+    _t96 = _t95*chi_gamma
+    _t97 = numpy.cos(_t96)
+    _t98 = numpy.sin(_t96)
+    _t99 = (1/2)*_t96
+    _t100 = numpy.sin(_t99)
+    _t101 = s*_brushsym_sin_over(_t99, _t100)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t96*x - _t97*y + _t99*numpy.cos(_t98), _t96*y + _t97*x + _t99*numpy.sin(_t98)),
+                           (_t101*numpy.cos(_t99) + _t97*x - _t98*y, _t100*_t101 + _t97*y + _t98*x),
                            _at)
-    _t100 = _t94*(1 - chi_gamma)
-    _t101 = numpy.cos(_t100)
-    _t102 = numpy.sin(_t100)
-    _t103 = _brushsym_ediv(_t100, _t94)
-    _t104 = (1/2)*_t94
-    _t105 = numpy.sin(_t104)
-    _t106 = numpy.cos(_t104)
-    _t107 = phi*_brushsym_sinc(_t104)
-    _t108 = (1/2)*_t100
-    _t109 = _brushsym_sinc(_t108)
-    _t110 = numpy.cos(_t108)
-    _t111 = numpy.sin(_t108)
-    return (_ic0_0*_t101 - _ic0_1*_t102 + s*(_t107*(-_t105*x - _t106*y) + _t109*(_t110*sigma_x - _t111*sigma_y) + _t94*numpy.real(_t103)),
-            _ic0_0*_t102 + _ic0_1*_t101 + s*(_t107*(-_t105*y + _t106*x) + _t109*(_t110*sigma_y + _t111*sigma_x) + _t94*numpy.imag(_t103)))
+    _t102 = _t95*(1 - chi_gamma)
+    _t103 = numpy.cos(_t102)
+    _t104 = numpy.sin(_t102)
+    _t105 = _brushsym_ediv(_t102, _t95)
+    _t106 = (1/2)*_t95
+    _t107 = numpy.sin(_t106)
+    _t108 = numpy.cos(_t106)
+    _t109 = phi*_brushsym_sin_over(_t106, _t107)
+    _t110 = (1/2)*_t102
+    _t111 = numpy.sin(_t110)
+    _t112 = _brushsym_sin_over(_t110, _t111)
+    _t113 = numpy.cos(_t110)
+    return (_ic0_0*_t103 - _ic0_1*_t104 + s*(_t109*(-_t107*x - _t108*y) + _t112*(-_t111*sigma_y + _t113*sigma_x) + _t95*numpy.real(_t105)),
+            _ic0_0*_t104 + _ic0_1*_t103 + s*(_t109*(-_t107*y + _t108*x) + _t112*(_t111*sigma_x + _t113*sigma_y) + _t95*numpy.imag(_t105)))
 
 
 def _exact_u_rectangle_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` holds."""
     _shape = _level_shape(_at)
-    _t61 = chi_gamma*phi
-    _t62 = numpy.abs(_t61)
-    _t64 = _t62*b
-    _t63 = _t61*y
-    _t65 = -_t63 + _t64
-    _t66 = 1 - _t63
+    _t62 = chi_gamma*phi
+    _t63 = numpy.abs(_t62)
+    _t64 = _t63*(b - y*numpy.sign(_t62))
+    _t65 = _t62*y
+    _t66 = 1 - _t65
     _t67 = chi_gamma*chi_gamma
     _t68 = phi*phi
-    _t69 = _t65*(-_t63 - _t64 + 2)/(_t67*_t68)
-    _t70 = numpy.sqrt(_t69 + x*x)
-    _t71 = _brushsym_atan2c(_t62, _t65*x + _t66*_t69/(_t70 + x), _t66*(1 - _t64) + _t67*_t68*_t70*x)
-    _m3 = numpy.broadcast_to(s >= _t71, _shape)
+    _t69 = _t63*b
+    _t70 = _t64*(-_t65 - _t69 + 2)/(_t67*_t68)
+    _t71 = numpy.sqrt(_t70 + x*x)
+    _t72 = _brushsym_atan2c(_t63, _t64*x + _t66*_t70/(_t71 + x), _t66*(1 - _t69) + _t67*_t68*_t71*x)
+    _m3 = numpy.broadcast_to(s >= _t72, _shape)
     _r10_0 = numpy.empty(_shape)
     _r10_1 = numpy.empty(_shape)
     if _m3.any():
@@ -1560,80 +1669,81 @@ def _exact_u_rectangle_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at
     if _not_m3.any():
         _r10_0[_not_m3], _r10_1[_not_m3] = _exact_u_rectangle_b12(*_take(_not_m3, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
                                                                   ic, _Points(_at, _not_m3))
-    return (_r10_0, _r10_1, _t71)
+    return (_r10_0, _r10_1, _t72)
 
 
 def _exact_u_rectangle_b15(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (-x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
-    _t125 = chi_gamma*phi
-    _t126 = numpy.abs(_t125)
-    _t128 = _t126*b
-    _t127 = _t125*y
-    _t129 = -_t127 + _t128
-    _t130 = 1 - _t127
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b - y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (-x + sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
+    _t126 = chi_gamma*phi
+    _t127 = numpy.abs(_t126)
+    _t128 = _t127*(b - y*numpy.sign(_t126))
+    _t129 = _t126*y
+    _t130 = 1 - _t129
     _t131 = chi_gamma*chi_gamma
     _t132 = phi*phi
-    _t133 = numpy.sqrt(_t129*(-_t127 - _t128 + 2)/(_t131*_t132) + x*x)
-    _t134 = _brushsym_atan2c(_t126, _t129*x + _t130*(_t133 - x), _t130*(1 - _t128) + _t131*_t132*_t133*x)
-    _t135 = _t134*phi
-    _t136 = 1 - chi_gamma
-    _t137 = _brushsym_ediv(_t135, _t135*_t136)
-    _t138 = (1/2)*_t135
-    _t139 = numpy.sin(_t138)
-    _t140 = numpy.cos(_t138)
-    _t141 = phi*_brushsym_sinc(_t138)
-    _t142 = _t136*_t138
-    _t143 = _brushsym_sinc(_t142)
-    _t144 = numpy.cos(_t142)
-    _t145 = numpy.sin(_t142)
-    return (_t134*(_t135*numpy.real(_t137) + _t141*(-_t139*x - _t140*y) + _t143*(_t144*sigma_x - _t145*sigma_y)),
-            _t134*(_t135*numpy.imag(_t137) + _t141*(-_t139*y + _t140*x) + _t143*(_t144*sigma_y + _t145*sigma_x)))
+    _t133 = _t127*b
+    _t134 = numpy.sqrt(_t128*(-_t129 - _t133 + 2)/(_t131*_t132) + x*x)
+    _t135 = _brushsym_atan2c(_t127, _t128*x + _t130*(_t134 - x), _t130*(1 - _t133) + _t131*_t132*_t134*x)
+    _t136 = _t135*phi
+    _t137 = 1 - chi_gamma
+    _t138 = _brushsym_ediv(_t136, _t136*_t137)
+    _t139 = (1/2)*_t136
+    _t140 = numpy.sin(_t139)
+    _t141 = numpy.cos(_t139)
+    _t142 = phi*_brushsym_sin_over(_t139, _t140)
+    _t143 = _t137*_t139
+    _t144 = numpy.sin(_t143)
+    _t145 = _brushsym_sin_over(_t143, _t144)
+    _t146 = numpy.cos(_t143)
+    return (_t135*(_t136*numpy.real(_t138) + _t142*(-_t140*x - _t141*y) + _t145*(-_t144*sigma_y + _t146*sigma_x)),
+            _t135*(_t136*numpy.imag(_t138) + _t142*(-_t140*y + _t141*x) + _t145*(_t144*sigma_x + _t146*sigma_y)))
 
 
 def _exact_u_rectangle_b16(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (-x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
-    _t146 = phi*s
-    _t147 = _t146*chi_gamma
-    _t148 = numpy.cos(_t147)
-    _t149 = numpy.sin(_t147)
-    _t150 = (1/2)*_t147
-    _t151 = s*_brushsym_sinc(_t150)
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b - y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (-x + sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
+    _t147 = phi*s
+    _t148 = _t147*chi_gamma
+    _t149 = numpy.cos(_t148)
+    _t150 = numpy.sin(_t148)
+    _t151 = (1/2)*_t148
+    _t152 = numpy.sin(_t151)
+    _t153 = s*_brushsym_sin_over(_t151, _t152)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t148*x - _t149*y + _t151*numpy.cos(_t150), _t148*y + _t149*x + _t151*numpy.sin(_t150)),
+                           (_t149*x - _t150*y + _t153*numpy.cos(_t151), _t149*y + _t150*x + _t152*_t153),
                            _at)
-    _t152 = _t146*(1 - chi_gamma)
-    _t153 = numpy.cos(_t152)
-    _t154 = numpy.sin(_t152)
-    _t155 = _brushsym_ediv(_t146, _t152)
-    _t156 = (1/2)*_t146
-    _t157 = numpy.sin(_t156)
-    _t158 = numpy.cos(_t156)
-    _t159 = phi*_brushsym_sinc(_t156)
-    _t160 = (1/2)*_t152
-    _t161 = _brushsym_sinc(_t160)
-    _t162 = numpy.cos(_t160)
-    _t163 = numpy.sin(_t160)
-    return (_ic0_0*_t153 - _ic0_1*_t154 + s*(_t146*numpy.real(_t155) + _t159*(-_t157*x - _t158*y) + _t161*(_t162*sigma_x - _t163*sigma_y)),
-            _ic0_0*_t154 + _ic0_1*_t153 + s*(_t146*numpy.imag(_t155) + _t159*(-_t157*y + _t158*x) + _t161*(_t162*sigma_y + _t163*sigma_x)))
+    _t154 = _t147*(1 - chi_gamma)
+    _t155 = numpy.cos(_t154)
+    _t156 = numpy.sin(_t154)
+    _t157 = _brushsym_ediv(_t147, _t154)
+    _t158 = (1/2)*_t147
+    _t159 = numpy.sin(_t158)
+    _t160 = numpy.cos(_t158)
+    _t161 = phi*_brushsym_sin_over(_t158, _t159)
+    _t162 = (1/2)*_t154
+    _t163 = numpy.sin(_t162)
+    _t164 = _brushsym_sin_over(_t162, _t163)
+    _t165 = numpy.cos(_t162)
+    return (_ic0_0*_t155 - _ic0_1*_t156 + s*(_t147*numpy.real(_t157) + _t161*(-_t159*x - _t160*y) + _t164*(-_t163*sigma_y + _t165*sigma_x)),
+            _ic0_0*_t156 + _ic0_1*_t155 + s*(_t147*numpy.imag(_t157) + _t161*(-_t159*y + _t160*x) + _t164*(_t163*sigma_x + _t165*sigma_y)))
 
 
 def _exact_u_rectangle_b14(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at):
-    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
+    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)`` holds."""
     _shape = _level_shape(_at)
-    _t115 = chi_gamma*phi
-    _t116 = numpy.abs(_t115)
-    _t118 = _t116*b
-    _t117 = _t115*y
-    _t119 = -_t117 + _t118
-    _t120 = 1 - _t117
+    _t116 = chi_gamma*phi
+    _t117 = numpy.abs(_t116)
+    _t118 = _t117*(b - y*numpy.sign(_t116))
+    _t119 = _t116*y
+    _t120 = 1 - _t119
     _t121 = chi_gamma*chi_gamma
     _t122 = phi*phi
-    _t123 = numpy.sqrt(_t119*(-_t117 - _t118 + 2)/(_t121*_t122) + x*x)
-    _t124 = _brushsym_atan2c(_t116, _t119*x + _t120*(_t123 - x), _t120*(1 - _t118) + _t121*_t122*_t123*x)
-    _m5 = numpy.broadcast_to(s >= _t124, _shape)
+    _t123 = _t117*b
+    _t124 = numpy.sqrt(_t118*(-_t119 - _t123 + 2)/(_t121*_t122) + x*x)
+    _t125 = _brushsym_atan2c(_t117, _t118*x + _t120*(_t124 - x), _t120*(1 - _t123) + _t121*_t122*_t124*x)
+    _m5 = numpy.broadcast_to(s >= _t125, _shape)
     _r14_0 = numpy.empty(_shape)
     _r14_1 = numpy.empty(_shape)
     if _m5.any():
@@ -1642,78 +1752,79 @@ def _exact_u_rectangle_b14(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at
     if _not_m5.any():
         _r14_0[_not_m5], _r14_1[_not_m5] = _exact_u_rectangle_b16(*_take(_not_m5, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
                                                                   ic, _Points(_at, _not_m5))
-    return (_r14_0, _r14_1, _t124)
+    return (_r14_0, _r14_1, _t125)
 
 
 def _exact_u_rectangle_b18(x, y, sigma_x, sigma_y, phi, chi_gamma, a):
     """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), (a - x)*(chi_gamma**2*phi**2*x*(a + x)/(-chi_gamma*phi*y + sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2) + 1) - chi_gamma*phi*y + 1), a*chi_gamma**2*phi**2*x + (-chi_gamma*phi*y + 1)*sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2))`` holds."""
-    _t173 = chi_gamma*phi
-    _t174 = a - x
-    _t175 = _t173*y
-    _t176 = 1 - _t175
-    _t177 = chi_gamma*chi_gamma*phi*phi
-    _t178 = _t177*(a + x)
-    _t179 = numpy.sqrt(-_t174*_t178 + _t176*_t176)
-    _t180 = 1 - _t175
-    _t181 = _brushsym_atan2c(numpy.abs(_t173), _t174*(_t178*x/(_t179 + _t180) + _t180), _t176*_t179 + _t177*a*x)
-    _t182 = _t181*phi
-    _t183 = 1 - chi_gamma
-    _t184 = _brushsym_ediv(_t182, _t182*_t183)
-    _t185 = (1/2)*_t182
-    _t186 = numpy.sin(_t185)
-    _t187 = numpy.cos(_t185)
-    _t188 = phi*_brushsym_sinc(_t185)
-    _t189 = _t183*_t185
-    _t190 = _brushsym_sinc(_t189)
-    _t191 = numpy.cos(_t189)
-    _t192 = numpy.sin(_t189)
-    return (_t181*(_t182*numpy.real(_t184) + _t188*(-_t186*x - _t187*y) + _t190*(_t191*sigma_x - _t192*sigma_y)),
-            _t181*(_t182*numpy.imag(_t184) + _t188*(-_t186*y + _t187*x) + _t190*(_t191*sigma_y + _t192*sigma_x)))
+    _t175 = chi_gamma*phi
+    _t176 = a - x
+    _t177 = _t175*y
+    _t178 = 1 - _t177
+    _t179 = chi_gamma*chi_gamma*phi*phi
+    _t180 = _t179*(a + x)
+    _t181 = numpy.sqrt(-_t176*_t180 + _t178*_t178)
+    _t182 = 1 - _t177
+    _t183 = _brushsym_atan2c(numpy.abs(_t175), _t176*(_t180*x/(_t181 + _t182) + _t182), _t178*_t181 + _t179*a*x)
+    _t184 = _t183*phi
+    _t185 = 1 - chi_gamma
+    _t186 = _brushsym_ediv(_t184, _t184*_t185)
+    _t187 = (1/2)*_t184
+    _t188 = numpy.sin(_t187)
+    _t189 = numpy.cos(_t187)
+    _t190 = phi*_brushsym_sin_over(_t187, _t188)
+    _t191 = _t185*_t187
+    _t192 = numpy.sin(_t191)
+    _t193 = _brushsym_sin_over(_t191, _t192)
+    _t194 = numpy.cos(_t191)
+    return (_t183*(_t184*numpy.real(_t186) + _t190*(-_t188*x - _t189*y) + _t193*(-_t192*sigma_y + _t194*sigma_x)),
+            _t183*(_t184*numpy.imag(_t186) + _t190*(-_t188*y + _t189*x) + _t193*(_t192*sigma_x + _t194*sigma_y)))
 
 
 def _exact_u_rectangle_b19(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
     """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), (a - x)*(chi_gamma**2*phi**2*x*(a + x)/(-chi_gamma*phi*y + sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2) + 1) - chi_gamma*phi*y + 1), a*chi_gamma**2*phi**2*x + (-chi_gamma*phi*y + 1)*sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2))`` does not hold."""
-    _t193 = phi*s
-    _t194 = _t193*chi_gamma
-    _t195 = numpy.cos(_t194)
-    _t196 = numpy.sin(_t194)
-    _t197 = (1/2)*_t194
-    _t198 = s*_brushsym_sinc(_t197)
+    _t195 = phi*s
+    _t196 = _t195*chi_gamma
+    _t197 = numpy.cos(_t196)
+    _t198 = numpy.sin(_t196)
+    _t199 = (1/2)*_t196
+    _t200 = numpy.sin(_t199)
+    _t201 = s*_brushsym_sin_over(_t199, _t200)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t195*x - _t196*y + _t198*numpy.cos(_t197), _t195*y + _t196*x + _t198*numpy.sin(_t197)),
+                           (_t197*x - _t198*y + _t201*numpy.cos(_t199), _t197*y + _t198*x + _t200*_t201),
                            _at)
-    _t199 = _t193*(1 - chi_gamma)
-    _t200 = numpy.cos(_t199)
-    _t201 = numpy.sin(_t199)
-    _t202 = _brushsym_ediv(_t193, _t199)
-    _t203 = (1/2)*_t193
-    _t204 = numpy.sin(_t203)
-    _t205 = numpy.cos(_t203)
-    _t206 = phi*_brushsym_sinc(_t203)
-    _t207 = (1/2)*_t199
-    _t208 = _brushsym_sinc(_t207)
-    _t209 = numpy.cos(_t207)
-    _t210 = numpy.sin(_t207)
-    return (_ic0_0*_t200 - _ic0_1*_t201 + s*(_t193*numpy.real(_t202) + _t206*(-_t204*x - _t205*y) + _t208*(_t209*sigma_x - _t210*sigma_y)),
-            _ic0_0*_t201 + _ic0_1*_t200 + s*(_t193*numpy.imag(_t202) + _t206*(-_t204*y + _t205*x) + _t208*(_t209*sigma_y + _t210*sigma_x)))
+    _t202 = _t195*(1 - chi_gamma)
+    _t203 = numpy.cos(_t202)
+    _t204 = numpy.sin(_t202)
+    _t205 = _brushsym_ediv(_t195, _t202)
+    _t206 = (1/2)*_t195
+    _t207 = numpy.sin(_t206)
+    _t208 = numpy.cos(_t206)
+    _t209 = phi*_brushsym_sin_over(_t206, _t207)
+    _t210 = (1/2)*_t202
+    _t211 = numpy.sin(_t210)
+    _t212 = _brushsym_sin_over(_t210, _t211)
+    _t213 = numpy.cos(_t210)
+    return (_ic0_0*_t203 - _ic0_1*_t204 + s*(_t195*numpy.real(_t205) + _t209*(-_t207*x - _t208*y) + _t212*(-_t211*sigma_y + _t213*sigma_x)),
+            _ic0_0*_t204 + _ic0_1*_t203 + s*(_t195*numpy.imag(_t205) + _t209*(-_t207*y + _t208*x) + _t212*(_t211*sigma_x + _t213*sigma_y)))
 
 
 def _exact_u_rectangle_b17(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, ic, _at):
-    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` does not hold."""
+    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)`` does not hold."""
     _shape = _level_shape(_at)
-    _t164 = chi_gamma*phi
-    _t165 = a - x
-    _t166 = _t164*y
-    _t167 = 1 - _t166
-    _t168 = chi_gamma*chi_gamma*phi*phi
-    _t169 = _t168*(a + x)
-    _t170 = numpy.sqrt(-_t165*_t169 + _t167*_t167)
-    _t171 = 1 - _t166
-    _t172 = _brushsym_atan2c(numpy.abs(_t164), _t165*(_t169*x/(_t170 + _t171) + _t171), _t167*_t170 + _t168*a*x)
-    _m6 = numpy.broadcast_to(s >= _t172, _shape)
+    _t166 = chi_gamma*phi
+    _t167 = a - x
+    _t168 = _t166*y
+    _t169 = 1 - _t168
+    _t170 = chi_gamma*chi_gamma*phi*phi
+    _t171 = _t170*(a + x)
+    _t172 = numpy.sqrt(-_t167*_t171 + _t169*_t169)
+    _t173 = 1 - _t168
+    _t174 = _brushsym_atan2c(numpy.abs(_t166), _t167*(_t171*x/(_t172 + _t173) + _t173), _t169*_t172 + _t170*a*x)
+    _m6 = numpy.broadcast_to(s >= _t174, _shape)
     _r17_0 = numpy.empty(_shape)
     _r17_1 = numpy.empty(_shape)
     if _m6.any():
@@ -1722,16 +1833,15 @@ def _exact_u_rectangle_b17(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, ic, _at
     if _not_m6.any():
         _r17_0[_not_m6], _r17_1[_not_m6] = _exact_u_rectangle_b19(*_take(_not_m6, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
                                                                   ic, _Points(_at, _not_m6))
-    return (_r17_0, _r17_1, _t172)
+    return (_r17_0, _r17_1, _t174)
 
 
 def _exact_u_rectangle_b13(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` does not hold."""
     _shape = _level_shape(_at)
-    _t112 = chi_gamma*phi
-    _t113 = _t112*y
-    _t114 = b*numpy.abs(_t112)
-    _m4 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t113 + _t114)*(-_t113 - _t114 + 2), _shape)
+    _t114 = chi_gamma*phi
+    _t115 = numpy.abs(_t114)
+    _m4 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t115*(b - y*numpy.sign(_t114))*(-_t114*y - _t115*b + 2), _shape)
     _r13_0 = numpy.empty(_shape)
     _r13_1 = numpy.empty(_shape)
     _r13_2 = numpy.empty(_shape)
@@ -1747,12 +1857,11 @@ def _exact_u_rectangle_b13(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, 
 
 
 def _exact_u_rectangle_b9(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` does not hold."""
     _shape = _level_shape(_at)
-    _t58 = chi_gamma*phi
-    _t59 = _t58*y
-    _t60 = b*numpy.abs(_t58)
-    _m2 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t59 + _t60)*(-_t59 - _t60 + 2)), _shape)
+    _t60 = chi_gamma*phi
+    _t61 = numpy.abs(_t60)
+    _m2 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t61*(b - y*numpy.sign(_t60))*(-_t60*y - _t61*b + 2)), _shape)
     _r9_0 = numpy.empty(_shape)
     _r9_1 = numpy.empty(_shape)
     _r9_2 = numpy.empty(_shape)
@@ -1835,8 +1944,8 @@ def exact_u_rectangle(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     7. the callback values are finite;
     8. the outputs are finite.
 
-    ux, uy, Sigma are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
-    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))``,
+    ux, uy, Sigma are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b
+    + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))``,
     another elsewhere; each is evaluated only on its points.
     """
     _shape, (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_rectangle_args,
@@ -1858,9 +1967,8 @@ def exact_u_rectangle(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
     # outputs
     _t0 = chi_gamma*phi
-    _t1 = _t0*y
-    _t2 = b*numpy.abs(_t0)
-    _m0 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > (_t1 + _t2)*(-_t1 + _t2 + 2)), _shape)
+    _t1 = numpy.abs(_t0)
+    _m0 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > _t1*(b + y*numpy.sign(_t0))*(-_t0*y + _t1*b + 2)), _shape)
     ux = numpy.empty(_shape)
     uy = numpy.empty(_shape)
     Sigma = numpy.empty(_shape)
@@ -1914,13 +2022,13 @@ def _exact_u_steady_ellipse_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
     _t18 = (1/2)*_t15
     _t19 = numpy.sin(_t18)
     _t20 = numpy.cos(_t18)
-    _t21 = phi*_brushsym_sinc(_t18)
+    _t21 = phi*_brushsym_sin_over(_t18, _t19)
     _t22 = _t16*_t18
-    _t23 = _brushsym_sinc(_t22)
-    _t24 = numpy.cos(_t22)
-    _t25 = numpy.sin(_t22)
-    return (_t14*(_t15*numpy.real(_t17) + _t21*(-_t19*x - _t20*y) + _t23*(_t24*sigma_x - _t25*sigma_y)),
-            _t14*(_t15*numpy.imag(_t17) + _t21*(-_t19*y + _t20*x) + _t23*(_t24*sigma_y + _t25*sigma_x)),
+    _t23 = numpy.sin(_t22)
+    _t24 = _brushsym_sin_over(_t22, _t23)
+    _t25 = numpy.cos(_t22)
+    return (_t14*(_t15*numpy.real(_t17) + _t21*(-_t19*x - _t20*y) + _t24*(-_t23*sigma_y + _t25*sigma_x)),
+            _t14*(_t15*numpy.imag(_t17) + _t21*(-_t19*y + _t20*x) + _t24*(_t23*sigma_x + _t25*sigma_y)),
             _t14)
 
 
@@ -1946,14 +2054,28 @@ def _exact_u_steady_ellipse_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
     _t43 = (1/2)*_t40
     _t44 = numpy.sin(_t43)
     _t45 = numpy.cos(_t43)
-    _t46 = phi*_brushsym_sinc(_t43)
+    _t46 = phi*_brushsym_sin_over(_t43, _t44)
     _t47 = _t41*_t43
-    _t48 = _brushsym_sinc(_t47)
-    _t49 = numpy.cos(_t47)
-    _t50 = numpy.sin(_t47)
-    return (_t39*(_t40*numpy.real(_t42) + _t46*(-_t44*x - _t45*y) + _t48*(_t49*sigma_x - _t50*sigma_y)),
-            _t39*(_t40*numpy.imag(_t42) + _t46*(-_t44*y + _t45*x) + _t48*(_t49*sigma_y + _t50*sigma_x)),
+    _t48 = numpy.sin(_t47)
+    _t49 = _brushsym_sin_over(_t47, _t48)
+    _t50 = numpy.cos(_t47)
+    return (_t39*(_t40*numpy.real(_t42) + _t46*(-_t44*x - _t45*y) + _t49*(-_t48*sigma_y + _t50*sigma_x)),
+            _t39*(_t40*numpy.imag(_t42) + _t46*(-_t44*y + _t45*x) + _t49*(_t48*sigma_x + _t50*sigma_y)),
             _t39)
+
+
+def _exact_u_steady_ellipse_eval(_shape, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """exact_u_steady_ellipse: the outputs on points that passed the checks."""
+    _m0 = numpy.broadcast_to(x > 0, _shape)
+    ux = numpy.empty(_shape)
+    uy = numpy.empty(_shape)
+    Sigma = numpy.empty(_shape)
+    if _m0.any():
+        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_steady_ellipse_b6(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_steady_ellipse_b7(*_take(_not_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    return (ux, uy, Sigma)
 
 
 def exact_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
@@ -2036,15 +2158,8 @@ def exact_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
            'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)',
            '69', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
     # outputs
-    _m0 = numpy.broadcast_to(x > 0, _shape)
-    ux = numpy.empty(_shape)
-    uy = numpy.empty(_shape)
-    Sigma = numpy.empty(_shape)
-    if _m0.any():
-        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_steady_ellipse_b6(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
-    _not_m0 = ~_m0
-    if _not_m0.any():
-        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_steady_ellipse_b7(*_take(_not_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    ux, uy, Sigma = _chunked(_exact_u_steady_ellipse_eval, _shape,
+                             (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
     return ExactUSteadyEllipseResult(*_finish(_shape, _exact_u_steady_ellipse_outputs,
                                               (ux, uy, Sigma), _exact_u_steady_ellipse_args,
                                               (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b)))
@@ -2065,127 +2180,127 @@ _exact_u_steady_rectangle_outputs = (
 
 
 def _exact_u_steady_rectangle_b5(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t3 = chi_gamma*phi
-    _t4 = numpy.abs(_t3)
-    _t6 = _t4*b
-    _t5 = _t3*y
-    _t7 = _t5 + _t6
-    _t8 = chi_gamma*chi_gamma
+    """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` holds."""
+    _t2 = chi_gamma*phi
+    _t3 = numpy.abs(_t2)
+    _t4 = b + y*numpy.sign(_t2)
+    _t5 = _t3*_t4
+    _t6 = chi_gamma*chi_gamma
+    _t7 = 1/_t6
+    _t8 = phi*phi
     _t9 = 1/_t8
-    _t10 = phi*phi
-    _t11 = 1/_t10
-    _t12 = 1 - _t5
-    _t13 = -_t5 + _t6 + 2
-    _t14 = numpy.sqrt(-_t11*_t13*_t7*_t9 + x*x)
-    _t15 = _brushsym_atan2c(_t4, _t11*_t12*_t13*_t7*_t9/(_t14 - x) - _t7*x, -_t10*_t14*_t8*x + _t12*(_t6 + 1))
+    _t10 = _t2*y
+    _t11 = 1 - _t10
+    _t12 = _t3*b
+    _t13 = -_t10 + _t12 + 2
+    _t14 = numpy.sqrt(-_t13*_t5*_t7*_t9 + x*x)
+    _t15 = _brushsym_atan2c(_t3, _t11*_t13*_t3*_t4*_t7*_t9/(_t14 - x) - _t5*x, _t11*(_t12 + 1) - _t14*_t6*_t8*x)
     _t16 = _t15*phi
     _t17 = 1 - chi_gamma
     _t18 = _brushsym_ediv(_t16, _t16*_t17)
     _t19 = (1/2)*_t16
     _t20 = numpy.sin(_t19)
     _t21 = numpy.cos(_t19)
-    _t22 = phi*_brushsym_sinc(_t19)
+    _t22 = phi*_brushsym_sin_over(_t19, _t20)
     _t23 = _t17*_t19
-    _t24 = _brushsym_sinc(_t23)
-    _t25 = numpy.cos(_t23)
-    _t26 = numpy.sin(_t23)
-    return (_t15*(_t16*numpy.real(_t18) + _t22*(-_t20*x - _t21*y) + _t24*(_t25*sigma_x - _t26*sigma_y)),
-            _t15*(_t16*numpy.imag(_t18) + _t22*(-_t20*y + _t21*x) + _t24*(_t25*sigma_y + _t26*sigma_x)),
+    _t24 = numpy.sin(_t23)
+    _t25 = _brushsym_sin_over(_t23, _t24)
+    _t26 = numpy.cos(_t23)
+    return (_t15*(_t16*numpy.real(_t18) + _t22*(-_t20*x - _t21*y) + _t25*(-_t24*sigma_y + _t26*sigma_x)),
+            _t15*(_t16*numpy.imag(_t18) + _t22*(-_t20*y + _t21*x) + _t25*(_t24*sigma_x + _t26*sigma_y)),
             _t15)
 
 
 def _exact_u_steady_rectangle_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t30 = chi_gamma*phi
-    _t31 = numpy.abs(_t30)
-    _t33 = _t31*b
-    _t32 = _t30*y
-    _t34 = -_t32 + _t33
-    _t35 = 1 - _t32
-    _t36 = chi_gamma*chi_gamma
-    _t37 = phi*phi
-    _t38 = _t34*(-_t32 - _t33 + 2)/(_t36*_t37)
-    _t39 = numpy.sqrt(_t38 + x*x)
-    _t40 = _brushsym_atan2c(_t31, _t34*x + _t35*_t38/(_t39 + x), _t35*(1 - _t33) + _t36*_t37*_t39*x)
-    _t41 = _t40*phi
-    _t42 = 1 - chi_gamma
-    _t43 = _brushsym_ediv(_t41, _t41*_t42)
-    _t44 = (1/2)*_t41
-    _t45 = numpy.sin(_t44)
-    _t46 = numpy.cos(_t44)
-    _t47 = phi*_brushsym_sinc(_t44)
-    _t48 = _t42*_t44
-    _t49 = _brushsym_sinc(_t48)
-    _t50 = numpy.cos(_t48)
-    _t51 = numpy.sin(_t48)
-    return (_t40*(_t41*numpy.real(_t43) + _t47*(-_t45*x - _t46*y) + _t49*(_t50*sigma_x - _t51*sigma_y)),
-            _t40*(_t41*numpy.imag(_t43) + _t47*(-_t45*y + _t46*x) + _t49*(_t50*sigma_y + _t51*sigma_x)),
-            _t40)
+    """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` holds."""
+    _t29 = chi_gamma*phi
+    _t30 = numpy.abs(_t29)
+    _t31 = _t30*(b - y*numpy.sign(_t29))
+    _t32 = _t29*y
+    _t33 = 1 - _t32
+    _t34 = chi_gamma*chi_gamma
+    _t35 = phi*phi
+    _t36 = _t30*b
+    _t37 = _t31*(-_t32 - _t36 + 2)/(_t34*_t35)
+    _t38 = numpy.sqrt(_t37 + x*x)
+    _t39 = _brushsym_atan2c(_t30, _t31*x + _t33*_t37/(_t38 + x), _t33*(1 - _t36) + _t34*_t35*_t38*x)
+    _t40 = _t39*phi
+    _t41 = 1 - chi_gamma
+    _t42 = _brushsym_ediv(_t40, _t40*_t41)
+    _t43 = (1/2)*_t40
+    _t44 = numpy.sin(_t43)
+    _t45 = numpy.cos(_t43)
+    _t46 = phi*_brushsym_sin_over(_t43, _t44)
+    _t47 = _t41*_t43
+    _t48 = numpy.sin(_t47)
+    _t49 = _brushsym_sin_over(_t47, _t48)
+    _t50 = numpy.cos(_t47)
+    return (_t39*(_t40*numpy.real(_t42) + _t46*(-_t44*x - _t45*y) + _t49*(-_t48*sigma_y + _t50*sigma_x)),
+            _t39*(_t40*numpy.imag(_t42) + _t46*(-_t44*y + _t45*x) + _t49*(_t48*sigma_x + _t50*sigma_y)),
+            _t39)
 
 
 def _exact_u_steady_rectangle_b9(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
-    _t55 = chi_gamma*phi
-    _t56 = numpy.abs(_t55)
-    _t58 = _t56*b
-    _t57 = _t55*y
-    _t59 = -_t57 + _t58
-    _t60 = 1 - _t57
-    _t61 = chi_gamma*chi_gamma
-    _t62 = phi*phi
-    _t63 = numpy.sqrt(_t59*(-_t57 - _t58 + 2)/(_t61*_t62) + x*x)
-    _t64 = _brushsym_atan2c(_t56, _t59*x + _t60*(_t63 - x), _t60*(1 - _t58) + _t61*_t62*_t63*x)
-    _t65 = _t64*phi
-    _t66 = 1 - chi_gamma
-    _t67 = _brushsym_ediv(_t65, _t65*_t66)
-    _t68 = (1/2)*_t65
-    _t69 = numpy.sin(_t68)
-    _t70 = numpy.cos(_t68)
-    _t71 = phi*_brushsym_sinc(_t68)
-    _t72 = _t66*_t68
-    _t73 = _brushsym_sinc(_t72)
-    _t74 = numpy.cos(_t72)
-    _t75 = numpy.sin(_t72)
-    return (_t64*(_t65*numpy.real(_t67) + _t71*(-_t69*x - _t70*y) + _t73*(_t74*sigma_x - _t75*sigma_y)),
-            _t64*(_t65*numpy.imag(_t67) + _t71*(-_t69*y + _t70*x) + _t73*(_t74*sigma_y + _t75*sigma_x)),
-            _t64)
+    """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)`` holds."""
+    _t53 = chi_gamma*phi
+    _t54 = numpy.abs(_t53)
+    _t55 = _t54*(b - y*numpy.sign(_t53))
+    _t56 = _t53*y
+    _t57 = 1 - _t56
+    _t58 = chi_gamma*chi_gamma
+    _t59 = phi*phi
+    _t60 = _t54*b
+    _t61 = numpy.sqrt(_t55*(-_t56 - _t60 + 2)/(_t58*_t59) + x*x)
+    _t62 = _brushsym_atan2c(_t54, _t55*x + _t57*(_t61 - x), _t57*(1 - _t60) + _t58*_t59*_t61*x)
+    _t63 = _t62*phi
+    _t64 = 1 - chi_gamma
+    _t65 = _brushsym_ediv(_t63, _t63*_t64)
+    _t66 = (1/2)*_t63
+    _t67 = numpy.sin(_t66)
+    _t68 = numpy.cos(_t66)
+    _t69 = phi*_brushsym_sin_over(_t66, _t67)
+    _t70 = _t64*_t66
+    _t71 = numpy.sin(_t70)
+    _t72 = _brushsym_sin_over(_t70, _t71)
+    _t73 = numpy.cos(_t70)
+    return (_t62*(_t63*numpy.real(_t65) + _t69*(-_t67*x - _t68*y) + _t72*(-_t71*sigma_y + _t73*sigma_x)),
+            _t62*(_t63*numpy.imag(_t65) + _t69*(-_t67*y + _t68*x) + _t72*(_t71*sigma_x + _t73*sigma_y)),
+            _t62)
 
 
 def _exact_u_steady_rectangle_b10(x, y, sigma_x, sigma_y, phi, chi_gamma, a):
-    """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` does not hold."""
-    _t76 = chi_gamma*phi
-    _t77 = a - x
-    _t78 = _t76*y
-    _t79 = 1 - _t78
-    _t80 = chi_gamma*chi_gamma*phi*phi
-    _t81 = _t80*(a + x)
-    _t82 = numpy.sqrt(-_t77*_t81 + _t79*_t79)
-    _t83 = 1 - _t78
-    _t84 = _brushsym_atan2c(numpy.abs(_t76), _t77*(_t81*x/(_t82 + _t83) + _t83), _t79*_t82 + _t80*a*x)
-    _t85 = _t84*phi
-    _t86 = 1 - chi_gamma
-    _t87 = _brushsym_ediv(_t85, _t85*_t86)
-    _t88 = (1/2)*_t85
-    _t89 = numpy.sin(_t88)
-    _t90 = numpy.cos(_t88)
-    _t91 = phi*_brushsym_sinc(_t88)
-    _t92 = _t86*_t88
-    _t93 = _brushsym_sinc(_t92)
-    _t94 = numpy.cos(_t92)
-    _t95 = numpy.sin(_t92)
-    return (_t84*(_t85*numpy.real(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y)),
-            _t84*(_t85*numpy.imag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x)),
-            _t84)
+    """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)`` does not hold."""
+    _t74 = chi_gamma*phi
+    _t75 = a - x
+    _t76 = _t74*y
+    _t77 = 1 - _t76
+    _t78 = chi_gamma*chi_gamma*phi*phi
+    _t79 = _t78*(a + x)
+    _t80 = numpy.sqrt(-_t75*_t79 + _t77*_t77)
+    _t81 = 1 - _t76
+    _t82 = _brushsym_atan2c(numpy.abs(_t74), _t75*(_t79*x/(_t80 + _t81) + _t81), _t77*_t80 + _t78*a*x)
+    _t83 = _t82*phi
+    _t84 = 1 - chi_gamma
+    _t85 = _brushsym_ediv(_t83, _t83*_t84)
+    _t86 = (1/2)*_t83
+    _t87 = numpy.sin(_t86)
+    _t88 = numpy.cos(_t86)
+    _t89 = phi*_brushsym_sin_over(_t86, _t87)
+    _t90 = _t84*_t86
+    _t91 = numpy.sin(_t90)
+    _t92 = _brushsym_sin_over(_t90, _t91)
+    _t93 = numpy.cos(_t90)
+    return (_t82*(_t83*numpy.real(_t85) + _t89*(-_t87*x - _t88*y) + _t92*(-_t91*sigma_y + _t93*sigma_x)),
+            _t82*(_t83*numpy.imag(_t85) + _t89*(-_t87*y + _t88*x) + _t92*(_t91*sigma_x + _t93*sigma_y)),
+            _t82)
 
 
 def _exact_u_steady_rectangle_b8(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b, _at):
-    """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` does not hold."""
     _shape = _level_shape(_at)
-    _t52 = chi_gamma*phi
-    _t53 = _t52*y
-    _t54 = b*numpy.abs(_t52)
-    _m2 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t53 + _t54)*(-_t53 - _t54 + 2), _shape)
+    _t51 = chi_gamma*phi
+    _t52 = numpy.abs(_t51)
+    _m2 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t52*(b - y*numpy.sign(_t51))*(-_t51*y - _t52*b + 2), _shape)
     _r8_0 = numpy.empty(_shape)
     _r8_1 = numpy.empty(_shape)
     _r8_2 = numpy.empty(_shape)
@@ -2198,12 +2313,11 @@ def _exact_u_steady_rectangle_b8(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b, _
 
 
 def _exact_u_steady_rectangle_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b, _at):
-    """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` does not hold."""
     _shape = _level_shape(_at)
     _t27 = chi_gamma*phi
-    _t28 = _t27*y
-    _t29 = b*numpy.abs(_t27)
-    _m1 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t28 + _t29)*(-_t28 - _t29 + 2)), _shape)
+    _t28 = numpy.abs(_t27)
+    _m1 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t28*(b - y*numpy.sign(_t27))*(-_t27*y - _t28*b + 2)), _shape)
     _r6_0 = numpy.empty(_shape)
     _r6_1 = numpy.empty(_shape)
     _r6_2 = numpy.empty(_shape)
@@ -2214,6 +2328,23 @@ def _exact_u_steady_rectangle_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b, _
         _r6_0[_not_m1], _r6_1[_not_m1], _r6_2[_not_m1] = _exact_u_steady_rectangle_b8(*_take(_not_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b),
                                                                                       _Points(_at, _not_m1))
     return (_r6_0, _r6_1, _r6_2)
+
+
+def _exact_u_steady_rectangle_eval(_shape, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """exact_u_steady_rectangle: the outputs on points that passed the checks."""
+    _t0 = chi_gamma*phi
+    _t1 = numpy.abs(_t0)
+    _m0 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > _t1*(b + y*numpy.sign(_t0))*(-_t0*y + _t1*b + 2)), _shape)
+    ux = numpy.empty(_shape)
+    uy = numpy.empty(_shape)
+    Sigma = numpy.empty(_shape)
+    if _m0.any():
+        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_steady_rectangle_b5(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_steady_rectangle_b6(*_take(_not_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                                _Points(_shape, _not_m0))
+    return (ux, uy, Sigma)
 
 
 def exact_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
@@ -2271,8 +2402,8 @@ def exact_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
        centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
     6. the outputs are finite.
 
-    ux, uy, Sigma are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
-    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))``,
+    ux, uy, Sigma are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b
+    + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))``,
     another elsewhere; each is evaluated only on its points.
     """
     _shape, (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_steady_rectangle_args,
@@ -2290,19 +2421,8 @@ def exact_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
            'b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|',
            '54a/54b', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('b', b))
     # outputs
-    _t0 = chi_gamma*phi
-    _t1 = _t0*y
-    _t2 = b*numpy.abs(_t0)
-    _m0 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > (_t1 + _t2)*(-_t1 + _t2 + 2)), _shape)
-    ux = numpy.empty(_shape)
-    uy = numpy.empty(_shape)
-    Sigma = numpy.empty(_shape)
-    if _m0.any():
-        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_steady_rectangle_b5(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
-    _not_m0 = ~_m0
-    if _not_m0.any():
-        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_steady_rectangle_b6(*_take(_not_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                                _Points(_shape, _not_m0))
+    ux, uy, Sigma = _chunked(_exact_u_steady_rectangle_eval, _shape,
+                             (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
     return ExactUSteadyRectangleResult(*_finish(_shape, _exact_u_steady_rectangle_outputs,
                                                 (ux, uy, Sigma), _exact_u_steady_rectangle_args,
                                                 (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b)))
@@ -2318,6 +2438,12 @@ _sliding_indicator_args = ('ux', 'uy', 'qz', 'k', 'mu')
 _sliding_indicator_outputs = (
     'finite output gamma_S (sliding-edge function, N/m^2)',
 )
+
+
+def _sliding_indicator_eval(_shape, ux, uy, qz, k, mu):
+    """sliding_indicator: the outputs on points that passed the checks."""
+    gamma_S = _fit(-mu*qz + numpy.hypot(k*ux, k*uy), _shape)
+    return (gamma_S,)
 
 
 def sliding_indicator(ux, uy, qz, k, mu):
@@ -2372,6 +2498,6 @@ def sliding_indicator(ux, uy, qz, k, mu):
     # q_z >= 0 (contact pressure), Eq. (4)
     _check(qz >= 0, 'q_z >= 0 (contact pressure)', '4', _shape, ('qz', qz))
     # outputs
-    gamma_S = _fit(-mu*qz + numpy.hypot(k*ux, k*uy), _shape)
+    gamma_S, = _chunked(_sliding_indicator_eval, _shape, (ux, uy, qz, k, mu))
     return SlidingIndicatorResult(*_finish(_shape, _sliding_indicator_outputs, (gamma_S,),
                                            _sliding_indicator_args, (ux, uy, qz, k, mu)))

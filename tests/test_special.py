@@ -110,6 +110,25 @@ def test_identities_of_the_algorithms_are_exact():
     assert not reduce_to_zero(sp.expand(reflection(3).rewrite(sp.exp)))[0]
 
 
+def test_parity_split_of_the_divided_differences_is_exact():
+    """The scheme of the printed series: F(x) = Fe(x^2) + x Fo(x^2) gives
+    F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u^2, V = v^2; a wrong
+    combination fails."""
+    uu, vv, t = sp.symbols("u v t")
+    cs = sp.symbols("c0:9")
+    F = sum(c * t ** k for k, c in enumerate(cs))
+    Fe = sum(cs[k] * t ** (k // 2) for k in range(0, 9, 2))
+    Fo = sum(cs[k] * t ** (k // 2) for k in range(1, 9, 2))
+
+    def dd(f, a, b):
+        return sp.cancel((f.subs(t, a) - f.subs(t, b)) / (a - b))
+
+    U, V = uu ** 2, vv ** 2
+    split = (uu + vv) * (dd(Fe, U, V) + uu * dd(Fo, U, V)) + Fo.subs(t, V)
+    assert sp.expand(dd(F, uu, vv) - split) == 0
+    assert sp.expand(dd(F, uu, vv) - (split - Fo.subs(t, V) + Fo.subs(t, U))) != 0
+
+
 def test_series_coefficients_are_those_of_the_closed_forms():
     # atan(t)/t, and the truncation error (far) below 2**-53 relative for |t| <= 1e-4
     t = sp.Symbol("t")

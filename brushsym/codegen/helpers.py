@@ -19,6 +19,10 @@ mpmath on 10**5 seeded points per function, NumPy and C, by
     ``sin(z)/z``, 1 at ``z = 0``: away from 0 the quotient of an accurately
     rounded sine (the C library reduces the argument exactly) is accurate, so
     only 0 itself needs a branch.  Worst relative error measured: ``2.0e-16``.
+    In the kernels it is lowered to ``SinOver(z, sin(z))``
+    (:func:`brushsym.codegen.printing.rewrite_sinc`), whose helper divides a sine
+    computed by the kernel, shared with the kernel's own ``sin(z)``: the same
+    operations, one ``sin`` fewer.
 
 ``Atan2c(p, n, d)``
     with ``r = n/d`` and ``t = p*r``: for ``d > 0`` and ``|t| <= 1e-4``,
@@ -37,9 +41,12 @@ mpmath on 10**5 seeded points per function, NumPy and C, by
       :func:`brushsym.special.ediv_series_coefficients` (24 terms, first
       omitted term below ``1.1e-18``), by parity as ``Re = (p + q) A[u, v]``,
       ``Im = B(v) + p (p + q) B[u, v]`` (``u = p**2``, ``v = q**2``), each
-      divided difference of a polynomial by the synthetic-division Horner
-      scheme (two chains of 12 steps): no cancellation at ``p = q``, ``p = -q``
-      or 0, and no division.
+      polynomial split again by parity, ``F(x) = Fe(x**2) + x Fo(x**2)``, so
+      that ``F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V)``
+      (``U = u**2``, ``V = v**2``), and each divided difference of a
+      polynomial by the synthetic-division Horner scheme (independent chains
+      of at most 5 steps, which the processor overlaps, rather than two chains
+      of 12): no cancellation at ``p = q``, ``p = -q`` or 0, and no division.
     * ``|P| >= 2``: with ``r = Q`` and ``delta = P - r``, the exact identity
       ``Ediv = (exp(i r) E(delta) - E(r))/P``: ``exp(i r) E(delta)`` is the
       divided difference of ``exp(i z)`` between ``r`` and ``P``, written so
@@ -110,7 +117,7 @@ import sympy as sp
 
 from brushsym import special
 
-from .printing import float_literal
+from .printing import SinOver, float_literal
 
 
 @dataclasses.dataclass(frozen=True)
@@ -153,6 +160,24 @@ SINC_C = '''
 static inline double brushsym_sinc_(double z)
 {
     return z != 0.0 ? sin(z) / z : 1.0;
+}
+'''
+
+SIN_OVER_PY = '''
+def _brushsym_sin_over(z, s):
+    """s/z, 1 at z = 0, with s = sin(z): Sinc(z) from a sine the kernel computes anyway
+    (brushsym.special.Sinc, as lowered by brushsym.codegen.printing.rewrite_sinc)."""
+    z = numpy.asarray(z, dtype=numpy.float64)
+    nonzero = z != 0
+    return numpy.where(nonzero, s / numpy.where(nonzero, z, 1.0), 1.0)
+'''
+
+SIN_OVER_C = '''
+/* s/z, 1 at z = 0, with s = sin(z): Sinc(z) from a sine the kernel computes anyway
+   (brushsym.special.Sinc, as lowered by brushsym.codegen.printing.rewrite_sinc) */
+static inline double brushsym_sin_over_(double z, double s)
+{
+    return z != 0.0 ? s / z : 1.0;
 }
 '''
 
@@ -202,45 +227,59 @@ def _ediv_series_sources():
     a = [_lit(c) for c in alpha]  # alpha_1 .. alpha_M
     b = [_lit(c) for c in beta]  # beta_0 .. beta_{M-1}
     M = len(a)
+    # A(x) = sum_{m>=1} alpha_m x^m and B(x) = sum_{m>=0} beta_m x^m split again by parity,
+    # F(x) = Fe(x^2) + x Fo(x^2): F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u^2,
+    # V = v^2 (chains of half the length, which run in parallel)
+    cA = ["0.0"] + a
+    parts = dict(ae=cA[0::2], ao=cA[1::2], be=b[0::2], bo=b[1::2])
+
     def table(name, values):
         rows = [", ".join(values[i:i + 4]) + "," for i in range(0, len(values), 4)]
         return [f"{name} = ("] + [f"    {r}" for r in rows] + [")"]
 
-    py = ["", "#: Ediv's series: alpha_1 .. alpha_12, beta_0 .. beta_11 (brushsym.special)",
+    def dd_lines(name, cs, end=";"):
+        """F[U, V] of F = sum cs[j] X^j (synthetic division, Horner's scheme)."""
+        out = [f"{name}b = {name}d = {cs[-1]}" if end == "" else
+               f"double {name}b = {cs[-1]}, {name}d = {name}b;"]
+        for c in cs[-2:0:-1]:
+            out += [f"{name}b = {c} + U * {name}b{end}", f"{name}d = {name}b + V * {name}d{end}"]
+        return out
+
+    def horner_lines(name, cs, end=";"):
+        out = [f"{name} = {cs[-1]}" if end == "" else f"double {name} = {cs[-1]};"]
+        for c in cs[-2::-1]:
+            out.append(f"{name} = {c} + V * {name}{end}")
+        return out
+
+    combine = ["ad = w * (aed + u * aod) + aov", "bd = w * (bed + u * bod) + bov",
+               "bv = bev + v * bov"]
+    doc = ["Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],",
+           "Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference),",
+           "each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):",
+           "F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v"]
+    py = ["", f"#: Ediv's series: alpha_1 .. alpha_{M}, beta_0 .. beta_{M - 1} (brushsym.special)",
           *table("_BRUSHSYM_EDIV_ALPHA", a), *table("_BRUSHSYM_EDIV_BETA", b),
           "",
           "",
           "def _brushsym_ediv_series(p, q):",
-          '    """Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],',
-          '    Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference)."""',
+          f'    """{doc[0]}', *[f"    {d}" for d in doc[1:-1]], f'    {doc[-1]}."""',
           "    u, v, s = p * p, q * q, p + q",
-          "    ab = ad = _BRUSHSYM_EDIV_ALPHA[-1]",
-          "    for c in _BRUSHSYM_EDIV_ALPHA[-2::-1]:",
-          "        ab = c + u * ab",
-          "        ad = ab + v * ad",
-          "    bb = bd = bv = _BRUSHSYM_EDIV_BETA[-1]",
-          "    for c in _BRUSHSYM_EDIV_BETA[-2:0:-1]:",
-          "        bb = c + u * bb",
-          "        bd = bb + v * bd",
-          "    for c in _BRUSHSYM_EDIV_BETA[-2::-1]:",
-          "        bv = c + v * bv",
-          "    return s * ad, bv + p * s * bd"]
-    c = ["",
-         "/* Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],",
-         "   Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference,",
-         "   by synthetic division and Horner's scheme) */",
+          "    U, V, w = u * u, v * v, u + v"]
+    c = ["", "/* " + doc[0], *[f"   {d}" for d in doc[1:]] + [
+         "   (synthetic division and Horner's scheme) */"],
          "static inline void brushsym_ediv_series_(double p, double q, double *re, double *im)",
          "{",
          "    const double u = p * p, v = q * q, s = p + q;",
-         f"    double ab = {a[M - 1]}, ad = ab;",
-         f"    double bb = {b[M - 1]}, bd = bb, bv = bb;"]
-    for m in range(M - 2, -1, -1):  # alpha_{m+1}
-        c += [f"    ab = {a[m]} + u * ab;", "    ad = ab + v * ad;"]
-    for m in range(M - 2, 0, -1):
-        c += [f"    bb = {b[m]} + u * bb;", "    bd = bb + v * bd;"]
-    for m in range(M - 2, -1, -1):
-        c.append(f"    bv = {b[m]} + v * bv;")
-    c += ["    *re = s * ad;", "    *im = bv + p * s * bd;", "}"]
+         "    const double U = u * u, V = v * v, w = u + v;"]
+    for nm in ("ae", "ao", "be", "bo"):
+        py += ["    " + ln for ln in dd_lines(nm, parts[nm], end="")]
+        c += ["    " + ln for ln in dd_lines(nm, parts[nm])]
+    for nm, cs in (("aov", parts["ao"]), ("bov", parts["bo"]), ("bev", parts["be"])):
+        py += ["    " + ln for ln in horner_lines(nm, cs, end="")]
+        c += ["    " + ln for ln in horner_lines(nm, cs)]
+    py += ["    " + ln for ln in combine] + ["    return s * ad, bv + p * s * bd"]
+    c += ["    {", *[f"        const double {ln};" for ln in combine],
+          "        *re = s * ad;", "        *im = bv + p * s * bd;", "    }", "}"]
     return "\n".join(py) + "\n", "\n".join(c) + "\n"
 
 
@@ -464,6 +503,7 @@ static inline double brushsym_sign_(double x)
 
 HELPERS = {h.name: h for h in (
     Helper("sinc", SINC_PY, SINC_C),
+    Helper("sin_over", SIN_OVER_PY, SIN_OVER_C),
     Helper("atan2c", ATAN2C_PY, ATAN2C_C),
     Helper("ediv_series", EDIV_SERIES_PY, EDIV_SERIES_C),
     Helper("ediv", EDIV_PY, EDIV_C, ("ediv_series",), complex_h=True),
@@ -476,6 +516,7 @@ HELPERS = {h.name: h for h in (
 #: the expression type each helper implements
 FUNCTION_HELPERS = {
     special.Sinc: "sinc",
+    SinOver: "sin_over",
     special.Atan2c: "atan2c",
     special.Ediv: "ediv",
     special.EllipseDepth: "ellipse_depth",
@@ -485,9 +526,9 @@ FUNCTION_HELPERS = {
 }
 
 #: names of the helper functions in the generated code
-NUMPY_NAMES = {special.Sinc: "_brushsym_sinc", special.Atan2c: "_brushsym_atan2c",
+NUMPY_NAMES = {special.Sinc: "_brushsym_sinc", SinOver: "_brushsym_sin_over", special.Atan2c: "_brushsym_atan2c",
                special.Ediv: "_brushsym_ediv", special.EllipseDepth: "_brushsym_ellipse_depth"}
-C_NAMES = {special.Sinc: "brushsym_sinc_", special.Atan2c: "brushsym_atan2c_",
+C_NAMES = {special.Sinc: "brushsym_sinc_", SinOver: "brushsym_sin_over_", special.Atan2c: "brushsym_atan2c_",
            special.Ediv: "brushsym_ediv_", special.EllipseDepth: "brushsym_ellipse_depth_",
            sp.Min: "brushsym_min_", sp.Max: "brushsym_max_", sp.sign: "brushsym_sign_"}
 

@@ -9,7 +9,10 @@ the same temporaries:
 * square roots of sums of squares become :class:`~brushsym.codegen.printing.Hypot`
   (:func:`~brushsym.codegen.printing.rewrite_hypot`), before :func:`sympy.cse`
   could split the squares into temporaries; ``sympy.sinc`` becomes
-  :class:`brushsym.special.Sinc`;
+  :class:`brushsym.special.Sinc`, and every ``Sinc(z)``
+  :class:`~brushsym.codegen.printing.SinOver` ``(z, sin(z))``
+  (:func:`~brushsym.codegen.printing.rewrite_sinc`), so that :func:`sympy.cse`
+  shares the sine with a ``sin(z)`` of the expressions;
 * the outputs and conditions must be real: a complex value (of
   :class:`brushsym.special.Ediv`) may only be combined by the operations of
   :func:`~brushsym.codegen.printing.complex_misuse` and must end under ``re``,
@@ -44,7 +47,7 @@ from sympy.core.function import AppliedUndef
 
 from brushsym import special
 
-from .printing import complex_misuse, is_complex, rewrite_hypot
+from .printing import complex_misuse, is_complex, rewrite_hypot, rewrite_sinc
 from .spec import Condition, KernelSpec
 
 
@@ -395,7 +398,7 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
         if is_complex(e):
             raise GeneratorError(f"{name}: {what} is complex-valued; take sympy.re or sympy.im "
                                  f"of the Ediv applications")
-        return e
+        return rewrite_sinc(e)
 
     outputs = []
     for o in spec.outputs:

@@ -228,6 +228,32 @@ def _call(fn, name, text, labels, argtexts, args, at):
     return out
 
 
+#: points per block of the evaluation of a kernel without callbacks: the temporaries of a
+#: block stay in the processor's cache
+_CHUNK = 16384
+
+
+def _chunked(fn, shape, args):
+    """``fn(shape, *args)`` (the outputs, a tuple of arrays of ``shape``), evaluated on
+    blocks of at most _CHUNK points of the flattened broadcast arguments (0-d arguments
+    stay 0-d); elementwise, so the result is that of one evaluation on every point."""
+    size = 1
+    for d in shape:
+        size *= d
+    if size <= _CHUNK:
+        return fn(shape, *args)
+    flat = [a if a.ndim == 0 else numpy.broadcast_to(a, shape).reshape(-1) for a in args]
+    outs = None
+    for i in range(0, size, _CHUNK):
+        j = min(size, i + _CHUNK)
+        res = fn((j - i,), *[a if a.ndim == 0 else a[i:j] for a in flat])
+        if outs is None:
+            outs = [numpy.empty(size) for _ in res]
+        for o, r in zip(outs, res):
+            o[i:j] = r
+    return tuple(o.reshape(shape) for o in outs)
+
+
 def _take(mask, *values):
     """The ``values`` on the points where ``mask`` holds (scalars stay scalars)."""
     return [v if v.ndim == 0 else numpy.broadcast_to(v, mask.shape)[mask] for v in values]
@@ -459,14 +485,27 @@ class NumPyKernelPrinter:
                                                   *[f"({lab!r}, {nm})" for lab, nm in vals]])
         L.append("    # outputs")
         dests = {i: o.name for i, o in enumerate(k.outputs)}
+        body = []
         for st in out_block.stmts:
-            L += self._stmt_lines(st, "_shape", "_shape", dests, "    ")
+            body += self._stmt_lines(st, "_shape", "_shape", dests, "    ")
         for i, r in enumerate(out_block.results):
             if r is None:
                 continue
             o = k.outputs[i]
             fresh = not (r.is_Symbol and not r.name.startswith("_t")) and not r.is_Number
-            L.append(f"    {o.name} = {'_fit' if fresh else '_copy'}({pyexpr(r)}, _shape)")
+            body.append(f"    {o.name} = {'_fit' if fresh else '_copy'}({pyexpr(r)}, _shape)")
+        onames = _tuple([o.name for o in k.outputs])
+        if k.callbacks:
+            L += body
+        else:  # in blocks of _CHUNK points (see _chunked)
+            ev = f"_{k.name}_eval"
+            E = call_lines("", f"def {ev}(", ["_shape"] + anames, tail="):")
+            E.append(f'    """{k.name}: the outputs on points that passed the checks."""')
+            E += body
+            E.append(f"    return {onames}")
+            self.helpers.append("\n".join(E))
+            L += call_lines("    ", f"{onames[1:-1].rstrip(',')}{',' if len(k.outputs) == 1 else ''} = _chunked(",
+                            [ev, "_shape", _tuple(anames)])
         L += call_lines("    ", f"return {_result_class(k)}(*_finish(",
                         ["_shape", f"_{k.name}_outputs", _tuple([o.name for o in k.outputs]),
                          f"_{k.name}_args", _tuple(anames)], tail="))")

@@ -7,6 +7,10 @@
   the common subexpressions are extracted) as :class:`Hypot` and printed as
   ``hypot(A, B)`` (C99 ``hypot``, ``numpy.hypot``), which neither overflows
   nor underflows when ``A**2`` does;
+* ``Sinc(z)`` is rewritten (:func:`rewrite_sinc`, by :func:`brushsym.codegen.ir.lower`)
+  as :class:`SinOver` ``(z, sin(z))``, printed as the call of a helper dividing the
+  sine by ``z`` (1 at ``z = 0``), so that the sine is computed once where the
+  expressions also use ``sin(z)``;
 * floating-point numbers are printed with the shortest representation that
   reads back as the same double (``repr``: at most 17 significant digits, so
   no digit of the double is lost);
@@ -82,6 +86,31 @@ class Hypot(sp.Function):
     def _sympystr(self, printer):
         # texts of conditions and callback applications read as the spec writes them
         return printer._print(self.as_sqrt())
+
+
+class SinOver(sp.Function):
+    """``SinOver(z, s) = s/z``, 1 at ``z = 0``, where ``s = sin(z)``: ``Sinc(z)`` as
+    lowered (:func:`rewrite_sinc`), so that :func:`sympy.cse` shares the sine with the
+    ``sin(z)`` the expressions often use as well (one ``sin``/``cos`` pair per angle)."""
+
+    nargs = 2
+    is_real = True
+
+    def as_sinc(self):
+        return special.Sinc(self.args[0])
+
+    def _eval_evalf(self, prec):
+        return self.as_sinc()._eval_evalf(prec)
+
+    def _sympystr(self, printer):
+        return printer._print(self.as_sinc())
+
+
+def rewrite_sinc(expr):
+    """``expr`` with every ``Sinc(z)`` replaced by ``SinOver(z, sin(z))``."""
+    if not isinstance(expr, sp.Basic) or not expr.has(special.Sinc):
+        return expr
+    return expr.replace(special.Sinc, lambda z: SinOver(z, sp.sin(z)))
 
 
 def square_root(term):
@@ -247,6 +276,7 @@ class PrinterMixin:
         return f"{self._helper_names[type(expr)]}({args})"
 
     _print_Sinc = _print_Atan2c = _print_Ediv = _print_EllipseDepth = _print_helper_call
+    _print_SinOver = _print_helper_call
 
     def _nested(self, name, args):
         """``name(a0, name(a1, ...))``: a binary function applied to several arguments."""
