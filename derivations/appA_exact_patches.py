@@ -32,7 +32,7 @@ from brushsym import symbols as S
 from brushsym.checks import (Counterexample, Domain, ExactEqual, ExactSign, ExactZero, NumericCompare,
                              NumericZero)
 from brushsym.claims import ClaimBody, claim, definition, kernel
-from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
+from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output, Value
 from brushsym.derivations.sect3_exact import (Ediv_closed, Gamma, regular_K, regular_x0, sigma_paper,
                                               u_tilde)
 from brushsym.derivations.sect4_1_classic import _args, _patch_conditions
@@ -487,6 +487,34 @@ def regular_branches(patch, special=True, params="paper", keep_ediv=False):
     return out
 
 
+#: the distance Sigma(x) as a symbol: the kernels compute it region by region, then u^- from it
+SIGMA = sp.Symbol("Sigma", real=True)
+
+
+def regular_in_sigma(patch, params="paper"):
+    """(Sigma region by region, u^- = Sigma K(x, Sigma) as one expression in :data:`SIGMA`): the
+    form the kernels evaluate (the regions select Sigma only, u^- is computed once from it);
+    with Sigma substituted and the Piecewise folded it is :func:`regular_solution`."""
+    branches = regular_branches(patch, special=True, params=params)
+    Sig = sp.Piecewise(*[(sg, c) for sg, _, c in branches])
+    kw = dict(ediv=_ediv_special, sinc=SF.Sinc)
+    if params == "paper":
+        kw.update(phi=phi_, phi_psi=(1 - cg) * phi_)
+    return Sig, SIGMA * regular_K(SIGMA, **kw)
+
+
+def _in_sigma_residual(patch):
+    """Region by region, u^- of :func:`regular_in_sigma` at Sigma_i minus the branch u_i of
+    :func:`regular_solution`, and 1 if the regions differ: the two forms agree iff all vanish."""
+    Sig, uS = regular_in_sigma(patch, params="spins")
+    _, u = regular_solution(patch, special=True, params="spins")
+    regions = [c for _, c in Sig.args]
+    same = all([c for _, c in ui.args] == regions for ui in u)
+    res = [uS[j].subs(SIGMA, sg) - u[j].args[i].expr for i, (sg, _) in enumerate(Sig.args)
+           for j in range(2)] if same else []
+    return sp.Matrix(res + [0 if same else 1])
+
+
 def paper_solution(patch):
     """The paper's steady state on the patch, in (phi_gamma, phi_psi): the Piecewise of
     (62) over the regions (57) for the rectangle, (27) with (69) for the ellipse."""
@@ -562,6 +590,8 @@ def _regular_claim(patch):
                       lambda: partial_expand(u) - u_c, strategies=(("as is", lambda e: e),)),
             ExactZero("Ediv(p, q) is the divided difference of E used by claim exact.regular_form",
                       lambda: sp.simplify(SF.expand_special(SF.Ediv(dp, dq)) - Ediv_closed(dp, dq))),
+            ExactZero("the kernels' form, Sigma region by region and u^- = Sigma K(x, Sigma) once, "
+                      "is the regular form in every region", lambda: _in_sigma_residual(patch)),
             NumericZero("regular form - paper's form (40 digits)", lambda: u - paper,
                         _domain(patch, 15), n=64, dps=40, tol=sp.Float("1e-25"),
                         scale=sp.sqrt(sx ** 2 + sy ** 2) * a + (pg.__abs__() + pp.__abs__()) * a ** 2),
@@ -637,16 +667,17 @@ def physical_sample(patch, n, seed):
 def _steady_kernel(patch):
     @kernel(f"exact_u_steady_{patch}", claim=f"exact.{patch}.regular")
     def _k():
-        Sig, u = regular_solution(patch, special=True, params="paper")
+        Sig, u = regular_in_sigma(patch, params="paper")
         return KernelSpec(
             doc=f"Steady-state bristle deflection u_t^- of the exact theory (Sect. 3, Eq. 27) on the "
                 f"{patch} patch (Eq. {PATCH_EQ[patch]}), vanishing sliding, and the distance Sigma(x) "
                 f"travelled by the bristle since it entered the patch (Eq. 28a). Accurate at zero spin, "
                 f"chi_gamma = 0 and chi_gamma = 1.",
             args=_exact_args(), conditions=_exact_conditions(patch),
+            values=[Value(SIGMA, Sig)],
             outputs=[Output("ux", u[0], "longitudinal deflection u_x^-", "m"),
                      Output("uy", u[1], "lateral deflection u_y^-", "m"),
-                     Output("Sigma", Sig, "distance travelled since the leading edge, Sigma(x)", "m")])
+                     Output("Sigma", SIGMA, "distance travelled since the leading edge, Sigma(x)", "m")])
 
 
 def _global_kernel(patch):

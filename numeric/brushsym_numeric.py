@@ -223,7 +223,8 @@ def _chunked(fn, shape, args):
 
 def _take(mask, *values):
     """The ``values`` on the points where ``mask`` holds (scalars stay scalars)."""
-    return [v if v.ndim == 0 else numpy.broadcast_to(v, mask.shape)[mask] for v in values]
+    return [v if v.ndim == 0 else (v if v.shape == mask.shape else numpy.broadcast_to(v, mask.shape))[mask]
+            for v in values]
 
 
 def _fit(v, shape):
@@ -1999,82 +2000,66 @@ _exact_u_steady_ellipse_outputs = (
 )
 
 
-def _exact_u_steady_ellipse_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+def _exact_u_steady_ellipse_b6(x, y, phi, chi_gamma, a, b):
     """exact_u_steady_ellipse: the branch where ``x > 0`` holds."""
-    _t0 = chi_gamma*phi
-    _t1 = a*a
-    _t2 = -_t1/(b*b) + 1
-    _t3 = _t0*y
-    _t4 = x*x
-    _t5 = chi_gamma*chi_gamma*phi*phi
-    _t6 = 2*_t3 + _t5*(_t1 - _t4 - (y*y))
-    _t7 = _t6/(numpy.sqrt(-_t2*_t6 + 1) + 1)
-    _t8 = _t3 + _t7
-    _t9 = _t1*_brushsym_ellipse_depth(x, y, a, b)/(-_t2*_t8 + 2)
-    _t10 = _t5*x
-    _t11 = 1 - _t3
-    _t12 = _t9*(2 - _t8)
-    _t13 = numpy.sqrt(_t12 + _t4)
-    _t14 = _brushsym_atan2c(numpy.abs(_t0), _t10*_t9 + _t11*_t12/(_t13 + x), _t10*_t13 + _t11*(1 - _t7))
-    _t15 = _t14*phi
-    _t16 = 1 - chi_gamma
-    _t17 = _brushsym_ediv(_t15, _t15*_t16)
-    _t18 = (1/2)*_t15
-    _t19 = numpy.sin(_t18)
-    _t20 = numpy.cos(_t18)
-    _t21 = phi*_brushsym_sin_over(_t18, _t19)
-    _t22 = _t16*_t18
-    _t23 = numpy.sin(_t22)
-    _t24 = _brushsym_sin_over(_t22, _t23)
-    _t25 = numpy.cos(_t22)
-    return (_t14*(_t15*numpy.real(_t17) + _t21*(-_t19*x - _t20*y) + _t24*(-_t23*sigma_y + _t25*sigma_x)),
-            _t14*(_t15*numpy.imag(_t17) + _t21*(-_t19*y + _t20*x) + _t24*(_t23*sigma_x + _t25*sigma_y)),
-            _t14)
+    _t11 = chi_gamma*phi
+    _t12 = a*a
+    _t13 = -_t12/(b*b) + 1
+    _t14 = _t11*y
+    _t15 = x*x
+    _t16 = chi_gamma*chi_gamma*phi*phi
+    _t17 = 2*_t14 + _t16*(_t12 - _t15 - (y*y))
+    _t18 = _t17/(numpy.sqrt(-_t13*_t17 + 1) + 1)
+    _t19 = _t14 + _t18
+    _t20 = _t12*_brushsym_ellipse_depth(x, y, a, b)/(-_t13*_t19 + 2)
+    _t21 = _t16*x
+    _t22 = 1 - _t14
+    _t23 = _t20*(2 - _t19)
+    _t24 = numpy.sqrt(_t15 + _t23)
+    return (_brushsym_atan2c(numpy.abs(_t11), _t20*_t21 + _t22*_t23/(_t24 + x), _t21*_t24 + _t22*(1 - _t18)),)
 
 
-def _exact_u_steady_ellipse_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+def _exact_u_steady_ellipse_b7(x, y, phi, chi_gamma, a, b):
     """exact_u_steady_ellipse: the branch where ``x > 0`` does not hold."""
-    _t26 = chi_gamma*phi
-    _t27 = a*a
-    _t28 = -_t27/(b*b) + 1
-    _t29 = _t26*y
-    _t30 = x*x
-    _t31 = chi_gamma*chi_gamma*phi*phi
-    _t32 = 2*_t29 + _t31*(_t27 - _t30 - (y*y))
-    _t33 = _t32/(numpy.sqrt(-_t28*_t32 + 1) + 1)
-    _t34 = _t29 + _t33
-    _t35 = _t27*_brushsym_ellipse_depth(x, y, a, b)/(-_t28*_t34 + 2)
-    _t36 = _t31*x
-    _t37 = 1 - _t29
-    _t38 = numpy.sqrt(_t30 + _t35*(2 - _t34))
-    _t39 = _brushsym_atan2c(numpy.abs(_t26), _t35*_t36 + _t37*(_t38 - x), _t36*_t38 + _t37*(1 - _t33))
-    _t40 = _t39*phi
-    _t41 = 1 - chi_gamma
-    _t42 = _brushsym_ediv(_t40, _t40*_t41)
-    _t43 = (1/2)*_t40
-    _t44 = numpy.sin(_t43)
-    _t45 = numpy.cos(_t43)
-    _t46 = phi*_brushsym_sin_over(_t43, _t44)
-    _t47 = _t41*_t43
-    _t48 = numpy.sin(_t47)
-    _t49 = _brushsym_sin_over(_t47, _t48)
-    _t50 = numpy.cos(_t47)
-    return (_t39*(_t40*numpy.real(_t42) + _t46*(-_t44*x - _t45*y) + _t49*(-_t48*sigma_y + _t50*sigma_x)),
-            _t39*(_t40*numpy.imag(_t42) + _t46*(-_t44*y + _t45*x) + _t49*(_t48*sigma_x + _t50*sigma_y)),
-            _t39)
+    _t25 = chi_gamma*phi
+    _t26 = a*a
+    _t27 = -_t26/(b*b) + 1
+    _t28 = _t25*y
+    _t29 = x*x
+    _t30 = chi_gamma*chi_gamma*phi*phi
+    _t31 = 2*_t28 + _t30*(_t26 - _t29 - (y*y))
+    _t32 = _t31/(numpy.sqrt(-_t27*_t31 + 1) + 1)
+    _t33 = _t28 + _t32
+    _t34 = _t26*_brushsym_ellipse_depth(x, y, a, b)/(-_t27*_t33 + 2)
+    _t35 = _t30*x
+    _t36 = 1 - _t28
+    _t37 = numpy.sqrt(_t29 + _t34*(2 - _t33))
+    return (_brushsym_atan2c(numpy.abs(_t25), _t34*_t35 + _t36*(_t37 - x), _t35*_t37 + _t36*(1 - _t32)),)
 
 
 def _exact_u_steady_ellipse_eval(_shape, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
     """exact_u_steady_ellipse: the outputs on points that passed the checks."""
     _m0 = numpy.broadcast_to(x > 0, _shape)
-    ux = numpy.empty(_shape)
-    uy = numpy.empty(_shape)
-    Sigma = numpy.empty(_shape)
+    _v0 = numpy.empty(_shape)
     if _m0.any():
-        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_steady_ellipse_b6(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+        _v0[_m0], = _exact_u_steady_ellipse_b6(*_take(_m0, x, y, phi, chi_gamma, a, b))
     _not_m0 = ~_m0
     if _not_m0.any():
-        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_steady_ellipse_b7(*_take(_not_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+        _v0[_not_m0], = _exact_u_steady_ellipse_b7(*_take(_not_m0, x, y, phi, chi_gamma, a, b))
+    _t0 = _v0*phi
+    _t1 = _t0*(1 - chi_gamma)
+    _t2 = _brushsym_ediv(_t0, _t1)
+    _t3 = (1/2)*_t0
+    _t4 = numpy.sin(_t3)
+    _t5 = numpy.cos(_t3)
+    _t6 = phi*_brushsym_sin_over(_t3, _t4)
+    _t7 = (1/2)*_t1
+    _t8 = numpy.sin(_t7)
+    _t9 = _brushsym_sin_over(_t7, _t8)
+    _t10 = numpy.cos(_t7)
+    ux = _fit(_v0*(_t0*numpy.real(_t2) + _t6*(-_t4*x - _t5*y) + _t9*(_t10*sigma_x - _t8*sigma_y)), _shape)
+    uy = _fit(_v0*(_t0*numpy.imag(_t2) + _t6*(-_t4*y + _t5*x) + _t9*(_t10*sigma_y + _t8*sigma_x)), _shape)
+    Sigma = _copy(_v0, _shape)
     return (ux, uy, Sigma)
 
 
@@ -2136,8 +2121,9 @@ def exact_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
        Eq. (69);
     7. the outputs are finite.
 
-    ux, uy, Sigma are piecewise: one expression where ``x > 0``, another elsewhere; each is
-    evaluated only on its points.
+    Sigma is piecewise: one expression where ``x > 0``, another elsewhere; each is evaluated
+    only on its points.
+    The outputs are one expression in Sigma, computed first.
     """
     _shape, (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_steady_ellipse_args,
                                                                       (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
@@ -2179,155 +2165,95 @@ _exact_u_steady_rectangle_outputs = (
 )
 
 
-def _exact_u_steady_rectangle_b5(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+def _exact_u_steady_rectangle_b5(x, y, phi, chi_gamma, b):
     """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` holds."""
-    _t2 = chi_gamma*phi
-    _t3 = numpy.abs(_t2)
-    _t4 = b + y*numpy.sign(_t2)
-    _t5 = _t3*_t4
-    _t6 = chi_gamma*chi_gamma
-    _t7 = 1/_t6
-    _t8 = phi*phi
-    _t9 = 1/_t8
-    _t10 = _t2*y
-    _t11 = 1 - _t10
-    _t12 = _t3*b
-    _t13 = -_t10 + _t12 + 2
-    _t14 = numpy.sqrt(-_t13*_t5*_t7*_t9 + x*x)
-    _t15 = _brushsym_atan2c(_t3, _t11*_t13*_t3*_t4*_t7*_t9/(_t14 - x) - _t5*x, _t11*(_t12 + 1) - _t14*_t6*_t8*x)
-    _t16 = _t15*phi
-    _t17 = 1 - chi_gamma
-    _t18 = _brushsym_ediv(_t16, _t16*_t17)
-    _t19 = (1/2)*_t16
-    _t20 = numpy.sin(_t19)
-    _t21 = numpy.cos(_t19)
-    _t22 = phi*_brushsym_sin_over(_t19, _t20)
-    _t23 = _t17*_t19
-    _t24 = numpy.sin(_t23)
-    _t25 = _brushsym_sin_over(_t23, _t24)
-    _t26 = numpy.cos(_t23)
-    return (_t15*(_t16*numpy.real(_t18) + _t22*(-_t20*x - _t21*y) + _t25*(-_t24*sigma_y + _t26*sigma_x)),
-            _t15*(_t16*numpy.imag(_t18) + _t22*(-_t20*y + _t21*x) + _t25*(_t24*sigma_x + _t26*sigma_y)),
-            _t15)
+    _t13 = chi_gamma*phi
+    _t14 = numpy.abs(_t13)
+    _t15 = b + y*numpy.sign(_t13)
+    _t16 = _t14*_t15
+    _t17 = chi_gamma*chi_gamma
+    _t18 = 1/_t17
+    _t19 = phi*phi
+    _t20 = 1/_t19
+    _t21 = _t13*y
+    _t22 = 1 - _t21
+    _t23 = _t14*b
+    _t24 = -_t21 + _t23 + 2
+    _t25 = numpy.sqrt(-_t16*_t18*_t20*_t24 + x*x)
+    return (_brushsym_atan2c(_t14, _t14*_t15*_t18*_t20*_t22*_t24/(_t25 - x) - _t16*x, -_t17*_t19*_t25*x + _t22*(_t23 + 1)),)
 
 
-def _exact_u_steady_rectangle_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+def _exact_u_steady_rectangle_b7(x, y, phi, chi_gamma, b):
     """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` holds."""
-    _t29 = chi_gamma*phi
-    _t30 = numpy.abs(_t29)
-    _t31 = _t30*(b - y*numpy.sign(_t29))
-    _t32 = _t29*y
-    _t33 = 1 - _t32
-    _t34 = chi_gamma*chi_gamma
-    _t35 = phi*phi
-    _t36 = _t30*b
-    _t37 = _t31*(-_t32 - _t36 + 2)/(_t34*_t35)
-    _t38 = numpy.sqrt(_t37 + x*x)
-    _t39 = _brushsym_atan2c(_t30, _t31*x + _t33*_t37/(_t38 + x), _t33*(1 - _t36) + _t34*_t35*_t38*x)
-    _t40 = _t39*phi
-    _t41 = 1 - chi_gamma
-    _t42 = _brushsym_ediv(_t40, _t40*_t41)
-    _t43 = (1/2)*_t40
-    _t44 = numpy.sin(_t43)
-    _t45 = numpy.cos(_t43)
-    _t46 = phi*_brushsym_sin_over(_t43, _t44)
-    _t47 = _t41*_t43
-    _t48 = numpy.sin(_t47)
-    _t49 = _brushsym_sin_over(_t47, _t48)
-    _t50 = numpy.cos(_t47)
-    return (_t39*(_t40*numpy.real(_t42) + _t46*(-_t44*x - _t45*y) + _t49*(-_t48*sigma_y + _t50*sigma_x)),
-            _t39*(_t40*numpy.imag(_t42) + _t46*(-_t44*y + _t45*x) + _t49*(_t48*sigma_x + _t50*sigma_y)),
-            _t39)
+    _t28 = chi_gamma*phi
+    _t29 = numpy.abs(_t28)
+    _t30 = _t29*(b - y*numpy.sign(_t28))
+    _t31 = _t28*y
+    _t32 = 1 - _t31
+    _t33 = chi_gamma*chi_gamma
+    _t34 = phi*phi
+    _t35 = _t29*b
+    _t36 = _t30*(-_t31 - _t35 + 2)/(_t33*_t34)
+    _t37 = numpy.sqrt(_t36 + x*x)
+    return (_brushsym_atan2c(_t29, _t30*x + _t32*_t36/(_t37 + x), _t32*(1 - _t35) + _t33*_t34*_t37*x),)
 
 
-def _exact_u_steady_rectangle_b9(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+def _exact_u_steady_rectangle_b9(x, y, phi, chi_gamma, b):
     """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)`` holds."""
-    _t53 = chi_gamma*phi
-    _t54 = numpy.abs(_t53)
-    _t55 = _t54*(b - y*numpy.sign(_t53))
-    _t56 = _t53*y
-    _t57 = 1 - _t56
-    _t58 = chi_gamma*chi_gamma
-    _t59 = phi*phi
-    _t60 = _t54*b
-    _t61 = numpy.sqrt(_t55*(-_t56 - _t60 + 2)/(_t58*_t59) + x*x)
-    _t62 = _brushsym_atan2c(_t54, _t55*x + _t57*(_t61 - x), _t57*(1 - _t60) + _t58*_t59*_t61*x)
-    _t63 = _t62*phi
-    _t64 = 1 - chi_gamma
-    _t65 = _brushsym_ediv(_t63, _t63*_t64)
-    _t66 = (1/2)*_t63
-    _t67 = numpy.sin(_t66)
-    _t68 = numpy.cos(_t66)
-    _t69 = phi*_brushsym_sin_over(_t66, _t67)
-    _t70 = _t64*_t66
-    _t71 = numpy.sin(_t70)
-    _t72 = _brushsym_sin_over(_t70, _t71)
-    _t73 = numpy.cos(_t70)
-    return (_t62*(_t63*numpy.real(_t65) + _t69*(-_t67*x - _t68*y) + _t72*(-_t71*sigma_y + _t73*sigma_x)),
-            _t62*(_t63*numpy.imag(_t65) + _t69*(-_t67*y + _t68*x) + _t72*(_t71*sigma_x + _t73*sigma_y)),
-            _t62)
+    _t40 = chi_gamma*phi
+    _t41 = numpy.abs(_t40)
+    _t42 = _t41*(b - y*numpy.sign(_t40))
+    _t43 = _t40*y
+    _t44 = 1 - _t43
+    _t45 = chi_gamma*chi_gamma
+    _t46 = phi*phi
+    _t47 = _t41*b
+    _t48 = numpy.sqrt(_t42*(-_t43 - _t47 + 2)/(_t45*_t46) + x*x)
+    return (_brushsym_atan2c(_t41, _t42*x + _t44*(_t48 - x), _t44*(1 - _t47) + _t45*_t46*_t48*x),)
 
 
-def _exact_u_steady_rectangle_b10(x, y, sigma_x, sigma_y, phi, chi_gamma, a):
+def _exact_u_steady_rectangle_b10(x, y, phi, chi_gamma, a):
     """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)`` does not hold."""
-    _t74 = chi_gamma*phi
-    _t75 = a - x
-    _t76 = _t74*y
-    _t77 = 1 - _t76
-    _t78 = chi_gamma*chi_gamma*phi*phi
-    _t79 = _t78*(a + x)
-    _t80 = numpy.sqrt(-_t75*_t79 + _t77*_t77)
-    _t81 = 1 - _t76
-    _t82 = _brushsym_atan2c(numpy.abs(_t74), _t75*(_t79*x/(_t80 + _t81) + _t81), _t77*_t80 + _t78*a*x)
-    _t83 = _t82*phi
-    _t84 = 1 - chi_gamma
-    _t85 = _brushsym_ediv(_t83, _t83*_t84)
-    _t86 = (1/2)*_t83
-    _t87 = numpy.sin(_t86)
-    _t88 = numpy.cos(_t86)
-    _t89 = phi*_brushsym_sin_over(_t86, _t87)
-    _t90 = _t84*_t86
-    _t91 = numpy.sin(_t90)
-    _t92 = _brushsym_sin_over(_t90, _t91)
-    _t93 = numpy.cos(_t90)
-    return (_t82*(_t83*numpy.real(_t85) + _t89*(-_t87*x - _t88*y) + _t92*(-_t91*sigma_y + _t93*sigma_x)),
-            _t82*(_t83*numpy.imag(_t85) + _t89*(-_t87*y + _t88*x) + _t92*(_t91*sigma_x + _t93*sigma_y)),
-            _t82)
+    _t49 = chi_gamma*phi
+    _t50 = a - x
+    _t51 = _t49*y
+    _t52 = 1 - _t51
+    _t53 = chi_gamma*chi_gamma*phi*phi
+    _t54 = _t53*(a + x)
+    _t55 = numpy.sqrt(-_t50*_t54 + _t52*_t52)
+    _t56 = 1 - _t51
+    return (_brushsym_atan2c(numpy.abs(_t49), _t50*(_t54*x/(_t55 + _t56) + _t56), _t52*_t55 + _t53*a*x),)
 
 
-def _exact_u_steady_rectangle_b8(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b, _at):
+def _exact_u_steady_rectangle_b8(x, y, phi, chi_gamma, a, b, _at):
     """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` does not hold."""
     _shape = _level_shape(_at)
-    _t51 = chi_gamma*phi
-    _t52 = numpy.abs(_t51)
-    _m2 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t52*(b - y*numpy.sign(_t51))*(-_t51*y - _t52*b + 2), _shape)
+    _t38 = chi_gamma*phi
+    _t39 = numpy.abs(_t38)
+    _m2 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t39*(b - y*numpy.sign(_t38))*(-_t38*y - _t39*b + 2), _shape)
     _r8_0 = numpy.empty(_shape)
-    _r8_1 = numpy.empty(_shape)
-    _r8_2 = numpy.empty(_shape)
     if _m2.any():
-        _r8_0[_m2], _r8_1[_m2], _r8_2[_m2] = _exact_u_steady_rectangle_b9(*_take(_m2, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        _r8_0[_m2], = _exact_u_steady_rectangle_b9(*_take(_m2, x, y, phi, chi_gamma, b))
     _not_m2 = ~_m2
     if _not_m2.any():
-        _r8_0[_not_m2], _r8_1[_not_m2], _r8_2[_not_m2] = _exact_u_steady_rectangle_b10(*_take(_not_m2, x, y, sigma_x, sigma_y, phi, chi_gamma, a))
-    return (_r8_0, _r8_1, _r8_2)
+        _r8_0[_not_m2], = _exact_u_steady_rectangle_b10(*_take(_not_m2, x, y, phi, chi_gamma, a))
+    return (_r8_0,)
 
 
-def _exact_u_steady_rectangle_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b, _at):
+def _exact_u_steady_rectangle_b6(x, y, phi, chi_gamma, a, b, _at):
     """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` does not hold."""
     _shape = _level_shape(_at)
-    _t27 = chi_gamma*phi
-    _t28 = numpy.abs(_t27)
-    _m1 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t28*(b - y*numpy.sign(_t27))*(-_t27*y - _t28*b + 2)), _shape)
+    _t26 = chi_gamma*phi
+    _t27 = numpy.abs(_t26)
+    _m1 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t27*(b - y*numpy.sign(_t26))*(-_t26*y - _t27*b + 2)), _shape)
     _r6_0 = numpy.empty(_shape)
-    _r6_1 = numpy.empty(_shape)
-    _r6_2 = numpy.empty(_shape)
     if _m1.any():
-        _r6_0[_m1], _r6_1[_m1], _r6_2[_m1] = _exact_u_steady_rectangle_b7(*_take(_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        _r6_0[_m1], = _exact_u_steady_rectangle_b7(*_take(_m1, x, y, phi, chi_gamma, b))
     _not_m1 = ~_m1
     if _not_m1.any():
-        _r6_0[_not_m1], _r6_1[_not_m1], _r6_2[_not_m1] = _exact_u_steady_rectangle_b8(*_take(_not_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                                      _Points(_at, _not_m1))
-    return (_r6_0, _r6_1, _r6_2)
+        _r6_0[_not_m1], = _exact_u_steady_rectangle_b8(*_take(_not_m1, x, y, phi, chi_gamma, a, b),
+                                                       _Points(_at, _not_m1))
+    return (_r6_0,)
 
 
 def _exact_u_steady_rectangle_eval(_shape, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
@@ -2335,15 +2261,27 @@ def _exact_u_steady_rectangle_eval(_shape, x, y, sigma_x, sigma_y, phi, chi_gamm
     _t0 = chi_gamma*phi
     _t1 = numpy.abs(_t0)
     _m0 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > _t1*(b + y*numpy.sign(_t0))*(-_t0*y + _t1*b + 2)), _shape)
-    ux = numpy.empty(_shape)
-    uy = numpy.empty(_shape)
-    Sigma = numpy.empty(_shape)
+    _v0 = numpy.empty(_shape)
     if _m0.any():
-        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_steady_rectangle_b5(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        _v0[_m0], = _exact_u_steady_rectangle_b5(*_take(_m0, x, y, phi, chi_gamma, b))
     _not_m0 = ~_m0
     if _not_m0.any():
-        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_steady_rectangle_b6(*_take(_not_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                                _Points(_shape, _not_m0))
+        _v0[_not_m0], = _exact_u_steady_rectangle_b6(*_take(_not_m0, x, y, phi, chi_gamma, a, b),
+                                                     _Points(_shape, _not_m0))
+    _t2 = _v0*phi
+    _t3 = _t2*(1 - chi_gamma)
+    _t4 = _brushsym_ediv(_t2, _t3)
+    _t5 = (1/2)*_t2
+    _t6 = numpy.sin(_t5)
+    _t7 = numpy.cos(_t5)
+    _t8 = phi*_brushsym_sin_over(_t5, _t6)
+    _t9 = (1/2)*_t3
+    _t10 = numpy.sin(_t9)
+    _t11 = _brushsym_sin_over(_t9, _t10)
+    _t12 = numpy.cos(_t9)
+    ux = _fit(_v0*(_t11*(-_t10*sigma_y + _t12*sigma_x) + _t2*numpy.real(_t4) + _t8*(-_t6*x - _t7*y)), _shape)
+    uy = _fit(_v0*(_t11*(_t10*sigma_x + _t12*sigma_y) + _t2*numpy.imag(_t4) + _t8*(-_t6*y + _t7*x)), _shape)
+    Sigma = _copy(_v0, _shape)
     return (ux, uy, Sigma)
 
 
@@ -2402,9 +2340,10 @@ def exact_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
        centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
     6. the outputs are finite.
 
-    ux, uy, Sigma are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b
-    + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))``,
+    Sigma is piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b +
+    y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))``,
     another elsewhere; each is evaluated only on its points.
+    The outputs are one expression in Sigma, computed first.
     """
     _shape, (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_steady_rectangle_args,
                                                                       (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))

@@ -176,3 +176,23 @@ def test_global_solution_raises_no_floating_point_warning(patch, clib):
     scale_u = np.max(np.hypot(got.ux, got.uy))
     assert np.max(np.hypot(cux - got.ux, cuy - got.uy)) <= 1e-13 * scale_u
     np.testing.assert_allclose(cS, got.Sigma, rtol=1e-13, atol=1e-18)
+
+
+def test_kernel_form_check_fails_on_a_wrong_form(monkeypatch):
+    """The check that the kernels' form (Sigma region by region, u^- computed once from it) is the
+    regular form: it passes, and fails when u^- in Sigma is wrong or a region differs."""
+    from brushsym.checks import reduce_to_zero
+
+    assert all(reduce_to_zero(e)[0] for e in A._in_sigma_residual("ellipse"))
+    right = A.regular_in_sigma
+    monkeypatch.setattr(A, "regular_in_sigma", lambda patch, params="paper": (
+        right(patch, params)[0], right(patch, params)[1] + sp.Matrix([S.x * A.SIGMA ** 2, 0])))
+    assert not all(reduce_to_zero(e)[0] for e in A._in_sigma_residual("ellipse"))
+
+    def other_region(patch, params="paper"):
+        Sig, uS = right(patch, params)
+        (e0, c0), rest = Sig.args[0], Sig.args[1:]
+        return sp.Piecewise((e0, S.x >= 0), *rest), uS
+
+    monkeypatch.setattr(A, "regular_in_sigma", other_region)
+    assert not all(reduce_to_zero(e)[0] for e in A._in_sigma_residual("ellipse"))

@@ -604,7 +604,7 @@ def test_helpers_are_written_only_when_used(generated):
     # one Ediv per point, held in one complex temporary, of which re and im are taken
     assert c.count("brushsym_ediv_(p2, q)") == 1 and "creal(_t" in c and "cimag(_t" in c
     assert open(mod.__file__).read().count("_brushsym_ediv(p2, q)") == 1
-    assert helpers.used_helpers(k.exprs) == ["sinc", "atan2c", "ediv_series", "ediv",
+    assert helpers.used_helpers(k.exprs) == ["sin_over", "atan2c", "ediv_series", "ediv",
                                              "double_double", "ellipse_depth"]
     # the NumPy module needs numpy only
     text = open(mod.__file__).read()
@@ -637,3 +637,44 @@ def test_math_is_used_as_in_the_docs(generated):
     assert helpers._ATAN_BOUND == "0.0001"
     assert "abs(P) >= 2.0" in helpers.EDIV_PY and "fabs(P) >= 2.0" in helpers.EDIV_C
     assert special.EDIV_SERIES_RADIUS == 2 and math.isclose(float(special.ATAN2C_SERIES_BOUND), 1e-4)
+
+
+def test_values_are_computed_once_and_blocks_give_one_evaluation(tmp_path):
+    """A Value (a Piecewise computed once, used by the outputs), in NumPy and C; the NumPy
+    evaluation in blocks of _CHUNK points equals one evaluation on every point, also for
+    broadcast arguments; a Piecewise output using a value is refused."""
+    from brushsym.codegen.spec import Value
+
+    t = sp.Symbol("t", real=True)
+    args = [Arg(p, "p", "p", "-"), Arg(q, "q", "q", "-")]
+    spec = KernelSpec(doc="d", args=args, values=[Value(t, sp.Piecewise((p * q, p > 0), (q - p, True)))],
+                      outputs=[Output("out", Sinc(t) + t * q, "o", "-"), Output("tt", t, "t", "-")],
+                      conditions=[], name="vals", claim_id="test.vals")
+    k = lower(spec)
+    mod = import_generated(tmp_path, [k], "values_numeric")
+    h, c = c_printer.render_library([k], generate.header([k], "t", "c"), "brushsym_numeric.h")
+    # one value, declared once and set by each of the two branches
+    assert sum(ln.strip().startswith("_v0 = ") for ln in c.splitlines()) == 2 and "double _v0 = NAN;" in c
+    (tmp_path / "brushsym_numeric.h").write_text(h)
+    (tmp_path / "brushsym_numeric.c").write_text(c)
+    lib = CLibrary(compile_library(tmp_path, srcdir=tmp_path), kernels=mod.KERNELS)
+    pv = np.linspace(-3, 3, 3 * mod._CHUNK + 17)
+    qv = np.cos(7 * pv)
+    tv = np.where(pv > 0, pv * qv, qv - pv)
+    want = np.where(tv != 0, np.sin(tv) / np.where(tv != 0, tv, 1), 1.0) + tv * qv
+    got = mod.vals(pv, qv)
+    np.testing.assert_array_equal(got.tt, tv)
+    np.testing.assert_allclose(got.out, want, rtol=1e-15, atol=1e-15)
+    np.testing.assert_array_equal(lib.call("vals", pv, qv)[0], got.out)
+    P, Q = pv[:300].reshape(300, 1), qv[:200].reshape(1, 200)  # 60000 points, broadcast
+    blocks = mod.vals(P, Q)
+    mod._CHUNK = 10 ** 9
+    whole = mod.vals(P, Q)
+    assert blocks.out.shape == (300, 200)
+    np.testing.assert_array_equal(blocks.out, whole.out)
+    np.testing.assert_array_equal(blocks.tt, whole.tt)
+    bad = KernelSpec(doc="d", args=args, values=[Value(t, sp.Piecewise((p * q, p > 0), (q - p, True)))],
+                     outputs=[Output("out", sp.Piecewise((t, q > 0), (0, True)), "o", "-")],
+                     conditions=[], name="bad", claim_id="test.bad")
+    with pytest.raises(GeneratorError, match="Piecewise using a value"):
+        lower(bad)

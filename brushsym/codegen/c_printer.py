@@ -340,7 +340,8 @@ class CKernelPrinter:
         L = [f"/* {k.name} at one point */"]
         L += _params_lines(f"static {'int' if calls else 'void'} {name}(", params, ")")
         L.append("{")
-        dests = [f"*{o.name}" for o in k.outputs]
+        dests = [v.name for v, _ in k.values] + [f"*{o.name}" for o in k.outputs]
+        L += [f"    double {v.name} = NAN; /* set by the branches below */" for v, _ in k.values]
         L += self.stmts(blk, dests, "    ")
         L += self.results(blk, dests, "    ")
         if calls:

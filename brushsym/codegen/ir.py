@@ -20,6 +20,9 @@ the same temporaries:
   used twice (``re`` and ``im`` of it) as one complex temporary;
 * every distinct application ``f(e1, ..., ek)`` of a callback function is an
   :class:`App`; its value is a result symbol (``_ic0_0``, ``_ic0_1``, ...);
+* a :class:`~brushsym.codegen.spec.Value` of the spec that is a ``Piecewise`` is
+  computed once per point, before the outputs, into ``_v<i>`` (its branches fill
+  its slot), and the outputs use that symbol (other values are substituted);
 * every condition and the outputs become :class:`Block` objects: a list of
   statements (:class:`Temp` from :func:`sympy.cse`, :class:`Call` of a
   callback, :class:`Branch` of a ``Piecewise``) and the result expressions.
@@ -169,14 +172,17 @@ class Kernel:
     checks: list  # Check, in order
     apps: list  # every App, kernel-wide
     exprs: list = dataclasses.field(default_factory=list)  # outputs and conditions, as lowered
+    values: list = dataclasses.field(default_factory=list)  # (plain symbol _v<i>, expr), in order
 
     def lower_outputs(self, available):
-        """The outputs as a Block; ``available`` maps application keys already
-        computed in the enclosing scope to their App (NumPy: those computed by
-        the checks; C: none, the checks run in separate loops)."""
+        """The values and the outputs as a Block (its results: one slot per value, filled by
+        its branches, then one per output); ``available`` maps application keys already
+        computed in the enclosing scope to their App (NumPy: those computed by the checks;
+        C: none, the checks run in separate loops)."""
         low = self._lowerer
         low.ntemp, low.nblock, low.nbranch = self._counters  # same names in both backends
-        return low.block([o.expr for o in self.outputs], dict(available))
+        return low.block([e for _, e in self.values] + [o.expr for o in self.outputs], dict(available),
+                         defined_here={s for s, _ in self.values})
 
     def check_apps(self):
         """Apps computed by the checks, in order (key -> App)."""
@@ -252,8 +258,9 @@ class _Lowerer:
             self.ntemp = max(self.ntemp, int(sym.name[2:]) + 1)
         return repl, reduced
 
-    def block(self, targets, available):
-        """Lower ``targets`` (expressions of the args) evaluated on one point set."""
+    def block(self, targets, available, defined_here=()):
+        """Lower ``targets`` (expressions of the args) evaluated on one point set;
+        ``defined_here``: symbols of values that branches of this block assign."""
         number = self.nblock
         self.nblock += 1
         direct, groups = {}, {}
@@ -347,7 +354,7 @@ class _Lowerer:
         for r in results:
             if r is not None:
                 used |= r.free_symbols
-        free = used - defined
+        free = used - defined - set(defined_here)
         argset = {s: i for i, s in enumerate(self.argsyms)}
         appsyms = {r: (a.number, a.cb_index, j) for a in self.apps.values()
                    for j, r in enumerate(a.results)}
@@ -400,12 +407,27 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
                                  f"of the Ediv applications")
         return rewrite_sinc(e)
 
+    # values: Piecewise ones are computed once (symbols _v<i>), others substituted
+    values, vmap = [], {}
+    for v in spec.values:
+        e = sp.sympify(v.expr).xreplace(vmap)
+        if isinstance(e, sp.Piecewise):
+            sym = sp.Symbol(f"_v{len(values)}")
+            values.append((sym, plain(e, f"value {v.symbol}")))
+            vmap[v.symbol] = sym
+        else:
+            vmap[v.symbol] = e
     outputs = []
     for o in spec.outputs:
         if not o.name.isidentifier():
             raise GeneratorError(f"{name}: bad output name {o.name!r}")
-        outputs.append(OutInfo(o.name, o.doc, o.unit, plain(o.expr, f"output {o.name}")))
+        e = sp.sympify(o.expr).xreplace(vmap)
+        if isinstance(e, sp.Piecewise) and e.free_symbols & {s for s, _ in values}:
+            raise GeneratorError(f"{name}: output {o.name} is a Piecewise using a value; write "
+                                 f"it as one expression in the value")
+        outputs.append(OutInfo(o.name, o.doc, o.unit, plain(e, f"output {o.name}")))
     k = Kernel(spec, name, spec.claim_id, module, args, outputs, list(spec.callbacks), [], [])
+    k.values = values
     low = _Lowerer(k, funcs)
     k._lowerer = low
     # conditions: the spec's, in order, preceded by those the assumptions of the
@@ -433,7 +455,7 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
         covered = any(_implies_sign(e, sym, a.original) for e in stated)
         if not covered:
             implied.append((rel, f"{txt} ({a.doc}; assumed by the derivation)", None, True))
-    k.exprs = [o.expr for o in outputs] + [e for e, *_ in implied + conds]
+    k.exprs = [e for _, e in values] + [o.expr for o in outputs] + [e for e, *_ in implied + conds]
     available = {}
     for idx, (e, text, eq, imp) in enumerate(implied + conds):
         blk = low.block([e], available)

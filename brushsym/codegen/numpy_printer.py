@@ -26,6 +26,7 @@ identical local class otherwise.
 
 from __future__ import annotations
 
+import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
 from . import helpers
@@ -256,7 +257,8 @@ def _chunked(fn, shape, args):
 
 def _take(mask, *values):
     """The ``values`` on the points where ``mask`` holds (scalars stay scalars)."""
-    return [v if v.ndim == 0 else numpy.broadcast_to(v, mask.shape)[mask] for v in values]
+    return [v if v.ndim == 0 else (v if v.shape == mask.shape else numpy.broadcast_to(v, mask.shape))[mask]
+            for v in values]
 
 
 def _fit(v, shape):
@@ -378,11 +380,17 @@ def _docstring(k: Kernel, out_block: Block) -> str:
     branches = [st for st in out_block.stmts if isinstance(st, Branch)]
     if branches:
         L.append("")
+        slot_names = [str(v.symbol) for v in k.spec.values if isinstance(sp.sympify(v.expr), sp.Piecewise)]
+        slot_names += [o.name for o in k.outputs]
         for br in branches:
-            names = ", ".join(k.outputs[s].name for s in br.slots)
+            names = ", ".join(slot_names[s] for s in br.slots)
             verb = "are" if len(br.slots) > 1 else "is"
             L += wrap(f"{names} {verb} piecewise: one expression where ``{br.text}``, "
                       f"another elsewhere; each is evaluated only on its points.", "")
+        if k.values:
+            used = ", ".join(str(v.symbol) for v in k.spec.values
+                             if isinstance(sp.sympify(v.expr), sp.Piecewise))
+            L += wrap(f"The outputs are one expression in {used}, computed first.", "")
     return "\n".join(L)
 
 
@@ -484,14 +492,16 @@ class NumPyKernelPrinter:
                                                   repr(c.equation), "_shape",
                                                   *[f"({lab!r}, {nm})" for lab, nm in vals]])
         L.append("    # outputs")
-        dests = {i: o.name for i, o in enumerate(k.outputs)}
+        nv = len(k.values)
+        dests = {i: v.name for i, (v, _) in enumerate(k.values)}
+        dests.update({nv + i: o.name for i, o in enumerate(k.outputs)})
         body = []
         for st in out_block.stmts:
             body += self._stmt_lines(st, "_shape", "_shape", dests, "    ")
         for i, r in enumerate(out_block.results):
-            if r is None:
+            if r is None or i < nv:
                 continue
-            o = k.outputs[i]
+            o = k.outputs[i - nv]
             fresh = not (r.is_Symbol and not r.name.startswith("_t")) and not r.is_Number
             body.append(f"    {o.name} = {'_fit' if fresh else '_copy'}({pyexpr(r)}, _shape)")
         onames = _tuple([o.name for o in k.outputs])

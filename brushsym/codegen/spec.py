@@ -61,6 +61,17 @@ class Condition:
 
 
 @dataclasses.dataclass
+class Value:
+    """An intermediate value, a ``Piecewise`` in the args, computed once per point before the
+    outputs, which use it through ``symbol`` (e.g. Sigma(x) region by region, and the outputs
+    as one expression in Sigma: the regions select Sigma only, not the whole outputs).  An
+    output using it must not itself be a ``Piecewise``."""
+
+    symbol: sp.Symbol
+    expr: sp.Expr
+
+
+@dataclasses.dataclass
 class KernelSpec:
     doc: str
     args: list
@@ -69,3 +80,4 @@ class KernelSpec:
     callbacks: list = dataclasses.field(default_factory=list)
     name: str | None = None
     claim_id: str | None = None
+    values: list = dataclasses.field(default_factory=list)  # Value, in order
