@@ -3,8 +3,8 @@
 :func:`reference_values` evaluates the outputs of a
 :class:`~brushsym.codegen.spec.KernelSpec` at given points with mpmath
 (``evalf`` at ``dps`` digits): each double input is turned into the exact
-rational it represents, the callback functions are replaced by SymPy
-expressions, and ``Piecewise`` is decided exactly.  The generated evaluators
+rational it represents, the values of the spec are substituted, the callback
+functions are replaced by SymPy expressions, and ``Piecewise`` is decided exactly.  The generated evaluators
 are tested against these values.
 """
 
@@ -29,7 +29,9 @@ def reference_values(spec, values, callbacks=None, dps=50):
     flat = [a.ravel() for a in arrays]
     exprs = []
     for o in spec.outputs:
-        e = o.expr
+        e = sp.sympify(o.expr)
+        for v in reversed(getattr(spec, "values", [])):  # the values' expressions (later ones may
+            e = e.xreplace({v.symbol: v.expr})            # use earlier ones)
         for cb in spec.callbacks:
             fn = callbacks[cb.name]
             for j, f in enumerate(cb.functions):
