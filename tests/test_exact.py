@@ -186,8 +186,8 @@ def test_kernel_form_check_fails_on_a_wrong_form(monkeypatch):
     assert all(reduce_to_zero(e)[0] for e in A._in_sigma_residual("ellipse"))
     right = A.regular_in_sigma
     monkeypatch.setattr(A, "regular_in_sigma", lambda patch, params="paper": (
-        right(patch, params)[0], right(patch, params)[1] + sp.Matrix([S.x * A.SIGMA ** 2, 0])))
-    assert not all(reduce_to_zero(e)[0] for e in A._in_sigma_residual("ellipse"))
+        right(patch, params)[0], right(patch, params)[1] + sp.Matrix([S.sigma_x, 0])))
+    assert not reduce_to_zero(A._in_sigma_residual("ellipse")[0])[0]
 
     def other_region(patch, params="paper"):
         Sig, uS = right(patch, params)
