@@ -110,6 +110,25 @@ def test_identities_of_the_algorithms_are_exact():
     assert not reduce_to_zero(sp.expand(reflection(3).rewrite(sp.exp)))[0]
 
 
+def test_parity_split_of_the_divided_differences_is_exact():
+    """The scheme of the printed series: F(x) = Fe(x^2) + x Fo(x^2) gives
+    F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u^2, V = v^2; a wrong
+    combination fails."""
+    uu, vv, t = sp.symbols("u v t")
+    cs = sp.symbols("c0:9")
+    F = sum(c * t ** k for k, c in enumerate(cs))
+    Fe = sum(cs[k] * t ** (k // 2) for k in range(0, 9, 2))
+    Fo = sum(cs[k] * t ** (k // 2) for k in range(1, 9, 2))
+
+    def dd(f, a, b):
+        return sp.cancel((f.subs(t, a) - f.subs(t, b)) / (a - b))
+
+    U, V = uu ** 2, vv ** 2
+    split = (uu + vv) * (dd(Fe, U, V) + uu * dd(Fo, U, V)) + Fo.subs(t, V)
+    assert sp.expand(dd(F, uu, vv) - split) == 0
+    assert sp.expand(dd(F, uu, vv) - (split - Fo.subs(t, V) + Fo.subs(t, U))) != 0
+
+
 def test_series_coefficients_are_those_of_the_closed_forms():
     # atan(t)/t, and the truncation error (far) below 2**-53 relative for |t| <= 1e-4
     t = sp.Symbol("t")
@@ -585,7 +604,7 @@ def test_helpers_are_written_only_when_used(generated):
     # one Ediv per point, held in one complex temporary, of which re and im are taken
     assert c.count("brushsym_ediv_(p2, q)") == 1 and "creal(_t" in c and "cimag(_t" in c
     assert open(mod.__file__).read().count("_brushsym_ediv(p2, q)") == 1
-    assert helpers.used_helpers(k.exprs) == ["sinc", "atan2c", "ediv_series", "ediv",
+    assert helpers.used_helpers(k.exprs) == ["sin_over", "atan2c", "ediv_series", "ediv",
                                              "double_double", "ellipse_depth"]
     # the NumPy module needs numpy only
     text = open(mod.__file__).read()
@@ -618,3 +637,44 @@ def test_math_is_used_as_in_the_docs(generated):
     assert helpers._ATAN_BOUND == "0.0001"
     assert "abs(P) >= 2.0" in helpers.EDIV_PY and "fabs(P) >= 2.0" in helpers.EDIV_C
     assert special.EDIV_SERIES_RADIUS == 2 and math.isclose(float(special.ATAN2C_SERIES_BOUND), 1e-4)
+
+
+def test_values_are_computed_once_and_blocks_give_one_evaluation(tmp_path):
+    """A Value (a Piecewise computed once, used by the outputs), in NumPy and C; the NumPy
+    evaluation in blocks of _CHUNK points equals one evaluation on every point, also for
+    broadcast arguments; a Piecewise output using a value is refused."""
+    from brushsym.codegen.spec import Value
+
+    t = sp.Symbol("t", real=True)
+    args = [Arg(p, "p", "p", "-"), Arg(q, "q", "q", "-")]
+    spec = KernelSpec(doc="d", args=args, values=[Value(t, sp.Piecewise((p * q, p > 0), (q - p, True)))],
+                      outputs=[Output("out", Sinc(t) + t * q, "o", "-"), Output("tt", t, "t", "-")],
+                      conditions=[], name="vals", claim_id="test.vals")
+    k = lower(spec)
+    mod = import_generated(tmp_path, [k], "values_numeric")
+    h, c = c_printer.render_library([k], generate.header([k], "t", "c"), "brushsym_numeric.h")
+    # one value, declared once and set by each of the two branches
+    assert sum(ln.strip().startswith("_v0 = ") for ln in c.splitlines()) == 2 and "double _v0 = NAN;" in c
+    (tmp_path / "brushsym_numeric.h").write_text(h)
+    (tmp_path / "brushsym_numeric.c").write_text(c)
+    lib = CLibrary(compile_library(tmp_path, srcdir=tmp_path), kernels=mod.KERNELS)
+    pv = np.linspace(-3, 3, 3 * mod._CHUNK + 17)
+    qv = np.cos(7 * pv)
+    tv = np.where(pv > 0, pv * qv, qv - pv)
+    want = np.where(tv != 0, np.sin(tv) / np.where(tv != 0, tv, 1), 1.0) + tv * qv
+    got = mod.vals(pv, qv)
+    np.testing.assert_array_equal(got.tt, tv)
+    np.testing.assert_allclose(got.out, want, rtol=1e-15, atol=1e-15)
+    np.testing.assert_array_equal(lib.call("vals", pv, qv)[0], got.out)
+    P, Q = pv[:300].reshape(300, 1), qv[:200].reshape(1, 200)  # 60000 points, broadcast
+    blocks = mod.vals(P, Q)
+    mod._CHUNK = 10 ** 9
+    whole = mod.vals(P, Q)
+    assert blocks.out.shape == (300, 200)
+    np.testing.assert_array_equal(blocks.out, whole.out)
+    np.testing.assert_array_equal(blocks.tt, whole.tt)
+    bad = KernelSpec(doc="d", args=args, values=[Value(t, sp.Piecewise((p * q, p > 0), (q - p, True)))],
+                     outputs=[Output("out", sp.Piecewise((t, q > 0), (0, True)), "o", "-")],
+                     conditions=[], name="bad", claim_id="test.bad")
+    with pytest.raises(GeneratorError, match="Piecewise using a value"):
+        lower(bad)
