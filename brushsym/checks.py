@@ -437,3 +437,45 @@ class NumericCompare(Check):
             detail += f" at {worst_pt}"
         return ok, ("confirmed numerically" if ok else "FAILED"), detail, {
             "points": len(pts), "dps": self.dps, "worst": float(worst), "seed": self.seed}
+
+
+class NumericAgree(NumericCompare):
+    """Two independent computations agree (e.g. a quadrature in characteristic
+    coordinates and a direct quadrature over the patch): ``lhs(point)`` and
+    ``reference(point)`` are callables receiving a ``{symbol: mpf}`` dict inside
+    ``mpmath.workdps(dps)``, evaluated at ``n`` seeded points of ``domain`` (or at
+    the given list ``points``, when one is given).  Errors as in
+    :class:`NumericCompare`."""
+
+    def __init__(self, name, lhs, reference, domain: Domain | None = None, n=4, dps=30, tol=None,
+                 rel=False, seed=20220103, points=None, note=""):
+        super().__init__(name, None, reference, domain, n=n, dps=dps, tol=tol, rel=rel, seed=seed,
+                         note=note)
+        self.lhs, self.points = lhs, points
+
+    def _run(self):
+        pts = list(self.points) if self.points is not None else self.domain.sample(self.n, self.seed)
+        worst, worst_pt = mpmath.mpf(0), None
+        with mpmath.workdps(self.dps):
+            for p in pts:
+                mp = {z: mpmath.mpf(v) for z, v in p.items()}
+                got = [mpmath.mpmathify(v) for v in self.lhs(mp)]
+                ref = [mpmath.mpmathify(v) for v in self.reference(mp)]
+                if len(got) != len(ref):
+                    raise ValueError("the two computations differ in length")
+                err = max(abs(g - r) for g, r in zip(got, ref))
+                if self.rel:
+                    err = err / max(max(abs(r) for r in ref), mpmath.mpf(10) ** (-self.dps))
+                if not mpmath.isfinite(err):
+                    return False, "FAILED", f"non-finite value at {p}", {}
+                if err > worst:
+                    worst, worst_pt = err, p
+        ok = worst <= self.tol
+        kind = "relative" if self.rel else "absolute"
+        where = "given points" if self.points is not None else f"seeded points (seed {self.seed})"
+        detail = (f"{len(pts)} {where}, {self.dps} digits: worst {kind} difference "
+                  f"{mpmath.nstr(worst, 3)} (tolerance {mpmath.nstr(self.tol, 2)})")
+        if not ok:
+            detail += f" at {worst_pt}"
+        return ok, ("confirmed numerically" if ok else "FAILED"), detail, {
+            "points": len(pts), "dps": self.dps, "worst": float(worst)}

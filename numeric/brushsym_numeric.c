@@ -9,6 +9,8 @@
  *   classic_u_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_ellipse: classic.ellipse.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
+ *   exact_forces_ellipse_density: exact.ellipse.forces (brushsym.derivations.appA_exact_forces)
+ *   exact_forces_rectangle_density: exact.rectangle.forces (brushsym.derivations.appA_exact_forces)
  *   exact_u_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
@@ -217,6 +219,23 @@ static inline double brushsym_ellipse_depth_(double x, double y, double a, doubl
         const double quot = (s2 + ((e1 + e2) + ((l1 - l2) - l3))) / h1;
         return quot - quot * (l1 / h1);
     }
+}
+
+/* the lesser / greater of a and b, NaN if either is NaN (as numpy.minimum, numpy.maximum) */
+static inline double brushsym_min_(double a, double b)
+{
+    return (a < b || isnan(a)) ? a : b;
+}
+
+static inline double brushsym_max_(double a, double b)
+{
+    return (a > b || isnan(a)) ? a : b;
+}
+
+/* the sign of x as a double: -1, 0 (x itself), 1, NaN for NaN (as numpy.sign) */
+static inline double brushsym_sign_(double x)
+{
+    return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : x);
 }
 
 const char *brushsym_strerror(int code)
@@ -1077,6 +1096,517 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
         if (!isfinite(uy[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
                                   "condition finite output uy (lateral deflection u_y^-, m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* exact_forces_ellipse_density */
+/* ------------------------------------------------------------------------ */
+
+/* k > 0 (bristle stiffness, K_t positive definite), Eq. (8) */
+static int exact_forces_ellipse_density_check0_(double k)
+{
+    return k > 0;
+}
+
+/* a > 0 (semilength of the patch), Eq. (65) */
+static int exact_forces_ellipse_density_check1_(double a)
+{
+    return a > 0;
+}
+
+/* b > 0 (semiwidth of the patch), Eq. (65) */
+static int exact_forces_ellipse_density_check2_(double b)
+{
+    return b > 0;
+}
+
+/* b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) */
+static int exact_forces_ellipse_density_check3_(double phi, double chi_gamma, double b)
+{
+    return b*fabs(chi_gamma*phi) < 1;
+}
+
+/* a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69) */
+static int exact_forces_ellipse_density_check4_(double phi, double chi_gamma, double a, double b)
+{
+    return (a*a - (b*b))*fabs(chi_gamma*phi) <= b;
+}
+
+/* |t| <= 1, |tau| <= 1 (Gauss variables) */
+static int exact_forces_ellipse_density_check5_(double t, double tau)
+{
+    return (fabs(t) <= 1) && (fabs(tau) <= 1);
+}
+
+/* exact_forces_ellipse_density at one point */
+static void exact_forces_ellipse_density_point_(double t, double tau, double sigma_x,
+                                                double sigma_y, double phi, double chi_gamma,
+                                                double k, double a, double b, double *Fx,
+                                                double *Fy, double *Mz)
+{
+    const double _t0 = tau + 1;
+    const double _t1 = chi_gamma*phi;
+    const double _t2 = BRUSHSYM_PI*((1.0/2.0)*t + 1.0/2.0);
+    const double _t3 = sin(_t2);
+    const double _t4 = _t3*a;
+    const double _t5 = cos(_t2);
+    const double _t6 = _t5*b;
+    const double _t7 = brushsym_atan2c_(fabs(_t1), _t4, _t1*_t6 + 1);
+    const double _t8 = _t0*_t7;
+    const double _t9 = _t8*phi;
+    const double _t10 = 1 - chi_gamma;
+    const double _Complex _t11 = brushsym_ediv_(_t9, _t10*_t9);
+    const double _t12 = (1.0/2.0)*_t9;
+    const double _t13 = _t10*_t12;
+    const double _t14 = brushsym_sinc_(_t13);
+    const double _t15 = cos(_t13);
+    const double _t16 = sin(_t13);
+    const double _t17 = cos(_t12);
+    const double _t18 = _t1*_t8;
+    const double _t19 = sin(_t18);
+    const double _t20 = cos(_t18);
+    const double _t21 = (1.0/2.0)*_t18;
+    const double _t22 = _t8*brushsym_sinc_(_t21);
+    const double _t23 = _t19*_t4 + _t20*_t6 - _t22*sin(_t21);
+    const double _t24 = sin(_t12);
+    const double _t25 = -_t19*_t6 + _t20*_t3*a - _t22*cos(_t21);
+    const double _t26 = phi*brushsym_sinc_(_t12);
+    const double _t27 = _t14*(_t15*sigma_x - _t16*sigma_y) + _t26*(_t17*_t23 - _t24*_t25) + _t9*creal(_t11);
+    const double _t28 = (1.0/2.0)*BRUSHSYM_PI*_t3*(-_t1*_t5*(a*a - (b*b)) + b);
+    const double _t29 = _t0*_t28*_t7*_t7*k;
+    const double _t30 = -_t23;
+    const double _t31 = _t14*(_t15*sigma_y + _t16*sigma_x) + _t26*(_t17*_t25 - _t24*_t30) + _t9*cimag(_t11);
+    *Fx = _t27*_t29;
+    *Fy = _t29*_t31;
+    *Mz = _t28*_t7*(_t0*_t25*_t31*_t7*k - _t27*_t30*_t8*k);
+}
+
+/* exact_forces_ellipse_density: the message of each test of exact_forces_ellipse_density_tests0_, in order */
+static const char *const exact_forces_ellipse_density_tests0_message[] = {
+    "condition t finite violated",
+    "condition tau finite violated",
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition chi_gamma finite violated",
+    "condition k finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition k > 0 (bristle stiffness, K_t positive definite) violated, Eq. (8)",
+    "condition a > 0 (semilength of the patch) violated, Eq. (65)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
+    "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)",
+    "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3) violated, Eq. (69)",
+    "condition |t| <= 1, |tau| <= 1 (Gauss variables) violated"
+};
+
+/* exact_forces_ellipse_density at one point, every argument finite and 6 conditions calling no
+   callback: the number (1-based) of the first failing test, or 0 */
+static int exact_forces_ellipse_density_tests0_(double t, double tau, double sigma_x,
+                                                double sigma_y, double phi, double chi_gamma,
+                                                double k, double a, double b)
+{
+    if (!isfinite(t))
+        return 1;
+    if (!isfinite(tau))
+        return 2;
+    if (!isfinite(sigma_x))
+        return 3;
+    if (!isfinite(sigma_y))
+        return 4;
+    if (!isfinite(phi))
+        return 5;
+    if (!isfinite(chi_gamma))
+        return 6;
+    if (!isfinite(k))
+        return 7;
+    if (!isfinite(a))
+        return 8;
+    if (!isfinite(b))
+        return 9;
+    if (!exact_forces_ellipse_density_check0_(k))
+        return 10;
+    if (!exact_forces_ellipse_density_check1_(a))
+        return 11;
+    if (!exact_forces_ellipse_density_check2_(b))
+        return 12;
+    if (!exact_forces_ellipse_density_check3_(phi, chi_gamma, b))
+        return 13;
+    if (!exact_forces_ellipse_density_check4_(phi, chi_gamma, a, b))
+        return 14;
+    if (!exact_forces_ellipse_density_check5_(t, tau))
+        return 15;
+    return 0;
+}
+
+/* exact_forces_ellipse_density: see brushsym_numeric.h */
+int brushsym_exact_forces_ellipse_density(size_t n, const double *t, const double *tau,
+                                          const double *sigma_x, const double *sigma_y,
+                                          const double *phi, const double *chi_gamma,
+                                          const double *k, const double *a, const double *b,
+                                          double *Fx, double *Fy, double *Mz, brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!t || !tau || !sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b ||
+                  !Fx || !Fy || !Mz))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* every argument finite and 6 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = exact_forces_ellipse_density_tests0_(t[i], tau[i], sigma_x[i], sigma_y[i],
+                                                           phi[i], chi_gamma[i], k[i], a[i], b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 9 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              exact_forces_ellipse_density_tests0_message[bad - 1]);
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        exact_forces_ellipse_density_point_(t[i], tau[i], sigma_x[i], sigma_y[i], phi[i],
+                                            chi_gamma[i], k[i], a[i], b[i], &Fx[i], &Fy[i],
+                                            &Mz[i]);
+        if (!isfinite(Fx[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Fx (integrand of the longitudinal force, N) violated");
+        if (!isfinite(Fy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Fy (integrand of the lateral force, N) violated");
+        if (!isfinite(Mz[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Mz (integrand of the moment about the contact centre, N m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* exact_forces_rectangle_density */
+/* ------------------------------------------------------------------------ */
+
+/* k > 0 (bristle stiffness, K_t positive definite), Eq. (8) */
+static int exact_forces_rectangle_density_check0_(double k)
+{
+    return k > 0;
+}
+
+/* a > 0 (semilength of the patch), Eq. (55) */
+static int exact_forces_rectangle_density_check1_(double a)
+{
+    return a > 0;
+}
+
+/* b > 0 (semiwidth of the patch), Eq. (55) */
+static int exact_forces_rectangle_density_check2_(double b)
+{
+    return b > 0;
+}
+
+/* b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) */
+static int exact_forces_rectangle_density_check3_(double phi, double chi_gamma, double b)
+{
+    return b*fabs(chi_gamma*phi) < 1;
+}
+
+/* |t| <= 1, |tau| <= 1 (Gauss variables) */
+static int exact_forces_rectangle_density_check4_(double t, double tau)
+{
+    return (fabs(t) <= 1) && (fabs(tau) <= 1);
+}
+
+/* exact_forces_rectangle_density at one point */
+static void exact_forces_rectangle_density_point_(double t, double tau, double sigma_x,
+                                                  double sigma_y, double phi, double chi_gamma,
+                                                  double k, double a, double b, double *Fx,
+                                                  double *Fy, double *Mz)
+{
+    const double _t0 = chi_gamma*phi;
+    const double _t1 = fabs(_t0);
+    const double _t2 = sqrt(b);
+    const double _t3 = t + 1;
+    const double _t4 = a*a;
+    const double _t5 = 4*b;
+    const double _t6 = brushsym_max_(_t1, _t5/_t4);
+    const double _t7 = 1.0/sqrt(_t6);
+    const double _t8 = _t2*_t3*_t7;
+    const double _t9 = _t1*b;
+    const double _t10 = 1 - _t9;
+    const double _t11 = brushsym_atan2c_(_t1, _t8, _t10);
+    const double _t12 = tau + 1;
+    const double _t13 = _t12*phi;
+    const double _t14 = _t11*_t13;
+    const double _t15 = 1 - chi_gamma;
+    const double _Complex _t16 = brushsym_ediv_(_t14, _t14*_t15);
+    const double _t17 = (1.0/2.0)*_t14;
+    const double _t18 = _t15*_t17;
+    const double _t19 = brushsym_sinc_(_t18);
+    const double _t20 = cos(_t18);
+    const double _t21 = sin(_t18);
+    const double _t22 = cos(_t17);
+    const double _t23 = _t11*_t12;
+    const double _t24 = _t0*_t23;
+    const double _t25 = cos(_t24);
+    const double _t26 = brushsym_sign_(_t0);
+    const double _t27 = _t26 - fabs(_t26) + 1;
+    const double _t28 = _t27*b;
+    const double _t29 = sin(_t24);
+    const double _t30 = (1.0/2.0)*_t24;
+    const double _t31 = _t23*brushsym_sinc_(_t30);
+    const double _t32 = -_t2*_t29*_t3*_t7 + _t25*_t28 + _t31*sin(_t30);
+    const double _t33 = sin(_t17);
+    const double _t34 = _t25*_t8 + _t28*_t29 - _t31*cos(_t30);
+    const double _t35 = phi*brushsym_sinc_(_t17);
+    const double _t36 = _t14*creal(_t16) + _t19*(_t20*sigma_x - _t21*sigma_y) + _t35*(-_t22*_t32 - _t33*_t34);
+    const double _t37 = _t12*k;
+    const double _t38 = 1.0/_t6;
+    const double _t39 = _t3*_t9;
+    const double _t40 = _t38*_t39;
+    const double _t41 = _t11*_t11*_t37*_t40;
+    const double _t42 = chi_gamma*chi_gamma*phi*phi;
+    const double _t43 = _t9 + 1;
+    const double _t44 = -(_t43*_t43);
+    const double _t45 = brushsym_min_(b, _t1*_t4/(_t43 + sqrt(brushsym_max_(0, -_t4*_t42 - _t44))) - b);
+    const double _t46 = (1.0/2.0)*_t3;
+    const double _t47 = _t45 + _t46*(-_t45 + b);
+    const double _t48 = -_t1*_t47 + 1;
+    const double _t49 = brushsym_atan2c_(_t1, a, _t48);
+    const double _t50 = _t13*_t49;
+    const double _Complex _t51 = brushsym_ediv_(_t50, _t15*_t50);
+    const double _t52 = (1.0/2.0)*_t50;
+    const double _t53 = _t15*_t52;
+    const double _t54 = brushsym_sinc_(_t53);
+    const double _t55 = cos(_t53);
+    const double _t56 = sin(_t53);
+    const double _t57 = cos(_t52);
+    const double _t58 = _t12*_t49;
+    const double _t59 = _t0*_t58;
+    const double _t60 = sin(_t59);
+    const double _t61 = cos(_t59);
+    const double _t62 = _t27*_t47;
+    const double _t63 = (1.0/2.0)*_t59;
+    const double _t64 = _t58*brushsym_sinc_(_t63);
+    const double _t65 = -_t60*a + _t61*_t62 + _t64*sin(_t63);
+    const double _t66 = sin(_t52);
+    const double _t67 = _t60*_t62 + _t61*a - _t64*cos(_t63);
+    const double _t68 = phi*brushsym_sinc_(_t52);
+    const double _t69 = _t50*creal(_t51) + _t54*(_t55*sigma_x - _t56*sigma_y) + _t68*(-_t57*_t65 - _t66*_t67);
+    const double _t70 = _t48*(-(1.0/2.0)*_t45 + (1.0/2.0)*b);
+    const double _t71 = _t37*_t49*_t49*_t70;
+    const double _t72 = _t38*_t5;
+    const double _t73 = brushsym_max_(0, _t4 - _t72);
+    const double _t74 = sqrt(_t73);
+    const double _t75 = (1.0/2.0)*_t74;
+    const double _t76 = _t3*_t75;
+    const double _t77 = sqrt((1.0/4.0)*_t3*_t3*_t73 + _t72);
+    const double _t78 = brushsym_atan2c_(_t1, _t39*_t74 + _t43*_t72/(_t76 + _t77), _t10*_t43 + _t42*_t76*_t77);
+    const double _t79 = _t13*_t78;
+    const double _t80 = (1.0/4.0)*_t79;
+    const double _t81 = sin(_t80);
+    const double _t82 = -_t27;
+    const double _t83 = _t0*_t12;
+    const double _t84 = (1.0/2.0)*_t78;
+    const double _t85 = _t83*_t84;
+    const double _t86 = sin(_t85);
+    const double _t87 = cos(_t85);
+    const double _t88 = (1.0/4.0)*_t83;
+    const double _t89 = _t78*_t88;
+    const double _t90 = _t12*_t84;
+    const double _t91 = _t90*brushsym_sinc_(_t89);
+    const double _t92 = _t91*cos(_t89);
+    const double _t93 = -_t76*_t87 + _t82*_t86*b - _t92;
+    const double _t94 = cos(_t80);
+    const double _t95 = _t82*b;
+    const double _t96 = _t91*sin(_t89);
+    const double _t97 = _t76*_t86 + _t87*_t95 + _t96;
+    const double _t98 = phi*brushsym_sinc_(_t80);
+    const double _t99 = _t15*_t80;
+    const double _t100 = brushsym_sinc_(_t99);
+    const double _t101 = cos(_t99);
+    const double _t102 = sin(_t99);
+    const double _t103 = (1.0/2.0)*_t79;
+    const double _Complex _t104 = brushsym_ediv_(_t103, _t103*_t15);
+    const double _t105 = _t100*(_t101*sigma_x - _t102*sigma_y) + _t103*creal(_t104);
+    const double _t106 = _t105 + _t98*(-_t81*_t93 - _t94*_t97);
+    const double _t107 = _t1*_t3*_t73;
+    const double _t108 = (1.0/16.0)*_t107*_t37*_t78*_t78;
+    const double _t109 = _t28*_t86 + _t77*_t87 - _t92;
+    const double _t110 = _t28*_t87 - _t77*_t86 + _t96;
+    const double _t111 = _t105 + _t98*(-_t109*_t81 - _t110*_t94);
+    const double _t112 = _t46*(-_t74 + a) + _t74;
+    const double _t113 = _t112*_t42;
+    const double _t114 = -(_t112*_t112) + _t4;
+    const double _t115 = 1.0/(_t43 + sqrt(-_t114*_t42 - _t44));
+    const double _t116 = _t1*_t114*_t115 - b;
+    const double _t117 = _t1*_t116;
+    const double _t118 = brushsym_atan2c_(_t1, _t114*_t115*(_t113 + _t43*(-_t117 + _t9 + 2)/(_t112 + a)), _t113*a + _t43*(1 - _t117));
+    const double _t119 = _t118*_t13;
+    const double _t120 = (1.0/4.0)*_t119;
+    const double _t121 = sin(_t120);
+    const double _t122 = (1.0/2.0)*_t118;
+    const double _t123 = _t122*_t83;
+    const double _t124 = sin(_t123);
+    const double _t125 = -_t112;
+    const double _t126 = cos(_t123);
+    const double _t127 = _t118*_t88;
+    const double _t128 = _t12*_t122;
+    const double _t129 = _t128*brushsym_sinc_(_t127);
+    const double _t130 = -_t129*cos(_t127);
+    const double _t131 = _t124*_t95 + _t125*_t126 + _t130;
+    const double _t132 = cos(_t120);
+    const double _t133 = _t129*sin(_t127);
+    const double _t134 = -_t124*_t125 + _t126*_t95 + _t133;
+    const double _t135 = phi*brushsym_sinc_(_t120);
+    const double _t136 = _t120*_t15;
+    const double _t137 = brushsym_sinc_(_t136);
+    const double _t138 = cos(_t136);
+    const double _t139 = sin(_t136);
+    const double _t140 = (1.0/2.0)*_t119;
+    const double _Complex _t141 = brushsym_ediv_(_t140, _t140*_t15);
+    const double _t142 = _t137*(_t138*sigma_x - _t139*sigma_y) + _t140*creal(_t141);
+    const double _t143 = _t135*(-_t121*_t131 - _t132*_t134) + _t142;
+    const double _t144 = _t1*_t112*(-_t75 + (1.0/2.0)*a);
+    const double _t145 = (1.0/4.0)*_t118*_t118*_t144*_t37;
+    const double _t146 = _t116*_t27;
+    const double _t147 = -_t124*a + _t126*_t146 + _t133;
+    const double _t148 = _t124*_t146 + _t126*a + _t130;
+    const double _t149 = _t135*(-_t121*_t148 - _t132*_t147) + _t142;
+    const double _t150 = _t14*cimag(_t16) + _t19*(_t20*sigma_y + _t21*sigma_x) + _t35*(_t22*_t34 - _t32*_t33);
+    const double _t151 = _t50*cimag(_t51) + _t54*(_t55*sigma_y + _t56*sigma_x) + _t68*(_t57*_t67 - _t65*_t66);
+    const double _t152 = _t100*(_t101*sigma_y + _t102*sigma_x) + _t103*cimag(_t104);
+    const double _t153 = _t152 + _t98*(-_t81*_t97 + _t93*_t94);
+    const double _t154 = _t152 + _t98*(_t109*_t94 - _t110*_t81);
+    const double _t155 = _t137*(_t138*sigma_y + _t139*sigma_x) + _t140*cimag(_t141);
+    const double _t156 = _t135*(-_t121*_t134 + _t131*_t132) + _t155;
+    const double _t157 = _t135*(-_t121*_t147 + _t132*_t148) + _t155;
+    const double _t158 = _t90*k;
+    const double _t159 = (1.0/8.0)*_t107*_t78;
+    const double _t160 = _t128*k;
+    const double _t161 = _t122*_t144;
+    *Fx = _t106*_t108 + _t108*_t111 + _t143*_t145 + _t145*_t149 + _t36*_t41 + _t69*_t71;
+    *Fy = _t108*_t153 + _t108*_t154 + _t145*_t156 + _t145*_t157 + _t150*_t41 + _t151*_t71;
+    *Mz = _t11*_t40*(_t11*_t12*_t150*_t34*k - _t23*_t32*_t36*k) + _t159*(-_t106*_t158*_t97 + _t153*_t158*_t93) + _t159*(_t109*_t154*_t158 - _t110*_t111*_t158) + _t161*(_t131*_t156*_t160 - _t134*_t143*_t160) + _t161*((1.0/2.0)*_t118*_t12*_t148*_t157*k - _t147*_t149*_t160) + _t49*_t70*(_t12*_t151*_t49*_t67*k - _t58*_t65*_t69*k);
+}
+
+/* exact_forces_rectangle_density: the message of each test of exact_forces_rectangle_density_tests0_, in order */
+static const char *const exact_forces_rectangle_density_tests0_message[] = {
+    "condition t finite violated",
+    "condition tau finite violated",
+    "condition sigma_x finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition chi_gamma finite violated",
+    "condition k finite violated",
+    "condition a finite violated",
+    "condition b finite violated",
+    "condition k > 0 (bristle stiffness, K_t positive definite) violated, Eq. (8)",
+    "condition a > 0 (semilength of the patch) violated, Eq. (55)",
+    "condition b > 0 (semiwidth of the patch) violated, Eq. (55)",
+    "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)",
+    "condition |t| <= 1, |tau| <= 1 (Gauss variables) violated"
+};
+
+/* exact_forces_rectangle_density at one point, every argument finite and 5 conditions calling
+   no callback: the number (1-based) of the first failing test, or 0 */
+static int exact_forces_rectangle_density_tests0_(double t, double tau, double sigma_x,
+                                                  double sigma_y, double phi, double chi_gamma,
+                                                  double k, double a, double b)
+{
+    if (!isfinite(t))
+        return 1;
+    if (!isfinite(tau))
+        return 2;
+    if (!isfinite(sigma_x))
+        return 3;
+    if (!isfinite(sigma_y))
+        return 4;
+    if (!isfinite(phi))
+        return 5;
+    if (!isfinite(chi_gamma))
+        return 6;
+    if (!isfinite(k))
+        return 7;
+    if (!isfinite(a))
+        return 8;
+    if (!isfinite(b))
+        return 9;
+    if (!exact_forces_rectangle_density_check0_(k))
+        return 10;
+    if (!exact_forces_rectangle_density_check1_(a))
+        return 11;
+    if (!exact_forces_rectangle_density_check2_(b))
+        return 12;
+    if (!exact_forces_rectangle_density_check3_(phi, chi_gamma, b))
+        return 13;
+    if (!exact_forces_rectangle_density_check4_(t, tau))
+        return 14;
+    return 0;
+}
+
+/* exact_forces_rectangle_density: see brushsym_numeric.h */
+int brushsym_exact_forces_rectangle_density(size_t n, const double *t, const double *tau,
+                                            const double *sigma_x, const double *sigma_y,
+                                            const double *phi, const double *chi_gamma,
+                                            const double *k, const double *a, const double *b,
+                                            double *Fx, double *Fy, double *Mz,
+                                            brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!t || !tau || !sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b ||
+                  !Fx || !Fy || !Mz))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* every argument finite and 5 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = exact_forces_rectangle_density_tests0_(t[i], tau[i], sigma_x[i], sigma_y[i],
+                                                             phi[i], chi_gamma[i], k[i], a[i],
+                                                             b[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 9 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              exact_forces_rectangle_density_tests0_message[bad - 1]);
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        exact_forces_rectangle_density_point_(t[i], tau[i], sigma_x[i], sigma_y[i], phi[i],
+                                              chi_gamma[i], k[i], a[i], b[i], &Fx[i], &Fy[i],
+                                              &Mz[i]);
+        if (!isfinite(Fx[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Fx (integrand of the longitudinal force, N) violated");
+        if (!isfinite(Fy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Fy (integrand of the lateral force, N) violated");
+        if (!isfinite(Mz[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Mz (integrand of the moment about the contact centre, N m) violated");
     }
     return BRUSHSYM_OK;
 }
@@ -2473,6 +3003,1327 @@ int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, con
         if (!isfinite(gamma_S[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
                                   "condition finite output gamma_S (sliding-edge function, N/m^2) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* exact_forces_ellipse: Gauss-Legendre quadrature of exact_forces_ellipse_density */
+/* ------------------------------------------------------------------------ */
+
+static const double brushsym_exact_forces_ellipse_nodes_[576][3] = {
+    {-0.9951872199970213, -0.9951872199970213, 0.0001523059529760921},
+    {-0.9951872199970213, -0.9747285559713095, 0.00035211242358241206},
+    {-0.9951872199970213, -0.9382745520027328, 0.0005464380474006513},
+    {-0.9951872199970213, -0.8864155270044011, 0.0007318174632554599},
+    {-0.9951872199970213, -0.820001985973903, 0.0009051857821146315},
+    {-0.9951872199970213, -0.7401241915785544, 0.001063692589963852},
+    {-0.9951872199970213, -0.6480936519369755, 0.0012047342183818734},
+    {-0.9951872199970213, -0.5454214713888396, 0.0013259944281930293},
+    {-0.9951872199970213, -0.4337935076260451, 0.001425481992652068},
+    {-0.9951872199970213, -0.3150426796961634, 0.001501563266275143},
+    {-0.9951872199970213, -0.1911188674736163, 0.0015529889662220656},
+    {-0.9951872199970213, -0.06405689286260563, 0.0015789146689699214},
+    {-0.9951872199970213, 0.06405689286260563, 0.0015789146689699214},
+    {-0.9951872199970213, 0.1911188674736163, 0.0015529889662220656},
+    {-0.9951872199970213, 0.3150426796961634, 0.001501563266275143},
+    {-0.9951872199970213, 0.4337935076260451, 0.001425481992652068},
+    {-0.9951872199970213, 0.5454214713888396, 0.0013259944281930293},
+    {-0.9951872199970213, 0.6480936519369755, 0.0012047342183818734},
+    {-0.9951872199970213, 0.7401241915785544, 0.001063692589963852},
+    {-0.9951872199970213, 0.820001985973903, 0.0009051857821146315},
+    {-0.9951872199970213, 0.8864155270044011, 0.0007318174632554599},
+    {-0.9951872199970213, 0.9382745520027328, 0.0005464380474006513},
+    {-0.9951872199970213, 0.9747285559713095, 0.00035211242358241206},
+    {-0.9951872199970213, 0.9951872199970213, 0.0001523059529760921},
+    {-0.9747285559713095, -0.9951872199970213, 0.00035211242358241206},
+    {-0.9747285559713095, -0.9747285559713095, 0.0008140401370952451},
+    {-0.9747285559713095, -0.9382745520027328, 0.0012632968143936375},
+    {-0.9747285559713095, -0.8864155270044011, 0.0016918709713681502},
+    {-0.9747285559713095, -0.820001985973903, 0.002092676965704391},
+    {-0.9747285559713095, -0.7401241915785544, 0.0024591249946587274},
+    {-0.9747285559713095, -0.6480936519369755, 0.002785195700615146},
+    {-0.9747285559713095, -0.5454214713888396, 0.003065534226630739},
+    {-0.9747285559713095, -0.4337935076260451, 0.003295537104085453},
+    {-0.9747285559713095, -0.3150426796961634, 0.003471427547769311},
+    {-0.9747285559713095, -0.1911188674736163, 0.0035903173711078333},
+    {-0.9747285559713095, -0.06405689286260563, 0.003650254371922618},
+    {-0.9747285559713095, 0.06405689286260563, 0.003650254371922618},
+    {-0.9747285559713095, 0.1911188674736163, 0.0035903173711078333},
+    {-0.9747285559713095, 0.3150426796961634, 0.003471427547769311},
+    {-0.9747285559713095, 0.4337935076260451, 0.003295537104085453},
+    {-0.9747285559713095, 0.5454214713888396, 0.003065534226630739},
+    {-0.9747285559713095, 0.6480936519369755, 0.002785195700615146},
+    {-0.9747285559713095, 0.7401241915785544, 0.0024591249946587274},
+    {-0.9747285559713095, 0.820001985973903, 0.002092676965704391},
+    {-0.9747285559713095, 0.8864155270044011, 0.0016918709713681502},
+    {-0.9747285559713095, 0.9382745520027328, 0.0012632968143936375},
+    {-0.9747285559713095, 0.9747285559713095, 0.0008140401370952451},
+    {-0.9747285559713095, 0.9951872199970213, 0.00035211242358241206},
+    {-0.9382745520027328, -0.9951872199970213, 0.0005464380474006513},
+    {-0.9382745520027328, -0.9747285559713095, 0.0012632968143936375},
+    {-0.9382745520027328, -0.9382745520027328, 0.001960491588230354},
+    {-0.9382745520027328, -0.8864155270044011, 0.0026255894655528252},
+    {-0.9382745520027328, -0.820001985973903, 0.0032475943431521273},
+    {-0.9382745520027328, -0.7401241915785544, 0.003816279603894591},
+    {-0.9382745520027328, -0.6480936519369755, 0.004322303895978892},
+    {-0.9382745520027328, -0.5454214713888396, 0.004757357096341995},
+    {-0.9382745520027328, -0.4337935076260451, 0.005114295150314037},
+    {-0.9382745520027328, -0.3150426796961634, 0.005387256920947348},
+    {-0.9382745520027328, -0.1911188674736163, 0.005571760274336425},
+    {-0.9382745520027328, -0.06405689286260563, 0.005664775616876922},
+    {-0.9382745520027328, 0.06405689286260563, 0.005664775616876922},
+    {-0.9382745520027328, 0.1911188674736163, 0.005571760274336425},
+    {-0.9382745520027328, 0.3150426796961634, 0.005387256920947348},
+    {-0.9382745520027328, 0.4337935076260451, 0.005114295150314037},
+    {-0.9382745520027328, 0.5454214713888396, 0.004757357096341995},
+    {-0.9382745520027328, 0.6480936519369755, 0.004322303895978892},
+    {-0.9382745520027328, 0.7401241915785544, 0.003816279603894591},
+    {-0.9382745520027328, 0.820001985973903, 0.0032475943431521273},
+    {-0.9382745520027328, 0.8864155270044011, 0.0026255894655528252},
+    {-0.9382745520027328, 0.9382745520027328, 0.001960491588230354},
+    {-0.9382745520027328, 0.9747285559713095, 0.0012632968143936375},
+    {-0.9382745520027328, 0.9951872199970213, 0.0005464380474006513},
+    {-0.8864155270044011, -0.9951872199970213, 0.0007318174632554599},
+    {-0.8864155270044011, -0.9747285559713095, 0.0016918709713681502},
+    {-0.8864155270044011, -0.9382745520027328, 0.0026255894655528252},
+    {-0.8864155270044011, -0.8864155270044011, 0.0035163221729732665},
+    {-0.8864155270044011, -0.820001985973903, 0.0043493425562034504},
+    {-0.8864155270044011, -0.7401241915785544, 0.005110954612477744},
+    {-0.8864155270044011, -0.6480936519369755, 0.005788647931126279},
+    {-0.8864155270044011, -0.5454214713888396, 0.006371293175148715},
+    {-0.8864155270044011, -0.4337935076260451, 0.006849322665298101},
+    {-0.8864155270044011, -0.3150426796961634, 0.007214886870610702},
+    {-0.8864155270044011, -0.1911188674736163, 0.007461983090724967},
+    {-0.8864155270044011, -0.06405689286260563, 0.007586553940697122},
+    {-0.8864155270044011, 0.06405689286260563, 0.007586553940697122},
+    {-0.8864155270044011, 0.1911188674736163, 0.007461983090724967},
+    {-0.8864155270044011, 0.3150426796961634, 0.007214886870610702},
+    {-0.8864155270044011, 0.4337935076260451, 0.006849322665298101},
+    {-0.8864155270044011, 0.5454214713888396, 0.006371293175148715},
+    {-0.8864155270044011, 0.6480936519369755, 0.005788647931126279},
+    {-0.8864155270044011, 0.7401241915785544, 0.005110954612477744},
+    {-0.8864155270044011, 0.820001985973903, 0.0043493425562034504},
+    {-0.8864155270044011, 0.8864155270044011, 0.0035163221729732665},
+    {-0.8864155270044011, 0.9382745520027328, 0.0026255894655528252},
+    {-0.8864155270044011, 0.9747285559713095, 0.0016918709713681502},
+    {-0.8864155270044011, 0.9951872199970213, 0.0007318174632554599},
+    {-0.820001985973903, -0.9951872199970213, 0.0009051857821146315},
+    {-0.820001985973903, -0.9747285559713095, 0.002092676965704391},
+    {-0.820001985973903, -0.9382745520027328, 0.0032475943431521273},
+    {-0.820001985973903, -0.8864155270044011, 0.0043493425562034504},
+    {-0.820001985973903, -0.820001985973903, 0.005379706335385949},
+    {-0.820001985973903, -0.7401241915785544, 0.006321745080621419},
+    {-0.820001985973903, -0.6480936519369755, 0.007159984651929105},
+    {-0.820001985973903, -0.5454214713888396, 0.007880659160787765},
+    {-0.820001985973903, -0.4337935076260451, 0.008471934334776996},
+    {-0.820001985973903, -0.3150426796961634, 0.008924101080876481},
+    {-0.820001985973903, -0.1911188674736163, 0.009229734652760271},
+    {-0.820001985973903, -0.06405689286260563, 0.009383816466767718},
+    {-0.820001985973903, 0.06405689286260563, 0.009383816466767718},
+    {-0.820001985973903, 0.1911188674736163, 0.009229734652760271},
+    {-0.820001985973903, 0.3150426796961634, 0.008924101080876481},
+    {-0.820001985973903, 0.4337935076260451, 0.008471934334776996},
+    {-0.820001985973903, 0.5454214713888396, 0.007880659160787765},
+    {-0.820001985973903, 0.6480936519369755, 0.007159984651929105},
+    {-0.820001985973903, 0.7401241915785544, 0.006321745080621419},
+    {-0.820001985973903, 0.820001985973903, 0.005379706335385949},
+    {-0.820001985973903, 0.8864155270044011, 0.0043493425562034504},
+    {-0.820001985973903, 0.9382745520027328, 0.0032475943431521273},
+    {-0.820001985973903, 0.9747285559713095, 0.002092676965704391},
+    {-0.820001985973903, 0.9951872199970213, 0.0009051857821146315},
+    {-0.7401241915785544, -0.9951872199970213, 0.001063692589963852},
+    {-0.7401241915785544, -0.9747285559713095, 0.0024591249946587274},
+    {-0.7401241915785544, -0.9382745520027328, 0.003816279603894591},
+    {-0.7401241915785544, -0.8864155270044011, 0.005110954612477744},
+    {-0.7401241915785544, -0.820001985973903, 0.006321745080621419},
+    {-0.7401241915785544, -0.7401241915785544, 0.007428743944904198},
+    {-0.7401241915785544, -0.6480936519369755, 0.008413767393385127},
+    {-0.7401241915785544, -0.5454214713888396, 0.009260638996977898},
+    {-0.7401241915785544, -0.4337935076260451, 0.009955452187406785},
+    {-0.7401241915785544, -0.3150426796961634, 0.010486797715316522},
+    {-0.7401241915785544, -0.1911188674736163, 0.01084595068930325},
+    {-0.7401241915785544, -0.06405689286260563, 0.01102701372304316},
+    {-0.7401241915785544, 0.06405689286260563, 0.01102701372304316},
+    {-0.7401241915785544, 0.1911188674736163, 0.01084595068930325},
+    {-0.7401241915785544, 0.3150426796961634, 0.010486797715316522},
+    {-0.7401241915785544, 0.4337935076260451, 0.009955452187406785},
+    {-0.7401241915785544, 0.5454214713888396, 0.009260638996977898},
+    {-0.7401241915785544, 0.6480936519369755, 0.008413767393385127},
+    {-0.7401241915785544, 0.7401241915785544, 0.007428743944904198},
+    {-0.7401241915785544, 0.820001985973903, 0.006321745080621419},
+    {-0.7401241915785544, 0.8864155270044011, 0.005110954612477744},
+    {-0.7401241915785544, 0.9382745520027328, 0.003816279603894591},
+    {-0.7401241915785544, 0.9747285559713095, 0.0024591249946587274},
+    {-0.7401241915785544, 0.9951872199970213, 0.001063692589963852},
+    {-0.6480936519369755, -0.9951872199970213, 0.0012047342183818734},
+    {-0.6480936519369755, -0.9747285559713095, 0.002785195700615146},
+    {-0.6480936519369755, -0.9382745520027328, 0.004322303895978892},
+    {-0.6480936519369755, -0.8864155270044011, 0.005788647931126279},
+    {-0.6480936519369755, -0.820001985973903, 0.007159984651929105},
+    {-0.6480936519369755, -0.7401241915785544, 0.008413767393385127},
+    {-0.6480936519369755, -0.6480936519369755, 0.00952940123862402},
+    {-0.6480936519369755, -0.5454214713888396, 0.01048856482503089},
+    {-0.6480936519369755, -0.4337935076260451, 0.011275507625789901},
+    {-0.6480936519369755, -0.3150426796961634, 0.011877307568082246},
+    {-0.6480936519369755, -0.1911188674736163, 0.01228408287278765},
+    {-0.6480936519369755, -0.06405689286260563, 0.01248915418238276},
+    {-0.6480936519369755, 0.06405689286260563, 0.01248915418238276},
+    {-0.6480936519369755, 0.1911188674736163, 0.01228408287278765},
+    {-0.6480936519369755, 0.3150426796961634, 0.011877307568082246},
+    {-0.6480936519369755, 0.4337935076260451, 0.011275507625789901},
+    {-0.6480936519369755, 0.5454214713888396, 0.01048856482503089},
+    {-0.6480936519369755, 0.6480936519369755, 0.00952940123862402},
+    {-0.6480936519369755, 0.7401241915785544, 0.008413767393385127},
+    {-0.6480936519369755, 0.820001985973903, 0.007159984651929105},
+    {-0.6480936519369755, 0.8864155270044011, 0.005788647931126279},
+    {-0.6480936519369755, 0.9382745520027328, 0.004322303895978892},
+    {-0.6480936519369755, 0.9747285559713095, 0.002785195700615146},
+    {-0.6480936519369755, 0.9951872199970213, 0.0012047342183818734},
+    {-0.5454214713888396, -0.9951872199970213, 0.0013259944281930293},
+    {-0.5454214713888396, -0.9747285559713095, 0.003065534226630739},
+    {-0.5454214713888396, -0.9382745520027328, 0.004757357096341995},
+    {-0.5454214713888396, -0.8864155270044011, 0.006371293175148715},
+    {-0.5454214713888396, -0.820001985973903, 0.007880659160787765},
+    {-0.5454214713888396, -0.7401241915785544, 0.009260638996977898},
+    {-0.5454214713888396, -0.6480936519369755, 0.01048856482503089},
+    {-0.5454214713888396, -0.5454214713888396, 0.011544271180752587},
+    {-0.5454214713888396, -0.4337935076260451, 0.012410422198289556},
+    {-0.5454214713888396, -0.3150426796961634, 0.013072795158392192},
+    {-0.5454214713888396, -0.1911188674736163, 0.013520513650434654},
+    {-0.5454214713888396, -0.06405689286260563, 0.013746226018985617},
+    {-0.5454214713888396, 0.06405689286260563, 0.013746226018985617},
+    {-0.5454214713888396, 0.1911188674736163, 0.013520513650434654},
+    {-0.5454214713888396, 0.3150426796961634, 0.013072795158392192},
+    {-0.5454214713888396, 0.4337935076260451, 0.012410422198289556},
+    {-0.5454214713888396, 0.5454214713888396, 0.011544271180752587},
+    {-0.5454214713888396, 0.6480936519369755, 0.01048856482503089},
+    {-0.5454214713888396, 0.7401241915785544, 0.009260638996977898},
+    {-0.5454214713888396, 0.820001985973903, 0.007880659160787765},
+    {-0.5454214713888396, 0.8864155270044011, 0.006371293175148715},
+    {-0.5454214713888396, 0.9382745520027328, 0.004757357096341995},
+    {-0.5454214713888396, 0.9747285559713095, 0.003065534226630739},
+    {-0.5454214713888396, 0.9951872199970213, 0.0013259944281930293},
+    {-0.4337935076260451, -0.9951872199970213, 0.001425481992652068},
+    {-0.4337935076260451, -0.9747285559713095, 0.003295537104085453},
+    {-0.4337935076260451, -0.9382745520027328, 0.005114295150314037},
+    {-0.4337935076260451, -0.8864155270044011, 0.006849322665298101},
+    {-0.4337935076260451, -0.820001985973903, 0.008471934334776996},
+    {-0.4337935076260451, -0.7401241915785544, 0.009955452187406785},
+    {-0.4337935076260451, -0.6480936519369755, 0.011275507625789901},
+    {-0.4337935076260451, -0.5454214713888396, 0.012410422198289556},
+    {-0.4337935076260451, -0.4337935076260451, 0.013341559352537447},
+    {-0.4337935076260451, -0.3150426796961634, 0.014053629257938665},
+    {-0.4337935076260451, -0.1911188674736163, 0.014534939461521935},
+    {-0.4337935076260451, -0.06405689286260563, 0.014777586723114656},
+    {-0.4337935076260451, 0.06405689286260563, 0.014777586723114656},
+    {-0.4337935076260451, 0.1911188674736163, 0.014534939461521935},
+    {-0.4337935076260451, 0.3150426796961634, 0.014053629257938665},
+    {-0.4337935076260451, 0.4337935076260451, 0.013341559352537447},
+    {-0.4337935076260451, 0.5454214713888396, 0.012410422198289556},
+    {-0.4337935076260451, 0.6480936519369755, 0.011275507625789901},
+    {-0.4337935076260451, 0.7401241915785544, 0.009955452187406785},
+    {-0.4337935076260451, 0.820001985973903, 0.008471934334776996},
+    {-0.4337935076260451, 0.8864155270044011, 0.006849322665298101},
+    {-0.4337935076260451, 0.9382745520027328, 0.005114295150314037},
+    {-0.4337935076260451, 0.9747285559713095, 0.003295537104085453},
+    {-0.4337935076260451, 0.9951872199970213, 0.001425481992652068},
+    {-0.3150426796961634, -0.9951872199970213, 0.001501563266275143},
+    {-0.3150426796961634, -0.9747285559713095, 0.003471427547769311},
+    {-0.3150426796961634, -0.9382745520027328, 0.005387256920947348},
+    {-0.3150426796961634, -0.8864155270044011, 0.007214886870610702},
+    {-0.3150426796961634, -0.820001985973903, 0.008924101080876481},
+    {-0.3150426796961634, -0.7401241915785544, 0.010486797715316522},
+    {-0.3150426796961634, -0.6480936519369755, 0.011877307568082246},
+    {-0.3150426796961634, -0.5454214713888396, 0.013072795158392192},
+    {-0.3150426796961634, -0.4337935076260451, 0.014053629257938665},
+    {-0.3150426796961634, -0.3150426796961634, 0.014803703982475339},
+    {-0.3150426796961634, -0.1911188674736163, 0.015310702825750413},
+    {-0.3150426796961634, -0.06405689286260563, 0.01556630073336903},
+    {-0.3150426796961634, 0.06405689286260563, 0.01556630073336903},
+    {-0.3150426796961634, 0.1911188674736163, 0.015310702825750413},
+    {-0.3150426796961634, 0.3150426796961634, 0.014803703982475339},
+    {-0.3150426796961634, 0.4337935076260451, 0.014053629257938665},
+    {-0.3150426796961634, 0.5454214713888396, 0.013072795158392192},
+    {-0.3150426796961634, 0.6480936519369755, 0.011877307568082246},
+    {-0.3150426796961634, 0.7401241915785544, 0.010486797715316522},
+    {-0.3150426796961634, 0.820001985973903, 0.008924101080876481},
+    {-0.3150426796961634, 0.8864155270044011, 0.007214886870610702},
+    {-0.3150426796961634, 0.9382745520027328, 0.005387256920947348},
+    {-0.3150426796961634, 0.9747285559713095, 0.003471427547769311},
+    {-0.3150426796961634, 0.9951872199970213, 0.001501563266275143},
+    {-0.1911188674736163, -0.9951872199970213, 0.0015529889662220656},
+    {-0.1911188674736163, -0.9747285559713095, 0.0035903173711078333},
+    {-0.1911188674736163, -0.9382745520027328, 0.005571760274336425},
+    {-0.1911188674736163, -0.8864155270044011, 0.007461983090724967},
+    {-0.1911188674736163, -0.820001985973903, 0.009229734652760271},
+    {-0.1911188674736163, -0.7401241915785544, 0.01084595068930325},
+    {-0.1911188674736163, -0.6480936519369755, 0.01228408287278765},
+    {-0.1911188674736163, -0.5454214713888396, 0.013520513650434654},
+    {-0.1911188674736163, -0.4337935076260451, 0.014534939461521935},
+    {-0.1911188674736163, -0.3150426796961634, 0.015310702825750413},
+    {-0.1911188674736163, -0.1911188674736163, 0.01583506541983992},
+    {-0.1911188674736163, -0.06405689286260563, 0.016099417072038914},
+    {-0.1911188674736163, 0.06405689286260563, 0.016099417072038914},
+    {-0.1911188674736163, 0.1911188674736163, 0.01583506541983992},
+    {-0.1911188674736163, 0.3150426796961634, 0.015310702825750413},
+    {-0.1911188674736163, 0.4337935076260451, 0.014534939461521935},
+    {-0.1911188674736163, 0.5454214713888396, 0.013520513650434654},
+    {-0.1911188674736163, 0.6480936519369755, 0.01228408287278765},
+    {-0.1911188674736163, 0.7401241915785544, 0.01084595068930325},
+    {-0.1911188674736163, 0.820001985973903, 0.009229734652760271},
+    {-0.1911188674736163, 0.8864155270044011, 0.007461983090724967},
+    {-0.1911188674736163, 0.9382745520027328, 0.005571760274336425},
+    {-0.1911188674736163, 0.9747285559713095, 0.0035903173711078333},
+    {-0.1911188674736163, 0.9951872199970213, 0.0015529889662220656},
+    {-0.06405689286260563, -0.9951872199970213, 0.0015789146689699214},
+    {-0.06405689286260563, -0.9747285559713095, 0.003650254371922618},
+    {-0.06405689286260563, -0.9382745520027328, 0.005664775616876922},
+    {-0.06405689286260563, -0.8864155270044011, 0.007586553940697122},
+    {-0.06405689286260563, -0.820001985973903, 0.009383816466767718},
+    {-0.06405689286260563, -0.7401241915785544, 0.01102701372304316},
+    {-0.06405689286260563, -0.6480936519369755, 0.01248915418238276},
+    {-0.06405689286260563, -0.5454214713888396, 0.013746226018985617},
+    {-0.06405689286260563, -0.4337935076260451, 0.014777586723114656},
+    {-0.06405689286260563, -0.3150426796961634, 0.01556630073336903},
+    {-0.06405689286260563, -0.1911188674736163, 0.016099417072038914},
+    {-0.06405689286260563, -0.06405689286260563, 0.016368181828583715},
+    {-0.06405689286260563, 0.06405689286260563, 0.016368181828583715},
+    {-0.06405689286260563, 0.1911188674736163, 0.016099417072038914},
+    {-0.06405689286260563, 0.3150426796961634, 0.01556630073336903},
+    {-0.06405689286260563, 0.4337935076260451, 0.014777586723114656},
+    {-0.06405689286260563, 0.5454214713888396, 0.013746226018985617},
+    {-0.06405689286260563, 0.6480936519369755, 0.01248915418238276},
+    {-0.06405689286260563, 0.7401241915785544, 0.01102701372304316},
+    {-0.06405689286260563, 0.820001985973903, 0.009383816466767718},
+    {-0.06405689286260563, 0.8864155270044011, 0.007586553940697122},
+    {-0.06405689286260563, 0.9382745520027328, 0.005664775616876922},
+    {-0.06405689286260563, 0.9747285559713095, 0.003650254371922618},
+    {-0.06405689286260563, 0.9951872199970213, 0.0015789146689699214},
+    {0.06405689286260563, -0.9951872199970213, 0.0015789146689699214},
+    {0.06405689286260563, -0.9747285559713095, 0.003650254371922618},
+    {0.06405689286260563, -0.9382745520027328, 0.005664775616876922},
+    {0.06405689286260563, -0.8864155270044011, 0.007586553940697122},
+    {0.06405689286260563, -0.820001985973903, 0.009383816466767718},
+    {0.06405689286260563, -0.7401241915785544, 0.01102701372304316},
+    {0.06405689286260563, -0.6480936519369755, 0.01248915418238276},
+    {0.06405689286260563, -0.5454214713888396, 0.013746226018985617},
+    {0.06405689286260563, -0.4337935076260451, 0.014777586723114656},
+    {0.06405689286260563, -0.3150426796961634, 0.01556630073336903},
+    {0.06405689286260563, -0.1911188674736163, 0.016099417072038914},
+    {0.06405689286260563, -0.06405689286260563, 0.016368181828583715},
+    {0.06405689286260563, 0.06405689286260563, 0.016368181828583715},
+    {0.06405689286260563, 0.1911188674736163, 0.016099417072038914},
+    {0.06405689286260563, 0.3150426796961634, 0.01556630073336903},
+    {0.06405689286260563, 0.4337935076260451, 0.014777586723114656},
+    {0.06405689286260563, 0.5454214713888396, 0.013746226018985617},
+    {0.06405689286260563, 0.6480936519369755, 0.01248915418238276},
+    {0.06405689286260563, 0.7401241915785544, 0.01102701372304316},
+    {0.06405689286260563, 0.820001985973903, 0.009383816466767718},
+    {0.06405689286260563, 0.8864155270044011, 0.007586553940697122},
+    {0.06405689286260563, 0.9382745520027328, 0.005664775616876922},
+    {0.06405689286260563, 0.9747285559713095, 0.003650254371922618},
+    {0.06405689286260563, 0.9951872199970213, 0.0015789146689699214},
+    {0.1911188674736163, -0.9951872199970213, 0.0015529889662220656},
+    {0.1911188674736163, -0.9747285559713095, 0.0035903173711078333},
+    {0.1911188674736163, -0.9382745520027328, 0.005571760274336425},
+    {0.1911188674736163, -0.8864155270044011, 0.007461983090724967},
+    {0.1911188674736163, -0.820001985973903, 0.009229734652760271},
+    {0.1911188674736163, -0.7401241915785544, 0.01084595068930325},
+    {0.1911188674736163, -0.6480936519369755, 0.01228408287278765},
+    {0.1911188674736163, -0.5454214713888396, 0.013520513650434654},
+    {0.1911188674736163, -0.4337935076260451, 0.014534939461521935},
+    {0.1911188674736163, -0.3150426796961634, 0.015310702825750413},
+    {0.1911188674736163, -0.1911188674736163, 0.01583506541983992},
+    {0.1911188674736163, -0.06405689286260563, 0.016099417072038914},
+    {0.1911188674736163, 0.06405689286260563, 0.016099417072038914},
+    {0.1911188674736163, 0.1911188674736163, 0.01583506541983992},
+    {0.1911188674736163, 0.3150426796961634, 0.015310702825750413},
+    {0.1911188674736163, 0.4337935076260451, 0.014534939461521935},
+    {0.1911188674736163, 0.5454214713888396, 0.013520513650434654},
+    {0.1911188674736163, 0.6480936519369755, 0.01228408287278765},
+    {0.1911188674736163, 0.7401241915785544, 0.01084595068930325},
+    {0.1911188674736163, 0.820001985973903, 0.009229734652760271},
+    {0.1911188674736163, 0.8864155270044011, 0.007461983090724967},
+    {0.1911188674736163, 0.9382745520027328, 0.005571760274336425},
+    {0.1911188674736163, 0.9747285559713095, 0.0035903173711078333},
+    {0.1911188674736163, 0.9951872199970213, 0.0015529889662220656},
+    {0.3150426796961634, -0.9951872199970213, 0.001501563266275143},
+    {0.3150426796961634, -0.9747285559713095, 0.003471427547769311},
+    {0.3150426796961634, -0.9382745520027328, 0.005387256920947348},
+    {0.3150426796961634, -0.8864155270044011, 0.007214886870610702},
+    {0.3150426796961634, -0.820001985973903, 0.008924101080876481},
+    {0.3150426796961634, -0.7401241915785544, 0.010486797715316522},
+    {0.3150426796961634, -0.6480936519369755, 0.011877307568082246},
+    {0.3150426796961634, -0.5454214713888396, 0.013072795158392192},
+    {0.3150426796961634, -0.4337935076260451, 0.014053629257938665},
+    {0.3150426796961634, -0.3150426796961634, 0.014803703982475339},
+    {0.3150426796961634, -0.1911188674736163, 0.015310702825750413},
+    {0.3150426796961634, -0.06405689286260563, 0.01556630073336903},
+    {0.3150426796961634, 0.06405689286260563, 0.01556630073336903},
+    {0.3150426796961634, 0.1911188674736163, 0.015310702825750413},
+    {0.3150426796961634, 0.3150426796961634, 0.014803703982475339},
+    {0.3150426796961634, 0.4337935076260451, 0.014053629257938665},
+    {0.3150426796961634, 0.5454214713888396, 0.013072795158392192},
+    {0.3150426796961634, 0.6480936519369755, 0.011877307568082246},
+    {0.3150426796961634, 0.7401241915785544, 0.010486797715316522},
+    {0.3150426796961634, 0.820001985973903, 0.008924101080876481},
+    {0.3150426796961634, 0.8864155270044011, 0.007214886870610702},
+    {0.3150426796961634, 0.9382745520027328, 0.005387256920947348},
+    {0.3150426796961634, 0.9747285559713095, 0.003471427547769311},
+    {0.3150426796961634, 0.9951872199970213, 0.001501563266275143},
+    {0.4337935076260451, -0.9951872199970213, 0.001425481992652068},
+    {0.4337935076260451, -0.9747285559713095, 0.003295537104085453},
+    {0.4337935076260451, -0.9382745520027328, 0.005114295150314037},
+    {0.4337935076260451, -0.8864155270044011, 0.006849322665298101},
+    {0.4337935076260451, -0.820001985973903, 0.008471934334776996},
+    {0.4337935076260451, -0.7401241915785544, 0.009955452187406785},
+    {0.4337935076260451, -0.6480936519369755, 0.011275507625789901},
+    {0.4337935076260451, -0.5454214713888396, 0.012410422198289556},
+    {0.4337935076260451, -0.4337935076260451, 0.013341559352537447},
+    {0.4337935076260451, -0.3150426796961634, 0.014053629257938665},
+    {0.4337935076260451, -0.1911188674736163, 0.014534939461521935},
+    {0.4337935076260451, -0.06405689286260563, 0.014777586723114656},
+    {0.4337935076260451, 0.06405689286260563, 0.014777586723114656},
+    {0.4337935076260451, 0.1911188674736163, 0.014534939461521935},
+    {0.4337935076260451, 0.3150426796961634, 0.014053629257938665},
+    {0.4337935076260451, 0.4337935076260451, 0.013341559352537447},
+    {0.4337935076260451, 0.5454214713888396, 0.012410422198289556},
+    {0.4337935076260451, 0.6480936519369755, 0.011275507625789901},
+    {0.4337935076260451, 0.7401241915785544, 0.009955452187406785},
+    {0.4337935076260451, 0.820001985973903, 0.008471934334776996},
+    {0.4337935076260451, 0.8864155270044011, 0.006849322665298101},
+    {0.4337935076260451, 0.9382745520027328, 0.005114295150314037},
+    {0.4337935076260451, 0.9747285559713095, 0.003295537104085453},
+    {0.4337935076260451, 0.9951872199970213, 0.001425481992652068},
+    {0.5454214713888396, -0.9951872199970213, 0.0013259944281930293},
+    {0.5454214713888396, -0.9747285559713095, 0.003065534226630739},
+    {0.5454214713888396, -0.9382745520027328, 0.004757357096341995},
+    {0.5454214713888396, -0.8864155270044011, 0.006371293175148715},
+    {0.5454214713888396, -0.820001985973903, 0.007880659160787765},
+    {0.5454214713888396, -0.7401241915785544, 0.009260638996977898},
+    {0.5454214713888396, -0.6480936519369755, 0.01048856482503089},
+    {0.5454214713888396, -0.5454214713888396, 0.011544271180752587},
+    {0.5454214713888396, -0.4337935076260451, 0.012410422198289556},
+    {0.5454214713888396, -0.3150426796961634, 0.013072795158392192},
+    {0.5454214713888396, -0.1911188674736163, 0.013520513650434654},
+    {0.5454214713888396, -0.06405689286260563, 0.013746226018985617},
+    {0.5454214713888396, 0.06405689286260563, 0.013746226018985617},
+    {0.5454214713888396, 0.1911188674736163, 0.013520513650434654},
+    {0.5454214713888396, 0.3150426796961634, 0.013072795158392192},
+    {0.5454214713888396, 0.4337935076260451, 0.012410422198289556},
+    {0.5454214713888396, 0.5454214713888396, 0.011544271180752587},
+    {0.5454214713888396, 0.6480936519369755, 0.01048856482503089},
+    {0.5454214713888396, 0.7401241915785544, 0.009260638996977898},
+    {0.5454214713888396, 0.820001985973903, 0.007880659160787765},
+    {0.5454214713888396, 0.8864155270044011, 0.006371293175148715},
+    {0.5454214713888396, 0.9382745520027328, 0.004757357096341995},
+    {0.5454214713888396, 0.9747285559713095, 0.003065534226630739},
+    {0.5454214713888396, 0.9951872199970213, 0.0013259944281930293},
+    {0.6480936519369755, -0.9951872199970213, 0.0012047342183818734},
+    {0.6480936519369755, -0.9747285559713095, 0.002785195700615146},
+    {0.6480936519369755, -0.9382745520027328, 0.004322303895978892},
+    {0.6480936519369755, -0.8864155270044011, 0.005788647931126279},
+    {0.6480936519369755, -0.820001985973903, 0.007159984651929105},
+    {0.6480936519369755, -0.7401241915785544, 0.008413767393385127},
+    {0.6480936519369755, -0.6480936519369755, 0.00952940123862402},
+    {0.6480936519369755, -0.5454214713888396, 0.01048856482503089},
+    {0.6480936519369755, -0.4337935076260451, 0.011275507625789901},
+    {0.6480936519369755, -0.3150426796961634, 0.011877307568082246},
+    {0.6480936519369755, -0.1911188674736163, 0.01228408287278765},
+    {0.6480936519369755, -0.06405689286260563, 0.01248915418238276},
+    {0.6480936519369755, 0.06405689286260563, 0.01248915418238276},
+    {0.6480936519369755, 0.1911188674736163, 0.01228408287278765},
+    {0.6480936519369755, 0.3150426796961634, 0.011877307568082246},
+    {0.6480936519369755, 0.4337935076260451, 0.011275507625789901},
+    {0.6480936519369755, 0.5454214713888396, 0.01048856482503089},
+    {0.6480936519369755, 0.6480936519369755, 0.00952940123862402},
+    {0.6480936519369755, 0.7401241915785544, 0.008413767393385127},
+    {0.6480936519369755, 0.820001985973903, 0.007159984651929105},
+    {0.6480936519369755, 0.8864155270044011, 0.005788647931126279},
+    {0.6480936519369755, 0.9382745520027328, 0.004322303895978892},
+    {0.6480936519369755, 0.9747285559713095, 0.002785195700615146},
+    {0.6480936519369755, 0.9951872199970213, 0.0012047342183818734},
+    {0.7401241915785544, -0.9951872199970213, 0.001063692589963852},
+    {0.7401241915785544, -0.9747285559713095, 0.0024591249946587274},
+    {0.7401241915785544, -0.9382745520027328, 0.003816279603894591},
+    {0.7401241915785544, -0.8864155270044011, 0.005110954612477744},
+    {0.7401241915785544, -0.820001985973903, 0.006321745080621419},
+    {0.7401241915785544, -0.7401241915785544, 0.007428743944904198},
+    {0.7401241915785544, -0.6480936519369755, 0.008413767393385127},
+    {0.7401241915785544, -0.5454214713888396, 0.009260638996977898},
+    {0.7401241915785544, -0.4337935076260451, 0.009955452187406785},
+    {0.7401241915785544, -0.3150426796961634, 0.010486797715316522},
+    {0.7401241915785544, -0.1911188674736163, 0.01084595068930325},
+    {0.7401241915785544, -0.06405689286260563, 0.01102701372304316},
+    {0.7401241915785544, 0.06405689286260563, 0.01102701372304316},
+    {0.7401241915785544, 0.1911188674736163, 0.01084595068930325},
+    {0.7401241915785544, 0.3150426796961634, 0.010486797715316522},
+    {0.7401241915785544, 0.4337935076260451, 0.009955452187406785},
+    {0.7401241915785544, 0.5454214713888396, 0.009260638996977898},
+    {0.7401241915785544, 0.6480936519369755, 0.008413767393385127},
+    {0.7401241915785544, 0.7401241915785544, 0.007428743944904198},
+    {0.7401241915785544, 0.820001985973903, 0.006321745080621419},
+    {0.7401241915785544, 0.8864155270044011, 0.005110954612477744},
+    {0.7401241915785544, 0.9382745520027328, 0.003816279603894591},
+    {0.7401241915785544, 0.9747285559713095, 0.0024591249946587274},
+    {0.7401241915785544, 0.9951872199970213, 0.001063692589963852},
+    {0.820001985973903, -0.9951872199970213, 0.0009051857821146315},
+    {0.820001985973903, -0.9747285559713095, 0.002092676965704391},
+    {0.820001985973903, -0.9382745520027328, 0.0032475943431521273},
+    {0.820001985973903, -0.8864155270044011, 0.0043493425562034504},
+    {0.820001985973903, -0.820001985973903, 0.005379706335385949},
+    {0.820001985973903, -0.7401241915785544, 0.006321745080621419},
+    {0.820001985973903, -0.6480936519369755, 0.007159984651929105},
+    {0.820001985973903, -0.5454214713888396, 0.007880659160787765},
+    {0.820001985973903, -0.4337935076260451, 0.008471934334776996},
+    {0.820001985973903, -0.3150426796961634, 0.008924101080876481},
+    {0.820001985973903, -0.1911188674736163, 0.009229734652760271},
+    {0.820001985973903, -0.06405689286260563, 0.009383816466767718},
+    {0.820001985973903, 0.06405689286260563, 0.009383816466767718},
+    {0.820001985973903, 0.1911188674736163, 0.009229734652760271},
+    {0.820001985973903, 0.3150426796961634, 0.008924101080876481},
+    {0.820001985973903, 0.4337935076260451, 0.008471934334776996},
+    {0.820001985973903, 0.5454214713888396, 0.007880659160787765},
+    {0.820001985973903, 0.6480936519369755, 0.007159984651929105},
+    {0.820001985973903, 0.7401241915785544, 0.006321745080621419},
+    {0.820001985973903, 0.820001985973903, 0.005379706335385949},
+    {0.820001985973903, 0.8864155270044011, 0.0043493425562034504},
+    {0.820001985973903, 0.9382745520027328, 0.0032475943431521273},
+    {0.820001985973903, 0.9747285559713095, 0.002092676965704391},
+    {0.820001985973903, 0.9951872199970213, 0.0009051857821146315},
+    {0.8864155270044011, -0.9951872199970213, 0.0007318174632554599},
+    {0.8864155270044011, -0.9747285559713095, 0.0016918709713681502},
+    {0.8864155270044011, -0.9382745520027328, 0.0026255894655528252},
+    {0.8864155270044011, -0.8864155270044011, 0.0035163221729732665},
+    {0.8864155270044011, -0.820001985973903, 0.0043493425562034504},
+    {0.8864155270044011, -0.7401241915785544, 0.005110954612477744},
+    {0.8864155270044011, -0.6480936519369755, 0.005788647931126279},
+    {0.8864155270044011, -0.5454214713888396, 0.006371293175148715},
+    {0.8864155270044011, -0.4337935076260451, 0.006849322665298101},
+    {0.8864155270044011, -0.3150426796961634, 0.007214886870610702},
+    {0.8864155270044011, -0.1911188674736163, 0.007461983090724967},
+    {0.8864155270044011, -0.06405689286260563, 0.007586553940697122},
+    {0.8864155270044011, 0.06405689286260563, 0.007586553940697122},
+    {0.8864155270044011, 0.1911188674736163, 0.007461983090724967},
+    {0.8864155270044011, 0.3150426796961634, 0.007214886870610702},
+    {0.8864155270044011, 0.4337935076260451, 0.006849322665298101},
+    {0.8864155270044011, 0.5454214713888396, 0.006371293175148715},
+    {0.8864155270044011, 0.6480936519369755, 0.005788647931126279},
+    {0.8864155270044011, 0.7401241915785544, 0.005110954612477744},
+    {0.8864155270044011, 0.820001985973903, 0.0043493425562034504},
+    {0.8864155270044011, 0.8864155270044011, 0.0035163221729732665},
+    {0.8864155270044011, 0.9382745520027328, 0.0026255894655528252},
+    {0.8864155270044011, 0.9747285559713095, 0.0016918709713681502},
+    {0.8864155270044011, 0.9951872199970213, 0.0007318174632554599},
+    {0.9382745520027328, -0.9951872199970213, 0.0005464380474006513},
+    {0.9382745520027328, -0.9747285559713095, 0.0012632968143936375},
+    {0.9382745520027328, -0.9382745520027328, 0.001960491588230354},
+    {0.9382745520027328, -0.8864155270044011, 0.0026255894655528252},
+    {0.9382745520027328, -0.820001985973903, 0.0032475943431521273},
+    {0.9382745520027328, -0.7401241915785544, 0.003816279603894591},
+    {0.9382745520027328, -0.6480936519369755, 0.004322303895978892},
+    {0.9382745520027328, -0.5454214713888396, 0.004757357096341995},
+    {0.9382745520027328, -0.4337935076260451, 0.005114295150314037},
+    {0.9382745520027328, -0.3150426796961634, 0.005387256920947348},
+    {0.9382745520027328, -0.1911188674736163, 0.005571760274336425},
+    {0.9382745520027328, -0.06405689286260563, 0.005664775616876922},
+    {0.9382745520027328, 0.06405689286260563, 0.005664775616876922},
+    {0.9382745520027328, 0.1911188674736163, 0.005571760274336425},
+    {0.9382745520027328, 0.3150426796961634, 0.005387256920947348},
+    {0.9382745520027328, 0.4337935076260451, 0.005114295150314037},
+    {0.9382745520027328, 0.5454214713888396, 0.004757357096341995},
+    {0.9382745520027328, 0.6480936519369755, 0.004322303895978892},
+    {0.9382745520027328, 0.7401241915785544, 0.003816279603894591},
+    {0.9382745520027328, 0.820001985973903, 0.0032475943431521273},
+    {0.9382745520027328, 0.8864155270044011, 0.0026255894655528252},
+    {0.9382745520027328, 0.9382745520027328, 0.001960491588230354},
+    {0.9382745520027328, 0.9747285559713095, 0.0012632968143936375},
+    {0.9382745520027328, 0.9951872199970213, 0.0005464380474006513},
+    {0.9747285559713095, -0.9951872199970213, 0.00035211242358241206},
+    {0.9747285559713095, -0.9747285559713095, 0.0008140401370952451},
+    {0.9747285559713095, -0.9382745520027328, 0.0012632968143936375},
+    {0.9747285559713095, -0.8864155270044011, 0.0016918709713681502},
+    {0.9747285559713095, -0.820001985973903, 0.002092676965704391},
+    {0.9747285559713095, -0.7401241915785544, 0.0024591249946587274},
+    {0.9747285559713095, -0.6480936519369755, 0.002785195700615146},
+    {0.9747285559713095, -0.5454214713888396, 0.003065534226630739},
+    {0.9747285559713095, -0.4337935076260451, 0.003295537104085453},
+    {0.9747285559713095, -0.3150426796961634, 0.003471427547769311},
+    {0.9747285559713095, -0.1911188674736163, 0.0035903173711078333},
+    {0.9747285559713095, -0.06405689286260563, 0.003650254371922618},
+    {0.9747285559713095, 0.06405689286260563, 0.003650254371922618},
+    {0.9747285559713095, 0.1911188674736163, 0.0035903173711078333},
+    {0.9747285559713095, 0.3150426796961634, 0.003471427547769311},
+    {0.9747285559713095, 0.4337935076260451, 0.003295537104085453},
+    {0.9747285559713095, 0.5454214713888396, 0.003065534226630739},
+    {0.9747285559713095, 0.6480936519369755, 0.002785195700615146},
+    {0.9747285559713095, 0.7401241915785544, 0.0024591249946587274},
+    {0.9747285559713095, 0.820001985973903, 0.002092676965704391},
+    {0.9747285559713095, 0.8864155270044011, 0.0016918709713681502},
+    {0.9747285559713095, 0.9382745520027328, 0.0012632968143936375},
+    {0.9747285559713095, 0.9747285559713095, 0.0008140401370952451},
+    {0.9747285559713095, 0.9951872199970213, 0.00035211242358241206},
+    {0.9951872199970213, -0.9951872199970213, 0.0001523059529760921},
+    {0.9951872199970213, -0.9747285559713095, 0.00035211242358241206},
+    {0.9951872199970213, -0.9382745520027328, 0.0005464380474006513},
+    {0.9951872199970213, -0.8864155270044011, 0.0007318174632554599},
+    {0.9951872199970213, -0.820001985973903, 0.0009051857821146315},
+    {0.9951872199970213, -0.7401241915785544, 0.001063692589963852},
+    {0.9951872199970213, -0.6480936519369755, 0.0012047342183818734},
+    {0.9951872199970213, -0.5454214713888396, 0.0013259944281930293},
+    {0.9951872199970213, -0.4337935076260451, 0.001425481992652068},
+    {0.9951872199970213, -0.3150426796961634, 0.001501563266275143},
+    {0.9951872199970213, -0.1911188674736163, 0.0015529889662220656},
+    {0.9951872199970213, -0.06405689286260563, 0.0015789146689699214},
+    {0.9951872199970213, 0.06405689286260563, 0.0015789146689699214},
+    {0.9951872199970213, 0.1911188674736163, 0.0015529889662220656},
+    {0.9951872199970213, 0.3150426796961634, 0.001501563266275143},
+    {0.9951872199970213, 0.4337935076260451, 0.001425481992652068},
+    {0.9951872199970213, 0.5454214713888396, 0.0013259944281930293},
+    {0.9951872199970213, 0.6480936519369755, 0.0012047342183818734},
+    {0.9951872199970213, 0.7401241915785544, 0.001063692589963852},
+    {0.9951872199970213, 0.820001985973903, 0.0009051857821146315},
+    {0.9951872199970213, 0.8864155270044011, 0.0007318174632554599},
+    {0.9951872199970213, 0.9382745520027328, 0.0005464380474006513},
+    {0.9951872199970213, 0.9747285559713095, 0.00035211242358241206},
+    {0.9951872199970213, 0.9951872199970213, 0.0001523059529760921}
+};
+
+int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double *sigma_y,
+                                  const double *phi, const double *chi_gamma, const double *k,
+                                  const double *a, const double *b, double *Fx, double *Fy,
+                                  double *Mz, brushsym_error *err)
+{
+    size_t i, j, i0, len;
+    int rc;
+    double t_[576], u_[576];
+    double p_[7][576];
+    double o_[3][576];
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b || !Fx || !Fy ||
+                  !Mz))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the conditions: the density at the first node, chunk by chunk */
+    for (j = 0; j < 64; ++j) {
+        t_[j] = brushsym_exact_forces_ellipse_nodes_[0][0];
+        u_[j] = brushsym_exact_forces_ellipse_nodes_[0][1];
+    }
+    for (i0 = 0; i0 < n; i0 += 64) {
+        len = n - i0 < 64 ? n - i0 : 64;
+        rc = brushsym_exact_forces_ellipse_density(len, t_, u_, sigma_x + i0, sigma_y + i0,
+                                                   phi + i0, chi_gamma + i0, k + i0, a + i0,
+                                                   b + i0, o_[0], o_[1], o_[2], err);
+        if (rc) {
+            if (err)
+                err->index += i0;
+            return rc;
+        }
+    }
+    /* the sums over the nodes, point by point */
+    for (j = 0; j < 576; ++j) {
+        t_[j] = brushsym_exact_forces_ellipse_nodes_[j][0];
+        u_[j] = brushsym_exact_forces_ellipse_nodes_[j][1];
+    }
+    for (i = 0; i < n; ++i) {
+        for (j = 0; j < 576; ++j) {
+            p_[0][j] = sigma_x[i];
+            p_[1][j] = sigma_y[i];
+            p_[2][j] = phi[i];
+            p_[3][j] = chi_gamma[i];
+            p_[4][j] = k[i];
+            p_[5][j] = a[i];
+            p_[6][j] = b[i];
+        }
+        rc = brushsym_exact_forces_ellipse_density(576, t_, u_, p_[0], p_[1], p_[2], p_[3], p_[4],
+                                                   p_[5], p_[6], o_[0], o_[1], o_[2], err);
+        if (rc) {
+            if (err)
+                err->index = i;
+            return rc;
+        }
+        Fx[i] = 0.0;
+        Fy[i] = 0.0;
+        Mz[i] = 0.0;
+        for (j = 0; j < 576; ++j) {
+            Fx[i] += brushsym_exact_forces_ellipse_nodes_[j][2] * o_[0][j];
+            Fy[i] += brushsym_exact_forces_ellipse_nodes_[j][2] * o_[1][j];
+            Mz[i] += brushsym_exact_forces_ellipse_nodes_[j][2] * o_[2][j];
+        }
+        if (!isfinite(Fx[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Fx (integrand of the longitudinal force, N) violated");
+        if (!isfinite(Fy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Fy (integrand of the lateral force, N) violated");
+        if (!isfinite(Mz[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Mz (integrand of the moment about the contact centre, N m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* exact_forces_rectangle: Gauss-Legendre quadrature of exact_forces_rectangle_density */
+/* ------------------------------------------------------------------------ */
+
+static const double brushsym_exact_forces_rectangle_nodes_[576][3] = {
+    {-0.9951872199970213, -0.9951872199970213, 0.0001523059529760921},
+    {-0.9951872199970213, -0.9747285559713095, 0.00035211242358241206},
+    {-0.9951872199970213, -0.9382745520027328, 0.0005464380474006513},
+    {-0.9951872199970213, -0.8864155270044011, 0.0007318174632554599},
+    {-0.9951872199970213, -0.820001985973903, 0.0009051857821146315},
+    {-0.9951872199970213, -0.7401241915785544, 0.001063692589963852},
+    {-0.9951872199970213, -0.6480936519369755, 0.0012047342183818734},
+    {-0.9951872199970213, -0.5454214713888396, 0.0013259944281930293},
+    {-0.9951872199970213, -0.4337935076260451, 0.001425481992652068},
+    {-0.9951872199970213, -0.3150426796961634, 0.001501563266275143},
+    {-0.9951872199970213, -0.1911188674736163, 0.0015529889662220656},
+    {-0.9951872199970213, -0.06405689286260563, 0.0015789146689699214},
+    {-0.9951872199970213, 0.06405689286260563, 0.0015789146689699214},
+    {-0.9951872199970213, 0.1911188674736163, 0.0015529889662220656},
+    {-0.9951872199970213, 0.3150426796961634, 0.001501563266275143},
+    {-0.9951872199970213, 0.4337935076260451, 0.001425481992652068},
+    {-0.9951872199970213, 0.5454214713888396, 0.0013259944281930293},
+    {-0.9951872199970213, 0.6480936519369755, 0.0012047342183818734},
+    {-0.9951872199970213, 0.7401241915785544, 0.001063692589963852},
+    {-0.9951872199970213, 0.820001985973903, 0.0009051857821146315},
+    {-0.9951872199970213, 0.8864155270044011, 0.0007318174632554599},
+    {-0.9951872199970213, 0.9382745520027328, 0.0005464380474006513},
+    {-0.9951872199970213, 0.9747285559713095, 0.00035211242358241206},
+    {-0.9951872199970213, 0.9951872199970213, 0.0001523059529760921},
+    {-0.9747285559713095, -0.9951872199970213, 0.00035211242358241206},
+    {-0.9747285559713095, -0.9747285559713095, 0.0008140401370952451},
+    {-0.9747285559713095, -0.9382745520027328, 0.0012632968143936375},
+    {-0.9747285559713095, -0.8864155270044011, 0.0016918709713681502},
+    {-0.9747285559713095, -0.820001985973903, 0.002092676965704391},
+    {-0.9747285559713095, -0.7401241915785544, 0.0024591249946587274},
+    {-0.9747285559713095, -0.6480936519369755, 0.002785195700615146},
+    {-0.9747285559713095, -0.5454214713888396, 0.003065534226630739},
+    {-0.9747285559713095, -0.4337935076260451, 0.003295537104085453},
+    {-0.9747285559713095, -0.3150426796961634, 0.003471427547769311},
+    {-0.9747285559713095, -0.1911188674736163, 0.0035903173711078333},
+    {-0.9747285559713095, -0.06405689286260563, 0.003650254371922618},
+    {-0.9747285559713095, 0.06405689286260563, 0.003650254371922618},
+    {-0.9747285559713095, 0.1911188674736163, 0.0035903173711078333},
+    {-0.9747285559713095, 0.3150426796961634, 0.003471427547769311},
+    {-0.9747285559713095, 0.4337935076260451, 0.003295537104085453},
+    {-0.9747285559713095, 0.5454214713888396, 0.003065534226630739},
+    {-0.9747285559713095, 0.6480936519369755, 0.002785195700615146},
+    {-0.9747285559713095, 0.7401241915785544, 0.0024591249946587274},
+    {-0.9747285559713095, 0.820001985973903, 0.002092676965704391},
+    {-0.9747285559713095, 0.8864155270044011, 0.0016918709713681502},
+    {-0.9747285559713095, 0.9382745520027328, 0.0012632968143936375},
+    {-0.9747285559713095, 0.9747285559713095, 0.0008140401370952451},
+    {-0.9747285559713095, 0.9951872199970213, 0.00035211242358241206},
+    {-0.9382745520027328, -0.9951872199970213, 0.0005464380474006513},
+    {-0.9382745520027328, -0.9747285559713095, 0.0012632968143936375},
+    {-0.9382745520027328, -0.9382745520027328, 0.001960491588230354},
+    {-0.9382745520027328, -0.8864155270044011, 0.0026255894655528252},
+    {-0.9382745520027328, -0.820001985973903, 0.0032475943431521273},
+    {-0.9382745520027328, -0.7401241915785544, 0.003816279603894591},
+    {-0.9382745520027328, -0.6480936519369755, 0.004322303895978892},
+    {-0.9382745520027328, -0.5454214713888396, 0.004757357096341995},
+    {-0.9382745520027328, -0.4337935076260451, 0.005114295150314037},
+    {-0.9382745520027328, -0.3150426796961634, 0.005387256920947348},
+    {-0.9382745520027328, -0.1911188674736163, 0.005571760274336425},
+    {-0.9382745520027328, -0.06405689286260563, 0.005664775616876922},
+    {-0.9382745520027328, 0.06405689286260563, 0.005664775616876922},
+    {-0.9382745520027328, 0.1911188674736163, 0.005571760274336425},
+    {-0.9382745520027328, 0.3150426796961634, 0.005387256920947348},
+    {-0.9382745520027328, 0.4337935076260451, 0.005114295150314037},
+    {-0.9382745520027328, 0.5454214713888396, 0.004757357096341995},
+    {-0.9382745520027328, 0.6480936519369755, 0.004322303895978892},
+    {-0.9382745520027328, 0.7401241915785544, 0.003816279603894591},
+    {-0.9382745520027328, 0.820001985973903, 0.0032475943431521273},
+    {-0.9382745520027328, 0.8864155270044011, 0.0026255894655528252},
+    {-0.9382745520027328, 0.9382745520027328, 0.001960491588230354},
+    {-0.9382745520027328, 0.9747285559713095, 0.0012632968143936375},
+    {-0.9382745520027328, 0.9951872199970213, 0.0005464380474006513},
+    {-0.8864155270044011, -0.9951872199970213, 0.0007318174632554599},
+    {-0.8864155270044011, -0.9747285559713095, 0.0016918709713681502},
+    {-0.8864155270044011, -0.9382745520027328, 0.0026255894655528252},
+    {-0.8864155270044011, -0.8864155270044011, 0.0035163221729732665},
+    {-0.8864155270044011, -0.820001985973903, 0.0043493425562034504},
+    {-0.8864155270044011, -0.7401241915785544, 0.005110954612477744},
+    {-0.8864155270044011, -0.6480936519369755, 0.005788647931126279},
+    {-0.8864155270044011, -0.5454214713888396, 0.006371293175148715},
+    {-0.8864155270044011, -0.4337935076260451, 0.006849322665298101},
+    {-0.8864155270044011, -0.3150426796961634, 0.007214886870610702},
+    {-0.8864155270044011, -0.1911188674736163, 0.007461983090724967},
+    {-0.8864155270044011, -0.06405689286260563, 0.007586553940697122},
+    {-0.8864155270044011, 0.06405689286260563, 0.007586553940697122},
+    {-0.8864155270044011, 0.1911188674736163, 0.007461983090724967},
+    {-0.8864155270044011, 0.3150426796961634, 0.007214886870610702},
+    {-0.8864155270044011, 0.4337935076260451, 0.006849322665298101},
+    {-0.8864155270044011, 0.5454214713888396, 0.006371293175148715},
+    {-0.8864155270044011, 0.6480936519369755, 0.005788647931126279},
+    {-0.8864155270044011, 0.7401241915785544, 0.005110954612477744},
+    {-0.8864155270044011, 0.820001985973903, 0.0043493425562034504},
+    {-0.8864155270044011, 0.8864155270044011, 0.0035163221729732665},
+    {-0.8864155270044011, 0.9382745520027328, 0.0026255894655528252},
+    {-0.8864155270044011, 0.9747285559713095, 0.0016918709713681502},
+    {-0.8864155270044011, 0.9951872199970213, 0.0007318174632554599},
+    {-0.820001985973903, -0.9951872199970213, 0.0009051857821146315},
+    {-0.820001985973903, -0.9747285559713095, 0.002092676965704391},
+    {-0.820001985973903, -0.9382745520027328, 0.0032475943431521273},
+    {-0.820001985973903, -0.8864155270044011, 0.0043493425562034504},
+    {-0.820001985973903, -0.820001985973903, 0.005379706335385949},
+    {-0.820001985973903, -0.7401241915785544, 0.006321745080621419},
+    {-0.820001985973903, -0.6480936519369755, 0.007159984651929105},
+    {-0.820001985973903, -0.5454214713888396, 0.007880659160787765},
+    {-0.820001985973903, -0.4337935076260451, 0.008471934334776996},
+    {-0.820001985973903, -0.3150426796961634, 0.008924101080876481},
+    {-0.820001985973903, -0.1911188674736163, 0.009229734652760271},
+    {-0.820001985973903, -0.06405689286260563, 0.009383816466767718},
+    {-0.820001985973903, 0.06405689286260563, 0.009383816466767718},
+    {-0.820001985973903, 0.1911188674736163, 0.009229734652760271},
+    {-0.820001985973903, 0.3150426796961634, 0.008924101080876481},
+    {-0.820001985973903, 0.4337935076260451, 0.008471934334776996},
+    {-0.820001985973903, 0.5454214713888396, 0.007880659160787765},
+    {-0.820001985973903, 0.6480936519369755, 0.007159984651929105},
+    {-0.820001985973903, 0.7401241915785544, 0.006321745080621419},
+    {-0.820001985973903, 0.820001985973903, 0.005379706335385949},
+    {-0.820001985973903, 0.8864155270044011, 0.0043493425562034504},
+    {-0.820001985973903, 0.9382745520027328, 0.0032475943431521273},
+    {-0.820001985973903, 0.9747285559713095, 0.002092676965704391},
+    {-0.820001985973903, 0.9951872199970213, 0.0009051857821146315},
+    {-0.7401241915785544, -0.9951872199970213, 0.001063692589963852},
+    {-0.7401241915785544, -0.9747285559713095, 0.0024591249946587274},
+    {-0.7401241915785544, -0.9382745520027328, 0.003816279603894591},
+    {-0.7401241915785544, -0.8864155270044011, 0.005110954612477744},
+    {-0.7401241915785544, -0.820001985973903, 0.006321745080621419},
+    {-0.7401241915785544, -0.7401241915785544, 0.007428743944904198},
+    {-0.7401241915785544, -0.6480936519369755, 0.008413767393385127},
+    {-0.7401241915785544, -0.5454214713888396, 0.009260638996977898},
+    {-0.7401241915785544, -0.4337935076260451, 0.009955452187406785},
+    {-0.7401241915785544, -0.3150426796961634, 0.010486797715316522},
+    {-0.7401241915785544, -0.1911188674736163, 0.01084595068930325},
+    {-0.7401241915785544, -0.06405689286260563, 0.01102701372304316},
+    {-0.7401241915785544, 0.06405689286260563, 0.01102701372304316},
+    {-0.7401241915785544, 0.1911188674736163, 0.01084595068930325},
+    {-0.7401241915785544, 0.3150426796961634, 0.010486797715316522},
+    {-0.7401241915785544, 0.4337935076260451, 0.009955452187406785},
+    {-0.7401241915785544, 0.5454214713888396, 0.009260638996977898},
+    {-0.7401241915785544, 0.6480936519369755, 0.008413767393385127},
+    {-0.7401241915785544, 0.7401241915785544, 0.007428743944904198},
+    {-0.7401241915785544, 0.820001985973903, 0.006321745080621419},
+    {-0.7401241915785544, 0.8864155270044011, 0.005110954612477744},
+    {-0.7401241915785544, 0.9382745520027328, 0.003816279603894591},
+    {-0.7401241915785544, 0.9747285559713095, 0.0024591249946587274},
+    {-0.7401241915785544, 0.9951872199970213, 0.001063692589963852},
+    {-0.6480936519369755, -0.9951872199970213, 0.0012047342183818734},
+    {-0.6480936519369755, -0.9747285559713095, 0.002785195700615146},
+    {-0.6480936519369755, -0.9382745520027328, 0.004322303895978892},
+    {-0.6480936519369755, -0.8864155270044011, 0.005788647931126279},
+    {-0.6480936519369755, -0.820001985973903, 0.007159984651929105},
+    {-0.6480936519369755, -0.7401241915785544, 0.008413767393385127},
+    {-0.6480936519369755, -0.6480936519369755, 0.00952940123862402},
+    {-0.6480936519369755, -0.5454214713888396, 0.01048856482503089},
+    {-0.6480936519369755, -0.4337935076260451, 0.011275507625789901},
+    {-0.6480936519369755, -0.3150426796961634, 0.011877307568082246},
+    {-0.6480936519369755, -0.1911188674736163, 0.01228408287278765},
+    {-0.6480936519369755, -0.06405689286260563, 0.01248915418238276},
+    {-0.6480936519369755, 0.06405689286260563, 0.01248915418238276},
+    {-0.6480936519369755, 0.1911188674736163, 0.01228408287278765},
+    {-0.6480936519369755, 0.3150426796961634, 0.011877307568082246},
+    {-0.6480936519369755, 0.4337935076260451, 0.011275507625789901},
+    {-0.6480936519369755, 0.5454214713888396, 0.01048856482503089},
+    {-0.6480936519369755, 0.6480936519369755, 0.00952940123862402},
+    {-0.6480936519369755, 0.7401241915785544, 0.008413767393385127},
+    {-0.6480936519369755, 0.820001985973903, 0.007159984651929105},
+    {-0.6480936519369755, 0.8864155270044011, 0.005788647931126279},
+    {-0.6480936519369755, 0.9382745520027328, 0.004322303895978892},
+    {-0.6480936519369755, 0.9747285559713095, 0.002785195700615146},
+    {-0.6480936519369755, 0.9951872199970213, 0.0012047342183818734},
+    {-0.5454214713888396, -0.9951872199970213, 0.0013259944281930293},
+    {-0.5454214713888396, -0.9747285559713095, 0.003065534226630739},
+    {-0.5454214713888396, -0.9382745520027328, 0.004757357096341995},
+    {-0.5454214713888396, -0.8864155270044011, 0.006371293175148715},
+    {-0.5454214713888396, -0.820001985973903, 0.007880659160787765},
+    {-0.5454214713888396, -0.7401241915785544, 0.009260638996977898},
+    {-0.5454214713888396, -0.6480936519369755, 0.01048856482503089},
+    {-0.5454214713888396, -0.5454214713888396, 0.011544271180752587},
+    {-0.5454214713888396, -0.4337935076260451, 0.012410422198289556},
+    {-0.5454214713888396, -0.3150426796961634, 0.013072795158392192},
+    {-0.5454214713888396, -0.1911188674736163, 0.013520513650434654},
+    {-0.5454214713888396, -0.06405689286260563, 0.013746226018985617},
+    {-0.5454214713888396, 0.06405689286260563, 0.013746226018985617},
+    {-0.5454214713888396, 0.1911188674736163, 0.013520513650434654},
+    {-0.5454214713888396, 0.3150426796961634, 0.013072795158392192},
+    {-0.5454214713888396, 0.4337935076260451, 0.012410422198289556},
+    {-0.5454214713888396, 0.5454214713888396, 0.011544271180752587},
+    {-0.5454214713888396, 0.6480936519369755, 0.01048856482503089},
+    {-0.5454214713888396, 0.7401241915785544, 0.009260638996977898},
+    {-0.5454214713888396, 0.820001985973903, 0.007880659160787765},
+    {-0.5454214713888396, 0.8864155270044011, 0.006371293175148715},
+    {-0.5454214713888396, 0.9382745520027328, 0.004757357096341995},
+    {-0.5454214713888396, 0.9747285559713095, 0.003065534226630739},
+    {-0.5454214713888396, 0.9951872199970213, 0.0013259944281930293},
+    {-0.4337935076260451, -0.9951872199970213, 0.001425481992652068},
+    {-0.4337935076260451, -0.9747285559713095, 0.003295537104085453},
+    {-0.4337935076260451, -0.9382745520027328, 0.005114295150314037},
+    {-0.4337935076260451, -0.8864155270044011, 0.006849322665298101},
+    {-0.4337935076260451, -0.820001985973903, 0.008471934334776996},
+    {-0.4337935076260451, -0.7401241915785544, 0.009955452187406785},
+    {-0.4337935076260451, -0.6480936519369755, 0.011275507625789901},
+    {-0.4337935076260451, -0.5454214713888396, 0.012410422198289556},
+    {-0.4337935076260451, -0.4337935076260451, 0.013341559352537447},
+    {-0.4337935076260451, -0.3150426796961634, 0.014053629257938665},
+    {-0.4337935076260451, -0.1911188674736163, 0.014534939461521935},
+    {-0.4337935076260451, -0.06405689286260563, 0.014777586723114656},
+    {-0.4337935076260451, 0.06405689286260563, 0.014777586723114656},
+    {-0.4337935076260451, 0.1911188674736163, 0.014534939461521935},
+    {-0.4337935076260451, 0.3150426796961634, 0.014053629257938665},
+    {-0.4337935076260451, 0.4337935076260451, 0.013341559352537447},
+    {-0.4337935076260451, 0.5454214713888396, 0.012410422198289556},
+    {-0.4337935076260451, 0.6480936519369755, 0.011275507625789901},
+    {-0.4337935076260451, 0.7401241915785544, 0.009955452187406785},
+    {-0.4337935076260451, 0.820001985973903, 0.008471934334776996},
+    {-0.4337935076260451, 0.8864155270044011, 0.006849322665298101},
+    {-0.4337935076260451, 0.9382745520027328, 0.005114295150314037},
+    {-0.4337935076260451, 0.9747285559713095, 0.003295537104085453},
+    {-0.4337935076260451, 0.9951872199970213, 0.001425481992652068},
+    {-0.3150426796961634, -0.9951872199970213, 0.001501563266275143},
+    {-0.3150426796961634, -0.9747285559713095, 0.003471427547769311},
+    {-0.3150426796961634, -0.9382745520027328, 0.005387256920947348},
+    {-0.3150426796961634, -0.8864155270044011, 0.007214886870610702},
+    {-0.3150426796961634, -0.820001985973903, 0.008924101080876481},
+    {-0.3150426796961634, -0.7401241915785544, 0.010486797715316522},
+    {-0.3150426796961634, -0.6480936519369755, 0.011877307568082246},
+    {-0.3150426796961634, -0.5454214713888396, 0.013072795158392192},
+    {-0.3150426796961634, -0.4337935076260451, 0.014053629257938665},
+    {-0.3150426796961634, -0.3150426796961634, 0.014803703982475339},
+    {-0.3150426796961634, -0.1911188674736163, 0.015310702825750413},
+    {-0.3150426796961634, -0.06405689286260563, 0.01556630073336903},
+    {-0.3150426796961634, 0.06405689286260563, 0.01556630073336903},
+    {-0.3150426796961634, 0.1911188674736163, 0.015310702825750413},
+    {-0.3150426796961634, 0.3150426796961634, 0.014803703982475339},
+    {-0.3150426796961634, 0.4337935076260451, 0.014053629257938665},
+    {-0.3150426796961634, 0.5454214713888396, 0.013072795158392192},
+    {-0.3150426796961634, 0.6480936519369755, 0.011877307568082246},
+    {-0.3150426796961634, 0.7401241915785544, 0.010486797715316522},
+    {-0.3150426796961634, 0.820001985973903, 0.008924101080876481},
+    {-0.3150426796961634, 0.8864155270044011, 0.007214886870610702},
+    {-0.3150426796961634, 0.9382745520027328, 0.005387256920947348},
+    {-0.3150426796961634, 0.9747285559713095, 0.003471427547769311},
+    {-0.3150426796961634, 0.9951872199970213, 0.001501563266275143},
+    {-0.1911188674736163, -0.9951872199970213, 0.0015529889662220656},
+    {-0.1911188674736163, -0.9747285559713095, 0.0035903173711078333},
+    {-0.1911188674736163, -0.9382745520027328, 0.005571760274336425},
+    {-0.1911188674736163, -0.8864155270044011, 0.007461983090724967},
+    {-0.1911188674736163, -0.820001985973903, 0.009229734652760271},
+    {-0.1911188674736163, -0.7401241915785544, 0.01084595068930325},
+    {-0.1911188674736163, -0.6480936519369755, 0.01228408287278765},
+    {-0.1911188674736163, -0.5454214713888396, 0.013520513650434654},
+    {-0.1911188674736163, -0.4337935076260451, 0.014534939461521935},
+    {-0.1911188674736163, -0.3150426796961634, 0.015310702825750413},
+    {-0.1911188674736163, -0.1911188674736163, 0.01583506541983992},
+    {-0.1911188674736163, -0.06405689286260563, 0.016099417072038914},
+    {-0.1911188674736163, 0.06405689286260563, 0.016099417072038914},
+    {-0.1911188674736163, 0.1911188674736163, 0.01583506541983992},
+    {-0.1911188674736163, 0.3150426796961634, 0.015310702825750413},
+    {-0.1911188674736163, 0.4337935076260451, 0.014534939461521935},
+    {-0.1911188674736163, 0.5454214713888396, 0.013520513650434654},
+    {-0.1911188674736163, 0.6480936519369755, 0.01228408287278765},
+    {-0.1911188674736163, 0.7401241915785544, 0.01084595068930325},
+    {-0.1911188674736163, 0.820001985973903, 0.009229734652760271},
+    {-0.1911188674736163, 0.8864155270044011, 0.007461983090724967},
+    {-0.1911188674736163, 0.9382745520027328, 0.005571760274336425},
+    {-0.1911188674736163, 0.9747285559713095, 0.0035903173711078333},
+    {-0.1911188674736163, 0.9951872199970213, 0.0015529889662220656},
+    {-0.06405689286260563, -0.9951872199970213, 0.0015789146689699214},
+    {-0.06405689286260563, -0.9747285559713095, 0.003650254371922618},
+    {-0.06405689286260563, -0.9382745520027328, 0.005664775616876922},
+    {-0.06405689286260563, -0.8864155270044011, 0.007586553940697122},
+    {-0.06405689286260563, -0.820001985973903, 0.009383816466767718},
+    {-0.06405689286260563, -0.7401241915785544, 0.01102701372304316},
+    {-0.06405689286260563, -0.6480936519369755, 0.01248915418238276},
+    {-0.06405689286260563, -0.5454214713888396, 0.013746226018985617},
+    {-0.06405689286260563, -0.4337935076260451, 0.014777586723114656},
+    {-0.06405689286260563, -0.3150426796961634, 0.01556630073336903},
+    {-0.06405689286260563, -0.1911188674736163, 0.016099417072038914},
+    {-0.06405689286260563, -0.06405689286260563, 0.016368181828583715},
+    {-0.06405689286260563, 0.06405689286260563, 0.016368181828583715},
+    {-0.06405689286260563, 0.1911188674736163, 0.016099417072038914},
+    {-0.06405689286260563, 0.3150426796961634, 0.01556630073336903},
+    {-0.06405689286260563, 0.4337935076260451, 0.014777586723114656},
+    {-0.06405689286260563, 0.5454214713888396, 0.013746226018985617},
+    {-0.06405689286260563, 0.6480936519369755, 0.01248915418238276},
+    {-0.06405689286260563, 0.7401241915785544, 0.01102701372304316},
+    {-0.06405689286260563, 0.820001985973903, 0.009383816466767718},
+    {-0.06405689286260563, 0.8864155270044011, 0.007586553940697122},
+    {-0.06405689286260563, 0.9382745520027328, 0.005664775616876922},
+    {-0.06405689286260563, 0.9747285559713095, 0.003650254371922618},
+    {-0.06405689286260563, 0.9951872199970213, 0.0015789146689699214},
+    {0.06405689286260563, -0.9951872199970213, 0.0015789146689699214},
+    {0.06405689286260563, -0.9747285559713095, 0.003650254371922618},
+    {0.06405689286260563, -0.9382745520027328, 0.005664775616876922},
+    {0.06405689286260563, -0.8864155270044011, 0.007586553940697122},
+    {0.06405689286260563, -0.820001985973903, 0.009383816466767718},
+    {0.06405689286260563, -0.7401241915785544, 0.01102701372304316},
+    {0.06405689286260563, -0.6480936519369755, 0.01248915418238276},
+    {0.06405689286260563, -0.5454214713888396, 0.013746226018985617},
+    {0.06405689286260563, -0.4337935076260451, 0.014777586723114656},
+    {0.06405689286260563, -0.3150426796961634, 0.01556630073336903},
+    {0.06405689286260563, -0.1911188674736163, 0.016099417072038914},
+    {0.06405689286260563, -0.06405689286260563, 0.016368181828583715},
+    {0.06405689286260563, 0.06405689286260563, 0.016368181828583715},
+    {0.06405689286260563, 0.1911188674736163, 0.016099417072038914},
+    {0.06405689286260563, 0.3150426796961634, 0.01556630073336903},
+    {0.06405689286260563, 0.4337935076260451, 0.014777586723114656},
+    {0.06405689286260563, 0.5454214713888396, 0.013746226018985617},
+    {0.06405689286260563, 0.6480936519369755, 0.01248915418238276},
+    {0.06405689286260563, 0.7401241915785544, 0.01102701372304316},
+    {0.06405689286260563, 0.820001985973903, 0.009383816466767718},
+    {0.06405689286260563, 0.8864155270044011, 0.007586553940697122},
+    {0.06405689286260563, 0.9382745520027328, 0.005664775616876922},
+    {0.06405689286260563, 0.9747285559713095, 0.003650254371922618},
+    {0.06405689286260563, 0.9951872199970213, 0.0015789146689699214},
+    {0.1911188674736163, -0.9951872199970213, 0.0015529889662220656},
+    {0.1911188674736163, -0.9747285559713095, 0.0035903173711078333},
+    {0.1911188674736163, -0.9382745520027328, 0.005571760274336425},
+    {0.1911188674736163, -0.8864155270044011, 0.007461983090724967},
+    {0.1911188674736163, -0.820001985973903, 0.009229734652760271},
+    {0.1911188674736163, -0.7401241915785544, 0.01084595068930325},
+    {0.1911188674736163, -0.6480936519369755, 0.01228408287278765},
+    {0.1911188674736163, -0.5454214713888396, 0.013520513650434654},
+    {0.1911188674736163, -0.4337935076260451, 0.014534939461521935},
+    {0.1911188674736163, -0.3150426796961634, 0.015310702825750413},
+    {0.1911188674736163, -0.1911188674736163, 0.01583506541983992},
+    {0.1911188674736163, -0.06405689286260563, 0.016099417072038914},
+    {0.1911188674736163, 0.06405689286260563, 0.016099417072038914},
+    {0.1911188674736163, 0.1911188674736163, 0.01583506541983992},
+    {0.1911188674736163, 0.3150426796961634, 0.015310702825750413},
+    {0.1911188674736163, 0.4337935076260451, 0.014534939461521935},
+    {0.1911188674736163, 0.5454214713888396, 0.013520513650434654},
+    {0.1911188674736163, 0.6480936519369755, 0.01228408287278765},
+    {0.1911188674736163, 0.7401241915785544, 0.01084595068930325},
+    {0.1911188674736163, 0.820001985973903, 0.009229734652760271},
+    {0.1911188674736163, 0.8864155270044011, 0.007461983090724967},
+    {0.1911188674736163, 0.9382745520027328, 0.005571760274336425},
+    {0.1911188674736163, 0.9747285559713095, 0.0035903173711078333},
+    {0.1911188674736163, 0.9951872199970213, 0.0015529889662220656},
+    {0.3150426796961634, -0.9951872199970213, 0.001501563266275143},
+    {0.3150426796961634, -0.9747285559713095, 0.003471427547769311},
+    {0.3150426796961634, -0.9382745520027328, 0.005387256920947348},
+    {0.3150426796961634, -0.8864155270044011, 0.007214886870610702},
+    {0.3150426796961634, -0.820001985973903, 0.008924101080876481},
+    {0.3150426796961634, -0.7401241915785544, 0.010486797715316522},
+    {0.3150426796961634, -0.6480936519369755, 0.011877307568082246},
+    {0.3150426796961634, -0.5454214713888396, 0.013072795158392192},
+    {0.3150426796961634, -0.4337935076260451, 0.014053629257938665},
+    {0.3150426796961634, -0.3150426796961634, 0.014803703982475339},
+    {0.3150426796961634, -0.1911188674736163, 0.015310702825750413},
+    {0.3150426796961634, -0.06405689286260563, 0.01556630073336903},
+    {0.3150426796961634, 0.06405689286260563, 0.01556630073336903},
+    {0.3150426796961634, 0.1911188674736163, 0.015310702825750413},
+    {0.3150426796961634, 0.3150426796961634, 0.014803703982475339},
+    {0.3150426796961634, 0.4337935076260451, 0.014053629257938665},
+    {0.3150426796961634, 0.5454214713888396, 0.013072795158392192},
+    {0.3150426796961634, 0.6480936519369755, 0.011877307568082246},
+    {0.3150426796961634, 0.7401241915785544, 0.010486797715316522},
+    {0.3150426796961634, 0.820001985973903, 0.008924101080876481},
+    {0.3150426796961634, 0.8864155270044011, 0.007214886870610702},
+    {0.3150426796961634, 0.9382745520027328, 0.005387256920947348},
+    {0.3150426796961634, 0.9747285559713095, 0.003471427547769311},
+    {0.3150426796961634, 0.9951872199970213, 0.001501563266275143},
+    {0.4337935076260451, -0.9951872199970213, 0.001425481992652068},
+    {0.4337935076260451, -0.9747285559713095, 0.003295537104085453},
+    {0.4337935076260451, -0.9382745520027328, 0.005114295150314037},
+    {0.4337935076260451, -0.8864155270044011, 0.006849322665298101},
+    {0.4337935076260451, -0.820001985973903, 0.008471934334776996},
+    {0.4337935076260451, -0.7401241915785544, 0.009955452187406785},
+    {0.4337935076260451, -0.6480936519369755, 0.011275507625789901},
+    {0.4337935076260451, -0.5454214713888396, 0.012410422198289556},
+    {0.4337935076260451, -0.4337935076260451, 0.013341559352537447},
+    {0.4337935076260451, -0.3150426796961634, 0.014053629257938665},
+    {0.4337935076260451, -0.1911188674736163, 0.014534939461521935},
+    {0.4337935076260451, -0.06405689286260563, 0.014777586723114656},
+    {0.4337935076260451, 0.06405689286260563, 0.014777586723114656},
+    {0.4337935076260451, 0.1911188674736163, 0.014534939461521935},
+    {0.4337935076260451, 0.3150426796961634, 0.014053629257938665},
+    {0.4337935076260451, 0.4337935076260451, 0.013341559352537447},
+    {0.4337935076260451, 0.5454214713888396, 0.012410422198289556},
+    {0.4337935076260451, 0.6480936519369755, 0.011275507625789901},
+    {0.4337935076260451, 0.7401241915785544, 0.009955452187406785},
+    {0.4337935076260451, 0.820001985973903, 0.008471934334776996},
+    {0.4337935076260451, 0.8864155270044011, 0.006849322665298101},
+    {0.4337935076260451, 0.9382745520027328, 0.005114295150314037},
+    {0.4337935076260451, 0.9747285559713095, 0.003295537104085453},
+    {0.4337935076260451, 0.9951872199970213, 0.001425481992652068},
+    {0.5454214713888396, -0.9951872199970213, 0.0013259944281930293},
+    {0.5454214713888396, -0.9747285559713095, 0.003065534226630739},
+    {0.5454214713888396, -0.9382745520027328, 0.004757357096341995},
+    {0.5454214713888396, -0.8864155270044011, 0.006371293175148715},
+    {0.5454214713888396, -0.820001985973903, 0.007880659160787765},
+    {0.5454214713888396, -0.7401241915785544, 0.009260638996977898},
+    {0.5454214713888396, -0.6480936519369755, 0.01048856482503089},
+    {0.5454214713888396, -0.5454214713888396, 0.011544271180752587},
+    {0.5454214713888396, -0.4337935076260451, 0.012410422198289556},
+    {0.5454214713888396, -0.3150426796961634, 0.013072795158392192},
+    {0.5454214713888396, -0.1911188674736163, 0.013520513650434654},
+    {0.5454214713888396, -0.06405689286260563, 0.013746226018985617},
+    {0.5454214713888396, 0.06405689286260563, 0.013746226018985617},
+    {0.5454214713888396, 0.1911188674736163, 0.013520513650434654},
+    {0.5454214713888396, 0.3150426796961634, 0.013072795158392192},
+    {0.5454214713888396, 0.4337935076260451, 0.012410422198289556},
+    {0.5454214713888396, 0.5454214713888396, 0.011544271180752587},
+    {0.5454214713888396, 0.6480936519369755, 0.01048856482503089},
+    {0.5454214713888396, 0.7401241915785544, 0.009260638996977898},
+    {0.5454214713888396, 0.820001985973903, 0.007880659160787765},
+    {0.5454214713888396, 0.8864155270044011, 0.006371293175148715},
+    {0.5454214713888396, 0.9382745520027328, 0.004757357096341995},
+    {0.5454214713888396, 0.9747285559713095, 0.003065534226630739},
+    {0.5454214713888396, 0.9951872199970213, 0.0013259944281930293},
+    {0.6480936519369755, -0.9951872199970213, 0.0012047342183818734},
+    {0.6480936519369755, -0.9747285559713095, 0.002785195700615146},
+    {0.6480936519369755, -0.9382745520027328, 0.004322303895978892},
+    {0.6480936519369755, -0.8864155270044011, 0.005788647931126279},
+    {0.6480936519369755, -0.820001985973903, 0.007159984651929105},
+    {0.6480936519369755, -0.7401241915785544, 0.008413767393385127},
+    {0.6480936519369755, -0.6480936519369755, 0.00952940123862402},
+    {0.6480936519369755, -0.5454214713888396, 0.01048856482503089},
+    {0.6480936519369755, -0.4337935076260451, 0.011275507625789901},
+    {0.6480936519369755, -0.3150426796961634, 0.011877307568082246},
+    {0.6480936519369755, -0.1911188674736163, 0.01228408287278765},
+    {0.6480936519369755, -0.06405689286260563, 0.01248915418238276},
+    {0.6480936519369755, 0.06405689286260563, 0.01248915418238276},
+    {0.6480936519369755, 0.1911188674736163, 0.01228408287278765},
+    {0.6480936519369755, 0.3150426796961634, 0.011877307568082246},
+    {0.6480936519369755, 0.4337935076260451, 0.011275507625789901},
+    {0.6480936519369755, 0.5454214713888396, 0.01048856482503089},
+    {0.6480936519369755, 0.6480936519369755, 0.00952940123862402},
+    {0.6480936519369755, 0.7401241915785544, 0.008413767393385127},
+    {0.6480936519369755, 0.820001985973903, 0.007159984651929105},
+    {0.6480936519369755, 0.8864155270044011, 0.005788647931126279},
+    {0.6480936519369755, 0.9382745520027328, 0.004322303895978892},
+    {0.6480936519369755, 0.9747285559713095, 0.002785195700615146},
+    {0.6480936519369755, 0.9951872199970213, 0.0012047342183818734},
+    {0.7401241915785544, -0.9951872199970213, 0.001063692589963852},
+    {0.7401241915785544, -0.9747285559713095, 0.0024591249946587274},
+    {0.7401241915785544, -0.9382745520027328, 0.003816279603894591},
+    {0.7401241915785544, -0.8864155270044011, 0.005110954612477744},
+    {0.7401241915785544, -0.820001985973903, 0.006321745080621419},
+    {0.7401241915785544, -0.7401241915785544, 0.007428743944904198},
+    {0.7401241915785544, -0.6480936519369755, 0.008413767393385127},
+    {0.7401241915785544, -0.5454214713888396, 0.009260638996977898},
+    {0.7401241915785544, -0.4337935076260451, 0.009955452187406785},
+    {0.7401241915785544, -0.3150426796961634, 0.010486797715316522},
+    {0.7401241915785544, -0.1911188674736163, 0.01084595068930325},
+    {0.7401241915785544, -0.06405689286260563, 0.01102701372304316},
+    {0.7401241915785544, 0.06405689286260563, 0.01102701372304316},
+    {0.7401241915785544, 0.1911188674736163, 0.01084595068930325},
+    {0.7401241915785544, 0.3150426796961634, 0.010486797715316522},
+    {0.7401241915785544, 0.4337935076260451, 0.009955452187406785},
+    {0.7401241915785544, 0.5454214713888396, 0.009260638996977898},
+    {0.7401241915785544, 0.6480936519369755, 0.008413767393385127},
+    {0.7401241915785544, 0.7401241915785544, 0.007428743944904198},
+    {0.7401241915785544, 0.820001985973903, 0.006321745080621419},
+    {0.7401241915785544, 0.8864155270044011, 0.005110954612477744},
+    {0.7401241915785544, 0.9382745520027328, 0.003816279603894591},
+    {0.7401241915785544, 0.9747285559713095, 0.0024591249946587274},
+    {0.7401241915785544, 0.9951872199970213, 0.001063692589963852},
+    {0.820001985973903, -0.9951872199970213, 0.0009051857821146315},
+    {0.820001985973903, -0.9747285559713095, 0.002092676965704391},
+    {0.820001985973903, -0.9382745520027328, 0.0032475943431521273},
+    {0.820001985973903, -0.8864155270044011, 0.0043493425562034504},
+    {0.820001985973903, -0.820001985973903, 0.005379706335385949},
+    {0.820001985973903, -0.7401241915785544, 0.006321745080621419},
+    {0.820001985973903, -0.6480936519369755, 0.007159984651929105},
+    {0.820001985973903, -0.5454214713888396, 0.007880659160787765},
+    {0.820001985973903, -0.4337935076260451, 0.008471934334776996},
+    {0.820001985973903, -0.3150426796961634, 0.008924101080876481},
+    {0.820001985973903, -0.1911188674736163, 0.009229734652760271},
+    {0.820001985973903, -0.06405689286260563, 0.009383816466767718},
+    {0.820001985973903, 0.06405689286260563, 0.009383816466767718},
+    {0.820001985973903, 0.1911188674736163, 0.009229734652760271},
+    {0.820001985973903, 0.3150426796961634, 0.008924101080876481},
+    {0.820001985973903, 0.4337935076260451, 0.008471934334776996},
+    {0.820001985973903, 0.5454214713888396, 0.007880659160787765},
+    {0.820001985973903, 0.6480936519369755, 0.007159984651929105},
+    {0.820001985973903, 0.7401241915785544, 0.006321745080621419},
+    {0.820001985973903, 0.820001985973903, 0.005379706335385949},
+    {0.820001985973903, 0.8864155270044011, 0.0043493425562034504},
+    {0.820001985973903, 0.9382745520027328, 0.0032475943431521273},
+    {0.820001985973903, 0.9747285559713095, 0.002092676965704391},
+    {0.820001985973903, 0.9951872199970213, 0.0009051857821146315},
+    {0.8864155270044011, -0.9951872199970213, 0.0007318174632554599},
+    {0.8864155270044011, -0.9747285559713095, 0.0016918709713681502},
+    {0.8864155270044011, -0.9382745520027328, 0.0026255894655528252},
+    {0.8864155270044011, -0.8864155270044011, 0.0035163221729732665},
+    {0.8864155270044011, -0.820001985973903, 0.0043493425562034504},
+    {0.8864155270044011, -0.7401241915785544, 0.005110954612477744},
+    {0.8864155270044011, -0.6480936519369755, 0.005788647931126279},
+    {0.8864155270044011, -0.5454214713888396, 0.006371293175148715},
+    {0.8864155270044011, -0.4337935076260451, 0.006849322665298101},
+    {0.8864155270044011, -0.3150426796961634, 0.007214886870610702},
+    {0.8864155270044011, -0.1911188674736163, 0.007461983090724967},
+    {0.8864155270044011, -0.06405689286260563, 0.007586553940697122},
+    {0.8864155270044011, 0.06405689286260563, 0.007586553940697122},
+    {0.8864155270044011, 0.1911188674736163, 0.007461983090724967},
+    {0.8864155270044011, 0.3150426796961634, 0.007214886870610702},
+    {0.8864155270044011, 0.4337935076260451, 0.006849322665298101},
+    {0.8864155270044011, 0.5454214713888396, 0.006371293175148715},
+    {0.8864155270044011, 0.6480936519369755, 0.005788647931126279},
+    {0.8864155270044011, 0.7401241915785544, 0.005110954612477744},
+    {0.8864155270044011, 0.820001985973903, 0.0043493425562034504},
+    {0.8864155270044011, 0.8864155270044011, 0.0035163221729732665},
+    {0.8864155270044011, 0.9382745520027328, 0.0026255894655528252},
+    {0.8864155270044011, 0.9747285559713095, 0.0016918709713681502},
+    {0.8864155270044011, 0.9951872199970213, 0.0007318174632554599},
+    {0.9382745520027328, -0.9951872199970213, 0.0005464380474006513},
+    {0.9382745520027328, -0.9747285559713095, 0.0012632968143936375},
+    {0.9382745520027328, -0.9382745520027328, 0.001960491588230354},
+    {0.9382745520027328, -0.8864155270044011, 0.0026255894655528252},
+    {0.9382745520027328, -0.820001985973903, 0.0032475943431521273},
+    {0.9382745520027328, -0.7401241915785544, 0.003816279603894591},
+    {0.9382745520027328, -0.6480936519369755, 0.004322303895978892},
+    {0.9382745520027328, -0.5454214713888396, 0.004757357096341995},
+    {0.9382745520027328, -0.4337935076260451, 0.005114295150314037},
+    {0.9382745520027328, -0.3150426796961634, 0.005387256920947348},
+    {0.9382745520027328, -0.1911188674736163, 0.005571760274336425},
+    {0.9382745520027328, -0.06405689286260563, 0.005664775616876922},
+    {0.9382745520027328, 0.06405689286260563, 0.005664775616876922},
+    {0.9382745520027328, 0.1911188674736163, 0.005571760274336425},
+    {0.9382745520027328, 0.3150426796961634, 0.005387256920947348},
+    {0.9382745520027328, 0.4337935076260451, 0.005114295150314037},
+    {0.9382745520027328, 0.5454214713888396, 0.004757357096341995},
+    {0.9382745520027328, 0.6480936519369755, 0.004322303895978892},
+    {0.9382745520027328, 0.7401241915785544, 0.003816279603894591},
+    {0.9382745520027328, 0.820001985973903, 0.0032475943431521273},
+    {0.9382745520027328, 0.8864155270044011, 0.0026255894655528252},
+    {0.9382745520027328, 0.9382745520027328, 0.001960491588230354},
+    {0.9382745520027328, 0.9747285559713095, 0.0012632968143936375},
+    {0.9382745520027328, 0.9951872199970213, 0.0005464380474006513},
+    {0.9747285559713095, -0.9951872199970213, 0.00035211242358241206},
+    {0.9747285559713095, -0.9747285559713095, 0.0008140401370952451},
+    {0.9747285559713095, -0.9382745520027328, 0.0012632968143936375},
+    {0.9747285559713095, -0.8864155270044011, 0.0016918709713681502},
+    {0.9747285559713095, -0.820001985973903, 0.002092676965704391},
+    {0.9747285559713095, -0.7401241915785544, 0.0024591249946587274},
+    {0.9747285559713095, -0.6480936519369755, 0.002785195700615146},
+    {0.9747285559713095, -0.5454214713888396, 0.003065534226630739},
+    {0.9747285559713095, -0.4337935076260451, 0.003295537104085453},
+    {0.9747285559713095, -0.3150426796961634, 0.003471427547769311},
+    {0.9747285559713095, -0.1911188674736163, 0.0035903173711078333},
+    {0.9747285559713095, -0.06405689286260563, 0.003650254371922618},
+    {0.9747285559713095, 0.06405689286260563, 0.003650254371922618},
+    {0.9747285559713095, 0.1911188674736163, 0.0035903173711078333},
+    {0.9747285559713095, 0.3150426796961634, 0.003471427547769311},
+    {0.9747285559713095, 0.4337935076260451, 0.003295537104085453},
+    {0.9747285559713095, 0.5454214713888396, 0.003065534226630739},
+    {0.9747285559713095, 0.6480936519369755, 0.002785195700615146},
+    {0.9747285559713095, 0.7401241915785544, 0.0024591249946587274},
+    {0.9747285559713095, 0.820001985973903, 0.002092676965704391},
+    {0.9747285559713095, 0.8864155270044011, 0.0016918709713681502},
+    {0.9747285559713095, 0.9382745520027328, 0.0012632968143936375},
+    {0.9747285559713095, 0.9747285559713095, 0.0008140401370952451},
+    {0.9747285559713095, 0.9951872199970213, 0.00035211242358241206},
+    {0.9951872199970213, -0.9951872199970213, 0.0001523059529760921},
+    {0.9951872199970213, -0.9747285559713095, 0.00035211242358241206},
+    {0.9951872199970213, -0.9382745520027328, 0.0005464380474006513},
+    {0.9951872199970213, -0.8864155270044011, 0.0007318174632554599},
+    {0.9951872199970213, -0.820001985973903, 0.0009051857821146315},
+    {0.9951872199970213, -0.7401241915785544, 0.001063692589963852},
+    {0.9951872199970213, -0.6480936519369755, 0.0012047342183818734},
+    {0.9951872199970213, -0.5454214713888396, 0.0013259944281930293},
+    {0.9951872199970213, -0.4337935076260451, 0.001425481992652068},
+    {0.9951872199970213, -0.3150426796961634, 0.001501563266275143},
+    {0.9951872199970213, -0.1911188674736163, 0.0015529889662220656},
+    {0.9951872199970213, -0.06405689286260563, 0.0015789146689699214},
+    {0.9951872199970213, 0.06405689286260563, 0.0015789146689699214},
+    {0.9951872199970213, 0.1911188674736163, 0.0015529889662220656},
+    {0.9951872199970213, 0.3150426796961634, 0.001501563266275143},
+    {0.9951872199970213, 0.4337935076260451, 0.001425481992652068},
+    {0.9951872199970213, 0.5454214713888396, 0.0013259944281930293},
+    {0.9951872199970213, 0.6480936519369755, 0.0012047342183818734},
+    {0.9951872199970213, 0.7401241915785544, 0.001063692589963852},
+    {0.9951872199970213, 0.820001985973903, 0.0009051857821146315},
+    {0.9951872199970213, 0.8864155270044011, 0.0007318174632554599},
+    {0.9951872199970213, 0.9382745520027328, 0.0005464380474006513},
+    {0.9951872199970213, 0.9747285559713095, 0.00035211242358241206},
+    {0.9951872199970213, 0.9951872199970213, 0.0001523059529760921}
+};
+
+int brushsym_exact_forces_rectangle(size_t n, const double *sigma_x, const double *sigma_y,
+                                    const double *phi, const double *chi_gamma, const double *k,
+                                    const double *a, const double *b, double *Fx, double *Fy,
+                                    double *Mz, brushsym_error *err)
+{
+    size_t i, j, i0, len;
+    int rc;
+    double t_[576], u_[576];
+    double p_[7][576];
+    double o_[3][576];
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b || !Fx || !Fy ||
+                  !Mz))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the conditions: the density at the first node, chunk by chunk */
+    for (j = 0; j < 64; ++j) {
+        t_[j] = brushsym_exact_forces_rectangle_nodes_[0][0];
+        u_[j] = brushsym_exact_forces_rectangle_nodes_[0][1];
+    }
+    for (i0 = 0; i0 < n; i0 += 64) {
+        len = n - i0 < 64 ? n - i0 : 64;
+        rc = brushsym_exact_forces_rectangle_density(len, t_, u_, sigma_x + i0, sigma_y + i0,
+                                                     phi + i0, chi_gamma + i0, k + i0, a + i0,
+                                                     b + i0, o_[0], o_[1], o_[2], err);
+        if (rc) {
+            if (err)
+                err->index += i0;
+            return rc;
+        }
+    }
+    /* the sums over the nodes, point by point */
+    for (j = 0; j < 576; ++j) {
+        t_[j] = brushsym_exact_forces_rectangle_nodes_[j][0];
+        u_[j] = brushsym_exact_forces_rectangle_nodes_[j][1];
+    }
+    for (i = 0; i < n; ++i) {
+        for (j = 0; j < 576; ++j) {
+            p_[0][j] = sigma_x[i];
+            p_[1][j] = sigma_y[i];
+            p_[2][j] = phi[i];
+            p_[3][j] = chi_gamma[i];
+            p_[4][j] = k[i];
+            p_[5][j] = a[i];
+            p_[6][j] = b[i];
+        }
+        rc = brushsym_exact_forces_rectangle_density(576, t_, u_, p_[0], p_[1], p_[2], p_[3],
+                                                     p_[4], p_[5], p_[6], o_[0], o_[1], o_[2],
+                                                     err);
+        if (rc) {
+            if (err)
+                err->index = i;
+            return rc;
+        }
+        Fx[i] = 0.0;
+        Fy[i] = 0.0;
+        Mz[i] = 0.0;
+        for (j = 0; j < 576; ++j) {
+            Fx[i] += brushsym_exact_forces_rectangle_nodes_[j][2] * o_[0][j];
+            Fy[i] += brushsym_exact_forces_rectangle_nodes_[j][2] * o_[1][j];
+            Mz[i] += brushsym_exact_forces_rectangle_nodes_[j][2] * o_[2][j];
+        }
+        if (!isfinite(Fx[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Fx (integrand of the longitudinal force, N) violated");
+        if (!isfinite(Fy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Fy (integrand of the lateral force, N) violated");
+        if (!isfinite(Mz[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output Mz (integrand of the moment about the contact centre, N m) violated");
     }
     return BRUSHSYM_OK;
 }

@@ -9,6 +9,8 @@
  *   classic_u_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_ellipse: classic.ellipse.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
+ *   exact_forces_ellipse_density: exact.ellipse.forces (brushsym.derivations.appA_exact_forces)
+ *   exact_forces_rectangle_density: exact.rectangle.forces (brushsym.derivations.appA_exact_forces)
  *   exact_u_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
@@ -285,6 +287,95 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
                                         double *ux, double *uy, brushsym_error *err);
 
 /**
+ * @brief Integrand of the full-adhesion forces of the exact theory on the ellipse patch in
+ * characteristic coordinates, mapped to the square [-1, 1]^2 (t: the transversal parameter,
+ * tau: the distance along the characteristic), Jacobian and ranges included: its integral over
+ * the square is (Fx, Fy, Mz).
+ *
+ * Generated from claim exact.ellipse.forces (brushsym.derivations.appA_exact_forces); same as
+ * the NumPy function brushsym_numeric.exact_forces_ellipse_density.
+ *
+ * @param n        number of points (length of every array)
+ * @param t        [n] Gauss variable of the transversal parameter [-]
+ * @param tau      [n] Gauss variable of the distance along the characteristic [-]
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+ * @param k        [n] bristle stiffness per unit area [N/m^3]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param Fx       [n] output: integrand of the longitudinal force [N]
+ * @param Fy       [n] output: integrand of the lateral force [N]
+ * @param Mz       [n] output: integrand of the moment about the contact centre [N m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - k > 0 (bristle stiffness, K_t positive definite), Eq. (8) (BRUSHSYM_E_CONDITION);
+ *  - a > 0 (semilength of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
+ *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
+ *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
+ *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
+ *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq.
+ *    (69) (BRUSHSYM_E_CONDITION);
+ *  - |t| <= 1, |tau| <= 1 (Gauss variables) (BRUSHSYM_E_CONDITION);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_exact_forces_ellipse_density(size_t n, const double *t, const double *tau,
+                                          const double *sigma_x, const double *sigma_y,
+                                          const double *phi, const double *chi_gamma,
+                                          const double *k, const double *a, const double *b,
+                                          double *Fx, double *Fy, double *Mz, brushsym_error *err);
+
+/**
+ * @brief Integrand of the full-adhesion forces of the exact theory on the rectangle patch in
+ * characteristic coordinates, mapped to the square [-1, 1]^2 (t: the transversal parameter,
+ * tau: the distance along the characteristic), Jacobian and ranges included: its integral over
+ * the square is (Fx, Fy, Mz).
+ *
+ * Generated from claim exact.rectangle.forces (brushsym.derivations.appA_exact_forces); same as
+ * the NumPy function brushsym_numeric.exact_forces_rectangle_density.
+ *
+ * @param n        number of points (length of every array)
+ * @param t        [n] Gauss variable of the transversal parameter [-]
+ * @param tau      [n] Gauss variable of the distance along the characteristic [-]
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+ * @param k        [n] bristle stiffness per unit area [N/m^3]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param Fx       [n] output: integrand of the longitudinal force [N]
+ * @param Fy       [n] output: integrand of the lateral force [N]
+ * @param Mz       [n] output: integrand of the moment about the contact centre [N m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - k > 0 (bristle stiffness, K_t positive definite), Eq. (8) (BRUSHSYM_E_CONDITION);
+ *  - a > 0 (semilength of the patch), Eq. (55) (BRUSHSYM_E_CONDITION);
+ *  - b > 0 (semiwidth of the patch), Eq. (55) (BRUSHSYM_E_CONDITION);
+ *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
+ *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
+ *  - |t| <= 1, |tau| <= 1 (Gauss variables) (BRUSHSYM_E_CONDITION);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_exact_forces_rectangle_density(size_t n, const double *t, const double *tau,
+                                            const double *sigma_x, const double *sigma_y,
+                                            const double *phi, const double *chi_gamma,
+                                            const double *k, const double *a, const double *b,
+                                            double *Fx, double *Fy, double *Mz,
+                                            brushsym_error *err);
+
+/**
  * @brief Bristle deflection of the exact theory with vanishing sliding after a step in the
  * slips at s = 0, Eqs. (36), (27), (33), on the ellipse patch (Eq. 65): u_t^- where Sigma(x) <=
  * s, u_t^+ elsewhere. The initial condition must vanish on the leading edge (Eq. 11) for the
@@ -506,6 +597,70 @@ int brushsym_exact_u_steady_rectangle(size_t n, const double *x, const double *y
 int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, const double *qz,
                                const double *k, const double *mu, double *gamma_S,
                                brushsym_error *err);
+
+/**
+ * @brief Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the
+ * ellipse patch (Eq. 65), isotropic stiffness k: Fx, Fy and Mz = int(x q_y - y q_x) dA about
+ * the contact centre, by quadrature in characteristic coordinates. Accurate at zero spin,
+ * chi_gamma = 0 and chi_gamma = 1.
+ *
+ * Generated from claim exact.ellipse.forces: the 24 x 24-point Gauss-Legendre rule applied to
+ * brushsym_exact_forces_ellipse_density (the integrand on [-1, 1]^2); same as the NumPy
+ * function brushsym_numeric.exact_forces_ellipse.
+ *
+ * @param n        number of points (length of every array)
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+ * @param k        [n] bristle stiffness per unit area [N/m^3]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param Fx       [n] output: integrand of the longitudinal force [N]
+ * @param Fy       [n] output: integrand of the lateral force [N]
+ * @param Mz       [n] output: integrand of the moment about the contact centre [N m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror), with the codes
+ *         and messages of brushsym_exact_forces_ellipse_density (conditions checked by evaluating it at
+ *         the first node, on chunks of 64 points); on failure the outputs are
+ *         unspecified.
+ */
+int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double *sigma_y,
+                                  const double *phi, const double *chi_gamma, const double *k,
+                                  const double *a, const double *b, double *Fx, double *Fy,
+                                  double *Mz, brushsym_error *err);
+
+/**
+ * @brief Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the
+ * rectangle patch (Eq. 55), isotropic stiffness k: Fx, Fy and Mz = int(x q_y - y q_x) dA about
+ * the contact centre, by quadrature in characteristic coordinates. Accurate at zero spin,
+ * chi_gamma = 0 and chi_gamma = 1.
+ *
+ * Generated from claim exact.rectangle.forces: the 24 x 24-point Gauss-Legendre rule applied to
+ * brushsym_exact_forces_rectangle_density (the integrand on [-1, 1]^2); same as the NumPy
+ * function brushsym_numeric.exact_forces_rectangle.
+ *
+ * @param n        number of points (length of every array)
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+ * @param k        [n] bristle stiffness per unit area [N/m^3]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param Fx       [n] output: integrand of the longitudinal force [N]
+ * @param Fy       [n] output: integrand of the lateral force [N]
+ * @param Mz       [n] output: integrand of the moment about the contact centre [N m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror), with the codes
+ *         and messages of brushsym_exact_forces_rectangle_density (conditions checked by evaluating it at
+ *         the first node, on chunks of 64 points); on failure the outputs are
+ *         unspecified.
+ */
+int brushsym_exact_forces_rectangle(size_t n, const double *sigma_x, const double *sigma_y,
+                                    const double *phi, const double *chi_gamma, const double *k,
+                                    const double *a, const double *b, double *Fx, double *Fy,
+                                    double *Mz, brushsym_error *err);
 
 #ifdef __cplusplus
 }

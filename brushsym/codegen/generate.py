@@ -92,7 +92,9 @@ def render_all(kernels=None) -> dict:
                                     C_HEADER)
     files[C_HEADER] = h
     files[C_SOURCE] = c
-    return files
+    # fixed-order quadratures of density kernels (brushsym.codegen.quadrature)
+    from .quadrature import extend
+    return extend(files, kernels, PY_MODULE, C_HEADER, C_SOURCE)
 
 
 def compare(files: dict, outdir) -> list:

@@ -1,0 +1,526 @@
+"""Appendix A — full-adhesion forces of the exact theory on the rectangle and the ellipse.
+
+With vanishing sliding and an isotropic stiffness k the tangential stresses are
+q_t = k u_t^- (7); the forces and the moment about the contact centre are
+
+.. math::
+    F_x = \\int_\\mathscr{P} q_x \\,\\mathrm dA, \\quad F_y = \\int_\\mathscr{P} q_y \\,\\mathrm dA,
+    \\quad M_z = \\int_\\mathscr{P} (x q_y - y q_x) \\,\\mathrm dA.
+
+The steady state u_t^- (27) is explicit along a characteristic: a bristle that
+entered the patch at x_0 has, after travelling varsigma, moved to
+X(x_0, varsigma) = R_gamma(varsigma)(x_0 - x_C) + x_C (20b) and deflected by
+u = varsigma K(X, varsigma) (claim exact.regular_form).  So the integrals are
+written in *characteristic coordinates*: a parameter lambda of a transversal
+curve c(lambda) (an edge of the patch) and the distance varsigma travelled
+from it.  Because the velocity field is solenoidal (footnote 13) the flow map
+preserves area, and the Jacobian of (lambda, varsigma) -> X is the flux of the
+bristles through the transversal, det[c'(lambda), v_t(c(lambda))], constant
+along each characteristic (claim exact.characteristic_jacobian).
+
+The circles of the exact theory are symmetric about x = 0, and so are both
+patches: a bristle entering at (x_0, y_0) leaves at (-x_0, y_0) unless it
+leaves through the edge y = -b sgn(phi_gamma) first.  The rectangle splits
+into four families of characteristics (claim exact.rectangle.char_pieces), the
+ellipse is one family.  On each the integrand is analytic in (lambda, varsigma),
+so a tensor Gauss-Legendre rule converges exponentially; the generated
+evaluators use a fixed order (claims exact.rectangle.forces,
+exact.ellipse.forces).
+"""
+
+from functools import cache
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+from brushsym import model as M
+from brushsym import special as SF
+from brushsym import symbols as S
+from brushsym.checks import Domain, ExactEqual, ExactZero, NumericAgree, NumericZero
+from brushsym.claims import ClaimBody, claim, kernel
+from brushsym.codegen.quadrature import quadrature
+from brushsym.codegen.spec import Arg, Condition, KernelSpec, Output
+from brushsym.derivations.appA_exact_patches import _exact_conditions, regular_branches
+from brushsym.derivations.sect3_exact import exp_to_powers, regular_K, x_C
+from brushsym.derivations.sect4_1_classic import forces as classic_forces
+
+x, y = S.x, S.y
+a, b, k = S.a, S.b, S.k
+phi, cg = S.phi, S.chi_gamma
+pg, pp = S.phi_gamma, S.phi_psi
+sx, sy = S.sigma_x, S.sigma_y
+vs = S.varsigma
+lam = sp.Symbol("lambda", real=True)
+t, tau = sp.symbols("t tau", real=True)  # Gauss-Legendre variables in [-1, 1]
+X = sp.Matrix([x, y])
+
+
+# --------------------------------------------------------------------------
+# the flow map and its Jacobian
+# --------------------------------------------------------------------------
+def flow(entry, dist, phi_gamma=pg):
+    """(20b): the point reached after ``dist`` from ``entry``, R_gamma(d)(x_0 - x_C) + x_C."""
+    return M.rotation_camber(dist, phi_gamma) * (entry - x_C().subs(pg, phi_gamma)) + x_C().subs(pg, phi_gamma)
+
+
+def flow_regular(entry, dist, phi_gamma=pg, sinc=sp.sinc):
+    """(20b) without 1/phi_gamma: R_gamma(d) x_0 + d sinc(alpha/2) [-cos(alpha/2), sin(alpha/2)],
+    alpha = phi_gamma d."""
+    al = phi_gamma * dist
+    return (M.rotation_camber(dist, phi_gamma) * entry
+            + dist * sinc(al / 2) * sp.Matrix([-sp.cos(al / 2), sp.sin(al / 2)]))
+
+
+c1, c2 = sp.Function("c_1", real=True), sp.Function("c_2", real=True)
+
+
+@claim("exact.characteristic_jacobian", equations=["20b", "26a", "2a"], section="A",
+       title="Characteristic coordinates: the Jacobian is the flux through the transversal",
+       statement="For any curve c(lambda) and the flow (20b), X(lambda, varsigma) = R_gamma(varsigma)"
+                 "(c(lambda) - x_C) + x_C, det[dX/dlambda, dX/dvarsigma] = det[c'(lambda), v_t(c(lambda))] "
+                 "for every varsigma: the flux of the bristles through the curve, because v_t is "
+                 "solenoidal (footnote 13) and the flow preserves area. The flow written as "
+                 "R_gamma(d) x_0 + d sinc(alpha/2)[-cos(alpha/2), sin(alpha/2)] (alpha = phi_gamma d) "
+                 "equals (20b) and is regular at phi_gamma = 0.",
+       paper_tex=r"\mathrm{d}A = \left|\det\left[\boldsymbol c'(\lambda),\ \bar{\boldsymbol v}_t"
+                 r"(\boldsymbol c(\lambda))\right]\right| \mathrm{d}\lambda\, \mathrm{d}\varsigma")
+def _jacobian():
+    c = sp.Matrix([c1(lam), c2(lam)])
+    Xf = flow(c, vs)
+    Jm = sp.Matrix.hstack(Xf.diff(lam), Xf.diff(vs))
+    v = M.velocity_field(c, pg)
+    flux = sp.Matrix.hstack(c.diff(lam), v).det()
+    div = lambda: sp.diff(M.velocity_field()[0], x) + sp.diff(M.velocity_field()[1], y)  # noqa: E731
+    dist = sp.Symbol("d", real=True)
+    return ClaimBody(
+        paper=None, derived=sp.simplify(Jm.det()),
+        steps=[("flow map X(lambda, varsigma), (20b)", Xf),
+               ("Jacobian matrix [dX/dlambda, dX/dvarsigma]", Jm),
+               ("flux through the transversal det[c', v_t(c)]", flux)],
+        checks=[
+            ExactZero("v_t is solenoidal (footnote 13)", div),
+            ExactZero("dX/dvarsigma = v_t(X): (20b) is the flow of (16b)",
+                      lambda: Xf.diff(vs) - M.velocity_field(Xf, pg)),
+            ExactZero("det[dX/dlambda, dX/dvarsigma] = det[c', v_t(c)] for every varsigma",
+                      lambda: sp.trigsimp(sp.expand(Jm.det() - flux))),
+            ExactZero("the regular flow equals (20b)",
+                      lambda: (flow_regular(X, dist) - flow(X, dist)).applyfunc(
+                          lambda e: exp_to_powers(e.subs(pp, 0), dist))),
+        ])
+
+
+# --------------------------------------------------------------------------
+# families of characteristics
+# --------------------------------------------------------------------------
+# g = |phi_gamma|; s_g = sgn(phi_gamma) with s_g = 1 at phi_gamma = 0 (either choice holds
+# there); w = s_g y is the lateral coordinate towards the cambering centre, so that
+# g w = phi_gamma y.  Each family: the parameter range [lo, hi] of its transversal, the
+# Jacobian J(lambda) >= 0, the travel distance T(lambda) through the patch and its arcs'
+# entry points (two arcs for the characteristics that leave through y = -b s_g and come back).
+def _sign_one(v):
+    """sgn(v) with the value 1 at v = 0 (branch-free)."""
+    return sp.sign(v) + 1 - sp.Abs(sp.sign(v))
+
+
+def rectangle_families(pg_=pg, atan2c=None, minf=sp.Min, maxf=sp.Max):
+    """The four families of the rectangle (claim exact.rectangle.char_pieces)."""
+    G = sp.Abs(pg_)
+    sg = _sign_one(pg_)
+
+    def at(gg, n, d):
+        return atan2c(gg, n, d) if atan2c is not None else sp.atan2(gg * n, d) / gg
+
+    gb = G * b
+    # front edge x = a, characteristics crossing x = 0 inside: entry (a, s_g w_0),
+    # w_0 in [w_lo, b]; w_lo: the entry of the circle tangent to y = -b s_g (radius R3)
+    w_star = -b + G * a ** 2 / ((1 + gb) + sp.sqrt(maxf(0, (1 + gb) ** 2 - G ** 2 * a ** 2)))
+    w_lo = minf(b, w_star)
+    # g_s = max(g, 4b/a^2): the circles through the top edge cross x = 0 inside for
+    # x_0 < 2 sqrt(b/g) (radius below R3); c = sqrt(max(0, a^2 - 4b/g)) the exit abscissa of
+    # the circle through the corner (a, b s_g)
+    gs = maxf(G, 4 * b / a ** 2)
+    x_top = sp.sqrt(4 * b / gs)
+    cc = sp.sqrt(maxf(0, a ** 2 - 4 * b / gs))
+    fam = []
+    w0 = lam
+    fam.append(dict(name="front edge, through x = 0", lo=w_lo, hi=b, J=1 - G * w0,
+                    T=2 * at(G, a, 1 - G * w0), entries=[sp.Matrix([a, sg * w0])],
+                    transversal=sp.Matrix([a, sg * lam])))
+    x0 = lam
+    fam.append(dict(name="top edge, through x = 0", lo=0, hi=x_top, J=G * x0,
+                    T=2 * at(G, x0, 1 - gb), entries=[sp.Matrix([x0, sg * b])],
+                    transversal=sp.Matrix([lam, sg * b])))
+    xe = lam  # exit abscissa on y = -b s_g
+    x0e = sp.sqrt(xe ** 2 + 4 * b / gs)
+    N3 = 4 * b * (1 + gb) / (gs * (x0e + xe)) + 2 * gb * xe
+    D3 = (1 - gb) * (1 + gb) + G ** 2 * x0e * xe
+    fam.append(dict(name="top edge, out through y = -b and back", lo=0, hi=cc, J=G * xe,
+                    T=at(G, N3, D3), entries=[sp.Matrix([x0e, sg * b]), sp.Matrix([-xe, -sg * b])],
+                    transversal=sp.Matrix([lam, -sg * b]), first=sp.Matrix([x0e, sg * b])))
+    dl = (a ** 2 - xe ** 2) / ((1 + gb) + sp.sqrt((1 + gb) ** 2 - G ** 2 * (a ** 2 - xe ** 2)))
+    w0e = -b + G * dl
+    N4 = dl * ((2 + gb - G * w0e) * (1 + gb) / (a + xe) + G ** 2 * xe)
+    D4 = (1 - G * w0e) * (1 + gb) + G ** 2 * a * xe
+    fam.append(dict(name="front edge, out through y = -b and back", lo=cc, hi=a, J=G * xe,
+                    T=at(G, N4, D4), entries=[sp.Matrix([a, sg * w0e]), sp.Matrix([-xe, -sg * b])],
+                    transversal=sp.Matrix([lam, -sg * b]), first=sp.Matrix([a, sg * w0e])))
+    return fam
+
+
+def ellipse_families(pg_=pg, atan2c=None):
+    """One family: the front half, entry (a cos lambda, b sin lambda), |lambda| <= pi/2."""
+    G = sp.Abs(pg_)
+
+    def at(gg, n, d):
+        return atan2c(gg, n, d) if atan2c is not None else sp.atan2(gg * n, d) / gg
+
+    e = sp.Matrix([a * sp.cos(lam), b * sp.sin(lam)])
+    return [dict(name="front half", lo=-sp.pi / 2, hi=sp.pi / 2,
+                 J=sp.cos(lam) * (b + pg_ * (a ** 2 - b ** 2) * sp.sin(lam)),
+                 T=2 * at(G, a * sp.cos(lam), 1 - pg_ * b * sp.sin(lam)), entries=[e], transversal=e)]
+
+
+def families(patch, **kw):
+    return rectangle_families(**kw) if patch == "rectangle" else ellipse_families(
+        **{k_: v for k_, v in kw.items() if k_ == "pg_" or k_ == "atan2c"})
+
+
+# --------------------------------------------------------------------------
+# the integrand in characteristic coordinates
+# --------------------------------------------------------------------------
+def _ediv_special(p, q):
+    D = SF.Ediv(p, q)
+    return sp.re(D), sp.im(D)
+
+
+def arc_density(entry, dist, special=True):
+    """k (u_x, u_y, X_x u_y - X_y u_x) at distance ``dist`` along the characteristic from
+    ``entry`` (zero deflection there, BC 10), in (phi, chi_gamma)."""
+    pg_, pp_ = cg * phi, (1 - cg) * phi
+    kw = dict(ediv=_ediv_special, sinc=SF.Sinc) if special else {}
+    Xp = flow_regular(entry, dist, phi_gamma=pg_, sinc=SF.Sinc if special else sp.sinc)
+    u = dist * regular_K(dist, v=Xp, phi=phi, phi_psi=pp_, **kw)
+    q = k * u
+    return sp.Matrix([q[0], q[1], Xp[0] * q[1] - Xp[1] * q[0]])
+
+
+def gauss_density(patch, special=True):
+    """The weighted integrand on [-1, 1]^2: the sum over the families and their arcs of
+    (hi - lo)/2 * J * T/2 * density, at lambda = lo + (hi - lo)(1 + t)/2,
+    varsigma = T (1 + tau)/2."""
+    kw = dict(pg_=cg * phi, atan2c=SF.Atan2c if special else None)
+    total = sp.zeros(3, 1)
+    for f in families(patch, **kw):
+        lv = f["lo"] + (f["hi"] - f["lo"]) * (1 + t) / 2
+        T = f["T"].subs(lam, lv)
+        dist = T * (1 + tau) / 2
+        w = (f["hi"] - f["lo"]) / 2 * f["J"].subs(lam, lv) * T / 2
+        for e in f["entries"]:
+            total += w * arc_density(e.subs(lam, lv), dist, special)
+    return total
+
+
+# --------------------------------------------------------------------------
+# kernels: the density on [-1, 1]^2 and its fixed-order Gauss-Legendre quadrature
+# --------------------------------------------------------------------------
+#: order of the Gauss-Legendre rule in each variable of the generated evaluators
+GAUSS_ORDER = 24
+
+
+def _force_args():
+    return [Arg(sx, "sigma_x", "theoretical longitudinal slip", "-"),
+            Arg(sy, "sigma_y", "theoretical lateral slip", "-"),
+            Arg(phi, "phi", "spin phi = phi_gamma + phi_psi", "1/m"),
+            Arg(cg, "chi_gamma", "camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma)", "-"),
+            Arg(k, "k", "bristle stiffness per unit area", "N/m^3"),
+            Arg(a, "a", "semilength of the patch", "m"),
+            Arg(b, "b", "semiwidth of the patch", "m")]
+
+
+def force_conditions(patch):
+    """The conditions of the steady-state kernels that do not involve the point, and k > 0."""
+    c = [Condition(sp.Gt(k, 0, evaluate=False), "k > 0 (bristle stiffness, K_t positive definite)", "8")]
+    c += [cd for cd in _exact_conditions(patch) if not (cd.expr.free_symbols & {x, y})]
+    return c
+
+
+def _density_kernel(patch):
+    @kernel(f"exact_forces_{patch}_density", claim=f"exact.{patch}.forces")
+    def _k():
+        D = gauss_density(patch)
+        conds = force_conditions(patch) + [
+            Condition(sp.And(sp.Abs(t) <= 1, sp.Abs(tau) <= 1), "|t| <= 1, |tau| <= 1 (Gauss variables)")]
+        return KernelSpec(
+            doc=f"Integrand of the full-adhesion forces of the exact theory on the {patch} patch in "
+                f"characteristic coordinates, mapped to the square [-1, 1]^2 (t: the transversal "
+                f"parameter, tau: the distance along the characteristic), Jacobian and ranges "
+                f"included: its integral over the square is (Fx, Fy, Mz).",
+            args=[Arg(t, "t", "Gauss variable of the transversal parameter", "-"),
+                  Arg(tau, "tau", "Gauss variable of the distance along the characteristic", "-")]
+            + _force_args(),
+            conditions=conds,
+            outputs=[Output("Fx", D[0], "integrand of the longitudinal force", "N"),
+                     Output("Fy", D[1], "integrand of the lateral force", "N"),
+                     Output("Mz", D[2], "integrand of the moment about the contact centre", "N m")])
+
+
+for _p in ("rectangle", "ellipse"):
+    _density_kernel(_p)
+    quadrature(f"exact_forces_{_p}", density=f"exact_forces_{_p}_density", order=GAUSS_ORDER,
+               claim=f"exact.{_p}.forces",
+               doc=f"Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the "
+                   f"{_p} patch (Eq. {'55' if _p == 'rectangle' else '65'}), isotropic stiffness k: "
+                   f"Fx, Fy and Mz = int(x q_y - y q_x) dA about the contact centre, by quadrature in "
+                   f"characteristic coordinates. Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1.")
+
+
+# --------------------------------------------------------------------------
+# arbitrary-precision evaluations: the characteristic quadrature and the direct one
+# --------------------------------------------------------------------------
+PARAMS = (sx, sy, phi, cg, k, a, b)
+
+
+@cache
+def _mp_density(patch):
+    return sp.lambdify((t, tau) + PARAMS, list(gauss_density(patch)),
+                       modules=[SF.MPMATH_NAMESPACE, "mpmath"], cse=True)
+
+
+def mp_char_forces(patch, order):
+    """(Fx, Fy, Mz) by the order x order Gauss-Legendre rule on the characteristic integrand,
+    in mpmath at the working precision; ``point`` maps the symbols of PARAMS to numbers."""
+    from brushsym.codegen.quadrature import gauss_legendre
+
+    def ref(p):
+        xs, ws = gauss_legendre(order, dps=mpmath.mp.dps + 10)
+        f = _mp_density(patch)
+        vals = [p[z] for z in PARAMS]
+        tot = [mpmath.mpf(0)] * 3
+        for xi, wi in zip(xs, ws):
+            for xj, wj in zip(xs, ws):
+                r = f(xi, xj, *vals)
+                tot = [tt + wi * wj * rr for tt, rr in zip(tot, r)]
+        return tot
+
+    return ref
+
+
+@cache
+def _mp_u(patch):
+    """u^- of the generated kernels (claim exact.<patch>.regular) in mpmath, region by region:
+    the first branch whose condition holds is evaluated (its own lambdified function)."""
+    args = (x, y, sx, sy, phi, cg, a, b)
+    mods = [SF.MPMATH_NAMESPACE, "mpmath"]
+    br = [(sp.lambdify(args, [sp.sympify(c)], modules=mods),
+           sp.lambdify(args, list(ub), modules=mods, cse=True))
+          for _, ub, c in regular_branches(patch, special=True, params="paper")]
+
+    def u(*vals):
+        for cond, f in br:
+            if cond(*vals)[0]:
+                return f(*vals)
+        raise ValueError("no branch holds")
+
+    return u
+
+
+def _smooth_segment(lo, hi, xs, ws, times=2):
+    """Nodes and weights on [lo, hi] after ``times`` changes of variable
+    v = (1 - cos(pi u))/2 on [0, 1]: a square-root behaviour at either end (also a
+    point singularity at a corner of the piece) is smoothed out."""
+    out = []
+    for z, w in zip(xs, ws):
+        uu, jac = (z + 1) / 2, w / 2
+        for _ in range(times):
+            jac *= mpmath.pi / 2 * mpmath.sin(mpmath.pi * uu)
+            uu = (1 - mpmath.cos(mpmath.pi * uu)) / 2
+        out.append((lo + (hi - lo) * uu, jac * (hi - lo)))
+    return out
+
+
+def mp_direct_forces(patch, order):
+    """(Fx, Fy, Mz) by a direct 2-D quadrature of k u^- (the closed form of claim
+    exact.<patch>.regular) over the patch, in Cartesian coordinates for the rectangle (split
+    where the regions of (57) meet: the circles C2, C3 and the lines they cross) and in
+    (x/x_L(y), y = b sin theta) for the ellipse; Gauss-Legendre of the given order on each
+    piece after a change of variables regularising square-root ends."""
+    from brushsym.codegen.quadrature import gauss_legendre
+
+    def ref(p):
+        A, B, K = p[a], p[b], p[k]
+        xs, ws = gauss_legendre(order, dps=mpmath.mp.dps + 10)
+        uf = _mp_u(patch)
+        rest = (p[sx], p[sy], p[phi], p[cg], A, B)
+        tot = [mpmath.mpf(0)] * 3
+
+        def add(X_, Y_, w):
+            ux, uy = uf(X_, Y_, *rest)
+            qx, qy = K * ux, K * uy
+            for i, v in enumerate((qx, qy, X_ * qy - Y_ * qx)):
+                tot[i] += w * v
+
+        if patch == "ellipse":
+            for th, wt in _smooth_segment(-mpmath.pi / 2, mpmath.pi / 2, xs, ws, times=1):
+                Y_, XL = B * mpmath.sin(th), A * mpmath.cos(th)
+                for tt, wx in zip(xs, ws):
+                    add(XL * tt, Y_, wt * wx * XL * B * mpmath.cos(th))
+            return tot
+        PG = p[cg] * p[phi]
+        radii2 = []
+        if PG != 0:
+            G = abs(PG)
+            radii2 = [A ** 2 + (1 / G - B) ** 2, (1 / G + B) ** 2]  # C2, C3 (59)
+        ybr = {-B, B}
+        for R2 in radii2:
+            for off in (R2, R2 - A ** 2):
+                if off > 0:
+                    for sgn in (1, -1):
+                        yy = 1 / PG + sgn * mpmath.sqrt(off)
+                        if -B < yy < B:
+                            ybr.add(yy)
+        ybr = sorted(ybr)
+        for ylo, yhi in zip(ybr[:-1], ybr[1:]):
+            for Y_, wy in _smooth_segment(ylo, yhi, xs, ws):
+                xbr = {-A, mpmath.mpf(0), A}  # x = 0: the neutral points (0, +-b)
+                for R2 in radii2:
+                    X2 = R2 - (Y_ - 1 / PG) ** 2
+                    if 0 < X2 < A ** 2:
+                        xbr |= {mpmath.sqrt(X2), -mpmath.sqrt(X2)}
+                xbr = sorted(xbr)
+                for xlo, xhi in zip(xbr[:-1], xbr[1:]):
+                    for X_, wx in _smooth_segment(xlo, xhi, xs, ws):
+                        add(X_, Y_, wy * wx)
+        return tot
+
+    return ref
+
+
+# --------------------------------------------------------------------------
+# claims
+# --------------------------------------------------------------------------
+def _pt(*vals):
+    return dict(zip(PARAMS, vals))
+
+
+#: parameter points (sigma_x, sigma_y, phi, chi_gamma, k, a, b) of the checks: both spin signs,
+#: zero spin, pure camber (chi_gamma = 1), pure turning (chi_gamma = 0); for the rectangle one
+#: with a^2 > 4b/|phi_gamma| (P2 and P3 overlap, claim exact.rectangle.overlap)
+CHECK_POINTS = {
+    "rectangle": [_pt(0.1, 0.05, 12.0, 0.8, 1e6, 0.2, 0.05), _pt(0.1, -0.05, -6.0, 0.5, 1e6, 0.1, 0.06),
+                  _pt(-0.07, 0.12, 0.0, 0.3, 1e6, 0.08, 0.05), _pt(0.05, 0.1, 5.0, 1.0, 1e6, 0.075, 0.05),
+                  _pt(0.05, -0.1, -9.0, 0.0, 1e6, 0.075, 0.05)],
+    "ellipse": [_pt(0.1, 0.05, 10.0, 0.8, 1e6, 0.1, 0.06), _pt(0.1, -0.05, -6.0, 0.5, 1e6, 0.1, 0.06),
+                _pt(-0.07, 0.12, 0.0, 0.3, 1e6, 0.08, 0.05), _pt(0.05, 0.1, 5.0, 1.0, 1e6, 0.075, 0.05),
+                _pt(0.05, -0.1, -9.0, 0.0, 1e6, 0.075, 0.05)],
+}
+CHAR_ORDER, DIRECT_ORDER = 20, 28
+
+
+def _classic_at(patch):
+    """The classic closed form (claim classic.<patch>.forces) as a callable of a point."""
+    Fc = classic_forces(patch)
+    f = sp.lambdify((sx, sy, S.phi, k, a, b), list(Fc), modules="mpmath")
+    return lambda p: f(p[sx], p[sy], p[phi], p[k], p[a], p[b])
+
+
+def _exit_residual(patch):
+    """Where each family's characteristics leave after T(lambda): the mirror image of the entry
+    (-x_0, y_0), or for the families out through y = -b s_g the point (lambda, -b s_g)."""
+    res = []
+    for f in families(patch, pg_=pg, atan2c=SF.Atan2c):
+        e0 = f.get("first", f["entries"][0])
+        end = flow_regular(e0, f["T"], phi_gamma=pg, sinc=SF.Sinc)
+        target = f["transversal"] if "first" in f else sp.Matrix([-e0[0], e0[1]])
+        res.append((f["name"], end - target, f))
+    return res
+
+
+def _exit_domain(patch, f):
+    lo, hi = sp.sympify(f["lo"]), sp.sympify(f["hi"])
+
+    def ok(p):
+        G = abs(p[pg])
+        if p[b] * G >= 0.9 or (patch == "ellipse" and G * (p[a] ** 2 - p[b] ** 2) > 0.9 * p[b]):
+            return False
+        sub = {pg: p[pg], a: p[a], b: p[b]}
+        lo_v, hi_v = float(sp.N(lo.subs(sub))), float(sp.N(hi.subs(sub)))
+        return lo_v < p[lam] < hi_v
+
+    return Domain({pg: (-12, 12), a: (0.05, 0.2), b: (0.03, 0.1), lam: (-1.6, 1.6) if patch == "ellipse"
+                   else (-0.1, 0.2)}, ok)
+
+
+def _forces_claim(patch):
+    eq = "55" if patch == "rectangle" else "65"
+
+    @claim(f"exact.{patch}.forces", equations=[eq, "27", "7", "20b", "26a"],
+           section="A.1" if patch == "rectangle" else "A.2",
+           title=f"Full-adhesion forces of the exact theory on the {patch}",
+           statement=f"With q_t = k u_t^-, Fx, Fy and Mz = int(x q_y - y q_x) dA over the {patch} are "
+                     f"integrals in characteristic coordinates (transversal parameter, distance along "
+                     f"the characteristic) with the flux as Jacobian (claim "
+                     f"exact.characteristic_jacobian), over "
+                     f"{'four families of characteristics' if patch == 'rectangle' else 'the characteristics from the front half'}; "
+                     f"the integrand is analytic on each, and its Gauss-Legendre quadrature equals the "
+                     f"direct quadrature of the closed form u_t^- over the patch. At zero spin they are "
+                     f"the classic forces (claim classic.{patch}.forces).")
+    def _body():
+        checks = []
+        fams = families(patch, pg_=pg, atan2c=SF.Atan2c)
+        if patch == "rectangle":
+            G = sp.Symbol("g", positive=True)
+            xe = sp.Symbol("x_e", positive=True)
+            fam = rectangle_families(pg_=G)
+            v = M.velocity_field(X, G)
+            for i in (0, 1):
+                f = fam[i]
+                c = f["transversal"]
+                fl = sp.Matrix.hstack(c.diff(lam), v.subs({x: c[0], y: c[1]}, simultaneous=True)).det()
+                checks.append(ExactEqual(f"{f['name']}: Jacobian J = |det[c', v_t(c)]| (phi_gamma > 0)",
+                                         f["J"], fl if i == 0 else -fl))
+            for i in (2, 3):
+                f = fam[i]
+                e = f["first"].subs(lam, xe)
+                fl = sp.Matrix.hstack(e.diff(xe), v.subs({x: e[0], y: e[1]}, simultaneous=True)).det()
+                checks.append(ExactZero(f"{f['name']}: flux at the entry per unit x_e equals g x_e, the "
+                                        f"flux through y = -b at the exit (phi_gamma > 0)",
+                                        lambda fl=fl, f=f: sp.simplify(sp.expand(fl ** 2 - (f["J"].subs(lam, xe)) ** 2)),
+                                        given=[]))
+        else:
+            c = fams[0]["transversal"]
+            v = M.velocity_field(c, pg)
+            checks.append(ExactEqual("Jacobian J = det[c', v_t(c)] = cos(lambda)(b + phi_gamma (a^2 - b^2) "
+                                     "sin(lambda)), nonnegative iff |phi_gamma| |a^2 - b^2| <= b (for a > b "
+                                     "the condition of Sect. 3.3)",
+                                     fams[0]["J"], sp.Matrix.hstack(c.diff(lam), v).det()))
+        for name, r, f in _exit_residual(patch):
+            checks.append(NumericZero(f"{name}: after T(lambda) the characteristic is on its exit edge",
+                                      r, _exit_domain(patch, f), n=12, dps=30, tol=sp.Float("1e-25")))
+        pts = CHECK_POINTS[patch]
+        checks.append(NumericAgree(
+            f"Gauss-Legendre {CHAR_ORDER} x {CHAR_ORDER} in characteristic coordinates = direct 2-D "
+            f"quadrature (order {DIRECT_ORDER} per piece) of the closed-form u_t^- over the patch",
+            mp_char_forces(patch, CHAR_ORDER), mp_direct_forces(patch, DIRECT_ORDER), points=pts,
+            dps=30, rel=True, tol=sp.Float("1e-9")))
+        zero = [{**p_, phi: 0.0} for p_ in pts[:3]]
+        checks.append(NumericAgree("at zero spin the characteristic quadrature equals the classic "
+                                   "closed form (claim classic." + patch + ".forces)",
+                                   mp_char_forces(patch, 4 if patch == "rectangle" else CHAR_ORDER),
+                                   _classic_at(patch), points=zero, dps=30,
+                                   rel=True, tol=sp.Float("1e-25")))
+        return ClaimBody(
+            paper=None, derived=None,
+            steps=[(f"family '{f['name']}': range, Jacobian, travel distance",
+                    sp.Matrix([f["lo"], f["hi"], f["J"], f["T"]])) for f in fams]
+            + [("weighted integrand on [-1, 1]^2 (first component)", None)],
+            notes="The generated evaluators apply a fixed Gauss-Legendre rule of order "
+                  f"{GAUSS_ORDER} in each variable to the same integrand (kernel "
+                  f"exact_forces_{patch}_density).",
+            checks=checks)
+
+    return _body
+
+
+for _p in ("rectangle", "ellipse"):
+    _forces_claim(_p)

@@ -1,0 +1,195 @@
+"""Sect. 3 and 4.1 — the classic theory as the limit of small spins of the exact theory.
+
+The exact steady state u_t^- (27) on a fixed patch is expanded for small spins,
+phi_gamma = epsilon c, phi_psi = epsilon c' (so phi = epsilon (c + c')), the slips
+sigma and the point x fixed.  For epsilon small enough every interior point of
+the rectangle is in P1 (its characteristic enters through x = a), so the
+expansion uses (62a); the ellipse has one formula.  Writing xi = x_L(y) - x
+(37):
+
+* the order epsilon^0 is sigma xi, and the classic solution (42a) is
+  sigma xi + epsilon (c + c') xi [-y, x_L - xi/2]: the classic theory holds the
+  spin term of order epsilon exactly;
+* the exact solution differs from (42a) at order epsilon by
+  D_1 = Sigma_1 sigma + (c'/2) xi^2 J sigma, linear in the slips (Sigma_1 is the
+  first-order correction of the travelled distance, J the rotation by pi/2): the
+  camber lengthens the path (v_t is not -e_x) and the turn spin rotates the
+  deflection (chi_psi is not 0);
+* so u^- - (42a) = O(epsilon) with slips of order one, and O(epsilon^2) when
+  the slips vanish or are themselves of order epsilon (the regime of the classic
+  linear theory); the coefficient of epsilon^2 does not vanish in general.
+"""
+
+from functools import cache
+
+import mpmath
+import sympy as sp
+
+from brushsym import symbols as S
+from brushsym.checks import Counterexample, ExactEqual, ExactZero, NumericAgree
+from brushsym.claims import ClaimBody, claim
+from brushsym.derivations.appA_exact_patches import regular_branches
+from brushsym.derivations.sect4_1_classic import PATCHES, paper_u_minus, to_local
+
+x, y = S.x, S.y
+a, b = S.a, S.b
+pg, pp = S.phi_gamma, S.phi_psi
+sx, sy = S.sigma_x, S.sigma_y
+eps = sp.Symbol("epsilon", positive=True)
+cc, cp = sp.symbols("c c'", real=True)
+cpos = sp.Symbol("c_g", positive=True)  # |c|: the camber spin is epsilon * sgn * c_g
+
+
+def _series_form(e, sgn):
+    """``e`` with phi_gamma = sgn c_g epsilon, phi_psi = c' epsilon, |phi_gamma| = c_g epsilon, and
+    atan2(n, d) = atan(n/d) (d > 0 in (28a) written as one atan2, by (54))."""
+    e = sp.sympify(e).subs({pg: sgn * cpos * eps, pp: cp * eps})
+    e = e.replace(sp.Abs, lambda z: sp.Abs(sp.factor(z)))
+    return e.replace(sp.atan2, lambda n, d: sp.atan(n / d))
+
+
+def _exact_u(patch):
+    """The regular u^- (claim exact.<patch>.regular) in closed form (no special functions), in
+    (phi_gamma, phi_psi): P1 for the rectangle (the last branch), the ellipse's formula."""
+    br = regular_branches(patch, special=False, params="spins")
+    return br[-1][1]
+
+
+def _trunc(e, n=3):
+    """The Taylor polynomial of degree n - 1 in epsilon of ``e`` (analytic at 0)."""
+    e = sp.sympify(e).replace(sp.sinc, lambda z: sp.sin(z) / z)
+    e = sp.expand(sp.series(e, eps, 0, n).removeO()) if e.has(eps) else sp.expand(e)
+    return sum(e.coeff(eps, i) * eps ** i for i in range(n))
+
+
+@cache
+def sigma_series(patch, sgn):
+    """Sigma of the regular form, atan2(g N, D)/g = r f(g^2 r^2) with r = N/D and
+    f(w) = atan(sqrt w)/sqrt w = 1 - w/3 + O(w^2) (D > 0 by (54)), to O(epsilon^3)."""
+    Sig = regular_branches(patch, special=False, params="spins")[-1][0]
+    Sig = sp.sympify(Sig).subs({pg: sgn * cpos * eps, pp: cp * eps})
+    Sig = Sig.replace(sp.Abs, lambda z: sp.Abs(sp.factor(z)))
+    (at,) = Sig.atoms(sp.atan2)
+    gg = cpos * eps
+    if sp.simplify(Sig - at / gg) != 0:
+        raise ValueError("Sigma is not atan2(g N, D)/g")
+    n_, d_ = at.args
+    r = _trunc(n_ / (gg * d_))
+    return _trunc(r - gg ** 2 * r ** 3 / 3), r
+
+
+@cache
+def deflection_integral():
+    """G(x, d) = int_0^d R_psi(s) [sigma + A_phi x(-s)] ds, the deflection after a distance d
+    from zero deflection along the characteristic ending at x ((17c) with constant slips,
+    claim exact.constant_slips), as a polynomial of degree 2 in epsilon, phi_gamma = c epsilon."""
+    from brushsym import model as M
+    from brushsym.derivations.appA_exact_forces import flow_regular
+
+    s_ = sp.Symbol("s_b", positive=True)
+    d_ = sp.Symbol("d", positive=True)
+    back = flow_regular(sp.Matrix([x, y]), -s_, phi_gamma=cc * eps)
+    integrand = M.rotation_turn(s_, cp * eps) * (S.sigma + M.spin_tensor((cc + cp) * eps) * back)
+    G = integrand.applyfunc(lambda e: sp.integrate(_trunc(e), (s_, 0, d_)))
+    return G.applyfunc(sp.expand), d_
+
+
+@cache
+def expansion(patch, sgn):
+    """Coefficients of epsilon^0, epsilon^1, epsilon^2 of u^- = G(x, Sigma(x)) with
+    phi_gamma = sgn c_g epsilon, phi_psi = c' epsilon."""
+    G, d_ = deflection_integral()
+    Sig, _ = sigma_series(patch, sgn)
+    u = G.subs(cc, sgn * cpos).subs(d_, Sig).applyfunc(_trunc)
+    return [u.applyfunc(lambda e: sp.simplify(e.coeff(eps, i))) for i in range(3)]
+
+
+def classic(patch, sgn):
+    """(42a) on the patch with phi = epsilon (c + c'), as coefficients of epsilon^0, epsilon^1."""
+    u = paper_u_minus(PATCHES[patch]["xL"]).subs(to_local(patch), simultaneous=True)
+    u = u.subs(S.phi, eps * (sgn * cpos + cp))
+    return [u.applyfunc(lambda e: sp.expand(e).coeff(eps, i)) for i in range(2)]
+
+
+def first_correction(patch, sgn):
+    """D_1 = Sigma_1 sigma + (c'/2) xi^2 J sigma."""
+    xi = PATCHES[patch]["xL"] - x
+    ser, _ = sigma_series(patch, sgn)
+    S0, S1 = sp.simplify(ser.coeff(eps, 0)), sp.simplify(ser.coeff(eps, 1))
+    D1 = S1 * S.sigma + cp / 2 * xi ** 2 * sp.Matrix([-sy, sx])
+    return S0, S1, D1
+
+
+def _interior(patch):
+    """A rational interior point (of P1 for small epsilon) and slips."""
+    if patch == "rectangle":
+        return {a: sp.Rational(3, 40), b: sp.Rational(1, 20), x: sp.Rational(1, 50), y: -sp.Rational(1, 100)}
+    return {a: sp.Rational(3, 40), b: sp.Rational(1, 20), x: sp.Rational(1, 50), y: -sp.Rational(1, 100)}
+
+
+def _ratio_check(patch, slips_scale):
+    """log2 of err(epsilon)/err(epsilon/2), err = |u^- - (42a)|, at 40 digits."""
+    from brushsym.derivations.appA_exact_forces import _mp_u
+
+    def ratio(p):
+        uf = _mp_u(patch)
+        out = []
+        for e0 in (mpmath.mpf("1e-3"),):
+            errs = []
+            for e in (e0, e0 / 2):
+                phi_v = e * (p[cc] + p[cp])
+                sig = [p[sx] * (e if slips_scale else 1), p[sy] * (e if slips_scale else 1)]
+                A, B, X_, Y_ = p[a], p[b], p[x], p[y]
+                ux, uy = uf(X_, Y_, sig[0], sig[1], phi_v, e * p[cc] / phi_v, A, B)
+                xl = A if patch == "rectangle" else A * mpmath.sqrt(1 - Y_ ** 2 / B ** 2)
+                xi = xl - X_
+                cx = sig[0] * xi - phi_v * xi * Y_
+                cy = sig[1] * xi + phi_v * xi * (xl - xi / 2)
+                errs.append(mpmath.sqrt((ux - cx) ** 2 + (uy - cy) ** 2))
+            out.append(mpmath.log(errs[0] / errs[1], 2))
+        return out
+
+    return ratio
+
+
+def _limit_claim(patch):
+    @claim(f"exact.{patch}.classic_limit", equations=["42a", "27", "62a" if patch == "rectangle" else "69", "37"],
+           section="4.1", title=f"The classic theory as the small-spin limit of the exact theory ({patch})",
+           statement=f"On the {patch}, with phi_gamma = epsilon c, phi_psi = epsilon c' and the slips and "
+                     f"the point fixed, u^- = sigma xi + epsilon [(c + c') xi (-y, x_L - xi/2) + D_1] + "
+                     f"O(epsilon^2), D_1 = Sigma_1 sigma + (c'/2) xi^2 J sigma: the classic (42a) is the "
+                     f"leading term, its error is O(epsilon) and linear in the slips, and O(epsilon^2) "
+                     f"for slips of order epsilon (then not smaller), for both signs of phi_gamma.")
+    def _body():
+        checks, steps = [], []
+        pt = _interior(patch)
+        for sgn in (1, -1):
+            lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
+            co = expansion(patch, sgn)
+            cl = classic(patch, sgn)
+            S0, S1, D1 = first_correction(patch, sgn)
+            xi = PATCHES[patch]["xL"] - x
+            checks.append(ExactEqual(f"{lab}: Sigma = xi + O(epsilon)", S0, xi))
+            checks.append(ExactEqual(f"{lab}: order epsilon^0 of u^- is that of (42a), sigma xi", co[0], cl[0]))
+            checks.append(ExactEqual(f"{lab}: order epsilon^1 of u^- is that of (42a) plus D_1",
+                                     co[1], cl[1] + D1))
+            checks.append(Counterexample(f"{lab}: the epsilon^2 coefficient vanishes for zero slips",
+                                         lambda co=co: co[2].subs({sx: 0, sy: 0}),
+                                         {**pt, cpos: 3, cp: 2}))
+            steps += [(f"{lab}: Sigma_1", sp.Eq(sp.Symbol("Sigma_1"), S1)),
+                      (f"{lab}: D_1", D1)]
+        p0 = {sx: 0.1, sy: -0.05, cc: 4.0, cp: 3.0, **{k_: float(v) for k_, v in pt.items()}}
+        pm = {**p0, cc: -4.0}
+        checks.append(NumericAgree("slips of order one: err(epsilon)/err(epsilon/2) = 2^1 at epsilon = 1e-3 "
+                                   "(log2 of the ratio, both signs of phi_gamma)", _ratio_check(patch, False),
+                                   lambda p: [1], points=[p0, pm], dps=40, tol=sp.Float("0.01")))
+        checks.append(NumericAgree("slips of order epsilon: err(epsilon)/err(epsilon/2) = 2^2 at epsilon = 1e-3",
+                                   _ratio_check(patch, True), lambda p: [2], points=[p0, pm], dps=40,
+                                   tol=sp.Float("0.01")))
+        return ClaimBody(paper=None, derived=None, steps=steps, checks=checks)
+
+    return _body
+
+
+for _p in ("rectangle", "ellipse"):
+    _limit_claim(_p)
