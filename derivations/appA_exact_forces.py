@@ -52,7 +52,7 @@ pg, pp = S.phi_gamma, S.phi_psi
 sx, sy = S.sigma_x, S.sigma_y
 vs = S.varsigma
 lam = sp.Symbol("lambda", real=True)
-t, tau = sp.symbols("t tau", real=True)  # Gauss-Legendre variables in [-1, 1]
+t, tau = sp.symbols("nu tau", real=True)  # Gauss-Legendre variables in [-1, 1]
 X = sp.Matrix([x, y])
 
 
@@ -207,7 +207,7 @@ def arc_density(entry, dist, special=True):
 
 def gauss_density(patch, special=True):
     """The weighted integrand on [-1, 1]^2: the sum over the families and their arcs of
-    (hi - lo)/2 * J * T/2 * density, at lambda = lo + (hi - lo)(1 + t)/2,
+    (hi - lo)/2 * J * T/2 * density, at lambda = lo + (hi - lo)(1 + nu)/2,
     varsigma = T (1 + tau)/2."""
     kw = dict(pg_=cg * phi, atan2c=SF.Atan2c if special else None)
     total = sp.zeros(3, 1)
@@ -250,13 +250,13 @@ def _density_kernel(patch):
     def _k():
         D = gauss_density(patch)
         conds = force_conditions(patch) + [
-            Condition(sp.And(sp.Abs(t) <= 1, sp.Abs(tau) <= 1), "|t| <= 1, |tau| <= 1 (Gauss variables)")]
+            Condition(sp.And(sp.Abs(t) <= 1, sp.Abs(tau) <= 1), "|nu| <= 1, |tau| <= 1 (Gauss variables)")]
         return KernelSpec(
             doc=f"Integrand of the full-adhesion forces of the exact theory on the {patch} patch in "
-                f"characteristic coordinates, mapped to the square [-1, 1]^2 (t: the transversal "
+                f"characteristic coordinates, mapped to the square [-1, 1]^2 (nu: the transversal "
                 f"parameter, tau: the distance along the characteristic), Jacobian and ranges "
                 f"included: its integral over the square is (Fx, Fy, Mz).",
-            args=[Arg(t, "t", "Gauss variable of the transversal parameter", "-"),
+            args=[Arg(t, "nu", "Gauss variable of the transversal parameter", "-"),
                   Arg(tau, "tau", "Gauss variable of the distance along the characteristic", "-")]
             + _force_args(),
             conditions=conds,

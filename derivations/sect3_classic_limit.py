@@ -155,15 +155,23 @@ def _ratio_check(patch, slips_scale):
 def _limit_claim(patch):
     @claim(f"exact.{patch}.classic_limit", equations=["42a", "27", "62a" if patch == "rectangle" else "69", "37"],
            section="4.1", title=f"The classic theory as the small-spin limit of the exact theory ({patch})",
-           statement=f"On the {patch}, with phi_gamma = epsilon c, phi_psi = epsilon c' and the slips and "
-                     f"the point fixed, u^- = sigma xi + epsilon [(c + c') xi (-y, x_L - xi/2) + D_1] + "
-                     f"O(epsilon^2), D_1 = Sigma_1 sigma + (c'/2) xi^2 J sigma: the classic (42a) is the "
-                     f"leading term, its error is O(epsilon) and linear in the slips, and O(epsilon^2) "
-                     f"for slips of order epsilon (then not smaller), for both signs of phi_gamma.")
+           statement=(f"On the {patch}, with phi_gamma = epsilon c, phi_psi = epsilon c' and the slips and "
+                      f"the point fixed, u^- = sigma xi + epsilon [(c + c') xi (-y, x_L - xi/2) + D_1] + "
+                      f"O(epsilon^2), D_1 = Sigma_1 sigma + (c'/2) xi^2 J sigma: the classic (42a) is the "
+                      f"leading term, its error is O(epsilon) and linear in the slips, and O(epsilon^2) "
+                      f"for slips of order epsilon (then not smaller), for both signs of phi_gamma."
+                      if patch == "rectangle" else
+                      f"On the {patch}, with phi_gamma = epsilon c, phi_psi = epsilon c' and the slips and "
+                      f"the point fixed, u^- - (42a) = O(epsilon) with slips of order one and "
+                      f"O(epsilon^2) with slips of order epsilon, for both signs of phi_gamma (shown "
+                      f"numerically from the ratio of the errors as epsilon halves; the symbolic series is "
+                      f"shown on the rectangle)."))
     def _body():
         checks, steps = [], []
         pt = _interior(patch)
-        for sgn in (1, -1):
+        # the series of the ellipse's root (69) is beyond what SymPy expands in reasonable time:
+        # there the order is shown numerically only (the two checks below)
+        for sgn in ((1, -1) if patch == "rectangle" else ()):
             lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
             co = expansion(patch, sgn)
             cl = classic(patch, sgn)

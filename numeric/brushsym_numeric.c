@@ -1134,21 +1134,21 @@ static int exact_forces_ellipse_density_check4_(double phi, double chi_gamma, do
     return (a*a - (b*b))*fabs(chi_gamma*phi) <= b;
 }
 
-/* |t| <= 1, |tau| <= 1 (Gauss variables) */
-static int exact_forces_ellipse_density_check5_(double t, double tau)
+/* |nu| <= 1, |tau| <= 1 (Gauss variables) */
+static int exact_forces_ellipse_density_check5_(double nu, double tau)
 {
-    return (fabs(t) <= 1) && (fabs(tau) <= 1);
+    return (fabs(nu) <= 1) && (fabs(tau) <= 1);
 }
 
 /* exact_forces_ellipse_density at one point */
-static void exact_forces_ellipse_density_point_(double t, double tau, double sigma_x,
+static void exact_forces_ellipse_density_point_(double nu, double tau, double sigma_x,
                                                 double sigma_y, double phi, double chi_gamma,
                                                 double k, double a, double b, double *Fx,
                                                 double *Fy, double *Mz)
 {
     const double _t0 = tau + 1;
     const double _t1 = chi_gamma*phi;
-    const double _t2 = BRUSHSYM_PI*((1.0/2.0)*t + 1.0/2.0);
+    const double _t2 = BRUSHSYM_PI*((1.0/2.0)*nu + 1.0/2.0);
     const double _t3 = sin(_t2);
     const double _t4 = _t3*a;
     const double _t5 = cos(_t2);
@@ -1185,7 +1185,7 @@ static void exact_forces_ellipse_density_point_(double t, double tau, double sig
 
 /* exact_forces_ellipse_density: the message of each test of exact_forces_ellipse_density_tests0_, in order */
 static const char *const exact_forces_ellipse_density_tests0_message[] = {
-    "condition t finite violated",
+    "condition nu finite violated",
     "condition tau finite violated",
     "condition sigma_x finite violated",
     "condition sigma_y finite violated",
@@ -1199,16 +1199,16 @@ static const char *const exact_forces_ellipse_density_tests0_message[] = {
     "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
     "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)",
     "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3) violated, Eq. (69)",
-    "condition |t| <= 1, |tau| <= 1 (Gauss variables) violated"
+    "condition |nu| <= 1, |tau| <= 1 (Gauss variables) violated"
 };
 
 /* exact_forces_ellipse_density at one point, every argument finite and 6 conditions calling no
    callback: the number (1-based) of the first failing test, or 0 */
-static int exact_forces_ellipse_density_tests0_(double t, double tau, double sigma_x,
+static int exact_forces_ellipse_density_tests0_(double nu, double tau, double sigma_x,
                                                 double sigma_y, double phi, double chi_gamma,
                                                 double k, double a, double b)
 {
-    if (!isfinite(t))
+    if (!isfinite(nu))
         return 1;
     if (!isfinite(tau))
         return 2;
@@ -1236,13 +1236,13 @@ static int exact_forces_ellipse_density_tests0_(double t, double tau, double sig
         return 13;
     if (!exact_forces_ellipse_density_check4_(phi, chi_gamma, a, b))
         return 14;
-    if (!exact_forces_ellipse_density_check5_(t, tau))
+    if (!exact_forces_ellipse_density_check5_(nu, tau))
         return 15;
     return 0;
 }
 
 /* exact_forces_ellipse_density: see brushsym_numeric.h */
-int brushsym_exact_forces_ellipse_density(size_t n, const double *t, const double *tau,
+int brushsym_exact_forces_ellipse_density(size_t n, const double *nu, const double *tau,
                                           const double *sigma_x, const double *sigma_y,
                                           const double *phi, const double *chi_gamma,
                                           const double *k, const double *a, const double *b,
@@ -1256,7 +1256,7 @@ int brushsym_exact_forces_ellipse_density(size_t n, const double *t, const doubl
         err->index = 0;
         err->message = "";
     }
-    if (n > 0 && (!t || !tau || !sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b ||
+    if (n > 0 && (!nu || !tau || !sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b ||
                   !Fx || !Fy || !Mz))
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 6 conditions calling no callback, in this order, in one pass:
@@ -1264,7 +1264,7 @@ int brushsym_exact_forces_ellipse_density(size_t n, const double *t, const doubl
        points), at the first point where it fails */
     bad = 0;
     for (i = 0; i < n; ++i) {
-        const int t = exact_forces_ellipse_density_tests0_(t[i], tau[i], sigma_x[i], sigma_y[i],
+        const int t = exact_forces_ellipse_density_tests0_(nu[i], tau[i], sigma_x[i], sigma_y[i],
                                                            phi[i], chi_gamma[i], k[i], a[i], b[i]);
         if (t && (!bad || t < bad)) {
             bad = t;
@@ -1278,7 +1278,7 @@ int brushsym_exact_forces_ellipse_density(size_t n, const double *t, const doubl
                               exact_forces_ellipse_density_tests0_message[bad - 1]);
     /* outputs */
     for (i = 0; i < n; ++i) {
-        exact_forces_ellipse_density_point_(t[i], tau[i], sigma_x[i], sigma_y[i], phi[i],
+        exact_forces_ellipse_density_point_(nu[i], tau[i], sigma_x[i], sigma_y[i], phi[i],
                                             chi_gamma[i], k[i], a[i], b[i], &Fx[i], &Fy[i],
                                             &Mz[i]);
         if (!isfinite(Fx[i]))
@@ -1322,14 +1322,14 @@ static int exact_forces_rectangle_density_check3_(double phi, double chi_gamma, 
     return b*fabs(chi_gamma*phi) < 1;
 }
 
-/* |t| <= 1, |tau| <= 1 (Gauss variables) */
-static int exact_forces_rectangle_density_check4_(double t, double tau)
+/* |nu| <= 1, |tau| <= 1 (Gauss variables) */
+static int exact_forces_rectangle_density_check4_(double nu, double tau)
 {
-    return (fabs(t) <= 1) && (fabs(tau) <= 1);
+    return (fabs(nu) <= 1) && (fabs(tau) <= 1);
 }
 
 /* exact_forces_rectangle_density at one point */
-static void exact_forces_rectangle_density_point_(double t, double tau, double sigma_x,
+static void exact_forces_rectangle_density_point_(double nu, double tau, double sigma_x,
                                                   double sigma_y, double phi, double chi_gamma,
                                                   double k, double a, double b, double *Fx,
                                                   double *Fy, double *Mz)
@@ -1337,7 +1337,7 @@ static void exact_forces_rectangle_density_point_(double t, double tau, double s
     const double _t0 = chi_gamma*phi;
     const double _t1 = fabs(_t0);
     const double _t2 = sqrt(b);
-    const double _t3 = t + 1;
+    const double _t3 = nu + 1;
     const double _t4 = a*a;
     const double _t5 = 4*b;
     const double _t6 = brushsym_max_(_t1, _t5/_t4);
@@ -1503,7 +1503,7 @@ static void exact_forces_rectangle_density_point_(double t, double tau, double s
 
 /* exact_forces_rectangle_density: the message of each test of exact_forces_rectangle_density_tests0_, in order */
 static const char *const exact_forces_rectangle_density_tests0_message[] = {
-    "condition t finite violated",
+    "condition nu finite violated",
     "condition tau finite violated",
     "condition sigma_x finite violated",
     "condition sigma_y finite violated",
@@ -1516,16 +1516,16 @@ static const char *const exact_forces_rectangle_density_tests0_message[] = {
     "condition a > 0 (semilength of the patch) violated, Eq. (55)",
     "condition b > 0 (semiwidth of the patch) violated, Eq. (55)",
     "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)",
-    "condition |t| <= 1, |tau| <= 1 (Gauss variables) violated"
+    "condition |nu| <= 1, |tau| <= 1 (Gauss variables) violated"
 };
 
 /* exact_forces_rectangle_density at one point, every argument finite and 5 conditions calling
    no callback: the number (1-based) of the first failing test, or 0 */
-static int exact_forces_rectangle_density_tests0_(double t, double tau, double sigma_x,
+static int exact_forces_rectangle_density_tests0_(double nu, double tau, double sigma_x,
                                                   double sigma_y, double phi, double chi_gamma,
                                                   double k, double a, double b)
 {
-    if (!isfinite(t))
+    if (!isfinite(nu))
         return 1;
     if (!isfinite(tau))
         return 2;
@@ -1551,13 +1551,13 @@ static int exact_forces_rectangle_density_tests0_(double t, double tau, double s
         return 12;
     if (!exact_forces_rectangle_density_check3_(phi, chi_gamma, b))
         return 13;
-    if (!exact_forces_rectangle_density_check4_(t, tau))
+    if (!exact_forces_rectangle_density_check4_(nu, tau))
         return 14;
     return 0;
 }
 
 /* exact_forces_rectangle_density: see brushsym_numeric.h */
-int brushsym_exact_forces_rectangle_density(size_t n, const double *t, const double *tau,
+int brushsym_exact_forces_rectangle_density(size_t n, const double *nu, const double *tau,
                                             const double *sigma_x, const double *sigma_y,
                                             const double *phi, const double *chi_gamma,
                                             const double *k, const double *a, const double *b,
@@ -1572,7 +1572,7 @@ int brushsym_exact_forces_rectangle_density(size_t n, const double *t, const dou
         err->index = 0;
         err->message = "";
     }
-    if (n > 0 && (!t || !tau || !sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b ||
+    if (n > 0 && (!nu || !tau || !sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b ||
                   !Fx || !Fy || !Mz))
         return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 5 conditions calling no callback, in this order, in one pass:
@@ -1580,7 +1580,7 @@ int brushsym_exact_forces_rectangle_density(size_t n, const double *t, const dou
        points), at the first point where it fails */
     bad = 0;
     for (i = 0; i < n; ++i) {
-        const int t = exact_forces_rectangle_density_tests0_(t[i], tau[i], sigma_x[i], sigma_y[i],
+        const int t = exact_forces_rectangle_density_tests0_(nu[i], tau[i], sigma_x[i], sigma_y[i],
                                                              phi[i], chi_gamma[i], k[i], a[i],
                                                              b[i]);
         if (t && (!bad || t < bad)) {
@@ -1595,7 +1595,7 @@ int brushsym_exact_forces_rectangle_density(size_t n, const double *t, const dou
                               exact_forces_rectangle_density_tests0_message[bad - 1]);
     /* outputs */
     for (i = 0; i < n; ++i) {
-        exact_forces_rectangle_density_point_(t[i], tau[i], sigma_x[i], sigma_y[i], phi[i],
+        exact_forces_rectangle_density_point_(nu[i], tau[i], sigma_x[i], sigma_y[i], phi[i],
                                               chi_gamma[i], k[i], a[i], b[i], &Fx[i], &Fy[i],
                                               &Mz[i]);
         if (!isfinite(Fx[i]))

@@ -288,7 +288,7 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
 
 /**
  * @brief Integrand of the full-adhesion forces of the exact theory on the ellipse patch in
- * characteristic coordinates, mapped to the square [-1, 1]^2 (t: the transversal parameter,
+ * characteristic coordinates, mapped to the square [-1, 1]^2 (nu: the transversal parameter,
  * tau: the distance along the characteristic), Jacobian and ranges included: its integral over
  * the square is (Fx, Fy, Mz).
  *
@@ -296,7 +296,7 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
  * the NumPy function brushsym_numeric.exact_forces_ellipse_density.
  *
  * @param n        number of points (length of every array)
- * @param t        [n] Gauss variable of the transversal parameter [-]
+ * @param nu       [n] Gauss variable of the transversal parameter [-]
  * @param tau      [n] Gauss variable of the distance along the characteristic [-]
  * @param sigma_x  [n] theoretical longitudinal slip [-]
  * @param sigma_y  [n] theoretical lateral slip [-]
@@ -322,10 +322,10 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
  *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
  *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq.
  *    (69) (BRUSHSYM_E_CONDITION);
- *  - |t| <= 1, |tau| <= 1 (Gauss variables) (BRUSHSYM_E_CONDITION);
+ *  - |nu| <= 1, |tau| <= 1 (Gauss variables) (BRUSHSYM_E_CONDITION);
  *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
  */
-int brushsym_exact_forces_ellipse_density(size_t n, const double *t, const double *tau,
+int brushsym_exact_forces_ellipse_density(size_t n, const double *nu, const double *tau,
                                           const double *sigma_x, const double *sigma_y,
                                           const double *phi, const double *chi_gamma,
                                           const double *k, const double *a, const double *b,
@@ -333,7 +333,7 @@ int brushsym_exact_forces_ellipse_density(size_t n, const double *t, const doubl
 
 /**
  * @brief Integrand of the full-adhesion forces of the exact theory on the rectangle patch in
- * characteristic coordinates, mapped to the square [-1, 1]^2 (t: the transversal parameter,
+ * characteristic coordinates, mapped to the square [-1, 1]^2 (nu: the transversal parameter,
  * tau: the distance along the characteristic), Jacobian and ranges included: its integral over
  * the square is (Fx, Fy, Mz).
  *
@@ -341,7 +341,7 @@ int brushsym_exact_forces_ellipse_density(size_t n, const double *t, const doubl
  * the NumPy function brushsym_numeric.exact_forces_rectangle_density.
  *
  * @param n        number of points (length of every array)
- * @param t        [n] Gauss variable of the transversal parameter [-]
+ * @param nu       [n] Gauss variable of the transversal parameter [-]
  * @param tau      [n] Gauss variable of the distance along the characteristic [-]
  * @param sigma_x  [n] theoretical longitudinal slip [-]
  * @param sigma_y  [n] theoretical lateral slip [-]
@@ -365,10 +365,10 @@ int brushsym_exact_forces_ellipse_density(size_t n, const double *t, const doubl
  *  - b > 0 (semiwidth of the patch), Eq. (55) (BRUSHSYM_E_CONDITION);
  *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
  *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
- *  - |t| <= 1, |tau| <= 1 (Gauss variables) (BRUSHSYM_E_CONDITION);
+ *  - |nu| <= 1, |tau| <= 1 (Gauss variables) (BRUSHSYM_E_CONDITION);
  *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
  */
-int brushsym_exact_forces_rectangle_density(size_t n, const double *t, const double *tau,
+int brushsym_exact_forces_rectangle_density(size_t n, const double *nu, const double *tau,
                                             const double *sigma_x, const double *sigma_y,
                                             const double *phi, const double *chi_gamma,
                                             const double *k, const double *a, const double *b,

@@ -451,14 +451,14 @@ KERNELS = {
         'module': 'brushsym.derivations.sect4_1_classic',
     },
     'exact_forces_ellipse_density': {
-        'args': ('t', 'tau', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b',),
+        'args': ('nu', 'tau', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b',),
         'outputs': ('Fx', 'Fy', 'Mz',),
         'callbacks': (),
         'claim': 'exact.ellipse.forces',
         'module': 'brushsym.derivations.appA_exact_forces',
     },
     'exact_forces_rectangle_density': {
-        'args': ('t', 'tau', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b',),
+        'args': ('nu', 'tau', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b',),
         'outputs': ('Fx', 'Fy', 'Mz',),
         'callbacks': (),
         'claim': 'exact.rectangle.forces',
@@ -1096,7 +1096,7 @@ def classic_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, a, b):
 
 
 ExactForcesEllipseDensityResult = collections.namedtuple('ExactForcesEllipseDensityResult', ('Fx', 'Fy', 'Mz'))
-_exact_forces_ellipse_density_args = ('t', 'tau', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b')
+_exact_forces_ellipse_density_args = ('nu', 'tau', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b')
 _exact_forces_ellipse_density_outputs = (
     'finite output Fx (integrand of the longitudinal force, N)',
     'finite output Fy (integrand of the lateral force, N)',
@@ -1104,9 +1104,9 @@ _exact_forces_ellipse_density_outputs = (
 )
 
 
-def exact_forces_ellipse_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b):
+def exact_forces_ellipse_density(nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b):
     """Integrand of the full-adhesion forces of the exact theory on the ellipse patch in
-    characteristic coordinates, mapped to the square [-1, 1]^2 (t: the transversal parameter,
+    characteristic coordinates, mapped to the square [-1, 1]^2 (nu: the transversal parameter,
     tau: the distance along the characteristic), Jacobian and ranges included: its integral over
     the square is (Fx, Fy, Mz).
 
@@ -1115,7 +1115,7 @@ def exact_forces_ellipse_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a,
 
     Parameters
     ----------
-    t : array_like
+    nu : array_like
         Gauss variable of the transversal parameter [-]
     tau : array_like
         Gauss variable of the distance along the characteristic [-]
@@ -1162,11 +1162,11 @@ def exact_forces_ellipse_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a,
        centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
     6. ``a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)``,
        Eq. (69);
-    7. ``|t| <= 1, |tau| <= 1 (Gauss variables)``;
+    7. ``|nu| <= 1, |tau| <= 1 (Gauss variables)``;
     8. the outputs are finite.
     """
-    _shape, (t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b) = _prepare(_exact_forces_ellipse_density_args,
-                                                                           (t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b))
+    _shape, (nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b) = _prepare(_exact_forces_ellipse_density_args,
+                                                                            (nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b))
     # k > 0 (bristle stiffness, K_t positive definite), Eq. (8)
     _check(k > 0, 'k > 0 (bristle stiffness, K_t positive definite)', '8', _shape, ('k', k))
     # a > 0 (semilength of the patch), Eq. (65)
@@ -1181,13 +1181,13 @@ def exact_forces_ellipse_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a,
     _check((a*a - (b*b))*numpy.abs(chi_gamma*phi) <= b,
            'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)',
            '69', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
-    # |t| <= 1, |tau| <= 1 (Gauss variables)
-    _check((numpy.abs(t) <= 1) & (numpy.abs(tau) <= 1), '|t| <= 1, |tau| <= 1 (Gauss variables)',
-           None, _shape, ('t', t), ('tau', tau))
+    # |nu| <= 1, |tau| <= 1 (Gauss variables)
+    _check((numpy.abs(nu) <= 1) & (numpy.abs(tau) <= 1), '|nu| <= 1, |tau| <= 1 (Gauss variables)',
+           None, _shape, ('nu', nu), ('tau', tau))
     # outputs
     _t0 = tau + 1
     _t1 = chi_gamma*phi
-    _t2 = numpy.pi*((1/2)*t + 1/2)
+    _t2 = numpy.pi*((1/2)*nu + 1/2)
     _t3 = numpy.sin(_t2)
     _t4 = _t3*a
     _t5 = numpy.cos(_t2)
@@ -1223,7 +1223,7 @@ def exact_forces_ellipse_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a,
     return ExactForcesEllipseDensityResult(*_finish(_shape, _exact_forces_ellipse_density_outputs,
                                                     (Fx, Fy, Mz),
                                                     _exact_forces_ellipse_density_args,
-                                                    (t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b)))
+                                                    (nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b)))
 
 
 # ---------------------------------------------------------------------------
@@ -1232,7 +1232,7 @@ def exact_forces_ellipse_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a,
 
 
 ExactForcesRectangleDensityResult = collections.namedtuple('ExactForcesRectangleDensityResult', ('Fx', 'Fy', 'Mz'))
-_exact_forces_rectangle_density_args = ('t', 'tau', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b')
+_exact_forces_rectangle_density_args = ('nu', 'tau', 'sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b')
 _exact_forces_rectangle_density_outputs = (
     'finite output Fx (integrand of the longitudinal force, N)',
     'finite output Fy (integrand of the lateral force, N)',
@@ -1240,9 +1240,9 @@ _exact_forces_rectangle_density_outputs = (
 )
 
 
-def exact_forces_rectangle_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b):
+def exact_forces_rectangle_density(nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b):
     """Integrand of the full-adhesion forces of the exact theory on the rectangle patch in
-    characteristic coordinates, mapped to the square [-1, 1]^2 (t: the transversal parameter,
+    characteristic coordinates, mapped to the square [-1, 1]^2 (nu: the transversal parameter,
     tau: the distance along the characteristic), Jacobian and ranges included: its integral over
     the square is (Fx, Fy, Mz).
 
@@ -1251,7 +1251,7 @@ def exact_forces_rectangle_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, 
 
     Parameters
     ----------
-    t : array_like
+    nu : array_like
         Gauss variable of the transversal parameter [-]
     tau : array_like
         Gauss variable of the distance along the characteristic [-]
@@ -1296,11 +1296,11 @@ def exact_forces_rectangle_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, 
     4. ``b > 0 (semiwidth of the patch)``, Eq. (55);
     5. ``b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering
        centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
-    6. ``|t| <= 1, |tau| <= 1 (Gauss variables)``;
+    6. ``|nu| <= 1, |tau| <= 1 (Gauss variables)``;
     7. the outputs are finite.
     """
-    _shape, (t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b) = _prepare(_exact_forces_rectangle_density_args,
-                                                                           (t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b))
+    _shape, (nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b) = _prepare(_exact_forces_rectangle_density_args,
+                                                                            (nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b))
     # k > 0 (bristle stiffness, K_t positive definite), Eq. (8)
     _check(k > 0, 'k > 0 (bristle stiffness, K_t positive definite)', '8', _shape, ('k', k))
     # a > 0 (semilength of the patch), Eq. (55)
@@ -1311,14 +1311,14 @@ def exact_forces_rectangle_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, 
     _check(b*numpy.abs(chi_gamma*phi) < 1,
            'b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|',
            '54a/54b', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('b', b))
-    # |t| <= 1, |tau| <= 1 (Gauss variables)
-    _check((numpy.abs(t) <= 1) & (numpy.abs(tau) <= 1), '|t| <= 1, |tau| <= 1 (Gauss variables)',
-           None, _shape, ('t', t), ('tau', tau))
+    # |nu| <= 1, |tau| <= 1 (Gauss variables)
+    _check((numpy.abs(nu) <= 1) & (numpy.abs(tau) <= 1), '|nu| <= 1, |tau| <= 1 (Gauss variables)',
+           None, _shape, ('nu', nu), ('tau', tau))
     # outputs
     _t0 = chi_gamma*phi
     _t1 = numpy.abs(_t0)
     _t2 = numpy.sqrt(b)
-    _t3 = t + 1
+    _t3 = nu + 1
     _t4 = a*a
     _t5 = 4*b
     _t6 = numpy.maximum(_t1, _t5/_t4)
@@ -1484,7 +1484,7 @@ def exact_forces_rectangle_density(t, tau, sigma_x, sigma_y, phi, chi_gamma, k, 
                                                       _exact_forces_rectangle_density_outputs,
                                                       (Fx, Fy, Mz),
                                                       _exact_forces_rectangle_density_args,
-                                                      (t, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b)))
+                                                      (nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b)))
 
 
 # ---------------------------------------------------------------------------
@@ -2978,7 +2978,7 @@ def sliding_indicator(ux, uy, qz, k, mu):
 ExactForcesEllipseResult = collections.namedtuple('ExactForcesEllipseResult', ('Fx', 'Fy', 'Mz'))
 _exact_forces_ellipse_args = ('sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b')
 _exact_forces_ellipse_outputs = ('finite output Fx (integrand of the longitudinal force, N)', 'finite output Fy (integrand of the lateral force, N)', 'finite output Mz (integrand of the moment about the contact centre, N m)')
-#: nodes t, tau and weights of the 24 x 24 Gauss-Legendre rule
+#: nodes nu, tau and weights of the 24 x 24 Gauss-Legendre rule
 _exact_forces_ellipse_nodes = numpy.array([
     (-0.9951872199970213, -0.9951872199970213, 0.0001523059529760921),
     (-0.9951872199970213, -0.9747285559713095, 0.00035211242358241206),
@@ -3632,7 +3632,7 @@ __all__ += ['exact_forces_ellipse', 'ExactForcesEllipseResult']
 ExactForcesRectangleResult = collections.namedtuple('ExactForcesRectangleResult', ('Fx', 'Fy', 'Mz'))
 _exact_forces_rectangle_args = ('sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b')
 _exact_forces_rectangle_outputs = ('finite output Fx (integrand of the longitudinal force, N)', 'finite output Fy (integrand of the lateral force, N)', 'finite output Mz (integrand of the moment about the contact centre, N m)')
-#: nodes t, tau and weights of the 24 x 24 Gauss-Legendre rule
+#: nodes nu, tau and weights of the 24 x 24 Gauss-Legendre rule
 _exact_forces_rectangle_nodes = numpy.array([
     (-0.9951872199970213, -0.9951872199970213, 0.0001523059529760921),
     (-0.9951872199970213, -0.9747285559713095, 0.00035211242358241206),

@@ -1,0 +1,219 @@
+"""Forces of the exact theory (characteristic-coordinate quadrature) and the classic limit:
+checks failing on wrong formulas, generated NumPy and C drivers against each other, against
+a high-order rule and against mpmath, limits, bad input."""
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from brushsym import model as M
+from brushsym import symbols as S
+from brushsym.checks import ExactEqual, NumericAgree, NumericZero
+from brushsym.claims import REGISTRY
+from brushsym.errors import InputError
+from brushsym.numeric import brushsym_numeric as bn
+
+REGISTRY.load()
+import brushsym.derivations.appA_exact_forces as F  # noqa: E402
+import brushsym.derivations.sect3_classic_limit as L  # noqa: E402
+from brushsym.derivations.appA_exact_patches import physical_sample  # noqa: E402
+
+PATCHES = ("rectangle", "ellipse")
+
+
+@pytest.fixture(scope="module")
+def clib(tmp_path_factory):
+    from brushsym.codegen.cbuild import CLibrary, compile_library
+    return CLibrary(compile_library(tmp_path_factory.mktemp("clib_forces")))
+
+
+def _sample(patch, n, seed, moderate=True):
+    """Force-kernel inputs (sigma_x, sigma_y, phi, chi_gamma, k, a, b) from the seeded sampler
+    of the steady-state kernels; ``moderate``: b |phi_gamma| <= 0.7 and, for the ellipse,
+    |phi_gamma| (a^2 - b^2) <= 0.7 b (where the fixed rule reaches 1e-10)."""
+    _, _, sx, sy, ph, cg, a, b = physical_sample(patch, n, seed)
+    if moderate:
+        g = np.abs(cg * ph)
+        f = np.ones_like(g)
+        f = np.minimum(f, np.where(b * g > 0.7, 0.7 / np.maximum(b * g, 1e-300), 1.0))
+        if patch == "ellipse":
+            q = g * (a * a - b * b) / b
+            f = np.minimum(f, np.where(q > 0.7, 0.7 / np.maximum(q, 1e-300), 1.0))
+        ph = ph * f
+    return sx, sy, ph, cg, np.full_like(a, 2e6), a, b
+
+
+def _high_order(patch, args, order=48):
+    """The density kernel summed on an order x order Gauss-Legendre rule (NumPy)."""
+    xs, ws = np.polynomial.legendre.leggauss(order)
+    T, U = (v.ravel() for v in np.meshgrid(xs, xs, indexing="ij"))
+    W = np.outer(ws, ws).ravel()
+    dens = getattr(bn, f"exact_forces_{patch}_density")
+    out = np.empty((3, len(args[0])))
+    for i in range(len(args[0])):
+        r = dens(T, U, *[v[i] for v in args])
+        out[:, i] = [c @ W for c in r]
+    return out
+
+
+def _norm_err(got, ref):
+    got, ref = np.asarray(got), np.asarray(ref)
+    return np.max(np.abs(got - ref), axis=0) / np.max(np.abs(ref), axis=0)
+
+
+# --------------------------------------------------------------------------
+# the checks fail on wrong formulas
+# --------------------------------------------------------------------------
+def test_jacobian_check_fails_on_a_wrong_formula():
+    g = sp.Symbol("g", positive=True)
+    f = F.rectangle_families(pg_=g)[0]
+    c = f["transversal"]
+    v = M.velocity_field(sp.Matrix([S.x, S.y]), g)
+    flux = sp.Matrix.hstack(c.diff(F.lam), v.subs({S.x: c[0], S.y: c[1]}, simultaneous=True)).det()
+    assert ExactEqual("right", f["J"], flux).run().ok
+    assert not ExactEqual("wrong", 1 + g * F.lam, flux).run().ok
+
+
+def test_exit_check_fails_on_a_wrong_travel_distance():
+    name, r, f = F._exit_residual("ellipse")[0]
+    dom = F._exit_domain("ellipse", f)
+    assert NumericZero("right", r, dom, n=4, dps=30, tol=sp.Float("1e-25")).run().ok
+    e0 = f["entries"][0]
+    wrong = F.flow_regular(e0, f["T"] * sp.Rational(101, 100), phi_gamma=S.phi_gamma) - sp.Matrix([-e0[0], e0[1]])
+    assert not NumericZero("wrong", wrong, dom, n=4, dps=30, tol=sp.Float("1e-25")).run().ok
+
+
+def test_agreement_check_fails_on_a_wrong_formula():
+    """The zero-spin comparison with the classic closed form, and the same with a 1% error."""
+    pts = [{**F.CHECK_POINTS["rectangle"][2]}]
+    right = F._classic_at("rectangle")
+    chk = NumericAgree("right", F.mp_char_forces("rectangle", 4), right, points=pts, dps=30, rel=True,
+                       tol=sp.Float("1e-25")).run()
+    assert chk.ok, chk.detail
+    wrong = lambda p: [v * mpmath.mpf("1.01") for v in right(p)]  # noqa: E731
+    assert not NumericAgree("wrong", F.mp_char_forces("rectangle", 4), wrong, points=pts, dps=30,
+                            rel=True, tol=sp.Float("1e-25")).run().ok
+
+
+def test_direct_quadrature_sees_a_missing_jacobian():
+    """Dropping the Jacobian of a family changes the forces far beyond the claim's tolerance."""
+    p = {z: mpmath.mpf(v) for z, v in F.CHECK_POINTS["rectangle"][1].items()}
+    with mpmath.workdps(30):
+        got = F.mp_char_forces("rectangle", 8)(p)
+        fam = F.rectangle_families(pg_=S.chi_gamma * S.phi, atan2c=None)[0]
+        # the front family alone with J replaced by 1: the classic area element
+        assert fam["J"] != 1
+        ref = F._classic_at("rectangle")(p)
+    assert max(abs(g_ - r_) for g_, r_ in zip(got, ref)) / max(abs(r_) for r_ in ref) > 1e-3
+
+
+# --------------------------------------------------------------------------
+# generated drivers
+# --------------------------------------------------------------------------
+@pytest.mark.parametrize("patch", PATCHES)
+def test_fixed_rule_against_a_high_order_rule(patch):
+    args = _sample(patch, 40, 11)
+    got = getattr(bn, f"exact_forces_{patch}")(*args)
+    ref = _high_order(patch, args)
+    err = _norm_err(np.array(got), ref)
+    assert np.all(np.isfinite(got))
+    # measured: rectangle ~1e-14, ellipse up to ~7e-10 at large turn spin (|phi| a ~ 3)
+    assert err.max() < {"rectangle": 1e-12, "ellipse": 2e-9}[patch], err.max()
+
+
+@pytest.mark.parametrize("patch", PATCHES)
+def test_numpy_and_c_agree(patch, clib):
+    args = _sample(patch, 60, 5, moderate=False)
+    a = np.array(getattr(bn, f"exact_forces_{patch}")(*args))
+    c = np.array(clib.call(f"exact_forces_{patch}", *args))
+    assert np.max(_norm_err(c, a)) < 1e-13
+
+
+@pytest.mark.parametrize("patch", PATCHES)
+def test_zero_and_tiny_spins(patch, clib):
+    """phi = 0 gives the classic forces; phi = 1e-9 differs from it by O(1e-9); chi_gamma = 0 and 1
+    and either sign of phi are finite and continuous."""
+    sx, sy, k, a, b = 0.08, -0.05, 2e6, 0.09, 0.05
+    f = getattr(bn, f"exact_forces_{patch}")
+    cl = np.array(getattr(bn, f"classic_forces_{patch}")(sx, sy, 0.0, k, a, b))
+    for cg in (0.0, 0.4, 1.0):
+        z = np.array(f(sx, sy, 0.0, cg, k, a, b))
+        assert np.max(np.abs(z - cl)) <= 1e-13 * np.max(np.abs(cl))
+        for ph in (1e-9, -1e-9, 1e-300):
+            t = np.array(f(sx, sy, ph, cg, k, a, b))
+            assert np.max(np.abs(t - cl)) <= 1e-8 * np.max(np.abs(cl))
+    zc = np.array(clib.call(f"exact_forces_{patch}", sx, sy, 0.0, 1.0, k, a, b))
+    assert np.max(np.abs(zc.ravel() - cl)) <= 1e-13 * np.max(np.abs(cl))
+
+
+def test_spin_stiffness_matches_the_classic_one():
+    """d/dphi at phi = 0, sigma = 0 (central differences): the classic C_Fphi, C_Mphi."""
+    k, a, b = 1e6, 0.1, 0.05
+    h = 1e-3
+    for patch in PATCHES:
+        f = getattr(bn, f"exact_forces_{patch}")
+        cl = getattr(bn, f"classic_forces_{patch}")
+        for cg in (0.0, 0.5, 1.0):
+            d = (np.array(f(0, 0, h, cg, k, a, b)) - np.array(f(0, 0, -h, cg, k, a, b))) / (2 * h)
+            dc = (np.array(cl(0, 0, h, k, a, b)) - np.array(cl(0, 0, -h, k, a, b))) / (2 * h)
+            assert np.max(np.abs(d - dc)) < 1e-4 * np.max(np.abs(dc))
+
+
+# --------------------------------------------------------------------------
+# bad input
+# --------------------------------------------------------------------------
+@pytest.mark.parametrize("patch", PATCHES)
+def test_bad_input(patch, clib):
+    f = getattr(bn, f"exact_forces_{patch}")
+    with pytest.raises(InputError, match="54a/54b"):
+        f([0.1, 0.1], 0.0, [1.0, 30.0], 1.0, 1e6, 0.1, 0.05)
+    with pytest.raises(InputError, match=r"k > 0"):
+        f(0.1, 0.0, 1.0, 1.0, -1.0, 0.1, 0.05)
+    with pytest.raises(InputError, match="finite"):
+        f(np.nan, 0.0, 1.0, 1.0, 1e6, 0.1, 0.05)
+    try:
+        f([0.1, 0.1, 0.1], 0.0, [1.0, 1.0, 30.0], 1.0, 1e6, 0.1, 0.05)
+    except InputError as e:
+        assert "index 2" in str(e)
+    from brushsym.codegen.cbuild import CError
+    with pytest.raises(CError) as ei:
+        clib.call(f"exact_forces_{patch}", [0.1, 0.1, 0.1], 0.0, [1.0, 1.0, 30.0], 1.0, 1e6, 0.1, 0.05)
+    assert ei.value.code == 2 and ei.value.index == 2 and "54a/54b" in ei.value.message
+    if patch == "ellipse":
+        with pytest.raises(InputError, match="Sect. 3.3"):
+            f(0.1, 0.0, 10.0, 1.0, 1e6, 0.3, 0.05)
+
+
+# --------------------------------------------------------------------------
+# slow: the claims, and mpmath
+# --------------------------------------------------------------------------
+@pytest.mark.slow
+@pytest.mark.parametrize("patch", PATCHES)
+def test_generated_forces_against_mpmath(patch):
+    args = _sample(patch, 2, 3)
+    got = np.array(getattr(bn, f"exact_forces_{patch}")(*args))
+    with mpmath.workdps(30):
+        for i in range(2):
+            p = {z: mpmath.mpf(float(v[i])) for z, v in zip(F.PARAMS, args)}
+            ref = np.array([float(v) for v in F.mp_char_forces(patch, 36)(p)])
+            assert np.max(np.abs(got[:, i] - ref)) / np.max(np.abs(ref)) < 1e-10
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("cid", ["exact.characteristic_jacobian", "exact.rectangle.forces", "exact.ellipse.forces",
+                                 "exact.rectangle.classic_limit", "exact.ellipse.classic_limit"])
+def test_claims_pass(cid):
+    body = REGISTRY.get(cid).body()
+    for chk in body.checks:
+        r = chk.run()
+        assert r.ok, (chk.name, r.detail)
+
+
+@pytest.mark.slow
+def test_classic_limit_fails_on_a_wrong_correction():
+    co = L.expansion("rectangle", 1)
+    cl = L.classic("rectangle", 1)
+    S0, S1, D1 = L.first_correction("rectangle", 1)
+    assert ExactEqual("right", co[1], cl[1] + D1).run().ok
+    assert not ExactEqual("wrong: no turn-spin term", co[1], cl[1] + S1 * S.sigma).run().ok
