@@ -96,16 +96,24 @@ def test_agreement_check_fails_on_a_wrong_formula():
                             rel=True, tol=sp.Float("1e-25")).run().ok
 
 
-def test_direct_quadrature_sees_a_missing_jacobian():
-    """Dropping the Jacobian of a family changes the forces far beyond the claim's tolerance."""
-    p = {z: mpmath.mpf(v) for z, v in F.CHECK_POINTS["rectangle"][1].items()}
-    with mpmath.workdps(30):
-        got = F.mp_char_forces("rectangle", 8)(p)
-        fam = F.rectangle_families(pg_=S.chi_gamma * S.phi, atan2c=None)[0]
-        # the front family alone with J replaced by 1: the classic area element
-        assert fam["J"] != 1
-        ref = F._classic_at("rectangle")(p)
-    assert max(abs(g_ - r_) for g_, r_ in zip(got, ref)) / max(abs(r_) for r_ in ref) > 1e-3
+def test_agreement_check_fails_on_a_wrong_jacobian(monkeypatch):
+    """The Jacobian of the front family 1% too large: the zero-spin comparison fails."""
+    orig = F.rectangle_families
+
+    def wrong(**kw):
+        fams = orig(**kw)
+        fams[0]["J"] = fams[0]["J"] * sp.Rational(101, 100)
+        return fams
+
+    pts = [{**F.CHECK_POINTS["rectangle"][2]}]
+    monkeypatch.setattr(F, "rectangle_families", wrong)
+    F._mp_density.cache_clear()
+    try:
+        chk = NumericAgree("wrong J", F.mp_char_forces("rectangle", 4), F._classic_at("rectangle"),
+                           points=pts, dps=30, rel=True, tol=sp.Float("1e-25")).run()
+    finally:
+        F._mp_density.cache_clear()
+    assert not chk.ok
 
 
 # --------------------------------------------------------------------------
