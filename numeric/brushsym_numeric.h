@@ -9,14 +9,13 @@
  *   classic_u_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_ellipse: classic.ellipse.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
+ *   exact_forces_ellipse_density: exact.ellipse.forces (brushsym.derivations.appA_exact_forces)
+ *   exact_forces_rectangle_density: exact.rectangle.forces (brushsym.derivations.appA_exact_forces)
  *   exact_u_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
  *   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
- *   sliding_u_combined: sliding.combined_global (brushsym.derivations.sect4_2_sliding)
- *   sliding_u_lateral: sliding.lateral_global (brushsym.derivations.sect4_2_sliding)
- *   sliding_u_spin: sliding.spin_global (brushsym.derivations.sect4_2_sliding)
  */
 
 #ifndef BRUSHSYM_NUMERIC_H
@@ -49,37 +48,11 @@ typedef struct brushsym_error {
 const char *brushsym_strerror(int code);
 
 /**
- * A user function of 1 parameter, writing its results to out[] (as many as the kernel
- * documents; out[] holds NaN on entry, and every value must be written and finite); ctx is the
- * user pointer given with it.
- */
-typedef void (*brushsym_callback1)(double p0, double *out, void *ctx);
-
-/**
  * A user function of 2 parameters, writing its results to out[] (as many as the kernel
  * documents; out[] holds NaN on entry, and every value must be written and finite); ctx is the
  * user pointer given with it.
  */
 typedef void (*brushsym_callback2)(double p0, double p1, double *out, void *ctx);
-
-/**
- * A function of one parameter tabulated on the uniform grid x0 + i dx, i = 0, ..., n - 1
- * (n >= 2, dx > 0), for brushsym_table1_eval.
- */
-typedef struct brushsym_table1 {
-    double x0;            /**< first node */
-    double dx;            /**< spacing of the nodes (> 0) */
-    size_t n;             /**< number of nodes (>= 2) */
-    const double *values; /**< [n] values at the nodes */
-} brushsym_table1;
-
-/**
- * A brushsym_callback1 interpolating the table ctx (a const brushsym_table1 *) linearly: out[0]
- * = the interpolated value at p0. Outside [x0, x0 + (n - 1) dx] (to 1e-12 of its length), for
- * a malformed table or a NULL ctx it leaves out[0] = NaN, which the kernel reports as
- * BRUSHSYM_E_CALLBACK.
- */
-void brushsym_table1_eval(double p0, double *out, void *ctx);
 
 /**
  * @brief Full-adhesion steady-state forces and moment of the classic theory on the ellipse
@@ -314,6 +287,95 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
                                         double *ux, double *uy, brushsym_error *err);
 
 /**
+ * @brief Integrand of the full-adhesion forces of the exact theory on the ellipse patch in
+ * characteristic coordinates, mapped to the square [-1, 1]^2 (nu: the transversal parameter,
+ * tau: the distance along the characteristic), Jacobian and ranges included: its integral over
+ * the square is (Fx, Fy, Mz).
+ *
+ * Generated from claim exact.ellipse.forces (brushsym.derivations.appA_exact_forces); same as
+ * the NumPy function brushsym_numeric.exact_forces_ellipse_density.
+ *
+ * @param n        number of points (length of every array)
+ * @param nu       [n] Gauss variable of the transversal parameter [-]
+ * @param tau      [n] Gauss variable of the distance along the characteristic [-]
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+ * @param k        [n] bristle stiffness per unit area [N/m^3]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param Fx       [n] output: integrand of the longitudinal force [N]
+ * @param Fy       [n] output: integrand of the lateral force [N]
+ * @param Mz       [n] output: integrand of the moment about the contact centre [N m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - k > 0 (bristle stiffness, K_t positive definite), Eq. (8) (BRUSHSYM_E_CONDITION);
+ *  - a > 0 (semilength of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
+ *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
+ *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
+ *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
+ *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq.
+ *    (69) (BRUSHSYM_E_CONDITION);
+ *  - |nu| <= 1, |tau| <= 1 (Gauss variables) (BRUSHSYM_E_CONDITION);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_exact_forces_ellipse_density(size_t n, const double *nu, const double *tau,
+                                          const double *sigma_x, const double *sigma_y,
+                                          const double *phi, const double *chi_gamma,
+                                          const double *k, const double *a, const double *b,
+                                          double *Fx, double *Fy, double *Mz, brushsym_error *err);
+
+/**
+ * @brief Integrand of the full-adhesion forces of the exact theory on the rectangle patch in
+ * characteristic coordinates, mapped to the square [-1, 1]^2 (nu: the transversal parameter,
+ * tau: the distance along the characteristic), Jacobian and ranges included: its integral over
+ * the square is (Fx, Fy, Mz).
+ *
+ * Generated from claim exact.rectangle.forces (brushsym.derivations.appA_exact_forces); same as
+ * the NumPy function brushsym_numeric.exact_forces_rectangle_density.
+ *
+ * @param n        number of points (length of every array)
+ * @param nu       [n] Gauss variable of the transversal parameter [-]
+ * @param tau      [n] Gauss variable of the distance along the characteristic [-]
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
+ * @param k        [n] bristle stiffness per unit area [N/m^3]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param Fx       [n] output: integrand of the longitudinal force [N]
+ * @param Fy       [n] output: integrand of the lateral force [N]
+ * @param Mz       [n] output: integrand of the moment about the contact centre [N m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - k > 0 (bristle stiffness, K_t positive definite), Eq. (8) (BRUSHSYM_E_CONDITION);
+ *  - a > 0 (semilength of the patch), Eq. (55) (BRUSHSYM_E_CONDITION);
+ *  - b > 0 (semiwidth of the patch), Eq. (55) (BRUSHSYM_E_CONDITION);
+ *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
+ *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
+ *  - |nu| <= 1, |tau| <= 1 (Gauss variables) (BRUSHSYM_E_CONDITION);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_exact_forces_rectangle_density(size_t n, const double *nu, const double *tau,
+                                            const double *sigma_x, const double *sigma_y,
+                                            const double *phi, const double *chi_gamma,
+                                            const double *k, const double *a, const double *b,
+                                            double *Fx, double *Fy, double *Mz,
+                                            brushsym_error *err);
+
+/**
  * @brief Bristle deflection of the exact theory with vanishing sliding after a step in the
  * slips at s = 0, Eqs. (36), (27), (33), on the ellipse patch (Eq. 65): u_t^- where Sigma(x) <=
  * s, u_t^+ elsewhere. The initial condition must vanish on the leading edge (Eq. 11) for the
@@ -537,151 +599,68 @@ int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, con
                                brushsym_error *err);
 
 /**
- * @brief Lateral bristle deflection u_y of the classic theory with limited friction after a
- * step to combined lateral slip and spin at s = 0, Eqs. (45), (47), (52), (53), on the thin
- * tyre with the parabolic pressure (49), starting from the admissible initial condition u_y0
- * (Eq. 48).
+ * @brief Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the
+ * ellipse patch (Eq. 65), isotropic stiffness k: Fx, Fy and Mz = int(x q_y - y q_x) dA about
+ * the contact centre, by quadrature in characteristic coordinates. Accurate at zero spin,
+ * chi_gamma = 0 and chi_gamma = 1.
  *
- * Generated from claim sliding.combined_global (brushsym.derivations.sect4_2_sliding); same as
- * the NumPy function brushsym_numeric.sliding_u_combined.
+ * Generated from claim exact.ellipse.forces: the 24 x 24-point Gauss-Legendre rule applied to
+ * brushsym_exact_forces_ellipse_density (the integrand on [-1, 1]^2); same as the NumPy
+ * function brushsym_numeric.exact_forces_ellipse.
  *
  * @param n        number of points (length of every array)
- * @param xi       [n] distance from the leading edge (Eq. 37) [m]
- * @param s        [n] travelled distance since the slip step [m]
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
  * @param sigma_y  [n] theoretical lateral slip [-]
- * @param phi      [n] spin [1/m]
- * @param a        [n] semilength of the patch [m]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
  * @param k        [n] bristle stiffness per unit area [N/m^3]
- * @param mu       [n] friction coefficient [-]
- * @param qz_star  [n] maximum pressure q_z^* of the parabola (49) [N/m^2]
- * @param ic       callback: initial lateral deflection u_y0 at distance xi from the leading
- *                 edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z
- *                 (Eq. 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing
- *                 out[0] = U_y0 (out[] holds NaN on entry: a value left unwritten is reported
- *                 as BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once
- *                 per point where it is needed: ic(Max(0, -s + xi))
- * @param ic_ctx   user pointer passed to ic
- * @param uy       [n] output: lateral deflection u_y [m]
+ * @param a        [n] semilength of the patch [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param Fx       [n] output: integrand of the longitudinal force [N]
+ * @param Fy       [n] output: integrand of the lateral force [N]
+ * @param Mz       [n] output: integrand of the moment about the contact centre [N m]
  * @param err      on failure: code, index of the offending point and message (may be NULL)
- * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
- *         outputs are unspecified.
- *
- * Checked in this order, each over all the points (the first offending point is reported):
- *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
- *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
- *  - a > 0 (semilength of the patch), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
- *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
- *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
- *  - subcritical spin |phi| < phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.6-B.7), Eq. (52)
- *    (BRUSHSYM_E_CONDITION);
- *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq.
- *    (48) (BRUSHSYM_E_CONDITION);
- *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
- *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror), with the codes
+ *         and messages of brushsym_exact_forces_ellipse_density (conditions checked by evaluating it at
+ *         the first node, on chunks of 64 points); on failure the outputs are
+ *         unspecified.
  */
-int brushsym_sliding_u_combined(size_t n, const double *xi, const double *s, const double *sigma_y,
-                                const double *phi, const double *a, const double *k,
-                                const double *mu, const double *qz_star, brushsym_callback1 ic,
-                                void *ic_ctx, double *uy, brushsym_error *err);
+int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double *sigma_y,
+                                  const double *phi, const double *chi_gamma, const double *k,
+                                  const double *a, const double *b, double *Fx, double *Fy,
+                                  double *Mz, brushsym_error *err);
 
 /**
- * @brief Lateral bristle deflection u_y of the classic theory with limited friction after a
- * step to pure lateral slip at s = 0, Eqs. (45)-(47), (44), (46), on the thin tyre with the
- * parabolic pressure (49), starting from the admissible initial condition u_y0 (Eq. 48).
+ * @brief Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the
+ * rectangle patch (Eq. 55), isotropic stiffness k: Fx, Fy and Mz = int(x q_y - y q_x) dA about
+ * the contact centre, by quadrature in characteristic coordinates. Accurate at zero spin,
+ * chi_gamma = 0 and chi_gamma = 1.
  *
- * Generated from claim sliding.lateral_global (brushsym.derivations.sect4_2_sliding); same as
- * the NumPy function brushsym_numeric.sliding_u_lateral.
+ * Generated from claim exact.rectangle.forces: the 24 x 24-point Gauss-Legendre rule applied to
+ * brushsym_exact_forces_rectangle_density (the integrand on [-1, 1]^2); same as the NumPy
+ * function brushsym_numeric.exact_forces_rectangle.
  *
  * @param n        number of points (length of every array)
- * @param xi       [n] distance from the leading edge (Eq. 37) [m]
- * @param s        [n] travelled distance since the slip step [m]
+ * @param sigma_x  [n] theoretical longitudinal slip [-]
  * @param sigma_y  [n] theoretical lateral slip [-]
- * @param a        [n] semilength of the patch [m]
+ * @param phi      [n] spin phi = phi_gamma + phi_psi [1/m]
+ * @param chi_gamma [n] camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma) [-]
  * @param k        [n] bristle stiffness per unit area [N/m^3]
- * @param mu       [n] friction coefficient [-]
- * @param qz_star  [n] maximum pressure q_z^* of the parabola (49) [N/m^2]
- * @param ic       callback: initial lateral deflection u_y0 at distance xi from the leading
- *                 edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z
- *                 (Eq. 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing
- *                 out[0] = U_y0 (out[] holds NaN on entry: a value left unwritten is reported
- *                 as BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once
- *                 per point where it is needed: ic(Max(0, -s + xi))
- * @param ic_ctx   user pointer passed to ic
- * @param uy       [n] output: lateral deflection u_y [m]
- * @param err      on failure: code, index of the offending point and message (may be NULL)
- * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
- *         outputs are unspecified.
- *
- * Checked in this order, each over all the points (the first offending point is reported):
- *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
- *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
- *  - a > 0 (semilength of the patch), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
- *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
- *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
- *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq.
- *    (48) (BRUSHSYM_E_CONDITION);
- *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
- *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
- */
-int brushsym_sliding_u_lateral(size_t n, const double *xi, const double *s, const double *sigma_y,
-                               const double *a, const double *k, const double *mu,
-                               const double *qz_star, brushsym_callback1 ic, void *ic_ctx,
-                               double *uy, brushsym_error *err);
-
-/**
- * @brief Lateral bristle deflection u_y of the classic theory with limited friction after a
- * step to pure spin at s = 0, Eqs. (45), (47), (50), (51), on the thin tyre with the parabolic
- * pressure (49), starting from the admissible initial condition u_y0 (Eq. 48).
- *
- * Generated from claim sliding.spin_global (brushsym.derivations.sect4_2_sliding); same as the
- * NumPy function brushsym_numeric.sliding_u_spin.
- *
- * @param n        number of points (length of every array)
- * @param xi       [n] distance from the leading edge (Eq. 37) [m]
- * @param s        [n] travelled distance since the slip step [m]
- * @param phi      [n] spin [1/m]
  * @param a        [n] semilength of the patch [m]
- * @param k        [n] bristle stiffness per unit area [N/m^3]
- * @param mu       [n] friction coefficient [-]
- * @param qz_star  [n] maximum pressure q_z^* of the parabola (49) [N/m^2]
- * @param ic       callback: initial lateral deflection u_y0 at distance xi from the leading
- *                 edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z
- *                 (Eq. 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing
- *                 out[0] = U_y0 (out[] holds NaN on entry: a value left unwritten is reported
- *                 as BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once
- *                 per point where it is needed: ic(Max(0, -s + xi))
- * @param ic_ctx   user pointer passed to ic
- * @param uy       [n] output: lateral deflection u_y [m]
+ * @param b        [n] semiwidth of the patch [m]
+ * @param Fx       [n] output: integrand of the longitudinal force [N]
+ * @param Fy       [n] output: integrand of the lateral force [N]
+ * @param Mz       [n] output: integrand of the moment about the contact centre [N m]
  * @param err      on failure: code, index of the offending point and message (may be NULL)
- * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
- *         outputs are unspecified.
- *
- * Checked in this order, each over all the points (the first offending point is reported):
- *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
- *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
- *  - a > 0 (semilength of the patch), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
- *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
- *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
- *  - non-supercritical spin |phi| <= phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.3-B.5), Eq. (50)
- *    (BRUSHSYM_E_CONDITION);
- *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq.
- *    (48) (BRUSHSYM_E_CONDITION);
- *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
- *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror), with the codes
+ *         and messages of brushsym_exact_forces_rectangle_density (conditions checked by evaluating it at
+ *         the first node, on chunks of 64 points); on failure the outputs are
+ *         unspecified.
  */
-int brushsym_sliding_u_spin(size_t n, const double *xi, const double *s, const double *phi,
-                            const double *a, const double *k, const double *mu,
-                            const double *qz_star, brushsym_callback1 ic, void *ic_ctx, double *uy,
-                            brushsym_error *err);
+int brushsym_exact_forces_rectangle(size_t n, const double *sigma_x, const double *sigma_y,
+                                    const double *phi, const double *chi_gamma, const double *k,
+                                    const double *a, const double *b, double *Fx, double *Fy,
+                                    double *Mz, brushsym_error *err);
 
 #ifdef __cplusplus
 }
