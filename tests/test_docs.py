@@ -23,13 +23,14 @@ from brushsym.verify import run_claims
 from conftest import DOCS as DOCS_SRC
 from conftest import sphinx_build
 
-PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect_friction", "coverage", "errata", "numeric",
-         "api"]
+PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect4_2", "sect_friction",
+         "appB_noncharacteristic", "appB_lemmas", "coverage", "errata", "numeric", "api"]
 FIGURES = ["figure_transient_lateral_slip", "figure_transient_spin"]
 EXACT_FIGURES = {"sect3": ["brushsym.plots_exact.figure_exact_circles",
                            "brushsym.plots_exact.figure_exact_travelling_edge"],
                  "appA": ["brushsym.plots_exact.figure_exact_regions",
-                          "brushsym.plots_exact.figure_exact_steady_field"]}
+                          "brushsym.plots_exact.figure_exact_steady_field"],
+                 "appB_noncharacteristic": ["brushsym.plots_noncharacteristic.figure_noncharacteristic_boundary"]}
 
 
 def page(build, name):
@@ -90,7 +91,9 @@ def test_each_claim_is_on_the_page_of_its_section(docs_build):
         name, _ = claim_fragment(docs_build, c.id)
         module = c.module.rsplit(".", 1)[-1]
         assert name == {"sect2_model": "sect2", "sect3_exact": "sect3", "appA_exact_patches": "appA",
-                        "sect4_1_classic": "sect4_1", "sect3_friction": "sect_friction"}.get(module, name), c.id
+                        "appB_noncharacteristic": "appB_noncharacteristic", "sect4_2_sliding": "sect4_2",
+                        "sect3_friction": "sect_friction",
+                        "sect4_1_classic": "sect4_1", "appB_lemmas": "appB_lemmas"}.get(module, name), c.id
 
 
 def _math_texts(frag):
@@ -140,7 +143,7 @@ def test_coverage_lists_equations_1_to_87(docs_build):
     # claims are linked to their anchors
     for n, _, claims, _, _ in rows:
         for c in claims:
-            assert re.search(rf'href="(sect[\w.]*|appA)\.html#claim-{re.escape(c.id)}"', doc), (n, c.id)
+            assert re.search(rf'href="(sect[\w.]*|app[\w.]*)\.html#claim-{re.escape(c.id)}"', doc), (n, c.id)
     n_claim = sum(r[4] == "claim" for r in rows)
     assert f"{n_claim} are covered by claims" in text_of(doc)
 
@@ -167,6 +170,15 @@ def test_exact_figures_are_built(docs_build):
         text = text_of(doc)
         assert text.count("Validation (this build):") == len(figures)
         assert text.count("largest difference between closed form and independent computation") >= 1
+
+
+def test_sliding_figures_are_built(docs_build):
+    doc = page(docs_build, "sect4_2")
+    for name in ["figure_sliding_fig3", "figure_sliding_fig4", "figure_sliding_fig5",
+                 "figure_sliding_hypotheses"]:
+        assert f"brushsym.plots_sliding.{name}.png" in doc, name
+    text = text_of(doc)
+    assert "B at xi/(2a) =" in text and "largest difference between closed form and simulation" in text
 
 
 def test_errata_and_summary_report_this_builds_results(docs_build, results):
@@ -404,8 +416,10 @@ if "scratch.wrong" not in REGISTRY.claims:
 
 def test_a_failing_claim_fails_the_build_and_is_shown_in_red(tmp_path):
     # the errata list links every erratum claim, so their pages are part of the project
-    src = scratch_project(tmp_path, ".. brushsym-section:: sect2_model\n\n"
-                                    ".. brushsym-section:: appA_exact_patches\n\n.. brushsym-errata::\n")
+    modules = ["sect2_model"] + sorted({c.module.rsplit(".", 1)[-1] for c in REGISTRY.select()
+                                        if c.erratum} - {"sect2_model"})
+    src = scratch_project(tmp_path, "".join(f".. brushsym-section:: {m}\n\n" for m in modules)
+                          + ".. brushsym-errata::\n")
     (src / "conf.py").write_text((src / "conf.py").read_text() + SCRATCH_CLAIMS)
     proc, _ = sphinx_build(src, tmp_path / "out")
     assert proc.returncode != 0
