@@ -124,6 +124,10 @@ class Pressure:
     fn: Callable
     peak: Optional[float]
     Fz: float
+    #: the patch and semiaxes it was built for (``None``: unknown)
+    patch: Optional[str] = None
+    a: Optional[float] = None
+    b: Optional[float] = None
 
     def __call__(self, x, y):
         return self.fn(x, y)
@@ -180,7 +184,7 @@ def make_pressure(pressure, patch, a, b, Fz):
         require(total > 0, "pressure integral over the patch > 0", None, f"integral = {total!r}")
         scale = Fz / total
         return Pressure(getattr(pressure, "__name__", "callable"),
-                        lambda x, y: scale * np.asarray(raw(x, y), float), None, Fz)
+                        lambda x, y: scale * np.asarray(raw(x, y), float), None, Fz, patch, a, b)
     require(pressure in PRESSURES, "pressure is 'parabolic', 'biparabolic', 'paraboloid' or a callable", None,
             f"pressure = {pressure!r}")
     if pressure == "paraboloid":
@@ -193,7 +197,7 @@ def make_pressure(pressure, patch, a, b, Fz):
         def fn(x, y):
             return peak * np.clip(1.0 - (x / a) ** 2 - (y / b) ** 2, 0.0, None)
 
-        return Pressure("elliptical paraboloid", fn, peak, Fz)
+        return Pressure("elliptical paraboloid", fn, peak, Fz, patch, a, b)
     if patch == "rectangle":
         peak = 3.0 * Fz / (8.0 * a * b) if pressure == "parabolic" else 9.0 * Fz / (16.0 * a * b)
     else:
@@ -210,7 +214,7 @@ def make_pressure(pressure, patch, a, b, Fz):
             q = q * np.clip(1.0 - (y / b) ** 2, 0.0, None)
         return q
 
-    return Pressure(f"{pressure} in x" if not bi else "bi-parabolic", fn, peak, Fz)
+    return Pressure(f"{pressure} in x" if not bi else "bi-parabolic", fn, peak, Fz, patch, a, b)
 
 
 def _check_pressure_shape(fn, patch, a, b):
@@ -454,6 +458,11 @@ def _stiffness(k):
         K = np.array([[float(K), 0.0], [0.0, float(K)]])
     require(K.shape == (2, 2), "K_t is a scalar k or a 2x2 matrix", "8", f"shape {K.shape}")
     require(np.all(np.isfinite(K)), "K_t finite", "8", f"K_t = {K.tolist()}")
+    # the sliding law on the friction bound (claim friction.sliding_law) is derived for a symmetric K_t
+    require(abs(K[0, 1] - K[1, 0]) <= 1e-12 * np.max(np.abs(K)),
+            "K_t symmetric, k_xy = k_yx (the sliding law on the friction bound, claim friction.sliding_law, "
+            "is derived for a symmetric K_t)", "8", f"k_xy = {K[0, 1]!r}, k_yx = {K[1, 0]!r}")
+    K = 0.5 * (K + K.T)
     # positive definite: x^T K x > 0 for x != 0  <=>  symmetric part positive definite
     Ks = 0.5 * (K + K.T)
     ev = np.linalg.eigvalsh(Ks)
@@ -463,7 +472,14 @@ def _stiffness(k):
 
 
 def _slide_aniso(T, mq, Kinv, e, c):
-    """Solve [(I - e J) mq K^-1 + c lam I] s = T, |s| = 1 for lam > 0 (bisection, vectorised)."""
+    """Solve [(I - e J) mq K^-1 + c lam I] s = T, |s| = 1 for lam > 0 (bisection, vectorised).
+
+    The problem is invariant under T -> T/t, mq -> mq/t, lam -> lam/t: it is solved for
+    t = |T| (no overflow of the squares for huge slips or spins)."""
+    tn = np.hypot(T[0], T[1])
+    tn = np.where(tn > 0, tn, 1.0)
+    T = (T[0] / tn, T[1] / tn)
+    mq = mq / tn
     # B = (I - eJ) Kinv * mq ; J = [[0,-1],[1,0]] so (I - eJ) = [[1, e],[-e, 1]]
     k11, k12, k21, k22 = Kinv[0, 0], Kinv[0, 1], Kinv[1, 0], Kinv[1, 1]
     B11 = mq * (k11 + e * k21)
@@ -529,33 +545,35 @@ def _march(grid, sx, sy, ph, chi_psi, mu, K, qz):
         mq = bound[j]
         if coupled:
             e = c * chp * P  # (I - e J) u = T, J = [[0, -1], [1, 0]]
-            den = 1.0 + e * e
-            vx = (Tx - e * Ty) / den
-            vy = (Ty + e * Tx) / den
+            den = np.hypot(1.0, e)  # sqrt(1 + e^2), divided twice: no overflow of e^2
+            ed = e / den
+            vx = (Tx / den - ed * Ty) / den
+            vy = (Ty / den + ed * Tx) / den
         else:
             e = None
             vx, vy = Tx, Ty
         if iso:
-            over = kiso * kiso * (vx * vx + vy * vy) > mq * mq
+            rho = mq / kiso  # |u| on the bound
+            over = np.hypot(vx, vy) > rho  # k |v| > mu q_z, compared without squaring (no overflow)
             if np.any(over):
-                rho = mq / kiso  # |u| on the bound
-                TT = Tx * Tx + Ty * Ty
+                tn = np.hypot(Tx, Ty)
                 if coupled:
-                    beta = -rho * e
-                    alpha = np.sqrt(np.clip(TT - beta * beta, 0.0, None))
-                    with np.errstate(invalid="ignore", divide="ignore"):
-                        shx = (alpha * Tx + beta * Ty) / TT
-                        shy = (alpha * Ty - beta * Tx) / TT
-                    shx = np.where(TT > 0, shx, 0.0)
-                    shy = np.where(TT > 0, shy, 0.0)
+                    # s = alpha T/|T| + beta J T/|T| with beta = -rho e/|T|, alpha = sqrt(1 - beta^2)
+                    ok = tn > 0
+                    tq = np.where(ok, tn, 1.0)
+                    tx, ty = Tx / tq, Ty / tq
+                    beta = -(rho / tq) * e
+                    alpha = np.sqrt(np.clip(1.0 - beta * beta, 0.0, None))
+                    shx = np.where(ok, alpha * tx + beta * ty, 0.0)
+                    shy = np.where(ok, alpha * ty - beta * tx, 0.0)
                     vx = np.where(over, rho * shx, vx)
                     vy = np.where(over, rho * shy, vy)
                 else:  # radial return: s = T/|T|
-                    fac = np.where(over, rho / np.sqrt(np.where(over, TT, 1.0)), 1.0)
+                    fac = np.where(over, rho / np.where(over, tn, 1.0), 1.0)
                     vx = vx * fac
                     vy = vy * fac
         else:
-            over = (K[0, 0] * vx + K[0, 1] * vy) ** 2 + (K[1, 0] * vx + K[1, 1] * vy) ** 2 > mq * mq
+            over = np.hypot(K[0, 0] * vx + K[0, 1] * vy, K[1, 0] * vx + K[1, 1] * vy) > mq
             if np.any(over):
                 idx = np.nonzero(over)
                 ee = np.broadcast_to(e if coupled else 0.0, over.shape)[idx]
@@ -591,6 +609,10 @@ def _as_points(**kw):
     return shape, out
 
 
+def _same(u, v):
+    return u is not None and v is not None and abs(float(u) - float(v)) <= 1e-12 * max(abs(float(u)), abs(float(v)))
+
+
 def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, Fz, a, b,
                  pressure="parabolic", n=DEFAULT_STEPS, m=None, grid=None):
     r"""Steady state with limited friction at one or many operating points.
@@ -619,7 +641,10 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
         (default :data:`DEFAULT_STEPS`, :data:`DEFAULT_LINES`).
     grid : Characteristics, optional
         Use these characteristics instead of building them (e.g. a single line
-        y = const of the classic theory); ``n``, ``m`` are then ignored.
+        y = const of the classic theory); ``n``, ``m`` are then ignored.  The grid must
+        be built for ``patch``, ``a``, ``b`` and the :math:`\varphi_\gamma` of the call,
+        and a :class:`Pressure` passed as ``pressure`` for ``patch``, ``a``, ``b``, ``Fz``
+        (:class:`~brushsym.errors.InputError` otherwise).
 
     Returns
     -------
@@ -632,7 +657,16 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
     require(not math.isnan(mu) and mu > 0, "mu > 0 (friction coefficient)", "4b", f"mu = {mu!r}")
     K = _stiffness(k)
     shape, pts = _as_points(sigma_x=sigma_x, sigma_y=sigma_y, phi=phi, chi_gamma=chi_gamma)
-    pr = pressure if isinstance(pressure, Pressure) else make_pressure(pressure, patch, a, b, Fz)
+    if isinstance(pressure, Pressure):
+        pr = pressure
+        if pr.patch is not None:
+            require(pr.patch == patch and _same(pr.a, a) and _same(pr.b, b),
+                    "the pressure is built for the patch and semiaxes of the call", _PATCH_EQ.get(patch),
+                    f"pressure for {pr.patch} a = {pr.a!r}, b = {pr.b!r}; call: {patch} a = {a!r}, b = {b!r}")
+        require(_same(pr.Fz, Fz), "the pressure is normalised to the load Fz of the call", None,
+                f"pressure Fz = {pr.Fz!r}, Fz = {Fz!r}")
+    else:
+        pr = make_pressure(pressure, patch, a, b, Fz)
     sx, sy, ph, cg = pts["sigma_x"], pts["sigma_y"], pts["phi"], pts["chi_gamma"]
     if theory == "classic":
         chi_psi = np.zeros_like(sx)
@@ -645,6 +679,15 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
                 f"values {np.unique(pgs)[:4].tolist()}")
     if grid is None:
         grid = characteristics(theory, patch, a, b, pg, n, m)
+    else:
+        require(grid.patch == patch and _same(grid.a, a) and _same(grid.b, b),
+                "the characteristics (grid) are built for the patch and semiaxes of the call", _PATCH_EQ.get(patch),
+                f"grid for {grid.patch} a = {grid.a!r}, b = {grid.b!r}; call: {patch} a = {a!r}, b = {b!r}")
+        require(_same(grid.phi_gamma, pg) and (grid.theory == theory or grid.phi_gamma == 0.0),
+                "the characteristics (grid) are those of the theory and of phi_gamma = chi_gamma phi of the call "
+                "(lines y = const for phi_gamma = 0, circles (26a) otherwise)", "26a",
+                f"grid: {grid.theory} theory, phi_gamma = {grid.phi_gamma!r}; call: {theory} theory, "
+                f"phi_gamma = {pg!r}")
     qz = np.asarray(pr(grid.x, grid.y), float)
     require(np.all(np.isfinite(qz)) and np.all(qz >= 0), "pressure q_z >= 0 and finite at the nodes", None)
     if math.isinf(mu):
@@ -652,12 +695,18 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
     else:
         qz_eff = qz
     ux, uy, sl = _march(grid, sx, sy, ph, chi_psi, mu, K, qz_eff)
-    qx = K[0, 0] * ux + K[0, 1] * uy
-    qy = K[1, 0] * ux + K[1, 1] * uy
-    W = grid.w[None]
-    Fx = np.sum(W * qx, axis=(1, 2))
-    Fy = np.sum(W * qy, axis=(1, 2))
-    Mz = np.sum(W * (grid.x[None] * qy - grid.y[None] * qx), axis=(1, 2))
+    with np.errstate(over="ignore", invalid="ignore"):  # checked below
+        qx = K[0, 0] * ux + K[0, 1] * uy
+        qy = K[1, 0] * ux + K[1, 1] * uy
+        W = grid.w[None]
+        Fx = np.sum(W * qx, axis=(1, 2))
+        Fy = np.sum(W * qy, axis=(1, 2))
+        Mz = np.sum(W * (grid.x[None] * qy - grid.y[None] * qx), axis=(1, 2))
+    bad = ~(np.isfinite(Fx) & np.isfinite(Fy) & np.isfinite(Mz))
+    require(not np.any(bad), "forces and moment finite (the slips, spin and stiffness give deflections "
+            "and shear stresses (7) representable in double precision)", "7",
+            f"point {int(np.argmax(bad))}: sigma_x = {float(sx[np.argmax(bad)])!r}, "
+            f"sigma_y = {float(sy[np.argmax(bad)])!r}, phi = {float(ph[np.argmax(bad)])!r}" if np.any(bad) else "")
     return SteadyResult(ux, uy, sl, Fx.reshape(shape), Fy.reshape(shape), Mz.reshape(shape), qx, qy, qz, grid)
 
 

@@ -236,3 +236,88 @@ def test_friction_claims_pass_and_a_wrong_law_fails():
     f = sp.Matrix([D.fx, D.fy])
     wrong = (s.T * K * f)[0] / (s.T * K * s)[0]  # slip-parallel thinking: forgets the rise of the bound
     assert not ExactEqual("wrong lambda", lam_derived, wrong, strategies=D._TRIG).run().ok
+
+
+# huge inputs: no overflow to silent zeros or NaN --------------------------------------------
+@pytest.mark.parametrize("k", [K, np.diag([K, 2e7])])
+@pytest.mark.parametrize("s", [1e200, 1e300])
+def test_huge_slip_slides_everywhere_with_mu_Fz(k, s):
+    ang = np.deg2rad([0.0, 40.0, -120.0])
+    r = fr.steady_state("classic", "rectangle", s * np.cos(ang), s * np.sin(ang), 0.0, mu=MU, k=k, Fz=FZ, a=A, b=B)
+    assert np.all(np.isfinite(r.Fx)) and np.all(np.isfinite(r.Fy))
+    assert np.allclose(np.hypot(r.Fx, r.Fy), MU * FZ, rtol=1e-3)
+    assert np.allclose(np.angle(np.exp(1j * (np.arctan2(r.Fy, r.Fx) - ang))), 0.0, atol=1e-3)
+
+
+def test_huge_slip_in_the_exact_theory():
+    r = fr.steady_state("exact", "rectangle", 1e250, 1e250, 3.33, 0.9, mu=MU, **KW)
+    assert r.Fx == pytest.approx(MU * FZ / math.sqrt(2), rel=1e-3)
+    assert r.Fy == pytest.approx(MU * FZ / math.sqrt(2), rel=1e-3)
+
+
+def test_huge_spin_slides_around_the_centre():
+    # |phi| -> inf, sigma = 0: f = phi (-y, x), every bristle slides along it, so F = 0 and
+    # Mz = mu int q_z r dA (independent Gauss quadrature)
+    r = fr.steady_state("classic", "rectangle", 0.0, 0.0, 1e300, mu=MU, **KW)
+    pr = fr.make_pressure("parabolic", "rectangle", A, B, FZ)
+    t, w = np.polynomial.legendre.leggauss(200)
+    X, Y = np.meshgrid(A * t, B * t, indexing="ij")
+    Mz = MU * np.sum(np.outer(w, w) * A * B * pr(X, Y) * np.hypot(X, Y))
+    assert abs(r.Fx) < 1e-3 * FZ and abs(r.Fy) < 1e-3 * FZ
+    assert r.Mz == pytest.approx(Mz, rel=2e-3)
+
+
+def test_huge_spin_with_turning_coupling():
+    # exact theory, chi_gamma = 0 (chi_psi = 1: coupling phi u in f, e = c phi in the step): phi = 1e300
+    # gives the same saturated state as phi = 1e6, where nothing overflows
+    r = fr.steady_state("exact", "rectangle", 0.0, 0.0, [1e6, 1e300], 0.0, mu=MU, **KW)
+    assert np.all(np.isfinite(r.Mz)) and abs(r.Mz[0]) > 50.0
+    assert r.Mz[1] == pytest.approx(r.Mz[0], rel=1e-4)
+    assert r.Fx[1] == pytest.approx(r.Fx[0], abs=1e-3 * FZ) and r.Fy[1] == pytest.approx(r.Fy[0], abs=1e-3 * FZ)
+
+
+def test_unrepresentable_forces_are_an_error():
+    # full adhesion at sigma = 1e303: the shear stress k u overflows
+    with pytest.raises(InputError, match="forces and moment finite"):
+        fr.steady_state("classic", "rectangle", 1e303, 0.0, 0.0, mu=np.inf, **KW)
+
+
+def test_asymmetric_stiffness_is_rejected():
+    # positive definite (symmetric part 4.52e7 I) but not symmetric: the law on the bound is derived
+    # for symmetric K_t only
+    k = np.array([[4.52e7, 3e7], [-3e7, 4.52e7]])
+    with pytest.raises(InputError, match=r"K_t symmetric.*Eq\. \(8\)"):
+        fr.steady_state("classic", "rectangle", 0.1, 0.0, 0.0, mu=MU, k=k, Fz=FZ, a=A, b=B)
+
+
+@pytest.mark.parametrize("change,msg", [
+    (dict(a=0.08), "grid"), (dict(b=0.04), "grid"), (dict(patch="ellipse", pressure="paraboloid"), "grid"),
+    (dict(theory="exact", chi_gamma=0.9), "theory and of phi_gamma"),
+])
+def test_grid_must_match_the_call(change, msg):
+    g = fr.line("rectangle", A, B, 0.02, n=64)
+    args = dict(theory="classic", patch="rectangle", sigma_x=0.05, sigma_y=0.02, phi=2.0, chi_gamma=1.0,
+                mu=MU, k=K, Fz=FZ, a=A, b=B, grid=g)
+    fr.steady_state(**args)  # the matching call runs
+    args.update(change)
+    with pytest.raises(InputError, match=msg):
+        fr.steady_state(**args)
+
+
+def test_exact_grid_must_match_phi_gamma():
+    g = fr.characteristics("exact", "rectangle", A, B, 0.9 * 3.33, n=32, m=8)
+    fr.steady_state("exact", "rectangle", 0.05, 0.02, 3.33, 0.9, mu=MU, grid=g, **KW)
+    with pytest.raises(InputError, match="phi_gamma"):
+        fr.steady_state("exact", "rectangle", 0.05, 0.02, 2.0, 0.9, mu=MU, grid=g, **KW)
+    with pytest.raises(InputError, match="phi_gamma"):
+        fr.steady_state("classic", "rectangle", 0.05, 0.02, 3.33, mu=MU, grid=g, **KW)
+
+
+@pytest.mark.parametrize("change,msg", [(dict(a=0.08), "pressure is built"), (dict(Fz=2000.0), "load Fz")])
+def test_pressure_object_must_match_the_call(change, msg):
+    pr = fr.make_pressure("parabolic", "rectangle", A, B, FZ)
+    args = dict(mu=MU, k=K, Fz=FZ, a=A, b=B, pressure=pr)
+    fr.steady_state("classic", "rectangle", 0.05, 0.02, 2.0, **args)
+    args.update(change)
+    with pytest.raises(InputError, match=msg):
+        fr.steady_state("classic", "rectangle", 0.05, 0.02, 2.0, **args)
