@@ -58,22 +58,31 @@ def _forces(args):
     from .errors import InputError
     from .friction import steady_state
 
-    k = args.k if args.kxy is None and args.kyy is None else np.array(
-        [[args.k, args.kxy or 0.0], [args.kxy or 0.0, args.kyy if args.kyy is not None else args.k]])
+    kxx = args.k
+    kyy = args.kyy if args.kyy is not None else args.k
+    kxy = args.kxy if args.kxy is not None else 0.0
+    k = args.k if args.kxy is None and args.kyy is None else np.array([[kxx, kxy], [kxy, kyy]])
+    extra = {}
+    if args.steps is not None:
+        extra["n"] = args.steps
+    if args.lines is not None:
+        extra["m"] = args.lines
     try:
         r = steady_state(args.theory, args.patch, args.sigma_x, args.sigma_y, args.phi, args.chi_gamma,
-                         mu=args.mu, k=k, Fz=args.Fz, a=args.a, b=args.b, pressure=args.pressure,
-                         **({"n": args.steps} if args.steps else {}), **({"m": args.lines} if args.lines else {}))
+                         mu=args.mu, k=k, Fz=args.Fz, a=args.a, b=args.b, pressure=args.pressure, **extra)
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     out = {"theory": args.theory, "patch": args.patch, "pressure": args.pressure,
            "sigma_x": args.sigma_x, "sigma_y": args.sigma_y, "phi": args.phi, "chi_gamma": args.chi_gamma,
-           "mu": args.mu, "k": args.k, "Fz": args.Fz, "a": args.a, "b": args.b,
+           # JSON has no infinity: mu = inf (full adhesion) is written as the string "inf"
+           "mu": args.mu if np.isfinite(args.mu) else "inf",
+           "kxx": kxx, "kyy": kyy, "kxy": kxy, "Fz": args.Fz, "a": args.a, "b": args.b,
+           "steps": int(r.grid.x.shape[1] - 1), "lines": int(r.grid.x.shape[0]),
            "Fx": float(r.Fx), "Fy": float(r.Fy), "Mz": float(r.Mz),
            "sliding_fraction": float(np.sum(r.grid.w * r.sliding[0]) / r.grid.area)}
     if args.json:
-        print(json.dumps(out, indent=2))
+        print(json.dumps(out, indent=2, allow_nan=False))
     else:
         print(f"{args.theory} theory, {args.patch}, pressure {args.pressure}: "
               f"sigma_x = {args.sigma_x:g}, sigma_y = {args.sigma_y:g}, phi = {args.phi:g} 1/m, "
@@ -90,6 +99,17 @@ def _figures(args):
 
     failed = regenerate(args.outdir, only=args.only, progress=not args.quiet)
     return 1 if failed else 0
+
+
+def _positive_int(text):
+    """argparse type: an integer >= 1."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return v
 
 
 def build_parser():
@@ -119,16 +139,20 @@ def build_parser():
     f.add_argument("--sigma-y", type=float, default=0.0, help="lateral slip (-)")
     f.add_argument("--phi", type=float, default=0.0, help="spin (1/m)")
     f.add_argument("--chi-gamma", type=float, default=1.0, help="camber ratio (-), exact theory")
-    f.add_argument("--mu", type=float, default=1.0, help="friction coefficient (-)")
+    f.add_argument("--mu", type=float, default=1.0,
+                   help="friction coefficient (-); inf: full adhesion (written as \"inf\" in the JSON)")
     f.add_argument("--k", type=float, default=4.52e7, help="bristle stiffness k_xx (N/m^3)")
     f.add_argument("--kyy", type=float, default=None, help="k_yy (N/m^3), default k")
     f.add_argument("--kxy", type=float, default=None, help="k_xy = k_yx (N/m^3), default 0")
     f.add_argument("--Fz", type=float, default=3000.0, help="vertical load (N)")
     f.add_argument("--a", type=float, default=0.075, help="semilength of the patch (m)")
     f.add_argument("--b", type=float, default=0.05, help="semiwidth of the patch (m)")
-    f.add_argument("--steps", type=int, default=None, help="steps along each characteristic (even)")
-    f.add_argument("--lines", type=int, default=None, help="number of characteristics")
-    f.add_argument("--json", action="store_true", help="print JSON")
+    f.add_argument("--steps", type=_positive_int, default=None,
+                   help="steps along each characteristic (even, >= 2; default brushsym.friction.DEFAULT_STEPS)")
+    f.add_argument("--lines", type=_positive_int, default=None,
+                   help="number of characteristics (>= 2; default brushsym.friction.DEFAULT_LINES)")
+    f.add_argument("--json", action="store_true",
+                   help="print JSON (inputs incl. kxx, kyy, kxy, steps, lines; Fx, Fy, Mz, sliding_fraction)")
     f.set_defaults(fn=_forces)
     g = sub.add_parser("figures", help="regenerate every figure of the documentation into a folder")
     g.add_argument("outdir", help="output folder (created)")

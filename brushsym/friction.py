@@ -383,11 +383,18 @@ def _arcs(patch, a, b, phi_gamma, n, m):
     return x, y, w, h
 
 
+def _is_int(v):
+    try:
+        return float(v) == int(v)
+    except (TypeError, ValueError, OverflowError):
+        return False
+
+
 def line(patch, a, b, eta, n=DEFAULT_STEPS):
     """The single straight characteristic y = ``eta`` (classic theory), weights per unit width
     (so that the forces of :func:`steady_state` on it are line forces, N/m)."""
     require(patch in _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)", None, f"patch = {patch!r}")
-    require(int(n) >= 2 and int(n) % 2 == 0, "steps n >= 2 and even", None, f"n = {n!r}")
+    require(_is_int(n) and int(n) >= 2 and int(n) % 2 == 0, "steps n an even integer >= 2", None, f"n = {n!r}")
     require(abs(eta) < b, "line y = eta crosses the patch, |eta| < b", _PATCH_EQ[patch], f"eta = {eta!r}")
     n = int(n)
     xl = float(_line_halflength(patch, a, b, np.array([eta]))[0])
@@ -409,8 +416,8 @@ def characteristics(theory, patch, a, b, phi_gamma=0.0, n=DEFAULT_STEPS, m=None)
     require(patch in _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)", None, f"patch = {patch!r}")
     if m is None:
         m = DEFAULT_LINES[(theory, patch)]
-    require(int(n) >= 2, "steps n >= 2", None, f"n = {n!r}")
-    require(int(m) >= 2, "characteristics m >= 2", None, f"m = {m!r}")
+    require(_is_int(n) and int(n) >= 2, "steps n an integer >= 2", None, f"n = {n!r}")
+    require(_is_int(m) and int(m) >= 2, "characteristics m an integer >= 2", None, f"m = {m!r}")
     require(int(n) % 2 == 0, "steps n even (Simpson's rule along the characteristics)", None, f"n = {n!r}")
     n, m = int(n), int(m)
     if theory == "exact" and phi_gamma != 0.0:

@@ -88,3 +88,50 @@ def test_figures_reports_failure(tmp_path, capsys):
     failed = F.regenerate(tmp_path / "out", docs=docs)
     assert failed == ["brushsym.plots_friction.no_such_figure"]
     assert "FAILED" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("opt", ["--steps", "--lines"])
+@pytest.mark.parametrize("value", ["0", "-4", "2.5", "x"])
+def test_forces_rejects_non_positive_or_non_integer_discretisation(capsys, opt, value):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["forces", opt, value])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert opt in err and "positive integer" in err
+
+
+def test_forces_steps_and_lines_are_used(capsys):
+    rc, out, _ = run(capsys, "forces", "--sigma-y", "0.05", "--phi", "2", "--steps", "8", "--lines", "3", "--json")
+    assert rc == 0
+    d = json.loads(out)
+    assert d["steps"] == 8 and d["lines"] == 3
+    r = fr.steady_state("classic", "rectangle", 0.0, 0.05, 2.0, mu=1.0, k=4.52e7, Fz=3000.0, a=0.075, b=0.05, n=8, m=3)
+    assert d["Fy"] == pytest.approx(float(r.Fy), rel=1e-12)
+    # differs from the defaults (so the options are not ignored)
+    assert abs(d["Fy"] - float(fr.steady_state("classic", "rectangle", 0.0, 0.05, 2.0, mu=1.0, k=4.52e7, Fz=3000.0,
+                                                a=0.075, b=0.05).Fy)) > 1e-3
+    rc, out, err = run(capsys, "forces", "--steps", "7")
+    assert rc == 2 and "even" in err
+
+
+def test_forces_json_is_valid_for_infinite_mu_and_reports_the_stiffness(capsys):
+    rc, out, _ = run(capsys, "forces", "--mu", "inf", "--sigma-y", "0.02", "--kyy", "3e7", "--kxy", "1e6", "--json")
+    assert rc == 0
+    assert "Infinity" not in out and "NaN" not in out
+    d = json.loads(out, parse_constant=lambda c: pytest.fail(f"non-standard JSON constant {c}"))
+    assert d["mu"] == "inf"
+    assert (d["kxx"], d["kyy"], d["kxy"]) == (4.52e7, 3e7, 1e6)
+    assert d["sliding_fraction"] == 0.0
+
+
+def test_forces_huge_slip_is_mu_Fz_not_nan(capsys):
+    rc, out, _ = run(capsys, "forces", "--sigma-x", "1e200", "--kyy", "2e7", "--json")
+    assert rc == 0
+    d = json.loads(out, parse_constant=lambda c: pytest.fail(f"non-standard JSON constant {c}"))
+    assert d["Fx"] == pytest.approx(3000.0, rel=1e-3)
+
+
+def test_forces_overflow_is_an_error(capsys):
+    rc, out, err = run(capsys, "forces", "--sigma-x", "1e303", "--mu", "inf")
+    assert rc == 2 and out == "" and "forces and moment finite" in err
+

@@ -321,3 +321,10 @@ def test_pressure_object_must_match_the_call(change, msg):
     args.update(change)
     with pytest.raises(InputError, match=msg):
         fr.steady_state("classic", "rectangle", 0.05, 0.02, 2.0, **args)
+
+
+@pytest.mark.parametrize("nm,msg", [(dict(n=2.5), "steps n an integer"), (dict(n=0), "steps n an integer"),
+                                    (dict(m=1), "characteristics m an integer"), (dict(m=3.5), "characteristics m")])
+def test_bad_discretisation(nm, msg):
+    with pytest.raises(InputError, match=msg):
+        fr.steady_state("classic", "rectangle", 0.1, 0.0, 0.0, mu=MU, **nm, **KW)
