@@ -98,6 +98,8 @@ def _figures(args):
     from .figures import regenerate
 
     failed = regenerate(args.outdir, only=args.only, progress=not args.quiet)
+    for name in failed:
+        print(f"FAILED figure {name}", file=sys.stderr)
     return 1 if failed else 0
 
 

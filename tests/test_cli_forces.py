@@ -135,3 +135,12 @@ def test_forces_overflow_is_an_error(capsys):
     rc, out, err = run(capsys, "forces", "--sigma-x", "1e303", "--mu", "inf")
     assert rc == 2 and out == "" and "forces and moment finite" in err
 
+
+
+def test_figures_command_quiet_still_reports_failure(tmp_path, monkeypatch, capsys):
+    monkeypatch.setattr(F, "figure_names", lambda docs=None: [
+        ("brushsym.plots_friction.no_such_figure", "brushsym.plots_friction", "no_such_figure", "p")])
+    rc = cli.main(["figures", str(tmp_path), "--quiet"])
+    out = capsys.readouterr()
+    assert rc == 1 and out.out == ""
+    assert "FAILED figure brushsym.plots_friction.no_such_figure" in out.err
