@@ -118,22 +118,40 @@ def figure_friction_gough_ellipse(path):
 # ---------------------------------------------------------------------------
 # validation
 # ---------------------------------------------------------------------------
-def brush_closed_form(sigma_x, sigma_y, mu, k, Fz, a, b):
-    r"""Classic brush model, parabolic pressure (49) on the rectangle, translational slip only.
+_BRUSH_CACHE = {}
 
-    :math:`\lambda = \min(\theta\sigma, 1)`, :math:`\theta = 4ka^2b/(3\mu F_z)`,
-    :math:`\boldsymbol F = \mu F_z(3\lambda - 3\lambda^2 + \lambda^3)\,\boldsymbol\sigma/\sigma`,
-    :math:`M_z = -\mu F_z a\lambda(1-\lambda)^3\,\sigma_y/\sigma` (Pacejka, *Tire and Vehicle
-    Dynamics*, 3rd ed., Sect. 3.2, with :math:`c_p = 2bk`); derived in
-    :mod:`brushsym.derivations.sect3_friction`.
+
+def _brush_evaluator():
+    """NumPy evaluator of the derived forces of claim ``friction.brush_parabolic`` (built once)."""
+    if "fn" not in _BRUSH_CACHE:
+        import sympy as sp
+
+        from .claims import REGISTRY
+
+        body = REGISTRY.get("friction.brush_parabolic").body()
+        syms = sorted(set().union(*(d.free_symbols for d in body.derived)), key=lambda v: v.name)
+        names = [v.name for v in syms]
+        fn = sp.lambdify(syms, list(body.derived), "numpy")
+        _BRUSH_CACHE["fn"] = (names, fn)
+    return _BRUSH_CACHE["fn"]
+
+
+def brush_closed_form(sigma_x, sigma_y, mu, k, Fz, a, b):
+    r"""Classic brush model, parabolic pressure (49) on the rectangle, translational slip in any direction.
+
+    Evaluates the derived expressions of the claim ``friction.brush_parabolic`` (lambdified from
+    the registry, not a copy) at :math:`L = \min(\theta|\boldsymbol\sigma|, 1)`,
+    :math:`\theta = 4ka^2b/(3\mu F_z)` and :math:`\psi` the direction of the slip; the claim
+    proves that for :math:`L \ge 1` the forces are those at :math:`L = 1`.
+    Returns ``(Fx, Fy, Mz)``.
     """
     sx, sy = np.broadcast_arrays(np.asarray(sigma_x, float), np.asarray(sigma_y, float))
     sg = np.hypot(sx, sy)
-    lam = np.minimum(4 * k * a * a * b / (3 * mu * Fz) * sg, 1.0)
-    F = mu * Fz * (3 * lam - 3 * lam ** 2 + lam ** 3)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ex, ey = np.where(sg > 0, sx / sg, 0.0), np.where(sg > 0, sy / sg, 0.0)
-    return F * ex, F * ey, -mu * Fz * a * lam * (1 - lam) ** 3 * ey
+    L = np.minimum(4 * k * a * a * b / (3 * mu * Fz) * sg, 1.0)
+    names, fn = _brush_evaluator()
+    env = {"L": L, "psi": np.arctan2(sy, sx), "mu": mu, "F_z": Fz, "a": a, "b": b, "k": k}
+    Fx, Fy, Mz = (np.broadcast_to(np.asarray(v, float), sg.shape) for v in fn(*[env[n] for n in names]))
+    return Fx, Fy, Mz
 
 
 def _line_check(eta=0.02, NB=2000, cases=((0.05, 0.03, 3.33), (0.0, 0.0, 3.33), (-0.1, 0.05, -2.0))):

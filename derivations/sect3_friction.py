@@ -3,8 +3,9 @@
 The numerical solver :mod:`brushsym.friction` (Figs. 1–2 of Sect. 3.3) integrates, where a bristle
 slides, a differential law for the sliding direction that follows from the micro-sliding velocity
 (1) and the sliding conditions (4b), (5), (14); the first claim derives it. The second derives the
-closed-form brush model with the parabolic pressure (49) for translational slip, the literature
-result used to validate the solver (Pacejka, *Tire and Vehicle Dynamics*, 3rd ed., Sect. 3.2).
+closed-form brush model with the parabolic pressure (49) for pure and combined translational slip,
+from the sliding law of the first, the literature result used to validate the solver (Pacejka, *Tire
+and Vehicle Dynamics*, 3rd ed., Sect. 3.2).
 """
 
 import sympy as sp
@@ -12,7 +13,7 @@ import sympy as sp
 from brushsym import symbols as S
 from brushsym.calculus import trig_reduce
 from brushsym.checks import ExactEqual
-from brushsym.claims import ClaimBody, claim
+from brushsym.claims import REGISTRY, ClaimBody, claim
 
 vs = S.varsigma
 theta = sp.Function("theta", real=True)(vs)  # angle of the sliding direction s_t
@@ -84,32 +85,83 @@ def _sliding_law():
                            kxx * quad, (kxx * c + kxy * d) ** 2 + (kxx * kyy - kxy ** 2) * d ** 2)])
 
 
+#: direction of the translational slip, sigma = |sigma| (cos psi, sin psi)
+psi = sp.Symbol("psi", real=True)
+#: L = theta |sigma| of the brush model
+L_brush = sp.Symbol("L", nonnegative=True)
+Fz_brush = sp.Symbol("F_z", positive=True)
+
+
 @claim("friction.brush_parabolic", equations=["43", "49"], section="4.1",
-       title="Closed-form brush model with parabolic pressure, translational slip (literature)",
+       title="Closed-form brush model with parabolic pressure, pure and combined translational slip",
        statement="Classic theory, rectangle of width 2b, isotropic k, parabolic pressure (49) with "
-                 "q_z^* = 3 F_z/(8ab), slip sigma with sigma_x = 0 and phi = 0. Adhesion u = sigma xi "
-                 "holds up to xi_s = 2a(1 - L), L = theta sigma, theta = 4 k a^2 b/(3 mu F_z). Beyond it "
-                 "the bristle slides along the slip. Then F_y = mu F_z (3L - 3L^2 + L^3) and "
-                 "M_z = -mu F_z a L (1 - L)^3 for 0 <= L <= 1 (Pacejka's form with c_p = 2bk).")
+                 "q_z^* = 3 F_z/(8ab), phi = 0, translational slip sigma = |sigma| (cos psi, sin psi) in any "
+                 "direction. Adhesion u = sigma xi holds up to xi_s = 2a(1 - L), L = theta |sigma|, "
+                 "theta = 4 k a^2 b/(3 mu F_z). Beyond it the sliding law (claim friction.sliding_law) keeps "
+                 "the direction of the slip, s = sigma/|sigma|, with lambda >= 0 up to the trailing edge (no "
+                 "re-adhesion). Then F = mu F_z (3L - 3L^2 + L^3) sigma/|sigma| and "
+                 "M_z = -mu F_z a L (1 - L)^3 sin psi for 0 <= L <= 1; for L >= 1 every bristle slides from "
+                 "the leading edge, F = mu F_z sigma/|sigma|, M_z = 0, the values at L = 1 (Pacejka's form "
+                 "with c_p = 2bk).")
 def _brush():
-    xi, L = sp.symbols("xi L", positive=True)
-    a, b, k, mu, Fz = S.a, S.b, S.k, S.mu, sp.Symbol("F_z", positive=True)
-    q = 3 * Fz / (8 * a * b) * xi * (2 * a - xi) / a ** 2  # (49) with q* = 3 Fz/(8ab)
-    sig = L * 3 * mu * Fz / (4 * k * a ** 2 * b)  # sigma = L/theta
-    # sliding onset: k sigma xi = mu q_z
-    onset = sp.solve(sp.Eq(k * sig * xi, mu * q), xi)
+    xi, y = sp.symbols("xi y", real=True)
+    L = L_brush
+    a, b, k, mu, Fz = S.a, S.b, S.k, S.mu, Fz_brush
+    q = 3 * Fz / (8 * a * b) * xi * (2 * a - xi) / a ** 2  # (49) with q* = 3 Fz/(8ab), xi = a - x
+    sg = L * 3 * mu * Fz / (4 * k * a ** 2 * b)  # |sigma| = L/theta
+    e = sp.Matrix([sp.cos(psi), sp.sin(psi)])
+    sigma = sg * e
+    # adhesion from u = 0 at the leading edge: du/dxi = f = sigma (phi = 0), so u = sigma xi
+    u_adh = sigma * xi
+    adh_residual = u_adh.diff(xi) - sigma
+    # sliding onset: k |u| = k |sigma| xi = mu q_z
+    onset = sp.solve(sp.Eq(k * sg * xi, mu * q), xi)
     xs = [r for r in onset if r != 0][0]
-    Fy = 2 * b * (sp.integrate(k * sig * xi, (xi, 0, xs)) + sp.integrate(mu * q, (xi, xs, 2 * a)))
-    Mz = 2 * b * (sp.integrate((a - xi) * k * sig * xi, (xi, 0, xs)) + sp.integrate((a - xi) * mu * q, (xi, xs, 2 * a)))
+    # the sliding law of claim friction.sliding_law with K = k I, f = sigma, along xi (= varsigma here):
+    # the direction at onset is that of u = sigma xi (continuity (14)), theta = psi; the law's
+    # theta' vanishes there for every xi, so theta = psi is its solution (unique: the law is
+    # Lipschitz in theta where q_z > 0)
+    law = REGISTRY.get("friction.sliding_law").body()
+    iso = {kxx: k, kyy: k, kxy: 0, fx: sigma[0], fy: sigma[1]}
+    q_vs = q.subs(xi, vs)
+    th_rate = law.derived[1].subs(iso).subs(qz, q_vs).doit().subs(theta, psi)
+    lam_slide = law.derived[0].subs(iso).subs(qz, q_vs).doit().subs(theta, psi).subs(vs, xi)
+    lam_form = 3 * mu * Fz * ((xi - xs) + a * (1 - L)) / (4 * k * a ** 3 * b)
+    # shear stress: k u in adhesion, mu q_z s on the bound
+    F = [2 * b * (sp.integrate(k * u_adh[i], (xi, 0, xs)) + sp.integrate(mu * q * e[i], (xi, xs, 2 * a)))
+         for i in range(2)]
+    # M_z = int int (x q_y - y q_x) dx dy, x = a - xi; the y q_x term integrates to zero over |y| <= b
+    qx_adh, qy_adh = k * u_adh[0], k * u_adh[1]
+    qx_sl, qy_sl = mu * q * e[0], mu * q * e[1]
+    Mz = sp.integrate(sp.integrate((a - xi) * qy_adh - y * qx_adh, (xi, 0, xs))
+                      + sp.integrate((a - xi) * qy_sl - y * qx_sl, (xi, xs, 2 * a)), (y, -b, b))
     load = 2 * b * sp.integrate(q, (xi, 0, 2 * a))
-    Fy_lit = mu * Fz * (3 * L - 3 * L ** 2 + L ** 3)
-    Mz_lit = -mu * Fz * a * L * (1 - L) ** 3
+    M_full = sp.integrate(sp.integrate((a - xi) * qy_sl - y * qx_sl, (xi, 0, 2 * a)), (y, -b, b))
+    F_full = [2 * b * sp.integrate(mu * q * e[i], (xi, 0, 2 * a)) for i in range(2)]
+    G = 3 * L - 3 * L ** 2 + L ** 3
+    Fx_lit, Fy_lit = mu * Fz * G * sp.cos(psi), mu * Fz * G * sp.sin(psi)
+    Mz_lit = -mu * Fz * a * L * (1 - L) ** 3 * sp.sin(psi)
+    derived = [sp.factor(F[0]), sp.factor(F[1]), sp.factor(Mz)]
     return ClaimBody(
-        paper=[Fy_lit, Mz_lit], derived=[sp.factor(Fy), sp.factor(Mz)],
-        steps=[("parabolic pressure (49), q* = 3Fz/(8ab)", q), ("sliding onset xi_s", xs),
-               ("F_y = 2b [int_0^xi_s k sigma xi + int_xi_s^2a mu q_z]", sp.factor(Fy)),
-               ("M_z = 2b int (a - xi) q_y dxi", sp.factor(Mz))],
+        paper=[Fx_lit, Fy_lit, Mz_lit], derived=derived,
+        steps=[("parabolic pressure (49), q* = 3Fz/(8ab)", q),
+               ("slip sigma = |sigma| (cos psi, sin psi), |sigma| = L/theta", sigma),
+               ("adhesion from the leading edge, du/dxi = sigma", u_adh),
+               ("sliding onset xi_s: k |sigma| xi = mu q_z", xs),
+               ("rate of the sliding direction (friction.sliding_law, K = k I, f = sigma) at theta = psi",
+                sp.simplify(th_rate)),
+               ("lambda on the bound at theta = psi", sp.factor(lam_slide)),
+               ("F_x, F_y = 2b [int_0^xi_s k u + int_xi_s^2a mu q_z s]", [derived[0], derived[1]]),
+               ("M_z = int int (x q_y - y q_x), x = a - xi", derived[2])],
         checks=[ExactEqual("load of the pressure = F_z", load, Fz),
+                ExactEqual("adhesion u = sigma xi solves du/dxi = sigma", adh_residual, sp.zeros(2, 1)),
                 ExactEqual("sliding onset xi_s = 2a(1 - L)", xs, 2 * a * (1 - L)),
-                ExactEqual("F_y = mu F_z (3L - 3L^2 + L^3)", Fy, Fy_lit),
-                ExactEqual("M_z = -mu F_z a L (1 - L)^3", Mz, Mz_lit)])
+                ExactEqual("the sliding law keeps theta = psi: theta' = 0 there", th_rate, 0),
+                ExactEqual("lambda = 3 mu F_z ((xi - xi_s) + a (1 - L))/(4 k a^3 b) >= 0 on [xi_s, 2a]: "
+                           "no re-adhesion", lam_slide, lam_form),
+                ExactEqual("F_x = mu F_z (3L - 3L^2 + L^3) cos psi", F[0], Fx_lit),
+                ExactEqual("F_y = mu F_z (3L - 3L^2 + L^3) sin psi", F[1], Fy_lit),
+                ExactEqual("M_z = -mu F_z a L (1 - L)^3 sin psi", Mz, Mz_lit),
+                ExactEqual("L >= 1 (all sliding): F = mu F_z (cos psi, sin psi), the value at L = 1",
+                           sp.Matrix(F_full), sp.Matrix([Fx_lit, Fy_lit]).subs(L, 1)),
+                ExactEqual("L >= 1 (all sliding): M_z = 0, the value at L = 1", M_full, Mz_lit.subs(L, 1))])
