@@ -99,11 +99,37 @@ def test_exact_theory_against_adaptive_integration_of_the_law(patch, case):
     assert prof[-1].any() and not prof[-1].all()  # the compared arc has adhesion and sliding
 
 
+def _sliding_directions(sx, sy, ph, eta=0.02, n=800):
+    """On the line y = eta: at the sliding nodes (away from the edges, neighbours sliding too) the
+    direction s = K u/|K u| of the field, the micro-sliding velocity v_s = du/dvarsigma - f (1) from
+    central differences of the computed field, and the angle of s to the slip."""
+    g = fr.line("rectangle", A, B, eta, n=n)
+    r = fr.steady_state("classic", "rectangle", sx, sy, ph, mu=MU, grid=g, **KW)
+    ux, uy, sl, x, h = r.ux[0, 0], r.uy[0, 0], r.sliding[0, 0], g.x[0], g.h[0]
+    xi = A - x
+    inner = np.zeros_like(sl)
+    inner[1:-1] = sl[1:-1] & sl[:-2] & sl[2:] & (xi[1:-1] > 0.05 * A) & (xi[1:-1] < 1.9 * A)
+    j = np.nonzero(inner)[0]
+    du = np.array([(ux[j + 1] - ux[j - 1]) / (2 * h), (uy[j + 1] - uy[j - 1]) / (2 * h)])
+    f = np.array([sx - ph * eta + 0 * x[j], sy + ph * x[j]])
+    vs = du - f
+    s = np.array([ux[j], uy[j]]) / np.hypot(ux[j], uy[j])
+    ang_slip = np.abs(np.angle(np.exp(1j * (np.arctan2(s[1], s[0]) - math.atan2(sy, sx)))))
+    return j, s, vs, ang_slip
+
+
 def test_spin_sliding_direction_is_not_the_slip_direction():
-    # pure spin above the critical spin: sliding force not along sigma (sigma = 0) and Fx != 0
-    r = fr.steady_state("classic", "rectangle", 0.0, 0.0, 3.33, mu=MU, pressure="parabolic", **KW)
-    assert r.sliding.any()
-    assert abs(r.Fy) > 100.0
+    # with spin the bristles slide along (5), v_s = -lambda s, and s turns away from the slip
+    j, s, vs, ang = _sliding_directions(0.05, 0.03, 3.33)
+    assert j.size > 50
+    lam = -np.sum(vs * s, axis=0)
+    cross = s[0] * vs[1] - s[1] * vs[0]
+    assert np.all(lam > 0)  # sliding against s: lambda = |v_s| > 0
+    assert np.max(np.abs(cross) / np.hypot(*vs)) < 1e-2  # v_s antiparallel to s (5)
+    assert np.max(ang) > np.deg2rad(20.0)  # the sliding direction is not the slip direction
+    # without spin it is: s = sigma/|sigma| at every sliding node
+    j0, s0, vs0, ang0 = _sliding_directions(0.05, 0.03, 0.0)
+    assert j0.size > 50 and np.max(ang0) < 1e-9
 
 
 def test_subcritical_pure_spin_adheres_on_the_centre_line():
