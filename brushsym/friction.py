@@ -636,7 +636,11 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
         every point (one characteristic grid), :math:`\chi_\psi = 1 - \chi_\gamma`.
         The classic theory ignores ``chi_gamma``.
     mu : float
-        Friction coefficient, > 0 (``numpy.inf``: full adhesion).
+        Friction coefficient, > 0 (``numpy.inf``: full adhesion, no bound anywhere).  A finite
+        ``mu``, however large, keeps the bound :math:`\mu q_z = 0` where :math:`q_z = 0` and
+        clamps the deflection at those edge nodes to zero, so at fixed ``n`` the limit
+        :math:`\mu \to \infty` differs from ``mu=numpy.inf`` by a discretisation error that
+        vanishes as ``n`` grows.
     k : float or (2, 2) array
         Stiffness per unit area (isotropic) or the matrix :math:`\mathbf K_t` (8), N/m^3.
     Fz : float

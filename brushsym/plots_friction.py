@@ -29,8 +29,8 @@ SIGMA_Y_FAMILY = (0.01, 0.03, 0.06, 0.12)
 SIGMA_X_RANGE = (-0.3, 0.3)
 #: pressure used for each patch (see the docs page for why)
 PRESSURE_OF_PATCH = {"rectangle": "parabolic", "ellipse": "paraboloid"}
-#: characteristics used for the figures: more than the defaults, whose error in Mz (about 0.1 N m,
-#: 0.3 %) would show as wiggles in the moment curves; with these it is below 0.05 N m
+#: characteristics used for the figures: more than the defaults, whose discretisation error in Mz
+#: would show as wiggles in the moment curves (errors of the defaults: the convergence figure)
 FIGURE_LINES = {("classic", "rectangle"): 48, ("classic", "ellipse"): 48,
                 ("exact", "rectangle"): 128, ("exact", "ellipse"): 48}
 _COLOURS = ["#1f4fbf", "#d1495b", "#2a9d5c", "#7b3fa0", "#e07b00"]

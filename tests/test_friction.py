@@ -354,3 +354,16 @@ def test_pressure_object_must_match_the_call(change, msg):
 def test_bad_discretisation(nm, msg):
     with pytest.raises(InputError, match=msg):
         fr.steady_state("classic", "rectangle", 0.1, 0.0, 0.0, mu=MU, **nm, **KW)
+
+
+def test_large_finite_mu_differs_from_infinite_mu_by_the_clamped_edge_nodes():
+    # finite mu keeps mu q_z = 0 at the trailing edge (u = 0 there); mu = inf does not: the gap at
+    # fixed n is a discretisation error of order 1/n, not a difference of the limits
+    gaps = []
+    for n in (32, 128, 512):
+        f = fr.steady_state("classic", "rectangle", 0.02, 0.01, 1.0, mu=1e9, n=n, **KW)
+        i = fr.steady_state("classic", "rectangle", 0.02, 0.01, 1.0, mu=np.inf, n=n, **KW)
+        assert f.sliding[0][:, -1].all() and not f.sliding[0][:, 1:-1].any()
+        gaps.append(abs(float(f.Fx - i.Fx)))
+    assert gaps[0] > 1.0 and gaps[2] < 0.1 * gaps[0]
+    assert gaps[0] / gaps[1] == pytest.approx(4.0, rel=0.05)
