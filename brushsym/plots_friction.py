@@ -287,7 +287,7 @@ def figure_friction_validation(path):
     axs[2].set_ylabel(r"$F_y$ (N)")
     axs[2].legend(fontsize=7)
     texts.append(f"(b) pure lateral slip, parabolic pressure (49) on the rectangle, against the closed-form brush "
-                 f"model F = mu Fz (3L - 3L^2 + L^3), Mz = -mu Fz a L (1 - L)^3, L = min(theta sigma, 1), "
+                 f"model (derived expressions of claim friction.brush_parabolic) F = mu Fz (3L - 3L^2 + L^3), Mz = -mu Fz a L (1 - L)^3, L = min(theta sigma, 1), "
                  f"theta = 4 k a^2 b/(3 mu Fz): largest force difference {eb:.2e} Fz, moment {em:.2e} of max|Mz|; "
                  f"(c) combined slip on three circles of |sigma|: largest difference of the force vector {ec:.2e} Fz")
 
