@@ -16,7 +16,7 @@ import numpy as np
 from . import friction as fr
 
 __all__ = [
-    "PAPER", "SIGMA_Y_FAMILY", "SIGMA_X_RANGE", "PRESSURE_OF_PATCH",
+    "PAPER", "SIGMA_Y_FAMILY", "SIGMA_X_RANGE", "PRESSURE_OF_PATCH", "FIGURE_LINES",
     "gough_family", "figure_friction_gough_rectangle", "figure_friction_gough_ellipse",
     "figure_friction_validation", "figure_friction_convergence", "convergence_study",
 ]
@@ -29,6 +29,10 @@ SIGMA_Y_FAMILY = (0.01, 0.03, 0.06, 0.12)
 SIGMA_X_RANGE = (-0.3, 0.3)
 #: pressure used for each patch (see the docs page for why)
 PRESSURE_OF_PATCH = {"rectangle": "parabolic", "ellipse": "paraboloid"}
+#: characteristics used for the figures: more than the defaults, whose discretisation error in Mz
+#: would show as wiggles in the moment curves (errors of the defaults: the convergence figure)
+FIGURE_LINES = {("classic", "rectangle"): 48, ("classic", "ellipse"): 48,
+                ("exact", "rectangle"): 128, ("exact", "ellipse"): 48}
 _COLOURS = ["#1f4fbf", "#d1495b", "#2a9d5c", "#7b3fa0", "#e07b00"]
 _DPI = 110
 
@@ -43,7 +47,8 @@ def gough_family(theory, patch, sigma_y=SIGMA_Y_FAMILY, sigma_x=None, **over):
     sx = np.linspace(*SIGMA_X_RANGE, _nx()) if sigma_x is None else np.asarray(sigma_x, float)
     SX, SY = np.meshgrid(sx, np.asarray(sigma_y, float))
     r = fr.steady_state(theory, patch, SX, SY, p["phi"], p["chi_gamma"], mu=p["mu"], k=p["k"], Fz=p["Fz"],
-                        a=p["a"], b=p["b"], pressure=over.get("pressure", PRESSURE_OF_PATCH[patch]))
+                        a=p["a"], b=p["b"], pressure=over.get("pressure", PRESSURE_OF_PATCH[patch]),
+                        m=over.get("m", FIGURE_LINES[(theory, patch)]))
     return sx, r.Fx, r.Fy, r.Mz
 
 
@@ -82,7 +87,7 @@ def _gough(path, patch, fig_no):
     fig.suptitle(rf"Fig. {fig_no}: $\varphi$ = {p['phi']} 1/m, $\chi_\gamma$ = {p['chi_gamma']}, "
                  rf"$F_z$ = {p['Fz']:g} N, a = {p['a']} m, b = {p['b']} m, $\mu$ = {p['mu']:g}, "
                  rf"k = {p['k']:.3g} N/m$^3$, pressure {PRESSURE_OF_PATCH[patch]}", fontsize=9)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.08, right=0.985, bottom=0.12, top=0.86, wspace=0.22)  # no tight_layout pass
     fig.savefig(path, dpi=_DPI)
 
     dF = np.hypot(eFx - cFx, eFy - cFy)
@@ -113,22 +118,40 @@ def figure_friction_gough_ellipse(path):
 # ---------------------------------------------------------------------------
 # validation
 # ---------------------------------------------------------------------------
-def brush_closed_form(sigma_x, sigma_y, mu, k, Fz, a, b):
-    r"""Classic brush model, parabolic pressure (49) on the rectangle, translational slip only.
+_BRUSH_CACHE = {}
 
-    :math:`\lambda = \min(\theta\sigma, 1)`, :math:`\theta = 4ka^2b/(3\mu F_z)`,
-    :math:`\boldsymbol F = \mu F_z(3\lambda - 3\lambda^2 + \lambda^3)\,\boldsymbol\sigma/\sigma`,
-    :math:`M_z = -\mu F_z a\lambda(1-\lambda)^3\,\sigma_y/\sigma` (Pacejka, *Tire and Vehicle
-    Dynamics*, 3rd ed., Sect. 3.2, with :math:`c_p = 2bk`); derived in
-    :mod:`brushsym.derivations.sect3_friction`.
+
+def _brush_evaluator():
+    """NumPy evaluator of the derived forces of claim ``friction.brush_parabolic`` (built once)."""
+    if "fn" not in _BRUSH_CACHE:
+        import sympy as sp
+
+        from .claims import REGISTRY
+
+        body = REGISTRY.get("friction.brush_parabolic").body()
+        syms = sorted(set().union(*(d.free_symbols for d in body.derived)), key=lambda v: v.name)
+        names = [v.name for v in syms]
+        fn = sp.lambdify(syms, list(body.derived), "numpy")
+        _BRUSH_CACHE["fn"] = (names, fn)
+    return _BRUSH_CACHE["fn"]
+
+
+def brush_closed_form(sigma_x, sigma_y, mu, k, Fz, a, b):
+    r"""Classic brush model, parabolic pressure (49) on the rectangle, translational slip in any direction.
+
+    Evaluates the derived expressions of the claim ``friction.brush_parabolic`` (lambdified from
+    the registry, not a copy) at :math:`L = \min(\theta|\boldsymbol\sigma|, 1)`,
+    :math:`\theta = 4ka^2b/(3\mu F_z)` and :math:`\psi` the direction of the slip; the claim
+    proves that for :math:`L \ge 1` the forces are those at :math:`L = 1`.
+    Returns ``(Fx, Fy, Mz)``.
     """
     sx, sy = np.broadcast_arrays(np.asarray(sigma_x, float), np.asarray(sigma_y, float))
     sg = np.hypot(sx, sy)
-    lam = np.minimum(4 * k * a * a * b / (3 * mu * Fz) * sg, 1.0)
-    F = mu * Fz * (3 * lam - 3 * lam ** 2 + lam ** 3)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ex, ey = np.where(sg > 0, sx / sg, 0.0), np.where(sg > 0, sy / sg, 0.0)
-    return F * ex, F * ey, -mu * Fz * a * lam * (1 - lam) ** 3 * ey
+    L = np.minimum(4 * k * a * a * b / (3 * mu * Fz) * sg, 1.0)
+    names, fn = _brush_evaluator()
+    env = {"L": L, "psi": np.arctan2(sy, sx), "mu": mu, "F_z": Fz, "a": a, "b": b, "k": k}
+    Fx, Fy, Mz = (np.broadcast_to(np.asarray(v, float), sg.shape) for v in fn(*[env[n] for n in names]))
+    return Fx, Fy, Mz
 
 
 def _line_check(eta=0.02, NB=2000, cases=((0.05, 0.03, 3.33), (0.0, 0.0, 3.33), (-0.1, 0.05, -2.0))):
@@ -264,7 +287,7 @@ def figure_friction_validation(path):
     axs[2].set_ylabel(r"$F_y$ (N)")
     axs[2].legend(fontsize=7)
     texts.append(f"(b) pure lateral slip, parabolic pressure (49) on the rectangle, against the closed-form brush "
-                 f"model F = mu Fz (3L - 3L^2 + L^3), Mz = -mu Fz a L (1 - L)^3, L = min(theta sigma, 1), "
+                 f"model (derived expressions of claim friction.brush_parabolic) F = mu Fz (3L - 3L^2 + L^3), Mz = -mu Fz a L (1 - L)^3, L = min(theta sigma, 1), "
                  f"theta = 4 k a^2 b/(3 mu Fz): largest force difference {eb:.2e} Fz, moment {em:.2e} of max|Mz|; "
                  f"(c) combined slip on three circles of |sigma|: largest difference of the force vector {ec:.2e} Fz")
 

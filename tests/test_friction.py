@@ -99,11 +99,37 @@ def test_exact_theory_against_adaptive_integration_of_the_law(patch, case):
     assert prof[-1].any() and not prof[-1].all()  # the compared arc has adhesion and sliding
 
 
+def _sliding_directions(sx, sy, ph, eta=0.02, n=800):
+    """On the line y = eta: at the sliding nodes (away from the edges, neighbours sliding too) the
+    direction s = K u/|K u| of the field, the micro-sliding velocity v_s = du/dvarsigma - f (1) from
+    central differences of the computed field, and the angle of s to the slip."""
+    g = fr.line("rectangle", A, B, eta, n=n)
+    r = fr.steady_state("classic", "rectangle", sx, sy, ph, mu=MU, grid=g, **KW)
+    ux, uy, sl, x, h = r.ux[0, 0], r.uy[0, 0], r.sliding[0, 0], g.x[0], g.h[0]
+    xi = A - x
+    inner = np.zeros_like(sl)
+    inner[1:-1] = sl[1:-1] & sl[:-2] & sl[2:] & (xi[1:-1] > 0.05 * A) & (xi[1:-1] < 1.9 * A)
+    j = np.nonzero(inner)[0]
+    du = np.array([(ux[j + 1] - ux[j - 1]) / (2 * h), (uy[j + 1] - uy[j - 1]) / (2 * h)])
+    f = np.array([sx - ph * eta + 0 * x[j], sy + ph * x[j]])
+    vs = du - f
+    s = np.array([ux[j], uy[j]]) / np.hypot(ux[j], uy[j])
+    ang_slip = np.abs(np.angle(np.exp(1j * (np.arctan2(s[1], s[0]) - math.atan2(sy, sx)))))
+    return j, s, vs, ang_slip
+
+
 def test_spin_sliding_direction_is_not_the_slip_direction():
-    # pure spin above the critical spin: sliding force not along sigma (sigma = 0) and Fx != 0
-    r = fr.steady_state("classic", "rectangle", 0.0, 0.0, 3.33, mu=MU, pressure="parabolic", **KW)
-    assert r.sliding.any()
-    assert abs(r.Fy) > 100.0
+    # with spin the bristles slide along (5), v_s = -lambda s, and s turns away from the slip
+    j, s, vs, ang = _sliding_directions(0.05, 0.03, 3.33)
+    assert j.size > 50
+    lam = -np.sum(vs * s, axis=0)
+    cross = s[0] * vs[1] - s[1] * vs[0]
+    assert np.all(lam > 0)  # sliding against s: lambda = |v_s| > 0
+    assert np.max(np.abs(cross) / np.hypot(*vs)) < 1e-2  # v_s antiparallel to s (5)
+    assert np.max(ang) > np.deg2rad(20.0)  # the sliding direction is not the slip direction
+    # without spin it is: s = sigma/|sigma| at every sliding node
+    j0, s0, vs0, ang0 = _sliding_directions(0.05, 0.03, 0.0)
+    assert j0.size > 50 and np.max(ang0) < 1e-9
 
 
 def test_subcritical_pure_spin_adheres_on_the_centre_line():
@@ -236,3 +262,108 @@ def test_friction_claims_pass_and_a_wrong_law_fails():
     f = sp.Matrix([D.fx, D.fy])
     wrong = (s.T * K * f)[0] / (s.T * K * s)[0]  # slip-parallel thinking: forgets the rise of the bound
     assert not ExactEqual("wrong lambda", lam_derived, wrong, strategies=D._TRIG).run().ok
+
+
+# huge inputs: no overflow to silent zeros or NaN --------------------------------------------
+@pytest.mark.parametrize("k", [K, np.diag([K, 2e7])])
+@pytest.mark.parametrize("s", [1e200, 1e300])
+def test_huge_slip_slides_everywhere_with_mu_Fz(k, s):
+    ang = np.deg2rad([0.0, 40.0, -120.0])
+    r = fr.steady_state("classic", "rectangle", s * np.cos(ang), s * np.sin(ang), 0.0, mu=MU, k=k, Fz=FZ, a=A, b=B)
+    assert np.all(np.isfinite(r.Fx)) and np.all(np.isfinite(r.Fy))
+    assert np.allclose(np.hypot(r.Fx, r.Fy), MU * FZ, rtol=1e-3)
+    assert np.allclose(np.angle(np.exp(1j * (np.arctan2(r.Fy, r.Fx) - ang))), 0.0, atol=1e-3)
+
+
+def test_huge_slip_in_the_exact_theory():
+    r = fr.steady_state("exact", "rectangle", 1e250, 1e250, 3.33, 0.9, mu=MU, **KW)
+    assert r.Fx == pytest.approx(MU * FZ / math.sqrt(2), rel=1e-3)
+    assert r.Fy == pytest.approx(MU * FZ / math.sqrt(2), rel=1e-3)
+
+
+def test_huge_spin_slides_around_the_centre():
+    # |phi| -> inf, sigma = 0: f = phi (-y, x), every bristle slides along it, so F = 0 and
+    # Mz = mu int q_z r dA (independent Gauss quadrature)
+    r = fr.steady_state("classic", "rectangle", 0.0, 0.0, 1e300, mu=MU, **KW)
+    pr = fr.make_pressure("parabolic", "rectangle", A, B, FZ)
+    t, w = np.polynomial.legendre.leggauss(200)
+    X, Y = np.meshgrid(A * t, B * t, indexing="ij")
+    Mz = MU * np.sum(np.outer(w, w) * A * B * pr(X, Y) * np.hypot(X, Y))
+    assert abs(r.Fx) < 1e-3 * FZ and abs(r.Fy) < 1e-3 * FZ
+    assert r.Mz == pytest.approx(Mz, rel=2e-3)
+
+
+def test_huge_spin_with_turning_coupling():
+    # exact theory, chi_gamma = 0 (chi_psi = 1: coupling phi u in f, e = c phi in the step): phi = 1e300
+    # gives the same saturated state as phi = 1e6, where nothing overflows
+    r = fr.steady_state("exact", "rectangle", 0.0, 0.0, [1e6, 1e300], 0.0, mu=MU, **KW)
+    assert np.all(np.isfinite(r.Mz)) and abs(r.Mz[0]) > 50.0
+    assert r.Mz[1] == pytest.approx(r.Mz[0], rel=1e-4)
+    assert r.Fx[1] == pytest.approx(r.Fx[0], abs=1e-3 * FZ) and r.Fy[1] == pytest.approx(r.Fy[0], abs=1e-3 * FZ)
+
+
+def test_unrepresentable_forces_are_an_error():
+    # full adhesion at sigma = 1e303: the shear stress k u overflows
+    with pytest.raises(InputError, match="forces and moment finite"):
+        fr.steady_state("classic", "rectangle", 1e303, 0.0, 0.0, mu=np.inf, **KW)
+
+
+def test_asymmetric_stiffness_is_rejected():
+    # positive definite (symmetric part 4.52e7 I) but not symmetric: the law on the bound is derived
+    # for symmetric K_t only
+    k = np.array([[4.52e7, 3e7], [-3e7, 4.52e7]])
+    with pytest.raises(InputError, match=r"K_t symmetric.*Eq\. \(8\)"):
+        fr.steady_state("classic", "rectangle", 0.1, 0.0, 0.0, mu=MU, k=k, Fz=FZ, a=A, b=B)
+
+
+@pytest.mark.parametrize("change,msg", [
+    (dict(a=0.08), "grid"), (dict(b=0.04), "grid"), (dict(patch="ellipse", pressure="paraboloid"), "grid"),
+    (dict(theory="exact", chi_gamma=0.9), "theory and of phi_gamma"),
+])
+def test_grid_must_match_the_call(change, msg):
+    g = fr.line("rectangle", A, B, 0.02, n=64)
+    args = dict(theory="classic", patch="rectangle", sigma_x=0.05, sigma_y=0.02, phi=2.0, chi_gamma=1.0,
+                mu=MU, k=K, Fz=FZ, a=A, b=B, grid=g)
+    fr.steady_state(**args)  # the matching call runs
+    args.update(change)
+    with pytest.raises(InputError, match=msg):
+        fr.steady_state(**args)
+
+
+def test_exact_grid_must_match_phi_gamma():
+    g = fr.characteristics("exact", "rectangle", A, B, 0.9 * 3.33, n=32, m=8)
+    fr.steady_state("exact", "rectangle", 0.05, 0.02, 3.33, 0.9, mu=MU, grid=g, **KW)
+    with pytest.raises(InputError, match="phi_gamma"):
+        fr.steady_state("exact", "rectangle", 0.05, 0.02, 2.0, 0.9, mu=MU, grid=g, **KW)
+    with pytest.raises(InputError, match="phi_gamma"):
+        fr.steady_state("classic", "rectangle", 0.05, 0.02, 3.33, mu=MU, grid=g, **KW)
+
+
+@pytest.mark.parametrize("change,msg", [(dict(a=0.08), "pressure is built"), (dict(Fz=2000.0), "load Fz")])
+def test_pressure_object_must_match_the_call(change, msg):
+    pr = fr.make_pressure("parabolic", "rectangle", A, B, FZ)
+    args = dict(mu=MU, k=K, Fz=FZ, a=A, b=B, pressure=pr)
+    fr.steady_state("classic", "rectangle", 0.05, 0.02, 2.0, **args)
+    args.update(change)
+    with pytest.raises(InputError, match=msg):
+        fr.steady_state("classic", "rectangle", 0.05, 0.02, 2.0, **args)
+
+
+@pytest.mark.parametrize("nm,msg", [(dict(n=2.5), "steps n an integer"), (dict(n=0), "steps n an integer"),
+                                    (dict(m=1), "characteristics m an integer"), (dict(m=3.5), "characteristics m")])
+def test_bad_discretisation(nm, msg):
+    with pytest.raises(InputError, match=msg):
+        fr.steady_state("classic", "rectangle", 0.1, 0.0, 0.0, mu=MU, **nm, **KW)
+
+
+def test_large_finite_mu_differs_from_infinite_mu_by_the_clamped_edge_nodes():
+    # finite mu keeps mu q_z = 0 at the trailing edge (u = 0 there); mu = inf does not: the gap at
+    # fixed n is a discretisation error of order 1/n, not a difference of the limits
+    gaps = []
+    for n in (32, 128, 512):
+        f = fr.steady_state("classic", "rectangle", 0.02, 0.01, 1.0, mu=1e9, n=n, **KW)
+        i = fr.steady_state("classic", "rectangle", 0.02, 0.01, 1.0, mu=np.inf, n=n, **KW)
+        assert f.sliding[0][:, -1].all() and not f.sliding[0][:, 1:-1].any()
+        gaps.append(abs(float(f.Fx - i.Fx)))
+    assert gaps[0] > 1.0 and gaps[2] < 0.1 * gaps[0]
+    assert gaps[0] / gaps[1] == pytest.approx(4.0, rel=0.05)

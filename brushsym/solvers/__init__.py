@@ -11,6 +11,9 @@
   y = const); :mod:`brushsym.solvers.sliding` adds the friction limit (4),
   projecting each deflection onto the friction disc after every step
   (Moreau's catching-up scheme), for the transient sliding problems of Sect. 4.2.
+* :mod:`brushsym.solvers.friction_ivp` integrates one characteristic with
+  limited friction adaptively (the continuous sliding law), to check
+  :mod:`brushsym.friction`.
 
 They are used to validate the derivations and the generated evaluators.
 """
