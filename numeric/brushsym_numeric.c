@@ -16,6 +16,9 @@
  *   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
  *   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
+ *   sliding_u_combined: sliding.combined_global (brushsym.derivations.sect4_2_sliding)
+ *   sliding_u_lateral: sliding.lateral_global (brushsym.derivations.sect4_2_sliding)
+ *   sliding_u_spin: sliding.spin_global (brushsym.derivations.sect4_2_sliding)
  */
 
 #include "brushsym_numeric.h"
@@ -43,10 +46,11 @@ static int brushsym_fail_(brushsym_error *err, int code, size_t index, const cha
 /* special functions (brushsym.special) */
 /* ------------------------------------------------------------------------ */
 
-/* sin(z)/z, 1 at z = 0 (brushsym.special.Sinc) */
-static inline double brushsym_sinc_(double z)
+/* s/z, 1 at z = 0, with s = sin(z): Sinc(z) from a sine the kernel computes anyway
+   (brushsym.special.Sinc, as lowered by brushsym.codegen.printing.rewrite_sinc) */
+static inline double brushsym_sin_over_(double z, double s)
 {
-    return z != 0.0 ? sin(z) / z : 1.0;
+    return z != 0.0 ? s / z : 1.0;
 }
 
 /* atan2(p*n, d)/p, n/d at p = 0 for d > 0 (brushsym.special.Atan2c): the series of
@@ -63,68 +67,77 @@ static inline double brushsym_atan2c_(double p, double n, double d)
 }
 
 /* Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],
-   Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference,
-   by synthetic division and Horner's scheme) */
+   Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference),
+   each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):
+   F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v
+   (synthetic division and Horner's scheme) */
 static inline void brushsym_ediv_series_(double p, double q, double *re, double *im)
 {
     const double u = p * p, v = q * q, s = p + q;
-    double ab = 6.446950284384474e-26, ad = ab;
-    double bb = -1.6117375710961184e-24, bd = bb, bv = bb;
-    ab = -3.868170170630684e-23 + u * ab;
-    ad = ab + v * ad;
-    ab = 1.9572941063391263e-20 + u * ab;
-    ad = ab + v * ad;
-    ab = -8.22063524662433e-18 + u * ab;
-    ad = ab + v * ad;
-    ab = 2.8114572543455206e-15 + u * ab;
-    ad = ab + v * ad;
-    ab = -7.647163731819816e-13 + u * ab;
-    ad = ab + v * ad;
-    ab = 1.6059043836821613e-10 + u * ab;
-    ad = ab + v * ad;
-    ab = -2.505210838544172e-08 + u * ab;
-    ad = ab + v * ad;
-    ab = 2.7557319223985893e-06 + u * ab;
-    ad = ab + v * ad;
-    ab = -0.0001984126984126984 + u * ab;
-    ad = ab + v * ad;
-    ab = 0.008333333333333333 + u * ab;
-    ad = ab + v * ad;
-    ab = -0.16666666666666666 + u * ab;
-    ad = ab + v * ad;
-    bb = 8.896791392450574e-22 + u * bb;
-    bd = bb + v * bd;
-    bb = -4.110317623312165e-19 + u * bb;
-    bd = bb + v * bd;
-    bb = 1.5619206968586225e-16 + u * bb;
-    bd = bb + v * bd;
-    bb = -4.779477332387385e-14 + u * bb;
-    bd = bb + v * bd;
-    bb = 1.1470745597729725e-11 + u * bb;
-    bd = bb + v * bd;
-    bb = -2.08767569878681e-09 + u * bb;
-    bd = bb + v * bd;
-    bb = 2.755731922398589e-07 + u * bb;
-    bd = bb + v * bd;
-    bb = -2.48015873015873e-05 + u * bb;
-    bd = bb + v * bd;
-    bb = 0.001388888888888889 + u * bb;
-    bd = bb + v * bd;
-    bb = -0.041666666666666664 + u * bb;
-    bd = bb + v * bd;
-    bv = 8.896791392450574e-22 + v * bv;
-    bv = -4.110317623312165e-19 + v * bv;
-    bv = 1.5619206968586225e-16 + v * bv;
-    bv = -4.779477332387385e-14 + v * bv;
-    bv = 1.1470745597729725e-11 + v * bv;
-    bv = -2.08767569878681e-09 + v * bv;
-    bv = 2.755731922398589e-07 + v * bv;
-    bv = -2.48015873015873e-05 + v * bv;
-    bv = 0.001388888888888889 + v * bv;
-    bv = -0.041666666666666664 + v * bv;
-    bv = 0.5 + v * bv;
-    *re = s * ad;
-    *im = bv + p * s * bd;
+    const double U = u * u, V = v * v, w = u + v;
+    double aeb = 6.446950284384474e-26, aed = aeb;
+    aeb = 1.9572941063391263e-20 + U * aeb;
+    aed = aeb + V * aed;
+    aeb = 2.8114572543455206e-15 + U * aeb;
+    aed = aeb + V * aed;
+    aeb = 1.6059043836821613e-10 + U * aeb;
+    aed = aeb + V * aed;
+    aeb = 2.7557319223985893e-06 + U * aeb;
+    aed = aeb + V * aed;
+    aeb = 0.008333333333333333 + U * aeb;
+    aed = aeb + V * aed;
+    double aob = -3.868170170630684e-23, aod = aob;
+    aob = -8.22063524662433e-18 + U * aob;
+    aod = aob + V * aod;
+    aob = -7.647163731819816e-13 + U * aob;
+    aod = aob + V * aod;
+    aob = -2.505210838544172e-08 + U * aob;
+    aod = aob + V * aod;
+    aob = -0.0001984126984126984 + U * aob;
+    aod = aob + V * aod;
+    double beb = 8.896791392450574e-22, bed = beb;
+    beb = 1.5619206968586225e-16 + U * beb;
+    bed = beb + V * bed;
+    beb = 1.1470745597729725e-11 + U * beb;
+    bed = beb + V * bed;
+    beb = 2.755731922398589e-07 + U * beb;
+    bed = beb + V * bed;
+    beb = 0.001388888888888889 + U * beb;
+    bed = beb + V * bed;
+    double bob = -1.6117375710961184e-24, bod = bob;
+    bob = -4.110317623312165e-19 + U * bob;
+    bod = bob + V * bod;
+    bob = -4.779477332387385e-14 + U * bob;
+    bod = bob + V * bod;
+    bob = -2.08767569878681e-09 + U * bob;
+    bod = bob + V * bod;
+    bob = -2.48015873015873e-05 + U * bob;
+    bod = bob + V * bod;
+    double aov = -3.868170170630684e-23;
+    aov = -8.22063524662433e-18 + V * aov;
+    aov = -7.647163731819816e-13 + V * aov;
+    aov = -2.505210838544172e-08 + V * aov;
+    aov = -0.0001984126984126984 + V * aov;
+    aov = -0.16666666666666666 + V * aov;
+    double bov = -1.6117375710961184e-24;
+    bov = -4.110317623312165e-19 + V * bov;
+    bov = -4.779477332387385e-14 + V * bov;
+    bov = -2.08767569878681e-09 + V * bov;
+    bov = -2.48015873015873e-05 + V * bov;
+    bov = -0.041666666666666664 + V * bov;
+    double bev = 8.896791392450574e-22;
+    bev = 1.5619206968586225e-16 + V * bev;
+    bev = 1.1470745597729725e-11 + V * bev;
+    bev = 2.755731922398589e-07 + V * bev;
+    bev = 0.001388888888888889 + V * bev;
+    bev = 0.5 + V * bev;
+    {
+        const double ad = w * (aed + u * aod) + aov;
+        const double bd = w * (bed + u * bod) + bov;
+        const double bv = bev + v * bov;
+        *re = s * ad;
+        *im = bv + p * s * bd;
+    }
 }
 
 /* Ediv(p, q) = (E(p) - E(q))/(p - q), E(z) = (exp(i z) - 1)/(i z), E'(p) at p = q
@@ -256,6 +269,29 @@ const char *brushsym_strerror(int code)
     default:
         return "unknown status code";
     }
+}
+
+void brushsym_table1_eval(double p0, double *out, void *ctx)
+{
+    const brushsym_table1 *t = (const brushsym_table1 *)ctx;
+    double u, w;
+    size_t i;
+    if (!t || !t->values || t->n < 2 || !(t->dx > 0) || !isfinite(p0))
+        return;
+    u = (p0 - t->x0) / t->dx;
+    if (!(u >= -1e-12 * (double)(t->n - 1) && u <= (1 + 1e-12) * (double)(t->n - 1)))
+        return;
+    if (u <= 0) {
+        out[0] = t->values[0];
+        return;
+    }
+    i = (size_t)u;
+    if (i >= t->n - 1)
+        i = t->n - 2;
+    w = u - (double)i;
+    if (w > 1)
+        w = 1;
+    out[0] = (1 - w) * t->values[i] + w * t->values[i + 1];
 }
 
 /* ------------------------------------------------------------------------ */
@@ -1160,27 +1196,28 @@ static void exact_forces_ellipse_density_point_(double nu, double tau, double si
     const double _Complex _t11 = brushsym_ediv_(_t9, _t10*_t9);
     const double _t12 = (1.0/2.0)*_t9;
     const double _t13 = _t10*_t12;
-    const double _t14 = brushsym_sinc_(_t13);
-    const double _t15 = cos(_t13);
-    const double _t16 = sin(_t13);
+    const double _t14 = sin(_t13);
+    const double _t15 = brushsym_sin_over_(_t13, _t14);
+    const double _t16 = cos(_t13);
     const double _t17 = cos(_t12);
     const double _t18 = _t1*_t8;
     const double _t19 = sin(_t18);
     const double _t20 = cos(_t18);
     const double _t21 = (1.0/2.0)*_t18;
-    const double _t22 = _t8*brushsym_sinc_(_t21);
-    const double _t23 = _t19*_t4 + _t20*_t6 - _t22*sin(_t21);
-    const double _t24 = sin(_t12);
-    const double _t25 = -_t19*_t6 + _t20*_t3*a - _t22*cos(_t21);
-    const double _t26 = phi*brushsym_sinc_(_t12);
-    const double _t27 = _t14*(_t15*sigma_x - _t16*sigma_y) + _t26*(_t17*_t23 - _t24*_t25) + _t9*creal(_t11);
-    const double _t28 = (1.0/2.0)*BRUSHSYM_PI*_t3*(-_t1*_t5*(a*a - (b*b)) + b);
-    const double _t29 = _t0*_t28*_t7*_t7*k;
-    const double _t30 = -_t23;
-    const double _t31 = _t14*(_t15*sigma_y + _t16*sigma_x) + _t26*(_t17*_t25 - _t24*_t30) + _t9*cimag(_t11);
-    *Fx = _t27*_t29;
-    *Fy = _t29*_t31;
-    *Mz = _t28*_t7*(_t0*_t25*_t31*_t7*k - _t27*_t30*_t8*k);
+    const double _t22 = sin(_t21);
+    const double _t23 = _t8*brushsym_sin_over_(_t21, _t22);
+    const double _t24 = _t19*_t4 + _t20*_t6 - _t22*_t23;
+    const double _t25 = sin(_t12);
+    const double _t26 = -_t19*_t6 + _t20*_t3*a - _t23*cos(_t21);
+    const double _t27 = phi*brushsym_sin_over_(_t12, _t25);
+    const double _t28 = _t15*(-_t14*sigma_y + _t16*sigma_x) + _t27*(_t17*_t24 - _t25*_t26) + _t9*creal(_t11);
+    const double _t29 = (1.0/2.0)*BRUSHSYM_PI*_t3*(-_t1*_t5*(a*a - (b*b)) + b);
+    const double _t30 = _t0*_t29*_t7*_t7*k;
+    const double _t31 = -_t24;
+    const double _t32 = _t15*(_t14*sigma_x + _t16*sigma_y) + _t27*(_t17*_t26 - _t25*_t31) + _t9*cimag(_t11);
+    *Fx = _t28*_t30;
+    *Fy = _t30*_t32;
+    *Mz = _t29*_t7*(_t0*_t26*_t32*_t7*k - _t28*_t31*_t8*k);
 }
 
 /* exact_forces_ellipse_density: the message of each test of exact_forces_ellipse_density_tests0_, in order */
@@ -1353,9 +1390,9 @@ static void exact_forces_rectangle_density_point_(double nu, double tau, double 
     const double _Complex _t16 = brushsym_ediv_(_t14, _t14*_t15);
     const double _t17 = (1.0/2.0)*_t14;
     const double _t18 = _t15*_t17;
-    const double _t19 = brushsym_sinc_(_t18);
-    const double _t20 = cos(_t18);
-    const double _t21 = sin(_t18);
+    const double _t19 = sin(_t18);
+    const double _t20 = brushsym_sin_over_(_t18, _t19);
+    const double _t21 = cos(_t18);
     const double _t22 = cos(_t17);
     const double _t23 = _t11*_t12;
     const double _t24 = _t0*_t23;
@@ -1365,140 +1402,144 @@ static void exact_forces_rectangle_density_point_(double nu, double tau, double 
     const double _t28 = _t27*b;
     const double _t29 = sin(_t24);
     const double _t30 = (1.0/2.0)*_t24;
-    const double _t31 = _t23*brushsym_sinc_(_t30);
-    const double _t32 = -_t2*_t29*_t3*_t7 + _t25*_t28 + _t31*sin(_t30);
-    const double _t33 = sin(_t17);
-    const double _t34 = _t25*_t8 + _t28*_t29 - _t31*cos(_t30);
-    const double _t35 = phi*brushsym_sinc_(_t17);
-    const double _t36 = _t14*creal(_t16) + _t19*(_t20*sigma_x - _t21*sigma_y) + _t35*(-_t22*_t32 - _t33*_t34);
-    const double _t37 = _t12*k;
-    const double _t38 = 1.0/_t6;
-    const double _t39 = _t3*_t9;
-    const double _t40 = _t38*_t39;
-    const double _t41 = _t11*_t11*_t37*_t40;
-    const double _t42 = chi_gamma*chi_gamma*phi*phi;
-    const double _t43 = _t9 + 1;
-    const double _t44 = -(_t43*_t43);
-    const double _t45 = brushsym_min_(b, _t1*_t4/(_t43 + sqrt(brushsym_max_(0, -_t4*_t42 - _t44))) - b);
-    const double _t46 = (1.0/2.0)*_t3;
-    const double _t47 = _t45 + _t46*(-_t45 + b);
-    const double _t48 = -_t1*_t47 + 1;
-    const double _t49 = brushsym_atan2c_(_t1, a, _t48);
-    const double _t50 = _t13*_t49;
-    const double _Complex _t51 = brushsym_ediv_(_t50, _t15*_t50);
-    const double _t52 = (1.0/2.0)*_t50;
-    const double _t53 = _t15*_t52;
-    const double _t54 = brushsym_sinc_(_t53);
-    const double _t55 = cos(_t53);
-    const double _t56 = sin(_t53);
-    const double _t57 = cos(_t52);
-    const double _t58 = _t12*_t49;
-    const double _t59 = _t0*_t58;
-    const double _t60 = sin(_t59);
-    const double _t61 = cos(_t59);
-    const double _t62 = _t27*_t47;
-    const double _t63 = (1.0/2.0)*_t59;
-    const double _t64 = _t58*brushsym_sinc_(_t63);
-    const double _t65 = -_t60*a + _t61*_t62 + _t64*sin(_t63);
-    const double _t66 = sin(_t52);
-    const double _t67 = _t60*_t62 + _t61*a - _t64*cos(_t63);
-    const double _t68 = phi*brushsym_sinc_(_t52);
-    const double _t69 = _t50*creal(_t51) + _t54*(_t55*sigma_x - _t56*sigma_y) + _t68*(-_t57*_t65 - _t66*_t67);
-    const double _t70 = _t48*(-(1.0/2.0)*_t45 + (1.0/2.0)*b);
-    const double _t71 = _t37*_t49*_t49*_t70;
-    const double _t72 = _t38*_t5;
-    const double _t73 = brushsym_max_(0, _t4 - _t72);
-    const double _t74 = sqrt(_t73);
-    const double _t75 = (1.0/2.0)*_t74;
-    const double _t76 = _t3*_t75;
-    const double _t77 = sqrt((1.0/4.0)*_t3*_t3*_t73 + _t72);
-    const double _t78 = brushsym_atan2c_(_t1, _t39*_t74 + _t43*_t72/(_t76 + _t77), _t10*_t43 + _t42*_t76*_t77);
-    const double _t79 = _t13*_t78;
-    const double _t80 = (1.0/4.0)*_t79;
-    const double _t81 = sin(_t80);
-    const double _t82 = -_t27;
-    const double _t83 = _t0*_t12;
-    const double _t84 = (1.0/2.0)*_t78;
-    const double _t85 = _t83*_t84;
-    const double _t86 = sin(_t85);
-    const double _t87 = cos(_t85);
-    const double _t88 = (1.0/4.0)*_t83;
-    const double _t89 = _t78*_t88;
-    const double _t90 = _t12*_t84;
-    const double _t91 = _t90*brushsym_sinc_(_t89);
-    const double _t92 = _t91*cos(_t89);
-    const double _t93 = -_t76*_t87 + _t82*_t86*b - _t92;
-    const double _t94 = cos(_t80);
-    const double _t95 = _t82*b;
-    const double _t96 = _t91*sin(_t89);
-    const double _t97 = _t76*_t86 + _t87*_t95 + _t96;
-    const double _t98 = phi*brushsym_sinc_(_t80);
-    const double _t99 = _t15*_t80;
-    const double _t100 = brushsym_sinc_(_t99);
-    const double _t101 = cos(_t99);
-    const double _t102 = sin(_t99);
-    const double _t103 = (1.0/2.0)*_t79;
-    const double _Complex _t104 = brushsym_ediv_(_t103, _t103*_t15);
-    const double _t105 = _t100*(_t101*sigma_x - _t102*sigma_y) + _t103*creal(_t104);
-    const double _t106 = _t105 + _t98*(-_t81*_t93 - _t94*_t97);
-    const double _t107 = _t1*_t3*_t73;
-    const double _t108 = (1.0/16.0)*_t107*_t37*_t78*_t78;
-    const double _t109 = _t28*_t86 + _t77*_t87 - _t92;
-    const double _t110 = _t28*_t87 - _t77*_t86 + _t96;
-    const double _t111 = _t105 + _t98*(-_t109*_t81 - _t110*_t94);
-    const double _t112 = _t46*(-_t74 + a) + _t74;
-    const double _t113 = _t112*_t42;
-    const double _t114 = -(_t112*_t112) + _t4;
-    const double _t115 = 1.0/(_t43 + sqrt(-_t114*_t42 - _t44));
-    const double _t116 = _t1*_t114*_t115 - b;
-    const double _t117 = _t1*_t116;
-    const double _t118 = brushsym_atan2c_(_t1, _t114*_t115*(_t113 + _t43*(-_t117 + _t9 + 2)/(_t112 + a)), _t113*a + _t43*(1 - _t117));
-    const double _t119 = _t118*_t13;
-    const double _t120 = (1.0/4.0)*_t119;
-    const double _t121 = sin(_t120);
-    const double _t122 = (1.0/2.0)*_t118;
-    const double _t123 = _t122*_t83;
+    const double _t31 = sin(_t30);
+    const double _t32 = _t23*brushsym_sin_over_(_t30, _t31);
+    const double _t33 = -_t2*_t29*_t3*_t7 + _t25*_t28 + _t31*_t32;
+    const double _t34 = sin(_t17);
+    const double _t35 = _t25*_t8 + _t28*_t29 - _t32*cos(_t30);
+    const double _t36 = phi*brushsym_sin_over_(_t17, _t34);
+    const double _t37 = _t14*creal(_t16) + _t20*(-_t19*sigma_y + _t21*sigma_x) + _t36*(-_t22*_t33 - _t34*_t35);
+    const double _t38 = _t12*k;
+    const double _t39 = 1.0/_t6;
+    const double _t40 = _t3*_t9;
+    const double _t41 = _t39*_t40;
+    const double _t42 = _t11*_t11*_t38*_t41;
+    const double _t43 = chi_gamma*chi_gamma*phi*phi;
+    const double _t44 = _t9 + 1;
+    const double _t45 = -(_t44*_t44);
+    const double _t46 = brushsym_min_(b, _t1*_t4/(_t44 + sqrt(brushsym_max_(0, -_t4*_t43 - _t45))) - b);
+    const double _t47 = (1.0/2.0)*_t3;
+    const double _t48 = _t46 + _t47*(-_t46 + b);
+    const double _t49 = -_t1*_t48 + 1;
+    const double _t50 = brushsym_atan2c_(_t1, a, _t49);
+    const double _t51 = _t13*_t50;
+    const double _Complex _t52 = brushsym_ediv_(_t51, _t15*_t51);
+    const double _t53 = (1.0/2.0)*_t51;
+    const double _t54 = _t15*_t53;
+    const double _t55 = sin(_t54);
+    const double _t56 = brushsym_sin_over_(_t54, _t55);
+    const double _t57 = cos(_t54);
+    const double _t58 = cos(_t53);
+    const double _t59 = _t12*_t50;
+    const double _t60 = _t0*_t59;
+    const double _t61 = sin(_t60);
+    const double _t62 = cos(_t60);
+    const double _t63 = _t27*_t48;
+    const double _t64 = (1.0/2.0)*_t60;
+    const double _t65 = sin(_t64);
+    const double _t66 = _t59*brushsym_sin_over_(_t64, _t65);
+    const double _t67 = -_t61*a + _t62*_t63 + _t65*_t66;
+    const double _t68 = sin(_t53);
+    const double _t69 = _t61*_t63 + _t62*a - _t66*cos(_t64);
+    const double _t70 = phi*brushsym_sin_over_(_t53, _t68);
+    const double _t71 = _t51*creal(_t52) + _t56*(-_t55*sigma_y + _t57*sigma_x) + _t70*(-_t58*_t67 - _t68*_t69);
+    const double _t72 = _t49*(-(1.0/2.0)*_t46 + (1.0/2.0)*b);
+    const double _t73 = _t38*_t50*_t50*_t72;
+    const double _t74 = _t39*_t5;
+    const double _t75 = brushsym_max_(0, _t4 - _t74);
+    const double _t76 = sqrt(_t75);
+    const double _t77 = (1.0/2.0)*_t76;
+    const double _t78 = _t3*_t77;
+    const double _t79 = sqrt((1.0/4.0)*_t3*_t3*_t75 + _t74);
+    const double _t80 = brushsym_atan2c_(_t1, _t40*_t76 + _t44*_t74/(_t78 + _t79), _t10*_t44 + _t43*_t78*_t79);
+    const double _t81 = _t13*_t80;
+    const double _t82 = (1.0/4.0)*_t81;
+    const double _t83 = sin(_t82);
+    const double _t84 = -_t27;
+    const double _t85 = _t0*_t12;
+    const double _t86 = (1.0/2.0)*_t80;
+    const double _t87 = _t85*_t86;
+    const double _t88 = sin(_t87);
+    const double _t89 = cos(_t87);
+    const double _t90 = (1.0/4.0)*_t85;
+    const double _t91 = _t80*_t90;
+    const double _t92 = sin(_t91);
+    const double _t93 = _t12*_t86;
+    const double _t94 = _t93*brushsym_sin_over_(_t91, _t92);
+    const double _t95 = _t94*cos(_t91);
+    const double _t96 = -_t78*_t89 + _t84*_t88*b - _t95;
+    const double _t97 = cos(_t82);
+    const double _t98 = _t84*b;
+    const double _t99 = _t92*_t94;
+    const double _t100 = _t78*_t88 + _t89*_t98 + _t99;
+    const double _t101 = phi*brushsym_sin_over_(_t82, _t83);
+    const double _t102 = _t15*_t82;
+    const double _t103 = sin(_t102);
+    const double _t104 = brushsym_sin_over_(_t102, _t103);
+    const double _t105 = cos(_t102);
+    const double _t106 = (1.0/2.0)*_t81;
+    const double _Complex _t107 = brushsym_ediv_(_t106, _t106*_t15);
+    const double _t108 = _t104*(-_t103*sigma_y + _t105*sigma_x) + _t106*creal(_t107);
+    const double _t109 = _t101*(-_t100*_t97 - _t83*_t96) + _t108;
+    const double _t110 = _t1*_t3*_t75;
+    const double _t111 = (1.0/16.0)*_t110*_t38*_t80*_t80;
+    const double _t112 = _t28*_t88 + _t79*_t89 - _t95;
+    const double _t113 = _t28*_t89 - _t79*_t88 + _t99;
+    const double _t114 = _t101*(-_t112*_t83 - _t113*_t97) + _t108;
+    const double _t115 = _t47*(-_t76 + a) + _t76;
+    const double _t116 = _t115*_t43;
+    const double _t117 = -(_t115*_t115) + _t4;
+    const double _t118 = 1.0/(_t44 + sqrt(-_t117*_t43 - _t45));
+    const double _t119 = _t1*_t117*_t118 - b;
+    const double _t120 = _t1*_t119;
+    const double _t121 = brushsym_atan2c_(_t1, _t117*_t118*(_t116 + _t44*(-_t120 + _t9 + 2)/(_t115 + a)), _t116*a + _t44*(1 - _t120));
+    const double _t122 = _t121*_t13;
+    const double _t123 = (1.0/4.0)*_t122;
     const double _t124 = sin(_t123);
-    const double _t125 = -_t112;
-    const double _t126 = cos(_t123);
-    const double _t127 = _t118*_t88;
-    const double _t128 = _t12*_t122;
-    const double _t129 = _t128*brushsym_sinc_(_t127);
-    const double _t130 = -_t129*cos(_t127);
-    const double _t131 = _t124*_t95 + _t125*_t126 + _t130;
-    const double _t132 = cos(_t120);
-    const double _t133 = _t129*sin(_t127);
-    const double _t134 = -_t124*_t125 + _t126*_t95 + _t133;
-    const double _t135 = phi*brushsym_sinc_(_t120);
-    const double _t136 = _t120*_t15;
-    const double _t137 = brushsym_sinc_(_t136);
-    const double _t138 = cos(_t136);
-    const double _t139 = sin(_t136);
-    const double _t140 = (1.0/2.0)*_t119;
-    const double _Complex _t141 = brushsym_ediv_(_t140, _t140*_t15);
-    const double _t142 = _t137*(_t138*sigma_x - _t139*sigma_y) + _t140*creal(_t141);
-    const double _t143 = _t135*(-_t121*_t131 - _t132*_t134) + _t142;
-    const double _t144 = _t1*_t112*(-_t75 + (1.0/2.0)*a);
-    const double _t145 = (1.0/4.0)*_t118*_t118*_t144*_t37;
-    const double _t146 = _t116*_t27;
-    const double _t147 = -_t124*a + _t126*_t146 + _t133;
-    const double _t148 = _t124*_t146 + _t126*a + _t130;
-    const double _t149 = _t135*(-_t121*_t148 - _t132*_t147) + _t142;
-    const double _t150 = _t14*cimag(_t16) + _t19*(_t20*sigma_y + _t21*sigma_x) + _t35*(_t22*_t34 - _t32*_t33);
-    const double _t151 = _t50*cimag(_t51) + _t54*(_t55*sigma_y + _t56*sigma_x) + _t68*(_t57*_t67 - _t65*_t66);
-    const double _t152 = _t100*(_t101*sigma_y + _t102*sigma_x) + _t103*cimag(_t104);
-    const double _t153 = _t152 + _t98*(-_t81*_t97 + _t93*_t94);
-    const double _t154 = _t152 + _t98*(_t109*_t94 - _t110*_t81);
-    const double _t155 = _t137*(_t138*sigma_y + _t139*sigma_x) + _t140*cimag(_t141);
-    const double _t156 = _t135*(-_t121*_t134 + _t131*_t132) + _t155;
-    const double _t157 = _t135*(-_t121*_t147 + _t132*_t148) + _t155;
-    const double _t158 = _t90*k;
-    const double _t159 = (1.0/8.0)*_t107*_t78;
-    const double _t160 = _t128*k;
-    const double _t161 = _t122*_t144;
-    *Fx = _t106*_t108 + _t108*_t111 + _t143*_t145 + _t145*_t149 + _t36*_t41 + _t69*_t71;
-    *Fy = _t108*_t153 + _t108*_t154 + _t145*_t156 + _t145*_t157 + _t150*_t41 + _t151*_t71;
-    *Mz = _t11*_t40*(_t11*_t12*_t150*_t34*k - _t23*_t32*_t36*k) + _t159*(-_t106*_t158*_t97 + _t153*_t158*_t93) + _t159*(_t109*_t154*_t158 - _t110*_t111*_t158) + _t161*(_t131*_t156*_t160 - _t134*_t143*_t160) + _t161*((1.0/2.0)*_t118*_t12*_t148*_t157*k - _t147*_t149*_t160) + _t49*_t70*(_t12*_t151*_t49*_t67*k - _t58*_t65*_t69*k);
+    const double _t125 = (1.0/2.0)*_t121;
+    const double _t126 = _t125*_t85;
+    const double _t127 = sin(_t126);
+    const double _t128 = -_t115;
+    const double _t129 = cos(_t126);
+    const double _t130 = _t121*_t90;
+    const double _t131 = sin(_t130);
+    const double _t132 = _t12*_t125;
+    const double _t133 = _t132*brushsym_sin_over_(_t130, _t131);
+    const double _t134 = -_t133*cos(_t130);
+    const double _t135 = _t127*_t98 + _t128*_t129 + _t134;
+    const double _t136 = cos(_t123);
+    const double _t137 = _t131*_t133;
+    const double _t138 = -_t127*_t128 + _t129*_t98 + _t137;
+    const double _t139 = phi*brushsym_sin_over_(_t123, _t124);
+    const double _t140 = _t123*_t15;
+    const double _t141 = sin(_t140);
+    const double _t142 = brushsym_sin_over_(_t140, _t141);
+    const double _t143 = cos(_t140);
+    const double _t144 = (1.0/2.0)*_t122;
+    const double _Complex _t145 = brushsym_ediv_(_t144, _t144*_t15);
+    const double _t146 = _t142*(-_t141*sigma_y + _t143*sigma_x) + _t144*creal(_t145);
+    const double _t147 = _t139*(-_t124*_t135 - _t136*_t138) + _t146;
+    const double _t148 = _t1*_t115*(-_t77 + (1.0/2.0)*a);
+    const double _t149 = (1.0/4.0)*_t121*_t121*_t148*_t38;
+    const double _t150 = _t119*_t27;
+    const double _t151 = -_t127*a + _t129*_t150 + _t137;
+    const double _t152 = _t127*_t150 + _t129*a + _t134;
+    const double _t153 = _t139*(-_t124*_t152 - _t136*_t151) + _t146;
+    const double _t154 = _t14*cimag(_t16) + _t20*(_t19*sigma_x + _t21*sigma_y) + _t36*(_t22*_t35 - _t33*_t34);
+    const double _t155 = _t51*cimag(_t52) + _t56*(_t55*sigma_x + _t57*sigma_y) + _t70*(_t58*_t69 - _t67*_t68);
+    const double _t156 = _t104*(_t103*sigma_x + _t105*sigma_y) + _t106*cimag(_t107);
+    const double _t157 = _t101*(-_t100*_t83 + _t96*_t97) + _t156;
+    const double _t158 = _t101*(_t112*_t97 - _t113*_t83) + _t156;
+    const double _t159 = _t142*(_t141*sigma_x + _t143*sigma_y) + _t144*cimag(_t145);
+    const double _t160 = _t139*(-_t124*_t138 + _t135*_t136) + _t159;
+    const double _t161 = _t139*(-_t124*_t151 + _t136*_t152) + _t159;
+    const double _t162 = _t93*k;
+    const double _t163 = (1.0/8.0)*_t110*_t80;
+    const double _t164 = _t132*k;
+    const double _t165 = _t125*_t148;
+    *Fx = _t109*_t111 + _t111*_t114 + _t147*_t149 + _t149*_t153 + _t37*_t42 + _t71*_t73;
+    *Fy = _t111*_t157 + _t111*_t158 + _t149*_t160 + _t149*_t161 + _t154*_t42 + _t155*_t73;
+    *Mz = _t11*_t41*(_t11*_t12*_t154*_t35*k - _t23*_t33*_t37*k) + _t163*(-_t100*_t109*_t162 + _t157*_t162*_t96) + _t163*(_t112*_t158*_t162 - _t113*_t114*_t162) + _t165*(_t135*_t160*_t164 - _t138*_t147*_t164) + _t165*((1.0/2.0)*_t12*_t121*_t152*_t161*k - _t151*_t153*_t164) + _t50*_t72*(_t12*_t155*_t50*_t69*k - _t59*_t67*_t71*k);
 }
 
 /* exact_forces_rectangle_density: the message of each test of exact_forces_rectangle_density_tests0_, in order */
@@ -1657,182 +1698,155 @@ static int exact_u_ellipse_point_(double x, double y, double s, double sigma_x, 
                                   brushsym_callback2 ic, void *ic_ctx, double *ux, double *uy,
                                   double *Sigma, const char **msg)
 {
-    const double _t0 = x > 0;
-    const double _t1 = chi_gamma*phi;
-    const double _t2 = a*a;
-    const double _t3 = -_t2/(b*b) + 1;
-    const double _t4 = _t1*y;
-    const double _t5 = x*x;
-    const double _t6 = chi_gamma*chi_gamma*phi*phi;
-    const double _t7 = 2*_t4 + _t6*(_t2 - _t5 - (y*y));
-    const double _t8 = _t7/(sqrt(-_t3*_t7 + 1) + 1);
-    const double _t9 = _t4 + _t8;
-    const double _t10 = _t2*brushsym_ellipse_depth_(x, y, a, b)/(-_t3*_t9 + 2);
-    const double _t11 = _t6*x;
-    const double _t12 = 1 - _t4;
-    const double _t13 = _t10*(2 - _t9);
-    const double _t14 = sqrt(_t13 + _t5);
-    if (_t0 && (s >= brushsym_atan2c_(fabs(_t1), _t10*_t11 + _t12*_t13/(_t14 + x), _t11*_t14 + _t12*(1 - _t8)))) {
-        const double _t15 = chi_gamma*phi;
-        const double _t16 = a*a;
-        const double _t17 = -_t16/(b*b) + 1;
-        const double _t18 = _t15*y;
-        const double _t19 = x*x;
-        const double _t20 = chi_gamma*chi_gamma*phi*phi;
-        const double _t21 = 2*_t18 + _t20*(_t16 - _t19 - (y*y));
-        const double _t22 = _t21/(sqrt(-_t17*_t21 + 1) + 1);
-        const double _t23 = _t18 + _t22;
-        const double _t24 = _t16*brushsym_ellipse_depth_(x, y, a, b)/(-_t17*_t23 + 2);
-        const double _t25 = _t20*x;
-        const double _t26 = 1 - _t18;
-        const double _t27 = _t24*(2 - _t23);
-        const double _t28 = sqrt(_t19 + _t27);
-        const double _t29 = brushsym_atan2c_(fabs(_t15), _t24*_t25 + _t26*_t27/(_t28 + x), _t25*_t28 + _t26*(1 - _t22));
-        const double _t30 = _t29*phi;
-        const double _t31 = 1 - chi_gamma;
-        const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
-        const double _t33 = (1.0/2.0)*_t30;
-        const double _t34 = sin(_t33);
-        const double _t35 = cos(_t33);
-        const double _t36 = phi*brushsym_sinc_(_t33);
-        const double _t37 = _t31*_t33;
-        const double _t38 = brushsym_sinc_(_t37);
-        const double _t39 = cos(_t37);
-        const double _t40 = sin(_t37);
-        *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y));
-        *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x));
-    } else {
-        if (x > 0) {
+    if (x > 0) {
+        const double _t0 = chi_gamma*phi;
+        const double _t1 = a*a;
+        const double _t2 = -_t1/(b*b) + 1;
+        const double _t3 = _t0*y;
+        const double _t4 = x*x;
+        const double _t5 = chi_gamma*chi_gamma*phi*phi;
+        const double _t6 = 2*_t3 + _t5*(_t1 - _t4 - (y*y));
+        const double _t7 = _t6/(sqrt(-_t2*_t6 + 1) + 1);
+        const double _t8 = _t3 + _t7;
+        const double _t9 = _t1*brushsym_ellipse_depth_(x, y, a, b)/(-_t2*_t8 + 2);
+        const double _t10 = _t5*x;
+        const double _t11 = 1 - _t3;
+        const double _t12 = _t9*(2 - _t8);
+        const double _t13 = sqrt(_t12 + _t4);
+        const double _t14 = brushsym_atan2c_(fabs(_t0), _t10*_t9 + _t11*_t12/(_t13 + x), _t10*_t13 + _t11*(1 - _t7));
+        if (s >= _t14) {
+            const double _t15 = chi_gamma*phi;
+            const double _t16 = a*a;
+            const double _t17 = -_t16/(b*b) + 1;
+            const double _t18 = _t15*y;
+            const double _t19 = x*x;
+            const double _t20 = chi_gamma*chi_gamma*phi*phi;
+            const double _t21 = 2*_t18 + _t20*(_t16 - _t19 - (y*y));
+            const double _t22 = _t21/(sqrt(-_t17*_t21 + 1) + 1);
+            const double _t23 = _t18 + _t22;
+            const double _t24 = _t16*brushsym_ellipse_depth_(x, y, a, b)/(-_t17*_t23 + 2);
+            const double _t25 = _t20*x;
+            const double _t26 = 1 - _t18;
+            const double _t27 = _t24*(2 - _t23);
+            const double _t28 = sqrt(_t19 + _t27);
+            const double _t29 = brushsym_atan2c_(fabs(_t15), _t24*_t25 + _t26*_t27/(_t28 + x), _t25*_t28 + _t26*(1 - _t22));
+            const double _t30 = _t29*phi;
+            const double _t31 = 1 - chi_gamma;
+            const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
+            const double _t33 = (1.0/2.0)*_t30;
+            const double _t34 = sin(_t33);
+            const double _t35 = cos(_t33);
+            const double _t36 = phi*brushsym_sin_over_(_t33, _t34);
+            const double _t37 = _t31*_t33;
+            const double _t38 = sin(_t37);
+            const double _t39 = brushsym_sin_over_(_t37, _t38);
+            const double _t40 = cos(_t37);
+            *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t39*(-_t38*sigma_y + _t40*sigma_x));
+            *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t39*(_t38*sigma_x + _t40*sigma_y));
+        } else {
             const double _t41 = phi*s;
             const double _t42 = _t41*chi_gamma;
             const double _t43 = cos(_t42);
             const double _t44 = sin(_t42);
             const double _t45 = (1.0/2.0)*_t42;
-            const double _t46 = s*brushsym_sinc_(_t45);
+            const double _t46 = sin(_t45);
+            const double _t47 = s*brushsym_sin_over_(_t45, _t46);
             double _ic0[2] = {NAN, NAN};
-            ic(_t43*x - _t44*y + _t46*cos(_t45), _t43*y + _t44*x + _t46*sin(_t45), _ic0, ic_ctx);
+            ic(_t43*x - _t44*y + _t47*cos(_t45), _t43*y + _t44*x + _t46*_t47, _ic0, ic_ctx);
             if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                 *msg = "condition finite values of the callback ic violated";
                 return BRUSHSYM_E_CALLBACK;
             }
-            const double _t47 = _t41*(1 - chi_gamma);
-            const double _t48 = cos(_t47);
-            const double _t49 = sin(_t47);
-            const double _Complex _t50 = brushsym_ediv_(_t41, _t47);
-            const double _t51 = (1.0/2.0)*_t41;
-            const double _t52 = sin(_t51);
-            const double _t53 = cos(_t51);
-            const double _t54 = phi*brushsym_sinc_(_t51);
-            const double _t55 = (1.0/2.0)*_t47;
-            const double _t56 = brushsym_sinc_(_t55);
-            const double _t57 = cos(_t55);
-            const double _t58 = sin(_t55);
-            *ux = _ic0[0]*_t48 - _ic0[1]*_t49 + s*(_t41*creal(_t50) + _t54*(-_t52*x - _t53*y) + _t56*(_t57*sigma_x - _t58*sigma_y));
-            *uy = _ic0[0]*_t49 + _ic0[1]*_t48 + s*(_t41*cimag(_t50) + _t54*(-_t52*y + _t53*x) + _t56*(_t57*sigma_y + _t58*sigma_x));
-        } else {
-            const double _t59 = chi_gamma*phi;
-            const double _t60 = a*a;
-            const double _t61 = -_t60/(b*b) + 1;
-            const double _t62 = _t59*y;
-            const double _t63 = x*x;
-            const double _t64 = chi_gamma*chi_gamma*phi*phi;
-            const double _t65 = 2*_t62 + _t64*(_t60 - _t63 - (y*y));
-            const double _t66 = _t65/(sqrt(-_t61*_t65 + 1) + 1);
-            const double _t67 = _t62 + _t66;
-            const double _t68 = _t60*brushsym_ellipse_depth_(x, y, a, b)/(-_t61*_t67 + 2);
-            const double _t69 = _t64*x;
-            const double _t70 = 1 - _t62;
-            const double _t71 = sqrt(_t63 + _t68*(2 - _t67));
-            if (s >= brushsym_atan2c_(fabs(_t59), _t68*_t69 + _t70*(_t71 - x), _t69*_t71 + _t70*(1 - _t66))) {
-                const double _t72 = chi_gamma*phi;
-                const double _t73 = a*a;
-                const double _t74 = -_t73/(b*b) + 1;
-                const double _t75 = _t72*y;
-                const double _t76 = x*x;
-                const double _t77 = chi_gamma*chi_gamma*phi*phi;
-                const double _t78 = 2*_t75 + _t77*(_t73 - _t76 - (y*y));
-                const double _t79 = _t78/(sqrt(-_t74*_t78 + 1) + 1);
-                const double _t80 = _t75 + _t79;
-                const double _t81 = _t73*brushsym_ellipse_depth_(x, y, a, b)/(-_t74*_t80 + 2);
-                const double _t82 = _t77*x;
-                const double _t83 = 1 - _t75;
-                const double _t84 = sqrt(_t76 + _t81*(2 - _t80));
-                const double _t85 = brushsym_atan2c_(fabs(_t72), _t81*_t82 + _t83*(_t84 - x), _t82*_t84 + _t83*(1 - _t79));
-                const double _t86 = _t85*phi;
-                const double _t87 = 1 - chi_gamma;
-                const double _Complex _t88 = brushsym_ediv_(_t86, _t86*_t87);
-                const double _t89 = (1.0/2.0)*_t86;
-                const double _t90 = sin(_t89);
-                const double _t91 = cos(_t89);
-                const double _t92 = phi*brushsym_sinc_(_t89);
-                const double _t93 = _t87*_t89;
-                const double _t94 = brushsym_sinc_(_t93);
-                const double _t95 = cos(_t93);
-                const double _t96 = sin(_t93);
-                *ux = _t85*(_t86*creal(_t88) + _t92*(-_t90*x - _t91*y) + _t94*(_t95*sigma_x - _t96*sigma_y));
-                *uy = _t85*(_t86*cimag(_t88) + _t92*(-_t90*y + _t91*x) + _t94*(_t95*sigma_y + _t96*sigma_x));
-            } else {
-                const double _t97 = phi*s;
-                const double _t98 = _t97*chi_gamma;
-                const double _t99 = cos(_t98);
-                const double _t100 = sin(_t98);
-                const double _t101 = (1.0/2.0)*_t98;
-                const double _t102 = s*brushsym_sinc_(_t101);
-                double _ic0[2] = {NAN, NAN};
-                ic(-_t100*y + _t102*cos(_t101) + _t99*x, _t100*x + _t102*sin(_t101) + _t99*y, _ic0,
-                   ic_ctx);
-                if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
-                    *msg = "condition finite values of the callback ic violated";
-                    return BRUSHSYM_E_CALLBACK;
-                }
-                const double _t103 = _t97*(1 - chi_gamma);
-                const double _t104 = cos(_t103);
-                const double _t105 = sin(_t103);
-                const double _Complex _t106 = brushsym_ediv_(_t103, _t97);
-                const double _t107 = (1.0/2.0)*_t97;
-                const double _t108 = sin(_t107);
-                const double _t109 = cos(_t107);
-                const double _t110 = phi*brushsym_sinc_(_t107);
-                const double _t111 = (1.0/2.0)*_t103;
-                const double _t112 = brushsym_sinc_(_t111);
-                const double _t113 = cos(_t111);
-                const double _t114 = sin(_t111);
-                *ux = _ic0[0]*_t104 - _ic0[1]*_t105 + s*(_t110*(-_t108*x - _t109*y) + _t112*(_t113*sigma_x - _t114*sigma_y) + _t97*creal(_t106));
-                *uy = _ic0[0]*_t105 + _ic0[1]*_t104 + s*(_t110*(-_t108*y + _t109*x) + _t112*(_t113*sigma_y + _t114*sigma_x) + _t97*cimag(_t106));
-            }
+            const double _t48 = _t41*(1 - chi_gamma);
+            const double _t49 = cos(_t48);
+            const double _t50 = sin(_t48);
+            const double _Complex _t51 = brushsym_ediv_(_t41, _t48);
+            const double _t52 = (1.0/2.0)*_t41;
+            const double _t53 = sin(_t52);
+            const double _t54 = cos(_t52);
+            const double _t55 = phi*brushsym_sin_over_(_t52, _t53);
+            const double _t56 = (1.0/2.0)*_t48;
+            const double _t57 = sin(_t56);
+            const double _t58 = brushsym_sin_over_(_t56, _t57);
+            const double _t59 = cos(_t56);
+            *ux = _ic0[0]*_t49 - _ic0[1]*_t50 + s*(_t41*creal(_t51) + _t55*(-_t53*x - _t54*y) + _t58*(-_t57*sigma_y + _t59*sigma_x));
+            *uy = _ic0[0]*_t50 + _ic0[1]*_t49 + s*(_t41*cimag(_t51) + _t55*(-_t53*y + _t54*x) + _t58*(_t57*sigma_x + _t59*sigma_y));
         }
-    }
-    if (_t0) {
-        const double _t115 = chi_gamma*phi;
-        const double _t116 = a*a;
-        const double _t117 = -_t116/(b*b) + 1;
-        const double _t118 = _t115*y;
-        const double _t119 = x*x;
-        const double _t120 = chi_gamma*chi_gamma*phi*phi;
-        const double _t121 = 2*_t118 + _t120*(_t116 - _t119 - (y*y));
-        const double _t122 = _t121/(sqrt(-_t117*_t121 + 1) + 1);
-        const double _t123 = _t118 + _t122;
-        const double _t124 = _t116*brushsym_ellipse_depth_(x, y, a, b)/(-_t117*_t123 + 2);
-        const double _t125 = _t120*x;
-        const double _t126 = 1 - _t118;
-        const double _t127 = _t124*(2 - _t123);
-        const double _t128 = sqrt(_t119 + _t127);
-        *Sigma = brushsym_atan2c_(fabs(_t115), _t124*_t125 + _t126*_t127/(_t128 + x), _t125*_t128 + _t126*(1 - _t122));
+        *Sigma = _t14;
     } else {
-        const double _t129 = chi_gamma*phi;
-        const double _t130 = a*a;
-        const double _t131 = -_t130/(b*b) + 1;
-        const double _t132 = _t129*y;
-        const double _t133 = x*x;
-        const double _t134 = chi_gamma*chi_gamma*phi*phi;
-        const double _t135 = 2*_t132 + _t134*(_t130 - _t133 - (y*y));
-        const double _t136 = _t135/(sqrt(-_t131*_t135 + 1) + 1);
-        const double _t137 = _t132 + _t136;
-        const double _t138 = _t130*brushsym_ellipse_depth_(x, y, a, b)/(-_t131*_t137 + 2);
-        const double _t139 = _t134*x;
-        const double _t140 = 1 - _t132;
-        const double _t141 = sqrt(_t133 + _t138*(2 - _t137));
-        *Sigma = brushsym_atan2c_(fabs(_t129), _t138*_t139 + _t140*(_t141 - x), _t139*_t141 + _t140*(1 - _t136));
+        const double _t60 = chi_gamma*phi;
+        const double _t61 = a*a;
+        const double _t62 = -_t61/(b*b) + 1;
+        const double _t63 = _t60*y;
+        const double _t64 = x*x;
+        const double _t65 = chi_gamma*chi_gamma*phi*phi;
+        const double _t66 = 2*_t63 + _t65*(_t61 - _t64 - (y*y));
+        const double _t67 = _t66/(sqrt(-_t62*_t66 + 1) + 1);
+        const double _t68 = _t63 + _t67;
+        const double _t69 = _t61*brushsym_ellipse_depth_(x, y, a, b)/(-_t62*_t68 + 2);
+        const double _t70 = _t65*x;
+        const double _t71 = 1 - _t63;
+        const double _t72 = sqrt(_t64 + _t69*(2 - _t68));
+        const double _t73 = brushsym_atan2c_(fabs(_t60), _t69*_t70 + _t71*(_t72 - x), _t70*_t72 + _t71*(1 - _t67));
+        if (s >= _t73) {
+            const double _t74 = chi_gamma*phi;
+            const double _t75 = a*a;
+            const double _t76 = -_t75/(b*b) + 1;
+            const double _t77 = _t74*y;
+            const double _t78 = x*x;
+            const double _t79 = chi_gamma*chi_gamma*phi*phi;
+            const double _t80 = 2*_t77 + _t79*(_t75 - _t78 - (y*y));
+            const double _t81 = _t80/(sqrt(-_t76*_t80 + 1) + 1);
+            const double _t82 = _t77 + _t81;
+            const double _t83 = _t75*brushsym_ellipse_depth_(x, y, a, b)/(-_t76*_t82 + 2);
+            const double _t84 = _t79*x;
+            const double _t85 = 1 - _t77;
+            const double _t86 = sqrt(_t78 + _t83*(2 - _t82));
+            const double _t87 = brushsym_atan2c_(fabs(_t74), _t83*_t84 + _t85*(_t86 - x), _t84*_t86 + _t85*(1 - _t81));
+            const double _t88 = _t87*phi;
+            const double _t89 = 1 - chi_gamma;
+            const double _Complex _t90 = brushsym_ediv_(_t88, _t88*_t89);
+            const double _t91 = (1.0/2.0)*_t88;
+            const double _t92 = sin(_t91);
+            const double _t93 = cos(_t91);
+            const double _t94 = phi*brushsym_sin_over_(_t91, _t92);
+            const double _t95 = _t89*_t91;
+            const double _t96 = sin(_t95);
+            const double _t97 = brushsym_sin_over_(_t95, _t96);
+            const double _t98 = cos(_t95);
+            *ux = _t87*(_t88*creal(_t90) + _t94*(-_t92*x - _t93*y) + _t97*(-_t96*sigma_y + _t98*sigma_x));
+            *uy = _t87*(_t88*cimag(_t90) + _t94*(-_t92*y + _t93*x) + _t97*(_t96*sigma_x + _t98*sigma_y));
+        } else {
+            const double _t99 = phi*s;
+            const double _t100 = _t99*chi_gamma;
+            const double _t101 = cos(_t100);
+            const double _t102 = sin(_t100);
+            const double _t103 = (1.0/2.0)*_t100;
+            const double _t104 = sin(_t103);
+            const double _t105 = s*brushsym_sin_over_(_t103, _t104);
+            double _ic0[2] = {NAN, NAN};
+            ic(_t101*x - _t102*y + _t105*cos(_t103), _t101*y + _t102*x + _t104*_t105, _ic0,
+               ic_ctx);
+            if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                *msg = "condition finite values of the callback ic violated";
+                return BRUSHSYM_E_CALLBACK;
+            }
+            const double _t106 = _t99*(1 - chi_gamma);
+            const double _t107 = cos(_t106);
+            const double _t108 = sin(_t106);
+            const double _Complex _t109 = brushsym_ediv_(_t106, _t99);
+            const double _t110 = (1.0/2.0)*_t99;
+            const double _t111 = sin(_t110);
+            const double _t112 = cos(_t110);
+            const double _t113 = phi*brushsym_sin_over_(_t110, _t111);
+            const double _t114 = (1.0/2.0)*_t106;
+            const double _t115 = sin(_t114);
+            const double _t116 = brushsym_sin_over_(_t114, _t115);
+            const double _t117 = cos(_t114);
+            *ux = _ic0[0]*_t107 - _ic0[1]*_t108 + s*(_t113*(-_t111*x - _t112*y) + _t116*(-_t115*sigma_y + _t117*sigma_x) + _t99*creal(_t109));
+            *uy = _ic0[0]*_t108 + _ic0[1]*_t107 + s*(_t113*(-_t111*y + _t112*x) + _t116*(_t115*sigma_x + _t117*sigma_y) + _t99*cimag(_t109));
+        }
+        *Sigma = _t73;
     }
     return BRUSHSYM_OK;
 }
@@ -1992,341 +2006,284 @@ static int exact_u_rectangle_point_(double x, double y, double s, double sigma_x
                                     brushsym_callback2 ic, void *ic_ctx, double *ux, double *uy,
                                     double *Sigma, const char **msg)
 {
-    const double _t0 = x < 0;
-    const double _t2 = chi_gamma*chi_gamma;
-    const double _t3 = phi*phi;
-    const double _t4 = _t2*_t3;
-    const double _t5 = chi_gamma*phi;
-    const double _t7 = fabs(_t5);
-    const double _t8 = _t7*b;
-    const double _t6 = _t5*y;
-    const double _t9 = _t6 + _t8;
-    const double _t10 = -_t6 + _t8 + 2;
-    const double _t1 = x*x;
-    const double _t11 = _t10*_t9;
-    const double _t12 = _t1*_t4 > _t11;
-    const double _t13 = 1.0/_t2;
-    const double _t14 = 1.0/_t3;
-    const double _t15 = 1 - _t6;
-    const double _t16 = sqrt(_t1 - _t11*_t13*_t14);
-    if (_t0 && _t12 && (s >= brushsym_atan2c_(_t7, _t10*_t13*_t14*_t15*_t9/(_t16 - x) - _t9*x, _t15*(_t8 + 1) - _t16*_t4*x))) {
-        const double _t17 = chi_gamma*phi;
-        const double _t18 = fabs(_t17);
-        const double _t20 = _t18*b;
-        const double _t19 = _t17*y;
-        const double _t21 = _t19 + _t20;
-        const double _t22 = chi_gamma*chi_gamma;
-        const double _t23 = 1.0/_t22;
-        const double _t24 = phi*phi;
-        const double _t25 = 1.0/_t24;
-        const double _t26 = 1 - _t19;
-        const double _t27 = -_t19 + _t20 + 2;
-        const double _t28 = sqrt(-_t21*_t23*_t25*_t27 + x*x);
-        const double _t29 = brushsym_atan2c_(_t18, _t21*_t23*_t25*_t26*_t27/(_t28 - x) - _t21*x, -_t22*_t24*_t28*x + _t26*(_t20 + 1));
-        const double _t30 = _t29*phi;
-        const double _t31 = 1 - chi_gamma;
-        const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
-        const double _t33 = (1.0/2.0)*_t30;
-        const double _t34 = sin(_t33);
-        const double _t35 = cos(_t33);
-        const double _t36 = phi*brushsym_sinc_(_t33);
-        const double _t37 = _t31*_t33;
-        const double _t38 = brushsym_sinc_(_t37);
-        const double _t39 = cos(_t37);
-        const double _t40 = sin(_t37);
-        *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y));
-        *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x));
-    } else {
-        const double _t41 = chi_gamma*phi;
-        const double _t42 = _t41*y;
-        const double _t43 = b*fabs(_t41);
-        if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > (_t42 + _t43)*(-_t42 + _t43 + 2))) {
-            const double _t44 = phi*s;
-            const double _t45 = _t44*chi_gamma;
-            const double _t46 = cos(_t45);
-            const double _t47 = sin(_t45);
-            const double _t48 = (1.0/2.0)*_t45;
-            const double _t49 = s*brushsym_sinc_(_t48);
+    const double _t0 = chi_gamma*phi;
+    const double _t1 = fabs(_t0);
+    if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > _t1*(b + y*brushsym_sign_(_t0))*(-_t0*y + _t1*b + 2))) {
+        const double _t2 = chi_gamma*phi;
+        const double _t3 = fabs(_t2);
+        const double _t4 = b + y*brushsym_sign_(_t2);
+        const double _t5 = _t3*_t4;
+        const double _t6 = chi_gamma*chi_gamma;
+        const double _t7 = 1.0/_t6;
+        const double _t8 = phi*phi;
+        const double _t9 = 1.0/_t8;
+        const double _t10 = _t2*y;
+        const double _t11 = 1 - _t10;
+        const double _t12 = _t3*b;
+        const double _t13 = -_t10 + _t12 + 2;
+        const double _t14 = sqrt(-_t13*_t5*_t7*_t9 + x*x);
+        const double _t15 = brushsym_atan2c_(_t3, _t11*_t13*_t3*_t4*_t7*_t9/(_t14 - x) - _t5*x, _t11*(_t12 + 1) - _t14*_t6*_t8*x);
+        if (s >= _t15) {
+            const double _t16 = chi_gamma*phi;
+            const double _t17 = fabs(_t16);
+            const double _t18 = b + y*brushsym_sign_(_t16);
+            const double _t19 = _t17*_t18;
+            const double _t20 = chi_gamma*chi_gamma;
+            const double _t21 = 1.0/_t20;
+            const double _t22 = phi*phi;
+            const double _t23 = 1.0/_t22;
+            const double _t24 = _t16*y;
+            const double _t25 = 1 - _t24;
+            const double _t26 = _t17*b;
+            const double _t27 = -_t24 + _t26 + 2;
+            const double _t28 = sqrt(-_t19*_t21*_t23*_t27 + x*x);
+            const double _t29 = brushsym_atan2c_(_t17, _t17*_t18*_t21*_t23*_t25*_t27/(_t28 - x) - _t19*x, -_t20*_t22*_t28*x + _t25*(_t26 + 1));
+            const double _t30 = _t29*phi;
+            const double _t31 = 1 - chi_gamma;
+            const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
+            const double _t33 = (1.0/2.0)*_t30;
+            const double _t34 = sin(_t33);
+            const double _t35 = cos(_t33);
+            const double _t36 = phi*brushsym_sin_over_(_t33, _t34);
+            const double _t37 = _t31*_t33;
+            const double _t38 = sin(_t37);
+            const double _t39 = brushsym_sin_over_(_t37, _t38);
+            const double _t40 = cos(_t37);
+            *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t39*(-_t38*sigma_y + _t40*sigma_x));
+            *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t39*(_t38*sigma_x + _t40*sigma_y));
+        } else {
+            const double _t41 = phi*s;
+            const double _t42 = _t41*chi_gamma;
+            const double _t43 = cos(_t42);
+            const double _t44 = sin(_t42);
+            const double _t45 = (1.0/2.0)*_t42;
+            const double _t46 = sin(_t45);
+            const double _t47 = s*brushsym_sin_over_(_t45, _t46);
             double _ic0[2] = {NAN, NAN};
-            ic(_t46*x - _t47*y + _t49*cos(_t48), _t46*y + _t47*x + _t49*sin(_t48), _ic0, ic_ctx);
+            ic(_t43*x - _t44*y + _t47*cos(_t45), _t43*y + _t44*x + _t46*_t47, _ic0, ic_ctx);
             if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                 *msg = "condition finite values of the callback ic violated";
                 return BRUSHSYM_E_CALLBACK;
             }
-            const double _t50 = _t44*(1 - chi_gamma);
-            const double _t51 = cos(_t50);
-            const double _t52 = sin(_t50);
-            const double _Complex _t53 = brushsym_ediv_(_t44, _t50);
-            const double _t54 = (1.0/2.0)*_t44;
-            const double _t55 = sin(_t54);
-            const double _t56 = cos(_t54);
-            const double _t57 = phi*brushsym_sinc_(_t54);
-            const double _t58 = (1.0/2.0)*_t50;
-            const double _t59 = brushsym_sinc_(_t58);
-            const double _t60 = cos(_t58);
-            const double _t61 = sin(_t58);
-            *ux = _ic0[0]*_t51 - _ic0[1]*_t52 + s*(_t44*creal(_t53) + _t57*(-_t55*x - _t56*y) + _t59*(_t60*sigma_x - _t61*sigma_y));
-            *uy = _ic0[0]*_t52 + _ic0[1]*_t51 + s*(_t44*cimag(_t53) + _t57*(-_t55*y + _t56*x) + _t59*(_t60*sigma_y + _t61*sigma_x));
-        } else {
-            const double _t62 = chi_gamma*chi_gamma;
-            const double _t63 = phi*phi;
-            const double _t64 = _t62*_t63;
-            const double _t65 = chi_gamma*phi;
-            const double _t67 = fabs(_t65);
-            const double _t68 = _t67*b;
-            const double _t66 = _t65*y;
-            const double _t69 = -_t66 + _t68;
-            const double _t70 = _t69*(-_t66 - _t68 + 2);
-            const double _t71 = 1 - _t66;
-            const double _t72 = _t70/(_t62*_t63);
-            const double _t73 = sqrt(_t72 + x*x);
-            if ((x > 0) && (_t64*(a - x)*(a + x) > _t70) && (s >= brushsym_atan2c_(_t67, _t69*x + _t71*_t72/(_t73 + x), _t64*_t73*x + _t71*(1 - _t68)))) {
-                const double _t74 = chi_gamma*phi;
-                const double _t75 = fabs(_t74);
-                const double _t77 = _t75*b;
-                const double _t76 = _t74*y;
-                const double _t78 = -_t76 + _t77;
-                const double _t79 = 1 - _t76;
-                const double _t80 = chi_gamma*chi_gamma;
-                const double _t81 = phi*phi;
-                const double _t82 = _t78*(-_t76 - _t77 + 2)/(_t80*_t81);
-                const double _t83 = sqrt(_t82 + x*x);
-                const double _t84 = brushsym_atan2c_(_t75, _t78*x + _t79*_t82/(_t83 + x), _t79*(1 - _t77) + _t80*_t81*_t83*x);
-                const double _t85 = _t84*phi;
-                const double _t86 = 1 - chi_gamma;
-                const double _Complex _t87 = brushsym_ediv_(_t85, _t85*_t86);
-                const double _t88 = (1.0/2.0)*_t85;
-                const double _t89 = sin(_t88);
-                const double _t90 = cos(_t88);
-                const double _t91 = phi*brushsym_sinc_(_t88);
-                const double _t92 = _t86*_t88;
-                const double _t93 = brushsym_sinc_(_t92);
-                const double _t94 = cos(_t92);
-                const double _t95 = sin(_t92);
-                *ux = _t84*(_t85*creal(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y));
-                *uy = _t84*(_t85*cimag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x));
+            const double _t48 = _t41*(1 - chi_gamma);
+            const double _t49 = cos(_t48);
+            const double _t50 = sin(_t48);
+            const double _Complex _t51 = brushsym_ediv_(_t41, _t48);
+            const double _t52 = (1.0/2.0)*_t41;
+            const double _t53 = sin(_t52);
+            const double _t54 = cos(_t52);
+            const double _t55 = phi*brushsym_sin_over_(_t52, _t53);
+            const double _t56 = (1.0/2.0)*_t48;
+            const double _t57 = sin(_t56);
+            const double _t58 = brushsym_sin_over_(_t56, _t57);
+            const double _t59 = cos(_t56);
+            *ux = _ic0[0]*_t49 - _ic0[1]*_t50 + s*(_t41*creal(_t51) + _t55*(-_t53*x - _t54*y) + _t58*(-_t57*sigma_y + _t59*sigma_x));
+            *uy = _ic0[0]*_t50 + _ic0[1]*_t49 + s*(_t41*cimag(_t51) + _t55*(-_t53*y + _t54*x) + _t58*(_t57*sigma_x + _t59*sigma_y));
+        }
+        *Sigma = _t15;
+    } else {
+        const double _t60 = chi_gamma*phi;
+        const double _t61 = fabs(_t60);
+        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t61*(b - y*brushsym_sign_(_t60))*(-_t60*y - _t61*b + 2))) {
+            const double _t62 = chi_gamma*phi;
+            const double _t63 = fabs(_t62);
+            const double _t64 = _t63*(b - y*brushsym_sign_(_t62));
+            const double _t65 = _t62*y;
+            const double _t66 = 1 - _t65;
+            const double _t67 = chi_gamma*chi_gamma;
+            const double _t68 = phi*phi;
+            const double _t69 = _t63*b;
+            const double _t70 = _t64*(-_t65 - _t69 + 2)/(_t67*_t68);
+            const double _t71 = sqrt(_t70 + x*x);
+            const double _t72 = brushsym_atan2c_(_t63, _t64*x + _t66*_t70/(_t71 + x), _t66*(1 - _t69) + _t67*_t68*_t71*x);
+            if (s >= _t72) {
+                const double _t73 = chi_gamma*phi;
+                const double _t74 = fabs(_t73);
+                const double _t75 = _t74*(b - y*brushsym_sign_(_t73));
+                const double _t76 = _t73*y;
+                const double _t77 = 1 - _t76;
+                const double _t78 = chi_gamma*chi_gamma;
+                const double _t79 = phi*phi;
+                const double _t80 = _t74*b;
+                const double _t81 = _t75*(-_t76 - _t80 + 2)/(_t78*_t79);
+                const double _t82 = sqrt(_t81 + x*x);
+                const double _t83 = brushsym_atan2c_(_t74, _t75*x + _t77*_t81/(_t82 + x), _t77*(1 - _t80) + _t78*_t79*_t82*x);
+                const double _t84 = _t83*phi;
+                const double _t85 = 1 - chi_gamma;
+                const double _Complex _t86 = brushsym_ediv_(_t84, _t84*_t85);
+                const double _t87 = (1.0/2.0)*_t84;
+                const double _t88 = sin(_t87);
+                const double _t89 = cos(_t87);
+                const double _t90 = phi*brushsym_sin_over_(_t87, _t88);
+                const double _t91 = _t85*_t87;
+                const double _t92 = sin(_t91);
+                const double _t93 = brushsym_sin_over_(_t91, _t92);
+                const double _t94 = cos(_t91);
+                *ux = _t83*(_t84*creal(_t86) + _t90*(-_t88*x - _t89*y) + _t93*(-_t92*sigma_y + _t94*sigma_x));
+                *uy = _t83*(_t84*cimag(_t86) + _t90*(-_t88*y + _t89*x) + _t93*(_t92*sigma_x + _t94*sigma_y));
             } else {
-                const double _t96 = chi_gamma*phi;
-                const double _t97 = _t96*y;
-                const double _t98 = b*fabs(_t96);
-                if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t97 + _t98)*(-_t97 - _t98 + 2))) {
-                    const double _t99 = phi*s;
-                    const double _t100 = _t99*chi_gamma;
-                    const double _t101 = cos(_t100);
-                    const double _t102 = sin(_t100);
-                    const double _t103 = (1.0/2.0)*_t100;
-                    const double _t104 = s*brushsym_sinc_(_t103);
+                const double _t95 = phi*s;
+                const double _t96 = _t95*chi_gamma;
+                const double _t97 = cos(_t96);
+                const double _t98 = sin(_t96);
+                const double _t99 = (1.0/2.0)*_t96;
+                const double _t100 = sin(_t99);
+                const double _t101 = s*brushsym_sin_over_(_t99, _t100);
+                double _ic0[2] = {NAN, NAN};
+                ic(_t101*cos(_t99) + _t97*x - _t98*y, _t100*_t101 + _t97*y + _t98*x, _ic0, ic_ctx);
+                if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                    *msg = "condition finite values of the callback ic violated";
+                    return BRUSHSYM_E_CALLBACK;
+                }
+                const double _t102 = _t95*(1 - chi_gamma);
+                const double _t103 = cos(_t102);
+                const double _t104 = sin(_t102);
+                const double _Complex _t105 = brushsym_ediv_(_t102, _t95);
+                const double _t106 = (1.0/2.0)*_t95;
+                const double _t107 = sin(_t106);
+                const double _t108 = cos(_t106);
+                const double _t109 = phi*brushsym_sin_over_(_t106, _t107);
+                const double _t110 = (1.0/2.0)*_t102;
+                const double _t111 = sin(_t110);
+                const double _t112 = brushsym_sin_over_(_t110, _t111);
+                const double _t113 = cos(_t110);
+                *ux = _ic0[0]*_t103 - _ic0[1]*_t104 + s*(_t109*(-_t107*x - _t108*y) + _t112*(-_t111*sigma_y + _t113*sigma_x) + _t95*creal(_t105));
+                *uy = _ic0[0]*_t104 + _ic0[1]*_t103 + s*(_t109*(-_t107*y + _t108*x) + _t112*(_t111*sigma_x + _t113*sigma_y) + _t95*cimag(_t105));
+            }
+            *Sigma = _t72;
+        } else {
+            const double _t114 = chi_gamma*phi;
+            const double _t115 = fabs(_t114);
+            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t115*(b - y*brushsym_sign_(_t114))*(-_t114*y - _t115*b + 2)) {
+                const double _t116 = chi_gamma*phi;
+                const double _t117 = fabs(_t116);
+                const double _t118 = _t117*(b - y*brushsym_sign_(_t116));
+                const double _t119 = _t116*y;
+                const double _t120 = 1 - _t119;
+                const double _t121 = chi_gamma*chi_gamma;
+                const double _t122 = phi*phi;
+                const double _t123 = _t117*b;
+                const double _t124 = sqrt(_t118*(-_t119 - _t123 + 2)/(_t121*_t122) + x*x);
+                const double _t125 = brushsym_atan2c_(_t117, _t118*x + _t120*(_t124 - x), _t120*(1 - _t123) + _t121*_t122*_t124*x);
+                if (s >= _t125) {
+                    const double _t126 = chi_gamma*phi;
+                    const double _t127 = fabs(_t126);
+                    const double _t128 = _t127*(b - y*brushsym_sign_(_t126));
+                    const double _t129 = _t126*y;
+                    const double _t130 = 1 - _t129;
+                    const double _t131 = chi_gamma*chi_gamma;
+                    const double _t132 = phi*phi;
+                    const double _t133 = _t127*b;
+                    const double _t134 = sqrt(_t128*(-_t129 - _t133 + 2)/(_t131*_t132) + x*x);
+                    const double _t135 = brushsym_atan2c_(_t127, _t128*x + _t130*(_t134 - x), _t130*(1 - _t133) + _t131*_t132*_t134*x);
+                    const double _t136 = _t135*phi;
+                    const double _t137 = 1 - chi_gamma;
+                    const double _Complex _t138 = brushsym_ediv_(_t136, _t136*_t137);
+                    const double _t139 = (1.0/2.0)*_t136;
+                    const double _t140 = sin(_t139);
+                    const double _t141 = cos(_t139);
+                    const double _t142 = phi*brushsym_sin_over_(_t139, _t140);
+                    const double _t143 = _t137*_t139;
+                    const double _t144 = sin(_t143);
+                    const double _t145 = brushsym_sin_over_(_t143, _t144);
+                    const double _t146 = cos(_t143);
+                    *ux = _t135*(_t136*creal(_t138) + _t142*(-_t140*x - _t141*y) + _t145*(-_t144*sigma_y + _t146*sigma_x));
+                    *uy = _t135*(_t136*cimag(_t138) + _t142*(-_t140*y + _t141*x) + _t145*(_t144*sigma_x + _t146*sigma_y));
+                } else {
+                    const double _t147 = phi*s;
+                    const double _t148 = _t147*chi_gamma;
+                    const double _t149 = cos(_t148);
+                    const double _t150 = sin(_t148);
+                    const double _t151 = (1.0/2.0)*_t148;
+                    const double _t152 = sin(_t151);
+                    const double _t153 = s*brushsym_sin_over_(_t151, _t152);
                     double _ic0[2] = {NAN, NAN};
-                    ic(_t101*x - _t102*y + _t104*cos(_t103), _t101*y + _t102*x + _t104*sin(_t103),
-                       _ic0, ic_ctx);
+                    ic(_t149*x - _t150*y + _t153*cos(_t151), _t149*y + _t150*x + _t152*_t153, _ic0,
+                       ic_ctx);
                     if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                         *msg = "condition finite values of the callback ic violated";
                         return BRUSHSYM_E_CALLBACK;
                     }
-                    const double _t105 = _t99*(1 - chi_gamma);
-                    const double _t106 = cos(_t105);
-                    const double _t107 = sin(_t105);
-                    const double _Complex _t108 = brushsym_ediv_(_t105, _t99);
-                    const double _t109 = (1.0/2.0)*_t99;
-                    const double _t110 = sin(_t109);
-                    const double _t111 = cos(_t109);
-                    const double _t112 = phi*brushsym_sinc_(_t109);
-                    const double _t113 = (1.0/2.0)*_t105;
-                    const double _t114 = brushsym_sinc_(_t113);
-                    const double _t115 = cos(_t113);
-                    const double _t116 = sin(_t113);
-                    *ux = _ic0[0]*_t106 - _ic0[1]*_t107 + s*(_t112*(-_t110*x - _t111*y) + _t114*(_t115*sigma_x - _t116*sigma_y) + _t99*creal(_t108));
-                    *uy = _ic0[0]*_t107 + _ic0[1]*_t106 + s*(_t112*(-_t110*y + _t111*x) + _t114*(_t115*sigma_y + _t116*sigma_x) + _t99*cimag(_t108));
-                } else {
-                    const double _t117 = chi_gamma*chi_gamma;
-                    const double _t118 = phi*phi;
-                    const double _t119 = _t117*_t118;
-                    const double _t120 = chi_gamma*phi;
-                    const double _t122 = fabs(_t120);
-                    const double _t123 = _t122*b;
-                    const double _t121 = _t120*y;
-                    const double _t124 = -_t121 + _t123;
-                    const double _t125 = _t124*(-_t121 - _t123 + 2);
-                    const double _t126 = 1 - _t121;
-                    const double _t127 = sqrt(x*x + _t125/(_t117*_t118));
-                    if ((_t119*(a - x)*(a + x) > _t125) && (s >= brushsym_atan2c_(_t122, _t124*x + _t126*(_t127 - x), _t119*_t127*x + _t126*(1 - _t123)))) {
-                        const double _t128 = chi_gamma*phi;
-                        const double _t129 = fabs(_t128);
-                        const double _t131 = _t129*b;
-                        const double _t130 = _t128*y;
-                        const double _t132 = -_t130 + _t131;
-                        const double _t133 = 1 - _t130;
-                        const double _t134 = chi_gamma*chi_gamma;
-                        const double _t135 = phi*phi;
-                        const double _t136 = sqrt(_t132*(-_t130 - _t131 + 2)/(_t134*_t135) + x*x);
-                        const double _t137 = brushsym_atan2c_(_t129, _t132*x + _t133*(_t136 - x), _t133*(1 - _t131) + _t134*_t135*_t136*x);
-                        const double _t138 = _t137*phi;
-                        const double _t139 = 1 - chi_gamma;
-                        const double _Complex _t140 = brushsym_ediv_(_t138, _t138*_t139);
-                        const double _t141 = (1.0/2.0)*_t138;
-                        const double _t142 = sin(_t141);
-                        const double _t143 = cos(_t141);
-                        const double _t144 = phi*brushsym_sinc_(_t141);
-                        const double _t145 = _t139*_t141;
-                        const double _t146 = brushsym_sinc_(_t145);
-                        const double _t147 = cos(_t145);
-                        const double _t148 = sin(_t145);
-                        *ux = _t137*(_t138*creal(_t140) + _t144*(-_t142*x - _t143*y) + _t146*(_t147*sigma_x - _t148*sigma_y));
-                        *uy = _t137*(_t138*cimag(_t140) + _t144*(-_t142*y + _t143*x) + _t146*(_t147*sigma_y + _t148*sigma_x));
-                    } else {
-                        const double _t149 = chi_gamma*phi;
-                        const double _t150 = _t149*y;
-                        const double _t151 = b*fabs(_t149);
-                        if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t150 + _t151)*(-_t150 - _t151 + 2)) {
-                            const double _t152 = phi*s;
-                            const double _t153 = _t152*chi_gamma;
-                            const double _t154 = cos(_t153);
-                            const double _t155 = sin(_t153);
-                            const double _t156 = (1.0/2.0)*_t153;
-                            const double _t157 = s*brushsym_sinc_(_t156);
-                            double _ic0[2] = {NAN, NAN};
-                            ic(_t154*x - _t155*y + _t157*cos(_t156),
-                               _t154*y + _t155*x + _t157*sin(_t156), _ic0, ic_ctx);
-                            if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
-                                *msg = "condition finite values of the callback ic violated";
-                                return BRUSHSYM_E_CALLBACK;
-                            }
-                            const double _t158 = _t152*(1 - chi_gamma);
-                            const double _t159 = cos(_t158);
-                            const double _t160 = sin(_t158);
-                            const double _Complex _t161 = brushsym_ediv_(_t152, _t158);
-                            const double _t162 = (1.0/2.0)*_t152;
-                            const double _t163 = sin(_t162);
-                            const double _t164 = cos(_t162);
-                            const double _t165 = phi*brushsym_sinc_(_t162);
-                            const double _t166 = (1.0/2.0)*_t158;
-                            const double _t167 = brushsym_sinc_(_t166);
-                            const double _t168 = cos(_t166);
-                            const double _t169 = sin(_t166);
-                            *ux = _ic0[0]*_t159 - _ic0[1]*_t160 + s*(_t152*creal(_t161) + _t165*(-_t163*x - _t164*y) + _t167*(_t168*sigma_x - _t169*sigma_y));
-                            *uy = _ic0[0]*_t160 + _ic0[1]*_t159 + s*(_t152*cimag(_t161) + _t165*(-_t163*y + _t164*x) + _t167*(_t168*sigma_y + _t169*sigma_x));
-                        } else {
-                            const double _t170 = chi_gamma*phi;
-                            const double _t171 = a - x;
-                            const double _t172 = _t170*y;
-                            const double _t173 = 1 - _t172;
-                            const double _t174 = chi_gamma*chi_gamma*phi*phi;
-                            const double _t175 = _t174*(a + x);
-                            const double _t176 = sqrt(-_t171*_t175 + _t173*_t173);
-                            const double _t177 = 1 - _t172;
-                            if (s >= brushsym_atan2c_(fabs(_t170), _t171*(_t175*x/(_t176 + _t177) + _t177), _t173*_t176 + _t174*a*x)) {
-                                const double _t178 = chi_gamma*phi;
-                                const double _t179 = a - x;
-                                const double _t180 = _t178*y;
-                                const double _t181 = 1 - _t180;
-                                const double _t182 = chi_gamma*chi_gamma*phi*phi;
-                                const double _t183 = _t182*(a + x);
-                                const double _t184 = sqrt(-_t179*_t183 + _t181*_t181);
-                                const double _t185 = 1 - _t180;
-                                const double _t186 = brushsym_atan2c_(fabs(_t178), _t179*(_t183*x/(_t184 + _t185) + _t185), _t181*_t184 + _t182*a*x);
-                                const double _t187 = _t186*phi;
-                                const double _t188 = 1 - chi_gamma;
-                                const double _Complex _t189 = brushsym_ediv_(_t187, _t187*_t188);
-                                const double _t190 = (1.0/2.0)*_t187;
-                                const double _t191 = sin(_t190);
-                                const double _t192 = cos(_t190);
-                                const double _t193 = phi*brushsym_sinc_(_t190);
-                                const double _t194 = _t188*_t190;
-                                const double _t195 = brushsym_sinc_(_t194);
-                                const double _t196 = cos(_t194);
-                                const double _t197 = sin(_t194);
-                                *ux = _t186*(_t187*creal(_t189) + _t193*(-_t191*x - _t192*y) + _t195*(_t196*sigma_x - _t197*sigma_y));
-                                *uy = _t186*(_t187*cimag(_t189) + _t193*(-_t191*y + _t192*x) + _t195*(_t196*sigma_y + _t197*sigma_x));
-                            } else {
-                                const double _t198 = phi*s;
-                                const double _t199 = _t198*chi_gamma;
-                                const double _t200 = cos(_t199);
-                                const double _t201 = sin(_t199);
-                                const double _t202 = (1.0/2.0)*_t199;
-                                const double _t203 = s*brushsym_sinc_(_t202);
-                                double _ic0[2] = {NAN, NAN};
-                                ic(_t200*x - _t201*y + _t203*cos(_t202),
-                                   _t200*y + _t201*x + _t203*sin(_t202), _ic0, ic_ctx);
-                                if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
-                                    *msg = "condition finite values of the callback ic violated";
-                                    return BRUSHSYM_E_CALLBACK;
-                                }
-                                const double _t204 = _t198*(1 - chi_gamma);
-                                const double _t205 = cos(_t204);
-                                const double _t206 = sin(_t204);
-                                const double _Complex _t207 = brushsym_ediv_(_t198, _t204);
-                                const double _t208 = (1.0/2.0)*_t198;
-                                const double _t209 = sin(_t208);
-                                const double _t210 = cos(_t208);
-                                const double _t211 = phi*brushsym_sinc_(_t208);
-                                const double _t212 = (1.0/2.0)*_t204;
-                                const double _t213 = brushsym_sinc_(_t212);
-                                const double _t214 = cos(_t212);
-                                const double _t215 = sin(_t212);
-                                *ux = _ic0[0]*_t205 - _ic0[1]*_t206 + s*(_t198*creal(_t207) + _t211*(-_t209*x - _t210*y) + _t213*(_t214*sigma_x - _t215*sigma_y));
-                                *uy = _ic0[0]*_t206 + _ic0[1]*_t205 + s*(_t198*cimag(_t207) + _t211*(-_t209*y + _t210*x) + _t213*(_t214*sigma_y + _t215*sigma_x));
-                            }
-                        }
-                    }
+                    const double _t154 = _t147*(1 - chi_gamma);
+                    const double _t155 = cos(_t154);
+                    const double _t156 = sin(_t154);
+                    const double _Complex _t157 = brushsym_ediv_(_t147, _t154);
+                    const double _t158 = (1.0/2.0)*_t147;
+                    const double _t159 = sin(_t158);
+                    const double _t160 = cos(_t158);
+                    const double _t161 = phi*brushsym_sin_over_(_t158, _t159);
+                    const double _t162 = (1.0/2.0)*_t154;
+                    const double _t163 = sin(_t162);
+                    const double _t164 = brushsym_sin_over_(_t162, _t163);
+                    const double _t165 = cos(_t162);
+                    *ux = _ic0[0]*_t155 - _ic0[1]*_t156 + s*(_t147*creal(_t157) + _t161*(-_t159*x - _t160*y) + _t164*(-_t163*sigma_y + _t165*sigma_x));
+                    *uy = _ic0[0]*_t156 + _ic0[1]*_t155 + s*(_t147*cimag(_t157) + _t161*(-_t159*y + _t160*x) + _t164*(_t163*sigma_x + _t165*sigma_y));
                 }
-            }
-        }
-    }
-    if (_t0 && _t12) {
-        const double _t216 = chi_gamma*phi;
-        const double _t217 = fabs(_t216);
-        const double _t219 = _t217*b;
-        const double _t218 = _t216*y;
-        const double _t220 = _t218 + _t219;
-        const double _t221 = chi_gamma*chi_gamma;
-        const double _t222 = 1.0/_t221;
-        const double _t223 = phi*phi;
-        const double _t224 = 1.0/_t223;
-        const double _t225 = 1 - _t218;
-        const double _t226 = -_t218 + _t219 + 2;
-        const double _t227 = sqrt(-_t220*_t222*_t224*_t226 + x*x);
-        *Sigma = brushsym_atan2c_(_t217, _t220*_t222*_t224*_t225*_t226/(_t227 - x) - _t220*x, -_t221*_t223*_t227*x + _t225*(_t219 + 1));
-    } else {
-        const double _t228 = chi_gamma*phi;
-        const double _t229 = _t228*y;
-        const double _t230 = b*fabs(_t228);
-        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t229 + _t230)*(-_t229 - _t230 + 2))) {
-            const double _t231 = chi_gamma*phi;
-            const double _t232 = fabs(_t231);
-            const double _t234 = _t232*b;
-            const double _t233 = _t231*y;
-            const double _t235 = -_t233 + _t234;
-            const double _t236 = 1 - _t233;
-            const double _t237 = chi_gamma*chi_gamma;
-            const double _t238 = phi*phi;
-            const double _t239 = _t235*(-_t233 - _t234 + 2)/(_t237*_t238);
-            const double _t240 = sqrt(_t239 + x*x);
-            *Sigma = brushsym_atan2c_(_t232, _t235*x + _t236*_t239/(_t240 + x), _t236*(1 - _t234) + _t237*_t238*_t240*x);
-        } else {
-            const double _t241 = chi_gamma*phi;
-            const double _t242 = _t241*y;
-            const double _t243 = b*fabs(_t241);
-            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t242 + _t243)*(-_t242 - _t243 + 2)) {
-                const double _t244 = chi_gamma*phi;
-                const double _t245 = fabs(_t244);
-                const double _t247 = _t245*b;
-                const double _t246 = _t244*y;
-                const double _t248 = -_t246 + _t247;
-                const double _t249 = 1 - _t246;
-                const double _t250 = chi_gamma*chi_gamma;
-                const double _t251 = phi*phi;
-                const double _t252 = sqrt(_t248*(-_t246 - _t247 + 2)/(_t250*_t251) + x*x);
-                *Sigma = brushsym_atan2c_(_t245, _t248*x + _t249*(_t252 - x), _t249*(1 - _t247) + _t250*_t251*_t252*x);
+                *Sigma = _t125;
             } else {
-                const double _t253 = chi_gamma*phi;
-                const double _t254 = a - x;
-                const double _t255 = _t253*y;
-                const double _t256 = 1 - _t255;
-                const double _t257 = chi_gamma*chi_gamma*phi*phi;
-                const double _t258 = _t257*(a + x);
-                const double _t259 = sqrt(-_t254*_t258 + _t256*_t256);
-                const double _t260 = 1 - _t255;
-                *Sigma = brushsym_atan2c_(fabs(_t253), _t254*(_t258*x/(_t259 + _t260) + _t260), _t256*_t259 + _t257*a*x);
+                const double _t166 = chi_gamma*phi;
+                const double _t167 = a - x;
+                const double _t168 = _t166*y;
+                const double _t169 = 1 - _t168;
+                const double _t170 = chi_gamma*chi_gamma*phi*phi;
+                const double _t171 = _t170*(a + x);
+                const double _t172 = sqrt(-_t167*_t171 + _t169*_t169);
+                const double _t173 = 1 - _t168;
+                const double _t174 = brushsym_atan2c_(fabs(_t166), _t167*(_t171*x/(_t172 + _t173) + _t173), _t169*_t172 + _t170*a*x);
+                if (s >= _t174) {
+                    const double _t175 = chi_gamma*phi;
+                    const double _t176 = a - x;
+                    const double _t177 = _t175*y;
+                    const double _t178 = 1 - _t177;
+                    const double _t179 = chi_gamma*chi_gamma*phi*phi;
+                    const double _t180 = _t179*(a + x);
+                    const double _t181 = sqrt(-_t176*_t180 + _t178*_t178);
+                    const double _t182 = 1 - _t177;
+                    const double _t183 = brushsym_atan2c_(fabs(_t175), _t176*(_t180*x/(_t181 + _t182) + _t182), _t178*_t181 + _t179*a*x);
+                    const double _t184 = _t183*phi;
+                    const double _t185 = 1 - chi_gamma;
+                    const double _Complex _t186 = brushsym_ediv_(_t184, _t184*_t185);
+                    const double _t187 = (1.0/2.0)*_t184;
+                    const double _t188 = sin(_t187);
+                    const double _t189 = cos(_t187);
+                    const double _t190 = phi*brushsym_sin_over_(_t187, _t188);
+                    const double _t191 = _t185*_t187;
+                    const double _t192 = sin(_t191);
+                    const double _t193 = brushsym_sin_over_(_t191, _t192);
+                    const double _t194 = cos(_t191);
+                    *ux = _t183*(_t184*creal(_t186) + _t190*(-_t188*x - _t189*y) + _t193*(-_t192*sigma_y + _t194*sigma_x));
+                    *uy = _t183*(_t184*cimag(_t186) + _t190*(-_t188*y + _t189*x) + _t193*(_t192*sigma_x + _t194*sigma_y));
+                } else {
+                    const double _t195 = phi*s;
+                    const double _t196 = _t195*chi_gamma;
+                    const double _t197 = cos(_t196);
+                    const double _t198 = sin(_t196);
+                    const double _t199 = (1.0/2.0)*_t196;
+                    const double _t200 = sin(_t199);
+                    const double _t201 = s*brushsym_sin_over_(_t199, _t200);
+                    double _ic0[2] = {NAN, NAN};
+                    ic(_t197*x - _t198*y + _t201*cos(_t199), _t197*y + _t198*x + _t200*_t201, _ic0,
+                       ic_ctx);
+                    if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
+                        *msg = "condition finite values of the callback ic violated";
+                        return BRUSHSYM_E_CALLBACK;
+                    }
+                    const double _t202 = _t195*(1 - chi_gamma);
+                    const double _t203 = cos(_t202);
+                    const double _t204 = sin(_t202);
+                    const double _Complex _t205 = brushsym_ediv_(_t195, _t202);
+                    const double _t206 = (1.0/2.0)*_t195;
+                    const double _t207 = sin(_t206);
+                    const double _t208 = cos(_t206);
+                    const double _t209 = phi*brushsym_sin_over_(_t206, _t207);
+                    const double _t210 = (1.0/2.0)*_t202;
+                    const double _t211 = sin(_t210);
+                    const double _t212 = brushsym_sin_over_(_t210, _t211);
+                    const double _t213 = cos(_t210);
+                    *ux = _ic0[0]*_t203 - _ic0[1]*_t204 + s*(_t195*creal(_t205) + _t209*(-_t207*x - _t208*y) + _t212*(-_t211*sigma_y + _t213*sigma_x));
+                    *uy = _ic0[0]*_t204 + _ic0[1]*_t203 + s*(_t195*cimag(_t205) + _t209*(-_t207*y + _t208*x) + _t212*(_t211*sigma_x + _t213*sigma_y));
+                }
+                *Sigma = _t174;
             }
         }
     }
@@ -2485,66 +2442,53 @@ static void exact_u_steady_ellipse_point_(double x, double y, double sigma_x, do
                                           double phi, double chi_gamma, double a, double b,
                                           double *ux, double *uy, double *Sigma)
 {
+    double _v0 = NAN; /* set by the branches below */
     if (x > 0) {
-        const double _t0 = chi_gamma*phi;
-        const double _t1 = a*a;
-        const double _t2 = -_t1/(b*b) + 1;
-        const double _t3 = _t0*y;
-        const double _t4 = x*x;
-        const double _t5 = chi_gamma*chi_gamma*phi*phi;
-        const double _t6 = 2*_t3 + _t5*(_t1 - _t4 - (y*y));
-        const double _t7 = _t6/(sqrt(-_t2*_t6 + 1) + 1);
-        const double _t8 = _t3 + _t7;
-        const double _t9 = _t1*brushsym_ellipse_depth_(x, y, a, b)/(-_t2*_t8 + 2);
-        const double _t10 = _t5*x;
-        const double _t11 = 1 - _t3;
-        const double _t12 = _t9*(2 - _t8);
-        const double _t13 = sqrt(_t12 + _t4);
-        const double _t14 = brushsym_atan2c_(fabs(_t0), _t10*_t9 + _t11*_t12/(_t13 + x), _t10*_t13 + _t11*(1 - _t7));
-        const double _t15 = _t14*phi;
-        const double _t16 = 1 - chi_gamma;
-        const double _Complex _t17 = brushsym_ediv_(_t15, _t15*_t16);
-        const double _t18 = (1.0/2.0)*_t15;
-        const double _t19 = sin(_t18);
-        const double _t20 = cos(_t18);
-        const double _t21 = phi*brushsym_sinc_(_t18);
-        const double _t22 = _t16*_t18;
-        const double _t23 = brushsym_sinc_(_t22);
-        const double _t24 = cos(_t22);
-        const double _t25 = sin(_t22);
-        *ux = _t14*(_t15*creal(_t17) + _t21*(-_t19*x - _t20*y) + _t23*(_t24*sigma_x - _t25*sigma_y));
-        *uy = _t14*(_t15*cimag(_t17) + _t21*(-_t19*y + _t20*x) + _t23*(_t24*sigma_y + _t25*sigma_x));
-        *Sigma = _t14;
+        const double _t11 = chi_gamma*phi;
+        const double _t12 = a*a;
+        const double _t13 = -_t12/(b*b) + 1;
+        const double _t14 = _t11*y;
+        const double _t15 = x*x;
+        const double _t16 = chi_gamma*chi_gamma*phi*phi;
+        const double _t17 = 2*_t14 + _t16*(_t12 - _t15 - (y*y));
+        const double _t18 = _t17/(sqrt(-_t13*_t17 + 1) + 1);
+        const double _t19 = _t14 + _t18;
+        const double _t20 = _t12*brushsym_ellipse_depth_(x, y, a, b)/(-_t13*_t19 + 2);
+        const double _t21 = _t16*x;
+        const double _t22 = 1 - _t14;
+        const double _t23 = _t20*(2 - _t19);
+        const double _t24 = sqrt(_t15 + _t23);
+        _v0 = brushsym_atan2c_(fabs(_t11), _t20*_t21 + _t22*_t23/(_t24 + x), _t21*_t24 + _t22*(1 - _t18));
     } else {
-        const double _t26 = chi_gamma*phi;
-        const double _t27 = a*a;
-        const double _t28 = -_t27/(b*b) + 1;
-        const double _t29 = _t26*y;
-        const double _t30 = x*x;
-        const double _t31 = chi_gamma*chi_gamma*phi*phi;
-        const double _t32 = 2*_t29 + _t31*(_t27 - _t30 - (y*y));
-        const double _t33 = _t32/(sqrt(-_t28*_t32 + 1) + 1);
-        const double _t34 = _t29 + _t33;
-        const double _t35 = _t27*brushsym_ellipse_depth_(x, y, a, b)/(-_t28*_t34 + 2);
-        const double _t36 = _t31*x;
-        const double _t37 = 1 - _t29;
-        const double _t38 = sqrt(_t30 + _t35*(2 - _t34));
-        const double _t39 = brushsym_atan2c_(fabs(_t26), _t35*_t36 + _t37*(_t38 - x), _t36*_t38 + _t37*(1 - _t33));
-        const double _t40 = _t39*phi;
-        const double _t41 = 1 - chi_gamma;
-        const double _Complex _t42 = brushsym_ediv_(_t40, _t40*_t41);
-        const double _t43 = (1.0/2.0)*_t40;
-        const double _t44 = sin(_t43);
-        const double _t45 = cos(_t43);
-        const double _t46 = phi*brushsym_sinc_(_t43);
-        const double _t47 = _t41*_t43;
-        const double _t48 = brushsym_sinc_(_t47);
-        const double _t49 = cos(_t47);
-        const double _t50 = sin(_t47);
-        *ux = _t39*(_t40*creal(_t42) + _t46*(-_t44*x - _t45*y) + _t48*(_t49*sigma_x - _t50*sigma_y));
-        *uy = _t39*(_t40*cimag(_t42) + _t46*(-_t44*y + _t45*x) + _t48*(_t49*sigma_y + _t50*sigma_x));
-        *Sigma = _t39;
+        const double _t25 = chi_gamma*phi;
+        const double _t26 = a*a;
+        const double _t27 = -_t26/(b*b) + 1;
+        const double _t28 = _t25*y;
+        const double _t29 = x*x;
+        const double _t30 = chi_gamma*chi_gamma*phi*phi;
+        const double _t31 = 2*_t28 + _t30*(_t26 - _t29 - (y*y));
+        const double _t32 = _t31/(sqrt(-_t27*_t31 + 1) + 1);
+        const double _t33 = _t28 + _t32;
+        const double _t34 = _t26*brushsym_ellipse_depth_(x, y, a, b)/(-_t27*_t33 + 2);
+        const double _t35 = _t30*x;
+        const double _t36 = 1 - _t28;
+        const double _t37 = sqrt(_t29 + _t34*(2 - _t33));
+        _v0 = brushsym_atan2c_(fabs(_t25), _t34*_t35 + _t36*(_t37 - x), _t35*_t37 + _t36*(1 - _t32));
     }
+    const double _t0 = _v0*phi;
+    const double _t1 = _t0*(1 - chi_gamma);
+    const double _Complex _t2 = brushsym_ediv_(_t0, _t1);
+    const double _t3 = (1.0/2.0)*_t0;
+    const double _t4 = sin(_t3);
+    const double _t5 = cos(_t3);
+    const double _t6 = phi*brushsym_sin_over_(_t3, _t4);
+    const double _t7 = (1.0/2.0)*_t1;
+    const double _t8 = sin(_t7);
+    const double _t9 = brushsym_sin_over_(_t7, _t8);
+    const double _t10 = cos(_t7);
+    *ux = _v0*(_t0*creal(_t2) + _t6*(-_t4*x - _t5*y) + _t9*(_t10*sigma_x - _t8*sigma_y));
+    *uy = _v0*(_t0*cimag(_t2) + _t6*(-_t4*y + _t5*x) + _t9*(_t10*sigma_y + _t8*sigma_x));
+    *Sigma = _v0;
 }
 
 /* exact_u_steady_ellipse: the message of each test of exact_u_steady_ellipse_tests0_, in order */
@@ -2683,123 +2627,80 @@ static void exact_u_steady_rectangle_point_(double x, double y, double sigma_x, 
                                             double phi, double chi_gamma, double a, double b,
                                             double *ux, double *uy, double *Sigma)
 {
+    double _v0 = NAN; /* set by the branches below */
     const double _t0 = chi_gamma*phi;
-    const double _t1 = _t0*y;
-    const double _t2 = b*fabs(_t0);
-    if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > (_t1 + _t2)*(-_t1 + _t2 + 2))) {
-        const double _t3 = chi_gamma*phi;
-        const double _t4 = fabs(_t3);
-        const double _t6 = _t4*b;
-        const double _t5 = _t3*y;
-        const double _t7 = _t5 + _t6;
-        const double _t8 = chi_gamma*chi_gamma;
-        const double _t9 = 1.0/_t8;
-        const double _t10 = phi*phi;
-        const double _t11 = 1.0/_t10;
-        const double _t12 = 1 - _t5;
-        const double _t13 = -_t5 + _t6 + 2;
-        const double _t14 = sqrt(-_t11*_t13*_t7*_t9 + x*x);
-        const double _t15 = brushsym_atan2c_(_t4, _t11*_t12*_t13*_t7*_t9/(_t14 - x) - _t7*x, -_t10*_t14*_t8*x + _t12*(_t6 + 1));
-        const double _t16 = _t15*phi;
-        const double _t17 = 1 - chi_gamma;
-        const double _Complex _t18 = brushsym_ediv_(_t16, _t16*_t17);
-        const double _t19 = (1.0/2.0)*_t16;
-        const double _t20 = sin(_t19);
-        const double _t21 = cos(_t19);
-        const double _t22 = phi*brushsym_sinc_(_t19);
-        const double _t23 = _t17*_t19;
-        const double _t24 = brushsym_sinc_(_t23);
-        const double _t25 = cos(_t23);
-        const double _t26 = sin(_t23);
-        *ux = _t15*(_t16*creal(_t18) + _t22*(-_t20*x - _t21*y) + _t24*(_t25*sigma_x - _t26*sigma_y));
-        *uy = _t15*(_t16*cimag(_t18) + _t22*(-_t20*y + _t21*x) + _t24*(_t25*sigma_y + _t26*sigma_x));
-        *Sigma = _t15;
+    const double _t1 = fabs(_t0);
+    if ((x < 0) && (chi_gamma*chi_gamma*phi*phi*x*x > _t1*(b + y*brushsym_sign_(_t0))*(-_t0*y + _t1*b + 2))) {
+        const double _t13 = chi_gamma*phi;
+        const double _t14 = fabs(_t13);
+        const double _t15 = b + y*brushsym_sign_(_t13);
+        const double _t16 = _t14*_t15;
+        const double _t17 = chi_gamma*chi_gamma;
+        const double _t18 = 1.0/_t17;
+        const double _t19 = phi*phi;
+        const double _t20 = 1.0/_t19;
+        const double _t21 = _t13*y;
+        const double _t22 = 1 - _t21;
+        const double _t23 = _t14*b;
+        const double _t24 = -_t21 + _t23 + 2;
+        const double _t25 = sqrt(-_t16*_t18*_t20*_t24 + x*x);
+        _v0 = brushsym_atan2c_(_t14, _t14*_t15*_t18*_t20*_t22*_t24/(_t25 - x) - _t16*x, -_t17*_t19*_t25*x + _t22*(_t23 + 1));
     } else {
-        const double _t27 = chi_gamma*phi;
-        const double _t28 = _t27*y;
-        const double _t29 = b*fabs(_t27);
-        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t28 + _t29)*(-_t28 - _t29 + 2))) {
-            const double _t30 = chi_gamma*phi;
-            const double _t31 = fabs(_t30);
-            const double _t33 = _t31*b;
-            const double _t32 = _t30*y;
-            const double _t34 = -_t32 + _t33;
-            const double _t35 = 1 - _t32;
-            const double _t36 = chi_gamma*chi_gamma;
-            const double _t37 = phi*phi;
-            const double _t38 = _t34*(-_t32 - _t33 + 2)/(_t36*_t37);
-            const double _t39 = sqrt(_t38 + x*x);
-            const double _t40 = brushsym_atan2c_(_t31, _t34*x + _t35*_t38/(_t39 + x), _t35*(1 - _t33) + _t36*_t37*_t39*x);
-            const double _t41 = _t40*phi;
-            const double _t42 = 1 - chi_gamma;
-            const double _Complex _t43 = brushsym_ediv_(_t41, _t41*_t42);
-            const double _t44 = (1.0/2.0)*_t41;
-            const double _t45 = sin(_t44);
-            const double _t46 = cos(_t44);
-            const double _t47 = phi*brushsym_sinc_(_t44);
-            const double _t48 = _t42*_t44;
-            const double _t49 = brushsym_sinc_(_t48);
-            const double _t50 = cos(_t48);
-            const double _t51 = sin(_t48);
-            *ux = _t40*(_t41*creal(_t43) + _t47*(-_t45*x - _t46*y) + _t49*(_t50*sigma_x - _t51*sigma_y));
-            *uy = _t40*(_t41*cimag(_t43) + _t47*(-_t45*y + _t46*x) + _t49*(_t50*sigma_y + _t51*sigma_x));
-            *Sigma = _t40;
+        const double _t26 = chi_gamma*phi;
+        const double _t27 = fabs(_t26);
+        if ((x > 0) && (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t27*(b - y*brushsym_sign_(_t26))*(-_t26*y - _t27*b + 2))) {
+            const double _t28 = chi_gamma*phi;
+            const double _t29 = fabs(_t28);
+            const double _t30 = _t29*(b - y*brushsym_sign_(_t28));
+            const double _t31 = _t28*y;
+            const double _t32 = 1 - _t31;
+            const double _t33 = chi_gamma*chi_gamma;
+            const double _t34 = phi*phi;
+            const double _t35 = _t29*b;
+            const double _t36 = _t30*(-_t31 - _t35 + 2)/(_t33*_t34);
+            const double _t37 = sqrt(_t36 + x*x);
+            _v0 = brushsym_atan2c_(_t29, _t30*x + _t32*_t36/(_t37 + x), _t32*(1 - _t35) + _t33*_t34*_t37*x);
         } else {
-            const double _t52 = chi_gamma*phi;
-            const double _t53 = _t52*y;
-            const double _t54 = b*fabs(_t52);
-            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t53 + _t54)*(-_t53 - _t54 + 2)) {
-                const double _t55 = chi_gamma*phi;
-                const double _t56 = fabs(_t55);
-                const double _t58 = _t56*b;
-                const double _t57 = _t55*y;
-                const double _t59 = -_t57 + _t58;
-                const double _t60 = 1 - _t57;
-                const double _t61 = chi_gamma*chi_gamma;
-                const double _t62 = phi*phi;
-                const double _t63 = sqrt(_t59*(-_t57 - _t58 + 2)/(_t61*_t62) + x*x);
-                const double _t64 = brushsym_atan2c_(_t56, _t59*x + _t60*(_t63 - x), _t60*(1 - _t58) + _t61*_t62*_t63*x);
-                const double _t65 = _t64*phi;
-                const double _t66 = 1 - chi_gamma;
-                const double _Complex _t67 = brushsym_ediv_(_t65, _t65*_t66);
-                const double _t68 = (1.0/2.0)*_t65;
-                const double _t69 = sin(_t68);
-                const double _t70 = cos(_t68);
-                const double _t71 = phi*brushsym_sinc_(_t68);
-                const double _t72 = _t66*_t68;
-                const double _t73 = brushsym_sinc_(_t72);
-                const double _t74 = cos(_t72);
-                const double _t75 = sin(_t72);
-                *ux = _t64*(_t65*creal(_t67) + _t71*(-_t69*x - _t70*y) + _t73*(_t74*sigma_x - _t75*sigma_y));
-                *uy = _t64*(_t65*cimag(_t67) + _t71*(-_t69*y + _t70*x) + _t73*(_t74*sigma_y + _t75*sigma_x));
-                *Sigma = _t64;
+            const double _t38 = chi_gamma*phi;
+            const double _t39 = fabs(_t38);
+            if (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t39*(b - y*brushsym_sign_(_t38))*(-_t38*y - _t39*b + 2)) {
+                const double _t40 = chi_gamma*phi;
+                const double _t41 = fabs(_t40);
+                const double _t42 = _t41*(b - y*brushsym_sign_(_t40));
+                const double _t43 = _t40*y;
+                const double _t44 = 1 - _t43;
+                const double _t45 = chi_gamma*chi_gamma;
+                const double _t46 = phi*phi;
+                const double _t47 = _t41*b;
+                const double _t48 = sqrt(_t42*(-_t43 - _t47 + 2)/(_t45*_t46) + x*x);
+                _v0 = brushsym_atan2c_(_t41, _t42*x + _t44*(_t48 - x), _t44*(1 - _t47) + _t45*_t46*_t48*x);
             } else {
-                const double _t76 = chi_gamma*phi;
-                const double _t77 = a - x;
-                const double _t78 = _t76*y;
-                const double _t79 = 1 - _t78;
-                const double _t80 = chi_gamma*chi_gamma*phi*phi;
-                const double _t81 = _t80*(a + x);
-                const double _t82 = sqrt(-_t77*_t81 + _t79*_t79);
-                const double _t83 = 1 - _t78;
-                const double _t84 = brushsym_atan2c_(fabs(_t76), _t77*(_t81*x/(_t82 + _t83) + _t83), _t79*_t82 + _t80*a*x);
-                const double _t85 = _t84*phi;
-                const double _t86 = 1 - chi_gamma;
-                const double _Complex _t87 = brushsym_ediv_(_t85, _t85*_t86);
-                const double _t88 = (1.0/2.0)*_t85;
-                const double _t89 = sin(_t88);
-                const double _t90 = cos(_t88);
-                const double _t91 = phi*brushsym_sinc_(_t88);
-                const double _t92 = _t86*_t88;
-                const double _t93 = brushsym_sinc_(_t92);
-                const double _t94 = cos(_t92);
-                const double _t95 = sin(_t92);
-                *ux = _t84*(_t85*creal(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y));
-                *uy = _t84*(_t85*cimag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x));
-                *Sigma = _t84;
+                const double _t49 = chi_gamma*phi;
+                const double _t50 = a - x;
+                const double _t51 = _t49*y;
+                const double _t52 = 1 - _t51;
+                const double _t53 = chi_gamma*chi_gamma*phi*phi;
+                const double _t54 = _t53*(a + x);
+                const double _t55 = sqrt(-_t50*_t54 + _t52*_t52);
+                const double _t56 = 1 - _t51;
+                _v0 = brushsym_atan2c_(fabs(_t49), _t50*(_t54*x/(_t55 + _t56) + _t56), _t52*_t55 + _t53*a*x);
             }
         }
     }
+    const double _t2 = _v0*phi;
+    const double _t3 = _t2*(1 - chi_gamma);
+    const double _Complex _t4 = brushsym_ediv_(_t2, _t3);
+    const double _t5 = (1.0/2.0)*_t2;
+    const double _t6 = sin(_t5);
+    const double _t7 = cos(_t5);
+    const double _t8 = phi*brushsym_sin_over_(_t5, _t6);
+    const double _t9 = (1.0/2.0)*_t3;
+    const double _t10 = sin(_t9);
+    const double _t11 = brushsym_sin_over_(_t9, _t10);
+    const double _t12 = cos(_t9);
+    *ux = _v0*(_t11*(-_t10*sigma_y + _t12*sigma_x) + _t2*creal(_t4) + _t8*(-_t6*x - _t7*y));
+    *uy = _v0*(_t11*(_t10*sigma_x + _t12*sigma_y) + _t2*cimag(_t4) + _t8*(-_t6*y + _t7*x));
+    *Sigma = _v0;
 }
 
 /* exact_u_steady_rectangle: the message of each test of exact_u_steady_rectangle_tests0_, in order */
@@ -3003,6 +2904,626 @@ int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, con
         if (!isfinite(gamma_S[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
                                   "condition finite output gamma_S (sliding-edge function, N/m^2) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* sliding_u_combined */
+/* ------------------------------------------------------------------------ */
+
+/* a > 0 (semilength of the patch), Eq. (49) */
+static int sliding_u_combined_check0_(double a)
+{
+    return a > 0;
+}
+
+/* k > 0 (bristle stiffness), Eq. (8) */
+static int sliding_u_combined_check1_(double k)
+{
+    return k > 0;
+}
+
+/* mu > 0 (friction coefficient), Eq. (4) */
+static int sliding_u_combined_check2_(double mu)
+{
+    return mu > 0;
+}
+
+/* q_z^* > 0 (maximum pressure), Eq. (49) */
+static int sliding_u_combined_check3_(double qz_star)
+{
+    return qz_star > 0;
+}
+
+/* 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) */
+static int sliding_u_combined_check4_(double xi, double a)
+{
+    return (xi >= 0) && (xi <= 2.000000000002*a);
+}
+
+/* s >= 0 (travelled distance), Eq. (41) */
+static int sliding_u_combined_check5_(double s)
+{
+    return s >= 0;
+}
+
+/* subcritical spin |phi| < phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.6-B.7), Eq. (52) */
+static int sliding_u_combined_check6_(double phi, double a, double k, double mu, double qz_star)
+{
+    return fabs(phi) < 2*mu*qz_star/(a*a*k);
+}
+
+/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+static int sliding_u_combined_check7_(double xi, double s, double a, double k, double mu,
+                                      double qz_star, brushsym_callback1 ic, void *ic_ctx,
+                                      const char **msg)
+{
+    const double _t0 = brushsym_max_(0, -s + xi);
+    double _ic0[1] = {NAN};
+    ic(_t0, _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t1 = mu*qz_star;
+    if (!(k*fabs(_ic0[0]) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1)) {
+        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative) violated, Eq. (48)";
+        return BRUSHSYM_E_CONDITION;
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_combined at one point */
+static int sliding_u_combined_point_(double xi, double s, double sigma_y, double phi, double a,
+                                     double k, double mu, double qz_star, brushsym_callback1 ic,
+                                     void *ic_ctx, double *uy, const char **msg)
+{
+    const double _t2 = -xi;
+    double _ic0[1] = {NAN};
+    ic(brushsym_max_(0, -_t2 - s), _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t3 = 2*a;
+    const double _t4 = xi*(_t2 + _t3);
+    const double _t5 = _t4*mu*qz_star/(a*a);
+    const double _t6 = (1.0/2.0)*phi;
+    if (((s > xi) && (_t5 >= k*fabs(_t4*_t6 + sigma_y*xi))) || ((s <= xi) && (_t5 >= k*fabs(_ic0[0] + _t6*s*(_t3 + s - 2*xi) + s*sigma_y)))) {
+        if (s > xi) {
+            *uy = (1.0/2.0)*phi*xi*(2*a - xi) + sigma_y*xi;
+        } else {
+            *uy = _ic0[0] + (1.0/2.0)*phi*s*(2*a + s - 2*xi) + s*sigma_y;
+        }
+    } else {
+        const double _t7 = 2*a;
+        const double _t8 = (1.0/2.0)*phi;
+        if (((s > xi) && (_t8*xi*(_t7 - xi) + sigma_y*xi > 0)) || ((s <= xi) && (_ic0[0] + _t8*s*(_t7 + s - 2*xi) + s*sigma_y > 0))) {
+            *uy = mu*qz_star*xi*(2*a - xi)/(a*a*k);
+        } else {
+            *uy = -mu*qz_star*xi*(2*a - xi)/(a*a*k);
+        }
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_combined: the message of each test of sliding_u_combined_tests0_, in order */
+static const char *const sliding_u_combined_tests0_message[] = {
+    "condition xi finite violated",
+    "condition s finite violated",
+    "condition sigma_y finite violated",
+    "condition phi finite violated",
+    "condition a finite violated",
+    "condition k finite violated",
+    "condition mu finite violated",
+    "condition qz_star finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (49)",
+    "condition k > 0 (bristle stiffness) violated, Eq. (8)",
+    "condition mu > 0 (friction coefficient) violated, Eq. (4)",
+    "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch, to 1e-12) violated, Eq. (49)",
+    "condition s >= 0 (travelled distance) violated, Eq. (41)",
+    "condition subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7) violated, Eq. (52)"
+};
+
+/* sliding_u_combined at one point, every argument finite and 7 conditions calling no callback:
+   the number (1-based) of the first failing test, or 0 */
+static int sliding_u_combined_tests0_(double xi, double s, double sigma_y, double phi, double a,
+                                      double k, double mu, double qz_star)
+{
+    if (!isfinite(xi))
+        return 1;
+    if (!isfinite(s))
+        return 2;
+    if (!isfinite(sigma_y))
+        return 3;
+    if (!isfinite(phi))
+        return 4;
+    if (!isfinite(a))
+        return 5;
+    if (!isfinite(k))
+        return 6;
+    if (!isfinite(mu))
+        return 7;
+    if (!isfinite(qz_star))
+        return 8;
+    if (!sliding_u_combined_check0_(a))
+        return 9;
+    if (!sliding_u_combined_check1_(k))
+        return 10;
+    if (!sliding_u_combined_check2_(mu))
+        return 11;
+    if (!sliding_u_combined_check3_(qz_star))
+        return 12;
+    if (!sliding_u_combined_check4_(xi, a))
+        return 13;
+    if (!sliding_u_combined_check5_(s))
+        return 14;
+    if (!sliding_u_combined_check6_(phi, a, k, mu, qz_star))
+        return 15;
+    return 0;
+}
+
+/* sliding_u_combined: see brushsym_numeric.h */
+int brushsym_sliding_u_combined(size_t n, const double *xi, const double *s, const double *sigma_y,
+                                const double *phi, const double *a, const double *k,
+                                const double *mu, const double *qz_star, brushsym_callback1 ic,
+                                void *ic_ctx, double *uy, brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    int rc;
+    const char *msg = "";
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!xi || !s || !sigma_y || !phi || !a || !k || !mu || !qz_star || !uy))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    if (!ic)
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for the callback ic");
+    /* every argument finite and 7 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = sliding_u_combined_tests0_(xi[i], s[i], sigma_y[i], phi[i], a[i], k[i],
+                                                 mu[i], qz_star[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 8 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              sliding_u_combined_tests0_message[bad - 1]);
+    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_combined_check7_(xi[i], s[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx,
+                                        &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+    }
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_combined_point_(xi[i], s[i], sigma_y[i], phi[i], a[i], k[i], mu[i],
+                                       qz_star[i], ic, ic_ctx, &uy[i], &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+        if (!isfinite(uy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output uy (lateral deflection u_y, m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* sliding_u_lateral */
+/* ------------------------------------------------------------------------ */
+
+/* a > 0 (semilength of the patch), Eq. (49) */
+static int sliding_u_lateral_check0_(double a)
+{
+    return a > 0;
+}
+
+/* k > 0 (bristle stiffness), Eq. (8) */
+static int sliding_u_lateral_check1_(double k)
+{
+    return k > 0;
+}
+
+/* mu > 0 (friction coefficient), Eq. (4) */
+static int sliding_u_lateral_check2_(double mu)
+{
+    return mu > 0;
+}
+
+/* q_z^* > 0 (maximum pressure), Eq. (49) */
+static int sliding_u_lateral_check3_(double qz_star)
+{
+    return qz_star > 0;
+}
+
+/* 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) */
+static int sliding_u_lateral_check4_(double xi, double a)
+{
+    return (xi >= 0) && (xi <= 2.000000000002*a);
+}
+
+/* s >= 0 (travelled distance), Eq. (41) */
+static int sliding_u_lateral_check5_(double s)
+{
+    return s >= 0;
+}
+
+/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+static int sliding_u_lateral_check6_(double xi, double s, double a, double k, double mu,
+                                     double qz_star, brushsym_callback1 ic, void *ic_ctx,
+                                     const char **msg)
+{
+    const double _t0 = brushsym_max_(0, -s + xi);
+    double _ic0[1] = {NAN};
+    ic(_t0, _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t1 = mu*qz_star;
+    if (!(k*fabs(_ic0[0]) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1)) {
+        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative) violated, Eq. (48)";
+        return BRUSHSYM_E_CONDITION;
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_lateral at one point */
+static int sliding_u_lateral_point_(double xi, double s, double sigma_y, double a, double k,
+                                    double mu, double qz_star, brushsym_callback1 ic, void *ic_ctx,
+                                    double *uy, const char **msg)
+{
+    const double _t2 = -xi;
+    double _ic0[1] = {NAN};
+    ic(brushsym_max_(0, -_t2 - s), _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t3 = mu*qz_star*xi*(_t2 + 2*a)/(a*a);
+    if (((s > xi) && (k*fabs(sigma_y*xi) <= _t3)) || ((s <= xi) && (_t3 >= k*fabs(_ic0[0] + s*sigma_y)))) {
+        if (s > xi) {
+            *uy = sigma_y*xi;
+        } else {
+            *uy = _ic0[0] + s*sigma_y;
+        }
+    } else {
+        if (((s > xi) && (sigma_y*xi > 0)) || ((s <= xi) && (_ic0[0] + s*sigma_y > 0))) {
+            *uy = mu*qz_star*xi*(2*a - xi)/(a*a*k);
+        } else {
+            *uy = -mu*qz_star*xi*(2*a - xi)/(a*a*k);
+        }
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_lateral: the message of each test of sliding_u_lateral_tests0_, in order */
+static const char *const sliding_u_lateral_tests0_message[] = {
+    "condition xi finite violated",
+    "condition s finite violated",
+    "condition sigma_y finite violated",
+    "condition a finite violated",
+    "condition k finite violated",
+    "condition mu finite violated",
+    "condition qz_star finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (49)",
+    "condition k > 0 (bristle stiffness) violated, Eq. (8)",
+    "condition mu > 0 (friction coefficient) violated, Eq. (4)",
+    "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch, to 1e-12) violated, Eq. (49)",
+    "condition s >= 0 (travelled distance) violated, Eq. (41)"
+};
+
+/* sliding_u_lateral at one point, every argument finite and 6 conditions calling no callback:
+   the number (1-based) of the first failing test, or 0 */
+static int sliding_u_lateral_tests0_(double xi, double s, double sigma_y, double a, double k,
+                                     double mu, double qz_star)
+{
+    if (!isfinite(xi))
+        return 1;
+    if (!isfinite(s))
+        return 2;
+    if (!isfinite(sigma_y))
+        return 3;
+    if (!isfinite(a))
+        return 4;
+    if (!isfinite(k))
+        return 5;
+    if (!isfinite(mu))
+        return 6;
+    if (!isfinite(qz_star))
+        return 7;
+    if (!sliding_u_lateral_check0_(a))
+        return 8;
+    if (!sliding_u_lateral_check1_(k))
+        return 9;
+    if (!sliding_u_lateral_check2_(mu))
+        return 10;
+    if (!sliding_u_lateral_check3_(qz_star))
+        return 11;
+    if (!sliding_u_lateral_check4_(xi, a))
+        return 12;
+    if (!sliding_u_lateral_check5_(s))
+        return 13;
+    return 0;
+}
+
+/* sliding_u_lateral: see brushsym_numeric.h */
+int brushsym_sliding_u_lateral(size_t n, const double *xi, const double *s, const double *sigma_y,
+                               const double *a, const double *k, const double *mu,
+                               const double *qz_star, brushsym_callback1 ic, void *ic_ctx,
+                               double *uy, brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    int rc;
+    const char *msg = "";
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!xi || !s || !sigma_y || !a || !k || !mu || !qz_star || !uy))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    if (!ic)
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for the callback ic");
+    /* every argument finite and 6 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = sliding_u_lateral_tests0_(xi[i], s[i], sigma_y[i], a[i], k[i], mu[i],
+                                                qz_star[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 7 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              sliding_u_lateral_tests0_message[bad - 1]);
+    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_lateral_check6_(xi[i], s[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx,
+                                       &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+    }
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_lateral_point_(xi[i], s[i], sigma_y[i], a[i], k[i], mu[i], qz_star[i], ic,
+                                      ic_ctx, &uy[i], &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+        if (!isfinite(uy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output uy (lateral deflection u_y, m) violated");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* sliding_u_spin */
+/* ------------------------------------------------------------------------ */
+
+/* a > 0 (semilength of the patch), Eq. (49) */
+static int sliding_u_spin_check0_(double a)
+{
+    return a > 0;
+}
+
+/* k > 0 (bristle stiffness), Eq. (8) */
+static int sliding_u_spin_check1_(double k)
+{
+    return k > 0;
+}
+
+/* mu > 0 (friction coefficient), Eq. (4) */
+static int sliding_u_spin_check2_(double mu)
+{
+    return mu > 0;
+}
+
+/* q_z^* > 0 (maximum pressure), Eq. (49) */
+static int sliding_u_spin_check3_(double qz_star)
+{
+    return qz_star > 0;
+}
+
+/* 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) */
+static int sliding_u_spin_check4_(double xi, double a)
+{
+    return (xi >= 0) && (xi <= 2.000000000002*a);
+}
+
+/* s >= 0 (travelled distance), Eq. (41) */
+static int sliding_u_spin_check5_(double s)
+{
+    return s >= 0;
+}
+
+/* non-supercritical spin |phi| <= phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.3-B.5), Eq. (50) */
+static int sliding_u_spin_check6_(double phi, double a, double k, double mu, double qz_star)
+{
+    return fabs(phi) <= 2.000000000002*mu*qz_star/(a*a*k);
+}
+
+/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+static int sliding_u_spin_check7_(double xi, double s, double a, double k, double mu,
+                                  double qz_star, brushsym_callback1 ic, void *ic_ctx,
+                                  const char **msg)
+{
+    const double _t0 = brushsym_max_(0, -s + xi);
+    double _ic0[1] = {NAN};
+    ic(_t0, _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t1 = mu*qz_star;
+    if (!(k*fabs(_ic0[0]) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1)) {
+        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative) violated, Eq. (48)";
+        return BRUSHSYM_E_CONDITION;
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_spin at one point */
+static int sliding_u_spin_point_(double xi, double s, double phi, double a, double k, double mu,
+                                 double qz_star, brushsym_callback1 ic, void *ic_ctx, double *uy,
+                                 const char **msg)
+{
+    const double _t2 = -xi;
+    double _ic0[1] = {NAN};
+    ic(brushsym_max_(0, -_t2 - s), _ic0, ic_ctx);
+    if (!(isfinite(_ic0[0]))) {
+        *msg = "condition finite values of the callback ic violated";
+        return BRUSHSYM_E_CALLBACK;
+    }
+    const double _t3 = 2*a;
+    const double _t4 = _t2 + _t3;
+    const double _t5 = _t4*xi;
+    const double _t6 = 2*xi;
+    const double _t7 = mu*qz_star/(a*a);
+    if (((s > xi) && (k*fabs(_t5*phi) <= _t4*_t6*_t7)) || ((s <= xi) && (_t5*_t7 >= k*fabs(_ic0[0] + (1.0/2.0)*phi*s*(_t3 - _t6 + s))))) {
+        if (s > xi) {
+            *uy = (1.0/2.0)*phi*xi*(2*a - xi);
+        } else {
+            *uy = _ic0[0] + (1.0/2.0)*phi*s*(2*a + s - 2*xi);
+        }
+    } else {
+        const double _t8 = 2*a;
+        if (((s > xi) && (phi*xi*(_t8 - xi) > 0)) || ((s <= xi) && (_ic0[0] + (1.0/2.0)*phi*s*(_t8 + s - 2*xi) > 0))) {
+            *uy = mu*qz_star*xi*(2*a - xi)/(a*a*k);
+        } else {
+            *uy = -mu*qz_star*xi*(2*a - xi)/(a*a*k);
+        }
+    }
+    return BRUSHSYM_OK;
+}
+
+/* sliding_u_spin: the message of each test of sliding_u_spin_tests0_, in order */
+static const char *const sliding_u_spin_tests0_message[] = {
+    "condition xi finite violated",
+    "condition s finite violated",
+    "condition phi finite violated",
+    "condition a finite violated",
+    "condition k finite violated",
+    "condition mu finite violated",
+    "condition qz_star finite violated",
+    "condition a > 0 (semilength of the patch) violated, Eq. (49)",
+    "condition k > 0 (bristle stiffness) violated, Eq. (8)",
+    "condition mu > 0 (friction coefficient) violated, Eq. (4)",
+    "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch, to 1e-12) violated, Eq. (49)",
+    "condition s >= 0 (travelled distance) violated, Eq. (41)",
+    "condition non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5) violated, Eq. (50)"
+};
+
+/* sliding_u_spin at one point, every argument finite and 7 conditions calling no callback: the
+   number (1-based) of the first failing test, or 0 */
+static int sliding_u_spin_tests0_(double xi, double s, double phi, double a, double k, double mu,
+                                  double qz_star)
+{
+    if (!isfinite(xi))
+        return 1;
+    if (!isfinite(s))
+        return 2;
+    if (!isfinite(phi))
+        return 3;
+    if (!isfinite(a))
+        return 4;
+    if (!isfinite(k))
+        return 5;
+    if (!isfinite(mu))
+        return 6;
+    if (!isfinite(qz_star))
+        return 7;
+    if (!sliding_u_spin_check0_(a))
+        return 8;
+    if (!sliding_u_spin_check1_(k))
+        return 9;
+    if (!sliding_u_spin_check2_(mu))
+        return 10;
+    if (!sliding_u_spin_check3_(qz_star))
+        return 11;
+    if (!sliding_u_spin_check4_(xi, a))
+        return 12;
+    if (!sliding_u_spin_check5_(s))
+        return 13;
+    if (!sliding_u_spin_check6_(phi, a, k, mu, qz_star))
+        return 14;
+    return 0;
+}
+
+/* sliding_u_spin: see brushsym_numeric.h */
+int brushsym_sliding_u_spin(size_t n, const double *xi, const double *s, const double *phi,
+                            const double *a, const double *k, const double *mu,
+                            const double *qz_star, brushsym_callback1 ic, void *ic_ctx, double *uy,
+                            brushsym_error *err)
+{
+    size_t i;
+    size_t at = 0;
+    int bad;
+    int rc;
+    const char *msg = "";
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!xi || !s || !phi || !a || !k || !mu || !qz_star || !uy))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    if (!ic)
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for the callback ic");
+    /* every argument finite and 7 conditions calling no callback, in this order, in one pass:
+       the first test failing at some point (the least of the first failing tests of the
+       points), at the first point where it fails */
+    bad = 0;
+    for (i = 0; i < n; ++i) {
+        const int t = sliding_u_spin_tests0_(xi[i], s[i], phi[i], a[i], k[i], mu[i], qz_star[i]);
+        if (t && (!bad || t < bad)) {
+            bad = t;
+            at = i;
+            if (t == 1)
+                break;
+        }
+    }
+    if (bad)
+        return brushsym_fail_(err, bad <= 7 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
+                              sliding_u_spin_tests0_message[bad - 1]);
+    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_spin_check7_(xi[i], s[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx, &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+    }
+    /* outputs */
+    for (i = 0; i < n; ++i) {
+        rc = sliding_u_spin_point_(xi[i], s[i], phi[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx,
+                                   &uy[i], &msg);
+        if (rc)
+            return brushsym_fail_(err, rc, i, msg);
+        if (!isfinite(uy[i]))
+            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                  "condition finite output uy (lateral deflection u_y, m) violated");
     }
     return BRUSHSYM_OK;
 }

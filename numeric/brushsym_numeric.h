@@ -16,6 +16,9 @@
  *   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
  *   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
+ *   sliding_u_combined: sliding.combined_global (brushsym.derivations.sect4_2_sliding)
+ *   sliding_u_lateral: sliding.lateral_global (brushsym.derivations.sect4_2_sliding)
+ *   sliding_u_spin: sliding.spin_global (brushsym.derivations.sect4_2_sliding)
  */
 
 #ifndef BRUSHSYM_NUMERIC_H
@@ -48,11 +51,37 @@ typedef struct brushsym_error {
 const char *brushsym_strerror(int code);
 
 /**
+ * A user function of 1 parameter, writing its results to out[] (as many as the kernel
+ * documents; out[] holds NaN on entry, and every value must be written and finite); ctx is the
+ * user pointer given with it.
+ */
+typedef void (*brushsym_callback1)(double p0, double *out, void *ctx);
+
+/**
  * A user function of 2 parameters, writing its results to out[] (as many as the kernel
  * documents; out[] holds NaN on entry, and every value must be written and finite); ctx is the
  * user pointer given with it.
  */
 typedef void (*brushsym_callback2)(double p0, double p1, double *out, void *ctx);
+
+/**
+ * A function of one parameter tabulated on the uniform grid x0 + i dx, i = 0, ..., n - 1
+ * (n >= 2, dx > 0), for brushsym_table1_eval.
+ */
+typedef struct brushsym_table1 {
+    double x0;            /**< first node */
+    double dx;            /**< spacing of the nodes (> 0) */
+    size_t n;             /**< number of nodes (>= 2) */
+    const double *values; /**< [n] values at the nodes */
+} brushsym_table1;
+
+/**
+ * A brushsym_callback1 interpolating the table ctx (a const brushsym_table1 *) linearly: out[0]
+ * = the interpolated value at p0. Outside [x0, x0 + (n - 1) dx] (to 1e-12 of its length), for
+ * a malformed table or a NULL ctx it leaves out[0] = NaN, which the kernel reports as
+ * BRUSHSYM_E_CALLBACK.
+ */
+void brushsym_table1_eval(double p0, double *out, void *ctx);
 
 /**
  * @brief Full-adhesion steady-state forces and moment of the classic theory on the ellipse
@@ -597,6 +626,153 @@ int brushsym_exact_u_steady_rectangle(size_t n, const double *x, const double *y
 int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, const double *qz,
                                const double *k, const double *mu, double *gamma_S,
                                brushsym_error *err);
+
+/**
+ * @brief Lateral bristle deflection u_y of the classic theory with limited friction after a
+ * step to combined lateral slip and spin at s = 0, Eqs. (45), (47), (52), (53), on the thin
+ * tyre with the parabolic pressure (49), starting from the admissible initial condition u_y0
+ * (Eq. 48).
+ *
+ * Generated from claim sliding.combined_global (brushsym.derivations.sect4_2_sliding); same as
+ * the NumPy function brushsym_numeric.sliding_u_combined.
+ *
+ * @param n        number of points (length of every array)
+ * @param xi       [n] distance from the leading edge (Eq. 37) [m]
+ * @param s        [n] travelled distance since the slip step [m]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param phi      [n] spin [1/m]
+ * @param a        [n] semilength of the patch [m]
+ * @param k        [n] bristle stiffness per unit area [N/m^3]
+ * @param mu       [n] friction coefficient [-]
+ * @param qz_star  [n] maximum pressure q_z^* of the parabola (49) [N/m^2]
+ * @param ic       callback: initial lateral deflection u_y0 at distance xi from the leading
+ *                 edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z
+ *                 (Eq. 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing
+ *                 out[0] = U_y0 (out[] holds NaN on entry: a value left unwritten is reported
+ *                 as BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once
+ *                 per point where it is needed: ic(Max(0, -s + xi))
+ * @param ic_ctx   user pointer passed to ic
+ * @param uy       [n] output: lateral deflection u_y [m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - a > 0 (semilength of the patch), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
+ *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
+ *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
+ *  - subcritical spin |phi| < phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.6-B.7), Eq. (52)
+ *    (BRUSHSYM_E_CONDITION);
+ *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq.
+ *    (48) (BRUSHSYM_E_CONDITION);
+ *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_sliding_u_combined(size_t n, const double *xi, const double *s, const double *sigma_y,
+                                const double *phi, const double *a, const double *k,
+                                const double *mu, const double *qz_star, brushsym_callback1 ic,
+                                void *ic_ctx, double *uy, brushsym_error *err);
+
+/**
+ * @brief Lateral bristle deflection u_y of the classic theory with limited friction after a
+ * step to pure lateral slip at s = 0, Eqs. (45)-(47), (44), (46), on the thin tyre with the
+ * parabolic pressure (49), starting from the admissible initial condition u_y0 (Eq. 48).
+ *
+ * Generated from claim sliding.lateral_global (brushsym.derivations.sect4_2_sliding); same as
+ * the NumPy function brushsym_numeric.sliding_u_lateral.
+ *
+ * @param n        number of points (length of every array)
+ * @param xi       [n] distance from the leading edge (Eq. 37) [m]
+ * @param s        [n] travelled distance since the slip step [m]
+ * @param sigma_y  [n] theoretical lateral slip [-]
+ * @param a        [n] semilength of the patch [m]
+ * @param k        [n] bristle stiffness per unit area [N/m^3]
+ * @param mu       [n] friction coefficient [-]
+ * @param qz_star  [n] maximum pressure q_z^* of the parabola (49) [N/m^2]
+ * @param ic       callback: initial lateral deflection u_y0 at distance xi from the leading
+ *                 edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z
+ *                 (Eq. 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing
+ *                 out[0] = U_y0 (out[] holds NaN on entry: a value left unwritten is reported
+ *                 as BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once
+ *                 per point where it is needed: ic(Max(0, -s + xi))
+ * @param ic_ctx   user pointer passed to ic
+ * @param uy       [n] output: lateral deflection u_y [m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - a > 0 (semilength of the patch), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
+ *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
+ *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
+ *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq.
+ *    (48) (BRUSHSYM_E_CONDITION);
+ *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_sliding_u_lateral(size_t n, const double *xi, const double *s, const double *sigma_y,
+                               const double *a, const double *k, const double *mu,
+                               const double *qz_star, brushsym_callback1 ic, void *ic_ctx,
+                               double *uy, brushsym_error *err);
+
+/**
+ * @brief Lateral bristle deflection u_y of the classic theory with limited friction after a
+ * step to pure spin at s = 0, Eqs. (45), (47), (50), (51), on the thin tyre with the parabolic
+ * pressure (49), starting from the admissible initial condition u_y0 (Eq. 48).
+ *
+ * Generated from claim sliding.spin_global (brushsym.derivations.sect4_2_sliding); same as the
+ * NumPy function brushsym_numeric.sliding_u_spin.
+ *
+ * @param n        number of points (length of every array)
+ * @param xi       [n] distance from the leading edge (Eq. 37) [m]
+ * @param s        [n] travelled distance since the slip step [m]
+ * @param phi      [n] spin [1/m]
+ * @param a        [n] semilength of the patch [m]
+ * @param k        [n] bristle stiffness per unit area [N/m^3]
+ * @param mu       [n] friction coefficient [-]
+ * @param qz_star  [n] maximum pressure q_z^* of the parabola (49) [N/m^2]
+ * @param ic       callback: initial lateral deflection u_y0 at distance xi from the leading
+ *                 edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z
+ *                 (Eq. 48), hence vanish at xi = 0; called as ic(xi, out, ic_ctx), writing
+ *                 out[0] = U_y0 (out[] holds NaN on entry: a value left unwritten is reported
+ *                 as BRUSHSYM_E_CALLBACK); must not be NULL.  Applications, each called once
+ *                 per point where it is needed: ic(Max(0, -s + xi))
+ * @param ic_ctx   user pointer passed to ic
+ * @param uy       [n] output: lateral deflection u_y [m]
+ * @param err      on failure: code, index of the offending point and message (may be NULL)
+ * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror); on failure the
+ *         outputs are unspecified.
+ *
+ * Checked in this order, each over all the points (the first offending point is reported):
+ *  - the array pointers (if n > 0) and the callbacks are not NULL (BRUSHSYM_E_NULL);
+ *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
+ *  - a > 0 (semilength of the patch), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
+ *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
+ *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
+ *  - non-supercritical spin |phi| <= phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.3-B.5), Eq. (50)
+ *    (BRUSHSYM_E_CONDITION);
+ *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq.
+ *    (48) (BRUSHSYM_E_CONDITION);
+ *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
+ *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
+ */
+int brushsym_sliding_u_spin(size_t n, const double *xi, const double *s, const double *phi,
+                            const double *a, const double *k, const double *mu,
+                            const double *qz_star, brushsym_callback1 ic, void *ic_ctx, double *uy,
+                            brushsym_error *err);
 
 /**
  * @brief Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the

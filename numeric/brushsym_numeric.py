@@ -15,6 +15,9 @@
 #   exact_u_steady_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
 #   exact_u_steady_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
 #   sliding_indicator: model.sliding_indicator (brushsym.derivations.sect2_model)
+#   sliding_u_combined: sliding.combined_global (brushsym.derivations.sect4_2_sliding)
+#   sliding_u_lateral: sliding.lateral_global (brushsym.derivations.sect4_2_sliding)
+#   sliding_u_spin: sliding.spin_global (brushsym.derivations.sect4_2_sliding)
 
 
 """NumPy evaluators of the verified closed forms of brushsym.
@@ -38,6 +41,9 @@ Kernels:
 * :func:`exact_u_steady_ellipse` (claim ``exact.ellipse.regular``)
 * :func:`exact_u_steady_rectangle` (claim ``exact.rectangle.regular``)
 * :func:`sliding_indicator` (claim ``model.sliding_indicator``)
+* :func:`sliding_u_combined` (claim ``sliding.combined_global``)
+* :func:`sliding_u_lateral` (claim ``sliding.lateral_global``)
+* :func:`sliding_u_spin` (claim ``sliding.spin_global``)
 """
 
 
@@ -199,9 +205,36 @@ def _call(fn, name, text, labels, argtexts, args, at):
     return out
 
 
+#: points per block of the evaluation of a kernel without callbacks: the temporaries of a
+#: block stay in the processor's cache
+_CHUNK = 16384
+
+
+def _chunked(fn, shape, args):
+    """``fn(shape, *args)`` (the outputs, a tuple of arrays of ``shape``), evaluated on
+    blocks of at most _CHUNK points of the flattened broadcast arguments (0-d arguments
+    stay 0-d); elementwise, so the result is that of one evaluation on every point."""
+    size = 1
+    for d in shape:
+        size *= d
+    if size <= _CHUNK:
+        return fn(shape, *args)
+    flat = [a if a.ndim == 0 else numpy.broadcast_to(a, shape).reshape(-1) for a in args]
+    outs = None
+    for i in range(0, size, _CHUNK):
+        j = min(size, i + _CHUNK)
+        res = fn((j - i,), *[a if a.ndim == 0 else a[i:j] for a in flat])
+        if outs is None:
+            outs = [numpy.empty(size) for _ in res]
+        for o, r in zip(outs, res):
+            o[i:j] = r
+    return tuple(o.reshape(shape) for o in outs)
+
+
 def _take(mask, *values):
     """The ``values`` on the points where ``mask`` holds (scalars stay scalars)."""
-    return [v if v.ndim == 0 else numpy.broadcast_to(v, mask.shape)[mask] for v in values]
+    return [v if v.ndim == 0 else (v if v.shape == mask.shape else numpy.broadcast_to(v, mask.shape))[mask]
+            for v in values]
 
 
 def _fit(v, shape):
@@ -234,12 +267,12 @@ def _finish(shape, texts, outputs, names, inputs):
 # ---------------------------------------------------------------------------
 
 
-def _brushsym_sinc(z):
-    """sin(z)/z, 1 at z = 0 (brushsym.special.Sinc)."""
+def _brushsym_sin_over(z, s):
+    """s/z, 1 at z = 0, with s = sin(z): Sinc(z) from a sine the kernel computes anyway
+    (brushsym.special.Sinc, as lowered by brushsym.codegen.printing.rewrite_sinc)."""
     z = numpy.asarray(z, dtype=numpy.float64)
     nonzero = z != 0
-    zs = numpy.where(nonzero, z, 1.0)
-    return numpy.where(nonzero, numpy.sin(zs) / zs, 1.0)
+    return numpy.where(nonzero, s / numpy.where(nonzero, z, 1.0), 1.0)
 
 
 def _brushsym_atan2c(p, n, d):
@@ -272,18 +305,70 @@ _BRUSHSYM_EDIV_BETA = (
 
 def _brushsym_ediv_series(p, q):
     """Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],
-    Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference)."""
+    Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference),
+    each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):
+    F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v."""
     u, v, s = p * p, q * q, p + q
-    ab = ad = _BRUSHSYM_EDIV_ALPHA[-1]
-    for c in _BRUSHSYM_EDIV_ALPHA[-2::-1]:
-        ab = c + u * ab
-        ad = ab + v * ad
-    bb = bd = bv = _BRUSHSYM_EDIV_BETA[-1]
-    for c in _BRUSHSYM_EDIV_BETA[-2:0:-1]:
-        bb = c + u * bb
-        bd = bb + v * bd
-    for c in _BRUSHSYM_EDIV_BETA[-2::-1]:
-        bv = c + v * bv
+    U, V, w = u * u, v * v, u + v
+    aeb = aed = 6.446950284384474e-26
+    aeb = 1.9572941063391263e-20 + U * aeb
+    aed = aeb + V * aed
+    aeb = 2.8114572543455206e-15 + U * aeb
+    aed = aeb + V * aed
+    aeb = 1.6059043836821613e-10 + U * aeb
+    aed = aeb + V * aed
+    aeb = 2.7557319223985893e-06 + U * aeb
+    aed = aeb + V * aed
+    aeb = 0.008333333333333333 + U * aeb
+    aed = aeb + V * aed
+    aob = aod = -3.868170170630684e-23
+    aob = -8.22063524662433e-18 + U * aob
+    aod = aob + V * aod
+    aob = -7.647163731819816e-13 + U * aob
+    aod = aob + V * aod
+    aob = -2.505210838544172e-08 + U * aob
+    aod = aob + V * aod
+    aob = -0.0001984126984126984 + U * aob
+    aod = aob + V * aod
+    beb = bed = 8.896791392450574e-22
+    beb = 1.5619206968586225e-16 + U * beb
+    bed = beb + V * bed
+    beb = 1.1470745597729725e-11 + U * beb
+    bed = beb + V * bed
+    beb = 2.755731922398589e-07 + U * beb
+    bed = beb + V * bed
+    beb = 0.001388888888888889 + U * beb
+    bed = beb + V * bed
+    bob = bod = -1.6117375710961184e-24
+    bob = -4.110317623312165e-19 + U * bob
+    bod = bob + V * bod
+    bob = -4.779477332387385e-14 + U * bob
+    bod = bob + V * bod
+    bob = -2.08767569878681e-09 + U * bob
+    bod = bob + V * bod
+    bob = -2.48015873015873e-05 + U * bob
+    bod = bob + V * bod
+    aov = -3.868170170630684e-23
+    aov = -8.22063524662433e-18 + V * aov
+    aov = -7.647163731819816e-13 + V * aov
+    aov = -2.505210838544172e-08 + V * aov
+    aov = -0.0001984126984126984 + V * aov
+    aov = -0.16666666666666666 + V * aov
+    bov = -1.6117375710961184e-24
+    bov = -4.110317623312165e-19 + V * bov
+    bov = -4.779477332387385e-14 + V * bov
+    bov = -2.08767569878681e-09 + V * bov
+    bov = -2.48015873015873e-05 + V * bov
+    bov = -0.041666666666666664 + V * bov
+    bev = 8.896791392450574e-22
+    bev = 1.5619206968586225e-16 + V * bev
+    bev = 1.1470745597729725e-11 + V * bev
+    bev = 2.755731922398589e-07 + V * bev
+    bev = 0.001388888888888889 + V * bev
+    bev = 0.5 + V * bev
+    ad = w * (aed + u * aod) + aov
+    bd = w * (bed + u * bod) + bov
+    bv = bev + v * bov
     return s * ad, bv + p * s * bd
 
 
@@ -387,6 +472,9 @@ __all__ = [
     'exact_u_steady_ellipse',
     'exact_u_steady_rectangle',
     'sliding_indicator',
+    'sliding_u_combined',
+    'sliding_u_lateral',
+    'sliding_u_spin',
     'ClassicForcesEllipseResult',
     'ClassicForcesRectangleResult',
     'ClassicUEllipseResult',
@@ -400,6 +488,9 @@ __all__ = [
     'ExactUSteadyEllipseResult',
     'ExactUSteadyRectangleResult',
     'SlidingIndicatorResult',
+    'SlidingUCombinedResult',
+    'SlidingULateralResult',
+    'SlidingUSpinResult',
     'InputError',
     'KERNELS',
 ]
@@ -499,6 +590,27 @@ KERNELS = {
         'claim': 'model.sliding_indicator',
         'module': 'brushsym.derivations.sect2_model',
     },
+    'sliding_u_combined': {
+        'args': ('xi', 's', 'sigma_y', 'phi', 'a', 'k', 'mu', 'qz_star',),
+        'outputs': ('uy',),
+        'callbacks': (('ic', 1, 1),),
+        'claim': 'sliding.combined_global',
+        'module': 'brushsym.derivations.sect4_2_sliding',
+    },
+    'sliding_u_lateral': {
+        'args': ('xi', 's', 'sigma_y', 'a', 'k', 'mu', 'qz_star',),
+        'outputs': ('uy',),
+        'callbacks': (('ic', 1, 1),),
+        'claim': 'sliding.lateral_global',
+        'module': 'brushsym.derivations.sect4_2_sliding',
+    },
+    'sliding_u_spin': {
+        'args': ('xi', 's', 'phi', 'a', 'k', 'mu', 'qz_star',),
+        'outputs': ('uy',),
+        'callbacks': (('ic', 1, 1),),
+        'claim': 'sliding.spin_global',
+        'module': 'brushsym.derivations.sect4_2_sliding',
+    },
 }
 
 
@@ -514,6 +626,16 @@ _classic_forces_ellipse_outputs = (
     'finite output Fy (lateral force, N)',
     'finite output Mz (self-aligning moment about the contact centre, N m)',
 )
+
+
+def _classic_forces_ellipse_eval(_shape, sigma_x, sigma_y, phi, k, a, b):
+    """classic_forces_ellipse: the outputs on points that passed the checks."""
+    _t0 = a*a*b*k
+    _t1 = numpy.pi*a
+    Fx = _fit((8/3)*_t0*sigma_x, _shape)
+    Fy = _fit((1/12)*_t0*(3*_t1*phi + 32*sigma_y), _shape)
+    Mz = _fit((1/60)*_t0*(-15*_t1*sigma_y + 32*b*b*phi), _shape)
+    return (Fx, Fy, Mz)
 
 
 def classic_forces_ellipse(sigma_x, sigma_y, phi, k, a, b):
@@ -573,11 +695,7 @@ def classic_forces_ellipse(sigma_x, sigma_y, phi, k, a, b):
     # b > 0 (semiwidth of the patch), Eq. (65)
     _check(b > 0, 'b > 0 (semiwidth of the patch)', '65', _shape, ('b', b))
     # outputs
-    _t0 = a*a*b*k
-    _t1 = numpy.pi*a
-    Fx = _fit((8/3)*_t0*sigma_x, _shape)
-    Fy = _fit((1/12)*_t0*(3*_t1*phi + 32*sigma_y), _shape)
-    Mz = _fit((1/60)*_t0*(-15*_t1*sigma_y + 32*b*b*phi), _shape)
+    Fx, Fy, Mz = _chunked(_classic_forces_ellipse_eval, _shape, (sigma_x, sigma_y, phi, k, a, b))
     return ClassicForcesEllipseResult(*_finish(_shape, _classic_forces_ellipse_outputs,
                                                (Fx, Fy, Mz), _classic_forces_ellipse_args,
                                                (sigma_x, sigma_y, phi, k, a, b)))
@@ -595,6 +713,16 @@ _classic_forces_rectangle_outputs = (
     'finite output Fy (lateral force, N)',
     'finite output Mz (self-aligning moment about the contact centre, N m)',
 )
+
+
+def _classic_forces_rectangle_eval(_shape, sigma_x, sigma_y, phi, k, a, b):
+    """classic_forces_rectangle: the outputs on points that passed the checks."""
+    _t0 = a*a*b*k
+    _t1 = (4/3)*_t0
+    Fx = _fit(4*_t0*sigma_x, _shape)
+    Fy = _fit(_t1*(a*phi + 3*sigma_y), _shape)
+    Mz = _fit(_t1*(-a*sigma_y + b*b*phi), _shape)
+    return (Fx, Fy, Mz)
 
 
 def classic_forces_rectangle(sigma_x, sigma_y, phi, k, a, b):
@@ -654,11 +782,7 @@ def classic_forces_rectangle(sigma_x, sigma_y, phi, k, a, b):
     # b > 0 (semiwidth of the patch), Eq. (55)
     _check(b > 0, 'b > 0 (semiwidth of the patch)', '55', _shape, ('b', b))
     # outputs
-    _t0 = a*a*b*k
-    _t1 = (4/3)*_t0
-    Fx = _fit(4*_t0*sigma_x, _shape)
-    Fy = _fit(_t1*(a*phi + 3*sigma_y), _shape)
-    Mz = _fit(_t1*(-a*sigma_y + b*b*phi), _shape)
+    Fx, Fy, Mz = _chunked(_classic_forces_rectangle_eval, _shape, (sigma_x, sigma_y, phi, k, a, b))
     return ClassicForcesRectangleResult(*_finish(_shape, _classic_forces_rectangle_outputs,
                                                  (Fx, Fy, Mz), _classic_forces_rectangle_args,
                                                  (sigma_x, sigma_y, phi, k, a, b)))
@@ -937,6 +1061,17 @@ _classic_u_steady_ellipse_outputs = (
 )
 
 
+def _classic_u_steady_ellipse_eval(_shape, x, y, sigma_x, sigma_y, phi, a, b):
+    """classic_u_steady_ellipse: the outputs on points that passed the checks."""
+    _t0 = y*y/(b*b)
+    _t1 = numpy.sqrt(1 - _t0)
+    _t2 = a*a
+    _t3 = (1/2)*phi
+    ux = _fit(-_t1*a*phi*y + _t1*a*sigma_x + phi*x*y - sigma_x*x, _shape)
+    uy = _fit(-_t0*_t2*_t3 + _t1*a*sigma_y + (1/2)*_t2*phi - _t3*x*x - sigma_y*x, _shape)
+    return (ux, uy)
+
+
 def classic_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, a, b):
     """Steady-state bristle deflection u_t^- of the classic theory, Eq. (42a), on the ellipse patch
     (Eq. 65), in patch coordinates.
@@ -998,12 +1133,7 @@ def classic_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, a, b):
            'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65',
            _shape, ('x', x), ('y', y), ('a', a), ('b', b))
     # outputs
-    _t0 = y*y/(b*b)
-    _t1 = numpy.sqrt(1 - _t0)
-    _t2 = a*a
-    _t3 = (1/2)*phi
-    ux = _fit(-_t1*a*phi*y + _t1*a*sigma_x + phi*x*y - sigma_x*x, _shape)
-    uy = _fit(-_t0*_t2*_t3 + _t1*a*sigma_y + (1/2)*_t2*phi - _t3*x*x - sigma_y*x, _shape)
+    ux, uy = _chunked(_classic_u_steady_ellipse_eval, _shape, (x, y, sigma_x, sigma_y, phi, a, b))
     return ClassicUSteadyEllipseResult(*_finish(_shape, _classic_u_steady_ellipse_outputs,
                                                 (ux, uy), _classic_u_steady_ellipse_args,
                                                 (x, y, sigma_x, sigma_y, phi, a, b)))
@@ -1020,6 +1150,14 @@ _classic_u_steady_rectangle_outputs = (
     'finite output ux (longitudinal deflection u_x^-, m)',
     'finite output uy (lateral deflection u_y^-, m)',
 )
+
+
+def _classic_u_steady_rectangle_eval(_shape, x, y, sigma_x, sigma_y, phi, a, b):
+    """classic_u_steady_rectangle: the outputs on points that passed the checks."""
+    _t0 = (1/2)*phi
+    ux = _fit(-a*phi*y + a*sigma_x + phi*x*y - sigma_x*x, _shape)
+    uy = _fit(_t0*a*a - _t0*x*x + a*sigma_y - sigma_y*x, _shape)
+    return (ux, uy)
 
 
 def classic_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, a, b):
@@ -1082,9 +1220,8 @@ def classic_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, a, b):
            'point inside the rectangular patch |x| <= a, |y| <= b', '55', _shape, ('x', x),
            ('y', y), ('a', a), ('b', b))
     # outputs
-    _t0 = (1/2)*phi
-    ux = _fit(-a*phi*y + a*sigma_x + phi*x*y - sigma_x*x, _shape)
-    uy = _fit(_t0*a*a - _t0*x*x + a*sigma_y - sigma_y*x, _shape)
+    ux, uy = _chunked(_classic_u_steady_rectangle_eval, _shape,
+                      (x, y, sigma_x, sigma_y, phi, a, b))
     return ClassicUSteadyRectangleResult(*_finish(_shape, _classic_u_steady_rectangle_outputs,
                                                   (ux, uy), _classic_u_steady_rectangle_args,
                                                   (x, y, sigma_x, sigma_y, phi, a, b)))
@@ -1102,6 +1239,47 @@ _exact_forces_ellipse_density_outputs = (
     'finite output Fy (integrand of the lateral force, N)',
     'finite output Mz (integrand of the moment about the contact centre, N m)',
 )
+
+
+def _exact_forces_ellipse_density_eval(_shape, nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b):
+    """exact_forces_ellipse_density: the outputs on points that passed the checks."""
+    _t0 = tau + 1
+    _t1 = chi_gamma*phi
+    _t2 = numpy.pi*((1/2)*nu + 1/2)
+    _t3 = numpy.sin(_t2)
+    _t4 = _t3*a
+    _t5 = numpy.cos(_t2)
+    _t6 = _t5*b
+    _t7 = _brushsym_atan2c(numpy.abs(_t1), _t4, _t1*_t6 + 1)
+    _t8 = _t0*_t7
+    _t9 = _t8*phi
+    _t10 = 1 - chi_gamma
+    _t11 = _brushsym_ediv(_t9, _t10*_t9)
+    _t12 = (1/2)*_t9
+    _t13 = _t10*_t12
+    _t14 = numpy.sin(_t13)
+    _t15 = _brushsym_sin_over(_t13, _t14)
+    _t16 = numpy.cos(_t13)
+    _t17 = numpy.cos(_t12)
+    _t18 = _t1*_t8
+    _t19 = numpy.sin(_t18)
+    _t20 = numpy.cos(_t18)
+    _t21 = (1/2)*_t18
+    _t22 = numpy.sin(_t21)
+    _t23 = _t8*_brushsym_sin_over(_t21, _t22)
+    _t24 = _t19*_t4 + _t20*_t6 - _t22*_t23
+    _t25 = numpy.sin(_t12)
+    _t26 = -_t19*_t6 + _t20*_t3*a - _t23*numpy.cos(_t21)
+    _t27 = phi*_brushsym_sin_over(_t12, _t25)
+    _t28 = _t15*(-_t14*sigma_y + _t16*sigma_x) + _t27*(_t17*_t24 - _t25*_t26) + _t9*numpy.real(_t11)
+    _t29 = (1/2)*numpy.pi*_t3*(-_t1*_t5*(a*a - (b*b)) + b)
+    _t30 = _t0*_t29*_t7*_t7*k
+    _t31 = -_t24
+    _t32 = _t15*(_t14*sigma_x + _t16*sigma_y) + _t27*(_t17*_t26 - _t25*_t31) + _t9*numpy.imag(_t11)
+    Fx = _fit(_t28*_t30, _shape)
+    Fy = _fit(_t30*_t32, _shape)
+    Mz = _fit(_t29*_t7*(_t0*_t26*_t32*_t7*k - _t28*_t31*_t8*k), _shape)
+    return (Fx, Fy, Mz)
 
 
 def exact_forces_ellipse_density(nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b):
@@ -1185,41 +1363,8 @@ def exact_forces_ellipse_density(nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a
     _check((numpy.abs(nu) <= 1) & (numpy.abs(tau) <= 1), '|nu| <= 1, |tau| <= 1 (Gauss variables)',
            None, _shape, ('nu', nu), ('tau', tau))
     # outputs
-    _t0 = tau + 1
-    _t1 = chi_gamma*phi
-    _t2 = numpy.pi*((1/2)*nu + 1/2)
-    _t3 = numpy.sin(_t2)
-    _t4 = _t3*a
-    _t5 = numpy.cos(_t2)
-    _t6 = _t5*b
-    _t7 = _brushsym_atan2c(numpy.abs(_t1), _t4, _t1*_t6 + 1)
-    _t8 = _t0*_t7
-    _t9 = _t8*phi
-    _t10 = 1 - chi_gamma
-    _t11 = _brushsym_ediv(_t9, _t10*_t9)
-    _t12 = (1/2)*_t9
-    _t13 = _t10*_t12
-    _t14 = _brushsym_sinc(_t13)
-    _t15 = numpy.cos(_t13)
-    _t16 = numpy.sin(_t13)
-    _t17 = numpy.cos(_t12)
-    _t18 = _t1*_t8
-    _t19 = numpy.sin(_t18)
-    _t20 = numpy.cos(_t18)
-    _t21 = (1/2)*_t18
-    _t22 = _t8*_brushsym_sinc(_t21)
-    _t23 = _t19*_t4 + _t20*_t6 - _t22*numpy.sin(_t21)
-    _t24 = numpy.sin(_t12)
-    _t25 = -_t19*_t6 + _t20*_t3*a - _t22*numpy.cos(_t21)
-    _t26 = phi*_brushsym_sinc(_t12)
-    _t27 = _t14*(_t15*sigma_x - _t16*sigma_y) + _t26*(_t17*_t23 - _t24*_t25) + _t9*numpy.real(_t11)
-    _t28 = (1/2)*numpy.pi*_t3*(-_t1*_t5*(a*a - (b*b)) + b)
-    _t29 = _t0*_t28*_t7*_t7*k
-    _t30 = -_t23
-    _t31 = _t14*(_t15*sigma_y + _t16*sigma_x) + _t26*(_t17*_t25 - _t24*_t30) + _t9*numpy.imag(_t11)
-    Fx = _fit(_t27*_t29, _shape)
-    Fy = _fit(_t29*_t31, _shape)
-    Mz = _fit(_t28*_t7*(_t0*_t25*_t31*_t7*k - _t27*_t30*_t8*k), _shape)
+    Fx, Fy, Mz = _chunked(_exact_forces_ellipse_density_eval, _shape,
+                          (nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b))
     return ExactForcesEllipseDensityResult(*_finish(_shape, _exact_forces_ellipse_density_outputs,
                                                     (Fx, Fy, Mz),
                                                     _exact_forces_ellipse_density_args,
@@ -1238,6 +1383,181 @@ _exact_forces_rectangle_density_outputs = (
     'finite output Fy (integrand of the lateral force, N)',
     'finite output Mz (integrand of the moment about the contact centre, N m)',
 )
+
+
+def _exact_forces_rectangle_density_eval(_shape, nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a,
+                                         b):
+    """exact_forces_rectangle_density: the outputs on points that passed the checks."""
+    _t0 = chi_gamma*phi
+    _t1 = numpy.abs(_t0)
+    _t2 = numpy.sqrt(b)
+    _t3 = nu + 1
+    _t4 = a*a
+    _t5 = 4*b
+    _t6 = numpy.maximum(_t1, _t5/_t4)
+    _t7 = 1/numpy.sqrt(_t6)
+    _t8 = _t2*_t3*_t7
+    _t9 = _t1*b
+    _t10 = 1 - _t9
+    _t11 = _brushsym_atan2c(_t1, _t8, _t10)
+    _t12 = tau + 1
+    _t13 = _t12*phi
+    _t14 = _t11*_t13
+    _t15 = 1 - chi_gamma
+    _t16 = _brushsym_ediv(_t14, _t14*_t15)
+    _t17 = (1/2)*_t14
+    _t18 = _t15*_t17
+    _t19 = numpy.sin(_t18)
+    _t20 = _brushsym_sin_over(_t18, _t19)
+    _t21 = numpy.cos(_t18)
+    _t22 = numpy.cos(_t17)
+    _t23 = _t11*_t12
+    _t24 = _t0*_t23
+    _t25 = numpy.cos(_t24)
+    _t26 = numpy.sign(_t0)
+    _t27 = _t26 - numpy.abs(_t26) + 1
+    _t28 = _t27*b
+    _t29 = numpy.sin(_t24)
+    _t30 = (1/2)*_t24
+    _t31 = numpy.sin(_t30)
+    _t32 = _t23*_brushsym_sin_over(_t30, _t31)
+    _t33 = -_t2*_t29*_t3*_t7 + _t25*_t28 + _t31*_t32
+    _t34 = numpy.sin(_t17)
+    _t35 = _t25*_t8 + _t28*_t29 - _t32*numpy.cos(_t30)
+    _t36 = phi*_brushsym_sin_over(_t17, _t34)
+    _t37 = _t14*numpy.real(_t16) + _t20*(-_t19*sigma_y + _t21*sigma_x) + _t36*(-_t22*_t33 - _t34*_t35)
+    _t38 = _t12*k
+    _t39 = 1/_t6
+    _t40 = _t3*_t9
+    _t41 = _t39*_t40
+    _t42 = _t11*_t11*_t38*_t41
+    _t43 = chi_gamma*chi_gamma*phi*phi
+    _t44 = _t9 + 1
+    _t45 = -(_t44*_t44)
+    _t46 = numpy.minimum(b, _t1*_t4/(_t44 + numpy.sqrt(numpy.maximum(0, -_t4*_t43 - _t45))) - b)
+    _t47 = (1/2)*_t3
+    _t48 = _t46 + _t47*(-_t46 + b)
+    _t49 = -_t1*_t48 + 1
+    _t50 = _brushsym_atan2c(_t1, a, _t49)
+    _t51 = _t13*_t50
+    _t52 = _brushsym_ediv(_t51, _t15*_t51)
+    _t53 = (1/2)*_t51
+    _t54 = _t15*_t53
+    _t55 = numpy.sin(_t54)
+    _t56 = _brushsym_sin_over(_t54, _t55)
+    _t57 = numpy.cos(_t54)
+    _t58 = numpy.cos(_t53)
+    _t59 = _t12*_t50
+    _t60 = _t0*_t59
+    _t61 = numpy.sin(_t60)
+    _t62 = numpy.cos(_t60)
+    _t63 = _t27*_t48
+    _t64 = (1/2)*_t60
+    _t65 = numpy.sin(_t64)
+    _t66 = _t59*_brushsym_sin_over(_t64, _t65)
+    _t67 = -_t61*a + _t62*_t63 + _t65*_t66
+    _t68 = numpy.sin(_t53)
+    _t69 = _t61*_t63 + _t62*a - _t66*numpy.cos(_t64)
+    _t70 = phi*_brushsym_sin_over(_t53, _t68)
+    _t71 = _t51*numpy.real(_t52) + _t56*(-_t55*sigma_y + _t57*sigma_x) + _t70*(-_t58*_t67 - _t68*_t69)
+    _t72 = _t49*(-(1/2)*_t46 + (1/2)*b)
+    _t73 = _t38*_t50*_t50*_t72
+    _t74 = _t39*_t5
+    _t75 = numpy.maximum(0, _t4 - _t74)
+    _t76 = numpy.sqrt(_t75)
+    _t77 = (1/2)*_t76
+    _t78 = _t3*_t77
+    _t79 = numpy.sqrt((1/4)*_t3*_t3*_t75 + _t74)
+    _t80 = _brushsym_atan2c(_t1, _t40*_t76 + _t44*_t74/(_t78 + _t79), _t10*_t44 + _t43*_t78*_t79)
+    _t81 = _t13*_t80
+    _t82 = (1/4)*_t81
+    _t83 = numpy.sin(_t82)
+    _t84 = -_t27
+    _t85 = _t0*_t12
+    _t86 = (1/2)*_t80
+    _t87 = _t85*_t86
+    _t88 = numpy.sin(_t87)
+    _t89 = numpy.cos(_t87)
+    _t90 = (1/4)*_t85
+    _t91 = _t80*_t90
+    _t92 = numpy.sin(_t91)
+    _t93 = _t12*_t86
+    _t94 = _t93*_brushsym_sin_over(_t91, _t92)
+    _t95 = _t94*numpy.cos(_t91)
+    _t96 = -_t78*_t89 + _t84*_t88*b - _t95
+    _t97 = numpy.cos(_t82)
+    _t98 = _t84*b
+    _t99 = _t92*_t94
+    _t100 = _t78*_t88 + _t89*_t98 + _t99
+    _t101 = phi*_brushsym_sin_over(_t82, _t83)
+    _t102 = _t15*_t82
+    _t103 = numpy.sin(_t102)
+    _t104 = _brushsym_sin_over(_t102, _t103)
+    _t105 = numpy.cos(_t102)
+    _t106 = (1/2)*_t81
+    _t107 = _brushsym_ediv(_t106, _t106*_t15)
+    _t108 = _t104*(-_t103*sigma_y + _t105*sigma_x) + _t106*numpy.real(_t107)
+    _t109 = _t101*(-_t100*_t97 - _t83*_t96) + _t108
+    _t110 = _t1*_t3*_t75
+    _t111 = (1/16)*_t110*_t38*_t80*_t80
+    _t112 = _t28*_t88 + _t79*_t89 - _t95
+    _t113 = _t28*_t89 - _t79*_t88 + _t99
+    _t114 = _t101*(-_t112*_t83 - _t113*_t97) + _t108
+    _t115 = _t47*(-_t76 + a) + _t76
+    _t116 = _t115*_t43
+    _t117 = -(_t115*_t115) + _t4
+    _t118 = 1/(_t44 + numpy.sqrt(-_t117*_t43 - _t45))
+    _t119 = _t1*_t117*_t118 - b
+    _t120 = _t1*_t119
+    _t121 = _brushsym_atan2c(_t1, _t117*_t118*(_t116 + _t44*(-_t120 + _t9 + 2)/(_t115 + a)), _t116*a + _t44*(1 - _t120))
+    _t122 = _t121*_t13
+    _t123 = (1/4)*_t122
+    _t124 = numpy.sin(_t123)
+    _t125 = (1/2)*_t121
+    _t126 = _t125*_t85
+    _t127 = numpy.sin(_t126)
+    _t128 = -_t115
+    _t129 = numpy.cos(_t126)
+    _t130 = _t121*_t90
+    _t131 = numpy.sin(_t130)
+    _t132 = _t12*_t125
+    _t133 = _t132*_brushsym_sin_over(_t130, _t131)
+    _t134 = -_t133*numpy.cos(_t130)
+    _t135 = _t127*_t98 + _t128*_t129 + _t134
+    _t136 = numpy.cos(_t123)
+    _t137 = _t131*_t133
+    _t138 = -_t127*_t128 + _t129*_t98 + _t137
+    _t139 = phi*_brushsym_sin_over(_t123, _t124)
+    _t140 = _t123*_t15
+    _t141 = numpy.sin(_t140)
+    _t142 = _brushsym_sin_over(_t140, _t141)
+    _t143 = numpy.cos(_t140)
+    _t144 = (1/2)*_t122
+    _t145 = _brushsym_ediv(_t144, _t144*_t15)
+    _t146 = _t142*(-_t141*sigma_y + _t143*sigma_x) + _t144*numpy.real(_t145)
+    _t147 = _t139*(-_t124*_t135 - _t136*_t138) + _t146
+    _t148 = _t1*_t115*(-_t77 + (1/2)*a)
+    _t149 = (1/4)*_t121*_t121*_t148*_t38
+    _t150 = _t119*_t27
+    _t151 = -_t127*a + _t129*_t150 + _t137
+    _t152 = _t127*_t150 + _t129*a + _t134
+    _t153 = _t139*(-_t124*_t152 - _t136*_t151) + _t146
+    _t154 = _t14*numpy.imag(_t16) + _t20*(_t19*sigma_x + _t21*sigma_y) + _t36*(_t22*_t35 - _t33*_t34)
+    _t155 = _t51*numpy.imag(_t52) + _t56*(_t55*sigma_x + _t57*sigma_y) + _t70*(_t58*_t69 - _t67*_t68)
+    _t156 = _t104*(_t103*sigma_x + _t105*sigma_y) + _t106*numpy.imag(_t107)
+    _t157 = _t101*(-_t100*_t83 + _t96*_t97) + _t156
+    _t158 = _t101*(_t112*_t97 - _t113*_t83) + _t156
+    _t159 = _t142*(_t141*sigma_x + _t143*sigma_y) + _t144*numpy.imag(_t145)
+    _t160 = _t139*(-_t124*_t138 + _t135*_t136) + _t159
+    _t161 = _t139*(-_t124*_t151 + _t136*_t152) + _t159
+    _t162 = _t93*k
+    _t163 = (1/8)*_t110*_t80
+    _t164 = _t132*k
+    _t165 = _t125*_t148
+    Fx = _fit(_t109*_t111 + _t111*_t114 + _t147*_t149 + _t149*_t153 + _t37*_t42 + _t71*_t73, _shape)
+    Fy = _fit(_t111*_t157 + _t111*_t158 + _t149*_t160 + _t149*_t161 + _t154*_t42 + _t155*_t73, _shape)
+    Mz = _fit(_t11*_t41*(_t11*_t12*_t154*_t35*k - _t23*_t33*_t37*k) + _t163*(-_t100*_t109*_t162 + _t157*_t162*_t96) + _t163*(_t112*_t158*_t162 - _t113*_t114*_t162) + _t165*(_t135*_t160*_t164 - _t138*_t147*_t164) + _t165*((1/2)*_t12*_t121*_t152*_t161*k - _t151*_t153*_t164) + _t50*_t72*(_t12*_t155*_t50*_t69*k - _t59*_t67*_t71*k), _shape)
+    return (Fx, Fy, Mz)
 
 
 def exact_forces_rectangle_density(nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b):
@@ -1315,171 +1635,8 @@ def exact_forces_rectangle_density(nu, tau, sigma_x, sigma_y, phi, chi_gamma, k,
     _check((numpy.abs(nu) <= 1) & (numpy.abs(tau) <= 1), '|nu| <= 1, |tau| <= 1 (Gauss variables)',
            None, _shape, ('nu', nu), ('tau', tau))
     # outputs
-    _t0 = chi_gamma*phi
-    _t1 = numpy.abs(_t0)
-    _t2 = numpy.sqrt(b)
-    _t3 = nu + 1
-    _t4 = a*a
-    _t5 = 4*b
-    _t6 = numpy.maximum(_t1, _t5/_t4)
-    _t7 = 1/numpy.sqrt(_t6)
-    _t8 = _t2*_t3*_t7
-    _t9 = _t1*b
-    _t10 = 1 - _t9
-    _t11 = _brushsym_atan2c(_t1, _t8, _t10)
-    _t12 = tau + 1
-    _t13 = _t12*phi
-    _t14 = _t11*_t13
-    _t15 = 1 - chi_gamma
-    _t16 = _brushsym_ediv(_t14, _t14*_t15)
-    _t17 = (1/2)*_t14
-    _t18 = _t15*_t17
-    _t19 = _brushsym_sinc(_t18)
-    _t20 = numpy.cos(_t18)
-    _t21 = numpy.sin(_t18)
-    _t22 = numpy.cos(_t17)
-    _t23 = _t11*_t12
-    _t24 = _t0*_t23
-    _t25 = numpy.cos(_t24)
-    _t26 = numpy.sign(_t0)
-    _t27 = _t26 - numpy.abs(_t26) + 1
-    _t28 = _t27*b
-    _t29 = numpy.sin(_t24)
-    _t30 = (1/2)*_t24
-    _t31 = _t23*_brushsym_sinc(_t30)
-    _t32 = -_t2*_t29*_t3*_t7 + _t25*_t28 + _t31*numpy.sin(_t30)
-    _t33 = numpy.sin(_t17)
-    _t34 = _t25*_t8 + _t28*_t29 - _t31*numpy.cos(_t30)
-    _t35 = phi*_brushsym_sinc(_t17)
-    _t36 = _t14*numpy.real(_t16) + _t19*(_t20*sigma_x - _t21*sigma_y) + _t35*(-_t22*_t32 - _t33*_t34)
-    _t37 = _t12*k
-    _t38 = 1/_t6
-    _t39 = _t3*_t9
-    _t40 = _t38*_t39
-    _t41 = _t11*_t11*_t37*_t40
-    _t42 = chi_gamma*chi_gamma*phi*phi
-    _t43 = _t9 + 1
-    _t44 = -(_t43*_t43)
-    _t45 = numpy.minimum(b, _t1*_t4/(_t43 + numpy.sqrt(numpy.maximum(0, -_t4*_t42 - _t44))) - b)
-    _t46 = (1/2)*_t3
-    _t47 = _t45 + _t46*(-_t45 + b)
-    _t48 = -_t1*_t47 + 1
-    _t49 = _brushsym_atan2c(_t1, a, _t48)
-    _t50 = _t13*_t49
-    _t51 = _brushsym_ediv(_t50, _t15*_t50)
-    _t52 = (1/2)*_t50
-    _t53 = _t15*_t52
-    _t54 = _brushsym_sinc(_t53)
-    _t55 = numpy.cos(_t53)
-    _t56 = numpy.sin(_t53)
-    _t57 = numpy.cos(_t52)
-    _t58 = _t12*_t49
-    _t59 = _t0*_t58
-    _t60 = numpy.sin(_t59)
-    _t61 = numpy.cos(_t59)
-    _t62 = _t27*_t47
-    _t63 = (1/2)*_t59
-    _t64 = _t58*_brushsym_sinc(_t63)
-    _t65 = -_t60*a + _t61*_t62 + _t64*numpy.sin(_t63)
-    _t66 = numpy.sin(_t52)
-    _t67 = _t60*_t62 + _t61*a - _t64*numpy.cos(_t63)
-    _t68 = phi*_brushsym_sinc(_t52)
-    _t69 = _t50*numpy.real(_t51) + _t54*(_t55*sigma_x - _t56*sigma_y) + _t68*(-_t57*_t65 - _t66*_t67)
-    _t70 = _t48*(-(1/2)*_t45 + (1/2)*b)
-    _t71 = _t37*_t49*_t49*_t70
-    _t72 = _t38*_t5
-    _t73 = numpy.maximum(0, _t4 - _t72)
-    _t74 = numpy.sqrt(_t73)
-    _t75 = (1/2)*_t74
-    _t76 = _t3*_t75
-    _t77 = numpy.sqrt((1/4)*_t3*_t3*_t73 + _t72)
-    _t78 = _brushsym_atan2c(_t1, _t39*_t74 + _t43*_t72/(_t76 + _t77), _t10*_t43 + _t42*_t76*_t77)
-    _t79 = _t13*_t78
-    _t80 = (1/4)*_t79
-    _t81 = numpy.sin(_t80)
-    _t82 = -_t27
-    _t83 = _t0*_t12
-    _t84 = (1/2)*_t78
-    _t85 = _t83*_t84
-    _t86 = numpy.sin(_t85)
-    _t87 = numpy.cos(_t85)
-    _t88 = (1/4)*_t83
-    _t89 = _t78*_t88
-    _t90 = _t12*_t84
-    _t91 = _t90*_brushsym_sinc(_t89)
-    _t92 = _t91*numpy.cos(_t89)
-    _t93 = -_t76*_t87 + _t82*_t86*b - _t92
-    _t94 = numpy.cos(_t80)
-    _t95 = _t82*b
-    _t96 = _t91*numpy.sin(_t89)
-    _t97 = _t76*_t86 + _t87*_t95 + _t96
-    _t98 = phi*_brushsym_sinc(_t80)
-    _t99 = _t15*_t80
-    _t100 = _brushsym_sinc(_t99)
-    _t101 = numpy.cos(_t99)
-    _t102 = numpy.sin(_t99)
-    _t103 = (1/2)*_t79
-    _t104 = _brushsym_ediv(_t103, _t103*_t15)
-    _t105 = _t100*(_t101*sigma_x - _t102*sigma_y) + _t103*numpy.real(_t104)
-    _t106 = _t105 + _t98*(-_t81*_t93 - _t94*_t97)
-    _t107 = _t1*_t3*_t73
-    _t108 = (1/16)*_t107*_t37*_t78*_t78
-    _t109 = _t28*_t86 + _t77*_t87 - _t92
-    _t110 = _t28*_t87 - _t77*_t86 + _t96
-    _t111 = _t105 + _t98*(-_t109*_t81 - _t110*_t94)
-    _t112 = _t46*(-_t74 + a) + _t74
-    _t113 = _t112*_t42
-    _t114 = -(_t112*_t112) + _t4
-    _t115 = 1/(_t43 + numpy.sqrt(-_t114*_t42 - _t44))
-    _t116 = _t1*_t114*_t115 - b
-    _t117 = _t1*_t116
-    _t118 = _brushsym_atan2c(_t1, _t114*_t115*(_t113 + _t43*(-_t117 + _t9 + 2)/(_t112 + a)), _t113*a + _t43*(1 - _t117))
-    _t119 = _t118*_t13
-    _t120 = (1/4)*_t119
-    _t121 = numpy.sin(_t120)
-    _t122 = (1/2)*_t118
-    _t123 = _t122*_t83
-    _t124 = numpy.sin(_t123)
-    _t125 = -_t112
-    _t126 = numpy.cos(_t123)
-    _t127 = _t118*_t88
-    _t128 = _t12*_t122
-    _t129 = _t128*_brushsym_sinc(_t127)
-    _t130 = -_t129*numpy.cos(_t127)
-    _t131 = _t124*_t95 + _t125*_t126 + _t130
-    _t132 = numpy.cos(_t120)
-    _t133 = _t129*numpy.sin(_t127)
-    _t134 = -_t124*_t125 + _t126*_t95 + _t133
-    _t135 = phi*_brushsym_sinc(_t120)
-    _t136 = _t120*_t15
-    _t137 = _brushsym_sinc(_t136)
-    _t138 = numpy.cos(_t136)
-    _t139 = numpy.sin(_t136)
-    _t140 = (1/2)*_t119
-    _t141 = _brushsym_ediv(_t140, _t140*_t15)
-    _t142 = _t137*(_t138*sigma_x - _t139*sigma_y) + _t140*numpy.real(_t141)
-    _t143 = _t135*(-_t121*_t131 - _t132*_t134) + _t142
-    _t144 = _t1*_t112*(-_t75 + (1/2)*a)
-    _t145 = (1/4)*_t118*_t118*_t144*_t37
-    _t146 = _t116*_t27
-    _t147 = -_t124*a + _t126*_t146 + _t133
-    _t148 = _t124*_t146 + _t126*a + _t130
-    _t149 = _t135*(-_t121*_t148 - _t132*_t147) + _t142
-    _t150 = _t14*numpy.imag(_t16) + _t19*(_t20*sigma_y + _t21*sigma_x) + _t35*(_t22*_t34 - _t32*_t33)
-    _t151 = _t50*numpy.imag(_t51) + _t54*(_t55*sigma_y + _t56*sigma_x) + _t68*(_t57*_t67 - _t65*_t66)
-    _t152 = _t100*(_t101*sigma_y + _t102*sigma_x) + _t103*numpy.imag(_t104)
-    _t153 = _t152 + _t98*(-_t81*_t97 + _t93*_t94)
-    _t154 = _t152 + _t98*(_t109*_t94 - _t110*_t81)
-    _t155 = _t137*(_t138*sigma_y + _t139*sigma_x) + _t140*numpy.imag(_t141)
-    _t156 = _t135*(-_t121*_t134 + _t131*_t132) + _t155
-    _t157 = _t135*(-_t121*_t147 + _t132*_t148) + _t155
-    _t158 = _t90*k
-    _t159 = (1/8)*_t107*_t78
-    _t160 = _t128*k
-    _t161 = _t122*_t144
-    Fx = _fit(_t106*_t108 + _t108*_t111 + _t143*_t145 + _t145*_t149 + _t36*_t41 + _t69*_t71, _shape)
-    Fy = _fit(_t108*_t153 + _t108*_t154 + _t145*_t156 + _t145*_t157 + _t150*_t41 + _t151*_t71, _shape)
-    Mz = _fit(_t11*_t40*(_t11*_t12*_t150*_t34*k - _t23*_t32*_t36*k) + _t159*(-_t106*_t158*_t97 + _t153*_t158*_t93) + _t159*(_t109*_t154*_t158 - _t110*_t111*_t158) + _t161*(_t131*_t156*_t160 - _t134*_t143*_t160) + _t161*((1/2)*_t118*_t12*_t148*_t157*k - _t147*_t149*_t160) + _t49*_t70*(_t12*_t151*_t49*_t67*k - _t58*_t65*_t69*k), _shape)
+    Fx, Fy, Mz = _chunked(_exact_forces_rectangle_density_eval, _shape,
+                          (nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a, b))
     return ExactForcesRectangleDensityResult(*_finish(_shape,
                                                       _exact_forces_rectangle_density_outputs,
                                                       (Fx, Fy, Mz),
@@ -1501,8 +1658,8 @@ _exact_u_ellipse_outputs = (
 )
 
 
-def _exact_u_ellipse_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
-    """exact_u_ellipse: the branch where ``(x > 0) & (s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
+def _exact_u_ellipse_b8(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
     _t15 = chi_gamma*phi
     _t16 = a*a
     _t17 = -_t16/(b*b) + 1
@@ -1524,123 +1681,156 @@ def _exact_u_ellipse_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
     _t33 = (1/2)*_t30
     _t34 = numpy.sin(_t33)
     _t35 = numpy.cos(_t33)
-    _t36 = phi*_brushsym_sinc(_t33)
+    _t36 = phi*_brushsym_sin_over(_t33, _t34)
     _t37 = _t31*_t33
-    _t38 = _brushsym_sinc(_t37)
-    _t39 = numpy.cos(_t37)
-    _t40 = numpy.sin(_t37)
-    return (_t29*(_t30*numpy.real(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y)),
-            _t29*(_t30*numpy.imag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x)))
+    _t38 = numpy.sin(_t37)
+    _t39 = _brushsym_sin_over(_t37, _t38)
+    _t40 = numpy.cos(_t37)
+    return (_t29*(_t30*numpy.real(_t32) + _t36*(-_t34*x - _t35*y) + _t39*(-_t38*sigma_y + _t40*sigma_x)),
+            _t29*(_t30*numpy.imag(_t32) + _t36*(-_t34*y + _t35*x) + _t39*(_t38*sigma_x + _t40*sigma_y)))
 
 
 def _exact_u_ellipse_b9(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_ellipse: the branch where ``x > 0`` holds."""
+    """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
     _t41 = phi*s
     _t42 = _t41*chi_gamma
     _t43 = numpy.cos(_t42)
     _t44 = numpy.sin(_t42)
     _t45 = (1/2)*_t42
-    _t46 = s*_brushsym_sinc(_t45)
+    _t46 = numpy.sin(_t45)
+    _t47 = s*_brushsym_sin_over(_t45, _t46)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t43*x - _t44*y + _t46*numpy.cos(_t45), _t43*y + _t44*x + _t46*numpy.sin(_t45)),
+                           (_t43*x - _t44*y + _t47*numpy.cos(_t45), _t43*y + _t44*x + _t46*_t47),
                            _at)
-    _t47 = _t41*(1 - chi_gamma)
-    _t48 = numpy.cos(_t47)
-    _t49 = numpy.sin(_t47)
-    _t50 = _brushsym_ediv(_t41, _t47)
-    _t51 = (1/2)*_t41
-    _t52 = numpy.sin(_t51)
-    _t53 = numpy.cos(_t51)
-    _t54 = phi*_brushsym_sinc(_t51)
-    _t55 = (1/2)*_t47
-    _t56 = _brushsym_sinc(_t55)
-    _t57 = numpy.cos(_t55)
-    _t58 = numpy.sin(_t55)
-    return (_ic0_0*_t48 - _ic0_1*_t49 + s*(_t41*numpy.real(_t50) + _t54*(-_t52*x - _t53*y) + _t56*(_t57*sigma_x - _t58*sigma_y)),
-            _ic0_0*_t49 + _ic0_1*_t48 + s*(_t41*numpy.imag(_t50) + _t54*(-_t52*y + _t53*x) + _t56*(_t57*sigma_y + _t58*sigma_x)))
+    _t48 = _t41*(1 - chi_gamma)
+    _t49 = numpy.cos(_t48)
+    _t50 = numpy.sin(_t48)
+    _t51 = _brushsym_ediv(_t41, _t48)
+    _t52 = (1/2)*_t41
+    _t53 = numpy.sin(_t52)
+    _t54 = numpy.cos(_t52)
+    _t55 = phi*_brushsym_sin_over(_t52, _t53)
+    _t56 = (1/2)*_t48
+    _t57 = numpy.sin(_t56)
+    _t58 = _brushsym_sin_over(_t56, _t57)
+    _t59 = numpy.cos(_t56)
+    return (_ic0_0*_t49 - _ic0_1*_t50 + s*(_t41*numpy.real(_t51) + _t55*(-_t53*x - _t54*y) + _t58*(-_t57*sigma_y + _t59*sigma_x)),
+            _ic0_0*_t50 + _ic0_1*_t49 + s*(_t41*numpy.imag(_t51) + _t55*(-_t53*y + _t54*x) + _t58*(_t57*sigma_x + _t59*sigma_y)))
+
+
+def _exact_u_ellipse_b7(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
+    """exact_u_ellipse: the branch where ``x > 0`` holds."""
+    _shape = _level_shape(_at)
+    _t0 = chi_gamma*phi
+    _t1 = a*a
+    _t2 = -_t1/(b*b) + 1
+    _t3 = _t0*y
+    _t4 = x*x
+    _t5 = chi_gamma*chi_gamma*phi*phi
+    _t6 = 2*_t3 + _t5*(_t1 - _t4 - (y*y))
+    _t7 = _t6/(numpy.sqrt(-_t2*_t6 + 1) + 1)
+    _t8 = _t3 + _t7
+    _t9 = _t1*_brushsym_ellipse_depth(x, y, a, b)/(-_t2*_t8 + 2)
+    _t10 = _t5*x
+    _t11 = 1 - _t3
+    _t12 = _t9*(2 - _t8)
+    _t13 = numpy.sqrt(_t12 + _t4)
+    _t14 = _brushsym_atan2c(numpy.abs(_t0), _t10*_t9 + _t11*_t12/(_t13 + x), _t10*_t13 + _t11*(1 - _t7))
+    _m1 = numpy.broadcast_to(s >= _t14, _shape)
+    _r7_0 = numpy.empty(_shape)
+    _r7_1 = numpy.empty(_shape)
+    if _m1.any():
+        _r7_0[_m1], _r7_1[_m1] = _exact_u_ellipse_b8(*_take(_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r7_0[_not_m1], _r7_1[_not_m1] = _exact_u_ellipse_b9(*_take(_not_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                             ic, _Points(_at, _not_m1))
+    return (_r7_0, _r7_1, _t14)
 
 
 def _exact_u_ellipse_b11(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
     """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + (-x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
-    _t72 = chi_gamma*phi
-    _t73 = a*a
-    _t74 = -_t73/(b*b) + 1
-    _t75 = _t72*y
-    _t76 = x*x
-    _t77 = chi_gamma*chi_gamma*phi*phi
-    _t78 = 2*_t75 + _t77*(_t73 - _t76 - (y*y))
-    _t79 = _t78/(numpy.sqrt(-_t74*_t78 + 1) + 1)
-    _t80 = _t75 + _t79
-    _t81 = _t73*_brushsym_ellipse_depth(x, y, a, b)/(-_t74*_t80 + 2)
-    _t82 = _t77*x
-    _t83 = 1 - _t75
-    _t84 = numpy.sqrt(_t76 + _t81*(2 - _t80))
-    _t85 = _brushsym_atan2c(numpy.abs(_t72), _t81*_t82 + _t83*(_t84 - x), _t82*_t84 + _t83*(1 - _t79))
-    _t86 = _t85*phi
-    _t87 = 1 - chi_gamma
-    _t88 = _brushsym_ediv(_t86, _t86*_t87)
-    _t89 = (1/2)*_t86
-    _t90 = numpy.sin(_t89)
-    _t91 = numpy.cos(_t89)
-    _t92 = phi*_brushsym_sinc(_t89)
-    _t93 = _t87*_t89
-    _t94 = _brushsym_sinc(_t93)
-    _t95 = numpy.cos(_t93)
-    _t96 = numpy.sin(_t93)
-    return (_t85*(_t86*numpy.real(_t88) + _t92*(-_t90*x - _t91*y) + _t94*(_t95*sigma_x - _t96*sigma_y)),
-            _t85*(_t86*numpy.imag(_t88) + _t92*(-_t90*y + _t91*x) + _t94*(_t95*sigma_y + _t96*sigma_x)))
+    _t74 = chi_gamma*phi
+    _t75 = a*a
+    _t76 = -_t75/(b*b) + 1
+    _t77 = _t74*y
+    _t78 = x*x
+    _t79 = chi_gamma*chi_gamma*phi*phi
+    _t80 = 2*_t77 + _t79*(_t75 - _t78 - (y*y))
+    _t81 = _t80/(numpy.sqrt(-_t76*_t80 + 1) + 1)
+    _t82 = _t77 + _t81
+    _t83 = _t75*_brushsym_ellipse_depth(x, y, a, b)/(-_t76*_t82 + 2)
+    _t84 = _t79*x
+    _t85 = 1 - _t77
+    _t86 = numpy.sqrt(_t78 + _t83*(2 - _t82))
+    _t87 = _brushsym_atan2c(numpy.abs(_t74), _t83*_t84 + _t85*(_t86 - x), _t84*_t86 + _t85*(1 - _t81))
+    _t88 = _t87*phi
+    _t89 = 1 - chi_gamma
+    _t90 = _brushsym_ediv(_t88, _t88*_t89)
+    _t91 = (1/2)*_t88
+    _t92 = numpy.sin(_t91)
+    _t93 = numpy.cos(_t91)
+    _t94 = phi*_brushsym_sin_over(_t91, _t92)
+    _t95 = _t89*_t91
+    _t96 = numpy.sin(_t95)
+    _t97 = _brushsym_sin_over(_t95, _t96)
+    _t98 = numpy.cos(_t95)
+    return (_t87*(_t88*numpy.real(_t90) + _t94*(-_t92*x - _t93*y) + _t97*(-_t96*sigma_y + _t98*sigma_x)),
+            _t87*(_t88*numpy.imag(_t90) + _t94*(-_t92*y + _t93*x) + _t97*(_t96*sigma_x + _t98*sigma_y)))
 
 
 def _exact_u_ellipse_b12(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
     """exact_u_ellipse: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + (-x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
-    _t97 = phi*s
-    _t98 = _t97*chi_gamma
-    _t99 = numpy.cos(_t98)
-    _t100 = numpy.sin(_t98)
-    _t101 = (1/2)*_t98
-    _t102 = s*_brushsym_sinc(_t101)
+    _t99 = phi*s
+    _t100 = _t99*chi_gamma
+    _t101 = numpy.cos(_t100)
+    _t102 = numpy.sin(_t100)
+    _t103 = (1/2)*_t100
+    _t104 = numpy.sin(_t103)
+    _t105 = s*_brushsym_sin_over(_t103, _t104)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (-_t100*y + _t102*numpy.cos(_t101) + _t99*x, _t100*x + _t102*numpy.sin(_t101) + _t99*y),
+                           (_t101*x - _t102*y + _t105*numpy.cos(_t103), _t101*y + _t102*x + _t104*_t105),
                            _at)
-    _t103 = _t97*(1 - chi_gamma)
-    _t104 = numpy.cos(_t103)
-    _t105 = numpy.sin(_t103)
-    _t106 = _brushsym_ediv(_t103, _t97)
-    _t107 = (1/2)*_t97
-    _t108 = numpy.sin(_t107)
-    _t109 = numpy.cos(_t107)
-    _t110 = phi*_brushsym_sinc(_t107)
-    _t111 = (1/2)*_t103
-    _t112 = _brushsym_sinc(_t111)
-    _t113 = numpy.cos(_t111)
-    _t114 = numpy.sin(_t111)
-    return (_ic0_0*_t104 - _ic0_1*_t105 + s*(_t110*(-_t108*x - _t109*y) + _t112*(_t113*sigma_x - _t114*sigma_y) + _t97*numpy.real(_t106)),
-            _ic0_0*_t105 + _ic0_1*_t104 + s*(_t110*(-_t108*y + _t109*x) + _t112*(_t113*sigma_y + _t114*sigma_x) + _t97*numpy.imag(_t106)))
+    _t106 = _t99*(1 - chi_gamma)
+    _t107 = numpy.cos(_t106)
+    _t108 = numpy.sin(_t106)
+    _t109 = _brushsym_ediv(_t106, _t99)
+    _t110 = (1/2)*_t99
+    _t111 = numpy.sin(_t110)
+    _t112 = numpy.cos(_t110)
+    _t113 = phi*_brushsym_sin_over(_t110, _t111)
+    _t114 = (1/2)*_t106
+    _t115 = numpy.sin(_t114)
+    _t116 = _brushsym_sin_over(_t114, _t115)
+    _t117 = numpy.cos(_t114)
+    return (_ic0_0*_t107 - _ic0_1*_t108 + s*(_t113*(-_t111*x - _t112*y) + _t116*(-_t115*sigma_y + _t117*sigma_x) + _t99*numpy.real(_t109)),
+            _ic0_0*_t108 + _ic0_1*_t107 + s*(_t113*(-_t111*y + _t112*x) + _t116*(_t115*sigma_x + _t117*sigma_y) + _t99*numpy.imag(_t109)))
 
 
 def _exact_u_ellipse_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
     """exact_u_ellipse: the branch where ``x > 0`` does not hold."""
     _shape = _level_shape(_at)
-    _t59 = chi_gamma*phi
-    _t60 = a*a
-    _t61 = -_t60/(b*b) + 1
-    _t62 = _t59*y
-    _t63 = x*x
-    _t64 = chi_gamma*chi_gamma*phi*phi
-    _t65 = 2*_t62 + _t64*(_t60 - _t63 - (y*y))
-    _t66 = _t65/(numpy.sqrt(-_t61*_t65 + 1) + 1)
-    _t67 = _t62 + _t66
-    _t68 = _t60*_brushsym_ellipse_depth(x, y, a, b)/(-_t61*_t67 + 2)
-    _t69 = _t64*x
-    _t70 = 1 - _t62
-    _t71 = numpy.sqrt(_t63 + _t68*(2 - _t67))
-    _m2 = numpy.broadcast_to(s >= _brushsym_atan2c(numpy.abs(_t59), _t68*_t69 + _t70*(_t71 - x), _t69*_t71 + _t70*(1 - _t66)), _shape)
+    _t60 = chi_gamma*phi
+    _t61 = a*a
+    _t62 = -_t61/(b*b) + 1
+    _t63 = _t60*y
+    _t64 = x*x
+    _t65 = chi_gamma*chi_gamma*phi*phi
+    _t66 = 2*_t63 + _t65*(_t61 - _t64 - (y*y))
+    _t67 = _t66/(numpy.sqrt(-_t62*_t66 + 1) + 1)
+    _t68 = _t63 + _t67
+    _t69 = _t61*_brushsym_ellipse_depth(x, y, a, b)/(-_t62*_t68 + 2)
+    _t70 = _t65*x
+    _t71 = 1 - _t63
+    _t72 = numpy.sqrt(_t64 + _t69*(2 - _t68))
+    _t73 = _brushsym_atan2c(numpy.abs(_t60), _t69*_t70 + _t71*(_t72 - x), _t70*_t72 + _t71*(1 - _t67))
+    _m2 = numpy.broadcast_to(s >= _t73, _shape)
     _r10_0 = numpy.empty(_shape)
     _r10_1 = numpy.empty(_shape)
     if _m2.any():
@@ -1649,60 +1839,7 @@ def _exact_u_ellipse_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _a
     if _not_m2.any():
         _r10_0[_not_m2], _r10_1[_not_m2] = _exact_u_ellipse_b12(*_take(_not_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
                                                                 ic, _Points(_at, _not_m2))
-    return (_r10_0, _r10_1)
-
-
-def _exact_u_ellipse_b8(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_ellipse: the branch where ``(x > 0) & (s >= Atan2c(Abs(chi_gamma*phi), a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
-    _shape = _level_shape(_at)
-    _m1 = numpy.broadcast_to(x > 0, _shape)
-    _r8_0 = numpy.empty(_shape)
-    _r8_1 = numpy.empty(_shape)
-    if _m1.any():
-        _r8_0[_m1], _r8_1[_m1] = _exact_u_ellipse_b9(*_take(_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
-                                                     ic, _Points(_at, _m1))
-    _not_m1 = ~_m1
-    if _not_m1.any():
-        _r8_0[_not_m1], _r8_1[_not_m1] = _exact_u_ellipse_b10(*_take(_not_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                              ic, _Points(_at, _not_m1))
-    return (_r8_0, _r8_1)
-
-
-def _exact_u_ellipse_b13(x, y, phi, chi_gamma, a, b):
-    """exact_u_ellipse: the branch where ``x > 0`` holds."""
-    _t115 = chi_gamma*phi
-    _t116 = a*a
-    _t117 = -_t116/(b*b) + 1
-    _t118 = _t115*y
-    _t119 = x*x
-    _t120 = chi_gamma*chi_gamma*phi*phi
-    _t121 = 2*_t118 + _t120*(_t116 - _t119 - (y*y))
-    _t122 = _t121/(numpy.sqrt(-_t117*_t121 + 1) + 1)
-    _t123 = _t118 + _t122
-    _t124 = _t116*_brushsym_ellipse_depth(x, y, a, b)/(-_t117*_t123 + 2)
-    _t125 = _t120*x
-    _t126 = 1 - _t118
-    _t127 = _t124*(2 - _t123)
-    _t128 = numpy.sqrt(_t119 + _t127)
-    return (_brushsym_atan2c(numpy.abs(_t115), _t124*_t125 + _t126*_t127/(_t128 + x), _t125*_t128 + _t126*(1 - _t122)),)
-
-
-def _exact_u_ellipse_b14(x, y, phi, chi_gamma, a, b):
-    """exact_u_ellipse: the branch where ``x > 0`` does not hold."""
-    _t129 = chi_gamma*phi
-    _t130 = a*a
-    _t131 = -_t130/(b*b) + 1
-    _t132 = _t129*y
-    _t133 = x*x
-    _t134 = chi_gamma*chi_gamma*phi*phi
-    _t135 = 2*_t132 + _t134*(_t130 - _t133 - (y*y))
-    _t136 = _t135/(numpy.sqrt(-_t131*_t135 + 1) + 1)
-    _t137 = _t132 + _t136
-    _t138 = _t130*_brushsym_ellipse_depth(x, y, a, b)/(-_t131*_t137 + 2)
-    _t139 = _t134*x
-    _t140 = 1 - _t132
-    _t141 = numpy.sqrt(_t133 + _t138*(2 - _t137))
-    return (_brushsym_atan2c(numpy.abs(_t129), _t138*_t139 + _t140*(_t141 - x), _t139*_t141 + _t140*(1 - _t136)),)
+    return (_r10_0, _r10_1, _t73)
 
 
 def exact_u_ellipse(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
@@ -1776,31 +1913,8 @@ def exact_u_ellipse(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     8. the callback values are finite;
     9. the outputs are finite.
 
-    ux, uy are piecewise: one expression where ``(x > 0) & (s >= Atan2c(Abs(chi_gamma*phi),
-    a**2*chi_gamma**2*phi**2*x*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y +
-    (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 +
-    1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) +
-    a**2*(-chi_gamma*phi*y + 1)*(-chi_gamma*phi*y - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
-    2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
-    2*chi_gamma*phi*y) + 1) + 1) + 2)*EllipseDepth(x, y, a, b)/((x + sqrt(a**2*(-chi_gamma*phi*y
-    - (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 +
-    1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) +
-    2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2
-    - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 -
-    x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2))*(-(-a**2/b**2 +
-    1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
-    2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) +
-    2*chi_gamma*phi*y) + 1) + 1)) + 2)), chi_gamma**2*phi**2*x*sqrt(a**2*(-chi_gamma*phi*y -
-    (chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 +
-    1)*(chi_gamma**2*phi**2*(a**2 - x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1) +
-    2)*EllipseDepth(x, y, a, b)/(-(-a**2/b**2 + 1)*(chi_gamma*phi*y + (chi_gamma**2*phi**2*(a**2
-    - x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 -
-    x**2 - y**2) + 2*chi_gamma*phi*y) + 1) + 1)) + 2) + x**2) + (-(chi_gamma**2*phi**2*(a**2 -
-    x**2 - y**2) + 2*chi_gamma*phi*y)/(sqrt(-(-a**2/b**2 + 1)*(chi_gamma**2*phi**2*(a**2 - x**2
-    - y**2) + 2*chi_gamma*phi*y) + 1) + 1) + 1)*(-chi_gamma*phi*y + 1)))``, another elsewhere;
-    each is evaluated only on its points.
-    Sigma is piecewise: one expression where ``x > 0``, another elsewhere; each is evaluated
-    only on its points.
+    ux, uy, Sigma are piecewise: one expression where ``x > 0``, another elsewhere; each is
+    evaluated only on its points.
     """
     _shape, (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_ellipse_args,
                                                                          (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b))
@@ -1824,37 +1938,18 @@ def exact_u_ellipse(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     # s >= 0 (travelled distance), Eq. (11)
     _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
     # outputs
-    _t0 = x > 0
-    _t1 = chi_gamma*phi
-    _t2 = a*a
-    _t3 = -_t2/(b*b) + 1
-    _t4 = _t1*y
-    _t5 = x*x
-    _t6 = chi_gamma*chi_gamma*phi*phi
-    _t7 = 2*_t4 + _t6*(_t2 - _t5 - (y*y))
-    _t8 = _t7/(numpy.sqrt(-_t3*_t7 + 1) + 1)
-    _t9 = _t4 + _t8
-    _t10 = _t2*_brushsym_ellipse_depth(x, y, a, b)/(-_t3*_t9 + 2)
-    _t11 = _t6*x
-    _t12 = 1 - _t4
-    _t13 = _t10*(2 - _t9)
-    _t14 = numpy.sqrt(_t13 + _t5)
-    _m0 = numpy.broadcast_to(_t0 & (s >= _brushsym_atan2c(numpy.abs(_t1), _t10*_t11 + _t12*_t13/(_t14 + x), _t11*_t14 + _t12*(1 - _t8))), _shape)
+    _m0 = numpy.broadcast_to(x > 0, _shape)
     ux = numpy.empty(_shape)
     uy = numpy.empty(_shape)
+    Sigma = numpy.empty(_shape)
     if _m0.any():
-        ux[_m0], uy[_m0] = _exact_u_ellipse_b7(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_ellipse_b7(*_take(_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                           ic, _Points(_shape, _m0))
     _not_m0 = ~_m0
     if _not_m0.any():
-        ux[_not_m0], uy[_not_m0] = _exact_u_ellipse_b8(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                       ic, _Points(_shape, _not_m0))
-    _m3 = numpy.broadcast_to(_t0, _shape)
-    Sigma = numpy.empty(_shape)
-    if _m3.any():
-        Sigma[_m3], = _exact_u_ellipse_b13(*_take(_m3, x, y, phi, chi_gamma, a, b))
-    _not_m3 = ~_m3
-    if _not_m3.any():
-        Sigma[_not_m3], = _exact_u_ellipse_b14(*_take(_not_m3, x, y, phi, chi_gamma, a, b))
+        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_ellipse_b10(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                        ic,
+                                                                        _Points(_shape, _not_m0))
     return ExactUEllipseResult(*_finish(_shape, _exact_u_ellipse_outputs, (ux, uy, Sigma),
                                         _exact_u_ellipse_args,
                                         (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b)))
@@ -1874,249 +1969,335 @@ _exact_u_rectangle_outputs = (
 )
 
 
-def _exact_u_rectangle_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
-    _t17 = chi_gamma*phi
-    _t18 = numpy.abs(_t17)
-    _t20 = _t18*b
-    _t19 = _t17*y
-    _t21 = _t19 + _t20
-    _t22 = chi_gamma*chi_gamma
+def _exact_u_rectangle_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), -x*(b + y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (b + y*sign(chi_gamma*phi))*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
+    _t16 = chi_gamma*phi
+    _t17 = numpy.abs(_t16)
+    _t18 = b + y*numpy.sign(_t16)
+    _t19 = _t17*_t18
+    _t20 = chi_gamma*chi_gamma
+    _t21 = 1/_t20
+    _t22 = phi*phi
     _t23 = 1/_t22
-    _t24 = phi*phi
-    _t25 = 1/_t24
-    _t26 = 1 - _t19
-    _t27 = -_t19 + _t20 + 2
-    _t28 = numpy.sqrt(-_t21*_t23*_t25*_t27 + x*x)
-    _t29 = _brushsym_atan2c(_t18, _t21*_t23*_t25*_t26*_t27/(_t28 - x) - _t21*x, -_t22*_t24*_t28*x + _t26*(_t20 + 1))
+    _t24 = _t16*y
+    _t25 = 1 - _t24
+    _t26 = _t17*b
+    _t27 = -_t24 + _t26 + 2
+    _t28 = numpy.sqrt(-_t19*_t21*_t23*_t27 + x*x)
+    _t29 = _brushsym_atan2c(_t17, _t17*_t18*_t21*_t23*_t25*_t27/(_t28 - x) - _t19*x, -_t20*_t22*_t28*x + _t25*(_t26 + 1))
     _t30 = _t29*phi
     _t31 = 1 - chi_gamma
     _t32 = _brushsym_ediv(_t30, _t30*_t31)
     _t33 = (1/2)*_t30
     _t34 = numpy.sin(_t33)
     _t35 = numpy.cos(_t33)
-    _t36 = phi*_brushsym_sinc(_t33)
+    _t36 = phi*_brushsym_sin_over(_t33, _t34)
     _t37 = _t31*_t33
-    _t38 = _brushsym_sinc(_t37)
-    _t39 = numpy.cos(_t37)
-    _t40 = numpy.sin(_t37)
-    return (_t29*(_t30*numpy.real(_t32) + _t36*(-_t34*x - _t35*y) + _t38*(_t39*sigma_x - _t40*sigma_y)),
-            _t29*(_t30*numpy.imag(_t32) + _t36*(-_t34*y + _t35*x) + _t38*(_t39*sigma_y + _t40*sigma_x)))
+    _t38 = numpy.sin(_t37)
+    _t39 = _brushsym_sin_over(_t37, _t38)
+    _t40 = numpy.cos(_t37)
+    return (_t29*(_t30*numpy.real(_t32) + _t36*(-_t34*x - _t35*y) + _t39*(-_t38*sigma_y + _t40*sigma_x)),
+            _t29*(_t30*numpy.imag(_t32) + _t36*(-_t34*y + _t35*x) + _t39*(_t38*sigma_x + _t40*sigma_y)))
 
 
 def _exact_u_rectangle_b8(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t44 = phi*s
-    _t45 = _t44*chi_gamma
-    _t46 = numpy.cos(_t45)
-    _t47 = numpy.sin(_t45)
-    _t48 = (1/2)*_t45
-    _t49 = s*_brushsym_sinc(_t48)
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), -x*(b + y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (b + y*sign(chi_gamma*phi))*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
+    _t41 = phi*s
+    _t42 = _t41*chi_gamma
+    _t43 = numpy.cos(_t42)
+    _t44 = numpy.sin(_t42)
+    _t45 = (1/2)*_t42
+    _t46 = numpy.sin(_t45)
+    _t47 = s*_brushsym_sin_over(_t45, _t46)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t46*x - _t47*y + _t49*numpy.cos(_t48), _t46*y + _t47*x + _t49*numpy.sin(_t48)),
+                           (_t43*x - _t44*y + _t47*numpy.cos(_t45), _t43*y + _t44*x + _t46*_t47),
                            _at)
-    _t50 = _t44*(1 - chi_gamma)
-    _t51 = numpy.cos(_t50)
-    _t52 = numpy.sin(_t50)
-    _t53 = _brushsym_ediv(_t44, _t50)
-    _t54 = (1/2)*_t44
-    _t55 = numpy.sin(_t54)
-    _t56 = numpy.cos(_t54)
-    _t57 = phi*_brushsym_sinc(_t54)
-    _t58 = (1/2)*_t50
-    _t59 = _brushsym_sinc(_t58)
-    _t60 = numpy.cos(_t58)
-    _t61 = numpy.sin(_t58)
-    return (_ic0_0*_t51 - _ic0_1*_t52 + s*(_t44*numpy.real(_t53) + _t57*(-_t55*x - _t56*y) + _t59*(_t60*sigma_x - _t61*sigma_y)),
-            _ic0_0*_t52 + _ic0_1*_t51 + s*(_t44*numpy.imag(_t53) + _t57*(-_t55*y + _t56*x) + _t59*(_t60*sigma_y + _t61*sigma_x)))
+    _t48 = _t41*(1 - chi_gamma)
+    _t49 = numpy.cos(_t48)
+    _t50 = numpy.sin(_t48)
+    _t51 = _brushsym_ediv(_t41, _t48)
+    _t52 = (1/2)*_t41
+    _t53 = numpy.sin(_t52)
+    _t54 = numpy.cos(_t52)
+    _t55 = phi*_brushsym_sin_over(_t52, _t53)
+    _t56 = (1/2)*_t48
+    _t57 = numpy.sin(_t56)
+    _t58 = _brushsym_sin_over(_t56, _t57)
+    _t59 = numpy.cos(_t56)
+    return (_ic0_0*_t49 - _ic0_1*_t50 + s*(_t41*numpy.real(_t51) + _t55*(-_t53*x - _t54*y) + _t58*(-_t57*sigma_y + _t59*sigma_x)),
+            _ic0_0*_t50 + _ic0_1*_t49 + s*(_t41*numpy.imag(_t51) + _t55*(-_t53*y + _t54*x) + _t58*(_t57*sigma_x + _t59*sigma_y)))
 
 
-def _exact_u_rectangle_b10(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
-    _t74 = chi_gamma*phi
-    _t75 = numpy.abs(_t74)
-    _t77 = _t75*b
-    _t76 = _t74*y
-    _t78 = -_t76 + _t77
-    _t79 = 1 - _t76
-    _t80 = chi_gamma*chi_gamma
-    _t81 = phi*phi
-    _t82 = _t78*(-_t76 - _t77 + 2)/(_t80*_t81)
-    _t83 = numpy.sqrt(_t82 + x*x)
-    _t84 = _brushsym_atan2c(_t75, _t78*x + _t79*_t82/(_t83 + x), _t79*(1 - _t77) + _t80*_t81*_t83*x)
-    _t85 = _t84*phi
-    _t86 = 1 - chi_gamma
-    _t87 = _brushsym_ediv(_t85, _t85*_t86)
-    _t88 = (1/2)*_t85
-    _t89 = numpy.sin(_t88)
-    _t90 = numpy.cos(_t88)
-    _t91 = phi*_brushsym_sinc(_t88)
-    _t92 = _t86*_t88
-    _t93 = _brushsym_sinc(_t92)
-    _t94 = numpy.cos(_t92)
-    _t95 = numpy.sin(_t92)
-    return (_t84*(_t85*numpy.real(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y)),
-            _t84*(_t85*numpy.imag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x)))
+def _exact_u_rectangle_b6(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at):
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` holds."""
+    _shape = _level_shape(_at)
+    _t2 = chi_gamma*phi
+    _t3 = numpy.abs(_t2)
+    _t4 = b + y*numpy.sign(_t2)
+    _t5 = _t3*_t4
+    _t6 = chi_gamma*chi_gamma
+    _t7 = 1/_t6
+    _t8 = phi*phi
+    _t9 = 1/_t8
+    _t10 = _t2*y
+    _t11 = 1 - _t10
+    _t12 = _t3*b
+    _t13 = -_t10 + _t12 + 2
+    _t14 = numpy.sqrt(-_t13*_t5*_t7*_t9 + x*x)
+    _t15 = _brushsym_atan2c(_t3, _t11*_t13*_t3*_t4*_t7*_t9/(_t14 - x) - _t5*x, _t11*(_t12 + 1) - _t14*_t6*_t8*x)
+    _m1 = numpy.broadcast_to(s >= _t15, _shape)
+    _r6_0 = numpy.empty(_shape)
+    _r6_1 = numpy.empty(_shape)
+    if _m1.any():
+        _r6_0[_m1], _r6_1[_m1] = _exact_u_rectangle_b7(*_take(_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r6_0[_not_m1], _r6_1[_not_m1] = _exact_u_rectangle_b8(*_take(_not_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                               ic, _Points(_at, _not_m1))
+    return (_r6_0, _r6_1, _t15)
+
+
+def _exact_u_rectangle_b11(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b - y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (b - y*sign(chi_gamma*phi))*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
+    _t73 = chi_gamma*phi
+    _t74 = numpy.abs(_t73)
+    _t75 = _t74*(b - y*numpy.sign(_t73))
+    _t76 = _t73*y
+    _t77 = 1 - _t76
+    _t78 = chi_gamma*chi_gamma
+    _t79 = phi*phi
+    _t80 = _t74*b
+    _t81 = _t75*(-_t76 - _t80 + 2)/(_t78*_t79)
+    _t82 = numpy.sqrt(_t81 + x*x)
+    _t83 = _brushsym_atan2c(_t74, _t75*x + _t77*_t81/(_t82 + x), _t77*(1 - _t80) + _t78*_t79*_t82*x)
+    _t84 = _t83*phi
+    _t85 = 1 - chi_gamma
+    _t86 = _brushsym_ediv(_t84, _t84*_t85)
+    _t87 = (1/2)*_t84
+    _t88 = numpy.sin(_t87)
+    _t89 = numpy.cos(_t87)
+    _t90 = phi*_brushsym_sin_over(_t87, _t88)
+    _t91 = _t85*_t87
+    _t92 = numpy.sin(_t91)
+    _t93 = _brushsym_sin_over(_t91, _t92)
+    _t94 = numpy.cos(_t91)
+    return (_t83*(_t84*numpy.real(_t86) + _t90*(-_t88*x - _t89*y) + _t93*(-_t92*sigma_y + _t94*sigma_x)),
+            _t83*(_t84*numpy.imag(_t86) + _t90*(-_t88*y + _t89*x) + _t93*(_t92*sigma_x + _t94*sigma_y)))
 
 
 def _exact_u_rectangle_b12(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t99 = phi*s
-    _t100 = _t99*chi_gamma
-    _t101 = numpy.cos(_t100)
-    _t102 = numpy.sin(_t100)
-    _t103 = (1/2)*_t100
-    _t104 = s*_brushsym_sinc(_t103)
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b - y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (b - y*sign(chi_gamma*phi))*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
+    _t95 = phi*s
+    _t96 = _t95*chi_gamma
+    _t97 = numpy.cos(_t96)
+    _t98 = numpy.sin(_t96)
+    _t99 = (1/2)*_t96
+    _t100 = numpy.sin(_t99)
+    _t101 = s*_brushsym_sin_over(_t99, _t100)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t101*x - _t102*y + _t104*numpy.cos(_t103), _t101*y + _t102*x + _t104*numpy.sin(_t103)),
+                           (_t101*numpy.cos(_t99) + _t97*x - _t98*y, _t100*_t101 + _t97*y + _t98*x),
                            _at)
-    _t105 = _t99*(1 - chi_gamma)
-    _t106 = numpy.cos(_t105)
-    _t107 = numpy.sin(_t105)
-    _t108 = _brushsym_ediv(_t105, _t99)
-    _t109 = (1/2)*_t99
-    _t110 = numpy.sin(_t109)
-    _t111 = numpy.cos(_t109)
-    _t112 = phi*_brushsym_sinc(_t109)
-    _t113 = (1/2)*_t105
-    _t114 = _brushsym_sinc(_t113)
-    _t115 = numpy.cos(_t113)
-    _t116 = numpy.sin(_t113)
-    return (_ic0_0*_t106 - _ic0_1*_t107 + s*(_t112*(-_t110*x - _t111*y) + _t114*(_t115*sigma_x - _t116*sigma_y) + _t99*numpy.real(_t108)),
-            _ic0_0*_t107 + _ic0_1*_t106 + s*(_t112*(-_t110*y + _t111*x) + _t114*(_t115*sigma_y + _t116*sigma_x) + _t99*numpy.imag(_t108)))
+    _t102 = _t95*(1 - chi_gamma)
+    _t103 = numpy.cos(_t102)
+    _t104 = numpy.sin(_t102)
+    _t105 = _brushsym_ediv(_t102, _t95)
+    _t106 = (1/2)*_t95
+    _t107 = numpy.sin(_t106)
+    _t108 = numpy.cos(_t106)
+    _t109 = phi*_brushsym_sin_over(_t106, _t107)
+    _t110 = (1/2)*_t102
+    _t111 = numpy.sin(_t110)
+    _t112 = _brushsym_sin_over(_t110, _t111)
+    _t113 = numpy.cos(_t110)
+    return (_ic0_0*_t103 - _ic0_1*_t104 + s*(_t109*(-_t107*x - _t108*y) + _t112*(-_t111*sigma_y + _t113*sigma_x) + _t95*numpy.real(_t105)),
+            _ic0_0*_t104 + _ic0_1*_t103 + s*(_t109*(-_t107*y + _t108*x) + _t112*(_t111*sigma_x + _t113*sigma_y) + _t95*numpy.imag(_t105)))
 
 
-def _exact_u_rectangle_b14(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``(chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (-x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` holds."""
-    _t128 = chi_gamma*phi
-    _t129 = numpy.abs(_t128)
-    _t131 = _t129*b
-    _t130 = _t128*y
-    _t132 = -_t130 + _t131
-    _t133 = 1 - _t130
-    _t134 = chi_gamma*chi_gamma
-    _t135 = phi*phi
-    _t136 = numpy.sqrt(_t132*(-_t130 - _t131 + 2)/(_t134*_t135) + x*x)
-    _t137 = _brushsym_atan2c(_t129, _t132*x + _t133*(_t136 - x), _t133*(1 - _t131) + _t134*_t135*_t136*x)
-    _t138 = _t137*phi
-    _t139 = 1 - chi_gamma
-    _t140 = _brushsym_ediv(_t138, _t138*_t139)
-    _t141 = (1/2)*_t138
-    _t142 = numpy.sin(_t141)
-    _t143 = numpy.cos(_t141)
-    _t144 = phi*_brushsym_sinc(_t141)
-    _t145 = _t139*_t141
-    _t146 = _brushsym_sinc(_t145)
-    _t147 = numpy.cos(_t145)
-    _t148 = numpy.sin(_t145)
-    return (_t137*(_t138*numpy.real(_t140) + _t144*(-_t142*x - _t143*y) + _t146*(_t147*sigma_x - _t148*sigma_y)),
-            _t137*(_t138*numpy.imag(_t140) + _t144*(-_t142*y + _t143*x) + _t146*(_t147*sigma_y + _t148*sigma_x)))
+def _exact_u_rectangle_b10(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at):
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` holds."""
+    _shape = _level_shape(_at)
+    _t62 = chi_gamma*phi
+    _t63 = numpy.abs(_t62)
+    _t64 = _t63*(b - y*numpy.sign(_t62))
+    _t65 = _t62*y
+    _t66 = 1 - _t65
+    _t67 = chi_gamma*chi_gamma
+    _t68 = phi*phi
+    _t69 = _t63*b
+    _t70 = _t64*(-_t65 - _t69 + 2)/(_t67*_t68)
+    _t71 = numpy.sqrt(_t70 + x*x)
+    _t72 = _brushsym_atan2c(_t63, _t64*x + _t66*_t70/(_t71 + x), _t66*(1 - _t69) + _t67*_t68*_t71*x)
+    _m3 = numpy.broadcast_to(s >= _t72, _shape)
+    _r10_0 = numpy.empty(_shape)
+    _r10_1 = numpy.empty(_shape)
+    if _m3.any():
+        _r10_0[_m3], _r10_1[_m3] = _exact_u_rectangle_b11(*_take(_m3, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m3 = ~_m3
+    if _not_m3.any():
+        _r10_0[_not_m3], _r10_1[_not_m3] = _exact_u_rectangle_b12(*_take(_not_m3, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                                  ic, _Points(_at, _not_m3))
+    return (_r10_0, _r10_1, _t72)
+
+
+def _exact_u_rectangle_b15(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b - y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (-x + sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` holds."""
+    _t126 = chi_gamma*phi
+    _t127 = numpy.abs(_t126)
+    _t128 = _t127*(b - y*numpy.sign(_t126))
+    _t129 = _t126*y
+    _t130 = 1 - _t129
+    _t131 = chi_gamma*chi_gamma
+    _t132 = phi*phi
+    _t133 = _t127*b
+    _t134 = numpy.sqrt(_t128*(-_t129 - _t133 + 2)/(_t131*_t132) + x*x)
+    _t135 = _brushsym_atan2c(_t127, _t128*x + _t130*(_t134 - x), _t130*(1 - _t133) + _t131*_t132*_t134*x)
+    _t136 = _t135*phi
+    _t137 = 1 - chi_gamma
+    _t138 = _brushsym_ediv(_t136, _t136*_t137)
+    _t139 = (1/2)*_t136
+    _t140 = numpy.sin(_t139)
+    _t141 = numpy.cos(_t139)
+    _t142 = phi*_brushsym_sin_over(_t139, _t140)
+    _t143 = _t137*_t139
+    _t144 = numpy.sin(_t143)
+    _t145 = _brushsym_sin_over(_t143, _t144)
+    _t146 = numpy.cos(_t143)
+    return (_t135*(_t136*numpy.real(_t138) + _t142*(-_t140*x - _t141*y) + _t145*(-_t144*sigma_y + _t146*sigma_x)),
+            _t135*(_t136*numpy.imag(_t138) + _t142*(-_t140*y + _t141*x) + _t145*(_t144*sigma_x + _t146*sigma_y)))
 
 
 def _exact_u_rectangle_b16(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
-    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
-    _t152 = phi*s
-    _t153 = _t152*chi_gamma
-    _t154 = numpy.cos(_t153)
-    _t155 = numpy.sin(_t153)
-    _t156 = (1/2)*_t153
-    _t157 = s*_brushsym_sinc(_t156)
+    """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), x*(b - y*sign(chi_gamma*phi))*Abs(chi_gamma*phi) + (-x + sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1))`` does not hold."""
+    _t147 = phi*s
+    _t148 = _t147*chi_gamma
+    _t149 = numpy.cos(_t148)
+    _t150 = numpy.sin(_t148)
+    _t151 = (1/2)*_t148
+    _t152 = numpy.sin(_t151)
+    _t153 = s*_brushsym_sin_over(_t151, _t152)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t154*x - _t155*y + _t157*numpy.cos(_t156), _t154*y + _t155*x + _t157*numpy.sin(_t156)),
+                           (_t149*x - _t150*y + _t153*numpy.cos(_t151), _t149*y + _t150*x + _t152*_t153),
                            _at)
-    _t158 = _t152*(1 - chi_gamma)
-    _t159 = numpy.cos(_t158)
-    _t160 = numpy.sin(_t158)
-    _t161 = _brushsym_ediv(_t152, _t158)
-    _t162 = (1/2)*_t152
+    _t154 = _t147*(1 - chi_gamma)
+    _t155 = numpy.cos(_t154)
+    _t156 = numpy.sin(_t154)
+    _t157 = _brushsym_ediv(_t147, _t154)
+    _t158 = (1/2)*_t147
+    _t159 = numpy.sin(_t158)
+    _t160 = numpy.cos(_t158)
+    _t161 = phi*_brushsym_sin_over(_t158, _t159)
+    _t162 = (1/2)*_t154
     _t163 = numpy.sin(_t162)
-    _t164 = numpy.cos(_t162)
-    _t165 = phi*_brushsym_sinc(_t162)
-    _t166 = (1/2)*_t158
-    _t167 = _brushsym_sinc(_t166)
-    _t168 = numpy.cos(_t166)
-    _t169 = numpy.sin(_t166)
-    return (_ic0_0*_t159 - _ic0_1*_t160 + s*(_t152*numpy.real(_t161) + _t165*(-_t163*x - _t164*y) + _t167*(_t168*sigma_x - _t169*sigma_y)),
-            _ic0_0*_t160 + _ic0_1*_t159 + s*(_t152*numpy.imag(_t161) + _t165*(-_t163*y + _t164*x) + _t167*(_t168*sigma_y + _t169*sigma_x)))
+    _t164 = _brushsym_sin_over(_t162, _t163)
+    _t165 = numpy.cos(_t162)
+    return (_ic0_0*_t155 - _ic0_1*_t156 + s*(_t147*numpy.real(_t157) + _t161*(-_t159*x - _t160*y) + _t164*(-_t163*sigma_y + _t165*sigma_x)),
+            _ic0_0*_t156 + _ic0_1*_t155 + s*(_t147*numpy.imag(_t157) + _t161*(-_t159*y + _t160*x) + _t164*(_t163*sigma_x + _t165*sigma_y)))
+
+
+def _exact_u_rectangle_b14(x, y, s, sigma_x, sigma_y, phi, chi_gamma, b, ic, _at):
+    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)`` holds."""
+    _shape = _level_shape(_at)
+    _t116 = chi_gamma*phi
+    _t117 = numpy.abs(_t116)
+    _t118 = _t117*(b - y*numpy.sign(_t116))
+    _t119 = _t116*y
+    _t120 = 1 - _t119
+    _t121 = chi_gamma*chi_gamma
+    _t122 = phi*phi
+    _t123 = _t117*b
+    _t124 = numpy.sqrt(_t118*(-_t119 - _t123 + 2)/(_t121*_t122) + x*x)
+    _t125 = _brushsym_atan2c(_t117, _t118*x + _t120*(_t124 - x), _t120*(1 - _t123) + _t121*_t122*_t124*x)
+    _m5 = numpy.broadcast_to(s >= _t125, _shape)
+    _r14_0 = numpy.empty(_shape)
+    _r14_1 = numpy.empty(_shape)
+    if _m5.any():
+        _r14_0[_m5], _r14_1[_m5] = _exact_u_rectangle_b15(*_take(_m5, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+    _not_m5 = ~_m5
+    if _not_m5.any():
+        _r14_0[_not_m5], _r14_1[_not_m5] = _exact_u_rectangle_b16(*_take(_not_m5, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
+                                                                  ic, _Points(_at, _not_m5))
+    return (_r14_0, _r14_1, _t125)
 
 
 def _exact_u_rectangle_b18(x, y, sigma_x, sigma_y, phi, chi_gamma, a):
     """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), (a - x)*(chi_gamma**2*phi**2*x*(a + x)/(-chi_gamma*phi*y + sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2) + 1) - chi_gamma*phi*y + 1), a*chi_gamma**2*phi**2*x + (-chi_gamma*phi*y + 1)*sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2))`` holds."""
-    _t178 = chi_gamma*phi
-    _t179 = a - x
-    _t180 = _t178*y
-    _t181 = 1 - _t180
-    _t182 = chi_gamma*chi_gamma*phi*phi
-    _t183 = _t182*(a + x)
-    _t184 = numpy.sqrt(-_t179*_t183 + _t181*_t181)
-    _t185 = 1 - _t180
-    _t186 = _brushsym_atan2c(numpy.abs(_t178), _t179*(_t183*x/(_t184 + _t185) + _t185), _t181*_t184 + _t182*a*x)
-    _t187 = _t186*phi
-    _t188 = 1 - chi_gamma
-    _t189 = _brushsym_ediv(_t187, _t187*_t188)
-    _t190 = (1/2)*_t187
-    _t191 = numpy.sin(_t190)
-    _t192 = numpy.cos(_t190)
-    _t193 = phi*_brushsym_sinc(_t190)
-    _t194 = _t188*_t190
-    _t195 = _brushsym_sinc(_t194)
-    _t196 = numpy.cos(_t194)
-    _t197 = numpy.sin(_t194)
-    return (_t186*(_t187*numpy.real(_t189) + _t193*(-_t191*x - _t192*y) + _t195*(_t196*sigma_x - _t197*sigma_y)),
-            _t186*(_t187*numpy.imag(_t189) + _t193*(-_t191*y + _t192*x) + _t195*(_t196*sigma_y + _t197*sigma_x)))
+    _t175 = chi_gamma*phi
+    _t176 = a - x
+    _t177 = _t175*y
+    _t178 = 1 - _t177
+    _t179 = chi_gamma*chi_gamma*phi*phi
+    _t180 = _t179*(a + x)
+    _t181 = numpy.sqrt(-_t176*_t180 + _t178*_t178)
+    _t182 = 1 - _t177
+    _t183 = _brushsym_atan2c(numpy.abs(_t175), _t176*(_t180*x/(_t181 + _t182) + _t182), _t178*_t181 + _t179*a*x)
+    _t184 = _t183*phi
+    _t185 = 1 - chi_gamma
+    _t186 = _brushsym_ediv(_t184, _t184*_t185)
+    _t187 = (1/2)*_t184
+    _t188 = numpy.sin(_t187)
+    _t189 = numpy.cos(_t187)
+    _t190 = phi*_brushsym_sin_over(_t187, _t188)
+    _t191 = _t185*_t187
+    _t192 = numpy.sin(_t191)
+    _t193 = _brushsym_sin_over(_t191, _t192)
+    _t194 = numpy.cos(_t191)
+    return (_t183*(_t184*numpy.real(_t186) + _t190*(-_t188*x - _t189*y) + _t193*(-_t192*sigma_y + _t194*sigma_x)),
+            _t183*(_t184*numpy.imag(_t186) + _t190*(-_t188*y + _t189*x) + _t193*(_t192*sigma_x + _t194*sigma_y)))
 
 
 def _exact_u_rectangle_b19(x, y, s, sigma_x, sigma_y, phi, chi_gamma, ic, _at):
     """exact_u_rectangle: the branch where ``s >= Atan2c(Abs(chi_gamma*phi), (a - x)*(chi_gamma**2*phi**2*x*(a + x)/(-chi_gamma*phi*y + sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2) + 1) - chi_gamma*phi*y + 1), a*chi_gamma**2*phi**2*x + (-chi_gamma*phi*y + 1)*sqrt(-chi_gamma**2*phi**2*(a - x)*(a + x) + (-chi_gamma*phi*y + 1)**2))`` does not hold."""
-    _t198 = phi*s
-    _t199 = _t198*chi_gamma
-    _t200 = numpy.cos(_t199)
-    _t201 = numpy.sin(_t199)
-    _t202 = (1/2)*_t199
-    _t203 = s*_brushsym_sinc(_t202)
+    _t195 = phi*s
+    _t196 = _t195*chi_gamma
+    _t197 = numpy.cos(_t196)
+    _t198 = numpy.sin(_t196)
+    _t199 = (1/2)*_t196
+    _t200 = numpy.sin(_t199)
+    _t201 = s*_brushsym_sin_over(_t199, _t200)
     _ic0_0, _ic0_1 = _call(ic, 'ic',
                            'ic(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))',
                            ('U_x0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))', 'U_y0(s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s), s*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s))'),
                            ('s*cos(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*cos(chi_gamma*phi*s) - y*sin(chi_gamma*phi*s)', 's*sin(chi_gamma*phi*s/2)*Sinc(chi_gamma*phi*s/2) + x*sin(chi_gamma*phi*s) + y*cos(chi_gamma*phi*s)'),
-                           (_t200*x - _t201*y + _t203*numpy.cos(_t202), _t200*y + _t201*x + _t203*numpy.sin(_t202)),
+                           (_t197*x - _t198*y + _t201*numpy.cos(_t199), _t197*y + _t198*x + _t200*_t201),
                            _at)
-    _t204 = _t198*(1 - chi_gamma)
-    _t205 = numpy.cos(_t204)
-    _t206 = numpy.sin(_t204)
-    _t207 = _brushsym_ediv(_t198, _t204)
-    _t208 = (1/2)*_t198
-    _t209 = numpy.sin(_t208)
-    _t210 = numpy.cos(_t208)
-    _t211 = phi*_brushsym_sinc(_t208)
-    _t212 = (1/2)*_t204
-    _t213 = _brushsym_sinc(_t212)
-    _t214 = numpy.cos(_t212)
-    _t215 = numpy.sin(_t212)
-    return (_ic0_0*_t205 - _ic0_1*_t206 + s*(_t198*numpy.real(_t207) + _t211*(-_t209*x - _t210*y) + _t213*(_t214*sigma_x - _t215*sigma_y)),
-            _ic0_0*_t206 + _ic0_1*_t205 + s*(_t198*numpy.imag(_t207) + _t211*(-_t209*y + _t210*x) + _t213*(_t214*sigma_y + _t215*sigma_x)))
+    _t202 = _t195*(1 - chi_gamma)
+    _t203 = numpy.cos(_t202)
+    _t204 = numpy.sin(_t202)
+    _t205 = _brushsym_ediv(_t195, _t202)
+    _t206 = (1/2)*_t195
+    _t207 = numpy.sin(_t206)
+    _t208 = numpy.cos(_t206)
+    _t209 = phi*_brushsym_sin_over(_t206, _t207)
+    _t210 = (1/2)*_t202
+    _t211 = numpy.sin(_t210)
+    _t212 = _brushsym_sin_over(_t210, _t211)
+    _t213 = numpy.cos(_t210)
+    return (_ic0_0*_t203 - _ic0_1*_t204 + s*(_t195*numpy.real(_t205) + _t209*(-_t207*x - _t208*y) + _t212*(-_t211*sigma_y + _t213*sigma_x)),
+            _ic0_0*_t204 + _ic0_1*_t203 + s*(_t195*numpy.imag(_t205) + _t209*(-_t207*y + _t208*x) + _t212*(_t211*sigma_x + _t213*sigma_y)))
 
 
 def _exact_u_rectangle_b17(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, ic, _at):
-    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` does not hold."""
+    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)`` does not hold."""
     _shape = _level_shape(_at)
-    _t170 = chi_gamma*phi
-    _t171 = a - x
-    _t172 = _t170*y
-    _t173 = 1 - _t172
-    _t174 = chi_gamma*chi_gamma*phi*phi
-    _t175 = _t174*(a + x)
-    _t176 = numpy.sqrt(-_t171*_t175 + _t173*_t173)
-    _t177 = 1 - _t172
-    _m6 = numpy.broadcast_to(s >= _brushsym_atan2c(numpy.abs(_t170), _t171*(_t175*x/(_t176 + _t177) + _t177), _t173*_t176 + _t174*a*x), _shape)
+    _t166 = chi_gamma*phi
+    _t167 = a - x
+    _t168 = _t166*y
+    _t169 = 1 - _t168
+    _t170 = chi_gamma*chi_gamma*phi*phi
+    _t171 = _t170*(a + x)
+    _t172 = numpy.sqrt(-_t167*_t171 + _t169*_t169)
+    _t173 = 1 - _t168
+    _t174 = _brushsym_atan2c(numpy.abs(_t166), _t167*(_t171*x/(_t172 + _t173) + _t173), _t169*_t172 + _t170*a*x)
+    _m6 = numpy.broadcast_to(s >= _t174, _shape)
     _r17_0 = numpy.empty(_shape)
     _r17_1 = numpy.empty(_shape)
     if _m6.any():
@@ -2125,209 +2306,47 @@ def _exact_u_rectangle_b17(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, ic, _at
     if _not_m6.any():
         _r17_0[_not_m6], _r17_1[_not_m6] = _exact_u_rectangle_b19(*_take(_not_m6, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
                                                                   ic, _Points(_at, _not_m6))
-    return (_r17_0, _r17_1)
-
-
-def _exact_u_rectangle_b15(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (-x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))*(-chi_gamma*phi*y + 1), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
-    _shape = _level_shape(_at)
-    _t149 = chi_gamma*phi
-    _t150 = _t149*y
-    _t151 = b*numpy.abs(_t149)
-    _m5 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t150 + _t151)*(-_t150 - _t151 + 2), _shape)
-    _r15_0 = numpy.empty(_shape)
-    _r15_1 = numpy.empty(_shape)
-    if _m5.any():
-        _r15_0[_m5], _r15_1[_m5] = _exact_u_rectangle_b16(*_take(_m5, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
-                                                          ic, _Points(_at, _m5))
-    _not_m5 = ~_m5
-    if _not_m5.any():
-        _r15_0[_not_m5], _r15_1[_not_m5] = _exact_u_rectangle_b17(*_take(_not_m5, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a),
-                                                                  ic, _Points(_at, _not_m5))
-    return (_r15_0, _r15_1)
+    return (_r17_0, _r17_1, _t174)
 
 
 def _exact_u_rectangle_b13(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` does not hold."""
     _shape = _level_shape(_at)
-    _t117 = chi_gamma*chi_gamma
-    _t118 = phi*phi
-    _t119 = _t117*_t118
-    _t120 = chi_gamma*phi
-    _t122 = numpy.abs(_t120)
-    _t123 = _t122*b
-    _t121 = _t120*y
-    _t124 = -_t121 + _t123
-    _t125 = _t124*(-_t121 - _t123 + 2)
-    _t126 = 1 - _t121
-    _t127 = numpy.sqrt(x*x + _t125/(_t117*_t118))
-    _m4 = numpy.broadcast_to((_t119*(a - x)*(a + x) > _t125) & (s >= _brushsym_atan2c(_t122, _t124*x + _t126*(_t127 - x), _t119*_t127*x + _t126*(1 - _t123))), _shape)
+    _t114 = chi_gamma*phi
+    _t115 = numpy.abs(_t114)
+    _m4 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t115*(b - y*numpy.sign(_t114))*(-_t114*y - _t115*b + 2), _shape)
     _r13_0 = numpy.empty(_shape)
     _r13_1 = numpy.empty(_shape)
+    _r13_2 = numpy.empty(_shape)
     if _m4.any():
-        _r13_0[_m4], _r13_1[_m4] = _exact_u_rectangle_b14(*_take(_m4, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        _r13_0[_m4], _r13_1[_m4], _r13_2[_m4] = _exact_u_rectangle_b14(*_take(_m4, x, y, s, sigma_x, sigma_y, phi, chi_gamma, b),
+                                                                       ic, _Points(_at, _m4))
     _not_m4 = ~_m4
     if _not_m4.any():
-        _r13_0[_not_m4], _r13_1[_not_m4] = _exact_u_rectangle_b15(*_take(_not_m4, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                  ic, _Points(_at, _not_m4))
-    return (_r13_0, _r13_1)
-
-
-def _exact_u_rectangle_b11(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), x*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(x + sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), chi_gamma**2*phi**2*x*sqrt(x**2 + (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (-b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
-    _shape = _level_shape(_at)
-    _t96 = chi_gamma*phi
-    _t97 = _t96*y
-    _t98 = b*numpy.abs(_t96)
-    _m3 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t97 + _t98)*(-_t97 - _t98 + 2)), _shape)
-    _r11_0 = numpy.empty(_shape)
-    _r11_1 = numpy.empty(_shape)
-    if _m3.any():
-        _r11_0[_m3], _r11_1[_m3] = _exact_u_rectangle_b12(*_take(_m3, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
-                                                          ic, _Points(_at, _m3))
-    _not_m3 = ~_m3
-    if _not_m3.any():
-        _r11_0[_not_m3], _r11_1[_not_m3] = _exact_u_rectangle_b13(*_take(_not_m3, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                  ic, _Points(_at, _not_m3))
-    return (_r11_0, _r11_1)
+        _r13_0[_not_m4], _r13_1[_not_m4], _r13_2[_not_m4] = _exact_u_rectangle_b17(*_take(_not_m4, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a),
+                                                                                   ic,
+                                                                                   _Points(_at, _not_m4))
+    return (_r13_0, _r13_1, _r13_2)
 
 
 def _exact_u_rectangle_b9(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` does not hold."""
     _shape = _level_shape(_at)
-    _t62 = chi_gamma*chi_gamma
-    _t63 = phi*phi
-    _t64 = _t62*_t63
-    _t65 = chi_gamma*phi
-    _t67 = numpy.abs(_t65)
-    _t68 = _t67*b
-    _t66 = _t65*y
-    _t69 = -_t66 + _t68
-    _t70 = _t69*(-_t66 - _t68 + 2)
-    _t71 = 1 - _t66
-    _t72 = _t70/(_t62*_t63)
-    _t73 = numpy.sqrt(_t72 + x*x)
-    _m2 = numpy.broadcast_to((x > 0) & (_t64*(a - x)*(a + x) > _t70) & (s >= _brushsym_atan2c(_t67, _t69*x + _t71*_t72/(_t73 + x), _t64*_t73*x + _t71*(1 - _t68))), _shape)
+    _t60 = chi_gamma*phi
+    _t61 = numpy.abs(_t60)
+    _m2 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t61*(b - y*numpy.sign(_t60))*(-_t60*y - _t61*b + 2)), _shape)
     _r9_0 = numpy.empty(_shape)
     _r9_1 = numpy.empty(_shape)
+    _r9_2 = numpy.empty(_shape)
     if _m2.any():
-        _r9_0[_m2], _r9_1[_m2] = _exact_u_rectangle_b10(*_take(_m2, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        _r9_0[_m2], _r9_1[_m2], _r9_2[_m2] = _exact_u_rectangle_b10(*_take(_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma, b),
+                                                                    ic, _Points(_at, _m2))
     _not_m2 = ~_m2
     if _not_m2.any():
-        _r9_0[_not_m2], _r9_1[_not_m2] = _exact_u_rectangle_b11(*_take(_not_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                ic, _Points(_at, _not_m2))
-    return (_r9_0, _r9_1)
-
-
-def _exact_u_rectangle_b7(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic, _at):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) + (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))), -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) + (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))`` does not hold."""
-    _shape = _level_shape(_at)
-    _t41 = chi_gamma*phi
-    _t42 = _t41*y
-    _t43 = b*numpy.abs(_t41)
-    _m1 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > (_t42 + _t43)*(-_t42 + _t43 + 2)), _shape)
-    _r7_0 = numpy.empty(_shape)
-    _r7_1 = numpy.empty(_shape)
-    if _m1.any():
-        _r7_0[_m1], _r7_1[_m1] = _exact_u_rectangle_b8(*_take(_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma),
-                                                       ic, _Points(_at, _m1))
-    _not_m1 = ~_m1
-    if _not_m1.any():
-        _r7_0[_not_m1], _r7_1[_not_m1] = _exact_u_rectangle_b9(*_take(_not_m1, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                               ic, _Points(_at, _not_m1))
-    return (_r7_0, _r7_1)
-
-
-def _exact_u_rectangle_b20(x, y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t216 = chi_gamma*phi
-    _t217 = numpy.abs(_t216)
-    _t219 = _t217*b
-    _t218 = _t216*y
-    _t220 = _t218 + _t219
-    _t221 = chi_gamma*chi_gamma
-    _t222 = 1/_t221
-    _t223 = phi*phi
-    _t224 = 1/_t223
-    _t225 = 1 - _t218
-    _t226 = -_t218 + _t219 + 2
-    _t227 = numpy.sqrt(-_t220*_t222*_t224*_t226 + x*x)
-    return (_brushsym_atan2c(_t217, _t220*_t222*_t224*_t225*_t226/(_t227 - x) - _t220*x, -_t221*_t223*_t227*x + _t225*(_t219 + 1)),)
-
-
-def _exact_u_rectangle_b22(x, y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t231 = chi_gamma*phi
-    _t232 = numpy.abs(_t231)
-    _t234 = _t232*b
-    _t233 = _t231*y
-    _t235 = -_t233 + _t234
-    _t236 = 1 - _t233
-    _t237 = chi_gamma*chi_gamma
-    _t238 = phi*phi
-    _t239 = _t235*(-_t233 - _t234 + 2)/(_t237*_t238)
-    _t240 = numpy.sqrt(_t239 + x*x)
-    return (_brushsym_atan2c(_t232, _t235*x + _t236*_t239/(_t240 + x), _t236*(1 - _t234) + _t237*_t238*_t240*x),)
-
-
-def _exact_u_rectangle_b24(x, y, phi, chi_gamma, b):
-    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
-    _t244 = chi_gamma*phi
-    _t245 = numpy.abs(_t244)
-    _t247 = _t245*b
-    _t246 = _t244*y
-    _t248 = -_t246 + _t247
-    _t249 = 1 - _t246
-    _t250 = chi_gamma*chi_gamma
-    _t251 = phi*phi
-    _t252 = numpy.sqrt(_t248*(-_t246 - _t247 + 2)/(_t250*_t251) + x*x)
-    return (_brushsym_atan2c(_t245, _t248*x + _t249*(_t252 - x), _t249*(1 - _t247) + _t250*_t251*_t252*x),)
-
-
-def _exact_u_rectangle_b25(x, y, phi, chi_gamma, a):
-    """exact_u_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` does not hold."""
-    _t253 = chi_gamma*phi
-    _t254 = a - x
-    _t255 = _t253*y
-    _t256 = 1 - _t255
-    _t257 = chi_gamma*chi_gamma*phi*phi
-    _t258 = _t257*(a + x)
-    _t259 = numpy.sqrt(-_t254*_t258 + _t256*_t256)
-    _t260 = 1 - _t255
-    return (_brushsym_atan2c(numpy.abs(_t253), _t254*(_t258*x/(_t259 + _t260) + _t260), _t256*_t259 + _t257*a*x),)
-
-
-def _exact_u_rectangle_b23(x, y, phi, chi_gamma, a, b, _at):
-    """exact_u_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
-    _shape = _level_shape(_at)
-    _t241 = chi_gamma*phi
-    _t242 = _t241*y
-    _t243 = b*numpy.abs(_t241)
-    _m9 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t242 + _t243)*(-_t242 - _t243 + 2), _shape)
-    _r23_0 = numpy.empty(_shape)
-    if _m9.any():
-        _r23_0[_m9], = _exact_u_rectangle_b24(*_take(_m9, x, y, phi, chi_gamma, b))
-    _not_m9 = ~_m9
-    if _not_m9.any():
-        _r23_0[_not_m9], = _exact_u_rectangle_b25(*_take(_not_m9, x, y, phi, chi_gamma, a))
-    return (_r23_0,)
-
-
-def _exact_u_rectangle_b21(x, y, phi, chi_gamma, a, b, _at):
-    """exact_u_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
-    _shape = _level_shape(_at)
-    _t228 = chi_gamma*phi
-    _t229 = _t228*y
-    _t230 = b*numpy.abs(_t228)
-    _m8 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t229 + _t230)*(-_t229 - _t230 + 2)), _shape)
-    _r21_0 = numpy.empty(_shape)
-    if _m8.any():
-        _r21_0[_m8], = _exact_u_rectangle_b22(*_take(_m8, x, y, phi, chi_gamma, b))
-    _not_m8 = ~_m8
-    if _not_m8.any():
-        _r21_0[_not_m8], = _exact_u_rectangle_b23(*_take(_not_m8, x, y, phi, chi_gamma, a, b),
-                                                  _Points(_at, _not_m8))
-    return (_r21_0,)
+        _r9_0[_not_m2], _r9_1[_not_m2], _r9_2[_not_m2] = _exact_u_rectangle_b13(*_take(_not_m2, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                                ic,
+                                                                                _Points(_at, _not_m2))
+    return (_r9_0, _r9_1, _r9_2)
 
 
 def exact_u_rectangle(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
@@ -2398,18 +2417,8 @@ def exact_u_rectangle(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     7. the callback values are finite;
     8. the outputs are finite.
 
-    ux, uy are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
-    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)) & (s
-    >= Atan2c(Abs(chi_gamma*phi), -x*(b*Abs(chi_gamma*phi) + chi_gamma*phi*y) +
-    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(-chi_gamma*phi*y + 1)*(b*Abs(chi_gamma*phi) -
-    chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2*(-x + sqrt(x**2 - (b*Abs(chi_gamma*phi) +
-    chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)))),
-    -chi_gamma**2*phi**2*x*sqrt(x**2 - (b*Abs(chi_gamma*phi) +
-    chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)/(chi_gamma**2*phi**2)) +
-    (b*Abs(chi_gamma*phi) + 1)*(-chi_gamma*phi*y + 1)))``, another elsewhere; each is evaluated
-    only on its points.
-    Sigma is piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
-    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))``,
+    ux, uy, Sigma are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b
+    + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))``,
     another elsewhere; each is evaluated only on its points.
     """
     _shape, (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_rectangle_args,
@@ -2430,40 +2439,20 @@ def exact_u_rectangle(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     # s >= 0 (travelled distance), Eq. (11)
     _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
     # outputs
-    _t0 = x < 0
-    _t2 = chi_gamma*chi_gamma
-    _t3 = phi*phi
-    _t4 = _t2*_t3
-    _t5 = chi_gamma*phi
-    _t7 = numpy.abs(_t5)
-    _t8 = _t7*b
-    _t6 = _t5*y
-    _t9 = _t6 + _t8
-    _t10 = -_t6 + _t8 + 2
-    _t1 = x*x
-    _t11 = _t10*_t9
-    _t12 = _t1*_t4 > _t11
-    _t13 = 1/_t2
-    _t14 = 1/_t3
-    _t15 = 1 - _t6
-    _t16 = numpy.sqrt(_t1 - _t11*_t13*_t14)
-    _m0 = numpy.broadcast_to(_t0 & _t12 & (s >= _brushsym_atan2c(_t7, _t10*_t13*_t14*_t15*_t9/(_t16 - x) - _t9*x, _t15*(_t8 + 1) - _t16*_t4*x)), _shape)
+    _t0 = chi_gamma*phi
+    _t1 = numpy.abs(_t0)
+    _m0 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > _t1*(b + y*numpy.sign(_t0))*(-_t0*y + _t1*b + 2)), _shape)
     ux = numpy.empty(_shape)
     uy = numpy.empty(_shape)
+    Sigma = numpy.empty(_shape)
     if _m0.any():
-        ux[_m0], uy[_m0] = _exact_u_rectangle_b6(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_rectangle_b6(*_take(_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, b),
+                                                             ic, _Points(_shape, _m0))
     _not_m0 = ~_m0
     if _not_m0.any():
-        ux[_not_m0], uy[_not_m0] = _exact_u_rectangle_b7(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                         ic, _Points(_shape, _not_m0))
-    _m7 = numpy.broadcast_to(_t0 & _t12, _shape)
-    Sigma = numpy.empty(_shape)
-    if _m7.any():
-        Sigma[_m7], = _exact_u_rectangle_b20(*_take(_m7, x, y, phi, chi_gamma, b))
-    _not_m7 = ~_m7
-    if _not_m7.any():
-        Sigma[_not_m7], = _exact_u_rectangle_b21(*_take(_not_m7, x, y, phi, chi_gamma, a, b),
-                                                 _Points(_shape, _not_m7))
+        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_rectangle_b9(*_take(_not_m0, x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b),
+                                                                         ic,
+                                                                         _Points(_shape, _not_m0))
     return ExactURectangleResult(*_finish(_shape, _exact_u_rectangle_outputs, (ux, uy, Sigma),
                                           _exact_u_rectangle_args,
                                           (x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b)))
@@ -2483,69 +2472,67 @@ _exact_u_steady_ellipse_outputs = (
 )
 
 
-def _exact_u_steady_ellipse_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+def _exact_u_steady_ellipse_b6(x, y, phi, chi_gamma, a, b):
     """exact_u_steady_ellipse: the branch where ``x > 0`` holds."""
-    _t0 = chi_gamma*phi
-    _t1 = a*a
-    _t2 = -_t1/(b*b) + 1
-    _t3 = _t0*y
-    _t4 = x*x
-    _t5 = chi_gamma*chi_gamma*phi*phi
-    _t6 = 2*_t3 + _t5*(_t1 - _t4 - (y*y))
-    _t7 = _t6/(numpy.sqrt(-_t2*_t6 + 1) + 1)
-    _t8 = _t3 + _t7
-    _t9 = _t1*_brushsym_ellipse_depth(x, y, a, b)/(-_t2*_t8 + 2)
-    _t10 = _t5*x
-    _t11 = 1 - _t3
-    _t12 = _t9*(2 - _t8)
-    _t13 = numpy.sqrt(_t12 + _t4)
-    _t14 = _brushsym_atan2c(numpy.abs(_t0), _t10*_t9 + _t11*_t12/(_t13 + x), _t10*_t13 + _t11*(1 - _t7))
-    _t15 = _t14*phi
-    _t16 = 1 - chi_gamma
-    _t17 = _brushsym_ediv(_t15, _t15*_t16)
-    _t18 = (1/2)*_t15
-    _t19 = numpy.sin(_t18)
-    _t20 = numpy.cos(_t18)
-    _t21 = phi*_brushsym_sinc(_t18)
-    _t22 = _t16*_t18
-    _t23 = _brushsym_sinc(_t22)
-    _t24 = numpy.cos(_t22)
-    _t25 = numpy.sin(_t22)
-    return (_t14*(_t15*numpy.real(_t17) + _t21*(-_t19*x - _t20*y) + _t23*(_t24*sigma_x - _t25*sigma_y)),
-            _t14*(_t15*numpy.imag(_t17) + _t21*(-_t19*y + _t20*x) + _t23*(_t24*sigma_y + _t25*sigma_x)),
-            _t14)
+    _t11 = chi_gamma*phi
+    _t12 = a*a
+    _t13 = -_t12/(b*b) + 1
+    _t14 = _t11*y
+    _t15 = x*x
+    _t16 = chi_gamma*chi_gamma*phi*phi
+    _t17 = 2*_t14 + _t16*(_t12 - _t15 - (y*y))
+    _t18 = _t17/(numpy.sqrt(-_t13*_t17 + 1) + 1)
+    _t19 = _t14 + _t18
+    _t20 = _t12*_brushsym_ellipse_depth(x, y, a, b)/(-_t13*_t19 + 2)
+    _t21 = _t16*x
+    _t22 = 1 - _t14
+    _t23 = _t20*(2 - _t19)
+    _t24 = numpy.sqrt(_t15 + _t23)
+    return (_brushsym_atan2c(numpy.abs(_t11), _t20*_t21 + _t22*_t23/(_t24 + x), _t21*_t24 + _t22*(1 - _t18)),)
 
 
-def _exact_u_steady_ellipse_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+def _exact_u_steady_ellipse_b7(x, y, phi, chi_gamma, a, b):
     """exact_u_steady_ellipse: the branch where ``x > 0`` does not hold."""
-    _t26 = chi_gamma*phi
-    _t27 = a*a
-    _t28 = -_t27/(b*b) + 1
-    _t29 = _t26*y
-    _t30 = x*x
-    _t31 = chi_gamma*chi_gamma*phi*phi
-    _t32 = 2*_t29 + _t31*(_t27 - _t30 - (y*y))
-    _t33 = _t32/(numpy.sqrt(-_t28*_t32 + 1) + 1)
-    _t34 = _t29 + _t33
-    _t35 = _t27*_brushsym_ellipse_depth(x, y, a, b)/(-_t28*_t34 + 2)
-    _t36 = _t31*x
-    _t37 = 1 - _t29
-    _t38 = numpy.sqrt(_t30 + _t35*(2 - _t34))
-    _t39 = _brushsym_atan2c(numpy.abs(_t26), _t35*_t36 + _t37*(_t38 - x), _t36*_t38 + _t37*(1 - _t33))
-    _t40 = _t39*phi
-    _t41 = 1 - chi_gamma
-    _t42 = _brushsym_ediv(_t40, _t40*_t41)
-    _t43 = (1/2)*_t40
-    _t44 = numpy.sin(_t43)
-    _t45 = numpy.cos(_t43)
-    _t46 = phi*_brushsym_sinc(_t43)
-    _t47 = _t41*_t43
-    _t48 = _brushsym_sinc(_t47)
-    _t49 = numpy.cos(_t47)
-    _t50 = numpy.sin(_t47)
-    return (_t39*(_t40*numpy.real(_t42) + _t46*(-_t44*x - _t45*y) + _t48*(_t49*sigma_x - _t50*sigma_y)),
-            _t39*(_t40*numpy.imag(_t42) + _t46*(-_t44*y + _t45*x) + _t48*(_t49*sigma_y + _t50*sigma_x)),
-            _t39)
+    _t25 = chi_gamma*phi
+    _t26 = a*a
+    _t27 = -_t26/(b*b) + 1
+    _t28 = _t25*y
+    _t29 = x*x
+    _t30 = chi_gamma*chi_gamma*phi*phi
+    _t31 = 2*_t28 + _t30*(_t26 - _t29 - (y*y))
+    _t32 = _t31/(numpy.sqrt(-_t27*_t31 + 1) + 1)
+    _t33 = _t28 + _t32
+    _t34 = _t26*_brushsym_ellipse_depth(x, y, a, b)/(-_t27*_t33 + 2)
+    _t35 = _t30*x
+    _t36 = 1 - _t28
+    _t37 = numpy.sqrt(_t29 + _t34*(2 - _t33))
+    return (_brushsym_atan2c(numpy.abs(_t25), _t34*_t35 + _t36*(_t37 - x), _t35*_t37 + _t36*(1 - _t32)),)
+
+
+def _exact_u_steady_ellipse_eval(_shape, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """exact_u_steady_ellipse: the outputs on points that passed the checks."""
+    _m0 = numpy.broadcast_to(x > 0, _shape)
+    _v0 = numpy.empty(_shape)
+    if _m0.any():
+        _v0[_m0], = _exact_u_steady_ellipse_b6(*_take(_m0, x, y, phi, chi_gamma, a, b))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        _v0[_not_m0], = _exact_u_steady_ellipse_b7(*_take(_not_m0, x, y, phi, chi_gamma, a, b))
+    _t0 = _v0*phi
+    _t1 = _t0*(1 - chi_gamma)
+    _t2 = _brushsym_ediv(_t0, _t1)
+    _t3 = (1/2)*_t0
+    _t4 = numpy.sin(_t3)
+    _t5 = numpy.cos(_t3)
+    _t6 = phi*_brushsym_sin_over(_t3, _t4)
+    _t7 = (1/2)*_t1
+    _t8 = numpy.sin(_t7)
+    _t9 = _brushsym_sin_over(_t7, _t8)
+    _t10 = numpy.cos(_t7)
+    ux = _fit(_v0*(_t0*numpy.real(_t2) + _t6*(-_t4*x - _t5*y) + _t9*(_t10*sigma_x - _t8*sigma_y)), _shape)
+    uy = _fit(_v0*(_t0*numpy.imag(_t2) + _t6*(-_t4*y + _t5*x) + _t9*(_t10*sigma_y + _t8*sigma_x)), _shape)
+    Sigma = _copy(_v0, _shape)
+    return (ux, uy, Sigma)
 
 
 def exact_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
@@ -2606,8 +2593,9 @@ def exact_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
        Eq. (69);
     7. the outputs are finite.
 
-    ux, uy, Sigma are piecewise: one expression where ``x > 0``, another elsewhere; each is
-    evaluated only on its points.
+    Sigma is piecewise: one expression where ``x > 0``, another elsewhere; each is evaluated
+    only on its points.
+    The outputs are one expression in Sigma, computed first.
     """
     _shape, (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_steady_ellipse_args,
                                                                       (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
@@ -2628,15 +2616,8 @@ def exact_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
            'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)',
            '69', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
     # outputs
-    _m0 = numpy.broadcast_to(x > 0, _shape)
-    ux = numpy.empty(_shape)
-    uy = numpy.empty(_shape)
-    Sigma = numpy.empty(_shape)
-    if _m0.any():
-        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_steady_ellipse_b6(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
-    _not_m0 = ~_m0
-    if _not_m0.any():
-        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_steady_ellipse_b7(*_take(_not_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
+    ux, uy, Sigma = _chunked(_exact_u_steady_ellipse_eval, _shape,
+                             (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
     return ExactUSteadyEllipseResult(*_finish(_shape, _exact_u_steady_ellipse_outputs,
                                               (ux, uy, Sigma), _exact_u_steady_ellipse_args,
                                               (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b)))
@@ -2656,156 +2637,124 @@ _exact_u_steady_rectangle_outputs = (
 )
 
 
-def _exact_u_steady_rectangle_b5(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t3 = chi_gamma*phi
-    _t4 = numpy.abs(_t3)
-    _t6 = _t4*b
-    _t5 = _t3*y
-    _t7 = _t5 + _t6
-    _t8 = chi_gamma*chi_gamma
-    _t9 = 1/_t8
-    _t10 = phi*phi
-    _t11 = 1/_t10
-    _t12 = 1 - _t5
-    _t13 = -_t5 + _t6 + 2
-    _t14 = numpy.sqrt(-_t11*_t13*_t7*_t9 + x*x)
-    _t15 = _brushsym_atan2c(_t4, _t11*_t12*_t13*_t7*_t9/(_t14 - x) - _t7*x, -_t10*_t14*_t8*x + _t12*(_t6 + 1))
-    _t16 = _t15*phi
-    _t17 = 1 - chi_gamma
-    _t18 = _brushsym_ediv(_t16, _t16*_t17)
-    _t19 = (1/2)*_t16
-    _t20 = numpy.sin(_t19)
-    _t21 = numpy.cos(_t19)
-    _t22 = phi*_brushsym_sinc(_t19)
-    _t23 = _t17*_t19
-    _t24 = _brushsym_sinc(_t23)
-    _t25 = numpy.cos(_t23)
-    _t26 = numpy.sin(_t23)
-    return (_t15*(_t16*numpy.real(_t18) + _t22*(-_t20*x - _t21*y) + _t24*(_t25*sigma_x - _t26*sigma_y)),
-            _t15*(_t16*numpy.imag(_t18) + _t22*(-_t20*y + _t21*x) + _t24*(_t25*sigma_y + _t26*sigma_x)),
-            _t15)
+def _exact_u_steady_rectangle_b5(x, y, phi, chi_gamma, b):
+    """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` holds."""
+    _t13 = chi_gamma*phi
+    _t14 = numpy.abs(_t13)
+    _t15 = b + y*numpy.sign(_t13)
+    _t16 = _t14*_t15
+    _t17 = chi_gamma*chi_gamma
+    _t18 = 1/_t17
+    _t19 = phi*phi
+    _t20 = 1/_t19
+    _t21 = _t13*y
+    _t22 = 1 - _t21
+    _t23 = _t14*b
+    _t24 = -_t21 + _t23 + 2
+    _t25 = numpy.sqrt(-_t16*_t18*_t20*_t24 + x*x)
+    return (_brushsym_atan2c(_t14, _t14*_t15*_t18*_t20*_t22*_t24/(_t25 - x) - _t16*x, -_t17*_t19*_t25*x + _t22*(_t23 + 1)),)
 
 
-def _exact_u_steady_rectangle_b7(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` holds."""
-    _t30 = chi_gamma*phi
-    _t31 = numpy.abs(_t30)
-    _t33 = _t31*b
-    _t32 = _t30*y
-    _t34 = -_t32 + _t33
-    _t35 = 1 - _t32
-    _t36 = chi_gamma*chi_gamma
-    _t37 = phi*phi
-    _t38 = _t34*(-_t32 - _t33 + 2)/(_t36*_t37)
-    _t39 = numpy.sqrt(_t38 + x*x)
-    _t40 = _brushsym_atan2c(_t31, _t34*x + _t35*_t38/(_t39 + x), _t35*(1 - _t33) + _t36*_t37*_t39*x)
-    _t41 = _t40*phi
-    _t42 = 1 - chi_gamma
-    _t43 = _brushsym_ediv(_t41, _t41*_t42)
-    _t44 = (1/2)*_t41
-    _t45 = numpy.sin(_t44)
-    _t46 = numpy.cos(_t44)
-    _t47 = phi*_brushsym_sinc(_t44)
-    _t48 = _t42*_t44
-    _t49 = _brushsym_sinc(_t48)
-    _t50 = numpy.cos(_t48)
-    _t51 = numpy.sin(_t48)
-    return (_t40*(_t41*numpy.real(_t43) + _t47*(-_t45*x - _t46*y) + _t49*(_t50*sigma_x - _t51*sigma_y)),
-            _t40*(_t41*numpy.imag(_t43) + _t47*(-_t45*y + _t46*x) + _t49*(_t50*sigma_y + _t51*sigma_x)),
-            _t40)
+def _exact_u_steady_rectangle_b7(x, y, phi, chi_gamma, b):
+    """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` holds."""
+    _t28 = chi_gamma*phi
+    _t29 = numpy.abs(_t28)
+    _t30 = _t29*(b - y*numpy.sign(_t28))
+    _t31 = _t28*y
+    _t32 = 1 - _t31
+    _t33 = chi_gamma*chi_gamma
+    _t34 = phi*phi
+    _t35 = _t29*b
+    _t36 = _t30*(-_t31 - _t35 + 2)/(_t33*_t34)
+    _t37 = numpy.sqrt(_t36 + x*x)
+    return (_brushsym_atan2c(_t29, _t30*x + _t32*_t36/(_t37 + x), _t32*(1 - _t35) + _t33*_t34*_t37*x),)
 
 
-def _exact_u_steady_rectangle_b9(x, y, sigma_x, sigma_y, phi, chi_gamma, b):
-    """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` holds."""
-    _t55 = chi_gamma*phi
-    _t56 = numpy.abs(_t55)
-    _t58 = _t56*b
-    _t57 = _t55*y
-    _t59 = -_t57 + _t58
-    _t60 = 1 - _t57
-    _t61 = chi_gamma*chi_gamma
-    _t62 = phi*phi
-    _t63 = numpy.sqrt(_t59*(-_t57 - _t58 + 2)/(_t61*_t62) + x*x)
-    _t64 = _brushsym_atan2c(_t56, _t59*x + _t60*(_t63 - x), _t60*(1 - _t58) + _t61*_t62*_t63*x)
-    _t65 = _t64*phi
-    _t66 = 1 - chi_gamma
-    _t67 = _brushsym_ediv(_t65, _t65*_t66)
-    _t68 = (1/2)*_t65
-    _t69 = numpy.sin(_t68)
-    _t70 = numpy.cos(_t68)
-    _t71 = phi*_brushsym_sinc(_t68)
-    _t72 = _t66*_t68
-    _t73 = _brushsym_sinc(_t72)
-    _t74 = numpy.cos(_t72)
-    _t75 = numpy.sin(_t72)
-    return (_t64*(_t65*numpy.real(_t67) + _t71*(-_t69*x - _t70*y) + _t73*(_t74*sigma_x - _t75*sigma_y)),
-            _t64*(_t65*numpy.imag(_t67) + _t71*(-_t69*y + _t70*x) + _t73*(_t74*sigma_y + _t75*sigma_x)),
-            _t64)
+def _exact_u_steady_rectangle_b9(x, y, phi, chi_gamma, b):
+    """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)`` holds."""
+    _t40 = chi_gamma*phi
+    _t41 = numpy.abs(_t40)
+    _t42 = _t41*(b - y*numpy.sign(_t40))
+    _t43 = _t40*y
+    _t44 = 1 - _t43
+    _t45 = chi_gamma*chi_gamma
+    _t46 = phi*phi
+    _t47 = _t41*b
+    _t48 = numpy.sqrt(_t42*(-_t43 - _t47 + 2)/(_t45*_t46) + x*x)
+    return (_brushsym_atan2c(_t41, _t42*x + _t44*(_t48 - x), _t44*(1 - _t47) + _t45*_t46*_t48*x),)
 
 
-def _exact_u_steady_rectangle_b10(x, y, sigma_x, sigma_y, phi, chi_gamma, a):
-    """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)`` does not hold."""
-    _t76 = chi_gamma*phi
-    _t77 = a - x
-    _t78 = _t76*y
-    _t79 = 1 - _t78
-    _t80 = chi_gamma*chi_gamma*phi*phi
-    _t81 = _t80*(a + x)
-    _t82 = numpy.sqrt(-_t77*_t81 + _t79*_t79)
-    _t83 = 1 - _t78
-    _t84 = _brushsym_atan2c(numpy.abs(_t76), _t77*(_t81*x/(_t82 + _t83) + _t83), _t79*_t82 + _t80*a*x)
-    _t85 = _t84*phi
-    _t86 = 1 - chi_gamma
-    _t87 = _brushsym_ediv(_t85, _t85*_t86)
-    _t88 = (1/2)*_t85
-    _t89 = numpy.sin(_t88)
-    _t90 = numpy.cos(_t88)
-    _t91 = phi*_brushsym_sinc(_t88)
-    _t92 = _t86*_t88
-    _t93 = _brushsym_sinc(_t92)
-    _t94 = numpy.cos(_t92)
-    _t95 = numpy.sin(_t92)
-    return (_t84*(_t85*numpy.real(_t87) + _t91*(-_t89*x - _t90*y) + _t93*(_t94*sigma_x - _t95*sigma_y)),
-            _t84*(_t85*numpy.imag(_t87) + _t91*(-_t89*y + _t90*x) + _t93*(_t94*sigma_y + _t95*sigma_x)),
-            _t84)
+def _exact_u_steady_rectangle_b10(x, y, phi, chi_gamma, a):
+    """exact_u_steady_rectangle: the branch where ``chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi)`` does not hold."""
+    _t49 = chi_gamma*phi
+    _t50 = a - x
+    _t51 = _t49*y
+    _t52 = 1 - _t51
+    _t53 = chi_gamma*chi_gamma*phi*phi
+    _t54 = _t53*(a + x)
+    _t55 = numpy.sqrt(-_t50*_t54 + _t52*_t52)
+    _t56 = 1 - _t51
+    return (_brushsym_atan2c(numpy.abs(_t49), _t50*(_t54*x/(_t55 + _t56) + _t56), _t52*_t55 + _t53*a*x),)
 
 
-def _exact_u_steady_rectangle_b8(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b, _at):
-    """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b*Abs(chi_gamma*phi) - chi_gamma*phi*y)*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+def _exact_u_steady_rectangle_b8(x, y, phi, chi_gamma, a, b, _at):
+    """exact_u_steady_rectangle: the branch where ``(x > 0) & (chi_gamma**2*phi**2*(a - x)*(a + x) > (b - y*sign(chi_gamma*phi))*(-b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` does not hold."""
     _shape = _level_shape(_at)
-    _t52 = chi_gamma*phi
-    _t53 = _t52*y
-    _t54 = b*numpy.abs(_t52)
-    _m2 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t53 + _t54)*(-_t53 - _t54 + 2), _shape)
+    _t38 = chi_gamma*phi
+    _t39 = numpy.abs(_t38)
+    _m2 = numpy.broadcast_to(chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t39*(b - y*numpy.sign(_t38))*(-_t38*y - _t39*b + 2), _shape)
     _r8_0 = numpy.empty(_shape)
-    _r8_1 = numpy.empty(_shape)
-    _r8_2 = numpy.empty(_shape)
     if _m2.any():
-        _r8_0[_m2], _r8_1[_m2], _r8_2[_m2] = _exact_u_steady_rectangle_b9(*_take(_m2, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        _r8_0[_m2], = _exact_u_steady_rectangle_b9(*_take(_m2, x, y, phi, chi_gamma, b))
     _not_m2 = ~_m2
     if _not_m2.any():
-        _r8_0[_not_m2], _r8_1[_not_m2], _r8_2[_not_m2] = _exact_u_steady_rectangle_b10(*_take(_not_m2, x, y, sigma_x, sigma_y, phi, chi_gamma, a))
-    return (_r8_0, _r8_1, _r8_2)
+        _r8_0[_not_m2], = _exact_u_steady_rectangle_b10(*_take(_not_m2, x, y, phi, chi_gamma, a))
+    return (_r8_0,)
 
 
-def _exact_u_steady_rectangle_b6(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b, _at):
-    """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))`` does not hold."""
+def _exact_u_steady_rectangle_b6(x, y, phi, chi_gamma, a, b, _at):
+    """exact_u_steady_rectangle: the branch where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b + y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))`` does not hold."""
     _shape = _level_shape(_at)
-    _t27 = chi_gamma*phi
-    _t28 = _t27*y
-    _t29 = b*numpy.abs(_t27)
-    _m1 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > (-_t28 + _t29)*(-_t28 - _t29 + 2)), _shape)
+    _t26 = chi_gamma*phi
+    _t27 = numpy.abs(_t26)
+    _m1 = numpy.broadcast_to((x > 0) & (chi_gamma*chi_gamma*phi*phi*(a - x)*(a + x) > _t27*(b - y*numpy.sign(_t26))*(-_t26*y - _t27*b + 2)), _shape)
     _r6_0 = numpy.empty(_shape)
-    _r6_1 = numpy.empty(_shape)
-    _r6_2 = numpy.empty(_shape)
     if _m1.any():
-        _r6_0[_m1], _r6_1[_m1], _r6_2[_m1] = _exact_u_steady_rectangle_b7(*_take(_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
+        _r6_0[_m1], = _exact_u_steady_rectangle_b7(*_take(_m1, x, y, phi, chi_gamma, b))
     _not_m1 = ~_m1
     if _not_m1.any():
-        _r6_0[_not_m1], _r6_1[_not_m1], _r6_2[_not_m1] = _exact_u_steady_rectangle_b8(*_take(_not_m1, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                                      _Points(_at, _not_m1))
-    return (_r6_0, _r6_1, _r6_2)
+        _r6_0[_not_m1], = _exact_u_steady_rectangle_b8(*_take(_not_m1, x, y, phi, chi_gamma, a, b),
+                                                       _Points(_at, _not_m1))
+    return (_r6_0,)
+
+
+def _exact_u_steady_rectangle_eval(_shape, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
+    """exact_u_steady_rectangle: the outputs on points that passed the checks."""
+    _t0 = chi_gamma*phi
+    _t1 = numpy.abs(_t0)
+    _m0 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > _t1*(b + y*numpy.sign(_t0))*(-_t0*y + _t1*b + 2)), _shape)
+    _v0 = numpy.empty(_shape)
+    if _m0.any():
+        _v0[_m0], = _exact_u_steady_rectangle_b5(*_take(_m0, x, y, phi, chi_gamma, b))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        _v0[_not_m0], = _exact_u_steady_rectangle_b6(*_take(_not_m0, x, y, phi, chi_gamma, a, b),
+                                                     _Points(_shape, _not_m0))
+    _t2 = _v0*phi
+    _t3 = _t2*(1 - chi_gamma)
+    _t4 = _brushsym_ediv(_t2, _t3)
+    _t5 = (1/2)*_t2
+    _t6 = numpy.sin(_t5)
+    _t7 = numpy.cos(_t5)
+    _t8 = phi*_brushsym_sin_over(_t5, _t6)
+    _t9 = (1/2)*_t3
+    _t10 = numpy.sin(_t9)
+    _t11 = _brushsym_sin_over(_t9, _t10)
+    _t12 = numpy.cos(_t9)
+    ux = _fit(_v0*(_t11*(-_t10*sigma_y + _t12*sigma_x) + _t2*numpy.real(_t4) + _t8*(-_t6*x - _t7*y)), _shape)
+    uy = _fit(_v0*(_t11*(_t10*sigma_x + _t12*sigma_y) + _t2*numpy.imag(_t4) + _t8*(-_t6*y + _t7*x)), _shape)
+    Sigma = _copy(_v0, _shape)
+    return (ux, uy, Sigma)
 
 
 def exact_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
@@ -2863,9 +2812,10 @@ def exact_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
        centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
     6. the outputs are finite.
 
-    ux, uy, Sigma are piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 >
-    (b*Abs(chi_gamma*phi) + chi_gamma*phi*y)*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2))``,
+    Sigma is piecewise: one expression where ``(x < 0) & (chi_gamma**2*phi**2*x**2 > (b +
+    y*sign(chi_gamma*phi))*(b*Abs(chi_gamma*phi) - chi_gamma*phi*y + 2)*Abs(chi_gamma*phi))``,
     another elsewhere; each is evaluated only on its points.
+    The outputs are one expression in Sigma, computed first.
     """
     _shape, (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b) = _prepare(_exact_u_steady_rectangle_args,
                                                                       (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
@@ -2882,19 +2832,8 @@ def exact_u_steady_rectangle(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
            'b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|',
            '54a/54b', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('b', b))
     # outputs
-    _t0 = chi_gamma*phi
-    _t1 = _t0*y
-    _t2 = b*numpy.abs(_t0)
-    _m0 = numpy.broadcast_to((x < 0) & (chi_gamma*chi_gamma*phi*phi*x*x > (_t1 + _t2)*(-_t1 + _t2 + 2)), _shape)
-    ux = numpy.empty(_shape)
-    uy = numpy.empty(_shape)
-    Sigma = numpy.empty(_shape)
-    if _m0.any():
-        ux[_m0], uy[_m0], Sigma[_m0] = _exact_u_steady_rectangle_b5(*_take(_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, b))
-    _not_m0 = ~_m0
-    if _not_m0.any():
-        ux[_not_m0], uy[_not_m0], Sigma[_not_m0] = _exact_u_steady_rectangle_b6(*_take(_not_m0, x, y, sigma_x, sigma_y, phi, chi_gamma, a, b),
-                                                                                _Points(_shape, _not_m0))
+    ux, uy, Sigma = _chunked(_exact_u_steady_rectangle_eval, _shape,
+                             (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
     return ExactUSteadyRectangleResult(*_finish(_shape, _exact_u_steady_rectangle_outputs,
                                                 (ux, uy, Sigma), _exact_u_steady_rectangle_args,
                                                 (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b)))
@@ -2910,6 +2849,12 @@ _sliding_indicator_args = ('ux', 'uy', 'qz', 'k', 'mu')
 _sliding_indicator_outputs = (
     'finite output gamma_S (sliding-edge function, N/m^2)',
 )
+
+
+def _sliding_indicator_eval(_shape, ux, uy, qz, k, mu):
+    """sliding_indicator: the outputs on points that passed the checks."""
+    gamma_S = _fit(-mu*qz + numpy.hypot(k*ux, k*uy), _shape)
+    return (gamma_S,)
 
 
 def sliding_indicator(ux, uy, qz, k, mu):
@@ -2964,9 +2909,532 @@ def sliding_indicator(ux, uy, qz, k, mu):
     # q_z >= 0 (contact pressure), Eq. (4)
     _check(qz >= 0, 'q_z >= 0 (contact pressure)', '4', _shape, ('qz', qz))
     # outputs
-    gamma_S = _fit(-mu*qz + numpy.hypot(k*ux, k*uy), _shape)
+    gamma_S, = _chunked(_sliding_indicator_eval, _shape, (ux, uy, qz, k, mu))
     return SlidingIndicatorResult(*_finish(_shape, _sliding_indicator_outputs, (gamma_S,),
                                            _sliding_indicator_args, (ux, uy, qz, k, mu)))
+
+
+# ---------------------------------------------------------------------------
+# sliding_u_combined
+# ---------------------------------------------------------------------------
+
+
+SlidingUCombinedResult = collections.namedtuple('SlidingUCombinedResult', ('uy',))
+_sliding_u_combined_args = ('xi', 's', 'sigma_y', 'phi', 'a', 'k', 'mu', 'qz_star')
+_sliding_u_combined_outputs = (
+    'finite output uy (lateral deflection u_y, m)',
+)
+
+
+def _sliding_u_combined_b10(xi, sigma_y, phi, a):
+    """sliding_u_combined: the branch where ``s > xi`` holds."""
+    return ((1/2)*phi*xi*(2*a - xi) + sigma_y*xi,)
+
+
+def _sliding_u_combined_b11(xi, s, sigma_y, phi, a, _ic0_0):
+    """sliding_u_combined: the branch where ``s > xi`` does not hold."""
+    return (_ic0_0 + (1/2)*phi*s*(2*a + s - 2*xi) + s*sigma_y,)
+
+
+def _sliding_u_combined_b9(xi, s, sigma_y, phi, a, _ic0_0, _at):
+    """sliding_u_combined: the branch where ``((s > xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*xi*(2*a - xi)/2 + sigma_y*xi))) | ((s <= xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)))))`` holds."""
+    _shape = _level_shape(_at)
+    _m1 = numpy.broadcast_to(s > xi, _shape)
+    _r9_0 = numpy.empty(_shape)
+    if _m1.any():
+        _r9_0[_m1], = _sliding_u_combined_b10(*_take(_m1, xi, sigma_y, phi, a))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r9_0[_not_m1], = _sliding_u_combined_b11(*_take(_not_m1, xi, s, sigma_y, phi, a, _ic0_0))
+    return (_r9_0,)
+
+
+def _sliding_u_combined_b13(xi, a, k, mu, qz_star):
+    """sliding_u_combined: the branch where ``((s > xi) & (phi*xi*(2*a - xi)/2 + sigma_y*xi > 0)) | ((s <= xi) & (phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)) > 0))`` holds."""
+    return (mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_combined_b14(xi, a, k, mu, qz_star):
+    """sliding_u_combined: the branch where ``((s > xi) & (phi*xi*(2*a - xi)/2 + sigma_y*xi > 0)) | ((s <= xi) & (phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)) > 0))`` does not hold."""
+    return (-mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_combined_b12(xi, s, sigma_y, phi, a, k, mu, qz_star, _ic0_0, _at):
+    """sliding_u_combined: the branch where ``((s > xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*xi*(2*a - xi)/2 + sigma_y*xi))) | ((s <= xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)))))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t7 = 2*a
+    _t8 = (1/2)*phi
+    _m2 = numpy.broadcast_to(((s > xi) & (_t8*xi*(_t7 - xi) + sigma_y*xi > 0)) | ((s <= xi) & (_ic0_0 + _t8*s*(_t7 + s - 2*xi) + s*sigma_y > 0)), _shape)
+    _r12_0 = numpy.empty(_shape)
+    if _m2.any():
+        _r12_0[_m2], = _sliding_u_combined_b13(*_take(_m2, xi, a, k, mu, qz_star))
+    _not_m2 = ~_m2
+    if _not_m2.any():
+        _r12_0[_not_m2], = _sliding_u_combined_b14(*_take(_not_m2, xi, a, k, mu, qz_star))
+    return (_r12_0,)
+
+
+def sliding_u_combined(xi, s, sigma_y, phi, a, k, mu, qz_star, ic):
+    """Lateral bristle deflection u_y of the classic theory with limited friction after a step to
+    combined lateral slip and spin at s = 0, Eqs. (45), (47), (52), (53), on the thin tyre with
+    the parabolic pressure (49), starting from the admissible initial condition u_y0 (Eq. 48).
+
+    Generated from claim ``sliding.combined_global`` (``brushsym.derivations.sect4_2_sliding``)
+    by ``brushsym codegen``.
+
+    Parameters
+    ----------
+    xi : array_like
+        distance from the leading edge (Eq. 37) [m]
+    s : array_like
+        travelled distance since the slip step [m]
+    sigma_y : array_like
+        theoretical lateral slip [-]
+    phi : array_like
+        spin [1/m]
+    a : array_like
+        semilength of the patch [m]
+    k : array_like
+        bristle stiffness per unit area [N/m^3]
+    mu : array_like
+        friction coefficient [-]
+    qz_star : array_like
+        maximum pressure q_z^* of the parabola (49) [N/m^2]
+    ic : callable
+        ``ic(xi) -> (U_y0)``: initial lateral deflection u_y0 at distance xi from the leading
+        edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z (Eq. 48),
+        hence vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s +
+        xi))``), on the points that need it, with float64 arrays of equal shape (fresh copies:
+        the callback may modify them); returns 1 array_like broadcastable to that shape, finite.
+
+    Returns
+    -------
+    SlidingUCombinedResult
+        Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
+        arguments are scalars):
+
+        * ``uy``: lateral deflection u_y [m]
+
+    Raises
+    ------
+    InputError
+        Naming the violated condition, its equation in the paper and the first offending point,
+        when a condition below fails.
+
+    Notes
+    -----
+    Conditions, checked in this order on every point:
+
+    1. every argument is finite;
+    2. ``a > 0 (semilength of the patch)``, Eq. (49);
+    3. ``k > 0 (bristle stiffness)``, Eq. (8);
+    4. ``mu > 0 (friction coefficient)``, Eq. (4);
+    5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch, to 1e-12)``, Eq. (49);
+    7. ``s >= 0 (travelled distance)``, Eq. (41);
+    8. ``subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7)``, Eq. (52);
+    9. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
+       Eq. (48);
+    10. the callback values are finite;
+    11. the outputs are finite.
+
+    uy is piecewise: one expression where ``((s > xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >=
+    k*Abs(phi*xi*(2*a - xi)/2 + sigma_y*xi))) | ((s <= xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >=
+    k*Abs(phi*s*(2*a + s - 2*xi)/2 + s*sigma_y + U_y0(Max(0, -s + xi)))))``, another elsewhere;
+    each is evaluated only on its points.
+    """
+    _shape, (xi, s, sigma_y, phi, a, k, mu, qz_star) = _prepare(_sliding_u_combined_args,
+                                                                (xi, s, sigma_y, phi, a, k, mu, qz_star))
+    _callable(ic, 'ic')
+    # a > 0 (semilength of the patch), Eq. (49)
+    _check(a > 0, 'a > 0 (semilength of the patch)', '49', _shape, ('a', a))
+    # k > 0 (bristle stiffness), Eq. (8)
+    _check(k > 0, 'k > 0 (bristle stiffness)', '8', _shape, ('k', k))
+    # mu > 0 (friction coefficient), Eq. (4)
+    _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
+    # q_z^* > 0 (maximum pressure), Eq. (49)
+    _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
+    # 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49)
+    _check((xi >= 0) & (xi <= 2.000000000002*a), '0 <= xi <= 2a (point of the patch, to 1e-12)',
+           '49', _shape, ('xi', xi), ('a', a))
+    # s >= 0 (travelled distance), Eq. (41)
+    _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
+    # subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7), Eq. (52)
+    _check(numpy.abs(phi) < 2*mu*qz_star/(a*a*k),
+           'subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7)', '52', _shape,
+           ('phi', phi), ('a', a), ('k', k), ('mu', mu), ('qz_star', qz_star))
+    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48)
+    _t0 = numpy.maximum(0, -s + xi)
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (_t0,), _shape)
+    _t1 = mu*qz_star
+    _check(k*numpy.abs(_ic0_0) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1,
+           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)',
+           '48', _shape, ('xi', xi), ('s', s), ('a', a), ('k', k), ('mu', mu),
+           ('qz_star', qz_star), ('U_y0(Max(0, -s + xi))', _ic0_0))
+    # outputs
+    _t2 = -xi
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (numpy.maximum(0, -_t2 - s),), _shape)
+    _t3 = 2*a
+    _t4 = xi*(_t2 + _t3)
+    _t5 = _t4*mu*qz_star/(a*a)
+    _t6 = (1/2)*phi
+    _m0 = numpy.broadcast_to(((s > xi) & (_t5 >= k*numpy.abs(_t4*_t6 + sigma_y*xi))) | ((s <= xi) & (_t5 >= k*numpy.abs(_ic0_0 + _t6*s*(_t3 + s - 2*xi) + s*sigma_y))), _shape)
+    uy = numpy.empty(_shape)
+    if _m0.any():
+        uy[_m0], = _sliding_u_combined_b9(*_take(_m0, xi, s, sigma_y, phi, a, _ic0_0),
+                                          _Points(_shape, _m0))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        uy[_not_m0], = _sliding_u_combined_b12(*_take(_not_m0, xi, s, sigma_y, phi, a, k, mu, qz_star, _ic0_0),
+                                               _Points(_shape, _not_m0))
+    return SlidingUCombinedResult(*_finish(_shape, _sliding_u_combined_outputs, (uy,),
+                                           _sliding_u_combined_args,
+                                           (xi, s, sigma_y, phi, a, k, mu, qz_star)))
+
+
+# ---------------------------------------------------------------------------
+# sliding_u_lateral
+# ---------------------------------------------------------------------------
+
+
+SlidingULateralResult = collections.namedtuple('SlidingULateralResult', ('uy',))
+_sliding_u_lateral_args = ('xi', 's', 'sigma_y', 'a', 'k', 'mu', 'qz_star')
+_sliding_u_lateral_outputs = (
+    'finite output uy (lateral deflection u_y, m)',
+)
+
+
+def _sliding_u_lateral_b9(xi, sigma_y):
+    """sliding_u_lateral: the branch where ``s > xi`` holds."""
+    return (sigma_y*xi,)
+
+
+def _sliding_u_lateral_b10(s, sigma_y, _ic0_0):
+    """sliding_u_lateral: the branch where ``s > xi`` does not hold."""
+    return (_ic0_0 + s*sigma_y,)
+
+
+def _sliding_u_lateral_b8(xi, s, sigma_y, _ic0_0, _at):
+    """sliding_u_lateral: the branch where ``((s > xi) & (k*Abs(sigma_y*xi) <= mu*qz_star*xi*(2*a - xi)/a**2)) | ((s <= xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(s*sigma_y + U_y0(Max(0, -s + xi)))))`` holds."""
+    _shape = _level_shape(_at)
+    _m1 = numpy.broadcast_to(s > xi, _shape)
+    _r8_0 = numpy.empty(_shape)
+    if _m1.any():
+        _r8_0[_m1], = _sliding_u_lateral_b9(*_take(_m1, xi, sigma_y))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r8_0[_not_m1], = _sliding_u_lateral_b10(*_take(_not_m1, s, sigma_y, _ic0_0))
+    return (_r8_0,)
+
+
+def _sliding_u_lateral_b12(xi, a, k, mu, qz_star):
+    """sliding_u_lateral: the branch where ``((s > xi) & (sigma_y*xi > 0)) | ((s <= xi) & (s*sigma_y + U_y0(Max(0, -s + xi)) > 0))`` holds."""
+    return (mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_lateral_b13(xi, a, k, mu, qz_star):
+    """sliding_u_lateral: the branch where ``((s > xi) & (sigma_y*xi > 0)) | ((s <= xi) & (s*sigma_y + U_y0(Max(0, -s + xi)) > 0))`` does not hold."""
+    return (-mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_lateral_b11(xi, s, sigma_y, a, k, mu, qz_star, _ic0_0, _at):
+    """sliding_u_lateral: the branch where ``((s > xi) & (k*Abs(sigma_y*xi) <= mu*qz_star*xi*(2*a - xi)/a**2)) | ((s <= xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(s*sigma_y + U_y0(Max(0, -s + xi)))))`` does not hold."""
+    _shape = _level_shape(_at)
+    _m2 = numpy.broadcast_to(((s > xi) & (sigma_y*xi > 0)) | ((s <= xi) & (_ic0_0 + s*sigma_y > 0)), _shape)
+    _r11_0 = numpy.empty(_shape)
+    if _m2.any():
+        _r11_0[_m2], = _sliding_u_lateral_b12(*_take(_m2, xi, a, k, mu, qz_star))
+    _not_m2 = ~_m2
+    if _not_m2.any():
+        _r11_0[_not_m2], = _sliding_u_lateral_b13(*_take(_not_m2, xi, a, k, mu, qz_star))
+    return (_r11_0,)
+
+
+def sliding_u_lateral(xi, s, sigma_y, a, k, mu, qz_star, ic):
+    """Lateral bristle deflection u_y of the classic theory with limited friction after a step to
+    pure lateral slip at s = 0, Eqs. (45)-(47), (44), (46), on the thin tyre with the parabolic
+    pressure (49), starting from the admissible initial condition u_y0 (Eq. 48).
+
+    Generated from claim ``sliding.lateral_global`` (``brushsym.derivations.sect4_2_sliding``)
+    by ``brushsym codegen``.
+
+    Parameters
+    ----------
+    xi : array_like
+        distance from the leading edge (Eq. 37) [m]
+    s : array_like
+        travelled distance since the slip step [m]
+    sigma_y : array_like
+        theoretical lateral slip [-]
+    a : array_like
+        semilength of the patch [m]
+    k : array_like
+        bristle stiffness per unit area [N/m^3]
+    mu : array_like
+        friction coefficient [-]
+    qz_star : array_like
+        maximum pressure q_z^* of the parabola (49) [N/m^2]
+    ic : callable
+        ``ic(xi) -> (U_y0)``: initial lateral deflection u_y0 at distance xi from the leading
+        edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z (Eq. 48),
+        hence vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s +
+        xi))``), on the points that need it, with float64 arrays of equal shape (fresh copies:
+        the callback may modify them); returns 1 array_like broadcastable to that shape, finite.
+
+    Returns
+    -------
+    SlidingULateralResult
+        Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
+        arguments are scalars):
+
+        * ``uy``: lateral deflection u_y [m]
+
+    Raises
+    ------
+    InputError
+        Naming the violated condition, its equation in the paper and the first offending point,
+        when a condition below fails.
+
+    Notes
+    -----
+    Conditions, checked in this order on every point:
+
+    1. every argument is finite;
+    2. ``a > 0 (semilength of the patch)``, Eq. (49);
+    3. ``k > 0 (bristle stiffness)``, Eq. (8);
+    4. ``mu > 0 (friction coefficient)``, Eq. (4);
+    5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch, to 1e-12)``, Eq. (49);
+    7. ``s >= 0 (travelled distance)``, Eq. (41);
+    8. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
+       Eq. (48);
+    9. the callback values are finite;
+    10. the outputs are finite.
+
+    uy is piecewise: one expression where ``((s > xi) & (k*Abs(sigma_y*xi) <= mu*qz_star*xi*(2*a
+    - xi)/a**2)) | ((s <= xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(s*sigma_y + U_y0(Max(0,
+    -s + xi)))))``, another elsewhere; each is evaluated only on its points.
+    """
+    _shape, (xi, s, sigma_y, a, k, mu, qz_star) = _prepare(_sliding_u_lateral_args,
+                                                           (xi, s, sigma_y, a, k, mu, qz_star))
+    _callable(ic, 'ic')
+    # a > 0 (semilength of the patch), Eq. (49)
+    _check(a > 0, 'a > 0 (semilength of the patch)', '49', _shape, ('a', a))
+    # k > 0 (bristle stiffness), Eq. (8)
+    _check(k > 0, 'k > 0 (bristle stiffness)', '8', _shape, ('k', k))
+    # mu > 0 (friction coefficient), Eq. (4)
+    _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
+    # q_z^* > 0 (maximum pressure), Eq. (49)
+    _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
+    # 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49)
+    _check((xi >= 0) & (xi <= 2.000000000002*a), '0 <= xi <= 2a (point of the patch, to 1e-12)',
+           '49', _shape, ('xi', xi), ('a', a))
+    # s >= 0 (travelled distance), Eq. (41)
+    _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
+    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48)
+    _t0 = numpy.maximum(0, -s + xi)
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (_t0,), _shape)
+    _t1 = mu*qz_star
+    _check(k*numpy.abs(_ic0_0) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1,
+           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)',
+           '48', _shape, ('xi', xi), ('s', s), ('a', a), ('k', k), ('mu', mu),
+           ('qz_star', qz_star), ('U_y0(Max(0, -s + xi))', _ic0_0))
+    # outputs
+    _t2 = -xi
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (numpy.maximum(0, -_t2 - s),), _shape)
+    _t3 = mu*qz_star*xi*(_t2 + 2*a)/(a*a)
+    _m0 = numpy.broadcast_to(((s > xi) & (k*numpy.abs(sigma_y*xi) <= _t3)) | ((s <= xi) & (_t3 >= k*numpy.abs(_ic0_0 + s*sigma_y))), _shape)
+    uy = numpy.empty(_shape)
+    if _m0.any():
+        uy[_m0], = _sliding_u_lateral_b8(*_take(_m0, xi, s, sigma_y, _ic0_0), _Points(_shape, _m0))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        uy[_not_m0], = _sliding_u_lateral_b11(*_take(_not_m0, xi, s, sigma_y, a, k, mu, qz_star, _ic0_0),
+                                              _Points(_shape, _not_m0))
+    return SlidingULateralResult(*_finish(_shape, _sliding_u_lateral_outputs, (uy,),
+                                          _sliding_u_lateral_args,
+                                          (xi, s, sigma_y, a, k, mu, qz_star)))
+
+
+# ---------------------------------------------------------------------------
+# sliding_u_spin
+# ---------------------------------------------------------------------------
+
+
+SlidingUSpinResult = collections.namedtuple('SlidingUSpinResult', ('uy',))
+_sliding_u_spin_args = ('xi', 's', 'phi', 'a', 'k', 'mu', 'qz_star')
+_sliding_u_spin_outputs = (
+    'finite output uy (lateral deflection u_y, m)',
+)
+
+
+def _sliding_u_spin_b10(xi, phi, a):
+    """sliding_u_spin: the branch where ``s > xi`` holds."""
+    return ((1/2)*phi*xi*(2*a - xi),)
+
+
+def _sliding_u_spin_b11(xi, s, phi, a, _ic0_0):
+    """sliding_u_spin: the branch where ``s > xi`` does not hold."""
+    return (_ic0_0 + (1/2)*phi*s*(2*a + s - 2*xi),)
+
+
+def _sliding_u_spin_b9(xi, s, phi, a, _ic0_0, _at):
+    """sliding_u_spin: the branch where ``((s > xi) & (k*Abs(phi*xi*(2*a - xi)) <= 2*mu*qz_star*xi*(2*a - xi)/a**2)) | ((s <= xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)))))`` holds."""
+    _shape = _level_shape(_at)
+    _m1 = numpy.broadcast_to(s > xi, _shape)
+    _r9_0 = numpy.empty(_shape)
+    if _m1.any():
+        _r9_0[_m1], = _sliding_u_spin_b10(*_take(_m1, xi, phi, a))
+    _not_m1 = ~_m1
+    if _not_m1.any():
+        _r9_0[_not_m1], = _sliding_u_spin_b11(*_take(_not_m1, xi, s, phi, a, _ic0_0))
+    return (_r9_0,)
+
+
+def _sliding_u_spin_b13(xi, a, k, mu, qz_star):
+    """sliding_u_spin: the branch where ``((s > xi) & (phi*xi*(2*a - xi) > 0)) | ((s <= xi) & (phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)) > 0))`` holds."""
+    return (mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_spin_b14(xi, a, k, mu, qz_star):
+    """sliding_u_spin: the branch where ``((s > xi) & (phi*xi*(2*a - xi) > 0)) | ((s <= xi) & (phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)) > 0))`` does not hold."""
+    return (-mu*qz_star*xi*(2*a - xi)/(a*a*k),)
+
+
+def _sliding_u_spin_b12(xi, s, phi, a, k, mu, qz_star, _ic0_0, _at):
+    """sliding_u_spin: the branch where ``((s > xi) & (k*Abs(phi*xi*(2*a - xi)) <= 2*mu*qz_star*xi*(2*a - xi)/a**2)) | ((s <= xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >= k*Abs(phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)))))`` does not hold."""
+    _shape = _level_shape(_at)
+    _t8 = 2*a
+    _m2 = numpy.broadcast_to(((s > xi) & (phi*xi*(_t8 - xi) > 0)) | ((s <= xi) & (_ic0_0 + (1/2)*phi*s*(_t8 + s - 2*xi) > 0)), _shape)
+    _r12_0 = numpy.empty(_shape)
+    if _m2.any():
+        _r12_0[_m2], = _sliding_u_spin_b13(*_take(_m2, xi, a, k, mu, qz_star))
+    _not_m2 = ~_m2
+    if _not_m2.any():
+        _r12_0[_not_m2], = _sliding_u_spin_b14(*_take(_not_m2, xi, a, k, mu, qz_star))
+    return (_r12_0,)
+
+
+def sliding_u_spin(xi, s, phi, a, k, mu, qz_star, ic):
+    """Lateral bristle deflection u_y of the classic theory with limited friction after a step to
+    pure spin at s = 0, Eqs. (45), (47), (50), (51), on the thin tyre with the parabolic
+    pressure (49), starting from the admissible initial condition u_y0 (Eq. 48).
+
+    Generated from claim ``sliding.spin_global`` (``brushsym.derivations.sect4_2_sliding``) by
+    ``brushsym codegen``.
+
+    Parameters
+    ----------
+    xi : array_like
+        distance from the leading edge (Eq. 37) [m]
+    s : array_like
+        travelled distance since the slip step [m]
+    phi : array_like
+        spin [1/m]
+    a : array_like
+        semilength of the patch [m]
+    k : array_like
+        bristle stiffness per unit area [N/m^3]
+    mu : array_like
+        friction coefficient [-]
+    qz_star : array_like
+        maximum pressure q_z^* of the parabola (49) [N/m^2]
+    ic : callable
+        ``ic(xi) -> (U_y0)``: initial lateral deflection u_y0 at distance xi from the leading
+        edge, in m; called at max(xi - s, 0) and must satisfy k abs(u_y0) <= mu q_z (Eq. 48),
+        hence vanish at xi = 0. Called once per distinct argument tuple (``ic(Max(0, -s +
+        xi))``), on the points that need it, with float64 arrays of equal shape (fresh copies:
+        the callback may modify them); returns 1 array_like broadcastable to that shape, finite.
+
+    Returns
+    -------
+    SlidingUSpinResult
+        Named tuple of float64 arrays of the broadcast shape of the arguments (scalars when all
+        arguments are scalars):
+
+        * ``uy``: lateral deflection u_y [m]
+
+    Raises
+    ------
+    InputError
+        Naming the violated condition, its equation in the paper and the first offending point,
+        when a condition below fails.
+
+    Notes
+    -----
+    Conditions, checked in this order on every point:
+
+    1. every argument is finite;
+    2. ``a > 0 (semilength of the patch)``, Eq. (49);
+    3. ``k > 0 (bristle stiffness)``, Eq. (8);
+    4. ``mu > 0 (friction coefficient)``, Eq. (4);
+    5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch, to 1e-12)``, Eq. (49);
+    7. ``s >= 0 (travelled distance)``, Eq. (41);
+    8. ``non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5)``, Eq.
+       (50);
+    9. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
+       Eq. (48);
+    10. the callback values are finite;
+    11. the outputs are finite.
+
+    uy is piecewise: one expression where ``((s > xi) & (k*Abs(phi*xi*(2*a - xi)) <=
+    2*mu*qz_star*xi*(2*a - xi)/a**2)) | ((s <= xi) & (mu*qz_star*xi*(2*a - xi)/a**2 >=
+    k*Abs(phi*s*(2*a + s - 2*xi)/2 + U_y0(Max(0, -s + xi)))))``, another elsewhere; each is
+    evaluated only on its points.
+    """
+    _shape, (xi, s, phi, a, k, mu, qz_star) = _prepare(_sliding_u_spin_args,
+                                                       (xi, s, phi, a, k, mu, qz_star))
+    _callable(ic, 'ic')
+    # a > 0 (semilength of the patch), Eq. (49)
+    _check(a > 0, 'a > 0 (semilength of the patch)', '49', _shape, ('a', a))
+    # k > 0 (bristle stiffness), Eq. (8)
+    _check(k > 0, 'k > 0 (bristle stiffness)', '8', _shape, ('k', k))
+    # mu > 0 (friction coefficient), Eq. (4)
+    _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
+    # q_z^* > 0 (maximum pressure), Eq. (49)
+    _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
+    # 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49)
+    _check((xi >= 0) & (xi <= 2.000000000002*a), '0 <= xi <= 2a (point of the patch, to 1e-12)',
+           '49', _shape, ('xi', xi), ('a', a))
+    # s >= 0 (travelled distance), Eq. (41)
+    _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
+    # non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5), Eq. (50)
+    _check(numpy.abs(phi) <= 2.000000000002*mu*qz_star/(a*a*k),
+           'non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5)', '50',
+           _shape, ('phi', phi), ('a', a), ('k', k), ('mu', mu), ('qz_star', qz_star))
+    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48)
+    _t0 = numpy.maximum(0, -s + xi)
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (_t0,), _shape)
+    _t1 = mu*qz_star
+    _check(k*numpy.abs(_ic0_0) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1,
+           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)',
+           '48', _shape, ('xi', xi), ('s', s), ('a', a), ('k', k), ('mu', mu),
+           ('qz_star', qz_star), ('U_y0(Max(0, -s + xi))', _ic0_0))
+    # outputs
+    _t2 = -xi
+    _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
+                    ('Max(0, -s + xi)',), (numpy.maximum(0, -_t2 - s),), _shape)
+    _t3 = 2*a
+    _t4 = _t2 + _t3
+    _t5 = _t4*xi
+    _t6 = 2*xi
+    _t7 = mu*qz_star/(a*a)
+    _m0 = numpy.broadcast_to(((s > xi) & (k*numpy.abs(_t5*phi) <= _t4*_t6*_t7)) | ((s <= xi) & (_t5*_t7 >= k*numpy.abs(_ic0_0 + (1/2)*phi*s*(_t3 - _t6 + s)))), _shape)
+    uy = numpy.empty(_shape)
+    if _m0.any():
+        uy[_m0], = _sliding_u_spin_b9(*_take(_m0, xi, s, phi, a, _ic0_0), _Points(_shape, _m0))
+    _not_m0 = ~_m0
+    if _not_m0.any():
+        uy[_not_m0], = _sliding_u_spin_b12(*_take(_not_m0, xi, s, phi, a, k, mu, qz_star, _ic0_0),
+                                           _Points(_shape, _not_m0))
+    return SlidingUSpinResult(*_finish(_shape, _sliding_u_spin_outputs, (uy,),
+                                       _sliding_u_spin_args, (xi, s, phi, a, k, mu, qz_star)))
 
 
 

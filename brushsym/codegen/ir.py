@@ -59,7 +59,7 @@ class GeneratorError(Exception):
 
 
 # names the generated code uses itself (C wrapper locals, Python helpers)
-RESERVED = {"n", "i", "rc", "msg", "err", "numpy", "math", "InputError"}
+RESERVED = {"n", "i", "t", "at", "bad", "rc", "msg", "err", "numpy", "math", "InputError"}  # and the printers' locals
 C_KEYWORDS = set("""auto break case char const continue default do double else enum extern
 float for goto if inline int long register restrict return short signed sizeof static struct
 switch typedef union unsigned void volatile while _Bool _Complex _Imaginary
@@ -393,6 +393,8 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
 
     def plain(e, what):
         e = sp.sympify(e).xreplace(symmap)
+        if e.has(sp.ITE):  # a boolean if-then-else (in conditions) as plain logic
+            e = e.replace(sp.ITE, lambda c, t, f: sp.Or(sp.And(c, t), sp.And(sp.Not(c), f)))
         if e.has(sp.sinc):
             e = e.replace(sp.sinc, special.Sinc)
         e = rewrite_hypot(e)
