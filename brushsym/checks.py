@@ -517,14 +517,19 @@ class NumericCompare(Check):
         pts = self.domain.sample(self.n, self.seed)
         syms = sorted(set().union(*[_free(e) for e in _entries(closed)]), key=lambda z: z.name)
         ev = _evaluator(closed, syms)
+        return self._compare(pts, lambda mp: ev([mp[z] for z in syms], self.dps),
+                             f"seeded points (seed {self.seed})", "closed form and reference")
+
+    def _compare(self, pts, lhs, where, what):
+        """Worst difference of ``lhs(point)`` and ``reference(point)`` over ``pts``."""
         worst, worst_pt = mpmath.mpf(0), None
         with mpmath.workdps(self.dps):
             for p in pts:
                 mp = {z: mpmath.mpf(v) for z, v in p.items()}
-                got = [mpmath.mpmathify(v) for v in ev([mp[z] for z in syms], self.dps)]
+                got = [mpmath.mpmathify(v) for v in lhs(mp)]
                 ref = [mpmath.mpmathify(v) for v in self.reference(mp)]
                 if len(got) != len(ref):
-                    raise ValueError("closed form and reference differ in length")
+                    raise ValueError(f"{what} differ in length")
                 err = max(abs(g - r) for g, r in zip(got, ref))
                 if self.rel:
                     err = err / max(max(abs(r) for r in ref), mpmath.mpf(10) ** (-self.dps))
@@ -534,8 +539,8 @@ class NumericCompare(Check):
                     worst, worst_pt = err, p
         ok = worst <= self.tol
         kind = "relative" if self.rel else "absolute"
-        detail = (f"{len(pts)} seeded points (seed {self.seed}), {self.dps} digits: worst {kind} "
-                  f"difference {mpmath.nstr(worst, 3)} (tolerance {mpmath.nstr(self.tol, 2)})")
+        detail = (f"{len(pts)} {where}, {self.dps} digits: worst {kind} difference "
+                  f"{mpmath.nstr(worst, 3)} (tolerance {mpmath.nstr(self.tol, 2)})")
         if not ok:
             detail += f" at {worst_pt}"
         return ok, ("confirmed numerically" if ok else "FAILED"), detail, {
@@ -558,27 +563,5 @@ class NumericAgree(NumericCompare):
 
     def _run(self):
         pts = list(self.points) if self.points is not None else self.domain.sample(self.n, self.seed)
-        worst, worst_pt = mpmath.mpf(0), None
-        with mpmath.workdps(self.dps):
-            for p in pts:
-                mp = {z: mpmath.mpf(v) for z, v in p.items()}
-                got = [mpmath.mpmathify(v) for v in self.lhs(mp)]
-                ref = [mpmath.mpmathify(v) for v in self.reference(mp)]
-                if len(got) != len(ref):
-                    raise ValueError("the two computations differ in length")
-                err = max(abs(g - r) for g, r in zip(got, ref))
-                if self.rel:
-                    err = err / max(max(abs(r) for r in ref), mpmath.mpf(10) ** (-self.dps))
-                if not mpmath.isfinite(err):
-                    return False, "FAILED", f"non-finite value at {p}", {}
-                if err > worst:
-                    worst, worst_pt = err, p
-        ok = worst <= self.tol
-        kind = "relative" if self.rel else "absolute"
         where = "given points" if self.points is not None else f"seeded points (seed {self.seed})"
-        detail = (f"{len(pts)} {where}, {self.dps} digits: worst {kind} difference "
-                  f"{mpmath.nstr(worst, 3)} (tolerance {mpmath.nstr(self.tol, 2)})")
-        if not ok:
-            detail += f" at {worst_pt}"
-        return ok, ("confirmed numerically" if ok else "FAILED"), detail, {
-            "points": len(pts), "dps": self.dps, "worst": float(worst)}
+        return self._compare(pts, self.lhs, where, "the two computations")
