@@ -337,10 +337,13 @@ def global_solution(case, q=None):
     return global_form(ua, q), ua, q
 
 
-def _sign_case_checks(slip_syms):
+def _sign_case_checks(slip_syms, paper_form=None):
     """Exact case analysis: global_form(w, q) equals paper_global_form(w, q, slip) for a
-    sliding value w = +-(B + t) (t > 0, B = mu q/k) and either sign of the slip; on the
-    adhesion side both take the same first branch (the same expression)."""
+    sliding value w = +-(B + t) (t > 0, B = mu q/k) and either sign of the slip; inside the
+    adhesion region, w = +-t with mu q_z = k (t + r) (t, r > 0, so 0 < k|w| < mu q_z), both
+    whole forms reduce to the adhesion value w.  ``paper_form`` replaces the printed form
+    (a test passes a wrong one)."""
+    paper_form = paper_global_form if paper_form is None else paper_form
     q = sp.Symbol("q", positive=True)
     B = mu * q / k
     checks = []
@@ -351,10 +354,18 @@ def _sign_case_checks(slip_syms):
             checks.append(ExactEqual(
                 f"(47b) with the sign rule of {slip_syms}: slip {'>' if sg > 0 else '<'} 0, "
                 f"u^(a) {'>' if side > 0 else '<'} {'+' if side > 0 else '-'}mu q_z/k: bound "
-                f"with the sign of u^(a)", global_form(w, q), paper_global_form(w, q, slip)))
-    w = sp.Symbol("w", real=True)
-    checks.append(ExactEqual("(47a): both forms are u^(a) where k|u^(a)| <= mu q_z (same first branch)",
-                             global_form(w, q).args[0].expr, paper_global_form(w, q, p_pos).args[0].expr))
+                f"with the sign of u^(a)", global_form(w, q), paper_form(w, q, slip)))
+    # (47a): q = k (t + r) / mu puts w = +-t strictly inside the bound, and SymPy decides the region
+    q_in = k * (t_pos + m_pos) / mu
+    for side in (1, -1):
+        w = side * t_pos
+        sd = '+' if side > 0 else '-'
+        checks.append(ExactEqual(f"(47a), u^(a) = {sd}t with k t < mu q_z: (45) with (47) is the "
+                                 f"adhesion value u^(a)", global_form(w, q_in), w))
+        for sg in (1, -1):
+            checks.append(ExactEqual(
+                f"(47a), slip {'>' if sg > 0 else '<'} 0, u^(a) = {sd}t with k t < mu q_z: the printed "
+                f"form is the adhesion value u^(a)", paper_form(w, q_in, sg * p_pos), w))
     checks.append(ExactEqual("C0 across the sliding edge k u^(a) = mu q_z: adhesion = sliding",
                              global_form(B, q), B))
     checks.append(ExactEqual("C0 across the sliding edge k u^(a) = -mu q_z",
@@ -402,14 +413,15 @@ _global_claim("combined", ["45", "53", "47a", "47b", "52a", "52b"], "4.2.3",
 
 @claim("sliding.lateral_sets", equations=["47a", "47b", "6a", "6b", "48"], section="4.2.1",
        title="The regions (47) are the adhesion and sliding regions (6)",
-       statement="With the global solution (45) and an admissible IC (48): on (47a) the deflection is "
-                 "the adhesion solution, so v_s = 0 by (38) and q_y = k u_y^(a) respects the bound: "
-                 "(4a) holds; on (47b) the deflection is the friction bound (43) and v_s is the "
-                 "sliding velocity of the claim sliding.pure_lateral, nonzero with the direction of "
-                 "(43) where the condition of (44) holds, which Lemma B.1 guarantees wherever "
-                 "k|u_y^(a)| > mu q_z: (4b) holds. Lemma B.2 (a sliding bristle keeps sliding) makes "
-                 "the adhesion value correct on (47a): no bristle there has slid before. Hence (47) "
-                 "= (6).",
+       statement="With the global solution (45) and an admissible IC (48), checked here: on (47a) the "
+                 "adhesion solution has v_s = 0 by (38) (4a); on (47b) the friction bound (43) slides "
+                 "laterally with the v_s of the claim sliding.pure_lateral, and the condition that the "
+                 "contrapositive of Lemma B.1 gives where the adhesion stress has reached a bound (the "
+                 "hypothesis of the B.2 certificates) is exactly the sliding condition of (44) for that "
+                 "branch (4b); at s = 0 the adhesion solution is the IC, inside (47a) by (48). Carried "
+                 "by the claims lemma.B1 (the bound is exceeded only where (44) holds) and lemma.B2 "
+                 "(a sliding bristle keeps sliding, so no bristle of (47a) has slid before), for xi > 0 "
+                 "and a strictly concave pressure (Assumption 4.2): with them (47) = (6).",
        paper_tex=r"\mathscr{P}^{(\mathrm{a})} \triangleq \left\{ \boldsymbol{\xi} \in \mathscr{P} "
                  r"\mid k \big| u_y^{(\mathrm{a})}(\boldsymbol{\xi}, s) \big| \le \mu q_z"
                  r"(\boldsymbol{\xi}) \right\}, \quad \mathscr{P}^{(\mathrm{s})} \triangleq \left\{ "
@@ -432,7 +444,21 @@ def _lateral_sets():
         checks.append(ExactEqual(
             f"on (47b), branch {eps:+d}: v_sy = -sigma_y {'+' if eps > 0 else '-'} (mu/k) sgn(sigma_y) "
             f"dq_z/dxi", vs[1], -sy + eps * sp.sign(sy) * mu / k * q.diff(xi)))
-    # Lemma B.1 and (48) are the hypotheses: (48) is where the IC starts inside (47a)
+    # the link to Appendix B: on (47b) the contrapositive of Lemma B.1 (claim lemma.B1) gives the
+    # sliding condition of (44) for the branch with the sign of u^(a)
+    from brushsym.derivations import appB_lemmas as L
+    to_here = {L.xi: xi}
+    for eps in EPS:
+        for sg in (1, -1):
+            sig = L.sig_0 if sg > 0 else L.sig_n
+            bound = "upper" if eps * sg > 0 else "lower"
+            h = L.b1_sliding_condition(sig, bound).subs(to_here).subs(L.q(xi), qz(xi, eta))
+            h = h.subs(sig, sg * p_pos)
+            checks.append(ExactEqual(
+                f"on (47b), sigma_y {'>' if sg > 0 else '<'} 0, {bound} bound reached: the condition "
+                f"Lemma B.1 gives there is the sliding condition of (44{'a' if eps > 0 else 'b'})",
+                h, paper_margin("lateral", eps, sg)))
+    # (48) is where the IC starts inside (47a)
     checks.append(ExactEqual("at s = 0 the adhesion solution is the IC: (48) puts every point in (47a)",
                              pp.subs(s, 0), S.u_y0(xi, eta)))
     return ClaimBody(paper=None, derived=None,
@@ -583,8 +609,10 @@ def pressure_candidates():
                  "neither do the mean pressures (1.57, 2.00) nor a Hertzian pressure (3.00) give it.",
        erratum=True,
        erratum_text="phi_cr = 4.00 1/m (Sect. 3.3, discussion of Fig. 1) is not the critical spin of the "
-                    "rectangular patch of Fig. 1 for a parabolic pressure (2.36 1/m parabolic in x, "
-                    "3.54 1/m bi-parabolic). It is that of the elliptical paraboloid on the ellipse of "
+                    "rectangular patch of Fig. 1 for any pressure tried: the paper does not state the "
+                    "pressure of Fig. 1, and neither a parabolic one (2.36 1/m parabolic in x, 3.54 1/m "
+                    "bi-parabolic) nor the mean pressure taken as peak (1.57 1/m) gives 4.00 on the "
+                    "rectangle, nor does a Hertzian pressure (3.00 1/m, on the ellipse). It is that of the elliptical paraboloid on the ellipse of "
                     "Fig. 2, q_z^* = 2 F_z/(pi a b): 4.006 1/m at k = 4.52e7, 4.00 within the rounding of "
                     "the printed k (claim sliding.critical_spin_source).")
 def _critical_spin_value():
@@ -608,7 +636,9 @@ def _critical_spin_value():
         checks=checks)
 
 
-K_LO = sp.Rational(45215, 10000) * 10 ** 7  # the largest k rounding to 4.52e7 is below 4.525e7
+# a k inside the rounding interval [4.515e7, 4.525e7) of the printed k at which phi_cr is already
+# below 4.005: phi_cr decreases with k, so it rounds to 4.00 for every k in [K_LO, 4.525e7)
+K_LO = sp.Rational(45215, 10000) * 10 ** 7
 
 
 @claim("sliding.critical_spin_source", equations=["49"], section="3.3",

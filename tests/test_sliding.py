@@ -79,6 +79,28 @@ def test_sign_check_fails_on_a_wrong_statement():
                          "nonnegative").run().ok
 
 
+def test_adhesion_region_check_fails_on_a_wrong_printed_form():
+    """The (47a) checks of the global claims compare whole piecewise forms inside the bound: a
+    form with the wrong region (k|u| <= mu q_z / 2) or the wrong adhesion branch (2 u) fails."""
+    k, mu = S.k, S.mu
+
+    def narrow(ua, q, slip):
+        return sp.Piecewise((ua, k * sp.Abs(ua) <= mu * q / 2), (mu / k * q * sp.sign(slip), slip * ua >= 0),
+                            (-mu / k * q * sp.sign(slip), True))
+
+    def doubled(ua, q, slip):
+        return sp.Piecewise((2 * ua, k * sp.Abs(ua) <= mu * q), (mu / k * q * sp.sign(slip), slip * ua >= 0),
+                            (-mu / k * q * sp.sign(slip), True))
+
+    def region(checks):
+        return [c.run().ok for c in checks if c.name.startswith("(47a)") and "printed" in c.name]
+
+    right = region(D._sign_case_checks("sigma_y"))
+    assert len(right) == 4 and all(right)
+    for wrong in (narrow, doubled):
+        assert not any(region(D._sign_case_checks("sigma_y", wrong)))
+
+
 def test_counterexample_check_fails_where_the_statement_holds():
     """The elliptical paraboloid at k = 4.522e7 does round to 4.00: no counterexample there."""
     c = D.pressure_candidates()["ellipse, elliptical paraboloid"]
@@ -93,6 +115,10 @@ def test_critical_spin_values():
     assert abs(vals["rectangle, parabolic in x, uniform in y"] - 2.3599) < 1e-4
     assert abs(vals["rectangle, bi-parabolic"] - 3.5398) < 1e-4
     assert abs(vals["ellipse, elliptical paraboloid"] - 4.00626) < 1e-5
+    assert abs(vals["rectangle, uniform (mean pressure taken as peak)"] - 1.5733) < 1e-4
+    assert abs(vals["ellipse, Hertzian (semi-ellipsoid)"] - 3.0047) < 1e-4
+    # the candidates the erratum names: none on the rectangle rounds to 4.00
+    assert all(abs(v - 4) > 0.005 for n, v in vals.items() if n.startswith("rectangle"))
     assert abs(PCR - vals["rectangle, parabolic in x, uniform in y"]) < 1e-12  # q* = 3e5 = 3Fz/(8ab)
 
 
@@ -353,3 +379,13 @@ def test_non_concave_pressure_breaks_the_closed_form():
     assert np.max(np.abs(cf - sn.uy)) / UB > 0.05
     # and the same slip with the concave parabola agrees
     assert _sim_vs_closed("lateral", sy, 0.0, lambda z: 0 * z, 100, [2.5 * A], qz_fn=Q) < 1e-9
+
+
+def test_lemma_b1_link_fails_on_the_wrong_branch():
+    """sliding.lateral_sets identifies the condition of Lemma B.1 on a reached bound with the sliding
+    condition of (44) for that branch: against the other branch's condition the check fails."""
+    from brushsym.derivations import appB_lemmas as L
+    h = L.b1_sliding_condition(L.sig_0, "upper").subs(L.xi, S.xi).subs(L.q(S.xi), S.q_z(S.xi, S.eta))
+    h = h.subs(L.sig_0, D.p_pos)
+    assert ExactEqual("right", h, D.paper_margin("lateral", 1, 1)).run().ok
+    assert not ExactEqual("wrong", h, D.paper_margin("lateral", -1, 1)).run().ok

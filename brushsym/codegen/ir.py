@@ -9,7 +9,10 @@ the same temporaries:
 * square roots of sums of squares become :class:`~brushsym.codegen.printing.Hypot`
   (:func:`~brushsym.codegen.printing.rewrite_hypot`), before :func:`sympy.cse`
   could split the squares into temporaries; ``sympy.sinc`` becomes
-  :class:`brushsym.special.Sinc`;
+  :class:`brushsym.special.Sinc`, and every ``Sinc(z)``
+  :class:`~brushsym.codegen.printing.SinOver` ``(z, sin(z))``
+  (:func:`~brushsym.codegen.printing.rewrite_sinc`), so that :func:`sympy.cse`
+  shares the sine with a ``sin(z)`` of the expressions;
 * the outputs and conditions must be real: a complex value (of
   :class:`brushsym.special.Ediv`) may only be combined by the operations of
   :func:`~brushsym.codegen.printing.complex_misuse` and must end under ``re``,
@@ -17,6 +20,9 @@ the same temporaries:
   used twice (``re`` and ``im`` of it) as one complex temporary;
 * every distinct application ``f(e1, ..., ek)`` of a callback function is an
   :class:`App`; its value is a result symbol (``_ic0_0``, ``_ic0_1``, ...);
+* a :class:`~brushsym.codegen.spec.Value` of the spec that is a ``Piecewise`` is
+  computed once per point, before the outputs, into ``_v<i>`` (its branches fill
+  its slot), and the outputs use that symbol (other values are substituted);
 * every condition and the outputs become :class:`Block` objects: a list of
   statements (:class:`Temp` from :func:`sympy.cse`, :class:`Call` of a
   callback, :class:`Branch` of a ``Piecewise``) and the result expressions.
@@ -24,7 +30,11 @@ the same temporaries:
 ``Piecewise`` expressions are folded to the top (:func:`sympy.piecewise_fold`)
 and split into a two-way :class:`Branch` per condition: the first branch is
 evaluated where its condition holds, the rest (recursively) on the remaining
-points only.  Outputs sharing the same first condition share the branch.
+points only.  An expression that already is a ``Piecewise`` is not folded
+further: a ``Piecewise`` inside one of its branches becomes a branch nested in
+that branch, so that its conditions are evaluated on the points of the
+enclosing branch only (folding would join them to the enclosing condition, to
+be evaluated, by NumPy, on every point, also where they are undefined).  Outputs sharing the same first condition share the branch.
 Callback applications appearing in a branch are evaluated inside it, so on
 its points only; applications appearing in conditions, or already computed
 in an enclosing scope, are computed once and passed down.
@@ -40,7 +50,7 @@ from sympy.core.function import AppliedUndef
 
 from brushsym import special
 
-from .printing import complex_misuse, is_complex, rewrite_hypot
+from .printing import complex_misuse, is_complex, rewrite_hypot, rewrite_sinc
 from .spec import Condition, KernelSpec
 
 
@@ -49,7 +59,7 @@ class GeneratorError(Exception):
 
 
 # names the generated code uses itself (C wrapper locals, Python helpers)
-RESERVED = {"n", "i", "rc", "msg", "err", "numpy", "math", "InputError"}
+RESERVED = {"n", "i", "t", "at", "bad", "rc", "msg", "err", "numpy", "math", "InputError"}  # and the printers' locals
 C_KEYWORDS = set("""auto break case char const continue default do double else enum extern
 float for goto if inline int long register restrict return short signed sizeof static struct
 switch typedef union unsigned void volatile while _Bool _Complex _Imaginary
@@ -162,14 +172,17 @@ class Kernel:
     checks: list  # Check, in order
     apps: list  # every App, kernel-wide
     exprs: list = dataclasses.field(default_factory=list)  # outputs and conditions, as lowered
+    values: list = dataclasses.field(default_factory=list)  # (plain symbol _v<i>, expr), in order
 
     def lower_outputs(self, available):
-        """The outputs as a Block; ``available`` maps application keys already
-        computed in the enclosing scope to their App (NumPy: those computed by
-        the checks; C: none, the checks run in separate loops)."""
+        """The values and the outputs as a Block (its results: one slot per value, filled by
+        its branches, then one per output); ``available`` maps application keys already
+        computed in the enclosing scope to their App (NumPy: those computed by the checks;
+        C: none, the checks run in separate loops)."""
         low = self._lowerer
         low.ntemp, low.nblock, low.nbranch = self._counters  # same names in both backends
-        return low.block([o.expr for o in self.outputs], dict(available))
+        return low.block([e for _, e in self.values] + [o.expr for o in self.outputs], dict(available),
+                         defined_here={s for s, _ in self.values})
 
     def check_apps(self):
         """Apps computed by the checks, in order (key -> App)."""
@@ -245,13 +258,15 @@ class _Lowerer:
             self.ntemp = max(self.ntemp, int(sym.name[2:]) + 1)
         return repl, reduced
 
-    def block(self, targets, available):
-        """Lower ``targets`` (expressions of the args) evaluated on one point set."""
+    def block(self, targets, available, defined_here=()):
+        """Lower ``targets`` (expressions of the args) evaluated on one point set;
+        ``defined_here``: symbols of values that branches of this block assign."""
         number = self.nblock
         self.nblock += 1
         direct, groups = {}, {}
         for i, t in enumerate(targets):
-            t = sp.piecewise_fold(t) if t.has(sp.Piecewise) else t
+            if t.has(sp.Piecewise) and not isinstance(t, sp.Piecewise):
+                t = sp.piecewise_fold(t)
             if isinstance(t, sp.Piecewise):
                 e0, c0 = t.args[0]
                 rest = t.args[1:]
@@ -339,7 +354,7 @@ class _Lowerer:
         for r in results:
             if r is not None:
                 used |= r.free_symbols
-        free = used - defined
+        free = used - defined - set(defined_here)
         argset = {s: i for i, s in enumerate(self.argsyms)}
         appsyms = {r: (a.number, a.cb_index, j) for a in self.apps.values()
                    for j, r in enumerate(a.results)}
@@ -378,6 +393,8 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
 
     def plain(e, what):
         e = sp.sympify(e).xreplace(symmap)
+        if e.has(sp.ITE):  # a boolean if-then-else (in conditions) as plain logic
+            e = e.replace(sp.ITE, lambda c, t, f: sp.Or(sp.And(c, t), sp.And(sp.Not(c), f)))
         if e.has(sp.sinc):
             e = e.replace(sp.sinc, special.Sinc)
         e = rewrite_hypot(e)
@@ -390,14 +407,29 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
         if is_complex(e):
             raise GeneratorError(f"{name}: {what} is complex-valued; take sympy.re or sympy.im "
                                  f"of the Ediv applications")
-        return e
+        return rewrite_sinc(e)
 
+    # values: Piecewise ones are computed once (symbols _v<i>), others substituted
+    values, vmap = [], {}
+    for v in spec.values:
+        e = sp.sympify(v.expr).xreplace(vmap)
+        if isinstance(e, sp.Piecewise):
+            sym = sp.Symbol(f"_v{len(values)}")
+            values.append((sym, plain(e, f"value {v.symbol}")))
+            vmap[v.symbol] = sym
+        else:
+            vmap[v.symbol] = e
     outputs = []
     for o in spec.outputs:
         if not o.name.isidentifier():
             raise GeneratorError(f"{name}: bad output name {o.name!r}")
-        outputs.append(OutInfo(o.name, o.doc, o.unit, plain(o.expr, f"output {o.name}")))
+        e = sp.sympify(o.expr).xreplace(vmap)
+        if isinstance(e, sp.Piecewise) and e.free_symbols & {s for s, _ in values}:
+            raise GeneratorError(f"{name}: output {o.name} is a Piecewise using a value; write "
+                                 f"it as one expression in the value")
+        outputs.append(OutInfo(o.name, o.doc, o.unit, plain(e, f"output {o.name}")))
     k = Kernel(spec, name, spec.claim_id, module, args, outputs, list(spec.callbacks), [], [])
+    k.values = values
     low = _Lowerer(k, funcs)
     k._lowerer = low
     # conditions: the spec's, in order, preceded by those the assumptions of the
@@ -425,7 +457,7 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
         covered = any(_implies_sign(e, sym, a.original) for e in stated)
         if not covered:
             implied.append((rel, f"{txt} ({a.doc}; assumed by the derivation)", None, True))
-    k.exprs = [o.expr for o in outputs] + [e for e, *_ in implied + conds]
+    k.exprs = [e for _, e in values] + [o.expr for o in outputs] + [e for e, *_ in implied + conds]
     available = {}
     for idx, (e, text, eq, imp) in enumerate(implied + conds):
         blk = low.block([e], available)
