@@ -17,7 +17,7 @@ from . import friction as fr
 
 __all__ = [
     "PAPER", "SIGMA_Y_FAMILY", "SIGMA_X_RANGE", "PRESSURE_OF_PATCH", "FIGURE_LINES",
-    "gough_family", "figure_friction_gough_rectangle", "figure_friction_gough_ellipse",
+    "OVERLAY_POINTS", "OVERLAY_RESOLUTION", "gough_family", "overlay_check", "figure_friction_gough_rectangle", "figure_friction_gough_ellipse",
     "figure_friction_validation", "figure_friction_convergence", "convergence_study",
 ]
 
@@ -33,6 +33,11 @@ PRESSURE_OF_PATCH = {"rectangle": "parabolic", "ellipse": "paraboloid"}
 #: would show as wiggles in the moment curves (errors of the defaults: the convergence figure)
 FIGURE_LINES = {("classic", "rectangle"): 48, ("classic", "ellipse"): 48,
                 ("exact", "rectangle"): 128, ("exact", "ellipse"): 48}
+#: operating points of the bristle-simulation markers on Figs. 1-2: (index of the sigma_y family,
+#: sigma_x, on the sigma_x grid of the curves)
+OVERLAY_POINTS = ((0, -0.2), (1, 0.1), (2, -0.05), (3, 0.25))
+#: steps along each path and paths across the patch of the bristle simulation of the markers
+OVERLAY_RESOLUTION = dict(steps=1600, paths=400)
 _COLOURS = ["#1f4fbf", "#d1495b", "#2a9d5c", "#7b3fa0", "#e07b00"]
 _DPI = 110
 
@@ -52,6 +57,27 @@ def gough_family(theory, patch, sigma_y=SIGMA_Y_FAMILY, sigma_x=None, **over):
     return sx, r.Fx, r.Fy, r.Mz
 
 
+def overlay_check(theory, patch, points=OVERLAY_POINTS, **over):
+    """Forces of the operating points ``points`` by the bristle simulation
+    :func:`brushsym.solvers.friction_bristles.bristle_steady_forces` (no code of
+    :mod:`brushsym.friction`) and by :func:`brushsym.friction.steady_state` with the settings of the
+    figure curves.  ``over`` overrides parameters of the simulation only (e.g. ``mu``, to show that
+    a wrong input is detected).  Returns ``(sx, sy, sim, steady)``, each of the last two a tuple
+    ``(Fx, Fy, Mz)`` of arrays."""
+    from .solvers.friction_bristles import bristle_steady_forces
+
+    p = PAPER
+    sy = np.array([SIGMA_Y_FAMILY[i] for i, _ in points])
+    sx = np.array([x for _, x in points], float)
+    kw = dict(k=p["k"], Fz=p["Fz"], a=p["a"], b=p["b"], pressure=PRESSURE_OF_PATCH[patch])
+    r = fr.steady_state(theory, patch, sx, sy, p["phi"], p["chi_gamma"], mu=p["mu"],
+                        m=FIGURE_LINES[(theory, patch)], **kw)
+    sim_kw = dict(kw, mu=p["mu"], **OVERLAY_RESOLUTION)
+    sim_kw.update(over)
+    sim = bristle_steady_forces(theory, patch, sx, sy, p["phi"], p["chi_gamma"], **sim_kw)
+    return sx, sy, sim, (r.Fx, r.Fy, r.Mz)
+
+
 def _gough(path, patch, fig_no):
     from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
@@ -60,6 +86,9 @@ def _gough(path, patch, fig_no):
     sx, cFx, cFy, cMz = gough_family("classic", patch)
     _, eFx, eFy, eMz = gough_family("exact", patch)
     elapsed = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    ov = {th: overlay_check(th, patch) for th in ("classic", "exact")}
+    t_ov = time.perf_counter() - t1
     fig = Figure(figsize=(10.5, 4.4))
     ax1, ax2 = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
     for i, sy in enumerate(SIGMA_Y_FAMILY):
@@ -68,10 +97,22 @@ def _gough(path, patch, fig_no):
         ax1.plot(eFx[i], eFy[i], "--", color=col, lw=1.6)
         ax2.plot(sx, cMz[i], "-", color=col, lw=1.6)
         ax2.plot(sx, eMz[i], "--", color=col, lw=1.6)
+    ov_text = []
+    for th, mk in (("classic", "o"), ("exact", "s")):
+        osx, osy, (fx, fy, mz), (sfx, sfy, smz) = ov[th]
+        for n, (i, _) in enumerate(OVERLAY_POINTS):
+            kw = dict(marker=mk, ms=7, mfc="none", mew=1.3, color=_COLOURS[i], ls="none", zorder=5)
+            ax1.plot(fx[n], fy[n], **kw)
+            ax2.plot(osx[n], mz[n], **kw)
+        dFo = float(np.max(np.hypot(fx - sfx, fy - sfy)) / PAPER["Fz"])
+        dMo = float(np.max(np.abs(mz - smz)))
+        ov_text.append(f"{th} {100 * dFo:.3f} % of Fz in the force vector, {dMo:.3f} N m in Mz")
     handles = [Line2D([], [], color=_COLOURS[i], lw=1.6, label=rf"$\sigma_y = {sy:g}$")
                for i, sy in enumerate(SIGMA_Y_FAMILY)]
     handles += [Line2D([], [], color="0.3", lw=1.6, label="classic (Sect. 4)"),
-                Line2D([], [], color="0.3", lw=1.6, ls="--", label="exact (Sect. 3)")]
+                Line2D([], [], color="0.3", lw=1.6, ls="--", label="exact (Sect. 3)"),
+                Line2D([], [], color="0.3", marker="o", mfc="none", ls="none", label="bristle sim., classic"),
+                Line2D([], [], color="0.3", marker="s", mfc="none", ls="none", label="bristle sim., exact")]
     p = PAPER
     ax1.set_xlabel(r"$F_x$ (N)")
     ax1.set_ylabel(r"$F_y$ (N)")
@@ -102,7 +143,12 @@ def _gough(path, patch, fig_no):
             f"per sigma_y (max over sigma_x, % of Fz): "
             + ", ".join(f"{sy:g}: {100 * v:.1f}" for sy, v in zip(SIGMA_Y_FAMILY, rel_by_sy))
             + f". Largest moment difference: {dM[im, jm]:.2f} N m at sigma_y = {SIGMA_Y_FAMILY[im]}, "
-            f"sigma_x = {sx[jm]:.3f} (classic Mz ranges over [{cMz.min():.1f}, {cMz.max():.1f}] N m).")
+            f"sigma_x = {sx[jm]:.3f} (classic Mz ranges over [{cMz.min():.1f}, {cMz.max():.1f}] N m). "
+            f"Markers: the bristle-by-bristle simulation (brushsym.solvers.friction_bristles, no code of the "
+            f"steady solver; {OVERLAY_RESOLUTION['steps']} steps along each of {OVERLAY_RESOLUTION['paths']} "
+            f"paths, explicit adhesion step and projection onto the friction disc) at (sigma_y, sigma_x) = "
+            + ", ".join(f"({SIGMA_Y_FAMILY[i]:g}, {x:g})" for i, x in OVERLAY_POINTS)
+            + f", computed in {t_ov:.2f} s; largest difference from the curves' solver: " + "; ".join(ov_text) + ".")
 
 
 def figure_friction_gough_rectangle(path):
