@@ -367,3 +367,34 @@ def test_large_finite_mu_differs_from_infinite_mu_by_the_clamped_edge_nodes():
         gaps.append(abs(float(f.Fx - i.Fx)))
     assert gaps[0] > 1.0 and gaps[2] < 0.1 * gaps[0]
     assert gaps[0] / gaps[1] == pytest.approx(4.0, rel=0.05)
+
+
+@pytest.mark.parametrize("theory,patch,point", [("classic", "rectangle", (1, 0.1)), ("exact", "ellipse", (2, -0.05))])
+def test_bristle_simulation_agrees_with_steady_state(theory, patch, point):
+    """The markers of Figs. 1-2: the bristle-by-bristle simulation (no code of brushsym.friction)
+    agrees with the steady solver at an operating point of the figures, and a wrong friction
+    coefficient in the simulation (5 % larger) is detected."""
+    from brushsym.plots_friction import overlay_check
+
+    res = dict(steps=800, paths=400)
+    _, _, sim, st = overlay_check(theory, patch, points=(point,), **res)
+    dF = float(np.hypot(sim[0] - st[0], sim[1] - st[1])[0]) / FZ
+    dM = float(abs(sim[2] - st[2])[0])
+    assert dF < 1e-3 and dM < 0.1, (dF, dM)
+    _, _, bad, _ = overlay_check(theory, patch, points=(point,), mu=1.05 * MU, **res)
+    dF_bad = float(np.hypot(bad[0] - st[0], bad[1] - st[1])[0]) / FZ
+    assert dF_bad > 1e-2, dF_bad
+
+
+def test_bristle_simulation_full_sliding_and_bad_input():
+    """At a very large slip every bristle slides against the slip: |F| -> mu Fz along it; the
+    simulation refuses a cambering centre inside the patch (circles (26a) closed in the patch)."""
+    from brushsym.solvers.friction_bristles import bristle_steady_forces
+
+    kw = dict(mu=MU, k=K, Fz=FZ, a=A, b=B, steps=400, paths=200)
+    fx, fy, _ = bristle_steady_forces("exact", "ellipse", 20 * math.cos(0.6), 20 * math.sin(0.6), 3.33, 0.9,
+                                      pressure="paraboloid", **kw)
+    assert float(np.hypot(fx, fy)) == pytest.approx(MU * FZ, rel=2e-3)
+    assert float(np.arctan2(fy, fx)) == pytest.approx(0.6, abs=2e-3)
+    with pytest.raises(InputError, match="26a"):
+        bristle_steady_forces("exact", "rectangle", 0.0, 0.05, 30.0, 0.9, pressure="parabolic", **kw)
