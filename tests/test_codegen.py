@@ -22,6 +22,7 @@ test_codegen_c.py.
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.util
 import sys
 import warnings
@@ -160,8 +161,16 @@ def test_check_detects_modified_and_missing_files(tmp_path, capsys):
 
 def test_generation_is_byte_stable_and_headed():
     kernels = generate.load_kernels()
-    first, second = generate.render_all(kernels), generate.render_all(generate.load_kernels())
+    first, second = generate.render_all(kernels), generate.render_all(generate.load_kernels(cache=False))
     assert first == second
+    # the in-process cache returns the kernels of equal specs, and only those
+    assert all(a is b for a, b in zip(generate.load_kernels(), kernels))
+    spec = next(s for s in REGISTRY.kernel_specs() if s.name == "classic_u_steady_rectangle")
+    (same,) = generate.load_kernels([spec])
+    assert same is next(k for k in kernels if k.name == spec.name)
+    spec.outputs[0] = dataclasses.replace(spec.outputs[0], expr=spec.outputs[0].expr + 1)
+    (changed,) = generate.load_kernels([spec])
+    assert changed is not same
     assert set(first) == {"__init__.py", "brushsym_numeric.py", "brushsym_numeric.h",
                           "brushsym_numeric.c"}
     for name, text in first.items():

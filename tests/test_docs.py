@@ -29,7 +29,8 @@ FIGURES = ["figure_transient_lateral_slip", "figure_transient_spin"]
 EXACT_FIGURES = {"sect3": ["brushsym.plots_exact.figure_exact_circles",
                            "brushsym.plots_exact.figure_exact_travelling_edge"],
                  "appA": ["brushsym.plots_exact.figure_exact_regions",
-                          "brushsym.plots_exact.figure_exact_steady_field"],
+                          "brushsym.plots_exact.figure_exact_steady_field",
+                          "brushsym.plots_exact_forces.figure_exact_forces"],
                  "appB_noncharacteristic": ["brushsym.plots_noncharacteristic.figure_noncharacteristic_boundary"]}
 
 
@@ -170,6 +171,22 @@ def test_exact_figures_are_built(docs_build):
         text = text_of(doc)
         assert text.count("Validation (this build):") == len(figures)
         assert text.count("largest difference between closed form and independent computation") >= 1
+
+
+def test_every_figure_directive_is_built_with_its_validation(docs_build):
+    from brushsym.figures import figure_names
+
+    by_page = {}
+    for name, _, _, rst in figure_names(DOCS_SRC):
+        by_page.setdefault(rst[:-len(".rst")], []).append(name)
+    assert len(by_page) >= 6, by_page
+    for name, figures in by_page.items():
+        doc = page(docs_build, name)
+        for fig in figures:
+            png = docs_build.outdir / "_images" / f"{fig}.png"
+            assert png.is_file() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", png
+            assert f'src="_images/{fig}.png"' in doc, (name, fig)
+        assert text_of(doc).count("Validation (this build):") == len(figures), name
 
 
 def test_sliding_figures_are_built(docs_build):

@@ -42,8 +42,25 @@ def default_outdir() -> Path:
     return Path(brushsym.__file__).resolve().parent.parent / "numeric"
 
 
-def load_kernels(specs=None):
-    """Lowered kernels of the registry (or of ``specs``), in name order."""
+_LOWERED = {}
+
+
+def _spec_key(spec, module):
+    """Everything lowering reads from a spec (SymPy expressions compare structurally)."""
+    return (spec.name, spec.claim_id, module, spec.doc,
+            tuple((a.symbol, a.name, a.doc, a.unit) for a in spec.args),
+            tuple((o.name, o.expr, o.doc, o.unit) for o in spec.outputs),
+            tuple((c.expr, c.text, c.equation) for c in spec.conditions),
+            tuple((cb.name, tuple(cb.functions), tuple(cb.params), cb.doc) for cb in spec.callbacks),
+            tuple((v.symbol, v.expr) for v in spec.values))
+
+
+def load_kernels(specs=None, cache=True):
+    """Lowered kernels of the registry (or of ``specs``), in name order.
+
+    Lowering a large kernel takes seconds (:func:`sympy.cse`), so a kernel lowered once in
+    the process is reused for an equal spec (same name, arguments, expressions, conditions,
+    callbacks and values); ``cache=False`` lowers afresh."""
     from brushsym.claims import REGISTRY
 
     if specs is None:
@@ -53,7 +70,13 @@ def load_kernels(specs=None):
         module = None
         if spec.claim_id and spec.claim_id in REGISTRY.claims:
             module = REGISTRY.claims[spec.claim_id].module
-        out.append(lower(spec, module=module))
+        key = _spec_key(spec, module) if cache else None
+        kernel = _LOWERED.get(key) if cache else None
+        if kernel is None:
+            kernel = lower(spec, module=module)
+            if cache:
+                _LOWERED[key] = kernel
+        out.append(kernel)
     return out
 
 
