@@ -100,7 +100,8 @@ def test_coverage_lists_every_equation():
     assert [r[0] for r in rows] == list(range(1, 88)) == list(EQUATIONS)
     state = {r[0]: r[4] for r in rows}
     assert state[42] == "claim" and state[39] == "claim"
-    assert state[2] == "definition"
+    assert state[8] == "definition"  # (8) is defined (the stiffness matrix), no claim cites it
+    assert state[2] == "partial claim"  # claims cite (2a), not (2b)-(2c)
     for n, _, claims, defs, st in rows:  # the state follows from what cites the equation
         assert (st in ("claim", "partial claim")) == bool(claims), n
         assert (st == "not yet covered") == (not claims and not defs), n
