@@ -9,7 +9,11 @@ Set-up is included and idempotent: a virtual environment in .venv with the
 project installed in editable mode (reinstalled when pyproject.toml changes),
 and, for the tests, gcc and Debian's chromium (for the generated C and the
 browser checks of the docs), installed with apt-get when missing.
-Extra arguments after ``test`` are passed to pytest.
+Extra arguments after ``test`` are passed to pytest.  The tests run in
+parallel on every core (pytest-xdist; ``-n 0`` or ``-p no:xdist`` runs them in
+one process); the tests that run every claim, build the documentation or run
+the main command share one xdist group, so that one worker computes the claim
+results and kernels once and the others read them back (tests/conftest.py).
 """
 
 import hashlib
@@ -89,6 +93,9 @@ def main_job():
 def test(args):
     setup()
     ensure_test_tools()
+    if not any(a == "-n" or a.startswith("--numprocesses") or a.startswith("-n") and a[2:].isdigit()
+               or a == "no:xdist" for a in args):
+        args = ["-n", str(max(1, os.cpu_count() or 1)), "--dist", "loadgroup", *args]
     sys.exit(run(PY, "-m", "pytest", *args))
 
 

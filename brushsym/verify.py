@@ -102,7 +102,10 @@ def run_claims(patterns=None, progress=None, cache=False):
 
     ``progress(i, n, claim, result_or_None)`` is called before and after each
     claim.  With ``cache=True`` results computed earlier in this process are
-    reused (the documentation build asks for each claim several times)."""
+    reused (the documentation build asks for each claim several times).  When
+    ``BRUSHSYM_CACHE_DIR`` is set (:mod:`brushsym.cache`), results of the claims of
+    ``derivations/`` are also kept there and read back by later processes for the
+    same sources."""
     claims = REGISTRY.select(patterns)
     out = []
     for i, c in enumerate(claims):
@@ -111,12 +114,24 @@ def run_claims(patterns=None, progress=None, cache=False):
         if cache and c.id in _CACHE:
             r = _CACHE[c.id]
         else:
-            r = run_claim(c)
+            r = _run_shared(c)
             _CACHE[c.id] = r
         out.append(r)
         if progress:
             progress(i, len(claims), c, r)
     return out
+
+
+def _run_shared(claim: Claim) -> ClaimResult:
+    """``run_claim``, through the disk cache of :mod:`brushsym.cache` for the claims
+    built by a function of ``derivations/`` (whose sources the cache key covers; a claim
+    defined elsewhere, say by a test, is always run)."""
+    from . import cache
+
+    if cache.cache_dir() is None or not cache.covers(claim.build):
+        return run_claim(claim)
+    return cache.get_or_compute("claims", claim.id, lambda: run_claim(claim),
+                                valid=lambda r: isinstance(r, ClaimResult) and r.id == claim.id)
 
 
 def result_for(claim_id) -> ClaimResult:

@@ -1,12 +1,22 @@
 """Fixtures of the documentation tests: the docs are built once per session
 (``sphinx-build -W``, in a subprocess, into a temporary folder) and the build
-is shared by ``test_docs.py`` and ``test_docs_browser.py``."""
+is shared by ``test_docs.py`` and ``test_docs_browser.py``.
+
+The session's processes (the tests, with pytest-xdist its workers, and the
+documentation builds and README commands they start) share one disk cache of
+claim results and lowered kernels (:mod:`brushsym.cache`): a fresh folder per
+session, set here before any worker or subprocess starts, removed at exit.
+``BRUSHSYM_CACHE_DIR`` set beforehand is kept (and not removed)."""
 
 from __future__ import annotations
 
+import atexit
 import dataclasses
+import os
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -14,6 +24,11 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
+
+if not os.environ.get("BRUSHSYM_CACHE_DIR"):
+    _cache = tempfile.mkdtemp(prefix="brushsym-test-cache-")
+    os.environ["BRUSHSYM_CACHE_DIR"] = _cache
+    atexit.register(shutil.rmtree, _cache, ignore_errors=True)
 
 
 @dataclasses.dataclass
@@ -44,3 +59,17 @@ def docs_build(tmp_path_factory) -> DocsBuild:
                     f"{proc.stderr[-8000:]}\n--- stdout (end) ---\n{proc.stdout[-3000:]}",
                     pytrace=False)
     return DocsBuild(DOCS, outdir, seconds, output)
+
+
+# Tests that run every claim, build the documentation or run the README's main command: one
+# pytest-xdist group, so that they run in one worker, in this order, and each after the first
+# reads the claim results and kernels back from the cache instead of computing them again.
+# Every other test module is a group of its own (its module fixtures are computed once).
+CLAIMS_GROUP = ("test_docs.py", "test_docs_browser.py", "test_tasks.py", "test_verify.py")
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        name = Path(str(item.fspath)).name
+        group = "claims" if name in CLAIMS_GROUP else name
+        item.add_marker(pytest.mark.xdist_group(group))

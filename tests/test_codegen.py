@@ -141,8 +141,10 @@ def test_committed_files_are_up_to_date(capsys):
     assert generate.main(check=True) == 0, capsys.readouterr().err
 
 
-def test_check_detects_modified_and_missing_files(tmp_path, capsys):
+def test_check_detects_modified_and_missing_files(tmp_path, capsys, monkeypatch):
     kernels = generate.load_kernels()
+    files = generate.render_all(kernels)  # rendered once (byte-stable: see the next test)
+    monkeypatch.setattr(generate, "render_all", lambda ks=None: dict(files))
     assert generate.main(check=False, outdir=str(tmp_path), kernels=kernels) == 0
     assert generate.main(check=True, outdir=str(tmp_path), kernels=kernels) == 0
     py = tmp_path / generate.PY_MODULE

@@ -60,7 +60,10 @@ def load_kernels(specs=None, cache=True):
 
     Lowering a large kernel takes seconds (:func:`sympy.cse`), so a kernel lowered once in
     the process is reused for an equal spec (same name, arguments, expressions, conditions,
-    callbacks and values); ``cache=False`` lowers afresh."""
+    callbacks and values), and, when ``BRUSHSYM_CACHE_DIR`` is set (:mod:`brushsym.cache`),
+    read back from there by later processes for the same sources; ``cache=False`` lowers
+    afresh."""
+    from brushsym import cache as disk
     from brushsym.claims import REGISTRY
 
     if specs is None:
@@ -73,9 +76,13 @@ def load_kernels(specs=None, cache=True):
         key = _spec_key(spec, module) if cache else None
         kernel = _LOWERED.get(key) if cache else None
         if kernel is None:
-            kernel = lower(spec, module=module)
-            if cache:
-                _LOWERED[key] = kernel
+            if cache and disk.cache_dir() is not None:
+                kernel = disk.get_or_compute("kernels", sp.srepr(key),
+                                             lambda: lower(spec, module=module))
+            else:
+                kernel = lower(spec, module=module)
+        if cache:
+            _LOWERED[key] = kernel
         out.append(kernel)
     return out
 
