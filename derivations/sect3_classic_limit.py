@@ -4,8 +4,10 @@ The exact steady state u_t^- (27) on a fixed patch is expanded for small spins,
 phi_gamma = epsilon c, phi_psi = epsilon c' (so phi = epsilon (c + c')), the slips
 sigma and the point x fixed.  For epsilon small enough every interior point of
 the rectangle is in P1 (its characteristic enters through x = a), so the
-expansion uses (62a); the ellipse has one formula.  Writing xi = x_L(y) - x
-(37):
+expansion uses (62a); on the ellipse the series of Sigma is solved from the
+equation defining it (the entry point lies on the ellipse) and checked against the
+closed form (69).  Writing xi = x_L(y) - x (37), on both patches and for both signs
+of phi_gamma:
 
 * the order epsilon^0 is sigma xi, and the classic solution (42a) is
   sigma xi + epsilon (c + c') xi [-y, x_L - xi/2]: the classic theory holds the
@@ -64,8 +66,14 @@ def _trunc(e, n=3):
 
 @cache
 def sigma_series(patch, sgn):
-    """Sigma of the regular form, atan2(g N, D)/g = r f(g^2 r^2) with r = N/D and
-    f(w) = atan(sqrt w)/sqrt w = 1 - w/3 + O(w^2) (D > 0 by (54)), to O(epsilon^3)."""
+    """Sigma to O(epsilon^3) and, on the rectangle, r = N/D.
+
+    Rectangle: Sigma of the regular form, atan2(g N, D)/g = r f(g^2 r^2) with r = N/D and
+    f(w) = atan(sqrt w)/sqrt w = 1 - w/3 + O(w^2) (D > 0 by (54)).  Ellipse: from the
+    equation that defines Sigma, not from its closed form (69) (whose nested roots SymPy
+    does not expand in reasonable time): :func:`sigma_series_implicit`."""
+    if patch == "ellipse":
+        return sigma_series_implicit(sgn)[0], None
     Sig = regular_branches(patch, special=False, params="spins")[-1][0]
     Sig = sp.sympify(Sig).subs({pg: sgn * cpos * eps, pp: cp * eps})
     Sig = Sig.replace(sp.Abs, lambda z: sp.Abs(sp.factor(z)))
@@ -76,6 +84,57 @@ def sigma_series(patch, sgn):
     n_, d_ = at.args
     r = _trunc(n_ / (gg * d_))
     return _trunc(r - gg ** 2 * r ** 3 / 3), r
+
+
+def sigma_series_implicit(sgn):
+    """:func:`sigma_series_implicit_c` with c = sgn c_g (c_g > 0)."""
+    ser, res = sigma_series_implicit_c()
+    sub = {cc: sgn * cpos}
+    return ser.subs(sub), [r_.subs(sub) for r_ in res]
+
+
+@cache
+def sigma_series_implicit_c():
+    """Sigma = Sigma_0 + epsilon Sigma_1 + epsilon^2 Sigma_2 + O(epsilon^3) on the ellipse, from
+    its definition: the point reached backwards along the characteristic (20b) after Sigma,
+    X_0(Sigma, epsilon), is on the boundary, F = X_0^2/a^2 + Y_0^2/b^2 - 1 = 0.  Order by order:
+    F_0(Sigma_0) = 0 gives Sigma_0 = x_L(y) - x (the front half, the classic distance xi), and
+    each Sigma_k solves the equation of order k, linear in it (F_Sigma = 2 x_L/a^2 > 0 inside).
+    No absolute value enters (unlike the closed form), so the series holds for phi_gamma = c
+    epsilon of either sign.  Returns (the series, [the residuals of the orders 0, 1, 2, each
+    zero])."""
+    from brushsym.derivations.appA_exact_forces import flow_regular
+
+    d_ = sp.Symbol("d", positive=True)
+    back = flow_regular(sp.Matrix([x, y]), -d_, phi_gamma=cc * eps)
+    F = back[0] ** 2 / a ** 2 + back[1] ** 2 / b ** 2 - 1
+    s0 = PATCHES["ellipse"]["xL"] - x
+    s1, s2 = sp.symbols("Sigma_1 Sigma_2")
+    Fe = _trunc(F.subs(d_, s0 + eps * s1 + eps ** 2 * s2))
+    f1, f2 = Fe.coeff(eps, 1), Fe.coeff(eps, 2)
+    (S1,) = sp.solve(f1, s1)
+    S1 = sp.simplify(S1)
+    (S2,) = sp.solve(f2.subs(s1, S1), s2)
+    S2 = sp.simplify(S2)
+    residuals = [Fe.coeff(eps, 0), f1.subs(s1, S1), f2.subs({s1: S1, s2: S2})]
+    return s0 + eps * S1 + eps ** 2 * S2, residuals
+
+
+def _sigma_ratio_check(sgn):
+    """log2 of err(epsilon)/err(epsilon/2), err = |Sigma(69) - series|, at 40 digits: 3 when the
+    series of :func:`sigma_series_implicit` is that of the closed form to O(epsilon^3)."""
+    Sig = regular_branches("ellipse", special=False, params="spins")[-1][0]
+    ser = sigma_series_implicit(sgn)[0]
+    args = (x, y, a, b, cpos, cp, eps)
+    f_closed = sp.lambdify(args, Sig.subs({pg: sgn * cpos * eps, pp: cp * eps}), modules="mpmath")
+    f_ser = sp.lambdify(args, ser, modules="mpmath")
+
+    def ratio(p):
+        vals = [p[x], p[y], p[a], p[b], abs(p[cc]), p[cp]]
+        errs = [abs(f_closed(*vals, e) - f_ser(*vals, e)) for e in (mpmath.mpf("1e-3"), mpmath.mpf("5e-4"))]
+        return [mpmath.log(errs[0] / errs[1], 2)]
+
+    return ratio
 
 
 @cache
@@ -162,17 +221,27 @@ def _limit_claim(patch):
                       f"for slips of order epsilon (then not smaller), for both signs of phi_gamma."
                       if patch == "rectangle" else
                       f"On the {patch}, with phi_gamma = epsilon c, phi_psi = epsilon c' and the slips and "
-                      f"the point fixed, u^- - (42a) = O(epsilon) with slips of order one and "
-                      f"O(epsilon^2) with slips of order epsilon, for both signs of phi_gamma (shown "
-                      f"numerically from the ratio of the errors as epsilon halves; the symbolic series is "
-                      f"shown on the rectangle)."))
+                      f"the point fixed, u^- = sigma xi + epsilon [(c + c') xi (-y, x_L - xi/2) + D_1] + "
+                      f"O(epsilon^2), D_1 = Sigma_1 sigma + (c'/2) xi^2 J sigma, for both signs of "
+                      f"phi_gamma: the classic (42a) is the leading term, its error is O(epsilon) and "
+                      f"linear in the slips, and O(epsilon^2) for slips of order epsilon. The series of "
+                      f"Sigma is derived from the equation that defines it (the entry point is on the "
+                      f"ellipse) and agrees with the closed form (69) to O(epsilon^3)."))
     def _body():
         checks, steps = [], []
         pt = _interior(patch)
-        # the series of the ellipse's root (69) is beyond what SymPy expands in reasonable time:
-        # there the order is shown numerically only (the two checks below)
-        for sgn in ((1, -1) if patch == "rectangle" else ()):
+        for sgn in (1, -1):
             lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
+            if patch == "ellipse":  # Sigma's series from its definition, and against (69)
+                ser, res = sigma_series_implicit(sgn)
+                for k_, r_ in enumerate(res):
+                    checks.append(ExactZero(f"{lab}: the series of Sigma solves the boundary equation at "
+                                            f"order epsilon^{k_}", r_))
+                ps = {cc: 4.0 * sgn, cp: 3.0, **{k_: float(v) for k_, v in pt.items()}}
+                checks.append(NumericAgree(f"{lab}: Sigma of (69) minus the series is O(epsilon^3) (log2 of the "
+                                           f"ratio of the differences as epsilon halves from 1e-3)",
+                                           _sigma_ratio_check(sgn), lambda p: [3], points=[ps], dps=40,
+                                           tol=sp.Float("0.01")))
             co = expansion(patch, sgn)
             cl = classic(patch, sgn)
             S0, S1, D1 = first_correction(patch, sgn)

@@ -212,10 +212,10 @@ def test_generated_forces_against_mpmath(patch):
 @pytest.mark.parametrize("cid", ["exact.characteristic_jacobian", "exact.rectangle.forces", "exact.ellipse.forces",
                                  "exact.rectangle.classic_limit", "exact.ellipse.classic_limit"])
 def test_claims_pass(cid):
-    body = REGISTRY.get(cid).body()
-    for chk in body.checks:
-        r = chk.run()
-        assert r.ok, (chk.name, r.detail)
+    from brushsym.verify import run_claims
+
+    (r,) = run_claims([cid], cache=True)  # shared with the docs build of the same run
+    assert r.ok and r.checks, [(c.name, c.detail) for c in r.checks if not c.ok]
 
 
 @pytest.mark.slow
@@ -225,3 +225,21 @@ def test_classic_limit_fails_on_a_wrong_correction():
     S0, S1, D1 = L.first_correction("rectangle", 1)
     assert ExactEqual("right", co[1], cl[1] + D1).run().ok
     assert not ExactEqual("wrong: no turn-spin term", co[1], cl[1] + S1 * S.sigma).run().ok
+
+
+@pytest.mark.slow
+def test_ellipse_sigma_series_checks_fail_on_a_wrong_series(monkeypatch):
+    """The series of Sigma on the ellipse: the boundary equation's residuals vanish, and the
+    comparison with the closed form (69) sees order 3; a series wrong at order epsilon^2
+    leaves a nonzero residual and shows order 2."""
+    from brushsym.checks import reduce_to_zero
+
+    ser, res = L.sigma_series_implicit(1)
+    assert all(reduce_to_zero(r)[0] for r in res)
+    pt = {L.cc: 4.0, L.cp: 3.0, **{k: float(v) for k, v in L._interior("ellipse").items()}}
+    (right,) = L._sigma_ratio_check(1)(pt)
+    assert abs(right - 3) < 0.01
+    wrong = ser + L.eps ** 2 * L.x / 10
+    monkeypatch.setattr(L, "sigma_series_implicit", lambda sgn: (wrong, res))
+    (order,) = L._sigma_ratio_check(1)(pt)
+    assert abs(order - 2) < 0.05
