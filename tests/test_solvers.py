@@ -356,3 +356,24 @@ def test_shapes_broadcast():
     y = np.array([-B, 0.0, B])[None, :]
     ux, uy = C.classic_u("rectangle", x, y, 0.05, SX, SY, PHI, A, B)
     assert ux.shape == uy.shape == (7, 3)
+
+
+@pytest.mark.parametrize("depth", [1e-4, 1e-6, 1e-8])
+def test_backtrace_sees_a_shallow_dip_out_of_the_patch(depth):
+    """A characteristic that leaves the rectangle through y = -b and comes back within one step
+    of the integrator (its circle about the cambering centre dips below y = -b by ``depth``):
+    the bristle re-enters there undeformed, as the closed form (62c, region P3) says; the exit
+    event alone, evaluated at the ends of the steps, would trace it back to x = a."""
+    import brushsym.solvers.characteristics as C
+    from brushsym.numeric import brushsym_numeric as bn
+
+    a, b, phi = 0.075, 0.05, 10.0  # pure camber, centre (0, 1/phi)
+    R = 1 / phi + b + depth
+    xq = -0.06
+    yq = 1 / phi - np.sqrt(R ** 2 - xq ** 2)
+    m = C.TransportModel.exact(sigma_x=0.05, sigma_y=0.1, phi=phi, chi_gamma=1.0)
+    got = C.solve(np.array([xq]), np.array([yq]), np.inf, C.RectanglePatch(a, b), m, full_output=True)
+    ref = bn.exact_u_steady_rectangle(np.array([xq]), np.array([yq]), 0.05, 0.1, phi, 1.0, a, b)
+    assert abs(got.ux[0] - ref.ux[0]) < 1e-9 and abs(got.uy[0] - ref.uy[0]) < 1e-9
+    # the entry point is on y = -b, near x = 0, not on the leading edge x = a
+    assert abs(got.y0[0] + b) < 1e-9 and abs(got.x0[0]) < 2 * np.sqrt(2 * R * depth)

@@ -49,10 +49,15 @@ For a query point :math:`\boldsymbol x` at travelled distance :math:`s`:
 
 Two integrators are available: an adaptive one (:func:`scipy.integrate.solve_ivp`,
 default ``DOP853`` with tight tolerances, boundary crossings located by its
-event root finder on the dense output), and a classic fixed-step fourth-order
+event root finder on the dense output; the maxima of each smooth constraint of
+the patch along the trajectory are events too, so that a trajectory leaving the
+patch and coming back within one step, a shallow dip out of it, is seen at its
+maximum and its exit located before it), and a classic fixed-step fourth-order
 Runge-Kutta scheme (``method="rk4"``), vectorised over the points, whose
 boundary crossings are located by solving for the length of the last RK4 step
-so that the order of the scheme is kept (used by the convergence tests).  In
+so that the order of the scheme is kept (used by the convergence tests; it
+checks the boundary at the ends of its steps only, so its step must be smaller
+than any dip out of the patch).  In
 the classic theory the trajectories are straight and the deflection rate is
 linear in :math:`\varsigma`, so RK4 is exact there up to rounding.
 
@@ -165,6 +170,15 @@ class RectanglePatch(_Patch):
         r""":math:`\max(|x|/a, |y|/b) - 1` (negative inside, zero on the boundary)."""
         return np.maximum(np.abs(x) / self.a, np.abs(y) / self.b) - 1.0
 
+    def constraints(self):
+        """Smooth functions whose largest value is the exit function, with their gradients:
+        the four edges x/a - 1, -x/a - 1, y/b - 1, -y/b - 1."""
+        a, b = self.a, self.b
+        return [(lambda x, y: x / a - 1.0, lambda x, y: (1.0 / a, 0.0)),
+                (lambda x, y: -x / a - 1.0, lambda x, y: (-1.0 / a, 0.0)),
+                (lambda x, y: y / b - 1.0, lambda x, y: (0.0, 1.0 / b)),
+                (lambda x, y: -y / b - 1.0, lambda x, y: (0.0, -1.0 / b))]
+
     def leading_edge_x(self, y):
         """Leading edge of the classic theory, :math:`x_\\mathscr{L} = a` (56a)."""
         return np.full_like(np.asarray(y, float), self.a)
@@ -193,6 +207,13 @@ class EllipsePatch(_Patch):
     def exit_function(self, x, y):
         r""":math:`\sqrt{x^2/a^2 + y^2/b^2} - 1` (negative inside, zero on the boundary)."""
         return np.hypot(x / self.a, y / self.b) - 1.0
+
+    def constraints(self):
+        """The smooth function x^2/a^2 + y^2/b^2 - 1 (positive exactly where the exit function is)
+        with its gradient."""
+        a, b = self.a, self.b
+        return [(lambda x, y: (x / a) ** 2 + (y / b) ** 2 - 1.0,
+                 lambda x, y: (2.0 * x / a ** 2, 2.0 * y / b ** 2))]
 
     def leading_edge_x(self, y):
         r"""Leading edge of the classic theory, :math:`x_\mathscr{L} = a\sqrt{1-y^2/b^2}` (66a)."""
@@ -427,11 +448,35 @@ def _backtrace_adaptive(patch, model, x, y, s, method, rtol, atol, tol):
     def rhs(tau, X):
         return model.backward_rhs(s - tau, X)
 
-    event = patch.boundary_event(_start_tol(patch, x, y, tol))
+    start_tol = _start_tol(patch, x, y, tol)
+    event = patch.boundary_event(start_tol)
+    # the maxima of each smooth constraint along the trajectory (non-terminal events): an exit
+    # and re-entry within one step (a shallow dip out of the patch) is seen at its maximum,
+    # which the exit event, evaluated at the ends of the steps only, would miss
+    maxima = []
+    for c, grad in (patch.constraints() if hasattr(patch, "constraints") else ()):
+        def turning(tau, X, grad=grad):
+            gx, gy = grad(X[0], X[1])
+            v = rhs(tau, X)
+            return gx * v[0] + gy * v[1]
+        turning.terminal, turning.direction = False, -1.0
+        maxima.append(turning)
     sol = solve_ivp(rhs, (0.0, horizon), [x, y], method=method, rtol=rtol, atol=atol,
-                    events=event, dense_output=False)
+                    events=[event, *maxima], dense_output=bool(maxima))
     if sol.status == -1:
         raise RuntimeError(f"backward integration failed at (x, y) = ({x}, {y}): {sol.message}")
+    exit_tau = float(sol.t_events[0][0]) if sol.t_events[0].size else math.inf
+    dips = [float(t_) for te, ye in zip(sol.t_events[1:], sol.y_events[1:]) for t_, X in zip(te, ye)
+            if t_ < exit_tau and float(patch.exit_function(X[0], X[1])) > start_tol]
+    if dips:  # left the patch before the first such maximum: locate the crossing before it
+        t_max = min(dips)
+        t_lo = float(sol.t[np.searchsorted(sol.t, t_max, side="right") - 1])
+        f = lambda t_: float(patch.exit_function(*sol.sol(t_)[:2])) - start_tol  # noqa: E731
+        if f(t_lo) > 0.0:  # the maximum is at the start of a step: search from the start
+            t_lo = 0.0
+        tau = brentq(f, t_lo, t_max, xtol=1e-16, rtol=4 * np.finfo(float).eps)
+        X = sol.sol(tau)
+        return float(X[0]), float(X[1]), tau, True
     if sol.t_events[0].size:
         tau = float(sol.t_events[0][0])
         X = sol.y_events[0][0]
