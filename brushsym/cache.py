@@ -11,10 +11,11 @@ them again.  The test suite sets it to a fresh folder for each session
 (``tests/conftest.py``); it is unset otherwise, and ``brushsym verify`` then
 computes every result.
 
-An entry is keyed by a digest of the source of the ``brushsym`` package and of
-``derivations/`` (every ``.py`` file, by path and content) and by the versions of
-Python, SymPy, mpmath and NumPy, besides its own key (the claim's id, the
-kernel's spec): a change of any source file, or of those packages, misses.
+An entry is keyed by a digest of the source of the ``brushsym`` package, of
+``derivations/`` and of the generated ``numeric/`` (every ``.py`` file, by path
+and content) and by the versions of Python, SymPy, mpmath and NumPy, besides its
+own key (the claim's id, the kernel's spec): a change of any source file, or of
+those packages, misses.
 """
 
 from __future__ import annotations
@@ -38,7 +39,7 @@ def cache_dir() -> Path | None:
 
 
 def source_digest() -> str:
-    """Digest of the sources of ``brushsym`` and ``derivations/`` and of the versions
+    """Digest of the sources of ``brushsym``, ``derivations/`` and ``numeric/`` and of the versions
     of the packages the results depend on (computed once per process)."""
     global _DIGEST
     if _DIGEST is None:
@@ -60,8 +61,9 @@ def source_digest() -> str:
 def _roots():
     import brushsym
     import brushsym.derivations
+    import brushsym.numeric
 
-    return [Path(p.__file__).resolve().parent for p in (brushsym, brushsym.derivations)]
+    return [Path(p.__file__).resolve().parent for p in (brushsym, brushsym.derivations, brushsym.numeric)]
 
 
 def covers(fn) -> bool:
