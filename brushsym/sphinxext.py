@@ -661,52 +661,82 @@ class SummaryDirective(BrushsymDirective):
 # brushsym-kernels and brushsym-numeric-api
 # ---------------------------------------------------------------------------
 class KernelsDirective(BrushsymDirective):
+    """Every generated evaluator: the kernels of the registry, then the quadrature drivers
+    built on their density kernels (:mod:`brushsym.codegen.quadrature`), each with its claim
+    and that claim's status in this build, its arguments, outputs and input conditions."""
+
     def run(self):
+        from brushsym.codegen import quadrature
+
         self.note_dynamic()
         registry = _registry()
         specs = registry.kernel_specs()
+        by_name = {sp_.name: sp_ for sp_ in specs}
         out = []
         for spec in specs:
-            sec_id = nodes.make_id(f"kernel-{spec.name}")
-            section = nodes.section(ids=[sec_id], names=[f"kernel-{spec.name}"])
-            section += nodes.title(spec.name, "", nodes.literal(spec.name, spec.name))
-            self.state.document.note_explicit_target(section, section)
-            p = nodes.paragraph()
-            p += nodes.Text(spec.doc + " Generated from claim ")
-            p += claim_ref(spec.claim_id)
-            p += nodes.Text(", whose status in this build is ")
-            if spec.claim_id in registry.claims:
-                result = _result(spec.claim_id)
-                erratum = registry.claims[spec.claim_id].erratum
-                p += status_node(result.status, result.ok, erratum, kind="kernel-claim")
-                if not result.ok and self.config.brushsym_claim_failure == "warning":
-                    logger.warning("brushsym-kernels: kernel %s is generated from claim %s, which "
-                                   "%s in this build", spec.name, spec.claim_id, result.status,
-                                   location=self.get_location(), type="brushsym", subtype="kernel")
-            else:
-                p += status_node("no such claim", False, kind="kernel-claim")
-                logger.warning("brushsym-kernels: kernel %s names the claim %s, which is not "
-                               "registered", spec.name, spec.claim_id,
-                               location=self.get_location(), type="brushsym", subtype="kernel")
-            p += nodes.Text(".")
-            section += p
-            args = [[nodes.literal(a.name, a.name), a.unit, a.doc] for a in spec.args]
-            section += make_table(["argument", "unit", "meaning"], args, widths=[16, 10, 74],
-                                  classes=["brushsym-kernel-args"])
-            for cb in spec.callbacks:
-                section += nodes.paragraph(text=f"Callback {cb.name}({', '.join(cb.params)}): {cb.doc}")
-            outs = [[nodes.literal(o.name, o.name), o.unit, o.doc] for o in spec.outputs]
-            section += make_table(["output", "unit", "meaning"], outs, widths=[16, 10, 74],
-                                  classes=["brushsym-kernel-outputs"])
-            if spec.conditions:
-                bl = nodes.bullet_list()
-                for cnd in spec.conditions:
-                    eq = f", Eq. ({cnd.equation})" if cnd.equation else ""
-                    bl += nodes.list_item("", nodes.paragraph(text=f"{cnd.text}{eq}"))
-                section += nodes.paragraph(text="Input conditions (checked; a violation raises "
-                                                "InputError in Python, returns an error code in C):")
-                section += bl
+            section = self._section(registry, spec.name, spec.claim_id, spec.doc)
+            section += self._tables(spec, spec.args)
             out.append(section)
+        for name, q in sorted(quadrature.QUADRATURES.items()):
+            density = by_name.get(q.density)
+            if density is None:
+                continue
+            section = self._section(registry, name, q.claim_id, q.doc)
+            p = nodes.paragraph()
+            p += nodes.Text(f"A fixed rule of {q.order} x {q.order} nodes applied, in both backends, to the "
+                            f"density kernel ")
+            p += nodes.reference("", "", nodes.literal(q.density, q.density), refid=nodes.make_id(f"kernel-{q.density}"))
+            p += nodes.Text(" (the integrand in characteristic coordinates on [-1, 1]^2); its conditions "
+                            "are checked on every point.")
+            section += p
+            section += self._tables(density, quadrature._params(density), callbacks=False)
+            out.append(section)
+        return out
+
+    def _section(self, registry, name, claim_id, doc):
+        sec_id = nodes.make_id(f"kernel-{name}")
+        section = nodes.section(ids=[sec_id], names=[f"kernel-{name}"])
+        section += nodes.title(name, "", nodes.literal(name, name))
+        self.state.document.note_explicit_target(section, section)
+        p = nodes.paragraph()
+        p += nodes.Text(doc + " Generated from claim ")
+        p += claim_ref(claim_id)
+        p += nodes.Text(", whose status in this build is ")
+        if claim_id in registry.claims:
+            result = _result(claim_id)
+            erratum = registry.claims[claim_id].erratum
+            p += status_node(result.status, result.ok, erratum, kind="kernel-claim")
+            if not result.ok and self.config.brushsym_claim_failure == "warning":
+                logger.warning("brushsym-kernels: kernel %s is generated from claim %s, which "
+                               "%s in this build", name, claim_id, result.status,
+                               location=self.get_location(), type="brushsym", subtype="kernel")
+        else:
+            p += status_node("no such claim", False, kind="kernel-claim")
+            logger.warning("brushsym-kernels: kernel %s names the claim %s, which is not "
+                           "registered", name, claim_id,
+                           location=self.get_location(), type="brushsym", subtype="kernel")
+        p += nodes.Text(".")
+        section += p
+        return section
+
+    def _tables(self, spec, args, callbacks=True):
+        out = []
+        rows = [[nodes.literal(a.name, a.name), a.unit, a.doc] for a in args]
+        out.append(make_table(["argument", "unit", "meaning"], rows, widths=[16, 10, 74],
+                              classes=["brushsym-kernel-args"]))
+        for cb in (spec.callbacks if callbacks else ()):
+            out.append(nodes.paragraph(text=f"Callback {cb.name}({', '.join(cb.params)}): {cb.doc}"))
+        outs = [[nodes.literal(o.name, o.name), o.unit, o.doc] for o in spec.outputs]
+        out.append(make_table(["output", "unit", "meaning"], outs, widths=[16, 10, 74],
+                              classes=["brushsym-kernel-outputs"]))
+        if spec.conditions:
+            bl = nodes.bullet_list()
+            for cnd in spec.conditions:
+                eq = f", Eq. ({cnd.equation})" if cnd.equation else ""
+                bl += nodes.list_item("", nodes.paragraph(text=f"{cnd.text}{eq}"))
+            out.append(nodes.paragraph(text="Input conditions (checked; a violation raises "
+                                            "InputError in Python, returns an error code in C):"))
+            out.append(bl)
         return out
 
 

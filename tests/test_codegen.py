@@ -678,7 +678,15 @@ def test_docs_show_kernel_claims_and_no_build_timestamp(tmp_path, specs):
     assert "The committed generated files are up to date" in doc
     statuses = re.findall(r'<span class="bs-status bs-status-kernel-claim ([\w-]+)">([^<]*)</span>',
                           doc)
-    assert len(statuses) == len(specs) and all(cls == "bs-pass" for cls, _ in statuses), statuses
+    from brushsym.codegen import quadrature
+
+    drivers = [q for q in quadrature.QUADRATURES.values() if q.density in specs]
+    assert drivers, "no quadrature driver is registered"
+    assert len(statuses) == len(specs) + len(drivers) and all(cls == "bs-pass" for cls, _ in statuses), statuses
+    for q in drivers:  # each driver: its own section, its claim, a link to its density kernel
+        i = doc.index(f'id="kernel-{q.name.replace("_", "-")}"')
+        sec = doc[i:doc.find("<section", i + 1)]
+        assert f'href="#kernel-{q.density.replace("_", "-")}"' in sec and q.claim_id in sec, sec[:2000]
     assert not re.search(r"\d{4}-\d\d-\d\d \d\d:\d\d", doc), "a timestamp is in the page"
 
 
