@@ -82,6 +82,10 @@ def open_page(context, path: Path):
     """Load ``path``; return (inspection, blocked requests, console errors, page errors)."""
     blocked, console, errors = [], [], []
     page = context.new_page()
+    # a large page (Appendix A) on a loaded machine, the other test workers running beside it,
+    # takes well over Playwright's default 30 s to load and typeset
+    page.set_default_timeout(300_000)
+    page.set_default_navigation_timeout(300_000)
 
     def route(r):
         url = r.request.url
