@@ -123,6 +123,12 @@ def _sign_one(v):
     return sp.sign(v) + 1 - sp.Abs(sp.sign(v))
 
 
+#: the clustering map lambda = start + (end - start) ((1 + kappa)^u - 1)/kappa, u = (1 + nu)/2, of the
+#: families whose integrand has a branch point at a distance delta of the order of
+#: (1 - b |phi_gamma|) from the end ``start``: kappa = 1 + CLUSTER * |end - start|/delta
+CLUSTER = 1
+
+
 def rectangle_families(pg_=pg, atan2c=None, minf=sp.Min, maxf=sp.Max):
     """The four families of the rectangle (claim exact.rectangle.char_pieces)."""
     G = sp.Abs(pg_)
@@ -148,9 +154,11 @@ def rectangle_families(pg_=pg, atan2c=None, minf=sp.Min, maxf=sp.Max):
                     T=2 * at(G, a, 1 - G * w0), entries=[sp.Matrix([a, sg * w0])],
                     transversal=sp.Matrix([a, sg * lam])))
     x0 = lam
+    # T has branch points at x_0 = +-i (1 - g b)/g: close to x_0 = 0 as b g -> 1
     fam.append(dict(name="top edge, through x = 0", lo=0, hi=x_top, J=G * x0,
                     T=2 * at(G, x0, 1 - gb), entries=[sp.Matrix([x0, sg * b])],
-                    transversal=sp.Matrix([lam, sg * b])))
+                    transversal=sp.Matrix([lam, sg * b]),
+                    start=0, kappa=1 + CLUSTER * G * x_top / (1 - gb)))
     xe = lam  # exit abscissa on y = -b s_g
     x0e = sp.sqrt(xe ** 2 + 4 * b / gs)
     N3 = 4 * b * (1 + gb) / (gs * (x0e + xe)) + 2 * gb * xe
@@ -162,23 +170,36 @@ def rectangle_families(pg_=pg, atan2c=None, minf=sp.Min, maxf=sp.Max):
     w0e = -b + G * dl
     N4 = dl * ((2 + gb - G * w0e) * (1 + gb) / (a + xe) + G ** 2 * xe)
     D4 = (1 - G * w0e) * (1 + gb) + G ** 2 * a * xe
+    # the square root of dl vanishes at x_e^2 = c^2 - (1/g - b)^2: at a distance of the order of
+    # (1/g - b)^2/(c + 1/g - b) from x_e = c (the circle tangent to the front edge above the corner)
     fam.append(dict(name="front edge, out through y = -b and back", lo=cc, hi=a, J=G * xe,
                     T=at(G, N4, D4), entries=[sp.Matrix([a, sg * w0e]), sp.Matrix([-xe, -sg * b])],
-                    transversal=sp.Matrix([lam, -sg * b]), first=sp.Matrix([a, sg * w0e])))
+                    transversal=sp.Matrix([lam, -sg * b]), first=sp.Matrix([a, sg * w0e]),
+                    start=cc, kappa=1 + CLUSTER * (a - cc) * (G ** 2 * cc + G * (1 - gb)) / (1 - gb) ** 2))
     return fam
 
 
 def ellipse_families(pg_=pg, atan2c=None):
-    """One family: the front half, entry (a cos lambda, b sin lambda), |lambda| <= pi/2."""
+    """The front half, entry (a cos lambda, b sin lambda), |lambda| <= pi/2, as two pieces: the
+    quadrant towards the cambering centre (s_g lambda in [0, pi/2]) and the other one."""
     G = sp.Abs(pg_)
 
     def at(gg, n, d):
         return atan2c(gg, n, d) if atan2c is not None else sp.atan2(gg * n, d) / gg
 
     e = sp.Matrix([a * sp.cos(lam), b * sp.sin(lam)])
-    return [dict(name="front half", lo=-sp.pi / 2, hi=sp.pi / 2,
-                 J=sp.cos(lam) * (b + pg_ * (a ** 2 - b ** 2) * sp.sin(lam)),
-                 T=2 * at(G, a * sp.cos(lam), 1 - pg_ * b * sp.sin(lam)), entries=[e], transversal=e)]
+    # T has branch points at lambda = s_g (pi/2 +- i delta), delta = 2 (1 - g b)/(g a + sqrt(g^2 a^2
+    # + 2 g b (1 - g b))) to first order: close to the vertex (0, b s_g) as b g -> 1
+    sg = _sign_one(pg_)
+    gb = G * b
+    common = dict(J=sp.cos(lam) * (b + pg_ * (a ** 2 - b ** 2) * sp.sin(lam)),
+                  T=2 * at(G, a * sp.cos(lam), 1 - pg_ * b * sp.sin(lam)), entries=[e], transversal=e)
+    return [dict(name="front half, quadrant towards the centre", lo=(sg - 1) * sp.pi / 4,
+                 hi=(sg + 1) * sp.pi / 4, start=sg * sp.pi / 2,
+                 kappa=1 + CLUSTER * sp.pi * (G * a + sp.sqrt(G ** 2 * a ** 2 + 2 * gb * (1 - gb)))
+                 / (4 * (1 - gb)), **common),
+            dict(name="front half, quadrant away from the centre", lo=-(sg + 1) * sp.pi / 4,
+                 hi=(1 - sg) * sp.pi / 4, **common)]
 
 
 def families(patch, **kw):
@@ -205,6 +226,26 @@ def arc_density(entry, dist, special=True):
     return sp.Matrix([q[0], q[1], Xp[0] * q[1] - Xp[1] * q[0]])
 
 
+def cluster_map(start, end, kappa, nu=t):
+    """lambda(nu) = start + (end - start) ((1 + kappa)^u - 1)/kappa, u = (1 + nu)/2, and
+    |d lambda/d nu|: for kappa >= 1 a smooth monotone map of [-1, 1] onto the interval between
+    ``start`` and ``end`` with nodes clustered at ``start`` (geometrically, ratio 1 + kappa
+    over the interval)."""
+    u = (1 + nu) / 2
+    p = (1 + kappa) ** u
+    return start + (end - start) * (p - 1) / kappa, sp.Abs(end - start) * p * sp.log(1 + kappa) / (2 * kappa)
+
+
+def transversal_map(f, nu=t):
+    """The map of the Gauss variable nu onto the parameter range of family ``f`` and its
+    derivative: linear, or :func:`cluster_map` towards ``f['start']`` (an end of [lo, hi])."""
+    if "start" not in f:
+        return f["lo"] + (f["hi"] - f["lo"]) * (1 + nu) / 2, (f["hi"] - f["lo"]) / 2
+    start = f["start"]
+    end = f["lo"] + f["hi"] - start
+    return cluster_map(start, end, f["kappa"], nu)
+
+
 def gauss_density(patch, special=True):
     """The weighted integrand on [-1, 1]^2: the sum over the families and their arcs of
     (hi - lo)/2 * J * T/2 * density, at lambda = lo + (hi - lo)(1 + nu)/2,
@@ -212,10 +253,10 @@ def gauss_density(patch, special=True):
     kw = dict(pg_=cg * phi, atan2c=SF.Atan2c if special else None)
     total = sp.zeros(3, 1)
     for f in families(patch, **kw):
-        lv = f["lo"] + (f["hi"] - f["lo"]) * (1 + t) / 2
+        lv, dlv = transversal_map(f)
         T = f["T"].subs(lam, lv)
         dist = T * (1 + tau) / 2
-        w = (f["hi"] - f["lo"]) / 2 * f["J"].subs(lam, lv) * T / 2
+        w = dlv * f["J"].subs(lam, lv) * T / 2
         for e in f["entries"]:
             total += w * arc_density(e.subs(lam, lv), dist, special)
     return total
