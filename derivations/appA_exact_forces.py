@@ -26,6 +26,25 @@ ellipse is one family.  On each the integrand is analytic in (lambda, varsigma),
 so a tensor Gauss-Legendre rule converges exponentially; the generated
 evaluators use a fixed order (claims exact.rectangle.forces,
 exact.ellipse.forces).
+
+As b |phi_gamma| -> 1 the cambering centre approaches the patch at (0, b s_g)
+and the integrand of three families gets a branch point close to an end of
+the transversal range, at a distance delta computed in closed form: on the top
+edge T = 2 atan2(g x_0, 1 - g b)/g is singular at x_0 = +-i (1 - g b)/g; on the
+ellipse T is singular at lambda = s_g (pi/2 +- i delta), delta ~ (1 - g b)/(g a);
+on the family from the front edge out through y = -b the entry w_0(x_e) has a
+square root vanishing at a distance of the order of (1/g - b)^2/c from x_e = c
+(the circle tangent to the front edge just above the corner).  Uniform
+Gauss-Legendre nodes resolve such an integrand only to about 1e-6 at b g = 0.99.
+There the transversal integral is taken with the geometric map
+lambda = start + (end - start) ((1 + kappa)^u - 1)/kappa, kappa ~ |end - start|/delta,
+which in the variable log(1 + kappa u') moves the branch point a distance of order
+one from the interval (to -infinity for a real one at distance delta), on the
+quarter of the range next to the singular end (the ellipse and the front-edge
+family) or on the whole range (the top edge), the rest of the range keeping the
+linear map.  The map is a change of variables of the same integral (claim checks:
+its ends and weight exactly, and the result against the original integral, linear
+in lambda on a geometric subdivision, at 30 digits near the limit).
 """
 
 from functools import cache
@@ -123,10 +142,14 @@ def _sign_one(v):
     return sp.sign(v) + 1 - sp.Abs(sp.sign(v))
 
 
-#: the clustering map lambda = start + (end - start) ((1 + kappa)^u - 1)/kappa, u = (1 + nu)/2, of the
-#: families whose integrand has a branch point at a distance delta of the order of
-#: (1 - b |phi_gamma|) from the end ``start``: kappa = 1 + CLUSTER * |end - start|/delta
+#: Families whose integrand has a branch point at a distance delta (of the order of 1 - b |phi_gamma|,
+#: or its square) from the end ``start`` of their range carry ``start`` and ``inv_delta`` = 1/delta
+#: (regular at phi_gamma = 0).  Their transversal integral is taken with the clustering map
+#: lambda = start + (end - start) ((1 + kappa)^u - 1)/kappa, u = (1 + nu)/2,
+#: kappa = 1 + CLUSTER |end - start|/delta (:func:`cluster_map`); with ``split`` = s, only on the
+#: fraction s of the range next to ``start``, the rest being a second piece with the linear map.
 CLUSTER = 1
+SPLIT = sp.Rational(1, 4)
 
 
 def rectangle_families(pg_=pg, atan2c=None, minf=sp.Min, maxf=sp.Max):
@@ -158,7 +181,7 @@ def rectangle_families(pg_=pg, atan2c=None, minf=sp.Min, maxf=sp.Max):
     fam.append(dict(name="top edge, through x = 0", lo=0, hi=x_top, J=G * x0,
                     T=2 * at(G, x0, 1 - gb), entries=[sp.Matrix([x0, sg * b])],
                     transversal=sp.Matrix([lam, sg * b]),
-                    start=0, kappa=1 + CLUSTER * G * x_top / (1 - gb)))
+                    start=0, inv_delta=G / (1 - gb)))
     xe = lam  # exit abscissa on y = -b s_g
     x0e = sp.sqrt(xe ** 2 + 4 * b / gs)
     N3 = 4 * b * (1 + gb) / (gs * (x0e + xe)) + 2 * gb * xe
@@ -170,18 +193,22 @@ def rectangle_families(pg_=pg, atan2c=None, minf=sp.Min, maxf=sp.Max):
     w0e = -b + G * dl
     N4 = dl * ((2 + gb - G * w0e) * (1 + gb) / (a + xe) + G ** 2 * xe)
     D4 = (1 - G * w0e) * (1 + gb) + G ** 2 * a * xe
-    # the square root of dl vanishes at x_e^2 = c^2 - (1/g - b)^2: at a distance of the order of
-    # (1/g - b)^2/(c + 1/g - b) from x_e = c (the circle tangent to the front edge above the corner)
+    # the square root of dl vanishes at x_e^2 = B = a^2 - (1/g + b)^2 (the circle tangent to the
+    # front edge): at the distance delta_4 = (c^2 - B)/max(sqrt(c^2 - B), c + sqrt(max(B, 0))) from
+    # x_e = c (real and just below c for c >> 1/g - b, when the corner is close to the centre);
+    # in units 1/g: Bh = g^2 B, Eh = g^2 (c^2 - B) >= (1 - g b)^2
+    Bh = G ** 2 * a ** 2 - (1 + gb) ** 2
+    Eh = G ** 2 * cc ** 2 - Bh
+    inv_delta4 = G * maxf(sp.sqrt(Eh), G * cc + sp.sqrt(maxf(Bh, 0))) / Eh
     fam.append(dict(name="front edge, out through y = -b and back", lo=cc, hi=a, J=G * xe,
                     T=at(G, N4, D4), entries=[sp.Matrix([a, sg * w0e]), sp.Matrix([-xe, -sg * b])],
                     transversal=sp.Matrix([lam, -sg * b]), first=sp.Matrix([a, sg * w0e]),
-                    start=cc, kappa=1 + CLUSTER * (a - cc) * (G ** 2 * cc + G * (1 - gb)) / (1 - gb) ** 2))
+                    start=cc, inv_delta=inv_delta4, split=SPLIT))
     return fam
 
 
 def ellipse_families(pg_=pg, atan2c=None):
-    """The front half, entry (a cos lambda, b sin lambda), |lambda| <= pi/2, as two pieces: the
-    quadrant towards the cambering centre (s_g lambda in [0, pi/2]) and the other one."""
+    """One family: the front half, entry (a cos lambda, b sin lambda), |lambda| <= pi/2."""
     G = sp.Abs(pg_)
 
     def at(gg, n, d):
@@ -192,14 +219,12 @@ def ellipse_families(pg_=pg, atan2c=None):
     # + 2 g b (1 - g b))) to first order: close to the vertex (0, b s_g) as b g -> 1
     sg = _sign_one(pg_)
     gb = G * b
-    common = dict(J=sp.cos(lam) * (b + pg_ * (a ** 2 - b ** 2) * sp.sin(lam)),
-                  T=2 * at(G, a * sp.cos(lam), 1 - pg_ * b * sp.sin(lam)), entries=[e], transversal=e)
-    return [dict(name="front half, quadrant towards the centre", lo=(sg - 1) * sp.pi / 4,
-                 hi=(sg + 1) * sp.pi / 4, start=sg * sp.pi / 2,
-                 kappa=1 + CLUSTER * sp.pi * (G * a + sp.sqrt(G ** 2 * a ** 2 + 2 * gb * (1 - gb)))
-                 / (4 * (1 - gb)), **common),
-            dict(name="front half, quadrant away from the centre", lo=-(sg + 1) * sp.pi / 4,
-                 hi=(1 - sg) * sp.pi / 4, **common)]
+    return [dict(name="front half", lo=-sp.pi / 2, hi=sp.pi / 2,
+                 J=sp.cos(lam) * (b + pg_ * (a ** 2 - b ** 2) * sp.sin(lam)),
+                 T=2 * at(G, a * sp.cos(lam), 1 - pg_ * b * sp.sin(lam)), entries=[e], transversal=e,
+                 start=sg * sp.pi / 2,
+                 inv_delta=(G * a + sp.sqrt(G ** 2 * a ** 2 + 2 * gb * (1 - gb))) / (2 * (1 - gb)),
+                 split=SPLIT)]
 
 
 def families(patch, **kw):
@@ -236,24 +261,40 @@ def cluster_map(start, end, kappa, nu=t):
     return start + (end - start) * (p - 1) / kappa, sp.Abs(end - start) * p * sp.log(1 + kappa) / (2 * kappa)
 
 
-def transversal_map(f, nu=t):
-    """The map of the Gauss variable nu onto the parameter range of family ``f`` and its
-    derivative: linear, or :func:`cluster_map` towards ``f['start']`` (an end of [lo, hi])."""
-    if "start" not in f:
-        return f["lo"] + (f["hi"] - f["lo"]) * (1 + nu) / 2, (f["hi"] - f["lo"]) / 2
-    start = f["start"]
-    end = f["lo"] + f["hi"] - start
-    return cluster_map(start, end, f["kappa"], nu)
+def pieces(fams):
+    """The pieces of the transversal integrals of the families ``fams``: (family, start, end,
+    kappa), kappa None for the linear map; a family with ``split`` gives the clustered piece next
+    to its ``start`` and a linear one on the rest of its range."""
+    out = []
+    for f in fams:
+        if "start" not in f:
+            out.append((f, f["lo"], f["hi"], None))
+            continue
+        start, end = f["start"], f["lo"] + f["hi"] - f["start"]
+        s_ = f.get("split")
+        mid = end if s_ is None else start + s_ * (end - start)
+        out.append((f, start, mid, 1 + CLUSTER * sp.Abs(mid - start) * f["inv_delta"]))
+        if s_ is not None:
+            out.append((f, mid, end, None))
+    return out
+
+
+def transversal_map(start, end, kappa, nu=t):
+    """The map of the Gauss variable nu onto the interval between ``start`` and ``end`` and
+    |d lambda/d nu|: linear (kappa None) or :func:`cluster_map`."""
+    if kappa is None:
+        return start + (end - start) * (1 + nu) / 2, sp.Abs(end - start) / 2
+    return cluster_map(start, end, kappa, nu)
 
 
 def gauss_density(patch, special=True):
-    """The weighted integrand on [-1, 1]^2: the sum over the families and their arcs of
-    (hi - lo)/2 * J * T/2 * density, at lambda = lo + (hi - lo)(1 + nu)/2,
-    varsigma = T (1 + tau)/2."""
+    """The weighted integrand on [-1, 1]^2: the sum over the pieces of the families
+    (:func:`pieces`) and their arcs of |d lambda/d nu| * J * T/2 * density, at lambda(nu) of
+    :func:`transversal_map` (linear or clustered), varsigma = T (1 + tau)/2."""
     kw = dict(pg_=cg * phi, atan2c=SF.Atan2c if special else None)
     total = sp.zeros(3, 1)
-    for f in families(patch, **kw):
-        lv, dlv = transversal_map(f)
+    for f, st, en, kp in pieces(families(patch, **kw)):
+        lv, dlv = transversal_map(st, en, kp)
         T = f["T"].subs(lam, lv)
         dist = T * (1 + tau) / 2
         w = dlv * f["J"].subs(lam, lv) * T / 2
@@ -313,7 +354,8 @@ for _p in ("rectangle", "ellipse"):
                doc=f"Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the "
                    f"{_p} patch (Eq. {'55' if _p == 'rectangle' else '65'}), isotropic stiffness k: "
                    f"Fx, Fy and Mz = int(x q_y - y q_x) dA about the contact centre, by quadrature in "
-                   f"characteristic coordinates. Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1.")
+                   f"characteristic coordinates. Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1, and as "
+                   f"b |phi_gamma| -> 1 (transversal parameter mapped towards the singular ends).")
 
 
 # --------------------------------------------------------------------------
@@ -342,6 +384,67 @@ def mp_char_forces(patch, order):
             for xj, wj in zip(xs, ws):
                 r = f(xi, xj, *vals)
                 tot = [tt + wi * wj * rr for tt, rr in zip(tot, r)]
+        return tot
+
+    return ref
+
+
+def family_integrands(patch, special=True):
+    """Per family: (lo, hi, start or None) and the integrand of the original characteristic
+    integral, int_lo^hi d lambda int_{-1}^{1} d tau J(lambda) T(lambda)/2 sum_arcs density, in
+    (lambda, tau): no map of lambda."""
+    kw = dict(pg_=cg * phi, atan2c=SF.Atan2c if special else None)
+    out = []
+    for f in families(patch, **kw):
+        T = f["T"]
+        dist = T * (1 + tau) / 2
+        w = f["J"] * T / 2
+        tot = sp.zeros(3, 1)
+        for e in f["entries"]:
+            tot += w * arc_density(e, dist, special)
+        out.append(((f["lo"], f["hi"], f.get("start")), tot))
+    return out
+
+
+@cache
+def _mp_families(patch):
+    mods = [SF.MPMATH_NAMESPACE, "mpmath"]
+    res = []
+    for (lo, hi, st), D in family_integrands(patch):
+        ends = sp.lambdify(PARAMS, [lo, hi, lo if st is None else st], modules=mods)
+        res.append((st is not None, ends, sp.lambdify((lam, tau) + PARAMS, list(D), modules=mods, cse=True)))
+    return res
+
+
+def mp_original_forces(patch, order, levels=16, ratio=4, uniform=8):
+    """(Fx, Fy, Mz) from the characteristic integral with the linear parameter lambda of each
+    family (no clustering map): Gauss-Legendre of ``order`` points in lambda on each piece of the
+    range cut into ``uniform`` equal pieces and, for the families with an end ``start`` (the one
+    nearest the cambering centre), also geometrically towards it (break points start +
+    (end - start) ratio^-j, j = 1 .. levels), and of order + 8 points in tau, in mpmath at the
+    working precision."""
+    from brushsym.codegen.quadrature import gauss_legendre
+
+    def ref(p):
+        xs, ws = gauss_legendre(order, dps=mpmath.mp.dps + 10)
+        xt, wt = gauss_legendre(order + 8, dps=mpmath.mp.dps + 10)
+        vals = [p[z] for z in PARAMS]
+        tot = [mpmath.mpf(0)] * 3
+        for graded, ends, f in _mp_families(patch):
+            lo, hi, st = (mpmath.mpf(v) for v in ends(*vals))
+            if hi <= lo:
+                continue
+            end = lo + hi - st
+            br = {st + (end - st) * mpmath.mpf(j) / uniform for j in range(uniform + 1)}
+            if graded:
+                br |= {st + (end - st) * mpmath.mpf(ratio) ** (-j) for j in range(levels, 0, -1)}
+            br = sorted(br)
+            for l0, l1 in zip(br[:-1], br[1:]):
+                h, c = (l1 - l0) / 2, (l1 + l0) / 2
+                for xi, wi in zip(xs, ws):
+                    for xj, wj in zip(xt, wt):
+                        r = f(c + h * xi, xj, *vals)
+                        tot = [tt + abs(h) * wi * wj * rr for tt, rr in zip(tot, r)]
         return tot
 
     return ref
@@ -457,6 +560,18 @@ CHECK_POINTS = {
 }
 CHAR_ORDER, DIRECT_ORDER = 20, 28
 
+#: near the limit b |phi_gamma| -> 1 of (54): b |phi_gamma| = 0.99 and 0.999, both spin signs; for the
+#: rectangle a^2 > 4b/|phi_gamma| and a^2 = 4b/|phi_gamma| (the families out through y = -b s_g), for
+#: the ellipse |phi_gamma| (a^2 - b^2) close to b (Sect. 3.3) and a circle
+LIMIT_POINTS = {
+    "rectangle": [_pt(0.1, 0.05, 19.8, 1.0, 1e6, 0.1, 0.05), _pt(0.1, -0.05, -19.98, 1.0, 1e6, 0.19, 0.05),
+                  _pt(-0.2, 0.1, 11.1, 0.9, 1e6, 0.2, 0.1), _pt(0.15, 0.05, -19.8, 0.5, 1e6, 0.08, 0.1)],
+    "ellipse": [_pt(0.1, 0.05, 19.8, 1.0, 1e6, 0.07, 0.05), _pt(0.1, -0.05, -19.98, 1.0, 1e6, 0.0705, 0.05),
+                _pt(-0.2, 0.1, -11.1, 0.9, 1e6, 0.1, 0.1), _pt(0.15, 0.05, 19.8, 0.5, 1e6, 0.08, 0.1)],
+}
+#: orders of the comparison of the clustered rule with the original integral
+MAP_ORDER, ORIGINAL_ORDER = 40, 16
+
 
 def _classic_at(patch):
     """The classic closed form (claim classic.<patch>.forces) as a callable of a point."""
@@ -504,7 +619,10 @@ def _forces_claim(patch):
                      f"exact.characteristic_jacobian), over "
                      f"{'four families of characteristics' if patch == 'rectangle' else 'the characteristics from the front half'}; "
                      f"the integrand is analytic on each, and its Gauss-Legendre quadrature equals the "
-                     f"direct quadrature of the closed form u_t^- over the patch. At zero spin they are "
+                     f"direct quadrature of the closed form u_t^- over the patch. Where the integrand has "
+                     f"a branch point close to an end of the transversal range (b |phi_gamma| -> 1), the "
+                     f"transversal parameter is mapped geometrically towards that end, a change of "
+                     f"variables of the same integral. At zero spin they are "
                      f"the classic forces (claim classic.{patch}.forces).")
     def _body():
         checks = []
@@ -538,6 +656,23 @@ def _forces_claim(patch):
         for name, r, f in _exit_residual(patch):
             checks.append(NumericZero(f"{name}: after T(lambda) the characteristic is on its exit edge",
                                       r, _exit_domain(patch, f), n=12, dps=30, tol=sp.Float("1e-25")))
+        st, en, kp = sp.symbols("s_0 s_1 kappa", real=True)
+        lv_, dlv_ = cluster_map(st, en, kp)
+        checks.append(ExactZero(
+            "the clustering map lambda(nu) = start + (end - start)((1 + kappa)^u - 1)/kappa, u = (1 + nu)/2: "
+            "lambda(-1) = start, lambda(1) = end, and its weight is |d lambda/d nu| (the change of variables "
+            "of the transversal integral; the weight is positive for kappa > 0, so the map is monotone)",
+            lambda: sp.Matrix([lv_.subs(t, -1) - st, lv_.subs(t, 1) - en,
+                               sp.expand(sp.diff(lv_, t) * (en - st) - dlv_ * sp.Abs(en - st))])))
+        checks.append(NumericAgree(
+            f"the clustered rule ({MAP_ORDER} x {MAP_ORDER} Gauss-Legendre on the generated integrand) = the "
+            f"characteristic integral with linear lambda (Gauss-Legendre {ORIGINAL_ORDER} on 8 equal pieces "
+            f"of each range and a geometric subdivision, ratio 4, 16 levels, towards each family's end "
+            f"nearest the cambering centre), "
+            f"near the limit b |phi_gamma| -> 1 and at zero spin and chi_gamma = 0",
+            mp_char_forces(patch, MAP_ORDER), mp_original_forces(patch, ORIGINAL_ORDER),
+            points=LIMIT_POINTS[patch] + [{**CHECK_POINTS[patch][2]}, {**CHECK_POINTS[patch][4]}],
+            dps=30, rel=True, tol=sp.Float("1e-16")))
         pts = CHECK_POINTS[patch]
         checks.append(NumericAgree(
             f"Gauss-Legendre {CHAR_ORDER} x {CHAR_ORDER} in characteristic coordinates = direct 2-D "
@@ -557,7 +692,12 @@ def _forces_claim(patch):
             + [("weighted integrand on [-1, 1]^2 (first component)", None)],
             notes="The generated evaluators apply a fixed Gauss-Legendre rule of order "
                   f"{GAUSS_ORDER} in each variable to the same integrand (kernel "
-                  f"exact_forces_{patch}_density).",
+                  f"exact_forces_{patch}_density), the transversal parameter of "
+                  + ("the top-edge family (whole range) and of the front-edge family out through "
+                     "y = -b (the quarter next to x_e = c)" if patch == "rectangle" else
+                     "the quarter of the range next to the vertex (0, b s_g)")
+                  + " mapped geometrically towards the branch point of its integrand; measured "
+                  "accuracy in benchmarks/README.md.",
             checks=checks)
 
     return _body

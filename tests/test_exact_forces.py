@@ -119,15 +119,31 @@ def test_agreement_check_fails_on_a_wrong_jacobian(monkeypatch):
 # --------------------------------------------------------------------------
 # generated drivers
 # --------------------------------------------------------------------------
+def _near_limit(patch, n, seed):
+    """Force-kernel inputs with b |phi_gamma| in [0.9, 0.999] (camber ratio lowered, or the spin
+    raised, to get there), for the ellipse a reduced to the condition of Sect. 3.3 when needed."""
+    sx, sy, ph, cg, k, a, b = _sample(patch, n, seed, moderate=False)
+    rng = np.random.default_rng(seed + 1)
+    g = rng.uniform(0.9, 0.999, n) / b
+    s = np.where(rng.uniform(size=n) < 0.5, -1.0, 1.0)
+    cg = np.where(rng.uniform(size=n) < 0.5, 1.0, rng.uniform(0.3, 1.0, n))
+    ph = s * g / cg
+    if patch == "ellipse":
+        bad = g * (a * a - b * b) > b
+        a = np.where(bad, np.sqrt(b * (b + 1 / g)) * 0.999, a)
+    return sx, sy, ph, cg, k, a, b
+
+
 @pytest.mark.parametrize("patch", PATCHES)
 def test_fixed_rule_against_a_high_order_rule(patch):
-    args = _sample(patch, 40, 11)
-    got = getattr(bn, f"exact_forces_{patch}")(*args)
-    ref = _high_order(patch, args)
-    err = _norm_err(np.array(got), ref)
-    assert np.all(np.isfinite(got))
-    # measured: rectangle ~1e-14, ellipse up to ~7e-10 at large turn spin (|phi| a ~ 3)
-    assert err.max() < {"rectangle": 1e-12, "ellipse": 2e-9}[patch], err.max()
+    """The whole domain, and b |phi_gamma| in [0.9, 0.999]."""
+    for args in (_sample(patch, 30, 11, moderate=False), _near_limit(patch, 30, 12)):
+        got = getattr(bn, f"exact_forces_{patch}")(*args)
+        ref = _high_order(patch, args)
+        err = _norm_err(np.array(got), ref)
+        assert np.all(np.isfinite(got))
+        # measured: below 1e-13
+        assert err.max() < 1e-12, err.max()
 
 
 @pytest.mark.parametrize("patch", PATCHES)
@@ -206,6 +222,73 @@ def test_generated_forces_against_mpmath(patch):
             p = {z: mpmath.mpf(float(v[i])) for z, v in zip(F.PARAMS, args)}
             ref = np.array([float(v) for v in F.mp_char_forces(patch, 36)(p)])
             assert np.max(np.abs(got[:, i] - ref)) / np.max(np.abs(ref)) < 1e-10
+
+
+#: stated accuracy of the generated evaluators near the limit b |phi_gamma| -> 1: at each point the
+#: largest difference of (Fx, Fy, Mz) relative to the largest of |Fx|, |Fy|, |Mz| (_norm_err)
+ACCURACY = 1e-12
+
+
+@pytest.fixture(scope="module")
+def limit_reference():
+    """(points, mpmath reference) at b |phi_gamma| = 0.99 and 0.999, both spin signs, per patch: the
+    characteristic integral with linear lambda on a subdivision graded towards the cambering
+    centre (30 digits), which does not use the map of the generated integrand."""
+    out = {}
+    with mpmath.workdps(30):
+        for patch in PATCHES:
+            pts = F.LIMIT_POINTS[patch]
+            ref = F.mp_original_forces(patch, F.ORIGINAL_ORDER)
+            out[patch] = (pts, np.array([[float(v) for v in ref({z: mpmath.mpf(p[z]) for z in F.PARAMS})]
+                                         for p in pts]).T)
+    return out
+
+
+def _point_args(pts):
+    return tuple(np.array([float(p[z]) for p in pts]) for z in F.PARAMS)
+
+
+def _accurate(got, ref):
+    return bool(np.all(_norm_err(got, ref) <= ACCURACY))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("patch", PATCHES)
+def test_generated_forces_near_the_limit_against_mpmath(patch, limit_reference, clib):
+    """b |phi_gamma| = 0.99 and 0.999, both signs of the spin: NumPy and C within ACCURACY of the
+    mpmath reference; the same density summed on a 16 x 16 rule (a wrong rule) is not."""
+    pts, ref = limit_reference[patch]
+    bg = [float(p[S.b] * abs(p[S.chi_gamma] * p[S.phi])) for p in pts]
+    assert {round(v, 3) for v in bg} == {0.99, 0.999}
+    assert {np.sign(float(p[S.phi])) for p in pts} == {-1.0, 1.0}
+    args = _point_args(pts)
+    got = np.array(getattr(bn, f"exact_forces_{patch}")(*args))
+    assert _accurate(got, ref), _norm_err(got, ref)
+    gc = np.array(clib.call(f"exact_forces_{patch}", *args))
+    assert _accurate(gc, ref), _norm_err(gc, ref)
+    low = _high_order(patch, args, order=16)
+    assert not _accurate(low, ref), _norm_err(low, ref)
+
+
+@pytest.mark.slow
+def test_rule_without_the_clustering_map_is_not_accurate_near_the_limit(limit_reference, monkeypatch):
+    """The original fixed rule (linear lambda on every family, 24 x 24) misses ACCURACY at the
+    near-limit points: the accuracy test detects a wrong rule."""
+    orig = F.rectangle_families
+
+    def linear(**kw):
+        return [{k_: v for k_, v in f.items() if k_ not in ("start", "inv_delta", "split")} for f in orig(**kw)]
+
+    pts, ref = limit_reference["rectangle"]
+    monkeypatch.setattr(F, "rectangle_families", linear)
+    F._mp_density.cache_clear()
+    try:
+        with mpmath.workdps(20):
+            f = F.mp_char_forces("rectangle", 24)
+            got = np.array([[float(v) for v in f({z: mpmath.mpf(p[z]) for z in F.PARAMS})] for p in pts]).T
+    finally:
+        F._mp_density.cache_clear()
+    assert not _accurate(got, ref), _norm_err(got, ref)
 
 
 @pytest.mark.slow
