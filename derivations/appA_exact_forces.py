@@ -306,8 +306,9 @@ def gauss_density(patch, special=True):
 # --------------------------------------------------------------------------
 # kernels: the density on [-1, 1]^2 and its fixed-order Gauss-Legendre quadrature
 # --------------------------------------------------------------------------
-#: order of the Gauss-Legendre rule in each variable of the generated evaluators
-GAUSS_ORDER = 24
+#: orders of the Gauss-Legendre rule of the generated evaluators: in the transversal variable nu
+#: and in the variable tau along the characteristics (where the integrand is entire)
+GAUSS_ORDER, GAUSS_ORDER_TAU = 24, 16
 
 
 def _force_args():
@@ -349,7 +350,8 @@ def _density_kernel(patch):
 
 for _p in ("rectangle", "ellipse"):
     _density_kernel(_p)
-    quadrature(f"exact_forces_{_p}", density=f"exact_forces_{_p}_density", order=GAUSS_ORDER,
+    quadrature(f"exact_forces_{_p}", density=f"exact_forces_{_p}_density",
+               order=(GAUSS_ORDER, GAUSS_ORDER_TAU),
                claim=f"exact.{_p}.forces",
                doc=f"Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the "
                    f"{_p} patch (Eq. {'55' if _p == 'rectangle' else '65'}), isotropic stiffness k: "
@@ -691,7 +693,8 @@ def _forces_claim(patch):
                     sp.Matrix([f["lo"], f["hi"], f["J"], f["T"]])) for f in fams]
             + [("weighted integrand on [-1, 1]^2 (first component)", None)],
             notes="The generated evaluators apply a fixed Gauss-Legendre rule of order "
-                  f"{GAUSS_ORDER} in each variable to the same integrand (kernel "
+                  f"{GAUSS_ORDER} in the transversal variable and {GAUSS_ORDER_TAU} along the "
+                  f"characteristics to the same integrand (kernel "
                   f"exact_forces_{patch}_density), the transversal parameter of "
                   + ("the top-edge family (whole range) and of the front-edge family out through "
                      "y = -b (the quarter next to x_e = c)" if patch == "rectangle" else

@@ -781,7 +781,7 @@ int brushsym_sliding_u_spin(size_t n, const double *xi, const double *s, const d
  * chi_gamma = 0 and chi_gamma = 1, and as b |phi_gamma| -> 1 (transversal parameter mapped
  * towards the singular ends).
  *
- * Generated from claim exact.ellipse.forces: the 24 x 24-point Gauss-Legendre rule applied to
+ * Generated from claim exact.ellipse.forces: the 24 x 16-point Gauss-Legendre rule applied to
  * brushsym_exact_forces_ellipse_density (the integrand on [-1, 1]^2); same as the NumPy
  * function brushsym_numeric.exact_forces_ellipse.
  *
@@ -814,7 +814,7 @@ int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double 
  * chi_gamma = 0 and chi_gamma = 1, and as b |phi_gamma| -> 1 (transversal parameter mapped
  * towards the singular ends).
  *
- * Generated from claim exact.rectangle.forces: the 24 x 24-point Gauss-Legendre rule applied to
+ * Generated from claim exact.rectangle.forces: the 24 x 16-point Gauss-Legendre rule applied to
  * brushsym_exact_forces_rectangle_density (the integrand on [-1, 1]^2); same as the NumPy
  * function brushsym_numeric.exact_forces_rectangle.
  *

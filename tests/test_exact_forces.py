@@ -44,11 +44,12 @@ def _sample(patch, n, seed, moderate=True):
     return sx, sy, ph, cg, np.full_like(a, 2e6), a, b
 
 
-def _high_order(patch, args, order=48):
-    """The density kernel summed on an order x order Gauss-Legendre rule (NumPy)."""
+def _high_order(patch, args, order=48, order_tau=None):
+    """The density kernel summed on an order x order_tau (default order) Gauss-Legendre rule (NumPy)."""
     xs, ws = np.polynomial.legendre.leggauss(order)
-    T, U = (v.ravel() for v in np.meshgrid(xs, xs, indexing="ij"))
-    W = np.outer(ws, ws).ravel()
+    ys, vs = np.polynomial.legendre.leggauss(order if order_tau is None else order_tau)
+    T, U = (v.ravel() for v in np.meshgrid(xs, ys, indexing="ij"))
+    W = np.outer(ws, vs).ravel()
     dens = getattr(bn, f"exact_forces_{patch}_density")
     out = np.empty((3, len(args[0])))
     for i in range(len(args[0])):
@@ -144,6 +145,17 @@ def test_fixed_rule_against_a_high_order_rule(patch):
         assert np.all(np.isfinite(got))
         # measured: below 1e-13
         assert err.max() < 1e-12, err.max()
+
+
+@pytest.mark.parametrize("patch", PATCHES)
+def test_driver_sums_the_density_on_its_rule(patch):
+    """The driver is the density summed on the GAUSS_ORDER x GAUSS_ORDER_TAU rule (nodes and weights
+    from numpy.polynomial.legendre)."""
+    args = _sample(patch, 6, 21, moderate=False)
+    got = np.array(getattr(bn, f"exact_forces_{patch}")(*args))
+    m, n = F.GAUSS_ORDER, F.GAUSS_ORDER_TAU
+    assert m != n
+    assert np.max(_norm_err(got, _high_order(patch, args, m, n))) < 1e-14
 
 
 @pytest.mark.parametrize("patch", PATCHES)

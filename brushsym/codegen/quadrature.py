@@ -8,10 +8,11 @@ part of its verified expression).  A :class:`QuadratureSpec`, declared next to
 the claim with :func:`quadrature`, names that kernel and an order ``m``; this
 module prints, into the same generated files, a driver
 
-    ``name(params...) = sum_{i,j} w_i w_j density(t_i, t_j, params...)``
+    ``name(params...) = sum_{i,j} w_i v_j density(t_i, s_j, params...)``
 
-with the ``m`` Gauss-Legendre nodes ``t_i`` and weights ``w_i`` computed by
-mpmath at 40 digits and printed as double literals.
+with the ``m`` Gauss-Legendre nodes ``t_i`` and weights ``w_i`` (and ``p``
+nodes ``s_j``, weights ``v_j`` in the second variable, ``p = m`` unless given)
+computed by mpmath at 40 digits and printed as double literals.
 
 NumPy: the driver validates every point by evaluating the density at the
 first node (its conditions and error messages are the density kernel's, with
@@ -21,7 +22,7 @@ brushsym_error *err)``; the conditions are checked by evaluating the density at
 the first node on chunks of :data:`C_CHUNK` points (so when different points
 violate different conditions, the one reported is the first violated in the
 first chunk holding a violation), then each point sums the density over the
-``m * m`` nodes.
+``m * p`` nodes.
 """
 
 from __future__ import annotations
@@ -41,9 +42,19 @@ C_CHUNK = 64
 class QuadratureSpec:
     name: str
     density: str  # the density kernel
-    order: int
+    order: int  # nodes in the first variable
     doc: str
     claim_id: str
+    order_second: int | None = None  # nodes in the second variable (default: order)
+
+    @property
+    def orders(self):
+        return self.order, self.order if self.order_second is None else self.order_second
+
+    @property
+    def rule_text(self):
+        m, n = self.orders
+        return f"{m} x {n}"
 
 
 #: name -> QuadratureSpec, filled by :func:`quadrature`
@@ -51,10 +62,12 @@ QUADRATURES: dict = {}
 
 
 def quadrature(name, *, density, order, claim, doc):
-    """Register a driver ``name`` summing kernel ``density`` on the ``order x order`` rule."""
+    """Register a driver ``name`` summing kernel ``density`` on the ``order x order`` rule, or
+    with ``order = (m, n)`` on the rule of m nodes in the first variable and n in the second."""
     if name in QUADRATURES:
         raise ValueError(f"quadrature {name!r} registered twice")
-    QUADRATURES[name] = QuadratureSpec(name, density, order, doc, claim)
+    m, n = (order, None) if isinstance(order, int) else order
+    QUADRATURES[name] = QuadratureSpec(name, density, m, doc, claim, n)
     return QUADRATURES[name]
 
 
@@ -83,8 +96,10 @@ def gauss_legendre(order, dps=40):
 
 
 def _pairs(q):
-    xs, ws = gauss_legendre(q.order)
-    nodes = [(xs[i], xs[j], ws[i] * ws[j]) for i in range(q.order) for j in range(q.order)]
+    m, n = q.orders
+    xs, ws = gauss_legendre(m)
+    ys, vs = (xs, ws) if n == m else gauss_legendre(n)
+    nodes = [(xs[i], ys[j], ws[i] * vs[j]) for i in range(m) for j in range(n)]
     return xs, ws, nodes
 
 
@@ -116,14 +131,14 @@ def render_numpy(kernels) -> str:
              f"{tuple(outs)!r})",
              f"_{q.name}_args = {tuple(params)!r}",
              f"_{q.name}_outputs = {tuple(f'finite output {o.name} ({o.doc}, {o.unit})' for o in dk.outputs)!r}",
-             f"#: nodes {tname}, {uname} and weights of the {q.order} x {q.order} Gauss-Legendre rule",
+             f"#: nodes {tname}, {uname} and weights of the {q.rule_text} Gauss-Legendre rule",
              f"_{q.name}_nodes = numpy.array(["]
         L += [f"    ({float_literal(a)}, {float_literal(b_)}, {float_literal(w)})," for a, b_, w in nodes]
         L += ["])", "", ""]
         L += call_lines("", f"def {q.name}(", params, tail="):")
         doc = [f'    """{q.doc}', "",
-               f"    Generated from claim ``{q.claim_id}`` by ``brushsym codegen``: the {q.order} x "
-               f"{q.order}-point", f"    Gauss-Legendre rule applied to :func:`{q.density}` (the "
+               f"    Generated from claim ``{q.claim_id}`` by ``brushsym codegen``: the {q.rule_text}-point",
+               f"    Gauss-Legendre rule applied to :func:`{q.density}` (the "
                f"integrand on [-1, 1]^2).", "",
                "    Parameters", "    ----------"]
         for a in _params(dk):
@@ -174,7 +189,7 @@ def render_c(kernels):
         ps = [a.name for a in _params(dk)]
         os_ = [o.name for o in dk.outputs]
         H += ["/**"] + _wrap(f"@brief {q.doc}", " * ") + [" *"]
-        H += _wrap(f"Generated from claim {q.claim_id}: the {q.order} x {q.order}-point Gauss-Legendre "
+        H += _wrap(f"Generated from claim {q.claim_id}: the {q.rule_text}-point Gauss-Legendre "
                    f"rule applied to brushsym_{q.density} (the integrand on [-1, 1]^2); same as the "
                    f"NumPy function brushsym_numeric.{q.name}.", " * ")
         H += [" *", " * @param n        number of points (length of every array)"]
