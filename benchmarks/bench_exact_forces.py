@@ -13,9 +13,11 @@ Prints, and asserts nothing:
   over seeded points of the kernels' whole domain (``physical_sample``: spins up to 20 1/m,
   b |phi_gamma| up to 0.99, one point in six each with phi = 0, chi_gamma = 0, chi_gamma = 1,
   phi ~ 1e-9) and over as many points with b |phi_gamma| uniform in [0.9, 0.999] (both spin
-  signs, chi_gamma = 1 or in [0.3, 1], for the ellipse a reduced to a^2 <= b (b + 1/|phi_gamma|));
+  signs, chi_gamma = 1 or in [|phi_gamma|/20, 1] so that |phi| <= max(20 1/m, |phi_gamma|), for the
+  ellipse a reduced to a^2 <= b (b + 1/|phi_gamma|));
   worst overall, for b |phi_gamma| <= 0.7 and for b |phi_gamma| >= 0.9;
-* the C - NumPy difference, the time per point of the NumPy and C drivers and the ratio.
+* the C - NumPy difference, the time per point of the NumPy and C drivers and the ratio;
+* the error at three turn spins beyond the sampled ones (|phi| = 20, 40, 80 1/m, a = 0.2 m).
 
 Run: ``.venv/bin/python benchmarks/bench_exact_forces.py [--points N]``.
 """
@@ -78,11 +80,12 @@ def original_rule(patch, order=24, order_tau=32, levels=16, ratio=4.0, uniform=8
 
 
 def near_limit(patch, n, seed):
-    """Inputs with b |phi_gamma| uniform in [0.9, 0.999]."""
+    """Inputs with b |phi_gamma| uniform in [0.9, 0.999]; |phi| <= max(20 1/m, |phi_gamma|)."""
     _, _, sx, sy, _, _, a, b = physical_sample(patch, n, seed)
     rng = np.random.default_rng(seed + 1)
     g = rng.uniform(0.9, 0.999, n) / b
-    cg = np.where(rng.uniform(size=n) < 0.5, 1.0, rng.uniform(0.3, 1.0, n))
+    # chi_gamma = 1, or in [g/20, 1] so that |phi| <= 20 1/m when |phi_gamma| < 20 1/m
+    cg = np.where(rng.uniform(size=n) < 0.5, 1.0, rng.uniform(np.minimum(g / 20, 1.0), 1.0))
     ph = np.where(rng.uniform(size=n) < 0.5, -1.0, 1.0) * g / cg
     if patch == "ellipse":
         bad = g * (a * a - b * b) > b
@@ -121,6 +124,15 @@ def main():
                   f"C - NumPy {np.max(np.abs(gc - got) / np.max(np.abs(got), axis=0)):.1e}")
             print(f"    NumPy {t_np / (2 * n) * 1e6:.0f} us/point, C {t_c / (2 * n) * 1e6:.0f} us/point, "
                   f"NumPy/C time ratio {t_np / t_c:.1f}")
+            # beyond the sampled spins: pure turn spin |phi| = 20, 40, 80 1/m on a = 0.2 m, b = 0.1 m
+            big = [(0.1, 0.1, s_, 0.0, 1e6, 0.2, 0.1) for s_ in (20.0, 40.0, 80.0)]
+            eb = []
+            for pt in big:
+                g1 = np.array(getattr(bn, f"exact_forces_{patch}")(*pt)).ravel()
+                r1 = rule(pt)
+                eb.append(np.max(np.abs(g1 - r1)) / np.max(np.abs(r1)))
+            print("    beyond the sampled spins (chi_gamma = 0, a = 0.2 m, b = 0.1 m): |phi| = 20, 40, 80 1/m: "
+                  + ", ".join(f"{v:.1e}" for v in eb))
 
 
 if __name__ == "__main__":

@@ -127,7 +127,8 @@ def _near_limit(patch, n, seed):
     rng = np.random.default_rng(seed + 1)
     g = rng.uniform(0.9, 0.999, n) / b
     s = np.where(rng.uniform(size=n) < 0.5, -1.0, 1.0)
-    cg = np.where(rng.uniform(size=n) < 0.5, 1.0, rng.uniform(0.3, 1.0, n))
+    # chi_gamma = 1, or in [g/20, 1] so that |phi| <= 20 1/m when |phi_gamma| < 20 1/m
+    cg = np.where(rng.uniform(size=n) < 0.5, 1.0, rng.uniform(np.minimum(g / 20, 1.0), 1.0))
     ph = s * g / cg
     if patch == "ellipse":
         bad = g * (a * a - b * b) > b
