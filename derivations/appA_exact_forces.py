@@ -27,24 +27,26 @@ so a tensor Gauss-Legendre rule converges exponentially; the generated
 evaluators use a fixed order (claims exact.rectangle.forces,
 exact.ellipse.forces).
 
-As b |phi_gamma| -> 1 the cambering centre approaches the patch at (0, b s_g)
-and the integrand of three families gets a branch point close to an end of
-the transversal range, at a distance delta computed in closed form: on the top
-edge T = 2 atan2(g x_0, 1 - g b)/g is singular at x_0 = +-i (1 - g b)/g; on the
-ellipse T is singular at lambda = s_g (pi/2 +- i delta), delta ~ (1 - g b)/(g a);
-on the family from the front edge out through y = -b the entry w_0(x_e) has a
-square root vanishing at a distance of the order of (1/g - b)^2/c from x_e = c
-(the circle tangent to the front edge just above the corner).  Uniform
-Gauss-Legendre nodes resolve such an integrand only to about 1e-6 at b g = 0.99.
-There the transversal integral is taken with the geometric map
-lambda = start + (end - start) ((1 + kappa)^u - 1)/kappa, kappa ~ |end - start|/delta,
-which in the variable log(1 + kappa u') moves the branch point a distance of order
-one from the interval (to -infinity for a real one at distance delta), on the
-quarter of the range next to the singular end (the ellipse and the front-edge
-family) or on the whole range (the top edge), the rest of the range keeping the
-linear map.  The map is a change of variables of the same integral (claim checks:
-its ends and weight exactly, and the result against the original integral, linear
-in lambda on a geometric subdivision, at 30 digits near the limit).
+As :math:`b|\\varphi_\\gamma| \\to 1` the cambering centre approaches the patch at
+(0, b s_g) and the integrand of three families gets a branch point close to an
+end of the transversal range, at a distance delta computed in closed form
+(g = abs(phi_gamma)): on the top edge T = 2 atan2(g x_0, 1 - g b)/g is singular
+at x_0 = +-i (1 - g b)/g; on the ellipse T is singular at
+lambda = s_g (pi/2 +- i delta), delta ~ (1 - g b)/(g a); on the family from the
+front edge out through y = -b the entry w_0(x_e) has a square root vanishing at
+a distance of the order of (1/g - b)^2/c from x_e = c (the circle tangent to the
+front edge just above the corner).  Uniform Gauss-Legendre nodes resolve such an
+integrand only to about 1e-6 at b g = 0.99.  There the transversal integral is
+taken with the geometric map
+lambda = start + (end - start) ((1 + kappa)^u - 1)/kappa, u = (1 + nu)/2,
+kappa = 1 + abs(end - start)/delta, which in the variable s = u log(1 + kappa)
+moves the branch point a distance of order one from the interval (to -infinity
+for a real one at distance delta), on the quarter of the range next to the
+singular end (the ellipse and the front-edge family) or on the whole range (the
+top edge), the rest of the range keeping the linear map.  The map is a change of
+variables of the same integral (claim checks: its ends and weight exactly, and
+the result against the original integral, linear in lambda on a graded
+subdivision, at 30 digits near the limit).
 """
 
 from functools import cache
