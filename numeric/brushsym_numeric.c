@@ -1182,42 +1182,87 @@ static void exact_forces_ellipse_density_point_(double nu, double tau, double si
                                                 double k, double a, double b, double *Fx,
                                                 double *Fy, double *Mz)
 {
-    const double _t0 = tau + 1;
-    const double _t1 = chi_gamma*phi;
-    const double _t2 = BRUSHSYM_PI*((1.0/2.0)*nu + 1.0/2.0);
-    const double _t3 = sin(_t2);
-    const double _t4 = _t3*a;
-    const double _t5 = cos(_t2);
-    const double _t6 = _t5*b;
-    const double _t7 = brushsym_atan2c_(fabs(_t1), _t4, _t1*_t6 + 1);
-    const double _t8 = _t0*_t7;
-    const double _t9 = _t8*phi;
-    const double _t10 = 1 - chi_gamma;
-    const double _Complex _t11 = brushsym_ediv_(_t9, _t10*_t9);
-    const double _t12 = (1.0/2.0)*_t9;
-    const double _t13 = _t10*_t12;
-    const double _t14 = sin(_t13);
-    const double _t15 = brushsym_sin_over_(_t13, _t14);
-    const double _t16 = cos(_t13);
-    const double _t17 = cos(_t12);
-    const double _t18 = _t1*_t8;
+    const double _t0 = chi_gamma*phi;
+    const double _t1 = fabs(_t0);
+    const double _t2 = brushsym_sign_(_t0);
+    const double _t3 = _t2 - fabs(_t2) + 1;
+    const double _t4 = BRUSHSYM_PI*_t3;
+    const double _t5 = (1.0/4.0)*_t4;
+    const double _t6 = (3.0/8.0)*_t4*(nu + 1) - _t5;
+    const double _t7 = cos(_t6);
+    const double _t8 = _t7*a;
+    const double _t9 = sin(_t6);
+    const double _t10 = _t9*b;
+    const double _t11 = brushsym_atan2c_(_t1, _t8, _t0*_t10 + 1);
+    const double _t12 = tau + 1;
+    const double _t13 = _t12*phi;
+    const double _t14 = _t11*_t13;
+    const double _t15 = 1 - chi_gamma;
+    const double _Complex _t16 = brushsym_ediv_(_t14, _t14*_t15);
+    const double _t17 = (1.0/2.0)*_t14;
+    const double _t18 = _t15*_t17;
     const double _t19 = sin(_t18);
-    const double _t20 = cos(_t18);
-    const double _t21 = (1.0/2.0)*_t18;
-    const double _t22 = sin(_t21);
-    const double _t23 = _t8*brushsym_sin_over_(_t21, _t22);
-    const double _t24 = _t19*_t4 + _t20*_t6 - _t22*_t23;
-    const double _t25 = sin(_t12);
-    const double _t26 = -_t19*_t6 + _t20*_t3*a - _t23*cos(_t21);
-    const double _t27 = phi*brushsym_sin_over_(_t12, _t25);
-    const double _t28 = _t15*(-_t14*sigma_y + _t16*sigma_x) + _t27*(_t17*_t24 - _t25*_t26) + _t9*creal(_t11);
-    const double _t29 = (1.0/2.0)*BRUSHSYM_PI*_t3*(-_t1*_t5*(a*a - (b*b)) + b);
-    const double _t30 = _t0*_t29*_t7*_t7*k;
-    const double _t31 = -_t24;
-    const double _t32 = _t15*(_t14*sigma_x + _t16*sigma_y) + _t27*(_t17*_t26 - _t25*_t31) + _t9*cimag(_t11);
-    *Fx = _t28*_t30;
-    *Fy = _t30*_t32;
-    *Mz = _t29*_t7*(_t0*_t26*_t32*_t7*k - _t28*_t31*_t8*k);
+    const double _t20 = brushsym_sin_over_(_t18, _t19);
+    const double _t21 = cos(_t18);
+    const double _t22 = cos(_t17);
+    const double _t23 = _t11*_t12;
+    const double _t24 = _t0*_t23;
+    const double _t25 = sin(_t24);
+    const double _t26 = cos(_t24);
+    const double _t27 = (1.0/2.0)*_t24;
+    const double _t28 = sin(_t27);
+    const double _t29 = _t23*brushsym_sin_over_(_t27, _t28);
+    const double _t30 = _t10*_t26 + _t25*_t8 - _t28*_t29;
+    const double _t31 = sin(_t17);
+    const double _t32 = -_t10*_t25 + _t26*_t7*a - _t29*cos(_t27);
+    const double _t33 = phi*brushsym_sin_over_(_t17, _t31);
+    const double _t34 = _t14*creal(_t16) + _t20*(-_t19*sigma_y + _t21*sigma_x) + _t33*(_t22*_t30 - _t31*_t32);
+    const double _t35 = a*a;
+    const double _t36 = _t0*(_t35 - (b*b));
+    const double _t37 = BRUSHSYM_PI*fabs(_t3);
+    const double _t38 = (3.0/8.0)*_t37*_t7*(-_t36*_t9 + b);
+    const double _t39 = _t12*k;
+    const double _t40 = _t11*_t11*_t38*_t39;
+    const double _t41 = _t1*b;
+    const double _t42 = 2*_t41;
+    const double _t43 = _t37*(_t1*a + sqrt(_t35*chi_gamma*chi_gamma*phi*phi + _t42*(1 - _t41)))/(2 - _t42);
+    const double _t44 = (1.0/4.0)*_t43;
+    const double _t45 = _t44 + 2;
+    const double _t46 = pow(_t45, (1.0/2.0)*nu + 1.0/2.0);
+    const double _t47 = (1.0/2.0)*_t4 - _t5*(_t46 - 1)/(_t44 + 1);
+    const double _t48 = cos(_t47);
+    const double _t49 = _t48*a;
+    const double _t50 = sin(_t47);
+    const double _t51 = _t50*b;
+    const double _t52 = brushsym_atan2c_(_t1, _t49, -_t0*_t51 + 1);
+    const double _t53 = _t13*_t52;
+    const double _Complex _t54 = brushsym_ediv_(_t53, _t15*_t53);
+    const double _t55 = (1.0/2.0)*_t53;
+    const double _t56 = _t15*_t55;
+    const double _t57 = sin(_t56);
+    const double _t58 = brushsym_sin_over_(_t56, _t57);
+    const double _t59 = cos(_t56);
+    const double _t60 = cos(_t55);
+    const double _t61 = _t12*_t52;
+    const double _t62 = _t0*_t61;
+    const double _t63 = cos(_t62);
+    const double _t64 = sin(_t62);
+    const double _t65 = (1.0/2.0)*_t62;
+    const double _t66 = sin(_t65);
+    const double _t67 = _t61*brushsym_sin_over_(_t65, _t66);
+    const double _t68 = -_t48*_t64*a + _t51*_t63 + _t66*_t67;
+    const double _t69 = sin(_t55);
+    const double _t70 = _t49*_t63 + _t51*_t64 - _t67*cos(_t65);
+    const double _t71 = phi*brushsym_sin_over_(_t55, _t69);
+    const double _t72 = _t53*creal(_t54) + _t58*(-_t57*sigma_y + _t59*sigma_x) + _t71*(-_t60*_t68 - _t69*_t70);
+    const double _t73 = (1.0/4.0)*_t37*_t46*_t48*(_t36*_t50 + b)*log(_t45)/((1.0/2.0)*_t43 + 2);
+    const double _t74 = _t39*_t52*_t52*_t73;
+    const double _t75 = -_t30;
+    const double _t76 = _t14*cimag(_t16) + _t20*(_t19*sigma_x + _t21*sigma_y) + _t33*(_t22*_t32 - _t31*_t75);
+    const double _t77 = _t53*cimag(_t54) + _t58*(_t57*sigma_x + _t59*sigma_y) + _t71*(_t60*_t70 - _t68*_t69);
+    *Fx = _t34*_t40 + _t72*_t74;
+    *Fy = _t40*_t76 + _t74*_t77;
+    *Mz = _t11*_t38*(_t11*_t12*_t32*_t76*k - _t23*_t34*_t75*k) + _t52*_t73*(_t12*_t52*_t70*_t77*k - _t61*_t68*_t72*k);
 }
 
 /* exact_forces_ellipse_density: the message of each test of exact_forces_ellipse_density_tests0_, in order */
@@ -1373,173 +1418,239 @@ static void exact_forces_rectangle_density_point_(double nu, double tau, double 
 {
     const double _t0 = chi_gamma*phi;
     const double _t1 = fabs(_t0);
+    const double _t8 = _t1*b;
+    const double _t9 = 1 - _t8;
     const double _t2 = sqrt(b);
-    const double _t3 = nu + 1;
-    const double _t4 = a*a;
-    const double _t5 = 4*b;
-    const double _t6 = brushsym_max_(_t1, _t5/_t4);
-    const double _t7 = 1.0/sqrt(_t6);
-    const double _t8 = _t2*_t3*_t7;
-    const double _t9 = _t1*b;
-    const double _t10 = 1 - _t9;
-    const double _t11 = brushsym_atan2c_(_t1, _t8, _t10);
-    const double _t12 = tau + 1;
-    const double _t13 = _t12*phi;
-    const double _t14 = _t11*_t13;
-    const double _t15 = 1 - chi_gamma;
-    const double _Complex _t16 = brushsym_ediv_(_t14, _t14*_t15);
-    const double _t17 = (1.0/2.0)*_t14;
-    const double _t18 = _t15*_t17;
-    const double _t19 = sin(_t18);
-    const double _t20 = brushsym_sin_over_(_t18, _t19);
-    const double _t21 = cos(_t18);
-    const double _t22 = cos(_t17);
-    const double _t23 = _t11*_t12;
-    const double _t24 = _t0*_t23;
-    const double _t25 = cos(_t24);
-    const double _t26 = brushsym_sign_(_t0);
-    const double _t27 = _t26 - fabs(_t26) + 1;
-    const double _t28 = _t27*b;
-    const double _t29 = sin(_t24);
-    const double _t30 = (1.0/2.0)*_t24;
-    const double _t31 = sin(_t30);
-    const double _t32 = _t23*brushsym_sin_over_(_t30, _t31);
-    const double _t33 = -_t2*_t29*_t3*_t7 + _t25*_t28 + _t31*_t32;
-    const double _t34 = sin(_t17);
-    const double _t35 = _t25*_t8 + _t28*_t29 - _t32*cos(_t30);
-    const double _t36 = phi*brushsym_sin_over_(_t17, _t34);
-    const double _t37 = _t14*creal(_t16) + _t20*(-_t19*sigma_y + _t21*sigma_x) + _t36*(-_t22*_t33 - _t34*_t35);
-    const double _t38 = _t12*k;
-    const double _t39 = 1.0/_t6;
-    const double _t40 = _t3*_t9;
-    const double _t41 = _t39*_t40;
-    const double _t42 = _t11*_t11*_t38*_t41;
-    const double _t43 = chi_gamma*chi_gamma*phi*phi;
-    const double _t44 = _t9 + 1;
-    const double _t45 = -(_t44*_t44);
-    const double _t46 = brushsym_min_(b, _t1*_t4/(_t44 + sqrt(brushsym_max_(0, -_t4*_t43 - _t45))) - b);
-    const double _t47 = (1.0/2.0)*_t3;
-    const double _t48 = _t46 + _t47*(-_t46 + b);
-    const double _t49 = -_t1*_t48 + 1;
-    const double _t50 = brushsym_atan2c_(_t1, a, _t49);
-    const double _t51 = _t13*_t50;
-    const double _Complex _t52 = brushsym_ediv_(_t51, _t15*_t51);
-    const double _t53 = (1.0/2.0)*_t51;
-    const double _t54 = _t15*_t53;
-    const double _t55 = sin(_t54);
-    const double _t56 = brushsym_sin_over_(_t54, _t55);
-    const double _t57 = cos(_t54);
-    const double _t58 = cos(_t53);
-    const double _t59 = _t12*_t50;
-    const double _t60 = _t0*_t59;
-    const double _t61 = sin(_t60);
-    const double _t62 = cos(_t60);
-    const double _t63 = _t27*_t48;
-    const double _t64 = (1.0/2.0)*_t60;
-    const double _t65 = sin(_t64);
-    const double _t66 = _t59*brushsym_sin_over_(_t64, _t65);
-    const double _t67 = -_t61*a + _t62*_t63 + _t65*_t66;
-    const double _t68 = sin(_t53);
-    const double _t69 = _t61*_t63 + _t62*a - _t66*cos(_t64);
-    const double _t70 = phi*brushsym_sin_over_(_t53, _t68);
-    const double _t71 = _t51*creal(_t52) + _t56*(-_t55*sigma_y + _t57*sigma_x) + _t70*(-_t58*_t67 - _t68*_t69);
-    const double _t72 = _t49*(-(1.0/2.0)*_t46 + (1.0/2.0)*b);
-    const double _t73 = _t38*_t50*_t50*_t72;
-    const double _t74 = _t39*_t5;
-    const double _t75 = brushsym_max_(0, _t4 - _t74);
-    const double _t76 = sqrt(_t75);
-    const double _t77 = (1.0/2.0)*_t76;
-    const double _t78 = _t3*_t77;
-    const double _t79 = sqrt((1.0/4.0)*_t3*_t3*_t75 + _t74);
-    const double _t80 = brushsym_atan2c_(_t1, _t40*_t76 + _t44*_t74/(_t78 + _t79), _t10*_t44 + _t43*_t78*_t79);
-    const double _t81 = _t13*_t80;
-    const double _t82 = (1.0/4.0)*_t81;
-    const double _t83 = sin(_t82);
-    const double _t84 = -_t27;
-    const double _t85 = _t0*_t12;
-    const double _t86 = (1.0/2.0)*_t80;
-    const double _t87 = _t85*_t86;
-    const double _t88 = sin(_t87);
-    const double _t89 = cos(_t87);
-    const double _t90 = (1.0/4.0)*_t85;
-    const double _t91 = _t80*_t90;
-    const double _t92 = sin(_t91);
-    const double _t93 = _t12*_t86;
-    const double _t94 = _t93*brushsym_sin_over_(_t91, _t92);
-    const double _t95 = _t94*cos(_t91);
-    const double _t96 = -_t78*_t89 + _t84*_t88*b - _t95;
-    const double _t97 = cos(_t82);
-    const double _t98 = _t84*b;
-    const double _t99 = _t92*_t94;
-    const double _t100 = _t78*_t88 + _t89*_t98 + _t99;
-    const double _t101 = phi*brushsym_sin_over_(_t82, _t83);
-    const double _t102 = _t15*_t82;
+    const double _t3 = a*a;
+    const double _t4 = 4*b;
+    const double _t5 = brushsym_max_(_t1, _t4/_t3);
+    const double _t6 = 1.0/sqrt(_t5);
+    const double _t7 = 2*_t2*_t6;
+    const double _t10 = _t1/_t9;
+    const double _t11 = _t10*_t7;
+    const double _t12 = 1.0/(_t11 + 1);
+    const double _t13 = _t11 + 2;
+    const double _t14 = (1.0/2.0)*nu + 1.0/2.0;
+    const double _t15 = pow(_t13, _t14);
+    const double _t16 = _t15 - 1;
+    const double _t17 = _t12*_t16;
+    const double _t18 = _t17*_t7;
+    const double _t19 = brushsym_atan2c_(_t1, _t18, _t9);
+    const double _t20 = tau + 1;
+    const double _t21 = _t20*phi;
+    const double _t22 = _t19*_t21;
+    const double _t23 = 1 - chi_gamma;
+    const double _Complex _t24 = brushsym_ediv_(_t22, _t22*_t23);
+    const double _t25 = (1.0/2.0)*_t22;
+    const double _t26 = _t23*_t25;
+    const double _t27 = sin(_t26);
+    const double _t28 = brushsym_sin_over_(_t26, _t27);
+    const double _t29 = cos(_t26);
+    const double _t30 = cos(_t25);
+    const double _t31 = _t19*_t20;
+    const double _t32 = _t0*_t31;
+    const double _t33 = cos(_t32);
+    const double _t34 = brushsym_sign_(_t0);
+    const double _t35 = _t34 - fabs(_t34) + 1;
+    const double _t36 = _t35*b;
+    const double _t37 = sin(_t32);
+    const double _t38 = (1.0/2.0)*_t32;
+    const double _t39 = sin(_t38);
+    const double _t40 = _t31*brushsym_sin_over_(_t38, _t39);
+    const double _t41 = -2*_t12*_t16*_t2*_t37*_t6 + _t33*_t36 + _t39*_t40;
+    const double _t42 = sin(_t25);
+    const double _t43 = _t18*_t33 + _t36*_t37 - _t40*cos(_t38);
+    const double _t44 = phi*brushsym_sin_over_(_t25, _t42);
+    const double _t45 = _t22*creal(_t24) + _t28*(-_t27*sigma_y + _t29*sigma_x) + _t44*(-_t30*_t41 - _t42*_t43);
+    const double _t46 = _t20*k;
+    const double _t47 = 1.0/_t5;
+    const double _t48 = 4*_t15*_t17*_t47*_t8*log(_t13)/(4*_t10*_t2*_t6 + 2);
+    const double _t49 = _t19*_t19*_t46*_t48;
+    const double _t52 = _t8 + 1;
+    const double _t50 = chi_gamma*chi_gamma*phi*phi;
+    const double _t51 = _t3*_t50;
+    const double _t53 = _t52*_t52;
+    const double _t54 = -_t53;
+    const double _t55 = _t51 + _t54;
+    const double _t56 = brushsym_min_(b, _t1*_t3/(_t52 + sqrt(brushsym_max_(0, -_t55))) - b);
+    const double _t57 = -_t56 + b;
+    const double _t58 = nu + 1;
+    const double _t59 = (1.0/2.0)*_t58;
+    const double _t60 = _t56 + _t57*_t59;
+    const double _t61 = -_t1*_t60 + 1;
+    const double _t62 = brushsym_atan2c_(_t1, a, _t61);
+    const double _t63 = _t21*_t62;
+    const double _Complex _t64 = brushsym_ediv_(_t63, _t23*_t63);
+    const double _t65 = (1.0/2.0)*_t63;
+    const double _t66 = _t23*_t65;
+    const double _t67 = sin(_t66);
+    const double _t68 = brushsym_sin_over_(_t66, _t67);
+    const double _t69 = cos(_t66);
+    const double _t70 = cos(_t65);
+    const double _t71 = _t20*_t62;
+    const double _t72 = _t0*_t71;
+    const double _t73 = sin(_t72);
+    const double _t74 = cos(_t72);
+    const double _t75 = _t35*_t60;
+    const double _t76 = (1.0/2.0)*_t72;
+    const double _t77 = sin(_t76);
+    const double _t78 = _t71*brushsym_sin_over_(_t76, _t77);
+    const double _t79 = -_t73*a + _t74*_t75 + _t77*_t78;
+    const double _t80 = sin(_t65);
+    const double _t81 = _t73*_t75 + _t74*a - _t78*cos(_t76);
+    const double _t82 = phi*brushsym_sin_over_(_t65, _t80);
+    const double _t83 = _t63*creal(_t64) + _t68*(-_t67*sigma_y + _t69*sigma_x) + _t82*(-_t70*_t79 - _t80*_t81);
+    const double _t84 = (1.0/2.0)*_t20;
+    const double _t85 = _t61*fabs(_t57);
+    const double _t86 = _t62*_t62*_t84*_t85*k;
+    const double _t87 = _t4*_t47;
+    const double _t88 = brushsym_max_(0, _t3 - _t87);
+    const double _t89 = sqrt(_t88);
+    const double _t90 = _t59*_t89;
+    const double _t91 = sqrt((1.0/4.0)*_t58*_t58*_t88 + _t87);
+    const double _t92 = brushsym_atan2c_(_t1, _t52*_t87/(_t90 + _t91) + _t58*_t8*_t89, _t50*_t90*_t91 + _t52*_t9);
+    const double _t93 = _t21*_t92;
+    const double _t94 = (1.0/4.0)*_t93;
+    const double _t95 = sin(_t94);
+    const double _t96 = -_t35;
+    const double _t97 = _t0*_t20;
+    const double _t98 = _t92*_t97;
+    const double _t99 = (1.0/2.0)*_t98;
+    const double _t100 = sin(_t99);
+    const double _t101 = cos(_t99);
+    const double _t102 = (1.0/4.0)*_t98;
     const double _t103 = sin(_t102);
-    const double _t104 = brushsym_sin_over_(_t102, _t103);
-    const double _t105 = cos(_t102);
-    const double _t106 = (1.0/2.0)*_t81;
-    const double _Complex _t107 = brushsym_ediv_(_t106, _t106*_t15);
-    const double _t108 = _t104*(-_t103*sigma_y + _t105*sigma_x) + _t106*creal(_t107);
-    const double _t109 = _t101*(-_t100*_t97 - _t83*_t96) + _t108;
-    const double _t110 = _t1*_t3*_t75;
-    const double _t111 = (1.0/16.0)*_t110*_t38*_t80*_t80;
-    const double _t112 = _t28*_t88 + _t79*_t89 - _t95;
-    const double _t113 = _t28*_t89 - _t79*_t88 + _t99;
-    const double _t114 = _t101*(-_t112*_t83 - _t113*_t97) + _t108;
-    const double _t115 = _t47*(-_t76 + a) + _t76;
-    const double _t116 = _t115*_t43;
-    const double _t117 = -(_t115*_t115) + _t4;
-    const double _t118 = 1.0/(_t44 + sqrt(-_t117*_t43 - _t45));
-    const double _t119 = _t1*_t117*_t118 - b;
-    const double _t120 = _t1*_t119;
-    const double _t121 = brushsym_atan2c_(_t1, _t117*_t118*(_t116 + _t44*(-_t120 + _t9 + 2)/(_t115 + a)), _t116*a + _t44*(1 - _t120));
-    const double _t122 = _t121*_t13;
-    const double _t123 = (1.0/4.0)*_t122;
-    const double _t124 = sin(_t123);
-    const double _t125 = (1.0/2.0)*_t121;
-    const double _t126 = _t125*_t85;
-    const double _t127 = sin(_t126);
-    const double _t128 = -_t115;
-    const double _t129 = cos(_t126);
-    const double _t130 = _t121*_t90;
-    const double _t131 = sin(_t130);
-    const double _t132 = _t12*_t125;
-    const double _t133 = _t132*brushsym_sin_over_(_t130, _t131);
-    const double _t134 = -_t133*cos(_t130);
-    const double _t135 = _t127*_t98 + _t128*_t129 + _t134;
-    const double _t136 = cos(_t123);
-    const double _t137 = _t131*_t133;
-    const double _t138 = -_t127*_t128 + _t129*_t98 + _t137;
-    const double _t139 = phi*brushsym_sin_over_(_t123, _t124);
-    const double _t140 = _t123*_t15;
-    const double _t141 = sin(_t140);
-    const double _t142 = brushsym_sin_over_(_t140, _t141);
-    const double _t143 = cos(_t140);
-    const double _t144 = (1.0/2.0)*_t122;
-    const double _Complex _t145 = brushsym_ediv_(_t144, _t144*_t15);
-    const double _t146 = _t142*(-_t141*sigma_y + _t143*sigma_x) + _t144*creal(_t145);
-    const double _t147 = _t139*(-_t124*_t135 - _t136*_t138) + _t146;
-    const double _t148 = _t1*_t115*(-_t77 + (1.0/2.0)*a);
-    const double _t149 = (1.0/4.0)*_t121*_t121*_t148*_t38;
-    const double _t150 = _t119*_t27;
-    const double _t151 = -_t127*a + _t129*_t150 + _t137;
-    const double _t152 = _t127*_t150 + _t129*a + _t134;
-    const double _t153 = _t139*(-_t124*_t152 - _t136*_t151) + _t146;
-    const double _t154 = _t14*cimag(_t16) + _t20*(_t19*sigma_x + _t21*sigma_y) + _t36*(_t22*_t35 - _t33*_t34);
-    const double _t155 = _t51*cimag(_t52) + _t56*(_t55*sigma_x + _t57*sigma_y) + _t70*(_t58*_t69 - _t67*_t68);
-    const double _t156 = _t104*(_t103*sigma_x + _t105*sigma_y) + _t106*cimag(_t107);
-    const double _t157 = _t101*(-_t100*_t83 + _t96*_t97) + _t156;
-    const double _t158 = _t101*(_t112*_t97 - _t113*_t83) + _t156;
-    const double _t159 = _t142*(_t141*sigma_x + _t143*sigma_y) + _t144*cimag(_t145);
-    const double _t160 = _t139*(-_t124*_t138 + _t135*_t136) + _t159;
-    const double _t161 = _t139*(-_t124*_t151 + _t136*_t152) + _t159;
-    const double _t162 = _t93*k;
-    const double _t163 = (1.0/8.0)*_t110*_t80;
-    const double _t164 = _t132*k;
-    const double _t165 = _t125*_t148;
-    *Fx = _t109*_t111 + _t111*_t114 + _t147*_t149 + _t149*_t153 + _t37*_t42 + _t71*_t73;
-    *Fy = _t111*_t157 + _t111*_t158 + _t149*_t160 + _t149*_t161 + _t154*_t42 + _t155*_t73;
-    *Mz = _t11*_t41*(_t11*_t12*_t154*_t35*k - _t23*_t33*_t37*k) + _t163*(-_t100*_t109*_t162 + _t157*_t162*_t96) + _t163*(_t112*_t158*_t162 - _t113*_t114*_t162) + _t165*(_t135*_t160*_t164 - _t138*_t147*_t164) + _t165*((1.0/2.0)*_t12*_t121*_t152*_t161*k - _t151*_t153*_t164) + _t50*_t72*(_t12*_t155*_t50*_t69*k - _t59*_t67*_t71*k);
+    const double _t104 = _t84*_t92;
+    const double _t105 = _t104*brushsym_sin_over_(_t102, _t103);
+    const double _t106 = _t105*cos(_t102);
+    const double _t107 = _t100*_t96*b - _t101*_t90 - _t106;
+    const double _t108 = cos(_t94);
+    const double _t109 = _t96*b;
+    const double _t110 = _t103*_t105;
+    const double _t111 = _t100*_t90 + _t101*_t109 + _t110;
+    const double _t112 = phi*brushsym_sin_over_(_t94, _t95);
+    const double _t113 = _t23*_t94;
+    const double _t114 = sin(_t113);
+    const double _t115 = brushsym_sin_over_(_t113, _t114);
+    const double _t116 = cos(_t113);
+    const double _t117 = (1.0/2.0)*_t93;
+    const double _Complex _t118 = brushsym_ediv_(_t117, _t117*_t23);
+    const double _t119 = _t115*(-_t114*sigma_y + _t116*sigma_x) + _t117*creal(_t118);
+    const double _t120 = _t112*(-_t107*_t95 - _t108*_t111) + _t119;
+    const double _t121 = _t1*_t58*_t88;
+    const double _t122 = (1.0/16.0)*_t121*_t46*_t92*_t92;
+    const double _t123 = _t100*_t36 + _t101*_t91 - _t106;
+    const double _t124 = -_t100*_t91 + _t101*_t36 + _t110;
+    const double _t125 = _t112*(-_t108*_t124 - _t123*_t95) + _t119;
+    const double _t127 = (3.0/4.0)*_t89;
+    const double _t128 = -_t127 + (3.0/4.0)*a;
+    const double _t129 = _t127 + _t128*_t59;
+    const double _t126 = (1.0/4.0)*a;
+    const double _t130 = _t126 + _t129;
+    const double _t131 = _t130*_t50;
+    const double _t132 = -(_t130*_t130) + _t3;
+    const double _t133 = 1.0/(_t52 + sqrt(-_t132*_t50 - _t54));
+    const double _t134 = _t1*_t132*_t133 - b;
+    const double _t135 = _t1*_t134;
+    const double _t136 = _t8 + 2;
+    const double _t137 = brushsym_atan2c_(_t1, _t132*_t133*(_t131 + _t52*(-_t135 + _t136)/(_t129 + (5.0/4.0)*a)), _t131*a + _t52*(1 - _t135));
+    const double _t138 = _t137*_t21;
+    const double _t139 = (1.0/4.0)*_t138;
+    const double _t140 = sin(_t139);
+    const double _t141 = _t137*_t97;
+    const double _t142 = (1.0/2.0)*_t141;
+    const double _t143 = sin(_t142);
+    const double _t144 = -_t130;
+    const double _t145 = cos(_t142);
+    const double _t146 = (1.0/4.0)*_t141;
+    const double _t147 = sin(_t146);
+    const double _t148 = _t137*_t84;
+    const double _t149 = _t148*brushsym_sin_over_(_t146, _t147);
+    const double _t150 = -_t149*cos(_t146);
+    const double _t151 = _t109*_t143 + _t144*_t145 + _t150;
+    const double _t152 = cos(_t139);
+    const double _t153 = _t147*_t149;
+    const double _t154 = _t109*_t145 - _t143*_t144 + _t153;
+    const double _t155 = phi*brushsym_sin_over_(_t139, _t140);
+    const double _t156 = _t139*_t23;
+    const double _t157 = sin(_t156);
+    const double _t158 = brushsym_sin_over_(_t156, _t157);
+    const double _t159 = cos(_t156);
+    const double _t160 = (1.0/2.0)*_t138;
+    const double _Complex _t161 = brushsym_ediv_(_t160, _t160*_t23);
+    const double _t162 = _t158*(-_t157*sigma_y + _t159*sigma_x) + _t160*creal(_t161);
+    const double _t163 = _t155*(-_t140*_t151 - _t152*_t154) + _t162;
+    const double _t164 = _t1*_t130*fabs(_t128);
+    const double _t165 = (1.0/8.0)*_t137*_t137*_t164*_t46;
+    const double _t166 = _t134*_t35;
+    const double _t167 = -_t143*a + _t145*_t166 + _t153;
+    const double _t168 = _t143*_t166 + _t145*a + _t150;
+    const double _t169 = _t155*(-_t140*_t168 - _t152*_t167) + _t162;
+    const double _t170 = _t126 - (1.0/4.0)*_t89;
+    const double _t171 = _t50*_t88 - _t51 + _t53;
+    const double _t172 = _t1*fabs(_t170);
+    const double _t173 = _t172*brushsym_max_(sqrt(_t171), _t1*_t89 + sqrt(brushsym_max_(0, _t55)))/_t171;
+    const double _t174 = _t173 + 2;
+    const double _t175 = pow(_t174, _t14);
+    const double _t176 = _t170*(_t175 - 1)/(_t173 + 1) + _t89;
+    const double _t177 = _t176*_t50;
+    const double _t178 = -(_t176*_t176) + _t3;
+    const double _t179 = 1.0/(_t52 + sqrt(-_t178*_t50 - _t54));
+    const double _t180 = _t1*_t178*_t179 - b;
+    const double _t181 = _t1*_t180;
+    const double _t182 = brushsym_atan2c_(_t1, _t178*_t179*(_t177 + _t52*(_t136 - _t181)/(_t176 + a)), _t177*a + _t52*(1 - _t181));
+    const double _t183 = _t182*_t21;
+    const double _t184 = (1.0/4.0)*_t183;
+    const double _t185 = sin(_t184);
+    const double _t186 = _t182*_t97;
+    const double _t187 = (1.0/2.0)*_t186;
+    const double _t188 = sin(_t187);
+    const double _t189 = -_t176;
+    const double _t190 = cos(_t187);
+    const double _t191 = (1.0/4.0)*_t186;
+    const double _t192 = sin(_t191);
+    const double _t193 = _t182*_t84;
+    const double _t194 = _t193*brushsym_sin_over_(_t191, _t192);
+    const double _t195 = -_t194*cos(_t191);
+    const double _t196 = _t109*_t188 + _t189*_t190 + _t195;
+    const double _t197 = cos(_t184);
+    const double _t198 = _t192*_t194;
+    const double _t199 = _t109*_t190 - _t188*_t189 + _t198;
+    const double _t200 = phi*brushsym_sin_over_(_t184, _t185);
+    const double _t201 = _t184*_t23;
+    const double _t202 = sin(_t201);
+    const double _t203 = brushsym_sin_over_(_t201, _t202);
+    const double _t204 = cos(_t201);
+    const double _t205 = (1.0/2.0)*_t183;
+    const double _Complex _t206 = brushsym_ediv_(_t205, _t205*_t23);
+    const double _t207 = _t203*(-_t202*sigma_y + _t204*sigma_x) + _t205*creal(_t206);
+    const double _t208 = _t200*(-_t185*_t196 - _t197*_t199) + _t207;
+    const double _t209 = _t172*_t175*_t176*log(_t174)/(2*_t173 + 2);
+    const double _t210 = (1.0/4.0)*_t182*_t182*_t209*_t46;
+    const double _t211 = _t180*_t35;
+    const double _t212 = -_t188*a + _t190*_t211 + _t198;
+    const double _t213 = _t188*_t211 + _t190*a + _t195;
+    const double _t214 = _t200*(-_t185*_t213 - _t197*_t212) + _t207;
+    const double _t215 = _t22*cimag(_t24) + _t28*(_t27*sigma_x + _t29*sigma_y) + _t44*(_t30*_t43 - _t41*_t42);
+    const double _t216 = _t63*cimag(_t64) + _t68*(_t67*sigma_x + _t69*sigma_y) + _t82*(_t70*_t81 - _t79*_t80);
+    const double _t217 = _t115*(_t114*sigma_x + _t116*sigma_y) + _t117*cimag(_t118);
+    const double _t218 = _t112*(_t107*_t108 - _t111*_t95) + _t217;
+    const double _t219 = _t112*(_t108*_t123 - _t124*_t95) + _t217;
+    const double _t220 = _t158*(_t157*sigma_x + _t159*sigma_y) + _t160*cimag(_t161);
+    const double _t221 = _t155*(-_t140*_t154 + _t151*_t152) + _t220;
+    const double _t222 = _t155*(-_t140*_t167 + _t152*_t168) + _t220;
+    const double _t223 = _t203*(_t202*sigma_x + _t204*sigma_y) + _t205*cimag(_t206);
+    const double _t224 = _t200*(-_t185*_t199 + _t196*_t197) + _t223;
+    const double _t225 = _t200*(-_t185*_t212 + _t197*_t213) + _t223;
+    const double _t226 = _t104*k;
+    const double _t227 = (1.0/8.0)*_t121*_t92;
+    const double _t228 = _t148*k;
+    const double _t229 = (1.0/4.0)*_t137*_t164;
+    const double _t230 = _t193*k;
+    const double _t231 = (1.0/2.0)*_t182*_t209;
+    *Fx = _t120*_t122 + _t122*_t125 + _t163*_t165 + _t165*_t169 + _t208*_t210 + _t210*_t214 + _t45*_t49 + _t83*_t86;
+    *Fy = _t122*_t218 + _t122*_t219 + _t165*_t221 + _t165*_t222 + _t210*_t224 + _t210*_t225 + _t215*_t49 + _t216*_t86;
+    *Mz = _t19*_t48*(_t19*_t20*_t215*_t43*k - _t31*_t41*_t45*k) + _t227*(_t107*_t218*_t226 - _t111*_t120*_t226) + _t227*(_t123*_t219*_t226 - _t124*_t125*_t226) + _t229*(_t151*_t221*_t228 - _t154*_t163*_t228) + _t229*((1.0/2.0)*_t137*_t168*_t20*_t222*k - _t167*_t169*_t228) + _t231*(_t196*_t224*_t230 - _t199*_t208*_t230) + _t231*((1.0/2.0)*_t182*_t20*_t213*_t225*k - _t212*_t214*_t230) + (1.0/2.0)*_t62*_t85*(_t20*_t216*_t62*_t81*k - _t71*_t79*_t83*k);
 }
 
 /* exact_forces_rectangle_density: the message of each test of exact_forces_rectangle_density_tests0_, in order */
@@ -3532,583 +3643,391 @@ int brushsym_sliding_u_spin(size_t n, const double *xi, const double *s, const d
 /* exact_forces_ellipse: Gauss-Legendre quadrature of exact_forces_ellipse_density */
 /* ------------------------------------------------------------------------ */
 
-static const double brushsym_exact_forces_ellipse_nodes_[576][3] = {
-    {-0.9951872199970213, -0.9951872199970213, 0.0001523059529760921},
-    {-0.9951872199970213, -0.9747285559713095, 0.00035211242358241206},
-    {-0.9951872199970213, -0.9382745520027328, 0.0005464380474006513},
-    {-0.9951872199970213, -0.8864155270044011, 0.0007318174632554599},
-    {-0.9951872199970213, -0.820001985973903, 0.0009051857821146315},
-    {-0.9951872199970213, -0.7401241915785544, 0.001063692589963852},
-    {-0.9951872199970213, -0.6480936519369755, 0.0012047342183818734},
-    {-0.9951872199970213, -0.5454214713888396, 0.0013259944281930293},
-    {-0.9951872199970213, -0.4337935076260451, 0.001425481992652068},
-    {-0.9951872199970213, -0.3150426796961634, 0.001501563266275143},
-    {-0.9951872199970213, -0.1911188674736163, 0.0015529889662220656},
-    {-0.9951872199970213, -0.06405689286260563, 0.0015789146689699214},
-    {-0.9951872199970213, 0.06405689286260563, 0.0015789146689699214},
-    {-0.9951872199970213, 0.1911188674736163, 0.0015529889662220656},
-    {-0.9951872199970213, 0.3150426796961634, 0.001501563266275143},
-    {-0.9951872199970213, 0.4337935076260451, 0.001425481992652068},
-    {-0.9951872199970213, 0.5454214713888396, 0.0013259944281930293},
-    {-0.9951872199970213, 0.6480936519369755, 0.0012047342183818734},
-    {-0.9951872199970213, 0.7401241915785544, 0.001063692589963852},
-    {-0.9951872199970213, 0.820001985973903, 0.0009051857821146315},
-    {-0.9951872199970213, 0.8864155270044011, 0.0007318174632554599},
-    {-0.9951872199970213, 0.9382745520027328, 0.0005464380474006513},
-    {-0.9951872199970213, 0.9747285559713095, 0.00035211242358241206},
-    {-0.9951872199970213, 0.9951872199970213, 0.0001523059529760921},
-    {-0.9747285559713095, -0.9951872199970213, 0.00035211242358241206},
-    {-0.9747285559713095, -0.9747285559713095, 0.0008140401370952451},
-    {-0.9747285559713095, -0.9382745520027328, 0.0012632968143936375},
-    {-0.9747285559713095, -0.8864155270044011, 0.0016918709713681502},
-    {-0.9747285559713095, -0.820001985973903, 0.002092676965704391},
-    {-0.9747285559713095, -0.7401241915785544, 0.0024591249946587274},
-    {-0.9747285559713095, -0.6480936519369755, 0.002785195700615146},
-    {-0.9747285559713095, -0.5454214713888396, 0.003065534226630739},
-    {-0.9747285559713095, -0.4337935076260451, 0.003295537104085453},
-    {-0.9747285559713095, -0.3150426796961634, 0.003471427547769311},
-    {-0.9747285559713095, -0.1911188674736163, 0.0035903173711078333},
-    {-0.9747285559713095, -0.06405689286260563, 0.003650254371922618},
-    {-0.9747285559713095, 0.06405689286260563, 0.003650254371922618},
-    {-0.9747285559713095, 0.1911188674736163, 0.0035903173711078333},
-    {-0.9747285559713095, 0.3150426796961634, 0.003471427547769311},
-    {-0.9747285559713095, 0.4337935076260451, 0.003295537104085453},
-    {-0.9747285559713095, 0.5454214713888396, 0.003065534226630739},
-    {-0.9747285559713095, 0.6480936519369755, 0.002785195700615146},
-    {-0.9747285559713095, 0.7401241915785544, 0.0024591249946587274},
-    {-0.9747285559713095, 0.820001985973903, 0.002092676965704391},
-    {-0.9747285559713095, 0.8864155270044011, 0.0016918709713681502},
-    {-0.9747285559713095, 0.9382745520027328, 0.0012632968143936375},
-    {-0.9747285559713095, 0.9747285559713095, 0.0008140401370952451},
-    {-0.9747285559713095, 0.9951872199970213, 0.00035211242358241206},
-    {-0.9382745520027328, -0.9951872199970213, 0.0005464380474006513},
-    {-0.9382745520027328, -0.9747285559713095, 0.0012632968143936375},
-    {-0.9382745520027328, -0.9382745520027328, 0.001960491588230354},
-    {-0.9382745520027328, -0.8864155270044011, 0.0026255894655528252},
-    {-0.9382745520027328, -0.820001985973903, 0.0032475943431521273},
-    {-0.9382745520027328, -0.7401241915785544, 0.003816279603894591},
-    {-0.9382745520027328, -0.6480936519369755, 0.004322303895978892},
-    {-0.9382745520027328, -0.5454214713888396, 0.004757357096341995},
-    {-0.9382745520027328, -0.4337935076260451, 0.005114295150314037},
-    {-0.9382745520027328, -0.3150426796961634, 0.005387256920947348},
-    {-0.9382745520027328, -0.1911188674736163, 0.005571760274336425},
-    {-0.9382745520027328, -0.06405689286260563, 0.005664775616876922},
-    {-0.9382745520027328, 0.06405689286260563, 0.005664775616876922},
-    {-0.9382745520027328, 0.1911188674736163, 0.005571760274336425},
-    {-0.9382745520027328, 0.3150426796961634, 0.005387256920947348},
-    {-0.9382745520027328, 0.4337935076260451, 0.005114295150314037},
-    {-0.9382745520027328, 0.5454214713888396, 0.004757357096341995},
-    {-0.9382745520027328, 0.6480936519369755, 0.004322303895978892},
-    {-0.9382745520027328, 0.7401241915785544, 0.003816279603894591},
-    {-0.9382745520027328, 0.820001985973903, 0.0032475943431521273},
-    {-0.9382745520027328, 0.8864155270044011, 0.0026255894655528252},
-    {-0.9382745520027328, 0.9382745520027328, 0.001960491588230354},
-    {-0.9382745520027328, 0.9747285559713095, 0.0012632968143936375},
-    {-0.9382745520027328, 0.9951872199970213, 0.0005464380474006513},
-    {-0.8864155270044011, -0.9951872199970213, 0.0007318174632554599},
-    {-0.8864155270044011, -0.9747285559713095, 0.0016918709713681502},
-    {-0.8864155270044011, -0.9382745520027328, 0.0026255894655528252},
-    {-0.8864155270044011, -0.8864155270044011, 0.0035163221729732665},
-    {-0.8864155270044011, -0.820001985973903, 0.0043493425562034504},
-    {-0.8864155270044011, -0.7401241915785544, 0.005110954612477744},
-    {-0.8864155270044011, -0.6480936519369755, 0.005788647931126279},
-    {-0.8864155270044011, -0.5454214713888396, 0.006371293175148715},
-    {-0.8864155270044011, -0.4337935076260451, 0.006849322665298101},
-    {-0.8864155270044011, -0.3150426796961634, 0.007214886870610702},
-    {-0.8864155270044011, -0.1911188674736163, 0.007461983090724967},
-    {-0.8864155270044011, -0.06405689286260563, 0.007586553940697122},
-    {-0.8864155270044011, 0.06405689286260563, 0.007586553940697122},
-    {-0.8864155270044011, 0.1911188674736163, 0.007461983090724967},
-    {-0.8864155270044011, 0.3150426796961634, 0.007214886870610702},
-    {-0.8864155270044011, 0.4337935076260451, 0.006849322665298101},
-    {-0.8864155270044011, 0.5454214713888396, 0.006371293175148715},
-    {-0.8864155270044011, 0.6480936519369755, 0.005788647931126279},
-    {-0.8864155270044011, 0.7401241915785544, 0.005110954612477744},
-    {-0.8864155270044011, 0.820001985973903, 0.0043493425562034504},
-    {-0.8864155270044011, 0.8864155270044011, 0.0035163221729732665},
-    {-0.8864155270044011, 0.9382745520027328, 0.0026255894655528252},
-    {-0.8864155270044011, 0.9747285559713095, 0.0016918709713681502},
-    {-0.8864155270044011, 0.9951872199970213, 0.0007318174632554599},
-    {-0.820001985973903, -0.9951872199970213, 0.0009051857821146315},
-    {-0.820001985973903, -0.9747285559713095, 0.002092676965704391},
-    {-0.820001985973903, -0.9382745520027328, 0.0032475943431521273},
-    {-0.820001985973903, -0.8864155270044011, 0.0043493425562034504},
-    {-0.820001985973903, -0.820001985973903, 0.005379706335385949},
-    {-0.820001985973903, -0.7401241915785544, 0.006321745080621419},
-    {-0.820001985973903, -0.6480936519369755, 0.007159984651929105},
-    {-0.820001985973903, -0.5454214713888396, 0.007880659160787765},
-    {-0.820001985973903, -0.4337935076260451, 0.008471934334776996},
-    {-0.820001985973903, -0.3150426796961634, 0.008924101080876481},
-    {-0.820001985973903, -0.1911188674736163, 0.009229734652760271},
-    {-0.820001985973903, -0.06405689286260563, 0.009383816466767718},
-    {-0.820001985973903, 0.06405689286260563, 0.009383816466767718},
-    {-0.820001985973903, 0.1911188674736163, 0.009229734652760271},
-    {-0.820001985973903, 0.3150426796961634, 0.008924101080876481},
-    {-0.820001985973903, 0.4337935076260451, 0.008471934334776996},
-    {-0.820001985973903, 0.5454214713888396, 0.007880659160787765},
-    {-0.820001985973903, 0.6480936519369755, 0.007159984651929105},
-    {-0.820001985973903, 0.7401241915785544, 0.006321745080621419},
-    {-0.820001985973903, 0.820001985973903, 0.005379706335385949},
-    {-0.820001985973903, 0.8864155270044011, 0.0043493425562034504},
-    {-0.820001985973903, 0.9382745520027328, 0.0032475943431521273},
-    {-0.820001985973903, 0.9747285559713095, 0.002092676965704391},
-    {-0.820001985973903, 0.9951872199970213, 0.0009051857821146315},
-    {-0.7401241915785544, -0.9951872199970213, 0.001063692589963852},
-    {-0.7401241915785544, -0.9747285559713095, 0.0024591249946587274},
-    {-0.7401241915785544, -0.9382745520027328, 0.003816279603894591},
-    {-0.7401241915785544, -0.8864155270044011, 0.005110954612477744},
-    {-0.7401241915785544, -0.820001985973903, 0.006321745080621419},
-    {-0.7401241915785544, -0.7401241915785544, 0.007428743944904198},
-    {-0.7401241915785544, -0.6480936519369755, 0.008413767393385127},
-    {-0.7401241915785544, -0.5454214713888396, 0.009260638996977898},
-    {-0.7401241915785544, -0.4337935076260451, 0.009955452187406785},
-    {-0.7401241915785544, -0.3150426796961634, 0.010486797715316522},
-    {-0.7401241915785544, -0.1911188674736163, 0.01084595068930325},
-    {-0.7401241915785544, -0.06405689286260563, 0.01102701372304316},
-    {-0.7401241915785544, 0.06405689286260563, 0.01102701372304316},
-    {-0.7401241915785544, 0.1911188674736163, 0.01084595068930325},
-    {-0.7401241915785544, 0.3150426796961634, 0.010486797715316522},
-    {-0.7401241915785544, 0.4337935076260451, 0.009955452187406785},
-    {-0.7401241915785544, 0.5454214713888396, 0.009260638996977898},
-    {-0.7401241915785544, 0.6480936519369755, 0.008413767393385127},
-    {-0.7401241915785544, 0.7401241915785544, 0.007428743944904198},
-    {-0.7401241915785544, 0.820001985973903, 0.006321745080621419},
-    {-0.7401241915785544, 0.8864155270044011, 0.005110954612477744},
-    {-0.7401241915785544, 0.9382745520027328, 0.003816279603894591},
-    {-0.7401241915785544, 0.9747285559713095, 0.0024591249946587274},
-    {-0.7401241915785544, 0.9951872199970213, 0.001063692589963852},
-    {-0.6480936519369755, -0.9951872199970213, 0.0012047342183818734},
-    {-0.6480936519369755, -0.9747285559713095, 0.002785195700615146},
-    {-0.6480936519369755, -0.9382745520027328, 0.004322303895978892},
-    {-0.6480936519369755, -0.8864155270044011, 0.005788647931126279},
-    {-0.6480936519369755, -0.820001985973903, 0.007159984651929105},
-    {-0.6480936519369755, -0.7401241915785544, 0.008413767393385127},
-    {-0.6480936519369755, -0.6480936519369755, 0.00952940123862402},
-    {-0.6480936519369755, -0.5454214713888396, 0.01048856482503089},
-    {-0.6480936519369755, -0.4337935076260451, 0.011275507625789901},
-    {-0.6480936519369755, -0.3150426796961634, 0.011877307568082246},
-    {-0.6480936519369755, -0.1911188674736163, 0.01228408287278765},
-    {-0.6480936519369755, -0.06405689286260563, 0.01248915418238276},
-    {-0.6480936519369755, 0.06405689286260563, 0.01248915418238276},
-    {-0.6480936519369755, 0.1911188674736163, 0.01228408287278765},
-    {-0.6480936519369755, 0.3150426796961634, 0.011877307568082246},
-    {-0.6480936519369755, 0.4337935076260451, 0.011275507625789901},
-    {-0.6480936519369755, 0.5454214713888396, 0.01048856482503089},
-    {-0.6480936519369755, 0.6480936519369755, 0.00952940123862402},
-    {-0.6480936519369755, 0.7401241915785544, 0.008413767393385127},
-    {-0.6480936519369755, 0.820001985973903, 0.007159984651929105},
-    {-0.6480936519369755, 0.8864155270044011, 0.005788647931126279},
-    {-0.6480936519369755, 0.9382745520027328, 0.004322303895978892},
-    {-0.6480936519369755, 0.9747285559713095, 0.002785195700615146},
-    {-0.6480936519369755, 0.9951872199970213, 0.0012047342183818734},
-    {-0.5454214713888396, -0.9951872199970213, 0.0013259944281930293},
-    {-0.5454214713888396, -0.9747285559713095, 0.003065534226630739},
-    {-0.5454214713888396, -0.9382745520027328, 0.004757357096341995},
-    {-0.5454214713888396, -0.8864155270044011, 0.006371293175148715},
-    {-0.5454214713888396, -0.820001985973903, 0.007880659160787765},
-    {-0.5454214713888396, -0.7401241915785544, 0.009260638996977898},
-    {-0.5454214713888396, -0.6480936519369755, 0.01048856482503089},
-    {-0.5454214713888396, -0.5454214713888396, 0.011544271180752587},
-    {-0.5454214713888396, -0.4337935076260451, 0.012410422198289556},
-    {-0.5454214713888396, -0.3150426796961634, 0.013072795158392192},
-    {-0.5454214713888396, -0.1911188674736163, 0.013520513650434654},
-    {-0.5454214713888396, -0.06405689286260563, 0.013746226018985617},
-    {-0.5454214713888396, 0.06405689286260563, 0.013746226018985617},
-    {-0.5454214713888396, 0.1911188674736163, 0.013520513650434654},
-    {-0.5454214713888396, 0.3150426796961634, 0.013072795158392192},
-    {-0.5454214713888396, 0.4337935076260451, 0.012410422198289556},
-    {-0.5454214713888396, 0.5454214713888396, 0.011544271180752587},
-    {-0.5454214713888396, 0.6480936519369755, 0.01048856482503089},
-    {-0.5454214713888396, 0.7401241915785544, 0.009260638996977898},
-    {-0.5454214713888396, 0.820001985973903, 0.007880659160787765},
-    {-0.5454214713888396, 0.8864155270044011, 0.006371293175148715},
-    {-0.5454214713888396, 0.9382745520027328, 0.004757357096341995},
-    {-0.5454214713888396, 0.9747285559713095, 0.003065534226630739},
-    {-0.5454214713888396, 0.9951872199970213, 0.0013259944281930293},
-    {-0.4337935076260451, -0.9951872199970213, 0.001425481992652068},
-    {-0.4337935076260451, -0.9747285559713095, 0.003295537104085453},
-    {-0.4337935076260451, -0.9382745520027328, 0.005114295150314037},
-    {-0.4337935076260451, -0.8864155270044011, 0.006849322665298101},
-    {-0.4337935076260451, -0.820001985973903, 0.008471934334776996},
-    {-0.4337935076260451, -0.7401241915785544, 0.009955452187406785},
-    {-0.4337935076260451, -0.6480936519369755, 0.011275507625789901},
-    {-0.4337935076260451, -0.5454214713888396, 0.012410422198289556},
-    {-0.4337935076260451, -0.4337935076260451, 0.013341559352537447},
-    {-0.4337935076260451, -0.3150426796961634, 0.014053629257938665},
-    {-0.4337935076260451, -0.1911188674736163, 0.014534939461521935},
-    {-0.4337935076260451, -0.06405689286260563, 0.014777586723114656},
-    {-0.4337935076260451, 0.06405689286260563, 0.014777586723114656},
-    {-0.4337935076260451, 0.1911188674736163, 0.014534939461521935},
-    {-0.4337935076260451, 0.3150426796961634, 0.014053629257938665},
-    {-0.4337935076260451, 0.4337935076260451, 0.013341559352537447},
-    {-0.4337935076260451, 0.5454214713888396, 0.012410422198289556},
-    {-0.4337935076260451, 0.6480936519369755, 0.011275507625789901},
-    {-0.4337935076260451, 0.7401241915785544, 0.009955452187406785},
-    {-0.4337935076260451, 0.820001985973903, 0.008471934334776996},
-    {-0.4337935076260451, 0.8864155270044011, 0.006849322665298101},
-    {-0.4337935076260451, 0.9382745520027328, 0.005114295150314037},
-    {-0.4337935076260451, 0.9747285559713095, 0.003295537104085453},
-    {-0.4337935076260451, 0.9951872199970213, 0.001425481992652068},
-    {-0.3150426796961634, -0.9951872199970213, 0.001501563266275143},
-    {-0.3150426796961634, -0.9747285559713095, 0.003471427547769311},
-    {-0.3150426796961634, -0.9382745520027328, 0.005387256920947348},
-    {-0.3150426796961634, -0.8864155270044011, 0.007214886870610702},
-    {-0.3150426796961634, -0.820001985973903, 0.008924101080876481},
-    {-0.3150426796961634, -0.7401241915785544, 0.010486797715316522},
-    {-0.3150426796961634, -0.6480936519369755, 0.011877307568082246},
-    {-0.3150426796961634, -0.5454214713888396, 0.013072795158392192},
-    {-0.3150426796961634, -0.4337935076260451, 0.014053629257938665},
-    {-0.3150426796961634, -0.3150426796961634, 0.014803703982475339},
-    {-0.3150426796961634, -0.1911188674736163, 0.015310702825750413},
-    {-0.3150426796961634, -0.06405689286260563, 0.01556630073336903},
-    {-0.3150426796961634, 0.06405689286260563, 0.01556630073336903},
-    {-0.3150426796961634, 0.1911188674736163, 0.015310702825750413},
-    {-0.3150426796961634, 0.3150426796961634, 0.014803703982475339},
-    {-0.3150426796961634, 0.4337935076260451, 0.014053629257938665},
-    {-0.3150426796961634, 0.5454214713888396, 0.013072795158392192},
-    {-0.3150426796961634, 0.6480936519369755, 0.011877307568082246},
-    {-0.3150426796961634, 0.7401241915785544, 0.010486797715316522},
-    {-0.3150426796961634, 0.820001985973903, 0.008924101080876481},
-    {-0.3150426796961634, 0.8864155270044011, 0.007214886870610702},
-    {-0.3150426796961634, 0.9382745520027328, 0.005387256920947348},
-    {-0.3150426796961634, 0.9747285559713095, 0.003471427547769311},
-    {-0.3150426796961634, 0.9951872199970213, 0.001501563266275143},
-    {-0.1911188674736163, -0.9951872199970213, 0.0015529889662220656},
-    {-0.1911188674736163, -0.9747285559713095, 0.0035903173711078333},
-    {-0.1911188674736163, -0.9382745520027328, 0.005571760274336425},
-    {-0.1911188674736163, -0.8864155270044011, 0.007461983090724967},
-    {-0.1911188674736163, -0.820001985973903, 0.009229734652760271},
-    {-0.1911188674736163, -0.7401241915785544, 0.01084595068930325},
-    {-0.1911188674736163, -0.6480936519369755, 0.01228408287278765},
-    {-0.1911188674736163, -0.5454214713888396, 0.013520513650434654},
-    {-0.1911188674736163, -0.4337935076260451, 0.014534939461521935},
-    {-0.1911188674736163, -0.3150426796961634, 0.015310702825750413},
-    {-0.1911188674736163, -0.1911188674736163, 0.01583506541983992},
-    {-0.1911188674736163, -0.06405689286260563, 0.016099417072038914},
-    {-0.1911188674736163, 0.06405689286260563, 0.016099417072038914},
-    {-0.1911188674736163, 0.1911188674736163, 0.01583506541983992},
-    {-0.1911188674736163, 0.3150426796961634, 0.015310702825750413},
-    {-0.1911188674736163, 0.4337935076260451, 0.014534939461521935},
-    {-0.1911188674736163, 0.5454214713888396, 0.013520513650434654},
-    {-0.1911188674736163, 0.6480936519369755, 0.01228408287278765},
-    {-0.1911188674736163, 0.7401241915785544, 0.01084595068930325},
-    {-0.1911188674736163, 0.820001985973903, 0.009229734652760271},
-    {-0.1911188674736163, 0.8864155270044011, 0.007461983090724967},
-    {-0.1911188674736163, 0.9382745520027328, 0.005571760274336425},
-    {-0.1911188674736163, 0.9747285559713095, 0.0035903173711078333},
-    {-0.1911188674736163, 0.9951872199970213, 0.0015529889662220656},
-    {-0.06405689286260563, -0.9951872199970213, 0.0015789146689699214},
-    {-0.06405689286260563, -0.9747285559713095, 0.003650254371922618},
-    {-0.06405689286260563, -0.9382745520027328, 0.005664775616876922},
-    {-0.06405689286260563, -0.8864155270044011, 0.007586553940697122},
-    {-0.06405689286260563, -0.820001985973903, 0.009383816466767718},
-    {-0.06405689286260563, -0.7401241915785544, 0.01102701372304316},
-    {-0.06405689286260563, -0.6480936519369755, 0.01248915418238276},
-    {-0.06405689286260563, -0.5454214713888396, 0.013746226018985617},
-    {-0.06405689286260563, -0.4337935076260451, 0.014777586723114656},
-    {-0.06405689286260563, -0.3150426796961634, 0.01556630073336903},
-    {-0.06405689286260563, -0.1911188674736163, 0.016099417072038914},
-    {-0.06405689286260563, -0.06405689286260563, 0.016368181828583715},
-    {-0.06405689286260563, 0.06405689286260563, 0.016368181828583715},
-    {-0.06405689286260563, 0.1911188674736163, 0.016099417072038914},
-    {-0.06405689286260563, 0.3150426796961634, 0.01556630073336903},
-    {-0.06405689286260563, 0.4337935076260451, 0.014777586723114656},
-    {-0.06405689286260563, 0.5454214713888396, 0.013746226018985617},
-    {-0.06405689286260563, 0.6480936519369755, 0.01248915418238276},
-    {-0.06405689286260563, 0.7401241915785544, 0.01102701372304316},
-    {-0.06405689286260563, 0.820001985973903, 0.009383816466767718},
-    {-0.06405689286260563, 0.8864155270044011, 0.007586553940697122},
-    {-0.06405689286260563, 0.9382745520027328, 0.005664775616876922},
-    {-0.06405689286260563, 0.9747285559713095, 0.003650254371922618},
-    {-0.06405689286260563, 0.9951872199970213, 0.0015789146689699214},
-    {0.06405689286260563, -0.9951872199970213, 0.0015789146689699214},
-    {0.06405689286260563, -0.9747285559713095, 0.003650254371922618},
-    {0.06405689286260563, -0.9382745520027328, 0.005664775616876922},
-    {0.06405689286260563, -0.8864155270044011, 0.007586553940697122},
-    {0.06405689286260563, -0.820001985973903, 0.009383816466767718},
-    {0.06405689286260563, -0.7401241915785544, 0.01102701372304316},
-    {0.06405689286260563, -0.6480936519369755, 0.01248915418238276},
-    {0.06405689286260563, -0.5454214713888396, 0.013746226018985617},
-    {0.06405689286260563, -0.4337935076260451, 0.014777586723114656},
-    {0.06405689286260563, -0.3150426796961634, 0.01556630073336903},
-    {0.06405689286260563, -0.1911188674736163, 0.016099417072038914},
-    {0.06405689286260563, -0.06405689286260563, 0.016368181828583715},
-    {0.06405689286260563, 0.06405689286260563, 0.016368181828583715},
-    {0.06405689286260563, 0.1911188674736163, 0.016099417072038914},
-    {0.06405689286260563, 0.3150426796961634, 0.01556630073336903},
-    {0.06405689286260563, 0.4337935076260451, 0.014777586723114656},
-    {0.06405689286260563, 0.5454214713888396, 0.013746226018985617},
-    {0.06405689286260563, 0.6480936519369755, 0.01248915418238276},
-    {0.06405689286260563, 0.7401241915785544, 0.01102701372304316},
-    {0.06405689286260563, 0.820001985973903, 0.009383816466767718},
-    {0.06405689286260563, 0.8864155270044011, 0.007586553940697122},
-    {0.06405689286260563, 0.9382745520027328, 0.005664775616876922},
-    {0.06405689286260563, 0.9747285559713095, 0.003650254371922618},
-    {0.06405689286260563, 0.9951872199970213, 0.0015789146689699214},
-    {0.1911188674736163, -0.9951872199970213, 0.0015529889662220656},
-    {0.1911188674736163, -0.9747285559713095, 0.0035903173711078333},
-    {0.1911188674736163, -0.9382745520027328, 0.005571760274336425},
-    {0.1911188674736163, -0.8864155270044011, 0.007461983090724967},
-    {0.1911188674736163, -0.820001985973903, 0.009229734652760271},
-    {0.1911188674736163, -0.7401241915785544, 0.01084595068930325},
-    {0.1911188674736163, -0.6480936519369755, 0.01228408287278765},
-    {0.1911188674736163, -0.5454214713888396, 0.013520513650434654},
-    {0.1911188674736163, -0.4337935076260451, 0.014534939461521935},
-    {0.1911188674736163, -0.3150426796961634, 0.015310702825750413},
-    {0.1911188674736163, -0.1911188674736163, 0.01583506541983992},
-    {0.1911188674736163, -0.06405689286260563, 0.016099417072038914},
-    {0.1911188674736163, 0.06405689286260563, 0.016099417072038914},
-    {0.1911188674736163, 0.1911188674736163, 0.01583506541983992},
-    {0.1911188674736163, 0.3150426796961634, 0.015310702825750413},
-    {0.1911188674736163, 0.4337935076260451, 0.014534939461521935},
-    {0.1911188674736163, 0.5454214713888396, 0.013520513650434654},
-    {0.1911188674736163, 0.6480936519369755, 0.01228408287278765},
-    {0.1911188674736163, 0.7401241915785544, 0.01084595068930325},
-    {0.1911188674736163, 0.820001985973903, 0.009229734652760271},
-    {0.1911188674736163, 0.8864155270044011, 0.007461983090724967},
-    {0.1911188674736163, 0.9382745520027328, 0.005571760274336425},
-    {0.1911188674736163, 0.9747285559713095, 0.0035903173711078333},
-    {0.1911188674736163, 0.9951872199970213, 0.0015529889662220656},
-    {0.3150426796961634, -0.9951872199970213, 0.001501563266275143},
-    {0.3150426796961634, -0.9747285559713095, 0.003471427547769311},
-    {0.3150426796961634, -0.9382745520027328, 0.005387256920947348},
-    {0.3150426796961634, -0.8864155270044011, 0.007214886870610702},
-    {0.3150426796961634, -0.820001985973903, 0.008924101080876481},
-    {0.3150426796961634, -0.7401241915785544, 0.010486797715316522},
-    {0.3150426796961634, -0.6480936519369755, 0.011877307568082246},
-    {0.3150426796961634, -0.5454214713888396, 0.013072795158392192},
-    {0.3150426796961634, -0.4337935076260451, 0.014053629257938665},
-    {0.3150426796961634, -0.3150426796961634, 0.014803703982475339},
-    {0.3150426796961634, -0.1911188674736163, 0.015310702825750413},
-    {0.3150426796961634, -0.06405689286260563, 0.01556630073336903},
-    {0.3150426796961634, 0.06405689286260563, 0.01556630073336903},
-    {0.3150426796961634, 0.1911188674736163, 0.015310702825750413},
-    {0.3150426796961634, 0.3150426796961634, 0.014803703982475339},
-    {0.3150426796961634, 0.4337935076260451, 0.014053629257938665},
-    {0.3150426796961634, 0.5454214713888396, 0.013072795158392192},
-    {0.3150426796961634, 0.6480936519369755, 0.011877307568082246},
-    {0.3150426796961634, 0.7401241915785544, 0.010486797715316522},
-    {0.3150426796961634, 0.820001985973903, 0.008924101080876481},
-    {0.3150426796961634, 0.8864155270044011, 0.007214886870610702},
-    {0.3150426796961634, 0.9382745520027328, 0.005387256920947348},
-    {0.3150426796961634, 0.9747285559713095, 0.003471427547769311},
-    {0.3150426796961634, 0.9951872199970213, 0.001501563266275143},
-    {0.4337935076260451, -0.9951872199970213, 0.001425481992652068},
-    {0.4337935076260451, -0.9747285559713095, 0.003295537104085453},
-    {0.4337935076260451, -0.9382745520027328, 0.005114295150314037},
-    {0.4337935076260451, -0.8864155270044011, 0.006849322665298101},
-    {0.4337935076260451, -0.820001985973903, 0.008471934334776996},
-    {0.4337935076260451, -0.7401241915785544, 0.009955452187406785},
-    {0.4337935076260451, -0.6480936519369755, 0.011275507625789901},
-    {0.4337935076260451, -0.5454214713888396, 0.012410422198289556},
-    {0.4337935076260451, -0.4337935076260451, 0.013341559352537447},
-    {0.4337935076260451, -0.3150426796961634, 0.014053629257938665},
-    {0.4337935076260451, -0.1911188674736163, 0.014534939461521935},
-    {0.4337935076260451, -0.06405689286260563, 0.014777586723114656},
-    {0.4337935076260451, 0.06405689286260563, 0.014777586723114656},
-    {0.4337935076260451, 0.1911188674736163, 0.014534939461521935},
-    {0.4337935076260451, 0.3150426796961634, 0.014053629257938665},
-    {0.4337935076260451, 0.4337935076260451, 0.013341559352537447},
-    {0.4337935076260451, 0.5454214713888396, 0.012410422198289556},
-    {0.4337935076260451, 0.6480936519369755, 0.011275507625789901},
-    {0.4337935076260451, 0.7401241915785544, 0.009955452187406785},
-    {0.4337935076260451, 0.820001985973903, 0.008471934334776996},
-    {0.4337935076260451, 0.8864155270044011, 0.006849322665298101},
-    {0.4337935076260451, 0.9382745520027328, 0.005114295150314037},
-    {0.4337935076260451, 0.9747285559713095, 0.003295537104085453},
-    {0.4337935076260451, 0.9951872199970213, 0.001425481992652068},
-    {0.5454214713888396, -0.9951872199970213, 0.0013259944281930293},
-    {0.5454214713888396, -0.9747285559713095, 0.003065534226630739},
-    {0.5454214713888396, -0.9382745520027328, 0.004757357096341995},
-    {0.5454214713888396, -0.8864155270044011, 0.006371293175148715},
-    {0.5454214713888396, -0.820001985973903, 0.007880659160787765},
-    {0.5454214713888396, -0.7401241915785544, 0.009260638996977898},
-    {0.5454214713888396, -0.6480936519369755, 0.01048856482503089},
-    {0.5454214713888396, -0.5454214713888396, 0.011544271180752587},
-    {0.5454214713888396, -0.4337935076260451, 0.012410422198289556},
-    {0.5454214713888396, -0.3150426796961634, 0.013072795158392192},
-    {0.5454214713888396, -0.1911188674736163, 0.013520513650434654},
-    {0.5454214713888396, -0.06405689286260563, 0.013746226018985617},
-    {0.5454214713888396, 0.06405689286260563, 0.013746226018985617},
-    {0.5454214713888396, 0.1911188674736163, 0.013520513650434654},
-    {0.5454214713888396, 0.3150426796961634, 0.013072795158392192},
-    {0.5454214713888396, 0.4337935076260451, 0.012410422198289556},
-    {0.5454214713888396, 0.5454214713888396, 0.011544271180752587},
-    {0.5454214713888396, 0.6480936519369755, 0.01048856482503089},
-    {0.5454214713888396, 0.7401241915785544, 0.009260638996977898},
-    {0.5454214713888396, 0.820001985973903, 0.007880659160787765},
-    {0.5454214713888396, 0.8864155270044011, 0.006371293175148715},
-    {0.5454214713888396, 0.9382745520027328, 0.004757357096341995},
-    {0.5454214713888396, 0.9747285559713095, 0.003065534226630739},
-    {0.5454214713888396, 0.9951872199970213, 0.0013259944281930293},
-    {0.6480936519369755, -0.9951872199970213, 0.0012047342183818734},
-    {0.6480936519369755, -0.9747285559713095, 0.002785195700615146},
-    {0.6480936519369755, -0.9382745520027328, 0.004322303895978892},
-    {0.6480936519369755, -0.8864155270044011, 0.005788647931126279},
-    {0.6480936519369755, -0.820001985973903, 0.007159984651929105},
-    {0.6480936519369755, -0.7401241915785544, 0.008413767393385127},
-    {0.6480936519369755, -0.6480936519369755, 0.00952940123862402},
-    {0.6480936519369755, -0.5454214713888396, 0.01048856482503089},
-    {0.6480936519369755, -0.4337935076260451, 0.011275507625789901},
-    {0.6480936519369755, -0.3150426796961634, 0.011877307568082246},
-    {0.6480936519369755, -0.1911188674736163, 0.01228408287278765},
-    {0.6480936519369755, -0.06405689286260563, 0.01248915418238276},
-    {0.6480936519369755, 0.06405689286260563, 0.01248915418238276},
-    {0.6480936519369755, 0.1911188674736163, 0.01228408287278765},
-    {0.6480936519369755, 0.3150426796961634, 0.011877307568082246},
-    {0.6480936519369755, 0.4337935076260451, 0.011275507625789901},
-    {0.6480936519369755, 0.5454214713888396, 0.01048856482503089},
-    {0.6480936519369755, 0.6480936519369755, 0.00952940123862402},
-    {0.6480936519369755, 0.7401241915785544, 0.008413767393385127},
-    {0.6480936519369755, 0.820001985973903, 0.007159984651929105},
-    {0.6480936519369755, 0.8864155270044011, 0.005788647931126279},
-    {0.6480936519369755, 0.9382745520027328, 0.004322303895978892},
-    {0.6480936519369755, 0.9747285559713095, 0.002785195700615146},
-    {0.6480936519369755, 0.9951872199970213, 0.0012047342183818734},
-    {0.7401241915785544, -0.9951872199970213, 0.001063692589963852},
-    {0.7401241915785544, -0.9747285559713095, 0.0024591249946587274},
-    {0.7401241915785544, -0.9382745520027328, 0.003816279603894591},
-    {0.7401241915785544, -0.8864155270044011, 0.005110954612477744},
-    {0.7401241915785544, -0.820001985973903, 0.006321745080621419},
-    {0.7401241915785544, -0.7401241915785544, 0.007428743944904198},
-    {0.7401241915785544, -0.6480936519369755, 0.008413767393385127},
-    {0.7401241915785544, -0.5454214713888396, 0.009260638996977898},
-    {0.7401241915785544, -0.4337935076260451, 0.009955452187406785},
-    {0.7401241915785544, -0.3150426796961634, 0.010486797715316522},
-    {0.7401241915785544, -0.1911188674736163, 0.01084595068930325},
-    {0.7401241915785544, -0.06405689286260563, 0.01102701372304316},
-    {0.7401241915785544, 0.06405689286260563, 0.01102701372304316},
-    {0.7401241915785544, 0.1911188674736163, 0.01084595068930325},
-    {0.7401241915785544, 0.3150426796961634, 0.010486797715316522},
-    {0.7401241915785544, 0.4337935076260451, 0.009955452187406785},
-    {0.7401241915785544, 0.5454214713888396, 0.009260638996977898},
-    {0.7401241915785544, 0.6480936519369755, 0.008413767393385127},
-    {0.7401241915785544, 0.7401241915785544, 0.007428743944904198},
-    {0.7401241915785544, 0.820001985973903, 0.006321745080621419},
-    {0.7401241915785544, 0.8864155270044011, 0.005110954612477744},
-    {0.7401241915785544, 0.9382745520027328, 0.003816279603894591},
-    {0.7401241915785544, 0.9747285559713095, 0.0024591249946587274},
-    {0.7401241915785544, 0.9951872199970213, 0.001063692589963852},
-    {0.820001985973903, -0.9951872199970213, 0.0009051857821146315},
-    {0.820001985973903, -0.9747285559713095, 0.002092676965704391},
-    {0.820001985973903, -0.9382745520027328, 0.0032475943431521273},
-    {0.820001985973903, -0.8864155270044011, 0.0043493425562034504},
-    {0.820001985973903, -0.820001985973903, 0.005379706335385949},
-    {0.820001985973903, -0.7401241915785544, 0.006321745080621419},
-    {0.820001985973903, -0.6480936519369755, 0.007159984651929105},
-    {0.820001985973903, -0.5454214713888396, 0.007880659160787765},
-    {0.820001985973903, -0.4337935076260451, 0.008471934334776996},
-    {0.820001985973903, -0.3150426796961634, 0.008924101080876481},
-    {0.820001985973903, -0.1911188674736163, 0.009229734652760271},
-    {0.820001985973903, -0.06405689286260563, 0.009383816466767718},
-    {0.820001985973903, 0.06405689286260563, 0.009383816466767718},
-    {0.820001985973903, 0.1911188674736163, 0.009229734652760271},
-    {0.820001985973903, 0.3150426796961634, 0.008924101080876481},
-    {0.820001985973903, 0.4337935076260451, 0.008471934334776996},
-    {0.820001985973903, 0.5454214713888396, 0.007880659160787765},
-    {0.820001985973903, 0.6480936519369755, 0.007159984651929105},
-    {0.820001985973903, 0.7401241915785544, 0.006321745080621419},
-    {0.820001985973903, 0.820001985973903, 0.005379706335385949},
-    {0.820001985973903, 0.8864155270044011, 0.0043493425562034504},
-    {0.820001985973903, 0.9382745520027328, 0.0032475943431521273},
-    {0.820001985973903, 0.9747285559713095, 0.002092676965704391},
-    {0.820001985973903, 0.9951872199970213, 0.0009051857821146315},
-    {0.8864155270044011, -0.9951872199970213, 0.0007318174632554599},
-    {0.8864155270044011, -0.9747285559713095, 0.0016918709713681502},
-    {0.8864155270044011, -0.9382745520027328, 0.0026255894655528252},
-    {0.8864155270044011, -0.8864155270044011, 0.0035163221729732665},
-    {0.8864155270044011, -0.820001985973903, 0.0043493425562034504},
-    {0.8864155270044011, -0.7401241915785544, 0.005110954612477744},
-    {0.8864155270044011, -0.6480936519369755, 0.005788647931126279},
-    {0.8864155270044011, -0.5454214713888396, 0.006371293175148715},
-    {0.8864155270044011, -0.4337935076260451, 0.006849322665298101},
-    {0.8864155270044011, -0.3150426796961634, 0.007214886870610702},
-    {0.8864155270044011, -0.1911188674736163, 0.007461983090724967},
-    {0.8864155270044011, -0.06405689286260563, 0.007586553940697122},
-    {0.8864155270044011, 0.06405689286260563, 0.007586553940697122},
-    {0.8864155270044011, 0.1911188674736163, 0.007461983090724967},
-    {0.8864155270044011, 0.3150426796961634, 0.007214886870610702},
-    {0.8864155270044011, 0.4337935076260451, 0.006849322665298101},
-    {0.8864155270044011, 0.5454214713888396, 0.006371293175148715},
-    {0.8864155270044011, 0.6480936519369755, 0.005788647931126279},
-    {0.8864155270044011, 0.7401241915785544, 0.005110954612477744},
-    {0.8864155270044011, 0.820001985973903, 0.0043493425562034504},
-    {0.8864155270044011, 0.8864155270044011, 0.0035163221729732665},
-    {0.8864155270044011, 0.9382745520027328, 0.0026255894655528252},
-    {0.8864155270044011, 0.9747285559713095, 0.0016918709713681502},
-    {0.8864155270044011, 0.9951872199970213, 0.0007318174632554599},
-    {0.9382745520027328, -0.9951872199970213, 0.0005464380474006513},
-    {0.9382745520027328, -0.9747285559713095, 0.0012632968143936375},
-    {0.9382745520027328, -0.9382745520027328, 0.001960491588230354},
-    {0.9382745520027328, -0.8864155270044011, 0.0026255894655528252},
-    {0.9382745520027328, -0.820001985973903, 0.0032475943431521273},
-    {0.9382745520027328, -0.7401241915785544, 0.003816279603894591},
-    {0.9382745520027328, -0.6480936519369755, 0.004322303895978892},
-    {0.9382745520027328, -0.5454214713888396, 0.004757357096341995},
-    {0.9382745520027328, -0.4337935076260451, 0.005114295150314037},
-    {0.9382745520027328, -0.3150426796961634, 0.005387256920947348},
-    {0.9382745520027328, -0.1911188674736163, 0.005571760274336425},
-    {0.9382745520027328, -0.06405689286260563, 0.005664775616876922},
-    {0.9382745520027328, 0.06405689286260563, 0.005664775616876922},
-    {0.9382745520027328, 0.1911188674736163, 0.005571760274336425},
-    {0.9382745520027328, 0.3150426796961634, 0.005387256920947348},
-    {0.9382745520027328, 0.4337935076260451, 0.005114295150314037},
-    {0.9382745520027328, 0.5454214713888396, 0.004757357096341995},
-    {0.9382745520027328, 0.6480936519369755, 0.004322303895978892},
-    {0.9382745520027328, 0.7401241915785544, 0.003816279603894591},
-    {0.9382745520027328, 0.820001985973903, 0.0032475943431521273},
-    {0.9382745520027328, 0.8864155270044011, 0.0026255894655528252},
-    {0.9382745520027328, 0.9382745520027328, 0.001960491588230354},
-    {0.9382745520027328, 0.9747285559713095, 0.0012632968143936375},
-    {0.9382745520027328, 0.9951872199970213, 0.0005464380474006513},
-    {0.9747285559713095, -0.9951872199970213, 0.00035211242358241206},
-    {0.9747285559713095, -0.9747285559713095, 0.0008140401370952451},
-    {0.9747285559713095, -0.9382745520027328, 0.0012632968143936375},
-    {0.9747285559713095, -0.8864155270044011, 0.0016918709713681502},
-    {0.9747285559713095, -0.820001985973903, 0.002092676965704391},
-    {0.9747285559713095, -0.7401241915785544, 0.0024591249946587274},
-    {0.9747285559713095, -0.6480936519369755, 0.002785195700615146},
-    {0.9747285559713095, -0.5454214713888396, 0.003065534226630739},
-    {0.9747285559713095, -0.4337935076260451, 0.003295537104085453},
-    {0.9747285559713095, -0.3150426796961634, 0.003471427547769311},
-    {0.9747285559713095, -0.1911188674736163, 0.0035903173711078333},
-    {0.9747285559713095, -0.06405689286260563, 0.003650254371922618},
-    {0.9747285559713095, 0.06405689286260563, 0.003650254371922618},
-    {0.9747285559713095, 0.1911188674736163, 0.0035903173711078333},
-    {0.9747285559713095, 0.3150426796961634, 0.003471427547769311},
-    {0.9747285559713095, 0.4337935076260451, 0.003295537104085453},
-    {0.9747285559713095, 0.5454214713888396, 0.003065534226630739},
-    {0.9747285559713095, 0.6480936519369755, 0.002785195700615146},
-    {0.9747285559713095, 0.7401241915785544, 0.0024591249946587274},
-    {0.9747285559713095, 0.820001985973903, 0.002092676965704391},
-    {0.9747285559713095, 0.8864155270044011, 0.0016918709713681502},
-    {0.9747285559713095, 0.9382745520027328, 0.0012632968143936375},
-    {0.9747285559713095, 0.9747285559713095, 0.0008140401370952451},
-    {0.9747285559713095, 0.9951872199970213, 0.00035211242358241206},
-    {0.9951872199970213, -0.9951872199970213, 0.0001523059529760921},
-    {0.9951872199970213, -0.9747285559713095, 0.00035211242358241206},
-    {0.9951872199970213, -0.9382745520027328, 0.0005464380474006513},
-    {0.9951872199970213, -0.8864155270044011, 0.0007318174632554599},
-    {0.9951872199970213, -0.820001985973903, 0.0009051857821146315},
-    {0.9951872199970213, -0.7401241915785544, 0.001063692589963852},
-    {0.9951872199970213, -0.6480936519369755, 0.0012047342183818734},
-    {0.9951872199970213, -0.5454214713888396, 0.0013259944281930293},
-    {0.9951872199970213, -0.4337935076260451, 0.001425481992652068},
-    {0.9951872199970213, -0.3150426796961634, 0.001501563266275143},
-    {0.9951872199970213, -0.1911188674736163, 0.0015529889662220656},
-    {0.9951872199970213, -0.06405689286260563, 0.0015789146689699214},
-    {0.9951872199970213, 0.06405689286260563, 0.0015789146689699214},
-    {0.9951872199970213, 0.1911188674736163, 0.0015529889662220656},
-    {0.9951872199970213, 0.3150426796961634, 0.001501563266275143},
-    {0.9951872199970213, 0.4337935076260451, 0.001425481992652068},
-    {0.9951872199970213, 0.5454214713888396, 0.0013259944281930293},
-    {0.9951872199970213, 0.6480936519369755, 0.0012047342183818734},
-    {0.9951872199970213, 0.7401241915785544, 0.001063692589963852},
-    {0.9951872199970213, 0.820001985973903, 0.0009051857821146315},
-    {0.9951872199970213, 0.8864155270044011, 0.0007318174632554599},
-    {0.9951872199970213, 0.9382745520027328, 0.0005464380474006513},
-    {0.9951872199970213, 0.9747285559713095, 0.00035211242358241206},
-    {0.9951872199970213, 0.9951872199970213, 0.0001523059529760921}
+static const double brushsym_exact_forces_ellipse_nodes_[384][3] = {
+    {-0.9951872199970213, -0.9894009349916499, 0.00033509474123528254},
+    {-0.9951872199970213, -0.9445750230732326, 0.0007682850447858579},
+    {-0.9951872199970213, -0.8656312023878318, 0.00117437306009841},
+    {-0.9951872199970213, -0.755404408355003, 0.0015380747740005426},
+    {-0.9951872199970213, -0.6178762444026438, 0.0018461984751416886},
+    {-0.9951872199970213, -0.45801677765722737, 0.002087599478019718},
+    {-0.9951872199970213, -0.2816035507792589, 0.002253550707331842},
+    {-0.9951872199970213, -0.09501250983763744, 0.002338053519373858},
+    {-0.9951872199970213, 0.09501250983763744, 0.002338053519373858},
+    {-0.9951872199970213, 0.2816035507792589, 0.002253550707331842},
+    {-0.9951872199970213, 0.45801677765722737, 0.002087599478019718},
+    {-0.9951872199970213, 0.6178762444026438, 0.0018461984751416886},
+    {-0.9951872199970213, 0.755404408355003, 0.0015380747740005426},
+    {-0.9951872199970213, 0.8656312023878318, 0.00117437306009841},
+    {-0.9951872199970213, 0.9445750230732326, 0.0007682850447858579},
+    {-0.9951872199970213, 0.9894009349916499, 0.00033509474123528254},
+    {-0.9747285559713095, -0.9894009349916499, 0.0007746973717081036},
+    {-0.9747285559713095, -0.9445750230732326, 0.001776179485014188},
+    {-0.9747285559713095, -0.8656312023878318, 0.002715004478164126},
+    {-0.9747285559713095, -0.755404408355003, 0.0035558376133158396},
+    {-0.9747285559713095, -0.6178762444026438, 0.004268181294255365},
+    {-0.9747285559713095, -0.45801677765722737, 0.004826270393976572},
+    {-0.9747285559713095, -0.2816035507792589, 0.005209928999617187},
+    {-0.9747285559713095, -0.09501250983763744, 0.005405288992882282},
+    {-0.9747285559713095, 0.09501250983763744, 0.005405288992882282},
+    {-0.9747285559713095, 0.2816035507792589, 0.005209928999617187},
+    {-0.9747285559713095, 0.45801677765722737, 0.004826270393976572},
+    {-0.9747285559713095, 0.6178762444026438, 0.004268181294255365},
+    {-0.9747285559713095, 0.755404408355003, 0.0035558376133158396},
+    {-0.9747285559713095, 0.8656312023878318, 0.002715004478164126},
+    {-0.9747285559713095, 0.9445750230732326, 0.001776179485014188},
+    {-0.9747285559713095, 0.9894009349916499, 0.0007746973717081036},
+    {-0.9382745520027328, -0.9894009349916499, 0.0012022413603464165},
+    {-0.9382745520027328, -0.9445750230732326, 0.0027564265973622614},
+    {-0.9382745520027328, -0.8656312023878318, 0.004213375178978302},
+    {-0.9382745520027328, -0.755404408355003, 0.005518251649644873},
+    {-0.9382745520027328, -0.6178762444026438, 0.006623727242157394},
+    {-0.9382745520027328, -0.45801677765722737, 0.007489817438079912},
+    {-0.9382745520027328, -0.2816035507792589, 0.00808521153750352},
+    {-0.9382745520027328, -0.09501250983763744, 0.008388387813347128},
+    {-0.9382745520027328, 0.09501250983763744, 0.008388387813347128},
+    {-0.9382745520027328, 0.2816035507792589, 0.00808521153750352},
+    {-0.9382745520027328, 0.45801677765722737, 0.007489817438079912},
+    {-0.9382745520027328, 0.6178762444026438, 0.006623727242157394},
+    {-0.9382745520027328, 0.755404408355003, 0.005518251649644873},
+    {-0.9382745520027328, 0.8656312023878318, 0.004213375178978302},
+    {-0.9382745520027328, 0.9445750230732326, 0.0027564265973622614},
+    {-0.9382745520027328, 0.9894009349916499, 0.0012022413603464165},
+    {-0.8864155270044011, -0.9894009349916499, 0.0016101024200908508},
+    {-0.8864155270044011, -0.9445750230732326, 0.0036915458755610885},
+    {-0.8864155270044011, -0.8656312023878318, 0.005642765085430881},
+    {-0.8864155270044011, -0.755404408355003, 0.007390321634919805},
+    {-0.8864155270044011, -0.6178762444026438, 0.008870830445848507},
+    {-0.8864155270044011, -0.45801677765722737, 0.010030742229344287},
+    {-0.8864155270044011, -0.2816035507792589, 0.010828124112890148},
+    {-0.8864155270044011, -0.09501250983763744, 0.011234153111351215},
+    {-0.8864155270044011, 0.09501250983763744, 0.011234153111351215},
+    {-0.8864155270044011, 0.2816035507792589, 0.010828124112890148},
+    {-0.8864155270044011, 0.45801677765722737, 0.010030742229344287},
+    {-0.8864155270044011, 0.6178762444026438, 0.008870830445848507},
+    {-0.8864155270044011, 0.755404408355003, 0.007390321634919805},
+    {-0.8864155270044011, 0.8656312023878318, 0.005642765085430881},
+    {-0.8864155270044011, 0.9445750230732326, 0.0036915458755610885},
+    {-0.8864155270044011, 0.9894009349916499, 0.0016101024200908508},
+    {-0.820001985973903, -0.9894009349916499, 0.001991537359509334},
+    {-0.820001985973903, -0.9445750230732326, 0.00456607693634028},
+    {-0.820001985973903, -0.8656312023878318, 0.006979542008226025},
+    {-0.820001985973903, -0.755404408355003, 0.009141096523476076},
+    {-0.820001985973903, -0.6178762444026438, 0.010972339412907223},
+    {-0.820001985973903, -0.45801677765722737, 0.0124070355053686},
+    {-0.820001985973903, -0.2816035507792589, 0.01339331798719227},
+    {-0.820001985973903, -0.09501250983763744, 0.013895535678060497},
+    {-0.820001985973903, 0.09501250983763744, 0.013895535678060497},
+    {-0.820001985973903, 0.2816035507792589, 0.01339331798719227},
+    {-0.820001985973903, 0.45801677765722737, 0.0124070355053686},
+    {-0.820001985973903, 0.6178762444026438, 0.010972339412907223},
+    {-0.820001985973903, 0.755404408355003, 0.009141096523476076},
+    {-0.820001985973903, 0.8656312023878318, 0.006979542008226025},
+    {-0.820001985973903, 0.9445750230732326, 0.00456607693634028},
+    {-0.820001985973903, 0.9894009349916499, 0.001991537359509334},
+    {-0.7401241915785544, -0.9894009349916499, 0.0023402748626888906},
+    {-0.7401241915785544, -0.9445750230732326, 0.005365641284205382},
+    {-0.7401241915785544, -0.8656312023878318, 0.008201727493054317},
+    {-0.7401241915785544, -0.755404408355003, 0.010741791164075627},
+    {-0.7401241915785544, -0.6178762444026438, 0.012893702440633025},
+    {-0.7401241915785544, -0.45801677765722737, 0.014579627730838256},
+    {-0.7401241915785544, -0.2816035507792589, 0.015738617839008272},
+    {-0.7401241915785544, -0.09501250983763744, 0.016328778717449508},
+    {-0.7401241915785544, 0.09501250983763744, 0.016328778717449508},
+    {-0.7401241915785544, 0.2816035507792589, 0.015738617839008272},
+    {-0.7401241915785544, 0.45801677765722737, 0.014579627730838256},
+    {-0.7401241915785544, 0.6178762444026438, 0.012893702440633025},
+    {-0.7401241915785544, 0.755404408355003, 0.010741791164075627},
+    {-0.7401241915785544, 0.8656312023878318, 0.008201727493054317},
+    {-0.7401241915785544, 0.9445750230732326, 0.005365641284205382},
+    {-0.7401241915785544, 0.9894009349916499, 0.0023402748626888906},
+    {-0.6480936519369755, -0.9894009349916499, 0.002650586489087096},
+    {-0.6480936519369755, -0.9445750230732326, 0.006077105095621994},
+    {-0.6480936519369755, -0.8656312023878318, 0.00928924564667852},
+    {-0.6480936519369755, -0.755404408355003, 0.012166112187087571},
+    {-0.6480936519369755, -0.6178762444026438, 0.014603358788456316},
+    {-0.6480936519369755, -0.45801677765722737, 0.016512831417963548},
+    {-0.6480936519369755, -0.2816035507792589, 0.01782549924629351},
+    {-0.6480936519369755, -0.09501250983763744, 0.018493913232925333},
+    {-0.6480936519369755, 0.09501250983763744, 0.018493913232925333},
+    {-0.6480936519369755, 0.2816035507792589, 0.01782549924629351},
+    {-0.6480936519369755, 0.45801677765722737, 0.016512831417963548},
+    {-0.6480936519369755, 0.6178762444026438, 0.014603358788456316},
+    {-0.6480936519369755, 0.755404408355003, 0.012166112187087571},
+    {-0.6480936519369755, 0.8656312023878318, 0.00928924564667852},
+    {-0.6480936519369755, 0.9445750230732326, 0.006077105095621994},
+    {-0.6480936519369755, 0.9894009349916499, 0.002650586489087096},
+    {-0.5454214713888396, -0.9894009349916499, 0.0029173761833493003},
+    {-0.5454214713888396, -0.9445750230732326, 0.006688784441734817},
+    {-0.5454214713888396, -0.8656312023878318, 0.010224236833047027},
+    {-0.5454214713888396, -0.755404408355003, 0.013390668851854498},
+    {-0.5454214713888396, -0.6178762444026438, 0.016073231830673246},
+    {-0.5454214713888396, -0.45801677765722737, 0.018174898761753232},
+    {-0.5454214713888396, -0.2816035507792589, 0.019619690650184554},
+    {-0.5454214713888396, -0.09501250983763744, 0.020355382563368964},
+    {-0.5454214713888396, 0.09501250983763744, 0.020355382563368964},
+    {-0.5454214713888396, 0.2816035507792589, 0.019619690650184554},
+    {-0.5454214713888396, 0.45801677765722737, 0.018174898761753232},
+    {-0.5454214713888396, 0.6178762444026438, 0.016073231830673246},
+    {-0.5454214713888396, 0.755404408355003, 0.013390668851854498},
+    {-0.5454214713888396, 0.8656312023878318, 0.010224236833047027},
+    {-0.5454214713888396, 0.9445750230732326, 0.006688784441734817},
+    {-0.5454214713888396, 0.9894009349916499, 0.0029173761833493003},
+    {-0.4337935076260451, -0.9894009349916499, 0.003136262963656326},
+    {-0.4337935076260451, -0.9445750230732326, 0.007190634871232124},
+    {-0.4337935076260451, -0.8656312023878318, 0.010991347462884582},
+    {-0.4337935076260451, -0.755404408355003, 0.014395352583719006},
+    {-0.4337935076260451, -0.6178762444026438, 0.01727918462641636},
+    {-0.4337935076260451, -0.45801677765722737, 0.01953853677836276},
+    {-0.4337935076260451, -0.2816035507792589, 0.021091729443655626},
+    {-0.4337935076260451, -0.09501250983763744, 0.02188261932379882},
+    {-0.4337935076260451, 0.09501250983763744, 0.02188261932379882},
+    {-0.4337935076260451, 0.2816035507792589, 0.021091729443655626},
+    {-0.4337935076260451, 0.45801677765722737, 0.01953853677836276},
+    {-0.4337935076260451, 0.6178762444026438, 0.01727918462641636},
+    {-0.4337935076260451, 0.755404408355003, 0.014395352583719006},
+    {-0.4337935076260451, 0.8656312023878318, 0.010991347462884582},
+    {-0.4337935076260451, 0.9445750230732326, 0.007190634871232124},
+    {-0.4337935076260451, 0.9894009349916499, 0.003136262963656326},
+    {-0.3150426796961634, -0.9894009349916499, 0.003303652577781107},
+    {-0.3150426796961634, -0.9445750230732326, 0.007574415699037619},
+    {-0.3150426796961634, -0.8656312023878318, 0.011577981119514802},
+    {-0.3150426796961634, -0.755404408355003, 0.015163665873166421},
+    {-0.3150426796961634, -0.6178762444026438, 0.018201414707415278},
+    {-0.3150426796961634, -0.45801677765722737, 0.020581353713611104},
+    {-0.3150426796961634, -0.2816035507792589, 0.022217443866747823},
+    {-0.3150426796961634, -0.09501250983763744, 0.023050545370529238},
+    {-0.3150426796961634, 0.09501250983763744, 0.023050545370529238},
+    {-0.3150426796961634, 0.2816035507792589, 0.022217443866747823},
+    {-0.3150426796961634, 0.45801677765722737, 0.020581353713611104},
+    {-0.3150426796961634, 0.6178762444026438, 0.018201414707415278},
+    {-0.3150426796961634, 0.755404408355003, 0.015163665873166421},
+    {-0.3150426796961634, 0.8656312023878318, 0.011577981119514802},
+    {-0.3150426796961634, 0.9445750230732326, 0.007574415699037619},
+    {-0.3150426796961634, 0.9894009349916499, 0.003303652577781107},
+    {-0.1911188674736163, -0.9894009349916499, 0.003416796425935633},
+    {-0.1911188674736163, -0.9445750230732326, 0.007833825101065835},
+    {-0.1911188674736163, -0.8656312023878318, 0.011974505059874836},
+    {-0.1911188674736163, -0.755404408355003, 0.01568299272991836},
+    {-0.1911188674736163, -0.6178762444026438, 0.01882477871236659},
+    {-0.1911188674736163, -0.45801677765722737, 0.021286226125150045},
+    {-0.1911188674736163, -0.2816035507792589, 0.02297834926949734},
+    {-0.1911188674736163, -0.09501250983763744, 0.023839982923019653},
+    {-0.1911188674736163, 0.09501250983763744, 0.023839982923019653},
+    {-0.1911188674736163, 0.2816035507792589, 0.02297834926949734},
+    {-0.1911188674736163, 0.45801677765722737, 0.021286226125150045},
+    {-0.1911188674736163, 0.6178762444026438, 0.01882477871236659},
+    {-0.1911188674736163, 0.755404408355003, 0.01568299272991836},
+    {-0.1911188674736163, 0.8656312023878318, 0.011974505059874836},
+    {-0.1911188674736163, 0.9445750230732326, 0.007833825101065835},
+    {-0.1911188674736163, 0.9894009349916499, 0.003416796425935633},
+    {-0.06405689286260563, -0.9894009349916499, 0.0034738366563657544},
+    {-0.06405689286260563, -0.9445750230732326, 0.007964603506686445},
+    {-0.06405689286260563, -0.8656312023878318, 0.01217440825654096},
+    {-0.06405689286260563, -0.755404408355003, 0.015944805670355253},
+    {-0.06405689286260563, -0.6178762444026438, 0.019139040840305745},
+    {-0.06405689286260563, -0.45801677765722737, 0.021641579822534503},
+    {-0.06405689286260563, -0.2816035507792589, 0.023361951385001495},
+    {-0.06405689286260563, -0.09501250983763744, 0.024237969208962},
+    {-0.06405689286260563, 0.09501250983763744, 0.024237969208962},
+    {-0.06405689286260563, 0.2816035507792589, 0.023361951385001495},
+    {-0.06405689286260563, 0.45801677765722737, 0.021641579822534503},
+    {-0.06405689286260563, 0.6178762444026438, 0.019139040840305745},
+    {-0.06405689286260563, 0.755404408355003, 0.015944805670355253},
+    {-0.06405689286260563, 0.8656312023878318, 0.01217440825654096},
+    {-0.06405689286260563, 0.9445750230732326, 0.007964603506686445},
+    {-0.06405689286260563, 0.9894009349916499, 0.0034738366563657544},
+    {0.06405689286260563, -0.9894009349916499, 0.0034738366563657544},
+    {0.06405689286260563, -0.9445750230732326, 0.007964603506686445},
+    {0.06405689286260563, -0.8656312023878318, 0.01217440825654096},
+    {0.06405689286260563, -0.755404408355003, 0.015944805670355253},
+    {0.06405689286260563, -0.6178762444026438, 0.019139040840305745},
+    {0.06405689286260563, -0.45801677765722737, 0.021641579822534503},
+    {0.06405689286260563, -0.2816035507792589, 0.023361951385001495},
+    {0.06405689286260563, -0.09501250983763744, 0.024237969208962},
+    {0.06405689286260563, 0.09501250983763744, 0.024237969208962},
+    {0.06405689286260563, 0.2816035507792589, 0.023361951385001495},
+    {0.06405689286260563, 0.45801677765722737, 0.021641579822534503},
+    {0.06405689286260563, 0.6178762444026438, 0.019139040840305745},
+    {0.06405689286260563, 0.755404408355003, 0.015944805670355253},
+    {0.06405689286260563, 0.8656312023878318, 0.01217440825654096},
+    {0.06405689286260563, 0.9445750230732326, 0.007964603506686445},
+    {0.06405689286260563, 0.9894009349916499, 0.0034738366563657544},
+    {0.1911188674736163, -0.9894009349916499, 0.003416796425935633},
+    {0.1911188674736163, -0.9445750230732326, 0.007833825101065835},
+    {0.1911188674736163, -0.8656312023878318, 0.011974505059874836},
+    {0.1911188674736163, -0.755404408355003, 0.01568299272991836},
+    {0.1911188674736163, -0.6178762444026438, 0.01882477871236659},
+    {0.1911188674736163, -0.45801677765722737, 0.021286226125150045},
+    {0.1911188674736163, -0.2816035507792589, 0.02297834926949734},
+    {0.1911188674736163, -0.09501250983763744, 0.023839982923019653},
+    {0.1911188674736163, 0.09501250983763744, 0.023839982923019653},
+    {0.1911188674736163, 0.2816035507792589, 0.02297834926949734},
+    {0.1911188674736163, 0.45801677765722737, 0.021286226125150045},
+    {0.1911188674736163, 0.6178762444026438, 0.01882477871236659},
+    {0.1911188674736163, 0.755404408355003, 0.01568299272991836},
+    {0.1911188674736163, 0.8656312023878318, 0.011974505059874836},
+    {0.1911188674736163, 0.9445750230732326, 0.007833825101065835},
+    {0.1911188674736163, 0.9894009349916499, 0.003416796425935633},
+    {0.3150426796961634, -0.9894009349916499, 0.003303652577781107},
+    {0.3150426796961634, -0.9445750230732326, 0.007574415699037619},
+    {0.3150426796961634, -0.8656312023878318, 0.011577981119514802},
+    {0.3150426796961634, -0.755404408355003, 0.015163665873166421},
+    {0.3150426796961634, -0.6178762444026438, 0.018201414707415278},
+    {0.3150426796961634, -0.45801677765722737, 0.020581353713611104},
+    {0.3150426796961634, -0.2816035507792589, 0.022217443866747823},
+    {0.3150426796961634, -0.09501250983763744, 0.023050545370529238},
+    {0.3150426796961634, 0.09501250983763744, 0.023050545370529238},
+    {0.3150426796961634, 0.2816035507792589, 0.022217443866747823},
+    {0.3150426796961634, 0.45801677765722737, 0.020581353713611104},
+    {0.3150426796961634, 0.6178762444026438, 0.018201414707415278},
+    {0.3150426796961634, 0.755404408355003, 0.015163665873166421},
+    {0.3150426796961634, 0.8656312023878318, 0.011577981119514802},
+    {0.3150426796961634, 0.9445750230732326, 0.007574415699037619},
+    {0.3150426796961634, 0.9894009349916499, 0.003303652577781107},
+    {0.4337935076260451, -0.9894009349916499, 0.003136262963656326},
+    {0.4337935076260451, -0.9445750230732326, 0.007190634871232124},
+    {0.4337935076260451, -0.8656312023878318, 0.010991347462884582},
+    {0.4337935076260451, -0.755404408355003, 0.014395352583719006},
+    {0.4337935076260451, -0.6178762444026438, 0.01727918462641636},
+    {0.4337935076260451, -0.45801677765722737, 0.01953853677836276},
+    {0.4337935076260451, -0.2816035507792589, 0.021091729443655626},
+    {0.4337935076260451, -0.09501250983763744, 0.02188261932379882},
+    {0.4337935076260451, 0.09501250983763744, 0.02188261932379882},
+    {0.4337935076260451, 0.2816035507792589, 0.021091729443655626},
+    {0.4337935076260451, 0.45801677765722737, 0.01953853677836276},
+    {0.4337935076260451, 0.6178762444026438, 0.01727918462641636},
+    {0.4337935076260451, 0.755404408355003, 0.014395352583719006},
+    {0.4337935076260451, 0.8656312023878318, 0.010991347462884582},
+    {0.4337935076260451, 0.9445750230732326, 0.007190634871232124},
+    {0.4337935076260451, 0.9894009349916499, 0.003136262963656326},
+    {0.5454214713888396, -0.9894009349916499, 0.0029173761833493003},
+    {0.5454214713888396, -0.9445750230732326, 0.006688784441734817},
+    {0.5454214713888396, -0.8656312023878318, 0.010224236833047027},
+    {0.5454214713888396, -0.755404408355003, 0.013390668851854498},
+    {0.5454214713888396, -0.6178762444026438, 0.016073231830673246},
+    {0.5454214713888396, -0.45801677765722737, 0.018174898761753232},
+    {0.5454214713888396, -0.2816035507792589, 0.019619690650184554},
+    {0.5454214713888396, -0.09501250983763744, 0.020355382563368964},
+    {0.5454214713888396, 0.09501250983763744, 0.020355382563368964},
+    {0.5454214713888396, 0.2816035507792589, 0.019619690650184554},
+    {0.5454214713888396, 0.45801677765722737, 0.018174898761753232},
+    {0.5454214713888396, 0.6178762444026438, 0.016073231830673246},
+    {0.5454214713888396, 0.755404408355003, 0.013390668851854498},
+    {0.5454214713888396, 0.8656312023878318, 0.010224236833047027},
+    {0.5454214713888396, 0.9445750230732326, 0.006688784441734817},
+    {0.5454214713888396, 0.9894009349916499, 0.0029173761833493003},
+    {0.6480936519369755, -0.9894009349916499, 0.002650586489087096},
+    {0.6480936519369755, -0.9445750230732326, 0.006077105095621994},
+    {0.6480936519369755, -0.8656312023878318, 0.00928924564667852},
+    {0.6480936519369755, -0.755404408355003, 0.012166112187087571},
+    {0.6480936519369755, -0.6178762444026438, 0.014603358788456316},
+    {0.6480936519369755, -0.45801677765722737, 0.016512831417963548},
+    {0.6480936519369755, -0.2816035507792589, 0.01782549924629351},
+    {0.6480936519369755, -0.09501250983763744, 0.018493913232925333},
+    {0.6480936519369755, 0.09501250983763744, 0.018493913232925333},
+    {0.6480936519369755, 0.2816035507792589, 0.01782549924629351},
+    {0.6480936519369755, 0.45801677765722737, 0.016512831417963548},
+    {0.6480936519369755, 0.6178762444026438, 0.014603358788456316},
+    {0.6480936519369755, 0.755404408355003, 0.012166112187087571},
+    {0.6480936519369755, 0.8656312023878318, 0.00928924564667852},
+    {0.6480936519369755, 0.9445750230732326, 0.006077105095621994},
+    {0.6480936519369755, 0.9894009349916499, 0.002650586489087096},
+    {0.7401241915785544, -0.9894009349916499, 0.0023402748626888906},
+    {0.7401241915785544, -0.9445750230732326, 0.005365641284205382},
+    {0.7401241915785544, -0.8656312023878318, 0.008201727493054317},
+    {0.7401241915785544, -0.755404408355003, 0.010741791164075627},
+    {0.7401241915785544, -0.6178762444026438, 0.012893702440633025},
+    {0.7401241915785544, -0.45801677765722737, 0.014579627730838256},
+    {0.7401241915785544, -0.2816035507792589, 0.015738617839008272},
+    {0.7401241915785544, -0.09501250983763744, 0.016328778717449508},
+    {0.7401241915785544, 0.09501250983763744, 0.016328778717449508},
+    {0.7401241915785544, 0.2816035507792589, 0.015738617839008272},
+    {0.7401241915785544, 0.45801677765722737, 0.014579627730838256},
+    {0.7401241915785544, 0.6178762444026438, 0.012893702440633025},
+    {0.7401241915785544, 0.755404408355003, 0.010741791164075627},
+    {0.7401241915785544, 0.8656312023878318, 0.008201727493054317},
+    {0.7401241915785544, 0.9445750230732326, 0.005365641284205382},
+    {0.7401241915785544, 0.9894009349916499, 0.0023402748626888906},
+    {0.820001985973903, -0.9894009349916499, 0.001991537359509334},
+    {0.820001985973903, -0.9445750230732326, 0.00456607693634028},
+    {0.820001985973903, -0.8656312023878318, 0.006979542008226025},
+    {0.820001985973903, -0.755404408355003, 0.009141096523476076},
+    {0.820001985973903, -0.6178762444026438, 0.010972339412907223},
+    {0.820001985973903, -0.45801677765722737, 0.0124070355053686},
+    {0.820001985973903, -0.2816035507792589, 0.01339331798719227},
+    {0.820001985973903, -0.09501250983763744, 0.013895535678060497},
+    {0.820001985973903, 0.09501250983763744, 0.013895535678060497},
+    {0.820001985973903, 0.2816035507792589, 0.01339331798719227},
+    {0.820001985973903, 0.45801677765722737, 0.0124070355053686},
+    {0.820001985973903, 0.6178762444026438, 0.010972339412907223},
+    {0.820001985973903, 0.755404408355003, 0.009141096523476076},
+    {0.820001985973903, 0.8656312023878318, 0.006979542008226025},
+    {0.820001985973903, 0.9445750230732326, 0.00456607693634028},
+    {0.820001985973903, 0.9894009349916499, 0.001991537359509334},
+    {0.8864155270044011, -0.9894009349916499, 0.0016101024200908508},
+    {0.8864155270044011, -0.9445750230732326, 0.0036915458755610885},
+    {0.8864155270044011, -0.8656312023878318, 0.005642765085430881},
+    {0.8864155270044011, -0.755404408355003, 0.007390321634919805},
+    {0.8864155270044011, -0.6178762444026438, 0.008870830445848507},
+    {0.8864155270044011, -0.45801677765722737, 0.010030742229344287},
+    {0.8864155270044011, -0.2816035507792589, 0.010828124112890148},
+    {0.8864155270044011, -0.09501250983763744, 0.011234153111351215},
+    {0.8864155270044011, 0.09501250983763744, 0.011234153111351215},
+    {0.8864155270044011, 0.2816035507792589, 0.010828124112890148},
+    {0.8864155270044011, 0.45801677765722737, 0.010030742229344287},
+    {0.8864155270044011, 0.6178762444026438, 0.008870830445848507},
+    {0.8864155270044011, 0.755404408355003, 0.007390321634919805},
+    {0.8864155270044011, 0.8656312023878318, 0.005642765085430881},
+    {0.8864155270044011, 0.9445750230732326, 0.0036915458755610885},
+    {0.8864155270044011, 0.9894009349916499, 0.0016101024200908508},
+    {0.9382745520027328, -0.9894009349916499, 0.0012022413603464165},
+    {0.9382745520027328, -0.9445750230732326, 0.0027564265973622614},
+    {0.9382745520027328, -0.8656312023878318, 0.004213375178978302},
+    {0.9382745520027328, -0.755404408355003, 0.005518251649644873},
+    {0.9382745520027328, -0.6178762444026438, 0.006623727242157394},
+    {0.9382745520027328, -0.45801677765722737, 0.007489817438079912},
+    {0.9382745520027328, -0.2816035507792589, 0.00808521153750352},
+    {0.9382745520027328, -0.09501250983763744, 0.008388387813347128},
+    {0.9382745520027328, 0.09501250983763744, 0.008388387813347128},
+    {0.9382745520027328, 0.2816035507792589, 0.00808521153750352},
+    {0.9382745520027328, 0.45801677765722737, 0.007489817438079912},
+    {0.9382745520027328, 0.6178762444026438, 0.006623727242157394},
+    {0.9382745520027328, 0.755404408355003, 0.005518251649644873},
+    {0.9382745520027328, 0.8656312023878318, 0.004213375178978302},
+    {0.9382745520027328, 0.9445750230732326, 0.0027564265973622614},
+    {0.9382745520027328, 0.9894009349916499, 0.0012022413603464165},
+    {0.9747285559713095, -0.9894009349916499, 0.0007746973717081036},
+    {0.9747285559713095, -0.9445750230732326, 0.001776179485014188},
+    {0.9747285559713095, -0.8656312023878318, 0.002715004478164126},
+    {0.9747285559713095, -0.755404408355003, 0.0035558376133158396},
+    {0.9747285559713095, -0.6178762444026438, 0.004268181294255365},
+    {0.9747285559713095, -0.45801677765722737, 0.004826270393976572},
+    {0.9747285559713095, -0.2816035507792589, 0.005209928999617187},
+    {0.9747285559713095, -0.09501250983763744, 0.005405288992882282},
+    {0.9747285559713095, 0.09501250983763744, 0.005405288992882282},
+    {0.9747285559713095, 0.2816035507792589, 0.005209928999617187},
+    {0.9747285559713095, 0.45801677765722737, 0.004826270393976572},
+    {0.9747285559713095, 0.6178762444026438, 0.004268181294255365},
+    {0.9747285559713095, 0.755404408355003, 0.0035558376133158396},
+    {0.9747285559713095, 0.8656312023878318, 0.002715004478164126},
+    {0.9747285559713095, 0.9445750230732326, 0.001776179485014188},
+    {0.9747285559713095, 0.9894009349916499, 0.0007746973717081036},
+    {0.9951872199970213, -0.9894009349916499, 0.00033509474123528254},
+    {0.9951872199970213, -0.9445750230732326, 0.0007682850447858579},
+    {0.9951872199970213, -0.8656312023878318, 0.00117437306009841},
+    {0.9951872199970213, -0.755404408355003, 0.0015380747740005426},
+    {0.9951872199970213, -0.6178762444026438, 0.0018461984751416886},
+    {0.9951872199970213, -0.45801677765722737, 0.002087599478019718},
+    {0.9951872199970213, -0.2816035507792589, 0.002253550707331842},
+    {0.9951872199970213, -0.09501250983763744, 0.002338053519373858},
+    {0.9951872199970213, 0.09501250983763744, 0.002338053519373858},
+    {0.9951872199970213, 0.2816035507792589, 0.002253550707331842},
+    {0.9951872199970213, 0.45801677765722737, 0.002087599478019718},
+    {0.9951872199970213, 0.6178762444026438, 0.0018461984751416886},
+    {0.9951872199970213, 0.755404408355003, 0.0015380747740005426},
+    {0.9951872199970213, 0.8656312023878318, 0.00117437306009841},
+    {0.9951872199970213, 0.9445750230732326, 0.0007682850447858579},
+    {0.9951872199970213, 0.9894009349916499, 0.00033509474123528254}
 };
 
 int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double *sigma_y,
@@ -4118,9 +4037,9 @@ int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double 
 {
     size_t i, j, i0, len;
     int rc;
-    double t_[576], u_[576];
-    double p_[7][576];
-    double o_[3][576];
+    double t_[384], u_[384];
+    double p_[7][384];
+    double o_[3][384];
     if (err) {
         err->code = BRUSHSYM_OK;
         err->index = 0;
@@ -4146,12 +4065,12 @@ int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double 
         }
     }
     /* the sums over the nodes, point by point */
-    for (j = 0; j < 576; ++j) {
+    for (j = 0; j < 384; ++j) {
         t_[j] = brushsym_exact_forces_ellipse_nodes_[j][0];
         u_[j] = brushsym_exact_forces_ellipse_nodes_[j][1];
     }
     for (i = 0; i < n; ++i) {
-        for (j = 0; j < 576; ++j) {
+        for (j = 0; j < 384; ++j) {
             p_[0][j] = sigma_x[i];
             p_[1][j] = sigma_y[i];
             p_[2][j] = phi[i];
@@ -4160,7 +4079,7 @@ int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double 
             p_[5][j] = a[i];
             p_[6][j] = b[i];
         }
-        rc = brushsym_exact_forces_ellipse_density(576, t_, u_, p_[0], p_[1], p_[2], p_[3], p_[4],
+        rc = brushsym_exact_forces_ellipse_density(384, t_, u_, p_[0], p_[1], p_[2], p_[3], p_[4],
                                                    p_[5], p_[6], o_[0], o_[1], o_[2], err);
         if (rc) {
             if (err)
@@ -4170,7 +4089,7 @@ int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double 
         Fx[i] = 0.0;
         Fy[i] = 0.0;
         Mz[i] = 0.0;
-        for (j = 0; j < 576; ++j) {
+        for (j = 0; j < 384; ++j) {
             Fx[i] += brushsym_exact_forces_ellipse_nodes_[j][2] * o_[0][j];
             Fy[i] += brushsym_exact_forces_ellipse_nodes_[j][2] * o_[1][j];
             Mz[i] += brushsym_exact_forces_ellipse_nodes_[j][2] * o_[2][j];
@@ -4192,583 +4111,391 @@ int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double 
 /* exact_forces_rectangle: Gauss-Legendre quadrature of exact_forces_rectangle_density */
 /* ------------------------------------------------------------------------ */
 
-static const double brushsym_exact_forces_rectangle_nodes_[576][3] = {
-    {-0.9951872199970213, -0.9951872199970213, 0.0001523059529760921},
-    {-0.9951872199970213, -0.9747285559713095, 0.00035211242358241206},
-    {-0.9951872199970213, -0.9382745520027328, 0.0005464380474006513},
-    {-0.9951872199970213, -0.8864155270044011, 0.0007318174632554599},
-    {-0.9951872199970213, -0.820001985973903, 0.0009051857821146315},
-    {-0.9951872199970213, -0.7401241915785544, 0.001063692589963852},
-    {-0.9951872199970213, -0.6480936519369755, 0.0012047342183818734},
-    {-0.9951872199970213, -0.5454214713888396, 0.0013259944281930293},
-    {-0.9951872199970213, -0.4337935076260451, 0.001425481992652068},
-    {-0.9951872199970213, -0.3150426796961634, 0.001501563266275143},
-    {-0.9951872199970213, -0.1911188674736163, 0.0015529889662220656},
-    {-0.9951872199970213, -0.06405689286260563, 0.0015789146689699214},
-    {-0.9951872199970213, 0.06405689286260563, 0.0015789146689699214},
-    {-0.9951872199970213, 0.1911188674736163, 0.0015529889662220656},
-    {-0.9951872199970213, 0.3150426796961634, 0.001501563266275143},
-    {-0.9951872199970213, 0.4337935076260451, 0.001425481992652068},
-    {-0.9951872199970213, 0.5454214713888396, 0.0013259944281930293},
-    {-0.9951872199970213, 0.6480936519369755, 0.0012047342183818734},
-    {-0.9951872199970213, 0.7401241915785544, 0.001063692589963852},
-    {-0.9951872199970213, 0.820001985973903, 0.0009051857821146315},
-    {-0.9951872199970213, 0.8864155270044011, 0.0007318174632554599},
-    {-0.9951872199970213, 0.9382745520027328, 0.0005464380474006513},
-    {-0.9951872199970213, 0.9747285559713095, 0.00035211242358241206},
-    {-0.9951872199970213, 0.9951872199970213, 0.0001523059529760921},
-    {-0.9747285559713095, -0.9951872199970213, 0.00035211242358241206},
-    {-0.9747285559713095, -0.9747285559713095, 0.0008140401370952451},
-    {-0.9747285559713095, -0.9382745520027328, 0.0012632968143936375},
-    {-0.9747285559713095, -0.8864155270044011, 0.0016918709713681502},
-    {-0.9747285559713095, -0.820001985973903, 0.002092676965704391},
-    {-0.9747285559713095, -0.7401241915785544, 0.0024591249946587274},
-    {-0.9747285559713095, -0.6480936519369755, 0.002785195700615146},
-    {-0.9747285559713095, -0.5454214713888396, 0.003065534226630739},
-    {-0.9747285559713095, -0.4337935076260451, 0.003295537104085453},
-    {-0.9747285559713095, -0.3150426796961634, 0.003471427547769311},
-    {-0.9747285559713095, -0.1911188674736163, 0.0035903173711078333},
-    {-0.9747285559713095, -0.06405689286260563, 0.003650254371922618},
-    {-0.9747285559713095, 0.06405689286260563, 0.003650254371922618},
-    {-0.9747285559713095, 0.1911188674736163, 0.0035903173711078333},
-    {-0.9747285559713095, 0.3150426796961634, 0.003471427547769311},
-    {-0.9747285559713095, 0.4337935076260451, 0.003295537104085453},
-    {-0.9747285559713095, 0.5454214713888396, 0.003065534226630739},
-    {-0.9747285559713095, 0.6480936519369755, 0.002785195700615146},
-    {-0.9747285559713095, 0.7401241915785544, 0.0024591249946587274},
-    {-0.9747285559713095, 0.820001985973903, 0.002092676965704391},
-    {-0.9747285559713095, 0.8864155270044011, 0.0016918709713681502},
-    {-0.9747285559713095, 0.9382745520027328, 0.0012632968143936375},
-    {-0.9747285559713095, 0.9747285559713095, 0.0008140401370952451},
-    {-0.9747285559713095, 0.9951872199970213, 0.00035211242358241206},
-    {-0.9382745520027328, -0.9951872199970213, 0.0005464380474006513},
-    {-0.9382745520027328, -0.9747285559713095, 0.0012632968143936375},
-    {-0.9382745520027328, -0.9382745520027328, 0.001960491588230354},
-    {-0.9382745520027328, -0.8864155270044011, 0.0026255894655528252},
-    {-0.9382745520027328, -0.820001985973903, 0.0032475943431521273},
-    {-0.9382745520027328, -0.7401241915785544, 0.003816279603894591},
-    {-0.9382745520027328, -0.6480936519369755, 0.004322303895978892},
-    {-0.9382745520027328, -0.5454214713888396, 0.004757357096341995},
-    {-0.9382745520027328, -0.4337935076260451, 0.005114295150314037},
-    {-0.9382745520027328, -0.3150426796961634, 0.005387256920947348},
-    {-0.9382745520027328, -0.1911188674736163, 0.005571760274336425},
-    {-0.9382745520027328, -0.06405689286260563, 0.005664775616876922},
-    {-0.9382745520027328, 0.06405689286260563, 0.005664775616876922},
-    {-0.9382745520027328, 0.1911188674736163, 0.005571760274336425},
-    {-0.9382745520027328, 0.3150426796961634, 0.005387256920947348},
-    {-0.9382745520027328, 0.4337935076260451, 0.005114295150314037},
-    {-0.9382745520027328, 0.5454214713888396, 0.004757357096341995},
-    {-0.9382745520027328, 0.6480936519369755, 0.004322303895978892},
-    {-0.9382745520027328, 0.7401241915785544, 0.003816279603894591},
-    {-0.9382745520027328, 0.820001985973903, 0.0032475943431521273},
-    {-0.9382745520027328, 0.8864155270044011, 0.0026255894655528252},
-    {-0.9382745520027328, 0.9382745520027328, 0.001960491588230354},
-    {-0.9382745520027328, 0.9747285559713095, 0.0012632968143936375},
-    {-0.9382745520027328, 0.9951872199970213, 0.0005464380474006513},
-    {-0.8864155270044011, -0.9951872199970213, 0.0007318174632554599},
-    {-0.8864155270044011, -0.9747285559713095, 0.0016918709713681502},
-    {-0.8864155270044011, -0.9382745520027328, 0.0026255894655528252},
-    {-0.8864155270044011, -0.8864155270044011, 0.0035163221729732665},
-    {-0.8864155270044011, -0.820001985973903, 0.0043493425562034504},
-    {-0.8864155270044011, -0.7401241915785544, 0.005110954612477744},
-    {-0.8864155270044011, -0.6480936519369755, 0.005788647931126279},
-    {-0.8864155270044011, -0.5454214713888396, 0.006371293175148715},
-    {-0.8864155270044011, -0.4337935076260451, 0.006849322665298101},
-    {-0.8864155270044011, -0.3150426796961634, 0.007214886870610702},
-    {-0.8864155270044011, -0.1911188674736163, 0.007461983090724967},
-    {-0.8864155270044011, -0.06405689286260563, 0.007586553940697122},
-    {-0.8864155270044011, 0.06405689286260563, 0.007586553940697122},
-    {-0.8864155270044011, 0.1911188674736163, 0.007461983090724967},
-    {-0.8864155270044011, 0.3150426796961634, 0.007214886870610702},
-    {-0.8864155270044011, 0.4337935076260451, 0.006849322665298101},
-    {-0.8864155270044011, 0.5454214713888396, 0.006371293175148715},
-    {-0.8864155270044011, 0.6480936519369755, 0.005788647931126279},
-    {-0.8864155270044011, 0.7401241915785544, 0.005110954612477744},
-    {-0.8864155270044011, 0.820001985973903, 0.0043493425562034504},
-    {-0.8864155270044011, 0.8864155270044011, 0.0035163221729732665},
-    {-0.8864155270044011, 0.9382745520027328, 0.0026255894655528252},
-    {-0.8864155270044011, 0.9747285559713095, 0.0016918709713681502},
-    {-0.8864155270044011, 0.9951872199970213, 0.0007318174632554599},
-    {-0.820001985973903, -0.9951872199970213, 0.0009051857821146315},
-    {-0.820001985973903, -0.9747285559713095, 0.002092676965704391},
-    {-0.820001985973903, -0.9382745520027328, 0.0032475943431521273},
-    {-0.820001985973903, -0.8864155270044011, 0.0043493425562034504},
-    {-0.820001985973903, -0.820001985973903, 0.005379706335385949},
-    {-0.820001985973903, -0.7401241915785544, 0.006321745080621419},
-    {-0.820001985973903, -0.6480936519369755, 0.007159984651929105},
-    {-0.820001985973903, -0.5454214713888396, 0.007880659160787765},
-    {-0.820001985973903, -0.4337935076260451, 0.008471934334776996},
-    {-0.820001985973903, -0.3150426796961634, 0.008924101080876481},
-    {-0.820001985973903, -0.1911188674736163, 0.009229734652760271},
-    {-0.820001985973903, -0.06405689286260563, 0.009383816466767718},
-    {-0.820001985973903, 0.06405689286260563, 0.009383816466767718},
-    {-0.820001985973903, 0.1911188674736163, 0.009229734652760271},
-    {-0.820001985973903, 0.3150426796961634, 0.008924101080876481},
-    {-0.820001985973903, 0.4337935076260451, 0.008471934334776996},
-    {-0.820001985973903, 0.5454214713888396, 0.007880659160787765},
-    {-0.820001985973903, 0.6480936519369755, 0.007159984651929105},
-    {-0.820001985973903, 0.7401241915785544, 0.006321745080621419},
-    {-0.820001985973903, 0.820001985973903, 0.005379706335385949},
-    {-0.820001985973903, 0.8864155270044011, 0.0043493425562034504},
-    {-0.820001985973903, 0.9382745520027328, 0.0032475943431521273},
-    {-0.820001985973903, 0.9747285559713095, 0.002092676965704391},
-    {-0.820001985973903, 0.9951872199970213, 0.0009051857821146315},
-    {-0.7401241915785544, -0.9951872199970213, 0.001063692589963852},
-    {-0.7401241915785544, -0.9747285559713095, 0.0024591249946587274},
-    {-0.7401241915785544, -0.9382745520027328, 0.003816279603894591},
-    {-0.7401241915785544, -0.8864155270044011, 0.005110954612477744},
-    {-0.7401241915785544, -0.820001985973903, 0.006321745080621419},
-    {-0.7401241915785544, -0.7401241915785544, 0.007428743944904198},
-    {-0.7401241915785544, -0.6480936519369755, 0.008413767393385127},
-    {-0.7401241915785544, -0.5454214713888396, 0.009260638996977898},
-    {-0.7401241915785544, -0.4337935076260451, 0.009955452187406785},
-    {-0.7401241915785544, -0.3150426796961634, 0.010486797715316522},
-    {-0.7401241915785544, -0.1911188674736163, 0.01084595068930325},
-    {-0.7401241915785544, -0.06405689286260563, 0.01102701372304316},
-    {-0.7401241915785544, 0.06405689286260563, 0.01102701372304316},
-    {-0.7401241915785544, 0.1911188674736163, 0.01084595068930325},
-    {-0.7401241915785544, 0.3150426796961634, 0.010486797715316522},
-    {-0.7401241915785544, 0.4337935076260451, 0.009955452187406785},
-    {-0.7401241915785544, 0.5454214713888396, 0.009260638996977898},
-    {-0.7401241915785544, 0.6480936519369755, 0.008413767393385127},
-    {-0.7401241915785544, 0.7401241915785544, 0.007428743944904198},
-    {-0.7401241915785544, 0.820001985973903, 0.006321745080621419},
-    {-0.7401241915785544, 0.8864155270044011, 0.005110954612477744},
-    {-0.7401241915785544, 0.9382745520027328, 0.003816279603894591},
-    {-0.7401241915785544, 0.9747285559713095, 0.0024591249946587274},
-    {-0.7401241915785544, 0.9951872199970213, 0.001063692589963852},
-    {-0.6480936519369755, -0.9951872199970213, 0.0012047342183818734},
-    {-0.6480936519369755, -0.9747285559713095, 0.002785195700615146},
-    {-0.6480936519369755, -0.9382745520027328, 0.004322303895978892},
-    {-0.6480936519369755, -0.8864155270044011, 0.005788647931126279},
-    {-0.6480936519369755, -0.820001985973903, 0.007159984651929105},
-    {-0.6480936519369755, -0.7401241915785544, 0.008413767393385127},
-    {-0.6480936519369755, -0.6480936519369755, 0.00952940123862402},
-    {-0.6480936519369755, -0.5454214713888396, 0.01048856482503089},
-    {-0.6480936519369755, -0.4337935076260451, 0.011275507625789901},
-    {-0.6480936519369755, -0.3150426796961634, 0.011877307568082246},
-    {-0.6480936519369755, -0.1911188674736163, 0.01228408287278765},
-    {-0.6480936519369755, -0.06405689286260563, 0.01248915418238276},
-    {-0.6480936519369755, 0.06405689286260563, 0.01248915418238276},
-    {-0.6480936519369755, 0.1911188674736163, 0.01228408287278765},
-    {-0.6480936519369755, 0.3150426796961634, 0.011877307568082246},
-    {-0.6480936519369755, 0.4337935076260451, 0.011275507625789901},
-    {-0.6480936519369755, 0.5454214713888396, 0.01048856482503089},
-    {-0.6480936519369755, 0.6480936519369755, 0.00952940123862402},
-    {-0.6480936519369755, 0.7401241915785544, 0.008413767393385127},
-    {-0.6480936519369755, 0.820001985973903, 0.007159984651929105},
-    {-0.6480936519369755, 0.8864155270044011, 0.005788647931126279},
-    {-0.6480936519369755, 0.9382745520027328, 0.004322303895978892},
-    {-0.6480936519369755, 0.9747285559713095, 0.002785195700615146},
-    {-0.6480936519369755, 0.9951872199970213, 0.0012047342183818734},
-    {-0.5454214713888396, -0.9951872199970213, 0.0013259944281930293},
-    {-0.5454214713888396, -0.9747285559713095, 0.003065534226630739},
-    {-0.5454214713888396, -0.9382745520027328, 0.004757357096341995},
-    {-0.5454214713888396, -0.8864155270044011, 0.006371293175148715},
-    {-0.5454214713888396, -0.820001985973903, 0.007880659160787765},
-    {-0.5454214713888396, -0.7401241915785544, 0.009260638996977898},
-    {-0.5454214713888396, -0.6480936519369755, 0.01048856482503089},
-    {-0.5454214713888396, -0.5454214713888396, 0.011544271180752587},
-    {-0.5454214713888396, -0.4337935076260451, 0.012410422198289556},
-    {-0.5454214713888396, -0.3150426796961634, 0.013072795158392192},
-    {-0.5454214713888396, -0.1911188674736163, 0.013520513650434654},
-    {-0.5454214713888396, -0.06405689286260563, 0.013746226018985617},
-    {-0.5454214713888396, 0.06405689286260563, 0.013746226018985617},
-    {-0.5454214713888396, 0.1911188674736163, 0.013520513650434654},
-    {-0.5454214713888396, 0.3150426796961634, 0.013072795158392192},
-    {-0.5454214713888396, 0.4337935076260451, 0.012410422198289556},
-    {-0.5454214713888396, 0.5454214713888396, 0.011544271180752587},
-    {-0.5454214713888396, 0.6480936519369755, 0.01048856482503089},
-    {-0.5454214713888396, 0.7401241915785544, 0.009260638996977898},
-    {-0.5454214713888396, 0.820001985973903, 0.007880659160787765},
-    {-0.5454214713888396, 0.8864155270044011, 0.006371293175148715},
-    {-0.5454214713888396, 0.9382745520027328, 0.004757357096341995},
-    {-0.5454214713888396, 0.9747285559713095, 0.003065534226630739},
-    {-0.5454214713888396, 0.9951872199970213, 0.0013259944281930293},
-    {-0.4337935076260451, -0.9951872199970213, 0.001425481992652068},
-    {-0.4337935076260451, -0.9747285559713095, 0.003295537104085453},
-    {-0.4337935076260451, -0.9382745520027328, 0.005114295150314037},
-    {-0.4337935076260451, -0.8864155270044011, 0.006849322665298101},
-    {-0.4337935076260451, -0.820001985973903, 0.008471934334776996},
-    {-0.4337935076260451, -0.7401241915785544, 0.009955452187406785},
-    {-0.4337935076260451, -0.6480936519369755, 0.011275507625789901},
-    {-0.4337935076260451, -0.5454214713888396, 0.012410422198289556},
-    {-0.4337935076260451, -0.4337935076260451, 0.013341559352537447},
-    {-0.4337935076260451, -0.3150426796961634, 0.014053629257938665},
-    {-0.4337935076260451, -0.1911188674736163, 0.014534939461521935},
-    {-0.4337935076260451, -0.06405689286260563, 0.014777586723114656},
-    {-0.4337935076260451, 0.06405689286260563, 0.014777586723114656},
-    {-0.4337935076260451, 0.1911188674736163, 0.014534939461521935},
-    {-0.4337935076260451, 0.3150426796961634, 0.014053629257938665},
-    {-0.4337935076260451, 0.4337935076260451, 0.013341559352537447},
-    {-0.4337935076260451, 0.5454214713888396, 0.012410422198289556},
-    {-0.4337935076260451, 0.6480936519369755, 0.011275507625789901},
-    {-0.4337935076260451, 0.7401241915785544, 0.009955452187406785},
-    {-0.4337935076260451, 0.820001985973903, 0.008471934334776996},
-    {-0.4337935076260451, 0.8864155270044011, 0.006849322665298101},
-    {-0.4337935076260451, 0.9382745520027328, 0.005114295150314037},
-    {-0.4337935076260451, 0.9747285559713095, 0.003295537104085453},
-    {-0.4337935076260451, 0.9951872199970213, 0.001425481992652068},
-    {-0.3150426796961634, -0.9951872199970213, 0.001501563266275143},
-    {-0.3150426796961634, -0.9747285559713095, 0.003471427547769311},
-    {-0.3150426796961634, -0.9382745520027328, 0.005387256920947348},
-    {-0.3150426796961634, -0.8864155270044011, 0.007214886870610702},
-    {-0.3150426796961634, -0.820001985973903, 0.008924101080876481},
-    {-0.3150426796961634, -0.7401241915785544, 0.010486797715316522},
-    {-0.3150426796961634, -0.6480936519369755, 0.011877307568082246},
-    {-0.3150426796961634, -0.5454214713888396, 0.013072795158392192},
-    {-0.3150426796961634, -0.4337935076260451, 0.014053629257938665},
-    {-0.3150426796961634, -0.3150426796961634, 0.014803703982475339},
-    {-0.3150426796961634, -0.1911188674736163, 0.015310702825750413},
-    {-0.3150426796961634, -0.06405689286260563, 0.01556630073336903},
-    {-0.3150426796961634, 0.06405689286260563, 0.01556630073336903},
-    {-0.3150426796961634, 0.1911188674736163, 0.015310702825750413},
-    {-0.3150426796961634, 0.3150426796961634, 0.014803703982475339},
-    {-0.3150426796961634, 0.4337935076260451, 0.014053629257938665},
-    {-0.3150426796961634, 0.5454214713888396, 0.013072795158392192},
-    {-0.3150426796961634, 0.6480936519369755, 0.011877307568082246},
-    {-0.3150426796961634, 0.7401241915785544, 0.010486797715316522},
-    {-0.3150426796961634, 0.820001985973903, 0.008924101080876481},
-    {-0.3150426796961634, 0.8864155270044011, 0.007214886870610702},
-    {-0.3150426796961634, 0.9382745520027328, 0.005387256920947348},
-    {-0.3150426796961634, 0.9747285559713095, 0.003471427547769311},
-    {-0.3150426796961634, 0.9951872199970213, 0.001501563266275143},
-    {-0.1911188674736163, -0.9951872199970213, 0.0015529889662220656},
-    {-0.1911188674736163, -0.9747285559713095, 0.0035903173711078333},
-    {-0.1911188674736163, -0.9382745520027328, 0.005571760274336425},
-    {-0.1911188674736163, -0.8864155270044011, 0.007461983090724967},
-    {-0.1911188674736163, -0.820001985973903, 0.009229734652760271},
-    {-0.1911188674736163, -0.7401241915785544, 0.01084595068930325},
-    {-0.1911188674736163, -0.6480936519369755, 0.01228408287278765},
-    {-0.1911188674736163, -0.5454214713888396, 0.013520513650434654},
-    {-0.1911188674736163, -0.4337935076260451, 0.014534939461521935},
-    {-0.1911188674736163, -0.3150426796961634, 0.015310702825750413},
-    {-0.1911188674736163, -0.1911188674736163, 0.01583506541983992},
-    {-0.1911188674736163, -0.06405689286260563, 0.016099417072038914},
-    {-0.1911188674736163, 0.06405689286260563, 0.016099417072038914},
-    {-0.1911188674736163, 0.1911188674736163, 0.01583506541983992},
-    {-0.1911188674736163, 0.3150426796961634, 0.015310702825750413},
-    {-0.1911188674736163, 0.4337935076260451, 0.014534939461521935},
-    {-0.1911188674736163, 0.5454214713888396, 0.013520513650434654},
-    {-0.1911188674736163, 0.6480936519369755, 0.01228408287278765},
-    {-0.1911188674736163, 0.7401241915785544, 0.01084595068930325},
-    {-0.1911188674736163, 0.820001985973903, 0.009229734652760271},
-    {-0.1911188674736163, 0.8864155270044011, 0.007461983090724967},
-    {-0.1911188674736163, 0.9382745520027328, 0.005571760274336425},
-    {-0.1911188674736163, 0.9747285559713095, 0.0035903173711078333},
-    {-0.1911188674736163, 0.9951872199970213, 0.0015529889662220656},
-    {-0.06405689286260563, -0.9951872199970213, 0.0015789146689699214},
-    {-0.06405689286260563, -0.9747285559713095, 0.003650254371922618},
-    {-0.06405689286260563, -0.9382745520027328, 0.005664775616876922},
-    {-0.06405689286260563, -0.8864155270044011, 0.007586553940697122},
-    {-0.06405689286260563, -0.820001985973903, 0.009383816466767718},
-    {-0.06405689286260563, -0.7401241915785544, 0.01102701372304316},
-    {-0.06405689286260563, -0.6480936519369755, 0.01248915418238276},
-    {-0.06405689286260563, -0.5454214713888396, 0.013746226018985617},
-    {-0.06405689286260563, -0.4337935076260451, 0.014777586723114656},
-    {-0.06405689286260563, -0.3150426796961634, 0.01556630073336903},
-    {-0.06405689286260563, -0.1911188674736163, 0.016099417072038914},
-    {-0.06405689286260563, -0.06405689286260563, 0.016368181828583715},
-    {-0.06405689286260563, 0.06405689286260563, 0.016368181828583715},
-    {-0.06405689286260563, 0.1911188674736163, 0.016099417072038914},
-    {-0.06405689286260563, 0.3150426796961634, 0.01556630073336903},
-    {-0.06405689286260563, 0.4337935076260451, 0.014777586723114656},
-    {-0.06405689286260563, 0.5454214713888396, 0.013746226018985617},
-    {-0.06405689286260563, 0.6480936519369755, 0.01248915418238276},
-    {-0.06405689286260563, 0.7401241915785544, 0.01102701372304316},
-    {-0.06405689286260563, 0.820001985973903, 0.009383816466767718},
-    {-0.06405689286260563, 0.8864155270044011, 0.007586553940697122},
-    {-0.06405689286260563, 0.9382745520027328, 0.005664775616876922},
-    {-0.06405689286260563, 0.9747285559713095, 0.003650254371922618},
-    {-0.06405689286260563, 0.9951872199970213, 0.0015789146689699214},
-    {0.06405689286260563, -0.9951872199970213, 0.0015789146689699214},
-    {0.06405689286260563, -0.9747285559713095, 0.003650254371922618},
-    {0.06405689286260563, -0.9382745520027328, 0.005664775616876922},
-    {0.06405689286260563, -0.8864155270044011, 0.007586553940697122},
-    {0.06405689286260563, -0.820001985973903, 0.009383816466767718},
-    {0.06405689286260563, -0.7401241915785544, 0.01102701372304316},
-    {0.06405689286260563, -0.6480936519369755, 0.01248915418238276},
-    {0.06405689286260563, -0.5454214713888396, 0.013746226018985617},
-    {0.06405689286260563, -0.4337935076260451, 0.014777586723114656},
-    {0.06405689286260563, -0.3150426796961634, 0.01556630073336903},
-    {0.06405689286260563, -0.1911188674736163, 0.016099417072038914},
-    {0.06405689286260563, -0.06405689286260563, 0.016368181828583715},
-    {0.06405689286260563, 0.06405689286260563, 0.016368181828583715},
-    {0.06405689286260563, 0.1911188674736163, 0.016099417072038914},
-    {0.06405689286260563, 0.3150426796961634, 0.01556630073336903},
-    {0.06405689286260563, 0.4337935076260451, 0.014777586723114656},
-    {0.06405689286260563, 0.5454214713888396, 0.013746226018985617},
-    {0.06405689286260563, 0.6480936519369755, 0.01248915418238276},
-    {0.06405689286260563, 0.7401241915785544, 0.01102701372304316},
-    {0.06405689286260563, 0.820001985973903, 0.009383816466767718},
-    {0.06405689286260563, 0.8864155270044011, 0.007586553940697122},
-    {0.06405689286260563, 0.9382745520027328, 0.005664775616876922},
-    {0.06405689286260563, 0.9747285559713095, 0.003650254371922618},
-    {0.06405689286260563, 0.9951872199970213, 0.0015789146689699214},
-    {0.1911188674736163, -0.9951872199970213, 0.0015529889662220656},
-    {0.1911188674736163, -0.9747285559713095, 0.0035903173711078333},
-    {0.1911188674736163, -0.9382745520027328, 0.005571760274336425},
-    {0.1911188674736163, -0.8864155270044011, 0.007461983090724967},
-    {0.1911188674736163, -0.820001985973903, 0.009229734652760271},
-    {0.1911188674736163, -0.7401241915785544, 0.01084595068930325},
-    {0.1911188674736163, -0.6480936519369755, 0.01228408287278765},
-    {0.1911188674736163, -0.5454214713888396, 0.013520513650434654},
-    {0.1911188674736163, -0.4337935076260451, 0.014534939461521935},
-    {0.1911188674736163, -0.3150426796961634, 0.015310702825750413},
-    {0.1911188674736163, -0.1911188674736163, 0.01583506541983992},
-    {0.1911188674736163, -0.06405689286260563, 0.016099417072038914},
-    {0.1911188674736163, 0.06405689286260563, 0.016099417072038914},
-    {0.1911188674736163, 0.1911188674736163, 0.01583506541983992},
-    {0.1911188674736163, 0.3150426796961634, 0.015310702825750413},
-    {0.1911188674736163, 0.4337935076260451, 0.014534939461521935},
-    {0.1911188674736163, 0.5454214713888396, 0.013520513650434654},
-    {0.1911188674736163, 0.6480936519369755, 0.01228408287278765},
-    {0.1911188674736163, 0.7401241915785544, 0.01084595068930325},
-    {0.1911188674736163, 0.820001985973903, 0.009229734652760271},
-    {0.1911188674736163, 0.8864155270044011, 0.007461983090724967},
-    {0.1911188674736163, 0.9382745520027328, 0.005571760274336425},
-    {0.1911188674736163, 0.9747285559713095, 0.0035903173711078333},
-    {0.1911188674736163, 0.9951872199970213, 0.0015529889662220656},
-    {0.3150426796961634, -0.9951872199970213, 0.001501563266275143},
-    {0.3150426796961634, -0.9747285559713095, 0.003471427547769311},
-    {0.3150426796961634, -0.9382745520027328, 0.005387256920947348},
-    {0.3150426796961634, -0.8864155270044011, 0.007214886870610702},
-    {0.3150426796961634, -0.820001985973903, 0.008924101080876481},
-    {0.3150426796961634, -0.7401241915785544, 0.010486797715316522},
-    {0.3150426796961634, -0.6480936519369755, 0.011877307568082246},
-    {0.3150426796961634, -0.5454214713888396, 0.013072795158392192},
-    {0.3150426796961634, -0.4337935076260451, 0.014053629257938665},
-    {0.3150426796961634, -0.3150426796961634, 0.014803703982475339},
-    {0.3150426796961634, -0.1911188674736163, 0.015310702825750413},
-    {0.3150426796961634, -0.06405689286260563, 0.01556630073336903},
-    {0.3150426796961634, 0.06405689286260563, 0.01556630073336903},
-    {0.3150426796961634, 0.1911188674736163, 0.015310702825750413},
-    {0.3150426796961634, 0.3150426796961634, 0.014803703982475339},
-    {0.3150426796961634, 0.4337935076260451, 0.014053629257938665},
-    {0.3150426796961634, 0.5454214713888396, 0.013072795158392192},
-    {0.3150426796961634, 0.6480936519369755, 0.011877307568082246},
-    {0.3150426796961634, 0.7401241915785544, 0.010486797715316522},
-    {0.3150426796961634, 0.820001985973903, 0.008924101080876481},
-    {0.3150426796961634, 0.8864155270044011, 0.007214886870610702},
-    {0.3150426796961634, 0.9382745520027328, 0.005387256920947348},
-    {0.3150426796961634, 0.9747285559713095, 0.003471427547769311},
-    {0.3150426796961634, 0.9951872199970213, 0.001501563266275143},
-    {0.4337935076260451, -0.9951872199970213, 0.001425481992652068},
-    {0.4337935076260451, -0.9747285559713095, 0.003295537104085453},
-    {0.4337935076260451, -0.9382745520027328, 0.005114295150314037},
-    {0.4337935076260451, -0.8864155270044011, 0.006849322665298101},
-    {0.4337935076260451, -0.820001985973903, 0.008471934334776996},
-    {0.4337935076260451, -0.7401241915785544, 0.009955452187406785},
-    {0.4337935076260451, -0.6480936519369755, 0.011275507625789901},
-    {0.4337935076260451, -0.5454214713888396, 0.012410422198289556},
-    {0.4337935076260451, -0.4337935076260451, 0.013341559352537447},
-    {0.4337935076260451, -0.3150426796961634, 0.014053629257938665},
-    {0.4337935076260451, -0.1911188674736163, 0.014534939461521935},
-    {0.4337935076260451, -0.06405689286260563, 0.014777586723114656},
-    {0.4337935076260451, 0.06405689286260563, 0.014777586723114656},
-    {0.4337935076260451, 0.1911188674736163, 0.014534939461521935},
-    {0.4337935076260451, 0.3150426796961634, 0.014053629257938665},
-    {0.4337935076260451, 0.4337935076260451, 0.013341559352537447},
-    {0.4337935076260451, 0.5454214713888396, 0.012410422198289556},
-    {0.4337935076260451, 0.6480936519369755, 0.011275507625789901},
-    {0.4337935076260451, 0.7401241915785544, 0.009955452187406785},
-    {0.4337935076260451, 0.820001985973903, 0.008471934334776996},
-    {0.4337935076260451, 0.8864155270044011, 0.006849322665298101},
-    {0.4337935076260451, 0.9382745520027328, 0.005114295150314037},
-    {0.4337935076260451, 0.9747285559713095, 0.003295537104085453},
-    {0.4337935076260451, 0.9951872199970213, 0.001425481992652068},
-    {0.5454214713888396, -0.9951872199970213, 0.0013259944281930293},
-    {0.5454214713888396, -0.9747285559713095, 0.003065534226630739},
-    {0.5454214713888396, -0.9382745520027328, 0.004757357096341995},
-    {0.5454214713888396, -0.8864155270044011, 0.006371293175148715},
-    {0.5454214713888396, -0.820001985973903, 0.007880659160787765},
-    {0.5454214713888396, -0.7401241915785544, 0.009260638996977898},
-    {0.5454214713888396, -0.6480936519369755, 0.01048856482503089},
-    {0.5454214713888396, -0.5454214713888396, 0.011544271180752587},
-    {0.5454214713888396, -0.4337935076260451, 0.012410422198289556},
-    {0.5454214713888396, -0.3150426796961634, 0.013072795158392192},
-    {0.5454214713888396, -0.1911188674736163, 0.013520513650434654},
-    {0.5454214713888396, -0.06405689286260563, 0.013746226018985617},
-    {0.5454214713888396, 0.06405689286260563, 0.013746226018985617},
-    {0.5454214713888396, 0.1911188674736163, 0.013520513650434654},
-    {0.5454214713888396, 0.3150426796961634, 0.013072795158392192},
-    {0.5454214713888396, 0.4337935076260451, 0.012410422198289556},
-    {0.5454214713888396, 0.5454214713888396, 0.011544271180752587},
-    {0.5454214713888396, 0.6480936519369755, 0.01048856482503089},
-    {0.5454214713888396, 0.7401241915785544, 0.009260638996977898},
-    {0.5454214713888396, 0.820001985973903, 0.007880659160787765},
-    {0.5454214713888396, 0.8864155270044011, 0.006371293175148715},
-    {0.5454214713888396, 0.9382745520027328, 0.004757357096341995},
-    {0.5454214713888396, 0.9747285559713095, 0.003065534226630739},
-    {0.5454214713888396, 0.9951872199970213, 0.0013259944281930293},
-    {0.6480936519369755, -0.9951872199970213, 0.0012047342183818734},
-    {0.6480936519369755, -0.9747285559713095, 0.002785195700615146},
-    {0.6480936519369755, -0.9382745520027328, 0.004322303895978892},
-    {0.6480936519369755, -0.8864155270044011, 0.005788647931126279},
-    {0.6480936519369755, -0.820001985973903, 0.007159984651929105},
-    {0.6480936519369755, -0.7401241915785544, 0.008413767393385127},
-    {0.6480936519369755, -0.6480936519369755, 0.00952940123862402},
-    {0.6480936519369755, -0.5454214713888396, 0.01048856482503089},
-    {0.6480936519369755, -0.4337935076260451, 0.011275507625789901},
-    {0.6480936519369755, -0.3150426796961634, 0.011877307568082246},
-    {0.6480936519369755, -0.1911188674736163, 0.01228408287278765},
-    {0.6480936519369755, -0.06405689286260563, 0.01248915418238276},
-    {0.6480936519369755, 0.06405689286260563, 0.01248915418238276},
-    {0.6480936519369755, 0.1911188674736163, 0.01228408287278765},
-    {0.6480936519369755, 0.3150426796961634, 0.011877307568082246},
-    {0.6480936519369755, 0.4337935076260451, 0.011275507625789901},
-    {0.6480936519369755, 0.5454214713888396, 0.01048856482503089},
-    {0.6480936519369755, 0.6480936519369755, 0.00952940123862402},
-    {0.6480936519369755, 0.7401241915785544, 0.008413767393385127},
-    {0.6480936519369755, 0.820001985973903, 0.007159984651929105},
-    {0.6480936519369755, 0.8864155270044011, 0.005788647931126279},
-    {0.6480936519369755, 0.9382745520027328, 0.004322303895978892},
-    {0.6480936519369755, 0.9747285559713095, 0.002785195700615146},
-    {0.6480936519369755, 0.9951872199970213, 0.0012047342183818734},
-    {0.7401241915785544, -0.9951872199970213, 0.001063692589963852},
-    {0.7401241915785544, -0.9747285559713095, 0.0024591249946587274},
-    {0.7401241915785544, -0.9382745520027328, 0.003816279603894591},
-    {0.7401241915785544, -0.8864155270044011, 0.005110954612477744},
-    {0.7401241915785544, -0.820001985973903, 0.006321745080621419},
-    {0.7401241915785544, -0.7401241915785544, 0.007428743944904198},
-    {0.7401241915785544, -0.6480936519369755, 0.008413767393385127},
-    {0.7401241915785544, -0.5454214713888396, 0.009260638996977898},
-    {0.7401241915785544, -0.4337935076260451, 0.009955452187406785},
-    {0.7401241915785544, -0.3150426796961634, 0.010486797715316522},
-    {0.7401241915785544, -0.1911188674736163, 0.01084595068930325},
-    {0.7401241915785544, -0.06405689286260563, 0.01102701372304316},
-    {0.7401241915785544, 0.06405689286260563, 0.01102701372304316},
-    {0.7401241915785544, 0.1911188674736163, 0.01084595068930325},
-    {0.7401241915785544, 0.3150426796961634, 0.010486797715316522},
-    {0.7401241915785544, 0.4337935076260451, 0.009955452187406785},
-    {0.7401241915785544, 0.5454214713888396, 0.009260638996977898},
-    {0.7401241915785544, 0.6480936519369755, 0.008413767393385127},
-    {0.7401241915785544, 0.7401241915785544, 0.007428743944904198},
-    {0.7401241915785544, 0.820001985973903, 0.006321745080621419},
-    {0.7401241915785544, 0.8864155270044011, 0.005110954612477744},
-    {0.7401241915785544, 0.9382745520027328, 0.003816279603894591},
-    {0.7401241915785544, 0.9747285559713095, 0.0024591249946587274},
-    {0.7401241915785544, 0.9951872199970213, 0.001063692589963852},
-    {0.820001985973903, -0.9951872199970213, 0.0009051857821146315},
-    {0.820001985973903, -0.9747285559713095, 0.002092676965704391},
-    {0.820001985973903, -0.9382745520027328, 0.0032475943431521273},
-    {0.820001985973903, -0.8864155270044011, 0.0043493425562034504},
-    {0.820001985973903, -0.820001985973903, 0.005379706335385949},
-    {0.820001985973903, -0.7401241915785544, 0.006321745080621419},
-    {0.820001985973903, -0.6480936519369755, 0.007159984651929105},
-    {0.820001985973903, -0.5454214713888396, 0.007880659160787765},
-    {0.820001985973903, -0.4337935076260451, 0.008471934334776996},
-    {0.820001985973903, -0.3150426796961634, 0.008924101080876481},
-    {0.820001985973903, -0.1911188674736163, 0.009229734652760271},
-    {0.820001985973903, -0.06405689286260563, 0.009383816466767718},
-    {0.820001985973903, 0.06405689286260563, 0.009383816466767718},
-    {0.820001985973903, 0.1911188674736163, 0.009229734652760271},
-    {0.820001985973903, 0.3150426796961634, 0.008924101080876481},
-    {0.820001985973903, 0.4337935076260451, 0.008471934334776996},
-    {0.820001985973903, 0.5454214713888396, 0.007880659160787765},
-    {0.820001985973903, 0.6480936519369755, 0.007159984651929105},
-    {0.820001985973903, 0.7401241915785544, 0.006321745080621419},
-    {0.820001985973903, 0.820001985973903, 0.005379706335385949},
-    {0.820001985973903, 0.8864155270044011, 0.0043493425562034504},
-    {0.820001985973903, 0.9382745520027328, 0.0032475943431521273},
-    {0.820001985973903, 0.9747285559713095, 0.002092676965704391},
-    {0.820001985973903, 0.9951872199970213, 0.0009051857821146315},
-    {0.8864155270044011, -0.9951872199970213, 0.0007318174632554599},
-    {0.8864155270044011, -0.9747285559713095, 0.0016918709713681502},
-    {0.8864155270044011, -0.9382745520027328, 0.0026255894655528252},
-    {0.8864155270044011, -0.8864155270044011, 0.0035163221729732665},
-    {0.8864155270044011, -0.820001985973903, 0.0043493425562034504},
-    {0.8864155270044011, -0.7401241915785544, 0.005110954612477744},
-    {0.8864155270044011, -0.6480936519369755, 0.005788647931126279},
-    {0.8864155270044011, -0.5454214713888396, 0.006371293175148715},
-    {0.8864155270044011, -0.4337935076260451, 0.006849322665298101},
-    {0.8864155270044011, -0.3150426796961634, 0.007214886870610702},
-    {0.8864155270044011, -0.1911188674736163, 0.007461983090724967},
-    {0.8864155270044011, -0.06405689286260563, 0.007586553940697122},
-    {0.8864155270044011, 0.06405689286260563, 0.007586553940697122},
-    {0.8864155270044011, 0.1911188674736163, 0.007461983090724967},
-    {0.8864155270044011, 0.3150426796961634, 0.007214886870610702},
-    {0.8864155270044011, 0.4337935076260451, 0.006849322665298101},
-    {0.8864155270044011, 0.5454214713888396, 0.006371293175148715},
-    {0.8864155270044011, 0.6480936519369755, 0.005788647931126279},
-    {0.8864155270044011, 0.7401241915785544, 0.005110954612477744},
-    {0.8864155270044011, 0.820001985973903, 0.0043493425562034504},
-    {0.8864155270044011, 0.8864155270044011, 0.0035163221729732665},
-    {0.8864155270044011, 0.9382745520027328, 0.0026255894655528252},
-    {0.8864155270044011, 0.9747285559713095, 0.0016918709713681502},
-    {0.8864155270044011, 0.9951872199970213, 0.0007318174632554599},
-    {0.9382745520027328, -0.9951872199970213, 0.0005464380474006513},
-    {0.9382745520027328, -0.9747285559713095, 0.0012632968143936375},
-    {0.9382745520027328, -0.9382745520027328, 0.001960491588230354},
-    {0.9382745520027328, -0.8864155270044011, 0.0026255894655528252},
-    {0.9382745520027328, -0.820001985973903, 0.0032475943431521273},
-    {0.9382745520027328, -0.7401241915785544, 0.003816279603894591},
-    {0.9382745520027328, -0.6480936519369755, 0.004322303895978892},
-    {0.9382745520027328, -0.5454214713888396, 0.004757357096341995},
-    {0.9382745520027328, -0.4337935076260451, 0.005114295150314037},
-    {0.9382745520027328, -0.3150426796961634, 0.005387256920947348},
-    {0.9382745520027328, -0.1911188674736163, 0.005571760274336425},
-    {0.9382745520027328, -0.06405689286260563, 0.005664775616876922},
-    {0.9382745520027328, 0.06405689286260563, 0.005664775616876922},
-    {0.9382745520027328, 0.1911188674736163, 0.005571760274336425},
-    {0.9382745520027328, 0.3150426796961634, 0.005387256920947348},
-    {0.9382745520027328, 0.4337935076260451, 0.005114295150314037},
-    {0.9382745520027328, 0.5454214713888396, 0.004757357096341995},
-    {0.9382745520027328, 0.6480936519369755, 0.004322303895978892},
-    {0.9382745520027328, 0.7401241915785544, 0.003816279603894591},
-    {0.9382745520027328, 0.820001985973903, 0.0032475943431521273},
-    {0.9382745520027328, 0.8864155270044011, 0.0026255894655528252},
-    {0.9382745520027328, 0.9382745520027328, 0.001960491588230354},
-    {0.9382745520027328, 0.9747285559713095, 0.0012632968143936375},
-    {0.9382745520027328, 0.9951872199970213, 0.0005464380474006513},
-    {0.9747285559713095, -0.9951872199970213, 0.00035211242358241206},
-    {0.9747285559713095, -0.9747285559713095, 0.0008140401370952451},
-    {0.9747285559713095, -0.9382745520027328, 0.0012632968143936375},
-    {0.9747285559713095, -0.8864155270044011, 0.0016918709713681502},
-    {0.9747285559713095, -0.820001985973903, 0.002092676965704391},
-    {0.9747285559713095, -0.7401241915785544, 0.0024591249946587274},
-    {0.9747285559713095, -0.6480936519369755, 0.002785195700615146},
-    {0.9747285559713095, -0.5454214713888396, 0.003065534226630739},
-    {0.9747285559713095, -0.4337935076260451, 0.003295537104085453},
-    {0.9747285559713095, -0.3150426796961634, 0.003471427547769311},
-    {0.9747285559713095, -0.1911188674736163, 0.0035903173711078333},
-    {0.9747285559713095, -0.06405689286260563, 0.003650254371922618},
-    {0.9747285559713095, 0.06405689286260563, 0.003650254371922618},
-    {0.9747285559713095, 0.1911188674736163, 0.0035903173711078333},
-    {0.9747285559713095, 0.3150426796961634, 0.003471427547769311},
-    {0.9747285559713095, 0.4337935076260451, 0.003295537104085453},
-    {0.9747285559713095, 0.5454214713888396, 0.003065534226630739},
-    {0.9747285559713095, 0.6480936519369755, 0.002785195700615146},
-    {0.9747285559713095, 0.7401241915785544, 0.0024591249946587274},
-    {0.9747285559713095, 0.820001985973903, 0.002092676965704391},
-    {0.9747285559713095, 0.8864155270044011, 0.0016918709713681502},
-    {0.9747285559713095, 0.9382745520027328, 0.0012632968143936375},
-    {0.9747285559713095, 0.9747285559713095, 0.0008140401370952451},
-    {0.9747285559713095, 0.9951872199970213, 0.00035211242358241206},
-    {0.9951872199970213, -0.9951872199970213, 0.0001523059529760921},
-    {0.9951872199970213, -0.9747285559713095, 0.00035211242358241206},
-    {0.9951872199970213, -0.9382745520027328, 0.0005464380474006513},
-    {0.9951872199970213, -0.8864155270044011, 0.0007318174632554599},
-    {0.9951872199970213, -0.820001985973903, 0.0009051857821146315},
-    {0.9951872199970213, -0.7401241915785544, 0.001063692589963852},
-    {0.9951872199970213, -0.6480936519369755, 0.0012047342183818734},
-    {0.9951872199970213, -0.5454214713888396, 0.0013259944281930293},
-    {0.9951872199970213, -0.4337935076260451, 0.001425481992652068},
-    {0.9951872199970213, -0.3150426796961634, 0.001501563266275143},
-    {0.9951872199970213, -0.1911188674736163, 0.0015529889662220656},
-    {0.9951872199970213, -0.06405689286260563, 0.0015789146689699214},
-    {0.9951872199970213, 0.06405689286260563, 0.0015789146689699214},
-    {0.9951872199970213, 0.1911188674736163, 0.0015529889662220656},
-    {0.9951872199970213, 0.3150426796961634, 0.001501563266275143},
-    {0.9951872199970213, 0.4337935076260451, 0.001425481992652068},
-    {0.9951872199970213, 0.5454214713888396, 0.0013259944281930293},
-    {0.9951872199970213, 0.6480936519369755, 0.0012047342183818734},
-    {0.9951872199970213, 0.7401241915785544, 0.001063692589963852},
-    {0.9951872199970213, 0.820001985973903, 0.0009051857821146315},
-    {0.9951872199970213, 0.8864155270044011, 0.0007318174632554599},
-    {0.9951872199970213, 0.9382745520027328, 0.0005464380474006513},
-    {0.9951872199970213, 0.9747285559713095, 0.00035211242358241206},
-    {0.9951872199970213, 0.9951872199970213, 0.0001523059529760921}
+static const double brushsym_exact_forces_rectangle_nodes_[384][3] = {
+    {-0.9951872199970213, -0.9894009349916499, 0.00033509474123528254},
+    {-0.9951872199970213, -0.9445750230732326, 0.0007682850447858579},
+    {-0.9951872199970213, -0.8656312023878318, 0.00117437306009841},
+    {-0.9951872199970213, -0.755404408355003, 0.0015380747740005426},
+    {-0.9951872199970213, -0.6178762444026438, 0.0018461984751416886},
+    {-0.9951872199970213, -0.45801677765722737, 0.002087599478019718},
+    {-0.9951872199970213, -0.2816035507792589, 0.002253550707331842},
+    {-0.9951872199970213, -0.09501250983763744, 0.002338053519373858},
+    {-0.9951872199970213, 0.09501250983763744, 0.002338053519373858},
+    {-0.9951872199970213, 0.2816035507792589, 0.002253550707331842},
+    {-0.9951872199970213, 0.45801677765722737, 0.002087599478019718},
+    {-0.9951872199970213, 0.6178762444026438, 0.0018461984751416886},
+    {-0.9951872199970213, 0.755404408355003, 0.0015380747740005426},
+    {-0.9951872199970213, 0.8656312023878318, 0.00117437306009841},
+    {-0.9951872199970213, 0.9445750230732326, 0.0007682850447858579},
+    {-0.9951872199970213, 0.9894009349916499, 0.00033509474123528254},
+    {-0.9747285559713095, -0.9894009349916499, 0.0007746973717081036},
+    {-0.9747285559713095, -0.9445750230732326, 0.001776179485014188},
+    {-0.9747285559713095, -0.8656312023878318, 0.002715004478164126},
+    {-0.9747285559713095, -0.755404408355003, 0.0035558376133158396},
+    {-0.9747285559713095, -0.6178762444026438, 0.004268181294255365},
+    {-0.9747285559713095, -0.45801677765722737, 0.004826270393976572},
+    {-0.9747285559713095, -0.2816035507792589, 0.005209928999617187},
+    {-0.9747285559713095, -0.09501250983763744, 0.005405288992882282},
+    {-0.9747285559713095, 0.09501250983763744, 0.005405288992882282},
+    {-0.9747285559713095, 0.2816035507792589, 0.005209928999617187},
+    {-0.9747285559713095, 0.45801677765722737, 0.004826270393976572},
+    {-0.9747285559713095, 0.6178762444026438, 0.004268181294255365},
+    {-0.9747285559713095, 0.755404408355003, 0.0035558376133158396},
+    {-0.9747285559713095, 0.8656312023878318, 0.002715004478164126},
+    {-0.9747285559713095, 0.9445750230732326, 0.001776179485014188},
+    {-0.9747285559713095, 0.9894009349916499, 0.0007746973717081036},
+    {-0.9382745520027328, -0.9894009349916499, 0.0012022413603464165},
+    {-0.9382745520027328, -0.9445750230732326, 0.0027564265973622614},
+    {-0.9382745520027328, -0.8656312023878318, 0.004213375178978302},
+    {-0.9382745520027328, -0.755404408355003, 0.005518251649644873},
+    {-0.9382745520027328, -0.6178762444026438, 0.006623727242157394},
+    {-0.9382745520027328, -0.45801677765722737, 0.007489817438079912},
+    {-0.9382745520027328, -0.2816035507792589, 0.00808521153750352},
+    {-0.9382745520027328, -0.09501250983763744, 0.008388387813347128},
+    {-0.9382745520027328, 0.09501250983763744, 0.008388387813347128},
+    {-0.9382745520027328, 0.2816035507792589, 0.00808521153750352},
+    {-0.9382745520027328, 0.45801677765722737, 0.007489817438079912},
+    {-0.9382745520027328, 0.6178762444026438, 0.006623727242157394},
+    {-0.9382745520027328, 0.755404408355003, 0.005518251649644873},
+    {-0.9382745520027328, 0.8656312023878318, 0.004213375178978302},
+    {-0.9382745520027328, 0.9445750230732326, 0.0027564265973622614},
+    {-0.9382745520027328, 0.9894009349916499, 0.0012022413603464165},
+    {-0.8864155270044011, -0.9894009349916499, 0.0016101024200908508},
+    {-0.8864155270044011, -0.9445750230732326, 0.0036915458755610885},
+    {-0.8864155270044011, -0.8656312023878318, 0.005642765085430881},
+    {-0.8864155270044011, -0.755404408355003, 0.007390321634919805},
+    {-0.8864155270044011, -0.6178762444026438, 0.008870830445848507},
+    {-0.8864155270044011, -0.45801677765722737, 0.010030742229344287},
+    {-0.8864155270044011, -0.2816035507792589, 0.010828124112890148},
+    {-0.8864155270044011, -0.09501250983763744, 0.011234153111351215},
+    {-0.8864155270044011, 0.09501250983763744, 0.011234153111351215},
+    {-0.8864155270044011, 0.2816035507792589, 0.010828124112890148},
+    {-0.8864155270044011, 0.45801677765722737, 0.010030742229344287},
+    {-0.8864155270044011, 0.6178762444026438, 0.008870830445848507},
+    {-0.8864155270044011, 0.755404408355003, 0.007390321634919805},
+    {-0.8864155270044011, 0.8656312023878318, 0.005642765085430881},
+    {-0.8864155270044011, 0.9445750230732326, 0.0036915458755610885},
+    {-0.8864155270044011, 0.9894009349916499, 0.0016101024200908508},
+    {-0.820001985973903, -0.9894009349916499, 0.001991537359509334},
+    {-0.820001985973903, -0.9445750230732326, 0.00456607693634028},
+    {-0.820001985973903, -0.8656312023878318, 0.006979542008226025},
+    {-0.820001985973903, -0.755404408355003, 0.009141096523476076},
+    {-0.820001985973903, -0.6178762444026438, 0.010972339412907223},
+    {-0.820001985973903, -0.45801677765722737, 0.0124070355053686},
+    {-0.820001985973903, -0.2816035507792589, 0.01339331798719227},
+    {-0.820001985973903, -0.09501250983763744, 0.013895535678060497},
+    {-0.820001985973903, 0.09501250983763744, 0.013895535678060497},
+    {-0.820001985973903, 0.2816035507792589, 0.01339331798719227},
+    {-0.820001985973903, 0.45801677765722737, 0.0124070355053686},
+    {-0.820001985973903, 0.6178762444026438, 0.010972339412907223},
+    {-0.820001985973903, 0.755404408355003, 0.009141096523476076},
+    {-0.820001985973903, 0.8656312023878318, 0.006979542008226025},
+    {-0.820001985973903, 0.9445750230732326, 0.00456607693634028},
+    {-0.820001985973903, 0.9894009349916499, 0.001991537359509334},
+    {-0.7401241915785544, -0.9894009349916499, 0.0023402748626888906},
+    {-0.7401241915785544, -0.9445750230732326, 0.005365641284205382},
+    {-0.7401241915785544, -0.8656312023878318, 0.008201727493054317},
+    {-0.7401241915785544, -0.755404408355003, 0.010741791164075627},
+    {-0.7401241915785544, -0.6178762444026438, 0.012893702440633025},
+    {-0.7401241915785544, -0.45801677765722737, 0.014579627730838256},
+    {-0.7401241915785544, -0.2816035507792589, 0.015738617839008272},
+    {-0.7401241915785544, -0.09501250983763744, 0.016328778717449508},
+    {-0.7401241915785544, 0.09501250983763744, 0.016328778717449508},
+    {-0.7401241915785544, 0.2816035507792589, 0.015738617839008272},
+    {-0.7401241915785544, 0.45801677765722737, 0.014579627730838256},
+    {-0.7401241915785544, 0.6178762444026438, 0.012893702440633025},
+    {-0.7401241915785544, 0.755404408355003, 0.010741791164075627},
+    {-0.7401241915785544, 0.8656312023878318, 0.008201727493054317},
+    {-0.7401241915785544, 0.9445750230732326, 0.005365641284205382},
+    {-0.7401241915785544, 0.9894009349916499, 0.0023402748626888906},
+    {-0.6480936519369755, -0.9894009349916499, 0.002650586489087096},
+    {-0.6480936519369755, -0.9445750230732326, 0.006077105095621994},
+    {-0.6480936519369755, -0.8656312023878318, 0.00928924564667852},
+    {-0.6480936519369755, -0.755404408355003, 0.012166112187087571},
+    {-0.6480936519369755, -0.6178762444026438, 0.014603358788456316},
+    {-0.6480936519369755, -0.45801677765722737, 0.016512831417963548},
+    {-0.6480936519369755, -0.2816035507792589, 0.01782549924629351},
+    {-0.6480936519369755, -0.09501250983763744, 0.018493913232925333},
+    {-0.6480936519369755, 0.09501250983763744, 0.018493913232925333},
+    {-0.6480936519369755, 0.2816035507792589, 0.01782549924629351},
+    {-0.6480936519369755, 0.45801677765722737, 0.016512831417963548},
+    {-0.6480936519369755, 0.6178762444026438, 0.014603358788456316},
+    {-0.6480936519369755, 0.755404408355003, 0.012166112187087571},
+    {-0.6480936519369755, 0.8656312023878318, 0.00928924564667852},
+    {-0.6480936519369755, 0.9445750230732326, 0.006077105095621994},
+    {-0.6480936519369755, 0.9894009349916499, 0.002650586489087096},
+    {-0.5454214713888396, -0.9894009349916499, 0.0029173761833493003},
+    {-0.5454214713888396, -0.9445750230732326, 0.006688784441734817},
+    {-0.5454214713888396, -0.8656312023878318, 0.010224236833047027},
+    {-0.5454214713888396, -0.755404408355003, 0.013390668851854498},
+    {-0.5454214713888396, -0.6178762444026438, 0.016073231830673246},
+    {-0.5454214713888396, -0.45801677765722737, 0.018174898761753232},
+    {-0.5454214713888396, -0.2816035507792589, 0.019619690650184554},
+    {-0.5454214713888396, -0.09501250983763744, 0.020355382563368964},
+    {-0.5454214713888396, 0.09501250983763744, 0.020355382563368964},
+    {-0.5454214713888396, 0.2816035507792589, 0.019619690650184554},
+    {-0.5454214713888396, 0.45801677765722737, 0.018174898761753232},
+    {-0.5454214713888396, 0.6178762444026438, 0.016073231830673246},
+    {-0.5454214713888396, 0.755404408355003, 0.013390668851854498},
+    {-0.5454214713888396, 0.8656312023878318, 0.010224236833047027},
+    {-0.5454214713888396, 0.9445750230732326, 0.006688784441734817},
+    {-0.5454214713888396, 0.9894009349916499, 0.0029173761833493003},
+    {-0.4337935076260451, -0.9894009349916499, 0.003136262963656326},
+    {-0.4337935076260451, -0.9445750230732326, 0.007190634871232124},
+    {-0.4337935076260451, -0.8656312023878318, 0.010991347462884582},
+    {-0.4337935076260451, -0.755404408355003, 0.014395352583719006},
+    {-0.4337935076260451, -0.6178762444026438, 0.01727918462641636},
+    {-0.4337935076260451, -0.45801677765722737, 0.01953853677836276},
+    {-0.4337935076260451, -0.2816035507792589, 0.021091729443655626},
+    {-0.4337935076260451, -0.09501250983763744, 0.02188261932379882},
+    {-0.4337935076260451, 0.09501250983763744, 0.02188261932379882},
+    {-0.4337935076260451, 0.2816035507792589, 0.021091729443655626},
+    {-0.4337935076260451, 0.45801677765722737, 0.01953853677836276},
+    {-0.4337935076260451, 0.6178762444026438, 0.01727918462641636},
+    {-0.4337935076260451, 0.755404408355003, 0.014395352583719006},
+    {-0.4337935076260451, 0.8656312023878318, 0.010991347462884582},
+    {-0.4337935076260451, 0.9445750230732326, 0.007190634871232124},
+    {-0.4337935076260451, 0.9894009349916499, 0.003136262963656326},
+    {-0.3150426796961634, -0.9894009349916499, 0.003303652577781107},
+    {-0.3150426796961634, -0.9445750230732326, 0.007574415699037619},
+    {-0.3150426796961634, -0.8656312023878318, 0.011577981119514802},
+    {-0.3150426796961634, -0.755404408355003, 0.015163665873166421},
+    {-0.3150426796961634, -0.6178762444026438, 0.018201414707415278},
+    {-0.3150426796961634, -0.45801677765722737, 0.020581353713611104},
+    {-0.3150426796961634, -0.2816035507792589, 0.022217443866747823},
+    {-0.3150426796961634, -0.09501250983763744, 0.023050545370529238},
+    {-0.3150426796961634, 0.09501250983763744, 0.023050545370529238},
+    {-0.3150426796961634, 0.2816035507792589, 0.022217443866747823},
+    {-0.3150426796961634, 0.45801677765722737, 0.020581353713611104},
+    {-0.3150426796961634, 0.6178762444026438, 0.018201414707415278},
+    {-0.3150426796961634, 0.755404408355003, 0.015163665873166421},
+    {-0.3150426796961634, 0.8656312023878318, 0.011577981119514802},
+    {-0.3150426796961634, 0.9445750230732326, 0.007574415699037619},
+    {-0.3150426796961634, 0.9894009349916499, 0.003303652577781107},
+    {-0.1911188674736163, -0.9894009349916499, 0.003416796425935633},
+    {-0.1911188674736163, -0.9445750230732326, 0.007833825101065835},
+    {-0.1911188674736163, -0.8656312023878318, 0.011974505059874836},
+    {-0.1911188674736163, -0.755404408355003, 0.01568299272991836},
+    {-0.1911188674736163, -0.6178762444026438, 0.01882477871236659},
+    {-0.1911188674736163, -0.45801677765722737, 0.021286226125150045},
+    {-0.1911188674736163, -0.2816035507792589, 0.02297834926949734},
+    {-0.1911188674736163, -0.09501250983763744, 0.023839982923019653},
+    {-0.1911188674736163, 0.09501250983763744, 0.023839982923019653},
+    {-0.1911188674736163, 0.2816035507792589, 0.02297834926949734},
+    {-0.1911188674736163, 0.45801677765722737, 0.021286226125150045},
+    {-0.1911188674736163, 0.6178762444026438, 0.01882477871236659},
+    {-0.1911188674736163, 0.755404408355003, 0.01568299272991836},
+    {-0.1911188674736163, 0.8656312023878318, 0.011974505059874836},
+    {-0.1911188674736163, 0.9445750230732326, 0.007833825101065835},
+    {-0.1911188674736163, 0.9894009349916499, 0.003416796425935633},
+    {-0.06405689286260563, -0.9894009349916499, 0.0034738366563657544},
+    {-0.06405689286260563, -0.9445750230732326, 0.007964603506686445},
+    {-0.06405689286260563, -0.8656312023878318, 0.01217440825654096},
+    {-0.06405689286260563, -0.755404408355003, 0.015944805670355253},
+    {-0.06405689286260563, -0.6178762444026438, 0.019139040840305745},
+    {-0.06405689286260563, -0.45801677765722737, 0.021641579822534503},
+    {-0.06405689286260563, -0.2816035507792589, 0.023361951385001495},
+    {-0.06405689286260563, -0.09501250983763744, 0.024237969208962},
+    {-0.06405689286260563, 0.09501250983763744, 0.024237969208962},
+    {-0.06405689286260563, 0.2816035507792589, 0.023361951385001495},
+    {-0.06405689286260563, 0.45801677765722737, 0.021641579822534503},
+    {-0.06405689286260563, 0.6178762444026438, 0.019139040840305745},
+    {-0.06405689286260563, 0.755404408355003, 0.015944805670355253},
+    {-0.06405689286260563, 0.8656312023878318, 0.01217440825654096},
+    {-0.06405689286260563, 0.9445750230732326, 0.007964603506686445},
+    {-0.06405689286260563, 0.9894009349916499, 0.0034738366563657544},
+    {0.06405689286260563, -0.9894009349916499, 0.0034738366563657544},
+    {0.06405689286260563, -0.9445750230732326, 0.007964603506686445},
+    {0.06405689286260563, -0.8656312023878318, 0.01217440825654096},
+    {0.06405689286260563, -0.755404408355003, 0.015944805670355253},
+    {0.06405689286260563, -0.6178762444026438, 0.019139040840305745},
+    {0.06405689286260563, -0.45801677765722737, 0.021641579822534503},
+    {0.06405689286260563, -0.2816035507792589, 0.023361951385001495},
+    {0.06405689286260563, -0.09501250983763744, 0.024237969208962},
+    {0.06405689286260563, 0.09501250983763744, 0.024237969208962},
+    {0.06405689286260563, 0.2816035507792589, 0.023361951385001495},
+    {0.06405689286260563, 0.45801677765722737, 0.021641579822534503},
+    {0.06405689286260563, 0.6178762444026438, 0.019139040840305745},
+    {0.06405689286260563, 0.755404408355003, 0.015944805670355253},
+    {0.06405689286260563, 0.8656312023878318, 0.01217440825654096},
+    {0.06405689286260563, 0.9445750230732326, 0.007964603506686445},
+    {0.06405689286260563, 0.9894009349916499, 0.0034738366563657544},
+    {0.1911188674736163, -0.9894009349916499, 0.003416796425935633},
+    {0.1911188674736163, -0.9445750230732326, 0.007833825101065835},
+    {0.1911188674736163, -0.8656312023878318, 0.011974505059874836},
+    {0.1911188674736163, -0.755404408355003, 0.01568299272991836},
+    {0.1911188674736163, -0.6178762444026438, 0.01882477871236659},
+    {0.1911188674736163, -0.45801677765722737, 0.021286226125150045},
+    {0.1911188674736163, -0.2816035507792589, 0.02297834926949734},
+    {0.1911188674736163, -0.09501250983763744, 0.023839982923019653},
+    {0.1911188674736163, 0.09501250983763744, 0.023839982923019653},
+    {0.1911188674736163, 0.2816035507792589, 0.02297834926949734},
+    {0.1911188674736163, 0.45801677765722737, 0.021286226125150045},
+    {0.1911188674736163, 0.6178762444026438, 0.01882477871236659},
+    {0.1911188674736163, 0.755404408355003, 0.01568299272991836},
+    {0.1911188674736163, 0.8656312023878318, 0.011974505059874836},
+    {0.1911188674736163, 0.9445750230732326, 0.007833825101065835},
+    {0.1911188674736163, 0.9894009349916499, 0.003416796425935633},
+    {0.3150426796961634, -0.9894009349916499, 0.003303652577781107},
+    {0.3150426796961634, -0.9445750230732326, 0.007574415699037619},
+    {0.3150426796961634, -0.8656312023878318, 0.011577981119514802},
+    {0.3150426796961634, -0.755404408355003, 0.015163665873166421},
+    {0.3150426796961634, -0.6178762444026438, 0.018201414707415278},
+    {0.3150426796961634, -0.45801677765722737, 0.020581353713611104},
+    {0.3150426796961634, -0.2816035507792589, 0.022217443866747823},
+    {0.3150426796961634, -0.09501250983763744, 0.023050545370529238},
+    {0.3150426796961634, 0.09501250983763744, 0.023050545370529238},
+    {0.3150426796961634, 0.2816035507792589, 0.022217443866747823},
+    {0.3150426796961634, 0.45801677765722737, 0.020581353713611104},
+    {0.3150426796961634, 0.6178762444026438, 0.018201414707415278},
+    {0.3150426796961634, 0.755404408355003, 0.015163665873166421},
+    {0.3150426796961634, 0.8656312023878318, 0.011577981119514802},
+    {0.3150426796961634, 0.9445750230732326, 0.007574415699037619},
+    {0.3150426796961634, 0.9894009349916499, 0.003303652577781107},
+    {0.4337935076260451, -0.9894009349916499, 0.003136262963656326},
+    {0.4337935076260451, -0.9445750230732326, 0.007190634871232124},
+    {0.4337935076260451, -0.8656312023878318, 0.010991347462884582},
+    {0.4337935076260451, -0.755404408355003, 0.014395352583719006},
+    {0.4337935076260451, -0.6178762444026438, 0.01727918462641636},
+    {0.4337935076260451, -0.45801677765722737, 0.01953853677836276},
+    {0.4337935076260451, -0.2816035507792589, 0.021091729443655626},
+    {0.4337935076260451, -0.09501250983763744, 0.02188261932379882},
+    {0.4337935076260451, 0.09501250983763744, 0.02188261932379882},
+    {0.4337935076260451, 0.2816035507792589, 0.021091729443655626},
+    {0.4337935076260451, 0.45801677765722737, 0.01953853677836276},
+    {0.4337935076260451, 0.6178762444026438, 0.01727918462641636},
+    {0.4337935076260451, 0.755404408355003, 0.014395352583719006},
+    {0.4337935076260451, 0.8656312023878318, 0.010991347462884582},
+    {0.4337935076260451, 0.9445750230732326, 0.007190634871232124},
+    {0.4337935076260451, 0.9894009349916499, 0.003136262963656326},
+    {0.5454214713888396, -0.9894009349916499, 0.0029173761833493003},
+    {0.5454214713888396, -0.9445750230732326, 0.006688784441734817},
+    {0.5454214713888396, -0.8656312023878318, 0.010224236833047027},
+    {0.5454214713888396, -0.755404408355003, 0.013390668851854498},
+    {0.5454214713888396, -0.6178762444026438, 0.016073231830673246},
+    {0.5454214713888396, -0.45801677765722737, 0.018174898761753232},
+    {0.5454214713888396, -0.2816035507792589, 0.019619690650184554},
+    {0.5454214713888396, -0.09501250983763744, 0.020355382563368964},
+    {0.5454214713888396, 0.09501250983763744, 0.020355382563368964},
+    {0.5454214713888396, 0.2816035507792589, 0.019619690650184554},
+    {0.5454214713888396, 0.45801677765722737, 0.018174898761753232},
+    {0.5454214713888396, 0.6178762444026438, 0.016073231830673246},
+    {0.5454214713888396, 0.755404408355003, 0.013390668851854498},
+    {0.5454214713888396, 0.8656312023878318, 0.010224236833047027},
+    {0.5454214713888396, 0.9445750230732326, 0.006688784441734817},
+    {0.5454214713888396, 0.9894009349916499, 0.0029173761833493003},
+    {0.6480936519369755, -0.9894009349916499, 0.002650586489087096},
+    {0.6480936519369755, -0.9445750230732326, 0.006077105095621994},
+    {0.6480936519369755, -0.8656312023878318, 0.00928924564667852},
+    {0.6480936519369755, -0.755404408355003, 0.012166112187087571},
+    {0.6480936519369755, -0.6178762444026438, 0.014603358788456316},
+    {0.6480936519369755, -0.45801677765722737, 0.016512831417963548},
+    {0.6480936519369755, -0.2816035507792589, 0.01782549924629351},
+    {0.6480936519369755, -0.09501250983763744, 0.018493913232925333},
+    {0.6480936519369755, 0.09501250983763744, 0.018493913232925333},
+    {0.6480936519369755, 0.2816035507792589, 0.01782549924629351},
+    {0.6480936519369755, 0.45801677765722737, 0.016512831417963548},
+    {0.6480936519369755, 0.6178762444026438, 0.014603358788456316},
+    {0.6480936519369755, 0.755404408355003, 0.012166112187087571},
+    {0.6480936519369755, 0.8656312023878318, 0.00928924564667852},
+    {0.6480936519369755, 0.9445750230732326, 0.006077105095621994},
+    {0.6480936519369755, 0.9894009349916499, 0.002650586489087096},
+    {0.7401241915785544, -0.9894009349916499, 0.0023402748626888906},
+    {0.7401241915785544, -0.9445750230732326, 0.005365641284205382},
+    {0.7401241915785544, -0.8656312023878318, 0.008201727493054317},
+    {0.7401241915785544, -0.755404408355003, 0.010741791164075627},
+    {0.7401241915785544, -0.6178762444026438, 0.012893702440633025},
+    {0.7401241915785544, -0.45801677765722737, 0.014579627730838256},
+    {0.7401241915785544, -0.2816035507792589, 0.015738617839008272},
+    {0.7401241915785544, -0.09501250983763744, 0.016328778717449508},
+    {0.7401241915785544, 0.09501250983763744, 0.016328778717449508},
+    {0.7401241915785544, 0.2816035507792589, 0.015738617839008272},
+    {0.7401241915785544, 0.45801677765722737, 0.014579627730838256},
+    {0.7401241915785544, 0.6178762444026438, 0.012893702440633025},
+    {0.7401241915785544, 0.755404408355003, 0.010741791164075627},
+    {0.7401241915785544, 0.8656312023878318, 0.008201727493054317},
+    {0.7401241915785544, 0.9445750230732326, 0.005365641284205382},
+    {0.7401241915785544, 0.9894009349916499, 0.0023402748626888906},
+    {0.820001985973903, -0.9894009349916499, 0.001991537359509334},
+    {0.820001985973903, -0.9445750230732326, 0.00456607693634028},
+    {0.820001985973903, -0.8656312023878318, 0.006979542008226025},
+    {0.820001985973903, -0.755404408355003, 0.009141096523476076},
+    {0.820001985973903, -0.6178762444026438, 0.010972339412907223},
+    {0.820001985973903, -0.45801677765722737, 0.0124070355053686},
+    {0.820001985973903, -0.2816035507792589, 0.01339331798719227},
+    {0.820001985973903, -0.09501250983763744, 0.013895535678060497},
+    {0.820001985973903, 0.09501250983763744, 0.013895535678060497},
+    {0.820001985973903, 0.2816035507792589, 0.01339331798719227},
+    {0.820001985973903, 0.45801677765722737, 0.0124070355053686},
+    {0.820001985973903, 0.6178762444026438, 0.010972339412907223},
+    {0.820001985973903, 0.755404408355003, 0.009141096523476076},
+    {0.820001985973903, 0.8656312023878318, 0.006979542008226025},
+    {0.820001985973903, 0.9445750230732326, 0.00456607693634028},
+    {0.820001985973903, 0.9894009349916499, 0.001991537359509334},
+    {0.8864155270044011, -0.9894009349916499, 0.0016101024200908508},
+    {0.8864155270044011, -0.9445750230732326, 0.0036915458755610885},
+    {0.8864155270044011, -0.8656312023878318, 0.005642765085430881},
+    {0.8864155270044011, -0.755404408355003, 0.007390321634919805},
+    {0.8864155270044011, -0.6178762444026438, 0.008870830445848507},
+    {0.8864155270044011, -0.45801677765722737, 0.010030742229344287},
+    {0.8864155270044011, -0.2816035507792589, 0.010828124112890148},
+    {0.8864155270044011, -0.09501250983763744, 0.011234153111351215},
+    {0.8864155270044011, 0.09501250983763744, 0.011234153111351215},
+    {0.8864155270044011, 0.2816035507792589, 0.010828124112890148},
+    {0.8864155270044011, 0.45801677765722737, 0.010030742229344287},
+    {0.8864155270044011, 0.6178762444026438, 0.008870830445848507},
+    {0.8864155270044011, 0.755404408355003, 0.007390321634919805},
+    {0.8864155270044011, 0.8656312023878318, 0.005642765085430881},
+    {0.8864155270044011, 0.9445750230732326, 0.0036915458755610885},
+    {0.8864155270044011, 0.9894009349916499, 0.0016101024200908508},
+    {0.9382745520027328, -0.9894009349916499, 0.0012022413603464165},
+    {0.9382745520027328, -0.9445750230732326, 0.0027564265973622614},
+    {0.9382745520027328, -0.8656312023878318, 0.004213375178978302},
+    {0.9382745520027328, -0.755404408355003, 0.005518251649644873},
+    {0.9382745520027328, -0.6178762444026438, 0.006623727242157394},
+    {0.9382745520027328, -0.45801677765722737, 0.007489817438079912},
+    {0.9382745520027328, -0.2816035507792589, 0.00808521153750352},
+    {0.9382745520027328, -0.09501250983763744, 0.008388387813347128},
+    {0.9382745520027328, 0.09501250983763744, 0.008388387813347128},
+    {0.9382745520027328, 0.2816035507792589, 0.00808521153750352},
+    {0.9382745520027328, 0.45801677765722737, 0.007489817438079912},
+    {0.9382745520027328, 0.6178762444026438, 0.006623727242157394},
+    {0.9382745520027328, 0.755404408355003, 0.005518251649644873},
+    {0.9382745520027328, 0.8656312023878318, 0.004213375178978302},
+    {0.9382745520027328, 0.9445750230732326, 0.0027564265973622614},
+    {0.9382745520027328, 0.9894009349916499, 0.0012022413603464165},
+    {0.9747285559713095, -0.9894009349916499, 0.0007746973717081036},
+    {0.9747285559713095, -0.9445750230732326, 0.001776179485014188},
+    {0.9747285559713095, -0.8656312023878318, 0.002715004478164126},
+    {0.9747285559713095, -0.755404408355003, 0.0035558376133158396},
+    {0.9747285559713095, -0.6178762444026438, 0.004268181294255365},
+    {0.9747285559713095, -0.45801677765722737, 0.004826270393976572},
+    {0.9747285559713095, -0.2816035507792589, 0.005209928999617187},
+    {0.9747285559713095, -0.09501250983763744, 0.005405288992882282},
+    {0.9747285559713095, 0.09501250983763744, 0.005405288992882282},
+    {0.9747285559713095, 0.2816035507792589, 0.005209928999617187},
+    {0.9747285559713095, 0.45801677765722737, 0.004826270393976572},
+    {0.9747285559713095, 0.6178762444026438, 0.004268181294255365},
+    {0.9747285559713095, 0.755404408355003, 0.0035558376133158396},
+    {0.9747285559713095, 0.8656312023878318, 0.002715004478164126},
+    {0.9747285559713095, 0.9445750230732326, 0.001776179485014188},
+    {0.9747285559713095, 0.9894009349916499, 0.0007746973717081036},
+    {0.9951872199970213, -0.9894009349916499, 0.00033509474123528254},
+    {0.9951872199970213, -0.9445750230732326, 0.0007682850447858579},
+    {0.9951872199970213, -0.8656312023878318, 0.00117437306009841},
+    {0.9951872199970213, -0.755404408355003, 0.0015380747740005426},
+    {0.9951872199970213, -0.6178762444026438, 0.0018461984751416886},
+    {0.9951872199970213, -0.45801677765722737, 0.002087599478019718},
+    {0.9951872199970213, -0.2816035507792589, 0.002253550707331842},
+    {0.9951872199970213, -0.09501250983763744, 0.002338053519373858},
+    {0.9951872199970213, 0.09501250983763744, 0.002338053519373858},
+    {0.9951872199970213, 0.2816035507792589, 0.002253550707331842},
+    {0.9951872199970213, 0.45801677765722737, 0.002087599478019718},
+    {0.9951872199970213, 0.6178762444026438, 0.0018461984751416886},
+    {0.9951872199970213, 0.755404408355003, 0.0015380747740005426},
+    {0.9951872199970213, 0.8656312023878318, 0.00117437306009841},
+    {0.9951872199970213, 0.9445750230732326, 0.0007682850447858579},
+    {0.9951872199970213, 0.9894009349916499, 0.00033509474123528254}
 };
 
 int brushsym_exact_forces_rectangle(size_t n, const double *sigma_x, const double *sigma_y,
@@ -4778,9 +4505,9 @@ int brushsym_exact_forces_rectangle(size_t n, const double *sigma_x, const doubl
 {
     size_t i, j, i0, len;
     int rc;
-    double t_[576], u_[576];
-    double p_[7][576];
-    double o_[3][576];
+    double t_[384], u_[384];
+    double p_[7][384];
+    double o_[3][384];
     if (err) {
         err->code = BRUSHSYM_OK;
         err->index = 0;
@@ -4806,12 +4533,12 @@ int brushsym_exact_forces_rectangle(size_t n, const double *sigma_x, const doubl
         }
     }
     /* the sums over the nodes, point by point */
-    for (j = 0; j < 576; ++j) {
+    for (j = 0; j < 384; ++j) {
         t_[j] = brushsym_exact_forces_rectangle_nodes_[j][0];
         u_[j] = brushsym_exact_forces_rectangle_nodes_[j][1];
     }
     for (i = 0; i < n; ++i) {
-        for (j = 0; j < 576; ++j) {
+        for (j = 0; j < 384; ++j) {
             p_[0][j] = sigma_x[i];
             p_[1][j] = sigma_y[i];
             p_[2][j] = phi[i];
@@ -4820,7 +4547,7 @@ int brushsym_exact_forces_rectangle(size_t n, const double *sigma_x, const doubl
             p_[5][j] = a[i];
             p_[6][j] = b[i];
         }
-        rc = brushsym_exact_forces_rectangle_density(576, t_, u_, p_[0], p_[1], p_[2], p_[3],
+        rc = brushsym_exact_forces_rectangle_density(384, t_, u_, p_[0], p_[1], p_[2], p_[3],
                                                      p_[4], p_[5], p_[6], o_[0], o_[1], o_[2],
                                                      err);
         if (rc) {
@@ -4831,7 +4558,7 @@ int brushsym_exact_forces_rectangle(size_t n, const double *sigma_x, const doubl
         Fx[i] = 0.0;
         Fy[i] = 0.0;
         Mz[i] = 0.0;
-        for (j = 0; j < 576; ++j) {
+        for (j = 0; j < 384; ++j) {
             Fx[i] += brushsym_exact_forces_rectangle_nodes_[j][2] * o_[0][j];
             Fy[i] += brushsym_exact_forces_rectangle_nodes_[j][2] * o_[1][j];
             Mz[i] += brushsym_exact_forces_rectangle_nodes_[j][2] * o_[2][j];
