@@ -683,8 +683,9 @@ class KernelsDirective(BrushsymDirective):
                 continue
             section = self._section(registry, name, q.claim_id, q.doc)
             p = nodes.paragraph()
-            p += nodes.Text(f"A fixed rule of {q.order} x {q.order} nodes applied, in both backends, to the "
-                            f"density kernel ")
+            m, n = q.orders
+            p += nodes.Text(f"A fixed Gauss-Legendre rule of {m} x {n} nodes applied, in both backends, to "
+                            f"the density kernel ")
             p += nodes.reference("", "", nodes.literal(q.density, q.density), refid=nodes.make_id(f"kernel-{q.density}"))
             p += nodes.Text(" (the integrand in characteristic coordinates on [-1, 1]^2); its conditions "
                             "are checked on every point.")
