@@ -359,7 +359,7 @@ for _p in ("rectangle", "ellipse"):
                    f"{_p} patch (Eq. {'55' if _p == 'rectangle' else '65'}), isotropic stiffness k: "
                    f"Fx, Fy and Mz = int(x q_y - y q_x) dA about the contact centre, by quadrature in "
                    f"characteristic coordinates. Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1, and as "
-                   f"b |phi_gamma| -> 1 (transversal parameter mapped towards the singular ends).")
+                   f"b abs(phi_gamma) -> 1 (transversal parameter mapped towards the singular ends).")
 
 
 # --------------------------------------------------------------------------

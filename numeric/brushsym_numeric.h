@@ -778,7 +778,7 @@ int brushsym_sliding_u_spin(size_t n, const double *xi, const double *s, const d
  * @brief Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the
  * ellipse patch (Eq. 65), isotropic stiffness k: Fx, Fy and Mz = int(x q_y - y q_x) dA about
  * the contact centre, by quadrature in characteristic coordinates. Accurate at zero spin,
- * chi_gamma = 0 and chi_gamma = 1, and as b |phi_gamma| -> 1 (transversal parameter mapped
+ * chi_gamma = 0 and chi_gamma = 1, and as b abs(phi_gamma) -> 1 (transversal parameter mapped
  * towards the singular ends).
  *
  * Generated from claim exact.ellipse.forces: the 24 x 16-point Gauss-Legendre rule applied to
@@ -811,7 +811,7 @@ int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double 
  * @brief Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the
  * rectangle patch (Eq. 55), isotropic stiffness k: Fx, Fy and Mz = int(x q_y - y q_x) dA about
  * the contact centre, by quadrature in characteristic coordinates. Accurate at zero spin,
- * chi_gamma = 0 and chi_gamma = 1, and as b |phi_gamma| -> 1 (transversal parameter mapped
+ * chi_gamma = 0 and chi_gamma = 1, and as b abs(phi_gamma) -> 1 (transversal parameter mapped
  * towards the singular ends).
  *
  * Generated from claim exact.rectangle.forces: the 24 x 16-point Gauss-Legendre rule applied to

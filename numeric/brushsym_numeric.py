@@ -3947,7 +3947,7 @@ _exact_forces_ellipse_nodes = numpy.array([
 
 
 def exact_forces_ellipse(sigma_x, sigma_y, phi, chi_gamma, k, a, b):
-    """Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the ellipse patch (Eq. 65), isotropic stiffness k: Fx, Fy and Mz = int(x q_y - y q_x) dA about the contact centre, by quadrature in characteristic coordinates. Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1, and as b |phi_gamma| -> 1 (transversal parameter mapped towards the singular ends).
+    """Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the ellipse patch (Eq. 65), isotropic stiffness k: Fx, Fy and Mz = int(x q_y - y q_x) dA about the contact centre, by quadrature in characteristic coordinates. Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1, and as b abs(phi_gamma) -> 1 (transversal parameter mapped towards the singular ends).
 
     Generated from claim ``exact.ellipse.forces`` by ``brushsym codegen``: the 24 x 16-point
     Gauss-Legendre rule applied to :func:`exact_forces_ellipse_density` (the integrand on [-1, 1]^2).
@@ -4409,7 +4409,7 @@ _exact_forces_rectangle_nodes = numpy.array([
 
 
 def exact_forces_rectangle(sigma_x, sigma_y, phi, chi_gamma, k, a, b):
-    """Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the rectangle patch (Eq. 55), isotropic stiffness k: Fx, Fy and Mz = int(x q_y - y q_x) dA about the contact centre, by quadrature in characteristic coordinates. Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1, and as b |phi_gamma| -> 1 (transversal parameter mapped towards the singular ends).
+    """Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the rectangle patch (Eq. 55), isotropic stiffness k: Fx, Fy and Mz = int(x q_y - y q_x) dA about the contact centre, by quadrature in characteristic coordinates. Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1, and as b abs(phi_gamma) -> 1 (transversal parameter mapped towards the singular ends).
 
     Generated from claim ``exact.rectangle.forces`` by ``brushsym codegen``: the 24 x 16-point
     Gauss-Legendre rule applied to :func:`exact_forces_rectangle_density` (the integrand on [-1, 1]^2).
