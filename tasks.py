@@ -93,8 +93,7 @@ def main_job():
 def test(args):
     setup()
     ensure_test_tools()
-    if not any(a == "-n" or a.startswith("--numprocesses") or a.startswith("-n") and a[2:].isdigit()
-               or a == "no:xdist" for a in args):
+    if not any(a.startswith(("-n", "--numprocesses")) or a == "no:xdist" for a in args):
         args = ["-n", str(max(1, os.cpu_count() or 1)), "--dist", "loadgroup", *args]
     sys.exit(run(PY, "-m", "pytest", *args))
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 import sympy as sp
 
 from brushsym import cache, verify
@@ -59,12 +60,8 @@ def test_claim_results_are_read_back_and_test_claims_always_run(tmp_path, monkey
     claim = Claim(id="test.uncached", equations=("1",), section="2", title="t", statement="s",
                   build=lambda: ClaimBody(paper=x, derived=x, checks=[ExactEqual("x = x", x, x)]),
                   module="brushsym.derivations.sect2_model")
-    try:
+    with pytest.raises(AssertionError, match="test.uncached was run again"):
         verify._run_shared(claim)
-    except AssertionError as exc:
-        assert "test.uncached was run again" in str(exc)
-    else:
-        raise AssertionError("a test claim was read from the cache")
 
 
 def test_kernels_are_read_back(tmp_path, monkeypatch):
@@ -82,12 +79,8 @@ def test_kernels_are_read_back(tmp_path, monkeypatch):
     (k2,) = generate.load_kernels([spec])
     assert k2 is not k1 and generate.render_all([k2]) == generate.render_all([k1])
     # cache=False lowers afresh, whatever the folder holds
-    try:
+    with pytest.raises(AssertionError, match="lowered again"):
         generate.load_kernels([spec], cache=False)
-    except AssertionError as exc:
-        assert "lowered again" in str(exc)
-    else:
-        raise AssertionError("cache=False read the folder")
 
 
 def test_a_second_process_waits_for_the_entry_being_computed(tmp_path, monkeypatch):
