@@ -113,20 +113,34 @@ def store(kind: str, key: str, obj) -> None:
 
 
 @contextlib.contextmanager
-def _locked(p: Path):
-    """An exclusive lock on ``p`` + ``.lock`` (POSIX ``flock``; no lock elsewhere)."""
+def _locked(p: Path, wait=True):
+    """An exclusive lock on ``p`` + ``.lock`` (POSIX ``flock``; no lock elsewhere): yields
+    True once it holds it, or False at once if another process does and not ``wait``."""
     try:
         import fcntl
     except ImportError:  # pragma: no cover - not POSIX
-        yield
+        yield True
         return
     p.parent.mkdir(parents=True, exist_ok=True)
     with open(p.with_suffix(".lock"), "a+") as f:
-        fcntl.flock(f, fcntl.LOCK_EX)
         try:
-            yield
+            fcntl.flock(f, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
+        except BlockingIOError:
+            yield False
+            return
+        try:
+            yield True
         finally:
             fcntl.flock(f, fcntl.LOCK_UN)
+
+
+def busy(kind: str, key: str) -> bool:
+    """Whether another process is computing the entry ``(kind, key)`` now (its lock held)."""
+    p = _path(kind, key)
+    if p is None or p.exists():
+        return False
+    with _locked(p, wait=False) as got:
+        return not got
 
 
 def get_or_compute(kind: str, key: str, compute, valid=lambda v: v is not None):

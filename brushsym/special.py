@@ -69,6 +69,15 @@ EDIV_SERIES_RADIUS = 2
 #: Ediv: terms of the series, ``n = 1 .. EDIV_SERIES_TERMS`` (the first omitted term
 #: is below 1.1e-18 on the disk of radius 2, where ``|Ediv| >= 0.35``)
 EDIV_SERIES_TERMS = 24
+#: Ediv: where ``max(|p|, |q|) < EDIV_NEAR_RADIUS`` the series has ``EDIV_NEAR_TERMS`` terms
+#: only (the first omitted term is below 4.1e-20 on that disk, where ``|Ediv| >= 0.48``)
+EDIV_NEAR_RADIUS = sp.Rational(1, 2)
+EDIV_NEAR_TERMS = 16
+#: sin and cos (C): their Taylor polynomials where ``|z| <= SINCOS_SERIES_BOUND``, up to
+#: ``z**15`` and ``z**16`` (the first omitted terms are below 2.2e-20 and 6.2e-22 there)
+SINCOS_SERIES_BOUND = sp.Rational(1, 2)
+SIN_SERIES = tuple(sp.Rational((-1) ** k, sp.factorial(2 * k + 1)) for k in range(8))
+COS_SERIES = tuple(sp.Rational((-1) ** k, sp.factorial(2 * k)) for k in range(9))
 #: Atan2c: ``atan(t)/t`` by its series where ``|t| = |p*n/d| <= ATAN2C_SERIES_BOUND``
 ATAN2C_SERIES_BOUND = sp.Rational(1, 10000)
 #: Atan2c: coefficients of ``atan(t)/t = 1 - t**2/3 + t**4/5 - t**6/7 + O(t**8)``

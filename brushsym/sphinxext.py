@@ -560,6 +560,25 @@ class DefinitionsDirective(BrushsymDirective):
 # ---------------------------------------------------------------------------
 # brushsym-figure
 # ---------------------------------------------------------------------------
+def _figure(name, fn, png):
+    """``fn(png)``: its text, the image written to ``png``.  With a disk cache
+    (:mod:`brushsym.cache`, set for the processes of a test session) and ``fn`` in the sources
+    its key covers, the image and text are kept there, so that a later build of the same
+    sources (the README's main command run by the tests) reads them back."""
+    from brushsym import cache
+
+    if cache.cache_dir() is None or not cache.covers(fn):
+        return fn(str(png))
+
+    def compute():
+        text = fn(str(png))
+        return (png.read_bytes() if png.is_file() else b"", text)
+
+    data, text = cache.get_or_compute("figures", f"{fn.__module__}.{fn.__qualname__}", compute)
+    png.write_bytes(data)
+    return text
+
+
 class FigureDirective(BrushsymDirective):
     required_arguments = 1
     has_content = True
@@ -590,7 +609,7 @@ class FigureDirective(BrushsymDirective):
         if png.exists():
             png.unlink()
         try:
-            text = fn(str(png))
+            text = _figure(name, fn, png)
         except Exception as exc:
             fail(f"brushsym-figure {name}: {modname}.{func} raised {type(exc).__name__}: {exc}",
                  where, exc)

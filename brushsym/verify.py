@@ -106,29 +106,46 @@ def run_claims(patterns=None, progress=None, cache=False):
     ``BRUSHSYM_CACHE_DIR`` is set (:mod:`brushsym.cache`), results of the claims of
     ``derivations/`` are also kept there and read back by later processes for the
     same sources."""
+    from . import cache as disk
+
     claims = REGISTRY.select(patterns)
-    out = []
-    for i, c in enumerate(claims):
-        if progress:
-            progress(i, len(claims), c, None)
-        if cache and c.id in _CACHE:
-            r = _CACHE[c.id]
-        else:
-            r = _run_shared(c)
-            _CACHE[c.id] = r
-        out.append(r)
-        if progress:
-            progress(i, len(claims), c, r)
+    out = [None] * len(claims)
+    # a claim another process is computing now (its cache entry locked) is taken up after
+    # the others, so that processes running the claims at the same time share the work
+    later = []
+    for second in (False, True):
+        for i, c in (later if second else enumerate(claims)):
+            if not second and not (cache and c.id in _CACHE) and _shared(c) and \
+                    disk.busy("claims", c.id):
+                later.append((i, c))
+                continue
+            if progress:
+                progress(i, len(claims), c, None)
+            if cache and c.id in _CACHE:
+                r = _CACHE[c.id]
+            else:
+                r = _run_shared(c)
+                _CACHE[c.id] = r
+            out[i] = r
+            if progress:
+                progress(i, len(claims), c, r)
     return out
 
 
-def _run_shared(claim: Claim) -> ClaimResult:
-    """``run_claim``, through the disk cache of :mod:`brushsym.cache` for the claims
-    built by a function of ``derivations/`` (whose sources the cache key covers; a claim
-    defined elsewhere, say by a test, is always run)."""
+def _shared(claim: Claim) -> bool:
+    """Whether the result of ``claim`` is kept in the disk cache: a claim built by a function
+    of ``derivations/``, whose sources the cache key covers (a claim defined elsewhere, say
+    by a test, is always run)."""
     from . import cache
 
-    if cache.cache_dir() is None or not cache.covers(claim.build):
+    return cache.cache_dir() is not None and cache.covers(claim.build)
+
+
+def _run_shared(claim: Claim) -> ClaimResult:
+    """``run_claim``, through the disk cache of :mod:`brushsym.cache` (:func:`_shared`)."""
+    from . import cache
+
+    if not _shared(claim):
         return run_claim(claim)
     return cache.get_or_compute("claims", claim.id, lambda: run_claim(claim),
                                 valid=lambda r: isinstance(r, ClaimResult) and r.id == claim.id)

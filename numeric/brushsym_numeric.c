@@ -32,6 +32,9 @@
 #endif
 
 #define BRUSHSYM_PI 3.14159265358979323846264338327950288
+/* the points a kernel evaluates at a time, each pass of a block in the cache */
+#define BRUSHSYM_BLOCK_ 256
+
 static int brushsym_fail_(brushsym_error *err, int code, size_t index, const char *message)
 {
     if (err) {
@@ -66,8 +69,9 @@ static inline double brushsym_atan2c_(double p, double n, double d)
     return atan2(n, d / fabs(p)) / fabs(p);
 }
 
-/* Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],
-   Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference),
+/* Ediv(p, q) for max(|p|, |q|) < 2: its power series (24 terms), by parity:
+   Re = (p + q) A[u, v], Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the
+   divided difference),
    each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):
    F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v
    (synthetic division and Horner's scheme) */
@@ -140,8 +144,62 @@ static inline void brushsym_ediv_series_(double p, double q, double *re, double 
     }
 }
 
+/* Ediv(p, q) for max(|p|, |q|) < 1/2: its power series (16 terms), by parity:
+   Re = (p + q) A[u, v], Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the
+   divided difference),
+   each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):
+   F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v
+   (synthetic division and Horner's scheme) */
+static inline void brushsym_ediv_near_(double p, double q, double *re, double *im)
+{
+    const double u = p * p, v = q * q, s = p + q;
+    const double U = u * u, V = v * v, w = u + v;
+    double aeb = 2.8114572543455206e-15, aed = aeb;
+    aeb = 1.6059043836821613e-10 + U * aeb;
+    aed = aeb + V * aed;
+    aeb = 2.7557319223985893e-06 + U * aeb;
+    aed = aeb + V * aed;
+    aeb = 0.008333333333333333 + U * aeb;
+    aed = aeb + V * aed;
+    double aob = -7.647163731819816e-13, aod = aob;
+    aob = -2.505210838544172e-08 + U * aob;
+    aod = aob + V * aod;
+    aob = -0.0001984126984126984 + U * aob;
+    aod = aob + V * aod;
+    double beb = 1.1470745597729725e-11, bed = beb;
+    beb = 2.755731922398589e-07 + U * beb;
+    bed = beb + V * bed;
+    beb = 0.001388888888888889 + U * beb;
+    bed = beb + V * bed;
+    double bob = -4.779477332387385e-14, bod = bob;
+    bob = -2.08767569878681e-09 + U * bob;
+    bod = bob + V * bod;
+    bob = -2.48015873015873e-05 + U * bob;
+    bod = bob + V * bod;
+    double aov = -7.647163731819816e-13;
+    aov = -2.505210838544172e-08 + V * aov;
+    aov = -0.0001984126984126984 + V * aov;
+    aov = -0.16666666666666666 + V * aov;
+    double bov = -4.779477332387385e-14;
+    bov = -2.08767569878681e-09 + V * bov;
+    bov = -2.48015873015873e-05 + V * bov;
+    bov = -0.041666666666666664 + V * bov;
+    double bev = 1.1470745597729725e-11;
+    bev = 2.755731922398589e-07 + V * bev;
+    bev = 0.001388888888888889 + V * bev;
+    bev = 0.5 + V * bev;
+    {
+        const double ad = w * (aed + u * aod) + aov;
+        const double bd = w * (bed + u * bod) + bov;
+        const double bv = bev + v * bov;
+        *re = s * ad;
+        *im = bv + p * s * bd;
+    }
+}
+
 /* Ediv(p, q) = (E(p) - E(q))/(p - q), E(z) = (exp(i z) - 1)/(i z), E'(p) at p = q
-   (brushsym.special.Ediv).  With |P| >= |Q|: the series for |P| < 2; else
+   (brushsym.special.Ediv).  With |P| >= |Q|: the series for |P| < 2 (16 terms for
+   |P| < 1/2, 24 else); else
    (exp(i r) E(delta) - E(r))/P with r = Q, delta = P - r (its rounding error added to
    first order), or for Q near -P the reflection (delta Ediv(P, r) + 2 i Im E(r))/(P - Q)
    with r = -Q, delta = P + Q (exact) */
@@ -150,7 +208,9 @@ static inline double _Complex brushsym_ediv_(double p, double q)
     const int swap = fabs(q) > fabs(p) || (fabs(q) == fabs(p) && q > p);
     const double P = swap ? q : p, Q = swap ? p : q;
     double re, im;
-    if (!(fabs(P) >= 2.0)) {
+    if (!(fabs(P) >= 0.5)) {
+        brushsym_ediv_near_(P, Q, &re, &im);
+    } else if (!(fabs(P) >= 2.0)) {
         brushsym_ediv_series_(P, Q, &re, &im);
     } else {
         const int reflect = (P < 0.0) != (Q < 0.0) && Q != 0.0 && 2.0 * fabs(Q) >= fabs(P);
@@ -232,6 +292,42 @@ static inline double brushsym_ellipse_depth_(double x, double y, double a, doubl
         const double quot = (s2 + ((e1 + e2) + ((l1 - l2) - l3))) / h1;
         return quot - quot * (l1 / h1);
     }
+}
+
+/* sin z and cos z: for |z| <= 0.5 their Taylor polynomials to z^15 and z^16 (the first
+   omitted terms below 2.2e-20 and 6e-22 there; brushsym.special.SIN_SERIES, COS_SERIES),
+   which need no argument reduction; the C library's sin and cos elsewhere */
+static inline double brushsym_sin_(double z)
+{
+    if (fabs(z) <= 0.5) {
+        const double w = z * z;
+        double h = -7.647163731819816e-13;
+        h = 1.6059043836821613e-10 + w * h;
+        h = -2.505210838544172e-08 + w * h;
+        h = 2.7557319223985893e-06 + w * h;
+        h = -0.0001984126984126984 + w * h;
+        h = 0.008333333333333333 + w * h;
+        h = -0.16666666666666666 + w * h;
+        return z + z * w * h;
+    }
+    return sin(z);
+}
+
+static inline double brushsym_cos_(double z)
+{
+    if (fabs(z) <= 0.5) {
+        const double w = z * z;
+        double h = 4.779477332387385e-14;
+        h = -1.1470745597729725e-11 + w * h;
+        h = 2.08767569878681e-09 + w * h;
+        h = -2.755731922398589e-07 + w * h;
+        h = 2.48015873015873e-05 + w * h;
+        h = -0.001388888888888889 + w * h;
+        h = 0.041666666666666664 + w * h;
+        h = -0.5 + w * h;
+        return 1.0 + w * h;
+    }
+    return cos(z);
 }
 
 /* the lesser / greater of a and b, NaN if either is NaN (as numpy.minimum, numpy.maximum) */
@@ -366,22 +462,14 @@ static int classic_forces_ellipse_tests0_(double sigma_x, double sigma_y, double
     return 0;
 }
 
-/* classic_forces_ellipse: see brushsym_numeric.h */
-int brushsym_classic_forces_ellipse(size_t n, const double *sigma_x, const double *sigma_y,
-                                    const double *phi, const double *k, const double *a,
-                                    const double *b, double *Fx, double *Fy, double *Mz,
-                                    brushsym_error *err)
+/* classic_forces_ellipse: the tests of the arguments over all the points, in the documented order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */
+static int classic_forces_ellipse_validate_(size_t n, const double *sigma_x, const double *sigma_y,
+                                            const double *phi, const double *k, const double *a,
+                                            const double *b, brushsym_error *err)
 {
     size_t i;
     size_t at = 0;
     int bad;
-    if (err) {
-        err->code = BRUSHSYM_OK;
-        err->index = 0;
-        err->message = "";
-    }
-    if (n > 0 && (!sigma_x || !sigma_y || !phi || !k || !a || !b || !Fx || !Fy || !Mz))
-        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 3 conditions calling no callback, in this order, in one pass:
        the first test failing at some point (the least of the first failing tests of the
        points), at the first point where it fails */
@@ -399,19 +487,55 @@ int brushsym_classic_forces_ellipse(size_t n, const double *sigma_x, const doubl
     if (bad)
         return brushsym_fail_(err, bad <= 6 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               classic_forces_ellipse_tests0_message[bad - 1]);
-    /* outputs */
-    for (i = 0; i < n; ++i) {
-        classic_forces_ellipse_point_(sigma_x[i], sigma_y[i], phi[i], k[i], a[i], b[i], &Fx[i],
-                                      &Fy[i], &Mz[i]);
-        if (!isfinite(Fx[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fx (longitudinal force, N) violated");
-        if (!isfinite(Fy[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fy (lateral force, N) violated");
-        if (!isfinite(Mz[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Mz (self-aligning moment about the contact centre, N m) violated");
+    return BRUSHSYM_OK;
+}
+
+/* classic_forces_ellipse: the message of each output's finiteness test, in order */
+static const char *const classic_forces_ellipse_output_message[] = {
+    "condition finite output Fx (longitudinal force, N) violated",
+    "condition finite output Fy (lateral force, N) violated",
+    "condition finite output Mz (self-aligning moment about the contact centre, N m) violated"
+};
+
+/* classic_forces_ellipse: see brushsym_numeric.h */
+int brushsym_classic_forces_ellipse(size_t n, const double *sigma_x, const double *sigma_y,
+                                    const double *phi, const double *k, const double *a,
+                                    const double *b, double *Fx, double *Fy, double *Mz,
+                                    brushsym_error *err)
+{
+    size_t i, _i0;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!sigma_x || !sigma_y || !phi || !k || !a || !b || !Fx || !Fy || !Mz))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple loops (which
+       the processor overlaps): the tests, the outputs, their finiteness.  Where a test fails in
+       a block, classic_forces_ellipse_validate_ over all the points reports the first failing
+       test as documented; an output that is not finite is reported only if every test passes at
+       every point */
+    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {
+        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;
+        int _bad = 0;
+        for (i = _i0; i < _i1; ++i)
+            _bad |= classic_forces_ellipse_tests0_(sigma_x[i], sigma_y[i], phi[i], k[i], a[i],
+                                                   b[i]);
+        if (_bad)
+            return classic_forces_ellipse_validate_(n, sigma_x, sigma_y, phi, k, a, b, err);
+        for (i = _i0; i < _i1; ++i)
+            classic_forces_ellipse_point_(sigma_x[i], sigma_y[i], phi[i], k[i], a[i], b[i], &Fx[i],
+                                          &Fy[i], &Mz[i]);
+        for (i = _i0; i < _i1; ++i) {
+            const int _o = !isfinite(Fx[i]) ? 1 : !isfinite(Fy[i]) ? 2 : !isfinite(Mz[i]) ? 3 : 0;
+            if (_o) {
+                const int _rc = classic_forces_ellipse_validate_(n, sigma_x, sigma_y, phi, k, a, b,
+                                                                 err);
+                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                                  classic_forces_ellipse_output_message[_o - 1]);
+            }
+        }
     }
     return BRUSHSYM_OK;
 }
@@ -488,22 +612,15 @@ static int classic_forces_rectangle_tests0_(double sigma_x, double sigma_y, doub
     return 0;
 }
 
-/* classic_forces_rectangle: see brushsym_numeric.h */
-int brushsym_classic_forces_rectangle(size_t n, const double *sigma_x, const double *sigma_y,
-                                      const double *phi, const double *k, const double *a,
-                                      const double *b, double *Fx, double *Fy, double *Mz,
-                                      brushsym_error *err)
+/* classic_forces_rectangle: the tests of the arguments over all the points, in the documented order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */
+static int classic_forces_rectangle_validate_(size_t n, const double *sigma_x,
+                                              const double *sigma_y, const double *phi,
+                                              const double *k, const double *a, const double *b,
+                                              brushsym_error *err)
 {
     size_t i;
     size_t at = 0;
     int bad;
-    if (err) {
-        err->code = BRUSHSYM_OK;
-        err->index = 0;
-        err->message = "";
-    }
-    if (n > 0 && (!sigma_x || !sigma_y || !phi || !k || !a || !b || !Fx || !Fy || !Mz))
-        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 3 conditions calling no callback, in this order, in one pass:
        the first test failing at some point (the least of the first failing tests of the
        points), at the first point where it fails */
@@ -521,19 +638,55 @@ int brushsym_classic_forces_rectangle(size_t n, const double *sigma_x, const dou
     if (bad)
         return brushsym_fail_(err, bad <= 6 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               classic_forces_rectangle_tests0_message[bad - 1]);
-    /* outputs */
-    for (i = 0; i < n; ++i) {
-        classic_forces_rectangle_point_(sigma_x[i], sigma_y[i], phi[i], k[i], a[i], b[i], &Fx[i],
-                                        &Fy[i], &Mz[i]);
-        if (!isfinite(Fx[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fx (longitudinal force, N) violated");
-        if (!isfinite(Fy[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fy (lateral force, N) violated");
-        if (!isfinite(Mz[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Mz (self-aligning moment about the contact centre, N m) violated");
+    return BRUSHSYM_OK;
+}
+
+/* classic_forces_rectangle: the message of each output's finiteness test, in order */
+static const char *const classic_forces_rectangle_output_message[] = {
+    "condition finite output Fx (longitudinal force, N) violated",
+    "condition finite output Fy (lateral force, N) violated",
+    "condition finite output Mz (self-aligning moment about the contact centre, N m) violated"
+};
+
+/* classic_forces_rectangle: see brushsym_numeric.h */
+int brushsym_classic_forces_rectangle(size_t n, const double *sigma_x, const double *sigma_y,
+                                      const double *phi, const double *k, const double *a,
+                                      const double *b, double *Fx, double *Fy, double *Mz,
+                                      brushsym_error *err)
+{
+    size_t i, _i0;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!sigma_x || !sigma_y || !phi || !k || !a || !b || !Fx || !Fy || !Mz))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple loops (which
+       the processor overlaps): the tests, the outputs, their finiteness.  Where a test fails in
+       a block, classic_forces_rectangle_validate_ over all the points reports the first failing
+       test as documented; an output that is not finite is reported only if every test passes at
+       every point */
+    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {
+        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;
+        int _bad = 0;
+        for (i = _i0; i < _i1; ++i)
+            _bad |= classic_forces_rectangle_tests0_(sigma_x[i], sigma_y[i], phi[i], k[i], a[i],
+                                                     b[i]);
+        if (_bad)
+            return classic_forces_rectangle_validate_(n, sigma_x, sigma_y, phi, k, a, b, err);
+        for (i = _i0; i < _i1; ++i)
+            classic_forces_rectangle_point_(sigma_x[i], sigma_y[i], phi[i], k[i], a[i], b[i],
+                                            &Fx[i], &Fy[i], &Mz[i]);
+        for (i = _i0; i < _i1; ++i) {
+            const int _o = !isfinite(Fx[i]) ? 1 : !isfinite(Fy[i]) ? 2 : !isfinite(Mz[i]) ? 3 : 0;
+            if (_o) {
+                const int _rc = classic_forces_rectangle_validate_(n, sigma_x, sigma_y, phi, k, a,
+                                                                   b, err);
+                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                                  classic_forces_rectangle_output_message[_o - 1]);
+            }
+        }
     }
     return BRUSHSYM_OK;
 }
@@ -969,22 +1122,15 @@ static int classic_u_steady_ellipse_tests0_(double x, double y, double sigma_x, 
     return 0;
 }
 
-/* classic_u_steady_ellipse: see brushsym_numeric.h */
-int brushsym_classic_u_steady_ellipse(size_t n, const double *x, const double *y,
-                                      const double *sigma_x, const double *sigma_y,
-                                      const double *phi, const double *a, const double *b,
-                                      double *ux, double *uy, brushsym_error *err)
+/* classic_u_steady_ellipse: the tests of the arguments over all the points, in the documented order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */
+static int classic_u_steady_ellipse_validate_(size_t n, const double *x, const double *y,
+                                              const double *sigma_x, const double *sigma_y,
+                                              const double *phi, const double *a, const double *b,
+                                              brushsym_error *err)
 {
     size_t i;
     size_t at = 0;
     int bad;
-    if (err) {
-        err->code = BRUSHSYM_OK;
-        err->index = 0;
-        err->message = "";
-    }
-    if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !a || !b || !ux || !uy))
-        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 3 conditions calling no callback, in this order, in one pass:
        the first test failing at some point (the least of the first failing tests of the
        points), at the first point where it fails */
@@ -1002,16 +1148,54 @@ int brushsym_classic_u_steady_ellipse(size_t n, const double *x, const double *y
     if (bad)
         return brushsym_fail_(err, bad <= 7 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               classic_u_steady_ellipse_tests0_message[bad - 1]);
-    /* outputs */
-    for (i = 0; i < n; ++i) {
-        classic_u_steady_ellipse_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], a[i], b[i],
-                                        &ux[i], &uy[i]);
-        if (!isfinite(ux[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output ux (longitudinal deflection u_x^-, m) violated");
-        if (!isfinite(uy[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output uy (lateral deflection u_y^-, m) violated");
+    return BRUSHSYM_OK;
+}
+
+/* classic_u_steady_ellipse: the message of each output's finiteness test, in order */
+static const char *const classic_u_steady_ellipse_output_message[] = {
+    "condition finite output ux (longitudinal deflection u_x^-, m) violated",
+    "condition finite output uy (lateral deflection u_y^-, m) violated"
+};
+
+/* classic_u_steady_ellipse: see brushsym_numeric.h */
+int brushsym_classic_u_steady_ellipse(size_t n, const double *x, const double *y,
+                                      const double *sigma_x, const double *sigma_y,
+                                      const double *phi, const double *a, const double *b,
+                                      double *ux, double *uy, brushsym_error *err)
+{
+    size_t i, _i0;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !a || !b || !ux || !uy))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple loops (which
+       the processor overlaps): the tests, the outputs, their finiteness.  Where a test fails in
+       a block, classic_u_steady_ellipse_validate_ over all the points reports the first failing
+       test as documented; an output that is not finite is reported only if every test passes at
+       every point */
+    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {
+        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;
+        int _bad = 0;
+        for (i = _i0; i < _i1; ++i)
+            _bad |= classic_u_steady_ellipse_tests0_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i],
+                                                     a[i], b[i]);
+        if (_bad)
+            return classic_u_steady_ellipse_validate_(n, x, y, sigma_x, sigma_y, phi, a, b, err);
+        for (i = _i0; i < _i1; ++i)
+            classic_u_steady_ellipse_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], a[i], b[i],
+                                            &ux[i], &uy[i]);
+        for (i = _i0; i < _i1; ++i) {
+            const int _o = !isfinite(ux[i]) ? 1 : !isfinite(uy[i]) ? 2 : 0;
+            if (_o) {
+                const int _rc = classic_u_steady_ellipse_validate_(n, x, y, sigma_x, sigma_y, phi,
+                                                                   a, b, err);
+                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                                  classic_u_steady_ellipse_output_message[_o - 1]);
+            }
+        }
     }
     return BRUSHSYM_OK;
 }
@@ -1089,22 +1273,15 @@ static int classic_u_steady_rectangle_tests0_(double x, double y, double sigma_x
     return 0;
 }
 
-/* classic_u_steady_rectangle: see brushsym_numeric.h */
-int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double *y,
-                                        const double *sigma_x, const double *sigma_y,
-                                        const double *phi, const double *a, const double *b,
-                                        double *ux, double *uy, brushsym_error *err)
+/* classic_u_steady_rectangle: the tests of the arguments over all the points, in the documented order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */
+static int classic_u_steady_rectangle_validate_(size_t n, const double *x, const double *y,
+                                                const double *sigma_x, const double *sigma_y,
+                                                const double *phi, const double *a,
+                                                const double *b, brushsym_error *err)
 {
     size_t i;
     size_t at = 0;
     int bad;
-    if (err) {
-        err->code = BRUSHSYM_OK;
-        err->index = 0;
-        err->message = "";
-    }
-    if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !a || !b || !ux || !uy))
-        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 3 conditions calling no callback, in this order, in one pass:
        the first test failing at some point (the least of the first failing tests of the
        points), at the first point where it fails */
@@ -1122,16 +1299,54 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
     if (bad)
         return brushsym_fail_(err, bad <= 7 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               classic_u_steady_rectangle_tests0_message[bad - 1]);
-    /* outputs */
-    for (i = 0; i < n; ++i) {
-        classic_u_steady_rectangle_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], a[i], &ux[i],
-                                          &uy[i]);
-        if (!isfinite(ux[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output ux (longitudinal deflection u_x^-, m) violated");
-        if (!isfinite(uy[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output uy (lateral deflection u_y^-, m) violated");
+    return BRUSHSYM_OK;
+}
+
+/* classic_u_steady_rectangle: the message of each output's finiteness test, in order */
+static const char *const classic_u_steady_rectangle_output_message[] = {
+    "condition finite output ux (longitudinal deflection u_x^-, m) violated",
+    "condition finite output uy (lateral deflection u_y^-, m) violated"
+};
+
+/* classic_u_steady_rectangle: see brushsym_numeric.h */
+int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double *y,
+                                        const double *sigma_x, const double *sigma_y,
+                                        const double *phi, const double *a, const double *b,
+                                        double *ux, double *uy, brushsym_error *err)
+{
+    size_t i, _i0;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !a || !b || !ux || !uy))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple loops (which
+       the processor overlaps): the tests, the outputs, their finiteness.  Where a test fails in
+       a block, classic_u_steady_rectangle_validate_ over all the points reports the first
+       failing test as documented; an output that is not finite is reported only if every test
+       passes at every point */
+    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {
+        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;
+        int _bad = 0;
+        for (i = _i0; i < _i1; ++i)
+            _bad |= classic_u_steady_rectangle_tests0_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i],
+                                                       a[i], b[i]);
+        if (_bad)
+            return classic_u_steady_rectangle_validate_(n, x, y, sigma_x, sigma_y, phi, a, b, err);
+        for (i = _i0; i < _i1; ++i)
+            classic_u_steady_rectangle_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], a[i],
+                                              &ux[i], &uy[i]);
+        for (i = _i0; i < _i1; ++i) {
+            const int _o = !isfinite(ux[i]) ? 1 : !isfinite(uy[i]) ? 2 : 0;
+            if (_o) {
+                const int _rc = classic_u_steady_rectangle_validate_(n, x, y, sigma_x, sigma_y,
+                                                                     phi, a, b, err);
+                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                                  classic_u_steady_rectangle_output_message[_o - 1]);
+            }
+        }
     }
     return BRUSHSYM_OK;
 }
@@ -1189,9 +1404,9 @@ static void exact_forces_ellipse_density_point_(double nu, double tau, double si
     const double _t4 = BRUSHSYM_PI*_t3;
     const double _t5 = (1.0/4.0)*_t4;
     const double _t6 = (3.0/8.0)*_t4*(nu + 1) - _t5;
-    const double _t7 = cos(_t6);
+    const double _t7 = brushsym_cos_(_t6);
     const double _t8 = _t7*a;
-    const double _t9 = sin(_t6);
+    const double _t9 = brushsym_sin_(_t6);
     const double _t10 = _t9*b;
     const double _t11 = brushsym_atan2c_(_t1, _t8, _t0*_t10 + 1);
     const double _t12 = tau + 1;
@@ -1201,20 +1416,20 @@ static void exact_forces_ellipse_density_point_(double nu, double tau, double si
     const double _Complex _t16 = brushsym_ediv_(_t14, _t14*_t15);
     const double _t17 = (1.0/2.0)*_t14;
     const double _t18 = _t15*_t17;
-    const double _t19 = sin(_t18);
+    const double _t19 = brushsym_sin_(_t18);
     const double _t20 = brushsym_sin_over_(_t18, _t19);
-    const double _t21 = cos(_t18);
-    const double _t22 = cos(_t17);
+    const double _t21 = brushsym_cos_(_t18);
+    const double _t22 = brushsym_cos_(_t17);
     const double _t23 = _t11*_t12;
     const double _t24 = _t0*_t23;
-    const double _t25 = sin(_t24);
-    const double _t26 = cos(_t24);
+    const double _t25 = brushsym_sin_(_t24);
+    const double _t26 = brushsym_cos_(_t24);
     const double _t27 = (1.0/2.0)*_t24;
-    const double _t28 = sin(_t27);
+    const double _t28 = brushsym_sin_(_t27);
     const double _t29 = _t23*brushsym_sin_over_(_t27, _t28);
     const double _t30 = _t10*_t26 + _t25*_t8 - _t28*_t29;
-    const double _t31 = sin(_t17);
-    const double _t32 = -_t10*_t25 + _t26*_t7*a - _t29*cos(_t27);
+    const double _t31 = brushsym_sin_(_t17);
+    const double _t32 = -_t10*_t25 + _t26*_t7*a - _t29*brushsym_cos_(_t27);
     const double _t33 = phi*brushsym_sin_over_(_t17, _t31);
     const double _t34 = _t14*creal(_t16) + _t20*(-_t19*sigma_y + _t21*sigma_x) + _t33*(_t22*_t30 - _t31*_t32);
     const double _t35 = a*a;
@@ -1230,29 +1445,29 @@ static void exact_forces_ellipse_density_point_(double nu, double tau, double si
     const double _t45 = _t44 + 2;
     const double _t46 = pow(_t45, (1.0/2.0)*nu + 1.0/2.0);
     const double _t47 = (1.0/2.0)*_t4 - _t5*(_t46 - 1)/(_t44 + 1);
-    const double _t48 = cos(_t47);
+    const double _t48 = brushsym_cos_(_t47);
     const double _t49 = _t48*a;
-    const double _t50 = sin(_t47);
+    const double _t50 = brushsym_sin_(_t47);
     const double _t51 = _t50*b;
     const double _t52 = brushsym_atan2c_(_t1, _t49, -_t0*_t51 + 1);
     const double _t53 = _t13*_t52;
     const double _Complex _t54 = brushsym_ediv_(_t53, _t15*_t53);
     const double _t55 = (1.0/2.0)*_t53;
     const double _t56 = _t15*_t55;
-    const double _t57 = sin(_t56);
+    const double _t57 = brushsym_sin_(_t56);
     const double _t58 = brushsym_sin_over_(_t56, _t57);
-    const double _t59 = cos(_t56);
-    const double _t60 = cos(_t55);
+    const double _t59 = brushsym_cos_(_t56);
+    const double _t60 = brushsym_cos_(_t55);
     const double _t61 = _t12*_t52;
     const double _t62 = _t0*_t61;
-    const double _t63 = cos(_t62);
-    const double _t64 = sin(_t62);
+    const double _t63 = brushsym_cos_(_t62);
+    const double _t64 = brushsym_sin_(_t62);
     const double _t65 = (1.0/2.0)*_t62;
-    const double _t66 = sin(_t65);
+    const double _t66 = brushsym_sin_(_t65);
     const double _t67 = _t61*brushsym_sin_over_(_t65, _t66);
     const double _t68 = -_t48*_t64*a + _t51*_t63 + _t66*_t67;
-    const double _t69 = sin(_t55);
-    const double _t70 = _t49*_t63 + _t51*_t64 - _t67*cos(_t65);
+    const double _t69 = brushsym_sin_(_t55);
+    const double _t70 = _t49*_t63 + _t51*_t64 - _t67*brushsym_cos_(_t65);
     const double _t71 = phi*brushsym_sin_over_(_t55, _t69);
     const double _t72 = _t53*creal(_t54) + _t58*(-_t57*sigma_y + _t59*sigma_x) + _t71*(-_t60*_t68 - _t69*_t70);
     const double _t73 = (1.0/4.0)*_t37*_t46*_t48*(_t36*_t50 + b)*log(_t45)/((1.0/2.0)*_t43 + 2);
@@ -1323,24 +1538,16 @@ static int exact_forces_ellipse_density_tests0_(double nu, double tau, double si
     return 0;
 }
 
-/* exact_forces_ellipse_density: see brushsym_numeric.h */
-int brushsym_exact_forces_ellipse_density(size_t n, const double *nu, const double *tau,
-                                          const double *sigma_x, const double *sigma_y,
-                                          const double *phi, const double *chi_gamma,
-                                          const double *k, const double *a, const double *b,
-                                          double *Fx, double *Fy, double *Mz, brushsym_error *err)
+/* exact_forces_ellipse_density: the tests of the arguments over all the points, in the documented order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */
+static int exact_forces_ellipse_density_validate_(size_t n, const double *nu, const double *tau,
+                                                  const double *sigma_x, const double *sigma_y,
+                                                  const double *phi, const double *chi_gamma,
+                                                  const double *k, const double *a,
+                                                  const double *b, brushsym_error *err)
 {
     size_t i;
     size_t at = 0;
     int bad;
-    if (err) {
-        err->code = BRUSHSYM_OK;
-        err->index = 0;
-        err->message = "";
-    }
-    if (n > 0 && (!nu || !tau || !sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b ||
-                  !Fx || !Fy || !Mz))
-        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 6 conditions calling no callback, in this order, in one pass:
        the first test failing at some point (the least of the first failing tests of the
        points), at the first point where it fails */
@@ -1358,20 +1565,60 @@ int brushsym_exact_forces_ellipse_density(size_t n, const double *nu, const doub
     if (bad)
         return brushsym_fail_(err, bad <= 9 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               exact_forces_ellipse_density_tests0_message[bad - 1]);
-    /* outputs */
-    for (i = 0; i < n; ++i) {
-        exact_forces_ellipse_density_point_(nu[i], tau[i], sigma_x[i], sigma_y[i], phi[i],
-                                            chi_gamma[i], k[i], a[i], b[i], &Fx[i], &Fy[i],
-                                            &Mz[i]);
-        if (!isfinite(Fx[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fx (integrand of the longitudinal force, N) violated");
-        if (!isfinite(Fy[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fy (integrand of the lateral force, N) violated");
-        if (!isfinite(Mz[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Mz (integrand of the moment about the contact centre, N m) violated");
+    return BRUSHSYM_OK;
+}
+
+/* exact_forces_ellipse_density: the message of each output's finiteness test, in order */
+static const char *const exact_forces_ellipse_density_output_message[] = {
+    "condition finite output Fx (integrand of the longitudinal force, N) violated",
+    "condition finite output Fy (integrand of the lateral force, N) violated",
+    "condition finite output Mz (integrand of the moment about the contact centre, N m) violated"
+};
+
+/* exact_forces_ellipse_density: see brushsym_numeric.h */
+int brushsym_exact_forces_ellipse_density(size_t n, const double *nu, const double *tau,
+                                          const double *sigma_x, const double *sigma_y,
+                                          const double *phi, const double *chi_gamma,
+                                          const double *k, const double *a, const double *b,
+                                          double *Fx, double *Fy, double *Mz, brushsym_error *err)
+{
+    size_t i, _i0;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!nu || !tau || !sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b ||
+                  !Fx || !Fy || !Mz))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple loops (which
+       the processor overlaps): the tests, the outputs, their finiteness.  Where a test fails in
+       a block, exact_forces_ellipse_density_validate_ over all the points reports the first
+       failing test as documented; an output that is not finite is reported only if every test
+       passes at every point */
+    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {
+        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;
+        int _bad = 0;
+        for (i = _i0; i < _i1; ++i)
+            _bad |= exact_forces_ellipse_density_tests0_(nu[i], tau[i], sigma_x[i], sigma_y[i],
+                                                         phi[i], chi_gamma[i], k[i], a[i], b[i]);
+        if (_bad)
+            return exact_forces_ellipse_density_validate_(n, nu, tau, sigma_x, sigma_y, phi,
+                                                          chi_gamma, k, a, b, err);
+        for (i = _i0; i < _i1; ++i)
+            exact_forces_ellipse_density_point_(nu[i], tau[i], sigma_x[i], sigma_y[i], phi[i],
+                                                chi_gamma[i], k[i], a[i], b[i], &Fx[i], &Fy[i],
+                                                &Mz[i]);
+        for (i = _i0; i < _i1; ++i) {
+            const int _o = !isfinite(Fx[i]) ? 1 : !isfinite(Fy[i]) ? 2 : !isfinite(Mz[i]) ? 3 : 0;
+            if (_o) {
+                const int _rc = exact_forces_ellipse_density_validate_(n, nu, tau, sigma_x,
+                                                                       sigma_y, phi, chi_gamma, k,
+                                                                       a, b, err);
+                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                                  exact_forces_ellipse_density_output_message[_o - 1]);
+            }
+        }
     }
     return BRUSHSYM_OK;
 }
@@ -1443,23 +1690,23 @@ static void exact_forces_rectangle_density_point_(double nu, double tau, double 
     const double _Complex _t24 = brushsym_ediv_(_t22, _t22*_t23);
     const double _t25 = (1.0/2.0)*_t22;
     const double _t26 = _t23*_t25;
-    const double _t27 = sin(_t26);
+    const double _t27 = brushsym_sin_(_t26);
     const double _t28 = brushsym_sin_over_(_t26, _t27);
-    const double _t29 = cos(_t26);
-    const double _t30 = cos(_t25);
+    const double _t29 = brushsym_cos_(_t26);
+    const double _t30 = brushsym_cos_(_t25);
     const double _t31 = _t19*_t20;
     const double _t32 = _t0*_t31;
-    const double _t33 = cos(_t32);
+    const double _t33 = brushsym_cos_(_t32);
     const double _t34 = brushsym_sign_(_t0);
     const double _t35 = _t34 - fabs(_t34) + 1;
     const double _t36 = _t35*b;
-    const double _t37 = sin(_t32);
+    const double _t37 = brushsym_sin_(_t32);
     const double _t38 = (1.0/2.0)*_t32;
-    const double _t39 = sin(_t38);
+    const double _t39 = brushsym_sin_(_t38);
     const double _t40 = _t31*brushsym_sin_over_(_t38, _t39);
     const double _t41 = -2*_t12*_t16*_t2*_t37*_t6 + _t33*_t36 + _t39*_t40;
-    const double _t42 = sin(_t25);
-    const double _t43 = _t18*_t33 + _t36*_t37 - _t40*cos(_t38);
+    const double _t42 = brushsym_sin_(_t25);
+    const double _t43 = _t18*_t33 + _t36*_t37 - _t40*brushsym_cos_(_t38);
     const double _t44 = phi*brushsym_sin_over_(_t25, _t42);
     const double _t45 = _t22*creal(_t24) + _t28*(-_t27*sigma_y + _t29*sigma_x) + _t44*(-_t30*_t41 - _t42*_t43);
     const double _t46 = _t20*k;
@@ -1483,21 +1730,21 @@ static void exact_forces_rectangle_density_point_(double nu, double tau, double 
     const double _Complex _t64 = brushsym_ediv_(_t63, _t23*_t63);
     const double _t65 = (1.0/2.0)*_t63;
     const double _t66 = _t23*_t65;
-    const double _t67 = sin(_t66);
+    const double _t67 = brushsym_sin_(_t66);
     const double _t68 = brushsym_sin_over_(_t66, _t67);
-    const double _t69 = cos(_t66);
-    const double _t70 = cos(_t65);
+    const double _t69 = brushsym_cos_(_t66);
+    const double _t70 = brushsym_cos_(_t65);
     const double _t71 = _t20*_t62;
     const double _t72 = _t0*_t71;
-    const double _t73 = sin(_t72);
-    const double _t74 = cos(_t72);
+    const double _t73 = brushsym_sin_(_t72);
+    const double _t74 = brushsym_cos_(_t72);
     const double _t75 = _t35*_t60;
     const double _t76 = (1.0/2.0)*_t72;
-    const double _t77 = sin(_t76);
+    const double _t77 = brushsym_sin_(_t76);
     const double _t78 = _t71*brushsym_sin_over_(_t76, _t77);
     const double _t79 = -_t73*a + _t74*_t75 + _t77*_t78;
-    const double _t80 = sin(_t65);
-    const double _t81 = _t73*_t75 + _t74*a - _t78*cos(_t76);
+    const double _t80 = brushsym_sin_(_t65);
+    const double _t81 = _t73*_t75 + _t74*a - _t78*brushsym_cos_(_t76);
     const double _t82 = phi*brushsym_sin_over_(_t65, _t80);
     const double _t83 = _t63*creal(_t64) + _t68*(-_t67*sigma_y + _t69*sigma_x) + _t82*(-_t70*_t79 - _t80*_t81);
     const double _t84 = (1.0/2.0)*_t20;
@@ -1511,28 +1758,28 @@ static void exact_forces_rectangle_density_point_(double nu, double tau, double 
     const double _t92 = brushsym_atan2c_(_t1, _t52*_t87/(_t90 + _t91) + _t58*_t8*_t89, _t50*_t90*_t91 + _t52*_t9);
     const double _t93 = _t21*_t92;
     const double _t94 = (1.0/4.0)*_t93;
-    const double _t95 = sin(_t94);
+    const double _t95 = brushsym_sin_(_t94);
     const double _t96 = -_t35;
     const double _t97 = _t0*_t20;
     const double _t98 = _t92*_t97;
     const double _t99 = (1.0/2.0)*_t98;
-    const double _t100 = sin(_t99);
-    const double _t101 = cos(_t99);
+    const double _t100 = brushsym_sin_(_t99);
+    const double _t101 = brushsym_cos_(_t99);
     const double _t102 = (1.0/4.0)*_t98;
-    const double _t103 = sin(_t102);
+    const double _t103 = brushsym_sin_(_t102);
     const double _t104 = _t84*_t92;
     const double _t105 = _t104*brushsym_sin_over_(_t102, _t103);
-    const double _t106 = _t105*cos(_t102);
+    const double _t106 = _t105*brushsym_cos_(_t102);
     const double _t107 = _t100*_t96*b - _t101*_t90 - _t106;
-    const double _t108 = cos(_t94);
+    const double _t108 = brushsym_cos_(_t94);
     const double _t109 = _t96*b;
     const double _t110 = _t103*_t105;
     const double _t111 = _t100*_t90 + _t101*_t109 + _t110;
     const double _t112 = phi*brushsym_sin_over_(_t94, _t95);
     const double _t113 = _t23*_t94;
-    const double _t114 = sin(_t113);
+    const double _t114 = brushsym_sin_(_t113);
     const double _t115 = brushsym_sin_over_(_t113, _t114);
-    const double _t116 = cos(_t113);
+    const double _t116 = brushsym_cos_(_t113);
     const double _t117 = (1.0/2.0)*_t93;
     const double _Complex _t118 = brushsym_ediv_(_t117, _t117*_t23);
     const double _t119 = _t115*(-_t114*sigma_y + _t116*sigma_x) + _t117*creal(_t118);
@@ -1556,26 +1803,26 @@ static void exact_forces_rectangle_density_point_(double nu, double tau, double 
     const double _t137 = brushsym_atan2c_(_t1, _t132*_t133*(_t131 + _t52*(-_t135 + _t136)/(_t129 + (5.0/4.0)*a)), _t131*a + _t52*(1 - _t135));
     const double _t138 = _t137*_t21;
     const double _t139 = (1.0/4.0)*_t138;
-    const double _t140 = sin(_t139);
+    const double _t140 = brushsym_sin_(_t139);
     const double _t141 = _t137*_t97;
     const double _t142 = (1.0/2.0)*_t141;
-    const double _t143 = sin(_t142);
+    const double _t143 = brushsym_sin_(_t142);
     const double _t144 = -_t130;
-    const double _t145 = cos(_t142);
+    const double _t145 = brushsym_cos_(_t142);
     const double _t146 = (1.0/4.0)*_t141;
-    const double _t147 = sin(_t146);
+    const double _t147 = brushsym_sin_(_t146);
     const double _t148 = _t137*_t84;
     const double _t149 = _t148*brushsym_sin_over_(_t146, _t147);
-    const double _t150 = -_t149*cos(_t146);
+    const double _t150 = -_t149*brushsym_cos_(_t146);
     const double _t151 = _t109*_t143 + _t144*_t145 + _t150;
-    const double _t152 = cos(_t139);
+    const double _t152 = brushsym_cos_(_t139);
     const double _t153 = _t147*_t149;
     const double _t154 = _t109*_t145 - _t143*_t144 + _t153;
     const double _t155 = phi*brushsym_sin_over_(_t139, _t140);
     const double _t156 = _t139*_t23;
-    const double _t157 = sin(_t156);
+    const double _t157 = brushsym_sin_(_t156);
     const double _t158 = brushsym_sin_over_(_t156, _t157);
-    const double _t159 = cos(_t156);
+    const double _t159 = brushsym_cos_(_t156);
     const double _t160 = (1.0/2.0)*_t138;
     const double _Complex _t161 = brushsym_ediv_(_t160, _t160*_t23);
     const double _t162 = _t158*(-_t157*sigma_y + _t159*sigma_x) + _t160*creal(_t161);
@@ -1601,26 +1848,26 @@ static void exact_forces_rectangle_density_point_(double nu, double tau, double 
     const double _t182 = brushsym_atan2c_(_t1, _t178*_t179*(_t177 + _t52*(_t136 - _t181)/(_t176 + a)), _t177*a + _t52*(1 - _t181));
     const double _t183 = _t182*_t21;
     const double _t184 = (1.0/4.0)*_t183;
-    const double _t185 = sin(_t184);
+    const double _t185 = brushsym_sin_(_t184);
     const double _t186 = _t182*_t97;
     const double _t187 = (1.0/2.0)*_t186;
-    const double _t188 = sin(_t187);
+    const double _t188 = brushsym_sin_(_t187);
     const double _t189 = -_t176;
-    const double _t190 = cos(_t187);
+    const double _t190 = brushsym_cos_(_t187);
     const double _t191 = (1.0/4.0)*_t186;
-    const double _t192 = sin(_t191);
+    const double _t192 = brushsym_sin_(_t191);
     const double _t193 = _t182*_t84;
     const double _t194 = _t193*brushsym_sin_over_(_t191, _t192);
-    const double _t195 = -_t194*cos(_t191);
+    const double _t195 = -_t194*brushsym_cos_(_t191);
     const double _t196 = _t109*_t188 + _t189*_t190 + _t195;
-    const double _t197 = cos(_t184);
+    const double _t197 = brushsym_cos_(_t184);
     const double _t198 = _t192*_t194;
     const double _t199 = _t109*_t190 - _t188*_t189 + _t198;
     const double _t200 = phi*brushsym_sin_over_(_t184, _t185);
     const double _t201 = _t184*_t23;
-    const double _t202 = sin(_t201);
+    const double _t202 = brushsym_sin_(_t201);
     const double _t203 = brushsym_sin_over_(_t201, _t202);
-    const double _t204 = cos(_t201);
+    const double _t204 = brushsym_cos_(_t201);
     const double _t205 = (1.0/2.0)*_t183;
     const double _Complex _t206 = brushsym_ediv_(_t205, _t205*_t23);
     const double _t207 = _t203*(-_t202*sigma_y + _t204*sigma_x) + _t205*creal(_t206);
@@ -1708,25 +1955,16 @@ static int exact_forces_rectangle_density_tests0_(double nu, double tau, double 
     return 0;
 }
 
-/* exact_forces_rectangle_density: see brushsym_numeric.h */
-int brushsym_exact_forces_rectangle_density(size_t n, const double *nu, const double *tau,
-                                            const double *sigma_x, const double *sigma_y,
-                                            const double *phi, const double *chi_gamma,
-                                            const double *k, const double *a, const double *b,
-                                            double *Fx, double *Fy, double *Mz,
-                                            brushsym_error *err)
+/* exact_forces_rectangle_density: the tests of the arguments over all the points, in the documented order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */
+static int exact_forces_rectangle_density_validate_(size_t n, const double *nu, const double *tau,
+                                                    const double *sigma_x, const double *sigma_y,
+                                                    const double *phi, const double *chi_gamma,
+                                                    const double *k, const double *a,
+                                                    const double *b, brushsym_error *err)
 {
     size_t i;
     size_t at = 0;
     int bad;
-    if (err) {
-        err->code = BRUSHSYM_OK;
-        err->index = 0;
-        err->message = "";
-    }
-    if (n > 0 && (!nu || !tau || !sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b ||
-                  !Fx || !Fy || !Mz))
-        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 5 conditions calling no callback, in this order, in one pass:
        the first test failing at some point (the least of the first failing tests of the
        points), at the first point where it fails */
@@ -1745,20 +1983,61 @@ int brushsym_exact_forces_rectangle_density(size_t n, const double *nu, const do
     if (bad)
         return brushsym_fail_(err, bad <= 9 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               exact_forces_rectangle_density_tests0_message[bad - 1]);
-    /* outputs */
-    for (i = 0; i < n; ++i) {
-        exact_forces_rectangle_density_point_(nu[i], tau[i], sigma_x[i], sigma_y[i], phi[i],
-                                              chi_gamma[i], k[i], a[i], b[i], &Fx[i], &Fy[i],
-                                              &Mz[i]);
-        if (!isfinite(Fx[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fx (integrand of the longitudinal force, N) violated");
-        if (!isfinite(Fy[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fy (integrand of the lateral force, N) violated");
-        if (!isfinite(Mz[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Mz (integrand of the moment about the contact centre, N m) violated");
+    return BRUSHSYM_OK;
+}
+
+/* exact_forces_rectangle_density: the message of each output's finiteness test, in order */
+static const char *const exact_forces_rectangle_density_output_message[] = {
+    "condition finite output Fx (integrand of the longitudinal force, N) violated",
+    "condition finite output Fy (integrand of the lateral force, N) violated",
+    "condition finite output Mz (integrand of the moment about the contact centre, N m) violated"
+};
+
+/* exact_forces_rectangle_density: see brushsym_numeric.h */
+int brushsym_exact_forces_rectangle_density(size_t n, const double *nu, const double *tau,
+                                            const double *sigma_x, const double *sigma_y,
+                                            const double *phi, const double *chi_gamma,
+                                            const double *k, const double *a, const double *b,
+                                            double *Fx, double *Fy, double *Mz,
+                                            brushsym_error *err)
+{
+    size_t i, _i0;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!nu || !tau || !sigma_x || !sigma_y || !phi || !chi_gamma || !k || !a || !b ||
+                  !Fx || !Fy || !Mz))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple loops (which
+       the processor overlaps): the tests, the outputs, their finiteness.  Where a test fails in
+       a block, exact_forces_rectangle_density_validate_ over all the points reports the first
+       failing test as documented; an output that is not finite is reported only if every test
+       passes at every point */
+    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {
+        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;
+        int _bad = 0;
+        for (i = _i0; i < _i1; ++i)
+            _bad |= exact_forces_rectangle_density_tests0_(nu[i], tau[i], sigma_x[i], sigma_y[i],
+                                                           phi[i], chi_gamma[i], k[i], a[i], b[i]);
+        if (_bad)
+            return exact_forces_rectangle_density_validate_(n, nu, tau, sigma_x, sigma_y, phi,
+                                                            chi_gamma, k, a, b, err);
+        for (i = _i0; i < _i1; ++i)
+            exact_forces_rectangle_density_point_(nu[i], tau[i], sigma_x[i], sigma_y[i], phi[i],
+                                                  chi_gamma[i], k[i], a[i], b[i], &Fx[i], &Fy[i],
+                                                  &Mz[i]);
+        for (i = _i0; i < _i1; ++i) {
+            const int _o = !isfinite(Fx[i]) ? 1 : !isfinite(Fy[i]) ? 2 : !isfinite(Mz[i]) ? 3 : 0;
+            if (_o) {
+                const int _rc = exact_forces_rectangle_density_validate_(n, nu, tau, sigma_x,
+                                                                         sigma_y, phi, chi_gamma,
+                                                                         k, a, b, err);
+                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                                  exact_forces_rectangle_density_output_message[_o - 1]);
+            }
+        }
     }
     return BRUSHSYM_OK;
 }
@@ -1845,41 +2124,42 @@ static int exact_u_ellipse_point_(double x, double y, double s, double sigma_x, 
             const double _t31 = 1 - chi_gamma;
             const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
             const double _t33 = (1.0/2.0)*_t30;
-            const double _t34 = sin(_t33);
-            const double _t35 = cos(_t33);
+            const double _t34 = brushsym_sin_(_t33);
+            const double _t35 = brushsym_cos_(_t33);
             const double _t36 = phi*brushsym_sin_over_(_t33, _t34);
             const double _t37 = _t31*_t33;
-            const double _t38 = sin(_t37);
+            const double _t38 = brushsym_sin_(_t37);
             const double _t39 = brushsym_sin_over_(_t37, _t38);
-            const double _t40 = cos(_t37);
+            const double _t40 = brushsym_cos_(_t37);
             *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t39*(-_t38*sigma_y + _t40*sigma_x));
             *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t39*(_t38*sigma_x + _t40*sigma_y));
         } else {
             const double _t41 = phi*s;
             const double _t42 = _t41*chi_gamma;
-            const double _t43 = cos(_t42);
-            const double _t44 = sin(_t42);
+            const double _t43 = brushsym_cos_(_t42);
+            const double _t44 = brushsym_sin_(_t42);
             const double _t45 = (1.0/2.0)*_t42;
-            const double _t46 = sin(_t45);
+            const double _t46 = brushsym_sin_(_t45);
             const double _t47 = s*brushsym_sin_over_(_t45, _t46);
             double _ic0[2] = {NAN, NAN};
-            ic(_t43*x - _t44*y + _t47*cos(_t45), _t43*y + _t44*x + _t46*_t47, _ic0, ic_ctx);
+            ic(_t43*x - _t44*y + _t47*brushsym_cos_(_t45), _t43*y + _t44*x + _t46*_t47, _ic0,
+               ic_ctx);
             if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                 *msg = "condition finite values of the callback ic violated";
                 return BRUSHSYM_E_CALLBACK;
             }
             const double _t48 = _t41*(1 - chi_gamma);
-            const double _t49 = cos(_t48);
-            const double _t50 = sin(_t48);
+            const double _t49 = brushsym_cos_(_t48);
+            const double _t50 = brushsym_sin_(_t48);
             const double _Complex _t51 = brushsym_ediv_(_t41, _t48);
             const double _t52 = (1.0/2.0)*_t41;
-            const double _t53 = sin(_t52);
-            const double _t54 = cos(_t52);
+            const double _t53 = brushsym_sin_(_t52);
+            const double _t54 = brushsym_cos_(_t52);
             const double _t55 = phi*brushsym_sin_over_(_t52, _t53);
             const double _t56 = (1.0/2.0)*_t48;
-            const double _t57 = sin(_t56);
+            const double _t57 = brushsym_sin_(_t56);
             const double _t58 = brushsym_sin_over_(_t56, _t57);
-            const double _t59 = cos(_t56);
+            const double _t59 = brushsym_cos_(_t56);
             *ux = _ic0[0]*_t49 - _ic0[1]*_t50 + s*(_t41*creal(_t51) + _t55*(-_t53*x - _t54*y) + _t58*(-_t57*sigma_y + _t59*sigma_x));
             *uy = _ic0[0]*_t50 + _ic0[1]*_t49 + s*(_t41*cimag(_t51) + _t55*(-_t53*y + _t54*x) + _t58*(_t57*sigma_x + _t59*sigma_y));
         }
@@ -1918,42 +2198,42 @@ static int exact_u_ellipse_point_(double x, double y, double s, double sigma_x, 
             const double _t89 = 1 - chi_gamma;
             const double _Complex _t90 = brushsym_ediv_(_t88, _t88*_t89);
             const double _t91 = (1.0/2.0)*_t88;
-            const double _t92 = sin(_t91);
-            const double _t93 = cos(_t91);
+            const double _t92 = brushsym_sin_(_t91);
+            const double _t93 = brushsym_cos_(_t91);
             const double _t94 = phi*brushsym_sin_over_(_t91, _t92);
             const double _t95 = _t89*_t91;
-            const double _t96 = sin(_t95);
+            const double _t96 = brushsym_sin_(_t95);
             const double _t97 = brushsym_sin_over_(_t95, _t96);
-            const double _t98 = cos(_t95);
+            const double _t98 = brushsym_cos_(_t95);
             *ux = _t87*(_t88*creal(_t90) + _t94*(-_t92*x - _t93*y) + _t97*(-_t96*sigma_y + _t98*sigma_x));
             *uy = _t87*(_t88*cimag(_t90) + _t94*(-_t92*y + _t93*x) + _t97*(_t96*sigma_x + _t98*sigma_y));
         } else {
             const double _t99 = phi*s;
             const double _t100 = _t99*chi_gamma;
-            const double _t101 = cos(_t100);
-            const double _t102 = sin(_t100);
+            const double _t101 = brushsym_cos_(_t100);
+            const double _t102 = brushsym_sin_(_t100);
             const double _t103 = (1.0/2.0)*_t100;
-            const double _t104 = sin(_t103);
+            const double _t104 = brushsym_sin_(_t103);
             const double _t105 = s*brushsym_sin_over_(_t103, _t104);
             double _ic0[2] = {NAN, NAN};
-            ic(_t101*x - _t102*y + _t105*cos(_t103), _t101*y + _t102*x + _t104*_t105, _ic0,
-               ic_ctx);
+            ic(_t101*x - _t102*y + _t105*brushsym_cos_(_t103), _t101*y + _t102*x + _t104*_t105,
+               _ic0, ic_ctx);
             if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                 *msg = "condition finite values of the callback ic violated";
                 return BRUSHSYM_E_CALLBACK;
             }
             const double _t106 = _t99*(1 - chi_gamma);
-            const double _t107 = cos(_t106);
-            const double _t108 = sin(_t106);
+            const double _t107 = brushsym_cos_(_t106);
+            const double _t108 = brushsym_sin_(_t106);
             const double _Complex _t109 = brushsym_ediv_(_t106, _t99);
             const double _t110 = (1.0/2.0)*_t99;
-            const double _t111 = sin(_t110);
-            const double _t112 = cos(_t110);
+            const double _t111 = brushsym_sin_(_t110);
+            const double _t112 = brushsym_cos_(_t110);
             const double _t113 = phi*brushsym_sin_over_(_t110, _t111);
             const double _t114 = (1.0/2.0)*_t106;
-            const double _t115 = sin(_t114);
+            const double _t115 = brushsym_sin_(_t114);
             const double _t116 = brushsym_sin_over_(_t114, _t115);
-            const double _t117 = cos(_t114);
+            const double _t117 = brushsym_cos_(_t114);
             *ux = _ic0[0]*_t107 - _ic0[1]*_t108 + s*(_t113*(-_t111*x - _t112*y) + _t116*(-_t115*sigma_y + _t117*sigma_x) + _t99*creal(_t109));
             *uy = _ic0[0]*_t108 + _ic0[1]*_t107 + s*(_t113*(-_t111*y + _t112*x) + _t116*(_t115*sigma_x + _t117*sigma_y) + _t99*cimag(_t109));
         }
@@ -2153,41 +2433,42 @@ static int exact_u_rectangle_point_(double x, double y, double s, double sigma_x
             const double _t31 = 1 - chi_gamma;
             const double _Complex _t32 = brushsym_ediv_(_t30, _t30*_t31);
             const double _t33 = (1.0/2.0)*_t30;
-            const double _t34 = sin(_t33);
-            const double _t35 = cos(_t33);
+            const double _t34 = brushsym_sin_(_t33);
+            const double _t35 = brushsym_cos_(_t33);
             const double _t36 = phi*brushsym_sin_over_(_t33, _t34);
             const double _t37 = _t31*_t33;
-            const double _t38 = sin(_t37);
+            const double _t38 = brushsym_sin_(_t37);
             const double _t39 = brushsym_sin_over_(_t37, _t38);
-            const double _t40 = cos(_t37);
+            const double _t40 = brushsym_cos_(_t37);
             *ux = _t29*(_t30*creal(_t32) + _t36*(-_t34*x - _t35*y) + _t39*(-_t38*sigma_y + _t40*sigma_x));
             *uy = _t29*(_t30*cimag(_t32) + _t36*(-_t34*y + _t35*x) + _t39*(_t38*sigma_x + _t40*sigma_y));
         } else {
             const double _t41 = phi*s;
             const double _t42 = _t41*chi_gamma;
-            const double _t43 = cos(_t42);
-            const double _t44 = sin(_t42);
+            const double _t43 = brushsym_cos_(_t42);
+            const double _t44 = brushsym_sin_(_t42);
             const double _t45 = (1.0/2.0)*_t42;
-            const double _t46 = sin(_t45);
+            const double _t46 = brushsym_sin_(_t45);
             const double _t47 = s*brushsym_sin_over_(_t45, _t46);
             double _ic0[2] = {NAN, NAN};
-            ic(_t43*x - _t44*y + _t47*cos(_t45), _t43*y + _t44*x + _t46*_t47, _ic0, ic_ctx);
+            ic(_t43*x - _t44*y + _t47*brushsym_cos_(_t45), _t43*y + _t44*x + _t46*_t47, _ic0,
+               ic_ctx);
             if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                 *msg = "condition finite values of the callback ic violated";
                 return BRUSHSYM_E_CALLBACK;
             }
             const double _t48 = _t41*(1 - chi_gamma);
-            const double _t49 = cos(_t48);
-            const double _t50 = sin(_t48);
+            const double _t49 = brushsym_cos_(_t48);
+            const double _t50 = brushsym_sin_(_t48);
             const double _Complex _t51 = brushsym_ediv_(_t41, _t48);
             const double _t52 = (1.0/2.0)*_t41;
-            const double _t53 = sin(_t52);
-            const double _t54 = cos(_t52);
+            const double _t53 = brushsym_sin_(_t52);
+            const double _t54 = brushsym_cos_(_t52);
             const double _t55 = phi*brushsym_sin_over_(_t52, _t53);
             const double _t56 = (1.0/2.0)*_t48;
-            const double _t57 = sin(_t56);
+            const double _t57 = brushsym_sin_(_t56);
             const double _t58 = brushsym_sin_over_(_t56, _t57);
-            const double _t59 = cos(_t56);
+            const double _t59 = brushsym_cos_(_t56);
             *ux = _ic0[0]*_t49 - _ic0[1]*_t50 + s*(_t41*creal(_t51) + _t55*(-_t53*x - _t54*y) + _t58*(-_t57*sigma_y + _t59*sigma_x));
             *uy = _ic0[0]*_t50 + _ic0[1]*_t49 + s*(_t41*cimag(_t51) + _t55*(-_t53*y + _t54*x) + _t58*(_t57*sigma_x + _t59*sigma_y));
         }
@@ -2223,41 +2504,42 @@ static int exact_u_rectangle_point_(double x, double y, double s, double sigma_x
                 const double _t85 = 1 - chi_gamma;
                 const double _Complex _t86 = brushsym_ediv_(_t84, _t84*_t85);
                 const double _t87 = (1.0/2.0)*_t84;
-                const double _t88 = sin(_t87);
-                const double _t89 = cos(_t87);
+                const double _t88 = brushsym_sin_(_t87);
+                const double _t89 = brushsym_cos_(_t87);
                 const double _t90 = phi*brushsym_sin_over_(_t87, _t88);
                 const double _t91 = _t85*_t87;
-                const double _t92 = sin(_t91);
+                const double _t92 = brushsym_sin_(_t91);
                 const double _t93 = brushsym_sin_over_(_t91, _t92);
-                const double _t94 = cos(_t91);
+                const double _t94 = brushsym_cos_(_t91);
                 *ux = _t83*(_t84*creal(_t86) + _t90*(-_t88*x - _t89*y) + _t93*(-_t92*sigma_y + _t94*sigma_x));
                 *uy = _t83*(_t84*cimag(_t86) + _t90*(-_t88*y + _t89*x) + _t93*(_t92*sigma_x + _t94*sigma_y));
             } else {
                 const double _t95 = phi*s;
                 const double _t96 = _t95*chi_gamma;
-                const double _t97 = cos(_t96);
-                const double _t98 = sin(_t96);
+                const double _t97 = brushsym_cos_(_t96);
+                const double _t98 = brushsym_sin_(_t96);
                 const double _t99 = (1.0/2.0)*_t96;
-                const double _t100 = sin(_t99);
+                const double _t100 = brushsym_sin_(_t99);
                 const double _t101 = s*brushsym_sin_over_(_t99, _t100);
                 double _ic0[2] = {NAN, NAN};
-                ic(_t101*cos(_t99) + _t97*x - _t98*y, _t100*_t101 + _t97*y + _t98*x, _ic0, ic_ctx);
+                ic(_t101*brushsym_cos_(_t99) + _t97*x - _t98*y, _t100*_t101 + _t97*y + _t98*x,
+                   _ic0, ic_ctx);
                 if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                     *msg = "condition finite values of the callback ic violated";
                     return BRUSHSYM_E_CALLBACK;
                 }
                 const double _t102 = _t95*(1 - chi_gamma);
-                const double _t103 = cos(_t102);
-                const double _t104 = sin(_t102);
+                const double _t103 = brushsym_cos_(_t102);
+                const double _t104 = brushsym_sin_(_t102);
                 const double _Complex _t105 = brushsym_ediv_(_t102, _t95);
                 const double _t106 = (1.0/2.0)*_t95;
-                const double _t107 = sin(_t106);
-                const double _t108 = cos(_t106);
+                const double _t107 = brushsym_sin_(_t106);
+                const double _t108 = brushsym_cos_(_t106);
                 const double _t109 = phi*brushsym_sin_over_(_t106, _t107);
                 const double _t110 = (1.0/2.0)*_t102;
-                const double _t111 = sin(_t110);
+                const double _t111 = brushsym_sin_(_t110);
                 const double _t112 = brushsym_sin_over_(_t110, _t111);
-                const double _t113 = cos(_t110);
+                const double _t113 = brushsym_cos_(_t110);
                 *ux = _ic0[0]*_t103 - _ic0[1]*_t104 + s*(_t109*(-_t107*x - _t108*y) + _t112*(-_t111*sigma_y + _t113*sigma_x) + _t95*creal(_t105));
                 *uy = _ic0[0]*_t104 + _ic0[1]*_t103 + s*(_t109*(-_t107*y + _t108*x) + _t112*(_t111*sigma_x + _t113*sigma_y) + _t95*cimag(_t105));
             }
@@ -2291,42 +2573,42 @@ static int exact_u_rectangle_point_(double x, double y, double s, double sigma_x
                     const double _t137 = 1 - chi_gamma;
                     const double _Complex _t138 = brushsym_ediv_(_t136, _t136*_t137);
                     const double _t139 = (1.0/2.0)*_t136;
-                    const double _t140 = sin(_t139);
-                    const double _t141 = cos(_t139);
+                    const double _t140 = brushsym_sin_(_t139);
+                    const double _t141 = brushsym_cos_(_t139);
                     const double _t142 = phi*brushsym_sin_over_(_t139, _t140);
                     const double _t143 = _t137*_t139;
-                    const double _t144 = sin(_t143);
+                    const double _t144 = brushsym_sin_(_t143);
                     const double _t145 = brushsym_sin_over_(_t143, _t144);
-                    const double _t146 = cos(_t143);
+                    const double _t146 = brushsym_cos_(_t143);
                     *ux = _t135*(_t136*creal(_t138) + _t142*(-_t140*x - _t141*y) + _t145*(-_t144*sigma_y + _t146*sigma_x));
                     *uy = _t135*(_t136*cimag(_t138) + _t142*(-_t140*y + _t141*x) + _t145*(_t144*sigma_x + _t146*sigma_y));
                 } else {
                     const double _t147 = phi*s;
                     const double _t148 = _t147*chi_gamma;
-                    const double _t149 = cos(_t148);
-                    const double _t150 = sin(_t148);
+                    const double _t149 = brushsym_cos_(_t148);
+                    const double _t150 = brushsym_sin_(_t148);
                     const double _t151 = (1.0/2.0)*_t148;
-                    const double _t152 = sin(_t151);
+                    const double _t152 = brushsym_sin_(_t151);
                     const double _t153 = s*brushsym_sin_over_(_t151, _t152);
                     double _ic0[2] = {NAN, NAN};
-                    ic(_t149*x - _t150*y + _t153*cos(_t151), _t149*y + _t150*x + _t152*_t153, _ic0,
-                       ic_ctx);
+                    ic(_t149*x - _t150*y + _t153*brushsym_cos_(_t151),
+                       _t149*y + _t150*x + _t152*_t153, _ic0, ic_ctx);
                     if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                         *msg = "condition finite values of the callback ic violated";
                         return BRUSHSYM_E_CALLBACK;
                     }
                     const double _t154 = _t147*(1 - chi_gamma);
-                    const double _t155 = cos(_t154);
-                    const double _t156 = sin(_t154);
+                    const double _t155 = brushsym_cos_(_t154);
+                    const double _t156 = brushsym_sin_(_t154);
                     const double _Complex _t157 = brushsym_ediv_(_t147, _t154);
                     const double _t158 = (1.0/2.0)*_t147;
-                    const double _t159 = sin(_t158);
-                    const double _t160 = cos(_t158);
+                    const double _t159 = brushsym_sin_(_t158);
+                    const double _t160 = brushsym_cos_(_t158);
                     const double _t161 = phi*brushsym_sin_over_(_t158, _t159);
                     const double _t162 = (1.0/2.0)*_t154;
-                    const double _t163 = sin(_t162);
+                    const double _t163 = brushsym_sin_(_t162);
                     const double _t164 = brushsym_sin_over_(_t162, _t163);
-                    const double _t165 = cos(_t162);
+                    const double _t165 = brushsym_cos_(_t162);
                     *ux = _ic0[0]*_t155 - _ic0[1]*_t156 + s*(_t147*creal(_t157) + _t161*(-_t159*x - _t160*y) + _t164*(-_t163*sigma_y + _t165*sigma_x));
                     *uy = _ic0[0]*_t156 + _ic0[1]*_t155 + s*(_t147*cimag(_t157) + _t161*(-_t159*y + _t160*x) + _t164*(_t163*sigma_x + _t165*sigma_y));
                 }
@@ -2355,42 +2637,42 @@ static int exact_u_rectangle_point_(double x, double y, double s, double sigma_x
                     const double _t185 = 1 - chi_gamma;
                     const double _Complex _t186 = brushsym_ediv_(_t184, _t184*_t185);
                     const double _t187 = (1.0/2.0)*_t184;
-                    const double _t188 = sin(_t187);
-                    const double _t189 = cos(_t187);
+                    const double _t188 = brushsym_sin_(_t187);
+                    const double _t189 = brushsym_cos_(_t187);
                     const double _t190 = phi*brushsym_sin_over_(_t187, _t188);
                     const double _t191 = _t185*_t187;
-                    const double _t192 = sin(_t191);
+                    const double _t192 = brushsym_sin_(_t191);
                     const double _t193 = brushsym_sin_over_(_t191, _t192);
-                    const double _t194 = cos(_t191);
+                    const double _t194 = brushsym_cos_(_t191);
                     *ux = _t183*(_t184*creal(_t186) + _t190*(-_t188*x - _t189*y) + _t193*(-_t192*sigma_y + _t194*sigma_x));
                     *uy = _t183*(_t184*cimag(_t186) + _t190*(-_t188*y + _t189*x) + _t193*(_t192*sigma_x + _t194*sigma_y));
                 } else {
                     const double _t195 = phi*s;
                     const double _t196 = _t195*chi_gamma;
-                    const double _t197 = cos(_t196);
-                    const double _t198 = sin(_t196);
+                    const double _t197 = brushsym_cos_(_t196);
+                    const double _t198 = brushsym_sin_(_t196);
                     const double _t199 = (1.0/2.0)*_t196;
-                    const double _t200 = sin(_t199);
+                    const double _t200 = brushsym_sin_(_t199);
                     const double _t201 = s*brushsym_sin_over_(_t199, _t200);
                     double _ic0[2] = {NAN, NAN};
-                    ic(_t197*x - _t198*y + _t201*cos(_t199), _t197*y + _t198*x + _t200*_t201, _ic0,
-                       ic_ctx);
+                    ic(_t197*x - _t198*y + _t201*brushsym_cos_(_t199),
+                       _t197*y + _t198*x + _t200*_t201, _ic0, ic_ctx);
                     if (!(isfinite(_ic0[0]) && isfinite(_ic0[1]))) {
                         *msg = "condition finite values of the callback ic violated";
                         return BRUSHSYM_E_CALLBACK;
                     }
                     const double _t202 = _t195*(1 - chi_gamma);
-                    const double _t203 = cos(_t202);
-                    const double _t204 = sin(_t202);
+                    const double _t203 = brushsym_cos_(_t202);
+                    const double _t204 = brushsym_sin_(_t202);
                     const double _Complex _t205 = brushsym_ediv_(_t195, _t202);
                     const double _t206 = (1.0/2.0)*_t195;
-                    const double _t207 = sin(_t206);
-                    const double _t208 = cos(_t206);
+                    const double _t207 = brushsym_sin_(_t206);
+                    const double _t208 = brushsym_cos_(_t206);
                     const double _t209 = phi*brushsym_sin_over_(_t206, _t207);
                     const double _t210 = (1.0/2.0)*_t202;
-                    const double _t211 = sin(_t210);
+                    const double _t211 = brushsym_sin_(_t210);
                     const double _t212 = brushsym_sin_over_(_t210, _t211);
-                    const double _t213 = cos(_t210);
+                    const double _t213 = brushsym_cos_(_t210);
                     *ux = _ic0[0]*_t203 - _ic0[1]*_t204 + s*(_t195*creal(_t205) + _t209*(-_t207*x - _t208*y) + _t212*(-_t211*sigma_y + _t213*sigma_x));
                     *uy = _ic0[0]*_t204 + _ic0[1]*_t203 + s*(_t195*cimag(_t205) + _t209*(-_t207*y + _t208*x) + _t212*(_t211*sigma_x + _t213*sigma_y));
                 }
@@ -2548,10 +2830,9 @@ static int exact_u_steady_ellipse_check4_(double phi, double chi_gamma, double a
     return (a*a - (b*b))*fabs(chi_gamma*phi) <= b;
 }
 
-/* exact_u_steady_ellipse at one point */
-static void exact_u_steady_ellipse_point_(double x, double y, double sigma_x, double sigma_y,
-                                          double phi, double chi_gamma, double a, double b,
-                                          double *ux, double *uy, double *Sigma)
+/* exact_u_steady_ellipse at one point: the values _v0 into _v[0 .. 0] */
+static void exact_u_steady_ellipse_values_(double x, double y, double phi, double chi_gamma,
+                                           double a, double b, double *_v)
 {
     double _v0 = NAN; /* set by the branches below */
     if (x > 0) {
@@ -2586,17 +2867,25 @@ static void exact_u_steady_ellipse_point_(double x, double y, double sigma_x, do
         const double _t37 = sqrt(_t29 + _t34*(2 - _t33));
         _v0 = brushsym_atan2c_(fabs(_t25), _t34*_t35 + _t36*(_t37 - x), _t35*_t37 + _t36*(1 - _t32));
     }
+    _v[0] = _v0;
+}
+
+/* exact_u_steady_ellipse at one point, from the values */
+static void exact_u_steady_ellipse_point_(double x, double y, double sigma_x, double sigma_y,
+                                          double phi, double chi_gamma, double _v0, double *ux,
+                                          double *uy, double *Sigma)
+{
     const double _t0 = _v0*phi;
     const double _t1 = _t0*(1 - chi_gamma);
     const double _Complex _t2 = brushsym_ediv_(_t0, _t1);
     const double _t3 = (1.0/2.0)*_t0;
-    const double _t4 = sin(_t3);
-    const double _t5 = cos(_t3);
+    const double _t4 = brushsym_sin_(_t3);
+    const double _t5 = brushsym_cos_(_t3);
     const double _t6 = phi*brushsym_sin_over_(_t3, _t4);
     const double _t7 = (1.0/2.0)*_t1;
-    const double _t8 = sin(_t7);
+    const double _t8 = brushsym_sin_(_t7);
     const double _t9 = brushsym_sin_over_(_t7, _t8);
-    const double _t10 = cos(_t7);
+    const double _t10 = brushsym_cos_(_t7);
     *ux = _v0*(_t0*creal(_t2) + _t6*(-_t4*x - _t5*y) + _t9*(_t10*sigma_x - _t8*sigma_y));
     *uy = _v0*(_t0*cimag(_t2) + _t6*(-_t4*y + _t5*x) + _t9*(_t10*sigma_y + _t8*sigma_x));
     *Sigma = _v0;
@@ -2653,24 +2942,15 @@ static int exact_u_steady_ellipse_tests0_(double x, double y, double sigma_x, do
     return 0;
 }
 
-/* exact_u_steady_ellipse: see brushsym_numeric.h */
-int brushsym_exact_u_steady_ellipse(size_t n, const double *x, const double *y,
-                                    const double *sigma_x, const double *sigma_y,
-                                    const double *phi, const double *chi_gamma, const double *a,
-                                    const double *b, double *ux, double *uy, double *Sigma,
-                                    brushsym_error *err)
+/* exact_u_steady_ellipse: the tests of the arguments over all the points, in the documented order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */
+static int exact_u_steady_ellipse_validate_(size_t n, const double *x, const double *y,
+                                            const double *sigma_x, const double *sigma_y,
+                                            const double *phi, const double *chi_gamma,
+                                            const double *a, const double *b, brushsym_error *err)
 {
     size_t i;
     size_t at = 0;
     int bad;
-    if (err) {
-        err->code = BRUSHSYM_OK;
-        err->index = 0;
-        err->message = "";
-    }
-    if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !chi_gamma || !a || !b || !ux ||
-                  !uy || !Sigma))
-        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 5 conditions calling no callback, in this order, in one pass:
        the first test failing at some point (the least of the first failing tests of the
        points), at the first point where it fails */
@@ -2688,19 +2968,63 @@ int brushsym_exact_u_steady_ellipse(size_t n, const double *x, const double *y,
     if (bad)
         return brushsym_fail_(err, bad <= 8 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               exact_u_steady_ellipse_tests0_message[bad - 1]);
-    /* outputs */
-    for (i = 0; i < n; ++i) {
-        exact_u_steady_ellipse_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], chi_gamma[i],
-                                      a[i], b[i], &ux[i], &uy[i], &Sigma[i]);
-        if (!isfinite(ux[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output ux (longitudinal deflection u_x^-, m) violated");
-        if (!isfinite(uy[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output uy (lateral deflection u_y^-, m) violated");
-        if (!isfinite(Sigma[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Sigma (distance travelled since the leading edge, Sigma(x), m) violated");
+    return BRUSHSYM_OK;
+}
+
+/* exact_u_steady_ellipse: the message of each output's finiteness test, in order */
+static const char *const exact_u_steady_ellipse_output_message[] = {
+    "condition finite output ux (longitudinal deflection u_x^-, m) violated",
+    "condition finite output uy (lateral deflection u_y^-, m) violated",
+    "condition finite output Sigma (distance travelled since the leading edge, Sigma(x), m) violated"
+};
+
+/* exact_u_steady_ellipse: see brushsym_numeric.h */
+int brushsym_exact_u_steady_ellipse(size_t n, const double *x, const double *y,
+                                    const double *sigma_x, const double *sigma_y,
+                                    const double *phi, const double *chi_gamma, const double *a,
+                                    const double *b, double *ux, double *uy, double *Sigma,
+                                    brushsym_error *err)
+{
+    size_t i, _i0;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !chi_gamma || !a || !b || !ux ||
+                  !uy || !Sigma))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple loops (which
+       the processor overlaps): the tests, the values, the outputs, their finiteness.  Where a
+       test fails in a block, exact_u_steady_ellipse_validate_ over all the points reports the
+       first failing test as documented; an output that is not finite is reported only if every
+       test passes at every point */
+    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {
+        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;
+        double _v[BRUSHSYM_BLOCK_][1];
+        int _bad = 0;
+        for (i = _i0; i < _i1; ++i)
+            _bad |= exact_u_steady_ellipse_tests0_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i],
+                                                   chi_gamma[i], a[i], b[i]);
+        if (_bad)
+            return exact_u_steady_ellipse_validate_(n, x, y, sigma_x, sigma_y, phi, chi_gamma, a,
+                                                    b, err);
+        for (i = _i0; i < _i1; ++i)
+            exact_u_steady_ellipse_values_(x[i], y[i], phi[i], chi_gamma[i], a[i], b[i],
+                                           _v[i - _i0]);
+        for (i = _i0; i < _i1; ++i)
+            exact_u_steady_ellipse_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], chi_gamma[i],
+                                          _v[i - _i0][0], &ux[i], &uy[i], &Sigma[i]);
+        for (i = _i0; i < _i1; ++i) {
+            const int _o = !isfinite(ux[i]) ? 1 : !isfinite(uy[i]) ? 2 : !isfinite(Sigma[i]) ? 3 :
+                          0;
+            if (_o) {
+                const int _rc = exact_u_steady_ellipse_validate_(n, x, y, sigma_x, sigma_y, phi,
+                                                                 chi_gamma, a, b, err);
+                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                                  exact_u_steady_ellipse_output_message[_o - 1]);
+            }
+        }
     }
     return BRUSHSYM_OK;
 }
@@ -2733,10 +3057,9 @@ static int exact_u_steady_rectangle_check3_(double phi, double chi_gamma, double
     return b*fabs(chi_gamma*phi) < 1;
 }
 
-/* exact_u_steady_rectangle at one point */
-static void exact_u_steady_rectangle_point_(double x, double y, double sigma_x, double sigma_y,
-                                            double phi, double chi_gamma, double a, double b,
-                                            double *ux, double *uy, double *Sigma)
+/* exact_u_steady_rectangle at one point: the values _v0 into _v[0 .. 0] */
+static void exact_u_steady_rectangle_values_(double x, double y, double phi, double chi_gamma,
+                                             double a, double b, double *_v)
 {
     double _v0 = NAN; /* set by the branches below */
     const double _t0 = chi_gamma*phi;
@@ -2798,17 +3121,25 @@ static void exact_u_steady_rectangle_point_(double x, double y, double sigma_x, 
             }
         }
     }
+    _v[0] = _v0;
+}
+
+/* exact_u_steady_rectangle at one point, from the values */
+static void exact_u_steady_rectangle_point_(double x, double y, double sigma_x, double sigma_y,
+                                            double phi, double chi_gamma, double _v0, double *ux,
+                                            double *uy, double *Sigma)
+{
     const double _t2 = _v0*phi;
     const double _t3 = _t2*(1 - chi_gamma);
     const double _Complex _t4 = brushsym_ediv_(_t2, _t3);
     const double _t5 = (1.0/2.0)*_t2;
-    const double _t6 = sin(_t5);
-    const double _t7 = cos(_t5);
+    const double _t6 = brushsym_sin_(_t5);
+    const double _t7 = brushsym_cos_(_t5);
     const double _t8 = phi*brushsym_sin_over_(_t5, _t6);
     const double _t9 = (1.0/2.0)*_t3;
-    const double _t10 = sin(_t9);
+    const double _t10 = brushsym_sin_(_t9);
     const double _t11 = brushsym_sin_over_(_t9, _t10);
-    const double _t12 = cos(_t9);
+    const double _t12 = brushsym_cos_(_t9);
     *ux = _v0*(_t11*(-_t10*sigma_y + _t12*sigma_x) + _t2*creal(_t4) + _t8*(-_t6*x - _t7*y));
     *uy = _v0*(_t11*(_t10*sigma_x + _t12*sigma_y) + _t2*cimag(_t4) + _t8*(-_t6*y + _t7*x));
     *Sigma = _v0;
@@ -2862,24 +3193,16 @@ static int exact_u_steady_rectangle_tests0_(double x, double y, double sigma_x, 
     return 0;
 }
 
-/* exact_u_steady_rectangle: see brushsym_numeric.h */
-int brushsym_exact_u_steady_rectangle(size_t n, const double *x, const double *y,
-                                      const double *sigma_x, const double *sigma_y,
-                                      const double *phi, const double *chi_gamma, const double *a,
-                                      const double *b, double *ux, double *uy, double *Sigma,
-                                      brushsym_error *err)
+/* exact_u_steady_rectangle: the tests of the arguments over all the points, in the documented order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */
+static int exact_u_steady_rectangle_validate_(size_t n, const double *x, const double *y,
+                                              const double *sigma_x, const double *sigma_y,
+                                              const double *phi, const double *chi_gamma,
+                                              const double *a, const double *b,
+                                              brushsym_error *err)
 {
     size_t i;
     size_t at = 0;
     int bad;
-    if (err) {
-        err->code = BRUSHSYM_OK;
-        err->index = 0;
-        err->message = "";
-    }
-    if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !chi_gamma || !a || !b || !ux ||
-                  !uy || !Sigma))
-        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 4 conditions calling no callback, in this order, in one pass:
        the first test failing at some point (the least of the first failing tests of the
        points), at the first point where it fails */
@@ -2897,19 +3220,64 @@ int brushsym_exact_u_steady_rectangle(size_t n, const double *x, const double *y
     if (bad)
         return brushsym_fail_(err, bad <= 8 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               exact_u_steady_rectangle_tests0_message[bad - 1]);
-    /* outputs */
-    for (i = 0; i < n; ++i) {
-        exact_u_steady_rectangle_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i], chi_gamma[i],
-                                        a[i], b[i], &ux[i], &uy[i], &Sigma[i]);
-        if (!isfinite(ux[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output ux (longitudinal deflection u_x^-, m) violated");
-        if (!isfinite(uy[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output uy (lateral deflection u_y^-, m) violated");
-        if (!isfinite(Sigma[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Sigma (distance travelled since the leading edge, Sigma(x), m) violated");
+    return BRUSHSYM_OK;
+}
+
+/* exact_u_steady_rectangle: the message of each output's finiteness test, in order */
+static const char *const exact_u_steady_rectangle_output_message[] = {
+    "condition finite output ux (longitudinal deflection u_x^-, m) violated",
+    "condition finite output uy (lateral deflection u_y^-, m) violated",
+    "condition finite output Sigma (distance travelled since the leading edge, Sigma(x), m) violated"
+};
+
+/* exact_u_steady_rectangle: see brushsym_numeric.h */
+int brushsym_exact_u_steady_rectangle(size_t n, const double *x, const double *y,
+                                      const double *sigma_x, const double *sigma_y,
+                                      const double *phi, const double *chi_gamma, const double *a,
+                                      const double *b, double *ux, double *uy, double *Sigma,
+                                      brushsym_error *err)
+{
+    size_t i, _i0;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!x || !y || !sigma_x || !sigma_y || !phi || !chi_gamma || !a || !b || !ux ||
+                  !uy || !Sigma))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple loops (which
+       the processor overlaps): the tests, the values, the outputs, their finiteness.  Where a
+       test fails in a block, exact_u_steady_rectangle_validate_ over all the points reports the
+       first failing test as documented; an output that is not finite is reported only if every
+       test passes at every point */
+    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {
+        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;
+        double _v[BRUSHSYM_BLOCK_][1];
+        int _bad = 0;
+        for (i = _i0; i < _i1; ++i)
+            _bad |= exact_u_steady_rectangle_tests0_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i],
+                                                     chi_gamma[i], a[i], b[i]);
+        if (_bad)
+            return exact_u_steady_rectangle_validate_(n, x, y, sigma_x, sigma_y, phi, chi_gamma, a,
+                                                      b, err);
+        for (i = _i0; i < _i1; ++i)
+            exact_u_steady_rectangle_values_(x[i], y[i], phi[i], chi_gamma[i], a[i], b[i],
+                                             _v[i - _i0]);
+        for (i = _i0; i < _i1; ++i)
+            exact_u_steady_rectangle_point_(x[i], y[i], sigma_x[i], sigma_y[i], phi[i],
+                                            chi_gamma[i], _v[i - _i0][0], &ux[i], &uy[i],
+                                            &Sigma[i]);
+        for (i = _i0; i < _i1; ++i) {
+            const int _o = !isfinite(ux[i]) ? 1 : !isfinite(uy[i]) ? 2 : !isfinite(Sigma[i]) ? 3 :
+                          0;
+            if (_o) {
+                const int _rc = exact_u_steady_rectangle_validate_(n, x, y, sigma_x, sigma_y, phi,
+                                                                   chi_gamma, a, b, err);
+                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                                  exact_u_steady_rectangle_output_message[_o - 1]);
+            }
+        }
     }
     return BRUSHSYM_OK;
 }
@@ -2978,21 +3346,14 @@ static int sliding_indicator_tests0_(double ux, double uy, double qz, double k, 
     return 0;
 }
 
-/* sliding_indicator: see brushsym_numeric.h */
-int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, const double *qz,
-                               const double *k, const double *mu, double *gamma_S,
-                               brushsym_error *err)
+/* sliding_indicator: the tests of the arguments over all the points, in the documented order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */
+static int sliding_indicator_validate_(size_t n, const double *ux, const double *uy,
+                                       const double *qz, const double *k, const double *mu,
+                                       brushsym_error *err)
 {
     size_t i;
     size_t at = 0;
     int bad;
-    if (err) {
-        err->code = BRUSHSYM_OK;
-        err->index = 0;
-        err->message = "";
-    }
-    if (n > 0 && (!ux || !uy || !qz || !k || !mu || !gamma_S))
-        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
     /* every argument finite and 3 conditions calling no callback, in this order, in one pass:
        the first test failing at some point (the least of the first failing tests of the
        points), at the first point where it fails */
@@ -3009,12 +3370,49 @@ int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, con
     if (bad)
         return brushsym_fail_(err, bad <= 5 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               sliding_indicator_tests0_message[bad - 1]);
-    /* outputs */
-    for (i = 0; i < n; ++i) {
-        sliding_indicator_point_(ux[i], uy[i], qz[i], k[i], mu[i], &gamma_S[i]);
-        if (!isfinite(gamma_S[i]))
-            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output gamma_S (sliding-edge function, N/m^2) violated");
+    return BRUSHSYM_OK;
+}
+
+/* sliding_indicator: the message of each output's finiteness test, in order */
+static const char *const sliding_indicator_output_message[] = {
+    "condition finite output gamma_S (sliding-edge function, N/m^2) violated"
+};
+
+/* sliding_indicator: see brushsym_numeric.h */
+int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, const double *qz,
+                               const double *k, const double *mu, double *gamma_S,
+                               brushsym_error *err)
+{
+    size_t i, _i0;
+    if (err) {
+        err->code = BRUSHSYM_OK;
+        err->index = 0;
+        err->message = "";
+    }
+    if (n > 0 && (!ux || !uy || !qz || !k || !mu || !gamma_S))
+        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "null pointer passed for an array");
+    /* the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple loops (which
+       the processor overlaps): the tests, the outputs, their finiteness.  Where a test fails in
+       a block, sliding_indicator_validate_ over all the points reports the first failing test
+       as documented; an output that is not finite is reported only if every test passes at
+       every point */
+    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {
+        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;
+        int _bad = 0;
+        for (i = _i0; i < _i1; ++i)
+            _bad |= sliding_indicator_tests0_(ux[i], uy[i], qz[i], k[i], mu[i]);
+        if (_bad)
+            return sliding_indicator_validate_(n, ux, uy, qz, k, mu, err);
+        for (i = _i0; i < _i1; ++i)
+            sliding_indicator_point_(ux[i], uy[i], qz[i], k[i], mu[i], &gamma_S[i]);
+        for (i = _i0; i < _i1; ++i) {
+            const int _o = !isfinite(gamma_S[i]) ? 1 : 0;
+            if (_o) {
+                const int _rc = sliding_indicator_validate_(n, ux, uy, qz, k, mu, err);
+                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
+                                                  sliding_indicator_output_message[_o - 1]);
+            }
+        }
     }
     return BRUSHSYM_OK;
 }

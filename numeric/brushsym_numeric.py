@@ -304,8 +304,9 @@ _BRUSHSYM_EDIV_BETA = (
 
 
 def _brushsym_ediv_series(p, q):
-    """Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],
-    Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference),
+    """Ediv(p, q) for max(|p|, |q|) < 2: its power series (24 terms), by parity:
+    Re = (p + q) A[u, v], Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the
+    divided difference),
     each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):
     F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v."""
     u, v, s = p * p, q * q, p + q
@@ -372,6 +373,54 @@ def _brushsym_ediv_series(p, q):
     return s * ad, bv + p * s * bd
 
 
+def _brushsym_ediv_near(p, q):
+    """Ediv(p, q) for max(|p|, |q|) < 1/2: its power series (16 terms), by parity:
+    Re = (p + q) A[u, v], Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the
+    divided difference),
+    each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):
+    F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v."""
+    u, v, s = p * p, q * q, p + q
+    U, V, w = u * u, v * v, u + v
+    aeb = aed = 2.8114572543455206e-15
+    aeb = 1.6059043836821613e-10 + U * aeb
+    aed = aeb + V * aed
+    aeb = 2.7557319223985893e-06 + U * aeb
+    aed = aeb + V * aed
+    aeb = 0.008333333333333333 + U * aeb
+    aed = aeb + V * aed
+    aob = aod = -7.647163731819816e-13
+    aob = -2.505210838544172e-08 + U * aob
+    aod = aob + V * aod
+    aob = -0.0001984126984126984 + U * aob
+    aod = aob + V * aod
+    beb = bed = 1.1470745597729725e-11
+    beb = 2.755731922398589e-07 + U * beb
+    bed = beb + V * bed
+    beb = 0.001388888888888889 + U * beb
+    bed = beb + V * bed
+    bob = bod = -4.779477332387385e-14
+    bob = -2.08767569878681e-09 + U * bob
+    bod = bob + V * bod
+    bob = -2.48015873015873e-05 + U * bob
+    bod = bob + V * bod
+    aov = -7.647163731819816e-13
+    aov = -2.505210838544172e-08 + V * aov
+    aov = -0.0001984126984126984 + V * aov
+    aov = -0.16666666666666666 + V * aov
+    bov = -4.779477332387385e-14
+    bov = -2.08767569878681e-09 + V * bov
+    bov = -2.48015873015873e-05 + V * bov
+    bov = -0.041666666666666664 + V * bov
+    bev = 1.1470745597729725e-11
+    bev = 2.755731922398589e-07 + V * bev
+    bev = 0.001388888888888889 + V * bev
+    bev = 0.5 + V * bev
+    ad = w * (aed + u * aod) + aov
+    bd = w * (bed + u * bod) + bov
+    bv = bev + v * bov
+    return s * ad, bv + p * s * bd
+
+
 def _brushsym_ediv_far(P, Q):
     """Ediv(P, Q) for |P| >= max(2, |Q|): (exp(i r) E(delta) - E(r))/P with r = Q,
     delta = P - r (its rounding error added to first order), or for Q near -P the
@@ -411,8 +460,11 @@ def _brushsym_ediv(p, q):
     swap = (numpy.abs(q) > numpy.abs(p)) | ((numpy.abs(q) == numpy.abs(p)) & (q > p))
     P, Q = numpy.where(swap, q, p), numpy.where(swap, p, q)
     out = numpy.empty(p.shape, dtype=numpy.complex128)
-    series = ~(numpy.abs(P) >= 2.0)
-    for mask, fn in ((series, _brushsym_ediv_series), (~series, _brushsym_ediv_far)):
+    near = ~(numpy.abs(P) >= 0.5)
+    series = ~(numpy.abs(P) >= 2.0) & ~near
+    far = ~near & ~series
+    for mask, fn in ((near, _brushsym_ediv_near), (series, _brushsym_ediv_series),
+                     (far, _brushsym_ediv_far)):
         if mask.any():
             out.real[mask], out.imag[mask] = fn(P[mask], Q[mask])
     return out.reshape(shape)

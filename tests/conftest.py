@@ -68,8 +68,15 @@ def docs_build(tmp_path_factory) -> DocsBuild:
 CLAIMS_GROUP = ("test_docs.py", "test_docs_browser.py", "test_tasks.py", "test_verify.py")
 
 
+# The tests of test_claims.py, one per claim, are no group: the workers share them (and their
+# results, through the cache) in the reverse order of the group's.
+SHARED = ("test_claims.py",)
+
+
 def pytest_collection_modifyitems(config, items):
     for item in items:
         name = Path(str(item.fspath)).name
+        if name in SHARED:
+            continue
         group = "claims" if name in CLAIMS_GROUP else name
         item.add_marker(pytest.mark.xdist_group(group))

@@ -108,3 +108,66 @@ def test_a_second_process_waits_for_the_entry_being_computed(tmp_path, monkeypat
     t.join(5)
     assert got == 42 and calls == ["slow", 42]
     assert cache.get_or_compute("things", "k2", fast) == -1 and calls[-1] == "fast"
+
+
+def test_run_claims_takes_up_a_claim_another_process_computes_last(tmp_path, monkeypatch):
+    """Processes running the claims at the same time share the work: a claim whose entry is
+    locked (being computed elsewhere) is run after the others, then read back."""
+    import threading
+
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    monkeypatch.setattr(verify, "_CACHE", {})
+    busy_id, other_id = "classic.steady_state", "classic.travelling_edge"
+    (busy_claim,) = REGISTRY.select([busy_id])
+    started, release, order = threading.Event(), threading.Event(), []
+
+    def elsewhere():
+        started.set()
+        release.wait(60)
+        return verify.run_claim(busy_claim)
+
+    t = threading.Thread(target=cache.get_or_compute, args=("claims", busy_id, elsewhere),
+                         kwargs={"valid": lambda r: r is not None})
+    t.start()
+    started.wait(5)
+    assert cache.busy("claims", busy_id) and not cache.busy("claims", other_id)
+
+    def progress(i, n, claim, result):
+        order.append((claim.id, result is not None))
+        if claim.id == other_id and result is not None:
+            release.set()  # the other process finishes once this one has done the rest
+
+    results = verify.run_claims([busy_id, other_id], progress=progress, cache=True)
+    t.join(60)
+    assert [r.id for r in results] == [busy_id, other_id] and all(r.ok for r in results)
+    assert order == [(other_id, False), (other_id, True), (busy_id, False), (busy_id, True)]
+    assert not cache.busy("claims", busy_id)
+
+
+def test_a_figure_is_computed_once_per_set_of_sources(tmp_path, monkeypatch):
+    """The docs' figures (brushsym.sphinxext): a second build of the same sources in the same
+    test session reads the image and the validation text back; without a cache folder, or for
+    a plot function outside the sources the key covers, each build computes them."""
+    from brushsym import sphinxext
+
+    calls = []
+
+    def plot(path):
+        calls.append(path)
+        Path(path).write_bytes(b"\x89PNG\r\n\x1a\n" + str(len(calls)).encode())
+        return f"validated {len(calls)}"
+
+    from pathlib import Path
+
+    first, second = tmp_path / "a.png", tmp_path / "b.png"
+    # a function of the tests: not covered, computed each time
+    monkeypatch.setenv(cache.ENV, str(tmp_path / "cache"))
+    assert sphinxext._figure("f", plot, first) == "validated 1"
+    assert sphinxext._figure("f", plot, second) == "validated 2" and len(calls) == 2
+    # as if it were in the sources: computed once
+    monkeypatch.setattr(cache, "covers", lambda fn: True)
+    assert sphinxext._figure("f", plot, first) == "validated 3"
+    assert sphinxext._figure("f", plot, second) == "validated 3" and len(calls) == 3
+    assert first.read_bytes() == second.read_bytes() == b"\x89PNG\r\n\x1a\n3"
+    monkeypatch.delenv(cache.ENV)
+    assert sphinxext._figure("f", plot, second) == "validated 4"

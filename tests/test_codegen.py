@@ -162,9 +162,18 @@ def test_check_detects_modified_and_missing_files(tmp_path, capsys, monkeypatch)
 
 
 def test_generation_is_byte_stable_and_headed():
+    """Rendering is byte-stable; so is lowering afresh in this process (two kernels here; the
+    test above compares every kernel lowered in this process with the committed files, which
+    another process wrote)."""
     kernels = generate.load_kernels()
-    first, second = generate.render_all(kernels), generate.render_all(generate.load_kernels(cache=False))
-    assert first == second
+    first = generate.render_all(kernels)
+    assert generate.render_all(kernels) == first
+    some = [s for s in REGISTRY.kernel_specs()
+            if s.name in ("classic_u_steady_rectangle", "exact_u_steady_rectangle")]
+    again = generate.load_kernels(some, cache=False)
+    cached = [k for k in kernels if k.name in {s.name for s in some}]
+    assert len(again) == 2 and all(a is not b for a, b in zip(again, cached))
+    assert generate.render_all(again) == generate.render_all(cached)
     # the in-process cache returns the kernels of equal specs, and only those
     assert all(a is b for a, b in zip(generate.load_kernels(), kernels))
     spec = next(s for s in REGISTRY.kernel_specs() if s.name == "classic_u_steady_rectangle")

@@ -291,3 +291,77 @@ def test_c_sliding_indicator_does_not_overflow_where_the_result_is_finite(lib):
 def test_ctypes_wrapper_refuses_non_numeric_arguments(lib):
     with pytest.raises(TypeError, match="argument a must be real numbers"):
         lib.call("classic_u_steady_rectangle", 0.0, 0.0, 0.1, 0.0, 0.0, "0.1", 0.05)
+
+
+# ---------------------------------------------------------------------------
+# the kernels without callbacks evaluate the points in blocks (c_printer)
+# ---------------------------------------------------------------------------
+BLOCK = 256  # BRUSHSYM_BLOCK_ of the generated source
+
+
+def test_block_size_is_that_of_the_generated_source():
+    assert f"#define BRUSHSYM_BLOCK_ {BLOCK}\n" in (source_dir() / "brushsym_numeric.c").read_text()
+
+
+def _rectangle_points(n, seed=SEED + 21):
+    rng = np.random.default_rng(seed)
+    a, b = 0.1, 0.05
+    return [rng.uniform(-a, a, n), rng.uniform(-b, b, n), rng.uniform(-0.3, 0.3, n),
+            rng.uniform(-0.3, 0.3, n), rng.uniform(-8, 8, n), rng.uniform(0, 1, n),
+            np.full(n, a), np.full(n, b)]
+
+
+@pytest.mark.parametrize("n", [0, 1, BLOCK - 1, BLOCK, BLOCK + 1, 3 * BLOCK + 17])
+def test_blocked_kernel_matches_numpy_on_every_point(lib, n):
+    args = _rectangle_points(n)
+    args[4][::7] = 0.0  # zero spin, and chi_gamma = 0, 1 on some points of every block
+    args[5][1::5], args[5][2::5] = 0.0, 1.0
+    out = np.array(lib.call("exact_u_steady_rectangle", *args))
+    num = np.array(bn.exact_u_steady_rectangle(*args))
+    assert out.shape == (3, n) and np.all(np.isfinite(out))
+    if n:
+        assert normwise_error(out, num) < C_VS_NUMPY
+        # each point as if alone: the block a point falls in changes nothing
+        for i in (0, n // 2, n - 1):
+            one = np.array(lib.call("exact_u_steady_rectangle", *[a[i:i + 1] for a in args]))
+            assert np.array_equal(one[:, 0], out[:, i])
+
+
+# (test, index) of faults put in several blocks, and the error the documented order gives:
+# the least failing test over all the points, at the first point where it fails
+FAULTS = [
+    ([("outside", 10), ("nan_x", 3 * BLOCK + 4)], 1, 3 * BLOCK + 4, "condition x finite"),
+    ([("spin", 5), ("outside", 2 * BLOCK + 1)], 2, 2 * BLOCK + 1,
+     "condition point inside the rectangular patch"),
+    ([("outside", 2 * BLOCK + 1), ("spin", 5), ("outside", 3 * BLOCK)], 2, 2 * BLOCK + 1,
+     "condition point inside the rectangular patch"),
+    ([("spin", BLOCK + 3)], 2, BLOCK + 3, "condition b |chi_gamma phi| < 1"),
+]
+
+
+@pytest.mark.parametrize("faults,code,index,text", FAULTS)
+def test_blocked_kernel_reports_the_first_failing_test_over_all_blocks(lib, faults, code, index,
+                                                                       text):
+    args = _rectangle_points(4 * BLOCK)
+    for kind, i in faults:
+        if kind == "outside":
+            args[0][i] = 0.1000001
+        elif kind == "nan_x":
+            args[0][i] = math.nan
+        else:  # b |chi_gamma phi| >= 1
+            args[4][i], args[5][i] = 25.0, 1.0
+    rc, err, _ = lib.call("exact_u_steady_rectangle", *args, raw=True)
+    assert (rc, err.code, err.index) == (code, code, index)
+    assert err.message.decode().startswith(text)
+
+
+def test_nonfinite_output_is_reported_only_if_every_test_passes(lib):
+    # an output overflowing in the first block, an argument violating a condition in the last
+    n = 3 * BLOCK
+    args = [np.full(n, v) for v in (0.01, 0.02, 0.0, 0.03, 0.1, 0.05)]
+    args[1][2], args[3][2] = 1e300, 1e300
+    rc, err, _ = lib.call("classic_forces_rectangle", *args, raw=True)
+    assert rc == 4 and err.index == 2 and b"finite output Fy" in err.message
+    args[4][n - 1] = -0.1
+    rc, err, _ = lib.call("classic_forces_rectangle", *args, raw=True)
+    assert (rc, err.index) == (2, n - 1) and err.message.startswith(b"condition a > 0")

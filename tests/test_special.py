@@ -156,6 +156,22 @@ def test_series_coefficients_are_those_of_the_closed_forms():
     R, m = special.EDIV_SERIES_RADIUS, terms + 1
     assert m * R ** (m - 1) / sp.factorial(m + 1) < sp.Rational(11, 10 ** 19)
     assert abs(special.mp_ediv(2, -2)) > 0.35
+    # the shorter series of the disk of radius 1/2: the same coefficients, its first omitted
+    # term below 4.1e-20 there, where |Ediv| >= 0.48 (at p = -q = 1/2)
+    near = special.ediv_series_coefficients(special.EDIV_NEAR_TERMS)
+    assert all(list(f) == list(g[:len(f)]) for f, g in zip(near, (alpha, beta)))
+    R, m = special.EDIV_NEAR_RADIUS, special.EDIV_NEAR_TERMS + 1
+    assert m * R ** (m - 1) / sp.factorial(m + 1) < sp.Rational(41, 10 ** 21)
+    assert abs(special.mp_ediv(0.5, -0.5)) > 0.48
+    # sin and cos (C): Taylor polynomials to z^15, z^16; the remainders (Lagrange) are below
+    # |z|^17/17! and |z|^18/18! (2.2e-20 and 6e-22 at |z| <= 1/2)
+    ser_sin = sp.series(sp.sin(z), z, 0, 17).removeO()
+    ser_cos = sp.series(sp.cos(z), z, 0, 18).removeO()
+    assert [ser_sin.coeff(z, 2 * k + 1) for k in range(8)] == list(special.SIN_SERIES)
+    assert [ser_cos.coeff(z, 2 * k) for k in range(9)] == list(special.COS_SERIES)
+    B = special.SINCOS_SERIES_BOUND
+    assert B ** 17 / sp.factorial(17) < sp.Rational(22, 10 ** 21)
+    assert B ** 18 / sp.factorial(18) < sp.Rational(6, 10 ** 22)
 
 
 # ---------------------------------------------------------------------------
@@ -450,8 +466,12 @@ def test_c_is_accurate(points, generated, tmp_path, flags):
     outs = lib.call("special", *_kernel_args(pts))
     _assert_accurate(worst_errors(pts, ref, _by_function(outs)), f"C {' '.join(flags)}")
     numpy_outs = np.array(mod.special(*_kernel_args(pts)))
-    if not flags:  # the same operations in the same order: the same doubles
-        np.testing.assert_array_equal(np.array(outs), numpy_outs)
+    if not flags:  # the same operations in the same order: the same doubles, but for Sinc,
+        # whose sine C evaluates by its polynomial where |z| <= 1/2 (helpers): an ulp or two
+        np.testing.assert_array_equal(np.array(outs)[1:], numpy_outs[1:])
+        np.testing.assert_allclose(outs[0], numpy_outs[0], rtol=5e-16, atol=0)
+        small = np.abs(pts["sinc"][0]) <= 0.5
+        np.testing.assert_array_equal(outs[0][~small], numpy_outs[0][~small])
 
 
 def test_naive_formulas_fail_the_tolerance(points):
@@ -604,8 +624,8 @@ def test_helpers_are_written_only_when_used(generated):
     # one Ediv per point, held in one complex temporary, of which re and im are taken
     assert c.count("brushsym_ediv_(p2, q)") == 1 and "creal(_t" in c and "cimag(_t" in c
     assert open(mod.__file__).read().count("_brushsym_ediv(p2, q)") == 1
-    assert helpers.used_helpers(k.exprs) == ["sin_over", "atan2c", "ediv_series", "ediv",
-                                             "double_double", "ellipse_depth"]
+    assert helpers.used_helpers(k.exprs) == ["sin_over", "atan2c", "ediv_series", "ediv_near",
+                                             "ediv", "double_double", "ellipse_depth", "sincos"]
     # the NumPy module needs numpy only
     text = open(mod.__file__).read()
     imports = {ln.split()[1] for ln in text.splitlines() if ln.startswith(("import ", "from "))}
@@ -636,6 +656,11 @@ def test_math_is_used_as_in_the_docs(generated):
     assert all(repr(v) in c for v in mod._BRUSHSYM_EDIV_ALPHA + mod._BRUSHSYM_EDIV_BETA)
     assert helpers._ATAN_BOUND == "0.0001"
     assert "abs(P) >= 2.0" in helpers.EDIV_PY and "fabs(P) >= 2.0" in helpers.EDIV_C
+    assert "abs(P) >= 0.5" in helpers.EDIV_PY and "fabs(P) >= 0.5" in helpers.EDIV_C
+    assert special.EDIV_NEAR_RADIUS == sp.Rational(1, 2)
+    assert helpers.SINCOS_C.count("fabs(z) <= 0.5") == 2 and special.SINCOS_SERIES_BOUND == sp.Rational(1, 2)
+    for cs in (special.SIN_SERIES, special.COS_SERIES):
+        assert all(repr(float(Fraction(int(c.p), int(c.q)))) in helpers.SINCOS_C for c in cs[1:])
     assert special.EDIV_SERIES_RADIUS == 2 and math.isclose(float(special.ATAN2C_SERIES_BOUND), 1e-4)
 
 
@@ -665,7 +690,8 @@ def test_values_are_computed_once_and_blocks_give_one_evaluation(tmp_path):
     got = mod.vals(pv, qv)
     np.testing.assert_array_equal(got.tt, tv)
     np.testing.assert_allclose(got.out, want, rtol=1e-15, atol=1e-15)
-    np.testing.assert_array_equal(lib.call("vals", pv, qv)[0], got.out)
+    # C: the same but for the sine of Sinc, by its polynomial where |t| <= 1/2 (an ulp or two)
+    np.testing.assert_allclose(lib.call("vals", pv, qv)[0], got.out, rtol=5e-16, atol=0)
     P, Q = pv[:300].reshape(300, 1), qv[:200].reshape(1, 200)  # 60000 points, broadcast
     blocks = mod.vals(P, Q)
     mod._CHUNK = 10 ** 9
@@ -678,3 +704,65 @@ def test_values_are_computed_once_and_blocks_give_one_evaluation(tmp_path):
                      conditions=[], name="bad", claim_id="test.bad")
     with pytest.raises(GeneratorError, match="Piecewise using a value"):
         lower(bad)
+
+
+def _sincos_kernel(tmp_path, name="trig"):
+    k = lower(KernelSpec(doc="sin and cos", args=[Arg(z, "z", "argument", "-")],
+                         outputs=[Output("s", sp.sin(z), "sin z", "-"),
+                                  Output("c", sp.cos(z), "cos z", "-")],
+                         conditions=[], name=name, claim_id="test.trig"))
+    mod = import_generated(tmp_path, [k], f"{name}_numeric")
+    h, c = c_printer.render_library([k], generate.header([k], "t", "c"), "brushsym_numeric.h")
+    return k, mod, h, c
+
+
+def _sincos_errors(lib, zs):
+    s, c = lib.call("trig", zs)
+    with mpmath.workdps(DPS):
+        ref_s = np.array([float(mpmath.sin(mpmath.mpf(v))) for v in zs])
+        ref_c = np.array([float(mpmath.cos(mpmath.mpf(v))) for v in zs])
+        # relative to the 50-digit values: the rounded references are exact to 2^-53 relative
+        es = np.abs([float((mpmath.mpf(g) - mpmath.sin(mpmath.mpf(v))) / mpmath.sin(mpmath.mpf(v)))
+                     if v else float(g) for g, v in zip(s, zs)])
+        ec = np.abs([float((mpmath.mpf(g) - mpmath.cos(mpmath.mpf(v))) / mpmath.cos(mpmath.mpf(v)))
+                     for g, v in zip(c, zs)])
+    return es, ec, ref_s, ref_c
+
+
+def test_c_sin_and_cos_by_their_polynomials_are_accurate(tmp_path):
+    """The kernels' sin and cos in C: polynomials for |z| <= 1/2 (10^4 seeded points there, all
+    scales, exactly 0, either side of the bound), the C library's beyond; polynomials three terms
+    shorter (to z^9, z^10) fail the tolerance."""
+    rng = np.random.default_rng(SEED + 5)
+    m = 10_000
+    zs = np.concatenate([rng.uniform(-0.5, 0.5, m // 2), _logu(rng, -300, 0, m // 4) * 0.5,
+                         0.5 * (1 + _logu(rng, -16, -2, m // 8)), 0.5 * (1 - _logu(rng, -16, -2, m // 8)),
+                         [0.0, 0.5, -0.5, np.nextafter(0.5, 1), 0.6, -3.0, 100.0]])
+    k, mod, h, c = _sincos_kernel(tmp_path)
+    assert "brushsym_sin_(z)" in c and "brushsym_cos_(z)" in c
+    (tmp_path / "brushsym_numeric.h").write_text(h)
+    (tmp_path / "brushsym_numeric.c").write_text(c)
+    lib = CLibrary(compile_library(tmp_path, srcdir=tmp_path), kernels=mod.KERNELS)
+    es, ec, ref_s, ref_c = _sincos_errors(lib, zs)
+    print(f"\nC sin, cos: worst relative error {es.max():.3g}, {ec.max():.3g}")
+    assert es.max() <= TOL and ec.max() <= TOL
+    # beyond the bound, the C library's, as NumPy's
+    far = np.abs(zs) > 0.5
+    s, cc = lib.call("trig", zs)
+    np.testing.assert_array_equal(s[far], np.sin(zs[far]))
+    np.testing.assert_array_equal(cc[far], np.cos(zs[far]))
+    # the same test fails on polynomials three terms shorter
+    short = tmp_path / "short"
+    short.mkdir()
+    saved = special.SIN_SERIES, special.COS_SERIES
+    try:
+        special.SIN_SERIES, special.COS_SERIES = saved[0][:-3], saved[1][:-3]
+        c_short = c.replace(helpers.SINCOS_C.strip("\n"), helpers._sincos_c().strip("\n"))
+    finally:
+        special.SIN_SERIES, special.COS_SERIES = saved
+    assert c_short != c
+    (short / "brushsym_numeric.h").write_text(h)
+    (short / "brushsym_numeric.c").write_text(c_short)
+    lib2 = CLibrary(compile_library(short, srcdir=short), kernels=mod.KERNELS)
+    es2, ec2, _, _ = _sincos_errors(lib2, zs)
+    assert es2.max() > TOL and ec2.max() > TOL

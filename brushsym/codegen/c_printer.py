@@ -24,6 +24,27 @@ first point where that test fails, as the NumPy evaluator, which checks one
 condition at a time over all the points, reports it.  A condition calling a
 callback has a loop of its own, in its place in the order.
 
+A kernel without callbacks evaluates the points in blocks of
+``BRUSHSYM_BLOCK_`` (256), each block in passes of short loops, so that the
+processor overlaps the evaluation of successive points (the long dependency
+chains of one point, ``sqrt`` to ``atan2`` to ``sin``, no longer follow each
+other) and the block's inputs are read from the cache: the tests of the block
+(the function of the run above; where one fails,
+``<name>_validate_``, the passes described above over all the points, reports
+the first failing test as documented), then, when the kernel has values
+(``Piecewise`` computed once per point), ``<name>_values_`` at every point of
+the block, then ``<name>_point_`` (the outputs from the values; the same
+expressions and temporaries as in one function, the temporaries of the values'
+conditions that the outputs use computed again), then the finiteness of the
+outputs (an output that is not finite is reported only after
+``<name>_validate_`` has found every test passing at every point, as when the
+tests precede the outputs).  Kernels with callbacks check every test first,
+then evaluate point by point.
+
+The kernels' ``sin`` and ``cos`` are ``brushsym_sin_``/``brushsym_cos_``
+(:mod:`brushsym.codegen.helpers`: polynomials for small arguments, the C
+library's elsewhere).
+
 The function returns ``BRUSHSYM_OK`` (0) or a nonzero code, and fills
 ``*err`` (if not ``NULL``) with the code, the index of the offending point and
 a static message naming the condition and its equation, worded as
@@ -108,6 +129,12 @@ class BrushsymCPrinter(PrinterMixin, C99CodePrinter):
 
     def _print_Max(self, expr):
         return self._nested(helpers.C_NAMES[sp.Max], expr.args)
+
+    def _print_sin(self, expr):
+        return f"{helpers.C_NAMES[sp.sin]}({self._print(expr.args[0])})"
+
+    def _print_cos(self, expr):
+        return f"{helpers.C_NAMES[sp.cos]}({self._print(expr.args[0])})"
 
     def _print_sign(self, expr):
         return f"{helpers.C_NAMES[sp.sign]}({self._print(expr.args[0])})"
@@ -329,26 +356,97 @@ class CKernelPrinter:
         self.functions.append("\n".join(L))
         return name, params, texts, code
 
-    def point_function(self, blk):
+    def split_values(self, blk):
+        """The statements of the outputs block split after the branches computing the values:
+        ``(prefix, suffix)``, the suffix preceded by the temporaries of the prefix it uses (computed
+        again, the same expressions), or ``None`` when the block does not split so (no values,
+        callbacks, or a branch also filling an output)."""
+        k = self.k
+        nv = len(k.values)
+        if not nv or blk.calls():
+            return None
+        last = max((j for j, st in enumerate(blk.stmts) if isinstance(st, Branch)), default=None)
+        if last is None:
+            return None
+        prefix, suffix = blk.stmts[:last + 1], blk.stmts[last + 1:]
+        if any(isinstance(st, Branch) and any(sl >= nv for sl in st.slots) for st in prefix) or \
+                any(not isinstance(st, Temp) for st in suffix):
+            return None
+        temps = {st.symbol: st for st in prefix if isinstance(st, Temp)}
+        used = set()
+        todo = [e for e in [st.expr for st in suffix] + [r for r in blk.results[nv:]] if e is not None]
+        while todo:
+            for sym in todo.pop().free_symbols:
+                if sym in temps and sym not in used:
+                    used.add(sym)
+                    todo.append(temps[sym].expr)
+        again = [st for st in prefix if isinstance(st, Temp) and st.symbol in used]
+        return prefix, again + suffix
+
+    def point_function(self, blk, split=None):
+        """The static function evaluating the outputs at one point; with ``split`` (from
+        :meth:`split_values`) two: ``<name>_values_`` (the values, into ``_v[]``) and
+        ``<name>_point_`` (the outputs, taking the values as arguments).  Returns (name of the
+        point function, whether it calls callbacks, its parameters, name of the values
+        function or None, its parameters)."""
         k = self.k
         name = f"{k.name}_point_"
         calls = bool(blk.calls())
-        params = [f"double {p.name}" for p in blk.params] + self.cb_params(blk.callbacks)
-        params += [f"double *{o.name}" for o in k.outputs]
-        if calls:
-            params.append("const char **msg")
-        L = [f"/* {k.name} at one point */"]
-        L += _params_lines(f"static {'int' if calls else 'void'} {name}(", params, ")")
+        vsyms = [v for v, _ in k.values]
+        dests = [v.name for v in vsyms] + [f"*{o.name}" for o in k.outputs]
+        init = [f"    double {v.name} = NAN; /* set by the branches below */" for v in vsyms]
+        if split is None:
+            params = list(blk.params)
+            L = [f"/* {k.name} at one point */"]
+            decl = [f"double {p.name}" for p in params] + self.cb_params(blk.callbacks)
+            decl += [f"double *{o.name}" for o in k.outputs]
+            if calls:
+                decl.append("const char **msg")
+            L += _params_lines(f"static {'int' if calls else 'void'} {name}(", decl, ")")
+            L.append("{")
+            L += init
+            L += self.stmts(blk, dests, "    ")
+            L += self.results(blk, dests, "    ")
+            if calls:
+                L.append("    return BRUSHSYM_OK;")
+            L.append("}")
+            self.functions.append("\n".join(L))
+            return name, calls, params, None, []
+        prefix, suffix = split
+        nv = len(vsyms)
+        first = Block(blk.number, prefix, [None] * nv)
+        second = Block(blk.number, suffix, list(blk.results[nv:]))
+        argsyms = [a.symbol for a in k.args]
+        vname = f"{k.name}_values_"
+        vparams = [a for a in argsyms if a in set(blk.params) and any(
+            a in st.cond.free_symbols or a in set(st.then.params) | set(st.other.params)
+            if isinstance(st, Branch) else a in st.expr.free_symbols for st in prefix)]
+        L = [f"/* {k.name} at one point: the values {', '.join(v.name for v in vsyms)} into "
+             f"_v[0 .. {nv - 1}] */"]
+        L += _params_lines(f"static void {vname}(", [f"double {p.name}" for p in vparams]
+                           + ["double *_v"], ")")
         L.append("{")
-        dests = [v.name for v, _ in k.values] + [f"*{o.name}" for o in k.outputs]
-        L += [f"    double {v.name} = NAN; /* set by the branches below */" for v, _ in k.values]
-        L += self.stmts(blk, dests, "    ")
-        L += self.results(blk, dests, "    ")
-        if calls:
-            L.append("    return BRUSHSYM_OK;")
+        L += init
+        L += self.stmts(first, dests, "    ")
+        L += [f"    _v[{j}] = {v.name};" for j, v in enumerate(vsyms)]
         L.append("}")
         self.functions.append("\n".join(L))
-        return name, calls
+        used = set()
+        for st in suffix:
+            used |= st.expr.free_symbols
+        for r in second.results:
+            used |= r.free_symbols
+        params = [a for a in argsyms if a in used] + [v for v in vsyms if v in used]
+        L = [f"/* {k.name} at one point, from the values */"]
+        L += _params_lines(f"static void {name}(", [f"double {p.name}" for p in params]
+                           + [f"double *{o.name}" for o in k.outputs], ")")
+        L.append("{")
+        odests = [f"*{o.name}" for o in k.outputs]
+        L += self.stmts(second, odests, "    ")
+        L += self.results(second, odests, "    ")
+        L.append("}")
+        self.functions.append("\n".join(L))
+        return name, False, params, vname, vparams
 
     # -- the public function ----------------------------------------------------
     def signature(self, ind=""):
@@ -402,28 +500,9 @@ class CKernelPrinter:
         k = self.k
         checks = [self.check_function(c) for c in k.checks]
         out_block = k.lower_outputs({})
-        point, point_calls = self.point_function(out_block)
-        L = [f"/* {k.name}: see brushsym_numeric.h */"]
-        L += self.signature()
-        L.append("{")
-        L.append("    size_t i;")
-        decl = len(L)
-        if point_calls or any(calls for _, _, calls in checks):
-            L.append("    int rc;")
-            L.append('    const char *msg = "";')
-        L.append("    if (err) {")
-        L.append("        err->code = BRUSHSYM_OK;")
-        L.append("        err->index = 0;")
-        L.append('        err->message = "";')
-        L.append("    }")
-        ptrs = [a.name for a in k.args] + [o.name for o in k.outputs]
-        L += _params_lines("    if (n > 0 && (", [f"!{p}" for p in ptrs], "))", sep=" ||")
-        L.append(f"        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "
-                 f"{c_string('null pointer passed for an array')});")
-        for cb in k.callbacks:
-            L.append(f"    if (!{cb.name})")
-            L.append(f"        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "
-                     f"{c_string(f'null pointer passed for the callback {cb.name}')});")
+        blocked = not k.callbacks
+        split = self.split_values(out_block) if blocked else None
+        point, point_calls, pparams, values_fn, vparams = self.point_function(out_block, split)
         # the tests in the documented order: every argument finite, then the conditions; those
         # calling no callback are grouped in runs, each checked in one pass over the points
         argsyms = {a.symbol for a in k.args}
@@ -444,60 +523,162 @@ class CKernelPrinter:
                 run.append((test, "BRUSHSYM_E_CONDITION", message(c.text, c.equation), blk.params))
         if run:
             steps.append(("run", self.tests_function(len(steps), run)))
+        V = []  # the validation, in the documented order
+        vdecl = ["size_t i;"]
         if any(kind == "run" for kind, _ in steps):
-            L[decl:decl] = ["    size_t at = 0;", "    int bad;"]
+            vdecl += ["size_t at = 0;", "int bad;"]
+        if any(kind == "calls" for kind, _ in steps):
+            vdecl += ["int rc;", 'const char *msg = "";']
         for kind, step in steps:
             if kind == "run":
                 fname, params, texts, code = step
-                L += wrap(f"{texts}, in this order, in one pass: the first test failing at some "
+                V += wrap(f"{texts}, in this order, in one pass: the first test failing at some "
                           f"point (the least of the first failing tests of the points), at the "
                           f"first point where it fails", "    /* ", "       ", width=96)
-                L[-1] += " */"
-                L.append("    bad = 0;")
-                L.append("    for (i = 0; i < n; ++i) {")
-                L += _params_lines(f"const int t = {fname}(", [f"{p.name}[i]" for p in params],
+                V[-1] += " */"
+                V.append("    bad = 0;")
+                V.append("    for (i = 0; i < n; ++i) {")
+                V += _params_lines(f"const int t = {fname}(", [f"{p.name}[i]" for p in params],
                                    ");", "        ")
-                L.append("        if (t && (!bad || t < bad)) {")
-                L.append("            bad = t;")
-                L.append("            at = i;")
-                L.append("            if (t == 1)")
-                L.append("                break;")
-                L.append("        }")
-                L.append("    }")
-                L.append("    if (bad)")
-                L.append(f"        return brushsym_fail_(err, {code}, at,")
-                L.append(f"                              {fname}message[bad - 1]);")
+                V.append("        if (t && (!bad || t < bad)) {")
+                V.append("            bad = t;")
+                V.append("            at = i;")
+                V.append("            if (t == 1)")
+                V.append("                break;")
+                V.append("        }")
+                V.append("    }")
+                V.append("    if (bad)")
+                V.append(f"        return brushsym_fail_(err, {code}, at,")
+                V.append(f"                              {fname}message[bad - 1]);")
             else:
                 c, fname, blk = step
                 eq = f", Eq. ({c.equation})" if c.equation else ""
-                L.append(f"    /* {_comment(c.text)}{eq} */")
+                V.append(f"    /* {_comment(c.text)}{eq} */")
                 args = [f"{p.name}[i]" for p in blk.params] + self.cb_args(blk.callbacks)
-                L.append("    for (i = 0; i < n; ++i) {")
-                L += _params_lines(f"rc = {fname}(", args + ["&msg"], ");", "        ")
+                V.append("    for (i = 0; i < n; ++i) {")
+                V += _params_lines(f"rc = {fname}(", args + ["&msg"], ");", "        ")
+                V.append("        if (rc)")
+                V.append("            return brushsym_fail_(err, rc, i, msg);")
+                V.append("    }")
+        L = []
+        if blocked:
+            vname = f"{k.name}_validate_"
+            F = [f"/* {k.name}: the tests of the arguments over all the points, in the documented "
+                 f"order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */"]
+            F += _params_lines(f"static int {vname}(", ["size_t n"] + [
+                f"const double *{a.name}" for a in k.args] + ["brushsym_error *err"], ")")
+            F.append("{")
+            F += ["    " + d for d in vdecl]
+            F += V
+            F.append("    return BRUSHSYM_OK;")
+            F.append("}")
+            self.functions.append("\n".join(F))
+        L.append(f"/* {k.name}: see brushsym_numeric.h */")
+        L += self.signature()
+        L.append("{")
+        if blocked:
+            L.append("    size_t i, _i0;")
+            if point_calls:
+                raise GeneratorError(f"{k.name}: a point function calling callbacks in a kernel "
+                                     f"without callbacks")
+        else:
+            L += ["    " + d for d in vdecl]
+            if point_calls and "int rc;" not in vdecl:
+                L += ["    int rc;", '    const char *msg = "";']
+        L.append("    if (err) {")
+        L.append("        err->code = BRUSHSYM_OK;")
+        L.append("        err->index = 0;")
+        L.append('        err->message = "";')
+        L.append("    }")
+        ptrs = [a.name for a in k.args] + [o.name for o in k.outputs]
+        L += _params_lines("    if (n > 0 && (", [f"!{p}" for p in ptrs], "))", sep=" ||")
+        L.append(f"        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "
+                 f"{c_string('null pointer passed for an array')});")
+        for cb in k.callbacks:
+            L.append(f"    if (!{cb.name})")
+            L.append(f"        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "
+                     f"{c_string(f'null pointer passed for the callback {cb.name}')});")
+        oargs = [f"{p.name}[i]" for p in out_block.params if p in argsyms]
+        if not blocked:
+            L += V
+            L.append("    /* outputs */")
+            L.append("    for (i = 0; i < n; ++i) {")
+            args = [f"{p.name}[i]" for p in out_block.params] + self.cb_args(out_block.callbacks)
+            args += [f"&{o.name}[i]" for o in k.outputs]
+            if point_calls:
+                L += _params_lines(f"rc = {point}(", args + ["&msg"], ");", "        ")
                 L.append("        if (rc)")
                 L.append("            return brushsym_fail_(err, rc, i, msg);")
-                L.append("    }")
-        L.append("    /* outputs */")
-        L.append("    for (i = 0; i < n; ++i) {")
-        args = [f"{p.name}[i]" for p in out_block.params] + self.cb_args(out_block.callbacks)
-        args += [f"&{o.name}[i]" for o in k.outputs]
-        if point_calls:
-            L += _params_lines(f"rc = {point}(", args + ["&msg"], ");", "        ")
-            L.append("        if (rc)")
-            L.append("            return brushsym_fail_(err, rc, i, msg);")
+            else:
+                L += _params_lines(f"{point}(", args, ");", "        ")
+            for o in k.outputs:
+                L.append(f"        if (!isfinite({o.name}[i]))")
+                L.append(f"            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,")
+                L.append(f"                                  {c_string(message(_output_text(o)))});")
+            L.append("    }")
         else:
-            L += _params_lines(f"{point}(", args, ");", "        ")
-        for o in k.outputs:
-            L.append(f"        if (!isfinite({o.name}[i]))")
-            L.append(f"            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,")
-            L.append(f"                                  {c_string(message(_output_text(o)))});")
-        L.append("    }")
+            nv = len(k.values)
+            tests = [step for kind, step in steps if kind == "run"]
+            L += wrap("the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple "
+                      "loops (which the processor overlaps): the tests, "
+                      + ("the values, " if values_fn else "") + "the outputs, their finiteness.  "
+                      f"Where a test fails in a block, {vname} over all the points reports the "
+                      "first failing test as documented; an output that is not finite is reported "
+                      "only if every test passes at every point", "    /* ", "       ", width=96)
+            L[-1] += " */"
+            L.append("    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {")
+            L.append("        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;")
+            if values_fn:
+                L.append(f"        double _v[BRUSHSYM_BLOCK_][{nv}];")
+            if tests:
+                fname, params, _, _ = tests[0]
+                L.append("        int _bad = 0;")
+                L.append("        for (i = _i0; i < _i1; ++i)")
+                L += _params_lines(f"_bad |= {fname}(", [f"{p.name}[i]" for p in params], ");",
+                                   "            ")
+                L.append("        if (_bad)")
+                L += _params_lines(f"return {vname}(", ["n"] + [a.name for a in k.args] + ["err"],
+                                   ");", "            ")
+            if values_fn:
+                L.append("        for (i = _i0; i < _i1; ++i)")
+                L += _params_lines(f"{values_fn}(", [f"{p.name}[i]" for p in vparams]
+                                   + ["_v[i - _i0]"], ");", "            ")
+                vsyms = {v: j for j, (v, _) in enumerate(k.values)}
+                args = [f"{p.name}[i]" if p in argsyms else f"_v[i - _i0][{vsyms[p]}]"
+                        for p in pparams]
+            else:
+                args = oargs
+            args += [f"&{o.name}[i]" for o in k.outputs]
+            L.append("        for (i = _i0; i < _i1; ++i)")
+            L += _params_lines(f"{point}(", args, ");", "            ")
+            M = [f"/* {k.name}: the message of each output's finiteness test, in order */",
+                 f"static const char *const {k.name}_output_message[] = {{"]
+            for j, o in enumerate(k.outputs):
+                M.append(f"    {c_string(message(_output_text(o)))}"
+                         f"{',' if j < len(k.outputs) - 1 else ''}")
+            M.append("};")
+            self.functions.append("\n".join(M))
+            L.append("        for (i = _i0; i < _i1; ++i) {")
+            L += _params_lines("const int _o =", [f"!isfinite({o.name}[i]) ? {j + 1} :" for j, o
+                                                  in enumerate(k.outputs)] + ["0;"], "",
+                               "            ", sep="")
+            L.append("            if (_o) {")
+            L += _params_lines(f"const int _rc = {vname}(", ["n"] + [a.name for a in k.args]
+                               + ["err"], ");", "                ")
+            L.append("                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,")
+            L.append(f"                                                  {k.name}_output_message[_o - 1]);")
+            L.append("            }")
+            L.append("        }")
+            L.append("    }")
         L.append("    return BRUSHSYM_OK;")
         L.append("}")
         return "\n\n".join(self.functions + ["\n".join(L)])
 
 
 C_SUPPORT = r'''
+/* the points a kernel evaluates at a time, each pass of a block in the cache */
+#define BRUSHSYM_BLOCK_ 256
+
 static int brushsym_fail_(brushsym_error *err, int code, size_t index, const char *message)
 {
     if (err) {

@@ -7,9 +7,11 @@ module, needing only NumPy) and a C99 source (a ``static inline`` function of
 ``<complex.h>``).  A helper is emitted only when a kernel uses it
 (:func:`used_helpers`), after the helpers it calls, so that files whose
 kernels use none of them do not change.  NumPy and C perform the same
-floating-point operations in the same order (NumPy's float64 ``sin``/``cos``
-are the C library's), so the two backends agree to the last bit but for the
-``fma`` path of ``EllipseDepth``, which gives the same exact products.
+floating-point operations in the same order, so the two backends agree to the
+last bit but for the ``fma`` path of ``EllipseDepth``, which gives the same
+exact products, and for the kernels' ``sin`` and ``cos``, which C evaluates by
+polynomials at small arguments (below) and NumPy by its float64 ``sin``/``cos``
+(the C library's): within an ulp or two of each other.
 
 The algorithms (``u = 2**-53``; the accuracies are measured against 50-digit
 mpmath on 10**5 seeded points per function, NumPy and C, by
@@ -39,7 +41,8 @@ mpmath on 10**5 seeded points per function, NumPy and C, by
 
     * ``|P| < 2``: the power series of
       :func:`brushsym.special.ediv_series_coefficients` (24 terms, first
-      omitted term below ``1.1e-18``), by parity as ``Re = (p + q) A[u, v]``,
+      omitted term below ``1.1e-18``; 16 terms for ``|P| < 1/2``, first omitted
+      term below ``4.1e-20`` there), by parity as ``Re = (p + q) A[u, v]``,
       ``Im = B(v) + p (p + q) B[u, v]`` (``u = p**2``, ``v = q**2``), each
       polynomial split again by parity, ``F(x) = Fe(x**2) + x Fo(x**2)``, so
       that ``F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V)``
@@ -93,6 +96,18 @@ mpmath on 10**5 seeded points per function, NumPy and C, by
     or overflows unless ``x/a`` or ``y/b`` does.  Worst relative error
     measured: ``3.1e-16``, also within ``1e-12`` (relative) of the ellipse, where
     the naive formula, with an absolute error of ``~1e-16``, is off by ``2e-4``.
+
+``sin``, ``cos`` (C)
+    ``brushsym_sin_``/``brushsym_cos_``: for ``|z| <= 1/2`` the Taylor
+    polynomials ``z + z w P(w)`` and ``1 + w Q(w)`` (``w = z**2``) of
+    :data:`brushsym.special.SIN_SERIES`, :data:`~brushsym.special.COS_SERIES`
+    to ``z**15`` and ``z**16`` (the first omitted terms below ``2.2e-20`` and
+    ``6e-22`` there), by Horner's scheme: no argument reduction and no call,
+    where the kernels of the exact theory spend most of their trigonometry
+    (half angles ``phi Sigma/2`` of a patch a few centimetres long); the C
+    library's ``sin``/``cos`` elsewhere.  Worst relative error measured on
+    ``10**4`` points of ``|z| <= 1/2`` and around it: ``1.1e-16`` (sin) and
+    ``8e-17`` (cos).
 
 ``Min``, ``Max`` (C)
     ``brushsym_min_``/``brushsym_max_``, NaN if an argument is NaN, as NumPy's
@@ -222,8 +237,9 @@ static inline double brushsym_atan2c_(double p, double n, double d)
 # ---------------------------------------------------------------------------
 # Ediv
 # ---------------------------------------------------------------------------
-def _ediv_series_sources():
-    alpha, beta = special.ediv_series_coefficients()
+def _ediv_series_sources(terms=special.EDIV_SERIES_TERMS, tier="series",
+                         radius=special.EDIV_SERIES_RADIUS):
+    alpha, beta = special.ediv_series_coefficients(terms)
     a = [_lit(c) for c in alpha]  # alpha_1 .. alpha_M
     b = [_lit(c) for c in beta]  # beta_0 .. beta_{M-1}
     M = len(a)
@@ -253,21 +269,21 @@ def _ediv_series_sources():
 
     combine = ["ad = w * (aed + u * aod) + aov", "bd = w * (bed + u * bod) + bov",
                "bv = bev + v * bov"]
-    doc = ["Ediv(p, q) for max(|p|, |q|) < 2: its power series, by parity: Re = (p + q) A[u, v],",
-           "Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the divided difference),",
+    doc = [f"Ediv(p, q) for max(|p|, |q|) < {radius}: its power series ({terms} terms), by parity:",
+           "Re = (p + q) A[u, v], Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the",
+           "divided difference),",
            "each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):",
            "F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v"]
-    py = ["", f"#: Ediv's series: alpha_1 .. alpha_{M}, beta_0 .. beta_{M - 1} (brushsym.special)",
-          *table("_BRUSHSYM_EDIV_ALPHA", a), *table("_BRUSHSYM_EDIV_BETA", b),
-          "",
-          "",
-          "def _brushsym_ediv_series(p, q):",
+    tables = [f"#: Ediv's series: alpha_1 .. alpha_{M}, beta_0 .. beta_{M - 1} (brushsym.special)",
+              *table("_BRUSHSYM_EDIV_ALPHA", a), *table("_BRUSHSYM_EDIV_BETA", b), "", ""]
+    py = ["", *(tables if tier == "series" else []),
+          f"def _brushsym_ediv_{tier}(p, q):",
           f'    """{doc[0]}', *[f"    {d}" for d in doc[1:-1]], f'    {doc[-1]}."""',
           "    u, v, s = p * p, q * q, p + q",
           "    U, V, w = u * u, v * v, u + v"]
     c = ["", "/* " + doc[0], *[f"   {d}" for d in doc[1:]] + [
          "   (synthetic division and Horner's scheme) */"],
-         "static inline void brushsym_ediv_series_(double p, double q, double *re, double *im)",
+         f"static inline void brushsym_ediv_{tier}_(double p, double q, double *re, double *im)",
          "{",
          "    const double u = p * p, v = q * q, s = p + q;",
          "    const double U = u * u, V = v * v, w = u + v;"]
@@ -284,6 +300,8 @@ def _ediv_series_sources():
 
 
 EDIV_SERIES_PY, EDIV_SERIES_C = _ediv_series_sources()
+EDIV_NEAR_PY, EDIV_NEAR_C = _ediv_series_sources(special.EDIV_NEAR_TERMS, "near",
+                                                 special.EDIV_NEAR_RADIUS)
 
 EDIV_PY = '''
 def _brushsym_ediv_far(P, Q):
@@ -325,8 +343,11 @@ def _brushsym_ediv(p, q):
     swap = (numpy.abs(q) > numpy.abs(p)) | ((numpy.abs(q) == numpy.abs(p)) & (q > p))
     P, Q = numpy.where(swap, q, p), numpy.where(swap, p, q)
     out = numpy.empty(p.shape, dtype=numpy.complex128)
-    series = ~(numpy.abs(P) >= 2.0)
-    for mask, fn in ((series, _brushsym_ediv_series), (~series, _brushsym_ediv_far)):
+    near = ~(numpy.abs(P) >= 0.5)
+    series = ~(numpy.abs(P) >= 2.0) & ~near
+    far = ~near & ~series
+    for mask, fn in ((near, _brushsym_ediv_near), (series, _brushsym_ediv_series),
+                     (far, _brushsym_ediv_far)):
         if mask.any():
             out.real[mask], out.imag[mask] = fn(P[mask], Q[mask])
     return out.reshape(shape)
@@ -334,7 +355,8 @@ def _brushsym_ediv(p, q):
 
 EDIV_C = '''
 /* Ediv(p, q) = (E(p) - E(q))/(p - q), E(z) = (exp(i z) - 1)/(i z), E'(p) at p = q
-   (brushsym.special.Ediv).  With |P| >= |Q|: the series for |P| < 2; else
+   (brushsym.special.Ediv).  With |P| >= |Q|: the series for |P| < 2 (16 terms for
+   |P| < 1/2, 24 else); else
    (exp(i r) E(delta) - E(r))/P with r = Q, delta = P - r (its rounding error added to
    first order), or for Q near -P the reflection (delta Ediv(P, r) + 2 i Im E(r))/(P - Q)
    with r = -Q, delta = P + Q (exact) */
@@ -343,7 +365,9 @@ static inline double _Complex brushsym_ediv_(double p, double q)
     const int swap = fabs(q) > fabs(p) || (fabs(q) == fabs(p) && q > p);
     const double P = swap ? q : p, Q = swap ? p : q;
     double re, im;
-    if (!(fabs(P) >= 2.0)) {
+    if (!(fabs(P) >= 0.5)) {
+        brushsym_ediv_near_(P, Q, &re, &im);
+    } else if (!(fabs(P) >= 2.0)) {
         brushsym_ediv_series_(P, Q, &re, &im);
     } else {
         const int reflect = (P < 0.0) != (Q < 0.0) && Q != 0.0 && 2.0 * fabs(Q) >= fabs(P);
@@ -478,6 +502,44 @@ static inline double brushsym_ellipse_depth_(double x, double y, double a, doubl
 '''
 
 # ---------------------------------------------------------------------------
+# sin, cos (C)
+# ---------------------------------------------------------------------------
+def _sincos_c():
+    bound = _lit(special.SINCOS_SERIES_BOUND)
+    def steps(cs):
+        return "\n".join([f"        double h = {_lit(cs[-1])};"]
+                         + [f"        h = {_lit(c)} + w * h;" for c in cs[-2::-1]])
+
+    sin_rest, cos_rest = steps(special.SIN_SERIES[1:]), steps(special.COS_SERIES[1:])
+    return f'''
+/* sin z and cos z: for |z| <= {bound} their Taylor polynomials to z^15 and z^16 (the first
+   omitted terms below 2.2e-20 and 6e-22 there; brushsym.special.SIN_SERIES, COS_SERIES),
+   which need no argument reduction; the C library's sin and cos elsewhere */
+static inline double brushsym_sin_(double z)
+{{
+    if (fabs(z) <= {bound}) {{
+        const double w = z * z;
+{sin_rest}
+        return z + z * w * h;
+    }}
+    return sin(z);
+}}
+
+static inline double brushsym_cos_(double z)
+{{
+    if (fabs(z) <= {bound}) {{
+        const double w = z * z;
+{cos_rest}
+        return 1.0 + w * h;
+    }}
+    return cos(z);
+}}
+'''
+
+
+SINCOS_C = _sincos_c()
+
+# ---------------------------------------------------------------------------
 # Min, Max, sign (C)
 # ---------------------------------------------------------------------------
 MINMAX_C = '''
@@ -506,9 +568,11 @@ HELPERS = {h.name: h for h in (
     Helper("sin_over", SIN_OVER_PY, SIN_OVER_C),
     Helper("atan2c", ATAN2C_PY, ATAN2C_C),
     Helper("ediv_series", EDIV_SERIES_PY, EDIV_SERIES_C),
-    Helper("ediv", EDIV_PY, EDIV_C, ("ediv_series",), complex_h=True),
+    Helper("ediv_near", EDIV_NEAR_PY, EDIV_NEAR_C),
+    Helper("ediv", EDIV_PY, EDIV_C, ("ediv_series", "ediv_near"), complex_h=True),
     Helper("double_double", DD_PY, DD_C),
     Helper("ellipse_depth", ELLIPSE_PY, ELLIPSE_C, ("double_double",)),
+    Helper("sincos", "", SINCOS_C),
     Helper("minmax", "", MINMAX_C),
     Helper("sign", "", SIGN_C),
 )}
@@ -520,6 +584,8 @@ FUNCTION_HELPERS = {
     special.Atan2c: "atan2c",
     special.Ediv: "ediv",
     special.EllipseDepth: "ellipse_depth",
+    sp.sin: "sincos",  # C only
+    sp.cos: "sincos",
     sp.Min: "minmax",
     sp.Max: "minmax",
     sp.sign: "sign",
@@ -530,7 +596,8 @@ NUMPY_NAMES = {special.Sinc: "_brushsym_sinc", SinOver: "_brushsym_sin_over", sp
                special.Ediv: "_brushsym_ediv", special.EllipseDepth: "_brushsym_ellipse_depth"}
 C_NAMES = {special.Sinc: "brushsym_sinc_", SinOver: "brushsym_sin_over_", special.Atan2c: "brushsym_atan2c_",
            special.Ediv: "brushsym_ediv_", special.EllipseDepth: "brushsym_ellipse_depth_",
-           sp.Min: "brushsym_min_", sp.Max: "brushsym_max_", sp.sign: "brushsym_sign_"}
+           sp.Min: "brushsym_min_", sp.Max: "brushsym_max_", sp.sign: "brushsym_sign_",
+           sp.sin: "brushsym_sin_", sp.cos: "brushsym_cos_"}
 
 
 def used_helpers(exprs) -> list:
