@@ -658,7 +658,7 @@ def test_math_is_used_as_in_the_docs(generated):
     assert "abs(P) >= 2.0" in helpers.EDIV_PY and "fabs(P) >= 2.0" in helpers.EDIV_C
     assert "abs(P) >= 0.5" in helpers.EDIV_PY and "fabs(P) >= 0.5" in helpers.EDIV_C
     assert special.EDIV_NEAR_RADIUS == sp.Rational(1, 2)
-    assert helpers.SINCOS_C.count("fabs(z) <= 0.5") == 2 and special.SINCOS_SERIES_BOUND == sp.Rational(1, 2)
+    assert helpers.SINCOS_C.count("fabs(z) <= 0.5") == 3 and special.SINCOS_SERIES_BOUND == sp.Rational(1, 2)
     for cs in (special.SIN_SERIES, special.COS_SERIES):
         assert all(repr(float(Fraction(int(c.p), int(c.q)))) in helpers.SINCOS_C for c in cs[1:])
     assert special.EDIV_SERIES_RADIUS == 2 and math.isclose(float(special.ATAN2C_SERIES_BOUND), 1e-4)
@@ -739,7 +739,10 @@ def test_c_sin_and_cos_by_their_polynomials_are_accurate(tmp_path):
                          0.5 * (1 + _logu(rng, -16, -2, m // 8)), 0.5 * (1 - _logu(rng, -16, -2, m // 8)),
                          [0.0, 0.5, -0.5, np.nextafter(0.5, 1), 0.6, -3.0, 100.0]])
     k, mod, h, c = _sincos_kernel(tmp_path)
-    assert "brushsym_sin_(z)" in c and "brushsym_cos_(z)" in c
+    # sin z and cos z of one kernel: one call of the pair (one sincos beyond 1/2); a lone sin or
+    # cos: its own helper
+    assert "brushsym_sincos_(z, &_sin0, &_cos0);" in c and "brushsym_sin_(" not in c.split(
+        "brushsym_strerror")[1]
     (tmp_path / "brushsym_numeric.h").write_text(h)
     (tmp_path / "brushsym_numeric.c").write_text(c)
     lib = CLibrary(compile_library(tmp_path, srcdir=tmp_path), kernels=mod.KERNELS)

@@ -43,7 +43,10 @@ then evaluate point by point.
 
 The kernels' ``sin`` and ``cos`` are ``brushsym_sin_``/``brushsym_cos_``
 (:mod:`brushsym.codegen.helpers`: polynomials for small arguments, the C
-library's elsewhere).
+library's elsewhere); a ``sin(z)`` and ``cos(z)`` of the same ``z`` among the
+statements of one block are one call of ``brushsym_sincos_`` before the first
+statement using them (:class:`SinCos`), so that the compiler can still make
+the C library's two calls one ``sincos``.
 
 The function returns ``BRUSHSYM_OK`` (0) or a nonzero code, and fills
 ``*err`` (if not ``NULL``) with the code, the index of the offending point and
@@ -67,6 +70,8 @@ checks (and breaks the error-free transformations of the helpers).
 
 from __future__ import annotations
 
+import dataclasses
+
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
@@ -86,6 +91,15 @@ STATUS = [
     ("BRUSHSYM_E_NULL", 5, "a NULL pointer was passed for an array or a callback"),
 ]
 PI_LITERAL = "3.14159265358979323846264338327950288"
+
+
+@dataclasses.dataclass
+class SinCos:
+    """``s, c = sin(z), cos(z)`` in one call (``brushsym_sincos_``)."""
+
+    z: sp.Basic
+    s: sp.Symbol
+    c: sp.Symbol
 
 
 class BrushsymCPrinter(PrinterMixin, C99CodePrinter):
@@ -223,6 +237,7 @@ class CKernelPrinter:
                 names[r] = f"{app.name}[{j}]"
         self.printer = BrushsymCPrinter(names)
         self.functions = []  # static helpers, in order
+        self._pairs, self._keep, self._nsc = {}, [], 0  # see _paired
 
     def cx(self, expr):
         return self.printer.doprint(expr)
@@ -245,10 +260,56 @@ class CKernelPrinter:
         return out
 
     # -- statements ----------------------------------------------------------
+    def _paired(self, blk: Block):
+        """The statements and results of ``blk`` with each ``sin(z)``, ``cos(z)`` of the same
+        ``z`` among its own statements (not those of its branches) computed together by one
+        ``brushsym_sincos_`` (a :class:`SinCos` before the first statement using them), so that
+        beyond the polynomials' range the C library's pair is one call; computed once per block."""
+        got = self._pairs.get(id(blk))
+        if got is not None:
+            return got
+        exprs = [st.expr for st in blk.stmts if isinstance(st, Temp)]
+        exprs += [r for r in blk.results if r is not None]
+        sins, coss = set(), set()
+        for e in exprs:
+            sins |= {f.args[0] for f in e.atoms(sp.sin)}
+            coss |= {f.args[0] for f in e.atoms(sp.cos)}
+        both = sorted(sins & coss, key=sp.default_sort_key)
+        stmts, results = list(blk.stmts), list(blk.results)
+        if both:
+            repl = {}
+            pairs = []
+            for z in both:
+                n = self._nsc
+                self._nsc += 1
+                sc = SinCos(z, sp.Symbol(f"_sin{n}"), sp.Symbol(f"_cos{n}"))
+                pairs.append(sc)
+                repl[sp.sin(z)], repl[sp.cos(z)] = sc.s, sc.c
+            stmts = []
+            placed = set()
+            for st in blk.stmts:
+                if isinstance(st, Temp):
+                    for sc in pairs:
+                        if sc.z not in placed and st.expr.has(sp.sin(sc.z), sp.cos(sc.z)):
+                            stmts.append(sc)
+                            placed.add(sc.z)
+                    st = Temp(st.symbol, st.expr.xreplace(repl))
+                stmts.append(st)
+            rest = [sc for sc in pairs if sc.z not in placed]
+            stmts += rest
+            results = [r.xreplace(repl) if r is not None else None for r in blk.results]
+        got = (stmts, results)
+        self._pairs[id(blk)] = got
+        self._keep.append(blk)  # id() stays unique while the printer lives
+        return got
+
     def stmts(self, blk: Block, dests, ind):
         L = []
-        for st in blk.stmts:
-            if isinstance(st, Temp):
+        for st in self._paired(blk)[0]:
+            if isinstance(st, SinCos):
+                L.append(f"{ind}double {st.s.name}, {st.c.name};")
+                L.append(f"{ind}brushsym_sincos_({self.cx(st.z)}, &{st.s.name}, &{st.c.name});")
+            elif isinstance(st, Temp):
                 kind = "double"
                 if is_complex(st.expr, self.printer.complex_symbols):
                     kind = "double _Complex"
@@ -281,7 +342,7 @@ class CKernelPrinter:
         return L
 
     def results(self, blk, dests, ind):
-        return [f"{ind}{dests[i]} = {self.cx(r)};" for i, r in enumerate(blk.results)
+        return [f"{ind}{dests[i]} = {self.cx(r)};" for i, r in enumerate(self._paired(blk)[1])
                 if r is not None]
 
     # -- static helpers ---------------------------------------------------------

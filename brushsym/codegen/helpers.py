@@ -98,7 +98,10 @@ mpmath on 10**5 seeded points per function, NumPy and C, by
     the naive formula, with an absolute error of ``~1e-16``, is off by ``2e-4``.
 
 ``sin``, ``cos`` (C)
-    ``brushsym_sin_``/``brushsym_cos_``: for ``|z| <= 1/2`` the Taylor
+    ``brushsym_sin_``/``brushsym_cos_``, and ``brushsym_sincos_`` for a
+    ``sin(z)`` and ``cos(z)`` of the same ``z`` in one function of a kernel (so
+    that beyond the polynomials' range the compiler still makes the C library's
+    two calls one ``sincos``): for ``|z| <= 1/2`` the Taylor
     polynomials ``z + z w P(w)`` and ``1 + w Q(w)`` (``w = z**2``) of
     :data:`brushsym.special.SIN_SERIES`, :data:`~brushsym.special.COS_SERIES`
     to ``z**15`` and ``z**16`` (the first omitted terms below ``2.2e-20`` and
@@ -511,6 +514,8 @@ def _sincos_c():
                          + [f"        h = {_lit(c)} + w * h;" for c in cs[-2::-1]])
 
     sin_rest, cos_rest = steps(special.SIN_SERIES[1:]), steps(special.COS_SERIES[1:])
+    sin_rest2 = "\n".join("    " + ln for ln in sin_rest.split("\n"))
+    cos_rest2 = "\n".join("    " + ln for ln in cos_rest.split("\n"))
     return f'''
 /* sin z and cos z: for |z| <= {bound} their Taylor polynomials to z^15 and z^16 (the first
    omitted terms below 2.2e-20 and 6e-22 there; brushsym.special.SIN_SERIES, COS_SERIES),
@@ -533,6 +538,26 @@ static inline double brushsym_cos_(double z)
         return 1.0 + w * h;
     }}
     return cos(z);
+}}
+
+/* sin z and cos z together (the kernels' pairs of the same argument): beyond {bound} the C
+   library's, which compilers compute in one call (sincos) */
+static inline void brushsym_sincos_(double z, double *s, double *c)
+{{
+    if (fabs(z) <= {bound}) {{
+        const double w = z * z;
+        {{
+{sin_rest2}
+            *s = z + z * w * h;
+        }}
+        {{
+{cos_rest2}
+            *c = 1.0 + w * h;
+        }}
+        return;
+    }}
+    *s = sin(z);
+    *c = cos(z);
 }}
 '''
 
