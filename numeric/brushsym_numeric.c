@@ -294,40 +294,43 @@ static inline double brushsym_ellipse_depth_(double x, double y, double a, doubl
     }
 }
 
-/* sin z and cos z: for |z| <= 0.5 their Taylor polynomials to z^15 and z^16 (the first
+/* sin z and cos z for |z| <= 0.5: their Taylor polynomials to z^15 and z^16 (the first
    omitted terms below 2.2e-20 and 6e-22 there; brushsym.special.SIN_SERIES, COS_SERIES),
-   which need no argument reduction; the C library's sin and cos elsewhere */
+   which need no argument reduction */
+static inline double brushsym_sin_poly_(double z, double w)
+{
+    double h = -7.647163731819816e-13;
+    h = 1.6059043836821613e-10 + w * h;
+    h = -2.505210838544172e-08 + w * h;
+    h = 2.7557319223985893e-06 + w * h;
+    h = -0.0001984126984126984 + w * h;
+    h = 0.008333333333333333 + w * h;
+    h = -0.16666666666666666 + w * h;
+    return z + z * w * h;
+}
+
+static inline double brushsym_cos_poly_(double w)
+{
+    double h = 4.779477332387385e-14;
+    h = -1.1470745597729725e-11 + w * h;
+    h = 2.08767569878681e-09 + w * h;
+    h = -2.755731922398589e-07 + w * h;
+    h = 2.48015873015873e-05 + w * h;
+    h = -0.001388888888888889 + w * h;
+    h = 0.041666666666666664 + w * h;
+    h = -0.5 + w * h;
+    return 1.0 + w * h;
+}
+
+/* sin z, cos z: the polynomials for |z| <= 0.5, the C library's elsewhere */
 static inline double brushsym_sin_(double z)
 {
-    if (fabs(z) <= 0.5) {
-        const double w = z * z;
-        double h = -7.647163731819816e-13;
-        h = 1.6059043836821613e-10 + w * h;
-        h = -2.505210838544172e-08 + w * h;
-        h = 2.7557319223985893e-06 + w * h;
-        h = -0.0001984126984126984 + w * h;
-        h = 0.008333333333333333 + w * h;
-        h = -0.16666666666666666 + w * h;
-        return z + z * w * h;
-    }
-    return sin(z);
+    return fabs(z) <= 0.5 ? brushsym_sin_poly_(z, z * z) : sin(z);
 }
 
 static inline double brushsym_cos_(double z)
 {
-    if (fabs(z) <= 0.5) {
-        const double w = z * z;
-        double h = 4.779477332387385e-14;
-        h = -1.1470745597729725e-11 + w * h;
-        h = 2.08767569878681e-09 + w * h;
-        h = -2.755731922398589e-07 + w * h;
-        h = 2.48015873015873e-05 + w * h;
-        h = -0.001388888888888889 + w * h;
-        h = 0.041666666666666664 + w * h;
-        h = -0.5 + w * h;
-        return 1.0 + w * h;
-    }
-    return cos(z);
+    return fabs(z) <= 0.5 ? brushsym_cos_poly_(z * z) : cos(z);
 }
 
 /* sin z and cos z together (the kernels' pairs of the same argument): beyond 0.5 the C
@@ -336,27 +339,8 @@ static inline void brushsym_sincos_(double z, double *s, double *c)
 {
     if (fabs(z) <= 0.5) {
         const double w = z * z;
-        {
-            double h = -7.647163731819816e-13;
-            h = 1.6059043836821613e-10 + w * h;
-            h = -2.505210838544172e-08 + w * h;
-            h = 2.7557319223985893e-06 + w * h;
-            h = -0.0001984126984126984 + w * h;
-            h = 0.008333333333333333 + w * h;
-            h = -0.16666666666666666 + w * h;
-            *s = z + z * w * h;
-        }
-        {
-            double h = 4.779477332387385e-14;
-            h = -1.1470745597729725e-11 + w * h;
-            h = 2.08767569878681e-09 + w * h;
-            h = -2.755731922398589e-07 + w * h;
-            h = 2.48015873015873e-05 + w * h;
-            h = -0.001388888888888889 + w * h;
-            h = 0.041666666666666664 + w * h;
-            h = -0.5 + w * h;
-            *c = 1.0 + w * h;
-        }
+        *s = brushsym_sin_poly_(z, w);
+        *c = brushsym_cos_poly_(w);
         return;
     }
     *s = sin(z);

@@ -237,7 +237,7 @@ class CKernelPrinter:
                 names[r] = f"{app.name}[{j}]"
         self.printer = BrushsymCPrinter(names)
         self.functions = []  # static helpers, in order
-        self._pairs, self._keep, self._nsc = {}, [], 0  # see _paired
+        self._pairs, self._nsc = {}, 0  # see _paired
 
     def cx(self, expr):
         return self.printer.doprint(expr)
@@ -267,7 +267,7 @@ class CKernelPrinter:
         beyond the polynomials' range the C library's pair is one call; computed once per block."""
         got = self._pairs.get(id(blk))
         if got is not None:
-            return got
+            return got[1:]
         exprs = [st.expr for st in blk.stmts if isinstance(st, Temp)]
         exprs += [r for r in blk.results if r is not None]
         sins, coss = set(), set()
@@ -298,10 +298,8 @@ class CKernelPrinter:
             rest = [sc for sc in pairs if sc.z not in placed]
             stmts += rest
             results = [r.xreplace(repl) if r is not None else None for r in blk.results]
-        got = (stmts, results)
-        self._pairs[id(blk)] = got
-        self._keep.append(blk)  # id() stays unique while the printer lives
-        return got
+        self._pairs[id(blk)] = (blk, stmts, results)  # blk kept alive: its id stays unique
+        return stmts, results
 
     def stmts(self, blk: Block, dests, ind):
         L = []
@@ -479,9 +477,11 @@ class CKernelPrinter:
         second = Block(blk.number, suffix, list(blk.results[nv:]))
         argsyms = [a.symbol for a in k.args]
         vname = f"{k.name}_values_"
-        vparams = [a for a in argsyms if a in set(blk.params) and any(
-            a in st.cond.free_symbols or a in set(st.then.params) | set(st.other.params)
-            if isinstance(st, Branch) else a in st.expr.free_symbols for st in prefix)]
+        in_prefix = set()
+        for st in prefix:
+            in_prefix |= (st.cond.free_symbols | set(st.then.params) | set(st.other.params)
+                          if isinstance(st, Branch) else st.expr.free_symbols)
+        vparams = [a for a in argsyms if a in in_prefix]
         L = [f"/* {k.name} at one point: the values {', '.join(v.name for v in vsyms)} into "
              f"_v[0 .. {nv - 1}] */"]
         L += _params_lines(f"static void {vname}(", [f"double {p.name}" for p in vparams]

@@ -509,35 +509,37 @@ static inline double brushsym_ellipse_depth_(double x, double y, double a, doubl
 # ---------------------------------------------------------------------------
 def _sincos_c():
     bound = _lit(special.SINCOS_SERIES_BOUND)
+
     def steps(cs):
-        return "\n".join([f"        double h = {_lit(cs[-1])};"]
-                         + [f"        h = {_lit(c)} + w * h;" for c in cs[-2::-1]])
+        return "\n".join([f"    double h = {_lit(cs[-1])};"]
+                         + [f"    h = {_lit(c)} + w * h;" for c in cs[-2::-1]])
 
     sin_rest, cos_rest = steps(special.SIN_SERIES[1:]), steps(special.COS_SERIES[1:])
-    sin_rest2 = "\n".join("    " + ln for ln in sin_rest.split("\n"))
-    cos_rest2 = "\n".join("    " + ln for ln in cos_rest.split("\n"))
     return f'''
-/* sin z and cos z: for |z| <= {bound} their Taylor polynomials to z^15 and z^16 (the first
+/* sin z and cos z for |z| <= {bound}: their Taylor polynomials to z^15 and z^16 (the first
    omitted terms below 2.2e-20 and 6e-22 there; brushsym.special.SIN_SERIES, COS_SERIES),
-   which need no argument reduction; the C library's sin and cos elsewhere */
+   which need no argument reduction */
+static inline double brushsym_sin_poly_(double z, double w)
+{{
+{sin_rest}
+    return z + z * w * h;
+}}
+
+static inline double brushsym_cos_poly_(double w)
+{{
+{cos_rest}
+    return 1.0 + w * h;
+}}
+
+/* sin z, cos z: the polynomials for |z| <= {bound}, the C library's elsewhere */
 static inline double brushsym_sin_(double z)
 {{
-    if (fabs(z) <= {bound}) {{
-        const double w = z * z;
-{sin_rest}
-        return z + z * w * h;
-    }}
-    return sin(z);
+    return fabs(z) <= {bound} ? brushsym_sin_poly_(z, z * z) : sin(z);
 }}
 
 static inline double brushsym_cos_(double z)
 {{
-    if (fabs(z) <= {bound}) {{
-        const double w = z * z;
-{cos_rest}
-        return 1.0 + w * h;
-    }}
-    return cos(z);
+    return fabs(z) <= {bound} ? brushsym_cos_poly_(z * z) : cos(z);
 }}
 
 /* sin z and cos z together (the kernels' pairs of the same argument): beyond {bound} the C
@@ -546,14 +548,8 @@ static inline void brushsym_sincos_(double z, double *s, double *c)
 {{
     if (fabs(z) <= {bound}) {{
         const double w = z * z;
-        {{
-{sin_rest2}
-            *s = z + z * w * h;
-        }}
-        {{
-{cos_rest2}
-            *c = 1.0 + w * h;
-        }}
+        *s = brushsym_sin_poly_(z, w);
+        *c = brushsym_cos_poly_(w);
         return;
     }}
     *s = sin(z);
