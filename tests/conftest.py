@@ -31,6 +31,16 @@ if not os.environ.get("BRUSHSYM_CACHE_DIR"):
     atexit.register(shutil.rmtree, _cache, ignore_errors=True)
 
 
+# Wall-clock bounds of the subprocesses the tests start.  They are there to catch a hang, never to
+# judge speed: a test's verdict must not depend on an idle machine.  A documentation build (or the
+# README's main command) with a cold cache runs every claim, about 800 CPU-seconds on one core, plus
+# the pages and figures; on a 2-core machine shared by the other test worker and other jobs it can
+# take several times its idle wall time, so the bound is hours, not the minutes it takes idle.
+HANG_TIMEOUT = 4 * 3600
+# a short subprocess (an example of the docs, a compiled C example): seconds idle, minutes loaded
+SHORT_TIMEOUT = 1800
+
+
 @dataclasses.dataclass
 class DocsBuild:
     srcdir: Path
@@ -39,8 +49,9 @@ class DocsBuild:
     output: str
 
 
-def sphinx_build(srcdir, outdir, *extra, timeout=1800):
-    """Run ``sphinx-build -W --keep-going -b html`` in a subprocess."""
+def sphinx_build(srcdir, outdir, *extra, timeout=HANG_TIMEOUT):
+    """Run ``sphinx-build -W --keep-going -b html`` in a subprocess (``timeout``: a bound that
+    only catches a hang, :data:`HANG_TIMEOUT`)."""
     cmd = [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b", "html", *extra,
            str(srcdir), str(outdir)]
     t0 = time.perf_counter()

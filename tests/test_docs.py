@@ -21,7 +21,7 @@ from brushsym.coverage import coverage
 from brushsym.verify import run_claims
 
 from conftest import DOCS as DOCS_SRC
-from conftest import sphinx_build
+from conftest import SHORT_TIMEOUT, sphinx_build
 
 PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect4_2", "sect_friction",
          "appB_noncharacteristic", "appB_lemmas", "coverage", "errata", "numeric", "api"]
@@ -379,7 +379,8 @@ def _numeric_dir():
 def test_python_example_of_the_numeric_page_runs():
     _numeric_dir()
     (code,) = code_blocks("numeric.rst", "python")
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=SHORT_TIMEOUT)
     assert proc.returncode == 0, proc.stderr
     assert "Eq. (55)" in proc.stdout, proc.stdout
 
@@ -399,9 +400,10 @@ def test_c_example_of_the_numeric_page_compiles_and_runs(tmp_path, which):
     (tmp_path / "example.c").write_text(code)
     exe = tmp_path / "example"
     proc = subprocess.run([cc, "-std=c99", "-O2", "-Wall", "-I", str(numeric), str(tmp_path / "example.c"),
-                           *map(str, sources), "-lm", "-o", str(exe)], capture_output=True, text=True)
+                           *map(str, sources), "-lm", "-o", str(exe)], capture_output=True, text=True,
+                          timeout=SHORT_TIMEOUT)
     assert proc.returncode == 0, proc.stderr
-    run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=60)
+    run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=SHORT_TIMEOUT)
     assert run.returncode == 0, run.stderr
     assert run.stdout.count("u_y =") == 3, run.stdout
     if which == 1:  # the tabulated IC: as the NumPy evaluator with the IC as a function

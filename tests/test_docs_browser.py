@@ -17,6 +17,9 @@ import pytest
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+# the bound of one page operation (load, typeset, inspect): it catches a hang, nothing else; the
+# largest page on a loaded 2-core machine takes minutes
+PAGE_TIMEOUT_MS = 1_800_000
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
         "--disable-component-update", "--disable-sync", "--no-first-run"]
 
@@ -83,9 +86,9 @@ def open_page(context, path: Path):
     blocked, console, errors = [], [], []
     page = context.new_page()
     # a large page (Appendix A) on a loaded machine, the other test workers running beside it,
-    # takes well over Playwright's default 30 s to load and typeset
-    page.set_default_timeout(300_000)
-    page.set_default_navigation_timeout(300_000)
+    # takes well over Playwright's default 30 s to load and typeset; the bound only catches a hang
+    page.set_default_timeout(PAGE_TIMEOUT_MS)
+    page.set_default_navigation_timeout(PAGE_TIMEOUT_MS)
 
     def route(r):
         url = r.request.url

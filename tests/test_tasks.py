@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import HANG_TIMEOUT, SHORT_TIMEOUT
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -13,7 +14,7 @@ ROOT = Path(__file__).resolve().parent.parent
 @pytest.mark.slow
 def test_main_job_verifies_checks_code_and_builds_the_docs():
     proc = subprocess.run([sys.executable, str(ROOT / "tasks.py"), "main"], cwd=ROOT,
-                          capture_output=True, text=True, timeout=1800)
+                          capture_output=True, text=True, timeout=HANG_TIMEOUT)
     assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
     index = ROOT / "docs" / "_build" / "html" / "index.html"
     assert f"Open {index}" in proc.stdout and index.is_file()
@@ -23,5 +24,5 @@ def test_main_job_verifies_checks_code_and_builds_the_docs():
 
 def test_tasks_without_a_command_prints_its_usage():
     proc = subprocess.run([sys.executable, str(ROOT / "tasks.py")], cwd=ROOT,
-                          capture_output=True, text=True)
+                          capture_output=True, text=True, timeout=SHORT_TIMEOUT)
     assert proc.returncode != 0 and "python3 tasks.py test" in proc.stderr
