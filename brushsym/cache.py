@@ -11,31 +11,170 @@ them again.  The test suite sets it to a fresh folder for each session
 (``tests/conftest.py``); it is unset otherwise, and ``brushsym verify`` then
 computes every result.
 
-An entry is keyed by a digest of the source of the ``brushsym`` package, of
-``derivations/`` and of the generated ``numeric/`` (every ``.py`` file, by path
-and content) and by the versions of Python, SymPy, mpmath and NumPy, besides its
-own key (the claim's id, the kernel's spec): a change of any source file, or of
-those packages, misses.
+Keys
+    An entry is named by :func:`entry_name` (``kind``, ``key`` and a dependency
+    digest).  The digest is :func:`source_digest` by default: the source of the
+    ``brushsym`` package, of ``derivations/`` and of the generated ``numeric/``
+    (every ``.py`` file, by path and content) and the versions of Python, SymPy,
+    mpmath and NumPy, so that a change of any source file, or of those packages,
+    misses.  A caller may pass its own digest (``deps=``), e.g. one computed from
+    only what a claim depends on.
+
+The cache is no way in
+    * Nothing read from the folder is trusted before it is authenticated: every
+      entry carries an HMAC-SHA256 tag of its kind, its name and its content under
+      a per-user key (:func:`key_path`, 32 random bytes in a private per-user state
+      folder outside the cache folder, created with mode 0600).  An entry whose tag
+      does not verify (forged, altered, written under another key, truncated) is
+      ignored and recomputed, never decoded.
+    * Entries that can be JSON are JSON (claim results: ``encode``/``decode`` of
+      :func:`get_or_compute`); only what cannot be (the lowered kernels, the
+      documentation's figures) is pickled, and a pickle is unpickled only after its
+      tag has been verified.
+    * A cache folder (or one of its entry folders) that is not a directory, is
+      owned by another user or is writable by its group or by others is refused:
+      a :class:`CacheWarning` says why and nothing is cached.  Missing folders are
+      created with mode 0700.  Lock and entry files are opened with ``O_NOFOLLOW``
+      (a symbolic link is never followed; an entry or lock that is one is not
+      used) and created with mode 0600.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import hashlib
+import hmac
+import json
 import os
 import pickle
 import platform
+import stat
 import tempfile
+import warnings
 from pathlib import Path
 
 ENV = "BRUSHSYM_CACHE_DIR"
 _DIGEST = None
+KEY_BYTES = 32
+_MAGIC = b"brushsym-cache-1\n"
+_O_NOFOLLOW = getattr(os, "O_NOFOLLOW", 0)
+_O_CLOEXEC = getattr(os, "O_CLOEXEC", 0)
+
+
+class CacheWarning(UserWarning):
+    """The cache folder or the cache key cannot be used safely: nothing is cached."""
+
+
+_WARNED: set = set()
+
+
+def _refuse(what: str) -> None:
+    """Warn (once per process and message) that the cache is not used, and why."""
+    if what not in _WARNED:
+        _WARNED.add(what)
+        warnings.warn(f"brushsym cache not used: {what}", CacheWarning, stacklevel=3)
+
+
+def _private_dir(d: Path, what: str) -> str | None:
+    """Create ``d`` (mode 0700) if missing; the reason it is unsafe, or None when it is fine:
+    a directory owned by this user, not writable by its group or by others."""
+    try:
+        if not d.exists() and not d.is_symlink():
+            d.mkdir(mode=0o700, parents=True, exist_ok=True)
+            os.chmod(d, 0o700)
+        st = os.stat(d)
+    except (OSError, ValueError) as exc:
+        return f"{what} {d} cannot be created or read ({exc})"
+    if not stat.S_ISDIR(st.st_mode):
+        return f"{what} {d} is not a directory"
+    if hasattr(os, "getuid") and st.st_uid != os.getuid():
+        return f"{what} {d} is owned by another user (uid {st.st_uid})"
+    if st.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
+        return (f"{what} {d} is writable by its group or by others "
+                f"(mode {stat.S_IMODE(st.st_mode):04o}; it must be private, e.g. 0700)")
+    return None
 
 
 def cache_dir() -> Path | None:
-    """The cache folder named by ``BRUSHSYM_CACHE_DIR``, or None (no caching)."""
+    """The cache folder named by ``BRUSHSYM_CACHE_DIR``, or None (no caching).
+
+    The folder is created (mode 0700) when missing; one that is not a private directory of
+    this user (:func:`check_dir`) is refused with a :class:`CacheWarning` (None)."""
     d = os.environ.get(ENV)
-    return Path(d) if d else None
+    if not d:
+        return None
+    why = check_dir(Path(d))
+    if why:
+        _refuse(f"{ENV}: {why}")
+        return None
+    return Path(d)
+
+
+def check_dir(d: Path) -> str | None:
+    """Why the cache folder ``d`` cannot be used (None when it can); creates it if missing."""
+    return _private_dir(Path(d), "cache folder")
+
+
+def key_path() -> Path:
+    """The file of the per-user cache key: ``$XDG_STATE_HOME/brushsym/cache.key``
+    (``~/.local/state/brushsym/cache.key`` by default), outside any cache folder."""
+    base = os.environ.get("XDG_STATE_HOME") or ""
+    base = Path(base) if os.path.isabs(base) else Path.home() / ".local" / "state"
+    return base / "brushsym" / "cache.key"
+
+
+def _read_key(p: Path) -> bytes:
+    fd = os.open(p, os.O_RDONLY | _O_NOFOLLOW | _O_CLOEXEC)
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise OSError(f"{p} is not a regular file")
+        if hasattr(os, "getuid") and st.st_uid != os.getuid():
+            raise OSError(f"{p} is owned by another user (uid {st.st_uid})")
+        if st.st_mode & 0o077:
+            raise OSError(f"{p} is readable or writable by others "
+                          f"(mode {stat.S_IMODE(st.st_mode):04o}; it must be 0600)")
+        data = os.read(fd, KEY_BYTES + 1)
+    finally:
+        os.close(fd)
+    if len(data) != KEY_BYTES:
+        raise OSError(f"{p} does not hold a key of {KEY_BYTES} bytes")
+    return data
+
+
+def cache_key() -> bytes | None:
+    """The per-user key authenticating the entries (created on first use), or None with a
+    :class:`CacheWarning` when it cannot be created or read safely."""
+    p = key_path()
+    why = _private_dir(p.parent, "cache key folder")
+    if why:
+        _refuse(why)
+        return None
+    try:
+        return _read_key(p)
+    except FileNotFoundError:
+        pass
+    except OSError as exc:
+        _refuse(f"cache key: {exc}")
+        return None
+    try:  # a new key, written whole to a private temporary file, then linked into place
+        fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=".key-")
+        try:
+            with os.fdopen(fd, "wb") as f:
+                f.write(os.urandom(KEY_BYTES))
+                f.flush()
+                os.fsync(f.fileno())
+            try:
+                os.link(tmp, p)  # fails if another process made one meanwhile: that one is used
+            except FileExistsError:
+                pass
+        finally:
+            os.unlink(tmp)
+        return _read_key(p)
+    except OSError as exc:
+        _refuse(f"cache key {p} cannot be created ({exc})")
+        return None
 
 
 def source_digest() -> str:
@@ -75,89 +214,193 @@ def covers(fn) -> bool:
     return f.suffix == ".py" and f.is_file() and any(r in f.parents for r in _roots())
 
 
-def _path(kind: str, key: str) -> Path | None:
+def entry_name(kind: str, key: str, deps: str | None = None) -> str:
+    """The file name (without suffix) of the entry ``(kind, key)`` computed from sources whose
+    digest is ``deps`` (default :func:`source_digest`): the one place an entry's key is made."""
+    deps = source_digest() if deps is None else deps
+    return hashlib.sha256("\0".join((deps, kind, key)).encode("utf-8", "surrogatepass")).hexdigest()
+
+
+def _path(kind: str, key: str, deps: str | None = None) -> Path | None:
     d = cache_dir()
     if d is None:
         return None
-    name = hashlib.sha256((source_digest() + "\0" + key).encode()).hexdigest()
-    return d / kind / f"{name}.pickle"
+    sub = d / kind
+    why = _private_dir(sub, "cache folder")
+    if why:
+        _refuse(why)
+        return None
+    return sub / f"{entry_name(kind, key, deps)}.entry"
 
 
-def load(kind: str, key: str):
-    """The object stored under ``(kind, key)`` for these sources, or None."""
-    p = _path(kind, key)
-    if p is None or not p.is_file():
+def _tag(key: bytes, kind: str, name: str, fmt: bytes, payload: bytes) -> bytes:
+    msg = b"\0".join((_MAGIC, kind.encode(), name.encode(), fmt, payload))
+    return hmac.new(key, msg, hashlib.sha256).hexdigest().encode()
+
+
+def _read_nofollow(p: Path) -> bytes | None:
+    try:
+        fd = os.open(p, os.O_RDONLY | _O_NOFOLLOW | _O_CLOEXEC)
+    except OSError:  # missing, or a symbolic link (ELOOP): not read
         return None
     try:
-        with open(p, "rb") as f:
-            return pickle.load(f)
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            return None
+        chunks = []
+        while True:
+            b = os.read(fd, 1 << 20)
+            if not b:
+                return b"".join(chunks)
+            chunks.append(b)
+    finally:
+        os.close(fd)
+
+
+def _authenticated(p: Path, kind: str) -> tuple[bytes, bytes] | None:
+    """``(format, payload)`` of the entry file ``p`` if its tag verifies under the user's key."""
+    data = _read_nofollow(p)
+    key = cache_key() if data is not None else None
+    if key is None:
+        return None
+    head, sep, rest = data.partition(b"\n")
+    fmt, sep2, payload = rest.partition(b"\n")
+    if not (sep and sep2) or fmt not in (b"json", b"pickle"):
+        return None
+    if not hmac.compare_digest(head, _tag(key, kind, p.stem, fmt, payload)):
+        return None  # forged, altered or written under another key: never decoded
+    return fmt, payload
+
+
+def load(kind: str, key: str, decode=None, deps: str | None = None):
+    """The object stored under ``(kind, key)`` for these sources, or None (missing, refused,
+    unauthenticated or undecodable).  ``decode``: the function of a JSON entry's data (an entry
+    stored with ``encode``); without it the entry is an authenticated pickle."""
+    p = _path(kind, key, deps)
+    if p is None:
+        return None
+    entry = _authenticated(p, kind)
+    if entry is None:
+        return None
+    fmt, payload = entry
+    try:
+        if decode is not None:
+            return decode(json.loads(payload.decode("utf-8"))) if fmt == b"json" else None
+        return pickle.loads(payload) if fmt == b"pickle" else None
     except Exception:  # a damaged entry is recomputed
         return None
 
 
-def store(kind: str, key: str, obj) -> None:
-    """Keep ``obj`` under ``(kind, key)`` (written to a temporary file, then renamed,
-    so that a concurrent reader sees the whole entry or none)."""
-    p = _path(kind, key)
+def store(kind: str, key: str, obj, encode=None, decode=None, deps: str | None = None) -> bool:
+    """Keep ``obj`` under ``(kind, key)``; whether it was stored.
+
+    With ``encode`` the entry is the JSON of ``encode(obj)``, stored only when ``decode`` reads
+    it back equal to ``obj`` (an exact round trip); otherwise a pickle.  Either carries its
+    HMAC tag.  The file is written to a private temporary file, then renamed, so that a
+    concurrent reader sees the whole entry or none."""
+    p = _path(kind, key, deps)
     if p is None:
-        return
-    p.parent.mkdir(parents=True, exist_ok=True)
+        return False
+    k = cache_key()
+    if k is None:
+        return False
     try:
-        data = pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
-    except Exception:  # not picklable: not cached
-        return
+        if encode is not None:
+            text = json.dumps(encode(obj), allow_nan=False, sort_keys=True)
+            if decode is not None and decode(json.loads(text)) != obj:
+                return False  # the round trip is not exact: not cached
+            fmt, payload = b"json", text.encode("utf-8")
+        else:
+            fmt, payload = b"pickle", pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
+    except Exception:  # not encodable: not cached
+        return False
+    data = _tag(k, kind, p.stem, fmt, payload) + b"\n" + fmt + b"\n" + payload
     fd, tmp = tempfile.mkstemp(dir=p.parent, suffix=".tmp")
-    with os.fdopen(fd, "wb") as f:
-        f.write(data)
-    os.replace(tmp, p)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(tmp, p)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    return True
+
+
+def _open_lock(p: Path) -> int | None:
+    """The descriptor of the lock file ``p`` (created 0600), never through a symbolic link;
+    None (with a warning) if it is one or cannot be opened."""
+    try:
+        fd = os.open(p, os.O_RDWR | os.O_CREAT | _O_NOFOLLOW | _O_CLOEXEC, 0o600)
+    except OSError as exc:
+        reason = "is a symbolic link (not followed)" if exc.errno == errno.ELOOP else f"({exc})"
+        _refuse(f"lock file {p} {reason}")
+        return None
+    if not stat.S_ISREG(os.fstat(fd).st_mode):
+        os.close(fd)
+        _refuse(f"lock file {p} is not a regular file")
+        return None
+    return fd
 
 
 @contextlib.contextmanager
 def _locked(p: Path, wait=True):
     """An exclusive lock on ``p`` + ``.lock`` (POSIX ``flock``; no lock elsewhere): yields
-    True once it holds it, or False at once if another process does and not ``wait``."""
+    True once it holds it, False at once if another process does and not ``wait``, or None
+    when the lock file cannot be used safely (then nothing is stored)."""
     try:
         import fcntl
     except ImportError:  # pragma: no cover - not POSIX
         yield True
         return
-    p.parent.mkdir(parents=True, exist_ok=True)
-    with open(p.with_suffix(".lock"), "a+") as f:
+    fd = _open_lock(p.with_suffix(".lock"))
+    if fd is None:
+        yield None
+        return
+    try:
         try:
-            fcntl.flock(f, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
+            fcntl.flock(fd, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
         except BlockingIOError:
             yield False
             return
         try:
             yield True
         finally:
-            fcntl.flock(f, fcntl.LOCK_UN)
+            fcntl.flock(fd, fcntl.LOCK_UN)
+    finally:
+        os.close(fd)
 
 
-def busy(kind: str, key: str) -> bool:
+def busy(kind: str, key: str, deps: str | None = None) -> bool:
     """Whether another process is computing the entry ``(kind, key)`` now (its lock held)."""
-    p = _path(kind, key)
+    p = _path(kind, key, deps)
     if p is None or p.exists():
         return False
     with _locked(p, wait=False) as got:
-        return not got
+        return got is False
 
 
-def get_or_compute(kind: str, key: str, compute, valid=lambda v: v is not None):
+def get_or_compute(kind: str, key: str, compute, valid=lambda v: v is not None,
+                   encode=None, decode=None, deps: str | None = None, loaded=None):
     """The entry ``(kind, key)``, computed by ``compute()`` and stored when missing.
 
-    While one process computes an entry, the others asking for it wait for it (a lock
-    per entry) instead of computing it again.  Without a cache folder: ``compute()``."""
-    p = _path(kind, key)
+    ``encode`` / ``decode``: store the entry as JSON (see :func:`store`); ``deps``: the digest
+    of what the entry depends on (:func:`entry_name`); ``loaded(value)``: applied to a value
+    read back from the folder (to mark it as cached).  While one process computes an entry,
+    the others asking for it wait for it (a lock per entry) instead of computing it again.
+    Without a cache folder (or a key): ``compute()``."""
+    p = _path(kind, key, deps)
     if p is None:
         return compute()
-    v = load(kind, key)
+    mark = loaded or (lambda v: v)
+    v = load(kind, key, decode, deps)
     if valid(v):
-        return v
-    with _locked(p):
-        v = load(kind, key)
+        return mark(v)
+    with _locked(p) as got:
+        if got is None:  # no safe lock: computed, not stored
+            return compute()
+        v = load(kind, key, decode, deps)
         if valid(v):
-            return v
+            return mark(v)
         v = compute()
-        store(kind, key, v)
+        store(kind, key, v, encode, decode, deps)
         return v

@@ -33,7 +33,9 @@ def _verify(args):
     if args.json:
         write_json(results, args.json)
     total = sum(r.seconds for r in results)
-    print(f"{len(results) - len(failed)} passed, {len(failed)} failed ({total:.1f} s)")
+    cached = sum(r.cached for r in results)
+    note = f"; {cached} read from the cache, with the seconds they took when computed" if cached else ""
+    print(f"{len(results) - len(failed)} passed, {len(failed)} failed ({total:.1f} s{note})")
     return 1 if failed else 0
 
 

@@ -8,6 +8,7 @@ documentation (which runs them during its build).
 from __future__ import annotations
 
 import dataclasses
+import datetime
 import json
 import sys
 import time
@@ -31,12 +32,51 @@ class ClaimResult:
     method: str
     seconds: float
     checks: list  # of CheckResult
+    #: when the result was computed (UTC, ISO 8601, e.g. ``2026-12-16T18:30:05Z``)
+    computed: str = ""
+    #: whether it was read back from the disk cache (:mod:`brushsym.cache`) rather than computed
+    #: by this process
+    cached: bool = False
 
     def as_dict(self):
         d = dataclasses.asdict(self)
         d["checks"] = [c.as_dict() for c in self.checks]
         d["equations"] = list(self.equations)
         return d
+
+    @classmethod
+    def from_dict(cls, d) -> ClaimResult:
+        """The result :meth:`as_dict` made ``d`` from: ``from_dict(r.as_dict()) == r``, also after
+        a JSON round trip.  A field of the wrong type raises ``ValueError``."""
+        fields = {f.name: f for f in dataclasses.fields(cls)}
+        if not isinstance(d, dict) or set(d) != set(fields):
+            raise ValueError("not a claim result: wrong fields")
+        _typed(d, {"id": str, "section": str, "title": str, "statement": str, "erratum": bool,
+                   "ok": bool, "status": str, "method": str, "seconds": float, "computed": str,
+                   "cached": bool, "equations": list, "checks": list})
+        if not all(isinstance(e, str) for e in d["equations"]):
+            raise ValueError("not a claim result: equations")
+        kw = dict(d, equations=tuple(d["equations"]), checks=[_check_from_dict(c) for c in d["checks"]])
+        return cls(**kw)
+
+
+def _typed(d, types):
+    for name, t in types.items():
+        v = d[name]
+        ok = isinstance(v, (int, float)) and not isinstance(v, bool) if t is float else \
+            type(v) is t
+        if not ok:
+            raise ValueError(f"not a result: field {name} is {type(v).__name__}, not {t.__name__}")
+
+
+def _check_from_dict(d) -> CheckResult:
+    """The :class:`~brushsym.checks.CheckResult` whose ``as_dict()`` is ``d``."""
+    names = {f.name for f in dataclasses.fields(CheckResult)}
+    if not isinstance(d, dict) or set(d) != names:
+        raise ValueError("not a check result: wrong fields")
+    _typed(d, {"name": str, "method": str, "ok": bool, "status": str, "detail": str,
+               "seconds": float, "data": dict})
+    return CheckResult(**dict(d, method=Method(d["method"]), seconds=float(d["seconds"])))
 
 
 def summarize(claim: Claim, results: list[CheckResult], seconds: float) -> ClaimResult:
@@ -76,7 +116,11 @@ def summarize(claim: Claim, results: list[CheckResult], seconds: float) -> Claim
     else:
         status = "confirmed numerically"
     return ClaimResult(claim.id, claim.equations, claim.section, claim.title, claim.statement,
-                       claim.erratum, ok, status, method, seconds, results)
+                       claim.erratum, ok, status, method, seconds, results, computed=_now())
+
+
+def _now() -> str:
+    return datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
 def run_claim(claim: Claim) -> ClaimResult:
@@ -116,7 +160,7 @@ def run_claims(patterns=None, progress=None, cache=False):
     for second in (False, True):
         for i, c in (later if second else enumerate(claims)):
             if not second and not (cache and c.id in _CACHE) and _shared(c) and \
-                    disk.busy("claims", c.id):
+                    disk.busy("claims", claim_key(c)):
                 later.append((i, c))
                 continue
             if progress:
@@ -147,8 +191,16 @@ def _run_shared(claim: Claim) -> ClaimResult:
 
     if not _shared(claim):
         return run_claim(claim)
-    return cache.get_or_compute("claims", claim.id, lambda: run_claim(claim),
-                                valid=lambda r: isinstance(r, ClaimResult) and r.id == claim.id)
+    return cache.get_or_compute("claims", claim_key(claim), lambda: run_claim(claim),
+                                valid=lambda r: isinstance(r, ClaimResult) and r.id == claim.id,
+                                encode=ClaimResult.as_dict, decode=ClaimResult.from_dict,
+                                loaded=lambda r: dataclasses.replace(r, cached=True))
+
+
+def claim_key(claim: Claim) -> str:
+    """The disk-cache key of a claim's result (with the dependency digest of
+    :func:`brushsym.cache.entry_name`, today the digest of all the sources)."""
+    return claim.id
 
 
 def result_for(claim_id) -> ClaimResult:
@@ -156,25 +208,46 @@ def result_for(claim_id) -> ClaimResult:
     return _CACHE[claim_id] if claim_id in _CACHE else run_claims([claim_id], cache=True)[0]
 
 
+def cached_mark(r: ClaimResult) -> str:
+    """``cached, computed 2026-12-16 18:30:05 UTC`` for a result read from the disk cache, else ``""``."""
+    if not r.cached:
+        return ""
+    when = r.computed.replace("T", " ").replace("Z", " UTC") if r.computed else "at an unknown time"
+    return f"cached, computed {when}"
+
+
 def format_table(results) -> str:
-    rows = [("claim", "equations", "method", "status", "seconds")]
+    """The console table: claim, equations, method, status, seconds (the time the computation
+    took), and a column ``cached`` (when it was computed) if a result was read from the cache."""
+    cached = any(r.cached for r in results)
+    rows = [("claim", "equations", "method", "status", "seconds") + (("cached",) if cached else ())]
     for r in results:
-        rows.append((r.id, ", ".join(r.equations), r.method, r.status, f"{r.seconds:.2f}"))
-    widths = [max(len(row[i]) for row in rows) for i in range(5)]
+        rows.append((r.id, ", ".join(r.equations), r.method, r.status, f"{r.seconds:.2f}")
+                    + ((cached_mark(r),) if cached else ()))
+    n = len(rows[0])
+    widths = [max(len(row[i]) for row in rows) for i in range(n)]
     lines = []
     for j, row in enumerate(rows):
-        lines.append("  ".join(cell.ljust(w) if i < 4 else cell.rjust(w)
-                               for i, (cell, w) in enumerate(zip(row, widths))))
+        lines.append("  ".join(cell.rjust(w) if i == 4 else cell.ljust(w)
+                               for i, (cell, w) in enumerate(zip(row, widths))).rstrip())
         if j == 0:
             lines.append("  ".join("-" * w for w in widths))
     return "\n".join(lines)
 
 
-def write_json(results, path):
+def report(results) -> str:
+    """The JSON report (each claim with ``cached`` and ``computed``), as text."""
     data = {"claims": [r.as_dict() for r in results],
-            "passed": sum(r.ok for r in results), "failed": sum(not r.ok for r in results)}
-    with open(path, "w") as f:
-        json.dump(data, f, indent=2)
+            "passed": sum(r.ok for r in results), "failed": sum(not r.ok for r in results),
+            "cached": sum(r.cached for r in results)}
+    return json.dumps(data, indent=2)
+
+
+def write_json(results, path):
+    """Write :func:`report` to ``path`` (encoded in full before the file is opened)."""
+    text = report(results)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text + "\n")
 
 
 def console_progress(stream=None):
@@ -189,7 +262,7 @@ def console_progress(stream=None):
             else:
                 stream.write(msg)
         else:
-            msg = f" {result.status} ({result.seconds:.2f} s)"
+            msg = f" {result.status} ({result.seconds:.2f} s{', cached' if result.cached else ''})"
             stream.write(msg + ("\n" if not tty else ""))
             if tty and not result.ok:
                 stream.write("\n")
