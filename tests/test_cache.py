@@ -2,13 +2,45 @@
 
 from __future__ import annotations
 
+import json
+import os
+import pickle
+import stat
+import warnings
+from pathlib import Path
+
 import pytest
 import sympy as sp
 
-from brushsym import cache, verify
-from brushsym.checks import ExactEqual
+from brushsym import cache, cli, verify
+from brushsym.checks import CheckResult, ExactEqual, Method
 from brushsym.claims import REGISTRY, Claim, ClaimBody
 from brushsym.codegen import generate
+
+
+@pytest.fixture(autouse=True)
+def private_key(tmp_path_factory, monkeypatch):
+    """Each test's cache key in a state folder of its own (outside its cache folder)."""
+    state = tmp_path_factory.mktemp("state")
+    monkeypatch.setenv("XDG_STATE_HOME", str(state))
+    monkeypatch.setattr(cache, "_WARNED", set())
+    return state / "brushsym" / "cache.key"
+
+
+class Marker:
+    """A pickle that, when unpickled, creates the file ``path`` (as hostile code would run)."""
+
+    def __init__(self, path):
+        self.path = str(path)
+
+    def __reduce__(self):
+        return (open, (self.path, "w"))
+
+
+def _entry(kind, key):
+    p = cache._path(kind, key)
+    assert p is not None
+    return p
 
 
 def test_store_and_load_round_trip_and_key_on_the_sources(tmp_path, monkeypatch):
@@ -171,3 +203,225 @@ def test_a_figure_is_computed_once_per_set_of_sources(tmp_path, monkeypatch):
     assert first.read_bytes() == second.read_bytes() == b"\x89PNG\r\n\x1a\n3"
     monkeypatch.delenv(cache.ENV)
     assert sphinxext._figure("f", plot, second) == "validated 4"
+
+
+def test_a_forged_pickle_in_the_folder_is_never_unpickled(tmp_path, monkeypatch, private_key):
+    monkeypatch.setenv(cache.ENV, str(tmp_path / "cache"))
+    marker = tmp_path / "ran"
+    p = _entry("kernels", "k")
+    payload = pickle.dumps(Marker(marker))
+    other_key = os.urandom(cache.KEY_BYTES)
+    forgeries = [
+        payload,  # a bare pickle
+        b"0" * 64 + b"\npickle\n" + payload,  # the entry format with a made-up tag
+        # a well-formed entry authenticated under another key (another user's, or a guess)
+        cache._tag(other_key, "kernels", p.stem, b"pickle", payload) + b"\npickle\n" + payload,
+    ]
+    for forged in forgeries:
+        p.write_bytes(forged)
+        assert cache.load("kernels", "k") is None
+        assert cache.get_or_compute("kernels", "k", lambda: "recomputed") == "recomputed"
+        assert not marker.exists()
+        assert cache.load("kernels", "k") == "recomputed"  # the recomputed entry replaced it
+    # the same pickle, authenticated under this user's key, is live: the forgeries were refused
+    # for their tag, not because the pickle was harmless
+    assert cache.store("kernels", "k", Marker(marker))
+    cache.load("kernels", "k")
+    assert marker.exists()
+
+
+def test_an_altered_entry_is_recomputed(tmp_path, monkeypatch):
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    assert cache.store("things", "k", [1, 2, 3])
+    p = _entry("things", "k")
+    data = p.read_bytes()
+    assert cache.load("things", "k") == [1, 2, 3]
+    p.write_bytes(data[:-1] + bytes([data[-1] ^ 1]))  # one bit of the payload
+    assert cache.load("things", "k") is None
+    p.write_bytes(data.replace(b"pickle", b"json", 1))  # the format line
+    assert cache.load("things", "k") is None
+    p.write_bytes(data)
+    assert cache.load("things", "k") == [1, 2, 3]
+    # an entry moved to the name of another key does not verify either
+    assert cache.store("things", "other", [4])
+    _entry("things", "other").write_bytes(data)
+    assert cache.load("things", "other") is None
+
+
+def _runs(monkeypatch):
+    calls = []
+    real = verify.run_claim
+
+    def counting(claim):
+        calls.append(claim.id)
+        return real(claim)
+
+    monkeypatch.setattr(verify, "run_claim", counting)
+    monkeypatch.setattr(verify, "_CACHE", {})
+    return calls
+
+
+def test_a_tampered_json_result_is_recomputed(tmp_path, monkeypatch):
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    cid = "model.sliding_indicator"
+    calls = _runs(monkeypatch)
+    (first,) = verify.run_claims([cid])
+    assert calls == [cid] and not first.cached
+    p = _entry("claims", verify.claim_key(first))
+    tag, fmt, payload = p.read_bytes().split(b"\n", 2)
+    assert fmt == b"json" and json.loads(payload)["id"] == cid  # a result is stored as JSON
+    (again,) = verify.run_claims([cid])
+    assert calls == [cid] and again.cached  # read back
+    # a result edited in place (here: a claim made to look failed, then forged "proved")
+    for old, new in ((b'"ok": true', b'"ok": false'), (b'"status": "proved"', b'"status": "proved!"')):
+        assert old in payload
+        p.write_bytes(tag + b"\n" + fmt + b"\n" + payload.replace(old, new))
+        monkeypatch.setattr(verify, "_CACHE", {})
+        (r,) = verify.run_claims([cid])
+        assert not r.cached and r.ok and r.status == "proved"
+    assert calls == [cid] * 3
+
+
+def test_claim_results_round_trip_exactly_through_json():
+    (real,) = verify.run_claims(["model.sliding_indicator"], cache=True)
+    checks = [CheckResult("numeric", Method.NUMERIC, True, "confirmed numerically", "16 points",
+                          0.125, {"points": 16, "dps": 30, "worst": 1.2345678901234567e-31, "seed": 7}),
+              CheckResult("cx", Method.COUNTEREXAMPLE, True, "refuted", "at x = 2", 1e-3,
+                          {"value": 2.0, "exact": True})]
+    made = verify.ClaimResult("t.x", ("42a", "7"), "4.1", "t", "s", True, True, "refuted (erratum)",
+                              "counterexample", 0.1 + 0.2, checks, "2026-12-16T18:30:05Z", False)
+    for r in (real, made):
+        back = verify.ClaimResult.from_dict(json.loads(json.dumps(r.as_dict())))
+        assert back == r and back.checks[0].method is r.checks[0].method
+        assert type(back.equations) is tuple
+    # anything else is refused, not taken as a result
+    d = made.as_dict()
+    for bad in (dict(d, seconds="0.3"), dict(d, ok=1), {k: v for k, v in d.items() if k != "status"},
+                dict(d, extra=1), dict(d, checks=[dict(d["checks"][0], method="proof by intimidation")]),
+                dict(d, equations=[42])):
+        with pytest.raises(ValueError):
+            verify.ClaimResult.from_dict(bad)
+
+
+def test_a_json_entry_is_stored_only_if_it_reads_back_equal(tmp_path, monkeypatch):
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    enc, dec = (lambda v: v), (lambda d: d)
+    assert cache.store("things", "list", [1, 2.5, "x"], enc, dec)
+    assert cache.load("things", "list", dec) == [1, 2.5, "x"]
+    assert not cache.store("things", "tuple", (1, 2), enc, dec)  # JSON makes it a list
+    assert not cache.store("things", "nan", [float("nan")], enc, dec)  # not JSON
+    assert cache.load("things", "tuple", dec) is None and cache.load("things", "nan", dec) is None
+    # a pickle entry is not decoded as JSON and vice versa
+    assert cache.store("things", "p", [1])
+    assert cache.load("things", "p", dec) is None and cache.load("things", "list") is None
+
+
+@pytest.mark.parametrize("mode", [0o777, 0o770, 0o702])
+def test_a_folder_others_can_write_is_refused(tmp_path, monkeypatch, mode):
+    d = tmp_path / "shared"
+    d.mkdir()
+    os.chmod(d, mode)
+    monkeypatch.setenv(cache.ENV, str(d))
+    with pytest.warns(cache.CacheWarning, match="writable by its group or by others"):
+        assert cache.cache_dir() is None
+    calls = []
+    assert cache.get_or_compute("things", "k", lambda: calls.append(1) or len(calls)) == 1
+    assert cache.get_or_compute("things", "k", lambda: calls.append(1) or len(calls)) == 2
+    assert list(d.iterdir()) == []  # nothing written there
+    os.chmod(d, 0o700)
+    assert cache.cache_dir() == d
+
+
+def test_a_folder_of_another_user_is_refused(tmp_path, monkeypatch):
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    uid = os.stat(tmp_path).st_uid
+    monkeypatch.setattr(cache.os, "getuid", lambda: uid + 1)
+    with pytest.warns(cache.CacheWarning, match="owned by another user"):
+        assert cache.cache_dir() is None
+    monkeypatch.setattr(cache.os, "getuid", lambda: uid)
+    assert cache.cache_dir() == tmp_path
+
+
+def test_a_file_named_as_the_folder_is_refused(tmp_path, monkeypatch):
+    (tmp_path / "f").write_text("")
+    monkeypatch.setenv(cache.ENV, str(tmp_path / "f"))
+    with pytest.warns(cache.CacheWarning, match="not a directory"):
+        assert cache.cache_dir() is None
+
+
+def test_folders_and_key_are_created_private(tmp_path, monkeypatch, private_key):
+    d = tmp_path / "new" / "cache"
+    monkeypatch.setenv(cache.ENV, str(d))
+    old = os.umask(0)
+    try:
+        assert cache.store("things", "k", 1)
+    finally:
+        os.umask(old)
+    for f in (d, d / "things", private_key.parent):
+        assert stat.S_IMODE(os.stat(f).st_mode) == 0o700, f
+    assert stat.S_IMODE(os.stat(private_key).st_mode) == 0o600
+    assert private_key.stat().st_size == cache.KEY_BYTES and d not in private_key.parents
+    for p in (d / "things").iterdir():
+        assert stat.S_IMODE(os.stat(p).st_mode) == 0o600, p
+    # the key is made once and kept
+    key = private_key.read_bytes()
+    assert cache.cache_key() == key
+
+
+def test_a_key_others_can_read_is_refused(tmp_path, monkeypatch, private_key):
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    assert cache.store("things", "k", 1) and cache.load("things", "k") == 1
+    os.chmod(private_key, 0o644)
+    with pytest.warns(cache.CacheWarning, match="readable or writable by others"):
+        assert cache.load("things", "k") is None
+    assert not cache.store("things", "k2", 2)
+    # a key that is a symbolic link is not followed either
+    os.chmod(private_key, 0o600)
+    real = private_key.with_name("real.key")
+    private_key.rename(real)
+    private_key.symlink_to(real)
+    monkeypatch.setattr(cache, "_WARNED", set())
+    with pytest.warns(cache.CacheWarning, match="cache key"):
+        assert cache.load("things", "k") is None
+
+
+def test_a_symlinked_lock_file_is_not_followed(tmp_path, monkeypatch):
+    d = tmp_path / "cache"
+    monkeypatch.setenv(cache.ENV, str(d))
+    p = _entry("things", "k")
+    target = tmp_path / "victim"
+    p.with_suffix(".lock").symlink_to(target)
+    with pytest.warns(cache.CacheWarning, match="symbolic link"):
+        assert cache.get_or_compute("things", "k", lambda: 5) == 5
+    assert not target.exists() and not p.exists()  # not created through the link; not stored
+    # a lock file that is a symbolic link to an existing file: not opened, the file unchanged
+    target.write_text("precious")
+    assert cache.get_or_compute("things", "k", lambda: 6) == 6
+    assert target.read_text() == "precious" and not p.exists()
+    # an entry that is a symbolic link (to a valid entry) is not read
+    assert cache.store("things", "other", 7)
+    p.with_suffix(".lock").unlink()
+    p.symlink_to(_entry("things", "other"))
+    assert cache.load("things", "k") is None
+
+
+def test_a_cached_result_says_so_in_the_table_and_the_json(tmp_path, monkeypatch, capsys):
+    monkeypatch.setenv(cache.ENV, str(tmp_path / "cache"))
+    monkeypatch.setattr(verify, "_CACHE", {})
+    cid = "model.sliding_indicator"
+    argv = ["verify", "--only", cid, "--quiet", "--json"]
+    assert cli.main(argv + [str(tmp_path / "1.json")]) == 0
+    out1 = capsys.readouterr().out
+    monkeypatch.setattr(verify, "_CACHE", {})
+    assert cli.main(argv + [str(tmp_path / "2.json")]) == 0
+    out2 = capsys.readouterr().out
+    (c1,) = json.loads((tmp_path / "1.json").read_text())["claims"]
+    data2 = json.loads((tmp_path / "2.json").read_text())
+    (c2,) = data2["claims"]
+    assert c1["cached"] is False and c2["cached"] is True and data2["cached"] == 1
+    assert c1["computed"] == c2["computed"] and c2["computed"].endswith("Z")
+    assert "cached" not in out1.splitlines()[0].split()
+    header, _, row = out2.splitlines()[:3]
+    assert header.split()[-1] == "cached"
+    when = c2["computed"].replace("T", " ").replace("Z", " UTC")
+    assert row.endswith(f"cached, computed {when}") and "1 read from the cache" in out2
