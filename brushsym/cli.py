@@ -14,24 +14,42 @@ import sys
 
 
 def _verify(args):
+    from .claims import REGISTRY
     from .coverage import format_coverage
+    from .errors import InputError
+    from .outputs import check_file
     from .verify import console_progress, format_table, run_claims, write_json
 
     if args.coverage:
+        if args.only or args.json is not None:
+            raise InputError("verify --coverage is given alone (it lists the coverage and runs no "
+                             "claim)", detail="drop --only / --json, or --coverage")
         print(format_coverage())
         return 0
+    # everything that can be wrong with the arguments is found before the first claim runs
+    if args.json is not None:
+        check_file(args.json, "the JSON report verify --json FILE")
+    if args.only:
+        unmatched = [p for p in args.only if not REGISTRY.select([p])]
+        if unmatched:
+            raise InputError("every --only pattern matches a claim (a claim id, a glob pattern of "
+                             "ids, or an equation number such as 42a or (42))",
+                             detail="no claim matches " + ", ".join(repr(p) for p in unmatched))
     results = run_claims(args.only or None, progress=None if args.quiet else console_progress())
     if not results:
-        print(f"no claim matches {args.only}", file=sys.stderr)
-        return 2
+        raise InputError("the registry holds claims", detail="no claim registered")
     print(format_table(results))
     failed = [r for r in results if not r.ok]
     for r in failed:
         for c in r.checks:
             if not c.ok:
                 print(f"FAILED {r.id}: {c.name}: {c.detail}", file=sys.stderr)
-    if args.json:
-        write_json(results, args.json)
+    if args.json is not None:
+        try:
+            write_json(results, args.json)
+        except OSError as exc:  # checked before, but the disk can still fill up
+            print(f"error: writing the JSON report {args.json!r} failed: {exc}", file=sys.stderr)
+            return 2
     total = sum(r.seconds for r in results)
     cached = sum(r.cached for r in results)
     note = f"; {cached} read from the cache, with the seconds they took when computed" if cached else ""
@@ -99,7 +117,7 @@ def _forces(args):
 def _figures(args):
     from .figures import regenerate
 
-    failed = regenerate(args.outdir, only=args.only, progress=not args.quiet)
+    failed = regenerate(args.outdir, only=args.only, progress=not args.quiet)  # InputError: exit 2
     for name in failed:
         print(f"FAILED figure {name}", file=sys.stderr)
     return 1 if failed else 0
@@ -122,7 +140,8 @@ def build_parser():
     v = sub.add_parser("verify", help="run the claims")
     v.add_argument("--only", nargs="+", metavar="PATTERN",
                    help="claim ids (glob patterns) or equation numbers such as 42a or (42)")
-    v.add_argument("--json", metavar="FILE", help="write the results as JSON")
+    v.add_argument("--json", metavar="FILE",
+                   help="write the results as JSON (the path is checked before any claim runs)")
     v.add_argument("--coverage", action="store_true",
                    help="list equations (1)-(87) with the claims covering them")
     v.add_argument("--quiet", action="store_true", help="no progress display")
@@ -130,7 +149,9 @@ def build_parser():
     c = sub.add_parser("codegen", help="generate the NumPy and C evaluators into numeric/")
     c.add_argument("--check", action="store_true",
                    help="exit non-zero if the committed files are stale (write nothing)")
-    c.add_argument("--outdir", default=None, help="output folder (default: the numeric/ folder)")
+    c.add_argument("--outdir", default=None,
+                   help="output folder (default: the numeric/ folder); checked before any work, "
+                        "written all or none")
     c.set_defaults(fn=_codegen)
     cv = sub.add_parser("coverage", help="equations (1)-(87) and what covers them")
     cv.set_defaults(fn=_coverage)
@@ -159,7 +180,7 @@ def build_parser():
                    help="print JSON (inputs incl. kxx, kyy, kxy, steps, lines; Fx, Fy, Mz, sliding_fraction)")
     f.set_defaults(fn=_forces)
     g = sub.add_parser("figures", help="regenerate every figure of the documentation into a folder")
-    g.add_argument("outdir", help="output folder (created)")
+    g.add_argument("outdir", metavar="DIR", help="output folder (created; checked before any figure)")
     g.add_argument("--only", nargs="+", metavar="PATTERN", help="figure names (glob patterns)")
     g.add_argument("--quiet", action="store_true", help="no progress display")
     g.set_defaults(fn=_figures)
@@ -167,8 +188,34 @@ def build_parser():
 
 
 def main(argv=None):
-    args = build_parser().parse_args(argv)
-    return args.fn(args)
+    """Run the command of ``argv`` (default ``sys.argv[1:]``); its exit status.
+
+    0: success; 1: a claim, a figure or the check of the generated code failed; 2: a bad
+    argument, found before any long work starts: an :class:`~brushsym.errors.InputError`
+    printed as ``error: ...`` naming the violated condition, or a usage error, which argparse
+    prints (``brushsym CMD: error: ...``) before raising ``SystemExit(2)``."""
+    import warnings
+
+    from .cache import CacheWarning
+    from .errors import InputError
+
+    args = build_parser().parse_args(argv)  # a usage error: argparse prints it, SystemExit(2)
+    shown = warnings.showwarning
+
+    def show(message, category, *rest, **kw):
+        if issubclass(category, CacheWarning):
+            print(f"warning: {message}; results are computed, not cached", file=sys.stderr)
+        else:
+            shown(message, category, *rest, **kw)
+
+    warnings.showwarning = show
+    try:
+        return args.fn(args)
+    except InputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    finally:
+        warnings.showwarning = shown
 
 
 if __name__ == "__main__":  # pragma: no cover

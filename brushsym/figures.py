@@ -19,7 +19,9 @@ import sys
 import time
 from pathlib import Path
 
-__all__ = ["docs_dir", "figure_names", "regenerate"]
+from .errors import InputError
+
+__all__ = ["docs_dir", "figure_names", "regenerate", "select"]
 
 _DIRECTIVE = re.compile(r"^\s*\.\.\s+brushsym-figure::\s*(\S+)\s*$", re.M)
 _CONF_MODULE = re.compile(r"^\s*brushsym_plots_module\s*=\s*['\"]([\w.]+)['\"]", re.M)
@@ -34,7 +36,8 @@ def figure_names(docs=None):
     """``[(name, module, function, page), ...]`` for every figure directive of ``docs/*.rst``, in page order."""
     docs = Path(docs) if docs else docs_dir()
     if not docs.is_dir():
-        raise FileNotFoundError(f"no documentation folder {docs} (run from a source checkout)")
+        raise InputError("the documentation folder exists (run from a source checkout)",
+                         detail=f"no folder {docs}")
     default = "brushsym.plots"
     conf = docs / "conf.py"
     if conf.is_file():
@@ -52,19 +55,46 @@ def figure_names(docs=None):
     return out
 
 
+def _matches(t, pattern):
+    return fnmatch.fnmatchcase(t[0], pattern) or fnmatch.fnmatchcase(t[2], pattern)
+
+
+def select(names, only=None):
+    """The entries of ``names`` (:func:`figure_names`) matching a glob pattern of ``only`` (all
+    when it is empty); :class:`~brushsym.errors.InputError` naming every pattern that matches
+    none."""
+    if not only:
+        return list(names)
+    if isinstance(only, str) or not all(isinstance(p, str) for p in only):
+        raise InputError("figures --only takes a list of text patterns", detail=f"got {only!r}")
+    unmatched = [p for p in only if not any(_matches(t, p) for t in names)]
+    if unmatched:
+        raise InputError("every --only pattern matches a figure",
+                         detail="no figure matches " + ", ".join(repr(p) for p in unmatched)
+                         + " (the names are those of the brushsym-figure directives of docs/*.rst: "
+                           "module.function, or a function of the figure module)")
+    return [t for t in names if any(_matches(t, p) for p in only)]
+
+
 def regenerate(outdir, only=None, progress=True, docs=None, stream=None):
     """Write every figure of the docs into ``outdir``; returns the names that failed.
 
-    ``only``: glob patterns restricting the names; ``progress``: print one line
-    per figure (``[i/N] name (page) ... seconds``) to ``stream`` (stdout).
+    ``only``: glob patterns restricting the names (a name matches by its full
+    name or its function name); ``progress``: print one line per figure
+    (``[i/N] name (page) ... seconds``) to ``stream`` (stdout).
+
+    Before any figure is made, :class:`~brushsym.errors.InputError` is raised if
+    ``outdir`` cannot be created or written (:func:`brushsym.outputs.check_dir`),
+    if a pattern of ``only`` matches no figure (each such pattern is named, also
+    when others match) or if there is no documentation folder.
     """
+    from .outputs import check_dir
+
     stream = stream or sys.stdout
+    outdir = check_dir(outdir, "the figures folder DIR")
+    names = select(figure_names(docs), only)
     os.environ.setdefault("MPLBACKEND", "Agg")
-    outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
-    names = figure_names(docs)
-    if only:
-        names = [t for t in names if any(fnmatch.fnmatch(t[0], p) or fnmatch.fnmatch(t[2], p) for p in only)]
     failed = []
     total = time.perf_counter()
     for i, (name, modname, func, page) in enumerate(names, 1):

@@ -141,17 +141,20 @@ def compare(files: dict, outdir) -> list:
 
 
 def write(files: dict, outdir) -> list:
-    """Write the files; returns the names of those that changed."""
+    """Write the files that changed, all or none (:func:`brushsym.outputs.write_files`: each
+    to a temporary file in ``outdir``, then renamed; a failure midway leaves the old files);
+    returns the names of those that changed."""
+    from brushsym.outputs import write_files
+
     outdir = Path(outdir)
-    outdir.mkdir(parents=True, exist_ok=True)
-    changed = []
+    changed = {}
     for name, text in files.items():
         p = outdir / name
         data = text.encode("utf-8")
         if not p.is_file() or p.read_bytes() != data:
-            p.write_bytes(data)
-            changed.append(name)
-    return changed
+            changed[name] = data
+    write_files(changed, outdir)
+    return list(changed)
 
 
 def unverified(kernels) -> list:
@@ -175,8 +178,16 @@ def main(check: bool = False, outdir: str | None = None, kernels=None) -> int:
     """Generate (or with ``check`` compare) the files in ``outdir``; exit code.
 
     Generation first runs the claims the kernels come from and refuses to
-    write anything if one of them fails."""
-    outdir = Path(outdir) if outdir else default_outdir()
+    write anything if one of them fails.  ``outdir`` is checked first
+    (:func:`brushsym.outputs.check_dir`: an existing folder for ``check``, a writable or
+    creatable one otherwise; :class:`~brushsym.errors.InputError` if not), before the
+    minutes of lowering and verifying."""
+    from brushsym.outputs import check_dir
+
+    if outdir is None:
+        outdir = default_outdir()
+    outdir = check_dir(outdir, "the folder of codegen --check" if check else "codegen --outdir",
+                       exist=bool(check), write=not check)
     kernels = load_kernels() if kernels is None else kernels
     if not check:
         bad = unverified(kernels)
