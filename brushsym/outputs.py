@@ -35,16 +35,21 @@ def _path(path, what) -> Path:
 
 
 def _stat(p: Path, what):
-    """``os.stat(p)``, None when it does not exist; other errors are InputError."""
+    """``os.stat(p)``, None when it does not exist; other errors (a symbolic link to nothing
+    among them) are InputError."""
     try:
         return os.stat(p)
     except FileNotFoundError:
+        if os.path.lexists(p):
+            raise InputError(f"{what} is not a dangling symbolic link",
+                             detail=f"{str(p)!r} links to {os.readlink(p)!r}, which does not exist") from None
         return None
     except NotADirectoryError:
         raise InputError(f"{what} lies in a folder", detail=f"a part of {str(p)!r} is a file, not a folder") \
             from None
     except (OSError, ValueError) as exc:
-        raise InputError(f"{what} can be examined", detail=f"{str(p)!r}: {exc}") from None
+        shown = str(p) if len(str(p)) <= 200 else str(p)[:200] + "..."
+        raise InputError(f"{what} can be examined", detail=f"{shown!r}: {exc.strerror or exc}") from None
 
 
 def _writable_dir(d: Path, what, p: Path):
@@ -62,6 +67,8 @@ def check_file(path, what="the output file") -> Path:
     not a folder, an existing file that is writable or a new one in an existing writable folder
     (InputError otherwise).  Nothing is created."""
     p = _path(path, what)
+    if os.fspath(path).endswith(("/", os.sep)):
+        raise InputError(f"{what} is a file, not a folder", detail=f"{os.fspath(path)!r} names a folder")
     st = _stat(p, what)
     if st is not None:
         if _st.S_ISDIR(st.st_mode):
@@ -95,6 +102,19 @@ def check_dir(path, what="the output folder", exist=False, write=True) -> Path:
     while _stat(parent, what) is None and parent != parent.parent:
         parent = parent.parent
     _writable_dir(parent, what, p)
+    # the folders to create: the system only reports a name too long once it exists
+    try:
+        name_max = os.pathconf(parent, "PC_NAME_MAX")
+        path_max = os.pathconf(parent, "PC_PATH_MAX")
+    except (OSError, ValueError, AttributeError):  # pragma: no cover - not POSIX
+        name_max, path_max = 255, 4096
+    for part in p.absolute().relative_to(parent).parts:
+        if len(os.fsencode(part)) > name_max:
+            raise InputError(f"{what} has names of at most {name_max} bytes",
+                             detail=f"{part[:40]!r}... has {len(os.fsencode(part))}")
+    if len(os.fsencode(str(p.absolute()))) >= path_max:
+        raise InputError(f"{what} is a path of fewer than {path_max} bytes",
+                         detail=f"{str(p)[:40]!r}... has {len(os.fsencode(str(p.absolute())))}")
     return p
 
 
@@ -135,7 +155,8 @@ def write_files(files: dict, outdir) -> list:
                     shutil.copy2(target, bak)
                 backups[name] = bak
         for name in files:
-            os.replace(temps.pop(name), outdir / name)
+            os.replace(temps[name], outdir / name)
+            del temps[name]
             done.append(name)
     except BaseException:
         for name in reversed(done):
