@@ -91,8 +91,18 @@ def test_verify_unknown_pattern_is_an_error(capsys):
 
 
 def test_format_table_has_all_columns():
-    table = format_table(run_claims(["classic.steady_state"]))
+    import dataclasses
+
+    (r,) = run_claims(["classic.steady_state"])
+    fresh = dataclasses.replace(r, cached=False)
+    table = format_table([fresh])
     assert table.splitlines()[0].split() == ["claim", "equations", "method", "status", "seconds"]
+    # a result read back from the disk cache adds the column, with the time it was computed
+    cached = dataclasses.replace(r, cached=True, computed="2026-12-16T18:30:05Z")
+    lines = format_table([fresh, cached]).splitlines()
+    assert lines[0].split() == ["claim", "equations", "method", "status", "seconds", "cached"]
+    assert lines[2].endswith(f"{fresh.seconds:.2f}")
+    assert lines[3].endswith("cached, computed 2026-12-16 18:30:05 UTC")
 
 
 def test_coverage_lists_every_equation():
