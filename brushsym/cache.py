@@ -146,7 +146,11 @@ def _read_key(p: Path) -> bytes:
 def cache_key() -> bytes | None:
     """The per-user key authenticating the entries (created on first use), or None with a
     :class:`CacheWarning` when it cannot be created or read safely."""
-    p = key_path()
+    try:
+        p = key_path()
+    except (RuntimeError, KeyError, OSError) as exc:  # no home folder
+        _refuse(f"no folder for the cache key ({exc})")
+        return None
     why = _private_dir(p.parent, "cache key folder")
     if why:
         _refuse(why)
@@ -314,14 +318,21 @@ def store(kind: str, key: str, obj, encode=None, decode=None, deps: str | None =
     except Exception:  # not encodable: not cached
         return False
     data = _tag(k, kind, p.stem, fmt, payload) + b"\n" + fmt + b"\n" + payload
-    fd, tmp = tempfile.mkstemp(dir=p.parent, suffix=".tmp")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=p.parent, suffix=".tmp")
+    except OSError as exc:
+        _refuse(f"cannot write in {p.parent} ({exc})")
+        return False
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
         os.replace(tmp, p)
-    except BaseException:
+    except BaseException as exc:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
+        if isinstance(exc, OSError):  # a full disk, say: the result stands, it is not cached
+            _refuse(f"cannot write in {p.parent} ({exc})")
+            return False
         raise
     return True
 
@@ -361,6 +372,10 @@ def _locked(p: Path, wait=True):
             fcntl.flock(fd, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
         except BlockingIOError:
             yield False
+            return
+        except OSError as exc:  # no locks on this file system
+            _refuse(f"cannot lock {p.with_suffix('.lock')} ({exc})")
+            yield None
             return
         try:
             yield True

@@ -425,3 +425,19 @@ def test_a_cached_result_says_so_in_the_table_and_the_json(tmp_path, monkeypatch
     assert header.split()[-1] == "cached"
     when = c2["computed"].replace("T", " ").replace("Z", " UTC")
     assert row.endswith(f"cached, computed {when}") and "1 read from the cache" in out2
+
+
+def test_a_full_disk_leaves_the_result_uncached(tmp_path, monkeypatch):
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    _entry("things", "k")  # the folders exist
+
+    def full(src, dst):
+        raise OSError(28, "No space left on device")
+
+    real = os.replace
+    monkeypatch.setattr(cache.os, "replace", full)
+    with pytest.warns(cache.CacheWarning, match="No space"):
+        assert cache.get_or_compute("things", "k", lambda: 9) == 9
+    monkeypatch.setattr(cache.os, "replace", real)
+    assert cache.load("things", "k") is None
+    assert [p.suffix for p in (tmp_path / "things").iterdir()] == [".lock"]  # no temporary left
