@@ -37,6 +37,10 @@ class Marker:
         return (open, (self.path, "w"))
 
 
+#: the bound of a wait for another thread: it only catches a hang
+HANG = 600
+
+
 def _entry(kind, key):
     p = cache._path(kind, key)
     assert p is not None
@@ -135,9 +139,9 @@ def test_a_second_process_waits_for_the_entry_being_computed(tmp_path, monkeypat
 
     t = threading.Thread(target=lambda: calls.append(cache.get_or_compute("things", "k", slow)))
     t.start()
-    started.wait(5)
+    assert started.wait(HANG)  # bounds that only catch a hang (a loaded machine may be slow)
     got = cache.get_or_compute("things", "k", fast)  # blocks on the lock, then reads 42
-    t.join(5)
+    t.join(HANG)
     assert got == 42 and calls == ["slow", 42]
     assert cache.get_or_compute("things", "k2", fast) == -1 and calls[-1] == "fast"
 
@@ -155,13 +159,13 @@ def test_run_claims_takes_up_a_claim_another_process_computes_last(tmp_path, mon
 
     def elsewhere():
         started.set()
-        release.wait(60)
+        release.wait(HANG)
         return verify.run_claim(busy_claim)
 
     t = threading.Thread(target=cache.get_or_compute, args=("claims", busy_id, elsewhere),
                          kwargs={"valid": lambda r: r is not None})
     t.start()
-    started.wait(5)
+    assert started.wait(HANG)
     assert cache.busy("claims", busy_id) and not cache.busy("claims", other_id)
 
     def progress(i, n, claim, result):
@@ -170,7 +174,7 @@ def test_run_claims_takes_up_a_claim_another_process_computes_last(tmp_path, mon
             release.set()  # the other process finishes once this one has done the rest
 
     results = verify.run_claims([busy_id, other_id], progress=progress, cache=True)
-    t.join(60)
+    t.join(HANG)
     assert [r.id for r in results] == [busy_id, other_id] and all(r.ok for r in results)
     assert order == [(other_id, False), (other_id, True), (busy_id, False), (busy_id, True)]
     assert not cache.busy("claims", busy_id)
