@@ -309,6 +309,7 @@ def playground(tmp_path):
 def test_hostile_arguments_exit_2_or_succeed(playground, monkeypatch, capsys):
     _fakes(monkeypatch)
     monkeypatch.setenv(cache.ENV, "")  # no cache folder: nothing written outside the playground
+    monkeypatch.chdir(playground)  # relative paths ("-", say) land there too
     root = str(playground)
 
     @settings(max_examples=60, deadline=None, suppress_health_check=list(HealthCheck))
