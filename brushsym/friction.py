@@ -108,6 +108,59 @@ _PATCH_EQ = {"rectangle": "55", "ellipse": "65"}
 #: built-in pressure distributions
 PRESSURES = ("parabolic", "biparabolic", "paraboloid")
 
+#: largest steps n along a characteristic and number m of characteristics accepted
+MAX_STEPS = 20000
+MAX_LINES = 4000
+#: largest number of nodes of one call, operating points x characteristics x (steps + 1): each node
+#: holds about 50 bytes of working arrays, so this caps the memory of a call near 0.5 GB
+MAX_NODES = 10_000_000
+#: semiaxes accepted (m): their squares and products stay representable in double precision
+SIZE_RANGE = (1e-100, 1e100)
+#: tolerances of the self-checks of every result: the grid's area against the patch's (relative),
+#: the quadrature's load against Fz (relative), the friction bound at the nodes (relative to mu q_z,
+#: plus the same fraction of the largest mu q_z)
+AREA_TOL = 1e-3
+LOAD_TOL = 1e-3
+BOUND_TOL = 1e-9
+
+
+def _kind_real(v):
+    """True for a real (not boolean, not complex) number or array of them."""
+    if isinstance(v, (str, bytes, bool, np.bool_)) or v is None:
+        return False
+    try:
+        arr = np.asarray(v)
+    except Exception:  # ragged sequences, objects numpy cannot convert
+        return False
+    return arr.dtype.kind in "iuf"
+
+
+def _real(name, v, equation=None, *, positive=False, allow_inf=False, lo=None, hi=None, what=""):
+    """A real scalar (int, float, numpy scalar or 0-d array) as float, or InputError."""
+    label = f"{name}{' (' + what + ')' if what else ''}"
+    ok = _kind_real(v) and np.ndim(v) == 0
+    require(ok, f"{label} a real number (not a string, None, boolean, complex or array)", equation,
+            f"{name} = {_short(v)}")
+    f = float(v)
+    require(not math.isnan(f) and (allow_inf or math.isfinite(f)),
+            f"{label} finite (no NaN{'' if allow_inf else ' or infinity'})", equation, f"{name} = {f!r}")
+    if positive:
+        require(f > 0, f"{label} > 0", equation, f"{name} = {f!r}")
+    if lo is not None or hi is not None:
+        require((lo is None or f >= lo) and (hi is None or f <= hi),
+                f"{label} in [{lo:g}, {hi:g}]", equation, f"{name} = {f!r}")
+    return f
+
+
+def _short(v, n=60):
+    t = repr(v)
+    return t if len(t) <= n else t[:n] + "..."
+
+
+def _choice(name, v, options, condition, equation=None):
+    require(isinstance(v, str) and v in options, condition, equation, f"{name} = {_short(v)}")
+    return v
+
 
 # ---------------------------------------------------------------------------
 # pressure distributions
@@ -172,20 +225,25 @@ def make_pressure(pressure, patch, a, b, Fz):
     a, b, Fz : float
         Semiaxes (m) and vertical load (N).
     """
-    require(patch in _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)", None, f"patch = {patch!r}")
-    for name, v in (("a", a), ("b", b), ("Fz", Fz)):
-        require(np.isfinite(v) and v > 0, f"{name} > 0 and finite", _PATCH_EQ[patch] if name != "Fz" else None,
-                f"{name} = {v!r}")
-    a, b, Fz = float(a), float(b), float(Fz)
+    _choice("patch", patch, _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
+    a = _real("a", a, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
+    b = _real("b", b, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
+    Fz = _real("Fz", Fz, None, positive=True, what="vertical load, N")
+    if isinstance(pressure, Pressure):
+        raise InputError("pressure passed to make_pressure is a name or a callable q(x, y)", None,
+                         "a Pressure object goes directly to steady_state")
     if callable(pressure):
         raw = pressure
         _check_pressure_shape(raw, patch, a, b)
-        total = _fine_area_integral(raw, patch, a, b)
-        require(total > 0, "pressure integral over the patch > 0", None, f"integral = {total!r}")
+        total = _fine_area_integral(lambda x, y: _call_pressure(raw, x, y), patch, a, b)
+        require(math.isfinite(total) and total > 0, "pressure integral over the patch > 0 and finite", None,
+                f"integral = {total!r}")
         scale = Fz / total
+        require(math.isfinite(scale) and scale > 0, "pressure normalisable to Fz (Fz / integral finite)", None,
+                f"Fz / integral = {scale!r}")
         return Pressure(getattr(pressure, "__name__", "callable"),
-                        lambda x, y: scale * np.asarray(raw(x, y), float), None, Fz, patch, a, b)
-    require(pressure in PRESSURES, "pressure is 'parabolic', 'biparabolic', 'paraboloid' or a callable", None,
+                        lambda x, y: scale * _call_pressure(raw, x, y), None, Fz, patch, a, b)
+    require(isinstance(pressure, str) and pressure in PRESSURES, "pressure is 'parabolic', 'biparabolic', 'paraboloid' or a callable", None,
             f"pressure = {pressure!r}")
     if pressure == "paraboloid":
         if patch == "rectangle":
@@ -217,6 +275,27 @@ def make_pressure(pressure, patch, a, b, Fz):
     return Pressure(f"{pressure} in x" if not bi else "bi-parabolic", fn, peak, Fz, patch, a, b)
 
 
+def _call_pressure(fn, x, y):
+    """A user pressure at the points (x, y): a real finite array of their shape, or InputError."""
+    x = np.asarray(x, float)
+    try:
+        with np.errstate(all="ignore"):
+            q = fn(x, np.asarray(y, float))
+    except InputError:
+        raise
+    except Exception as exc:  # the user's function failed: say so, with its message
+        raise InputError("pressure callable q(x, y) evaluates on arrays of points", None,
+                         f"{type(exc).__name__}: {_short(str(exc), 120)}") from None
+    require(_kind_real(q), "pressure callable q(x, y) returns real numbers", None, f"returned {_short(q)}")
+    q = np.asarray(q, float)
+    try:
+        q = np.broadcast_to(q, x.shape)
+    except ValueError:
+        raise InputError("pressure callable q(x, y) returns an array of the shape of x and y", None,
+                         f"shape {q.shape} for points of shape {x.shape}") from None
+    return q
+
+
 def _check_pressure_shape(fn, patch, a, b):
     """A user pressure must be finite, non-negative inside and zero on the boundary where the lines
     y = const end (Assumption 4.2)."""
@@ -225,7 +304,7 @@ def _check_pressure_shape(fn, patch, a, b):
     if patch == "ellipse":
         keep = (X / a) ** 2 + (Y / b) ** 2 <= 1.0
         X, Y = X[keep], Y[keep]
-    q = np.asarray(fn(X, Y), float)
+    q = _call_pressure(fn, X, Y)
     require(np.all(np.isfinite(q)), "pressure q_z finite on the patch", None)
     bad = q < 0
     require(not np.any(bad), "pressure q_z >= 0 on the patch (Assumption 4.2)", None,
@@ -235,7 +314,8 @@ def _check_pressure_shape(fn, patch, a, b):
     yb = b * np.linspace(-1.0, 1.0, 101)
     xb = _line_halflength(patch, a, b, yb)
     bx, by = np.concatenate([xb, -xb]), np.concatenate([yb, yb])
-    qb = np.asarray(fn(bx, by), float)
+    qb = _call_pressure(fn, bx, by)
+    require(np.all(np.isfinite(qb)), "pressure q_z finite on the boundary of the patch", None)
     qin = np.max(np.abs(q)) if q.size else 0.0
     off = np.abs(qb) > 1e-9 * max(qin, 1e-300)
     require(not np.any(off), "pressure q_z = 0 on the boundary of the patch where the lines y = const end, "
@@ -266,10 +346,22 @@ class Characteristics:
     a: float
     b: float
     phi_gamma: float
+    #: what the weights integrate to: the patch (``None``) or one line y = ``line_eta`` (per unit width)
+    line_eta: Optional[float] = None
 
     @property
     def area(self):
         return float(self.w.sum())
+
+    @property
+    def n(self):
+        """Steps along each characteristic."""
+        return int(self.x.shape[1] - 1)
+
+    @property
+    def m(self):
+        """Number of characteristics (split arcs count twice)."""
+        return int(self.x.shape[0])
 
 
 def _trapezoid(n):
@@ -305,104 +397,159 @@ def _lines(patch, a, b, n, m):
     return x, y, w, h
 
 
-def _arcs(patch, a, b, phi_gamma, n, m):
-    r"""Characteristic arcs of the exact theory: circles (26a) about (0, 1/phi_gamma).
+def _asinc(z):
+    """arcsin(z)/z (1 at z = 0), z in [0, 1]."""
+    z = np.asarray(z, float)
+    small = z < 1e-8
+    return np.where(small, 1.0, np.arcsin(np.where(small, 0.5, z)) / np.where(small, 0.5, z))
 
-    Coordinates: :math:`d = r - R` (:math:`R = 1/|\varphi_\gamma|`) and the angle
-    :math:`\delta` from the foot of the centre, :math:`x = (R + d)\sin\delta`,
-    :math:`\operatorname{sgn}(\varphi_\gamma)\,y = 2R\sin^2(\delta/2) - d\cos\delta`
-    (free of cancellation for large R); the bristle moves with
-    :math:`d\delta/d\varsigma = -|\varphi_\gamma|`.
+
+def _atanc(z):
+    """arctan(z)/z (1 at z = 0), z >= 0."""
+    z = np.asarray(z, float)
+    small = z < 1e-8
+    return np.where(small, 1.0, np.arctan(np.where(small, 0.5, z)) / np.where(small, 0.5, z))
+
+
+def _sinc(z):
+    """sin(z)/z (1 at z = 0)."""
+    return np.sinc(np.asarray(z, float) / np.pi)
+
+
+def _rise(kap, eta, dy):
+    r"""Travel :math:`\varsigma \ge 0` after which the arc of curvature ``kap`` >= 0 through its foot
+    ``(0, eta)`` has risen by ``dy`` (``inf`` if it never does; 0 for ``dy <= 0``).
+
+    On the arc :math:`y - \eta = (1 - \kappa\eta)\,2\sin^2(\kappa\varsigma/2)/\kappa`, so
+    :math:`\varsigma = t\,\operatorname{asinc}(\kappa t/2)` with
+    :math:`t = \sqrt{2\,dy/(\kappa(1 - \kappa\eta))}`: regular as :math:`\kappa \to 0` (``inf``,
+    the straight line never rises)."""
+    dy = np.asarray(dy, float)
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        t = np.sqrt(2.0 * np.clip(dy, 0.0, None) / (kap * (1.0 - kap * eta)))
+        z = np.where(np.isfinite(t), 0.5 * kap * t, 0.0)
+        out = np.where(np.isfinite(t) & (z <= 1.0), t * _asinc(np.clip(z, 0.0, 1.0)), np.inf)
+    return np.where(dy <= 0.0, 0.0, out)
+
+
+def _arcs(patch, a, b, phi_gamma, n, m):
+    r"""Characteristics of the exact theory: the circles (26a) about :math:`(0, 1/\varphi_\gamma)`,
+    parametrised so that the straight lines of :math:`\varphi_\gamma = 0` are a regular member.
+
+    Each characteristic is labelled by its foot :math:`\eta`, the point :math:`(0, \eta)` where it
+    crosses :math:`x = 0` (on its extension if outside the patch), and the bristle on it by
+    :math:`\varsigma`, the travel from the foot (positive in front).  With
+    :math:`\kappa = |\varphi_\gamma|` and, in mirrored coordinates :math:`y_M = y\operatorname{sgn}\varphi_\gamma`,
+
+    .. math::
+        x = (1 - \kappa\eta)\,\varsigma\,\operatorname{sinc}(\kappa\varsigma), \qquad
+        y_M = \eta + (1 - \kappa\eta)\,\tfrac12\kappa\varsigma^2\operatorname{sinc}^2(\kappa\varsigma/2),
+
+    a circle of radius :math:`(1 - \kappa\eta)/\kappa` about :math:`(0, 1/\kappa)` travelled at the
+    angular rate :math:`\kappa` (the flow (2a)), and :math:`dA = (1 - \kappa\eta)\,d\eta\,d\varsigma`
+    (the flow is area preserving).  Everything is regular at :math:`\kappa = 0`, where the arcs are
+    the lines :math:`y = \eta`, :math:`x = \varsigma`, :math:`dA = d\eta\,d\varsigma`: the grid, and
+    so the forces, are continuous in :math:`\varphi_\gamma` down to 0 and at it.
+
+    Gauss-Legendre in :math:`\eta` on panels between the feet where the arcs change edges (after a
+    smooth-step change of variable on each panel, which removes the square-root ends); the same
+    number of nodes per panel for every :math:`\kappa` (panels of zero width at :math:`\kappa = 0`
+    carry zero weight), Simpson's rule in :math:`\varsigma`.
     """
-    R = 1.0 / abs(phi_gamma)
-    S = 1.0 if phi_gamma > 0 else -1.0
+    kap = abs(float(phi_gamma))
+    S = -1.0 if phi_gamma < 0 else 1.0
     if patch == "rectangle":
-        # d at the radii where the arcs change edges: (0, b), corner (+-a, b), (0, -b), corner (+-a, -b)
-        d1 = -b
-        d2 = (a * a + b * b - 2 * R * b) / (math.hypot(a, R - b) + R)
-        d3 = b
-        d4 = (a * a + b * b + 2 * R * b) / (math.hypot(a, R + b) + R)
-        brk = sorted({d1, d2, d3, d4})
+        q2 = kap * (a * a + b * b)
+        # feet of the arcs through the corners (+-a, b) and (+-a, -b) (mirrored coordinates)
+        e2 = (2.0 * b - q2) / (1.0 + math.hypot(kap * a, 1.0 - kap * b))
+        e4 = -(2.0 * b + q2) / (1.0 + math.hypot(kap * a, 1.0 + kap * b))
+        brk = sorted([e4, -b, min(max(e2, e4), b), b])
+        mo = max(3, int(math.ceil(m / 6)))
+        counts = [mo, max(2, m - 2 * mo), mo]
     else:
         brk = [-b, b]
-    npan = len(brk) - 1
-    mp = max(2, int(math.ceil(m / npan)))
-    ds, wds = [], []
-    for d0, d1_ in zip(brk[:-1], brk[1:]):
-        dd, ww = _smoothstep_gauss(d0, d1_, mp)
-        ds.append(dd)
-        wds.append(ww)
-    d, wd = np.concatenate(ds), np.concatenate(wds)
-    r = R + d
+        counts = [m]
+    etas, weights = [], []
+    for e0, e1, mp in zip(brk[:-1], brk[1:], counts):
+        ee, ww = _smoothstep_gauss(e0, e1, mp)
+        etas.append(ee)
+        weights.append(ww)
+    eta, weta = np.concatenate(etas), np.concatenate(weights)
+    c = 1.0 - kap * eta  # kappa r, > 0
     if patch == "rectangle":
-        # |delta| in [lo, hi]: y <= b, y >= -b, |x| <= a (mirrored coordinates: centre above)
-        cb = np.clip((R - b) / r, -1.0, 1.0)
-        cmb = np.clip((R + b) / r, -1.0, 1.0)
-        hi = np.minimum(np.arccos(cb), np.arcsin(np.clip(a / r, 0.0, 1.0)))
-        lo = np.arccos(cmb)
-        split = lo > 0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            zx = kap * a / c
+            sx_edge = np.where(zx <= 1.0, (a / c) * _asinc(np.clip(zx, 0.0, 1.0)), np.inf)  # |x| = a
+        hi = np.minimum(sx_edge, _rise(kap, eta, b - eta))  # y_M = b
+        lo = _rise(kap, eta, -b - eta)  # y_M = -b: the foot is below the patch, the arc enters from it
+        lo = np.minimum(lo, hi)
     else:
-        # crossing with the ellipse: (b^2 - a^2) s^2 - 2 b R s + (a^2 + R^2 - r^2) = 0, s = sin t
-        A2 = b * b - a * a
-        C0 = a * a + R * R - r * r  # = a^2 - 2 R d - d^2
-        C0 = a * a - (2 * R + d) * d
-        if abs(A2) < 1e-300:
-            s = C0 / (2 * b * R)
-        else:
-            disc = np.sqrt(np.clip((b * R) ** 2 - A2 * C0, 0.0, None))
-            s = C0 / (b * R + disc)  # root of smaller magnitude, stable form
-        s = np.clip(s, -1.0, 1.0)
-        xc = a * np.sqrt(np.clip(1.0 - s * s, 0.0, None))
-        hi = np.arctan2(xc, R - b * s)
+        # x^2/a^2 + y^2/b^2 = 1 with y = b s on the circle: kap (b^2 - a^2) s^2 - 2 b s + C = 0
+        A2 = kap * (b * b - a * a)
+        C0 = kap * a * a + eta * (2.0 - kap * eta)
+        disc = np.sqrt(np.clip(b * b - A2 * C0, 0.0, None))
+        s = np.clip(C0 / (b + disc), -1.0, 1.0)  # the root of smaller magnitude (s = eta/b at kap = 0)
+        xc, yc = a * np.sqrt(np.clip(1.0 - s * s, 0.0, None)), b * s
+        z = kap * xc / (1.0 - kap * yc)
+        hi = xc / (1.0 - kap * yc) * _atanc(z)  # the angle atan2(kap xc, 1 - kap yc) over kap
         lo = np.zeros_like(hi)
-        split = np.zeros_like(hi, dtype=bool)
-    # characteristics: single arcs (hi -> -hi) and split pairs (hi -> lo, -lo -> -hi)
-    starts, ends, dsel, wsel = [], [], [], []
-    for k in range(len(d)):
-        if split[k]:
-            starts += [hi[k], -lo[k]]
-            ends += [lo[k], -hi[k]]
-            dsel += [d[k], d[k]]
-            wsel += [wd[k], wd[k]]
-        else:
-            starts.append(hi[k])
-            ends.append(-hi[k])
-            dsel.append(d[k])
-            wsel.append(wd[k])
-    d0 = np.array(dsel)
-    wd0 = np.array(wsel)
-    st, en = np.array(starts), np.array(ends)
+    split = lo > 0
+    # characteristics: whole arcs (hi -> -hi) and split pairs (hi -> lo, -lo -> -hi)
+    st = np.concatenate([hi[~split], hi[split], -lo[split]])
+    en = np.concatenate([-hi[~split], lo[split], -hi[split]])
+    e0 = np.concatenate([eta[~split], eta[split], eta[split]])
+    w0 = np.concatenate([weta[~split], weta[split], weta[split]])
+    order = np.lexsort((-st, -e0))  # feet from the far side of the centre to the near, as the radius grows
+    st, en, e0, w0 = st[order], en[order], e0[order], w0[order]
     j = np.arange(n + 1) / n
-    delta = st[:, None] + (en - st)[:, None] * j[None, :]
-    rr = (R + d0)[:, None]
-    x = rr * np.sin(delta)
-    y = S * (2 * R * np.sin(0.5 * delta) ** 2 - d0[:, None] * np.cos(delta))
-    length = (st - en) * R  # travelled distance (arc time) along each arc
-    h = length / n
-    w = (wd0 * (R + d0) / R)[:, None] * h[:, None] * _trapezoid(n)[None, :]  # |phi_g| r dr dvarsigma
+    vs = st[:, None] + (en - st)[:, None] * j[None, :]  # varsigma at the nodes, decreasing: the bristle travels
+    cc = (1.0 - kap * e0)[:, None]
+    x = cc * vs * _sinc(kap * vs)
+    y = S * (e0[:, None] + cc * 0.5 * kap * vs * vs * _sinc(0.5 * kap * vs) ** 2)
+    h = st - en  # travelled distance along each arc
+    h = h / n
+    w = (w0 * (1.0 - kap * e0))[:, None] * h[:, None] * _trapezoid(n)[None, :]
     return x, y, w, h
 
 
 def _is_int(v):
-    try:
-        return float(v) == int(v)
-    except (TypeError, ValueError, OverflowError):
+    """An integer (int, numpy integer, or a float with an integral value); not a string or boolean."""
+    if isinstance(v, (bool, np.bool_, str, bytes)) or v is None:
         return False
+    if isinstance(v, (int, np.integer)):
+        return True
+    if isinstance(v, (float, np.floating)):
+        return math.isfinite(v) and float(v).is_integer()
+    return False
+
+
+def _count(name, v, lo, hi, what, even=False):
+    require(_is_int(v), f"{what} {name} an integer", None, f"{name} = {_short(v)}")
+    v = int(v)
+    require(v >= lo, f"{what} {name} an integer >= {lo}", None, f"{name} = {v}")
+    require(v <= hi, f"{what} {name} <= {hi} (cap on memory and time)", None, f"{name} = {v}")
+    if even:
+        require(v % 2 == 0, f"{what} {name} even (Simpson's rule along the characteristics)", None, f"{name} = {v}")
+    return v
 
 
 def line(patch, a, b, eta, n=DEFAULT_STEPS):
     """The single straight characteristic y = ``eta`` (classic theory), weights per unit width
     (so that the forces of :func:`steady_state` on it are line forces, N/m)."""
-    require(patch in _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)", None, f"patch = {patch!r}")
-    require(_is_int(n) and int(n) >= 2 and int(n) % 2 == 0, "steps n an even integer >= 2", None, f"n = {n!r}")
+    _choice("patch", patch, _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
+    a = _real("a", a, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
+    b = _real("b", b, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
+    eta = _real("eta", eta, _PATCH_EQ[patch])
+    n = _count("n", n, 2, MAX_STEPS, "steps", even=True)
     require(abs(eta) < b, "line y = eta crosses the patch, |eta| < b", _PATCH_EQ[patch], f"eta = {eta!r}")
-    n = int(n)
     xl = float(_line_halflength(patch, a, b, np.array([eta]))[0])
     h = np.array([2.0 * xl / n])
     x = (xl - h[0] * np.arange(n + 1))[None, :]
     y = np.full_like(x, float(eta))
     w = h[:, None] * _trapezoid(n)[None, :]
-    return Characteristics(x, y, w, h, "classic", patch, float(a), float(b), 0.0)
+    g = Characteristics(x, y, w, h, "classic", patch, float(a), float(b), 0.0, line_eta=float(eta))
+    check_grid(g)
+    return g
 
 
 def characteristics(theory, patch, a, b, phi_gamma=0.0, n=DEFAULT_STEPS, m=None):
@@ -411,16 +558,16 @@ def characteristics(theory, patch, a, b, phi_gamma=0.0, n=DEFAULT_STEPS, m=None)
     In the classic theory and in the exact one with :math:`\\varphi_\\gamma = 0`
     the characteristics are the lines y = const; otherwise the circles (26a).
     """
-    require(theory in ("classic", "exact"), "theory is 'classic' (Sect. 4) or 'exact' (Sect. 3)", None,
-            f"theory = {theory!r}")
-    require(patch in _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)", None, f"patch = {patch!r}")
+    _choice("theory", theory, ("classic", "exact"), "theory is 'classic' (Sect. 4) or 'exact' (Sect. 3)")
+    _choice("patch", patch, _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
+    a = _real("a", a, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
+    b = _real("b", b, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
+    phi_gamma = _real("phi_gamma", phi_gamma, "2c", what="chi_gamma phi, 1/m")
     if m is None:
         m = DEFAULT_LINES[(theory, patch)]
-    require(_is_int(n) and int(n) >= 2, "steps n an integer >= 2", None, f"n = {n!r}")
-    require(_is_int(m) and int(m) >= 2, "characteristics m an integer >= 2", None, f"m = {m!r}")
-    require(int(n) % 2 == 0, "steps n even (Simpson's rule along the characteristics)", None, f"n = {n!r}")
-    n, m = int(n), int(m)
-    if theory == "exact" and phi_gamma != 0.0:
+    n = _count("n", n, 2, MAX_STEPS, "steps", even=True)
+    m = _count("m", m, 2, MAX_LINES, "characteristics")
+    if theory == "exact":
         require(b * abs(phi_gamma) < 1,
                 "b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, "
                 "y sgn(phi_gamma) < 1/|phi_gamma|", "54a/54b", f"b |phi_gamma| = {b * abs(phi_gamma)!r}")
@@ -428,11 +575,46 @@ def characteristics(theory, patch, a, b, phi_gamma=0.0, n=DEFAULT_STEPS, m=None)
             require((a * a - b * b) * abs(phi_gamma) <= b,
                     "a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)", "69",
                     f"a = {a!r}, b = {b!r}, phi_gamma = {phi_gamma!r}")
-        x, y, w, h = _arcs(patch, a, b, float(phi_gamma), n, m)
+        with np.errstate(all="ignore"):
+            x, y, w, h = _arcs(patch, a, b, float(phi_gamma), n, m)
     else:
-        x, y, w, h = _lines(patch, a, b, n, m)
+        with np.errstate(all="ignore"):
+            x, y, w, h = _lines(patch, a, b, n, m)
         phi_gamma = 0.0
-    return Characteristics(x, y, w, h, theory, patch, float(a), float(b), float(phi_gamma))
+    g = Characteristics(x, y, w, h, theory, patch, float(a), float(b), float(phi_gamma))
+    check_grid(g)
+    return g
+
+
+def patch_area(patch, a, b):
+    """Area of the rectangle (55), 4ab, or of the ellipse (65), pi ab."""
+    return 4.0 * a * b if patch == "rectangle" else math.pi * a * b
+
+
+def check_grid(g, tol=AREA_TOL):
+    """Self-check of a characteristic grid: finite nodes inside the patch, non-negative finite
+    weights, and the grid's area (the sum of the weights) equal to the patch's to ``tol``
+    (relative); raises :class:`~brushsym.errors.InputError` naming the failed self-check."""
+    eq = _PATCH_EQ.get(g.patch)
+    ok = all(np.all(np.isfinite(v)) for v in (g.x, g.y, g.w, g.h))
+    require(ok, "self-check 'grid finite': nodes, weights and steps of the characteristics finite", eq,
+            f"{g.theory} theory, {g.patch}, a = {g.a!r}, b = {g.b!r}, phi_gamma = {g.phi_gamma!r}")
+    require(np.all(g.w >= 0) and np.all(g.h >= 0), "self-check 'grid weights': quadrature weights >= 0", eq)
+    if g.patch == "rectangle":
+        out = np.maximum(np.abs(g.x) / g.a, np.abs(g.y) / g.b)
+    else:
+        out = np.hypot(g.x / g.a, g.y / g.b)
+    worst = float(np.max(out)) if out.size else 0.0
+    require(worst <= 1.0 + 1e-9, "self-check 'grid in the patch': every node of the characteristics in the patch",
+            eq, f"largest x/a, y/b measure {worst!r}")
+    if g.line_eta is None:
+        A = patch_area(g.patch, g.a, g.b)
+    else:
+        A = 2.0 * float(_line_halflength(g.patch, g.a, g.b, np.array([g.line_eta]))[0])
+    rel = abs(g.area - A) / A if A > 0 else math.inf
+    require(rel <= tol, f"self-check 'grid area': the characteristics' quadrature area equals the patch's to "
+            f"{tol:g} (relative)", eq, f"area {g.area!r}, patch {A!r}, relative difference {rel:.3g}; more "
+            "characteristics m may help")
 
 
 # ---------------------------------------------------------------------------
@@ -443,8 +625,9 @@ class SteadyResult:
     """Steady state at the operating points (leading dimension ``p``).
 
     ``ux, uy``: deflection at the nodes, shape ``(p, m, n + 1)`` (m);
-    ``sliding``: boolean, same shape; ``Fx, Fy, Mz`` shape ``(p,)`` (N, N m);
-    ``grid``: the :class:`Characteristics`; ``qz``: pressure at the nodes.
+    ``sliding``: boolean, same shape; ``Fx, Fy, Mz`` of the broadcast shape of the slips (N, N m);
+    ``grid``: the :class:`Characteristics`; ``qz``: pressure at the nodes; ``err_F``, ``err_Mz``:
+    the error estimate (see :func:`steady_state`).
     """
 
     ux: np.ndarray
@@ -457,9 +640,26 @@ class SteadyResult:
     qy: np.ndarray
     qz: np.ndarray
     grid: Characteristics
+    #: friction coefficient and load of the call
+    mu: float = math.inf
+    Fz: float = math.nan
+    #: the line integral of q_z along a single-line grid (:func:`line`), else ``None``
+    line_load: Optional[float] = None
+    #: error estimate: |F - F_half| (N) and |Mz - Mz_half| (N m) against a run at half the steps and
+    #: half the characteristics (``half`` = their numbers), shape ``(p,)``; ``None`` if not computed
+    err_F: Optional[np.ndarray] = None
+    err_Mz: Optional[np.ndarray] = None
+    half: Optional[tuple] = None
+
+    @property
+    def sliding_fraction(self):
+        """Fraction of the area (quadrature weights) where the bristles slide, shape ``(p,)``."""
+        return np.sum(self.grid.w[None] * self.sliding, axis=(1, 2)) / self.grid.area
 
 
 def _stiffness(k):
+    require(_kind_real(k), "K_t is a real number k or a real 2x2 matrix (not a string, None, boolean or complex)",
+            "8", f"k = {_short(k)}")
     K = np.asarray(k, float)
     if K.ndim == 0:
         K = np.array([[float(K), 0.0], [0.0, float(K)]])
@@ -606,13 +806,23 @@ def _march(grid, sx, sy, ph, chi_psi, mu, K, qz):
 
 
 def _as_points(**kw):
-    arrs = np.broadcast_arrays(*[np.asarray(v, float) for v in kw.values()])
+    for k, v in kw.items():
+        require(_kind_real(v), f"{k} real numbers (a number or an array of them; not a string, None, boolean or "
+                "complex)", "1", f"{k} = {_short(v)}")
+    try:
+        arrs = np.broadcast_arrays(*[np.asarray(v, float) for v in kw.values()])
+    except ValueError:
+        raise InputError("sigma_x, sigma_y, phi, chi_gamma broadcastable to one shape", None,
+                         ", ".join(f"{k}: shape {np.shape(v)}" for k, v in kw.items())) from None
     shape = arrs[0].shape
     out = {k: v.reshape(-1).copy() for k, v in zip(kw, arrs)}
     for k, v in out.items():
         bad = ~np.isfinite(v)
         require(not np.any(bad), f"{k} is finite (no NaN or infinity)", "1",
                 f"{k} = {v[bad][0]!r} at point {int(np.argmax(bad))}" if np.any(bad) else "")
+    p = arrs[0].size
+    require(p >= 1, "at least one operating point (sigma_x, sigma_y, phi, chi_gamma not empty)", None,
+            f"shape {shape}")
     return shape, out
 
 
@@ -620,8 +830,70 @@ def _same(u, v):
     return u is not None and v is not None and abs(float(u) - float(v)) <= 1e-12 * max(abs(float(u)), abs(float(v)))
 
 
+def _half(n, m):
+    """Steps and characteristics of the half-resolution run of the error estimate (``None`` when
+    the run would not be coarser in both)."""
+    n2, m2 = 2 * (n // 4), m // 2
+    if n2 < 2 or m2 < 2:
+        return None
+    return n2, m2
+
+
+def _line_load(pr, g):
+    """Independent Gauss quadrature (200 nodes) of q_z along the line of a :func:`line` grid."""
+    xl = float(_line_halflength(g.patch, g.a, g.b, np.array([g.line_eta]))[0])
+    t, w = np.polynomial.legendre.leggauss(200)
+    return float(np.sum(w * xl * np.asarray(pr(xl * t, np.full_like(t, g.line_eta)), float)))
+
+
+def check_result(r, tol_load=LOAD_TOL, tol_bound=BOUND_TOL, tol_area=AREA_TOL):
+    """Self-checks of a :class:`SteadyResult`; raises :class:`~brushsym.errors.InputError` naming the
+    first that fails:
+
+    * ``grid area`` (and the grid's other checks, :func:`check_grid`);
+    * ``load``: the quadrature's total load :math:`\\sum w q_z` equals :math:`F_z` (the grid's line
+      integral of :math:`q_z` for a single line) to ``tol_load`` (relative);
+    * ``friction bound``: :math:`\\|\\mathbf K_t\\boldsymbol u_t\\| \\le \\mu q_z` at every node (finite
+      :math:`\\mu`), to ``tol_bound`` of :math:`\\mu q_z` plus ``tol_bound`` of its largest value;
+    * ``force bound``: :math:`\\|\\boldsymbol F\\| \\le \\mu\\sum w q_z` and
+      :math:`|M_z| \\le \\mu\\sum w q_z\\|\\boldsymbol x\\|` (a consequence of the previous with
+      non-negative weights; finite :math:`\\mu`);
+    * ``finite``: forces, moment and deflections finite.
+    """
+    g = r.grid
+    check_grid(g, tol_area)
+    load = float(np.sum(g.w * r.qz))
+    target = r.Fz if g.line_eta is None else r.line_load
+    rel = abs(load - target) / target if target > 0 else math.inf
+    require(math.isfinite(load) and rel <= tol_load,
+            f"self-check 'load': the quadrature's total load sum w q_z equals Fz to {tol_load:g} (relative)", None,
+            f"sum w q_z = {load!r}, Fz = {target!r}, relative difference {rel:.3g}; more steps n or "
+            "characteristics m may help")
+    fin = all(np.all(np.isfinite(v)) for v in (r.Fx, r.Fy, r.Mz, r.ux, r.uy, r.qx, r.qy))
+    require(fin, "self-check 'finite': forces, moment, deflections and shear stresses finite (the slips, spin "
+            "and stiffness give deflections and shear stresses (7) representable in double precision)", "7")
+    if math.isfinite(r.mu):
+        mq = r.mu * r.qz[None]
+        with np.errstate(all="ignore"):
+            tq = np.hypot(r.qx, r.qy)
+        big = float(np.max(mq)) if mq.size else 0.0
+        excess = tq - mq * (1 + tol_bound) - tol_bound * big
+        worst = float(np.max(excess)) if excess.size else 0.0
+        require(worst <= 0, "self-check 'friction bound': |K_t u_t| <= mu q_z at every node (4a)", "4a",
+                f"exceeded by {worst:.3g} Pa (largest mu q_z {big:.3g} Pa)")
+        Fmax = r.mu * load
+        F = np.hypot(r.Fx, r.Fy)
+        Mmax = r.mu * float(np.sum(g.w * r.qz * np.hypot(g.x, g.y)))
+        okF = np.all(F <= Fmax * (1 + 1e-9) + 1e-300)
+        okM = np.all(np.abs(r.Mz) <= Mmax * (1 + 1e-9) + 1e-300)
+        require(okF and okM, "self-check 'force bound': |F| <= mu sum w q_z and |Mz| <= mu sum w q_z |x|", "4a",
+                f"largest |F| = {float(np.max(F))!r} (bound {Fmax!r}), largest |Mz| = "
+                f"{float(np.max(np.abs(r.Mz)))!r} (bound {Mmax!r})")
+    return r
+
+
 def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, Fz, a, b,
-                 pressure="parabolic", n=DEFAULT_STEPS, m=None, grid=None):
+                 pressure="parabolic", n=DEFAULT_STEPS, m=None, grid=None, estimate=True):
     r"""Steady state with limited friction at one or many operating points.
 
     Parameters
@@ -629,9 +901,9 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
     theory : {"classic", "exact"}
         Classic theory (Sect. 4) or exact theory (Sect. 3).
     patch : {"rectangle", "ellipse"}
-        Rectangle (55) or ellipse (65) with semiaxes ``a``, ``b`` (m).
+        Rectangle (55) or ellipse (65) with semiaxes ``a``, ``b`` (m), each in :data:`SIZE_RANGE`.
     sigma_x, sigma_y, phi, chi_gamma : array_like
-        Slips (-), spin (1/m) and camber ratio (-), broadcast together; in the
+        Slips (-), spin (1/m) and camber ratio (-), real and finite, broadcast together; in the
         exact theory :math:`\varphi_\gamma = \chi_\gamma\varphi` must be the same at
         every point (one characteristic grid), :math:`\chi_\psi = 1 - \chi_\gamma`.
         The classic theory ignores ``chi_gamma``.
@@ -642,32 +914,61 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
         :math:`\mu \to \infty` differs from ``mu=numpy.inf`` by a discretisation error that
         vanishes as ``n`` grows.
     k : float or (2, 2) array
-        Stiffness per unit area (isotropic) or the matrix :math:`\mathbf K_t` (8), N/m^3.
+        Stiffness per unit area (isotropic) or the matrix :math:`\mathbf K_t` (8), N/m^3,
+        symmetric positive definite.
     Fz : float
         Vertical load, N.
     pressure : str or callable
         See :func:`make_pressure`.
     n, m : int
-        Steps along each characteristic (even) and number of characteristics
-        (default :data:`DEFAULT_STEPS`, :data:`DEFAULT_LINES`).
+        Steps along each characteristic (even, at most :data:`MAX_STEPS`) and number of
+        characteristics (at most :data:`MAX_LINES`), default :data:`DEFAULT_STEPS`,
+        :data:`DEFAULT_LINES`; operating points times characteristics times ``n + 1`` at most
+        :data:`MAX_NODES`.
     grid : Characteristics, optional
         Use these characteristics instead of building them (e.g. a single line
         y = const of the classic theory); ``n``, ``m`` are then ignored.  The grid must
         be built for ``patch``, ``a``, ``b`` and the :math:`\varphi_\gamma` of the call,
         and a :class:`Pressure` passed as ``pressure`` for ``patch``, ``a``, ``b``, ``Fz``
         (:class:`~brushsym.errors.InputError` otherwise).
+    estimate : bool
+        Compute the error estimate (a second run at half the steps and half the
+        characteristics; not for a given ``grid`` or ``n``, ``m`` below 4).
 
     Returns
     -------
     SteadyResult
-        Forces of shape ``(p,)`` (p = number of broadcast points), fields ``(p, m', n + 1)``.
+        Forces of shape ``(p,)`` (p = number of broadcast points), fields ``(p, m', n + 1)``;
+        ``err_F``, ``err_Mz`` the error estimate (or ``None``).  Every result has passed
+        :func:`check_result` (grid area, load, friction bound, force bound, finiteness).
     """
-    require(theory in ("classic", "exact"), "theory is 'classic' (Sect. 4) or 'exact' (Sect. 3)", None,
-            f"theory = {theory!r}")
-    mu = float(mu)
-    require(not math.isnan(mu) and mu > 0, "mu > 0 (friction coefficient)", "4b", f"mu = {mu!r}")
+    _choice("theory", theory, ("classic", "exact"), "theory is 'classic' (Sect. 4) or 'exact' (Sect. 3)")
+    _choice("patch", patch, _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
+    mu = _real("mu", mu, "4b", allow_inf=True, what="friction coefficient")
+    require(mu > 0, "mu > 0 (friction coefficient)", "4b", f"mu = {mu!r}")
     K = _stiffness(k)
+    Fz = _real("Fz", Fz, None, positive=True, what="vertical load, N")
+    a = _real("a", a, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
+    b = _real("b", b, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
+    require(isinstance(estimate, (bool, np.bool_)), "estimate True or False", None, f"estimate = {_short(estimate)}")
     shape, pts = _as_points(sigma_x=sigma_x, sigma_y=sigma_y, phi=phi, chi_gamma=chi_gamma)
+    sx, sy, ph, cg = pts["sigma_x"], pts["sigma_y"], pts["phi"], pts["chi_gamma"]
+    p = sx.size
+    if grid is None:
+        mm = DEFAULT_LINES[(theory, patch)] if m is None else m
+        n = _count("n", n, 2, MAX_STEPS, "steps", even=True)
+        mm = _count("m", mm, 2, MAX_LINES, "characteristics")
+        # split arcs of the exact rectangle: up to m + (m / 6 rounded up) + 1 characteristics
+        mmax = mm + mm // 6 + 2 if (theory, patch) == ("exact", "rectangle") else mm
+        require(p * mmax * (n + 1) <= MAX_NODES,
+                f"operating points x characteristics x (steps + 1) <= {MAX_NODES:g} (cap on memory and time)", None,
+                f"{p} points x {mmax} characteristics x {n + 1} nodes")
+    else:
+        require(isinstance(grid, Characteristics), "grid a brushsym.friction.Characteristics", None,
+                f"grid = {_short(grid)}")
+        require(p * grid.x.size <= MAX_NODES,
+                f"operating points x nodes of the grid <= {MAX_NODES:g} (cap on memory and time)", None,
+                f"{p} points x {grid.x.size} nodes")
     if isinstance(pressure, Pressure):
         pr = pressure
         if pr.patch is not None:
@@ -678,35 +979,54 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
                 f"pressure Fz = {pr.Fz!r}, Fz = {Fz!r}")
     else:
         pr = make_pressure(pressure, patch, a, b, Fz)
-    sx, sy, ph, cg = pts["sigma_x"], pts["sigma_y"], pts["phi"], pts["chi_gamma"]
     if theory == "classic":
         chi_psi = np.zeros_like(sx)
         pg = 0.0
     else:
         chi_psi = 1.0 - cg
-        pgs = cg * ph
-        pg = float(pgs[0]) if pgs.size else 0.0
+        with np.errstate(over="ignore", invalid="ignore"):
+            pgs = cg * ph
+        require(np.all(np.isfinite(pgs)), "phi_gamma = chi_gamma phi finite", "2c")
+        pg = float(pgs[0])
         require(np.all(pgs == pg), "phi_gamma = chi_gamma phi equal at every operating point of one call", None,
                 f"values {np.unique(pgs)[:4].tolist()}")
     if grid is None:
-        grid = characteristics(theory, patch, a, b, pg, n, m)
+        grid = characteristics(theory, patch, a, b, pg, n, mm)
+        half = _half(n, mm) if estimate else None
     else:
         require(grid.patch == patch and _same(grid.a, a) and _same(grid.b, b),
                 "the characteristics (grid) are built for the patch and semiaxes of the call", _PATCH_EQ.get(patch),
                 f"grid for {grid.patch} a = {grid.a!r}, b = {grid.b!r}; call: {patch} a = {a!r}, b = {b!r}")
-        require(_same(grid.phi_gamma, pg) and (grid.theory == theory or grid.phi_gamma == 0.0),
+        require((grid.phi_gamma == pg or _same(grid.phi_gamma, pg)) and (grid.theory == theory or grid.phi_gamma == 0.0),
                 "the characteristics (grid) are those of the theory and of phi_gamma = chi_gamma phi of the call "
                 "(lines y = const for phi_gamma = 0, circles (26a) otherwise)", "26a",
                 f"grid: {grid.theory} theory, phi_gamma = {grid.phi_gamma!r}; call: {theory} theory, "
                 f"phi_gamma = {pg!r}")
-    qz = np.asarray(pr(grid.x, grid.y), float)
-    require(np.all(np.isfinite(qz)) and np.all(qz >= 0), "pressure q_z >= 0 and finite at the nodes", None)
+        check_grid(grid)
+        half = None
+    r = _solve(grid, sx, sy, ph, chi_psi, mu, K, pr, Fz, shape)
+    if half is not None:
+        h = _solve(characteristics(theory, patch, a, b, pg, *half), sx, sy, ph, chi_psi, mu, K, pr, Fz, shape)
+        with np.errstate(all="ignore"):
+            eF = np.hypot(r.Fx - h.Fx, r.Fy - h.Fy)
+            eM = np.abs(r.Mz - h.Mz)
+        require(np.all(np.isfinite(eF)) and np.all(np.isfinite(eM)), "self-check 'finite': error estimate finite",
+                "7")
+        r.err_F, r.err_Mz, r.half = eF, eM, half
+    return r
+
+
+def _solve(grid, sx, sy, ph, chi_psi, mu, K, pr, Fz, shape):
+    with np.errstate(all="ignore"):
+        qz = np.asarray(pr(grid.x, grid.y), float)
+    require(qz.shape == grid.x.shape and np.all(np.isfinite(qz)) and np.all(qz >= 0),
+            "pressure q_z >= 0 and finite at the nodes", None)
     if math.isinf(mu):
         qz_eff = np.where(qz > 0, qz, 1.0)  # mu q_z = inf: no bound anywhere
     else:
         qz_eff = qz
-    ux, uy, sl = _march(grid, sx, sy, ph, chi_psi, mu, K, qz_eff)
-    with np.errstate(over="ignore", invalid="ignore"):  # checked below
+    with np.errstate(all="ignore"):  # overflow is checked below (self-check 'finite')
+        ux, uy, sl = _march(grid, sx, sy, ph, chi_psi, mu, K, qz_eff)
         qx = K[0, 0] * ux + K[0, 1] * uy
         qy = K[1, 0] * ux + K[1, 1] * uy
         W = grid.w[None]
@@ -718,11 +1038,14 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
             "and shear stresses (7) representable in double precision)", "7",
             f"point {int(np.argmax(bad))}: sigma_x = {float(sx[np.argmax(bad)])!r}, "
             f"sigma_y = {float(sy[np.argmax(bad)])!r}, phi = {float(ph[np.argmax(bad)])!r}" if np.any(bad) else "")
-    return SteadyResult(ux, uy, sl, Fx.reshape(shape), Fy.reshape(shape), Mz.reshape(shape), qx, qy, qz, grid)
+    r = SteadyResult(ux, uy, sl, Fx.reshape(shape), Fy.reshape(shape), Mz.reshape(shape), qx, qy, qz, grid,
+                     mu=mu, Fz=Fz, line_load=_line_load(pr, grid) if grid.line_eta is not None else None)
+    return check_result(r)
 
 
 def steady_forces(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, **kw):
     """Forces and moment ``(Fx, Fy, Mz)`` (N, N, N m) of :func:`steady_state`, arrays of the
-    broadcast shape of the slips."""
+    broadcast shape of the slips (no error estimate unless ``estimate=True`` is passed)."""
+    kw.setdefault("estimate", False)
     r = steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, **kw)
     return r.Fx, r.Fy, r.Mz

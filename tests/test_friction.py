@@ -193,7 +193,7 @@ def test_vectorised_equals_one_by_one():
 # bad input ---------------------------------------------------------------------------------
 @pytest.mark.parametrize("mu", [0.0, -1.0, float("nan")])
 def test_bad_mu(mu):
-    with pytest.raises(InputError, match="mu > 0"):
+    with pytest.raises(InputError, match=r"mu > 0|mu \(friction coefficient\) finite \(no NaN"):
         fr.steady_state("classic", "rectangle", 0.1, 0.0, 0.0, mu=mu, **KW)
 
 

@@ -95,7 +95,12 @@ def characteristic_ivp(x0, y0, length, *, sigma_x, sigma_y, phi, phi_gamma, chi_
     th = float(np.arctan2(fy, fx))
     vx, vy = vel(x, y)
     dq0 = (q(x + hq * vx, y + hq * vy) - q(x, y)) / hq  # one-sided: the boundary point
-    sliding = q(x, y) <= 0.0 and np.hypot(fx, fy) > mu / k * dq0
+    # where the characteristic enters at q_z = 0 (up to a rounding residue, relative to the pressure a
+    # little way in) the bristle slides at once if the adhesion rate beats the rise of the bound; where
+    # it enters at q_z > 0 (e.g. through y = +-b of the rectangle) it adheres
+    tt = np.linspace(0.0, 0.2 * length, 9)[1:]
+    qref = max(q(x + t * vx, y + t * vy) for t in tt)
+    sliding = bool(q(x, y) <= 1e-9 * qref and np.hypot(fx, fy) > mu / k * dq0)
     ux = uy = 0.0
     if sliding:  # the law is singular where q_z = 0: step into the patch along the path
         s = 1e-9 * length
