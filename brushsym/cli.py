@@ -52,11 +52,16 @@ def _coverage(args):
 
 def _forces(args):
     import json
+    import math
 
     import numpy as np
 
     from .errors import InputError
-    from .friction import steady_state
+    from .friction import MAX_LINES, MAX_STEPS, steady_state
+
+    def fail(msg):
+        print(f"error: {msg}", file=sys.stderr)
+        return 2
 
     kxx = args.k
     kyy = args.kyy if args.kyy is not None else args.k
@@ -64,23 +69,39 @@ def _forces(args):
     k = args.k if args.kxy is None and args.kyy is None else np.array([[kxx, kxy], [kxy, kyy]])
     extra = {}
     if args.steps is not None:
+        if args.steps > MAX_STEPS:
+            return fail(f"--steps {args.steps}: at most {MAX_STEPS} steps (cap on memory and time)")
         extra["n"] = args.steps
     if args.lines is not None:
+        if args.lines > MAX_LINES:
+            return fail(f"--lines {args.lines}: at most {MAX_LINES} characteristics (cap on memory and time)")
         extra["m"] = args.lines
     try:
-        r = steady_state(args.theory, args.patch, args.sigma_x, args.sigma_y, args.phi, args.chi_gamma,
-                         mu=args.mu, k=k, Fz=args.Fz, a=args.a, b=args.b, pressure=args.pressure, **extra)
+        with np.errstate(all="ignore"):
+            r = steady_state(args.theory, args.patch, args.sigma_x, args.sigma_y, args.phi, args.chi_gamma,
+                             mu=args.mu, k=k, Fz=args.Fz, a=args.a, b=args.b, pressure=args.pressure, **extra)
     except InputError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+        return fail(str(exc))
+    except (MemoryError, OverflowError, FloatingPointError, ValueError, ZeroDivisionError) as exc:
+        # not expected (the solver checks its input and itself); never a traceback
+        return fail(f"the computation failed ({type(exc).__name__}: {exc}); please report these arguments")
+    err_F = None if r.err_F is None else float(r.err_F.reshape(-1)[0])
+    err_M = None if r.err_Mz is None else float(r.err_Mz.reshape(-1)[0])
     out = {"theory": args.theory, "patch": args.patch, "pressure": args.pressure,
            "sigma_x": args.sigma_x, "sigma_y": args.sigma_y, "phi": args.phi, "chi_gamma": args.chi_gamma,
            # JSON has no infinity: mu = inf (full adhesion) is written as the string "inf"
            "mu": args.mu if np.isfinite(args.mu) else "inf",
            "kxx": kxx, "kyy": kyy, "kxy": kxy, "Fz": args.Fz, "a": args.a, "b": args.b,
-           "steps": int(r.grid.x.shape[1] - 1), "lines": int(r.grid.x.shape[0]),
-           "Fx": float(r.Fx), "Fy": float(r.Fy), "Mz": float(r.Mz),
-           "sliding_fraction": float(np.sum(r.grid.w * r.sliding[0]) / r.grid.area)}
+           "steps": r.grid.n, "lines": r.grid.m,
+           "Fx": float(r.Fx.reshape(-1)[0]), "Fy": float(r.Fy.reshape(-1)[0]), "Mz": float(r.Mz.reshape(-1)[0]),
+           "sliding_fraction": float(r.sliding_fraction[0]),
+           # error estimate: difference to a run at half the steps and half the characteristics
+           "err_F": err_F, "err_Mz": err_M,
+           "err_half_resolution": None if r.half is None else {"steps": r.half[0], "lines": r.half[1]}}
+    finite = all(math.isfinite(v) for v in (out["Fx"], out["Fy"], out["Mz"], out["sliding_fraction"])
+                 if isinstance(v, float)) and all(v is None or math.isfinite(v) for v in (err_F, err_M))
+    if not finite:  # the self-checks of steady_state make this unreachable; never print NaN
+        return fail("the forces are not finite; please report these arguments")
     if args.json:
         print(json.dumps(out, indent=2, allow_nan=False))
     else:
@@ -91,6 +112,11 @@ def _forces(args):
         print(f"Fy = {out['Fy']:.6g} N")
         print(f"Mz = {out['Mz']:.6g} N m")
         print(f"sliding area fraction = {out['sliding_fraction']:.4f}")
+        if err_F is None:
+            print("error estimate: not available (steps or lines below 4)")
+        else:
+            print(f"error estimate: {err_F:.2g} N in (Fx, Fy), {err_M:.2g} N m in Mz (difference to "
+                  f"{r.half[0]} steps, {r.half[1]} lines; steps {r.grid.n}, lines {r.grid.m})")
     return 0
 
 

@@ -860,6 +860,11 @@ def check_result(r, tol_load=LOAD_TOL, tol_bound=BOUND_TOL, tol_area=AREA_TOL):
       non-negative weights; finite :math:`\\mu`);
     * ``finite``: forces, moment and deflections finite.
     """
+    with np.errstate(all="ignore"):  # overflow shows as a failed check, not as a warning
+        return _check_result(r, tol_load, tol_bound, tol_area)
+
+
+def _check_result(r, tol_load, tol_bound, tol_area):
     g = r.grid
     check_grid(g, tol_area)
     load = float(np.sum(g.w * r.qz))
@@ -942,6 +947,13 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
         ``err_F``, ``err_Mz`` the error estimate (or ``None``).  Every result has passed
         :func:`check_result` (grid area, load, friction bound, force bound, finiteness).
     """
+    with np.errstate(all="ignore"):  # overflow and underflow are checked (self-check 'finite'), not warned
+        return _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, mu=mu, k=k, Fz=Fz, a=a, b=b,
+                             pressure=pressure, n=n, m=m, grid=grid, estimate=estimate)
+
+
+def _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, *, mu, k, Fz, a, b, pressure, n, m, grid,
+                  estimate):
     _choice("theory", theory, ("classic", "exact"), "theory is 'classic' (Sect. 4) or 'exact' (Sect. 3)")
     _choice("patch", patch, _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
     mu = _real("mu", mu, "4b", allow_inf=True, what="friction coefficient")
