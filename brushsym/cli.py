@@ -94,7 +94,7 @@ def _forces(args):
            "kxx": kxx, "kyy": kyy, "kxy": kxy, "Fz": args.Fz, "a": args.a, "b": args.b,
            "steps": r.grid.n, "lines": r.grid.m,
            "Fx": float(r.Fx.reshape(-1)[0]), "Fy": float(r.Fy.reshape(-1)[0]), "Mz": float(r.Mz.reshape(-1)[0]),
-           "sliding_fraction": float(r.sliding_fraction[0]),
+           "sliding_fraction": float(r.sliding_fraction.reshape(-1)[0]),
            # error estimate: difference to a run at half the steps and half the characteristics
            "err_F": err_F, "err_Mz": err_M,
            "err_half_resolution": None if r.half is None else {"steps": r.half[0], "lines": r.half[1]}}
@@ -115,8 +115,8 @@ def _forces(args):
         if err_F is None:
             print("error estimate: not available (steps or lines below 4)")
         else:
-            print(f"error estimate: {err_F:.2g} N in (Fx, Fy), {err_M:.2g} N m in Mz (difference to "
-                  f"{r.half[0]} steps, {r.half[1]} lines; steps {r.grid.n}, lines {r.grid.m})")
+            print(f"error estimate: {err_F:.2g} N in (Fx, Fy), {err_M:.2g} N m in Mz (differences to runs with "
+                  f"{r.half[0]} steps and with {r.half[1]} lines; this run {r.grid.n} steps, {r.grid.m} lines)")
     return 0
 
 
@@ -181,6 +181,10 @@ def build_parser():
                    help="number of characteristics (>= 2; default brushsym.friction.DEFAULT_LINES)")
     f.add_argument("--json", action="store_true",
                    help="print JSON (inputs incl. kxx, kyy, kxy, steps, lines; Fx, Fy, Mz, sliding_fraction)")
+    # negative values in every float notation (-1e-15, -.5, -inf) are values, not options
+    import re
+    f._negative_number_matcher = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|infinity|nan)$", re.I)
+    f._has_negative_number_optionals = []
     f.set_defaults(fn=_forces)
     g = sub.add_parser("figures", help="regenerate every figure of the documentation into a folder")
     g.add_argument("outdir", help="output folder (created)")

@@ -645,8 +645,9 @@ class SteadyResult:
     Fz: float = math.nan
     #: the line integral of q_z along a single-line grid (:func:`line`), else ``None``
     line_load: Optional[float] = None
-    #: error estimate: |F - F_half| (N) and |Mz - Mz_half| (N m) against a run at half the steps and
-    #: half the characteristics (``half`` = their numbers), shape ``(p,)``; ``None`` if not computed
+    #: error estimate (N and N m, the broadcast shape of the slips; ``None`` if not computed): the
+    #: differences |F - F'| + |F - F''| to a run at half the steps and to one at half the characteristics
+    #: (``half`` = those numbers)
     err_F: Optional[np.ndarray] = None
     err_Mz: Optional[np.ndarray] = None
     half: Optional[tuple] = None
@@ -654,7 +655,7 @@ class SteadyResult:
     @property
     def sliding_fraction(self):
         """Fraction of the area (quadrature weights) where the bristles slide, shape ``(p,)``."""
-        return np.sum(self.grid.w[None] * self.sliding, axis=(1, 2)) / self.grid.area
+        return (np.sum(self.grid.w[None] * self.sliding, axis=(1, 2)) / self.grid.area).reshape(np.shape(self.Fx))
 
 
 def _stiffness(k):
@@ -937,8 +938,9 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
         and a :class:`Pressure` passed as ``pressure`` for ``patch``, ``a``, ``b``, ``Fz``
         (:class:`~brushsym.errors.InputError` otherwise).
     estimate : bool
-        Compute the error estimate (a second run at half the steps and half the
-        characteristics; not for a given ``grid`` or ``n``, ``m`` below 4).
+        Compute the error estimate ``err_F``, ``err_Mz``: the sum of the differences to a run at
+        half the steps and to a run at half the characteristics (together as long as this run;
+        not for a given ``grid`` or ``n``, ``m`` below 4).
 
     Returns
     -------
@@ -1000,7 +1002,8 @@ def _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, *, mu, k, Fz,
             pgs = cg * ph
         require(np.all(np.isfinite(pgs)), "phi_gamma = chi_gamma phi finite", "2c")
         pg = float(pgs[0])
-        require(np.all(pgs == pg), "phi_gamma = chi_gamma phi equal at every operating point of one call", None,
+        require(np.all(np.abs(pgs - pg) <= 1e-12 * abs(pg)),
+                "phi_gamma = chi_gamma phi equal at every operating point of one call (to 1e-12 relative)", None,
                 f"values {np.unique(pgs)[:4].tolist()}")
     if grid is None:
         grid = characteristics(theory, patch, a, b, pg, n, mm)
@@ -1018,10 +1021,14 @@ def _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, *, mu, k, Fz,
         half = None
     r = _solve(grid, sx, sy, ph, chi_psi, mu, K, pr, Fz, shape)
     if half is not None:
-        h = _solve(characteristics(theory, patch, a, b, pg, *half), sx, sy, ph, chi_psi, mu, K, pr, Fz, shape)
-        with np.errstate(all="ignore"):
-            eF = np.hypot(r.Fx - h.Fx, r.Fy - h.Fy)
-            eM = np.abs(r.Mz - h.Mz)
+        # two coarser runs, half the steps and half the characteristics, each against this one: their
+        # differences add (no cancellation of the error in n against the error in m)
+        eF = np.zeros(shape)
+        eM = np.zeros(shape)
+        for nn, mh in ((half[0], mm), (n, half[1])):
+            h = _solve(characteristics(theory, patch, a, b, pg, nn, mh), sx, sy, ph, chi_psi, mu, K, pr, Fz, shape)
+            eF = eF + np.hypot(r.Fx - h.Fx, r.Fy - h.Fy)
+            eM = eM + np.abs(r.Mz - h.Mz)
         require(np.all(np.isfinite(eF)) and np.all(np.isfinite(eM)), "self-check 'finite': error estimate finite",
                 "7")
         r.err_F, r.err_Mz, r.half = eF, eM, half

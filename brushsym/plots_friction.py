@@ -18,7 +18,8 @@ from . import friction as fr
 __all__ = [
     "PAPER", "SIGMA_Y_FAMILY", "SIGMA_X_RANGE", "PRESSURE_OF_PATCH", "FIGURE_LINES",
     "OVERLAY_POINTS", "OVERLAY_RESOLUTION", "gough_family", "overlay_check", "figure_friction_gough_rectangle", "figure_friction_gough_ellipse",
-    "figure_friction_validation", "figure_friction_convergence", "convergence_study",
+    "figure_friction_validation", "figure_friction_convergence", "convergence_study", "accuracy_study",
+    "figure_friction_accuracy", "ACCURACY_REFERENCE",
 ]
 
 #: parameters of Figs. 1-2 (Sect. 3.3): spin, camber ratio, load, semiaxes, friction, stiffness
@@ -38,6 +39,15 @@ FIGURE_LINES = {("classic", "rectangle"): 48, ("classic", "ellipse"): 48,
 OVERLAY_POINTS = ((0, -0.2), (1, 0.1), (2, -0.05), (3, 0.25))
 #: steps along each path and paths across the patch of the bristle simulation of the markers
 OVERLAY_RESOLUTION = dict(steps=1600, paths=400)
+
+
+def _steady(*args, **kw):
+    """:func:`brushsym.friction.steady_state` without the error estimate (the figures compare
+    against independent references instead)."""
+    kw.setdefault("estimate", False)
+    return fr.steady_state(*args, **kw)
+
+
 _COLOURS = ["#1f4fbf", "#d1495b", "#2a9d5c", "#7b3fa0", "#e07b00"]
 _DPI = 110
 
@@ -51,7 +61,7 @@ def gough_family(theory, patch, sigma_y=SIGMA_Y_FAMILY, sigma_x=None, **over):
     p = dict(PAPER, **over)
     sx = np.linspace(*SIGMA_X_RANGE, _nx()) if sigma_x is None else np.asarray(sigma_x, float)
     SX, SY = np.meshgrid(sx, np.asarray(sigma_y, float))
-    r = fr.steady_state(theory, patch, SX, SY, p["phi"], p["chi_gamma"], mu=p["mu"], k=p["k"], Fz=p["Fz"],
+    r = _steady(theory, patch, SX, SY, p["phi"], p["chi_gamma"], mu=p["mu"], k=p["k"], Fz=p["Fz"],
                         a=p["a"], b=p["b"], pressure=over.get("pressure", PRESSURE_OF_PATCH[patch]),
                         m=over.get("m", FIGURE_LINES[(theory, patch)]))
     return sx, r.Fx, r.Fy, r.Mz
@@ -70,7 +80,7 @@ def overlay_check(theory, patch, points=OVERLAY_POINTS, **over):
     sy = np.array([SIGMA_Y_FAMILY[i] for i, _ in points])
     sx = np.array([x for _, x in points], float)
     kw = dict(k=p["k"], Fz=p["Fz"], a=p["a"], b=p["b"], pressure=PRESSURE_OF_PATCH[patch])
-    r = fr.steady_state(theory, patch, sx, sy, p["phi"], p["chi_gamma"], mu=p["mu"],
+    r = _steady(theory, patch, sx, sy, p["phi"], p["chi_gamma"], mu=p["mu"],
                         m=FIGURE_LINES[(theory, patch)], **kw)
     sim_kw = dict(kw, mu=p["mu"], **OVERLAY_RESOLUTION)
     sim_kw.update(over)
@@ -210,7 +220,7 @@ def _line_check(eta=0.02, NB=2000, cases=((0.05, 0.03, 3.33), (0.0, 0.0, 3.33), 
     g = fr.line("rectangle", a, b, eta, n=400)
     worst, out = 0.0, []
     for sx, sy, ph in cases:
-        r = fr.steady_state("classic", "rectangle", sx, sy, ph, mu=mu, k=k, Fz=p["Fz"], a=a, b=b, pressure=pr,
+        r = _steady("classic", "rectangle", sx, sy, ph, mu=mu, k=k, Fz=p["Fz"], a=a, b=b, pressure=pr,
                             grid=g)
 
         def clip(x, e, ux, uy, s):
@@ -241,7 +251,7 @@ def _arc_check(patch, cases=((0.05, 0.03, 3.33), (0.0, 0.0, -3.33)), n=512, ever
     pr = fr.make_pressure(PRESSURE_OF_PATCH[patch], patch, a, b, p["Fz"])
     worst, prof = 0.0, None
     for sx, sy, ph in cases:
-        r = fr.steady_state("exact", patch, sx, sy, ph, cg, mu=mu, k=k, Fz=p["Fz"], a=a, b=b, pressure=pr, n=n)
+        r = _steady("exact", patch, sx, sy, ph, cg, mu=mu, k=k, Fz=p["Fz"], a=a, b=b, pressure=pr, n=n)
         g = r.grid
         lengths = g.h * n
         scale = np.max(np.hypot(r.ux, r.uy))
@@ -274,7 +284,7 @@ def figure_friction_validation(path):
     worst_a = 0.0
     for patch, col in (("rectangle", _COLOURS[0]), ("ellipse", _COLOURS[1])):
         cf = getattr(gen, f"classic_forces_{patch}")(0.01 + 0 * sy, sy, p["phi"], k, a, b)
-        r = fr.steady_state("classic", patch, 0.01, sy, p["phi"], mu=np.inf, k=k, Fz=Fz, a=a, b=b,
+        r = _steady("classic", patch, 0.01, sy, p["phi"], mu=np.inf, k=k, Fz=Fz, a=a, b=b,
                             pressure=PRESSURE_OF_PATCH[patch])
         axs[0].plot(sy, cf.Fy, "-", color=col, label=f"closed form, {patch}")
         axs[0].plot(sy, r.Fy, "o", mfc="none", color=col, ms=4, label=f"solver mu = inf, {patch}")
@@ -283,7 +293,7 @@ def figure_friction_validation(path):
     worst_u = 0.0
     for patch in ("rectangle", "ellipse"):
         for ph in (p["phi"], -p["phi"]):
-            r = fr.steady_state("exact", patch, 0.02, 0.03, ph, p["chi_gamma"], mu=np.inf, k=k, Fz=Fz, a=a, b=b,
+            r = _steady("exact", patch, 0.02, 0.03, ph, p["chi_gamma"], mu=np.inf, k=k, Fz=Fz, a=a, b=b,
                                 pressure=PRESSURE_OF_PATCH[patch])
             g = r.grid
             ex = getattr(gen, f"exact_u_steady_{patch}")(g.x * (1 - 1e-12), g.y * (1 - 1e-12), 0.02, 0.03, ph,
@@ -300,7 +310,7 @@ def figure_friction_validation(path):
 
     # (b) pure lateral slip, rectangle, parabolic pressure: closed-form brush model
     sg = np.linspace(0, 0.25, 26)
-    r = fr.steady_state("classic", "rectangle", 0 * sg, sg, 0.0, mu=mu, k=k, Fz=Fz, a=a, b=b, pressure="parabolic")
+    r = _steady("classic", "rectangle", 0 * sg, sg, 0.0, mu=mu, k=k, Fz=Fz, a=a, b=b, pressure="parabolic")
     cx, cy, cm = brush_closed_form(0 * sg, sg, mu, k, Fz, a, b)
     sgf = np.linspace(0, 0.25, 200)
     fx, fy, fm = brush_closed_form(0 * sgf, sgf, mu, k, Fz, a, b)
@@ -322,7 +332,7 @@ def figure_friction_validation(path):
     ec = 0.0
     for i, s0 in enumerate((0.03, 0.08, 0.15)):
         sx, sy = s0 * np.cos(ang), s0 * np.sin(ang)
-        r = fr.steady_state("classic", "rectangle", sx, sy, 0.0, mu=mu, k=k, Fz=Fz, a=a, b=b, pressure="parabolic")
+        r = _steady("classic", "rectangle", sx, sy, 0.0, mu=mu, k=k, Fz=Fz, a=a, b=b, pressure="parabolic")
         cx, cy, cm = brush_closed_form(sx, sy, mu, k, Fz, a, b)
         axs[2].plot(cx, cy, "-", color=_COLOURS[i], label=rf"$\sigma$ = {s0}")
         axs[2].plot(r.Fx, r.Fy, "o", mfc="none", color=_COLOURS[i], ms=3.5)
@@ -360,7 +370,7 @@ def figure_friction_validation(path):
     edir = 0.0
     for i, (th, patch) in enumerate((("classic", "rectangle"), ("exact", "rectangle"), ("classic", "ellipse"),
                                      ("exact", "ellipse"))):
-        r = fr.steady_state(th, patch, big * np.cos(angle), big * np.sin(angle), p["phi"], p["chi_gamma"], mu=mu,
+        r = _steady(th, patch, big * np.cos(angle), big * np.sin(angle), p["phi"], p["chi_gamma"], mu=mu,
                             k=k, Fz=Fz, a=a, b=b, pressure=PRESSURE_OF_PATCH[patch])
         F = np.hypot(r.Fx, r.Fy)
         dev = np.abs(np.arctan2(r.Fy, r.Fx) - angle)
@@ -383,9 +393,9 @@ def figure_friction_validation(path):
     for patch in ("rectangle", "ellipse"):
         d = []
         for ph in phis:
-            c = fr.steady_state("classic", patch, 0.05, 0.05, ph, mu=mu, k=k, Fz=Fz, a=a, b=b,
+            c = _steady("classic", patch, 0.05, 0.05, ph, mu=mu, k=k, Fz=Fz, a=a, b=b,
                                 pressure=PRESSURE_OF_PATCH[patch], n=256, m=64)
-            e = fr.steady_state("exact", patch, 0.05, 0.05, ph, p["chi_gamma"], mu=mu, k=k, Fz=Fz, a=a, b=b,
+            e = _steady("exact", patch, 0.05, 0.05, ph, p["chi_gamma"], mu=mu, k=k, Fz=Fz, a=a, b=b,
                                 pressure=PRESSURE_OF_PATCH[patch], n=256, m=64)
             d.append(float(np.hypot(e.Fx - c.Fx, e.Fy - c.Fy)[()]) / Fz)
         diffs[patch] = np.array(d)
@@ -441,14 +451,14 @@ def convergence_study(theory, patch, steps=(20, 40, 80, 160, 320), lines=None, r
     kw = dict(mu=p["mu"], k=p["k"], Fz=p["Fz"], a=p["a"], b=p["b"], pressure=pr)
     sx, sy = _CONV_POINTS["sigma_x"], _CONV_POINTS["sigma_y"]
     args = (theory, patch, sx, sy, p["phi"], p["chi_gamma"])
-    R = fr.steady_state(*args, n=ref[0], m=ref[1], **kw)
+    R = _steady(*args, n=ref[0], m=ref[1], **kw)
 
     def err(r):
         return max(np.max(np.abs(r.Fx - R.Fx)), np.max(np.abs(r.Fy - R.Fy))) / p["Fz"]
 
     lines = lines or (6, 12, 24, 48, 96)
-    en = np.array([err(fr.steady_state(*args, n=n, m=ref[1], **kw)) for n in steps])
-    em = np.array([err(fr.steady_state(*args, n=ref[0], m=m, **kw)) for m in lines])
+    en = np.array([err(_steady(*args, n=n, m=ref[1], **kw)) for n in steps])
+    em = np.array([err(_steady(*args, n=ref[0], m=m, **kw)) for m in lines])
     on = -np.polyfit(np.log(steps), np.log(en), 1)[0]
     om = -np.polyfit(np.log(lines), np.log(em), 1)[0]
     return np.array(steps), en, np.array(lines), em, on, om
@@ -467,10 +477,10 @@ def figure_friction_convergence(path):
         ls = "-" if th == "classic" else "--"
         ax1.loglog(n, en, "o" + ls, color=_COLOURS[i], ms=4, label=f"{th}, {patch}: order {on:.2f}")
         ax2.loglog(m, em, "o" + ls, color=_COLOURS[i], ms=4, label=f"{th}, {patch}: order {om:.2f}")
-        d = fr.steady_state(th, patch, _CONV_POINTS["sigma_x"], _CONV_POINTS["sigma_y"], PAPER["phi"],
+        d = _steady(th, patch, _CONV_POINTS["sigma_x"], _CONV_POINTS["sigma_y"], PAPER["phi"],
                             PAPER["chi_gamma"], mu=PAPER["mu"], k=PAPER["k"], Fz=PAPER["Fz"], a=PAPER["a"],
                             b=PAPER["b"], pressure=PRESSURE_OF_PATCH[patch])
-        R = fr.steady_state(th, patch, _CONV_POINTS["sigma_x"], _CONV_POINTS["sigma_y"], PAPER["phi"],
+        R = _steady(th, patch, _CONV_POINTS["sigma_x"], _CONV_POINTS["sigma_y"], PAPER["phi"],
                             PAPER["chi_gamma"], mu=PAPER["mu"], k=PAPER["k"], Fz=PAPER["Fz"], a=PAPER["a"],
                             b=PAPER["b"], pressure=PRESSURE_OF_PATCH[patch], n=1280, m=192)
         e_def = max(np.max(np.abs(d.Fx - R.Fx)), np.max(np.abs(d.Fy - R.Fy))) / PAPER["Fz"]
@@ -486,3 +496,134 @@ def figure_friction_convergence(path):
     fig.savefig(path, dpi=_DPI)
     return ("Reference n = 1280, m = 192; operating points sigma_x in {-0.2, -0.05, 0, 0.05, 0.2}, sigma_y = 0.05, "
             "parameters of Figs. 1-2. " + "; ".join(texts) + ".")
+
+
+# ---------------------------------------------------------------------------
+# accuracy of the defaults over the documented domain
+# ---------------------------------------------------------------------------
+#: reference resolution of the accuracy study (steps, characteristics)
+ACCURACY_REFERENCE = (768, 192)
+#: the combinations of the study: theory, patch, pressure
+_ACC_CASES = [(th, patch, pr) for th in ("classic", "exact")
+              for patch, prs in (("rectangle", ("parabolic", "biparabolic")),
+                                 ("ellipse", ("parabolic", "biparabolic", "paraboloid"))) for pr in prs]
+
+
+def _phi_gamma_limit(patch, a, b):
+    """Largest |phi_gamma| of the exact theory: b |phi_gamma| < 1 (54a/54b) and, on the ellipse,
+    a^2 <= b (b + 1/|phi_gamma|) (Sect. 3.3)."""
+    lim = 1.0 / b
+    if patch == "ellipse" and a > b:
+        lim = min(lim, b / (a * a - b * b))
+    return 0.98 * lim
+
+
+def accuracy_study(seed=2022, per_case=12, ref=ACCURACY_REFERENCE):
+    """The defaults against a reference over the documented domain: |phi| <= 20 1/m, chi_gamma in
+    [0, 1] (exact theory; phi_gamma within the geometric limits), slips of magnitude 1e-3 to 1 in
+    every direction, both theories, both patches, every built-in pressure (parameters of Figs. 1-2
+    otherwise).  Seeded random points; in the exact theory three values of phi_gamma per case (0,
+    one in the middle of its range, one near its limit) with ``per_case / 3`` points each.
+    Returns a list of dicts (case, phi, chi_gamma, sigma, error |F - F_ref| (N), estimate err_F (N),
+    moment error and estimate (N m))."""
+    p = PAPER
+    a, b = p["a"], p["b"]
+    rng = np.random.default_rng(seed)
+    rows = []
+    for th, patch, pr in _ACC_CASES:
+        kw = dict(mu=p["mu"], k=p["k"], Fz=p["Fz"], a=a, b=b, pressure=pr)
+        groups = []
+        if th == "classic":
+            groups.append((rng.uniform(-20, 20, per_case), rng.uniform(0, 1, per_case)))
+        else:
+            lim = _phi_gamma_limit(patch, a, b)
+            q = max(1, per_case // 3)
+            for pg in (0.0, rng.choice([-1, 1]) * rng.uniform(0.3, 0.6) * lim, rng.choice([-1, 1]) * rng.uniform(0.85, 1.0) * lim):
+                if pg == 0.0:  # chi_gamma = 0: turning only, phi anywhere in [-20, 20]
+                    cg = np.zeros(q)
+                    ph = rng.uniform(-20, 20, q)
+                else:
+                    cg = rng.uniform(abs(pg) / 20.0, 1.0, q)
+                    ph = pg / cg
+                groups.append((ph, cg))
+        for ph, cg in groups:
+            s = 10 ** rng.uniform(-3, 0, ph.size)
+            ang = rng.uniform(0, 2 * np.pi, ph.size)
+            sx, sy = s * np.cos(ang), s * np.sin(ang)
+            d = fr.steady_state(th, patch, sx, sy, ph, cg, **kw)
+            R = _steady(th, patch, sx, sy, ph, cg, n=ref[0], m=ref[1], **kw)
+            e = np.hypot(d.Fx - R.Fx, d.Fy - R.Fy)
+            em = np.abs(d.Mz - R.Mz)
+            for i in range(ph.size):
+                rows.append(dict(theory=th, patch=patch, pressure=pr, phi=float(ph[i]), chi_gamma=float(cg[i]),
+                                 sigma_x=float(sx[i]), sigma_y=float(sy[i]), err=float(e[i]), est=float(d.err_F[i]),
+                                 err_M=float(em[i]), est_M=float(d.err_Mz[i])))
+    return rows
+
+
+def figure_friction_accuracy(path):
+    """Accuracy of the default discretisation over the whole documented domain, and of its error
+    estimate."""
+    from matplotlib.figure import Figure
+
+    t0 = time.perf_counter()
+    rows = accuracy_study()
+    elapsed = time.perf_counter() - t0
+    Fz = PAPER["Fz"]
+    fig = Figure(figsize=(10.5, 4.4))
+    ax1, ax2 = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
+    keys = [(th, patch) for th in ("classic", "exact") for patch in ("rectangle", "ellipse")]
+    marks = {"parabolic": "o", "biparabolic": "s", "paraboloid": "^"}
+    floor = 1e-9
+    for i, key in enumerate(keys):
+        for pr, mk in marks.items():
+            sel = [r for r in rows if (r["theory"], r["patch"]) == key and r["pressure"] == pr]
+            if not sel:
+                continue
+            e = np.array([max(r["err"], floor * Fz) for r in sel]) / Fz
+            est = np.array([max(r["est"], floor * Fz) for r in sel]) / Fz
+            ph = np.array([abs(r["phi"]) for r in sel])
+            ax1.semilogy(ph, e, mk, mfc="none", color=_COLOURS[i], ms=5)
+            ax2.loglog(e, est, mk, mfc="none", color=_COLOURS[i], ms=5)
+    lo, hi = floor, 1e-1
+    ax2.plot([lo, hi], [lo, hi], "-", color="0.5", lw=0.8)
+    for ax in (ax1, ax2):
+        ax.axhline(1e-3, color="0.5", lw=0.8, ls=":")
+        ax.grid(True, which="both", color="0.92", lw=0.5)
+    from matplotlib.lines import Line2D
+    handles = [Line2D([], [], color=_COLOURS[i], marker="o", ls="none", mfc="none", label=f"{th}, {pt}")
+               for i, (th, pt) in enumerate(keys)]
+    handles += [Line2D([], [], color="0.3", marker=mk, ls="none", mfc="none", label=pr) for pr, mk in marks.items()]
+    ax1.legend(handles=handles, fontsize=7, loc="lower right")
+    ax1.set_xlabel(r"$|\varphi|$ (1/m)")
+    ax1.set_ylabel(r"$|\mathbf{F} - \mathbf{F}_{ref}| / F_z$, defaults")
+    ax1.set_title("(a) error of the defaults over the domain", fontsize=10)
+    ax2.set_xlabel(r"error $/ F_z$")
+    ax2.set_ylabel(r"error estimate err_F $/ F_z$")
+    ax2.set_title("(b) the estimate returned with every result against the error", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=_DPI)
+
+    def worst(sel):
+        r = max(sel, key=lambda r: r["err"])
+        return r
+
+    parts = []
+    for key in keys:
+        sel = [r for r in rows if (r["theory"], r["patch"]) == key]
+        w = worst(sel)
+        parts.append(f"{key[0]}/{key[1]}: largest error {100 * w['err'] / Fz:.3f} % of Fz (pressure {w['pressure']}, "
+                     f"phi = {w['phi']:.3g}, chi_gamma = {w['chi_gamma']:.2f}, sigma = ({w['sigma_x']:.3g}, "
+                     f"{w['sigma_y']:.3g})), largest Mz error {max(r['err_M'] for r in sel):.3g} N m")
+    under = [r for r in rows if r["err"] > r["est"]]
+    under_m = [r for r in rows if r["err_M"] > r["est_M"]]
+    ratio = max(r["err"] / r["est"] for r in rows if r["est"] > 0)
+    return (f"{len(rows)} seeded random operating points (|phi| <= 20 1/m, chi_gamma in [0, 1] with phi_gamma "
+            f"within its geometric limits, |sigma| from 1e-3 to 1 in every direction; both theories, both patches, "
+            f"every built-in pressure; mu = {PAPER['mu']:g}, Fz = {Fz:g} N, a = {PAPER['a']} m, b = {PAPER['b']} m) "
+            f"at the defaults (n = {fr.DEFAULT_STEPS}, m = "
+            + ", ".join(f"{k[0]}/{k[1]} {v}" for k, v in fr.DEFAULT_LINES.items())
+            + f") against n = {ACCURACY_REFERENCE[0]}, m = {ACCURACY_REFERENCE[1]}, computed in {elapsed:.1f} s. "
+            + "; ".join(parts)
+            + f". Error estimate err_F below the error at {len(under)} of {len(rows)} points (largest ratio error/estimate "
+            f"{ratio:.2f}); err_Mz below the moment error at {len(under_m)} of {len(rows)} points.")

@@ -144,3 +144,46 @@ def test_figures_command_quiet_still_reports_failure(tmp_path, monkeypatch, caps
     out = capsys.readouterr()
     assert rc == 1 and out.out == ""
     assert "FAILED figure brushsym.plots_friction.no_such_figure" in out.err
+
+
+def test_forces_prints_the_error_estimate(capsys):
+    rc, out, _ = run(capsys, "forces", "--theory", "exact", "--patch", "ellipse", "--pressure", "paraboloid",
+                     "--sigma-y", "0.05", "--phi", "3.33", "--chi-gamma", "0.9", "--json")
+    assert rc == 0
+    d = json.loads(out)
+    r = fr.steady_state("exact", "ellipse", 0.0, 0.05, 3.33, 0.9, mu=1.0, k=4.52e7, Fz=3000.0, a=0.075, b=0.05,
+                        pressure="paraboloid")
+    assert d["err_F"] == pytest.approx(float(r.err_F), rel=1e-12) and d["err_F"] > 0
+    assert d["err_Mz"] == pytest.approx(float(r.err_Mz), rel=1e-12)
+    assert d["err_half_resolution"] == {"steps": 64, "lines": 8}
+    rc, out, _ = run(capsys, "forces", "--sigma-y", "0.05")
+    assert rc == 0 and "error estimate: " in out and " N in (Fx, Fy)" in out
+    rc, out, _ = run(capsys, "forces", "--sigma-y", "0.05", "--steps", "2", "--json")
+    assert rc == 0 and json.loads(out)["err_F"] is None
+
+
+@pytest.mark.parametrize("phi", ["1e-15", "-1e-15", "1e-14", "1e-300"])
+@pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
+def test_forces_exact_theory_at_tiny_spin(capsys, phi, patch):
+    extra = ["--pressure", "paraboloid"] if patch == "ellipse" else []
+    rc, out, err = run(capsys, "forces", "--theory", "exact", "--patch", patch, "--phi", phi, "--sigma-y", "0.1",
+                       "--json", *extra)
+    assert rc == 0, err
+    d = json.loads(out, parse_constant=lambda c: pytest.fail(f"non-standard JSON constant {c}"))
+    rc, out0, _ = run(capsys, "forces", "--theory", "exact", "--patch", patch, "--phi", "0", "--sigma-y", "0.1",
+                      "--json", *extra)
+    d0 = json.loads(out0)
+    assert d["Fy"] == pytest.approx(d0["Fy"], rel=1e-6) and d["Fy"] > 2000
+    assert 0 < d["sliding_fraction"] < 1
+
+
+@pytest.mark.parametrize("argv,msg", [
+    (("--steps", "100000"), "at most 20000 steps"), (("--lines", "100000"), "at most 4000 characteristics"),
+    (("--a", "1e300"), "in [1e-100, 1e+100]"), (("--b", "0"), "b (semiwidth, m) > 0"), (("--Fz", "inf"), "Fz"),
+    (("--k", "nan"), "K_t finite"), (("--theory", "exact", "--phi", "1e2"), "cambering centre"),
+    (("--theory", "exact", "--phi", "19.9", "--steps", "32", "--lines", "16"), "self-check 'load'"),
+    (("--chi-gamma", "nan", "--theory", "exact"), "chi_gamma is finite"),
+])
+def test_forces_refusals_exit_2_naming_the_condition(capsys, argv, msg):
+    rc, out, err = run(capsys, "forces", *argv)
+    assert rc == 2 and out == "" and err.startswith("error: ") and msg in err, err

@@ -3,6 +3,7 @@ closed forms, the closed-form brush model with parabolic pressure, full sliding,
 direction against an independent bristle simulation, the exact theory tending to the classic one,
 re-adhesion, bad input."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -398,3 +399,248 @@ def test_bristle_simulation_full_sliding_and_bad_input():
     assert float(np.arctan2(fy, fx)) == pytest.approx(0.6, abs=2e-3)
     with pytest.raises(InputError, match="26a"):
         bristle_steady_forces("exact", "rectangle", 0.0, 0.05, 30.0, 0.9, pressure="parabolic", **kw)
+
+
+# small spin: continuity into the straight-line limit ------------------------------------------
+SWEEP = np.concatenate([[0.0], np.geomspace(1e-300, 1e2, 41)])
+
+
+@pytest.mark.parametrize("patch,pr", [("rectangle", "parabolic"), ("ellipse", "paraboloid")])
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_exact_theory_is_continuous_down_to_zero_spin(patch, pr, sign):
+    """phi from 1e-300 to 1e2 1/m (chi_gamma = 0.1: phi_gamma up to 10 1/m): the forces tend to
+    those at phi = 0 (the straight-line member of the grid), within 1e-6 relative wherever the
+    spin changes them by less, and nowhere jump (Lipschitz in phi along the sweep)."""
+    F = []
+    for ph in sign * SWEEP:
+        r = fr.steady_state("exact", patch, 0.02, 0.1, ph, 0.1, mu=MU, pressure=pr, estimate=False, **KW)
+        assert np.isfinite(r.sliding_fraction).all()
+        F.append((float(r.Fx), float(r.Fy), float(r.Mz)))
+    F = np.array(F)
+    F0 = F[0]
+    scale = np.hypot(F0[0], F0[1])
+    dF = np.hypot(F[:, 0] - F0[0], F[:, 1] - F0[1]) / scale
+    small = SWEEP <= 1e-8
+    assert np.max(dF[small]) < 1e-6, dF[small]
+    # no jump anywhere: |F(phi_i) - F(phi_j)| <= L |phi_i - phi_j| with L of the order of Fz a
+    L = 10 * FZ * A
+    step = np.hypot(np.diff(F[:, 0]), np.diff(F[:, 1]))
+    assert np.all(step <= L * np.abs(np.diff(SWEEP)) + 1e-9 * scale), np.max(step / np.abs(np.diff(SWEEP)))
+
+
+@pytest.mark.parametrize("phi", [1e-15, -1e-15, 1e-14, -1e-14, 1e-300, -1e-300])
+@pytest.mark.parametrize("patch,pr", [("rectangle", "parabolic"), ("ellipse", "paraboloid")])
+def test_exact_theory_at_tiny_spin_equals_the_classic_limit(phi, patch, pr):
+    # the cases of the defect: exact theory, sigma_y = 0.1, tiny phi (chi_gamma = 1: phi_gamma = phi)
+    c = fr.steady_state("classic", patch, 0.0, 0.1, 0.0, mu=MU, pressure=pr, **KW)
+    e = fr.steady_state("exact", patch, 0.0, 0.1, phi, 1.0, mu=MU, pressure=pr, **KW)
+    assert float(c.Fy) > 2000.0
+    # two discretisations of the same limit: within their error estimates
+    tol = float(c.err_F + e.err_F)
+    assert abs(float(e.Fy - c.Fy)) <= tol and tol < 1e-3 * FZ
+    assert 0 < float(e.sliding_fraction) < 1
+
+
+def test_exact_grid_is_regular_at_zero_curvature():
+    for patch in ("rectangle", "ellipse"):
+        g0 = fr.characteristics("exact", patch, A, B, 0.0)
+        g1 = fr.characteristics("exact", patch, A, B, 1e-300)
+        assert np.array_equal(g0.x, g1.x) and np.array_equal(g0.w, g1.w)
+        assert np.all(g0.y == g0.y[:, :1])  # the straight lines y = eta
+
+
+# self-checks: each fails on a deliberately wrong input ----------------------------------------
+def _result():
+    return fr.steady_state("exact", "rectangle", 0.05, 0.03, 3.33, 0.9, mu=MU, n=32, m=16, estimate=False, **KW)
+
+
+def test_self_check_grid_area_fails_on_a_grid_that_lost_area():
+    g = fr.characteristics("exact", "rectangle", A, B, 0.9 * 3.33, n=32, m=16)
+    fr.check_grid(g)
+    bad = dataclasses.replace(g, w=g.w * 0.98)
+    with pytest.raises(InputError, match="self-check 'grid area'"):
+        fr.check_grid(bad)
+    with pytest.raises(InputError, match="self-check 'grid area'"):
+        fr.steady_state("exact", "rectangle", 0.05, 0.03, 3.33, 0.9, mu=MU, grid=bad, **KW)
+
+
+def test_self_check_grid_nodes_in_the_patch():
+    g = fr.characteristics("classic", "ellipse", A, B, n=16, m=8)
+    with pytest.raises(InputError, match="self-check 'grid in the patch'"):
+        fr.check_grid(dataclasses.replace(g, x=g.x * 1.01))
+    with pytest.raises(InputError, match="self-check 'grid finite'"):
+        fr.check_grid(dataclasses.replace(g, y=np.where(g.y > 0, np.nan, g.y)))
+    with pytest.raises(InputError, match="self-check 'grid weights'"):
+        fr.check_grid(dataclasses.replace(g, w=-g.w))
+
+
+def test_self_check_load_fails_on_a_pressure_not_normalised_to_Fz():
+    good = fr.make_pressure("parabolic", "rectangle", A, B, FZ)
+    wrong = fr.Pressure("twice", lambda x, y: 2 * good(x, y), None, FZ, "rectangle", A, B)
+    fr.steady_state("classic", "rectangle", 0.05, 0.03, 1.0, mu=MU, pressure=good, **KW)
+    with pytest.raises(InputError, match="self-check 'load'"):
+        fr.steady_state("classic", "rectangle", 0.05, 0.03, 1.0, mu=MU, pressure=wrong, **KW)
+
+
+def test_self_check_load_refuses_a_grid_too_coarse_for_the_load():
+    # the exact theory at phi_gamma = 19.9 1/m on 16 lines of 32 steps misses 1.4 % of the load
+    with pytest.raises(InputError, match="self-check 'load'"):
+        fr.steady_state("exact", "rectangle", 0.05, 0.03, 19.9, 1.0, mu=MU, n=32, m=16, **KW)
+    fr.steady_state("exact", "rectangle", 0.05, 0.03, 19.9, 1.0, mu=MU, **KW)  # the defaults pass
+
+
+def test_self_check_friction_bound_and_force_bound_and_finite():
+    r = _result()
+    fr.check_result(r)
+    with pytest.raises(InputError, match="self-check 'friction bound'"):
+        fr.check_result(dataclasses.replace(r, qx=r.qx * 1.01, qy=r.qy * 1.01))
+    big = MU * FZ * 1.01
+    with pytest.raises(InputError, match="self-check 'force bound'"):
+        fr.check_result(dataclasses.replace(r, Fx=np.array([big])))
+    with pytest.raises(InputError, match="self-check 'force bound'"):
+        fr.check_result(dataclasses.replace(r, Mz=np.array([1e4])))
+    with pytest.raises(InputError, match="self-check 'finite'"):
+        fr.check_result(dataclasses.replace(r, Fy=np.array([np.nan])))
+
+
+def test_the_march_is_checked_before_a_result_is_returned(monkeypatch):
+    real = fr._march
+
+    def too_far(*args):
+        ux, uy, sl = real(*args)
+        return 1.5 * ux, 1.5 * uy, sl
+
+    monkeypatch.setattr(fr, "_march", too_far)
+    with pytest.raises(InputError, match="self-check 'friction bound'"):
+        fr.steady_state("classic", "rectangle", 0.05, 0.03, 1.0, mu=MU, **KW)
+
+
+# error estimate ------------------------------------------------------------------------------
+@pytest.mark.parametrize("patch,pr,phi,cg", [("ellipse", "paraboloid", 12.0, 1.0), ("ellipse", "parabolic", -15.0, 1.0),
+                                             ("rectangle", "biparabolic", 18.0, 1.0), ("rectangle", "parabolic", 8.0, 0.3)])
+def test_error_estimate_bounds_the_error_of_the_defaults(patch, pr, phi, cg):
+    sx = np.array([-0.2, 0.0, 0.05, 0.3])
+    r = fr.steady_state("exact", patch, sx, 0.04, phi, cg, mu=MU, pressure=pr, **KW)
+    R = fr.steady_state("exact", patch, sx, 0.04, phi, cg, mu=MU, pressure=pr, n=1024, m=256, estimate=False, **KW)
+    err = np.hypot(r.Fx - R.Fx, r.Fy - R.Fy)
+    assert r.half == (fr.DEFAULT_STEPS // 2, fr.DEFAULT_LINES[("exact", patch)] // 2)
+    assert np.all(err <= r.err_F), (err, r.err_F)
+    assert np.all(np.abs(r.Mz - R.Mz) <= r.err_Mz), (np.abs(r.Mz - R.Mz), r.err_Mz)
+
+
+def test_error_estimate_is_none_for_a_given_grid_or_a_tiny_one():
+    g = fr.line("rectangle", A, B, 0.01, n=64)
+    assert fr.steady_state("classic", "rectangle", 0.05, 0.03, 1.0, mu=MU, grid=g, **KW).err_F is None
+    assert fr.steady_state("classic", "rectangle", 0.05, 0.03, 1.0, mu=MU, n=2, m=8, **KW).err_F is None
+    r = fr.steady_state("classic", "rectangle", 0.05, 0.03, 1.0, mu=MU, n=8, m=4, **KW)
+    assert r.half == (4, 2) and np.all(r.err_F > 0)
+
+
+# bad input classes ---------------------------------------------------------------------------
+GOOD = dict(theory="classic", patch="rectangle", sigma_x=0.05, sigma_y=0.02, phi=1.0, chi_gamma=1.0, mu=MU, k=K,
+            Fz=FZ, a=A, b=B)
+
+
+@pytest.mark.parametrize("name,value,msg", [
+    ("sigma_x", "0.1", "sigma_x real numbers"), ("sigma_y", None, "sigma_y real numbers"),
+    ("phi", 1 + 1j, "phi real numbers"), ("chi_gamma", True, "chi_gamma real numbers"),
+    ("sigma_x", [0.1, "a"], "sigma_x real numbers"), ("sigma_x", [[0.1, 0.2], [0.3]], "sigma_x real numbers"),
+    ("sigma_x", [], "at least one operating point"),
+    ("mu", "1", "mu .*a real number"), ("mu", [1.0, 2.0], "mu .*a real number"), ("mu", None, "mu .*a real number"),
+    ("k", "4e7", "K_t is a real number"), ("k", 4e7 + 0j, "K_t is a real number"), ("k", np.ones(3), "2x2"),
+    ("Fz", np.array([3000.0, 1.0]), "Fz .*a real number"), ("Fz", 0.0, "Fz .*> 0"), ("Fz", np.inf, "Fz .*finite"),
+    ("a", "0.075", "a .*a real number"), ("a", -0.075, "a .*> 0"), ("a", 1e300, r"a .*in \[1e-100, 1e\+100\]"),
+    ("b", 0.0, "b .*> 0"), ("b", np.nan, "b .*finite"), ("b", 1e-200, "b .*in"),
+    ("theory", "Exact", "theory is"), ("theory", None, "theory is"), ("patch", ["rectangle"], "patch is"),
+    ("pressure", None, "pressure is"), ("pressure", lambda x, y: 1 / 0, "pressure callable q.*evaluates"),
+    ("pressure", lambda x, y: np.ones(3), "shape of x and y"), ("pressure", lambda x, y: x * 1j, "real numbers"),
+    ("n", "128", "steps n an integer"), ("n", 7, "even"), ("n", 10 ** 9, "cap on memory"), ("n", True, "integer"),
+    ("m", 2.5, "characteristics m an integer"), ("m", 10 ** 6, "cap on memory"), ("m", 1, ">= 2"),
+    ("grid", "lines", "grid a brushsym.friction.Characteristics"), ("estimate", "yes", "estimate True or False"),
+])
+def test_bad_input_is_refused_naming_the_condition(name, value, msg):
+    args = dict(GOOD, **{name: value})
+    with pytest.raises(InputError, match=msg):
+        fr.steady_state(**args)
+
+
+def test_slips_of_shapes_that_do_not_broadcast_are_refused():
+    with pytest.raises(InputError, match="broadcastable"):
+        fr.steady_state("classic", "rectangle", [0.1, 0.2, 0.3], [0.0, 0.1], 0.0, mu=MU, **KW)
+
+
+def test_too_many_nodes_is_refused_before_any_work():
+    sx = np.zeros(20000)
+    with pytest.raises(InputError, match="cap on memory and time"):
+        fr.steady_state("classic", "rectangle", sx, 0.02, 0.0, mu=MU, **KW)
+
+
+@pytest.mark.parametrize("bad", [dict(a="1"), dict(n=3), dict(phi_gamma="0"), dict(patch=None), dict(m=0)])
+def test_characteristics_refuses_bad_input(bad):
+    args = dict(theory="exact", patch="rectangle", a=A, b=B, phi_gamma=1.0, n=16, m=8)
+    args.update(bad)
+    with pytest.raises(InputError):
+        fr.characteristics(**args)
+
+
+def test_steady_forces_refuses_and_answers():
+    Fx, Fy, Mz = fr.steady_forces("classic", "rectangle", [0.01, 0.02], 0.0, 0.0, mu=MU, **KW)
+    assert Fx.shape == (2,) and np.all(np.diff(Fx) > 0)
+    with pytest.raises(InputError, match="sigma_x real numbers"):
+        fr.steady_forces("classic", "rectangle", "0.01", 0.0, 0.0, mu=MU, **KW)
+
+
+@pytest.mark.parametrize("theory", ["classic", "exact"])
+def test_wide_and_tiny_patches_answer_with_checked_results(theory):
+    # b > a (a wide rectangle): the same physics, checked against the bristle simulation
+    from brushsym.solvers.friction_bristles import bristle_steady_forces
+
+    r = fr.steady_state(theory, "rectangle", 0.05, 0.03, 3.0, 0.9, mu=MU, k=K, Fz=FZ, a=0.05, b=0.075)
+    s = bristle_steady_forces(theory, "rectangle", 0.05, 0.03, 3.0, 0.9, mu=MU, k=K, Fz=FZ, a=0.05, b=0.075,
+                              pressure="parabolic", steps=400, paths=200)
+    assert float(np.hypot(s[0] - r.Fx, s[1] - r.Fy)) < 2e-3 * FZ
+    # a patch a million times smaller with the spin scaled up: the same forces (similarity
+    # x -> x/L, phi -> phi L, k -> k L^3 keeps the law (1) and the bound (4a) invariant)
+    L = 1e-6
+    t = fr.steady_state(theory, "rectangle", 0.05, 0.03, 3.0 / L, 0.9, mu=MU, k=K / L ** 3, Fz=FZ, a=0.075 * L,
+                        b=0.05 * L, estimate=False)
+    u = fr.steady_state(theory, "rectangle", 0.05, 0.03, 3.0, 0.9, mu=MU, k=K, Fz=FZ, a=0.075, b=0.05,
+                        estimate=False)
+    assert float(t.Fx) == pytest.approx(float(u.Fx), rel=1e-8, abs=1e-8 * FZ)
+    assert float(t.Fy) == pytest.approx(float(u.Fy), rel=1e-8, abs=1e-8 * FZ)
+    assert float(t.Mz) == pytest.approx(float(u.Mz) * L, rel=1e-6, abs=1e-8 * FZ * L)
+
+
+# anisotropic stiffness (8) against the bristle simulation -----------------------------------------
+@pytest.mark.parametrize("theory,patch,pr", [("exact", "rectangle", "parabolic"), ("exact", "ellipse", "paraboloid")])
+def test_anisotropic_stiffness_against_bristle_simulation(theory, patch, pr):
+    """General symmetric K_t with k_xy != 0: the solver's anisotropic path (bisection on the
+    sliding law) against the bristle simulation (implicit projection onto the friction ellipse,
+    no code shared); with k_xy of the other sign the simulation differs by far more."""
+    from brushsym.solvers.friction_bristles import bristle_steady_forces
+
+    Kt = np.array([[4.52e7, 1.2e7], [1.2e7, 2.6e7]])
+    sx, sy = np.array([0.05, -0.1]), np.array([0.03, 0.05])
+    kw = dict(mu=MU, Fz=FZ, a=A, b=B, pressure=pr)
+    r = fr.steady_state(theory, patch, sx, sy, 3.33, 0.9, k=Kt, m=128 if patch == "rectangle" else 48, **kw)
+    s = bristle_steady_forces(theory, patch, sx, sy, 3.33, 0.9, k=Kt, steps=400, paths=200, **kw)
+    assert np.max(np.hypot(s[0] - r.Fx, s[1] - r.Fy)) < 1e-3 * FZ
+    assert np.max(np.abs(s[2] - r.Mz)) < 0.15
+    flipped = Kt * np.array([[1, -1], [-1, 1]])
+    f = bristle_steady_forces(theory, patch, sx, sy, 3.33, 0.9, k=flipped, steps=400, paths=200, **kw)
+    assert np.min(np.hypot(f[0] - r.Fx, f[1] - r.Fy)) > 3e-2 * FZ
+
+
+def test_accuracy_study_of_the_defaults_and_their_estimate():
+    """A small run of the docs' accuracy study over the whole domain: every case present, the
+    errors of the defaults below 1 % of Fz and covered by the error estimate."""
+    from brushsym.plots_friction import accuracy_study
+
+    rows = accuracy_study(seed=7, per_case=3, ref=(512, 128))
+    assert {(r["theory"], r["patch"], r["pressure"]) for r in rows} == {
+        (th, pt, pr) for th in ("classic", "exact") for pt, prs in
+        (("rectangle", ("parabolic", "biparabolic")), ("ellipse", ("parabolic", "biparabolic", "paraboloid")))
+        for pr in prs}
+    assert max(abs(r["phi"]) for r in rows) > 10
+    assert all(r["err"] < 1e-2 * FZ for r in rows)
+    assert all(r["err"] <= r["est"] for r in rows), [(r["err"], r["est"]) for r in rows if r["err"] > r["est"]]

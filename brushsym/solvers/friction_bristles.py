@@ -1,4 +1,4 @@
-r"""Steady forces with limited friction by following bristles through the patch (isotropic stiffness).
+r"""Steady forces with limited friction by following bristles through the patch.
 
 An independent check of :func:`brushsym.friction.steady_state` that shares no code with it:
 its own paths, its own time integration and its own quadrature.  Every bristle moves with
@@ -17,7 +17,11 @@ deflection is advanced by the adhesion law (1) with :math:`\bar{\boldsymbol v}_s
 (:math:`\mathbf R(\alpha)` the rotation by :math:`\alpha`, the exact flow of the coupling
 :math:`\chi_\psi\mathbf A_\varphi\boldsymbol u_t`; :math:`\boldsymbol x_{j+1/2}` the position at
 mid-step), then projected onto the friction disc (4a): Moreau's catching-up scheme, first order
-in general.  For constant slips every bristle entering a path repeats the history of the one
+in general.  With a general symmetric stiffness :math:`\mathbf K_t` (8) the friction set is the
+ellipse :math:`\|\mathbf K_t\boldsymbol u\| \le \mu q_z` and the projection is the implicit
+step of the sliding law (5), :math:`\boldsymbol u = \boldsymbol v - h\lambda\mathbf K_t\boldsymbol u/(\mu q_z)`,
+i.e. :math:`\boldsymbol u = (\mathbf I + c\mathbf K_t)^{-1}\boldsymbol v` with the :math:`c \ge 0` that
+puts it on the bound (found by bisection in the eigenbasis of :math:`\mathbf K_t`).  For constant slips every bristle entering a path repeats the history of the one
 before, so once the patch has been crossed the bristles present on a path carry exactly these
 values: the steady state.  Forces and moment are sums over the bristles of :math:`k\boldsymbol u_t`
 times their area, :math:`d\xi\,d\eta` (classic) or :math:`|\varphi_\gamma|\,r\,dr\,d\varsigma`
@@ -48,6 +52,30 @@ def _shape(pressure, patch, a, b):
     require(pressure == "parabolic" or (pressure == "paraboloid" and patch == "ellipse"),
             "pressure 'parabolic' (rectangle or ellipse) or 'paraboloid' (ellipse)", None, f"pressure = {pressure!r}")
     return parabolic if pressure == "parabolic" else paraboloid
+
+
+def _project(vx, vy, bound, kev, Q):
+    """u = (I + c K)^-1 v with c >= 0 the smallest that gives |K u| <= bound (K = Q diag(kev) Q^T)."""
+    w1 = Q[0, 0] * vx + Q[1, 0] * vy  # Q^T v
+    w2 = Q[0, 1] * vx + Q[1, 1] * vy
+    k1, k2 = kev
+
+    def tq(c):  # |K u(c)|
+        return np.hypot(k1 * w1 / (1 + c * k1), k2 * w2 / (1 + c * k2))
+
+    over = tq(0.0) > bound
+    lo = np.zeros_like(vx)
+    hi = np.where(over, np.hypot(w1, w2) / np.where(bound > 0, bound, 1e-300), 0.0)
+    for _ in range(64):
+        mid = 0.5 * (lo + hi)
+        big = tq(mid) > bound
+        lo = np.where(big, mid, lo)
+        hi = np.where(big, hi, mid)
+    c = np.where(over, hi, 0.0)
+    u1, u2 = w1 / (1 + c * k1), w2 / (1 + c * k2)
+    zero = over & (bound <= 0)
+    u1, u2 = np.where(zero, 0.0, u1), np.where(zero, 0.0, u2)
+    return Q[0, 0] * u1 + Q[0, 1] * u2, Q[1, 0] * u1 + Q[1, 1] * u2
 
 
 def _paths(theory, patch, a, b, phi_gamma, paths):
@@ -102,11 +130,19 @@ def _paths(theory, patch, a, b, phi_gamma, paths):
 def bristle_steady_forces(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, Fz, a, b,
                           pressure, steps=400, paths=200):
     """Steady ``(Fx, Fy, Mz)`` (N, N, N m), arrays of the broadcast shape of the slips, by the
-    bristle simulation above.  ``k`` isotropic (N/m^3); ``phi_gamma = chi_gamma phi`` equal at
+    bristle simulation above.  ``k`` a scalar (isotropic) or a symmetric positive definite 2x2
+    K_t (N/m^3); ``phi_gamma = chi_gamma phi`` equal at
     every point in the exact theory; ``steps`` steps along each path, ``paths`` lines y = const
     (classic) or circle radii (exact)."""
     require(theory in ("classic", "exact"), "theory is 'classic' or 'exact'", None, f"theory = {theory!r}")
-    require(mu > 0 and k > 0 and Fz > 0, "mu, k, Fz > 0", "4")
+    Kt = np.asarray(k, float)
+    if Kt.ndim == 0:
+        Kt = np.array([[float(Kt), 0.0], [0.0, float(Kt)]])
+    require(Kt.shape == (2, 2) and np.allclose(Kt, Kt.T, rtol=1e-12, atol=0), "K_t a scalar or a symmetric 2x2 matrix",
+            "8")
+    kev, Q = np.linalg.eigh(Kt)
+    require(mu > 0 and kev.min() > 0 and Fz > 0, "mu, Fz > 0 and K_t positive definite", "4")
+    iso = Kt[0, 1] == 0.0 and Kt[0, 0] == Kt[1, 1]
     sx, sy, ph, cg = (np.asarray(v, float) for v in np.broadcast_arrays(sigma_x, sigma_y, phi, chi_gamma))
     shape = sx.shape
     sx, sy, ph, cg = (v.reshape(-1) for v in (sx, sy, ph, cg))
@@ -127,7 +163,7 @@ def bristle_steady_forces(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *
     W = across[:, None] * h[:, None] * wt           # area of each bristle
     qz = q(X, Y)
     qz = qz * (Fz / np.sum(W * qz))
-    bound = mu * qz / k                             # radius of the friction disc of |u|
+    bound = mu * qz / Kt[0, 0] if iso else mu * qz  # |u| <= bound (isotropic), |K u| <= bound
     P = sx[:, None]
     ux = np.zeros((sx.size, length.size))
     uy = np.zeros_like(ux)
@@ -139,12 +175,17 @@ def bristle_steady_forces(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *
     for n in range(1, steps + 1):
         vx = c * ux - s_ * uy + h * (P - ph[:, None] * Ym[:, n - 1])
         vy = s_ * ux + c * uy + h * (sy[:, None] + ph[:, None] * Xm[:, n - 1])
-        nrm = np.hypot(vx, vy)
         bd = bound[:, n]
-        f = np.where(nrm > bd, bd / np.where(nrm > 0, nrm, 1.0), 1.0)
-        ux, uy = vx * f, vy * f
-        w = k * W[:, n]
-        Fx += ux @ w
-        Fy += uy @ w
-        Mz += (X[:, n] * uy - Y[:, n] * ux) @ w
+        if iso:
+            nrm = np.hypot(vx, vy)
+            f = np.where(nrm > bd, bd / np.where(nrm > 0, nrm, 1.0), 1.0)
+            ux, uy = vx * f, vy * f
+        else:
+            ux, uy = _project(vx, vy, np.broadcast_to(bd, vx.shape), kev, Q)
+        w = W[:, n]
+        qx = Kt[0, 0] * ux + Kt[0, 1] * uy
+        qy = Kt[1, 0] * ux + Kt[1, 1] * uy
+        Fx += qx @ w
+        Fy += qy @ w
+        Mz += (X[:, n] * qy - Y[:, n] * qx) @ w
     return Fx.reshape(shape), Fy.reshape(shape), Mz.reshape(shape)
