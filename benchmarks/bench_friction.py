@@ -1,8 +1,9 @@
 """Speed of the steady state with limited friction (brushsym.friction).
 
 Prints, for each theory and patch, the time per operating point at the default settings (a Gough
-family of 4 x 61 points, parameters of Figs. 1-2) with the error of that run against a refined
-solution (n = 1280, m = 192), the time to regenerate Figs. 1-2 (computation and drawing), and the
+family of 4 x 61 points, parameters of Figs. 1-2), without and with the error estimate (two more
+runs at half the steps and half the characteristics), the error of that run against a refined
+solution (n = 1280, m = 192) and the largest error estimate, the time to regenerate Figs. 1-2 (computation and drawing), and the
 ratio to a baseline measured in the same process: one numpy matrix product 200 x 200.
 Targets: <= 1 ms/point classic, <= 5 ms/point exact, both figures <= 10 s.
 """
@@ -36,16 +37,20 @@ def main():
     sx = np.linspace(*pf.SIGMA_X_RANGE, 61)
     SX, SY = np.meshgrid(sx, pf.SIGMA_Y_FAMILY)
     npts = SX.size
-    print(f"{'theory':8s} {'patch':10s} {'ms/point':>9s} {'target':>7s} {'max err F/Fz':>13s} {'ratio':>8s}")
+    print(f"{'theory':8s} {'patch':10s} {'ms/point':>9s} {'+estimate':>9s} {'target':>7s} {'max err F/Fz':>13s} "
+          f"{'max est/Fz':>11s} {'ratio':>8s}")
     for th, patch in (("classic", "rectangle"), ("classic", "ellipse"), ("exact", "rectangle"), ("exact", "ellipse")):
         kw = dict(mu=p["mu"], k=p["k"], Fz=p["Fz"], a=p["a"], b=p["b"], pressure=pf.PRESSURE_OF_PATCH[patch])
         args = (th, patch, SX, SY, p["phi"], p["chi_gamma"])
-        t = best(lambda: fr.steady_state(*args, **kw))
+        t = best(lambda: fr.steady_state(*args, estimate=False, **kw))
+        te = best(lambda: fr.steady_state(*args, **kw))
         r = fr.steady_state(*args, **kw)
-        R = fr.steady_state(*args, n=1280, m=192, **kw)
+        R = fr.steady_state(*args, n=1280, m=192, estimate=False, **kw)
         err = max(np.max(np.abs(r.Fx - R.Fx)), np.max(np.abs(r.Fy - R.Fy))) / p["Fz"]
+        est = float(np.max(r.err_F)) / p["Fz"]
         target = 1.0 if th == "classic" else 5.0
-        print(f"{th:8s} {patch:10s} {1e3 * t / npts:9.3f} {target:7.1f} {err:13.2e} {t / npts / base:8.1f}")
+        print(f"{th:8s} {patch:10s} {1e3 * t / npts:9.3f} {1e3 * te / npts:9.3f} {target:7.1f} {err:13.2e} "
+              f"{est:11.2e} {t / npts / base:8.1f}")
     with tempfile.TemporaryDirectory() as d:
         t0 = time.perf_counter()
         pf.figure_friction_gough_rectangle(os.path.join(d, "f1.png"))

@@ -55,15 +55,24 @@ the direction relaxes at the rate :math:`k\|\boldsymbol f\|/(\mu q_z)`), and
 so sliding onset and re-adhesion need no separate detection.
 
 Forces and moment are quadratures in characteristic coordinates.  The flow
-(2a) is area preserving (:math:`\nabla_t\cdot\bar{\boldsymbol v}_t = 0`); in
-polar coordinates :math:`(r, \alpha)` about the cambering centre the bristle
-turns at the rate :math:`|\varphi_\gamma|`, so
-:math:`dA = r\,dr\,d\alpha = |\varphi_\gamma|\,r\,dr\,d\varsigma`: Simpson's rule
-in :math:`\varsigma`, Gauss-Legendre in :math:`r` on panels between the radii
-where the arcs change edges (a smooth-step change of variable on each panel
-removes the square-root ends).  In the classic theory :math:`dA = d\xi\,d\eta`
-with :math:`\xi` the distance from the leading edge (37); on the ellipse
-:math:`\eta = b\sin t`.
+(2a) is area preserving (:math:`\nabla_t\cdot\bar{\boldsymbol v}_t = 0`).  In the exact
+theory each circle about the cambering centre is labelled by its foot :math:`\eta` (where it
+crosses :math:`x = 0`) and the bristle by its travel :math:`\varsigma` from the foot; then
+:math:`dA = (1 - |\varphi_\gamma|\eta)\,d\eta\,d\varsigma` and the positions are regular
+functions of :math:`\varphi_\gamma` whose member at :math:`\varphi_\gamma = 0` is the straight
+lines (see the docs page *Limited friction in steady state*): Simpson's rule in :math:`\varsigma`, Gauss-Legendre in
+:math:`\eta` on panels between the feet where the arcs change edges (a smooth-step change of
+variable on each panel removes the square-root ends).  In the classic theory :math:`dA = d\xi\,d\eta`
+with :math:`\xi` the distance from the leading edge (37); on the ellipse :math:`\eta = b\sin t`.
+
+.. rubric:: Self-checks and error estimate
+
+Every result passes :func:`check_result` (the grid's area against the patch's and the
+quadrature's load against :math:`F_z`, both to 0.1 %; the friction bound at every node; the
+force bound :math:`\|\boldsymbol F\| \le \mu\sum w q_z`; finiteness) or
+:class:`~brushsym.errors.InputError` names the failed check.  ``err_F``, ``err_Mz`` estimate the
+discretisation error: the sum of the differences to a run at half the steps and to one at half
+the characteristics.
 
 Everything is vectorised over the operating points and the characteristics:
 a whole Gough family is one call of :func:`steady_forces`.
@@ -93,6 +102,16 @@ __all__ = [
     "steady_forces",
     "DEFAULT_STEPS",
     "DEFAULT_LINES",
+    "MAX_STEPS",
+    "MAX_LINES",
+    "MAX_NODES",
+    "SIZE_RANGE",
+    "AREA_TOL",
+    "LOAD_TOL",
+    "BOUND_TOL",
+    "check_grid",
+    "check_result",
+    "patch_area",
 ]
 
 #: default number of steps along each characteristic
@@ -555,8 +574,10 @@ def line(patch, a, b, eta, n=DEFAULT_STEPS):
 def characteristics(theory, patch, a, b, phi_gamma=0.0, n=DEFAULT_STEPS, m=None):
     """The characteristic grid of ``theory`` ("classic" or "exact") on ``patch``.
 
-    In the classic theory and in the exact one with :math:`\\varphi_\\gamma = 0`
-    the characteristics are the lines y = const; otherwise the circles (26a).
+    In the classic theory the characteristics are the lines y = const (Gauss-Legendre across the
+    patch); in the exact theory the circles (26a) parametrised by foot and travel, whose
+    member at :math:`\\varphi_\\gamma = 0` is again the straight lines.  The grid passes
+    :func:`check_grid` or :class:`~brushsym.errors.InputError` is raised.
     """
     _choice("theory", theory, ("classic", "exact"), "theory is 'classic' (Sect. 4) or 'exact' (Sect. 3)")
     _choice("patch", patch, _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
@@ -646,7 +667,8 @@ class SteadyResult:
     #: the line integral of q_z along a single-line grid (:func:`line`), else ``None``
     line_load: Optional[float] = None
     #: error estimate (N and N m, the broadcast shape of the slips; ``None`` if not computed): the
-    #: differences |F - F'| + |F - F''| to a run at half the steps and to one at half the characteristics
+    #: sum of the differences of the force vector (and of the moment) to a run at half the steps and
+    #: to one at half the characteristics
     #: (``half`` = those numbers)
     err_F: Optional[np.ndarray] = None
     err_Mz: Optional[np.ndarray] = None

@@ -510,8 +510,8 @@ _ACC_CASES = [(th, patch, pr) for th in ("classic", "exact")
 
 
 def _phi_gamma_limit(patch, a, b):
-    """Largest |phi_gamma| of the exact theory: b |phi_gamma| < 1 (54a/54b) and, on the ellipse,
-    a^2 <= b (b + 1/|phi_gamma|) (Sect. 3.3)."""
+    """Largest abs(phi_gamma) of the exact theory, from the conditions (54a/54b) and the ellipse's of
+    Sect. 3.3."""
     lim = 1.0 / b
     if patch == "ellipse" and a > b:
         lim = min(lim, b / (a * a - b * b))
@@ -519,13 +519,13 @@ def _phi_gamma_limit(patch, a, b):
 
 
 def accuracy_study(seed=2022, per_case=12, ref=ACCURACY_REFERENCE):
-    """The defaults against a reference over the documented domain: |phi| <= 20 1/m, chi_gamma in
+    """The defaults against a reference over the documented domain: abs(phi) <= 20 1/m, chi_gamma in
     [0, 1] (exact theory; phi_gamma within the geometric limits), slips of magnitude 1e-3 to 1 in
     every direction, both theories, both patches, every built-in pressure (parameters of Figs. 1-2
     otherwise).  Seeded random points; in the exact theory three values of phi_gamma per case (0,
     one in the middle of its range, one near its limit) with ``per_case / 3`` points each.
-    Returns a list of dicts (case, phi, chi_gamma, sigma, error |F - F_ref| (N), estimate err_F (N),
-    moment error and estimate (N m))."""
+    Returns a list of dicts (case, phi, chi_gamma, sigma, error (N), estimate err_F (N),
+    moment error and estimate (N m)); the error is the length of the difference of the force vectors."""
     p = PAPER
     a, b = p["a"], p["b"]
     rng = np.random.default_rng(seed)
