@@ -117,10 +117,11 @@ __all__ = [
 #: default number of steps along each characteristic
 DEFAULT_STEPS = 128
 #: default number of characteristics (Gauss nodes across the patch, all panels together) per
-#: theory and patch: the exact theory on the rectangle has three panels in the radius and a kink of
-#: the line force inside them (sliding onset), so it needs more
-DEFAULT_LINES = {("classic", "rectangle"): 16, ("classic", "ellipse"): 16,
-                 ("exact", "rectangle"): 64, ("exact", "ellipse"): 16}
+#: theory and patch: the exact theory on the rectangle has three panels and a kink of the line force
+#: inside them (sliding onset), so it needs more; on the ellipse 16 lines left errors up to 0.7 % of
+#: Fz at spins of 15-20 1/m, 48 keep them near 0.03 % (the accuracy study of the docs)
+DEFAULT_LINES = {("classic", "rectangle"): 16, ("classic", "ellipse"): 48,
+                 ("exact", "rectangle"): 64, ("exact", "ellipse"): 48}
 
 _PATCH_EQ = {"rectangle": "55", "ellipse": "65"}
 

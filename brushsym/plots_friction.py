@@ -238,10 +238,11 @@ def _line_check(eta=0.02, NB=2000, cases=((0.05, 0.03, 3.33), (0.0, 0.0, 3.33), 
     return worst, out
 
 
-def _arc_check(patch, cases=((0.05, 0.03, 3.33), (0.0, 0.0, -3.33)), n=512, every=4):
-    """Exact theory: the solver on the longer characteristics against the adaptive integration of
-    the continuous law (:mod:`brushsym.solvers.friction_ivp`); returns the worst relative difference
-    and one profile for plotting."""
+def _arc_check(patch, cases=((0.05, 0.03, 3.33), (0.0, 0.0, -3.33)), n=512, every=4, m=None):
+    """Exact theory: the solver on the longer characteristics (of a grid of ``m`` lines, default
+    :data:`brushsym.friction.DEFAULT_LINES`) against the adaptive integration of the continuous law
+    (:mod:`brushsym.solvers.friction_ivp`); returns the worst relative difference and one profile
+    for plotting."""
     import warnings
 
     from .solvers.friction_ivp import characteristic_ivp
@@ -251,7 +252,7 @@ def _arc_check(patch, cases=((0.05, 0.03, 3.33), (0.0, 0.0, -3.33)), n=512, ever
     pr = fr.make_pressure(PRESSURE_OF_PATCH[patch], patch, a, b, p["Fz"])
     worst, prof = 0.0, None
     for sx, sy, ph in cases:
-        r = _steady("exact", patch, sx, sy, ph, cg, mu=mu, k=k, Fz=p["Fz"], a=a, b=b, pressure=pr, n=n)
+        r = _steady("exact", patch, sx, sy, ph, cg, mu=mu, k=k, Fz=p["Fz"], a=a, b=b, pressure=pr, n=n, m=m)
         g = r.grid
         lengths = g.h * n
         scale = np.max(np.hypot(r.ux, r.uy))
@@ -410,8 +411,10 @@ def figure_friction_validation(path):
                  f"for phi from {phis[3]:.3g} to {phis[8]:.3g} 1/m: "
                  + ", ".join(f"{pt} {slopes[pt]:.2f}" for pt in slopes))
     # (g) exact theory with friction: one characteristic against adaptive integration of the law
-    wr, prof = _arc_check("rectangle", cases=((0.05, 0.03, 3.33),), every=10)
-    we, _ = _arc_check("ellipse", cases=((0.0, 0.0, -3.33),), every=8)
+    # the characteristics of 64 (rectangle) and 16 (ellipse) lines: on the ellipse at 48 lines one arc
+    # of pure spin that slides from its entry defeats the adaptive integrator (it returns zeros)
+    wr, prof = _arc_check("rectangle", cases=((0.05, 0.03, 3.33),), every=10, m=64)
+    we, _ = _arc_check("ellipse", cases=((0.0, 0.0, -3.33),), every=8, m=16)
     sx, sy, ph, s, ux, uy, vx, vy, sl = prof
     L = s[-1]
     axs[6].plot(s / L, 1e3 * ux, "-", color=_COLOURS[0], label=r"$u_x$ solver")

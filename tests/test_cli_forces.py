@@ -155,7 +155,7 @@ def test_forces_prints_the_error_estimate(capsys):
                         pressure="paraboloid")
     assert d["err_F"] == pytest.approx(float(r.err_F), rel=1e-12) and d["err_F"] > 0
     assert d["err_Mz"] == pytest.approx(float(r.err_Mz), rel=1e-12)
-    assert d["err_half_resolution"] == {"steps": 64, "lines": 8}
+    assert d["err_half_resolution"] == {"steps": 64, "lines": fr.DEFAULT_LINES[("exact", "ellipse")] // 2}
     rc, out, _ = run(capsys, "forces", "--sigma-y", "0.05")
     assert rc == 0 and "error estimate: " in out and " N in (Fx, Fy)" in out
     rc, out, _ = run(capsys, "forces", "--sigma-y", "0.05", "--steps", "2", "--json")

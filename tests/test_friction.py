@@ -95,7 +95,7 @@ def test_sliding_direction_against_bristle_simulation():
 def test_exact_theory_against_adaptive_integration_of_the_law(patch, case):
     from brushsym.plots_friction import _arc_check
 
-    worst, prof = _arc_check(patch, cases=(case,), n=256, every=20)
+    worst, prof = _arc_check(patch, cases=(case,), n=256, every=20, m=64 if patch == "rectangle" else 16)
     assert worst < 1e-3
     assert prof[-1].any() and not prof[-1].all()  # the compared arc has adhesion and sliding
 

@@ -102,9 +102,13 @@ def characteristic_ivp(x0, y0, length, *, sigma_x, sigma_y, phi, phi_gamma, chi_
     qref = max(q(x + t * vx, y + t * vy) for t in tt)
     sliding = bool(q(x, y) <= 1e-9 * qref and np.hypot(fx, fy) > mu / k * dq0)
     ux = uy = 0.0
-    if sliding:  # the law is singular where q_z = 0: step into the patch along the path
+    if q(x, y) <= 1e-9 * qref:
+        # the law is singular where q_z = 0, and the switch k |u| = mu q_z is degenerate there (both
+        # sides 0): step into the patch along the path, in adhesion with u = f s
         s = 1e-9 * length
         x, y = x + s * vx, y + s * vy
+        if not sliding:
+            ux, uy = fx * s, fy * s
     guard = 0
     while s < s_end and guard < 50:
         guard += 1
@@ -112,7 +116,7 @@ def characteristic_ivp(x0, y0, length, *, sigma_x, sigma_y, phi, phi_gamma, chi_
         if sliding:
             sol = solve_ivp(rhs_sl, (s, s_end), [x, y, th], method="Radau", rtol=rtol, atol=atol,
                             events=ev_release, dense_output=True)
-            if np.any(sel):
+            if np.any(sel) and sol.t.size > 1:  # no dense output if an event ended it at once
                 X = sol.sol(s_eval[sel])
                 for i, j in enumerate(np.nonzero(sel)[0]):
                     if s_eval[j] <= sol.t[-1]:
@@ -125,7 +129,7 @@ def characteristic_ivp(x0, y0, length, *, sigma_x, sigma_y, phi, phi_gamma, chi_
         else:
             sol = solve_ivp(rhs_adh, (s, s_end), [x, y, ux, uy], method="DOP853", rtol=rtol, atol=atol,
                             events=ev_bound, dense_output=True)
-            if np.any(sel):
+            if np.any(sel) and sol.t.size > 1:  # no dense output if an event ended it at once
                 X = sol.sol(s_eval[sel])
                 for i, j in enumerate(np.nonzero(sel)[0]):
                     if s_eval[j] <= sol.t[-1]:
