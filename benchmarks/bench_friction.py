@@ -45,8 +45,13 @@ def main():
         t = best(lambda: fr.steady_state(*args, estimate=False, **kw))
         te = best(lambda: fr.steady_state(*args, **kw))
         r = fr.steady_state(*args, **kw)
-        R = fr.steady_state(*args, n=1280, m=192, estimate=False, **kw)
-        err = max(np.max(np.abs(r.Fx - R.Fx)), np.max(np.abs(r.Fy - R.Fy))) / p["Fz"]
+        # the refined solution in chunks of 20 points (a call holds at most fr.MAX_NODES nodes)
+        Rx, Ry = np.empty(SX.size), np.empty(SX.size)
+        for i in range(0, SX.size, 20):
+            R = fr.steady_state(th, patch, SX.reshape(-1)[i:i + 20], SY.reshape(-1)[i:i + 20], p["phi"],
+                                p["chi_gamma"], n=1280, m=192, estimate=False, **kw)
+            Rx[i:i + 20], Ry[i:i + 20] = R.Fx, R.Fy
+        err = max(np.max(np.abs(r.Fx.reshape(-1) - Rx)), np.max(np.abs(r.Fy.reshape(-1) - Ry))) / p["Fz"]
         est = float(np.max(r.err_F)) / p["Fz"]
         target = 1.0 if th == "classic" else 5.0
         print(f"{th:8s} {patch:10s} {1e3 * t / npts:9.3f} {1e3 * te / npts:9.3f} {target:7.1f} {err:13.2e} "
