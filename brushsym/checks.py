@@ -11,7 +11,12 @@ Each check states how it shows what it shows (:class:`Method`):
     It is evidence, not a proof, and is never reported as one;
 ``counterexample``
     a point at which a stated identity or inequality fails, evaluated exactly
-    (rational point) and at high precision.
+    (rational point) and at high precision, after the point has been shown,
+    exactly, to satisfy the premises of the statement it refutes (a point
+    outside the hypotheses refutes nothing: the check fails).
+
+A case analysis is shown complete by :class:`CasesCover` (exact symbolic): the
+hypothesis implies the union of the cases' conditions.
 
 Inequalities that follow from hypotheses are shown by a *certificate*
 (:class:`Certificate`, exact symbolic): the gap of the conclusion equals a
@@ -430,29 +435,92 @@ def _free(e):
     return {z for z in sp.sympify(e).free_symbols}
 
 
+_ASSUMPTIONS = ("positive", "negative", "nonnegative", "nonpositive", "nonzero", "zero", "integer", "real")
+
+
+def _exact_point(point):
+    """The point with exact coordinates: floats at their exact binary value (nsimplify
+    would guess surds), everything else as a SymPy number (never a string)."""
+    out = {}
+    for k, v in point.items():
+        if isinstance(v, str):
+            raise TypeError(f"the coordinate of {k} is a string; give a number or a SymPy expression")
+        out[k] = sp.Rational(v) if isinstance(v, float) else sp.sympify(v)
+    return out
+
+
+def decide_premises(premises, point):
+    """Decide, exactly, that ``point`` satisfies ``premises`` and the assumptions of the
+    symbols it fixes (a ``positive`` symbol must get a positive value, ...).
+
+    ``premises`` is a list of SymPy relations or Booleans (``x > 0``, ``And(...)``,
+    ``Or(...)``), or ``(label, relation)`` pairs.  Returns ``(True, text)`` or
+    ``(False, what failed)``: a premise that SymPy cannot decide at the point (free
+    symbols left, an undecided sign) fails like a false one."""
+    shown = []
+    for sym, val in point.items():
+        if not isinstance(sym, sp.Symbol):
+            continue
+        for asm in _ASSUMPTIONS:
+            if getattr(sym, f"is_{asm}") is True and getattr(val, f"is_{asm}") is not True:
+                return False, f"{sym} = {sp.sstr(val)} violates the assumption that {sym} is {asm}"
+    for i, prem in enumerate(premises):
+        label, rel = prem if isinstance(prem, tuple) else (None, prem)
+        name = label or sp.sstr(rel)
+        if isinstance(rel, bool):
+            rel = sp.true if rel else sp.false
+        if not isinstance(rel, (sp.logic.boolalg.Boolean, sp.core.relational.Relational)):
+            raise TypeError(f"premise {i} ({name}) is not a relation or a Boolean")
+        val = rel.subs(point).doit() if rel.free_symbols else rel
+        if isinstance(val, sp.core.relational.Relational) and not val.free_symbols:
+            # decide the sign of lhs - rhs exactly (error-controlled evaluation)
+            diff = sp.simplify(val.lhs - val.rhs)
+            if diff.is_comparable:
+                val = val.func(diff, 0)
+        if val is not sp.true:
+            what = "false" if val is sp.false else f"undecided ({sp.sstr(val)[:200]})"
+            return False, f"premise {name} is {what} at the point"
+        shown.append(name)
+    return True, "premises hold exactly" + (": " + "; ".join(shown) if shown else " (none beyond the "
+                                            "symbols' assumptions)")
+
+
 class Counterexample(Check):
-    """Refutes the statement ``residual == 0`` (or ``residual <= 0`` with
-    ``inequality=True``, or the strict ``residual < 0`` with
+    """Refutes the statement "``premises`` imply ``residual == 0``" (or ``residual <= 0``
+    with ``inequality=True``, or the strict ``residual < 0`` with
     ``inequality="strict"``, refuted by ``residual >= 0``) by exhibiting a point.
 
-    The point is given with exact (rational) coordinates; the residual is
-    evaluated exactly when SymPy can, and at ``dps`` digits in every case.
-    The check *passes* when the counterexample is confirmed (the statement is
-    false at the point)."""
+    The point is given with exact (rational) coordinates.  First the point is shown,
+    exactly, to satisfy the premises of the statement it refutes
+    (:func:`decide_premises`: every premise decided ``True`` at the point, and the
+    value of every symbol compatible with its assumptions); a point outside the
+    statement's hypotheses refutes nothing and the check FAILS.  ``premises`` is
+    required: an empty list says that the statement is claimed for every value of
+    its symbols (within their assumptions).  Then the residual is evaluated exactly
+    when SymPy can, and at ``dps`` digits in every case.  The check *passes* when the
+    counterexample is confirmed (the premises hold and the statement is false at the
+    point)."""
 
     method = Method.COUNTEREXAMPLE
 
-    def __init__(self, name, residual, point: dict, inequality=False, dps=40, tol=None, note=""):
+    def __init__(self, name, residual, point: dict, premises, inequality=False, dps=40, tol=None,
+                 note=""):
         super().__init__(name, note)
+        if premises is None or isinstance(premises, (str, sp.Basic, bool)):
+            raise TypeError("premises must be a list of relations (an empty list: no premises)")
         self.residual, self.point, self.inequality, self.dps = residual, point, inequality, dps
+        self.premises = premises
         self.tol = tol if tol is not None else mpmath.mpf(10) ** (-(dps - 12))
 
     def _run(self):
-        res = _resolve(self.residual)
-        # floats are taken at their exact binary value (nsimplify would guess surds)
-        point = {k: sp.Rational(v) if isinstance(v, float) else sp.sympify(v)
-                 for k, v in self.point.items()}
+        point = _exact_point(self.point)
         pt = ", ".join(f"{k} = {v}" for k, v in point.items())
+        premises = list(_resolve(self.premises))
+        held, why = decide_premises(premises, point)
+        if not held:
+            return (False, "FAILED", f"at {pt}: not a counterexample, the point is outside the statement's "
+                    f"hypotheses: {why}", {})
+        res = _resolve(self.residual)
         best, best_exact, exact_all = None, None, True
         for e in _entries(res):
             ex = sp.simplify(sp.sympify(e).subs(point).doit())
@@ -485,10 +553,94 @@ class Counterexample(Check):
             else:
                 how = "exactly"
             rel = ">= 0" if self.inequality == "strict" else "> 0" if self.inequality else "!= 0"
-            return True, "refuted", (f"at {pt}: residual = {sp.sstr(best_exact)} "
+            return True, "refuted", (f"at {pt}: {why}; residual = {sp.sstr(best_exact)} "
                                      f"= {mpmath.nstr(best, 6)} {rel} (decided {how})"), {
-                "value": float(best), "exact": exact_all}
+                "value": float(best), "exact": exact_all, "premises": len(premises)}
         return False, "FAILED", f"no counterexample at {pt}: the statement holds there", {}
+
+
+def _canonical_atom(rel):
+    """A real relation as a literal over canonical atoms: ``('ge', c)`` for ``c >= 0``,
+    ``('le', c)`` for ``c <= 0``, negated for the strict relations; ``c`` is the expanded
+    difference, of a fixed sign convention, so that ``x < 0`` and ``x >= 0`` share an atom."""
+    if isinstance(rel, (sp.Ge, sp.Gt)):
+        g = rel.lhs - rel.rhs
+    elif isinstance(rel, (sp.Le, sp.Lt)):
+        g = rel.rhs - rel.lhs
+    else:
+        return None
+    g = sp.expand(g)
+    c = g if sp.default_sort_key(g) <= sp.default_sort_key(sp.expand(-g)) else sp.expand(-g)
+    flipped = c != g  # the relation is about -c
+    strict = isinstance(rel, (sp.Gt, sp.Lt))
+    if not strict:
+        return ("le" if flipped else "ge", c, False)
+    # g > 0: c > 0 is not (c <= 0); -c > 0 is not (c >= 0)
+    return ("ge" if flipped else "le", c, True)
+
+
+class CasesCover(Check):
+    """A case analysis is complete: the hypothesis implies the union of the cases'
+    conditions (exact symbolic).
+
+    ``hypothesis`` and every case condition are SymPy Booleans built from real
+    relations (``And``, ``Or``, ``Not``, ``<``, ``<=``, ``>``, ``>=``, ``Eq``).  Each
+    relation is abstracted to a propositional atom about a canonical difference ``c``
+    (``c >= 0`` or ``c <= 0``; a strict relation is the negation of the opposite
+    non-strict one), the axiom ``c >= 0 or c <= 0`` is added for every ``c``, and
+    ``hypothesis and not (case_1 or ... or case_n)`` is shown unsatisfiable by
+    SymPy's SAT solver.  The abstraction only forgets facts, so an unsatisfiable
+    abstraction proves the implication over the reals; a satisfiable one fails the
+    check and names an uncovered assignment (which may also be a gap of the
+    abstraction: the check never passes on a guess)."""
+
+    method = Method.EXACT
+
+    def __init__(self, name, hypothesis, cases, note=""):
+        super().__init__(name, note)
+        self.hypothesis, self.cases = hypothesis, cases
+
+    def _run(self):
+        hyp = _resolve(self.hypothesis)
+        cases = [(lab, _resolve(c)) for lab, c in _resolve(self.cases)]
+        if not cases:
+            return False, "FAILED", "no cases", {}
+        atoms, axioms = {}, []
+
+        def lit(rel):
+            if isinstance(rel, sp.Eq):
+                return sp.And(lit(sp.Ge(rel.lhs, rel.rhs, evaluate=False)),
+                              lit(sp.Le(rel.lhs, rel.rhs, evaluate=False)))
+            if isinstance(rel, sp.Ne):
+                return sp.Not(lit(sp.Eq(rel.lhs, rel.rhs, evaluate=False)))
+            kind, c, neg = _canonical_atom(rel)
+            if c not in atoms:
+                atoms[c] = (sp.Dummy(f"ge{len(atoms)}"), sp.Dummy(f"le{len(atoms)}"))
+                axioms.append(sp.Or(*atoms[c]))
+            a = atoms[c][0 if kind == "ge" else 1]
+            return sp.Not(a) if neg else a
+
+        def abstract(b):
+            if b in (sp.true, sp.false) or isinstance(b, bool):
+                return sp.true if b in (True, sp.true) else sp.false
+            if isinstance(b, sp.core.relational.Relational):
+                return lit(b)
+            if isinstance(b, (sp.And, sp.Or, sp.Not, sp.Implies)):
+                return b.func(*[abstract(x) for x in b.args])
+            raise TypeError(f"not a Boolean of relations: {sp.sstr(b)[:200]}")
+
+        h = abstract(hyp)
+        cs = [abstract(c) for _, c in cases]
+        model = sp.satisfiable(sp.And(*axioms, h, sp.Not(sp.Or(*cs))))
+        if model is False:
+            return True, "proved", (f"the {len(cases)} cases ({', '.join(lab for lab, _ in cases)}) cover the "
+                                    f"hypothesis {sp.sstr(hyp)[:200]}: its conjunction with the negation of "
+                                    f"their union is unsatisfiable (SAT over {len(atoms)} sign atoms)"), {}
+        inv = {}
+        for c, (ge, le) in atoms.items():
+            inv[ge], inv[le] = f"{sp.sstr(c)} >= 0", f"{sp.sstr(c)} <= 0"
+        where = ", ".join(f"{inv[k]}: {v}" for k, v in model.items() if k in inv)
+        return False, "FAILED", f"the cases do not cover the hypothesis: uncovered at {where}", {}
 
 
 class NumericCompare(Check):

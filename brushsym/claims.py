@@ -40,6 +40,24 @@ class ClaimBody:
     notes: str = ""
     #: extra named expressions the documentation or kernels may show/use
     extra: dict = dataclasses.field(default_factory=dict)
+    #: ``tie(paper) -> list of checks``: the checks built from the paper's form, given
+    #: as the argument (never read from elsewhere).  The body runs ``tie(paper)``
+    #: first, so that what the claim proves is what it shows as the paper's form;
+    #: a test (tests/test_printed_forms.py) calls ``tie`` on mutated copies of
+    #: ``paper`` and requires a check to fail on every one.  A body with a
+    #: ``paper`` must have a ``tie``.
+    tie: Callable[[Any], list] | None = None
+    #: the checks ``tie(paper)`` returned (also the first entries of ``checks``)
+    tied: list = dataclasses.field(default_factory=list, repr=False)
+
+    def __post_init__(self):
+        if self.tie is not None:
+            if self.paper is None:
+                raise ValueError("a tie needs the paper's form")
+            self.tied = list(self.tie(self.paper))
+            if not self.tied:
+                raise ValueError("the tie built no check from the paper's form")
+            self.checks = self.tied + list(self.checks)
 
 
 @dataclasses.dataclass

@@ -49,7 +49,8 @@ with the other errata.  Under the extra hypotheses the lemmata are proved.
 import sympy as sp
 
 from brushsym import symbols as S
-from brushsym.checks import Certificate, Counterexample, ExactEqual, ExactLimit, ExactSign, ExactZero, Hypothesis
+from brushsym.checks import (CasesCover, Certificate, Counterexample, ExactEqual, ExactLimit, ExactSign,
+                             ExactZero, Hypothesis)
 from brushsym.claims import ClaimBody, claim
 
 # ξ > 0 and s > 0: Lemmata B.1-B.7 hold for (ξ, s) ∈ (0, ξ_T] × R_{>0}
@@ -83,6 +84,61 @@ def _gt(lhs, rhs):
 
 def _ge(lhs, rhs):
     return sp.GreaterThan(lhs, rhs, evaluate=False)
+
+
+# --------------------------------------------------------------------------
+# reading the printed implications: the proved cases are built from them
+# --------------------------------------------------------------------------
+def rel_gap(rel):
+    """A relation as ``(h, strict)``: ``h > 0`` (strict) or ``h >= 0`` says the same."""
+    if isinstance(rel, (sp.GreaterThan, sp.StrictGreaterThan)):
+        return rel.lhs - rel.rhs, isinstance(rel, sp.StrictGreaterThan)
+    if isinstance(rel, (sp.LessThan, sp.StrictLessThan)):
+        return rel.rhs - rel.lhs, isinstance(rel, sp.StrictLessThan)
+    raise ValueError(f"not an inequality: {sp.sstr(rel)}")
+
+
+def split_premise(premise, sigma=None):
+    """The premise of a printed implication as (sign relations of sigma_y, the other relations)."""
+    sigma = S.sigma_y if sigma is None else sigma
+    parts = list(premise.args) if isinstance(premise, sp.And) else [premise]
+    sign = [r for r in parts if r.free_symbols == {sigma}]
+    return sign, [r for r in parts if r not in sign]
+
+
+def sign_symbol(signs, candidates, sigma=None):
+    """The symbol of ``candidates`` (sigma_y with a sign assumption) whose assumption decides
+    every printed sign relation of sigma_y true; a printed case matches one or fails."""
+    sigma = S.sigma_y if sigma is None else sigma
+    if len(signs) != 1:
+        raise ValueError(f"a printed case needs one sign condition on {sigma}, got {signs}")
+    for c in candidates:
+        if signs[0].subs(sigma, c) is sp.true:
+            return c
+    raise ValueError(f"the sign condition {sp.sstr(signs[0])} matches none of {candidates}")
+
+
+def bound_of(gap, stress):
+    """'upper' when ``gap >= 0`` bounds ``stress`` from above (stress enters with -1), 'lower' (+1)."""
+    c = sp.expand(gap).coeff(stress)
+    if c == -1:
+        return "upper"
+    if c == 1:
+        return "lower"
+    raise ValueError(f"{sp.sstr(gap)} >= 0 is not a bound on {stress}")
+
+
+def with_forms(expr, qy=None, qz=None, ic=None):
+    """``expr`` with the abstract q_y^(a)(X, S), q_z(X), u_y0(X) replaced by the given
+    callables (applied to their printed arguments)."""
+    e = expr
+    if qy is not None:
+        e = e.replace(QY, qy)
+    if qz is not None:
+        e = e.replace(q, qz)
+    if ic is not None:
+        e = e.replace(u0, ic)
+    return e
 
 
 # --------------------------------------------------------------------------
@@ -140,8 +196,9 @@ def _ic_hyp(bound, X, qz_of=None, strict=False):
     return Hypothesis("IC (48)", mu * Q - sgn * k * u0(X), strict)
 
 
-def lemma_b1_checks(strict=True):
-    """The certificates of (77)-(80) for the four implications (76), both parts of the solution."""
+def lemma_b1_checks(strict=True, chain=True):
+    """The certificates of (77)-(80) for the four implications (76), both parts of the solution
+    (with ``chain=False`` only the steps: the chains come from the printed form, :func:`b1_tied`)."""
     T = _tangent_hyps(strict)
     checks, steps = [], []
     for lab, sg, bound, which in B1_CASES:
@@ -164,10 +221,11 @@ def lemma_b1_checks(strict=True):
             f"({lab}), xi in (0, s), ({eqs[0]}) step 2: {'' if f > 0 else '-'}mu q_z'(xi) xi {rel} "
             f"{'' if bound == 'upper' else '-'}mu q_z(xi), by T(xi, 0) and q_z(0) = 0",
             sgn * (bnd - mid), [T["T(xi, 0)"]], {"T(xi, 0)": mu}, strict=strict, given=BOUNDARY))
-        checks.append(Certificate(
-            f"({lab}), xi in (0, s): q_y {rel} {'' if bound == 'upper' else '-'}mu q_z (chain of ({eqs[0]}))",
-            _gap(qy, bound), [cond, T["T(xi, 0)"]], {cond.label: xi, "T(xi, 0)": mu}, strict=strict,
-            given=BOUNDARY))
+        if chain:
+            checks.append(Certificate(
+                f"({lab}), xi in (0, s): q_y {rel} {'' if bound == 'upper' else '-'}mu q_z (chain of ({eqs[0]}))",
+                _gap(qy, bound), [cond, T["T(xi, 0)"]], {cond.label: xi, "T(xi, 0)": mu}, strict=strict,
+                given=BOUNDARY))
         steps.append((f"({lab}), steady part xi < s ({eqs[0]})",
                       [_le(qy, mid) if bound == "upper" else _ge(qy, mid),
                        (_lt if strict else _le)(mid, bnd) if bound == "upper" else (_gt if strict else _ge)(mid, bnd)]))
@@ -181,10 +239,11 @@ def lemma_b1_checks(strict=True):
         checks.append(Certificate(
             f"({lab}), xi in [s, xi_T], ({eqs[1]}) step 2: by T(xi, xi - s)",
             sgn * (bnd - mid), [T["T(xi, xi - s)"]], {"T(xi, xi - s)": mu}, strict=strict))
-        checks.append(Certificate(
-            f"({lab}), xi in [s, xi_T]: q_y {rel} {'' if bound == 'upper' else '-'}mu q_z (chain of ({eqs[1]}))",
-            _gap(qy, bound), [cond, ic, T["T(xi, xi - s)"]],
-            {cond.label: s, ic.label: 1, "T(xi, xi - s)": mu}, strict=strict))
+        if chain:
+            checks.append(Certificate(
+                f"({lab}), xi in [s, xi_T]: q_y {rel} {'' if bound == 'upper' else '-'}mu q_z (chain of ({eqs[1]}))",
+                _gap(qy, bound), [cond, ic, T["T(xi, xi - s)"]],
+                {cond.label: s, ic.label: 1, "T(xi, xi - s)": mu}, strict=strict))
         steps.append((f"({lab}), transient part xi >= s ({eqs[1]})",
                       [_le(qy, mid) if bound == "upper" else _ge(qy, mid),
                        (_lt if strict else _le)(mid, bnd) if bound == "upper" else (_gt if strict else _ge)(mid, bnd)]))
@@ -192,12 +251,54 @@ def lemma_b1_checks(strict=True):
 
 
 def _paper_76():
-    kap = k * sp.Abs(S.sigma_y)
+    """(76a)-(76d) as printed: (sign of sigma_y and the condition) imply the bound."""
+    sy = S.sigma_y
+    kap = k * sp.Abs(sy)
     qy = QY(xi, s)
-    return [sp.Implies(_le(kap, mu * dq(xi)), _lt(qy, mu * q(xi))),
-            sp.Implies(_ge(kap, -mu * dq(xi)), _gt(qy, -mu * q(xi))),
-            sp.Implies(_le(kap, mu * dq(xi)), _gt(qy, -mu * q(xi))),
-            sp.Implies(_ge(kap, -mu * dq(xi)), _lt(qy, mu * q(xi)))]
+    return [sp.Implies(sp.And(_ge(sy, 0), _le(kap, mu * dq(xi))), _lt(qy, mu * q(xi))),
+            sp.Implies(sp.And(_ge(sy, 0), _ge(kap, -mu * dq(xi))), _gt(qy, -mu * q(xi))),
+            sp.Implies(sp.And(_lt(sy, 0), _le(kap, mu * dq(xi))), _gt(qy, -mu * q(xi))),
+            sp.Implies(sp.And(_lt(sy, 0), _ge(kap, -mu * dq(xi))), _lt(qy, mu * q(xi)))]
+
+
+B1_LABELS = ("76a", "76b", "76c", "76d")
+
+
+def b1_tied(paper, strict=True):
+    """The proof of (76) built from the printed implications ``paper`` (four, in the order
+    (76a)-(76d)): the sign condition of each chooses sigma_y >= 0 or < 0, its other premise is
+    the certificate's hypothesis, its conclusion (relation and strictness) is the gap proved, on
+    the steady part (by the condition and T(xi, 0)) and on the transient part (by the condition,
+    the IC (48) and T(xi, xi - s)).  A printed case whose conclusion does not follow fails."""
+    T = _tangent_hyps(strict)
+    if len(paper) != len(B1_LABELS):
+        raise ValueError(f"(76) has {len(B1_LABELS)} implications, the transcription {len(paper)}")
+    checks = [CasesCover("the steady and the transient part cover every (xi, s): xi < s or xi >= s",
+                         sp.true, [("steady", _lt(xi, s)), ("transient", _ge(xi, s))])]
+    for lab, impl in zip(B1_LABELS, paper):
+        signs, rest = split_premise(impl.args[0])
+        sig = sign_symbol(signs, (sig_0, sig_n))
+        if len(rest) != 1:
+            raise ValueError(f"({lab}) as printed has one condition besides the sign, got {rest}")
+        h, hs = rel_gap(rest[0].subs(S.sigma_y, sig))
+        cond = Hypothesis(f"condition of ({lab}) as printed", h, hs)
+        gap, strict_c = rel_gap(impl.args[1])
+        bound = bound_of(gap, QY(xi, s))
+        rel = sp.sstr(impl.args[1])
+        for region in ("steady", "transient"):
+            g = with_forms(gap.subs(S.sigma_y, sig), qy=lambda X, Sd, r=region: qy_lateral(sig, r, at=(X, Sd)))
+            if region == "steady":
+                hyps, mults = [cond, T["T(xi, 0)"]], {cond.label: xi, "T(xi, 0)": mu}
+                where = "xi in (0, s)"
+            else:
+                ic = _ic_hyp(bound, xi - s)
+                hyps = [cond, ic, T["T(xi, xi - s)"]]
+                mults = {cond.label: s, ic.label: 1, "T(xi, xi - s)": mu}
+                where = "xi in [s, xi_T]"
+            checks.append(Certificate(f"({lab}) as printed, {where}: {rel} (sigma_y "
+                                      f"{'>= 0' if sig is sig_0 else '< 0'})", g, hyps, mults,
+                                      strict=strict_c, given=BOUNDARY))
+    return checks
 
 
 @claim("lemma.B1", equations=["76", "77", "78", "79", "80"], section="B.2",
@@ -210,8 +311,8 @@ def _paper_76():
                  "arbitrary functions.",
        paper_tex=r"\sigma_y \ge 0 \implies q_y^{(a)}(\boldsymbol{\xi}, s) < \mu q_z(\boldsymbol{\xi}), \quad "
                  r"k |\sigma_y| \le \mu \frac{\partial q_z(\boldsymbol{\xi})}{\partial \xi} \qquad (76a)")
-def _lemma_b1():
-    checks, steps = lemma_b1_checks(strict=True)
+def _lemma_b1(paper=None):
+    checks, steps = lemma_b1_checks(strict=True, chain=False)
     # the parabola (49) satisfies the encoding: T(x, y) = q_z^* (y - x)^2 / a^2 > 0 for y != x
     X, Y = sp.symbols("x y", real=True)
     par = qs * X * (2 * a - X) / a ** 2
@@ -219,7 +320,7 @@ def _lemma_b1():
     checks.append(ExactEqual("the parabola (49) satisfies the tangent-line inequality: "
                              "T(x, y) = q_z^* (y - x)^2 / a^2", T_par, qs * (Y - X) ** 2 / a ** 2))
     return ClaimBody(
-        paper=_paper_76(),
+        paper=_paper_76() if paper is None else paper, tie=b1_tied,
         derived=[sp.Eq(TF(X, Y), tangent(X, Y))],
         steps=[("Assumption 4.2 encoded: T(x, y) > 0 for y != x; q_z(0) = 0", sp.Eq(TF(X, Y),
                                                                                  tangent(X, Y))),
@@ -227,7 +328,9 @@ def _lemma_b1():
                 [sp.Eq(sp.Symbol("q_y^-"), qy_lateral(S.sigma_y, "steady")),
                  sp.Eq(sp.Symbol("q_y^+"), qy_lateral(S.sigma_y, "transient"))])] + steps,
         notes="sigma_y >= 0 in (76a), (76b) and sigma_y < 0 in (76c), (76d); k|sigma_y| is written with "
-              "the sign of the symbol. Each step names the hypotheses its certificate combines.",
+              "the sign of the symbol. The certificates of (76a)-(76d) themselves are built from the "
+              "printed implications (their sign, condition and conclusion); each step names the "
+              "hypotheses its certificate combines.",
         checks=checks)
 
 
@@ -274,17 +377,15 @@ def b1_sliding_condition(sig, bound):
     return kappa - mu * dq(xi) if concordant else -(kappa + mu * dq(xi))
 
 
-def lemma_b2_checks(strict=True):
-    """(82), (83) for the four implications (81), both parts of the solution, for xi > 0 under (48)."""
+def lemma_b2_checks(strict=True, certificates=True):
+    """(82), (83) for the four implications (81), both parts of the solution, for xi > 0 under (48)
+    (with ``certificates=False`` only the step identities: the certificates come from the
+    printed form, :func:`b2_tied`)."""
     T = _tangent_hyps(strict)["T(xi, xi + delta_s)"]
     checks, steps = [], []
     for lab, sg, bound in B2_CASES:
         sig = sig_0 if sg > 0 else sig_n
-        concordant = (sg > 0) == (bound == "upper")
-        src = ("76a" if sg > 0 else "76d") if concordant else ("76b" if sg > 0 else "76c")
-        # by Lemma B.1 (contrapositive, xi > 0): reaching the bound needs the opposite of its condition
-        # (strict: k|sigma| > mu q' resp. k|sigma| < -mu q'; non-strict concavity: >=, <=, see remark.B1)
-        b1 = Hypothesis(f"contrapositive of ({src})", b1_sliding_condition(sig, bound), strict)
+        b1 = Hypothesis(f"contrapositive of ({_b1_source(sig, bound)})", b1_sliding_condition(sig, bound), strict)
         sgn = 1 if bound == "upper" else -1
         for region in ("steady", "transient"):
             now = qy_lateral(sig, region)
@@ -295,12 +396,13 @@ def lemma_b2_checks(strict=True):
                                      f"+ k sigma_y delta_s", later, now + k * sig * ds))
             eq = "82" if bound == "upper" else "83"
             rel = (">" if strict else ">=") if bound == "upper" else ("<" if strict else "<=")
-            checks.append(Certificate(
-                f"({lab}), {region} part ({eq}): q_y(xi + delta_s, s + delta_s) "
-                f"{rel} {'' if bound == 'upper' else '-'}mu q_z(xi + delta_s), "
-                f"by the start, Lemma B.1 and T(xi, xi + delta_s)",
-                sgn * later - mu * q(xi + ds), [start, b1, T],
-                {start.label: 1, b1.label: ds, T.label: mu}, strict=strict))
+            if certificates:
+                checks.append(Certificate(
+                    f"({lab}), {region} part ({eq}): q_y(xi + delta_s, s + delta_s) "
+                    f"{rel} {'' if bound == 'upper' else '-'}mu q_z(xi + delta_s), "
+                    f"by the start, Lemma B.1 and T(xi, xi + delta_s)",
+                    sgn * later - mu * q(xi + ds), [start, b1, T],
+                    {start.label: 1, b1.label: ds, T.label: mu}, strict=strict))
         mid = sgn * mu * dq(xi) * ds + sgn * mu * q(xi)
         steps.append((f"({lab}) ({'82' if bound == 'upper' else '83'}), by {b1.label}: "
                       f"{b1.text()}",
@@ -311,10 +413,66 @@ def lemma_b2_checks(strict=True):
     return checks, steps
 
 
+def _b1_source(sig, bound):
+    """The implication of (76) whose contrapositive gives the condition where ``bound`` is reached."""
+    concordant = bool(sig.is_nonnegative) == (bound == "upper")
+    return ("76a" if sig.is_nonnegative else "76d") if concordant else ("76b" if sig.is_nonnegative else "76c")
+
+
 def _paper_81():
+    """(81a)-(81d) as printed: (sign of sigma_y and the bound reached at (xi, s)) imply the bound
+    strictly exceeded at (xi + delta_s, s + delta_s)."""
+    sy = S.sigma_y
     qy, qyd = QY(xi, s), QY(xi + ds, s + ds)
-    return [sp.Implies(_ge(qy, mu * q(xi)), _gt(qyd, mu * q(xi + ds))),
-            sp.Implies(_le(qy, -mu * q(xi)), _lt(qyd, -mu * q(xi + ds)))]
+    up = (_ge(qy, mu * q(xi)), _gt(qyd, mu * q(xi + ds)))
+    lo = (_le(qy, -mu * q(xi)), _lt(qyd, -mu * q(xi + ds)))
+    return [sp.Implies(sp.And(_ge(sy, 0), up[0]), up[1]), sp.Implies(sp.And(_ge(sy, 0), lo[0]), lo[1]),
+            sp.Implies(sp.And(_lt(sy, 0), up[0]), up[1]), sp.Implies(sp.And(_lt(sy, 0), lo[0]), lo[1])]
+
+
+B2_LABELS = ("81a", "81b", "81c", "81d")
+
+
+def b2_cases_cover(paper):
+    """The printed cases of (81) cover the lemma's hypothesis: whatever the sign of sigma_y, a
+    bound reached at (xi, s) (q_y >= mu q_z or q_y <= -mu q_z) is the premise of a case."""
+    qy = QY(xi, s)
+    return CasesCover("(81a)-(81d) as printed cover every sign of sigma_y and both bounds",
+                      sp.Or(_ge(qy, mu * q(xi)), _le(qy, -mu * q(xi))),
+                      [(lab, impl.args[0]) for lab, impl in zip(B2_LABELS, paper)])
+
+
+def b2_tied(paper, strict=True):
+    """The proof of (81) built from the printed implications ``paper``: the cases are shown to
+    cover the hypothesis (:func:`b2_cases_cover`), and each printed case is proved as printed on
+    both parts of the solution: its sign condition chooses sigma_y, its premise is the start
+    hypothesis, the bound it reaches chooses the contrapositive of Lemma B.1, its conclusion is
+    the gap certified (with T(xi, xi + delta_s))."""
+    T = _tangent_hyps(strict)["T(xi, xi + delta_s)"]
+    if len(paper) != len(B2_LABELS):
+        raise ValueError(f"(81) has {len(B2_LABELS)} implications, the transcription {len(paper)}")
+    checks = [b2_cases_cover(paper)]
+    for lab, impl in zip(B2_LABELS, paper):
+        signs, rest = split_premise(impl.args[0])
+        sig = sign_symbol(signs, (sig_0, sig_n))
+        if len(rest) != 1:
+            raise ValueError(f"({lab}) as printed has one premise besides the sign, got {rest}")
+        h0, hs0 = rel_gap(rest[0])
+        # the premise q_y >= mu q_z (q_y bounded from below) says that the upper bound is reached
+        bound = {"lower": "upper", "upper": "lower"}[bound_of(h0, QY(xi, s))]
+        b1 = Hypothesis(f"contrapositive of ({_b1_source(sig, bound)})", b1_sliding_condition(sig, bound),
+                        strict)
+        gap, strict_c = rel_gap(impl.args[1])
+        for region in ("steady", "transient"):
+            form = lambda X, Sd, r=region: qy_lateral(sig, r, at=(X, Sd))  # noqa: E731
+            start = Hypothesis(f"({lab}) premise as printed", with_forms(h0.subs(S.sigma_y, sig), qy=form),
+                               hs0)
+            checks.append(Certificate(
+                f"({lab}) as printed, {region} part: {sp.sstr(impl.args[1])} (sigma_y "
+                f"{'>= 0' if sig is sig_0 else '< 0'}), by the premise, {b1.label} and T(xi, xi + delta_s)",
+                with_forms(gap.subs(S.sigma_y, sig), qy=form), [start, b1, T],
+                {start.label: 1, b1.label: ds, T.label: mu}, strict=strict_c))
+    return checks
 
 
 @claim("lemma.B2", equations=["81", "82", "83"], section="B.2",
@@ -327,12 +485,15 @@ def _paper_81():
                  "not restated) is refuted in claim lemma.B2.hypotheses.",
        paper_tex=r"\sigma_y \ge 0,\ q_y^{(a)}(\boldsymbol{\xi}, s) \ge \mu q_z(\boldsymbol{\xi}) \implies "
                  r"q_y^{(a)}(\xi + \delta s, \eta, s + \delta s) > \mu q_z(\xi + \delta s, \eta) \qquad (81a)")
-def _lemma_b2():
-    checks, steps = lemma_b2_checks(strict=True)
-    return ClaimBody(paper=_paper_81(), derived=sp.Eq(QY(xi + ds, s + ds) - QY(xi, s), k * S.sigma_y * ds),
+def _lemma_b2(paper=None):
+    checks, steps = lemma_b2_checks(strict=True, certificates=False)
+    return ClaimBody(paper=_paper_81() if paper is None else paper, tie=b2_tied,
+                     derived=sp.Eq(QY(xi + ds, s + ds) - QY(xi, s), k * S.sigma_y * ds),
                      steps=steps, checks=checks,
-                     notes="The contrapositive of Lemma B.1 is used where the paper writes 'owing to (76a)' "
-                           "('(76b)'): it holds for xi > 0 and needs the admissible IC (48), which B.1 assumes.")
+                     notes="The four cases are built from the printed implications and shown to cover every "
+                           "sign of sigma_y and both bounds. The contrapositive of Lemma B.1 is used where the "
+                           "paper writes 'owing to (76a)' ('(76b)'): it holds for xi > 0 and needs the "
+                           "admissible IC (48), which B.1 assumes.")
 
 
 def _parabola(X):
