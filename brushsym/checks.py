@@ -479,7 +479,7 @@ def decide_premises(premises, point):
                 val = val.func(diff, 0)
         if val is not sp.true:
             what = "false" if val is sp.false else f"undecided ({sp.sstr(val)[:200]})"
-            return False, f"premise {name} is {what} at the point"
+            return False, f"{name if label else 'premise ' + name} is {what} at the point"
         shown.append(name)
     return True, "premises hold exactly" + (": " + "; ".join(shown) if shown else " (none beyond the "
                                             "symbols' assumptions)")

@@ -345,7 +345,12 @@ def _lemma_b1_concavity():
     qq = 4 * qs * X ** 2 * (L - X) / L ** 3
     kap = mu * qq.diff(X)  # the condition of (76a) with equality
     resid = kap * X - mu * qq  # q_y - mu q_z on the steady part; (76a) says < 0
-    pt = {X: sp.Rational(1, 4), L: 1, mu: 1, qs: 1}
+    pt = {X: sp.Rational(1, 4), L: 1, mu: 1, qs: 1, s: 1}
+    # (76a): k sigma_y = kap >= 0, the condition k|sigma_y| <= mu q_z'(xi) (with equality), the
+    # steady part xi < s, xi in (0, L]
+    premises = [("sigma_y >= 0 (k sigma_y = mu q_z'(xi))", _ge(kap, 0)),
+                ("condition of (76a): k|sigma_y| <= mu q_z'(xi)", _le(sp.Abs(kap), mu * qq.diff(X))),
+                ("steady part xi < s", _lt(X, s)), ("xi in (0, L]", _le(X, L))]
 
     return ClaimBody(
         paper=None, derived=sp.Eq((QY(X, s) - mu * q(X)), sp.factor(resid)),
@@ -354,7 +359,7 @@ def _lemma_b1_concavity():
         checks=[
             ExactSign("the pressure is convex near the leading edge: q_z''(L/4) > 0",
                       lambda: qq.diff(X, 2).subs(X, L / 4), "positive"),
-            Counterexample("(76a) for the non-concave pressure: q_y - mu q_z < 0", resid, pt,
+            Counterexample("(76a) for the non-concave pressure: q_y - mu q_z < 0", resid, pt, premises,
                            inequality=True, note="the concavity hypothesis cannot be dropped"),
         ])
 
@@ -500,13 +505,53 @@ def _parabola(X):
     return qs * X * (2 * a - X) / a ** 2
 
 
+def _b2_refuted(lab, impl, point, region, ic=None, at_leading_edge=False):
+    """A counterexample to the printed implication ``impl`` of (81) for the parabola (49): its
+    premise (sign of sigma_y, bound reached) and the domain of the lemma are decided at the
+    point, and its conclusion is refuted there.  ``at_leading_edge`` puts xi = 0 (the printed
+    lemma allows xi in the patch, the symbol xi is positive)."""
+    sub = {xi: 0} if at_leading_edge else {}
+    form = lambda X, Sd: qy_lateral(S.sigma_y, region, at=(X, Sd))  # noqa: E731
+
+    def conc(e):
+        return with_forms(e, qy=form, qz=_parabola, ic=ic).subs(sub)
+
+    premise = conc(impl.args[0])
+    gap, strict = rel_gap(impl.args[1])
+    X = sp.S.Zero if at_leading_edge else xi
+    domain = [("xi in the patch [0, 2a]", sp.And(_ge(X, 0), _le(X, 2 * a))),
+              ("xi + delta_s in (0, 2a]", _le(X + ds, 2 * a)),
+              (f"the {region} part", _lt(X, s) if region == "steady" else _ge(X, s))]
+    return Counterexample(f"({lab}) as printed{' at xi = 0' if at_leading_edge else ' inside the patch'}: "
+                          f"{sp.sstr(impl.args[1])} fails", -conc(gap), point,
+                          premises=[(f"premise of ({lab}) as printed", premise)] + domain,
+                          inequality="strict" if strict else True)
+
+
+def _lemma_b2_hypotheses_tie(ic_scale=1):
+    def tie(paper):
+        par = _parabola
+        cases = dict(zip(B2_LABELS, paper))
+        p0 = {k: 1, S.sigma_y: sp.Rational(1, 10), mu: 1, qs: 1, a: 1, ds: sp.Rational(1, 10), s: 1}
+        # inside, with an IC violating (48): transient part, q_y(xi, s) = mu q_z(xi) exactly,
+        # u_y0(xi - s) = (mu q_z(xi) - k sigma s)/k (a constant IC)
+        u_bad = ic_scale * (mu * par(xi) - k * S.sigma_y * s) / k
+        p1 = {k: 1, S.sigma_y: sp.Rational(1, 10), mu: 1, qs: 1, a: 1, xi: sp.Rational(1, 5),
+              s: sp.Rational(1, 10), ds: sp.Rational(1, 10)}
+        return [_b2_refuted("81a", cases["81a"], p0, "steady", at_leading_edge=True),
+                _b2_refuted("81b", cases["81b"], p0, "steady", at_leading_edge=True),
+                _b2_refuted("81a", cases["81a"], p1, "transient", ic=sp.Lambda(sp.Dummy("t"), u_bad))]
+    return tie
+
+
 @claim("lemma.B2.hypotheses", equations=["81"], section="B.2",
        title="Lemma B.2 needs xi > 0 and the admissible IC (48)",
        statement="As printed, Lemma B.2 allows xi = 0 and does not assume (48). On the leading edge "
                  "q_y(0, s) = mu q_z(0) = 0 satisfies both hypotheses of (81a), (81b), and for the parabola (49) "
                  "(81a) fails for k sigma_y < 2 mu q_z^*/a - mu q_z^* delta_s/a^2 while (81b) fails for every "
                  "sigma_y >= 0. Inside the patch, an IC violating (48) puts q_y(xi, s) on the bound where "
-                 "k|sigma_y| < mu dq_z/dxi, and (81a) fails again.",
+                 "k|sigma_y| < mu dq_z/dxi, and (81a) fails again. The counterexamples are built from the "
+                 "printed implications, and each point is shown to satisfy the printed premise.",
        erratum=True,
        erratum_text="Lemma B.2 (and the non-strict (81) of Remark B.1) holds for xi in (0, xi_T] and an initial "
                     "condition satisfying (48), as its proof (through Lemma B.1) requires; as printed it allows "
@@ -514,20 +559,15 @@ def _parabola(X):
                     "the conclusions fail, and it does not restate (48), without which (81a) fails inside the "
                     "patch. Sect. 4.2 requires (48) of every IC with limited friction, so the second condition "
                     "is a standing assumption made explicit.")
-def _lemma_b2_hypotheses():
+def _lemma_b2_hypotheses(paper=None, ic_scale=1):
     par = _parabola
-    # xi = 0: steady part, q_y(delta_s, s + delta_s) = k sigma delta_s
     later0 = k * sig_0 * ds
-    p0 = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, qs: 1, a: 1, ds: sp.Rational(1, 10)}
-    # inside, with an IC violating (48): transient part, q_y(xi, s) = mu q_z(xi) exactly,
-    # u_y0(xi - s) = (mu q_z(xi) - k sigma s)/k
     X0 = xi - s
-    u_bad = (mu * par(xi) - k * sig_0 * s) / k
-    later = k * sig_0 * (s + ds) + k * u_bad
+    u_bad = ic_scale * (mu * par(xi) - k * sig_0 * s) / k
     p1 = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, qs: 1, a: 1, xi: sp.Rational(1, 5), s: sp.Rational(1, 10),
           ds: sp.Rational(1, 10)}
     return ClaimBody(
-        paper=_paper_81(), derived=None,
+        paper=_paper_81() if paper is None else paper, derived=None, tie=_lemma_b2_hypotheses_tie(ic_scale),
         steps=[("on the leading edge: q_y(0, s) = k sigma_y 0 = 0 = mu q_z(0)", sp.Eq(qy_lateral(sig_0, "steady").subs(xi, 0), 0)),
                ("after delta_s: q_y(delta_s, s + delta_s) - mu q_z(delta_s) (parabola 49)",
                 sp.factor(later0 - mu * par(ds))),
@@ -536,16 +576,10 @@ def _lemma_b2_hypotheses():
         checks=[
             ExactZero("on the leading edge q_y(0, s) - mu q_z(0) = 0: the hypothesis of (81a) and (81b) holds",
                       lambda: qy_lateral(sig_0, "steady").subs(xi, 0) - mu * par(sp.S.Zero)),
-            Counterexample("(81a) at xi = 0: q_y(delta_s, s + delta_s) - mu q_z(delta_s) > 0",
-                           -(later0 - mu * par(ds)), p0, inequality=True),
-            Counterexample("(81b) at xi = 0: q_y(delta_s, s + delta_s) + mu q_z(delta_s) < 0",
-                           later0 + mu * par(ds), p0, inequality=True),
             ExactSign("(81b) at xi = 0 fails for every sigma_y >= 0: q_y(delta_s, s + delta_s) + mu q_z(delta_s) > 0",
                       lambda: (later0 + mu * par(ds)).subs(a, ds + w), "positive"),
             ExactSign("the IC of the second counterexample violates (48) at xi - s = 1/10",
                       lambda: (k * u_bad - mu * par(X0)).subs(p1), "positive"),
-            Counterexample("(81a) inside the patch without (48): q_y(xi + delta_s, s + delta_s) - mu q_z(xi + delta_s) > 0",
-                           -(later - mu * par(xi + ds)), p1, inequality=True),
         ])
 
 
@@ -630,7 +664,10 @@ def _remark_b2_nonstrict():
     ramp = c * xi  # the trapezoid on its first ramp 0 <= xi <= h/c
     qy = k * sig_0 * xi
     resid = qy - mu * ramp  # (76a) strict says < 0
-    pt = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, c: sp.Rational(1, 10), xi: sp.Rational(1, 20)}
+    pt = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, c: sp.Rational(1, 10), xi: sp.Rational(1, 20),
+          h: sp.Rational(1, 100), s: 1}
+    premises = [("condition of (76a): k sigma_y <= mu q_z'(xi) = mu c", _le(k * sig_0, mu * c)),
+                ("xi on the ramp: xi <= h/c", _le(xi, h / c)), ("steady part xi < s", _lt(xi, s))]
     return ClaimBody(
         paper=None, derived=sp.Eq((QY(xi, s) - mu * q(xi)), resid.subs(sig_0, mu * c / k)),
         steps=[("trapezoid on its ramp", sp.Eq(q(xi), ramp)),
@@ -638,7 +675,7 @@ def _remark_b2_nonstrict():
         checks=[
             ExactZero("with k sigma_y = mu c: q_y - mu q_z = 0 on the ramp (xi < s)", lambda: resid.subs(sig_0, mu * c / k)),
             Counterexample("(76a) strictly, q_y - mu q_z < 0, at an interior point of the ramp", resid, pt,
-                           inequality="strict"),
+                           premises, inequality="strict"),
         ])
 
 
@@ -673,6 +710,85 @@ def _crit(sign, strict):
                       PHI_CR - sign * phi, strict)
 
 
+def _paper_b3():
+    """Lemma B.3 as printed: |phi| <= phi_cr gives |q_y| <= mu q_z on [0, a]; |phi| < phi_cr gives
+    |q_y| < mu q_z on (0, a]."""
+    qy = QY(xi, s)
+    return [sp.Implies(_le(sp.Abs(phi), phicr), _le(sp.Abs(qy), mu * q(xi))),
+            sp.Implies(_lt(sp.Abs(phi), phicr), _lt(sp.Abs(qy), mu * q(xi)))]
+
+
+def abs_bound(rel):
+    """``|E| <= B`` (``<``) as the two gaps ``{'upper': B - E, 'lower': B + E}`` and its strictness."""
+    gap, strict = rel_gap(rel)
+    absval = [t for t in sp.Add.make_args(sp.expand(gap)) if t.has(sp.Abs) and sp.expand(-t).func is sp.Abs]
+    if len(absval) != 1:
+        raise ValueError(f"{sp.sstr(rel)} is not a bound |E| <= B")
+    E = absval[0].args[0] if absval[0].func is sp.Abs else sp.expand(-absval[0]).args[0]
+    B_ = sp.expand(gap - absval[0])
+    return {"upper": B_ - E, "lower": B_ + E}, strict
+
+
+def b3_tied(paper):
+    """The proof of Lemma B.3 built from its printed statements: each premise |phi| <= phi_cr
+    (or <) gives the hypotheses phi_cr -+ phi >= 0 (> 0), each conclusion |q_y| <= mu q_z (or <)
+    the two gaps certified on the steady part (0 < xi < s, xi <= a) and on the transient part
+    (s <= xi <= a, by (84))."""
+    interval_tr = {xi: s + v, a: s + v + w}
+    D = s * (2 * a - 2 * xi + s)
+    checks = [CasesCover("the steady and the transient part cover [0, a]: xi < s or xi >= s",
+                         sp.true, [("steady", _lt(xi, s)), ("transient", _ge(xi, s))])]
+    for impl in paper:
+        crs, cs = abs_bound(impl.args[0].subs(phicr, PHI_CR))
+        gaps, strict = abs_bound(impl.args[1])
+        tag = sp.sstr(impl.args[0])
+        for bound in ("upper", "lower"):
+            cr = Hypothesis(f"{tag}: {sp.sstr(crs[bound])} {'>' if cs else '>='} 0", crs[bound], cs)
+            g = {r: with_forms(gaps[bound], qy=lambda X, Sd, r=r: qy_combined(0, r, at=(X, Sd)), qz=qz_par)
+                 for r in ("steady", "transient")}
+            rel = ("<" if strict else "<=") if bound == "upper" else (">" if strict else ">=")
+            pm = "" if bound == "upper" else "-"
+            checks.append(Certificate(
+                f"as printed, {tag}: steady part 0 < xi < s, xi <= a: q_y {rel} {pm}mu q_z", g["steady"],
+                [cr], {cr.label: (k * xi * (2 * a - xi) / 2).subs(a, xi + w)}, strict=strict,
+                given=[(a, xi + w)]))
+            ic = _par_ic(bound, xi - s)
+            checks.append(Certificate(
+                f"as printed, {tag}: transient part s <= xi <= a: q_y {rel} {pm}mu q_z (84)", g["transient"],
+                [cr, ic], {cr.label: (k * D / 2), ic.label: 1}, strict=strict,
+                given=list(interval_tr.items())))
+    return checks
+
+
+def _paper_85():
+    qy = QY(xi, s)
+    return [sp.Implies(sp.Eq(phi, phicr), _le(qy, mu * q(xi))),
+            sp.Implies(sp.Eq(phi, -phicr), _ge(qy, -mu * q(xi)))]
+
+
+def b4_tied(paper):
+    """The proof of (85) built from the printed implications: the premise phi = +-phi_cr is
+    substituted, the printed conclusion is certified on the steady part (no hypothesis: the gap
+    vanishes) and on the transient part (the gap is the IC margin (48))."""
+    checks = []
+    for lab, impl in zip(("85a", "85b"), paper):
+        prem = impl.args[0]
+        if not isinstance(prem, sp.Eq) or prem.lhs != phi:
+            raise ValueError(f"({lab}) as printed is not a value of phi: {sp.sstr(prem)}")
+        at = [(phi, prem.rhs.subs(phicr, PHI_CR))]
+        gap, strict = rel_gap(impl.args[1])
+        bound = bound_of(gap, QY(xi, s))
+        g = {r: with_forms(gap, qy=lambda X, Sd, r=r: qy_combined(0, r, at=(X, Sd)), qz=qz_par)
+             for r in ("steady", "transient")}
+        checks.append(Certificate(f"({lab}) as printed, steady part: {sp.sstr(impl.args[1])} at {sp.sstr(prem)}",
+                                  g["steady"], [], {}, strict=strict, given=at))
+        ic = _par_ic(bound, xi - s)
+        checks.append(Certificate(f"({lab}) as printed, transient part, any xi in [s, 2a]: "
+                                  f"{sp.sstr(impl.args[1])} at {sp.sstr(prem)}, by the IC (48)",
+                                  g["transient"], [ic], {ic.label: 1}, strict=strict, given=at))
+    return checks
+
+
 @claim("lemma.B3", equations=["84", "49", "51"], section="B.3",
        title="Lemma B.3: no sliding in the front half under non-supercritical spin",
        statement="For the parabola (49), sigma = 0, |phi| <= phi_cr and an admissible IC, "
@@ -682,7 +798,7 @@ def _crit(sign, strict):
        paper_tex=r"\left| q_{y}^{(a)}(\xi,s) \right| \leq \frac{1}{2} k |\varphi| \, s(2a - 2\xi + s) + "
                  r"k |u_{y0}(\xi - s)| \leq \mu \frac{q_{z}^{*}}{a^{2}} s(2a - 2\xi + s) + \mu q_{z}(\xi - s) "
                  r"= \mu q_{z}(\xi)")
-def _lemma_b3():
+def _lemma_b3(paper=None):
     checks = []
     # steady part xi < s: q_y = (k phi / 2) xi (2a - xi) = (phi / phi_cr) mu q_z
     interval_steady = {a: xi + w}  # xi <= a
@@ -704,26 +820,8 @@ def _lemma_b3():
                               strict=False, given=list(interval_tr.items())))
     checks.append(ExactEqual("(84) step 4, the polynomial identity: mu q_z^*/a^2 s(2a - 2xi + s) + mu q_z(xi - s) "
                              "= mu q_z(xi)", mu * qs / a ** 2 * D + mu * qz_par(xi - s), mu * qz_par(xi)))
-    for strict in (False, True):
-        tag = "|phi| < phi_cr, strict" if strict else "|phi| <= phi_cr"
-        for bound, sg in (("upper", 1), ("lower", -1)):
-            cr = _crit(sg, strict)
-            rel = ("<" if strict else "<=") if bound == "upper" else (">" if strict else ">=")
-            pm = "" if bound == "upper" else "-"
-            checks.append(Certificate(
-                f"{tag}, steady part 0 < xi < s, xi <= a: q_y {rel} {pm}mu q_z",
-                _gap(qy_combined(0, "steady"), bound, xi).subs(q(xi), qz_par(xi)),
-                [cr], {cr.label: (k * xi * (2 * a - xi) / 2).subs(interval_steady)}, strict=strict,
-                given=[(a, xi + w)]))
-            ic = _par_ic(bound, xi - s)
-            checks.append(Certificate(
-                f"{tag}, transient part s <= xi <= a: q_y {rel} {pm}mu q_z (84)",
-                _gap(qy_combined(0, "transient"), bound, xi).subs(q(xi), qz_par(xi)),
-                [cr, ic], {cr.label: (k * D / 2), ic.label: 1}, strict=strict,
-                given=list(interval_tr.items())))
-    qy = QY(xi, s)
     return ClaimBody(
-        paper=[_le(sp.Abs(qy), mu * q(xi))],
+        paper=_paper_b3() if paper is None else paper, tie=b3_tied,
         derived=sp.Eq(mu * qs / a ** 2 * D + mu * qz_par(xi - s), mu * qz_par(xi)),
         steps=[("pressure (49) and critical spin", [sp.Eq(q(xi), qz_par(xi)), sp.Eq(phicr, PHI_CR)]),
                ("adhesion stress (51), steady and transient parts",
@@ -760,7 +858,12 @@ def _lemma_b3_sharp():
                 xi, a + s / 2 + sp.Symbol("v", positive=True)), "negative"),
             ExactZero("the point is at critical spin: phi = phi_cr", lambda: (ph - PHI_CR).subs(pt)),
             Counterexample("|q_y| <= mu q_z at xi = 3a/2, s = a/2, phi = phi_cr: -(q_y + mu q_z) <= 0",
-                           -(worst + mu * qz_par(xi)), pt, inequality=True,
+                           -(worst + mu * qz_par(xi)), pt,
+                           [("|phi| <= phi_cr", _le(ph, PHI_CR)),
+                            ("the IC k u_y0(xi - s) = -mu q_z(xi - s) is admissible (48)",
+                             _le(sp.Abs(-mu * qz_par(xi - s)), mu * qz_par(xi - s))),
+                            ("transient part s <= xi <= 2a", sp.And(_ge(xi, s), _le(xi, 2 * a)))],
+                           inequality=True,
                            note="the discordant bound is exceeded past a + s/2"),
         ])
 
@@ -774,20 +877,14 @@ def _lemma_b3_sharp():
                  "on xi.",
        paper_tex=r"\varphi = \varphi^{\rm cr} \implies q_y^{\rm (a)}(\xi, s) \le \mu q_z(\xi), \qquad "
                  r"\varphi = -\varphi^{\rm cr} \implies q_y^{\rm (a)}(\xi, s) \ge -\mu q_z(\xi)")
-def _lemma_b4():
+def _lemma_b4(paper=None):
     checks = []
     for lab, sg, bound in (("85a", 1, "upper"), ("85b", -1, "lower")):
         at = {phi: sg * PHI_CR}
         checks.append(ExactZero(f"({lab}) steady part: q_y = {'' if sg > 0 else '-'}mu q_z exactly (equality)",
                                 lambda at=at, bound=bound: _gap(qy_combined(0, "steady"), bound).subs(
                                     q(xi), qz_par(xi)).subs(at)))
-        ic = _par_ic(bound, xi - s)
-        checks.append(Certificate(f"({lab}) transient part, any xi in [s, 2a]: the gap is the IC margin (48)",
-                                  _gap(qy_combined(0, "transient"), bound).subs(q(xi), qz_par(xi)),
-                                  [ic], {ic.label: 1}, strict=False, given=list(at.items())))
-    qy = QY(xi, s)
-    return ClaimBody(paper=[sp.Implies(sp.Eq(phi, phicr), _le(qy, mu * q(xi))),
-                            sp.Implies(sp.Eq(phi, -phicr), _ge(qy, -mu * q(xi)))],
+    return ClaimBody(paper=_paper_85() if paper is None else paper, tie=b4_tied,
                      derived=sp.Eq(mu * qz_par(xi) - qy_combined(0, "transient").subs(phi, PHI_CR),
                                    sp.expand(mu * qz_par(xi) - qy_combined(0, "transient").subs(phi, PHI_CR))),
                      notes="The paper's range '(xi, s) in [s, 2a] x R>0' is the transient part; the steady "
@@ -848,14 +945,19 @@ def _lemma_b5():
                  "the hypothesis |q_y| >= mu q_z, and one step later |q_y| = (|phi|/phi_cr) mu q_z < mu q_z for "
                  "|phi| < phi_cr.")
 def _lemma_b5_front():
-    pt = {k: 2, mu: 1, qs: 1, a: 1, phi: sp.Rational(1, 2), s: 1, ds: sp.Rational(1, 10), xi: 0}
+    # xi = 0 is put into the expressions (the symbol xi is positive; the weakened lemma allows 0)
+    pt = {k: 2, mu: 1, qs: 1, a: 1, phi: sp.Rational(1, 2), s: 1, ds: sp.Rational(1, 10)}
     later0 = qy_combined(0, "steady", at=(xi + ds, s + ds))
+    now0 = qy_combined(0, "steady").subs(xi, 0)
+    premises = [("|phi| <= phi_cr", _le(sp.Abs(phi), PHI_CR)),
+                ("|q_y(0, s)| >= mu q_z(0)", _ge(sp.Abs(now0), mu * qz_par(sp.S.Zero))),
+                ("steady part: 0 < s, 0 + delta_s <= 2a", sp.And(_lt(0, s), _le(ds, 2 * a)))]
     return ClaimBody(
         paper=None, derived=sp.Eq(QY(ds, s + ds), sp.factor(later0.subs(xi, 0))),
         checks=[ExactZero("on the leading edge q_y(0, s) = mu q_z(0) = 0", lambda: qy_combined(0, "steady").subs(xi, 0)),
                 Counterexample("from xi = 0, |q_y(delta_s, s + delta_s)| >= mu q_z(delta_s): "
                                "mu q_z(delta_s) - q_y(delta_s, s + delta_s) > 0 at phi = phi_cr/2",
-                               -(later0 - mu * qz_par(xi + ds)), pt, inequality=True,
+                               -(later0 - mu * qz_par(xi + ds)).subs(xi, 0), pt, premises, inequality=True,
                                note="the restriction of Lemma B.5 to xi >= a cannot be dropped")])
 
 
@@ -970,12 +1072,20 @@ def _lemma_b7():
        erratum_text="Lemma B.7 holds under the admissible IC (48), which its proof needs through Lemma B.6; as "
                     "printed it omits the condition, and an IC violating (48) refutes (87a). Sect. 4.2 requires (48) "
                     "of every IC with limited friction, so this is a standing assumption made explicit.")
-def _lemma_b7_ic():
+def _lemma_b7_ic(ic_scale=1):
     # phi_cr = 1 (k = 2, mu = q* = a = 1), phi = 0, sigma = 1/10, s = 1/10, xi = 1/5: u_y0 puts q_y on the bound
-    u_bad = (mu * qz_par(xi) - k * (sig_p * s + phi * s * (2 * a - 2 * xi + s) / 2)) / k
-    later = k * (sig_p * (s + ds) + phi * (s + ds) * (2 * a - 2 * xi + s + ds) / 2 + u_bad)
+    # (``ic_scale`` scales that IC: only 1 puts the point on the bound, as the premise of (87a) needs)
+    u_bad = ic_scale * (mu * qz_par(xi) - k * (sig_p * s + phi * s * (2 * a - 2 * xi + s) / 2)) / k
+    ic = sp.Lambda(sp.Dummy("t"), u_bad)  # a constant IC, u_y0(t) = u_bad for every t
+    now = with_forms(qy_combined(sig_p, "transient"), ic=ic)
+    later = with_forms(qy_combined(sig_p, "transient", at=(xi + ds, s + ds)), ic=ic)
     pt = {k: 2, mu: 1, qs: 1, a: 1, phi: 0, sig_p: sp.Rational(1, 10), s: sp.Rational(1, 10),
           xi: sp.Rational(1, 5), ds: sp.Rational(1, 10)}
+    # the premises of (87a) as printed (Lemma B.7 does not assume (48)), at the point
+    premises = [("sigma_y > 0", _gt(sig_p, 0)), ("|phi| < phi_cr", _lt(sp.Abs(phi), PHI_CR)),
+                ("premise of (87a): q_y(xi, s) >= mu q_z(xi)", _ge(now, mu * qz_par(xi))),
+                ("(xi, s) in (0, 2a] x R>0, xi + delta_s <= 2a", sp.And(_le(xi, 2 * a), _le(xi + ds, 2 * a))),
+                ("the transient part xi >= s, whose q_y the residual uses", _ge(xi, s))]
     return ClaimBody(
         paper=None, derived=sp.Eq(k * u0(xi - s), k * u_bad),
         checks=[
@@ -984,5 +1094,5 @@ def _lemma_b7_ic():
             ExactSign("the condition of (86a) holds there, (phi_cr - phi)(a - xi) - sigma_y > 0",
                       lambda: ((PHI_CR - phi) * (a - xi) - sig_p).subs(pt), "positive"),
             Counterexample("(87a): q_y(xi + delta_s, s + delta_s) - mu q_z(xi + delta_s) > 0",
-                           -(later - mu * qz_par(xi + ds)), pt, inequality=True),
+                           -(later - mu * qz_par(xi + ds)), pt, premises, inequality="strict"),
         ])
