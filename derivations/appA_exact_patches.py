@@ -232,7 +232,11 @@ def _rect_overlap():
         checks=[
             ExactSign("the point is in (57c): Gamma > R3^2", lambda: (G - R3 ** 2).subs(pt), "positive"),
             ExactSign("and in (57b): Gamma < R2^2", lambda: (R2 ** 2 - G).subs(pt), "positive"),
-            Counterexample("(62b) and (62c) agree on P2 and P3", lambda: P["u"][1] - P["u"][2], pt),
+            Counterexample("(62b) and (62c) agree on P2 and P3", lambda: P["u"][1] - P["u"][2], pt,
+                           [("the point is in (57c): Gamma > R3^2", sp.Gt(G, R3 ** 2)),
+                            ("and in (57b): Gamma < R2^2", sp.Lt(G, R2 ** 2)),
+                            ("and in the patch: |x| <= a, |y| <= b",
+                             sp.And(sp.Le(sp.Abs(x), a), sp.Le(sp.Abs(y), b)))]),
             ExactEqual("P2 and P3 can overlap iff R3^2 < R2^2, i.e. a^2 > 4b/phi_gamma (phi_gamma > 0)",
                        lambda: sp.expand(R2 ** 2 - R3 ** 2), a ** 2 - 4 * b / pg),
         ])
@@ -267,6 +271,10 @@ def _rect_continuity():
     yC3 = 1 / pg - sp.sqrt(R3 ** 2 - x ** 2)  # the point of C3 with abscissa x
     jump = (P["u"][1] - P["u"][2]).subs(y, yC3)
     checks.append(Counterexample("(62b) = (62c) on C3 (continuity across C3)", jump, pt,
+                                 [("phi_gamma > 0 (the sign of paper_rectangle(1))", sp.Gt(pg, 0)),
+                                  ("C3 is in the rectangle there: x < 0, |x| <= a, |y_C3| <= b",
+                                   sp.And(sp.Lt(x, 0), sp.Le(sp.Abs(x), a), sp.Le(sp.Abs(yC3), b))),
+                                  ("the point of C3 is real: R3^2 >= x^2", sp.Ge(R3 ** 2, x ** 2))],
                                  note="the paper's statement that continuity is lost on C3 holds"))
     return ClaimBody(paper=None, derived=jump, checks=checks)
 
@@ -362,7 +370,10 @@ def _ellipse_condition():
     checks.append(ExactZero("its point (9/100, -1/25) is on the front half of the boundary",
                             lambda: (x ** 2 / a ** 2 + y ** 2 / b ** 2 - 1).subs(pt)))
     checks.append(Counterexample("the front half is leading (flux <= 0) when the condition fails",
-                                 lambda: flux, pt, inequality=True,
+                                 lambda: flux, pt,
+                                 [("b |phi_gamma| < 1", sp.Lt(b * sp.Abs(pg), 1)),
+                                  ("the point is on the boundary", sp.Eq(x ** 2 / a ** 2 + y ** 2 / b ** 2, 1)),
+                                  ("of the front half", sp.Ge(x, 0))], inequality=True,
                                  note="the flux is positive there: a trailing part of the front half"))
     return ClaimBody(paper=sp.Le(a ** 2, b * (b + 1 / sp.Abs(pg))), derived=sp.Eq(bracket, br), checks=checks)
 

@@ -413,10 +413,14 @@ def _exact_rectangle():
         ExactSign("b|phi_gamma| > 1: the neutral point (a, 1/phi_gamma) lies on the side, b - 1/|phi_gamma| > 0",
                   (b - 1 / g).subs(g, (1 + sp.Symbol("k", positive=True)) / b), "positive"),
         Counterexample("x = a is leading on the whole side (det J_0 >= 0) when b|phi_gamma| > 1",
-                       -dets["x = a"], big, inequality=True,
+                       -dets["x = a"], big, [("b|phi_gamma| > 1", sp.Gt(b * sp.Abs(pg), 1)),
+                                             ("the point is on the side: |y| <= b", sp.Le(sp.Abs(y), b))],
+                       inequality=True,
                        note="b phi_gamma = 3/2: a hypothesis, (54), that cannot be dropped"),
         Counterexample("x = -a is trailing on the whole side (det J_0 <= 0) when b|phi_gamma| > 1",
-                       dets["x = -a"], big, inequality=True),
+                       dets["x = -a"], big, [("b|phi_gamma| > 1", sp.Gt(b * sp.Abs(pg), 1)),
+                                             ("the point is on the side: |y| <= b", sp.Le(sp.Abs(y), b))],
+                       inequality=True),
     ]
     # independent: finite differences of the integrated map, both signs, small and large spins
     for name, (_, _, _, _) in sides.items():
@@ -490,7 +494,11 @@ def _exact_ellipse():
     ]
     pt = {a: sp.Rational(3, 20), b: sp.Rational(1, 20), pg: 10, theta: sp.atan2(-4, 3)}
     checks.append(Counterexample("the front half is leading (det J_0 >= 0) when a^2 > b(b + 1/phi_gamma)",
-                                 -det, pt, inequality=True,
+                                 -det, pt, [("a^2 > b(b + 1/|phi_gamma|)", sp.Gt(a ** 2, b * (b + 1 / sp.Abs(pg)))),
+                                            ("b|phi_gamma| < 1", sp.Lt(b * sp.Abs(pg), 1)),
+                                            ("the point is on the front half: cos theta >= 0",
+                                             sp.Ge(sp.cos(theta), 0))],
+                                 inequality=True,
                                  note="a = 3/20, b = 1/20, phi_gamma = 10 at (9/100, -1/25): trailing"))
     checks.append(_fd_compare(
         "det J_0(theta) vs finite differences of the integrated characteristic map (varsigma = a/3)",

@@ -250,9 +250,12 @@ def _limit_claim(patch):
             checks.append(ExactEqual(f"{lab}: order epsilon^0 of u^- is that of (42a), sigma xi", co[0], cl[0]))
             checks.append(ExactEqual(f"{lab}: order epsilon^1 of u^- is that of (42a) plus D_1",
                                      co[1], cl[1] + D1))
+            inside = (sp.And(sp.Le(sp.Abs(x), a), sp.Le(sp.Abs(y), b)) if patch == "rectangle"
+                      else sp.Le(x ** 2 / a ** 2 + y ** 2 / b ** 2, 1))
             checks.append(Counterexample(f"{lab}: the epsilon^2 coefficient vanishes for zero slips",
                                          lambda co=co: co[2].subs({sx: 0, sy: 0}),
-                                         {**pt, cpos: 3, cp: 2}))
+                                         {**pt, cpos: 3, cp: 2},
+                                         [("the point is in the patch", inside)]))
             steps += [(f"{lab}: Sigma_1", sp.Eq(sp.Symbol("Sigma_1"), S1)),
                       (f"{lab}: D_1", D1)]
         p0 = {sx: 0.1, sy: -0.05, cc: 4.0, cp: 3.0, **{k_: float(v) for k_, v in pt.items()}}

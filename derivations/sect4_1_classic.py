@@ -194,6 +194,12 @@ def _ic_on_leading_edge():
                ("for u_t0 = (0, 10^-3 (1 + eta))", concrete)],
         checks=[Counterexample("(42) continuous across xi = s for an IC not vanishing on L_0",
                                concrete, {eta: 0, s: sp.Rational(1, 20)},
+                               # the statement refuted: without the condition on L_0, (42) is C0 for
+                               # every IC; at s > 0 and for this IC, which does not vanish on L_0
+                               [("s > 0", sp.Gt(s, 0)),
+                                ("the IC does not vanish on the leading edge (any xi): u_y0(p, eta) != 0",
+                                 sp.Ne(ic[S.u_y0](p, eta), 0)),
+                                ("the point eta = 0 is inside the patch", sp.Eq(eta, 0))],
                                note="the continuity claim fails without the condition, so the "
                                     "condition is necessary")])
 

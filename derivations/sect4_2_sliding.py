@@ -550,6 +550,10 @@ def _supercritical():
 Fz = sp.Symbol("F_z", positive=True)
 FIG_PARAMS = {Fz: 3000, a: sp.Rational(75, 1000), b: sp.Rational(5, 100), mu: 1,
               k: sp.Rational(452, 10) * 10 ** 6}
+#: the parameters of Figs. 1-2 as the paper prints them (Sect. 3.3), the premise of its phi_cr = 4.00
+FIG_PREMISES = [("F_z = 3000 N", sp.Eq(Fz, 3000)), ("a = 0.075 m", sp.Eq(a, sp.Rational(75, 1000))),
+                ("b = 0.05 m", sp.Eq(b, sp.Rational(1, 20))), ("mu = 1", sp.Eq(mu, 1)),
+                ("k = 4.52e7 N/m^3", sp.Eq(k, 45200000))]
 
 
 def _rect_integral(f):
@@ -624,7 +628,7 @@ def _critical_spin_value():
             continue
         val = c["phi_cr"]
         checks.append(Counterexample(f"{name}: phi_cr rounds to 4.00 (|phi_cr - 4| <= 0.005)",
-                                     sp.Abs(val - 4) - tol, FIG_PARAMS, inequality=True))
+                                     sp.Abs(val - 4) - tol, FIG_PARAMS, FIG_PREMISES, inequality=True))
     rect = cands["rectangle, parabolic in x, uniform in y"]
     checks.insert(0, ExactEqual("rectangle, parabolic in x: F_z = (8/3) q_z^* a b", rect["peak"],
                                 3 * Fz / (8 * a * b)))

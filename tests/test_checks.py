@@ -7,7 +7,7 @@ import sympy as sp
 
 from brushsym import model as M
 from brushsym import symbols as S
-from brushsym.checks import (Counterexample, Domain, ExactEqual, ExactLimit, ExactSign, ExactZero, Method,
+from brushsym.checks import (CasesCover, Counterexample, Domain, ExactEqual, ExactLimit, ExactSign, ExactZero, Method,
                              NumericCompare, NumericZero, reduce_to_zero)
 from brushsym.derivations import sect4_1_classic as C
 
@@ -111,17 +111,17 @@ def test_numeric_compare_fails_on_a_flipped_moment_sign():
 def test_counterexample_confirms_a_false_identity_and_fails_on_a_true_one():
     z = sp.Symbol("z", real=True)
     false_identity = sp.sqrt(z ** 2) - z  # false for z < 0
-    r = Counterexample("sqrt(z^2) = z", false_identity, {z: -2}).run()
+    r = Counterexample("sqrt(z^2) = z", false_identity, {z: -2}, []).run()
     assert r.ok and r.status == "refuted" and r.method is Method.COUNTEREXAMPLE
-    r = Counterexample("sqrt(z^2) = z at z = 3 (no counterexample)", false_identity, {z: 3}).run()
+    r = Counterexample("sqrt(z^2) = z at z = 3 (no counterexample)", false_identity, {z: 3}, []).run()
     assert not r.ok and r.status == "FAILED"
 
 
 def test_counterexample_inequality():
     z = sp.Symbol("z", real=True)
     # claim: z^2 - 1 <= 0 on the reals; refuted at z = 2, not at z = 1/2
-    assert Counterexample("z^2 <= 1", z ** 2 - 1, {z: 2}, inequality=True).run().ok
-    assert not Counterexample("z^2 <= 1", z ** 2 - 1, {z: sp.Rational(1, 2)},
+    assert Counterexample("z^2 <= 1", z ** 2 - 1, {z: 2}, [], inequality=True).run().ok
+    assert not Counterexample("z^2 <= 1", z ** 2 - 1, {z: sp.Rational(1, 2)}, [],
                               inequality=True).run().ok
 
 
@@ -149,16 +149,16 @@ def test_numeric_checks_restore_the_working_precision():
 def test_counterexample_is_decided_exactly_not_by_rounding():
     z = sp.Symbol("z", positive=True)
     # sqrt(z)^2 - z is exactly 0: no counterexample, whatever the rounding of sqrt(2)
-    r = Counterexample("sqrt(z)^2 = z", sp.sqrt(z) ** 2 - z, {z: 2}).run()
+    r = Counterexample("sqrt(z)^2 = z", sp.sqrt(z) ** 2 - z, {z: 2}, []).run()
     assert not r.ok
     # a residual of 10^-45 is tiny but exactly non-zero: an exact counterexample
-    r = Counterexample("z = z + 10^-45", sp.Rational(1, 10 ** 45) + 0 * z, {z: 1}).run()
+    r = Counterexample("z = z + 10^-45", sp.Rational(1, 10 ** 45) + 0 * z, {z: 1}, []).run()
     assert r.ok and "decided exactly" in r.detail
 
 
 def test_counterexample_needs_every_symbol_fixed():
     z, w = sp.symbols("z w", real=True)
-    r = Counterexample("z = w", z - w, {z: 1}).run()
+    r = Counterexample("z = w", z - w, {z: 1}, []).run()
     assert r.status == "ERROR"
 
 
@@ -189,3 +189,71 @@ def test_exact_sign_of_a_quotient_and_its_wrong_sign():
     assert ExactSign("negative", e, "negative").run().ok
     assert not ExactSign("positive (wrong)", e, "positive").run().ok
     assert not ExactSign("nonnegative (wrong)", e, "nonnegative").run().ok
+
+
+# ---------------------------------------------------------------------------
+# a counterexample checks, exactly, that its point satisfies the premises
+# ---------------------------------------------------------------------------
+def test_counterexample_requires_its_premises():
+    z = sp.Symbol("z", real=True)
+    with pytest.raises(TypeError):
+        Counterexample("no premises given", z ** 2 - 1, {z: 2})  # noqa: the argument is required
+    with pytest.raises(TypeError):
+        Counterexample("premises not a list", z ** 2 - 1, {z: 2}, sp.Gt(z, 0))
+
+
+def test_counterexample_fails_when_a_premise_is_false():
+    z = sp.Symbol("z", real=True)
+    # "z > 0 implies z^2 <= 1": refuted at z = 2, but z = -2 is outside the premise
+    assert Counterexample("z > 0 => z^2 <= 1", z ** 2 - 1, {z: 2}, [sp.Gt(z, 0)], inequality=True).run().ok
+    r = Counterexample("z > 0 => z^2 <= 1", z ** 2 - 1, {z: -2}, [("z > 0", sp.Gt(z, 0))],
+                       inequality=True).run()
+    assert not r.ok and r.status == "FAILED" and "z > 0 is false" in r.detail, r.detail
+
+
+def test_counterexample_premise_decided_exactly_not_by_rounding():
+    z = sp.Symbol("z", real=True)
+    # z > sqrt(2) at z = 1.4142135623730951 (the double just above sqrt(2)): true, exactly
+    assert Counterexample("z > sqrt 2 => z <= 1", z - 1, {z: 1.4142135623730951}, [sp.Gt(z, sp.sqrt(2))],
+                          inequality=True).run().ok
+    # and false just below it, although both round to 1.41421356237310
+    r = Counterexample("z > sqrt 2 => z <= 1", z - 1, {z: 1.4142135623730949}, [sp.Gt(z, sp.sqrt(2))],
+                       inequality=True).run()
+    assert not r.ok and "false" in r.detail
+
+
+def test_counterexample_premise_with_free_symbols_is_undecided():
+    z, w = sp.symbols("z w", real=True)
+    r = Counterexample("w > 0 => z <= 1", z - 1, {z: 2}, [sp.Gt(w, 0)], inequality=True).run()
+    assert not r.ok and "undecided" in r.detail
+
+
+def test_counterexample_point_respects_the_symbols_assumptions():
+    z = sp.Symbol("z", positive=True)
+    r = Counterexample("z^2 <= 1 for z > 0", z ** 2 - 1, {z: -2}, [], inequality=True).run()
+    assert not r.ok and "assumption that z is positive" in r.detail
+
+
+# ---------------------------------------------------------------------------
+# CasesCover: a case analysis is complete
+# ---------------------------------------------------------------------------
+def test_cases_cover_proves_a_complete_split_and_fails_on_a_lost_case():
+    x, y = sp.symbols("x y", real=True)
+    hyp = sp.Or(sp.Ge(y, 1), sp.Le(y, -1))
+    cases = [("a", sp.And(sp.Ge(x, 0), sp.Ge(y, 1))), ("b", sp.And(sp.Ge(x, 0), sp.Le(y, -1))),
+             ("c", sp.And(sp.Lt(x, 0), sp.Ge(y, 1))), ("d", sp.And(sp.Lt(x, 0), sp.Le(y, -1)))]
+    r = CasesCover("four cases", hyp, cases).run()
+    assert r.ok and r.status == "proved" and r.method is Method.EXACT
+    lost = cases[:2] + [("c = a", cases[0][1])] + cases[3:]
+    r = CasesCover("case c replaced by a copy of a", hyp, lost).run()
+    assert not r.ok and "uncovered" in r.detail
+
+
+def test_cases_cover_knows_strict_and_non_strict_complements():
+    x = sp.Symbol("x", real=True)
+    assert CasesCover("x < 0 or x >= 0", sp.true, [("n", sp.Lt(x, 0)), ("p", sp.Ge(x, 0))]).run().ok
+    assert CasesCover("x <= 0 or 0 <= x", sp.true, [("n", sp.Le(x, 0)), ("p", sp.Ge(x, 0))]).run().ok
+    # x < 0 or x > 0 misses x = 0 (unless the hypothesis excludes it)
+    assert not CasesCover("x < 0 or x > 0", sp.true, [("n", sp.Lt(x, 0)), ("p", sp.Gt(x, 0))]).run().ok
+    assert CasesCover("x != 0: x < 0 or x > 0", sp.Ne(x, 0), [("n", sp.Lt(x, 0)), ("p", sp.Gt(x, 0))]).run().ok
+    assert not CasesCover("no cases", sp.true, []).run().ok

@@ -431,7 +431,7 @@ def _wrong():
 
 def _erratum():
     return ClaimBody(paper=_sp.Eq(_x ** 2, _x), derived=None,
-                     checks=[Counterexample("x^2 = x fails at x = 2", _x ** 2 - _x, {_x: 2})])
+                     checks=[Counterexample("x^2 = x fails at x = 2", _x ** 2 - _x, {_x: 2}, [])])
 
 
 for _f in (_wrong, _erratum):

@@ -82,8 +82,8 @@ def test_certificate_with_an_unknown_hypothesis_is_an_error():
 
 def test_counterexample_of_a_strict_inequality():
     z = sp.Symbol("z", real=True)
-    assert Counterexample("z^2 - 1 < 0 at z = 1", z ** 2 - 1, {z: 1}, inequality="strict").run().ok
-    r = Counterexample("z^2 - 1 < 0 at z = 0", z ** 2 - 1, {z: 0}, inequality="strict").run()
+    assert Counterexample("z^2 - 1 < 0 at z = 1", z ** 2 - 1, {z: 1}, [], inequality="strict").run().ok
+    r = Counterexample("z^2 - 1 < 0 at z = 0", z ** 2 - 1, {z: 0}, [], inequality="strict").run()
     assert not r.ok and r.status == "FAILED"
 
 

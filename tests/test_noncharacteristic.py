@@ -114,10 +114,10 @@ def test_rectangle_dets_and_classification():
 def test_large_spin_counterexample_needs_large_spin():
     dets = N.rectangle_det()
     pt_big = {a: sp.Rational(3, 40), b: sp.Rational(1, 20), pg: 30, y: sp.Rational(1, 25)}
-    assert Counterexample("front leading, b phi = 3/2", -dets["x = a"], pt_big, inequality=True).run().ok
+    assert Counterexample("front leading, b phi = 3/2", -dets["x = a"], pt_big, [], inequality=True).run().ok
     # under (54), b phi_gamma = 1/2, the statement holds: no counterexample at y = b
     pt_small = {a: sp.Rational(3, 40), b: sp.Rational(1, 20), pg: 10, y: sp.Rational(1, 20)}
-    r = Counterexample("front leading, b phi = 1/2", -dets["x = a"], pt_small, inequality=True).run()
+    r = Counterexample("front leading, b phi = 1/2", -dets["x = a"], pt_small, [], inequality=True).run()
     assert not r.ok and r.status == "FAILED"
 
 
@@ -130,9 +130,9 @@ def test_ellipse_det_and_a_wrong_bracket():
     assert sp.simplify(classic - b * sp.cos(th)) == 0
     # the front half has a trailing part when a^2 > b(b + 1/phi_gamma), not when it holds
     bad = {a: sp.Rational(3, 20), b: sp.Rational(1, 20), pg: 10, th: sp.atan2(-4, 3)}
-    assert Counterexample("front leading", -det, bad, inequality=True).run().ok
+    assert Counterexample("front leading", -det, bad, [], inequality=True).run().ok
     good = {a: sp.Rational(3, 40), b: sp.Rational(1, 20), pg: 3, th: sp.atan2(-4, 3)}
-    assert not Counterexample("front leading", -det, good, inequality=True).run().ok
+    assert not Counterexample("front leading", -det, good, [], inequality=True).run().ok
 
 
 # --------------------------------------------------------------------------

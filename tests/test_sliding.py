@@ -105,7 +105,7 @@ def test_counterexample_check_fails_where_the_statement_holds():
     """The elliptical paraboloid at k = 4.522e7 does round to 4.00: no counterexample there."""
     c = D.pressure_candidates()["ellipse, elliptical paraboloid"]
     pt = {**D.FIG_PARAMS, S.k: sp.Rational(4522, 1000) * 10 ** 7}
-    r = Counterexample("rounds to 4.00", sp.Abs(c["phi_cr"] - 4) - sp.Rational(1, 200), pt,
+    r = Counterexample("rounds to 4.00", sp.Abs(c["phi_cr"] - 4) - sp.Rational(1, 200), pt, [],
                        inequality=True).run()
     assert not r.ok and r.status == "FAILED"
 

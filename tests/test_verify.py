@@ -60,7 +60,7 @@ def test_erratum_claim_needs_a_counterexample(temporary_claims):
                      lambda: ClaimBody(checks=[ExactEqual("x = x", x, x)]), erratum=True)
     temporary_claims("test.erratum_with_evidence",
                      lambda: ClaimBody(checks=[Counterexample("sqrt(x^2) = x", sp.sqrt(x ** 2) - x,
-                                                              {x: -1})]), erratum=True)
+                                                              {x: -1}, [])]), erratum=True)
     r1, r2 = run_claims(["test.erratum_*"])
     assert not r1.ok
     assert r2.ok and r2.status == "refuted (erratum)" and r2.method == "counterexample"
@@ -130,10 +130,10 @@ def test_necessity_claim_shown_by_counterexample_is_proved_not_erratum():
 def test_status_names_exact_proofs_beside_counterexamples():
     x = sp.Symbol("x")
     bodies = {
-        "mixed": [ExactEqual("square", x**2 - 2 * x + 1, (x - 1)**2), Counterexample("x^2 = x", x**2 - x, {x: 2})],
-        "only": [Counterexample("x^2 = x", x**2 - x, {x: 2})],
+        "mixed": [ExactEqual("square", x**2 - 2 * x + 1, (x - 1)**2), Counterexample("x^2 = x", x**2 - x, {x: 2}, [])],
+        "only": [Counterexample("x^2 = x", x**2 - x, {x: 2}, [])],
         # a wrong exact proof beside a good counterexample
-        "wrong": [ExactEqual("square", x**2 - 2 * x, (x - 1)**2), Counterexample("x^2 = x", x**2 - x, {x: 2})],
+        "wrong": [ExactEqual("square", x**2 - 2 * x, (x - 1)**2), Counterexample("x^2 = x", x**2 - x, {x: 2}, [])],
     }
     ids = [f"scratch.necessity_{name}" for name in bodies]
     try:
