@@ -70,10 +70,11 @@ def _rotations():
     return ClaimBody(
         paper=[M.rotation_camber(), M.rotation_turn()], derived=[e_g, e_p],
         steps=[("exp(A_phi_gamma varsigma), by SymPy", e_g), ("exp(A_phi_psi varsigma)", e_p)],
-        checks=[ExactEqual("exp(A_phi_gamma varsigma) = (21a)", e_g, M.rotation_camber(),
-                           extra_strategies=[("rewrite cos", _rewrite_trig)]),
-                ExactEqual("exp(A_phi_psi varsigma) = (21b)", e_p, M.rotation_turn(),
-                           extra_strategies=[("rewrite cos", _rewrite_trig)])])
+        checks=[],
+        tie=lambda P: [ExactEqual("exp(A_phi_gamma varsigma) = (21a)", e_g, P[0],
+                                  extra_strategies=[("rewrite cos", _rewrite_trig)]),
+                       ExactEqual("exp(A_phi_psi varsigma) = (21b)", e_p, P[1],
+                                  extra_strategies=[("rewrite cos", _rewrite_trig)])])
 
 
 @claim("classic.micro_sliding_local", equations=["38", "1", "37"], section="4.1",
@@ -98,8 +99,8 @@ def _micro_sliding_local():
     return ClaimBody(paper=paper, derived=derived,
                      steps=[("Eq. (1) with v_t = -e_x, chi_psi = 0, u = U(x_L(y) - x, y, s)", vs),
                             ("in the local coordinates (37)", derived)],
-                     checks=[ExactEqual("(1) under (37) equals (38)", derived, paper),
-                             ExactEqual("(38) with v_s = 0 is the PDE (39) used by the derivations "
+                     tie=lambda P: [ExactEqual("(1) under (37) equals (38)", derived, P)],
+                     checks=[ExactEqual("(38) with v_s = 0 is the PDE (39) used by the derivations "
                                         "(brushsym.model.classic_rhs_xi)", derived,
                                         u.diff(s) + u.diff(xi) - M.classic_rhs_xi())])
 
@@ -114,8 +115,8 @@ def _sliding_indicator():
     derived = M.sliding_indicator(u, qz, K=M.stiffness_matrix(isotropic=True))
     paper = S.k * sp.sqrt(ux ** 2 + uy ** 2) - S.mu * qz
     return ClaimBody(paper=paper, derived=derived, extra={"symbols": (ux, uy, qz)},
-                     checks=[ExactEqual("||K u|| - mu q_z = k ||u|| - mu q_z for K = k I",
-                                        derived, paper)])
+                     checks=[], tie=lambda P: [ExactEqual("||K u|| - mu q_z = k ||u|| - mu q_z for K = k I",
+                                                          derived, P)])
 
 
 @kernel("sliding_indicator", claim="model.sliding_indicator")

@@ -123,10 +123,11 @@ def _steady_state():
     paper = paper_u_minus()
     return ClaimBody(
         paper=paper, derived=sol.u, steps=_char_steps(sol, "leading edge: xi = 0, s = rho_1, u = 0 (BC 40)"),
-        checks=[
-            ExactEqual("derived solution equals the paper's (42a)", sol.u, paper),
-            ExactZero("(42a) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(paper)),
-            ExactZero("(42a) satisfies the BC (40) at xi = 0", lambda: paper.subs(xi, 0)),
+        checks=[],
+        tie=lambda P: [
+            ExactEqual("derived solution equals the paper's (42a)", sol.u, P),
+            ExactZero("(42a) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(P)),
+            ExactZero("(42a) satisfies the BC (40) at xi = 0", lambda: P.subs(xi, 0)),
         ])
 
 
@@ -143,11 +144,12 @@ def _transient():
     paper = paper_u_plus()
     return ClaimBody(
         paper=paper, derived=sol.u, steps=_char_steps(sol, "patch at s = 0: xi = rho_1, s = 0, u = u_t0(rho) (IC 41)"),
-        checks=[
-            ExactEqual("derived solution equals the paper's (42b)", sol.u, paper),
-            ExactZero("(42b) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(paper)),
+        checks=[],
+        tie=lambda P: [
+            ExactEqual("derived solution equals the paper's (42b)", sol.u, P),
+            ExactZero("(42b) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(P)),
             ExactZero("(42b) satisfies the IC (41) at s = 0",
-                      lambda: paper.subs(s, 0) - sp.Matrix([S.u_x0(xi, eta), S.u_y0(xi, eta)])),
+                      lambda: P.subs(s, 0) - sp.Matrix([S.u_x0(xi, eta), S.u_y0(xi, eta)])),
         ])
 
 
@@ -169,8 +171,8 @@ def _travelling_edge():
                 sp.Eq(S.rho1, s0)),
                ("Jump u+ - u- on xi = s", jump)],
         extra={"jump": jump},
+        tie=lambda P: [ExactEqual("gamma_Sigma = -s_0(rho(xi, s)) equals xi - s (29)", -s0, P.rhs)],
         checks=[
-            ExactEqual("gamma_Sigma = -s_0(rho(xi, s)) equals xi - s (29)", -s0, xi - s),
             ExactEqual("jump across xi = s equals the IC on the leading edge u_t0(0, eta)",
                        jump, sp.Matrix([S.u_x0(0, eta), S.u_y0(0, eta)])),
             ExactZero("u+ = u- on the travelling edge given u_t0 = 0 on L_0 (11)", jump,
@@ -284,9 +286,8 @@ def _patch_claim(patch):
             steps=[("Substitution (37)", sp.Eq(xi, sol["xi"])),
                    ("Steady state u- in patch coordinates", um),
                    ("Transient u+ in patch coordinates, IC U0(x, y)", up)],
+            tie=lambda Pf: [ExactEqual("u- equals (42a) under (37)", um, Pf)],
             checks=[
-                ExactEqual("u- equals (42a) under (37)", um,
-                           paper_u_minus(P["xL"]).subs(to_local(patch), simultaneous=True)),
                 ExactZero("u- solves the classic PDE in (x, y)", lambda: M.classic_pde_residual_x(um)),
                 ExactZero("u+ solves the classic PDE in (x, y)", lambda: M.classic_pde_residual_x(up)),
                 ExactZero(f"u- = 0 on the leading edge ({P['leading']})", lambda: um.subs(on_leading)),
@@ -328,7 +329,6 @@ def _extinction():
         shape = sp.simplify((xiT / (2 * a)).subs(y, b * tt))
         smax = 2 * a * sp.maximum(shape, tt, sp.Interval(-1, 1))
         derived[patch] = smax
-        checks.append(ExactEqual(f"{patch}: max over the patch of xi_T(eta) = 2a", smax, 2 * a))
     # past s = 2a every point of the patch, x = x_T(y) + w (w >= 0), is behind the
     # travelling edge: xi - s < 0 at s = 2a + eps (eps > 0), so the global solution,
     # which is u- behind the edge (claims classic.<patch>.solution), is the steady state.
@@ -352,6 +352,8 @@ def _extinction():
                              lambda: sol["u"].subs(pt, simultaneous=True),
                              lambda: sol["u_minus"].subs(pt, simultaneous=True)))
     return ClaimBody(paper=2 * a, derived=sp.Matrix([derived["rectangle"], derived["ellipse"]]),
+                     tie=lambda P: [ExactEqual(f"{patch}: max over the patch of xi_T(eta) = 2a", derived[patch], P)
+                                    for patch in PATCHES],
                      steps=[(f"Trailing-edge distance xi_T = x_L - x_T, {patch}",
                              sp.Eq(sp.Symbol("xi_T"), sp.simplify(P["xL"] - P["xT"])))
                             for patch, P in PATCHES.items()]

@@ -155,13 +155,14 @@ def _friction_bound():
     derived = sp.Matrix([sol[ux], sol[uy]])
     paper = S.mu / S.k * q * shat
     # 1-D: v_s = v_sy e_y, deflection u_y = eps m q... of sign eps; s_t = -v_s/|v_s|
-    checks = [ExactEqual("solving (4b) with (7), K_t = k I, for u_t gives (43)", derived, paper)]
+    checks = []
     for eps in EPS:
         vsy = -eps * m_pos  # v_sy of the sign opposite to u_y = eps (mu/k) q_z
         sdir = -vsy / sp.Abs(vsy)
         checks.append(ExactEqual(f"(5): s_t = -v_s/|v_s| = {eps:+d} e_y when v_sy = {-eps:+d} m "
                                  f"(m > 0), i.e. u_y^(s) = {eps:+d} (mu/k) q_z is (43)", sdir, eps))
     return ClaimBody(paper=paper, derived=derived,
+                     tie=lambda P: [ExactEqual("solving (4b) with (7), K_t = k I, for u_t gives (43)", derived, P)],
                      steps=[("(4b) with (7): k u_t = mu q_z s_t, solved for u_t", derived)],
                      checks=checks)
 
@@ -254,13 +255,13 @@ def _pure_lateral():
     um, up = adhesion_1d(True)
     pm, pp = paper_adhesion("lateral")
     checks, steps = _margin_checks("lateral")
-    checks = [
-        ExactEqual("u- from the characteristics (42a) equals (46)", um, pm),
-        ExactEqual("u+ from the characteristics (42b) equals (46)", up, pp),
-        ExactZero("(46) makes v_s = 0 in (38): u-", lambda: _pde_y(pm, False)),
-        ExactZero("(46) makes v_s = 0 in (38): u+", lambda: _pde_y(pp, False)),
-    ] + checks
-    return ClaimBody(paper=sp.Matrix([pm, pp]), derived=sp.Matrix([um, up]),
+    def tie(P):
+        return [ExactEqual("u- from the characteristics (42a) equals (46)", um, P[0]),
+                ExactEqual("u+ from the characteristics (42b) equals (46)", up, P[1]),
+                ExactZero("(46) makes v_s = 0 in (38): u-", lambda: _pde_y(P[0], False)),
+                ExactZero("(46) makes v_s = 0 in (38): u+", lambda: _pde_y(P[1], False))]
+
+    return ClaimBody(paper=sp.Matrix([pm, pp]), derived=sp.Matrix([um, up]), tie=tie,
                      steps=[("u_y^- and u_y^+ from the characteristics of (39) (Sect. 4.1) "
                              "with sigma_x = phi = 0", sp.Matrix([um, up]))] + steps,
                      checks=checks)
@@ -281,15 +282,17 @@ def _pure_spin():
     pm, pp = paper_adhesion("spin")
     z = {sy: 0}
     checks, steps = _margin_checks("spin")
+    def tie(P):
+        return [ExactEqual("u- from the characteristics (42a), x_L = a, eta = 0, equals (51)", um.subs(z), P[0]),
+                ExactEqual("u+ from the characteristics (42b) equals (51)", up.subs(z), P[1]),
+                ExactZero("(51) makes v_s = 0 in (38): u-", lambda: _pde_y(P[0], True).subs(z)),
+                ExactZero("(51) makes v_s = 0 in (38): u+", lambda: _pde_y(P[1], True).subs(z))]
+
     checks = [
-        ExactEqual("u- from the characteristics (42a), x_L = a, eta = 0, equals (51)", um.subs(z), pm),
-        ExactEqual("u+ from the characteristics (42b) equals (51)", up.subs(z), pp),
-        ExactZero("(51) makes v_s = 0 in (38): u-", lambda: _pde_y(pm, True).subs(z)),
-        ExactZero("(51) makes v_s = 0 in (38): u+", lambda: _pde_y(pp, True).subs(z)),
         ExactEqual("mu dq_z/dxi / k = phi_cr (a - xi) for the parabola (49)",
                    mu * parabola().diff(xi) / k, phi_cr() * (a - xi)),
     ] + checks
-    return ClaimBody(paper=sp.Matrix([pm, pp]), derived=sp.Matrix([um.subs(z), up.subs(z)]),
+    return ClaimBody(paper=sp.Matrix([pm, pp]), derived=sp.Matrix([um.subs(z), up.subs(z)]), tie=tie,
                      steps=[("u_y^- and u_y^+ from the characteristics, sigma = 0, x_L = a, eta = 0",
                              sp.Matrix([um.subs(z), up.subs(z)]))] + steps,
                      checks=checks)
@@ -310,13 +313,13 @@ def _combined():
     um, up = adhesion_1d(False)
     pm, pp = paper_adhesion("combined")
     checks, steps = _margin_checks("combined")
-    checks = [
-        ExactEqual("u- from the characteristics (42a), x_L = a, eta = 0, equals (53)", um, pm),
-        ExactEqual("u+ from the characteristics (42b) equals (53)", up, pp),
-        ExactZero("(53) makes v_s = 0 in (38): u-", lambda: _pde_y(pm, True)),
-        ExactZero("(53) makes v_s = 0 in (38): u+", lambda: _pde_y(pp, True)),
-    ] + checks
-    return ClaimBody(paper=sp.Matrix([pm, pp]), derived=sp.Matrix([um, up]),
+    def tie(P):
+        return [ExactEqual("u- from the characteristics (42a), x_L = a, eta = 0, equals (53)", um, P[0]),
+                ExactEqual("u+ from the characteristics (42b) equals (53)", up, P[1]),
+                ExactZero("(53) makes v_s = 0 in (38): u-", lambda: _pde_y(P[0], True)),
+                ExactZero("(53) makes v_s = 0 in (38): u+", lambda: _pde_y(P[1], True))]
+
+    return ClaimBody(paper=sp.Matrix([pm, pp]), derived=sp.Matrix([um, up]), tie=tie,
                      steps=[("u_y^- and u_y^+ from the characteristics, x_L = a, eta = 0",
                              sp.Matrix([um, up]))] + steps,
                      checks=checks)
@@ -485,10 +488,11 @@ def _critical_spin():
     derived = crit[0]
     return ClaimBody(
         paper=phi_cr(), derived=derived,
+        tie=lambda P: [ExactEqual("k u_y^- / (mu q_z) = phi / phi_cr, independent of xi", ratio, phi / P),
+                       ExactEqual("the ratio reaches 1 at |phi| = 2 mu q_z^*/(k a^2) = phi_cr", derived, P)],
         steps=[("steady state u_y^- (51)", um), ("k u_y^- / (mu q_z) with (49)", ratio),
                ("|phi| for which the ratio is 1", derived)],
-        checks=[ExactEqual("k u_y^- / (mu q_z) = phi / phi_cr, independent of xi", ratio, phi / phi_cr()),
-                ExactEqual("the ratio reaches 1 at |phi| = 2 mu q_z^*/(k a^2) = phi_cr", derived, phi_cr()),
+        checks=[
                 ExactEqual("general pressure: k u_y^- / (mu q_z) = phi / (2 mu q_z/(k xi (2a - xi)))",
                            k * um / (mu * qz(xi)), phi / (2 * mu * qz(xi) / (k * xi * (2 * a - xi)))),
                 ], extra={"ratio": ratio})
@@ -623,16 +627,17 @@ def _critical_spin_value():
     cands = pressure_candidates()
     checks = []
     tol = sp.Rational(1, 200)  # "4.00": within half a unit of the last printed digit
-    for name, c in cands.items():
-        if name == "ellipse, elliptical paraboloid":
-            continue
-        val = c["phi_cr"]
-        checks.append(Counterexample(f"{name}: phi_cr rounds to 4.00 (|phi_cr - 4| <= 0.005)",
-                                     sp.Abs(val - 4) - tol, FIG_PARAMS, FIG_PREMISES, inequality=True))
+
+    def tie(P):
+        P = sp.Rational(str(P))  # the printed value, exactly as printed (4.00)
+        return [Counterexample(f"{name}: phi_cr rounds to {P} (|phi_cr - {P}| <= 0.005)",
+                               sp.Abs(c["phi_cr"] - P) - tol, FIG_PARAMS, FIG_PREMISES, inequality=True)
+                for name, c in cands.items() if name != "ellipse, elliptical paraboloid"]
+
     rect = cands["rectangle, parabolic in x, uniform in y"]
     checks.insert(0, ExactEqual("rectangle, parabolic in x: F_z = (8/3) q_z^* a b", rect["peak"],
                                 3 * Fz / (8 * a * b)))
-    return ClaimBody(paper=sp.Float(4.00), derived=sp.Matrix(
+    return ClaimBody(paper=sp.Float(4.00), tie=tie, derived=sp.Matrix(
         [sp.N(c["phi_cr"].subs(FIG_PARAMS), 6) for c in cands.values()]),
         steps=[(f"{n}: q_z^* and phi_cr", sp.Matrix([c["peak"], c["phi_cr"]])) for n, c in cands.items()]
         + [(f"{n}: phi_cr at the parameters of Figs. 1-2", sp.N(c["phi_cr"].subs(FIG_PARAMS), 6))
@@ -664,20 +669,26 @@ def _critical_spin_source():
     half = a * sp.sqrt(1 - et ** 2 / b ** 2)
     peak_eta = qs * (1 - et ** 2 / b ** 2)
     slice_q = qs * (1 - x ** 2 / a ** 2 - et ** 2 / b ** 2)
+
+    def tie(P):
+        P = sp.Rational(str(P))  # the printed value, exactly as printed (4.00)
+        half_unit = sp.Rational(1, 200)
+        return [
+            ExactSign(f"at the printed k = 4.52e7: |phi_cr - {P}| < 0.01 (phi_cr = 4.006)",
+                      lambda: sp.Rational(1, 100) - sp.Abs(at(FIG_PARAMS[k]) - P), "positive"),
+            ExactSign(f"at k = 4.5215e7 phi_cr < {P} + 0.005 (rounds to {P}; phi_cr decreases with k)",
+                      lambda: P + half_unit - at(K_LO), "positive"),
+            ExactSign(f"at k = 4.525e7 phi_cr > {P} - 0.005", lambda: at(sp.Rational(4525, 1000) * 10 ** 7)
+                      - (P - half_unit), "positive")]
+
     return ClaimBody(
-        paper=sp.Float(4.00), derived=sp.N(val.subs(FIG_PARAMS), 8),
+        paper=sp.Float(4.00), derived=sp.N(val.subs(FIG_PARAMS), 8), tie=tie,
         steps=[("q_z^* from int q_z dA = F_z", c["peak"]), ("phi_cr = 2 mu q_z^*/(k a^2)", val),
                ("at the parameters of Figs. 1-2", sp.N(val.subs(FIG_PARAMS), 8))],
         checks=[
             ExactEqual("F_z = pi a b q_z^*/2 (exact integral over the ellipse)", c["peak"],
                        2 * Fz / (sp.pi * a * b)),
             ExactEqual("phi_cr = 4 mu F_z/(pi a^3 b k)", val, 4 * mu * Fz / (sp.pi * a ** 3 * b * k)),
-            ExactSign("at the printed k = 4.52e7: |phi_cr - 4| < 0.01 (phi_cr = 4.006)",
-                      lambda: sp.Rational(1, 100) - sp.Abs(at(FIG_PARAMS[k]) - 4), "positive"),
-            ExactSign("at k = 4.5215e7 phi_cr < 4.005 (rounds to 4.00; phi_cr decreases with k)",
-                      lambda: sp.Rational(4005, 1000) - at(K_LO), "positive"),
-            ExactSign("at k = 4.525e7 phi_cr > 3.995", lambda: at(sp.Rational(4525, 1000) * 10 ** 7)
-                      - sp.Rational(3995, 1000), "positive"),
             ExactEqual("slice eta: the pressure is the parabola (49) in xi with peak q_z^*(1 - eta^2/b^2) "
                        "and half-length a sqrt(1 - eta^2/b^2)",
                        slice_q.subs(x, half - xi),
