@@ -350,3 +350,71 @@ def test_lemma_b1_on_random_strictly_concave_pressures(c, sig, r1, r2, xi_, s_):
         assert (qy < bound) if sig > 0 else (qy > -bound)
     if kap >= -slope:  # (76b)/(76d)
         assert (qy > -bound) if sig > 0 else (qy < bound)
+
+
+# ---------------------------------------------------------------------------
+# the former survivors of the mutation run: each mutation makes its claim fail
+# ---------------------------------------------------------------------------
+def _run_body(body):
+    return [c.run() for c in body.checks]
+
+
+def test_lemma_b1_fails_with_an_inequality_of_the_printed_76a_flipped():
+    """(76a) as printed with its condition k|sigma_y| <= mu dq_z/dxi flipped to >=, and with its
+    conclusion q_y < mu q_z flipped to q_y > mu q_z: the claim is built from that form and fails."""
+    build = REGISTRY.get("lemma.B1").build
+    assert all(r.ok for r in _run_body(build()))
+    printed = B._paper_76()
+    sign, cond = B.split_premise(printed[0].args[0])
+    flipped_cond = B._ge(cond[0].lhs, cond[0].rhs)
+    mutated = [sp.Implies(sp.And(sign[0], flipped_cond), printed[0].args[1])] + printed[1:]
+    failed = [r.name for r in _run_body(build(paper=mutated)) if not r.ok]
+    assert failed and all("(76a) as printed" in n for n in failed), failed
+    concl = printed[0].args[1]
+    mutated = [sp.Implies(printed[0].args[0], B._gt(concl.lhs, concl.rhs))] + printed[1:]
+    assert not all(r.ok for r in _run_body(build(paper=mutated)))
+
+
+def test_lemma_b2_fails_when_case_81c_is_a_copy_of_81a():
+    build = REGISTRY.get("lemma.B2").build
+    printed = B._paper_81()
+    mutated = [printed[0], printed[1], printed[0], printed[3]]
+    results = _run_body(build(paper=mutated))
+    failed = [r for r in results if not r.ok]
+    assert any("cover" in r.name and "uncovered" in r.detail for r in failed), [r.name for r in failed]
+    # and a case whose printed conclusion is wrong fails its own certificate
+    c = printed[2].args[1]
+    mutated = printed[:2] + [sp.Implies(printed[2].args[0], B._lt(c.lhs, c.rhs))] + printed[3:]
+    failed = [r.name for r in _run_body(build(paper=mutated)) if not r.ok]
+    assert failed and all("(81c) as printed" in n for n in failed), failed
+
+
+def test_lemma_b7_erratum_fails_when_its_ic_is_scaled_so_the_premise_is_false():
+    build = REGISTRY.get("lemma.B7.ic").build
+    ok = [r for r in _run_body(build()) if r.method is Method.COUNTEREXAMPLE]
+    assert ok and all(r.ok and r.status == "refuted" for r in ok)
+    for scale in (sp.Rational(1, 2), sp.Rational(9, 10)):
+        cx = [r for r in _run_body(build(ic_scale=scale)) if r.method is Method.COUNTEREXAMPLE]
+        assert cx and not any(r.ok for r in cx)
+        assert "premise of (87a): q_y(xi, s) >= mu q_z(xi) is false" in cx[0].detail, cx[0].detail
+
+
+def test_lemma_b7_erratum_is_not_reported_refuted_with_the_scaled_ic():
+    from brushsym.claims import Claim
+    from brushsym.verify import run_claim
+
+    orig = REGISTRY.get("lemma.B7.ic")
+    mutated = Claim(id="scratch.b7_ic_scaled", equations=orig.equations, section=orig.section, title=orig.title,
+                    statement=orig.statement, build=lambda: orig.build(ic_scale=sp.Rational(1, 2)),
+                    module=orig.module, erratum=True)
+    r = run_claim(mutated)
+    assert not r.ok and r.status == "FAILED"
+
+
+def test_lemma_b2_erratum_counterexamples_check_the_printed_premises():
+    """The inside-the-patch counterexample to (81a) with its IC scaled off the bound is no longer
+    a counterexample: the printed premise q_y >= mu q_z fails."""
+    build = REGISTRY.get("lemma.B2.hypotheses").build
+    cx = [r for r in _run_body(build(ic_scale=sp.Rational(1, 2))) if r.method is Method.COUNTEREXAMPLE]
+    assert [r.ok for r in cx] == [True, True, False]
+    assert "premise of (81a) as printed is false" in cx[2].detail
