@@ -161,8 +161,6 @@ def _rect_solution():
         P = paper_rectangle(sgn)
         lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
         for i in range(3):
-            checks.append(ExactEqual(f"{lab}: derived Sigma_{i + 1} equals (63{'abc'[i]})",
-                                     on_side(Sig[i], sgn), on_side(P["Sigma"][i], sgn)))
             checks.append(ExactEqual(f"{lab}: derived Psi_{i + 1} equals (64)", on_side(Psi[i], sgn),
                                      on_side(P["Psi"][i], sgn)))
             e = ent[i]["entry"]
@@ -180,7 +178,17 @@ def _rect_solution():
                                     x, -sp.Symbol("xp", positive=True))))
         steps += [(f"{lab}: entry point on ({e['edge']})", e["entry"]) for e in ent]
     R0, R1, R2, R3, R4 = paper_rectangle()["R"]
+    def tie(Pm):
+        out = []
+        for sgn in SIGNS:
+            Sig = _derived_rectangle(sgn)[0]
+            lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
+            out += [ExactEqual(f"{lab}: derived Sigma_{i + 1} equals (63{'abc'[i]}) as printed",
+                               on_side(Sig[i], sgn), on_side(Pm[i], sgn)) for i in range(3)]
+        return out
+
     return ClaimBody(paper=sp.Matrix(paper_rectangle()["Sigma"]), derived=None, steps=steps, checks=checks,
+                     tie=tie,
                      notes="On L2 the entry abscissa is sqrt(Gamma - R1^2) in (0, a), i.e. "
                            "R1^2 < Gamma < R1^2 + R0^2 = R2^2 (57b); on L3 it is -sqrt(Gamma - R3^2) in "
                            "(-a, 0), i.e. R3^2 < Gamma < R4^2 (57c).")
@@ -324,16 +332,24 @@ def _ellipse_solution():
         roots, q = ellipse_entry()
         P = paper_ellipse(sgn)
         lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
-        checks.append(ExactZero(f"{lab}: (69) is a root of the intersection condition",
-                                lambda q=q, P=P: sp.expand(q.subs(y0s, P["y0"]))))
-        checks.append(ExactZero(f"{lab}: the stable form equals (69)",
-                                lambda P=P, sgn=sgn: on_side(sp.radsimp(sp.together(stable - P["y0"])), sgn),
-                                extra_strategies=(("rationalised", lambda e: sp.simplify(sp.radsimp(e))),)))
     checks.append(ExactEqual("the stable form tends to y as phi_gamma -> 0",
                              lambda: stable.subs(pg, 0), y))
     checks.append(ExactEqual("the stable form at a = b (circular patch) is finite: C/2",
                              lambda: stable.subs(a, b), (2 * y + pg * (b ** 2 - x ** 2 - y ** 2)) / 2))
-    return ClaimBody(paper=paper_ellipse()["y0"], derived=stable, checks=checks,
+    def tie(P0):
+        out = []
+        q = ellipse_entry()[1]
+        for sgn in SIGNS:
+            lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
+            Y0 = P0.subs(sp.sign(pg), sgn)  # (69) as printed, on the side sgn phi_gamma = sgn
+            out.append(ExactZero(f"{lab}: (69) as printed is a root of the intersection condition",
+                                 lambda Y0=Y0: sp.expand(q.subs(y0s, Y0))))
+            out.append(ExactZero(f"{lab}: the stable form equals (69) as printed",
+                                 lambda Y0=Y0, sgn=sgn: on_side(sp.radsimp(sp.together(stable - Y0)), sgn),
+                                 extra_strategies=(("rationalised", lambda e: sp.simplify(sp.radsimp(e))),)))
+        return out
+
+    return ClaimBody(paper=paper_ellipse()["y0"], derived=stable, checks=checks, tie=tie,
                      steps=[("intersection condition Gamma(x_L(y_0), y_0) - Gamma(x)", ellipse_entry()[1]),
                             ("its roots", sp.Matrix(ellipse_entry()[0]))])
 
@@ -353,15 +369,12 @@ def _ellipse_condition():
     br = -1 + pg * y * (1 - a ** 2 / b ** 2)
     h = sp.Symbol("h", nonnegative=True)  # a^2 = b (b + 1/g)/(1 + h): the condition holds
     k_ = sp.Symbol("k", positive=True)  # g b = 1/(1 + k) < 1
-    cond = {a: sp.sqrt(b * (b + 1 / g) / (1 + h))}
     gb = {g: 1 / (b * (1 + k_))}
     checks = [
         ExactZero("flux = (2x/a^2)(-1 + phi_gamma y (1 - a^2/b^2))", sp.expand(flux - 2 * x / a ** 2 * br)),
         # the bracket is linear in y: its maximum over |y| <= b is -1 + g b |1 - a^2/b^2|
         ExactSign("a <= b: -1 + g b (1 - a^2/b^2) < 0 since g b < 1",
                   lambda: (-1 + g * b * (1 - a ** 2 / b ** 2)).subs(a, b / sp.sqrt(1 + h)).subs(gb), "negative"),
-        ExactSign("a > b and a^2 <= b(b + 1/g): -1 + g b (a^2/b^2 - 1) <= 0",
-                  lambda: sp.expand((-1 + g * b * (a ** 2 / b ** 2 - 1)).subs(cond)), "nonpositive"),
     ]
     # a failing case: a = 3/20, b = 1/20, phi_gamma = 10 (b phi_gamma = 1/2 < 1): a^2 > b(b + 1/phi_gamma)
     pt = {a: sp.Rational(3, 20), b: sp.Rational(1, 20), pg: 10, x: sp.Rational(9, 100), y: -sp.Rational(1, 25)}
@@ -375,7 +388,23 @@ def _ellipse_condition():
                                   ("the point is on the boundary", sp.Eq(x ** 2 / a ** 2 + y ** 2 / b ** 2, 1)),
                                   ("of the front half", sp.Ge(x, 0))], inequality=True,
                                  note="the flux is positive there: a trailing part of the front half"))
-    return ClaimBody(paper=sp.Le(a ** 2, b * (b + 1 / sp.Abs(pg))), derived=sp.Eq(bracket, br), checks=checks)
+    def tie(P):
+        """The printed condition a^2 <= B (B = b(b + 1/|phi_gamma|)) as a^2 = B/(1 + h), h >= 0 (a
+        condition a^2 >= B would be a^2 = B (1 + h)): then the bracket is <= 0."""
+        if P.lhs != a ** 2:
+            raise ValueError(f"the condition is not a bound on a^2: {sp.sstr(P)}")
+        B_ = P.rhs.subs(sp.Abs(pg), g)
+        if isinstance(P, (sp.LessThan, sp.StrictLessThan)):
+            A = sp.sqrt(B_ / (1 + h))
+        elif isinstance(P, (sp.GreaterThan, sp.StrictGreaterThan)):
+            A = sp.sqrt(B_ * (1 + h))
+        else:
+            raise ValueError(f"not an inequality: {sp.sstr(P)}")
+        return [ExactSign(f"a > b and {sp.sstr(P)} as printed: -1 + g b (a^2/b^2 - 1) <= 0",
+                          lambda: sp.expand((-1 + g * b * (a ** 2 / b ** 2 - 1)).subs(a, A)), "nonpositive")]
+
+    return ClaimBody(paper=sp.Le(a ** 2, b * (b + 1 / sp.Abs(pg))), derived=sp.Eq(bracket, br), checks=checks,
+                     tie=tie)
 
 
 # --------------------------------------------------------------------------
@@ -603,14 +632,16 @@ def _regular_claim(patch):
                       lambda: sp.simplify(SF.expand_special(SF.Ediv(dp, dq)) - Ediv_closed(dp, dq))),
             ExactZero("the kernels' form, Sigma region by region and u^- = Sigma K(x, Sigma) once, "
                       "is the regular form in every region", lambda: _in_sigma_residual(patch)),
-            NumericZero("regular form - paper's form (40 digits)", lambda: u - paper,
-                        _domain(patch, 15), n=64, dps=40, tol=sp.Float("1e-25"),
-                        scale=sp.sqrt(sx ** 2 + sy ** 2) * a + (pg.__abs__() + pp.__abs__()) * a ** 2),
             NumericCompare("regular form vs the characteristic ODEs integrated at 30 digits", u,
                            _mp_reference(patch), _domain(patch, 12), n=12, dps=30, rel=True,
                            tol=sp.Float("1e-20")),
         ]
-        return ClaimBody(paper=paper, derived=u, extra={"Sigma": Sig}, checks=checks,
+        def tie(P):
+            return [NumericZero("regular form - paper's form (40 digits)", lambda: u - P,
+                                _domain(patch, 15), n=64, dps=40, tol=sp.Float("1e-25"),
+                                scale=sp.sqrt(sx ** 2 + sy ** 2) * a + (pg.__abs__() + pp.__abs__()) * a ** 2)]
+
+        return ClaimBody(paper=paper, derived=u, extra={"Sigma": Sig}, checks=checks, tie=tie,
                          steps=[("Sigma, regular", Sig)])
 
     return _body

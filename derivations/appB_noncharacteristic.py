@@ -190,6 +190,7 @@ def _jacobian_bc():
                         Y0f.diff(r1): Y0f.diff(r1) + lam * Y0f.diff(r2)}, simultaneous=True)
     return ClaimBody(
         paper=sp.Eq(sp.Symbol(r"\det J_0"), flux_paper()), derived=det,
+        tie=lambda P: [ExactEqual("det J(rho, 0) equals the flux (71) with nu_L, v_L of (72a)", det, P.rhs)],
         steps=[("Characteristic through the data by Taylor's theorem (R arbitrary)", xs),
                ("J(rho, 0) of (19)", J0d),
                ("J(rho, 0) from the integral solution (17b), field (2a) with phi_gamma(s)", J0_17)],
@@ -203,7 +204,6 @@ def _jacobian_bc():
             ExactEqual("derived J(rho, 0) equals the matrix of (70), third column v_t(x_0(rho), rho_1)",
                        J0d, paper_J0_bc()),
             ExactEqual("field (2a), phi_gamma(s): J(rho, 0) from (17b) equals (70) as printed", J0_17, printed),
-            ExactEqual("det J(rho, 0) equals the flux (71) with nu_L, v_L of (72a)", det, flux_paper()),
             ExactZero("(73)-(74): det J_0 = [(v_t - v_L) . hat nu_L] ||nu_L||",
                       lambda: det - (((v - v_L()).T * nu)[0] / norm) * norm),
             ExactEqual("only the normal velocity of the edge enters: v_L + lambda d x_0/d rho_2 gives the "
@@ -232,9 +232,9 @@ def _jacobian_ic():
     x0_34 = E.x0_transient()
     return ClaimBody(
         paper=paper_J0_ic(), derived=J0d,
+        tie=lambda P: [ExactEqual("derived J(rho, 0) equals the matrix of (75)", J0d, P)],
         steps=[("J(rho, 0) for the IC", J0d), ("J(rho, varsigma) from (17b), field (2a) with phi_gamma(s)", J17)],
         checks=[
-            ExactEqual("derived J(rho, 0) equals the matrix of (75)", J0d, paper_J0_ic()),
             ExactEqual("det J(rho, 0) = 1 (75)", J0d.det(), 1),
             ExactZero("field (2a), phi_gamma(s): det J(rho, varsigma) = 1 from (17b) for every varsigma",
                       lambda: sp.trigsimp(J17.det().doit()) - 1),
@@ -334,12 +334,20 @@ def _edges():
     R = sp.Symbol("R", positive=True)
     circ = sp.Matrix([R * sp.cos(r2), R * sp.sin(r2)])
     tc = circ.diff(r2)
+    def tie(P):
+        """On the printed leading edge, {flux < 0} (a point of it: flux = -F, F > 0), det J_0 > 0."""
+        if P.lhs != rel_flux or P.rhs != 0:
+            raise ValueError(f"not a condition on the relative flux: {sp.sstr(P)}")
+        on_edge = -F if isinstance(P, (sp.StrictLessThan, sp.LessThan)) else F
+        return [ExactZero("det J_0 = -||d x_0/d rho_2|| [v_t - v_dP] . hat nu_dP",
+                          lambda: sp.simplify(det + norm * rel_flux)),
+                ExactSign(f"leading edge (9a) as printed, {sp.sstr(P.func(sp.Symbol('flux'), 0))}: det J_0 > 0",
+                          (-nn * rel_flux).subs(rel_flux, on_edge), "positive")]
+
     return ClaimBody(
-        paper=sp.Lt(rel_flux, 0), derived=sp.Eq(sp.Symbol(r"\det J_0"), -norm * rel_flux),
+        paper=sp.Lt(rel_flux, 0), derived=sp.Eq(sp.Symbol(r"\det J_0"), -norm * rel_flux), tie=tie,
         steps=[("outward unit normal of a counter-clockwise parametrisation", n_out)],
         checks=[
-            ExactZero("det J_0 = -||d x_0/d rho_2|| [v_t - v_dP] . hat nu_dP",
-                      lambda: sp.simplify(det + norm * rel_flux)),
             ExactZero("the clockwise-turned tangent is the outward normal (circle, counter-clockwise)",
                       lambda: (sp.Matrix([tc[1], -tc[0]]) - circ).applyfunc(sp.simplify)),
             ExactSign("leading edge (9a), flux = -F < 0: det J_0 = n F > 0", -nn * (-F), "positive"),
@@ -432,7 +440,33 @@ def _exact_rectangle():
             n=3, seed=20260101 + len(checks)))
     sg = sp.sign(pg)
     paper = [sp.Eq(x, a), sp.Eq(y, b * sg), sp.Eq(y, -b * sg)]  # (56a)-(56c)
+
+    def tie(P):
+        """Each printed leading edge (56a)-(56c) is a side of the rectangle (55), and det J_0 > 0 on it
+        (the side parametrised counter-clockwise with unit speed), for both signs of phi_gamma: on
+        x = c for |y| <= b under (54), on y = c for the half 0 < x sgn(c) sgn(phi_gamma) < a."""
+        out = []
+        for lab, edge in zip(("56a", "56b", "56c"), P):
+            if not isinstance(edge, sp.Equality) or edge.lhs not in (x, y):
+                raise ValueError(f"({lab}) as printed is not a side x = c or y = c: {sp.sstr(edge)}")
+            half = a if edge.lhs == x else b
+            for sgn in SIGNS:
+                lab2 = f"({lab}) as printed, phi_gamma {'>' if sgn > 0 else '<'} 0"
+                c = edge.rhs.subs(sg, sgn)
+                out.append(ExactZero(f"{lab2}: {sp.sstr(edge.lhs)} = {sp.sstr(c)} is a side of the rectangle (55)",
+                                     c ** 2 - half ** 2))
+                pos = 1 if c.subs({a: 1, b: 1}) > 0 else -1
+                if edge.lhs == x:
+                    det_ = det_J0_boundary(sp.Matrix([c, pos * r2]), exact_velocity).subs(r2, pos * y)
+                    e = on_side(det_, sgn)
+                else:
+                    det_ = det_J0_boundary(sp.Matrix([-pos * r2, c]), exact_velocity).subs(r2, -pos * x)
+                    e = det_.subs(pg, sgn * g).subs(x, pos * sgn * xp)
+                out.append(ExactSign(f"{lab2}: det J_0 > 0 on it (leading)", e, "positive"))
+        return out
+
     return ClaimBody(paper=paper, derived=sp.Matrix([dets[k] for k in sides]), steps=steps, checks=checks,
+                     tie=tie,
                      notes="The corners have no normal; there (9) does not apply (footnote 9). "
                            "The numeric comparison samples b |phi_gamma| up to 2.4 and both signs.")
 
@@ -505,7 +539,23 @@ def _exact_ellipse():
         det.subs(theta, r2), lambda p: (lambda r, A_=p[a], B_=p[b]: (A_ * mpmath.cos(r), B_ * mpmath.sin(r))),
         {r2: (-3.14, 3.14), a: (0.05, 0.12), b: (0.04, 0.08), pg: (-20.0, 20.0)}, n=6, seed=20260111))
     paper = [sp.Eq(x, a * sp.sqrt(1 - y ** 2 / b ** 2)), sp.Eq(x, -a * sp.sqrt(1 - y ** 2 / b ** 2))]
-    return ClaimBody(paper=paper, derived=det, checks=checks,
+
+    def tie(P):
+        """(66a), (66b) as printed are halves of the ellipse (65), and x has there the sign of
+        cos theta that makes det J_0 = cos theta (bracket) positive on (66a) (leading) and negative on
+        (66b) (trailing), the bracket being positive under the condition (checks below)."""
+        hh = sp.Symbol("h", positive=True)  # y = b/sqrt(1 + h): |y| < b
+        out = []
+        for lab, edge, sign in (("66a", P[0], "positive"), ("66b", P[1], "negative")):
+            if not isinstance(edge, sp.Equality) or edge.lhs != x:
+                raise ValueError(f"({lab}) as printed is not an edge x = x(y): {sp.sstr(edge)}")
+            out.append(ExactZero(f"({lab}) as printed lies on the ellipse (65)",
+                                 lambda edge=edge: sp.expand(edge.rhs ** 2 / a ** 2 + y ** 2 / b ** 2 - 1)))
+            out.append(ExactSign(f"({lab}) as printed: cos theta = x/a is {sign} on it, so det J_0 is {sign}",
+                                 lambda edge=edge: edge.rhs.subs(y, b / sp.sqrt(1 + hh)) / a, sign))
+        return out
+
+    return ClaimBody(paper=paper, derived=det, checks=checks, tie=tie,
                      steps=[("det J_0(theta)", det), ("bracket in t = sin theta", br)])
 
 
@@ -531,6 +581,8 @@ def _classic():
     T_ell = 2 * a * sp.sqrt(1 - r2 ** 2 / b ** 2)  # from x_L to x_T = -x_L (66)
     return ClaimBody(
         paper=sp.Matrix([xL(y) - x, y]), derived=det,
+        tie=lambda P: [ExactZero("along the characteristic, (xi, eta) of (37) as printed = (varsigma, rho_2)",
+                                 lambda: P.subs({x: xs[0], y: xs[1]}, simultaneous=True) - sp.Matrix([vs, r2]))],
         steps=[("det J_0 on x = x_L(y)", det), ("det J_0 on the sides x = a, y = b, x = -a, y = -b",
                                                  sp.Matrix([rect[k] for k in rect])),
                ("det J_0 on the ellipse", ell)],
@@ -539,8 +591,6 @@ def _classic():
             ExactEqual("rectangle: det J_0 = 1, 0, -1, 0 on x = a, y = b, x = -a, y = -b",
                        sp.Matrix([rect[k] for k in rect]), sp.Matrix([1, 0, -1, 0])),
             ExactEqual("ellipse: det J_0 = b cos theta", ell, b * sp.cos(theta)),
-            ExactZero("along the characteristic, (xi, eta) of (37) = (varsigma, rho_2)",
-                      sp.Matrix([xi - vs, eta - r2])),
             ExactEqual("det d(x, y)/d(rho_2, varsigma) = 1 along the characteristic",
                        sp.Matrix([[xs[0].diff(r2), xs[0].diff(vs)], [xs[1].diff(r2), xs[1].diff(vs)]]).det(), 1),
             ExactEqual("rectangle: int over x = a of det J_0 times the residence time 2a = 4ab",

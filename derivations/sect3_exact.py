@@ -135,19 +135,29 @@ def _transition():
     def trig(e):
         return sp.simplify(sp.expand_trig(sp.expand(e)))
 
+    def tie(P):
+        Pg, Pp = P[:, :2], P[:, 2:]
+
+        def at(F, a_, b_):
+            return F.subs({vs: a_, _vt: b_}, simultaneous=True)
+
+        return [
+            ExactEqual("(18a) as printed is Phi_gamma(varsigma, tilde varsigma)", Pg, Phi_gamma(vs, _vt)),
+            ExactEqual("(18b) as printed is Phi_psi(varsigma, tilde varsigma)", Pp, Phi_psi(vs, _vt)),
+            ExactZero("(18a) as printed: d Phi_gamma/d varsigma = A_phi_gamma(varsigma + s_0) Phi_gamma",
+                      lambda: Pg.diff(vs) - Ag * Pg),
+            ExactZero("(18b) as printed: d Phi_psi/d varsigma = A_phi_psi(varsigma + s_0) Phi_psi",
+                      lambda: Pp.diff(vs) - Ap * Pp),
+            ExactEqual("(18a) as printed at varsigma = tilde varsigma is I", lambda: at(Pg, vs, vs).doit(), sp.eye(2)),
+            ExactEqual("(18b) as printed at varsigma = tilde varsigma is I", lambda: at(Pp, vs, vs).doit(), sp.eye(2))]
+
     return ClaimBody(
-        paper=sp.Matrix.hstack(Phi_gamma(vs, _vt), Phi_psi(vs, _vt)),
+        paper=sp.Matrix.hstack(Phi_gamma(vs, _vt), Phi_psi(vs, _vt)), tie=tie,
         steps=[("Phi_gamma(varsigma, tilde varsigma), (18a)", Phi_gamma(vs, _vt)),
                ("Phi_psi(varsigma, tilde varsigma), (18b)", Phi_psi(vs, _vt))],
         notes="The composition property is shown with the integrals of the spins written as "
               "differences of an antiderivative G (G' = phi_gamma, resp. phi_psi).",
         checks=[
-            ExactEqual("Phi_gamma(varsigma, varsigma) = I", lambda: Phi_gamma(vs, vs).doit(), sp.eye(2)),
-            ExactEqual("Phi_psi(varsigma, varsigma) = I", lambda: Phi_psi(vs, vs).doit(), sp.eye(2)),
-            ExactZero("d Phi_gamma/d varsigma = A_phi_gamma(varsigma + s_0) Phi_gamma",
-                      lambda: Phi_gamma(vs, _vt).diff(vs) - Ag * Phi_gamma(vs, _vt)),
-            ExactZero("d Phi_psi/d varsigma = A_phi_psi(varsigma + s_0) Phi_psi",
-                      lambda: Phi_psi(vs, _vt).diff(vs) - Ap * Phi_psi(vs, _vt)),
             ExactZero("Phi_gamma(varsigma, varsigma') Phi_gamma(varsigma', tilde varsigma) = "
                       "Phi_gamma(varsigma, tilde varsigma)", composition(Phi_gamma, phig_f, G_gamma),
                       extra_strategies=(("expand_trig", trig),)),
@@ -187,23 +197,28 @@ def integral_solution():
 def _integral_solution():
     xs, zs, traj = integral_solution()
     s_of = vs + s0  # (17a)
-    rhs_x = -EX + M.camber_tensor(phig_f(s_of)) * xs
-    rhs_z = (M.turn_tensor(_phipsi_f(s_of)) * zs + sp.Matrix([sx_f(s_of), sy_f(s_of)])
-             + M.spin_tensor(phi_f(s_of)) * traj.subs(_t, vs))
     merge = (("merge integrals over the same range",
               lambda e: merge_integrals(e, simplify_integrand=trig_reduce)),)
+
+    def tie(P):
+        Px, Pz = P[:, 0], P[:, 1]
+        rhs_x = -EX + M.camber_tensor(phig_f(s_of)) * Px
+        rhs_z = (M.turn_tensor(_phipsi_f(s_of)) * Pz + sp.Matrix([sx_f(s_of), sy_f(s_of)])
+                 + M.spin_tensor(phi_f(s_of)) * traj.subs(_t, vs))
+        return [
+            ExactZero("(17b) as printed solves (16b)", lambda: Px.diff(vs) - rhs_x, strategies=merge, doit=False),
+            ExactZero("(17c) as printed solves (16c)", lambda: Pz.diff(vs) - rhs_z, strategies=merge, doit=False),
+            ExactZero("(17b), (17c) as printed meet the initial data at varsigma = 0",
+                      lambda: sp.Matrix.vstack(Px.subs(vs, 0).doit() - x0v, Pz.subs(vs, 0).doit() - zeta0))]
+
     return ClaimBody(
-        paper=sp.Matrix.hstack(xs, zs), derived=None,
+        paper=sp.Matrix.hstack(xs, zs), derived=None, tie=tie,
         steps=[("x(rho, varsigma), (17b)", xs), ("zeta(rho, varsigma), (17c)", zs),
                ("Residual of (16b): Leibniz rule, integrals merged", None)],
         notes="The residuals are differentiated by the Leibniz rule; integrals over the same range "
               "are merged into one (linearity), whose integrand then vanishes identically.",
         checks=[
             ExactEqual("(17a) solves (16a): d s/d varsigma = 1", sp.diff(s_of, vs), 1),
-            ExactZero("(17b) solves (16b)", lambda: xs.diff(vs) - rhs_x, strategies=merge, doit=False),
-            ExactZero("(17c) solves (16c)", lambda: zs.diff(vs) - rhs_z, strategies=merge, doit=False),
-            ExactZero("(17b), (17c) meet the initial data at varsigma = 0",
-                      lambda: sp.Matrix.vstack(xs.subs(vs, 0).doit() - x0v, zs.subs(vs, 0).doit() - zeta0)),
         ])
 
 
@@ -288,8 +303,21 @@ def _constant_slips():
 
     x17 = lambda: Rg(vs) * x0v - integ(Rg(vs - _t) * EX)  # noqa: E731
     z17 = lambda: Rp(vs) * zeta0 + integ(Rp(vs - _t) * (S.sigma + M.spin_tensor(pg + pp) * x_char(x0v, _t)))  # noqa: E731
+    def tie(P):
+        Px, Pz = P[:, 0], P[:, 1]
+        return [
+            ExactZero("(20b) as printed solves (16b)", lambda: Px.diff(vs) - vrhs.subs({x: Px[0], y: Px[1]},
+                                                                                      simultaneous=True)),
+            ExactZero("(20c) as printed solves (16c) along (20b)",
+                      lambda: Pz.diff(vs) - zrhs.subs({x: Px[0], y: Px[1], zeta[0]: Pz[0], zeta[1]: Pz[1]},
+                                                      simultaneous=True)),
+            ExactZero("(20) as printed meets the data at varsigma = 0",
+                      lambda: sp.Matrix.vstack(Px.subs(vs, 0) - x0v, Pz.subs(vs, 0) - zeta0)),
+            ExactZero("(17b) with constant phi_gamma equals (20b) as printed", lambda: x17() - Px),
+            ExactZero("(17c) with constant slips equals (20c) as printed", lambda: z17() - Pz)]
+
     return ClaimBody(
-        paper=sp.Matrix.hstack(xs, zs), derived=sp.Matrix.hstack(d["xC"], d["alpha"], d["beta"]),
+        paper=sp.Matrix.hstack(xs, zs), derived=sp.Matrix.hstack(d["xC"], d["alpha"], d["beta"]), tie=tie,
         steps=[("Equilibrium of (16b): -e_x + A_phi_gamma x_C = 0", d["xC"]),
                ("Particular solution alpha + beta x of (16c): alpha", d["alpha"]),
                ("beta", d["beta"]),
@@ -305,15 +333,6 @@ def _constant_slips():
                       lambda: (d["R_gamma"] - M.rotation_camber(vs, pg)).applyfunc(_rw)),
             ExactZero("exp(A_phi_psi varsigma) = R_phi_psi (21b)",
                       lambda: (d["R_psi"] - M.rotation_turn(vs, pp)).applyfunc(_rw)),
-            ExactZero("(20b) solves (16b)", lambda: xs.diff(vs) - vrhs.subs({x: xs[0], y: xs[1]},
-                                                                                simultaneous=True)),
-            ExactZero("(20c) solves (16c) along (20b)",
-                      lambda: zs.diff(vs) - zrhs.subs({x: xs[0], y: xs[1], zeta[0]: zs[0], zeta[1]: zs[1]},
-                                                      simultaneous=True)),
-            ExactZero("(20) meets the data at varsigma = 0",
-                      lambda: sp.Matrix.vstack(xs.subs(vs, 0) - x0v, zs.subs(vs, 0) - zeta0)),
-            ExactZero("(17b) with constant phi_gamma equals (20b)", lambda: x17() - xs),
-            ExactZero("(17c) with constant slips equals (20c)", lambda: z17() - zs),
         ])
 
 
@@ -346,14 +365,15 @@ def _circles():
     sig_along = sigma_paper(xs, x0v)
     return ClaimBody(
         paper=sp.Eq(Gamma(X), Gamma(x0v)), derived=sp.simplify(Gamma(xs)),
+        tie=lambda P: [ExactZero("(26a) as printed holds along (20b): lhs(x(rho, varsigma)) = rhs",
+                                 lambda: P.lhs.subs({x: xs[0], y: xs[1]}, simultaneous=True) - P.rhs),
+                       ExactZero("(26a) as printed: v_t . grad(lhs) = 0, a first integral of (16b)",
+                                 lambda: (v.T * sp.Matrix([P.lhs.diff(x), P.lhs.diff(y)]))[0])],
         steps=[("div v_t", sp.diff(v[0], x) + sp.diff(v[1], y)),
                ("Gamma along (20b)", sp.simplify(Gamma(xs))),
                ("(26b) along the characteristic through x_0", sig_along)],
         checks=[
             ExactZero("v_t of (2a) is solenoidal (footnote 13)", sp.diff(v[0], x) + sp.diff(v[1], y)),
-            ExactZero("v_t . grad Gamma = 0: Gamma is a first integral of (16b)",
-                      (v.T * sp.Matrix([Gamma().diff(x), Gamma().diff(y)]))[0]),
-            ExactZero("Gamma(x(rho, varsigma)) = Gamma(x_0) (26a)", lambda: Gamma(xs) - Gamma(x0v)),
             ExactZero("(26b) vanishes at varsigma = 0", lambda: sig_along.subs(vs, 0)),
             ExactZero("d/d varsigma of (26b) along (20b) is 1", lambda: sp.diff(sig_along, vs) - 1),
         ])
@@ -408,12 +428,13 @@ def _steady_state():
         steps=[("BC (10): zeta_0 = 0 on the leading edge; varsigma = Sigma(x), x_0 = x_0(rho_2(x))", None),
                ("zeta from (20c)", derived),
                ("Transport of Sigma and x_0 used in the PDE check", [sp.Eq(a_, b_) for a_, b_ in rules])],
-        checks=[
-            ExactEqual("(20c) with zeta_0 = 0 equals (27)-(28b)", derived, paper),
+        tie=lambda P: [
+            ExactEqual("(20c) with zeta_0 = 0 equals (27)-(28b)", derived, P),
             ExactZero("(27) solves the PDE (15) given v . grad Sigma = 1, v . grad x_0 = 0",
-                      lambda: exact_residual(paper), given=rules),
+                      lambda: exact_residual(P), given=rules),
             ExactZero("(27) vanishes on the leading edge (Sigma = 0, x_0 = x): BC (10)",
-                      lambda: paper.subs({Sig_f: 0, x0_f: x, y0_f: y})),
+                      lambda: P.subs({Sig_f: 0, x0_f: x, y0_f: y}))],
+        checks=[
             ExactZero("(28a) satisfies v . grad Sigma = 1 given x_0 transported",
                       lambda: (v.T * sp.Matrix([sig28.diff(x), sig28.diff(y)]))[0] - 1,
                       given=rules[1:]),
@@ -433,7 +454,8 @@ def _travelling_edge():
     return ClaimBody(
         paper=sp.Eq(sp.Symbol("gamma_Sigma"), gam), derived=sp.Eq(sp.Symbol("gamma_Sigma"), -s_entry),
         steps=[("entry distance s_0 = rho_1 = s - varsigma (26c)", sp.Eq(s0, s_entry))],
-        checks=[ExactEqual("gamma_Sigma = -s_0(rho(x, s)) (29)", -s_entry, gam),
+        tie=lambda P: [ExactEqual("gamma_Sigma = -s_0(rho(x, s)) (29)", -s_entry, P.rhs)],
+        checks=[
                 ExactSign("in P^- (gamma_Sigma < 0) the entry distance is positive",
                           lambda: s_entry.subs(s, Sig_f + sp.Symbol("epsilon", positive=True)), "positive")])
 
@@ -474,19 +496,21 @@ def _transient():
     paper = u_plus_paper()
     return ClaimBody(
         paper=paper, derived=derived,
+        tie=lambda P: [
+            ExactEqual("(20c) with zeta_0 = u_t0(x_0(x, s)) equals (33)", derived, P,
+                       strategies=(("trigonometric polynomial reduction", trig_reduce),)),
+            ExactZero("(33) solves the PDE (15)", lambda: exact_residual(P),
+                      strategies=(("trigonometric polynomial reduction", trig_reduce),)),
+            ExactZero("(33) meets the IC (11) at s = 0",
+                      lambda: P.subs(s, 0) - sp.Matrix([U0x(x, y), U0y(x, y)]))],
         steps=[("Inverse of (20b) at varsigma = s", derived_x0),
                ("zeta from (20c) with zeta_0 = u_t0(x_0)", derived)],
         checks=[
             ExactZero("derived inverse equals (34)", lambda: (derived_x0 - x0).applyfunc(sp.trigsimp)),
-            ExactEqual("(20c) with zeta_0 = u_t0(x_0(x, s)) equals (33)", derived, paper,
-                       strategies=(("trigonometric polynomial reduction", trig_reduce),)),
+
             ExactZero("x_0(x, s) of (34) is transported: d/ds x_0 + (v . grad) x_0 = 0",
                       lambda: x0.diff(s) + M.velocity_field(X, pg)[0] * x0.diff(x)
                       + M.velocity_field(X, pg)[1] * x0.diff(y)),
-            ExactZero("(33) solves the PDE (15)", lambda: exact_residual(paper),
-                      strategies=(("trigonometric polynomial reduction", trig_reduce),)),
-            ExactZero("(33) meets the IC (11) at s = 0",
-                      lambda: paper.subs(s, 0) - sp.Matrix([U0x(x, y), U0y(x, y)])),
         ])
 
 
@@ -630,9 +654,9 @@ def _regular_form():
         notes="Proved for nonzero spins (the identity of rational functions of e^{i phi_gamma d/2}, "
               "e^{i phi_psi d/2}); the right-hand side is entire in phi_gamma, phi_psi and d, so it is "
               "the continuous extension of the paper's form to zero spin, camber or turn.",
+        tie=lambda P: [ExactZero("R_psi(d)(-tilde u(x_0)) + tilde u(x) - d K(x, d) = 0",
+                                 lambda: (P - d * K).applyfunc(lambda e: exp_to_powers(e, d)))],
         checks=[
-            ExactZero("R_psi(d)(-tilde u(x_0)) + tilde u(x) - d K(x, d) = 0",
-                      lambda: (lhs - d * K).applyfunc(lambda e: exp_to_powers(e, d))),
             ExactZero("regular x_0 equals (34)",
                       lambda: (regular_x0(d) - entry).applyfunc(lambda e: exp_to_powers(e, d))),
         ])

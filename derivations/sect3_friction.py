@@ -144,6 +144,13 @@ def _brush():
     derived = [sp.factor(F[0]), sp.factor(F[1]), sp.factor(Mz)]
     return ClaimBody(
         paper=[Fx_lit, Fy_lit, Mz_lit], derived=derived,
+        tie=lambda P: [
+            ExactEqual("F_x = mu F_z (3L - 3L^2 + L^3) cos psi", F[0], P[0]),
+            ExactEqual("F_y = mu F_z (3L - 3L^2 + L^3) sin psi", F[1], P[1]),
+            ExactEqual("M_z = -mu F_z a L (1 - L)^3 sin psi", Mz, P[2]),
+            ExactEqual("L >= 1 (all sliding): F = mu F_z (cos psi, sin psi), the value at L = 1",
+                       sp.Matrix(F_full), sp.Matrix([P[0], P[1]]).subs(L, 1)),
+            ExactEqual("L >= 1 (all sliding): M_z = 0, the value at L = 1", M_full, P[2].subs(L, 1))],
         steps=[("parabolic pressure (49), q* = 3Fz/(8ab)", q),
                ("slip sigma = |sigma| (cos psi, sin psi), |sigma| = L/theta", sigma),
                ("adhesion from the leading edge, du/dxi = sigma", u_adh),
@@ -159,9 +166,4 @@ def _brush():
                 ExactEqual("the sliding law keeps theta = psi: theta' = 0 there", th_rate, 0),
                 ExactEqual("lambda = 3 mu F_z ((xi - xi_s) + a (1 - L))/(4 k a^3 b) >= 0 on [xi_s, 2a]: "
                            "no re-adhesion", lam_slide, lam_form),
-                ExactEqual("F_x = mu F_z (3L - 3L^2 + L^3) cos psi", F[0], Fx_lit),
-                ExactEqual("F_y = mu F_z (3L - 3L^2 + L^3) sin psi", F[1], Fy_lit),
-                ExactEqual("M_z = -mu F_z a L (1 - L)^3 sin psi", Mz, Mz_lit),
-                ExactEqual("L >= 1 (all sliding): F = mu F_z (cos psi, sin psi), the value at L = 1",
-                           sp.Matrix(F_full), sp.Matrix([Fx_lit, Fy_lit]).subs(L, 1)),
-                ExactEqual("L >= 1 (all sliding): M_z = 0, the value at L = 1", M_full, Mz_lit.subs(L, 1))])
+                ])

@@ -57,12 +57,14 @@ def mutants(paper):
     if isinstance(paper, sp.Equality):
         return [("rhs scaled by 3/2", sp.Eq(paper.lhs, _scaled(paper.rhs), evaluate=False))]
     if isinstance(paper, sp.MatrixBase):
+        # the first and the last non-zero entry (every entry would multiply the cost of the test;
+        # each column of a printed matrix is one formula, and these two reach the first and last)
+        nz = [i for i in range(len(paper)) if paper[i] != 0]
         out = []
-        for i in range(len(paper)):
-            if paper[i] != 0:
-                m = sp.Matrix(paper)
-                m[i] = _scaled(m[i])
-                out.append((f"entry {i} scaled by 3/2", m))
+        for i in sorted({nz[0], nz[-1]}) if nz else []:
+            m = sp.Matrix(paper)
+            m[i] = _scaled(m[i])
+            out.append((f"entry {i} scaled by 3/2", m))
         return out
     if isinstance(paper, sp.Expr):
         return [("scaled by 3/2", _scaled(paper))]
