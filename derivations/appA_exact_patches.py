@@ -328,10 +328,6 @@ def ellipse_flux():
 def _ellipse_solution():
     checks = []
     stable = ellipse_y0_stable()
-    for sgn in SIGNS:
-        roots, q = ellipse_entry()
-        P = paper_ellipse(sgn)
-        lab = "phi_gamma > 0" if sgn > 0 else "phi_gamma < 0"
     checks.append(ExactEqual("the stable form tends to y as phi_gamma -> 0",
                              lambda: stable.subs(pg, 0), y))
     checks.append(ExactEqual("the stable form at a = b (circular patch) is finite: C/2",

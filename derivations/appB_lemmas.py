@@ -801,7 +801,6 @@ def b4_tied(paper):
 def _lemma_b3(paper=None):
     checks = []
     # steady part xi < s: q_y = (k phi / 2) xi (2a - xi) = (phi / phi_cr) mu q_z
-    interval_steady = {a: xi + w}  # xi <= a
     interval_tr = {xi: s + v, a: s + v + w}  # s <= xi <= a
     D = s * (2 * a - 2 * xi + s)
     checks.append(ExactZero("xi = 0: q_y = mu q_z = 0, the non-strict bound holds with equality",

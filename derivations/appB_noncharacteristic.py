@@ -577,7 +577,6 @@ def _classic():
     ell = ellipse_det(classic_velocity)
     # the characteristic from (x_L(rho_2), rho_2): x = x_L(rho_2) - varsigma, y = rho_2
     xs = xB + vs * M.classic_velocity_field()
-    xi, eta = xL(xs[1]) - xs[0], xs[1]
     T_ell = 2 * a * sp.sqrt(1 - r2 ** 2 / b ** 2)  # from x_L to x_T = -x_L (66)
     return ClaimBody(
         paper=sp.Matrix([xL(y) - x, y]), derived=det,

@@ -114,7 +114,13 @@ def test_every_claim_with_a_paper_form_has_a_tie(with_paper):
         assert body.tied and body.checks[:len(body.tied)] == body.tied, cid
 
 
-@pytest.mark.parametrize("cid", CHEAP)
+#: claims whose tied checks take ten seconds or more per mutation on a loaded 2-core machine: run by
+#: CI and by ``python3 tasks.py test``, left out by ``-m "not slow"``
+SLOW = {"exact.constant_slips", "exact.ellipse.solution", "exact.ellipse.regular", "exact.steady_state",
+        "exact.transient", "exact.rectangle.regular", "exact.regular_form", "exact.rectangle.solution"}
+
+
+@pytest.mark.parametrize("cid", [pytest.param(c, marks=pytest.mark.slow) if c in SLOW else c for c in CHEAP])
 def test_the_paper_form_is_what_the_checks_prove(cid):
     claim = REGISTRY.get(cid)
     body = claim.body()
