@@ -49,7 +49,8 @@ with the other errata.  Under the extra hypotheses the lemmata are proved.
 import sympy as sp
 
 from brushsym import symbols as S
-from brushsym.checks import Certificate, Counterexample, ExactEqual, ExactLimit, ExactSign, ExactZero, Hypothesis
+from brushsym.checks import (CasesCover, Certificate, Counterexample, ExactEqual, ExactLimit, ExactSign,
+                             ExactZero, Hypothesis)
 from brushsym.claims import ClaimBody, claim
 
 # ξ > 0 and s > 0: Lemmata B.1-B.7 hold for (ξ, s) ∈ (0, ξ_T] × R_{>0}
@@ -83,6 +84,61 @@ def _gt(lhs, rhs):
 
 def _ge(lhs, rhs):
     return sp.GreaterThan(lhs, rhs, evaluate=False)
+
+
+# --------------------------------------------------------------------------
+# reading the printed implications: the proved cases are built from them
+# --------------------------------------------------------------------------
+def rel_gap(rel):
+    """A relation as ``(h, strict)``: ``h > 0`` (strict) or ``h >= 0`` says the same."""
+    if isinstance(rel, (sp.GreaterThan, sp.StrictGreaterThan)):
+        return rel.lhs - rel.rhs, isinstance(rel, sp.StrictGreaterThan)
+    if isinstance(rel, (sp.LessThan, sp.StrictLessThan)):
+        return rel.rhs - rel.lhs, isinstance(rel, sp.StrictLessThan)
+    raise ValueError(f"not an inequality: {sp.sstr(rel)}")
+
+
+def split_premise(premise, sigma=None):
+    """The premise of a printed implication as (sign relations of sigma_y, the other relations)."""
+    sigma = S.sigma_y if sigma is None else sigma
+    parts = list(premise.args) if isinstance(premise, sp.And) else [premise]
+    sign = [r for r in parts if r.free_symbols == {sigma}]
+    return sign, [r for r in parts if r not in sign]
+
+
+def sign_symbol(signs, candidates, sigma=None):
+    """The symbol of ``candidates`` (sigma_y with a sign assumption) whose assumption decides
+    every printed sign relation of sigma_y true; a printed case matches one or fails."""
+    sigma = S.sigma_y if sigma is None else sigma
+    if len(signs) != 1:
+        raise ValueError(f"a printed case needs one sign condition on {sigma}, got {signs}")
+    for c in candidates:
+        if signs[0].subs(sigma, c) is sp.true:
+            return c
+    raise ValueError(f"the sign condition {sp.sstr(signs[0])} matches none of {candidates}")
+
+
+def bound_of(gap, stress):
+    """'upper' when ``gap >= 0`` bounds ``stress`` from above (stress enters with -1), 'lower' (+1)."""
+    c = sp.expand(gap).coeff(stress)
+    if c == -1:
+        return "upper"
+    if c == 1:
+        return "lower"
+    raise ValueError(f"{sp.sstr(gap)} >= 0 is not a bound on {stress}")
+
+
+def with_forms(expr, qy=None, qz=None, ic=None):
+    """``expr`` with the abstract q_y^(a)(X, S), q_z(X), u_y0(X) replaced by the given
+    callables (applied to their printed arguments)."""
+    e = expr
+    if qy is not None:
+        e = e.replace(QY, qy)
+    if qz is not None:
+        e = e.replace(q, qz)
+    if ic is not None:
+        e = e.replace(u0, ic)
+    return e
 
 
 # --------------------------------------------------------------------------
@@ -140,8 +196,9 @@ def _ic_hyp(bound, X, qz_of=None, strict=False):
     return Hypothesis("IC (48)", mu * Q - sgn * k * u0(X), strict)
 
 
-def lemma_b1_checks(strict=True):
-    """The certificates of (77)-(80) for the four implications (76), both parts of the solution."""
+def lemma_b1_checks(strict=True, chain=True):
+    """The certificates of (77)-(80) for the four implications (76), both parts of the solution
+    (with ``chain=False`` only the steps: the chains come from the printed form, :func:`b1_tied`)."""
     T = _tangent_hyps(strict)
     checks, steps = [], []
     for lab, sg, bound, which in B1_CASES:
@@ -164,10 +221,11 @@ def lemma_b1_checks(strict=True):
             f"({lab}), xi in (0, s), ({eqs[0]}) step 2: {'' if f > 0 else '-'}mu q_z'(xi) xi {rel} "
             f"{'' if bound == 'upper' else '-'}mu q_z(xi), by T(xi, 0) and q_z(0) = 0",
             sgn * (bnd - mid), [T["T(xi, 0)"]], {"T(xi, 0)": mu}, strict=strict, given=BOUNDARY))
-        checks.append(Certificate(
-            f"({lab}), xi in (0, s): q_y {rel} {'' if bound == 'upper' else '-'}mu q_z (chain of ({eqs[0]}))",
-            _gap(qy, bound), [cond, T["T(xi, 0)"]], {cond.label: xi, "T(xi, 0)": mu}, strict=strict,
-            given=BOUNDARY))
+        if chain:
+            checks.append(Certificate(
+                f"({lab}), xi in (0, s): q_y {rel} {'' if bound == 'upper' else '-'}mu q_z (chain of ({eqs[0]}))",
+                _gap(qy, bound), [cond, T["T(xi, 0)"]], {cond.label: xi, "T(xi, 0)": mu}, strict=strict,
+                given=BOUNDARY))
         steps.append((f"({lab}), steady part xi < s ({eqs[0]})",
                       [_le(qy, mid) if bound == "upper" else _ge(qy, mid),
                        (_lt if strict else _le)(mid, bnd) if bound == "upper" else (_gt if strict else _ge)(mid, bnd)]))
@@ -181,10 +239,11 @@ def lemma_b1_checks(strict=True):
         checks.append(Certificate(
             f"({lab}), xi in [s, xi_T], ({eqs[1]}) step 2: by T(xi, xi - s)",
             sgn * (bnd - mid), [T["T(xi, xi - s)"]], {"T(xi, xi - s)": mu}, strict=strict))
-        checks.append(Certificate(
-            f"({lab}), xi in [s, xi_T]: q_y {rel} {'' if bound == 'upper' else '-'}mu q_z (chain of ({eqs[1]}))",
-            _gap(qy, bound), [cond, ic, T["T(xi, xi - s)"]],
-            {cond.label: s, ic.label: 1, "T(xi, xi - s)": mu}, strict=strict))
+        if chain:
+            checks.append(Certificate(
+                f"({lab}), xi in [s, xi_T]: q_y {rel} {'' if bound == 'upper' else '-'}mu q_z (chain of ({eqs[1]}))",
+                _gap(qy, bound), [cond, ic, T["T(xi, xi - s)"]],
+                {cond.label: s, ic.label: 1, "T(xi, xi - s)": mu}, strict=strict))
         steps.append((f"({lab}), transient part xi >= s ({eqs[1]})",
                       [_le(qy, mid) if bound == "upper" else _ge(qy, mid),
                        (_lt if strict else _le)(mid, bnd) if bound == "upper" else (_gt if strict else _ge)(mid, bnd)]))
@@ -192,12 +251,54 @@ def lemma_b1_checks(strict=True):
 
 
 def _paper_76():
-    kap = k * sp.Abs(S.sigma_y)
+    """(76a)-(76d) as printed: (sign of sigma_y and the condition) imply the bound."""
+    sy = S.sigma_y
+    kap = k * sp.Abs(sy)
     qy = QY(xi, s)
-    return [sp.Implies(_le(kap, mu * dq(xi)), _lt(qy, mu * q(xi))),
-            sp.Implies(_ge(kap, -mu * dq(xi)), _gt(qy, -mu * q(xi))),
-            sp.Implies(_le(kap, mu * dq(xi)), _gt(qy, -mu * q(xi))),
-            sp.Implies(_ge(kap, -mu * dq(xi)), _lt(qy, mu * q(xi)))]
+    return [sp.Implies(sp.And(_ge(sy, 0), _le(kap, mu * dq(xi))), _lt(qy, mu * q(xi))),
+            sp.Implies(sp.And(_ge(sy, 0), _ge(kap, -mu * dq(xi))), _gt(qy, -mu * q(xi))),
+            sp.Implies(sp.And(_lt(sy, 0), _le(kap, mu * dq(xi))), _gt(qy, -mu * q(xi))),
+            sp.Implies(sp.And(_lt(sy, 0), _ge(kap, -mu * dq(xi))), _lt(qy, mu * q(xi)))]
+
+
+B1_LABELS = ("76a", "76b", "76c", "76d")
+
+
+def b1_tied(paper, strict=True):
+    """The proof of (76) built from the printed implications ``paper`` (four, in the order
+    (76a)-(76d)): the sign condition of each chooses sigma_y >= 0 or < 0, its other premise is
+    the certificate's hypothesis, its conclusion (relation and strictness) is the gap proved, on
+    the steady part (by the condition and T(xi, 0)) and on the transient part (by the condition,
+    the IC (48) and T(xi, xi - s)).  A printed case whose conclusion does not follow fails."""
+    T = _tangent_hyps(strict)
+    if len(paper) != len(B1_LABELS):
+        raise ValueError(f"(76) has {len(B1_LABELS)} implications, the transcription {len(paper)}")
+    checks = [CasesCover("the steady and the transient part cover every (xi, s): xi < s or xi >= s",
+                         sp.true, [("steady", _lt(xi, s)), ("transient", _ge(xi, s))])]
+    for lab, impl in zip(B1_LABELS, paper):
+        signs, rest = split_premise(impl.args[0])
+        sig = sign_symbol(signs, (sig_0, sig_n))
+        if len(rest) != 1:
+            raise ValueError(f"({lab}) as printed has one condition besides the sign, got {rest}")
+        h, hs = rel_gap(rest[0].subs(S.sigma_y, sig))
+        cond = Hypothesis(f"condition of ({lab}) as printed", h, hs)
+        gap, strict_c = rel_gap(impl.args[1])
+        bound = bound_of(gap, QY(xi, s))
+        rel = sp.sstr(impl.args[1])
+        for region in ("steady", "transient"):
+            g = with_forms(gap.subs(S.sigma_y, sig), qy=lambda X, Sd, r=region: qy_lateral(sig, r, at=(X, Sd)))
+            if region == "steady":
+                hyps, mults = [cond, T["T(xi, 0)"]], {cond.label: xi, "T(xi, 0)": mu}
+                where = "xi in (0, s)"
+            else:
+                ic = _ic_hyp(bound, xi - s)
+                hyps = [cond, ic, T["T(xi, xi - s)"]]
+                mults = {cond.label: s, ic.label: 1, "T(xi, xi - s)": mu}
+                where = "xi in [s, xi_T]"
+            checks.append(Certificate(f"({lab}) as printed, {where}: {rel} (sigma_y "
+                                      f"{'>= 0' if sig is sig_0 else '< 0'})", g, hyps, mults,
+                                      strict=strict_c, given=BOUNDARY))
+    return checks
 
 
 @claim("lemma.B1", equations=["76", "77", "78", "79", "80"], section="B.2",
@@ -210,8 +311,8 @@ def _paper_76():
                  "arbitrary functions.",
        paper_tex=r"\sigma_y \ge 0 \implies q_y^{(a)}(\boldsymbol{\xi}, s) < \mu q_z(\boldsymbol{\xi}), \quad "
                  r"k |\sigma_y| \le \mu \frac{\partial q_z(\boldsymbol{\xi})}{\partial \xi} \qquad (76a)")
-def _lemma_b1():
-    checks, steps = lemma_b1_checks(strict=True)
+def _lemma_b1(paper=None):
+    checks, steps = lemma_b1_checks(strict=True, chain=False)
     # the parabola (49) satisfies the encoding: T(x, y) = q_z^* (y - x)^2 / a^2 > 0 for y != x
     X, Y = sp.symbols("x y", real=True)
     par = qs * X * (2 * a - X) / a ** 2
@@ -219,7 +320,7 @@ def _lemma_b1():
     checks.append(ExactEqual("the parabola (49) satisfies the tangent-line inequality: "
                              "T(x, y) = q_z^* (y - x)^2 / a^2", T_par, qs * (Y - X) ** 2 / a ** 2))
     return ClaimBody(
-        paper=_paper_76(),
+        paper=_paper_76() if paper is None else paper, tie=b1_tied,
         derived=[sp.Eq(TF(X, Y), tangent(X, Y))],
         steps=[("Assumption 4.2 encoded: T(x, y) > 0 for y != x; q_z(0) = 0", sp.Eq(TF(X, Y),
                                                                                  tangent(X, Y))),
@@ -227,7 +328,9 @@ def _lemma_b1():
                 [sp.Eq(sp.Symbol("q_y^-"), qy_lateral(S.sigma_y, "steady")),
                  sp.Eq(sp.Symbol("q_y^+"), qy_lateral(S.sigma_y, "transient"))])] + steps,
         notes="sigma_y >= 0 in (76a), (76b) and sigma_y < 0 in (76c), (76d); k|sigma_y| is written with "
-              "the sign of the symbol. Each step names the hypotheses its certificate combines.",
+              "the sign of the symbol. The certificates of (76a)-(76d) themselves are built from the "
+              "printed implications (their sign, condition and conclusion); each step names the "
+              "hypotheses its certificate combines.",
         checks=checks)
 
 
@@ -242,7 +345,12 @@ def _lemma_b1_concavity():
     qq = 4 * qs * X ** 2 * (L - X) / L ** 3
     kap = mu * qq.diff(X)  # the condition of (76a) with equality
     resid = kap * X - mu * qq  # q_y - mu q_z on the steady part; (76a) says < 0
-    pt = {X: sp.Rational(1, 4), L: 1, mu: 1, qs: 1}
+    pt = {X: sp.Rational(1, 4), L: 1, mu: 1, qs: 1, s: 1}
+    # (76a): k sigma_y = kap >= 0, the condition k|sigma_y| <= mu q_z'(xi) (with equality), the
+    # steady part xi < s, xi in (0, L]
+    premises = [("sigma_y >= 0 (k sigma_y = mu q_z'(xi))", _ge(kap, 0)),
+                ("condition of (76a): k|sigma_y| <= mu q_z'(xi)", _le(sp.Abs(kap), mu * qq.diff(X))),
+                ("steady part xi < s", _lt(X, s)), ("xi in (0, L]", _le(X, L))]
 
     return ClaimBody(
         paper=None, derived=sp.Eq((QY(X, s) - mu * q(X)), sp.factor(resid)),
@@ -251,7 +359,7 @@ def _lemma_b1_concavity():
         checks=[
             ExactSign("the pressure is convex near the leading edge: q_z''(L/4) > 0",
                       lambda: qq.diff(X, 2).subs(X, L / 4), "positive"),
-            Counterexample("(76a) for the non-concave pressure: q_y - mu q_z < 0", resid, pt,
+            Counterexample("(76a) for the non-concave pressure: q_y - mu q_z < 0", resid, pt, premises,
                            inequality=True, note="the concavity hypothesis cannot be dropped"),
         ])
 
@@ -274,17 +382,15 @@ def b1_sliding_condition(sig, bound):
     return kappa - mu * dq(xi) if concordant else -(kappa + mu * dq(xi))
 
 
-def lemma_b2_checks(strict=True):
-    """(82), (83) for the four implications (81), both parts of the solution, for xi > 0 under (48)."""
+def lemma_b2_checks(strict=True, certificates=True):
+    """(82), (83) for the four implications (81), both parts of the solution, for xi > 0 under (48)
+    (with ``certificates=False`` only the step identities: the certificates come from the
+    printed form, :func:`b2_tied`)."""
     T = _tangent_hyps(strict)["T(xi, xi + delta_s)"]
     checks, steps = [], []
     for lab, sg, bound in B2_CASES:
         sig = sig_0 if sg > 0 else sig_n
-        concordant = (sg > 0) == (bound == "upper")
-        src = ("76a" if sg > 0 else "76d") if concordant else ("76b" if sg > 0 else "76c")
-        # by Lemma B.1 (contrapositive, xi > 0): reaching the bound needs the opposite of its condition
-        # (strict: k|sigma| > mu q' resp. k|sigma| < -mu q'; non-strict concavity: >=, <=, see remark.B1)
-        b1 = Hypothesis(f"contrapositive of ({src})", b1_sliding_condition(sig, bound), strict)
+        b1 = Hypothesis(f"contrapositive of ({_b1_source(sig, bound)})", b1_sliding_condition(sig, bound), strict)
         sgn = 1 if bound == "upper" else -1
         for region in ("steady", "transient"):
             now = qy_lateral(sig, region)
@@ -295,12 +401,13 @@ def lemma_b2_checks(strict=True):
                                      f"+ k sigma_y delta_s", later, now + k * sig * ds))
             eq = "82" if bound == "upper" else "83"
             rel = (">" if strict else ">=") if bound == "upper" else ("<" if strict else "<=")
-            checks.append(Certificate(
-                f"({lab}), {region} part ({eq}): q_y(xi + delta_s, s + delta_s) "
-                f"{rel} {'' if bound == 'upper' else '-'}mu q_z(xi + delta_s), "
-                f"by the start, Lemma B.1 and T(xi, xi + delta_s)",
-                sgn * later - mu * q(xi + ds), [start, b1, T],
-                {start.label: 1, b1.label: ds, T.label: mu}, strict=strict))
+            if certificates:
+                checks.append(Certificate(
+                    f"({lab}), {region} part ({eq}): q_y(xi + delta_s, s + delta_s) "
+                    f"{rel} {'' if bound == 'upper' else '-'}mu q_z(xi + delta_s), "
+                    f"by the start, Lemma B.1 and T(xi, xi + delta_s)",
+                    sgn * later - mu * q(xi + ds), [start, b1, T],
+                    {start.label: 1, b1.label: ds, T.label: mu}, strict=strict))
         mid = sgn * mu * dq(xi) * ds + sgn * mu * q(xi)
         steps.append((f"({lab}) ({'82' if bound == 'upper' else '83'}), by {b1.label}: "
                       f"{b1.text()}",
@@ -311,10 +418,66 @@ def lemma_b2_checks(strict=True):
     return checks, steps
 
 
+def _b1_source(sig, bound):
+    """The implication of (76) whose contrapositive gives the condition where ``bound`` is reached."""
+    concordant = bool(sig.is_nonnegative) == (bound == "upper")
+    return ("76a" if sig.is_nonnegative else "76d") if concordant else ("76b" if sig.is_nonnegative else "76c")
+
+
 def _paper_81():
+    """(81a)-(81d) as printed: (sign of sigma_y and the bound reached at (xi, s)) imply the bound
+    strictly exceeded at (xi + delta_s, s + delta_s)."""
+    sy = S.sigma_y
     qy, qyd = QY(xi, s), QY(xi + ds, s + ds)
-    return [sp.Implies(_ge(qy, mu * q(xi)), _gt(qyd, mu * q(xi + ds))),
-            sp.Implies(_le(qy, -mu * q(xi)), _lt(qyd, -mu * q(xi + ds)))]
+    up = (_ge(qy, mu * q(xi)), _gt(qyd, mu * q(xi + ds)))
+    lo = (_le(qy, -mu * q(xi)), _lt(qyd, -mu * q(xi + ds)))
+    return [sp.Implies(sp.And(_ge(sy, 0), up[0]), up[1]), sp.Implies(sp.And(_ge(sy, 0), lo[0]), lo[1]),
+            sp.Implies(sp.And(_lt(sy, 0), up[0]), up[1]), sp.Implies(sp.And(_lt(sy, 0), lo[0]), lo[1])]
+
+
+B2_LABELS = ("81a", "81b", "81c", "81d")
+
+
+def b2_cases_cover(paper):
+    """The printed cases of (81) cover the lemma's hypothesis: whatever the sign of sigma_y, a
+    bound reached at (xi, s) (q_y >= mu q_z or q_y <= -mu q_z) is the premise of a case."""
+    qy = QY(xi, s)
+    return CasesCover("(81a)-(81d) as printed cover every sign of sigma_y and both bounds",
+                      sp.Or(_ge(qy, mu * q(xi)), _le(qy, -mu * q(xi))),
+                      [(lab, impl.args[0]) for lab, impl in zip(B2_LABELS, paper)])
+
+
+def b2_tied(paper, strict=True):
+    """The proof of (81) built from the printed implications ``paper``: the cases are shown to
+    cover the hypothesis (:func:`b2_cases_cover`), and each printed case is proved as printed on
+    both parts of the solution: its sign condition chooses sigma_y, its premise is the start
+    hypothesis, the bound it reaches chooses the contrapositive of Lemma B.1, its conclusion is
+    the gap certified (with T(xi, xi + delta_s))."""
+    T = _tangent_hyps(strict)["T(xi, xi + delta_s)"]
+    if len(paper) != len(B2_LABELS):
+        raise ValueError(f"(81) has {len(B2_LABELS)} implications, the transcription {len(paper)}")
+    checks = [b2_cases_cover(paper)]
+    for lab, impl in zip(B2_LABELS, paper):
+        signs, rest = split_premise(impl.args[0])
+        sig = sign_symbol(signs, (sig_0, sig_n))
+        if len(rest) != 1:
+            raise ValueError(f"({lab}) as printed has one premise besides the sign, got {rest}")
+        h0, hs0 = rel_gap(rest[0])
+        # the premise q_y >= mu q_z (q_y bounded from below) says that the upper bound is reached
+        bound = {"lower": "upper", "upper": "lower"}[bound_of(h0, QY(xi, s))]
+        b1 = Hypothesis(f"contrapositive of ({_b1_source(sig, bound)})", b1_sliding_condition(sig, bound),
+                        strict)
+        gap, strict_c = rel_gap(impl.args[1])
+        for region in ("steady", "transient"):
+            form = lambda X, Sd, r=region: qy_lateral(sig, r, at=(X, Sd))  # noqa: E731
+            start = Hypothesis(f"({lab}) premise as printed", with_forms(h0.subs(S.sigma_y, sig), qy=form),
+                               hs0)
+            checks.append(Certificate(
+                f"({lab}) as printed, {region} part: {sp.sstr(impl.args[1])} (sigma_y "
+                f"{'>= 0' if sig is sig_0 else '< 0'}), by the premise, {b1.label} and T(xi, xi + delta_s)",
+                with_forms(gap.subs(S.sigma_y, sig), qy=form), [start, b1, T],
+                {start.label: 1, b1.label: ds, T.label: mu}, strict=strict_c))
+    return checks
 
 
 @claim("lemma.B2", equations=["81", "82", "83"], section="B.2",
@@ -327,16 +490,58 @@ def _paper_81():
                  "not restated) is refuted in claim lemma.B2.hypotheses.",
        paper_tex=r"\sigma_y \ge 0,\ q_y^{(a)}(\boldsymbol{\xi}, s) \ge \mu q_z(\boldsymbol{\xi}) \implies "
                  r"q_y^{(a)}(\xi + \delta s, \eta, s + \delta s) > \mu q_z(\xi + \delta s, \eta) \qquad (81a)")
-def _lemma_b2():
-    checks, steps = lemma_b2_checks(strict=True)
-    return ClaimBody(paper=_paper_81(), derived=sp.Eq(QY(xi + ds, s + ds) - QY(xi, s), k * S.sigma_y * ds),
+def _lemma_b2(paper=None):
+    checks, steps = lemma_b2_checks(strict=True, certificates=False)
+    return ClaimBody(paper=_paper_81() if paper is None else paper, tie=b2_tied,
+                     derived=sp.Eq(QY(xi + ds, s + ds) - QY(xi, s), k * S.sigma_y * ds),
                      steps=steps, checks=checks,
-                     notes="The contrapositive of Lemma B.1 is used where the paper writes 'owing to (76a)' "
-                           "('(76b)'): it holds for xi > 0 and needs the admissible IC (48), which B.1 assumes.")
+                     notes="The four cases are built from the printed implications and shown to cover every "
+                           "sign of sigma_y and both bounds. The contrapositive of Lemma B.1 is used where the "
+                           "paper writes 'owing to (76a)' ('(76b)'): it holds for xi > 0 and needs the "
+                           "admissible IC (48), which B.1 assumes.")
 
 
 def _parabola(X):
     return qs * X * (2 * a - X) / a ** 2
+
+
+def _b2_refuted(lab, impl, point, region, ic=None, at_leading_edge=False):
+    """A counterexample to the printed implication ``impl`` of (81) for the parabola (49): its
+    premise (sign of sigma_y, bound reached) and the domain of the lemma are decided at the
+    point, and its conclusion is refuted there.  ``at_leading_edge`` puts xi = 0 (the printed
+    lemma allows xi in the patch, the symbol xi is positive)."""
+    sub = {xi: 0} if at_leading_edge else {}
+    form = lambda X, Sd: qy_lateral(S.sigma_y, region, at=(X, Sd))  # noqa: E731
+
+    def conc(e):
+        return with_forms(e, qy=form, qz=_parabola, ic=ic).subs(sub)
+
+    premise = conc(impl.args[0])
+    gap, strict = rel_gap(impl.args[1])
+    X = sp.S.Zero if at_leading_edge else xi
+    domain = [("xi in the patch [0, 2a]", sp.And(_ge(X, 0), _le(X, 2 * a))),
+              ("xi + delta_s in (0, 2a]", _le(X + ds, 2 * a)),
+              (f"the {region} part", _lt(X, s) if region == "steady" else _ge(X, s))]
+    return Counterexample(f"({lab}) as printed{' at xi = 0' if at_leading_edge else ' inside the patch'}: "
+                          f"{sp.sstr(impl.args[1])} fails", -conc(gap), point,
+                          premises=[(f"premise of ({lab}) as printed", premise)] + domain,
+                          inequality="strict" if strict else True)
+
+
+def _lemma_b2_hypotheses_tie(ic_scale=1):
+    def tie(paper):
+        par = _parabola
+        cases = dict(zip(B2_LABELS, paper))
+        p0 = {k: 1, S.sigma_y: sp.Rational(1, 10), mu: 1, qs: 1, a: 1, ds: sp.Rational(1, 10), s: 1}
+        # inside, with an IC violating (48): transient part, q_y(xi, s) = mu q_z(xi) exactly,
+        # u_y0(xi - s) = (mu q_z(xi) - k sigma s)/k (a constant IC)
+        u_bad = ic_scale * (mu * par(xi) - k * S.sigma_y * s) / k
+        p1 = {k: 1, S.sigma_y: sp.Rational(1, 10), mu: 1, qs: 1, a: 1, xi: sp.Rational(1, 5),
+              s: sp.Rational(1, 10), ds: sp.Rational(1, 10)}
+        return [_b2_refuted("81a", cases["81a"], p0, "steady", at_leading_edge=True),
+                _b2_refuted("81b", cases["81b"], p0, "steady", at_leading_edge=True),
+                _b2_refuted("81a", cases["81a"], p1, "transient", ic=sp.Lambda(sp.Dummy("t"), u_bad))]
+    return tie
 
 
 @claim("lemma.B2.hypotheses", equations=["81"], section="B.2",
@@ -345,7 +550,8 @@ def _parabola(X):
                  "q_y(0, s) = mu q_z(0) = 0 satisfies both hypotheses of (81a), (81b), and for the parabola (49) "
                  "(81a) fails for k sigma_y < 2 mu q_z^*/a - mu q_z^* delta_s/a^2 while (81b) fails for every "
                  "sigma_y >= 0. Inside the patch, an IC violating (48) puts q_y(xi, s) on the bound where "
-                 "k|sigma_y| < mu dq_z/dxi, and (81a) fails again.",
+                 "k|sigma_y| < mu dq_z/dxi, and (81a) fails again. The counterexamples are built from the "
+                 "printed implications, and each point is shown to satisfy the printed premise.",
        erratum=True,
        erratum_text="Lemma B.2 (and the non-strict (81) of Remark B.1) holds for xi in (0, xi_T] and an initial "
                     "condition satisfying (48), as its proof (through Lemma B.1) requires; as printed it allows "
@@ -353,20 +559,15 @@ def _parabola(X):
                     "the conclusions fail, and it does not restate (48), without which (81a) fails inside the "
                     "patch. Sect. 4.2 requires (48) of every IC with limited friction, so the second condition "
                     "is a standing assumption made explicit.")
-def _lemma_b2_hypotheses():
+def _lemma_b2_hypotheses(paper=None, ic_scale=1):
     par = _parabola
-    # xi = 0: steady part, q_y(delta_s, s + delta_s) = k sigma delta_s
     later0 = k * sig_0 * ds
-    p0 = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, qs: 1, a: 1, ds: sp.Rational(1, 10)}
-    # inside, with an IC violating (48): transient part, q_y(xi, s) = mu q_z(xi) exactly,
-    # u_y0(xi - s) = (mu q_z(xi) - k sigma s)/k
     X0 = xi - s
-    u_bad = (mu * par(xi) - k * sig_0 * s) / k
-    later = k * sig_0 * (s + ds) + k * u_bad
+    u_bad = ic_scale * (mu * par(xi) - k * sig_0 * s) / k
     p1 = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, qs: 1, a: 1, xi: sp.Rational(1, 5), s: sp.Rational(1, 10),
           ds: sp.Rational(1, 10)}
     return ClaimBody(
-        paper=_paper_81(), derived=None,
+        paper=_paper_81() if paper is None else paper, derived=None, tie=_lemma_b2_hypotheses_tie(ic_scale),
         steps=[("on the leading edge: q_y(0, s) = k sigma_y 0 = 0 = mu q_z(0)", sp.Eq(qy_lateral(sig_0, "steady").subs(xi, 0), 0)),
                ("after delta_s: q_y(delta_s, s + delta_s) - mu q_z(delta_s) (parabola 49)",
                 sp.factor(later0 - mu * par(ds))),
@@ -375,16 +576,10 @@ def _lemma_b2_hypotheses():
         checks=[
             ExactZero("on the leading edge q_y(0, s) - mu q_z(0) = 0: the hypothesis of (81a) and (81b) holds",
                       lambda: qy_lateral(sig_0, "steady").subs(xi, 0) - mu * par(sp.S.Zero)),
-            Counterexample("(81a) at xi = 0: q_y(delta_s, s + delta_s) - mu q_z(delta_s) > 0",
-                           -(later0 - mu * par(ds)), p0, inequality=True),
-            Counterexample("(81b) at xi = 0: q_y(delta_s, s + delta_s) + mu q_z(delta_s) < 0",
-                           later0 + mu * par(ds), p0, inequality=True),
             ExactSign("(81b) at xi = 0 fails for every sigma_y >= 0: q_y(delta_s, s + delta_s) + mu q_z(delta_s) > 0",
                       lambda: (later0 + mu * par(ds)).subs(a, ds + w), "positive"),
             ExactSign("the IC of the second counterexample violates (48) at xi - s = 1/10",
                       lambda: (k * u_bad - mu * par(X0)).subs(p1), "positive"),
-            Counterexample("(81a) inside the patch without (48): q_y(xi + delta_s, s + delta_s) - mu q_z(xi + delta_s) > 0",
-                           -(later - mu * par(xi + ds)), p1, inequality=True),
         ])
 
 
@@ -469,7 +664,10 @@ def _remark_b2_nonstrict():
     ramp = c * xi  # the trapezoid on its first ramp 0 <= xi <= h/c
     qy = k * sig_0 * xi
     resid = qy - mu * ramp  # (76a) strict says < 0
-    pt = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, c: sp.Rational(1, 10), xi: sp.Rational(1, 20)}
+    pt = {k: 1, sig_0: sp.Rational(1, 10), mu: 1, c: sp.Rational(1, 10), xi: sp.Rational(1, 20),
+          h: sp.Rational(1, 100), s: 1}
+    premises = [("condition of (76a): k sigma_y <= mu q_z'(xi) = mu c", _le(k * sig_0, mu * c)),
+                ("xi on the ramp: xi <= h/c", _le(xi, h / c)), ("steady part xi < s", _lt(xi, s))]
     return ClaimBody(
         paper=None, derived=sp.Eq((QY(xi, s) - mu * q(xi)), resid.subs(sig_0, mu * c / k)),
         steps=[("trapezoid on its ramp", sp.Eq(q(xi), ramp)),
@@ -477,7 +675,7 @@ def _remark_b2_nonstrict():
         checks=[
             ExactZero("with k sigma_y = mu c: q_y - mu q_z = 0 on the ramp (xi < s)", lambda: resid.subs(sig_0, mu * c / k)),
             Counterexample("(76a) strictly, q_y - mu q_z < 0, at an interior point of the ramp", resid, pt,
-                           inequality="strict"),
+                           premises, inequality="strict"),
         ])
 
 
@@ -512,6 +710,85 @@ def _crit(sign, strict):
                       PHI_CR - sign * phi, strict)
 
 
+def _paper_b3():
+    """Lemma B.3 as printed: |phi| <= phi_cr gives |q_y| <= mu q_z on [0, a]; |phi| < phi_cr gives
+    |q_y| < mu q_z on (0, a]."""
+    qy = QY(xi, s)
+    return [sp.Implies(_le(sp.Abs(phi), phicr), _le(sp.Abs(qy), mu * q(xi))),
+            sp.Implies(_lt(sp.Abs(phi), phicr), _lt(sp.Abs(qy), mu * q(xi)))]
+
+
+def abs_bound(rel):
+    """``|E| <= B`` (``<``) as the two gaps ``{'upper': B - E, 'lower': B + E}`` and its strictness."""
+    gap, strict = rel_gap(rel)
+    absval = [t for t in sp.Add.make_args(sp.expand(gap)) if t.has(sp.Abs) and sp.expand(-t).func is sp.Abs]
+    if len(absval) != 1:
+        raise ValueError(f"{sp.sstr(rel)} is not a bound |E| <= B")
+    E = absval[0].args[0] if absval[0].func is sp.Abs else sp.expand(-absval[0]).args[0]
+    B_ = sp.expand(gap - absval[0])
+    return {"upper": B_ - E, "lower": B_ + E}, strict
+
+
+def b3_tied(paper):
+    """The proof of Lemma B.3 built from its printed statements: each premise |phi| <= phi_cr
+    (or <) gives the hypotheses phi_cr -+ phi >= 0 (> 0), each conclusion |q_y| <= mu q_z (or <)
+    the two gaps certified on the steady part (0 < xi < s, xi <= a) and on the transient part
+    (s <= xi <= a, by (84))."""
+    interval_tr = {xi: s + v, a: s + v + w}
+    D = s * (2 * a - 2 * xi + s)
+    checks = [CasesCover("the steady and the transient part cover [0, a]: xi < s or xi >= s",
+                         sp.true, [("steady", _lt(xi, s)), ("transient", _ge(xi, s))])]
+    for impl in paper:
+        crs, cs = abs_bound(impl.args[0].subs(phicr, PHI_CR))
+        gaps, strict = abs_bound(impl.args[1])
+        tag = sp.sstr(impl.args[0])
+        for bound in ("upper", "lower"):
+            cr = Hypothesis(f"{tag}: {sp.sstr(crs[bound])} {'>' if cs else '>='} 0", crs[bound], cs)
+            g = {r: with_forms(gaps[bound], qy=lambda X, Sd, r=r: qy_combined(0, r, at=(X, Sd)), qz=qz_par)
+                 for r in ("steady", "transient")}
+            rel = ("<" if strict else "<=") if bound == "upper" else (">" if strict else ">=")
+            pm = "" if bound == "upper" else "-"
+            checks.append(Certificate(
+                f"as printed, {tag}: steady part 0 < xi < s, xi <= a: q_y {rel} {pm}mu q_z", g["steady"],
+                [cr], {cr.label: (k * xi * (2 * a - xi) / 2).subs(a, xi + w)}, strict=strict,
+                given=[(a, xi + w)]))
+            ic = _par_ic(bound, xi - s)
+            checks.append(Certificate(
+                f"as printed, {tag}: transient part s <= xi <= a: q_y {rel} {pm}mu q_z (84)", g["transient"],
+                [cr, ic], {cr.label: (k * D / 2), ic.label: 1}, strict=strict,
+                given=list(interval_tr.items())))
+    return checks
+
+
+def _paper_85():
+    qy = QY(xi, s)
+    return [sp.Implies(sp.Eq(phi, phicr), _le(qy, mu * q(xi))),
+            sp.Implies(sp.Eq(phi, -phicr), _ge(qy, -mu * q(xi)))]
+
+
+def b4_tied(paper):
+    """The proof of (85) built from the printed implications: the premise phi = +-phi_cr is
+    substituted, the printed conclusion is certified on the steady part (no hypothesis: the gap
+    vanishes) and on the transient part (the gap is the IC margin (48))."""
+    checks = []
+    for lab, impl in zip(("85a", "85b"), paper):
+        prem = impl.args[0]
+        if not isinstance(prem, sp.Eq) or prem.lhs != phi:
+            raise ValueError(f"({lab}) as printed is not a value of phi: {sp.sstr(prem)}")
+        at = [(phi, prem.rhs.subs(phicr, PHI_CR))]
+        gap, strict = rel_gap(impl.args[1])
+        bound = bound_of(gap, QY(xi, s))
+        g = {r: with_forms(gap, qy=lambda X, Sd, r=r: qy_combined(0, r, at=(X, Sd)), qz=qz_par)
+             for r in ("steady", "transient")}
+        checks.append(Certificate(f"({lab}) as printed, steady part: {sp.sstr(impl.args[1])} at {sp.sstr(prem)}",
+                                  g["steady"], [], {}, strict=strict, given=at))
+        ic = _par_ic(bound, xi - s)
+        checks.append(Certificate(f"({lab}) as printed, transient part, any xi in [s, 2a]: "
+                                  f"{sp.sstr(impl.args[1])} at {sp.sstr(prem)}, by the IC (48)",
+                                  g["transient"], [ic], {ic.label: 1}, strict=strict, given=at))
+    return checks
+
+
 @claim("lemma.B3", equations=["84", "49", "51"], section="B.3",
        title="Lemma B.3: no sliding in the front half under non-supercritical spin",
        statement="For the parabola (49), sigma = 0, |phi| <= phi_cr and an admissible IC, "
@@ -521,10 +798,9 @@ def _crit(sign, strict):
        paper_tex=r"\left| q_{y}^{(a)}(\xi,s) \right| \leq \frac{1}{2} k |\varphi| \, s(2a - 2\xi + s) + "
                  r"k |u_{y0}(\xi - s)| \leq \mu \frac{q_{z}^{*}}{a^{2}} s(2a - 2\xi + s) + \mu q_{z}(\xi - s) "
                  r"= \mu q_{z}(\xi)")
-def _lemma_b3():
+def _lemma_b3(paper=None):
     checks = []
     # steady part xi < s: q_y = (k phi / 2) xi (2a - xi) = (phi / phi_cr) mu q_z
-    interval_steady = {a: xi + w}  # xi <= a
     interval_tr = {xi: s + v, a: s + v + w}  # s <= xi <= a
     D = s * (2 * a - 2 * xi + s)
     checks.append(ExactZero("xi = 0: q_y = mu q_z = 0, the non-strict bound holds with equality",
@@ -543,26 +819,8 @@ def _lemma_b3():
                               strict=False, given=list(interval_tr.items())))
     checks.append(ExactEqual("(84) step 4, the polynomial identity: mu q_z^*/a^2 s(2a - 2xi + s) + mu q_z(xi - s) "
                              "= mu q_z(xi)", mu * qs / a ** 2 * D + mu * qz_par(xi - s), mu * qz_par(xi)))
-    for strict in (False, True):
-        tag = "|phi| < phi_cr, strict" if strict else "|phi| <= phi_cr"
-        for bound, sg in (("upper", 1), ("lower", -1)):
-            cr = _crit(sg, strict)
-            rel = ("<" if strict else "<=") if bound == "upper" else (">" if strict else ">=")
-            pm = "" if bound == "upper" else "-"
-            checks.append(Certificate(
-                f"{tag}, steady part 0 < xi < s, xi <= a: q_y {rel} {pm}mu q_z",
-                _gap(qy_combined(0, "steady"), bound, xi).subs(q(xi), qz_par(xi)),
-                [cr], {cr.label: (k * xi * (2 * a - xi) / 2).subs(interval_steady)}, strict=strict,
-                given=[(a, xi + w)]))
-            ic = _par_ic(bound, xi - s)
-            checks.append(Certificate(
-                f"{tag}, transient part s <= xi <= a: q_y {rel} {pm}mu q_z (84)",
-                _gap(qy_combined(0, "transient"), bound, xi).subs(q(xi), qz_par(xi)),
-                [cr, ic], {cr.label: (k * D / 2), ic.label: 1}, strict=strict,
-                given=list(interval_tr.items())))
-    qy = QY(xi, s)
     return ClaimBody(
-        paper=[_le(sp.Abs(qy), mu * q(xi))],
+        paper=_paper_b3() if paper is None else paper, tie=b3_tied,
         derived=sp.Eq(mu * qs / a ** 2 * D + mu * qz_par(xi - s), mu * qz_par(xi)),
         steps=[("pressure (49) and critical spin", [sp.Eq(q(xi), qz_par(xi)), sp.Eq(phicr, PHI_CR)]),
                ("adhesion stress (51), steady and transient parts",
@@ -599,7 +857,12 @@ def _lemma_b3_sharp():
                 xi, a + s / 2 + sp.Symbol("v", positive=True)), "negative"),
             ExactZero("the point is at critical spin: phi = phi_cr", lambda: (ph - PHI_CR).subs(pt)),
             Counterexample("|q_y| <= mu q_z at xi = 3a/2, s = a/2, phi = phi_cr: -(q_y + mu q_z) <= 0",
-                           -(worst + mu * qz_par(xi)), pt, inequality=True,
+                           -(worst + mu * qz_par(xi)), pt,
+                           [("|phi| <= phi_cr", _le(ph, PHI_CR)),
+                            ("the IC k u_y0(xi - s) = -mu q_z(xi - s) is admissible (48)",
+                             _le(sp.Abs(-mu * qz_par(xi - s)), mu * qz_par(xi - s))),
+                            ("transient part s <= xi <= 2a", sp.And(_ge(xi, s), _le(xi, 2 * a)))],
+                           inequality=True,
                            note="the discordant bound is exceeded past a + s/2"),
         ])
 
@@ -613,20 +876,14 @@ def _lemma_b3_sharp():
                  "on xi.",
        paper_tex=r"\varphi = \varphi^{\rm cr} \implies q_y^{\rm (a)}(\xi, s) \le \mu q_z(\xi), \qquad "
                  r"\varphi = -\varphi^{\rm cr} \implies q_y^{\rm (a)}(\xi, s) \ge -\mu q_z(\xi)")
-def _lemma_b4():
+def _lemma_b4(paper=None):
     checks = []
     for lab, sg, bound in (("85a", 1, "upper"), ("85b", -1, "lower")):
         at = {phi: sg * PHI_CR}
         checks.append(ExactZero(f"({lab}) steady part: q_y = {'' if sg > 0 else '-'}mu q_z exactly (equality)",
                                 lambda at=at, bound=bound: _gap(qy_combined(0, "steady"), bound).subs(
                                     q(xi), qz_par(xi)).subs(at)))
-        ic = _par_ic(bound, xi - s)
-        checks.append(Certificate(f"({lab}) transient part, any xi in [s, 2a]: the gap is the IC margin (48)",
-                                  _gap(qy_combined(0, "transient"), bound).subs(q(xi), qz_par(xi)),
-                                  [ic], {ic.label: 1}, strict=False, given=list(at.items())))
-    qy = QY(xi, s)
-    return ClaimBody(paper=[sp.Implies(sp.Eq(phi, phicr), _le(qy, mu * q(xi))),
-                            sp.Implies(sp.Eq(phi, -phicr), _ge(qy, -mu * q(xi)))],
+    return ClaimBody(paper=_paper_85() if paper is None else paper, tie=b4_tied,
                      derived=sp.Eq(mu * qz_par(xi) - qy_combined(0, "transient").subs(phi, PHI_CR),
                                    sp.expand(mu * qz_par(xi) - qy_combined(0, "transient").subs(phi, PHI_CR))),
                      notes="The paper's range '(xi, s) in [s, 2a] x R>0' is the transient part; the steady "
@@ -687,14 +944,19 @@ def _lemma_b5():
                  "the hypothesis |q_y| >= mu q_z, and one step later |q_y| = (|phi|/phi_cr) mu q_z < mu q_z for "
                  "|phi| < phi_cr.")
 def _lemma_b5_front():
-    pt = {k: 2, mu: 1, qs: 1, a: 1, phi: sp.Rational(1, 2), s: 1, ds: sp.Rational(1, 10), xi: 0}
+    # xi = 0 is put into the expressions (the symbol xi is positive; the weakened lemma allows 0)
+    pt = {k: 2, mu: 1, qs: 1, a: 1, phi: sp.Rational(1, 2), s: 1, ds: sp.Rational(1, 10)}
     later0 = qy_combined(0, "steady", at=(xi + ds, s + ds))
+    now0 = qy_combined(0, "steady").subs(xi, 0)
+    premises = [("|phi| <= phi_cr", _le(sp.Abs(phi), PHI_CR)),
+                ("|q_y(0, s)| >= mu q_z(0)", _ge(sp.Abs(now0), mu * qz_par(sp.S.Zero))),
+                ("steady part: 0 < s, 0 + delta_s <= 2a", sp.And(_lt(0, s), _le(ds, 2 * a)))]
     return ClaimBody(
         paper=None, derived=sp.Eq(QY(ds, s + ds), sp.factor(later0.subs(xi, 0))),
         checks=[ExactZero("on the leading edge q_y(0, s) = mu q_z(0) = 0", lambda: qy_combined(0, "steady").subs(xi, 0)),
                 Counterexample("from xi = 0, |q_y(delta_s, s + delta_s)| >= mu q_z(delta_s): "
                                "mu q_z(delta_s) - q_y(delta_s, s + delta_s) > 0 at phi = phi_cr/2",
-                               -(later0 - mu * qz_par(xi + ds)), pt, inequality=True,
+                               -(later0 - mu * qz_par(xi + ds)).subs(xi, 0), pt, premises, inequality=True,
                                note="the restriction of Lemma B.5 to xi >= a cannot be dropped")])
 
 
@@ -809,12 +1071,20 @@ def _lemma_b7():
        erratum_text="Lemma B.7 holds under the admissible IC (48), which its proof needs through Lemma B.6; as "
                     "printed it omits the condition, and an IC violating (48) refutes (87a). Sect. 4.2 requires (48) "
                     "of every IC with limited friction, so this is a standing assumption made explicit.")
-def _lemma_b7_ic():
+def _lemma_b7_ic(ic_scale=1):
     # phi_cr = 1 (k = 2, mu = q* = a = 1), phi = 0, sigma = 1/10, s = 1/10, xi = 1/5: u_y0 puts q_y on the bound
-    u_bad = (mu * qz_par(xi) - k * (sig_p * s + phi * s * (2 * a - 2 * xi + s) / 2)) / k
-    later = k * (sig_p * (s + ds) + phi * (s + ds) * (2 * a - 2 * xi + s + ds) / 2 + u_bad)
+    # (``ic_scale`` scales that IC: only 1 puts the point on the bound, as the premise of (87a) needs)
+    u_bad = ic_scale * (mu * qz_par(xi) - k * (sig_p * s + phi * s * (2 * a - 2 * xi + s) / 2)) / k
+    ic = sp.Lambda(sp.Dummy("t"), u_bad)  # a constant IC, u_y0(t) = u_bad for every t
+    now = with_forms(qy_combined(sig_p, "transient"), ic=ic)
+    later = with_forms(qy_combined(sig_p, "transient", at=(xi + ds, s + ds)), ic=ic)
     pt = {k: 2, mu: 1, qs: 1, a: 1, phi: 0, sig_p: sp.Rational(1, 10), s: sp.Rational(1, 10),
           xi: sp.Rational(1, 5), ds: sp.Rational(1, 10)}
+    # the premises of (87a) as printed (Lemma B.7 does not assume (48)), at the point
+    premises = [("sigma_y > 0", _gt(sig_p, 0)), ("|phi| < phi_cr", _lt(sp.Abs(phi), PHI_CR)),
+                ("premise of (87a): q_y(xi, s) >= mu q_z(xi)", _ge(now, mu * qz_par(xi))),
+                ("(xi, s) in (0, 2a] x R>0, xi + delta_s <= 2a", sp.And(_le(xi, 2 * a), _le(xi + ds, 2 * a))),
+                ("the transient part xi >= s, whose q_y the residual uses", _ge(xi, s))]
     return ClaimBody(
         paper=None, derived=sp.Eq(k * u0(xi - s), k * u_bad),
         checks=[
@@ -823,5 +1093,5 @@ def _lemma_b7_ic():
             ExactSign("the condition of (86a) holds there, (phi_cr - phi)(a - xi) - sigma_y > 0",
                       lambda: ((PHI_CR - phi) * (a - xi) - sig_p).subs(pt), "positive"),
             Counterexample("(87a): q_y(xi + delta_s, s + delta_s) - mu q_z(xi + delta_s) > 0",
-                           -(later - mu * qz_par(xi + ds)), pt, inequality=True),
+                           -(later - mu * qz_par(xi + ds)), pt, premises, inequality="strict"),
         ])
