@@ -3,20 +3,28 @@
 Each function returns a SymPy object and names the equation it implements.
 They are the single definitions used by the derivations, the checks, the
 generated code and the documentation.
+
+Each function implementing a numbered equation is marked with
+:func:`brushsym.claims.implements`: calling it while a claim is built or
+checked records that the claim *exercises* that equation (the coverage
+listing shows it), as opposed to merely citing it.
 """
 
 import sympy as sp
 
 from . import symbols as S
+from .claims import REGISTRY, implements, note_use
 
 E_X = sp.Matrix([1, 0])
 
 
+@implements("2b")
 def spin_tensor(phi=S.phi):
     """Spin tensor :math:`\\mathbf{A}_\\varphi`, Eq. (2b)."""
     return sp.Matrix([[0, -phi], [phi, 0]])
 
 
+@implements("2c")
 def camber_tensor(phi_gamma=S.phi_gamma):
     """Camber tensor :math:`\\mathbf{A}_{\\varphi_\\gamma}`, Eq. (2c)."""
     return sp.Matrix([[0, phi_gamma], [-phi_gamma, 0]])
@@ -28,6 +36,7 @@ def turn_tensor(phi_psi=S.phi_psi):
     return spin_tensor(phi_psi)
 
 
+@implements("2a")
 def velocity_field(xv=None, phi_gamma=S.phi_gamma):
     """Nondimensional tangential velocity field of the bristles, Eq. (2a):
     :math:`\\bar{\\boldsymbol v}_t = -\\hat{\\boldsymbol e}_x + \\mathbf{A}_{\\varphi_\\gamma}\\boldsymbol x`."""
@@ -41,18 +50,21 @@ def classic_velocity_field():
     return -E_X
 
 
+@implements("21a")
 def rotation_camber(varsigma=S.varsigma, phi_gamma=S.phi_gamma):
     """Camber rotation matrix :math:`\\mathbf{R}_{\\varphi_\\gamma}(\\varsigma)`, Eq. (21a)."""
     c, sn = sp.cos(phi_gamma * varsigma), sp.sin(phi_gamma * varsigma)
     return sp.Matrix([[c, sn], [-sn, c]])
 
 
+@implements("21b")
 def rotation_turn(varsigma=S.varsigma, phi_psi=S.phi_psi):
     """Turning rotation matrix :math:`\\mathbf{R}_{\\varphi_\\psi}(\\varsigma)`, Eq. (21b)."""
     c, sn = sp.cos(phi_psi * varsigma), sp.sin(phi_psi * varsigma)
     return sp.Matrix([[c, -sn], [sn, c]])
 
 
+@implements("18a")
 def transition_camber(phi_gamma_of_s, varsigma, varsigma_tilde, s0, dummy=None):
     """Transition matrix :math:`\\boldsymbol\\Phi_{\\varphi_\\gamma}(\\varsigma,\\tilde\\varsigma)`, Eq. (18a),
     for a camber spin given as a function of the travelled distance."""
@@ -61,6 +73,7 @@ def transition_camber(phi_gamma_of_s, varsigma, varsigma_tilde, s0, dummy=None):
     return sp.Matrix([[sp.cos(ang), sp.sin(ang)], [-sp.sin(ang), sp.cos(ang)]])
 
 
+@implements("18b")
 def transition_turn(phi_psi_of_s, varsigma, varsigma_tilde, s0, dummy=None):
     """Transition matrix :math:`\\boldsymbol\\Phi_{\\varphi_\\psi}(\\varsigma,\\tilde\\varsigma)`, Eq. (18b)."""
     t = dummy or sp.Dummy("t")
@@ -71,11 +84,16 @@ def transition_turn(phi_psi_of_s, varsigma, varsigma_tilde, s0, dummy=None):
 def stiffness_matrix(isotropic=False):
     """Tangential stiffness matrix :math:`\\mathbf K_t`, Eq. (8); ``isotropic`` gives
     :math:`k\\mathbf I` (Sect. 4)."""
-    if isotropic:
+    if isotropic:  # the special case of Sect. 4: it cannot tell k_xy from k_yx, so (8) is not exercised
         return S.k * sp.eye(2)
+    note_use(("8",))
     return sp.Matrix([[S.kxx, S.kxy], [S.kyx, S.kyy]])
 
 
+REGISTRY.implementations.setdefault("8", []).append("brushsym.model.stiffness_matrix")
+
+
+@implements("7")
 def shear_stress(u, K=None):
     """Constitutive law :math:`\\boldsymbol q_t = \\mathbf K_t \\boldsymbol u_t`, Eq. (7)."""
     if K is None:
@@ -83,6 +101,7 @@ def shear_stress(u, K=None):
     return K * u
 
 
+@implements("1")
 def micro_sliding_velocity(u, xv=None, s=S.s, sigma=S.sigma, phi=S.phi,
                            chi_psi=S.chi_psi, vbar=None):
     """Nondimensional micro-sliding velocity, Eq. (1):
@@ -103,6 +122,7 @@ def micro_sliding_velocity(u, xv=None, s=S.s, sigma=S.sigma, phi=S.phi,
     return -sigma - spin_tensor(phi) * (xv + chi_psi * u) + transport
 
 
+@implements("15")
 def exact_pde_residual(u, xv=None, s=S.s, sigma=S.sigma, phi=S.phi, chi_psi=S.chi_psi):
     """Residual of the exact-theory PDE (15), i.e. :math:`\\bar{\\boldsymbol v}_s` of (1)
     under vanishing sliding; zero iff ``u`` solves (15)."""
@@ -115,6 +135,7 @@ def classic_pde_residual_x(u, xv=None, s=S.s, sigma=S.sigma, phi=S.phi):
     return micro_sliding_velocity(u, xv, s, sigma, phi, 0, vbar=classic_velocity_field())
 
 
+@implements("39")
 def classic_pde_residual_xi(u, xi=S.xi, eta=S.eta, s=S.s, sigma=S.sigma, phi=S.phi, xL=None):
     """Residual of the classic PDE (39) in the local coordinates (37):
 
@@ -124,6 +145,7 @@ def classic_pde_residual_xi(u, xi=S.xi, eta=S.eta, s=S.s, sigma=S.sigma, phi=S.p
     return u.diff(s) + u.diff(xi) - classic_rhs_xi(xi, eta, sigma, phi, xL)
 
 
+@implements("39")
 def classic_rhs_xi(xi=S.xi, eta=S.eta, sigma=S.sigma, phi=S.phi, xL=None):
     """Right-hand side of (39): :math:`\\boldsymbol\\sigma + \\mathbf A_\\varphi[x_\\mathscr{L}(\\eta)-\\xi,\\ \\eta]^\\mathrm{T}`."""
     if xL is None:
@@ -131,6 +153,7 @@ def classic_rhs_xi(xi=S.xi, eta=S.eta, sigma=S.sigma, phi=S.phi, xL=None):
     return sigma + spin_tensor(phi) * sp.Matrix([xL - xi, eta])
 
 
+@implements("12")
 def sliding_indicator(u, qz, K=None, mu=S.mu):
     """Implicit sliding edge function :math:`\\gamma_\\mathscr{S} = \\|\\mathbf K_t\\boldsymbol u_t\\| - \\mu q_z`, Eq. (12)."""
     q = shear_stress(u, K)

@@ -104,18 +104,83 @@ def _micro_sliding_local():
                                         u.diff(s) + u.diff(xi) - M.classic_rhs_xi())])
 
 
+def _printed_stiffness():
+    """The stiffness matrix (8) as printed: k_xy in the first row, k_yx in the second."""
+    return sp.Matrix([[S.kxx, S.kxy], [S.kyx, S.kyy]])
+
+
+@claim("model.constitutive_law", equations=["7", "8", "14"], section="2",
+       title="Constitutive law with a general stiffness matrix",
+       statement="For a general K_t of (8) (four independent entries, k_xy != k_yx allowed; positive "
+                 "definite, i.e. u.K_t u > 0 for u != 0): q_t = K_t u_t of (7) reads "
+                 "q_x = k_xx u_x + k_xy u_y, q_y = k_yx u_x + k_yy u_y, so k_ij is the stress along e_i of a "
+                 "unit deflection along e_j; solving the sliding condition (4b) q_t = mu q_z s_t for u_t "
+                 "gives the deflection K_t^-1 mu q_z s_t of the BC (14); and det K_t = det K_sym + w^2 > 0 "
+                 "(K_sym the symmetric part, positive definite; w = (k_xy - k_yx)/2), so q_t = 0 iff "
+                 "u_t = 0, as the BC (10) states.",
+       paper_tex=r"\boldsymbol{q_t}(\boldsymbol{x}, s) = \mathbf{K_t} \boldsymbol{u_t}(\boldsymbol{x}, s),"
+                 r" \qquad \mathbf{K}_{t} = \begin{bmatrix} k_{xx} & k_{xy} \\ k_{yx} & k_{yy} "
+                 r"\end{bmatrix}")
+def _constitutive_law():
+    ux, uy, sx_, sy_ = sp.symbols("u_x u_y s_x s_y", real=True)
+    qz = sp.Symbol("q_z", positive=True)
+    u, shat = sp.Matrix([ux, uy]), sp.Matrix([sx_, sy_])
+    kxx, kxy, kyx, kyy = S.kxx, S.kxy, S.kyx, S.kyy
+    K = M.stiffness_matrix()
+    q = M.shear_stress(u, K)
+    # (7) with the matrix (8) as printed, written out component by component
+    paper = sp.Matrix([kxx * ux + kxy * uy, kyx * ux + kyy * uy])
+    # the stiffness seen by unit deflections: column j is q_t for u_t = e_j
+    response = sp.Matrix.hstack(M.shear_stress(sp.Matrix([1, 0]), K), M.shear_stress(sp.Matrix([0, 1]), K))
+    # (4b) with (7), solved for u_t: the deflection on the sliding edge of the BC (14)
+    sol = sp.solve(list(q - S.mu * qz * shat), [ux, uy], dict=True)
+    u_s = sp.Matrix([sol[0][ux], sol[0][uy]]) if len(sol) == 1 else sp.Matrix([sp.nan, sp.nan])
+    det8 = kxx * kyy - kxy * kyx
+    inv8 = sp.Matrix([[kyy, -kxy], [-kyx, kxx]]) / det8  # the inverse of the printed (8), by hand
+    paper14 = inv8 * S.mu * qz * shat
+    # (10): q_t = 0 iff u_t = 0; the Jacobian of q_t(u_t) is K_t, its determinant positive
+    jac = q.jacobian([ux, uy])
+    w = (kxy - kyx) / 2
+    k_sym = (kxy + kyx) / 2
+    det_split = (kxx * kyy - k_sym ** 2) + w ** 2
+    work = (u.T * q)[0]
+    work_sym = kxx * ux ** 2 + 2 * k_sym * ux * uy + kyy * uy ** 2
+    return ClaimBody(
+        paper=paper, derived=q,
+        steps=[("q_t = K_t u_t, Eq. (7), with K_t of Eq. (8)", q),
+               ("columns: q_t for u_t = e_x and u_t = e_y", response),
+               ("(4b) with (7), solved for u_t", u_s),
+               ("det dq_t/du_t", sp.factor(jac.det()))],
+        checks=[ExactEqual("(7) with (8) as printed: q_x = k_xx u_x + k_xy u_y, q_y = k_yx u_x + k_yy u_y",
+                           q, paper),
+                ExactEqual("k_ij = e_i . q_t(u_t = e_j): the responses to unit deflections assemble to (8) "
+                           "as printed (k_xy couples u_y into q_x, k_yx u_x into q_y)",
+                           response, _printed_stiffness()),
+                ExactEqual("(4b) q_t = mu q_z s_t with (7), solved for u_t, is the deflection "
+                           "K_t^-1 mu q_z s_t of the BC (14) (K_t^-1 of the printed (8))", u_s, paper14),
+                ExactEqual("det dq_t/du_t = det K_sym + ((k_xy - k_yx)/2)^2: positive for a positive "
+                           "definite K_t, so q_t = K_t u_t = 0 iff u_t = 0 (BC 10)", jac.det(), det_split),
+                ExactEqual("u_t . q_t = u_t . K_sym u_t: positive definiteness of K_t concerns its "
+                           "symmetric part only, so k_xy != k_yx is allowed", work, work_sym)])
+
+
 @claim("model.sliding_indicator", equations=["12", "7"], section="2.1",
        title="Sliding-edge function for an isotropic bristle",
        statement="With K_t = k I (Sect. 4), gamma_S of (12) is k ||u_t|| - mu q_z, so the "
-                 "friction bound of (4a) reads gamma_S <= 0.")
+                 "friction bound of (4a) reads gamma_S <= 0. For a general K_t of (8) (k_xy != k_yx "
+                 "allowed), gamma_S = sqrt((k_xx u_x + k_xy u_y)^2 + (k_yx u_x + k_yy u_y)^2) - mu q_z.")
 def _sliding_indicator():
     ux, uy, qz = sp.symbols("u_x u_y q_z", real=True)
     u = sp.Matrix([ux, uy])
     derived = M.sliding_indicator(u, qz, K=M.stiffness_matrix(isotropic=True))
     paper = S.k * sp.sqrt(ux ** 2 + uy ** 2) - S.mu * qz
+    general = M.sliding_indicator(u, qz, K=M.stiffness_matrix())
+    general_paper = sp.sqrt((S.kxx * ux + S.kxy * uy) ** 2 + (S.kyx * ux + S.kyy * uy) ** 2) - S.mu * qz
     return ClaimBody(paper=paper, derived=derived, extra={"symbols": (ux, uy, qz)},
                      checks=[ExactEqual("||K u|| - mu q_z = k ||u|| - mu q_z for K = k I",
-                                        derived, paper)])
+                                        derived, paper),
+                             ExactEqual("general K_t of (8): ||K_t u_t|| - mu q_z with q_t of (7) as printed",
+                                        general, general_paper)])
 
 
 @kernel("sliding_indicator", claim="model.sliding_indicator")
