@@ -299,6 +299,9 @@ class Registry:
         #: equation label -> the functions implementing it (:func:`implements`), whose calls
         #: during a claim's build or checks make the claim *exercise* the equation
         self.implementations: dict[str, list] = {}
+        #: claims whose build alone takes minutes: the coverage listing does not build them to
+        #: find what they exercise (it says so), unless they were built in this process already
+        self.costly_builds: set = {"exact.ellipse.classic_limit"}
         self._loaded = False
 
     # -- registration ---------------------------------------------------------

@@ -3,6 +3,17 @@
 Every equation of the paper is listed with a few words on what it is; each is
 either covered by one or more claims, or recorded as a definition (with the
 function implementing it), or shown as not yet covered.
+
+A claim *cites* the equations it lists (``brushsym verify --only 42a`` selects
+the claims citing (42a)); it *exercises* an equation when its checks depend on
+that equation's transcription. That is not declared but recorded: the functions
+implementing an equation (:func:`brushsym.claims.implements`, e.g. those of
+:mod:`brushsym.model`) note their use while a claim is built or checked, and a
+claim exercises its own printed form (``ClaimBody.paper``, the equation it
+lists first) only when one of its checks compares that very object
+(:attr:`brushsym.claims.Claim.exercised`). :func:`exercise_rows` and
+``brushsym verify --coverage`` show, for each equation, the claims that
+exercise it and those that only cite it.
 """
 
 from __future__ import annotations
@@ -100,15 +111,77 @@ def coverage():
     return rows
 
 
-def format_coverage(rows=None) -> str:
+def exercised(claims=None, skip_costly=True):
+    """``{claim id: frozenset of labels}``: the equations each claim exercises
+    (:attr:`brushsym.claims.Claim.exercised`; each body is built, once per process), or
+    ``None`` when that is not determined: the build fails, or the claim's build takes minutes
+    (:attr:`brushsym.claims.Registry.costly_builds`, with ``skip_costly``) and has not run in
+    this process."""
+    REGISTRY.load()
+    out = {}
+    for c in (REGISTRY.select() if claims is None else claims):
+        if skip_costly and c.id in REGISTRY.costly_builds and c._body is None:
+            out[c.id] = None
+            continue
+        try:
+            out[c.id] = c.exercised
+        except Exception:  # noqa: BLE001 - a claim that cannot be built exercises nothing known
+            out[c.id] = None
+    return out
+
+
+def exercise_rows(claims=None, uses=None):
+    """Rows ``(number, exercised_by, cites_only, undetermined, uncited)`` for (1)-(87): the claims
+    citing the equation whose checks exercise it, those citing it that do not, those citing it
+    for which it is not determined (:func:`exercised`), and the claims exercising it without
+    citing it (``--only`` does not select those)."""
+    REGISTRY.load()
+    claims = REGISTRY.select() if claims is None else list(claims)
+    uses = exercised(claims) if uses is None else uses
+
+    def hits(c, n):
+        return any(_base(e) == n for e in uses.get(c.id) or ())
+
+    rows = []
+    for n in EQUATIONS:
+        citing = [c for c in claims if any(_base(e) == n for e in c.equations)]
+        unknown = [c for c in citing if uses.get(c.id) is None]
+        ex = [c for c in citing if hits(c, n)]
+        only = [c for c in citing if c not in ex and c not in unknown]
+        other = [c for c in claims if c not in citing and hits(c, n)]
+        rows.append((n, ex, only, unknown, other))
+    return rows
+
+
+def format_coverage(rows=None, exercise=True) -> str:
+    """The listing of ``brushsym verify --coverage``: for each equation its state, what it is and
+    what covers it; with ``exercise`` (the default: every claim is built), each covered equation
+    also says which citing claims exercise it and which only cite it."""
     rows = rows or coverage()
+    ex = {r[0]: r for r in exercise_rows()} if exercise else {}
     out = [f"{'eq':>4}  {'state':16}  description / covered by"]
     for n, what, claims, defs, state in rows:
         who = ", ".join(c.id for c in claims) or ", ".join(d.where for d in defs)
+        if n in ex and (claims or ex[n][4]):
+            _, by, only, unknown, other = ex[n]
+            who = (f"exercised by: {', '.join(c.id for c in by) or 'none'}"
+                   f"; cites only: {', '.join(c.id for c in only) or 'none'}")
+            if unknown:
+                who += f"; not determined (not built): {', '.join(c.id for c in unknown)}"
+            if other:
+                who += f"; also exercised, uncited, by {len(other)} claim(s)"
+            if not claims and defs:
+                who = ", ".join(d.where for d in defs) + "; " + who
         out.append(f"({n:>2})  {state:16}  {what}" + (f"  [{who}]" if who else ""))
     count = {st: sum(r[4] == st for r in rows) for st in
              ("claim", "partial claim", "definition", "partial definition", "not yet covered")}
     out.append(f"{count['claim']} equations covered by claims, {count['partial claim']} in part, "
                f"{count['definition']} definitions ({count['partial definition']} in part), "
                f"{count['not yet covered']} not yet covered, of {len(rows)}")
+    if exercise:
+        cited = sum(bool(ex[n][1]) or bool(ex[n][2]) for n in ex)
+        exer = sum(bool(ex[n][1]) for n in ex)
+        out.append(f"of the {cited} equations cited by claims, {exer} are exercised by a citing claim "
+                   f"(its checks depend on the equation's transcription); the others are only cited. "
+                   f"'verify --only N' selects the claims citing (N), exercising or not.")
     return "\n".join(out)
