@@ -153,12 +153,13 @@ def exercise_rows(claims=None, uses=None):
     return rows
 
 
-def format_coverage(rows=None, exercise=True) -> str:
+def format_coverage(rows=None, exercise=True, claims=None) -> str:
     """The listing of ``brushsym verify --coverage``: for each equation its state, what it is and
-    what covers it; with ``exercise`` (the default: every claim is built), each covered equation
-    also says which citing claims exercise it and which only cite it."""
+    what covers it; with ``exercise`` (the default: every claim is built, except those of
+    :attr:`brushsym.claims.Registry.costly_builds` not built yet), each covered equation also says
+    which citing claims exercise it and which only cite it (among ``claims``, default all)."""
     rows = rows or coverage()
-    ex = {r[0]: r for r in exercise_rows()} if exercise else {}
+    ex = {r[0]: r for r in exercise_rows(claims)} if exercise else {}
     out = [f"{'eq':>4}  {'state':16}  description / covered by"]
     for n, what, claims, defs, state in rows:
         who = ", ".join(c.id for c in claims) or ", ".join(d.where for d in defs)

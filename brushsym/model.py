@@ -101,6 +101,15 @@ def shear_stress(u, K=None):
     return K * u
 
 
+@implements("14")
+def sliding_deflection(qz, s_hat, K=None, mu=S.mu):
+    """Deflection on the friction bound, the BC (14) from adhesion to sliding:
+    :math:`\\boldsymbol u_t^{(s)} = \\mathbf K_t^{-1}\\mu q_z \\hat{\\boldsymbol s}_t`."""
+    if K is None:
+        K = stiffness_matrix()
+    return K.inv() * mu * qz * s_hat
+
+
 @implements("1")
 def micro_sliding_velocity(u, xv=None, s=S.s, sigma=S.sigma, phi=S.phi,
                            chi_psi=S.chi_psi, vbar=None):

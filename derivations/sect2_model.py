@@ -138,6 +138,7 @@ def _constitutive_law():
     det8 = kxx * kyy - kxy * kyx
     inv8 = sp.Matrix([[kyy, -kxy], [-kyx, kxx]]) / det8  # the inverse of the printed (8), by hand
     paper14 = inv8 * S.mu * qz * shat
+    bc14 = M.sliding_deflection(qz, shat, K)
     # (10): q_t = 0 iff u_t = 0; the Jacobian of q_t(u_t) is K_t, its determinant positive
     jac = q.jacobian([ux, uy])
     w = (kxy - kyx) / 2
@@ -157,7 +158,9 @@ def _constitutive_law():
                            "as printed (k_xy couples u_y into q_x, k_yx u_x into q_y)",
                            response, _printed_stiffness()),
                 ExactEqual("(4b) q_t = mu q_z s_t with (7), solved for u_t, is the deflection "
-                           "K_t^-1 mu q_z s_t of the BC (14) (K_t^-1 of the printed (8))", u_s, paper14),
+                           "K_t^-1 mu q_z s_t of the BC (14) (brushsym.model.sliding_deflection)", u_s, bc14),
+                ExactEqual("(14) as implemented = the printed (8) inverted by hand, "
+                           "[[k_yy, -k_xy], [-k_yx, k_xx]]/det K_t, times mu q_z s_t", bc14, paper14),
                 ExactEqual("det dq_t/du_t = det K_sym + ((k_xy - k_yx)/2)^2: positive for a positive "
                            "definite K_t, so q_t = K_t u_t = 0 iff u_t = 0 (BC 10)", jac.det(), det_split),
                 ExactEqual("u_t . q_t = u_t . K_sym u_t: positive definiteness of K_t concerns its "

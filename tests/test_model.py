@@ -59,3 +59,62 @@ def test_require_names_condition_and_equation():
     with pytest.raises(InputError, match=r"condition a > 0 violated, Eq\. \(55\): a = -1"):
         require(False, "a > 0", "55", "a = -1")
     require(True, "a > 0", "55")
+
+
+# --- the constitutive law (7) with a general stiffness matrix (8) -----------------------------------
+def _fresh(claim_id):
+    """The registered claim, to be built afresh (its body is not shared with the registry's)."""
+    import dataclasses
+
+    from brushsym.claims import REGISTRY
+    return dataclasses.replace(REGISTRY.get(claim_id), _body=None, _check_uses=None)
+
+
+def test_shear_stress_with_a_general_stiffness_matrix():
+    u = sp.Matrix([S.x, S.y])
+    q = M.shear_stress(u)
+    assert sp.expand(q[0] - (S.kxx * S.x + S.kxy * S.y)) == 0
+    assert sp.expand(q[1] - (S.kyx * S.x + S.kyy * S.y)) == 0
+    assert M.stiffness_matrix() != M.stiffness_matrix().T  # k_xy and k_yx are independent symbols
+
+
+def test_constitutive_law_claim_is_proved():
+    from brushsym.verify import run_claim
+    r = run_claim(_fresh("model.constitutive_law"))
+    assert r.ok and r.status == "proved", [(c.name, c.detail) for c in r.checks if not c.ok]
+
+
+@pytest.mark.parametrize("claim_id", ["model.constitutive_law", "model.sliding_indicator"])
+def test_transposed_stiffness_in_the_constitutive_law_fails_the_claim(monkeypatch, claim_id):
+    """K u replaced by K^T u in (7): the claims checking (7)-(8) with a general K_t must fail."""
+    from brushsym.verify import run_claim
+
+    def transposed(u, K=None):
+        K = M.stiffness_matrix() if K is None else K
+        return K.T * u
+
+    monkeypatch.setattr(M, "shear_stress", transposed)
+    r = run_claim(_fresh(claim_id))
+    assert not r.ok and r.status == "FAILED"
+    assert any("(7)" in c.name or "(8)" in c.name for c in r.checks if not c.ok)
+
+
+def test_swapped_off_diagonal_entries_of_8_fail_the_claim(monkeypatch):
+    from brushsym.verify import run_claim
+
+    def swapped(isotropic=False):
+        return S.k * sp.eye(2) if isotropic else sp.Matrix([[S.kxx, S.kyx], [S.kxy, S.kyy]])
+
+    monkeypatch.setattr(M, "stiffness_matrix", swapped)
+    r = run_claim(_fresh("model.constitutive_law"))
+    assert not r.ok
+    assert any("unit deflections" in c.name for c in r.checks if not c.ok)
+
+
+def test_the_transposed_law_would_pass_with_a_symmetric_stiffness():
+    """Why a general K_t is needed: with k_xy = k_yx the transposed law is indistinguishable."""
+    u = sp.Matrix([S.x, S.y])
+    sym = {S.kyx: S.kxy}
+    K = M.stiffness_matrix()
+    assert (K * u - K.T * u).subs(sym) == sp.zeros(2, 1)
+    assert (K * u - K.T * u) != sp.zeros(2, 1)
