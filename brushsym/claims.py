@@ -29,6 +29,7 @@ import functools
 import importlib
 import pkgutil
 import time
+import types
 from typing import Any, Callable
 
 
@@ -248,7 +249,7 @@ def _operands(obj, depth=0, seen=None):
                 pass
         for o in obj.__defaults__ or ():
             yield from _operands(o, depth + 1, seen)
-    elif hasattr(obj, "__dict__") and not isinstance(obj, type):
+    elif hasattr(obj, "__dict__") and not isinstance(obj, (type, types.ModuleType)):
         for name, o in vars(obj).items():
             if name != "run":
                 yield from _operands(o, depth + 1, seen)
