@@ -76,6 +76,34 @@ def _rotations():
                            extra_strategies=[("rewrite cos", _rewrite_trig)])])
 
 
+@claim("model.exact_pde", equations=["15", "1"], section="3",
+       title="Vanishing micro-sliding (1) is the PDE (15) of the exact theory",
+       statement="With the exact velocity field (2a), the camber spin phi_gamma = chi_gamma phi and "
+                 "chi_gamma + chi_psi = 1 (Sect. 2), the micro-sliding velocity (1) of brushsym.model, "
+                 "set to zero, is the PDE (15) as printed, written out component by component.",
+       paper_tex=r"\frac{\partial \boldsymbol{u}_{\boldsymbol{t}}}{\partial s} + \left(\bar{\boldsymbol{v}}"
+                 r"_{\boldsymbol{t}} \cdot \nabla_{\boldsymbol{t}}\right) \boldsymbol{u}_{\boldsymbol{t}} = "
+                 r"\boldsymbol{\sigma} + \mathbf{A}_{\varphi} \left(\boldsymbol{x} + \chi_{\psi}"
+                 r"\boldsymbol{u}_{\boldsymbol{t}}\right)")
+def _exact_pde():
+    x, y, s = S.x, S.y, S.s
+    ux, uy = sp.Function("u_x")(x, y, s), sp.Function("u_y")(x, y, s)
+    u = sp.Matrix([ux, uy])
+    derived = M.exact_pde_residual(u)
+    # (15) written out: v_t = -e_x + A_phi_gamma x = (-1 + phi_gamma y, -phi_gamma x), phi_gamma =
+    # chi_gamma phi with chi_gamma = 1 - chi_psi; A_phi (x + chi_psi u) = phi (-(y + chi_psi u_y), x + chi_psi u_x)
+    pg = (1 - S.chi_psi) * S.phi
+    vx, vy = -1 + pg * y, -pg * x
+    rhs = sp.Matrix([S.sigma_x - S.phi * (y + S.chi_psi * uy), S.sigma_y + S.phi * (x + S.chi_psi * ux)])
+    lhs = u.diff(s) + vx * u.diff(x) + vy * u.diff(y)
+    paper = lhs - rhs
+    return ClaimBody(paper=paper, derived=derived,
+                     steps=[("(1) of brushsym.model with the exact field (2a), chi_gamma = 1 - chi_psi", derived),
+                            ("(15) as printed, left minus right side, written out", paper)],
+                     checks=[ExactEqual("(1) with v_s = 0 is (15): the residuals agree component by component",
+                                        derived, paper)])
+
+
 @claim("classic.micro_sliding_local", equations=["38", "1", "37"], section="4.1",
        title="Micro-sliding velocity of the classic theory in local coordinates",
        statement="With v_t = -e_x and chi_psi = 0, Eq. (1) written in the coordinates (37) "

@@ -118,3 +118,13 @@ def test_the_transposed_law_would_pass_with_a_symmetric_stiffness():
     K = M.stiffness_matrix()
     assert (K * u - K.T * u).subs(sym) == sp.zeros(2, 1)
     assert (K * u - K.T * u) != sp.zeros(2, 1)
+
+
+def test_exact_pde_claim_fails_with_a_wrong_camber_ratio(monkeypatch):
+    """chi_gamma = 1 + chi_psi instead of 1 - chi_psi in the default velocity field of (1)."""
+    from brushsym.verify import run_claim
+    assert run_claim(_fresh("model.exact_pde")).ok
+    monkeypatch.setattr(M, "exact_pde_residual", lambda u: M.micro_sliding_velocity(
+        u, vbar=M.velocity_field(None, (1 + S.chi_psi) * S.phi)))
+    r = run_claim(_fresh("model.exact_pde"))
+    assert not r.ok and "(15)" in r.checks[0].name
