@@ -147,7 +147,7 @@ def _exact_floats(expr):
         return expr
     for f in floats:
         if not f.is_finite:
-            raise InputError(f"q_z with finite coefficients", None, f"coefficient {f}", ASSUMPTION)
+            raise InputError("q_z with finite coefficients", None, f"coefficient {f}", ASSUMPTION)
     return expr.xreplace({f: sp.Rational(f) for f in floats})
 
 
@@ -245,6 +245,9 @@ class Pressure:
                 raise InputError(f"{name} a SymPy expression or a callable of xi", None,
                                  f"got {type(q).__name__} {sp.sstr(q)}", ASSUMPTION)
             self.expr = _exact_floats(q)
+            if self.expr.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+                raise InputError(f"{name} with finite coefficients", None, f"got {sp.sstr(self.expr)}",
+                                 ASSUMPTION)
             extra = self.expr.free_symbols - {self.var}
             if extra:
                 raise InputError(f"{name} given with numbers for every parameter", None,
@@ -420,15 +423,18 @@ class Pressure:
                 try:
                     x = iv.mpf([endpoint(lo).a, endpoint(hi).b])
                     r = f(x)
-                    ok = isinstance(r, type(iv.mpf(0))) and mpmath.isfinite(r.a) and mpmath.isfinite(r.b)
+                    ok = isinstance(r, type(iv.mpf(0)))
+                    if ok:
+                        ra, rb = (mpmath.mpf(t) for t in r._mpi_)
+                        ok = mpmath.isfinite(ra) and mpmath.isfinite(rb)
                 except Exception:  # noqa: BLE001 - e.g. log of an enclosure holding 0: unresolved
                     ok = False
-                if ok and (r.b < 0 or (not strict and r.b <= 0)):
+                if ok and (rb < 0 or (not strict and rb <= 0)):
                     proved += float(hi - lo)
                     continue
-                if ok and r.a > 0:
+                if ok and ra > 0:
                     self._fail(_CONCAVE if strict else _CONCAVE_WEAK, equation,
-                               f"q_z'' in [{mpmath.nstr(r.a, 6)}, {mpmath.nstr(r.b, 6)}] > 0 for every xi "
+                               f"q_z'' in [{mpmath.nstr(ra, 6)}, {mpmath.nstr(rb, 6)}] > 0 for every xi "
                                f"in [{float(lo * self.length):.8g}, {float(hi * self.length):.8g}] "
                                f"(interval arithmetic, mpmath.iv at {dps} digits)")
                 if depth < BISECTIONS and budget > len(stack):
