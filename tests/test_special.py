@@ -466,12 +466,94 @@ def test_c_is_accurate(points, generated, tmp_path, flags):
     outs = lib.call("special", *_kernel_args(pts))
     _assert_accurate(worst_errors(pts, ref, _by_function(outs)), f"C {' '.join(flags)}")
     numpy_outs = np.array(mod.special(*_kernel_args(pts)))
-    if not flags:  # the same operations in the same order: the same doubles, but for Sinc,
-        # whose sine C evaluates by its polynomial where |z| <= 1/2 (helpers): an ulp or two
-        np.testing.assert_array_equal(np.array(outs)[1:], numpy_outs[1:])
-        np.testing.assert_allclose(outs[0], numpy_outs[0], rtol=5e-16, atol=0)
-        small = np.abs(pts["sinc"][0]) <= 0.5
-        np.testing.assert_array_equal(outs[0][~small], numpy_outs[0][~small])
+    # contraction (-ffp-contract=fast) lets C fuse the depth's a*b + c: then it too is other code
+    assert_cross_backend_agreement(pts, ref, outs, numpy_outs, f"C {' '.join(flags)} vs NumPy",
+                                   same_arithmetic="-ffp-contract=fast" not in flags)
+
+
+#: C calls glibc's sin, cos, exp, atan2, NumPy its own loops (CPU-specific SIMD code, e.g. SVML
+#: under AVX-512): different implementations, each documented to a few ulps (glibc's
+#: libm-test-ulps: 1 ulp or less for these functions on x86-64; NumPy: at most 4 ulps for its
+#: float64 SIMD loops). An output of the kernel is a few such calls followed by correctly
+#: rounded operations: Sinc and Atan2c one call, Ediv the sine and cosine of both arguments in a
+#: divided difference, which 4 ulps per call move by up to about 23 ulps of its scale
+#: (test_cross_backend_bound_holds_for_documented_libm_error_only measures it). So C and NumPy
+#: must agree within CROSS_ULPS units of 2^-52 relative to the output's magnitude (Ediv
+#: normwise; near its zeros relative to (|E(p)| + |E(q)|)/|p - q|, as its accuracy). Bit
+#: equality is asserted only where both sides run the same code: the ellipse depth, +, -, *, /
+#: only, correctly rounded everywhere (unless the compiler fuses a multiply and an add).
+CROSS_ULPS = 32
+
+
+def _cross_scales(pts, ref):
+    """name -> the magnitude the C-NumPy difference is measured against, per point."""
+    out = {}
+    for name in ("sinc", "atan2c", "ediv", "depth"):
+        mag = np.hypot(ref[name][0], ref[name][2])
+        if name == "ediv":
+            p_, q_ = pts[name]
+            near = ediv_zero_neighbourhood(p_, q_)
+            with np.errstate(divide="ignore", over="ignore"):
+                mag = np.where(near, (_E_abs(p_) + _E_abs(q_)) / np.abs(p_ - q_), mag)
+        out[name] = np.maximum(mag, np.finfo(float).tiny)
+    return out
+
+
+def cross_backend_excess(pts, ref, outs, other):
+    """name -> the largest difference between two evaluations, in units of CROSS_ULPS * 2^-52
+    of the scale (> 1: outside the bound)."""
+    a, b = _by_function(outs), _by_function(other)
+    scales = _cross_scales(pts, ref)
+    res = {}
+    for name, scale in scales.items():
+        diff = np.hypot(a[name][0] - b[name][0], a[name][1] - b[name][1])
+        res[name] = float(np.max(diff / (CROSS_ULPS * 2.0 ** -52 * scale)))
+    return res
+
+
+def assert_cross_backend_agreement(pts, ref, outs, other, label, same_arithmetic=True):
+    excess = cross_backend_excess(pts, ref, outs, other)
+    print(f"\n{label}: worst difference / ({CROSS_ULPS} ulp): " + "; ".join(f"{k} {v:.3g}" for k, v in excess.items()))
+    for name, e in excess.items():
+        assert e <= 1.0, f"{label}: {name} differs by {e:.3g} x {CROSS_ULPS} ulps"
+    if same_arithmetic:  # the depth: the same correctly rounded operations on both sides
+        np.testing.assert_array_equal(np.asarray(outs)[4], np.asarray(other)[4])
+
+
+class _PerturbedNumpy:
+    """``numpy`` with the results of its transcendental functions moved by up to ``ulps``
+    units of 2^-52 (relative), at random: another implementation within that error."""
+
+    FUNCS = ("sin", "cos", "exp", "arctan2", "arctan", "tan", "log", "expm1", "log1p")
+
+    def __init__(self, ulps, seed):
+        self._ulps, self._rng = ulps, np.random.default_rng(seed)
+
+    def __getattr__(self, name):
+        f = getattr(np, name)
+        if name not in self.FUNCS:
+            return f
+
+        def moved(*args, **kw):
+            r = f(*args, **kw)
+            k = self._rng.integers(-self._ulps, self._ulps + 1, np.shape(r))
+            return r * (1.0 + k * 2.0 ** -52)
+        return moved
+
+
+@pytest.mark.parametrize("ulps, agrees", [(4, True), (4096, False)])
+def test_cross_backend_bound_holds_for_documented_libm_error_only(points, generated, monkeypatch, ulps,
+                                                                  agrees):
+    """The bound accepts another implementation of sin, cos, exp, atan2 within 4 ulps (NumPy's
+    documented worst case), and it is a real test: 4096 ulps fail it."""
+    pts, ref = points
+    _, mod, _ = generated
+    base = np.array(mod.special(*_kernel_args(pts)))
+    monkeypatch.setattr(mod, "numpy", _PerturbedNumpy(ulps, SEED + ulps))
+    moved = np.array(mod.special(*_kernel_args(pts)))
+    excess = cross_backend_excess(pts, ref, moved, base)
+    print(f"\n{ulps} ulps per call: " + "; ".join(f"{k} {v:.3g}" for k, v in excess.items()))
+    assert (max(excess.values()) <= 1.0) is agrees, excess
 
 
 def test_naive_formulas_fail_the_tolerance(points):
