@@ -355,6 +355,9 @@ for _p in ("rectangle", "ellipse"):
     quadrature(f"exact_forces_{_p}", density=f"exact_forces_{_p}_density",
                order=(GAUSS_ORDER, GAUSS_ORDER_TAU),
                claim=f"exact.{_p}.forces",
+               outputs={"Fx": "longitudinal force Fx (the integral over the patch)",
+                        "Fy": "lateral force Fy (the integral over the patch)",
+                        "Mz": "moment Mz about the contact centre (the integral over the patch)"},
                doc=f"Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the "
                    f"{_p} patch (Eq. {'55' if _p == 'rectangle' else '65'}), isotropic stiffness k: "
                    f"Fx, Fy and Mz = int(x q_y - y q_x) dA about the contact centre, by quadrature in "

@@ -627,7 +627,7 @@ def _exact_conditions(patch, with_s=False):
     if patch == "ellipse":
         c.append(Condition(sp.Le(sp.Abs(cg * phi_) * (a ** 2 - b ** 2), b),
                            "a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge "
-                           "(Sect. 3.3)", "69"))
+                           "(stated in the text of Sect. 3.3)", None))
     if with_s:
         c += _patch_conditions(patch, with_s=True)[len(_patch_conditions(patch)):]
     return c

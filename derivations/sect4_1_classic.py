@@ -214,7 +214,8 @@ PATCHES = {
         # |y| <= b keeps x_L real; a relative tolerance of 1e-12 admits boundary points
         # computed in floating point
         inside=sp.And(sp.Abs(y) <= b, x ** 2 / a ** 2 + y ** 2 / b ** 2 <= 1 + sp.Float("1e-12")),
-        inside_text="point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)",
+        inside_text="point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to "
+                    "1 + 1e-12, a rounding margin)",
         # boundary points (a w, +-b sqrt(1 - w^2)) with w >= 0 (front half) and their
         # mirror images (-a w, ...): w = 0 at the points (0, +-b)
         boundary=x ** 2 / a ** 2 + y ** 2 / b ** 2 - 1,

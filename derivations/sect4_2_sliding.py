@@ -733,13 +733,14 @@ def _sliding_kernel(case):
                  Condition(sp.Gt(mu, 0, evaluate=False), "mu > 0 (friction coefficient)", "4"),
                  Condition(sp.Gt(qs, 0, evaluate=False), "q_z^* > 0 (maximum pressure)", "49"),
                  Condition(sp.And(sp.Ge(xi, 0), sp.Le(xi, 2 * a * (1 + sp.Float("1e-12")))),
-                           "0 <= xi <= 2a (point of the patch, to 1e-12)", "49"),
+                           "0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin)", "49"),
                  Condition(sp.Ge(s, 0, evaluate=False), "s >= 0 (travelled distance)", "41")]
         pc = phi_cr()
         if case == "spin":
             conds.append(Condition(sp.Le(sp.Abs(phi), pc * (1 + sp.Float("1e-12"))),
                                    "non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) "
-                                   "(Lemmata B.3-B.5)", "50"))
+                                   "(Lemmata B.3-B.5; accepted up to |phi| = phi_cr (1 + 1e-12), a "
+                                   "rounding margin)", "50"))
         if case == "combined":
             conds.append(Condition(sp.Lt(sp.Abs(phi), pc),
                                    "subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) "
@@ -747,7 +748,8 @@ def _sliding_kernel(case):
         conds.append(Condition(
             sp.Le(k * sp.Abs(U0(xi0)), mu * parabola(xi0) * (1 + sp.Float("1e-9"))
                   + sp.Float("1e-12") * mu * qs),
-            "admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)", "48"))
+            "admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to "
+            "mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin)", "48"))
         return KernelSpec(
             doc=f"Lateral bristle deflection u_y of the classic theory with limited friction after a "
                 f"step to {what} at s = 0, {eqs}, on the thin tyre with the parabolic pressure (49), "

@@ -26,6 +26,7 @@ import dataclasses
 import importlib.util
 import sys
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -402,10 +403,18 @@ def test_no_silent_nan_on_overflow():
 def test_callback_misuse_is_reported():
     v, ic = _base("classic_u_rectangle")
     spec_args = [v[n] for n in ("x", "y", "s", "sigma_x", "sigma_y", "phi", "a", "b")]
-    with pytest.raises(TypeError, match="callable"):
+    with pytest.raises(InputError, match="callable") as exc:
         bn.classic_u_rectangle(*spec_args, None)
-    with pytest.raises(TypeError, match="returned 1 values"):
+    assert isinstance(exc.value, TypeError)  # InputTypeError: both
+    with pytest.raises(InputError, match="returning 2 values .*it returned 1") as exc:
         bn.classic_u_rectangle(*spec_args, lambda X, Y: (0 * X,))
+    assert isinstance(exc.value, TypeError)
+    with pytest.raises(InputError, match=r"callback ic\(a, y\) evaluable.*ZeroDivisionError"):
+        bn.classic_u_rectangle(*spec_args, lambda X, Y: 1 / 0)
+    with pytest.raises(InputError, match="returning a sequence of 2 arrays"):
+        bn.classic_u_rectangle(*spec_args, lambda X, Y: 3.0)
+    with pytest.raises(InputError, match="of the shape of its arguments"):
+        bn.classic_u_rectangle(*spec_args, lambda X, Y: (np.zeros(3 * X.size + 1), np.zeros(3 * X.size + 1)))
     with pytest.raises(TypeError):
         bn.classic_u_rectangle(*spec_args)  # the callback is required
     assert np.isfinite(bn.classic_u_rectangle(*spec_args, ic).ux).all()
@@ -457,7 +466,7 @@ def test_callback_error_labels_the_arguments_in_the_kernels_names():
                          ids=["str", "bytes", "bool", "numpy-bool", "bool-array", "None",
                               "object", "str-list", "complex", "object-array"])
 def test_non_numeric_arguments_are_refused(bad):
-    with pytest.raises(TypeError, match=r"^argument a must be real numbers"):
+    with pytest.raises(InputError, match=r"^condition argument a real numbers \(int or float\) violated"):
         bn.classic_u_steady_rectangle(0.0, 0.0, 0.1, 0.0, 0.0, bad, 0.05)
 
 
@@ -476,7 +485,7 @@ def test_callback_values_must_be_real_numbers():
     v, ic = _base("classic_u_rectangle")
     args = [v[n] for n in ("x", "y", "s", "sigma_x", "sigma_y", "phi", "a", "b")]
     with pytest.raises(TypeError, match=r"U_x0\(a, y\) returned by the callback ic\(a, y\) "
-                                        r"must be real numbers"):
+                                        r"real numbers"):
         bn.classic_u_rectangle(*args, lambda X, Y: (X > 1, 0 * Y))
 
 
@@ -704,3 +713,71 @@ def test_docs_build_fails_on_stale_generated_files(tmp_path):
     assert proc.returncode != 0
     assert "stale" in proc.stderr and f"{generate.C_HEADER} (differs)" in proc.stderr, proc.stderr
     assert generate.C_SOURCE not in proc.stderr.split("stale", 1)[1].split("\n")[0]
+
+
+# ---------------------------------------------------------------------------
+# texts of the conditions and outputs
+# ---------------------------------------------------------------------------
+def test_single_output_callback_may_return_the_array_itself():
+    A, K, MU, QS = 0.075, 4.52e7, 1.0, 3e5
+    PCR = 2 * MU * QS / (K * A * A)
+    xi = np.linspace(0, 2 * A, 2000)
+    plain = bn.sliding_u_spin(xi, 0.1, 0.5 * PCR, A, K, MU, QS, lambda z: 0.0 * z)
+    one = bn.sliding_u_spin(xi, 0.1, 0.5 * PCR, A, K, MU, QS, lambda z: (0.0 * z,))
+    np.testing.assert_array_equal(plain.uy, one.uy)
+    assert np.all(np.isfinite(plain.uy)) and plain.uy.shape == xi.shape
+    with pytest.raises(InputError, match="returning 1 values .*it returned 2"):
+        bn.sliding_u_spin(xi, 0.1, 0.5 * PCR, A, K, MU, QS, lambda z: (0.0 * z, 0.0 * z))
+
+
+def _float_texts(f):
+    v = float(f)
+    return {f"{v:g}", repr(v), f"{v:.0e}".replace("e-0", "e-").replace("e+0", "e+")}
+
+
+def test_every_tolerance_of_a_condition_is_stated_in_its_text():
+    """A condition accepting a margin (a Float in its expression) says so in its message."""
+    missing = []
+    for spec in REGISTRY.kernel_specs():
+        for c in spec.conditions:
+            for f in c.expr.atoms(sp.Float):
+                if not any(t in c.text for t in _float_texts(f)):
+                    missing.append((spec.name, c.text, float(f)))
+    assert not missing, missing
+
+
+def test_the_tolerance_check_sees_an_unstated_margin():
+    c = Condition(sp.Le(S.x, S.a * (1 + sp.Float("1e-12"))), "x <= a", None)
+    assert not any(t in c.text for t in _float_texts(next(iter(c.expr.atoms(sp.Float)))))
+
+
+def test_sliding_spin_tolerance_is_in_the_message():
+    A, K, MU, QS = 0.075, 4.52e7, 1.0, 3e5
+    PCR = 2 * MU * QS / (K * A * A)
+    bn.sliding_u_spin(A, 0.1, PCR * (1 + 5e-13), A, K, MU, QS, lambda z: 0.0 * z)  # within the margin
+    with pytest.raises(InputError, match=r"accepted up to \|phi\| = phi_cr \(1 \+ 1e-12\)"):
+        bn.sliding_u_spin(A, 0.1, PCR * (1 + 1e-11), A, K, MU, QS, lambda z: 0.0 * z)
+
+
+def test_ellipse_leading_edge_condition_is_labelled_with_its_section():
+    """The paper states a^2 <= b (b + 1/|phi_gamma|) in the text of Sect. 3.3, not as (69)."""
+    seen = 0
+    for spec in REGISTRY.kernel_specs():
+        for c in spec.conditions:
+            if c.text.startswith("a^2 <= b (b + 1/|phi_gamma|)"):
+                assert c.equation is None and "Sect. 3.3" in c.text, (spec.name, c)
+                seen += 1
+    assert seen >= 2
+    with pytest.raises(InputError) as exc:
+        bn.exact_forces_ellipse(0.0, 0.1, 3.0, 1.0, 4.52e7, 0.5, 0.05)
+    assert "Sect. 3.3" in str(exc.value) and "Eq. (69)" not in str(exc.value)
+
+
+@pytest.mark.parametrize("name", ["exact_forces_rectangle", "exact_forces_ellipse"])
+def test_quadrature_outputs_are_described_as_integrated_forces(name):
+    doc = getattr(bn, name).__doc__
+    returns = doc[doc.index("Returns"):doc.index("Raises")]
+    assert "integrand of" not in returns and "longitudinal force Fx" in returns, returns
+    h = (Path(bn.__file__).parent / "brushsym_numeric.h").read_text()
+    block = h[h.index(f"int brushsym_{name}(") - 3000:h.index(f"int brushsym_{name}(")]
+    assert "output: integrand" not in block.split("/**")[-1]

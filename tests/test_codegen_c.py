@@ -365,3 +365,47 @@ def test_nonfinite_output_is_reported_only_if_every_test_passes(lib):
     args[4][n - 1] = -0.1
     rc, err, _ = lib.call("classic_forces_rectangle", *args, raw=True)
     assert (rc, err.index) == (2, n - 1) and err.message.startswith(b"condition a > 0")
+
+
+# ---------------------------------------------------------------------------
+# hostile builds and tables
+# ---------------------------------------------------------------------------
+@pytest.mark.parametrize("flag", ["-ffast-math", "-ffinite-math-only", "-Ofast"])
+def test_fast_math_builds_are_refused_at_compile_time(tmp_path, flag):
+    """Those flags let the compiler drop the isfinite checks: the source refuses them."""
+    proc = subprocess.run([GCC, "-std=c99", flag, "-c", str(source_dir() / "brushsym_numeric.c"),
+                           "-o", str(tmp_path / "x.o")], capture_output=True, text=True)
+    assert proc.returncode != 0 and "#error" in proc.stderr and "-ffast-math" in proc.stderr, proc.stderr
+    # the same command without the flag compiles: the refusal is the flag's
+    ok = subprocess.run([GCC, "-std=c99", "-c", str(source_dir() / "brushsym_numeric.c"),
+                         "-o", str(tmp_path / "y.o")], capture_output=True, text=True)
+    assert ok.returncode == 0, ok.stderr
+    header = (source_dir() / "brushsym_numeric.h").read_text()
+    assert "-ffast-math" in header and "__FINITE_MATH_ONLY__" in header
+
+
+def _table_eval(lib, x0, dx, n, values, p0):
+    from brushsym.codegen.cbuild import BrushsymTable1
+
+    vals = (ctypes.c_double * max(1, len(values)))(*values)
+    t = BrushsymTable1(x0, dx, n, ctypes.cast(vals, ctypes.POINTER(ctypes.c_double)))
+    out = (ctypes.c_double * 1)(math.nan)
+    fn = lib.lib.brushsym_table1_eval
+    fn.argtypes = [ctypes.c_double, ctypes.POINTER(ctypes.c_double), ctypes.c_void_p]
+    fn.restype = None
+    fn(p0, out, ctypes.cast(ctypes.pointer(t), ctypes.c_void_p))
+    return out[0]
+
+
+@pytest.mark.parametrize("x0, dx, n", [(0.0, math.inf, 3), (0.0, math.nan, 3), (0.0, 0.0, 3), (0.0, -0.1, 3),
+                                       (math.nan, 0.1, 3), (math.inf, 0.1, 3), (-math.inf, 0.1, 3),
+                                       (0.0, 0.1, 1), (0.0, 0.1, 0)])
+def test_malformed_tables_give_nan_not_a_value(lib, x0, dx, n):
+    assert math.isnan(_table_eval(lib, x0, dx, n, [1.0, 2.0, 3.0], 0.05))
+
+
+def test_tables_interpolate_and_refuse_points_outside(lib):
+    assert _table_eval(lib, 0.0, 0.1, 3, [1.0, 2.0, 4.0], 0.15) == pytest.approx(3.0, rel=1e-15)
+    assert _table_eval(lib, 0.0, 0.1, 3, [1.0, 2.0, 4.0], 0.2 * (1 + 1e-13)) == pytest.approx(4.0)
+    for p0 in (-0.01, 0.21, math.nan, math.inf):
+        assert math.isnan(_table_eval(lib, 0.0, 0.1, 3, [1.0, 2.0, 4.0], p0))

@@ -758,19 +758,20 @@ static int brushsym_fail_(brushsym_error *err, int code, size_t index, const cha
 TABLE1_DECL = [
     "/**",
     " * A function of one parameter tabulated on the uniform grid x0 + i dx, i = 0, ..., n - 1",
-    " * (n >= 2, dx > 0), for brushsym_table1_eval.",
+    " * (n >= 2, x0 finite, dx finite and > 0), for brushsym_table1_eval.",
     " */",
     "typedef struct brushsym_table1 {",
     "    double x0;            /**< first node */",
-    "    double dx;            /**< spacing of the nodes (> 0) */",
+    "    double dx;            /**< spacing of the nodes (finite, > 0) */",
     "    size_t n;             /**< number of nodes (>= 2) */",
     "    const double *values; /**< [n] values at the nodes */",
     "} brushsym_table1;",
     "",
     "/**",
     " * A brushsym_callback1 interpolating the table ctx (a const brushsym_table1 *) linearly: out[0]",
-    " * = the interpolated value at p0. Outside [x0, x0 + (n - 1) dx] (to 1e-12 of its length), for",
-    " * a malformed table or a NULL ctx it leaves out[0] = NaN, which the kernel reports as",
+    " * = the interpolated value at p0. Outside [x0, x0 + (n - 1) dx] (accepted up to 1e-12 of its",
+    " * length beyond either end, a rounding margin), for a malformed table (n < 2, values NULL, x0",
+    " * or dx not finite, dx <= 0) or a NULL ctx it leaves out[0] = NaN, which the kernel reports as",
     " * BRUSHSYM_E_CALLBACK.",
     " */",
     "void brushsym_table1_eval(double p0, double *out, void *ctx);",
@@ -782,7 +783,8 @@ TABLE1_SOURCE = [
     "    const brushsym_table1 *t = (const brushsym_table1 *)ctx;",
     "    double u, w;",
     "    size_t i;",
-    "    if (!t || !t->values || t->n < 2 || !(t->dx > 0) || !isfinite(p0))",
+    "    if (!t || !t->values || t->n < 2 || !isfinite(t->x0) || !isfinite(t->dx) || !(t->dx > 0)",
+    "        || !isfinite(p0))",
     "        return;",
     "    u = (p0 - t->x0) / t->dx;",
     "    if (!(u >= -1e-12 * (double)(t->n - 1) && u <= (1 + 1e-12) * (double)(t->n - 1)))",
@@ -807,6 +809,12 @@ def render_library(kernels, header: str, hname: str):
     guard = hname.upper().replace(".", "_")
     nparams = sorted({len(cb.params) for k in kernels for cb in k.callbacks})
     H = [header.rstrip("\n"), "", f"#ifndef {guard}", f"#define {guard}", "",
+         "/*",
+         " * IEEE 754 semantics required: the library checks its inputs and outputs for NaN and",
+         " * infinities (isfinite), which -ffast-math and -ffinite-math-only let the compiler",
+         " * remove; brushsym_numeric.c therefore refuses to compile with them (#error on",
+         " * __FAST_MATH__ and __FINITE_MATH_ONLY__). Code calling the library may use any flags.",
+         " */", "",
          "#include <stddef.h>", "", "#ifdef __cplusplus", 'extern "C" {', "#endif", "",
          "/** Status codes returned by every function (0: success). */", "enum brushsym_status {"]
     for i, (name, code, text) in enumerate(STATUS):
@@ -835,6 +843,10 @@ def render_library(kernels, header: str, hname: str):
         includes.insert(0, "#include <complex.h>")
     C = [header.rstrip("\n"), "", f'#include "{hname}"', "", *includes,
          "", "#ifndef NAN", '#error "brushsym_numeric.c needs the C99 NAN of <math.h> (quiet NaNs)"',
+         "#endif",
+         "#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)",
+         '#error "brushsym_numeric.c needs IEEE NaN and infinities: do not compile it with -ffast-math or '
+         '-ffinite-math-only (they remove its checks of non-finite values)"',
          "#endif", "", f"#define BRUSHSYM_PI {PI_LITERAL}", C_SUPPORT.strip("\n"), ""]
     if used:
         C += ["/* " + "-" * 72 + " */", "/* special functions (brushsym.special) */",

@@ -2,7 +2,8 @@
 
 Each kernel becomes a function ``name(arg1, ..., argN, callback1, ...)``:
 the arguments must hold real numbers (strings, booleans, complex numbers and
-other objects raise TypeError naming the argument); they are broadcast
+other objects raise ``InputTypeError``, an ``InputError`` that is also a
+``TypeError``, naming the argument); they are broadcast
 together (float64), validated (finite, then the spec's conditions in order),
 the outputs are computed and checked finite, and returned as a named tuple.
 ``Piecewise`` outputs are evaluated with masks, each branch in a helper
@@ -92,6 +93,11 @@ except ImportError:  # this file copied alone: an identical exception
             super().__init__(msg)
 
 
+class InputTypeError(InputError, TypeError):
+    """An argument, a callback or a callback's value of the wrong kind (a string, None, a
+    complex number, ...): an InputError that is also a TypeError."""
+
+
 # ---------------------------------------------------------------------------
 # runtime support
 # ---------------------------------------------------------------------------
@@ -142,8 +148,12 @@ def _is_real_number(e):
 def _real_array(v, what):
     """``v`` as a float64 array: ``v`` must hold real numbers (int, float, or an
     object array of numbers.Real); strings, bools, complex numbers and other
-    objects raise TypeError naming ``what``."""
-    a = numpy.asarray(v)
+    objects raise InputTypeError naming ``what``."""
+    try:
+        a = numpy.asarray(v)
+    except (ValueError, TypeError, OverflowError) as exc:  # e.g. a ragged list
+        raise InputTypeError(f"{what} real numbers (int or float)", None,
+                             f"got {type(v).__name__} that is not an array of numbers ({exc})") from None
     kind = a.dtype.kind
     if kind == "O" and all(_is_real_number(e) for e in a.flat):
         kind = "f"
@@ -153,9 +163,18 @@ def _real_array(v, what):
         example = next(iter(a.flat), None) if kind == "O" else None
         if example is not None:
             got += f" ({type(example).__name__})"
-        raise TypeError(f"{what} must be real numbers (int or float), got {type(v).__name__} "
-                        f"of {got} values")
-    return numpy.asarray(a, dtype=numpy.float64)
+        raise InputTypeError(f"{what} real numbers (int or float)", None,
+                             f"got {type(v).__name__} of {got} values")
+    try:
+        return numpy.asarray(a, dtype=numpy.float64)
+    except (OverflowError, ValueError, TypeError) as exc:  # an int beyond the range of a double
+        raise InputError(f"{what} real numbers within the range of a double", None,
+                         f"{exc}") from None
+
+
+#: most points (size of the broadcast arguments) of one call: more would exhaust the memory of
+#: a small machine (each point takes a few float64 temporaries); split larger grids into calls
+MAX_POINTS = 2 ** 25
 
 
 def _prepare(names, values):
@@ -166,6 +185,13 @@ def _prepare(names, values):
     except ValueError:
         shapes = ", ".join(f"{n}: {a.shape}" for n, a in zip(names, arrays))
         raise InputError("arguments broadcastable together", None, shapes) from None
+    size = 1
+    for d in shape:
+        size *= int(d)
+    if size > MAX_POINTS:
+        raise InputError(f"at most {MAX_POINTS} points in one call (memory)", None,
+                         f"the arguments broadcast to shape {shape}, {size} points: split them into "
+                         f"several calls")
     for name, a in zip(names, arrays):
         ok = numpy.isfinite(a)
         if not ok.all():
@@ -178,7 +204,7 @@ def _prepare(names, values):
 
 def _callable(fn, name):
     if not callable(fn):
-        raise TypeError(f"callback {name} must be callable, got {type(fn).__name__}")
+        raise InputTypeError(f"callback {name} callable", None, f"got {type(fn).__name__}")
 
 
 def _check(ok, condition, equation, at, *values):
@@ -198,20 +224,27 @@ def _call(fn, name, text, labels, argtexts, args, at):
     in place changes neither the kernel's arrays nor the caller's."""
     args = numpy.broadcast_arrays(*(numpy.asarray(a, dtype=numpy.float64) for a in args))
     shape = args[0].shape
-    res = fn(*(numpy.array(a) for a in args))
+    try:
+        res = fn(*(numpy.array(a) for a in args))
+    except Exception as exc:  # the callback is the caller's input: its failure is bad input
+        raise InputError(f"callback {text} evaluable", None,
+                         f"it raised {type(exc).__name__}: {exc}") from exc
+    if len(labels) == 1 and not isinstance(res, (tuple, list)):
+        res = (res,)  # one output: the array itself (or a sequence of one)
     try:
         res = tuple(res)
     except TypeError:
-        raise TypeError(f"callback {text} must return a sequence of {len(labels)} arrays") from None
+        raise InputTypeError(f"callback {text} returning a sequence of {len(labels)} arrays "
+                             f"({', '.join(labels)})", None, f"got {type(res).__name__}") from None
     if len(res) != len(labels):
-        raise TypeError(f"callback {text} returned {len(res)} values, expected {len(labels)} "
-                        f"({', '.join(labels)})")
+        raise InputTypeError(f"callback {text} returning {len(labels)} values ({', '.join(labels)})",
+                             None, f"it returned {len(res)}")
     out = []
     for label, r in zip(labels, res):
         r = _real_array(r, f"the value {label} returned by the callback {text}")
         if numpy.broadcast_shapes(r.shape, shape) != shape:
-            raise ValueError(f"callback {text} returned {label} of shape {r.shape}, "
-                             f"expected {shape}")
+            raise InputError(f"callback {text} returning {label} of the shape of its arguments",
+                             None, f"got shape {r.shape}, expected {shape}")
         out.append(r)
     for label, r in zip(labels, out):
         ok = numpy.isfinite(r)
@@ -564,7 +597,7 @@ def render_module(kernels, header: str) -> str:
         parts.append("# " + "-" * 75 + "\n# special functions (brushsym.special)\n# " + "-" * 75)
         parts.append(support)
     parts += ["__all__ = [\n" + "".join(f"    {n!r},\n" for n in names + [_result_class(k) for k in kernels]
-                                        + ["InputError", "KERNELS"]) + "]",
+                                        + ["InputError", "InputTypeError", "KERNELS", "MAX_POINTS"]) + "]",
               _metadata(kernels)]
     for k in kernels:
         parts.append("# " + "-" * 75 + f"\n# {k.name}\n# " + "-" * 75)

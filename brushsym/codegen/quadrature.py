@@ -46,6 +46,8 @@ class QuadratureSpec:
     doc: str
     claim_id: str
     order_second: int | None = None  # nodes in the second variable (default: order)
+    #: output name -> what the driver returns (the density's outputs are integrands)
+    output_docs: dict | None = None
 
     @property
     def orders(self):
@@ -61,14 +63,26 @@ class QuadratureSpec:
 QUADRATURES: dict = {}
 
 
-def quadrature(name, *, density, order, claim, doc):
+def quadrature(name, *, density, order, claim, doc, outputs=None):
     """Register a driver ``name`` summing kernel ``density`` on the ``order x order`` rule, or
-    with ``order = (m, n)`` on the rule of m nodes in the first variable and n in the second."""
+    with ``order = (m, n)`` on the rule of m nodes in the first variable and n in the second;
+    ``outputs`` maps each output of the density to the description of the driver's (the
+    integrated quantity), which its docs and error messages use."""
     if name in QUADRATURES:
         raise ValueError(f"quadrature {name!r} registered twice")
     m, n = (order, None) if isinstance(order, int) else order
-    QUADRATURES[name] = QuadratureSpec(name, density, m, doc, claim, n)
+    QUADRATURES[name] = QuadratureSpec(name, density, m, doc, claim, n, dict(outputs) if outputs else None)
     return QUADRATURES[name]
+
+
+def driver_outputs(q, dk):
+    """The outputs of driver ``q`` of density kernel ``dk``: the density's, described as
+    ``q.output_docs`` says (an integral, not the integrand)."""
+    docs = q.output_docs or {}
+    unknown = set(docs) - {o.name for o in dk.outputs}
+    if unknown:
+        raise ValueError(f"quadrature {q.name}: no output {sorted(unknown)} in {dk.name}")
+    return [dataclasses.replace(o, doc=docs.get(o.name, o.doc)) for o in dk.outputs]
 
 
 def gauss_legendre(order, dps=40):
@@ -130,7 +144,7 @@ def render_numpy(kernels) -> str:
              f"{_result_class(q.name)} = collections.namedtuple({_result_class(q.name)!r}, "
              f"{tuple(outs)!r})",
              f"_{q.name}_args = {tuple(params)!r}",
-             f"_{q.name}_outputs = {tuple(f'finite output {o.name} ({o.doc}, {o.unit})' for o in dk.outputs)!r}",
+             f"_{q.name}_outputs = {tuple(f'finite output {o.name} ({o.doc}, {o.unit})' for o in driver_outputs(q, dk))!r}",
              f"#: nodes {tname}, {uname} and weights of the {q.rule_text} Gauss-Legendre rule",
              f"_{q.name}_nodes = numpy.array(["]
         L += [f"    ({float_literal(a)}, {float_literal(b_)}, {float_literal(w)})," for a, b_, w in nodes]
@@ -145,13 +159,19 @@ def render_numpy(kernels) -> str:
             doc += [f"    {a.name} : array_like", f"        {a.doc} [{a.unit}]"]
         doc += ["", "    Returns", "    -------", f"    {_result_class(q.name)}",
                 "        Named tuple of float64 arrays of the broadcast shape of the arguments:", ""]
-        doc += [f"        * ``{o.name}``: {o.doc} [{o.unit}]" for o in dk.outputs]
+        doc += [f"        * ``{o.name}``: {o.doc} [{o.unit}]" for o in driver_outputs(q, dk)]
         doc += ["", "    Raises", "    ------", "    InputError",
                 f"        The conditions of :func:`{q.density}` (checked on every point, the index",
                 "        being that of the point), and finite outputs.", '    """']
         L += doc
         L += call_lines("    ", f"_shape, _a = _prepare(", [f"_{q.name}_args", "(" + ", ".join(params) + ",)"])
         L.append(f"    _n = _{q.name}_nodes")
+        L.append(f"    if int(numpy.prod(_shape)) > MAX_POINTS // {len(nodes)}:  # time: {len(nodes)} "
+                 f"evaluations a point")
+        L.append(f"        raise InputError(f'at most {{MAX_POINTS // {len(nodes)}}} operating points in one "
+                 f"call (each takes {len(nodes)} evaluations of {q.density})', None,")
+        L.append("                         f'the arguments broadcast to shape {_shape}: split them into "
+                 "several calls')")
         L.append(f"    {q.density}(_n[0, 0], _n[0, 1], *_a)  # validates every point")
         L.append("    _flat = [numpy.broadcast_to(v, _shape).reshape(-1, 1) for v in _a]")
         L.append("    _size = _flat[0].shape[0]")
@@ -195,7 +215,7 @@ def render_c(kernels):
         H += [" *", " * @param n        number of points (length of every array)"]
         for a in _params(dk):
             H += _wrap(f"@param {a.name:<8} [n] {a.doc} [{a.unit}]", " * ", hang=16)
-        for o in dk.outputs:
+        for o in driver_outputs(q, dk):
             H += _wrap(f"@param {o.name:<8} [n] output: {o.doc} [{o.unit}]", " * ", hang=16)
         H += [" * @param err      on failure: code, index of the offending point and message (may be NULL)",
               " * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror), with the codes",
@@ -264,7 +284,7 @@ def render_c(kernels):
         for io, o in enumerate(os_):
             C.append(f"        if (!isfinite({o}[i]))")
             C.append(f"            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,")
-            C.append(f"                                  {c_string(message(_output_text(dk.outputs[io])))});")
+            C.append(f"                                  {c_string(message(_output_text(driver_outputs(q, dk)[io])))});")
         C.append("    }")
         C.append("    return BRUSHSYM_OK;")
         C.append("}")
