@@ -30,6 +30,9 @@
 #ifndef NAN
 #error "brushsym_numeric.c needs the C99 NAN of <math.h> (quiet NaNs)"
 #endif
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "brushsym_numeric.c needs IEEE NaN and infinities: do not compile it with -ffast-math or -ffinite-math-only (they remove its checks of non-finite values)"
+#endif
 
 #define BRUSHSYM_PI 3.14159265358979323846264338327950288
 /* the points a kernel evaluates at a time, each pass of a block in the cache */
@@ -389,7 +392,8 @@ void brushsym_table1_eval(double p0, double *out, void *ctx)
     const brushsym_table1 *t = (const brushsym_table1 *)ctx;
     double u, w;
     size_t i;
-    if (!t || !t->values || t->n < 2 || !(t->dx > 0) || !isfinite(p0))
+    if (!t || !t->values || t->n < 2 || !isfinite(t->x0) || !isfinite(t->dx) || !(t->dx > 0)
+        || !isfinite(p0))
         return;
     u = (p0 - t->x0) / t->dx;
     if (!(u >= -1e-12 * (double)(t->n - 1) && u <= (1 + 1e-12) * (double)(t->n - 1)))
@@ -724,7 +728,7 @@ static int classic_u_ellipse_check1_(double b)
     return b > 0;
 }
 
-/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
+/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin), Eq. (65) */
 static int classic_u_ellipse_check2_(double x, double y, double a, double b)
 {
     return (fabs(y) <= b) && (y*y/(b*b) + x*x/(a*a) <= 1.000000000001);
@@ -792,7 +796,7 @@ static const char *const classic_u_ellipse_tests0_message[] = {
     "condition b finite violated",
     "condition a > 0 (semilength of the patch) violated, Eq. (65)",
     "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
-    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12) violated, Eq. (65)",
+    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin) violated, Eq. (65)",
     "condition s >= 0 (travelled distance) violated, Eq. (11)"
 };
 
@@ -1079,7 +1083,7 @@ static int classic_u_steady_ellipse_check1_(double b)
     return b > 0;
 }
 
-/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
+/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin), Eq. (65) */
 static int classic_u_steady_ellipse_check2_(double x, double y, double a, double b)
 {
     return (fabs(y) <= b) && (y*y/(b*b) + x*x/(a*a) <= 1.000000000001);
@@ -1108,7 +1112,7 @@ static const char *const classic_u_steady_ellipse_tests0_message[] = {
     "condition b finite violated",
     "condition a > 0 (semilength of the patch) violated, Eq. (65)",
     "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
-    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12) violated, Eq. (65)"
+    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin) violated, Eq. (65)"
 };
 
 /* classic_u_steady_ellipse at one point, every argument finite and 3 conditions calling no
@@ -1396,7 +1400,7 @@ static int exact_forces_ellipse_density_check3_(double phi, double chi_gamma, do
     return b*fabs(chi_gamma*phi) < 1;
 }
 
-/* a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69) */
+/* a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3) */
 static int exact_forces_ellipse_density_check4_(double phi, double chi_gamma, double a, double b)
 {
     return (a*a - (b*b))*fabs(chi_gamma*phi) <= b;
@@ -1532,7 +1536,7 @@ static const char *const exact_forces_ellipse_density_tests0_message[] = {
     "condition a > 0 (semilength of the patch) violated, Eq. (65)",
     "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
     "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)",
-    "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3) violated, Eq. (69)",
+    "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3) violated",
     "condition |nu| <= 1, |tau| <= 1 (Gauss variables) violated"
 };
 
@@ -2135,7 +2139,7 @@ static int exact_u_ellipse_check1_(double b)
     return b > 0;
 }
 
-/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
+/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin), Eq. (65) */
 static int exact_u_ellipse_check2_(double x, double y, double a, double b)
 {
     return (fabs(y) <= b) && (y*y/(b*b) + x*x/(a*a) <= 1.000000000001);
@@ -2147,7 +2151,7 @@ static int exact_u_ellipse_check3_(double phi, double chi_gamma, double b)
     return b*fabs(chi_gamma*phi) < 1;
 }
 
-/* a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69) */
+/* a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3) */
 static int exact_u_ellipse_check4_(double phi, double chi_gamma, double a, double b)
 {
     return (a*a - (b*b))*fabs(chi_gamma*phi) <= b;
@@ -2356,9 +2360,9 @@ static const char *const exact_u_ellipse_tests0_message[] = {
     "condition b finite violated",
     "condition a > 0 (semilength of the patch) violated, Eq. (65)",
     "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
-    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12) violated, Eq. (65)",
+    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin) violated, Eq. (65)",
     "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)",
-    "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3) violated, Eq. (69)",
+    "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3) violated",
     "condition s >= 0 (travelled distance) violated, Eq. (11)"
 };
 
@@ -2961,7 +2965,7 @@ static int exact_u_steady_ellipse_check1_(double b)
     return b > 0;
 }
 
-/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65) */
+/* point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin), Eq. (65) */
 static int exact_u_steady_ellipse_check2_(double x, double y, double a, double b)
 {
     return (fabs(y) <= b) && (y*y/(b*b) + x*x/(a*a) <= 1.000000000001);
@@ -2973,7 +2977,7 @@ static int exact_u_steady_ellipse_check3_(double phi, double chi_gamma, double b
     return b*fabs(chi_gamma*phi) < 1;
 }
 
-/* a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69) */
+/* a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3) */
 static int exact_u_steady_ellipse_check4_(double phi, double chi_gamma, double a, double b)
 {
     return (a*a - (b*b))*fabs(chi_gamma*phi) <= b;
@@ -3056,9 +3060,9 @@ static const char *const exact_u_steady_ellipse_tests0_message[] = {
     "condition b finite violated",
     "condition a > 0 (semilength of the patch) violated, Eq. (65)",
     "condition b > 0 (semiwidth of the patch) violated, Eq. (65)",
-    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12) violated, Eq. (65)",
+    "condition point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin) violated, Eq. (65)",
     "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)",
-    "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3) violated, Eq. (69)"
+    "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3) violated"
 };
 
 /* exact_u_steady_ellipse at one point, every argument finite and 5 conditions calling no
@@ -3602,7 +3606,7 @@ static int sliding_u_combined_check3_(double qz_star)
     return qz_star > 0;
 }
 
-/* 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) */
+/* 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin), Eq. (49) */
 static int sliding_u_combined_check4_(double xi, double a)
 {
     return (xi >= 0) && (xi <= 2.000000000002*a);
@@ -3620,7 +3624,7 @@ static int sliding_u_combined_check6_(double phi, double a, double k, double mu,
     return fabs(phi) < 2*mu*qz_star/(a*a*k);
 }
 
-/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48) */
 static int sliding_u_combined_check7_(double xi, double s, double a, double k, double mu,
                                       double qz_star, brushsym_callback1 ic, void *ic_ctx,
                                       const char **msg)
@@ -3634,7 +3638,7 @@ static int sliding_u_combined_check7_(double xi, double s, double a, double k, d
     }
     const double _t1 = mu*qz_star;
     if (!(k*fabs(_ic0[0]) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1)) {
-        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative) violated, Eq. (48)";
+        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin) violated, Eq. (48)";
         return BRUSHSYM_E_CONDITION;
     }
     return BRUSHSYM_OK;
@@ -3688,7 +3692,7 @@ static const char *const sliding_u_combined_tests0_message[] = {
     "condition k > 0 (bristle stiffness) violated, Eq. (8)",
     "condition mu > 0 (friction coefficient) violated, Eq. (4)",
     "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
-    "condition 0 <= xi <= 2a (point of the patch, to 1e-12) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin) violated, Eq. (49)",
     "condition s >= 0 (travelled distance) violated, Eq. (41)",
     "condition subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7) violated, Eq. (52)"
 };
@@ -3768,7 +3772,7 @@ int brushsym_sliding_u_combined(size_t n, const double *xi, const double *s, con
     if (bad)
         return brushsym_fail_(err, bad <= 8 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               sliding_u_combined_tests0_message[bad - 1]);
-    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48) */
     for (i = 0; i < n; ++i) {
         rc = sliding_u_combined_check7_(xi[i], s[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx,
                                         &msg);
@@ -3816,7 +3820,7 @@ static int sliding_u_lateral_check3_(double qz_star)
     return qz_star > 0;
 }
 
-/* 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) */
+/* 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin), Eq. (49) */
 static int sliding_u_lateral_check4_(double xi, double a)
 {
     return (xi >= 0) && (xi <= 2.000000000002*a);
@@ -3828,7 +3832,7 @@ static int sliding_u_lateral_check5_(double s)
     return s >= 0;
 }
 
-/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48) */
 static int sliding_u_lateral_check6_(double xi, double s, double a, double k, double mu,
                                      double qz_star, brushsym_callback1 ic, void *ic_ctx,
                                      const char **msg)
@@ -3842,7 +3846,7 @@ static int sliding_u_lateral_check6_(double xi, double s, double a, double k, do
     }
     const double _t1 = mu*qz_star;
     if (!(k*fabs(_ic0[0]) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1)) {
-        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative) violated, Eq. (48)";
+        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin) violated, Eq. (48)";
         return BRUSHSYM_E_CONDITION;
     }
     return BRUSHSYM_OK;
@@ -3890,7 +3894,7 @@ static const char *const sliding_u_lateral_tests0_message[] = {
     "condition k > 0 (bristle stiffness) violated, Eq. (8)",
     "condition mu > 0 (friction coefficient) violated, Eq. (4)",
     "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
-    "condition 0 <= xi <= 2a (point of the patch, to 1e-12) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin) violated, Eq. (49)",
     "condition s >= 0 (travelled distance) violated, Eq. (41)"
 };
 
@@ -3965,7 +3969,7 @@ int brushsym_sliding_u_lateral(size_t n, const double *xi, const double *s, cons
     if (bad)
         return brushsym_fail_(err, bad <= 7 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               sliding_u_lateral_tests0_message[bad - 1]);
-    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48) */
     for (i = 0; i < n; ++i) {
         rc = sliding_u_lateral_check6_(xi[i], s[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx,
                                        &msg);
@@ -4013,7 +4017,7 @@ static int sliding_u_spin_check3_(double qz_star)
     return qz_star > 0;
 }
 
-/* 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) */
+/* 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin), Eq. (49) */
 static int sliding_u_spin_check4_(double xi, double a)
 {
     return (xi >= 0) && (xi <= 2.000000000002*a);
@@ -4025,13 +4029,13 @@ static int sliding_u_spin_check5_(double s)
     return s >= 0;
 }
 
-/* non-supercritical spin |phi| <= phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.3-B.5), Eq. (50) */
+/* non-supercritical spin |phi| <= phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.3-B.5; accepted up to |phi| = phi_cr (1 + 1e-12), a rounding margin), Eq. (50) */
 static int sliding_u_spin_check6_(double phi, double a, double k, double mu, double qz_star)
 {
     return fabs(phi) <= 2.000000000002*mu*qz_star/(a*a*k);
 }
 
-/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+/* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48) */
 static int sliding_u_spin_check7_(double xi, double s, double a, double k, double mu,
                                   double qz_star, brushsym_callback1 ic, void *ic_ctx,
                                   const char **msg)
@@ -4045,7 +4049,7 @@ static int sliding_u_spin_check7_(double xi, double s, double a, double k, doubl
     }
     const double _t1 = mu*qz_star;
     if (!(k*fabs(_ic0[0]) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1)) {
-        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative) violated, Eq. (48)";
+        *msg = "condition admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin) violated, Eq. (48)";
         return BRUSHSYM_E_CONDITION;
     }
     return BRUSHSYM_OK;
@@ -4098,9 +4102,9 @@ static const char *const sliding_u_spin_tests0_message[] = {
     "condition k > 0 (bristle stiffness) violated, Eq. (8)",
     "condition mu > 0 (friction coefficient) violated, Eq. (4)",
     "condition q_z^* > 0 (maximum pressure) violated, Eq. (49)",
-    "condition 0 <= xi <= 2a (point of the patch, to 1e-12) violated, Eq. (49)",
+    "condition 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin) violated, Eq. (49)",
     "condition s >= 0 (travelled distance) violated, Eq. (41)",
-    "condition non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5) violated, Eq. (50)"
+    "condition non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5; accepted up to |phi| = phi_cr (1 + 1e-12), a rounding margin) violated, Eq. (50)"
 };
 
 /* sliding_u_spin at one point, every argument finite and 7 conditions calling no callback: the
@@ -4175,7 +4179,7 @@ int brushsym_sliding_u_spin(size_t n, const double *xi, const double *s, const d
     if (bad)
         return brushsym_fail_(err, bad <= 7 ? BRUSHSYM_E_NONFINITE_INPUT : BRUSHSYM_E_CONDITION, at,
                               sliding_u_spin_tests0_message[bad - 1]);
-    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48) */
+    /* admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48) */
     for (i = 0; i < n; ++i) {
         rc = sliding_u_spin_check7_(xi[i], s[i], a[i], k[i], mu[i], qz_star[i], ic, ic_ctx, &msg);
         if (rc)
@@ -4651,13 +4655,13 @@ int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double 
         }
         if (!isfinite(Fx[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fx (integrand of the longitudinal force, N) violated");
+                                  "condition finite output Fx (longitudinal force Fx (the integral over the patch), N) violated");
         if (!isfinite(Fy[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fy (integrand of the lateral force, N) violated");
+                                  "condition finite output Fy (lateral force Fy (the integral over the patch), N) violated");
         if (!isfinite(Mz[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Mz (integrand of the moment about the contact centre, N m) violated");
+                                  "condition finite output Mz (moment Mz about the contact centre (the integral over the patch), N m) violated");
     }
     return BRUSHSYM_OK;
 }
@@ -5120,13 +5124,13 @@ int brushsym_exact_forces_rectangle(size_t n, const double *sigma_x, const doubl
         }
         if (!isfinite(Fx[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fx (integrand of the longitudinal force, N) violated");
+                                  "condition finite output Fx (longitudinal force Fx (the integral over the patch), N) violated");
         if (!isfinite(Fy[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Fy (integrand of the lateral force, N) violated");
+                                  "condition finite output Fy (lateral force Fy (the integral over the patch), N) violated");
         if (!isfinite(Mz[i]))
             return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,
-                                  "condition finite output Mz (integrand of the moment about the contact centre, N m) violated");
+                                  "condition finite output Mz (moment Mz about the contact centre (the integral over the patch), N m) violated");
     }
     return BRUSHSYM_OK;
 }

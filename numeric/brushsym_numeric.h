@@ -24,6 +24,13 @@
 #ifndef BRUSHSYM_NUMERIC_H
 #define BRUSHSYM_NUMERIC_H
 
+/*
+ * IEEE 754 semantics required: the library checks its inputs and outputs for NaN and
+ * infinities (isfinite), which -ffast-math and -ffinite-math-only let the compiler
+ * remove; brushsym_numeric.c therefore refuses to compile with them (#error on
+ * __FAST_MATH__ and __FINITE_MATH_ONLY__). Code calling the library may use any flags.
+ */
+
 #include <stddef.h>
 
 #ifdef __cplusplus
@@ -66,19 +73,20 @@ typedef void (*brushsym_callback2)(double p0, double p1, double *out, void *ctx)
 
 /**
  * A function of one parameter tabulated on the uniform grid x0 + i dx, i = 0, ..., n - 1
- * (n >= 2, dx > 0), for brushsym_table1_eval.
+ * (n >= 2, x0 finite, dx finite and > 0), for brushsym_table1_eval.
  */
 typedef struct brushsym_table1 {
     double x0;            /**< first node */
-    double dx;            /**< spacing of the nodes (> 0) */
+    double dx;            /**< spacing of the nodes (finite, > 0) */
     size_t n;             /**< number of nodes (>= 2) */
     const double *values; /**< [n] values at the nodes */
 } brushsym_table1;
 
 /**
  * A brushsym_callback1 interpolating the table ctx (a const brushsym_table1 *) linearly: out[0]
- * = the interpolated value at p0. Outside [x0, x0 + (n - 1) dx] (to 1e-12 of its length), for
- * a malformed table or a NULL ctx it leaves out[0] = NaN, which the kernel reports as
+ * = the interpolated value at p0. Outside [x0, x0 + (n - 1) dx] (accepted up to 1e-12 of its
+ * length beyond either end, a rounding margin), for a malformed table (n < 2, values NULL, x0
+ * or dx not finite, dx <= 0) or a NULL ctx it leaves out[0] = NaN, which the kernel reports as
  * BRUSHSYM_E_CALLBACK.
  */
 void brushsym_table1_eval(double p0, double *out, void *ctx);
@@ -186,8 +194,8 @@ int brushsym_classic_forces_rectangle(size_t n, const double *sigma_x, const dou
  *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
  *  - a > 0 (semilength of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
- *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
- *    (BRUSHSYM_E_CONDITION);
+ *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 +
+ *    1e-12, a rounding margin), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - s >= 0 (travelled distance), Eq. (11) (BRUSHSYM_E_CONDITION);
  *  - initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a), Eq. (11)
  *    (BRUSHSYM_E_CONDITION);
@@ -272,8 +280,8 @@ int brushsym_classic_u_rectangle(size_t n, const double *x, const double *y, con
  *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
  *  - a > 0 (semilength of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
- *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
- *    (BRUSHSYM_E_CONDITION);
+ *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 +
+ *    1e-12, a rounding margin), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
  */
 int brushsym_classic_u_steady_ellipse(size_t n, const double *x, const double *y,
@@ -349,8 +357,8 @@ int brushsym_classic_u_steady_rectangle(size_t n, const double *x, const double 
  *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
  *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
- *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq.
- *    (69) (BRUSHSYM_E_CONDITION);
+ *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text
+ *    of Sect. 3.3) (BRUSHSYM_E_CONDITION);
  *  - |nu| <= 1, |tau| <= 1 (Gauss variables) (BRUSHSYM_E_CONDITION);
  *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
  */
@@ -444,12 +452,12 @@ int brushsym_exact_forces_rectangle_density(size_t n, const double *nu, const do
  *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
  *  - a > 0 (semilength of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
- *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
- *    (BRUSHSYM_E_CONDITION);
+ *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 +
+ *    1e-12, a rounding margin), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
  *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
- *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq.
- *    (69) (BRUSHSYM_E_CONDITION);
+ *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text
+ *    of Sect. 3.3) (BRUSHSYM_E_CONDITION);
  *  - s >= 0 (travelled distance), Eq. (11) (BRUSHSYM_E_CONDITION);
  *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
  *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
@@ -542,12 +550,12 @@ int brushsym_exact_u_rectangle(size_t n, const double *x, const double *y, const
  *  - every argument is finite (BRUSHSYM_E_NONFINITE_INPUT);
  *  - a > 0 (semilength of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - b > 0 (semiwidth of the patch), Eq. (65) (BRUSHSYM_E_CONDITION);
- *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
- *    (BRUSHSYM_E_CONDITION);
+ *  - point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 +
+ *    1e-12, a rounding margin), Eq. (65) (BRUSHSYM_E_CONDITION);
  *  - b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre,
  *    y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b) (BRUSHSYM_E_CONDITION);
- *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq.
- *    (69) (BRUSHSYM_E_CONDITION);
+ *  - a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text
+ *    of Sect. 3.3) (BRUSHSYM_E_CONDITION);
  *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
  */
 int brushsym_exact_u_steady_ellipse(size_t n, const double *x, const double *y,
@@ -664,12 +672,13 @@ int brushsym_sliding_indicator(size_t n, const double *ux, const double *uy, con
  *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
  *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
  *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin),
+ *    Eq. (49) (BRUSHSYM_E_CONDITION);
  *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
  *  - subcritical spin |phi| < phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.6-B.7), Eq. (52)
  *    (BRUSHSYM_E_CONDITION);
- *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq.
- *    (48) (BRUSHSYM_E_CONDITION);
+ *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi
+ *    - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48) (BRUSHSYM_E_CONDITION);
  *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
  *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
  */
@@ -713,10 +722,11 @@ int brushsym_sliding_u_combined(size_t n, const double *xi, const double *s, con
  *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
  *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
  *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin),
+ *    Eq. (49) (BRUSHSYM_E_CONDITION);
  *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
- *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq.
- *    (48) (BRUSHSYM_E_CONDITION);
+ *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi
+ *    - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48) (BRUSHSYM_E_CONDITION);
  *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
  *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
  */
@@ -760,12 +770,13 @@ int brushsym_sliding_u_lateral(size_t n, const double *xi, const double *s, cons
  *  - k > 0 (bristle stiffness), Eq. (8) (BRUSHSYM_E_CONDITION);
  *  - mu > 0 (friction coefficient), Eq. (4) (BRUSHSYM_E_CONDITION);
  *  - q_z^* > 0 (maximum pressure), Eq. (49) (BRUSHSYM_E_CONDITION);
- *  - 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49) (BRUSHSYM_E_CONDITION);
+ *  - 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin),
+ *    Eq. (49) (BRUSHSYM_E_CONDITION);
  *  - s >= 0 (travelled distance), Eq. (41) (BRUSHSYM_E_CONDITION);
- *  - non-supercritical spin |phi| <= phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.3-B.5), Eq. (50)
- *    (BRUSHSYM_E_CONDITION);
- *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq.
- *    (48) (BRUSHSYM_E_CONDITION);
+ *  - non-supercritical spin |phi| <= phi_cr = 2 mu q_z^* /(k a^2) (Lemmata B.3-B.5; accepted up
+ *    to |phi| = phi_cr (1 + 1e-12), a rounding margin), Eq. (50) (BRUSHSYM_E_CONDITION);
+ *  - admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi
+ *    - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48) (BRUSHSYM_E_CONDITION);
  *  - the callback values are finite (BRUSHSYM_E_CALLBACK);
  *  - the outputs are finite (BRUSHSYM_E_NONFINITE_OUTPUT).
  */
@@ -793,9 +804,10 @@ int brushsym_sliding_u_spin(size_t n, const double *xi, const double *s, const d
  * @param k        [n] bristle stiffness per unit area [N/m^3]
  * @param a        [n] semilength of the patch [m]
  * @param b        [n] semiwidth of the patch [m]
- * @param Fx       [n] output: integrand of the longitudinal force [N]
- * @param Fy       [n] output: integrand of the lateral force [N]
- * @param Mz       [n] output: integrand of the moment about the contact centre [N m]
+ * @param Fx       [n] output: longitudinal force Fx (the integral over the patch) [N]
+ * @param Fy       [n] output: lateral force Fy (the integral over the patch) [N]
+ * @param Mz       [n] output: moment Mz about the contact centre (the integral over the patch)
+ *                 [N m]
  * @param err      on failure: code, index of the offending point and message (may be NULL)
  * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror), with the codes
  *         and messages of brushsym_exact_forces_ellipse_density (conditions checked by evaluating it at
@@ -826,9 +838,10 @@ int brushsym_exact_forces_ellipse(size_t n, const double *sigma_x, const double 
  * @param k        [n] bristle stiffness per unit area [N/m^3]
  * @param a        [n] semilength of the patch [m]
  * @param b        [n] semiwidth of the patch [m]
- * @param Fx       [n] output: integrand of the longitudinal force [N]
- * @param Fy       [n] output: integrand of the lateral force [N]
- * @param Mz       [n] output: integrand of the moment about the contact centre [N m]
+ * @param Fx       [n] output: longitudinal force Fx (the integral over the patch) [N]
+ * @param Fy       [n] output: lateral force Fy (the integral over the patch) [N]
+ * @param Mz       [n] output: moment Mz about the contact centre (the integral over the patch)
+ *                 [N m]
  * @param err      on failure: code, index of the offending point and message (may be NULL)
  * @return BRUSHSYM_OK (0), or a nonzero code (see brushsym_strerror), with the codes
  *         and messages of brushsym_exact_forces_rectangle_density (conditions checked by evaluating it at

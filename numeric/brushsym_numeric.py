@@ -68,6 +68,11 @@ except ImportError:  # this file copied alone: an identical exception
             super().__init__(msg)
 
 
+class InputTypeError(InputError, TypeError):
+    """An argument, a callback or a callback's value of the wrong kind (a string, None, a
+    complex number, ...): an InputError that is also a TypeError."""
+
+
 # ---------------------------------------------------------------------------
 # runtime support
 # ---------------------------------------------------------------------------
@@ -118,8 +123,12 @@ def _is_real_number(e):
 def _real_array(v, what):
     """``v`` as a float64 array: ``v`` must hold real numbers (int, float, or an
     object array of numbers.Real); strings, bools, complex numbers and other
-    objects raise TypeError naming ``what``."""
-    a = numpy.asarray(v)
+    objects raise InputTypeError naming ``what``."""
+    try:
+        a = numpy.asarray(v)
+    except (ValueError, TypeError, OverflowError) as exc:  # e.g. a ragged list
+        raise InputTypeError(f"{what} real numbers (int or float)", None,
+                             f"got {type(v).__name__} that is not an array of numbers ({exc})") from None
     kind = a.dtype.kind
     if kind == "O" and all(_is_real_number(e) for e in a.flat):
         kind = "f"
@@ -129,9 +138,18 @@ def _real_array(v, what):
         example = next(iter(a.flat), None) if kind == "O" else None
         if example is not None:
             got += f" ({type(example).__name__})"
-        raise TypeError(f"{what} must be real numbers (int or float), got {type(v).__name__} "
-                        f"of {got} values")
-    return numpy.asarray(a, dtype=numpy.float64)
+        raise InputTypeError(f"{what} real numbers (int or float)", None,
+                             f"got {type(v).__name__} of {got} values")
+    try:
+        return numpy.asarray(a, dtype=numpy.float64)
+    except (OverflowError, ValueError, TypeError) as exc:  # an int beyond the range of a double
+        raise InputError(f"{what} real numbers within the range of a double", None,
+                         f"{exc}") from None
+
+
+#: most points (size of the broadcast arguments) of one call: more would exhaust the memory of
+#: a small machine (each point takes a few float64 temporaries); split larger grids into calls
+MAX_POINTS = 2 ** 25
 
 
 def _prepare(names, values):
@@ -142,6 +160,13 @@ def _prepare(names, values):
     except ValueError:
         shapes = ", ".join(f"{n}: {a.shape}" for n, a in zip(names, arrays))
         raise InputError("arguments broadcastable together", None, shapes) from None
+    size = 1
+    for d in shape:
+        size *= int(d)
+    if size > MAX_POINTS:
+        raise InputError(f"at most {MAX_POINTS} points in one call (memory)", None,
+                         f"the arguments broadcast to shape {shape}, {size} points: split them into "
+                         f"several calls")
     for name, a in zip(names, arrays):
         ok = numpy.isfinite(a)
         if not ok.all():
@@ -154,7 +179,7 @@ def _prepare(names, values):
 
 def _callable(fn, name):
     if not callable(fn):
-        raise TypeError(f"callback {name} must be callable, got {type(fn).__name__}")
+        raise InputTypeError(f"callback {name} callable", None, f"got {type(fn).__name__}")
 
 
 def _check(ok, condition, equation, at, *values):
@@ -174,20 +199,27 @@ def _call(fn, name, text, labels, argtexts, args, at):
     in place changes neither the kernel's arrays nor the caller's."""
     args = numpy.broadcast_arrays(*(numpy.asarray(a, dtype=numpy.float64) for a in args))
     shape = args[0].shape
-    res = fn(*(numpy.array(a) for a in args))
+    try:
+        res = fn(*(numpy.array(a) for a in args))
+    except Exception as exc:  # the callback is the caller's input: its failure is bad input
+        raise InputError(f"callback {text} evaluable", None,
+                         f"it raised {type(exc).__name__}: {exc}") from exc
+    if len(labels) == 1 and not isinstance(res, (tuple, list)):
+        res = (res,)  # one output: the array itself (or a sequence of one)
     try:
         res = tuple(res)
     except TypeError:
-        raise TypeError(f"callback {text} must return a sequence of {len(labels)} arrays") from None
+        raise InputTypeError(f"callback {text} returning a sequence of {len(labels)} arrays "
+                             f"({', '.join(labels)})", None, f"got {type(res).__name__}") from None
     if len(res) != len(labels):
-        raise TypeError(f"callback {text} returned {len(res)} values, expected {len(labels)} "
-                        f"({', '.join(labels)})")
+        raise InputTypeError(f"callback {text} returning {len(labels)} values ({', '.join(labels)})",
+                             None, f"it returned {len(res)}")
     out = []
     for label, r in zip(labels, res):
         r = _real_array(r, f"the value {label} returned by the callback {text}")
         if numpy.broadcast_shapes(r.shape, shape) != shape:
-            raise ValueError(f"callback {text} returned {label} of shape {r.shape}, "
-                             f"expected {shape}")
+            raise InputError(f"callback {text} returning {label} of the shape of its arguments",
+                             None, f"got shape {r.shape}, expected {shape}")
         out.append(r)
     for label, r in zip(labels, out):
         ok = numpy.isfinite(r)
@@ -544,7 +576,9 @@ __all__ = [
     'SlidingULateralResult',
     'SlidingUSpinResult',
     'InputError',
+    'InputTypeError',
     'KERNELS',
+    'MAX_POINTS',
 ]
 
 
@@ -926,8 +960,8 @@ def classic_u_ellipse(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
     1. every argument is finite;
     2. ``a > 0 (semilength of the patch)``, Eq. (65);
     3. ``b > 0 (semiwidth of the patch)``, Eq. (65);
-    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq.
-       (65);
+    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 +
+       1e-12, a rounding margin)``, Eq. (65);
     5. ``s >= 0 (travelled distance)``, Eq. (11);
     6. ``initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a)``, Eq. (11);
     7. the callback values are finite;
@@ -943,10 +977,10 @@ def classic_u_ellipse(x, y, s, sigma_x, sigma_y, phi, a, b, ic):
     _check(a > 0, 'a > 0 (semilength of the patch)', '65', _shape, ('a', a))
     # b > 0 (semiwidth of the patch), Eq. (65)
     _check(b > 0, 'b > 0 (semiwidth of the patch)', '65', _shape, ('b', b))
-    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin), Eq. (65)
     _check((numpy.abs(y) <= b) & (y*y/(b*b) + x*x/(a*a) <= 1.000000000001),
-           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65',
-           _shape, ('x', x), ('y', y), ('a', a), ('b', b))
+           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin)',
+           '65', _shape, ('x', x), ('y', y), ('a', a), ('b', b))
     # s >= 0 (travelled distance), Eq. (11)
     _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
     # initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a), Eq. (11)
@@ -1170,8 +1204,8 @@ def classic_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, a, b):
     1. every argument is finite;
     2. ``a > 0 (semilength of the patch)``, Eq. (65);
     3. ``b > 0 (semiwidth of the patch)``, Eq. (65);
-    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq.
-       (65);
+    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 +
+       1e-12, a rounding margin)``, Eq. (65);
     5. the outputs are finite.
     """
     _shape, (x, y, sigma_x, sigma_y, phi, a, b) = _prepare(_classic_u_steady_ellipse_args,
@@ -1180,10 +1214,10 @@ def classic_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, a, b):
     _check(a > 0, 'a > 0 (semilength of the patch)', '65', _shape, ('a', a))
     # b > 0 (semiwidth of the patch), Eq. (65)
     _check(b > 0, 'b > 0 (semiwidth of the patch)', '65', _shape, ('b', b))
-    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin), Eq. (65)
     _check((numpy.abs(y) <= b) & (y*y/(b*b) + x*x/(a*a) <= 1.000000000001),
-           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65',
-           _shape, ('x', x), ('y', y), ('a', a), ('b', b))
+           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin)',
+           '65', _shape, ('x', x), ('y', y), ('a', a), ('b', b))
     # outputs
     ux, uy = _chunked(_classic_u_steady_ellipse_eval, _shape, (x, y, sigma_x, sigma_y, phi, a, b))
     return ClassicUSteadyEllipseResult(*_finish(_shape, _classic_u_steady_ellipse_outputs,
@@ -1435,8 +1469,8 @@ def exact_forces_ellipse_density(nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a
     4. ``b > 0 (semiwidth of the patch)``, Eq. (65);
     5. ``b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering
        centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
-    6. ``a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)``,
-       Eq. (69);
+    6. ``a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the
+       text of Sect. 3.3)``;
     7. ``|nu| <= 1, |tau| <= 1 (Gauss variables)``;
     8. the outputs are finite.
     """
@@ -1452,10 +1486,10 @@ def exact_forces_ellipse_density(nu, tau, sigma_x, sigma_y, phi, chi_gamma, k, a
     _check(b*numpy.abs(chi_gamma*phi) < 1,
            'b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|',
            '54a/54b', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('b', b))
-    # a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69)
+    # a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3)
     _check((a*a - (b*b))*numpy.abs(chi_gamma*phi) <= b,
-           'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)',
-           '69', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
+           'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3)',
+           None, _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
     # |nu| <= 1, |tau| <= 1 (Gauss variables)
     _check((numpy.abs(nu) <= 1) & (numpy.abs(tau) <= 1), '|nu| <= 1, |tau| <= 1 (Gauss variables)',
            None, _shape, ('nu', nu), ('tau', tau))
@@ -2066,12 +2100,12 @@ def exact_u_ellipse(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     1. every argument is finite;
     2. ``a > 0 (semilength of the patch)``, Eq. (65);
     3. ``b > 0 (semiwidth of the patch)``, Eq. (65);
-    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq.
-       (65);
+    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 +
+       1e-12, a rounding margin)``, Eq. (65);
     5. ``b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering
        centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
-    6. ``a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)``,
-       Eq. (69);
+    6. ``a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the
+       text of Sect. 3.3)``;
     7. ``s >= 0 (travelled distance)``, Eq. (11);
     8. the callback values are finite;
     9. the outputs are finite.
@@ -2086,18 +2120,18 @@ def exact_u_ellipse(x, y, s, sigma_x, sigma_y, phi, chi_gamma, a, b, ic):
     _check(a > 0, 'a > 0 (semilength of the patch)', '65', _shape, ('a', a))
     # b > 0 (semiwidth of the patch), Eq. (65)
     _check(b > 0, 'b > 0 (semiwidth of the patch)', '65', _shape, ('b', b))
-    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin), Eq. (65)
     _check((numpy.abs(y) <= b) & (y*y/(b*b) + x*x/(a*a) <= 1.000000000001),
-           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65',
-           _shape, ('x', x), ('y', y), ('a', a), ('b', b))
+           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin)',
+           '65', _shape, ('x', x), ('y', y), ('a', a), ('b', b))
     # b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b)
     _check(b*numpy.abs(chi_gamma*phi) < 1,
            'b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|',
            '54a/54b', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('b', b))
-    # a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69)
+    # a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3)
     _check((a*a - (b*b))*numpy.abs(chi_gamma*phi) <= b,
-           'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)',
-           '69', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
+           'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3)',
+           None, _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
     # s >= 0 (travelled distance), Eq. (11)
     _check(s >= 0, 's >= 0 (travelled distance)', '11', _shape, ('s', s))
     # outputs
@@ -2748,12 +2782,12 @@ def exact_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
     1. every argument is finite;
     2. ``a > 0 (semilength of the patch)``, Eq. (65);
     3. ``b > 0 (semiwidth of the patch)``, Eq. (65);
-    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)``, Eq.
-       (65);
+    4. ``point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 +
+       1e-12, a rounding margin)``, Eq. (65);
     5. ``b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering
        centre, y sgn(phi_gamma) < 1/|phi_gamma|``, Eq. (54a/54b);
-    6. ``a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)``,
-       Eq. (69);
+    6. ``a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the
+       text of Sect. 3.3)``;
     7. the outputs are finite.
 
     Sigma is piecewise: one expression where ``x > 0``, another elsewhere; each is evaluated
@@ -2766,18 +2800,18 @@ def exact_u_steady_ellipse(x, y, sigma_x, sigma_y, phi, chi_gamma, a, b):
     _check(a > 0, 'a > 0 (semilength of the patch)', '65', _shape, ('a', a))
     # b > 0 (semiwidth of the patch), Eq. (65)
     _check(b > 0, 'b > 0 (semiwidth of the patch)', '65', _shape, ('b', b))
-    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12), Eq. (65)
+    # point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin), Eq. (65)
     _check((numpy.abs(y) <= b) & (y*y/(b*b) + x*x/(a*a) <= 1.000000000001),
-           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (to 1e-12)', '65',
-           _shape, ('x', x), ('y', y), ('a', a), ('b', b))
+           'point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to 1 + 1e-12, a rounding margin)',
+           '65', _shape, ('x', x), ('y', y), ('a', a), ('b', b))
     # b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|, Eq. (54a/54b)
     _check(b*numpy.abs(chi_gamma*phi) < 1,
            'b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering centre, y sgn(phi_gamma) < 1/|phi_gamma|',
            '54a/54b', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('b', b))
-    # a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3), Eq. (69)
+    # a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3)
     _check((a*a - (b*b))*numpy.abs(chi_gamma*phi) <= b,
-           'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)',
-           '69', _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
+           'a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of Sect. 3.3)',
+           None, _shape, ('phi', phi), ('chi_gamma', chi_gamma), ('a', a), ('b', b))
     # outputs
     ux, uy, Sigma = _chunked(_exact_u_steady_ellipse_eval, _shape,
                              (x, y, sigma_x, sigma_y, phi, chi_gamma, a, b))
@@ -3193,11 +3227,12 @@ def sliding_u_combined(xi, s, sigma_y, phi, a, k, mu, qz_star, ic):
     3. ``k > 0 (bristle stiffness)``, Eq. (8);
     4. ``mu > 0 (friction coefficient)``, Eq. (4);
     5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
-    6. ``0 <= xi <= 2a (point of the patch, to 1e-12)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding
+       margin)``, Eq. (49);
     7. ``s >= 0 (travelled distance)``, Eq. (41);
     8. ``subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7)``, Eq. (52);
-    9. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
-       Eq. (48);
+    9. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu
+       q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin)``, Eq. (48);
     10. the callback values are finite;
     11. the outputs are finite.
 
@@ -3217,8 +3252,9 @@ def sliding_u_combined(xi, s, sigma_y, phi, a, k, mu, qz_star, ic):
     _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
     # q_z^* > 0 (maximum pressure), Eq. (49)
     _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
-    # 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49)
-    _check((xi >= 0) & (xi <= 2.000000000002*a), '0 <= xi <= 2a (point of the patch, to 1e-12)',
+    # 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin), Eq. (49)
+    _check((xi >= 0) & (xi <= 2.000000000002*a),
+           '0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin)',
            '49', _shape, ('xi', xi), ('a', a))
     # s >= 0 (travelled distance), Eq. (41)
     _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
@@ -3226,13 +3262,13 @@ def sliding_u_combined(xi, s, sigma_y, phi, a, k, mu, qz_star, ic):
     _check(numpy.abs(phi) < 2*mu*qz_star/(a*a*k),
            'subcritical spin |phi| < phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.6-B.7)', '52', _shape,
            ('phi', phi), ('a', a), ('k', k), ('mu', mu), ('qz_star', qz_star))
-    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48)
+    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48)
     _t0 = numpy.maximum(0, -s + xi)
     _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
                     ('Max(0, -s + xi)',), (_t0,), _shape)
     _t1 = mu*qz_star
     _check(k*numpy.abs(_ic0_0) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1,
-           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)',
+           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin)',
            '48', _shape, ('xi', xi), ('s', s), ('a', a), ('k', k), ('mu', mu),
            ('qz_star', qz_star), ('U_y0(Max(0, -s + xi))', _ic0_0))
     # outputs
@@ -3369,10 +3405,11 @@ def sliding_u_lateral(xi, s, sigma_y, a, k, mu, qz_star, ic):
     3. ``k > 0 (bristle stiffness)``, Eq. (8);
     4. ``mu > 0 (friction coefficient)``, Eq. (4);
     5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
-    6. ``0 <= xi <= 2a (point of the patch, to 1e-12)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding
+       margin)``, Eq. (49);
     7. ``s >= 0 (travelled distance)``, Eq. (41);
-    8. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
-       Eq. (48);
+    8. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu
+       q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin)``, Eq. (48);
     9. the callback values are finite;
     10. the outputs are finite.
 
@@ -3391,18 +3428,19 @@ def sliding_u_lateral(xi, s, sigma_y, a, k, mu, qz_star, ic):
     _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
     # q_z^* > 0 (maximum pressure), Eq. (49)
     _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
-    # 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49)
-    _check((xi >= 0) & (xi <= 2.000000000002*a), '0 <= xi <= 2a (point of the patch, to 1e-12)',
+    # 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin), Eq. (49)
+    _check((xi >= 0) & (xi <= 2.000000000002*a),
+           '0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin)',
            '49', _shape, ('xi', xi), ('a', a))
     # s >= 0 (travelled distance), Eq. (41)
     _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
-    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48)
+    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48)
     _t0 = numpy.maximum(0, -s + xi)
     _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
                     ('Max(0, -s + xi)',), (_t0,), _shape)
     _t1 = mu*qz_star
     _check(k*numpy.abs(_ic0_0) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1,
-           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)',
+           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin)',
            '48', _shape, ('xi', xi), ('s', s), ('a', a), ('k', k), ('mu', mu),
            ('qz_star', qz_star), ('U_y0(Max(0, -s + xi))', _ic0_0))
     # outputs
@@ -3536,12 +3574,13 @@ def sliding_u_spin(xi, s, phi, a, k, mu, qz_star, ic):
     3. ``k > 0 (bristle stiffness)``, Eq. (8);
     4. ``mu > 0 (friction coefficient)``, Eq. (4);
     5. ``q_z^* > 0 (maximum pressure)``, Eq. (49);
-    6. ``0 <= xi <= 2a (point of the patch, to 1e-12)``, Eq. (49);
+    6. ``0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding
+       margin)``, Eq. (49);
     7. ``s >= 0 (travelled distance)``, Eq. (41);
-    8. ``non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5)``, Eq.
-       (50);
-    9. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)``,
-       Eq. (48);
+    8. ``non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5; accepted
+       up to |phi| = phi_cr (1 + 1e-12), a rounding margin)``, Eq. (50);
+    9. ``admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu
+       q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin)``, Eq. (48);
     10. the callback values are finite;
     11. the outputs are finite.
 
@@ -3561,22 +3600,23 @@ def sliding_u_spin(xi, s, phi, a, k, mu, qz_star, ic):
     _check(mu > 0, 'mu > 0 (friction coefficient)', '4', _shape, ('mu', mu))
     # q_z^* > 0 (maximum pressure), Eq. (49)
     _check(qz_star > 0, 'q_z^* > 0 (maximum pressure)', '49', _shape, ('qz_star', qz_star))
-    # 0 <= xi <= 2a (point of the patch, to 1e-12), Eq. (49)
-    _check((xi >= 0) & (xi <= 2.000000000002*a), '0 <= xi <= 2a (point of the patch, to 1e-12)',
+    # 0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin), Eq. (49)
+    _check((xi >= 0) & (xi <= 2.000000000002*a),
+           '0 <= xi <= 2a (point of the patch; accepted up to xi = 2a (1 + 1e-12), a rounding margin)',
            '49', _shape, ('xi', xi), ('a', a))
     # s >= 0 (travelled distance), Eq. (41)
     _check(s >= 0, 's >= 0 (travelled distance)', '41', _shape, ('s', s))
-    # non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5), Eq. (50)
+    # non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5; accepted up to |phi| = phi_cr (1 + 1e-12), a rounding margin), Eq. (50)
     _check(numpy.abs(phi) <= 2.000000000002*mu*qz_star/(a*a*k),
-           'non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5)', '50',
-           _shape, ('phi', phi), ('a', a), ('k', k), ('mu', mu), ('qz_star', qz_star))
-    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative), Eq. (48)
+           'non-supercritical spin |phi| <= phi_cr = 2 mu q_z^*/(k a^2) (Lemmata B.3-B.5; accepted up to |phi| = phi_cr (1 + 1e-12), a rounding margin)',
+           '50', _shape, ('phi', phi), ('a', a), ('k', k), ('mu', mu), ('qz_star', qz_star))
+    # admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin), Eq. (48)
     _t0 = numpy.maximum(0, -s + xi)
     _ic0_0, = _call(ic, 'ic', 'ic(Max(0, -s + xi))', ('U_y0(Max(0, -s + xi))',),
                     ('Max(0, -s + xi)',), (_t0,), _shape)
     _t1 = mu*qz_star
     _check(k*numpy.abs(_ic0_0) <= 1.000000001*_t0*_t1*(-_t0 + 2*a)/(a*a) + 1e-12*_t1,
-           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (to 1e-9 relative)',
+           'admissible initial condition k |u_y0(xi - s)| <= mu q_z(xi - s) (accepted up to mu q_z(xi - s) (1 + 1e-9) + 1e-12 mu q_z^*, a rounding margin)',
            '48', _shape, ('xi', xi), ('s', s), ('a', a), ('k', k), ('mu', mu),
            ('qz_star', qz_star), ('U_y0(Max(0, -s + xi))', _ic0_0))
     # outputs
@@ -3608,7 +3648,7 @@ def sliding_u_spin(xi, s, phi, a, k, mu, qz_star, ic):
 
 ExactForcesEllipseResult = collections.namedtuple('ExactForcesEllipseResult', ('Fx', 'Fy', 'Mz'))
 _exact_forces_ellipse_args = ('sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b')
-_exact_forces_ellipse_outputs = ('finite output Fx (integrand of the longitudinal force, N)', 'finite output Fy (integrand of the lateral force, N)', 'finite output Mz (integrand of the moment about the contact centre, N m)')
+_exact_forces_ellipse_outputs = ('finite output Fx (longitudinal force Fx (the integral over the patch), N)', 'finite output Fy (lateral force Fy (the integral over the patch), N)', 'finite output Mz (moment Mz about the contact centre (the integral over the patch), N m)')
 #: nodes nu, tau and weights of the 24 x 16 Gauss-Legendre rule
 _exact_forces_ellipse_nodes = numpy.array([
     (-0.9951872199970213, -0.9894009349916499, 0.00033509474123528254),
@@ -4026,9 +4066,9 @@ def exact_forces_ellipse(sigma_x, sigma_y, phi, chi_gamma, k, a, b):
     ExactForcesEllipseResult
         Named tuple of float64 arrays of the broadcast shape of the arguments:
 
-        * ``Fx``: integrand of the longitudinal force [N]
-        * ``Fy``: integrand of the lateral force [N]
-        * ``Mz``: integrand of the moment about the contact centre [N m]
+        * ``Fx``: longitudinal force Fx (the integral over the patch) [N]
+        * ``Fy``: lateral force Fy (the integral over the patch) [N]
+        * ``Mz``: moment Mz about the contact centre (the integral over the patch) [N m]
 
     Raises
     ------
@@ -4038,6 +4078,9 @@ def exact_forces_ellipse(sigma_x, sigma_y, phi, chi_gamma, k, a, b):
     """
     _shape, _a = _prepare(_exact_forces_ellipse_args, (sigma_x, sigma_y, phi, chi_gamma, k, a, b,))
     _n = _exact_forces_ellipse_nodes
+    if int(numpy.prod(_shape)) > MAX_POINTS // 384:  # time: 384 evaluations a point
+        raise InputError(f'at most {MAX_POINTS // 384} operating points in one call (each takes 384 evaluations of exact_forces_ellipse_density)', None,
+                         f'the arguments broadcast to shape {_shape}: split them into several calls')
     exact_forces_ellipse_density(_n[0, 0], _n[0, 1], *_a)  # validates every point
     _flat = [numpy.broadcast_to(v, _shape).reshape(-1, 1) for v in _a]
     _size = _flat[0].shape[0]
@@ -4070,7 +4113,7 @@ __all__ += ['exact_forces_ellipse', 'ExactForcesEllipseResult']
 
 ExactForcesRectangleResult = collections.namedtuple('ExactForcesRectangleResult', ('Fx', 'Fy', 'Mz'))
 _exact_forces_rectangle_args = ('sigma_x', 'sigma_y', 'phi', 'chi_gamma', 'k', 'a', 'b')
-_exact_forces_rectangle_outputs = ('finite output Fx (integrand of the longitudinal force, N)', 'finite output Fy (integrand of the lateral force, N)', 'finite output Mz (integrand of the moment about the contact centre, N m)')
+_exact_forces_rectangle_outputs = ('finite output Fx (longitudinal force Fx (the integral over the patch), N)', 'finite output Fy (lateral force Fy (the integral over the patch), N)', 'finite output Mz (moment Mz about the contact centre (the integral over the patch), N m)')
 #: nodes nu, tau and weights of the 24 x 16 Gauss-Legendre rule
 _exact_forces_rectangle_nodes = numpy.array([
     (-0.9951872199970213, -0.9894009349916499, 0.00033509474123528254),
@@ -4488,9 +4531,9 @@ def exact_forces_rectangle(sigma_x, sigma_y, phi, chi_gamma, k, a, b):
     ExactForcesRectangleResult
         Named tuple of float64 arrays of the broadcast shape of the arguments:
 
-        * ``Fx``: integrand of the longitudinal force [N]
-        * ``Fy``: integrand of the lateral force [N]
-        * ``Mz``: integrand of the moment about the contact centre [N m]
+        * ``Fx``: longitudinal force Fx (the integral over the patch) [N]
+        * ``Fy``: lateral force Fy (the integral over the patch) [N]
+        * ``Mz``: moment Mz about the contact centre (the integral over the patch) [N m]
 
     Raises
     ------
@@ -4501,6 +4544,9 @@ def exact_forces_rectangle(sigma_x, sigma_y, phi, chi_gamma, k, a, b):
     _shape, _a = _prepare(_exact_forces_rectangle_args,
                           (sigma_x, sigma_y, phi, chi_gamma, k, a, b,))
     _n = _exact_forces_rectangle_nodes
+    if int(numpy.prod(_shape)) > MAX_POINTS // 384:  # time: 384 evaluations a point
+        raise InputError(f'at most {MAX_POINTS // 384} operating points in one call (each takes 384 evaluations of exact_forces_rectangle_density)', None,
+                         f'the arguments broadcast to shape {_shape}: split them into several calls')
     exact_forces_rectangle_density(_n[0, 0], _n[0, 1], *_a)  # validates every point
     _flat = [numpy.broadcast_to(v, _shape).reshape(-1, 1) for v in _a]
     _size = _flat[0].shape[0]
