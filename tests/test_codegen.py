@@ -414,7 +414,7 @@ def test_callback_misuse_is_reported():
     with pytest.raises(InputError, match="returning a sequence of 2 arrays"):
         bn.classic_u_rectangle(*spec_args, lambda X, Y: 3.0)
     with pytest.raises(InputError, match="of the shape of its arguments"):
-        bn.classic_u_rectangle(*spec_args, lambda X, Y: (np.zeros(3 * X.size + 1), np.zeros(3 * X.size + 1)))
+        bn.classic_u_rectangle(*spec_args, lambda X, Y: (np.zeros((2,) + X.shape), np.zeros((2,) + X.shape)))
     with pytest.raises(TypeError):
         bn.classic_u_rectangle(*spec_args)  # the callback is required
     assert np.isfinite(bn.classic_u_rectangle(*spec_args, ic).ux).all()

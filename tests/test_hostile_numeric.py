@@ -123,7 +123,7 @@ def test_too_many_points_are_refused_before_work():
 @pytest.mark.parametrize("bad, match", [
     ("0.1", "real numbers"), (None, "real numbers"), (1 + 2j, "real numbers"),
     ([[0.1], [0.2, 0.3]], "not an array of numbers"), (10 ** 400, "range of a double"),
-    (math.nan, "finite"), (math.inf, "finite"), (np.zeros((2, 3)), "broadcastable"),
+    (math.nan, "finite"), (math.inf, "finite"), (np.ones((2, 2)), "broadcastable"),
 ])
 def test_each_hostile_class_names_its_condition(bad, match):
     with pytest.raises(InputError, match=match):
