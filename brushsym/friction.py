@@ -595,7 +595,8 @@ def characteristics(theory, patch, a, b, phi_gamma=0.0, n=DEFAULT_STEPS, m=None)
                 "y sgn(phi_gamma) < 1/|phi_gamma|", "54a/54b", f"b |phi_gamma| = {b * abs(phi_gamma)!r}")
         if patch == "ellipse":
             require((a * a - b * b) * abs(phi_gamma) <= b,
-                    "a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (Sect. 3.3)", "69",
+                    "a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge (stated in the text of "
+                    "Sect. 3.3)", None,
                     f"a = {a!r}, b = {b!r}, phi_gamma = {phi_gamma!r}")
         with np.errstate(all="ignore"):
             x, y, w, h = _arcs(patch, a, b, float(phi_gamma), n, m)

@@ -709,7 +709,8 @@ class KernelsDirective(BrushsymDirective):
             p += nodes.Text(" (the integrand in characteristic coordinates on [-1, 1]^2); its conditions "
                             "are checked on every point.")
             section += p
-            section += self._tables(density, quadrature._params(density), callbacks=False)
+            section += self._tables(density, quadrature._params(density), callbacks=False,
+                                    outputs=quadrature.driver_outputs(q, density))
             out.append(section)
         return out
 
@@ -739,14 +740,15 @@ class KernelsDirective(BrushsymDirective):
         section += p
         return section
 
-    def _tables(self, spec, args, callbacks=True):
+    def _tables(self, spec, args, callbacks=True, outputs=None):
         out = []
         rows = [[nodes.literal(a.name, a.name), a.unit, a.doc] for a in args]
         out.append(make_table(["argument", "unit", "meaning"], rows, widths=[16, 10, 74],
                               classes=["brushsym-kernel-args"]))
         for cb in (spec.callbacks if callbacks else ()):
             out.append(nodes.paragraph(text=f"Callback {cb.name}({', '.join(cb.params)}): {cb.doc}"))
-        outs = [[nodes.literal(o.name, o.name), o.unit, o.doc] for o in spec.outputs]
+        outs = [[nodes.literal(o.name, o.name), o.unit, o.doc]
+                for o in (spec.outputs if outputs is None else outputs)]
         out.append(make_table(["output", "unit", "meaning"], outs, widths=[16, 10, 74],
                               classes=["brushsym-kernel-outputs"]))
         if spec.conditions:
