@@ -50,11 +50,13 @@ subdivision, at 30 digits near the limit).
 """
 
 from functools import cache
+from pathlib import Path
 
 import mpmath
 import numpy as np
 import sympy as sp
 
+from brushsym import golden
 from brushsym import model as M
 from brushsym import special as SF
 from brushsym import symbols as S
@@ -369,6 +371,16 @@ PARAMS = (sx, sy, phi, cg, k, a, b)
 
 
 @cache
+def _gauss_legendre(order, dps):
+    """Nodes and weights of :func:`brushsym.codegen.quadrature.gauss_legendre`, computed once per
+    (order, digits) in a process (the same values: mpf numbers are immutable)."""
+    from brushsym.codegen.quadrature import gauss_legendre
+
+    xs, ws = gauss_legendre(order, dps=dps)
+    return tuple(xs), tuple(ws)
+
+
+@cache
 def _mp_density(patch):
     return sp.lambdify((t, tau) + PARAMS, list(gauss_density(patch)),
                        modules=[SF.MPMATH_NAMESPACE, "mpmath"], cse=True)
@@ -377,10 +389,8 @@ def _mp_density(patch):
 def mp_char_forces(patch, order):
     """(Fx, Fy, Mz) by the order x order Gauss-Legendre rule on the characteristic integrand,
     in mpmath at the working precision; ``point`` maps the symbols of PARAMS to numbers."""
-    from brushsym.codegen.quadrature import gauss_legendre
-
     def ref(p):
-        xs, ws = gauss_legendre(order, dps=mpmath.mp.dps + 10)
+        xs, ws = _gauss_legendre(order, mpmath.mp.dps + 10)
         f = _mp_density(patch)
         vals = [p[z] for z in PARAMS]
         tot = [mpmath.mpf(0)] * 3
@@ -427,11 +437,9 @@ def mp_original_forces(patch, order, levels=16, ratio=4, uniform=8):
     nearest the cambering centre), also geometrically towards it (break points start +
     (end - start) ratio^-j, j = 1 .. levels), and of order + 8 points in tau, in mpmath at the
     working precision."""
-    from brushsym.codegen.quadrature import gauss_legendre
-
     def ref(p):
-        xs, ws = gauss_legendre(order, dps=mpmath.mp.dps + 10)
-        xt, wt = gauss_legendre(order + 8, dps=mpmath.mp.dps + 10)
+        xs, ws = _gauss_legendre(order, mpmath.mp.dps + 10)
+        xt, wt = _gauss_legendre(order + 8, mpmath.mp.dps + 10)
         vals = [p[z] for z in PARAMS]
         tot = [mpmath.mpf(0)] * 3
         for graded, ends, f in _mp_families(patch):
@@ -493,11 +501,9 @@ def mp_direct_forces(patch, order):
     where the regions of (57) meet: the circles C2, C3 and the lines they cross) and in
     (x/x_L(y), y = b sin theta) for the ellipse; Gauss-Legendre of the given order on each
     piece after a change of variables regularising square-root ends."""
-    from brushsym.codegen.quadrature import gauss_legendre
-
     def ref(p):
         A, B, K = p[a], p[b], p[k]
-        xs, ws = gauss_legendre(order, dps=mpmath.mp.dps + 10)
+        xs, ws = _gauss_legendre(order, mpmath.mp.dps + 10)
         uf = _mp_u(patch)
         rest = (p[sx], p[sy], p[phi], p[cg], A, B)
         tot = [mpmath.mpf(0)] * 3
@@ -575,6 +581,101 @@ LIMIT_POINTS = {
 }
 #: orders of the comparison of the clustered rule with the original integral
 MAP_ORDER, ORIGINAL_ORDER = 40, 16
+#: the subdivision of the original integral (:func:`mp_original_forces`) and its precision
+ORIGINAL_LEVELS, ORIGINAL_RATIO, ORIGINAL_UNIFORM, ORIGINAL_DPS = 16, 4, 8, 30
+
+
+def original_points(patch):
+    """The points of the comparison of the clustered rule with the original integral: the
+    near-limit points, zero spin and chi_gamma = 0."""
+    return LIMIT_POINTS[patch] + [{**CHECK_POINTS[patch][2]}, {**CHECK_POINTS[patch][4]}]
+
+
+# --------------------------------------------------------------------------
+# golden data: the original integral at the points of the comparison
+# --------------------------------------------------------------------------
+#: the original characteristic integral (:func:`mp_original_forces`) at :func:`original_points`,
+#: computed once at ORIGINAL_DPS digits and kept in a JSON file (decimal strings);
+#: ``python -m brushsym.golden exact_forces_original`` regenerates it, ``--check`` and the test
+#: suite (tests/test_exact_forces.py) recompute it and compare
+GOLDEN = "exact_forces_original"
+GOLDEN_PATH = Path(__file__).resolve().parent / "golden" / "exact_forces_original.json"
+#: largest relative difference of a recomputation from the committed golden values (they are
+#: written with 40 digits of the 30-digit results: a recomputation gives the same numbers)
+GOLDEN_REPRODUCTION_TOL = mpmath.mpf("1e-25")
+
+
+def _golden_method():
+    return {"function": "mp_original_forces", "order": ORIGINAL_ORDER, "order_tau": ORIGINAL_ORDER + 8,
+            "levels": ORIGINAL_LEVELS, "ratio": ORIGINAL_RATIO, "uniform": ORIGINAL_UNIFORM,
+            "dps": ORIGINAL_DPS, "params": [str(z) for z in PARAMS]}
+
+
+def _point_strings(p):
+    """The coordinates of a point as the shortest decimals of their binary values (exact)."""
+    return [repr(float(p[z])) for z in PARAMS]
+
+
+def _golden_compute():
+    out = {"method": _golden_method(), "patches": {}}
+    with mpmath.workdps(ORIGINAL_DPS):
+        for patch in ("rectangle", "ellipse"):
+            ref = mp_original_forces(patch, ORIGINAL_ORDER, ORIGINAL_LEVELS, ORIGINAL_RATIO, ORIGINAL_UNIFORM)
+            rows = []
+            for p in original_points(patch):
+                vals = ref({z: mpmath.mpf(p[z]) for z in PARAMS})
+                rows.append({"point": _point_strings(p), "forces": [mpmath.nstr(v, 40) for v in vals]})
+            out["patches"][patch] = rows
+    return out
+
+
+def _golden_compare(committed, fresh):
+    if committed.get("method") != fresh["method"]:
+        return False, (f"the committed data was computed by {committed.get('method')}, the claim's method "
+                       f"is {fresh['method']}")
+    worst = mpmath.mpf(0)
+    with mpmath.workdps(ORIGINAL_DPS):
+        for patch, rows in fresh["patches"].items():
+            old = committed.get("patches", {}).get(patch, [])
+            if [r["point"] for r in old] != [r["point"] for r in rows]:
+                return False, f"{patch}: the committed points are not the claim's points"
+            for r_old, r_new in zip(old, rows):
+                worst = max(worst, golden.rel_difference(r_old["forces"], r_new["forces"]))
+    ok = worst <= GOLDEN_REPRODUCTION_TOL
+    return ok, (f"{sum(len(r) for r in fresh['patches'].values())} points, {ORIGINAL_DPS} digits: worst relative "
+                f"difference {mpmath.nstr(worst, 3)} (tolerance {mpmath.nstr(GOLDEN_REPRODUCTION_TOL, 2)})")
+
+
+golden.register(GOLDEN, path=GOLDEN_PATH, compute=_golden_compute, compare=_golden_compare,
+                about="(Fx, Fy, Mz) of the full-adhesion exact theory (Appendix A) by the characteristic "
+                      "integral with linear transversal parameter on a graded subdivision "
+                      "(brushsym.derivations.appA_exact_forces.mp_original_forces), at the points of the "
+                      "near-limit comparison of the claims exact.<patch>.forces; points in the order "
+                      "of 'params', numbers as decimal strings")
+
+
+def golden_original_forces(patch):
+    """The reference of the near-limit comparison read from the golden data: at a point of
+    :func:`original_points`, the committed values of :func:`mp_original_forces` (an error at any
+    other point, or when the data was computed by another method or at fewer digits)."""
+    table = {}
+
+    def ref(p):
+        if not table:
+            data = golden.load(GOLDEN)
+            if data.get("method") != _golden_method():
+                raise ValueError(f"golden data {GOLDEN_PATH.name} was computed by {data.get('method')}, "
+                                 f"not by {_golden_method()}: regenerate it (python -m brushsym.golden)")
+            for row in data["patches"][patch]:
+                table[tuple(float(v) for v in row["point"])] = row["forces"]
+        if mpmath.mp.dps > ORIGINAL_DPS:
+            raise ValueError(f"golden data at {ORIGINAL_DPS} digits, asked for {mpmath.mp.dps}")
+        key = tuple(float(p[z]) for z in PARAMS)
+        if key not in table:
+            raise ValueError(f"no golden value of the original integral at {key}")
+        return [mpmath.mpf(v) for v in table[key]]
+
+    return ref
 
 
 def _classic_at(patch):
@@ -670,13 +771,15 @@ def _forces_claim(patch):
                                sp.expand(sp.diff(lv_, t) * (en - st) - dlv_ * sp.Abs(en - st))])))
         checks.append(NumericAgree(
             f"the clustered rule ({MAP_ORDER} x {MAP_ORDER} Gauss-Legendre on the generated integrand) = the "
-            f"characteristic integral with linear lambda (Gauss-Legendre {ORIGINAL_ORDER} on 8 equal pieces "
-            f"of each range and a geometric subdivision, ratio 4, 16 levels, towards each family's end "
-            f"nearest the cambering centre), "
-            f"near the limit b |phi_gamma| -> 1 and at zero spin and chi_gamma = 0",
-            mp_char_forces(patch, MAP_ORDER), mp_original_forces(patch, ORIGINAL_ORDER),
-            points=LIMIT_POINTS[patch] + [{**CHECK_POINTS[patch][2]}, {**CHECK_POINTS[patch][4]}],
-            dps=30, rel=True, tol=sp.Float("1e-16")))
+            f"characteristic integral with linear lambda (Gauss-Legendre {ORIGINAL_ORDER} on "
+            f"{ORIGINAL_UNIFORM} equal pieces of each range and a geometric subdivision, ratio "
+            f"{ORIGINAL_RATIO}, {ORIGINAL_LEVELS} levels, towards each family's end nearest the cambering "
+            f"centre), near the limit b |phi_gamma| -> 1 and at zero spin and chi_gamma = 0; the "
+            f"reference is read from golden data (derivations/golden/{GOLDEN_PATH.name}, computed once at "
+            f"{ORIGINAL_DPS} digits, recomputed and compared by the test suite and by "
+            f"python -m brushsym.golden --check)",
+            mp_char_forces(patch, MAP_ORDER), golden_original_forces(patch),
+            points=original_points(patch), dps=ORIGINAL_DPS, rel=True, tol=sp.Float("1e-16")))
         pts = CHECK_POINTS[patch]
         checks.append(NumericAgree(
             f"Gauss-Legendre {CHAR_ORDER} x {CHAR_ORDER} in characteristic coordinates = direct 2-D "

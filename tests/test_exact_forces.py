@@ -246,15 +246,93 @@ ACCURACY = 1e-12
 def limit_reference():
     """(points, mpmath reference) at b |phi_gamma| = 0.99 and 0.999, both spin signs, per patch: the
     characteristic integral with linear lambda on a subdivision graded towards the cambering
-    centre (30 digits), which does not use the map of the generated integrand."""
+    centre (30 digits), which does not use the map of the generated integrand; read from the
+    golden data, which test_golden_original_forces_are_reproduced recomputes."""
     out = {}
     with mpmath.workdps(30):
         for patch in PATCHES:
             pts = F.LIMIT_POINTS[patch]
-            ref = F.mp_original_forces(patch, F.ORIGINAL_ORDER)
+            ref = F.golden_original_forces(patch)
             out[patch] = (pts, np.array([[float(v) for v in ref({z: mpmath.mpf(p[z]) for z in F.PARAMS})]
                                          for p in pts]).T)
     return out
+
+
+# --------------------------------------------------------------------------
+# golden data: the original integral at the points of the near-limit comparison
+# --------------------------------------------------------------------------
+@pytest.mark.slow
+def test_golden_original_forces_are_reproduced():
+    """The committed golden data is what mp_original_forces computes now (every point, both
+    patches, 30 digits): the reference of the claims' near-limit check is not stale."""
+    from brushsym import golden
+
+    ok, detail = golden.check(F.GOLDEN)
+    assert ok, detail
+
+
+def test_golden_data_holds_the_claims_points_and_method():
+    from brushsym import golden
+
+    data = golden.load(F.GOLDEN)
+    assert data["method"] == F._golden_method()
+    for patch in PATCHES:
+        rows = data["patches"][patch]
+        assert [r["point"] for r in rows] == [F._point_strings(p) for p in F.original_points(patch)]
+        assert all(len(r["forces"]) == 3 and all(isinstance(v, str) for v in r["forces"]) for r in rows)
+
+
+def _perturbed(data, patch, i, j, factor):
+    import copy
+
+    d = copy.deepcopy(data)
+    with mpmath.workdps(40):
+        d["patches"][patch][i]["forces"][j] = mpmath.nstr(mpmath.mpf(d["patches"][patch][i]["forces"][j]) * factor, 40)
+    return d
+
+
+def test_golden_reproduction_fails_on_changed_data():
+    """The comparison of committed and fresh data sees a relative change of 1e-20, a moved
+    point and another method."""
+    from brushsym import golden
+
+    data = golden.load(F.GOLDEN)
+    gs = golden.SETS[F.GOLDEN]
+    assert gs.compare(data, data)[0]
+    assert not gs.compare(_perturbed(data, "ellipse", 1, 1, mpmath.mpf(1) + mpmath.mpf("1e-20")), data)[0]
+    moved = _perturbed(data, "rectangle", 0, 0, 1)
+    moved["patches"]["rectangle"][0]["point"][2] = "19.7"
+    assert not gs.compare(moved, data)[0]
+    other = {**data, "method": {**data["method"], "levels": 12}}
+    assert not gs.compare(other, data)[0]
+
+
+def test_golden_reference_check_fails_on_a_wrong_value(monkeypatch):
+    """The claims' near-limit check reads its reference from the golden data: against the
+    committed values it passes, with one value changed by a relative 1e-12 it fails, at a
+    point without golden data or with data of another method it errors."""
+    from brushsym import golden
+
+    data = golden.load(F.GOLDEN)
+    patch = "rectangle"
+    pts = F.original_points(patch)
+    with mpmath.workdps(30):
+        committed = {tuple(F._point_strings(p)): [mpmath.mpf(v) for v in r["forces"]]
+                     for p, r in zip(pts, data["patches"][patch])}
+    lhs = lambda p: committed[tuple(F._point_strings(p))]  # noqa: E731
+
+    def run(d, points=pts):
+        monkeypatch.setattr(golden, "load", lambda name: d)
+        return NumericAgree("near limit", lhs, F.golden_original_forces(patch), points=points, dps=30,
+                            rel=True, tol=sp.Float("1e-16")).run()
+
+    assert run(data).ok
+    bad = run(_perturbed(data, patch, 2, 1, mpmath.mpf(1) + mpmath.mpf("1e-12")))
+    assert not bad.ok and bad.status == "FAILED"
+    stray = [{**pts[0], S.sigma_x: 0.11}]
+    committed[tuple(F._point_strings(stray[0]))] = committed[tuple(F._point_strings(pts[0]))]
+    assert run(data, stray).status == "ERROR"
+    assert run({**data, "method": {**data["method"], "order": 12}}).status == "ERROR"
 
 
 def _point_args(pts):
