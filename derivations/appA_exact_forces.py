@@ -805,7 +805,18 @@ def _forces_claim(patch):
                      "y = -b (the quarter next to x_e = c)" if patch == "rectangle" else
                      "the quarter of the range next to the vertex (0, b s_g)")
                   + " mapped geometrically towards the branch point of its integrand; measured "
-                  "accuracy in benchmarks/README.md.",
+                  "accuracy in benchmarks/README.md. What is computed how: the clustered rule, the "
+                  "20 x 20 rule, the direct quadrature and the classic closed form are evaluated by "
+                  "mpmath at 30 digits at every run (with gmpy2 as mpmath's integer backend: the same "
+                  "digits, faster); the reference of the near-limit comparison, the original integral "
+                  f"with linear lambda on its graded subdivision ({ORIGINAL_UNIFORM} equal pieces and "
+                  f"{ORIGINAL_LEVELS} geometric levels, order {ORIGINAL_ORDER} x {ORIGINAL_ORDER + 8}), "
+                  "is computed once at the same points and 30 digits and read from golden data "
+                  f"(derivations/golden/{GOLDEN_PATH.name}); the test suite recomputes it and requires "
+                  f"agreement to a relative {mpmath.nstr(GOLDEN_REPRODUCTION_TOL, 1)} "
+                  "(python -m brushsym.golden --check does the same, python -m brushsym.golden "
+                  "regenerates it). All these checks are high-precision numeric evidence at the "
+                  "stated points, not proofs.",
             checks=checks)
 
     return _body

@@ -110,13 +110,14 @@ def sigma_series_implicit_c():
     F = back[0] ** 2 / a ** 2 + back[1] ** 2 / b ** 2 - 1
     s0 = PATCHES["ellipse"]["xL"] - x
     s1, s2 = sp.symbols("Sigma_1 Sigma_2")
-    Fe = _trunc(F.subs(d_, s0 + eps * s1 + eps ** 2 * s2))
-    f1, f2 = Fe.coeff(eps, 1), Fe.coeff(eps, 2)
+    # the series of F in epsilon at a symbolic distance, then composed with the series of Sigma
+    # (:func:`compose2`): the same coefficients as the series of F(Sigma(epsilon)), cheaper
+    f0, f1, f2 = (c[0] for c in compose2(sp.Matrix([_trunc(F)]), d_, s0 + eps * s1 + eps ** 2 * s2))
     (S1,) = sp.solve(f1, s1)
     S1 = sp.simplify(S1)
     (S2,) = sp.solve(f2.subs(s1, S1), s2)
     S2 = sp.simplify(S2)
-    residuals = [Fe.coeff(eps, 0), f1.subs(s1, S1), f2.subs({s1: S1, s2: S2})]
+    residuals = [f0, f1.subs(s1, S1), f2.subs({s1: S1, s2: S2})]
     return s0 + eps * S1 + eps ** 2 * S2, residuals
 
 
@@ -153,14 +154,34 @@ def deflection_integral():
     return G.applyfunc(sp.expand), d_
 
 
+def compose2(G, d_, ser):
+    """The coefficients of epsilon^0, epsilon^1, epsilon^2 of G(epsilon, Sigma(epsilon)), G a
+    polynomial in epsilon and d_ (entry by entry), Sigma = s_0 + epsilon s_1 + epsilon^2 s_2 + ...:
+    the Taylor composition u_0 = G_0(s_0), u_1 = G_1(s_0) + G_0'(s_0) s_1,
+    u_2 = G_2(s_0) + G_1'(s_0) s_1 + G_0'(s_0) s_2 + G_0''(s_0) s_1^2/2, G_j the coefficient of
+    epsilon^j (exact: the same coefficients as the series of the substituted expression)."""
+    ser = sp.expand(ser)
+    s0, s1, s2 = (ser.coeff(eps, i) for i in range(3))
+    G = G.applyfunc(sp.expand)
+    Gj = [G.applyfunc(lambda e: e.coeff(eps, j)) for j in range(3)]
+
+    def at(M_, n=0):
+        return M_.applyfunc(lambda e: sp.diff(e, d_, n).subs(d_, s0) if n else e.subs(d_, s0))
+
+    return [at(Gj[0]),
+            at(Gj[1]) + at(Gj[0], 1) * s1,
+            at(Gj[2]) + at(Gj[1], 1) * s1 + at(Gj[0], 1) * s2 + at(Gj[0], 2) * s1 ** 2 / 2]
+
+
 @cache
 def expansion(patch, sgn):
     """Coefficients of epsilon^0, epsilon^1, epsilon^2 of u^- = G(x, Sigma(x)) with
-    phi_gamma = sgn c_g epsilon, phi_psi = c' epsilon."""
+    phi_gamma = sgn c_g epsilon, phi_psi = c' epsilon (:func:`compose2`: G is a polynomial in
+    epsilon and the distance)."""
     G, d_ = deflection_integral()
     Sig, _ = sigma_series(patch, sgn)
-    u = G.subs(cc, sgn * cpos).subs(d_, Sig).applyfunc(_trunc)
-    return [u.applyfunc(lambda e: sp.simplify(e.coeff(eps, i))) for i in range(3)]
+    co = compose2(G.subs(cc, sgn * cpos), d_, Sig)
+    return [c.applyfunc(sp.simplify) for c in co]
 
 
 def classic(patch, sgn):

@@ -287,7 +287,8 @@ def _perturbed(data, patch, i, j, factor):
 
     d = copy.deepcopy(data)
     with mpmath.workdps(40):
-        d["patches"][patch][i]["forces"][j] = mpmath.nstr(mpmath.mpf(d["patches"][patch][i]["forces"][j]) * factor, 40)
+        f = mpmath.mpf(factor)
+        d["patches"][patch][i]["forces"][j] = mpmath.nstr(mpmath.mpf(d["patches"][patch][i]["forces"][j]) * f, 40)
     return d
 
 
@@ -299,7 +300,7 @@ def test_golden_reproduction_fails_on_changed_data():
     data = golden.load(F.GOLDEN)
     gs = golden.SETS[F.GOLDEN]
     assert gs.compare(data, data)[0]
-    assert not gs.compare(_perturbed(data, "ellipse", 1, 1, mpmath.mpf(1) + mpmath.mpf("1e-20")), data)[0]
+    assert not gs.compare(_perturbed(data, "ellipse", 1, 1, "1.00000000000000000001"), data)[0]
     moved = _perturbed(data, "rectangle", 0, 0, 1)
     moved["patches"]["rectangle"][0]["point"][2] = "19.7"
     assert not gs.compare(moved, data)[0]
@@ -327,7 +328,7 @@ def test_golden_reference_check_fails_on_a_wrong_value(monkeypatch):
                             rel=True, tol=sp.Float("1e-16")).run()
 
     assert run(data).ok
-    bad = run(_perturbed(data, patch, 2, 1, mpmath.mpf(1) + mpmath.mpf("1e-12")))
+    bad = run(_perturbed(data, patch, 2, 1, "1.000000000001"))
     assert not bad.ok and bad.status == "FAILED"
     stray = [{**pts[0], S.sigma_x: 0.11}]
     committed[tuple(F._point_strings(stray[0]))] = committed[tuple(F._point_strings(pts[0]))]
@@ -417,3 +418,35 @@ def test_ellipse_sigma_series_checks_fail_on_a_wrong_series(monkeypatch):
     monkeypatch.setattr(L, "sigma_series_implicit", lambda sgn: (wrong, res))
     (order,) = L._sigma_ratio_check(1)(pt)
     assert abs(order - 2) < 0.05
+
+
+def test_taylor_composition_equals_the_series():
+    """compose2 (the classic limit's order-2 Taylor composition) gives the coefficients of the
+    series of the substituted expression, for a generic polynomial G(epsilon, d) and a series of
+    Sigma with symbolic coefficients; without the term G_0'' s_1^2/2 it would not."""
+    e, d = L.eps, sp.Symbol("d")
+    g = sp.symbols("g0:9")
+    s0, s1, s2, s3 = sp.symbols("s0:4")
+    G = sp.Matrix([sum(g[3 * i + j] * e ** i * d ** (j + 1) for i in range(3) for j in range(3)) + sp.sin(s0),
+                   e ** 2 * d ** 4 + e * d ** 3])
+    ser = s0 + e * s1 + e ** 2 * s2 + e ** 3 * s3
+    got = L.compose2(G, d, ser)
+    full = G.subs(d, ser).applyfunc(sp.expand)
+    for i in range(3):
+        assert (got[i] - full.applyfunc(lambda z: z.coeff(e, i))).applyfunc(sp.expand) == sp.zeros(2, 1)
+    G0 = G.applyfunc(lambda z: sp.expand(z).coeff(e, 0))
+    wrong = got[2] - G0.applyfunc(lambda z: sp.diff(z, d, 2).subs(d, s0)) * s1 ** 2 / 2
+    assert (wrong - full.applyfunc(lambda z: z.coeff(e, 2))).applyfunc(sp.expand) != sp.zeros(2, 1)
+
+
+@pytest.mark.slow
+def test_classic_limit_composition_equals_the_series_on_the_rectangle():
+    """On the rectangle the composed coefficients of u^- are those of the series of G(Sigma)
+    (exactly, after cancelling)."""
+    G, d_ = L.deflection_integral()
+    Sig, _ = L.sigma_series("rectangle", 1)
+    Gs = G.subs(L.cc, L.cpos)
+    co = L.compose2(Gs, d_, Sig)
+    u = Gs.subs(d_, Sig).applyfunc(L._trunc)
+    for i in range(3):
+        assert (co[i] - u.applyfunc(lambda z: z.coeff(L.eps, i))).applyfunc(sp.cancel) == sp.zeros(2, 1)
