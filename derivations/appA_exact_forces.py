@@ -699,13 +699,16 @@ def _exit_residual(patch):
 
 def _exit_domain(patch, f):
     lo, hi = sp.sympify(f["lo"]), sp.sympify(f["hi"])
+    # the family's range at a sample, evaluated at 30 digits and rounded to double (the same
+    # decisions as SymPy's evalf, which took most of the claim's time in the rejection sampling)
+    ends = sp.lambdify((pg, a, b), [lo, hi], modules=[SF.MPMATH_NAMESPACE, "mpmath"])
 
     def ok(p):
         G = abs(p[pg])
         if p[b] * G >= 0.9 or (patch == "ellipse" and G * (p[a] ** 2 - p[b] ** 2) > 0.9 * p[b]):
             return False
-        sub = {pg: p[pg], a: p[a], b: p[b]}
-        lo_v, hi_v = float(sp.N(lo.subs(sub))), float(sp.N(hi.subs(sub)))
+        with mpmath.workdps(30):
+            lo_v, hi_v = (float(v) for v in ends(p[pg], p[a], p[b]))
         return lo_v < p[lam] < hi_v
 
     return Domain({pg: (-12, 12), a: (0.05, 0.2), b: (0.03, 0.1), lam: (-1.6, 1.6) if patch == "ellipse"

@@ -284,7 +284,18 @@ def _limit_claim(patch):
         checks.append(NumericAgree("slips of order epsilon: err(epsilon)/err(epsilon/2) = 2^2 at epsilon = 1e-3",
                                    _ratio_check(patch, True), lambda p: [2], points=[p0, pm], dps=40,
                                    tol=sp.Float("0.01")))
-        return ClaimBody(paper=None, derived=None, steps=steps, checks=checks)
+        notes = ("What is computed how: G(x, d), the deflection after a distance d, is the integral of "
+                 "the integrand's Taylor polynomial of degree 2 in epsilon (a polynomial in epsilon and d); "
+                 "the coefficients of epsilon^0..2 of u^- = G(x, Sigma) are its exact Taylor composition "
+                 "with the series of Sigma (u_1 = G_1 + G_0' Sigma_1, u_2 = G_2 + G_1' Sigma_1 + "
+                 "G_0' Sigma_2 + G_0'' Sigma_1^2/2 at Sigma_0), the same coefficients as the series of "
+                 "the substituted expression, without expanding it; "
+                 + ("on the ellipse the boundary equation is expanded in epsilon at a symbolic distance and "
+                    "composed with Sigma_0 + epsilon Sigma_1 + epsilon^2 Sigma_2 the same way. "
+                    if patch == "ellipse" else "")
+                 + "The identities are exact symbolic (residuals reduced to 0); the orders of the "
+                 "error are high-precision numeric evidence (40 digits, the stated points), not proofs.")
+        return ClaimBody(paper=None, derived=None, steps=steps, checks=checks, notes=notes)
 
     return _body
 

@@ -450,3 +450,23 @@ def test_classic_limit_composition_equals_the_series_on_the_rectangle():
     u = Gs.subs(d_, Sig).applyfunc(L._trunc)
     for i in range(3):
         assert (co[i] - u.applyfunc(lambda z: z.coeff(L.eps, i))).applyfunc(sp.cancel) == sp.zeros(2, 1)
+
+
+def test_exit_domain_samples_the_points_of_evalf():
+    """The exit checks' domain decides a sample with the family's range lambdified at 30 digits:
+    the same seeded points as with SymPy's evalf of the range."""
+    from brushsym.checks import Domain
+
+    for patch, i in (("rectangle", 1), ("ellipse", 0)):
+        name, r, f = F._exit_residual(patch)[i]
+        new = F._exit_domain(patch, f)
+        lo, hi = sp.sympify(f["lo"]), sp.sympify(f["hi"])
+
+        def ok(p, patch=patch, lo=lo, hi=hi):
+            if p[S.b] * abs(p[S.phi_gamma]) >= 0.9 or (
+                    patch == "ellipse" and abs(p[S.phi_gamma]) * (p[S.a] ** 2 - p[S.b] ** 2) > 0.9 * p[S.b]):
+                return False
+            sub = {S.phi_gamma: p[S.phi_gamma], S.a: p[S.a], S.b: p[S.b]}
+            return float(sp.N(lo.subs(sub))) < p[F.lam] < float(sp.N(hi.subs(sub)))
+
+        assert new.sample(12, 20220101) == Domain(new.ranges, ok).sample(12, 20220101)
