@@ -63,8 +63,13 @@ def main(argv=None):
         return 2
     base = None
     if args.compare:
-        with open(args.compare, encoding="utf-8") as f:
-            base = json.load(f)
+        try:
+            with open(args.compare, encoding="utf-8") as f:
+                base = json.load(f)
+            base["calibration"], base["claims"]
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            print(f"--compare {args.compare}: not a run saved by --save ({exc})", file=sys.stderr)
+            return 2
     cal0 = calibrate()
     print(f"python {platform.python_version()}, mpmath {mpmath.__version__} (backend {mpmath.libmp.BACKEND}), "
           f"{os.cpu_count()} cores, load average {', '.join(f'{v:.2f}' for v in os.getloadavg())}")
