@@ -141,9 +141,11 @@ def main(argv=None) -> int:
             print(f"unknown option {a!r} (usage: python -m brushsym.golden [--check] [NAME ...])",
                   file=sys.stderr)
             return 2
-    from .claims import REGISTRY
+    from brushsym import golden as mod  # the registry of the imported module, also under ``-m``
+    from brushsym.claims import REGISTRY
 
     REGISTRY.load()
+    SETS = mod.SETS
     names = names or sorted(SETS)
     unknown = [n for n in names if n not in SETS]
     if unknown:
@@ -153,11 +155,11 @@ def main(argv=None) -> int:
     status = 0
     for n in names:
         if do_check:
-            ok, detail = check(n)
+            ok, detail = mod.check(n)
             print(f"{n}: {'reproduced' if ok else 'NOT REPRODUCED'}: {detail}")
             status |= 0 if ok else 1
         else:
-            print(f"{n}: wrote {regenerate(n)}")
+            print(f"{n}: wrote {mod.regenerate(n)}")
     return status
 
 

@@ -470,3 +470,11 @@ def test_exit_domain_samples_the_points_of_evalf():
             return float(sp.N(lo.subs(sub))) < p[F.lam] < float(sp.N(hi.subs(sub)))
 
         assert new.sample(12, 20220101) == Domain(new.ranges, ok).sample(12, 20220101)
+
+
+def test_golden_command_refuses_unknown_sets_and_options(capsys):
+    from brushsym import golden
+
+    assert golden.main(["no_such_set"]) == 2
+    assert "exact_forces_original" in capsys.readouterr().err
+    assert golden.main(["--regenerate-all"]) == 2
