@@ -246,15 +246,94 @@ ACCURACY = 1e-12
 def limit_reference():
     """(points, mpmath reference) at b |phi_gamma| = 0.99 and 0.999, both spin signs, per patch: the
     characteristic integral with linear lambda on a subdivision graded towards the cambering
-    centre (30 digits), which does not use the map of the generated integrand."""
+    centre (30 digits), which does not use the map of the generated integrand; read from the
+    golden data, which test_golden_original_forces_are_reproduced recomputes."""
     out = {}
     with mpmath.workdps(30):
         for patch in PATCHES:
             pts = F.LIMIT_POINTS[patch]
-            ref = F.mp_original_forces(patch, F.ORIGINAL_ORDER)
+            ref = F.golden_original_forces(patch)
             out[patch] = (pts, np.array([[float(v) for v in ref({z: mpmath.mpf(p[z]) for z in F.PARAMS})]
                                          for p in pts]).T)
     return out
+
+
+# --------------------------------------------------------------------------
+# golden data: the original integral at the points of the near-limit comparison
+# --------------------------------------------------------------------------
+@pytest.mark.slow
+def test_golden_original_forces_are_reproduced():
+    """The committed golden data is what mp_original_forces computes now (every point, both
+    patches, 30 digits): the reference of the claims' near-limit check is not stale."""
+    from brushsym import golden
+
+    ok, detail = golden.check(F.GOLDEN)
+    assert ok, detail
+
+
+def test_golden_data_holds_the_claims_points_and_method():
+    from brushsym import golden
+
+    data = golden.load(F.GOLDEN)
+    assert data["method"] == F._golden_method()
+    for patch in PATCHES:
+        rows = data["patches"][patch]
+        assert [r["point"] for r in rows] == [F._point_strings(p) for p in F.original_points(patch)]
+        assert all(len(r["forces"]) == 3 and all(isinstance(v, str) for v in r["forces"]) for r in rows)
+
+
+def _perturbed(data, patch, i, j, factor):
+    import copy
+
+    d = copy.deepcopy(data)
+    with mpmath.workdps(40):
+        f = mpmath.mpf(factor)
+        d["patches"][patch][i]["forces"][j] = mpmath.nstr(mpmath.mpf(d["patches"][patch][i]["forces"][j]) * f, 40)
+    return d
+
+
+def test_golden_reproduction_fails_on_changed_data():
+    """The comparison of committed and fresh data sees a relative change of 1e-20, a moved
+    point and another method."""
+    from brushsym import golden
+
+    data = golden.load(F.GOLDEN)
+    gs = golden.SETS[F.GOLDEN]
+    assert gs.compare(data, data)[0]
+    assert not gs.compare(_perturbed(data, "ellipse", 1, 1, "1.00000000000000000001"), data)[0]
+    moved = _perturbed(data, "rectangle", 0, 0, 1)
+    moved["patches"]["rectangle"][0]["point"][2] = "19.7"
+    assert not gs.compare(moved, data)[0]
+    other = {**data, "method": {**data["method"], "levels": 12}}
+    assert not gs.compare(other, data)[0]
+
+
+def test_golden_reference_check_fails_on_a_wrong_value(monkeypatch):
+    """The claims' near-limit check reads its reference from the golden data: against the
+    committed values it passes, with one value changed by a relative 1e-12 it fails, at a
+    point without golden data or with data of another method it errors."""
+    from brushsym import golden
+
+    data = golden.load(F.GOLDEN)
+    patch = "rectangle"
+    pts = F.original_points(patch)
+    with mpmath.workdps(30):
+        committed = {tuple(F._point_strings(p)): [mpmath.mpf(v) for v in r["forces"]]
+                     for p, r in zip(pts, data["patches"][patch])}
+    lhs = lambda p: committed[tuple(F._point_strings(p))]  # noqa: E731
+
+    def run(d, points=pts):
+        monkeypatch.setattr(golden, "load", lambda name: d)
+        return NumericAgree("near limit", lhs, F.golden_original_forces(patch), points=points, dps=30,
+                            rel=True, tol=sp.Float("1e-16")).run()
+
+    assert run(data).ok
+    bad = run(_perturbed(data, patch, 2, 1, "1.000000000001"))
+    assert not bad.ok and bad.status == "FAILED"
+    stray = [{**pts[0], S.sigma_x: 0.11}]
+    committed[tuple(F._point_strings(stray[0]))] = committed[tuple(F._point_strings(pts[0]))]
+    assert run(data, stray).status == "ERROR"
+    assert run({**data, "method": {**data["method"], "order": 12}}).status == "ERROR"
 
 
 def _point_args(pts):
@@ -339,3 +418,63 @@ def test_ellipse_sigma_series_checks_fail_on_a_wrong_series(monkeypatch):
     monkeypatch.setattr(L, "sigma_series_implicit", lambda sgn: (wrong, res))
     (order,) = L._sigma_ratio_check(1)(pt)
     assert abs(order - 2) < 0.05
+
+
+def test_taylor_composition_equals_the_series():
+    """compose2 (the classic limit's order-2 Taylor composition) gives the coefficients of the
+    series of the substituted expression, for a generic polynomial G(epsilon, d) and a series of
+    Sigma with symbolic coefficients; without the term G_0'' s_1^2/2 it would not."""
+    e, d = L.eps, sp.Symbol("d")
+    g = sp.symbols("g0:9")
+    s0, s1, s2, s3 = sp.symbols("s0:4")
+    G = sp.Matrix([sum(g[3 * i + j] * e ** i * d ** (j + 1) for i in range(3) for j in range(3)) + sp.sin(s0),
+                   e ** 2 * d ** 4 + e * d ** 3])
+    ser = s0 + e * s1 + e ** 2 * s2 + e ** 3 * s3
+    got = L.compose2(G, d, ser)
+    full = G.subs(d, ser).applyfunc(sp.expand)
+    for i in range(3):
+        assert (got[i] - full.applyfunc(lambda z: z.coeff(e, i))).applyfunc(sp.expand) == sp.zeros(2, 1)
+    G0 = G.applyfunc(lambda z: sp.expand(z).coeff(e, 0))
+    wrong = got[2] - G0.applyfunc(lambda z: sp.diff(z, d, 2).subs(d, s0)) * s1 ** 2 / 2
+    assert (wrong - full.applyfunc(lambda z: z.coeff(e, 2))).applyfunc(sp.expand) != sp.zeros(2, 1)
+
+
+@pytest.mark.slow
+def test_classic_limit_composition_equals_the_series_on_the_rectangle():
+    """On the rectangle the composed coefficients of u^- are those of the series of G(Sigma)
+    (exactly, after cancelling)."""
+    G, d_ = L.deflection_integral()
+    Sig, _ = L.sigma_series("rectangle", 1)
+    Gs = G.subs(L.cc, L.cpos)
+    co = L.compose2(Gs, d_, Sig)
+    u = Gs.subs(d_, Sig).applyfunc(L._trunc)
+    for i in range(3):
+        assert (co[i] - u.applyfunc(lambda z: z.coeff(L.eps, i))).applyfunc(sp.cancel) == sp.zeros(2, 1)
+
+
+def test_exit_domain_samples_the_points_of_evalf():
+    """The exit checks' domain decides a sample with the family's range lambdified at 30 digits:
+    the same seeded points as with SymPy's evalf of the range."""
+    from brushsym.checks import Domain
+
+    for patch, i in (("rectangle", 1), ("ellipse", 0)):
+        name, r, f = F._exit_residual(patch)[i]
+        new = F._exit_domain(patch, f)
+        lo, hi = sp.sympify(f["lo"]), sp.sympify(f["hi"])
+
+        def ok(p, patch=patch, lo=lo, hi=hi):
+            if p[S.b] * abs(p[S.phi_gamma]) >= 0.9 or (
+                    patch == "ellipse" and abs(p[S.phi_gamma]) * (p[S.a] ** 2 - p[S.b] ** 2) > 0.9 * p[S.b]):
+                return False
+            sub = {S.phi_gamma: p[S.phi_gamma], S.a: p[S.a], S.b: p[S.b]}
+            return float(sp.N(lo.subs(sub))) < p[F.lam] < float(sp.N(hi.subs(sub)))
+
+        assert new.sample(12, 20220101) == Domain(new.ranges, ok).sample(12, 20220101)
+
+
+def test_golden_command_refuses_unknown_sets_and_options(capsys):
+    from brushsym import golden
+
+    assert golden.main(["no_such_set"]) == 2
+    assert "exact_forces_original" in capsys.readouterr().err
+    assert golden.main(["--regenerate-all"]) == 2
