@@ -49,6 +49,7 @@ import json
 import os
 import pickle
 import platform
+import re
 import stat
 import tempfile
 import warnings
@@ -96,19 +97,84 @@ def _private_dir(d: Path, what: str) -> str | None:
     return None
 
 
+_ENABLED = True
+
+
+def set_enabled(on: bool) -> None:
+    """Switch the disk cache on or off for this process (``brushsym verify --no-cache`` reads
+    nothing from it; the worker processes of a run inherit the setting)."""
+    global _ENABLED
+    _ENABLED = bool(on)
+
+
+def enabled() -> bool:
+    """Whether results may be read from the disk cache in this process."""
+    return _ENABLED
+
+
+def default_dir() -> Path | None:
+    """The cache folder: ``BRUSHSYM_CACHE_DIR`` when set, else ``$XDG_CACHE_HOME/brushsym``
+    (``~/.cache/brushsym`` by default); None when there is no home folder to put it in."""
+    d = os.environ.get(ENV)
+    if d:
+        return Path(d)
+    base = os.environ.get("XDG_CACHE_HOME") or ""
+    if os.path.isabs(base):
+        return Path(base) / "brushsym"
+    try:
+        return Path.home() / ".cache" / "brushsym"
+    except (RuntimeError, KeyError, OSError):
+        return None
+
+
 def cache_dir() -> Path | None:
-    """The cache folder named by ``BRUSHSYM_CACHE_DIR``, or None (no caching).
+    """The cache folder (:func:`default_dir`), or None (no caching: switched off, or no home).
 
     The folder is created (mode 0700) when missing; one that is not a private directory of
     this user (:func:`check_dir`) is refused with a :class:`CacheWarning` (None)."""
-    d = os.environ.get(ENV)
-    if not d:
+    if not _ENABLED:
         return None
-    why = check_dir(Path(d))
+    d = default_dir()
+    if d is None:
+        _refuse("no folder for the cache (no home folder and no BRUSHSYM_CACHE_DIR)")
+        return None
+    why = check_dir(d)
     if why:
-        _refuse(f"{ENV}: {why}")
+        _refuse(f"{ENV if os.environ.get(ENV) else 'the cache folder'}: {why}")
         return None
-    return Path(d)
+    return d
+
+
+def clear() -> int:
+    """Empty the cache folder (:func:`default_dir`): remove the entry, lock and temporary files
+    brushsym made in its entry folders, never following a symbolic link; the number of files
+    removed.  A folder that is not a private directory of this user is refused
+    (:class:`~brushsym.errors.InputError`, nothing removed)."""
+    from .errors import InputError
+
+    d = default_dir()
+    if d is None:
+        raise InputError("the cache folder is known (a home folder or BRUSHSYM_CACHE_DIR)",
+                         detail="no home folder and BRUSHSYM_CACHE_DIR unset")
+    if not d.exists() and not d.is_symlink():
+        return 0
+    why = check_dir(d)
+    if why:
+        raise InputError("the cache folder to clear is a private folder of this user", detail=why)
+    removed = 0
+    for sub in sorted(d.iterdir()):
+        if sub.is_symlink() or not sub.is_dir():
+            continue
+        if _private_dir(sub, "cache folder"):
+            continue  # not ours to empty
+        for f in sorted(sub.iterdir()):
+            if f.suffix in (".entry", ".lock", ".tmp") and (f.is_symlink() or f.is_file()):
+                with contextlib.suppress(FileNotFoundError):
+                    f.unlink()  # unlinks a symbolic link itself, never its target
+                    removed += 1
+        with contextlib.suppress(OSError):
+            sub.rmdir()  # only if now empty
+    return removed
 
 
 def check_dir(d: Path) -> str | None:
@@ -186,19 +252,169 @@ def source_digest() -> str:
     of the packages the results depend on (computed once per process)."""
     global _DIGEST
     if _DIGEST is None:
-        import mpmath
-        import numpy
-        import sympy
-
-        h = hashlib.sha256()
-        for v in (platform.python_version(), sympy.__version__, mpmath.__version__, numpy.__version__):
-            h.update(v.encode() + b"\0")
+        h = hashlib.sha256(_versions())
         for root in _roots():
             for f in sorted(root.rglob("*.py")):
                 h.update(str(f.relative_to(root)).encode() + b"\0")
                 h.update(f.read_bytes() + b"\0")
         _DIGEST = h.hexdigest()
     return _DIGEST
+
+
+def _versions() -> bytes:
+    import mpmath
+    import numpy
+    import sympy
+
+    return b"".join(v.encode() + b"\0" for v in (platform.python_version(), sympy.__version__,
+                                                 mpmath.__version__, numpy.__version__))
+
+
+# --- what a module depends on: its static import graph within brushsym --------------------
+#: modules whose imports by a non-literal name only load the registry (every derivation): they
+#: make no claim depend on every module
+_LOADERS = {"brushsym.claims"}
+_GRAPH: dict = {}
+_DEPS_DIGESTS: dict = {}
+
+
+def _module_file(name: str) -> Path | None:
+    """The source file of the module ``name`` within the roots (brushsym, derivations, numeric),
+    or None (outside them, or no such module); found by path, without importing anything."""
+    if name != "brushsym" and not name.startswith("brushsym."):
+        return None
+    best = None
+    for r, pkg in zip(_roots(), _ROOT_PACKAGES):
+        if name == pkg or name.startswith(pkg + "."):
+            if best is None or len(pkg) > len(best[1]):
+                best = (r, pkg)
+    r, pkg = best
+    rest = name[len(pkg):].lstrip(".").split(".") if name != pkg else []
+    base = r.joinpath(*rest) if rest else r
+    for f in (base / "__init__.py", base.with_suffix(".py") if rest else None):
+        if f is not None and f.is_file():
+            return f.resolve()
+    return None
+
+
+_IMPORT_CALL = re.compile(rb"(?:import_module|__import__)\s*\(")
+_LITERAL_IMPORT = re.compile(rb"""(?:import_module|__import__)\s*\(\s*(['"])([\w.]+)\1\s*\)""")
+
+
+def _statements(body):
+    """Every statement of ``body``, nested ones (in functions, classes, branches) included."""
+    import ast
+
+    todo = list(body)
+    while todo:
+        node = todo.pop()
+        yield node
+        for field in ("body", "orelse", "finalbody", "handlers", "cases"):
+            sub = getattr(node, field, None)
+            if isinstance(sub, list):
+                todo.extend(n for n in sub if isinstance(n, ast.AST))
+
+
+def _imports(name: str, f: Path) -> tuple[set, bool]:
+    """Names of the brushsym modules ``name`` (file ``f``) imports anywhere in its code
+    (``import``, ``from ... import``, ``importlib.import_module("literal")``), their parent
+    packages included, and whether it also imports a module by a computed name."""
+    import ast
+
+    src = f.read_bytes()
+    tree = ast.parse(src, filename=str(f))
+    pkg = name if f.name == "__init__.py" else name.rpartition(".")[0]
+    found = set()
+    for node in _statements(tree.body):
+        if isinstance(node, ast.Import):
+            found.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = pkg.split(".")
+                base = base[:len(base) - (node.level - 1)]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            found.add(mod)
+            found.update(f"{mod}.{a.name}" for a in node.names)  # kept if a module
+    calls = len(_IMPORT_CALL.findall(src))
+    literal = [m.group(2).decode() for m in _LITERAL_IMPORT.finditer(src)]
+    found.update(literal)
+    dynamic = calls > len(literal)  # an import by a name computed at run time
+    out = set()
+    for m in found:
+        parts = m.split(".")
+        out.update(".".join(parts[:i]) for i in range(1, len(parts) + 1))
+    return {m for m in out if m.startswith("brushsym")}, dynamic and name not in _LOADERS
+
+
+def module_deps(*names: str) -> list | None:
+    """The source files of the modules ``names`` and of every brushsym module they import,
+    transitively (the static import graph, :mod:`ast`), sorted; None when one of them imports
+    a module by a computed name (then it may depend on any source)."""
+    files, todo, seen = {}, list(names), set()
+    while todo:
+        n = todo.pop()
+        if n in seen:
+            continue
+        seen.add(n)
+        if n not in _GRAPH:
+            f = _module_file(n)
+            _GRAPH[n] = None if f is None else (f, *_imports(n, f))
+        entry = _GRAPH[n]
+        if entry is None:
+            continue
+        f, imported, dynamic = entry
+        if dynamic:
+            return None
+        files[n] = f
+        todo.extend(imported - seen)
+    return sorted(set(files.values()))
+
+
+def _data_files(files) -> list:
+    """The files other than Python sources in the folders (and their subfolders) of ``files``:
+    data a module may read (golden references, the generated C next to the NumPy module)."""
+    out = set()
+    for d in {f.parent for f in files}:
+        for g in d.rglob("*"):
+            if g.is_file() and g.suffix not in (".py", ".pyc") and "__pycache__" not in g.parts \
+                    and not any(p.startswith(".") for p in g.relative_to(d).parts):
+                out.add(g)
+    return sorted(out)
+
+
+def _rel(f: Path) -> str:
+    """``f`` relative to the root holding it, named by the root's package (the same for every
+    checkout of the same sources)."""
+    for r, name in zip(_roots(), _ROOT_PACKAGES):
+        if r in f.parents:
+            return f"{name}:{f.relative_to(r).as_posix()}"
+    return f.as_posix()
+
+
+def deps_digest(*names: str) -> str:
+    """Digest of what the modules ``names`` depend on: the source files of their static import
+    graph within brushsym (:func:`module_deps`), the data files in those files' folders, and
+    the versions of Python, SymPy, mpmath and NumPy.  When the graph cannot be known (an
+    import by a computed name) it is :func:`source_digest`, which covers every source."""
+    key = tuple(sorted(names))
+    if key in _DEPS_DIGESTS:
+        return _DEPS_DIGESTS[key]
+    files = module_deps(*names)
+    if files is None:
+        d = source_digest()
+    else:
+        h = hashlib.sha256(b"deps-1\0" + _versions())
+        for f in files + _data_files(files):
+            h.update(_rel(f).encode("utf-8", "surrogateescape") + b"\0")
+            h.update(f.read_bytes() + b"\0")
+        d = h.hexdigest()
+    _DEPS_DIGESTS[key] = d
+    return d
+
+
+_ROOT_PACKAGES = ("brushsym", "brushsym.derivations", "brushsym.numeric")
 
 
 def _roots():

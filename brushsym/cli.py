@@ -18,8 +18,19 @@ def _verify(args):
     from .coverage import format_coverage
     from .errors import InputError
     from .outputs import check_file
-    from .verify import console_progress, format_table, run_claims, write_json
+    from .verify import (console_progress, default_jobs, format_profile, format_table, run_claims,
+                         write_json)
 
+    from . import cache
+
+    if args.clear_cache:
+        if args.only or args.json is not None or args.coverage or args.profile or args.no_cache:
+            raise InputError("verify --clear-cache is given alone (it empties the cache and runs "
+                             "no claim)", detail="drop the other options, or --clear-cache")
+        where = cache.default_dir()
+        n = cache.clear()
+        print(f"cache emptied: {n} file(s) removed from {where}")
+        return 0
     if args.coverage:
         if args.only or args.json is not None:
             raise InputError("verify --coverage is given alone (it lists the coverage and runs no "
@@ -35,10 +46,17 @@ def _verify(args):
             raise InputError("every --only pattern matches a claim (a claim id, a glob pattern of "
                              "ids, or an equation number such as 42a or (42))",
                              detail="no claim matches " + ", ".join(repr(p) for p in unmatched))
-    results = run_claims(args.only or None, progress=None if args.quiet else console_progress())
+    if args.no_cache:
+        cache.set_enabled(False)
+    jobs = args.jobs if args.jobs is not None else default_jobs()
+    results = run_claims(args.only or None, progress=None if args.quiet else console_progress(),
+                         jobs=jobs)
     if not results:
         raise InputError("the registry holds claims", detail="no claim registered")
     print(format_table(results))
+    if args.profile:
+        print()
+        print(format_profile(results))
     failed = [r for r in results if not r.ok]
     for r in failed:
         for c in r.checks:
@@ -51,9 +69,11 @@ def _verify(args):
             print(f"error: writing the JSON report {args.json!r} failed: {exc}", file=sys.stderr)
             return 2
     total = sum(r.seconds for r in results)
+    cpu = sum(r.cpu for r in results)
     cached = sum(r.cached for r in results)
     note = f"; {cached} read from the cache, with the seconds they took when computed" if cached else ""
-    print(f"{len(results) - len(failed)} passed, {len(failed)} failed ({total:.1f} s{note})")
+    print(f"{len(results) - len(failed)} passed, {len(failed)} failed ({total:.1f} s, "
+          f"{cpu:.1f} s CPU{note})")
     return 1 if failed else 0
 
 
@@ -145,6 +165,15 @@ def build_parser():
     v.add_argument("--coverage", action="store_true",
                    help="list equations (1)-(87) with the claims covering them")
     v.add_argument("--quiet", action="store_true", help="no progress display")
+    v.add_argument("-j", "--jobs", type=_positive_int, default=None, metavar="N",
+                   help="worker processes (default: the cores of the machine; 1: one after the "
+                        "other in this process)")
+    v.add_argument("--no-cache", action="store_true",
+                   help="compute every result (read nothing from the disk cache, write nothing)")
+    v.add_argument("--clear-cache", action="store_true",
+                   help="empty the disk cache and exit (given alone)")
+    v.add_argument("--profile", action="store_true",
+                   help="also list each claim's CPU time (process time of its worker), most first")
     v.set_defaults(fn=_verify)
     c = sub.add_parser("codegen", help="generate the NumPy and C evaluators into numeric/")
     c.add_argument("--check", action="store_true",
