@@ -11,9 +11,13 @@ and, for the tests, gcc and Debian's chromium (for the generated C and the
 browser checks of the docs), installed with apt-get when missing.
 Extra arguments after ``test`` are passed to pytest.  The tests run in
 parallel on every core (pytest-xdist; ``-n 0`` or ``-p no:xdist`` runs them in
-one process); the tests that run every claim, build the documentation or run
-the main command share one xdist group, so that one worker computes the claim
-results and kernels once and the others read them back (tests/conftest.py).
+one process); the tests that build the documentation or run the main command
+share one xdist group, so that the documentation is built once and the main
+command updates that build; claim results, lowered kernels, figures and the C
+library are computed once per run and shared by every worker
+(tests/conftest.py).  ``main --builddir DIR`` writes the JSON report and the
+HTML under DIR instead of build/ and docs/_build/ (the tests use it, so that
+they write nothing into the checkout).
 """
 
 import hashlib
@@ -73,21 +77,31 @@ def ensure_test_tools():
         apt_install(*missing)
 
 
-def main_job():
+def main_job(args=()):
+    """``main [--builddir DIR]``: the JSON report goes to ``build/verify.json`` and the HTML to
+    ``docs/_build/html`` (with ``--builddir DIR``: ``DIR/verify.json`` and ``DIR/html``, an
+    existing build there is updated)."""
+    builddir, html = ROOT / "build", ROOT / "docs" / "_build" / "html"
+    args = list(args)
+    if args:
+        if len(args) != 2 or args[0] != "--builddir" or not args[1]:
+            sys.exit("usage: python3 tasks.py main [--builddir DIR]")
+        builddir = Path(args[1]).resolve()
+        html = builddir / "html"
     setup()
-    (ROOT / "build").mkdir(exist_ok=True)
+    builddir.mkdir(parents=True, exist_ok=True)
     steps = [
-        ("verify every claim", [BIN / "brushsym", "verify", "--json", ROOT / "build" / "verify.json"]),
+        ("verify every claim", [BIN / "brushsym", "verify", "--json", builddir / "verify.json"]),
         ("check the generated code is up to date", [BIN / "brushsym", "codegen", "--check"]),
         ("build the documentation", [BIN / "sphinx-build", "-W", "--keep-going", "-q", "-b", "html",
-                                     ROOT / "docs", ROOT / "docs" / "_build" / "html"]),
+                                     ROOT / "docs", html]),
     ]
     for what, cmd in steps:
         print(f"== {what}", flush=True)
         if run(*cmd):
             sys.exit(f"failed: {what}")
     print(f"\nAll claims verified, generated code up to date, documentation built.\n"
-          f"Open {ROOT / 'docs' / '_build' / 'html' / 'index.html'}")
+          f"Open {html / 'index.html'}")
 
 
 def test(args):
@@ -102,6 +116,6 @@ if __name__ == "__main__":
     if len(sys.argv) < 2 or sys.argv[1] not in ("main", "test"):
         sys.exit(__doc__)
     if sys.argv[1] == "main":
-        main_job()
+        main_job(sys.argv[2:])
     else:
         test(sys.argv[2:])

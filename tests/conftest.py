@@ -32,6 +32,53 @@ if not os.environ.get("BRUSHSYM_CACHE_DIR"):
     os.environ["BRUSHSYM_CACHE_DIR"] = _cache
     atexit.register(shutil.rmtree, _cache, ignore_errors=True)
 
+# A scratch folder shared by the processes of the session (the pytest-xdist workers inherit it):
+# the C library built once per session lives there.
+_SESSION_ENV = "BRUSHSYM_TEST_SESSION_DIR"
+if not os.environ.get(_SESSION_ENV):
+    _session = tempfile.mkdtemp(prefix="brushsym-test-session-")
+    os.environ[_SESSION_ENV] = _session
+    atexit.register(shutil.rmtree, _session, ignore_errors=True)
+
+
+def _share_the_c_build():
+    """One C build per session: ``compile_library`` of the committed sources with the default
+    compiler and flags (what the tests' library fixtures ask for) compiles once, into the
+    session folder, under a lock shared by the workers, and each call gets a copy of that
+    library in the folder it names (as if it had been built there).  A build from other sources
+    (``srcdir``) or with other flags is done as asked.  The key holds the digest of the C source
+    and header, so a change of them builds again."""
+    import fcntl
+    import hashlib
+
+    from brushsym.codegen import cbuild
+
+    original = cbuild.compile_library
+
+    def compile_library(dest_dir, *, cc=None, opt="-O2", srcdir=None, extra=()):
+        if cc is not None or opt != "-O2" or srcdir is not None or tuple(extra):
+            return original(dest_dir, cc=cc, opt=opt, srcdir=srcdir, extra=extra)
+        src = cbuild.source_dir()
+        h = hashlib.sha256()
+        for name in ("brushsym_numeric.c", "brushsym_numeric.h"):
+            h.update((src / name).read_bytes() + b"\0")
+        shared = Path(os.environ[_SESSION_ENV]) / f"clib-{h.hexdigest()[:16]}"
+        shared.mkdir(mode=0o700, exist_ok=True)
+        built = shared / "libbrushsym_numeric.so"
+        with open(shared / "lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            if not built.is_file():
+                original(shared)
+        out = Path(dest_dir) / built.name
+        shutil.copyfile(built, out)
+        return out
+
+    compile_library.__doc__ = original.__doc__
+    cbuild.compile_library = compile_library
+
+
+_share_the_c_build()
+
 
 # Wall-clock bounds of the subprocesses the tests start.  They are there to catch a hang, never to
 # judge speed: a test's verdict must not depend on an idle machine.  A documentation build (or the
@@ -74,22 +121,24 @@ def docs_build(tmp_path_factory) -> DocsBuild:
     return DocsBuild(DOCS, outdir, seconds, output)
 
 
-# Tests that run every claim, build the documentation or run the README's main command: one
-# pytest-xdist group, so that they run in one worker, in this order, and each after the first
-# reads the claim results and kernels back from the cache instead of computing them again.
-# Every other test module is a group of its own (its module fixtures are computed once).
-CLAIMS_GROUP = ("test_docs.py", "test_docs_browser.py", "test_tasks.py", "test_verify.py")
+# Tests that build the documentation or run the README's main command: one pytest-xdist group,
+# so that they run in one worker and share one documentation build (the session fixture
+# ``docs_build``; the main command updates a copy of it).
+DOCS_GROUP = ("test_docs.py", "test_docs_browser.py", "test_tasks.py")
 
+# Modules whose module-scoped fixtures are costly (high-precision references, lowered kernels):
+# a group each, so that a fixture is computed once.
+FIXTURE_GROUPS = ("test_codegen.py", "test_codegen_c.py", "test_exact_forces.py", "test_lemmas.py",
+                  "test_special.py")
 
-# The tests of test_claims.py, one per claim, are no group: the workers share them (and their
-# results, through the cache) in the reverse order of the group's.
-SHARED = ("test_claims.py",)
+# Every other test is no group: the two workers share them test by test (claim results, kernels
+# and the C library through the session's cache, computed once whichever worker asks first).
 
 
 def pytest_collection_modifyitems(config, items):
     for item in items:
         name = Path(str(item.fspath)).name
-        if name in SHARED:
-            continue
-        group = "claims" if name in CLAIMS_GROUP else name
-        item.add_marker(pytest.mark.xdist_group(group))
+        if name in DOCS_GROUP:
+            item.add_marker(pytest.mark.xdist_group("docs"))
+        elif name in FIXTURE_GROUPS:
+            item.add_marker(pytest.mark.xdist_group(name))
