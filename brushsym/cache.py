@@ -384,6 +384,11 @@ def _data_files(files) -> list:
     return sorted(out)
 
 
+def _source_bytes(f: Path) -> bytes:
+    """The content of a file a digest covers."""
+    return f.read_bytes()
+
+
 def _rel(f: Path) -> str:
     """``f`` relative to the root holding it, named by the root's package (the same for every
     checkout of the same sources)."""
@@ -408,7 +413,7 @@ def deps_digest(*names: str) -> str:
         h = hashlib.sha256(b"deps-1\0" + _versions())
         for f in files + _data_files(files):
             h.update(_rel(f).encode("utf-8", "surrogateescape") + b"\0")
-            h.update(f.read_bytes() + b"\0")
+            h.update(_source_bytes(f) + b"\0")
         d = h.hexdigest()
     _DEPS_DIGESTS[key] = d
     return d

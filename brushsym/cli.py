@@ -46,11 +46,14 @@ def _verify(args):
             raise InputError("every --only pattern matches a claim (a claim id, a glob pattern of "
                              "ids, or an equation number such as 42a or (42))",
                              detail="no claim matches " + ", ".join(repr(p) for p in unmatched))
-    if args.no_cache:
-        cache.set_enabled(False)
     jobs = args.jobs if args.jobs is not None else default_jobs()
-    results = run_claims(args.only or None, progress=None if args.quiet else console_progress(),
-                         jobs=jobs)
+    was = cache.enabled()
+    cache.set_enabled(was and not args.no_cache)
+    try:
+        results = run_claims(args.only or None, progress=None if args.quiet else console_progress(),
+                             jobs=jobs)
+    finally:
+        cache.set_enabled(was)
     if not results:
         raise InputError("the registry holds claims", detail="no claim registered")
     print(format_table(results))

@@ -267,8 +267,7 @@ def _run_parallel(claims, progress, cache, jobs):
         if progress:
             progress(i, n, c, None)
             progress(i, n, c, r)
-    known = recorded_cpu()
-    todo.sort(key=lambda i: (-known.get(claims[i].id, float("inf")), i))
+    todo = schedule(claims, todo, recorded_cpu())
     if len(todo) < 2:  # nothing to share out
         for i in todo:
             if progress:
@@ -338,6 +337,13 @@ def _run_parallel(claims, progress, cache, jobs):
             proc.join()
             conn.close()
     return out
+
+
+def schedule(claims, indices, known) -> list:
+    """The order in which the claims ``claims[i]`` (``i`` in ``indices``) are given to the
+    workers: longest first by ``known`` (claim id -> recorded CPU seconds), a claim never
+    timed before every timed one (it may be long), ties in registry order."""
+    return sorted(indices, key=lambda i: (-known.get(claims[i].id, float("inf")), i))
 
 
 class _suppress:

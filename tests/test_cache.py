@@ -56,10 +56,10 @@ def test_store_and_load_round_trip_and_key_on_the_sources(tmp_path, monkeypatch)
     # another source digest (a changed source file) misses
     monkeypatch.setattr(cache, "_DIGEST", "0" * 64)
     assert cache.load("things", "k") is None
-    # no folder named: nothing stored, nothing read
-    monkeypatch.delenv(cache.ENV)
+    # switched off (verify --no-cache): nothing stored, nothing read
+    monkeypatch.setattr(cache, "_ENABLED", False)
     assert cache.cache_dir() is None and cache.load("things", "k") is None
-    cache.store("things", "k2", 1)  # a no-op
+    assert cache.store("things", "k2", 1) is False
 
 
 def test_a_damaged_entry_is_recomputed(tmp_path, monkeypatch):
@@ -205,7 +205,7 @@ def test_a_figure_is_computed_once_per_set_of_sources(tmp_path, monkeypatch):
     assert sphinxext._figure("f", plot, first) == "validated 3"
     assert sphinxext._figure("f", plot, second) == "validated 3" and len(calls) == 3
     assert first.read_bytes() == second.read_bytes() == b"\x89PNG\r\n\x1a\n3"
-    monkeypatch.delenv(cache.ENV)
+    monkeypatch.setattr(cache, "_ENABLED", False)
     assert sphinxext._figure("f", plot, second) == "validated 4"
 
 
@@ -445,3 +445,162 @@ def test_a_full_disk_leaves_the_result_uncached(tmp_path, monkeypatch):
     monkeypatch.setattr(cache.os, "replace", real)
     assert cache.load("things", "k") is None
     assert [p.suffix for p in (tmp_path / "things").iterdir()] == [".lock"]  # no temporary left
+
+
+# ---------------------------------------------------------------------------
+# the persistent cache: location, per-claim keys, --no-cache, --clear-cache
+# ---------------------------------------------------------------------------
+def test_the_default_folder_is_the_users_xdg_cache_folder(tmp_path, monkeypatch):
+    monkeypatch.delenv(cache.ENV)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    assert cache.default_dir() == tmp_path / "xdg" / "brushsym"
+    assert cache.cache_dir() == tmp_path / "xdg" / "brushsym"
+    assert stat.S_IMODE(os.stat(tmp_path / "xdg" / "brushsym").st_mode) == 0o700
+    monkeypatch.setenv("XDG_CACHE_HOME", "relative/ignored")  # the XDG rule: absolute paths only
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
+    assert cache.default_dir() == tmp_path / "home" / ".cache" / "brushsym"
+    monkeypatch.setenv(cache.ENV, str(tmp_path / "override"))
+    assert cache.default_dir() == tmp_path / "override"
+
+
+def test_the_import_graph_of_a_module(tmp_path, monkeypatch):
+    """Static imports (nested in functions too, relative, ``from pkg import module``, a literal
+    ``import_module``) are followed; an import by a computed name makes the module depend on
+    every source."""
+    files = {cache._rel(f) for f in cache.module_deps("brushsym.derivations.sect4_1_classic")}
+    assert {"brushsym.derivations:sect4_1_classic.py", "brushsym:model.py", "brushsym:checks.py",
+            "brushsym:characteristics.py", "brushsym:integrate.py"} <= files
+    assert "brushsym.derivations:appB_lemmas.py" not in files
+    assert "brushsym:plots.py" not in files
+    # appA_exact_patches imports brushsym.solvers.mp_reference inside a function
+    files = {cache._rel(f) for f in cache.module_deps("brushsym.derivations.appA_exact_patches")}
+    assert "brushsym:solvers/mp_reference.py" in files
+    # plots.py reads the generated module through importlib.import_module("...literal...")
+    files = {cache._rel(f) for f in cache.module_deps("brushsym.plots")}
+    assert "brushsym.numeric:brushsym_numeric.py" in files
+    f = tmp_path / "m.py"
+    f.write_text("import importlib\n\ndef g(name):\n    return importlib.import_module(name)\n")
+    assert cache._imports("brushsym.m", f) == (set(), True)
+    f.write_text("def g():\n    from .derivations import sect2_model\n"
+                 "    import importlib\n    return importlib.import_module('brushsym.model')\n")
+    found, dynamic = cache._imports("brushsym.m", f)
+    assert not dynamic and {"brushsym.derivations.sect2_model", "brushsym.model"} <= found
+    # a module whose graph cannot be known: the digest of every source
+    monkeypatch.setitem(cache._GRAPH, "brushsym.fake", (f, {"brushsym"}, True))
+    assert cache.module_deps("brushsym.fake") is None
+    assert cache.deps_digest("brushsym.fake") == cache.source_digest()
+
+
+def _edited(monkeypatch, name, text=b"\n# edited\n"):
+    """As if the source file ``name`` (a path ending) had been edited: its content as seen by
+    the digests gets ``text`` appended."""
+    original = cache._source_bytes
+
+    def read(f):
+        data = original(f)
+        return data + text if f.as_posix().endswith(name) else data
+
+    monkeypatch.setattr(cache, "_source_bytes", read)
+    monkeypatch.setattr(cache, "_DEPS_DIGESTS", {})
+
+
+def test_editing_one_module_reruns_only_the_claims_depending_on_it(tmp_path, monkeypatch):
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    monkeypatch.setattr(verify, "_CACHE", {})
+    ids = ["classic.travelling_edge", "model.rotation_matrices"]  # sect4_1_classic, sect2_model
+    first = verify.run_claims(ids)
+    assert all(r.ok and not r.cached for r in first)
+    ran = []
+    real = verify.run_claim
+
+    def counting(claim):
+        ran.append(claim.id)
+        return real(claim)
+
+    monkeypatch.setattr(verify, "run_claim", counting)
+    monkeypatch.setattr(verify, "_CACHE", {})
+    again = verify.run_claims(ids)
+    assert ran == [] and all(r.cached for r in again)
+    _edited(monkeypatch, "derivations/sect2_model.py")
+    monkeypatch.setattr(verify, "_CACHE", {})
+    third = verify.run_claims(ids)
+    assert ran == ["model.rotation_matrices"]
+    assert [r.cached for r in third] == [True, False]
+    # a module both depend on (the checks): both rerun
+    _edited(monkeypatch, "brushsym/checks.py")
+    monkeypatch.setattr(verify, "_CACHE", {})
+    ran.clear()
+    verify.run_claims(ids)
+    assert sorted(ran) == sorted(ids)
+    # a module neither imports (a plot): nothing reruns
+    _edited(monkeypatch, "brushsym/plots.py")
+    monkeypatch.setattr(verify, "_CACHE", {})
+    ran.clear()
+    assert all(r.cached for r in verify.run_claims(ids)) and ran == []
+
+
+def test_a_changed_package_version_misses(tmp_path, monkeypatch):
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    claim = REGISTRY.get("classic.travelling_edge")
+    before = verify.claim_deps(claim)
+    monkeypatch.setattr(sp, "__version__", sp.__version__ + ".edited")
+    monkeypatch.setattr(cache, "_DEPS_DIGESTS", {})
+    assert verify.claim_deps(claim) != before
+
+
+def test_no_cache_recomputes_and_clear_cache_empties(tmp_path, monkeypatch, capsys):
+    d = tmp_path / "cache"
+    monkeypatch.setenv(cache.ENV, str(d))
+    monkeypatch.setattr(verify, "_CACHE", {})
+    only = ["verify", "--only", "classic.travelling_edge", "--quiet", "-j", "1"]
+    assert cli.main(only) == 0
+    entries = list((d / "claims").glob("*.entry"))
+    assert len(entries) == 1
+    capsys.readouterr()
+    monkeypatch.setattr(verify, "_CACHE", {})
+    assert cli.main(only) == 0
+    assert "cached, computed" in capsys.readouterr().out
+    ran = []
+    real = verify.run_claim
+    monkeypatch.setattr(verify, "run_claim", lambda c: ran.append(c.id) or real(c))
+    monkeypatch.setattr(verify, "_CACHE", {})
+    assert cli.main(only + ["--no-cache"]) == 0
+    assert ran == ["classic.travelling_edge"] and "cached" not in capsys.readouterr().out
+    assert cache.enabled()  # switched on again after the command
+    # --clear-cache: every entry removed; a symbolic link in the folder is removed, not followed
+    outside = tmp_path / "outside.entry"
+    outside.write_text("keep")
+    (d / "claims" / "link.entry").symlink_to(outside)
+    assert cli.main(["verify", "--clear-cache"]) == 0
+    assert "removed" in capsys.readouterr().out
+    assert not list(d.rglob("*.entry")) and outside.read_text() == "keep"
+    monkeypatch.setattr(verify, "_CACHE", {})
+    ran.clear()
+    assert cli.main(only) == 0 and ran == ["classic.travelling_edge"]
+    # given with other options it is refused before any work
+    assert cli.main(["verify", "--clear-cache", "--only", "classic.*"]) == 2
+    assert "--clear-cache is given alone" in capsys.readouterr().err
+
+
+def test_clear_cache_refuses_a_folder_others_can_write(tmp_path, monkeypatch, capsys):
+    d = tmp_path / "c"
+    d.mkdir()
+    (d / "claims").mkdir()
+    (d / "claims" / "x.entry").write_text("x")
+    os.chmod(d, 0o777)
+    monkeypatch.setenv(cache.ENV, str(d))
+    assert cli.main(["verify", "--clear-cache"]) == 2
+    assert "writable by its group or by others" in capsys.readouterr().err
+    assert (d / "claims" / "x.entry").exists()
+
+
+def test_recorded_cpu_times_are_authenticated_json(tmp_path, monkeypatch):
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    monkeypatch.setattr(verify, "_CACHE", {})
+    (r,) = verify.run_claims(["classic.travelling_edge"])
+    assert r.cpu > 0 and verify.recorded_cpu() == {"classic.travelling_edge": r.cpu}
+    (entry,) = (tmp_path / "timings").glob("*.entry")
+    tag, fmt, payload = entry.read_bytes().split(b"\n", 2)
+    assert fmt == b"json"
+    entry.write_bytes(tag + b"\n" + fmt + b"\n" + payload.replace(b"classic", b"forged"))
+    assert verify.recorded_cpu() == {}

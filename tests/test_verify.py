@@ -157,3 +157,90 @@ def test_status_names_exact_proofs_beside_counterexamples():
     finally:
         for cid in ids:
             REGISTRY.claims.pop(cid, None)
+
+
+# ---------------------------------------------------------------------------
+# worker processes, scheduling, CPU times
+# ---------------------------------------------------------------------------
+def _dies(how):
+    import os
+    import signal
+
+    def build():
+        if how == "exit":
+            os._exit(3)
+        os.kill(os.getpid(), signal.SIGKILL)
+
+    return build
+
+
+def test_workers_give_results_in_registry_order_and_a_dead_worker_is_a_failure(temporary_claims):
+    x = sp.Symbol("x")
+    ok = lambda: ClaimBody(checks=[ExactEqual("x = x", x, x)])  # noqa: E731
+    temporary_claims("test.par.a", ok)
+    temporary_claims("test.par.exits", _dies("exit"))
+    temporary_claims("test.par.b", ok)
+    temporary_claims("test.par.killed", _dies("kill"))
+    temporary_claims("test.par.c", ok)
+    seen = []
+    results = run_claims(["test.par.*"], jobs=2,
+                         progress=lambda i, n, c, r: seen.append((i, c.id, r is None)))
+    assert [r.id for r in results] == ["test.par.a", "test.par.exits", "test.par.b",
+                                       "test.par.killed", "test.par.c"]
+    by = {r.id: r for r in results}
+    assert all(by[c].ok and by[c].status == "proved" for c in ("test.par.a", "test.par.b", "test.par.c"))
+    assert not by["test.par.exits"].ok and "exit status 3" in by["test.par.exits"].checks[0].detail
+    assert not by["test.par.killed"].ok and "killed by signal" in by["test.par.killed"].checks[0].detail
+    # progress: each claim announced, then its result, with its registry index
+    assert sorted(i for i, _, start in seen if start) == sorted(i for i, _, start in seen if not start) \
+        == list(range(5))
+
+
+def test_serial_and_parallel_runs_agree(temporary_claims):
+    x = sp.Symbol("x")
+    temporary_claims("test.agree.ok", lambda: ClaimBody(checks=[ExactEqual("x = x", x, x)]))
+    temporary_claims("test.agree.wrong", lambda: ClaimBody(checks=[ExactEqual("x = 2x", x, 2 * x)]))
+    one = run_claims(["test.agree.*"], jobs=1)
+    two = run_claims(["test.agree.*"], jobs=2)
+    assert [(r.id, r.ok, r.status) for r in one] == [(r.id, r.ok, r.status) for r in two] == [
+        ("test.agree.ok", True, "proved"), ("test.agree.wrong", False, "FAILED")]
+
+
+def test_longest_first_scheduling():
+    from brushsym.verify import schedule
+
+    claims = REGISTRY.select(["classic.*"])[:4]
+    ids = [c.id for c in claims]
+    known = {ids[0]: 1.0, ids[1]: 9.0, ids[3]: 5.0}  # ids[2] never timed: first
+    assert schedule(claims, [0, 1, 2, 3], known) == [2, 1, 3, 0]
+    assert schedule(claims, [3, 0], {}) == [0, 3]  # nothing known: registry order
+
+
+def test_profile_lists_cpu_times_and_the_json_has_them(tmp_path, capsys):
+    path = tmp_path / "v.json"
+    assert cli.main(["verify", "--only", "classic.travelling_edge", "classic.ic_on_leading_edge",
+                     "--profile", "--quiet", "--no-cache", "--json", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "CPU time per claim" in out and "cpu s" in out and "total CPU time" in out
+    data = json.loads(path.read_text())
+    cpus = [c["cpu"] for c in data["claims"]]
+    assert all(isinstance(v, float) and v > 0 for v in cpus)
+    assert abs(data["cpu"] - sum(cpus)) < 1e-9
+    # the profile is sorted, most first
+    rows = [ln.split() for ln in out.split("CPU time per claim")[1].splitlines()
+            if ln.startswith("classic.")]
+    assert [float(r[1]) for r in rows] == sorted((float(r[1]) for r in rows), reverse=True)
+
+
+def test_cpu_time_is_process_time_not_wall_time(temporary_claims):
+    import time
+
+    x = sp.Symbol("x")
+
+    def sleepy():
+        time.sleep(0.5)
+        return ClaimBody(checks=[ExactEqual("x = x", x, x)])
+
+    temporary_claims("test.sleepy", sleepy)
+    (r,) = run_claims(["test.sleepy"])
+    assert r.seconds >= 0.5 and r.cpu < r.seconds

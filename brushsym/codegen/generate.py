@@ -55,14 +55,26 @@ def _spec_key(spec, module):
             tuple((v.symbol, v.expr) for v in spec.values))
 
 
+def lowering_deps() -> str:
+    """Digest of what lowering a spec depends on besides the spec itself: the sources of
+    :mod:`brushsym.codegen.ir` and of the brushsym modules it imports, and the package versions
+    (:func:`brushsym.cache.deps_digest`)."""
+    from brushsym import cache as disk
+
+    return disk.deps_digest(lower.__module__)
+
+
 def load_kernels(specs=None, cache=True):
     """Lowered kernels of the registry (or of ``specs``), in name order.
 
     Lowering a large kernel takes seconds (:func:`sympy.cse`), so a kernel lowered once in
     the process is reused for an equal spec (same name, arguments, expressions, conditions,
-    callbacks and values), and, when ``BRUSHSYM_CACHE_DIR`` is set (:mod:`brushsym.cache`),
-    read back from there by later processes for the same sources; ``cache=False`` lowers
-    afresh."""
+    callbacks and values), and kept in the disk cache (:mod:`brushsym.cache`), read back by
+    later processes: the entry's key is the whole spec (:func:`_spec_key`, printed with
+    :func:`sympy.srepr`) and its dependency digest that of the lowering code
+    (:func:`lowering_deps`), so that a changed derivation (a changed spec) or a changed
+    lowering misses; ``cache=False`` lowers afresh.  The printers always run: ``codegen
+    --check`` compares the files they print with those on disk, byte for byte."""
     from brushsym import cache as disk
     from brushsym.claims import REGISTRY
 
@@ -78,7 +90,8 @@ def load_kernels(specs=None, cache=True):
         if kernel is None:
             if cache and disk.cache_dir() is not None:
                 kernel = disk.get_or_compute("kernels", sp.srepr(key),
-                                             lambda: lower(spec, module=module))
+                                             lambda: lower(spec, module=module),
+                                             deps=lowering_deps())
             else:
                 kernel = lower(spec, module=module)
         if cache:
