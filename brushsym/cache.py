@@ -1,24 +1,28 @@
-"""An opt-in disk cache shared by the processes of one run.
+"""The persistent disk cache of claim results, lowered kernels and figures.
 
-Verifying every claim and lowering every kernel take minutes, and a run of the
-test suite does each several times, in several processes: the tests themselves,
-the documentation build they start (which runs the claims and checks the
-generated code) and the README's main command.  When the environment variable
-``BRUSHSYM_CACHE_DIR`` names a folder, :func:`brushsym.verify.run_claims` (for the
-claims of ``derivations/``) and :func:`brushsym.codegen.generate.load_kernels`
-keep their results there and later processes read them back instead of computing
-them again.  The test suite sets it to a fresh folder for each session
-(``tests/conftest.py``); it is unset otherwise, and ``brushsym verify`` then
-computes every result.
+Verifying every claim and lowering every kernel take minutes; a rerun after an edit should
+cost only what the edit changed.  :func:`brushsym.verify.run_claims` (for the claims of
+``derivations/``), :func:`brushsym.codegen.generate.load_kernels` and the documentation's
+figures keep their results in a per-user folder, and later processes read them back instead
+of computing them again.  The folder (:func:`default_dir`) is ``$XDG_CACHE_HOME/brushsym``
+(``~/.cache/brushsym`` by default), or the folder named by ``BRUSHSYM_CACHE_DIR`` (the test
+suite sets a fresh one for each session, ``tests/conftest.py``).  ``brushsym verify
+--no-cache`` reads and writes nothing there (:func:`set_enabled`); ``brushsym verify
+--clear-cache`` empties it (:func:`clear`).
 
 Keys
     An entry is named by :func:`entry_name` (``kind``, ``key`` and a dependency
-    digest).  The digest is :func:`source_digest` by default: the source of the
-    ``brushsym`` package, of ``derivations/`` and of the generated ``numeric/``
-    (every ``.py`` file, by path and content) and the versions of Python, SymPy,
-    mpmath and NumPy, so that a change of any source file, or of those packages,
-    misses.  A caller may pass its own digest (``deps=``), e.g. one computed from
-    only what a claim depends on.
+    digest), the one place an entry's name is made.  A claim's digest
+    (:func:`brushsym.verify.claim_deps`) is :func:`deps_digest` of its module: the
+    sources of the brushsym modules it imports, transitively (its static import
+    graph, read with :mod:`ast`, :func:`module_deps`; the generated ``numeric/``
+    module where it reads it), the data files beside them, and the versions of
+    Python, SymPy, mpmath and NumPy; editing one derivations module changes the
+    digest of the claims that depend on it only.  A module that imports another by
+    a computed name depends on every source (:func:`source_digest`).  A lowered
+    kernel is keyed on its whole spec and the digest of the lowering code
+    (:func:`brushsym.codegen.generate.lowering_deps`); a figure on
+    :func:`source_digest`.
 
 The cache is no way in
     * Nothing read from the folder is trusted before it is authenticated: every

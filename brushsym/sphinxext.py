@@ -345,7 +345,8 @@ class SectionDirective(BrushsymDirective):
         meta += nodes.literal(claim.id, claim.id, classes=["brushsym-claim-id"])
         meta += nodes.Text(f", Sect. {claim.section} of the paper. Status in this build: ")
         meta += status_node(result.status, result.ok, claim.erratum, kind="claim")
-        meta += nodes.Text(f" ({result.method}; {len(result.checks)} checks, {result.seconds:.2f} s).")
+        meta += nodes.Text(f" ({result.method}; {len(result.checks)} checks, {result.seconds:.2f} s"
+                           f"{_cached_note(result, '; ')}).")
         section += meta
         section += nodes.paragraph(claim.statement, claim.statement, classes=["brushsym-statement"])
 
@@ -422,8 +423,8 @@ class SectionDirective(BrushsymDirective):
             method = getattr(c.method, "value", c.method)
             rows.append([c.name, method, status_node(c.status, c.ok), c.detail, f"{c.seconds:.2f}"])
         rows.append([nodes.strong("claim", "claim"), result.method,
-                     status_node(result.status, result.ok, result.erratum, kind="claim"), "",
-                     f"{result.seconds:.2f}"])
+                     status_node(result.status, result.ok, result.erratum, kind="claim"),
+                     _cached_note(result), f"{result.seconds:.2f}"])
         return make_table(["check", "method", "status", "detail", "seconds"], rows,
                           widths=[27, 12, 15, 37, 9], classes=["brushsym-checks"])
 
@@ -502,7 +503,7 @@ class ErrataDirective(BrushsymDirective):
             p += claim_ref(c.id)
             p += nodes.Text(", status in this build: ")
             p += status_node(r.status, r.ok, True, kind="claim")
-            p += nodes.Text(".")
+            p += nodes.Text(f"{_cached_note(r, ' (', ')')}.")
             adm += p
             adm += nodes.paragraph(c.erratum_text, c.erratum_text)
             evidence = [ch for ch in r.checks if getattr(ch, "method", None) == Method.COUNTEREXAMPLE]
@@ -560,6 +561,15 @@ class DefinitionsDirective(BrushsymDirective):
 # ---------------------------------------------------------------------------
 # brushsym-figure
 # ---------------------------------------------------------------------------
+def _cached_note(result, before="", after="") -> str:
+    """``before + "cached, computed <UTC time>" + after`` for a result read back from the disk
+    cache (:func:`brushsym.verify.cached_mark`), ``""`` for one computed during this build."""
+    from brushsym.verify import cached_mark
+
+    mark = cached_mark(result)
+    return f"{before}{mark}{after}" if mark else ""
+
+
 def _figure(name, fn, png):
     """``fn(png)``: its text, the image written to ``png``.  With a disk cache
     (:mod:`brushsym.cache`, set for the processes of a test session) and ``fn`` in the sources
@@ -658,18 +668,21 @@ class SummaryDirective(BrushsymDirective):
         import sympy
 
         claims = _registry().select()
-        rows, total, passed = [], 0.0, 0
+        rows, total, passed, cached = [], 0.0, 0, 0
         for c in claims:
             r = _result(c.id)
             self.report_failure(r)
             total += r.seconds
             passed += r.ok
+            cached += r.cached
             rows.append([claim_ref(c.id), _equations(c.equations), c.title,
                          status_node(r.status, r.ok, c.erratum, kind="claim"), r.method,
-                         f"{r.seconds:.2f}"])
+                         f"{r.seconds:.2f}" + ("; cached" if r.cached else "")])
+        note = (f"; {cached} of them read from the disk cache (computed earlier for the same "
+                f"sources, marked cached)" if cached else "")
         text = (f"{len(claims)} claims, {passed} passed, {len(claims) - passed} failed; "
                 f"{total:.1f} s of checks, run during this build (SymPy {sympy.__version__}, "
-                f"mpmath {mpmath.__version__}).")
+                f"mpmath {mpmath.__version__}){note}.")
         summary = nodes.paragraph(text, text, classes=["brushsym-summary"])
         table = make_table(["claim", "equations", "title", "status", "method", "seconds"], rows,
                            widths=[22, 13, 27, 15, 14, 9], classes=["brushsym-summary"])
@@ -726,6 +739,8 @@ class KernelsDirective(BrushsymDirective):
             result = _result(claim_id)
             erratum = registry.claims[claim_id].erratum
             p += status_node(result.status, result.ok, erratum, kind="kernel-claim")
+            if result.cached:
+                p += nodes.Text(f" ({_cached_note(result)})")
             if not result.ok and self.config.brushsym_claim_failure == "warning":
                 logger.warning("brushsym-kernels: kernel %s is generated from claim %s, which "
                                "%s in this build", name, claim_id, result.status,
