@@ -19,7 +19,7 @@ def _verify(args):
     from .errors import InputError
     from .outputs import check_file
     from .verify import (console_progress, default_jobs, format_profile, format_table, run_claims,
-                         write_json)
+                         set_jobs, write_json)
 
     from . import cache
 
@@ -46,14 +46,13 @@ def _verify(args):
             raise InputError("every --only pattern matches a claim (a claim id, a glob pattern of "
                              "ids, or an equation number such as 42a or (42))",
                              detail="no claim matches " + ", ".join(repr(p) for p in unmatched))
-    jobs = args.jobs if args.jobs is not None else default_jobs()
-    was = cache.enabled()
+    was, jobs = cache.enabled(), set_jobs(args.jobs if args.jobs is not None else default_jobs())
     cache.set_enabled(was and not args.no_cache)
     try:
-        results = run_claims(args.only or None, progress=None if args.quiet else console_progress(),
-                             jobs=jobs)
+        results = run_claims(args.only or None, progress=None if args.quiet else console_progress())
     finally:
         cache.set_enabled(was)
+        set_jobs(jobs)
     if not results:
         raise InputError("the registry holds claims", detail="no claim registered")
     print(format_table(results))

@@ -158,7 +158,18 @@ def default_jobs() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def run_claims(patterns=None, progress=None, cache=False, jobs=1):
+_JOBS = 1
+
+
+def set_jobs(n: int) -> int:
+    """Set the number of worker processes :func:`run_claims` uses when not told (1 at first:
+    in this process; ``brushsym verify -j N`` sets it for its run); the previous number."""
+    global _JOBS
+    old, _JOBS = _JOBS, max(1, int(n))
+    return old
+
+
+def run_claims(patterns=None, progress=None, cache=False, jobs=None):
     """Run the claims matching ``patterns`` (all by default); their results in registry order.
 
     ``progress(i, n, claim, result_or_None)`` is called before and after each
@@ -168,10 +179,12 @@ def run_claims(patterns=None, progress=None, cache=False, jobs=1):
     and read back by later processes, keyed on what each claim depends on
     (:func:`claim_deps`).
 
-    ``jobs``: with more than one, the claims to compute run in that many worker processes
-    (:func:`_run_parallel`), longest first by the CPU time recorded at their last computation;
-    a claim whose worker dies is a FAILED result."""
+    ``jobs`` (default: :func:`set_jobs`, 1 unless set): with more than one, the claims to
+    compute run in that many worker processes (:func:`_run_parallel`), longest first by the
+    CPU time recorded at their last computation; a claim whose worker dies is a FAILED result."""
     from . import cache as disk
+
+    jobs = _JOBS if jobs is None else jobs
 
     claims = REGISTRY.select(patterns)
     out = [None] * len(claims)

@@ -161,6 +161,39 @@ def test_check_detects_modified_and_missing_files(tmp_path, capsys, monkeypatch)
         f"{generate.C_HEADER} (missing)"]
 
 
+def test_check_lowers_nothing_unchanged_and_again_what_changed(tmp_path, monkeypatch):
+    """``codegen --check`` is fast because lowered kernels are kept in the disk cache; a changed
+    spec (a stale kernel) or changed lowering code is lowered again, never read back.  (The
+    printed files are always compared byte for byte: see the test above.)"""
+    from brushsym import cache
+
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    spec = next(s for s in REGISTRY.kernel_specs() if s.name == "classic_u_steady_rectangle")
+    monkeypatch.setattr(generate, "_LOWERED", {})
+    (k1,) = generate.load_kernels([spec])
+    lowered = []
+    real = generate.lower
+
+    def counting(sp_, module=None):
+        lowered.append(sp_.name)
+        return real(sp_, module=module)
+
+    monkeypatch.setattr(generate, "lower", counting)
+    monkeypatch.setattr(generate, "_LOWERED", {})
+    (k2,) = generate.load_kernels([spec])  # read back from the folder
+    assert lowered == [] and k2.name == k1.name
+    first = spec.outputs[0]
+    stale = dataclasses.replace(spec, outputs=[dataclasses.replace(first, expr=2 * first.expr)]
+                                + list(spec.outputs[1:]))
+    monkeypatch.setattr(generate, "_LOWERED", {})
+    (k3,) = generate.load_kernels([stale])
+    assert lowered == [spec.name] and k3 != k2
+    monkeypatch.setattr(generate, "lowering_deps", lambda: "0" * 64)  # the lowering code edited
+    monkeypatch.setattr(generate, "_LOWERED", {})
+    generate.load_kernels([spec])
+    assert lowered == [spec.name, spec.name]
+
+
 def test_generation_is_byte_stable_and_headed():
     """Rendering is byte-stable; so is lowering afresh in this process (two kernels here; the
     test above compares every kernel lowered in this process with the committed files, which

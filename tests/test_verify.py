@@ -244,3 +244,20 @@ def test_cpu_time_is_process_time_not_wall_time(temporary_claims):
     temporary_claims("test.sleepy", sleepy)
     (r,) = run_claims(["test.sleepy"])
     assert r.seconds >= 0.5 and r.cpu < r.seconds
+
+
+def test_verify_j_sets_the_workers_for_its_run_only(monkeypatch, capsys):
+    from brushsym import verify
+
+    seen = []
+    monkeypatch.setattr(verify, "_run_parallel",
+                        lambda claims, progress, cache, jobs: seen.append(jobs) or
+                        [verify.run_claim(c) for c in claims])
+    assert cli.main(["verify", "--only", "classic.travelling_edge", "classic.ic_on_leading_edge",
+                     "-j", "3", "--quiet", "--no-cache"]) == 0
+    assert seen == [3] and verify._JOBS == 1
+    assert cli.main(["verify", "--only", "classic.travelling_edge", "classic.ic_on_leading_edge",
+                     "-j", "1", "--quiet", "--no-cache"]) == 0
+    assert seen == [3]  # -j 1: in this process
+    with pytest.raises(SystemExit):
+        cli.main(["verify", "-j", "0"])
