@@ -295,7 +295,7 @@ def _run_parallel(claims, progress, cache, jobs):
 
     def start():
         parent, child = ctx.Pipe()
-        proc = ctx.Process(target=_worker, args=(child, enabled), daemon=True)
+        proc = ctx.Process(target=_worker, args=(child, enabled))
         proc.start()
         child.close()
         workers[parent] = [proc, None]
@@ -304,8 +304,13 @@ def _run_parallel(claims, progress, cache, jobs):
     def give(conn):
         if todo:
             i = todo.pop(0)
+            try:
+                conn.send(claims[i].id)
+            except OSError:  # the worker is gone: the claim waits for another one
+                todo.insert(0, i)
+                workers[conn][1] = None
+                return
             workers[conn][1] = i
-            conn.send(claims[i].id)
         else:
             workers[conn][1] = None
             with _suppress():
@@ -326,14 +331,22 @@ def _run_parallel(claims, progress, cache, jobs):
             ready = wait(list(workers) + [w[0].sentinel for w in workers.values()])
             for conn in [c for c in list(workers) if c in ready or workers[c][0].sentinel in ready]:
                 proc, i = workers[conn]
+                d = None
                 try:
                     if conn.poll():
                         d = conn.recv()
-                        done(i, ClaimResult.from_dict(d))
-                        give(conn)
-                        continue
-                except (EOFError, OSError, ValueError):
-                    pass
+                except (EOFError, OSError):
+                    d = None
+                if d is not None and i is not None:
+                    try:
+                        r = ClaimResult.from_dict(d)
+                    except ValueError as exc:
+                        r = summarize(claims[i], [CheckResult(
+                            "run the claim in a worker process", Method.EXACT, False, "ERROR",
+                            f"the worker returned no readable result ({exc})")], 0.0)
+                    done(i, r)
+                    give(conn)
+                    continue
                 if proc.is_alive():
                     continue
                 # the worker died without a result: the claim it ran failed; a new one goes on

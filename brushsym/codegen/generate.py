@@ -61,7 +61,7 @@ def lowering_deps() -> str:
     (:func:`brushsym.cache.deps_digest`)."""
     from brushsym import cache as disk
 
-    return disk.deps_digest(lower.__module__)
+    return disk.deps_digest("brushsym.codegen.ir")
 
 
 def load_kernels(specs=None, cache=True):
