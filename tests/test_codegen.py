@@ -194,6 +194,29 @@ def test_check_lowers_nothing_unchanged_and_again_what_changed(tmp_path, monkeyp
     assert lowered == [spec.name, spec.name]
 
 
+def test_the_spec_digest_tells_specs_apart_and_is_the_same_in_every_process():
+    x, y = sp.Symbol("x"), sp.Symbol("y")
+    xp = sp.Symbol("x", positive=True)
+    d = generate.spec_digest
+    assert d((x + 1, "f")) == d((x + 1, "f"))
+    different = [(x + 1,), (xp + 1,), (sp.sin(x),), (sp.cos(x),), (x ** 2,), (2 ** x,), (x - y,),
+                 (y - x,), (sp.Function("f")(x),), (sp.Function("g")(x),), (sp.Rational(1, 3),),
+                 (sp.Float("0.3333333333333333"),), (x + 1, "f"), (x + 1, "g"), (x + 1, None)]
+    assert len({d(k) for k in different}) == len(different)
+    # a shared subexpression is digested once, and as if it were printed in full
+    e = sp.sin(x) + 1
+    assert d((e * e,)) == d(((sp.sin(x) + 1) ** 2,))
+    code = ("import sympy as sp; from brushsym.codegen.generate import spec_digest as d; "
+            "x = sp.Symbol('x'); print(d((sp.sin(x) + 1, 'f', (sp.Rational(1, 3),))))")
+    import os
+    import subprocess
+
+    outs = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                           env=dict(os.environ, PYTHONHASHSEED=str(seed))).stdout.strip()
+            for seed in (1, 2)}
+    assert outs == {d((sp.sin(x) + 1, "f", (sp.Rational(1, 3),)))}
+
+
 def test_generation_is_byte_stable_and_headed():
     """Rendering is byte-stable; so is lowering afresh in this process (two kernels here; the
     test above compares every kernel lowered in this process with the committed files, which

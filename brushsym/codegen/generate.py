@@ -55,6 +55,41 @@ def _spec_key(spec, module):
             tuple((v.symbol, v.expr) for v in spec.values))
 
 
+def spec_digest(key) -> str:
+    """A digest of :func:`_spec_key` that is the same in every process: SymPy expressions are
+    walked as the trees :func:`sympy.srepr` prints (each node's class and arguments, each atom
+    by its ``srepr``, assumptions included), but a subexpression shared in the expression graph
+    is digested once, so that the work grows with the graph, not with the printed tree (the
+    printed keys of the exact kernels run to megabytes)."""
+    import hashlib
+
+    memo = {}
+
+    def dig(obj) -> bytes:
+        if isinstance(obj, sp.Basic):
+            oid = id(obj)
+            hit = memo.get(oid)
+            if hit is not None:
+                return hit[0]
+            if not obj.args:
+                text = b"A" + sp.srepr(obj).encode()
+            else:
+                func = obj.func
+                name = f"{getattr(func, '__module__', '')}.{getattr(func, '__name__', repr(func))}"
+                text = b"N" + name.encode() + b"(" + b",".join(dig(a) for a in obj.args) + b")"
+            d = hashlib.sha256(text).digest()
+            memo[oid] = (d, obj)  # the object is kept so that its id is not reused meanwhile
+            return d
+        if isinstance(obj, (tuple, list)):
+            return hashlib.sha256(b"T" + type(obj).__name__.encode() + b"("
+                                  + b",".join(dig(a) for a in obj) + b")").digest()
+        if obj is None or isinstance(obj, (str, int, float, bool)):
+            return hashlib.sha256(b"P" + repr(obj).encode()).digest()
+        return hashlib.sha256(b"S" + sp.srepr(obj).encode()).digest()  # a matrix, say
+
+    return dig(key).hex()
+
+
 def lowering_deps() -> str:
     """Digest of what lowering a spec depends on besides the spec itself: the sources of
     :mod:`brushsym.codegen.ir` and of the brushsym modules it imports, and the package versions
@@ -70,8 +105,8 @@ def load_kernels(specs=None, cache=True):
     Lowering a large kernel takes seconds (:func:`sympy.cse`), so a kernel lowered once in
     the process is reused for an equal spec (same name, arguments, expressions, conditions,
     callbacks and values), and kept in the disk cache (:mod:`brushsym.cache`), read back by
-    later processes: the entry's key is the whole spec (:func:`_spec_key`, printed with
-    :func:`sympy.srepr`) and its dependency digest that of the lowering code
+    later processes: the entry's key is the whole spec (:func:`_spec_key`, digested by
+    :func:`spec_digest`) and its dependency digest that of the lowering code
     (:func:`lowering_deps`), so that a changed derivation (a changed spec) or a changed
     lowering misses; ``cache=False`` lowers afresh.  The printers always run: ``codegen
     --check`` compares the files they print with those on disk, byte for byte."""
@@ -89,7 +124,7 @@ def load_kernels(specs=None, cache=True):
         kernel = _LOWERED.get(key) if cache else None
         if kernel is None:
             if cache and disk.cache_dir() is not None:
-                kernel = disk.get_or_compute("kernels", sp.srepr(key),
+                kernel = disk.get_or_compute("kernels", spec_digest(key),
                                              lambda: lower(spec, module=module),
                                              deps=lowering_deps())
             else:
