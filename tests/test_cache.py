@@ -162,11 +162,13 @@ def test_run_claims_takes_up_a_claim_another_process_computes_last(tmp_path, mon
         release.wait(HANG)
         return verify.run_claim(busy_claim)
 
+    deps = {c.id: verify.claim_deps(c) for c in REGISTRY.select([busy_id, other_id])}
     t = threading.Thread(target=cache.get_or_compute, args=("claims", busy_id, elsewhere),
-                         kwargs={"valid": lambda r: r is not None})
+                         kwargs={"valid": lambda r: r is not None, "deps": deps[busy_id]})
     t.start()
     assert started.wait(HANG)
-    assert cache.busy("claims", busy_id) and not cache.busy("claims", other_id)
+    assert cache.busy("claims", busy_id, deps=deps[busy_id])
+    assert not cache.busy("claims", other_id, deps=deps[other_id])
 
     def progress(i, n, claim, result):
         order.append((claim.id, result is not None))
@@ -177,7 +179,7 @@ def test_run_claims_takes_up_a_claim_another_process_computes_last(tmp_path, mon
     t.join(HANG)
     assert [r.id for r in results] == [busy_id, other_id] and all(r.ok for r in results)
     assert order == [(other_id, False), (other_id, True), (busy_id, False), (busy_id, True)]
-    assert not cache.busy("claims", busy_id)
+    assert not cache.busy("claims", busy_id, deps=deps[busy_id])
 
 
 def test_a_figure_is_computed_once_per_set_of_sources(tmp_path, monkeypatch):
