@@ -41,8 +41,8 @@ class Marker:
 HANG = 600
 
 
-def _entry(kind, key):
-    p = cache._path(kind, key)
+def _entry(kind, key, deps=None):
+    p = cache._path(kind, key, deps)
     assert p is not None
     return p
 
@@ -273,7 +273,7 @@ def test_a_tampered_json_result_is_recomputed(tmp_path, monkeypatch):
     calls = _runs(monkeypatch)
     (first,) = verify.run_claims([cid])
     assert calls == [cid] and not first.cached
-    p = _entry("claims", verify.claim_key(first))
+    p = _entry("claims", verify.claim_key(first), verify.claim_deps(REGISTRY.get(cid)))
     tag, fmt, payload = p.read_bytes().split(b"\n", 2)
     assert fmt == b"json" and json.loads(payload)["id"] == cid  # a result is stored as JSON
     (again,) = verify.run_claims([cid])
