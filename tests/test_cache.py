@@ -606,3 +606,20 @@ def test_recorded_cpu_times_are_authenticated_json(tmp_path, monkeypatch):
     assert fmt == b"json"
     entry.write_bytes(tag + b"\n" + fmt + b"\n" + payload.replace(b"classic", b"forged"))
     assert verify.recorded_cpu() == {}
+
+
+def test_the_docs_mark_a_cached_result(tmp_path, monkeypatch):
+    """The pages that show a claim's status say when it was read from the cache, and when it was
+    computed (brushsym.sphinxext)."""
+    import dataclasses
+
+    from brushsym import sphinxext
+
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    monkeypatch.setattr(verify, "_CACHE", {})
+    (r,) = verify.run_claims(["classic.travelling_edge"])
+    assert sphinxext._cached_note(r) == "" and sphinxext._cached_note(r, "; ") == ""
+    c = dataclasses.replace(r, cached=True)
+    when = r.computed.replace("T", " ").replace("Z", " UTC")
+    assert sphinxext._cached_note(c) == f"cached, computed {when}"
+    assert sphinxext._cached_note(c, " (", ")") == f" (cached, computed {when})"
