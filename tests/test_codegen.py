@@ -194,6 +194,38 @@ def test_check_lowers_nothing_unchanged_and_again_what_changed(tmp_path, monkeyp
     assert lowered == [spec.name, spec.name]
 
 
+def test_check_with_cached_printing_still_fails_on_a_hand_edit_and_a_stale_kernel(
+        tmp_path, monkeypatch, capsys):
+    """``codegen --check`` reads the printed files back from the disk cache when nothing
+    changed, and still compares them byte for byte with the files on disk."""
+    from brushsym import cache
+
+    monkeypatch.setenv(cache.ENV, str(tmp_path / "cache"))
+    out = tmp_path / "out"
+    out.mkdir()
+    spec = next(s for s in REGISTRY.kernel_specs() if s.name == "classic_u_steady_rectangle")
+    kernels = generate.load_kernels([spec])
+    printed = []
+    real = generate.render_all
+    monkeypatch.setattr(generate, "render_all", lambda ks=None: printed.append(1) or real(ks))
+    files = generate.render_cached(kernels)
+    generate.write(files, out)
+    assert printed == [1]
+    assert generate.render_cached(kernels) == files and printed == [1]  # read back
+    assert generate.main(check=True, outdir=str(out), kernels=kernels) == 0 and printed == [1]
+    py = out / generate.PY_MODULE
+    py.write_text(py.read_text().replace("def ", "def  ", 1))  # a hand edit
+    capsys.readouterr()
+    assert generate.main(check=True, outdir=str(out), kernels=kernels) == 1
+    assert generate.PY_MODULE in capsys.readouterr().err and printed == [1]
+    generate.write(files, out)
+    first = spec.outputs[0]
+    stale = dataclasses.replace(spec, outputs=[dataclasses.replace(first, expr=2 * first.expr)]
+                                + list(spec.outputs[1:]))
+    assert generate.main(check=True, outdir=str(out), kernels=generate.load_kernels([stale])) == 1
+    assert printed == [1, 1]  # printed afresh
+
+
 def test_the_spec_digest_tells_specs_apart_and_is_the_same_in_every_process():
     x, y = sp.Symbol("x"), sp.Symbol("y")
     xp = sp.Symbol("x", positive=True)

@@ -175,6 +175,36 @@ def render_all(kernels=None) -> dict:
     return extend(files, kernels, PY_MODULE, C_HEADER, C_SOURCE)
 
 
+def _decode_files(d):
+    if not isinstance(d, dict) or not all(isinstance(k, str) and isinstance(v, str)
+                                          for k, v in d.items()):
+        raise ValueError("not a set of generated files")
+    return dict(d)
+
+
+def render_cached(kernels) -> dict:
+    """:func:`render_all` of ``kernels``, kept in the disk cache (:mod:`brushsym.cache`, as
+    authenticated JSON): printing every kernel takes most of ``codegen --check``.  The entry
+    is keyed on the digest of each kernel's spec (:func:`spec_digest`; a changed derivation is
+    a changed spec), on the lowering code (:func:`lowering_deps`) and on the sources of this
+    module and of the printers it imports, transitively, with the package versions, so that a
+    stale kernel or a changed printer prints afresh.  The texts it returns are compared byte for
+    byte with the files on disk (:func:`compare`): a hand edit of ``numeric/`` never passes."""
+    import hashlib
+
+    from brushsym import cache as disk
+
+    if disk.cache_dir() is None:
+        return render_all(kernels)
+    h = hashlib.sha256(b"render-1\0" + lowering_deps().encode() + b"\0")
+    for k in kernels:
+        h.update(spec_digest(_spec_key(k.spec, k.module)).encode() + b"\0")
+    return disk.get_or_compute("generated-files", h.hexdigest(), lambda: render_all(kernels),
+                               valid=lambda v: isinstance(v, dict) and bool(v),
+                               encode=dict, decode=_decode_files,
+                               deps=disk.deps_digest(__name__))
+
+
 def compare(files: dict, outdir) -> list:
     """Names of the files that are missing or differ in ``outdir``."""
     outdir = Path(outdir)
@@ -244,7 +274,7 @@ def main(check: bool = False, outdir: str | None = None, kernels=None) -> int:
             for name, cid, status in bad:
                 print(f"  kernel {name}: claim {cid}: {status}", file=sys.stderr)
             return 1
-    files = render_all(kernels)
+    files = render_cached(kernels) if check else render_all(kernels)
     if check:
         stale = compare(files, outdir)
         if stale:
