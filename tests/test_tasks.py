@@ -22,7 +22,7 @@ def test_main_job_verifies_checks_code_and_builds_the_docs(docs_build, tmp_path)
     proc = subprocess.run([sys.executable, str(ROOT / "tasks.py"), "main", "--builddir", str(build)],
                           cwd=ROOT, capture_output=True, text=True, timeout=HANG_TIMEOUT)
     assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
-    index = build / "html" / "index.html"
+    index = build.resolve() / "html" / "index.html"
     assert f"Open {index}" in proc.stdout and index.is_file()
     report = json.loads((build / "verify.json").read_text())
     assert report["failed"] == 0 and report["passed"] == len(report["claims"]) > 0
