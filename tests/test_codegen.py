@@ -162,6 +162,94 @@ def test_check_detects_modified_and_missing_files(tmp_path, capsys, monkeypatch)
         f"{generate.C_HEADER} (missing)"]
 
 
+def test_check_lowers_nothing_unchanged_and_again_what_changed(tmp_path, monkeypatch):
+    """``codegen --check`` is fast because lowered kernels are kept in the disk cache; a changed
+    spec (a stale kernel) or changed lowering code is lowered again, never read back.  (The
+    printed files are always compared byte for byte: see the test above.)"""
+    from brushsym import cache
+
+    monkeypatch.setenv(cache.ENV, str(tmp_path))
+    spec = next(s for s in REGISTRY.kernel_specs() if s.name == "classic_u_steady_rectangle")
+    monkeypatch.setattr(generate, "_LOWERED", {})
+    (k1,) = generate.load_kernels([spec])
+    lowered = []
+    real = generate.lower
+
+    def counting(sp_, module=None):
+        lowered.append(sp_.name)
+        return real(sp_, module=module)
+
+    monkeypatch.setattr(generate, "lower", counting)
+    monkeypatch.setattr(generate, "_LOWERED", {})
+    (k2,) = generate.load_kernels([spec])  # read back from the folder
+    assert lowered == [] and k2.name == k1.name
+    first = spec.outputs[0]
+    stale = dataclasses.replace(spec, outputs=[dataclasses.replace(first, expr=2 * first.expr)]
+                                + list(spec.outputs[1:]))
+    monkeypatch.setattr(generate, "_LOWERED", {})
+    (k3,) = generate.load_kernels([stale])
+    assert lowered == [spec.name] and k3 != k2
+    monkeypatch.setattr(generate, "lowering_deps", lambda: "0" * 64)  # the lowering code edited
+    monkeypatch.setattr(generate, "_LOWERED", {})
+    generate.load_kernels([spec])
+    assert lowered == [spec.name, spec.name]
+
+
+def test_check_with_cached_printing_still_fails_on_a_hand_edit_and_a_stale_kernel(
+        tmp_path, monkeypatch, capsys):
+    """``codegen --check`` reads the printed files back from the disk cache when nothing
+    changed, and still compares them byte for byte with the files on disk."""
+    from brushsym import cache
+
+    monkeypatch.setenv(cache.ENV, str(tmp_path / "cache"))
+    out = tmp_path / "out"
+    out.mkdir()
+    spec = next(s for s in REGISTRY.kernel_specs() if s.name == "classic_u_steady_rectangle")
+    kernels = generate.load_kernels([spec])
+    printed = []
+    real = generate.render_all
+    monkeypatch.setattr(generate, "render_all", lambda ks=None: printed.append(1) or real(ks))
+    files = generate.render_cached(kernels)
+    generate.write(files, out)
+    assert printed == [1]
+    assert generate.render_cached(kernels) == files and printed == [1]  # read back
+    assert generate.main(check=True, outdir=str(out), kernels=kernels) == 0 and printed == [1]
+    py = out / generate.PY_MODULE
+    py.write_text(py.read_text().replace("def ", "def  ", 1))  # a hand edit
+    capsys.readouterr()
+    assert generate.main(check=True, outdir=str(out), kernels=kernels) == 1
+    assert generate.PY_MODULE in capsys.readouterr().err and printed == [1]
+    generate.write(files, out)
+    first = spec.outputs[0]
+    stale = dataclasses.replace(spec, outputs=[dataclasses.replace(first, expr=2 * first.expr)]
+                                + list(spec.outputs[1:]))
+    assert generate.main(check=True, outdir=str(out), kernels=generate.load_kernels([stale])) == 1
+    assert printed == [1, 1]  # printed afresh
+
+
+def test_the_spec_digest_tells_specs_apart_and_is_the_same_in_every_process():
+    x, y = sp.Symbol("x"), sp.Symbol("y")
+    xp = sp.Symbol("x", positive=True)
+    d = generate.spec_digest
+    assert d((x + 1, "f")) == d((x + 1, "f"))
+    different = [(x + 1,), (xp + 1,), (sp.sin(x),), (sp.cos(x),), (x ** 2,), (2 ** x,), (x - y,),
+                 (y - x,), (sp.Function("f")(x),), (sp.Function("g")(x),), (sp.Rational(1, 3),),
+                 (sp.Float("0.3333333333333333"),), (x + 1, "f"), (x + 1, "g"), (x + 1, None)]
+    assert len({d(k) for k in different}) == len(different)
+    # a shared subexpression is digested once, and as if it were printed in full
+    e = sp.sin(x) + 1
+    assert d((e * e,)) == d(((sp.sin(x) + 1) ** 2,))
+    code = ("import sympy as sp; from brushsym.codegen.generate import spec_digest as d; "
+            "x = sp.Symbol('x'); print(d((sp.sin(x) + 1, 'f', (sp.Rational(1, 3),))))")
+    import os
+    import subprocess
+
+    outs = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                           env=dict(os.environ, PYTHONHASHSEED=str(seed))).stdout.strip()
+            for seed in (1, 2)}
+    assert outs == {d((sp.sin(x) + 1, "f", (sp.Rational(1, 3),)))}
+
+
 def test_generation_is_byte_stable_and_headed():
     """Rendering is byte-stable; so is lowering afresh in this process (two kernels here; the
     test above compares every kernel lowered in this process with the committed files, which

@@ -55,14 +55,61 @@ def _spec_key(spec, module):
             tuple((v.symbol, v.expr) for v in spec.values))
 
 
+def spec_digest(key) -> str:
+    """A digest of :func:`_spec_key` that is the same in every process: SymPy expressions are
+    walked as the trees :func:`sympy.srepr` prints (each node's class and arguments, each atom
+    by its ``srepr``, assumptions included), but a subexpression shared in the expression graph
+    is digested once, so that the work grows with the graph, not with the printed tree (the
+    printed keys of the exact kernels run to megabytes)."""
+    import hashlib
+
+    memo = {}
+
+    def dig(obj) -> bytes:
+        if isinstance(obj, sp.Basic):
+            oid = id(obj)
+            hit = memo.get(oid)
+            if hit is not None:
+                return hit[0]
+            if not obj.args:
+                text = b"A" + sp.srepr(obj).encode()
+            else:
+                func = obj.func
+                name = f"{getattr(func, '__module__', '')}.{getattr(func, '__name__', repr(func))}"
+                text = b"N" + name.encode() + b"(" + b",".join(dig(a) for a in obj.args) + b")"
+            d = hashlib.sha256(text).digest()
+            memo[oid] = (d, obj)  # the object is kept so that its id is not reused meanwhile
+            return d
+        if isinstance(obj, (tuple, list)):
+            return hashlib.sha256(b"T" + type(obj).__name__.encode() + b"("
+                                  + b",".join(dig(a) for a in obj) + b")").digest()
+        if obj is None or isinstance(obj, (str, int, float, bool)):
+            return hashlib.sha256(b"P" + repr(obj).encode()).digest()
+        return hashlib.sha256(b"S" + sp.srepr(obj).encode()).digest()  # a matrix, say
+
+    return dig(key).hex()
+
+
+def lowering_deps() -> str:
+    """Digest of what lowering a spec depends on besides the spec itself: the sources of
+    :mod:`brushsym.codegen.ir` and of the brushsym modules it imports, and the package versions
+    (:func:`brushsym.cache.deps_digest`)."""
+    from brushsym import cache as disk
+
+    return disk.deps_digest("brushsym.codegen.ir")
+
+
 def load_kernels(specs=None, cache=True):
     """Lowered kernels of the registry (or of ``specs``), in name order.
 
     Lowering a large kernel takes seconds (:func:`sympy.cse`), so a kernel lowered once in
     the process is reused for an equal spec (same name, arguments, expressions, conditions,
-    callbacks and values), and, when ``BRUSHSYM_CACHE_DIR`` is set (:mod:`brushsym.cache`),
-    read back from there by later processes for the same sources; ``cache=False`` lowers
-    afresh."""
+    callbacks and values), and kept in the disk cache (:mod:`brushsym.cache`), read back by
+    later processes: the entry's key is the whole spec (:func:`_spec_key`, digested by
+    :func:`spec_digest`) and its dependency digest that of the lowering code
+    (:func:`lowering_deps`), so that a changed derivation (a changed spec) or a changed
+    lowering misses; ``cache=False`` lowers afresh.  The printers always run: ``codegen
+    --check`` compares the files they print with those on disk, byte for byte."""
     from brushsym import cache as disk
     from brushsym.claims import REGISTRY
 
@@ -77,8 +124,9 @@ def load_kernels(specs=None, cache=True):
         kernel = _LOWERED.get(key) if cache else None
         if kernel is None:
             if cache and disk.cache_dir() is not None:
-                kernel = disk.get_or_compute("kernels", sp.srepr(key),
-                                             lambda: lower(spec, module=module))
+                kernel = disk.get_or_compute("kernels", spec_digest(key),
+                                             lambda: lower(spec, module=module),
+                                             deps=lowering_deps())
             else:
                 kernel = lower(spec, module=module)
         if cache:
@@ -125,6 +173,36 @@ def render_all(kernels=None) -> dict:
     # fixed-order quadratures of density kernels (brushsym.codegen.quadrature)
     from .quadrature import extend
     return extend(files, kernels, PY_MODULE, C_HEADER, C_SOURCE)
+
+
+def _decode_files(d):
+    if not isinstance(d, dict) or not all(isinstance(k, str) and isinstance(v, str)
+                                          for k, v in d.items()):
+        raise ValueError("not a set of generated files")
+    return dict(d)
+
+
+def render_cached(kernels) -> dict:
+    """:func:`render_all` of ``kernels``, kept in the disk cache (:mod:`brushsym.cache`, as
+    authenticated JSON): printing every kernel takes most of ``codegen --check``.  The entry
+    is keyed on the digest of each kernel's spec (:func:`spec_digest`; a changed derivation is
+    a changed spec), on the lowering code (:func:`lowering_deps`) and on the sources of this
+    module and of the printers it imports, transitively, with the package versions, so that a
+    stale kernel or a changed printer prints afresh.  The texts it returns are compared byte for
+    byte with the files on disk (:func:`compare`): a hand edit of ``numeric/`` never passes."""
+    import hashlib
+
+    from brushsym import cache as disk
+
+    if disk.cache_dir() is None:
+        return render_all(kernels)
+    h = hashlib.sha256(b"render-1\0" + lowering_deps().encode() + b"\0")
+    for k in kernels:
+        h.update(spec_digest(_spec_key(k.spec, k.module)).encode() + b"\0")
+    return disk.get_or_compute("generated-files", h.hexdigest(), lambda: render_all(kernels),
+                               valid=lambda v: isinstance(v, dict) and bool(v),
+                               encode=dict, decode=_decode_files,
+                               deps=disk.deps_digest(__name__))
 
 
 def compare(files: dict, outdir) -> list:
@@ -196,7 +274,7 @@ def main(check: bool = False, outdir: str | None = None, kernels=None) -> int:
             for name, cid, status in bad:
                 print(f"  kernel {name}: claim {cid}: {status}", file=sys.stderr)
             return 1
-    files = render_all(kernels)
+    files = render_cached(kernels) if check else render_all(kernels)
     if check:
         stale = compare(files, outdir)
         if stale:
