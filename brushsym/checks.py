@@ -101,6 +101,10 @@ def reduce_to_zero(expr, extra_strategies=(), strategies=None, doit=True):
         r = f(e)
         if r == 0:
             return True, name
+        if isinstance(r, sp.Number):
+            # an equivalent form that is a nonzero number: the residual is refuted, and the
+            # remaining (costlier) strategies cannot change that
+            return False, r
         last = r
     return False, last
 

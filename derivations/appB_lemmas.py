@@ -275,7 +275,9 @@ def b1_tied(paper, strict=True):
         raise ValueError(f"(76) has {len(B1_LABELS)} implications, the transcription {len(paper)}")
     checks = [CasesCover("the steady and the transient part cover every (xi, s): xi < s or xi >= s",
                          sp.true, [("steady", _lt(xi, s)), ("transient", _ge(xi, s))])]
+    table = {row[0]: row for row in B1_CASES}
     for lab, impl in zip(B1_LABELS, paper):
+        checks.append(_b1_steps_tied(lab, impl, table.get(lab)))
         signs, rest = split_premise(impl.args[0])
         sig = sign_symbol(signs, (sig_0, sig_n))
         if len(rest) != 1:
@@ -299,6 +301,24 @@ def b1_tied(paper, strict=True):
                                       f"{'>= 0' if sig is sig_0 else '< 0'})", g, hyps, mults,
                                       strict=strict_c, given=BOUNDARY))
     return checks
+
+
+def _b1_steps_tied(lab, impl, row):
+    """The case ``row`` of the table of steps (77)-(80) (:data:`B1_CASES`) is the printed
+    implication ``impl``: the same sign of sigma_y, condition and conclusion (on the steady part).
+    A printed case without steps, or with the steps of another case, fails."""
+    name = f"({lab}): the steps (77)-(80) shown are those of the printed case"
+    if row is None:
+        return ExactZero(name + " (the table of steps has no such case)", sp.S.One)
+    _, sg, bound, which = row
+    signs, rest = split_premise(impl.args[0])
+    sig = sign_symbol(signs, (sig_0, sig_n))
+    sig_t = sig_0 if sg > 0 else sig_n
+    h, _ = rel_gap(rest[0].subs(S.sigma_y, sig))
+    gap, _ = rel_gap(impl.args[1])
+    g = with_forms(gap.subs(S.sigma_y, sig), qy=lambda X, Sd: qy_lateral(sig, "steady", at=(X, Sd)))
+    return ExactEqual(name, sp.Matrix([_b1_condition(k * sp.Abs(sig_t), which),
+                                       _gap(qy_lateral(sig_t, "steady"), bound)]), sp.Matrix([h, g]))
 
 
 @claim("lemma.B1", equations=["76", "77", "78", "79", "80"], section="B.2",
@@ -447,6 +467,26 @@ def b2_cases_cover(paper):
                       [(lab, impl.args[0]) for lab, impl in zip(B2_LABELS, paper)])
 
 
+def _b2_steps_tied(lab, impl, row):
+    """The case ``row`` of the table of steps (82), (83) (:data:`B2_CASES`) is the printed
+    implication ``impl``: the same sign of sigma_y and the same bound reached (the same premise
+    and the same contrapositive of Lemma B.1).  A printed case without steps fails."""
+    name = f"({lab}): the steps (82), (83) shown are those of the printed case"
+    if row is None:
+        return ExactZero(name + " (the table of steps has no such case)", sp.S.One)
+    _, sg, bound_t = row
+    signs, rest = split_premise(impl.args[0])
+    sig = sign_symbol(signs, (sig_0, sig_n))
+    sig_t = sig_0 if sg > 0 else sig_n
+    h0, _ = rel_gap(rest[0])
+    bound = {"lower": "upper", "upper": "lower"}[bound_of(h0, QY(xi, s))]
+    start = with_forms(h0.subs(S.sigma_y, sig), qy=lambda X, Sd: qy_lateral(sig, "steady", at=(X, Sd)))
+    sgn = 1 if bound_t == "upper" else -1
+    return ExactEqual(name, sp.Matrix([b1_sliding_condition(sig_t, bound_t),
+                                       sgn * qy_lateral(sig_t, "steady") - mu * q(xi)]),
+                      sp.Matrix([b1_sliding_condition(sig, bound), start]))
+
+
 def b2_tied(paper, strict=True):
     """The proof of (81) built from the printed implications ``paper``: the cases are shown to
     cover the hypothesis (:func:`b2_cases_cover`), and each printed case is proved as printed on
@@ -457,7 +497,9 @@ def b2_tied(paper, strict=True):
     if len(paper) != len(B2_LABELS):
         raise ValueError(f"(81) has {len(B2_LABELS)} implications, the transcription {len(paper)}")
     checks = [b2_cases_cover(paper)]
+    table = {row[0]: row for row in B2_CASES}
     for lab, impl in zip(B2_LABELS, paper):
+        checks.append(_b2_steps_tied(lab, impl, table.get(lab)))
         signs, rest = split_premise(impl.args[0])
         sig = sign_symbol(signs, (sig_0, sig_n))
         if len(rest) != 1:

@@ -164,6 +164,7 @@ def _travelling_edge():
     st = steady_state_derivation()
     # the steady-state characteristic leaves the leading edge at s0 = rho_1 = s - xi (> 0 in P-)
     s0 = st.inverse[S.rho1]
+    w = sp.Symbol("w", positive=True)
     jump = paper_u_plus().subs(xi, s) - paper_u_minus().subs(xi, s)
     return ClaimBody(
         paper=sp.Eq(sp.Symbol("gamma_Sigma"), xi - s), derived=sp.Eq(sp.Symbol("gamma_Sigma"), -s0),
@@ -171,7 +172,13 @@ def _travelling_edge():
                 sp.Eq(S.rho1, s0)),
                ("Jump u+ - u- on xi = s", jump)],
         extra={"jump": jump},
-        tie=lambda P: [ExactEqual("gamma_Sigma = -s_0(rho(xi, s)) equals xi - s (29)", -s0, P.rhs)],
+        tie=lambda P: [ExactEqual("gamma_Sigma = -s_0(rho(xi, s)) equals xi - s (29)", -s0, P.rhs),
+                       # the sign of gamma_Sigma tells P- (from the leading edge) from P+ (from the IC)
+                       ExactSign("gamma_Sigma < 0 in P-, where the characteristic entered the leading edge "
+                                 "a distance s_0 > 0 ago (xi = s - s_0)", lambda: P.rhs.subs(xi, s - w), "negative"),
+                       ExactSign("gamma_Sigma > 0 in P+, where the characteristic runs forward from the IC "
+                                 "for the whole distance s (xi = s + w, w > 0)", lambda: P.rhs.subs(xi, s + w),
+                                 "positive")],
         checks=[
             ExactEqual("jump across xi = s equals the IC on the leading edge u_t0(0, eta)",
                        jump, sp.Matrix([S.u_x0(0, eta), S.u_y0(0, eta)])),

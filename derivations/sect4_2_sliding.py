@@ -36,7 +36,7 @@ import sympy as sp
 
 from brushsym import model as M
 from brushsym import symbols as S
-from brushsym.checks import Counterexample, ExactEqual, ExactSign, ExactZero
+from brushsym.checks import CasesCover, Counterexample, ExactEqual, ExactSign, ExactZero
 from brushsym.claims import ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
 from brushsym.integrate import integrate_ellipse
@@ -220,6 +220,14 @@ def paper_margin(case, eps, sgn_slip, sgn_phi=1):
 def _margin_checks(case):
     checks, steps = [], []
     cases = [(1,), (-1,)] if case != "combined" else [(1, 1), (1, -1), (-1, 1), (-1, -1)]
+    # the sign cases checked cover every nonzero slip (and spin): none is left out
+    slips = {"lateral": (sy,), "spin": (phi,), "combined": (sy, phi)}[case]
+    checks.append(CasesCover(
+        f"the sign cases checked cover every {', '.join(sp.sstr(v) for v in slips)} != 0",
+        sp.And(*[sp.Ne(v, 0) for v in slips]),
+        [(", ".join(f"{sp.sstr(v)} {'>' if g > 0 else '<'} 0" for v, g in zip(slips, sg)),
+          sp.And(*[sp.StrictGreaterThan(v, 0) if g > 0 else sp.StrictLessThan(v, 0) for v, g in zip(slips, sg)]))
+         for sg in cases]))
     for eps in EPS:
         for sg in cases:
             der, vs = sliding_margin(case, eps, *sg)
