@@ -307,7 +307,7 @@ def _b1_steps_tied(lab, impl, row):
     """The case ``row`` of the table of steps (77)-(80) (:data:`B1_CASES`) is the printed
     implication ``impl``: the same sign of sigma_y, condition and conclusion (on the steady part).
     A printed case without steps, or with the steps of another case, fails."""
-    name = f"({lab}): the steps (77)-(80) shown are those of the printed case"
+    name = f"({lab}) as printed: the steps (77)-(80) shown are its steps"
     if row is None:
         return ExactZero(name + " (the table of steps has no such case)", sp.S.One)
     _, sg, bound, which = row
@@ -471,7 +471,7 @@ def _b2_steps_tied(lab, impl, row):
     """The case ``row`` of the table of steps (82), (83) (:data:`B2_CASES`) is the printed
     implication ``impl``: the same sign of sigma_y and the same bound reached (the same premise
     and the same contrapositive of Lemma B.1).  A printed case without steps fails."""
-    name = f"({lab}): the steps (82), (83) shown are those of the printed case"
+    name = f"({lab}) as printed: the steps (82), (83) shown are its steps"
     if row is None:
         return ExactZero(name + " (the table of steps has no such case)", sp.S.One)
     _, sg, bound_t = row
