@@ -88,7 +88,9 @@ def reduce_to_zero(expr, extra_strategies=(), strategies=None, doit=True):
 
     Returns ``(True, strategy_name)`` or ``(False, remaining_expression)``.
     Only structural zero counts: a strategy succeeds when its result *is*
-    ``sympy.S.Zero``.  ``strategies`` replaces the default list (name,
+    ``sympy.S.Zero``; a strategy whose result is a nonzero number (``sympy.Number``)
+    refutes the residual at once, without trying the costlier strategies after it (a
+    mutated identity must fail, not run for minutes).  ``strategies`` replaces the default list (name,
     function) pairs; ``extra_strategies`` are tried after them.  ``doit=False``
     keeps unevaluated integrals as they are (SymPy would otherwise try to
     integrate integrands holding arbitrary functions).
