@@ -503,6 +503,9 @@ def test_callback_misuse_is_reported():
         bn.classic_u_rectangle(*spec_args, lambda X, Y: 3.0)
     with pytest.raises(InputError, match="of the shape of its arguments"):
         bn.classic_u_rectangle(*spec_args, lambda X, Y: (np.zeros((2,) + X.shape), np.zeros((2,) + X.shape)))
+    # a shape that does not broadcast with the arguments at all (vs. one that broadcasts to a larger one)
+    with pytest.raises(InputError, match="of the shape of its arguments"):
+        bn.classic_u_rectangle(*spec_args, lambda X, Y: (np.zeros(X.size + 1), np.zeros(X.size + 1)))
     with pytest.raises(TypeError):
         bn.classic_u_rectangle(*spec_args)  # the callback is required
     assert np.isfinite(bn.classic_u_rectangle(*spec_args, ic).ux).all()
@@ -793,7 +796,11 @@ def test_docs_show_kernel_claims_and_no_build_timestamp(tmp_path, specs):
         i = doc.index(f'id="kernel-{q.name.replace("_", "-")}"')
         sec = doc[i:doc.find("<section", i + 1)]
         assert f'href="#kernel-{q.density.replace("_", "-")}"' in sec and q.claim_id in sec, sec[:2000]
-    assert not re.search(r"\d{4}-\d\d-\d\d \d\d:\d\d", doc), "a timestamp is in the page"
+    # no build timestamp: the only times on the page are those of results read back from the disk
+    # cache, each in its "cached, computed <UTC time>" mark (brushsym.verify.cached_mark)
+    stamp = r"\d{4}-\d\d-\d\d \d\d:\d\d(:\d\d)?"
+    unmarked = re.sub(r"cached, computed " + stamp + " UTC", "", doc)
+    assert not re.search(stamp, unmarked), "a timestamp is in the page"
 
 
 def test_docs_build_fails_on_stale_generated_files(tmp_path):

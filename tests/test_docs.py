@@ -468,4 +468,6 @@ def test_a_failing_claim_fails_the_build_and_is_shown_in_red(tmp_path):
     assert '<span class="bs-status bs-status-claim bs-erratum">refuted (erratum)</span>' in doc
     errata = text_of(doc[doc.index("record a discrepancy"):])
     assert "The paper's x^2 = x holds only at x = 0 and x = 1." in errata
-    assert "x^2 = x fails at x = 2" in errata and "at x = 2: residual = 2 = 2.0 != 0 (decided exactly)" in errata
+    assert "x^2 = x fails at x = 2" in errata
+    assert ("at x = 2: premises hold exactly (none beyond the symbols' assumptions); "
+            "residual = 2 = 2.0 != 0 (decided exactly)") in errata

@@ -242,7 +242,11 @@ def _call(fn, name, text, labels, argtexts, args, at):
     out = []
     for label, r in zip(labels, res):
         r = _real_array(r, f"the value {label} returned by the callback {text}")
-        if numpy.broadcast_shapes(r.shape, shape) != shape:
+        try:
+            fits = numpy.broadcast_shapes(r.shape, shape) == shape
+        except ValueError:  # a shape that does not broadcast with the arguments at all
+            fits = False
+        if not fits:
             raise InputError(f"callback {text} returning {label} of the shape of its arguments",
                              None, f"got shape {r.shape}, expected {shape}")
         out.append(r)
