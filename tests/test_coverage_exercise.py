@@ -1,9 +1,6 @@
 """Which claims *exercise* an equation (their checks depend on its transcription), which only cite it."""
 
 import functools
-import importlib.util
-import sys
-from pathlib import Path
 
 import sympy as sp
 
@@ -136,18 +133,3 @@ def test_costly_builds_are_reported_as_not_determined():
         REGISTRY.costly_builds.discard("t.costly")
     assert len(exercise_rows([c])) == len(EQUATIONS)
 
-
-def test_every_mutation_of_the_benchmark_applies_to_the_sources():
-    path = Path(__file__).resolve().parents[1] / "benchmarks" / "mutation_score.py"
-    spec = importlib.util.spec_from_file_location("mutation_score", path)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = mod  # its dataclass looks its module up
-    try:
-        spec.loader.exec_module(mod)
-    finally:
-        del sys.modules[spec.name]
-    assert len(mod.MUTATIONS) >= 40
-    assert len({m.id for m in mod.MUTATIONS}) == len(mod.MUTATIONS)
-    bad = {m.id: mod.applies(m) for m in mod.MUTATIONS if mod.applies(m)}
-    assert not bad, bad
-    assert {m.kind for m in mod.MUTATIONS} == {"sign", "factor", "swap", "drop", "flip"}

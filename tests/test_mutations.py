@@ -28,6 +28,14 @@ def _benchmark():
 
 
 BENCH = _benchmark()
+
+
+def test_every_mutation_of_the_benchmark_applies_to_the_sources():
+    assert len(BENCH.MUTATIONS) >= 40
+    assert len({m.id for m in BENCH.MUTATIONS}) == len(BENCH.MUTATIONS)
+    bad = {m.id: BENCH.applies(m) for m in BENCH.MUTATIONS if BENCH.applies(m)}
+    assert not bad, bad
+    assert {m.kind for m in BENCH.MUTATIONS} == {"sign", "factor", "swap", "drop", "flip"}
 BY_ID = {m.id: m for m in BENCH.MUTATIONS}
 
 #: the survivors of the first run of the benchmark (and the mutation that ran past its time limit),
