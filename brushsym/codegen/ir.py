@@ -50,6 +50,7 @@ from sympy.core.function import AppliedUndef
 
 from brushsym import special
 
+from . import dag
 from .printing import complex_misuse, is_complex, rewrite_hypot, rewrite_sinc
 from .spec import Condition, KernelSpec
 
@@ -392,10 +393,12 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
             funcs[f] = (i, j)
 
     def plain(e, what):
-        e = sp.sympify(e).xreplace(symmap)
-        if e.has(sp.ITE):  # a boolean if-then-else (in conditions) as plain logic
-            e = e.replace(sp.ITE, lambda c, t, f: sp.Or(sp.And(c, t), sp.And(sp.Not(c), f)))
-        if e.has(sp.sinc):
+        e = dag.xreplace(sp.sympify(e), symmap)
+        if dag.has(e, sp.ITE):  # a boolean if-then-else (in conditions) as plain logic
+            e = dag.transform(e, lambda n: sp.Or(sp.And(n.args[0], n.args[1]),
+                                                 sp.And(sp.Not(n.args[0]), n.args[2]))
+                              if isinstance(n, sp.ITE) else n)
+        if dag.has(e, sp.sinc):
             e = e.replace(sp.sinc, special.Sinc)
         e = rewrite_hypot(e)
         bad = complex_misuse(e)
@@ -412,7 +415,7 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
     # values: Piecewise ones are computed once (symbols _v<i>), others substituted
     values, vmap = [], {}
     for v in spec.values:
-        e = sp.sympify(v.expr).xreplace(vmap)
+        e = dag.xreplace(sp.sympify(v.expr), vmap)
         if isinstance(e, sp.Piecewise):
             sym = sp.Symbol(f"_v{len(values)}")
             values.append((sym, plain(e, f"value {v.symbol}")))
@@ -423,7 +426,7 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
     for o in spec.outputs:
         if not o.name.isidentifier():
             raise GeneratorError(f"{name}: bad output name {o.name!r}")
-        e = sp.sympify(o.expr).xreplace(vmap)
+        e = dag.xreplace(sp.sympify(o.expr), vmap)
         if isinstance(e, sp.Piecewise) and e.free_symbols & {s for s, _ in values}:
             raise GeneratorError(f"{name}: output {o.name} is a Piecewise using a value; write "
                                  f"it as one expression in the value")

@@ -36,6 +36,8 @@ from sympy.printing.precedence import PRECEDENCE, precedence
 
 from brushsym import special
 
+from . import dag
+
 #: largest |n| for which x**n is printed as a product
 MAX_EXPANDED_POWER = 4
 
@@ -108,9 +110,10 @@ class SinOver(sp.Function):
 
 def rewrite_sinc(expr):
     """``expr`` with every ``Sinc(z)`` replaced by ``SinOver(z, sin(z))``."""
-    if not isinstance(expr, sp.Basic) or not expr.has(special.Sinc):
+    if not isinstance(expr, sp.Basic) or not dag.has(expr, special.Sinc):
         return expr
-    return expr.replace(special.Sinc, lambda z: SinOver(z, sp.sin(z)))
+    return dag.transform(expr, lambda e: SinOver(e.args[0], sp.sin(e.args[0]))
+                         if isinstance(e, special.Sinc) else e)
 
 
 def square_root(term):
@@ -132,12 +135,14 @@ def rewrite_hypot(expr):
     term a square as seen by :func:`square_root`, e.g. ``k**2*ux**2``) replaced
     by ``Hypot(...Hypot(A1, A2)..., Am)**n``.  Valid for real values (the
     generated code only sees doubles); the printers print ``Hypot`` as ``hypot``.
+    Each distinct subexpression is rewritten once (:func:`brushsym.codegen.dag.transform`).
     """
     if not isinstance(expr, sp.Basic) or not expr.args:
         return expr
-    new = [rewrite_hypot(a) for a in expr.args]
-    if any(n is not o for n, o in zip(new, expr.args)):
-        expr = expr.func(*new)
+    return dag.transform(expr, _hypot_rule)
+
+
+def _hypot_rule(expr):
     if (isinstance(expr, sp.Pow) and isinstance(expr.base, sp.Add) and expr.exp.is_Rational
             and expr.exp.q == 2):
         roots = [square_root(t) for t in expr.base.args]
@@ -159,28 +164,42 @@ COMPLEX_VALUED = (special.Ediv,)
 COMPLEX_OPERATIONS = (sp.Add, sp.Mul, sp.re, sp.im, sp.Abs, sp.conjugate)
 
 
-def is_complex(expr, complex_symbols=frozenset()) -> bool:
+def is_complex(expr, complex_symbols=frozenset(), _memo=None) -> bool:
     """Whether ``expr`` has a complex value in the generated code: it applies
     :data:`COMPLEX_VALUED` functions or ``I`` outside ``re``, ``im``, ``Abs``,
     or uses one of ``complex_symbols`` (complex temporaries).  The symbols of the
-    kernel (its arguments, callback results) are real."""
-    if isinstance(expr, sp.Symbol):
-        return expr in complex_symbols
-    if expr is sp.I or isinstance(expr, COMPLEX_VALUED):
-        return True
-    if isinstance(expr, (sp.re, sp.im, sp.Abs, sp.logic.boolalg.Boolean)) or not expr.args:
-        return False
-    return any(is_complex(a, complex_symbols) for a in expr.args)
+    kernel (its arguments, callback results) are real.  ``_memo`` (a dict) shares the
+    answers for subexpressions between calls on the same ``complex_symbols``."""
+    memo = {} if _memo is None else _memo
+
+    def go(node):
+        try:
+            return memo[node]
+        except KeyError:
+            pass
+        if isinstance(node, sp.Symbol):
+            out = node in complex_symbols
+        elif node is sp.I or isinstance(node, COMPLEX_VALUED):
+            out = True
+        elif isinstance(node, (sp.re, sp.im, sp.Abs, sp.logic.boolalg.Boolean)) or not node.args:
+            out = False
+        else:
+            out = any(go(a) for a in node.args)
+        memo[node] = out
+        return out
+
+    return go(expr)
 
 
 def complex_misuse(expr):
-    """The first subexpression of ``expr`` that applies to a complex value an
+    """A subexpression of ``expr`` (the first found, parents before their arguments) that applies to a complex value an
     operation the generated code does not support (see :data:`COMPLEX_OPERATIONS`;
     the special functions take real arguments), or None."""
-    if not expr.has(sp.I, *COMPLEX_VALUED):
+    if not dag.has(expr, sp.I, *COMPLEX_VALUED):
         return None
-    for node in sp.preorder_traversal(expr):
-        if not node.args or not any(is_complex(a) for a in node.args):
+    memo = {}
+    for node in dag.nodes(expr):
+        if not node.args or not any(is_complex(a, _memo=memo) for a in node.args):
             continue
         if isinstance(node, COMPLEX_OPERATIONS):
             continue
