@@ -48,6 +48,17 @@ def apt_install(*packages):
         sys.exit(f"installing {' '.join(packages)} failed")
 
 
+def pip_is_recent(minimum=(21, 3)):
+    """Whether the virtual environment's pip installs a pyproject.toml project in editable
+    mode (PEP 660: pip 21.3 or newer); only an older one is upgraded (a minute or two)."""
+    out = subprocess.run([str(PY), "-m", "pip", "--version"], capture_output=True, text=True)
+    try:
+        version = tuple(int(p) for p in out.stdout.split()[1].split(".")[:2])
+    except (IndexError, ValueError):
+        return False
+    return out.returncode == 0 and version >= minimum
+
+
 def setup():
     if not PY.exists():
         if run(sys.executable, "-m", "venv", VENV):
@@ -59,7 +70,7 @@ def setup():
     stamp = VENV / ".brushsym-installed"
     digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()
     if not stamp.exists() or stamp.read_text() != digest:
-        if run(PY, "-m", "pip", "install", "--quiet", "--upgrade", "pip") or \
+        if (not pip_is_recent() and run(PY, "-m", "pip", "install", "--quiet", "--upgrade", "pip")) or \
                 run(PY, "-m", "pip", "install", "--quiet", "-e", ".[dev]"):
             sys.exit("installing brushsym and its dependencies failed")
         stamp.write_text(digest)

@@ -17,6 +17,17 @@ machine, so runs on different machines can be compared.
 ratio of this run's CPU time to that of the earlier run (and of the calibrated figures).
 The mpmath backend in use (``gmpy`` with gmpy2 installed, else ``python``;
 ``MPMATH_NOGMPY=1`` forces the latter) is printed.
+
+``--targets`` measures instead the figures of the speed targets, each in a child process with
+a fresh cache folder of its own (``BRUSHSYM_CACHE_DIR`` in a temporary folder): ``brushsym
+verify -j N`` cold, the same again (warm), after a one-line edit of one derivations module
+(``--edit``, restored afterwards: only the claims depending on it are recomputed), ``brushsym
+codegen --check`` cold and warm (and that it fails on a hand-edited copy of ``numeric/``), and
+with ``--fresh-main`` / ``--suite`` the README's two commands in a fresh clone of ``HEAD`` (with
+empty cache and state folders).  Each figure is printed with its target and the ratio.
+
+    python benchmarks/bench_verify.py --targets                       # about 4 minutes on 2 cores
+    python benchmarks/bench_verify.py --targets --fresh-main --suite  # and the two commands
 """
 
 from __future__ import annotations
@@ -25,8 +36,15 @@ import argparse
 import json
 import os
 import platform
+import resource
+import shutil
+import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
 
 HOT = ["exact.rectangle.forces", "exact.ellipse.classic_limit", "exact.ellipse.forces"]
 
@@ -48,7 +66,16 @@ def main(argv=None):
     ap.add_argument("--hot", action="store_true", help="the three formerly hot claims: " + ", ".join(HOT))
     ap.add_argument("--save", metavar="FILE", help="write the figures as JSON")
     ap.add_argument("--compare", metavar="FILE", help="a JSON file of an earlier run (--save)")
+    ap.add_argument("--targets", action="store_true",
+                    help="measure the speed targets (cold, warm, one module edited, codegen --check)")
+    ap.add_argument("--edit", default="derivations/sect4_2_sliding.py",
+                    help="the module edited for the one-module-changed figure (with --targets)")
+    ap.add_argument("-j", type=int, default=os.cpu_count() or 1, help="verify -j (with --targets)")
+    ap.add_argument("--fresh-main", action="store_true", help="with --targets: tasks.py main in a fresh clone")
+    ap.add_argument("--suite", action="store_true", help="with --targets: tasks.py test in a fresh clone")
     args = ap.parse_args(argv)
+    if args.targets:
+        return targets(args)
 
     os.environ.pop("BRUSHSYM_CACHE_DIR", None)  # measure the computation, not a cache
     import mpmath.libmp
@@ -117,6 +144,112 @@ def main(argv=None):
         with open(args.save, "w", encoding="utf-8") as f:
             json.dump({"backend": mpmath.libmp.BACKEND, "calibration": cal0, "claims": rows,
                        "total_cpu": total_cpu}, f, indent=1)
+    return 0
+
+
+def _timed(cmd, env, cwd=ROOT, log=None):
+    """(exit status, wall seconds, CPU seconds of the children) of running ``cmd``."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    out = open(log, "w", encoding="utf-8") if log else subprocess.DEVNULL
+    try:
+        rc = subprocess.run([str(c) for c in cmd], cwd=cwd, env=env, stdout=out,
+                            stderr=subprocess.STDOUT).returncode
+    finally:
+        if log:
+            out.close()
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return rc, wall, cpu
+
+
+def _row(what, wall, target, note=""):
+    """Print and return one figure; ``target`` None: shown for reference."""
+    if target is None:
+        print(f"{what:58} {wall:9.1f} s  (no target)  {note}", flush=True)
+        return {"figure": what, "seconds": wall, "target": None, "met": None, "note": note}
+    mark = "met" if wall <= target else "NOT met"
+    print(f"{what:58} {wall:9.1f} s  target {target:6.0f} s  ratio {wall / target:5.2f}  {mark}  "
+          f"{note}", flush=True)
+    return {"figure": what, "seconds": wall, "target": target, "met": wall <= target, "note": note}
+
+
+def targets(args):
+    """The figures of the speed targets; prints them, asserts nothing."""
+    bindir = Path(sys.executable).parent
+    brushsym = bindir / "brushsym"
+    print(f"python {platform.python_version()}, {os.cpu_count()} cores, load average "
+          f"{', '.join(f'{v:.2f}' for v in os.getloadavg())}; verify -j {args.j}")
+    cal = calibrate()
+    print(f"calibration loop: {cal:.3f} CPU s")
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="bench-targets-") as tmp:
+        tmp = Path(tmp)
+        env = dict(os.environ, BRUSHSYM_CACHE_DIR=str(tmp / "cache"), XDG_STATE_HOME=str(tmp / "state"))
+        js = tmp / "verify.json"
+        verify = [brushsym, "verify", "-j", args.j, "--json", js]
+
+        def summary():
+            data = json.loads(js.read_text(encoding="utf-8"))
+            claims = data["claims"]
+            fresh = [c for c in claims if not c.get("cached")]
+            return (len(claims), sum(not c["ok"] for c in claims), fresh,
+                    sum(c.get("cpu", 0.0) for c in fresh))
+
+        rc, wall, cpu = _timed(verify, env)
+        n, bad, fresh, _ = summary()
+        rows.append(_row("brushsym verify, all claims, cold (no cache)", wall, 150,
+                         f"exit {rc}, {n} claims, {bad} failed, {cpu:.0f} CPU s on {args.j} workers"))
+        rc, wall, cpu = _timed(verify, env)
+        n, bad, fresh, _ = summary()
+        rows.append(_row("brushsym verify again, nothing changed", wall, 10,
+                         f"exit {rc}, {n - len(fresh)} of {n} read from the cache"))
+        edited = ROOT / args.edit
+        original = edited.read_bytes()
+        try:
+            edited.write_bytes(original + b"\n# an edit of the benchmark (removed when it ends)\n")
+            rc, wall, cpu = _timed(verify, env)
+        finally:
+            edited.write_bytes(original)
+        n, bad, fresh, fresh_cpu = summary()
+        rows.append(_row(f"after editing {args.edit}: wall - their CPU time",
+                         max(0.0, wall - fresh_cpu), 10,
+                         f"exit {rc}, {len(fresh)} of {n} recomputed ({fresh_cpu:.1f} CPU s: "
+                         f"{', '.join(c['id'] for c in fresh[:6])}{' ...' if len(fresh) > 6 else ''}), "
+                         f"wall {wall:.1f} s"))
+        check = [brushsym, "codegen", "--check"]
+        rc, wall, cpu = _timed(check, env)
+        rows.append(_row("brushsym codegen --check, cold (kernels lowered)", wall, None, f"exit {rc}"))
+        rc, wall, cpu = _timed(check, env)
+        rows.append(_row("brushsym codegen --check, nothing changed", wall, 30, f"exit {rc}"))
+        copy = tmp / "numeric"
+        shutil.copytree(ROOT / "numeric", copy, ignore=shutil.ignore_patterns("__pycache__"))
+        c_file = copy / "brushsym_numeric.c"
+        c_file.write_text(c_file.read_text(encoding="utf-8").replace("0.5", "0.50000001", 1),
+                          encoding="utf-8")
+        rc, wall, cpu = _timed(check + ["--outdir", copy], env)
+        print(f"  codegen --check of a hand-edited copy of numeric/: exit {rc} "
+              f"({'fails, as it must' if rc == 1 else 'DOES NOT FAIL'}), {wall:.1f} s")
+        for flag, cmd, target, what in ((args.fresh_main, "main", 8 * 60, "python3 tasks.py main, fresh clone"),
+                                        (args.suite, "test", 12 * 60, "python3 tasks.py test, fresh clone")):
+            if not flag:
+                continue
+            clone = tmp / f"clone-{cmd}"
+            subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
+            fenv = {k: v for k, v in os.environ.items()
+                    if not k.startswith(("BRUSHSYM_", "VIRTUAL_ENV", "PYTHON"))}
+            fenv.update(XDG_CACHE_HOME=str(tmp / f"xdg-{cmd}" / "cache"),
+                        XDG_STATE_HOME=str(tmp / f"xdg-{cmd}" / "state"))
+            log = tmp / f"{cmd}.log"
+            rc, wall, cpu = _timed(["python3", "tasks.py", cmd], fenv, cwd=clone, log=log)
+            tail = log.read_text(encoding="utf-8", errors="replace").strip().splitlines()[-1:]
+            rows.append(_row(what, wall, target, f"exit {rc}, {cpu:.0f} CPU s; {' '.join(tail)[:100]}"))
+    print(f"calibration loop after: {calibrate():.3f} CPU s; load average "
+          f"{', '.join(f'{v:.2f}' for v in os.getloadavg())}")
+    if args.save:
+        with open(args.save, "w", encoding="utf-8") as f:
+            json.dump({"calibration": cal, "targets": rows}, f, indent=1)
     return 0
 
 

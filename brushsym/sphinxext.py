@@ -142,6 +142,56 @@ def latex_blocks(obj) -> list[str]:
     return [tex(obj)]
 
 
+def _math(blocks, docname) -> list[nodes.Node]:
+    return [nodes.math_block(t, t, nowrap=False, number=None, label=None, docname=docname)
+            for t in blocks]
+
+
+def _display_of(claim) -> dict:
+    """What a claim's section shows of its body, as text: the LaTeX blocks of the paper's and
+    the derived forms, the steps ``[text, blocks]``, the further expressions ``[key, blocks,
+    text]`` and the notes; ``{"error": ...}`` when the body cannot be built."""
+    try:
+        body = claim.body()
+    except Exception as exc:  # noqa: BLE001 - shown on the page, and failed by the checks
+        return {"error": f"{type(exc).__name__}: {exc}"}
+    return {"paper": latex_blocks(body.paper), "derived": latex_blocks(body.derived),
+            "steps": [[str(text), latex_blocks(obj)] for text, obj in (body.steps or [])],
+            "extra": [[str(k), latex_blocks(v), str(v)] for k, v in (body.extra or {}).items()],
+            "notes": str(body.notes or "")}
+
+
+def _decode_display(d):
+    def texts(v):
+        return isinstance(v, list) and all(isinstance(t, str) for t in v)
+
+    ok = (isinstance(d, dict) and set(d) == {"paper", "derived", "steps", "extra", "notes"}
+          and texts(d["paper"]) and texts(d["derived"]) and isinstance(d["notes"], str)
+          and all(isinstance(s, list) and len(s) == 2 and isinstance(s[0], str) and texts(s[1])
+                  for s in d["steps"])
+          and all(isinstance(e, list) and len(e) == 3 and isinstance(e[0], str) and texts(e[1])
+                  and isinstance(e[2], str) for e in d["extra"]))
+    if not ok:
+        raise ValueError("not a claim display")
+    return d
+
+
+def _display(claim) -> dict:
+    """:func:`_display_of`, kept in the disk cache (as authenticated JSON, keyed like the claim's
+    result on what the claim depends on, :func:`brushsym.verify.claim_deps`): building a body
+    (the derivation) is most of a page's cost, and its text is a function of the same sources.
+    A body that cannot be built is never kept."""
+    from brushsym import cache
+    from brushsym.verify import _shared, claim_deps
+
+    if not _shared(claim):
+        return _display_of(claim)
+    shown = cache.get_or_compute("display", claim.id, lambda: _display_of(claim),
+                                 valid=lambda d: isinstance(d, dict) and "error" not in d,
+                                 encode=dict, decode=_decode_display, deps=claim_deps(claim))
+    return shown
+
+
 def math_nodes(obj, docname) -> list[nodes.Node]:
     return [nodes.math_block(t, t, nowrap=False, number=None, label=None, docname=docname)
             for t in latex_blocks(obj)]
@@ -356,10 +406,9 @@ class SectionDirective(BrushsymDirective):
             adm += nodes.paragraph(claim.erratum_text, claim.erratum_text)
             section += adm
 
-        try:
-            body = claim.body()
-        except Exception as exc:  # reported by the checks table as well
-            section += nodes.paragraph(text=f"The claim could not be built: {type(exc).__name__}: {exc}",
+        shown = _display(claim)
+        if "error" in shown:  # reported by the checks table as well
+            section += nodes.paragraph(text=f"The claim could not be built: {shown['error']}",
                                        classes=[FAIL])
             section += self._checks_table(result)
             return section
@@ -373,7 +422,7 @@ class SectionDirective(BrushsymDirective):
         else:
             rubric = f"Paper's form (Eq. ({claim.equations[0]}))"
         section += nodes.rubric(rubric, rubric, classes=["brushsym-paper"])
-        paper = math_nodes(body.paper, docname)
+        paper = _math(shown["paper"], docname)
         if paper:
             section += paper
         else:
@@ -381,36 +430,36 @@ class SectionDirective(BrushsymDirective):
 
         rubric = "Derived by brushsym"
         section += nodes.rubric(rubric, rubric, classes=["brushsym-derived"])
-        derived = math_nodes(body.derived, docname)
+        derived = _math(shown["derived"], docname)
         section += derived or [nodes.paragraph(text="(nothing derived)", classes=["brushsym-none"])]
 
-        if body.steps:
+        if shown["steps"]:
             rubric = "Derivation"
             section += nodes.rubric(rubric, rubric, classes=["brushsym-steps"])
             lst = nodes.enumerated_list(enumtype="arabic", prefix="", suffix=".",
                                         classes=["brushsym-steps"])
-            for text, obj in body.steps:
+            for text, blocks in shown["steps"]:
                 item = nodes.list_item()
                 item += nodes.paragraph(text, text)
-                item += math_nodes(obj, docname)
+                item += _math(blocks, docname)
                 lst += item
             section += lst
 
-        if body.extra:
+        if shown["extra"]:
             rubric = "Further expressions"
             section += nodes.rubric(rubric, rubric)
             dl = nodes.definition_list(classes=["brushsym-extra"])
-            for key, obj in body.extra.items():
+            for key, blocks, text in shown["extra"]:
                 item = nodes.definition_list_item()
-                item += nodes.term(str(key), "", nodes.literal(str(key), str(key)))
+                item += nodes.term(key, "", nodes.literal(key, key))
                 definition = nodes.definition()
-                definition += math_nodes(obj, docname) or [nodes.paragraph(text=str(obj))]
+                definition += _math(blocks, docname) or [nodes.paragraph(text=text)]
                 item += definition
                 dl += item
             section += dl
 
-        if body.notes:
-            section += nodes.paragraph(body.notes, body.notes, classes=["brushsym-notes"])
+        if shown["notes"]:
+            section += nodes.paragraph(shown["notes"], shown["notes"], classes=["brushsym-notes"])
 
         rubric = "Checks (run during this build)"
         section += nodes.rubric(rubric, rubric, classes=["brushsym-checks"])
@@ -797,7 +846,7 @@ def stale_generated_files(directory) -> list[str]:
     (``"name (differs)"``, ``"name (missing)"``)."""
     from brushsym.codegen import generate
 
-    return generate.compare(generate.render_all(), directory)
+    return generate.compare(generate.render_cached(generate.load_kernels()), directory)
 
 
 class NumericApiDirective(BrushsymDirective):

@@ -135,6 +135,7 @@ import sympy as sp
 
 from brushsym import special
 
+from . import dag
 from .printing import SinOver, float_literal
 
 
@@ -626,7 +627,7 @@ def used_helpers(exprs) -> list:
     a fixed order (that of :data:`HELPERS`)."""
     found = set()
     for e in exprs:
-        for node in sp.preorder_traversal(e):
+        for node in dag.nodes(e):
             name = FUNCTION_HELPERS.get(type(node))
             if name:
                 found.add(name)

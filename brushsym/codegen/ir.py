@@ -213,11 +213,22 @@ class _Lowerer:
         self.argsyms = [a.symbol for a in kernel.args]
 
     # -- callback applications ------------------------------------------------
-    def replace_apps(self, expr, local, available):
+    def replace_apps(self, expr, local, available, _memo=None):
         """Replace callback applications (innermost first) by result symbols;
-        applications not in ``available`` are appended to ``local``."""
+        applications not in ``available`` are appended to ``local``.  Each distinct
+        subexpression is visited once (``_memo``, for one ``local`` and ``available``)."""
+        memo = {} if _memo is None else _memo
+        try:
+            return memo[expr]
+        except (KeyError, TypeError):
+            pass
+        out = self._replace_apps(expr, local, available, memo)
+        memo[expr] = out
+        return out
+
+    def _replace_apps(self, expr, local, available, memo):
         if isinstance(expr, AppliedUndef) and expr.func in self.funcs:
-            args = tuple(self.replace_apps(a, local, available) for a in expr.args)
+            args = tuple(self.replace_apps(a, local, available, memo) for a in expr.args)
             cbi, j = self.funcs[expr.func]
             cb = self.k.callbacks[cbi]
             if len(args) != len(cb.params):
@@ -244,7 +255,7 @@ class _Lowerer:
                                  f"not a callback of the kernel")
         if not expr.args:
             return expr
-        new = [self.replace_apps(a, local, available) for a in expr.args]
+        new = [self.replace_apps(a, local, available, memo) for a in expr.args]
         if all(n is o for n, o in zip(new, expr.args)):
             return expr
         return expr.func(*new)
