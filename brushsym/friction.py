@@ -84,11 +84,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Callable, Optional
+from typing import Optional
 
 import numpy as np
 
 from .errors import InputError, require
+from .pressure import PatchPressure
+from .symbolic.patches import EQ, area, gauge, half_length, inside
 
 __all__ = [
     "PRESSURES",
@@ -123,7 +125,6 @@ DEFAULT_STEPS = 128
 DEFAULT_LINES = {("classic", "rectangle"): 16, ("classic", "ellipse"): 48,
                  ("exact", "rectangle"): 64, ("exact", "ellipse"): 48}
 
-_PATCH_EQ = {"rectangle": "55", "ellipse": "65"}
 
 #: built-in pressure distributions
 PRESSURES = ("parabolic", "biparabolic", "paraboloid")
@@ -185,31 +186,9 @@ def _choice(name, v, options, condition, equation=None):
 # ---------------------------------------------------------------------------
 # pressure distributions
 # ---------------------------------------------------------------------------
-@dataclasses.dataclass(frozen=True)
-class Pressure:
-    r"""A vertical pressure distribution :math:`q_z(x, y) \ge 0`, zero on the boundary.
-
-    ``fn(x, y)`` returns the pressure in Pa (vectorised); ``peak`` is its
-    reference value :math:`q_z^*` where one exists; ``name`` describes it.
-    """
-
-    name: str
-    fn: Callable
-    peak: Optional[float]
-    Fz: float
-    #: the patch and semiaxes it was built for (``None``: unknown)
-    patch: Optional[str] = None
-    a: Optional[float] = None
-    b: Optional[float] = None
-
-    def __call__(self, x, y):
-        return self.fn(x, y)
-
-
-def _line_halflength(patch, a, b, y):
-    if patch == "rectangle":
-        return np.full_like(np.asarray(y, float), a)
-    return a * np.sqrt(np.clip(1.0 - (np.asarray(y, float) / b) ** 2, 0.0, None))
+#: deprecated name of :class:`brushsym.pressure.PatchPressure` (the pressure distributions over a
+#: patch live in :mod:`brushsym.pressure`)
+Pressure = PatchPressure
 
 
 def _fine_area_integral(fn, patch, a, b, n=200):
@@ -245,11 +224,11 @@ def make_pressure(pressure, patch, a, b, Fz):
     a, b, Fz : float
         Semiaxes (m) and vertical load (N).
     """
-    _choice("patch", patch, _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
-    a = _real("a", a, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
-    b = _real("b", b, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
+    _choice("patch", patch, EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
+    a = _real("a", a, EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
+    b = _real("b", b, EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
     Fz = _real("Fz", Fz, None, positive=True, what="vertical load, N")
-    if isinstance(pressure, Pressure):
+    if isinstance(pressure, PatchPressure):
         raise InputError("pressure passed to make_pressure is a name or a callable q(x, y)", None,
                          "a Pressure object goes directly to steady_state")
     if callable(pressure):
@@ -261,7 +240,7 @@ def make_pressure(pressure, patch, a, b, Fz):
         scale = Fz / total
         require(math.isfinite(scale) and scale > 0, "pressure normalisable to Fz (Fz / integral finite)", None,
                 f"Fz / integral = {scale!r}")
-        return Pressure(getattr(pressure, "__name__", "callable"),
+        return PatchPressure(getattr(pressure, "__name__", "callable"),
                         lambda x, y: scale * _call_pressure(raw, x, y), None, Fz, patch, a, b)
     require(isinstance(pressure, str) and pressure in PRESSURES, "pressure is 'parabolic', 'biparabolic', 'paraboloid' or a callable", None,
             f"pressure = {pressure!r}")
@@ -275,7 +254,7 @@ def make_pressure(pressure, patch, a, b, Fz):
         def fn(x, y):
             return peak * np.clip(1.0 - (x / a) ** 2 - (y / b) ** 2, 0.0, None)
 
-        return Pressure("elliptical paraboloid", fn, peak, Fz, patch, a, b)
+        return PatchPressure("elliptical paraboloid", fn, peak, Fz, patch, a, b)
     if patch == "rectangle":
         peak = 3.0 * Fz / (8.0 * a * b) if pressure == "parabolic" else 9.0 * Fz / (16.0 * a * b)
     else:
@@ -284,7 +263,7 @@ def make_pressure(pressure, patch, a, b, Fz):
 
     def fn(x, y):
         x, y = np.asarray(x, float), np.asarray(y, float)
-        xl = _line_halflength(patch, a, b, y)
+        xl = half_length(patch, a, b, y)
         with np.errstate(divide="ignore", invalid="ignore"):
             px = np.where(xl > 0, 1.0 - (x / np.where(xl > 0, xl, 1.0)) ** 2, 0.0)
         q = peak * np.clip(px, 0.0, None)
@@ -292,7 +271,7 @@ def make_pressure(pressure, patch, a, b, Fz):
             q = q * np.clip(1.0 - (y / b) ** 2, 0.0, None)
         return q
 
-    return Pressure(f"{pressure} in x" if not bi else "bi-parabolic", fn, peak, Fz, patch, a, b)
+    return PatchPressure(f"{pressure} in x" if not bi else "bi-parabolic", fn, peak, Fz, patch, a, b)
 
 
 def _call_pressure(fn, x, y):
@@ -322,7 +301,7 @@ def _check_pressure_shape(fn, patch, a, b):
     t = np.linspace(-1.0, 1.0, 41)
     X, Y = np.meshgrid(a * t, b * t, indexing="ij")
     if patch == "ellipse":
-        keep = (X / a) ** 2 + (Y / b) ** 2 <= 1.0
+        keep = inside(patch, X, Y, a, b)
         X, Y = X[keep], Y[keep]
     q = _call_pressure(fn, X, Y)
     require(np.all(np.isfinite(q)), "pressure q_z finite on the patch", None)
@@ -332,7 +311,7 @@ def _check_pressure_shape(fn, patch, a, b):
     # Assumption 4.2: zero where every line y = const meets the boundary, x = +-x_L(y)
     # (the edges x = +-a of the rectangle, the whole boundary of the ellipse)
     yb = b * np.linspace(-1.0, 1.0, 101)
-    xb = _line_halflength(patch, a, b, yb)
+    xb = half_length(patch, a, b, yb)
     bx, by = np.concatenate([xb, -xb]), np.concatenate([yb, yb])
     qb = _call_pressure(fn, bx, by)
     require(np.all(np.isfinite(qb)), "pressure q_z finite on the boundary of the patch", None)
@@ -340,7 +319,7 @@ def _check_pressure_shape(fn, patch, a, b):
     off = np.abs(qb) > 1e-9 * max(qin, 1e-300)
     require(not np.any(off), "pressure q_z = 0 on the boundary of the patch where the lines y = const end, "
             "x = +-x_L(y) (Assumption 4.2)",
-            _PATCH_EQ[patch],
+            EQ[patch],
             f"q_z({bx[off][0]:.6g}, {by[off][0]:.6g}) = {qb[off][0]:.6g}" if np.any(off) else "")
 
 
@@ -408,7 +387,7 @@ def _lines(patch, a, b, n, m):
     else:  # eta = b sin(pi t / 2): smooth integrand at the neutral points (0, +-b)
         th = 0.5 * np.pi * t
         eta, weta = b * np.sin(th), b * np.cos(th) * 0.5 * np.pi * wt
-    xl = _line_halflength(patch, a, b, eta)
+    xl = half_length(patch, a, b, eta)
     h = 2.0 * xl / n
     j = np.arange(n + 1)
     x = xl[:, None] - h[:, None] * j[None, :]
@@ -556,13 +535,13 @@ def _count(name, v, lo, hi, what, even=False):
 def line(patch, a, b, eta, n=DEFAULT_STEPS):
     """The single straight characteristic y = ``eta`` (classic theory), weights per unit width
     (so that the forces of :func:`steady_state` on it are line forces, N/m)."""
-    _choice("patch", patch, _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
-    a = _real("a", a, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
-    b = _real("b", b, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
-    eta = _real("eta", eta, _PATCH_EQ[patch])
+    _choice("patch", patch, EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
+    a = _real("a", a, EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
+    b = _real("b", b, EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
+    eta = _real("eta", eta, EQ[patch])
     n = _count("n", n, 2, MAX_STEPS, "steps", even=True)
-    require(abs(eta) < b, "line y = eta crosses the patch, |eta| < b", _PATCH_EQ[patch], f"eta = {eta!r}")
-    xl = float(_line_halflength(patch, a, b, np.array([eta]))[0])
+    require(abs(eta) < b, "line y = eta crosses the patch, |eta| < b", EQ[patch], f"eta = {eta!r}")
+    xl = float(half_length(patch, a, b, np.array([eta]))[0])
     h = np.array([2.0 * xl / n])
     x = (xl - h[0] * np.arange(n + 1))[None, :]
     y = np.full_like(x, float(eta))
@@ -581,9 +560,9 @@ def characteristics(theory, patch, a, b, phi_gamma=0.0, n=DEFAULT_STEPS, m=None)
     :func:`check_grid` or :class:`~brushsym.errors.InputError` is raised.
     """
     _choice("theory", theory, ("classic", "exact"), "theory is 'classic' (Sect. 4) or 'exact' (Sect. 3)")
-    _choice("patch", patch, _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
-    a = _real("a", a, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
-    b = _real("b", b, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
+    _choice("patch", patch, EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
+    a = _real("a", a, EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
+    b = _real("b", b, EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
     phi_gamma = _real("phi_gamma", phi_gamma, "2c", what="chi_gamma phi, 1/m")
     if m is None:
         m = DEFAULT_LINES[(theory, patch)]
@@ -610,30 +589,28 @@ def characteristics(theory, patch, a, b, phi_gamma=0.0, n=DEFAULT_STEPS, m=None)
 
 
 def patch_area(patch, a, b):
-    """Area of the rectangle (55), 4ab, or of the ellipse (65), pi ab."""
-    return 4.0 * a * b if patch == "rectangle" else math.pi * a * b
+    """Area of the rectangle (55), 4ab, or of the ellipse (65), pi ab
+    (:func:`brushsym.symbolic.patches.area`)."""
+    return area(patch, a, b)
 
 
 def check_grid(g, tol=AREA_TOL):
     """Self-check of a characteristic grid: finite nodes inside the patch, non-negative finite
     weights, and the grid's area (the sum of the weights) equal to the patch's to ``tol``
     (relative); raises :class:`~brushsym.errors.InputError` naming the failed self-check."""
-    eq = _PATCH_EQ.get(g.patch)
+    eq = EQ.get(g.patch)
     ok = all(np.all(np.isfinite(v)) for v in (g.x, g.y, g.w, g.h))
     require(ok, "self-check 'grid finite': nodes, weights and steps of the characteristics finite", eq,
             f"{g.theory} theory, {g.patch}, a = {g.a!r}, b = {g.b!r}, phi_gamma = {g.phi_gamma!r}")
     require(np.all(g.w >= 0) and np.all(g.h >= 0), "self-check 'grid weights': quadrature weights >= 0", eq)
-    if g.patch == "rectangle":
-        out = np.maximum(np.abs(g.x) / g.a, np.abs(g.y) / g.b)
-    else:
-        out = np.hypot(g.x / g.a, g.y / g.b)
+    out = gauge(g.patch, g.x, g.y, g.a, g.b)
     worst = float(np.max(out)) if out.size else 0.0
     require(worst <= 1.0 + 1e-9, "self-check 'grid in the patch': every node of the characteristics in the patch",
             eq, f"largest x/a, y/b measure {worst!r}")
     if g.line_eta is None:
         A = patch_area(g.patch, g.a, g.b)
     else:
-        A = 2.0 * float(_line_halflength(g.patch, g.a, g.b, np.array([g.line_eta]))[0])
+        A = 2.0 * float(half_length(g.patch, g.a, g.b, np.array([g.line_eta]))[0])
     rel = abs(g.area - A) / A if A > 0 else math.inf
     require(rel <= tol, f"self-check 'grid area': the characteristics' quadrature area equals the patch's to "
             f"{tol:g} (relative)", eq, f"area {g.area!r}, patch {A!r}, relative difference {rel:.3g}; more "
@@ -866,7 +843,7 @@ def _half(n, m):
 
 def _line_load(pr, g):
     """Independent Gauss quadrature (200 nodes) of q_z along the line of a :func:`line` grid."""
-    xl = float(_line_halflength(g.patch, g.a, g.b, np.array([g.line_eta]))[0])
+    xl = float(half_length(g.patch, g.a, g.b, np.array([g.line_eta]))[0])
     t, w = np.polynomial.legendre.leggauss(200)
     return float(np.sum(w * xl * np.asarray(pr(xl * t, np.full_like(t, g.line_eta)), float)))
 
@@ -959,7 +936,7 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
         Use these characteristics instead of building them (e.g. a single line
         y = const of the classic theory); ``n``, ``m`` are then ignored.  The grid must
         be built for ``patch``, ``a``, ``b`` and the :math:`\varphi_\gamma` of the call,
-        and a :class:`Pressure` passed as ``pressure`` for ``patch``, ``a``, ``b``, ``Fz``
+        and a :class:`~brushsym.pressure.PatchPressure` passed as ``pressure`` for ``patch``, ``a``, ``b``, ``Fz``
         (:class:`~brushsym.errors.InputError` otherwise).
     estimate : bool
         Compute the error estimate ``err_F``, ``err_Mz``: the sum of the differences to a run at
@@ -981,13 +958,13 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
 def _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, *, mu, k, Fz, a, b, pressure, n, m, grid,
                   estimate):
     _choice("theory", theory, ("classic", "exact"), "theory is 'classic' (Sect. 4) or 'exact' (Sect. 3)")
-    _choice("patch", patch, _PATCH_EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
+    _choice("patch", patch, EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
     mu = _real("mu", mu, "4b", allow_inf=True, what="friction coefficient")
     require(mu > 0, "mu > 0 (friction coefficient)", "4b", f"mu = {mu!r}")
     K = _stiffness(k)
     Fz = _real("Fz", Fz, None, positive=True, what="vertical load, N")
-    a = _real("a", a, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
-    b = _real("b", b, _PATCH_EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
+    a = _real("a", a, EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
+    b = _real("b", b, EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
     require(isinstance(estimate, (bool, np.bool_)), "estimate True or False", None, f"estimate = {_short(estimate)}")
     shape, pts = _as_points(sigma_x=sigma_x, sigma_y=sigma_y, phi=phi, chi_gamma=chi_gamma)
     sx, sy, ph, cg = pts["sigma_x"], pts["sigma_y"], pts["phi"], pts["chi_gamma"]
@@ -1007,11 +984,11 @@ def _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, *, mu, k, Fz,
         require(p * grid.x.size <= MAX_NODES,
                 f"operating points x nodes of the grid <= {MAX_NODES:g} (cap on memory and time)", None,
                 f"{p} points x {grid.x.size} nodes")
-    if isinstance(pressure, Pressure):
+    if isinstance(pressure, PatchPressure):
         pr = pressure
         if pr.patch is not None:
             require(pr.patch == patch and _same(pr.a, a) and _same(pr.b, b),
-                    "the pressure is built for the patch and semiaxes of the call", _PATCH_EQ.get(patch),
+                    "the pressure is built for the patch and semiaxes of the call", EQ.get(patch),
                     f"pressure for {pr.patch} a = {pr.a!r}, b = {pr.b!r}; call: {patch} a = {a!r}, b = {b!r}")
         require(_same(pr.Fz, Fz), "the pressure is normalised to the load Fz of the call", None,
                 f"pressure Fz = {pr.Fz!r}, Fz = {Fz!r}")
@@ -1034,7 +1011,7 @@ def _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, *, mu, k, Fz,
         half = _half(n, mm) if estimate else None
     else:
         require(grid.patch == patch and _same(grid.a, a) and _same(grid.b, b),
-                "the characteristics (grid) are built for the patch and semiaxes of the call", _PATCH_EQ.get(patch),
+                "the characteristics (grid) are built for the patch and semiaxes of the call", EQ.get(patch),
                 f"grid for {grid.patch} a = {grid.a!r}, b = {grid.b!r}; call: {patch} a = {a!r}, b = {b!r}")
         require((grid.phi_gamma == pg or _same(grid.phi_gamma, pg)) and (grid.theory == theory or grid.phi_gamma == 0.0),
                 "the characteristics (grid) are those of the theory and of phi_gamma = chi_gamma phi of the call "

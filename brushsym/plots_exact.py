@@ -33,6 +33,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .solvers.mp_reference import MPReference
+from .symbolic import patches as PT
 
 __all__ = [
     "A", "B", "PHI", "CHI_GAMMA", "SIGMA_Y", "PHI_GAMMA_STRONG", "MP_DPS", "TRAVEL",
@@ -135,12 +136,6 @@ def _radii(pg, a, b):
 # --------------------------------------------------------------------------
 # drawing helpers
 # --------------------------------------------------------------------------
-def _inside(patch, x, y, a, b):
-    if patch == "rectangle":
-        return (np.abs(x) <= a) & (np.abs(y) <= b)
-    return (x / a) ** 2 + (y / b) ** 2 <= 1
-
-
 def _outline(ax, patch, a, b, **kw):
     kw = {"color": "0.15", "lw": 1.1, **kw}
     if patch == "rectangle":
@@ -174,7 +169,7 @@ def _grid(patch, a, b, nx, ny):
     xs = np.linspace(-a, a, nx) * _SHRINK
     ys = np.linspace(-b, b, ny) * _SHRINK
     X, Y = np.meshgrid(xs, ys)
-    return X, Y, _inside(patch, X, Y, a, b)
+    return X, Y, PT.inside(patch, X, Y, a, b)
 
 
 def _frame(ax, a, b, pad=0.012, top=None):
@@ -202,7 +197,8 @@ def _trailing_points(patch, pg, a, b):
         pts += [(xx, sg * b) for xx in -a * np.array([0.25, 0.5, 0.75])]
         pts += [(xx, -sg * b) for xx in a * np.array([0.25, 0.5, 0.75])]
     else:
-        pts = [(-a * np.sqrt(1 - (yy / b) ** 2), yy) for yy in b * np.linspace(-0.92, 0.92, 9)]
+        ys = b * np.linspace(-0.92, 0.92, 9)
+        pts = list(zip(-PT.half_length(patch, a, b, ys), ys))
     return [(x * _SHRINK, y * _SHRINK) for x, y in pts]
 
 
@@ -486,7 +482,7 @@ def figure_exact_steady_field(path, sigma_x=0.0, sigma_y=SIGMA_Y, phi=PHI, chi_g
         ref = _Counter(_reference(patch, sigma_x, sigma_y, phi, chi_gamma, a, b))
         MX, MY = (v.ravel() for v in np.meshgrid(a * np.linspace(-0.9, 0.9, 7),
                                                  b * np.linspace(-0.9, 0.9, 5)))
-        keep = _inside(patch, MX, MY, a, b)
+        keep = PT.inside(patch, MX, MY, a, b)
         MX, MY = MX[keep], MY[keep]
         cux, cuy, _ = _steady(patch, MX, MY, sigma_x, sigma_y, phi, chi_gamma, a, b)
         for x, y, u1, u2 in zip(MX, MY, cux, cuy):
@@ -622,7 +618,7 @@ def figure_exact_travelling_edge(path, phi=PHI, chi_gamma=CHI_GAMMA, a=A, b=B, t
         # rows clustered towards the lateral edges, where the wedge of P3 is thin
         X, Y = np.meshgrid(a * np.linspace(-1, 1, 451) * _SHRINK,
                            b * np.sin(0.5 * np.pi * np.linspace(-1, 1, 401)) * _SHRINK)
-        inside = _inside(patch, X, Y, a, b)
+        inside = PT.inside(patch, X, Y, a, b)
         sig = np.full(X.shape, np.nan)
         _, _, sig[inside] = _steady(patch, X[inside], Y[inside], 0.0, 0.0, phi, chi_gamma, a, b)
         sig_max[patch] = float(np.nanmax(sig))

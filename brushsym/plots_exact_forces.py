@@ -4,7 +4,7 @@ The closed side is the generated evaluator
 :func:`brushsym.numeric.brushsym_numeric.exact_forces_rectangle` /
 ``exact_forces_ellipse`` (fixed Gauss-Legendre quadrature in characteristic
 coordinates, claims ``exact.<patch>.forces``); the independent side integrates
-the characteristic ODEs (16) with :func:`brushsym.solvers.characteristics.steady_state`
+the characteristic ODEs (16) with :func:`brushsym.solvers.characteristics.steady_deflection`
 (fixed-step RK4, backward to the leading edge and forward again) at the nodes of a
 Cartesian Gauss-Legendre grid over the patch and sums k u there: it knows neither
 the closed form nor the characteristic coordinates.  The classic forces (Sect. 4.1,
@@ -41,7 +41,7 @@ def _independent(patch, sx, sy, phi, cg, k, a, b, n):
         W = (np.outer(ws, ws) * np.pi / 2 * b * np.cos(TH)).ravel() * XL
         P = C.EllipsePatch(a, b)
     model = C.TransportModel.exact(sx, sy, phi, cg)
-    ux, uy = C.steady_state(X, Y, P, model, method="rk4", h=a / 200)
+    ux, uy = C.steady_deflection(X, Y, P, model, method="rk4", h=a / 200)
     qx, qy = k * np.asarray(ux), k * np.asarray(uy)
     return np.array([W @ qx, W @ qy, W @ (X * qy - Y * qx)])
 

@@ -47,6 +47,10 @@ concave pass) and at most :data:`N_MAX_CALLABLE` (callables) or
 [0, 1e-6].
 
 The parabola (49) is :meth:`Pressure.parabola`.
+
+A pressure over a whole patch, :math:`q_z(x, y)` (the input of the steady state with limited
+friction, :mod:`brushsym.friction`), is a :class:`PatchPressure`; its restriction to a line
+:math:`y = \eta`, :meth:`PatchPressure.line`, is a :class:`Pressure` of :math:`\xi`.
 """
 
 from __future__ import annotations
@@ -55,6 +59,7 @@ import dataclasses
 import fractions
 import math
 import numbers
+from typing import Callable, Optional
 
 import mpmath
 import numpy as np
@@ -62,8 +67,9 @@ import sympy as sp
 
 from . import symbols as S
 from .errors import InputError
+from .symbolic.patches import half_length
 
-__all__ = ["Pressure", "PressureReport", "ASSUMPTION", "N_MIN", "N_MAX_CALLABLE", "N_MAX_EXPR",
+__all__ = ["Pressure", "PatchPressure", "PressureReport", "ASSUMPTION", "N_MIN", "N_MAX_CALLABLE", "N_MAX_EXPR",
            "BISECTIONS", "IV_PIECES"]
 
 #: the assumption of the paper these conditions make up
@@ -575,3 +581,40 @@ class Pressure:
             (concave, "numeric", f"second differences {'<' if strict else '<='} 0 on a grid of {n} points "
                                  f"(evidence, not a proof)"),
         ])
+
+
+@dataclasses.dataclass(frozen=True)
+class PatchPressure:
+    r"""A vertical pressure distribution :math:`q_z(x, y) \ge 0` over a patch, zero on the boundary.
+
+    ``fn(x, y)`` returns the pressure in Pa (vectorised); ``peak`` is its
+    reference value :math:`q_z^*` where one exists; ``name`` describes it; ``Fz`` is its load.
+    :func:`brushsym.friction.make_pressure` builds and validates one.
+    """
+
+    name: str
+    fn: Callable
+    peak: Optional[float]
+    Fz: float
+    #: the patch and semiaxes it was built for (``None``: unknown)
+    patch: Optional[str] = None
+    a: Optional[float] = None
+    b: Optional[float] = None
+
+    def __call__(self, x, y):
+        return self.fn(x, y)
+
+    def line(self, eta):
+        r"""The pressure along the line :math:`y = \eta` as a :class:`Pressure` of the distance from
+        the entrance :math:`\xi = x_\mathscr{L}(\eta) - x` (37), on :math:`[0, 2x_\mathscr{L}(\eta)]`
+        (a callable: its checks of Assumption 4.2 are sampled).  The patch and semiaxes must be
+        known."""
+        if self.patch is None or self.a is None or self.b is None:
+            raise InputError("a pressure built for a patch (patch, a, b known)", None,
+                             f"{self.name}: patch = {self.patch!r}", ASSUMPTION)
+        e = float(eta)
+        xl = float(half_length(self.patch, self.a, self.b, np.array([e]))[0])
+        fn = self.fn
+        return Pressure(lambda xi: fn(xl - np.asarray(xi, float), np.full(np.shape(xi), e)), 2.0 * xl,
+                        name=f"{self.name} on y = {e:g}")
+

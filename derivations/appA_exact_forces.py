@@ -64,9 +64,10 @@ from brushsym.checks import Domain, ExactEqual, ExactZero, NumericAgree, Numeric
 from brushsym.claims import ClaimBody, claim, kernel
 from brushsym.codegen.quadrature import quadrature
 from brushsym.codegen.spec import Arg, Condition, KernelSpec, Output
-from brushsym.derivations.appA_exact_patches import _exact_conditions, regular_branches
+from brushsym.derivations.appA_exact_patches import exact_kernel_conditions, regular_branches
 from brushsym.derivations.sect3_exact import exp_to_powers, regular_K, x_C
 from brushsym.derivations.sect4_1_classic import forces as classic_forces
+from brushsym.symbolic.patches import EQ, NAMES
 
 x, y = S.x, S.y
 a, b, k = S.a, S.b, S.k
@@ -328,7 +329,7 @@ def _force_args():
 def force_conditions(patch):
     """The conditions of the steady-state kernels that do not involve the point, and k > 0."""
     c = [Condition(sp.Gt(k, 0, evaluate=False), "k > 0 (bristle stiffness, K_t positive definite)", "8")]
-    c += [cd for cd in _exact_conditions(patch) if not (cd.expr.free_symbols & {x, y})]
+    c += [cd for cd in exact_kernel_conditions(patch) if not (cd.expr.free_symbols & {x, y})]
     return c
 
 
@@ -352,7 +353,7 @@ def _density_kernel(patch):
                      Output("Mz", D[2], "integrand of the moment about the contact centre", "N m")])
 
 
-for _p in ("rectangle", "ellipse"):
+for _p in NAMES:
     _density_kernel(_p)
     quadrature(f"exact_forces_{_p}", density=f"exact_forces_{_p}_density",
                order=(GAUSS_ORDER, GAUSS_ORDER_TAU),
@@ -361,7 +362,7 @@ for _p in ("rectangle", "ellipse"):
                         "Fy": "lateral force Fy (the integral over the patch)",
                         "Mz": "moment Mz about the contact centre (the integral over the patch)"},
                doc=f"Full-adhesion steady-state forces and moment of the exact theory (Sect. 3) on the "
-                   f"{_p} patch (Eq. {'55' if _p == 'rectangle' else '65'}), isotropic stiffness k: "
+                   f"{_p} patch (Eq. {EQ[_p]}), isotropic stiffness k: "
                    f"Fx, Fy and Mz = int(x q_y - y q_x) dA about the contact centre, by quadrature in "
                    f"characteristic coordinates. Accurate at zero spin, chi_gamma = 0 and chi_gamma = 1, and as "
                    f"b abs(phi_gamma) -> 1 (transversal parameter mapped towards the singular ends).")

@@ -35,7 +35,8 @@ from brushsym.claims import ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output, Value
 from brushsym.derivations.sect3_exact import (Ediv_closed, Gamma, regular_K, regular_x0, sigma_paper,
                                               u_tilde)
-from brushsym.derivations.sect4_1_classic import _args, _patch_conditions
+from brushsym.derivations.sect4_1_classic import kernel_args
+from brushsym.symbolic.patches import EQ, PATCHES, inside, kernel_conditions
 
 x, y = S.x, S.y
 a, b = S.a, S.b
@@ -311,7 +312,7 @@ def ellipse_y0_stable():
 def ellipse_flux():
     """v_t . grad(x^2/a^2 + y^2/b^2 - 1) on the boundary, as (2x/a^2) times a bracket."""
     v = M.velocity_field(X, pg)
-    F = x ** 2 / a ** 2 + y ** 2 / b ** 2 - 1
+    F = PATCHES["ellipse"]["boundary"]
     return (v[0] * F.diff(x) + v[1] * F.diff(y))
 
 
@@ -377,7 +378,7 @@ def _ellipse_condition():
     checks.append(ExactSign("the example violates a^2 <= b(b + 1/phi_gamma)",
                             lambda: (a ** 2 - b * (b + 1 / pg)).subs(pt), "positive"))
     checks.append(ExactZero("its point (9/100, -1/25) is on the front half of the boundary",
-                            lambda: (x ** 2 / a ** 2 + y ** 2 / b ** 2 - 1).subs(pt)))
+                            lambda: PATCHES["ellipse"]["boundary"].subs(pt)))
     checks.append(Counterexample("the front half is leading (flux <= 0) when the condition fails",
                                  lambda: flux, pt,
                                  [("b |phi_gamma| < 1", sp.Lt(b * sp.Abs(pg), 1)),
@@ -479,7 +480,6 @@ def ellipse_regular(atan2c=None, depth=None):
 # --------------------------------------------------------------------------
 
 cg, phi_ = S.chi_gamma, S.phi
-PATCH_EQ = {"rectangle": "55", "ellipse": "65"}
 
 
 def _ediv_special(p, q):
@@ -565,19 +565,12 @@ def paper_solution(patch):
                       for i in range(2)])
 
 
-def _inside(patch, p):
-    A, B, X_, Y_ = p[a], p[b], p[x], p[y]
-    if patch == "rectangle":
-        return abs(X_) <= A and abs(Y_) <= B
-    return (X_ / A) ** 2 + (Y_ / B) ** 2 <= 1
-
-
 def _domain(patch, spins):
     """Seeded points: patch points, slips, spins with b |phi_gamma| < 1 and, for the paper's
     regions to be unambiguous, a^2 <= 4 b/|phi_gamma|; for the ellipse a^2 <= b(b + 1/|phi_gamma|)."""
     def ok(p):
         A, B, G_ = p[a], p[b], abs(p[pg])
-        if not _inside(patch, p) or B * G_ >= 0.98 or G_ < 1e-3 or abs(p[pp]) < 1e-3:
+        if not inside(patch, p[x], p[y], A, B) or B * G_ >= 0.98 or G_ < 1e-3 or abs(p[pp]) < 1e-3:
             return False
         if patch == "rectangle":
             return A * A * G_ <= 4 * B
@@ -601,7 +594,7 @@ def _mp_reference(patch):
 
 
 def _regular_claim(patch):
-    eq = PATCH_EQ[patch]
+    eq = EQ[patch]
     eqs = ["62a", "62b", "62c", "63a", "63b", "63c", "64a", "64b", "64c", "64d", "64e", "64f", "57a", "57b",
            "57c"] if patch == "rectangle" else ["69", "27", "28a"]
 
@@ -643,22 +636,22 @@ def _regular_claim(patch):
     return _body
 
 
-for _p in PATCH_EQ:
+for _p in EQ:
     _regular_claim(_p)
 
 
-def _exact_args(with_s=False):
+def exact_kernel_args(with_s=False):
     """The arguments of the classic kernels (Sect. 4.1) and the camber ratio after the spin."""
-    out = _args(with_s)
+    out = kernel_args(with_s)
     i = [o.name for o in out].index("phi") + 1
     out[i - 1] = Arg(phi_, "phi", "spin phi = phi_gamma + phi_psi", "1/m")
     out.insert(i, Arg(cg, "chi_gamma", "camber ratio chi_gamma = phi_gamma/phi (chi_psi = 1 - chi_gamma)", "-"))
     return out
 
 
-def _exact_conditions(patch, with_s=False):
+def exact_kernel_conditions(patch, with_s=False):
     """The conditions of the classic kernels (patch, s >= 0) and those of the exact theory."""
-    c = _patch_conditions(patch)
+    c = kernel_conditions(patch)
     c.append(Condition(sp.Lt(b * sp.Abs(cg * phi_), 1),
                        "b |chi_gamma phi| < 1: every point of the patch on the near side of the cambering "
                        "centre, y sgn(phi_gamma) < 1/|phi_gamma|", "54a/54b"))
@@ -667,7 +660,7 @@ def _exact_conditions(patch, with_s=False):
                            "a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge "
                            "(stated in the text of Sect. 3.3)", None))
     if with_s:
-        c += _patch_conditions(patch, with_s=True)[len(_patch_conditions(patch)):]
+        c += kernel_conditions(patch, with_s=True)[len(kernel_conditions(patch)):]
     return c
 
 
@@ -708,10 +701,10 @@ def _steady_kernel(patch):
         Sig, u = regular_in_sigma(patch, params="paper")
         return KernelSpec(
             doc=f"Steady-state bristle deflection u_t^- of the exact theory (Sect. 3, Eq. 27) on the "
-                f"{patch} patch (Eq. {PATCH_EQ[patch]}), vanishing sliding, and the distance Sigma(x) "
+                f"{patch} patch (Eq. {EQ[patch]}), vanishing sliding, and the distance Sigma(x) "
                 f"travelled by the bristle since it entered the patch (Eq. 28a). Accurate at zero spin, "
                 f"chi_gamma = 0 and chi_gamma = 1.",
-            args=_exact_args(), conditions=_exact_conditions(patch),
+            args=exact_kernel_args(), conditions=exact_kernel_conditions(patch),
             values=[Value(SIGMA, Sig)],
             outputs=[Output("ux", u[0], "longitudinal deflection u_x^-", "m"),
                      Output("uy", u[1], "lateral deflection u_y^-", "m"),
@@ -733,10 +726,10 @@ def _global_kernel(patch):
              for i in range(2)]
         return KernelSpec(
             doc=f"Bristle deflection of the exact theory with vanishing sliding after a step in the slips "
-                f"at s = 0, Eqs. (36), (27), (33), on the {patch} patch (Eq. {PATCH_EQ[patch]}): u_t^- "
+                f"at s = 0, Eqs. (36), (27), (33), on the {patch} patch (Eq. {EQ[patch]}): u_t^- "
                 f"where Sigma(x) <= s, u_t^+ elsewhere. The initial condition must vanish on the leading "
                 f"edge (Eq. 11) for the result to be continuous across the travelling edge.",
-            args=_exact_args(with_s=True), conditions=_exact_conditions(patch, with_s=True),
+            args=exact_kernel_args(with_s=True), conditions=exact_kernel_conditions(patch, with_s=True),
             callbacks=[Callback("ic", (U0x, U0y), ("x", "y"),
                                 "initial deflection u_t0 at patch coordinates (x, y), in m")],
             outputs=[Output("ux", u[0], "longitudinal deflection u_x", "m"),
@@ -744,6 +737,6 @@ def _global_kernel(patch):
                      Output("Sigma", Sig, "distance travelled since the leading edge, Sigma(x)", "m")])
 
 
-for _p in PATCH_EQ:
+for _p in EQ:
     _steady_kernel(_p)
     _global_kernel(_p)

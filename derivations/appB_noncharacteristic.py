@@ -56,6 +56,7 @@ from brushsym.claims import ClaimBody, claim
 from brushsym.errors import require
 from brushsym.derivations import sect3_exact as E
 from brushsym.derivations.appA_exact_patches import SIGNS, ellipse_flux, g, hb, on_side
+from brushsym.symbolic.patches import inside
 
 r1, r2, vs = S.rho1, S.rho2, S.varsigma
 x, y, s = S.x, S.y, S.s
@@ -640,16 +641,10 @@ def _rect_radii(A_, B_, G_):
     return [R1 ** 2, R1 ** 2 + A_ ** 2, R3 ** 2, R3 ** 2 + A_ ** 2]
 
 
-def _inside(patch, p, shrink=0.97):
-    if patch == "rectangle":
-        return abs(p[x]) < shrink * p[a] and abs(p[y]) < shrink * p[b]
-    return (p[x] / p[a]) ** 2 + (p[y] / p[b]) ** 2 < shrink ** 2
-
-
 def _area_domain(patch):
     def ok(p):
         G_ = p[pg]
-        if not _inside(patch, p) or p[b] * abs(G_) >= 0.9:
+        if not inside(patch, p[x], p[y], p[a], p[b], shrink=0.97, strict=True) or p[b] * abs(G_) >= 0.9:
             return False
         if patch == "ellipse":
             return abs(G_) * (p[a] ** 2 - p[b] ** 2) <= p[b]

@@ -36,7 +36,7 @@ definition(["7"], section="2", title="Constitutive law q_t = K_t u_t", where="br
 definition(["8"], section="2", title="Tangential stiffness matrix", where="brushsym.model.stiffness_matrix",
            obj=M.stiffness_matrix)
 definition(["9a", "9b", "9c"], section="2.1", title="Leading, neutral and trailing edges",
-           where="brushsym.derivations.sect4_1_classic.PATCHES (flux checks)")
+           where="brushsym.symbolic.patches.PATCHES (flux checks)")
 definition(["10"], section="2.1", title="BC: bristles enter undeformed",
            where="brushsym.characteristics.TransportSystem.solve")
 definition(["11"], section="2.1", title="IC: u_t(x, 0) = u_t0(x), with u_t0 = 0 on the initial leading edge L_0",

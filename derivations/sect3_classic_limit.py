@@ -31,7 +31,8 @@ from brushsym import symbols as S
 from brushsym.checks import Counterexample, ExactEqual, ExactZero, NumericAgree
 from brushsym.claims import ClaimBody, claim
 from brushsym.derivations.appA_exact_patches import regular_branches
-from brushsym.derivations.sect4_1_classic import PATCHES, paper_u_minus, to_local
+from brushsym.derivations.sect4_1_classic import paper_u_minus, to_local
+from brushsym.symbolic.patches import PATCHES
 
 x, y = S.x, S.y
 a, b = S.a, S.b
@@ -271,8 +272,7 @@ def _limit_claim(patch):
             checks.append(ExactEqual(f"{lab}: order epsilon^0 of u^- is that of (42a), sigma xi", co[0], cl[0]))
             checks.append(ExactEqual(f"{lab}: order epsilon^1 of u^- is that of (42a) plus D_1",
                                      co[1], cl[1] + D1))
-            inside = (sp.And(sp.Le(sp.Abs(x), a), sp.Le(sp.Abs(y), b)) if patch == "rectangle"
-                      else sp.Le(x ** 2 / a ** 2 + y ** 2 / b ** 2, 1))
+            inside = PATCHES[patch]["closed"]
             checks.append(Counterexample(f"{lab}: the epsilon^2 coefficient vanishes for zero slips",
                                          lambda co=co: co[2].subs({sx: 0, sy: 0}),
                                          {**pt, cpos: 3, cp: 2},

@@ -34,6 +34,7 @@ from brushsym.integrate import integrate_ellipse
 from brushsym.checks import Counterexample, Domain, ExactEqual, ExactSign, ExactZero, NumericCompare
 from brushsym.claims import REGISTRY, ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
+from brushsym.symbolic.patches import PATCHES, kernel_conditions
 
 xi, eta, s, x, y = S.xi, S.eta, S.s, S.x, S.y
 a, b, k, phi = S.a, S.b, S.k, S.phi
@@ -48,11 +49,11 @@ definition(["40"], section="4.1", title="BC of the classic theory: u_t(0, eta, s
 definition(["41"], section="4.1", title="IC of the classic theory: u_t(xi, 0) = u_t0(xi)",
            where="brushsym.derivations.sect4_1_classic.transient_derivation")
 definition(["55"], section="A.1", title="Rectangular contact patch |x| <= a, |y| <= b",
-           where="brushsym.derivations.sect4_1_classic.PATCHES['rectangle']")
+           where="brushsym.symbolic.patches.PATCHES['rectangle']")
 definition(["65"], section="A.2", title="Elliptical contact patch x^2/a^2 + y^2/b^2 <= 1",
-           where="brushsym.derivations.sect4_1_classic.PATCHES['ellipse']")
+           where="brushsym.symbolic.patches.PATCHES['ellipse']")
 definition(["66"], section="A.2", title="Leading and trailing edges of the ellipse",
-           where="brushsym.derivations.sect4_1_classic.PATCHES['ellipse']")
+           where="brushsym.symbolic.patches.PATCHES['ellipse']")
 
 
 # --------------------------------------------------------------------------
@@ -214,32 +215,9 @@ def _ic_on_leading_edge():
 
 
 # --------------------------------------------------------------------------
-# the patches
+# the patches: the rectangle (55) and the ellipse (65), with their leading edges
+# x = x_L(y) (56a), (66a), from brushsym.symbolic.patches
 # --------------------------------------------------------------------------
-PATCHES = {
-    "rectangle": dict(
-        eq="55", leading="56a", xL=a, xT=-a,
-        inside=sp.And(sp.Abs(x) <= a, sp.Abs(y) <= b),
-        inside_text="point inside the rectangular patch |x| <= a, |y| <= b",
-        # the straight edge x = a: boundary function, outward normal its gradient;
-        # the edge x = -a is its mirror image (trailing)
-        boundary=x - a, rear_boundary=-x - a, leading_point={x: a}, trailing_point={x: -a}),
-    "ellipse": dict(
-        eq="65", leading="66a", xL=a * sp.sqrt(1 - y ** 2 / b ** 2), xT=-a * sp.sqrt(1 - y ** 2 / b ** 2),
-        # |y| <= b keeps x_L real; a relative tolerance of 1e-12 admits boundary points
-        # computed in floating point
-        inside=sp.And(sp.Abs(y) <= b, x ** 2 / a ** 2 + y ** 2 / b ** 2 <= 1 + sp.Float("1e-12")),
-        inside_text="point inside the elliptical patch |y| <= b, x^2/a^2 + y^2/b^2 <= 1 (accepted up to "
-                    "1 + 1e-12, a rounding margin)",
-        # boundary points (a w, +-b sqrt(1 - w^2)) with w >= 0 (front half) and their
-        # mirror images (-a w, ...): w = 0 at the points (0, +-b)
-        boundary=x ** 2 / a ** 2 + y ** 2 / b ** 2 - 1,
-        rear_boundary=x ** 2 / a ** 2 + y ** 2 / b ** 2 - 1,
-        leading_point={x: a * sp.Symbol("w", nonnegative=True)},
-        trailing_point={x: -a * sp.Symbol("w", nonnegative=True)}),
-}
-
-
 def to_local(patch):
     """Substitution (37) for a patch: xi = x_L(y) - x, eta = y."""
     xL = PATCHES[patch]["xL"]
@@ -488,7 +466,9 @@ for _p in PATCHES:
 # --------------------------------------------------------------------------
 # kernels generated from the claims above
 # --------------------------------------------------------------------------
-def _args(with_s=False):
+def kernel_args(with_s=False):
+    """The arguments of a kernel evaluated at a point (x, y) of a patch: the point, s with
+    ``with_s``, the slips, the spin and the semiaxes."""
     out = [Arg(x, "x", "longitudinal coordinate of the point", "m"),
            Arg(y, "y", "lateral coordinate of the point", "m")]
     if with_s:
@@ -501,16 +481,6 @@ def _args(with_s=False):
     return out
 
 
-def _patch_conditions(patch, with_s=False):
-    P = PATCHES[patch]
-    c = [Condition(sp.Gt(a, 0, evaluate=False), "a > 0 (semilength of the patch)", P["eq"]),
-         Condition(sp.Gt(b, 0, evaluate=False), "b > 0 (semiwidth of the patch)", P["eq"]),
-         Condition(P["inside"], P["inside_text"], P["eq"])]
-    if with_s:
-        c.append(Condition(sp.Ge(s, 0, evaluate=False), "s >= 0 (travelled distance)", "11"))
-    return c
-
-
 def _steady_kernel(patch):
     @kernel(f"classic_u_steady_{patch}", claim=f"classic.{patch}.solution")
     def _k():
@@ -518,7 +488,7 @@ def _steady_kernel(patch):
         return KernelSpec(
             doc=f"Steady-state bristle deflection u_t^- of the classic theory, Eq. (42a), on the "
                 f"{patch} patch (Eq. {PATCHES[patch]['eq']}), in patch coordinates.",
-            args=_args(), conditions=_patch_conditions(patch),
+            args=kernel_args(), conditions=kernel_conditions(patch),
             outputs=[Output("ux", u[0], "longitudinal deflection u_x^-", "m"),
                      Output("uy", u[1], "lateral deflection u_y^-", "m")])
 
@@ -529,7 +499,7 @@ def _global_kernel(patch):
         sol = patch_solution(patch)
         U0x, U0y = sol["U0"]
         P = PATCHES[patch]
-        conds = _patch_conditions(patch, with_s=True)
+        conds = kernel_conditions(patch, with_s=True)
         conds.append(Condition(
             sp.And(sp.Abs(U0x(P["xL"], y)) <= 1e-9 * a, sp.Abs(U0y(P["xL"], y)) <= 1e-9 * a),
             "initial condition u_t0 = 0 on the leading edge (|u_t0| <= 1e-9 a)", "11"))
@@ -537,7 +507,7 @@ def _global_kernel(patch):
             doc=f"Bristle deflection of the classic theory with vanishing sliding after a step "
                 f"in the slips at s = 0, Eqs. (36), (42), on the {patch} patch "
                 f"(Eq. {P['eq']}): u_t^- where xi = x_L(y) - x < s, u_t^+ elsewhere.",
-            args=_args(with_s=True), conditions=conds,
+            args=kernel_args(with_s=True), conditions=conds,
             callbacks=[Callback("ic", (U0x, U0y), ("x", "y"),
                                 "initial deflection u_t0 at patch coordinates (x, y), in m; "
                                 "must vanish on the leading edge (Eq. 11)")],

@@ -261,8 +261,8 @@ def test_rk4_order_exact_steady_state_with_exits():
     the RK4 step); reference is the tight adaptive solution; slope ~4."""
     x, y = random_points("ellipse", 25, seed=14, shrink=0.9)
     P, m = C.EllipsePatch(A, B), exact_model()
-    ref = C.steady_state(x, y, P, m, rtol=1e-13, atol=1e-16)
-    errs = [maxdiff(C.steady_state(x, y, P, m, method="rk4", h=h), ref) for h in HS]
+    ref = C.steady_deflection(x, y, P, m, rtol=1e-13, atol=1e-16)
+    errs = [maxdiff(C.steady_deflection(x, y, P, m, method="rk4", h=h), ref) for h in HS]
     assert 3.6 < _order(errs) < 4.4
 
 

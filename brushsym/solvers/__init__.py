@@ -29,5 +29,6 @@ from .characteristics import (  # noqa: F401
     classic_u_steady,
     make_patch,
     solve,
+    steady_deflection,
     steady_state,
 )

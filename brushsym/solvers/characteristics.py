@@ -63,6 +63,14 @@ linear in :math:`\varsigma`, so RK4 is exact there up to rounding.
 
 Units: lengths in m, slips dimensionless, spins in 1/m; the solver itself is
 scale-free.
+
+:func:`steady_deflection` was called ``steady_state`` (a name that stays importable, deprecated:
+:func:`brushsym.friction.steady_state` is the steady state with limited friction).
+The patches (:class:`~brushsym.symbolic.patches.RectanglePatch`,
+:class:`~brushsym.symbolic.patches.EllipsePatch`,
+:func:`~brushsym.symbolic.patches.make_patch`, ``BOUNDARY_TOL``) live in
+:mod:`brushsym.symbolic.patches`; importing them from this module still works
+but is deprecated.
 """
 
 from __future__ import annotations
@@ -76,163 +84,20 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from ..errors import InputError, require
+# the patches live in brushsym.symbolic.patches; the names stay importable from here
+from ..symbolic.patches import BOUNDARY_TOL, EllipsePatch, RectanglePatch, make_patch  # noqa: F401
 
 Slip = Union[float, Callable[[float], float]]
 
-#: default tolerance of the boundary test of the rectangle: a trajectory has
-#: left the patch when the exit function exceeds it.  It keeps a trajectory
-#: running along a straight edge (the neutral lateral edges of the rectangle in
-#: the classic theory, Eq. 9b) inside the patch.
-BOUNDARY_TOL = 1e-13
-
 __all__ = [
-    "BOUNDARY_TOL",
-    "RectanglePatch",
-    "EllipsePatch",
-    "make_patch",
     "TransportModel",
     "CharacteristicResult",
     "solve",
-    "steady_state",
+    "steady_deflection",
     "classic_u",
     "classic_u_steady",
     "rk4_step",
 ]
-
-
-# --------------------------------------------------------------------------
-# contact patches
-# --------------------------------------------------------------------------
-class _Patch:
-    r"""Common interface of the contact patches (a fixed, compact set).
-
-    A patch provides :meth:`inside` (membership of the closed set) and
-    :meth:`exit_function`, a continuous function that is negative in the
-    interior, zero on the boundary and positive outside; the solver uses it as
-    the terminal event of the backward trajectory.  :meth:`leading_edge_x` and
-    :meth:`trailing_edge_x` parametrise the leading and trailing edges
-    :math:`x = x_\mathscr{L}(y)`, :math:`x = x_\mathscr{T}(y)` *of the classic
-    theory* (:math:`\bar{\boldsymbol v}_t = -\hat{\boldsymbol e}_x`, Sect. 4);
-    in the exact theory the leading edge is found by the solver itself.
-    """
-
-    name = "patch"
-    #: exit threshold used by :func:`solve` unless given
-    boundary_tol = 0.0
-
-    def __init__(self, a, b):
-        a, b = float(a), float(b)
-        require(math.isfinite(a) and a > 0, "a > 0 (semilength of the patch)", self.eq, f"a = {a!r}")
-        require(math.isfinite(b) and b > 0, "b > 0 (semiwidth of the patch)", self.eq, f"b = {b!r}")
-        self.a, self.b = a, b
-
-    def inside(self, x, y, tol=BOUNDARY_TOL):
-        """Boolean array: ``True`` where :math:`(x, y)` lies in the closed patch
-        (up to the relative tolerance ``tol``)."""
-        return self.exit_function(np.asarray(x, float), np.asarray(y, float)) <= tol
-
-    def boundary_event(self, tol=BOUNDARY_TOL):
-        """A terminal :func:`scipy.integrate.solve_ivp` event ``event(tau, X)`` that
-        fires when the trajectory state ``X = (x, y, ...)`` leaves the patch,
-        i.e. when :meth:`exit_function` rises through ``tol``."""
-
-        def event(tau, X):
-            return float(self.exit_function(X[0], X[1])) - tol
-
-        event.terminal, event.direction = True, 1.0
-        return event
-
-    @property
-    def max_path(self):
-        """An upper bound of the length of a trajectory arc inside the patch
-        for the velocity fields considered (used as the horizon of the
-        steady-state back-trace)."""
-        return 50.0 * (self.a + self.b)
-
-    def __repr__(self):
-        return f"{type(self).__name__}(a={self.a!r}, b={self.b!r})"
-
-
-class RectanglePatch(_Patch):
-    r"""Rectangular contact patch :math:`|x| \le a,\ |y| \le b`, Eq. (55).
-
-    Parameters
-    ----------
-    a, b : float
-        Semilength and semiwidth, m.
-    """
-
-    name = "rectangle"
-    eq = "55"
-    boundary_tol = BOUNDARY_TOL
-
-    def exit_function(self, x, y):
-        r""":math:`\max(|x|/a, |y|/b) - 1` (negative inside, zero on the boundary)."""
-        return np.maximum(np.abs(x) / self.a, np.abs(y) / self.b) - 1.0
-
-    def constraints(self):
-        """Smooth functions whose largest value is the exit function, with their gradients:
-        the four edges x/a - 1, -x/a - 1, y/b - 1, -y/b - 1."""
-        a, b = self.a, self.b
-        return [(lambda x, y: x / a - 1.0, lambda x, y: (1.0 / a, 0.0)),
-                (lambda x, y: -x / a - 1.0, lambda x, y: (-1.0 / a, 0.0)),
-                (lambda x, y: y / b - 1.0, lambda x, y: (0.0, 1.0 / b)),
-                (lambda x, y: -y / b - 1.0, lambda x, y: (0.0, -1.0 / b))]
-
-    def leading_edge_x(self, y):
-        """Leading edge of the classic theory, :math:`x_\\mathscr{L} = a` (56a)."""
-        return np.full_like(np.asarray(y, float), self.a)
-
-    def trailing_edge_x(self, y):
-        """Trailing edge of the classic theory, :math:`x_\\mathscr{T} = -a`."""
-        return np.full_like(np.asarray(y, float), -self.a)
-
-
-class EllipsePatch(_Patch):
-    r"""Elliptical contact patch :math:`x^2/a^2 + y^2/b^2 \le 1`, Eq. (65).
-
-    Parameters
-    ----------
-    a, b : float
-        Semiaxes along x and y, m.
-    """
-
-    name = "ellipse"
-    eq = "65"
-    #: no trajectory runs along the curved boundary, so no margin is needed;
-    #: a zero threshold keeps the error of a tangential exit (near the neutral
-    #: points (0, +-b), Eq. 9b) at the square root of the rounding level
-    boundary_tol = 0.0
-
-    def exit_function(self, x, y):
-        r""":math:`\sqrt{x^2/a^2 + y^2/b^2} - 1` (negative inside, zero on the boundary)."""
-        return np.hypot(x / self.a, y / self.b) - 1.0
-
-    def constraints(self):
-        """The smooth function x^2/a^2 + y^2/b^2 - 1 (positive exactly where the exit function is)
-        with its gradient."""
-        a, b = self.a, self.b
-        return [(lambda x, y: (x / a) ** 2 + (y / b) ** 2 - 1.0,
-                 lambda x, y: (2.0 * x / a ** 2, 2.0 * y / b ** 2))]
-
-    def leading_edge_x(self, y):
-        r"""Leading edge of the classic theory, :math:`x_\mathscr{L} = a\sqrt{1-y^2/b^2}` (66a)."""
-        y = np.asarray(y, float)
-        return self.a * np.sqrt(np.clip(1.0 - (y / self.b) ** 2, 0.0, None))
-
-    def trailing_edge_x(self, y):
-        r"""Trailing edge of the classic theory, :math:`x_\mathscr{T} = -a\sqrt{1-y^2/b^2}`."""
-        return -self.leading_edge_x(y)
-
-
-def make_patch(patch, a=None, b=None):
-    """A patch object from its name (``"rectangle"`` or ``"ellipse"``) and
-    semiaxes, or ``patch`` itself if it already is a patch object."""
-    if isinstance(patch, _Patch) or (hasattr(patch, "exit_function") and hasattr(patch, "inside")):
-        return patch
-    kinds = {"rectangle": RectanglePatch, "ellipse": EllipsePatch}
-    require(patch in kinds, "patch is 'rectangle' (55) or 'ellipse' (65)", None, f"patch = {patch!r}")
-    return kinds[patch](a, b)
 
 
 # --------------------------------------------------------------------------
@@ -588,7 +453,7 @@ def solve(x, y, s, patch, model, ic=None, *, method="DOP853", rtol=1e-11, atol=1
         the IC), m; ``numpy.inf`` gives the steady state (27)/(42a) (constant
         inputs only).
     patch : patch object
-        :class:`RectanglePatch`, :class:`EllipsePatch` or any object with
+        :class:`~brushsym.symbolic.patches.RectanglePatch`, :class:`~brushsym.symbolic.patches.EllipsePatch` or any object with
         ``inside(x, y, tol)``, ``exit_function(x, y)`` (continuous, negative
         inside, positive outside), ``boundary_event(tol)``, ``max_path`` and
         ``name``.
@@ -680,11 +545,16 @@ def solve(x, y, s, patch, model, ic=None, *, method="DOP853", rtol=1e-11, atol=1
         closure=np.hypot(Y[0] - x, Y[1] - y).reshape(shape))
 
 
-def steady_state(x, y, patch, model, **options):
-    r"""Steady-state deflection :math:`\boldsymbol u_t^-(\boldsymbol x)` (27), (42a): the
-    characteristic of every point is traced back to the leading edge.  Same
-    options as :func:`solve`; the inputs must be constant."""
+def steady_deflection(x, y, patch, model, **options):
+    r"""Steady-state deflection :math:`\boldsymbol u_t^-(\boldsymbol x)` (27), (42a) under full
+    adhesion: the characteristic of every point is traced back to the leading edge.  Same
+    options as :func:`solve`; the inputs must be constant.  (Not the steady state with limited
+    friction, :func:`brushsym.friction.steady_state`.)"""
     return solve(x, y, np.inf, patch, model, None, **options)
+
+
+#: deprecated name of :func:`steady_deflection`
+steady_state = steady_deflection
 
 
 def classic_u(patch, x, y, s, sigma_x, sigma_y, phi, a, b, ic=None, **options):
@@ -721,5 +591,5 @@ def classic_u(patch, x, y, s, sigma_x, sigma_y, phi, a, b, ic=None, **options):
 def classic_u_steady(patch, x, y, sigma_x, sigma_y, phi, a, b, **options):
     r"""Steady-state deflection of the classic theory (42a), numerically; see
     :func:`classic_u`."""
-    return steady_state(x, y, make_patch(patch, a, b),
-                        TransportModel.classic(sigma_x, sigma_y, phi), **options)
+    return steady_deflection(x, y, make_patch(patch, a, b),
+                             TransportModel.classic(sigma_x, sigma_y, phi), **options)

@@ -37,13 +37,14 @@ import math
 import numpy as np
 
 from ..errors import require
+from ..symbolic.patches import half_length
 
 __all__ = ["bristle_steady_forces"]
 
 
 def _shape(pressure, patch, a, b):
     def parabolic(x, y):
-        xl = a if patch == "rectangle" else a * np.sqrt(np.clip(1 - (y / b) ** 2, 0, None))
+        xl = half_length(patch, a, b, y)
         return np.clip(1 - (x / np.maximum(xl, 1e-300)) ** 2, 0, None)
 
     def paraboloid(x, y):
@@ -83,7 +84,7 @@ def _paths(theory, patch, a, b, phi_gamma, paths):
     positions at travelled distances ``s`` (array ``(paths, ...)``)."""
     if theory == "classic" or phi_gamma == 0.0:
         eta = -b + (np.arange(paths) + 0.5) * (2 * b / paths)
-        xl = np.full(paths, a) if patch == "rectangle" else a * np.sqrt(1 - (eta / b) ** 2)
+        xl = half_length(patch, a, b, eta)
 
         def pos(s):
             return xl[:, None] - s, np.broadcast_to(eta[:, None], s.shape)

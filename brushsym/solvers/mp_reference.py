@@ -27,7 +27,9 @@ no leading edges (56), (66) and no regions (57).  It only knows
 The leading edge is not given to the solver: it is wherever the backward
 trajectory first leaves the patch.  The double-precision solver
 :mod:`brushsym.solvers.characteristics` follows the same recipe with SciPy; the
-two share no code.
+two share no solver code (each takes its patches, mpmath or float, from
+:mod:`brushsym.symbolic.patches`; importing ``MPRectangle`` and ``MPEllipse``
+from this module still works but is deprecated).
 
 .. rubric:: Algorithm
 
@@ -122,11 +124,11 @@ import mpmath
 from mpmath import mpf
 
 from ..errors import require
+# the patches live in brushsym.symbolic.patches; the names stay importable from here
+from ..symbolic.patches import MPEllipse, MPRectangle, make_mp_patch  # noqa: F401
 
 __all__ = [
     "GUARD_DIGITS",
-    "MPRectangle",
-    "MPEllipse",
     "MPResult",
     "MPReference",
     "mp_solve",
@@ -223,104 +225,6 @@ class _NoConvergence(Exception):
     """The Taylor series did not converge to working precision: halve the step."""
 
 
-# --------------------------------------------------------------------------
-# contact patches (as sets: one function g_i <= 0 per smooth piece of the boundary)
-# --------------------------------------------------------------------------
-class _MPPatch:
-    name = "patch"
-    eq = None
-
-    def __init__(self, a, b):
-        for name, v, what in (("a", a, "semilength"), ("b", b, "semiwidth")):
-            ok = mpmath.isfinite(v) and v > 0
-            require(ok, f"{name} > 0 ({what} of the patch)", self.eq, f"{name} = {v!r}")
-        self.a, self.b = a, b
-
-    def models(self, E, delta, margin):
-        r"""Taylor models ``(edge, c0, c1, c2, T, T1, M)`` of every :math:`g_i` along
-        the expansion ``E`` of the trajectory on ``[0, delta]``: for
-        :math:`0 \le \tau \le \delta`, :math:`|g_i - c_0 - c_1\tau - c_2\tau^2| \le
-        T(\tau/\delta)^3 + M` and :math:`|g_i' - c_1 - 2c_2\tau| \le T_1(\tau/\delta)^2`;
-        ``margin`` bounds the truncation error of the state, ``M`` its effect on
-        :math:`g_i`."""
-        raise NotImplementedError  # pragma: no cover - interface
-
-    def __repr__(self):
-        return f"{type(self).__name__}(a={mpmath.nstr(self.a, 15)}, b={mpmath.nstr(self.b, 15)})"
-
-
-class MPRectangle(_MPPatch):
-    r"""Rectangular patch :math:`|x| \le a,\ |y| \le b`, Eq. (55), as four
-    half-planes :math:`g = \pm x/a - 1 \le 0`, :math:`g = \pm y/b - 1 \le 0`."""
-
-    name = "rectangle"
-    eq = "55"
-    edges = ("x=a", "x=-a", "y=b", "y=-b")
-    # (component, sign, semiaxis) of each edge
-    _spec = {"x=a": (0, 1, "a"), "x=-a": (0, -1, "a"), "y=b": (1, 1, "b"), "y=-b": (1, -1, "b")}
-
-    def contains(self, x, y, rtol):
-        return abs(x) <= self.a * (1 + rtol) and abs(y) <= self.b * (1 + rtol)
-
-    def g(self, edge, x, y):
-        i, sg, ax = self._spec[edge]
-        return sg * (x, y)[i] / getattr(self, ax) - 1
-
-    def dg(self, edge, x, y, dx, dy):
-        i, sg, ax = self._spec[edge]
-        return sg * (dx, dy)[i] / getattr(self, ax)
-
-    def models(self, E, delta, margin):
-        parts = (E.split(0, delta), E.split(1, delta))
-        out = []
-        for edge in self.edges:
-            i, sg, ax = self._spec[edge]
-            L = getattr(self, ax)
-            q0, q1, q2, t, t1 = parts[i]
-            out.append((edge, sg * q0 / L - 1, sg * q1 / L, sg * q2 / L, t / L, t1 / L, margin / L))
-        return out
-
-
-class MPEllipse(_MPPatch):
-    r"""Elliptical patch :math:`x^2/a^2 + y^2/b^2 \le 1`, Eq. (65), as one
-    function :math:`g = x^2/a^2 + y^2/b^2 - 1 \le 0`."""
-
-    name = "ellipse"
-    eq = "65"
-    edges = ("ellipse",)
-
-    def contains(self, x, y, rtol):
-        return (x / self.a) ** 2 + (y / self.b) ** 2 <= (1 + rtol) ** 2
-
-    def g(self, edge, x, y):
-        return (x / self.a) ** 2 + (y / self.b) ** 2 - 1
-
-    def dg(self, edge, x, y, dx, dy):
-        return 2 * x * dx / self.a ** 2 + 2 * y * dy / self.b ** 2
-
-    @staticmethod
-    def _square(q0, q1, q2, t, t1, delta):
-        """Coefficients 0-2 of the square of a series and majorants of the rest
-        (and of its derivative) on [0, delta]."""
-        A1, A2 = abs(q1), abs(q2)
-        Q = abs(q0) + A1 * delta + A2 * delta ** 2  # majorant of the quadratic part
-        Q1 = A1 + 2 * A2 * delta
-        c0, c1, c2 = q0 * q0, 2 * q0 * q1, q1 * q1 + 2 * q0 * q2
-        d3 = delta ** 3
-        # degree >= 3 part of the majorant (Q + t)^2: 2 A1 A2 d^3 + A2^2 d^4 + 2 Q t + t^2
-        T = 2 * A1 * A2 * d3 + A2 * A2 * d3 * delta + 2 * Q * t + t * t
-        T1 = 6 * A1 * A2 * delta ** 2 + 4 * A2 * A2 * d3 + 2 * (Q1 * t + Q * t1) + 2 * t * t1
-        return c0, c1, c2, T, T1
-
-    def models(self, E, delta, margin):
-        sx = self._square(*E.split(0, delta), delta)
-        sy = self._square(*E.split(1, delta), delta)
-        a2, b2 = self.a ** 2, self.b ** 2
-        c0 = sx[0] / a2 + sy[0] / b2 - 1
-        rest = [sx[k] / a2 + sy[k] / b2 for k in range(1, 5)]
-        return [("ellipse", c0, *rest, 3 * margin * (1 / self.a + 1 / self.b))]
-
-
 def _cubic_max(c1, c2, K, delta):
     """Maximum of c1 t + c2 t^2 + K t^3 (K >= 0) on [0, delta]."""
     best = max(mpf(0), ((K * delta + c2) * delta + c1) * delta)
@@ -335,12 +239,6 @@ def _cubic_max(c1, c2, K, delta):
             if 0 < t < delta:
                 best = max(best, ((K * t + c2) * t + c1) * t)
     return best
-
-
-def _make_patch(patch, a, b):
-    kinds = {"rectangle": MPRectangle, "ellipse": MPEllipse}
-    require(patch in kinds, "patch is 'rectangle' (55) or 'ellipse' (65)", None, f"patch = {patch!r}")
-    return kinds[patch](a, b)
 
 
 # --------------------------------------------------------------------------
@@ -460,7 +358,7 @@ class MPReference:
         self.wdps = dps + GUARD_DIGITS
         self.classic = bool(classic)
         with mpmath.workdps(self.wdps):
-            self.patch = _make_patch(patch, _num(a, "a"), _num(b, "b"))
+            self.patch = make_mp_patch(patch, _num(a, "a"), _num(b, "b"))
             self.sigma_x = _num(sigma_x, "sigma_x")
             self.sigma_y = _num(sigma_y, "sigma_y")
             self.phi = _num(phi, "phi")
