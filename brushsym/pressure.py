@@ -612,7 +612,7 @@ class PatchPressure:
         if self.patch is None or self.a is None or self.b is None:
             raise InputError("a pressure built for a patch (patch, a, b known)", None,
                              f"{self.name}: patch = {self.patch!r}", ASSUMPTION)
-        e = float(eta)
+        e = float(_exact_number(eta, "eta (lateral coordinate of the line)", "37"))
         xl = float(half_length(self.patch, self.a, self.b, np.array([e]))[0])
         fn = self.fn
         return Pressure(lambda xi: fn(xl - np.asarray(xi, float), np.full(np.shape(xi), e)), 2.0 * xl,

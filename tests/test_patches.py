@@ -27,10 +27,12 @@ def test_leading_and_trailing_edges_agree_in_every_arithmetic(patch):
     ys = np.linspace(-B, B, 41)
     flo = P.half_length(patch, A, B, ys)
     assert flo.shape == ys.shape
-    for yy, v in zip(ys, flo):
-        ref = f(mpmath.mpf(yy), mpmath.mpf(A), mpmath.mpf(B))
-        assert abs(v - float(ref)) <= 1e-15
-        assert abs(P.mp_half_length(patch, mpmath.mpf(A), mpmath.mpf(B), mpmath.mpf(yy)) - ref) < mpmath.mpf(10) ** -25
+    with mpmath.workdps(30):
+        for yy, v in zip(ys, flo):
+            ref = f(mpmath.mpf(yy), mpmath.mpf(A), mpmath.mpf(B))
+            assert abs(v - float(ref)) <= 1e-15
+            got = P.mp_half_length(patch, mpmath.mpf(A), mpmath.mpf(B), mpmath.mpf(yy))
+            assert abs(got - ref) < mpmath.mpf(10) ** -25
     # the edges bound the patch: points just inside the edge are in it, points just beyond are not
     inner = P.inside(patch, 0.999 * flo[1:-1], ys[1:-1], A, B)
     outer = P.inside(patch, 1.001 * flo[1:-1], ys[1:-1], A, B)
@@ -113,3 +115,6 @@ def test_patch_pressure_on_a_line_is_a_pressure_of_xi():
         PatchPressure("no patch", lambda x, y: x, None, 1.0).line(0.0)
     with pytest.raises(InputError):  # the line y = 2b misses the ellipse: xi_T = 0
         pr.line(2 * B)
+    for bad in ("0.01", float("nan"), None):
+        with pytest.raises(InputError, match="eta"):
+            pr.line(bad)
