@@ -18,6 +18,7 @@ import importlib
 import numpy as np
 
 from .plots_exact import A, B, CHI_GAMMA
+from .symbolic import patches as PT
 
 __all__ = ["figure_exact_forces"]
 
@@ -31,7 +32,7 @@ def _independent(patch, sx, sy, phi, cg, k, a, b, n):
     if patch == "rectangle":
         X, Y = (v.ravel() for v in np.meshgrid(a * xs, b * xs, indexing="ij"))
         W = (np.outer(ws, ws) * a * b).ravel()
-        P = C.RectanglePatch(a, b)
+        P = PT.RectanglePatch(a, b)
     else:
         th = np.pi / 2 * xs
         T, TH = np.meshgrid(xs, th, indexing="ij")
@@ -39,7 +40,7 @@ def _independent(patch, sx, sy, phi, cg, k, a, b, n):
         XL = (a * np.cos(TH)).ravel()
         X = XL * T.ravel()
         W = (np.outer(ws, ws) * np.pi / 2 * b * np.cos(TH)).ravel() * XL
-        P = C.EllipsePatch(a, b)
+        P = PT.EllipsePatch(a, b)
     model = C.TransportModel.exact(sx, sy, phi, cg)
     ux, uy = C.steady_deflection(X, Y, P, model, method="rk4", h=a / 200)
     qx, qy = k * np.asarray(ux), k * np.asarray(uy)

@@ -20,14 +20,12 @@
 They are used to validate the derivations and the generated evaluators.
 """
 
+from ..symbolic.patches import EllipsePatch, RectanglePatch, make_patch  # noqa: F401
 from .characteristics import (  # noqa: F401
     CharacteristicResult,
-    EllipsePatch,
-    RectanglePatch,
     TransportModel,
     classic_u,
     classic_u_steady,
-    make_patch,
     solve,
     steady_deflection,
     steady_state,

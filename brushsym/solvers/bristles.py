@@ -33,7 +33,8 @@ import math
 import numpy as np
 
 from ..errors import require
-from .characteristics import TransportModel, make_patch
+from ..symbolic.patches import make_patch
+from .characteristics import TransportModel
 
 __all__ = ["BristleSnapshot", "simulate_line"]
 

@@ -45,7 +45,7 @@ import numpy as np
 
 from ..errors import require
 from .bristles import simulate_line
-from .characteristics import RectanglePatch
+from ..symbolic.patches import RectanglePatch
 
 __all__ = ["friction_limit", "simulate_thin_tyre", "ThinTyreSnapshot", "parabola"]
 
