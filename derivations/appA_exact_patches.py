@@ -35,8 +35,8 @@ from brushsym.claims import ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output, Value
 from brushsym.derivations.sect3_exact import (Ediv_closed, Gamma, regular_K, regular_x0, sigma_paper,
                                               u_tilde)
-from brushsym.derivations.sect4_1_classic import kernel_args
-from brushsym.symbolic.patches import EQ, PATCHES, inside, kernel_conditions
+from brushsym.derivations.sect4_1_classic import kernel_args, kernel_conditions
+from brushsym.symbolic.patches import EQ, PATCHES, inside
 
 x, y = S.x, S.y
 a, b = S.a, S.b

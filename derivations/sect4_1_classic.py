@@ -34,7 +34,7 @@ from brushsym.integrate import integrate_ellipse
 from brushsym.checks import Counterexample, Domain, ExactEqual, ExactSign, ExactZero, NumericCompare
 from brushsym.claims import REGISTRY, ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
-from brushsym.symbolic.patches import PATCHES, kernel_conditions
+from brushsym.symbolic.patches import PATCHES, input_conditions
 
 xi, eta, s, x, y = S.xi, S.eta, S.s, S.x, S.y
 a, b, k, phi = S.a, S.b, S.k, S.phi
@@ -466,6 +466,12 @@ for _p in PATCHES:
 # --------------------------------------------------------------------------
 # kernels generated from the claims above
 # --------------------------------------------------------------------------
+def kernel_conditions(patch, with_s=False):
+    """The conditions of a kernel evaluated at a point of a patch (a > 0, b > 0, the point in the
+    patch, s >= 0 with ``with_s``)."""
+    return [Condition(*c) for c in input_conditions(patch, with_s)]
+
+
 def kernel_args(with_s=False):
     """The arguments of a kernel evaluated at a point (x, y) of a patch: the point, s with
     ``with_s``, the slips, the spin and the semiaxes."""

@@ -69,10 +69,10 @@ def test_area_and_kernel_conditions():
     assert P.area("rectangle", A, B) == 4 * A * B
     assert P.area("ellipse", A, B) == pytest.approx(np.pi * A * B, rel=1e-15)
     for patch in P.NAMES:
-        conds = P.kernel_conditions(patch)
-        assert [c.equation for c in conds] == [P.EQ[patch]] * 3
-        assert len(P.kernel_conditions(patch, with_s=True)) == 4
-        assert conds[2].expr == P.PATCHES[patch]["inside"]
+        conds = P.input_conditions(patch)
+        assert [eq for _, _, eq in conds] == [P.EQ[patch]] * 3
+        assert len(P.input_conditions(patch, with_s=True)) == 4
+        assert conds[2][0] == P.PATCHES[patch]["inside"]
 
 
 @pytest.mark.parametrize("bad", ["square", None, 3])

@@ -7,8 +7,8 @@ here, in three arithmetics:
   the leading edge of the classic theory :math:`x = x_\mathscr{L}(y)` (56a),
   (66a) and the trailing edge :math:`x = x_\mathscr{T}(y)` (:func:`leading_edge`,
   :func:`trailing_edge`), the inside test as a SymPy condition, the boundary
-  functions whose gradients are the outward normals; :func:`kernel_conditions`
-  turns them into the input conditions of a generated kernel;
+  functions whose gradients are the outward normals; :func:`input_conditions`
+  lists them as the conditions on the inputs of a generated kernel;
 * **float** (NumPy): :func:`half_length` (the leading edge
   :math:`x_\mathscr{L}(y)`, so that a line :math:`y = \eta` crosses the patch on
   :math:`|x| \le x_\mathscr{L}(\eta)`), :func:`inside`, :func:`gauge`, :func:`area`, and the
@@ -39,7 +39,7 @@ __all__ = [
     "check_name",
     "leading_edge",
     "trailing_edge",
-    "kernel_conditions",
+    "input_conditions",
     "half_length",
     "mp_half_length",
     "inside",
@@ -118,18 +118,16 @@ def trailing_edge(patch):
     return PATCHES[check_name(patch)]["xT"]
 
 
-def kernel_conditions(patch, with_s=False):
-    """The input conditions of a kernel evaluated at a point (x, y) of ``patch``: a > 0, b > 0,
-    the point inside the patch and, with ``with_s``, s >= 0 (a list of
-    :class:`brushsym.codegen.spec.Condition`)."""
-    from ..codegen.spec import Condition
-
+def input_conditions(patch, with_s=False):
+    """The conditions on the inputs of a function evaluated at a point (x, y) of ``patch``, as
+    ``(condition, text, equation)``: a > 0, b > 0, the point inside the patch and, with
+    ``with_s``, s >= 0 (the conditions of the generated kernels are built from them)."""
     P = PATCHES[check_name(patch)]
-    c = [Condition(sp.Gt(a, 0, evaluate=False), "a > 0 (semilength of the patch)", P["eq"]),
-         Condition(sp.Gt(b, 0, evaluate=False), "b > 0 (semiwidth of the patch)", P["eq"]),
-         Condition(P["inside"], P["inside_text"], P["eq"])]
+    c = [(sp.Gt(a, 0, evaluate=False), "a > 0 (semilength of the patch)", P["eq"]),
+         (sp.Gt(b, 0, evaluate=False), "b > 0 (semiwidth of the patch)", P["eq"]),
+         (P["inside"], P["inside_text"], P["eq"])]
     if with_s:
-        c.append(Condition(sp.Ge(s, 0, evaluate=False), "s >= 0 (travelled distance)", "11"))
+        c.append((sp.Ge(s, 0, evaluate=False), "s >= 0 (travelled distance)", "11"))
     return c
 
 
