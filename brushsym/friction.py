@@ -125,7 +125,6 @@ DEFAULT_STEPS = 128
 DEFAULT_LINES = {("classic", "rectangle"): 16, ("classic", "ellipse"): 48,
                  ("exact", "rectangle"): 64, ("exact", "ellipse"): 48}
 
-
 #: built-in pressure distributions
 PRESSURES = ("parabolic", "biparabolic", "paraboloid")
 
@@ -241,7 +240,7 @@ def make_pressure(pressure, patch, a, b, Fz):
         require(math.isfinite(scale) and scale > 0, "pressure normalisable to Fz (Fz / integral finite)", None,
                 f"Fz / integral = {scale!r}")
         return PatchPressure(getattr(pressure, "__name__", "callable"),
-                        lambda x, y: scale * _call_pressure(raw, x, y), None, Fz, patch, a, b)
+                             lambda x, y: scale * _call_pressure(raw, x, y), None, Fz, patch, a, b)
     require(isinstance(pressure, str) and pressure in PRESSURES, "pressure is 'parabolic', 'biparabolic', 'paraboloid' or a callable", None,
             f"pressure = {pressure!r}")
     if pressure == "paraboloid":
