@@ -4,7 +4,7 @@ The closed side is the generated evaluator
 :func:`brushsym.numeric.brushsym_numeric.exact_forces_rectangle` /
 ``exact_forces_ellipse`` (fixed Gauss-Legendre quadrature in characteristic
 coordinates, claims ``exact.<patch>.forces``); the independent side integrates
-the characteristic ODEs (16) with :func:`brushsym.solvers.characteristics.steady_state`
+the characteristic ODEs (16) with :func:`brushsym.solvers.characteristics.steady_deflection`
 (fixed-step RK4, backward to the leading edge and forward again) at the nodes of a
 Cartesian Gauss-Legendre grid over the patch and sums k u there: it knows neither
 the closed form nor the characteristic coordinates.  The classic forces (Sect. 4.1,
@@ -18,6 +18,7 @@ import importlib
 import numpy as np
 
 from .plots_exact import A, B, CHI_GAMMA
+from .symbolic import patches as PT
 
 __all__ = ["figure_exact_forces"]
 
@@ -31,7 +32,7 @@ def _independent(patch, sx, sy, phi, cg, k, a, b, n):
     if patch == "rectangle":
         X, Y = (v.ravel() for v in np.meshgrid(a * xs, b * xs, indexing="ij"))
         W = (np.outer(ws, ws) * a * b).ravel()
-        P = C.RectanglePatch(a, b)
+        P = PT.RectanglePatch(a, b)
     else:
         th = np.pi / 2 * xs
         T, TH = np.meshgrid(xs, th, indexing="ij")
@@ -39,9 +40,9 @@ def _independent(patch, sx, sy, phi, cg, k, a, b, n):
         XL = (a * np.cos(TH)).ravel()
         X = XL * T.ravel()
         W = (np.outer(ws, ws) * np.pi / 2 * b * np.cos(TH)).ravel() * XL
-        P = C.EllipsePatch(a, b)
+        P = PT.EllipsePatch(a, b)
     model = C.TransportModel.exact(sx, sy, phi, cg)
-    ux, uy = C.steady_state(X, Y, P, model, method="rk4", h=a / 200)
+    ux, uy = C.steady_deflection(X, Y, P, model, method="rk4", h=a / 200)
     qx, qy = k * np.asarray(ux), k * np.asarray(uy)
     return np.array([W @ qx, W @ qy, W @ (X * qy - Y * qx)])
 
