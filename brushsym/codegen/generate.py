@@ -27,13 +27,13 @@ import sympy as sp
 
 import brushsym
 
-from . import c_printer, numpy_printer
+from . import backends
 from .ir import lower
 
 COMMAND = "brushsym codegen"
-PY_MODULE = "brushsym_numeric.py"
-C_HEADER = "brushsym_numeric.h"
-C_SOURCE = "brushsym_numeric.c"
+PY_MODULE = backends.numpy.MODULE
+C_HEADER = backends.c.HEADER
+C_SOURCE = backends.c.SOURCE
 INIT = "__init__.py"
 
 
@@ -164,15 +164,8 @@ def render_all(kernels=None) -> dict:
                      ':mod:`brushsym.numeric.brushsym_numeric`\n'
                      'and the C99 library ``brushsym_numeric.h`` / ``brushsym_numeric.c``.\n\n'
                      'Use them through :mod:`brushsym.evaluators`.\n"""\n')
-    files[PY_MODULE] = numpy_printer.render_module(
-        kernels, header(kernels, "NumPy evaluators of brushsym", "py"))
-    h, c = c_printer.render_library(kernels, header(kernels, "C99 evaluators of brushsym", "c"),
-                                    C_HEADER)
-    files[C_HEADER] = h
-    files[C_SOURCE] = c
-    # fixed-order quadratures of density kernels (brushsym.codegen.quadrature)
-    from .quadrature import extend
-    return extend(files, kernels, PY_MODULE, C_HEADER, C_SOURCE)
+    files.update(backends.render(kernels, lambda what, style: header(kernels, what, style)))
+    return files
 
 
 def _decode_files(d):
@@ -187,8 +180,9 @@ def render_cached(kernels) -> dict:
     authenticated JSON): printing every kernel takes most of ``codegen --check``.  The entry
     is keyed on the digest of each kernel's spec (:func:`spec_digest`; a changed derivation is
     a changed spec), on the lowering code (:func:`lowering_deps`) and on the sources of this
-    module and of the printers it imports, transitively, with the package versions, so that a
-    stale kernel or a changed printer prints afresh.  The texts it returns are compared byte for
+    module and of the printers it imports, transitively, with the package versions, and on the
+    backends' runtime files, so that a stale kernel, a changed printer or runtime source prints
+    afresh.  The texts it returns are compared byte for
     byte with the files on disk (:func:`compare`): a hand edit of ``numeric/`` never passes."""
     import hashlib
 
@@ -196,7 +190,8 @@ def render_cached(kernels) -> dict:
 
     if disk.cache_dir() is None:
         return render_all(kernels)
-    h = hashlib.sha256(b"render-1\0" + lowering_deps().encode() + b"\0")
+    h = hashlib.sha256(b"render-2\0" + lowering_deps().encode() + b"\0"
+                       + backends.runtime_digest().encode() + b"\0")
     for k in kernels:
         h.update(spec_digest(_spec_key(k.spec, k.module)).encode() + b"\0")
     return disk.get_or_compute("generated-files", h.hexdigest(), lambda: render_all(kernels),
