@@ -264,20 +264,7 @@ class _Lowerer:
         ``defined_here``: symbols of values that branches of this block assign."""
         number = self.nblock
         self.nblock += 1
-        direct, groups = {}, {}
-        for i, t in enumerate(targets):
-            if t.has(sp.Piecewise) and not isinstance(t, sp.Piecewise):
-                t = sp.piecewise_fold(t)
-            if isinstance(t, sp.Piecewise):
-                e0, c0 = t.args[0]
-                rest = t.args[1:]
-                if not rest:
-                    other = sp.nan  # undefined outside: caught by the finiteness checks
-                else:
-                    other = sp.Piecewise(*rest) if not is_true(rest[0].cond) else rest[0].expr
-                groups.setdefault(c0, []).append((i, e0, other))
-            else:
-                direct[i] = t
+        direct, groups = _split_targets(targets)
         local = []
         d_red = {i: self.replace_apps(e, local, available) for i, e in direct.items()}
         conds = list(groups)
@@ -288,35 +275,7 @@ class _Lowerer:
         repl, reduced = self.cse(items)
         na, nc = len(app_args), len(c_red)
         red_app_args, red_conds, red_direct = reduced[:na], reduced[na:na + nc], reduced[na + nc:]
-        temps = dict(repl)
-        order = {sym: i for i, (sym, _) in enumerate(repl)}
-        app_of = {}
-        pos = 0
-        local_args = {}
-        for app in local:
-            local_args[app.name] = red_app_args[pos:pos + len(app.args)]
-            pos += len(app.args)
-            for r in app.results:
-                app_of[r] = app
-        stmts, done = [], set()
-
-        def need(expr):
-            syms = sorted(expr.free_symbols, key=lambda s: (order.get(s, -1), s.name))
-            for sym in syms:
-                if sym in done:
-                    continue
-                if sym in temps:
-                    need(temps[sym])
-                    done.add(sym)
-                    stmts.append(Temp(sym, temps[sym]))
-                elif sym in app_of:
-                    app = app_of[sym]
-                    for a in local_args[app.name]:
-                        need(a)
-                    for r in app.results:
-                        done.add(r)
-                    stmts.append(Call(dataclasses.replace(app, args=tuple(local_args[app.name]))))
-
+        stmts, need = _scheduler(repl, local, red_app_args)
         # every application of this level is called even if cse made its use disappear
         for app in local:
             need(app.results[0])
@@ -326,20 +285,28 @@ class _Lowerer:
         results = [None] * len(targets)
         for c, cr in zip(conds, red_conds):
             need(cr)
-            members = groups[c]
-            num = self.nbranch
-            self.nbranch += 1
-            then = self.block([e for _, e, _ in members], here)
-            other = self.block([o for _, _, o in members], here)
-            stmts.append(Branch(num, cr, sp.sstr(c), then, other, [i for i, _, _ in members]))
+            stmts.append(self.branch(c, cr, groups[c], here))
         for i, r in zip(sorted(d_red), red_direct):
             need(r)
             results[i] = r
         blk = Block(number, stmts, results)
-        # parameters: symbols used here or below and not defined here
+        self.set_params(blk, defined_here)
+        return blk
+
+    def branch(self, cond, reduced_cond, members, here) -> Branch:
+        """The branch on ``cond`` of the targets ``members`` (index, then, otherwise)."""
+        num = self.nbranch
+        self.nbranch += 1
+        then = self.block([e for _, e, _ in members], here)
+        other = self.block([o for _, _, o in members], here)
+        return Branch(num, reduced_cond, sp.sstr(cond), then, other, [i for i, _, _ in members])
+
+    def set_params(self, blk, defined_here):
+        """Set ``blk.params`` (the symbols used in the block or below and not defined there:
+        arguments, then callback results) and ``blk.callbacks``."""
         defined, used = set(), set()
         cbs = set()
-        for st in stmts:
+        for st in blk.stmts:
             if isinstance(st, Temp):
                 used |= st.expr.free_symbols
                 defined.add(st.symbol)
@@ -352,7 +319,7 @@ class _Lowerer:
                 used |= st.cond.free_symbols
                 used |= set(st.then.params) | set(st.other.params)
                 cbs |= set(st.then.callbacks) | set(st.other.callbacks)
-        for r in results:
+        for r in blk.results:
             if r is not None:
                 used |= r.free_symbols
         free = used - defined - set(defined_here)
@@ -366,7 +333,63 @@ class _Lowerer:
         blk.params = sorted(free, key=lambda s: (0, argset[s]) if s in argset
                             else (1,) + appsyms[s][1::-1] + (appsyms[s][2],))
         blk.callbacks = sorted(cbs)
-        return blk
+
+
+def _split_targets(targets):
+    """``(direct, groups)``: the targets that are not ``Piecewise`` (index -> expression) and
+    the ``Piecewise`` ones grouped by their first condition (condition -> list of (index,
+    expression where it holds, expression otherwise))."""
+    direct, groups = {}, {}
+    for i, t in enumerate(targets):
+        if t.has(sp.Piecewise) and not isinstance(t, sp.Piecewise):
+            t = sp.piecewise_fold(t)
+        if isinstance(t, sp.Piecewise):
+            e0, c0 = t.args[0]
+            rest = t.args[1:]
+            if not rest:
+                other = sp.nan  # undefined outside: caught by the finiteness checks
+            else:
+                other = sp.Piecewise(*rest) if not is_true(rest[0].cond) else rest[0].expr
+            groups.setdefault(c0, []).append((i, e0, other))
+        else:
+            direct[i] = t
+    return direct, groups
+
+
+def _scheduler(repl, local, red_app_args):
+    """``(stmts, need)``: the statement list of a block and the function appending to it, in
+    dependency order, the temporaries (``repl``, from cse) and calls (of the applications
+    ``local``, with their reduced arguments) an expression needs, each once."""
+    temps = dict(repl)
+    order = {sym: i for i, (sym, _) in enumerate(repl)}
+    app_of = {}
+    pos = 0
+    local_args = {}
+    for app in local:
+        local_args[app.name] = red_app_args[pos:pos + len(app.args)]
+        pos += len(app.args)
+        for r in app.results:
+            app_of[r] = app
+    stmts, done = [], set()
+
+    def need(expr):
+        syms = sorted(expr.free_symbols, key=lambda s: (order.get(s, -1), s.name))
+        for sym in syms:
+            if sym in done:
+                continue
+            if sym in temps:
+                need(temps[sym])
+                done.add(sym)
+                stmts.append(Temp(sym, temps[sym]))
+            elif sym in app_of:
+                app = app_of[sym]
+                for a in local_args[app.name]:
+                    need(a)
+                for r in app.results:
+                    done.add(r)
+                stmts.append(Call(dataclasses.replace(app, args=tuple(local_args[app.name]))))
+
+    return stmts, need
 
 
 def lower(spec: KernelSpec, module=None) -> Kernel:
@@ -486,8 +509,3 @@ def _implies_sign(e, sym, original):
                 if isinstance(r, sp.StrictLessThan) or not original.is_positive:
                     return True
     return False
-
-
-def app_values(app):
-    """(label, symbol) pairs describing an application's results in messages."""
-    return list(zip(app.func_texts, app.results))

@@ -116,6 +116,23 @@ def _pairs(q):
     return xs, ws, nodes
 
 
+def rule_name(orders) -> str:
+    """The name of the ``m x n`` rule in the generated code: ``gauss_legendre_<m>x<n>``."""
+    return f"gauss_legendre_{orders[0]}x{orders[1]}"
+
+
+def rules(kernels):
+    """``(orders, nodes)`` of every rule the active drivers use, once each (in order of
+    ``orders``); ``nodes``: ``(t_i, s_j, w_i v_j)`` for i, j over the rule."""
+    out = []
+    for orders in sorted({q.orders for q, _ in active(kernels)}):
+        m, n = orders
+        xs, ws = gauss_legendre(m)
+        ys, vs = (xs, ws) if n == m else gauss_legendre(n)
+        out.append((orders, [(xs[i], ys[j], ws[i] * vs[j]) for i in range(m) for j in range(n)]))
+    return out
+
+
 def _result_class(name):
     return "".join(p.capitalize() for p in name.split("_")) + "Result"
 
