@@ -554,14 +554,46 @@ class CKernelPrinter:
         return L
 
     def render(self):
+        """The C functions of the kernel (its static helpers, then the public function)."""
         k = self.k
         checks = [self.check_function(c) for c in k.checks]
         out_block = k.lower_outputs({})
         blocked = not k.callbacks
         split = self.split_values(out_block) if blocked else None
         point, point_calls, pparams, values_fn, vparams = self.point_function(out_block, split)
-        # the tests in the documented order: every argument finite, then the conditions; those
-        # calling no callback are grouped in runs, each checked in one pass over the points
+        steps = self.test_steps(checks)
+        vdecl, V = self.validation(steps)
+        vname = f"{k.name}_validate_"
+        if blocked:
+            self.validate_function(vname, vdecl, V)
+        L = [f"/* {k.name}: see brushsym_numeric.h */"]
+        L += self.signature()
+        L.append("{")
+        if blocked:
+            L.append("    size_t i, _i0;")
+            if point_calls:
+                raise GeneratorError(f"{k.name}: a point function calling callbacks in a kernel "
+                                     f"without callbacks")
+        else:
+            L += ["    " + d for d in vdecl]
+            if point_calls and "int rc;" not in vdecl:
+                L += ["    int rc;", '    const char *msg = "";']
+        L += self.prologue()
+        if not blocked:
+            L += V
+            L += self.pointwise_outputs(out_block, point, point_calls)
+        else:
+            tests = [step for kind, step in steps if kind == "run"]
+            L += self.blocked_outputs(out_block, point, pparams, values_fn, vparams, tests, vname)
+        L.append("    return BRUSHSYM_OK;")
+        L.append("}")
+        return "\n\n".join(self.functions + ["\n".join(L)])
+
+    def test_steps(self, checks):
+        """The tests in the documented order: every argument finite, then the conditions; those
+        calling no callback grouped in runs (``("run", tests function)``), each checked in one
+        pass over the points, the others ``("calls", (condition, function, block))``."""
+        k = self.k
         argsyms = {a.symbol for a in k.args}
         run = [(f"isfinite({a.name})", "BRUSHSYM_E_NONFINITE_INPUT", message(f"{a.name} finite"),
                 [a.symbol]) for a in k.args]
@@ -580,7 +612,11 @@ class CKernelPrinter:
                 run.append((test, "BRUSHSYM_E_CONDITION", message(c.text, c.equation), blk.params))
         if run:
             steps.append(("run", self.tests_function(len(steps), run)))
-        V = []  # the validation, in the documented order
+        return steps
+
+    def validation(self, steps):
+        """``(declarations, lines)`` of the validation of every point, in the documented order."""
+        V = []
         vdecl = ["size_t i;"]
         if any(kind == "run" for kind, _ in steps):
             vdecl += ["size_t at = 0;", "int bad;"]
@@ -617,36 +653,27 @@ class CKernelPrinter:
                 V.append("        if (rc)")
                 V.append("            return brushsym_fail_(err, rc, i, msg);")
                 V.append("    }")
-        L = []
-        if blocked:
-            vname = f"{k.name}_validate_"
-            F = [f"/* {k.name}: the tests of the arguments over all the points, in the documented "
-                 f"order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */"]
-            F += _params_lines(f"static int {vname}(", ["size_t n"] + [
-                f"const double *{a.name}" for a in k.args] + ["brushsym_error *err"], ")")
-            F.append("{")
-            F += ["    " + d for d in vdecl]
-            F += V
-            F.append("    return BRUSHSYM_OK;")
-            F.append("}")
-            self.functions.append("\n".join(F))
-        L.append(f"/* {k.name}: see brushsym_numeric.h */")
-        L += self.signature()
-        L.append("{")
-        if blocked:
-            L.append("    size_t i, _i0;")
-            if point_calls:
-                raise GeneratorError(f"{k.name}: a point function calling callbacks in a kernel "
-                                     f"without callbacks")
-        else:
-            L += ["    " + d for d in vdecl]
-            if point_calls and "int rc;" not in vdecl:
-                L += ["    int rc;", '    const char *msg = "";']
-        L.append("    if (err) {")
-        L.append("        err->code = BRUSHSYM_OK;")
-        L.append("        err->index = 0;")
-        L.append('        err->message = "";')
-        L.append("    }")
+        return vdecl, V
+
+    def validate_function(self, vname, vdecl, V):
+        """Add the static function running the validation over all the points."""
+        k = self.k
+        F = [f"/* {k.name}: the tests of the arguments over all the points, in the documented "
+             f"order: BRUSHSYM_OK, or the code of the first failing test (filling *err) */"]
+        F += _params_lines(f"static int {vname}(", ["size_t n"] + [
+            f"const double *{a.name}" for a in k.args] + ["brushsym_error *err"], ")")
+        F.append("{")
+        F += ["    " + d for d in vdecl]
+        F += V
+        F.append("    return BRUSHSYM_OK;")
+        F.append("}")
+        self.functions.append("\n".join(F))
+
+    def prologue(self):
+        """The lines clearing ``*err`` and refusing NULL arrays and callbacks."""
+        k = self.k
+        L = ["    if (err) {", "        err->code = BRUSHSYM_OK;", "        err->index = 0;",
+             '        err->message = "";', "    }"]
         ptrs = [a.name for a in k.args] + [o.name for o in k.outputs]
         L += _params_lines("    if (n > 0 && (", [f"!{p}" for p in ptrs], "))", sep=" ||")
         L.append(f"        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "
@@ -655,81 +682,85 @@ class CKernelPrinter:
             L.append(f"    if (!{cb.name})")
             L.append(f"        return brushsym_fail_(err, BRUSHSYM_E_NULL, 0, "
                      f"{c_string(f'null pointer passed for the callback {cb.name}')});")
-        oargs = [f"{p.name}[i]" for p in out_block.params if p in argsyms]
-        if not blocked:
-            L += V
-            L.append("    /* outputs */")
-            L.append("    for (i = 0; i < n; ++i) {")
-            args = [f"{p.name}[i]" for p in out_block.params] + self.cb_args(out_block.callbacks)
-            args += [f"&{o.name}[i]" for o in k.outputs]
-            if point_calls:
-                L += _params_lines(f"rc = {point}(", args + ["&msg"], ");", "        ")
-                L.append("        if (rc)")
-                L.append("            return brushsym_fail_(err, rc, i, msg);")
-            else:
-                L += _params_lines(f"{point}(", args, ");", "        ")
-            for o in k.outputs:
-                L.append(f"        if (!isfinite({o.name}[i]))")
-                L.append(f"            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,")
-                L.append(f"                                  {c_string(message(_output_text(o)))});")
-            L.append("    }")
+        return L
+
+    def pointwise_outputs(self, out_block, point, point_calls):
+        """The outputs point by point, each checked finite (kernels with callbacks)."""
+        k = self.k
+        L = ["    /* outputs */", "    for (i = 0; i < n; ++i) {"]
+        args = [f"{p.name}[i]" for p in out_block.params] + self.cb_args(out_block.callbacks)
+        args += [f"&{o.name}[i]" for o in k.outputs]
+        if point_calls:
+            L += _params_lines(f"rc = {point}(", args + ["&msg"], ");", "        ")
+            L.append("        if (rc)")
+            L.append("            return brushsym_fail_(err, rc, i, msg);")
         else:
-            nv = len(k.values)
-            tests = [step for kind, step in steps if kind == "run"]
-            L += wrap("the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple "
-                      "loops (which the processor overlaps): the tests, "
-                      + ("the values, " if values_fn else "") + "the outputs, their finiteness.  "
-                      f"Where a test fails in a block, {vname} over all the points reports the "
-                      "first failing test as documented; an output that is not finite is reported "
-                      "only if every test passes at every point", "    /* ", "       ", width=96)
-            L[-1] += " */"
-            L.append("    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {")
-            L.append("        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;")
-            if values_fn:
-                L.append(f"        double _v[BRUSHSYM_BLOCK_][{nv}];")
-            if tests:
-                fname, params, _, _ = tests[0]
-                L.append("        int _bad = 0;")
-                L.append("        for (i = _i0; i < _i1; ++i)")
-                L += _params_lines(f"_bad |= {fname}(", [f"{p.name}[i]" for p in params], ");",
-                                   "            ")
-                L.append("        if (_bad)")
-                L += _params_lines(f"return {vname}(", ["n"] + [a.name for a in k.args] + ["err"],
-                                   ");", "            ")
-            if values_fn:
-                L.append("        for (i = _i0; i < _i1; ++i)")
-                L += _params_lines(f"{values_fn}(", [f"{p.name}[i]" for p in vparams]
-                                   + ["_v[i - _i0]"], ");", "            ")
-                vsyms = {v: j for j, (v, _) in enumerate(k.values)}
-                args = [f"{p.name}[i]" if p in argsyms else f"_v[i - _i0][{vsyms[p]}]"
-                        for p in pparams]
-            else:
-                args = oargs
-            args += [f"&{o.name}[i]" for o in k.outputs]
+            L += _params_lines(f"{point}(", args, ");", "        ")
+        for o in k.outputs:
+            L.append(f"        if (!isfinite({o.name}[i]))")
+            L.append(f"            return brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,")
+            L.append(f"                                  {c_string(message(_output_text(o)))});")
+        L.append("    }")
+        return L
+
+    def blocked_outputs(self, out_block, point, pparams, values_fn, vparams, tests, vname):
+        """The points in blocks of ``BRUSHSYM_BLOCK_`` (kernels without callbacks): the tests,
+        the values, the outputs, their finiteness, each a pass over the block."""
+        k = self.k
+        argsyms = {a.symbol for a in k.args}
+        nv = len(k.values)
+        L = wrap("the points in blocks of BRUSHSYM_BLOCK_, in order, each in passes of simple "
+                 "loops (which the processor overlaps): the tests, "
+                 + ("the values, " if values_fn else "") + "the outputs, their finiteness.  "
+                 f"Where a test fails in a block, {vname} over all the points reports the "
+                 "first failing test as documented; an output that is not finite is reported "
+                 "only if every test passes at every point", "    /* ", "       ", width=96)
+        L[-1] += " */"
+        L.append("    for (_i0 = 0; _i0 < n; _i0 += BRUSHSYM_BLOCK_) {")
+        L.append("        const size_t _i1 = n - _i0 < BRUSHSYM_BLOCK_ ? n : _i0 + BRUSHSYM_BLOCK_;")
+        if values_fn:
+            L.append(f"        double _v[BRUSHSYM_BLOCK_][{nv}];")
+        if tests:
+            fname, params, _, _ = tests[0]
+            L.append("        int _bad = 0;")
             L.append("        for (i = _i0; i < _i1; ++i)")
-            L += _params_lines(f"{point}(", args, ");", "            ")
-            M = [f"/* {k.name}: the message of each output's finiteness test, in order */",
-                 f"static const char *const {k.name}_output_message[] = {{"]
-            for j, o in enumerate(k.outputs):
-                M.append(f"    {c_string(message(_output_text(o)))}"
-                         f"{',' if j < len(k.outputs) - 1 else ''}")
-            M.append("};")
-            self.functions.append("\n".join(M))
-            L.append("        for (i = _i0; i < _i1; ++i) {")
-            L += _params_lines("const int _o =", [f"!isfinite({o.name}[i]) ? {j + 1} :" for j, o
-                                                  in enumerate(k.outputs)] + ["0;"], "",
-                               "            ", sep="")
-            L.append("            if (_o) {")
-            L += _params_lines(f"const int _rc = {vname}(", ["n"] + [a.name for a in k.args]
-                               + ["err"], ");", "                ")
-            L.append("                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,")
-            L.append(f"                                                  {k.name}_output_message[_o - 1]);")
-            L.append("            }")
-            L.append("        }")
-            L.append("    }")
-        L.append("    return BRUSHSYM_OK;")
-        L.append("}")
-        return "\n\n".join(self.functions + ["\n".join(L)])
+            L += _params_lines(f"_bad |= {fname}(", [f"{p.name}[i]" for p in params], ");",
+                               "            ")
+            L.append("        if (_bad)")
+            L += _params_lines(f"return {vname}(", ["n"] + [a.name for a in k.args] + ["err"],
+                               ");", "            ")
+        if values_fn:
+            L.append("        for (i = _i0; i < _i1; ++i)")
+            L += _params_lines(f"{values_fn}(", [f"{p.name}[i]" for p in vparams]
+                               + ["_v[i - _i0]"], ");", "            ")
+            vsyms = {v: j for j, (v, _) in enumerate(k.values)}
+            args = [f"{p.name}[i]" if p in argsyms else f"_v[i - _i0][{vsyms[p]}]"
+                    for p in pparams]
+        else:
+            args = [f"{p.name}[i]" for p in out_block.params if p in argsyms]
+        args += [f"&{o.name}[i]" for o in k.outputs]
+        L.append("        for (i = _i0; i < _i1; ++i)")
+        L += _params_lines(f"{point}(", args, ");", "            ")
+        M = [f"/* {k.name}: the message of each output's finiteness test, in order */",
+             f"static const char *const {k.name}_output_message[] = {{"]
+        for j, o in enumerate(k.outputs):
+            M.append(f"    {c_string(message(_output_text(o)))}"
+                     f"{',' if j < len(k.outputs) - 1 else ''}")
+        M.append("};")
+        self.functions.append("\n".join(M))
+        L.append("        for (i = _i0; i < _i1; ++i) {")
+        L += _params_lines("const int _o =", [f"!isfinite({o.name}[i]) ? {j + 1} :" for j, o
+                                              in enumerate(k.outputs)] + ["0;"], "",
+                           "            ", sep="")
+        L.append("            if (_o) {")
+        L += _params_lines(f"const int _rc = {vname}(", ["n"] + [a.name for a in k.args]
+                           + ["err"], ");", "                ")
+        L.append("                return _rc ? _rc : brushsym_fail_(err, BRUSHSYM_E_NONFINITE_OUTPUT, i,")
+        L.append(f"                                                  {k.name}_output_message[_o - 1]);")
+        L.append("            }")
+        L.append("        }")
+        L.append("    }")
+        return L
 
 
 #: the source's support code (``runtime/support.c``)
