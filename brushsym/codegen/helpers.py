@@ -7,9 +7,8 @@ from __future__ import annotations
 
 from .backends.c import support as _c
 from .backends.numpy import support as _np
-from .runtime import (_ATAN_BOUND, _ATAN_TAIL, EDIV_NEAR_C, EDIV_NEAR_PY,  # noqa: F401
-                      EDIV_SERIES_C, EDIV_SERIES_PY, FUNCTION_HELPERS, HELPERS, Helper, _horner,
-                      _lit, needs_complex_h, used_helpers)
+from .runtime import (_ATAN_BOUND, _ATAN_TAIL, FUNCTION_HELPERS, HELPERS, Helper,  # noqa: F401
+                      _horner, _lit, needs_complex_h, used_helpers)
 
 NUMPY_NAMES = _np.NAMES
 C_NAMES = _c.NAMES
@@ -17,6 +16,8 @@ C_NAMES = _c.NAMES
 SINC_PY, SINC_C = _np.helper_source("sinc"), _c.helper_source("sinc")
 SIN_OVER_PY, SIN_OVER_C = _np.helper_source("sin_over"), _c.helper_source("sin_over")
 ATAN2C_PY, ATAN2C_C = _np.helper_source("atan2c"), _c.helper_source("atan2c")
+EDIV_SERIES_PY, EDIV_SERIES_C = _np.helper_source("ediv_series"), _c.helper_source("ediv_series")
+EDIV_NEAR_PY, EDIV_NEAR_C = _np.helper_source("ediv_near"), _c.helper_source("ediv_near")
 EDIV_PY, EDIV_C = _np.helper_source("ediv"), _c.helper_source("ediv")
 DD_PY, DD_C = _np.helper_source("double_double"), _c.helper_source("double_double")
 ELLIPSE_PY, ELLIPSE_C = _np.helper_source("ellipse_depth"), _c.helper_source("ellipse_depth")

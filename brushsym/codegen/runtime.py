@@ -52,10 +52,15 @@ _ATAN_BOUND = _lit(special.ATAN2C_SERIES_BOUND)
 
 
 # ---------------------------------------------------------------------------
-# Ediv: its series helpers are computed whole (both backends: the same operations)
+# Ediv: the computed pieces of its series helpers (both backends: the same operations)
 # ---------------------------------------------------------------------------
-def _ediv_series_sources(terms=special.EDIV_SERIES_TERMS, tier="series",
-                         radius=special.EDIV_SERIES_RADIUS):
+def ediv_series_pieces(tier):
+    """The computed pieces of the templates ``ediv_series.py.in`` / ``ediv_series.c.in`` of the
+    helper ``ediv_<tier>`` (``tier``: ``"series"`` or ``"near"``): its radius and number of
+    terms, the coefficient tables (NumPy, the series tier only) and the Horner steps of each
+    backend (``py_steps``, ``c_steps``)."""
+    terms, radius = ((special.EDIV_SERIES_TERMS, special.EDIV_SERIES_RADIUS) if tier == "series"
+                     else (special.EDIV_NEAR_TERMS, special.EDIV_NEAR_RADIUS))
     alpha, beta = special.ediv_series_coefficients(terms)
     a = [_lit(c) for c in alpha]  # alpha_1 .. alpha_M
     b = [_lit(c) for c in beta]  # beta_0 .. beta_{M-1}
@@ -84,41 +89,21 @@ def _ediv_series_sources(terms=special.EDIV_SERIES_TERMS, tier="series",
             out.append(f"{name} = {c} + V * {name}{end}")
         return out
 
-    combine = ["ad = w * (aed + u * aod) + aov", "bd = w * (bed + u * bod) + bov",
-               "bv = bev + v * bov"]
-    doc = [f"Ediv(p, q) for max(|p|, |q|) < {radius}: its power series ({terms} terms), by parity:",
-           "Re = (p + q) A[u, v], Im = B(v) + p (p + q) B[u, v] (u = p*p, v = q*q; F[u, v] the",
-           "divided difference),",
-           "each F split again by parity, F(x) = Fe(x^2) + x Fo(x^2):",
-           "F[u, v] = (u + v) (Fe[U, V] + u Fo[U, V]) + Fo(V), U = u*u, V = v*v"]
-    tables = [f"#: Ediv's series: alpha_1 .. alpha_{M}, beta_0 .. beta_{M - 1} (brushsym.special)",
-              *table("_BRUSHSYM_EDIV_ALPHA", a), *table("_BRUSHSYM_EDIV_BETA", b), "", ""]
-    py = ["", *(tables if tier == "series" else []),
-          f"def _brushsym_ediv_{tier}(p, q):",
-          f'    """{doc[0]}', *[f"    {d}" for d in doc[1:-1]], f'    {doc[-1]}."""',
-          "    u, v, s = p * p, q * q, p + q",
-          "    U, V, w = u * u, v * v, u + v"]
-    c = ["", "/* " + doc[0], *[f"   {d}" for d in doc[1:]] + [
-         "   (synthetic division and Horner's scheme) */"],
-         f"static inline void brushsym_ediv_{tier}_(double p, double q, double *re, double *im)",
-         "{",
-         "    const double u = p * p, v = q * q, s = p + q;",
-         "    const double U = u * u, V = v * v, w = u + v;"]
+    tables = ""
+    if tier == "series":
+        tables = "\n".join([f"#: Ediv's series: alpha_1 .. alpha_{M}, beta_0 .. beta_{M - 1} "
+                            f"(brushsym.special)", *table("_BRUSHSYM_EDIV_ALPHA", a),
+                            *table("_BRUSHSYM_EDIV_BETA", b), "", "", ""])
+    py, c = [], []
     for nm in ("ae", "ao", "be", "bo"):
         py += ["    " + ln for ln in dd_lines(nm, parts[nm], end="")]
         c += ["    " + ln for ln in dd_lines(nm, parts[nm])]
     for nm, cs in (("aov", parts["ao"]), ("bov", parts["bo"]), ("bev", parts["be"])):
         py += ["    " + ln for ln in horner_lines(nm, cs, end="")]
         c += ["    " + ln for ln in horner_lines(nm, cs)]
-    py += ["    " + ln for ln in combine] + ["    return s * ad, bv + p * s * bd"]
-    c += ["    {", *[f"        const double {ln};" for ln in combine],
-          "        *re = s * ad;", "        *im = bv + p * s * bd;", "    }", "}"]
-    return "\n".join(py) + "\n", "\n".join(c) + "\n"
+    return dict(TIER=tier, RADIUS=str(radius), TERMS=str(terms), TABLES=tables,
+                py_steps="\n".join(py), c_steps="\n".join(c))
 
-
-EDIV_SERIES_PY, EDIV_SERIES_C = _ediv_series_sources()
-EDIV_NEAR_PY, EDIV_NEAR_C = _ediv_series_sources(special.EDIV_NEAR_TERMS, "near",
-                                                 special.EDIV_NEAR_RADIUS)
 
 #: every helper, in the order their sources are emitted (sincos, minmax, sign: C only)
 HELPERS = {h.name: h for h in (

@@ -52,10 +52,10 @@ def helper_source(name) -> str:
     if name == "atan2c":
         return fill(read(PACKAGE, "runtime/atan2c.c.in"), ATAN_TAIL=common._ATAN_TAIL,
                     ATAN_BOUND=common._ATAN_BOUND)
-    if name == "ediv_series":
-        return common.EDIV_SERIES_C
-    if name == "ediv_near":
-        return common.EDIV_NEAR_C
+    if name in ("ediv_series", "ediv_near"):
+        pieces = common.ediv_series_pieces(name[len("ediv_"):])
+        values = {k: pieces[k] for k in ("TIER", "RADIUS", "TERMS")}
+        return fill(read(PACKAGE, "runtime/ediv_series.c.in"), STEPS=pieces["c_steps"], **values)
     if name == "sincos":
         return sincos()
     return read(PACKAGE, f"runtime/{name}.c")

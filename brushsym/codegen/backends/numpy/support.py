@@ -32,10 +32,10 @@ def helper_source(name) -> str:
     if name == "atan2c":
         return fill(read(PACKAGE, "runtime/atan2c.py.in"), ATAN_TAIL=common._ATAN_TAIL,
                     ATAN_BOUND=common._ATAN_BOUND)
-    if name == "ediv_series":
-        return common.EDIV_SERIES_PY
-    if name == "ediv_near":
-        return common.EDIV_NEAR_PY
+    if name in ("ediv_series", "ediv_near"):
+        pieces = common.ediv_series_pieces(name[len("ediv_"):])
+        values = {k: pieces[k] for k in ("TIER", "RADIUS", "TERMS", "TABLES")}
+        return fill(read(PACKAGE, "runtime/ediv_series.py.in"), STEPS=pieces["py_steps"], **values)
     if name in ("sincos", "minmax", "sign"):
         return ""
     return read(PACKAGE, f"runtime/{name}.py")
