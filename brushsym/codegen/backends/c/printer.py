@@ -25,21 +25,15 @@ condition at a time over all the points, reports it.  A condition calling a
 callback has a loop of its own, in its place in the order.
 
 A kernel without callbacks evaluates the points in blocks of
-``BRUSHSYM_BLOCK_`` (256), each block in passes of short loops, so that the
-processor overlaps the evaluation of successive points (the long dependency
-chains of one point, ``sqrt`` to ``atan2`` to ``sin``, no longer follow each
-other) and the block's inputs are read from the cache: the tests of the block
-(the function of the run above; where one fails,
-``<name>_validate_``, the passes described above over all the points, reports
-the first failing test as documented), then, when the kernel has values
-(``Piecewise`` computed once per point), ``<name>_values_`` at every point of
-the block, then ``<name>_point_`` (the outputs from the values; the same
-expressions and temporaries as in one function, the temporaries of the values'
-conditions that the outputs use computed again), then the finiteness of the
-outputs (an output that is not finite is reported only after
-``<name>_validate_`` has found every test passing at every point, as when the
-tests precede the outputs).  Kernels with callbacks check every test first,
-then evaluate point by point.
+``BRUSHSYM_BLOCK_`` (256), each block in passes of short loops (why:
+``benchmarks/README.md``): the tests of the block, then, when the kernel has
+values (``Piecewise`` computed once per point), ``<name>_values_``, then
+``<name>_point_`` (the outputs from the values), then the finiteness of the
+outputs.  Where a test fails, ``<name>_validate_`` (the passes described
+above over all the points) reports the first failing test as documented; an
+output that is not finite is reported only after every test has passed at
+every point.  Kernels with callbacks check every test first, then evaluate
+point by point.
 
 The kernels' ``sin`` and ``cos`` are ``brushsym_sin_``/``brushsym_cos_``
 (``runtime/sincos.c.in`` of this package: polynomials for small arguments, the C
