@@ -5,6 +5,7 @@ chunks of points; each driver prepares its arguments, calls it and checks its ou
 
 from __future__ import annotations
 
+from ...messages import output_text
 from ...printing import float_literal
 from ...quadrature import _params, _result_class, active, driver_outputs, rule_name, rules
 from ...sources import read
@@ -34,7 +35,7 @@ def _driver(q, dk):
          f"{_result_class(q.name)} = collections.namedtuple({_result_class(q.name)!r}, "
          f"{tuple(outs)!r})",
          f"_{q.name}_args = {tuple(params)!r}",
-         f"_{q.name}_outputs = {tuple(f'finite output {o.name} ({o.doc}, {o.unit})' for o in driver_outputs(q, dk))!r}",
+         f"_{q.name}_outputs = {tuple(output_text(o) for o in driver_outputs(q, dk))!r}",
          "", ""]
     L += call_lines("", f"def {q.name}(", params, tail="):")
     doc = [f'    """{q.doc}', "",
