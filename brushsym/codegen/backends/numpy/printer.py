@@ -31,7 +31,6 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
 from ...ir import Block, Branch, Call, GeneratorError, Kernel, Temp
-from ...messages import callback_text as _callback_text
 from ...messages import output_text as _output_text
 from ...printing import PrinterMixin, wrap
 from ...runtime import used_helpers
