@@ -108,14 +108,6 @@ def gauss_legendre(order, dps=40):
         return xs[::-1], ws[::-1]
 
 
-def _pairs(q):
-    m, n = q.orders
-    xs, ws = gauss_legendre(m)
-    ys, vs = (xs, ws) if n == m else gauss_legendre(n)
-    nodes = [(xs[i], ys[j], ws[i] * vs[j]) for i in range(m) for j in range(n)]
-    return xs, ws, nodes
-
-
 def rule_name(orders) -> str:
     """The name of the ``m x n`` rule in the generated code: ``gauss_legendre_<m>x<n>``."""
     return f"gauss_legendre_{orders[0]}x{orders[1]}"
