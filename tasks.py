@@ -104,7 +104,7 @@ def main_job(args=()):
     steps = [
         ("verify every claim", [BIN / "brushsym", "verify", "--json", builddir / "verify.json"]),
         ("check the generated code is up to date", [BIN / "brushsym", "codegen", "--check"]),
-        ("build the documentation", [BIN / "sphinx-build", "-W", "--keep-going", "-q", "-b", "html",
+        ("build the documentation", [BIN / "sphinx-build", "-W", "--keep-going", "-q", "-j", "auto", "-b", "html",
                                      ROOT / "docs", html]),
     ]
     for what, cmd in steps:

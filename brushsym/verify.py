@@ -436,7 +436,14 @@ def _run_shared(claim: Claim) -> ClaimResult:
 
     if not _shared(claim):
         return run_claim(claim)
-    return cache.get_or_compute("claims", claim_key(claim), lambda: run_claim(claim),
+    def compute():
+        from .display import keep_display
+
+        r = run_claim(claim)
+        keep_display(claim)  # the body is built: what the docs show of it, kept beside the result
+        return r
+
+    return cache.get_or_compute("claims", claim_key(claim), compute,
                                 valid=_decode_for(claim),
                                 encode=ClaimResult.as_dict, decode=ClaimResult.from_dict,
                                 deps=claim_deps(claim),
