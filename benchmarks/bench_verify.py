@@ -244,6 +244,9 @@ def targets(args):
             log = tmp / f"{cmd}.log"
             rc, wall, cpu = _timed(["python3", "tasks.py", cmd], fenv, cwd=clone, log=log)
             tail = log.read_text(encoding="utf-8", errors="replace").strip().splitlines()[-1:]
+            kept = Path(tempfile.gettempdir()) / f"bench-targets-{cmd}.log"
+            shutil.copyfile(log, kept)
+            print(f"  the output of {what}: {kept}")
             rows.append(_row(what, wall, target, f"exit {rc}, {cpu:.0f} CPU s; {' '.join(tail)[:100]}"))
     print(f"calibration loop after: {calibrate():.3f} CPU s; load average "
           f"{', '.join(f'{v:.2f}' for v in os.getloadavg())}")
