@@ -763,6 +763,16 @@ def _newer_render_all(kernels=None):
 
 
 _generate.render_all = _newer_render_all
+_render_cached = _generate.render_cached
+
+
+def _newer_render_cached(kernels):  # what the numeric page reads (the cached printed files)
+    files = dict(_render_cached(kernels))
+    files["brushsym_numeric.h"] += "/* a newer header */\\n"
+    return files
+
+
+_generate.render_cached = _newer_render_cached
 """
 
 
