@@ -38,7 +38,7 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from brushsym.claims import REGISTRY
+from brushsym.verification.claims import REGISTRY
 from brushsym.codegen.cbuild import CLibrary, callback_type, compile_library, compile_snippet
 from brushsym.numeric import brushsym_numeric as bn
 
@@ -142,8 +142,8 @@ def bench_kernel(name, lib, specs, n, repeat, rng, tmp):
 
 
 def bench_verify():
-    code = ("from brushsym.claims import REGISTRY\n"
-            "from brushsym.verify import run_claims\n"
+    code = ("from brushsym.verification.claims import REGISTRY\n"
+            "from brushsym.verification.verify import run_claims\n"
             "ids = [c.id for c in REGISTRY.select() if c.section == '4.1']\n"
             "r = run_claims(ids)\n"
             "print(len(r), sum(x.ok for x in r), ' '.join(ids))\n")

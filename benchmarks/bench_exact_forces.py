@@ -29,8 +29,8 @@ import time
 import numpy as np
 import sympy as sp
 
-from brushsym import special as SF
-from brushsym.claims import REGISTRY
+from brushsym.symbolic import special as SF
+from brushsym.verification.claims import REGISTRY
 from brushsym.codegen.cbuild import CLibrary, compile_library
 from brushsym.numeric import brushsym_numeric as bn
 

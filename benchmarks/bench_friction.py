@@ -1,4 +1,4 @@
-"""Speed of the steady state with limited friction (brushsym.friction).
+"""Speed of the steady state with limited friction (brushsym.solvers.friction).
 
 Prints, for each theory and patch, the time per operating point at the default settings (a Gough
 family of 4 x 61 points, parameters of Figs. 1-2), without and with the error estimate (two more
@@ -16,8 +16,8 @@ import numpy as np
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
-from brushsym import friction as fr  # noqa: E402
-from brushsym import plots_friction as pf  # noqa: E402
+from brushsym.solvers import friction as fr  # noqa: F401
+from brushsym.sphinx.plots import sect3_friction as pf  # noqa: F401
 
 
 def best(fn, repeat=3):

@@ -6,7 +6,7 @@ Run from the repository root::
     .venv/bin/python benchmarks/bench_sliding.py [--points N] [--repeat R] [--tol T] [--ref-points M]
 
 The task: the lateral deflection u_y of the thin tyre (parabola 49, the parameters of
-brushsym.plots_sliding) at N random points xi of the patch at one travelled distance s = 2a/3,
+brushsym.sphinx.plots.sect4_2) at N random points xi of the patch at one travelled distance s = 2a/3,
 after a step to (a) pure lateral slip, (b) pure spin, (c) combined slip and spin, from an
 admissible oscillating initial condition.  The reference is the claim's SymPy expression
 evaluated with mpmath at 30 digits on a subset of the points.
@@ -32,11 +32,11 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from brushsym import symbols as S
-from brushsym.claims import REGISTRY
+from brushsym.symbolic import symbols as S
+from brushsym.verification.claims import REGISTRY
 from brushsym.codegen.cbuild import CLibrary, compile_library
 from brushsym.numeric import brushsym_numeric as bn
-from brushsym.plots_sliding import A, K, MU, QZ_STAR
+from brushsym.sphinx.plots.sect4_2 import A, K, MU, QZ_STAR
 from brushsym.solvers.sliding import parabola, simulate_thin_tyre
 
 REGISTRY.load()

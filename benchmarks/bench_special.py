@@ -1,4 +1,4 @@
-"""Throughput of generated kernels using the special functions of brushsym.special.
+"""Throughput of generated kernels using the special functions of brushsym.symbolic.special.
 
 Run from the repository root::
 
@@ -35,7 +35,7 @@ from brushsym.codegen import c_printer, generate, numpy_printer
 from brushsym.codegen.cbuild import CLibrary, compile_library
 from brushsym.codegen.ir import lower
 from brushsym.codegen.spec import Arg, KernelSpec, Output
-from brushsym.special import Atan2c, Ediv, EllipseDepth, Sinc, expand_special
+from brushsym.symbolic.special import Atan2c, Ediv, EllipseDepth, Sinc, expand_special
 
 
 def specs():

@@ -1,6 +1,6 @@
 """CPU time of the claims of ``brushsym verify``, claim by claim (prints figures, asserts nothing).
 
-Runs the claims in this process through the library API (:func:`brushsym.verify.run_claim`,
+Runs the claims in this process through the library API (:func:`brushsym.verification.verify.run_claim`,
 no result cache: the disk cache of ``BRUSHSYM_CACHE_DIR`` is switched off for the run), in
 registry order, and prints for each claim its status, CPU seconds (``time.process_time``)
 and wall seconds, then the totals.  The CPU time of a fixed pure-Python calibration loop,
@@ -80,8 +80,8 @@ def main(argv=None):
     os.environ.pop("BRUSHSYM_CACHE_DIR", None)  # measure the computation, not a cache
     import mpmath.libmp
 
-    from brushsym.claims import REGISTRY
-    from brushsym.verify import run_claim
+    from brushsym.verification.claims import REGISTRY
+    from brushsym.verification.verify import run_claim
 
     patterns = (args.only or []) + (HOT if args.hot else [])
     claims = REGISTRY.select(patterns or None)

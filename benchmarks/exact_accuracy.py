@@ -34,11 +34,11 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from brushsym import symbols as S
-from brushsym.claims import REGISTRY
+from brushsym.symbolic import symbols as S
+from brushsym.verification.claims import REGISTRY
 from brushsym.codegen.cbuild import CLibrary, compile_library
 from brushsym.numeric import brushsym_numeric as bn
-from brushsym.special import MPMATH_NAMESPACE
+from brushsym.symbolic.special import MPMATH_NAMESPACE
 
 SYMS = [S.x, S.y, S.sigma_x, S.sigma_y, S.phi, S.chi_gamma, S.a, S.b]
 NAMES = ["x", "y", "sigma_x", "sigma_y", "phi", "chi_gamma", "a", "b"]

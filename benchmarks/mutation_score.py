@@ -52,14 +52,14 @@ class Mutation:
 
 
 M = Mutation
-MODEL, SECT2 = "brushsym/model.py", "derivations/sect2_model.py"
+MODEL, SECT2 = "brushsym/symbolic/model.py", "derivations/sect2_model.py"
 CLASSIC, EXACT = "derivations/sect4_1_classic.py", "derivations/sect3_exact.py"
 SLIDING, LEMMAS = "derivations/sect4_2_sliding.py", "derivations/appB_lemmas.py"
 FRICTION = "derivations/sect3_friction.py"
 SECT2_CLAIMS = ("model.*", "classic.micro_sliding_local")
 
 MUTATIONS = [
-    # --- the model of Sect. 2 (brushsym/model.py) ---------------------------------------------
+    # --- the model of Sect. 2 (brushsym/symbolic/model.py) ---------------------------------------------
     M("model.K_transposed", "swap", MODEL, "    return K * u\n", "    return K.T * u\n",
       SECT2_CLAIMS + ("sliding.friction_bound",), "(7): K u replaced by K^T u"),
     M("model.K_sign", "sign", MODEL, "    return K * u\n", "    return -K * u\n",

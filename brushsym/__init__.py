@@ -4,20 +4,20 @@ transient brush tyre models of Romano, Timpone, Bruzelius and Jacobson,
 angles and classic solutions with limited friction*, Meccanica 57, 165-191
 (2022), with its errata.
 
-The package is organised as the paper is:
+The library is organised as the pipeline runs, one folder a room:
 
-* :mod:`brushsym.symbols` and :mod:`brushsym.model` hold the symbols and the
-  model objects of Sect. 2 (spin and camber tensors, rotation and transition
-  matrices, velocity field, micro-sliding velocity, constitutive law);
-* :mod:`brushsym.claims` and :mod:`brushsym.checks` hold the claim registry
-  and the kinds of check a claim can carry;
-* ``brushsym.derivations`` holds the content, one module per part of the
-  paper, each registering its claims;
-* :mod:`brushsym.codegen` turns verified expressions into NumPy and C code
-  (committed under ``numeric/``);
-* :mod:`brushsym.solvers` holds computations that do not use the closed forms
-  (numerical integration along characteristics, quadrature), used to validate
-  them.
+* :mod:`brushsym.symbolic`: symbols, model objects of Sect. 2, patches and
+  pressures, the symbolic method of characteristics and the exact rewrites;
+* :mod:`brushsym.verification`: the claim registry, the kinds of check, running
+  them (``brushsym verify``), coverage of the paper's equations, the disk cache;
+* :mod:`brushsym.codegen`: the IR, its lowering and the NumPy and C backends
+  (the generated code is committed under ``numeric/``);
+* :mod:`brushsym.solvers`: numerical solvers that do not use the closed forms
+  (characteristics, bristles, quadrature) and the steady state with friction;
+* :mod:`brushsym.sphinx`: the Sphinx extension and the figures.
+
+The content, ``brushsym.derivations`` (one module per part of the paper),
+registers its claims into the library; the library never imports it.
 """
 
 __version__ = "0.1.0"

@@ -14,14 +14,21 @@ import sys
 
 
 def _verify(args):
-    from .claims import REGISTRY
-    from .coverage import format_coverage
+    from .verification.claims import REGISTRY
+    from .verification.coverage import format_coverage
     from .errors import InputError
     from .outputs import check_file
-    from .verify import (console_progress, default_jobs, format_profile, format_table, run_claims,
-                         set_jobs, write_json)
+    from .verification.verify import (
+        console_progress,
+        default_jobs,
+        format_profile,
+        format_table,
+        run_claims,
+        set_jobs,
+        write_json,
+    )
 
-    from . import cache
+    from .verification import cache
 
     if args.clear_cache:
         if args.only or args.json is not None or args.coverage or args.profile or args.no_cache:
@@ -86,7 +93,7 @@ def _codegen(args):
 
 
 def _coverage(args):
-    from .coverage import format_coverage
+    from .verification.coverage import format_coverage
 
     print(format_coverage())
     return 0
@@ -99,7 +106,7 @@ def _forces(args):
     import numpy as np
 
     from .errors import InputError
-    from .friction import MAX_LINES, MAX_STEPS, steady_state
+    from .solvers.friction import MAX_LINES, MAX_STEPS, steady_state
 
     def fail(msg):
         print(f"error: {msg}", file=sys.stderr)
@@ -163,7 +170,7 @@ def _forces(args):
 
 
 def _figures(args):
-    from .figures import regenerate
+    from .sphinx.figures import regenerate
 
     failed = regenerate(args.outdir, only=args.only, progress=not args.quiet)  # InputError: exit 2
     for name in failed:
@@ -230,9 +237,9 @@ def build_parser():
     f.add_argument("--a", type=float, default=0.075, help="semilength of the patch (m)")
     f.add_argument("--b", type=float, default=0.05, help="semiwidth of the patch (m)")
     f.add_argument("--steps", type=_positive_int, default=None,
-                   help="steps along each characteristic (even, >= 2; default brushsym.friction.DEFAULT_STEPS)")
+                   help="steps along each characteristic (even, >= 2; default brushsym.solvers.friction.DEFAULT_STEPS)")
     f.add_argument("--lines", type=_positive_int, default=None,
-                   help="number of characteristics (>= 2; default brushsym.friction.DEFAULT_LINES)")
+                   help="number of characteristics (>= 2; default brushsym.solvers.friction.DEFAULT_LINES)")
     f.add_argument("--json", action="store_true",
                    help="print JSON (inputs incl. kxx, kyy, kxy, steps, lines; Fx, Fy, Mz, sliding_fraction)")
     # negative values in every float notation (-1e-15, -.5, -inf) are values, not options
@@ -257,7 +264,7 @@ def main(argv=None):
     prints (``brushsym CMD: error: ...``) before raising ``SystemExit(2)``."""
     import warnings
 
-    from .cache import CacheWarning
+    from .verification.cache import CacheWarning
     from .errors import InputError
 
     args = build_parser().parse_args(argv)  # a usage error: argparse prints it, SystemExit(2)

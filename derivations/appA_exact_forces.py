@@ -56,12 +56,12 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from brushsym import golden
-from brushsym import model as M
-from brushsym import special as SF
-from brushsym import symbols as S
-from brushsym.checks import Domain, ExactEqual, ExactZero, NumericAgree, NumericZero
-from brushsym.claims import ClaimBody, claim, kernel
+from brushsym.verification import golden
+from brushsym.symbolic import model as M
+from brushsym.symbolic import special as SF
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import Domain, ExactEqual, ExactZero, NumericAgree, NumericZero
+from brushsym.verification.claims import ClaimBody, claim, kernel
 from brushsym.codegen.quadrature import quadrature
 from brushsym.codegen.spec import Arg, Condition, KernelSpec, Output
 from brushsym.derivations.appA_exact_patches import exact_kernel_conditions, regular_branches
@@ -600,7 +600,7 @@ def original_points(patch):
 # --------------------------------------------------------------------------
 #: the original characteristic integral (:func:`mp_original_forces`) at :func:`original_points`,
 #: computed once at ORIGINAL_DPS digits and kept in a JSON file (decimal strings);
-#: ``python -m brushsym.golden exact_forces_original`` regenerates it, ``--check`` and the test
+#: ``python -m brushsym.verification.golden exact_forces_original`` regenerates it, ``--check`` and the test
 #: suite (tests/test_exact_forces.py) recompute it and compare
 GOLDEN = "exact_forces_original"
 GOLDEN_PATH = Path(__file__).resolve().parent / "golden" / "exact_forces_original.json"
@@ -669,7 +669,7 @@ def golden_original_forces(patch):
             data = golden.load(GOLDEN)
             if data.get("method") != _golden_method():
                 raise ValueError(f"golden data {GOLDEN_PATH.name} was computed by {data.get('method')}, "
-                                 f"not by {_golden_method()}: regenerate it (python -m brushsym.golden)")
+                                 f"not by {_golden_method()}: regenerate it (python -m brushsym.verification.golden)")
             for row in data["patches"][patch]:
                 table[tuple(float(v) for v in row["point"])] = row["forces"]
         if mpmath.mp.dps > ORIGINAL_DPS:
@@ -784,7 +784,7 @@ def _forces_claim(patch):
             f"centre), near the limit b |phi_gamma| -> 1 and at zero spin and chi_gamma = 0; the "
             f"reference is read from golden data (derivations/golden/{GOLDEN_PATH.name}, computed once at "
             f"{ORIGINAL_DPS} digits, recomputed and compared by the test suite and by "
-            f"python -m brushsym.golden --check)",
+            f"python -m brushsym.verification.golden --check)",
             mp_char_forces(patch, MAP_ORDER), golden_original_forces(patch),
             points=original_points(patch), dps=ORIGINAL_DPS, rel=True, tol=sp.Float("1e-16")))
         pts = CHECK_POINTS[patch]
@@ -821,7 +821,7 @@ def _forces_claim(patch):
                   "is computed once at the same points and 30 digits and read from golden data "
                   f"(derivations/golden/{GOLDEN_PATH.name}); the test suite recomputes it and requires "
                   f"agreement to a relative {mpmath.nstr(GOLDEN_REPRODUCTION_TOL, 1)} "
-                  "(python -m brushsym.golden --check does the same, python -m brushsym.golden "
+                  "(python -m brushsym.verification.golden --check does the same, python -m brushsym.verification.golden "
                   "regenerates it). All these checks are high-precision numeric evidence at the "
                   "stated points, not proofs.",
             checks=checks)

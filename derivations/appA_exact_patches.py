@@ -26,12 +26,19 @@ from functools import cache
 
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import special as SF
-from brushsym import symbols as S
-from brushsym.checks import (Counterexample, Domain, ExactEqual, ExactSign, ExactZero, NumericCompare,
-                             NumericZero)
-from brushsym.claims import ClaimBody, claim, definition, kernel
+from brushsym.symbolic import model as M
+from brushsym.symbolic import special as SF
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import (
+    Counterexample,
+    Domain,
+    ExactEqual,
+    ExactSign,
+    ExactZero,
+    NumericCompare,
+    NumericZero,
+)
+from brushsym.verification.claims import ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output, Value
 from brushsym.derivations.sect3_exact import (Ediv_closed, Gamma, regular_K, regular_x0, sigma_paper,
                                               u_tilde)
@@ -493,7 +500,7 @@ def _sin_over(z):
 
 def regular_solution(patch, special=True, params="paper", keep_ediv=False):
     """u^- = Sigma K(x, Sigma) on a patch.  ``special``: written with the functions of
-    :mod:`brushsym.special` (as generated) or with their closed forms; ``params``:
+    :mod:`brushsym.symbolic.special` (as generated) or with their closed forms; ``params``:
     ``"paper"`` in (phi, chi_gamma) as the paper, ``"spins"`` in (phi_gamma, phi_psi)."""
     branches = regular_branches(patch, special, params, keep_ediv)
     Sig = sp.Piecewise(*[(sg, c) for sg, _, c in branches])

@@ -8,7 +8,7 @@ solutions (44), (50), (52) and the sets (47) well posed.  brushsym checks every
 step of every proof, including those of B.4-B.7 that the paper omits.
 
 **How an inequality is proved.** Every step "A ≤ B" or "A < B" is shown by a
-*certificate* (:class:`brushsym.checks.Certificate`): the gap :math:`B - A` is
+*certificate* (:class:`brushsym.verification.checks.Certificate`): the gap :math:`B - A` is
 written as :math:`\sum_i \lambda_i h_i + r`, where the :math:`h_i \ge 0` (or
 :math:`> 0`) are the hypotheses of the step, the identity holds exactly, and the
 signs of the multipliers :math:`\lambda_i` and of the remainder :math:`r` are
@@ -48,10 +48,18 @@ with the other errata.  Under the extra hypotheses the lemmata are proved.
 
 import sympy as sp
 
-from brushsym import symbols as S
-from brushsym.checks import (CasesCover, Certificate, Counterexample, ExactEqual, ExactLimit, ExactSign,
-                             ExactZero, Hypothesis)
-from brushsym.claims import ClaimBody, claim
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import (
+    CasesCover,
+    Certificate,
+    Counterexample,
+    ExactEqual,
+    ExactLimit,
+    ExactSign,
+    ExactZero,
+    Hypothesis,
+)
+from brushsym.verification.claims import ClaimBody, claim
 
 # ξ > 0 and s > 0: Lemmata B.1-B.7 hold for (ξ, s) ∈ (0, ξ_T] × R_{>0}
 xi = sp.Symbol("xi", positive=True)

@@ -49,10 +49,17 @@ from functools import cache
 import mpmath
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import symbols as S
-from brushsym.checks import Counterexample, Domain, ExactEqual, ExactSign, ExactZero, NumericCompare
-from brushsym.claims import ClaimBody, claim
+from brushsym.symbolic import model as M
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import (
+    Counterexample,
+    Domain,
+    ExactEqual,
+    ExactSign,
+    ExactZero,
+    NumericCompare,
+)
+from brushsym.verification.claims import ClaimBody, claim
 from brushsym.errors import require
 from brushsym.derivations import sect3_exact as E
 from brushsym.derivations.appA_exact_patches import SIGNS, ellipse_flux, g, hb, on_side

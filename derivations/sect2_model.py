@@ -1,6 +1,6 @@
 """Sect. 2 — the tyre-road contact equations.
 
-The model objects of Sect. 2 live in :mod:`brushsym.model`; this module
+The model objects of Sect. 2 live in :mod:`brushsym.symbolic.model`; this module
 records which numbered equations they define and verifies the two facts of
 Sects. 2–4 that the rest of brushsym builds on: the rotation matrices (21)
 are the matrix exponentials of the camber and turn tensors, and the
@@ -10,43 +10,43 @@ local coordinates (37).
 
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import symbols as S
-from brushsym.checks import ExactEqual
-from brushsym.claims import REGISTRY, ClaimBody, claim, definition, kernel
+from brushsym.symbolic import model as M
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import ExactEqual
+from brushsym.verification.claims import REGISTRY, ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Condition, KernelSpec, Output
 
 definition(["1"], section="2", title="Nondimensional micro-sliding velocity",
-           where="brushsym.model.micro_sliding_velocity",
+           where="brushsym.symbolic.model.micro_sliding_velocity",
            obj=lambda: M.micro_sliding_velocity(sp.Matrix([sp.Function("u_x")(S.x, S.y, S.s),
                                                             sp.Function("u_y")(S.x, S.y, S.s)])))
 definition(["2a"], section="2", title="Tangential velocity field of the bristles",
-           where="brushsym.model.velocity_field", obj=M.velocity_field)
-definition(["2b"], section="2", title="Spin tensor", where="brushsym.model.spin_tensor", obj=M.spin_tensor)
-definition(["2c"], section="2", title="Camber tensor", where="brushsym.model.camber_tensor",
+           where="brushsym.symbolic.model.velocity_field", obj=M.velocity_field)
+definition(["2b"], section="2", title="Spin tensor", where="brushsym.symbolic.model.spin_tensor", obj=M.spin_tensor)
+definition(["2c"], section="2", title="Camber tensor", where="brushsym.symbolic.model.camber_tensor",
            obj=M.camber_tensor)
 definition(["3a", "3b"], section="2", title="Camber and turn spin (phi_gamma = chi_gamma phi, "
-                                            "phi_psi = chi_psi phi)", where="brushsym.symbols")
+                                            "phi_psi = chi_psi phi)", where="brushsym.symbolic.symbols")
 definition(["4a", "4b"], section="2", title="Adhesion and sliding conditions (Amontons-Coulomb)",
-           where="brushsym.model.sliding_indicator")
-definition(["5"], section="2", title="Sliding direction", where="brushsym.model.micro_sliding_velocity")
+           where="brushsym.symbolic.model.sliding_indicator")
+definition(["5"], section="2", title="Sliding direction", where="brushsym.symbolic.model.micro_sliding_velocity")
 definition(["6a", "6b"], section="2", title="Adhesion and sliding regions",
-           where="brushsym.model.sliding_indicator")
-definition(["7"], section="2", title="Constitutive law q_t = K_t u_t", where="brushsym.model.shear_stress")
-definition(["8"], section="2", title="Tangential stiffness matrix", where="brushsym.model.stiffness_matrix",
+           where="brushsym.symbolic.model.sliding_indicator")
+definition(["7"], section="2", title="Constitutive law q_t = K_t u_t", where="brushsym.symbolic.model.shear_stress")
+definition(["8"], section="2", title="Tangential stiffness matrix", where="brushsym.symbolic.model.stiffness_matrix",
            obj=M.stiffness_matrix)
 definition(["9a", "9b", "9c"], section="2.1", title="Leading, neutral and trailing edges",
            where="brushsym.symbolic.patches.PATCHES (flux checks)")
 definition(["10"], section="2.1", title="BC: bristles enter undeformed",
-           where="brushsym.characteristics.TransportSystem.solve")
+           where="brushsym.symbolic.characteristics.TransportSystem.solve")
 definition(["11"], section="2.1", title="IC: u_t(x, 0) = u_t0(x), with u_t0 = 0 on the initial leading edge L_0",
-           where="brushsym.characteristics.TransportSystem.solve")
+           where="brushsym.symbolic.characteristics.TransportSystem.solve")
 definition(["12"], section="2.1", title="Implicit sliding-edge function",
-           where="brushsym.model.sliding_indicator")
-definition(["13"], section="2.1", title="Sliding edge", where="brushsym.model.sliding_indicator")
-definition(["14"], section="2.1", title="BC from adhesion to sliding", where="brushsym.model")
+           where="brushsym.symbolic.model.sliding_indicator")
+definition(["13"], section="2.1", title="Sliding edge", where="brushsym.symbolic.model.sliding_indicator")
+definition(["14"], section="2.1", title="BC from adhesion to sliding", where="brushsym.symbolic.model")
 definition(["15"], section="3", title="PDE of the exact theory (vanishing sliding in (1))",
-           where="brushsym.model.exact_pde_residual")
+           where="brushsym.symbolic.model.exact_pde_residual")
 
 
 def _rewrite_trig(e):
@@ -80,7 +80,7 @@ def _rotations():
 @claim("model.exact_pde", equations=["15", "1"], section="3",
        title="Vanishing micro-sliding (1) is the PDE (15) of the exact theory",
        statement="With the exact velocity field (2a), the camber spin phi_gamma = chi_gamma phi and "
-                 "chi_gamma + chi_psi = 1 (Sect. 2), the micro-sliding velocity (1) of brushsym.model, "
+                 "chi_gamma + chi_psi = 1 (Sect. 2), the micro-sliding velocity (1) of brushsym.symbolic.model, "
                  "set to zero, is the PDE (15) as printed, written out component by component.",
        paper_tex=r"\frac{\partial \boldsymbol{u}_{\boldsymbol{t}}}{\partial s} + \left(\bar{\boldsymbol{v}}"
                  r"_{\boldsymbol{t}} \cdot \nabla_{\boldsymbol{t}}\right) \boldsymbol{u}_{\boldsymbol{t}} = "
@@ -99,7 +99,7 @@ def _exact_pde():
     lhs = u.diff(s) + vx * u.diff(x) + vy * u.diff(y)
     paper = lhs - rhs
     return ClaimBody(paper=paper, derived=derived,
-                     steps=[("(1) of brushsym.model with the exact field (2a), chi_gamma = 1 - chi_psi", derived),
+                     steps=[("(1) of brushsym.symbolic.model with the exact field (2a), chi_gamma = 1 - chi_psi", derived),
                             ("(15) as printed, left minus right side, written out", paper)],
                      checks=[],
                      tie=lambda P: [ExactEqual("(1) with v_s = 0 is (15): the residuals agree component by "
@@ -130,7 +130,7 @@ def _micro_sliding_local():
                             ("in the local coordinates (37)", derived)],
                      tie=lambda P: [ExactEqual("(1) under (37) equals (38)", derived, P)],
                      checks=[ExactEqual("(38) with v_s = 0 is the PDE (39) used by the derivations "
-                                        "(brushsym.model.classic_rhs_xi)", derived,
+                                        "(brushsym.symbolic.model.classic_rhs_xi)", derived,
                                         u.diff(s) + u.diff(xi) - M.classic_rhs_xi())])
 
 
@@ -188,7 +188,7 @@ def _constitutive_law():
                            "as printed (k_xy couples u_y into q_x, k_yx u_x into q_y)",
                            response, _printed_stiffness()),
                 ExactEqual("(4b) q_t = mu q_z s_t with (7), solved for u_t, is the deflection "
-                           "K_t^-1 mu q_z s_t of the BC (14) (brushsym.model.sliding_deflection)", u_s, bc14),
+                           "K_t^-1 mu q_z s_t of the BC (14) (brushsym.symbolic.model.sliding_deflection)", u_s, bc14),
                 ExactEqual("(14) as implemented = the printed (8) inverted by hand, "
                            "[[k_yy, -k_xy], [-k_yx, k_xx]]/det K_t, times mu q_z s_t", bc14, paper14),
                 ExactEqual("det dq_t/du_t = det K_sym + ((k_xy - k_yx)/2)^2: positive for a positive "

@@ -27,9 +27,9 @@ from functools import cache
 import mpmath
 import sympy as sp
 
-from brushsym import symbols as S
-from brushsym.checks import Counterexample, ExactEqual, ExactZero, NumericAgree
-from brushsym.claims import ClaimBody, claim
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import Counterexample, ExactEqual, ExactZero, NumericAgree
+from brushsym.verification.claims import ClaimBody, claim
 from brushsym.derivations.appA_exact_patches import regular_branches
 from brushsym.derivations.sect4_1_classic import paper_u_minus, to_local
 from brushsym.symbolic.patches import PATCHES
@@ -144,7 +144,7 @@ def deflection_integral():
     """G(x, d) = int_0^d R_psi(s) [sigma + A_phi x(-s)] ds, the deflection after a distance d
     from zero deflection along the characteristic ending at x ((17c) with constant slips,
     claim exact.constant_slips), as a polynomial of degree 2 in epsilon, phi_gamma = c epsilon."""
-    from brushsym import model as M
+    from brushsym.symbolic import model as M
     from brushsym.derivations.appA_exact_forces import flow_regular
 
     s_ = sp.Symbol("s_b", positive=True)

@@ -33,11 +33,11 @@ from functools import cache
 
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import symbols as S
-from brushsym.calculus import integrals_to_antiderivative, merge_integrals, trig_reduce
-from brushsym.checks import ExactEqual, ExactSign, ExactZero
-from brushsym.claims import ClaimBody, claim, definition
+from brushsym.symbolic import model as M
+from brushsym.symbolic import symbols as S
+from brushsym.symbolic.calculus import integrals_to_antiderivative, merge_integrals, trig_reduce
+from brushsym.verification.checks import ExactEqual, ExactSign, ExactZero
+from brushsym.verification.claims import ClaimBody, claim, definition
 
 x, y, s, vs = S.x, S.y, S.s, S.varsigma
 pg, pp = S.phi_gamma, S.phi_psi

@@ -1,6 +1,6 @@
 """Steady state with limited friction — the law on the friction bound and the closed-form brush model.
 
-The numerical solver :mod:`brushsym.friction` (Figs. 1–2 of Sect. 3.3) integrates, where a bristle
+The numerical solver :mod:`brushsym.solvers.friction` (Figs. 1–2 of Sect. 3.3) integrates, where a bristle
 slides, a differential law for the sliding direction that follows from the micro-sliding velocity
 (1) and the sliding conditions (4b), (5), (14); the first claim derives it. The second derives the
 closed-form brush model with the parabolic pressure (49) for pure and combined translational slip,
@@ -10,10 +10,10 @@ and Vehicle Dynamics*, 3rd ed., Sect. 3.2).
 
 import sympy as sp
 
-from brushsym import symbols as S
-from brushsym.calculus import trig_reduce
-from brushsym.checks import ExactEqual
-from brushsym.claims import REGISTRY, ClaimBody, claim
+from brushsym.symbolic import symbols as S
+from brushsym.symbolic.calculus import trig_reduce
+from brushsym.verification.checks import ExactEqual
+from brushsym.verification.claims import REGISTRY, ClaimBody, claim
 
 vs = S.varsigma
 theta = sp.Function("theta", real=True)(vs)  # angle of the sliding direction s_t

@@ -27,12 +27,19 @@ from functools import cache
 import mpmath
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import symbols as S
-from brushsym.characteristics import TransportSystem
-from brushsym.integrate import integrate_ellipse
-from brushsym.checks import Counterexample, Domain, ExactEqual, ExactSign, ExactZero, NumericCompare
-from brushsym.claims import REGISTRY, ClaimBody, claim, definition, kernel
+from brushsym.symbolic import model as M
+from brushsym.symbolic import symbols as S
+from brushsym.symbolic.characteristics import TransportSystem
+from brushsym.symbolic.integrate import integrate_ellipse
+from brushsym.verification.checks import (
+    Counterexample,
+    Domain,
+    ExactEqual,
+    ExactSign,
+    ExactZero,
+    NumericCompare,
+)
+from brushsym.verification.claims import REGISTRY, ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
 from brushsym.symbolic.patches import PATCHES, input_conditions
 

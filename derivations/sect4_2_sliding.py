@@ -34,12 +34,12 @@ from functools import cache
 
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import symbols as S
-from brushsym.checks import CasesCover, Counterexample, ExactEqual, ExactSign, ExactZero
-from brushsym.claims import ClaimBody, claim, definition, kernel
+from brushsym.symbolic import model as M
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import CasesCover, Counterexample, ExactEqual, ExactSign, ExactZero
+from brushsym.verification.claims import ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
-from brushsym.integrate import integrate_ellipse
+from brushsym.symbolic.integrate import integrate_ellipse
 
 xi, eta, s, x, y = S.xi, S.eta, S.s, S.x, S.y
 a, b, k, mu, qs = S.a, S.b, S.k, S.mu, S.qz_star

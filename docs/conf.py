@@ -5,7 +5,7 @@ Build (from the repository root)::
     .venv/bin/sphinx-build -W --keep-going -b html docs docs/_build/html
 
 The pages run the claims and compute the figures during the build
-(:mod:`brushsym.sphinxext`).  Nothing is loaded from the network: MathJax 3
+(:mod:`brushsym.sphinx.ext`).  Nothing is loaded from the network: MathJax 3
 comes from the installed ``sphinx-mathjax-offline`` package and is copied
 into ``_static/mathjax`` as a static path.
 """
@@ -24,7 +24,7 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.napoleon",
     "sphinx.ext.mathjax",
-    "brushsym.sphinxext",
+    "brushsym.sphinx.ext",
 ]
 
 root_doc = "index"
@@ -82,7 +82,7 @@ html_show_sourcelink = True
 html_last_updated_fmt = None
 
 # -- brushsym ---------------------------------------------------------------
-brushsym_plots_module = "brushsym.plots"
+brushsym_plots_module = "brushsym.sphinx.plots.sect4_1"
 brushsym_claim_failure = "warning"
 brushsym_require_all_claims = True
 

@@ -299,20 +299,20 @@ def _finish(shape, texts, outputs, names, inputs):
 
 
 # ---------------------------------------------------------------------------
-# special functions (brushsym.special)
+# special functions (brushsym.symbolic.special)
 # ---------------------------------------------------------------------------
 
 
 def _brushsym_sin_over(z, s):
     """s/z, 1 at z = 0, with s = sin(z): Sinc(z) from a sine the kernel computes anyway
-    (brushsym.special.Sinc, as lowered by brushsym.codegen.printing.rewrite_sinc)."""
+    (brushsym.symbolic.special.Sinc, as lowered by brushsym.codegen.printing.rewrite_sinc)."""
     z = numpy.asarray(z, dtype=numpy.float64)
     nonzero = z != 0
     return numpy.where(nonzero, s / numpy.where(nonzero, z, 1.0), 1.0)
 
 
 def _brushsym_atan2c(p, n, d):
-    """atan2(p*n, d)/p, n/d at p = 0 for d > 0 (brushsym.special.Atan2c): the
+    """atan2(p*n, d)/p, n/d at p = 0 for d > 0 (brushsym.symbolic.special.Atan2c): the
     series of atan(t)/t, t = p*n/d, where d > 0 and |t| <= 0.0001, else
     atan2(n, d/|p|)/|p|, which does not underflow where p*n would."""
     p, n, d = (numpy.asarray(v, dtype=numpy.float64) for v in (p, n, d))
@@ -326,7 +326,7 @@ def _brushsym_atan2c(p, n, d):
     return numpy.where((d > 0) & (numpy.abs(t) <= 0.0001), series, general)
 
 
-#: Ediv's series: alpha_1 .. alpha_12, beta_0 .. beta_11 (brushsym.special)
+#: Ediv's series: alpha_1 .. alpha_12, beta_0 .. beta_11 (brushsym.symbolic.special)
 _BRUSHSYM_EDIV_ALPHA = (
     -0.16666666666666666, 0.008333333333333333, -0.0001984126984126984, 2.7557319223985893e-06,
     -2.505210838544172e-08, 1.6059043836821613e-10, -7.647163731819816e-13, 2.8114572543455206e-15,
@@ -488,7 +488,7 @@ def _brushsym_ediv_far(P, Q):
 
 def _brushsym_ediv(p, q):
     """The divided difference (E(p) - E(q))/(p - q) of E(z) = (exp(i z) - 1)/(i z),
-    E'(p) at p = q (brushsym.special.Ediv), as a complex128 array."""
+    E'(p) at p = q (brushsym.symbolic.special.Ediv), as a complex128 array."""
     p, q = numpy.broadcast_arrays(numpy.asarray(p, dtype=numpy.float64),
                                   numpy.asarray(q, dtype=numpy.float64))
     shape = p.shape
@@ -524,7 +524,7 @@ def _brushsym_dd_square(a, b):
 
 
 def _brushsym_ellipse_depth(x, y, a, b):
-    """1 - x**2/a**2 - y**2/b**2 (brushsym.special.EllipseDepth) with a small relative
+    """1 - x**2/a**2 - y**2/b**2 (brushsym.symbolic.special.EllipseDepth) with a small relative
     error near the ellipse: (a2 b2 - b2 x2 - a2 y2)/(a2 b2) with the squares and
     their sum in double-double, the arguments scaled by powers of 2 (exactly)."""
     x, y, a, b = numpy.broadcast_arrays(*(numpy.asarray(v, dtype=numpy.float64)

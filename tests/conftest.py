@@ -4,10 +4,10 @@ is shared by ``test_docs.py`` and ``test_docs_browser.py``.
 
 The session's processes (the tests, with pytest-xdist its workers, and the
 documentation builds and README commands they start) share one disk cache of
-claim results and lowered kernels (:mod:`brushsym.cache`): a fresh folder per
+claim results and lowered kernels (:mod:`brushsym.verification.cache`): a fresh folder per
 session, set here before any worker or subprocess starts, removed at exit.
 ``BRUSHSYM_CACHE_DIR`` set beforehand is kept (and not removed).  Its entries are authenticated
-with the user's cache key (:func:`brushsym.cache.key_path`, outside the folder), which the
+with the user's cache key (:func:`brushsym.verification.cache.key_path`, outside the folder), which the
 processes of the session share."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The disk cache shared by the processes of one run (brushsym.cache)."""
+"""The disk cache shared by the processes of one run (brushsym.verification.cache)."""
 
 from __future__ import annotations
 
@@ -12,9 +12,10 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from brushsym import cache, cli, verify
-from brushsym.checks import CheckResult, ExactEqual, Method
-from brushsym.claims import REGISTRY, Claim, ClaimBody
+from brushsym.verification import cache, verify
+from brushsym import cli
+from brushsym.verification.checks import CheckResult, ExactEqual, Method
+from brushsym.verification.claims import REGISTRY, Claim, ClaimBody
 from brushsym.codegen import generate
 
 
@@ -183,10 +184,10 @@ def test_run_claims_takes_up_a_claim_another_process_computes_last(tmp_path, mon
 
 
 def test_a_figure_is_computed_once_per_set_of_sources(tmp_path, monkeypatch):
-    """The docs' figures (brushsym.sphinxext): a second build of the same sources in the same
+    """The docs' figures (brushsym.sphinx.ext): a second build of the same sources in the same
     test session reads the image and the validation text back; without a cache folder, or for
     a plot function outside the sources the key covers, each build computes them."""
-    from brushsym import sphinxext
+    from brushsym.sphinx import ext as sphinxext
 
     calls = []
 
@@ -470,23 +471,24 @@ def test_the_import_graph_of_a_module(tmp_path, monkeypatch):
     ``import_module``) are followed; an import by a computed name makes the module depend on
     every source."""
     files = {cache._rel(f) for f in cache.module_deps("brushsym.derivations.sect4_1_classic")}
-    assert {"brushsym.derivations:sect4_1_classic.py", "brushsym:model.py", "brushsym:checks.py",
-            "brushsym:characteristics.py", "brushsym:integrate.py"} <= files
+    assert {"brushsym.derivations:sect4_1_classic.py", "brushsym:symbolic/model.py",
+            "brushsym:verification/checks.py", "brushsym:symbolic/characteristics.py",
+            "brushsym:symbolic/integrate.py"} <= files
     assert "brushsym.derivations:appB_lemmas.py" not in files
-    assert "brushsym:plots.py" not in files
+    assert "brushsym:sphinx/plots/sect4_1.py" not in files
     # appA_exact_patches imports brushsym.solvers.mp_reference inside a function
     files = {cache._rel(f) for f in cache.module_deps("brushsym.derivations.appA_exact_patches")}
     assert "brushsym:solvers/mp_reference.py" in files
     # plots.py reads the generated module through importlib.import_module("...literal...")
-    files = {cache._rel(f) for f in cache.module_deps("brushsym.plots")}
+    files = {cache._rel(f) for f in cache.module_deps("brushsym.sphinx.plots.sect4_1")}
     assert "brushsym.numeric:brushsym_numeric.py" in files
     f = tmp_path / "m.py"
     f.write_text("import importlib\n\ndef g(name):\n    return importlib.import_module(name)\n")
     assert cache._imports("brushsym.m", f) == (set(), True)
     f.write_text("def g():\n    from .derivations import sect2_model\n"
-                 "    import importlib\n    return importlib.import_module('brushsym.model')\n")
+                 "    import importlib\n    return importlib.import_module('brushsym.symbolic.model')\n")
     found, dynamic = cache._imports("brushsym.m", f)
-    assert not dynamic and {"brushsym.derivations.sect2_model", "brushsym.model"} <= found
+    assert not dynamic and {"brushsym.derivations.sect2_model", "brushsym.symbolic.model"} <= found
     # a module whose graph cannot be known: the digest of every source
     monkeypatch.setitem(cache._GRAPH, "brushsym.fake", (f, {"brushsym"}, True))
     assert cache.module_deps("brushsym.fake") is None
@@ -529,13 +531,13 @@ def test_editing_one_module_reruns_only_the_claims_depending_on_it(tmp_path, mon
     assert ran == ["model.rotation_matrices"]
     assert [r.cached for r in third] == [True, False]
     # a module both depend on (the checks): both rerun
-    _edited(monkeypatch, "brushsym/checks.py")
+    _edited(monkeypatch, "brushsym/verification/checks.py")
     monkeypatch.setattr(verify, "_CACHE", {})
     ran.clear()
     verify.run_claims(ids)
     assert sorted(ran) == sorted(ids)
     # a module neither imports (a plot): nothing reruns
-    _edited(monkeypatch, "brushsym/plots.py")
+    _edited(monkeypatch, "brushsym/sphinx/plots/sect4_1.py")
     monkeypatch.setattr(verify, "_CACHE", {})
     ran.clear()
     assert all(r.cached for r in verify.run_claims(ids)) and ran == []
@@ -610,10 +612,10 @@ def test_recorded_cpu_times_are_authenticated_json(tmp_path, monkeypatch):
 
 def test_the_docs_mark_a_cached_result(tmp_path, monkeypatch):
     """The pages that show a claim's status say when it was read from the cache, and when it was
-    computed (brushsym.sphinxext)."""
+    computed (brushsym.sphinx.ext)."""
     import dataclasses
 
-    from brushsym import sphinxext
+    from brushsym.sphinx import ext as sphinxext
 
     monkeypatch.setenv(cache.ENV, str(tmp_path))
     monkeypatch.setattr(verify, "_CACHE", {})

@@ -5,10 +5,21 @@ import mpmath
 import pytest
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import symbols as S
-from brushsym.checks import (CasesCover, Counterexample, Domain, ExactEqual, ExactLimit, ExactSign, ExactZero, Method,
-                             NumericCompare, NumericZero, reduce_to_zero)
+from brushsym.symbolic import model as M
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import (
+    CasesCover,
+    Counterexample,
+    Domain,
+    ExactEqual,
+    ExactLimit,
+    ExactSign,
+    ExactZero,
+    Method,
+    NumericCompare,
+    NumericZero,
+    reduce_to_zero,
+)
 from brushsym.derivations import sect4_1_classic as C
 
 xi, eta, s, phi = S.xi, S.eta, S.s, S.phi

@@ -2,17 +2,17 @@
 
 The tests run in the reverse of the registry's order and, unlike the other modules, are
 not one pytest-xdist group (tests/conftest.py): the workers share them, and the disk cache
-(:mod:`brushsym.cache`) passes their results to the tests that run every claim or build the
+(:mod:`brushsym.verification.cache`) passes their results to the tests that run every claim or build the
 documentation, which run the claims in the registry's order, each taking up first the
-claims nobody is computing (:func:`brushsym.verify.run_claims`)."""
+claims nobody is computing (:func:`brushsym.verification.verify.run_claims`)."""
 
 from __future__ import annotations
 
 import pytest
 
-from brushsym import cache
-from brushsym.claims import REGISTRY
-from brushsym.verify import result_for
+from brushsym.verification import cache
+from brushsym.verification.claims import REGISTRY
+from brushsym.verification.verify import result_for
 
 CLAIMS = [c.id for c in REGISTRY.select(None) if cache.covers(c.build)]
 

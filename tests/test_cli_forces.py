@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from brushsym import cli
-from brushsym import figures as F
-from brushsym import friction as fr
+from brushsym.sphinx import figures as F
+from brushsym.solvers import friction as fr
 
 
 def run(capsys, *argv):
@@ -64,10 +64,10 @@ def test_forces_bad_input(capsys, argv, msg):
 
 def test_figure_names_scan_the_docs():
     names = [t[0] for t in F.figure_names()]
-    assert "brushsym.plots_friction.figure_friction_gough_rectangle" in names
+    assert "brushsym.sphinx.plots.sect3_friction.figure_friction_gough_rectangle" in names
     assert "figure_transient_spin" in names  # bare names resolve to the configured module
     mods = {t[0]: t[1] for t in F.figure_names()}
-    assert mods["figure_transient_spin"] == "brushsym.plots"
+    assert mods["figure_transient_spin"] == "brushsym.sphinx.plots.sect4_1"
 
 
 def test_figures_command_writes_pngs_with_progress(tmp_path):
@@ -75,7 +75,7 @@ def test_figures_command_writes_pngs_with_progress(tmp_path):
                           "*gough_ellipse", "figure_transient_spin"], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr
     assert "[1/2]" in out.stdout and "[2/2]" in out.stdout and "2 of 2 figures" in out.stdout
-    for name in ("brushsym.plots_friction.figure_friction_gough_ellipse", "figure_transient_spin"):
+    for name in ("brushsym.sphinx.plots.sect3_friction.figure_friction_gough_ellipse", "figure_transient_spin"):
         png = tmp_path / f"{name}.png"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert (tmp_path / f"{name}.txt").read_text().strip()
@@ -84,9 +84,9 @@ def test_figures_command_writes_pngs_with_progress(tmp_path):
 def test_figures_reports_failure(tmp_path, capsys):
     docs = tmp_path / "docs"
     docs.mkdir()
-    (docs / "p.rst").write_text(".. brushsym-figure:: brushsym.plots_friction.no_such_figure\n")
+    (docs / "p.rst").write_text(".. brushsym-figure:: brushsym.sphinx.plots.sect3_friction.no_such_figure\n")
     failed = F.regenerate(tmp_path / "out", docs=docs)
-    assert failed == ["brushsym.plots_friction.no_such_figure"]
+    assert failed == ["brushsym.sphinx.plots.sect3_friction.no_such_figure"]
     assert "FAILED" in capsys.readouterr().out
 
 
@@ -139,11 +139,11 @@ def test_forces_overflow_is_an_error(capsys):
 
 def test_figures_command_quiet_still_reports_failure(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(F, "figure_names", lambda docs=None: [
-        ("brushsym.plots_friction.no_such_figure", "brushsym.plots_friction", "no_such_figure", "p")])
+        ("brushsym.sphinx.plots.sect3_friction.no_such_figure", "brushsym.sphinx.plots.sect3_friction", "no_such_figure", "p")])
     rc = cli.main(["figures", str(tmp_path), "--quiet"])
     out = capsys.readouterr()
     assert rc == 1 and out.out == ""
-    assert "FAILED figure brushsym.plots_friction.no_such_figure" in out.err
+    assert "FAILED figure brushsym.sphinx.plots.sect3_friction.no_such_figure" in out.err
 
 
 def test_forces_prints_the_error_estimate(capsys):

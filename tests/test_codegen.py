@@ -32,8 +32,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from brushsym import symbols as S
-from brushsym.claims import REGISTRY
+from brushsym.symbolic import symbols as S
+from brushsym.verification.claims import REGISTRY
 from brushsym.codegen import generate
 from brushsym.codegen.reference import reference_values
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
@@ -166,7 +166,7 @@ def test_check_lowers_nothing_unchanged_and_again_what_changed(tmp_path, monkeyp
     """``codegen --check`` is fast because lowered kernels are kept in the disk cache; a changed
     spec (a stale kernel) or changed lowering code is lowered again, never read back.  (The
     printed files are always compared byte for byte: see the test above.)"""
-    from brushsym import cache
+    from brushsym.verification import cache
 
     monkeypatch.setenv(cache.ENV, str(tmp_path))
     spec = next(s for s in REGISTRY.kernel_specs() if s.name == "classic_u_steady_rectangle")
@@ -199,7 +199,7 @@ def test_check_with_cached_printing_still_fails_on_a_hand_edit_and_a_stale_kerne
         tmp_path, monkeypatch, capsys):
     """``codegen --check`` reads the printed files back from the disk cache when nothing
     changed, and still compares them byte for byte with the files on disk."""
-    from brushsym import cache
+    from brushsym.verification import cache
 
     monkeypatch.setenv(cache.ENV, str(tmp_path / "cache"))
     out = tmp_path / "out"
@@ -727,10 +727,10 @@ def test_synthetic_spec(tmp_path):
 
 
 # ---------------------------------------------------------------------------
-# the documentation of the generated code (brushsym.sphinxext)
+# the documentation of the generated code (brushsym.sphinx.ext)
 # ---------------------------------------------------------------------------
 def test_stale_generated_files_are_named(tmp_path):
-    from brushsym.sphinxext import stale_generated_files
+    from brushsym.sphinx.ext import stale_generated_files
 
     files = generate.render_all()
     generate.write(files, tmp_path)
@@ -742,7 +742,7 @@ def test_stale_generated_files_are_named(tmp_path):
 
 
 SPHINX_CONF = """
-extensions = ["sphinx.ext.autodoc", "sphinx.ext.napoleon", "brushsym.sphinxext"]
+extensions = ["sphinx.ext.autodoc", "sphinx.ext.napoleon", "brushsym.sphinx.ext"]
 napoleon_google_docstring = False
 brushsym_require_all_claims = False
 suppress_warnings = ["ref.ref"]  # the claims' sections, linked to, are not on the page
@@ -807,7 +807,7 @@ def test_docs_show_kernel_claims_and_no_build_timestamp(tmp_path, specs):
         sec = doc[i:doc.find("<section", i + 1)]
         assert f'href="#kernel-{q.density.replace("_", "-")}"' in sec and q.claim_id in sec, sec[:2000]
     # no build timestamp: the only times on the page are those of results read back from the disk
-    # cache, each in its "cached, computed <UTC time>" mark (brushsym.verify.cached_mark)
+    # cache, each in its "cached, computed <UTC time>" mark (brushsym.verification.verify.cached_mark)
     stamp = r"\d{4}-\d\d-\d\d \d\d:\d\d(:\d\d)?"
     unmarked = re.sub(r"cached, computed " + stamp + " UTC", "", doc)
     assert not re.search(stamp, unmarked), "a timestamp is in the page"

@@ -20,7 +20,7 @@ from test_codegen import (BAD, BAD_INDEX, CLASSIC, REL_TOL, SEED, SYN_F, SYN_F_S
                           normwise_error, numpy_call, patch_of, sample, synthetic_spec,
                           synthetic_values)
 
-from brushsym.claims import REGISTRY
+from brushsym.verification.claims import REGISTRY
 from brushsym.codegen import c_printer, generate
 from brushsym.codegen.cbuild import (STRICT_FLAGS, CError, CLibrary, callback_type,
                                      compile_library, compile_snippet, source_dir)

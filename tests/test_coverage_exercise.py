@@ -4,12 +4,20 @@ import functools
 
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import symbols as S
-from brushsym.checks import ExactEqual, ExactZero
-from brushsym.claims import REGISTRY, Claim, ClaimBody, _replaying, implements, note_use, recording
-from brushsym.coverage import EQUATIONS, exercise_rows, exercised, format_coverage
-from brushsym.verify import run_claim
+from brushsym.symbolic import model as M
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import ExactEqual, ExactZero
+from brushsym.verification.claims import (
+    REGISTRY,
+    Claim,
+    ClaimBody,
+    _replaying,
+    implements,
+    note_use,
+    recording,
+)
+from brushsym.verification.coverage import EQUATIONS, exercise_rows, exercised, format_coverage
+from brushsym.verification.verify import run_claim
 
 U = sp.Matrix([S.x, S.y])
 
@@ -20,7 +28,7 @@ def _claim(id, equations, build):
 
 
 def _citing_only():
-    # cites (7) but writes q = k u by hand: a change of brushsym.model.shear_stress cannot reach it
+    # cites (7) but writes q = k u by hand: a change of brushsym.symbolic.model.shear_stress cannot reach it
     return ClaimBody(checks=[ExactEqual("k u - k u = 0", S.k * U, S.k * U)])
 
 

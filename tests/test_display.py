@@ -4,8 +4,8 @@ import dataclasses
 
 import pytest
 
-from brushsym import cache, display, verify
-from brushsym.claims import REGISTRY
+from brushsym.verification import cache, display, verify
+from brushsym.verification.claims import REGISTRY
 
 CLAIM = "model.exact_pde"  # a cheap claim with a paper form and a derived form
 

@@ -16,9 +16,9 @@ import pytest
 pytestmark = pytest.mark.slow  # builds the documentation
 import sympy as sp
 
-from brushsym.claims import REGISTRY
-from brushsym.coverage import coverage
-from brushsym.verify import run_claims
+from brushsym.verification.claims import REGISTRY
+from brushsym.verification.coverage import coverage
+from brushsym.verification.verify import run_claims
 
 from conftest import DOCS as DOCS_SRC
 from conftest import SHORT_TIMEOUT, sphinx_build
@@ -26,12 +26,12 @@ from conftest import SHORT_TIMEOUT, sphinx_build
 PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect4_2", "sect_friction",
          "appB_noncharacteristic", "appB_lemmas", "coverage", "errata", "numeric", "api"]
 FIGURES = ["figure_transient_lateral_slip", "figure_transient_spin"]
-EXACT_FIGURES = {"sect3": ["brushsym.plots_exact.figure_exact_circles",
-                           "brushsym.plots_exact.figure_exact_travelling_edge"],
-                 "appA": ["brushsym.plots_exact.figure_exact_regions",
-                          "brushsym.plots_exact.figure_exact_steady_field",
-                          "brushsym.plots_exact_forces.figure_exact_forces"],
-                 "appB_noncharacteristic": ["brushsym.plots_noncharacteristic.figure_noncharacteristic_boundary"]}
+EXACT_FIGURES = {"sect3": ["brushsym.sphinx.plots.sect3_exact.figure_exact_circles",
+                           "brushsym.sphinx.plots.sect3_exact.figure_exact_travelling_edge"],
+                 "appA": ["brushsym.sphinx.plots.sect3_exact.figure_exact_regions",
+                          "brushsym.sphinx.plots.sect3_exact.figure_exact_steady_field",
+                          "brushsym.sphinx.plots.appA_forces.figure_exact_forces"],
+                 "appB_noncharacteristic": ["brushsym.sphinx.plots.appB_noncharacteristic.figure_noncharacteristic_boundary"]}
 
 
 def page(build, name):
@@ -174,7 +174,7 @@ def test_exact_figures_are_built(docs_build):
 
 
 def test_every_figure_directive_is_built_with_its_validation(docs_build):
-    from brushsym.figures import figure_names
+    from brushsym.sphinx.figures import figure_names
 
     by_page = {}
     for name, _, _, rst in figure_names(DOCS_SRC):
@@ -193,7 +193,7 @@ def test_sliding_figures_are_built(docs_build):
     doc = page(docs_build, "sect4_2")
     for name in ["figure_sliding_fig3", "figure_sliding_fig4", "figure_sliding_fig5",
                  "figure_sliding_hypotheses"]:
-        assert f"brushsym.plots_sliding.{name}.png" in doc, name
+        assert f"brushsym.sphinx.plots.sect4_2.{name}.png" in doc, name
     text = text_of(doc)
     assert "B at xi/(2a) =" in text and "largest difference between closed form and simulation" in text
 
@@ -222,11 +222,11 @@ def test_definitions_name_their_implementation(docs_build):
 
 def test_api_reference_documents_the_modules(docs_build):
     doc = page(docs_build, "api")
-    for mod in ["brushsym", "brushsym.model", "brushsym.symbols", "brushsym.claims", "brushsym.checks",
-                "brushsym.characteristics", "brushsym.verify", "brushsym.coverage", "brushsym.errors",
-                "brushsym.integrate"]:
+    for mod in ["brushsym", "brushsym.symbolic.model", "brushsym.symbolic.symbols", "brushsym.verification.claims", "brushsym.verification.checks",
+                "brushsym.symbolic.characteristics", "brushsym.verification.verify", "brushsym.verification.coverage", "brushsym.errors",
+                "brushsym.symbolic.integrate"]:
         assert f'id="module-{mod}"' in doc, mod
-    assert 'id="brushsym.model.spin_tensor"' in doc
+    assert 'id="brushsym.symbolic.model.spin_tensor"' in doc
 
 
 def test_no_page_loads_anything_from_the_network(docs_build):
@@ -249,7 +249,7 @@ def test_no_page_loads_anything_from_the_network(docs_build):
 CONF = """
 import sys
 sys.path.insert(0, {plots_dir!r})
-extensions = ["sphinx.ext.mathjax", "brushsym.sphinxext"]
+extensions = ["sphinx.ext.mathjax", "brushsym.sphinx.ext"]
 brushsym_plots_module = "scratch_plots"
 brushsym_require_all_claims = False
 exclude_patterns = ["_build"]
@@ -420,8 +420,8 @@ def test_c_example_of_the_numeric_page_compiles_and_runs(tmp_path, which):
 
 SCRATCH_CLAIMS = """
 import sympy as _sp
-from brushsym.checks import Counterexample, ExactEqual
-from brushsym.claims import REGISTRY, ClaimBody
+from brushsym.verification.checks import Counterexample, ExactEqual
+from brushsym.verification.claims import REGISTRY, ClaimBody
 
 REGISTRY.load()
 _x = _sp.Symbol("x", real=True)

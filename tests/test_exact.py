@@ -6,15 +6,15 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import symbols as S
-from brushsym.calculus import merge_integrals, trig_reduce
-from brushsym.checks import ExactZero
-from brushsym.claims import REGISTRY
+from brushsym.symbolic import model as M
+from brushsym.symbolic import symbols as S
+from brushsym.symbolic.calculus import merge_integrals, trig_reduce
+from brushsym.verification.checks import ExactZero
+from brushsym.verification.claims import REGISTRY
 from brushsym.errors import InputError
 from brushsym.numeric import brushsym_numeric as bn
 from brushsym.solvers.mp_reference import MPReference
-from brushsym.special import MPMATH_NAMESPACE
+from brushsym.symbolic.special import MPMATH_NAMESPACE
 
 REGISTRY.load()
 import brushsym.derivations.appA_exact_patches as A  # noqa: E402
@@ -181,7 +181,7 @@ def test_global_solution_raises_no_floating_point_warning(patch, clib):
 def test_kernel_form_check_fails_on_a_wrong_form(monkeypatch):
     """The check that the kernels' form (Sigma region by region, u^- computed once from it) is the
     regular form: it passes, and fails when u^- in Sigma is wrong or a region differs."""
-    from brushsym.checks import reduce_to_zero
+    from brushsym.verification.checks import reduce_to_zero
 
     assert all(reduce_to_zero(e)[0] for e in A._in_sigma_residual("ellipse"))
     right = A.regular_in_sigma

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import symbols as S
-from brushsym.checks import ExactEqual, NumericAgree, NumericZero
-from brushsym.claims import REGISTRY
+from brushsym.symbolic import model as M
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import ExactEqual, NumericAgree, NumericZero
+from brushsym.verification.claims import REGISTRY
 from brushsym.errors import InputError
 from brushsym.numeric import brushsym_numeric as bn
 
@@ -265,14 +265,14 @@ def limit_reference():
 def test_golden_original_forces_are_reproduced():
     """The committed golden data is what mp_original_forces computes now (every point, both
     patches, 30 digits): the reference of the claims' near-limit check is not stale."""
-    from brushsym import golden
+    from brushsym.verification import golden
 
     ok, detail = golden.check(F.GOLDEN)
     assert ok, detail
 
 
 def test_golden_data_holds_the_claims_points_and_method():
-    from brushsym import golden
+    from brushsym.verification import golden
 
     data = golden.load(F.GOLDEN)
     assert data["method"] == F._golden_method()
@@ -295,7 +295,7 @@ def _perturbed(data, patch, i, j, factor):
 def test_golden_reproduction_fails_on_changed_data():
     """The comparison of committed and fresh data sees a relative change of 1e-20, a moved
     point and another method."""
-    from brushsym import golden
+    from brushsym.verification import golden
 
     data = golden.load(F.GOLDEN)
     gs = golden.SETS[F.GOLDEN]
@@ -312,7 +312,7 @@ def test_golden_reference_check_fails_on_a_wrong_value(monkeypatch):
     """The claims' near-limit check reads its reference from the golden data: against the
     committed values it passes, with one value changed by a relative 1e-12 it fails, at a
     point without golden data or with data of another method it errors."""
-    from brushsym import golden
+    from brushsym.verification import golden
 
     data = golden.load(F.GOLDEN)
     patch = "rectangle"
@@ -387,7 +387,7 @@ def test_rule_without_the_clustering_map_is_not_accurate_near_the_limit(limit_re
 @pytest.mark.parametrize("cid", ["exact.characteristic_jacobian", "exact.rectangle.forces", "exact.ellipse.forces",
                                  "exact.rectangle.classic_limit", "exact.ellipse.classic_limit"])
 def test_claims_pass(cid):
-    from brushsym.verify import run_claims
+    from brushsym.verification.verify import run_claims
 
     (r,) = run_claims([cid], cache=True)  # shared with the docs build of the same run
     assert r.ok and r.checks, [(c.name, c.detail) for c in r.checks if not c.ok]
@@ -407,7 +407,7 @@ def test_ellipse_sigma_series_checks_fail_on_a_wrong_series(monkeypatch):
     """The series of Sigma on the ellipse: the boundary equation's residuals vanish, and the
     comparison with the closed form (69) sees order 3; a series wrong at order epsilon^2
     leaves a nonzero residual and shows order 2."""
-    from brushsym.checks import reduce_to_zero
+    from brushsym.verification.checks import reduce_to_zero
 
     ser, res = L.sigma_series_implicit(1)
     assert all(reduce_to_zero(r)[0] for r in res)
@@ -455,7 +455,7 @@ def test_classic_limit_composition_equals_the_series_on_the_rectangle():
 def test_exit_domain_samples_the_points_of_evalf():
     """The exit checks' domain decides a sample with the family's range lambdified at 30 digits:
     the same seeded points as with SymPy's evalf of the range."""
-    from brushsym.checks import Domain
+    from brushsym.verification.checks import Domain
 
     for patch, i in (("rectangle", 1), ("ellipse", 0)):
         name, r, f = F._exit_residual(patch)[i]
@@ -473,7 +473,7 @@ def test_exit_domain_samples_the_points_of_evalf():
 
 
 def test_golden_command_refuses_unknown_sets_and_options(capsys):
-    from brushsym import golden
+    from brushsym.verification import golden
 
     assert golden.main(["no_such_set"]) == 2
     assert "exact_forces_original" in capsys.readouterr().err

@@ -1,4 +1,4 @@
-"""Steady state with limited friction (brushsym.friction): full adhesion against the generated
+"""Steady state with limited friction (brushsym.solvers.friction): full adhesion against the generated
 closed forms, the closed-form brush model with parabolic pressure, full sliding, the sliding
 direction against an independent bristle simulation, the exact theory tending to the classic one,
 re-adhesion, bad input."""
@@ -9,10 +9,10 @@ import math
 import numpy as np
 import pytest
 
-from brushsym import friction as fr
+from brushsym.solvers import friction as fr
 from brushsym.errors import InputError
 from brushsym.numeric import brushsym_numeric as bn
-from brushsym.plots_friction import PAPER, _line_check, brush_closed_form
+from brushsym.sphinx.plots.sect3_friction import PAPER, _line_check, brush_closed_form
 
 A, B, K, FZ, MU = PAPER["a"], PAPER["b"], PAPER["k"], PAPER["Fz"], PAPER["mu"]
 KW = dict(k=K, Fz=FZ, a=A, b=B)
@@ -93,7 +93,7 @@ def test_sliding_direction_against_bristle_simulation():
 
 @pytest.mark.parametrize("patch,case", [("rectangle", (0.05, 0.03, 3.33)), ("ellipse", (0.0, 0.0, -3.33))])
 def test_exact_theory_against_adaptive_integration_of_the_law(patch, case):
-    from brushsym.plots_friction import _arc_check
+    from brushsym.sphinx.plots.sect3_friction import _arc_check
 
     worst, prof = _arc_check(patch, cases=(case,), n=256, every=20, m=64 if patch == "rectangle" else 16)
     assert worst < 1e-3
@@ -247,8 +247,8 @@ def test_bad_geometry_of_the_exact_theory():
 def test_friction_claims_pass_and_a_wrong_law_fails():
     import sympy as sp
 
-    from brushsym.checks import ExactEqual
-    from brushsym.claims import REGISTRY
+    from brushsym.verification.checks import ExactEqual
+    from brushsym.verification.claims import REGISTRY
 
     REGISTRY.load()
     import brushsym.derivations.sect3_friction as D
@@ -372,10 +372,10 @@ def test_large_finite_mu_differs_from_infinite_mu_by_the_clamped_edge_nodes():
 
 @pytest.mark.parametrize("theory,patch,point", [("classic", "rectangle", (1, 0.1)), ("exact", "ellipse", (2, -0.05))])
 def test_bristle_simulation_agrees_with_steady_state(theory, patch, point):
-    """The markers of Figs. 1-2: the bristle-by-bristle simulation (no code of brushsym.friction)
+    """The markers of Figs. 1-2: the bristle-by-bristle simulation (no code of brushsym.solvers.friction)
     agrees with the steady solver at an operating point of the figures, and a wrong friction
     coefficient in the simulation (5 % larger) is detected."""
-    from brushsym.plots_friction import overlay_check
+    from brushsym.sphinx.plots.sect3_friction import overlay_check
 
     res = dict(steps=800, paths=400)
     _, _, sim, st = overlay_check(theory, patch, points=(point,), **res)
@@ -556,7 +556,7 @@ GOOD = dict(theory="classic", patch="rectangle", sigma_x=0.05, sigma_y=0.02, phi
     ("pressure", lambda x, y: np.ones(3), "shape of x and y"), ("pressure", lambda x, y: x * 1j, "real numbers"),
     ("n", "128", "steps n an integer"), ("n", 7, "even"), ("n", 10 ** 9, "cap on memory"), ("n", True, "integer"),
     ("m", 2.5, "characteristics m an integer"), ("m", 10 ** 6, "cap on memory"), ("m", 1, ">= 2"),
-    ("grid", "lines", "grid a brushsym.friction.Characteristics"), ("estimate", "yes", "estimate True or False"),
+    ("grid", "lines", "grid a brushsym.solvers.friction.Characteristics"), ("estimate", "yes", "estimate True or False"),
 ])
 def test_bad_input_is_refused_naming_the_condition(name, value, msg):
     args = dict(GOOD, **{name: value})
@@ -634,7 +634,7 @@ def test_anisotropic_stiffness_against_bristle_simulation(theory, patch, pr):
 def test_accuracy_study_of_the_defaults_and_their_estimate():
     """A small run of the docs' accuracy study over the whole domain: every case present, the
     errors of the defaults below 1 % of Fz and covered by the error estimate."""
-    from brushsym.plots_friction import accuracy_study
+    from brushsym.sphinx.plots.sect3_friction import accuracy_study
 
     rows = accuracy_study(seed=7, per_case=3, ref=(512, 128))
     assert {(r["theory"], r["patch"], r["pressure"]) for r in rows} == {

@@ -15,8 +15,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from brushsym import cache, cli, figures, outputs, verify
-from brushsym.checks import CheckResult, Method
+from brushsym.verification import cache, verify
+from brushsym import cli, outputs
+from brushsym.sphinx import figures
+from brushsym.verification.checks import CheckResult, Method
 from brushsym.codegen import generate
 from brushsym.errors import InputError
 

@@ -1,4 +1,4 @@
-"""Hostile input for the steady state with limited friction: brushsym.friction.steady_state and
+"""Hostile input for the steady state with limited friction: brushsym.solvers.friction.steady_state and
 ``brushsym forces`` (in-process) with arbitrary values of every argument answer with a finite
 result or refuse with InputError (exit status 2 and ``error: ...`` on the command line), within a
 generous time bound per call."""
@@ -13,7 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from brushsym import cli
-from brushsym import friction as fr
+from brushsym.solvers import friction as fr
 from brushsym.errors import InputError
 
 #: per call: generous for a loaded 2-core machine (a default call takes well under a second)

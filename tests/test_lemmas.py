@@ -10,12 +10,12 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from brushsym import symbols as S
-from brushsym.checks import Certificate, Counterexample, Hypothesis, Method
-from brushsym.claims import REGISTRY
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import Certificate, Counterexample, Hypothesis, Method
+from brushsym.verification.claims import REGISTRY
 from brushsym.errors import InputError
-from brushsym.pressure import Pressure
-from brushsym.verify import run_claims
+from brushsym.symbolic.pressure import Pressure
+from brushsym.verification.verify import run_claims
 
 REGISTRY.load()
 import brushsym.derivations.appB_lemmas as B  # noqa: E402
@@ -293,7 +293,7 @@ def test_validator_bad_input():
 # the figure
 # ---------------------------------------------------------------------------
 def test_figure_lemma_b6_onset(tmp_path):
-    from brushsym import plots_lemmas
+    from brushsym.sphinx.plots import appB_lemmas as plots_lemmas
 
     path = tmp_path / "b6.png"
     text = plots_lemmas.figure_lemma_b6_onset(path, n_s=5)
@@ -312,7 +312,7 @@ def test_figure_parameters_are_stated():
     caption of docs/appB_lemmas.rst state it (the Sect. 4.2 figures use 3e5 Pa)."""
     from pathlib import Path
 
-    from brushsym import plots_lemmas as P
+    from brushsym.sphinx.plots import appB_lemmas as P
 
     assert abs(2 * P.MU * P.QZ_STAR / (P.K * P.A ** 2) - P.PHI_CR) < 1e-12
     assert abs(P.QZ_STAR - 5.085e5) < 1e-6
@@ -321,7 +321,7 @@ def test_figure_parameters_are_stated():
 
 
 def test_worst_onset_tends_to_the_lemma_bound():
-    from brushsym import plots_lemmas as P
+    from brushsym.sphinx.plots import appB_lemmas as P
 
     xb = P.A - P.SIGMA_Y / (P.PHI_CR - P.PHI)
     near = P.worst_onset_numeric(1e-4, 1)
@@ -400,8 +400,8 @@ def test_lemma_b7_erratum_fails_when_its_ic_is_scaled_so_the_premise_is_false():
 
 
 def test_lemma_b7_erratum_is_not_reported_refuted_with_the_scaled_ic():
-    from brushsym.claims import Claim
-    from brushsym.verify import run_claim
+    from brushsym.verification.claims import Claim
+    from brushsym.verification.verify import run_claim
 
     orig = REGISTRY.get("lemma.B7.ic")
     mutated = Claim(id="scratch.b7_ic_scaled", equations=orig.equations, section=orig.section, title=orig.title,

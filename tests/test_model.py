@@ -3,9 +3,9 @@
 import pytest
 import sympy as sp
 
-from brushsym import model as M
-from brushsym import symbols as S
-from brushsym.characteristics import TransportSystem
+from brushsym.symbolic import model as M
+from brushsym.symbolic import symbols as S
+from brushsym.symbolic.characteristics import TransportSystem
 from brushsym.errors import InputError, require
 
 
@@ -66,7 +66,7 @@ def _fresh(claim_id):
     """The registered claim, to be built afresh (its body is not shared with the registry's)."""
     import dataclasses
 
-    from brushsym.claims import REGISTRY
+    from brushsym.verification.claims import REGISTRY
     return dataclasses.replace(REGISTRY.get(claim_id), _body=None, _check_uses=None)
 
 
@@ -79,7 +79,7 @@ def test_shear_stress_with_a_general_stiffness_matrix():
 
 
 def test_constitutive_law_claim_is_proved():
-    from brushsym.verify import run_claim
+    from brushsym.verification.verify import run_claim
     r = run_claim(_fresh("model.constitutive_law"))
     assert r.ok and r.status == "proved", [(c.name, c.detail) for c in r.checks if not c.ok]
 
@@ -87,7 +87,7 @@ def test_constitutive_law_claim_is_proved():
 @pytest.mark.parametrize("claim_id", ["model.constitutive_law", "model.sliding_indicator"])
 def test_transposed_stiffness_in_the_constitutive_law_fails_the_claim(monkeypatch, claim_id):
     """K u replaced by K^T u in (7): the claims checking (7)-(8) with a general K_t must fail."""
-    from brushsym.verify import run_claim
+    from brushsym.verification.verify import run_claim
 
     def transposed(u, K=None):
         K = M.stiffness_matrix() if K is None else K
@@ -100,7 +100,7 @@ def test_transposed_stiffness_in_the_constitutive_law_fails_the_claim(monkeypatc
 
 
 def test_swapped_off_diagonal_entries_of_8_fail_the_claim(monkeypatch):
-    from brushsym.verify import run_claim
+    from brushsym.verification.verify import run_claim
 
     def swapped(isotropic=False):
         return S.k * sp.eye(2) if isotropic else sp.Matrix([[S.kxx, S.kyx], [S.kxy, S.kyy]])
@@ -122,7 +122,7 @@ def test_the_transposed_law_would_pass_with_a_symmetric_stiffness():
 
 def test_exact_pde_claim_fails_with_a_wrong_camber_ratio(monkeypatch):
     """chi_gamma = 1 + chi_psi instead of 1 - chi_psi in the default velocity field of (1)."""
-    from brushsym.verify import run_claim
+    from brushsym.verification.verify import run_claim
     assert run_claim(_fresh("model.exact_pde")).ok
     monkeypatch.setattr(M, "exact_pde_residual", lambda u: M.micro_sliding_velocity(
         u, vbar=M.velocity_field(None, (1 + S.chi_psi) * S.phi)))

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from brushsym.checks import ExactZero, reduce_to_zero
+from brushsym.verification.checks import ExactZero, reduce_to_zero
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -8,12 +8,19 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from brushsym import plots_noncharacteristic as P
-from brushsym import symbols as S
-from brushsym.checks import Counterexample, Domain, ExactEqual, ExactSign, ExactZero, NumericCompare
-from brushsym.claims import REGISTRY
+from brushsym.sphinx.plots import appB_noncharacteristic as P
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import (
+    Counterexample,
+    Domain,
+    ExactEqual,
+    ExactSign,
+    ExactZero,
+    NumericCompare,
+)
+from brushsym.verification.claims import REGISTRY
 from brushsym.errors import InputError
-from brushsym.verify import run_claims
+from brushsym.verification.verify import run_claims
 
 REGISTRY.load()
 import brushsym.derivations.appB_noncharacteristic as N  # noqa: E402

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from brushsym import symbols as S
+from brushsym.symbolic import symbols as S
 from brushsym.errors import InputError
-from brushsym.pressure import PatchPressure, Pressure
+from brushsym.symbolic.pressure import PatchPressure, Pressure
 from brushsym.symbolic import patches as P
 
 A, B = 0.075, 0.05
@@ -84,7 +84,7 @@ def test_unknown_patch_is_refused(bad):
 
 
 def test_old_import_paths_give_the_same_objects():
-    from brushsym import friction
+    from brushsym.solvers import friction
     from brushsym.derivations import sect4_1_classic
     from brushsym.solvers import characteristics, mp_reference
 
@@ -97,7 +97,7 @@ def test_old_import_paths_give_the_same_objects():
 
 
 def test_patch_pressure_on_a_line_is_a_pressure_of_xi():
-    from brushsym.friction import make_pressure
+    from brushsym.solvers.friction import make_pressure
 
     pr = make_pressure("parabolic", "ellipse", A, B, 3000.0)
     line = pr.line(0.5 * B)

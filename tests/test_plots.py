@@ -5,7 +5,7 @@ import re
 
 import pytest
 
-from brushsym import plots
+from brushsym.sphinx.plots import sect4_1 as plots
 
 TOL = 1e-8  # m
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"

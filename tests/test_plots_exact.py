@@ -4,7 +4,7 @@ arbitrary-precision solver on them."""
 
 import re
 
-from brushsym import plots_exact
+from brushsym.sphinx.plots import sect3_exact as plots_exact
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 TOL = 1e-12  # m: closed form and independent solver at the same points

@@ -1,4 +1,4 @@
-"""The Assumption 4.2 validator (brushsym.pressure): safe, exact input handling and a check
+"""The Assumption 4.2 validator (brushsym.symbolic.pressure): safe, exact input handling and a check
 that refuses what it cannot judge."""
 
 import fractions
@@ -9,9 +9,9 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from brushsym import symbols as S
+from brushsym.symbolic import symbols as S
 from brushsym.errors import InputError
-from brushsym.pressure import N_MAX_CALLABLE, N_MAX_EXPR, N_MIN, Pressure
+from brushsym.symbolic.pressure import N_MAX_CALLABLE, N_MAX_EXPR, N_MIN, Pressure
 
 X = S.xi
 

@@ -24,8 +24,8 @@ import textwrap
 import pytest
 import sympy as sp
 
-from brushsym.checks import Counterexample
-from brushsym.claims import REGISTRY, ClaimBody
+from brushsym.verification.checks import Counterexample
+from brushsym.verification.claims import REGISTRY, ClaimBody
 
 REGISTRY.load()
 
@@ -184,7 +184,7 @@ def test_the_structural_reading_sees_a_paper_without_tie():
 def test_a_tie_that_ignores_its_argument_is_caught():
     """The mutation test itself: a body whose check compares a fixed copy of the paper form
     (a declaration, not a tie) survives every mutation."""
-    from brushsym.checks import ExactEqual
+    from brushsym.verification.checks import ExactEqual
 
     x = sp.Symbol("x")
     paper = sp.Matrix([x ** 2 - 1, 2 * x])

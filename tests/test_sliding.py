@@ -12,14 +12,14 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from brushsym import symbols as S
-from brushsym.checks import Counterexample, ExactEqual, ExactSign
-from brushsym.claims import REGISTRY
+from brushsym.symbolic import symbols as S
+from brushsym.verification.checks import Counterexample, ExactEqual, ExactSign
+from brushsym.verification.claims import REGISTRY
 from brushsym.codegen.cbuild import CError
 from brushsym.errors import InputError
 from brushsym.numeric import brushsym_numeric as bn
 from brushsym.solvers.sliding import parabola, simulate_thin_tyre
-from brushsym.verify import run_claim
+from brushsym.verification.verify import run_claim
 
 REGISTRY.load()
 import brushsym.derivations.sect4_2_sliding as D  # noqa: E402
@@ -371,7 +371,7 @@ def test_property_supercritical_spin_breaks_the_closed_form(ratio, sign):
 def test_non_concave_pressure_breaks_the_closed_form():
     """Dropping concavity (a pressure with a dip) makes sliding bristles re-adhere where the bound
     rises faster than k sigma_y / mu: the closed form (45) then differs from the simulation."""
-    from brushsym.plots_sliding import dip_pressure
+    from brushsym.sphinx.plots.sect4_2 import dip_pressure
     q = dip_pressure(0.9)
     sy = 0.03
     sn = simulate_thin_tyre(sy, 0.0, q, MU, K, A, 2 * A / 100, [2.5 * A])[0]

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from brushsym import symbols as S
+from brushsym.symbolic import symbols as S
 from brushsym.derivations.sect4_1_classic import patch_solution
 from brushsym.errors import InputError
 from brushsym.solvers import characteristics as C

@@ -1,11 +1,11 @@
-"""The special functions of :mod:`brushsym.special` and their generated code.
+"""The special functions of :mod:`brushsym.symbolic.special` and their generated code.
 
 * exact: each rewrite is the definition; the series coefficients and the
   identities the double-precision algorithms rest on are those of SymPy's
   series and reduce to zero (a wrong identity does not);
 * the mpmath implementations agree with the closed forms evaluated at far
   higher precision (an independent path), and are what ``evalf``,
-  ``lambdify(..., modules="mpmath")`` and :mod:`brushsym.checks` use;
+  ``lambdify(..., modules="mpmath")`` and :mod:`brushsym.verification.checks` use;
 * accuracy: one kernel applying the four functions, generated (through the
   normal generator) to NumPy and to C, compiled with the strict flags without
   and with ``fma``, on 10**5 seeded points per function (0, 1e-300, 1e-30,
@@ -34,15 +34,15 @@ import sympy as sp
 
 from test_codegen import import_generated
 
-from brushsym import special
-from brushsym.checks import Domain, NumericZero, _evaluator, reduce_to_zero
+from brushsym.symbolic import special
+from brushsym.verification.checks import Domain, NumericZero, _evaluator, reduce_to_zero
 from brushsym.codegen import c_printer, generate, helpers
 from brushsym.codegen.cbuild import STRICT_FLAGS, CLibrary, compile_library
 from brushsym.codegen.ir import GeneratorError, lower
 from brushsym.codegen.reference import reference_values
 from brushsym.codegen.spec import Arg, Condition, KernelSpec, Output
 from brushsym.errors import InputError
-from brushsym.special import Atan2c, Ediv, EllipseDepth, Sinc, expand_special
+from brushsym.symbolic.special import Atan2c, Ediv, EllipseDepth, Sinc, expand_special
 
 TOL = 1e-15
 N = 100_000  # points per function
@@ -230,7 +230,7 @@ def test_evalf_lambdify_and_checks_use_them():
     with mpmath.workdps(30):
         vals = f(mpmath.mpf(0), mpmath.mpf(0))
     assert vals == [0, mpmath.mpf(0.5), 1, 0, 1]
-    # brushsym.checks: exact residuals of the special functions against their definitions,
+    # brushsym.verification.checks: exact residuals of the special functions against their definitions,
     # evaluated at 40 digits, with and without SymPy Floats (the evalf path)
     dom = Domain({p: (-3, 3), q: (-3, 3)})
     res = sp.Matrix([sp.re(Ediv(p, q)) - sp.re(expand_special(Ediv(p, q))),
@@ -393,7 +393,7 @@ def special_spec(naive=False):
     f = expand_special if naive else (lambda e: e)
     e = Ediv(p2, q)
     return KernelSpec(
-        doc="The special functions of brushsym.special" + (" (naive)" if naive else ""),
+        doc="The special functions of brushsym.symbolic.special" + (" (naive)" if naive else ""),
         args=[Arg(z, "z", "argument of Sinc", "-"), Arg(p, "p", "Atan2c: factor", "-"),
               Arg(n, "nn", "Atan2c: numerator", "-"), Arg(d, "d", "Atan2c: denominator", "-"),
               Arg(p2, "p2", "Ediv: first argument", "-"), Arg(q, "q", "Ediv: second argument", "-"),

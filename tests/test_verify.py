@@ -6,10 +6,10 @@ import pytest
 import sympy as sp
 
 from brushsym import cli
-from brushsym.checks import Counterexample, ExactEqual
-from brushsym.claims import REGISTRY, ClaimBody
-from brushsym.coverage import EQUATIONS, coverage
-from brushsym.verify import format_table, run_claims
+from brushsym.verification.checks import Counterexample, ExactEqual
+from brushsym.verification.claims import REGISTRY, ClaimBody
+from brushsym.verification.coverage import EQUATIONS, coverage
+from brushsym.verification.verify import format_table, run_claims
 
 
 def test_every_registered_claim_passes():
@@ -119,7 +119,7 @@ def test_coverage_lists_every_equation():
 
 
 def test_coverage_counts_sub_equations():
-    from brushsym.coverage import _covered
+    from brushsym.verification.coverage import _covered
     assert _covered(56, ["56a"]) == "partial"
     assert _covered(56, ["56a", "56b", "56c"]) == "full"
     assert _covered(42, ["42"]) == "full" and _covered(42, ["42a", "42b"]) == "full"
@@ -208,7 +208,7 @@ def test_serial_and_parallel_runs_agree(temporary_claims):
 
 
 def test_longest_first_scheduling():
-    from brushsym.verify import schedule
+    from brushsym.verification.verify import schedule
 
     claims = REGISTRY.select(["classic.*"])[:4]
     ids = [c.id for c in claims]
@@ -248,7 +248,7 @@ def test_cpu_time_is_process_time_not_wall_time(temporary_claims):
 
 
 def test_verify_j_sets_the_workers_for_its_run_only(monkeypatch, capsys):
-    from brushsym import verify
+    from brushsym.verification import verify
 
     seen = []
     monkeypatch.setattr(verify, "_run_parallel",

@@ -1,7 +1,7 @@
 """``brushsym codegen``: write (or check) the generated evaluators under ``numeric/``.
 
 The kernel specs come from the claim registry
-(:meth:`brushsym.claims.Registry.kernel_specs`); each is lowered once
+(:meth:`brushsym.verification.claims.Registry.kernel_specs`); each is lowered once
 (:func:`brushsym.codegen.ir.lower`) and printed by both backends:
 
 * ``numeric/brushsym_numeric.py``: NumPy functions
@@ -93,8 +93,8 @@ def spec_digest(key) -> str:
 def lowering_deps() -> str:
     """Digest of what lowering a spec depends on besides the spec itself: the sources of
     :mod:`brushsym.codegen.ir` and of the brushsym modules it imports, and the package versions
-    (:func:`brushsym.cache.deps_digest`)."""
-    from brushsym import cache as disk
+    (:func:`brushsym.verification.cache.deps_digest`)."""
+    from brushsym.verification import cache as disk
 
     return disk.deps_digest("brushsym.codegen.ir")
 
@@ -104,14 +104,14 @@ def load_kernels(specs=None, cache=True):
 
     Lowering a large kernel takes seconds (:func:`sympy.cse`), so a kernel lowered once in
     the process is reused for an equal spec (same name, arguments, expressions, conditions,
-    callbacks and values), and kept in the disk cache (:mod:`brushsym.cache`), read back by
+    callbacks and values), and kept in the disk cache (:mod:`brushsym.verification.cache`), read back by
     later processes: the entry's key is the whole spec (:func:`_spec_key`, digested by
     :func:`spec_digest`) and its dependency digest that of the lowering code
     (:func:`lowering_deps`), so that a changed derivation (a changed spec) or a changed
     lowering misses; ``cache=False`` lowers afresh.  The printers always run: ``codegen
     --check`` compares the files they print with those on disk, byte for byte."""
-    from brushsym import cache as disk
-    from brushsym.claims import REGISTRY
+    from brushsym.verification import cache as disk
+    from brushsym.verification.claims import REGISTRY
 
     if specs is None:
         specs = REGISTRY.kernel_specs()
@@ -176,7 +176,7 @@ def _decode_files(d):
 
 
 def render_cached(kernels) -> dict:
-    """:func:`render_all` of ``kernels``, kept in the disk cache (:mod:`brushsym.cache`, as
+    """:func:`render_all` of ``kernels``, kept in the disk cache (:mod:`brushsym.verification.cache`, as
     authenticated JSON): printing every kernel takes most of ``codegen --check``.  The entry
     is keyed on the digest of each kernel's spec (:func:`spec_digest`; a changed derivation is
     a changed spec), on the lowering code (:func:`lowering_deps`) and on the sources of this
@@ -186,7 +186,7 @@ def render_cached(kernels) -> dict:
     byte with the files on disk (:func:`compare`): a hand edit of ``numeric/`` never passes."""
     import hashlib
 
-    from brushsym import cache as disk
+    from brushsym.verification import cache as disk
 
     if disk.cache_dir() is None:
         return render_all(kernels)
@@ -233,8 +233,8 @@ def write(files: dict, outdir) -> list:
 def unverified(kernels) -> list:
     """``(kernel, claim, status)`` for every kernel whose claim does not pass
     ``brushsym verify``: code is generated only from verified expressions."""
-    from brushsym.claims import REGISTRY
-    from brushsym.verify import result_for
+    from brushsym.verification.claims import REGISTRY
+    from brushsym.verification.verify import result_for
 
     bad = []
     for k in kernels:

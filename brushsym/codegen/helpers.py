@@ -27,7 +27,7 @@ SIGN_C = _c.helper_source("sign")
 
 
 def _sincos_c():
-    """The C ``sincos`` helper, computed afresh from :mod:`brushsym.special`."""
+    """The C ``sincos`` helper, computed afresh from :mod:`brushsym.symbolic.special`."""
     return _c.sincos()
 
 

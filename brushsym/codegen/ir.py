@@ -9,12 +9,12 @@ the same temporaries:
 * square roots of sums of squares become :class:`~brushsym.codegen.printing.Hypot`
   (:func:`~brushsym.codegen.printing.rewrite_hypot`), before :func:`sympy.cse`
   could split the squares into temporaries; ``sympy.sinc`` becomes
-  :class:`brushsym.special.Sinc`, and every ``Sinc(z)``
+  :class:`brushsym.symbolic.special.Sinc`, and every ``Sinc(z)``
   :class:`~brushsym.codegen.printing.SinOver` ``(z, sin(z))``
   (:func:`~brushsym.codegen.printing.rewrite_sinc`), so that :func:`sympy.cse`
   shares the sine with a ``sin(z)`` of the expressions;
 * the outputs and conditions must be real: a complex value (of
-  :class:`brushsym.special.Ediv`) may only be combined by the operations of
+  :class:`brushsym.symbolic.special.Ediv`) may only be combined by the operations of
   :func:`~brushsym.codegen.printing.complex_misuse` and must end under ``re``,
   ``im`` or ``Abs``; :func:`sympy.cse` then keeps an application of ``Ediv``
   used twice (``re`` and ``im`` of it) as one complex temporary;
@@ -48,7 +48,7 @@ import keyword
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-from brushsym import special
+from brushsym.symbolic import special
 
 from . import dag
 from .printing import complex_misuse, is_complex, rewrite_hypot, rewrite_sinc

@@ -15,9 +15,9 @@
   reads back as the same double (``repr``: at most 17 significant digits, so
   no digit of the double is lost);
 * relationals and logical connectives are printed infix, parenthesized;
-* the special functions of :mod:`brushsym.special` are printed as calls of
+* the special functions of :mod:`brushsym.symbolic.special` are printed as calls of
   the helpers of :mod:`brushsym.codegen.helpers`; their values are real,
-  except those of :class:`~brushsym.special.Ediv`, which are complex
+  except those of :class:`~brushsym.symbolic.special.Ediv`, which are complex
   (:func:`is_complex`): complex values may only be added, multiplied, raised
   to integer powers and taken ``re``, ``im``, ``Abs`` or ``conjugate`` of
   (:func:`complex_misuse`), and outputs and conditions must be real.
@@ -34,7 +34,7 @@ from sympy import Mul, Pow, S
 from sympy.core.mul import _keep_coeff
 from sympy.printing.precedence import PRECEDENCE, precedence
 
-from brushsym import special
+from brushsym.symbolic import special
 
 from . import dag
 

@@ -1,5 +1,5 @@
 """The support functions of the generated code, backend by backend the same: which helper
-implements which function (the special functions of :mod:`brushsym.special`, and ``Min``,
+implements which function (the special functions of :mod:`brushsym.symbolic.special`, and ``Min``,
 ``Max``, ``sign``, ``sin``, ``cos`` in C), which helpers a set of expressions needs
 (:func:`used_helpers`, each after those it calls) and the computed pieces of their sources
 (literals of series coefficients).  The sources themselves are files of each backend
@@ -16,7 +16,7 @@ import dataclasses
 
 import sympy as sp
 
-from brushsym import special
+from brushsym.symbolic import special
 
 from . import dag
 from .printing import SinOver, float_literal
@@ -93,7 +93,7 @@ def ediv_series_pieces(tier):
     tables = ""
     if tier == "series":
         tables = "\n".join([f"#: Ediv's series: alpha_1 .. alpha_{M}, beta_0 .. beta_{M - 1} "
-                            f"(brushsym.special)", *table("_BRUSHSYM_EDIV_ALPHA", a),
+                            f"(brushsym.symbolic.special)", *table("_BRUSHSYM_EDIV_ALPHA", a),
                             *table("_BRUSHSYM_EDIV_BETA", b), "", "", ""])
     py, c = [], []
     for nm in ("ae", "ao", "be", "bo"):

@@ -1,7 +1,7 @@
 """Specifications of generated kernels.
 
 A kernel is declared in a derivation module, next to the claim whose verified
-expression it evaluates (:meth:`brushsym.claims.Registry.kernel`).  The spec
+expression it evaluates (:meth:`brushsym.verification.claims.Registry.kernel`).  The spec
 is pure data: the printers in :mod:`brushsym.codegen` turn it into NumPy and C.
 """
 

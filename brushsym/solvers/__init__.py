@@ -13,7 +13,7 @@
   (Moreau's catching-up scheme), for the transient sliding problems of Sect. 4.2.
 * :mod:`brushsym.solvers.friction_ivp` integrates one characteristic with
   limited friction adaptively (the continuous sliding law), to check
-  :mod:`brushsym.friction`; :mod:`brushsym.solvers.friction_bristles` follows
+  :mod:`brushsym.solvers.friction`; :mod:`brushsym.solvers.friction_bristles` follows
   the bristles through the whole patch with the friction projection, for the
   steady forces of Figs. 1-2.
 

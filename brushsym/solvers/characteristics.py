@@ -65,7 +65,7 @@ Units: lengths in m, slips dimensionless, spins in 1/m; the solver itself is
 scale-free.
 
 :func:`steady_deflection` was called ``steady_state`` (a name that stays importable, deprecated:
-:func:`brushsym.friction.steady_state` is the steady state with limited friction).
+:func:`brushsym.solvers.friction.steady_state` is the steady state with limited friction).
 The patches (:class:`~brushsym.symbolic.patches.RectanglePatch`,
 :class:`~brushsym.symbolic.patches.EllipsePatch`,
 :func:`~brushsym.symbolic.patches.make_patch`, ``BOUNDARY_TOL``) live in
@@ -549,7 +549,7 @@ def steady_deflection(x, y, patch, model, **options):
     r"""Steady-state deflection :math:`\boldsymbol u_t^-(\boldsymbol x)` (27), (42a) under full
     adhesion: the characteristic of every point is traced back to the leading edge.  Same
     options as :func:`solve`; the inputs must be constant.  (Not the steady state with limited
-    friction, :func:`brushsym.friction.steady_state`.)"""
+    friction, :func:`brushsym.solvers.friction.steady_state`.)"""
     return solve(x, y, np.inf, patch, model, None, **options)
 
 

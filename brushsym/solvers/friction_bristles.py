@@ -1,6 +1,6 @@
 r"""Steady forces with limited friction by following bristles through the patch.
 
-An independent check of :func:`brushsym.friction.steady_state` that shares no code with it:
+An independent check of :func:`brushsym.solvers.friction.steady_state` that shares no code with it:
 its own paths, its own time integration and its own quadrature.  Every bristle moves with
 the velocity (2a), :math:`\bar{\boldsymbol v}_t = -\hat{\boldsymbol e}_x + \mathbf A_{\varphi_\gamma}\boldsymbol x`:
 in the classic theory along the lines :math:`y = \eta` at unit speed, in the exact theory by a

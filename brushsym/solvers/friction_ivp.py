@@ -1,6 +1,6 @@
 r"""One characteristic with limited friction by adaptive ODE integration (isotropic stiffness).
 
-An independent check of :mod:`brushsym.friction`: instead of its fixed-step BDF2
+An independent check of :mod:`brushsym.solvers.friction`: instead of its fixed-step BDF2
 return map, this integrates the *continuous* law of the claim
 ``friction.sliding_law`` with :func:`scipy.integrate.solve_ivp` (Radau, tight
 tolerances) and locates the switches with its event root finder.  The state is

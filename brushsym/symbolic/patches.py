@@ -29,7 +29,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from .. import symbols as S
+from . import symbols as S
 from ..errors import require
 
 __all__ = [

@@ -47,7 +47,7 @@ The function returns ``BRUSHSYM_OK`` (0) or a nonzero code, and fills
 a static message naming the condition and its equation, worded as
 :class:`brushsym.errors.InputError`.
 
-The special functions of :mod:`brushsym.special`, ``Min``, ``Max`` and
+The special functions of :mod:`brushsym.symbolic.special`, ``Min``, ``Max`` and
 ``sign`` are ``static inline`` helpers (``runtime/*.c`` of this package),
 written only when a kernel uses them.  ``Ediv`` is a C99 ``double _Complex``
 (``<complex.h>``, included only then): its temporaries are declared
@@ -812,7 +812,7 @@ def render_library(kernels, header: str, hname: str, drivers=("", "")):
          '-ffinite-math-only (they remove its checks of non-finite values)"',
          "#endif", "", f"#define BRUSHSYM_PI {PI_LITERAL}", C_SUPPORT.strip("\n"), ""]
     if used:
-        C += ["/* " + "-" * 72 + " */", "/* special functions (brushsym.special) */",
+        C += ["/* " + "-" * 72 + " */", "/* special functions (brushsym.symbolic.special) */",
               "/* " + "-" * 72 + " */", "", support.source(used), ""]
     C += ["const char *brushsym_strerror(int code)", "{", "    switch (code) {"]
     for name, code, text in STATUS:

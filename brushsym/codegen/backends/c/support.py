@@ -10,7 +10,7 @@ import functools
 
 import sympy as sp
 
-from brushsym import special
+from brushsym.symbolic import special
 
 from ... import runtime as common
 from ...printing import SinOver

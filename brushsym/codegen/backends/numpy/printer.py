@@ -14,7 +14,7 @@ without affecting the kernel or the caller; an error about its values labels
 its arguments with the application's expressions (``s + x``), not with the
 callback's own parameter names.
 
-The special functions of :mod:`brushsym.special` are module-level helper
+The special functions of :mod:`brushsym.symbolic.special` are module-level helper
 functions (``runtime/*.py`` of this package, :mod:`brushsym.codegen.runtime`), written
 only when a kernel uses them; ``Ediv`` gives complex128 arrays, of which the kernels take
 ``numpy.real``/``numpy.imag``.  ``Min``/``Max`` are nested
@@ -343,7 +343,7 @@ def render_module(kernels, header: str) -> str:
     helper_text = support.source(used)
     parts = [header.rstrip("\n"), "\n".join(doc), RUNTIME.strip("\n")]
     if helper_text:
-        parts.append("# " + "-" * 75 + "\n# special functions (brushsym.special)\n# " + "-" * 75)
+        parts.append("# " + "-" * 75 + "\n# special functions (brushsym.symbolic.special)\n# " + "-" * 75)
         parts.append(helper_text)
     parts += ["__all__ = [\n" + "".join(f"    {n!r},\n" for n in names + [_result_class(k) for k in kernels]
                                         + ["InputError", "InputTypeError", "KERNELS", "MAX_POINTS"]) + "]",

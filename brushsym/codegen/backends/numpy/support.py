@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import functools
 
-from brushsym import special
+from brushsym.symbolic import special
 
 from ... import runtime as common
 from ...printing import SinOver

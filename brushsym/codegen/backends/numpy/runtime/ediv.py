@@ -29,7 +29,7 @@ def _brushsym_ediv_far(P, Q):
 
 def _brushsym_ediv(p, q):
     """The divided difference (E(p) - E(q))/(p - q) of E(z) = (exp(i z) - 1)/(i z),
-    E'(p) at p = q (brushsym.special.Ediv), as a complex128 array."""
+    E'(p) at p = q (brushsym.symbolic.special.Ediv), as a complex128 array."""
     p, q = numpy.broadcast_arrays(numpy.asarray(p, dtype=numpy.float64),
                                   numpy.asarray(q, dtype=numpy.float64))
     shape = p.shape

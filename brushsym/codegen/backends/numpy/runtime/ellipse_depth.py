@@ -1,5 +1,5 @@
 def _brushsym_ellipse_depth(x, y, a, b):
-    """1 - x**2/a**2 - y**2/b**2 (brushsym.special.EllipseDepth) with a small relative
+    """1 - x**2/a**2 - y**2/b**2 (brushsym.symbolic.special.EllipseDepth) with a small relative
     error near the ellipse: (a2 b2 - b2 x2 - a2 y2)/(a2 b2) with the squares and
     their sum in double-double, the arguments scaled by powers of 2 (exactly)."""
     x, y, a, b = numpy.broadcast_arrays(*(numpy.asarray(v, dtype=numpy.float64)

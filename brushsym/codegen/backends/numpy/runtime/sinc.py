@@ -1,5 +1,5 @@
 def _brushsym_sinc(z):
-    """sin(z)/z, 1 at z = 0 (brushsym.special.Sinc)."""
+    """sin(z)/z, 1 at z = 0 (brushsym.symbolic.special.Sinc)."""
     z = numpy.asarray(z, dtype=numpy.float64)
     nonzero = z != 0
     zs = numpy.where(nonzero, z, 1.0)
