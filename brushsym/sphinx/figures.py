@@ -29,7 +29,7 @@ _CONF_MODULE = re.compile(r"^\s*brushsym_plots_module\s*=\s*['\"]([\w.]+)['\"]",
 
 def docs_dir():
     """The ``docs`` folder of the source tree this package belongs to."""
-    return Path(__file__).resolve().parents[1] / "docs"
+    return Path(__file__).resolve().parents[2] / "docs"
 
 
 def figure_names(docs=None):
