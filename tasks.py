@@ -6,7 +6,8 @@
     python3 tasks.py test   set up, run the whole test suite
 
 Set-up is included and idempotent: a virtual environment in .venv with the
-project installed in editable mode (reinstalled when pyproject.toml changes),
+project installed in editable mode (reinstalled when pyproject.toml changes;
+by uv, which pip installs first, or by pip where uv is not to be had),
 and, for the tests, gcc and Debian's chromium (for the generated C and the
 browser checks of the docs), installed with apt-get when missing.
 Extra arguments after ``test`` are passed to pytest.  The tests run in
@@ -59,6 +60,20 @@ def pip_is_recent(minimum=(21, 3)):
     return out.returncode == 0 and version >= minimum
 
 
+def install_project():
+    """Install the project in editable mode with its dependencies; 0 on success.
+
+    pip installs uv (one wheel) and uv installs the rest: it downloads and unpacks in parallel,
+    about half of pip's time on a fresh machine (benchmarks/README.md). The bytecode is compiled
+    at install, as pip does. Where uv cannot be installed or fails, pip installs the project."""
+    uv = BIN / ("uv.exe" if os.name == "nt" else "uv")
+    if run(PY, "-m", "pip", "install", "--quiet", "uv") == 0 and uv.exists():
+        if run(uv, "pip", "install", "--quiet", "--python", PY, "--compile-bytecode", "-e", ".[dev]") == 0:
+            return 0
+        print("uv could not install the project; pip installs it", flush=True)
+    return run(PY, "-m", "pip", "install", "--quiet", "-e", ".[dev]")
+
+
 def setup():
     if not PY.exists():
         if run(sys.executable, "-m", "venv", VENV):
@@ -71,7 +86,7 @@ def setup():
     digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()
     if not stamp.exists() or stamp.read_text() != digest:
         if (not pip_is_recent() and run(PY, "-m", "pip", "install", "--quiet", "--upgrade", "pip")) or \
-                run(PY, "-m", "pip", "install", "--quiet", "-e", ".[dev]"):
+                install_project():
             sys.exit("installing brushsym and its dependencies failed")
         stamp.write_text(digest)
 
