@@ -29,7 +29,7 @@ its new value.  For every node :math:`\boldsymbol x` of the new grid:
    exact, a rotation by :math:`\varphi_\gamma\Delta s` about the cambering centre
    :math:`(0, 1/\varphi_\gamma)`, :math:`\boldsymbol x_f = \boldsymbol c + \mathbf R(\varphi_\gamma\Delta s)(\boldsymbol x - \boldsymbol c)`.
 2. *Deflection at the foot.*  If the foot is in the old patch, the old field is interpolated
-   there (cubic Lagrange along the rows in the normalised column coordinate, linear across the
+   there (cubic Lagrange along the rows in the normalised column coordinate and across the
    rows) and the bristle has been in contact for the whole step, :math:`T = \Delta s`; if not,
    the bristle entered during the step through the (moving) leading edge: the entry is found by
    bisection on the gauge of the patch along the back-traced path, :math:`T` is the time since
@@ -164,19 +164,31 @@ def _interp(ux, uy, col, erow, rows):
     wl = (-f * (f - 1.0) * (f - 2.0) / 6.0, (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0,
           -(f + 1.0) * f * (f - 2.0) / 2.0, (f + 1.0) * f * (f - 1.0) / 6.0)
     if m == 1:
-        j0 = np.zeros_like(i0)
-        r = np.zeros_like(col)
-        j1 = j0
-    else:
+        js = [np.zeros_like(i0)]
+        wr = [np.ones_like(col)]
+    elif m < 4:
         j0 = np.clip(np.searchsorted(rows, erow) - 1, 0, m - 2)
-        j1 = j0 + 1
-        r = (erow - rows[j0]) / (rows[j1] - rows[j0])
+        r = (erow - rows[j0]) / (rows[j0 + 1] - rows[j0])
+        js, wr = [j0, j0 + 1], [1.0 - r, r]
+    else:
+        # cubic Lagrange across the rows too (non-uniform rows), on the 4 rows around erow
+        j0 = np.clip(np.searchsorted(rows, erow) - 2, 0, m - 4)
+        js = [j0 + k for k in range(4)]
+        wr = []
+        for k in range(4):
+            wk = np.ones_like(col)
+            for l in range(4):
+                if l != k:
+                    wk = wk * (erow - rows[js[l]]) / (rows[js[k]] - rows[js[l]])
+            wr.append(wk)
     outx = np.zeros_like(col)
     outy = np.zeros_like(col)
     for k, wk in enumerate(wl):
         ii = i0 - 1 + k
-        outx = outx + wk * ((1.0 - r) * ux[j0, ii] + r * ux[j1, ii])
-        outy = outy + wk * ((1.0 - r) * uy[j0, ii] + r * uy[j1, ii])
+        for jj, wj in zip(js, wr):
+            ww = wk * wj
+            outx = outx + ww * ux[jj, ii]
+            outy = outy + ww * uy[jj, ii]
     return outx, outy
 
 
@@ -298,7 +310,7 @@ class TransientModel:
         require(isinstance(grid, (tuple, list)) and len(grid) == 2, "grid a pair (n columns, m rows)", None,
                 f"grid = {_fr._short(grid)}")
         self.n = _fr._count("n", grid[0], 4, _fr.MAX_STEPS, "columns", even=True)
-        self.m = _fr._count("m", grid[1], 1, _fr.MAX_LINES, "rows")
+        self.m = _fr._count("m", grid[1], 1 if theory == "classic" else 3, _fr.MAX_LINES, "rows")
         require(self.n * self.m <= _fr.MAX_NODES, f"grid nodes n x m <= {_fr.MAX_NODES:g}", None,
                 f"{self.n} x {self.m}")
         self.theory, self.patch, self.mu = theory, patch, mu
@@ -306,8 +318,10 @@ class TransientModel:
             pressure, patch, self.a, self.b, self.Fz)
         if self.m == 1:  # a single row y = 0 of unit width (line forces, N/m)
             x0, y0, w0, _ = self._one_row()
-        else:
+        elif theory == "classic":
             x0, y0, w0, _ = _fr._lines(patch, self.a, self.b, self.n, self.m)
+        else:
+            x0, y0, w0 = _lobatto_rows(patch, self.a, self.b, self.n, self.m)
         self.x0, self.y0, self.w0 = x0, y0, w0
         self.rows = y0[:, 0] / self.b
         with np.errstate(all="ignore"):
@@ -386,6 +400,34 @@ class TransientModel:
         st = TransientState(out[0], out[1], np.zeros(shape, bool), s, self.a, self.Fz, None)
         _check_bound(self, st.ux, st.uy, self.bound(self.a, self.Fz), "initial state (IC (11))", "11")
         return st
+
+
+def _lobatto(m):
+    """Gauss-Lobatto-Legendre nodes (increasing, with the ends -1, 1) and weights on [-1, 1]."""
+    L = np.polynomial.legendre.Legendre.basis(m - 1)
+    inner = np.sort(np.real(L.deriv().roots())) if m > 2 else np.zeros(0)
+    t = np.concatenate([[-1.0], inner, [1.0]])
+    w = 2.0 / (m * (m - 1) * L(t) ** 2)
+    return t, w
+
+
+def _lobatto_rows(patch, a, b, n, m):
+    """Rows of the exact theory: Gauss-Lobatto across the patch (the sides y = +-b are rows, so
+    the feet of the characteristics that cross rows are always between two rows), Simpson along."""
+    t, wt = _lobatto(m)
+    if patch == "rectangle":
+        eta, weta = b * t, b * wt
+    else:
+        th = 0.5 * np.pi * t
+        eta, weta = b * np.sin(th), b * np.cos(th) * 0.5 * np.pi * wt
+        eta[0], eta[-1], weta[0], weta[-1] = -b, b, 0.0, 0.0
+    xl = half_length(patch, a, b, eta)
+    h = 2.0 * xl / n
+    j = np.arange(n + 1)
+    x = xl[:, None] - h[:, None] * j[None, :]
+    y = np.broadcast_to(eta[:, None], x.shape).copy()
+    w = weta[:, None] * h[:, None] * _fr._trapezoid(n)[None, :]
+    return x, y, w
 
 
 def _check_bound(model, ux, uy, bound, what, eq="4a"):
