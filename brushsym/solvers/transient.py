@@ -208,49 +208,107 @@ def _entry_time(x, y, ds, pg, patch, a_new, a_old, b):
     return 0.5 * (lo + hi)
 
 
-def step_arrays(ux, uy, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds, sx, sy, ph, pg, pp,
-                bound, K):
-    r"""One step on arrays: returns ``(ux, uy, sliding)`` on the new grid.
-
-    ``ux, uy``: the old deflections, shape ``(m, n + 1)`` on the old grid; ``x, y``: the nodes of
-    the new grid (m); ``rows``: the normalised row coordinates :math:`\eta_j/b` (increasing);
-    ``xl_old``: the function ``y -> x_L(y)`` of the old patch; ``bound``: :math:`\mu q_z` at the
-    new nodes (``inf`` for full adhesion); ``K``: the 2x2 stiffness; ``pg, pp`` the camber and
-    turn spins of the velocity field and of the coupling (0 in the classic theory)."""
-    m, n1 = x.shape
-    n = n1 - 1
-    xf, yf = _backtrace(x, y, ds, pg)
-    inside = gauge(patch, xf, yf, a_old, b) <= 1.0 + 1e-13
-    xlf = xl_old(yf)
+def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch):
+    """Field (ux, uy) of a grid of semilength ``a`` at the feet (xf, yf); ``inside`` where the foot
+    is in that patch."""
+    n = ux.shape[1] - 1
+    inside = gauge(patch, xf, yf, a, b) <= 1.0 + 1e-13
+    xlf = xl(yf)
     with np.errstate(divide="ignore", invalid="ignore"):
         tf = np.where(xlf > 0, xf / np.where(xlf > 0, xlf, 1.0), 1.0)
     col = np.clip((1.0 - tf) * 0.5 * n, 0.0, float(n))
-    ufx, ufy = _interp(ux, uy, col, np.clip(yf / b, -1.0, 1.0), rows)
+    fx, fy = _interp(ux, uy, col, np.clip(yf / b, -1.0, 1.0), rows)
+    return fx, fy, inside
+
+
+def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds, sx, sy, ph, pg, pp,
+                bound, K):
+    r"""One step on arrays: returns ``(ux, uy, sliding)`` on the new grid.
+
+    ``ux, uy``: the deflections at the start of the step, shape ``(m, n + 1)``, on the grid of
+    semilength ``a_old``; ``prev``: ``None`` or the step before, ``(ux2, uy2, xl2, a2, ds2, pg2)``
+    (its deflections, leading-edge function and semilength, and the length and camber spin of
+    the step that followed it); ``x, y``: the nodes of the new grid (m); ``rows``: the normalised
+    row coordinates :math:`\eta_j/b` (increasing); ``xl_old``: the function
+    ``y -> x_L(y)`` of the old patch; ``bound``: :math:`\mu q_z` at the new nodes (``inf`` for
+    full adhesion); ``K``: the 2x2 stiffness; ``pg, pp`` the camber and turn spins of the velocity
+    field and of the coupling (0 in the classic theory).
+
+    Nodes whose two feet (over this step and the one before) are in the patch take the BDF2
+    step of :mod:`brushsym.solvers.friction` along the characteristic (variable-step
+    coefficients, :math:`\omega = \Delta s/\Delta s_{-1}`),
+    :math:`\boldsymbol T = \alpha_1\boldsymbol u(\boldsymbol x_1) - \alpha_2\boldsymbol u_{-1}(\boldsymbol x_2) + c\,\boldsymbol g(\boldsymbol x)`
+    with :math:`\alpha_1 = (1+\omega)^2/(1+2\omega)`, :math:`\alpha_2 = \omega^2/(1+2\omega)`,
+    :math:`c = \Delta s\,(1+\omega)/(1+2\omega)`, the trial :math:`(\mathbf I - c\varphi_\psi\mathbf J)\boldsymbol v = \boldsymbol T`,
+    and the return map of :func:`brushsym.solvers.friction._march` where ``v`` violates the bound;
+    the others (the first step, bristles that entered within the last two steps) the one-step
+    update with the exact adhesion increment (:func:`_increment`) and the catching-up
+    projection."""
+    xf, yf = _backtrace(x, y, ds, pg)
+    ufx, ufy, inside = _foot_value(ux, uy, xf, yf, rows, xl_old, a_old, b, patch)
     T = np.full_like(x, ds)
     out = ~inside
     if np.any(out):
         T[out] = _entry_time(x[out], y[out], ds, pg, patch, a_new, a_old, b)
         ufx = np.where(out, 0.0, ufx)
         ufy = np.where(out, 0.0, ufy)
+    ex, ey = ufx, ufy
     if pp != 0.0:
-        c, s = np.cos(pp * T), np.sin(pp * T)
-        ufx, ufy = _rot(c, s, ufx, ufy)
+        ex, ey = _rot(np.cos(pp * T), np.sin(pp * T), ex, ey)
     dx, dy = _increment(x, y, T, sx, sy, ph, pg, pp)
-    vx, vy = ufx + dx, ufy + dy
-    return _project(vx, vy, bound, K)
+    vx, vy = ex + dx, ey + dy  # one-step trial
+    e = np.zeros_like(x)
+    c = np.ones_like(x)
+    Tx, Ty = vx, vy
+    if prev is not None:
+        ux2, uy2, xl2, a2, ds2, pg2 = prev
+        x2, y2 = _backtrace(xf, yf, ds2, pg2)
+        u2x, u2y, in2 = _foot_value(ux2, uy2, x2, y2, rows, xl2, a2, b, patch)
+        bdf = inside & in2
+        if np.any(bdf):
+            w = ds / ds2
+            al1 = (1.0 + w) ** 2 / (1.0 + 2.0 * w)
+            al2 = w * w / (1.0 + 2.0 * w)
+            cb = (1.0 + w) / (1.0 + 2.0 * w) * ds
+            gx, gy = _forcing(x, y, sx, sy, ph)
+            bx = al1 * ufx - al2 * u2x + cb * gx
+            by = al1 * ufy - al2 * u2y + cb * gy
+            Tx, Ty = np.where(bdf, bx, vx), np.where(bdf, by, vy)
+            c = np.where(bdf, cb, 1.0)
+            if pp != 0.0:
+                e = np.where(bdf, cb * pp, 0.0)
+                den = np.hypot(1.0, e)
+                ed = e / den
+                cx = (Tx / den - ed * Ty) / den
+                cy = (Ty / den + ed * Tx) / den
+                vx, vy = np.where(bdf, cx, vx), np.where(bdf, cy, vy)
+            else:
+                vx, vy = Tx, Ty
+    return _return_map(vx, vy, Tx, Ty, e, c, bound, K)
 
 
-def _project(vx, vy, bound, K):
-    """Catching-up projection onto the friction bound ``|K u| <= bound`` (4a)."""
+def _return_map(vx, vy, Tx, Ty, e, c, bound, K):
+    r"""The friction law (4)-(5) on the trial ``v`` = :math:`(\mathbf I - e\mathbf J)^{-1}\boldsymbol T`:
+    ``v`` where :math:`\|\mathbf K_t\boldsymbol v\| \le \mu q_z` (adhesion), else the point of the
+    bound with :math:`[(\mathbf I - e\mathbf J)\,\mu q_z\mathbf K_t^{-1} + c\lambda\mathbf I]\hat{\boldsymbol s} = \boldsymbol T`,
+    :math:`\lambda > 0` (the return map of :func:`brushsym.solvers.friction._march`; for ``e = 0``
+    and an isotropic stiffness the radial return onto the disc)."""
     iso = K[0, 1] == 0.0 and K[0, 0] == K[1, 1]
     if iso:
         k = K[0, 0]
-        nv = np.hypot(vx, vy)
-        over = k * nv > bound
+        over = k * np.hypot(vx, vy) > bound
         if np.any(over):
             rho = bound / k
-            fac = np.where(over, rho / np.where(nv > 0, nv, 1.0), 1.0)
-            vx, vy = vx * fac, vy * fac
+            tn = np.hypot(Tx, Ty)
+            ok = tn > 0
+            tq = np.where(ok, tn, 1.0)
+            tx, ty = Tx / tq, Ty / tq
+            beta = -(rho / tq) * e
+            alpha = np.sqrt(np.clip(1.0 - beta * beta, 0.0, None))
+            shx = np.where(ok, alpha * tx + beta * ty, 0.0)
+            shy = np.where(ok, alpha * ty - beta * tx, 0.0)
+            vx = np.where(over, rho * shx, vx)
+            vy = np.where(over, rho * shy, vy)
         return vx, vy, over
     over = np.hypot(K[0, 0] * vx + K[0, 1] * vy, K[1, 0] * vx + K[1, 1] * vy) > bound
     if np.any(over):
@@ -259,8 +317,8 @@ def _project(vx, vy, bound, K):
         shx, shy = np.zeros_like(mq), np.zeros_like(mq)
         pos = mq > 0
         if np.any(pos):
-            one = np.ones(int(pos.sum()))
-            shx[pos], shy[pos] = _fr._slide_aniso((vx[over][pos], vy[over][pos]), mq[pos], Kinv, 0.0 * one, one)
+            shx[pos], shy[pos] = _fr._slide_aniso((Tx[over][pos], Ty[over][pos]), mq[pos], Kinv, e[over][pos],
+                                                  c[over][pos])
         vx, vy = vx.copy(), vy.copy()
         vx[over] = mq * (Kinv[0, 0] * shx + Kinv[0, 1] * shy)
         vy[over] = mq * (Kinv[1, 0] * shx + Kinv[1, 1] * shy)
@@ -456,16 +514,25 @@ class TransientState:
     a: float
     Fz: float
     inputs: Optional[dict]
+    #: the step before (for the two-step update): ``None`` or a dict with the deflections ``ux``,
+    #: ``uy`` at the start of the last step, its semilength ``a``, and the length ``ds`` and camber
+    #: spin ``pg`` of the last step
+    prev: Optional[dict] = None
 
     def copy(self):
         return TransientState(self.ux.copy(), self.uy.copy(), self.sliding.copy(), self.s, self.a, self.Fz,
-                              None if self.inputs is None else dict(self.inputs))
+                              None if self.inputs is None else dict(self.inputs),
+                              None if self.prev is None else {k: (v.copy() if isinstance(v, np.ndarray) else v)
+                                                              for k, v in self.prev.items()})
 
     def to_dict(self):
         """Plain JSON-able dictionary (lists of floats) for a restart."""
         return {"ux": self.ux.tolist(), "uy": self.uy.tolist(), "sliding": self.sliding.tolist(),
                 "s": float(self.s), "a": float(self.a), "Fz": float(self.Fz),
-                "inputs": None if self.inputs is None else {k: float(v) for k, v in self.inputs.items()}}
+                "inputs": None if self.inputs is None else {k: float(v) for k, v in self.inputs.items()},
+                "prev": None if self.prev is None else {
+                    "ux": self.prev["ux"].tolist(), "uy": self.prev["uy"].tolist(), "a": float(self.prev["a"]),
+                    "ds": float(self.prev["ds"]), "pg": float(self.prev["pg"])}}
 
     @classmethod
     def from_dict(cls, d, model=None):
@@ -487,7 +554,21 @@ class TransientState:
         if inp is not None:
             require(isinstance(inp, dict), "state inputs a dictionary", None)
             inp = {str(k): _real(str(k), v) for k, v in inp.items()}
-        st = cls(arr["ux"], arr["uy"], sl, s, a, Fz, inp)
+        prev = d.get("prev")
+        if prev is not None:
+            require(isinstance(prev, dict) and all(k in prev for k in ("ux", "uy", "a", "ds", "pg")),
+                    "state prev a dictionary with ux, uy, a, ds, pg", "11")
+            pv = {}
+            for k in ("ux", "uy"):
+                require(_fr._kind_real(prev[k]), f"state prev {k} real numbers", "11")
+                pv[k] = np.asarray(prev[k], float)
+                require(pv[k].shape == arr["ux"].shape and np.all(np.isfinite(pv[k])),
+                        f"state prev {k} finite, of the shape of ux", "11")
+            pv["a"] = _real("prev a", prev["a"], None, positive=True)
+            pv["ds"] = _real("prev ds", prev["ds"], None, positive=True)
+            pv["pg"] = _real("prev pg", prev["pg"], "2c")
+            prev = pv
+        st = cls(arr["ux"], arr["uy"], sl, s, a, Fz, inp, prev)
         if model is not None:
             require(st.ux.shape == model.x0.shape, "state of the model's grid shape (m, n + 1)", "11",
                     f"shape {st.ux.shape}, grid {model.x0.shape}")
@@ -551,14 +632,126 @@ def _step(model, state, ds, inp):
     bound = model.bound(a_new, Fz_new)
     patch, b = model.patch, model.b
 
-    def xl_old(yy):
-        return half_length(patch, a_old, b, yy) if not model.line else np.full_like(yy, a_old)
+    def xl_of(aa):
+        if model.line:
+            return lambda yy: np.full_like(yy, aa)
+        return lambda yy: half_length(patch, aa, b, yy)
 
+    xl_old = xl_of(a_old)
+    pv = state.prev
+    prev = None if pv is None else (pv["ux"], pv["uy"], xl_of(pv["a"]), pv["a"], pv["ds"], pv["pg"])
     pch = "rectangle" if model.line else patch
     with np.errstate(all="ignore"):
-        ux, uy, sl = step_arrays(state.ux, state.uy, x=x, y=y, rows=model.rows, xl_old=xl_old, a_old=a_old,
+        ux, uy, sl = step_arrays(state.ux, state.uy, prev, x=x, y=y, rows=model.rows, xl_old=xl_old, a_old=a_old,
                                  a_new=a_new, b=b if not model.line else math.inf, patch=pch, ds=ds,
                                  sx=inp["sigma_x"], sy=inp["sigma_y"], ph=inp["phi"], pg=pg, pp=pp,
                                  bound=bound, K=model.K)
     _check_bound(model, ux, uy, bound, "step")
-    return TransientState(ux, uy, sl, state.s + ds, a_new, Fz_new, inp)
+    return TransientState(ux, uy, sl, state.s + ds, a_new, Fz_new, inp,
+                          {"ux": state.ux, "uy": state.uy, "a": a_old, "ds": ds, "pg": pg})
+
+
+# ---------------------------------------------------------------------------
+# a run over s
+# ---------------------------------------------------------------------------
+@dataclasses.dataclass
+class TransientResult:
+    """Output of :func:`simulate`: arrays over the travelled distances ``s`` (the first is the
+    initial state); ``snapshots`` the :class:`TransientState` copies asked for (a list of them,
+    in order); ``state`` the final state (for a restart)."""
+
+    s: np.ndarray
+    Fx: np.ndarray
+    Fy: np.ndarray
+    Mz: np.ndarray
+    sliding_fraction: np.ndarray
+    snapshots: list
+    state: TransientState
+
+    def to_dict(self):
+        return {"s": self.s.tolist(), "Fx": self.Fx.tolist(), "Fy": self.Fy.tolist(), "Mz": self.Mz.tolist(),
+                "sliding_fraction": self.sliding_fraction.tolist()}
+
+
+def _series(name, v, n, eq, positive=False):
+    """An input over the n distances: a real number or a sequence of n real finite numbers."""
+    require(_fr._kind_real(v), f"{name} real numbers (a number or an array over s)", eq, f"{name} = {_fr._short(v)}")
+    arr = np.asarray(v, float)
+    if arr.ndim == 0:
+        arr = np.full(n, float(arr))
+    require(arr.shape == (n,), f"{name} a number or an array of the length of s", eq,
+            f"{name}: shape {arr.shape}, s: {n} values")
+    bad = ~np.isfinite(arr)
+    require(not bad.any(), f"{name} finite (no NaN or infinity)", eq,
+            f"{name}[{int(np.argmax(bad))}] = {arr[np.argmax(bad)]!r}" if bad.any() else "")
+    if positive:
+        badp = arr <= 0
+        require(not badp.any(), f"{name} > 0", eq, f"{name}[{int(np.argmax(badp))}] = {arr[np.argmax(badp)]!r}"
+                if badp.any() else "")
+    return arr
+
+
+def simulate(model, s, sigma_x=0.0, sigma_y=0.0, phi=0.0, chi_gamma=1.0, *, Fz=None, a=None, state=None,
+             snapshots=(), progress=None):
+    r"""Run the transient model over the travelled distances ``s`` (m, strictly increasing).
+
+    The inputs ``sigma_x, sigma_y, phi, chi_gamma`` (and optionally ``Fz``, N, and ``a``, m) are
+    numbers or arrays over ``s``; the step from ``s[k]`` to ``s[k+1]`` uses the mean of their
+    values at the two ends (second order for smooth inputs; a step input is written by giving the
+    new value from the first distance on), ``Fz`` and ``a`` their values at ``s[k+1]`` (``a``
+    moving linearly over the step).  ``state``: the initial :class:`TransientState` (default
+    undeformed at ``s[0]``, with the model's ``a`` and ``Fz``; a given state keeps its own ``s``
+    offset: only the differences of ``s`` are used).  ``snapshots``: indices into ``s`` whose
+    states are kept.  ``progress(k, total)`` is called about a hundred times during the run.
+
+    Every input is checked before the first step (:class:`~brushsym.errors.InputError` naming
+    the condition and its equation).
+    """
+    require(isinstance(model, TransientModel), "model a TransientModel", None, f"model = {_fr._short(model)}")
+    require(_fr._kind_real(s), "s real numbers (travelled distances)", None, f"s = {_fr._short(s)}")
+    s = np.asarray(s, float)
+    require(s.ndim == 1 and s.size >= 2, "s a 1-d array of at least two travelled distances", None,
+            f"shape {s.shape}")
+    require(s.size - 1 <= MAX_STEPS_RUN, f"at most {MAX_STEPS_RUN} steps in one run", None, f"{s.size - 1} steps")
+    require(np.all(np.isfinite(s)), "s finite", None)
+    d = np.diff(s)
+    require(np.all(d > 0), "s strictly increasing", None,
+            f"s[{int(np.argmax(d <= 0)) + 1}] = {s[np.argmax(d <= 0) + 1]!r} after {s[np.argmax(d <= 0)]!r}"
+            if np.any(d <= 0) else "")
+    N = s.size
+    ser = {k: _series(k, v, N, "1") for k, v in (("sigma_x", sigma_x), ("sigma_y", sigma_y), ("phi", phi),
+                                                 ("chi_gamma", chi_gamma))}
+    ser["Fz"] = _series("Fz", model.Fz if Fz is None else Fz, N, None, positive=True)
+    ser["a"] = _series("a", model.a if a is None else a, N, EQ[model.patch], positive=True)
+    if model.theory == "exact":
+        pg = 0.5 * (ser["chi_gamma"][1:] * ser["phi"][1:] + ser["chi_gamma"][:-1] * ser["phi"][:-1])
+        bad = model.b * np.abs(pg) >= 1
+        require(not bad.any(), "b |chi_gamma phi| < 1: the cambering centre outside the patch", "54a/54b",
+                f"step {int(np.argmax(bad))}" if bad.any() else "")
+    if state is None:
+        state = model.state(s=float(s[0]))
+        state.a, state.Fz = float(ser["a"][0]), float(ser["Fz"][0])
+        if state.a != model.a or state.Fz != model.Fz:
+            state = TransientState(state.ux, state.uy, state.sliding, state.s, state.a, state.Fz, None)
+    else:
+        require(isinstance(state, TransientState) and state.ux.shape == model.x0.shape,
+                "state a TransientState of the model's grid", "11")
+        _check_bound(model, state.ux, state.uy, model.bound(state.a, state.Fz), "initial state (IC (11))", "11")
+    snaps = sorted({int(i) for i in snapshots})
+    require(all(0 <= i < N for i in snaps), "snapshot indices within s", None, f"{snaps[:5]}")
+    require(progress is None or callable(progress), "progress a callable progress(k, total)", None)
+    out = np.zeros((4, N))
+    out[:, 0] = forces(model, state)
+    kept = [state.copy()] if snaps and snaps[0] == 0 else []
+    every = max(1, (N - 1) // 100)
+    st = state
+    for kstep in range(N - 1):
+        inp = {k: 0.5 * (ser[k][kstep] + ser[k][kstep + 1]) for k in INPUTS}
+        inp["Fz"], inp["a"] = float(ser["Fz"][kstep + 1]), float(ser["a"][kstep + 1])
+        st = _step(model, st, float(d[kstep]), inp)
+        out[:, kstep + 1] = forces(model, st)
+        if snaps and (kstep + 1) in snaps:
+            kept.append(st.copy())
+        if progress is not None and ((kstep + 1) % every == 0 or kstep + 1 == N - 1):
+            progress(kstep + 1, N - 1)
+    return TransientResult(s, out[0], out[1], out[2], out[3], kept, st)
