@@ -1,0 +1,297 @@
+"""The transient solver with limited friction (brushsym.solvers.transient) against every closed form
+it contains: the classic transient (36), (42) and the exact transient (31)-(36) in full adhesion,
+the one-dimensional sliding solutions (43)-(53), the steady state with limited friction of
+brushsym.solvers.friction, the bristle simulation with a time-varying slip; its convergence order;
+its self-checks and input validation; wrong variants of the solver that these tests catch."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from brushsym.errors import InputError
+from brushsym.numeric import brushsym_numeric as bn
+from brushsym.solvers import friction as fr
+from brushsym.solvers import transient as tr
+from brushsym.solvers.sliding import parabola, simulate_thin_tyre
+
+A, B, FZ, KK, MU = 0.075, 0.05, 3000.0, 4.52e7, 1.0
+QS = 3 * FZ / (8 * A * B)  # peak of the parabolic pressure on the rectangle, on the row y = 0
+PCR = 2 * MU * QS / (KK * A * A)
+
+
+def _ic_rect(a, b):
+    """An admissible IC vanishing on the whole boundary (so on the leading edge of either theory)."""
+    return lambda x, y: (2e-5 * (a * a - x * x) * (b * b - y * y) / (a * b) ** 2,
+                         1e-4 * (a * a - x * x) * (b * b - y * y) / (a * b) ** 2)
+
+
+def _ic_ell(a, b):
+    return lambda x, y: (2e-5 * np.clip(1 - (x / a) ** 2 - (y / b) ** 2, 0, None),
+                         1e-4 * np.clip(1 - (x / a) ** 2 - (y / b) ** 2, 0, None))
+
+
+INP = dict(sigma_x=0.02, sigma_y=-0.03, phi=3.0, chi_gamma=0.5)
+
+
+def _run(model, nsteps, ds, inp, state=None):
+    st = model.state() if state is None else state
+    for _ in range(nsteps):
+        st = tr.step(model, st, ds, inp)
+    return st
+
+
+# ------------------------------------------------------------------ full adhesion, classic
+def test_classic_adhesion_exact_on_the_rectangle_and_extinction_of_the_ic():
+    """dx = ds on the rectangle: the transient (36), (42b) at the nodes to rounding, inside the IC
+    region (s < 2a) and after its extinction (s > 2a, the steady state (42a))."""
+    a, b, n = 0.05, 0.04, 40
+    ic = _ic_rect(a, b)
+    M = tr.TransientModel("classic", "rectangle", mu=np.inf, k=2e7, a=a, b=b, Fz=FZ, grid=(n, 6))
+    st = M.state(*ic(M.x0, M.y0))
+    ds = 2 * a / n
+    st = _run(M, 30, ds, INP, st)
+    ux, uy = bn.classic_u_rectangle(M.x0, M.y0, st.s, 0.02, -0.03, 3.0, a, b, ic)
+    scale = float(np.max(np.abs(uy)))
+    assert np.max(np.abs(st.ux - ux)) < 1e-12 * scale and np.max(np.abs(st.uy - uy)) < 1e-12 * scale
+    # the IC is still present at s = 30 ds < 2a: it matters
+    st0 = _run(M, 30, ds, INP)
+    assert np.max(np.abs(st0.uy - st.uy)) > 1e-3 * scale
+    st = _run(M, 12, ds, INP, st)  # s = 42 ds > 2a
+    ux, uy = bn.classic_u_steady_rectangle(M.x0, M.y0, 0.02, -0.03, 3.0, a, b)
+    assert np.max(np.abs(st.ux - ux)) < 1e-12 * scale and np.max(np.abs(st.uy - uy)) < 1e-12 * scale
+    Fx, Fy, Mz, sf = tr.forces(M, st)
+    ref = bn.classic_forces_rectangle(0.02, -0.03, 3.0, 2e7, a, b)
+    assert abs(Fx - ref.Fx) < 1e-9 * abs(ref.Fx) and abs(Fy - ref.Fy) < 1e-9 * abs(ref.Fy)
+    assert abs(Mz - ref.Mz) < 1e-9 * abs(ref.Mz) and sf == 0.0
+
+
+def test_classic_adhesion_on_the_ellipse_converges():
+    """Rows of different length: the foot is interpolated; the error (largest at the kink xi = s of
+    the transient, first order there) falls with the grid, the forces to 1e-3."""
+    a, b = 0.05, 0.04
+    ic = _ic_ell(a, b)
+    errs = []
+    for n in (20, 40):
+        M = tr.TransientModel("classic", "ellipse", mu=np.inf, k=2e7, a=a, b=b, Fz=FZ, grid=(n, 8))
+        st = _run(M, 3 * n // 4, 2 * a / n, INP, M.state(*ic(M.x0, M.y0)))
+        ux, uy = bn.classic_u_ellipse(M.x0, M.y0, st.s, 0.02, -0.03, 3.0, a, b, ic)
+        errs.append(np.max(np.hypot(st.ux - ux, st.uy - uy)) / np.max(np.hypot(ux, uy)))
+    assert errs[1] < 0.7 * errs[0] and errs[1] < 0.02
+    st = _run(M, 2 * 40, 2 * a / 40, INP, st)
+    ref = bn.classic_forces_ellipse(0.02, -0.03, 3.0, 2e7, a, b)
+    Fx, Fy, Mz, _ = tr.forces(M, st)
+    assert math.hypot(Fx - ref.Fx, Fy - ref.Fy) < 1e-3 * math.hypot(ref.Fx, ref.Fy)
+
+
+# ------------------------------------------------------------------ full adhesion, exact
+@pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
+def test_exact_adhesion_transient_and_steady(patch):
+    """The exact transient (31)-(36) (generated evaluators) after a step in the inputs from an IC,
+    and the steady forces of App. A once the IC has left the patch."""
+    a, b = 0.05, 0.04
+    ic = _ic_rect(a, b) if patch == "rectangle" else _ic_ell(a, b)
+    M = tr.TransientModel("exact", patch, mu=np.inf, k=2e7, a=a, b=b, Fz=FZ, grid=(32, 16))
+    ds = 2 * a / 32
+    st = _run(M, 16, ds, INP, M.state(*ic(M.x0, M.y0)))
+    f = bn.exact_u_rectangle if patch == "rectangle" else bn.exact_u_ellipse
+    r = f(M.x0, M.y0, st.s, *INP.values(), a, b, ic)
+    # the forces of the transient field (same quadrature) agree to 1 %
+    qx, qy = 2e7 * r.ux, 2e7 * r.uy
+    w = M.weights(a)
+    Fref = np.array([np.sum(w * qx), np.sum(w * qy)])
+    Fx, Fy, _, _ = tr.forces(M, st)
+    assert np.hypot(Fx - Fref[0], Fy - Fref[1]) < 1e-2 * np.hypot(*Fref)
+    st = _run(M, 56, ds, INP, st)
+    g = bn.exact_forces_rectangle if patch == "rectangle" else bn.exact_forces_ellipse
+    ref = g(*INP.values(), 2e7, a, b)
+    Fx, Fy, Mz, _ = tr.forces(M, st)
+    assert math.hypot(Fx - ref.Fx, Fy - ref.Fy) < 1e-2 * math.hypot(ref.Fx, ref.Fy)
+    assert abs(Mz - ref.Mz) < 2e-2 * abs(ref.Mz)
+
+
+def test_exact_adhesion_convergence_order_in_the_grid():
+    """Error of the steady forces (exact ellipse, mu = inf) against the closed form as n and m
+    double together (ds = 2a/n): observed order between 2 and 4.5 (the scheme: BDF2 in s, cubic
+    interpolation, Simpson and Gauss-Lobatto quadrature; about 3.5 measured)."""
+    a, b = 0.05, 0.04
+    ref = bn.exact_forces_ellipse(*INP.values(), 2e7, a, b)
+    errs = []
+    for n, m in ((16, 8), (32, 16)):
+        M = tr.TransientModel("exact", "ellipse", mu=np.inf, k=2e7, a=a, b=b, Fz=FZ, grid=(n, m))
+        st = _run(M, int(2.2 * n), 2 * a / n, INP)
+        Fx, Fy, _, _ = tr.forces(M, st)
+        errs.append(math.hypot(Fx - ref.Fx, Fy - ref.Fy))
+    order = math.log2(errs[0] / errs[1])
+    assert 2.0 <= order <= 4.5, (errs, order)
+
+
+# ------------------------------------------------------------------ one-dimensional sliding
+def _line(n):
+    return tr.TransientModel("classic", "rectangle", mu=MU, k=KK, a=A, b=B, Fz=FZ, grid=(n, 1))
+
+
+def _sliding_cases():
+    cat = lambda s0: (lambda z: np.clip(s0 * np.asarray(z, float), -MU * parabola(QS, A)(z) / KK,
+                                        MU * parabola(QS, A)(z) / KK))
+    return [("lateral", 0.03, 0.0, cat(0.12)),           # Fig. 4
+            ("lateral", 0.15, 0.0, cat(-0.15)),          # Fig. 3
+            ("spin", 0.0, 0.9 * PCR, lambda z: -0.6 * PCR * np.asarray(z) * (2 * A - np.asarray(z)) / 2),  # Fig. 5
+            ("spin", 0.0, PCR, lambda z: 0 * np.asarray(z, float)),    # critical spin
+            ("combined", 0.01, 0.5 * PCR, lambda z: 0 * np.asarray(z, float))]
+
+
+def _closed(case, xi, s, sy, ph, ic):
+    args = [xi, s] + ([sy] if case != "spin" else []) + ([ph] if case != "lateral" else [])
+    return getattr(bn, f"sliding_u_{case}")(*args, A, KK, MU, QS, lambda z: (ic(z),)).uy
+
+
+def _sliding_error(n=60):
+    worst = 0.0
+    for case, sy, ph, ic in _sliding_cases():
+        M = _line(n)
+        st = M.state(uy=lambda x, y: ic(A - x))
+        s = np.arange(n + 1) * (2 * A / n)
+        r = tr.simulate(M, s, 0.0, sy, ph, state=st, snapshots=[n // 3, 2 * n // 3, n])
+        for sn in r.snapshots:
+            cf = _closed(case, A - M.x0[0], sn.s, sy, ph, ic)
+            worst = max(worst, float(np.max(np.abs(cf - sn.uy[0]))))
+    return worst / (MU * QS / KK)
+
+
+def test_one_dimensional_sliding_closed_forms_exact_on_the_grid():
+    """Sect. 4.2 (45)-(53), Figs. 3-5 and the critical spin: the line solver reproduces the closed
+    forms at its nodes to rounding (no re-adhesion: the return map is the closed form's value)."""
+    assert _sliding_error() < 1e-12
+
+
+def test_a_flipped_spin_sign_is_caught(monkeypatch):
+    orig = tr._forcing
+    monkeypatch.setattr(tr, "_forcing", lambda x, y, sx, sy, ph: orig(x, y, sx, sy, -ph))
+    assert _sliding_error() > 1e-2
+
+
+def test_no_projection_is_caught_by_the_bound_self_check(monkeypatch):
+    monkeypatch.setattr(tr, "_return_map", lambda vx, vy, Tx, Ty, e, c, bound, K: (vx, vy, np.zeros(vx.shape, bool)))
+    M = _line(40)
+    with pytest.raises(InputError, match="friction bound"):
+        tr.simulate(M, np.arange(41) * (2 * A / 40), 0.0, 0.1, 0.0)
+
+
+# ------------------------------------------------------------------ steady state with friction
+@pytest.mark.parametrize("theory,patch,grid,sx,sy", [
+    ("classic", "rectangle", (80, 32), -0.1, 0.05),
+    ("exact", "ellipse", (40, 16), -0.1, 0.05),
+])
+def test_constant_inputs_converge_to_the_steady_state(theory, patch, grid, sx, sy):
+    """Figs. 1-2 tyre (phi = 3.33 1/m, chi_gamma = 0.9): the transient run settles on the forces of
+    brushsym.solvers.friction.steady_state within 1e-3 of |F|."""
+    P = dict(Fz=FZ, a=A, b=B, mu=MU, k=KK)
+    ref = fr.steady_forces(theory, patch, sx, sy, 3.33, 0.9, pressure="parabolic", n=256, **P)
+    M = tr.TransientModel(theory, patch, grid=grid, pressure="parabolic", **P)
+    n = grid[0]
+    s = np.arange(int(2.6 * n) + 1) * (2 * A / n)
+    r = tr.simulate(M, s, sx, sy, 3.33, 0.9)
+    F = math.hypot(ref[0], ref[1])
+    assert math.hypot(r.Fx[-1] - ref[0], r.Fy[-1] - ref[1]) < 1e-3 * F
+    assert math.hypot(r.Fx[-1] - r.Fx[-2], r.Fy[-1] - r.Fy[-2]) < 1e-9 * F  # settled
+    assert 0 < r.sliding_fraction[-1] < 1
+
+
+def test_anisotropic_stiffness_matches_the_steady_march():
+    K = np.array([[4.52e7, 0.0], [0.0, 2.5e7]])
+    P = dict(Fz=FZ, a=A, b=B, mu=MU, k=K)
+    ref = fr.steady_forces("classic", "rectangle", 0.02, 0.03, 3.33, 0.9, pressure="parabolic", n=256, **P)
+    M = tr.TransientModel("classic", "rectangle", grid=(60, 16), pressure="parabolic", **P)
+    r = tr.simulate(M, np.arange(133) * (2 * A / 60), 0.02, 0.03, 3.33)
+    assert math.hypot(r.Fx[-1] - ref[0], r.Fy[-1] - ref[1]) < 3e-3 * math.hypot(ref[0], ref[1])
+
+
+# ------------------------------------------------------------------ bristle simulation, varying slip
+def test_time_varying_slip_against_the_bristle_simulation():
+    """A sinusoidal lateral slip with limited friction (sliding and re-adhesion): the line solver
+    and the bristle-by-bristle simulator (brushsym.solvers.sliding) agree within their
+    discretisation error, which falls with the step."""
+    sy = lambda s: 0.08 * np.sin(2 * np.pi * s / 0.4)
+    diffs = []
+    for n in (40, 80):
+        ds = 2 * A / n
+        s = np.arange(2 * n + 1) * ds
+        M = _line(n)
+        r = tr.simulate(M, s, 0.0, sy(s), 0.0, snapshots=[2 * n])
+        sn = simulate_thin_tyre(lambda t: float(sy(t)), 0.0, parabola(QS, A), MU, KK, A, ds, [s[-1]])[0]
+        u = np.interp(sn.xi, A - M.x0[0], r.snapshots[0].uy[0])
+        diffs.append(np.max(np.abs(u - sn.uy)) / (MU * QS / KK))
+    assert diffs[1] < 0.6 * diffs[0] and diffs[1] < 0.05, diffs
+
+
+# ------------------------------------------------------------------ load step: a(s)
+def test_load_step_settles_on_the_new_patch():
+    """Fz and a step up (a -> 1.2 a): the leading edge moves, the bristles in front enter with
+    u = 0; in full adhesion the forces settle on the classic closed form of the new patch."""
+    a, b, n = 0.05, 0.04, 40
+    M = tr.TransientModel("classic", "rectangle", mu=np.inf, k=2e7, a=a, b=b, Fz=FZ, grid=(n, 6))
+    ds = 2 * a / n
+    s = np.arange(5 * n + 1) * ds
+    aa = np.where(s < 2.5 * a, a, 1.2 * a)
+    r = tr.simulate(M, s, 0.02, -0.03, 3.0, a=aa, Fz=np.where(s < 2.5 * a, FZ, 1.44 * FZ))
+    old = bn.classic_forces_rectangle(0.02, -0.03, 3.0, 2e7, a, b)
+    new = bn.classic_forces_rectangle(0.02, -0.03, 3.0, 2e7, 1.2 * a, b)
+    k0 = int(np.argmax(s >= 2.5 * a)) - 1
+    assert abs(r.Fy[k0] - old.Fy) < 1e-9 * abs(old.Fy)
+    assert abs(r.Fy[-1] - new.Fy) < 1e-3 * abs(new.Fy) and abs(r.Mz[-1] - new.Mz) < 2e-3 * abs(new.Mz)
+
+
+# ------------------------------------------------------------------ state, self-checks, inputs
+def test_restart_from_json_continues_bit_for_bit():
+    M = tr.TransientModel("exact", "ellipse", mu=MU, k=KK, a=A, b=B, Fz=FZ, pressure="paraboloid", grid=(16, 12))
+    s = np.arange(31) * (2 * A / 16)
+    whole = tr.simulate(M, s, 0.05, 0.1, 2.0, 0.5)
+    first = tr.simulate(M, s[:16], 0.05, 0.1, 2.0, 0.5)
+    d = json.loads(json.dumps(first.state.to_dict()))
+    st = tr.TransientState.from_dict(d, M)
+    second = tr.simulate(M, s[15:], 0.05, 0.1, 2.0, 0.5, state=st)
+    assert np.array_equal(second.Fy, whole.Fy[15:]) and np.array_equal(second.Mz, whole.Mz[15:])
+    c = st.copy()
+    c.ux[0, 0] = 1.0
+    assert st.ux[0, 0] != 1.0
+
+
+def test_inadmissible_initial_state_is_refused():
+    M = _line(20)
+    with pytest.raises(InputError, match=r"friction bound.*Eq. \(11\)"):
+        M.state(uy=lambda x, y: np.full_like(x, 1e-3))
+
+
+@pytest.mark.parametrize("kw,match", [
+    (dict(sigma_y=[0.0, np.nan, 0.0]), "sigma_y finite"),
+    (dict(s=[0.0, 0.01, 0.01]), "s strictly increasing"),
+    (dict(phi="3"), "phi real numbers"),
+    (dict(a=[0.075, -1.0, 0.075]), "a > 0"),
+])
+def test_bad_inputs_are_refused_before_work(kw, match):
+    M = _line(20)
+    args = dict(s=[0.0, 0.01, 0.02], sigma_y=0.1, phi=0.0)
+    args.update(kw)
+    s = args.pop("s")
+    with pytest.raises(InputError, match=match):
+        tr.simulate(M, s, **args)
+
+
+def test_bad_model_and_spin_beyond_the_cambering_centre():
+    with pytest.raises(InputError, match="theory"):
+        tr.TransientModel("exakt", "rectangle", mu=1, k=KK, a=A, b=B, Fz=FZ)
+    with pytest.raises(InputError, match="columns n even"):
+        tr.TransientModel("classic", "rectangle", mu=1, k=KK, a=A, b=B, Fz=FZ, grid=(15, 4))
+    with pytest.raises(InputError, match="mu > 0"):
+        tr.TransientModel("classic", "rectangle", mu=0, k=KK, a=A, b=B, Fz=FZ)
+    M = tr.TransientModel("exact", "rectangle", mu=1, k=KK, a=A, b=B, Fz=FZ, grid=(8, 4))
+    with pytest.raises(InputError, match="cambering centre"):
+        tr.simulate(M, [0.0, 0.01], 0.0, 0.0, 25.0, 1.0)
+
+
+def test_progress_is_reported():
+    calls = []
+    tr.simulate(_line(20), np.arange(41) * 0.0075, 0.0, 0.1, 0.0, progress=lambda k, n: calls.append((k, n)))
+    assert calls and calls[-1] == (40, 40) and all(n == 40 for _, n in calls)
