@@ -147,9 +147,9 @@ def _closed(case, xi, s, sy, ph, ic):
     return getattr(bn, f"sliding_u_{case}")(*args, A, KK, MU, QS, lambda z: (ic(z),)).uy
 
 
-def _sliding_error(n=60):
+def _sliding_error(n=60, cases=None):
     worst = 0.0
-    for case, sy, ph, ic in _sliding_cases():
+    for case, sy, ph, ic in (cases or _sliding_cases()):
         M = _line(n)
         st = M.state(uy=lambda x, y: ic(A - x))
         s = np.arange(n + 1) * (2 * A / n)
@@ -169,7 +169,7 @@ def test_one_dimensional_sliding_closed_forms_exact_on_the_grid():
 def test_a_flipped_spin_sign_is_caught(monkeypatch):
     orig = tr._forcing
     monkeypatch.setattr(tr, "_forcing", lambda x, y, sx, sy, ph: orig(x, y, sx, sy, -ph))
-    assert _sliding_error() > 1e-2
+    assert _sliding_error(cases=_sliding_cases()[2:3]) > 1e-2
 
 
 def test_no_projection_is_caught_by_the_bound_self_check(monkeypatch):
@@ -191,7 +191,8 @@ def test_constant_inputs_converge_to_the_steady_state(theory, patch, grid, sx, s
     ref = fr.steady_forces(theory, patch, sx, sy, 3.33, 0.9, pressure="parabolic", n=256, **P)
     M = tr.TransientModel(theory, patch, grid=grid, pressure="parabolic", **P)
     n = grid[0]
-    s = np.arange(int(2.6 * n) + 1) * (2 * A / n)
+    # the classic field is steady once every bristle has entered (two steps more for BDF2)
+    s = np.arange((n + 4 if theory == "classic" else int(2.6 * n)) + 1) * (2 * A / n)
     r = tr.simulate(M, s, sx, sy, 3.33, 0.9)
     F = math.hypot(ref[0], ref[1])
     assert math.hypot(r.Fx[-1] - ref[0], r.Fy[-1] - ref[1]) < 1e-3 * F
@@ -204,7 +205,7 @@ def test_anisotropic_stiffness_matches_the_steady_march():
     P = dict(Fz=FZ, a=A, b=B, mu=MU, k=K)
     ref = fr.steady_forces("classic", "rectangle", 0.02, 0.03, 3.33, 0.9, pressure="parabolic", n=256, **P)
     M = tr.TransientModel("classic", "rectangle", grid=(60, 16), pressure="parabolic", **P)
-    r = tr.simulate(M, np.arange(133) * (2 * A / 60), 0.02, 0.03, 3.33)
+    r = tr.simulate(M, np.arange(65) * (2 * A / 60), 0.02, 0.03, 3.33)
     assert math.hypot(r.Fx[-1] - ref[0], r.Fy[-1] - ref[1]) < 3e-3 * math.hypot(ref[0], ref[1])
 
 
