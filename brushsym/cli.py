@@ -4,6 +4,7 @@
 ``brushsym codegen``  (re)generate the NumPy and C evaluators under numeric/;
 ``brushsym coverage`` list the paper's equations with what covers them;
 ``brushsym forces``   steady-state forces and moment with limited friction;
+``brushsym transient`` forces and moment over a manoeuvre read from a CSV file (transient, limited friction);
 ``brushsym figures``  regenerate every figure of the documentation into a folder.
 """
 
@@ -169,6 +170,162 @@ def _forces(args):
     return 0
 
 
+#: columns of the input file of ``brushsym transient`` (required, then optional)
+TRANSIENT_COLUMNS = ("s", "sigma_x", "sigma_y", "phi", "chi_gamma")
+TRANSIENT_OPTIONAL = ("Fz", "a")
+#: largest input file read by ``brushsym transient`` (bytes)
+TRANSIENT_MAX_BYTES = 200_000_000
+
+
+def read_transient_csv(path):
+    """The columns of a ``brushsym transient`` input file as float arrays (a dict), or InputError
+    naming the row (the line of the file, the header is line 1) and the column.  The cells are
+    parsed as numbers only (``float`` of the stripped text; never evaluated)."""
+    import csv
+    import math
+    import os
+
+    import numpy as np
+
+    from .errors import InputError
+
+    what = f"the input file {os.fspath(path)!r}"
+    try:
+        size = os.path.getsize(path)
+    except OSError as exc:
+        raise InputError(f"{what} exists and is readable", detail=exc.strerror or str(exc)) from None
+    if size > TRANSIENT_MAX_BYTES:
+        raise InputError(f"{what} at most {TRANSIENT_MAX_BYTES} bytes", detail=f"{size} bytes")
+    try:
+        with open(path, newline="", encoding="utf-8-sig") as fh:
+            rows = list(csv.reader(fh))
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        raise InputError(f"{what} is a readable UTF-8 CSV file", detail=str(exc)) from None
+    rows = [(i + 1, r) for i, r in enumerate(rows) if any(c.strip() for c in r)]  # skip blank lines
+    if not rows:
+        raise InputError(f"{what} has a header line", detail="the file is empty")
+    hline, header = rows[0]
+    names = [c.strip() for c in header]
+    allowed = TRANSIENT_COLUMNS + TRANSIENT_OPTIONAL
+    for j, nm in enumerate(names):
+        if nm not in allowed:
+            raise InputError(f"the header of {what} names only the columns {', '.join(allowed)}",
+                             detail=f"line {hline}, column {j + 1}: {nm!r}")
+        if names.count(nm) > 1:
+            raise InputError(f"every column of {what} named once", detail=f"line {hline}: {nm!r} twice")
+    missing = [c for c in TRANSIENT_COLUMNS if c not in names]
+    if missing:
+        raise InputError(f"the header of {what} has the columns {', '.join(TRANSIENT_COLUMNS)}",
+                         detail=f"line {hline}: missing {', '.join(missing)}")
+    data = {nm: [] for nm in names}
+    for line, r in rows[1:]:
+        if len(r) != len(names):
+            raise InputError(f"every row of {what} has {len(names)} cells, as the header",
+                             detail=f"line {line}: {len(r)} cells")
+        for nm, cell in zip(names, r):
+            text = cell.strip()
+            try:
+                v = float(text)
+            except ValueError:
+                raise InputError(f"every cell of {what} a number", detail=f"line {line}, column {nm}: "
+                                 f"{text[:40]!r}") from None
+            if not math.isfinite(v):
+                raise InputError(f"every cell of {what} finite (no NaN or infinity)",
+                                 detail=f"line {line}, column {nm}: {text[:40]!r}")
+            data[nm].append(v)
+    lines = [line for line, _ in rows[1:]]
+    if len(lines) < 2:
+        raise InputError(f"{what} has at least two rows of data (two travelled distances)",
+                         detail=f"{len(lines)} row(s)")
+    for i in range(1, len(lines)):
+        if not data["s"][i] > data["s"][i - 1]:
+            raise InputError(f"column s of {what} strictly increasing", detail=f"line {lines[i]}, column s: "
+                             f"{data['s'][i]!r} after {data['s'][i - 1]!r}")
+    for nm in ("Fz", "a"):
+        if nm in data:
+            for i, v in enumerate(data[nm]):
+                if not v > 0:
+                    raise InputError(f"column {nm} of {what} > 0", detail=f"line {lines[i]}, column {nm}: {v!r}")
+    return {nm: np.asarray(v, float) for nm, v in data.items()}, lines
+
+
+def _transient_run(args, data, tr, np):
+    kyy = args.kyy if args.kyy is not None else args.k
+    kxy = args.kxy if args.kxy is not None else 0.0
+    k = args.k if args.kxy is None and args.kyy is None else np.array([[args.k, kxy], [kxy, kyy]])
+    n, m = args.grid
+    a0 = float(data["a"][0]) if "a" in data else args.a
+    Fz0 = float(data["Fz"][0]) if "Fz" in data else args.Fz
+    with np.errstate(all="ignore"):
+        model = tr.TransientModel(args.theory, args.patch, mu=args.mu, k=k, a=a0, b=args.b, Fz=Fz0,
+                                  pressure=args.pressure, grid=(n, m))
+        progress = None
+        if not args.quiet and (args.json is not None or args.csv is not None):
+            def progress(kk, total):
+                print(f"\rstep {kk}/{total}", end="" if kk < total else "\n", file=sys.stderr, flush=True)
+        r = tr.simulate(model, data["s"], data["sigma_x"], data["sigma_y"], data["phi"], data["chi_gamma"],
+                        Fz=data.get("Fz"), a=data.get("a"), progress=progress)
+    return r, Fz0, a0, kyy, kxy
+
+
+def _transient(args):
+    import json
+
+    import numpy as np
+
+    from .errors import InputError
+    from .outputs import check_file
+    from .solvers import transient as tr
+
+    # outputs checked before any work
+    if args.json is not None:
+        check_file(args.json, "the JSON output transient --json FILE")
+    if args.csv is not None:
+        check_file(args.csv, "the CSV output transient --csv FILE")
+    data, lines = read_transient_csv(args.input)
+    try:
+        r, Fz0, a0, kyy, kxy = _transient_run(args, data, tr, np)
+    except InputError:
+        raise
+    except (MemoryError, OverflowError, FloatingPointError, ValueError, ZeroDivisionError) as exc:
+        # not expected (the solver checks its input and itself); never a traceback
+        print(f"error: the computation failed ({type(exc).__name__}: {exc}); please report this input",
+              file=sys.stderr)
+        return 2
+    n, m = args.grid
+    cols = ("s", "Fx", "Fy", "Mz", "sliding_fraction")
+    arrs = [r.s, r.Fx, r.Fy, r.Mz, r.sliding_fraction]
+    if not all(np.all(np.isfinite(v)) for v in arrs):  # the self-checks make this unreachable
+        raise InputError("forces finite", detail="please report this input")
+    if args.json is not None:
+        out = {"theory": args.theory, "patch": args.patch, "pressure": args.pressure,
+               "mu": args.mu if np.isfinite(args.mu) else "inf", "kxx": args.k, "kyy": kyy, "kxy": kxy,
+               "Fz": Fz0, "a": a0, "b": args.b, "grid": [n, m], "rows": len(r.s)}
+        out.update({c: v.tolist() for c, v in zip(cols, arrs)})
+        with open(args.json, "w", encoding="utf-8") as fh:
+            json.dump(out, fh, indent=1, allow_nan=False)
+    text = ",".join(cols) + "\n" + "".join(",".join(repr(float(v[i])) for v in arrs) + "\n"
+                                           for i in range(len(r.s)))
+    if args.csv is not None:
+        with open(args.csv, "w", encoding="utf-8") as fh:
+            fh.write(text)
+    if args.json is None and args.csv is None:
+        sys.stdout.write(text)
+    return 0
+
+
+def _grid(text):
+    """argparse type of --grid: 'N,M' (columns, rows), N even >= 4, M >= 1."""
+    parts = text.split(",")
+    try:
+        n, m = (int(p) for p in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected N,M (two integers: columns, rows), got {text!r}") from None
+    if n < 4 or n % 2 or m < 1:
+        raise argparse.ArgumentTypeError(f"expected N,M with N even >= 4 and M >= 1, got {text!r}")
+    return n, m
+
+
 def _figures(args):
     from .sphinx.figures import regenerate
 
@@ -247,6 +404,30 @@ def build_parser():
     f._negative_number_matcher = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|infinity|nan)$", re.I)
     f._has_negative_number_optionals = []
     f.set_defaults(fn=_forces)
+    t = sub.add_parser("transient", help="transient forces and moment over a manoeuvre (CSV of the inputs over s)")
+    t.add_argument("input", metavar="INPUT.csv",
+                   help="CSV with a header and the columns s, sigma_x, sigma_y, phi, chi_gamma (Fz, a optional)")
+    out = t.add_mutually_exclusive_group()
+    out.add_argument("--json", metavar="OUT", default=None, help="write the inputs and the output columns as JSON")
+    out.add_argument("--csv", metavar="OUT", default=None,
+                     help="write the rows s, Fx, Fy, Mz, sliding_fraction as CSV (default: to the standard output)")
+    t.add_argument("--theory", choices=("classic", "exact"), default="classic")
+    t.add_argument("--patch", choices=("rectangle", "ellipse"), default="rectangle")
+    t.add_argument("--pressure", choices=("parabolic", "biparabolic", "paraboloid"), default="parabolic",
+                   help="parabolic in x (Eq. 49 on every line), bi-parabolic, elliptical paraboloid (ellipse)")
+    t.add_argument("--mu", type=float, default=1.0, help="friction coefficient (-); inf: full adhesion")
+    t.add_argument("--k", type=float, default=4.52e7, help="bristle stiffness k_xx (N/m^3)")
+    t.add_argument("--kyy", type=float, default=None, help="k_yy (N/m^3), default k")
+    t.add_argument("--kxy", type=float, default=None, help="k_xy = k_yx (N/m^3), default 0")
+    t.add_argument("--Fz", type=float, default=3000.0, help="vertical load (N), unless the file has a column Fz")
+    t.add_argument("--a", type=float, default=0.075, help="semilength of the patch (m), unless the file has a column a")
+    t.add_argument("--b", type=float, default=0.05, help="semiwidth of the patch (m)")
+    t.add_argument("--grid", type=_grid, default=(64, 16), metavar="N,M",
+                   help="columns along each row (even) and rows across the patch (default 64,16)")
+    t.add_argument("--quiet", action="store_true", help="no progress display")
+    t._negative_number_matcher = f._negative_number_matcher
+    t._has_negative_number_optionals = []
+    t.set_defaults(fn=_transient)
     g = sub.add_parser("figures", help="regenerate every figure of the documentation into a folder")
     g.add_argument("outdir", metavar="DIR", help="output folder (created; checked before any figure)")
     g.add_argument("--only", nargs="+", metavar="PATTERN", help="figure names (glob patterns)")
