@@ -105,7 +105,7 @@ DEFAULT_GRID = (64, 16)
 #: largest number of steps of one :func:`simulate` call
 MAX_STEPS_RUN = 10_000_000
 #: bisection iterations locating the entry of a bristle through the leading edge during a step
-ENTRY_ITER = 50
+ENTRY_ITER = 40
 
 
 # ---------------------------------------------------------------------------
@@ -152,10 +152,11 @@ def _increment(x, y, T, sx, sy, ph, pg, pp):
     return T / 6.0 * (g0x + 4.0 * g1x + g2x), T / 6.0 * (g0y + 4.0 * g1y + g2y)
 
 
-def _interp(ux, uy, col, erow, rows):
+def _interp(ux, uy, col, erow, rows, row=None):
     """Old field at fractional column ``col`` (0 = leading edge, n = trailing edge) and normalised
-    row coordinate ``erow``: cubic Lagrange along the rows, linear across them (extrapolated
-    linearly beyond the outer rows)."""
+    row coordinate ``erow``: cubic Lagrange along the rows and across them (non-uniform rows; linear
+    for fewer than 4 rows).  ``row``: the row index of each point when it lies on a row (the
+    classic theory: no interpolation across the rows)."""
     m, n1 = ux.shape
     n = n1 - 1
     i0 = np.clip(np.floor(col).astype(int), 1, n - 2)
@@ -163,39 +164,40 @@ def _interp(ux, uy, col, erow, rows):
     # cubic Lagrange weights on the nodes i0-1, i0, i0+1, i0+2
     wl = (-f * (f - 1.0) * (f - 2.0) / 6.0, (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0,
           -(f + 1.0) * f * (f - 2.0) / 2.0, (f + 1.0) * f * (f - 1.0) / 6.0)
-    if m == 1:
-        js = [np.zeros_like(i0)]
-        wr = [np.ones_like(col)]
+    if row is not None or m == 1:
+        js = [np.zeros_like(i0) if row is None else row]
+        wr = [1.0]
     elif m < 4:
         j0 = np.clip(np.searchsorted(rows, erow) - 1, 0, m - 2)
         r = (erow - rows[j0]) / (rows[j0 + 1] - rows[j0])
         js, wr = [j0, j0 + 1], [1.0 - r, r]
     else:
-        # cubic Lagrange across the rows too (non-uniform rows), on the 4 rows around erow
         j0 = np.clip(np.searchsorted(rows, erow) - 2, 0, m - 4)
         js = [j0 + k for k in range(4)]
         wr = []
         for k in range(4):
-            wk = np.ones_like(col)
+            wk = 1.0
             for l in range(4):
                 if l != k:
                     wk = wk * (erow - rows[js[l]]) / (rows[js[k]] - rows[js[l]])
             wr.append(wk)
-    outx = np.zeros_like(col)
-    outy = np.zeros_like(col)
-    for k, wk in enumerate(wl):
-        ii = i0 - 1 + k
-        for jj, wj in zip(js, wr):
-            ww = wk * wj
-            outx = outx + ww * ux[jj, ii]
-            outy = outy + ww * uy[jj, ii]
-    return outx, outy
+    # one gather of both components at all stencil points: flat indices j (n + 1) + i
+    idx = np.stack([jj * n1 + (i0 - 1 + k) for jj in js for k in range(4)])
+    ww = np.stack([np.broadcast_to(wj * wk, col.shape) for wj in wr for wk in wl])
+    U = np.stack([ux.reshape(-1), uy.reshape(-1)])
+    g = U[:, idx]
+    return np.sum(ww * g[0], axis=0), np.sum(ww * g[1], axis=0)
 
 
 def _entry_time(x, y, ds, pg, patch, a_new, a_old, b):
     """Back-traced time since the bristle at (x, y) entered the patch, for bristles whose foot is
     outside the old patch (bisection on the gauge along the path; the semilength moves linearly
     from ``a_old`` at ``beta = ds`` to ``a_new`` at ``beta = 0``)."""
+    if pg == 0.0:
+        # straight path x + beta through the edge x = c(y) a(beta), a linear in beta: closed form
+        c = half_length(patch, 1.0, b, y)
+        rate = c * (a_old - a_new) / ds  # < 1: the edge recedes slower than the bristles travel
+        return np.clip((c * a_new - x) / (1.0 - rate), 0.0, ds)
     lo = np.zeros_like(x)
     hi = np.full_like(x, ds)
     for _ in range(ENTRY_ITER):
@@ -208,16 +210,16 @@ def _entry_time(x, y, ds, pg, patch, a_new, a_old, b):
     return 0.5 * (lo + hi)
 
 
-def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch):
+def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch, row=None):
     """Field (ux, uy) of a grid of semilength ``a`` at the feet (xf, yf); ``inside`` where the foot
-    is in that patch."""
+    is in that patch (``row``: the row of each foot, when on a row)."""
     n = ux.shape[1] - 1
     inside = gauge(patch, xf, yf, a, b) <= 1.0 + 1e-13
     xlf = xl(yf)
     with np.errstate(divide="ignore", invalid="ignore"):
         tf = np.where(xlf > 0, xf / np.where(xlf > 0, xlf, 1.0), 1.0)
     col = np.clip((1.0 - tf) * 0.5 * n, 0.0, float(n))
-    fx, fy = _interp(ux, uy, col, np.clip(yf / b, -1.0, 1.0), rows)
+    fx, fy = _interp(ux, uy, col, np.clip(yf / b, -1.0, 1.0), rows, row)
     return fx, fy, inside
 
 
@@ -245,7 +247,10 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
     update with the exact adhesion increment (:func:`_increment`) and the catching-up
     projection."""
     xf, yf = _backtrace(x, y, ds, pg)
-    ufx, ufy, inside = _foot_value(ux, uy, xf, yf, rows, xl_old, a_old, b, patch)
+    row = None
+    if pg == 0.0 and (prev is None or prev[5] == 0.0):  # straight paths: the feet stay on their rows
+        row = np.broadcast_to(np.arange(x.shape[0])[:, None], x.shape)
+    ufx, ufy, inside = _foot_value(ux, uy, xf, yf, rows, xl_old, a_old, b, patch, row)
     T = np.full_like(x, ds)
     out = ~inside
     if np.any(out):
@@ -263,7 +268,7 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
     if prev is not None:
         ux2, uy2, xl2, a2, ds2, pg2 = prev
         x2, y2 = _backtrace(xf, yf, ds2, pg2)
-        u2x, u2y, in2 = _foot_value(ux2, uy2, x2, y2, rows, xl2, a2, b, patch)
+        u2x, u2y, in2 = _foot_value(ux2, uy2, x2, y2, rows, xl2, a2, b, patch, row)
         bdf = inside & in2
         if np.any(bdf):
             w = ds / ds2
@@ -590,7 +595,7 @@ def forces(model, state):
     return Fx, Fy, Mz, sf
 
 
-def _step_inputs(model, inputs, state):
+def _step_inputs(model, inputs, state, ds):
     require(isinstance(inputs, dict), "inputs a dictionary with sigma_x, sigma_y, phi, chi_gamma (Fz, a optional)",
             None, f"inputs = {_fr._short(inputs)}")
     unknown = set(inputs) - set(INPUTS) - {"Fz", "a"}
@@ -602,6 +607,9 @@ def _step_inputs(model, inputs, state):
     out["Fz"] = _real("Fz", inputs.get("Fz", state.Fz), None, positive=True, what="vertical load, N")
     out["a"] = _real("a", inputs.get("a", state.a), EQ[model.patch], positive=True,
                      lo=_fr.SIZE_RANGE[0], hi=_fr.SIZE_RANGE[1], what="semilength, m")
+    require(state.a - out["a"] < ds, "a(s) decreasing slower than the travelled distance, (a_old - a_new) < ds "
+            "(the leading edge recedes slower than the bristles travel: it stays a leading edge, Eq. 9a)", "9a",
+            f"a from {state.a!r} to {out['a']!r} over ds = {ds!r}")
     if model.theory == "exact":
         pg = out["chi_gamma"] * out["phi"]
         require(model.b * abs(pg) < 1, "b |chi_gamma phi| < 1: the cambering centre outside the patch", "54a/54b",
@@ -616,7 +624,7 @@ def step(model, state, ds, inputs):
     require(isinstance(state, TransientState) and state.ux.shape == model.x0.shape,
             "state a TransientState of the model's grid", "11")
     ds = _real("ds", ds, None, positive=True, what="step of travelled distance, m")
-    inp = _step_inputs(model, inputs, state)
+    inp = _step_inputs(model, inputs, state, ds)
     return _step(model, state, ds, inp)
 
 
@@ -723,6 +731,11 @@ def simulate(model, s, sigma_x=0.0, sigma_y=0.0, phi=0.0, chi_gamma=1.0, *, Fz=N
                                                  ("chi_gamma", chi_gamma))}
     ser["Fz"] = _series("Fz", model.Fz if Fz is None else Fz, N, None, positive=True)
     ser["a"] = _series("a", model.a if a is None else a, N, EQ[model.patch], positive=True)
+    da = ser["a"][:-1] - ser["a"][1:]
+    bad = da >= d
+    require(not bad.any(), "a(s) decreasing slower than the travelled distance, a[k] - a[k+1] < s[k+1] - s[k] "
+            "(the leading edge recedes slower than the bristles travel: it stays a leading edge)", "9a",
+            f"step {int(np.argmax(bad))}" if bad.any() else "")
     if model.theory == "exact":
         pg = 0.5 * (ser["chi_gamma"][1:] * ser["phi"][1:] + ser["chi_gamma"][:-1] * ser["phi"][:-1])
         bad = model.b * np.abs(pg) >= 1
