@@ -243,17 +243,18 @@ def figure_transient_supercritical(path, ratio=2.0, n=90):
             f"{xc / (2 * A):.4f}).")
 
 
-def sinusoid_response(wavelengths, amplitude, n=32, m=8, periods=3):
+def sinusoid_response(wavelengths, amplitude, n=24):
     r"""Gain and phase of :math:`F_y` under :math:`\sigma_y = A\sin(2\pi s/\lambda)` (classic theory,
-    rectangle, Figs. 1-2 tyre, no spin): the first harmonic over the last period, divided by the
-    steady force at the slip amplitude.  Returns (gain, phase in degrees, lag <= 0)."""
-    M = tr.TransientModel("classic", "rectangle", grid=(n, m), **PAPER)
-    Fss = fr.steady_forces("classic", "rectangle", 0.0, amplitude, 0.0, pressure="parabolic", n=256, m=8,
-                           **PAPER)[1]
-    gains, phases = [], []
+    rectangle with the pressure parabolic in x, Figs. 1-2 tyre, no spin: every row of the patch
+    behaves alike, so one row is solved): the first harmonic over the last period, divided by the
+    steady force of the same model at the slip amplitude.  The run lasts one period after the
+    memory of the patch (2a) and at least two periods.  Returns (gain, phase in degrees)."""
+    M = _line(n)
     ds = 2 * A / n
+    Fss = tr.simulate(M, np.arange(n + 5) * ds, 0.0, amplitude, 0.0).Fy[-1]
+    gains, phases = [], []
     for lam in wavelengths:
-        steps = int(math.ceil(periods * lam / ds))
+        steps = int(math.ceil((lam + max(lam, 4 * A)) / ds))
         s = np.arange(steps + 1) * ds
         r = tr.simulate(M, s, 0.0, amplitude * np.sin(2 * np.pi * s / lam), 0.0)
         last = s >= s[-1] - lam
@@ -296,8 +297,8 @@ def figure_transient_sinusoid(path):
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     return (f"Classic theory, rectangle, Figs. 1-2 tyre (a = {A} m, k = {K:g} N/m^3, mu = {MU:g}, parabolic "
-            f"pressure), grid 32 x 8, sigma_y = amplitude sin(2 pi s/lambda), first harmonic of Fy over the third "
-            f"period over the steady Fy at the amplitude; wavelengths {', '.join(f'{v:g}' for v in lams)} m. "
+            f"pressure; every row alike, one row of 24 columns solved), sigma_y = amplitude sin(2 pi s/lambda), "
+            f"first harmonic of Fy over the last period over the steady Fy at the amplitude; wavelengths {', '.join(f'{v:g}' for v in lams)} m. "
             + "; ".join(txt) + ". Dotted: the first-order relaxation model with that length.")
 
 
