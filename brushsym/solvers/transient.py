@@ -343,7 +343,9 @@ class TransientModel:
     Parameters
     ----------
     theory : {"classic", "exact"}
+        Classic theory (Sect. 4, PDE 39) or exact theory (Sect. 3, PDE 15 with the field 2a).
     patch : {"rectangle", "ellipse"}
+        Rectangle (55) or ellipse (65).
     mu : float
         Friction coefficient > 0; ``numpy.inf`` for full adhesion (no bound).
     k : float or (2, 2) array

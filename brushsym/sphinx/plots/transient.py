@@ -350,7 +350,7 @@ def figure_transient_zones(path, n=48, m=24):
     s = np.arange(int(0.6 / ds) + 1) * ds
     sy = np.where(s < 0.3, 0.1 * s / 0.3, -0.05)
     M = tr.TransientModel("exact", "ellipse", grid=(n, m), pressure="paraboloid", **PAPER)
-    picks = [int(round(v / ds)) for v in (0.05, 0.15, 0.3, 0.32, 0.36, 0.55)]
+    picks = [int(round(v / ds)) for v in (0.05, 0.15, 0.29, 0.32, 0.36, 0.55)]
     r = tr.simulate(M, s, 0.0, sy, 3.33, 0.9, snapshots=picks)
     fig = Figure(figsize=(11, 6))
     axes = fig.subplots(2, 3).ravel()
