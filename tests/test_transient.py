@@ -296,3 +296,23 @@ def test_progress_is_reported():
     calls = []
     tr.simulate(_line(20), np.arange(41) * 0.0075, 0.0, 0.1, 0.0, progress=lambda k, n: calls.append((k, n)))
     assert calls and calls[-1] == (40, 40) and all(n == 40 for _, n in calls)
+
+
+# ------------------------------------------------------------------ beyond the closed forms
+def test_supercritical_spin_follows_the_bristle_simulation_and_its_steady_state():
+    """phi = 2 phi_cr (the paper's closed form does not hold): the line solver agrees with the
+    bristle simulator and settles on the steady state of claim sliding.supercritical_steady."""
+    n, phi = 60, 2 * PCR
+    ds = 2 * A / n
+    r = tr.simulate(_line(n), np.arange(2 * n + 1) * ds, 0.0, 0.0, phi, snapshots=[n // 2, 2 * n])
+    sims = simulate_thin_tyre(0.0, phi, parabola(QS, A), MU, KK, A, ds, [A, 4 * A])
+    xi = A - _line(n).x0[0]
+    B0 = MU * QS / KK
+    for sn, sm in zip(r.snapshots, sims):
+        assert np.max(np.abs(sn.uy[0] - np.interp(xi, sm.xi, sm.uy))) < 2e-3 * B0
+    q = parabola(QS, A)(xi)
+    xc = A + A * math.sqrt(2 * PCR / (phi + PCR))
+    ust = np.where(xi <= A, MU * q / KK, np.where(xi <= xc, B0 - phi * (xi - A) ** 2 / 2, -MU * q / KK))
+    assert np.max(np.abs(r.snapshots[-1].uy[0] - ust)) < 2e-3 * B0
+    assert np.any(r.snapshots[-1].sliding[0][xi > xc])  # the rear slides on the discordant bound
+
