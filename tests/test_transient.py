@@ -257,6 +257,14 @@ def test_restart_from_json_continues_bit_for_bit():
     c = st.copy()
     c.ux[0, 0] = 1.0
     assert st.ux[0, 0] != 1.0
+    # a saved state that violates the bound, or holds text, is refused
+    bad = json.loads(json.dumps(d))
+    bad["uy"][3][5] = 1.0
+    with pytest.raises(InputError, match="friction bound"):
+        tr.TransientState.from_dict(bad, M)
+    bad["uy"][3][5] = "0.0"
+    with pytest.raises(InputError, match="real numbers"):
+        tr.TransientState.from_dict(bad, M)
 
 
 def test_inadmissible_initial_state_is_refused():

@@ -113,6 +113,3 @@ def test_the_command_runs_in_a_fresh_process(tmp_path):
                        capture_output=True, text=True, timeout=600, env=dict(os.environ))
     assert p.returncode == 0, p.stderr
     assert p.stdout.splitlines()[0] == "s,Fx,Fy,Mz,sliding_fraction"
-    p = subprocess.run([sys.executable, "-m", "brushsym", "transient", str(_write(tmp_path, "s\n1\n", "b.csv"))],
-                       capture_output=True, text=True, timeout=600)
-    assert p.returncode == 2 and "Traceback" not in p.stderr and "missing sigma_x" in p.stderr

@@ -9,14 +9,16 @@ semilength :math:`a` may change from step to step (the varying patch of the erra
 
 .. rubric:: Grid
 
-A fixed grid in *normalised* coordinates: ``m`` rows :math:`y = \eta_j` (the Gauss-Legendre
-nodes of :func:`brushsym.solvers.friction.characteristics` for the classic theory: on the
-ellipse :math:`\eta = b\sin(\pi t/2)`), and on each row ``n + 1`` equally spaced columns
+A fixed grid in *normalised* coordinates: ``m`` rows :math:`y = \eta_j` and on each row
+``n + 1`` equally spaced columns
 :math:`x_{ij} = x_\mathscr{L}(\eta_j)\,(1 - 2i/n)`, ``i = 0`` on the leading edge.  When
 :math:`a` changes, every node moves with it (:math:`x \propto a`), the rows stay.  Quadrature:
-Simpson's rule along the rows times the Gauss weights across them, the quadrature of the
-classic grid of :mod:`brushsym.solvers.friction` (so a converged transient run and the steady
-state there share their quadrature error).
+Simpson's rule along the rows times the weights of the rows.  The rows are, in the classic
+theory, the Gauss-Legendre nodes of :func:`brushsym.solvers.friction.characteristics` (on the
+ellipse :math:`\eta = b\sin(\pi t/2)`): the quadrature of its classic grid; in the exact theory,
+whose characteristics cross the rows, Gauss-Lobatto nodes (the same maps), so that the sides
+:math:`y = \pm b` are rows and every foot lies between two rows.  ``m = 1`` (classic theory only):
+the single row :math:`y = 0` with unit width, forces per unit width (the thin tyre of Sect. 4.2).
 
 .. rubric:: One step (semi-Lagrangian, then projection)
 
@@ -31,26 +33,49 @@ its new value.  For every node :math:`\boldsymbol x` of the new grid:
 2. *Deflection at the foot.*  If the foot is in the old patch, the old field is interpolated
    there (cubic Lagrange along the rows in the normalised column coordinate and across the
    rows) and the bristle has been in contact for the whole step, :math:`T = \Delta s`; if not,
-   the bristle entered during the step through the (moving) leading edge: the entry is found by
-   bisection on the gauge of the patch along the back-traced path, :math:`T` is the time since
-   then and the start value is 0 (BC).
-3. *Adhesion increment* (the characteristic ODE (16c) with constant inputs), integrated with
-   the exact propagator of the turning coupling :math:`\mathbf A_{\varphi_\psi} = \chi_\psi\varphi\mathbf J`
-   and Simpson's rule for the forcing (:math:`\beta` the back-traced time):
+   the bristle entered during the step through the (moving) leading edge: the entry is found in
+   closed form on a straight path (classic theory) and by bisection on the gauge of the patch
+   along the back-traced circle (exact theory), :math:`T` is the time since then and the start
+   value is 0 (BC).  In the classic theory the feet stay on their rows (no interpolation across
+   the rows).
+3. *Integration along the characteristic* (the ODE (16c) with constant inputs).  Where the
+   foot over this step *and* the foot over the step before are in the patch (the bristle was in
+   contact at both earlier times), the second-order backward differentiation formula of the
+   steady march of :mod:`brushsym.solvers.friction`, with variable-step coefficients
+   (:math:`\omega = \Delta s/\Delta s_{-1}`; :math:`\boldsymbol x_1` the foot over this step,
+   :math:`\boldsymbol x_2` the foot of :math:`\boldsymbol x_1` over the step before, traced with that
+   step's camber spin, :math:`\boldsymbol u_{-1}` the field at the start of the step before):
+
+   .. math::
+       \boldsymbol T = \tfrac{(1+\omega)^2}{1+2\omega}\boldsymbol u(\boldsymbol x_1)
+       - \tfrac{\omega^2}{1+2\omega}\boldsymbol u_{-1}(\boldsymbol x_2) + c\,\boldsymbol g(\boldsymbol x),
+       \quad c = \tfrac{1+\omega}{1+2\omega}\Delta s, \quad
+       (\mathbf I - c\varphi_\psi\mathbf J)\,\boldsymbol v = \boldsymbol T,
+
+   :math:`\boldsymbol g = \boldsymbol\sigma + \varphi\mathbf J\boldsymbol x`.  Elsewhere (the first
+   step of a run, bristles that entered within the last two steps) the one-step update with the
+   exact propagator of the turning coupling :math:`\mathbf A_{\varphi_\psi} = \chi_\psi\varphi\mathbf J`
+   and Simpson's rule for the forcing (:math:`\beta` the back-traced time, :math:`T` the time in
+   contact during the step):
 
    .. math::
        \boldsymbol v = \mathbf R(\varphi_\psi T)\,\boldsymbol u_f + \int_0^T \mathbf R(\varphi_\psi\beta)
        \big(\boldsymbol\sigma + \varphi\mathbf J\boldsymbol x(\beta)\big)\,d\beta .
 
-   In the classic theory :math:`\boldsymbol x(\beta)` is linear and :math:`\varphi_\psi = 0`: the
-   rule is exact, and on the rectangle with :math:`\Delta s = 2a/n` the foot is a node, so full
-   adhesion is exact to rounding.
-4. *Friction* (4)-(5), Moreau's catching-up projection (as :mod:`brushsym.solvers.sliding`):
-   isotropic :math:`\mathbf K_t = k\mathbf I`, the radial return onto the disc
-   :math:`k\|\boldsymbol u\| \le \mu q_z`; anisotropic, the return map of
-   :func:`brushsym.solvers.friction._slide_aniso` (:math:`\boldsymbol v - \boldsymbol u` parallel
-   to the stress :math:`\mathbf K_t\boldsymbol u` on the bound, :math:`\|\mathbf K_t\boldsymbol u\| = \mu q_z`).
-   A node is *sliding* when the projection was active.  ``mu = inf``: no projection.
+   In the classic theory :math:`\boldsymbol x(\beta)` is linear and :math:`\varphi_\psi = 0`: both
+   updates are exact for the quadratic adhesion solution along a characteristic, and on the
+   rectangle with :math:`\Delta s = 2a/n` the feet are nodes, so full adhesion (any IC) and the
+   sliding solutions of Sect. 4.2 are exact to rounding.
+4. *Friction* (4)-(5): the return map of :func:`brushsym.solvers.friction._march`
+   (:func:`_return_map`): ``v`` is kept where :math:`\|\mathbf K_t\boldsymbol v\| \le \mu q_z`
+   (adhesion); otherwise the deflection on the bound with
+   :math:`[(\mathbf I - c\varphi_\psi\mathbf J)\,\mu q_z\mathbf K_t^{-1} + c\lambda\mathbf I]\hat{\boldsymbol s} = \boldsymbol T`,
+   :math:`\lambda > 0`, :math:`\boldsymbol u = \mu q_z\mathbf K_t^{-1}\hat{\boldsymbol s}` (for the
+   one-step update :math:`c\varphi_\psi` is 0 and ``T = v``): for an isotropic stiffness without
+   coupling the radial return onto the disc :math:`k\|\boldsymbol u\| \le \mu q_z` (Moreau's
+   catching-up projection of :mod:`brushsym.solvers.sliding`), with coupling its closed form,
+   anisotropic by bisection on :math:`\lambda` (:func:`brushsym.solvers.friction._slide_aniso`).
+   A node is *sliding* when the return was active.  ``mu = inf``: no bound.
 
 Forces :math:`F_x, F_y = \sum w\,\mathbf K_t\boldsymbol u`, :math:`M_z = \sum w\,(x q_y - y q_x)`;
 sliding fraction :math:`\sum_{\text{sliding}} w / \sum w`.
