@@ -324,3 +324,13 @@ def test_supercritical_spin_follows_the_bristle_simulation_and_its_steady_state(
     assert np.max(np.abs(r.snapshots[-1].uy[0] - ust)) < 2e-3 * B0
     assert np.any(r.snapshots[-1].sliding[0][xi > xc])  # the rear slides on the discordant bound
 
+
+
+def test_sinusoidal_slip_gain_and_phase():
+    """sigma_y = A sin(2 pi s/lambda) in adhesion-dominated small amplitude: the force lags and is
+    attenuated at short wavelengths, follows the quasi-steady force at long ones."""
+    from brushsym.sphinx.plots.transient import sinusoid_response
+
+    g, ph = sinusoid_response([0.2, 1.6], 0.005, n=16)
+    assert 0.95 < g[1] < 1.02 and -20 < ph[1] < -5
+    assert g[0] < 0.8 * g[1] and ph[0] < ph[1] - 30
