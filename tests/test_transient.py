@@ -334,3 +334,15 @@ def test_sinusoidal_slip_gain_and_phase():
     g, ph = sinusoid_response([0.2, 1.6], 0.005, n=16)
     assert 0.95 < g[1] < 1.02 and -20 < ph[1] < -5
     assert g[0] < 0.8 * g[1] and ph[0] < ph[1] - 30
+
+
+def test_grid_self_check_refuses_a_grid_too_coarse_for_the_load():
+    """Few Gauss-Lobatto rows on the ellipse: four miss its area by 3 %, six its load (the
+    paraboloid) by 0.7 %: refused, naming the self-check; twelve rows pass both."""
+    kw = dict(mu=MU, k=KK, a=A, b=B, Fz=FZ, pressure="paraboloid")
+    with pytest.raises(InputError, match="self-check 'grid area'"):
+        tr.TransientModel("exact", "ellipse", grid=(16, 4), **kw)
+    with pytest.raises(InputError, match="self-check 'load'"):
+        tr.TransientModel("exact", "ellipse", grid=(16, 6), **kw)
+    M = tr.TransientModel("exact", "ellipse", grid=(16, 12), **kw)
+    assert abs(np.sum(M.weights(A) * M.qz(A, FZ)) - FZ) < 1e-3 * FZ
