@@ -341,7 +341,8 @@ def figure_transient_load_step(path, n=40, m=12):
 
 
 def figure_transient_zones(path, n=48, m=24):
-    r"""Adhesion (light) and sliding (dark) zones in the patch and the deflection (arrows) during a
+    r"""Adhesion (light) and sliding (dark) zones in the patch, the deflection (arrows) and the bristle
+    trajectories (red) during a
     manoeuvre: exact theory on the ellipse (Figs. 1-2 tyre, paraboloid pressure), lateral slip
     ramped 0 -> 0.1 over 0.3 m with spin 3.33 1/m, chi_gamma = 0.9, then reversed to -0.05."""
     from matplotlib.figure import Figure
@@ -355,7 +356,22 @@ def figure_transient_zones(path, n=48, m=24):
     fig = Figure(figsize=(11, 6))
     axes = fig.subplots(2, 3).ravel()
     x, y = M.nodes(A)
+    from ...symbolic.patches import gauge, half_length
+
+    def paths(pg):
+        """Bristle trajectories (16b) from the leading edge: circles about (0, 1/pg)."""
+        out = []
+        for y0 in np.linspace(-0.8 * B, 0.8 * B, 5):
+            x0 = float(half_length("ellipse", A, B, np.array([y0]))[0])
+            beta = -np.linspace(0.0, 3 * A, 200)  # forward in s: negative back-traced time
+            px, py = tr._backtrace(np.full_like(beta, x0), np.full_like(beta, y0), beta, pg)
+            keep = gauge("ellipse", px, py, A, B) <= 1.0 + 1e-9
+            out.append((px[keep], py[keep]))
+        return out
+
     for ax, sn, k in zip(axes, r.snapshots, picks):
+        for px, py in paths(0.9 * 3.33):
+            ax.plot(px, py, color="C3", lw=0.7)
         ax.scatter(x, y, c=np.where(sn.sliding, 0.8, 0.15), cmap="Greys", vmin=0, vmax=1, s=6, marker="s")
         sel = (slice(None, None, 2), slice(None, None, 3))
         ax.quiver(x[sel], y[sel], sn.ux[sel], sn.uy[sel], color="C0", width=0.004)
@@ -367,6 +383,7 @@ def figure_transient_zones(path, n=48, m=24):
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     return (f"Exact theory, ellipse, paraboloid pressure, Figs. 1-2 tyre, grid {n} x {m}; grey: sliding nodes, "
-            f"white: adhesion; arrows: the deflection. Sliding fraction at the six distances: "
+            f"white: adhesion; arrows: the deflection; red: bristle trajectories from the leading edge (circles "
+            f"about the cambering centre). Sliding fraction at the six distances: "
             + ", ".join(f"{100 * r.sliding_fraction[k]:.1f} %" for k in picks) + "; the bound held at every step "
             "(self-check of the solver).")
