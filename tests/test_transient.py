@@ -346,3 +346,20 @@ def test_grid_self_check_refuses_a_grid_too_coarse_for_the_load():
         tr.TransientModel("exact", "ellipse", grid=(16, 6), **kw)
     M = tr.TransientModel("exact", "ellipse", grid=(16, 12), **kw)
     assert abs(np.sum(M.weights(A) * M.qz(A, FZ)) - FZ) < 1e-3 * FZ
+
+
+def test_step_refuses_bad_inputs():
+    M = _line(20)
+    st = M.state()
+    with pytest.raises(InputError, match="input sigma_y given"):
+        tr.step(M, st, 0.0075, dict(sigma_x=0.0, phi=0.0))
+    with pytest.raises(InputError, match="inputs named"):
+        tr.step(M, st, 0.0075, dict(sigma_x=0.0, sigma_y=0.0, phi=0.0, speed=1.0))
+    with pytest.raises(InputError, match="ds"):
+        tr.step(M, st, -0.0075, dict(sigma_x=0.0, sigma_y=0.0, phi=0.0))
+    with pytest.raises(InputError, match="recedes slower"):
+        tr.step(M, st, 0.0075, dict(sigma_x=0.0, sigma_y=0.0, phi=0.0, a=A - 0.01))
+    with pytest.raises(InputError, match="state a TransientState of the model's grid"):
+        tr.step(M, _line(10).state(), 0.0075, dict(sigma_x=0.0, sigma_y=0.0, phi=0.0))
+    new = tr.step(M, st, 0.0075, dict(sigma_x=0.0, sigma_y=0.1, phi=0.0))
+    assert new.s == 0.0075 and st.s == 0.0 and np.all(st.uy == 0) and np.any(new.uy != 0)
