@@ -24,7 +24,7 @@ from conftest import DOCS as DOCS_SRC
 from conftest import SHORT_TIMEOUT, sphinx_build
 
 PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect4_2", "sect_friction",
-         "appB_noncharacteristic", "appB_lemmas", "coverage", "errata", "numeric", "api"]
+         "appB_noncharacteristic", "appB_lemmas", "transient", "coverage", "errata", "numeric", "api"]
 FIGURES = ["figure_transient_lateral_slip", "figure_transient_spin"]
 EXACT_FIGURES = {"sect3": ["brushsym.sphinx.plots.sect3_exact.figure_exact_circles",
                            "brushsym.sphinx.plots.sect3_exact.figure_exact_travelling_edge"],

@@ -17,6 +17,10 @@
   the bristles through the whole patch with the friction projection, for the
   steady forces of Figs. 1-2.
 
+* :mod:`brushsym.solvers.friction` computes the steady state with limited friction (Figs. 1-2)
+  and :mod:`brushsym.solvers.transient` the transient response with limited friction and inputs
+  varying with the travelled distance (a semi-Lagrangian step on a grid over the patch).
+
 They are used to validate the derivations and the generated evaluators.
 """
 
