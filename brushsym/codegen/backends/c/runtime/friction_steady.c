@@ -1,0 +1,603 @@
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "brushsym_friction.c needs IEEE 754 semantics (NaN and infinity checks): compile without -ffast-math"
+#endif
+
+#include <math.h>
+#include <stddef.h>
+#include "brushsym_friction.h"
+
+#define BSF_PI 3.141592653589793238462643383279502884
+#define BRUSHSYM_PI BSF_PI
+#define BSF_AREA_TOL 1e-3
+#define BSF_LOAD_TOL 1e-3
+#define BSF_BOUND_TOL 1e-9
+
+/* @BRUSHSYM_GENERATED_BLOCKS@ */
+
+static int bsf_fail(brushsym_error *err, int code, size_t index, const char *message)
+{
+    if (err) {
+        err->code = code;
+        err->index = index;
+        err->message = message;
+    }
+    return code;
+}
+
+static int bsf_ok(brushsym_error *err)
+{
+    return bsf_fail(err, BRUSHSYM_OK, 0, "success");
+}
+
+/* default numbers of characteristics (brushsym.solvers.friction.DEFAULT_LINES) */
+static int bsf_default_lines(int theory, int patch)
+{
+    if (theory == BRUSHSYM_CLASSIC)
+        return patch == BRUSHSYM_RECTANGLE ? 16 : 48;
+    return patch == BRUSHSYM_RECTANGLE ? 64 : 48;
+}
+
+/* panels across the patch and their node counts (friction._lines, friction._arcs) */
+static int bsf_panels(int theory, int patch, int m, int *counts)
+{
+    if (theory == BRUSHSYM_EXACT && patch == BRUSHSYM_RECTANGLE) {
+        int mo = (m + 5) / 6;
+        if (mo < 3)
+            mo = 3;
+        counts[0] = mo;
+        counts[1] = m - 2 * mo > 2 ? m - 2 * mo : 2;
+        counts[2] = mo;
+        return 3;
+    }
+    counts[0] = m;
+    return 1;
+}
+
+int brushsym_friction_size(int theory, int patch, int n, int m, size_t *ndoubles, brushsym_error *err)
+{
+    int counts[3], np, i;
+    size_t ne = 0, lines, gauss = 0;
+    if (!ndoubles)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 0, "ndoubles is not NULL");
+    *ndoubles = 0;
+    if (theory != BRUSHSYM_CLASSIC && theory != BRUSHSYM_EXACT)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition theory is BRUSHSYM_CLASSIC (Sect. 4) or BRUSHSYM_EXACT (Sect. 3) violated");
+    if (patch != BRUSHSYM_RECTANGLE && patch != BRUSHSYM_ELLIPSE)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition patch is BRUSHSYM_RECTANGLE (55) or BRUSHSYM_ELLIPSE (65) violated");
+    if (n < 2 || n > BRUSHSYM_FRICTION_MAX_STEPS || n % 2 != 0)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition steps n an even integer in [2, 20000] (Simpson's rule along the "
+                        "characteristics; cap on memory and time) violated");
+    if (m <= 0)
+        m = bsf_default_lines(theory, patch);
+    if (m < 2 || m > BRUSHSYM_FRICTION_MAX_LINES)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition characteristics m an integer in [2, 4000] (cap on memory and time) violated");
+    np = bsf_panels(theory, patch, m, counts);
+    for (i = 0; i < np; i++) {
+        ne += (size_t)counts[i];
+        gauss += 2 * (size_t)counts[i];
+    }
+    /* split arcs of the exact rectangle count twice */
+    lines = (theory == BRUSHSYM_EXACT && patch == BRUSHSYM_RECTANGLE) ? 2 * ne : ne;
+    if (lines * (size_t)(n + 1) > BRUSHSYM_FRICTION_MAX_NODES)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition characteristics x (steps + 1) <= 1e7 (cap on memory and time) violated");
+    *ndoubles = gauss + 2 * ne + lines + 4 * lines * (size_t)(n + 1);
+    return bsf_ok(err);
+}
+
+/* Gauss-Legendre nodes (ascending) and weights on [-1, 1] (numpy.polynomial.legendre.leggauss) */
+static void bsf_leggauss(int m, double *t, double *w)
+{
+    int i, j, it;
+    for (i = 0; i < (m + 1) / 2; i++) {
+        double z = cos(BSF_PI * (i + 0.75) / (m + 0.5)), dp = 1.0;
+        for (it = 0; it < 100; it++) {
+            double p0 = 1.0, p1 = z, dz;
+            for (j = 2; j <= m; j++) {
+                double p2 = ((2.0 * j - 1.0) * z * p1 - (j - 1.0) * p0) / j;
+                p0 = p1;
+                p1 = p2;
+            }
+            if (m == 1) {
+                p1 = z;
+                p0 = 1.0;
+            }
+            dp = m * (z * p1 - p0) / (z * z - 1.0);
+            dz = p1 / dp;
+            z -= dz;
+            if (fabs(dz) <= 1e-16 * fabs(z) + 1e-300 && it > 1)
+                break;
+        }
+        {
+            /* the weight from the derivative at the converged node */
+            double p0 = 1.0, p1 = z;
+            for (j = 2; j <= m; j++) {
+                double p2 = ((2.0 * j - 1.0) * z * p1 - (j - 1.0) * p0) / j;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = m * (z * p1 - p0) / (z * z - 1.0);
+        }
+        t[i] = -z;
+        t[m - 1 - i] = z;
+        w[i] = w[m - 1 - i] = 2.0 / ((1.0 - z * z) * dp * dp);
+    }
+    if (m % 2 == 1)
+        t[m / 2] = 0.0;
+}
+
+static double bsf_simpson(int j, int n)
+{
+    if (j == 0 || j == n)
+        return 1.0 / 3.0;
+    return (j % 2 == 1 ? 4.0 : 2.0) / 3.0;
+}
+
+static double bsf_half_length(const brushsym_friction *ws, double y)
+{
+    double r;
+    if (ws->patch == BRUSHSYM_RECTANGLE)
+        return ws->a;
+    r = 1.0 - (y / ws->b) * (y / ws->b);
+    return ws->a * sqrt(r > 0.0 ? r : 0.0);
+}
+
+static double bsf_pressure(const brushsym_friction *ws, double x, double y)
+{
+    double xl;
+    if (ws->pressure == BRUSHSYM_PARABOLOID)
+        return bsf_qz_ellipse_paraboloid(x, y, ws->a, ws->b, ws->Fz);
+    xl = bsf_half_length(ws, y);
+    if (!(xl > 0.0))
+        return 0.0;
+    if (ws->patch == BRUSHSYM_RECTANGLE)
+        return ws->pressure == BRUSHSYM_PARABOLIC ? bsf_qz_rectangle_parabolic(x, y, xl, ws->a, ws->b, ws->Fz)
+                                                  : bsf_qz_rectangle_biparabolic(x, y, xl, ws->a, ws->b, ws->Fz);
+    return ws->pressure == BRUSHSYM_PARABOLIC ? bsf_qz_ellipse_parabolic(x, y, xl, ws->a, ws->b, ws->Fz)
+                                              : bsf_qz_ellipse_biparabolic(x, y, xl, ws->a, ws->b, ws->Fz);
+}
+
+static double bsf_asinc(double z) { return z < 1e-8 ? 1.0 : asin(z) / z; }
+static double bsf_atanc(double z) { return z < 1e-8 ? 1.0 : atan(z) / z; }
+
+/* numpy.sinc(z / pi) */
+static double bsf_sinc(double z)
+{
+    double u = z / BSF_PI;
+    if (u == 0.0)
+        return 1.0;
+    return sin(BSF_PI * u) / (BSF_PI * u);
+}
+
+static double bsf_clip01(double z) { return z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z); }
+
+/* friction._rise: travel after which the arc of curvature kap through (0, eta) has risen by dy */
+static double bsf_rise(double kap, double eta, double dy)
+{
+    double t, z;
+    if (dy <= 0.0)
+        return 0.0;
+    t = sqrt(2.0 * dy / (kap * (1.0 - kap * eta)));
+    if (!isfinite(t))
+        return INFINITY;
+    z = 0.5 * kap * t;
+    if (!(z <= 1.0))
+        return INFINITY;
+    return t * bsf_asinc(bsf_clip01(z));
+}
+
+/* one characteristic from varsigma = st to en on the circle with foot e0 (sign S), weight w0 */
+static void bsf_arc(brushsym_friction *ws, size_t line, double kap, double S, double e0, double w0,
+                    double st, double en)
+{
+    int j, n = ws->n;
+    double cc = 1.0 - kap * e0, h = (st - en) / n, wl = w0 * (1.0 - kap * e0);
+    double *x = ws->x + line * (size_t)(n + 1), *y = ws->y + line * (size_t)(n + 1);
+    double *w = ws->w + line * (size_t)(n + 1);
+    for (j = 0; j <= n; j++) {
+        double vs = st + (en - st) * ((double)j / n);
+        double sh = bsf_sinc(0.5 * kap * vs);
+        x[j] = cc * vs * bsf_sinc(kap * vs);
+        y[j] = S * (e0 + cc * 0.5 * kap * vs * vs * (sh * sh));
+        w[j] = wl * h * bsf_simpson(j, n);
+    }
+    ws->h[line] = h;
+}
+
+static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
+{
+    int n = ws->n, p, i, j;
+    size_t ne = 0, L = 0, k, N;
+    double a = ws->a, b = ws->b, A;
+    if (ws->theory == BRUSHSYM_CLASSIC) {
+        const double *t = ws->gt[0], *wt = ws->gw[0];
+        for (i = 0; i < ws->m; i++) {
+            double eta, weta, xl, h;
+            double *x = ws->x + (size_t)i * (n + 1), *y = ws->y + (size_t)i * (n + 1);
+            double *w = ws->w + (size_t)i * (n + 1);
+            if (ws->patch == BRUSHSYM_RECTANGLE) {
+                eta = b * t[i];
+                weta = b * wt[i];
+            } else {
+                double th = 0.5 * BSF_PI * t[i];
+                eta = b * sin(th);
+                weta = b * cos(th) * 0.5 * BSF_PI * wt[i];
+            }
+            xl = bsf_half_length(ws, eta);
+            h = 2.0 * xl / n;
+            for (j = 0; j <= n; j++) {
+                x[j] = xl - h * j;
+                y[j] = eta;
+                w[j] = weta * h * bsf_simpson(j, n);
+            }
+            ws->h[i] = h;
+        }
+        L = (size_t)ws->m;
+    } else {
+        double kap = fabs(pg), S = pg < 0 ? -1.0 : 1.0, brk[4];
+        if (ws->patch == BRUSHSYM_RECTANGLE) {
+            double q2 = kap * (a * a + b * b), tmp;
+            double e2 = (2.0 * b - q2) / (1.0 + hypot(kap * a, 1.0 - kap * b));
+            double e4 = -(2.0 * b + q2) / (1.0 + hypot(kap * a, 1.0 + kap * b));
+            double e2c = e2 > e4 ? e2 : e4;
+            brk[0] = e4;
+            brk[1] = -b;
+            brk[2] = e2c < b ? e2c : b;
+            brk[3] = b;
+            /* sort the four breaks (as Python's sorted) */
+            for (i = 1; i < 4; i++)
+                for (j = i; j > 0 && brk[j - 1] > brk[j]; j--) {
+                    tmp = brk[j];
+                    brk[j] = brk[j - 1];
+                    brk[j - 1] = tmp;
+                }
+        } else {
+            brk[0] = -b;
+            brk[1] = b;
+        }
+        for (p = 0; p < ws->npanel; p++) {
+            double r0 = brk[p], r1 = brk[p + 1];
+            for (i = 0; i < ws->counts[p]; i++) {
+                double t = 0.5 * (ws->gt[p][i] + 1.0), wq = 0.5 * ws->gw[p][i];
+                ws->eta[ne] = r0 + (r1 - r0) * (3 * t * t - 2 * t * t * t);
+                ws->weta[ne] = wq * (r1 - r0) * 6 * t * (1 - t);
+                ne++;
+            }
+        }
+        for (k = 0; k < ne; k++) {
+            double eta = ws->eta[k], c = 1.0 - kap * eta, hi, lo;
+            if (ws->patch == BRUSHSYM_RECTANGLE) {
+                double zx = kap * a / c, sxe, rb;
+                sxe = zx <= 1.0 ? (a / c) * bsf_asinc(bsf_clip01(zx)) : INFINITY;
+                rb = bsf_rise(kap, eta, b - eta);
+                hi = sxe < rb ? sxe : rb;
+                lo = bsf_rise(kap, eta, -b - eta);
+                lo = lo < hi ? lo : hi;
+            } else {
+                double A2 = kap * (b * b - a * a), C0 = kap * a * a + eta * (2.0 - kap * eta);
+                double d2 = b * b - A2 * C0, disc = sqrt(d2 > 0.0 ? d2 : 0.0), s, xc, yc, z, r;
+                s = C0 / (b + disc);
+                s = s < -1.0 ? -1.0 : (s > 1.0 ? 1.0 : s);
+                r = 1.0 - s * s;
+                xc = a * sqrt(r > 0.0 ? r : 0.0);
+                yc = b * s;
+                z = kap * xc / (1.0 - kap * yc);
+                hi = xc / (1.0 - kap * yc) * bsf_atanc(z);
+                lo = 0.0;
+            }
+            if (lo > 0.0) {
+                bsf_arc(ws, L++, kap, S, eta, ws->weta[k], hi, lo);
+                bsf_arc(ws, L++, kap, S, eta, ws->weta[k], -lo, -hi);
+            } else {
+                bsf_arc(ws, L++, kap, S, eta, ws->weta[k], hi, -hi);
+            }
+        }
+    }
+    ws->lines = L;
+    ws->phi_gamma = pg;
+    ws->have_grid = 0;
+    /* self-checks of check_grid and of the load (check_result) */
+    N = L * (size_t)(n + 1);
+    ws->area = ws->load = ws->qmax = ws->mload = 0.0;
+    for (k = 0; k < N; k++) {
+        double x = ws->x[k], y = ws->y[k], g, q;
+        if (!(isfinite(x) && isfinite(y) && isfinite(ws->w[k])))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, k,
+                            "condition self-check 'grid finite': nodes, weights and steps of the "
+                            "characteristics finite violated");
+        if (!(ws->w[k] >= 0.0))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, k,
+                            "condition self-check 'grid weights': quadrature weights >= 0 violated");
+        if (ws->patch == BRUSHSYM_RECTANGLE)
+            g = fabs(x) / a > fabs(y) / b ? fabs(x) / a : fabs(y) / b;
+        else
+            g = hypot(x / a, y / b);
+        if (!(g <= 1.0 + 1e-9))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, k,
+                            "condition self-check 'grid in the patch': every node of the characteristics "
+                            "in the patch violated");
+        q = bsf_pressure(ws, x, y);
+        if (!(isfinite(q) && q >= 0.0))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, k,
+                            "condition pressure q_z >= 0 and finite at the nodes violated");
+        ws->qz[k] = q;
+        ws->area += ws->w[k];
+        ws->load += ws->w[k] * q;
+        ws->mload += ws->w[k] * q * hypot(x, y);
+        if (q > ws->qmax)
+            ws->qmax = q;
+    }
+    A = ws->patch == BRUSHSYM_RECTANGLE ? 4.0 * a * b : BSF_PI * a * b;
+    if (!(fabs(ws->area - A) / A <= BSF_AREA_TOL))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition self-check 'grid area': the characteristics' quadrature area equals the "
+                        "patch's to 0.001 (relative) violated; more characteristics m may help");
+    if (!(fabs(ws->load - ws->Fz) / ws->Fz <= BSF_LOAD_TOL))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition self-check 'load': the quadrature's total load sum w q_z equals Fz to "
+                        "0.001 (relative) violated; more steps n or characteristics m may help");
+    ws->have_grid = 1;
+    return bsf_ok(err);
+}
+
+int brushsym_friction_init(brushsym_friction *ws, double *buf, size_t nbuf, int theory, int patch,
+                           int pressure, double a, double b, double Fz, double mu, double kxx,
+                           double kxy, double kyy, int n, int m, brushsym_error *err)
+{
+    size_t need, lines, N;
+    int rc, p, ne = 0;
+    double det;
+    double *q;
+    if (!ws)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 0, "the workspace ws is not NULL");
+    ws->have_grid = 0;
+    if (!buf)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 1, "the buffer buf is not NULL");
+    rc = brushsym_friction_size(theory, patch, n, m, &need, err);
+    if (rc)
+        return rc;
+    if (nbuf < need)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 2,
+                        "condition nbuf >= brushsym_friction_size (room for the grid) violated");
+    if (pressure != BRUSHSYM_PARABOLIC && pressure != BRUSHSYM_BIPARABOLIC && pressure != BRUSHSYM_PARABOLOID)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 5,
+                        "condition pressure is BRUSHSYM_PARABOLIC, BRUSHSYM_BIPARABOLIC or BRUSHSYM_PARABOLOID violated");
+    if (pressure == BRUSHSYM_PARABOLOID && patch == BRUSHSYM_RECTANGLE)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 5,
+                        "condition pressure zero on the boundary of the patch (Assumption 4.2): the elliptical "
+                        "paraboloid 1 - x^2/a^2 - y^2/b^2 is negative at the corners of the rectangle violated, "
+                        "Eq. (55)");
+    if (!isfinite(a) || !isfinite(b) || !isfinite(Fz) || isnan(mu) || !isfinite(kxx) || !isfinite(kxy)
+        || !isfinite(kyy))
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, 0,
+                        "an argument is NaN or infinite (a, b, Fz, k finite; mu not NaN)");
+    if (!(a >= 1e-100 && a <= 1e100))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 6,
+                        patch == BRUSHSYM_RECTANGLE ? "condition a (semilength, m) in [1e-100, 1e+100] violated, Eq. (55)"
+                                                    : "condition a (semilength, m) in [1e-100, 1e+100] violated, Eq. (65)");
+    if (!(b >= 1e-100 && b <= 1e100))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 7,
+                        patch == BRUSHSYM_RECTANGLE ? "condition b (semiwidth, m) in [1e-100, 1e+100] violated, Eq. (55)"
+                                                    : "condition b (semiwidth, m) in [1e-100, 1e+100] violated, Eq. (65)");
+    if (!(Fz > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 8, "condition Fz (vertical load, N) > 0 violated");
+    if (!(mu > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 9, "condition mu > 0 (friction coefficient) violated, Eq. (4b)");
+    det = kxx * kyy - kxy * kxy;
+    if (!(kxx > 0.0 && kyy > 0.0 && det > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 10,
+                        "condition K_t positive definite (x^T K_t x > 0 for every x != 0) violated, Eq. (8)");
+    ws->theory = theory;
+    ws->patch = patch;
+    ws->pressure = pressure;
+    ws->n = n;
+    ws->m = m > 0 ? m : bsf_default_lines(theory, patch);
+    ws->a = a;
+    ws->b = b;
+    ws->Fz = Fz;
+    ws->mu = mu;
+    ws->kxx = kxx;
+    ws->kxy = kxy;
+    ws->kyy = kyy;
+    ws->iso = kxy == 0.0 && kxx == kyy;
+    ws->kinv[0] = kyy / det;
+    ws->kinv[1] = -kxy / det;
+    ws->kinv[2] = -kxy / det;
+    ws->kinv[3] = kxx / det;
+    ws->npanel = bsf_panels(theory, patch, ws->m, ws->counts);
+    q = buf;
+    for (p = 0; p < ws->npanel; p++) {
+        ws->gt[p] = q;
+        ws->gw[p] = q + ws->counts[p];
+        bsf_leggauss(ws->counts[p], ws->gt[p], ws->gw[p]);
+        q += 2 * ws->counts[p];
+        ne += ws->counts[p];
+    }
+    lines = (theory == BRUSHSYM_EXACT && patch == BRUSHSYM_RECTANGLE) ? 2 * (size_t)ne : (size_t)ne;
+    N = lines * (size_t)(n + 1);
+    ws->cap_lines = lines;
+    ws->eta = q;
+    ws->weta = q + ne;
+    ws->h = q + 2 * ne;
+    q += 2 * ne + lines;
+    ws->x = q;
+    ws->y = q + N;
+    ws->w = q + 2 * N;
+    ws->qz = q + 3 * N;
+    ws->lines = 0;
+    ws->phi_gamma = 0.0;
+    if (theory == BRUSHSYM_CLASSIC)
+        return bsf_build_grid(ws, 0.0, err);
+    return bsf_ok(err);
+}
+
+/* friction._slide_aniso: [(I - eJ) mq K^-1 + c lam I] s = T, |s| = 1, lam > 0 (bisection) */
+static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, double e, double c,
+                            double *shx, double *shy)
+{
+    double tn = hypot(Tx, Ty), B11, B12, B21, B22, nB, lo = 0.0, hi, sx = 0.0, sy = 0.0, nn;
+    int it;
+    tn = tn > 0 ? tn : 1.0;
+    Tx /= tn;
+    Ty /= tn;
+    mq /= tn;
+    B11 = mq * (Ki[0] + e * Ki[2]);
+    B12 = mq * (Ki[1] + e * Ki[3]);
+    B21 = mq * (-e * Ki[0] + Ki[2]);
+    B22 = mq * (-e * Ki[1] + Ki[3]);
+    nB = sqrt(B11 * B11 + B12 * B12 + B21 * B21 + B22 * B22);
+    hi = (hypot(Tx, Ty) + nB) / c + 1e-300;
+    for (it = 0; it <= 60; it++) {
+        double lam = 0.5 * (lo + hi), M11 = B11 + c * lam, M22 = B22 + c * lam;
+        double det = M11 * M22 - B12 * B21;
+        sx = (M22 * Tx - B12 * Ty) / det;
+        sy = (-B21 * Tx + M11 * Ty) / det;
+        if (it == 60)
+            break;
+        if (sx * sx + sy * sy > 1.0)
+            lo = lam;
+        else
+            hi = lam;
+    }
+    nn = hypot(sx, sy);
+    *shx = sx / nn;
+    *shy = sy / nn;
+}
+
+int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double ph, double cg, double *out,
+                           brushsym_error *err)
+{
+    int n, j, coupled, rc;
+    size_t i, L;
+    double chi_psi = 0.0, Fx = 0.0, Fy = 0.0, Mz = 0.0, slid = 0.0, big, F;
+    if (!ws)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 0, "the workspace ws is not NULL");
+    if (!out)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 5, "the output array out is not NULL");
+    out[0] = out[1] = out[2] = out[3] = NAN;
+    if (!ws->x)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition the workspace is prepared by brushsym_friction_init violated");
+    if (!(isfinite(sx) && isfinite(sy) && isfinite(ph) && isfinite(cg)))
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, !isfinite(sx) ? 1 : !isfinite(sy) ? 2 : !isfinite(ph) ? 3 : 4,
+                        "condition sigma_x, sigma_y, phi, chi_gamma finite (no NaN or infinity) violated, Eq. (1)");
+    if (ws->theory == BRUSHSYM_EXACT) {
+        double pg = cg * ph;
+        chi_psi = 1.0 - cg;
+        if (!isfinite(pg))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, 4, "condition phi_gamma = chi_gamma phi finite violated, Eq. (2c)");
+        if (!(ws->b * fabs(pg) < 1.0))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, 4,
+                            "condition b |chi_gamma phi| < 1: every point of the patch on the near side of the "
+                            "cambering centre, y sgn(phi_gamma) < 1/|phi_gamma| violated, Eq. (54a/54b)");
+        if (ws->patch == BRUSHSYM_ELLIPSE && !((ws->a * ws->a - ws->b * ws->b) * fabs(pg) <= ws->b))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, 4,
+                            "condition a^2 <= b (b + 1/|phi_gamma|): the whole front half is the leading edge "
+                            "(stated in the text of Sect. 3.3) violated");
+        if (!ws->have_grid || pg != ws->phi_gamma) {
+            rc = bsf_build_grid(ws, pg, err);
+            if (rc)
+                return rc;
+        }
+    } else if (!ws->have_grid) {
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition the workspace is prepared by brushsym_friction_init violated");
+    }
+    n = ws->n;
+    L = ws->lines;
+    coupled = chi_psi * ph != 0.0;
+    big = isfinite(ws->mu) ? ws->mu * ws->qmax : 0.0;
+    for (i = 0; i < L; i++) {
+        const double *x = ws->x + i * (size_t)(n + 1), *y = ws->y + i * (size_t)(n + 1);
+        const double *w = ws->w + i * (size_t)(n + 1), *qz = ws->qz + i * (size_t)(n + 1);
+        double h = ws->h[i], c23 = (2.0 / 3.0) * h;
+        double u0x = 0.0, u0y = 0.0, u1x = 0.0, u1y = 0.0;
+        for (j = 1; j <= n; j++) {
+            double gx = sx - ph * y[j], gy = sy + ph * x[j], c, Tx, Ty, vx, vy, e = 0.0, mq, qx, qy;
+            int over;
+            if (j == 1) {
+                c = 0.5 * h;
+                Tx = c * (gx + sx - ph * y[0]);
+                Ty = c * (gy + sy + ph * x[0]);
+            } else {
+                c = c23;
+                Tx = (4.0 / 3.0) * u1x - (1.0 / 3.0) * u0x + c * gx;
+                Ty = (4.0 / 3.0) * u1y - (1.0 / 3.0) * u0y + c * gy;
+            }
+            if (isfinite(ws->mu))
+                mq = ws->mu * qz[j];
+            else
+                mq = INFINITY;
+            if (coupled) {
+                e = c * chi_psi * ph;
+                bsf_adhesion(Tx, Ty, c, chi_psi, ph, &vx, &vy);
+            } else {
+                vx = Tx;
+                vy = Ty;
+            }
+            if (ws->iso) {
+                double rho = mq / ws->kxx;
+                over = hypot(vx, vy) > rho;
+                if (over) {
+                    double tn = hypot(Tx, Ty);
+                    if (coupled) {
+                        double tq = tn > 0 ? tn : 1.0, tx = Tx / tq, ty = Ty / tq;
+                        double beta = -(rho / tq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
+                        double shx = tn > 0 ? alpha * tx + beta * ty : 0.0, shy = tn > 0 ? alpha * ty - beta * tx : 0.0;
+                        vx = rho * shx;
+                        vy = rho * shy;
+                    } else {
+                        double fac = rho / tn;
+                        vx = vx * fac;
+                        vy = vy * fac;
+                    }
+                }
+            } else {
+                over = hypot(ws->kxx * vx + ws->kxy * vy, ws->kxy * vx + ws->kyy * vy) > mq;
+                if (over) {
+                    double shx = 0.0, shy = 0.0;
+                    if (mq > 0)
+                        bsf_slide_aniso(Tx, Ty, mq, ws->kinv, e, c, &shx, &shy);
+                    bsf_sliding_deflection(mq, shx, shy, ws->kxx, ws->kxy, ws->kyy, &vx, &vy);
+                }
+            }
+            bsf_shear_stress(vx, vy, ws->kxx, ws->kxy, ws->kyy, &qx, &qy);
+            if (isfinite(ws->mu)) {
+                double tq = hypot(qx, qy), mqr = ws->mu * qz[j];
+                if (tq - mqr * (1 + BSF_BOUND_TOL) - BSF_BOUND_TOL * big > 0)
+                    return bsf_fail(err, BRUSHSYM_E_CONDITION, i * (size_t)(n + 1) + (size_t)j,
+                                    "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node "
+                                    "violated, Eq. (4a)");
+            }
+            Fx += w[j] * qx;
+            Fy += w[j] * qy;
+            Mz += w[j] * bsf_moment_density(x[j], y[j], qx, qy);
+            if (over)
+                slid += w[j];
+            u0x = u1x;
+            u0y = u1y;
+            u1x = vx;
+            u1y = vy;
+        }
+    }
+    if (!(isfinite(Fx) && isfinite(Fy) && isfinite(Mz)))
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, 0,
+                        "condition forces and moment finite (the slips, spin and stiffness give deflections and "
+                        "shear stresses (7) representable in double precision) violated, Eq. (7)");
+    if (isfinite(ws->mu)) {
+        F = hypot(Fx, Fy);
+        if (!(F <= ws->mu * ws->load * (1 + 1e-9) + 1e-300 && fabs(Mz) <= ws->mu * ws->mload * (1 + 1e-9) + 1e-300))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                            "condition self-check 'force bound': |F| <= mu sum w q_z and |Mz| <= mu sum w q_z |x| "
+                            "violated, Eq. (4a)");
+    }
+    out[0] = Fx;
+    out[1] = Fy;
+    out[2] = Mz;
+    out[3] = slid / ws->area;
+    return bsf_ok(err);
+}

@@ -1,0 +1,335 @@
+r"""C99 reference code of the steady state with limited friction (:mod:`brushsym.solvers.friction`).
+
+:func:`render` assembles ``brushsym_friction.h`` / ``brushsym_friction.c``: the runtime sources
+``backends/c/runtime/friction_steady.h`` / ``.c`` (the characteristic grids, the march with its
+return map, the quadrature and the self-checks of
+:func:`brushsym.solvers.friction.check_result`), into which the closed-form building blocks are
+printed by the project's C printer (:class:`brushsym.codegen.backends.c.printer.BrushsymCPrinter`)
+from SymPy expressions derived here from the model:
+
+* the pressures at a node: the shape of each built-in distribution with its peak derived by exact
+  integration over the patch, :math:`q^* = F_z / \int(\text{shape})\,dA` (rectangle (55),
+  ellipse (65); the parabolic law of Eq. (49) along each line :math:`y = \eta`);
+* the adhesion update of the BDF2 step: the solution of
+  :math:`(\mathbf I - c\chi_\psi\mathbf A_\varphi)\boldsymbol u = \boldsymbol T` with the spin tensor
+  :math:`\mathbf A_\varphi` of Eq. (2b) (:func:`brushsym.symbolic.model.spin_tensor`), i.e. the
+  discretised ODE (16c) in adhesion (4a);
+* the deflection on the friction bound (14), :math:`\boldsymbol u = \mathbf K_t^{-1}\mu q_z\hat{\boldsymbol s}`
+  (:func:`brushsym.symbolic.model.sliding_deflection`), for the anisotropic stiffness (8);
+* the shear stress (7) :math:`\boldsymbol q_t = \mathbf K_t\boldsymbol u_t`
+  (:func:`brushsym.symbolic.model.shear_stress`) and the moment density :math:`x q_y - y q_x`.
+
+The return map on the bound (the closed form for an isotropic :math:`\mathbf K_t`, the bisection of
+``_slide_aniso`` otherwise) and the loops are runtime C.  :func:`write` writes the two files
+(all or none, :func:`brushsym.outputs.write_files`), :func:`stale` regenerates them in memory and
+names those that differ on disk; :func:`compile_library` and :class:`FrictionLibrary` build and call
+the library with :mod:`ctypes` (tests, benchmarks).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import shutil
+import subprocess
+from pathlib import Path
+
+import sympy as sp
+
+import brushsym
+
+from .backends.c.printer import BrushsymCPrinter
+from .cbuild import STRICT_FLAGS
+
+__all__ = ["HEADER", "SOURCE", "COMMAND", "MARKER", "peaks", "building_blocks", "render", "write", "stale",
+           "default_outdir", "compile_library", "FrictionLibrary", "THEORIES", "PATCHES", "PRESSURES"]
+
+HEADER = "brushsym_friction.h"
+SOURCE = "brushsym_friction.c"
+COMMAND = "brushsym codegen"
+MARKER = "/* @BRUSHSYM_GENERATED_BLOCKS@ */"
+RUNTIME = Path(__file__).resolve().parent / "backends" / "c" / "runtime"
+RUNTIME_FILES = ("friction_steady.h", "friction_steady.c")
+
+THEORIES = {"classic": 0, "exact": 1}
+PATCHES = {"rectangle": 0, "ellipse": 1}
+PRESSURES = {"parabolic": 0, "biparabolic": 1, "paraboloid": 2}
+
+
+def default_outdir() -> Path:
+    """The ``numeric/`` folder of the source tree."""
+    return Path(brushsym.__file__).resolve().parent.parent / "numeric"
+
+
+# ---------------------------------------------------------------------------
+# building blocks from the model
+# ---------------------------------------------------------------------------
+_x, _y, _xl = sp.symbols("x y xl", real=True)
+_a, _b, _Fz = sp.symbols("a b Fz", positive=True)
+
+
+def _shape(patch, pressure, x=_x, y=_y, xl=None):
+    """The unnormalised pressure shape (``xl`` the half-length of the line y, Eq. (49))."""
+    if pressure == "paraboloid":
+        return 1 - x ** 2 / _a ** 2 - y ** 2 / _b ** 2
+    xl = xl if xl is not None else (_a if patch == "rectangle" else _a * sp.sqrt(1 - y ** 2 / _b ** 2))
+    s = 1 - x ** 2 / xl ** 2
+    if pressure == "biparabolic":
+        s = s * (1 - y ** 2 / _b ** 2)
+    return s
+
+
+def _integral(patch, pressure):
+    """Exact integral of the shape over the patch (positive inside, zero on the boundary)."""
+    t = sp.Symbol("t", real=True)
+    if pressure == "paraboloid":  # x = a r cos th, y = b r sin th, dA = a b r dr dth
+        r, th = sp.symbols("r theta", nonnegative=True)
+        f = _shape(patch, pressure, _a * r * sp.cos(th), _b * r * sp.sin(th))
+        return sp.simplify(sp.integrate(sp.integrate(sp.expand(sp.trigsimp(f)) * _a * _b * r, (r, 0, 1)),
+                                        (th, 0, 2 * sp.pi)))
+    xl = _a if patch == "rectangle" else _a * sp.sqrt(1 - t ** 2)
+    inner = sp.integrate(_shape(patch, pressure, _x, _b * t, xl), (_x, -xl, xl))
+    return sp.simplify(sp.integrate(sp.simplify(inner) * _b, (t, -1, 1)))
+
+
+_PEAKS = {}
+
+
+def peaks() -> dict:
+    """``{(patch, pressure): q*}``: the peak of each built-in distribution, :math:`F_z` over the exact
+    integral of its shape over the patch (SymPy expressions in ``a``, ``b``, ``Fz``)."""
+    if not _PEAKS:
+        for patch in ("rectangle", "ellipse"):
+            for pressure in ("parabolic", "biparabolic", "paraboloid"):
+                if (patch, pressure) == ("rectangle", "paraboloid"):
+                    continue  # negative at the corners (Assumption 4.2)
+                _PEAKS[(patch, pressure)] = sp.simplify(_Fz / _integral(patch, pressure))
+    return dict(_PEAKS)
+
+
+def _cfunc(printer, name, args, outs, doc):
+    """A static C function: ``args`` (names, symbols), ``outs`` (names, expressions); one output is
+    returned, several are written through pointers."""
+    params = ", ".join(f"double {n}" for n, _ in args)
+    lines = [f"/* {doc} */"]
+    used = set().union(*(sp.sympify(e).free_symbols for _, e in outs))
+    unused = [n for n, s in args if s not in used]
+    if len(outs) == 1:
+        lines.append(f"static double {name}({params})")
+        lines.append("{")
+        lines.extend(f"    (void){n};" for n in unused)
+        lines.append(f"    return {printer.doprint(outs[0][1])};")
+    else:
+        params += ", " + ", ".join(f"double *{n}" for n, _ in outs)
+        lines.append(f"static void {name}({params})")
+        lines.append("{")
+        lines.extend(f"    (void){n};" for n in unused)
+        for n, e in outs:
+            lines.append(f"    *{n} = {printer.doprint(e)};")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def building_blocks() -> list:
+    """``(name, args, outs, doc)`` of every printed building block (SymPy expressions)."""
+    from brushsym.symbolic import model
+
+    blocks = []
+    for (patch, pressure), peak in sorted(peaks().items()):
+        q = peak * sp.Max(0, _shape(patch, pressure, xl=_xl))
+        if pressure == "biparabolic":  # both factors clipped at zero, as the solver's distribution
+            q = peak * sp.Max(0, 1 - _x ** 2 / _xl ** 2) * sp.Max(0, 1 - _y ** 2 / _b ** 2)
+        args = [("x", _x), ("y", _y)] + ([] if pressure == "paraboloid" else [("xl", _xl)]) \
+            + [("a", _a), ("b", _b), ("Fz", _Fz)]
+        blocks.append((f"bsf_qz_{patch}_{pressure}", args, [("q", q)],
+                       f"pressure q_z ({pressure}, {patch}), peak Fz / (integral of its shape over the patch) = "
+                       f"{sp.sstr(peak)}"))
+    Tx, Ty, c, chi, phi = sp.symbols("Tx Ty c chi_psi phi", real=True)
+    M = sp.eye(2) - c * chi * model.spin_tensor(phi)
+    u = M.LUsolve(sp.Matrix([Tx, Ty]))
+    u = [sp.factor(sp.simplify(v)) for v in u]
+    blocks.append(("bsf_adhesion", [("Tx", Tx), ("Ty", Ty), ("c", c), ("chi_psi", chi), ("phi", phi)],
+                   [("ux", u[0]), ("uy", u[1])],
+                   "adhesion update of the BDF2 step: (I - c chi_psi A_phi) u = T, A_phi of Eq. (2b)"))
+    kxx, kxy, kyy, ux, uy, qx, qy, mq, shx, shy = sp.symbols("kxx kxy kyy ux uy qx qy mq shx shy", real=True)
+    K = sp.Matrix([[kxx, kxy], [kxy, kyy]])
+    qt = model.shear_stress(sp.Matrix([ux, uy]), K)
+    blocks.append(("bsf_shear_stress", [("ux", ux), ("uy", uy), ("kxx", kxx), ("kxy", kxy), ("kyy", kyy)],
+                   [("qx", qt[0]), ("qy", qt[1])], "shear stress q_t = K_t u_t, Eq. (7)"))
+    mu1 = sp.Symbol("mu_", positive=True)
+    us = model.sliding_deflection(mq / mu1, sp.Matrix([shx, shy]), K, mu=mu1)
+    us = [sp.simplify(v) for v in us]
+    blocks.append(("bsf_sliding_deflection", [("mq", mq), ("shx", shx), ("shy", shy), ("kxx", kxx),
+                                              ("kxy", kxy), ("kyy", kyy)],
+                   [("ux", us[0]), ("uy", us[1])],
+                   "deflection on the friction bound u = K_t^-1 mu q_z s, Eq. (14) (mq = mu q_z)"))
+    r = sp.Matrix([_x, _y, 0]).cross(sp.Matrix([qx, qy, 0]))
+    blocks.append(("bsf_moment_density", [("x", _x), ("y", _y), ("qx", qx), ("qy", qy)], [("mz", r[2])],
+                   "moment density (x, y) x q_t (z component)"))
+    return blocks
+
+
+def _generated_c() -> str:
+    printer = BrushsymCPrinter()
+    parts = ["/* ---- printed from the model (brushsym.codegen.friction_c.building_blocks) ---- */\n",
+             (RUNTIME / "minmax.c").read_text().rstrip() + "\n"]
+    for name, args, outs, doc in building_blocks():
+        parts.append(_cfunc(printer, name, args, outs, doc))
+    parts.append("/* ---- end of the printed building blocks ---- */")
+    return "\n".join(parts)
+
+
+def _banner(what) -> str:
+    lines = [f"{what} -- GENERATED FILE, DO NOT EDIT.",
+             f"Generated by brushsym {brushsym.__version__} with SymPy {sp.__version__}.",
+             f"Regenerate with: {COMMAND}   (check with: {COMMAND} --check)",
+             "Sources: brushsym.codegen.friction_c (building blocks printed from brushsym.symbolic.model",
+             "  and the pressures' peaks integrated over the patch), runtime",
+             "  brushsym/codegen/backends/c/runtime/friction_steady.h and friction_steady.c;",
+             "  the C version of brushsym.solvers.friction.steady_state."]
+    return "/*\n" + "".join(f" * {ln}".rstrip() + "\n" for ln in lines) + " */\n\n"
+
+
+def render() -> dict:
+    """File name -> content of ``brushsym_friction.h`` and ``brushsym_friction.c``."""
+    h = (RUNTIME / RUNTIME_FILES[0]).read_text()
+    c = (RUNTIME / RUNTIME_FILES[1]).read_text()
+    if MARKER not in c:
+        raise RuntimeError(f"{RUNTIME_FILES[1]} lacks the marker {MARKER}")
+    c = c.replace(MARKER, _generated_c())
+    return {HEADER: _banner("C99 steady state with limited friction (header)") + h,
+            SOURCE: _banner("C99 steady state with limited friction") + c}
+
+
+def stale(outdir=None, files=None) -> list:
+    """Names of the generated files missing or differing in ``outdir`` (default ``numeric/``) from a
+    regeneration in memory (byte for byte)."""
+    outdir = Path(outdir) if outdir is not None else default_outdir()
+    files = render() if files is None else files
+    out = []
+    for name, text in files.items():
+        p = outdir / name
+        if not p.is_file():
+            out.append(f"{name} (missing)")
+        elif p.read_bytes() != text.encode("utf-8"):
+            out.append(f"{name} (differs)")
+    return out
+
+
+def write(outdir=None) -> list:
+    """Write the files that changed into ``outdir`` (default ``numeric/``), all or none; returns
+    their names."""
+    from brushsym.outputs import check_dir, write_files
+
+    outdir = check_dir(outdir if outdir is not None else default_outdir(), "the folder of the C friction code",
+                       exist=False, write=True)
+    files = render()
+    changed = {n: t.encode("utf-8") for n, t in files.items()
+               if not (Path(outdir) / n).is_file() or (Path(outdir) / n).read_bytes() != t.encode("utf-8")}
+    write_files(changed, outdir)
+    return sorted(changed)
+
+
+# ---------------------------------------------------------------------------
+# building and calling (tests, benchmarks)
+# ---------------------------------------------------------------------------
+def compile_library(dest_dir, *, srcdir=None, cc=None, opt="-O2", files=None, extra=()) -> Path:
+    """Build ``libbrushsym_friction.so`` in ``dest_dir`` with the strict C99 flags, from the files in
+    ``srcdir`` (default ``numeric/``) or from ``files`` (name -> text, written to ``dest_dir``)."""
+    cc = cc or shutil.which("gcc") or shutil.which("cc")
+    if not cc:
+        raise RuntimeError("no C compiler (gcc or cc) found")
+    dest_dir = Path(dest_dir)
+    if files is not None:
+        for n, t in files.items():
+            (dest_dir / n).write_text(t)
+        srcdir = dest_dir
+    src = Path(srcdir or default_outdir()) / SOURCE
+    out = dest_dir / "libbrushsym_friction.so"
+    cmd = [cc, *STRICT_FLAGS, opt, "-fPIC", "-shared", "-o", str(out), str(src), "-lm", *extra]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stderr}")
+    return out
+
+
+class _Error(ctypes.Structure):
+    _fields_ = [("code", ctypes.c_int), ("index", ctypes.c_size_t), ("message", ctypes.c_char_p)]
+
+
+_D = ctypes.c_double
+_PD = ctypes.POINTER(ctypes.c_double)
+
+
+class _Work(ctypes.Structure):
+    _fields_ = ([(n, ctypes.c_int) for n in ("theory", "patch", "pressure", "n", "m")]
+                + [(n, _D) for n in ("a", "b", "Fz", "mu", "kxx", "kxy", "kyy")]
+                + [("iso", ctypes.c_int), ("kinv", _D * 4), ("npanel", ctypes.c_int), ("counts", ctypes.c_int * 3),
+                   ("gt", _PD * 3), ("gw", _PD * 3), ("cap_lines", ctypes.c_size_t), ("lines", ctypes.c_size_t)]
+                + [(n, _PD) for n in ("x", "y", "w", "qz", "h", "eta", "weta")]
+                + [("have_grid", ctypes.c_int), ("phi_gamma", _D)]
+                + [(n, _D) for n in ("area", "load", "qmax", "mload")])
+
+
+class CError(Exception):
+    """A failure of the C library: ``code``, ``index`` and the library's ``message``."""
+
+    def __init__(self, code, index, message):
+        self.code, self.index, self.message = code, index, message
+        super().__init__(f"brushsym C error {code} (index {index}): {message}")
+
+
+class FrictionLibrary:
+    """The compiled library (``path``) called with :mod:`ctypes`."""
+
+    def __init__(self, path):
+        self.lib = ctypes.CDLL(str(path))
+        L = self.lib
+        L.brushsym_friction_size.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,
+                                             ctypes.POINTER(ctypes.c_size_t), ctypes.POINTER(_Error)]
+        L.brushsym_friction_init.argtypes = [ctypes.POINTER(_Work), _PD, ctypes.c_size_t, ctypes.c_int,
+                                             ctypes.c_int, ctypes.c_int] + [_D] * 7 \
+            + [ctypes.c_int, ctypes.c_int, ctypes.POINTER(_Error)]
+        L.brushsym_steady_forces.argtypes = [ctypes.POINTER(_Work), _D, _D, _D, _D, _PD, ctypes.POINTER(_Error)]
+        for f in (L.brushsym_friction_size, L.brushsym_friction_init, L.brushsym_steady_forces):
+            f.restype = ctypes.c_int
+
+    @staticmethod
+    def _raise(rc, err):
+        if rc:
+            raise CError(rc, err.index, (err.message or b"").decode())
+
+    def workspace(self, theory, patch, pressure="parabolic", *, a, b, Fz, mu, k, n=128, m=None):
+        """A prepared workspace (an opaque tuple) for :meth:`forces`; ``k`` a number or ``(kxx, kxy, kyy)``."""
+        kxx, kxy, kyy = (float(k), 0.0, float(k)) if not isinstance(k, (tuple, list)) else map(float, k)
+        err = _Error()
+        size = ctypes.c_size_t()
+        code = lambda d, name: d.get(name, -1)  # noqa: E731 (unknown names are refused by the library)
+        th, pa, pr = code(THEORIES, theory), code(PATCHES, patch), code(PRESSURES, pressure)
+        mm = 0 if m is None else int(m)
+        self._raise(self.lib.brushsym_friction_size(th, pa, int(n), mm, ctypes.byref(size), ctypes.byref(err)), err)
+        buf = (_D * max(size.value, 1))()
+        ws = _Work()
+        rc = self.lib.brushsym_friction_init(ctypes.byref(ws), ctypes.cast(buf, _PD), size.value, th, pa, pr,
+                                             float(a), float(b), float(Fz), float(mu), kxx, kxy, kyy, int(n), mm,
+                                             ctypes.byref(err))
+        self._raise(rc, err)
+        return (ws, buf)
+
+    def forces(self, work, sigma_x, sigma_y, phi, chi_gamma=1.0):
+        """``(Fx, Fy, Mz, sliding_fraction)`` at one operating point."""
+        ws, _buf = work
+        out = (_D * 4)()
+        err = _Error()
+        rc = self.lib.brushsym_steady_forces(ctypes.byref(ws), float(sigma_x), float(sigma_y), float(phi),
+                                             float(chi_gamma), out, ctypes.byref(err))
+        self._raise(rc, err)
+        return tuple(out)
+
+    def raw_forces(self, work, sigma_x, sigma_y, phi, chi_gamma=1.0):
+        """``(status, out[4], message)`` without raising (out[] as the library left it)."""
+        ws, _buf = work
+        out = (_D * 4)()
+        err = _Error()
+        rc = self.lib.brushsym_steady_forces(ctypes.byref(ws), float(sigma_x), float(sigma_y), float(phi),
+                                             float(chi_gamma), out, ctypes.byref(err))
+        return rc, tuple(out), (err.message or b"").decode()
