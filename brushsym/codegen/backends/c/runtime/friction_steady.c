@@ -161,6 +161,23 @@ static double bsf_pressure(const brushsym_friction *ws, double x, double y)
                                               : bsf_qz_ellipse_biparabolic(x, y, xl, ws->a, ws->b, ws->Fz);
 }
 
+/* hypot(x, y) > r and hypot(x, y), through the squares where they cannot overflow or underflow */
+static int bsf_norm_gt(double x, double y, double r)
+{
+    double s = x * x + y * y;
+    if (s > 1e-290 && s < 1e290 && r > 1e-145 && r < 1e145)
+        return s > r * r;
+    return hypot(x, y) > r;
+}
+
+static double bsf_norm(double x, double y)
+{
+    double s = x * x + y * y;
+    if (s > 1e-290 && s < 1e290)
+        return sqrt(s);
+    return hypot(x, y);
+}
+
 static double bsf_asinc(double z) { return z < 1e-8 ? 1.0 : asin(z) / z; }
 static double bsf_atanc(double z) { return z < 1e-8 ? 1.0 : atan(z) / z; }
 
@@ -541,9 +558,9 @@ int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double p
             }
             if (ws->iso) {
                 double rho = mq / ws->kxx;
-                over = hypot(vx, vy) > rho;
+                over = bsf_norm_gt(vx, vy, rho);
                 if (over) {
-                    double tn = hypot(Tx, Ty);
+                    double tn = bsf_norm(Tx, Ty);
                     if (coupled) {
                         double tq = tn > 0 ? tn : 1.0, tx = Tx / tq, ty = Ty / tq;
                         double beta = -(rho / tq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
@@ -557,7 +574,7 @@ int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double p
                     }
                 }
             } else {
-                over = hypot(ws->kxx * vx + ws->kxy * vy, ws->kxy * vx + ws->kyy * vy) > mq;
+                over = bsf_norm_gt(ws->kxx * vx + ws->kxy * vy, ws->kxy * vx + ws->kyy * vy, mq);
                 if (over) {
                     double shx = 0.0, shy = 0.0;
                     if (mq > 0)
@@ -567,8 +584,8 @@ int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double p
             }
             bsf_shear_stress(vx, vy, ws->kxx, ws->kxy, ws->kyy, &qx, &qy);
             if (isfinite(ws->mu)) {
-                double tq = hypot(qx, qy), mqr = ws->mu * qz[j];
-                if (tq - mqr * (1 + BSF_BOUND_TOL) - BSF_BOUND_TOL * big > 0)
+                double bound = ws->mu * qz[j] * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big;
+                if (bsf_norm_gt(qx, qy, bound))
                     return bsf_fail(err, BRUSHSYM_E_CONDITION, i * (size_t)(n + 1) + (size_t)j,
                                     "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node "
                                     "violated, Eq. (4a)");

@@ -1,0 +1,134 @@
+"""Speed of the C steady state with limited friction (numeric/brushsym_friction.c).
+
+For each theory and patch (the tyre of Figs. 1-2, the pressure of the figures: parabolic on the
+rectangle, paraboloid on the ellipse, isotropic k), on a Gough family of 4 x 21 operating points:
+the error of the forces against a converged solution (the same code at n = 1280 steps and
+m = 192 characteristics), largest over the family of |F - F_ref| / |F_ref| (strict: relative to each
+point's force) and of |F - F_ref| / (mu Fz) (relative to the friction limit), for a range of grids
+(n, m); for each, the cheapest grid (fewest nodes) with an error <= 1e-3 and its time per operating point, measured by a C
+driver compiled with -O2 (the loop in C, no Python in the timing; CPU time by clock()), and through
+ctypes. Target: <= 50 microseconds per point at 1e-3. Prints figures, asserts nothing.
+
+    .venv/bin/python benchmarks/bench_friction_c.py
+"""
+
+import math
+import shutil
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from brushsym.codegen import friction_c as fc
+from brushsym.codegen.cbuild import STRICT_FLAGS
+from brushsym.sphinx.plots import sect3_friction as pf
+
+DRIVER = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+#include "brushsym_friction.c"
+
+int main(int argc, char **argv)
+{
+    int theory = atoi(argv[1]), patch = atoi(argv[2]), pressure = atoi(argv[3]);
+    int n = atoi(argv[4]), m = atoi(argv[5]), reps = atoi(argv[6]), np_ = 0, r, i;
+    double a = atof(argv[7]), b = atof(argv[8]), Fz = atof(argv[9]), mu = atof(argv[10]), k = atof(argv[11]);
+    static double pts[4096][4];
+    size_t nd;
+    double *buf, out[4], sink = 0.0;
+    brushsym_friction ws;
+    brushsym_error err;
+    clock_t t0;
+    while (np_ < 4096 && scanf("%lf %lf %lf %lf", &pts[np_][0], &pts[np_][1], &pts[np_][2], &pts[np_][3]) == 4)
+        np_++;
+    if (brushsym_friction_size(theory, patch, n, m, &nd, &err))
+        return 2;
+    buf = malloc(nd * sizeof(double));
+    if (!buf || brushsym_friction_init(&ws, buf, nd, theory, patch, pressure, a, b, Fz, mu, k, 0.0, k, n, m, &err)) {
+        fprintf(stderr, "%s\n", err.message);
+        return 3;
+    }
+    t0 = clock();
+    for (r = 0; r < reps; r++)
+        for (i = 0; i < np_; i++) {
+            if (brushsym_steady_forces(&ws, pts[i][0], pts[i][1], pts[i][2], pts[i][3], out, &err)) {
+                fprintf(stderr, "%s\n", err.message);
+                return 4;
+            }
+            sink += out[0];
+        }
+    printf("%.6f %g\n", 1e6 * (double)(clock() - t0) / CLOCKS_PER_SEC / ((double)reps * np_), sink);
+    free(buf);
+    return 0;
+}
+"""
+
+GRIDS = [(n, m) for n in (8, 12, 16, 24, 32, 48, 64, 128) for m in (4, 6, 8, 12, 16, 24, 32, 48, 64)]
+
+
+def main():
+    p = pf.PAPER
+    sx = np.linspace(*pf.SIGMA_X_RANGE, 21)
+    pts = [(float(x), float(y), float(p["phi"]), float(p["chi_gamma"])) for y in pf.SIGMA_Y_FAMILY for x in sx]
+    tmp = Path(tempfile.mkdtemp(prefix="bench_friction_c_"))
+    files = fc.render()
+    lib = fc.FrictionLibrary(fc.compile_library(tmp, files=files))
+    cc = shutil.which("gcc") or shutil.which("cc")
+    (tmp / "driver.c").write_text(DRIVER)
+    exe = tmp / "driver"
+    subprocess.run([cc, "-std=c99", "-O2", "-I", str(tmp), "-o", str(exe), str(tmp / "driver.c"), "-lm"], check=True)
+    stdin = "".join(f"{a!r} {b!r} {c!r} {d!r}\n" for a, b, c, d in pts)
+    tyre = dict(a=p["a"], b=p["b"], Fz=p["Fz"], mu=p["mu"])
+    print(f"Gough family of {len(pts)} points, tyre of Figs. 1-2; strict flags {' '.join(STRICT_FLAGS)} -O2")
+    print(f"{'theory':8s} {'patch':10s} {'error of':>6s} {'n':>5s} {'m':>4s} {'error':>9s} {'us/point C':>11s} "
+          f"{'us/point ctypes':>15s} {'target':>7s}")
+    for theory in ("classic", "exact"):
+        for patch in ("rectangle", "ellipse"):
+            pr = pf.PRESSURE_OF_PATCH[patch]
+            ref_ws = lib.workspace(theory, patch, pr, k=p["k"], n=1280, m=192, **tyre)
+            ref = np.array([lib.forces(ref_ws, *q)[:2] for q in pts])
+            Fref = np.hypot(ref[:, 0], ref[:, 1])
+            cache = {}
+
+            def error(n, m, scale):
+                if (n, m) not in cache:
+                    try:
+                        ws = lib.workspace(theory, patch, pr, k=p["k"], n=n, m=m, **tyre)
+                        F = np.array([lib.forces(ws, *q)[:2] for q in pts])
+                    except fc.CError:  # a grid too coarse for the self-checks (area, load)
+                        cache[(n, m)] = (None, math.inf * np.ones(len(pts)))
+                    else:
+                        cache[(n, m)] = (ws, np.hypot(*(F - ref).T))
+                ws, d = cache[(n, m)]
+                return ws, float(np.max(d / scale))
+
+            for label, scale in (("|F|", Fref), ("mu Fz", p["mu"] * p["Fz"])):
+                best = None
+                for n, m in sorted(GRIDS, key=lambda g: (g[0] * g[1], g)):
+                    ws, err = error(n, m, scale)
+                    if err <= 1e-3:
+                        best = (n, m, err, ws)
+                        break
+                if best is None:
+                    print(f"{theory:8s} {patch:10s} no grid of the scan reaches 1e-3 of {label}")
+                    continue
+                n, m, err, ws = best
+                args = [str(exe), str(fc.THEORIES[theory]), str(fc.PATCHES[patch]), str(fc.PRESSURES[pr]), str(n),
+                        str(m), "200"] + [repr(float(v)) for v in (p["a"], p["b"], p["Fz"], p["mu"], p["k"])]
+                out = subprocess.run(args, input=stdin, capture_output=True, text=True, check=True).stdout.split()
+                us_c = float(out[0])
+                t0 = time.perf_counter()
+                for _ in range(20):
+                    for q in pts:
+                        lib.forces(ws, *q)
+                us_py = 1e6 * (time.perf_counter() - t0) / (20 * len(pts))
+                print(f"{theory:8s} {patch:10s} {label:>6s} {n:5d} {m:4d} {err:9.2e} {us_c:11.2f} {us_py:15.2f} "
+                      f"{'<= 50':>7s}")
+    shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
