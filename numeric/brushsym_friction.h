@@ -4,8 +4,7 @@
  * Regenerate with: brushsym codegen   (check with: brushsym codegen --check)
  * Sources: brushsym.codegen.friction_c (building blocks printed from brushsym.symbolic.model
  *   and the pressures' peaks integrated over the patch), runtime
- *   brushsym/codegen/backends/c/runtime/friction_steady.h and friction_steady.c;
- *   the C version of brushsym.solvers.friction.steady_state.
+ *   brushsym/codegen/backends/c/runtime/friction_common.h, friction_common.c, friction_steady.h, friction_steady.c.
  */
 
 #ifndef BRUSHSYM_FRICTION_H
@@ -38,6 +37,10 @@
 extern "C" {
 #endif
 
+/* declarations shared by brushsym_friction.h and brushsym_transient.h */
+#ifndef BRUSHSYM_FRICTION_COMMON_H
+#define BRUSHSYM_FRICTION_COMMON_H
+
 #ifndef BRUSHSYM_NUMERIC_H
 /** Status codes returned by every function (0: success), as in brushsym_numeric.h. */
 enum brushsym_status {
@@ -65,6 +68,8 @@ enum brushsym_friction_pressure {
     BRUSHSYM_BIPARABOLIC = 1, /**< that times (1 - y^2/b^2) */
     BRUSHSYM_PARABOLOID = 2   /**< q* (1 - x^2/a^2 - y^2/b^2), ellipse only */
 };
+
+#endif /* BRUSHSYM_FRICTION_COMMON_H */
 
 /** Limits, as brushsym.solvers.friction: MAX_STEPS, MAX_LINES, MAX_NODES, SIZE_RANGE. */
 #define BRUSHSYM_FRICTION_MAX_STEPS 20000

@@ -1,34 +1,4 @@
-#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
-#error "brushsym_friction.c needs IEEE 754 semantics (NaN and infinity checks): compile without -ffast-math"
-#endif
-
-#include <math.h>
-#include <stddef.h>
-#include "brushsym_friction.h"
-
-#define BSF_PI 3.141592653589793238462643383279502884
-#define BRUSHSYM_PI BSF_PI
-#define BSF_AREA_TOL 1e-3
-#define BSF_LOAD_TOL 1e-3
-#define BSF_BOUND_TOL 1e-9
-
-/* @BRUSHSYM_GENERATED_BLOCKS@ */
-
-static int bsf_fail(brushsym_error *err, int code, size_t index, const char *message)
-{
-    if (err) {
-        err->code = code;
-        err->index = index;
-        err->message = message;
-    }
-    return code;
-}
-
-static int bsf_ok(brushsym_error *err)
-{
-    return bsf_fail(err, BRUSHSYM_OK, 0, "success");
-}
-
+/* steady state with limited friction (brushsym.solvers.friction.steady_state) */
 /* default numbers of characteristics (brushsym.solvers.friction.DEFAULT_LINES) */
 static int bsf_default_lines(int theory, int patch)
 {
@@ -89,108 +59,15 @@ int brushsym_friction_size(int theory, int patch, int n, int m, size_t *ndoubles
     return bsf_ok(err);
 }
 
-/* Gauss-Legendre nodes (ascending) and weights on [-1, 1] (numpy.polynomial.legendre.leggauss) */
-static void bsf_leggauss(int m, double *t, double *w)
-{
-    int i, j, it;
-    for (i = 0; i < (m + 1) / 2; i++) {
-        double z = cos(BSF_PI * (i + 0.75) / (m + 0.5)), dp = 1.0;
-        for (it = 0; it < 100; it++) {
-            double p0 = 1.0, p1 = z, dz;
-            for (j = 2; j <= m; j++) {
-                double p2 = ((2.0 * j - 1.0) * z * p1 - (j - 1.0) * p0) / j;
-                p0 = p1;
-                p1 = p2;
-            }
-            if (m == 1) {
-                p1 = z;
-                p0 = 1.0;
-            }
-            dp = m * (z * p1 - p0) / (z * z - 1.0);
-            dz = p1 / dp;
-            z -= dz;
-            if (fabs(dz) <= 1e-16 * fabs(z) + 1e-300 && it > 1)
-                break;
-        }
-        {
-            /* the weight from the derivative at the converged node */
-            double p0 = 1.0, p1 = z;
-            for (j = 2; j <= m; j++) {
-                double p2 = ((2.0 * j - 1.0) * z * p1 - (j - 1.0) * p0) / j;
-                p0 = p1;
-                p1 = p2;
-            }
-            dp = m * (z * p1 - p0) / (z * z - 1.0);
-        }
-        t[i] = -z;
-        t[m - 1 - i] = z;
-        w[i] = w[m - 1 - i] = 2.0 / ((1.0 - z * z) * dp * dp);
-    }
-    if (m % 2 == 1)
-        t[m / 2] = 0.0;
-}
-
-static double bsf_simpson(int j, int n)
-{
-    if (j == 0 || j == n)
-        return 1.0 / 3.0;
-    return (j % 2 == 1 ? 4.0 : 2.0) / 3.0;
-}
-
 static double bsf_half_length(const brushsym_friction *ws, double y)
 {
-    double r;
-    if (ws->patch == BRUSHSYM_RECTANGLE)
-        return ws->a;
-    r = 1.0 - (y / ws->b) * (y / ws->b);
-    return ws->a * sqrt(r > 0.0 ? r : 0.0);
+    return bsf_xl(ws->patch, ws->a, ws->b, y);
 }
 
 static double bsf_pressure(const brushsym_friction *ws, double x, double y)
 {
-    double xl;
-    if (ws->pressure == BRUSHSYM_PARABOLOID)
-        return bsf_qz_ellipse_paraboloid(x, y, ws->a, ws->b, ws->Fz);
-    xl = bsf_half_length(ws, y);
-    if (!(xl > 0.0))
-        return 0.0;
-    if (ws->patch == BRUSHSYM_RECTANGLE)
-        return ws->pressure == BRUSHSYM_PARABOLIC ? bsf_qz_rectangle_parabolic(x, y, xl, ws->a, ws->b, ws->Fz)
-                                                  : bsf_qz_rectangle_biparabolic(x, y, xl, ws->a, ws->b, ws->Fz);
-    return ws->pressure == BRUSHSYM_PARABOLIC ? bsf_qz_ellipse_parabolic(x, y, xl, ws->a, ws->b, ws->Fz)
-                                              : bsf_qz_ellipse_biparabolic(x, y, xl, ws->a, ws->b, ws->Fz);
+    return bsf_qz(ws->patch, ws->pressure, ws->a, ws->b, ws->Fz, x, y);
 }
-
-/* hypot(x, y) > r and hypot(x, y), through the squares where they cannot overflow or underflow */
-static int bsf_norm_gt(double x, double y, double r)
-{
-    double s = x * x + y * y;
-    if (s > 1e-290 && s < 1e290 && r > 1e-145 && r < 1e145)
-        return s > r * r;
-    return hypot(x, y) > r;
-}
-
-static double bsf_norm(double x, double y)
-{
-    double s = x * x + y * y;
-    if (s > 1e-290 && s < 1e290)
-        return sqrt(s);
-    return hypot(x, y);
-}
-
-static double bsf_asinc(double z) { return z < 1e-8 ? 1.0 : asin(z) / z; }
-static double bsf_atanc(double z) { return z < 1e-8 ? 1.0 : atan(z) / z; }
-
-/* numpy.sinc(z / pi) */
-static double bsf_sinc(double z)
-{
-    double u = z / BSF_PI;
-    if (u == 0.0)
-        return 1.0;
-    return sin(BSF_PI * u) / (BSF_PI * u);
-}
-
-static double bsf_clip01(double z) { return z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z); }
 
 /* friction._rise: travel after which the arc of curvature kap through (0, eta) has risen by dy */
 static double bsf_rise(double kap, double eta, double dy)
@@ -329,10 +206,7 @@ static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
         if (!(ws->w[k] >= 0.0))
             return bsf_fail(err, BRUSHSYM_E_CONDITION, k,
                             "condition self-check 'grid weights': quadrature weights >= 0 violated");
-        if (ws->patch == BRUSHSYM_RECTANGLE)
-            g = fabs(x) / a > fabs(y) / b ? fabs(x) / a : fabs(y) / b;
-        else
-            g = hypot(x / a, y / b);
+        g = bsf_gauge(ws->patch, x, y, a, b);
         if (!(g <= 1.0 + 1e-9))
             return bsf_fail(err, BRUSHSYM_E_CONDITION, k,
                             "condition self-check 'grid in the patch': every node of the characteristics "
@@ -450,39 +324,6 @@ int brushsym_friction_init(brushsym_friction *ws, double *buf, size_t nbuf, int 
     if (theory == BRUSHSYM_CLASSIC)
         return bsf_build_grid(ws, 0.0, err);
     return bsf_ok(err);
-}
-
-/* friction._slide_aniso: [(I - eJ) mq K^-1 + c lam I] s = T, |s| = 1, lam > 0 (bisection) */
-static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, double e, double c,
-                            double *shx, double *shy)
-{
-    double tn = hypot(Tx, Ty), B11, B12, B21, B22, nB, lo = 0.0, hi, sx = 0.0, sy = 0.0, nn;
-    int it;
-    tn = tn > 0 ? tn : 1.0;
-    Tx /= tn;
-    Ty /= tn;
-    mq /= tn;
-    B11 = mq * (Ki[0] + e * Ki[2]);
-    B12 = mq * (Ki[1] + e * Ki[3]);
-    B21 = mq * (-e * Ki[0] + Ki[2]);
-    B22 = mq * (-e * Ki[1] + Ki[3]);
-    nB = sqrt(B11 * B11 + B12 * B12 + B21 * B21 + B22 * B22);
-    hi = (hypot(Tx, Ty) + nB) / c + 1e-300;
-    for (it = 0; it <= 60; it++) {
-        double lam = 0.5 * (lo + hi), M11 = B11 + c * lam, M22 = B22 + c * lam;
-        double det = M11 * M22 - B12 * B21;
-        sx = (M22 * Tx - B12 * Ty) / det;
-        sy = (-B21 * Tx + M11 * Ty) / det;
-        if (it == 60)
-            break;
-        if (sx * sx + sy * sy > 1.0)
-            lo = lam;
-        else
-            hi = lam;
-    }
-    nn = hypot(sx, sy);
-    *shx = sx / nn;
-    *shy = sy / nn;
 }
 
 int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double ph, double cg, double *out,

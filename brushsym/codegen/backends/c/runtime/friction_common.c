@@ -1,0 +1,180 @@
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "brushsym_friction.c and brushsym_transient.c need IEEE 754 semantics (NaN and infinity checks): compile without -ffast-math"
+#endif
+
+#include <math.h>
+#include <stddef.h>
+#include "@BRUSHSYM_HEADER@"
+
+#define BSF_PI 3.141592653589793238462643383279502884
+#define BRUSHSYM_PI BSF_PI
+#define BSF_AREA_TOL 1e-3
+#define BSF_LOAD_TOL 1e-3
+#define BSF_BOUND_TOL 1e-9
+
+/* @BRUSHSYM_GENERATED_BLOCKS@ */
+
+static int bsf_fail(brushsym_error *err, int code, size_t index, const char *message)
+{
+    if (err) {
+        err->code = code;
+        err->index = index;
+        err->message = message;
+    }
+    return code;
+}
+
+static int bsf_ok(brushsym_error *err)
+{
+    return bsf_fail(err, BRUSHSYM_OK, 0, "success");
+}
+
+/* Gauss-Legendre nodes (ascending) and weights on [-1, 1] (numpy.polynomial.legendre.leggauss) */
+static void bsf_leggauss(int m, double *t, double *w)
+{
+    int i, j, it;
+    for (i = 0; i < (m + 1) / 2; i++) {
+        double z = cos(BSF_PI * (i + 0.75) / (m + 0.5)), dp = 1.0;
+        for (it = 0; it < 100; it++) {
+            double p0 = 1.0, p1 = z, dz;
+            for (j = 2; j <= m; j++) {
+                double p2 = ((2.0 * j - 1.0) * z * p1 - (j - 1.0) * p0) / j;
+                p0 = p1;
+                p1 = p2;
+            }
+            if (m == 1) {
+                p1 = z;
+                p0 = 1.0;
+            }
+            dp = m * (z * p1 - p0) / (z * z - 1.0);
+            dz = p1 / dp;
+            z -= dz;
+            if (fabs(dz) <= 1e-16 * fabs(z) + 1e-300 && it > 1)
+                break;
+        }
+        {
+            /* the weight from the derivative at the converged node */
+            double p0 = 1.0, p1 = z;
+            for (j = 2; j <= m; j++) {
+                double p2 = ((2.0 * j - 1.0) * z * p1 - (j - 1.0) * p0) / j;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = m * (z * p1 - p0) / (z * z - 1.0);
+        }
+        t[i] = -z;
+        t[m - 1 - i] = z;
+        w[i] = w[m - 1 - i] = 2.0 / ((1.0 - z * z) * dp * dp);
+    }
+    if (m % 2 == 1)
+        t[m / 2] = 0.0;
+}
+
+static double bsf_simpson(int j, int n)
+{
+    if (j == 0 || j == n)
+        return 1.0 / 3.0;
+    return (j % 2 == 1 ? 4.0 : 2.0) / 3.0;
+}
+
+/* the leading edge x_L(y): a on the rectangle, a sqrt(1 - y^2/b^2) on the ellipse (0 for |y| > b) */
+static double bsf_xl(int patch, double a, double b, double y)
+{
+    double r;
+    if (patch == BRUSHSYM_RECTANGLE)
+        return a;
+    r = 1.0 - (y / b) * (y / b);
+    return a * sqrt(r > 0.0 ? r : 0.0);
+}
+
+/* the built-in pressure q_z at (x, y) (brushsym.solvers.friction.make_pressure) */
+static double bsf_qz(int patch, int pressure, double a, double b, double Fz, double x, double y)
+{
+    double xl, rx, ry = y / b;
+    if (pressure == BRUSHSYM_PARABOLOID) {
+        rx = x / a;
+        return bsf_qz_ellipse_paraboloid(rx * rx, ry * ry, a, b, Fz);
+    }
+    xl = bsf_xl(patch, a, b, y);
+    if (!(xl > 0.0))
+        return 0.0;
+    rx = x / xl;
+    if (patch == BRUSHSYM_RECTANGLE)
+        return pressure == BRUSHSYM_PARABOLIC ? bsf_qz_rectangle_parabolic(rx * rx, a, b, Fz)
+                                              : bsf_qz_rectangle_biparabolic(rx * rx, ry * ry, a, b, Fz);
+    return pressure == BRUSHSYM_PARABOLIC ? bsf_qz_ellipse_parabolic(rx * rx, a, b, Fz)
+                                          : bsf_qz_ellipse_biparabolic(rx * rx, ry * ry, a, b, Fz);
+}
+
+/* the gauge of the patch: max(|x|/a, |y|/b) on the rectangle, hypot(x/a, y/b) on the ellipse */
+static double bsf_gauge(int patch, double x, double y, double a, double b)
+{
+    if (patch == BRUSHSYM_RECTANGLE)
+        return fabs(x) / a > fabs(y) / b ? fabs(x) / a : fabs(y) / b;
+    return hypot(x / a, y / b);
+}
+
+/* hypot(x, y) > r and hypot(x, y), through the squares where they cannot overflow or underflow */
+static int bsf_norm_gt(double x, double y, double r)
+{
+    double s = x * x + y * y;
+    if (s > 1e-290 && s < 1e290 && r > 1e-145 && r < 1e145)
+        return s > r * r;
+    return hypot(x, y) > r;
+}
+
+static double bsf_norm(double x, double y)
+{
+    double s = x * x + y * y;
+    if (s > 1e-290 && s < 1e290)
+        return sqrt(s);
+    return hypot(x, y);
+}
+
+static inline double bsf_asinc(double z) { return z < 1e-8 ? 1.0 : asin(z) / z; }
+static inline double bsf_atanc(double z) { return z < 1e-8 ? 1.0 : atan(z) / z; }
+
+/* numpy.sinc(z / pi) */
+static double bsf_sinc(double z)
+{
+    double u = z / BSF_PI;
+    if (u == 0.0)
+        return 1.0;
+    return sin(BSF_PI * u) / (BSF_PI * u);
+}
+
+static inline double bsf_clip01(double z) { return z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z); }
+
+/* friction._slide_aniso: [(I - eJ) mq K^-1 + c lam I] s = T, |s| = 1, lam > 0 (bisection) */
+static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, double e, double c,
+                            double *shx, double *shy)
+{
+    double tn = hypot(Tx, Ty), B11, B12, B21, B22, nB, lo = 0.0, hi, sx = 0.0, sy = 0.0, nn;
+    int it;
+    tn = tn > 0 ? tn : 1.0;
+    Tx /= tn;
+    Ty /= tn;
+    mq /= tn;
+    B11 = mq * (Ki[0] + e * Ki[2]);
+    B12 = mq * (Ki[1] + e * Ki[3]);
+    B21 = mq * (-e * Ki[0] + Ki[2]);
+    B22 = mq * (-e * Ki[1] + Ki[3]);
+    nB = sqrt(B11 * B11 + B12 * B12 + B21 * B21 + B22 * B22);
+    hi = (hypot(Tx, Ty) + nB) / c + 1e-300;
+    for (it = 0; it <= 60; it++) {
+        double lam = 0.5 * (lo + hi), M11 = B11 + c * lam, M22 = B22 + c * lam;
+        double det = M11 * M22 - B12 * B21;
+        sx = (M22 * Tx - B12 * Ty) / det;
+        sy = (-B21 * Tx + M11 * Ty) / det;
+        if (it == 60)
+            break;
+        if (sx * sx + sy * sy > 1.0)
+            lo = lam;
+        else
+            hi = lam;
+    }
+    nn = hypot(sx, sy);
+    *shx = sx / nn;
+    *shy = sy / nn;
+}
+

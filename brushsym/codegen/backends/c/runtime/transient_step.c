@@ -1,0 +1,545 @@
+/* transient step with limited friction (brushsym.solvers.transient.step_arrays) */
+#define BST_ENTRY_ITER 50
+
+int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndoubles, brushsym_error *err)
+{
+    size_t N;
+    if (!ndoubles)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 0, "ndoubles is not NULL");
+    *ndoubles = 0;
+    if (theory != BRUSHSYM_CLASSIC && theory != BRUSHSYM_EXACT)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition theory is BRUSHSYM_CLASSIC (Sect. 4) or BRUSHSYM_EXACT (Sect. 3) violated");
+    if (patch != BRUSHSYM_RECTANGLE && patch != BRUSHSYM_ELLIPSE)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 1,
+                        "condition patch is BRUSHSYM_RECTANGLE (55) or BRUSHSYM_ELLIPSE (65) violated");
+    if (n < 4 || n > 20000 || n % 2 != 0)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 2,
+                        "condition columns n an even integer in [4, 20000] (Simpson's rule along the rows; cap on "
+                        "memory and time) violated");
+    if (m < (theory == BRUSHSYM_CLASSIC ? 2 : 3) || m > 4000)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 3,
+                        "condition rows m an integer in [2, 4000] (classic) or [3, 4000] (exact) violated");
+    N = (size_t)m * (size_t)(n + 1);
+    if (N > 10000000)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 3, "condition grid nodes m (n + 1) <= 1e7 violated");
+    *ndoubles = 11 * N + 3 * (size_t)m;
+    return bsf_ok(err);
+}
+
+/* Gauss-Lobatto-Legendre nodes (increasing, with the ends -1, 1) and weights on [-1, 1] */
+static void bst_lobatto(int m, double *t, double *w)
+{
+    int N = m - 1, i, j, it;
+    t[0] = -1.0;
+    t[m - 1] = 1.0;
+    for (i = 1; i < m - 1; i++) {
+        double z = -cos(BSF_PI * i / N);
+        for (it = 0; it < 100; it++) {
+            double p0 = 1.0, p1 = z, dp, d2p, dz;
+            for (j = 2; j <= N; j++) {
+                double p2 = ((2.0 * j - 1.0) * z * p1 - (j - 1.0) * p0) / j;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = N * (z * p1 - p0) / (z * z - 1.0);
+            d2p = (2.0 * z * dp - N * (N + 1.0) * p1) / (1.0 - z * z);
+            dz = dp / d2p;
+            z -= dz;
+            if (fabs(dz) <= 1e-16 && it > 1)
+                break;
+        }
+        t[i] = z;
+    }
+    for (i = 0; i < m; i++) {
+        double z = t[i], p0 = 1.0, p1 = z;
+        for (j = 2; j <= N; j++) {
+            double p2 = ((2.0 * j - 1.0) * z * p1 - (j - 1.0) * p0) / j;
+            p0 = p1;
+            p1 = p2;
+        }
+        w[i] = 2.0 / (m * (m - 1.0) * p1 * p1);
+    }
+}
+
+static int bst_check_bound(const brushsym_transient *st, const double *ux, const double *uy, double a, double Fz,
+                           const char *what_finite, const char *what_bound, brushsym_error *err)
+{
+    size_t k;
+    double big = 0.0, f1 = Fz / st->Fz0, f2 = st->a0 / a;
+    for (k = 0; k < st->nodes; k++)
+        if (!(isfinite(ux[k]) && isfinite(uy[k])))
+            return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, k, what_finite);
+    if (!isfinite(st->mu))
+        return bsf_ok(err);
+    for (k = 0; k < st->nodes; k++) {
+        double bd = st->mu * st->q0[k] * f1 * f2;
+        if (bd > big)
+            big = bd;
+    }
+    for (k = 0; k < st->nodes; k++) {
+        double bd = st->mu * st->q0[k] * f1 * f2;
+        double qx, qy;
+        bsf_shear_stress(ux[k], uy[k], st->kxx, st->kxy, st->kyy, &qx, &qy);
+        if (bsf_norm_gt(qx, qy, bd * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, k, what_bound);
+    }
+    return bsf_ok(err);
+}
+
+int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, int theory, int patch,
+                            int pressure, double a, double b, double Fz, double mu, double kxx, double kxy,
+                            double kyy, int n, int m, brushsym_error *err)
+{
+    size_t need, N, k;
+    int rc, i, j;
+    double det, area = 0.0, load = 0.0, A, *t, *wt;
+    if (!st)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 0, "the state st is not NULL");
+    st->x0 = NULL;
+    if (!buf)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 1, "the buffer buf is not NULL");
+    rc = brushsym_transient_size(theory, patch, n, m, &need, err);
+    if (rc)
+        return rc;
+    if (nbuf < need)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 2,
+                        "condition nbuf >= brushsym_transient_size (room for the grid and the fields) violated");
+    if (pressure != BRUSHSYM_PARABOLIC && pressure != BRUSHSYM_BIPARABOLIC && pressure != BRUSHSYM_PARABOLOID)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 5,
+                        "condition pressure is BRUSHSYM_PARABOLIC, BRUSHSYM_BIPARABOLIC or BRUSHSYM_PARABOLOID violated");
+    if (pressure == BRUSHSYM_PARABOLOID && patch == BRUSHSYM_RECTANGLE)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 5,
+                        "condition pressure zero on the boundary of the patch (Assumption 4.2): the elliptical "
+                        "paraboloid 1 - x^2/a^2 - y^2/b^2 is negative at the corners of the rectangle violated, "
+                        "Eq. (55)");
+    if (!isfinite(a) || !isfinite(b) || !isfinite(Fz) || isnan(mu) || !isfinite(kxx) || !isfinite(kxy)
+        || !isfinite(kyy))
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, 0,
+                        "an argument is NaN or infinite (a, b, Fz, k finite; mu not NaN)");
+    if (!(a >= 1e-100 && a <= 1e100))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 6, "condition a (semilength, m) in [1e-100, 1e+100] violated, Eq. (55)/(65)");
+    if (!(b >= 1e-100 && b <= 1e100))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 7, "condition b (semiwidth, m) in [1e-100, 1e+100] violated, Eq. (55)/(65)");
+    if (!(Fz > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 8, "condition Fz (vertical load, N) > 0 violated");
+    if (!(mu > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 9, "condition mu > 0 (friction coefficient) violated, Eq. (4b)");
+    det = kxx * kyy - kxy * kxy;
+    if (!(kxx > 0.0 && kyy > 0.0 && det > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 10,
+                        "condition K_t positive definite (x^T K_t x > 0 for every x != 0) violated, Eq. (8)");
+    st->theory = theory;
+    st->patch = patch;
+    st->pressure = pressure;
+    st->n = n;
+    st->m = m;
+    st->a0 = a;
+    st->b = b;
+    st->Fz0 = Fz;
+    st->mu = mu;
+    st->kxx = kxx;
+    st->kxy = kxy;
+    st->kyy = kyy;
+    st->iso = kxy == 0.0 && kxx == kyy;
+    st->kinv[0] = kyy / det;
+    st->kinv[1] = -kxy / det;
+    st->kinv[2] = -kxy / det;
+    st->kinv[3] = kxx / det;
+    N = (size_t)m * (size_t)(n + 1);
+    st->nodes = N;
+    st->x0 = buf;
+    st->y0 = buf + N;
+    st->w0 = buf + 2 * N;
+    st->q0 = buf + 3 * N;
+    st->ux = buf + 4 * N;
+    st->uy = buf + 5 * N;
+    st->px = buf + 6 * N;
+    st->py = buf + 7 * N;
+    st->nx = buf + 8 * N;
+    st->ny = buf + 9 * N;
+    st->sliding = buf + 10 * N;
+    st->rows = buf + 11 * N;
+    st->gt = buf + 11 * N + m;
+    t = st->gt;
+    wt = st->gt + m;
+    if (theory == BRUSHSYM_CLASSIC)
+        bsf_leggauss(m, t, wt);
+    else
+        bst_lobatto(m, t, wt);
+    for (j = 0; j < m; j++) {
+        double eta, weta, xl, h;
+        if (patch == BRUSHSYM_RECTANGLE) {
+            eta = b * t[j];
+            weta = b * wt[j];
+        } else {
+            double th = 0.5 * BSF_PI * t[j];
+            eta = b * sin(th);
+            weta = b * cos(th) * 0.5 * BSF_PI * wt[j];
+            if (theory == BRUSHSYM_EXACT && (j == 0 || j == m - 1)) {
+                eta = j == 0 ? -b : b;
+                weta = 0.0;
+            }
+        }
+        xl = bsf_xl(patch, a, b, eta);
+        h = 2.0 * xl / n;
+        st->rows[j] = eta / b;
+        for (i = 0; i <= n; i++) {
+            k = (size_t)j * (size_t)(n + 1) + (size_t)i;
+            st->x0[k] = xl - h * i;
+            st->y0[k] = eta;
+            st->w0[k] = weta * h * bsf_simpson(i, n);
+        }
+    }
+    for (k = 0; k < N; k++) {
+        double q = bsf_qz(patch, pressure, a, b, Fz, st->x0[k], st->y0[k]);
+        if (!(isfinite(q) && q >= 0.0)) {
+            st->x0 = NULL;
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, k, "condition pressure q_z >= 0 and finite at the nodes violated");
+        }
+        st->q0[k] = q;
+        area += st->w0[k];
+        load += st->w0[k] * q;
+        st->ux[k] = st->uy[k] = st->px[k] = st->py[k] = st->sliding[k] = 0.0;
+    }
+    A = patch == BRUSHSYM_RECTANGLE ? 4.0 * a * b : BSF_PI * a * b;
+    if (!(fabs(area - A) / A <= BSF_AREA_TOL)) {
+        st->x0 = NULL;
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition self-check 'grid area': the grid's quadrature area equals the patch's to 0.001 "
+                        "(relative) violated; more rows m may help");
+    }
+    if (!(fabs(load - Fz) / Fz <= BSF_LOAD_TOL)) {
+        st->x0 = NULL;
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition self-check 'load': the grid's quadrature load sum w q_z equals Fz to 0.001 "
+                        "(relative) violated; more columns n or rows m may help");
+    }
+    st->s = 0.0;
+    st->a = a;
+    st->Fz = Fz;
+    st->has_prev = 0;
+    st->a_prev = a;
+    st->ds_prev = 0.0;
+    st->pg_prev = 0.0;
+    return bsf_ok(err);
+}
+
+int brushsym_transient_set_state(brushsym_transient *st, const double *ux, const double *uy, double s, double a,
+                                 double Fz, brushsym_error *err)
+{
+    size_t k;
+    int rc;
+    if (!st || !st->x0)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 0, "the state st is prepared by brushsym_transient_init");
+    if (!ux || !uy)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 1, "the fields ux, uy are not NULL");
+    if (!(isfinite(s) && isfinite(a) && isfinite(Fz)))
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, 3, "condition s, a, Fz finite violated, Eq. (11)");
+    if (!(a >= 1e-100 && a <= 1e100 && Fz > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 4,
+                        "condition a (semilength, m) in [1e-100, 1e+100] and Fz > 0 violated, Eq. (55)/(65)");
+    rc = bst_check_bound(st, ux, uy, a, Fz, "condition initial deflections finite violated, Eq. (11)",
+                         "condition initial state admissible: |K_t u_t| <= mu q_z at every node violated, Eq. (11)",
+                         err);
+    if (rc)
+        return rc == BRUSHSYM_E_NONFINITE_OUTPUT ? bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, err ? err->index : 0,
+                                                            "condition initial deflections finite violated, Eq. (11)")
+                                                 : rc;
+    for (k = 0; k < st->nodes; k++) {
+        st->ux[k] = ux[k];
+        st->uy[k] = uy[k];
+        st->sliding[k] = 0.0;
+    }
+    st->s = s;
+    st->a = a;
+    st->Fz = Fz;
+    st->has_prev = 0;
+    return bsf_ok(err);
+}
+
+/* position at back-traced time beta of the trajectory (16b) through (x, y) (transient._backtrace) */
+static void bst_back(double x, double y, double beta, double pg, double *xo, double *yo)
+{
+    double ang, c, s, sp, cp;
+    if (pg == 0.0) {
+        *xo = x + beta;
+        *yo = y;
+        return;
+    }
+    ang = pg * beta;
+    c = cos(ang);
+    s = sin(ang);
+    sp = beta * bsf_sinc(ang);
+    cp = beta * sin(0.5 * ang) * bsf_sinc(0.5 * ang);
+    *xo = c * x - s * y + sp;
+    *yo = s * x + c * y + cp;
+}
+
+/* old field at fractional column col and normalised row erow (transient._interp) */
+static void bst_interp(const brushsym_transient *st, const double *ux, const double *uy, double col, double erow,
+                       double *ox, double *oy)
+{
+    int n = st->n, m = st->m, i0, j0, k, l, nj, lo, hi;
+    int js[4];
+    double f, wl[4], wr[4], sx = 0.0, sy = 0.0;
+    const double *rows = st->rows;
+    i0 = (int)floor(col);
+    i0 = i0 < 1 ? 1 : (i0 > n - 2 ? n - 2 : i0);
+    f = col - i0;
+    wl[0] = -f * (f - 1.0) * (f - 2.0) / 6.0;
+    wl[1] = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0;
+    wl[2] = -(f + 1.0) * f * (f - 2.0) / 2.0;
+    wl[3] = (f + 1.0) * f * (f - 1.0) / 6.0;
+    /* numpy.searchsorted(rows, erow): the number of rows below erow */
+    lo = 0;
+    hi = m;
+    while (lo < hi) {
+        int mid = (lo + hi) / 2;
+        if (rows[mid] < erow)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    if (m < 4) {
+        double r;
+        j0 = lo - 1;
+        j0 = j0 < 0 ? 0 : (j0 > m - 2 ? m - 2 : j0);
+        r = (erow - rows[j0]) / (rows[j0 + 1] - rows[j0]);
+        js[0] = j0;
+        js[1] = j0 + 1;
+        wr[0] = 1.0 - r;
+        wr[1] = r;
+        nj = 2;
+    } else {
+        j0 = lo - 2;
+        j0 = j0 < 0 ? 0 : (j0 > m - 4 ? m - 4 : j0);
+        for (k = 0; k < 4; k++)
+            js[k] = j0 + k;
+        for (k = 0; k < 4; k++) {
+            double wk = 1.0;
+            for (l = 0; l < 4; l++)
+                if (l != k)
+                    wk = wk * (erow - rows[js[l]]) / (rows[js[k]] - rows[js[l]]);
+            wr[k] = wk;
+        }
+        nj = 4;
+    }
+    for (k = 0; k < 4; k++) {
+        int ii = i0 - 1 + k;
+        for (l = 0; l < nj; l++) {
+            double ww = wl[k] * wr[l];
+            size_t idx = (size_t)js[l] * (size_t)(n + 1) + (size_t)ii;
+            sx = sx + ww * ux[idx];
+            sy = sy + ww * uy[idx];
+        }
+    }
+    *ox = sx;
+    *oy = sy;
+}
+
+/* field of a grid of semilength a at the foot (xf, yf); returns 1 where the foot is in that patch */
+static int bst_foot(const brushsym_transient *st, const double *ux, const double *uy, double xf, double yf, double a,
+                    double *fx, double *fy)
+{
+    double b = st->b, xlf, tf, col, erow;
+    int inside = bsf_gauge(st->patch, xf, yf, a, b) <= 1.0 + 1e-13;
+    xlf = bsf_xl(st->patch, a, b, yf);
+    tf = xlf > 0 ? xf / xlf : 1.0;
+    col = (1.0 - tf) * 0.5 * st->n;
+    col = col < 0.0 ? 0.0 : (col > st->n ? (double)st->n : col);
+    erow = yf / b;
+    erow = erow < -1.0 ? -1.0 : (erow > 1.0 ? 1.0 : erow);
+    bst_interp(st, ux, uy, col, erow, fx, fy);
+    return inside;
+}
+
+/* back-traced time since the bristle at (x, y) entered the patch (transient._entry_time) */
+static double bst_entry(const brushsym_transient *st, double x, double y, double ds, double pg, double a_new,
+                        double a_old)
+{
+    double lo = 0.0, hi = ds;
+    int it;
+    for (it = 0; it < BST_ENTRY_ITER; it++) {
+        double mid = 0.5 * (lo + hi), xb, yb, am;
+        bst_back(x, y, mid, pg, &xb, &yb);
+        am = a_new + (a_old - a_new) * (mid / ds);
+        if (bsf_gauge(st->patch, xb, yb, am, st->b) <= 1.0)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+static void bst_rot(double c, double s, double *x, double *y)
+{
+    double xx = c * *x - s * *y, yy = s * *x + c * *y;
+    *x = xx;
+    *y = yy;
+}
+
+/* integral over the last T of the adhesion rate at (x, y), Simpson's rule (transient._increment) */
+static void bst_increment(double x, double y, double T, double sx, double sy, double ph, double pg, double pp,
+                          double *dx, double *dy)
+{
+    double g0x = sx - ph * y, g0y = sy + ph * x, xm, ym, xe, ye, g1x, g1y, g2x, g2y;
+    bst_back(x, y, 0.5 * T, pg, &xm, &ym);
+    g1x = sx - ph * ym;
+    g1y = sy + ph * xm;
+    bst_back(x, y, T, pg, &xe, &ye);
+    g2x = sx - ph * ye;
+    g2y = sy + ph * xe;
+    if (pp != 0.0) {
+        bst_rot(cos(0.5 * pp * T), sin(0.5 * pp * T), &g1x, &g1y);
+        bst_rot(cos(pp * T), sin(pp * T), &g2x, &g2y);
+    }
+    *dx = T / 6.0 * (g0x + 4.0 * g1x + g2x);
+    *dy = T / 6.0 * (g0y + 4.0 * g1y + g2y);
+}
+
+int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double sy, double ph, double cg,
+                            double Fz_new, double a_new, brushsym_error *err)
+{
+    size_t k;
+    int rc;
+    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy;
+    if (!st || !st->x0)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 0, "the state st is prepared by brushsym_transient_init");
+    if (!(isfinite(ds) && isfinite(sx) && isfinite(sy) && isfinite(ph) && isfinite(cg) && isfinite(Fz_new)
+          && isfinite(a_new)))
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, 1,
+                        "condition ds, sigma_x, sigma_y, phi, chi_gamma, Fz, a finite (no NaN or infinity) violated, "
+                        "Eq. (1)");
+    if (!(ds > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 1, "condition ds (step of travelled distance, m) > 0 violated");
+    if (!(Fz_new > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 6, "condition Fz (vertical load, N) > 0 violated");
+    if (!(a_new >= 1e-100 && a_new <= 1e100))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 7,
+                        "condition a (semilength, m) in [1e-100, 1e+100] violated, Eq. (55)/(65)");
+    if (st->theory == BRUSHSYM_EXACT) {
+        pg = cg * ph;
+        if (!(st->b * fabs(pg) < 1.0))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, 5,
+                            "condition b |chi_gamma phi| < 1: the cambering centre outside the patch violated, "
+                            "Eq. (54a/54b)");
+        pp = ph - pg;
+    }
+    a_old = st->a;
+    r = a_new / st->a0;
+    f1 = Fz_new / st->Fz0;
+    f2 = st->a0 / a_new;
+    for (k = 0; k < st->nodes; k++) {
+        double x = st->x0[k] * r, y = st->y0[k], xf, yf, ufx, ufy, T = ds, ex, ey, dx, dy, vx, vy;
+        double e = 0.0, c = 1.0, Tx, Ty, bound;
+        int inside, over;
+        bst_back(x, y, ds, pg, &xf, &yf);
+        inside = bst_foot(st, st->ux, st->uy, xf, yf, a_old, &ufx, &ufy);
+        if (!inside) {
+            T = bst_entry(st, x, y, ds, pg, a_new, a_old);
+            ufx = ufy = 0.0;
+        }
+        ex = ufx;
+        ey = ufy;
+        if (pp != 0.0)
+            bst_rot(cos(pp * T), sin(pp * T), &ex, &ey);
+        bst_increment(x, y, T, sx, sy, ph, pg, pp, &dx, &dy);
+        vx = ex + dx;
+        vy = ey + dy;
+        Tx = vx;
+        Ty = vy;
+        if (st->has_prev && inside) {
+            double x2, y2, u2x, u2y;
+            bst_back(xf, yf, st->ds_prev, st->pg_prev, &x2, &y2);
+            if (bst_foot(st, st->px, st->py, x2, y2, st->a_prev, &u2x, &u2y)) {
+                double w = ds / st->ds_prev, al1 = (1.0 + w) * (1.0 + w) / (1.0 + 2.0 * w);
+                double al2 = w * w / (1.0 + 2.0 * w), cb = (1.0 + w) / (1.0 + 2.0 * w) * ds;
+                double gx = sx - ph * y, gy = sy + ph * x;
+                Tx = al1 * ufx - al2 * u2x + cb * gx;
+                Ty = al1 * ufy - al2 * u2y + cb * gy;
+                c = cb;
+                if (pp != 0.0) {
+                    e = cb * pp;
+                    bsf_adhesion(Tx, Ty, cb, 1.0, pp, &vx, &vy);
+                } else {
+                    vx = Tx;
+                    vy = Ty;
+                }
+            }
+        }
+        /* the return map onto the friction bound (transient._return_map) */
+        bound = isfinite(st->mu) ? st->mu * st->q0[k] * f1 * f2 : INFINITY;
+        if (st->iso) {
+            over = st->kxx * bsf_norm(vx, vy) > bound;
+            if (over) {
+                double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), tq = tn > 0 ? tn : 1.0;
+                double tx = Tx / tq, ty = Ty / tq, beta = -(rho / tq) * e, rr = 1.0 - beta * beta;
+                double alpha = sqrt(rr > 0.0 ? rr : 0.0);
+                vx = rho * (tn > 0 ? alpha * tx + beta * ty : 0.0);
+                vy = rho * (tn > 0 ? alpha * ty - beta * tx : 0.0);
+            }
+        } else {
+            over = bsf_norm_gt(st->kxx * vx + st->kxy * vy, st->kxy * vx + st->kyy * vy, bound);
+            if (over) {
+                double shx = 0.0, shy = 0.0;
+                if (bound > 0)
+                    bsf_slide_aniso(Tx, Ty, bound, st->kinv, e, c, &shx, &shy);
+                bsf_sliding_deflection(bound, shx, shy, st->kxx, st->kxy, st->kyy, &vx, &vy);
+            }
+        }
+        st->nx[k] = vx;
+        st->ny[k] = vy;
+        st->sliding[k] = over ? 1.0 : 0.0;
+    }
+    rc = bst_check_bound(st, st->nx, st->ny, a_new, Fz_new,
+                         "condition self-check 'finite': deflections of the step finite violated, Eq. (7)",
+                         "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node of the step "
+                         "violated, Eq. (4a)", err);
+    if (rc)
+        return rc;
+    /* rotate the fields: the previous start is freed for the next step */
+    tmpx = st->px;
+    tmpy = st->py;
+    st->px = st->ux;
+    st->py = st->uy;
+    st->ux = st->nx;
+    st->uy = st->ny;
+    st->nx = tmpx;
+    st->ny = tmpy;
+    st->a_prev = a_old;
+    st->ds_prev = ds;
+    st->pg_prev = pg;
+    st->has_prev = 1;
+    st->s += ds;
+    st->a = a_new;
+    st->Fz = Fz_new;
+    return bsf_ok(err);
+}
+
+int brushsym_transient_forces(const brushsym_transient *st, double *out, brushsym_error *err)
+{
+    size_t k;
+    double r, Fx = 0.0, Fy = 0.0, Mz = 0.0, sl = 0.0, W = 0.0;
+    if (!st || !st->x0)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 0, "the state st is prepared by brushsym_transient_init");
+    if (!out)
+        return bsf_fail(err, BRUSHSYM_E_NULL, 1, "the output array out is not NULL");
+    r = st->a / st->a0;
+    for (k = 0; k < st->nodes; k++) {
+        double w = st->w0[k] * r, x = st->x0[k] * r, qx, qy;
+        bsf_shear_stress(st->ux[k], st->uy[k], st->kxx, st->kxy, st->kyy, &qx, &qy);
+        Fx += w * qx;
+        Fy += w * qy;
+        Mz += w * bsf_moment_density(x, st->y0[k], qx, qy);
+        sl += w * st->sliding[k];
+        W += w;
+    }
+    out[0] = Fx;
+    out[1] = Fy;
+    out[2] = Mz;
+    out[3] = sl / W;
+    if (!(isfinite(Fx) && isfinite(Fy) && isfinite(Mz)))
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, 0, "condition forces and moment finite violated, Eq. (7)");
+    return bsf_ok(err);
+}
