@@ -39,8 +39,7 @@ COMBOS = [(t, p, q) for t, p, q in itertools.product(("classic", "exact"), ("rec
 
 @pytest.fixture(scope="session")
 def lib(tmp_path_factory):
-    d = tmp_path_factory.mktemp("friction_c")
-    return fc.FrictionLibrary(fc.compile_library(d, files=fc.render()))
+    return fc.shared_library(lambda: tmp_path_factory.mktemp("friction_c"))
 
 
 def _wrong_files():
@@ -240,6 +239,7 @@ def test_generated_files_up_to_date_and_staleness_detected(tmp_path):
 
 
 def test_write_is_atomic_and_idempotent(tmp_path):
-    assert fc.write(tmp_path) == sorted([fc.HEADER, fc.SOURCE])
+    assert fc.write(tmp_path) == sorted(fc.render())
+    assert sorted(fc.render()) == sorted([fc.HEADER, fc.SOURCE, fc.T_HEADER, fc.T_SOURCE])
     assert fc.write(tmp_path) == []
     assert fc.stale(tmp_path) == []

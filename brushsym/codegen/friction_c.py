@@ -41,7 +41,7 @@ from .backends.c.printer import BrushsymCPrinter
 from .cbuild import STRICT_FLAGS
 
 __all__ = ["HEADER", "SOURCE", "T_HEADER", "T_SOURCE", "FILES", "COMMAND", "MARKER", "peaks", "building_blocks", "render", "write", "stale",
-           "default_outdir", "compile_library", "FrictionLibrary", "TransientC", "THEORIES", "PATCHES", "PRESSURES"]
+           "default_outdir", "compile_library", "shared_library", "FrictionLibrary", "TransientC", "THEORIES", "PATCHES", "PRESSURES"]
 
 HEADER = "brushsym_friction.h"
 SOURCE = "brushsym_friction.c"
@@ -102,7 +102,7 @@ _X2, _Y2 = sp.symbols("X2 Y2", nonnegative=True)
 
 
 def normalised_shape(pressure):
-    """The shape clipped at zero as printed, in ``X2`` = :math:`(x/x_\mathscr{L})^2` (``(x/a)^2`` for the
+    r"""The shape clipped at zero as printed, in ``X2`` = :math:`(x/x_\mathscr{L})^2` (``(x/a)^2`` for the
     paraboloid) and ``Y2`` = :math:`(y/b)^2`, each difference in the order the solver evaluates it
     (``(1 - X2) - Y2``), so that the sign at the edges, where the pressure vanishes, is the solver's."""
     if pressure == "paraboloid":
@@ -275,6 +275,22 @@ def compile_library(dest_dir, *, srcdir=None, cc=None, opt="-O2", files=None, ex
     if proc.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stderr}")
     return out
+
+
+_BUILT = {}
+
+
+def shared_library(dest_dir_factory, files=None):
+    """A :class:`FrictionLibrary` built once per process for the same sources (``files``, default
+    :func:`render`): ``dest_dir_factory()`` gives the folder of the first build (tests share one
+    strict build per session)."""
+    import hashlib
+
+    files = render() if files is None else files
+    key = hashlib.sha256("\0".join(f"{n}\0{t}" for n, t in sorted(files.items())).encode()).hexdigest()
+    if key not in _BUILT:
+        _BUILT[key] = FrictionLibrary(compile_library(dest_dir_factory(), files=files))
+    return _BUILT[key]
 
 
 class _Error(ctypes.Structure):

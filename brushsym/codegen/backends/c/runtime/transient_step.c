@@ -360,6 +360,12 @@ static double bst_entry(const brushsym_transient *st, double x, double y, double
 {
     double lo = 0.0, hi = ds;
     int it;
+    if (pg == 0.0) {
+        /* straight path x + beta through the edge x = c(y) a(beta), a linear in beta: closed form */
+        double c = bsf_xl(st->patch, 1.0, st->b, y), rate = c * (a_old - a_new) / ds;
+        double T = (c * a_new - x) / (1.0 - rate);
+        return T < 0.0 ? 0.0 : (T > ds ? ds : T);
+    }
     for (it = 0; it < BST_ENTRY_ITER; it++) {
         double mid = 0.5 * (lo + hi), xb, yb, am;
         bst_back(x, y, mid, pg, &xb, &yb);
@@ -418,6 +424,11 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     if (!(a_new >= 1e-100 && a_new <= 1e100))
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 7,
                         "condition a (semilength, m) in [1e-100, 1e+100] violated, Eq. (55)/(65)");
+    if (!(st->a - a_new < ds))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 7,
+                        "condition a(s) decreasing slower than the travelled distance, (a_old - a_new) < ds (the "
+                        "leading edge recedes slower than the bristles travel: it stays a leading edge) violated, "
+                        "Eq. (9a)");
     if (st->theory == BRUSHSYM_EXACT) {
         pg = cg * ph;
         if (!(st->b * fabs(pg) < 1.0))

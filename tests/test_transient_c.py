@@ -1,0 +1,175 @@
+"""The C99 transient step (brushsym_transient.c) against the Python step of brushsym.solvers.transient.
+
+One strict build per session (shared with tests/test_friction_c.py through
+brushsym.codegen.friction_c.shared_library) and one of a deliberately wrong variant. Over manoeuvres
+with time-varying slips, spin, camber ratio, load and contact length, the C state agrees with the
+Python state on the same grid to 1e-12: forces relative to the force magnitude, the deflection field
+relative to its largest value (a tolerance, never bit equality). The sliding fraction agrees to 1e-12
+plus the weight of the nodes whose pressure vanishes to rounding (the leading and trailing edges,
+where sliding or adhesion of an unloaded bristle is decided by the last bit of q_z = 0).
+"""
+
+import math
+import re
+import shutil
+
+import numpy as np
+import pytest
+
+from brushsym.codegen import friction_c as fc
+from brushsym.solvers import transient as tr
+
+pytestmark = pytest.mark.skipif(shutil.which("gcc") is None and shutil.which("cc") is None,
+                                reason="no C compiler")
+
+TYRE = dict(a=0.075, b=0.05, Fz=3000.0, mu=1.0)  # Figs. 1-2
+K_ISO = 4.52e7
+K_ANISO = (4.52e7, 6.0e6, 2.9e7)
+TOL = 1e-12
+CASES = [("classic", "rectangle", "parabolic"), ("classic", "ellipse", "paraboloid"),
+         ("classic", "ellipse", "biparabolic"), ("exact", "rectangle", "parabolic"),
+         ("exact", "ellipse", "paraboloid"), ("exact", "rectangle", "biparabolic")]
+
+
+@pytest.fixture(scope="session")
+def lib(tmp_path_factory):
+    return fc.shared_library(lambda: tmp_path_factory.mktemp("friction_c"))
+
+
+@pytest.fixture(scope="session")
+def wrong_lib(tmp_path_factory):
+    """A deliberately wrong variant: the second BDF2 coefficient 1 + 2.1 w instead of 1 + 2 w."""
+    files = fc.render()
+    src = files[fc.T_SOURCE]
+    a = "al2 = w * w / (1.0 + 2.0 * w)"
+    assert a in src
+    files[fc.T_SOURCE] = src.replace(a, "al2 = w * w / (1.0 + 2.1 * w)")
+    return fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_wrong"), files=files)
+
+
+def _K(k):
+    return k if not isinstance(k, tuple) else np.array([[k[0], k[1]], [k[1], k[2]]])
+
+
+def manoeuvre(nsteps, n, a=TYRE["a"], seed=1, vary_patch=True):
+    """Steps (ds, inputs) with slips, spin, camber ratio, load and semilength varying."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for j in range(nsteps):
+        ds = 0.3 * a / n * (1 + 0.5 * rng.random())
+        inp = dict(sigma_x=0.12 * math.sin(j / 5), sigma_y=0.05 + 0.04 * math.cos(j / 3), phi=3.0 * math.sin(j / 7),
+                   chi_gamma=0.8 - 0.3 * math.sin(j / 11))
+        if vary_patch:
+            inp.update(Fz=3000.0 * (1 + 0.2 * math.sin(j / 9)), a=a * (1 + 0.1 * math.sin(j / 9)))
+        out.append((ds, inp))
+    return out
+
+
+def _edge_weight(model, st):
+    """Weight fraction of the nodes whose pressure vanishes to rounding."""
+    w = model.weights(st.a)
+    q = model.q0
+    return float(np.sum(w * (q <= 1e-9 * q.max())) / np.sum(w))
+
+
+def run_both(lib, theory, patch, pressure, k, grid, steps, tyre=TYRE, state=None):
+    """Worst differences (forces, field, sliding fraction beyond the edge tolerance) over the steps."""
+    model = tr.TransientModel(theory, patch, k=_K(k), pressure=pressure, grid=grid, **tyre)
+    st = model.state() if state is None else state
+    C = fc.TransientC(lib, theory, patch, pressure, k=k, grid=grid, **tyre)
+    if state is not None:
+        C.set_state(st.ux, st.uy, st.s, st.a, st.Fz)
+    worst_F = worst_u = worst_sf = 0.0
+    for ds, inp in steps:
+        st = tr.step(model, st, ds, inp)
+        C.step(ds, inp["sigma_x"], inp["sigma_y"], inp["phi"], inp["chi_gamma"], inp.get("Fz"), inp.get("a"))
+        p, c = tr.forces(model, st), C.forces()
+        F = max(math.hypot(p[0], p[1]), 1e-300)
+        worst_F = max(worst_F, math.hypot(c[0] - p[0], c[1] - p[1]) / F,
+                      abs(c[2] - p[2]) / max(abs(p[2]), tyre["a"] * F))
+        ux, uy = C.field()
+        worst_u = max(worst_u, float(np.max(np.hypot(ux - st.ux, uy - st.uy)) / np.max(np.hypot(st.ux, st.uy))))
+        worst_sf = max(worst_sf, abs(c[3] - p[3]) - _edge_weight(model, st))
+    return worst_F, worst_u, worst_sf, st, C
+
+
+@pytest.mark.parametrize("theory,patch,pressure", CASES)
+@pytest.mark.parametrize("k", [K_ISO, K_ANISO], ids=["iso", "aniso"])
+def test_step_agrees_with_python(lib, theory, patch, pressure, k):
+    wF, wu, wsf, _, _ = run_both(lib, theory, patch, pressure, k, (16, 8), manoeuvre(30, 16))
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+
+
+@pytest.mark.parametrize("theory,patch", [("classic", "rectangle"), ("exact", "ellipse")])
+def test_full_adhesion_and_constant_patch(lib, theory, patch):
+    pr = "parabolic"
+    tyre = dict(TYRE, mu=math.inf)
+    wF, wu, wsf, _, _ = run_both(lib, theory, patch, pr, K_ANISO, (12, 6), manoeuvre(20, 12, vary_patch=False),
+                                 tyre=tyre)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+
+
+def test_restart_from_a_saved_state(lib):
+    """A state restored with brushsym_transient_set_state (the step before forgotten, as a Python state
+    restored without prev) continues as the Python run from the same state."""
+    model = tr.TransientModel("exact", "rectangle", k=K_ISO, grid=(16, 8), **TYRE)
+    st = model.state()
+    for ds, inp in manoeuvre(12, 16, seed=3):
+        st = tr.step(model, st, ds, inp)
+    saved = tr.TransientState(st.ux.copy(), st.uy.copy(), st.sliding.copy(), st.s, st.a, st.Fz, None, None)
+    wF, wu, wsf, _, C = run_both(lib, "exact", "rectangle", "parabolic", K_ISO, (16, 8),
+                                 manoeuvre(10, 16, seed=4, vary_patch=False), state=saved)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+    assert C.st.s > saved.s
+
+
+def test_wrong_variant_is_caught(wrong_lib):
+    wF, wu, _, _, _ = run_both(wrong_lib, "classic", "rectangle", "parabolic", K_ISO, (16, 8), manoeuvre(12, 16))
+    assert max(wF, wu) > 1e-6
+
+
+def test_bad_step_inputs_leave_the_state_unchanged(lib):
+    C = fc.TransientC(lib, "exact", "ellipse", "paraboloid", k=K_ISO, grid=(16, 8), **TYRE)
+    C.step(0.005, 0.05, 0.02, 3.0, 0.9)
+    before = C.field(), C.forces(), C.st.s
+    for args, code, words in [((0.0, 0.05, 0.02, 3.0, 0.9), 2, "ds"), ((-1e-3, 0.05, 0.02, 3.0, 0.9), 2, "ds"),
+                              ((0.005, math.nan, 0.02, 3.0, 0.9), 1, "finite"),
+                              ((0.005, 0.05, math.inf, 3.0, 0.9), 1, "finite"),
+                              ((0.005, 0.05, 0.02, 30.0, 0.9), 2, "54a/54b"),
+                              ((0.005, 0.05, 0.02, 3.0, 0.9, -1.0), 2, "Fz"),
+                              ((0.005, 0.05, 0.02, 3.0, 0.9, 3000.0, 0.0), 2, "semilength"),
+                              ((0.005, 0.05, 0.02, 3.0, 0.9, 3000.0, 0.06), 2, "9a")]:
+        rc, msg = C.raw_step(*args)
+        assert rc == code and words in msg
+        after = C.field(), C.forces(), C.st.s
+        assert np.array_equal(after[0][0], before[0][0]) and after[1] == before[1] and after[2] == before[2]
+
+
+@pytest.mark.parametrize("kw,words", [(dict(mu=0.0), "mu > 0"), (dict(k=(1e7, 2e7, 1e7)), "positive definite"),
+                                      (dict(grid=(15, 8)), "even"), (dict(grid=(16, 1)), "rows m"),
+                                      (dict(a=-1.0), "semilength"), (dict(Fz=0.0), "Fz")])
+def test_bad_model(lib, kw, words):
+    args = dict(TYRE, k=K_ISO, grid=(16, 8))
+    args.update(kw)
+    with pytest.raises(fc.CError) as e:
+        fc.TransientC(lib, "classic", "rectangle", "parabolic", **args)
+    assert e.value.code == 2 and words in e.value.message
+
+
+def test_inadmissible_initial_state_refused(lib):
+    C = fc.TransientC(lib, "classic", "rectangle", "parabolic", k=K_ISO, grid=(8, 4), **TYRE)
+    big = np.full((4, 9), 1.0)  # k |u| = 4.5e7 Pa, far beyond mu q_z
+    with pytest.raises(fc.CError) as e:
+        C.set_state(big, 0 * big)
+    assert e.value.code == 2 and "admissible" in e.value.message
+    with pytest.raises(fc.CError) as e:
+        C.set_state(np.full((4, 9), np.nan), 0 * big)
+    assert e.value.code == 1
+
+
+def test_no_allocation_in_the_library():
+    """libm only, and no allocation anywhere (the caller provides all memory)."""
+    for name in (fc.SOURCE, fc.T_SOURCE):
+        src = fc.render()[name]
+        assert not re.search(r"\b(malloc|calloc|realloc|free|alloca)\s*\(", src)
+        assert set(re.findall(r'#include\s*[<"]([^>"]+)[>"]', src)) <= {"math.h", "stddef.h", fc.HEADER, fc.T_HEADER}
