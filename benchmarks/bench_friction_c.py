@@ -7,7 +7,9 @@ m = 192 characteristics), largest over the family of |F - F_ref| / |F_ref| (stri
 point's force) and of |F - F_ref| / (mu Fz) (relative to the friction limit), for a range of grids
 (n, m); for each, the cheapest grid (fewest nodes) with an error <= 1e-3 and its time per operating point, measured by a C
 driver compiled with -O2 (the loop in C, no Python in the timing; CPU time by clock()), and through
-ctypes. Target: <= 50 microseconds per point at 1e-3. Prints figures, asserts nothing.
+ctypes. Target: <= 50 microseconds per point at 1e-3. Then (alone with ``--transient``) the transient step: steps per second
+against the grid (target: >= 20 000 at the grid of 1e-3), with the NumPy step's rate. Prints figures,
+asserts nothing (the timings depend on the load of the machine).
 
     .venv/bin/python benchmarks/bench_friction_c.py
 """
@@ -66,10 +68,105 @@ int main(int argc, char **argv)
 }
 """
 
+TDRIVER = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+#include "brushsym_transient.c"
+
+int main(int argc, char **argv)
+{
+    int theory = atoi(argv[1]), patch = atoi(argv[2]), pressure = atoi(argv[3]);
+    int n = atoi(argv[4]), m = atoi(argv[5]), steps = atoi(argv[6]), i;
+    double a = atof(argv[7]), b = atof(argv[8]), Fz = atof(argv[9]), mu = atof(argv[10]), k = atof(argv[11]);
+    double sx = atof(argv[12]), sy = atof(argv[13]), phi = atof(argv[14]), cg = atof(argv[15]), ds = atof(argv[16]);
+    size_t nd;
+    double *buf, out[4];
+    brushsym_transient st;
+    brushsym_error err;
+    clock_t t0;
+    if (brushsym_transient_size(theory, patch, n, m, &nd, &err))
+        return 2;
+    buf = malloc(nd * sizeof(double));
+    if (!buf || brushsym_transient_init(&st, buf, nd, theory, patch, pressure, a, b, Fz, mu, k, 0.0, k, n, m, &err)) {
+        fprintf(stderr, "%s\n", err.message);
+        return 3;
+    }
+    t0 = clock();
+    for (i = 0; i < steps; i++)
+        if (brushsym_transient_step(&st, ds, sx, sy, phi, cg, Fz, a, &err)) {
+            fprintf(stderr, "%s\n", err.message);
+            return 4;
+        }
+    printf("%.3f ", (double)steps / ((double)(clock() - t0) / CLOCKS_PER_SEC));
+    brushsym_transient_forces(&st, out, &err);
+    printf("%.17g %.17g %.17g\n", out[0], out[1], out[2]);
+    free(buf);
+    return 0;
+}
+"""
+
+TGRIDS = [(8, 4), (16, 4), (16, 8), (32, 8), (32, 16), (64, 16), (128, 32)]
+
+
+def transient(tmp, cc, lib):
+    """Steps per second of brushsym_transient_step against the grid (C driver, constant inputs of
+    Figs. 1-2 with sigma = (0.05, 0.03), ds = 2a/n, after 4a of travel), the error of the forces
+    against the converged steady state (the C steady forces at n = 1280, m = 192), and the NumPy
+    step's rate (brushsym.solvers.transient) where that module is installed."""
+    p = pf.PAPER
+    (tmp / "tdriver.c").write_text(TDRIVER)
+    exe = tmp / "tdriver"
+    subprocess.run([cc, "-std=c99", "-O2", "-I", str(tmp), "-o", str(exe), str(tmp / "tdriver.c"), "-lm"], check=True)
+    try:
+        from brushsym.solvers import transient as tr
+    except ImportError:
+        tr = None
+    sx, sy = 0.05, 0.03
+    print()
+    print("transient step: steps/s against the grid (n columns x m rows), 1 kHz real time needs 1000")
+    print(f"{'theory':8s} {'patch':10s} {'n':>5s} {'m':>4s} {'err |F|':>9s} {'steps/s C':>11s} {'steps/s NumPy':>14s}")
+    for theory, patch in (("classic", "rectangle"), ("exact", "ellipse")):
+        pr = pf.PRESSURE_OF_PATCH[patch]
+        tyre = dict(a=p["a"], b=p["b"], Fz=p["Fz"], mu=p["mu"])
+        ref_ws = lib.workspace(theory, patch, pr, k=p["k"], n=1280, m=192, **tyre)
+        ref = lib.forces(ref_ws, sx, sy, p["phi"], p["chi_gamma"])
+        for n, m in TGRIDS:
+            if theory == "exact" and m < 8:
+                continue
+            ds = 2 * p["a"] / n
+            steps = int(round(4 * p["a"] / ds))
+            reps = max(1, int(2e6 // (n * m * steps)))
+            args = [str(exe), str(fc.THEORIES[theory]), str(fc.PATCHES[patch]), str(fc.PRESSURES[pr]), str(n), str(m),
+                    str(steps * reps)] + [repr(float(v)) for v in (p["a"], p["b"], p["Fz"], p["mu"], p["k"], sx, sy,
+                                                                   p["phi"], p["chi_gamma"], ds)]
+            proc = subprocess.run(args, capture_output=True, text=True)
+            if proc.returncode != 0:
+                print(f"{theory:8s} {patch:10s} {n:5d} {m:4d} refused: {proc.stderr.strip()}")
+                continue
+            rate, Fx, Fy, _ = (float(v) for v in proc.stdout.split())
+            err = math.hypot(Fx - ref[0], Fy - ref[1]) / math.hypot(ref[0], ref[1])
+            rate_np = float("nan")
+            if tr is not None:
+                model = tr.TransientModel(theory, patch, k=p["k"], pressure=pr, grid=(n, m), **tyre)
+                st = model.state()
+                inp = dict(sigma_x=sx, sigma_y=sy, phi=p["phi"], chi_gamma=p["chi_gamma"])
+                k = max(3, min(steps, 50))
+                t0 = time.perf_counter()
+                for _ in range(k):
+                    st = tr.step(model, st, ds, inp)
+                rate_np = k / (time.perf_counter() - t0)
+            print(f"{theory:8s} {patch:10s} {n:5d} {m:4d} {err:9.2e} {rate:11.0f} {rate_np:14.0f}")
+
+
 GRIDS = [(n, m) for n in (8, 12, 16, 24, 32, 48, 64, 128) for m in (4, 6, 8, 12, 16, 24, 32, 48, 64)]
 
 
-def main():
+def main(argv=None):
+    import sys
+
+    argv = sys.argv[1:] if argv is None else argv
+    only_transient = "--transient" in argv
     p = pf.PAPER
     sx = np.linspace(*pf.SIGMA_X_RANGE, 21)
     pts = [(float(x), float(y), float(p["phi"]), float(p["chi_gamma"])) for y in pf.SIGMA_Y_FAMILY for x in sx]
@@ -85,7 +182,7 @@ def main():
     print(f"Gough family of {len(pts)} points, tyre of Figs. 1-2; strict flags {' '.join(STRICT_FLAGS)} -O2")
     print(f"{'theory':8s} {'patch':10s} {'error of':>6s} {'n':>5s} {'m':>4s} {'error':>9s} {'us/point C':>11s} "
           f"{'us/point ctypes':>15s} {'target':>7s}")
-    for theory in ("classic", "exact"):
+    for theory in ("classic", "exact") if not only_transient else ():
         for patch in ("rectangle", "ellipse"):
             pr = pf.PRESSURE_OF_PATCH[patch]
             ref_ws = lib.workspace(theory, patch, pr, k=p["k"], n=1280, m=192, **tyre)
@@ -127,6 +224,7 @@ def main():
                 us_py = 1e6 * (time.perf_counter() - t0) / (20 * len(pts))
                 print(f"{theory:8s} {patch:10s} {label:>6s} {n:5d} {m:4d} {err:9.2e} {us_c:11.2f} {us_py:15.2f} "
                       f"{'<= 50':>7s}")
+    transient(tmp, cc, lib)
     shutil.rmtree(tmp, ignore_errors=True)
 
 

@@ -517,23 +517,51 @@ int brushsym_transient_set_state(brushsym_transient *st, const double *ux, const
     return bsf_ok(err);
 }
 
-/* position at back-traced time beta of the trajectory (16b) through (x, y) (transient._backtrace) */
-static void bst_back(double x, double y, double beta, double pg, double *xo, double *yo)
+/* the rotation of the back-trace over beta at the camber spin pg (transient._backtrace) */
+typedef struct bst_path {
+    double beta, pg, c, s, sp, cp;
+} bst_path;
+
+static void bst_path_set(bst_path *p, double beta, double pg)
 {
-    double ang, c, s, sp, cp;
+    double ang = pg * beta;
+    p->beta = beta;
+    p->pg = pg;
     if (pg == 0.0) {
-        *xo = x + beta;
+        p->c = 1.0;
+        p->s = p->sp = p->cp = 0.0;
+        return;
+    }
+    p->c = cos(ang);
+    p->s = sin(ang);
+    p->sp = beta * bsf_sinc(ang);
+    p->cp = beta * sin(0.5 * ang) * bsf_sinc(0.5 * ang);
+}
+
+/* position at back-traced time beta of the trajectory (16b) through (x, y) */
+static void bst_back_p(const bst_path *p, double x, double y, double *xo, double *yo)
+{
+    if (p->pg == 0.0) {
+        *xo = x + p->beta;
         *yo = y;
         return;
     }
-    ang = pg * beta;
-    c = cos(ang);
-    s = sin(ang);
-    sp = beta * bsf_sinc(ang);
-    cp = beta * sin(0.5 * ang) * bsf_sinc(0.5 * ang);
-    *xo = c * x - s * y + sp;
-    *yo = s * x + c * y + cp;
+    *xo = p->c * x - p->s * y + p->sp;
+    *yo = p->s * x + p->c * y + p->cp;
 }
+
+static void bst_back(double x, double y, double beta, double pg, double *xo, double *yo)
+{
+    bst_path p;
+    bst_path_set(&p, beta, pg);
+    bst_back_p(&p, x, y, xo, yo);
+}
+
+/* the paths and rotations of a step for the bristles in contact over the whole step (T = ds) */
+typedef struct bst_stepc {
+    bst_path full, half;
+    double cr, sr, ch, sh; /* cos, sin of pp ds and of pp ds / 2 */
+} bst_stepc;
 
 /* old field at fractional column col and normalised row erow (transient._interp) */
 static void bst_interp(const brushsym_transient *st, const double *ux, const double *uy, double col, double erow,
@@ -560,7 +588,12 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
         else
             hi = mid;
     }
-    if (m < 4) {
+    if (lo < m && rows[lo] == erow) {
+        /* on a row (straight paths): the Lagrange weights across the rows are exactly 1 and 0 */
+        js[0] = lo;
+        wr[0] = 1.0;
+        nj = 1;
+    } else if (m < 4) {
         double r;
         j0 = lo - 1;
         j0 = j0 < 0 ? 0 : (j0 > m - 2 ? m - 2 : j0);
@@ -644,20 +677,31 @@ static void bst_rot(double c, double s, double *x, double *y)
     *y = yy;
 }
 
-/* integral over the last T of the adhesion rate at (x, y), Simpson's rule (transient._increment) */
+/* integral over the last T of the adhesion rate at (x, y), Simpson's rule (transient._increment);
+   sc: the precomputed paths and rotations when T = ds, else NULL */
 static void bst_increment(double x, double y, double T, double sx, double sy, double ph, double pg, double pp,
-                          double *dx, double *dy)
+                          const bst_stepc *sc, double *dx, double *dy)
 {
     double g0x = sx - ph * y, g0y = sy + ph * x, xm, ym, xe, ye, g1x, g1y, g2x, g2y;
-    bst_back(x, y, 0.5 * T, pg, &xm, &ym);
+    if (sc) {
+        bst_back_p(&sc->half, x, y, &xm, &ym);
+        bst_back_p(&sc->full, x, y, &xe, &ye);
+    } else {
+        bst_back(x, y, 0.5 * T, pg, &xm, &ym);
+        bst_back(x, y, T, pg, &xe, &ye);
+    }
     g1x = sx - ph * ym;
     g1y = sy + ph * xm;
-    bst_back(x, y, T, pg, &xe, &ye);
     g2x = sx - ph * ye;
     g2y = sy + ph * xe;
     if (pp != 0.0) {
-        bst_rot(cos(0.5 * pp * T), sin(0.5 * pp * T), &g1x, &g1y);
-        bst_rot(cos(pp * T), sin(pp * T), &g2x, &g2y);
+        if (sc) {
+            bst_rot(sc->ch, sc->sh, &g1x, &g1y);
+            bst_rot(sc->cr, sc->sr, &g2x, &g2y);
+        } else {
+            bst_rot(cos(0.5 * pp * T), sin(0.5 * pp * T), &g1x, &g1y);
+            bst_rot(cos(pp * T), sin(pp * T), &g2x, &g2y);
+        }
     }
     *dx = T / 6.0 * (g0x + 4.0 * g1x + g2x);
     *dy = T / 6.0 * (g0y + 4.0 * g1y + g2y);
@@ -669,6 +713,8 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     size_t k;
     int rc;
     double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy;
+    bst_stepc sc;
+    bst_path prevp;
     if (!st || !st->x0)
         return bsf_fail(err, BRUSHSYM_E_NULL, 0, "the state st is prepared by brushsym_transient_init");
     if (!(isfinite(ds) && isfinite(sx) && isfinite(sy) && isfinite(ph) && isfinite(cg) && isfinite(Fz_new)
@@ -700,11 +746,27 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     r = a_new / st->a0;
     f1 = Fz_new / st->Fz0;
     f2 = st->a0 / a_new;
+    bst_path_set(&sc.full, ds, pg);
+    bst_path_set(&sc.half, 0.5 * ds, pg);
+    bst_path_set(&prevp, st->ds_prev, st->pg_prev);
+    sc.cr = cos(pp * ds);
+    sc.sr = sin(pp * ds);
+    sc.ch = cos(0.5 * pp * ds);
+    sc.sh = sin(0.5 * pp * ds);
     for (k = 0; k < st->nodes; k++) {
         double x = st->x0[k] * r, y = st->y0[k], xf, yf, ufx, ufy, T = ds, ex, ey, dx, dy, vx, vy;
         double e = 0.0, c = 1.0, Tx, Ty, bound;
         int inside, over;
-        bst_back(x, y, ds, pg, &xf, &yf);
+        if (k > 0 && x == st->x0[k - 1] * r && y == st->y0[k - 1] && st->q0[k] == st->q0[k - 1]
+            && st->ux[k] == st->ux[k - 1] && st->uy[k] == st->uy[k - 1]
+            && (!st->has_prev || (st->px[k] == st->px[k - 1] && st->py[k] == st->py[k - 1]))) {
+            /* the same node as the one before (the rows y = +-b of the ellipse, x_L = 0): the same result */
+            st->nx[k] = st->nx[k - 1];
+            st->ny[k] = st->ny[k - 1];
+            st->sliding[k] = st->sliding[k - 1];
+            continue;
+        }
+        bst_back_p(&sc.full, x, y, &xf, &yf);
         inside = bst_foot(st, st->ux, st->uy, xf, yf, a_old, &ufx, &ufy);
         if (!inside) {
             T = bst_entry(st, x, y, ds, pg, a_new, a_old);
@@ -712,16 +774,20 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         }
         ex = ufx;
         ey = ufy;
-        if (pp != 0.0)
-            bst_rot(cos(pp * T), sin(pp * T), &ex, &ey);
-        bst_increment(x, y, T, sx, sy, ph, pg, pp, &dx, &dy);
+        if (pp != 0.0) {
+            if (inside)
+                bst_rot(sc.cr, sc.sr, &ex, &ey);
+            else
+                bst_rot(cos(pp * T), sin(pp * T), &ex, &ey);
+        }
+        bst_increment(x, y, T, sx, sy, ph, pg, pp, inside ? &sc : NULL, &dx, &dy);
         vx = ex + dx;
         vy = ey + dy;
         Tx = vx;
         Ty = vy;
         if (st->has_prev && inside) {
             double x2, y2, u2x, u2y;
-            bst_back(xf, yf, st->ds_prev, st->pg_prev, &x2, &y2);
+            bst_back_p(&prevp, xf, yf, &x2, &y2);
             if (bst_foot(st, st->px, st->py, x2, y2, st->a_prev, &u2x, &u2y)) {
                 double w = ds / st->ds_prev, al1 = (1.0 + w) * (1.0 + w) / (1.0 + 2.0 * w);
                 double al2 = w * w / (1.0 + 2.0 * w), cb = (1.0 + w) / (1.0 + 2.0 * w) * ds;
