@@ -258,7 +258,7 @@ static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, d
 }
 
 /* transient step with limited friction (brushsym.solvers.transient.step_arrays) */
-#define BST_ENTRY_ITER 50
+#define BST_ENTRY_ITER 40
 
 int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndoubles, brushsym_error *err)
 {

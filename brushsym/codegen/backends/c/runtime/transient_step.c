@@ -1,5 +1,5 @@
 /* transient step with limited friction (brushsym.solvers.transient.step_arrays) */
-#define BST_ENTRY_ITER 50
+#define BST_ENTRY_ITER 40
 
 int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndoubles, brushsym_error *err)
 {
