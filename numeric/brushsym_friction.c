@@ -585,6 +585,79 @@ int brushsym_friction_init(brushsym_friction *ws, double *buf, size_t nbuf, int 
     return bsf_ok(err);
 }
 
+#define BSF_LANES 4
+
+/* the march along one characteristic (friction._march): its nodes, state and sums */
+typedef struct bsf_lane {
+    const double *x, *y, *w, *qz;
+    double h, u0x, u0y, u1x, u1y, Fx, Fy, Mz, slid;
+} bsf_lane;
+
+/* step j of the BDF2 return map on a lane; returns 1 if the friction-bound self-check fails */
+static inline int bsf_node(const brushsym_friction *ws, bsf_lane *l, int j, double sx, double sy, double ph,
+                           double chi_psi, int coupled, double big)
+{
+    const double *x = l->x, *y = l->y, *qz = l->qz;
+    double gx = sx - ph * y[j], gy = sy + ph * x[j], c, Tx, Ty, vx, vy, e = 0.0, mq, qx, qy;
+    int over;
+    if (j == 1) {
+        c = 0.5 * l->h;
+        Tx = c * (gx + sx - ph * y[0]);
+        Ty = c * (gy + sy + ph * x[0]);
+    } else {
+        c = (2.0 / 3.0) * l->h;
+        Tx = (4.0 / 3.0) * l->u1x - (1.0 / 3.0) * l->u0x + c * gx;
+        Ty = (4.0 / 3.0) * l->u1y - (1.0 / 3.0) * l->u0y + c * gy;
+    }
+    mq = isfinite(ws->mu) ? ws->mu * qz[j] : INFINITY;
+    if (coupled) {
+        e = c * chi_psi * ph;
+        bsf_adhesion(Tx, Ty, c, chi_psi, ph, &vx, &vy);
+    } else {
+        vx = Tx;
+        vy = Ty;
+    }
+    if (ws->iso) {
+        double rho = mq / ws->kxx;
+        over = bsf_norm_gt(vx, vy, rho);
+        if (over) {
+            double tn = bsf_norm(Tx, Ty);
+            if (coupled) {
+                double tq = tn > 0 ? tn : 1.0, tx = Tx / tq, ty = Ty / tq;
+                double beta = -(rho / tq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
+                double shx = tn > 0 ? alpha * tx + beta * ty : 0.0, shy = tn > 0 ? alpha * ty - beta * tx : 0.0;
+                vx = rho * shx;
+                vy = rho * shy;
+            } else {
+                double fac = rho / tn;
+                vx = vx * fac;
+                vy = vy * fac;
+            }
+        }
+    } else {
+        over = bsf_norm_gt(ws->kxx * vx + ws->kxy * vy, ws->kxy * vx + ws->kyy * vy, mq);
+        if (over) {
+            double shx = 0.0, shy = 0.0;
+            if (mq > 0)
+                bsf_slide_aniso(Tx, Ty, mq, ws->kinv, e, c, &shx, &shy);
+            bsf_sliding_deflection(mq, shx, shy, ws->kxx, ws->kxy, ws->kyy, &vx, &vy);
+        }
+    }
+    bsf_shear_stress(vx, vy, ws->kxx, ws->kxy, ws->kyy, &qx, &qy);
+    if (isfinite(ws->mu) && bsf_norm_gt(qx, qy, ws->mu * qz[j] * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big))
+        return 1;
+    l->Fx += l->w[j] * qx;
+    l->Fy += l->w[j] * qy;
+    l->Mz += l->w[j] * bsf_moment_density(x[j], y[j], qx, qy);
+    if (over)
+        l->slid += l->w[j];
+    l->u0x = l->u1x;
+    l->u0y = l->u1y;
+    l->u1x = vx;
+    l->u1y = vy;
+    return 0;
+}
+
 int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double ph, double cg, double *out,
                            brushsym_error *err)
 {
@@ -628,77 +701,32 @@ int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double p
     L = ws->lines;
     coupled = chi_psi * ph != 0.0;
     big = isfinite(ws->mu) ? ws->mu * ws->qmax : 0.0;
-    for (i = 0; i < L; i++) {
-        const double *x = ws->x + i * (size_t)(n + 1), *y = ws->y + i * (size_t)(n + 1);
-        const double *w = ws->w + i * (size_t)(n + 1), *qz = ws->qz + i * (size_t)(n + 1);
-        double h = ws->h[i], c23 = (2.0 / 3.0) * h;
-        double u0x = 0.0, u0y = 0.0, u1x = 0.0, u1y = 0.0;
-        for (j = 1; j <= n; j++) {
-            double gx = sx - ph * y[j], gy = sy + ph * x[j], c, Tx, Ty, vx, vy, e = 0.0, mq, qx, qy;
-            int over;
-            if (j == 1) {
-                c = 0.5 * h;
-                Tx = c * (gx + sx - ph * y[0]);
-                Ty = c * (gy + sy + ph * x[0]);
-            } else {
-                c = c23;
-                Tx = (4.0 / 3.0) * u1x - (1.0 / 3.0) * u0x + c * gx;
-                Ty = (4.0 / 3.0) * u1y - (1.0 / 3.0) * u0y + c * gy;
-            }
-            if (isfinite(ws->mu))
-                mq = ws->mu * qz[j];
-            else
-                mq = INFINITY;
-            if (coupled) {
-                e = c * chi_psi * ph;
-                bsf_adhesion(Tx, Ty, c, chi_psi, ph, &vx, &vy);
-            } else {
-                vx = Tx;
-                vy = Ty;
-            }
-            if (ws->iso) {
-                double rho = mq / ws->kxx;
-                over = bsf_norm_gt(vx, vy, rho);
-                if (over) {
-                    double tn = bsf_norm(Tx, Ty);
-                    if (coupled) {
-                        double tq = tn > 0 ? tn : 1.0, tx = Tx / tq, ty = Ty / tq;
-                        double beta = -(rho / tq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
-                        double shx = tn > 0 ? alpha * tx + beta * ty : 0.0, shy = tn > 0 ? alpha * ty - beta * tx : 0.0;
-                        vx = rho * shx;
-                        vy = rho * shy;
-                    } else {
-                        double fac = rho / tn;
-                        vx = vx * fac;
-                        vy = vy * fac;
-                    }
-                }
-            } else {
-                over = bsf_norm_gt(ws->kxx * vx + ws->kxy * vy, ws->kxy * vx + ws->kyy * vy, mq);
-                if (over) {
-                    double shx = 0.0, shy = 0.0;
-                    if (mq > 0)
-                        bsf_slide_aniso(Tx, Ty, mq, ws->kinv, e, c, &shx, &shy);
-                    bsf_sliding_deflection(mq, shx, shy, ws->kxx, ws->kxy, ws->kyy, &vx, &vy);
-                }
-            }
-            bsf_shear_stress(vx, vy, ws->kxx, ws->kxy, ws->kyy, &qx, &qy);
-            if (isfinite(ws->mu)) {
-                double bound = ws->mu * qz[j] * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big;
-                if (bsf_norm_gt(qx, qy, bound))
-                    return bsf_fail(err, BRUSHSYM_E_CONDITION, i * (size_t)(n + 1) + (size_t)j,
+    /* BSF_LANES characteristics at a time: their marches are independent, interleaved they overlap */
+    for (i = 0; i < L; i += BSF_LANES) {
+        bsf_lane ln[BSF_LANES];
+        int nb = L - i < BSF_LANES ? (int)(L - i) : BSF_LANES, q;
+        for (q = 0; q < nb; q++) {
+            size_t off = (i + (size_t)q) * (size_t)(n + 1);
+            ln[q].x = ws->x + off;
+            ln[q].y = ws->y + off;
+            ln[q].w = ws->w + off;
+            ln[q].qz = ws->qz + off;
+            ln[q].h = ws->h[i + (size_t)q];
+            ln[q].u0x = ln[q].u0y = ln[q].u1x = ln[q].u1y = 0.0;
+            ln[q].Fx = ln[q].Fy = ln[q].Mz = ln[q].slid = 0.0;
+        }
+        for (j = 1; j <= n; j++)
+            for (q = 0; q < nb; q++)
+                if (bsf_node(ws, &ln[q], j, sx, sy, ph, chi_psi, coupled, big)) {
+                    return bsf_fail(err, BRUSHSYM_E_CONDITION, (i + (size_t)q) * (size_t)(n + 1) + (size_t)j,
                                     "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node "
                                     "violated, Eq. (4a)");
-            }
-            Fx += w[j] * qx;
-            Fy += w[j] * qy;
-            Mz += w[j] * bsf_moment_density(x[j], y[j], qx, qy);
-            if (over)
-                slid += w[j];
-            u0x = u1x;
-            u0y = u1y;
-            u1x = vx;
-            u1y = vy;
+                }
+        for (q = 0; q < nb; q++) {
+            Fx += ln[q].Fx;
+            Fy += ln[q].Fy;
+            Mz += ln[q].Mz;
+            slid += ln[q].slid;
         }
     }
     if (!(isfinite(Fx) && isfinite(Fy) && isfinite(Mz)))
