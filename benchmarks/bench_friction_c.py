@@ -5,10 +5,10 @@ rectangle, paraboloid on the ellipse, isotropic k), on a Gough family of 4 x 21 
 the error of the forces against a converged solution (the same code at n = 1280 steps and
 m = 192 characteristics), largest over the family of |F - F_ref| / |F_ref| (strict: relative to each
 point's force) and of |F - F_ref| / (mu Fz) (relative to the friction limit), for a range of grids
-(n, m); for each, the cheapest grid (fewest nodes) with an error <= 1e-3 and its time per operating point, measured by a C
-driver compiled with -O2 (the loop in C, no Python in the timing; CPU time by clock()), and through
-ctypes. Target: <= 50 microseconds per point at 1e-3. Then (alone with ``--transient``) the transient step: steps per second
-against the grid (target: >= 20 000 at the grid of 1e-3), with the NumPy step's rate. Prints figures,
+(n, m); for each, the cheapest grid (fewest nodes) with an error <= 1e-3 and its time per operating
+point, measured by a C driver compiled with -O2 (the loop in C, no Python in the timing; CPU time by clock()), and through
+ctypes. Target: <= 50 microseconds per point at 1e-3. Then (alone with ``--transient``) the transient
+step: steps per second against the grid (target: >= 20 000 at the grid of 1e-3), with the NumPy step's rate. Prints figures,
 asserts nothing (the timings depend on the load of the machine).
 
     .venv/bin/python benchmarks/bench_friction_c.py

@@ -9,6 +9,7 @@ not NaN, and the generated files in numeric/ are up to date.
 import itertools
 import math
 import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -243,3 +244,24 @@ def test_write_is_atomic_and_idempotent(tmp_path):
     assert sorted(fc.render()) == sorted([fc.HEADER, fc.SOURCE, fc.T_HEADER, fc.T_SOURCE])
     assert fc.write(tmp_path) == []
     assert fc.stale(tmp_path) == []
+
+
+def test_headers_together_with_the_numeric_library(tmp_path):
+    """brushsym_numeric.h, brushsym_friction.h and brushsym_transient.h in one translation unit, with
+    the strict flags: the shared status codes and error struct are declared once."""
+    from brushsym.codegen.cbuild import STRICT_FLAGS
+
+    files = fc.render()
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
+    shutil.copy(fc.default_outdir() / "brushsym_numeric.h", tmp_path / "brushsym_numeric.h")
+    for order in (("brushsym_numeric.h", fc.HEADER, fc.T_HEADER), (fc.T_HEADER, fc.HEADER)):
+        (tmp_path / "all.c").write_text("".join(f'#include "{h}"\n' for h in order)
+                                        + "int main(void) { brushsym_error e; size_t n;\n"
+                                          "  return brushsym_friction_size(BRUSHSYM_CLASSIC, BRUSHSYM_RECTANGLE, 16, 8,"
+                                          " &n, &e)\n  + brushsym_transient_size(BRUSHSYM_EXACT, BRUSHSYM_ELLIPSE, 16, 8,"
+                                          " &n, &e); }\n")
+        cc = shutil.which("gcc") or shutil.which("cc")
+        proc = subprocess.run([cc, *STRICT_FLAGS, "-fsyntax-only", "-I", str(tmp_path), str(tmp_path / "all.c")],
+                              capture_output=True, text=True)
+        assert proc.returncode == 0, proc.stderr

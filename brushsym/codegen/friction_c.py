@@ -40,8 +40,9 @@ import brushsym
 from .backends.c.printer import BrushsymCPrinter
 from .cbuild import STRICT_FLAGS
 
-__all__ = ["HEADER", "SOURCE", "T_HEADER", "T_SOURCE", "FILES", "COMMAND", "MARKER", "peaks", "building_blocks", "render", "write", "stale",
-           "default_outdir", "compile_library", "shared_library", "FrictionLibrary", "TransientC", "THEORIES", "PATCHES", "PRESSURES"]
+__all__ = ["HEADER", "SOURCE", "T_HEADER", "T_SOURCE", "FILES", "COMMAND", "MARKER", "peaks", "building_blocks",
+           "normalised_shape", "render", "write", "stale", "default_outdir", "compile_library", "shared_library",
+           "FrictionLibrary", "TransientC", "CError", "THEORIES", "PATCHES", "PRESSURES"]
 
 HEADER = "brushsym_friction.h"
 SOURCE = "brushsym_friction.c"
@@ -157,7 +158,8 @@ def building_blocks() -> list:
         q = peak * normalised_shape(pressure)
         args = [("X2", _X2)] + ([("Y2", _Y2)] if pressure != "parabolic" else []) + [("a", _a), ("b", _b), ("Fz", _Fz)]
         blocks.append((f"bsf_qz_{patch}_{pressure}", args, [("q", q)],
-                       f"pressure q_z ({pressure}, {patch}) of X2 = (x/{'a' if pressure == 'paraboloid' else 'x_L'})^2, "
+                       f"pressure q_z ({pressure}, {patch}) of X2 = (x/{'a' if pressure == 'paraboloid' else 'x_L'})^2"
+                       ", "
                        f"Y2 = (y/b)^2; peak Fz / (integral of its shape over the patch) = {sp.sstr(peak)}"))
     Tx, Ty, c, chi, phi = sp.symbols("Tx Ty c chi_psi phi", real=True)
     M = sp.eye(2) - c * chi * model.spin_tensor(phi)
