@@ -109,6 +109,21 @@ def test_full_adhesion_and_constant_patch(lib, theory, patch):
     assert wF <= TOL and wu <= TOL and wsf <= TOL
 
 
+@pytest.mark.parametrize("patch,pressure", [("rectangle", "parabolic"), ("ellipse", "paraboloid")])
+@pytest.mark.parametrize("k", [K_ISO, K_ANISO], ids=["iso", "aniso"])
+def test_single_row(lib, patch, pressure, k):
+    """m = 1: the row y = 0 of unit width (the thin tyre of Sect. 4.2), forces per unit width."""
+    wF, wu, wsf, _, C = run_both(lib, "classic", patch, pressure, k, (16, 1), manoeuvre(30, 16))
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+    assert C.st.line == 1
+
+
+def test_exact_theory_needs_three_rows(lib):
+    with pytest.raises(fc.CError) as e:
+        fc.TransientC(lib, "exact", "rectangle", "parabolic", k=K_ISO, grid=(16, 2), **TYRE)
+    assert e.value.code == 2 and "rows m" in e.value.message
+
+
 def test_restart_from_a_saved_state(lib):
     """A state restored with brushsym_transient_set_state (the step before forgotten, as a Python state
     restored without prev) continues as the Python run from the same state."""
@@ -146,7 +161,7 @@ def test_bad_step_inputs_leave_the_state_unchanged(lib):
 
 
 @pytest.mark.parametrize("kw,words", [(dict(mu=0.0), "mu > 0"), (dict(k=(1e7, 2e7, 1e7)), "positive definite"),
-                                      (dict(grid=(15, 8)), "even"), (dict(grid=(16, 1)), "rows m"),
+                                      (dict(grid=(15, 8)), "even"), (dict(grid=(16, 0)), "rows m"),
                                       (dict(a=-1.0), "semilength"), (dict(Fz=0.0), "Fz")])
 def test_bad_model(lib, kw, words):
     args = dict(TYRE, k=K_ISO, grid=(16, 8))

@@ -386,7 +386,8 @@ class _TState(ctypes.Structure):
                                       "gt")]
                 + [(n, _D) for n in ("s", "a", "Fz")]
                 + [("has_prev", ctypes.c_int)]
-                + [(n, _D) for n in ("a_prev", "ds_prev", "pg_prev")])
+                + [(n, _D) for n in ("a_prev", "ds_prev", "pg_prev")]
+                + [("line", ctypes.c_int)])
 
 
 class TransientC:

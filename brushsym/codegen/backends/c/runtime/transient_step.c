@@ -17,13 +17,13 @@ int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndouble
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 2,
                         "condition columns n an even integer in [4, 20000] (Simpson's rule along the rows; cap on "
                         "memory and time) violated");
-    if (m < (theory == BRUSHSYM_CLASSIC ? 2 : 3) || m > 4000)
+    if (m < (theory == BRUSHSYM_CLASSIC ? 1 : 3) || m > 4000)
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 3,
-                        "condition rows m an integer in [2, 4000] (classic) or [3, 4000] (exact) violated");
+                        "condition rows m an integer in [1, 4000] (classic) or [3, 4000] (exact) violated");
     N = (size_t)m * (size_t)(n + 1);
     if (N > 10000000)
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 3, "condition grid nodes m (n + 1) <= 1e7 violated");
-    *ndoubles = 11 * N + 3 * (size_t)m;
+    *ndoubles = 11 * N + 3 * (size_t)m + (m == 1 ? 400 : 0); /* a single row: 200 Gauss nodes for its load */
     return bsf_ok(err);
 }
 
@@ -93,7 +93,7 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
 {
     size_t need, N, k;
     int rc, i, j;
-    double det, area = 0.0, load = 0.0, A, *t, *wt;
+    double det, area = 0.0, load = 0.0, A, target, *t, *wt;
     if (!st)
         return bsf_fail(err, BRUSHSYM_E_NULL, 0, "the state st is not NULL");
     st->x0 = NULL;
@@ -163,13 +163,20 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
     st->gt = buf + 11 * N + m;
     t = st->gt;
     wt = st->gt + m;
-    if (theory == BRUSHSYM_CLASSIC)
+    st->line = m == 1;
+    if (st->line) {
+        t[0] = 0.0;
+        wt[0] = 1.0;
+    } else if (theory == BRUSHSYM_CLASSIC)
         bsf_leggauss(m, t, wt);
     else
         bst_lobatto(m, t, wt);
     for (j = 0; j < m; j++) {
         double eta, weta, xl, h;
-        if (patch == BRUSHSYM_RECTANGLE) {
+        if (st->line) {
+            eta = 0.0; /* the row y = 0 of unit width (transient.TransientModel._one_row) */
+            weta = 1.0;
+        } else if (patch == BRUSHSYM_RECTANGLE) {
             eta = b * t[j];
             weta = b * wt[j];
         } else {
@@ -188,7 +195,7 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
             k = (size_t)j * (size_t)(n + 1) + (size_t)i;
             st->x0[k] = xl - h * i;
             st->y0[k] = eta;
-            st->w0[k] = weta * h * bsf_simpson(i, n);
+            st->w0[k] = st->line ? h * bsf_simpson(i, n) : weta * h * bsf_simpson(i, n);
         }
     }
     for (k = 0; k < N; k++) {
@@ -203,17 +210,31 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
         st->ux[k] = st->uy[k] = st->px[k] = st->py[k] = st->sliding[k] = 0.0;
     }
     A = patch == BRUSHSYM_RECTANGLE ? 4.0 * a * b : BSF_PI * a * b;
+    target = Fz;
+    if (st->line) {
+        /* the row's length 2a, and its load: the line integral of q_z by 200-point Gauss-Legendre */
+        double *gt2 = st->gt + 2, *gw2 = st->gt + 202;
+        A = 2.0 * a;
+        bsf_leggauss(200, gt2, gw2);
+        target = 0.0;
+        for (i = 0; i < 200; i++)
+            target += gw2[i] * a * bsf_qz(patch, pressure, a, b, Fz, a * gt2[i], 0.0);
+    }
     if (!(fabs(area - A) / A <= BSF_AREA_TOL)) {
         st->x0 = NULL;
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
                         "condition self-check 'grid area': the grid's quadrature area equals the patch's to 0.001 "
                         "(relative) violated; more rows m may help");
     }
-    if (!(fabs(load - Fz) / Fz <= BSF_LOAD_TOL)) {
+    if (!(fabs(load - target) / target <= BSF_LOAD_TOL)) {
         st->x0 = NULL;
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
                         "condition self-check 'load': the grid's quadrature load sum w q_z equals Fz to 0.001 "
                         "(relative) violated; more columns n or rows m may help");
+    }
+    if (st->line) { /* the step of the single row: a rectangle of infinite width (transient._step) */
+        st->patch = BRUSHSYM_RECTANGLE;
+        st->b = INFINITY;
     }
     st->s = 0.0;
     st->a = a;
@@ -329,9 +350,9 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
         else
             hi = mid;
     }
-    if (lo < m && rows[lo] == erow) {
+    if (m == 1 || (lo < m && rows[lo] == erow)) {
         /* on a row (straight paths): the Lagrange weights across the rows are exactly 1 and 0 */
-        js[0] = lo;
+        js[0] = m == 1 ? 0 : lo;
         wr[0] = 1.0;
         nj = 1;
     } else if (m < 4) {

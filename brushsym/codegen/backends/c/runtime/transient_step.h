@@ -45,11 +45,13 @@ typedef struct brushsym_transient {
     double s, a, Fz;          /**< travelled distance, current semilength and load */
     int has_prev;
     double a_prev, ds_prev, pg_prev; /**< semilength at the start of the last step, its ds and phi_gamma */
+    int line; /**< m = 1 (classic): the single row y = 0 of unit width, forces per unit width; patch and b
+                   are then those of its step, the rectangle and infinity */
 } brushsym_transient;
 
 /**
  * Number of doubles of the state for theory, patch, n columns (even, 4..20000) and m rows
- * (2..4000 classic, 3..4000 exact), n m <= 1e7.
+ * (1..4000 classic, 3..4000 exact; m = 1 is the single row y = 0, the thin tyre), m (n + 1) <= 1e7.
  */
 int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndoubles, brushsym_error *err);
 
