@@ -282,7 +282,9 @@ int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndouble
     N = (size_t)m * (size_t)(n + 1);
     if (N > 10000000)
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 3, "condition grid nodes m (n + 1) <= 1e7 violated");
-    *ndoubles = 11 * N + 3 * (size_t)m + (m == 1 ? 400 : 0); /* a single row: 200 Gauss nodes for its load */
+    /* grid and fields 11 N, rows m, row quadrature 2 m (a single row: 200 Gauss nodes for its load), the
+       inverse denominators of the Lagrange weights across the rows 4 m */
+    *ndoubles = 11 * N + 7 * (size_t)m + (m == 1 ? 400 : 0);
     return bsf_ok(err);
 }
 
@@ -420,6 +422,7 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
     st->sliding = buf + 10 * N;
     st->rows = buf + 11 * N;
     st->gt = buf + 11 * N + m;
+    st->rinv = st->gt + 2 * m + (m == 1 ? 400 : 0);
     t = st->gt;
     wt = st->gt + m;
     st->line = m == 1;
@@ -457,6 +460,16 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
             st->w0[k] = st->line ? h * bsf_simpson(i, n) : weta * h * bsf_simpson(i, n);
         }
     }
+    /* 1 / prod_{l != k} (r_k - r_l) on the four rows from j0 (cubic Lagrange across the rows) */
+    for (j = 0; j + 4 <= m; j++)
+        for (i = 0; i < 4; i++) {
+            double d = 1.0;
+            int l;
+            for (l = 0; l < 4; l++)
+                if (l != i)
+                    d *= st->rows[j + i] - st->rows[j + l];
+            st->rinv[4 * j + i] = 1.0 / d;
+        }
     for (k = 0; k < N; k++) {
         double q = bsf_qz(patch, pressure, a, b, Fz, st->x0[k], st->y0[k]);
         if (!(isfinite(q) && q >= 0.0)) {
@@ -630,10 +643,10 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
         for (k = 0; k < 4; k++)
             js[k] = j0 + k;
         for (k = 0; k < 4; k++) {
-            double wk = 1.0;
+            double wk = st->rinv[4 * j0 + k];
             for (l = 0; l < 4; l++)
                 if (l != k)
-                    wk = wk * (erow - rows[js[l]]) / (rows[js[k]] - rows[js[l]]);
+                    wk = wk * (erow - rows[js[l]]);
             wr[k] = wk;
         }
         nj = 4;
@@ -680,8 +693,11 @@ static double bst_entry(const brushsym_transient *st, double x, double y, double
         return T < 0.0 ? 0.0 : (T > ds ? ds : T);
     }
     for (it = 0; it < BST_ENTRY_ITER; it++) {
-        double mid = 0.5 * (lo + hi), xb, yb, am;
-        bst_back(x, y, mid, pg, &xb, &yb);
+        /* the rotation by pg mid with three sines and cosines instead of five (the same to rounding) */
+        double mid = 0.5 * (lo + hi), xb, yb, am, ang = pg * mid, c = cos(ang), sn = sin(ang), sh = sin(0.5 * ang);
+        double sp = ang != 0.0 ? sn / pg : mid, cp = ang != 0.0 ? 2.0 * sh * sh / pg : 0.0;
+        xb = c * x - sn * y + sp;
+        yb = sn * x + c * y + cp;
         am = a_new + (a_old - a_new) * (mid / ds);
         if (bsf_gauge(st->patch, xb, yb, am, st->b) <= 1.0)
             lo = mid;

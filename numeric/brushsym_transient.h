@@ -88,6 +88,7 @@ typedef struct brushsym_transient {
     double a_prev, ds_prev, pg_prev; /**< semilength at the start of the last step, its ds and phi_gamma */
     int line; /**< m = 1 (classic): the single row y = 0 of unit width, forces per unit width; patch and b
                    are then those of its step, the rectangle and infinity */
+    double *rinv; /**< inverse denominators of the Lagrange weights across the rows (4 m) */
 } brushsym_transient;
 
 /**
