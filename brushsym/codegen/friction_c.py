@@ -24,6 +24,31 @@ The return map on the bound (the closed form for an isotropic :math:`\mathbf K_t
 (all or none, :func:`brushsym.outputs.write_files`), :func:`stale` regenerates them in memory and
 names those that differ on disk; :func:`compile_library` and :class:`FrictionLibrary` build and call
 the library with :mod:`ctypes` (tests, benchmarks).
+
+From C (the caller owns all memory; every function returns a ``brushsym_status`` and fills
+``brushsym_error``)::
+
+    #include "brushsym_friction.h"
+    #include "brushsym_transient.h"
+
+    size_t nd;
+    brushsym_error err;
+    brushsym_friction ws;
+    double out[4];
+    brushsym_friction_size(BRUSHSYM_EXACT, BRUSHSYM_ELLIPSE, 64, 16, &nd, &err);
+    double *buf = malloc(nd * sizeof(double));
+    if (brushsym_friction_init(&ws, buf, nd, BRUSHSYM_EXACT, BRUSHSYM_ELLIPSE, BRUSHSYM_PARABOLOID,
+                               0.075, 0.05, 3000.0, 1.0, 4.52e7, 0.0, 4.52e7, 64, 16, &err)
+        || brushsym_steady_forces(&ws, 0.05, 0.03, 3.33, 0.9, out, &err))
+        fprintf(stderr, "%s\n", err.message);   /* out = Fx, Fy, Mz, sliding fraction */
+
+    brushsym_transient st;                      /* the transient step: state in the caller's memory */
+    brushsym_transient_size(BRUSHSYM_CLASSIC, BRUSHSYM_RECTANGLE, 64, 16, &nd, &err);
+    double *mem = malloc(nd * sizeof(double));
+    brushsym_transient_init(&st, mem, nd, BRUSHSYM_CLASSIC, BRUSHSYM_RECTANGLE, BRUSHSYM_PARABOLIC,
+                            0.075, 0.05, 3000.0, 1.0, 4.52e7, 0.0, 4.52e7, 64, 16, &err);
+    brushsym_transient_step(&st, 1e-3, 0.05, 0.03, 3.33, 1.0, 3000.0, 0.075, &err);  /* ds, inputs, Fz, a */
+    brushsym_transient_forces(&st, out, &err);
 """
 
 from __future__ import annotations
