@@ -64,6 +64,7 @@ from brushsym.verification.checks import Domain, ExactEqual, ExactZero, NumericA
 from brushsym.verification.claims import ClaimBody, claim, kernel
 from brushsym.codegen.quadrature import quadrature
 from brushsym.codegen.spec import Arg, Condition, KernelSpec, Output
+from brushsym.derivations import _kernels
 from brushsym.derivations.appA_exact_patches import exact_kernel_conditions, regular_branches
 from brushsym.derivations.sect3_exact import exp_to_powers, regular_K, x_C
 from brushsym.derivations.sect4_1_classic import forces as classic_forces
@@ -347,7 +348,7 @@ def _density_kernel(patch):
             args=[Arg(t, "nu", "Gauss variable of the transversal parameter", "-"),
                   Arg(tau, "tau", "Gauss variable of the distance along the characteristic", "-")]
             + _force_args(),
-            conditions=conds,
+            conditions=conds, domain=_kernels.exact_forces(patch, density=True),
             outputs=[Output("Fx", D[0], "integrand of the longitudinal force", "N"),
                      Output("Fy", D[1], "integrand of the lateral force", "N"),
                      Output("Mz", D[2], "integrand of the moment about the contact centre", "N m")])
@@ -357,7 +358,7 @@ for _p in NAMES:
     _density_kernel(_p)
     quadrature(f"exact_forces_{_p}", density=f"exact_forces_{_p}_density",
                order=(GAUSS_ORDER, GAUSS_ORDER_TAU),
-               claim=f"exact.{_p}.forces",
+               claim=f"exact.{_p}.forces", domain=_kernels.exact_forces(_p),
                outputs={"Fx": "longitudinal force Fx (the integral over the patch)",
                         "Fy": "lateral force Fy (the integral over the patch)",
                         "Mz": "moment Mz about the contact centre (the integral over the patch)"},

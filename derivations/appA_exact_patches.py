@@ -40,6 +40,7 @@ from brushsym.verification.checks import (
 )
 from brushsym.verification.claims import ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output, Value
+from brushsym.derivations import _kernels
 from brushsym.derivations.sect3_exact import (Ediv_closed, Gamma, regular_K, regular_x0, sigma_paper,
                                               u_tilde)
 from brushsym.derivations.sect4_1_classic import kernel_args, kernel_conditions
@@ -712,7 +713,7 @@ def _steady_kernel(patch):
                 f"travelled by the bristle since it entered the patch (Eq. 28a). Accurate at zero spin, "
                 f"chi_gamma = 0 and chi_gamma = 1.",
             args=exact_kernel_args(), conditions=exact_kernel_conditions(patch),
-            values=[Value(SIGMA, Sig)],
+            values=[Value(SIGMA, Sig)], domain=_kernels.exact_u(patch),
             outputs=[Output("ux", u[0], "longitudinal deflection u_x^-", "m"),
                      Output("uy", u[1], "lateral deflection u_y^-", "m"),
                      Output("Sigma", SIGMA, "distance travelled since the leading edge, Sigma(x)", "m")])
@@ -737,6 +738,7 @@ def _global_kernel(patch):
                 f"where Sigma(x) <= s, u_t^+ elsewhere. The initial condition must vanish on the leading "
                 f"edge (Eq. 11) for the result to be continuous across the travelling edge.",
             args=exact_kernel_args(with_s=True), conditions=exact_kernel_conditions(patch, with_s=True),
+            domain=_kernels.exact_u(patch, transient=True),
             callbacks=[Callback("ic", (U0x, U0y), ("x", "y"),
                                 "initial deflection u_t0 at patch coordinates (x, y), in m")],
             outputs=[Output("ux", u[0], "longitudinal deflection u_x", "m"),

@@ -316,10 +316,6 @@ def _rect_boundary_mp(name, A_, B_):
             "x = -a": lambda r: (-A_, -r), "y = -b": lambda r: (r, -B_)}[name]
 
 
-#: distance along the characteristic at which the determinant is compared (in units of a)
-SIG_FRACTION = sp.Rational(1, 3)
-
-
 @claim("noncharacteristic.edges", equations=["9a", "9b", "9c", "74"], section="B.1",
        title="The sign of det J_0 classifies the boundary (Definition 2.1)",
        statement="For a fixed or moving boundary parametrised counter-clockwise by rho_2 (x_0 = x_B(rho_2, "

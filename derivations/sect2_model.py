@@ -15,6 +15,7 @@ from brushsym.symbolic import symbols as S
 from brushsym.verification.checks import ExactEqual
 from brushsym.verification.claims import REGISTRY, ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Condition, KernelSpec, Output
+from brushsym.derivations import _kernels
 
 definition(["1"], section="2", title="Nondimensional micro-sliding velocity",
            where="brushsym.symbolic.model.micro_sliding_velocity",
@@ -231,4 +232,5 @@ def _sliding_indicator_kernel():
         conditions=[Condition(sp.Gt(S.k, 0, evaluate=False), "k > 0 (bristle stiffness, K_t positive definite)", "8"),
                     Condition(sp.Gt(S.mu, 0, evaluate=False), "mu > 0 (friction coefficient)", "4"),
                     Condition(qz >= 0, "q_z >= 0 (contact pressure)", "4")],
+        domain=_kernels.SLIDING_INDICATOR,
         outputs=[Output("gamma_S", body.derived, "sliding-edge function", "N/m^2")])

@@ -41,6 +41,7 @@ from brushsym.verification.checks import (
 )
 from brushsym.verification.claims import REGISTRY, ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
+from brushsym.derivations import _kernels
 from brushsym.symbolic.patches import PATCHES, input_conditions
 
 xi, eta, s, x, y = S.xi, S.eta, S.s, S.x, S.y
@@ -501,7 +502,7 @@ def _steady_kernel(patch):
         return KernelSpec(
             doc=f"Steady-state bristle deflection u_t^- of the classic theory, Eq. (42a), on the "
                 f"{patch} patch (Eq. {PATCHES[patch]['eq']}), in patch coordinates.",
-            args=kernel_args(), conditions=kernel_conditions(patch),
+            args=kernel_args(), conditions=kernel_conditions(patch), domain=_kernels.classic_u(patch),
             outputs=[Output("ux", u[0], "longitudinal deflection u_x^-", "m"),
                      Output("uy", u[1], "lateral deflection u_y^-", "m")])
 
@@ -521,6 +522,7 @@ def _global_kernel(patch):
                 f"in the slips at s = 0, Eqs. (36), (42), on the {patch} patch "
                 f"(Eq. {P['eq']}): u_t^- where xi = x_L(y) - x < s, u_t^+ elsewhere.",
             args=kernel_args(with_s=True), conditions=conds,
+            domain=_kernels.classic_u(patch, transient=True),
             callbacks=[Callback("ic", (U0x, U0y), ("x", "y"),
                                 "initial deflection u_t0 at patch coordinates (x, y), in m; "
                                 "must vanish on the leading edge (Eq. 11)")],
@@ -546,6 +548,7 @@ def _forces_kernel(patch):
             conditions=[Condition(sp.Gt(k, 0, evaluate=False), "k > 0 (bristle stiffness, K_t positive definite)", "8"),
                         Condition(sp.Gt(a, 0, evaluate=False), "a > 0 (semilength of the patch)", P["eq"]),
                         Condition(sp.Gt(b, 0, evaluate=False), "b > 0 (semiwidth of the patch)", P["eq"])],
+            domain=_kernels.classic_forces(patch),
             outputs=[Output("Fx", F[0], "longitudinal force", "N"),
                      Output("Fy", F[1], "lateral force", "N"),
                      Output("Mz", F[2], "self-aligning moment about the contact centre", "N m")])

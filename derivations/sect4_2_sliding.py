@@ -39,6 +39,7 @@ from brushsym.symbolic import symbols as S
 from brushsym.verification.checks import CasesCover, Counterexample, ExactEqual, ExactSign, ExactZero
 from brushsym.verification.claims import ClaimBody, claim, definition, kernel
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
+from brushsym.derivations import _kernels
 from brushsym.symbolic.integrate import integrate_ellipse
 
 xi, eta, s, x, y = S.xi, S.eta, S.s, S.x, S.y
@@ -777,7 +778,7 @@ def _sliding_kernel(case):
             doc=f"Lateral bristle deflection u_y of the classic theory with limited friction after a "
                 f"step to {what} at s = 0, {eqs}, on the thin tyre with the parabolic pressure (49), "
                 f"starting from the admissible initial condition u_y0 (Eq. 48).",
-            args=args, conditions=conds,
+            args=args, conditions=conds, domain=_kernels.sliding_u(case),
             callbacks=[Callback("ic", (U0,), ("xi",),
                                 "initial lateral deflection u_y0 at distance xi from the leading "
                                 "edge, in m; called at max(xi - s, 0) and must satisfy "

@@ -8,7 +8,9 @@
 #   classic_u_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
 #   classic_u_steady_ellipse: classic.ellipse.solution (brushsym.derivations.sect4_1_classic)
 #   classic_u_steady_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
+#   exact_forces_ellipse: exact.ellipse.forces (brushsym.derivations.appA_exact_forces)
 #   exact_forces_ellipse_density: exact.ellipse.forces (brushsym.derivations.appA_exact_forces)
+#   exact_forces_rectangle: exact.rectangle.forces (brushsym.derivations.appA_exact_forces)
 #   exact_forces_rectangle_density: exact.rectangle.forces (brushsym.derivations.appA_exact_forces)
 #   exact_u_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
 #   exact_u_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
@@ -18,8 +20,11 @@
 #   sliding_u_combined: sliding.combined_global (brushsym.derivations.sect4_2_sliding)
 #   sliding_u_lateral: sliding.lateral_global (brushsym.derivations.sect4_2_sliding)
 #   sliding_u_spin: sliding.spin_global (brushsym.derivations.sect4_2_sliding)
-"""Generated evaluators of brushsym: the NumPy module :mod:`brushsym.numeric.brushsym_numeric`
+"""Generated evaluators of brushsym: the functions of the NumPy module
+:mod:`brushsym.numeric.brushsym_numeric`, re-exported here
+(``from brushsym import numeric; numeric.classic_u_rectangle(...)``),
 and the C99 library ``brushsym_numeric.h`` / ``brushsym_numeric.c``.
-
-Use them through :mod:`brushsym.evaluators`.
 """
+
+from .brushsym_numeric import *  # noqa: F401,F403
+from .brushsym_numeric import __all__  # noqa: F401

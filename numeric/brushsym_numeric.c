@@ -9,7 +9,9 @@
  *   classic_u_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_ellipse: classic.ellipse.solution (brushsym.derivations.sect4_1_classic)
  *   classic_u_steady_rectangle: classic.rectangle.solution (brushsym.derivations.sect4_1_classic)
+ *   exact_forces_ellipse: exact.ellipse.forces (brushsym.derivations.appA_exact_forces)
  *   exact_forces_ellipse_density: exact.ellipse.forces (brushsym.derivations.appA_exact_forces)
+ *   exact_forces_rectangle: exact.rectangle.forces (brushsym.derivations.appA_exact_forces)
  *   exact_forces_rectangle_density: exact.rectangle.forces (brushsym.derivations.appA_exact_forces)
  *   exact_u_ellipse: exact.ellipse.regular (brushsym.derivations.appA_exact_patches)
  *   exact_u_rectangle: exact.rectangle.regular (brushsym.derivations.appA_exact_patches)
@@ -49,7 +51,7 @@ static int brushsym_fail_(brushsym_error *err, int code, size_t index, const cha
 }
 
 /* ------------------------------------------------------------------------ */
-/* special functions (brushsym.special) */
+/* special functions (brushsym.symbolic.special) */
 /* ------------------------------------------------------------------------ */
 
 /* s/z, 1 at z = 0, with s = sin(z): Sinc(z) from a sine the kernel computes anyway
@@ -59,7 +61,7 @@ static inline double brushsym_sin_over_(double z, double s)
     return z != 0.0 ? s / z : 1.0;
 }
 
-/* atan2(p*n, d)/p, n/d at p = 0 for d > 0 (brushsym.special.Atan2c): the series of
+/* atan2(p*n, d)/p, n/d at p = 0 for d > 0 (brushsym.symbolic.special.Atan2c): the series of
    atan(t)/t, t = p*n/d, where d > 0 and |t| <= 0.0001, else atan2(n, d/|p|)/|p|,
    which does not underflow where p*n would */
 static inline double brushsym_atan2c_(double p, double n, double d)
@@ -298,7 +300,7 @@ static inline double brushsym_ellipse_depth_(double x, double y, double a, doubl
 }
 
 /* sin z and cos z for |z| <= 0.5: their Taylor polynomials to z^15 and z^16 (the first
-   omitted terms below 2.2e-20 and 6e-22 there; brushsym.special.SIN_SERIES, COS_SERIES),
+   omitted terms below 2.2e-20 and 6e-22 there; brushsym.symbolic.special.SIN_SERIES, COS_SERIES),
    which need no argument reduction */
 static inline double brushsym_sin_poly_(double z, double w)
 {

@@ -2,9 +2,7 @@
 
 * the committed files under numeric/ are up to date, and ``--check`` notices
   a modified or missing file;
-* every classic kernel agrees with its SymPy expression evaluated at 50 digits,
-  on seeded random points inside the patch, on both sides of the travelling
-  edge, with a non-trivial initial condition;
+* (every kernel against its SymPy expression at 50 digits, both backends: test_codegen_kernels.py);
 * bad inputs raise InputError naming the condition, its equation and the
   first offending point; no NaN is returned silently;
 * Piecewise branches and callbacks are evaluated only where they apply;
@@ -43,8 +41,6 @@ from brushsym.numeric import brushsym_numeric as bn
 REL_TOL = 1e-13  # normwise, NumPy (double) vs 50-digit reference
 SEED = 20220165
 
-CLASSIC = ["classic_u_steady_rectangle", "classic_u_steady_ellipse", "classic_u_rectangle",
-           "classic_u_ellipse", "classic_forces_rectangle", "classic_forces_ellipse"]
 
 
 @pytest.fixture(scope="module")
@@ -284,22 +280,6 @@ def test_generation_is_byte_stable_and_headed():
 # ---------------------------------------------------------------------------
 # values
 # ---------------------------------------------------------------------------
-@pytest.mark.parametrize("name", CLASSIC)
-def test_numpy_matches_sympy_at_50_digits(specs, name):
-    spec = specs[name]
-    rng = np.random.default_rng([SEED, CLASSIC.index(name)])
-    for _ in range(2):
-        v = sample(name, rng, 24)
-        patch = patch_of(name)
-        cbs = {"ic": ic_sympy(patch, v["a"], v["b"])} if spec.callbacks else {}
-        ref = reference_values(spec, v, cbs, dps=50)
-        with warnings.catch_warnings():
-            warnings.simplefilter("error")
-            num = numpy_call(spec, v, ic_numpy(patch, v["a"], v["b"]))
-        assert num.shape == ref.shape
-        assert normwise_error(num, ref) < REL_TOL
-
-
 def test_transient_is_continuous_across_the_travelling_edge(specs):
     """Just either side of xi = s the two branches give the same values."""
     rng = np.random.default_rng(SEED)
@@ -797,15 +777,13 @@ def test_docs_show_kernel_claims_and_no_build_timestamp(tmp_path, specs):
     assert "The committed generated files are up to date" in doc
     statuses = re.findall(r'<span class="bs-status bs-status-kernel-claim ([\w-]+)">([^<]*)</span>',
                           doc)
-    from brushsym.codegen import quadrature
-
-    drivers = [q for q in quadrature.QUADRATURES.values() if q.density in specs]
+    drivers = [q for q in specs.values() if q.driver is not None]  # kernels of the one registry
     assert drivers, "no quadrature driver is registered"
-    assert len(statuses) == len(specs) + len(drivers) and all(cls == "bs-pass" for cls, _ in statuses), statuses
+    assert len(statuses) == len(specs) and all(cls == "bs-pass" for cls, _ in statuses), statuses
     for q in drivers:  # each driver: its own section, its claim, a link to its density kernel
         i = doc.index(f'id="kernel-{q.name.replace("_", "-")}"')
         sec = doc[i:doc.find("<section", i + 1)]
-        assert f'href="#kernel-{q.density.replace("_", "-")}"' in sec and q.claim_id in sec, sec[:2000]
+        assert f'href="#kernel-{q.driver.density.replace("_", "-")}"' in sec and q.claim_id in sec, sec[:2000]
     # no build timestamp: the only times on the page are those of results read back from the disk
     # cache, each in its "cached, computed <UTC time>" mark (brushsym.verification.verify.cached_mark)
     stamp = r"\d{4}-\d\d-\d\d \d\d:\d\d(:\d\d)?"

@@ -15,7 +15,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from test_codegen import (BAD, BAD_INDEX, CLASSIC, REL_TOL, SEED, SYN_F, SYN_F_SYMPY, _ids,
+from test_codegen import (BAD, BAD_INDEX, REL_TOL, SEED, SYN_F, SYN_F_SYMPY, _ids,
                           bad_case, call_args, ic_numpy, ic_scalar, ic_sympy, import_generated,
                           normwise_error, numpy_call, patch_of, sample, synthetic_spec,
                           synthetic_values)
@@ -83,20 +83,6 @@ def test_compiles_cleanly(tmp_path, opt):
                    "__cxa_finalize", "_ITM_registerTMCloneTable", "_ITM_deregisterTMCloneTable",
                    "__gmon_start__"}
         assert undefined <= allowed, undefined - allowed
-
-
-@pytest.mark.parametrize("name", CLASSIC)
-def test_c_matches_numpy_and_sympy(lib, specs, name):
-    spec = specs[name]
-    rng = np.random.default_rng([SEED, 100 + CLASSIC.index(name)])
-    v = sample(name, rng, 40)
-    patch = patch_of(name)
-    cbs = [c_ic(lib, patch, v["a"], v["b"])] if spec.callbacks else []
-    c = np.array(lib.call(name, *call_args(spec, v), callbacks=cbs))
-    num = numpy_call(spec, v, ic_numpy(patch, v["a"], v["b"]))
-    assert normwise_error(c, num) < C_VS_NUMPY
-    ref = reference_values(spec, v, {"ic": ic_sympy(patch, v["a"], v["b"])} if cbs else {})
-    assert normwise_error(c, ref) < REL_TOL
 
 
 def test_c_callback_compiled_from_c(tmp_path, lib, specs):

@@ -29,6 +29,7 @@ import brushsym
 
 from . import backends
 from .ir import lower
+from .quadrature import DriverKernel
 
 COMMAND = "brushsym codegen"
 PY_MODULE = backends.numpy.MODULE
@@ -52,7 +53,9 @@ def _spec_key(spec, module):
             tuple((o.name, o.expr, o.doc, o.unit) for o in spec.outputs),
             tuple((c.expr, c.text, c.equation) for c in spec.conditions),
             tuple((cb.name, tuple(cb.functions), tuple(cb.params), cb.doc) for cb in spec.callbacks),
-            tuple((v.symbol, v.expr) for v in spec.values))
+            tuple((v.symbol, v.expr) for v in spec.values),
+            None if spec.driver is None else (spec.driver.kind, spec.driver.density,
+                                              tuple(spec.driver.orders)))
 
 
 def spec_digest(key) -> str:
@@ -100,7 +103,8 @@ def lowering_deps() -> str:
 
 
 def load_kernels(specs=None, cache=True):
-    """Lowered kernels of the registry (or of ``specs``), in name order.
+    """Lowered kernels of the registry (or of ``specs``), in name order; a quadrature driver
+    (a spec with a ``driver``) is a :class:`~brushsym.codegen.quadrature.DriverKernel`.
 
     Lowering a large kernel takes seconds (:func:`sympy.cse`), so a kernel lowered once in
     the process is reused for an equal spec (same name, arguments, expressions, conditions,
@@ -120,6 +124,9 @@ def load_kernels(specs=None, cache=True):
         module = None
         if spec.claim_id and spec.claim_id in REGISTRY.claims:
             module = REGISTRY.claims[spec.claim_id].module
+        if spec.driver is not None:  # a quadrature of another kernel: nothing to lower
+            out.append(DriverKernel(spec, spec.name, spec.claim_id, module))
+            continue
         key = _spec_key(spec, module) if cache else None
         kernel = _LOWERED.get(key) if cache else None
         if kernel is None:
@@ -160,10 +167,13 @@ def render_all(kernels=None) -> dict:
         kernels = load_kernels()
     files = {}
     files[INIT] = (header(kernels, "brushsym.numeric package", "py")
-                   + '"""Generated evaluators of brushsym: the NumPy module '
-                     ':mod:`brushsym.numeric.brushsym_numeric`\n'
-                     'and the C99 library ``brushsym_numeric.h`` / ``brushsym_numeric.c``.\n\n'
-                     'Use them through :mod:`brushsym.evaluators`.\n"""\n')
+                   + '"""Generated evaluators of brushsym: the functions of the NumPy module\n'
+                     ':mod:`brushsym.numeric.brushsym_numeric`, re-exported here\n'
+                     '(``from brushsym import numeric; numeric.classic_u_rectangle(...)``),\n'
+                     'and the C99 library ``brushsym_numeric.h`` / ``brushsym_numeric.c``.\n'
+                     '"""\n\n'
+                     'from .brushsym_numeric import *  # noqa: F401,F403\n'
+                     'from .brushsym_numeric import __all__  # noqa: F401\n')
     files.update(backends.render(kernels, lambda what, style: header(kernels, what, style)))
     return files
 

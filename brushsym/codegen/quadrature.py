@@ -1,87 +1,135 @@
 """Fixed-order Gauss-Legendre quadrature drivers of generated density kernels.
 
-Some results are integrals with no closed form (the forces of the exact
-theory).  Their derivation writes the integrand as a kernel on the square
-``[-1, 1]^2`` (a *density* kernel: its first two arguments are the node
-coordinates, the rest the parameters; every weight and change of variables is
-part of its verified expression).  A :class:`QuadratureSpec`, declared next to
-the claim with :func:`quadrature`, names that kernel and an order ``m``; this
-module prints, into the same generated files, a driver
+Some results are integrals with no closed form (the forces of the exact theory).  Their
+derivation writes the integrand as a kernel on the square ``[-1, 1]^2`` (a *density* kernel:
+its first two arguments are the node coordinates, the rest the parameters; every weight and
+change of variables is part of its verified expression).  :func:`quadrature`, called next to
+the claim, registers in the one kernel registry a kernel whose spec has a
+:class:`~brushsym.codegen.spec.GaussLegendre` driver naming that density and an order; each
+backend prints it, with the other kernels, as
 
     ``name(params...) = sum_{i,j} w_i v_j density(t_i, s_j, params...)``
 
-with the ``m`` Gauss-Legendre nodes ``t_i`` and weights ``w_i`` (and ``p``
-nodes ``s_j``, weights ``v_j`` in the second variable, ``p = m`` unless given)
-computed by mpmath at 40 digits and printed as double literals.
-
-NumPy: the driver validates every point by evaluating the density at the
-first node (its conditions and error messages are the density kernel's, with
-the index of the point), then sums over the nodes in chunks of points.
-C: ``int brushsym_<name>(size_t n, const double *param..., double *out...,
-brushsym_error *err)``; the conditions are checked by evaluating the density at
-the first node on chunks of 64 points (so when different points
-violate different conditions, the one reported is the first violated in the
-first chunk holding a violation), then each point sums the density over the
-``m * p`` nodes.
-
-The drivers are printed by each backend (``quadrature.py`` of
-:mod:`brushsym.codegen.backends.numpy` and :mod:`brushsym.codegen.backends.c`) with the
-kernels, into the same files.
+on the nodes ``t_i``, ``s_j`` and weights ``w_i``, ``v_j`` of the rule (computed by mpmath
+at 40 digits, printed as double literals; one table per rule, one generic driver per
+backend: ``quadrature.py`` of :mod:`brushsym.codegen.backends.numpy` and
+:mod:`brushsym.codegen.backends.c`).  The driver checks the density's conditions on every
+point (by evaluating it at the first node) and reports them with the index of the point.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import warnings
+from collections.abc import Mapping
 
 import mpmath
 
+from .spec import GaussLegendre, KernelSpec, Output
+
+
+def _params(dk):
+    """The parameters of density kernel (or spec) ``dk``: its arguments after the two nodes."""
+    return dk.args[2:]
+
+
+def driver_spec(density_spec, driver, *, doc, outputs=None, domain=None) -> KernelSpec:
+    """The spec of the quadrature ``driver`` of ``density_spec``: the density's parameters as
+    arguments, its outputs described as ``outputs`` says (output name -> the integrated
+    quantity), its conditions that do not involve the nodes."""
+    docs = dict(outputs or {})
+    unknown = set(docs) - {o.name for o in density_spec.outputs}
+    if unknown:
+        raise ValueError(f"quadrature of {driver.density}: no output {sorted(unknown)}")
+    nodes = {a.symbol for a in density_spec.args[:2]}
+    return KernelSpec(
+        doc=doc, args=list(_params(density_spec)),
+        outputs=[Output(o.name, None, docs.get(o.name, o.doc), o.unit) for o in density_spec.outputs],
+        conditions=[c for c in density_spec.conditions if not (c.expr.free_symbols & nodes)],
+        driver=driver, domain=domain)
+
+
+def quadrature(name, *, density, order, claim, doc, outputs=None, domain=None):
+    """Register kernel ``name``, the Gauss-Legendre quadrature of kernel ``density`` on the
+    ``order x order`` rule, or with ``order = (m, n)`` on the rule of m nodes in the first
+    variable and n in the second; ``outputs`` maps each output of the density to the
+    description of the driver's (the integrated quantity), which its docs and error messages
+    use; ``domain``: where the tests sample it (:class:`~brushsym.codegen.spec.Domain`)."""
+    from brushsym.verification.claims import REGISTRY
+
+    m, n = (order, order) if isinstance(order, int) else order
+    driver = GaussLegendre(density, (int(m), int(n)))
+
+    def build():
+        _, density_fn = REGISTRY.kernels[density]
+        return driver_spec(density_fn(), driver, doc=doc, outputs=outputs, domain=domain)
+
+    build.driver = driver
+    REGISTRY.kernel(name, claim=claim)(build)
+    return driver
 
 
 @dataclasses.dataclass
-class QuadratureSpec:
+class DriverKernel:
+    """A quadrature driver as :func:`brushsym.codegen.generate.load_kernels` gives it to the
+    backends, beside the lowered kernels (:class:`brushsym.codegen.ir.Kernel`): nothing to
+    lower, the density kernel is lowered on its own."""
+
+    spec: KernelSpec
     name: str
-    density: str  # the density kernel
-    order: int  # nodes in the first variable
-    doc: str
-    claim_id: str
-    order_second: int | None = None  # nodes in the second variable (default: order)
-    #: output name -> what the driver returns (the density's outputs are integrands)
-    output_docs: dict | None = None
+    claim_id: str | None
+    module: str | None
+
+    @property
+    def driver(self):
+        return self.spec.driver
+
+    @property
+    def density(self):
+        return self.spec.driver.density
 
     @property
     def orders(self):
-        return self.order, self.order if self.order_second is None else self.order_second
+        return self.spec.driver.orders
 
     @property
     def rule_text(self):
-        m, n = self.orders
-        return f"{m} x {n}"
+        return self.spec.driver.rule_text
+
+    @property
+    def doc(self):
+        return self.spec.doc
+
+    @property
+    def args(self):
+        return self.spec.args
+
+    @property
+    def outputs(self):
+        return self.spec.outputs
+
+    callbacks = ()
+    exprs = ()
 
 
-#: name -> QuadratureSpec, filled by :func:`quadrature`
-QUADRATURES: dict = {}
+def is_driver(kernel) -> bool:
+    """Whether a kernel (spec or lowered) is a quadrature driver."""
+    spec = getattr(kernel, "spec", kernel)
+    return getattr(spec, "driver", None) is not None
 
 
-def quadrature(name, *, density, order, claim, doc, outputs=None):
-    """Register a driver ``name`` summing kernel ``density`` on the ``order x order`` rule, or
-    with ``order = (m, n)`` on the rule of m nodes in the first variable and n in the second;
-    ``outputs`` maps each output of the density to the description of the driver's (the
-    integrated quantity), which its docs and error messages use."""
-    if name in QUADRATURES:
-        raise ValueError(f"quadrature {name!r} registered twice")
-    m, n = (order, None) if isinstance(order, int) else order
-    QUADRATURES[name] = QuadratureSpec(name, density, m, doc, claim, n, dict(outputs) if outputs else None)
-    return QUADRATURES[name]
+def plain(kernels):
+    """The kernels that are not drivers (those the printers print expression by expression)."""
+    return [k for k in kernels if not is_driver(k)]
 
 
 def driver_outputs(q, dk):
-    """The outputs of driver ``q`` of density kernel ``dk``: the density's, described as
-    ``q.output_docs`` says (an integral, not the integrand)."""
-    docs = q.output_docs or {}
-    unknown = set(docs) - {o.name for o in dk.outputs}
-    if unknown:
-        raise ValueError(f"quadrature {q.name}: no output {sorted(unknown)} in {dk.name}")
-    return [dataclasses.replace(o, doc=docs.get(o.name, o.doc)) for o in dk.outputs]
+    """The outputs of driver ``q`` (a driver kernel, spec or :data:`QUADRATURES` entry) of
+    density kernel ``dk``: the density's, described as integrals, not integrands."""
+    outs = list(q.outputs)
+    if [o.name for o in outs] != [o.name for o in dk.outputs]:
+        raise ValueError(f"quadrature {q.name}: its outputs are not those of {dk.name}")
+    return outs
 
 
 def gauss_legendre(order, dps=40):
@@ -130,17 +178,71 @@ def _result_class(name):
 
 
 def active(kernels):
-    """The registered drivers whose density kernel is among ``kernels`` (name order)."""
+    """``(driver, density kernel)`` of every driver among ``kernels`` (name order); a driver
+    whose density kernel is not among them is an error."""
     names = {k.name: k for k in kernels}
-    return [(q, names[q.density]) for _, q in sorted(QUADRATURES.items()) if q.density in names]
+    out = []
+    for q in sorted((k for k in kernels if is_driver(k)), key=lambda k: k.name):
+        if q.density not in names:
+            raise ValueError(f"quadrature {q.name}: its density kernel {q.density} is not generated")
+        out.append((q, names[q.density]))
+    return out
 
 
-def _params(dk):
-    return dk.args[2:]
+@dataclasses.dataclass(frozen=True)
+class QuadratureSpec:
+    """A driver as the deprecated :data:`QUADRATURES` view shows it."""
+
+    name: str
+    density: str
+    orders: tuple
+    doc: str
+    claim_id: str
+    outputs: tuple
+
+    @property
+    def rule_text(self):
+        return f"{self.orders[0]} x {self.orders[1]}"
+
+
+class _QuadraturesView(Mapping):
+    """Deprecated read-only view: driver name -> :class:`QuadratureSpec`, read from the kernel
+    registry (the drivers are kernels of it, with a ``driver``)."""
+
+    def _items(self):
+        from brushsym.verification.claims import REGISTRY
+
+        REGISTRY.load()
+        out = {}
+        for name in sorted(REGISTRY.kernels):
+            claim_id, fn = REGISTRY.kernels[name]
+            if getattr(fn, "driver", None) is None:
+                continue
+            spec = fn()
+            out[name] = QuadratureSpec(name, spec.driver.density, spec.driver.orders, spec.doc,
+                                       claim_id, tuple(spec.outputs))
+        return out
+
+    def __getitem__(self, key):
+        return self._items()[key]
+
+    def __iter__(self):
+        return iter(self._items())
+
+    def __len__(self):
+        return len(self._items())
+
+
+_VIEW = _QuadraturesView()
 
 
 def __getattr__(name):
-    """The printers of the drivers, now in the backends (old names kept)."""
+    """The deprecated names: :data:`QUADRATURES` (a read-only view of the drivers of the kernel
+    registry) and the printers of the drivers, now in the backends."""
+    if name == "QUADRATURES":
+        warnings.warn("brushsym.codegen.quadrature.QUADRATURES is deprecated: the drivers are "
+                      "kernels of the registry (KernelSpec.driver)", DeprecationWarning, stacklevel=2)
+        return _VIEW
     if name == "render_numpy":
         from .backends.numpy.quadrature import render_numpy
         return render_numpy

@@ -71,8 +71,59 @@ class Value:
     expr: sp.Expr
 
 
+@dataclasses.dataclass(frozen=True)
+class GaussLegendre:
+    """The driver of a kernel that is a fixed-order Gauss-Legendre quadrature of a *density*
+    kernel on ``[-1, 1]^2`` (its first two arguments the node coordinates, the rest the
+    parameters): ``sum_{i,j} w_i v_j density(t_i, s_j, params...)`` on the rule of
+    ``orders = (m, n)`` nodes (:mod:`brushsym.codegen.quadrature`)."""
+
+    density: str  # the density kernel's name
+    orders: tuple  # nodes in the first and in the second variable
+
+    kind = "gauss_legendre"
+
+    @property
+    def rule_text(self):
+        return f"{self.orders[0]} x {self.orders[1]}"
+
+
+@dataclasses.dataclass(frozen=True)
+class Domain:
+    """Where the tests sample a kernel against its 50-digit reference
+    (:mod:`brushsym.codegen.sampling`).
+
+    ``ranges``: argument name -> ``(lo, hi)`` (uniform) or the name of a sampler of
+    :data:`brushsym.codegen.sampling.SAMPLERS`, every argument named once; ``patch``: the
+    patch (``"rectangle"`` or ``"ellipse"``) whose semi-axes are the arguments ``a`` and ``b``,
+    for the samplers of points inside it; ``callbacks``: callback name -> the name of a
+    reference function of :data:`brushsym.codegen.sampling.CALLBACKS`; ``points``: how many
+    seeded points the test draws in each of ``batches`` draws (few for the expensive
+    kernels); ``reference``: how the 50-digit values are computed, ``"evalf"`` (the exact
+    tree, :func:`brushsym.codegen.reference.reference_values`) or ``"mpmath"`` (lambdified,
+    :func:`brushsym.codegen.reference.mp_reference_values`, for the largest kernels)."""
+
+    ranges: tuple  # ((arg name, (lo, hi) or sampler name), ...), in order of drawing
+    patch: str | None = None
+    callbacks: tuple = ()  # ((callback name, reference name), ...)
+    points: int = 12
+    batches: int = 1
+    reference: str = "evalf"
+
+    @classmethod
+    def of(cls, ranges: dict, *, patch=None, callbacks=None, points=12, batches=1, reference="evalf"):
+        """A domain from dictionaries (kept as tuples: the spec is hashable data)."""
+        return cls(tuple(ranges.items()), patch, tuple((callbacks or {}).items()), points, batches,
+                   reference)
+
+
 @dataclasses.dataclass
 class KernelSpec:
+    """A generated evaluator: arguments, outputs (verified SymPy expressions), the conditions
+    of its inputs and its callbacks, or, with ``driver``, a quadrature of another kernel of the
+    registry (outputs with ``expr=None``, the integrated quantities); ``domain``: where the
+    tests sample it (:class:`Domain`)."""
+
     doc: str
     args: list
     outputs: list
@@ -81,3 +132,5 @@ class KernelSpec:
     name: str | None = None
     claim_id: str | None = None
     values: list = dataclasses.field(default_factory=list)  # Value, in order
+    driver: GaussLegendre | None = None
+    domain: Domain | None = None

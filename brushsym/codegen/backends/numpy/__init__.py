@@ -3,6 +3,7 @@ support code and helpers in ``runtime/``, the quadrature drivers in :mod:`.quadr
 
 from __future__ import annotations
 
+from ...quadrature import plain
 from .printer import render_module
 from .quadrature import render_numpy
 
@@ -13,5 +14,5 @@ MODULE = "brushsym_numeric.py"
 def render(kernels, header) -> dict:
     """File name -> text of the backend's files; ``header(title, style)`` gives the
     do-not-edit header."""
-    text = render_module(kernels, header("NumPy evaluators of brushsym", "py"))
+    text = render_module(plain(kernels), header("NumPy evaluators of brushsym", "py"))
     return {MODULE: text + render_numpy(kernels)}
