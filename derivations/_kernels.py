@@ -13,6 +13,11 @@ SEMI_AXES = {"a": (0.05, 0.15, "scalar"), "b": (0.03, 0.10, "scalar")}
 #: a patch per point
 SEMI_AXES_EACH = {"a": (0.05, 0.15), "b": (0.03, 0.10)}
 STIFFNESS = (1e6, 1e8)
+#: the accuracy stated for the evaluators of the exact theory (normwise, relative)
+EXACT_TOL = 1e-12
+#: the density of the exact forces pointwise (measured up to about 1e-11 at nodes where
+#: b |phi_gamma| nears 0.9; the driver's sum is within EXACT_TOL)
+DENSITY_TOL = 1e-10
 
 
 def classic_u(patch, transient=False):
@@ -37,9 +42,10 @@ def exact_u(patch, transient=False, points=8):
     r = {**SEMI_AXES, "x": "inside", "y": "inside", **SLIPS, "chi_gamma": "camber_spin",
          "phi": "camber_spin"}
     if not transient:
-        return Domain.of(r, patch=patch, points=points, reference="mpmath")
+        return Domain.of(r, patch=patch, points=points, reference="mpmath", rel_tol=EXACT_TOL)
     return Domain.of({**r, "s": "travelling_edge"}, patch=patch,
-                     callbacks={"ic": "leading_edge_ic"}, points=points, reference="mpmath")
+                     callbacks={"ic": "leading_edge_ic"}, points=points, reference="mpmath",
+                     rel_tol=EXACT_TOL)
 
 
 def exact_forces(patch, density=False):
@@ -47,8 +53,9 @@ def exact_forces(patch, density=False):
     sum of the density over 384 nodes at 50 digits, some ten seconds) at one point."""
     r = {**SLIPS, "k": STIFFNESS, **SEMI_AXES_EACH, "chi_gamma": "camber_spin", "phi": "camber_spin"}
     if density:
-        return Domain.of({"nu": (-1.0, 1.0), "tau": (-1.0, 1.0), **r}, patch=patch, points=4, reference="mpmath")
-    return Domain.of(r, patch=patch, points=1)
+        return Domain.of({"nu": (-1.0, 1.0), "tau": (-1.0, 1.0), **r}, patch=patch, points=4,
+                         reference="mpmath", rel_tol=DENSITY_TOL)
+    return Domain.of(r, patch=patch, points=1, rel_tol=EXACT_TOL)
 
 
 SLIDING_INDICATOR = Domain.of({"ux": (-0.02, 0.02), "uy": (-0.02, 0.02), "qz": (0.0, 1e6),

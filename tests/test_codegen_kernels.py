@@ -4,9 +4,11 @@ The points are drawn inside the sampling domain each kernel's spec declares
 (:class:`brushsym.codegen.spec.Domain`, :mod:`brushsym.codegen.sampling`), seeded; the
 reference is the kernel's SymPy expressions evaluated by mpmath at 50 digits
 (:mod:`brushsym.codegen.reference`; for a quadrature driver, its density summed on the rule at
-50 digits).  A kernel without a domain fails.  NumPy: normwise relative error below
-``REL_TOL`` (1e-13) per output, no floating-point warning; C (the session's single build):
-within ``C_VS_NUMPY`` (1e-14) of NumPy and within ``REL_TOL`` of the reference.
+50 digits).  A kernel without a domain fails.  NumPy: normwise relative error below the
+domain's ``rel_tol`` per output (``REL_TOL`` = 1e-13 unless declared: 1e-12 for the exact
+theory, as stated for it, 1e-10 for the density of its forces pointwise), no floating-point
+warning; C (the session's single build): within ``C_VS_NUMPY`` (1e-14) of NumPy and within
+``rel_tol`` of the reference.
 """
 
 from __future__ import annotations
@@ -60,6 +62,10 @@ def c_callbacks(lib, spec, cbs):
             for cb in spec.callbacks]
 
 
+def test_the_default_tolerance_is_the_stated_one():
+    assert Domain.of({}).rel_tol == REL_TOL
+
+
 def test_every_kernel_of_the_registry_is_sampled():
     """The parametrised test below runs over the registry itself, drivers included."""
     assert "exact_forces_rectangle" in NAMES and "classic_u_rectangle" in NAMES
@@ -80,10 +86,10 @@ def test_kernel_matches_its_50_digit_reference_in_both_backends(specs, lib, name
             warnings.simplefilter("error")
             num = np.array(getattr(bn, name)(*args, *(cbs[cb.name].numpy for cb in spec.callbacks)))
         assert num.shape == ref.shape
-        assert normwise_error(num, ref) < REL_TOL, name
+        assert normwise_error(num, ref) < dom.rel_tol, name
         c = np.array(lib.call(name, *args, callbacks=c_callbacks(lib, spec, cbs)))
         assert normwise_error(c, num) < C_VS_NUMPY, name
-        assert normwise_error(c, ref) < REL_TOL, name
+        assert normwise_error(c, ref) < dom.rel_tol, name
 
 
 def test_the_comparison_sees_a_wrong_kernel(specs):
@@ -140,3 +146,39 @@ def test_plain_import_of_the_generated_module():
     assert numeric.KERNELS is brushsym_numeric.KERNELS
     assert set(numeric.__all__) == set(brushsym_numeric.__all__)
     assert not hasattr(numeric, "_prepare")  # the module's private helpers stay private
+
+
+def test_the_drivers_are_kernels_of_the_one_registry(specs):
+    from brushsym.codegen import generate
+    from brushsym.codegen.quadrature import DriverKernel, active
+
+    drivers = [s for s in specs.values() if s.driver is not None]
+    assert {d.name for d in drivers} == {"exact_forces_rectangle", "exact_forces_ellipse"}
+    for d in drivers:
+        density = specs[d.driver.density]
+        assert [a.name for a in d.args] == [a.name for a in density.args[2:]]
+        assert [o.name for o in d.outputs] == [o.name for o in density.outputs]
+        assert all(o.expr is None for o in d.outputs)
+        assert "integrand" not in " ".join(o.doc for o in d.outputs)
+        assert not any(c.expr.free_symbols & {a.symbol for a in density.args[:2]} for c in d.conditions)
+    (k,) = generate.load_kernels(specs=[drivers[0]])  # nothing to lower
+    assert isinstance(k, DriverKernel) and k.orders == drivers[0].driver.orders
+    with pytest.raises(ValueError, match="its density kernel .* is not generated"):
+        active([k])
+
+
+def test_the_deprecated_quadratures_view_reads_the_registry(specs):
+    from brushsym.codegen import quadrature
+
+    with pytest.warns(DeprecationWarning, match="QUADRATURES is deprecated"):
+        view = quadrature.QUADRATURES
+    drivers = {s.name: s for s in specs.values() if s.driver is not None}
+    items = sorted(view.items())  # the expression the documentation's kernels directive uses
+    assert [n for n, _ in items] == sorted(drivers)
+    for name, q in items:
+        density = specs[q.density]
+        assert q.orders == drivers[name].driver.orders and q.claim_id == drivers[name].claim_id
+        assert quadrature._params(density) == density.args[2:]
+        assert [o.doc for o in quadrature.driver_outputs(q, density)] == [o.doc for o in drivers[name].outputs]
+    with pytest.raises(TypeError):
+        view["x"] = 1

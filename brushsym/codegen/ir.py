@@ -406,6 +406,34 @@ def _scheduler(repl, local, red_app_args):
 def lower(spec: KernelSpec, module=None) -> Kernel:
     """Lower a spec: check names, map symbols, build the checks."""
     name = spec.name
+    _check_names(spec)
+    args = [ArgInfo(sp.Symbol(a.name), a.name, a.doc, a.unit, a.symbol) for a in spec.args]
+    symmap = {a.original: a.symbol for a in args}
+    if len(symmap) != len(args):
+        raise GeneratorError(f"{name}: two arguments share a symbol")
+    funcs = {}
+    for i, cb in enumerate(spec.callbacks):
+        for j, f in enumerate(cb.functions):
+            funcs[f] = (i, j)
+    plain = _Plain(name, symmap)
+    values, vmap = _lower_values(spec, plain)
+    outputs = _lower_outputs(spec, values, vmap, plain)
+    k = Kernel(spec, name, spec.claim_id, module, args, outputs, list(spec.callbacks), [], [])
+    k.values = values
+    low = _Lowerer(k, funcs)
+    k._lowerer = low
+    stated = _stated_conditions(spec, plain)
+    conds = _implied_conditions(args, stated) + stated
+    k.exprs = [e for _, e in values] + [o.expr for o in outputs] + [e for e, *_ in conds]
+    _build_checks(k, low, conds, symmap, args)
+    k._counters = (low.ntemp, low.nblock, low.nbranch)
+    return k
+
+
+def _check_names(spec):
+    """The kernel's name and those of its arguments, outputs and callbacks are identifiers,
+    not reserved in either backend, used once."""
+    name = spec.name
     if not name or not name.isidentifier() or keyword.iskeyword(name):
         raise GeneratorError(f"bad kernel name {name!r}")
     names = [a.name for a in spec.args] + [o.name for o in spec.outputs]
@@ -417,17 +445,19 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
     dup = {nm for nm in names if names.count(nm) > 1}
     if dup:
         raise GeneratorError(f"{name}: names {sorted(dup)} are used twice")
-    args = [ArgInfo(sp.Symbol(a.name), a.name, a.doc, a.unit, a.symbol) for a in spec.args]
-    symmap = {a.original: a.symbol for a in args}
-    if len(symmap) != len(args):
-        raise GeneratorError(f"{name}: two arguments share a symbol")
-    funcs = {}
-    for i, cb in enumerate(spec.callbacks):
-        for j, f in enumerate(cb.functions):
-            funcs[f] = (i, j)
 
-    def plain(e, what):
-        e = dag.xreplace(sp.sympify(e), symmap)
+
+class _Plain:
+    """An expression of the spec in the plain argument symbols, in the forms the printers
+    know (boolean if-then-else as logic, sinc as :class:`special.Sinc`, hypot), refused if it
+    misuses a complex value."""
+
+    def __init__(self, name, symmap):
+        self.name, self.symmap = name, symmap
+
+    def __call__(self, e, what):
+        name = self.name
+        e = dag.xreplace(sp.sympify(e), self.symmap)
         if dag.has(e, sp.ITE):  # a boolean if-then-else (in conditions) as plain logic
             e = dag.transform(e, lambda n: sp.Or(sp.And(n.args[0], n.args[1]),
                                                  sp.And(sp.Not(n.args[0]), n.args[2]))
@@ -446,7 +476,10 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
                                  f"of the Ediv applications")
         return rewrite_sinc(e)
 
-    # values: Piecewise ones are computed once (symbols _v<i>), others substituted
+
+def _lower_values(spec, plain):
+    """The values: Piecewise ones are computed once (symbols ``_v<i>``, returned in order),
+    others substituted (``vmap``: value symbol -> its symbol or expression)."""
     values, vmap = [], {}
     for v in spec.values:
         e = dag.xreplace(sp.sympify(v.expr), vmap)
@@ -456,32 +489,41 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
             vmap[v.symbol] = sym
         else:
             vmap[v.symbol] = e
+    return values, vmap
+
+
+def _lower_outputs(spec, values, vmap, plain):
     outputs = []
     for o in spec.outputs:
         if not o.name.isidentifier():
-            raise GeneratorError(f"{name}: bad output name {o.name!r}")
+            raise GeneratorError(f"{spec.name}: bad output name {o.name!r}")
         e = dag.xreplace(sp.sympify(o.expr), vmap)
         if isinstance(e, sp.Piecewise) and e.free_symbols & {s for s, _ in values}:
-            raise GeneratorError(f"{name}: output {o.name} is a Piecewise using a value; write "
+            raise GeneratorError(f"{spec.name}: output {o.name} is a Piecewise using a value; write "
                                  f"it as one expression in the value")
         outputs.append(OutInfo(o.name, o.doc, o.unit, plain(e, f"output {o.name}")))
-    k = Kernel(spec, name, spec.claim_id, module, args, outputs, list(spec.callbacks), [], [])
-    k.values = values
-    low = _Lowerer(k, funcs)
-    k._lowerer = low
-    # conditions: the spec's, in order, preceded by those the assumptions of the
-    # argument symbols imply and the spec does not state
+    return outputs
+
+
+def _stated_conditions(spec, plain):
+    """The spec's conditions, in order, as ``(expr, text, equation, implied=False)``."""
     conds = []
     for c in spec.conditions:
         e = c.expr
         if is_true(e) or e is False or e == sp.false:
             raise GeneratorError(
-                f"{name}: condition {c.text!r} evaluated to {e} (from the symbols' assumptions); "
+                f"{spec.name}: condition {c.text!r} evaluated to {e} (from the symbols' assumptions); "
                 f"write it unevaluated, e.g. sympy.Gt(a, 0, evaluate=False), so that the "
                 f"generated code checks it")
         e = plain(e, f"condition {c.text!r}")
         conds.append((e, c.text, c.equation, False))
-    stated = {e for e, *_ in conds}
+    return conds
+
+
+def _implied_conditions(args, stated):
+    """The conditions the assumptions of the argument symbols imply and ``stated`` does not
+    state (checked before the stated ones)."""
+    exprs = {e for e, *_ in stated}
     implied = []
     for a in args:
         sym = a.symbol
@@ -491,20 +533,23 @@ def lower(spec: KernelSpec, module=None) -> Kernel:
             rel, txt = sp.Ge(sym, 0, evaluate=False), f"{a.name} >= 0"
         else:
             continue
-        covered = any(_implies_sign(e, sym, a.original) for e in stated)
+        covered = any(_implies_sign(e, sym, a.original) for e in exprs)
         if not covered:
             implied.append((rel, f"{txt} ({a.doc}; assumed by the derivation)", None, True))
-    k.exprs = [e for _, e in values] + [o.expr for o in outputs] + [e for e, *_ in implied + conds]
+    return implied
+
+
+def _build_checks(k, low, conds, symmap, args):
+    """One :class:`Check` a condition, in order; the callback applications a check computes
+    are available to the later ones."""
     available = {}
-    for idx, (e, text, eq, imp) in enumerate(implied + conds):
+    for idx, (e, text, eq, imp) in enumerate(conds):
         blk = low.block([e], available)
         for app in blk.calls():
             available[_key(app)] = app
         values = [(s.name, s) for s in sorted(
             (e.free_symbols & set(symmap.values())), key=[a.symbol for a in args].index)]
         k.checks.append(Check(idx, text, eq, blk, values, imp))
-    k._counters = (low.ntemp, low.nblock, low.nbranch)
-    return k
 
 
 def _implies_sign(e, sym, original):

@@ -101,7 +101,8 @@ class Domain:
     seeded points the test draws in each of ``batches`` draws (few for the expensive
     kernels); ``reference``: how the 50-digit values are computed, ``"evalf"`` (the exact
     tree, :func:`brushsym.codegen.reference.reference_values`) or ``"mpmath"`` (lambdified,
-    :func:`brushsym.codegen.reference.mp_reference_values`, for the largest kernels)."""
+    :func:`brushsym.codegen.reference.mp_reference_values`, for the largest kernels);
+    ``rel_tol``: the normwise relative error allowed against it (both backends)."""
 
     ranges: tuple  # ((arg name, (lo, hi) or sampler name), ...), in order of drawing
     patch: str | None = None
@@ -109,12 +110,14 @@ class Domain:
     points: int = 12
     batches: int = 1
     reference: str = "evalf"
+    rel_tol: float = 1e-13
 
     @classmethod
-    def of(cls, ranges: dict, *, patch=None, callbacks=None, points=12, batches=1, reference="evalf"):
+    def of(cls, ranges: dict, *, patch=None, callbacks=None, points=12, batches=1, reference="evalf",
+           rel_tol=1e-13):
         """A domain from dictionaries (kept as tuples: the spec is hashable data)."""
         return cls(tuple(ranges.items()), patch, tuple((callbacks or {}).items()), points, batches,
-                   reference)
+                   reference, rel_tol)
 
 
 @dataclasses.dataclass
