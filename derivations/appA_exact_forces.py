@@ -65,7 +65,8 @@ from brushsym.verification.claims import ClaimBody, claim, kernel
 from brushsym.codegen.quadrature import quadrature
 from brushsym.codegen.spec import Arg, Condition, KernelSpec, Output
 from brushsym.derivations import _kernels
-from brushsym.derivations.appA_exact_patches import exact_kernel_conditions, regular_branches
+from brushsym.derivations._regular_forms import _ediv_special, regular_branches
+from brushsym.derivations.appA_exact_patches import exact_kernel_conditions
 from brushsym.derivations.sect3_exact import exp_to_powers, regular_K, x_C
 from brushsym.derivations.sect4_1_classic import forces as classic_forces
 from brushsym.symbolic.patches import EQ, NAMES
@@ -241,11 +242,6 @@ def families(patch, **kw):
 # --------------------------------------------------------------------------
 # the integrand in characteristic coordinates
 # --------------------------------------------------------------------------
-def _ediv_special(p, q):
-    D = SF.Ediv(p, q)
-    return sp.re(D), sp.im(D)
-
-
 def arc_density(entry, dist, special=True):
     """k (u_x, u_y, X_x u_y - X_y u_x) at distance ``dist`` along the characteristic from
     ``entry`` (zero deflection there, BC 10), in (phi, chi_gamma)."""

@@ -40,6 +40,7 @@ from brushsym.verification.checks import (
     NumericCompare,
 )
 from brushsym.verification.claims import REGISTRY, ClaimBody, claim, definition, kernel
+from brushsym.verification.patterns import solution_tie
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
 from brushsym.derivations import _kernels
 from brushsym.symbolic.patches import PATCHES, input_conditions
@@ -133,11 +134,8 @@ def _steady_state():
     return ClaimBody(
         paper=paper, derived=sol.u, steps=_char_steps(sol, "leading edge: xi = 0, s = rho_1, u = 0 (BC 40)"),
         checks=[],
-        tie=lambda P: [
-            ExactEqual("derived solution equals the paper's (42a)", sol.u, P),
-            ExactZero("(42a) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(P)),
-            ExactZero("(42a) satisfies the BC (40) at xi = 0", lambda: P.subs(xi, 0)),
-        ])
+        tie=solution_tie(sol.u, "42a", pde="39", residual=M.classic_pde_residual_xi,
+                         side=("the BC (40) at xi = 0", lambda P: P.subs(xi, 0))))
 
 
 @claim("classic.transient", equations=["42b", "39", "41"], section="4.1",
@@ -154,12 +152,9 @@ def _transient():
     return ClaimBody(
         paper=paper, derived=sol.u, steps=_char_steps(sol, "patch at s = 0: xi = rho_1, s = 0, u = u_t0(rho) (IC 41)"),
         checks=[],
-        tie=lambda P: [
-            ExactEqual("derived solution equals the paper's (42b)", sol.u, P),
-            ExactZero("(42b) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(P)),
-            ExactZero("(42b) satisfies the IC (41) at s = 0",
-                      lambda: P.subs(s, 0) - sp.Matrix([S.u_x0(xi, eta), S.u_y0(xi, eta)])),
-        ])
+        tie=solution_tie(sol.u, "42b", pde="39", residual=M.classic_pde_residual_xi,
+                         side=("the IC (41) at s = 0",
+                               lambda P: P.subs(s, 0) - sp.Matrix([S.u_x0(xi, eta), S.u_y0(xi, eta)]))))
 
 
 @claim("classic.travelling_edge", equations=["42"], section="4.1",
