@@ -11,7 +11,8 @@ The library is organised as the pipeline runs, one folder a room:
 * :mod:`brushsym.verification`: the claim registry, the kinds of check, running
   them (``brushsym verify``), coverage of the paper's equations, the disk cache;
 * :mod:`brushsym.codegen`: the IR, its lowering and the NumPy and C backends
-  (the generated code is committed under ``numeric/``);
+  (the generated code is committed under ``numeric/``; its functions:
+  ``from brushsym import numeric``);
 * :mod:`brushsym.solvers`: numerical solvers that do not use the closed forms
   (characteristics, bristles, quadrature) and the steady state with friction;
 * :mod:`brushsym.sphinx`: the Sphinx extension and the figures.
