@@ -124,10 +124,15 @@ def load_kernels(specs=None, cache=True):
         module = None
         if spec.claim_id and spec.claim_id in REGISTRY.claims:
             module = REGISTRY.claims[spec.claim_id].module
-        if spec.driver is not None:  # a quadrature of another kernel: nothing to lower
-            out.append(DriverKernel(spec, spec.name, spec.claim_id, module))
-            continue
         key = _spec_key(spec, module) if cache else None
+        if spec.driver is not None:  # a quadrature of another kernel: nothing to lower
+            kernel = _LOWERED.get(key) if cache else None
+            if kernel is None:
+                kernel = DriverKernel(spec, spec.name, spec.claim_id, module)
+            if cache:
+                _LOWERED[key] = kernel
+            out.append(kernel)
+            continue
         kernel = _LOWERED.get(key) if cache else None
         if kernel is None:
             if cache and disk.cache_dir() is not None:
