@@ -182,3 +182,8 @@ def test_the_deprecated_quadratures_view_reads_the_registry(specs):
         assert [o.doc for o in quadrature.driver_outputs(q, density)] == [o.doc for o in drivers[name].outputs]
     with pytest.raises(TypeError):
         view["x"] = 1
+    for name, q in ((s.name, s) for s in specs.values() if s.driver is not None):  # the registry itself
+        density = specs[q.density]
+        assert q.orders == view[name].orders and q.claim_id == view[name].claim_id
+        assert quadrature.driver_outputs(q, density) == list(view[name].outputs)
+    assert specs["classic_u_rectangle"].density is None and specs["classic_u_rectangle"].orders is None

@@ -137,3 +137,13 @@ class KernelSpec:
     values: list = dataclasses.field(default_factory=list)  # Value, in order
     driver: GaussLegendre | None = None
     domain: Domain | None = None
+
+    @property
+    def density(self):
+        """The density kernel's name of a quadrature driver (None for another kernel)."""
+        return None if self.driver is None else self.driver.density
+
+    @property
+    def orders(self):
+        """The ``(m, n)`` nodes of a quadrature driver's rule (None for another kernel)."""
+        return None if self.driver is None else self.driver.orders
