@@ -64,7 +64,9 @@ from brushsym.verification.checks import Domain, ExactEqual, ExactZero, NumericA
 from brushsym.verification.claims import ClaimBody, claim, kernel
 from brushsym.codegen.quadrature import quadrature
 from brushsym.codegen.spec import Arg, Condition, KernelSpec, Output
-from brushsym.derivations.appA_exact_patches import exact_kernel_conditions, regular_branches
+from brushsym.derivations import _kernels
+from brushsym.derivations._regular_forms import _ediv_special, regular_branches
+from brushsym.derivations.appA_exact_patches import exact_kernel_conditions
 from brushsym.derivations.sect3_exact import exp_to_powers, regular_K, x_C
 from brushsym.derivations.sect4_1_classic import forces as classic_forces
 from brushsym.symbolic.patches import EQ, NAMES
@@ -240,11 +242,6 @@ def families(patch, **kw):
 # --------------------------------------------------------------------------
 # the integrand in characteristic coordinates
 # --------------------------------------------------------------------------
-def _ediv_special(p, q):
-    D = SF.Ediv(p, q)
-    return sp.re(D), sp.im(D)
-
-
 def arc_density(entry, dist, special=True):
     """k (u_x, u_y, X_x u_y - X_y u_x) at distance ``dist`` along the characteristic from
     ``entry`` (zero deflection there, BC 10), in (phi, chi_gamma)."""
@@ -347,7 +344,7 @@ def _density_kernel(patch):
             args=[Arg(t, "nu", "Gauss variable of the transversal parameter", "-"),
                   Arg(tau, "tau", "Gauss variable of the distance along the characteristic", "-")]
             + _force_args(),
-            conditions=conds,
+            conditions=conds, domain=_kernels.exact_forces(patch, density=True),
             outputs=[Output("Fx", D[0], "integrand of the longitudinal force", "N"),
                      Output("Fy", D[1], "integrand of the lateral force", "N"),
                      Output("Mz", D[2], "integrand of the moment about the contact centre", "N m")])
@@ -357,7 +354,7 @@ for _p in NAMES:
     _density_kernel(_p)
     quadrature(f"exact_forces_{_p}", density=f"exact_forces_{_p}_density",
                order=(GAUSS_ORDER, GAUSS_ORDER_TAU),
-               claim=f"exact.{_p}.forces",
+               claim=f"exact.{_p}.forces", domain=_kernels.exact_forces(_p),
                outputs={"Fx": "longitudinal force Fx (the integral over the patch)",
                         "Fy": "lateral force Fy (the integral over the patch)",
                         "Mz": "moment Mz about the contact centre (the integral over the patch)"},

@@ -40,7 +40,9 @@ from brushsym.verification.checks import (
     NumericCompare,
 )
 from brushsym.verification.claims import REGISTRY, ClaimBody, claim, definition, kernel
+from brushsym.verification.patterns import solution_tie
 from brushsym.codegen.spec import Arg, Callback, Condition, KernelSpec, Output
+from brushsym.derivations import _kernels
 from brushsym.symbolic.patches import PATCHES, input_conditions
 
 xi, eta, s, x, y = S.xi, S.eta, S.s, S.x, S.y
@@ -132,11 +134,8 @@ def _steady_state():
     return ClaimBody(
         paper=paper, derived=sol.u, steps=_char_steps(sol, "leading edge: xi = 0, s = rho_1, u = 0 (BC 40)"),
         checks=[],
-        tie=lambda P: [
-            ExactEqual("derived solution equals the paper's (42a)", sol.u, P),
-            ExactZero("(42a) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(P)),
-            ExactZero("(42a) satisfies the BC (40) at xi = 0", lambda: P.subs(xi, 0)),
-        ])
+        tie=solution_tie(sol.u, "42a", pde="39", residual=M.classic_pde_residual_xi,
+                         side=("the BC (40) at xi = 0", lambda P: P.subs(xi, 0))))
 
 
 @claim("classic.transient", equations=["42b", "39", "41"], section="4.1",
@@ -153,12 +152,9 @@ def _transient():
     return ClaimBody(
         paper=paper, derived=sol.u, steps=_char_steps(sol, "patch at s = 0: xi = rho_1, s = 0, u = u_t0(rho) (IC 41)"),
         checks=[],
-        tie=lambda P: [
-            ExactEqual("derived solution equals the paper's (42b)", sol.u, P),
-            ExactZero("(42b) satisfies the PDE (39)", lambda: M.classic_pde_residual_xi(P)),
-            ExactZero("(42b) satisfies the IC (41) at s = 0",
-                      lambda: P.subs(s, 0) - sp.Matrix([S.u_x0(xi, eta), S.u_y0(xi, eta)])),
-        ])
+        tie=solution_tie(sol.u, "42b", pde="39", residual=M.classic_pde_residual_xi,
+                         side=("the IC (41) at s = 0",
+                               lambda P: P.subs(s, 0) - sp.Matrix([S.u_x0(xi, eta), S.u_y0(xi, eta)]))))
 
 
 @claim("classic.travelling_edge", equations=["42"], section="4.1",
@@ -501,7 +497,7 @@ def _steady_kernel(patch):
         return KernelSpec(
             doc=f"Steady-state bristle deflection u_t^- of the classic theory, Eq. (42a), on the "
                 f"{patch} patch (Eq. {PATCHES[patch]['eq']}), in patch coordinates.",
-            args=kernel_args(), conditions=kernel_conditions(patch),
+            args=kernel_args(), conditions=kernel_conditions(patch), domain=_kernels.classic_u(patch),
             outputs=[Output("ux", u[0], "longitudinal deflection u_x^-", "m"),
                      Output("uy", u[1], "lateral deflection u_y^-", "m")])
 
@@ -521,6 +517,7 @@ def _global_kernel(patch):
                 f"in the slips at s = 0, Eqs. (36), (42), on the {patch} patch "
                 f"(Eq. {P['eq']}): u_t^- where xi = x_L(y) - x < s, u_t^+ elsewhere.",
             args=kernel_args(with_s=True), conditions=conds,
+            domain=_kernels.classic_u(patch, transient=True),
             callbacks=[Callback("ic", (U0x, U0y), ("x", "y"),
                                 "initial deflection u_t0 at patch coordinates (x, y), in m; "
                                 "must vanish on the leading edge (Eq. 11)")],
@@ -546,6 +543,7 @@ def _forces_kernel(patch):
             conditions=[Condition(sp.Gt(k, 0, evaluate=False), "k > 0 (bristle stiffness, K_t positive definite)", "8"),
                         Condition(sp.Gt(a, 0, evaluate=False), "a > 0 (semilength of the patch)", P["eq"]),
                         Condition(sp.Gt(b, 0, evaluate=False), "b > 0 (semiwidth of the patch)", P["eq"])],
+            domain=_kernels.classic_forces(patch),
             outputs=[Output("Fx", F[0], "longitudinal force", "N"),
                      Output("Fy", F[1], "lateral force", "N"),
                      Output("Mz", F[2], "self-aligning moment about the contact centre", "N m")])
