@@ -156,6 +156,13 @@ def test_check_detects_modified_and_missing_files(tmp_path, capsys, monkeypatch)
     assert generate.C_HEADER in err and "missing" in err
     assert generate.compare(generate.render_all(kernels), tmp_path) == [
         f"{generate.C_HEADER} (missing)"]
+    # the C reference code of the solvers is part of the same check
+    assert generate.main(check=False, outdir=str(tmp_path), kernels=kernels) == 0
+    transient = tmp_path / "brushsym_transient.c"
+    transient.write_text(transient.read_text().replace("{", "{ ", 1))
+    capsys.readouterr()
+    assert generate.main(check=True, outdir=str(tmp_path), kernels=kernels) == 1
+    assert "brushsym_transient.c" in capsys.readouterr().err
 
 
 def test_check_lowers_nothing_unchanged_and_again_what_changed(tmp_path, monkeypatch):

@@ -215,6 +215,29 @@ def render_cached(kernels) -> dict:
                                deps=disk.deps_digest(__name__))
 
 
+def render_solvers(cached: bool = False) -> dict:
+    """The C reference code of the solvers (:mod:`brushsym.codegen.friction_c`: the steady state
+    with limited friction and the transient step), file name -> text; with ``cached``, kept in the
+    disk cache keyed on the sources of that module (transitively: the model whose expressions
+    it prints) and on its runtime C files."""
+    import hashlib
+
+    from brushsym.verification import cache as disk
+
+    from . import friction_c
+
+    if not cached or disk.cache_dir() is None:
+        return friction_c.render()
+    h = hashlib.sha256(b"solvers-1\0")
+    for f in sorted(friction_c.RUNTIME.iterdir()):
+        if f.is_file():
+            h.update(f.name.encode() + b"\0" + f.read_bytes() + b"\0")
+    return disk.get_or_compute("generated-solver-files", h.hexdigest(), friction_c.render,
+                               valid=lambda v: isinstance(v, dict) and bool(v),
+                               encode=dict, decode=_decode_files,
+                               deps=disk.deps_digest(friction_c.__name__))
+
+
 def compare(files: dict, outdir) -> list:
     """Names of the files that are missing or differ in ``outdir``."""
     outdir = Path(outdir)
@@ -285,6 +308,7 @@ def main(check: bool = False, outdir: str | None = None, kernels=None) -> int:
                 print(f"  kernel {name}: claim {cid}: {status}", file=sys.stderr)
             return 1
     files = render_cached(kernels) if check else render_all(kernels)
+    files.update(render_solvers(cached=check))
     if check:
         stale = compare(files, outdir)
         if stale:
