@@ -47,8 +47,10 @@ from __future__ import annotations
 
 import contextlib
 import errno
+import functools
 import hashlib
 import hmac
+import importlib
 import json
 import os
 import pickle
@@ -252,7 +254,7 @@ def cache_key() -> bytes | None:
 
 
 def source_digest() -> str:
-    """Digest of the sources of ``brushsym``, ``derivations/`` and ``numeric/`` and of the versions
+    """Digest of the sources of ``brushsym``, the registered content and ``numeric/`` and of the versions
     of the packages the results depend on (computed once per process)."""
     global _DIGEST
     if _DIGEST is None:
@@ -275,23 +277,23 @@ def _versions() -> bytes:
 
 
 # --- what a module depends on: its static import graph within brushsym --------------------
-#: modules whose imports by a non-literal name only load the registry (every derivation): they
-#: make no claim depend on every module
-_LOADERS = {"brushsym.verification.claims"}
+#: modules whose imports by a non-literal name only load the registry (every derivation) or the
+#: root packages: they make no claim depend on every module
+_LOADERS = {"brushsym.verification.claims", "brushsym.verification.cache"}
 _GRAPH: dict = {}
 _DEPS_DIGESTS: dict = {}
 
 
 def _module_file(name: str) -> Path | None:
-    """The source file of the module ``name`` within the roots (brushsym, derivations, numeric),
+    """The source file of the module ``name`` within the roots (:func:`_root_packages`),
     or None (outside them, or no such module); found by path, without importing anything."""
-    if name != "brushsym" and not name.startswith("brushsym."):
-        return None
     best = None
-    for r, pkg in zip(_roots(), _ROOT_PACKAGES):
+    for r, pkg in zip(_roots(), _root_packages()):
         if name == pkg or name.startswith(pkg + "."):
             if best is None or len(pkg) > len(best[1]):
                 best = (r, pkg)
+    if best is None:
+        return None
     r, pkg = best
     rest = name[len(pkg):].lstrip(".").split(".") if name != pkg else []
     base = r.joinpath(*rest) if rest else r
@@ -349,7 +351,9 @@ def _imports(name: str, f: Path) -> tuple[set, bool]:
     for m in found:
         parts = m.split(".")
         out.update(".".join(parts[:i]) for i in range(1, len(parts) + 1))
-    return {m for m in out if m.startswith("brushsym")}, dynamic and name not in _LOADERS
+    roots = _root_packages()
+    return ({m for m in out if any(m == r or m.startswith(r + ".") for r in roots)},
+            dynamic and name not in _LOADERS)
 
 
 def module_deps(*names: str) -> list | None:
@@ -396,7 +400,7 @@ def _source_bytes(f: Path) -> bytes:
 def _rel(f: Path) -> str:
     """``f`` relative to the root holding it, named by the root's package (the same for every
     checkout of the same sources)."""
-    for r, name in zip(_roots(), _ROOT_PACKAGES):
+    for r, name in zip(_roots(), _root_packages()):
         if r in f.parents:
             return f"{name}:{f.relative_to(r).as_posix()}"
     return f.as_posix()
@@ -423,15 +427,21 @@ def deps_digest(*names: str) -> str:
     return d
 
 
-_ROOT_PACKAGES = ("brushsym", "brushsym.derivations", "brushsym.numeric")
+@functools.cache
+def _root_packages() -> tuple:
+    """The packages whose sources the digests cover: brushsym itself, the content packages
+    registered into it (:func:`brushsym.verification.claims.content_packages`, the same the
+    registry loads) and the generated ``brushsym.numeric``."""
+    from .claims import content_packages
+
+    return ("brushsym", *content_packages(), "brushsym.numeric")
 
 
-def _roots():
-    import brushsym
-    import brushsym.derivations
-    import brushsym.numeric
-
-    return [Path(p.__file__).resolve().parent for p in (brushsym, brushsym.derivations, brushsym.numeric)]
+@functools.cache
+def _roots() -> tuple:
+    """The folders of :func:`_root_packages`, in the same order."""
+    return tuple(Path(importlib.import_module(name).__file__).resolve().parent
+                 for name in _root_packages())
 
 
 def covers(fn) -> bool:

@@ -33,6 +33,31 @@ import types
 from typing import Any, Callable
 
 
+# -- the content: packages that register themselves ------------------------------------
+#: the entry point group under which a distribution names its content packages, e.g. in its
+#: ``pyproject.toml``: ``[project.entry-points."brushsym.content"] paper = "brushsym.derivations"``
+CONTENT_GROUP = "brushsym.content"
+
+
+class NoContentError(LookupError):
+    """No content package is registered: the registry has nothing to load."""
+
+
+def content_packages() -> list[str]:
+    """The names of the packages registered in the entry point group :data:`CONTENT_GROUP`,
+    sorted (duplicates once); :class:`NoContentError` when there is none.  The library never
+    names the content itself: a package of claims enters by registering itself here."""
+    from importlib.metadata import entry_points
+
+    names = sorted({ep.module for ep in entry_points(group=CONTENT_GROUP)})
+    if not names:
+        raise NoContentError(
+            f"no content package is registered in the entry point group {CONTENT_GROUP!r}: install "
+            f"the package that provides the claims (for this checkout: pip install -e .), whose "
+            f"pyproject.toml declares [project.entry-points.\"{CONTENT_GROUP}\"]")
+    return names
+
+
 # -- which equations a claim exercises ------------------------------------------
 #: the set collecting, while a claim is built or its checks run, the labels of the
 #: equations whose implementing functions were called (``None``: nothing records)
@@ -360,13 +385,16 @@ class Registry:
 
     # -- access ---------------------------------------------------------------
     def load(self):
-        """Import every module of ``brushsym.derivations`` (which registers the claims)."""
+        """Import every module of the registered content packages (:func:`content_packages`),
+        package by package and module by module in sorted order; importing them registers the
+        claims, definitions and kernels."""
         if self._loaded:
             return self
-        from .. import derivations  # noqa: F401
-
-        modules = [importlib.import_module(f"{derivations.__name__}.{mod.name}")
-                   for mod in sorted(pkgutil.iter_modules(derivations.__path__), key=lambda m: m.name)]
+        modules = []
+        for name in content_packages():
+            package = importlib.import_module(name)
+            modules += [importlib.import_module(f"{package.__name__}.{mod.name}")
+                        for mod in sorted(pkgutil.iter_modules(package.__path__), key=lambda m: m.name)]
         _record_through_caches(modules)
         self._loaded = True
         return self

@@ -1,7 +1,8 @@
 r"""Figure of Appendix B.1: the Jacobian determinant of the BC along the boundary of each patch.
 
 The closed form is :math:`\det\mathbf J_0` of
-:mod:`brushsym.derivations.appB_noncharacteristic` (the flux (71) of the velocity
+the claims ``noncharacteristic.exact_rectangle`` and ``noncharacteristic.exact_ellipse``
+of the registry (the flux (71) of the velocity
 field (2a) through the boundary, parametrised counter-clockwise: unit speed on
 the sides of the rectangle, :math:`(a\cos\theta, b\sin\theta)` on the ellipse),
 coloured by the classification of Definition 2.1 (9) that its sign gives.
@@ -28,6 +29,7 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 from ...solvers.characteristics import TransportModel
+from ...symbolic import symbols as S
 
 __all__ = ["A", "B", "SPINS_RECTANGLE", "SPINS_ELLIPSE", "FD_STEP", "boundary_det", "fd_boundary_det",
            "figure_noncharacteristic_boundary"]
@@ -55,16 +57,24 @@ def _sides(a, b):
             ("x = -a", (-a, b), (0.0, -1.0), 2 * b), ("y = -b", (-a, -b), (1.0, 0.0), 2 * a)]
 
 
+#: the order of the sides in the derived form of the claim ``noncharacteristic.exact_rectangle``
+_RECTANGLE_SIDES = ("x = a", "y = b", "x = -a", "y = -b")
+
+
 @cache
 def _closed_forms():
-    """The closed forms of :mod:`brushsym.derivations.appB_noncharacteristic` as NumPy functions."""
+    """The closed forms of det J_0 as NumPy functions: the derived forms of the claims
+    ``noncharacteristic.exact_rectangle`` (one entry a side, in the order of
+    :data:`_RECTANGLE_SIDES`, in (x, y)) and ``noncharacteristic.exact_ellipse`` (in theta),
+    read from the registry."""
     from brushsym.verification.claims import REGISTRY
-    REGISTRY.load()
-    from brushsym.derivations import appB_noncharacteristic as N
 
-    x, y, a, b, pg = N.x, N.y, N.a, N.b, N.pg
-    rect = {k: sp.lambdify((x, y, a, b, pg), v, "numpy") for k, v in N.rectangle_det().items()}
-    ell = sp.lambdify((N.theta, a, b, pg), N.ellipse_det(), "numpy")
+    x, y, a, b, pg = S.x, S.y, S.a, S.b, S.phi_gamma
+    theta = sp.Symbol("theta", real=True)
+    sides = REGISTRY.get("noncharacteristic.exact_rectangle").build().derived
+    rect = {k: sp.lambdify((x, y, a, b, pg), v, "numpy") for k, v in zip(_RECTANGLE_SIDES, sides)}
+    det = REGISTRY.get("noncharacteristic.exact_ellipse").build().derived
+    ell = sp.lambdify((theta, a, b, pg), det, "numpy")
     return rect, ell
 
 

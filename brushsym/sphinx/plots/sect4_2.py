@@ -7,8 +7,9 @@ onto the friction bound after every step and does not use the closed forms:
 
 * the closed form is the generated evaluator
   :func:`brushsym.numeric.brushsym_numeric.sliding_u_lateral` (``_spin``, ``_combined``) for the
-  parabola (49), or :func:`brushsym.derivations.sect4_2_sliding.closed_form_numpy` (lambdified
-  from the same claim) for other pressures and outside the hypotheses of the lemmas;
+  parabola (49), or :func:`closed_form` (the derived form of the claim
+  ``sliding.<case>_global`` of the registry, lambdified) for other pressures and outside the
+  hypotheses of the lemmas;
 * the markers are the simulated bristles.
 
 The paper gives no parameters for Figs. 3-5; those used here are the module constants: the
@@ -21,13 +22,17 @@ largest difference between closed form and simulator measured in that call.
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
+import sympy as sp
 
 from ...solvers.sliding import parabola, simulate_thin_tyre
+from ...symbolic import symbols as S
 
 __all__ = ["A", "K", "MU", "QZ_STAR", "N_BRISTLES", "dip_pressure",
            "figure_sliding_fig3", "figure_sliding_fig4", "figure_sliding_fig5",
-           "figure_sliding_hypotheses", "disagreement_spin", "disagreement_dip"]
+           "figure_sliding_hypotheses", "disagreement_spin", "disagreement_dip", "closed_form"]
 
 #: semilength of the patch, m (Figs. 1-2)
 A = 0.075
@@ -209,16 +214,58 @@ def figure_sliding_fig5(path, ratio=0.9, ratio0=-0.6, n=N_BRISTLES):
 
 
 # ------------------------------------------------------------------ hypotheses dropped
+@cache
+def _global_solution(case, general_pressure):
+    """The derived form of the claim ``sliding.<case>_global`` (the global solution (45) in
+    (xi, s)), read from the registry and lambdified once, with the IC (and for pure lateral slip
+    with ``general_pressure`` the pressure) as function arguments.  The IC enters the claim as
+    the undefined function u_y0 of xi - s; the pressure of pure lateral slip as the undefined
+    q_z(xi, eta), replaced otherwise by the parabola (49) of the claim ``sliding.spin_global``."""
+    from brushsym.verification.claims import REGISTRY
+
+    body = REGISTRY.get(f"sliding.{case}_global").build()
+    ic_user, qz_user = sp.Function("ic_user"), sp.Function("qz_user")
+    swap = {f: ic_user(f.args[0]) for f in body.derived.atoms(sp.core.function.AppliedUndef)
+            if f.func == S.u_y0}
+    u = body.derived.xreplace(swap)
+    if case == "lateral":
+        q = body.extra["q"]
+        u = u.subs(q, qz_user(S.xi) if general_pressure
+                   else REGISTRY.get("sliding.spin_global").build().extra["q"])
+    return sp.lambdify([ic_user, qz_user, S.xi, S.s, S.sigma_y, S.phi, S.a, S.k, S.mu, S.qz_star], u,
+                       modules="numpy")
+
+
+def closed_form(case, ic, qz_fn=None):
+    """NumPy function ``f(xi, s, sigma_y, phi, a, k, mu, qz_star)`` of the global solution (45)
+    of ``case`` ("lateral", "spin", "combined"), with the IC ``ic(xi)`` and, for pure lateral
+    slip, any pressure ``qz_fn(xi)`` (default: the parabola 49); it checks nothing (it serves
+    the evaluation outside the lemmas' hypotheses)."""
+    f = _global_solution(case, qz_fn is not None and case == "lateral")
+
+    def ic_array(z):
+        return np.asarray(ic(np.asarray(z, float)), float)
+
+    def qz_array(z):
+        return np.asarray(qz_fn(np.asarray(z, float)), float)
+
+    def evaluate(xi, s, sigma_y=0.0, phi=0.0, a=1.0, k=1.0, mu=1.0, qz_star=1.0):
+        xi = np.asarray(xi, float)
+        with np.errstate(all="ignore"):  # every branch of a Piecewise is evaluated
+            return np.broadcast_to(f(ic_array, qz_array, xi, s, sigma_y, phi, a, k, mu, qz_star),
+                                   xi.shape)
+
+    return evaluate
+
+
 def disagreement_spin(ratios, s_bars, n=80):
     r"""Largest :math:`|u_{closed} - u_{sim}|/(\mu q_z^*/k)` over the patch for pure spin
     :math:`\varphi = r\varphi^{cr}` from an undeformed patch, per ratio (rows) and travelled
     distance :math:`\bar s` (columns).  The closed form is (45) with (51), applied also where
     its lemmas do not hold (:math:`|\varphi| > \varphi^{cr}`)."""
-    from ...derivations.sect4_2_sliding import closed_form_numpy
-
     q = _qz()
     out = np.zeros((len(ratios), len(s_bars)))
-    f = closed_form_numpy("spin", lambda z: 0 * np.asarray(z))
+    f = closed_form("spin", lambda z: 0 * np.asarray(z))
     for i, r in enumerate(ratios):
         phi = r * phi_cr()
         snaps = simulate_thin_tyre(0.0, phi, q, MU, K, A, 2 * A / n, [2 * A * sb for sb in s_bars])
@@ -230,12 +277,10 @@ def disagreement_spin(ratios, s_bars, n=80):
 def disagreement_dip(depths, sigmas, s_bar=1.25, n=80):
     """The same for pure lateral slip with the pressure :func:`dip_pressure` (rows: depth,
     columns: slip), from an undeformed patch, at ``s_bar``."""
-    from ...derivations.sect4_2_sliding import closed_form_numpy
-
     out = np.zeros((len(depths), len(sigmas)))
     for i, d in enumerate(depths):
         q = dip_pressure(d)
-        f = closed_form_numpy("lateral", lambda z: 0 * np.asarray(z), q)
+        f = closed_form("lateral", lambda z: 0 * np.asarray(z), q)
         for j, sy in enumerate(sigmas):
             sn = simulate_thin_tyre(sy, 0.0, q, MU, K, A, 2 * A / n, [2 * A * s_bar])[0]
             out[i, j] = np.max(np.abs(f(sn.xi, sn.s, sy, 0.0, A, K, MU, QZ_STAR) - sn.uy))
