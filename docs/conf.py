@@ -82,7 +82,9 @@ html_show_sourcelink = True
 html_last_updated_fmt = None
 
 # -- brushsym ---------------------------------------------------------------
-brushsym_plots_module = "brushsym.sphinx.plots.sect4_1"
+# the figures: every module of brushsym.sphinx.plots registers its own (brushsym.sphinx.registry)
+brushsym_figure_modules = []
+brushsym_require_all_figures = True
 brushsym_claim_failure = "warning"
 brushsym_require_all_claims = True
 

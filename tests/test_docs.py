@@ -26,12 +26,9 @@ from conftest import SHORT_TIMEOUT, sphinx_build
 PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect4_2", "sect_friction",
          "appB_noncharacteristic", "appB_lemmas", "coverage", "errata", "numeric", "api"]
 FIGURES = ["figure_transient_lateral_slip", "figure_transient_spin"]
-EXACT_FIGURES = {"sect3": ["brushsym.sphinx.plots.sect3_exact.figure_exact_circles",
-                           "brushsym.sphinx.plots.sect3_exact.figure_exact_travelling_edge"],
-                 "appA": ["brushsym.sphinx.plots.sect3_exact.figure_exact_regions",
-                          "brushsym.sphinx.plots.sect3_exact.figure_exact_steady_field",
-                          "brushsym.sphinx.plots.appA_forces.figure_exact_forces"],
-                 "appB_noncharacteristic": ["brushsym.sphinx.plots.appB_noncharacteristic.figure_noncharacteristic_boundary"]}
+EXACT_FIGURES = {"sect3": ["figure_exact_circles", "figure_exact_travelling_edge"],
+                 "appA": ["figure_exact_regions", "figure_exact_steady_field", "figure_exact_forces"],
+                 "appB_noncharacteristic": ["figure_noncharacteristic_boundary"]}
 
 
 def page(build, name):
@@ -193,7 +190,7 @@ def test_sliding_figures_are_built(docs_build):
     doc = page(docs_build, "sect4_2")
     for name in ["figure_sliding_fig3", "figure_sliding_fig4", "figure_sliding_fig5",
                  "figure_sliding_hypotheses"]:
-        assert f"brushsym.sphinx.plots.sect4_2.{name}.png" in doc, name
+        assert f'src="_images/{name}.png"' in doc, name
     text = text_of(doc)
     assert "B at xi/(2a) =" in text and "largest difference between closed form and simulation" in text
 
@@ -250,13 +247,16 @@ CONF = """
 import sys
 sys.path.insert(0, {plots_dir!r})
 extensions = ["sphinx.ext.mathjax", "brushsym.sphinx.ext"]
-brushsym_plots_module = "scratch_plots"
+brushsym_figure_modules = ["scratch_plots"]
+brushsym_require_all_figures = False
 brushsym_require_all_claims = False
 exclude_patterns = ["_build"]
 """
 
 PLOTS = '''
 import struct, zlib
+
+from brushsym.sphinx.registry import figure
 
 def _png(path):
     def chunk(kind, data):
@@ -266,15 +266,22 @@ def _png(path):
         f.write(b"\\x89PNG\\r\\n\\x1a\\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 4, 4, 8, 2, 0, 0, 0))
                 + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
 
+@figure("good", page="index")
 def good(path):
     _png(path)
     return "max difference 1.0e-15 between closed form and reference"
 
+@figure("writes_nothing", page="index")
 def writes_nothing(path):
     return "claims a validation but wrote no image"
 
+@figure("returns_nothing", page="index")
 def returns_nothing(path):
     _png(path)
+
+def not_registered(path):
+    _png(path)
+    return "a function of the module, but no figure"
 '''
 
 
@@ -301,11 +308,11 @@ def test_figure_directive_with_a_temporary_plot_function(tmp_path):
 
 
 @pytest.mark.parametrize("name, message", [
-    ("no_such_function", "scratch_plots has no function no_such_function"),
+    ("no_such_function", "no figure no_such_function is registered"),
+    ("not_registered", "no figure not_registered is registered"),
     ("writes_nothing", "wrote no image"),
     ("returns_nothing", "must return a text describing the validation"),
-    ("scratch_plots.no_such_function", "scratch_plots has no function no_such_function"),
-    ("scratch_plots_missing.good", "cannot import the figure module scratch_plots_missing"),
+    ("scratch_plots.no_such_function", "no figure scratch_plots.no_such_function is registered"),
 ])
 def test_figure_directive_fails_the_build(tmp_path, name, message):
     src = scratch_project(tmp_path, f".. brushsym-figure:: {name}\n")
@@ -314,22 +321,19 @@ def test_figure_directive_fails_the_build(tmp_path, name, message):
     assert message in proc.stderr, proc.stderr
 
 
-def test_figure_directive_with_a_dotted_name_imports_that_module(tmp_path):
+def test_figure_directive_accepts_the_former_dotted_name(tmp_path):
     src = scratch_project(tmp_path, """
         .. brushsym-figure:: scratch_plots.good
 
            A caption.
         """)
-    # the configured module does not exist: a dotted name does not use it
-    (src / "conf.py").write_text((src / "conf.py").read_text().replace(
-        '"scratch_plots"', '"scratch_plots_missing"'))
     proc, _ = sphinx_build(src, tmp_path / "out")
     assert proc.returncode == 0, proc.stderr
     doc = (tmp_path / "out" / "index.html").read_text()
-    assert 'src="_images/scratch_plots.good.png"' in doc and "max difference 1.0e-15" in doc
+    assert 'src="_images/good.png"' in doc and "max difference 1.0e-15" in doc
 
 
-def test_figure_directive_fails_without_the_plots_module(tmp_path):
+def test_figure_directive_fails_without_the_figure_module(tmp_path):
     src = scratch_project(tmp_path, ".. brushsym-figure:: good\n")
     (src / "conf.py").write_text((src / "conf.py").read_text().replace(
         '"scratch_plots"', '"scratch_plots_missing"'))

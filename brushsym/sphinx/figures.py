@@ -1,11 +1,9 @@
 """Regenerate every figure of the documentation outside Sphinx.
 
-The figures shown in the docs are the ``.. brushsym-figure:: NAME`` directives
-of ``docs/*.rst`` (:mod:`brushsym.sphinx.ext`).  :func:`figure_names` collects
-them by scanning the pages, resolving ``NAME`` exactly as the directive does (a
-dotted name is ``module.function``, a bare name lives in the configured figure
-module ``brushsym_plots_module`` of ``docs/conf.py``, default
-``brushsym.sphinx.plots.sect4_1``); :func:`regenerate` calls each function with
+The figures are those of the figure registry (:mod:`brushsym.sphinx.registry`: the functions
+of ``brushsym.sphinx.plots`` decorated with ``@figure(NAME, page=...)``), the same the
+``.. brushsym-figure:: NAME`` directives of ``docs/*.rst`` show (:mod:`brushsym.sphinx.ext`).
+:func:`figure_names` lists them; :func:`regenerate` calls each function with
 ``DIR/NAME.png`` and writes its validation text next to it (``NAME.txt``).
 """
 
@@ -14,44 +12,37 @@ from __future__ import annotations
 import fnmatch
 import importlib
 import os
-import re
 import sys
 import time
 from pathlib import Path
 
 from ..errors import InputError
+from . import registry
 
 __all__ = ["docs_dir", "figure_names", "regenerate", "select"]
-
-_DIRECTIVE = re.compile(r"^\s*\.\.\s+brushsym-figure::\s*(\S+)\s*$", re.M)
-_CONF_MODULE = re.compile(r"^\s*brushsym_plots_module\s*=\s*['\"]([\w.]+)['\"]", re.M)
 
 
 def docs_dir():
     """The ``docs`` folder of the source tree this package belongs to."""
-    return Path(__file__).resolve().parents[1] / "docs"
+    return Path(__file__).resolve().parents[2] / "docs"
 
 
 def figure_names(docs=None):
-    """``[(name, module, function, page), ...]`` for every figure directive of ``docs/*.rst``, in page order."""
+    """``[(name, module, function, page), ...]`` for every registered figure, in the order of
+    registration (``page``: the file ``PAGE.rst`` of the documentation that shows it).
+    :class:`~brushsym.errors.InputError` when there is no documentation folder or a figure's
+    page is not in it."""
     docs = Path(docs) if docs else docs_dir()
     if not docs.is_dir():
         raise InputError("the documentation folder exists (run from a source checkout)",
                          detail=f"no folder {docs}")
-    default = "brushsym.sphinx.plots.sect4_1"
-    conf = docs / "conf.py"
-    if conf.is_file():
-        m = _CONF_MODULE.search(conf.read_text(encoding="utf-8"))
-        if m:
-            default = m.group(1)
-    out, seen = [], set()
-    for page in sorted(docs.glob("*.rst")):
-        for name in _DIRECTIVE.findall(page.read_text(encoding="utf-8")):
-            if name in seen:
-                continue
-            seen.add(name)
-            modname, func = name.rsplit(".", 1) if "." in name else (default, name)
-            out.append((name, modname, func, page.name))
+    out = []
+    for fig in registry.load():
+        page = f"{fig.page}.rst"
+        if not (docs / page).is_file():
+            raise InputError("every registered figure names a page of the documentation",
+                             detail=f"figure {fig.name} names the page {page}, not in {docs}")
+        out.append((fig.name, fig.module, fig.function.__name__, page))
     return out
 
 
@@ -71,8 +62,8 @@ def select(names, only=None):
     if unmatched:
         raise InputError("every --only pattern matches a figure",
                          detail="no figure matches " + ", ".join(repr(p) for p in unmatched)
-                         + " (the names are those of the brushsym-figure directives of docs/*.rst: "
-                           "module.function, or a function of the figure module)")
+                         + " (the names are those of the figure registry, brushsym.sphinx.registry, "
+                           "which the brushsym-figure directives of docs/*.rst show)")
     return [t for t in names if any(_matches(t, p) for p in only)]
 
 

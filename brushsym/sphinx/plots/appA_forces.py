@@ -19,6 +19,7 @@ import numpy as np
 
 from .sect3_exact import A, B, CHI_GAMMA
 from ...symbolic import patches as PT
+from ..registry import figure
 
 __all__ = ["figure_exact_forces"]
 
@@ -47,6 +48,7 @@ def _independent(patch, sx, sy, phi, cg, k, a, b, n):
     return np.array([W @ qx, W @ qy, W @ (X * qy - Y * qx)])
 
 
+@figure("figure_exact_forces", page="appA")
 def figure_exact_forces(path, sigma_x=0.0, sigma_y=0.02, chi_gamma=CHI_GAMMA, k=1e7, a=A, b=B,
                         phi_max=12.0, n_markers=5, n_grid=16):
     r"""Lateral force :math:`F_y` and moment :math:`M_z` of the exact theory versus the spin

@@ -32,6 +32,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
+from ..registry import figure
 
 __all__ = ["A", "K", "MU", "PHI_CR", "PHI", "SIGMA_Y", "QZ_STAR", "figure_lemma_b6_onset",
            "worst_onset_numeric", "worst_onset_closed"]
@@ -101,6 +102,7 @@ def worst_onset_closed(s, side, sigma=SIGMA_Y, phi=PHI, a=A, phi_cr=PHI_CR):
     return val if val <= 2 * a else float("nan")
 
 
+@figure("figure_lemma_b6_onset", page="appB_lemmas")
 def figure_lemma_b6_onset(path, sigma=SIGMA_Y, phi=PHI, n_s=24):
     r"""Onset of sliding for the most adverse admissible IC against :math:`s`, with the bounds of Lemma B.6.
 

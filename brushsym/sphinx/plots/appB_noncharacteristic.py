@@ -30,6 +30,7 @@ from scipy.integrate import solve_ivp
 
 from ...solvers.characteristics import TransportModel
 from ...symbolic import symbols as S
+from ..registry import figure
 
 __all__ = ["A", "B", "SPINS_RECTANGLE", "SPINS_ELLIPSE", "FD_STEP", "boundary_det", "fd_boundary_det",
            "figure_noncharacteristic_boundary"]
@@ -172,6 +173,7 @@ def _neutral_positions(patch, pg, a, b):
     return sorted(out)
 
 
+@figure("figure_noncharacteristic_boundary", page="appB_noncharacteristic", claims=('noncharacteristic.exact_rectangle', 'noncharacteristic.exact_ellipse'))
 def figure_noncharacteristic_boundary(path, a=A, b=B, spins_rectangle=SPINS_RECTANGLE,
                                       spins_ellipse=SPINS_ELLIPSE, n_markers=48):
     r"""det J_0 along the boundary of the rectangle and of the ellipse for a few camber spins.

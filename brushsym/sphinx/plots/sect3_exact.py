@@ -34,6 +34,7 @@ from scipy.optimize import brentq
 
 from ...solvers.mp_reference import MPReference
 from ...symbolic import patches as PT
+from ..registry import figure
 
 __all__ = [
     "A", "B", "PHI", "CHI_GAMMA", "SIGMA_Y", "PHI_GAMMA_STRONG", "MP_DPS", "TRAVEL",
@@ -212,6 +213,7 @@ def _back_along_circle(q, tau, pg):
     return c * dx - s * dy, 1 / pg + s * dx + c * dy
 
 
+@figure("figure_exact_circles", page="sect3")
 def figure_exact_circles(path, phi_gamma=PHI_GAMMA_STRONG, chi_gamma=CHI_GAMMA, a=A, b=B,
                          n_markers=5):
     r"""Characteristic projections (20b), (26a) over the rectangle and the ellipse.
@@ -325,6 +327,7 @@ def figure_exact_circles(path, phi_gamma=PHI_GAMMA_STRONG, chi_gamma=CHI_GAMMA, 
 # --------------------------------------------------------------------------
 # 2. regions of the rectangle
 # --------------------------------------------------------------------------
+@figure("figure_exact_regions", page="appA")
 def figure_exact_regions(path, phi=PHI, chi_gamma=CHI_GAMMA, a=A, b=B, nx=19, ny=15):
     r"""Regions P1, P2, P3 of the rectangle (57) for both signs of :math:`\varphi_\gamma`.
 
@@ -435,6 +438,7 @@ def figure_exact_regions(path, phi=PHI, chi_gamma=CHI_GAMMA, a=A, b=B, nx=19, ny
 # --------------------------------------------------------------------------
 # 3. steady-state field
 # --------------------------------------------------------------------------
+@figure("figure_exact_steady_field", page="appA")
 def figure_exact_steady_field(path, sigma_x=0.0, sigma_y=SIGMA_Y, phi=PHI, chi_gamma=CHI_GAMMA, a=A,
                               b=B, n_cut=13):
     r"""Steady-state deflection :math:`\boldsymbol u_t^-` (27) on the rectangle and the ellipse.
@@ -580,6 +584,7 @@ def _switch(edge_of, xl, el, xr, er, tol=1e-6):
     return xl, xr
 
 
+@figure("figure_exact_travelling_edge", page="sect3")
 def figure_exact_travelling_edge(path, phi=PHI, chi_gamma=CHI_GAMMA, a=A, b=B, travel=TRAVEL,
                                  lines=(-0.9, -0.5, 0.0, 0.5, 0.9), n_coarse=13):
     r"""The travelling edge :math:`\gamma_\Sigma(\boldsymbol x, s) = \Sigma(\boldsymbol x) - s = 0`

@@ -14,6 +14,7 @@ import time
 import numpy as np
 
 from ...solvers import friction as fr
+from ..registry import figure
 
 __all__ = [
     "PAPER", "SIGMA_Y_FAMILY", "SIGMA_X_RANGE", "PRESSURE_OF_PATCH", "FIGURE_LINES",
@@ -161,11 +162,13 @@ def _gough(path, patch, fig_no):
             + f", computed in {t_ov:.2f} s; largest difference from the curves' solver: " + "; ".join(ov_text) + ".")
 
 
+@figure("figure_friction_gough_rectangle", page="sect_friction")
 def figure_friction_gough_rectangle(path):
     """Fig. 1: Gough plot and self-aligning moment, classic (solid) and exact (dashed), rectangle."""
     return _gough(path, "rectangle", 1)
 
 
+@figure("figure_friction_gough_ellipse", page="sect_friction")
 def figure_friction_gough_ellipse(path):
     """Fig. 2: Gough plot and self-aligning moment, classic (solid) and exact (dashed), ellipse."""
     return _gough(path, "ellipse", 2)
@@ -268,6 +271,7 @@ def _arc_check(patch, cases=((0.05, 0.03, 3.33), (0.0, 0.0, -3.33)), n=512, ever
     return worst, prof
 
 
+@figure("figure_friction_validation", page="sect_friction")
 def figure_friction_validation(path):
     """Validation of the limited-friction solver: full adhesion, closed-form brush results, bristle
     simulation, full sliding, exact tending to classic."""
@@ -467,6 +471,7 @@ def convergence_study(theory, patch, steps=(20, 40, 80, 160, 320), lines=None, r
     return np.array(steps), en, np.array(lines), em, on, om
 
 
+@figure("figure_friction_convergence", page="sect_friction")
 def figure_friction_convergence(path):
     """Convergence of the forces with the steps along the characteristics and with their number."""
     from matplotlib.figure import Figure
@@ -564,6 +569,7 @@ def accuracy_study(seed=2022, per_case=12, ref=ACCURACY_REFERENCE):
     return rows
 
 
+@figure("figure_friction_accuracy", page="sect_friction")
 def figure_friction_accuracy(path):
     """Accuracy of the default discretisation over the whole documented domain, and of its error
     estimate."""

@@ -28,6 +28,7 @@ from fractions import Fraction
 import numpy as np
 
 from ...solvers.characteristics import classic_u
+from ..registry import figure
 
 __all__ = [
     "A", "B", "SIGMA_Y", "PHI", "SNAPSHOTS",
@@ -120,6 +121,7 @@ def _transient_figure(path, *, sigma_y, phi, ic, title, ic_text, a=A, b=B):
             f"and y = b/2, is {maxdiff:.3e} m.")
 
 
+@figure("figure_transient_lateral_slip", page="sect4_1")
 def figure_transient_lateral_slip(path, initial="opposite"):
     r"""Transient of :math:`u_y` on :math:`y = 0` after a step in lateral slip.
 
@@ -164,6 +166,7 @@ def figure_transient_lateral_slip(path, initial="opposite"):
     return _transient_figure(path, sigma_y=sy, phi=0.0, ic=ic, title=title, ic_text=ic_text)
 
 
+@figure("figure_transient_spin", page="sect4_1")
 def figure_transient_spin(path):
     r"""Transient of :math:`u_y` on :math:`y = 0` after a step in spin.
 

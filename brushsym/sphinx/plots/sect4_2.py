@@ -29,6 +29,7 @@ import sympy as sp
 
 from ...solvers.sliding import parabola, simulate_thin_tyre
 from ...symbolic import symbols as S
+from ..registry import figure
 
 __all__ = ["A", "K", "MU", "QZ_STAR", "N_BRISTLES", "dip_pressure",
            "figure_sliding_fig3", "figure_sliding_fig4", "figure_sliding_fig5",
@@ -123,6 +124,7 @@ def _panel(ax, case, sy, phi, ic, s, n=N_BRISTLES, title=""):
     return err, sn
 
 
+@figure("figure_sliding_fig3", page="sect4_2")
 def figure_sliding_fig3(path, sigma_y=0.15, sigma0=-0.15, n=N_BRISTLES):
     r"""Fig. 3: the transient of pure lateral slip at :math:`\bar s = s/(2a) = 1/3` from an
     initial condition of the opposite sign, with the points B and C where the slopes of the
@@ -187,6 +189,7 @@ def _four(path, case, sy, phi, ic, text, n=N_BRISTLES):
             f"simulation in this call is {worst:.2e} m.")
 
 
+@figure("figure_sliding_fig4", page="sect4_2")
 def figure_sliding_fig4(path, sigma_y=0.03, sigma0=0.12, n=N_BRISTLES):
     r"""Fig. 4: transient of the lateral shear stress after a step to the lateral slip
     ``sigma_y``, from the Cattaneo-like distribution left by an earlier, larger slip ``sigma0``
@@ -197,6 +200,7 @@ def figure_sliding_fig4(path, sigma_y=0.03, sigma0=0.12, n=N_BRISTLES):
                  f"k = {K:g} N/m^3, mu = {MU:g}", n)
 
 
+@figure("figure_sliding_fig5", page="sect4_2")
 def figure_sliding_fig5(path, ratio=0.9, ratio0=-0.6, n=N_BRISTLES):
     r"""Fig. 5: transient of the lateral shear stress after a step to the spin
     :math:`\varphi = ` ``ratio`` :math:`\varphi^{cr}`, from the steady state of the opposite spin
@@ -287,6 +291,7 @@ def disagreement_dip(depths, sigmas, s_bar=1.25, n=80):
     return out / (MU * QZ_STAR / K)
 
 
+@figure("figure_sliding_hypotheses", page="sect4_2", claims=('sliding.spin_global', 'sliding.lateral_global'))
 def figure_sliding_hypotheses(path, n=80):
     r"""Where the closed form (45) stops agreeing with the simulator: (left) pure spin against
     :math:`\varphi/\varphi^{cr}` and :math:`\bar s` (Lemmata B.3-B.5 need
