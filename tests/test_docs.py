@@ -22,6 +22,7 @@ from brushsym.verification.verify import run_claims
 
 from conftest import DOCS as DOCS_SRC
 from conftest import SHORT_TIMEOUT, sphinx_build
+from scratch_figures import PNG_HELPER, conf
 
 PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect4_2", "sect_friction",
          "appB_noncharacteristic", "appB_lemmas", "coverage", "errata", "numeric", "api"]
@@ -243,29 +244,7 @@ def test_no_page_loads_anything_from_the_network(docs_build):
 # ---------------------------------------------------------------------------
 # the extension on scratch projects (a temporary figure module, failures)
 # ---------------------------------------------------------------------------
-CONF = """
-import sys
-sys.path.insert(0, {plots_dir!r})
-extensions = ["sphinx.ext.mathjax", "brushsym.sphinx.ext"]
-brushsym_figure_modules = ["scratch_plots"]
-brushsym_require_all_figures = False
-brushsym_require_all_claims = False
-exclude_patterns = ["_build"]
-"""
-
-PLOTS = '''
-import struct, zlib
-
-from brushsym.sphinx.registry import figure
-
-def _png(path):
-    def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
-    raw = b"".join(b"\\x00" + bytes([255, 0, 0] * 4) for _ in range(4))
-    with open(path, "wb") as f:
-        f.write(b"\\x89PNG\\r\\n\\x1a\\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 4, 4, 8, 2, 0, 0, 0))
-                + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
-
+PLOTS = PNG_HELPER + '''
 @figure("good", page="index")
 def good(path):
     _png(path)
@@ -289,7 +268,7 @@ def scratch_project(tmp_path, body):
     src = tmp_path / "src"
     src.mkdir()
     (tmp_path / "scratch_plots.py").write_text(PLOTS)
-    (src / "conf.py").write_text(CONF.format(plots_dir=str(tmp_path)))
+    (src / "conf.py").write_text(conf(tmp_path, "scratch_plots", require_all_figures=False))
     (src / "index.rst").write_text("Scratch\n=======\n\n" + textwrap.dedent(body))
     return src
 

@@ -13,22 +13,9 @@ import pytest
 from brushsym.sphinx import figures, registry
 
 from conftest import DOCS, sphinx_build
+from scratch_figures import PNG_HELPER, conf
 
-PLOTS = '''
-import struct, zlib
-
-from brushsym.sphinx.registry import figure
-
-
-def _png(path):
-    def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
-    raw = b"".join(b"\\x00" + bytes([0, 0, 255] * 4) for _ in range(4))
-    with open(path, "wb") as f:
-        f.write(b"\\x89PNG\\r\\n\\x1a\\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 4, 4, 8, 2, 0, 0, 0))
-                + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
-
-
+PLOTS = PNG_HELPER + '''
 @figure("shown", page="index")
 def shown(path):
     _png(path)
@@ -41,21 +28,11 @@ def elsewhere(path):
     return "validated against itself too"
 '''
 
-CONF = """
-import sys
-sys.path.insert(0, {plots_dir!r})
-extensions = ["sphinx.ext.mathjax", "brushsym.sphinx.ext"]
-brushsym_figure_modules = ["registry_plots"]
-brushsym_require_all_claims = False
-exclude_patterns = ["_build"]
-"""
-
-
 def project(tmp_path, index, other=None):
     src = tmp_path / "src"
     src.mkdir()
     (tmp_path / "registry_plots.py").write_text(PLOTS)
-    (src / "conf.py").write_text(CONF.format(plots_dir=str(tmp_path)))
+    (src / "conf.py").write_text(conf(tmp_path, "registry_plots"))
     toc = "\n.. toctree::\n\n   other\n" if other is not None else ""
     (src / "index.rst").write_text("Scratch\n=======\n\n" + textwrap.dedent(index) + toc)
     if other is not None:

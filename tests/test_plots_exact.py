@@ -4,6 +4,7 @@ arbitrary-precision solver on them."""
 
 import re
 
+from brushsym.sphinx.plots import appA_exact, exact_common
 from brushsym.sphinx.plots import sect3_exact as plots_exact
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -41,7 +42,7 @@ def test_figure_exact_circles(tmp_path):
 
 def test_figure_exact_regions(tmp_path):
     path = tmp_path / "regions.png"
-    text = plots_exact.figure_exact_regions(path)
+    text = appA_exact.figure_exact_regions(path)
     _check_png(path)
     _check_inputs(text)
     assert "phi = +-3.33 1/m" in text
@@ -58,7 +59,7 @@ def test_figure_exact_regions(tmp_path):
 
 def test_figure_exact_steady_field(tmp_path):
     path = tmp_path / "field.png"
-    text = plots_exact.figure_exact_steady_field(path)
+    text = appA_exact.figure_exact_steady_field(path)
     _check_png(path)
     _check_inputs(text)
     assert "sigma_y = 0.05" in text and "phi = 3.33 1/m" in text and "phi = -3.33 1/m" in text
@@ -81,13 +82,19 @@ def test_figure_exact_travelling_edge(tmp_path):
 def test_closed_form_regions_follow_the_edges_of_the_solver():
     """A few points of each region (57), for both signs of phi_gamma, classified by
     Gamma (58)-(59) and by the edge the independent solver crosses."""
-    a, b = plots_exact.A, plots_exact.B
+    a, b = exact_common.A, exact_common.B
     for sg in (1, -1):
-        phi = sg * plots_exact.PHI
-        pg = plots_exact.CHI_GAMMA * phi
-        ref = plots_exact._reference("rectangle", 0.0, 0.0, phi, plots_exact.CHI_GAMMA, a, b)
+        phi = sg * exact_common.PHI
+        pg = exact_common.CHI_GAMMA * phi
+        ref = exact_common._reference("rectangle", 0.0, 0.0, phi, exact_common.CHI_GAMMA, a, b)
         for x, y, region in [(0.0, 0.0, 1), (0.0, 0.048 * sg, 2), (-0.07, -0.049 * sg, 3),
                              (-0.07, 0.049 * sg, 2), (0.07, -0.049 * sg, 1)]:
-            assert plots_exact._regions_closed_form(x, y, pg, a, b) == region, (sg, x, y)
+            assert exact_common._regions_closed_form(x, y, pg, a, b) == region, (sg, x, y)
             edge = ref.solve(x, y).edge
-            assert plots_exact._region_of_edge(edge, pg) == region, (sg, x, y, edge)
+            assert exact_common._region_of_edge(edge, pg) == region, (sg, x, y, edge)
+
+
+def test_the_former_home_still_names_the_appendix_figures():
+    assert plots_exact.figure_exact_regions is appA_exact.figure_exact_regions
+    assert plots_exact.figure_exact_steady_field is appA_exact.figure_exact_steady_field
+    assert plots_exact.A == exact_common.A

@@ -17,7 +17,7 @@ import importlib
 
 import numpy as np
 
-from .sect3_exact import A, B, CHI_GAMMA
+from .exact_common import A, B, CHI_GAMMA
 from ...symbolic import patches as PT
 from ..registry import figure
 

@@ -271,28 +271,36 @@ def _arc_check(patch, cases=((0.05, 0.03, 3.33), (0.0, 0.0, -3.33)), n=512, ever
     return worst, prof
 
 
-@figure("figure_friction_validation", page="sect_friction")
-def figure_friction_validation(path):
-    """Validation of the limited-friction solver: full adhesion, closed-form brush results, bristle
-    simulation, full sliding, exact tending to classic."""
-    from matplotlib.figure import Figure
-
+def _paper():
+    """``(PAPER, a, b, k, Fz, mu)``: the parameters of Figs. 1-2 the validation panels use."""
     p = PAPER
-    a, b, k, Fz, mu = p["a"], p["b"], p["k"], p["Fz"], p["mu"]
-    gen = importlib.import_module("brushsym.numeric.brushsym_numeric")
-    fig = Figure(figsize=(11, 11.5))
-    axs = [fig.add_subplot(3, 3, i) for i in range(1, 8)]
-    texts = []
+    return p, p["a"], p["b"], p["k"], p["Fz"], p["mu"]
 
+
+def _label(ax, title, xlabel, ylabel=None, **legend):
+    """Title (size 9), axis labels and legend of a validation panel."""
+    ax.set_title(title, fontsize=9)
+    ax.set_xlabel(xlabel)
+    if ylabel is not None:
+        ax.set_ylabel(ylabel)
+    ax.legend(**legend)
+
+
+def _validation_full_adhesion(ax, gen):
+    """(a) full adhesion: the solver with mu = inf against the closed-form classic forces and the
+    generated steady deflection of the exact theory.
+
+    Draws on ``ax``; returns the text of the panel."""
+    p, a, b, k, Fz, mu = _paper()
     # (a) mu -> infinity against the closed forms (65)/(55)
     sy = np.linspace(-0.02, 0.02, 21)
     worst_a = 0.0
     for patch, col in (("rectangle", _COLOURS[0]), ("ellipse", _COLOURS[1])):
         cf = getattr(gen, f"classic_forces_{patch}")(0.01 + 0 * sy, sy, p["phi"], k, a, b)
         r = _steady("classic", patch, 0.01, sy, p["phi"], mu=np.inf, k=k, Fz=Fz, a=a, b=b,
-                            pressure=PRESSURE_OF_PATCH[patch])
-        axs[0].plot(sy, cf.Fy, "-", color=col, label=f"closed form, {patch}")
-        axs[0].plot(sy, r.Fy, "o", mfc="none", color=col, ms=4, label=f"solver mu = inf, {patch}")
+                    pressure=PRESSURE_OF_PATCH[patch])
+        ax.plot(sy, cf.Fy, "-", color=col, label=f"closed form, {patch}")
+        ax.plot(sy, r.Fy, "o", mfc="none", color=col, ms=4, label=f"solver mu = inf, {patch}")
         worst_a = max(worst_a, max(np.max(np.abs(r.Fx - cf.Fx)), np.max(np.abs(r.Fy - cf.Fy))) /
                       np.max(np.abs(cf.Fy)))
     worst_u = 0.0
@@ -305,33 +313,45 @@ def figure_friction_validation(path):
                                                          p["chi_gamma"], a, b)
             worst_u = max(worst_u, max(np.max(np.abs(ex.ux - r.ux[0])), np.max(np.abs(ex.uy - r.uy[0])))
                           / np.max(np.hypot(ex.ux, ex.uy)))
-    axs[0].set_title(r"(a) full adhesion $\mu\to\infty$: $F_y$, $\sigma_x$ = 0.01", fontsize=9)
-    axs[0].set_xlabel(r"$\sigma_y$")
-    axs[0].set_ylabel(r"$F_y$ (N)")
-    axs[0].legend(fontsize=7)
-    texts.append(f"(a) mu = inf against the closed-form classic forces (55)/(65) at phi = {p['phi']}: largest "
-                 f"force difference {worst_a:.2e} of max|Fy|; exact theory, deflection at every node against "
-                 f"the generated evaluators exact_u_steady_* (27): largest difference {worst_u:.2e} of max|u|")
+    _label(ax, r"(a) full adhesion $\mu\to\infty$: $F_y$, $\sigma_x$ = 0.01",
+           r"$\sigma_y$", r"$F_y$ (N)", fontsize=7)
+    return (f"(a) mu = inf against the closed-form classic forces (55)/(65) at phi = {p['phi']}: largest "
+            f"force difference {worst_a:.2e} of max|Fy|; exact theory, deflection at every node against "
+            f"the generated evaluators exact_u_steady_* (27): largest difference {worst_u:.2e} of max|u|")
 
+
+def _validation_lateral_brush(ax):
+    """(b) pure lateral slip on the rectangle against the closed-form brush model.
+
+    Draws on ``ax``; returns the text of the panel."""
+    p, a, b, k, Fz, mu = _paper()
     # (b) pure lateral slip, rectangle, parabolic pressure: closed-form brush model
     sg = np.linspace(0, 0.25, 26)
     r = _steady("classic", "rectangle", 0 * sg, sg, 0.0, mu=mu, k=k, Fz=Fz, a=a, b=b, pressure="parabolic")
     cx, cy, cm = brush_closed_form(0 * sg, sg, mu, k, Fz, a, b)
     sgf = np.linspace(0, 0.25, 200)
     fx, fy, fm = brush_closed_form(0 * sgf, sgf, mu, k, Fz, a, b)
-    axs[1].plot(sgf, fy / Fz, "-", color=_COLOURS[0], label=r"$F_y/F_z$ closed form")
-    axs[1].plot(sg, r.Fy / Fz, "o", mfc="none", color=_COLOURS[0], ms=4, label="solver")
-    ax1b = axs[1].twinx()
+    ax.plot(sgf, fy / Fz, "-", color=_COLOURS[0], label=r"$F_y/F_z$ closed form")
+    ax.plot(sg, r.Fy / Fz, "o", mfc="none", color=_COLOURS[0], ms=4, label="solver")
+    ax1b = ax.twinx()
     ax1b.plot(sgf, fm, "-", color=_COLOURS[1])
     ax1b.plot(sg, r.Mz, "s", mfc="none", color=_COLOURS[1], ms=4)
     ax1b.set_ylabel(r"$M_z$ (N m)", color=_COLOURS[1])
-    axs[1].set_title("(b) pure lateral slip, closed-form brush model", fontsize=9)
-    axs[1].set_xlabel(r"$\sigma_y$")
-    axs[1].set_ylabel(r"$F_y/(\mu F_z)$")
-    axs[1].legend(fontsize=7, loc="center right")
+    _label(ax, "(b) pure lateral slip, closed-form brush model",
+           r"$\sigma_y$", r"$F_y/(\mu F_z)$", fontsize=7, loc="center right")
     eb = max(np.max(np.abs(r.Fy - cy)) / Fz, np.max(np.abs(r.Fx - cx)) / Fz)
     em = np.max(np.abs(r.Mz - cm)) / np.max(np.abs(cm))
+    return (f"(b) pure lateral slip, parabolic pressure (49) on the rectangle, against the closed-form brush "
+            f"model (derived expressions of claim friction.brush_parabolic) F = mu Fz (3L - 3L^2 + L^3), "
+            f"Mz = -mu Fz a L (1 - L)^3, L = min(theta sigma, 1), theta = 4 k a^2 b/(3 mu Fz): largest force "
+            f"difference {eb:.2e} Fz, moment {em:.2e} of max|Mz|")
 
+
+def _validation_combined_brush(ax):
+    """(c) combined translational slip on three circles of the slip against the brush model.
+
+    Draws on ``ax``; returns the text of the panel."""
+    p, a, b, k, Fz, mu = _paper()
     # (c) combined translational slip
     ang = np.linspace(0, 2 * np.pi, 37)
     ec = 0.0
@@ -339,36 +359,41 @@ def figure_friction_validation(path):
         sx, sy = s0 * np.cos(ang), s0 * np.sin(ang)
         r = _steady("classic", "rectangle", sx, sy, 0.0, mu=mu, k=k, Fz=Fz, a=a, b=b, pressure="parabolic")
         cx, cy, cm = brush_closed_form(sx, sy, mu, k, Fz, a, b)
-        axs[2].plot(cx, cy, "-", color=_COLOURS[i], label=rf"$\sigma$ = {s0}")
-        axs[2].plot(r.Fx, r.Fy, "o", mfc="none", color=_COLOURS[i], ms=3.5)
+        ax.plot(cx, cy, "-", color=_COLOURS[i], label=rf"$\sigma$ = {s0}")
+        ax.plot(r.Fx, r.Fy, "o", mfc="none", color=_COLOURS[i], ms=3.5)
         ec = max(ec, np.max(np.hypot(r.Fx - cx, r.Fy - cy)) / Fz)
-    axs[2].set_aspect("equal", adjustable="datalim")
-    axs[2].set_title("(c) combined slip: closed form vs solver", fontsize=9)
-    axs[2].set_xlabel(r"$F_x$ (N)")
-    axs[2].set_ylabel(r"$F_y$ (N)")
-    axs[2].legend(fontsize=7)
-    texts.append(f"(b) pure lateral slip, parabolic pressure (49) on the rectangle, against the closed-form brush "
-                 f"model (derived expressions of claim friction.brush_parabolic) F = mu Fz (3L - 3L^2 + L^3), Mz = -mu Fz a L (1 - L)^3, L = min(theta sigma, 1), "
-                 f"theta = 4 k a^2 b/(3 mu Fz): largest force difference {eb:.2e} Fz, moment {em:.2e} of max|Mz|; "
-                 f"(c) combined slip on three circles of |sigma|: largest difference of the force vector {ec:.2e} Fz")
+    ax.set_aspect("equal", adjustable="datalim")
+    _label(ax, "(c) combined slip: closed form vs solver", r"$F_x$ (N)", r"$F_y$ (N)", fontsize=7)
+    return f"(c) combined slip on three circles of |sigma|: largest difference of the force vector {ec:.2e} Fz"
 
+
+def _validation_line(ax):
+    """(d) the deflection on one line against the bristle-by-bristle simulation, with spin.
+
+    Draws on ``ax``; returns the text of the panel."""
+    p = PAPER
+    a = p["a"]
     # (d) bristle simulation on a line, with spin: the sliding direction is not the slip direction
     worst_l, cases = _line_check()
     for i, (sx, sy, ph, xs, ux, uy, sn) in enumerate(cases):
         col = _COLOURS[i]
-        axs[3].plot((a - xs) / (2 * a), 1e3 * uy, "-", color=col, label=rf"$\sigma$=({sx:g},{sy:g}), $\varphi$={ph:g}")
-        axs[3].plot((a - xs) / (2 * a), 1e3 * ux, ":", color=col)
+        ax.plot((a - xs) / (2 * a), 1e3 * uy, "-", color=col, label=rf"$\sigma$=({sx:g},{sy:g}), $\varphi$={ph:g}")
+        ax.plot((a - xs) / (2 * a), 1e3 * ux, ":", color=col)
         sel = slice(None, None, 300)
-        axs[3].plot(sn.xi[sel] / (2 * a), 1e3 * sn.uy[sel], "o", mfc="none", color=col, ms=3.5)
-        axs[3].plot(sn.xi[sel] / (2 * a), 1e3 * sn.ux[sel], "x", color=col, ms=3.5)
-    axs[3].set_title(r"(d) line $y$ = 0.02 m: steady solver (lines) vs bristle sim.", fontsize=9)
-    axs[3].set_xlabel(r"$\xi/(2a)$")
-    axs[3].set_ylabel(r"$u_y$ solid/o, $u_x$ dotted/x (mm)")
-    axs[3].legend(fontsize=6.5)
-    texts.append(f"(d) deflection on the line y = 0.02 m of the rectangle against the transient bristle-by-bristle "
-                 f"simulation (brushsym.solvers.bristles, explicit step and friction clip, 2000 bristles, after "
-                 f"s = 2.02a, once every bristle has entered after the start), three cases with spin: largest difference {worst_l:.2e} of max|u|")
+        ax.plot(sn.xi[sel] / (2 * a), 1e3 * sn.uy[sel], "o", mfc="none", color=col, ms=3.5)
+        ax.plot(sn.xi[sel] / (2 * a), 1e3 * sn.ux[sel], "x", color=col, ms=3.5)
+    _label(ax, r"(d) line $y$ = 0.02 m: steady solver (lines) vs bristle sim.",
+           r"$\xi/(2a)$", r"$u_y$ solid/o, $u_x$ dotted/x (mm)", fontsize=6.5)
+    return (f"(d) deflection on the line y = 0.02 m of the rectangle against the transient bristle-by-bristle "
+            f"simulation (brushsym.solvers.bristles, explicit step and friction clip, 2000 bristles, after "
+            f"s = 2.02a, once every bristle has entered after the start), three cases with spin: largest difference {worst_l:.2e} of max|u|")
 
+
+def _validation_full_sliding(ax):
+    """(e) full sliding: the force tends to mu Fz along the slip.
+
+    Draws on ``ax``; returns the text of the panel."""
+    p, a, b, k, Fz, mu = _paper()
     # (e) full sliding: |F| -> mu Fz along the slip
     big = np.geomspace(0.05, 20, 30)
     angle = np.deg2rad(35.0)
@@ -376,22 +401,27 @@ def figure_friction_validation(path):
     for i, (th, patch) in enumerate((("classic", "rectangle"), ("exact", "rectangle"), ("classic", "ellipse"),
                                      ("exact", "ellipse"))):
         r = _steady(th, patch, big * np.cos(angle), big * np.sin(angle), p["phi"], p["chi_gamma"], mu=mu,
-                            k=k, Fz=Fz, a=a, b=b, pressure=PRESSURE_OF_PATCH[patch])
+                    k=k, Fz=Fz, a=a, b=b, pressure=PRESSURE_OF_PATCH[patch])
         F = np.hypot(r.Fx, r.Fy)
         dev = np.abs(np.arctan2(r.Fy, r.Fx) - angle)
-        axs[4].semilogx(big, F / (mu * Fz), "-" if th == "classic" else "--", color=_COLOURS[i],
-                        label=f"{th}, {patch}")
+        ax.semilogx(big, F / (mu * Fz), "-" if th == "classic" else "--", color=_COLOURS[i],
+                    label=f"{th}, {patch}")
         edir = max(edir, float(dev[-1]))
         if i == 0:
             e_last = abs(F[-1] / (mu * Fz) - 1)
         e_last = max(e_last, abs(F[-1] / (mu * Fz) - 1))
-    axs[4].axhline(1.0, color="0.5", lw=0.8)
-    axs[4].set_title(r"(e) full sliding: $|F|/(\mu F_z)$, slip at 35 deg, $\varphi$ = 3.33", fontsize=9)
-    axs[4].set_xlabel(r"$|\sigma|$")
-    axs[4].legend(fontsize=7)
-    texts.append(f"(e) large slip (|sigma| = {big[-1]:g}, direction 35 deg, phi = {p['phi']}): | |F|/(mu Fz) - 1 | "
-                 f"<= {e_last:.2e}, angle between force and slip <= {np.rad2deg(edir):.3f} deg")
+    ax.axhline(1.0, color="0.5", lw=0.8)
+    _label(ax, r"(e) full sliding: $|F|/(\mu F_z)$, slip at 35 deg, $\varphi$ = 3.33",
+           r"$|\sigma|$", fontsize=7)
+    return (f"(e) large slip (|sigma| = {big[-1]:g}, direction 35 deg, phi = {p['phi']}): | |F|/(mu Fz) - 1 | "
+            f"<= {e_last:.2e}, angle between force and slip <= {np.rad2deg(edir):.3f} deg")
 
+
+def _validation_exact_to_classic(ax):
+    """(f) the exact theory tends to the classic one as phi -> 0.
+
+    Draws on ``ax``; returns the text of the panel."""
+    p, a, b, k, Fz, mu = _paper()
     # (f) exact -> classic as phi -> 0 (phi_gamma = chi_gamma phi -> 0, chi_psi phi -> 0)
     phis = np.geomspace(1e-3, 3.33, 12)
     diffs = {}
@@ -404,16 +434,22 @@ def figure_friction_validation(path):
                                 pressure=PRESSURE_OF_PATCH[patch], n=256, m=64)
             d.append(float(np.hypot(e.Fx - c.Fx, e.Fy - c.Fy)[()]) / Fz)
         diffs[patch] = np.array(d)
-        axs[5].loglog(phis, diffs[patch], "o-", ms=3.5, label=patch)
+        ax.loglog(phis, diffs[patch], "o-", ms=3.5, label=patch)
     slopes = {pt: float(np.polyfit(np.log(phis[3:9]), np.log(diffs[pt][3:9]), 1)[0]) for pt in diffs}
-    axs[5].set_title(r"(f) |exact - classic| / $F_z$ against $\varphi$ ($\chi_\gamma$ = 0.9)", fontsize=9)
-    axs[5].set_xlabel(r"$\varphi$ (1/m)")
-    axs[5].legend(fontsize=7)
-    texts.append("(f) sigma = (0.05, 0.05), chi_gamma = 0.9: |F_exact - F_classic|/Fz at phi = 1e-3 is "
-                 + ", ".join(f"{pt} {diffs[pt][0]:.1e}" for pt in diffs)
-                 + f" (n = 256, m = 64: the floor is the difference of the two grids); observed order in phi "
-                 f"for phi from {phis[3]:.3g} to {phis[8]:.3g} 1/m: "
-                 + ", ".join(f"{pt} {slopes[pt]:.2f}" for pt in slopes))
+    _label(ax, r"(f) |exact - classic| / $F_z$ against $\varphi$ ($\chi_\gamma$ = 0.9)",
+           r"$\varphi$ (1/m)", fontsize=7)
+    return ("(f) sigma = (0.05, 0.05), chi_gamma = 0.9: |F_exact - F_classic|/Fz at phi = 1e-3 is "
+            + ", ".join(f"{pt} {diffs[pt][0]:.1e}" for pt in diffs)
+            + f" (n = 256, m = 64: the floor is the difference of the two grids); observed order in phi "
+            f"for phi from {phis[3]:.3g} to {phis[8]:.3g} 1/m: "
+            + ", ".join(f"{pt} {slopes[pt]:.2f}" for pt in slopes))
+
+
+def _validation_exact_arc(ax):
+    """(g) the exact theory with friction on some characteristics against an adaptive
+    integration of the law.
+
+    Draws on ``ax``; returns the text of the panel."""
     # (g) exact theory with friction: one characteristic against adaptive integration of the law
     # the characteristics of 64 (rectangle) and 16 (ellipse) lines: on the ellipse at 48 lines one arc
     # of pure spin that slides from its entry defeats the adaptive integrator (it returns zeros)
@@ -421,20 +457,36 @@ def figure_friction_validation(path):
     we, _ = _arc_check("ellipse", cases=((0.0, 0.0, -3.33),), every=8, m=16)
     sx, sy, ph, s, ux, uy, vx, vy, sl = prof
     L = s[-1]
-    axs[6].plot(s / L, 1e3 * ux, "-", color=_COLOURS[0], label=r"$u_x$ solver")
-    axs[6].plot(s / L, 1e3 * uy, "-", color=_COLOURS[1], label=r"$u_y$ solver")
-    axs[6].plot(s[::32] / L, 1e3 * vx[::32], "o", mfc="none", color=_COLOURS[0], ms=4, label="adaptive ODE (Radau)")
-    axs[6].plot(s[::32] / L, 1e3 * vy[::32], "o", mfc="none", color=_COLOURS[1], ms=4)
-    axs[6].fill_between(s / L, 0, 1, where=sl, color="0.85", transform=axs[6].get_xaxis_transform(),
-                        label="sliding (solver)")
-    axs[6].set_title(rf"(g) exact, one arc, $\sigma$=({sx:g},{sy:g}), $\varphi$={ph:g}", fontsize=9)
-    axs[6].set_xlabel(r"$\varsigma$ / arc length")
-    axs[6].set_ylabel("deflection (mm)")
-    axs[6].legend(fontsize=6.5)
-    texts.append(f"(g) exact theory with friction: some of the longer characteristics against an adaptive "
-                 f"integration (scipy Radau/DOP853, rtol 1e-10, switches by event location) of the continuous "
-                 f"law of claim friction.sliding_law, n = 512: largest difference {wr:.2e} of max|u| on the "
-                 f"rectangle (sigma = (0.05, 0.03), phi = 3.33), {we:.2e} on the ellipse (pure spin -3.33)")
+    ax.plot(s / L, 1e3 * ux, "-", color=_COLOURS[0], label=r"$u_x$ solver")
+    ax.plot(s / L, 1e3 * uy, "-", color=_COLOURS[1], label=r"$u_y$ solver")
+    ax.plot(s[::32] / L, 1e3 * vx[::32], "o", mfc="none", color=_COLOURS[0], ms=4, label="adaptive ODE (Radau)")
+    ax.plot(s[::32] / L, 1e3 * vy[::32], "o", mfc="none", color=_COLOURS[1], ms=4)
+    ax.fill_between(s / L, 0, 1, where=sl, color="0.85", transform=ax.get_xaxis_transform(),
+                    label="sliding (solver)")
+    _label(ax, rf"(g) exact, one arc, $\sigma$=({sx:g},{sy:g}), $\varphi$={ph:g}",
+           r"$\varsigma$ / arc length", "deflection (mm)", fontsize=6.5)
+    return (f"(g) exact theory with friction: some of the longer characteristics against an adaptive "
+            f"integration (scipy Radau/DOP853, rtol 1e-10, switches by event location) of the continuous "
+            f"law of claim friction.sliding_law, n = 512: largest difference {wr:.2e} of max|u| on the "
+            f"rectangle (sigma = (0.05, 0.03), phi = 3.33), {we:.2e} on the ellipse (pure spin -3.33)")
+
+
+#: the panels (b)-(g) of :func:`figure_friction_validation`, in order
+_VALIDATION_PANELS = (_validation_lateral_brush, _validation_combined_brush, _validation_line,
+                      _validation_full_sliding, _validation_exact_to_classic, _validation_exact_arc)
+
+
+@figure("figure_friction_validation", page="sect_friction")
+def figure_friction_validation(path):
+    """Validation of the limited-friction solver: full adhesion, closed-form brush results, bristle
+    simulation, full sliding, exact tending to classic (one panel each, :data:`_VALIDATION_PANELS`)."""
+    from matplotlib.figure import Figure
+
+    gen = importlib.import_module("brushsym.numeric.brushsym_numeric")
+    fig = Figure(figsize=(11, 11.5))
+    axs = [fig.add_subplot(3, 3, i) for i in range(1, 8)]
+    texts = [_validation_full_adhesion(axs[0], gen)]
+    texts += [panel(ax) for panel, ax in zip(_VALIDATION_PANELS, axs[1:])]
     for ax in axs:
         ax.grid(True, color="0.9", lw=0.6)
         ax.tick_params(labelsize=7)
