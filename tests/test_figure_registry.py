@@ -139,3 +139,32 @@ def test_figure_names_refuse_a_page_missing_from_the_docs(tmp_path):
     (tmp_path / "sect4_1.rst").write_text("")
     with pytest.raises(InputError, match="names the page .*\\.rst"):
         figures.figure_names(tmp_path)
+
+
+# --------------------------------------------------------------------------- brushsym figures DIR
+def test_figures_command_writes_the_registered_figures_with_progress(tmp_path):
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "brushsym", "figures", str(tmp_path), "--only",
+                          "*gough_ellipse", "figure_transient_spin"], capture_output=True, text=True,
+                         timeout=1800)
+    assert out.returncode == 0, out.stderr
+    assert "[1/2]" in out.stdout and "[2/2]" in out.stdout and "2 of 2 figures" in out.stdout
+    assert "(sect_friction.rst)" in out.stdout and "(sect4_1.rst)" in out.stdout
+    for name in ("figure_friction_gough_ellipse", "figure_transient_spin"):
+        assert (tmp_path / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert (tmp_path / f"{name}.txt").read_text().strip()
+
+
+def _failing_figure(path):
+    raise RuntimeError("deliberately broken")
+
+
+def test_figures_reports_a_failing_figure_and_goes_on(tmp_path, monkeypatch, capsys):
+    monkeypatch.setattr(figures, "figure_names", lambda docs=None: [
+        ("broken", __name__, "_failing_figure", "p.rst")])
+    failed = figures.regenerate(tmp_path / "out")
+    assert failed == ["broken"]
+    out = capsys.readouterr().out
+    assert "FAILED (RuntimeError: deliberately broken)" in out and "0 of 1 figures" in out

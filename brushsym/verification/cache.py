@@ -277,9 +277,9 @@ def _versions() -> bytes:
 
 
 # --- what a module depends on: its static import graph within brushsym --------------------
-#: modules whose imports by a non-literal name only load the registry (every derivation) or the
-#: root packages: they make no claim depend on every module
-_LOADERS = {"brushsym.verification.claims", "brushsym.verification.cache"}
+#: modules whose imports by a non-literal name only load a registry (every derivation, every figure
+#: module) or the root packages: they make no claim depend on every module
+_LOADERS = {"brushsym.verification.claims", "brushsym.verification.cache", "brushsym.sphinx.registry"}
 _GRAPH: dict = {}
 _DEPS_DIGESTS: dict = {}
 
