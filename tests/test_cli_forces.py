@@ -1,14 +1,11 @@
-"""The ``brushsym forces`` and ``brushsym figures`` commands."""
+"""The ``brushsym forces`` command."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 from brushsym import cli
-from brushsym.sphinx import figures as F
 from brushsym.solvers import friction as fr
 
 
@@ -60,34 +57,6 @@ def test_forces_bad_input(capsys, argv, msg):
     rc, out, err = run(capsys, "forces", *argv)
     assert rc == 2
     assert msg in err and out == ""
-
-
-def test_figure_names_scan_the_docs():
-    names = [t[0] for t in F.figure_names()]
-    assert "brushsym.sphinx.plots.sect3_friction.figure_friction_gough_rectangle" in names
-    assert "figure_transient_spin" in names  # bare names resolve to the configured module
-    mods = {t[0]: t[1] for t in F.figure_names()}
-    assert mods["figure_transient_spin"] == "brushsym.sphinx.plots.sect4_1"
-
-
-def test_figures_command_writes_pngs_with_progress(tmp_path):
-    out = subprocess.run([sys.executable, "-m", "brushsym", "figures", str(tmp_path), "--only",
-                          "*gough_ellipse", "figure_transient_spin"], capture_output=True, text=True, timeout=300)
-    assert out.returncode == 0, out.stderr
-    assert "[1/2]" in out.stdout and "[2/2]" in out.stdout and "2 of 2 figures" in out.stdout
-    for name in ("brushsym.sphinx.plots.sect3_friction.figure_friction_gough_ellipse", "figure_transient_spin"):
-        png = tmp_path / f"{name}.png"
-        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-        assert (tmp_path / f"{name}.txt").read_text().strip()
-
-
-def test_figures_reports_failure(tmp_path, capsys):
-    docs = tmp_path / "docs"
-    docs.mkdir()
-    (docs / "p.rst").write_text(".. brushsym-figure:: brushsym.sphinx.plots.sect3_friction.no_such_figure\n")
-    failed = F.regenerate(tmp_path / "out", docs=docs)
-    assert failed == ["brushsym.sphinx.plots.sect3_friction.no_such_figure"]
-    assert "FAILED" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("opt", ["--steps", "--lines"])

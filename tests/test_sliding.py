@@ -15,6 +15,7 @@ from hypothesis import strategies as st
 from brushsym.symbolic import symbols as S
 from brushsym.verification.checks import Counterexample, ExactEqual, ExactSign
 from brushsym.verification.claims import REGISTRY
+from brushsym.sphinx.plots.sect4_2 import closed_form
 from brushsym.codegen.cbuild import CError
 from brushsym.errors import InputError
 from brushsym.numeric import brushsym_numeric as bn
@@ -274,7 +275,7 @@ def _sim_vs_closed(case, sy, ph, ic, n, s_list, qz_fn=None):
         if qz_fn is None:
             cf = getattr(bn, f"sliding_u_{case}")(*_kernel_args(case, sn.xi, sn.s, sy, ph), _one(ic)).uy
         else:
-            cf = D.closed_form_numpy("lateral", ic, qz_fn)(sn.xi, sn.s, sy, 0.0, A, K, MU, QS)
+            cf = closed_form("lateral", ic, qz_fn)(sn.xi, sn.s, sy, 0.0, A, K, MU, QS)
         worst = max(worst, np.max(np.abs(cf - sn.uy)))
     return worst / UB
 
@@ -358,7 +359,7 @@ def test_property_supercritical_spin_breaks_the_closed_form(ratio, sign):
     xcn, z = float(f_xc(abs(phi))), sn.xi
     exact = sign * np.where(z < A, MU * Q(z) / K, np.where(z < xcn, f_ad(z, abs(phi)), -MU * Q(z) / K))
     assert np.max(np.abs(exact - sn.uy)) / UB < 1e-9
-    cf = D.closed_form_numpy("spin", lambda z: 0 * z)(sn.xi, sn.s, 0.0, phi, A, K, MU, QS)
+    cf = closed_form("spin", lambda z: 0 * z)(sn.xi, sn.s, 0.0, phi, A, K, MU, QS)
     rear = z >= xcn
     assert rear.sum() >= 1
     # on [xi_c, 2a] the closed form says +bound (concordant), the solution is -bound
@@ -375,7 +376,7 @@ def test_non_concave_pressure_breaks_the_closed_form():
     q = dip_pressure(0.9)
     sy = 0.03
     sn = simulate_thin_tyre(sy, 0.0, q, MU, K, A, 2 * A / 100, [2.5 * A])[0]
-    cf = D.closed_form_numpy("lateral", lambda z: 0 * z, q)(sn.xi, sn.s, sy, 0.0, A, K, MU, QS)
+    cf = closed_form("lateral", lambda z: 0 * z, q)(sn.xi, sn.s, sy, 0.0, A, K, MU, QS)
     assert np.max(np.abs(cf - sn.uy)) / UB > 0.05
     # and the same slip with the concave parabola agrees
     assert _sim_vs_closed("lateral", sy, 0.0, lambda z: 0 * z, 100, [2.5 * A], qz_fn=Q) < 1e-9

@@ -19,14 +19,15 @@ from .common import (FAIL, PASS, BrushsymDirective, _cached_note, _registry, _re
 # brushsym-kernels and brushsym-numeric-api
 # ---------------------------------------------------------------------------
 def quadrature_drivers(specs):
-    """``[(name, driver, density spec, arguments, outputs), ...]`` of the quadrature drivers
-    (:mod:`brushsym.codegen.quadrature`) whose density kernel is among ``specs`` (name -> spec),
-    in name order: the one place the extension reads their registry."""
+    """``[(name, driver, density spec, arguments, outputs), ...]`` of the quadrature drivers among
+    ``specs`` (name -> spec; the kernels of the registry with a ``driver``,
+    :mod:`brushsym.codegen.quadrature`) whose density kernel is among them too, in name order."""
     from brushsym.codegen import quadrature
 
-    return [(name, q, specs[q.density], quadrature._params(specs[q.density]),
+    drivers = sorted((q for q in specs.values() if q.driver is not None), key=lambda q: q.name)
+    return [(q.name, q, specs[q.density], quadrature._params(specs[q.density]),
              quadrature.driver_outputs(q, specs[q.density]))
-            for name, q in sorted(quadrature.QUADRATURES.items()) if q.density in specs]
+            for q in drivers if q.density in specs]
 
 
 class KernelsDirective(BrushsymDirective):
@@ -40,7 +41,7 @@ class KernelsDirective(BrushsymDirective):
         specs = registry.kernel_specs()
         by_name = {sp_.name: sp_ for sp_ in specs}
         out = []
-        for spec in specs:
+        for spec in (s for s in specs if s.driver is None):
             section = self._section(registry, spec.name, spec.claim_id, spec.doc)
             section += self._tables(spec, spec.args)
             out.append(section)

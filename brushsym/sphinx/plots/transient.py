@@ -17,6 +17,7 @@ from ...numeric import brushsym_numeric as bn
 from ...solvers import friction as fr
 from ...solvers import transient as tr
 from ...solvers.sliding import parabola, simulate_thin_tyre
+from ..registry import figure
 
 __all__ = ["PAPER", "figure_transient_sliding", "figure_transient_adhesion", "figure_transient_convergence",
            "figure_transient_supercritical", "figure_transient_sinusoid", "figure_transient_load_step",
@@ -44,6 +45,8 @@ def _closed(case, xi, s, sy, ph, ic):
     return getattr(bn, f"sliding_u_{case}")(*args, A, K, MU, QS, lambda z: (ic(z),)).uy
 
 
+@figure("figure_transient_sliding", page="transient",
+        claims=("sliding.lateral_global", "sliding.spin_global", "sliding.combined_global"))
 def figure_transient_sliding(path, n=90):
     r"""Figs. 3-5 of the paper from the transient solver (a single row, the thin tyre): the closed
     forms (45) of Sect. 4.2 (lines) and the solver's nodes (markers) for pure lateral slip from
@@ -87,6 +90,7 @@ def figure_transient_sliding(path, n=90):
             f"({worst / (MU * QS / K):.1e} of mu q_z^*/k): the solver reproduces (45) to rounding.")
 
 
+@figure("figure_transient_adhesion", page="transient", claims=("classic.transient", "exact.transient_general"))
 def figure_transient_adhesion(path, n=40, m=16):
     r"""Full adhesion (:math:`\mu = \infty`) after a step in the inputs from an initial deflection:
     :math:`F_y(s)` of the solver against the quadrature (same grid) of the generated transient
@@ -162,6 +166,7 @@ def convergence_study(ns=(16, 32, 64)):
     return out
 
 
+@figure("figure_transient_convergence", page="transient")
 def figure_transient_convergence(path):
     """Convergence of the solver as the grid and the step are refined together (ds = 2a/n)."""
     from matplotlib.figure import Figure
@@ -195,6 +200,7 @@ def _supercritical_steady(xi, phi):
     return np.where(xi <= A, MU * q / K, np.where(xi <= xc, MU * QS / K - phi * (xi - A) ** 2 / 2, -MU * q / K)), xc
 
 
+@figure("figure_transient_supercritical", page="transient", claims=("sliding.supercritical_steady",))
 def figure_transient_supercritical(path, ratio=2.0, n=90):
     r"""Super-critical spin :math:`\varphi = 2\varphi^{cr}` from an undeformed tyre, where the
     closed form (45) with (51) of the paper fails (its lemmas need :math:`|\varphi| \le \varphi^{cr}`):
@@ -202,7 +208,7 @@ def figure_transient_supercritical(path, ratio=2.0, n=90):
     ``sliding.supercritical_steady`` (the rear slides on the discordant bound)."""
     from matplotlib.figure import Figure
 
-    from ...derivations.sect4_2_sliding import closed_form_numpy
+    from .sect4_2 import closed_form
 
     phi = ratio * PCR
     M = _line(n)
@@ -211,7 +217,7 @@ def figure_transient_supercritical(path, ratio=2.0, n=90):
     idx = [int(round(sb * n)) for sb in s_bars]
     r = tr.simulate(M, np.arange(max(idx) + 1) * ds, 0.0, 0.0, phi, snapshots=idx)
     sims = simulate_thin_tyre(0.0, phi, parabola(QS, A), MU, K, A, ds, [sb * 2 * A for sb in s_bars])
-    f = closed_form_numpy("spin", lambda z: 0 * np.asarray(z))
+    f = closed_form("spin", lambda z: 0 * np.asarray(z))
     xi = A - M.x0[0]
     fig = Figure(figsize=(10, 3.8))
     axes = fig.subplots(1, 3)
@@ -266,6 +272,7 @@ def sinusoid_response(wavelengths, amplitude, n=24):
     return np.array(gains), np.array(phases)
 
 
+@figure("figure_transient_sinusoid", page="transient")
 def figure_transient_sinusoid(path):
     r"""Sinusoidal lateral slip: gain and phase of :math:`F_y` against the wavelength, in the
     linear (small amplitude, adhesion at the front) and the sliding regime, with a first-order
@@ -302,6 +309,7 @@ def figure_transient_sinusoid(path):
             + "; ".join(txt) + ". Dotted: the first-order relaxation model with that length.")
 
 
+@figure("figure_transient_load_step", page="transient")
 def figure_transient_load_step(path, n=40, m=12):
     r"""A step in the load with the contact length (errata: a(s)): :math:`F_z` 3000 -> 4500 N and
     :math:`a = 0.075\sqrt{F_z/3000}` m at :math:`s = 0.3` m, constant slips and spin; the forces move
@@ -340,6 +348,7 @@ def figure_transient_load_step(path, n=40, m=12):
             f"{e0:.1e} (relative), at the end from the steady march of the new patch by {e1:.1e}.")
 
 
+@figure("figure_transient_zones", page="transient")
 def figure_transient_zones(path, n=48, m=24):
     r"""Adhesion (light) and sliding (dark) zones in the patch, the deflection (arrows) and the bristle
     trajectories (red) during a
