@@ -598,7 +598,7 @@ def original_points(patch):
 #: the original characteristic integral (:func:`mp_original_forces`) at :func:`original_points`,
 #: computed once at ORIGINAL_DPS digits and kept in a JSON file (decimal strings);
 #: ``python -m brushsym.verification.golden exact_forces_original`` regenerates it, ``--check`` and the test
-#: suite (tests/test_exact_forces.py) recompute it and compare
+#: suite (tests/symbolic/test_exact_forces.py) recompute it and compare
 GOLDEN = "exact_forces_original"
 GOLDEN_PATH = Path(__file__).resolve().parent / "golden" / "exact_forces_original.json"
 #: largest relative difference of a recomputation from the committed golden values (they are

@@ -13,19 +13,14 @@ processes of the session share."""
 from __future__ import annotations
 
 import atexit
-import dataclasses
 import os
 import shutil
-import subprocess
-import sys
 import tempfile
-import time
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
-DOCS = ROOT / "docs"
+from support import DOCS, DocsBuild, sphinx_build
 
 if not os.environ.get("BRUSHSYM_CACHE_DIR"):
     _cache = tempfile.mkdtemp(prefix="brushsym-test-cache-")
@@ -78,34 +73,6 @@ def _share_the_c_build():
 
 
 _share_the_c_build()
-
-
-# Wall-clock bounds of the subprocesses the tests start.  They are there to catch a hang, never to
-# judge speed: a test's verdict must not depend on an idle machine.  A documentation build (or the
-# README's main command) with a cold cache runs every claim, about 800 CPU-seconds on one core, plus
-# the pages and figures; on a 2-core machine shared by the other test worker and other jobs it can
-# take several times its idle wall time, so the bound is hours, not the minutes it takes idle.
-HANG_TIMEOUT = 4 * 3600
-# a short subprocess (an example of the docs, a compiled C example): seconds idle, minutes loaded
-SHORT_TIMEOUT = 1800
-
-
-@dataclasses.dataclass
-class DocsBuild:
-    srcdir: Path
-    outdir: Path
-    seconds: float
-    output: str
-
-
-def sphinx_build(srcdir, outdir, *extra, timeout=HANG_TIMEOUT):
-    """Run ``sphinx-build -W --keep-going -b html`` in a subprocess (``timeout``: a bound that
-    only catches a hang, :data:`HANG_TIMEOUT`)."""
-    cmd = [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b", "html", *extra,
-           str(srcdir), str(outdir)]
-    t0 = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=timeout)
-    return proc, time.perf_counter() - t0
 
 
 @pytest.fixture(scope="session")

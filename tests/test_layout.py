@@ -1,4 +1,5 @@
-"""The dependency rule of the layout: the library never imports the content.
+"""The dependency rules of the layout: the library never imports the content; the tests are
+by level and no test module imports another.
 
 The content (the package ``brushsym.derivations``, folder ``derivations/``) registers itself
 into the library through the entry point group ``brushsym.content``; no module of the folder
@@ -129,3 +130,59 @@ def test_the_cache_covers_the_registered_content():
     assert (content / "sect4_2_sliding.py").is_file()
     deps = cache.module_deps("brushsym.derivations.sect4_2_sliding")
     assert content / "sect4_2_sliding.py" in deps
+
+
+# ---------------------------------------------------------------------------
+# the tests: by level, no test module importing another
+# ---------------------------------------------------------------------------
+TESTS = Path(__file__).resolve().parent
+LEVELS = ("symbolic", "verification", "codegen", "solvers", "docs", "cli")
+
+
+def test_imports(path: Path) -> list[str]:
+    """``"line: module"`` for every import in ``path`` of a test module or of ``conftest`` (the
+    shared helpers are imported from ``support``)."""
+    tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+    found = []
+    for node in ast.walk(tree):
+        names = []
+        if isinstance(node, ast.Import):
+            names = [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom) and not node.level:
+            names = [node.module or ""]
+        for n in names:
+            head = n.split(".")[0]
+            if head.startswith("test_") or head in ("conftest", "tests"):
+                found.append(f"{node.lineno}: {n}")
+    return found
+
+
+test_imports.__test__ = False  # a helper, not a test
+
+
+def test_no_test_module_imports_another():
+    modules = sorted(TESTS.rglob("test_*.py"))
+    assert len(modules) > 30
+    bad = {str(p.relative_to(TESTS)): test_imports(p) for p in modules}
+    assert {k: v for k, v in bad.items() if v} == {}
+
+
+@pytest.mark.parametrize("source", ["from test_codegen import sample\n", "import conftest\n",
+                                    "def f():\n    from tests.support import ROOT\n"])
+def test_the_test_scan_catches_an_import_of_a_test_module(tmp_path, source):
+    f = tmp_path / "test_x.py"
+    f.write_text(source)
+    assert test_imports(f)
+    f.write_text("from support import ROOT\nimport numpy\n")
+    assert test_imports(f) == []
+
+
+def test_the_tests_are_organised_by_level():
+    """Every test module lives in the folder of its level (this module, of the whole layout,
+    excepted)."""
+    stray = [p.name for p in TESTS.glob("test_*.py") if p.name != Path(__file__).name]
+    assert stray == []
+    for level in LEVELS:
+        assert list((TESTS / level).glob("test_*.py")), level
+    others = {p.parent.name for p in TESTS.rglob("test_*.py")} - set(LEVELS) - {TESTS.name}
+    assert others == set()

@@ -20,8 +20,8 @@ the bound would leave behind re-adheres.  Nothing here uses the closed forms of
 Sect. 4.2 or their lemmas: it is the reference they are checked against, for any
 pressure, concave or not, and any spin, critical or not.
 
-**Accuracy** (the one statement of it; the tests in ``tests/test_sliding.py`` and
-``tests/test_sliding_sim.py`` measure each case):
+**Accuracy** (the one statement of it; the tests in ``tests/symbolic/test_sliding.py`` and
+``tests/solvers/test_sliding_sim.py`` measure each case):
 
 * *Exact on the grid* (to rounding): the bristle values when no bristle re-adheres and the
   slips are constant, the cases of the closed forms (45) inside the hypotheses of their lemmata.

@@ -24,7 +24,7 @@ combination of the hypotheses with multipliers whose signs SymPy decides,
 plus a remainder of decided sign, identically.
 
 Every kind has a test feeding it a deliberately wrong formula and seeing it
-fail (``tests/test_checks.py``).
+fail (``tests/verification/test_checks.py``).
 """
 
 from __future__ import annotations

@@ -157,7 +157,7 @@ class ClaimBody:
     #: ``tie(paper) -> list of checks``: the checks built from the paper's form, given
     #: as the argument (never read from elsewhere).  The body runs ``tie(paper)``
     #: first, so that what the claim proves is what it shows as the paper's form;
-    #: a test (tests/test_printed_forms.py) calls ``tie`` on mutated copies of
+    #: a test (tests/verification/test_printed_forms.py) calls ``tie`` on mutated copies of
     #: ``paper`` and requires a check to fail on every one.  A body with a
     #: ``paper`` must have a ``tie``.
     tie: Callable[[Any], list] | None = None

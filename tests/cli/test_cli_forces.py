@@ -1,4 +1,4 @@
-"""The ``brushsym forces`` command."""
+"""The ``brushsym forces`` and ``brushsym figures`` commands."""
 
 import json
 
@@ -7,6 +7,7 @@ import pytest
 
 from brushsym import cli
 from brushsym.solvers import friction as fr
+from brushsym.sphinx import figures as F
 
 
 def run(capsys, *argv):

@@ -15,8 +15,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from test_codegen import (BAD, BAD_INDEX, REL_TOL, SEED, SYN_F, SYN_F_SYMPY, _ids,
-                          bad_case, call_args, ic_numpy, ic_scalar, ic_sympy, import_generated,
+from support import (BAD, BAD_INDEX, REL_TOL, SEED, SYN_F, SYN_F_SYMPY, _ids,
+                          bad_case, call_args, ic_numpy, ic_scalar, import_generated,
                           normwise_error, numpy_call, patch_of, sample, synthetic_spec,
                           synthetic_values)
 
@@ -95,7 +95,7 @@ void ic_rect(double x, double y, double *out, void *ctx)
     out[1] = c[3] * (c[0] - x) * (x + y);
 }
 """, tmp_path, "icrect")
-    from test_codegen import C1, C2
+    from support import C1, C2
 
     rng = np.random.default_rng(SEED + 3)
     v = sample("classic_u_rectangle", rng, 64)
@@ -125,14 +125,14 @@ def test_strerror_and_null_pointers(lib):
 
 
 def _c_bad_callback(lib, name, cb):
-    from test_codegen import _base
+    from support import _base
 
     v, _ = _base(name)
     patch = patch_of(name)
     if cb == "nan":
         return c_ic(lib, patch, 0.1, 0.05, nan_at=v["s"][BAD_INDEX] + v["x"][BAD_INDEX])
     if cb == "not_vanishing":
-        from test_codegen import Y3
+        from support import Y3
 
         f = ic_scalar(patch, 0.1, 0.05)
         return lib.callback(lambda X, Y: (f(X, Y)[0] + (1e-4 if Y == Y3 else 0.0), f(X, Y)[1]))
@@ -190,7 +190,7 @@ CALLBACK_MESSAGE = "condition finite values of the callback ic violated"
 
 
 def _valid_args(specs, name):
-    from test_codegen import _base
+    from support import _base
 
     v, _ = _base(name)
     return v, call_args(specs[name], v)

@@ -1,6 +1,6 @@
 """The C99 transient step (brushsym_transient.c) against the Python step of brushsym.solvers.transient.
 
-One strict build per session (shared with tests/test_friction_c.py through
+One strict build per session (shared with tests/solvers/test_friction_c.py through
 brushsym.codegen.friction_c.shared_library) and one of a deliberately wrong variant. Over manoeuvres
 with time-varying slips, spin, camber ratio, load and contact length, the C state agrees with the
 Python state on the same grid to 1e-12: forces relative to the force magnitude, the deflection field

@@ -316,7 +316,7 @@ def test_figure_parameters_are_stated():
 
     assert abs(2 * P.MU * P.QZ_STAR / (P.K * P.A ** 2) - P.PHI_CR) < 1e-12
     assert abs(P.QZ_STAR - 5.085e5) < 1e-6
-    rst = (Path(__file__).resolve().parents[1] / "docs" / "appB_lemmas.rst").read_text(encoding="utf-8")
+    rst = (Path(__file__).resolve().parents[2] / "docs" / "appB_lemmas.rst").read_text(encoding="utf-8")
     assert r"q_z^* = 5.085\cdot 10^5" in rst and r"q_z^* = 3\cdot 10^5" in rst
 
 

@@ -12,8 +12,8 @@ import pytest
 
 from brushsym.sphinx import figures, registry
 
-from conftest import DOCS, sphinx_build
-from scratch_figures import PNG_HELPER, conf
+from support import DOCS, sphinx_build
+from support import PNG_HELPER, conf
 
 PLOTS = PNG_HELPER + '''
 @figure("shown", page="index")

@@ -32,7 +32,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from test_codegen import import_generated
+from support import import_generated
 
 from brushsym.symbolic import special
 from brushsym.verification.checks import Domain, NumericZero, _evaluator, reduce_to_zero

@@ -20,9 +20,9 @@ from brushsym.verification.claims import REGISTRY
 from brushsym.verification.coverage import coverage
 from brushsym.verification.verify import run_claims
 
-from conftest import DOCS as DOCS_SRC
-from conftest import SHORT_TIMEOUT, sphinx_build
-from scratch_figures import PNG_HELPER, conf
+from support import DOCS as DOCS_SRC
+from support import SHORT_TIMEOUT, sphinx_build
+from support import PNG_HELPER, conf
 
 PAGES = ["index", "methods", "sect2", "sect3", "appA", "sect4_1", "sect4_2", "sect_friction",
          "appB_noncharacteristic", "appB_lemmas", "transient", "coverage", "errata", "numeric", "api"]

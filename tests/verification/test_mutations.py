@@ -12,7 +12,7 @@ import sympy as sp
 
 from brushsym.verification.checks import ExactZero, reduce_to_zero
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _benchmark():

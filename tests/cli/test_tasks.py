@@ -7,9 +7,9 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import HANG_TIMEOUT, SHORT_TIMEOUT
+from support import HANG_TIMEOUT, SHORT_TIMEOUT
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.mark.slow
