@@ -10,8 +10,10 @@
   normal generator) to NumPy and to C, compiled with the strict flags without
   and with ``fma``, on 10**5 seeded points per function (0, 1e-300, 1e-30,
   1e-8, 1e-4 scales, moderate and large arguments up to 1e3, the removable
-  singularities, points within 1e-12 .. 1e-3 of the ellipse), against mpmath
-  at 50 digits: worst relative error <= 1e-15 (normwise for Ediv, which near
+  singularities, points within 1e-12 .. 1e-3 of the ellipse), against references
+  certified by interval arithmetic (python-flint's arb balls, relative radius below
+  1e-50; they agree with the mpmath implementations at 50 digits on a seeded sample
+  and on the hard cases, and a perturbed or too wide reference is caught): worst relative error <= 1e-15 (normwise for Ediv, which near
   its isolated zeros is held to the absolute bound 1e-15 (|E(p)| + |E(q)|)/|p - q|);
   the naive formulas fail that tolerance on the same points;
 * ``atan2``, ``sin``, ``cos``, ``sign``, ``Abs``, ``Min`` and ``Max`` print
@@ -27,6 +29,7 @@ import shutil
 import subprocess
 import warnings
 
+import flint
 import mpmath
 import numpy as np
 import pytest
@@ -34,6 +37,7 @@ import sympy as sp
 
 from test_codegen import import_generated
 
+from brushsym.symbolic import arb as arb_ref
 from brushsym.symbolic import special
 from brushsym.verification.checks import Domain, NumericZero, _evaluator, reduce_to_zero
 from brushsym.codegen import c_printer, generate, helpers
@@ -325,18 +329,118 @@ def _dd(v):
 
 @pytest.fixture(scope="module")
 def points():
+    """The seeded points and their references: balls of python-flint's arb, each certified
+    by interval arithmetic to a relative radius below 10**-DPS (at least as accurate as
+    mpmath at DPS digits; :func:`test_arb_references_agree_with_mpmath` compares the two)."""
     pts = sample_points(np.random.default_rng(SEED), N)
-    ref = {}
-    with mpmath.workdps(DPS):
+    return pts, {name: arb_ref.references(name, args, dps=DPS) for name, args in pts.items()}
+
+
+def _mp_references(name, args, dps=DPS):
+    """The same references with the mpmath implementations (double-double columns)."""
+    cols = [[] for _ in range(4)]
+    with mpmath.workdps(dps):
+        for vals in zip(*(np.asarray(arr).tolist() for arr in args)):
+            v = MP[name](*vals)
+            for c, w in zip(cols, _dd(mpmath.re(v)) + _dd(mpmath.im(v))):
+                c.append(w)
+    return np.array(cols)
+
+
+def hard_points(rng, m):
+    """The hard cases of the references (``m`` each, on top of a seeded sample): sines near
+    their zeros, p*n underflowing, Ediv near its zeros (2 pi j, 2 pi k), at q = -p, p = q and
+    q = -p (1 + eps), points within 2**-60 .. 2**-52 of the ellipse and at its vertex."""
+    k = rng.integers(1, 10 ** 6, m).astype(float)
+    zs = np.concatenate([np.nextafter(k * np.pi, np.inf), np.nextafter(k * np.pi, -np.inf),
+                         k * np.pi * (1 + _logu(rng, -16, -12, m))])
+    pa, na = _logu(rng, -310, -300, m), _logu(rng, -20, -10, m)
+    da = np.abs(na) * _logu(rng, -3, 3, m, signed=False)
+    j, kk = rng.integers(-20, 20, m), rng.integers(-20, 20, m)
+    kk = np.where(kk == j, j + 1, kk)
+    j, kk = np.where(j == 0, 3, j), np.where(kk == 0, -3, kk)
+    pz = 2 * np.pi * j + _logu(rng, -14, -6, m)
+    qz = 2 * np.pi * kk + _logu(rng, -14, -6, m)
+    pr = _logu(rng, -300, 3, m)
+    pe = np.concatenate([pz, pr, pr, pr, pr])
+    qe = np.concatenate([qz, -pr, pr, -pr * (1 + _logu(rng, -16, -8, m)),
+                         np.nextafter(pr, np.inf)])
+    ax = _logu(rng, -3, 3, m, signed=False)
+    bx = _logu(rng, -3, 3, m, signed=False)
+    th = rng.uniform(0, 2 * np.pi, m)
+    rho = np.sqrt(1 - 2.0 ** rng.uniform(-60, -52, m) * rng.choice([-1.0, 1.0], m))
+    xs = np.concatenate([ax * rho * np.cos(th), ax])
+    ys = np.concatenate([bx * rho * np.sin(th), 0 * ax])
+    return {"sinc": (zs,), "atan2c": (pa, na, da), "ediv": (pe, qe),
+            "depth": (xs, ys, np.concatenate([ax, ax]), np.concatenate([bx, bx]))}
+
+
+def _dd_disagreement(ref, other):
+    """Worst difference of two double-double references, relative to ref (per part),
+    beyond an allowance of two subnormal units (the dd of a subnormal is one double)."""
+    worst = 0.0
+    for h in (0, 2):
+        diff = np.abs((ref[h] - other[h]) + (ref[h + 1] - other[h + 1]))
+        both_nan = np.isnan(ref[h]) & np.isnan(other[h])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rel = np.where(diff <= 2 * 5e-324, 0.0, diff / np.abs(ref[h]))
+        rel = np.where(both_nan, 0.0, rel)
+        worst = max(worst, float(np.max(np.where(np.isnan(rel), np.inf, rel))))
+    return worst
+
+
+def test_arb_references_agree_with_mpmath():
+    """The certified arb references and the mpmath implementations agree to far below the
+    double-double resolution (2**-100 relative per part) on a seeded sample of the points and
+    on the hard cases; the dd's high part of arb is the correctly rounded double."""
+    rng = np.random.default_rng([SEED, 7])
+    sample = sample_points(rng, 2000)
+    hard = hard_points(rng, 200)
+    for pts in (sample, hard):
         for name, args in pts.items():
-            fn = MP[name]
-            cols = [[] for _ in range(4)]
-            for vals in zip(*(arr.tolist() for arr in args)):
-                v = fn(*vals)
-                for c, w in zip(cols, _dd(mpmath.re(v)) + _dd(mpmath.im(v))):
-                    c.append(w)
-            ref[name] = np.array(cols)
-    return pts, ref
+            new = arb_ref.references(name, args, dps=DPS)
+            old = _mp_references(name, args)
+            assert _dd_disagreement(old, new) <= 2.0 ** -100, name
+    # the real part of Ediv at q = -p is exactly 0 in both
+    pr = hard["ediv"][0][200:400]
+    new = arb_ref.references("ediv", (pr, -pr), dps=DPS)
+    assert np.all(new[0] == 0) and np.all(new[1] == 0) and np.all(new[2] != 0)
+    # hi is the correctly rounded double of the midpoint, lo the rest
+    from fractions import Fraction
+    with mpmath.workprec(400):
+        for z0 in sample["sinc"][0][:50].tolist() + hard["sinc"][0][:50].tolist():
+            hi, lo = arb_ref.references("sinc", (np.array([z0]),))[[0, 1], 0]
+            want = mpmath.sin(mpmath.mpf(z0)) / z0 if z0 else mpmath.mpf(1)
+            man, ex = want.man_exp  # unsigned mantissa
+            exact = (-1 if want < 0 else 1) * Fraction(int(man)) * Fraction(2) ** int(ex)
+            assert abs(Fraction(hi) + Fraction(lo) - exact) <= abs(exact) * Fraction(1, 2 ** 104)
+            assert float(exact) == hi or abs(Fraction(hi) - exact) <= abs(exact) * Fraction(1, 2 ** 60)
+
+
+def test_a_wrong_arb_reference_is_caught(generated):
+    """The arb references can fail: a perturbed argument gives references the accurate
+    kernel misses by far more than the tolerance; a ball too wide is refused by the
+    certification, at every precision up to the limit."""
+    _, mod, _ = generated
+    pts = sample_points(np.random.default_rng([SEED, 8]), 2000)
+    good = {name: arb_ref.references(name, args, dps=DPS) for name, args in pts.items()}
+    outs = _by_function(mod.special(*_kernel_args(pts)))
+    worst = worst_errors(pts, good, outs)
+    assert all(v[0] <= TOL for v in worst.values())
+    for name, args in pts.items():
+        moved = tuple(args[:-1]) + (args[-1] * (1 + 2.0 ** -40),)
+        wrong = dict(good, **{name: arb_ref.references(name, moved, dps=DPS)})
+        bad = worst_errors(pts, wrong, outs)
+        assert bad[name][0] > 100 * TOL, name
+
+    def too_wide(z0):  # the true value, in a ball of relative radius 2**-150 at any precision
+        v = flint.arb(z0).sinc()
+        return v + flint.arb(0, abs(float(v.mid())) * 2.0 ** -150), None
+
+    with pytest.raises(arb_ref.CertificationError, match="not certified"):
+        arb_ref.references("sinc", (np.array([0.5, 1.5]),), dps=DPS, evaluate=too_wide)
+    accepted = arb_ref.references("sinc", (np.array([0.5]),), dps=40, evaluate=too_wide)
+    assert abs(accepted[0, 0] - math.sin(0.5) / 0.5) <= 1e-16  # 2**-150 is below 10**-40
 
 
 def _rel_errors(name, got, ref):
