@@ -30,8 +30,9 @@ The closed forms evaluated:
     exactly 0 (``E(-t)`` is the conjugate of ``E(t)`` for real ``t``), which no ball of
     positive radius could certify relatively, so it is set to 0 there.
 ``EllipseDepth(x, y, a, b)``
-    ``((a b)**2 - (b x)**2 - (a y)**2)/(a b)**2``: numerator and denominator in exact
-    integer arithmetic from the binary arguments, one ball division (no cancellation is left; NaN if ``a`` or ``b``
+    ``((a b)**2 - (b x)**2 - (a y)**2)/(a b)**2`` at a precision that holds the products
+    exactly (and the sums, unless the terms' exponents lie far apart: then the ball shows
+    the rounding and the precision is raised), so no cancellation is left but in the ball (no cancellation is left; NaN if ``a`` or ``b``
     is 0).
 
 :func:`references` evaluates many points of one function and returns them in the
@@ -114,23 +115,19 @@ def _ediv(p, q):
     return re, ni / den
 
 
-def _split(v):
-    """A finite float as an integer mantissa and exponent: ``v = m * 2**e``."""
-    if v == 0:
-        return 0, 0
-    m, e = math.frexp(v)
-    return int(m * (1 << 53)), e - 53
-
-
 def _depth(x, y, a, b):
-    (X, ex), (Y, ey), (A, ea), (B, eb) = (_split(v) for v in (x, y, a, b))
-    if A == 0 or B == 0:
+    if a == 0 or b == 0:
         return arb.nan(), None
-    terms = [(A * B) ** 2, (B * X) ** 2, (A * Y) ** 2]
-    exps = [2 * (ea + eb), 2 * (eb + ex), 2 * (ea + ey)]
-    low = min(e for t, e in zip(terms, exps) if t)
-    t1, t2, t3 = (t << (e - low) if t else 0 for t, e in zip(terms, exps))
-    return arb(t1 - t2 - t3) / arb(t1), None
+    X, Y, A, B = arb(x), arb(y), arb(a), arb(b)
+    ab, bx, ay = A * B, B * X, A * Y
+    den = ab * ab
+    return (den - bx * bx - ay * ay) / den, None
+
+
+def _depth_extra(x, y, a, b):
+    """Bits that keep the products of ``_depth`` exact (four 53-bit factors) and its sums
+    exact unless the terms' exponents lie far apart."""
+    return 240
 
 
 def _ediv_extra(p, q):
@@ -146,7 +143,7 @@ def _ediv_extra(p, q):
 
 
 FUNCTIONS = {"sinc": _sinc, "atan2c": _atan2c, "ediv": _ediv, "depth": _depth}
-_EXTRA = {"ediv": _ediv_extra}
+_EXTRA = {"ediv": _ediv_extra, "depth": _depth_extra}
 
 
 def _accuracy(part):
