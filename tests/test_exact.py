@@ -14,6 +14,7 @@ from brushsym.verification.claims import REGISTRY
 from brushsym.errors import InputError
 from brushsym.numeric import brushsym_numeric as bn
 from brushsym.solvers.mp_reference import MPReference
+from brushsym.symbolic import arb as arb_ref
 from brushsym.symbolic.special import MPMATH_NAMESPACE
 
 REGISTRY.load()
@@ -59,20 +60,65 @@ def test_transient_pde_check_fails_on_a_wrong_formula():
 @pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
 def test_generated_steady_state_against_mpmath_50_digits(patch, clib):
     """Normwise error <= 1e-12 (NumPy and C) at seeded points including zero and tiny spins,
-    chi_gamma = 0 and 1; no NaN or Inf (the full 10^5-point run: benchmarks/exact_accuracy.py)."""
+    chi_gamma = 0 and 1; no NaN or Inf (the full 10^5-point run: benchmarks/exact_accuracy.py).
+    The references: the regular form evaluated in arb ball arithmetic, each component
+    certified by interval arithmetic to 50 digits (relative radius below 2**-169, the
+    branches of the Piecewise decided only on non-overlapping balls); on a seeded subset they
+    agree with the mpmath evaluation at 50 digits."""
     args = A.physical_sample(patch, 600, 11)
     got = getattr(bn, f"exact_u_steady_{patch}")(*args)
     cgot = clib.call(f"exact_u_steady_{patch}", *args)
     _, u = A.regular_solution(patch, special=True, params="paper")
-    f = sp.lambdify(SYMS, [u[0], u[1]], modules=[MPMATH_NAMESPACE, "mpmath"])
+    g = arb_ref.lambdify(SYMS, [u[0], u[1]])
+    bits = arb_ref.bits_for_digits(50)
     worst = 0.0
-    with mpmath.workdps(50):
-        for i in range(len(args[0])):
-            ref = np.array([float(v) for v in f(*[mpmath.mpf(float(c[i])) for c in args])])
-            for ux, uy in ((got.ux[i], got.uy[i]), (cgot[0][i], cgot[1][i])):
-                assert np.isfinite(ux) and np.isfinite(uy)
-                worst = max(worst, np.hypot(ux - ref[0], uy - ref[1]) / max(np.hypot(*ref), 1e-300))
+    for i in range(len(args[0])):
+        ref = np.array(arb_ref.evaluate(g, [float(c[i]) for c in args], bits)[0])
+        for ux, uy in ((got.ux[i], got.uy[i]), (cgot[0][i], cgot[1][i])):
+            assert np.isfinite(ux) and np.isfinite(uy)
+            worst = max(worst, np.hypot(ux - ref[0], uy - ref[1]) / max(np.hypot(*ref), 1e-300))
     assert worst <= 1e-12, worst
+    # the certified references are the mpmath ones (50 digits) on a seeded subset
+    f = sp.lambdify(SYMS, [u[0], u[1]], modules=[MPMATH_NAMESPACE, "mpmath"])
+    for i in np.random.default_rng(12).choice(len(args[0]), 25, replace=False):
+        point = [float(c[i]) for c in args]
+        have = arb_ref.evaluate(g, point, bits, balls=True)[0]
+        with mpmath.workdps(60):
+            want = f(*[mpmath.mpf(v) for v in point])
+            for ball, w in zip(have, want):
+                man, ex = ball.mid().man_exp()
+                mid = mpmath.mpf((int(man), int(ex)))  # exact
+                assert abs(mid - w) <= mpmath.mpf(10) ** -45 * abs(w) + 1e-300, (point, ball, w)
+
+
+def test_certified_references_can_fail():
+    """The arb reference of the steady state at a perturbed point misses the generated value by
+    far more than 1e-12; a branch that no precision decides, or a ball that never narrows,
+    is refused."""
+    patch = "rectangle"
+    args = A.physical_sample(patch, 40, 11)
+    _, u = A.regular_solution(patch, special=True, params="paper")
+    g = arb_ref.lambdify(SYMS, [u[0], u[1]])
+    got = bn.exact_u_steady_rectangle(*args)
+    worst = 0.0
+    for i in range(len(args[0])):
+        point = [float(c[i]) for c in args]
+        point[2] *= 1 + 2.0 ** -30  # sigma_x moved
+        ref = arb_ref.evaluate(g, point, 169)[0]
+        worst = max(worst, np.hypot(got.ux[i] - ref[0], got.uy[i] - ref[1]) / max(np.hypot(*ref), 1e-300))
+    assert worst > 1e-9
+    t = sp.Symbol("t", real=True)
+    never = arb_ref.lambdify([t], [sp.Piecewise((1, sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1 > 0), (2, True))])
+    with pytest.raises(arb_ref.CertificationError, match="not certified"):
+        arb_ref.evaluate(never, [0.3], 169)
+    decided = arb_ref.lambdify([t], [sp.Piecewise((1, t ** 2 - sp.Rational(9, 100) > 0), (2, True))])
+    assert arb_ref.evaluate(decided, [0.3], 169)[0] == [2.0]  # the double 0.3 is below 3/10
+    assert arb_ref.evaluate(decided, [float(np.nextafter(0.3, 1))], 169)[0] == [1.0]
+    narrowed = arb_ref.lambdify([t], [(sp.sin(t) + 1) - sp.sin(t) * sp.cos(t) / sp.cos(t)])
+    assert arb_ref.evaluate(narrowed, [0.3], 169)[0] == [1.0]  # a wide ball at first
+    cancel = arb_ref.lambdify([t], [sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1])
+    with pytest.raises(arb_ref.CertificationError, match="not certified"):
+        arb_ref.evaluate(cancel, [0.3], 169)
 
 
 @pytest.mark.parametrize("patch", ["rectangle", "ellipse"])

@@ -48,7 +48,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from flint import arb, ctx
+from flint import acb, arb, ctx
 
 __all__ = ["CertificationError", "FUNCTIONS", "MAX_PREC", "bits_for_digits", "ball",
            "references", "to_dd"]
@@ -78,6 +78,11 @@ def _mag(v):
 # ---------------------------------------------------------------------------
 # the balls, at the current ctx.prec: (real part, imaginary part or None)
 # ---------------------------------------------------------------------------
+#: the value of a function where it is undefined (Atan2c at p = 0 with d <= 0, EllipseDepth
+#: with a or b = 0): NaN in the references; any other NaN ball is not certified
+UNDEFINED = "undefined"
+
+
 def _sinc(z):
     return arb(z).sinc(), None
 
@@ -86,7 +91,7 @@ def _atan2c(p, n, d):
     if p == 0:
         if d > 0:
             return arb(n) / arb(d), None
-        return arb.nan(), None
+        return UNDEFINED, None
     P = arb(p)
     return arb.atan2(P * arb(n), arb(d)) / P, None
 
@@ -117,7 +122,7 @@ def _ediv(p, q):
 
 def _depth(x, y, a, b):
     if a == 0 or b == 0:
-        return arb.nan(), None
+        return UNDEFINED, None
     X, Y, A, B = arb(x), arb(y), arb(a), arb(b)
     ab, bx, ay = A * B, B * X, A * Y
     den = ab * ab
@@ -147,10 +152,13 @@ _EXTRA = {"ediv": _ediv_extra, "depth": _depth_extra}
 
 
 def _accuracy(part):
-    """Certified relative accuracy (bits) of a ball; exact balls (also exact 0) are
-    infinitely accurate; NaN counts as exact (the function is undefined there)."""
-    if part is None or part.is_nan():
+    """Certified relative accuracy (bits) of a ball: exact balls (also an exact 0) are
+    infinitely accurate, a NaN ball not at all; :data:`UNDEFINED` (and the absent imaginary
+    part, None) need no certificate."""
+    if part is None or part is UNDEFINED:
         return math.inf
+    if part.is_nan():
+        return -math.inf
     if part.is_exact():
         return math.inf
     return part.rel_accuracy_bits()
@@ -161,7 +169,7 @@ def to_dd(part):
     ``lo`` the nearest double to the rest (computed exactly at the current precision)."""
     if part is None:
         return 0.0, 0.0
-    if part.is_nan():
+    if part is UNDEFINED:
         return math.nan, math.nan
     m = part.mid()
     hi = float(m)
@@ -240,3 +248,144 @@ def references(name, args, dps=50, evaluate=None):
         finally:
             ctx.prec = old
     return out
+
+
+# ---------------------------------------------------------------------------
+# expressions: a SymPy expression evaluated in ball arithmetic, certified
+# ---------------------------------------------------------------------------
+class Undecided(ArithmeticError):
+    """A comparison of balls that overlap (the branch of a Piecewise is not decided at the
+    working precision)."""
+
+
+def _compare(op):
+    def cmp(lhs, rhs):
+        d = arb(lhs) - arb(rhs) if not isinstance(lhs, arb) else lhs - rhs
+        yes = {"gt": d > 0, "ge": d >= 0, "lt": d < 0, "le": d <= 0}[op]
+        no = {"gt": d <= 0, "ge": d < 0, "lt": d >= 0, "le": d > 0}[op]
+        if yes:
+            return True
+        if no:
+            return False
+        raise Undecided(op)
+    return cmp
+
+
+def _exact_equal(u, v):
+    return u.is_exact() and v.is_exact() and u == v
+
+
+def _b_sinc(z):
+    return z.sinc()
+
+
+def _b_atan2c(p, n, d):
+    if p.is_zero():
+        if d > 0:
+            return n / d
+        if d <= 0:
+            return arb.nan()  # undefined: never certified
+        raise Undecided("Atan2c: sign of d at p = 0")
+    return arb.atan2(p * n, d) / p
+
+
+def _b_ediv(p, q):
+    if p.is_zero() and q.is_zero():
+        return acb(0, 0.5)
+    if _exact_equal(p, q):
+        s, c = p.sin_cos()
+        er, ei = _E(p)
+        return acb((c - er) / p, (s - ei) / p)
+    if (p - q).contains(0):
+        # overlapping balls: the two-phase form (exp(i q) E(p - q) - E(q))/p, |p| >= |q|,
+        # which does not divide by p - q (E is entire, and arb's sinc encloses it on any ball)
+        if abs(q.mid()) > abs(p.mid()):
+            p, q = q, p
+        dr, di = _E(p - q)
+        s, c = q.sin_cos()
+        qr, qi = _E(q)
+        return acb((c * dr - s * di - qr) / p, (s * dr + c * di - qi) / p)
+    ar, ai = _E(p)
+    br, bi = _E(q)
+    den = p - q
+    re = arb(0) if _exact_equal(p, -q) else (ar - br) / den
+    return acb(re, (ai - bi) / den)
+
+
+def _b_depth(x, y, a, b):
+    ab, bx, ay = a * b, b * x, a * y
+    den = ab * ab
+    return (den - bx * bx - ay * ay) / den
+
+
+def _part(z, which):
+    if isinstance(z, acb):
+        return z.real if which == "re" else z.imag
+    return z if which == "re" else arb(0)
+
+
+NAMESPACE = {
+    "mpf": arb, "re": lambda z: _part(z, "re"), "im": lambda z: _part(z, "im"),
+    "sign": lambda z: z.sgn(), "sqrt": lambda z: z.sqrt(), "sin": lambda z: z.sin(),
+    "cos": lambda z: z.cos(), "exp": lambda z: z.exp(), "atan": lambda z: z.atan(),
+    "atan2": lambda u, v: arb.atan2(u, v), "pi": None, "Sinc": _b_sinc, "Atan2c": _b_atan2c,
+    "Ediv": _b_ediv, "EllipseDepth": _b_depth, "_gt": _compare("gt"), "_ge": _compare("ge"),
+    "_lt": _compare("lt"), "_le": _compare("le"), "nan": arb.nan(),
+}
+
+
+def lambdify(args, exprs):
+    """``exprs`` (a list of real SymPy expressions in ``args``, with the special functions,
+    ``re``/``im`` of Ediv, Piecewise, Abs, sign, sqrt, sin, cos, exp, atan, atan2) as a Python
+    function of balls returning balls.  Comparisons of a Piecewise's conditions are decided
+    only when the balls do not overlap; otherwise :class:`Undecided` is raised (and
+    :func:`evaluate` raises the precision)."""
+    import sympy as sp
+    from sympy.printing.pycode import MpmathPrinter
+
+    class _Printer(MpmathPrinter):
+        def _print_Relational(self, e):
+            op = {">": "_gt", ">=": "_ge", "<": "_lt", "<=": "_le"}.get(e.rel_op)
+            if op is None:
+                raise TypeError(f"comparison {e.rel_op} cannot be decided on balls")
+            return f"{op}({self._print(e.lhs)}, {self._print(e.rhs)})"
+
+        def _print_Pi(self, e):
+            return "_pi()"
+
+    ns = dict(NAMESPACE, _pi=arb.pi)
+    del ns["pi"]
+    printer = _Printer({"fully_qualified_modules": False, "inline": True,
+                        "allow_unknown_functions": True, "user_functions": {}})
+    f = sp.lambdify(args, list(exprs), modules=[ns], printer=printer)
+    # lambdify puts the functions' own (mpmath) implementations (``_imp_``) into the
+    # function's namespace, over the ones given: put the ball versions back
+    f.__globals__.update(ns)
+    return f
+
+
+def evaluate(f, point, bits, start=None, balls=False):
+    """The values of ``f`` (from :func:`lambdify`) at ``point`` (floats, exact), each
+    certified by interval arithmetic to a relative radius below ``2**-bits`` (an exact 0 is
+    exact), as floats (the nearest double to the midpoint): the precision is raised from
+    ``start`` (default ``bits`` plus guard bits) while a ball is too wide or a branch is
+    undecided (``balls``: the balls themselves instead of floats).  Raises
+    :class:`CertificationError` beyond :data:`MAX_PREC` bits."""
+    prec = start or bits + GUARD
+    old = ctx.prec
+    try:
+        while prec <= MAX_PREC:
+            ctx.prec = prec
+            try:
+                vals = [v if isinstance(v, (arb, acb)) else arb(v)  # constants of a Piecewise
+                        for v in f(*[arb(v) for v in point])]
+                acc = min(_accuracy(v) for v in vals)
+            except Undecided:
+                acc = -math.inf
+            if acc >= bits:
+                return (vals if balls else [float(v.mid()) for v in vals]), prec
+            prec = max(prec * 3 // 2, prec + (bits - max(acc, 0)) + 32)
+    finally:
+        ctx.prec = old
+    raise CertificationError(f"{tuple(point)}: not certified to {bits} bits at {MAX_PREC} bits "
+                             f"of working precision")
