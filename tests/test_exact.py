@@ -116,6 +116,8 @@ def test_certified_references_can_fail():
     assert arb_ref.evaluate(decided, [float(np.nextafter(0.3, 1))], 169)[0] == [1.0]
     narrowed = arb_ref.lambdify([t], [(sp.sin(t) + 1) - sp.sin(t) * sp.cos(t) / sp.cos(t)])
     assert arb_ref.evaluate(narrowed, [0.3], 169)[0] == [1.0]  # a wide ball at first
+    with pytest.raises(InputError, match="finite"):
+        arb_ref.evaluate(decided, [float("inf")], 169)
     cancel = arb_ref.lambdify([t], [sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1])
     with pytest.raises(arb_ref.CertificationError, match="not certified"):
         arb_ref.evaluate(cancel, [0.3], 169)

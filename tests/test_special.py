@@ -439,6 +439,10 @@ def test_a_wrong_arb_reference_is_caught(generated):
 
     with pytest.raises(arb_ref.CertificationError, match="not certified"):
         arb_ref.references("sinc", (np.array([0.5, 1.5]),), dps=DPS, evaluate=too_wide)
+    with pytest.raises(InputError, match="finite"):
+        arb_ref.references("sinc", (np.array([0.5, np.nan]),))
+    with pytest.raises(InputError, match="function one of"):
+        arb_ref.references("sin", (np.array([0.5]),))
     accepted = arb_ref.references("sinc", (np.array([0.5]),), dps=40, evaluate=too_wide)
     assert abs(accepted[0, 0] - math.sin(0.5) / 0.5) <= 1e-16  # 2**-150 is below 10**-40
 

@@ -50,6 +50,8 @@ import math
 import numpy as np
 from flint import acb, arb, ctx
 
+from brushsym.errors import require
+
 __all__ = ["CertificationError", "FUNCTIONS", "MAX_PREC", "bits_for_digits", "ball",
            "references", "to_dd"]
 
@@ -208,10 +210,15 @@ def references(name, args, dps=50, evaluate=None):
     argument), each to a relative radius below ``10**-dps`` (:func:`bits_for_digits`), as an
     array ``(4, m)``: the real part's hi and lo, the imaginary part's hi and lo (0 for the
     real functions).  Raises :class:`CertificationError` if a point cannot be certified."""
+    require(name in FUNCTIONS or evaluate is not None, f"function one of {sorted(FUNCTIONS)}",
+            detail=repr(name))
     bits = bits_for_digits(dps)
     fn = evaluate or FUNCTIONS[name]
     extra = None if evaluate is not None else _EXTRA.get(name)
-    cols = [np.asarray(a, dtype=float).tolist() for a in args]
+    arrays = [np.asarray(a, dtype=float) for a in args]
+    require(len({a.shape for a in arrays}) <= 1 and all(np.all(np.isfinite(a)) for a in arrays),
+            "arguments finite doubles, one array per argument, of one length")
+    cols = [a.ravel().tolist() for a in arrays]
     m = len(cols[0])
     out = np.zeros((4, m))
     base = bits + GUARD
@@ -371,6 +378,9 @@ def evaluate(f, point, bits, start=None, balls=False):
     ``start`` (default ``bits`` plus guard bits) while a ball is too wide or a branch is
     undecided (``balls``: the balls themselves instead of floats).  Raises
     :class:`CertificationError` beyond :data:`MAX_PREC` bits."""
+    point = [float(v) for v in point]
+    require(all(math.isfinite(v) for v in point), "arguments finite doubles",
+            detail=repr(point))
     prec = start or bits + GUARD
     old = ctx.prec
     try:
