@@ -28,6 +28,7 @@ import math
 import shutil
 import subprocess
 import warnings
+from fractions import Fraction
 
 import flint
 import mpmath
@@ -406,7 +407,6 @@ def test_arb_references_agree_with_mpmath():
     new = arb_ref.references("ediv", (pr, -pr), dps=DPS)
     assert np.all(new[0] == 0) and np.all(new[1] == 0) and np.all(new[2] != 0)
     # hi is the correctly rounded double of the midpoint, lo the rest
-    from fractions import Fraction
     with mpmath.workprec(400):
         for z0 in sample["sinc"][0][:50].tolist() + hard["sinc"][0][:50].tolist():
             hi, lo = arb_ref.references("sinc", (np.array([z0]),))[[0, 1], 0]
@@ -414,7 +414,7 @@ def test_arb_references_agree_with_mpmath():
             man, ex = want.man_exp  # unsigned mantissa
             exact = (-1 if want < 0 else 1) * Fraction(int(man)) * Fraction(2) ** int(ex)
             assert abs(Fraction(hi) + Fraction(lo) - exact) <= abs(exact) * Fraction(1, 2 ** 104)
-            assert float(exact) == hi or abs(Fraction(hi) - exact) <= abs(exact) * Fraction(1, 2 ** 60)
+            assert float(exact) == hi  # float(Fraction) rounds correctly
 
 
 def test_a_wrong_arb_reference_is_caught(generated):
@@ -836,7 +836,6 @@ def test_c_helpers_compile_cleanly(generated, tmp_path, opt):
 def test_math_is_used_as_in_the_docs(generated):
     """The threshold of Atan2c, the radius of Ediv's series and its coefficients
     (the correctly rounded doubles of the exact rationals), as printed."""
-    from fractions import Fraction
 
     _, mod, src = generated
     alpha, beta = special.ediv_series_coefficients()

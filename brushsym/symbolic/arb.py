@@ -223,7 +223,7 @@ def references(name, args, dps=50, evaluate=None):
     out = np.zeros((4, m))
     base = bits + GUARD
     old = ctx.prec
-    pending = []  # (index, precision of a retry)
+    pending = []  # the points whose first ball is too wide
     try:
         ctx.prec = base
         for i, pt in enumerate(zip(*cols)):
