@@ -58,6 +58,21 @@ def sphinx_build(srcdir, outdir, *extra, timeout=HANG_TIMEOUT):
 
 
 # ---------------------------------------------------------------------------
+# figures
+# ---------------------------------------------------------------------------
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def check_png(path):
+    """``path`` is a drawn PNG figure (not an empty canvas) of more than 600 x 400 pixels."""
+    data = path.read_bytes()
+    assert data[:8] == PNG_MAGIC
+    assert len(data) > 20_000
+    width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+    assert width > 600 and height > 400
+
+
+# ---------------------------------------------------------------------------
 # scratch Sphinx projects with figures
 # ---------------------------------------------------------------------------
 PNG_HELPER = '''

@@ -5,24 +5,16 @@ import re
 
 import pytest
 
+from support import check_png as _check_png
 from brushsym.sphinx.plots import sect4_1 as plots
 
 TOL = 1e-8  # m
-PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 
 def _reported_maxdiff(text):
     m = re.search(r"maximum absolute difference .*? is ([0-9.eE+-]+) m\.", text)
     assert m, text
     return float(m.group(1))
-
-
-def _check_png(path):
-    data = path.read_bytes()
-    assert data[:8] == PNG_MAGIC
-    assert len(data) > 20_000  # a drawn figure, not an empty canvas
-    width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
-    assert width > 600 and height > 400
 
 
 @pytest.mark.parametrize("name, call", [

@@ -4,10 +4,10 @@ arbitrary-precision solver on them."""
 
 import re
 
+from support import check_png as _check_png
 from brushsym.sphinx.plots import appA_exact, exact_common
 from brushsym.sphinx.plots import sect3_exact as plots_exact
 
-PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 TOL = 1e-12  # m: closed form and independent solver at the same points
 TOL_ROOTS = 1e-10  # m: roots located by Brent's method (xtol 1e-12) on both
 
@@ -17,14 +17,6 @@ def _reported(text):
                   r"this call[^.]*? is ([0-9.eE+-]+) m", text, re.IGNORECASE)
     assert m, text
     return float(m.group(1))
-
-
-def _check_png(path):
-    data = path.read_bytes()
-    assert data[:8] == PNG_MAGIC
-    assert len(data) > 20_000  # a drawn figure, not an empty canvas
-    width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
-    assert width > 600 and height > 400
 
 
 def _check_inputs(text):
