@@ -188,3 +188,69 @@ def test_no_allocation_in_the_library():
         src = fc.render()[name]
         assert not re.search(r"\b(malloc|calloc|realloc|free|alloca)\s*\(", src)
         assert set(re.findall(r'#include\s*[<"]([^>"]+)[>"]', src)) <= {"math.h", "stddef.h", fc.HEADER, fc.T_HEADER}
+
+
+def _docs_example():
+    """The C example program of docs/transient.rst (the code block named transient-c-example)."""
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "transient.rst").read_text()
+    m = re.search(r"^\.\. code-block:: c\n   :name: transient-c-example\n\n((?:   .*\n|\n)+)", text, re.M)
+    assert m, "the C example block of docs/transient.rst"
+    return "\n".join(line[3:] for line in m.group(1).splitlines()) + "\n"
+
+
+def test_docs_example_compiles_runs_and_agrees(lib, tmp_path):
+    """The example of the page, compiled with the strict C99 flags against the session's build of the
+    library (its headers beside it), prints the steady forces of the Python march and the forces of
+    the Python transient run on the same grids, and a refused step."""
+    import subprocess
+
+    from brushsym.codegen.cbuild import STRICT_FLAGS
+    from brushsym.solvers import friction as fr
+
+    src = tmp_path / "example.c"
+    src.write_text(_docs_example())
+    cc = shutil.which("gcc") or shutil.which("cc")
+    exe = tmp_path / "example"
+    inc = lib.path.parent
+    proc = subprocess.run([cc, *STRICT_FLAGS, "-O2", "-I", str(inc), "-o", str(exe), str(src), str(lib.path),
+                           f"-Wl,-rpath,{inc}", "-lm"], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    lines = [ln.split(maxsplit=4) if ln.startswith("refused") else ln.split() for ln in run.stdout.splitlines()]
+    tyre = dict(TYRE, k=K_ISO)
+    sx, sy, phi, cg = 0.05, 0.03, 3.33, 0.9
+
+    steady = [ln for ln in lines if ln[0] == "steady"]
+    assert len(steady) == 1
+    c = [float(v) for v in steady[0][1:]]
+    p = fr.steady_forces("exact", "ellipse", sx, sy, phi, cg, pressure="paraboloid", n=64, m=16, **tyre)
+    F = math.hypot(p[0], p[1])
+    assert F > 100.0
+    assert math.hypot(c[0] - p[0], c[1] - p[1]) <= TOL * F and abs(c[2] - p[2]) <= TOL * TYRE["a"] * F
+
+    trans = [[float(v) for v in ln[1:]] for ln in lines if ln[0] == "transient"]
+    assert len(trans) == 3
+    model = tr.TransientModel("classic", "rectangle", k=K_ISO, pressure="parabolic", grid=(64, 16), **TYRE)
+    st = model.state()
+    inp = dict(sigma_x=sx, sigma_y=sy, phi=phi, chi_gamma=cg)
+    got = []
+    for i in range(1, 301):
+        st = tr.step(model, st, 1e-3, inp)
+        if i % 100 == 0:
+            got.append((st.s, *tr.forces(model, st)))
+    for cr, pr in zip(trans, got):
+        F = math.hypot(pr[1], pr[2])
+        assert abs(cr[0] - pr[0]) <= 1e-12
+        assert math.hypot(cr[1] - pr[1], cr[2] - pr[2]) <= TOL * F and abs(cr[3] - pr[3]) <= TOL * TYRE["a"] * F
+        assert abs(cr[4] - pr[4]) <= TOL + _edge_weight(model, st)
+    # after 2a the classic run is close to the steady state of the march on a fine grid (the page says so)
+    ref = fr.steady_forces("classic", "rectangle", sx, sy, phi, cg, pressure="parabolic", n=512, **tyre)
+    Fr = math.hypot(ref[0], ref[1])
+    assert math.hypot(trans[-1][1] - ref[0], trans[-1][2] - ref[1]) <= 5e-3 * Fr
+
+    refused = [ln for ln in lines if ln[0] == "refused"]
+    assert len(refused) == 1
+    assert refused[0][1:3] == ["2", "1"] and "ds" in refused[0][3] + " " + refused[0][4]

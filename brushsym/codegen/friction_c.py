@@ -350,6 +350,7 @@ class FrictionLibrary:
     """The compiled library (``path``) called with :mod:`ctypes`."""
 
     def __init__(self, path):
+        self.path = Path(path)
         self.lib = ctypes.CDLL(str(path))
         L = self.lib
         L.brushsym_friction_size.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,
