@@ -254,3 +254,39 @@ def test_docs_example_compiles_runs_and_agrees(lib, tmp_path):
     refused = [ln for ln in lines if ln[0] == "refused"]
     assert len(refused) == 1
     assert refused[0][1:3] == ["2", "1"] and "ds" in refused[0][3] + " " + refused[0][4]
+
+
+def on_node_steps(nsteps, n, a=TYRE["a"], spin_camber=0.0):
+    """Steps of one or two column spacings 2a/n (the feet of the classic rectangle on nodes), the patch
+    constant; slips and spin varying (the camber spin chi_gamma phi is 0 unless spin_camber)."""
+    out = []
+    for j in range(nsteps):
+        ds = (2 if j % 5 == 3 else 1) * 2 * a / n
+        phi = 3.0 * math.sin(j / 7)
+        out.append((ds, dict(sigma_x=0.12 * math.sin(j / 5), sigma_y=0.05 + 0.04 * math.cos(j / 3), phi=phi,
+                             chi_gamma=spin_camber)))
+    return out
+
+
+@pytest.mark.parametrize("theory,patch,pressure", [("classic", "rectangle", "parabolic"),
+                                                   ("exact", "rectangle", "biparabolic"),
+                                                   ("classic", "ellipse", "paraboloid")])
+@pytest.mark.parametrize("k", [K_ISO, K_ANISO], ids=["iso", "aniso"])
+def test_feet_on_nodes_agree_with_python(lib, theory, patch, pressure, k):
+    """Straight paths (classic theory, or the exact theory with chi_gamma = 0: the turning coupling
+    alone) with ds a whole number of column spacings: the feet are read from the nodes, as the
+    Python interpolation with the weights 1 and 0 does."""
+    wF, wu, wsf, _, _ = run_both(lib, theory, patch, pressure, k, (16, 8), on_node_steps(40, 16))
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+
+
+def test_wrong_on_node_foot_is_caught(tmp_path_factory):
+    """A deliberately wrong read of the node upstream (one column too far downstream)."""
+    files = fc.render()
+    src = files[fc.T_SOURCE]
+    a = "ufx = inside ? st->ux[k - P] : 0.0;"
+    assert a in src
+    files[fc.T_SOURCE] = src.replace(a, "ufx = inside ? st->ux[k - P + 1] : 0.0;")
+    bad = fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_wrong_node"), files=files)
+    wF, wu, _, _, _ = run_both(bad, "classic", "rectangle", "parabolic", K_ISO, (16, 8), on_node_steps(20, 16))
+    assert max(wF, wu) > 1e-6

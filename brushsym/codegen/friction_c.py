@@ -413,7 +413,7 @@ class _TState(ctypes.Structure):
                 + [(n, _D) for n in ("s", "a", "Fz")]
                 + [("has_prev", ctypes.c_int)]
                 + [(n, _D) for n in ("a_prev", "ds_prev", "pg_prev")]
-                + [("line", ctypes.c_int), ("rinv", _PD)])
+                + [("line", ctypes.c_int), ("rinv", _PD), ("qmax", _D)])
 
 
 class TransientC:

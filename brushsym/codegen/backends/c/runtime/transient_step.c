@@ -68,17 +68,15 @@ static int bst_check_bound(const brushsym_transient *st, const double *ux, const
                            const char *what_finite, const char *what_bound, brushsym_error *err)
 {
     size_t k;
-    double big = 0.0, f1 = Fz / st->Fz0, f2 = st->a0 / a;
+    double big, f1 = Fz / st->Fz0, f2 = st->a0 / a;
     for (k = 0; k < st->nodes; k++)
         if (!(isfinite(ux[k]) && isfinite(uy[k])))
             return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, k, what_finite);
     if (!isfinite(st->mu))
         return bsf_ok(err);
-    for (k = 0; k < st->nodes; k++) {
-        double bd = st->mu * st->q0[k] * f1 * f2;
-        if (bd > big)
-            big = bd;
-    }
+    /* the largest bound: that of the largest q0 (a product with positive factors is monotone in
+       each, also in rounding) */
+    big = st->mu * st->qmax * f1 * f2;
     for (k = 0; k < st->nodes; k++) {
         double bd = st->mu * st->q0[k] * f1 * f2;
         double qx, qy;
@@ -218,6 +216,8 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
             return bsf_fail(err, BRUSHSYM_E_CONDITION, k, "condition pressure q_z >= 0 and finite at the nodes violated");
         }
         st->q0[k] = q;
+        if (k == 0 || q > st->qmax)
+            st->qmax = q;
         area += st->w0[k];
         load += st->w0[k] * q;
         st->ux[k] = st->uy[k] = st->px[k] = st->py[k] = st->sliding[k] = 0.0;
@@ -448,6 +448,13 @@ static double bst_entry(const brushsym_transient *st, double x, double y, double
     return 0.5 * (lo + hi);
 }
 
+/* the integer P in [1, n] within 1e-13 P of p, else 0 */
+static int bst_shift(double p, int n)
+{
+    double P = floor(p + 0.5);
+    return P >= 1.0 && P <= n && fabs(p - P) <= 1e-13 * P ? (int)P : 0;
+}
+
 static void bst_rot(double c, double s, double *x, double *y)
 {
     double xx = c * *x - s * *y, yy = s * *x + c * *y;
@@ -489,7 +496,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                             double Fz_new, double a_new, brushsym_error *err)
 {
     size_t k;
-    int rc;
+    int rc, n = st ? st->n : 0, col = 0, P = 0, P2 = 0, shifted, shifted2;
     double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy;
     bst_stepc sc;
     bst_path prevp;
@@ -531,10 +538,26 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     sc.sr = sin(pp * ds);
     sc.ch = cos(0.5 * pp * ds);
     sc.sh = sin(0.5 * pp * ds);
+    shifted = pg == 0.0 && a_new == a_old;
+    shifted2 = shifted && st->has_prev && st->pg_prev == 0.0 && st->a_prev == a_old;
     for (k = 0; k < st->nodes; k++) {
         double x = st->x0[k] * r, y = st->y0[k], xf, yf, ufx, ufy, T = ds, ex, ey, dx, dy, vx, vy;
         double e = 0.0, c = 1.0, Tx, Ty, bound;
-        int inside, over;
+        int inside, over, in2 = -1;
+        if (col == n + 1)
+            col = 0;
+        if (col++ == 0) {
+            /* a new row: on a straight path with the patch unchanged, the foot of column i is column
+               i - P of the row where ds is P column spacings (to 1e-13: the Lagrange weights are then
+               1 and 0 to rounding), and that of the step before column i - P - P2 */
+            P = P2 = 0;
+            if (shifted) {
+                double xlo = bsf_xl(st->patch, a_old, st->b, y);
+                P = xlo > 0.0 ? bst_shift(0.5 * n * ds / xlo, n) : 0;
+                if (P && shifted2)
+                    P2 = bst_shift(0.5 * n * st->ds_prev / xlo, n);
+            }
+        }
         if (k > 0 && x == st->x0[k - 1] * r && y == st->y0[k - 1] && st->q0[k] == st->q0[k - 1]
             && st->ux[k] == st->ux[k - 1] && st->uy[k] == st->uy[k - 1]
             && (!st->has_prev || (st->px[k] == st->px[k - 1] && st->py[k] == st->py[k - 1]))) {
@@ -545,7 +568,14 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             continue;
         }
         bst_back_p(&sc.full, x, y, &xf, &yf);
-        inside = bst_foot(st, st->ux, st->uy, xf, yf, a_old, &ufx, &ufy);
+        if (P) {
+            int i = col - 1;
+            inside = i >= P;
+            ufx = inside ? st->ux[k - P] : 0.0;
+            ufy = inside ? st->uy[k - P] : 0.0;
+            in2 = P2 && i >= P + P2;
+        } else
+            inside = bst_foot(st, st->ux, st->uy, xf, yf, a_old, &ufx, &ufy);
         if (!inside) {
             T = bst_entry(st, x, y, ds, pg, a_new, a_old);
             ufx = ufy = 0.0;
@@ -564,9 +594,15 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         Tx = vx;
         Ty = vy;
         if (st->has_prev && inside) {
-            double x2, y2, u2x, u2y;
-            bst_back_p(&prevp, xf, yf, &x2, &y2);
-            if (bst_foot(st, st->px, st->py, x2, y2, st->a_prev, &u2x, &u2y)) {
+            double x2, y2, u2x = 0.0, u2y = 0.0;
+            if (in2 == 1) {
+                u2x = st->px[k - P - P2];
+                u2y = st->py[k - P - P2];
+            } else if (in2 < 0 || !P2) {
+                bst_back_p(&prevp, xf, yf, &x2, &y2);
+                in2 = bst_foot(st, st->px, st->py, x2, y2, st->a_prev, &u2x, &u2y);
+            }
+            if (in2) {
                 double w = ds / st->ds_prev, al1 = (1.0 + w) * (1.0 + w) / (1.0 + 2.0 * w);
                 double al2 = w * w / (1.0 + 2.0 * w), cb = (1.0 + w) / (1.0 + 2.0 * w) * ds;
                 double gx = sx - ph * y, gy = sy + ph * x;
