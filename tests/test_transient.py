@@ -363,3 +363,32 @@ def test_step_refuses_bad_inputs():
         tr.step(M, _line(10).state(), 0.0075, dict(sigma_x=0.0, sigma_y=0.0, phi=0.0))
     new = tr.step(M, st, 0.0075, dict(sigma_x=0.0, sigma_y=0.1, phi=0.0))
     assert new.s == 0.0075 and st.s == 0.0 and np.all(st.uy == 0) and np.any(new.uy != 0)
+
+
+@pytest.mark.parametrize("patch", ["rectangle", "ellipse"])
+@pytest.mark.parametrize("pg", [4.0, -12.0])
+def test_entry_time_on_the_circles(patch, pg):
+    """The entry time of the exact theory (safeguarded Newton) against a 200-step bisection on the
+    gauge along the same path, with the semilength moving over the step: the back-traced point at
+    the entry time is on the moving edge."""
+    from brushsym.symbolic.patches import gauge
+
+    rng = np.random.default_rng(7)
+    a_new, a_old, b, ds = 0.075, 0.07, 0.05, 0.01
+    y = rng.uniform(-0.045, 0.045, 40)
+    xl = tr.half_length(patch, a_new, b, y)
+    x = xl - rng.uniform(0.0, 0.8 * ds, 40)  # near the leading edge: entered within the step
+    xb, yb = tr._backtrace(x, y, ds, pg)
+    out = gauge(patch, xb, yb, a_old, b) > 1.0
+    assert out.sum() >= 20
+    x, y = x[out], y[out]
+    T = tr._entry_time(x, y, ds, pg, patch, a_new, a_old, b)
+    lo, hi = np.zeros_like(x), np.full_like(x, ds)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        xm, ym = tr._backtrace(x, y, mid, pg)
+        ins = gauge(patch, xm, ym, a_new + (a_old - a_new) * mid / ds, b) <= 1.0
+        lo, hi = np.where(ins, mid, lo), np.where(ins, hi, mid)
+    assert np.max(np.abs(T - lo)) <= 1e-12 * ds
+    xe, ye = tr._backtrace(x, y, T, pg)
+    assert np.max(np.abs(gauge(patch, xe, ye, a_new + (a_old - a_new) * T / ds, b) - 1.0)) <= 1e-12

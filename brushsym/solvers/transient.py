@@ -129,8 +129,11 @@ INPUTS = ("sigma_x", "sigma_y", "phi", "chi_gamma")
 DEFAULT_GRID = (64, 16)
 #: largest number of steps of one :func:`simulate` call
 MAX_STEPS_RUN = 10_000_000
-#: bisection iterations locating the entry of a bristle through the leading edge during a step
-ENTRY_ITER = 40
+#: largest number of iterations (Newton steps safeguarded by bisection) locating the entry of a
+#: bristle through the leading edge during a step; each keeps a bracket [lo, hi] of the entry
+ENTRY_ITER = 60
+#: the entry iteration stops when its last correction or its bracket is below this fraction of ds
+ENTRY_TOL = 1e-14
 
 
 # ---------------------------------------------------------------------------
@@ -223,16 +226,64 @@ def _entry_time(x, y, ds, pg, patch, a_new, a_old, b):
         c = half_length(patch, 1.0, b, y)
         rate = c * (a_old - a_new) / ds  # < 1: the edge recedes slower than the bristles travel
         return np.clip((c * a_new - x) / (1.0 - rate), 0.0, ds)
+    return _entry_newton(np.asarray(x, float), np.asarray(y, float), ds, pg, patch, a_new, a_old, b)
+
+
+def _entry_residual(x, y, beta, ds, pg, patch, a_new, a_old, b):
+    """The signed distance ``g`` of the back-traced point from the edge of the patch of semilength
+    ``a(beta)`` (``g <= 0`` inside: the gauge minus 1 on the rectangle, the quadratic form of the
+    ellipse minus 1 on the ellipse) and its derivative in ``beta``."""
+    ang = pg * beta
+    c, s = np.cos(ang), np.sin(ang)
+    sh = np.sin(0.5 * ang)
+    sp = np.where(ang != 0.0, s / np.where(ang != 0.0, pg, 1.0), beta)
+    cp = np.where(ang != 0.0, 2.0 * sh * sh / np.where(ang != 0.0, pg, 1.0), 0.0)
+    xb = c * x - s * y + sp
+    yb = s * x + c * y + cp
+    dxb = c - pg * (s * x + c * y)  # d/dbeta of the rotation about (0, 1/pg)
+    dyb = s + pg * (c * x - s * y)
+    da = (a_old - a_new) / ds
+    am = a_new + (a_old - a_new) * (beta / ds)
+    if patch == "rectangle":
+        gx, gy = np.abs(xb) / am, np.abs(yb) / b
+        onx = gx >= gy
+        g = np.where(onx, gx, gy) - 1.0
+        dg = np.where(onx, np.sign(xb) * (dxb * am - xb * da) / (am * am), np.sign(yb) * dyb / b)
+    else:
+        u, v = xb / am, yb / b
+        g = u * u + v * v - 1.0
+        dg = 2.0 * u * (dxb * am - xb * da) / (am * am) + 2.0 * v * dyb / b
+    return g, dg
+
+
+def _entry_newton(x, y, ds, pg, patch, a_new, a_old, b):
+    """Entry time on the circles of the exact theory: Newton steps on the residual of
+    :func:`_entry_residual` from the straight-path closed form, each kept in the bracket
+    ``[lo, hi]`` (``lo`` inside, ``hi`` outside) or replaced by its midpoint (bisection), until the
+    correction or the bracket is below ``ENTRY_TOL ds`` (the C port does the same per bristle)."""
+    c0 = half_length(patch, 1.0, b, y)
+    rate = c0 * (a_old - a_new) / ds
+    beta = np.clip((c0 * a_new - x) / (1.0 - rate), 0.0, ds)
     lo = np.zeros_like(x)
     hi = np.full_like(x, ds)
+    beta = np.where((beta > lo) & (beta < hi), beta, 0.5 * (lo + hi))
+    active = np.ones(x.shape, bool)
+    tol = ENTRY_TOL * ds
     for _ in range(ENTRY_ITER):
-        mid = 0.5 * (lo + hi)
-        xb, yb = _backtrace(x, y, mid, pg)
-        am = a_new + (a_old - a_new) * (mid / ds)
-        inside = gauge(patch, xb, yb, am, b) <= 1.0
-        lo = np.where(inside, mid, lo)
-        hi = np.where(inside, hi, mid)
-    return 0.5 * (lo + hi)
+        if not np.any(active):
+            break
+        g, dg = _entry_residual(x, y, beta, ds, pg, patch, a_new, a_old, b)
+        inside = g <= 0.0
+        lo = np.where(active & inside, beta, lo)
+        hi = np.where(active & ~inside, beta, hi)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            nb = beta - g / dg
+        ok = np.isfinite(nb) & (nb > lo) & (nb < hi)
+        nb = np.where(ok, nb, 0.5 * (lo + hi))
+        stop = (np.abs(nb - beta) <= tol) | (hi - lo <= tol) | (g == 0.0)
+        beta = np.where(active, np.where(g == 0.0, beta, nb), beta)
+        active = active & ~stop
+    return np.clip(beta, 0.0, ds)
 
 
 def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch, row=None):

@@ -1,5 +1,6 @@
 /* transient step with limited friction (brushsym.solvers.transient.step_arrays) */
-#define BST_ENTRY_ITER 40
+#define BST_ENTRY_ITER 60 /* transient.ENTRY_ITER */
+#define BST_ENTRY_TOL 1e-14 /* transient.ENTRY_TOL */
 
 int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndoubles, brushsym_error *err)
 {
@@ -421,31 +422,63 @@ static int bst_foot(const brushsym_transient *st, const double *ux, const double
     return inside;
 }
 
-/* back-traced time since the bristle at (x, y) entered the patch (transient._entry_time) */
+/* the signed distance g of the back-traced point at beta from the edge of the patch of semilength
+   a(beta) (g <= 0 inside) and its derivative in beta (transient._entry_residual) */
+static double bst_entry_residual(const brushsym_transient *st, double x, double y, double beta, double ds, double pg,
+                                 double a_new, double a_old, double *dg)
+{
+    double ang = pg * beta, c = cos(ang), sn = sin(ang), sh = sin(0.5 * ang), b = st->b;
+    double sp = ang != 0.0 ? sn / pg : beta, cp = ang != 0.0 ? 2.0 * sh * sh / pg : 0.0;
+    double xb = c * x - sn * y + sp, yb = sn * x + c * y + cp;
+    double dxb = c - pg * (sn * x + c * y), dyb = sn + pg * (c * x - sn * y);
+    double da = (a_old - a_new) / ds, am = a_new + (a_old - a_new) * (beta / ds);
+    if (st->patch == BRUSHSYM_RECTANGLE) {
+        double gx = fabs(xb) / am, gy = fabs(yb) / b;
+        if (gx >= gy) {
+            *dg = (xb > 0.0 ? 1.0 : (xb < 0.0 ? -1.0 : 0.0)) * (dxb * am - xb * da) / (am * am);
+            return gx - 1.0;
+        }
+        *dg = (yb > 0.0 ? 1.0 : (yb < 0.0 ? -1.0 : 0.0)) * dyb / b;
+        return gy - 1.0;
+    } else {
+        double u = xb / am, v = yb / b;
+        *dg = 2.0 * u * (dxb * am - xb * da) / (am * am) + 2.0 * v * dyb / b;
+        return u * u + v * v - 1.0;
+    }
+}
+
+/* back-traced time since the bristle at (x, y) entered the patch (transient._entry_time): closed
+   form for straight paths; on the circles Newton steps from that closed form, each kept in the
+   bracket [lo, hi] (lo inside, hi outside) or replaced by the midpoint (transient._entry_newton) */
 static double bst_entry(const brushsym_transient *st, double x, double y, double ds, double pg, double a_new,
                         double a_old)
 {
-    double lo = 0.0, hi = ds;
+    double lo = 0.0, hi = ds, c0 = bsf_xl(st->patch, 1.0, st->b, y), rate = c0 * (a_old - a_new) / ds;
+    double beta = (c0 * a_new - x) / (1.0 - rate), tol = BST_ENTRY_TOL * ds;
     int it;
-    if (pg == 0.0) {
-        /* straight path x + beta through the edge x = c(y) a(beta), a linear in beta: closed form */
-        double c = bsf_xl(st->patch, 1.0, st->b, y), rate = c * (a_old - a_new) / ds;
-        double T = (c * a_new - x) / (1.0 - rate);
-        return T < 0.0 ? 0.0 : (T > ds ? ds : T);
-    }
+    beta = beta < 0.0 ? 0.0 : (beta > ds ? ds : beta);
+    if (pg == 0.0)
+        return beta;
+    if (!(beta > lo && beta < hi))
+        beta = 0.5 * (lo + hi);
     for (it = 0; it < BST_ENTRY_ITER; it++) {
-        /* the rotation by pg mid with three sines and cosines instead of five (the same to rounding) */
-        double mid = 0.5 * (lo + hi), xb, yb, am, ang = pg * mid, c = cos(ang), sn = sin(ang), sh = sin(0.5 * ang);
-        double sp = ang != 0.0 ? sn / pg : mid, cp = ang != 0.0 ? 2.0 * sh * sh / pg : 0.0;
-        xb = c * x - sn * y + sp;
-        yb = sn * x + c * y + cp;
-        am = a_new + (a_old - a_new) * (mid / ds);
-        if (bsf_gauge(st->patch, xb, yb, am, st->b) <= 1.0)
-            lo = mid;
+        double dg, g = bst_entry_residual(st, x, y, beta, ds, pg, a_new, a_old, &dg), nb;
+        if (g <= 0.0)
+            lo = beta;
         else
-            hi = mid;
+            hi = beta;
+        if (g == 0.0)
+            break;
+        nb = beta - g / dg;
+        if (!(isfinite(nb) && nb > lo && nb < hi))
+            nb = 0.5 * (lo + hi);
+        if (fabs(nb - beta) <= tol || hi - lo <= tol) {
+            beta = nb;
+            break;
+        }
+        beta = nb;
     }
-    return 0.5 * (lo + hi);
+    return beta < 0.0 ? 0.0 : (beta > ds ? ds : beta);
 }
 
 /* the integer P in [1, n] within 1e-13 P of p, else 0 */
@@ -497,7 +530,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
 {
     size_t k;
     int rc, n = st ? st->n : 0, col = 0, P = 0, P2 = 0, shifted, shifted2;
-    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy;
+    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0;
     bst_stepc sc;
     bst_path prevp;
     if (!st || !st->x0)
@@ -538,6 +571,13 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     sc.sr = sin(pp * ds);
     sc.ch = cos(0.5 * pp * ds);
     sc.sh = sin(0.5 * pp * ds);
+    if (st->has_prev) {
+        /* the coefficients of the variable-step BDF2 (the same for every node of the step) */
+        double w = ds / st->ds_prev;
+        al1 = (1.0 + w) * (1.0 + w) / (1.0 + 2.0 * w);
+        al2 = w * w / (1.0 + 2.0 * w);
+        cb = (1.0 + w) / (1.0 + 2.0 * w) * ds;
+    }
     shifted = pg == 0.0 && a_new == a_old;
     shifted2 = shifted && st->has_prev && st->pg_prev == 0.0 && st->a_prev == a_old;
     for (k = 0; k < st->nodes; k++) {
@@ -603,8 +643,6 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                 in2 = bst_foot(st, st->px, st->py, x2, y2, st->a_prev, &u2x, &u2y);
             }
             if (in2) {
-                double w = ds / st->ds_prev, al1 = (1.0 + w) * (1.0 + w) / (1.0 + 2.0 * w);
-                double al2 = w * w / (1.0 + 2.0 * w), cb = (1.0 + w) / (1.0 + 2.0 * w) * ds;
                 double gx = sx - ph * y, gy = sy + ph * x;
                 Tx = al1 * ufx - al2 * u2x + cb * gx;
                 Ty = al1 * ufy - al2 * u2y + cb * gy;
