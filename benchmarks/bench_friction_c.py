@@ -106,7 +106,7 @@ int main(int argc, char **argv)
 }
 """
 
-TGRIDS = [(8, 4), (16, 4), (16, 8), (32, 8), (32, 16), (64, 16), (128, 32)]
+TGRIDS = [(8, 4), (16, 8), (32, 8), (32, 16), (48, 16), (64, 16), (64, 24), (64, 32), (96, 24), (128, 32)]
 
 
 def transient(tmp, cc, lib):
@@ -126,11 +126,13 @@ def transient(tmp, cc, lib):
     print()
     print("transient step: steps/s against the grid (n columns x m rows), 1 kHz real time needs 1000")
     print(f"{'theory':8s} {'patch':10s} {'n':>5s} {'m':>4s} {'err |F|':>9s} {'steps/s C':>11s} {'steps/s NumPy':>14s}")
-    for theory, patch in (("classic", "rectangle"), ("exact", "ellipse")):
+    best = []
+    for theory, patch in (("classic", "rectangle"), ("classic", "ellipse"), ("exact", "rectangle"), ("exact", "ellipse")):
         pr = pf.PRESSURE_OF_PATCH[patch]
         tyre = dict(a=p["a"], b=p["b"], Fz=p["Fz"], mu=p["mu"])
         ref_ws = lib.workspace(theory, patch, pr, k=p["k"], n=1280, m=192, **tyre)
         ref = lib.forces(ref_ws, sx, sy, p["phi"], p["chi_gamma"])
+        found = None
         for n, m in TGRIDS:
             if theory == "exact" and m < 8:
                 continue
@@ -157,6 +159,17 @@ def transient(tmp, cc, lib):
                     st = tr.step(model, st, ds, inp)
                 rate_np = k / (time.perf_counter() - t0)
             print(f"{theory:8s} {patch:10s} {n:5d} {m:4d} {err:9.2e} {rate:11.0f} {rate_np:14.0f}")
+            if err <= 1e-3 and (found is None or n * m < found[0] * found[1]):
+                found = (n, m, err, rate)
+        best.append((theory, patch, found))
+    print()
+    print("cheapest grid of the scan within 1e-3 |F| (target: >= 20 000 steps/s there)")
+    for theory, patch, found in best:
+        if found is None:
+            print(f"{theory:8s} {patch:10s} none of the scan")
+        else:
+            n, m, err, rate = found
+            print(f"{theory:8s} {patch:10s} {n:5d} x {m:3d} {err:9.2e} {rate:11.0f} steps/s")
 
 
 GRIDS = [(n, m) for n in (8, 12, 16, 24, 32, 48, 64, 128) for m in (4, 6, 8, 12, 16, 24, 32, 48, 64)]

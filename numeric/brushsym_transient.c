@@ -258,7 +258,8 @@ static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, d
 }
 
 /* transient step with limited friction (brushsym.solvers.transient.step_arrays) */
-#define BST_ENTRY_ITER 40
+#define BST_ENTRY_ITER 60 /* transient.ENTRY_ITER */
+#define BST_ENTRY_TOL 1e-14 /* transient.ENTRY_TOL */
 
 int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndoubles, brushsym_error *err)
 {
@@ -327,17 +328,15 @@ static int bst_check_bound(const brushsym_transient *st, const double *ux, const
                            const char *what_finite, const char *what_bound, brushsym_error *err)
 {
     size_t k;
-    double big = 0.0, f1 = Fz / st->Fz0, f2 = st->a0 / a;
+    double big, f1 = Fz / st->Fz0, f2 = st->a0 / a;
     for (k = 0; k < st->nodes; k++)
         if (!(isfinite(ux[k]) && isfinite(uy[k])))
             return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, k, what_finite);
     if (!isfinite(st->mu))
         return bsf_ok(err);
-    for (k = 0; k < st->nodes; k++) {
-        double bd = st->mu * st->q0[k] * f1 * f2;
-        if (bd > big)
-            big = bd;
-    }
+    /* the largest bound: that of the largest q0 (a product with positive factors is monotone in
+       each, also in rounding) */
+    big = st->mu * st->qmax * f1 * f2;
     for (k = 0; k < st->nodes; k++) {
         double bd = st->mu * st->q0[k] * f1 * f2;
         double qx, qy;
@@ -477,6 +476,8 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
             return bsf_fail(err, BRUSHSYM_E_CONDITION, k, "condition pressure q_z >= 0 and finite at the nodes violated");
         }
         st->q0[k] = q;
+        if (k == 0 || q > st->qmax)
+            st->qmax = q;
         area += st->w0[k];
         load += st->w0[k] * q;
         st->ux[k] = st->uy[k] = st->px[k] = st->py[k] = st->sliding[k] = 0.0;
@@ -599,9 +600,9 @@ typedef struct bst_stepc {
 
 /* old field at fractional column col and normalised row erow (transient._interp) */
 static void bst_interp(const brushsym_transient *st, const double *ux, const double *uy, double col, double erow,
-                       double *ox, double *oy)
+                       int hint, double *ox, double *oy)
 {
-    int n = st->n, m = st->m, i0, j0, k, l, nj, lo, hi;
+    int n = st->n, m = st->m, i0, j0, k, l, nj, lo;
     int js[4];
     double f, wl[4], wr[4], sx = 0.0, sy = 0.0;
     const double *rows = st->rows;
@@ -612,16 +613,13 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
     wl[1] = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0;
     wl[2] = -(f + 1.0) * f * (f - 2.0) / 2.0;
     wl[3] = (f + 1.0) * f * (f - 1.0) / 6.0;
-    /* numpy.searchsorted(rows, erow): the number of rows below erow */
-    lo = 0;
-    hi = m;
-    while (lo < hi) {
-        int mid = (lo + hi) / 2;
-        if (rows[mid] < erow)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
+    /* numpy.searchsorted(rows, erow): the number of rows below erow, walked from the row hint of
+       the node (the foot is a few rows away at most; rows increasing) */
+    lo = hint < 0 ? 0 : (hint > m ? m : hint);
+    while (lo > 0 && rows[lo - 1] >= erow)
+        lo--;
+    while (lo < m && rows[lo] < erow)
+        lo++;
     if (m == 1 || (lo < m && rows[lo] == erow)) {
         /* on a row (straight paths): the Lagrange weights across the rows are exactly 1 and 0 */
         js[0] = m == 1 ? 0 : lo;
@@ -651,14 +649,15 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
         }
         nj = 4;
     }
-    for (k = 0; k < 4; k++) {
-        int ii = i0 - 1 + k;
-        for (l = 0; l < nj; l++) {
-            double ww = wl[k] * wr[l];
-            size_t idx = (size_t)js[l] * (size_t)(n + 1) + (size_t)ii;
-            sx = sx + ww * ux[idx];
-            sy = sy + ww * uy[idx];
-        }
+    /* along each row (four independent products summed pairwise), then across the rows: the same
+       tensor-product weights as transient._interp, in an order with short dependency chains */
+    for (l = 0; l < nj; l++) {
+        size_t idx = (size_t)js[l] * (size_t)(n + 1) + (size_t)(i0 - 1);
+        const double *rx = ux + idx, *ry = uy + idx;
+        double ax = (wl[0] * rx[0] + wl[1] * rx[1]) + (wl[2] * rx[2] + wl[3] * rx[3]);
+        double ay = (wl[0] * ry[0] + wl[1] * ry[1]) + (wl[2] * ry[2] + wl[3] * ry[3]);
+        sx += wr[l] * ax;
+        sy += wr[l] * ay;
     }
     *ox = sx;
     *oy = sy;
@@ -666,45 +665,93 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
 
 /* field of a grid of semilength a at the foot (xf, yf); returns 1 where the foot is in that patch */
 static int bst_foot(const brushsym_transient *st, const double *ux, const double *uy, double xf, double yf, double a,
-                    double *fx, double *fy)
+                    int hint, double *fx, double *fy)
 {
     double b = st->b, xlf, tf, col, erow;
-    int inside = bsf_gauge(st->patch, xf, yf, a, b) <= 1.0 + 1e-13;
+    int inside;
+    if (st->patch == BRUSHSYM_ELLIPSE) {
+        /* hypot(x/a, y/b) <= 1 + 1e-13 through the squares where they cannot overflow or underflow */
+        double u = xf / a, v = yf / b, q = u * u + v * v;
+        if (q > 1e-290 && q < 1e290)
+            inside = q <= (1.0 + 1e-13) * (1.0 + 1e-13);
+        else
+            inside = hypot(u, v) <= 1.0 + 1e-13;
+    } else
+        inside = bsf_gauge(st->patch, xf, yf, a, b) <= 1.0 + 1e-13;
     xlf = bsf_xl(st->patch, a, b, yf);
     tf = xlf > 0 ? xf / xlf : 1.0;
     col = (1.0 - tf) * 0.5 * st->n;
     col = col < 0.0 ? 0.0 : (col > st->n ? (double)st->n : col);
     erow = yf / b;
     erow = erow < -1.0 ? -1.0 : (erow > 1.0 ? 1.0 : erow);
-    bst_interp(st, ux, uy, col, erow, fx, fy);
+    bst_interp(st, ux, uy, col, erow, hint, fx, fy);
     return inside;
 }
 
-/* back-traced time since the bristle at (x, y) entered the patch (transient._entry_time) */
+/* the signed distance g of the back-traced point at beta from the edge of the patch of semilength
+   a(beta) (g <= 0 inside) and its derivative in beta (transient._entry_residual) */
+static double bst_entry_residual(const brushsym_transient *st, double x, double y, double beta, double ds, double pg,
+                                 double a_new, double a_old, double *dg)
+{
+    double ang = pg * beta, c = cos(ang), sn = sin(ang), sh = sin(0.5 * ang), b = st->b;
+    double sp = ang != 0.0 ? sn / pg : beta, cp = ang != 0.0 ? 2.0 * sh * sh / pg : 0.0;
+    double xb = c * x - sn * y + sp, yb = sn * x + c * y + cp;
+    double dxb = c - pg * (sn * x + c * y), dyb = sn + pg * (c * x - sn * y);
+    double da = (a_old - a_new) / ds, am = a_new + (a_old - a_new) * (beta / ds);
+    if (st->patch == BRUSHSYM_RECTANGLE) {
+        double gx = fabs(xb) / am, gy = fabs(yb) / b;
+        if (gx >= gy) {
+            *dg = (xb > 0.0 ? 1.0 : (xb < 0.0 ? -1.0 : 0.0)) * (dxb * am - xb * da) / (am * am);
+            return gx - 1.0;
+        }
+        *dg = (yb > 0.0 ? 1.0 : (yb < 0.0 ? -1.0 : 0.0)) * dyb / b;
+        return gy - 1.0;
+    } else {
+        double u = xb / am, v = yb / b;
+        *dg = 2.0 * u * (dxb * am - xb * da) / (am * am) + 2.0 * v * dyb / b;
+        return u * u + v * v - 1.0;
+    }
+}
+
+/* back-traced time since the bristle at (x, y) entered the patch (transient._entry_time): closed
+   form for straight paths; on the circles Newton steps from that closed form, each kept in the
+   bracket [lo, hi] (lo inside, hi outside) or replaced by the midpoint (transient._entry_newton) */
 static double bst_entry(const brushsym_transient *st, double x, double y, double ds, double pg, double a_new,
                         double a_old)
 {
-    double lo = 0.0, hi = ds;
+    double lo = 0.0, hi = ds, c0 = bsf_xl(st->patch, 1.0, st->b, y), rate = c0 * (a_old - a_new) / ds;
+    double beta = (c0 * a_new - x) / (1.0 - rate), tol = BST_ENTRY_TOL * ds;
     int it;
-    if (pg == 0.0) {
-        /* straight path x + beta through the edge x = c(y) a(beta), a linear in beta: closed form */
-        double c = bsf_xl(st->patch, 1.0, st->b, y), rate = c * (a_old - a_new) / ds;
-        double T = (c * a_new - x) / (1.0 - rate);
-        return T < 0.0 ? 0.0 : (T > ds ? ds : T);
-    }
+    beta = beta < 0.0 ? 0.0 : (beta > ds ? ds : beta);
+    if (pg == 0.0)
+        return beta;
+    if (!(beta > lo && beta < hi))
+        beta = 0.5 * (lo + hi);
     for (it = 0; it < BST_ENTRY_ITER; it++) {
-        /* the rotation by pg mid with three sines and cosines instead of five (the same to rounding) */
-        double mid = 0.5 * (lo + hi), xb, yb, am, ang = pg * mid, c = cos(ang), sn = sin(ang), sh = sin(0.5 * ang);
-        double sp = ang != 0.0 ? sn / pg : mid, cp = ang != 0.0 ? 2.0 * sh * sh / pg : 0.0;
-        xb = c * x - sn * y + sp;
-        yb = sn * x + c * y + cp;
-        am = a_new + (a_old - a_new) * (mid / ds);
-        if (bsf_gauge(st->patch, xb, yb, am, st->b) <= 1.0)
-            lo = mid;
+        double dg, g = bst_entry_residual(st, x, y, beta, ds, pg, a_new, a_old, &dg), nb;
+        if (g <= 0.0)
+            lo = beta;
         else
-            hi = mid;
+            hi = beta;
+        if (g == 0.0)
+            break;
+        nb = beta - g / dg;
+        if (!(isfinite(nb) && nb > lo && nb < hi))
+            nb = 0.5 * (lo + hi);
+        if (fabs(nb - beta) <= tol || hi - lo <= tol) {
+            beta = nb;
+            break;
+        }
+        beta = nb;
     }
-    return 0.5 * (lo + hi);
+    return beta < 0.0 ? 0.0 : (beta > ds ? ds : beta);
+}
+
+/* the integer P in [1, n] within 1e-13 P of p, else 0 */
+static int bst_shift(double p, int n)
+{
+    double P = floor(p + 0.5);
+    return P >= 1.0 && P <= n && fabs(p - P) <= 1e-13 * P ? (int)P : 0;
 }
 
 static void bst_rot(double c, double s, double *x, double *y)
@@ -748,8 +795,8 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                             double Fz_new, double a_new, brushsym_error *err)
 {
     size_t k;
-    int rc;
-    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy;
+    int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2;
+    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0;
     bst_stepc sc;
     bst_path prevp;
     if (!st || !st->x0)
@@ -790,10 +837,34 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     sc.sr = sin(pp * ds);
     sc.ch = cos(0.5 * pp * ds);
     sc.sh = sin(0.5 * pp * ds);
+    if (st->has_prev) {
+        /* the coefficients of the variable-step BDF2 (the same for every node of the step) */
+        double w = ds / st->ds_prev;
+        al1 = (1.0 + w) * (1.0 + w) / (1.0 + 2.0 * w);
+        al2 = w * w / (1.0 + 2.0 * w);
+        cb = (1.0 + w) / (1.0 + 2.0 * w) * ds;
+    }
+    shifted = pg == 0.0 && a_new == a_old;
+    shifted2 = shifted && st->has_prev && st->pg_prev == 0.0 && st->a_prev == a_old;
     for (k = 0; k < st->nodes; k++) {
         double x = st->x0[k] * r, y = st->y0[k], xf, yf, ufx, ufy, T = ds, ex, ey, dx, dy, vx, vy;
         double e = 0.0, c = 1.0, Tx, Ty, bound;
-        int inside, over;
+        int inside, over, in2 = -1;
+        if (col == n + 1)
+            col = 0;
+        if (col++ == 0) {
+            row = (int)(k / (size_t)(n + 1));
+            /* a new row: on a straight path with the patch unchanged, the foot of column i is column
+               i - P of the row where ds is P column spacings (to 1e-13: the Lagrange weights are then
+               1 and 0 to rounding), and that of the step before column i - P - P2 */
+            P = P2 = 0;
+            if (shifted) {
+                double xlo = bsf_xl(st->patch, a_old, st->b, y);
+                P = xlo > 0.0 ? bst_shift(0.5 * n * ds / xlo, n) : 0;
+                if (P && shifted2)
+                    P2 = bst_shift(0.5 * n * st->ds_prev / xlo, n);
+            }
+        }
         if (k > 0 && x == st->x0[k - 1] * r && y == st->y0[k - 1] && st->q0[k] == st->q0[k - 1]
             && st->ux[k] == st->ux[k - 1] && st->uy[k] == st->uy[k - 1]
             && (!st->has_prev || (st->px[k] == st->px[k - 1] && st->py[k] == st->py[k - 1]))) {
@@ -804,7 +875,14 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             continue;
         }
         bst_back_p(&sc.full, x, y, &xf, &yf);
-        inside = bst_foot(st, st->ux, st->uy, xf, yf, a_old, &ufx, &ufy);
+        if (P) {
+            int i = col - 1;
+            inside = i >= P;
+            ufx = inside ? st->ux[k - P] : 0.0;
+            ufy = inside ? st->uy[k - P] : 0.0;
+            in2 = P2 && i >= P + P2;
+        } else
+            inside = bst_foot(st, st->ux, st->uy, xf, yf, a_old, row, &ufx, &ufy);
         if (!inside) {
             T = bst_entry(st, x, y, ds, pg, a_new, a_old);
             ufx = ufy = 0.0;
@@ -823,11 +901,15 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         Tx = vx;
         Ty = vy;
         if (st->has_prev && inside) {
-            double x2, y2, u2x, u2y;
-            bst_back_p(&prevp, xf, yf, &x2, &y2);
-            if (bst_foot(st, st->px, st->py, x2, y2, st->a_prev, &u2x, &u2y)) {
-                double w = ds / st->ds_prev, al1 = (1.0 + w) * (1.0 + w) / (1.0 + 2.0 * w);
-                double al2 = w * w / (1.0 + 2.0 * w), cb = (1.0 + w) / (1.0 + 2.0 * w) * ds;
+            double x2, y2, u2x = 0.0, u2y = 0.0;
+            if (in2 == 1) {
+                u2x = st->px[k - P - P2];
+                u2y = st->py[k - P - P2];
+            } else if (in2 < 0 || !P2) {
+                bst_back_p(&prevp, xf, yf, &x2, &y2);
+                in2 = bst_foot(st, st->px, st->py, x2, y2, st->a_prev, row, &u2x, &u2y);
+            }
+            if (in2) {
                 double gx = sx - ph * y, gy = sy + ph * x;
                 Tx = al1 * ufx - al2 * u2x + cb * gx;
                 Ty = al1 * ufy - al2 * u2y + cb * gy;

@@ -89,6 +89,7 @@ typedef struct brushsym_transient {
     int line; /**< m = 1 (classic): the single row y = 0 of unit width, forces per unit width; patch and b
                    are then those of its step, the rectangle and infinity */
     double *rinv; /**< inverse denominators of the Lagrange weights across the rows (4 m) */
+    double qmax;  /**< largest q0 */
 } brushsym_transient;
 
 /**

@@ -341,9 +341,9 @@ typedef struct bst_stepc {
 
 /* old field at fractional column col and normalised row erow (transient._interp) */
 static void bst_interp(const brushsym_transient *st, const double *ux, const double *uy, double col, double erow,
-                       double *ox, double *oy)
+                       int hint, double *ox, double *oy)
 {
-    int n = st->n, m = st->m, i0, j0, k, l, nj, lo, hi;
+    int n = st->n, m = st->m, i0, j0, k, l, nj, lo;
     int js[4];
     double f, wl[4], wr[4], sx = 0.0, sy = 0.0;
     const double *rows = st->rows;
@@ -354,16 +354,13 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
     wl[1] = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0;
     wl[2] = -(f + 1.0) * f * (f - 2.0) / 2.0;
     wl[3] = (f + 1.0) * f * (f - 1.0) / 6.0;
-    /* numpy.searchsorted(rows, erow): the number of rows below erow */
-    lo = 0;
-    hi = m;
-    while (lo < hi) {
-        int mid = (lo + hi) / 2;
-        if (rows[mid] < erow)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
+    /* numpy.searchsorted(rows, erow): the number of rows below erow, walked from the row hint of
+       the node (the foot is a few rows away at most; rows increasing) */
+    lo = hint < 0 ? 0 : (hint > m ? m : hint);
+    while (lo > 0 && rows[lo - 1] >= erow)
+        lo--;
+    while (lo < m && rows[lo] < erow)
+        lo++;
     if (m == 1 || (lo < m && rows[lo] == erow)) {
         /* on a row (straight paths): the Lagrange weights across the rows are exactly 1 and 0 */
         js[0] = m == 1 ? 0 : lo;
@@ -393,14 +390,15 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
         }
         nj = 4;
     }
-    for (k = 0; k < 4; k++) {
-        int ii = i0 - 1 + k;
-        for (l = 0; l < nj; l++) {
-            double ww = wl[k] * wr[l];
-            size_t idx = (size_t)js[l] * (size_t)(n + 1) + (size_t)ii;
-            sx = sx + ww * ux[idx];
-            sy = sy + ww * uy[idx];
-        }
+    /* along each row (four independent products summed pairwise), then across the rows: the same
+       tensor-product weights as transient._interp, in an order with short dependency chains */
+    for (l = 0; l < nj; l++) {
+        size_t idx = (size_t)js[l] * (size_t)(n + 1) + (size_t)(i0 - 1);
+        const double *rx = ux + idx, *ry = uy + idx;
+        double ax = (wl[0] * rx[0] + wl[1] * rx[1]) + (wl[2] * rx[2] + wl[3] * rx[3]);
+        double ay = (wl[0] * ry[0] + wl[1] * ry[1]) + (wl[2] * ry[2] + wl[3] * ry[3]);
+        sx += wr[l] * ax;
+        sy += wr[l] * ay;
     }
     *ox = sx;
     *oy = sy;
@@ -408,17 +406,26 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
 
 /* field of a grid of semilength a at the foot (xf, yf); returns 1 where the foot is in that patch */
 static int bst_foot(const brushsym_transient *st, const double *ux, const double *uy, double xf, double yf, double a,
-                    double *fx, double *fy)
+                    int hint, double *fx, double *fy)
 {
     double b = st->b, xlf, tf, col, erow;
-    int inside = bsf_gauge(st->patch, xf, yf, a, b) <= 1.0 + 1e-13;
+    int inside;
+    if (st->patch == BRUSHSYM_ELLIPSE) {
+        /* hypot(x/a, y/b) <= 1 + 1e-13 through the squares where they cannot overflow or underflow */
+        double u = xf / a, v = yf / b, q = u * u + v * v;
+        if (q > 1e-290 && q < 1e290)
+            inside = q <= (1.0 + 1e-13) * (1.0 + 1e-13);
+        else
+            inside = hypot(u, v) <= 1.0 + 1e-13;
+    } else
+        inside = bsf_gauge(st->patch, xf, yf, a, b) <= 1.0 + 1e-13;
     xlf = bsf_xl(st->patch, a, b, yf);
     tf = xlf > 0 ? xf / xlf : 1.0;
     col = (1.0 - tf) * 0.5 * st->n;
     col = col < 0.0 ? 0.0 : (col > st->n ? (double)st->n : col);
     erow = yf / b;
     erow = erow < -1.0 ? -1.0 : (erow > 1.0 ? 1.0 : erow);
-    bst_interp(st, ux, uy, col, erow, fx, fy);
+    bst_interp(st, ux, uy, col, erow, hint, fx, fy);
     return inside;
 }
 
@@ -529,7 +536,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                             double Fz_new, double a_new, brushsym_error *err)
 {
     size_t k;
-    int rc, n = st ? st->n : 0, col = 0, P = 0, P2 = 0, shifted, shifted2;
+    int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2;
     double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0;
     bst_stepc sc;
     bst_path prevp;
@@ -587,6 +594,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         if (col == n + 1)
             col = 0;
         if (col++ == 0) {
+            row = (int)(k / (size_t)(n + 1));
             /* a new row: on a straight path with the patch unchanged, the foot of column i is column
                i - P of the row where ds is P column spacings (to 1e-13: the Lagrange weights are then
                1 and 0 to rounding), and that of the step before column i - P - P2 */
@@ -615,7 +623,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             ufy = inside ? st->uy[k - P] : 0.0;
             in2 = P2 && i >= P + P2;
         } else
-            inside = bst_foot(st, st->ux, st->uy, xf, yf, a_old, &ufx, &ufy);
+            inside = bst_foot(st, st->ux, st->uy, xf, yf, a_old, row, &ufx, &ufy);
         if (!inside) {
             T = bst_entry(st, x, y, ds, pg, a_new, a_old);
             ufx = ufy = 0.0;
@@ -640,7 +648,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                 u2y = st->py[k - P - P2];
             } else if (in2 < 0 || !P2) {
                 bst_back_p(&prevp, xf, yf, &x2, &y2);
-                in2 = bst_foot(st, st->px, st->py, x2, y2, st->a_prev, &u2x, &u2y);
+                in2 = bst_foot(st, st->px, st->py, x2, y2, st->a_prev, row, &u2x, &u2y);
             }
             if (in2) {
                 double gx = sx - ph * y, gy = sy + ph * x;
