@@ -34,8 +34,8 @@ its new value.  For every node :math:`\boldsymbol x` of the new grid:
    there (cubic Lagrange along the rows in the normalised column coordinate and across the
    rows) and the bristle has been in contact for the whole step, :math:`T = \Delta s`; if not,
    the bristle entered during the step through the (moving) leading edge: the entry is found in
-   closed form on a straight path (classic theory) and by bisection on the gauge of the patch
-   along the back-traced circle (exact theory), :math:`T` is the time since then and the start
+   closed form on a straight path (classic theory) and by Newton steps safeguarded by bisection
+   on the edge of the patch along the back-traced circle (exact theory), :math:`T` is the time since then and the start
    value is 0 (BC).  In the classic theory the feet stay on their rows (no interpolation across
    the rows).
 3. *Integration along the characteristic* (the ODE (16c) with constant inputs).  Where the
@@ -219,8 +219,8 @@ def _interp(ux, uy, col, erow, rows, row=None):
 
 def _entry_time(x, y, ds, pg, patch, a_new, a_old, b):
     """Back-traced time since the bristle at (x, y) entered the patch, for bristles whose foot is
-    outside the old patch (bisection on the gauge along the path; the semilength moves linearly
-    from ``a_old`` at ``beta = ds`` to ``a_new`` at ``beta = 0``)."""
+    outside the old patch (closed form on a straight path, :func:`_entry_newton` on a circle; the
+    semilength moves linearly from ``a_old`` at ``beta = ds`` to ``a_new`` at ``beta = 0``)."""
     if pg == 0.0:
         # straight path x + beta through the edge x = c(y) a(beta), a linear in beta: closed form
         c = half_length(patch, 1.0, b, y)
