@@ -667,8 +667,14 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         /* the return map onto the friction bound (transient._return_map) */
         bound = isfinite(st->mu) ? st->mu * st->q0[k] * f1 * f2 : INFINITY;
         if (st->iso) {
-            over = st->kxx * bsf_norm(vx, vy) > bound;
-            if (over) {
+            /* k |v| > bound through the squares (bsf_norm_gt) */
+            over = bsf_norm_gt(st->kxx * vx, st->kxx * vy, bound);
+            if (over && e == 0.0) {
+                /* no turning coupling in the update: the radial return rho T / |T| */
+                double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), fac = tn > 0 ? rho / tn : 0.0;
+                vx = Tx * fac;
+                vy = Ty * fac;
+            } else if (over) {
                 double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), tq = tn > 0 ? tn : 1.0;
                 double tx = Tx / tq, ty = Ty / tq, beta = -(rho / tq) * e, rr = 1.0 - beta * beta;
                 double alpha = sqrt(rr > 0.0 ? rr : 0.0);
