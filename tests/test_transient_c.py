@@ -290,3 +290,20 @@ def test_wrong_on_node_foot_is_caught(tmp_path_factory):
     bad = fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_wrong_node"), files=files)
     wF, wu, _, _, _ = run_both(bad, "classic", "rectangle", "parabolic", K_ISO, (16, 8), on_node_steps(20, 16))
     assert max(wF, wu) > 1e-6
+
+
+def test_wrong_row_shift_is_caught(tmp_path_factory):
+    """A deliberately wrong fraction of a spacing for the feet on their rows (straight paths, the
+    patch constant, ds not a whole number of spacings): the classic ellipse run departs from Python."""
+    files = fc.render()
+    src = files[fc.T_SOURCE]
+    a = "(cf = (col - 1) - pr1)"
+    assert a in src
+    files[fc.T_SOURCE] = src.replace(a, "(cf = (col - 1) - 1.01 * pr1)")
+    bad = fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_wrong_shift"), files=files)
+    steps = [(ds * 0.7, inp) for ds, inp in on_node_steps(20, 16)]
+    wF, wu, _, _, _ = run_both(bad, "classic", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
+    assert max(wF, wu) > 1e-6
+    wF, wu, wsf, _, _ = run_both(fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_right")), "classic",
+                                 "ellipse", "paraboloid", K_ISO, (16, 8), steps)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL

@@ -404,6 +404,21 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
     *oy = sy;
 }
 
+/* cubic Lagrange along one row (the foot on that row) at fractional column col in [1, n - 1):
+   the weights of bst_interp with i0 = floor(col) (no clamping needed there) */
+static void bst_row_interp(const double *ux, const double *uy, double col, double *ox, double *oy)
+{
+    int i0 = (int)floor(col);
+    double f = col - i0, w0, w1, w2, w3;
+    const double *rx = ux + (i0 - 1), *ry = uy + (i0 - 1);
+    w0 = -f * (f - 1.0) * (f - 2.0) / 6.0;
+    w1 = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0;
+    w2 = -(f + 1.0) * f * (f - 2.0) / 2.0;
+    w3 = (f + 1.0) * f * (f - 1.0) / 6.0;
+    *ox = (w0 * rx[0] + w1 * rx[1]) + (w2 * rx[2] + w3 * rx[3]);
+    *oy = (w0 * ry[0] + w1 * ry[1]) + (w2 * ry[2] + w3 * ry[3]);
+}
+
 /* field of a grid of semilength a at the foot (xf, yf); returns 1 where the foot is in that patch */
 static int bst_foot(const brushsym_transient *st, const double *ux, const double *uy, double xf, double yf, double a,
                     int hint, double *fx, double *fy)
@@ -537,6 +552,8 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
 {
     size_t k;
     int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2;
+    size_t rowoff = 0;
+    double pr1 = -1.0, pr2 = -1.0, cf = 0.0, cf2 = 0.0;
     double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0;
     bst_stepc sc;
     bst_path prevp;
@@ -599,11 +616,20 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                i - P of the row where ds is P column spacings (to 1e-13: the Lagrange weights are then
                1 and 0 to rounding), and that of the step before column i - P - P2 */
             P = P2 = 0;
+            pr1 = pr2 = -1.0;
+            rowoff = k;
             if (shifted) {
                 double xlo = bsf_xl(st->patch, a_old, st->b, y);
                 P = xlo > 0.0 ? bst_shift(0.5 * n * ds / xlo, n) : 0;
                 if (P && shifted2)
                     P2 = bst_shift(0.5 * n * st->ds_prev / xlo, n);
+                if (!P && xlo > 0.0) {
+                    /* not a whole number: the feet are the same fraction of a spacing off the nodes,
+                       column i - pr1 (and i - pr2 for the step before) of the same row */
+                    pr1 = 0.5 * n * ds / xlo;
+                    if (shifted2)
+                        pr2 = pr1 + 0.5 * n * st->ds_prev / xlo;
+                }
             }
         }
         if (k > 0 && x == st->x0[k - 1] * r && y == st->y0[k - 1] && st->q0[k] == st->q0[k - 1]
@@ -622,6 +648,12 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             ufx = inside ? st->ux[k - P] : 0.0;
             ufy = inside ? st->uy[k - P] : 0.0;
             in2 = P2 && i >= P + P2;
+        } else if (pr1 > 0.0 && (cf = (col - 1) - pr1) >= 1.0 && cf < n - 1.0) {
+            /* well inside the old patch, away from its edges (the interpolation's stencil in the row) */
+            inside = 1;
+            bst_row_interp(st->ux + rowoff, st->uy + rowoff, cf, &ufx, &ufy);
+            if (pr2 > 0.0 && (cf2 = (col - 1) - pr2) >= 1.0 && cf2 < n - 1.0)
+                in2 = 2;
         } else
             inside = bst_foot(st, st->ux, st->uy, xf, yf, a_old, row, &ufx, &ufy);
         if (!inside) {
@@ -646,6 +678,9 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             if (in2 == 1) {
                 u2x = st->px[k - P - P2];
                 u2y = st->py[k - P - P2];
+            } else if (in2 == 2) {
+                bst_row_interp(st->px + rowoff, st->py + rowoff, cf2, &u2x, &u2y);
+                in2 = 1;
             } else if (in2 < 0 || !P2) {
                 bst_back_p(&prevp, xf, yf, &x2, &y2);
                 in2 = bst_foot(st, st->px, st->py, x2, y2, st->a_prev, row, &u2x, &u2y);
