@@ -350,6 +350,7 @@ class FrictionLibrary:
     """The compiled library (``path``) called with :mod:`ctypes`."""
 
     def __init__(self, path):
+        self.path = Path(path)
         self.lib = ctypes.CDLL(str(path))
         L = self.lib
         L.brushsym_friction_size.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,
@@ -412,7 +413,7 @@ class _TState(ctypes.Structure):
                 + [(n, _D) for n in ("s", "a", "Fz")]
                 + [("has_prev", ctypes.c_int)]
                 + [(n, _D) for n in ("a_prev", "ds_prev", "pg_prev")]
-                + [("line", ctypes.c_int), ("rinv", _PD)])
+                + [("line", ctypes.c_int), ("rinv", _PD), ("qmax", _D)])
 
 
 class TransientC:
