@@ -29,6 +29,8 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
+# SymPy's ground types for every command started from here (brushsym/__init__.py explains why)
+os.environ.setdefault("SYMPY_GROUND_TYPES", "gmpy")
 VENV = ROOT / ".venv"
 BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
 PY = BIN / "python"

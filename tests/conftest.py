@@ -12,8 +12,12 @@ processes of the session share."""
 
 from __future__ import annotations
 
-import atexit
 import os
+
+# SymPy's ground types as brushsym sets them, before any module imports SymPy (brushsym/__init__.py)
+os.environ.setdefault("SYMPY_GROUND_TYPES", "gmpy")
+
+import atexit  # noqa: E402
 import shutil
 import tempfile
 from pathlib import Path

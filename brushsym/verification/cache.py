@@ -271,9 +271,11 @@ def _versions() -> bytes:
     import mpmath
     import numpy
     import sympy
+    from sympy.external.gmpy import GROUND_TYPES
 
     return b"".join(v.encode() + b"\0" for v in (platform.python_version(), sympy.__version__,
-                                                 mpmath.__version__, numpy.__version__))
+                                                 GROUND_TYPES, mpmath.__version__, numpy.__version__,
+                                                 mpmath.libmp.BACKEND))
 
 
 # --- what a module depends on: its static import graph within brushsym --------------------
