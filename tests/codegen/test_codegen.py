@@ -135,6 +135,7 @@ def test_check_with_cached_printing_still_fails_on_a_hand_edit_and_a_stale_kerne
     monkeypatch.setattr(generate, "render_all", lambda ks=None: printed.append(1) or real(ks))
     files = generate.render_cached(kernels)
     generate.write(files, out)
+    generate.write(generate.render_solvers(), out)  # the solvers' C code, checked with them
     assert printed == [1]
     assert generate.render_cached(kernels) == files and printed == [1]  # read back
     assert generate.main(check=True, outdir=str(out), kernels=kernels) == 0 and printed == [1]
