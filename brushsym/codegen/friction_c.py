@@ -335,7 +335,7 @@ class _Work(ctypes.Structure):
                    ("gt", _PD * 3), ("gw", _PD * 3), ("cap_lines", ctypes.c_size_t), ("lines", ctypes.c_size_t)]
                 + [(n, _PD) for n in ("x", "y", "w", "qz", "h", "eta", "weta")]
                 + [("have_grid", ctypes.c_int), ("phi_gamma", _D)]
-                + [(n, _D) for n in ("area", "load", "qmax", "mload")])
+                + [(n, _D) for n in ("area", "load", "qmax", "mload", "area_h", "load_h", "mload_h")])
 
 
 class CError(Exception):
@@ -359,7 +359,9 @@ class FrictionLibrary:
                                              ctypes.c_int, ctypes.c_int] + [_D] * 7 \
             + [ctypes.c_int, ctypes.c_int, ctypes.POINTER(_Error)]
         L.brushsym_steady_forces.argtypes = [ctypes.POINTER(_Work), _D, _D, _D, _D, _PD, ctypes.POINTER(_Error)]
-        for f in (L.brushsym_friction_size, L.brushsym_friction_init, L.brushsym_steady_forces):
+        L.brushsym_steady_forces_extrapolated.argtypes = L.brushsym_steady_forces.argtypes
+        for f in (L.brushsym_friction_size, L.brushsym_friction_init, L.brushsym_steady_forces,
+                  L.brushsym_steady_forces_extrapolated):
             f.restype = ctypes.c_int
 
     @staticmethod
@@ -384,23 +386,26 @@ class FrictionLibrary:
         self._raise(rc, err)
         return (ws, buf)
 
-    def forces(self, work, sigma_x, sigma_y, phi, chi_gamma=1.0):
-        """``(Fx, Fy, Mz, sliding_fraction)`` at one operating point."""
+    def forces(self, work, sigma_x, sigma_y, phi, chi_gamma=1.0, extrapolate=False):
+        """``(Fx, Fy, Mz, sliding_fraction)`` at one operating point (``extrapolate``:
+        ``brushsym_steady_forces_extrapolated``, Richardson in the step count)."""
         ws, _buf = work
         out = (_D * 4)()
         err = _Error()
-        rc = self.lib.brushsym_steady_forces(ctypes.byref(ws), float(sigma_x), float(sigma_y), float(phi),
-                                             float(chi_gamma), out, ctypes.byref(err))
+        fn = self.lib.brushsym_steady_forces_extrapolated if extrapolate else self.lib.brushsym_steady_forces
+        rc = fn(ctypes.byref(ws), float(sigma_x), float(sigma_y), float(phi),
+                float(chi_gamma), out, ctypes.byref(err))
         self._raise(rc, err)
         return tuple(out)
 
-    def raw_forces(self, work, sigma_x, sigma_y, phi, chi_gamma=1.0):
+    def raw_forces(self, work, sigma_x, sigma_y, phi, chi_gamma=1.0, extrapolate=False):
         """``(status, out[4], message)`` without raising (out[] as the library left it)."""
         ws, _buf = work
         out = (_D * 4)()
         err = _Error()
-        rc = self.lib.brushsym_steady_forces(ctypes.byref(ws), float(sigma_x), float(sigma_y), float(phi),
-                                             float(chi_gamma), out, ctypes.byref(err))
+        fn = self.lib.brushsym_steady_forces_extrapolated if extrapolate else self.lib.brushsym_steady_forces
+        rc = fn(ctypes.byref(ws), float(sigma_x), float(sigma_y), float(phi),
+                float(chi_gamma), out, ctypes.byref(err))
         return rc, tuple(out), (err.message or b"").decode()
 
 

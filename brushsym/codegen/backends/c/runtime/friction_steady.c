@@ -102,6 +102,13 @@ static void bsf_arc(brushsym_friction *ws, size_t line, double kap, double S, do
     ws->h[line] = h;
 }
 
+/* Simpson's weight of node j of n / 2 steps (nh = n / 2) from the weight w of node 2 j of n steps:
+   the step doubles, the factor 1/3, 2/3 of node 2 j becomes 1/3 (ends), 4/3 (odd j), 2/3 (even j) */
+static double bsf_half_weight(double w, int j, int nh)
+{
+    return (j % 2 == 1 && j != nh) ? 4.0 * w : 2.0 * w;
+}
+
 static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
 {
     int n = ws->n, p, i, j;
@@ -197,8 +204,10 @@ static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
     /* self-checks of check_grid and of the load (check_result) */
     N = L * (size_t)(n + 1);
     ws->area = ws->load = ws->qmax = ws->mload = 0.0;
+    ws->area_h = ws->load_h = ws->mload_h = 0.0;
     for (k = 0; k < N; k++) {
-        double x = ws->x[k], y = ws->y[k], g, q;
+        double x = ws->x[k], y = ws->y[k], g, q, wh;
+        int jn = (int)(k % (size_t)(n + 1));
         if (!(isfinite(x) && isfinite(y) && isfinite(ws->w[k])))
             return bsf_fail(err, BRUSHSYM_E_CONDITION, k,
                             "condition self-check 'grid finite': nodes, weights and steps of the "
@@ -219,6 +228,13 @@ static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
         ws->area += ws->w[k];
         ws->load += ws->w[k] * q;
         ws->mload += ws->w[k] * q * hypot(x, y);
+        /* the grid of n / 2 steps: the even nodes, Simpson's weights of n / 2 (bsf_half_weight) */
+        if (n % 4 == 0 && jn % 2 == 0) {
+            wh = bsf_half_weight(ws->w[k], jn / 2, n / 2);
+            ws->area_h += wh;
+            ws->load_h += wh * q;
+            ws->mload_h += wh * q * hypot(x, y);
+        }
         if (q > ws->qmax)
             ws->qmax = q;
     }
@@ -331,17 +347,19 @@ int brushsym_friction_init(brushsym_friction *ws, double *buf, size_t nbuf, int 
 /* the march along one characteristic (friction._march): its nodes, state and sums */
 typedef struct bsf_lane {
     const double *x, *y, *w, *qz;
+    int stride, nh;     /**< 1 (the grid of n steps) or 2 (its even nodes: n / 2 steps) */
     double h, u0x, u0y, u1x, u1y, Fx, Fy, Mz, slid;
 } bsf_lane;
 
 /* step j of the BDF2 return map on a lane; returns 1 if the friction-bound self-check fails */
-static inline int bsf_node(const brushsym_friction *ws, bsf_lane *l, int j, double sx, double sy, double ph,
+static inline int bsf_node(const brushsym_friction *ws, bsf_lane *l, int jj, double sx, double sy, double ph,
                            double chi_psi, int coupled, double big)
 {
     const double *x = l->x, *y = l->y, *qz = l->qz;
-    double gx = sx - ph * y[j], gy = sy + ph * x[j], c, Tx, Ty, vx, vy, e = 0.0, mq, qx, qy;
+    int j = l->stride * jj;
+    double gx = sx - ph * y[j], gy = sy + ph * x[j], c, Tx, Ty, vx, vy, e = 0.0, mq, qx, qy, wj;
     int over;
-    if (j == 1) {
+    if (jj == 1) {
         c = 0.5 * l->h;
         Tx = c * (gx + sx - ph * y[0]);
         Ty = c * (gy + sy + ph * x[0]);
@@ -387,11 +405,12 @@ static inline int bsf_node(const brushsym_friction *ws, bsf_lane *l, int j, doub
     bsf_shear_stress(vx, vy, ws->kxx, ws->kxy, ws->kyy, &qx, &qy);
     if (isfinite(ws->mu) && bsf_norm_gt(qx, qy, ws->mu * qz[j] * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big))
         return 1;
-    l->Fx += l->w[j] * qx;
-    l->Fy += l->w[j] * qy;
-    l->Mz += l->w[j] * bsf_moment_density(x[j], y[j], qx, qy);
+    wj = l->stride == 1 ? l->w[j] : bsf_half_weight(l->w[j], jj, l->nh);
+    l->Fx += wj * qx;
+    l->Fy += wj * qy;
+    l->Mz += wj * bsf_moment_density(x[j], y[j], qx, qy);
     if (over)
-        l->slid += l->w[j];
+        l->slid += wj;
     l->u0x = l->u1x;
     l->u0y = l->u1y;
     l->u1x = vx;
@@ -399,12 +418,73 @@ static inline int bsf_node(const brushsym_friction *ws, bsf_lane *l, int j, doub
     return 0;
 }
 
-int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double ph, double cg, double *out,
-                           brushsym_error *err)
+/* the march of every characteristic on the nodes of stride 1 (n steps) or 2 (n / 2 steps); the
+   sums Fx, Fy, Mz and the sliding area in acc[0..3] */
+static int bsf_march_all(const brushsym_friction *ws, int stride, double sx, double sy, double ph, double chi_psi,
+                         int coupled, double big, double *acc, brushsym_error *err)
 {
-    int n, j, coupled, rc;
-    size_t i, L;
-    double chi_psi = 0.0, Fx = 0.0, Fy = 0.0, Mz = 0.0, slid = 0.0, big, F;
+    int n = ws->n, nh = ws->n / stride, j, q;
+    size_t i, L = ws->lines;
+    acc[0] = acc[1] = acc[2] = acc[3] = 0.0;
+    /* BSF_LANES characteristics at a time: their marches are independent, interleaved they overlap */
+    for (i = 0; i < L; i += BSF_LANES) {
+        bsf_lane ln[BSF_LANES];
+        int nb = L - i < BSF_LANES ? (int)(L - i) : BSF_LANES;
+        for (q = 0; q < nb; q++) {
+            size_t off = (i + (size_t)q) * (size_t)(n + 1);
+            ln[q].x = ws->x + off;
+            ln[q].y = ws->y + off;
+            ln[q].w = ws->w + off;
+            ln[q].qz = ws->qz + off;
+            ln[q].stride = stride;
+            ln[q].nh = nh;
+            ln[q].h = stride * ws->h[i + (size_t)q];
+            ln[q].u0x = ln[q].u0y = ln[q].u1x = ln[q].u1y = 0.0;
+            ln[q].Fx = ln[q].Fy = ln[q].Mz = ln[q].slid = 0.0;
+        }
+        for (j = 1; j <= nh; j++)
+            for (q = 0; q < nb; q++)
+                if (bsf_node(ws, &ln[q], j, sx, sy, ph, chi_psi, coupled, big)) {
+                    return bsf_fail(err, BRUSHSYM_E_CONDITION,
+                                    (i + (size_t)q) * (size_t)(n + 1) + (size_t)(stride * j),
+                                    "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node "
+                                    "violated, Eq. (4a)");
+                }
+        for (q = 0; q < nb; q++) {
+            acc[0] += ln[q].Fx;
+            acc[1] += ln[q].Fy;
+            acc[2] += ln[q].Mz;
+            acc[3] += ln[q].slid;
+        }
+    }
+    return BRUSHSYM_OK;
+}
+
+/* forces and moment finite, and within the bounds mu load (force) and mu mload (moment) */
+static int bsf_check_sums(const brushsym_friction *ws, const double *acc, double load, double mload,
+                          brushsym_error *err)
+{
+    double F;
+    if (!(isfinite(acc[0]) && isfinite(acc[1]) && isfinite(acc[2])))
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, 0,
+                        "condition forces and moment finite (the slips, spin and stiffness give deflections and "
+                        "shear stresses (7) representable in double precision) violated, Eq. (7)");
+    if (isfinite(ws->mu)) {
+        F = hypot(acc[0], acc[1]);
+        if (!(F <= ws->mu * load * (1 + 1e-9) + 1e-300 && fabs(acc[2]) <= ws->mu * mload * (1 + 1e-9) + 1e-300))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                            "condition self-check 'force bound': |F| <= mu sum w q_z and |Mz| <= mu sum w q_z |x| "
+                            "violated, Eq. (4a)");
+    }
+    return BRUSHSYM_OK;
+}
+
+/* the checks of the operating point and the grid of its phi_gamma; chi_psi of the point */
+static int bsf_prepare(brushsym_friction *ws, double sx, double sy, double ph, double cg, double *out,
+                       double *chi_psi, brushsym_error *err)
+{
+    int rc;
+    *chi_psi = 0.0;
     if (!ws)
         return bsf_fail(err, BRUSHSYM_E_NULL, 0, "the workspace ws is not NULL");
     if (!out)
@@ -418,7 +498,7 @@ int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double p
                         "condition sigma_x, sigma_y, phi, chi_gamma finite (no NaN or infinity) violated, Eq. (1)");
     if (ws->theory == BRUSHSYM_EXACT) {
         double pg = cg * ph;
-        chi_psi = 1.0 - cg;
+        *chi_psi = 1.0 - cg;
         if (!isfinite(pg))
             return bsf_fail(err, BRUSHSYM_E_CONDITION, 4, "condition phi_gamma = chi_gamma phi finite violated, Eq. (2c)");
         if (!(ws->b * fabs(pg) < 1.0))
@@ -438,52 +518,76 @@ int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double p
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
                         "condition the workspace is prepared by brushsym_friction_init violated");
     }
-    n = ws->n;
-    L = ws->lines;
-    coupled = chi_psi * ph != 0.0;
+    return BRUSHSYM_OK;
+}
+
+int brushsym_steady_forces(brushsym_friction *ws, double sx, double sy, double ph, double cg, double *out,
+                           brushsym_error *err)
+{
+    int rc;
+    double chi_psi, acc[4], big;
+    rc = bsf_prepare(ws, sx, sy, ph, cg, out, &chi_psi, err);
+    if (rc)
+        return rc;
     big = isfinite(ws->mu) ? ws->mu * ws->qmax : 0.0;
-    /* BSF_LANES characteristics at a time: their marches are independent, interleaved they overlap */
-    for (i = 0; i < L; i += BSF_LANES) {
-        bsf_lane ln[BSF_LANES];
-        int nb = L - i < BSF_LANES ? (int)(L - i) : BSF_LANES, q;
-        for (q = 0; q < nb; q++) {
-            size_t off = (i + (size_t)q) * (size_t)(n + 1);
-            ln[q].x = ws->x + off;
-            ln[q].y = ws->y + off;
-            ln[q].w = ws->w + off;
-            ln[q].qz = ws->qz + off;
-            ln[q].h = ws->h[i + (size_t)q];
-            ln[q].u0x = ln[q].u0y = ln[q].u1x = ln[q].u1y = 0.0;
-            ln[q].Fx = ln[q].Fy = ln[q].Mz = ln[q].slid = 0.0;
-        }
-        for (j = 1; j <= n; j++)
-            for (q = 0; q < nb; q++)
-                if (bsf_node(ws, &ln[q], j, sx, sy, ph, chi_psi, coupled, big)) {
-                    return bsf_fail(err, BRUSHSYM_E_CONDITION, (i + (size_t)q) * (size_t)(n + 1) + (size_t)j,
-                                    "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node "
-                                    "violated, Eq. (4a)");
-                }
-        for (q = 0; q < nb; q++) {
-            Fx += ln[q].Fx;
-            Fy += ln[q].Fy;
-            Mz += ln[q].Mz;
-            slid += ln[q].slid;
-        }
-    }
-    if (!(isfinite(Fx) && isfinite(Fy) && isfinite(Mz)))
-        return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, 0,
-                        "condition forces and moment finite (the slips, spin and stiffness give deflections and "
-                        "shear stresses (7) representable in double precision) violated, Eq. (7)");
-    if (isfinite(ws->mu)) {
-        F = hypot(Fx, Fy);
-        if (!(F <= ws->mu * ws->load * (1 + 1e-9) + 1e-300 && fabs(Mz) <= ws->mu * ws->mload * (1 + 1e-9) + 1e-300))
+    rc = bsf_march_all(ws, 1, sx, sy, ph, chi_psi, chi_psi * ph != 0.0, big, acc, err);
+    if (rc)
+        return rc;
+    rc = bsf_check_sums(ws, acc, ws->load, ws->mload, err);
+    if (rc)
+        return rc;
+    out[0] = acc[0];
+    out[1] = acc[1];
+    out[2] = acc[2];
+    out[3] = acc[3] / ws->area;
+    return bsf_ok(err);
+}
+
+int brushsym_steady_forces_extrapolated(brushsym_friction *ws, double sx, double sy, double ph, double cg,
+                                        double *out, brushsym_error *err)
+{
+    int rc, i;
+    double chi_psi, acc[4], hal[4], big;
+    rc = bsf_prepare(ws, sx, sy, ph, cg, out, &chi_psi, err);
+    if (rc)
+        return rc;
+    if (ws->n % 4 != 0)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                        "condition steps n a multiple of 4 (the run at n / 2 steps of the extrapolation uses "
+                        "Simpson's rule too) violated");
+    {
+        double A = ws->patch == BRUSHSYM_RECTANGLE ? 4.0 * ws->a * ws->b : BSF_PI * ws->a * ws->b;
+        if (!(fabs(ws->area_h - A) / A <= BSF_AREA_TOL))
             return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
-                            "condition self-check 'force bound': |F| <= mu sum w q_z and |Mz| <= mu sum w q_z |x| "
-                            "violated, Eq. (4a)");
+                            "condition self-check 'grid area' of the run at n / 2 steps: the quadrature area "
+                            "equals the patch's to 0.001 (relative) violated; more characteristics m may help");
+        if (!(fabs(ws->load_h - ws->Fz) / ws->Fz <= BSF_LOAD_TOL))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, 0,
+                            "condition self-check 'load' of the run at n / 2 steps: sum w q_z equals Fz to 0.001 "
+                            "(relative) violated; more steps n may help");
     }
-    out[0] = Fx;
-    out[1] = Fy;
-    out[2] = Mz;
-    out[3] = slid / ws->area;
+    big = isfinite(ws->mu) ? ws->mu * ws->qmax : 0.0;
+    rc = bsf_march_all(ws, 1, sx, sy, ph, chi_psi, chi_psi * ph != 0.0, big, acc, err);
+    if (rc)
+        return rc;
+    rc = bsf_check_sums(ws, acc, ws->load, ws->mload, err);
+    if (rc)
+        return rc;
+    rc = bsf_march_all(ws, 2, sx, sy, ph, chi_psi, chi_psi * ph != 0.0, big, hal, err);
+    if (rc)
+        return rc;
+    rc = bsf_check_sums(ws, hal, ws->load_h, ws->mload_h, err);
+    if (rc)
+        return rc;
+    /* Richardson: the march is second order in the step, F(n) + (F(n) - F(n / 2)) / 3; its bound
+       |F| <= mu (4 load(n) + load(n / 2)) / 3 follows from those of the two runs */
+    for (i = 0; i < 3; i++)
+        out[i] = acc[i] + (acc[i] - hal[i]) / 3.0;
+    out[3] = acc[3] / ws->area;
+    rc = bsf_check_sums(ws, out, (4.0 * ws->load + ws->load_h) / 3.0, (4.0 * ws->mload + ws->mload_h) / 3.0, err);
+    if (rc) {
+        out[0] = out[1] = out[2] = out[3] = NAN;
+        return rc;
+    }
     return bsf_ok(err);
 }

@@ -54,6 +54,7 @@ typedef struct brushsym_friction {
     int have_grid;      /**< a grid is built */
     double phi_gamma;   /**< of the current grid */
     double area, load, qmax, mload; /**< sum w, sum w q_z, largest q_z, sum w q_z |x| */
+    double area_h, load_h, mload_h; /**< the same sums on the grid of n / 2 steps (n a multiple of 4) */
 } brushsym_friction;
 
 /**
@@ -84,6 +85,17 @@ int brushsym_friction_init(brushsym_friction *ws, double *buf, size_t nbuf, int 
  */
 int brushsym_steady_forces(brushsym_friction *ws, double sigma_x, double sigma_y, double phi,
                            double chi_gamma, double *out, brushsym_error *err);
+
+/**
+ * The same operating point extrapolated in the step count (Richardson; the march is second order in
+ * the steps): out = F(n) + (F(n) - F(n / 2)) / 3 for Fx, Fy, Mz from the march on the n steps of the
+ * workspace and on its even nodes (n / 2 steps); out[3] the sliding fraction of the n-step run. n a
+ * multiple of 4. Both runs pass the self-checks (the n / 2 run its own load and force bound), and the
+ * extrapolated forces |F| <= mu (4 L(n) + L(n / 2)) / 3 (L = sum w q_z; the same for Mz), or the call
+ * fails. As brushsym.solvers.friction.steady_state(..., extrapolate=True).
+ */
+int brushsym_steady_forces_extrapolated(brushsym_friction *ws, double sigma_x, double sigma_y, double phi,
+                                        double chi_gamma, double *out, brushsym_error *err);
 
 #ifdef __cplusplus
 }
