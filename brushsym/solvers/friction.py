@@ -651,6 +651,10 @@ class SteadyResult:
     err_F: Optional[np.ndarray] = None
     err_Mz: Optional[np.ndarray] = None
     half: Optional[tuple] = None
+    #: ``Fx``, ``Fy``, ``Mz`` extrapolated in the step count (``steady_state(..., extrapolate=True)``);
+    #: the fields (deflections, stresses, sliding map) and ``err_F``, ``err_Mz`` are those of the run at
+    #: ``n`` steps
+    extrapolated: bool = False
 
     @property
     def sliding_fraction(self):
@@ -899,7 +903,7 @@ def _check_result(r, tol_load, tol_bound, tol_area):
 
 
 def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, Fz, a, b,
-                 pressure="parabolic", n=DEFAULT_STEPS, m=None, grid=None, estimate=True):
+                 pressure="parabolic", n=DEFAULT_STEPS, m=None, grid=None, estimate=True, extrapolate=False):
     r"""Steady state with limited friction at one or many operating points.
 
     Parameters
@@ -941,6 +945,16 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
         Compute the error estimate ``err_F``, ``err_Mz``: the sum of the differences to a run at
         half the steps and to a run at half the characteristics (together as long as this run;
         not for a given ``grid`` or ``n``, ``m`` below 4).
+    extrapolate : bool
+        Richardson extrapolation in the step count (default ``False``: the run at ``n`` steps as
+        it is).  The march is second order in the step, so the forces and moment are
+        ``F(n) + (F(n) - F(n/2)) / 3`` from this run and one at ``n/2`` steps on the same
+        characteristics; both runs pass :func:`check_result` and the extrapolated force and
+        moment their bound ``mu (4 L(n) + L(n/2)) / 3`` (L the quadrature's load, resp.
+        moment of the load), which follows from the two runs' bounds.  ``n`` a multiple of 4, not
+        with a given ``grid``.  The deflections, stresses, sliding map and the error estimate
+        are those of the run at ``n`` steps (the estimate is then conservative).  The C
+        library's ``brushsym_steady_forces_extrapolated`` computes the same.
 
     Returns
     -------
@@ -951,11 +965,12 @@ def steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma=1.0, *, mu, k, 
     """
     with np.errstate(all="ignore"):  # overflow and underflow are checked (self-check 'finite'), not warned
         return _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, mu=mu, k=k, Fz=Fz, a=a, b=b,
-                             pressure=pressure, n=n, m=m, grid=grid, estimate=estimate)
+                             pressure=pressure, n=n, m=m, grid=grid, estimate=estimate,
+                             extrapolate=extrapolate)
 
 
 def _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, *, mu, k, Fz, a, b, pressure, n, m, grid,
-                  estimate):
+                  estimate, extrapolate=False):
     _choice("theory", theory, ("classic", "exact"), "theory is 'classic' (Sect. 4) or 'exact' (Sect. 3)")
     _choice("patch", patch, EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
     mu = _real("mu", mu, "4b", allow_inf=True, what="friction coefficient")
@@ -965,6 +980,13 @@ def _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, *, mu, k, Fz,
     a = _real("a", a, EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semilength, m")
     b = _real("b", b, EQ[patch], positive=True, lo=SIZE_RANGE[0], hi=SIZE_RANGE[1], what="semiwidth, m")
     require(isinstance(estimate, (bool, np.bool_)), "estimate True or False", None, f"estimate = {_short(estimate)}")
+    require(isinstance(extrapolate, (bool, np.bool_)), "extrapolate True or False", None,
+            f"extrapolate = {_short(extrapolate)}")
+    if extrapolate:
+        require(grid is None, "extrapolate with steps n and characteristics m, not with a given grid", None)
+        require(_is_int(n) and int(n) % 4 == 0 and int(n) >= 4,
+                "steps n a multiple of 4 with extrapolate (the run at n / 2 steps uses Simpson's rule too)", None,
+                f"n = {_short(n)}")
     shape, pts = _as_points(sigma_x=sigma_x, sigma_y=sigma_y, phi=phi, chi_gamma=chi_gamma)
     sx, sy, ph, cg = pts["sigma_x"], pts["sigma_y"], pts["phi"], pts["chi_gamma"]
     p = sx.size
@@ -1032,6 +1054,31 @@ def _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, *, mu, k, Fz,
         require(np.all(np.isfinite(eF)) and np.all(np.isfinite(eM)), "self-check 'finite': error estimate finite",
                 "7")
         r.err_F, r.err_Mz, r.half = eF, eM, half
+    if extrapolate:
+        r = _extrapolate(r, _solve(characteristics(theory, patch, a, b, pg, n // 2, mm), sx, sy, ph, chi_psi, mu, K,
+                                   pr, Fz, shape))
+    return r
+
+
+def _extrapolate(r, h):
+    """Richardson in the step count: ``r`` (n steps) with its forces and moment replaced by
+    ``F(n) + (F(n) - F(n/2)) / 3`` (``h`` the run at n/2 steps, both checked), their bound checked."""
+    Fx = r.Fx + (r.Fx - h.Fx) / 3.0
+    Fy = r.Fy + (r.Fy - h.Fy) / 3.0
+    Mz = r.Mz + (r.Mz - h.Mz) / 3.0
+    require(all(np.all(np.isfinite(v)) for v in (Fx, Fy, Mz)), "self-check 'finite': extrapolated forces finite", "7")
+    if math.isfinite(r.mu):
+        def sums(g, qz):
+            return float(np.sum(g.w * qz)), float(np.sum(g.w * qz * np.hypot(g.x, g.y)))
+        (L1, M1), (L2, M2) = sums(r.grid, r.qz), sums(h.grid, h.qz)
+        Fmax, Mmax = r.mu * (4.0 * L1 + L2) / 3.0, r.mu * (4.0 * M1 + M2) / 3.0
+        F = np.hypot(Fx, Fy)
+        ok = np.all(F <= Fmax * (1 + 1e-9) + 1e-300) and np.all(np.abs(Mz) <= Mmax * (1 + 1e-9) + 1e-300)
+        require(ok, "self-check 'force bound' of the extrapolation: |F| <= mu (4 L(n) + L(n/2)) / 3 and the same "
+                "for |Mz| (L = sum w q_z, resp. sum w q_z |x|)", "4a",
+                f"largest |F| = {float(np.max(F))!r} (bound {Fmax!r}), largest |Mz| = {float(np.max(np.abs(Mz)))!r} "
+                f"(bound {Mmax!r})")
+    r.Fx, r.Fy, r.Mz, r.extrapolated = Fx, Fy, Mz, True
     return r
 
 

@@ -265,3 +265,90 @@ def test_headers_together_with_the_numeric_library(tmp_path):
         proc = subprocess.run([cc, *STRICT_FLAGS, "-fsyntax-only", "-I", str(tmp_path), str(tmp_path / "all.c")],
                               capture_output=True, text=True)
         assert proc.returncode == 0, proc.stderr
+
+
+def worst_extrapolated_difference(lib, theory, patch, pressure, k, points, n, m, tyre=PAPER):
+    """Largest difference of brushsym_steady_forces_extrapolated to steady_state(..., extrapolate=True)
+    on the same grid: |dF|/|F|, |dMz|/max(|Mz|, a |F|)."""
+    work = lib.workspace(theory, patch, pressure, k=k, n=n, m=m, **tyre)
+    worst = 0.0
+    for sx, sy, ph, cg in points:
+        r = fr.steady_state(theory, patch, sx, sy, ph, cg, k=_K(k), pressure=pressure, n=n, m=m,
+                            estimate=False, extrapolate=True, **tyre)
+        assert r.extrapolated
+        Fx, Fy, Mz, _ = lib.forces(work, sx, sy, ph, cg, extrapolate=True)
+        scale = max(math.hypot(float(r.Fx), float(r.Fy)), 1e-300)
+        dF = math.hypot(Fx - float(r.Fx), Fy - float(r.Fy)) / scale
+        dM = abs(Mz - float(r.Mz)) / max(abs(float(r.Mz)), tyre["a"] * scale)
+        worst = max(worst, dF, dM)
+    return worst
+
+
+NONZERO = [p for p in POINTS if not (p[0] == p[1] == p[2] == 0.0)]
+
+
+@pytest.mark.parametrize("theory,patch,pressure", [("classic", "rectangle", "parabolic"),
+                                                   ("classic", "ellipse", "biparabolic"),
+                                                   ("exact", "rectangle", "parabolic"),
+                                                   ("exact", "ellipse", "paraboloid")])
+@pytest.mark.parametrize("k", [K_ISO, K_ANISO], ids=["iso", "aniso"])
+def test_extrapolated_agrees_with_numpy_solver(lib, theory, patch, pressure, k):
+    assert worst_extrapolated_difference(lib, theory, patch, pressure, k, NONZERO, n=40, m=14) <= TOL
+
+
+def test_extrapolated_agrees_at_mu_inf(lib):
+    tyre = dict(PAPER, mu=math.inf)
+    assert worst_extrapolated_difference(lib, "exact", "rectangle", "parabolic", K_ANISO, NONZERO[:3], n=32, m=10,
+                                         tyre=tyre) <= TOL
+
+
+@pytest.mark.parametrize("theory,patch", [("classic", "ellipse"), ("exact", "rectangle")])
+def test_extrapolated_is_richardson_of_two_independent_grids(lib, theory, patch):
+    """The half-step run on the even nodes of the workspace equals a workspace built with n / 2 steps:
+    the extrapolated forces are F(n) + (F(n) - F(n/2)) / 3 from two separate workspaces, and the
+    sliding fraction is that of the n-step run."""
+    fine = lib.workspace(theory, patch, "parabolic", k=K_ANISO, n=48, m=12, **PAPER)
+    half = lib.workspace(theory, patch, "parabolic", k=K_ANISO, n=24, m=12, **PAPER)
+    for q in NONZERO:
+        e = lib.forces(fine, *q, extrapolate=True)
+        f, h = lib.forces(fine, *q), lib.forces(half, *q)
+        want = [f[i] + (f[i] - h[i]) / 3.0 for i in range(3)]
+        scale = max(math.hypot(want[0], want[1]), 1e-300)
+        assert math.hypot(e[0] - want[0], e[1] - want[1]) / scale <= TOL
+        assert abs(e[2] - want[2]) <= TOL * max(abs(want[2]), PAPER["a"] * scale)
+        assert e[3] == f[3]
+        # the extrapolation changes the forces by the difference of the two runs, which is not zero
+        assert math.hypot(f[0] - h[0], f[1] - h[1]) > 1e-9 * scale
+
+
+def _wrong_extrapolation_files(a, b):
+    files = fc.render()
+    src = files[fc.SOURCE]
+    assert src.count(a) == 1
+    files[fc.SOURCE] = src.replace(a, b)
+    return files
+
+
+def test_wrong_extrapolation_is_caught(tmp_path):
+    (tmp_path / "factor").mkdir()
+    (tmp_path / "weights").mkdir()
+    # the wrong Richardson factor (1/2 for the 1/3 of a second order method): the comparison fails
+    wrong = fc.FrictionLibrary(fc.compile_library(tmp_path / "factor", files=_wrong_extrapolation_files(
+        "out[i] = acc[i] + (acc[i] - hal[i]) / 3.0;", "out[i] = acc[i] + (acc[i] - hal[i]) / 2.0;")))
+    assert worst_extrapolated_difference(wrong, "classic", "rectangle", "parabolic", K_ISO, NONZERO[:3],
+                                         n=40, m=14) > 1e-6
+    # the wrong Simpson weights of the half-step run (odd nodes 3 w instead of 4 w): its load self-check
+    wrong = fc.FrictionLibrary(fc.compile_library(tmp_path / "weights", files=_wrong_extrapolation_files(
+        "return (j % 2 == 1 && j != nh) ? 4.0 * w : 2.0 * w;", "return (j % 2 == 1 && j != nh) ? 3.0 * w : 2.0 * w;")))
+    work = wrong.workspace("classic", "rectangle", "parabolic", k=K_ISO, n=40, m=14, **PAPER)
+    wrong.forces(work, *NONZERO[0])  # the n-step run is untouched
+    with pytest.raises(fc.CError) as e:
+        wrong.forces(work, *NONZERO[0], extrapolate=True)
+    assert e.value.code == 2 and "'grid area' of the run at n / 2 steps" in e.value.message
+
+
+def test_extrapolated_needs_a_multiple_of_4(lib):
+    work = lib.workspace("classic", "rectangle", "parabolic", k=K_ISO, n=42, m=8, **PAPER)
+    lib.forces(work, 0.05, 0.02, 3.33, 0.9)
+    rc, out, msg = lib.raw_forces(work, 0.05, 0.02, 3.33, 0.9, extrapolate=True)
+    assert rc == 2 and "multiple of 4" in msg and all(math.isnan(v) for v in out)
