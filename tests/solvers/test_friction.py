@@ -644,3 +644,48 @@ def test_accuracy_study_of_the_defaults_and_their_estimate():
     assert max(abs(r["phi"]) for r in rows) > 10
     assert all(r["err"] < 1e-2 * FZ for r in rows)
     assert all(r["err"] <= r["est"] for r in rows), [(r["err"], r["est"]) for r in rows if r["err"] > r["est"]]
+
+
+# extrapolation in the step count -----------------------------------------------------------
+def test_extrapolate_default_off_and_is_richardson_of_two_runs():
+    """Off by default (the run at n steps as it is); on, the forces are F(n) + (F(n) - F(n/2)) / 3 of
+    two separate runs, the fields those of the n-step run."""
+    sx = np.array([-0.2, 0.01, 0.1])
+    kw = dict(mu=MU, pressure="paraboloid", n=32, m=12, estimate=False, **KW)
+    plain = fr.steady_state("exact", "ellipse", sx, 0.03, 3.33, 0.9, **kw)
+    assert not plain.extrapolated
+    same = fr.steady_state("exact", "ellipse", sx, 0.03, 3.33, 0.9, extrapolate=False, **kw)
+    assert np.array_equal(plain.Fx, same.Fx) and np.array_equal(plain.Mz, same.Mz)
+    half = fr.steady_state("exact", "ellipse", sx, 0.03, 3.33, 0.9, **dict(kw, n=16))
+    ex = fr.steady_state("exact", "ellipse", sx, 0.03, 3.33, 0.9, extrapolate=True, **kw)
+    assert ex.extrapolated
+    for f in ("Fx", "Fy", "Mz"):
+        want = getattr(plain, f) + (getattr(plain, f) - getattr(half, f)) / 3
+        np.testing.assert_allclose(getattr(ex, f), want, rtol=1e-13, atol=1e-12)
+    np.testing.assert_array_equal(ex.sliding_fraction, plain.sliding_fraction)
+    assert np.all(np.abs(ex.Fy - plain.Fy) > 1e-6)  # the correction is not zero
+
+
+@pytest.mark.parametrize("theory,patch", [("classic", "rectangle"), ("exact", "ellipse")])
+def test_extrapolate_is_closer_to_the_converged_forces(theory, patch):
+    """At the same n the extrapolated forces are closer to a fine run (n = 512) than the plain ones
+    (the march is second order in the step), at points with adhesion and sliding."""
+    pr = "paraboloid" if patch == "ellipse" else "parabolic"
+    sx = np.array([-0.15, 0.02, 0.08])
+    kw = dict(mu=MU, pressure=pr, m=24, estimate=False, **KW)
+    ref = fr.steady_state(theory, patch, sx, 0.03, 3.33, 0.9, n=512, **kw)
+    plain = fr.steady_state(theory, patch, sx, 0.03, 3.33, 0.9, n=24, **kw)
+    ex = fr.steady_state(theory, patch, sx, 0.03, 3.33, 0.9, n=24, extrapolate=True, **kw)
+    e_plain = np.hypot(plain.Fx - ref.Fx, plain.Fy - ref.Fy)
+    e_ex = np.hypot(ex.Fx - ref.Fx, ex.Fy - ref.Fy)
+    assert np.max(e_ex) < 0.6 * np.max(e_plain)
+
+
+@pytest.mark.parametrize("kw,words", [(dict(extrapolate="yes"), "extrapolate True or False"),
+                                      (dict(extrapolate=True, n=42), "multiple of 4"),
+                                      (dict(extrapolate=True, grid="g"), "not with a given grid")])
+def test_bad_extrapolate(kw, words):
+    if kw.get("grid") == "g":
+        kw["grid"] = fr.characteristics("classic", "rectangle", A, B, 0.0, 16, 8)
+    with pytest.raises(InputError, match=words):
+        fr.steady_state("classic", "rectangle", 0.1, 0.0, 0.0, mu=MU, **dict(KW, **kw))
