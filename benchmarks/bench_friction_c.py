@@ -7,7 +7,11 @@ m = 192 characteristics), largest over the family of |F - F_ref| / |F_ref| (stri
 point's force) and of |F - F_ref| / (mu Fz) (relative to the friction limit), for a range of grids
 (n, m); for each, the cheapest grid (fewest nodes) with an error <= 1e-3 and its time per operating
 point, measured by a C driver compiled with -O2 (the loop in C, no Python in the timing; CPU time by clock()), and through
-ctypes. Target: <= 50 microseconds per point at 1e-3. Then (alone with ``--transient``) the transient
+ctypes. Target: <= 50 microseconds per point at 1e-3. Each in two modes: plain
+(brushsym_steady_forces) and Richardson (brushsym_steady_forces_extrapolated: F(n) + (F(n) - F(n/2)) / 3,
+the march on the n steps and on their even nodes). Then the accuracy of each chosen grid over 120
+seeded operating points per theory and patch (|sigma| log-uniform in [1e-3, 1], |phi| <= 20 1/m,
+chi_gamma in [0, 1]; largest and median |F - F_ref| / |F_ref|, largest over mu Fz). Then (alone with ``--transient``) the transient
 step: steps per second against the grid (target: >= 20 000 at the grid of 1e-3), with the NumPy step's rate. Prints figures,
 asserts nothing (the timings depend on the load of the machine).
 
@@ -38,6 +42,7 @@ int main(int argc, char **argv)
     int theory = atoi(argv[1]), patch = atoi(argv[2]), pressure = atoi(argv[3]);
     int n = atoi(argv[4]), m = atoi(argv[5]), reps = atoi(argv[6]), np_ = 0, r, i;
     double a = atof(argv[7]), b = atof(argv[8]), Fz = atof(argv[9]), mu = atof(argv[10]), k = atof(argv[11]);
+    int extrapolate = argc > 12 && atoi(argv[12]);
     static double pts[4096][4];
     size_t nd;
     double *buf, out[4], sink = 0.0;
@@ -56,7 +61,8 @@ int main(int argc, char **argv)
     t0 = clock();
     for (r = 0; r < reps; r++)
         for (i = 0; i < np_; i++) {
-            if (brushsym_steady_forces(&ws, pts[i][0], pts[i][1], pts[i][2], pts[i][3], out, &err)) {
+            if ((extrapolate ? brushsym_steady_forces_extrapolated : brushsym_steady_forces)(
+                    &ws, pts[i][0], pts[i][1], pts[i][2], pts[i][3], out, &err)) {
                 fprintf(stderr, "%s\n", err.message);
                 return 4;
             }
@@ -172,7 +178,54 @@ def transient(tmp, cc, lib):
             print(f"{theory:8s} {patch:10s} {n:5d} x {m:3d} {err:9.2e} {rate:11.0f} steps/s")
 
 
-GRIDS = [(n, m) for n in (8, 12, 16, 24, 32, 48, 64, 128) for m in (4, 6, 8, 12, 16, 24, 32, 48, 64)]
+GRIDS = [(n, m) for n in (8, 12, 16, 24, 32, 48, 64, 128) for m in (4, 6, 8, 12, 16, 24, 32, 48, 64, 96)]
+MODES = (("plain", False), ("Richardson", True))  # name, extrapolate
+
+
+def seeded_points(theory, patch, count, seed=2022):
+    """Operating points for the accuracy sweep: |sigma| log-uniform in [1e-3, 1] in a uniform direction,
+    phi uniform in [-20, 20] 1/m, chi_gamma uniform in [0, 1]; in the exact theory redrawn until the
+    patch is admissible (b |phi_gamma| < 1, on the ellipse (a^2 - b^2) |phi_gamma| <= b)."""
+    p = pf.PAPER
+    rng = np.random.default_rng(seed)
+    out = []
+    while len(out) < count:
+        r = 10.0 ** rng.uniform(-3.0, 0.0)
+        t = rng.uniform(0.0, 2.0 * math.pi)
+        ph, cg = rng.uniform(-20.0, 20.0), rng.uniform(0.0, 1.0)
+        pg = abs(cg * ph)
+        if theory == "exact" and not (p["b"] * pg < 0.999 and (patch == "rectangle"
+                                                                or (p["a"] ** 2 - p["b"] ** 2) * pg <= p["b"])):
+            continue
+        out.append((r * math.cos(t), r * math.sin(t), ph, cg))
+    return out
+
+
+def sweep(lib, chosen, count=120):
+    """Accuracy of the chosen grids (plain and extrapolated) over seeded operating points against the
+    converged solution (n = 1280, m = 192)."""
+    p = pf.PAPER
+    tyre = dict(a=p["a"], b=p["b"], Fz=p["Fz"], mu=p["mu"])
+    print()
+    print(f"accuracy over {count} seeded operating points per theory and patch (|sigma| log-uniform 1e-3..1, "
+          "|phi| <= 20 1/m, chi_gamma in [0, 1]), against n = 1280, m = 192")
+    print(f"{'theory':8s} {'patch':10s} {'mode':>10s} {'n':>5s} {'m':>4s} {'max dF/|F|':>11s} {'median':>9s} "
+          f"{'max dF/muFz':>12s}")
+    for (theory, patch, mode), (n, m) in chosen.items():
+        pr = pf.PRESSURE_OF_PATCH[patch]
+        ex = mode == "Richardson"
+        pts = seeded_points(theory, patch, count)
+        ref_ws = lib.workspace(theory, patch, pr, k=p["k"], n=1280, m=192, **tyre)
+        ws = lib.workspace(theory, patch, pr, k=p["k"], n=n, m=m, **tyre)
+        rel, lim = [], []
+        for q in pts:
+            ref = lib.forces(ref_ws, *q)
+            F = lib.forces(ws, *q, extrapolate=ex)
+            d = math.hypot(F[0] - ref[0], F[1] - ref[1])
+            rel.append(d / math.hypot(ref[0], ref[1]))
+            lim.append(d / (p["mu"] * p["Fz"]))
+        print(f"{theory:8s} {patch:10s} {mode:>10s} {n:5d} {m:4d} {max(rel):11.2e} {float(np.median(rel)):9.2e} "
+              f"{max(lim):12.2e}")
 
 
 def main(argv=None):
@@ -192,9 +245,12 @@ def main(argv=None):
     subprocess.run([cc, "-std=c99", "-O2", "-I", str(tmp), "-o", str(exe), str(tmp / "driver.c"), "-lm"], check=True)
     stdin = "".join(f"{a!r} {b!r} {c!r} {d!r}\n" for a, b, c, d in pts)
     tyre = dict(a=p["a"], b=p["b"], Fz=p["Fz"], mu=p["mu"])
+    chosen = {}
     print(f"Gough family of {len(pts)} points, tyre of Figs. 1-2; strict flags {' '.join(STRICT_FLAGS)} -O2")
-    print(f"{'theory':8s} {'patch':10s} {'error of':>6s} {'n':>5s} {'m':>4s} {'error':>9s} {'us/point C':>11s} "
-          f"{'us/point ctypes':>15s} {'target':>7s}")
+    print("mode: plain (brushsym_steady_forces) or Richardson (brushsym_steady_forces_extrapolated, "
+          "F(n) + (F(n) - F(n/2)) / 3: 1.5 marches)")
+    print(f"{'theory':8s} {'patch':10s} {'mode':>10s} {'error of':>6s} {'n':>5s} {'m':>4s} {'error':>9s} "
+          f"{'us/point C':>11s} {'us/point ctypes':>15s} {'target':>7s}")
     for theory in ("classic", "exact") if not only_transient else ():
         for patch in ("rectangle", "ellipse"):
             pr = pf.PRESSURE_OF_PATCH[patch]
@@ -203,40 +259,47 @@ def main(argv=None):
             Fref = np.hypot(ref[:, 0], ref[:, 1])
             cache = {}
 
-            def error(n, m, scale):
-                if (n, m) not in cache:
+            def error(n, m, ex, scale):
+                if (n, m, ex) not in cache:
                     try:
                         ws = lib.workspace(theory, patch, pr, k=p["k"], n=n, m=m, **tyre)
-                        F = np.array([lib.forces(ws, *q)[:2] for q in pts])
+                        F = np.array([lib.forces(ws, *q, extrapolate=ex)[:2] for q in pts])
                     except fc.CError:  # a grid too coarse for the self-checks (area, load)
-                        cache[(n, m)] = (None, math.inf * np.ones(len(pts)))
+                        cache[(n, m, ex)] = (None, math.inf * np.ones(len(pts)))
                     else:
-                        cache[(n, m)] = (ws, np.hypot(*(F - ref).T))
-                ws, d = cache[(n, m)]
+                        cache[(n, m, ex)] = (ws, np.hypot(*(F - ref).T))
+                ws, d = cache[(n, m, ex)]
                 return ws, float(np.max(d / scale))
 
-            for label, scale in (("|F|", Fref), ("mu Fz", p["mu"] * p["Fz"])):
-                best = None
-                for n, m in sorted(GRIDS, key=lambda g: (g[0] * g[1], g)):
-                    ws, err = error(n, m, scale)
-                    if err <= 1e-3:
-                        best = (n, m, err, ws)
-                        break
-                if best is None:
-                    print(f"{theory:8s} {patch:10s} no grid of the scan reaches 1e-3 of {label}")
-                    continue
-                n, m, err, ws = best
-                args = [str(exe), str(fc.THEORIES[theory]), str(fc.PATCHES[patch]), str(fc.PRESSURES[pr]), str(n),
-                        str(m), "200"] + [repr(float(v)) for v in (p["a"], p["b"], p["Fz"], p["mu"], p["k"])]
-                out = subprocess.run(args, input=stdin, capture_output=True, text=True, check=True).stdout.split()
-                us_c = float(out[0])
-                t0 = time.perf_counter()
-                for _ in range(20):
-                    for q in pts:
-                        lib.forces(ws, *q)
-                us_py = 1e6 * (time.perf_counter() - t0) / (20 * len(pts))
-                print(f"{theory:8s} {patch:10s} {label:>6s} {n:5d} {m:4d} {err:9.2e} {us_c:11.2f} {us_py:15.2f} "
-                      f"{'<= 50':>7s}")
+            for mode, ex in MODES:
+                grids = [g for g in GRIDS if not ex or g[0] % 4 == 0]
+                for label, scale in (("|F|", Fref), ("mu Fz", p["mu"] * p["Fz"])):
+                    best = None
+                    for n, m in sorted(grids, key=lambda g: (g[0] * g[1], g)):
+                        ws, err = error(n, m, ex, scale)
+                        if err <= 1e-3:
+                            best = (n, m, err, ws)
+                            break
+                    if best is None:
+                        print(f"{theory:8s} {patch:10s} {mode:>10s} no grid of the scan reaches 1e-3 of {label}")
+                        continue
+                    n, m, err, ws = best
+                    if label == "|F|":
+                        chosen[(theory, patch, mode)] = (n, m)
+                    args = [str(exe), str(fc.THEORIES[theory]), str(fc.PATCHES[patch]), str(fc.PRESSURES[pr]), str(n),
+                            str(m), "200"] + [repr(float(v)) for v in (p["a"], p["b"], p["Fz"], p["mu"], p["k"])] \
+                        + [str(int(ex))]
+                    out = subprocess.run(args, input=stdin, capture_output=True, text=True, check=True).stdout.split()
+                    us_c = float(out[0])
+                    t0 = time.perf_counter()
+                    for _ in range(20):
+                        for q in pts:
+                            lib.forces(ws, *q, extrapolate=ex)
+                    us_py = 1e6 * (time.perf_counter() - t0) / (20 * len(pts))
+                    print(f"{theory:8s} {patch:10s} {mode:>10s} {label:>6s} {n:5d} {m:4d} {err:9.2e} {us_c:11.2f} "
+                          f"{us_py:15.2f} {'<= 50':>7s}")
+    if chosen:
+        sweep(lib, chosen)
     transient(tmp, cc, lib)
     shutil.rmtree(tmp, ignore_errors=True)
 

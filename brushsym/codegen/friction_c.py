@@ -41,6 +41,9 @@ From C (the caller owns all memory; every function returns a ``brushsym_status``
                                0.075, 0.05, 3000.0, 1.0, 4.52e7, 0.0, 4.52e7, 64, 16, &err)
         || brushsym_steady_forces(&ws, 0.05, 0.03, 3.33, 0.9, out, &err))
         fprintf(stderr, "%s\n", err.message);   /* out = Fx, Fy, Mz, sliding fraction */
+    /* the same point extrapolated in the step count (n a multiple of 4):
+       F(n) + (F(n) - F(n / 2)) / 3, as steady_state(..., extrapolate=True) */
+    brushsym_steady_forces_extrapolated(&ws, 0.05, 0.03, 3.33, 0.9, out, &err);
 
     brushsym_transient st;                      /* the transient step: state in the caller's memory */
     brushsym_transient_size(BRUSHSYM_CLASSIC, BRUSHSYM_RECTANGLE, 64, 16, &nd, &err);
