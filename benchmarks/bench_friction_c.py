@@ -11,11 +11,12 @@ ctypes. Target: <= 50 microseconds per point at 1e-3. Each in two modes: plain
 (brushsym_steady_forces) and Richardson (brushsym_steady_forces_extrapolated: F(n) + (F(n) - F(n/2)) / 3,
 the march on the n steps and on their even nodes). Then the accuracy of each chosen grid over 120
 seeded operating points per theory and patch (|sigma| log-uniform in [1e-3, 1], |phi| <= 20 1/m,
-chi_gamma in [0, 1]; largest and median |F - F_ref| / |F_ref|, largest over mu Fz). Then (alone with ``--transient``) the transient
+chi_gamma in [0, 1]; largest and median |F - F_ref| / |F_ref|, largest over mu Fz). Then (not with ``--steady``;
+alone with ``--transient``) the transient
 step: steps per second against the grid (target: >= 20 000 at the grid of 1e-3), with the NumPy step's rate. Prints figures,
 asserts nothing (the timings depend on the load of the machine).
 
-    .venv/bin/python benchmarks/bench_friction_c.py
+    .venv/bin/python benchmarks/bench_friction_c.py [--steady | --transient]
 """
 
 import math
@@ -300,7 +301,8 @@ def main(argv=None):
                           f"{us_py:15.2f} {'<= 50':>7s}")
     if chosen:
         sweep(lib, chosen)
-    transient(tmp, cc, lib)
+    if "--steady" not in argv:
+        transient(tmp, cc, lib)
     shutil.rmtree(tmp, ignore_errors=True)
 
 
