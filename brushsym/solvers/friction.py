@@ -719,6 +719,21 @@ def _slide_aniso(T, mq, Kinv, e, c):
     return sx / nn, sy / nn
 
 
+def coupled_return(Tx, Ty, tn, rho, e, over, vx, vy):
+    r"""The isotropic return map with the turning coupling: where ``over``, the point
+    :math:`\rho\hat{\boldsymbol s}` of the bound with :math:`\hat{\boldsymbol s} = \alpha\boldsymbol T/\|\boldsymbol T\|
+    + \beta\mathbf J\boldsymbol T/\|\boldsymbol T\|`, :math:`\beta = -\rho e/\|\boldsymbol T\|`,
+    :math:`\alpha = \sqrt{1 - \beta^2}` (``tn`` = :math:`\|\boldsymbol T\|`); ``(vx, vy)`` elsewhere."""
+    ok = tn > 0
+    tq = np.where(ok, tn, 1.0)
+    tx, ty = Tx / tq, Ty / tq
+    beta = -(rho / tq) * e
+    alpha = np.sqrt(np.clip(1.0 - beta * beta, 0.0, None))
+    shx = np.where(ok, alpha * tx + beta * ty, 0.0)
+    shy = np.where(ok, alpha * ty - beta * tx, 0.0)
+    return np.where(over, rho * shx, vx), np.where(over, rho * shy, vy)
+
+
 def _march(grid, sx, sy, ph, chi_psi, mu, K, qz):
     """BDF2 return map along all characteristics for all points; returns u, sliding."""
     p = sx.shape[0]
@@ -770,16 +785,7 @@ def _march(grid, sx, sy, ph, chi_psi, mu, K, qz):
             if np.any(over):
                 tn = np.hypot(Tx, Ty)
                 if coupled:
-                    # s = alpha T/|T| + beta J T/|T| with beta = -rho e/|T|, alpha = sqrt(1 - beta^2)
-                    ok = tn > 0
-                    tq = np.where(ok, tn, 1.0)
-                    tx, ty = Tx / tq, Ty / tq
-                    beta = -(rho / tq) * e
-                    alpha = np.sqrt(np.clip(1.0 - beta * beta, 0.0, None))
-                    shx = np.where(ok, alpha * tx + beta * ty, 0.0)
-                    shy = np.where(ok, alpha * ty - beta * tx, 0.0)
-                    vx = np.where(over, rho * shx, vx)
-                    vy = np.where(over, rho * shy, vy)
+                    vx, vy = coupled_return(Tx, Ty, tn, rho, e, over, vx, vy)
                 else:  # radial return: s = T/|T|
                     fac = np.where(over, rho / np.where(over, tn, 1.0), 1.0)
                     vx = vx * fac

@@ -380,16 +380,7 @@ def _return_map(vx, vy, Tx, Ty, e, c, bound, K):
         over = k * np.hypot(vx, vy) > bound
         if np.any(over):
             rho = bound / k
-            tn = np.hypot(Tx, Ty)
-            ok = tn > 0
-            tq = np.where(ok, tn, 1.0)
-            tx, ty = Tx / tq, Ty / tq
-            beta = -(rho / tq) * e
-            alpha = np.sqrt(np.clip(1.0 - beta * beta, 0.0, None))
-            shx = np.where(ok, alpha * tx + beta * ty, 0.0)
-            shy = np.where(ok, alpha * ty - beta * tx, 0.0)
-            vx = np.where(over, rho * shx, vx)
-            vy = np.where(over, rho * shy, vy)
+            vx, vy = _fr.coupled_return(Tx, Ty, np.hypot(Tx, Ty), rho, e, over, vx, vy)
         return vx, vy, over
     over = np.hypot(K[0, 0] * vx + K[0, 1] * vy, K[1, 0] * vx + K[1, 1] * vy) > bound
     if np.any(over):

@@ -194,7 +194,7 @@ def _docs_example():
     """The C example program of docs/transient.rst (the code block named transient-c-example)."""
     from pathlib import Path
 
-    text = (Path(__file__).resolve().parents[1] / "docs" / "transient.rst").read_text()
+    text = (Path(__file__).resolve().parents[2] / "docs" / "transient.rst").read_text()
     m = re.search(r"^\.\. code-block:: c\n   :name: transient-c-example\n\n((?:   .*\n|\n)+)", text, re.M)
     assert m, "the C example block of docs/transient.rst"
     return "\n".join(line[3:] for line in m.group(1).splitlines()) + "\n"
