@@ -518,6 +518,7 @@ SPHINX_CONF = """
 extensions = ["sphinx.ext.autodoc", "sphinx.ext.napoleon", "brushsym.sphinx.ext"]
 napoleon_google_docstring = False
 brushsym_require_all_claims = False
+brushsym_require_all_figures = False  # a scratch project shows none of the figures
 suppress_warnings = ["ref.ref"]  # the claims' sections, linked to, are not on the page
 exclude_patterns = ["_build"]
 """

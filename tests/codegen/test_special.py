@@ -41,7 +41,7 @@ from support import import_generated
 from brushsym.symbolic import arb as arb_ref
 from brushsym.symbolic import special
 from brushsym.verification.checks import Domain, NumericZero, _evaluator, reduce_to_zero
-from brushsym.codegen import c_printer, generate, helpers
+from brushsym.codegen import c_printer, generate, helpers, quadrature
 from brushsym.codegen.cbuild import STRICT_FLAGS, CLibrary, compile_library
 from brushsym.codegen.ir import GeneratorError, lower
 from brushsym.codegen.reference import reference_values
@@ -802,7 +802,9 @@ def test_helpers_are_written_only_when_used(generated):
     # the project's kernels that use no Ediv get no Ediv helper and no <complex.h>; those that do,
     # get them
     kernels = generate.load_kernels()
-    plain = [kk for kk in kernels if "ediv" not in helpers.used_helpers(kk.exprs)]
+    # (a quadrature driver goes with its density kernel)
+    plain = [kk for kk in kernels
+             if not quadrature.is_driver(kk) and "ediv" not in helpers.used_helpers(kk.exprs)]
     assert plain and len(plain) < len(kernels)
     for text in generate.render_all(plain).values():
         assert "brushsym_ediv" not in text and "complex.h" not in text

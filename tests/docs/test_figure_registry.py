@@ -114,7 +114,7 @@ def test_the_pages_show_exactly_the_registered_figures_each_on_its_page():
     on_pages = {name: page.stem for page in sorted(Path(DOCS).glob("*.rst"))
                 for name in _DIRECTIVE.findall(page.read_text(encoding="utf-8"))}
     registered = {f.name: f.page for f in registry.load()}
-    assert len(registered) == 18
+    assert len(registered) >= 25  # the figures of the paper's parts and of the transient page
     assert on_pages == registered
 
 
