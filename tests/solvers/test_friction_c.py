@@ -19,9 +19,6 @@ from brushsym.codegen import friction_c as fc
 from brushsym.errors import InputError
 from brushsym.solvers import friction as fr
 
-pytestmark = pytest.mark.skipif(shutil.which("gcc") is None and shutil.which("cc") is None,
-                                reason="no C compiler")
-
 #: the tyre of Figs. 1-2 (Sect. 3.3)
 PAPER = dict(a=0.075, b=0.05, Fz=3000.0, mu=1.0)
 K_ISO = 4.52e7

@@ -19,9 +19,6 @@ import pytest
 from brushsym.codegen import friction_c as fc
 from brushsym.solvers import transient as tr
 
-pytestmark = pytest.mark.skipif(shutil.which("gcc") is None and shutil.which("cc") is None,
-                                reason="no C compiler")
-
 TYRE = dict(a=0.075, b=0.05, Fz=3000.0, mu=1.0)  # Figs. 1-2
 K_ISO = 4.52e7
 K_ANISO = (4.52e7, 6.0e6, 2.9e7)

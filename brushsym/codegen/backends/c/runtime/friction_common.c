@@ -29,6 +29,44 @@ static int bsf_ok(brushsym_error *err)
     return bsf_fail(err, BRUSHSYM_OK, 0, "success");
 }
 
+/* The tyre's parameters, in this order (the first failing one is reported): the pressure, finite values,
+   a and b in range (55)/(65), Fz > 0, mu > 0 (4b), K_t positive definite (8). Shared by the steady state's
+   and the transient model's init. */
+static int bsf_check_tyre(int patch, int pressure, double a, double b, double Fz, double mu, double kxx,
+                          double kxy, double kyy, brushsym_error *err)
+{
+    double det;
+    if (pressure != BRUSHSYM_PARABOLIC && pressure != BRUSHSYM_BIPARABOLIC && pressure != BRUSHSYM_PARABOLOID)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 5,
+                        "condition pressure is BRUSHSYM_PARABOLIC, BRUSHSYM_BIPARABOLIC or BRUSHSYM_PARABOLOID violated");
+    if (pressure == BRUSHSYM_PARABOLOID && patch == BRUSHSYM_RECTANGLE)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 5,
+                        "condition pressure zero on the boundary of the patch (Assumption 4.2): the elliptical "
+                        "paraboloid 1 - x^2/a^2 - y^2/b^2 is negative at the corners of the rectangle violated, "
+                        "Eq. (55)");
+    if (!isfinite(a) || !isfinite(b) || !isfinite(Fz) || isnan(mu) || !isfinite(kxx) || !isfinite(kxy)
+        || !isfinite(kyy))
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, 0,
+                        "an argument is NaN or infinite (a, b, Fz, k finite; mu not NaN)");
+    if (!(a >= 1e-100 && a <= 1e100))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 6,
+                        patch == BRUSHSYM_RECTANGLE ? "condition a (semilength, m) in [1e-100, 1e+100] violated, Eq. (55)"
+                                                    : "condition a (semilength, m) in [1e-100, 1e+100] violated, Eq. (65)");
+    if (!(b >= 1e-100 && b <= 1e100))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 7,
+                        patch == BRUSHSYM_RECTANGLE ? "condition b (semiwidth, m) in [1e-100, 1e+100] violated, Eq. (55)"
+                                                    : "condition b (semiwidth, m) in [1e-100, 1e+100] violated, Eq. (65)");
+    if (!(Fz > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 8, "condition Fz (vertical load, N) > 0 violated");
+    if (!(mu > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 9, "condition mu > 0 (friction coefficient) violated, Eq. (4b)");
+    det = kxx * kyy - kxy * kxy;
+    if (!(kxx > 0.0 && kyy > 0.0 && det > 0.0))
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, 10,
+                        "condition K_t positive definite (x^T K_t x > 0 for every x != 0) violated, Eq. (8)");
+    return BRUSHSYM_OK;
+}
+
 /* Gauss-Legendre nodes (ascending) and weights on [-1, 1] (numpy.polynomial.legendre.leggauss) */
 static void bsf_leggauss(int m, double *t, double *w)
 {

@@ -270,34 +270,10 @@ int brushsym_friction_init(brushsym_friction *ws, double *buf, size_t nbuf, int 
     if (nbuf < need)
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 2,
                         "condition nbuf >= brushsym_friction_size (room for the grid) violated");
-    if (pressure != BRUSHSYM_PARABOLIC && pressure != BRUSHSYM_BIPARABOLIC && pressure != BRUSHSYM_PARABOLOID)
-        return bsf_fail(err, BRUSHSYM_E_CONDITION, 5,
-                        "condition pressure is BRUSHSYM_PARABOLIC, BRUSHSYM_BIPARABOLIC or BRUSHSYM_PARABOLOID violated");
-    if (pressure == BRUSHSYM_PARABOLOID && patch == BRUSHSYM_RECTANGLE)
-        return bsf_fail(err, BRUSHSYM_E_CONDITION, 5,
-                        "condition pressure zero on the boundary of the patch (Assumption 4.2): the elliptical "
-                        "paraboloid 1 - x^2/a^2 - y^2/b^2 is negative at the corners of the rectangle violated, "
-                        "Eq. (55)");
-    if (!isfinite(a) || !isfinite(b) || !isfinite(Fz) || isnan(mu) || !isfinite(kxx) || !isfinite(kxy)
-        || !isfinite(kyy))
-        return bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, 0,
-                        "an argument is NaN or infinite (a, b, Fz, k finite; mu not NaN)");
-    if (!(a >= 1e-100 && a <= 1e100))
-        return bsf_fail(err, BRUSHSYM_E_CONDITION, 6,
-                        patch == BRUSHSYM_RECTANGLE ? "condition a (semilength, m) in [1e-100, 1e+100] violated, Eq. (55)"
-                                                    : "condition a (semilength, m) in [1e-100, 1e+100] violated, Eq. (65)");
-    if (!(b >= 1e-100 && b <= 1e100))
-        return bsf_fail(err, BRUSHSYM_E_CONDITION, 7,
-                        patch == BRUSHSYM_RECTANGLE ? "condition b (semiwidth, m) in [1e-100, 1e+100] violated, Eq. (55)"
-                                                    : "condition b (semiwidth, m) in [1e-100, 1e+100] violated, Eq. (65)");
-    if (!(Fz > 0.0))
-        return bsf_fail(err, BRUSHSYM_E_CONDITION, 8, "condition Fz (vertical load, N) > 0 violated");
-    if (!(mu > 0.0))
-        return bsf_fail(err, BRUSHSYM_E_CONDITION, 9, "condition mu > 0 (friction coefficient) violated, Eq. (4b)");
+    rc = bsf_check_tyre(patch, pressure, a, b, Fz, mu, kxx, kxy, kyy, err);
+    if (rc)
+        return rc;
     det = kxx * kyy - kxy * kxy;
-    if (!(kxx > 0.0 && kyy > 0.0 && det > 0.0))
-        return bsf_fail(err, BRUSHSYM_E_CONDITION, 10,
-                        "condition K_t positive definite (x^T K_t x > 0 for every x != 0) violated, Eq. (8)");
     ws->theory = theory;
     ws->patch = patch;
     ws->pressure = pressure;
