@@ -421,7 +421,8 @@ class _TState(ctypes.Structure):
                 + [(n, _D) for n in ("s", "a", "Fz")]
                 + [("has_prev", ctypes.c_int)]
                 + [(n, _D) for n in ("a_prev", "ds_prev", "pg_prev")]
-                + [("line", ctypes.c_int), ("rinv", _PD), ("qmax", _D)])
+                + [("line", ctypes.c_int), ("rinv", _PD), ("qmax", _D)]
+                + [("geo", _PD), ("geo_ok", ctypes.c_int), ("geo_key", _D * 9), ("geo_reused", ctypes.c_size_t)])
 
 
 class TransientC:

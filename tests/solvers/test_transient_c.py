@@ -281,9 +281,9 @@ def test_wrong_on_node_foot_is_caught(tmp_path_factory):
     """A deliberately wrong read of the node upstream (one column too far downstream)."""
     files = fc.render()
     src = files[fc.T_SOURCE]
-    a = "ufx = inside ? st->ux[k - P] : 0.0;"
+    a = "bst_node_read(k - P, g);"
     assert a in src
-    files[fc.T_SOURCE] = src.replace(a, "ufx = inside ? st->ux[k - P + 1] : 0.0;")
+    files[fc.T_SOURCE] = src.replace(a, "bst_node_read(k - P + 1, g);")
     bad = fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_wrong_node"), files=files)
     wF, wu, _, _, _ = run_both(bad, "classic", "rectangle", "parabolic", K_ISO, (16, 8), on_node_steps(20, 16))
     assert max(wF, wu) > 1e-6
@@ -304,3 +304,55 @@ def test_wrong_row_shift_is_caught(tmp_path_factory):
     wF, wu, wsf, _, _ = run_both(fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_right")), "classic",
                                  "ellipse", "paraboloid", K_ISO, (16, 8), steps)
     assert wF <= TOL and wu <= TOL and wsf <= TOL
+
+
+def reuse_steps(nsteps, n, theory, a=TYRE["a"]):
+    """Steps of 0.7 column spacings with the patch constant and the slips varying; the spin varies in the
+    classic theory (the geometry of a step does not depend on it there) and is constant in the exact
+    theory (its camber spin sets the paths): the geometry of every step from the third on is that of the
+    step before."""
+    ds = 0.7 * 2 * a / n
+    out = []
+    for j in range(nsteps):
+        phi = 3.0 * math.sin(j / 7) if theory == "classic" else 3.33
+        out.append((ds, dict(sigma_x=0.12 * math.sin(j / 5), sigma_y=0.05 + 0.04 * math.cos(j / 3), phi=phi,
+                             chi_gamma=0.9)))
+    return out
+
+
+@pytest.mark.parametrize("theory,patch,pressure", CASES)
+def test_reused_geometry_agrees_with_python(lib, theory, patch, pressure):
+    """A step whose ds, spins, semilengths and step before are those of the step before reads the
+    feet, entry times and increments kept in the state (counted by geo_reused); the results are those
+    of the Python step; a change of ds, of the camber ratio or of the load and semilength makes the
+    next two steps compute their geometry again."""
+    steps = reuse_steps(12, 16, theory)
+    ds0 = steps[0][0]
+    changed = [(0.8 * ds0, steps[0][1]), (ds0, dict(steps[1][1], chi_gamma=0.5)),
+               (ds0, dict(steps[2][1], chi_gamma=0.5)), (ds0, dict(steps[3][1], chi_gamma=0.5, Fz=3300.0, a=0.08)),
+               (ds0, dict(steps[4][1], chi_gamma=0.5, Fz=3300.0, a=0.08)),
+               (ds0, dict(steps[5][1], chi_gamma=0.5, Fz=3300.0, a=0.08))]
+    wF, wu, wsf, _, C = run_both(lib, theory, patch, pressure, K_ISO, (16, 8), steps)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+    assert C.st.geo_reused == len(steps) - 2 and C.st.geo_ok == 1
+    wF, wu, wsf, _, C = run_both(lib, theory, patch, pressure, K_ANISO, (16, 8), steps + changed + steps[:4])
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+    # reused: steps 3..12 of the first run; each change (ds, then ds back with the camber ratio, then the
+    # semilength, which is then a_old and then a_prev) makes the steps after it compute their own; back at
+    # the first camber ratio the classic theory's paths are those of the step before (4 more reused), the
+    # exact theory's camber spin changed (2 steps computed, then 2 reused)
+    expect = (len(steps) - 2) + (2 if theory == "exact" else 4)
+    assert C.st.geo_reused == expect
+
+
+def test_stale_geometry_is_caught(tmp_path_factory):
+    """A deliberately wrong variant that reuses the geometry of the step before whatever the new step's
+    ds and inputs: a manoeuvre departs from the Python step."""
+    files = fc.render()
+    src = files[fc.T_SOURCE]
+    a = "if (st->geo_key[k] != key[k])\n            cached = 0;"
+    assert a in src
+    files[fc.T_SOURCE] = src.replace(a, "if (st->geo_key[k] != key[k] && k == 5)\n            cached = 0;")
+    bad = fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_stale"), files=files)
+    wF, wu, _, _, _ = run_both(bad, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), manoeuvre(20, 16))
+    assert max(wF, wu) > 1e-6

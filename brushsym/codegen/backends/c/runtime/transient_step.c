@@ -1,6 +1,20 @@
 /* transient step with limited friction (brushsym.solvers.transient.step_arrays) */
 #define BST_ENTRY_ITER 60 /* transient.ENTRY_ITER */
 #define BST_ENTRY_TOL 1e-14 /* transient.ENTRY_TOL */
+/* The geometry of a step at each node, BST_GEO doubles (kept in the state and reused by the next step
+   while ds, the spins phi_gamma and phi_psi, the semilengths and the step before are the same): two
+   reads of a field, BST_READ doubles each (the foot over this step, and the foot over the step before
+   for the BDF2): kind (0 none, 1 one node, 2 four nodes along a row, 3 cubic along and across the
+   rows), the first node, the number of rows, four weights along the rows and up to four across them;
+   then the time T in contact during the step, whether the foot is in the old patch, and the adhesion
+   increment d = M sigma + phi v of transient._increment (M 2x2 row major, v 2). */
+#define BST_READ 11
+#define BST_G_T (2 * BST_READ)
+#define BST_G_IN (2 * BST_READ + 1)
+#define BST_G_M (2 * BST_READ + 2)
+#define BST_G_V (2 * BST_READ + 6)
+#define BST_GEO (2 * BST_READ + 8)
+#define BST_KEY 9
 
 int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndoubles, brushsym_error *err)
 {
@@ -25,8 +39,8 @@ int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndouble
     if (N > 10000000)
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 3, "condition grid nodes m (n + 1) <= 1e7 violated");
     /* grid and fields 11 N, rows m, row quadrature 2 m (a single row: 200 Gauss nodes for its load), the
-       inverse denominators of the Lagrange weights across the rows 4 m */
-    *ndoubles = 11 * N + 7 * (size_t)m + (m == 1 ? 400 : 0);
+       inverse denominators of the Lagrange weights across the rows 4 m, the geometry of the step BST_GEO N */
+    *ndoubles = (11 + BST_GEO) * N + 7 * (size_t)m + (m == 1 ? 400 : 0);
     return bsf_ok(err);
 }
 
@@ -143,6 +157,9 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
     st->rows = buf + 11 * N;
     st->gt = buf + 11 * N + m;
     st->rinv = st->gt + 2 * m + (m == 1 ? 400 : 0);
+    st->geo = st->rinv + 4 * (size_t)m;
+    st->geo_ok = 0;
+    st->geo_reused = 0;
     t = st->gt;
     wt = st->gt + m;
     st->line = m == 1;
@@ -319,13 +336,13 @@ typedef struct bst_stepc {
     double cr, sr, ch, sh; /* cos, sin of pp ds and of pp ds / 2 */
 } bst_stepc;
 
-/* old field at fractional column col and normalised row erow (transient._interp) */
-static void bst_interp(const brushsym_transient *st, const double *ux, const double *uy, double col, double erow,
-                       int hint, double *ox, double *oy)
+/* the read of the old field at fractional column col and normalised row erow (transient._interp):
+   cubic Lagrange along the rows from column i0 - 1 and across the rows from js[0] */
+static void bst_interp(const brushsym_transient *st, double col, double erow, int hint, double *rd)
 {
     int n = st->n, m = st->m, i0, j0, k, l, nj, lo;
     int js[4];
-    double f, wl[4], wr[4], sx = 0.0, sy = 0.0;
+    double f, *wl = rd + 3, *wr = rd + 7;
     const double *rows = st->rows;
     i0 = (int)floor(col);
     i0 = i0 < 1 ? 1 : (i0 > n - 2 ? n - 2 : i0);
@@ -352,7 +369,6 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
         j0 = j0 < 0 ? 0 : (j0 > m - 2 ? m - 2 : j0);
         r = (erow - rows[j0]) / (rows[j0 + 1] - rows[j0]);
         js[0] = j0;
-        js[1] = j0 + 1;
         wr[0] = 1.0 - r;
         wr[1] = r;
         nj = 2;
@@ -370,38 +386,62 @@ static void bst_interp(const brushsym_transient *st, const double *ux, const dou
         }
         nj = 4;
     }
-    /* along each row (four independent products summed pairwise), then across the rows: the same
-       tensor-product weights as transient._interp, in an order with short dependency chains */
-    for (l = 0; l < nj; l++) {
-        size_t idx = (size_t)js[l] * (size_t)(n + 1) + (size_t)(i0 - 1);
-        const double *rx = ux + idx, *ry = uy + idx;
-        double ax = (wl[0] * rx[0] + wl[1] * rx[1]) + (wl[2] * rx[2] + wl[3] * rx[3]);
-        double ay = (wl[0] * ry[0] + wl[1] * ry[1]) + (wl[2] * ry[2] + wl[3] * ry[3]);
-        sx += wr[l] * ax;
-        sy += wr[l] * ay;
-    }
-    *ox = sx;
-    *oy = sy;
+    rd[0] = 3.0;
+    rd[1] = (double)((size_t)js[0] * (size_t)(n + 1) + (size_t)(i0 - 1));
+    rd[2] = (double)nj;
 }
 
-/* cubic Lagrange along one row (the foot on that row) at fractional column col in [1, n - 1):
-   the weights of bst_interp with i0 = floor(col) (no clamping needed there) */
-static void bst_row_interp(const double *ux, const double *uy, double col, double *ox, double *oy)
+/* the read of one row (the foot on that row) at fractional column col in [1, n - 1) of the row
+   starting at node rowoff: the weights of bst_interp with i0 = floor(col) (no clamping needed there) */
+static void bst_row_read(size_t rowoff, double col, double *rd)
 {
     int i0 = (int)floor(col);
-    double f = col - i0, w0, w1, w2, w3;
-    const double *rx = ux + (i0 - 1), *ry = uy + (i0 - 1);
-    w0 = -f * (f - 1.0) * (f - 2.0) / 6.0;
-    w1 = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0;
-    w2 = -(f + 1.0) * f * (f - 2.0) / 2.0;
-    w3 = (f + 1.0) * f * (f - 1.0) / 6.0;
-    *ox = (w0 * rx[0] + w1 * rx[1]) + (w2 * rx[2] + w3 * rx[3]);
-    *oy = (w0 * ry[0] + w1 * ry[1]) + (w2 * ry[2] + w3 * ry[3]);
+    double f = col - i0;
+    rd[0] = 2.0;
+    rd[1] = (double)(rowoff + (size_t)(i0 - 1));
+    rd[3] = -f * (f - 1.0) * (f - 2.0) / 6.0;
+    rd[4] = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0;
+    rd[5] = -(f + 1.0) * f * (f - 2.0) / 2.0;
+    rd[6] = (f + 1.0) * f * (f - 1.0) / 6.0;
 }
 
-/* field of a grid of semilength a at the foot (xf, yf); returns 1 where the foot is in that patch */
-static int bst_foot(const brushsym_transient *st, const double *ux, const double *uy, double xf, double yf, double a,
-                    int hint, double *fx, double *fy)
+/* the read of node idx */
+static void bst_node_read(size_t idx, double *rd)
+{
+    rd[0] = 1.0;
+    rd[1] = (double)idx;
+}
+
+/* the field (ux, uy) of n + 1 columns a row at a read: along each row (four independent products
+   summed pairwise), then across the rows; the tensor-product weights of transient._interp in an
+   order with short dependency chains */
+static void bst_apply(const double *rd, const double *ux, const double *uy, int n, double *ox, double *oy)
+{
+    size_t base = (size_t)rd[1];
+    const double *rx = ux + base, *ry = uy + base, *wl = rd + 3;
+    if (rd[0] == 1.0) {
+        *ox = rx[0];
+        *oy = ry[0];
+    } else if (rd[0] == 2.0) {
+        *ox = (wl[0] * rx[0] + wl[1] * rx[1]) + (wl[2] * rx[2] + wl[3] * rx[3]);
+        *oy = (wl[0] * ry[0] + wl[1] * ry[1]) + (wl[2] * ry[2] + wl[3] * ry[3]);
+    } else if (rd[0] == 3.0) {
+        int l, nj = (int)rd[2];
+        double sx = 0.0, sy = 0.0;
+        for (l = 0; l < nj; l++, rx += n + 1, ry += n + 1) {
+            double ax = (wl[0] * rx[0] + wl[1] * rx[1]) + (wl[2] * rx[2] + wl[3] * rx[3]);
+            double ay = (wl[0] * ry[0] + wl[1] * ry[1]) + (wl[2] * ry[2] + wl[3] * ry[3]);
+            sx += rd[7 + l] * ax;
+            sy += rd[7 + l] * ay;
+        }
+        *ox = sx;
+        *oy = sy;
+    } else
+        *ox = *oy = 0.0;
+}
+
+/* the read of a grid of semilength a at the foot (xf, yf); returns 1 where the foot is in that patch */
+static int bst_foot(const brushsym_transient *st, double xf, double yf, double a, int hint, double *rd)
 {
     double b = st->b, xlf, tf, col, erow;
     int inside;
@@ -420,7 +460,7 @@ static int bst_foot(const brushsym_transient *st, const double *ux, const double
     col = col < 0.0 ? 0.0 : (col > st->n ? (double)st->n : col);
     erow = yf / b;
     erow = erow < -1.0 ? -1.0 : (erow > 1.0 ? 1.0 : erow);
-    bst_interp(st, ux, uy, col, erow, hint, fx, fy);
+    bst_interp(st, col, erow, hint, rd);
     return inside;
 }
 
@@ -497,12 +537,15 @@ static void bst_rot(double c, double s, double *x, double *y)
     *y = yy;
 }
 
-/* integral over the last T of the adhesion rate at (x, y), Simpson's rule (transient._increment);
+/* the integral over the last T of the adhesion rate at (x, y) by Simpson's rule (transient._increment),
+   T/6 (g(0) + 4 R(pp T/2) g(T/2) + R(pp T) g(T)) with g(beta) = sigma + phi J x(beta), written as
+   M sigma + phi v: M = T/6 (I + 4 R(pp T/2) + R(pp T)), v = T/6 (J x + 4 R(pp T/2) J x(T/2) + R(pp T) J x(T));
    sc: the precomputed paths and rotations when T = ds, else NULL */
-static void bst_increment(double x, double y, double T, double sx, double sy, double ph, double pg, double pp,
-                          const bst_stepc *sc, double *dx, double *dy)
+static void bst_increment(double x, double y, double T, double pg, double pp, const bst_stepc *sc, double *M,
+                          double *v)
 {
-    double g0x = sx - ph * y, g0y = sy + ph * x, xm, ym, xe, ye, g1x, g1y, g2x, g2y;
+    double xm, ym, xe, ye, ch = 1.0, sh = 0.0, cr = 1.0, sr = 0.0, t6 = T / 6.0;
+    double g1x, g1y, g2x, g2y;
     if (sc) {
         bst_back_p(&sc->half, x, y, &xm, &ym);
         bst_back_p(&sc->full, x, y, &xe, &ye);
@@ -510,31 +553,40 @@ static void bst_increment(double x, double y, double T, double sx, double sy, do
         bst_back(x, y, 0.5 * T, pg, &xm, &ym);
         bst_back(x, y, T, pg, &xe, &ye);
     }
-    g1x = sx - ph * ym;
-    g1y = sy + ph * xm;
-    g2x = sx - ph * ye;
-    g2y = sy + ph * xe;
+    g1x = -ym;
+    g1y = xm;
+    g2x = -ye;
+    g2y = xe;
     if (pp != 0.0) {
         if (sc) {
-            bst_rot(sc->ch, sc->sh, &g1x, &g1y);
-            bst_rot(sc->cr, sc->sr, &g2x, &g2y);
+            ch = sc->ch;
+            sh = sc->sh;
+            cr = sc->cr;
+            sr = sc->sr;
         } else {
-            bst_rot(cos(0.5 * pp * T), sin(0.5 * pp * T), &g1x, &g1y);
-            bst_rot(cos(pp * T), sin(pp * T), &g2x, &g2y);
+            ch = cos(0.5 * pp * T);
+            sh = sin(0.5 * pp * T);
+            cr = cos(pp * T);
+            sr = sin(pp * T);
         }
+        bst_rot(ch, sh, &g1x, &g1y);
+        bst_rot(cr, sr, &g2x, &g2y);
     }
-    *dx = T / 6.0 * (g0x + 4.0 * g1x + g2x);
-    *dy = T / 6.0 * (g0y + 4.0 * g1y + g2y);
+    M[0] = M[3] = t6 * (1.0 + 4.0 * ch + cr);
+    M[1] = -t6 * (4.0 * sh + sr);
+    M[2] = t6 * (4.0 * sh + sr);
+    v[0] = t6 * (-y + 4.0 * g1x + g2x);
+    v[1] = t6 * (x + 4.0 * g1y + g2y);
 }
 
 int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double sy, double ph, double cg,
                             double Fz_new, double a_new, brushsym_error *err)
 {
     size_t k;
-    int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2;
+    int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached;
     size_t rowoff = 0;
     double pr1 = -1.0, pr2 = -1.0, cf = 0.0, cf2 = 0.0;
-    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0;
+    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY];
     bst_stepc sc;
     bst_path prevp;
     if (!st || !st->x0)
@@ -584,33 +636,90 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     }
     shifted = pg == 0.0 && a_new == a_old;
     shifted2 = shifted && st->has_prev && st->pg_prev == 0.0 && st->a_prev == a_old;
+    /* the geometry of the step (feet, entry times, increments) is that of the last step when ds,
+       the spins, the semilengths and the step before are the same: read from the state */
+    key[0] = ds;
+    key[1] = pg;
+    key[2] = pp;
+    key[3] = a_old;
+    key[4] = a_new;
+    key[5] = st->has_prev;
+    key[6] = st->has_prev ? st->ds_prev : 0.0;
+    key[7] = st->has_prev ? st->pg_prev : 0.0;
+    key[8] = st->has_prev ? st->a_prev : 0.0;
+    cached = st->geo_ok;
+    for (k = 0; k < BST_KEY; k++)
+        if (st->geo_key[k] != key[k])
+            cached = 0;
+    st->geo_ok = 0;
+    if (cached)
+        st->geo_reused++;
     for (k = 0; k < st->nodes; k++) {
-        double x = st->x0[k] * r, y = st->y0[k], xf, yf, ufx, ufy, T = ds, ex, ey, dx, dy, vx, vy;
-        double e = 0.0, c = 1.0, Tx, Ty, bound;
-        int inside, over, in2 = -1;
-        if (col == n + 1)
-            col = 0;
-        if (col++ == 0) {
-            row = (int)(k / (size_t)(n + 1));
-            /* a new row: on a straight path with the patch unchanged, the foot of column i is column
-               i - P of the row where ds is P column spacings (to 1e-13: the Lagrange weights are then
-               1 and 0 to rounding), and that of the step before column i - P - P2 */
-            P = P2 = 0;
-            pr1 = pr2 = -1.0;
-            rowoff = k;
-            if (shifted) {
-                double xlo = bsf_xl(st->patch, a_old, st->b, y);
-                P = xlo > 0.0 ? bst_shift(0.5 * n * ds / xlo, n) : 0;
-                if (P && shifted2)
-                    P2 = bst_shift(0.5 * n * st->ds_prev / xlo, n);
-                if (!P && xlo > 0.0) {
-                    /* not a whole number: the feet are the same fraction of a spacing off the nodes,
-                       column i - pr1 (and i - pr2 for the step before) of the same row */
-                    pr1 = 0.5 * n * ds / xlo;
-                    if (shifted2)
-                        pr2 = pr1 + 0.5 * n * st->ds_prev / xlo;
+        double x = st->x0[k] * r, y = st->y0[k], ufx, ufy, T, ex, ey, dx, dy, vx, vy;
+        double e = 0.0, c = 1.0, Tx, Ty, bound, *g = st->geo + BST_GEO * k;
+        int inside, over;
+        if (!cached) {
+            double xf, yf, *r2 = g + BST_READ;
+            int in2 = -1;
+            if (col == n + 1)
+                col = 0;
+            if (col++ == 0) {
+                row = (int)(k / (size_t)(n + 1));
+                /* a new row: on a straight path with the patch unchanged, the foot of column i is column
+                   i - P of the row where ds is P column spacings (to 1e-13: the Lagrange weights are then
+                   1 and 0 to rounding), and that of the step before column i - P - P2 */
+                P = P2 = 0;
+                pr1 = pr2 = -1.0;
+                rowoff = k;
+                if (shifted) {
+                    double xlo = bsf_xl(st->patch, a_old, st->b, y);
+                    P = xlo > 0.0 ? bst_shift(0.5 * n * ds / xlo, n) : 0;
+                    if (P && shifted2)
+                        P2 = bst_shift(0.5 * n * st->ds_prev / xlo, n);
+                    if (!P && xlo > 0.0) {
+                        /* not a whole number: the feet are the same fraction of a spacing off the nodes,
+                           column i - pr1 (and i - pr2 for the step before) of the same row */
+                        pr1 = 0.5 * n * ds / xlo;
+                        if (shifted2)
+                            pr2 = pr1 + 0.5 * n * st->ds_prev / xlo;
+                    }
                 }
             }
+            g[0] = r2[0] = 0.0;
+            bst_back_p(&sc.full, x, y, &xf, &yf);
+            if (P) {
+                int i = col - 1;
+                inside = i >= P;
+                if (inside)
+                    bst_node_read(k - P, g);
+                in2 = P2 && i >= P + P2;
+                if (in2)
+                    bst_node_read(k - P - P2, r2);
+            } else if (pr1 > 0.0 && (cf = (col - 1) - pr1) >= 1.0 && cf < n - 1.0) {
+                /* well inside the old patch, away from its edges (the interpolation's stencil in the row) */
+                inside = 1;
+                bst_row_read(rowoff, cf, g);
+                if (pr2 > 0.0 && (cf2 = (col - 1) - pr2) >= 1.0 && cf2 < n - 1.0) {
+                    bst_row_read(rowoff, cf2, r2);
+                    in2 = 1;
+                }
+            } else
+                inside = bst_foot(st, xf, yf, a_old, row, g);
+            T = ds;
+            if (!inside) {
+                T = bst_entry(st, x, y, ds, pg, a_new, a_old);
+                g[0] = 0.0;
+            }
+            if (st->has_prev && inside && (in2 < 0 || (P && !P2))) {
+                double x2, y2;
+                bst_back_p(&prevp, xf, yf, &x2, &y2);
+                in2 = bst_foot(st, x2, y2, st->a_prev, row, r2);
+            }
+            if (!(st->has_prev && inside && in2 > 0))
+                r2[0] = 0.0;
+            g[BST_G_T] = T;
+            g[BST_G_IN] = inside;
+            bst_increment(x, y, T, pg, pp, inside ? &sc : NULL, g + BST_G_M, g + BST_G_V);
         }
         if (k > 0 && x == st->x0[k - 1] * r && y == st->y0[k - 1] && st->q0[k] == st->q0[k - 1]
             && st->ux[k] == st->ux[k - 1] && st->uy[k] == st->uy[k - 1]
@@ -621,62 +730,32 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             st->sliding[k] = st->sliding[k - 1];
             continue;
         }
-        bst_back_p(&sc.full, x, y, &xf, &yf);
-        if (P) {
-            int i = col - 1;
-            inside = i >= P;
-            ufx = inside ? st->ux[k - P] : 0.0;
-            ufy = inside ? st->uy[k - P] : 0.0;
-            in2 = P2 && i >= P + P2;
-        } else if (pr1 > 0.0 && (cf = (col - 1) - pr1) >= 1.0 && cf < n - 1.0) {
-            /* well inside the old patch, away from its edges (the interpolation's stencil in the row) */
-            inside = 1;
-            bst_row_interp(st->ux + rowoff, st->uy + rowoff, cf, &ufx, &ufy);
-            if (pr2 > 0.0 && (cf2 = (col - 1) - pr2) >= 1.0 && cf2 < n - 1.0)
-                in2 = 2;
-        } else
-            inside = bst_foot(st, st->ux, st->uy, xf, yf, a_old, row, &ufx, &ufy);
-        if (!inside) {
-            T = bst_entry(st, x, y, ds, pg, a_new, a_old);
-            ufx = ufy = 0.0;
-        }
+        inside = g[BST_G_IN] != 0.0;
+        T = g[BST_G_T];
+        bst_apply(g, st->ux, st->uy, n, &ufx, &ufy);
         ex = ufx;
         ey = ufy;
-        if (pp != 0.0) {
-            if (inside)
-                bst_rot(sc.cr, sc.sr, &ex, &ey);
-            else
-                bst_rot(cos(pp * T), sin(pp * T), &ex, &ey);
-        }
-        bst_increment(x, y, T, sx, sy, ph, pg, pp, inside ? &sc : NULL, &dx, &dy);
+        if (pp != 0.0 && inside)
+            bst_rot(sc.cr, sc.sr, &ex, &ey);
+        dx = g[BST_G_M] * sx + g[BST_G_M + 1] * sy + ph * g[BST_G_V];
+        dy = g[BST_G_M + 2] * sx + g[BST_G_M + 3] * sy + ph * g[BST_G_V + 1];
         vx = ex + dx;
         vy = ey + dy;
         Tx = vx;
         Ty = vy;
-        if (st->has_prev && inside) {
-            double x2, y2, u2x = 0.0, u2y = 0.0;
-            if (in2 == 1) {
-                u2x = st->px[k - P - P2];
-                u2y = st->py[k - P - P2];
-            } else if (in2 == 2) {
-                bst_row_interp(st->px + rowoff, st->py + rowoff, cf2, &u2x, &u2y);
-                in2 = 1;
-            } else if (in2 < 0 || !P2) {
-                bst_back_p(&prevp, xf, yf, &x2, &y2);
-                in2 = bst_foot(st, st->px, st->py, x2, y2, st->a_prev, row, &u2x, &u2y);
-            }
-            if (in2) {
-                double gx = sx - ph * y, gy = sy + ph * x;
-                Tx = al1 * ufx - al2 * u2x + cb * gx;
-                Ty = al1 * ufy - al2 * u2y + cb * gy;
-                c = cb;
-                if (pp != 0.0) {
-                    e = cb * pp;
-                    bsf_adhesion(Tx, Ty, cb, 1.0, pp, &vx, &vy);
-                } else {
-                    vx = Tx;
-                    vy = Ty;
-                }
+        if (g[BST_READ] != 0.0) {
+            /* the two earlier feet in the patch: the variable-step BDF2 */
+            double u2x, u2y, gx = sx - ph * y, gy = sy + ph * x;
+            bst_apply(g + BST_READ, st->px, st->py, n, &u2x, &u2y);
+            Tx = al1 * ufx - al2 * u2x + cb * gx;
+            Ty = al1 * ufy - al2 * u2y + cb * gy;
+            c = cb;
+            if (pp != 0.0) {
+                e = cb * pp;
+                bsf_adhesion(Tx, Ty, cb, 1.0, pp, &vx, &vy);
+            } else {
+                vx = Tx;
+                vy = Ty;
             }
         }
         /* the return map onto the friction bound (transient._return_map) */
@@ -709,6 +788,10 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         st->ny[k] = vy;
         st->sliding[k] = over ? 1.0 : 0.0;
     }
+    /* the geometry now in the state is that of this step (whether or not the step passes its checks) */
+    for (k = 0; k < BST_KEY; k++)
+        st->geo_key[k] = key[k];
+    st->geo_ok = 1;
     rc = bst_check_bound(st, st->nx, st->ny, a_new, Fz_new,
                          "condition self-check 'finite': deflections of the step finite violated, Eq. (7)",
                          "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node of the step "

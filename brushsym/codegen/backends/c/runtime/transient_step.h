@@ -49,6 +49,10 @@ typedef struct brushsym_transient {
                    are then those of its step, the rectangle and infinity */
     double *rinv; /**< inverse denominators of the Lagrange weights across the rows (4 m) */
     double qmax;  /**< largest q0 */
+    double *geo;  /**< the geometry of the last step at each node (feet, entry times, increments) */
+    int geo_ok;   /**< geo holds the geometry of the step of geo_key */
+    double geo_key[9]; /**< ds, phi_gamma, phi_psi, a_old, a_new, has_prev, ds_prev, pg_prev, a_prev */
+    size_t geo_reused; /**< steps since init whose geometry was read from geo (the same as the step before's) */
 } brushsym_transient;
 
 /**
