@@ -64,11 +64,13 @@ static double bsf_qz_rectangle_parabolic(double X2, double a, double b, double F
     return (3.0/8.0)*Fz*brushsym_max_(0, 1 - X2)/(a*b);
 }
 
-/* adhesion update of the BDF2 step: (I - c chi_psi A_phi) u = T, A_phi of Eq. (2b) */
-static void bsf_adhesion(double Tx, double Ty, double c, double chi_psi, double phi, double *ux, double *uy)
+/* the adhesion update of the BDF2 step as u = B T: B = (I - c chi_psi A_phi)^-1 (row major), the Jacobian in T of the solution of (I - c chi_psi A_phi) u = T, A_phi of Eq. (2b) */
+static void bsf_adhesion_matrix(double c, double chi_psi, double phi, double *b11, double *b12, double *b21, double *b22)
 {
-    *ux = -(-Tx + Ty*c*chi_psi*phi)/(c*c*chi_psi*chi_psi*phi*phi + 1);
-    *uy = (Tx*c*chi_psi*phi + Ty)/(c*c*chi_psi*chi_psi*phi*phi + 1);
+    *b11 = 1.0/(c*c*chi_psi*chi_psi*phi*phi + 1);
+    *b12 = -c*chi_psi*phi/(c*c*chi_psi*chi_psi*phi*phi + 1);
+    *b21 = c*chi_psi*phi/(c*c*chi_psi*chi_psi*phi*phi + 1);
+    *b22 = 1.0/(c*c*chi_psi*chi_psi*phi*phi + 1);
 }
 
 /* shear stress q_t = K_t u_t, Eq. (7) */
@@ -622,6 +624,7 @@ typedef struct bsf_lane {
     const double *x, *y, *w, *qz;
     int stride, nh;     /**< 1 (the grid of n steps) or 2 (its even nodes: n / 2 steps) */
     double h, u0x, u0y, u1x, u1y, Fx, Fy, Mz, slid;
+    double B1[4], B2[4]; /**< the adhesion update u = B T of the first step (c = h / 2) and of the others (c = 2 h / 3) */
 } bsf_lane;
 
 /* step j of the BDF2 return map on a lane; returns 1 if the friction-bound self-check fails */
@@ -643,8 +646,10 @@ static inline int bsf_node(const brushsym_friction *ws, bsf_lane *l, int jj, dou
     }
     mq = isfinite(ws->mu) ? ws->mu * qz[j] : INFINITY;
     if (coupled) {
+        const double *B = jj == 1 ? l->B1 : l->B2;
         e = c * chi_psi * ph;
-        bsf_adhesion(Tx, Ty, c, chi_psi, ph, &vx, &vy);
+        vx = B[0] * Tx + B[1] * Ty;
+        vy = B[2] * Tx + B[3] * Ty;
     } else {
         vx = Tx;
         vy = Ty;
@@ -714,6 +719,11 @@ static int bsf_march_all(const brushsym_friction *ws, int stride, double sx, dou
             ln[q].h = stride * ws->h[i + (size_t)q];
             ln[q].u0x = ln[q].u0y = ln[q].u1x = ln[q].u1y = 0.0;
             ln[q].Fx = ln[q].Fy = ln[q].Mz = ln[q].slid = 0.0;
+            if (coupled) {
+                bsf_adhesion_matrix(0.5 * ln[q].h, chi_psi, ph, ln[q].B1, ln[q].B1 + 1, ln[q].B1 + 2, ln[q].B1 + 3);
+                bsf_adhesion_matrix((2.0 / 3.0) * ln[q].h, chi_psi, ph, ln[q].B2, ln[q].B2 + 1, ln[q].B2 + 2,
+                                    ln[q].B2 + 3);
+            }
         }
         for (j = 1; j <= nh; j++)
             for (q = 0; q < nb; q++)

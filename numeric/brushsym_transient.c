@@ -64,11 +64,13 @@ static double bsf_qz_rectangle_parabolic(double X2, double a, double b, double F
     return (3.0/8.0)*Fz*brushsym_max_(0, 1 - X2)/(a*b);
 }
 
-/* adhesion update of the BDF2 step: (I - c chi_psi A_phi) u = T, A_phi of Eq. (2b) */
-static void bsf_adhesion(double Tx, double Ty, double c, double chi_psi, double phi, double *ux, double *uy)
+/* the adhesion update of the BDF2 step as u = B T: B = (I - c chi_psi A_phi)^-1 (row major), the Jacobian in T of the solution of (I - c chi_psi A_phi) u = T, A_phi of Eq. (2b) */
+static void bsf_adhesion_matrix(double c, double chi_psi, double phi, double *b11, double *b12, double *b21, double *b22)
 {
-    *ux = -(-Tx + Ty*c*chi_psi*phi)/(c*c*chi_psi*chi_psi*phi*phi + 1);
-    *uy = (Tx*c*chi_psi*phi + Ty)/(c*c*chi_psi*chi_psi*phi*phi + 1);
+    *b11 = 1.0/(c*c*chi_psi*chi_psi*phi*phi + 1);
+    *b12 = -c*chi_psi*phi/(c*c*chi_psi*chi_psi*phi*phi + 1);
+    *b21 = c*chi_psi*phi/(c*c*chi_psi*chi_psi*phi*phi + 1);
+    *b22 = 1.0/(c*c*chi_psi*chi_psi*phi*phi + 1);
 }
 
 /* shear stress q_t = K_t u_t, Eq. (7) */
@@ -883,7 +885,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached;
     size_t rowoff = 0;
     double pr1 = -1.0, pr2 = -1.0, cf = 0.0, cf2 = 0.0;
-    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY];
+    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY], Bc[4] = {1.0, 0.0, 0.0, 1.0};
     bst_stepc sc;
     bst_path prevp;
     if (!st || !st->x0)
@@ -930,6 +932,8 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         al1 = (1.0 + w) * (1.0 + w) / (1.0 + 2.0 * w);
         al2 = w * w / (1.0 + 2.0 * w);
         cb = (1.0 + w) / (1.0 + 2.0 * w) * ds;
+        /* its adhesion update with the turning coupling, u = B T (the same for every node) */
+        bsf_adhesion_matrix(cb, 1.0, pp, Bc, Bc + 1, Bc + 2, Bc + 3);
     }
     shifted = pg == 0.0 && a_new == a_old;
     shifted2 = shifted && st->has_prev && st->pg_prev == 0.0 && st->a_prev == a_old;
@@ -1049,7 +1053,8 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             c = cb;
             if (pp != 0.0) {
                 e = cb * pp;
-                bsf_adhesion(Tx, Ty, cb, 1.0, pp, &vx, &vy);
+                vx = Bc[0] * Tx + Bc[1] * Ty;
+                vy = Bc[2] * Tx + Bc[3] * Ty;
             } else {
                 vx = Tx;
                 vy = Ty;

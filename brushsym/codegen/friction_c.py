@@ -196,6 +196,14 @@ def building_blocks() -> list:
     blocks.append(("bsf_adhesion", [("Tx", Tx), ("Ty", Ty), ("c", c), ("chi_psi", chi), ("phi", phi)],
                    [("ux", u[0]), ("uy", u[1])],
                    "adhesion update of the BDF2 step: (I - c chi_psi A_phi) u = T, A_phi of Eq. (2b)"))
+    # the same update as a matrix, u = B T with B = dU/dT (U is linear in T): the same for every node
+    # of a step or a characteristic, computed once there
+    B = sp.Matrix(u).jacobian(sp.Matrix([Tx, Ty]))
+    B = [sp.factor(sp.simplify(v)) for v in B]
+    blocks.append(("bsf_adhesion_matrix", [("c", c), ("chi_psi", chi), ("phi", phi)],
+                   [("b11", B[0]), ("b12", B[1]), ("b21", B[2]), ("b22", B[3])],
+                   "the adhesion update of the BDF2 step as u = B T: B = (I - c chi_psi A_phi)^-1 (row major), the "
+                   "Jacobian in T of the solution of (I - c chi_psi A_phi) u = T, A_phi of Eq. (2b)"))
     kxx, kxy, kyy, ux, uy, qx, qy, mq, shx, shy = sp.symbols("kxx kxy kyy ux uy qx qy mq shx shy", real=True)
     K = sp.Matrix([[kxx, kxy], [kxy, kyy]])
     qt = model.shear_stress(sp.Matrix([ux, uy]), K)
@@ -214,12 +222,19 @@ def building_blocks() -> list:
     return blocks
 
 
+#: building blocks the C code uses through a block derived from them, not printed themselves: the
+#: adhesion update u(T) is printed as its matrix B = du/dT (u = B T, B computed once a step or a
+#: characteristic; tests: B T = u and (I - c chi_psi A_phi) B = I)
+DERIVATION_ONLY = frozenset({"bsf_adhesion"})
+
+
 def _generated_c() -> str:
     printer = BrushsymCPrinter()
     parts = ["/* ---- printed from the model (brushsym.codegen.friction_c.building_blocks) ---- */\n",
              (RUNTIME / "minmax.c").read_text().rstrip() + "\n"]
     for name, args, outs, doc in building_blocks():
-        parts.append(_cfunc(printer, name, args, outs, doc))
+        if name not in DERIVATION_ONLY:
+            parts.append(_cfunc(printer, name, args, outs, doc))
     parts.append("/* ---- end of the printed building blocks ---- */")
     return "\n".join(parts)
 

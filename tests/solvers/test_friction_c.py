@@ -224,6 +224,23 @@ def test_adhesion_block_solves_the_step():
     assert sp.simplify(M * wrong - sp.Matrix([Tx, Ty])) != sp.zeros(2, 1)
 
 
+def test_adhesion_matrix_block_is_the_update():
+    """The printed matrix B of the adhesion update is (I - c chi_psi A_phi)^-1 and B T is the printed
+    update; a wrong one (an entry's sign flipped) is not."""
+    from brushsym.symbolic import model
+
+    blk = {name: (args, outs) for name, args, outs, _ in fc.building_blocks()}
+    (Tx, Ty, c, chi, phi), u = [s for _, s in blk["bsf_adhesion"][0]], sp.Matrix([e for _, e in blk["bsf_adhesion"][1]])
+    args, outs = blk["bsf_adhesion_matrix"]
+    assert [s for _, s in args] == [c, chi, phi]
+    B = sp.Matrix(2, 2, [e for _, e in outs])
+    M = sp.eye(2) - c * chi * model.spin_tensor(phi)
+    assert sp.simplify(M * B - sp.eye(2)) == sp.zeros(2, 2)
+    assert sp.simplify(B * sp.Matrix([Tx, Ty]) - u) == sp.zeros(2, 1)
+    wrong = sp.Matrix([[B[0, 0], -B[0, 1]], [B[1, 0], B[1, 1]]])
+    assert sp.simplify(M * wrong - sp.eye(2)) != sp.zeros(2, 2)
+
+
 def test_generated_files_up_to_date_and_staleness_detected(tmp_path):
     assert fc.stale() == []  # numeric/brushsym_friction.h, .c regenerate byte for byte
     files = fc.render()

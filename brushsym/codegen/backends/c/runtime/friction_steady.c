@@ -325,6 +325,7 @@ typedef struct bsf_lane {
     const double *x, *y, *w, *qz;
     int stride, nh;     /**< 1 (the grid of n steps) or 2 (its even nodes: n / 2 steps) */
     double h, u0x, u0y, u1x, u1y, Fx, Fy, Mz, slid;
+    double B1[4], B2[4]; /**< the adhesion update u = B T of the first step (c = h / 2) and of the others (c = 2 h / 3) */
 } bsf_lane;
 
 /* step j of the BDF2 return map on a lane; returns 1 if the friction-bound self-check fails */
@@ -346,8 +347,10 @@ static inline int bsf_node(const brushsym_friction *ws, bsf_lane *l, int jj, dou
     }
     mq = isfinite(ws->mu) ? ws->mu * qz[j] : INFINITY;
     if (coupled) {
+        const double *B = jj == 1 ? l->B1 : l->B2;
         e = c * chi_psi * ph;
-        bsf_adhesion(Tx, Ty, c, chi_psi, ph, &vx, &vy);
+        vx = B[0] * Tx + B[1] * Ty;
+        vy = B[2] * Tx + B[3] * Ty;
     } else {
         vx = Tx;
         vy = Ty;
@@ -417,6 +420,11 @@ static int bsf_march_all(const brushsym_friction *ws, int stride, double sx, dou
             ln[q].h = stride * ws->h[i + (size_t)q];
             ln[q].u0x = ln[q].u0y = ln[q].u1x = ln[q].u1y = 0.0;
             ln[q].Fx = ln[q].Fy = ln[q].Mz = ln[q].slid = 0.0;
+            if (coupled) {
+                bsf_adhesion_matrix(0.5 * ln[q].h, chi_psi, ph, ln[q].B1, ln[q].B1 + 1, ln[q].B1 + 2, ln[q].B1 + 3);
+                bsf_adhesion_matrix((2.0 / 3.0) * ln[q].h, chi_psi, ph, ln[q].B2, ln[q].B2 + 1, ln[q].B2 + 2,
+                                    ln[q].B2 + 3);
+            }
         }
         for (j = 1; j <= nh; j++)
             for (q = 0; q < nb; q++)

@@ -586,7 +586,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached;
     size_t rowoff = 0;
     double pr1 = -1.0, pr2 = -1.0, cf = 0.0, cf2 = 0.0;
-    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY];
+    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY], Bc[4] = {1.0, 0.0, 0.0, 1.0};
     bst_stepc sc;
     bst_path prevp;
     if (!st || !st->x0)
@@ -633,6 +633,8 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         al1 = (1.0 + w) * (1.0 + w) / (1.0 + 2.0 * w);
         al2 = w * w / (1.0 + 2.0 * w);
         cb = (1.0 + w) / (1.0 + 2.0 * w) * ds;
+        /* its adhesion update with the turning coupling, u = B T (the same for every node) */
+        bsf_adhesion_matrix(cb, 1.0, pp, Bc, Bc + 1, Bc + 2, Bc + 3);
     }
     shifted = pg == 0.0 && a_new == a_old;
     shifted2 = shifted && st->has_prev && st->pg_prev == 0.0 && st->a_prev == a_old;
@@ -752,7 +754,8 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             c = cb;
             if (pp != 0.0) {
                 e = cb * pp;
-                bsf_adhesion(Tx, Ty, cb, 1.0, pp, &vx, &vy);
+                vx = Bc[0] * Tx + Bc[1] * Ty;
+                vy = Bc[2] * Tx + Bc[3] * Ty;
             } else {
                 vx = Tx;
                 vy = Ty;
