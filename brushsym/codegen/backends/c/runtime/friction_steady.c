@@ -361,8 +361,8 @@ static inline int bsf_node(const brushsym_friction *ws, bsf_lane *l, int jj, dou
         if (over) {
             double tn = bsf_norm(Tx, Ty);
             if (coupled) {
-                double tq = tn > 0 ? tn : 1.0, tx = Tx / tq, ty = Ty / tq;
-                double beta = -(rho / tq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
+                double iq = 1.0 / (tn > 0 ? tn : 1.0), tx = Tx * iq, ty = Ty * iq; /* one division */
+                double beta = -(rho * iq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
                 double shx = tn > 0 ? alpha * tx + beta * ty : 0.0, shy = tn > 0 ? alpha * ty - beta * tx : 0.0;
                 vx = rho * shx;
                 vy = rho * shy;

@@ -772,8 +772,8 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                 vx = Tx * fac;
                 vy = Ty * fac;
             } else if (over) {
-                double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), tq = tn > 0 ? tn : 1.0;
-                double tx = Tx / tq, ty = Ty / tq, beta = -(rho / tq) * e, rr = 1.0 - beta * beta;
+                double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), iq = 1.0 / (tn > 0 ? tn : 1.0);
+                double tx = Tx * iq, ty = Ty * iq, beta = -(rho * iq) * e, rr = 1.0 - beta * beta; /* one division */
                 double alpha = sqrt(rr > 0.0 ? rr : 0.0);
                 vx = rho * (tn > 0 ? alpha * tx + beta * ty : 0.0);
                 vy = rho * (tn > 0 ? alpha * ty - beta * tx : 0.0);
