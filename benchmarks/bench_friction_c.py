@@ -87,6 +87,10 @@ int main(int argc, char **argv)
     int n = atoi(argv[4]), m = atoi(argv[5]), steps = atoi(argv[6]), i;
     double a = atof(argv[7]), b = atof(argv[8]), Fz = atof(argv[9]), mu = atof(argv[10]), k = atof(argv[11]);
     double sx = atof(argv[12]), sy = atof(argv[13]), phi = atof(argv[14]), cg = atof(argv[15]), ds = atof(argv[16]);
+    /* fresh: the geometry kept in the state and the key of the last step forgotten before every step, so
+       that every step computes its own in scratch memory, as in a run whose ds or spins change at every
+       step (the baseline) */
+    int fresh = argc > 17 && atoi(argv[17]);
     size_t nd;
     double *buf, out[4];
     brushsym_transient st;
@@ -100,11 +104,14 @@ int main(int argc, char **argv)
         return 3;
     }
     t0 = clock();
-    for (i = 0; i < steps; i++)
+    for (i = 0; i < steps; i++) {
+        if (fresh)
+            st.geo_ok = st.has_last = 0;
         if (brushsym_transient_step(&st, ds, sx, sy, phi, cg, Fz, a, &err)) {
             fprintf(stderr, "%s\n", err.message);
             return 4;
         }
+    }
     printf("%.3f ", (double)steps / ((double)(clock() - t0) / CLOCKS_PER_SEC));
     brushsym_transient_forces(&st, out, &err);
     printf("%.17g %.17g %.17g\n", out[0], out[1], out[2]);
@@ -132,7 +139,12 @@ def transient(tmp, cc, lib):
     sx, sy = 0.05, 0.03
     print()
     print("transient step: steps/s against the grid (n columns x m rows), 1 kHz real time needs 1000")
-    print(f"{'theory':8s} {'patch':10s} {'n':>5s} {'m':>4s} {'err |F|':>9s} {'steps/s C':>11s} {'steps/s NumPy':>14s}")
+    print("steps/s C: the step as it runs (the geometry of a step read from the state when ds, the spins and the")
+    print("patch are those of the steps before); computed: the same run with that geometry forgotten before every")
+    print("step, so that every step computes its own, as when ds or the spins change at every step (the baseline, in")
+    print("the same process); ratio = steps/s C / computed")
+    print(f"{'theory':8s} {'patch':10s} {'n':>5s} {'m':>4s} {'err |F|':>9s} {'steps/s C':>11s} {'computed':>10s} "
+          f"{'ratio':>6s} {'steps/s NumPy':>14s}")
     best = []
     for theory, patch in (("classic", "rectangle"), ("classic", "ellipse"), ("exact", "rectangle"), ("exact", "ellipse")):
         pr = pf.PRESSURE_OF_PATCH[patch]
@@ -154,6 +166,8 @@ def transient(tmp, cc, lib):
                 print(f"{theory:8s} {patch:10s} {n:5d} {m:4d} refused: {proc.stderr.strip()}")
                 continue
             rate, Fx, Fy, _ = (float(v) for v in proc.stdout.split())
+            base = subprocess.run(args + ["1"], capture_output=True, text=True)
+            rate0 = float(base.stdout.split()[0]) if base.returncode == 0 else float("nan")
             err = math.hypot(Fx - ref[0], Fy - ref[1]) / math.hypot(ref[0], ref[1])
             rate_np = float("nan")
             if tr is not None:
@@ -165,7 +179,8 @@ def transient(tmp, cc, lib):
                 for _ in range(k):
                     st = tr.step(model, st, ds, inp)
                 rate_np = k / (time.perf_counter() - t0)
-            print(f"{theory:8s} {patch:10s} {n:5d} {m:4d} {err:9.2e} {rate:11.0f} {rate_np:14.0f}")
+            print(f"{theory:8s} {patch:10s} {n:5d} {m:4d} {err:9.2e} {rate:11.0f} {rate0:10.0f} {rate / rate0:6.2f} "
+                  f"{rate_np:14.0f}")
             if err <= 1e-3 and (found is None or n * m < found[0] * found[1]):
                 found = (n, m, err, rate)
         best.append((theory, patch, found))

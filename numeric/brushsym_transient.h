@@ -96,6 +96,8 @@ typedef struct brushsym_transient {
     int geo_ok;   /**< geo holds the geometry of the step of geo_key */
     double geo_key[9]; /**< ds, phi_gamma, phi_psi, a_old, a_new, has_prev, ds_prev, pg_prev, a_prev */
     size_t geo_reused; /**< steps since init whose geometry was read from geo (the same as the step before's) */
+    int has_last;      /**< last_key holds the key of the last step */
+    double last_key[9]; /**< the key of the last step (its geometry is stored when the next step has the same) */
 } brushsym_transient;
 
 /**

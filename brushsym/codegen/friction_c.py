@@ -437,7 +437,8 @@ class _TState(ctypes.Structure):
                 + [("has_prev", ctypes.c_int)]
                 + [(n, _D) for n in ("a_prev", "ds_prev", "pg_prev")]
                 + [("line", ctypes.c_int), ("rinv", _PD), ("qmax", _D)]
-                + [("geo", _PD), ("geo_ok", ctypes.c_int), ("geo_key", _D * 9), ("geo_reused", ctypes.c_size_t)])
+                + [("geo", _PD), ("geo_ok", ctypes.c_int), ("geo_key", _D * 9), ("geo_reused", ctypes.c_size_t)]
+                + [("has_last", ctypes.c_int), ("last_key", _D * 9)])
 
 
 class TransientC:

@@ -322,10 +322,10 @@ def reuse_steps(nsteps, n, theory, a=TYRE["a"]):
 
 @pytest.mark.parametrize("theory,patch,pressure", CASES)
 def test_reused_geometry_agrees_with_python(lib, theory, patch, pressure):
-    """A step whose ds, spins, semilengths and step before are those of the step before reads the
-    feet, entry times and increments kept in the state (counted by geo_reused); the results are those
-    of the Python step; a change of ds, of the camber ratio or of the load and semilength makes the
-    next two steps compute their geometry again."""
+    """When two steps in a row have the same ds, spins, semilengths and step before, the second stores
+    its geometry (feet, entry times, increments) in the state and the next ones read it (counted by
+    geo_reused); the results are those of the Python step; a change of ds, of the camber ratio or of the
+    load and semilength makes the steps after it compute their geometry again."""
     steps = reuse_steps(12, 16, theory)
     ds0 = steps[0][0]
     changed = [(0.8 * ds0, steps[0][1]), (ds0, dict(steps[1][1], chi_gamma=0.5)),
@@ -334,25 +334,31 @@ def test_reused_geometry_agrees_with_python(lib, theory, patch, pressure):
                (ds0, dict(steps[5][1], chi_gamma=0.5, Fz=3300.0, a=0.08))]
     wF, wu, wsf, _, C = run_both(lib, theory, patch, pressure, K_ISO, (16, 8), steps)
     assert wF <= TOL and wu <= TOL and wsf <= TOL
-    assert C.st.geo_reused == len(steps) - 2 and C.st.geo_ok == 1
+    assert C.st.geo_reused == len(steps) - 3 and C.st.geo_ok == 1
     wF, wu, wsf, _, C = run_both(lib, theory, patch, pressure, K_ANISO, (16, 8), steps + changed + steps[:4])
     assert wF <= TOL and wu <= TOL and wsf <= TOL
-    # reused: steps 3..12 of the first run; each change (ds, then ds back with the camber ratio, then the
-    # semilength, which is then a_old and then a_prev) makes the steps after it compute their own; back at
-    # the first camber ratio the classic theory's paths are those of the step before (4 more reused), the
-    # exact theory's camber spin changed (2 steps computed, then 2 reused)
-    expect = (len(steps) - 2) + (2 if theory == "exact" else 4)
+    # reused: steps 4..12 of the first run (step 3 stores); each change (ds, then ds back with the camber
+    # ratio, then the semilength, which is then a_old and then a_prev) makes the steps after it compute
+    # their own, except that in the classic theory the third changed step (ds back, the camber ratio
+    # irrelevant) is the stored one again (reused); back at the first camber ratio the classic theory's
+    # paths are those of the step before (that step stores, 3 more reused), the exact theory's camber
+    # spin changed (2 steps computed, one stores, one reused)
+    expect = (len(steps) - 3) + (1 if theory == "exact" else 1 + 3)
     assert C.st.geo_reused == expect
 
 
-def test_stale_geometry_is_caught(tmp_path_factory):
-    """A deliberately wrong variant that reuses the geometry of the step before whatever the new step's
-    ds and inputs: a manoeuvre departs from the Python step."""
+def test_stale_geometry_is_caught(lib, tmp_path_factory):
+    """A deliberately wrong variant that reuses the stored geometry whatever the new step's ds and
+    inputs: a manoeuvre after a few constant steps (which store their geometry) departs from the Python
+    step; the right code follows it."""
     files = fc.render()
     src = files[fc.T_SOURCE]
     a = "if (st->geo_key[k] != key[k])\n            cached = 0;"
     assert a in src
     files[fc.T_SOURCE] = src.replace(a, "if (st->geo_key[k] != key[k] && k == 5)\n            cached = 0;")
     bad = fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_stale"), files=files)
-    wF, wu, _, _, _ = run_both(bad, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), manoeuvre(20, 16))
+    steps = reuse_steps(6, 16, "exact") + manoeuvre(20, 16)
+    wF, wu, _, _, C = run_both(bad, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
     assert max(wF, wu) > 1e-6
+    wF, wu, wsf, _, C = run_both(lib, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL and C.st.geo_reused == 3

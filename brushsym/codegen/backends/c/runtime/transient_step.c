@@ -160,6 +160,7 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
     st->geo = st->rinv + 4 * (size_t)m;
     st->geo_ok = 0;
     st->geo_reused = 0;
+    st->has_last = 0;
     t = st->gt;
     wt = st->gt + m;
     st->line = m == 1;
@@ -583,10 +584,10 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                             double Fz_new, double a_new, brushsym_error *err)
 {
     size_t k;
-    int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached;
+    int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached, fill;
     size_t rowoff = 0;
     double pr1 = -1.0, pr2 = -1.0, cf = 0.0, cf2 = 0.0;
-    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY], Bc[4] = {1.0, 0.0, 0.0, 1.0};
+    double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY], Bc[4] = {1.0, 0.0, 0.0, 1.0}, scratch[BST_GEO];
     bst_stepc sc;
     bst_path prevp;
     if (!st || !st->x0)
@@ -650,15 +651,23 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     key[7] = st->has_prev ? st->pg_prev : 0.0;
     key[8] = st->has_prev ? st->a_prev : 0.0;
     cached = st->geo_ok;
-    for (k = 0; k < BST_KEY; k++)
+    /* fill: the geometry is stored for the next steps when this step's is that of the step before (a run
+       with constant ds, spins and patch); otherwise each node's is computed in scratch memory */
+    fill = st->has_last;
+    for (k = 0; k < BST_KEY; k++) {
         if (st->geo_key[k] != key[k])
             cached = 0;
-    st->geo_ok = 0;
+        if (st->last_key[k] != key[k])
+            fill = 0;
+    }
+    fill = fill && !cached;
+    if (fill)
+        st->geo_ok = 0;
     if (cached)
         st->geo_reused++;
     for (k = 0; k < st->nodes; k++) {
         double x = st->x0[k] * r, y = st->y0[k], ufx, ufy, T, ex, ey, dx, dy, vx, vy;
-        double e = 0.0, c = 1.0, Tx, Ty, bound, *g = st->geo + BST_GEO * k;
+        double e = 0.0, c = 1.0, Tx, Ty, bound, *g = cached || fill ? st->geo + BST_GEO * k : scratch;
         int inside, over;
         if (!cached) {
             double xf, yf, *r2 = g + BST_READ;
@@ -791,10 +800,15 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         st->ny[k] = vy;
         st->sliding[k] = over ? 1.0 : 0.0;
     }
-    /* the geometry now in the state is that of this step (whether or not the step passes its checks) */
-    for (k = 0; k < BST_KEY; k++)
-        st->geo_key[k] = key[k];
-    st->geo_ok = 1;
+    /* the geometry stored in the state is that of this step (whether or not the step passes its checks) */
+    for (k = 0; k < BST_KEY; k++) {
+        if (fill)
+            st->geo_key[k] = key[k];
+        st->last_key[k] = key[k];
+    }
+    if (fill)
+        st->geo_ok = 1;
+    st->has_last = 1;
     rc = bst_check_bound(st, st->nx, st->ny, a_new, Fz_new,
                          "condition self-check 'finite': deflections of the step finite violated, Eq. (7)",
                          "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node of the step "
