@@ -12,8 +12,9 @@
  * bristles that entered during the step, the adhesion increment (16c) with the propagator of the
  * turning coupling, the variable-step BDF2 update where the two previous feet are in the patch,
  * and the return map onto the friction bound (4)-(5). The geometry of a step (feet, entry times,
- * increments) is kept in the state and reused by the next step when its ds, spins, semilengths and
- * step before are the same (geo_reused counts those steps). Self-checks after every step: finite
+ * increments) depends on ds, the spins, the semilengths and the step before, not on the slips: when
+ * two steps in a row share it the second stores it in the state, and the following steps with the
+ * same geometry read it (geo_reused counts them). Self-checks after every step: finite
  * deflections and the friction bound at every node; a failed step leaves the state unchanged.
  *
  * Use: brushsym_transient_size gives the doubles of the state's memory for theory, patch, n, m;
