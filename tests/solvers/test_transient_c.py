@@ -33,15 +33,21 @@ def lib(tmp_path_factory):
     return fc.shared_library(lambda: tmp_path_factory.mktemp("friction_c"))
 
 
+def _variant(tmp_path_factory, label, old, new):
+    """The library built from the generated sources with the text ``old`` of the transient step replaced by
+    ``new`` (a deliberately wrong variant); ``old`` must occur in the source."""
+    files = fc.render()
+    src = files[fc.T_SOURCE]
+    assert old in src
+    files[fc.T_SOURCE] = src.replace(old, new)
+    return fc.shared_library(lambda: tmp_path_factory.mktemp(label), files=files)
+
+
 @pytest.fixture(scope="session")
 def wrong_lib(tmp_path_factory):
     """A deliberately wrong variant: the second BDF2 coefficient 1 + 2.1 w instead of 1 + 2 w."""
-    files = fc.render()
-    src = files[fc.T_SOURCE]
-    a = "al2 = w * w / (1.0 + 2.0 * w)"
-    assert a in src
-    files[fc.T_SOURCE] = src.replace(a, "al2 = w * w / (1.0 + 2.1 * w)")
-    return fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_wrong"), files=files)
+    return _variant(tmp_path_factory, "transient_c_wrong", "al2 = w * w / (1.0 + 2.0 * w)",
+                    "al2 = w * w / (1.0 + 2.1 * w)")
 
 
 def _K(k):
@@ -279,12 +285,8 @@ def test_feet_on_nodes_agree_with_python(lib, theory, patch, pressure, k):
 
 def test_wrong_on_node_foot_is_caught(tmp_path_factory):
     """A deliberately wrong read of the node upstream (one column too far downstream)."""
-    files = fc.render()
-    src = files[fc.T_SOURCE]
-    a = "bst_node_read(k - P, g);"
-    assert a in src
-    files[fc.T_SOURCE] = src.replace(a, "bst_node_read(k - P + 1, g);")
-    bad = fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_wrong_node"), files=files)
+    bad = _variant(tmp_path_factory, "transient_c_wrong_node", "bst_node_read(k - P, g);",
+                   "bst_node_read(k - P + 1, g);")
     wF, wu, _, _, _ = run_both(bad, "classic", "rectangle", "parabolic", K_ISO, (16, 8), on_node_steps(20, 16))
     assert max(wF, wu) > 1e-6
 
@@ -292,12 +294,8 @@ def test_wrong_on_node_foot_is_caught(tmp_path_factory):
 def test_wrong_row_shift_is_caught(tmp_path_factory):
     """A deliberately wrong fraction of a spacing for the feet on their rows (straight paths, the
     patch constant, ds not a whole number of spacings): the classic ellipse run departs from Python."""
-    files = fc.render()
-    src = files[fc.T_SOURCE]
-    a = "(cf = (col - 1) - pr1)"
-    assert a in src
-    files[fc.T_SOURCE] = src.replace(a, "(cf = (col - 1) - 1.01 * pr1)")
-    bad = fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_wrong_shift"), files=files)
+    bad = _variant(tmp_path_factory, "transient_c_wrong_shift", "(cf = (col - 1) - pr1)",
+                   "(cf = (col - 1) - 1.01 * pr1)")
     steps = [(ds * 0.7, inp) for ds, inp in on_node_steps(20, 16)]
     wF, wu, _, _, _ = run_both(bad, "classic", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
     assert max(wF, wu) > 1e-6
@@ -351,12 +349,8 @@ def test_stale_geometry_is_caught(lib, tmp_path_factory):
     """A deliberately wrong variant that reuses the stored geometry whatever the new step's ds and
     inputs: a manoeuvre after a few constant steps (which store their geometry) departs from the Python
     step; the right code follows it."""
-    files = fc.render()
-    src = files[fc.T_SOURCE]
-    a = "if (st->geo_key[k] != key[k])\n            cached = 0;"
-    assert a in src
-    files[fc.T_SOURCE] = src.replace(a, "if (st->geo_key[k] != key[k] && k == 5)\n            cached = 0;")
-    bad = fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_stale"), files=files)
+    bad = _variant(tmp_path_factory, "transient_c_stale", "if (st->geo_key[k] != key[k])\n            cached = 0;",
+                   "if (st->geo_key[k] != key[k] && k == 5)\n            cached = 0;")
     steps = reuse_steps(6, 16, "exact") + manoeuvre(20, 16)
     wF, wu, _, _, C = run_both(bad, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
     assert max(wF, wu) > 1e-6
