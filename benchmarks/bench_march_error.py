@@ -8,7 +8,9 @@ and patch, the error of the force vector at n steps is split, on the same m char
   nodes of the n-step grid, which are among its nodes) against the converged force on those m
   characteristics;
 * march: the n-step run's Simpson sum against that same Simpson sum of the converged nodal
-  stresses (the error of the nodal values), split into the nodes in adhesion and those sliding;
+  stresses (the error of the nodal values), split into the nodes in adhesion and those sliding, and
+  the part of it from the sliding nodes in the last tenth of each characteristic (towards the trailing
+  edge, where the bound goes to zero);
 
 and the error across the characteristics (m against 192 at 1280 steps).  All relative to |F| of the
 converged solution (1280 steps, 192 characteristics).  Prints only; asserts nothing.
@@ -49,8 +51,10 @@ def _split(theory, patch, point, m, steps):
         dx, dy = w * (qx - fx), w * (qy - fy)
         adh = math.hypot(float(dx[~sl].sum()), float(dy[~sl].sum())) / nrm
         sli = math.hypot(float(dx[sl].sum()), float(dy[sl].sum())) / nrm
+        last = sl & (np.arange(n + 1)[None, :] >= 0.9 * n)
+        tail = math.hypot(float(dx[last].sum()), float(dy[last].sum())) / nrm
         tot = math.hypot(float(r.Fx - fine.Fx), float(r.Fy - fine.Fy)) / nrm
-        out[n] = (tot, quad, adh, sli)
+        out[n] = (tot, quad, adh, sli, tail)
     return out
 
 
@@ -59,7 +63,7 @@ def main():
     steps = (16, 32, 64)
     print(f"error of |F| at n steps on m characteristics, split (relative to |F|; reference {FINE} x 192)")
     print(f"{'theory':8s} {'patch':10s} {'sigma':>14s} {'m':>3s} {'across m':>9s} {'n':>4s} {'total n':>9s} "
-          f"{'quadrature':>11s} {'march adh.':>11s} {'march slid.':>12s}")
+          f"{'quadrature':>11s} {'march adh.':>11s} {'march slid.':>12s} {'last tenth':>11s}")
     for theory, patch, m in (("classic", "rectangle", 24), ("classic", "ellipse", 24), ("exact", "rectangle", 64),
                              ("exact", "ellipse", 24)):
         # the family's points least accurate with the extrapolated 32 x m grid (bench_friction_c.py): small
@@ -68,9 +72,9 @@ def main():
             point = (sx, sy, p["phi"], p["chi_gamma"])
             out = _split(theory, patch, point, m, steps)
             for n in steps:
-                tot, quad, adh, sli = out[n]
+                tot, quad, adh, sli, tail = out[n]
                 print(f"{theory:8s} {patch:10s} {f'({sx:g}, {sy:g})':>14s} {m:3d} {out['m']:9.2e} {n:4d} {tot:9.2e} "
-                      f"{quad:11.2e} {adh:11.2e} {sli:12.2e}", flush=True)
+                      f"{quad:11.2e} {adh:11.2e} {sli:12.2e} {tail:11.2e}", flush=True)
 
 
 if __name__ == "__main__":
