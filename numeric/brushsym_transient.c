@@ -938,8 +938,9 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     }
     shifted = pg == 0.0 && a_new == a_old;
     shifted2 = shifted && st->has_prev && st->pg_prev == 0.0 && st->a_prev == a_old;
-    /* the geometry of the step (feet, entry times, increments) is that of the last step when ds,
-       the spins, the semilengths and the step before are the same: read from the state */
+    /* the key of the geometry of the step (feet, entry times, increments): ds, the spins, the
+       semilengths and the step before; the geometry is read from the state when the stored one has
+       this key */
     key[0] = ds;
     key[1] = pg;
     key[2] = pp;
