@@ -460,6 +460,8 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
     st->geo_ok = 0;
     st->geo_reused = 0;
     st->has_last = 0;
+    for (k = 0; k < BST_KEY; k++)
+        st->geo_key[k] = st->last_key[k] = 0.0;
     t = st->gt;
     wt = st->gt + m;
     st->line = m == 1;

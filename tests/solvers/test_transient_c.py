@@ -356,3 +356,40 @@ def test_stale_geometry_is_caught(lib, tmp_path_factory):
     assert max(wF, wu) > 1e-6
     wF, wu, wsf, _, C = run_both(lib, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
     assert wF <= TOL and wu <= TOL and wsf <= TOL and C.st.geo_reused == 3
+
+
+#: a run per field of the geometry's key (ds, phi_gamma, phi_psi, a_old, a_new, has_prev, ds_prev,
+#: pg_prev, a_prev) after which a step's key differs from the stored one in that field alone
+KEY_FIELDS = {"ds": 0, "phi_gamma": 1, "phi_psi": 2, "a_old": 3, "a_new": 4, "ds_prev": 6, "pg_prev": 7,
+              "a_prev": 8}
+
+
+def one_field_steps(field, n=16, a=TYRE["a"]):
+    """Exact theory, constant steps (which store their geometry), then steps whose last one has the key of
+    the stored geometry except in ``field``."""
+    ds = 0.7 * 2 * a / n
+    base = dict(sigma_x=0.08, sigma_y=0.05, phi=3.33, chi_gamma=0.9)
+    pg, pp = 0.9 * 3.33, 0.1 * 3.33
+    only_pg = dict(base, phi=pg + 1.0 + pp, chi_gamma=(pg + 1.0) / (pg + 1.0 + pp))  # pg changed, pp kept
+    only_pp = dict(base, phi=pg + pp + 1.0, chi_gamma=pg / (pg + pp + 1.0))  # pp changed, pg kept
+    a1 = 1.05 * a
+    steps = [(ds, base)] * 5
+    tail = {"ds": [(0.8 * ds, base)], "phi_gamma": [(ds, only_pg)], "phi_psi": [(ds, only_pp)],
+            "a_new": [(ds, dict(base, a=a1))], "a_old": [(ds, dict(base, a=a1)), (ds, dict(base, a=a))],
+            "ds_prev": [(0.8 * ds, base), (ds, base)], "pg_prev": [(ds, only_pg), (ds, base)],
+            "a_prev": [(ds, dict(base, a=a1)), (ds, dict(base, a=a)), (ds, dict(base, a=a))]}[field]
+    return steps + tail
+
+
+@pytest.mark.parametrize("field", sorted(KEY_FIELDS))
+def test_every_field_of_the_key_matters(lib, tmp_path_factory, field):
+    """For each field of the geometry's key, a deliberately wrong variant that ignores that field alone
+    reuses the stored geometry at a step that differs from it in that field only, and departs from the
+    Python step; the right code follows the same run."""
+    steps = one_field_steps(field)
+    wF, wu, wsf, _, C = run_both(lib, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL and C.st.geo_reused == 2  # steps 4 and 5
+    bad = _variant(tmp_path_factory, f"transient_c_key_{field}", "if (st->geo_key[k] != key[k])\n            cached = 0;",
+                   f"if (st->geo_key[k] != key[k] && k != {KEY_FIELDS[field]})\n            cached = 0;")
+    wF, wu, _, _, C = run_both(bad, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
+    assert C.st.geo_reused == 3 and max(wF, wu) > 1e-6
