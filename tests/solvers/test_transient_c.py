@@ -381,15 +381,33 @@ def one_field_steps(field, n=16, a=TYRE["a"]):
     return steps + tail
 
 
+@pytest.fixture(scope="module")
+def key_lib_prepared(tmp_path_factory):
+    files = fc.render()
+    src = files[fc.T_SOURCE]
+    old = "if (st->geo_key[k] != key[k])\n            cached = 0;"
+    assert old in src
+    src = src.replace(old, "if (st->geo_key[k] != key[k] && (int)k != bst_ignored_field)\n            cached = 0;")
+    anchor = "int brushsym_transient_step("
+    assert anchor in src
+    files[fc.T_SOURCE] = src.replace(anchor, "int bst_ignored_field = -1;\n\n" + anchor, 1)
+    return fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_key"), files=files)
+
+
 @pytest.mark.parametrize("field", sorted(KEY_FIELDS))
-def test_every_field_of_the_key_matters(lib, tmp_path_factory, field):
+def test_every_field_of_the_key_matters(lib, key_lib_prepared, field):
     """For each field of the geometry's key, a deliberately wrong variant that ignores that field alone
     reuses the stored geometry at a step that differs from it in that field only, and departs from the
     Python step; the right code follows the same run."""
+    import ctypes
+
     steps = one_field_steps(field)
     wF, wu, wsf, _, C = run_both(lib, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
     assert wF <= TOL and wu <= TOL and wsf <= TOL and C.st.geo_reused == 2  # steps 4 and 5
-    bad = _variant(tmp_path_factory, f"transient_c_key_{field}", "if (st->geo_key[k] != key[k])\n            cached = 0;",
-                   f"if (st->geo_key[k] != key[k] && k != {KEY_FIELDS[field]})\n            cached = 0;")
-    wF, wu, _, _, C = run_both(bad, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
+    ignored = ctypes.c_int.in_dll(key_lib_prepared.lib, "bst_ignored_field")
+    ignored.value = KEY_FIELDS[field]
+    try:
+        wF, wu, _, _, C = run_both(key_lib_prepared, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
+    finally:
+        ignored.value = -1
     assert C.st.geo_reused == 3 and max(wF, wu) > 1e-6
