@@ -297,6 +297,27 @@ static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, d
     *shy = sy / nn;
 }
 
+/* the isotropic return map with the turning coupling (friction.coupled_return): the point rho s of the
+   bound, s = alpha T/|T| + beta J T/|T|, beta = -rho e/|T|, alpha = sqrt(1 - beta^2); 0 for T = 0 */
+static void bsf_coupled_return(double Tx, double Ty, double rho, double e, double *vx, double *vy)
+{
+    double tn = bsf_norm(Tx, Ty), iq = 1.0 / (tn > 0 ? tn : 1.0), tx = Tx * iq, ty = Ty * iq; /* one division */
+    double beta = -(rho * iq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
+    *vx = rho * (tn > 0 ? alpha * tx + beta * ty : 0.0);
+    *vy = rho * (tn > 0 ? alpha * ty - beta * tx : 0.0);
+}
+
+/* the anisotropic return map (friction._march, transient._return_map): u = mq K_t^-1 s with s of
+   bsf_slide_aniso (0 where mq = 0) */
+static void bsf_aniso_return(double Tx, double Ty, double mq, const double *kinv, double kxx, double kxy, double kyy,
+                             double e, double c, double *vx, double *vy)
+{
+    double shx = 0.0, shy = 0.0;
+    if (mq > 0)
+        bsf_slide_aniso(Tx, Ty, mq, kinv, e, c, &shx, &shy);
+    bsf_sliding_deflection(mq, shx, shy, kxx, kxy, kyy, vx, vy);
+}
+
 /* steady state with limited friction (brushsym.solvers.friction.steady_state) */
 /* default numbers of characteristics (brushsym.solvers.friction.DEFAULT_LINES) */
 static int bsf_default_lines(int theory, int patch)
@@ -658,27 +679,18 @@ static inline int bsf_node(const brushsym_friction *ws, bsf_lane *l, int jj, dou
         double rho = mq / ws->kxx;
         over = bsf_norm_gt(vx, vy, rho);
         if (over) {
-            double tn = bsf_norm(Tx, Ty);
-            if (coupled) {
-                double iq = 1.0 / (tn > 0 ? tn : 1.0), tx = Tx * iq, ty = Ty * iq; /* one division */
-                double beta = -(rho * iq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
-                double shx = tn > 0 ? alpha * tx + beta * ty : 0.0, shy = tn > 0 ? alpha * ty - beta * tx : 0.0;
-                vx = rho * shx;
-                vy = rho * shy;
-            } else {
-                double fac = rho / tn;
+            if (coupled)
+                bsf_coupled_return(Tx, Ty, rho, e, &vx, &vy);
+            else {
+                double fac = rho / bsf_norm(Tx, Ty);
                 vx = vx * fac;
                 vy = vy * fac;
             }
         }
     } else {
         over = bsf_norm_gt(ws->kxx * vx + ws->kxy * vy, ws->kxy * vx + ws->kyy * vy, mq);
-        if (over) {
-            double shx = 0.0, shy = 0.0;
-            if (mq > 0)
-                bsf_slide_aniso(Tx, Ty, mq, ws->kinv, e, c, &shx, &shy);
-            bsf_sliding_deflection(mq, shx, shy, ws->kxx, ws->kxy, ws->kyy, &vx, &vy);
-        }
+        if (over)
+            bsf_aniso_return(Tx, Ty, mq, ws->kinv, ws->kxx, ws->kxy, ws->kyy, e, c, &vx, &vy);
     }
     bsf_shear_stress(vx, vy, ws->kxx, ws->kxy, ws->kyy, &qx, &qy);
     if (isfinite(ws->mu) && bsf_norm_gt(qx, qy, ws->mu * qz[j] * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big))

@@ -297,6 +297,27 @@ static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, d
     *shy = sy / nn;
 }
 
+/* the isotropic return map with the turning coupling (friction.coupled_return): the point rho s of the
+   bound, s = alpha T/|T| + beta J T/|T|, beta = -rho e/|T|, alpha = sqrt(1 - beta^2); 0 for T = 0 */
+static void bsf_coupled_return(double Tx, double Ty, double rho, double e, double *vx, double *vy)
+{
+    double tn = bsf_norm(Tx, Ty), iq = 1.0 / (tn > 0 ? tn : 1.0), tx = Tx * iq, ty = Ty * iq; /* one division */
+    double beta = -(rho * iq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
+    *vx = rho * (tn > 0 ? alpha * tx + beta * ty : 0.0);
+    *vy = rho * (tn > 0 ? alpha * ty - beta * tx : 0.0);
+}
+
+/* the anisotropic return map (friction._march, transient._return_map): u = mq K_t^-1 s with s of
+   bsf_slide_aniso (0 where mq = 0) */
+static void bsf_aniso_return(double Tx, double Ty, double mq, const double *kinv, double kxx, double kxy, double kyy,
+                             double e, double c, double *vx, double *vy)
+{
+    double shx = 0.0, shy = 0.0;
+    if (mq > 0)
+        bsf_slide_aniso(Tx, Ty, mq, kinv, e, c, &shx, &shy);
+    bsf_sliding_deflection(mq, shx, shy, kxx, kxy, kyy, vx, vy);
+}
+
 /* transient step with limited friction (brushsym.solvers.transient.step_arrays) */
 #define BST_ENTRY_ITER 60 /* transient.ENTRY_ITER */
 #define BST_ENTRY_TOL 1e-14 /* transient.ENTRY_TOL */
@@ -1082,21 +1103,12 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                 double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), fac = tn > 0 ? rho / tn : 0.0;
                 vx = Tx * fac;
                 vy = Ty * fac;
-            } else if (over) {
-                double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), iq = 1.0 / (tn > 0 ? tn : 1.0);
-                double tx = Tx * iq, ty = Ty * iq, beta = -(rho * iq) * e, rr = 1.0 - beta * beta; /* one division */
-                double alpha = sqrt(rr > 0.0 ? rr : 0.0);
-                vx = rho * (tn > 0 ? alpha * tx + beta * ty : 0.0);
-                vy = rho * (tn > 0 ? alpha * ty - beta * tx : 0.0);
-            }
+            } else if (over)
+                bsf_coupled_return(Tx, Ty, bound / st->kxx, e, &vx, &vy);
         } else {
             over = bsf_norm_gt(st->kxx * vx + st->kxy * vy, st->kxy * vx + st->kyy * vy, bound);
-            if (over) {
-                double shx = 0.0, shy = 0.0;
-                if (bound > 0)
-                    bsf_slide_aniso(Tx, Ty, bound, st->kinv, e, c, &shx, &shy);
-                bsf_sliding_deflection(bound, shx, shy, st->kxx, st->kxy, st->kyy, &vx, &vy);
-            }
+            if (over)
+                bsf_aniso_return(Tx, Ty, bound, st->kinv, st->kxx, st->kxy, st->kyy, e, c, &vx, &vy);
         }
         st->nx[k] = vx;
         st->ny[k] = vy;

@@ -216,3 +216,24 @@ static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, d
     *shy = sy / nn;
 }
 
+/* the isotropic return map with the turning coupling (friction.coupled_return): the point rho s of the
+   bound, s = alpha T/|T| + beta J T/|T|, beta = -rho e/|T|, alpha = sqrt(1 - beta^2); 0 for T = 0 */
+static void bsf_coupled_return(double Tx, double Ty, double rho, double e, double *vx, double *vy)
+{
+    double tn = bsf_norm(Tx, Ty), iq = 1.0 / (tn > 0 ? tn : 1.0), tx = Tx * iq, ty = Ty * iq; /* one division */
+    double beta = -(rho * iq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
+    *vx = rho * (tn > 0 ? alpha * tx + beta * ty : 0.0);
+    *vy = rho * (tn > 0 ? alpha * ty - beta * tx : 0.0);
+}
+
+/* the anisotropic return map (friction._march, transient._return_map): u = mq K_t^-1 s with s of
+   bsf_slide_aniso (0 where mq = 0) */
+static void bsf_aniso_return(double Tx, double Ty, double mq, const double *kinv, double kxx, double kxy, double kyy,
+                             double e, double c, double *vx, double *vy)
+{
+    double shx = 0.0, shy = 0.0;
+    if (mq > 0)
+        bsf_slide_aniso(Tx, Ty, mq, kinv, e, c, &shx, &shy);
+    bsf_sliding_deflection(mq, shx, shy, kxx, kxy, kyy, vx, vy);
+}
+

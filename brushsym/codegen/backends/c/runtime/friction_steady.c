@@ -359,27 +359,18 @@ static inline int bsf_node(const brushsym_friction *ws, bsf_lane *l, int jj, dou
         double rho = mq / ws->kxx;
         over = bsf_norm_gt(vx, vy, rho);
         if (over) {
-            double tn = bsf_norm(Tx, Ty);
-            if (coupled) {
-                double iq = 1.0 / (tn > 0 ? tn : 1.0), tx = Tx * iq, ty = Ty * iq; /* one division */
-                double beta = -(rho * iq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
-                double shx = tn > 0 ? alpha * tx + beta * ty : 0.0, shy = tn > 0 ? alpha * ty - beta * tx : 0.0;
-                vx = rho * shx;
-                vy = rho * shy;
-            } else {
-                double fac = rho / tn;
+            if (coupled)
+                bsf_coupled_return(Tx, Ty, rho, e, &vx, &vy);
+            else {
+                double fac = rho / bsf_norm(Tx, Ty);
                 vx = vx * fac;
                 vy = vy * fac;
             }
         }
     } else {
         over = bsf_norm_gt(ws->kxx * vx + ws->kxy * vy, ws->kxy * vx + ws->kyy * vy, mq);
-        if (over) {
-            double shx = 0.0, shy = 0.0;
-            if (mq > 0)
-                bsf_slide_aniso(Tx, Ty, mq, ws->kinv, e, c, &shx, &shy);
-            bsf_sliding_deflection(mq, shx, shy, ws->kxx, ws->kxy, ws->kyy, &vx, &vy);
-        }
+        if (over)
+            bsf_aniso_return(Tx, Ty, mq, ws->kinv, ws->kxx, ws->kxy, ws->kyy, e, c, &vx, &vy);
     }
     bsf_shear_stress(vx, vy, ws->kxx, ws->kxy, ws->kyy, &qx, &qy);
     if (isfinite(ws->mu) && bsf_norm_gt(qx, qy, ws->mu * qz[j] * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big))

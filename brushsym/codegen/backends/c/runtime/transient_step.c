@@ -783,21 +783,12 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                 double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), fac = tn > 0 ? rho / tn : 0.0;
                 vx = Tx * fac;
                 vy = Ty * fac;
-            } else if (over) {
-                double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), iq = 1.0 / (tn > 0 ? tn : 1.0);
-                double tx = Tx * iq, ty = Ty * iq, beta = -(rho * iq) * e, rr = 1.0 - beta * beta; /* one division */
-                double alpha = sqrt(rr > 0.0 ? rr : 0.0);
-                vx = rho * (tn > 0 ? alpha * tx + beta * ty : 0.0);
-                vy = rho * (tn > 0 ? alpha * ty - beta * tx : 0.0);
-            }
+            } else if (over)
+                bsf_coupled_return(Tx, Ty, bound / st->kxx, e, &vx, &vy);
         } else {
             over = bsf_norm_gt(st->kxx * vx + st->kxy * vy, st->kxy * vx + st->kyy * vy, bound);
-            if (over) {
-                double shx = 0.0, shy = 0.0;
-                if (bound > 0)
-                    bsf_slide_aniso(Tx, Ty, bound, st->kinv, e, c, &shx, &shy);
-                bsf_sliding_deflection(bound, shx, shy, st->kxx, st->kxy, st->kyy, &vx, &vy);
-            }
+            if (over)
+                bsf_aniso_return(Tx, Ty, bound, st->kinv, st->kxx, st->kxy, st->kyy, e, c, &vx, &vy);
         }
         st->nx[k] = vx;
         st->ny[k] = vy;
