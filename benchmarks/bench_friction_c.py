@@ -90,7 +90,8 @@ int main(int argc, char **argv)
     /* fresh: the geometry kept in the state and the key of the last step forgotten before every step, so
        that every step computes its own in scratch memory, as in a run whose ds or spins change at every
        step (the baseline) */
-    int fresh = argc > 17 && atoi(argv[17]);
+    int fresh = argc > 18 && atoi(argv[18]);
+    double gs = atof(argv[17]); /* the camber spin the rows follow (grid_spin) */
     size_t nd;
     double *buf, out[4];
     brushsym_transient st;
@@ -99,7 +100,7 @@ int main(int argc, char **argv)
     if (brushsym_transient_size(theory, patch, n, m, &nd, &err))
         return 2;
     buf = malloc(nd * sizeof(double));
-    if (!buf || brushsym_transient_init(&st, buf, nd, theory, patch, pressure, a, b, Fz, mu, k, 0.0, k, n, m, &err)) {
+    if (!buf || brushsym_transient_init(&st, buf, nd, theory, patch, pressure, a, b, Fz, mu, k, 0.0, k, n, m, gs, &err)) {
         fprintf(stderr, "%s\n", err.message);
         return 3;
     }
@@ -160,7 +161,7 @@ def transient(tmp, cc, lib):
             reps = max(1, int(2e6 // (n * m * steps)))
             args = [str(exe), str(fc.THEORIES[theory]), str(fc.PATCHES[patch]), str(fc.PRESSURES[pr]), str(n), str(m),
                     str(steps * reps)] + [repr(float(v)) for v in (p["a"], p["b"], p["Fz"], p["mu"], p["k"], sx, sy,
-                                                                   p["phi"], p["chi_gamma"], ds)]
+                                                                   p["phi"], p["chi_gamma"], ds, 0.0)]
             proc = subprocess.run(args, capture_output=True, text=True)
             if proc.returncode != 0:
                 print(f"{theory:8s} {patch:10s} {n:5d} {m:4d} refused: {proc.stderr.strip()}")

@@ -264,6 +264,29 @@ static double bsf_sinc(double z)
 
 static inline double bsf_clip01(double z) { return z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z); }
 
+/* friction.ellipse_reach: the travel from the foot (0, eta) to the leading edge of the ellipse along
+   the arc of curvature kap >= 0 (mirrored coordinates, |eta| <= b) */
+static inline double bsf_ellipse_reach(double eta, double a, double b, double kap)
+{
+    double A2 = kap * (b * b - a * a), C0 = kap * a * a + eta * (2.0 - kap * eta);
+    double d2 = b * b - A2 * C0, disc = sqrt(d2 > 0.0 ? d2 : 0.0), s, xc, yc, r;
+    s = C0 / (b + disc);
+    s = s < -1.0 ? -1.0 : (s > 1.0 ? 1.0 : s);
+    r = 1.0 - s * s;
+    xc = a * sqrt(r > 0.0 ? r : 0.0);
+    yc = b * s;
+    return xc / (1.0 - kap * yc) * bsf_atanc(kap * xc / (1.0 - kap * yc));
+}
+
+/* friction.arc_coordinates: the foot eta (mirrored coordinates, sign S) and the travel vs of the point
+   (x, y) on the arcs of curvature kap >= 0 */
+static inline void bsf_arc_coordinates(double x, double y, double kap, double S, double *eta, double *vs)
+{
+    double yM = S * y, q = 1.0 - kap * yM, kx = kap * x;
+    *eta = (2.0 * yM - kap * (x * x + yM * yM)) / (1.0 + sqrt(kx * kx + q * q));
+    *vs = x / q * bsf_atanc(fabs(kx / q));
+}
+
 /* friction._slide_aniso: [(I - eJ) mq K^-1 + c lam I] s = T, |s| = 1, lam > 0 (bisection) */
 static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, double e, double c,
                             double *shx, double *shy)
@@ -499,15 +522,7 @@ static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
                 lo = bsf_rise(kap, eta, -b - eta);
                 lo = lo < hi ? lo : hi;
             } else {
-                double A2 = kap * (b * b - a * a), C0 = kap * a * a + eta * (2.0 - kap * eta);
-                double d2 = b * b - A2 * C0, disc = sqrt(d2 > 0.0 ? d2 : 0.0), s, xc, yc, z, r;
-                s = C0 / (b + disc);
-                s = s < -1.0 ? -1.0 : (s > 1.0 ? 1.0 : s);
-                r = 1.0 - s * s;
-                xc = a * sqrt(r > 0.0 ? r : 0.0);
-                yc = b * s;
-                z = kap * xc / (1.0 - kap * yc);
-                hi = xc / (1.0 - kap * yc) * bsf_atanc(z);
+                hi = bsf_ellipse_reach(eta, a, b, kap);
                 lo = 0.0;
             }
             if (lo > 0.0) {

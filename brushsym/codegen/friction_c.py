@@ -49,7 +49,7 @@ From C (the caller owns all memory; every function returns a ``brushsym_status``
     brushsym_transient_size(BRUSHSYM_CLASSIC, BRUSHSYM_RECTANGLE, 64, 16, &nd, &err);
     double *mem = malloc(nd * sizeof(double));
     brushsym_transient_init(&st, mem, nd, BRUSHSYM_CLASSIC, BRUSHSYM_RECTANGLE, BRUSHSYM_PARABOLIC,
-                            0.075, 0.05, 3000.0, 1.0, 4.52e7, 0.0, 4.52e7, 64, 16, &err);
+                            0.075, 0.05, 3000.0, 1.0, 4.52e7, 0.0, 4.52e7, 64, 16, 0.0, &err);  /* grid_spin 0 */
     brushsym_transient_step(&st, 1e-3, 0.05, 0.03, 3.33, 1.0, 3000.0, 0.075, &err);  /* ds, inputs, Fz, a */
     brushsym_transient_forces(&st, out, &err);
 """
@@ -438,20 +438,21 @@ class _TState(ctypes.Structure):
                 + [(n, _D) for n in ("a_prev", "ds_prev", "pg_prev")]
                 + [("line", ctypes.c_int), ("rinv", _PD), ("qmax", _D)]
                 + [("geo", _PD), ("geo_ok", ctypes.c_int), ("geo_key", _D * 9), ("geo_reused", ctypes.c_size_t)]
-                + [("has_last", ctypes.c_int), ("last_key", _D * 9)])
+                + [("has_last", ctypes.c_int), ("last_key", _D * 9)]
+                + [(n, _D) for n in ("gspin", "gkap", "gsign")])
 
 
 class TransientC:
     """The C transient state (``brushsym_transient``) of a :class:`FrictionLibrary`, through ctypes."""
 
-    def __init__(self, flib, theory, patch, pressure="parabolic", *, a, b, Fz, mu, k, grid=(64, 16)):
+    def __init__(self, flib, theory, patch, pressure="parabolic", *, a, b, Fz, mu, k, grid=(64, 16), grid_spin=0.0):
         L = flib.lib
         self.L = L
         L.brushsym_transient_size.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,
                                               ctypes.POINTER(ctypes.c_size_t), ctypes.POINTER(_Error)]
         L.brushsym_transient_init.argtypes = [ctypes.POINTER(_TState), _PD, ctypes.c_size_t, ctypes.c_int,
                                               ctypes.c_int, ctypes.c_int] + [_D] * 7 \
-            + [ctypes.c_int, ctypes.c_int, ctypes.POINTER(_Error)]
+            + [ctypes.c_int, ctypes.c_int, _D, ctypes.POINTER(_Error)]
         L.brushsym_transient_set_state.argtypes = [ctypes.POINTER(_TState), _PD, _PD, _D, _D, _D,
                                                    ctypes.POINTER(_Error)]
         L.brushsym_transient_step.argtypes = [ctypes.POINTER(_TState)] + [_D] * 7 + [ctypes.POINTER(_Error)]
@@ -470,7 +471,7 @@ class TransientC:
         self.n, self.m = n, m
         rc = L.brushsym_transient_init(ctypes.byref(self.st), ctypes.cast(self.buf, _PD), size.value, th, pa, pr,
                                        float(a), float(b), float(Fz), float(mu), kxx, kxy, kyy, n, m,
-                                       ctypes.byref(err))
+                                       float(grid_spin), ctypes.byref(err))
         FrictionLibrary._raise(rc, err)
 
     def raw_step(self, ds, sigma_x, sigma_y, phi, chi_gamma=1.0, Fz=None, a=None):

@@ -430,6 +430,45 @@ def _rise(kap, eta, dy):
     return np.where(dy <= 0.0, 0.0, out)
 
 
+def ellipse_reach(eta, a, b, kap):
+    r"""Travel :math:`\varsigma_\mathscr{L}` from the foot :math:`(0, \eta)` to the leading edge of the
+    ellipse (65) along the arc of curvature ``kap`` >= 0 of :func:`_arcs` (mirrored coordinates,
+    :math:`|\eta| \le b`); by symmetry the trailing edge is at :math:`-\varsigma_\mathscr{L}`.
+
+    The arc meets :math:`x^2/a^2 + y^2/b^2 = 1` where :math:`y = b s` with
+    :math:`\kappa (b^2 - a^2) s^2 - 2 b s + C = 0`, :math:`C = \kappa a^2 + \eta(2 - \kappa\eta)`, the
+    root of smaller magnitude (``s = eta/b`` at ``kap = 0``, where the travel is the half-length
+    :math:`a\sqrt{1 - \eta^2/b^2}`); the travel is the angle
+    :math:`\operatorname{atan2}(\kappa x_c, 1 - \kappa y_c)` over :math:`\kappa`, regular at 0."""
+    eta = np.asarray(eta, float)
+    A2 = kap * (b * b - a * a)
+    C0 = kap * a * a + eta * (2.0 - kap * eta)
+    disc = np.sqrt(np.clip(b * b - A2 * C0, 0.0, None))
+    s = np.clip(C0 / (b + disc), -1.0, 1.0)  # the root of smaller magnitude (s = eta/b at kap = 0)
+    xc, yc = a * np.sqrt(np.clip(1.0 - s * s, 0.0, None)), b * s
+    z = kap * xc / (1.0 - kap * yc)
+    return xc / (1.0 - kap * yc) * _atanc(z)
+
+
+def arc_coordinates(x, y, kap, S=1.0):
+    r"""The foot :math:`\eta` and the travel :math:`\varsigma` of the point (x, y) on the arcs of
+    :func:`_arcs` (curvature ``kap`` >= 0, ``S`` the sign of the camber spin; :math:`\eta` in mirrored
+    coordinates :math:`y_M = S y`): with :math:`q = 1 - \kappa y_M > 0`,
+
+    .. math::
+        \eta = \frac{2 y_M - \kappa (x^2 + y_M^2)}{1 + \sqrt{\kappa^2 x^2 + q^2}}, \qquad
+        \varsigma = \frac{x}{q}\,\frac{\arctan(\kappa x/q)}{\kappa x/q},
+
+    the radius about :math:`(0, 1/\kappa)` written as :math:`(1 - \kappa\eta)/\kappa` and the angle over
+    :math:`\kappa`, both regular at :math:`\kappa = 0` (:math:`\eta = y`, :math:`\varsigma = x`): the
+    inverse of the parametrisation of :func:`_arcs`."""
+    x, yM = np.asarray(x, float), S * np.asarray(y, float)
+    q = 1.0 - kap * yM
+    eta = (2.0 * yM - kap * (x * x + yM * yM)) / (1.0 + np.sqrt((kap * x) ** 2 + q * q))
+    vs = x / q * _atanc(np.abs(kap * x / q))
+    return eta, vs
+
+
 def _arcs(patch, a, b, phi_gamma, n, m):
     r"""Characteristics of the exact theory: the circles (26a) about :math:`(0, 1/\varphi_\gamma)`,
     parametrised so that the straight lines of :math:`\varphi_\gamma = 0` are a regular member.
@@ -482,14 +521,7 @@ def _arcs(patch, a, b, phi_gamma, n, m):
         lo = _rise(kap, eta, -b - eta)  # y_M = -b: the foot is below the patch, the arc enters from it
         lo = np.minimum(lo, hi)
     else:
-        # x^2/a^2 + y^2/b^2 = 1 with y = b s on the circle: kap (b^2 - a^2) s^2 - 2 b s + C = 0
-        A2 = kap * (b * b - a * a)
-        C0 = kap * a * a + eta * (2.0 - kap * eta)
-        disc = np.sqrt(np.clip(b * b - A2 * C0, 0.0, None))
-        s = np.clip(C0 / (b + disc), -1.0, 1.0)  # the root of smaller magnitude (s = eta/b at kap = 0)
-        xc, yc = a * np.sqrt(np.clip(1.0 - s * s, 0.0, None)), b * s
-        z = kap * xc / (1.0 - kap * yc)
-        hi = xc / (1.0 - kap * yc) * _atanc(z)  # the angle atan2(kap xc, 1 - kap yc) over kap
+        hi = ellipse_reach(eta, a, b, kap)
         lo = np.zeros_like(hi)
     split = lo > 0
     # characteristics: whole arcs (hi -> -hi) and split pairs (hi -> lo, -lo -> -hi)

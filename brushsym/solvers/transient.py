@@ -286,21 +286,33 @@ def _entry_newton(x, y, ds, pg, patch, a_new, a_old, b):
     return np.clip(beta, 0.0, ds)
 
 
-def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch, row=None):
-    """Field (ux, uy) of a grid of semilength ``a`` at the feet (xf, yf); ``inside`` where the foot
-    is in that patch (``row``: the row of each foot, when on a row)."""
+def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch, row=None, arcs=None):
+    r"""Field (ux, uy) of a grid of semilength ``a`` at the feet (xf, yf); ``inside`` where the foot
+    is in that patch (``row``: the row of each foot, when on a row).  ``arcs``: ``None`` for rows
+    :math:`y = \eta`, or ``(a0, kappa, S)`` for the rows along the arcs of the grid's camber spin
+    :math:`S\kappa` (:func:`_lobatto_rows`; the grid built at semilength ``a0`` and stretched in x
+    with the semilength): the foot's row coordinate is the foot :math:`\eta` of its arc and its
+    column the travel on it (:func:`brushsym.solvers.friction.arc_coordinates`) over the travel to
+    the leading edge (:func:`brushsym.solvers.friction.ellipse_reach`)."""
     n = ux.shape[1] - 1
     inside = gauge(patch, xf, yf, a, b) <= 1.0 + 1e-13
-    xlf = xl(yf)
+    if arcs is None:
+        xlf = xl(yf)
+        num, erow = xf, yf / b
+    else:
+        a0, kap, S = arcs
+        eta, num = _fr.arc_coordinates(xf * (a0 / a), yf, kap, S)
+        eta = np.clip(eta, -b, b)
+        xlf, erow = _fr.ellipse_reach(eta, a0, b, kap), eta / b
     with np.errstate(divide="ignore", invalid="ignore"):
-        tf = np.where(xlf > 0, xf / np.where(xlf > 0, xlf, 1.0), 1.0)
+        tf = np.where(xlf > 0, num / np.where(xlf > 0, xlf, 1.0), 1.0)
     col = np.clip((1.0 - tf) * 0.5 * n, 0.0, float(n))
-    fx, fy = _interp(ux, uy, col, np.clip(yf / b, -1.0, 1.0), rows, row)
+    fx, fy = _interp(ux, uy, col, np.clip(erow, -1.0, 1.0), rows, row)
     return fx, fy, inside
 
 
 def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds, sx, sy, ph, pg, pp,
-                bound, K):
+                bound, K, arcs=None):
     r"""One step on arrays: returns ``(ux, uy, sliding)`` on the new grid.
 
     ``ux, uy``: the deflections at the start of the step, shape ``(m, n + 1)``, on the grid of
@@ -310,7 +322,9 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
     row coordinates :math:`\eta_j/b` (increasing); ``xl_old``: the function
     ``y -> x_L(y)`` of the old patch; ``bound``: :math:`\mu q_z` at the new nodes (``inf`` for
     full adhesion); ``K``: the 2x2 stiffness; ``pg, pp`` the camber and turn spins of the velocity
-    field and of the coupling (0 in the classic theory).
+    field and of the coupling (0 in the classic theory); ``arcs``: ``None`` (rows :math:`y = \eta`)
+    or ``(a0, kappa, S)``, the rows along the arcs of the camber spin :math:`S\kappa` at the
+    semilength ``a0`` (:func:`_foot_value`).
 
     Nodes whose two feet (over this step and the one before) are in the patch take the BDF2
     step of :mod:`brushsym.solvers.friction` along the characteristic (variable-step
@@ -324,9 +338,15 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
     projection."""
     xf, yf = _backtrace(x, y, ds, pg)
     row = None
-    if pg == 0.0 and (prev is None or prev[5] == 0.0):  # straight paths: the feet stay on their rows
+    if arcs is None:
+        on_rows = pg == 0.0 and (prev is None or prev[5] == 0.0)  # straight paths: the feet stay on their rows
+    else:  # the paths of the grid's camber spin on the grid of its semilength: the feet stay on their arcs
+        a0, kap, S = arcs
+        gs = S * kap
+        on_rows = pg == gs and a_old == a0 and a_new == a0 and (prev is None or (prev[5] == gs and prev[3] == a0))
+    if on_rows:
         row = np.broadcast_to(np.arange(x.shape[0])[:, None], x.shape)
-    ufx, ufy, inside = _foot_value(ux, uy, xf, yf, rows, xl_old, a_old, b, patch, row)
+    ufx, ufy, inside = _foot_value(ux, uy, xf, yf, rows, xl_old, a_old, b, patch, row, arcs)
     T = np.full_like(x, ds)
     out = ~inside
     if np.any(out):
@@ -344,7 +364,7 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
     if prev is not None:
         ux2, uy2, xl2, a2, ds2, pg2 = prev
         x2, y2 = _backtrace(xf, yf, ds2, pg2)
-        u2x, u2y, in2 = _foot_value(ux2, uy2, x2, y2, rows, xl2, a2, b, patch, row)
+        u2x, u2y, in2 = _foot_value(ux2, uy2, x2, y2, rows, xl2, a2, b, patch, row, arcs)
         bdf = inside & in2
         if np.any(bdf):
             w = ds / ds2
@@ -425,10 +445,18 @@ class TransientModel:
         As :func:`brushsym.solvers.friction.make_pressure`.
     grid : (int, int)
         Columns ``n`` (even, >= 4) along each row and rows ``m`` (>= 1).
+    grid_spin : float
+        Exact theory on the ellipse: the camber spin :math:`\varphi_\gamma` (1/m) whose
+        characteristics, the arcs (26a), the rows follow (0, the default: rows :math:`y = \eta`).
+        Steps with that camber spin at the model's semilength ``a`` move every bristle along its
+        row, with no interpolation across the rows (as the straight rows of the classic theory);
+        other steps interpolate across the rows as on any grid.  Conditions: ``b |grid_spin| < 1``
+        (54b) and ``|grid_spin| (a^2 - b^2) < b`` (the arcs through the ends of the minor axis stay
+        outside the ellipse, so that the arcs with feet in [-b, b] cover it).
     """
 
     def __init__(self, theory="classic", patch="rectangle", *, mu, k, a, b, Fz, pressure="parabolic",
-                 grid=DEFAULT_GRID):
+                 grid=DEFAULT_GRID, grid_spin=0.0):
         _fr._choice("theory", theory, ("classic", "exact"), "theory is 'classic' (Sect. 4) or 'exact' (Sect. 3)")
         _fr._choice("patch", patch, EQ, "patch is 'rectangle' (55) or 'ellipse' (65)")
         mu = _real("mu", mu, "4b", allow_inf=True, what="friction coefficient")
@@ -446,6 +474,19 @@ class TransientModel:
         require(self.n * self.m <= _fr.MAX_NODES, f"grid nodes n x m <= {_fr.MAX_NODES:g}", None,
                 f"{self.n} x {self.m}")
         self.theory, self.patch, self.mu = theory, patch, mu
+        gs = _real("grid_spin", grid_spin, "26a", what="camber spin of the rows, 1/m")
+        if gs != 0.0:
+            require(theory == "exact" and patch == "ellipse", "grid_spin != 0 only in the exact theory on the ellipse "
+                    "(the rows along the arcs (26a); on the rectangle the arcs change edges at the corners)", "26a",
+                    f"theory {theory!r}, patch {patch!r}, grid_spin = {gs!r}")
+            require(self.b * abs(gs) < 1, "b |grid_spin| < 1: the cambering centre of the rows outside the patch",
+                    "54b", f"b |grid_spin| = {self.b * abs(gs)!r}")
+            require(abs(gs) * (self.a ** 2 - self.b ** 2) < self.b, "|grid_spin| (a^2 - b^2) < b: the arcs of the "
+                    "rows through (0, +-b) outside the ellipse (the arcs with feet in [-b, b] cover it)", "65",
+                    f"|grid_spin| (a^2 - b^2) = {abs(gs) * (self.a ** 2 - self.b ** 2)!r}, b = {self.b!r}")
+        self.grid_spin = gs
+        #: ``None`` (rows y = eta) or (a, kappa, sign) of the arcs the rows follow (step_arrays)
+        self.arcs = None if gs == 0.0 else (self.a, abs(gs), -1.0 if gs < 0 else 1.0)
         self.pressure = pressure if isinstance(pressure, PatchPressure) else _fr.make_pressure(
             pressure, patch, self.a, self.b, self.Fz)
         if self.m == 1:  # a single row y = 0 of unit width (line forces, N/m)
@@ -453,9 +494,10 @@ class TransientModel:
         elif theory == "classic":
             x0, y0, w0, _ = _fr._lines(patch, self.a, self.b, self.n, self.m)
         else:
-            x0, y0, w0 = _lobatto_rows(patch, self.a, self.b, self.n, self.m)
+            x0, y0, w0, eta = _lobatto_rows(patch, self.a, self.b, self.n, self.m, gs)
         self.x0, self.y0, self.w0 = x0, y0, w0
-        self.rows = y0[:, 0] / self.b
+        #: normalised row coordinates: the rows' y / b, or the feet eta / b of the arcs they follow
+        self.rows = y0[:, 0] / self.b if self.arcs is None else eta / self.b
         with np.errstate(all="ignore"):
             q0 = np.asarray(self.pressure(x0, y0), float)
         require(q0.shape == x0.shape and np.all(np.isfinite(q0)) and np.all(q0 >= 0),
@@ -543,9 +585,18 @@ def _lobatto(m):
     return t, w
 
 
-def _lobatto_rows(patch, a, b, n, m):
-    """Rows of the exact theory: Gauss-Lobatto across the patch (the sides y = +-b are rows, so
-    the feet of the characteristics that cross rows are always between two rows), Simpson along."""
+def _lobatto_rows(patch, a, b, n, m, grid_spin=0.0):
+    r"""Rows of the exact theory: Gauss-Lobatto across the patch (the sides y = +-b are rows, so
+    the feet of the characteristics that cross rows are always between two rows), Simpson along.
+    Returns ``x, y, w, eta`` (``eta`` the rows' feet).
+
+    With ``grid_spin`` :math:`= S\kappa 
+e 0` (ellipse): row ``j`` is the arc of
+    :func:`brushsym.solvers.friction._arcs` with the foot :math:`\eta_j` (the same Gauss-Lobatto
+    feet), its ``n + 1`` nodes equally spaced in the travel :math:`arsigma` from the leading
+    edge :math:`arsigma_\mathscr{L}(\eta_j)` (:func:`brushsym.solvers.friction.ellipse_reach`) to
+    the trailing edge :math:`-arsigma_\mathscr{L}`, the weights those of
+    :math:`dA = (1 - \kappa\eta)\,d\eta\,darsigma`; at :math:`\kappa = 0` the rows above."""
     t, wt = _lobatto(m)
     if patch == "rectangle":
         eta, weta = b * t, b * wt
@@ -553,13 +604,24 @@ def _lobatto_rows(patch, a, b, n, m):
         th = 0.5 * np.pi * t
         eta, weta = b * np.sin(th), b * np.cos(th) * 0.5 * np.pi * wt
         eta[0], eta[-1], weta[0], weta[-1] = -b, b, 0.0, 0.0
-    xl = half_length(patch, a, b, eta)
-    h = 2.0 * xl / n
     j = np.arange(n + 1)
-    x = xl[:, None] - h[:, None] * j[None, :]
-    y = np.broadcast_to(eta[:, None], x.shape).copy()
-    w = weta[:, None] * h[:, None] * _fr._trapezoid(n)[None, :]
-    return x, y, w
+    if grid_spin == 0.0:
+        xl = half_length(patch, a, b, eta)
+        h = 2.0 * xl / n
+        x = xl[:, None] - h[:, None] * j[None, :]
+        y = np.broadcast_to(eta[:, None], x.shape).copy()
+        w = weta[:, None] * h[:, None] * _fr._trapezoid(n)[None, :]
+        return x, y, w, eta
+    kap, S = abs(grid_spin), (-1.0 if grid_spin < 0 else 1.0)
+    hi = _fr.ellipse_reach(eta, a, b, kap)
+    hi[0] = hi[-1] = 0.0  # the arcs through (0, +-b) touch the ellipse there (the condition of the model)
+    h = 2.0 * hi / n
+    vs = hi[:, None] - h[:, None] * j[None, :]
+    cc = (1.0 - kap * eta)[:, None]
+    x = cc * vs * _fr._sinc(kap * vs)
+    y = S * (eta[:, None] + cc * 0.5 * kap * vs * vs * _fr._sinc(0.5 * kap * vs) ** 2)
+    w = (weta * (1.0 - kap * eta))[:, None] * h[:, None] * _fr._trapezoid(n)[None, :]
+    return x, y, w, eta
 
 
 def _check_bound(model, ux, uy, bound, what, eq="4a"):
@@ -722,7 +784,7 @@ def _step(model, state, ds, inp):
         ux, uy, sl = step_arrays(state.ux, state.uy, prev, x=x, y=y, rows=model.rows, xl_old=xl_old, a_old=a_old,
                                  a_new=a_new, b=b if not model.line else math.inf, patch=pch, ds=ds,
                                  sx=inp["sigma_x"], sy=inp["sigma_y"], ph=inp["phi"], pg=pg, pp=pp,
-                                 bound=bound, K=model.K)
+                                 bound=bound, K=model.K, arcs=model.arcs)
     _check_bound(model, ux, uy, bound, "step")
     return TransientState(ux, uy, sl, state.s + ds, a_new, Fz_new, inp,
                           {"ux": state.ux, "uy": state.uy, "a": a_old, "ds": ds, "pg": pg})

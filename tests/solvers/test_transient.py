@@ -392,3 +392,103 @@ def test_entry_time_on_the_circles(patch, pg):
     assert np.max(np.abs(T - lo)) <= 1e-12 * ds
     xe, ye = tr._backtrace(x, y, T, pg)
     assert np.max(np.abs(gauge(patch, xe, ye, a_new + (a_old - a_new) * T / ds, b) - 1.0)) <= 1e-12
+
+
+# ------------------------------------------------------------------ rows along the arcs (grid_spin)
+PG = 3.33 * 0.9  # the camber spin of the Figs. 1-2 tyre
+
+
+@pytest.mark.parametrize("gs", [PG, -PG, 1e-7])
+def test_rows_follow_the_arcs_of_the_grid_spin(gs):
+    """Every node of row j lies on the arc (26a) with the foot eta_j about (0, 1/grid_spin): its foot
+    (friction.arc_coordinates) is eta_j, its travel equally spaced from the leading edge to the
+    trailing edge (friction.ellipse_reach); the ends are on the ellipse; the quadrature has the patch's
+    area and load; rotating a node by grid_spin ds about the cambering centre keeps it on its row."""
+    M = tr.TransientModel("exact", "ellipse", mu=MU, k=KK, a=A, b=B, Fz=FZ, pressure="paraboloid", grid=(32, 12),
+                          grid_spin=gs)
+    kap, S = abs(gs), math.copysign(1.0, gs)
+    eta, vs = fr.arc_coordinates(M.x0, M.y0, kap, S)
+    assert np.max(np.abs(eta - B * M.rows[:, None])) < 1e-15
+    hi = fr.ellipse_reach(B * M.rows, A, B, kap)
+    hi[0] = hi[-1] = 0.0  # the sides' rows are the single points (0, +-b)
+    assert np.max(np.abs(vs - hi[:, None] * (1 - 2 * np.arange(33) / 32)[None, :])) < 1e-15
+    assert np.ptp(M.x0[[0, -1]]) == 0 and np.max(np.abs(np.abs(M.y0[[0, -1]]) - B)) < 1e-17
+    ends = M.x0[:, [0, -1]] ** 2 / A ** 2 + M.y0[:, [0, -1]] ** 2 / B ** 2
+    assert np.max(np.abs(ends - 1)) < 1e-13
+    assert abs(M.w0.sum() - math.pi * A * B) < 1e-5 * math.pi * A * B
+    xf, yf = tr._backtrace(M.x0, M.y0, 0.004, gs)
+    eta_f, _ = fr.arc_coordinates(xf, yf, kap, S)
+    assert np.max(np.abs(eta_f - B * M.rows[:, None])) < 1e-15
+    # the straight rows of grid_spin 0 as the limit: the nodes move by O(grid_spin a^2)
+    if abs(gs) < 1e-6:
+        M0 = tr.TransientModel("exact", "ellipse", mu=MU, k=KK, a=A, b=B, Fz=FZ, pressure="paraboloid", grid=(32, 12))
+        d = max(np.max(np.abs(M.y0 - M0.y0)), np.max(np.abs(M.x0 - M0.x0)))
+        assert 0 < d < abs(gs) * A * A
+
+
+def test_arc_coordinates_invert_the_arcs_of_the_steady_march():
+    """friction.arc_coordinates is the inverse of the parametrisation of friction._arcs (both signs,
+    and kappa = 0)."""
+    for phg in (PG, -PG, 0.0):
+        x, y, _, _ = fr._arcs("ellipse", A, B, phg, 16, 8)
+        eta, vs = fr.arc_coordinates(x, y, abs(phg), math.copysign(1.0, phg) if phg else 1.0)
+        assert np.max(np.abs(eta - eta[:, :1])) < 1e-15  # one foot a row
+        assert np.max(np.abs(np.diff(vs, 2, axis=1))) < 1e-15  # equally spaced travel
+        assert np.max(np.abs(vs[:, 0] - fr.ellipse_reach(eta[:, 0], A, B, abs(phg)))) < 1e-15
+
+
+def _steady_error(grid, gs, sx=0.05, sy=0.03):
+    P = dict(Fz=FZ, a=A, b=B, mu=MU, k=KK)
+    ref = fr.steady_forces("exact", "ellipse", sx, sy, 3.33, 0.9, pressure="paraboloid", n=640, m=96, **P)
+    M = tr.TransientModel("exact", "ellipse", grid=grid, pressure="paraboloid", grid_spin=gs, **P)
+    n = grid[0]
+    r = tr.simulate(M, np.arange(2 * n + 1) * (2 * A / n), sx, sy, 3.33, 0.9)
+    return math.hypot(r.Fx[-1] - ref[0], r.Fy[-1] - ref[1]) / math.hypot(ref[0], ref[1])
+
+
+def test_rows_along_the_arcs_remove_the_error_across_the_rows():
+    """Constant inputs of Figs. 1-2 (exact theory, ellipse): with straight rows the error of the settled
+    forces stops falling with the columns at 16 rows (the feet interpolated across the rows); with the
+    rows along the arcs of the camber spin it keeps falling with the columns, and is within 1e-3 of |F|
+    on 64 x 16 where the straight rows are not."""
+    straight = [_steady_error((n, 16), 0.0) for n in (48, 96)]
+    arcs = [_steady_error((n, 16), PG) for n in (48, 96)]
+    assert straight[1] > 0.7 * straight[0] > 1e-3  # saturated
+    assert arcs[1] < 0.5 * arcs[0]  # still converging in n
+    assert arcs[1] < 0.4 * straight[1]
+    assert _steady_error((64, 16), PG) < 1e-3 < _steady_error((64, 16), 0.0)
+
+
+@pytest.mark.parametrize("gs", [0.0, -PG])
+def test_mirrored_manoeuvre_mirrors_the_forces(gs):
+    """y -> -y: the spin, the camber spin of the rows and sigma_y change sign, Fx stays, Fy, Mz change
+    sign (to rounding), on straight rows and on arcs, through steps at other camber spins and loads."""
+    out = []
+    for sgn in (1.0, -1.0):
+        M = tr.TransientModel("exact", "ellipse", mu=MU, k=KK, a=A, b=B, Fz=FZ, pressure="paraboloid",
+                              grid=(24, 9), grid_spin=sgn * gs)
+        s = np.arange(41) * 0.004
+        r = tr.simulate(M, s, 0.05 * np.sin(s * 40), sgn * (0.03 + 0.02 * np.cos(s * 30)), sgn * 3.33,
+                        0.9 - 0.3 * np.sin(s * 20), Fz=FZ * (1 + 0.1 * np.sin(s * 25)), a=A * (1 + 0.05 * np.sin(s * 25)))
+        out.append(r)
+    F = np.max(np.hypot(out[0].Fx, out[0].Fy))
+    assert np.max(np.abs(out[0].Fx - out[1].Fx)) < 1e-11 * F
+    assert np.max(np.abs(out[0].Fy + out[1].Fy)) < 1e-11 * F
+    assert np.max(np.abs(out[0].Mz + out[1].Mz)) < 1e-11 * F * A
+
+
+@pytest.mark.parametrize("kw,match", [
+    (dict(theory="classic"), "only in the exact theory on the ellipse"),
+    (dict(patch="rectangle", pressure="parabolic"), "only in the exact theory on the ellipse"),
+    (dict(grid_spin=25.0), "b \\|grid_spin\\| < 1"),
+    (dict(a=0.3, grid_spin=1.0), "outside the ellipse"),
+    (dict(grid_spin=math.nan), "grid_spin"),
+    (dict(grid_spin="3"), "grid_spin"),
+])
+def test_bad_grid_spin_is_refused(kw, match):
+    args = dict(theory="exact", patch="ellipse", mu=MU, k=KK, a=A, b=B, Fz=FZ, pressure="paraboloid", grid=(16, 8),
+                grid_spin=PG)
+    args.update(kw)
+    th, pa = args.pop("theory"), args.pop("patch")
+    with pytest.raises(InputError, match=match):
+        tr.TransientModel(th, pa, **args)

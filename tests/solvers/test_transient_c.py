@@ -75,11 +75,11 @@ def _edge_weight(model, st):
     return float(np.sum(w * (q <= 1e-9 * q.max())) / np.sum(w))
 
 
-def run_both(lib, theory, patch, pressure, k, grid, steps, tyre=TYRE, state=None):
+def run_both(lib, theory, patch, pressure, k, grid, steps, tyre=TYRE, state=None, grid_spin=0.0):
     """Worst differences (forces, field, sliding fraction beyond the edge tolerance) over the steps."""
-    model = tr.TransientModel(theory, patch, k=_K(k), pressure=pressure, grid=grid, **tyre)
+    model = tr.TransientModel(theory, patch, k=_K(k), pressure=pressure, grid=grid, grid_spin=grid_spin, **tyre)
     st = model.state() if state is None else state
-    C = fc.TransientC(lib, theory, patch, pressure, k=k, grid=grid, **tyre)
+    C = fc.TransientC(lib, theory, patch, pressure, k=k, grid=grid, grid_spin=grid_spin, **tyre)
     if state is not None:
         C.set_state(st.ux, st.uy, st.s, st.a, st.Fz)
     worst_F = worst_u = worst_sf = 0.0
@@ -165,7 +165,8 @@ def test_bad_step_inputs_leave_the_state_unchanged(lib):
 
 @pytest.mark.parametrize("kw,words", [(dict(mu=0.0), "mu > 0"), (dict(k=(1e7, 2e7, 1e7)), "positive definite"),
                                       (dict(grid=(15, 8)), "even"), (dict(grid=(16, 0)), "rows m"),
-                                      (dict(a=-1.0), "semilength"), (dict(Fz=0.0), "Fz")])
+                                      (dict(a=-1.0), "semilength"), (dict(Fz=0.0), "Fz"),
+                                      (dict(grid_spin=2.0), "only in the exact theory on the ellipse")])
 def test_bad_model(lib, kw, words):
     args = dict(TYRE, k=K_ISO, grid=(16, 8))
     args.update(kw)
@@ -411,3 +412,52 @@ def test_every_field_of_the_key_matters(lib, key_lib_prepared, field):
     finally:
         ignored.value = -1
     assert C.st.geo_reused == 3 and max(wF, wu) > 1e-6
+
+
+# ------------------------------------------------------------------ rows along the arcs (grid_spin)
+PG = 3.33 * 0.9
+
+
+def _mirror(steps, sgn):
+    return [(ds, dict(inp, phi=sgn * inp["phi"], sigma_y=sgn * inp["sigma_y"])) for ds, inp in steps]
+
+
+@pytest.mark.parametrize("sgn", [1.0, -1.0], ids=["pos", "neg"])
+@pytest.mark.parametrize("k", [K_ISO, K_ANISO], ids=["iso", "aniso"])
+def test_rows_along_the_arcs_agree_with_python(lib, sgn, k):
+    """grid_spin != 0 (exact theory, ellipse): over the manoeuvre (spins, load and semilength varying: the
+    feet located on the arcs and interpolated across them) and over steps at the camber spin of the rows
+    with the patch constant (the feet shifted along their rows, the geometry kept in the state) the C
+    state agrees with the Python state."""
+    wF, wu, wsf, _, _ = run_both(lib, "exact", "ellipse", "paraboloid", k, (16, 8), _mirror(manoeuvre(30, 16), sgn),
+                                 grid_spin=sgn * 2.7)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+    steps = _mirror(reuse_steps(14, 16, "exact"), sgn)
+    wF, wu, wsf, _, C = run_both(lib, "exact", "ellipse", "paraboloid", k, (16, 8), steps, grid_spin=sgn * PG)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+    assert C.st.geo_reused == len(steps) - 3
+
+
+@pytest.mark.parametrize("old,new,steps,gs", [
+    # the fast path: a wrong travel of the rows (the shift along the arc 1 % off)
+    ("double xlo = st->gkap != 0.0 ? bsf_ellipse_reach(", "double xlo = st->gkap != 0.0 ? 1.01 * bsf_ellipse_reach(",
+     "reuse", PG),
+    # the located foot: the grid's stretch with the semilength forgotten
+    ("bsf_arc_coordinates(xf * (st->a0 / a), yf", "bsf_arc_coordinates(xf, yf", "manoeuvre", 2.7),
+], ids=["row-travel", "stretch"])
+def test_wrong_arc_rows_are_caught(tmp_path_factory, old, new, steps, gs):
+    bad = _variant(tmp_path_factory, "transient_c_wrong_arcs", old, new)
+    st = reuse_steps(14, 16, "exact") if steps == "reuse" else manoeuvre(30, 16)
+    wF, wu, _, _, _ = run_both(bad, "exact", "ellipse", "paraboloid", K_ISO, (16, 8), st, grid_spin=gs)
+    assert max(wF, wu) > 1e-6
+
+
+@pytest.mark.parametrize("gs,words", [(25.0, "b |grid_spin| < 1"), (math.nan, "grid_spin finite")])
+def test_bad_grid_spin(lib, gs, words):
+    with pytest.raises(fc.CError) as e:
+        fc.TransientC(lib, "exact", "ellipse", "paraboloid", k=K_ISO, grid=(16, 8), grid_spin=gs, **TYRE)
+    assert words in e.value.message
+    with pytest.raises(fc.CError) as e:
+        fc.TransientC(lib, "exact", "ellipse", "paraboloid", k=K_ISO, grid=(16, 8), grid_spin=1.0,
+                      **dict(TYRE, a=0.3))
+    assert "outside the ellipse" in e.value.message

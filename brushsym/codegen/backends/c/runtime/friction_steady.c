@@ -179,15 +179,7 @@ static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
                 lo = bsf_rise(kap, eta, -b - eta);
                 lo = lo < hi ? lo : hi;
             } else {
-                double A2 = kap * (b * b - a * a), C0 = kap * a * a + eta * (2.0 - kap * eta);
-                double d2 = b * b - A2 * C0, disc = sqrt(d2 > 0.0 ? d2 : 0.0), s, xc, yc, z, r;
-                s = C0 / (b + disc);
-                s = s < -1.0 ? -1.0 : (s > 1.0 ? 1.0 : s);
-                r = 1.0 - s * s;
-                xc = a * sqrt(r > 0.0 ? r : 0.0);
-                yc = b * s;
-                z = kap * xc / (1.0 - kap * yc);
-                hi = xc / (1.0 - kap * yc) * bsf_atanc(z);
+                hi = bsf_ellipse_reach(eta, a, b, kap);
                 lo = 0.0;
             }
             if (lo > 0.0) {

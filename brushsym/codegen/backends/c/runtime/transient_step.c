@@ -104,7 +104,7 @@ static int bst_check_bound(const brushsym_transient *st, const double *ux, const
 
 int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, int theory, int patch,
                             int pressure, double a, double b, double Fz, double mu, double kxx, double kxy,
-                            double kyy, int n, int m, brushsym_error *err)
+                            double kyy, int n, int m, double grid_spin, brushsym_error *err)
 {
     size_t need, N, k;
     int rc, i, j;
@@ -123,6 +123,25 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
     rc = bsf_check_tyre(patch, pressure, a, b, Fz, mu, kxx, kxy, kyy, err);
     if (rc)
         return rc;
+    if (!isfinite(grid_spin))
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, 15, "an argument is NaN or infinite (grid_spin finite)");
+    if (grid_spin != 0.0) {
+        if (!(theory == BRUSHSYM_EXACT && patch == BRUSHSYM_ELLIPSE))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, 15,
+                            "condition grid_spin != 0 only in the exact theory on the ellipse (the rows along the "
+                            "arcs (26a); on the rectangle the arcs change edges at the corners) violated, Eq. (26a)");
+        if (!(b * fabs(grid_spin) < 1.0))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, 15,
+                            "condition b |grid_spin| < 1: the cambering centre of the rows outside the patch "
+                            "violated, Eq. (54b)");
+        if (!(fabs(grid_spin) * (a * a - b * b) < b))
+            return bsf_fail(err, BRUSHSYM_E_CONDITION, 15,
+                            "condition |grid_spin| (a^2 - b^2) < b: the arcs of the rows through (0, +-b) outside "
+                            "the ellipse (the arcs with feet in [-b, b] cover it) violated, Eq. (65)");
+    }
+    st->gspin = grid_spin;
+    st->gkap = fabs(grid_spin);
+    st->gsign = grid_spin < 0.0 ? -1.0 : 1.0;
     det = kxx * kyy - kxy * kxy;
     st->theory = theory;
     st->patch = patch;
@@ -190,9 +209,23 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
                 weta = 0.0;
             }
         }
+        st->rows[j] = eta / b;
+        if (st->gkap != 0.0) {
+            /* the arc of foot eta (transient._lobatto_rows): n + 1 nodes equally spaced in the travel */
+            /* the arcs through (0, +-b) touch the ellipse there (the condition above): a single point */
+            double kap = st->gkap, cc = 1.0 - kap * eta, hi = j == 0 || j == m - 1 ? 0.0 : bsf_ellipse_reach(eta, a, b, kap);
+            h = 2.0 * hi / n;
+            for (i = 0; i <= n; i++) {
+                double vs = hi - h * i, sh = bsf_sinc(0.5 * kap * vs);
+                k = (size_t)j * (size_t)(n + 1) + (size_t)i;
+                st->x0[k] = cc * vs * bsf_sinc(kap * vs);
+                st->y0[k] = st->gsign * (eta + cc * 0.5 * kap * vs * vs * (sh * sh));
+                st->w0[k] = weta * cc * h * bsf_simpson(i, n);
+            }
+            continue;
+        }
         xl = bsf_xl(patch, a, b, eta);
         h = 2.0 * xl / n;
-        st->rows[j] = eta / b;
         for (i = 0; i <= n; i++) {
             k = (size_t)j * (size_t)(n + 1) + (size_t)i;
             st->x0[k] = xl - h * i;
@@ -457,11 +490,21 @@ static int bst_foot(const brushsym_transient *st, double xf, double yf, double a
             inside = hypot(u, v) <= 1.0 + 1e-13;
     } else
         inside = bsf_gauge(st->patch, xf, yf, a, b) <= 1.0 + 1e-13;
-    xlf = bsf_xl(st->patch, a, b, yf);
-    tf = xlf > 0 ? xf / xlf : 1.0;
+    if (st->gkap != 0.0) {
+        /* the rows along arcs (transient._foot_value): the foot of the foot's arc and the travel on it */
+        double eta, vs;
+        bsf_arc_coordinates(xf * (st->a0 / a), yf, st->gkap, st->gsign, &eta, &vs);
+        eta = eta < -b ? -b : (eta > b ? b : eta);
+        xlf = bsf_ellipse_reach(eta, st->a0, b, st->gkap);
+        tf = xlf > 0 ? vs / xlf : 1.0;
+        erow = eta / b;
+    } else {
+        xlf = bsf_xl(st->patch, a, b, yf);
+        tf = xlf > 0 ? xf / xlf : 1.0;
+        erow = yf / b;
+    }
     col = (1.0 - tf) * 0.5 * st->n;
     col = col < 0.0 ? 0.0 : (col > st->n ? (double)st->n : col);
-    erow = yf / b;
     erow = erow < -1.0 ? -1.0 : (erow > 1.0 ? 1.0 : erow);
     bst_interp(st, col, erow, hint, rd);
     return inside;
@@ -639,8 +682,10 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         /* its adhesion update with the turning coupling, u = B T (the same for every node) */
         bsf_adhesion_matrix(cb, 1.0, pp, Bc, Bc + 1, Bc + 2, Bc + 3);
     }
-    shifted = pg == 0.0 && a_new == a_old;
-    shifted2 = shifted && st->has_prev && st->pg_prev == 0.0 && st->a_prev == a_old;
+    /* the paths of the rows (straight, or the arcs of the grid's camber spin on the grid of its semilength)
+       with the patch unchanged: the feet stay on their rows */
+    shifted = pg == st->gspin && a_new == a_old && (st->gkap == 0.0 || a_old == st->a0);
+    shifted2 = shifted && st->has_prev && st->pg_prev == st->gspin && st->a_prev == a_old;
     /* the key of the geometry of the step (feet, entry times, increments): ds, the spins, the
        semilengths and the step before; the geometry is read from the state when the stored one has
        this key */
@@ -686,7 +731,9 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                 pr1 = pr2 = -1.0;
                 rowoff = k;
                 if (shifted) {
-                    double xlo = bsf_xl(st->patch, a_old, st->b, y);
+                    /* the travel from the leading edge to the trailing edge of the row is 2 xlo */
+                    double xlo = st->gkap != 0.0 ? bsf_ellipse_reach(st->rows[row] * st->b, st->a0, st->b, st->gkap)
+                                                 : bsf_xl(st->patch, a_old, st->b, y);
                     P = xlo > 0.0 ? bst_shift(0.5 * n * ds / xlo, n) : 0;
                     if (P && shifted2)
                         P2 = bst_shift(0.5 * n * st->ds_prev / xlo, n);

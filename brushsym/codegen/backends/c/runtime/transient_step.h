@@ -58,6 +58,7 @@ typedef struct brushsym_transient {
     size_t geo_reused; /**< steps since init whose geometry was read from geo (the same as the step before's) */
     int has_last;      /**< last_key holds the key of the last step */
     double last_key[9]; /**< the key of the last step (its geometry is stored when the next step has the same) */
+    double gspin, gkap, gsign; /**< the camber spin the rows follow (0: rows y = eta), its magnitude and sign */
 } brushsym_transient;
 
 /**
@@ -69,12 +70,14 @@ int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndouble
 /**
  * Prepare the undeformed state at s = 0 in buf (nbuf doubles) for the model: pressure (the
  * built-in distributions), mu > 0 (infinite: full adhesion), K_t = [[kxx, kxy], [kxy, kyy]]
- * positive definite (8), reference semilength a, semiwidth b (55)/(65) and load Fz > 0. The grid
- * passes the self-checks of TransientModel (area, load).
+ * positive definite (8), reference semilength a, semiwidth b (55)/(65) and load Fz > 0, grid_spin
+ * the camber spin (1/m) whose arcs (26a) the rows follow (TransientModel's grid_spin: 0 for rows
+ * y = eta; otherwise the exact theory on the ellipse with b |grid_spin| < 1 and
+ * |grid_spin| (a^2 - b^2) < b). The grid passes the self-checks of TransientModel (area, load).
  */
 int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, int theory, int patch,
                             int pressure, double a, double b, double Fz, double mu, double kxx, double kxy,
-                            double kyy, int n, int m, brushsym_error *err);
+                            double kyy, int n, int m, double grid_spin, brushsym_error *err);
 
 /**
  * Restart from a deflection field ux[], uy[] (m (n + 1) values each, row major) at travelled
