@@ -324,8 +324,22 @@ static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, d
    bound, s = alpha T/|T| + beta J T/|T|, beta = -rho e/|T|, alpha = sqrt(1 - beta^2); 0 for T = 0 */
 static void bsf_coupled_return(double Tx, double Ty, double rho, double e, double *vx, double *vy)
 {
-    double tn = bsf_norm(Tx, Ty), iq = 1.0 / (tn > 0 ? tn : 1.0), tx = Tx * iq, ty = Ty * iq; /* one division */
-    double beta = -(rho * iq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
+    double s2 = Tx * Tx + Ty * Ty, re = rho * e, tn, iq, tx, ty, beta, r, alpha;
+    if (s2 > 1e-290 && s2 < 1e290 && fabs(re) < 1e145) {
+        /* the same point with one square root and one division, independent of each other:
+           alpha T/|T| = sqrt(|T|^2 - (rho e)^2) T/|T|^2, beta T/|T| = -rho e T/|T|^2 */
+        double q = s2 - re * re, sq = sqrt(q > 0.0 ? q : 0.0), f = rho / s2;
+        *vx = f * (sq * Tx - re * Ty);
+        *vy = f * (sq * Ty + re * Tx);
+        return;
+    }
+    tn = bsf_norm(Tx, Ty);
+    iq = 1.0 / (tn > 0 ? tn : 1.0); /* one division */
+    tx = Tx * iq;
+    ty = Ty * iq;
+    beta = -(rho * iq) * e;
+    r = 1.0 - beta * beta;
+    alpha = sqrt(r > 0.0 ? r : 0.0);
     *vx = rho * (tn > 0 ? alpha * tx + beta * ty : 0.0);
     *vy = rho * (tn > 0 ? alpha * ty - beta * tx : 0.0);
 }
@@ -420,6 +434,25 @@ static void bst_lobatto(int m, double *t, double *w)
         }
         w[i] = 2.0 / (m * (m - 1.0) * p1 * p1);
     }
+}
+
+/* the self-checks of bst_check_bound at node k of the step (fused into its loop; bd the bound there, big
+   the largest): the first node whose deflection is not finite (bad_f) and the first finite one beyond the
+   friction bound (bad_b), st->nodes while there is none */
+static void bst_check_node(const brushsym_transient *st, size_t k, double bd, double big, size_t *bad_f,
+                           size_t *bad_b)
+{
+    double qx, qy;
+    if (!(isfinite(st->nx[k]) && isfinite(st->ny[k]))) {
+        if (*bad_f == st->nodes)
+            *bad_f = k;
+        return;
+    }
+    if (!isfinite(st->mu) || *bad_b != st->nodes)
+        return;
+    bsf_shear_stress(st->nx[k], st->ny[k], st->kxx, st->kxy, st->kyy, &qx, &qy);
+    if (bsf_norm_gt(qx, qy, bd * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big))
+        *bad_b = k;
 }
 
 static int bst_check_bound(const brushsym_transient *st, const double *ux, const double *uy, double a, double Fz,
@@ -819,8 +852,10 @@ static void bst_apply(const double *rd, const double *ux, const double *uy, int 
         *ox = *oy = 0.0;
 }
 
-/* the read of a grid of semilength a at the foot (xf, yf); returns 1 where the foot is in that patch */
-static int bst_foot(const brushsym_transient *st, double xf, double yf, double a, int hint, double *rd)
+/* the read of a grid of semilength a at the foot (xf, yf); returns 1 where the foot is in that patch;
+   onrow: the foot is on row hint (the paths of the rows, transient.step_arrays's row): no
+   interpolation across the rows */
+static int bst_foot(const brushsym_transient *st, double xf, double yf, double a, int hint, int onrow, double *rd)
 {
     double b = st->b, xlf, tf, col, erow;
     int inside;
@@ -849,6 +884,8 @@ static int bst_foot(const brushsym_transient *st, double xf, double yf, double a
     col = (1.0 - tf) * 0.5 * st->n;
     col = col < 0.0 ? 0.0 : (col > st->n ? (double)st->n : col);
     erow = erow < -1.0 ? -1.0 : (erow > 1.0 ? 1.0 : erow);
+    if (onrow)
+        erow = st->rows[hint];
     bst_interp(st, col, erow, hint, rd);
     return inside;
 }
@@ -972,12 +1009,14 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                             double Fz_new, double a_new, brushsym_error *err)
 {
     size_t k;
-    int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached, fill;
+    int n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached, fill;
     size_t rowoff = 0;
     double pr1 = -1.0, pr2 = -1.0, cf = 0.0, cf2 = 0.0;
     double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY], Bc[4] = {1.0, 0.0, 0.0, 1.0}, scratch[BST_GEO];
     bst_stepc sc;
     bst_path prevp;
+    size_t bad_f, bad_b;
+    double big;
     if (!st || !st->x0)
         return bsf_fail(err, BRUSHSYM_E_NULL, 0, "the state st is prepared by brushsym_transient_init");
     if (!(isfinite(ds) && isfinite(sx) && isfinite(sy) && isfinite(ph) && isfinite(cg) && isfinite(Fz_new)
@@ -1056,6 +1095,9 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         st->geo_ok = 0;
     if (cached)
         st->geo_reused++;
+    bad_f = bad_b = st->nodes;
+    /* the largest bound, as in bst_check_bound */
+    big = st->mu * st->qmax * f1 * f2;
     for (k = 0; k < st->nodes; k++) {
         double x = st->x0[k] * r, y = st->y0[k], ufx, ufy, T, ex, ey, dx, dy, vx, vy;
         double e = 0.0, c = 1.0, Tx, Ty, bound, *g = cached || fill ? st->geo + BST_GEO * k : scratch;
@@ -1108,7 +1150,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                     in2 = 1;
                 }
             } else
-                inside = bst_foot(st, xf, yf, a_old, row, g);
+                inside = bst_foot(st, xf, yf, a_old, row, shifted, g);
             T = ds;
             if (!inside) {
                 T = bst_entry(st, x, y, ds, pg, a_new, a_old);
@@ -1117,7 +1159,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             if (st->has_prev && inside && (in2 < 0 || (P && !P2))) {
                 double x2, y2;
                 bst_back_p(&prevp, xf, yf, &x2, &y2);
-                in2 = bst_foot(st, x2, y2, st->a_prev, row, r2);
+                in2 = bst_foot(st, x2, y2, st->a_prev, row, shifted2, r2);
             }
             if (!(st->has_prev && inside && in2 > 0))
                 r2[0] = 0.0;
@@ -1132,6 +1174,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             st->nx[k] = st->nx[k - 1];
             st->ny[k] = st->ny[k - 1];
             st->sliding[k] = st->sliding[k - 1];
+            bst_check_node(st, k, isfinite(st->mu) ? st->mu * st->q0[k] * f1 * f2 : INFINITY, big, &bad_f, &bad_b);
             continue;
         }
         inside = g[BST_G_IN] != 0.0;
@@ -1183,6 +1226,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         st->nx[k] = vx;
         st->ny[k] = vy;
         st->sliding[k] = over ? 1.0 : 0.0;
+        bst_check_node(st, k, bound, big, &bad_f, &bad_b);
     }
     /* the geometry stored in the state is that of this step (whether or not the step passes its checks) */
     for (k = 0; k < BST_KEY; k++) {
@@ -1193,12 +1237,13 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     if (fill)
         st->geo_ok = 1;
     st->has_last = 1;
-    rc = bst_check_bound(st, st->nx, st->ny, a_new, Fz_new,
-                         "condition self-check 'finite': deflections of the step finite violated, Eq. (7)",
-                         "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node of the step "
-                         "violated, Eq. (4a)", err);
-    if (rc)
-        return rc;
+    if (bad_f < st->nodes)
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, bad_f,
+                        "condition self-check 'finite': deflections of the step finite violated, Eq. (7)");
+    if (bad_b < st->nodes)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, bad_b,
+                        "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node of the step "
+                        "violated, Eq. (4a)");
     /* rotate the fields: the previous start is freed for the next step */
     tmpx = st->px;
     tmpy = st->py;

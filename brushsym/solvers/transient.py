@@ -337,15 +337,18 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
     update with the exact adhesion increment (:func:`_increment`) and the catching-up
     projection."""
     xf, yf = _backtrace(x, y, ds, pg)
-    row = None
+    # the feet over this step (on1) and over the step before (on2) on the rows of their nodes: the paths
+    # of the rows, straight or the arcs of the grid's camber spin on the grid of its semilength
     if arcs is None:
-        on_rows = pg == 0.0 and (prev is None or prev[5] == 0.0)  # straight paths: the feet stay on their rows
-    else:  # the paths of the grid's camber spin on the grid of its semilength: the feet stay on their arcs
+        on1 = pg == 0.0
+        on2 = on1 and (prev is None or prev[5] == 0.0)
+    else:
         a0, kap, S = arcs
         gs = S * kap
-        on_rows = pg == gs and a_old == a0 and a_new == a0 and (prev is None or (prev[5] == gs and prev[3] == a0))
-    if on_rows:
-        row = np.broadcast_to(np.arange(x.shape[0])[:, None], x.shape)
+        on1 = pg == gs and a_old == a0 and a_new == a0
+        on2 = on1 and prev is not None and prev[5] == gs and prev[3] == a0
+    every = np.broadcast_to(np.arange(x.shape[0])[:, None], x.shape)
+    row, row2 = (every if on1 else None), (every if on2 else None)
     ufx, ufy, inside = _foot_value(ux, uy, xf, yf, rows, xl_old, a_old, b, patch, row, arcs)
     T = np.full_like(x, ds)
     out = ~inside
@@ -364,7 +367,7 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
     if prev is not None:
         ux2, uy2, xl2, a2, ds2, pg2 = prev
         x2, y2 = _backtrace(xf, yf, ds2, pg2)
-        u2x, u2y, in2 = _foot_value(ux2, uy2, x2, y2, rows, xl2, a2, b, patch, row, arcs)
+        u2x, u2y, in2 = _foot_value(ux2, uy2, x2, y2, rows, xl2, a2, b, patch, row2, arcs)
         bdf = inside & in2
         if np.any(bdf):
             w = ds / ds2

@@ -243,8 +243,22 @@ static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, d
    bound, s = alpha T/|T| + beta J T/|T|, beta = -rho e/|T|, alpha = sqrt(1 - beta^2); 0 for T = 0 */
 static void bsf_coupled_return(double Tx, double Ty, double rho, double e, double *vx, double *vy)
 {
-    double tn = bsf_norm(Tx, Ty), iq = 1.0 / (tn > 0 ? tn : 1.0), tx = Tx * iq, ty = Ty * iq; /* one division */
-    double beta = -(rho * iq) * e, r = 1.0 - beta * beta, alpha = sqrt(r > 0.0 ? r : 0.0);
+    double s2 = Tx * Tx + Ty * Ty, re = rho * e, tn, iq, tx, ty, beta, r, alpha;
+    if (s2 > 1e-290 && s2 < 1e290 && fabs(re) < 1e145) {
+        /* the same point with one square root and one division, independent of each other:
+           alpha T/|T| = sqrt(|T|^2 - (rho e)^2) T/|T|^2, beta T/|T| = -rho e T/|T|^2 */
+        double q = s2 - re * re, sq = sqrt(q > 0.0 ? q : 0.0), f = rho / s2;
+        *vx = f * (sq * Tx - re * Ty);
+        *vy = f * (sq * Ty + re * Tx);
+        return;
+    }
+    tn = bsf_norm(Tx, Ty);
+    iq = 1.0 / (tn > 0 ? tn : 1.0); /* one division */
+    tx = Tx * iq;
+    ty = Ty * iq;
+    beta = -(rho * iq) * e;
+    r = 1.0 - beta * beta;
+    alpha = sqrt(r > 0.0 ? r : 0.0);
     *vx = rho * (tn > 0 ? alpha * tx + beta * ty : 0.0);
     *vy = rho * (tn > 0 ? alpha * ty - beta * tx : 0.0);
 }
