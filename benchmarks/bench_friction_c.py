@@ -121,14 +121,16 @@ int main(int argc, char **argv)
 }
 """
 
-TGRIDS = [(8, 4), (16, 8), (32, 8), (32, 16), (48, 16), (64, 16), (64, 24), (64, 32), (96, 24), (128, 32)]
+TGRIDS = [(8, 4), (16, 8), (32, 8), (32, 16), (48, 12), (48, 16), (64, 12), (64, 16), (64, 24), (64, 32), (96, 24),
+          (128, 32)]
 
 
 def transient(tmp, cc, lib):
     """Steps per second of brushsym_transient_step against the grid (C driver, constant inputs of
     Figs. 1-2 with sigma = (0.05, 0.03), ds = 2a/n, after 4a of travel), the error of the forces
     against the converged steady state (the C steady forces at n = 1280, m = 192), and the NumPy
-    step's rate (brushsym.solvers.transient) where that module is installed."""
+    step's rate (brushsym.solvers.transient) where that module is installed.  The exact theory on the
+    ellipse twice: straight rows, and rows along the arcs of the camber spin of the run (grid_spin)."""
     p = pf.PAPER
     (tmp / "tdriver.c").write_text(TDRIVER)
     exe = tmp / "tdriver"
@@ -144,10 +146,14 @@ def transient(tmp, cc, lib):
     print("patch are those of the steps before); computed: the same run with that geometry forgotten before every")
     print("step, so that every step computes its own, as when ds or the spins change at every step (the baseline, in")
     print("the same process); ratio = steps/s C / computed")
-    print(f"{'theory':8s} {'patch':10s} {'n':>5s} {'m':>4s} {'err |F|':>9s} {'steps/s C':>11s} {'computed':>10s} "
-          f"{'ratio':>6s} {'steps/s NumPy':>14s}")
+    print("rows: straight (y = eta) or arcs (the rows along the arcs of the run's camber spin, grid_spin = chi_gamma phi)")
+    print(f"{'theory':8s} {'patch':10s} {'rows':8s} {'n':>5s} {'m':>4s} {'err |F|':>9s} {'steps/s C':>11s} "
+          f"{'computed':>10s} {'ratio':>6s} {'steps/s NumPy':>14s}")
     best = []
-    for theory, patch in (("classic", "rectangle"), ("classic", "ellipse"), ("exact", "rectangle"), ("exact", "ellipse")):
+    for theory, patch, rows in (("classic", "rectangle", "straight"), ("classic", "ellipse", "straight"),
+                                ("exact", "rectangle", "straight"), ("exact", "ellipse", "straight"),
+                                ("exact", "ellipse", "arcs")):
+        gs = p["phi"] * p["chi_gamma"] if rows == "arcs" else 0.0
         pr = pf.PRESSURE_OF_PATCH[patch]
         tyre = dict(a=p["a"], b=p["b"], Fz=p["Fz"], mu=p["mu"])
         ref_ws = lib.workspace(theory, patch, pr, k=p["k"], n=1280, m=192, **tyre)
@@ -161,10 +167,10 @@ def transient(tmp, cc, lib):
             reps = max(1, int(2e6 // (n * m * steps)))
             args = [str(exe), str(fc.THEORIES[theory]), str(fc.PATCHES[patch]), str(fc.PRESSURES[pr]), str(n), str(m),
                     str(steps * reps)] + [repr(float(v)) for v in (p["a"], p["b"], p["Fz"], p["mu"], p["k"], sx, sy,
-                                                                   p["phi"], p["chi_gamma"], ds, 0.0)]
+                                                                   p["phi"], p["chi_gamma"], ds, gs)]
             proc = subprocess.run(args, capture_output=True, text=True)
             if proc.returncode != 0:
-                print(f"{theory:8s} {patch:10s} {n:5d} {m:4d} refused: {proc.stderr.strip()}")
+                print(f"{theory:8s} {patch:10s} {rows:8s} {n:5d} {m:4d} refused: {proc.stderr.strip()}")
                 continue
             rate, Fx, Fy, _ = (float(v) for v in proc.stdout.split())
             base = subprocess.run(args + ["1"], capture_output=True, text=True)
@@ -172,7 +178,7 @@ def transient(tmp, cc, lib):
             err = math.hypot(Fx - ref[0], Fy - ref[1]) / math.hypot(ref[0], ref[1])
             rate_np = float("nan")
             if tr is not None:
-                model = tr.TransientModel(theory, patch, k=p["k"], pressure=pr, grid=(n, m), **tyre)
+                model = tr.TransientModel(theory, patch, k=p["k"], pressure=pr, grid=(n, m), grid_spin=gs, **tyre)
                 st = model.state()
                 inp = dict(sigma_x=sx, sigma_y=sy, phi=p["phi"], chi_gamma=p["chi_gamma"])
                 k = max(3, min(steps, 50))
@@ -180,19 +186,19 @@ def transient(tmp, cc, lib):
                 for _ in range(k):
                     st = tr.step(model, st, ds, inp)
                 rate_np = k / (time.perf_counter() - t0)
-            print(f"{theory:8s} {patch:10s} {n:5d} {m:4d} {err:9.2e} {rate:11.0f} {rate0:10.0f} {rate / rate0:6.2f} "
-                  f"{rate_np:14.0f}")
+            print(f"{theory:8s} {patch:10s} {rows:8s} {n:5d} {m:4d} {err:9.2e} {rate:11.0f} {rate0:10.0f} "
+                  f"{rate / rate0:6.2f} {rate_np:14.0f}")
             if err <= 1e-3 and (found is None or n * m < found[0] * found[1]):
                 found = (n, m, err, rate)
-        best.append((theory, patch, found))
+        best.append((theory, patch, rows, found))
     print()
     print("cheapest grid of the scan within 1e-3 |F| (target: >= 20 000 steps/s there)")
-    for theory, patch, found in best:
+    for theory, patch, rows, found in best:
         if found is None:
-            print(f"{theory:8s} {patch:10s} none of the scan")
+            print(f"{theory:8s} {patch:10s} {rows:8s} none of the scan")
         else:
             n, m, err, rate = found
-            print(f"{theory:8s} {patch:10s} {n:5d} x {m:3d} {err:9.2e} {rate:11.0f} steps/s")
+            print(f"{theory:8s} {patch:10s} {rows:8s} {n:5d} x {m:3d} {err:9.2e} {rate:11.0f} steps/s")
 
 
 GRIDS = [(n, m) for n in (8, 12, 16, 24, 32, 48, 64, 128) for m in (4, 6, 8, 12, 16, 24, 32, 48, 64, 96)]

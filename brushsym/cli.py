@@ -11,6 +11,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 
 
@@ -256,9 +257,13 @@ def _transient_run(args, data, tr, np):
     n, m = args.grid
     a0 = float(data["a"][0]) if "a" in data else args.a
     Fz0 = float(data["Fz"][0]) if "Fz" in data else args.Fz
+    gs = args.grid_spin
+    if gs == "auto":
+        gs = tr.auto_grid_spin(args.theory, args.patch, a0, args.b, data["phi"], data["chi_gamma"])
+    args.grid_spin_used = gs
     with np.errstate(all="ignore"):
         model = tr.TransientModel(args.theory, args.patch, mu=args.mu, k=k, a=a0, b=args.b, Fz=Fz0,
-                                  pressure=args.pressure, grid=(n, m))
+                                  pressure=args.pressure, grid=(n, m), grid_spin=gs)
         progress = None
         if not args.quiet and (args.json is not None or args.csv is not None):
             def progress(kk, total):
@@ -300,7 +305,7 @@ def _transient(args):
     if args.json is not None:
         out = {"theory": args.theory, "patch": args.patch, "pressure": args.pressure,
                "mu": args.mu if np.isfinite(args.mu) else "inf", "kxx": args.k, "kyy": kyy, "kxy": kxy,
-               "Fz": Fz0, "a": a0, "b": args.b, "grid": [n, m], "rows": len(r.s)}
+               "Fz": Fz0, "a": a0, "b": args.b, "grid": [n, m], "grid_spin": args.grid_spin_used, "rows": len(r.s)}
         out.update({c: v.tolist() for c, v in zip(cols, arrs)})
         with open(args.json, "w", encoding="utf-8") as fh:
             json.dump(out, fh, indent=1, allow_nan=False)
@@ -312,6 +317,19 @@ def _transient(args):
     if args.json is None and args.csv is None:
         sys.stdout.write(text)
     return 0
+
+
+def _grid_spin(text):
+    """argparse type of --grid-spin: a real number (1/m) or 'auto'."""
+    if text == "auto":
+        return text
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number (1/m) or 'auto', got {text!r}") from None
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"expected a finite number (1/m) or 'auto', got {text!r}")
+    return v
 
 
 def _grid(text):
@@ -424,6 +442,10 @@ def build_parser():
     t.add_argument("--b", type=float, default=0.05, help="semiwidth of the patch (m)")
     t.add_argument("--grid", type=_grid, default=(64, 16), metavar="N,M",
                    help="columns along each row (even) and rows across the patch (default 64,16)")
+    t.add_argument("--grid-spin", type=_grid_spin, default=0.0, metavar="X|auto",
+                   help="exact theory on the ellipse: the camber spin chi_gamma phi (1/m) whose arcs the rows follow "
+                        "(steps at that spin need no interpolation across the rows); auto: the most frequent camber "
+                        "spin of the steps (0 where not admissible); default 0: straight rows")
     t.add_argument("--quiet", action="store_true", help="no progress display")
     t._negative_number_matcher = f._negative_number_matcher
     t._has_negative_number_optionals = []

@@ -118,6 +118,7 @@ __all__ = [
     "step_arrays",
     "simulate",
     "forces",
+    "auto_grid_spin",
     "INPUTS",
     "DEFAULT_GRID",
     "MAX_STEPS_RUN",
@@ -625,6 +626,32 @@ e 0` (ellipse): row ``j`` is the arc of
     y = S * (eta[:, None] + cc * 0.5 * kap * vs * vs * _fr._sinc(0.5 * kap * vs) ** 2)
     w = (weta * (1.0 - kap * eta))[:, None] * h[:, None] * _fr._trapezoid(n)[None, :]
     return x, y, w, eta
+
+
+def _grid_spin_admissible(theory, patch, a, b, gs):
+    return (gs == 0.0 or (theory == "exact" and patch == "ellipse" and b * abs(gs) < 1
+                          and abs(gs) * (a * a - b * b) < b))
+
+
+def auto_grid_spin(theory, patch, a, b, phi, chi_gamma=1.0):
+    r"""A ``grid_spin`` for :class:`TransientModel` from the inputs of a run (numbers or arrays over
+    ``s``, as :func:`simulate` takes them): the camber spin :math:`\chi_\gamma\varphi` of its steps
+    (of the means of the two ends, as :func:`simulate` forms them) that occurs most often, or their
+    median when none repeats; 0 (straight rows) outside the exact theory on the ellipse or when that
+    spin does not meet the conditions of ``grid_spin`` for the semilength ``a`` and semiwidth ``b``."""
+    ph = np.atleast_1d(np.asarray(phi, float))
+    cg = np.atleast_1d(np.asarray(chi_gamma, float))
+    N = max(ph.size, cg.size)
+    ph, cg = np.broadcast_to(ph, (N,)), np.broadcast_to(cg, (N,))
+    require(np.all(np.isfinite(ph)) and np.all(np.isfinite(cg)), "phi, chi_gamma finite", "1")
+    if theory != "exact" or patch != "ellipse":
+        return 0.0
+    if N > 1:
+        ph, cg = 0.5 * (ph[1:] + ph[:-1]), 0.5 * (cg[1:] + cg[:-1])
+    pg = cg * ph
+    vals, counts = np.unique(pg, return_counts=True)
+    gs = float(vals[np.argmax(counts)]) if counts.max() > 1 or vals.size == 1 else float(np.median(pg))
+    return gs if _grid_spin_admissible(theory, patch, float(a), float(b), gs) else 0.0
 
 
 def _check_bound(model, ux, uy, bound, what, eq="4a"):

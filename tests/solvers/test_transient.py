@@ -492,3 +492,17 @@ def test_bad_grid_spin_is_refused(kw, match):
     th, pa = args.pop("theory"), args.pop("patch")
     with pytest.raises(InputError, match=match):
         tr.TransientModel(th, pa, **args)
+
+
+def test_auto_grid_spin():
+    """The camber spin of the steps that occurs most often (the means of the ends, as simulate forms them),
+    else their median; 0 outside the exact ellipse or where not admissible; bad inputs refused."""
+    phi = np.array([3.33] * 5 + [1.0, 2.0])
+    assert tr.auto_grid_spin("exact", "ellipse", A, B, phi, 0.9) == 0.9 * 3.33
+    assert tr.auto_grid_spin("exact", "ellipse", A, B, [1.0, 2.0, 4.0], 1.0) == 2.25  # steps 1.5, 3: median
+    assert tr.auto_grid_spin("exact", "rectangle", A, B, phi, 0.9) == 0.0
+    assert tr.auto_grid_spin("classic", "ellipse", A, B, phi, 0.9) == 0.0
+    assert tr.auto_grid_spin("exact", "ellipse", 0.3, B, 1.0, 1.0) == 0.0  # |pg| (a^2 - b^2) >= b
+    assert tr.auto_grid_spin("exact", "ellipse", A, B, 3.0) == 3.0  # a number: that spin
+    with pytest.raises(InputError, match="finite"):
+        tr.auto_grid_spin("exact", "ellipse", A, B, [1.0, math.nan], 1.0)
