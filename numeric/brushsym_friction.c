@@ -278,6 +278,14 @@ static inline double bsf_ellipse_reach(double eta, double a, double b, double ka
     return xc / (1.0 - kap * yc) * bsf_atanc(kap * xc / (1.0 - kap * yc));
 }
 
+/* friction.arc_points: the point (x, y) at travel vs on the arc of foot eta (curvature kap >= 0, sign S) */
+static inline void bsf_arc_point(double kap, double S, double eta, double vs, double *x, double *y)
+{
+    double cc = 1.0 - kap * eta, sh = bsf_sinc(0.5 * kap * vs);
+    *x = cc * vs * bsf_sinc(kap * vs);
+    *y = S * (eta + cc * 0.5 * kap * vs * vs * (sh * sh));
+}
+
 /* friction.arc_coordinates: the foot eta (mirrored coordinates, sign S) and the travel vs of the point
    (x, y) on the arcs of curvature kap >= 0 */
 static inline void bsf_arc_coordinates(double x, double y, double kap, double S, double *eta, double *vs)
@@ -446,14 +454,11 @@ static void bsf_arc(brushsym_friction *ws, size_t line, double kap, double S, do
                     double st, double en)
 {
     int j, n = ws->n;
-    double cc = 1.0 - kap * e0, h = (st - en) / n, wl = w0 * (1.0 - kap * e0);
+    double h = (st - en) / n, wl = w0 * (1.0 - kap * e0);
     double *x = ws->x + line * (size_t)(n + 1), *y = ws->y + line * (size_t)(n + 1);
     double *w = ws->w + line * (size_t)(n + 1);
     for (j = 0; j <= n; j++) {
-        double vs = st + (en - st) * ((double)j / n);
-        double sh = bsf_sinc(0.5 * kap * vs);
-        x[j] = cc * vs * bsf_sinc(kap * vs);
-        y[j] = S * (e0 + cc * 0.5 * kap * vs * vs * (sh * sh));
+        bsf_arc_point(kap, S, e0, st + (en - st) * ((double)j / n), x + j, y + j);
         w[j] = wl * h * bsf_simpson(j, n);
     }
     ws->h[line] = h;

@@ -278,6 +278,14 @@ static inline double bsf_ellipse_reach(double eta, double a, double b, double ka
     return xc / (1.0 - kap * yc) * bsf_atanc(kap * xc / (1.0 - kap * yc));
 }
 
+/* friction.arc_points: the point (x, y) at travel vs on the arc of foot eta (curvature kap >= 0, sign S) */
+static inline void bsf_arc_point(double kap, double S, double eta, double vs, double *x, double *y)
+{
+    double cc = 1.0 - kap * eta, sh = bsf_sinc(0.5 * kap * vs);
+    *x = cc * vs * bsf_sinc(kap * vs);
+    *y = S * (eta + cc * 0.5 * kap * vs * vs * (sh * sh));
+}
+
 /* friction.arc_coordinates: the foot eta (mirrored coordinates, sign S) and the travel vs of the point
    (x, y) on the arcs of curvature kap >= 0 */
 static inline void bsf_arc_coordinates(double x, double y, double kap, double S, double *eta, double *vs)
@@ -592,10 +600,8 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
             double kap = st->gkap, cc = 1.0 - kap * eta, hi = j == 0 || j == m - 1 ? 0.0 : bsf_ellipse_reach(eta, a, b, kap);
             h = 2.0 * hi / n;
             for (i = 0; i <= n; i++) {
-                double vs = hi - h * i, sh = bsf_sinc(0.5 * kap * vs);
                 k = (size_t)j * (size_t)(n + 1) + (size_t)i;
-                st->x0[k] = cc * vs * bsf_sinc(kap * vs);
-                st->y0[k] = st->gsign * (eta + cc * 0.5 * kap * vs * vs * (sh * sh));
+                bsf_arc_point(kap, st->gsign, eta, hi - h * i, st->x0 + k, st->y0 + k);
                 st->w0[k] = weta * cc * h * bsf_simpson(i, n);
             }
             continue;

@@ -450,6 +450,15 @@ def ellipse_reach(eta, a, b, kap):
     return xc / (1.0 - kap * yc) * _atanc(z)
 
 
+def arc_points(eta, vs, kap, S=1.0):
+    r"""The point at travel ``vs`` on the arc of foot ``eta`` of :func:`_arcs` (curvature ``kap`` >= 0,
+    ``S`` the sign of the camber spin): :math:`x = (1 - \kappa\eta)\,\varsigma\operatorname{sinc}(\kappa\varsigma)`,
+    :math:`S y = \eta + (1 - \kappa\eta)\,\tfrac12\kappa\varsigma^2\operatorname{sinc}^2(\kappa\varsigma/2)`
+    (the inverse of :func:`arc_coordinates`)."""
+    cc = 1.0 - kap * eta
+    return cc * vs * _sinc(kap * vs), S * (eta + cc * 0.5 * kap * vs * vs * _sinc(0.5 * kap * vs) ** 2)
+
+
 def arc_coordinates(x, y, kap, S=1.0):
     r"""The foot :math:`\eta` and the travel :math:`\varsigma` of the point (x, y) on the arcs of
     :func:`_arcs` (curvature ``kap`` >= 0, ``S`` the sign of the camber spin; :math:`\eta` in mirrored
@@ -533,9 +542,7 @@ def _arcs(patch, a, b, phi_gamma, n, m):
     st, en, e0, w0 = st[order], en[order], e0[order], w0[order]
     j = np.arange(n + 1) / n
     vs = st[:, None] + (en - st)[:, None] * j[None, :]  # varsigma at the nodes, decreasing: the bristle travels
-    cc = (1.0 - kap * e0)[:, None]
-    x = cc * vs * _sinc(kap * vs)
-    y = S * (e0[:, None] + cc * 0.5 * kap * vs * vs * _sinc(0.5 * kap * vs) ** 2)
+    x, y = arc_points(e0[:, None], vs, kap, S)
     h = st - en  # travelled distance along each arc
     h = h / n
     w = (w0 * (1.0 - kap * e0))[:, None] * h[:, None] * _trapezoid(n)[None, :]

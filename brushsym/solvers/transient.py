@@ -621,9 +621,7 @@ e 0` (ellipse): row ``j`` is the arc of
     hi[0] = hi[-1] = 0.0  # the arcs through (0, +-b) touch the ellipse there (the condition of the model)
     h = 2.0 * hi / n
     vs = hi[:, None] - h[:, None] * j[None, :]
-    cc = (1.0 - kap * eta)[:, None]
-    x = cc * vs * _fr._sinc(kap * vs)
-    y = S * (eta[:, None] + cc * 0.5 * kap * vs * vs * _fr._sinc(0.5 * kap * vs) ** 2)
+    x, y = _fr.arc_points(eta[:, None], vs, kap, S)
     w = (weta * (1.0 - kap * eta))[:, None] * h[:, None] * _fr._trapezoid(n)[None, :]
     return x, y, w, eta
 

@@ -197,6 +197,14 @@ static inline double bsf_ellipse_reach(double eta, double a, double b, double ka
     return xc / (1.0 - kap * yc) * bsf_atanc(kap * xc / (1.0 - kap * yc));
 }
 
+/* friction.arc_points: the point (x, y) at travel vs on the arc of foot eta (curvature kap >= 0, sign S) */
+static inline void bsf_arc_point(double kap, double S, double eta, double vs, double *x, double *y)
+{
+    double cc = 1.0 - kap * eta, sh = bsf_sinc(0.5 * kap * vs);
+    *x = cc * vs * bsf_sinc(kap * vs);
+    *y = S * (eta + cc * 0.5 * kap * vs * vs * (sh * sh));
+}
+
 /* friction.arc_coordinates: the foot eta (mirrored coordinates, sign S) and the travel vs of the point
    (x, y) on the arcs of curvature kap >= 0 */
 static inline void bsf_arc_coordinates(double x, double y, double kap, double S, double *eta, double *vs)

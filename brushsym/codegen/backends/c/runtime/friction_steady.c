@@ -89,14 +89,11 @@ static void bsf_arc(brushsym_friction *ws, size_t line, double kap, double S, do
                     double st, double en)
 {
     int j, n = ws->n;
-    double cc = 1.0 - kap * e0, h = (st - en) / n, wl = w0 * (1.0 - kap * e0);
+    double h = (st - en) / n, wl = w0 * (1.0 - kap * e0);
     double *x = ws->x + line * (size_t)(n + 1), *y = ws->y + line * (size_t)(n + 1);
     double *w = ws->w + line * (size_t)(n + 1);
     for (j = 0; j <= n; j++) {
-        double vs = st + (en - st) * ((double)j / n);
-        double sh = bsf_sinc(0.5 * kap * vs);
-        x[j] = cc * vs * bsf_sinc(kap * vs);
-        y[j] = S * (e0 + cc * 0.5 * kap * vs * vs * (sh * sh));
+        bsf_arc_point(kap, S, e0, st + (en - st) * ((double)j / n), x + j, y + j);
         w[j] = wl * h * bsf_simpson(j, n);
     }
     ws->h[line] = h;

@@ -235,10 +235,8 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
             double kap = st->gkap, cc = 1.0 - kap * eta, hi = j == 0 || j == m - 1 ? 0.0 : bsf_ellipse_reach(eta, a, b, kap);
             h = 2.0 * hi / n;
             for (i = 0; i <= n; i++) {
-                double vs = hi - h * i, sh = bsf_sinc(0.5 * kap * vs);
                 k = (size_t)j * (size_t)(n + 1) + (size_t)i;
-                st->x0[k] = cc * vs * bsf_sinc(kap * vs);
-                st->y0[k] = st->gsign * (eta + cc * 0.5 * kap * vs * vs * (sh * sh));
+                bsf_arc_point(kap, st->gsign, eta, hi - h * i, st->x0 + k, st->y0 + k);
                 st->w0[k] = weta * cc * h * bsf_simpson(i, n);
             }
             continue;
