@@ -114,6 +114,9 @@ __all__ = [
     "check_grid",
     "check_result",
     "patch_area",
+    "ellipse_reach",
+    "arc_points",
+    "arc_coordinates",
 ]
 
 #: default number of steps along each characteristic

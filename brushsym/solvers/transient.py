@@ -20,6 +20,12 @@ whose characteristics cross the rows, Gauss-Lobatto nodes (the same maps), so th
 :math:`y = \pm b` are rows and every foot lies between two rows.  ``m = 1`` (classic theory only):
 the single row :math:`y = 0` with unit width, forces per unit width (the thin tyre of Sect. 4.2).
 
+In the exact theory on the ellipse the rows may follow the arcs (26a) of one camber spin
+(``grid_spin`` of :class:`TransientModel`, :func:`_lobatto_rows`): row ``j`` is the arc through
+the foot :math:`(0, \eta_j)` about :math:`(0, 1/\varphi_{\gamma g})`, its nodes equally spaced in the
+travel along it, so that a step at that camber spin (on the patch of the model's semilength) keeps
+every foot on its row; other steps locate the feet on the arcs (:func:`_foot_value`).
+
 .. rubric:: One step (semi-Lagrangian, then projection)
 
 Over a step :math:`s \to s + \Delta s` the inputs are constant (the values given for the step;
