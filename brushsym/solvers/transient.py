@@ -581,7 +581,7 @@ class TransientModel:
             require(np.all(np.isfinite(u)), f"initial {name} finite", "11")
             out.append(u.copy())
         s = _real("s", s, "11", what="travelled distance, m")
-        st = TransientState(out[0], out[1], np.zeros(shape, bool), s, self.a, self.Fz, None)
+        st = TransientState(out[0], out[1], np.zeros(shape, bool), s, self.a, self.Fz, None, None, self.grid_spin)
         _check_bound(self, st.ux, st.uy, self.bound(self.a, self.Fz), "initial state (IC (11))", "11")
         return st
 
@@ -658,6 +658,12 @@ def auto_grid_spin(theory, patch, a, b, phi, chi_gamma=1.0):
     return gs if _grid_spin_admissible(theory, patch, float(a), float(b), gs) else 0.0
 
 
+def _check_grid_spin(model, state):
+    require(state.grid_spin == model.grid_spin, "state on the model's grid (the same grid_spin: the rows the "
+            "deflections are given on)", "11", f"state grid_spin = {state.grid_spin!r}, model grid_spin = "
+            f"{model.grid_spin!r}")
+
+
 def _check_bound(model, ux, uy, bound, what, eq="4a"):
     require(np.all(np.isfinite(ux)) and np.all(np.isfinite(uy)),
             f"self-check 'finite': deflections of the {what} finite", "7")
@@ -688,17 +694,19 @@ class TransientState:
     #: ``uy`` at the start of the last step, its semilength ``a``, and the length ``ds`` and camber
     #: spin ``pg`` of the last step
     prev: Optional[dict] = None
+    #: the ``grid_spin`` of the model whose grid the deflections are on (0: rows y = eta)
+    grid_spin: float = 0.0
 
     def copy(self):
         return TransientState(self.ux.copy(), self.uy.copy(), self.sliding.copy(), self.s, self.a, self.Fz,
                               None if self.inputs is None else dict(self.inputs),
                               None if self.prev is None else {k: (v.copy() if isinstance(v, np.ndarray) else v)
-                                                              for k, v in self.prev.items()})
+                                                              for k, v in self.prev.items()}, self.grid_spin)
 
     def to_dict(self):
         """Plain JSON-able dictionary (lists of floats) for a restart."""
         return {"ux": self.ux.tolist(), "uy": self.uy.tolist(), "sliding": self.sliding.tolist(),
-                "s": float(self.s), "a": float(self.a), "Fz": float(self.Fz),
+                "s": float(self.s), "a": float(self.a), "Fz": float(self.Fz), "grid_spin": float(self.grid_spin),
                 "inputs": None if self.inputs is None else {k: float(v) for k, v in self.inputs.items()},
                 "prev": None if self.prev is None else {
                     "ux": self.prev["ux"].tolist(), "uy": self.prev["uy"].tolist(), "a": float(self.prev["a"]),
@@ -738,10 +746,12 @@ class TransientState:
             pv["ds"] = _real("prev ds", prev["ds"], None, positive=True)
             pv["pg"] = _real("prev pg", prev["pg"], "2c")
             prev = pv
-        st = cls(arr["ux"], arr["uy"], sl, s, a, Fz, inp, prev)
+        gs = _real("grid_spin", d.get("grid_spin", 0.0), "26a")  # states saved before it: rows y = eta
+        st = cls(arr["ux"], arr["uy"], sl, s, a, Fz, inp, prev, gs)
         if model is not None:
             require(st.ux.shape == model.x0.shape, "state of the model's grid shape (m, n + 1)", "11",
                     f"shape {st.ux.shape}, grid {model.x0.shape}")
+            _check_grid_spin(model, st)
             _check_bound(model, st.ux, st.uy, model.bound(a, Fz), "restored state", "11")
         return st
 
@@ -788,6 +798,7 @@ def step(model, state, ds, inputs):
     new :class:`TransientState`; the old one is unchanged."""
     require(isinstance(state, TransientState) and state.ux.shape == model.x0.shape,
             "state a TransientState of the model's grid", "11")
+    _check_grid_spin(model, state)
     ds = _real("ds", ds, None, positive=True, what="step of travelled distance, m")
     inp = _step_inputs(model, inputs, state, ds)
     return _step(model, state, ds, inp)
@@ -821,7 +832,7 @@ def _step(model, state, ds, inp):
                                  bound=bound, K=model.K, arcs=model.arcs)
     _check_bound(model, ux, uy, bound, "step")
     return TransientState(ux, uy, sl, state.s + ds, a_new, Fz_new, inp,
-                          {"ux": state.ux, "uy": state.uy, "a": a_old, "ds": ds, "pg": pg})
+                          {"ux": state.ux, "uy": state.uy, "a": a_old, "ds": ds, "pg": pg}, model.grid_spin)
 
 
 # ---------------------------------------------------------------------------
@@ -910,10 +921,12 @@ def simulate(model, s, sigma_x=0.0, sigma_y=0.0, phi=0.0, chi_gamma=1.0, *, Fz=N
         state = model.state(s=float(s[0]))
         state.a, state.Fz = float(ser["a"][0]), float(ser["Fz"][0])
         if state.a != model.a or state.Fz != model.Fz:
-            state = TransientState(state.ux, state.uy, state.sliding, state.s, state.a, state.Fz, None)
+            state = TransientState(state.ux, state.uy, state.sliding, state.s, state.a, state.Fz, None, None,
+                                   model.grid_spin)
     else:
         require(isinstance(state, TransientState) and state.ux.shape == model.x0.shape,
                 "state a TransientState of the model's grid", "11")
+        _check_grid_spin(model, state)
         _check_bound(model, state.ux, state.uy, model.bound(state.a, state.Fz), "initial state (IC (11))", "11")
     snaps = sorted({int(i) for i in snapshots})
     require(all(0 <= i < N for i in snaps), "snapshot indices within s", None, f"{snaps[:5]}")

@@ -506,3 +506,27 @@ def test_auto_grid_spin():
     assert tr.auto_grid_spin("exact", "ellipse", A, B, 3.0) == 3.0  # a number: that spin
     with pytest.raises(InputError, match="finite"):
         tr.auto_grid_spin("exact", "ellipse", A, B, [1.0, math.nan], 1.0)
+
+
+def test_a_state_belongs_to_the_grid_of_its_grid_spin():
+    """The deflections of a state are given on the rows of its model: a state of the straight rows is
+    refused by a model on arcs (step, simulate, from_dict), saved and restored with its grid_spin (a saved
+    state without it is on straight rows)."""
+    kw = dict(mu=MU, k=KK, a=A, b=B, Fz=FZ, pressure="paraboloid", grid=(16, 8))
+    M0 = tr.TransientModel("exact", "ellipse", **kw)
+    M1 = tr.TransientModel("exact", "ellipse", grid_spin=PG, **kw)
+    inp = dict(sigma_x=0.05, sigma_y=0.03, phi=3.33, chi_gamma=0.9)
+    st0, st1 = tr.step(M0, M0.state(), 0.004, inp), tr.step(M1, M1.state(), 0.004, inp)
+    assert st1.grid_spin == PG and st0.grid_spin == 0.0
+    for bad_model, st in ((M1, st0), (M0, st1)):
+        with pytest.raises(InputError, match="same grid_spin"):
+            tr.step(bad_model, st, 0.004, inp)
+        with pytest.raises(InputError, match="same grid_spin"):
+            tr.simulate(bad_model, [0.0, 0.004], state=st)
+        with pytest.raises(InputError, match="same grid_spin"):
+            tr.TransientState.from_dict(json.loads(json.dumps(st.to_dict())), bad_model)
+    back = tr.TransientState.from_dict(json.loads(json.dumps(st1.to_dict())), M1)
+    assert back.grid_spin == PG and np.array_equal(tr.step(M1, back, 0.004, inp).ux, tr.step(M1, st1, 0.004, inp).ux)
+    old = st0.to_dict()
+    del old["grid_spin"]
+    assert tr.TransientState.from_dict(old, M0).grid_spin == 0.0
