@@ -381,10 +381,38 @@ def _gauss_legendre(order, dps):
     return tuple(xs), tuple(ws)
 
 
+def _nested_lambdify(outer, inner, exprs, modules):
+    """``exprs`` as two functions for a nested quadrature (inner variable ``inner`` inside the
+    loop of the variables ``outer``): ``first(*outer)`` returns the common subexpressions that do
+    not involve ``inner``, ``second(inner, *outer, *first(*outer))`` the values of ``exprs``.
+
+    The subexpressions are those of :func:`sympy.cse` as ``lambdify(..., cse=True)`` finds them
+    and are evaluated in the same order with the same operations, so the values are the same
+    numbers as those of ``lambdify(outer[:1] + (inner,) + outer[1:], exprs, cse=True)``, bit for
+    bit; only the work that does not depend on ``inner`` is done once per outer node instead of
+    once per node of the inner rule."""
+    cses, reduced = sp.cse(exprs, list=False)
+    inner_dep = {inner}
+    once, each = [], []
+    for sym, e in cses:
+        if e.free_symbols & inner_dep:
+            each.append((sym, e))
+            inner_dep.add(sym)
+        else:
+            once.append((sym, e))
+    kept = [sym for sym, _ in once]
+    first = sp.lambdify(tuple(outer), kept, modules=modules, cse=lambda e: (once, e))
+    second = sp.lambdify((inner,) + tuple(outer) + tuple(kept), reduced, modules=modules,
+                         cse=lambda e: (each, e))
+    return first, second
+
+
 @cache
 def _mp_density(patch):
-    return sp.lambdify((t, tau) + PARAMS, list(gauss_density(patch)),
-                       modules=[SF.MPMATH_NAMESPACE, "mpmath"], cse=True)
+    """The characteristic integrand in mpmath, nested (:func:`_nested_lambdify`): the part that
+    depends on nu only once per node of nu, the rest per node of tau."""
+    return _nested_lambdify((t,) + PARAMS, tau, list(gauss_density(patch)),
+                            [SF.MPMATH_NAMESPACE, "mpmath"])
 
 
 def mp_char_forces(patch, order):
@@ -392,12 +420,13 @@ def mp_char_forces(patch, order):
     in mpmath at the working precision; ``point`` maps the symbols of PARAMS to numbers."""
     def ref(p):
         xs, ws = _gauss_legendre(order, mpmath.mp.dps + 10)
-        f = _mp_density(patch)
+        first, second = _mp_density(patch)
         vals = [p[z] for z in PARAMS]
         tot = [mpmath.mpf(0)] * 3
         for xi, wi in zip(xs, ws):
+            common = first(xi, *vals)
             for xj, wj in zip(xs, ws):
-                r = f(xi, xj, *vals)
+                r = second(xj, xi, *vals, *common)
                 tot = [tt + wi * wj * rr for tt, rr in zip(tot, r)]
         return tot
 
@@ -427,7 +456,7 @@ def _mp_families(patch):
     res = []
     for (lo, hi, st), D in family_integrands(patch):
         ends = sp.lambdify(PARAMS, [lo, hi, lo if st is None else st], modules=mods)
-        res.append((st is not None, ends, sp.lambdify((lam, tau) + PARAMS, list(D), modules=mods, cse=True)))
+        res.append((st is not None, ends, _nested_lambdify((lam,) + PARAMS, tau, list(D), mods)))
     return res
 
 
@@ -443,7 +472,7 @@ def mp_original_forces(patch, order, levels=16, ratio=4, uniform=8):
         xt, wt = _gauss_legendre(order + 8, mpmath.mp.dps + 10)
         vals = [p[z] for z in PARAMS]
         tot = [mpmath.mpf(0)] * 3
-        for graded, ends, f in _mp_families(patch):
+        for graded, ends, (first, second) in _mp_families(patch):
             lo, hi, st = (mpmath.mpf(v) for v in ends(*vals))
             if hi <= lo:
                 continue
@@ -455,8 +484,10 @@ def mp_original_forces(patch, order, levels=16, ratio=4, uniform=8):
             for l0, l1 in zip(br[:-1], br[1:]):
                 h, c = (l1 - l0) / 2, (l1 + l0) / 2
                 for xi, wi in zip(xs, ws):
+                    li = c + h * xi
+                    common = first(li, *vals)
                     for xj, wj in zip(xt, wt):
-                        r = f(c + h * xi, xj, *vals)
+                        r = second(xj, li, *vals, *common)
                         tot = [tt + abs(h) * wi * wj * rr for tt, rr in zip(tot, r)]
         return tot
 

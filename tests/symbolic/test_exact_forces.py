@@ -259,6 +259,65 @@ def limit_reference():
 
 
 # --------------------------------------------------------------------------
+# the nested evaluation of the mpmath integrands (what does not depend on tau, once per node)
+# --------------------------------------------------------------------------
+def test_nested_integrand_gives_the_numbers_of_the_plain_one():
+    """The integrand split for the nested quadrature (F._nested_lambdify) returns the numbers of
+    lambdify(..., cse=True) of the whole expression, bit for bit, at seeded points of every
+    family of the original integral (both patches) and of a synthetic expression whose inner
+    variable is used before and after common subexpressions of the outer one."""
+    import random
+
+    from brushsym.symbolic import special as SF
+
+    mods = [SF.MPMATH_NAMESPACE, "mpmath"]
+    rnd = random.Random(20220165)
+    u, v, w = sp.symbols("u v w", real=True)
+    syn = [sp.sin(u * w) ** 2 * sp.exp(v * sp.sin(u * w)) + sp.cos(u + w) / (1 + v ** 2),
+           sp.sqrt(1 + sp.sin(u * w) ** 2) * v + sp.log(2 + sp.cos(u + w))]
+    cases = [((u, w), v, syn, [lambda: [mpmath.mpf(rnd.uniform(-1, 1)) for _ in range(2)]])]
+    for patch in PATCHES:
+        pts = F.original_points(patch)
+        for (_, D) in F.family_integrands(patch):
+            cases.append(((F.lam,) + F.PARAMS, F.tau, list(D),
+                          [lambda p=p: [mpmath.mpf(rnd.uniform(0.1, 1.4))] + [mpmath.mpf(p[z]) for z in F.PARAMS]
+                           for p in pts[:3]]))
+    with mpmath.workdps(30):
+        for outer, inner, exprs, draws in cases:
+            first, second = F._nested_lambdify(outer, inner, exprs, mods)
+            plain = sp.lambdify(outer[:1] + (inner,) + outer[1:], exprs, modules=mods, cse=True)
+            n = 0
+            for draw in draws:
+                o = draw()
+                common = first(*o)
+                for _ in range(3):
+                    z = mpmath.mpf(rnd.uniform(-1, 1))
+                    try:
+                        want = plain(o[0], z, *o[1:])
+                    except ValueError:  # a parameter outside the family's range: not a point of it
+                        continue
+                    got = second(z, *o, *common)
+                    assert len(got) == len(want) and all(g == x for g, x in zip(got, want)), (exprs, o, z)
+                    n += 1
+            assert n > 0
+
+
+def test_nested_integrand_sees_a_wrong_common_part():
+    """The comparison above is not vacuous: common subexpressions of another outer node (a stale
+    part reused across the outer loop) give other numbers."""
+    from brushsym.symbolic import special as SF
+
+    u, v = sp.symbols("u v", real=True)
+    exprs = [sp.sin(u) ** 2 * sp.exp(v * sp.sin(u)) + sp.cos(u) * v]
+    first, second = F._nested_lambdify((u,), v, exprs, [SF.MPMATH_NAMESPACE, "mpmath"])
+    plain = sp.lambdify((u, v), exprs, modules="mpmath", cse=True)
+    with mpmath.workdps(30):
+        a, b, z = mpmath.mpf("0.3"), mpmath.mpf("0.7"), mpmath.mpf("0.5")
+        assert second(z, a, *first(a)) == plain(a, z)
+        assert second(z, a, *first(b)) != plain(a, z)
+
+
+# --------------------------------------------------------------------------
 # golden data: the original integral at the points of the near-limit comparison
 # --------------------------------------------------------------------------
 @pytest.mark.slow
