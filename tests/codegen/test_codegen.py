@@ -61,7 +61,9 @@ def test_committed_files_are_up_to_date(capsys):
 
 def test_check_detects_modified_and_missing_files(tmp_path, capsys, monkeypatch):
     kernels = generate.load_kernels()
-    files = generate.render_all(kernels)  # rendered once (byte-stable: see the next test)
+    # the printed files of the run (render_all of these kernels, printed once per run and kept in
+    # the run's disk cache; byte-stable: see test_generation_is_byte_stable_and_headed)
+    files = generate.render_cached(kernels)
     monkeypatch.setattr(generate, "render_all", lambda ks=None: dict(files))
     assert generate.main(check=False, outdir=str(tmp_path), kernels=kernels) == 0
     assert generate.main(check=True, outdir=str(tmp_path), kernels=kernels) == 0
@@ -178,10 +180,13 @@ def test_the_spec_digest_tells_specs_apart_and_is_the_same_in_every_process():
 def test_generation_is_byte_stable_and_headed():
     """Rendering is byte-stable; so is lowering afresh in this process (two kernels here; the
     test above compares every kernel lowered in this process with the committed files, which
-    another process wrote)."""
+    another process wrote).  The files printed here are compared with those printed earlier in
+    the run (render_cached: the run's disk cache, printed once per run by whichever process
+    asked first, the committed-files check of this module if no other), so rendering is printed
+    twice and compared without printing every kernel a third time."""
     kernels = generate.load_kernels()
     first = generate.render_all(kernels)
-    assert generate.render_all(kernels) == first
+    assert generate.render_cached(kernels) == first
     some = [s for s in REGISTRY.kernel_specs()
             if s.name in ("classic_u_steady_rectangle", "exact_u_steady_rectangle")]
     again = generate.load_kernels(some, cache=False)
@@ -505,7 +510,7 @@ def test_synthetic_spec(tmp_path):
 def test_stale_generated_files_are_named(tmp_path):
     from brushsym.sphinx.ext import stale_generated_files
 
-    files = generate.render_all()
+    files = generate.render_cached(generate.load_kernels())  # printed once per run
     generate.write(files, tmp_path)
     assert stale_generated_files(tmp_path) == []
     (tmp_path / generate.C_SOURCE).write_text(files[generate.C_SOURCE] + "/* edited */\n")

@@ -808,7 +808,7 @@ def test_helpers_are_written_only_when_used(generated):
     assert plain and len(plain) < len(kernels)
     for text in generate.render_all(plain).values():
         assert "brushsym_ediv" not in text and "complex.h" not in text
-    c_all = generate.render_all(kernels)["brushsym_numeric.c"]
+    c_all = generate.render_cached(kernels)["brushsym_numeric.c"]  # all kernels: printed once per run
     assert "brushsym_ediv" in c_all and "complex.h" in c_all
     k, mod, src = generated
     c = (src / "brushsym_numeric.c").read_text()
