@@ -92,10 +92,12 @@ def docs_build(tmp_path_factory) -> DocsBuild:
     return DocsBuild(DOCS, outdir, seconds, output)
 
 
-# Tests that build the documentation or run the README's main command: one pytest-xdist group,
-# so that they run in one worker and share one documentation build (the session fixture
-# ``docs_build``; the main command updates a copy of it).
-DOCS_GROUP = ("test_docs.py", "test_docs_browser.py", "test_tasks.py")
+# Tests that read the documentation build or run the README's main command (every test asking
+# for the session fixture ``docs_build``; the main command updates a copy of it): one
+# pytest-xdist group, so that they run in one worker and share one documentation build.  The
+# other tests of these modules (scratch Sphinx projects, the examples of the pages, the usage of
+# tasks.py) are no group: they do not wait behind the build and the browser.
+DOCS_FIXTURE = "docs_build"
 
 # Modules whose module-scoped fixtures are costly (high-precision references, lowered kernels):
 # a group each, so that a fixture is computed once.
@@ -106,10 +108,30 @@ FIXTURE_GROUPS = ("test_codegen.py", "test_codegen_c.py", "test_exact_forces.py"
 # and the C library through the session's cache, computed once whichever worker asks first).
 
 
+# The order in which the workers take the groups up: the longest first (the documentation build,
+# the main command and the browser; then the groups computing claims and printing every kernel),
+# so that no long group starts late and keeps one worker busy alone at the end; the tests of no
+# group follow in collection order and fill in.  (pytest-xdist would otherwise order the groups by
+# their number of tests, which says little of their time: pytest_configure below.)
+GROUP_ORDER = ("docs", "test_codegen.py", "test_exact_forces.py", "test_codegen_c.py", "test_lemmas.py",
+               "test_special.py")
+
+
+def pytest_configure(config):
+    if hasattr(config.option, "loadscopereorder"):  # pytest-xdist's --dist loadscope/loadgroup
+        config.option.loadscopereorder = False  # take the groups up in GROUP_ORDER
+
+
 def pytest_collection_modifyitems(config, items):
+    groups = {}
     for item in items:
         name = Path(str(item.fspath)).name
-        if name in DOCS_GROUP:
-            item.add_marker(pytest.mark.xdist_group("docs"))
+        if DOCS_FIXTURE in getattr(item, "fixturenames", ()):
+            groups[item.nodeid] = "docs"
         elif name in FIXTURE_GROUPS:
-            item.add_marker(pytest.mark.xdist_group(name))
+            groups[item.nodeid] = name
+        if item.nodeid in groups:
+            item.add_marker(pytest.mark.xdist_group(groups[item.nodeid]))
+    rank = {g: i for i, g in enumerate(GROUP_ORDER)}
+    # a stable sort: the order of the tests within a group (a module's) is kept
+    items.sort(key=lambda it: rank.get(groups.get(it.nodeid), len(rank)))
