@@ -104,22 +104,12 @@ DOCS_FIXTURE = "docs_build"
 FIXTURE_GROUPS = ("test_codegen.py", "test_codegen_c.py", "test_exact_forces.py", "test_lemmas.py",
                   "test_special.py")
 
+# (pytest-xdist takes the groups up largest first.  Taking the documentation group up first was
+# slower in a run here: its build then computed nearly every claim alone, in one process, where
+# otherwise the claims computed first by the other groups and tests are read back from the cache.)
+
 # Every other test is no group: the two workers share them test by test (claim results, kernels
 # and the C library through the session's cache, computed once whichever worker asks first).
-
-
-# The order in which the workers take the groups up: the longest first (the documentation build,
-# the main command and the browser; then the groups computing claims and printing every kernel),
-# so that no long group starts late and keeps one worker busy alone at the end; the tests of no
-# group follow in collection order and fill in.  (pytest-xdist would otherwise order the groups by
-# their number of tests, which says little of their time: pytest_configure below.)
-GROUP_ORDER = ("docs", "test_codegen.py", "test_exact_forces.py", "test_codegen_c.py", "test_lemmas.py",
-               "test_special.py")
-
-
-def pytest_configure(config):
-    if hasattr(config.option, "loadscopereorder"):  # pytest-xdist's --dist loadscope/loadgroup
-        config.option.loadscopereorder = False  # take the groups up in GROUP_ORDER
 
 
 def pytest_collection_modifyitems(config, items):
@@ -132,6 +122,3 @@ def pytest_collection_modifyitems(config, items):
             groups[item.nodeid] = name
         if item.nodeid in groups:
             item.add_marker(pytest.mark.xdist_group(groups[item.nodeid]))
-    rank = {g: i for i, g in enumerate(GROUP_ORDER)}
-    # a stable sort: the order of the tests within a group (a module's) is kept
-    items.sort(key=lambda it: rank.get(groups.get(it.nodeid), len(rank)))
