@@ -92,24 +92,33 @@ def docs_build(tmp_path_factory) -> DocsBuild:
     return DocsBuild(DOCS, outdir, seconds, output)
 
 
-# Tests that build the documentation or run the README's main command: one pytest-xdist group,
-# so that they run in one worker and share one documentation build (the session fixture
-# ``docs_build``; the main command updates a copy of it).
-DOCS_GROUP = ("test_docs.py", "test_docs_browser.py", "test_tasks.py")
+# Tests that read the documentation build or run the README's main command (every test asking
+# for the session fixture ``docs_build``; the main command updates a copy of it): one
+# pytest-xdist group, so that they run in one worker and share one documentation build.  The
+# other tests of these modules (scratch Sphinx projects, the examples of the pages, the usage of
+# tasks.py) are no group: they do not wait behind the build and the browser.
+DOCS_FIXTURE = "docs_build"
 
 # Modules whose module-scoped fixtures are costly (high-precision references, lowered kernels):
 # a group each, so that a fixture is computed once.
 FIXTURE_GROUPS = ("test_codegen.py", "test_codegen_c.py", "test_exact_forces.py", "test_lemmas.py",
                   "test_special.py")
 
+# (pytest-xdist takes the groups up largest first.  Taking the documentation group up first was
+# slower in a run here: its build then computed nearly every claim alone, in one process, where
+# otherwise the claims computed first by the other groups and tests are read back from the cache.)
+
 # Every other test is no group: the two workers share them test by test (claim results, kernels
 # and the C library through the session's cache, computed once whichever worker asks first).
 
 
 def pytest_collection_modifyitems(config, items):
+    groups = {}
     for item in items:
         name = Path(str(item.fspath)).name
-        if name in DOCS_GROUP:
-            item.add_marker(pytest.mark.xdist_group("docs"))
+        if DOCS_FIXTURE in getattr(item, "fixturenames", ()):
+            groups[item.nodeid] = "docs"
         elif name in FIXTURE_GROUPS:
-            item.add_marker(pytest.mark.xdist_group(name))
+            groups[item.nodeid] = name
+        if item.nodeid in groups:
+            item.add_marker(pytest.mark.xdist_group(groups[item.nodeid]))
