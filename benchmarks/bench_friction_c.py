@@ -128,7 +128,8 @@ TGRIDS = [(8, 4), (16, 8), (32, 8), (32, 16), (48, 12), (48, 16), (64, 12), (64,
 def transient(tmp, cc, lib):
     """Steps per second of brushsym_transient_step against the grid (C driver, constant inputs of
     Figs. 1-2 with sigma = (0.05, 0.03), ds = 2a/n, after 4a of travel), the error of the forces
-    against the converged steady state (the C steady forces at n = 1280, m = 192), and the NumPy
+    against the converged steady state (the C steady forces at n = 1280, m = 192) there and the
+    largest error over that point and the four of OTHER_POINTS (which picks the grid), and the NumPy
     step's rate (brushsym.solvers.transient) where that module is installed.  The exact theory on the
     ellipse twice: straight rows, and rows along the arcs of the camber spin of the run (grid_spin)."""
     p = pf.PAPER
@@ -147,7 +148,8 @@ def transient(tmp, cc, lib):
     print("step, so that every step computes its own, as when ds or the spins change at every step (the baseline, in")
     print("the same process); ratio = steps/s C / computed")
     print("rows: straight (y = eta) or arcs (the rows along the arcs of the run's camber spin, grid_spin = chi_gamma phi)")
-    print(f"{'theory':8s} {'patch':10s} {'rows':8s} {'n':>5s} {'m':>4s} {'err |F|':>9s} {'steps/s C':>11s} "
+    print(f"err |F|: at sigma = ({sx}, {sy}); worst: the largest error there and at sigma = {OTHER_POINTS}")
+    print(f"{'theory':8s} {'patch':10s} {'rows':8s} {'n':>5s} {'m':>4s} {'err |F|':>9s} {'worst':>9s} {'steps/s C':>11s} "
           f"{'computed':>10s} {'ratio':>6s} {'steps/s NumPy':>14s}")
     best = []
     for theory, patch, rows in (("classic", "rectangle", "straight"), ("classic", "ellipse", "straight"),
@@ -158,6 +160,7 @@ def transient(tmp, cc, lib):
         tyre = dict(a=p["a"], b=p["b"], Fz=p["Fz"], mu=p["mu"])
         ref_ws = lib.workspace(theory, patch, pr, k=p["k"], n=1280, m=192, **tyre)
         ref = lib.forces(ref_ws, sx, sy, p["phi"], p["chi_gamma"])
+        refs = [lib.forces(ref_ws, qx, qy, p["phi"], p["chi_gamma"]) for qx, qy in OTHER_POINTS]
         found = None
         for n, m in TGRIDS:
             if theory == "exact" and m < 8:
@@ -176,6 +179,11 @@ def transient(tmp, cc, lib):
             base = subprocess.run(args + ["1"], capture_output=True, text=True)
             rate0 = float(base.stdout.split()[0]) if base.returncode == 0 else float("nan")
             err = math.hypot(Fx - ref[0], Fy - ref[1]) / math.hypot(ref[0], ref[1])
+            worst = err
+            for (qx, qy), rq in zip(OTHER_POINTS, refs):
+                aq = args[:6] + [str(steps)] + args[7:12] + [repr(float(qx)), repr(float(qy))] + args[14:]
+                out = subprocess.run(aq, capture_output=True, text=True, check=True).stdout.split()
+                worst = max(worst, math.hypot(float(out[1]) - rq[0], float(out[2]) - rq[1]) / math.hypot(rq[0], rq[1]))
             rate_np = float("nan")
             if tr is not None:
                 model = tr.TransientModel(theory, patch, k=p["k"], pressure=pr, grid=(n, m), grid_spin=gs, **tyre)
@@ -186,19 +194,23 @@ def transient(tmp, cc, lib):
                 for _ in range(k):
                     st = tr.step(model, st, ds, inp)
                 rate_np = k / (time.perf_counter() - t0)
-            print(f"{theory:8s} {patch:10s} {rows:8s} {n:5d} {m:4d} {err:9.2e} {rate:11.0f} {rate0:10.0f} "
+            print(f"{theory:8s} {patch:10s} {rows:8s} {n:5d} {m:4d} {err:9.2e} {worst:9.2e} {rate:11.0f} {rate0:10.0f} "
                   f"{rate / rate0:6.2f} {rate_np:14.0f}")
-            if err <= 1e-3 and (found is None or n * m < found[0] * found[1]):
-                found = (n, m, err, rate)
+            if worst <= 1e-3 and (found is None or n * m < found[0] * found[1]):
+                found = (n, m, err, worst, rate)
         best.append((theory, patch, rows, found))
     print()
-    print("cheapest grid of the scan within 1e-3 |F| (target: >= 20 000 steps/s there)")
+    print("cheapest grid of the scan within 1e-3 |F| at all five operating points (target: >= 20 000 steps/s there)")
     for theory, patch, rows, found in best:
         if found is None:
             print(f"{theory:8s} {patch:10s} {rows:8s} none of the scan")
-        else:
-            n, m, err, rate = found
-            print(f"{theory:8s} {patch:10s} {rows:8s} {n:5d} x {m:3d} {err:9.2e} {rate:11.0f} steps/s")
+            continue
+        n, m, err, worst, rate = found
+        print(f"{theory:8s} {patch:10s} {rows:8s} {n:5d} x {m:3d} {err:9.2e} worst {worst:9.2e} {rate:11.0f} steps/s")
+
+
+#: operating points (sigma_x, sigma_y) of the Figs. 1-2 tyre at which the chosen transient grids are checked too
+OTHER_POINTS = ((0.02, 0.01), (0.1, 0.06), (-0.05, 0.03), (0.2, 0.12))
 
 
 GRIDS = [(n, m) for n in (8, 12, 16, 24, 32, 48, 64, 128) for m in (4, 6, 8, 12, 16, 24, 32, 48, 64, 96)]
