@@ -260,7 +260,6 @@ def _transient_run(args, data, tr, np):
     gs = args.grid_spin
     if gs == "auto":
         gs = tr.auto_grid_spin(args.theory, args.patch, a0, args.b, data["phi"], data["chi_gamma"])
-    args.grid_spin_used = gs
     with np.errstate(all="ignore"):
         model = tr.TransientModel(args.theory, args.patch, mu=args.mu, k=k, a=a0, b=args.b, Fz=Fz0,
                                   pressure=args.pressure, grid=(n, m), grid_spin=gs)
@@ -270,7 +269,7 @@ def _transient_run(args, data, tr, np):
                 print(f"\rstep {kk}/{total}", end="" if kk < total else "\n", file=sys.stderr, flush=True)
         r = tr.simulate(model, data["s"], data["sigma_x"], data["sigma_y"], data["phi"], data["chi_gamma"],
                         Fz=data.get("Fz"), a=data.get("a"), progress=progress)
-    return r, Fz0, a0, kyy, kxy
+    return r, Fz0, a0, kyy, kxy, gs
 
 
 def _transient(args):
@@ -289,7 +288,7 @@ def _transient(args):
         check_file(args.csv, "the CSV output transient --csv FILE")
     data, lines = read_transient_csv(args.input)
     try:
-        r, Fz0, a0, kyy, kxy = _transient_run(args, data, tr, np)
+        r, Fz0, a0, kyy, kxy, gs = _transient_run(args, data, tr, np)
     except InputError:
         raise
     except (MemoryError, OverflowError, FloatingPointError, ValueError, ZeroDivisionError) as exc:
@@ -305,7 +304,7 @@ def _transient(args):
     if args.json is not None:
         out = {"theory": args.theory, "patch": args.patch, "pressure": args.pressure,
                "mu": args.mu if np.isfinite(args.mu) else "inf", "kxx": args.k, "kyy": kyy, "kxy": kxy,
-               "Fz": Fz0, "a": a0, "b": args.b, "grid": [n, m], "grid_spin": args.grid_spin_used, "rows": len(r.s)}
+               "Fz": Fz0, "a": a0, "b": args.b, "grid": [n, m], "grid_spin": gs, "rows": len(r.s)}
         out.update({c: v.tolist() for c, v in zip(cols, arrs)})
         with open(args.json, "w", encoding="utf-8") as fh:
             json.dump(out, fh, indent=1, allow_nan=False)

@@ -444,46 +444,51 @@ static void bst_lobatto(int m, double *t, double *w)
     }
 }
 
-/* the self-checks of bst_check_bound at node k of the step (fused into its loop; bd the bound there, big
-   the largest): the first node whose deflection is not finite (bad_f) and the first finite one beyond the
-   friction bound (bad_b), st->nodes while there is none */
-static void bst_check_node(const brushsym_transient *st, size_t k, double bd, double big, size_t *bad_f,
-                           size_t *bad_b)
+/* the self-checks at node k, deflection (ux, uy) there, bd the bound there and big the largest: the first
+   node whose deflection is not finite (bad_f) and the first finite one beyond the friction bound (bad_b),
+   st->nodes while there is none (called node by node in the step's loop and by bst_check_bound) */
+static void bst_check_node(const brushsym_transient *st, size_t k, double ux, double uy, double bd, double big,
+                           size_t *bad_f, size_t *bad_b)
 {
     double qx, qy;
-    if (!(isfinite(st->nx[k]) && isfinite(st->ny[k]))) {
+    if (!(isfinite(ux) && isfinite(uy))) {
         if (*bad_f == st->nodes)
             *bad_f = k;
         return;
     }
     if (!isfinite(st->mu) || *bad_b != st->nodes)
         return;
-    bsf_shear_stress(st->nx[k], st->ny[k], st->kxx, st->kxy, st->kyy, &qx, &qy);
+    bsf_shear_stress(ux, uy, st->kxx, st->kxy, st->kyy, &qx, &qy);
     if (bsf_norm_gt(qx, qy, bd * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big))
         *bad_b = k;
+}
+
+/* the failure of the checks of bst_check_node, a node not finite first */
+static int bst_check_report(const brushsym_transient *st, size_t bad_f, size_t bad_b, const char *what_finite,
+                            const char *what_bound, brushsym_error *err)
+{
+    if (bad_f < st->nodes)
+        return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, bad_f, what_finite);
+    if (bad_b < st->nodes)
+        return bsf_fail(err, BRUSHSYM_E_CONDITION, bad_b, what_bound);
+    return bsf_ok(err);
+}
+
+/* the largest bound: that of the largest q0 (a product with positive factors is monotone in each, also in
+   rounding) */
+static double bst_big(const brushsym_transient *st, double f1, double f2)
+{
+    return st->mu * st->qmax * f1 * f2;
 }
 
 static int bst_check_bound(const brushsym_transient *st, const double *ux, const double *uy, double a, double Fz,
                            const char *what_finite, const char *what_bound, brushsym_error *err)
 {
-    size_t k;
-    double big, f1 = Fz / st->Fz0, f2 = st->a0 / a;
+    size_t k, bad_f = st->nodes, bad_b = st->nodes;
+    double f1 = Fz / st->Fz0, f2 = st->a0 / a, big = bst_big(st, f1, f2);
     for (k = 0; k < st->nodes; k++)
-        if (!(isfinite(ux[k]) && isfinite(uy[k])))
-            return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, k, what_finite);
-    if (!isfinite(st->mu))
-        return bsf_ok(err);
-    /* the largest bound: that of the largest q0 (a product with positive factors is monotone in
-       each, also in rounding) */
-    big = st->mu * st->qmax * f1 * f2;
-    for (k = 0; k < st->nodes; k++) {
-        double bd = st->mu * st->q0[k] * f1 * f2;
-        double qx, qy;
-        bsf_shear_stress(ux[k], uy[k], st->kxx, st->kxy, st->kyy, &qx, &qy);
-        if (bsf_norm_gt(qx, qy, bd * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big))
-            return bsf_fail(err, BRUSHSYM_E_CONDITION, k, what_bound);
-    }
-    return bsf_ok(err);
+        bst_check_node(st, k, ux[k], uy[k], st->mu * st->q0[k] * f1 * f2, big, &bad_f, &bad_b);
+    return bst_check_report(st, bad_f, bad_b, what_finite, what_bound, err);
 }
 
 int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, int theory, int patch,
@@ -1015,7 +1020,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                             double Fz_new, double a_new, brushsym_error *err)
 {
     size_t k;
-    int n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached, fill;
+    int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached, fill;
     size_t rowoff = 0;
     double pr1 = -1.0, pr2 = -1.0, cf = 0.0, cf2 = 0.0;
     double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY], Bc[4] = {1.0, 0.0, 0.0, 1.0}, scratch[BST_GEO];
@@ -1102,8 +1107,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     if (cached)
         st->geo_reused++;
     bad_f = bad_b = st->nodes;
-    /* the largest bound, as in bst_check_bound */
-    big = st->mu * st->qmax * f1 * f2;
+    big = bst_big(st, f1, f2);
     for (k = 0; k < st->nodes; k++) {
         double x = st->x0[k] * r, y = st->y0[k], ufx, ufy, T, ex, ey, dx, dy, vx, vy;
         double e = 0.0, c = 1.0, Tx, Ty, bound, *g = cached || fill ? st->geo + BST_GEO * k : scratch;
@@ -1180,7 +1184,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             st->nx[k] = st->nx[k - 1];
             st->ny[k] = st->ny[k - 1];
             st->sliding[k] = st->sliding[k - 1];
-            bst_check_node(st, k, isfinite(st->mu) ? st->mu * st->q0[k] * f1 * f2 : INFINITY, big, &bad_f, &bad_b);
+            bst_check_node(st, k, st->nx[k], st->ny[k], st->mu * st->q0[k] * f1 * f2, big, &bad_f, &bad_b);
             continue;
         }
         inside = g[BST_G_IN] != 0.0;
@@ -1232,7 +1236,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         st->nx[k] = vx;
         st->ny[k] = vy;
         st->sliding[k] = over ? 1.0 : 0.0;
-        bst_check_node(st, k, bound, big, &bad_f, &bad_b);
+        bst_check_node(st, k, vx, vy, bound, big, &bad_f, &bad_b);
     }
     /* the geometry stored in the state is that of this step (whether or not the step passes its checks) */
     for (k = 0; k < BST_KEY; k++) {
@@ -1243,13 +1247,12 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     if (fill)
         st->geo_ok = 1;
     st->has_last = 1;
-    if (bad_f < st->nodes)
-        return bsf_fail(err, BRUSHSYM_E_NONFINITE_OUTPUT, bad_f,
-                        "condition self-check 'finite': deflections of the step finite violated, Eq. (7)");
-    if (bad_b < st->nodes)
-        return bsf_fail(err, BRUSHSYM_E_CONDITION, bad_b,
-                        "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node of the step "
-                        "violated, Eq. (4a)");
+    rc = bst_check_report(st, bad_f, bad_b,
+                          "condition self-check 'finite': deflections of the step finite violated, Eq. (7)",
+                          "condition self-check 'friction bound': |K_t u_t| <= mu q_z at every node of the step "
+                          "violated, Eq. (4a)", err);
+    if (rc)
+        return rc;
     /* rotate the fields: the previous start is freed for the next step */
     tmpx = st->px;
     tmpy = st->py;

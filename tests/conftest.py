@@ -113,12 +113,9 @@ FIXTURE_GROUPS = ("test_codegen.py", "test_codegen_c.py", "test_exact_forces.py"
 
 
 def pytest_collection_modifyitems(config, items):
-    groups = {}
     for item in items:
         name = Path(str(item.fspath)).name
         if DOCS_FIXTURE in getattr(item, "fixturenames", ()):
-            groups[item.nodeid] = "docs"
+            item.add_marker(pytest.mark.xdist_group("docs"))
         elif name in FIXTURE_GROUPS:
-            groups[item.nodeid] = name
-        if item.nodeid in groups:
-            item.add_marker(pytest.mark.xdist_group(groups[item.nodeid]))
+            item.add_marker(pytest.mark.xdist_group(name))

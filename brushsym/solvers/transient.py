@@ -485,15 +485,8 @@ class TransientModel:
                 f"{self.n} x {self.m}")
         self.theory, self.patch, self.mu = theory, patch, mu
         gs = _real("grid_spin", grid_spin, "26a", what="camber spin of the rows, 1/m")
-        if gs != 0.0:
-            require(theory == "exact" and patch == "ellipse", "grid_spin != 0 only in the exact theory on the ellipse "
-                    "(the rows along the arcs (26a); on the rectangle the arcs change edges at the corners)", "26a",
-                    f"theory {theory!r}, patch {patch!r}, grid_spin = {gs!r}")
-            require(self.b * abs(gs) < 1, "b |grid_spin| < 1: the cambering centre of the rows outside the patch",
-                    "54b", f"b |grid_spin| = {self.b * abs(gs)!r}")
-            require(abs(gs) * (self.a ** 2 - self.b ** 2) < self.b, "|grid_spin| (a^2 - b^2) < b: the arcs of the "
-                    "rows through (0, +-b) outside the ellipse (the arcs with feet in [-b, b] cover it)", "65",
-                    f"|grid_spin| (a^2 - b^2) = {abs(gs) * (self.a ** 2 - self.b ** 2)!r}, b = {self.b!r}")
+        for ok, condition, eq, detail in _grid_spin_conditions(theory, patch, self.a, self.b, gs):
+            require(ok, condition, eq, detail)
         self.grid_spin = gs
         #: ``None`` (rows y = eta) or (a, kappa, sign) of the arcs the rows follow (step_arrays)
         self.arcs = None if gs == 0.0 else (self.a, abs(gs), -1.0 if gs < 0 else 1.0)
@@ -632,9 +625,20 @@ e 0` (ellipse): row ``j`` is the arc of
     return x, y, w, eta
 
 
-def _grid_spin_admissible(theory, patch, a, b, gs):
-    return (gs == 0.0 or (theory == "exact" and patch == "ellipse" and b * abs(gs) < 1
-                          and abs(gs) * (a * a - b * b) < b))
+def _grid_spin_conditions(theory, patch, a, b, gs):
+    """The conditions of ``grid_spin`` (``(holds, condition, equation, detail)``, in the order they are
+    checked; none for 0, the straight rows)."""
+    if gs == 0.0:
+        return []
+    g = abs(gs)
+    return [(theory == "exact" and patch == "ellipse", "grid_spin != 0 only in the exact theory on the ellipse "
+             "(the rows along the arcs (26a); on the rectangle the arcs change edges at the corners)", "26a",
+             f"theory {theory!r}, patch {patch!r}, grid_spin = {gs!r}"),
+            (b * g < 1, "b |grid_spin| < 1: the cambering centre of the rows outside the patch", "54b",
+             f"b |grid_spin| = {b * g!r}"),
+            (g * (a * a - b * b) < b, "|grid_spin| (a^2 - b^2) < b: the arcs of the rows through (0, +-b) outside "
+             "the ellipse (the arcs with feet in [-b, b] cover it)", "65",
+             f"|grid_spin| (a^2 - b^2) = {g * (a * a - b * b)!r}, b = {b!r}")]
 
 
 def auto_grid_spin(theory, patch, a, b, phi, chi_gamma=1.0):
@@ -655,7 +659,7 @@ def auto_grid_spin(theory, patch, a, b, phi, chi_gamma=1.0):
     pg = cg * ph
     vals, counts = np.unique(pg, return_counts=True)
     gs = float(vals[np.argmax(counts)]) if counts.max() > 1 or vals.size == 1 else float(np.median(pg))
-    return gs if _grid_spin_admissible(theory, patch, float(a), float(b), gs) else 0.0
+    return gs if all(ok for ok, *_ in _grid_spin_conditions(theory, patch, float(a), float(b), gs)) else 0.0
 
 
 def _check_grid_spin(model, state):

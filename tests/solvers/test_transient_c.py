@@ -461,3 +461,28 @@ def test_bad_grid_spin(lib, gs, words):
         fc.TransientC(lib, "exact", "ellipse", "paraboloid", k=K_ISO, grid=(16, 8), grid_spin=1.0,
                       **dict(TYRE, a=0.3))
     assert "outside the ellipse" in e.value.message
+
+
+@pytest.mark.parametrize("old,new,words", [
+    # the coupled return onto a radius 1 % beyond the bound: the fused bound check refuses the step
+    ("bsf_coupled_return(Tx, Ty, bound / st->kxx, e, &vx, &vy);",
+     "bsf_coupled_return(Tx, Ty, 1.01 * bound / st->kxx, e, &vx, &vy);", "'friction bound'"),
+    # a deflection made NaN at the node with the largest pressure: the finiteness check refuses it
+    ("        st->nx[k] = vx;\n        st->ny[k] = vy;\n        st->sliding[k] = over ? 1.0 : 0.0;",
+     "        st->nx[k] = st->q0[k] == st->qmax ? NAN : vx;\n        st->ny[k] = vy;\n"
+     "        st->sliding[k] = over ? 1.0 : 0.0;", "'finite'"),
+], ids=["bound", "finite"])
+def test_the_step_self_checks_catch_a_wrong_step(tmp_path_factory, old, new, words):
+    """The self-checks of the step (fused into its loop) refuse a step that a deliberately wrong variant
+    leaves beyond the friction bound or not finite, with the state unchanged; the right library passes
+    the same steps."""
+    bad = _variant(tmp_path_factory, "transient_c_wrong_check", old, new)
+    steps = _mirror(reuse_steps(6, 16, "exact"), 1.0)
+    C = fc.TransientC(bad, "exact", "ellipse", "paraboloid", k=K_ISO, grid=(16, 8), **TYRE)
+    codes = [C.raw_step(ds, inp["sigma_x"], inp["sigma_y"], inp["phi"], inp["chi_gamma"]) for ds, inp in steps]
+    failed = [(rc, msg) for rc, msg in codes if rc]
+    assert failed and all(words in msg for _, msg in failed)
+    assert C.st.s < sum(ds for ds, _ in steps)
+    wF, wu, wsf, _, _ = run_both(fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_right2")), "exact",
+                                 "ellipse", "paraboloid", K_ISO, (16, 8), steps)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
