@@ -380,6 +380,13 @@ static void bsf_aniso_return(double Tx, double Ty, double mq, const double *kinv
 #define BST_G_V (2 * BST_READ + 6)
 #define BST_GEO (2 * BST_READ + 8)
 #define BST_KEY 9
+/* the per-node functions of the step's loops, inlined there by GNU C compilers (a plain static inline
+   function elsewhere) */
+#if defined(__GNUC__)
+#define BST_NODE static inline __attribute__((always_inline))
+#else
+#define BST_NODE static inline
+#endif
 
 int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndoubles, brushsym_error *err)
 {
@@ -447,7 +454,7 @@ static void bst_lobatto(int m, double *t, double *w)
 /* the self-checks at node k, deflection (ux, uy) there, bd the bound there and big the largest: the first
    node whose deflection is not finite (bad_f) and the first finite one beyond the friction bound (bad_b),
    st->nodes while there is none (called node by node in the step's loop and by bst_check_bound) */
-static void bst_check_node(const brushsym_transient *st, size_t k, double ux, double uy, double bd, double big,
+BST_NODE void bst_check_node(const brushsym_transient *st, size_t k, double ux, double uy, double bd, double big,
                            size_t *bad_f, size_t *bad_b)
 {
     double qx, qy;
@@ -568,6 +575,7 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
     st->geo = st->rinv + 4 * (size_t)m;
     st->geo_ok = 0;
     st->geo_reused = 0;
+    st->row_run_nodes = 0;
     st->has_last = 0;
     for (k = 0; k < BST_KEY; k++)
         st->geo_key[k] = st->last_key[k] = 0.0;
@@ -759,6 +767,16 @@ typedef struct bst_stepc {
     double cr, sr, ch, sh; /* cos, sin of pp ds and of pp ds / 2 */
 } bst_stepc;
 
+/* the four weights of the cubic along a row at fraction f of a spacing past the stencil's second node
+   (Lagrange, nodes -1, 0, 1, 2) */
+static void bst_row_weights(double f, double *w)
+{
+    w[0] = -f * (f - 1.0) * (f - 2.0) / 6.0;
+    w[1] = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0;
+    w[2] = -(f + 1.0) * f * (f - 2.0) / 2.0;
+    w[3] = (f + 1.0) * f * (f - 1.0) / 6.0;
+}
+
 /* the read of the old field at fractional column col and normalised row erow (transient._interp):
    cubic Lagrange along the rows from column i0 - 1 and across the rows from js[0] */
 static void bst_interp(const brushsym_transient *st, double col, double erow, int hint, double *rd)
@@ -770,10 +788,7 @@ static void bst_interp(const brushsym_transient *st, double col, double erow, in
     i0 = (int)floor(col);
     i0 = i0 < 1 ? 1 : (i0 > n - 2 ? n - 2 : i0);
     f = col - i0;
-    wl[0] = -f * (f - 1.0) * (f - 2.0) / 6.0;
-    wl[1] = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0;
-    wl[2] = -(f + 1.0) * f * (f - 2.0) / 2.0;
-    wl[3] = (f + 1.0) * f * (f - 1.0) / 6.0;
+    bst_row_weights(f, wl);
     /* numpy.searchsorted(rows, erow): the number of rows below erow, walked from the row hint of
        the node (the foot is a few rows away at most; rows increasing) */
     lo = hint < 0 ? 0 : (hint > m ? m : hint);
@@ -822,10 +837,7 @@ static void bst_row_read(size_t rowoff, double col, double *rd)
     double f = col - i0;
     rd[0] = 2.0;
     rd[1] = (double)(rowoff + (size_t)(i0 - 1));
-    rd[3] = -f * (f - 1.0) * (f - 2.0) / 6.0;
-    rd[4] = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0;
-    rd[5] = -(f + 1.0) * f * (f - 2.0) / 2.0;
-    rd[6] = (f + 1.0) * f * (f - 1.0) / 6.0;
+    bst_row_weights(f, rd + 3);
 }
 
 /* the read of node idx */
@@ -1016,12 +1028,97 @@ static void bst_increment(double x, double y, double T, double pg, double pp, co
     v[1] = t6 * (x + 4.0 * g1y + g2y);
 }
 
+/* the end of a node's update: the return map onto the friction bound (transient._return_map) of the trial
+   T whose adhesion value is v (e: the turning coupling of the update, c its coefficient), the result
+   stored at node k with its sliding flag, and the node's self-checks (bst_check_node) */
+BST_NODE void bst_finish(brushsym_transient *st, size_t k, double Tx, double Ty, double vx, double vy, double e,
+                              double c, double bound, double big, size_t *bad_f, size_t *bad_b)
+{
+    int over;
+    if (st->iso) {
+        /* k |v| > bound through the squares (bsf_norm_gt) */
+        over = bsf_norm_gt(st->kxx * vx, st->kxx * vy, bound);
+        if (over && e == 0.0) {
+            /* no turning coupling in the update: the radial return rho T / |T| */
+            double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), fac = tn > 0 ? rho / tn : 0.0;
+            vx = Tx * fac;
+            vy = Ty * fac;
+        } else if (over)
+            bsf_coupled_return(Tx, Ty, bound / st->kxx, e, &vx, &vy);
+    } else {
+        over = bsf_norm_gt(st->kxx * vx + st->kxy * vy, st->kxy * vx + st->kyy * vy, bound);
+        if (over)
+            bsf_aniso_return(Tx, Ty, bound, st->kinv, st->kxx, st->kxy, st->kyy, e, c, &vx, &vy);
+    }
+    st->nx[k] = vx;
+    st->ny[k] = vy;
+    st->sliding[k] = over ? 1.0 : 0.0;
+    if (over)
+        bst_check_node(st, k, vx, vy, bound, big, bad_f, bad_b);
+    else if (!(isfinite(vx) && isfinite(vy))) {
+        if (*bad_f == st->nodes)
+            *bad_f = k;
+    }
+    /* else the node is within the bound by the test that kept it in adhesion: bst_check_node's test is
+       the same norm of the same products K_t v (bsf_norm_gt, monotone in its radius) against the larger
+       radius bound (1 + tol) + tol big, which it cannot exceed */
+}
+
+/* the constants of a step's variable-step BDF2 update, the same at every node */
+typedef struct bst_bdf2 {
+    double al1, al2, cb, B[4], e, sx, sy, ph, r, f1, f2, big;
+    int turn;
+} bst_bdf2;
+
+/* the row run: the nodes k0..k1 of a row of a step whose feet stay on the rows (the paths of the rows with
+   the patch unchanged over this step and the step before) and whose two feet are inside the row, away from
+   its ends: the foot over this step read from ux, uy at node k - d1 and the foot over the step before from
+   px, py at k - d2, each the node itself (nr = 1: a whole number of column spacings) or the cubic along the
+   row from there with the weights w1, w2 (nr = 4), the same for every node of the row (the reads of
+   bst_row_read, the fraction of a spacing being the same at every column); then the BDF2 update and
+   bst_finish, as at any other node. No geometry is read or stored for these nodes. */
+static inline void bst_row_run(brushsym_transient *st, size_t k0, size_t k1, int nr, size_t d1, size_t d2,
+                               const double *w1, const double *w2, const bst_bdf2 *q, size_t *bad_f, size_t *bad_b)
+{
+    size_t k;
+    const double *ux = st->ux, *uy = st->uy, *px = st->px, *py = st->py;
+    for (k = k0; k <= k1; k++) {
+        double x = st->x0[k] * q->r, y = st->y0[k], ufx, ufy, u2x, u2y, Tx, Ty, vx, vy, bound;
+        size_t b1 = k - d1, b2 = k - d2;
+        if (nr == 1) {
+            ufx = ux[b1];
+            ufy = uy[b1];
+            u2x = px[b2];
+            u2y = py[b2];
+        } else {
+            ufx = (w1[0] * ux[b1] + w1[1] * ux[b1 + 1]) + (w1[2] * ux[b1 + 2] + w1[3] * ux[b1 + 3]);
+            ufy = (w1[0] * uy[b1] + w1[1] * uy[b1 + 1]) + (w1[2] * uy[b1 + 2] + w1[3] * uy[b1 + 3]);
+            u2x = (w2[0] * px[b2] + w2[1] * px[b2 + 1]) + (w2[2] * px[b2 + 2] + w2[3] * px[b2 + 3]);
+            u2y = (w2[0] * py[b2] + w2[1] * py[b2 + 1]) + (w2[2] * py[b2 + 2] + w2[3] * py[b2 + 3]);
+        }
+        Tx = q->al1 * ufx - q->al2 * u2x + q->cb * (q->sx - q->ph * y);
+        Ty = q->al1 * ufy - q->al2 * u2y + q->cb * (q->sy + q->ph * x);
+        if (q->turn) {
+            vx = q->B[0] * Tx + q->B[1] * Ty;
+            vy = q->B[2] * Tx + q->B[3] * Ty;
+        } else {
+            vx = Tx;
+            vy = Ty;
+        }
+        bound = isfinite(st->mu) ? st->mu * st->q0[k] * q->f1 * q->f2 : INFINITY;
+        bst_finish(st, k, Tx, Ty, vx, vy, q->e, q->cb, bound, q->big, bad_f, bad_b);
+    }
+    st->row_run_nodes += k1 + 1 - k0;
+}
+
 int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double sy, double ph, double cg,
                             double Fz_new, double a_new, brushsym_error *err)
 {
     size_t k;
-    int rc, n = st ? st->n : 0, col = 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached, fill;
-    size_t rowoff = 0;
+    int rc, n = st ? st->n : 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached, fill, nr = 0;
+    size_t rowoff = 0, rowend = 0, klo = 0, khi = 0, d1 = 0, d2 = 0;
+    double w1[4] = {0.0, 1.0, 0.0, 0.0}, w2[4] = {0.0, 1.0, 0.0, 0.0};
+    bst_bdf2 q;
     double pr1 = -1.0, pr2 = -1.0, cf = 0.0, cf2 = 0.0;
     double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY], Bc[4] = {1.0, 0.0, 0.0, 1.0}, scratch[BST_GEO];
     bst_stepc sc;
@@ -1108,54 +1205,112 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         st->geo_reused++;
     bad_f = bad_b = st->nodes;
     big = bst_big(st, f1, f2);
+    q.al1 = al1;
+    q.al2 = al2;
+    q.cb = cb;
+    for (k = 0; k < 4; k++)
+        q.B[k] = Bc[k];
+    q.turn = pp != 0.0;
+    q.e = pp != 0.0 ? cb * pp : 0.0;
+    q.sx = sx;
+    q.sy = sy;
+    q.ph = ph;
+    q.r = r;
+    q.f1 = f1;
+    q.f2 = f2;
+    q.big = big;
     for (k = 0; k < st->nodes; k++) {
         double x = st->x0[k] * r, y = st->y0[k], ufx, ufy, T, ex, ey, dx, dy, vx, vy;
         double e = 0.0, c = 1.0, Tx, Ty, bound, *g = cached || fill ? st->geo + BST_GEO * k : scratch;
-        int inside, over;
-        if (!cached) {
-            double xf, yf, *r2 = g + BST_READ;
-            int in2 = -1;
-            if (col == n + 1)
-                col = 0;
-            if (col++ == 0) {
-                row = (int)(k / (size_t)(n + 1));
-                /* a new row: on a straight path with the patch unchanged, the foot of column i is column
-                   i - P of the row where ds is P column spacings (to 1e-13: the Lagrange weights are then
-                   1 and 0 to rounding), and that of the step before column i - P - P2 */
-                P = P2 = 0;
-                pr1 = pr2 = -1.0;
-                rowoff = k;
-                if (shifted) {
-                    /* the travel from the leading edge to the trailing edge of the row is 2 xlo */
-                    double xlo = st->gkap != 0.0 ? bsf_ellipse_reach(st->rows[row] * st->b, st->a0, st->b, st->gkap)
-                                                 : bsf_xl(st->patch, a_old, st->b, y);
-                    P = xlo > 0.0 ? bst_shift(0.5 * n * ds / xlo, n) : 0;
-                    if (P && shifted2)
-                        P2 = bst_shift(0.5 * n * st->ds_prev / xlo, n);
-                    if (!P && xlo > 0.0) {
-                        /* not a whole number: the feet are the same fraction of a spacing off the nodes,
-                           column i - pr1 (and i - pr2 for the step before) of the same row */
-                        pr1 = 0.5 * n * ds / xlo;
-                        if (shifted2)
-                            pr2 = pr1 + 0.5 * n * st->ds_prev / xlo;
+        int inside, i;
+        if (k == rowend) {
+            row = (int)(k / (size_t)(n + 1));
+            /* a new row: on a straight path with the patch unchanged, the foot of column i is column
+               i - P of the row where ds is P column spacings (to 1e-13: the Lagrange weights are then
+               1 and 0 to rounding), and that of the step before column i - P - P2 */
+            P = P2 = 0;
+            pr1 = pr2 = -1.0;
+            rowoff = k;
+            rowend = k + (size_t)n + 1;
+            klo = rowend;
+            if (shifted) {
+                /* the travel from the leading edge to the trailing edge of the row is 2 xlo */
+                double xlo = st->gkap != 0.0 ? bsf_ellipse_reach(st->rows[row] * st->b, st->a0, st->b, st->gkap)
+                                             : bsf_xl(st->patch, a_old, st->b, y);
+                P = xlo > 0.0 ? bst_shift(0.5 * n * ds / xlo, n) : 0;
+                if (P && shifted2)
+                    P2 = bst_shift(0.5 * n * st->ds_prev / xlo, n);
+                if (!P && xlo > 0.0) {
+                    /* not a whole number: the feet are the same fraction of a spacing off the nodes,
+                       column i - pr1 (and i - pr2 for the step before) of the same row */
+                    pr1 = 0.5 * n * ds / xlo;
+                    if (shifted2)
+                        pr2 = pr1 + 0.5 * n * st->ds_prev / xlo;
+                }
+            }
+            if (P && P2 && P + P2 <= n) {
+                /* the row run: the columns P + P2 .. n read nodes */
+                nr = 1;
+                d1 = (size_t)P;
+                d2 = (size_t)(P + P2);
+                klo = rowoff + (size_t)(P + P2);
+                khi = rowend - 1;
+            } else if (pr1 > 0.0 && pr2 > 0.0) {
+                /* the row run: the columns whose two feet are at fractional columns in [1, n - 1) (the
+                   cubic's stencil inside the row), ilo..ihi */
+                double lo = ceil(pr2 + 1.0), hi = floor(pr1 + n - 1.0);
+                if (hi >= pr1 + n - 1.0)
+                    hi -= 1.0;
+                lo = lo < 0.0 ? 0.0 : lo;
+                hi = hi > n ? (double)n : hi;
+                if (lo <= hi) {
+                    /* the stencil of column i is columns i - d .. i - d + 3 (the same d at every column: the
+                       fraction of a spacing is the same), inside the row whatever the rounding near a whole
+                       number */
+                    double c1 = lo - pr1, c2 = lo - pr2, i1 = floor(c1), i2 = floor(c2);
+                    double e1 = lo - i1 + 1.0, e2 = lo - i2 + 1.0;
+                    lo = lo > e1 ? lo : e1;
+                    lo = lo > e2 ? lo : e2;
+                    hi = hi < n - 3.0 + e1 ? hi : n - 3.0 + e1;
+                    hi = hi < n - 3.0 + e2 ? hi : n - 3.0 + e2;
+                    if (lo <= hi) {
+                        nr = 4;
+                        d1 = (size_t)e1;
+                        d2 = (size_t)e2;
+                        klo = rowoff + (size_t)lo;
+                        khi = rowoff + (size_t)hi;
+                        bst_row_weights(c1 - i1, w1);
+                        bst_row_weights(c2 - i2, w2);
                     }
                 }
             }
+        }
+        if (k == klo) {
+            if (nr == 1)
+                bst_row_run(st, klo, khi, 1, d1, d2, w1, w2, &q, &bad_f, &bad_b);
+            else
+                bst_row_run(st, klo, khi, 4, d1, d2, w1, w2, &q, &bad_f, &bad_b);
+            k = khi;
+            continue;
+        }
+        i = (int)(k - rowoff);
+        if (!cached) {
+            double xf, yf, *r2 = g + BST_READ;
+            int in2 = -1;
             g[0] = r2[0] = 0.0;
             bst_back_p(&sc.full, x, y, &xf, &yf);
             if (P) {
-                int i = col - 1;
                 inside = i >= P;
                 if (inside)
                     bst_node_read(k - P, g);
                 in2 = P2 && i >= P + P2;
                 if (in2)
                     bst_node_read(k - P - P2, r2);
-            } else if (pr1 > 0.0 && (cf = (col - 1) - pr1) >= 1.0 && cf < n - 1.0) {
+            } else if (pr1 > 0.0 && (cf = i - pr1) >= 1.0 && cf < n - 1.0) {
                 /* well inside the old patch, away from its edges (the interpolation's stencil in the row) */
                 inside = 1;
                 bst_row_read(rowoff, cf, g);
-                if (pr2 > 0.0 && (cf2 = (col - 1) - pr2) >= 1.0 && cf2 < n - 1.0) {
+                if (pr2 > 0.0 && (cf2 = i - pr2) >= 1.0 && cf2 < n - 1.0) {
                     bst_row_read(rowoff, cf2, r2);
                     in2 = 1;
                 }
@@ -1216,27 +1371,8 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                 vy = Ty;
             }
         }
-        /* the return map onto the friction bound (transient._return_map) */
         bound = isfinite(st->mu) ? st->mu * st->q0[k] * f1 * f2 : INFINITY;
-        if (st->iso) {
-            /* k |v| > bound through the squares (bsf_norm_gt) */
-            over = bsf_norm_gt(st->kxx * vx, st->kxx * vy, bound);
-            if (over && e == 0.0) {
-                /* no turning coupling in the update: the radial return rho T / |T| */
-                double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), fac = tn > 0 ? rho / tn : 0.0;
-                vx = Tx * fac;
-                vy = Ty * fac;
-            } else if (over)
-                bsf_coupled_return(Tx, Ty, bound / st->kxx, e, &vx, &vy);
-        } else {
-            over = bsf_norm_gt(st->kxx * vx + st->kxy * vy, st->kxy * vx + st->kyy * vy, bound);
-            if (over)
-                bsf_aniso_return(Tx, Ty, bound, st->kinv, st->kxx, st->kxy, st->kyy, e, c, &vx, &vy);
-        }
-        st->nx[k] = vx;
-        st->ny[k] = vy;
-        st->sliding[k] = over ? 1.0 : 0.0;
-        bst_check_node(st, k, vx, vy, bound, big, &bad_f, &bad_b);
+        bst_finish(st, k, Tx, Ty, vx, vy, e, c, bound, big, &bad_f, &bad_b);
     }
     /* the geometry stored in the state is that of this step (whether or not the step passes its checks) */
     for (k = 0; k < BST_KEY; k++) {

@@ -23,7 +23,10 @@
  * and the return map onto the friction bound (4)-(5). The geometry of a step (feet, entry times,
  * increments) depends on ds, the spins, the semilengths and the step before, not on the slips: when
  * two steps in a row share it the second stores it in the state, and the following steps with the
- * same geometry read it (geo_reused counts them). Self-checks after every step: finite
+ * same geometry read it (geo_reused counts them). When the feet of a step and of the step before stay
+ * on their rows (the rows' paths, the patch unchanged) the nodes whose feet are inside the rows are
+ * updated by the row run, which reads the fields with weights constant along each row and no stored
+ * geometry (row_run_nodes counts them). Self-checks after every step: finite
  * deflections and the friction bound at every node; a failed step leaves the state unchanged.
  *
  * Use: brushsym_transient_size gives the doubles of the state's memory for theory, patch, n, m;
@@ -100,6 +103,7 @@ typedef struct brushsym_transient {
     int has_last;      /**< last_key holds the key of the last step */
     double last_key[9]; /**< the key of the last step (its geometry is stored when the next step has the same) */
     double gspin, gkap, gsign; /**< the camber spin the rows follow (0: rows y = eta), its magnitude and sign */
+    size_t row_run_nodes; /**< node updates since init by the row run (feet on their rows, no geometry read) */
 } brushsym_transient;
 
 /**

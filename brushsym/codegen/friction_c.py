@@ -439,7 +439,8 @@ class _TState(ctypes.Structure):
                 + [("line", ctypes.c_int), ("rinv", _PD), ("qmax", _D)]
                 + [("geo", _PD), ("geo_ok", ctypes.c_int), ("geo_key", _D * 9), ("geo_reused", ctypes.c_size_t)]
                 + [("has_last", ctypes.c_int), ("last_key", _D * 9)]
-                + [(n, _D) for n in ("gspin", "gkap", "gsign")])
+                + [(n, _D) for n in ("gspin", "gkap", "gsign")]
+                + [("row_run_nodes", ctypes.c_size_t)])
 
 
 class TransientC:

@@ -292,17 +292,56 @@ def test_wrong_on_node_foot_is_caught(tmp_path_factory):
     assert max(wF, wu) > 1e-6
 
 
-def test_wrong_row_shift_is_caught(tmp_path_factory):
+@pytest.mark.parametrize("old,new", [
+    # the reads of the nodes near the ends of the rows (the general loop)
+    ("(cf = i - pr1)", "(cf = i - 1.01 * pr1)"),
+    # the row run's weights along the row (the nodes whose two feet are inside the row)
+    ("bst_row_weights(c1 - i1, w1);", "bst_row_weights(1.01 * (c1 - i1), w1);"),
+    ("bst_row_weights(c2 - i2, w2);", "bst_row_weights(1.01 * (c2 - i2), w2);"),
+], ids=["ends", "row-run", "row-run-prev"])
+def test_wrong_row_shift_is_caught(tmp_path_factory, old, new):
     """A deliberately wrong fraction of a spacing for the feet on their rows (straight paths, the
     patch constant, ds not a whole number of spacings): the classic ellipse run departs from Python."""
-    bad = _variant(tmp_path_factory, "transient_c_wrong_shift", "(cf = (col - 1) - pr1)",
-                   "(cf = (col - 1) - 1.01 * pr1)")
+    bad = _variant(tmp_path_factory, "transient_c_wrong_shift", old, new)
     steps = [(ds * 0.7, inp) for ds, inp in on_node_steps(20, 16)]
     wF, wu, _, _, _ = run_both(bad, "classic", "ellipse", "paraboloid", K_ISO, (16, 8), steps)
     assert max(wF, wu) > 1e-6
     wF, wu, wsf, _, _ = run_both(fc.shared_library(lambda: tmp_path_factory.mktemp("transient_c_right")), "classic",
                                  "ellipse", "paraboloid", K_ISO, (16, 8), steps)
     assert wF <= TOL and wu <= TOL and wsf <= TOL
+
+
+@pytest.mark.parametrize("k", [K_ISO, K_ANISO], ids=["iso", "aniso"])
+def test_row_run_takes_the_inner_nodes(lib, k):
+    """The row run (the nodes whose two feet are inside their row, read with weights constant along the
+    row, no geometry stored) takes exactly the nodes it may: on the classic rectangle with steps of one
+    spacing the columns 2..n of every row from the second step on, none at the first step (no step
+    before) nor after a change of the patch; on the classic ellipse and on the arcs of the exact ellipse
+    (fractions of a spacing) the inner columns of the rows; the results are those of the Python step
+    either way (a wrong fraction of the row run is caught by test_wrong_row_shift_is_caught)."""
+    n, m = 16, 8
+    ds = 2 * TYRE["a"] / n
+    inp = dict(sigma_x=0.08, sigma_y=0.05, phi=3.0, chi_gamma=0.0)
+    steps = [(ds, inp)] * 4 + [(ds, dict(inp, a=1.02 * TYRE["a"], Fz=3100.0))] + [(ds, dict(inp, a=1.02 * TYRE["a"],
+                                                                                     Fz=3100.0))] * 3
+    wF, wu, wsf, _, C = run_both(lib, "classic", "rectangle", "parabolic", k, (n, m), steps)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+    # steps 2, 3, 4 on the first patch; the change (step 5) and the step after it (the step before on the
+    # old patch) none; steps 7, 8 on the new patch (steps of 2a/n at a = 1.02 a0: not whole spacings)
+    per_step = m * (n - 1)
+    assert C.st.row_run_nodes > 3 * per_step
+    C2 = fc.TransientC(lib, "classic", "rectangle", "parabolic", k=k, grid=(n, m), **TYRE)
+    for ds_, q in steps[:4]:
+        C2.step(ds_, q["sigma_x"], q["sigma_y"], q["phi"], q["chi_gamma"])
+    assert C2.st.row_run_nodes == 3 * per_step
+    for ds_, q in steps[4:6]:
+        C2.step(ds_, q["sigma_x"], q["sigma_y"], q["phi"], q["chi_gamma"], q["Fz"], q["a"])
+    assert C2.st.row_run_nodes == 3 * per_step
+    for theory, patch, gs in (("classic", "ellipse", 0.0), ("exact", "ellipse", PG)):
+        steps = _mirror(reuse_steps(10, n, theory), 1.0) if theory == "exact" else [(0.7 * ds, inp)] * 10
+        wF, wu, wsf, _, C = run_both(lib, theory, patch, "paraboloid", k, (n, m), steps, grid_spin=gs)
+        assert wF <= TOL and wu <= TOL and wsf <= TOL
+        assert 0.4 * 9 * C.st.nodes < C.st.row_run_nodes < 9 * C.st.nodes
 
 
 def reuse_steps(nsteps, n, theory, a=TYRE["a"]):
@@ -468,9 +507,9 @@ def test_bad_grid_spin(lib, gs, words):
     ("bsf_coupled_return(Tx, Ty, bound / st->kxx, e, &vx, &vy);",
      "bsf_coupled_return(Tx, Ty, 1.01 * bound / st->kxx, e, &vx, &vy);", "'friction bound'"),
     # a deflection made NaN at the node with the largest pressure: the finiteness check refuses it
-    ("        st->nx[k] = vx;\n        st->ny[k] = vy;\n        st->sliding[k] = over ? 1.0 : 0.0;",
-     "        st->nx[k] = st->q0[k] == st->qmax ? NAN : vx;\n        st->ny[k] = vy;\n"
-     "        st->sliding[k] = over ? 1.0 : 0.0;", "'finite'"),
+    ("    st->nx[k] = vx;\n    st->ny[k] = vy;\n    st->sliding[k] = over ? 1.0 : 0.0;",
+     "    st->nx[k] = st->q0[k] == st->qmax ? NAN : vx;\n    st->ny[k] = vy;\n"
+     "    st->sliding[k] = over ? 1.0 : 0.0;", "'finite'"),
 ], ids=["bound", "finite"])
 def test_the_step_self_checks_catch_a_wrong_step(tmp_path_factory, old, new, words):
     """The self-checks of the step (fused into its loop) refuse a step that a deliberately wrong variant
