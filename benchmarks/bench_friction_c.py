@@ -13,10 +13,13 @@ the march on the n steps and on their even nodes). Then the accuracy of each cho
 seeded operating points per theory and patch (|sigma| log-uniform in [1e-3, 1], |phi| <= 20 1/m,
 chi_gamma in [0, 1]; largest and median |F - F_ref| / |F_ref|, largest over mu Fz). Then (not with ``--steady``;
 alone with ``--transient``) the transient
-step: steps per second against the grid (target: >= 20 000 at the grid of 1e-3), with the NumPy step's rate. Prints figures,
+step: steps per second against the grid (target: >= 20 000 at the grid of 1e-3), with the NumPy step's rate, at one
+column spacing per step (ds = 2a/n); then (``--transient-ds`` alone) with ds chosen apart from the grid: the error of
+the step and that of the grid measured apart, the cheapest grids whose error and whose sum of the two parts are within
+1e-3 at five operating points, the fastest of them against the one-spacing grid in the same process. Prints figures,
 asserts nothing (the timings depend on the load of the machine).
 
-    .venv/bin/python benchmarks/bench_friction_c.py [--steady | --transient]
+    .venv/bin/python benchmarks/bench_friction_c.py [--steady | --transient | --transient-ds]
 """
 
 import math
@@ -209,6 +212,100 @@ def transient(tmp, cc, lib):
         print(f"{theory:8s} {patch:10s} {rows:8s} {n:5d} x {m:3d} {err:9.2e} worst {worst:9.2e} {rate:11.0f} steps/s")
 
 
+#: the steps ds = 2a / N of the scan with the step chosen apart from the grid, the grids of that scan, the
+#: fine grid that isolates the error of the step and the small step that isolates the error of the grid
+DS_STEPS = (64, 96, 128)
+DS_GRIDS = [(n, m) for n in (16, 24, 32, 48, 64) for m in (8, 12, 16, 24, 32)] + [(n, 48) for n in (24, 32, 48)]
+FINE_GRID = (128, 48)
+SMALL_STEP = 384
+
+
+def transient_ds(tmp, cc, lib):
+    """The transient step with ds chosen apart from the grid. The error of the forces after a run with
+    constant inputs (4a of travel) against the converged steady state has two parts: that of the step ds
+    (the BDF2 and the return map in time), measured on the fine grid FINE_GRID, and that of the grid
+    (the columns, the rows and the reads between the nodes), measured at the small step 2a/SMALL_STEP;
+    they can have opposite signs, so that a coarse grid may look more accurate than a finer one at the
+    same ds. A (ds, grid) is taken only where the measured error AND the sum of the two parts' magnitudes
+    are within 1e-3 of |F| at each of the five operating points (no reliance on their cancellation).
+    For each ds, among the three cheapest such grids (nodes), the fastest by the C driver; its rate
+    against that of the grid of one column spacing per step of the first table (the same process)."""
+    p = pf.PAPER
+    exe = tmp / "tdriver"
+    if not exe.exists():
+        (tmp / "tdriver.c").write_text(TDRIVER)
+        subprocess.run([cc, "-std=c99", "-O2", "-I", str(tmp), "-o", str(exe), str(tmp / "tdriver.c"), "-lm"],
+                       check=True)
+    tyre = dict(a=p["a"], b=p["b"], Fz=p["Fz"], mu=p["mu"])
+    points = ((0.05, 0.03),) + OTHER_POINTS
+    print()
+    print("transient step with ds apart from the grid: ds = 2a/N (the speed it stands for at 1 kHz in parentheses);")
+    print(f"error of the step: on the grid {FINE_GRID[0]} x {FINE_GRID[1]}; error of the grid: at ds = 2a/{SMALL_STEP};")
+    print("a (ds, grid) is taken where its error and the sum of the two parts are within 1e-3 |F| at all five points")
+    print(f"{'theory':8s} {'patch':10s} {'rows':8s} {'ds':>14s} {'err step':>9s} {'grid':>8s} {'err grid':>9s} "
+          f"{'error':>9s} {'bound':>9s} {'steps/s C':>10s} {'one-spacing grid':>17s} {'its steps/s':>12s} {'ratio':>6s}")
+
+    def errors(theory, patch, pr, gs, n, m, nd, refs):
+        ds = 2 * p["a"] / nd
+        out = []
+        for (qx, qy), ref in zip(points, refs):
+            try:
+                C = fc.TransientC(lib, theory, patch, pr, k=p["k"], grid=(n, m), grid_spin=gs, **tyre)
+                for _ in range(2 * nd):
+                    C.step(ds, qx, qy, p["phi"], p["chi_gamma"])
+            except fc.CError:
+                return None
+            F = C.forces()
+            out.append(math.hypot(F[0] - ref[0], F[1] - ref[1]) / math.hypot(ref[0], ref[1]))
+        return np.array(out)
+
+    def rate(theory, patch, pr, gs, n, m, nd):
+        ds = 2 * p["a"] / nd
+        steps = 2 * nd
+        reps = max(1, int(4e6 // (n * m * steps)))
+        args = [str(exe), str(fc.THEORIES[theory]), str(fc.PATCHES[patch]), str(fc.PRESSURES[pr]), str(n), str(m),
+                str(steps * reps)] + [repr(float(v)) for v in (p["a"], p["b"], p["Fz"], p["mu"], p["k"], 0.05, 0.03,
+                                                               p["phi"], p["chi_gamma"], ds, gs)]
+        return max(float(subprocess.run(args, capture_output=True, text=True, check=True).stdout.split()[0])
+                   for _ in range(3))
+
+    for theory, patch, rows, base in (("classic", "rectangle", "straight", (64, 16)),
+                                      ("classic", "ellipse", "straight", (64, 24)),
+                                      ("exact", "rectangle", "straight", (96, 32)),
+                                      ("exact", "ellipse", "straight", (96, 32)),
+                                      ("exact", "ellipse", "arcs", (64, 16))):
+        gs = p["phi"] * p["chi_gamma"] if rows == "arcs" else 0.0
+        pr = pf.PRESSURE_OF_PATCH[patch]
+        ref_ws = lib.workspace(theory, patch, pr, k=p["k"], n=1280, m=192, **tyre)
+        refs = [lib.forces(ref_ws, qx, qy, p["phi"], p["chi_gamma"]) for qx, qy in points]
+        grids = [g for g in DS_GRIDS if not (theory == "exact" and g[1] < 8)]
+        e_grid = {g: errors(theory, patch, pr, gs, *g, SMALL_STEP, refs) for g in grids}
+        for nd in DS_STEPS:
+            e_step = errors(theory, patch, pr, gs, *FINE_GRID, nd, refs)
+            ok = []
+            for g in sorted(grids, key=lambda g: ((g[0] + 1) * g[1], g)):
+                if e_grid[g] is None:
+                    continue
+                bound = e_step + e_grid[g]
+                if np.max(bound) > 1e-3:
+                    continue
+                err = errors(theory, patch, pr, gs, *g, nd, refs)
+                if err is not None and np.max(err) <= 1e-3:
+                    ok.append((g, err, bound))
+                if len(ok) == 3:
+                    break
+            ds_txt = f"2a/{nd} ({2 * p['a'] / nd * 1e3:.2f} m/s)"
+            if not ok:
+                print(f"{theory:8s} {patch:10s} {rows:8s} {ds_txt:>14s} {np.max(e_step):9.2e} none of the scan")
+                continue
+            rated = [(rate(theory, patch, pr, gs, *g, nd), g, err, bound) for g, err, bound in ok]
+            r, g, err, bound = max(rated, key=lambda t: t[0])
+            r0 = rate(theory, patch, pr, gs, base[0], base[1], base[0])
+            print(f"{theory:8s} {patch:10s} {rows:8s} {ds_txt:>14s} {np.max(e_step):9.2e} {g[0]:>3d} x {g[1]:<3d} "
+                  f"{np.max(e_grid[g]):9.2e} {np.max(err):9.2e} {np.max(bound):9.2e} {r:10.0f} "
+                  f"{f'{base[0]} x {base[1]} (2a/{base[0]})':>17s} {r0:12.0f} {r / r0:6.2f}")
+
+
 #: operating points (sigma_x, sigma_y) of the Figs. 1-2 tyre at which the chosen transient grids are checked too
 OTHER_POINTS = ((0.02, 0.01), (0.1, 0.06), (-0.05, 0.03), (0.2, 0.12))
 
@@ -267,7 +364,7 @@ def main(argv=None):
     import sys
 
     argv = sys.argv[1:] if argv is None else argv
-    only_transient = "--transient" in argv
+    only_transient = "--transient" in argv or "--transient-ds" in argv
     p = pf.PAPER
     sx = np.linspace(*pf.SIGMA_X_RANGE, 21)
     pts = [(float(x), float(y), float(p["phi"]), float(p["chi_gamma"])) for y in pf.SIGMA_Y_FAMILY for x in sx]
@@ -335,8 +432,10 @@ def main(argv=None):
                           f"{us_py:15.2f} {'<= 50':>7s}")
     if chosen:
         sweep(lib, chosen)
-    if "--steady" not in argv:
+    if "--steady" not in argv and "--transient-ds" not in argv:
         transient(tmp, cc, lib)
+    if "--steady" not in argv:
+        transient_ds(tmp, cc, lib)
     shutil.rmtree(tmp, ignore_errors=True)
 
 

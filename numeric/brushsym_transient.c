@@ -21,6 +21,14 @@
 #define BSF_LOAD_TOL 1e-3
 #define BSF_BOUND_TOL 1e-9
 
+/* the per-node functions of the loops (the march's and the transient step's), inlined there by GNU C
+   compilers (plain static inline functions elsewhere) */
+#if defined(__GNUC__)
+#define BSF_NODE static inline __attribute__((always_inline))
+#else
+#define BSF_NODE static inline
+#endif
+
 /* ---- printed from the model (brushsym.codegen.friction_c.building_blocks) ---- */
 
 /* the lesser / greater of a and b, NaN if either is NaN (as numpy.minimum, numpy.maximum) */
@@ -234,7 +242,7 @@ static double bsf_gauge(int patch, double x, double y, double a, double b)
 }
 
 /* hypot(x, y) > r and hypot(x, y), through the squares where they cannot overflow or underflow */
-static int bsf_norm_gt(double x, double y, double r)
+BSF_NODE int bsf_norm_gt(double x, double y, double r)
 {
     double s = x * x + y * y;
     if (s > 1e-290 && s < 1e290 && r > 1e-145 && r < 1e145)
@@ -242,7 +250,7 @@ static int bsf_norm_gt(double x, double y, double r)
     return hypot(x, y) > r;
 }
 
-static double bsf_norm(double x, double y)
+BSF_NODE double bsf_norm(double x, double y)
 {
     double s = x * x + y * y;
     if (s > 1e-290 && s < 1e290)
@@ -330,7 +338,7 @@ static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, d
 
 /* the isotropic return map with the turning coupling (friction.coupled_return): the point rho s of the
    bound, s = alpha T/|T| + beta J T/|T|, beta = -rho e/|T|, alpha = sqrt(1 - beta^2); 0 for T = 0 */
-static void bsf_coupled_return(double Tx, double Ty, double rho, double e, double *vx, double *vy)
+BSF_NODE void bsf_coupled_return(double Tx, double Ty, double rho, double e, double *vx, double *vy)
 {
     double s2 = Tx * Tx + Ty * Ty, re = rho * e, tn, iq, tx, ty, beta, r, alpha;
     if (s2 > 1e-290 && s2 < 1e290 && fabs(re) < 1e145) {
@@ -380,13 +388,6 @@ static void bsf_aniso_return(double Tx, double Ty, double mq, const double *kinv
 #define BST_G_V (2 * BST_READ + 6)
 #define BST_GEO (2 * BST_READ + 8)
 #define BST_KEY 9
-/* the per-node functions of the step's loops, inlined there by GNU C compilers (a plain static inline
-   function elsewhere) */
-#if defined(__GNUC__)
-#define BST_NODE static inline __attribute__((always_inline))
-#else
-#define BST_NODE static inline
-#endif
 
 int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndoubles, brushsym_error *err)
 {
@@ -451,21 +452,44 @@ static void bst_lobatto(int m, double *t, double *w)
     }
 }
 
+/* the constants of the state that the per-node functions read, copied out of the state into the loops'
+   locals (so that the compiler keeps them in registers across the stores of the loops) */
+typedef struct bst_mat {
+    int iso;
+    double kxx, kxy, kyy, mu, kinv[4];
+    size_t nodes;
+} bst_mat;
+
+static bst_mat bst_mat_of(const brushsym_transient *st)
+{
+    bst_mat mt;
+    int j;
+    mt.iso = st->iso;
+    mt.kxx = st->kxx;
+    mt.kxy = st->kxy;
+    mt.kyy = st->kyy;
+    mt.mu = st->mu;
+    for (j = 0; j < 4; j++)
+        mt.kinv[j] = st->kinv[j];
+    mt.nodes = st->nodes;
+    return mt;
+}
+
 /* the self-checks at node k, deflection (ux, uy) there, bd the bound there and big the largest: the first
    node whose deflection is not finite (bad_f) and the first finite one beyond the friction bound (bad_b),
    st->nodes while there is none (called node by node in the step's loop and by bst_check_bound) */
-BST_NODE void bst_check_node(const brushsym_transient *st, size_t k, double ux, double uy, double bd, double big,
-                           size_t *bad_f, size_t *bad_b)
+BSF_NODE void bst_check_node(const bst_mat *mt, size_t k, double ux, double uy, double bd, double big, size_t *bad_f,
+                              size_t *bad_b)
 {
     double qx, qy;
     if (!(isfinite(ux) && isfinite(uy))) {
-        if (*bad_f == st->nodes)
+        if (*bad_f == mt->nodes)
             *bad_f = k;
         return;
     }
-    if (!isfinite(st->mu) || *bad_b != st->nodes)
+    if (!isfinite(mt->mu) || *bad_b != mt->nodes)
         return;
-    bsf_shear_stress(ux, uy, st->kxx, st->kxy, st->kyy, &qx, &qy);
+    bsf_shear_stress(ux, uy, mt->kxx, mt->kxy, mt->kyy, &qx, &qy);
     if (bsf_norm_gt(qx, qy, bd * (1 + BSF_BOUND_TOL) + BSF_BOUND_TOL * big))
         *bad_b = k;
 }
@@ -493,8 +517,9 @@ static int bst_check_bound(const brushsym_transient *st, const double *ux, const
 {
     size_t k, bad_f = st->nodes, bad_b = st->nodes;
     double f1 = Fz / st->Fz0, f2 = st->a0 / a, big = bst_big(st, f1, f2);
+    bst_mat mt = bst_mat_of(st);
     for (k = 0; k < st->nodes; k++)
-        bst_check_node(st, k, ux[k], uy[k], st->mu * st->q0[k] * f1 * f2, big, &bad_f, &bad_b);
+        bst_check_node(&mt, k, ux[k], uy[k], st->mu * st->q0[k] * f1 * f2, big, &bad_f, &bad_b);
     return bst_check_report(st, bad_f, bad_b, what_finite, what_bound, err);
 }
 
@@ -1030,33 +1055,34 @@ static void bst_increment(double x, double y, double T, double pg, double pp, co
 
 /* the end of a node's update: the return map onto the friction bound (transient._return_map) of the trial
    T whose adhesion value is v (e: the turning coupling of the update, c its coefficient), the result
-   stored at node k with its sliding flag, and the node's self-checks (bst_check_node) */
-BST_NODE void bst_finish(brushsym_transient *st, size_t k, double Tx, double Ty, double vx, double vy, double e,
-                              double c, double bound, double big, size_t *bad_f, size_t *bad_b)
+   stored at node k of nx, ny with its sliding flag, and the node's self-checks (bst_check_node) */
+BSF_NODE void bst_finish(const bst_mat *mt, double *nx, double *ny, double *sliding, size_t k, double Tx, double Ty,
+                         double vx, double vy, double e, double c, double bound, double big, size_t *bad_f,
+                         size_t *bad_b)
 {
     int over;
-    if (st->iso) {
+    if (mt->iso) {
         /* k |v| > bound through the squares (bsf_norm_gt) */
-        over = bsf_norm_gt(st->kxx * vx, st->kxx * vy, bound);
+        over = bsf_norm_gt(mt->kxx * vx, mt->kxx * vy, bound);
         if (over && e == 0.0) {
             /* no turning coupling in the update: the radial return rho T / |T| */
-            double rho = bound / st->kxx, tn = bsf_norm(Tx, Ty), fac = tn > 0 ? rho / tn : 0.0;
+            double rho = bound / mt->kxx, tn = bsf_norm(Tx, Ty), fac = tn > 0 ? rho / tn : 0.0;
             vx = Tx * fac;
             vy = Ty * fac;
         } else if (over)
-            bsf_coupled_return(Tx, Ty, bound / st->kxx, e, &vx, &vy);
+            bsf_coupled_return(Tx, Ty, bound / mt->kxx, e, &vx, &vy);
     } else {
-        over = bsf_norm_gt(st->kxx * vx + st->kxy * vy, st->kxy * vx + st->kyy * vy, bound);
+        over = bsf_norm_gt(mt->kxx * vx + mt->kxy * vy, mt->kxy * vx + mt->kyy * vy, bound);
         if (over)
-            bsf_aniso_return(Tx, Ty, bound, st->kinv, st->kxx, st->kxy, st->kyy, e, c, &vx, &vy);
+            bsf_aniso_return(Tx, Ty, bound, mt->kinv, mt->kxx, mt->kxy, mt->kyy, e, c, &vx, &vy);
     }
-    st->nx[k] = vx;
-    st->ny[k] = vy;
-    st->sliding[k] = over ? 1.0 : 0.0;
+    nx[k] = vx;
+    ny[k] = vy;
+    sliding[k] = over ? 1.0 : 0.0;
     if (over)
-        bst_check_node(st, k, vx, vy, bound, big, bad_f, bad_b);
+        bst_check_node(mt, k, vx, vy, bound, big, bad_f, bad_b);
     else if (!(isfinite(vx) && isfinite(vy))) {
-        if (*bad_f == st->nodes)
+        if (*bad_f == mt->nodes)
             *bad_f = k;
     }
     /* else the node is within the bound by the test that kept it in adhesion: bst_check_node's test is
@@ -1078,36 +1104,43 @@ typedef struct bst_bdf2 {
    bst_row_read, the fraction of a spacing being the same at every column); then the BDF2 update and
    bst_finish, as at any other node. No geometry is read or stored for these nodes. */
 static inline void bst_row_run(brushsym_transient *st, size_t k0, size_t k1, int nr, size_t d1, size_t d2,
-                               const double *w1, const double *w2, const bst_bdf2 *q, size_t *bad_f, size_t *bad_b)
+                               const double *w1, const double *w2, const bst_bdf2 *qp, size_t *bad_f, size_t *bad_b)
 {
-    size_t k;
-    const double *ux = st->ux, *uy = st->uy, *px = st->px, *py = st->py;
+    size_t k, bf = *bad_f, bb = *bad_b;
+    const double *ux = st->ux, *uy = st->uy, *px = st->px, *py = st->py, *x0 = st->x0, *y0 = st->y0, *q0 = st->q0;
+    double *nx = st->nx, *ny = st->ny, *sl = st->sliding;
+    const bst_bdf2 q = *qp;
+    const bst_mat mt = bst_mat_of(st);
+    const double a0 = w1[0], a1 = w1[1], a2 = w1[2], a3 = w1[3], b0 = w2[0], b1 = w2[1], b2 = w2[2], b3 = w2[3];
+    const int finite_mu = isfinite(mt.mu);
     for (k = k0; k <= k1; k++) {
-        double x = st->x0[k] * q->r, y = st->y0[k], ufx, ufy, u2x, u2y, Tx, Ty, vx, vy, bound;
-        size_t b1 = k - d1, b2 = k - d2;
+        double x = x0[k] * q.r, y = y0[k], ufx, ufy, u2x, u2y, Tx, Ty, vx, vy, bound;
+        size_t i1 = k - d1, i2 = k - d2;
         if (nr == 1) {
-            ufx = ux[b1];
-            ufy = uy[b1];
-            u2x = px[b2];
-            u2y = py[b2];
+            ufx = ux[i1];
+            ufy = uy[i1];
+            u2x = px[i2];
+            u2y = py[i2];
         } else {
-            ufx = (w1[0] * ux[b1] + w1[1] * ux[b1 + 1]) + (w1[2] * ux[b1 + 2] + w1[3] * ux[b1 + 3]);
-            ufy = (w1[0] * uy[b1] + w1[1] * uy[b1 + 1]) + (w1[2] * uy[b1 + 2] + w1[3] * uy[b1 + 3]);
-            u2x = (w2[0] * px[b2] + w2[1] * px[b2 + 1]) + (w2[2] * px[b2 + 2] + w2[3] * px[b2 + 3]);
-            u2y = (w2[0] * py[b2] + w2[1] * py[b2 + 1]) + (w2[2] * py[b2 + 2] + w2[3] * py[b2 + 3]);
+            ufx = (a0 * ux[i1] + a1 * ux[i1 + 1]) + (a2 * ux[i1 + 2] + a3 * ux[i1 + 3]);
+            ufy = (a0 * uy[i1] + a1 * uy[i1 + 1]) + (a2 * uy[i1 + 2] + a3 * uy[i1 + 3]);
+            u2x = (b0 * px[i2] + b1 * px[i2 + 1]) + (b2 * px[i2 + 2] + b3 * px[i2 + 3]);
+            u2y = (b0 * py[i2] + b1 * py[i2 + 1]) + (b2 * py[i2 + 2] + b3 * py[i2 + 3]);
         }
-        Tx = q->al1 * ufx - q->al2 * u2x + q->cb * (q->sx - q->ph * y);
-        Ty = q->al1 * ufy - q->al2 * u2y + q->cb * (q->sy + q->ph * x);
-        if (q->turn) {
-            vx = q->B[0] * Tx + q->B[1] * Ty;
-            vy = q->B[2] * Tx + q->B[3] * Ty;
+        Tx = q.al1 * ufx - q.al2 * u2x + q.cb * (q.sx - q.ph * y);
+        Ty = q.al1 * ufy - q.al2 * u2y + q.cb * (q.sy + q.ph * x);
+        if (q.turn) {
+            vx = q.B[0] * Tx + q.B[1] * Ty;
+            vy = q.B[2] * Tx + q.B[3] * Ty;
         } else {
             vx = Tx;
             vy = Ty;
         }
-        bound = isfinite(st->mu) ? st->mu * st->q0[k] * q->f1 * q->f2 : INFINITY;
-        bst_finish(st, k, Tx, Ty, vx, vy, q->e, q->cb, bound, q->big, bad_f, bad_b);
+        bound = finite_mu ? mt.mu * q0[k] * q.f1 * q.f2 : INFINITY;
+        bst_finish(&mt, nx, ny, sl, k, Tx, Ty, vx, vy, q.e, q.cb, bound, q.big, &bf, &bb);
     }
+    *bad_f = bf;
+    *bad_b = bb;
     st->row_run_nodes += k1 + 1 - k0;
 }
 
@@ -1119,6 +1152,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     size_t rowoff = 0, rowend = 0, klo = 0, khi = 0, d1 = 0, d2 = 0;
     double w1[4] = {0.0, 1.0, 0.0, 0.0}, w2[4] = {0.0, 1.0, 0.0, 0.0};
     bst_bdf2 q;
+    bst_mat mt;
     double pr1 = -1.0, pr2 = -1.0, cf = 0.0, cf2 = 0.0;
     double pg = 0.0, pp = 0.0, a_old, r, f1, f2, *tmpx, *tmpy, al1 = 0.0, al2 = 0.0, cb = 0.0, key[BST_KEY], Bc[4] = {1.0, 0.0, 0.0, 1.0}, scratch[BST_GEO];
     bst_stepc sc;
@@ -1205,6 +1239,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
         st->geo_reused++;
     bad_f = bad_b = st->nodes;
     big = bst_big(st, f1, f2);
+    mt = bst_mat_of(st);
     q.al1 = al1;
     q.al2 = al2;
     q.cb = cb;
@@ -1339,7 +1374,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             st->nx[k] = st->nx[k - 1];
             st->ny[k] = st->ny[k - 1];
             st->sliding[k] = st->sliding[k - 1];
-            bst_check_node(st, k, st->nx[k], st->ny[k], st->mu * st->q0[k] * f1 * f2, big, &bad_f, &bad_b);
+            bst_check_node(&mt, k, st->nx[k], st->ny[k], st->mu * st->q0[k] * f1 * f2, big, &bad_f, &bad_b);
             continue;
         }
         inside = g[BST_G_IN] != 0.0;
@@ -1372,7 +1407,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             }
         }
         bound = isfinite(st->mu) ? st->mu * st->q0[k] * f1 * f2 : INFINITY;
-        bst_finish(st, k, Tx, Ty, vx, vy, e, c, bound, big, &bad_f, &bad_b);
+        bst_finish(&mt, st->nx, st->ny, st->sliding, k, Tx, Ty, vx, vy, e, c, bound, big, &bad_f, &bad_b);
     }
     /* the geometry stored in the state is that of this step (whether or not the step passes its checks) */
     for (k = 0; k < BST_KEY; k++) {

@@ -12,6 +12,14 @@
 #define BSF_LOAD_TOL 1e-3
 #define BSF_BOUND_TOL 1e-9
 
+/* the per-node functions of the loops (the march's and the transient step's), inlined there by GNU C
+   compilers (plain static inline functions elsewhere) */
+#if defined(__GNUC__)
+#define BSF_NODE static inline __attribute__((always_inline))
+#else
+#define BSF_NODE static inline
+#endif
+
 /* @BRUSHSYM_GENERATED_BLOCKS@ */
 
 static int bsf_fail(brushsym_error *err, int code, size_t index, const char *message)
@@ -153,7 +161,7 @@ static double bsf_gauge(int patch, double x, double y, double a, double b)
 }
 
 /* hypot(x, y) > r and hypot(x, y), through the squares where they cannot overflow or underflow */
-static int bsf_norm_gt(double x, double y, double r)
+BSF_NODE int bsf_norm_gt(double x, double y, double r)
 {
     double s = x * x + y * y;
     if (s > 1e-290 && s < 1e290 && r > 1e-145 && r < 1e145)
@@ -161,7 +169,7 @@ static int bsf_norm_gt(double x, double y, double r)
     return hypot(x, y) > r;
 }
 
-static double bsf_norm(double x, double y)
+BSF_NODE double bsf_norm(double x, double y)
 {
     double s = x * x + y * y;
     if (s > 1e-290 && s < 1e290)
@@ -249,7 +257,7 @@ static void bsf_slide_aniso(double Tx, double Ty, double mq, const double *Ki, d
 
 /* the isotropic return map with the turning coupling (friction.coupled_return): the point rho s of the
    bound, s = alpha T/|T| + beta J T/|T|, beta = -rho e/|T|, alpha = sqrt(1 - beta^2); 0 for T = 0 */
-static void bsf_coupled_return(double Tx, double Ty, double rho, double e, double *vx, double *vy)
+BSF_NODE void bsf_coupled_return(double Tx, double Ty, double rho, double e, double *vx, double *vy)
 {
     double s2 = Tx * Tx + Ty * Ty, re = rho * e, tn, iq, tx, ty, beta, r, alpha;
     if (s2 > 1e-290 && s2 < 1e290 && fabs(re) < 1e145) {
