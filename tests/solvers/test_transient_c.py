@@ -504,12 +504,12 @@ def test_bad_grid_spin(lib, gs, words):
 
 @pytest.mark.parametrize("old,new,words", [
     # the coupled return onto a radius 1 % beyond the bound: the fused bound check refuses the step
-    ("bsf_coupled_return(Tx, Ty, bound / st->kxx, e, &vx, &vy);",
-     "bsf_coupled_return(Tx, Ty, 1.01 * bound / st->kxx, e, &vx, &vy);", "'friction bound'"),
-    # a deflection made NaN at the node with the largest pressure: the finiteness check refuses it
-    ("    st->nx[k] = vx;\n    st->ny[k] = vy;\n    st->sliding[k] = over ? 1.0 : 0.0;",
-     "    st->nx[k] = st->q0[k] == st->qmax ? NAN : vx;\n    st->ny[k] = vy;\n"
-     "    st->sliding[k] = over ? 1.0 : 0.0;", "'finite'"),
+    ("bsf_coupled_return(Tx, Ty, bound / mt->kxx, e, &vx, &vy);",
+     "bsf_coupled_return(Tx, Ty, 1.01 * bound / mt->kxx, e, &vx, &vy);", "'friction bound'"),
+    # a deflection made NaN at the node with the largest pressure (its bound is the largest, big): the
+    # finiteness check refuses it
+    ("    nx[k] = vx;\n    ny[k] = vy;\n    sliding[k] = over ? 1.0 : 0.0;",
+     "    nx[k] = bound == big ? NAN : vx;\n    ny[k] = vy;\n    sliding[k] = over ? 1.0 : 0.0;", "'finite'"),
 ], ids=["bound", "finite"])
 def test_the_step_self_checks_catch_a_wrong_step(tmp_path_factory, old, new, words):
     """The self-checks of the step (fused into its loop) refuse a step that a deliberately wrong variant
