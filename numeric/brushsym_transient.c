@@ -875,7 +875,7 @@ static void bst_node_read(size_t idx, double *rd)
 /* the field (ux, uy) of n + 1 columns a row at a read: along each row (four independent products
    summed pairwise), then across the rows; the tensor-product weights of transient._interp in an
    order with short dependency chains */
-static void bst_apply(const double *rd, const double *ux, const double *uy, int n, double *ox, double *oy)
+BSF_NODE void bst_apply(const double *rd, const double *ux, const double *uy, int n, double *ox, double *oy)
 {
     size_t base = (size_t)rd[1];
     const double *rx = ux + base, *ry = uy + base, *wl = rd + 3;
@@ -885,6 +885,20 @@ static void bst_apply(const double *rd, const double *ux, const double *uy, int 
     } else if (rd[0] == 2.0) {
         *ox = (wl[0] * rx[0] + wl[1] * rx[1]) + (wl[2] * rx[2] + wl[3] * rx[3]);
         *oy = (wl[0] * ry[0] + wl[1] * ry[1]) + (wl[2] * ry[2] + wl[3] * ry[3]);
+    } else if (rd[0] == 3.0 && rd[2] == 4.0) {
+        /* four rows (the general case of the exact theory's feet between rows): the loop below unrolled */
+        size_t r1 = (size_t)n + 1, r2 = 2 * r1, r3 = 3 * r1;
+        double ax0 = (wl[0] * rx[0] + wl[1] * rx[1]) + (wl[2] * rx[2] + wl[3] * rx[3]);
+        double ay0 = (wl[0] * ry[0] + wl[1] * ry[1]) + (wl[2] * ry[2] + wl[3] * ry[3]);
+        double ax1 = (wl[0] * rx[r1] + wl[1] * rx[r1 + 1]) + (wl[2] * rx[r1 + 2] + wl[3] * rx[r1 + 3]);
+        double ay1 = (wl[0] * ry[r1] + wl[1] * ry[r1 + 1]) + (wl[2] * ry[r1 + 2] + wl[3] * ry[r1 + 3]);
+        double ax2 = (wl[0] * rx[r2] + wl[1] * rx[r2 + 1]) + (wl[2] * rx[r2 + 2] + wl[3] * rx[r2 + 3]);
+        double ay2 = (wl[0] * ry[r2] + wl[1] * ry[r2 + 1]) + (wl[2] * ry[r2 + 2] + wl[3] * ry[r2 + 3]);
+        double ax3 = (wl[0] * rx[r3] + wl[1] * rx[r3 + 1]) + (wl[2] * rx[r3 + 2] + wl[3] * rx[r3 + 3]);
+        double ay3 = (wl[0] * ry[r3] + wl[1] * ry[r3 + 1]) + (wl[2] * ry[r3 + 2] + wl[3] * ry[r3 + 3]);
+        /* summed in the loop's order (0 + w0 a0 + w1 a1 + w2 a2 + w3 a3) */
+        *ox = (((0.0 + rd[7] * ax0) + rd[8] * ax1) + rd[9] * ax2) + rd[10] * ax3;
+        *oy = (((0.0 + rd[7] * ay0) + rd[8] * ay1) + rd[9] * ay2) + rd[10] * ay3;
     } else if (rd[0] == 3.0) {
         int l, nj = (int)rd[2];
         double sx = 0.0, sy = 0.0;
