@@ -1110,15 +1110,36 @@ typedef struct bst_bdf2 {
     int turn;
 } bst_bdf2;
 
-/* the row run: the nodes k0..k1 of a row of a step whose feet stay on the rows (the paths of the rows with
-   the patch unchanged over this step and the step before) and whose two feet are inside the row, away from
-   its ends: the foot over this step read from ux, uy at node k - d1 and the foot over the step before from
-   px, py at k - d2, each the node itself (nr = 1: a whole number of column spacings) or the cubic along the
-   row from there with the weights w1, w2 (nr = 4), the same for every node of the row (the reads of
-   bst_row_read, the fraction of a spacing being the same at every column); then the BDF2 update and
+/* the fractional column of the foot at travel xf on a straight row whose old half length is xl (bst_foot's
+   column, (1 - xf / xl) n / 2, with the scale h = n / (2 xl)) */
+static inline double bst_row_col(double xf, double half_n, double h)
+{
+    return half_n - xf * h;
+}
+
+/* the stretched row run's bounds at a node at x (hs: bst_row_run's): its two feet at columns >= 1 (lower: 0) or
+   < n - 1 (upper: 1); the columns increase with the node's column, so each holds from some column on (lower)
+   or up to some column (upper) */
+static inline int bst_stretch_ok(double x, const double *hs, int upper)
+{
+    double xf = x + hs[2], c1 = bst_row_col(xf, hs[4], hs[0]), c2 = bst_row_col(xf + hs[3], hs[4], hs[1]);
+    double top = 2.0 * hs[4] - 1.0;
+    return upper ? c1 < top && c2 < top : c1 >= 1.0 && c2 >= 1.0;
+}
+
+/* the row run: the nodes k0..k1 of a row of a step whose feet stay on the rows and whose two feet are inside
+   the row, away from its ends. nr = 1 or 4: the paths of the rows with the patch unchanged over this step and
+   the step before; the foot over this step read from ux, uy at node k - d1 and the foot over the step before
+   from px, py at k - d2, each the node itself (nr = 1: a whole number of column spacings) or the cubic along
+   the row from there with the weights w1, w2 (nr = 4), the same for every node of the row (the reads of
+   bst_row_read, the fraction of a spacing being the same at every column). nr = 5: straight rows and
+   straight paths with the semilength changing (the row stretched from step to step): the feet at travel
+   x + ds and x + ds + ds_prev, at the columns bst_row_col of the old rows (half length 1 / (2 hs[0] / n) and
+   1 / (2 hs[1] / n)), the cubic along the row there (bst_interp's read on a row). Then the BDF2 update and
    bst_finish, as at any other node. No geometry is read or stored for these nodes. */
 static inline void bst_row_run(brushsym_transient *st, size_t k0, size_t k1, int nr, size_t d1, size_t d2,
-                               const double *w1, const double *w2, const bst_bdf2 *qp, size_t *bad_f, size_t *bad_b)
+                               const double *w1, const double *w2, const bst_bdf2 *qp, size_t *bad_f, size_t *bad_b,
+                               size_t rowoff, const double *hs)
 {
     size_t k, bf = *bad_f, bb = *bad_b;
     const double *ux = st->ux, *uy = st->uy, *px = st->px, *py = st->py, *x0 = st->x0, *y0 = st->y0, *q0 = st->q0;
@@ -1130,7 +1151,18 @@ static inline void bst_row_run(brushsym_transient *st, size_t k0, size_t k1, int
     for (k = k0; k <= k1; k++) {
         double x = x0[k] * q.r, y = y0[k], ufx, ufy, u2x, u2y, Tx, Ty, vx, vy, bound;
         size_t i1 = k - d1, i2 = k - d2;
-        if (nr == 1) {
+        if (nr == 5) {
+            double xf = x + hs[2], c1 = bst_row_col(xf, hs[4], hs[0]), c2 = bst_row_col(xf + hs[3], hs[4], hs[1]);
+            double j1 = floor(c1), j2 = floor(c2), v1[4], v2[4];
+            bst_row_weights(c1 - j1, v1);
+            bst_row_weights(c2 - j2, v2);
+            i1 = rowoff + (size_t)j1 - 1;
+            i2 = rowoff + (size_t)j2 - 1;
+            ufx = (v1[0] * ux[i1] + v1[1] * ux[i1 + 1]) + (v1[2] * ux[i1 + 2] + v1[3] * ux[i1 + 3]);
+            ufy = (v1[0] * uy[i1] + v1[1] * uy[i1 + 1]) + (v1[2] * uy[i1 + 2] + v1[3] * uy[i1 + 3]);
+            u2x = (v2[0] * px[i2] + v2[1] * px[i2 + 1]) + (v2[2] * px[i2 + 2] + v2[3] * px[i2 + 3]);
+            u2y = (v2[0] * py[i2] + v2[1] * py[i2 + 1]) + (v2[2] * py[i2 + 2] + v2[3] * py[i2 + 3]);
+        } else if (nr == 1) {
             ufx = ux[i1];
             ufy = uy[i1];
             u2x = px[i2];
@@ -1164,7 +1196,8 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
     size_t k;
     int rc, n = st ? st->n : 0, row = 0, P = 0, P2 = 0, shifted, shifted2, cached, fill, nr = 0;
     size_t rowoff = 0, rowend = 0, klo = 0, khi = 0, d1 = 0, d2 = 0;
-    double w1[4] = {0.0, 1.0, 0.0, 0.0}, w2[4] = {0.0, 1.0, 0.0, 0.0};
+    double w1[4] = {0.0, 1.0, 0.0, 0.0}, w2[4] = {0.0, 1.0, 0.0, 0.0}, hs[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+    int stretch;
     bst_bdf2 q;
     bst_mat mt;
     double pr1 = -1.0, pr2 = -1.0, cf = 0.0, cf2 = 0.0;
@@ -1224,6 +1257,12 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
        with the patch unchanged: the feet stay on their rows */
     shifted = pg == st->gspin && a_new == a_old && (st->gkap == 0.0 || a_old == st->a0);
     shifted2 = shifted && st->has_prev && st->pg_prev == st->gspin && st->a_prev == a_old;
+    /* straight rows and straight paths over this step and the step before with the semilength changing: the
+       feet are on their rows, at columns linear in the column (the stretched row run) */
+    stretch = !shifted2 && st->gkap == 0.0 && pg == 0.0 && st->has_prev && st->pg_prev == 0.0;
+    hs[2] = ds;
+    hs[3] = st->ds_prev;
+    hs[4] = 0.5 * n;
     /* the key of the geometry of the step (feet, entry times, increments): ds, the spins, the
        semilengths and the step before; the geometry is read from the state when the stored one has
        this key */
@@ -1333,12 +1372,35 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                     }
                 }
             }
+            if (klo == rowend && stretch) {
+                /* straight rows and paths, the semilength changing: the feet's columns are linear in the
+                   column, with another slope than 1 (the rows stretched); the run takes the columns whose two
+                   feet are at columns in [1, n - 1) (the cubic's stencil inside the row), found with the
+                   run's own arithmetic (the feet's columns increase with the column) */
+                double xlo = bsf_xl(st->patch, a_old, st->b, y), xlp = bsf_xl(st->patch, st->a_prev, st->b, y);
+                if (xlo > 0.0 && xlp > 0.0 && st->x0[rowoff] != st->x0[rowend - 1]) {
+                    size_t ilo = 0, ihi = (size_t)n;
+                    hs[0] = 0.5 * n / xlo;
+                    hs[1] = 0.5 * n / xlp;
+                    while (ilo <= ihi && !bst_stretch_ok(st->x0[rowoff + ilo] * r, hs, 0))
+                        ilo++;
+                    while (ihi > ilo && !bst_stretch_ok(st->x0[rowoff + ihi] * r, hs, 1))
+                        ihi--;
+                    if (ilo <= ihi && bst_stretch_ok(st->x0[rowoff + ihi] * r, hs, 1)) {
+                        nr = 5;
+                        klo = rowoff + ilo;
+                        khi = rowoff + ihi;
+                    }
+                }
+            }
         }
         if (k == klo) {
             if (nr == 1)
-                bst_row_run(st, klo, khi, 1, d1, d2, w1, w2, &q, &bad_f, &bad_b);
+                bst_row_run(st, klo, khi, 1, d1, d2, w1, w2, &q, &bad_f, &bad_b, rowoff, hs);
+            else if (nr == 4)
+                bst_row_run(st, klo, khi, 4, d1, d2, w1, w2, &q, &bad_f, &bad_b, rowoff, hs);
             else
-                bst_row_run(st, klo, khi, 4, d1, d2, w1, w2, &q, &bad_f, &bad_b);
+                bst_row_run(st, klo, khi, 5, d1, d2, w1, w2, &q, &bad_f, &bad_b, rowoff, hs);
             k = khi;
             continue;
         }

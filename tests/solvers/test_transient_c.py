@@ -316,7 +316,8 @@ def test_row_run_takes_the_inner_nodes(lib, k):
     """The row run (the nodes whose two feet are inside their row, read with weights constant along the
     row, no geometry stored) takes exactly the nodes it may: on the classic rectangle with steps of one
     spacing the columns 2..n of every row from the second step on, none at the first step (no step
-    before) nor after a change of the patch; on the classic ellipse and on the arcs of the exact ellipse
+    before); at a change of the semilength the stretched run takes the inner nodes (the feet at
+    columns linear in the column); on the classic ellipse and on the arcs of the exact ellipse
     (fractions of a spacing) the inner columns of the rows; the results are those of the Python step
     either way (a wrong fraction of the row run is caught by test_wrong_row_shift_is_caught)."""
     n, m = 16, 8
@@ -327,7 +328,8 @@ def test_row_run_takes_the_inner_nodes(lib, k):
     wF, wu, wsf, _, C = run_both(lib, "classic", "rectangle", "parabolic", k, (n, m), steps)
     assert wF <= TOL and wu <= TOL and wsf <= TOL
     # steps 2, 3, 4 on the first patch; the change (step 5) and the step after it (the step before on the
-    # old patch) none; steps 7, 8 on the new patch (steps of 2a/n at a = 1.02 a0: not whole spacings)
+    # old patch) by the stretched run; steps 7, 8 on the new patch (steps of 2a/n at a = 1.02 a0: not
+    # whole spacings)
     per_step = m * (n - 1)
     assert C.st.row_run_nodes > 3 * per_step
     C2 = fc.TransientC(lib, "classic", "rectangle", "parabolic", k=k, grid=(n, m), **TYRE)
@@ -336,12 +338,29 @@ def test_row_run_takes_the_inner_nodes(lib, k):
     assert C2.st.row_run_nodes == 3 * per_step
     for ds_, q in steps[4:6]:
         C2.step(ds_, q["sigma_x"], q["sigma_y"], q["phi"], q["chi_gamma"], q["Fz"], q["a"])
-    assert C2.st.row_run_nodes == 3 * per_step
+    assert 3 * per_step + m * (n - 6) <= C2.st.row_run_nodes <= 5 * per_step
     for theory, patch, gs in (("classic", "ellipse", 0.0), ("exact", "ellipse", PG)):
         steps = _mirror(reuse_steps(10, n, theory), 1.0) if theory == "exact" else [(0.7 * ds, inp)] * 10
         wF, wu, wsf, _, C = run_both(lib, theory, patch, "paraboloid", k, (n, m), steps, grid_spin=gs)
         assert wF <= TOL and wu <= TOL and wsf <= TOL
         assert 0.4 * 9 * C.st.nodes < C.st.row_run_nodes < 9 * C.st.nodes
+
+
+@pytest.mark.parametrize("patch,pressure", [("rectangle", "parabolic"), ("ellipse", "paraboloid")])
+@pytest.mark.parametrize("k", [K_ISO, K_ANISO], ids=["iso", "aniso"])
+def test_stretched_row_run_follows_python(lib, tmp_path_factory, patch, pressure, k):
+    """The classic theory with the load and the semilength changing at every step (and ds too): the
+    feet stay on their rows at columns linear in the column (the rows stretched), and the stretched row
+    run takes the inner nodes of the rows; the results are those of the Python step. A deliberately
+    wrong variant (the foot over the step before located on the rows of the old semilength instead of
+    the one before it) departs from it."""
+    steps = manoeuvre(30, 16)
+    wF, wu, wsf, _, C = run_both(lib, "classic", patch, pressure, k, (16, 8), steps)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+    assert C.st.row_run_nodes > 0.5 * (len(steps) - 1) * C.st.nodes
+    bad = _variant(tmp_path_factory, "transient_c_wrong_stretch", "hs[1] = 0.5 * n / xlp;", "hs[1] = 0.5 * n / xlo;")
+    wF, wu, _, _, _ = run_both(bad, "classic", patch, pressure, k, (16, 8), steps)
+    assert max(wF, wu) > 1e-6
 
 
 def reuse_steps(nsteps, n, theory, a=TYRE["a"]):
