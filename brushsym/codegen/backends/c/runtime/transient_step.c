@@ -433,7 +433,7 @@ static void bst_row_weights(double f, double *w)
    cubic Lagrange along the rows from column i0 - 1 and across the rows from js[0] */
 static void bst_interp(const brushsym_transient *st, double col, double erow, int hint, double *rd)
 {
-    int n = st->n, m = st->m, i0, j0, k, l, nj, lo;
+    int n = st->n, m = st->m, i0, j0, k, nj, lo;
     int js[4];
     double f, *wl = rd + 3, *wr = rd + 7;
     const double *rows = st->rows;
@@ -465,15 +465,16 @@ static void bst_interp(const brushsym_transient *st, double col, double erow, in
     } else {
         j0 = lo - 2;
         j0 = j0 < 0 ? 0 : (j0 > m - 4 ? m - 4 : j0);
+        double d0 = erow - rows[j0], d1 = erow - rows[j0 + 1], d2 = erow - rows[j0 + 2], d3 = erow - rows[j0 + 3];
+        const double *ri = st->rinv + 4 * j0;
         for (k = 0; k < 4; k++)
             js[k] = j0 + k;
-        for (k = 0; k < 4; k++) {
-            double wk = st->rinv[4 * j0 + k];
-            for (l = 0; l < 4; l++)
-                if (l != k)
-                    wk = wk * (erow - rows[js[l]]);
-            wr[k] = wk;
-        }
+        /* the Lagrange weight of row k: its inverse denominator times the product over the other rows l,
+           in increasing l */
+        wr[0] = ((ri[0] * d1) * d2) * d3;
+        wr[1] = ((ri[1] * d0) * d2) * d3;
+        wr[2] = ((ri[2] * d0) * d1) * d3;
+        wr[3] = ((ri[3] * d0) * d1) * d2;
         nj = 4;
     }
     rd[0] = 3.0;
@@ -1032,7 +1033,16 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             continue;
         }
         i = (int)(k - rowoff);
-        if (!cached) {
+        if (!cached && k > rowoff && x == st->x0[k - 1] * r && y == st->y0[k - 1]) {
+            /* at the position of the node before (the rows y = +-b of the ellipse, x_L = 0), which took this
+               path too (no row run on such a row): the same geometry (a function of the position, the row
+               and the step's constants), already in scratch memory or copied in the state's */
+            if (g != scratch) {
+                int l;
+                for (l = 0; l < BST_GEO; l++)
+                    g[l] = g[l - BST_GEO];
+            }
+        } else if (!cached) {
             double xf, yf, *r2 = g + BST_READ;
             int in2 = -1;
             g[0] = r2[0] = 0.0;
