@@ -15,10 +15,17 @@ and patch, the error of the force vector at n steps is split, on the same m char
 and the error across the characteristics (m against 192 at 1280 steps).  All relative to |F| of the
 converged solution (1280 steps, 192 characteristics).  Prints only; asserts nothing.
 
-    python benchmarks/bench_march_error.py
+``--across`` prints instead the error across the characteristics alone against m (at 640 steps, against
+192 characteristics) at three operating points for the four theory and patch pairs, and the feet
+:math:`\eta / b` between which a characteristic of the 192 has an adhesion zone after its entry node
+(where that starts or stops, the line force is not smooth in :math:`\eta`: a kink of the integrand
+across the characteristics that falls inside a panel of the Gauss-Legendre rule).
+
+    python benchmarks/bench_march_error.py [--across]
 """
 
 import math
+import sys
 
 import numpy as np
 
@@ -58,13 +65,70 @@ def _split(theory, patch, point, m, steps):
     return out
 
 
+ACROSS_M = (12, 16, 24, 32, 48, 64)
+ACROSS_STEPS = 640
+
+
+def _feet(r):
+    """Feet eta of the characteristics of a result's grid (one per characteristic; split arcs share it)."""
+    g = r.grid
+    if g.theory == "exact":
+        eta, _ = fr.arc_coordinates(g.x[:, 0], g.y[:, 0], abs(g.phi_gamma), -1.0 if g.phi_gamma < 0 else 1.0)
+    else:
+        eta = g.y[:, 0]
+    return np.asarray(eta, dtype=float)
+
+
+def _adhesion_intervals(r):
+    """Intervals of the feet eta (between neighbouring characteristics) where a characteristic has an
+    adhesion zone after its entry node, merged over the split halves of an arc."""
+    lines = r.grid.w.shape[0]
+    sl = r.sliding.reshape(lines, -1)
+    stuck = (~sl[:, 1:]).any(axis=1)
+    eta = np.round(_feet(r), 13)
+    feet = np.unique(eta)
+    has = np.array([stuck[eta == e].any() for e in feet])
+    out, start = [], None
+    for i, h in enumerate(has):
+        if h and start is None:
+            start = feet[i] if i == 0 else 0.5 * (feet[i - 1] + feet[i])
+        if not h and start is not None:
+            out.append((start, 0.5 * (feet[i - 1] + feet[i])))
+            start = None
+    if start is not None:
+        out.append((start, feet[-1]))
+    return out
+
+
+def across():
+    p = pf.PAPER
+    print(f"error of |F| across the characteristics: m against 192, both at {ACROSS_STEPS} steps (relative to |F|)")
+    print(f"{'theory':8s} {'patch':10s} {'sigma':>12s} " + " ".join(f"{f'm={m}':>8s}" for m in ACROSS_M)
+          + "   feet eta / b of the characteristics with an adhesion zone (of 192)")
+    for theory, patch in (("classic", "rectangle"), ("classic", "ellipse"), ("exact", "rectangle"),
+                          ("exact", "ellipse")):
+        kw = dict(mu=p["mu"], k=p["k"], Fz=p["Fz"], a=p["a"], b=p["b"], pressure=pf.PRESSURE_OF_PATCH[patch],
+                  estimate=False)
+        for sx, sy in ((0.03, 0.01), (0.09, 0.01), (0.05, 0.03)):
+            point = (sx, sy, p["phi"], p["chi_gamma"])
+            ref = fr.steady_state(theory, patch, *point, n=ACROSS_STEPS, m=192, **kw)
+            nrm = math.hypot(float(ref.Fx), float(ref.Fy))
+            errs = []
+            for m in ACROSS_M:
+                r = fr.steady_state(theory, patch, *point, n=ACROSS_STEPS, m=m, **kw)
+                errs.append(math.hypot(float(r.Fx - ref.Fx), float(r.Fy - ref.Fy)) / nrm)
+            zones = ", ".join(f"[{lo / p['b']:+.3f}, {hi / p['b']:+.3f}]" for lo, hi in _adhesion_intervals(ref))
+            print(f"{theory:8s} {patch:10s} {f'({sx:g}, {sy:g})':>12s} " + " ".join(f"{e:8.1e}" for e in errs)
+                  + f"   {zones or 'none'}", flush=True)
+
+
 def main():
     p = pf.PAPER
     steps = (16, 32, 64)
     print(f"error of |F| at n steps on m characteristics, split (relative to |F|; reference {FINE} x 192)")
     print(f"{'theory':8s} {'patch':10s} {'sigma':>14s} {'m':>3s} {'across m':>9s} {'n':>4s} {'total n':>9s} "
           f"{'quadrature':>11s} {'march adh.':>11s} {'march slid.':>12s} {'last tenth':>11s}")
-    for theory, patch, m in (("classic", "rectangle", 24), ("classic", "ellipse", 24), ("exact", "rectangle", 64),
+    for theory, patch, m in (("classic", "rectangle", 24), ("classic", "ellipse", 24), ("exact", "rectangle", 24),
                              ("exact", "ellipse", 24)):
         # the family's points least accurate with the extrapolated 32 x m grid (bench_friction_c.py): small
         # sigma_y, sigma_x near the peak of the force
@@ -78,4 +142,9 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["--across"]:
+        across()
+    elif sys.argv[1:]:
+        sys.exit("usage: python benchmarks/bench_march_error.py [--across]")
+    else:
+        main()

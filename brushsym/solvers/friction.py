@@ -61,8 +61,8 @@ crosses :math:`x = 0`) and the bristle by its travel :math:`\varsigma` from the 
 :math:`dA = (1 - |\varphi_\gamma|\eta)\,d\eta\,d\varsigma` and the positions are regular
 functions of :math:`\varphi_\gamma` whose member at :math:`\varphi_\gamma = 0` is the straight
 lines (see the docs page *Limited friction in steady state*): Simpson's rule in :math:`\varsigma`, Gauss-Legendre in
-:math:`\eta` on panels between the feet where the arcs change edges (a smooth-step change of
-variable on each panel removes the square-root ends).  In the classic theory :math:`dA = d\xi\,d\eta`
+:math:`\eta` on panels between the feet where the arcs change edges (a change of variable on each
+panel removes its square-root ends, see :func:`_arcs`).  In the classic theory :math:`dA = d\xi\,d\eta`
 with :math:`\xi` the distance from the leading edge (37); on the ellipse :math:`\eta = b\sin t`.
 
 .. rubric:: Self-checks and error estimate
@@ -374,11 +374,46 @@ def _trapezoid(n):
 
 
 def _smoothstep_gauss(r0, r1, m):
-    """Gauss-Legendre nodes on [r0, r1] after r = r0 + (r1 - r0)(3t^2 - 2t^3)."""
+    """Gauss-Legendre nodes on [r0, r1] after r = r0 + (r1 - r0)(3t^2 - 2t^3) (square-root ends at both)."""
     t, w = np.polynomial.legendre.leggauss(m)
     t, w = 0.5 * (t + 1.0), 0.5 * w
     r = r0 + (r1 - r0) * (3 * t ** 2 - 2 * t ** 3)
     return r, w * (r1 - r0) * 6 * t * (1 - t)
+
+
+def _gauss(r0, r1, m):
+    """Gauss-Legendre nodes on [r0, r1] (an integrand smooth up to both ends)."""
+    t, w = np.polynomial.legendre.leggauss(m)
+    t, w = 0.5 * (t + 1.0), 0.5 * w
+    return r0 + (r1 - r0) * t, w * (r1 - r0)
+
+
+def _upper_gauss(r0, r1, m):
+    """Gauss-Legendre nodes on [r0, r1] after r = r0 + (r1 - r0)(1 - (1 - t)^2) (a square-root end at r1
+    only: sqrt(r1 - r) is linear in t)."""
+    t, w = np.polynomial.legendre.leggauss(m)
+    t, w = 0.5 * (t + 1.0), 0.5 * w
+    u = 1.0 - t
+    return r0 + (r1 - r0) * (1.0 - u * u), w * (r1 - r0) * 2.0 * u
+
+
+def _leaning_gauss(r0, r1, m, lam):
+    """Gauss-Legendre nodes on [r0, r1] after r = r0 + (r1 - r0)((1 - lam) t + lam (1 - (1 - t)^2)),
+    0 <= lam <= 1: plain Gauss-Legendre at lam = 0, the one-sided map of :func:`_upper_gauss` at lam = 1
+    (an integrand whose square-root end at r1 comes nearer as lam grows)."""
+    t, w = np.polynomial.legendre.leggauss(m)
+    t, w = 0.5 * (t + 1.0), 0.5 * w
+    u = 1.0 - t
+    return r0 + (r1 - r0) * ((1.0 - lam) * t + lam * (1.0 - u * u)), w * (r1 - r0) * ((1.0 - lam) + lam * 2.0 * u)
+
+
+def rectangle_arc_panels(m):
+    """Node counts of the three panels of the feet of the exact theory's arcs on the rectangle
+    (:func:`_arcs`): the split arcs below the patch, the whole arcs entering through the leading edge,
+    the arcs entering through the side; their sum is ``m`` from m = 9 on."""
+    p0 = max(3, int(math.ceil(m / 8)))
+    p2 = max(4, int(math.ceil(m / 4)))
+    return [p0, max(2, m - p0 - p2), p2]
 
 
 def _lines(patch, a, b, n, m):
@@ -500,10 +535,23 @@ def _arcs(patch, a, b, phi_gamma, n, m):
     the lines :math:`y = \eta`, :math:`x = \varsigma`, :math:`dA = d\eta\,d\varsigma`: the grid, and
     so the forces, are continuous in :math:`\varphi_\gamma` down to 0 and at it.
 
-    Gauss-Legendre in :math:`\eta` on panels between the feet where the arcs change edges (after a
-    smooth-step change of variable on each panel, which removes the square-root ends); the same
+    Gauss-Legendre in :math:`\eta` on panels between the feet where the arcs change edges; the same
     number of nodes per panel for every :math:`\kappa` (panels of zero width at :math:`\kappa = 0`
-    carry zero weight), Simpson's rule in :math:`\varsigma`.
+    carry zero weight), Simpson's rule in :math:`\varsigma`.  A change of variable on a panel removes
+    the square-root ends of the line integrand: on the ellipse the arcs shrink to a point at
+    :math:`\eta = \pm b` (a smooth step at both ends); on the rectangle the split arcs below it
+    (:math:`\eta_4 \le \eta \le -b`, the arc through the corner :math:`(a, -b)` to the one touching
+    :math:`y_M = -b`) take the smooth step, the whole arcs through the leading edge
+    (:math:`-b \le \eta \le \eta_2`, up to the arc through the corner :math:`(a, b)`), whose line
+    integral is smooth at :math:`-b` and at :math:`\eta_2` as long as that arc crosses :math:`x = a`
+    (it meets it at the fraction :math:`z_c = \kappa a / (1 - \kappa\eta_2)` of its radius, tangent at
+    :math:`z_c = 1`, a square-root end), the map of :func:`_leaning_gauss` with :math:`\lambda = z_c^2`
+    (plain Gauss-Legendre at :math:`\kappa = 0`, the one-sided map at tangency, continuous in
+    :math:`\kappa` between), and the arcs through the side :math:`y_M = b`
+    (:math:`\eta_2 \le \eta \le b`), a square-root end at :math:`b` only, the one-sided map of
+    :func:`_upper_gauss`.  At large camber spin, where :math:`\eta_2 < -b`, the middle panel
+    :math:`[\eta_2, -b]` has the square-root end of the split arcs and takes the smooth step.
+    Node counts: :func:`rectangle_arc_panels`.
     """
     kap = abs(float(phi_gamma))
     S = -1.0 if phi_gamma < 0 else 1.0
@@ -513,14 +561,20 @@ def _arcs(patch, a, b, phi_gamma, n, m):
         e2 = (2.0 * b - q2) / (1.0 + math.hypot(kap * a, 1.0 - kap * b))
         e4 = -(2.0 * b + q2) / (1.0 + math.hypot(kap * a, 1.0 + kap * b))
         brk = sorted([e4, -b, min(max(e2, e4), b), b])
-        mo = max(3, int(math.ceil(m / 6)))
-        counts = [mo, max(2, m - 2 * mo), mo]
+        counts = rectangle_arc_panels(m)
+        # the arc through the corner (a, b) meets x = a at kap a / (1 - kap eta_2) of its radius: tangent to
+        # it at 1, where the line integral of the panel [-b, eta_2] gets a square-root end at eta_2
+        zc = min(1.0, kap * a / (1.0 - kap * brk[2])) if kap > 0 else 0.0
+        rules = [_smoothstep_gauss,
+                 (lambda r0, r1, c: _leaning_gauss(r0, r1, c, zc * zc)) if brk[1] == -b else _smoothstep_gauss,
+                 _upper_gauss]
     else:
         brk = [-b, b]
         counts = [m]
+        rules = [_smoothstep_gauss]
     etas, weights = [], []
-    for e0, e1, mp in zip(brk[:-1], brk[1:], counts):
-        ee, ww = _smoothstep_gauss(e0, e1, mp)
+    for e0, e1, mp, rule in zip(brk[:-1], brk[1:], counts, rules):
+        ee, ww = rule(e0, e1, mp)
         etas.append(ee)
         weights.append(ww)
     eta, weta = np.concatenate(etas), np.concatenate(weights)
@@ -1042,8 +1096,11 @@ def _steady_state(theory, patch, sigma_x, sigma_y, phi, chi_gamma, *, mu, k, Fz,
         mm = DEFAULT_LINES[(theory, patch)] if m is None else m
         n = _count("n", n, 2, MAX_STEPS, "steps", even=True)
         mm = _count("m", mm, 2, MAX_LINES, "characteristics")
-        # split arcs of the exact rectangle: up to m + (m / 6 rounded up) + 1 characteristics
-        mmax = mm + mm // 6 + 2 if (theory, patch) == ("exact", "rectangle") else mm
+        mmax = mm
+        if (theory, patch) == ("exact", "rectangle"):
+            # split arcs count twice: those of the first panel, and at large camber spin of the second
+            c = rectangle_arc_panels(mm)
+            mmax = 2 * (c[0] + c[1]) + c[2]
         require(p * mmax * (n + 1) <= MAX_NODES,
                 f"operating points x characteristics x (steps + 1) <= {MAX_NODES:g} (cap on memory and time)", None,
                 f"{p} points x {mmax} characteristics x {n + 1} nodes")

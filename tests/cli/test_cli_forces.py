@@ -151,7 +151,7 @@ def test_forces_exact_theory_at_tiny_spin(capsys, phi, patch):
     (("--steps", "100000"), "at most 20000 steps"), (("--lines", "100000"), "at most 4000 characteristics"),
     (("--a", "1e300"), "in [1e-100, 1e+100]"), (("--b", "0"), "b (semiwidth, m) > 0"), (("--Fz", "inf"), "Fz"),
     (("--k", "nan"), "K_t finite"), (("--theory", "exact", "--phi", "1e2"), "cambering centre"),
-    (("--theory", "exact", "--phi", "19.9", "--steps", "32", "--lines", "16"), "self-check 'load'"),
+    (("--theory", "exact", "--phi", "19.9", "--steps", "6", "--lines", "6"), "self-check 'load'"),
     (("--chi-gamma", "nan", "--theory", "exact"), "chi_gamma is finite"),
 ])
 def test_forces_refusals_exit_2_naming_the_condition(capsys, argv, msg):

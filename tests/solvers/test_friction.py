@@ -483,9 +483,10 @@ def test_self_check_load_fails_on_a_pressure_not_normalised_to_Fz():
 
 
 def test_self_check_load_refuses_a_grid_too_coarse_for_the_load():
-    # the exact theory at phi_gamma = 19.9 1/m on 16 lines of 32 steps misses 1.4 % of the load
+    # the exact theory at phi_gamma = 19.9 1/m on 6 lines of 6 steps: the area is within 1e-3, the load
+    # 10 % off
     with pytest.raises(InputError, match="self-check 'load'"):
-        fr.steady_state("exact", "rectangle", 0.05, 0.03, 19.9, 1.0, mu=MU, n=32, m=16, **KW)
+        fr.steady_state("exact", "rectangle", 0.05, 0.03, 19.9, 1.0, mu=MU, n=6, m=6, **KW)
     fr.steady_state("exact", "rectangle", 0.05, 0.03, 19.9, 1.0, mu=MU, **KW)  # the defaults pass
 
 
@@ -689,3 +690,18 @@ def test_bad_extrapolate(kw, words):
         kw["grid"] = fr.characteristics("classic", "rectangle", A, B, 0.0, 16, 8)
     with pytest.raises(InputError, match=words):
         fr.steady_state("classic", "rectangle", 0.1, 0.0, 0.0, mu=MU, **dict(KW, **kw))
+
+
+def test_exact_rectangle_feet_panels_converge_across_the_characteristics():
+    # the three panels of the feet of the arcs on the rectangle, each with its change of variable
+    # (friction._arcs): at the Figs. 1-2 point sigma = (0.03, 0.01) 24 feet are within 1e-3 of |F| of
+    # 96 on the same steps (a smooth step on every panel with m/6, 2m/3, m/6 of the feet left 1.8e-3)
+    assert [sum(fr.rectangle_arc_panels(m)) for m in (9, 16, 24, 64, 100)] == [9, 16, 24, 64, 100]
+    kw = dict(mu=MU, n=160, estimate=False, **KW)
+    ref = fr.steady_state("exact", "rectangle", 0.03, 0.01, 3.33, 0.9, m=96, **kw)
+    r = fr.steady_state("exact", "rectangle", 0.03, 0.01, 3.33, 0.9, m=24, **kw)
+    err = math.hypot(float(r.Fx - ref.Fx), float(r.Fy - ref.Fy)) / math.hypot(float(ref.Fx), float(ref.Fy))
+    assert err < 1e-3, err
+    # continuous in the camber spin where the middle panel's map leans towards the one-sided one
+    f = [float(fr.steady_state("exact", "rectangle", 0.05, 0.03, ph, 1.0, m=24, **kw).Fy) for ph in (12.0, 12.0 + 1e-7)]
+    assert abs(f[1] - f[0]) <= 1e-6 * abs(f[0])

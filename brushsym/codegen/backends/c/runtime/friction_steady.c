@@ -7,16 +7,19 @@ static int bsf_default_lines(int theory, int patch)
     return patch == BRUSHSYM_RECTANGLE ? 64 : 48;
 }
 
-/* panels across the patch and their node counts (friction._lines, friction._arcs) */
+/* panels across the patch and their node counts (friction._lines, friction._arcs,
+   friction.rectangle_arc_panels) */
 static int bsf_panels(int theory, int patch, int m, int *counts)
 {
     if (theory == BRUSHSYM_EXACT && patch == BRUSHSYM_RECTANGLE) {
-        int mo = (m + 5) / 6;
-        if (mo < 3)
-            mo = 3;
-        counts[0] = mo;
-        counts[1] = m - 2 * mo > 2 ? m - 2 * mo : 2;
-        counts[2] = mo;
+        int p0 = (m + 7) / 8, p2 = (m + 3) / 4;
+        if (p0 < 3)
+            p0 = 3;
+        if (p2 < 4)
+            p2 = 4;
+        counts[0] = p0;
+        counts[1] = m - p0 - p2 > 2 ? m - p0 - p2 : 2;
+        counts[2] = p2;
         return 3;
     }
     counts[0] = m;
@@ -157,12 +160,32 @@ static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
             brk[0] = -b;
             brk[1] = b;
         }
+        /* the arc through the corner (a, b) meets x = a at the fraction zc of its radius (tangent at 1) */
+        double zc = 0.0, lam;
+        if (ws->patch == BRUSHSYM_RECTANGLE && kap > 0.0) {
+            zc = kap * a / (1.0 - kap * brk[2]);
+            zc = zc < 1.0 ? zc : 1.0;
+        }
+        lam = zc * zc;
         for (p = 0; p < ws->npanel; p++) {
             double r0 = brk[p], r1 = brk[p + 1];
+            /* the change of variable of the panel (friction._arcs): a smooth step (square-root ends at
+               both), leaning to r1 by lam (the rectangle's whole arcs through the leading edge, [-b, eta_2],
+               friction._leaning_gauss) or one-sided (the arcs through the side, a square-root end at b only,
+               friction._upper_gauss) */
+            int rule = ws->patch != BRUSHSYM_RECTANGLE ? 0 : (p == 2 ? 2 : (p == 1 && brk[1] == -b ? 1 : 0));
             for (i = 0; i < ws->counts[p]; i++) {
-                double t = 0.5 * (ws->gt[p][i] + 1.0), wq = 0.5 * ws->gw[p][i];
-                ws->eta[ne] = r0 + (r1 - r0) * (3 * t * t - 2 * t * t * t);
-                ws->weta[ne] = wq * (r1 - r0) * 6 * t * (1 - t);
+                double t = 0.5 * (ws->gt[p][i] + 1.0), wq = 0.5 * ws->gw[p][i], u = 1.0 - t;
+                if (rule == 1) {
+                    ws->eta[ne] = r0 + (r1 - r0) * ((1.0 - lam) * t + lam * (1.0 - u * u));
+                    ws->weta[ne] = wq * (r1 - r0) * ((1.0 - lam) + lam * 2.0 * u);
+                } else if (rule == 2) {
+                    ws->eta[ne] = r0 + (r1 - r0) * (1.0 - u * u);
+                    ws->weta[ne] = wq * (r1 - r0) * 2.0 * u;
+                } else {
+                    ws->eta[ne] = r0 + (r1 - r0) * (3 * t * t - 2 * t * t * t);
+                    ws->weta[ne] = wq * (r1 - r0) * 6 * t * (1 - t);
+                }
                 ne++;
             }
         }
