@@ -547,14 +547,12 @@ static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
                friction._leaning_gauss) or one-sided (the arcs through the side, a square-root end at b only,
                friction._upper_gauss) */
             int rule = ws->patch != BRUSHSYM_RECTANGLE ? 0 : (p == 2 ? 2 : (p == 1 && brk[1] == -b ? 1 : 0));
+            double lp = rule == 2 ? 1.0 : lam; /* the one-sided map: leaning by 1 */
             for (i = 0; i < ws->counts[p]; i++) {
                 double t = 0.5 * (ws->gt[p][i] + 1.0), wq = 0.5 * ws->gw[p][i], u = 1.0 - t;
-                if (rule == 1) {
-                    ws->eta[ne] = r0 + (r1 - r0) * ((1.0 - lam) * t + lam * (1.0 - u * u));
-                    ws->weta[ne] = wq * (r1 - r0) * ((1.0 - lam) + lam * 2.0 * u);
-                } else if (rule == 2) {
-                    ws->eta[ne] = r0 + (r1 - r0) * (1.0 - u * u);
-                    ws->weta[ne] = wq * (r1 - r0) * 2.0 * u;
+                if (rule != 0) {
+                    ws->eta[ne] = r0 + (r1 - r0) * ((1.0 - lp) * t + lp * (1.0 - u * u));
+                    ws->weta[ne] = wq * (r1 - r0) * ((1.0 - lp) + lp * 2.0 * u);
                 } else {
                     ws->eta[ne] = r0 + (r1 - r0) * (3 * t * t - 2 * t * t * t);
                     ws->weta[ne] = wq * (r1 - r0) * 6 * t * (1 - t);

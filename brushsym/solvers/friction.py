@@ -381,22 +381,6 @@ def _smoothstep_gauss(r0, r1, m):
     return r, w * (r1 - r0) * 6 * t * (1 - t)
 
 
-def _gauss(r0, r1, m):
-    """Gauss-Legendre nodes on [r0, r1] (an integrand smooth up to both ends)."""
-    t, w = np.polynomial.legendre.leggauss(m)
-    t, w = 0.5 * (t + 1.0), 0.5 * w
-    return r0 + (r1 - r0) * t, w * (r1 - r0)
-
-
-def _upper_gauss(r0, r1, m):
-    """Gauss-Legendre nodes on [r0, r1] after r = r0 + (r1 - r0)(1 - (1 - t)^2) (a square-root end at r1
-    only: sqrt(r1 - r) is linear in t)."""
-    t, w = np.polynomial.legendre.leggauss(m)
-    t, w = 0.5 * (t + 1.0), 0.5 * w
-    u = 1.0 - t
-    return r0 + (r1 - r0) * (1.0 - u * u), w * (r1 - r0) * 2.0 * u
-
-
 def _leaning_gauss(r0, r1, m, lam):
     """Gauss-Legendre nodes on [r0, r1] after r = r0 + (r1 - r0)((1 - lam) t + lam (1 - (1 - t)^2)),
     0 <= lam <= 1: plain Gauss-Legendre at lam = 0, the one-sided map of :func:`_upper_gauss` at lam = 1
@@ -405,6 +389,12 @@ def _leaning_gauss(r0, r1, m, lam):
     t, w = 0.5 * (t + 1.0), 0.5 * w
     u = 1.0 - t
     return r0 + (r1 - r0) * ((1.0 - lam) * t + lam * (1.0 - u * u)), w * (r1 - r0) * ((1.0 - lam) + lam * 2.0 * u)
+
+
+def _upper_gauss(r0, r1, m):
+    """Gauss-Legendre nodes on [r0, r1] after r = r0 + (r1 - r0)(1 - (1 - t)^2): a square-root end at r1
+    only (sqrt(r1 - r) is linear in t); :func:`_leaning_gauss` at lam = 1."""
+    return _leaning_gauss(r0, r1, m, 1.0)
 
 
 def rectangle_arc_panels(m):
