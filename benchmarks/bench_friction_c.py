@@ -223,8 +223,11 @@ SMALL_STEP = 384
 def transient_ds(tmp, cc, lib):
     """The transient step with ds chosen apart from the grid. The error of the forces after a run with
     constant inputs (4a of travel) against the converged steady state has two parts: that of the step ds
-    (the BDF2 and the return map in time), measured on the fine grid FINE_GRID, and that of the grid
-    (the columns, the rows and the reads between the nodes), measured at the small step 2a/SMALL_STEP;
+    (the BDF2 and the return map in time), measured on the fine grid FINE_GRID as the difference of its
+    forces at ds and at the small step 2a/SMALL_STEP, and that of the grid (the columns, the rows and the
+    reads between the nodes), measured against the converged steady state at the small step (so that the
+    two parts add up to the error: F(ds, grid) - F_ref = [F(ds, grid) - F(small, grid)] + [F(small, grid) -
+    F_ref], the first bracket taken on the fine grid);
     they can have opposite signs, so that a coarse grid may look more accurate than a finer one at the
     same ds. A (ds, grid) is taken only where the measured error AND the sum of the two parts' magnitudes
     are within 1e-3 of |F| at each of the five operating points (no reliance on their cancellation).
@@ -240,24 +243,34 @@ def transient_ds(tmp, cc, lib):
     points = ((0.05, 0.03),) + OTHER_POINTS
     print()
     print("transient step with ds apart from the grid: ds = 2a/N (the speed it stands for at 1 kHz in parentheses);")
-    print(f"error of the step: on the grid {FINE_GRID[0]} x {FINE_GRID[1]}; error of the grid: at ds = 2a/{SMALL_STEP};")
+    print(f"error of the step: on the grid {FINE_GRID[0]} x {FINE_GRID[1]}, against the same grid at ds = 2a/{SMALL_STEP}; "
+          f"error of the grid: at ds = 2a/{SMALL_STEP};")
     print("a (ds, grid) is taken where its error and the sum of the two parts are within 1e-3 |F| at all five points")
     print(f"{'theory':8s} {'patch':10s} {'rows':8s} {'ds':>14s} {'err step':>9s} {'grid':>8s} {'err grid':>9s} "
           f"{'error':>9s} {'bound':>9s} {'steps/s C':>10s} {'one-spacing grid':>17s} {'its steps/s':>12s} {'ratio':>6s}")
 
-    def errors(theory, patch, pr, gs, n, m, nd, refs):
+    def run(theory, patch, pr, gs, n, m, nd):
+        """(Fx, Fy) at the five points after 4a of travel at ds = 2a/nd, or None where the C step refuses."""
         ds = 2 * p["a"] / nd
         out = []
-        for (qx, qy), ref in zip(points, refs):
+        for qx, qy in points:
             try:
                 C = fc.TransientC(lib, theory, patch, pr, k=p["k"], grid=(n, m), grid_spin=gs, **tyre)
                 for _ in range(2 * nd):
                     C.step(ds, qx, qy, p["phi"], p["chi_gamma"])
             except fc.CError:
                 return None
-            F = C.forces()
-            out.append(math.hypot(F[0] - ref[0], F[1] - ref[1]) / math.hypot(ref[0], ref[1]))
-        return np.array(out)
+            out.append(C.forces()[:2])
+        return out
+
+    def errors(theory, patch, pr, gs, n, m, nd, refs, against=None):
+        """|F - F_against| / |F_ref| at the five points (against: the converged steady state, or given forces)."""
+        got = run(theory, patch, pr, gs, n, m, nd)
+        if got is None:
+            return None
+        against = refs if against is None else against
+        return np.array([math.hypot(F[0] - A[0], F[1] - A[1]) / math.hypot(R[0], R[1])
+                         for F, A, R in zip(got, against, refs)])
 
     def rate(theory, patch, pr, gs, n, m, nd):
         ds = 2 * p["a"] / nd
@@ -280,8 +293,11 @@ def transient_ds(tmp, cc, lib):
         refs = [lib.forces(ref_ws, qx, qy, p["phi"], p["chi_gamma"]) for qx, qy in points]
         grids = [g for g in DS_GRIDS if not (theory == "exact" and g[1] < 8)]
         e_grid = {g: errors(theory, patch, pr, gs, *g, SMALL_STEP, refs) for g in grids}
+        # the step's part: the fine grid at ds against the fine grid at the small step (not against the
+        # converged solution, which would count the fine grid's own error as the step's)
+        fine_small = run(theory, patch, pr, gs, *FINE_GRID, SMALL_STEP)
         for nd in DS_STEPS:
-            e_step = errors(theory, patch, pr, gs, *FINE_GRID, nd, refs)
+            e_step = errors(theory, patch, pr, gs, *FINE_GRID, nd, refs, against=fine_small)
             ok = []
             for g in sorted(grids, key=lambda g: ((g[0] + 1) * g[1], g)):
                 if e_grid[g] is None:
