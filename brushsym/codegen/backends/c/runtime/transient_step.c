@@ -1023,6 +1023,7 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             }
         }
         if (k == klo) {
+            /* one call a variant, each with nr a constant: the compiler specialises the inlined run's read */
             if (nr == 1)
                 bst_row_run(st, klo, khi, 1, d1, d2, w1, w2, &q, &bad_f, &bad_b, rowoff, hs);
             else if (nr == 4)
