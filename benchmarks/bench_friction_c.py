@@ -19,7 +19,7 @@ the step and that of the grid measured apart, the cheapest grids whose error and
 1e-3 at five operating points, the fastest of them against the one-spacing grid in the same process. Prints figures,
 asserts nothing (the timings depend on the load of the machine).
 
-    .venv/bin/python benchmarks/bench_friction_c.py [--steady | --transient | --transient-ds]
+    .venv/bin/python benchmarks/bench_friction_c.py [--steady | --transient | --transient-ds [--only T,P,R]]
 """
 
 import math
@@ -126,6 +126,8 @@ int main(int argc, char **argv)
 
 TGRIDS = [(8, 4), (16, 8), (32, 8), (32, 16), (48, 12), (48, 16), (64, 12), (64, 16), (64, 24), (64, 32), (96, 24), (96, 32),
           (128, 32)]
+#: the grids of that scan for the rows along the arcs on the rectangle (four rows in each family at least)
+RECT_ARC_TGRIDS = [(n, m) for n in (16, 24, 32, 48, 64, 96, 128) for m in (16, 24, 32, 48)]
 
 
 def transient(tmp, cc, lib):
@@ -133,8 +135,9 @@ def transient(tmp, cc, lib):
     Figs. 1-2 with sigma = (0.05, 0.03), ds = 2a/n, after 4a of travel), the error of the forces
     against the converged steady state (the C steady forces at n = 1280, m = 192) there and the
     largest error over that point and the four of OTHER_POINTS (which picks the grid), and the NumPy
-    step's rate (brushsym.solvers.transient) where that module is installed.  The exact theory on the
-    ellipse twice: straight rows, and rows along the arcs of the camber spin of the run (grid_spin)."""
+    step's rate (brushsym.solvers.transient) where that module is installed.  The exact theory twice on
+    each patch: straight rows, and rows along the arcs of the camber spin of the run (grid_spin; on the
+    rectangle at least 16 rows, the four families of transient.ArcRows)."""
     p = pf.PAPER
     (tmp / "tdriver.c").write_text(TDRIVER)
     exe = tmp / "tdriver"
@@ -156,16 +159,17 @@ def transient(tmp, cc, lib):
           f"{'computed':>10s} {'ratio':>6s} {'steps/s NumPy':>14s}")
     best = []
     for theory, patch, rows in (("classic", "rectangle", "straight"), ("classic", "ellipse", "straight"),
-                                ("exact", "rectangle", "straight"), ("exact", "ellipse", "straight"),
-                                ("exact", "ellipse", "arcs")):
+                                ("exact", "rectangle", "straight"), ("exact", "rectangle", "arcs"),
+                                ("exact", "ellipse", "straight"), ("exact", "ellipse", "arcs")):
         gs = p["phi"] * p["chi_gamma"] if rows == "arcs" else 0.0
         pr = pf.PRESSURE_OF_PATCH[patch]
         tyre = dict(a=p["a"], b=p["b"], Fz=p["Fz"], mu=p["mu"])
+        grids = RECT_ARC_TGRIDS if (patch, rows) == ("rectangle", "arcs") else TGRIDS
         ref_ws = lib.workspace(theory, patch, pr, k=p["k"], n=1280, m=192, **tyre)
         ref = lib.forces(ref_ws, sx, sy, p["phi"], p["chi_gamma"])
         refs = [lib.forces(ref_ws, qx, qy, p["phi"], p["chi_gamma"]) for qx, qy in OTHER_POINTS]
         found = None
-        for n, m in TGRIDS:
+        for n, m in grids:
             if theory == "exact" and m < 8:
                 continue
             ds = 2 * p["a"] / n
@@ -216,11 +220,12 @@ def transient(tmp, cc, lib):
 #: fine grid that isolates the error of the step and the small step that isolates the error of the grid
 DS_STEPS = (64, 96, 128)
 DS_GRIDS = [(n, m) for n in (16, 24, 32, 48, 64) for m in (8, 12, 16, 24, 32)] + [(n, 48) for n in (24, 32, 48)]
+RECT_ARC_GRIDS = [(n, m) for n in (16, 24, 32, 48, 64) for m in (16, 20, 24, 28, 32, 40)]
 FINE_GRID = (128, 48)
 SMALL_STEP = 384
 
 
-def transient_ds(tmp, cc, lib):
+def transient_ds(tmp, cc, lib, only=None):
     """The transient step with ds chosen apart from the grid. The error of the forces after a run with
     constant inputs (4a of travel) against the converged steady state has two parts: that of the step ds
     (the BDF2 and the return map in time), measured on the fine grid FINE_GRID as the difference of its
@@ -285,13 +290,19 @@ def transient_ds(tmp, cc, lib):
     for theory, patch, rows, base in (("classic", "rectangle", "straight", (64, 16)),
                                       ("classic", "ellipse", "straight", (64, 24)),
                                       ("exact", "rectangle", "straight", (96, 32)),
+                                      ("exact", "rectangle", "arcs", (64, 32)),
                                       ("exact", "ellipse", "straight", (96, 32)),
                                       ("exact", "ellipse", "arcs", (64, 16))):
+        if only and (theory, patch, rows) != only:
+            continue
         gs = p["phi"] * p["chi_gamma"] if rows == "arcs" else 0.0
         pr = pf.PRESSURE_OF_PATCH[patch]
         ref_ws = lib.workspace(theory, patch, pr, k=p["k"], n=1280, m=192, **tyre)
         refs = [lib.forces(ref_ws, qx, qy, p["phi"], p["chi_gamma"]) for qx, qy in points]
-        grids = [g for g in DS_GRIDS if not (theory == "exact" and g[1] < 8)]
+        if patch == "rectangle" and rows == "arcs":  # four rows in each of the four families at least
+            grids = RECT_ARC_GRIDS
+        else:
+            grids = [g for g in DS_GRIDS if not (theory == "exact" and g[1] < 8)]
         e_grid = {g: errors(theory, patch, pr, gs, *g, SMALL_STEP, refs) for g in grids}
         # the step's part: the fine grid at ds against the fine grid at the small step (not against the
         # converged solution, which would count the fine grid's own error as the step's)
@@ -451,7 +462,9 @@ def main(argv=None):
     if "--steady" not in argv and "--transient-ds" not in argv:
         transient(tmp, cc, lib)
     if "--steady" not in argv:
-        transient_ds(tmp, cc, lib)
+        # --only theory,patch,rows: that one pair of the ds table (e.g. exact,rectangle,arcs)
+        only = next((tuple(argv[i + 1].split(",")) for i, v in enumerate(argv[:-1]) if v == "--only"), None)
+        transient_ds(tmp, cc, lib, only)
     shutil.rmtree(tmp, ignore_errors=True)
 
 

@@ -259,7 +259,7 @@ def _transient_run(args, data, tr, np):
     Fz0 = float(data["Fz"][0]) if "Fz" in data else args.Fz
     gs = args.grid_spin
     if gs == "auto":
-        gs = tr.auto_grid_spin(args.theory, args.patch, a0, args.b, data["phi"], data["chi_gamma"])
+        gs = tr.auto_grid_spin(args.theory, args.patch, a0, args.b, data["phi"], data["chi_gamma"], m=m)
     with np.errstate(all="ignore"):
         model = tr.TransientModel(args.theory, args.patch, mu=args.mu, k=k, a=a0, b=args.b, Fz=Fz0,
                                   pressure=args.pressure, grid=(n, m), grid_spin=gs)
@@ -442,9 +442,9 @@ def build_parser():
     t.add_argument("--grid", type=_grid, default=(64, 16), metavar="N,M",
                    help="columns along each row (even) and rows across the patch (default 64,16)")
     t.add_argument("--grid-spin", type=_grid_spin, default=0.0, metavar="X|auto",
-                   help="exact theory on the ellipse: the camber spin chi_gamma phi (1/m) whose arcs the rows follow "
-                        "(steps at that spin need no interpolation across the rows); auto: the most frequent camber "
-                        "spin of the steps (0 where not admissible); default 0: straight rows")
+                   help="exact theory: the camber spin chi_gamma phi (1/m) whose arcs the rows follow (steps at that "
+                        "spin need no interpolation across the rows; on the rectangle at least 16 rows); auto: the "
+                        "most frequent camber spin of the steps (0 where not admissible); default 0: straight rows")
     t.add_argument("--quiet", action="store_true", help="no progress display")
     t._negative_number_matcher = f._negative_number_matcher
     t._has_negative_number_optionals = []

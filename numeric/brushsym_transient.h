@@ -104,6 +104,11 @@ typedef struct brushsym_transient {
     double last_key[9]; /**< the key of the last step (its geometry is stored when the next step has the same) */
     double gspin, gkap, gsign; /**< the camber spin the rows follow (0: rows y = eta), its magnitude and sign */
     size_t row_run_nodes; /**< node updates since init by the row run (feet on their rows, no geometry read) */
+    double *rfam;      /**< the rows along the arcs on the rectangle: the family of each row (transient.ArcRows,
+                            0..3), else NULL */
+    double *rst, *ren; /**< the travels at column 0 and column n of each row (the rectangle's arcs) */
+    double ge2, ge4;   /**< the feet of the arcs through the corners (a, b) and (a, -b) */
+    int franges[5];    /**< the first row of each family, then m */
 } brushsym_transient;
 
 /**
@@ -117,8 +122,9 @@ int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndouble
  * built-in distributions), mu > 0 (infinite: full adhesion), K_t = [[kxx, kxy], [kxy, kyy]]
  * positive definite (8), reference semilength a, semiwidth b (55)/(65) and load Fz > 0, grid_spin
  * the camber spin (1/m) whose arcs (26a) the rows follow (TransientModel's grid_spin: 0 for rows
- * y = eta; otherwise the exact theory on the ellipse with b |grid_spin| < 1 and
- * |grid_spin| (a^2 - b^2) < b). The grid passes the self-checks of TransientModel (area, load).
+ * y = eta; otherwise the exact theory with b |grid_spin| < 1, on the ellipse |grid_spin| (a^2 - b^2) < b,
+ * on the rectangle the foot eta_2 of the arc through the corner (a, b) above -b and m >= 16, the rows in
+ * the four families of transient.ArcRows). The grid passes the self-checks of TransientModel (area, load).
  */
 int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, int theory, int patch,
                             int pressure, double a, double b, double Fz, double mu, double kxx, double kxy,

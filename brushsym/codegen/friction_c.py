@@ -440,7 +440,10 @@ class _TState(ctypes.Structure):
                 + [("geo", _PD), ("geo_ok", ctypes.c_int), ("geo_key", _D * 9), ("geo_reused", ctypes.c_size_t)]
                 + [("has_last", ctypes.c_int), ("last_key", _D * 9)]
                 + [(n, _D) for n in ("gspin", "gkap", "gsign")]
-                + [("row_run_nodes", ctypes.c_size_t)])
+                + [("row_run_nodes", ctypes.c_size_t)]
+                + [(n, _PD) for n in ("rfam", "rst", "ren")]
+                + [(n, _D) for n in ("ge2", "ge4")]
+                + [("franges", ctypes.c_int * 5)])
 
 
 class TransientC:

@@ -373,22 +373,35 @@ def _trapezoid(n):
     return t / 3.0
 
 
-def _smoothstep_gauss(r0, r1, m):
-    """Gauss-Legendre nodes on [r0, r1] after r = r0 + (r1 - r0)(3t^2 - 2t^3) (square-root ends at both)."""
+def _gauss01(m):
+    """Gauss-Legendre nodes and weights on [0, 1]."""
     t, w = np.polynomial.legendre.leggauss(m)
-    t, w = 0.5 * (t + 1.0), 0.5 * w
+    return 0.5 * (t + 1.0), 0.5 * w
+
+
+def _smoothstep_map(r0, r1, t, w):
+    """Nodes t and weights w on [0, 1] after r = r0 + (r1 - r0)(3t^2 - 2t^3) (square-root ends at both)."""
     r = r0 + (r1 - r0) * (3 * t ** 2 - 2 * t ** 3)
     return r, w * (r1 - r0) * 6 * t * (1 - t)
 
 
-def _leaning_gauss(r0, r1, m, lam):
-    """Gauss-Legendre nodes on [r0, r1] after r = r0 + (r1 - r0)((1 - lam) t + lam (1 - (1 - t)^2)),
-    0 <= lam <= 1: plain Gauss-Legendre at lam = 0, the one-sided map of :func:`_upper_gauss` at lam = 1
-    (an integrand whose square-root end at r1 comes nearer as lam grows)."""
-    t, w = np.polynomial.legendre.leggauss(m)
-    t, w = 0.5 * (t + 1.0), 0.5 * w
+def _leaning_map(r0, r1, t, w, lam):
+    """Nodes t and weights w on [0, 1] after r = r0 + (r1 - r0)((1 - lam) t + lam (1 - (1 - t)^2)),
+    0 <= lam <= 1: the identity at lam = 0, one-sided at lam = 1 (sqrt(r1 - r) linear in t)."""
     u = 1.0 - t
     return r0 + (r1 - r0) * ((1.0 - lam) * t + lam * (1.0 - u * u)), w * (r1 - r0) * ((1.0 - lam) + lam * 2.0 * u)
+
+
+def _smoothstep_gauss(r0, r1, m):
+    """Gauss-Legendre nodes on [r0, r1] after the smooth step of :func:`_smoothstep_map`."""
+    return _smoothstep_map(r0, r1, *_gauss01(m))
+
+
+def _leaning_gauss(r0, r1, m, lam):
+    """Gauss-Legendre nodes on [r0, r1] after the map of :func:`_leaning_map`: plain Gauss-Legendre at
+    lam = 0, the one-sided map of :func:`_upper_gauss` at lam = 1 (an integrand whose square-root end at
+    r1 comes nearer as lam grows)."""
+    return _leaning_map(r0, r1, *_gauss01(m), lam)
 
 
 def _upper_gauss(r0, r1, m):
@@ -456,6 +469,32 @@ def _rise(kap, eta, dy):
         z = np.where(np.isfinite(t), 0.5 * kap * t, 0.0)
         out = np.where(np.isfinite(t) & (z <= 1.0), t * _asinc(np.clip(z, 0.0, 1.0)), np.inf)
     return np.where(dy <= 0.0, 0.0, out)
+
+
+def rectangle_corner_feet(a, b, kap):
+    r"""Feet :math:`(\eta_2, \eta_4)` of the arcs of curvature ``kap`` >= 0 of :func:`_arcs` through the
+    corners :math:`(\pm a, b)` and :math:`(\pm a, -b)` of the rectangle (55) (mirrored coordinates):
+    :func:`arc_coordinates` there, :math:`\eta_2 = b`, :math:`\eta_4 = -b` at ``kap = 0``."""
+    q2 = kap * (a * a + b * b)
+    e2 = (2.0 * b - q2) / (1.0 + math.hypot(kap * a, 1.0 - kap * b))
+    e4 = -(2.0 * b + q2) / (1.0 + math.hypot(kap * a, 1.0 + kap * b))
+    return e2, e4
+
+
+def rectangle_reach(eta, a, b, kap):
+    r"""Travels :math:`(\varsigma_{lo}, \varsigma_{hi})` on the arc of foot ``eta`` of :func:`_arcs`
+    (curvature ``kap`` >= 0, mirrored coordinates) where it is in the rectangle (55):
+    :math:`|\varsigma| \le \varsigma_{hi}`, the travel to the leading edge :math:`x = a` or to the side
+    :math:`y_M = b`, whichever comes first, and :math:`|\varsigma| \ge \varsigma_{lo}`, the travel to the
+    side :math:`y_M = -b` for a foot below the patch (0 otherwise; :math:`\varsigma_{lo} \le \varsigma_{hi}`)."""
+    eta = np.asarray(eta, float)
+    c = 1.0 - kap * eta  # kappa r, > 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        zx = kap * a / c
+        sx_edge = np.where(zx <= 1.0, (a / c) * _asinc(np.clip(zx, 0.0, 1.0)), np.inf)  # |x| = a
+    hi = np.minimum(sx_edge, _rise(kap, eta, b - eta))  # y_M = b
+    lo = _rise(kap, eta, -b - eta)  # y_M = -b: the foot is below the patch, the arc enters from it
+    return np.minimum(lo, hi), hi
 
 
 def ellipse_reach(eta, a, b, kap):
@@ -546,10 +585,7 @@ def _arcs(patch, a, b, phi_gamma, n, m):
     kap = abs(float(phi_gamma))
     S = -1.0 if phi_gamma < 0 else 1.0
     if patch == "rectangle":
-        q2 = kap * (a * a + b * b)
-        # feet of the arcs through the corners (+-a, b) and (+-a, -b) (mirrored coordinates)
-        e2 = (2.0 * b - q2) / (1.0 + math.hypot(kap * a, 1.0 - kap * b))
-        e4 = -(2.0 * b + q2) / (1.0 + math.hypot(kap * a, 1.0 + kap * b))
+        e2, e4 = rectangle_corner_feet(a, b, kap)
         brk = sorted([e4, -b, min(max(e2, e4), b), b])
         counts = rectangle_arc_panels(m)
         # the arc through the corner (a, b) meets x = a at kap a / (1 - kap eta_2) of its radius: tangent to
@@ -568,14 +604,8 @@ def _arcs(patch, a, b, phi_gamma, n, m):
         etas.append(ee)
         weights.append(ww)
     eta, weta = np.concatenate(etas), np.concatenate(weights)
-    c = 1.0 - kap * eta  # kappa r, > 0
     if patch == "rectangle":
-        with np.errstate(divide="ignore", invalid="ignore"):
-            zx = kap * a / c
-            sx_edge = np.where(zx <= 1.0, (a / c) * _asinc(np.clip(zx, 0.0, 1.0)), np.inf)  # |x| = a
-        hi = np.minimum(sx_edge, _rise(kap, eta, b - eta))  # y_M = b
-        lo = _rise(kap, eta, -b - eta)  # y_M = -b: the foot is below the patch, the arc enters from it
-        lo = np.minimum(lo, hi)
+        lo, hi = rectangle_reach(eta, a, b, kap)
     else:
         hi = ellipse_reach(eta, a, b, kap)
         lo = np.zeros_like(hi)

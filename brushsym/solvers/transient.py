@@ -187,11 +187,14 @@ def _increment(x, y, T, sx, sy, ph, pg, pp):
     return T / 6.0 * (g0x + 4.0 * g1x + g2x), T / 6.0 * (g0y + 4.0 * g1y + g2y)
 
 
-def _interp(ux, uy, col, erow, rows, row=None):
+def _interp(ux, uy, col, erow, rows, row=None, fam=None, ranges=()):
     """Old field at fractional column ``col`` (0 = leading edge, n = trailing edge) and normalised
     row coordinate ``erow``: cubic Lagrange along the rows and across them (non-uniform rows; linear
     for fewer than 4 rows).  ``row``: the row index of each point when it lies on a row (the
-    classic theory: no interpolation across the rows)."""
+    classic theory: no interpolation across the rows).  ``fam``, ``ranges``: the family of each point
+    and the rows ``ranges[f] = (j0, j1)`` of each family (the rows along the arcs on the rectangle,
+    :class:`ArcRows`): the four rows of a read are those of its family nearest to it (each family's rows
+    increasing, at least four)."""
     m, n1 = ux.shape
     n = n1 - 1
     i0 = np.clip(np.floor(col).astype(int), 1, n - 2)
@@ -207,7 +210,14 @@ def _interp(ux, uy, col, erow, rows, row=None):
         r = (erow - rows[j0]) / (rows[j0 + 1] - rows[j0])
         js, wr = [j0, j0 + 1], [1.0 - r, r]
     else:
-        j0 = np.clip(np.searchsorted(rows, erow) - 2, 0, m - 4)
+        if fam is None:
+            j0 = np.clip(np.searchsorted(rows, erow) - 2, 0, m - 4)
+        else:
+            j0 = np.zeros(np.shape(erow), int)
+            for f, (r0, r1) in enumerate(ranges):
+                sel = fam == f
+                if np.any(sel):
+                    j0[sel] = r0 + np.clip(np.searchsorted(rows[r0:r1], erow[sel]) - 2, 0, r1 - r0 - 4)
         js = [j0 + k for k in range(4)]
         wr = []
         for k in range(4):
@@ -296,21 +306,39 @@ def _entry_newton(x, y, ds, pg, patch, a_new, a_old, b):
 def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch, row=None, arcs=None):
     r"""Field (ux, uy) of a grid of semilength ``a`` at the feet (xf, yf); ``inside`` where the foot
     is in that patch (``row``: the row of each foot, when on a row).  ``arcs``: ``None`` for rows
-    :math:`y = \eta`, or ``(a0, kappa, S)`` for the rows along the arcs of the grid's camber spin
-    :math:`S\kappa` (:func:`_lobatto_rows`; the grid built at semilength ``a0`` and stretched in x
-    with the semilength): the foot's row coordinate is the foot :math:`\eta` of its arc and its
-    column the travel on it (:func:`brushsym.solvers.friction.arc_coordinates`) over the travel to
-    the leading edge (:func:`brushsym.solvers.friction.ellipse_reach`)."""
+    :math:`y = \eta`, or the :class:`ArcRows` the rows follow (the grid built at semilength ``a0`` and
+    stretched in x with the semilength): the foot's row coordinate is the foot :math:`\eta` of its arc
+    (:func:`brushsym.solvers.friction.arc_coordinates`) and its column the travel on it over the travel
+    along its row: on the ellipse from the leading edge to the trailing edge
+    (:func:`brushsym.solvers.friction.ellipse_reach`), on the rectangle along the piece of its family
+    (:meth:`ArcRows.piece`; on a row the piece of the row, the foot inside where it is behind the row's
+    entry)."""
     n = ux.shape[1] - 1
     inside = gauge(patch, xf, yf, a, b) <= 1.0 + 1e-13
+    fam = None
     if arcs is None:
         xlf = xl(yf)
         num, erow = xf, yf / b
+    elif arcs.fam is not None:
+        eta, vs = _fr.arc_coordinates(xf * (arcs.a0 / a), yf, arcs.kap, arcs.S)
+        if row is None:
+            fam = arcs.family(eta, vs)
+            eta, st, en = arcs.piece(eta, fam, b)
+        else:  # the row's own piece (its ends computed from the foot would carry the rounding of the foot)
+            fam, st, en = arcs.fam[row], arcs.st[row], arcs.en[row]
+        L = st - en
+        with np.errstate(divide="ignore", invalid="ignore"):
+            # a row of no length (the corner (a, -b), the point (0, b)) holds the bristles entering there
+            craw = np.where(L > 0, (st - vs) / np.where(L > 0, L, 1.0) * n, -1.0)
+        if row is not None:
+            inside = craw >= 0.0
+        col = np.clip(craw, 0.0, float(n))
+        fx, fy = _interp(ux, uy, col, eta / b, rows, row, fam, arcs.ranges)
+        return fx, fy, inside
     else:
-        a0, kap, S = arcs
-        eta, num = _fr.arc_coordinates(xf * (a0 / a), yf, kap, S)
+        eta, num = _fr.arc_coordinates(xf * (arcs.a0 / a), yf, arcs.kap, arcs.S)
         eta = np.clip(eta, -b, b)
-        xlf, erow = _fr.ellipse_reach(eta, a0, b, kap), eta / b
+        xlf, erow = _fr.ellipse_reach(eta, arcs.a0, b, arcs.kap), eta / b
     with np.errstate(divide="ignore", invalid="ignore"):
         tf = np.where(xlf > 0, num / np.where(xlf > 0, xlf, 1.0), 1.0)
     col = np.clip((1.0 - tf) * 0.5 * n, 0.0, float(n))
@@ -330,8 +358,8 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
     ``y -> x_L(y)`` of the old patch; ``bound``: :math:`\mu q_z` at the new nodes (``inf`` for
     full adhesion); ``K``: the 2x2 stiffness; ``pg, pp`` the camber and turn spins of the velocity
     field and of the coupling (0 in the classic theory); ``arcs``: ``None`` (rows :math:`y = \eta`)
-    or ``(a0, kappa, S)``, the rows along the arcs of the camber spin :math:`S\kappa` at the
-    semilength ``a0`` (:func:`_foot_value`).
+    or the :class:`ArcRows` of the grid, the rows along the arcs of its camber spin at its semilength
+    ``a0`` (:func:`_foot_value`).
 
     Nodes whose two feet (over this step and the one before) are in the patch take the BDF2
     step of :mod:`brushsym.solvers.friction` along the characteristic (variable-step
@@ -350,8 +378,7 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
         on1 = pg == 0.0
         on2 = on1 and (prev is None or prev[5] == 0.0)
     else:
-        a0, kap, S = arcs
-        gs = S * kap
+        gs, a0 = arcs.S * arcs.kap, arcs.a0
         on1 = pg == gs and a_old == a0 and a_new == a0
         on2 = on1 and prev is not None and prev[5] == gs and prev[3] == a0
     every = np.broadcast_to(np.arange(x.shape[0])[:, None], x.shape)
@@ -360,7 +387,12 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
     T = np.full_like(x, ds)
     out = ~inside
     if np.any(out):
-        T[out] = _entry_time(x[out], y[out], ds, pg, patch, a_new, a_old, b)
+        if on1 and arcs is not None and arcs.since is not None:
+            # on the rows along the arcs of the rectangle: the travel since the row's entry (the leading
+            # edge, a side), in closed form
+            T[out] = np.minimum(arcs.since[out], ds)
+        else:
+            T[out] = _entry_time(x[out], y[out], ds, pg, patch, a_new, a_old, b)
         ufx = np.where(out, 0.0, ufx)
         ufy = np.where(out, 0.0, ufy)
     ex, ey = ufx, ufy
@@ -485,17 +517,19 @@ class TransientModel:
                 f"{self.n} x {self.m}")
         self.theory, self.patch, self.mu = theory, patch, mu
         gs = _real("grid_spin", grid_spin, "26a", what="camber spin of the rows, 1/m")
-        for ok, condition, eq, detail in _grid_spin_conditions(theory, patch, self.a, self.b, gs):
-            require(ok, condition, eq, detail)
         self.grid_spin = gs
-        #: ``None`` (rows y = eta) or (a, kappa, sign) of the arcs the rows follow (step_arrays)
-        self.arcs = None if gs == 0.0 else (self.a, abs(gs), -1.0 if gs < 0 else 1.0)
+        for ok, condition, eq, detail in _grid_spin_conditions(theory, patch, self.a, self.b, gs, self.m):
+            require(ok, condition, eq, detail)
         self.pressure = pressure if isinstance(pressure, PatchPressure) else _fr.make_pressure(
             pressure, patch, self.a, self.b, self.Fz)
+        #: ``None`` (rows y = eta) or the :class:`ArcRows` of the arcs the rows follow (step_arrays)
+        self.arcs = None if gs == 0.0 else ArcRows(self.a, abs(gs), -1.0 if gs < 0 else 1.0)
         if self.m == 1:  # a single row y = 0 of unit width (line forces, N/m)
             x0, y0, w0, _ = self._one_row()
         elif theory == "classic":
             x0, y0, w0, _ = _fr._lines(patch, self.a, self.b, self.n, self.m)
+        elif gs != 0.0 and patch == "rectangle":
+            x0, y0, w0, eta, self.arcs = _rectangle_arc_rows(self.a, self.b, self.n, self.m, gs)
         else:
             x0, y0, w0, eta = _lobatto_rows(patch, self.a, self.b, self.n, self.m, gs)
         self.x0, self.y0, self.w0 = x0, y0, w0
@@ -625,41 +659,152 @@ e 0` (ellipse): row ``j`` is the arc of
     return x, y, w, eta
 
 
-def _grid_spin_conditions(theory, patch, a, b, gs):
+#: the families of the rows along the arcs on the rectangle (:class:`ArcRows`), in the order of the rows
+ARC_FAMILIES = ("split arcs, front pieces", "split arcs, rear pieces", "whole arcs through the leading edge",
+                "arcs through the side")
+
+
+def rectangle_arc_families(m):
+    """Rows of each family of :data:`ARC_FAMILIES` for ``m`` rows (m >= 16): four or m/16 on each piece of
+    the split arcs, four or m/8 on the arcs through the side, the rest on the whole arcs (where most of the
+    error of the grid is, on the Figs. 1-2 tyre)."""
+    p0 = max(4, int(math.ceil(m / 16)))
+    p3 = max(4, int(math.ceil(m / 8)))
+    return [p0, p0, m - 2 * p0 - p3, p3]
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class ArcRows:
+    r"""The rows along the arcs (26a) of the camber spin :math:`S\kappa` of a grid built at the
+    semilength ``a0`` (:func:`_lobatto_rows`, :func:`_rectangle_arc_rows`).
+
+    On the rectangle the arcs change edges (:func:`brushsym.solvers.friction._arcs`): with the feet
+    :math:`\eta_4 < -b < \eta_2` of the arcs through the corners (:func:`brushsym.solvers.friction.rectangle_corner_feet`),
+    the rows come in the four families of :data:`ARC_FAMILIES`, each a range of rows with increasing
+    feet: the split arcs :math:`\eta_4 \le \eta \le -b` as two pieces, from the leading edge to the
+    side :math:`y_M = -b` (travel :math:`\varsigma_{hi} \to \varsigma_{lo}`) and from that side, where
+    the bristles enter again undeflected, to the trailing edge (:math:`-\varsigma_{lo} \to -\varsigma_{hi}`);
+    the whole arcs :math:`-b \le \eta \le \eta_2` from the leading edge to the trailing edge; and the
+    arcs :math:`\eta_2 \le \eta \le b` from the side :math:`y_M = b` to it
+    (:func:`brushsym.solvers.friction.rectangle_reach`).  The jump of the deflection across the arc
+    tangent to :math:`y_M = -b` and the kink along the arc through the corner :math:`(a, b)` are then
+    between families, and a read interpolates within the family of its foot only.
+    """
+
+    a0: float
+    kap: float
+    S: float
+    #: rectangle: the family of each row (index into ARC_FAMILIES); None on the ellipse
+    fam: Optional[np.ndarray] = None
+    #: rectangle: the rows (j0, j1) of each family
+    ranges: tuple = ()
+    #: rectangle: the feet eta_2, eta_4 of the arcs through the corners (a, b), (a, -b)
+    e2: float = 0.0
+    e4: float = 0.0
+    #: rectangle: the travel of each node (m, n + 1) since its row's entry
+    since: Optional[np.ndarray] = None
+    #: rectangle: the semiwidth
+    b: float = 0.0
+    #: rectangle: the travels at column 0 and column n of each row
+    st: Optional[np.ndarray] = None
+    en: Optional[np.ndarray] = None
+
+    def family(self, eta, vs):
+        """The family of the point with foot ``eta`` and travel ``vs`` on its arc (the rectangle)."""
+        return np.where(eta < -self.b, np.where(vs >= 0.0, 0, 1), np.where(eta <= self.e2, 2, 3))
+
+    def piece(self, eta, fam, b):
+        """``(eta, st, en)``: the foot clipped to its family's range and the travels at the start
+        (column 0) and the end (column n) of the piece of its arc in the patch (semiwidth ``b``)."""
+        lo_e = np.where(fam <= 1, self.e4, np.where(fam == 2, -b, self.e2))
+        hi_e = np.where(fam <= 1, -b, np.where(fam == 2, self.e2, b))
+        eta = np.minimum(np.maximum(eta, lo_e), hi_e)
+        lo, hi = _fr.rectangle_reach(eta, self.a0, b, self.kap)
+        st = np.where(fam == 1, -lo, hi)
+        en = np.where(fam == 0, lo, -hi)
+        return eta, st, en
+
+
+def _rectangle_arc_rows(a, b, n, m, grid_spin):
+    r"""Rows of the exact theory on the rectangle along the arcs of ``grid_spin`` :math:`= S\kappa`
+    (:class:`ArcRows`): in each family (:func:`rectangle_arc_families` rows) Gauss-Lobatto feet (the
+    family's ends are rows, so that every foot lies between two rows of its family) after the change
+    of variable of the steady grid's panel (:func:`brushsym.solvers.friction._arcs`): the smooth step on
+    the split arcs (square-root ends at :math:`\eta_4` and :math:`-b`), the map leaning by
+    :math:`z_c^2` on the whole arcs, the one-sided map on the arcs through the side (square-root end at
+    :math:`b`); on each row ``n + 1`` nodes equally spaced in the travel along its piece, the weights
+    those of :math:`dA = (1 - \kappa\eta)\,d\eta\,d\varsigma`.  Returns ``x, y, w, eta, arcs``."""
+    kap, S = abs(grid_spin), (-1.0 if grid_spin < 0 else 1.0)
+    e2, e4 = _fr.rectangle_corner_feet(a, b, kap)
+    zc = min(1.0, kap * a / (1.0 - kap * e2))
+    counts = rectangle_arc_families(m)
+    panels = ((e4, -b, None), (e4, -b, None), (-b, e2, zc * zc), (e2, b, 1.0))
+    etas, wts, fams, ranges, j0 = [], [], [], [], 0
+    for f, (cnt, (r0, r1, lam)) in enumerate(zip(counts, panels)):
+        t, wt = _lobatto(cnt)
+        t, wt = 0.5 * (t + 1.0), 0.5 * wt
+        ee, ww = _fr._smoothstep_map(r0, r1, t, wt) if lam is None else _fr._leaning_map(r0, r1, t, wt, lam)
+        ee[0], ee[-1] = r0, r1
+        etas.append(ee)
+        wts.append(ww)
+        fams.append(np.full(cnt, f))
+        ranges.append((j0, j0 + cnt))
+        j0 += cnt
+    eta, weta, fam = np.concatenate(etas), np.concatenate(wts), np.concatenate(fams)
+    arcs = ArcRows(a, kap, S, fam, tuple(ranges), e2, e4, None, b)
+    _, st, en = arcs.piece(eta, fam, b)
+    j = np.arange(n + 1) / n
+    L = (st - en)[:, None]
+    vs = st[:, None] - L * j[None, :]
+    x, y = _fr.arc_points(eta[:, None], vs, kap, S)
+    w = (weta * (1.0 - kap * eta))[:, None] * (L / n) * _fr._trapezoid(n)[None, :]
+    arcs = dataclasses.replace(arcs, since=L * j[None, :], st=st, en=en)
+    return x, y, w, eta, arcs
+
+
+def _grid_spin_conditions(theory, patch, a, b, gs, m=None):
     """The conditions of ``grid_spin`` (``(holds, condition, equation, detail)``, in the order they are
-    checked; none for 0, the straight rows)."""
+    checked; none for 0, the straight rows; ``m``: the rows, when known)."""
     if gs == 0.0:
         return []
     g = abs(gs)
-    return [(theory == "exact" and patch == "ellipse", "grid_spin != 0 only in the exact theory on the ellipse "
-             "(the rows along the arcs (26a); on the rectangle the arcs change edges at the corners)", "26a",
-             f"theory {theory!r}, patch {patch!r}, grid_spin = {gs!r}"),
-            (b * g < 1, "b |grid_spin| < 1: the cambering centre of the rows outside the patch", "54b",
-             f"b |grid_spin| = {b * g!r}"),
-            (g * (a * a - b * b) < b, "|grid_spin| (a^2 - b^2) < b: the arcs of the rows through (0, +-b) outside "
-             "the ellipse (the arcs with feet in [-b, b] cover it)", "65",
-             f"|grid_spin| (a^2 - b^2) = {g * (a * a - b * b)!r}, b = {b!r}")]
+    out = [(theory == "exact", "grid_spin != 0 only in the exact theory (the rows along its arcs (26a))", "26a",
+            f"theory {theory!r}, patch {patch!r}, grid_spin = {gs!r}"),
+           (b * g < 1, "b |grid_spin| < 1: the cambering centre of the rows outside the patch", "54b",
+            f"b |grid_spin| = {b * g!r}")]
+    if patch == "ellipse":
+        return out + [(g * (a * a - b * b) < b, "|grid_spin| (a^2 - b^2) < b: the arcs of the rows through (0, +-b) "
+                       "outside the ellipse (the arcs with feet in [-b, b] cover it)", "65",
+                       f"|grid_spin| (a^2 - b^2) = {g * (a * a - b * b)!r}, b = {b!r}")]
+    e2 = _fr.rectangle_corner_feet(a, b, g)[0] if b * g < 1 else -math.inf
+    out.append((e2 > -b, "the arc of the rows through the corner (a, b) crossing x = 0 inside the patch (its foot "
+                "eta_2 > -b: the four families of rows of ArcRows)", "55", f"eta_2 = {e2!r}, b = {b!r}"))
+    if m is not None:
+        out.append((m >= 4 * len(ARC_FAMILIES), f"rows m >= {4 * len(ARC_FAMILIES)} on the rectangle with grid_spin "
+                    "(four rows in each family of ArcRows)", None, f"m = {m!r}"))
+    return out
 
 
-def auto_grid_spin(theory, patch, a, b, phi, chi_gamma=1.0):
+def auto_grid_spin(theory, patch, a, b, phi, chi_gamma=1.0, m=None):
     r"""A ``grid_spin`` for :class:`TransientModel` from the inputs of a run (numbers or arrays over
     ``s``, as :func:`simulate` takes them): the camber spin :math:`\chi_\gamma\varphi` of its steps
     (of the means of the two ends, as :func:`simulate` forms them) that occurs most often, or their
-    median when none repeats; 0 (straight rows) outside the exact theory on the ellipse or when that
-    spin does not meet the conditions of ``grid_spin`` for the semilength ``a`` and semiwidth ``b``."""
+    median when none repeats; 0 (straight rows) outside the exact theory or when that spin does not
+    meet the conditions of ``grid_spin`` for the semilength ``a``, the semiwidth ``b`` and, when given,
+    the rows ``m``."""
     ph = np.atleast_1d(np.asarray(phi, float))
     cg = np.atleast_1d(np.asarray(chi_gamma, float))
     N = max(ph.size, cg.size)
     ph, cg = np.broadcast_to(ph, (N,)), np.broadcast_to(cg, (N,))
     require(np.all(np.isfinite(ph)) and np.all(np.isfinite(cg)), "phi, chi_gamma finite", "1")
-    if theory != "exact" or patch != "ellipse":
+    if theory != "exact":
         return 0.0
     if N > 1:
         ph, cg = 0.5 * (ph[1:] + ph[:-1]), 0.5 * (cg[1:] + cg[:-1])
     pg = cg * ph
     vals, counts = np.unique(pg, return_counts=True)
     gs = float(vals[np.argmax(counts)]) if counts.max() > 1 or vals.size == 1 else float(np.median(pg))
-    return gs if all(ok for ok, *_ in _grid_spin_conditions(theory, patch, float(a), float(b), gs)) else 0.0
+    return gs if all(ok for ok, *_ in _grid_spin_conditions(theory, patch, float(a), float(b), gs, m)) else 0.0
 
 
 def _check_grid_spin(model, state):

@@ -117,7 +117,7 @@ def test_the_command_runs_in_a_fresh_process(tmp_path):
 
 def test_grid_spin_option(capsys, tmp_path):
     """--grid-spin X builds the model with the rows along the arcs of X; auto takes the camber spin of the
-    steps (chi_gamma phi, the one that occurs most often) on the exact ellipse and 0 elsewhere; the JSON
+    steps (chi_gamma phi, the one that occurs most often) in the exact theory where admissible and 0 elsewhere; the JSON
     reports the one used; a bad value is refused before any work."""
     text = "s,sigma_x,sigma_y,phi,chi_gamma\n" + "".join(f"{0.0025 * i},0.05,0.03,3.33,0.9\n" for i in range(9))
     p = _write(tmp_path, text)
@@ -132,13 +132,16 @@ def test_grid_spin_option(capsys, tmp_path):
         d = json.loads(out.read_text())
         assert d["grid_spin"] == 3.33 * 0.9
         assert np.array_equal(d["Fx"], r.Fx) and np.array_equal(d["Fy"], r.Fy) and np.array_equal(d["Mz"], r.Mz)
-    out = tmp_path / "rect.json"
-    rc, _, err = run(capsys, "transient", p, "--theory", "exact", "--grid", "16,8", "--grid-spin", "auto", "--json",
-                     out, "--quiet")
-    assert rc == 0, err and json.loads(out.read_text())["grid_spin"] == 0.0
+    # the exact rectangle: auto takes the spin from 16 rows on (the four families of its rows), 0 below
+    for rows, expect in (("8", 0.0), ("16", 3.33 * 0.9)):
+        out = tmp_path / f"rect{rows}.json"
+        rc, _, err = run(capsys, "transient", p, "--theory", "exact", "--grid", "16," + rows, "--grid-spin", "auto",
+                         "--json", out, "--quiet")
+        assert rc == 0, err
+        assert json.loads(out.read_text())["grid_spin"] == expect
     for bad in ("nan", "x"):
         with pytest.raises(SystemExit) as e:
             cli.main(["transient", str(p), "--grid-spin", bad])
         assert e.value.code == 2 and "--grid-spin" in capsys.readouterr().err
     rc, _, err = run(capsys, "transient", p, "--grid-spin", "3")  # classic rectangle: refused, naming why
-    assert rc == 2 and "only in the exact theory on the ellipse" in err and "Traceback" not in err
+    assert rc == 2 and "only in the exact theory" in err and "Traceback" not in err

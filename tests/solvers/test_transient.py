@@ -437,13 +437,63 @@ def test_arc_coordinates_invert_the_arcs_of_the_steady_march():
         assert np.max(np.abs(vs[:, 0] - fr.ellipse_reach(eta[:, 0], A, B, abs(phg)))) < 1e-15
 
 
-def _steady_error(grid, gs, sx=0.05, sy=0.03):
+def _steady_error(grid, gs, sx=0.05, sy=0.03, patch="ellipse", nd=None, ref=None):
     P = dict(Fz=FZ, a=A, b=B, mu=MU, k=KK)
-    ref = fr.steady_forces("exact", "ellipse", sx, sy, 3.33, 0.9, pressure="paraboloid", n=640, m=96, **P)
-    M = tr.TransientModel("exact", "ellipse", grid=grid, pressure="paraboloid", grid_spin=gs, **P)
-    n = grid[0]
-    r = tr.simulate(M, np.arange(2 * n + 1) * (2 * A / n), sx, sy, 3.33, 0.9)
+    pr = "paraboloid" if patch == "ellipse" else "parabolic"
+    if ref is None:
+        ref = fr.steady_forces("exact", patch, sx, sy, 3.33, 0.9, pressure=pr, n=640, m=96, **P)
+    M = tr.TransientModel("exact", patch, grid=grid, pressure=pr, grid_spin=gs, **P)
+    nd = grid[0] if nd is None else nd
+    r = tr.simulate(M, np.arange(2 * nd + 1) * (2 * A / nd), sx, sy, 3.33, 0.9)
     return math.hypot(r.Fx[-1] - ref[0], r.Fy[-1] - ref[1]) / math.hypot(ref[0], ref[1])
+
+
+@pytest.mark.parametrize("gs", [PG, -PG])
+def test_rectangle_rows_follow_the_arcs_in_their_families(gs):
+    """The rectangle with grid_spin: four families of rows (ArcRows), each with increasing feet between
+    its ends (eta_4, -b, eta_2, b: friction.rectangle_corner_feet); every node of row j lies on the arc with
+    the foot eta_j, in the patch, equally spaced in the travel along the row's piece; the rows enter where
+    their family says (the leading edge x = a for the split arcs' front pieces and the whole arcs, the side
+    y_M = -b for the rear pieces, y_M = b for the arcs through the side); the quadrature has the patch's
+    area; rotating a node by grid_spin ds about the cambering centre keeps it on its row, ds further on."""
+    m = 24
+    M = tr.TransientModel("exact", "rectangle", mu=MU, k=KK, a=A, b=B, Fz=FZ, pressure="parabolic", grid=(32, m),
+                          grid_spin=gs)
+    arcs = M.arcs
+    kap, S = abs(gs), math.copysign(1.0, gs)
+    e2, e4 = fr.rectangle_corner_feet(A, B, kap)
+    assert -B < e2 < B and e4 < -B
+    assert [r1 - r0 for r0, r1 in arcs.ranges] == tr.rectangle_arc_families(m) and arcs.ranges[-1][1] == m
+    for f, (r0, r1) in enumerate(arcs.ranges):
+        ends = ((e4, -B), (e4, -B), (-B, e2), (e2, B))[f]
+        assert np.all(np.diff(M.rows[r0:r1]) > 0) and np.all(arcs.fam[r0:r1] == f)
+        assert abs(B * M.rows[r0] - ends[0]) < 1e-17 and abs(B * M.rows[r1 - 1] - ends[1]) < 1e-17
+    eta, vs = fr.arc_coordinates(M.x0, M.y0, kap, S)
+    assert np.max(np.abs(eta - B * M.rows[:, None])) < 1e-15
+    assert np.max(np.abs(np.diff(vs, 2, axis=1))) < 1e-15 and np.all(np.diff(vs, axis=1) <= 0)
+    assert np.max(np.maximum(np.abs(M.x0) / A, np.abs(M.y0) / B)) <= 1 + 1e-15
+    long = arcs.st - arcs.en > 0
+    first = np.where(arcs.fam[long] == 1, S * M.y0[long, 0] / -B, np.where(arcs.fam[long] == 3, S * M.y0[long, 0] / B,
+                                                                              M.x0[long, 0] / A))
+    assert np.max(np.abs(first - 1)) < 1e-13
+    assert abs(M.w0.sum() - 4 * A * B) < 1e-4 * 4 * A * B
+    xf, yf = tr._backtrace(M.x0, M.y0, 0.004, gs)
+    eta_f, vs_f = fr.arc_coordinates(xf, yf, kap, S)
+    assert np.max(np.abs(eta_f - B * M.rows[:, None])) < 1e-15 and np.max(np.abs(vs_f - vs - 0.004)) < 1e-15
+
+
+def test_rectangle_rows_along_the_arcs_converge_to_the_steady_state():
+    """Constant inputs of Figs. 1-2 (exact theory, rectangle): the settled forces on the rows along the arcs
+    of the camber spin converge with the rows to within 1e-3 of |F| of the converged steady state on
+    32 x 32; a run at another camber spin (the feet located on the arcs and read within their families)
+    settles within 1e-3 too. (Against straight rows: benchmarks/bench_friction_c.py --transient-ds, which
+    measures the errors of the step and of the grid apart.)"""
+    P = dict(Fz=FZ, a=A, b=B, mu=MU, k=KK)
+    ref = fr.steady_forces("exact", "rectangle", 0.05, 0.03, 3.33, 0.9, pressure="parabolic", n=640, m=96, **P)
+    arcs = [_steady_error((32, m), PG, patch="rectangle", nd=128, ref=ref) for m in (16, 24, 32)]
+    assert arcs[2] < 1e-3 and arcs[2] < 0.5 * arcs[1] < 0.1 * arcs[0]
+    # another camber spin than the rows': the feet between the rows of their families
+    assert _steady_error((32, 32), 2.0, patch="rectangle", nd=128, ref=ref) < 1e-3
 
 
 def test_rows_along_the_arcs_remove_the_error_across_the_rows():
@@ -478,10 +528,12 @@ def test_mirrored_manoeuvre_mirrors_the_forces(gs):
 
 
 @pytest.mark.parametrize("kw,match", [
-    (dict(theory="classic"), "only in the exact theory on the ellipse"),
-    (dict(patch="rectangle", pressure="parabolic"), "only in the exact theory on the ellipse"),
+    (dict(theory="classic"), "only in the exact theory"),
+    (dict(theory="classic", patch="rectangle", pressure="parabolic"), "only in the exact theory"),
     (dict(grid_spin=25.0), "b \\|grid_spin\\| < 1"),
     (dict(a=0.3, grid_spin=1.0), "outside the ellipse"),
+    (dict(patch="rectangle", pressure="parabolic", a=0.2, grid=(16, 16), grid_spin=10.0), "eta_2 > -b"),
+    (dict(patch="rectangle", pressure="parabolic", grid=(16, 15)), "rows m >= 16"),
     (dict(grid_spin=math.nan), "grid_spin"),
     (dict(grid_spin="3"), "grid_spin"),
 ])
@@ -496,11 +548,13 @@ def test_bad_grid_spin_is_refused(kw, match):
 
 def test_auto_grid_spin():
     """The camber spin of the steps that occurs most often (the means of the ends, as simulate forms them),
-    else their median; 0 outside the exact ellipse or where not admissible; bad inputs refused."""
+    else their median; 0 outside the exact theory or where not admissible; bad inputs refused."""
     phi = np.array([3.33] * 5 + [1.0, 2.0])
     assert tr.auto_grid_spin("exact", "ellipse", A, B, phi, 0.9) == 0.9 * 3.33
     assert tr.auto_grid_spin("exact", "ellipse", A, B, [1.0, 2.0, 4.0], 1.0) == 2.25  # steps 1.5, 3: median
-    assert tr.auto_grid_spin("exact", "rectangle", A, B, phi, 0.9) == 0.0
+    assert tr.auto_grid_spin("exact", "rectangle", A, B, phi, 0.9) == 0.9 * 3.33
+    assert tr.auto_grid_spin("exact", "rectangle", A, B, phi, 0.9, m=15) == 0.0  # fewer rows than its families
+    assert tr.auto_grid_spin("exact", "rectangle", 0.2, B, 10.0, 1.0) == 0.0  # eta_2 <= -b
     assert tr.auto_grid_spin("classic", "ellipse", A, B, phi, 0.9) == 0.0
     assert tr.auto_grid_spin("exact", "ellipse", 0.3, B, 1.0, 1.0) == 0.0  # |pg| (a^2 - b^2) >= b
     assert tr.auto_grid_spin("exact", "ellipse", A, B, 3.0) == 3.0  # a number: that spin

@@ -166,7 +166,7 @@ def test_bad_step_inputs_leave_the_state_unchanged(lib):
 @pytest.mark.parametrize("kw,words", [(dict(mu=0.0), "mu > 0"), (dict(k=(1e7, 2e7, 1e7)), "positive definite"),
                                       (dict(grid=(15, 8)), "even"), (dict(grid=(16, 0)), "rows m"),
                                       (dict(a=-1.0), "semilength"), (dict(Fz=0.0), "Fz"),
-                                      (dict(grid_spin=2.0), "only in the exact theory on the ellipse")])
+                                      (dict(grid_spin=2.0), "only in the exact theory")])
 def test_bad_model(lib, kw, words):
     args = dict(TYRE, k=K_ISO, grid=(16, 8))
     args.update(kw)
@@ -498,8 +498,7 @@ def test_rows_along_the_arcs_agree_with_python(lib, sgn, k):
 
 @pytest.mark.parametrize("old,new,steps,gs", [
     # the fast path: a wrong travel of the rows (the shift along the arc 1 % off)
-    ("double xlo = st->gkap != 0.0 ? bsf_ellipse_reach(", "double xlo = st->gkap != 0.0 ? 1.01 * bsf_ellipse_reach(",
-     "reuse", PG),
+    ("? bsf_ellipse_reach(st->rows[row]", "? 1.01 * bsf_ellipse_reach(st->rows[row]", "reuse", PG),
     # the located foot: the grid's stretch with the semilength forgotten
     ("bsf_arc_coordinates(xf * (st->a0 / a), yf", "bsf_arc_coordinates(xf, yf", "manoeuvre", 2.7),
 ], ids=["row-travel", "stretch"])

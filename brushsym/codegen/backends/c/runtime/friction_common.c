@@ -205,6 +205,42 @@ static inline double bsf_ellipse_reach(double eta, double a, double b, double ka
     return xc / (1.0 - kap * yc) * bsf_atanc(kap * xc / (1.0 - kap * yc));
 }
 
+/* friction._rise: the travel after which the arc of curvature kap >= 0 through its foot (0, eta) has risen
+   by dy (infinity if it never does; 0 for dy <= 0) */
+static double bsf_rise(double kap, double eta, double dy)
+{
+    double t, z;
+    if (dy <= 0.0)
+        return 0.0;
+    t = sqrt(2.0 * dy / (kap * (1.0 - kap * eta)));
+    if (!isfinite(t))
+        return INFINITY;
+    z = 0.5 * kap * t;
+    if (!(z <= 1.0))
+        return INFINITY;
+    return t * bsf_asinc(bsf_clip01(z));
+}
+
+/* friction.rectangle_corner_feet: the feet e2, e4 of the arcs through the corners (a, b), (a, -b) */
+static void bsf_rect_corner_feet(double a, double b, double kap, double *e2, double *e4)
+{
+    double q2 = kap * (a * a + b * b);
+    *e2 = (2.0 * b - q2) / (1.0 + hypot(kap * a, 1.0 - kap * b));
+    *e4 = -(2.0 * b + q2) / (1.0 + hypot(kap * a, 1.0 + kap * b));
+}
+
+/* friction.rectangle_reach: the travels lo <= hi on the arc of foot eta where it is in the rectangle,
+   lo <= |varsigma| <= hi (mirrored coordinates) */
+static void bsf_rect_reach(double eta, double a, double b, double kap, double *lo, double *hi)
+{
+    double c = 1.0 - kap * eta, zx = kap * a / c, sxe, rb, l;
+    sxe = zx <= 1.0 ? (a / c) * bsf_asinc(bsf_clip01(zx)) : INFINITY;
+    rb = bsf_rise(kap, eta, b - eta);
+    *hi = sxe < rb ? sxe : rb;
+    l = bsf_rise(kap, eta, -b - eta);
+    *lo = l < *hi ? l : *hi;
+}
+
 /* friction.arc_points: the point (x, y) at travel vs on the arc of foot eta (curvature kap >= 0, sign S) */
 static inline void bsf_arc_point(double kap, double S, double eta, double vs, double *x, double *y)
 {

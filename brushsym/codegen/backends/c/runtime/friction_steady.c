@@ -73,20 +73,6 @@ static double bsf_pressure(const brushsym_friction *ws, double x, double y)
 }
 
 /* friction._rise: travel after which the arc of curvature kap through (0, eta) has risen by dy */
-static double bsf_rise(double kap, double eta, double dy)
-{
-    double t, z;
-    if (dy <= 0.0)
-        return 0.0;
-    t = sqrt(2.0 * dy / (kap * (1.0 - kap * eta)));
-    if (!isfinite(t))
-        return INFINITY;
-    z = 0.5 * kap * t;
-    if (!(z <= 1.0))
-        return INFINITY;
-    return t * bsf_asinc(bsf_clip01(z));
-}
-
 /* one characteristic from varsigma = st to en on the circle with foot e0 (sign S), weight w0 */
 static void bsf_arc(brushsym_friction *ws, size_t line, double kap, double S, double e0, double w0,
                     double st, double en)
@@ -141,10 +127,9 @@ static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
     } else {
         double kap = fabs(pg), S = pg < 0 ? -1.0 : 1.0, brk[4];
         if (ws->patch == BRUSHSYM_RECTANGLE) {
-            double q2 = kap * (a * a + b * b), tmp;
-            double e2 = (2.0 * b - q2) / (1.0 + hypot(kap * a, 1.0 - kap * b));
-            double e4 = -(2.0 * b + q2) / (1.0 + hypot(kap * a, 1.0 + kap * b));
-            double e2c = e2 > e4 ? e2 : e4;
+            double tmp, e2, e4, e2c;
+            bsf_rect_corner_feet(a, b, kap, &e2, &e4);
+            e2c = e2 > e4 ? e2 : e4;
             brk[0] = e4;
             brk[1] = -b;
             brk[2] = e2c < b ? e2c : b;
@@ -188,15 +173,10 @@ static int bsf_build_grid(brushsym_friction *ws, double pg, brushsym_error *err)
             }
         }
         for (k = 0; k < ne; k++) {
-            double eta = ws->eta[k], c = 1.0 - kap * eta, hi, lo;
-            if (ws->patch == BRUSHSYM_RECTANGLE) {
-                double zx = kap * a / c, sxe, rb;
-                sxe = zx <= 1.0 ? (a / c) * bsf_asinc(bsf_clip01(zx)) : INFINITY;
-                rb = bsf_rise(kap, eta, b - eta);
-                hi = sxe < rb ? sxe : rb;
-                lo = bsf_rise(kap, eta, -b - eta);
-                lo = lo < hi ? lo : hi;
-            } else {
+            double eta = ws->eta[k], hi, lo;
+            if (ws->patch == BRUSHSYM_RECTANGLE)
+                bsf_rect_reach(eta, a, b, kap, &lo, &hi);
+            else {
                 hi = bsf_ellipse_reach(eta, a, b, kap);
                 lo = 0.0;
             }

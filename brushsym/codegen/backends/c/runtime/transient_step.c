@@ -39,8 +39,9 @@ int brushsym_transient_size(int theory, int patch, int n, int m, size_t *ndouble
     if (N > 10000000)
         return bsf_fail(err, BRUSHSYM_E_CONDITION, 3, "condition grid nodes m (n + 1) <= 1e7 violated");
     /* grid and fields 11 N, rows m, row quadrature 2 m (a single row: 200 Gauss nodes for its load), the
-       inverse denominators of the Lagrange weights across the rows 4 m, the geometry of the step BST_GEO N */
-    *ndoubles = (11 + BST_GEO) * N + 7 * (size_t)m + (m == 1 ? 400 : 0);
+       inverse denominators of the Lagrange weights across the rows 4 m, the families and travels of the rows
+       along the arcs on the rectangle 3 m, the geometry of the step BST_GEO N */
+    *ndoubles = (11 + BST_GEO) * N + 10 * (size_t)m + (m == 1 ? 400 : 0);
     return bsf_ok(err);
 }
 
@@ -150,6 +151,91 @@ static int bst_check_bound(const brushsym_transient *st, const double *ux, const
     return bst_check_report(st, bad_f, bad_b, what_finite, what_bound, err);
 }
 
+/* the rows of each family of the rows along the arcs on the rectangle (transient.rectangle_arc_families) */
+static void bst_arc_families(int m, int *counts)
+{
+    int p0 = (m + 15) / 16, p3 = (m + 7) / 8;
+    p0 = p0 > 4 ? p0 : 4;
+    p3 = p3 > 4 ? p3 : 4;
+    counts[0] = counts[1] = p0;
+    counts[2] = m - 2 * p0 - p3;
+    counts[3] = p3;
+}
+
+/* the family of the point with foot eta and travel vs on its arc (transient.ArcRows.family) */
+static inline int bst_family(const brushsym_transient *st, double eta, double vs)
+{
+    if (eta < -st->b)
+        return vs >= 0.0 ? 0 : 1;
+    return eta <= st->ge2 ? 2 : 3;
+}
+
+/* the foot eta clipped to the range of family f and the travels s0, s1 at column 0 and column n of the
+   piece of its arc in the rectangle (transient.ArcRows.piece); returns the clipped foot */
+static double bst_piece(const brushsym_transient *st, int f, double eta, double *s0, double *s1)
+{
+    double b = st->b, lo_e = f <= 1 ? st->ge4 : (f == 2 ? -b : st->ge2), hi_e = f <= 1 ? -b : (f == 2 ? st->ge2 : b);
+    double lo, hi;
+    eta = eta > lo_e ? eta : lo_e;
+    eta = eta < hi_e ? eta : hi_e;
+    bsf_rect_reach(eta, st->a0, b, st->gkap, &lo, &hi);
+    *s0 = f == 1 ? -lo : hi;
+    *s1 = f == 0 ? lo : -hi;
+    return eta;
+}
+
+/* the rows along the arcs of the camber spin gspin on the rectangle (transient._rectangle_arc_rows): in
+   each family Gauss-Lobatto feet after the panel's change of variable (the smooth step on the split arcs,
+   leaning by zc^2 on the whole arcs, one-sided on the arcs through the side), n + 1 nodes equally spaced in
+   the travel along the row's piece, the weights of dA = (1 - kappa eta) d eta d varsigma */
+static void bst_rect_arc_rows(brushsym_transient *st)
+{
+    int n = st->n, m = st->m, f, c, i, j = 0, counts[4];
+    double a = st->a0, b = st->b, kap = st->gkap, e2 = st->ge2, e4 = st->ge4, zc;
+    double *t = st->gt, *wt = st->gt + m;
+    double r0s[4], r1s[4], lams[4];
+    bst_arc_families(m, counts);
+    zc = kap * a / (1.0 - kap * e2);
+    zc = zc < 1.0 ? zc : 1.0;
+    r0s[0] = r0s[1] = e4;
+    r1s[0] = r1s[1] = -b;
+    r0s[2] = -b;
+    r1s[2] = r0s[3] = e2;
+    r1s[3] = b;
+    lams[0] = lams[1] = -1.0; /* the smooth step */
+    lams[2] = zc * zc;
+    lams[3] = 1.0;
+    for (f = 0; f < 4; f++) {
+        st->franges[f] = j;
+        bst_lobatto(counts[f], t, wt);
+        for (c = 0; c < counts[f]; c++, j++) {
+            double tt = 0.5 * (t[c] + 1.0), ww = 0.5 * wt[c], r0 = r0s[f], r1 = r1s[f], lam = lams[f], eta, weta, L;
+            if (lam < 0.0) {
+                eta = r0 + (r1 - r0) * (3 * tt * tt - 2 * tt * tt * tt);
+                weta = ww * (r1 - r0) * 6 * tt * (1 - tt);
+            } else {
+                double u = 1.0 - tt;
+                eta = r0 + (r1 - r0) * ((1.0 - lam) * tt + lam * (1.0 - u * u));
+                weta = ww * (r1 - r0) * ((1.0 - lam) + lam * 2.0 * u);
+            }
+            if (c == 0)
+                eta = r0;
+            if (c == counts[f] - 1)
+                eta = r1;
+            st->rows[j] = eta / b;
+            st->rfam[j] = f;
+            bst_piece(st, f, eta, st->rst + j, st->ren + j);
+            L = st->rst[j] - st->ren[j];
+            for (i = 0; i <= n; i++) {
+                size_t k = (size_t)j * (size_t)(n + 1) + (size_t)i;
+                bsf_arc_point(kap, st->gsign, eta, st->rst[j] - L * ((double)i / n), st->x0 + k, st->y0 + k);
+                st->w0[k] = weta * (1.0 - kap * eta) * (L / n) * bsf_simpson(i, n);
+            }
+        }
+    }
+    st->franges[4] = m;
+}
+
 int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, int theory, int patch,
                             int pressure, double a, double b, double Fz, double mu, double kxx, double kxy,
                             double kyy, int n, int m, double grid_spin, brushsym_error *err)
@@ -173,19 +259,34 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
         return rc;
     if (!isfinite(grid_spin))
         return bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, 15, "an argument is NaN or infinite (grid_spin finite)");
+    st->rfam = st->rst = st->ren = NULL;
+    st->ge2 = st->ge4 = 0.0;
+    st->franges[0] = 0;
+    st->franges[1] = st->franges[2] = st->franges[3] = st->franges[4] = m;
     if (grid_spin != 0.0) {
-        if (!(theory == BRUSHSYM_EXACT && patch == BRUSHSYM_ELLIPSE))
+        if (!(theory == BRUSHSYM_EXACT))
             return bsf_fail(err, BRUSHSYM_E_CONDITION, 15,
-                            "condition grid_spin != 0 only in the exact theory on the ellipse (the rows along the "
-                            "arcs (26a); on the rectangle the arcs change edges at the corners) violated, Eq. (26a)");
+                            "condition grid_spin != 0 only in the exact theory (the rows along its arcs (26a)) "
+                            "violated, Eq. (26a)");
         if (!(b * fabs(grid_spin) < 1.0))
             return bsf_fail(err, BRUSHSYM_E_CONDITION, 15,
                             "condition b |grid_spin| < 1: the cambering centre of the rows outside the patch "
                             "violated, Eq. (54b)");
-        if (!(fabs(grid_spin) * (a * a - b * b) < b))
+        if (patch == BRUSHSYM_ELLIPSE && !(fabs(grid_spin) * (a * a - b * b) < b))
             return bsf_fail(err, BRUSHSYM_E_CONDITION, 15,
                             "condition |grid_spin| (a^2 - b^2) < b: the arcs of the rows through (0, +-b) outside "
                             "the ellipse (the arcs with feet in [-b, b] cover it) violated, Eq. (65)");
+        if (patch == BRUSHSYM_RECTANGLE) {
+            bsf_rect_corner_feet(a, b, fabs(grid_spin), &st->ge2, &st->ge4);
+            if (!(st->ge2 > -b))
+                return bsf_fail(err, BRUSHSYM_E_CONDITION, 15,
+                                "condition the arc of the rows through the corner (a, b) crossing x = 0 inside the "
+                                "patch (its foot eta_2 > -b: the four families of rows of ArcRows) violated, Eq. (55)");
+            if (m < 16)
+                return bsf_fail(err, BRUSHSYM_E_CONDITION, 14,
+                                "condition rows m >= 16 on the rectangle with grid_spin (four rows in each family of "
+                                "ArcRows) violated");
+        }
     }
     st->gspin = grid_spin;
     st->gkap = fabs(grid_spin);
@@ -224,7 +325,7 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
     st->rows = buf + 11 * N;
     st->gt = buf + 11 * N + m;
     st->rinv = st->gt + 2 * m + (m == 1 ? 400 : 0);
-    st->geo = st->rinv + 4 * (size_t)m;
+    st->geo = st->rinv + 4 * (size_t)m + 3 * (size_t)m;
     st->geo_ok = 0;
     st->geo_reused = 0;
     st->row_run_nodes = 0;
@@ -241,7 +342,13 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
         bsf_leggauss(m, t, wt);
     else
         bst_lobatto(m, t, wt);
-    for (j = 0; j < m; j++) {
+    if (patch == BRUSHSYM_RECTANGLE && st->gkap != 0.0) {
+        st->rfam = st->rinv + 4 * (size_t)m;
+        st->rst = st->rfam + m;
+        st->ren = st->rst + m;
+        bst_rect_arc_rows(st);
+    }
+    for (j = 0; j < m && !st->rfam; j++) {
         double eta, weta, xl, h;
         if (st->line) {
             eta = 0.0; /* the row y = 0 of unit width (transient.TransientModel._one_row) */
@@ -430,10 +537,11 @@ static void bst_row_weights(double f, double *w)
 }
 
 /* the read of the old field at fractional column col and normalised row erow (transient._interp):
-   cubic Lagrange along the rows from column i0 - 1 and across the rows from js[0] */
-static void bst_interp(const brushsym_transient *st, double col, double erow, int hint, double *rd)
+   cubic Lagrange along the rows from column i0 - 1 and across the rows from js[0], among the rows f0..f1 - 1
+   (all rows, or the family of the foot on the rectangle's arcs) */
+static void bst_interp(const brushsym_transient *st, double col, double erow, int hint, int f0, int f1, double *rd)
 {
-    int n = st->n, m = st->m, i0, j0, k, nj, lo;
+    int n = st->n, m = f1 - f0, i0, j0, k, nj, lo;
     int js[4];
     double f, *wl = rd + 3, *wr = rd + 7;
     const double *rows = st->rows;
@@ -443,20 +551,20 @@ static void bst_interp(const brushsym_transient *st, double col, double erow, in
     bst_row_weights(f, wl);
     /* numpy.searchsorted(rows, erow): the number of rows below erow, walked from the row hint of
        the node (the foot is a few rows away at most; rows increasing) */
-    lo = hint < 0 ? 0 : (hint > m ? m : hint);
-    while (lo > 0 && rows[lo - 1] >= erow)
+    lo = hint < f0 ? f0 : (hint > f1 ? f1 : hint);
+    while (lo > f0 && rows[lo - 1] >= erow)
         lo--;
-    while (lo < m && rows[lo] < erow)
+    while (lo < f1 && rows[lo] < erow)
         lo++;
-    if (m == 1 || (lo < m && rows[lo] == erow)) {
+    if (m == 1 || (lo < f1 && rows[lo] == erow)) {
         /* on a row (straight paths): the Lagrange weights across the rows are exactly 1 and 0 */
-        js[0] = m == 1 ? 0 : lo;
+        js[0] = m == 1 ? f0 : lo;
         wr[0] = 1.0;
         nj = 1;
     } else if (m < 4) {
         double r;
         j0 = lo - 1;
-        j0 = j0 < 0 ? 0 : (j0 > m - 2 ? m - 2 : j0);
+        j0 = j0 < f0 ? f0 : (j0 > f1 - 2 ? f1 - 2 : j0);
         r = (erow - rows[j0]) / (rows[j0 + 1] - rows[j0]);
         js[0] = j0;
         wr[0] = 1.0 - r;
@@ -464,7 +572,7 @@ static void bst_interp(const brushsym_transient *st, double col, double erow, in
         nj = 2;
     } else {
         j0 = lo - 2;
-        j0 = j0 < 0 ? 0 : (j0 > m - 4 ? m - 4 : j0);
+        j0 = j0 < f0 ? f0 : (j0 > f1 - 4 ? f1 - 4 : j0);
         double d0 = erow - rows[j0], d1 = erow - rows[j0 + 1], d2 = erow - rows[j0 + 2], d3 = erow - rows[j0 + 3];
         const double *ri = st->rinv + 4 * j0;
         for (k = 0; k < 4; k++)
@@ -558,6 +666,30 @@ static int bst_foot(const brushsym_transient *st, double xf, double yf, double a
             inside = hypot(u, v) <= 1.0 + 1e-13;
     } else
         inside = bsf_gauge(st->patch, xf, yf, a, b) <= 1.0 + 1e-13;
+    if (st->rfam) {
+        /* the rows along the arcs on the rectangle (transient._foot_value): the foot of the foot's arc and the
+           travel on it, the piece of its family (on a row: the row's family, the foot inside where it is
+           behind the row's entry), the read among the family's rows */
+        double eta, vs, s0, s1, L, craw;
+        int f;
+        bsf_arc_coordinates(xf * (st->a0 / a), yf, st->gkap, st->gsign, &eta, &vs);
+        if (onrow) {
+            /* the row's own piece (its ends computed from the foot would carry the rounding of the foot) */
+            f = (int)st->rfam[hint];
+            s0 = st->rst[hint];
+            s1 = st->ren[hint];
+        } else {
+            f = bst_family(st, eta, vs);
+            eta = bst_piece(st, f, eta, &s0, &s1);
+        }
+        L = s0 - s1;
+        craw = L > 0 ? (s0 - vs) / L * st->n : -1.0;
+        if (onrow)
+            inside = craw >= 0.0;
+        col = craw < 0.0 ? 0.0 : (craw > st->n ? (double)st->n : craw);
+        bst_interp(st, col, onrow ? st->rows[hint] : eta / b, hint, st->franges[f], st->franges[f + 1], rd);
+        return inside;
+    }
     if (st->gkap != 0.0) {
         /* the rows along arcs (transient._foot_value): the foot of the foot's arc and the travel on it */
         double eta, vs;
@@ -576,7 +708,7 @@ static int bst_foot(const brushsym_transient *st, double xf, double yf, double a
     erow = erow < -1.0 ? -1.0 : (erow > 1.0 ? 1.0 : erow);
     if (onrow)
         erow = st->rows[hint];
-    bst_interp(st, col, erow, hint, rd);
+    bst_interp(st, col, erow, hint, 0, st->m, rd);
     return inside;
 }
 
@@ -951,8 +1083,9 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
             klo = rowend;
             if (shifted) {
                 /* the travel from the leading edge to the trailing edge of the row is 2 xlo */
-                double xlo = st->gkap != 0.0 ? bsf_ellipse_reach(st->rows[row] * st->b, st->a0, st->b, st->gkap)
-                                             : bsf_xl(st->patch, a_old, st->b, y);
+                double xlo = st->rfam ? 0.5 * (st->rst[row] - st->ren[row])
+                             : (st->gkap != 0.0 ? bsf_ellipse_reach(st->rows[row] * st->b, st->a0, st->b, st->gkap)
+                                                : bsf_xl(st->patch, a_old, st->b, y));
                 P = xlo > 0.0 ? bst_shift(0.5 * n * ds / xlo, n) : 0;
                 if (P && shifted2)
                     P2 = bst_shift(0.5 * n * st->ds_prev / xlo, n);
@@ -1067,7 +1200,13 @@ int brushsym_transient_step(brushsym_transient *st, double ds, double sx, double
                 inside = bst_foot(st, xf, yf, a_old, row, shifted, g);
             T = ds;
             if (!inside) {
-                T = bst_entry(st, x, y, ds, pg, a_new, a_old);
+                if (st->rfam && shifted) {
+                    /* on the rows along the arcs of the rectangle: the travel since the row's entry (the leading
+                       edge, a side), in closed form */
+                    double since = (st->rst[row] - st->ren[row]) * ((double)i / n);
+                    T = since < ds ? since : ds;
+                } else
+                    T = bst_entry(st, x, y, ds, pg, a_new, a_old);
                 g[0] = 0.0;
             }
             if (st->has_prev && inside && (in2 < 0 || (P && !P2))) {
