@@ -443,7 +443,7 @@ class _TState(ctypes.Structure):
                 + [("row_run_nodes", ctypes.c_size_t)]
                 + [(n, _PD) for n in ("rfam", "rst", "ren")]
                 + [(n, _D) for n in ("ge2", "ge4")]
-                + [("franges", ctypes.c_int * 5)])
+                + [("franges", ctypes.c_int * 5), ("glam", _D * 4)])
 
 
 class TransientC:

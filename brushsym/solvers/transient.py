@@ -324,8 +324,9 @@ def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch, row=None, arcs=None):
         if row is None:
             fam = arcs.family(eta, vs)
             eta, st, en = arcs.piece(eta, fam, b)
+            erow = arcs.t_of(eta, fam)
         else:  # the row's own piece (its ends computed from the foot would carry the rounding of the foot)
-            fam, st, en = arcs.fam[row], arcs.st[row], arcs.en[row]
+            fam, st, en, erow = arcs.fam[row], arcs.st[row], arcs.en[row], rows[row]
         L = st - en
         with np.errstate(divide="ignore", invalid="ignore"):
             # a row of no length (the corner (a, -b), the point (0, b)) holds the bristles entering there
@@ -333,7 +334,7 @@ def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch, row=None, arcs=None):
         if row is not None:
             inside = craw >= 0.0
         col = np.clip(craw, 0.0, float(n))
-        fx, fy = _interp(ux, uy, col, eta / b, rows, row, fam, arcs.ranges)
+        fx, fy = _interp(ux, uy, col, erow, rows, row, fam, arcs.ranges)
         return fx, fy, inside
     else:
         eta, num = _fr.arc_coordinates(xf * (arcs.a0 / a), yf, arcs.kap, arcs.S)
@@ -529,12 +530,16 @@ class TransientModel:
         elif theory == "classic":
             x0, y0, w0, _ = _fr._lines(patch, self.a, self.b, self.n, self.m)
         elif gs != 0.0 and patch == "rectangle":
-            x0, y0, w0, eta, self.arcs = _rectangle_arc_rows(self.a, self.b, self.n, self.m, gs)
+            x0, y0, w0, eta, trow, self.arcs = _rectangle_arc_rows(self.a, self.b, self.n, self.m, gs)
         else:
             x0, y0, w0, eta = _lobatto_rows(patch, self.a, self.b, self.n, self.m, gs)
         self.x0, self.y0, self.w0 = x0, y0, w0
-        #: normalised row coordinates: the rows' y / b, or the feet eta / b of the arcs they follow
-        self.rows = y0[:, 0] / self.b if self.arcs is None else eta / self.b
+        #: normalised row coordinates: the rows' y / b, or the feet eta / b of the arcs they follow (on the
+        #: rectangle the variable t of each family's feet, ArcRows.t_of)
+        if self.arcs is None:
+            self.rows = y0[:, 0] / self.b
+        else:
+            self.rows = trow if patch == "rectangle" else eta / self.b
         with np.errstate(all="ignore"):
             q0 = np.asarray(self.pressure(x0, y0), float)
         require(q0.shape == x0.shape and np.all(np.isfinite(q0)) and np.all(q0 >= 0),
@@ -708,6 +713,30 @@ class ArcRows:
     #: rectangle: the travels at column 0 and column n of each row
     st: Optional[np.ndarray] = None
     en: Optional[np.ndarray] = None
+    #: rectangle: the leaning of the map of each family's feet (-1: the smooth step)
+    lams: tuple = ()
+
+    def t_of(self, eta, fam):
+        r"""The row coordinate of the foot ``eta`` in its family ``fam``: the variable ``t`` in [0, 1] of the
+        family's change of variable (:func:`brushsym.solvers.friction._smoothstep_map`,
+        :func:`brushsym.solvers.friction._leaning_map`), inverted in closed form with the distances to both
+        ends, so that ``t`` is accurate to rounding in absolute terms at both; the field is smooth in ``t``
+        where it has a square root in :math:`\eta` at the family's ends (the reads interpolate in ``t``)."""
+        b = self.b
+        lo_e = np.where(fam <= 1, self.e4, np.where(fam == 2, -b, self.e2))
+        hi_e = np.where(fam <= 1, -b, np.where(fam == 2, self.e2, b))
+        span = hi_e - lo_e
+        r = np.clip((eta - lo_e) / span, 0.0, 1.0)
+        q = np.clip((hi_e - eta) / span, 0.0, 1.0)  # 1 - r, from the upper end
+        lam = np.asarray(self.lams, float)[fam]
+        # smooth step r = 3t^2 - 2t^3: t = 1/2 - sin(pi/6 - (2/3) asin(sqrt r)) from the nearer end
+        low = 0.5 - np.sin(np.pi / 6 - (2.0 / 3.0) * np.arcsin(np.sqrt(np.minimum(r, 0.5))))
+        high = 0.5 - np.sin(np.pi / 6 - (2.0 / 3.0) * np.arcsin(np.sqrt(np.minimum(q, 0.5))))
+        t_s = np.where(r <= 0.5, low, 1.0 - high)
+        # leaning: lam u^2 + (1 - lam) u - q = 0, u = 1 - t
+        lp = np.maximum(lam, 0.0)
+        u = 2.0 * q / ((1.0 - lp) + np.sqrt((1.0 - lp) ** 2 + 4.0 * lp * q))
+        return np.where(lam < 0, t_s, 1.0 - u)
 
     def family(self, eta, vs):
         """The family of the point with foot ``eta`` and travel ``vs`` on its arc (the rectangle)."""
@@ -733,25 +762,29 @@ def _rectangle_arc_rows(a, b, n, m, grid_spin):
     the split arcs (square-root ends at :math:`\eta_4` and :math:`-b`), the map leaning by
     :math:`z_c^2` on the whole arcs, the one-sided map on the arcs through the side (square-root end at
     :math:`b`); on each row ``n + 1`` nodes equally spaced in the travel along its piece, the weights
-    those of :math:`dA = (1 - \kappa\eta)\,d\eta\,d\varsigma`.  Returns ``x, y, w, eta, arcs``."""
+    those of :math:`dA = (1 - \kappa\eta)\,d\eta\,d\varsigma`.  Returns ``x, y, w, eta, t, arcs`` (``t``: the
+    rows' variable of their family's map, :meth:`ArcRows.t_of`)."""
     kap, S = abs(grid_spin), (-1.0 if grid_spin < 0 else 1.0)
     e2, e4 = _fr.rectangle_corner_feet(a, b, kap)
     zc = min(1.0, kap * a / (1.0 - kap * e2))
     counts = rectangle_arc_families(m)
     panels = ((e4, -b, None), (e4, -b, None), (-b, e2, zc * zc), (e2, b, 1.0))
-    etas, wts, fams, ranges, j0 = [], [], [], [], 0
+    etas, wts, fams, ts, ranges, j0 = [], [], [], [], [], 0
     for f, (cnt, (r0, r1, lam)) in enumerate(zip(counts, panels)):
         t, wt = _lobatto(cnt)
         t, wt = 0.5 * (t + 1.0), 0.5 * wt
+        t[0], t[-1] = 0.0, 1.0
         ee, ww = _fr._smoothstep_map(r0, r1, t, wt) if lam is None else _fr._leaning_map(r0, r1, t, wt, lam)
         ee[0], ee[-1] = r0, r1
         etas.append(ee)
         wts.append(ww)
+        ts.append(t)
         fams.append(np.full(cnt, f))
         ranges.append((j0, j0 + cnt))
         j0 += cnt
     eta, weta, fam = np.concatenate(etas), np.concatenate(wts), np.concatenate(fams)
-    arcs = ArcRows(a, kap, S, fam, tuple(ranges), e2, e4, None, b)
+    lams = tuple(-1.0 if lam is None else lam for _, _, lam in panels)
+    arcs = ArcRows(a, kap, S, fam, tuple(ranges), e2, e4, None, b, lams=lams)
     _, st, en = arcs.piece(eta, fam, b)
     j = np.arange(n + 1) / n
     L = (st - en)[:, None]
@@ -759,7 +792,7 @@ def _rectangle_arc_rows(a, b, n, m, grid_spin):
     x, y = _fr.arc_points(eta[:, None], vs, kap, S)
     w = (weta * (1.0 - kap * eta))[:, None] * (L / n) * _fr._trapezoid(n)[None, :]
     arcs = dataclasses.replace(arcs, since=L * j[None, :], st=st, en=en)
-    return x, y, w, eta, arcs
+    return x, y, w, eta, np.concatenate(ts), arcs
 
 
 def _grid_spin_conditions(theory, patch, a, b, gs, m=None):

@@ -4,6 +4,7 @@ the one-dimensional sliding solutions (43)-(53), the steady state with limited f
 brushsym.solvers.friction, the bristle simulation with a time-varying slip; its convergence order;
 its self-checks and input validation; wrong variants of the solver that these tests catch."""
 
+import dataclasses
 import json
 import math
 
@@ -480,6 +481,51 @@ def test_rectangle_rows_follow_the_arcs_in_their_families(gs):
     xf, yf = tr._backtrace(M.x0, M.y0, 0.004, gs)
     eta_f, vs_f = fr.arc_coordinates(xf, yf, kap, S)
     assert np.max(np.abs(eta_f - B * M.rows[:, None])) < 1e-15 and np.max(np.abs(vs_f - vs - 0.004)) < 1e-15
+
+
+def _family_read_errors(M, rows=None, t_of=None):
+    """Largest error in each family of the reads (transient._foot_value off the rows) of a smooth field
+    given at the nodes, at 20000 seeded points of the rectangle."""
+    f = lambda x, y: np.sin(20 * x) + np.cos(15 * y) + 100 * x * y
+    rng = np.random.default_rng(7)
+    xs, ys = rng.uniform(-A, A, 20000), rng.uniform(-B, B, 20000)
+    arcs = M.arcs if t_of is None else dataclasses.replace(M.arcs)
+    if t_of is not None:
+        object.__setattr__(arcs, "t_of", t_of)
+    fx, _, inside = tr._foot_value(f(M.x0, M.y0), 0 * M.x0, xs, ys, M.rows if rows is None else rows, None, A, B,
+                                   "rectangle", None, arcs)
+    assert np.all(inside)
+    eta, vs = fr.arc_coordinates(xs, ys, arcs.kap, arcs.S)
+    fam = arcs.family(eta, vs)
+    err = np.abs(fx - f(xs, ys))
+    return [float(err[fam == k].max()) for k in range(4)]
+
+
+def test_rectangle_arc_reads_interpolate_in_the_families_variable():
+    """Reads off the rows interpolate across the rows of the foot's family in the variable t of the family's
+    map of its feet (ArcRows.t_of), in which the square roots of the piece's ends in eta are smooth: a smooth
+    field is read to 2e-2 (the split arcs, four rows each), 1e-4 (the whole arcs), 3e-3 (the arcs through the
+    side) on 32 rows; interpolating in eta instead is at least five times worse on the split arcs and the
+    arcs through the side."""
+    M = tr.TransientModel("exact", "rectangle", mu=MU, k=KK, a=A, b=B, Fz=FZ, pressure="parabolic", grid=(32, 32),
+                          grid_spin=PG)
+    good = _family_read_errors(M)
+    assert good[0] < 2e-2 and good[1] < 2e-2 and good[2] < 1e-4 and good[3] < 3e-3
+    # eta itself (as a fraction of the family's range) as the row coordinate
+    arcs = M.arcs
+    eta_rows, _ = fr.arc_coordinates(M.x0[:, 0], M.y0[:, 0], arcs.kap, arcs.S)
+    lo_e = np.where(arcs.fam <= 1, arcs.e4, np.where(arcs.fam == 2, -B, arcs.e2))
+    hi_e = np.where(arcs.fam <= 1, -B, np.where(arcs.fam == 2, arcs.e2, B))
+    frac = np.clip((eta_rows - lo_e) / (hi_e - lo_e), 0.0, 1.0)
+    frac[[r0 for r0, _ in arcs.ranges]], frac[[r1 - 1 for _, r1 in arcs.ranges]] = 0.0, 1.0
+
+    def fraction(eta, fam):
+        l0 = np.where(fam <= 1, arcs.e4, np.where(fam == 2, -B, arcs.e2))
+        l1 = np.where(fam <= 1, -B, np.where(fam == 2, arcs.e2, B))
+        return np.clip((eta - l0) / (l1 - l0), 0.0, 1.0)
+
+    bad = _family_read_errors(M, rows=frac, t_of=fraction)
+    assert bad[0] > 5 * good[0] and bad[1] > 5 * good[1] and bad[3] > 5 * good[3]
 
 
 def test_rectangle_rows_along_the_arcs_converge_to_the_steady_state():

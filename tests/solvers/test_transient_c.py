@@ -496,6 +496,52 @@ def test_rows_along_the_arcs_agree_with_python(lib, sgn, k):
     assert C.st.geo_reused == len(steps) - 3
 
 
+@pytest.mark.parametrize("sgn", [1.0, -1.0], ids=["pos", "neg"])
+@pytest.mark.parametrize("k", [K_ISO, K_ANISO], ids=["iso", "aniso"])
+def test_rectangle_rows_along_the_arcs_agree_with_python(lib, sgn, k):
+    """grid_spin != 0 on the rectangle (the four families of transient.ArcRows): over the manoeuvre (the
+    feet located on the arcs, read within their families) and over steps at the camber spin of the rows
+    with the patch constant (the feet shifted along their rows: the row run, the entry time in closed
+    form, the geometry kept in the state) the C state agrees with the Python state."""
+    wF, wu, wsf, _, C = run_both(lib, "exact", "rectangle", "parabolic", k, (16, 16), _mirror(manoeuvre(30, 16), sgn),
+                                 grid_spin=sgn * 2.7)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+    assert C.st.row_run_nodes == 0
+    steps = _mirror(reuse_steps(14, 16, "exact"), sgn)
+    wF, wu, wsf, _, C = run_both(lib, "exact", "rectangle", "parabolic", k, (16, 16), steps, grid_spin=sgn * PG)
+    assert wF <= TOL and wu <= TOL and wsf <= TOL
+    assert C.st.geo_reused == len(steps) - 3 and C.st.row_run_nodes > 0.4 * (len(steps) - 1) * 16 * 17
+
+
+@pytest.mark.parametrize("old,new,steps", [
+    # the fast path: a wrong travel of the rows (the shift along the arc 1 % off)
+    ("double xlo = st->rfam ? 0.5 * (st->rst[row]", "double xlo = st->rfam ? 1.01 * 0.5 * (st->rst[row]", "reuse"),
+    # the entry time in closed form 1 % off
+    ("T = since < ds ? since : ds;", "T = 1.01 * since < ds ? 1.01 * since : ds;", "reuse"),
+    # the reads across all the rows instead of the foot's family
+    ("hint, st->franges[f], st->franges[f + 1],", "hint, 0, st->m,", "manoeuvre"),
+    # the row coordinate of the smooth step's feet the fraction of the family's range (no inverse map)
+    ("return 0.5 - sin(BSF_PI / 6 - (2.0 / 3.0) * asin(sqrt(r)));", "return r;", "manoeuvre"),
+], ids=["row-travel", "entry", "family", "t-of"])
+def test_wrong_rectangle_arc_rows_are_caught(tmp_path_factory, old, new, steps):
+    bad = _variant(tmp_path_factory, "transient_c_wrong_rect_arcs", old, new)
+    st = reuse_steps(14, 16, "exact") if steps == "reuse" else manoeuvre(30, 16)
+    wF, wu, _, _, _ = run_both(bad, "exact", "rectangle", "parabolic", K_ISO, (16, 16), st,
+                               grid_spin=PG if steps == "reuse" else 2.7)
+    assert max(wF, wu) > 1e-6
+
+
+def test_bad_rectangle_grid_spin(lib):
+    """The rectangle's conditions of grid_spin, as TransientModel's: m >= 16 rows, eta_2 > -b."""
+    with pytest.raises(fc.CError) as e:
+        fc.TransientC(lib, "exact", "rectangle", "parabolic", k=K_ISO, grid=(16, 15), grid_spin=PG, **TYRE)
+    assert "rows m >= 16" in e.value.message
+    with pytest.raises(fc.CError) as e:
+        fc.TransientC(lib, "exact", "rectangle", "parabolic", k=K_ISO, grid=(16, 16), grid_spin=10.0,
+                      **dict(TYRE, a=0.2))
+    assert "eta_2 > -b" in e.value.message
+
+
 @pytest.mark.parametrize("old,new,steps,gs", [
     # the fast path: a wrong travel of the rows (the shift along the arc 1 % off)
     ("? bsf_ellipse_reach(st->rows[row]", "? 1.01 * bsf_ellipse_reach(st->rows[row]", "reuse", PG),

@@ -184,6 +184,23 @@ static double bst_piece(const brushsym_transient *st, int f, double eta, double 
     return eta;
 }
 
+/* the row coordinate of the foot eta in family f (transient.ArcRows.t_of): the variable t in [0, 1] of the
+   family's map, inverted in closed form from the nearer end (accurate to rounding in absolute terms) */
+static double bst_t_of(const brushsym_transient *st, int f, double eta)
+{
+    double b = st->b, lo_e = f <= 1 ? st->ge4 : (f == 2 ? -b : st->ge2), hi_e = f <= 1 ? -b : (f == 2 ? st->ge2 : b);
+    double span = hi_e - lo_e, r = bsf_clip01((eta - lo_e) / span), q = bsf_clip01((hi_e - eta) / span);
+    double lam = st->glam[f];
+    if (lam < 0.0) {
+        /* the smooth step r = 3 t^2 - 2 t^3 */
+        if (r <= 0.5)
+            return 0.5 - sin(BSF_PI / 6 - (2.0 / 3.0) * asin(sqrt(r)));
+        return 1.0 - (0.5 - sin(BSF_PI / 6 - (2.0 / 3.0) * asin(sqrt(q))));
+    }
+    /* leaning: lam u^2 + (1 - lam) u - q = 0, u = 1 - t */
+    return 1.0 - 2.0 * q / ((1.0 - lam) + sqrt((1.0 - lam) * (1.0 - lam) + 4.0 * lam * q));
+}
+
 /* the rows along the arcs of the camber spin gspin on the rectangle (transient._rectangle_arc_rows): in
    each family Gauss-Lobatto feet after the panel's change of variable (the smooth step on the split arcs,
    leaning by zc^2 on the whole arcs, one-sided on the arcs through the side), n + 1 nodes equally spaced in
@@ -205,11 +222,14 @@ static void bst_rect_arc_rows(brushsym_transient *st)
     lams[0] = lams[1] = -1.0; /* the smooth step */
     lams[2] = zc * zc;
     lams[3] = 1.0;
+    for (f = 0; f < 4; f++)
+        st->glam[f] = lams[f];
     for (f = 0; f < 4; f++) {
         st->franges[f] = j;
         bst_lobatto(counts[f], t, wt);
         for (c = 0; c < counts[f]; c++, j++) {
-            double tt = 0.5 * (t[c] + 1.0), ww = 0.5 * wt[c], r0 = r0s[f], r1 = r1s[f], lam = lams[f], eta, weta, L;
+            double tt = c == 0 ? 0.0 : (c == counts[f] - 1 ? 1.0 : 0.5 * (t[c] + 1.0)), ww = 0.5 * wt[c];
+            double r0 = r0s[f], r1 = r1s[f], lam = lams[f], eta, weta, L;
             if (lam < 0.0) {
                 eta = r0 + (r1 - r0) * (3 * tt * tt - 2 * tt * tt * tt);
                 weta = ww * (r1 - r0) * 6 * tt * (1 - tt);
@@ -222,7 +242,7 @@ static void bst_rect_arc_rows(brushsym_transient *st)
                 eta = r0;
             if (c == counts[f] - 1)
                 eta = r1;
-            st->rows[j] = eta / b;
+            st->rows[j] = tt;
             st->rfam[j] = f;
             bst_piece(st, f, eta, st->rst + j, st->ren + j);
             L = st->rst[j] - st->ren[j];
@@ -261,6 +281,7 @@ int brushsym_transient_init(brushsym_transient *st, double *buf, size_t nbuf, in
         return bsf_fail(err, BRUSHSYM_E_NONFINITE_INPUT, 15, "an argument is NaN or infinite (grid_spin finite)");
     st->rfam = st->rst = st->ren = NULL;
     st->ge2 = st->ge4 = 0.0;
+    st->glam[0] = st->glam[1] = st->glam[2] = st->glam[3] = 0.0;
     st->franges[0] = 0;
     st->franges[1] = st->franges[2] = st->franges[3] = st->franges[4] = m;
     if (grid_spin != 0.0) {
@@ -687,7 +708,8 @@ static int bst_foot(const brushsym_transient *st, double xf, double yf, double a
         if (onrow)
             inside = craw >= 0.0;
         col = craw < 0.0 ? 0.0 : (craw > st->n ? (double)st->n : craw);
-        bst_interp(st, col, onrow ? st->rows[hint] : eta / b, hint, st->franges[f], st->franges[f + 1], rd);
+        bst_interp(st, col, onrow ? st->rows[hint] : bst_t_of(st, f, eta), hint, st->franges[f], st->franges[f + 1],
+                   rd);
         return inside;
     }
     if (st->gkap != 0.0) {

@@ -42,7 +42,8 @@ typedef struct brushsym_transient {
     double kinv[4];           /**< K_t^-1, row major */
     size_t nodes;             /**< m (n + 1) */
     double *x0, *y0, *w0, *q0; /**< nodes, weights and pressure at the reference semilength */
-    double *rows;             /**< eta_j / b, increasing */
+    double *rows;             /**< eta_j / b, increasing (the rectangle's arcs: the variable t of each family's
+                                   map of its feet, increasing in each family) */
     double *ux, *uy;          /**< deflection at s (nodes, row major: row j, column i) */
     double *px, *py;          /**< deflection at the start of the last step (if has_prev) */
     double *nx, *ny;          /**< room for the next step */
@@ -68,6 +69,7 @@ typedef struct brushsym_transient {
     double *rst, *ren; /**< the travels at column 0 and column n of each row (the rectangle's arcs) */
     double ge2, ge4;   /**< the feet of the arcs through the corners (a, b) and (a, -b) */
     int franges[5];    /**< the first row of each family, then m */
+    double glam[4];    /**< the leaning of the map of each family's feet (-1: the smooth step) */
 } brushsym_transient;
 
 /**
