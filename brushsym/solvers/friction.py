@@ -115,6 +115,8 @@ __all__ = [
     "check_result",
     "patch_area",
     "ellipse_reach",
+    "rectangle_corner_feet",
+    "rectangle_reach",
     "arc_points",
     "arc_coordinates",
 ]

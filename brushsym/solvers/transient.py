@@ -20,11 +20,14 @@ whose characteristics cross the rows, Gauss-Lobatto nodes (the same maps), so th
 :math:`y = \pm b` are rows and every foot lies between two rows.  ``m = 1`` (classic theory only):
 the single row :math:`y = 0` with unit width, forces per unit width (the thin tyre of Sect. 4.2).
 
-In the exact theory on the ellipse the rows may follow the arcs (26a) of one camber spin
-(``grid_spin`` of :class:`TransientModel`, :func:`_lobatto_rows`): row ``j`` is the arc through
-the foot :math:`(0, \eta_j)` about :math:`(0, 1/\varphi_{\gamma g})`, its nodes equally spaced in the
-travel along it, so that a step at that camber spin (on the patch of the model's semilength) keeps
-every foot on its row; other steps locate the feet on the arcs (:func:`_foot_value`).
+In the exact theory the rows may follow the arcs (26a) of one camber spin (``grid_spin`` of
+:class:`TransientModel`, :func:`_lobatto_rows`, :func:`_rectangle_arc_rows`): row ``j`` is the arc
+through the foot :math:`(0, \eta_j)` about :math:`(0, 1/\varphi_{\gamma g})`, its nodes equally spaced
+in the travel along it, so that a step at that camber spin (on the patch of the model's semilength)
+keeps every foot on its row; other steps locate the feet on the arcs (:func:`_foot_value`).  On the
+rectangle, whose arcs change edges at the corners, the rows come in the four families of
+:class:`ArcRows` (the split arcs' two pieces, the whole arcs, the arcs through the side), and a
+foot is read among the rows of its own family.
 
 .. rubric:: One step (semi-Lagrangian, then projection)
 
@@ -125,6 +128,9 @@ __all__ = [
     "simulate",
     "forces",
     "auto_grid_spin",
+    "ArcRows",
+    "ARC_FAMILIES",
+    "rectangle_arc_families",
     "INPUTS",
     "DEFAULT_GRID",
     "MAX_STEPS_RUN",
@@ -308,8 +314,8 @@ def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch, row=None, arcs=None):
     is in that patch (``row``: the row of each foot, when on a row).  ``arcs``: ``None`` for rows
     :math:`y = \eta`, or the :class:`ArcRows` the rows follow (the grid built at semilength ``a0`` and
     stretched in x with the semilength): the foot's row coordinate is the foot :math:`\eta` of its arc
-    (:func:`brushsym.solvers.friction.arc_coordinates`) and its column the travel on it over the travel
-    along its row: on the ellipse from the leading edge to the trailing edge
+    (:func:`brushsym.solvers.friction.arc_coordinates`; on the rectangle the variable of its family's
+    map of its feet, :meth:`ArcRows.t_of`) and its column the travel on it over the travel along its row: on the ellipse from the leading edge to the trailing edge
     (:func:`brushsym.solvers.friction.ellipse_reach`), on the rectangle along the piece of its family
     (:meth:`ArcRows.piece`; on a row the piece of the row, the foot inside where it is behind the row's
     entry)."""
@@ -489,13 +495,15 @@ class TransientModel:
     grid : (int, int)
         Columns ``n`` (even, >= 4) along each row and rows ``m`` (>= 1).
     grid_spin : float
-        Exact theory on the ellipse: the camber spin :math:`\varphi_\gamma` (1/m) whose
-        characteristics, the arcs (26a), the rows follow (0, the default: rows :math:`y = \eta`).
-        Steps with that camber spin at the model's semilength ``a`` move every bristle along its
-        row, with no interpolation across the rows (as the straight rows of the classic theory);
-        other steps interpolate across the rows as on any grid.  Conditions: ``b |grid_spin| < 1``
-        (54b) and ``|grid_spin| (a^2 - b^2) < b`` (the arcs through the ends of the minor axis stay
-        outside the ellipse, so that the arcs with feet in [-b, b] cover it).
+        Exact theory: the camber spin :math:`\varphi_\gamma` (1/m) whose characteristics, the arcs
+        (26a), the rows follow (0, the default: rows :math:`y = \eta`).  Steps with that camber spin
+        at the model's semilength ``a`` move every bristle along its row, with no interpolation
+        across the rows (as the straight rows of the classic theory); other steps interpolate across
+        the rows as on any grid (on the rectangle within the families of :class:`ArcRows`).
+        Conditions: ``b |grid_spin| < 1`` (54b); on the ellipse ``|grid_spin| (a^2 - b^2) < b`` (the
+        arcs through the ends of the minor axis stay outside the ellipse, so that the arcs with feet
+        in [-b, b] cover it); on the rectangle the foot of the arc through the corner (a, b) above
+        -b and ``m >= 16`` (four rows in each family).
     """
 
     def __init__(self, theory="classic", patch="rectangle", *, mu, k, a, b, Fz, pressure="parabolic",
@@ -693,7 +701,9 @@ class ArcRows:
     arcs :math:`\eta_2 \le \eta \le b` from the side :math:`y_M = b` to it
     (:func:`brushsym.solvers.friction.rectangle_reach`).  The jump of the deflection across the arc
     tangent to :math:`y_M = -b` and the kink along the arc through the corner :math:`(a, b)` are then
-    between families, and a read interpolates within the family of its foot only.
+    between families, and a read interpolates within the family of its foot only, in the variable of
+    the family's map of its feet (:meth:`t_of`; the model's ``rows`` are those of its rows).  On the
+    ellipse only ``a0, kap, S`` are set.
     """
 
     a0: float
