@@ -465,12 +465,17 @@ def test_rectangle_rows_follow_the_arcs_in_their_families(gs):
     e2, e4 = fr.rectangle_corner_feet(A, B, kap)
     assert -B < e2 < B and e4 < -B
     assert [r1 - r0 for r0, r1 in arcs.ranges] == tr.rectangle_arc_families(m) and arcs.ranges[-1][1] == m
+    eta, vs = fr.arc_coordinates(M.x0, M.y0, kap, S)
+    feet = eta[:, 0]
+    assert np.max(np.abs(eta - feet[:, None])) < 1e-15  # one foot a row
     for f, (r0, r1) in enumerate(arcs.ranges):
         ends = ((e4, -B), (e4, -B), (-B, e2), (e2, B))[f]
-        assert np.all(np.diff(M.rows[r0:r1]) > 0) and np.all(arcs.fam[r0:r1] == f)
-        assert abs(B * M.rows[r0] - ends[0]) < 1e-17 and abs(B * M.rows[r1 - 1] - ends[1]) < 1e-17
-    eta, vs = fr.arc_coordinates(M.x0, M.y0, kap, S)
-    assert np.max(np.abs(eta - B * M.rows[:, None])) < 1e-15
+        assert np.all(np.diff(feet[r0:r1]) > 0) and np.all(arcs.fam[r0:r1] == f)
+        assert abs(feet[r0] - ends[0]) < 1e-15 and abs(feet[r1 - 1] - ends[1]) < 1e-15
+        # the rows' coordinate: the variable of the family's map, 0 and 1 at its ends, its inverse at the feet
+        assert M.rows[r0] == 0.0 and M.rows[r1 - 1] == 1.0 and np.all(np.diff(M.rows[r0:r1]) > 0)
+        inner = slice(r0 + 1, r1 - 1)
+        assert np.max(np.abs(arcs.t_of(feet[inner], arcs.fam[inner]) - M.rows[inner])) < 1e-12
     assert np.max(np.abs(np.diff(vs, 2, axis=1))) < 1e-15 and np.all(np.diff(vs, axis=1) <= 0)
     assert np.max(np.maximum(np.abs(M.x0) / A, np.abs(M.y0) / B)) <= 1 + 1e-15
     long = arcs.st - arcs.en > 0
@@ -480,7 +485,7 @@ def test_rectangle_rows_follow_the_arcs_in_their_families(gs):
     assert abs(M.w0.sum() - 4 * A * B) < 1e-4 * 4 * A * B
     xf, yf = tr._backtrace(M.x0, M.y0, 0.004, gs)
     eta_f, vs_f = fr.arc_coordinates(xf, yf, kap, S)
-    assert np.max(np.abs(eta_f - B * M.rows[:, None])) < 1e-15 and np.max(np.abs(vs_f - vs - 0.004)) < 1e-15
+    assert np.max(np.abs(eta_f - feet[:, None])) < 1e-15 and np.max(np.abs(vs_f - vs - 0.004)) < 1e-15
 
 
 def _family_read_errors(M, rows=None, t_of=None):
