@@ -132,13 +132,22 @@ def test_grid_spin_option(capsys, tmp_path):
         d = json.loads(out.read_text())
         assert d["grid_spin"] == 3.33 * 0.9
         assert np.array_equal(d["Fx"], r.Fx) and np.array_equal(d["Fy"], r.Fy) and np.array_equal(d["Mz"], r.Mz)
-    # the exact rectangle: auto takes the spin from 16 rows on (the four families of its rows), 0 below
+    # the exact rectangle: auto takes the spin from 16 rows on (the four families of its rows), 0 below;
+    # the forces those of the model on those rows
+    Mr = tr.TransientModel("exact", "rectangle", mu=1.0, k=4.52e7, a=0.075, b=0.05, Fz=3000.0, pressure="parabolic",
+                           grid=(16, 16), grid_spin=3.33 * 0.9)
+    rr = tr.simulate(Mr, 0.0025 * np.arange(9), 0.05, 0.03, 3.33, 0.9)
     for rows, expect in (("8", 0.0), ("16", 3.33 * 0.9)):
         out = tmp_path / f"rect{rows}.json"
         rc, _, err = run(capsys, "transient", p, "--theory", "exact", "--grid", "16," + rows, "--grid-spin", "auto",
                          "--json", out, "--quiet")
         assert rc == 0, err
-        assert json.loads(out.read_text())["grid_spin"] == expect
+        d = json.loads(out.read_text())
+        assert d["grid_spin"] == expect
+        if expect:
+            assert np.array_equal(d["Fx"], rr.Fx) and np.array_equal(d["Fy"], rr.Fy) and np.array_equal(d["Mz"], rr.Mz)
+    rc, _, err = run(capsys, "transient", p, "--theory", "exact", "--grid", "16,8", "--grid-spin", "3")
+    assert rc == 2 and "rows m >= 16" in err and "Traceback" not in err
     for bad in ("nan", "x"):
         with pytest.raises(SystemExit) as e:
             cli.main(["transient", str(p), "--grid-spin", bad])
