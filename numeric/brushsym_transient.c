@@ -579,12 +579,20 @@ static inline int bst_family(const brushsym_transient *st, double eta, double vs
     return eta <= st->ge2 ? 2 : 3;
 }
 
+/* the feet at the ends of family f (transient.ArcRows.bounds) */
+static void bst_bounds(const brushsym_transient *st, int f, double *lo_e, double *hi_e)
+{
+    double b = st->b;
+    *lo_e = f <= 1 ? st->ge4 : (f == 2 ? -b : st->ge2);
+    *hi_e = f <= 1 ? -b : (f == 2 ? st->ge2 : b);
+}
+
 /* the foot eta clipped to the range of family f and the travels s0, s1 at column 0 and column n of the
    piece of its arc in the rectangle (transient.ArcRows.piece); returns the clipped foot */
 static double bst_piece(const brushsym_transient *st, int f, double eta, double *s0, double *s1)
 {
-    double b = st->b, lo_e = f <= 1 ? st->ge4 : (f == 2 ? -b : st->ge2), hi_e = f <= 1 ? -b : (f == 2 ? st->ge2 : b);
-    double lo, hi;
+    double b = st->b, lo_e, hi_e, lo, hi;
+    bst_bounds(st, f, &lo_e, &hi_e);
     eta = eta > lo_e ? eta : lo_e;
     eta = eta < hi_e ? eta : hi_e;
     bsf_rect_reach(eta, st->a0, b, st->gkap, &lo, &hi);
@@ -597,9 +605,11 @@ static double bst_piece(const brushsym_transient *st, int f, double eta, double 
    family's map, inverted in closed form from the nearer end (accurate to rounding in absolute terms) */
 static double bst_t_of(const brushsym_transient *st, int f, double eta)
 {
-    double b = st->b, lo_e = f <= 1 ? st->ge4 : (f == 2 ? -b : st->ge2), hi_e = f <= 1 ? -b : (f == 2 ? st->ge2 : b);
-    double span = hi_e - lo_e, r = bsf_clip01((eta - lo_e) / span), q = bsf_clip01((hi_e - eta) / span);
-    double lam = st->glam[f];
+    double lo_e, hi_e, span, r, q, lam = st->glam[f];
+    bst_bounds(st, f, &lo_e, &hi_e);
+    span = hi_e - lo_e;
+    r = bsf_clip01((eta - lo_e) / span);
+    q = bsf_clip01((hi_e - eta) / span);
     if (lam < 0.0) {
         /* the smooth step r = 3 t^2 - 2 t^3 */
         if (r <= 0.5)
@@ -617,28 +627,22 @@ static double bst_t_of(const brushsym_transient *st, int f, double eta)
 static void bst_rect_arc_rows(brushsym_transient *st)
 {
     int n = st->n, m = st->m, f, c, i, j = 0, counts[4];
-    double a = st->a0, b = st->b, kap = st->gkap, e2 = st->ge2, e4 = st->ge4, zc;
-    double *t = st->gt, *wt = st->gt + m;
-    double r0s[4], r1s[4], lams[4];
+    double kap = st->gkap, zc, *t = st->gt, *wt = st->gt + m;
     bst_arc_families(m, counts);
-    zc = kap * a / (1.0 - kap * e2);
+    zc = kap * st->a0 / (1.0 - kap * st->ge2);
     zc = zc < 1.0 ? zc : 1.0;
-    r0s[0] = r0s[1] = e4;
-    r1s[0] = r1s[1] = -b;
-    r0s[2] = -b;
-    r1s[2] = r0s[3] = e2;
-    r1s[3] = b;
-    lams[0] = lams[1] = -1.0; /* the smooth step */
-    lams[2] = zc * zc;
-    lams[3] = 1.0;
-    for (f = 0; f < 4; f++)
-        st->glam[f] = lams[f];
+    /* the leaning of each family's map: the smooth step (-1) on the split arcs, zc^2, one-sided */
+    st->glam[0] = st->glam[1] = -1.0;
+    st->glam[2] = zc * zc;
+    st->glam[3] = 1.0;
     for (f = 0; f < 4; f++) {
+        double r0, r1, lam = st->glam[f];
+        bst_bounds(st, f, &r0, &r1);
         st->franges[f] = j;
         bst_lobatto(counts[f], t, wt);
         for (c = 0; c < counts[f]; c++, j++) {
             double tt = c == 0 ? 0.0 : (c == counts[f] - 1 ? 1.0 : 0.5 * (t[c] + 1.0)), ww = 0.5 * wt[c];
-            double r0 = r0s[f], r1 = r1s[f], lam = lams[f], eta, weta, L;
+            double eta, weta, L;
             if (lam < 0.0) {
                 eta = r0 + (r1 - r0) * (3 * tt * tt - 2 * tt * tt * tt);
                 weta = ww * (r1 - r0) * 6 * tt * (1 - tt);

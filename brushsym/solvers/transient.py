@@ -329,7 +329,7 @@ def _foot_value(ux, uy, xf, yf, rows, xl, a, b, patch, row=None, arcs=None):
         eta, vs = _fr.arc_coordinates(xf * (arcs.a0 / a), yf, arcs.kap, arcs.S)
         if row is None:
             fam = arcs.family(eta, vs)
-            eta, st, en = arcs.piece(eta, fam, b)
+            eta, st, en = arcs.piece(eta, fam)
             erow = arcs.t_of(eta, fam)
         else:  # the row's own piece (its ends computed from the foot would carry the rounding of the foot)
             fam, st, en, erow = arcs.fam[row], arcs.st[row], arcs.en[row], rows[row]
@@ -394,10 +394,11 @@ def step_arrays(ux, uy, prev, *, x, y, rows, xl_old, a_old, a_new, b, patch, ds,
     T = np.full_like(x, ds)
     out = ~inside
     if np.any(out):
-        if on1 and arcs is not None and arcs.since is not None:
+        if on1 and arcs is not None and arcs.fam is not None:
             # on the rows along the arcs of the rectangle: the travel since the row's entry (the leading
             # edge, a side), in closed form
-            T[out] = np.minimum(arcs.since[out], ds)
+            since = (arcs.st - arcs.en)[:, None] * (np.arange(x.shape[1]) / (x.shape[1] - 1))[None, :]
+            T[out] = np.minimum(since[out], ds)
         else:
             T[out] = _entry_time(x[out], y[out], ds, pg, patch, a_new, a_old, b)
         ufx = np.where(out, 0.0, ufx)
@@ -716,8 +717,6 @@ class ArcRows:
     #: rectangle: the feet eta_2, eta_4 of the arcs through the corners (a, b), (a, -b)
     e2: float = 0.0
     e4: float = 0.0
-    #: rectangle: the travel of each node (m, n + 1) since its row's entry
-    since: Optional[np.ndarray] = None
     #: rectangle: the semiwidth
     b: float = 0.0
     #: rectangle: the travels at column 0 and column n of each row
@@ -732,9 +731,7 @@ class ArcRows:
         :func:`brushsym.solvers.friction._leaning_map`), inverted in closed form with the distances to both
         ends, so that ``t`` is accurate to rounding in absolute terms at both; the field is smooth in ``t``
         where it has a square root in :math:`\eta` at the family's ends (the reads interpolate in ``t``)."""
-        b = self.b
-        lo_e = np.where(fam <= 1, self.e4, np.where(fam == 2, -b, self.e2))
-        hi_e = np.where(fam <= 1, -b, np.where(fam == 2, self.e2, b))
+        lo_e, hi_e = self.bounds(fam)
         span = hi_e - lo_e
         r = np.clip((eta - lo_e) / span, 0.0, 1.0)
         q = np.clip((hi_e - eta) / span, 0.0, 1.0)  # 1 - r, from the upper end
@@ -752,13 +749,19 @@ class ArcRows:
         """The family of the point with foot ``eta`` and travel ``vs`` on its arc (the rectangle)."""
         return np.where(eta < -self.b, np.where(vs >= 0.0, 0, 1), np.where(eta <= self.e2, 2, 3))
 
-    def piece(self, eta, fam, b):
+    def bounds(self, fam):
+        """The feet at the ends of family ``fam``: eta_4, -b (the split arcs), -b, eta_2 (the whole arcs),
+        eta_2, b (the arcs through the side)."""
+        b = self.b
+        return (np.where(fam <= 1, self.e4, np.where(fam == 2, -b, self.e2)),
+                np.where(fam <= 1, -b, np.where(fam == 2, self.e2, b)))
+
+    def piece(self, eta, fam):
         """``(eta, st, en)``: the foot clipped to its family's range and the travels at the start
-        (column 0) and the end (column n) of the piece of its arc in the patch (semiwidth ``b``)."""
-        lo_e = np.where(fam <= 1, self.e4, np.where(fam == 2, -b, self.e2))
-        hi_e = np.where(fam <= 1, -b, np.where(fam == 2, self.e2, b))
+        (column 0) and the end (column n) of the piece of its arc in the patch."""
+        lo_e, hi_e = self.bounds(fam)
         eta = np.minimum(np.maximum(eta, lo_e), hi_e)
-        lo, hi = _fr.rectangle_reach(eta, self.a0, b, self.kap)
+        lo, hi = _fr.rectangle_reach(eta, self.a0, self.b, self.kap)
         st = np.where(fam == 1, -lo, hi)
         en = np.where(fam == 0, lo, -hi)
         return eta, st, en
@@ -778,31 +781,30 @@ def _rectangle_arc_rows(a, b, n, m, grid_spin):
     e2, e4 = _fr.rectangle_corner_feet(a, b, kap)
     zc = min(1.0, kap * a / (1.0 - kap * e2))
     counts = rectangle_arc_families(m)
-    panels = ((e4, -b, None), (e4, -b, None), (-b, e2, zc * zc), (e2, b, 1.0))
-    etas, wts, fams, ts, ranges, j0 = [], [], [], [], [], 0
-    for f, (cnt, (r0, r1, lam)) in enumerate(zip(counts, panels)):
+    ends = np.cumsum([0] + counts)
+    fam = np.repeat(np.arange(len(counts)), counts)
+    ranges = tuple((int(j0), int(j1)) for j0, j1 in zip(ends[:-1], ends[1:]))
+    # the leaning of each family's map: the smooth step (-1) on the split arcs, zc^2, one-sided
+    arcs = ArcRows(a, kap, S, fam, ranges, e2, e4, b, lams=(-1.0, -1.0, zc * zc, 1.0))
+    etas, wts, ts = [], [], []
+    for f, cnt in enumerate(counts):
+        r0, r1 = (float(v) for v in arcs.bounds(f))
+        lam = arcs.lams[f]
         t, wt = _lobatto(cnt)
         t, wt = 0.5 * (t + 1.0), 0.5 * wt
         t[0], t[-1] = 0.0, 1.0
-        ee, ww = _fr._smoothstep_map(r0, r1, t, wt) if lam is None else _fr._leaning_map(r0, r1, t, wt, lam)
+        ee, ww = _fr._smoothstep_map(r0, r1, t, wt) if lam < 0 else _fr._leaning_map(r0, r1, t, wt, lam)
         ee[0], ee[-1] = r0, r1
         etas.append(ee)
         wts.append(ww)
         ts.append(t)
-        fams.append(np.full(cnt, f))
-        ranges.append((j0, j0 + cnt))
-        j0 += cnt
-    eta, weta, fam = np.concatenate(etas), np.concatenate(wts), np.concatenate(fams)
-    lams = tuple(-1.0 if lam is None else lam for _, _, lam in panels)
-    arcs = ArcRows(a, kap, S, fam, tuple(ranges), e2, e4, None, b, lams=lams)
-    _, st, en = arcs.piece(eta, fam, b)
-    j = np.arange(n + 1) / n
+    eta, weta = np.concatenate(etas), np.concatenate(wts)
+    _, st, en = arcs.piece(eta, fam)
     L = (st - en)[:, None]
-    vs = st[:, None] - L * j[None, :]
+    vs = st[:, None] - L * (np.arange(n + 1) / n)[None, :]
     x, y = _fr.arc_points(eta[:, None], vs, kap, S)
     w = (weta * (1.0 - kap * eta))[:, None] * (L / n) * _fr._trapezoid(n)[None, :]
-    arcs = dataclasses.replace(arcs, since=L * j[None, :], st=st, en=en)
-    return x, y, w, eta, np.concatenate(ts), arcs
+    return x, y, w, eta, np.concatenate(ts), dataclasses.replace(arcs, st=st, en=en)
 
 
 def _grid_spin_conditions(theory, patch, a, b, gs, m=None):

@@ -519,16 +519,12 @@ def test_rectangle_arc_reads_interpolate_in_the_families_variable():
     # eta itself (as a fraction of the family's range) as the row coordinate
     arcs = M.arcs
     eta_rows, _ = fr.arc_coordinates(M.x0[:, 0], M.y0[:, 0], arcs.kap, arcs.S)
-    lo_e = np.where(arcs.fam <= 1, arcs.e4, np.where(arcs.fam == 2, -B, arcs.e2))
-    hi_e = np.where(arcs.fam <= 1, -B, np.where(arcs.fam == 2, arcs.e2, B))
-    frac = np.clip((eta_rows - lo_e) / (hi_e - lo_e), 0.0, 1.0)
-    frac[[r0 for r0, _ in arcs.ranges]], frac[[r1 - 1 for _, r1 in arcs.ranges]] = 0.0, 1.0
-
     def fraction(eta, fam):
-        l0 = np.where(fam <= 1, arcs.e4, np.where(fam == 2, -B, arcs.e2))
-        l1 = np.where(fam <= 1, -B, np.where(fam == 2, arcs.e2, B))
+        l0, l1 = arcs.bounds(fam)
         return np.clip((eta - l0) / (l1 - l0), 0.0, 1.0)
 
+    frac = fraction(eta_rows, arcs.fam)
+    frac[[r0 for r0, _ in arcs.ranges]], frac[[r1 - 1 for _, r1 in arcs.ranges]] = 0.0, 1.0
     bad = _family_read_errors(M, rows=frac, t_of=fraction)
     assert bad[0] > 5 * good[0] and bad[1] > 5 * good[1] and bad[3] > 5 * good[3]
 
